@@ -1,0 +1,643 @@
+//! Criterion 1 (SPEC section 3): for a CC valid at the pose `c0`, the distance from `c0` to
+//! the zero set of each tension determinant `det M_S^(i)` and of the singularity
+//! determinant `det M_S`, at constant orientation; the index is their minimum.
+//!
+//! Method.
+//! 1. Each determinant is expanded once, exactly, as a polynomial in `d = c - c0` with
+//!    interval coefficients ([`cc_polynomials`]): entries of `M_S` are affine in `d`; one
+//!    column is subtracted from the others so that the top three rows are constant but in
+//!    one column, and the determinant is the generalised Laplace expansion along those rows
+//!    (structural degree 4; the terms of degree 4 come out enclosed around 0, which is the
+//!    cubic structure of SPEC section 1, and they are kept, so nothing relies on it).
+//! 2. Floating point proposes a nearest zero (first roots along rays, polished by Newton on
+//!    the Lagrange system); intervals then prove a sign change on a short segment near it:
+//!    the first certified upper bound, with its witness.
+//! 3. Best-first branch and bound over boxes in `d`, ordered by their distance to `c0`. A
+//!    box is discarded when it lies outside the ball of the current upper bound, when the
+//!    determinant has no zero in it (Taylor enclosure), or when it has no Fritz-John point
+//!    of `min |d|` subject to `p(d) = 0` (the cross product `d x grad p` excludes 0 in some
+//!    component): the nearest zero is always such a point. Near the minimiser, the
+//!    Krawczyk operator on the Lagrange system `(d - l grad p(d), p(d)) = 0` contracts the
+//!    box quadratically and proves a zero of `p` in it.
+//!
+//! The lower bound is the smallest distance of a box never discarded; the upper bound is a
+//! segment with proven opposite signs of the determinant at its ends (or a Krawczyk box).
+
+use crate::error::{Error, Result};
+use crate::interval::{cross3, dot3, iv, pt, sign, IBox, IVec3, Interval};
+use crate::robot::Robot;
+use crate::solve::{det3, krawczyk_step, minimize, Krawczyk, MinOptions, MinProblem, Poly3, Processed, RunStatus, Step};
+use crate::statics::{self, combinations, configurations, rotated_attachments, CcTensions, Pose, Rotation, Status};
+
+/// Options of criterion 1.
+#[derive(Debug, Clone, Copy)]
+pub struct ReachOptions {
+    /// Absolute width of every distance enclosure, m (default 1e-9).
+    pub tol: f64,
+    /// Search radius `R_max`, m; `None` for the SPEC default (diagonal of the anchors' box).
+    pub max_radius: Option<f64>,
+    /// Box budget per condition.
+    pub max_boxes: usize,
+}
+
+impl Default for ReachOptions {
+    fn default() -> Self {
+        ReachOptions { tol: 1e-9, max_radius: None, max_boxes: 200_000 }
+    }
+}
+
+impl ReachOptions {
+    fn check(&self) -> Result<()> {
+        if !(self.tol.is_finite() && self.tol > 0.0) {
+            return Err(Error::argument("--tol", format!("expected a positive tolerance in metres, found {}", self.tol)));
+        }
+        if let Some(r) = self.max_radius {
+            if !(r.is_finite() && r > 0.0) {
+                return Err(Error::argument("--max-radius", format!("expected a positive radius in metres, found {r}")));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Which determinant a distance is about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Condition {
+    /// `det M_S^(i) = 0`: the tension of cable `cable` (numbered from 1) reaches zero.
+    Tension { cable: usize },
+    /// `det M_S = 0`: singularity.
+    Singularity,
+}
+
+/// Certificate of an upper bound on a distance, in world coordinates (m).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Witness {
+    /// The determinant has proven opposite signs at the two ends, so it vanishes on the
+    /// segment; every point of the segment is within `hi` of the pose.
+    SignChange { ends: [[f64; 3]; 2] },
+    /// The Krawczyk operator proved a zero of the determinant in this box (lo, hi corners);
+    /// used for zeros without a sign change.
+    Krawczyk { lo: [f64; 3], hi: [f64; 3] },
+}
+
+/// A certified enclosure `lo <= r <= hi`; `hi = None` means only `r >= lo` is proven
+/// (no zero within the search radius, then `lo = R_max`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Enclosure {
+    pub lo: f64,
+    pub hi: Option<f64>,
+}
+
+impl Enclosure {
+    pub fn width(&self) -> f64 {
+        self.hi.map(|h| h - self.lo).unwrap_or(f64::INFINITY)
+    }
+    pub fn contains(&self, x: f64) -> bool {
+        self.lo <= x && self.hi.map(|h| x <= h).unwrap_or(true)
+    }
+}
+
+/// The distance to one zero set.
+#[derive(Debug, Clone)]
+pub struct ConditionReach {
+    pub condition: Condition,
+    pub distance: Enclosure,
+    pub witness: Option<Witness>,
+    /// True when the enclosure is as precise as asked (width <= tol), or is the proven
+    /// one-sided `r >= R_max`.
+    pub certified: bool,
+    /// Why not certified, for people.
+    pub reason: Option<String>,
+    /// Boxes processed by the branch and bound.
+    pub boxes: usize,
+    /// Highest degree whose coefficients provably do not vanish, and the largest magnitude
+    /// of the coefficients above degree 3 (SPEC: "verify this for any robot").
+    pub proven_degree: usize,
+    pub max_coefficient_above_3: f64,
+}
+
+/// Criterion 1 for one CC.
+#[derive(Debug, Clone)]
+pub struct CcReach {
+    pub cables: Vec<usize>,
+    /// Status of the CC at the pose; distances are computed only for valid CCs.
+    pub status: Status,
+    pub tensions: Option<Vec<Interval>>,
+    /// `index = min(r_d, min_i r_i)`, enclosed.
+    pub index: Enclosure,
+    /// The condition whose enclosure gives the index's upper bound (the limiting one).
+    pub limiting: Option<Condition>,
+    /// Tension conditions in the order of `cables`, then the singularity.
+    pub conditions: Vec<ConditionReach>,
+    /// All conditions certified.
+    pub certified: bool,
+    pub reason: Option<String>,
+}
+
+/// The CCs at a pose ranked by criterion 1.
+#[derive(Debug, Clone)]
+pub struct Ranking {
+    pub pose: Pose,
+    pub max_radius: f64,
+    pub tol: f64,
+    /// Valid CCs by decreasing index (by lower bound, then upper bound), then the undecided
+    /// ones (with their reason).
+    pub configurations: Vec<CcReach>,
+    /// True when consecutive valid CCs have disjoint index enclosures (the order is proven).
+    pub order_certified: bool,
+}
+
+/// The determinants of a CC as polynomials in `d = c - c0` (constant orientation).
+#[derive(Debug, Clone)]
+pub struct CcPolynomials {
+    pub c0: [f64; 3],
+    pub cables: Vec<usize>,
+    /// `det M_S(c0 + d)`.
+    pub singularity: Poly3,
+    /// `det M_S^(i)(c0 + d)`, in the order of `cables`.
+    pub tension: Vec<Poly3>,
+}
+
+/// Columns of `M_S` as affine polynomials in `d`, and the constant column `F`.
+fn affine_column(rb: &IVec3, dc: &IVec3) -> [Poly3; 6] {
+    // top: d + dc ; bottom: rb x (d + dc) = rb x d + rb x dc
+    let m = cross3(rb, dc);
+    let z = pt(0.0);
+    let one = pt(1.0);
+    [
+        Poly3::affine(dc[0], [one, z, z]),
+        Poly3::affine(dc[1], [z, one, z]),
+        Poly3::affine(dc[2], [z, z, one]),
+        Poly3::affine(m[0], [z, -rb[2], rb[1]]),
+        Poly3::affine(m[1], [rb[2], z, -rb[0]]),
+        Poly3::affine(m[2], [-rb[1], rb[0], z]),
+    ]
+}
+
+/// `det` of six polynomial columns; `fixed[j]` marks constant columns (`F`). Exact
+/// identities only: column subtraction, then Laplace along rows 1-3.
+fn det6(mut cols: Vec<[Poly3; 6]>, fixed: &[bool]) -> Poly3 {
+    if let Some(j0) = (0..6).find(|&j| !fixed[j]) {
+        let reference = cols[j0].clone();
+        for j in 0..6 {
+            if j != j0 && !fixed[j] {
+                for r in 0..6 {
+                    cols[j][r] = cols[j][r].sub(&reference[r]);
+                }
+            }
+        }
+    }
+    let mut total = Poly3::zero(0);
+    for jset in combinations(6, 3) {
+        let comp: Vec<usize> = (0..6).filter(|j| !jset.contains(j)).collect();
+        let top = [0, 1, 2].map(|r| [0, 1, 2].map(|c| cols[jset[c]][r].clone()));
+        let bottom = [3, 4, 5].map(|r| [0, 1, 2].map(|c| cols[comp[c]][r].clone()));
+        let term = det3(&top).mul(&det3(&bottom));
+        // sign (-1)^(rows 1+2+3 + 1-based columns) = (-1)^(sum of 0-based columns + 1)
+        let s: usize = jset.iter().sum();
+        total = if (s + 1) % 2 == 0 { total.add(&term) } else { total.sub(&term) };
+    }
+    total
+}
+
+/// Expand the determinants of CC `cables` (numbered from 1) around `c0` at orientation
+/// `rotation`.
+pub fn cc_polynomials(robot: &Robot, rotation: &Rotation, c0: [f64; 3], cables: &[usize]) -> CcPolynomials {
+    let rb = rotated_attachments(robot, rotation);
+    let f = statics::gravity_wrench(robot, rotation);
+    let c0i = [pt(c0[0]), pt(c0[1]), pt(c0[2])];
+    let cols: Vec<[Poly3; 6]> = cables
+        .iter()
+        .map(|&c| {
+            let i = c - 1;
+            let a = robot.cables()[i].anchor;
+            let dc = [c0i[0] + rb[i][0] - pt(a[0]), c0i[1] + rb[i][1] - pt(a[1]), c0i[2] + rb[i][2] - pt(a[2])];
+            affine_column(&rb[i], &dc)
+        })
+        .collect();
+    let singularity = det6(cols.clone(), &[false; 6]);
+    let fcol: [Poly3; 6] = f.map(Poly3::constant);
+    let tension = (0..6)
+        .map(|k| {
+            let mut c = cols.clone();
+            c[k] = fcol.clone();
+            let mut fixed = [false; 6];
+            fixed[k] = true;
+            det6(c, &fixed)
+        })
+        .collect();
+    CcPolynomials { c0, cables: cables.to_vec(), singularity, tension }
+}
+
+// ---------------------------------------------------------------------------------------
+// The distance problem.
+
+/// `min |d|` subject to `p(d) = 0`, for the branch and bound.
+struct ZeroSetDistance<'a> {
+    p: &'a Poly3,
+    c0: [f64; 3],
+    /// Boxes narrower than this are final.
+    final_width: f64,
+}
+
+/// Enclosure of `d = w - c0` for a world point `w`.
+fn offset(w: [f64; 3], c0: [f64; 3]) -> [Interval; 3] {
+    [pt(w[0]) - pt(c0[0]), pt(w[1]) - pt(c0[1]), pt(w[2]) - pt(c0[2])]
+}
+
+fn norm_sup(d: &[Interval; 3]) -> f64 {
+    (d[0].sqr() + d[1].sqr() + d[2].sqr()).sqrt().sup()
+}
+
+impl<'a> ZeroSetDistance<'a> {
+    /// Try to prove a sign change of `p` on a short segment through the world point
+    /// `c0 + d`, across the zero set along `dir` (normalised inside). Returns the upper bound
+    /// of the distance and the witness.
+    fn sign_change_witness(&self, d: [f64; 3], dir: [f64; 3], scale: f64) -> Option<(f64, Witness)> {
+        let n = (dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]).sqrt();
+        if !(n > 0.0) || !n.is_finite() {
+            return None;
+        }
+        let u = [dir[0] / n, dir[1] / n, dir[2] / n];
+        let mut eps = scale;
+        for _ in 0..24 {
+            let a = [self.c0[0] + d[0] - eps * u[0], self.c0[1] + d[1] - eps * u[1], self.c0[2] + d[2] - eps * u[2]];
+            let b = [self.c0[0] + d[0] + eps * u[0], self.c0[1] + d[1] + eps * u[1], self.c0[2] + d[2] + eps * u[2]];
+            let (da, db) = (offset(a, self.c0), offset(b, self.c0));
+            // Proof: p has opposite proven signs at the ends; p is continuous, so it
+            // vanishes on the segment, all of whose points are within max(|a|,|b|) of c0.
+            if let (Some(sa), Some(sb)) = (sign(self.p.eval_box(&da)), sign(self.p.eval_box(&db))) {
+                if sa != sb {
+                    let hi = norm_sup(&da).max(norm_sup(&db));
+                    return Some((hi, Witness::SignChange { ends: [a, b] }));
+                }
+                // Same sign on both sides: maybe a tangential zero; widening won't help much
+                // but a larger step may jump a thin layer.
+            }
+            eps *= 4.0;
+        }
+        None
+    }
+
+    /// Floating-point guess of the nearest zero (guidance only), and its certificate.
+    fn initial_witness(&self, rmax: f64, tol: f64) -> Option<(f64, Witness)> {
+        let mut cands: Vec<(f64, [f64; 3])> = Vec::new();
+        let ndir = 96;
+        let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+        let nsamp = 64;
+        for k in 0..ndir {
+            let z = 1.0 - 2.0 * (k as f64 + 0.5) / ndir as f64;
+            let rr = (1.0 - z * z).sqrt();
+            let th = golden * k as f64;
+            let u = [rr * th.cos(), rr * th.sin(), z];
+            let a = self.p.along_ray_f64(u);
+            let ev = |t: f64| a.iter().rev().fold(0.0, |acc, c| acc * t + c);
+            let mut t0 = 0.0;
+            let mut f0 = ev(0.0);
+            for j in 1..=nsamp {
+                let t1 = rmax * j as f64 / nsamp as f64;
+                let f1 = ev(t1);
+                if f0 == 0.0 || f0.signum() != f1.signum() {
+                    let (mut lo, mut hi, flo) = (t0, t1, f0);
+                    for _ in 0..60 {
+                        let mid = 0.5 * (lo + hi);
+                        let fm = ev(mid);
+                        if fm.signum() == flo.signum() {
+                            lo = mid;
+                        } else {
+                            hi = mid;
+                        }
+                    }
+                    let t = 0.5 * (lo + hi);
+                    cands.push((t, [t * u[0], t * u[1], t * u[2]]));
+                    break;
+                }
+                t0 = t1;
+                f0 = f1;
+            }
+        }
+        cands.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut best: Option<(f64, Witness)> = None;
+        for &(_, x) in cands.iter().take(4) {
+            let polished = polish_kkt(self.p, x).unwrap_or(x);
+            for pnt in [polished, x] {
+                let g = self.p.grad_f64(pnt);
+                let dir = if g.iter().all(|v| v.is_finite()) && g != [0.0; 3] { g } else { pnt };
+                let scale = (tol * 0.05).max(1e-14 * (1.0 + norm(pnt)));
+                if let Some((h, w)) = self.sign_change_witness(pnt, dir, scale) {
+                    if best.as_ref().map(|b| h < b.0).unwrap_or(true) {
+                        best = Some((h, w));
+                    }
+                }
+            }
+        }
+        best
+    }
+}
+
+fn norm(x: [f64; 3]) -> f64 {
+    (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt()
+}
+
+/// Newton on the Lagrange system `d - l grad p(d) = 0, p(d) = 0` in floating point
+/// (guidance only).
+fn polish_kkt(p: &Poly3, x0: [f64; 3]) -> Option<[f64; 3]> {
+    let mut x = x0;
+    let g = p.grad_f64(x);
+    let gg = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+    if !(gg > 0.0) {
+        return None;
+    }
+    let mut l = (x[0] * g[0] + x[1] * g[1] + x[2] * g[2]) / gg;
+    for _ in 0..40 {
+        let g = p.grad_f64(x);
+        let h = p.hess_f64(x);
+        let f = [x[0] - l * g[0], x[1] - l * g[1], x[2] - l * g[2], p.eval_f64(x)];
+        let mut j = vec![vec![0.0; 4]; 4];
+        for r in 0..3 {
+            for c in 0..3 {
+                j[r][c] = if r == c { 1.0 } else { 0.0 } - l * h[r][c];
+            }
+            j[r][3] = -g[r];
+            j[3][r] = g[r];
+        }
+        let inv = crate::interval::float_inverse(&j)?;
+        let mut step = [0.0; 4];
+        for r in 0..4 {
+            step[r] = (0..4).map(|c| inv[r][c] * f[c]).sum();
+        }
+        x = [x[0] - step[0], x[1] - step[1], x[2] - step[2]];
+        l -= step[3];
+        if !x.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        if norm([step[0], step[1], step[2]]) <= 1e-15 * (1.0 + norm(x)) {
+            break;
+        }
+    }
+    // Accept only a point that moved little relative to the start: the aim is the nearest
+    // zero, not some other critical point.
+    if norm([x[0] - x0[0], x[1] - x0[1], x[2] - x0[2]]) <= 0.5 * norm(x0).max(1e-12) {
+        Some(x)
+    } else {
+        None
+    }
+}
+
+/// Half-widths `r` with `[m - r, m + r]` containing each component.
+fn radii(b: &IBox, m: &[f64]) -> [f64; 3] {
+    let mut r = [0.0; 3];
+    for l in 0..3 {
+        let x = b.0[l];
+        r[l] = (pt(m[l]) - pt(x.inf())).sup().max((pt(x.sup()) - pt(m[l])).sup());
+    }
+    r
+}
+
+/// Intersect with the ball `|d| <= ub`. `None` if empty.
+fn clip_to_ball(b: &IBox, ub: f64) -> Option<IBox> {
+    let mut out = b.clone();
+    let u2 = pt(ub).sqr();
+    for l in 0..3 {
+        let mut s = u2;
+        for k in 0..3 {
+            if k != l {
+                s = s - pt(out.0[k].mig()).sqr();
+            }
+        }
+        if s.sup() < 0.0 {
+            return None;
+        }
+        let a = pt(s.sup()).sqrt().sup();
+        out.0[l] = out.0[l].intersection(iv(-a, a));
+        if out.0[l].is_empty() {
+            return None;
+        }
+    }
+    Some(out)
+}
+
+impl<'a> MinProblem for ZeroSetDistance<'a> {
+    type Witness = Witness;
+
+    fn lower_bound(&self, b: &IBox) -> f64 {
+        b.min_norm()
+    }
+
+    fn process(&self, b: IBox, ub: f64) -> Processed<Witness> {
+        let discard = Processed { step: Step::Discard, found: None };
+        let mut b = match clip_to_ball(&b, ub) {
+            Some(b) => b,
+            None => return discard,
+        };
+        let mut certified = false;
+        let mut found: Option<(f64, Witness)> = None;
+        for _round in 0..12 {
+            let m = b.mid();
+            let r = radii(&b, &m);
+            let s = self.p.shift([m[0], m[1], m[2]]);
+            // (a) no zero of p in the box
+            if !s.range(r).contains(0.0) {
+                return Processed { step: Step::Discard, found };
+            }
+            // (b) no Fritz-John point: d x grad p(d) excludes 0 in some component
+            let g = s.grad_range(r);
+            let x: IVec3 = [b.0[0], b.0[1], b.0[2]];
+            let cr = cross3(&x, &g);
+            if cr.iter().any(|c| !c.contains(0.0)) {
+                return Processed { step: Step::Discard, found };
+            }
+            let w = b.max_width();
+            if w <= self.final_width {
+                return Processed { step: Step::Final { boxes: b, decided: true }, found };
+            }
+            let gg = dot3(&g, &g);
+            let mnorm = norm([m[0], m[1], m[2]]);
+            if !(gg.inf() > 0.0) || w > 0.125 * mnorm.max(1e-9) {
+                break;
+            }
+            // (c) Krawczyk on (d, l): every Fritz-John point with grad p != 0 has
+            // l = d.grad p / |grad p|^2, enclosed by `lam`.
+            let lam = dot3(&x, &g) / gg;
+            let mut x4 = b.0.clone();
+            x4.push(lam);
+            let x4 = IBox(x4);
+            let y = x4.mid();
+            let gc = s.grad_at_centre();
+            let ly = pt(y[3]);
+            let fy = vec![pt(y[0]) - ly * gc[0], pt(y[1]) - ly * gc[1], pt(y[2]) - ly * gc[2], s.value_at_centre()];
+            let h = s.hess_range(r);
+            let mut jac = vec![vec![pt(0.0); 4]; 4];
+            for i in 0..3 {
+                for j in 0..3 {
+                    jac[i][j] = if i == j { pt(1.0) } else { pt(0.0) } - lam * h[i][j];
+                }
+                jac[i][3] = -g[i];
+                jac[3][i] = g[i];
+            }
+            // y's first three coordinates are m, the centre of the expansion.
+            debug_assert!((0..3).all(|l| y[l] == m[l]));
+            let next = match krawczyk_step(&x4, &y, &fy, &jac) {
+                Krawczyk::NoZero => return Processed { step: Step::Discard, found },
+                Krawczyk::Unique(k) => {
+                    certified = true;
+                    k
+                }
+                Krawczyk::Contracted(k) => k,
+            };
+            let nb = IBox(next.0[..3].to_vec()).intersection(&b);
+            if nb.is_empty() {
+                return Processed { step: Step::Discard, found };
+            }
+            if certified && found.is_none() {
+                // A zero of p lies in nb (it is the unique Lagrange point of the box).
+                let c = nb.mid();
+                let c = [c[0], c[1], c[2]];
+                let grad = self.p.grad_f64(c);
+                let scale = (self.final_width).max(1e-15 * (1.0 + mnorm));
+                found = self.sign_change_witness(c, grad, scale);
+                if found.is_none() {
+                    let lo = [0, 1, 2].map(|l| (pt(self.c0[l]) + pt(nb.0[l].inf())).inf());
+                    let hi = [0, 1, 2].map(|l| (pt(self.c0[l]) + pt(nb.0[l].sup())).sup());
+                    found = Some((nb.max_norm(), Witness::Krawczyk { lo, hi }));
+                }
+            }
+            let shrunk = nb.max_width() < 0.7 * w;
+            b = nb;
+            if !shrunk {
+                break;
+            }
+        }
+        if certified && b.max_width() <= self.final_width.max(1e-12 * (1.0 + b.max_norm())) {
+            return Processed { step: Step::Final { boxes: b, decided: true }, found };
+        }
+        let (l, r) = b.bisect(b.widest());
+        Processed { step: Step::Boxes(vec![l, r]), found }
+    }
+}
+
+/// Certified distance from `c0` (the expansion point of `p`) to `{p = 0}`, up to `rmax`.
+fn zero_set_distance(p: &Poly3, c0: [f64; 3], rmax: f64, opt: &ReachOptions) -> (Enclosure, Option<Witness>, bool, Option<String>, usize) {
+    let at0 = p.eval_point([0.0; 3]);
+    if sign(at0).is_none() {
+        return (
+            Enclosure { lo: 0.0, hi: None },
+            None,
+            false,
+            Some("the determinant is not provably nonzero at the pose (the pose is on, or numerically on, this zero set)".into()),
+            0,
+        );
+    }
+    let problem = ZeroSetDistance { p, c0, final_width: opt.tol * 0.05 };
+    let inc = problem.initial_witness(rmax, opt.tol);
+    let ub = inc.as_ref().map(|w| w.0).unwrap_or(rmax).min(rmax);
+    let init = IBox(vec![iv(-ub, ub), iv(-ub, ub), iv(-ub, ub)]);
+    let res = minimize(&problem, init, inc, MinOptions { tol: opt.tol, cap: rmax, max_boxes: opt.max_boxes });
+    let (hi, witness) = match res.hi {
+        Some((h, w)) => (Some(h), Some(w)),
+        None => (None, None),
+    };
+    let enc = Enclosure { lo: res.lo, hi };
+    let certified = match hi {
+        Some(h) => h - res.lo <= opt.tol,
+        None => res.lo >= rmax,
+    };
+    let reason = if certified {
+        None
+    } else {
+        Some(match res.status {
+            RunStatus::BoxLimit => format!("box budget of {} exhausted before reaching the tolerance", opt.max_boxes),
+            RunStatus::Unresolved => "boxes around a degenerate point of the zero set could not be decided at this precision".into(),
+            RunStatus::Complete => "no certified zero found to close the enclosure (tangential zero without sign change?)".into(),
+        })
+    };
+    (enc, witness, certified, reason, res.boxes)
+}
+
+fn check_rmax(robot: &Robot, opt: &ReachOptions) -> Result<f64> {
+    opt.check()?;
+    Ok(opt.max_radius.unwrap_or_else(|| robot.default_max_radius()))
+}
+
+/// Criterion 1 for a CC whose status at the pose is already known.
+fn reach_known(robot: &Robot, pose: &Pose, t: CcTensions, rmax: f64, opt: &ReachOptions) -> CcReach {
+    if t.status != Status::Valid {
+        let reason = t.reason.clone().or_else(|| Some("the configuration is not valid at the pose".into()));
+        return CcReach {
+            cables: t.cables,
+            status: t.status,
+            tensions: t.tensions,
+            index: Enclosure { lo: 0.0, hi: None },
+            limiting: None,
+            conditions: vec![],
+            certified: false,
+            reason,
+        };
+    }
+    let polys = cc_polynomials(robot, &pose.rotation, pose.position, &t.cables);
+    let mut conditions = Vec::with_capacity(7);
+    let items: Vec<(Condition, &Poly3)> = t
+        .cables
+        .iter()
+        .zip(&polys.tension)
+        .map(|(&c, p)| (Condition::Tension { cable: c }, p))
+        .chain(std::iter::once((Condition::Singularity, &polys.singularity)))
+        .collect();
+    for (cond, p) in items {
+        let (distance, witness, certified, reason, boxes) = zero_set_distance(p, pose.position, rmax, opt);
+        conditions.push(ConditionReach {
+            condition: cond,
+            distance,
+            witness,
+            certified,
+            reason,
+            boxes,
+            proven_degree: p.proven_degree(),
+            max_coefficient_above_3: (4..=p.degree()).map(|d| p.max_coefficient_of_degree(d)).fold(0.0, f64::max),
+        });
+    }
+    let lo = conditions.iter().map(|c| c.distance.lo).fold(f64::INFINITY, f64::min);
+    let mut hi: Option<f64> = None;
+    let mut limiting = None;
+    for c in &conditions {
+        if let Some(h) = c.distance.hi {
+            if hi.map(|x| h < x).unwrap_or(true) {
+                hi = Some(h);
+                limiting = Some(c.condition);
+            }
+        }
+    }
+    let certified = conditions.iter().all(|c| c.certified);
+    let reason = if certified {
+        None
+    } else {
+        conditions.iter().find(|c| !c.certified).and_then(|c| c.reason.clone())
+    };
+    CcReach { cables: t.cables, status: t.status, tensions: t.tensions, index: Enclosure { lo, hi }, limiting, conditions, certified, reason }
+}
+
+/// Criterion 1 for one CC at a pose (any status; distances only when valid).
+pub fn reach(robot: &Robot, pose: &Pose, cables: &[usize], opt: &ReachOptions) -> Result<CcReach> {
+    let rmax = check_rmax(robot, opt)?;
+    let t = statics::tensions(robot, pose, cables)?;
+    Ok(reach_known(robot, pose, t, rmax, opt))
+}
+
+/// Criterion 1 for every CC valid at the pose, ranked by decreasing index; undecided CCs
+/// follow with their reason; invalid CCs are left out.
+pub fn rank(robot: &Robot, pose: &Pose, opt: &ReachOptions) -> Result<Ranking> {
+    let rmax = check_rmax(robot, opt)?;
+    let all = configurations(robot, pose)?;
+    let mut valid: Vec<CcReach> = all
+        .iter()
+        .filter(|t| t.status == Status::Valid)
+        .map(|t| reach_known(robot, pose, t.clone(), rmax, opt))
+        .collect();
+    valid.sort_by(|a, b| {
+        b.index.lo.total_cmp(&a.index.lo).then_with(|| b.index.hi.unwrap_or(f64::INFINITY).total_cmp(&a.index.hi.unwrap_or(f64::INFINITY)))
+    });
+    let order_certified = valid.windows(2).all(|w| w[1].index.hi.map(|h| h < w[0].index.lo).unwrap_or(false));
+    let undecided = all.into_iter().filter(|t| t.status == Status::Undecided).map(|t| reach_known(robot, pose, t, rmax, opt));
+    valid.extend(undecided);
+    Ok(Ranking { pose: *pose, max_radius: rmax, tol: opt.tol, configurations: valid, order_certified })
+}

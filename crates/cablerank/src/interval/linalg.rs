@@ -1,0 +1,209 @@
+//! Small dense interval linear algebra.
+//!
+//! [`gauss_solve`] is interval Gaussian elimination with partial pivoting chosen on the
+//! midpoints. It encloses, for every real matrix `A` and right-hand side `b` in the
+//! intervals, the solution of `A x = b` obtained by the same sequence of row operations;
+//! when every pivot interval excludes 0, every real matrix in `A` is regular (its
+//! determinant is the product of the pivots, up to the permutation sign) and the returned
+//! vector encloses every solution.
+
+use super::Interval;
+
+/// Why [`gauss_solve`] gave up.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GaussFailure {
+    /// A pivot interval contains 0: regularity is not proven (the matrix may be singular
+    /// or just too wide).
+    PivotContainsZero { step: usize },
+}
+
+/// Solve `A x = b` for an `N x N` interval matrix (row-major). Returns the enclosure of
+/// `x` and the proven sign of `det A`.
+pub fn gauss_solve<const N: usize>(
+    mut a: [[Interval; N]; N],
+    mut b: [Interval; N],
+) -> Result<([Interval; N], i8), GaussFailure> {
+    let mut sign: i8 = 1;
+    for k in 0..N {
+        // Pivot: the row with the largest magnitude of the midpoint (a heuristic; any
+        // choice keeps the enclosure valid).
+        let mut p = k;
+        let mut best = -1.0;
+        for r in k..N {
+            let m = a[r][k].mag();
+            if m > best {
+                best = m;
+                p = r;
+            }
+        }
+        if p != k {
+            a.swap(p, k);
+            b.swap(p, k);
+            sign = -sign;
+        }
+        let piv = a[k][k];
+        // Proof of regularity: the exact pivot lies in `piv`, which excludes 0.
+        match super::sign(piv) {
+            Some(s) => sign *= s,
+            None => return Err(GaussFailure::PivotContainsZero { step: k }),
+        }
+        for r in (k + 1)..N {
+            let f = a[r][k] / piv;
+            for c in (k + 1)..N {
+                a[r][c] = a[r][c] - f * a[k][c];
+            }
+            b[r] = b[r] - f * b[k];
+        }
+    }
+    let mut x = [Interval::EMPTY; N];
+    for k in (0..N).rev() {
+        let mut s = b[k];
+        for c in (k + 1)..N {
+            s = s - a[k][c] * x[c];
+        }
+        x[k] = s / a[k][k];
+    }
+    Ok((x, sign))
+}
+
+/// Preconditioned solve of `A x = b` for tight enclosures of ill-conditioned systems.
+///
+/// With `C` a floating-point approximate inverse of `mid A` and `x0` a floating-point
+/// solution, the error `e = x - x0` satisfies `(C A) e = C (b - A x0)` exactly; `C A` is
+/// close to the identity, so interval Gaussian elimination on it has no growth, and
+/// `x0 + e` encloses every solution. Success (no pivot containing 0) proves `C A`, hence
+/// `A`, regular. `C` and `x0` only condition the computation.
+pub fn preconditioned_solve<const N: usize>(a: &[[Interval; N]; N], b: &[Interval; N]) -> Result<[Interval; N], GaussFailure> {
+    let mid: Vec<Vec<f64>> = a.iter().map(|r| r.iter().map(|x| x.mid()).collect()).collect();
+    let c = float_inverse(&mid).ok_or(GaussFailure::PivotContainsZero { step: 0 })?;
+    let bm: Vec<f64> = b.iter().map(|x| x.mid()).collect();
+    let mut x0 = [0.0; N];
+    for i in 0..N {
+        x0[i] = (0..N).map(|j| c[i][j] * bm[j]).sum();
+    }
+    let mut r = [Interval::EMPTY; N];
+    for i in 0..N {
+        let mut s = b[i];
+        for j in 0..N {
+            s = s - a[i][j] * super::pt(x0[j]);
+        }
+        r[i] = s;
+    }
+    let mut ca = [[Interval::EMPTY; N]; N];
+    let mut cr = [Interval::EMPTY; N];
+    for i in 0..N {
+        for j in 0..N {
+            let mut s = super::pt(0.0);
+            for l in 0..N {
+                s = s + super::pt(c[i][l]) * a[l][j];
+            }
+            ca[i][j] = s;
+        }
+        let mut s = super::pt(0.0);
+        for l in 0..N {
+            s = s + super::pt(c[i][l]) * r[l];
+        }
+        cr[i] = s;
+    }
+    let (e, _) = gauss_solve(ca, cr)?;
+    let mut x = [Interval::EMPTY; N];
+    for i in 0..N {
+        x[i] = super::pt(x0[i]) + e[i];
+    }
+    Ok(x)
+}
+
+/// Approximate inverse of a floating-point matrix (Gauss-Jordan, partial pivoting).
+/// Used only as a preconditioner: nothing is concluded from it. `None` if singular in
+/// floating point.
+pub fn float_inverse(m: &[Vec<f64>]) -> Option<Vec<Vec<f64>>> {
+    let n = m.len();
+    let mut a: Vec<Vec<f64>> = m.to_vec();
+    let mut inv: Vec<Vec<f64>> = (0..n).map(|i| (0..n).map(|j| if i == j { 1.0 } else { 0.0 }).collect()).collect();
+    for k in 0..n {
+        let mut p = k;
+        for r in k..n {
+            if a[r][k].abs() > a[p][k].abs() {
+                p = r;
+            }
+        }
+        if a[p][k] == 0.0 || !a[p][k].is_finite() {
+            return None;
+        }
+        a.swap(p, k);
+        inv.swap(p, k);
+        let d = a[k][k];
+        for c in 0..n {
+            a[k][c] /= d;
+            inv[k][c] /= d;
+        }
+        for r in 0..n {
+            if r != k {
+                let f = a[r][k];
+                if f != 0.0 {
+                    for c in 0..n {
+                        a[r][c] -= f * a[k][c];
+                        inv[r][c] -= f * inv[k][c];
+                    }
+                }
+            }
+        }
+    }
+    Some(inv)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{iv, pt};
+    use super::*;
+
+    #[test]
+    fn solves_and_encloses() {
+        let a = [[pt(2.0), pt(1.0), pt(0.0)], [pt(1.0), pt(3.0), pt(1.0)], [pt(0.0), pt(1.0), pt(4.0)]];
+        let b = [pt(1.0), pt(2.0), pt(3.0)];
+        let (x, s) = gauss_solve(a, b).unwrap();
+        // exact solution: det = 2*(12-1) - 1*(4-0) = 18
+        assert_eq!(s, 1);
+        let exact = [1.0 / 3.0, 1.0 / 3.0, 2.0 / 3.0];
+        for i in 0..3 {
+            assert!(x[i].contains(exact[i]), "{:?}", x[i]);
+            assert!(x[i].wid() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn singular_is_not_claimed_regular() {
+        let a = [[pt(1.0), pt(2.0)], [pt(2.0), pt(4.0)]];
+        assert!(gauss_solve(a, [pt(1.0), pt(1.0)]).is_err());
+        let wide = [[iv(-1.0, 1.0), pt(0.0)], [pt(0.0), pt(1.0)]];
+        assert!(gauss_solve(wide, [pt(1.0), pt(1.0)]).is_err());
+    }
+
+    #[test]
+    fn preconditioning_tightens_an_ill_conditioned_solve() {
+        // Hilbert matrix of order 6 (condition ~1.5e7); exact solution of H x = H 1 is 1.
+        let mut h = [[pt(0.0); 6]; 6];
+        for i in 0..6 {
+            for j in 0..6 {
+                h[i][j] = pt(1.0) / pt((i + j + 1) as f64);
+            }
+        }
+        let mut b = [pt(0.0); 6];
+        for i in 0..6 {
+            b[i] = (0..6).fold(pt(0.0), |s, j| s + h[i][j]);
+        }
+        let (plain, _) = gauss_solve(h, b).unwrap();
+        let pre = preconditioned_solve(&h, &b).unwrap();
+        for i in 0..6 {
+            assert!(pre[i].contains(1.0) && plain[i].contains(1.0));
+            assert!(pre[i].wid() <= plain[i].wid());
+        }
+    }
+
+    #[test]
+    fn float_inverse_inverts() {
+        let m = vec![vec![4.0, 7.0], vec![2.0, 6.0]];
+        let inv = float_inverse(&m).unwrap();
+        assert!((inv[0][0] - 0.6).abs() < 1e-15 && (inv[1][0] + 0.2).abs() < 1e-15);
+    }
+}

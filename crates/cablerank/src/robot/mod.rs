@@ -1,0 +1,219 @@
+//! [`Robot`]: the fixed description of a suspended cable-driven parallel robot, and its
+//! file formats. A `Robot` is immutable once built and always valid: every constructor
+//! checks it. May depend on: `error`.
+
+mod toml_file;
+
+use crate::error::{Error, Result, Source};
+
+pub use toml_file::{from_toml_str, load_toml, to_toml_string};
+
+/// Default gravitational acceleration, m/s^2.
+pub const DEFAULT_GRAVITY: f64 = 9.81;
+
+/// One cable: anchor `A_i` (world frame, m) and attachment `B_i` (platform frame, m).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Cable {
+    /// `A_i`, where the cable leaves its winch, world frame, m.
+    pub anchor: [f64; 3],
+    /// `B_i`, where it is attached on the platform, platform frame, m.
+    pub attachment: [f64; 3],
+    /// Optional name (numbering is always 1..m in file order).
+    pub name: Option<String>,
+}
+
+/// A suspended CDPR with `m >= 6` cables.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Robot {
+    name: String,
+    gravity: f64,
+    mass: f64,
+    center_of_mass: [f64; 3],
+    cables: Vec<Cable>,
+}
+
+fn check_finite(origin: &Source, field: &str, v: &[f64]) -> Result<()> {
+    for (k, x) in v.iter().enumerate() {
+        if !x.is_finite() {
+            return Err(Error::Field {
+                origin: origin.clone(),
+                field: if v.len() > 1 { format!("{field}[{k}]") } else { field.to_string() },
+                expected: "a finite number".into(),
+                found: format!("{x}"),
+            });
+        }
+    }
+    Ok(())
+}
+
+impl Robot {
+    /// Build and validate a robot. `origin` is used in error messages.
+    ///
+    /// Checks: at least 6 cables; every number finite; mass and gravity positive; no two
+    /// cables with the same anchor and the same attachment.
+    pub fn new(
+        name: impl Into<String>,
+        mass: f64,
+        center_of_mass: [f64; 3],
+        gravity: f64,
+        cables: Vec<Cable>,
+        origin: Source,
+    ) -> Result<Robot> {
+        check_finite(&origin, "platform.mass", &[mass])?;
+        if mass <= 0.0 {
+            return Err(Error::Field {
+                origin,
+                field: "platform.mass".into(),
+                expected: "a positive mass in kg".into(),
+                found: format!("{mass}"),
+            });
+        }
+        check_finite(&origin, "gravity", &[gravity])?;
+        if gravity <= 0.0 {
+            return Err(Error::Field {
+                origin,
+                field: "gravity".into(),
+                expected: "a positive acceleration in m/s^2".into(),
+                found: format!("{gravity}"),
+            });
+        }
+        check_finite(&origin, "platform.center_of_mass", &center_of_mass)?;
+        if cables.len() < 6 {
+            return Err(Error::TooFewCables { origin, count: cables.len() });
+        }
+        for (i, c) in cables.iter().enumerate() {
+            check_finite(&origin, &format!("cable[{}].anchor", i + 1), &c.anchor)?;
+            check_finite(&origin, &format!("cable[{}].attachment", i + 1), &c.attachment)?;
+        }
+        for i in 0..cables.len() {
+            for j in (i + 1)..cables.len() {
+                if cables[i].anchor == cables[j].anchor && cables[i].attachment == cables[j].attachment {
+                    return Err(Error::DuplicateCable { origin, first: i + 1, second: j + 1 });
+                }
+            }
+        }
+        Ok(Robot { name: name.into(), gravity, mass, center_of_mass, cables })
+    }
+
+    /// Build from arrays (anchors and attachments, one row per cable), as the Python API does.
+    pub fn from_arrays(
+        anchors: &[[f64; 3]],
+        attachments: &[[f64; 3]],
+        mass: f64,
+        center_of_mass: [f64; 3],
+        gravity: f64,
+    ) -> Result<Robot> {
+        if anchors.len() != attachments.len() {
+            return Err(Error::Field {
+                origin: Source::Memory,
+                field: "attachments".into(),
+                expected: format!("{} rows, one per anchor", anchors.len()),
+                found: format!("{} rows", attachments.len()),
+            });
+        }
+        let cables = anchors
+            .iter()
+            .zip(attachments)
+            .map(|(a, b)| Cable { anchor: *a, attachment: *b, name: None })
+            .collect();
+        Robot::new("robot", mass, center_of_mass, gravity, cables, Source::Memory)
+    }
+
+    /// Load a robot file; the format is chosen by the extension (`.toml`).
+    pub fn load(path: &str) -> Result<Robot> {
+        load_toml(path)
+    }
+
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// Number of cables `m`.
+    pub fn num_cables(&self) -> usize {
+        self.cables.len()
+    }
+    pub fn cables(&self) -> &[Cable] {
+        &self.cables
+    }
+    /// Platform mass, kg.
+    pub fn mass(&self) -> f64 {
+        self.mass
+    }
+    /// Gravity, m/s^2.
+    pub fn gravity(&self) -> f64 {
+        self.gravity
+    }
+    /// Centre of mass `G`, platform frame, m.
+    pub fn center_of_mass(&self) -> [f64; 3] {
+        self.center_of_mass
+    }
+
+    /// The same robot with another mass (kg).
+    pub fn with_mass(&self, mass: f64) -> Result<Robot> {
+        Robot::new(self.name.clone(), mass, self.center_of_mass, self.gravity, self.cables.clone(), Source::Argument("mass".into()))
+    }
+
+    /// The same robot with its cables in another order: cable `k` of the result is cable
+    /// `order[k]` (0-based) of `self`.
+    pub fn permuted(&self, order: &[usize]) -> Robot {
+        let cables = order.iter().map(|&i| self.cables[i].clone()).collect();
+        Robot { cables, ..self.clone() }
+    }
+
+    /// Axis-aligned bounding box of the anchors, `(min, max)`.
+    pub fn anchor_bounds(&self) -> ([f64; 3], [f64; 3]) {
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        for c in &self.cables {
+            for k in 0..3 {
+                lo[k] = lo[k].min(c.anchor[k]);
+                hi[k] = hi[k].max(c.anchor[k]);
+            }
+        }
+        (lo, hi)
+    }
+
+    /// Default search radius of criterion 1: the length of the diagonal of the anchors'
+    /// bounding box (SPEC section 3).
+    pub fn default_max_radius(&self) -> f64 {
+        let (lo, hi) = self.anchor_bounds();
+        ((hi[0] - lo[0]).powi(2) + (hi[1] - lo[1]).powi(2) + (hi[2] - lo[2]).powi(2)).sqrt()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cables(n: usize) -> Vec<Cable> {
+        (0..n)
+            .map(|i| {
+                let t = i as f64;
+                Cable { anchor: [t.cos() * 5.0, t.sin() * 5.0, 4.0], attachment: [0.1 * t.cos(), 0.1 * t.sin(), 0.0], name: None }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn rejects_too_few_cables() {
+        let e = Robot::new("r", 1.0, [0.0; 3], 9.81, cables(5), Source::Memory).unwrap_err();
+        assert_eq!(e.kind(), "too_few_cables");
+    }
+
+    #[test]
+    fn rejects_nan_and_negative_mass() {
+        let mut c = cables(6);
+        c[2].anchor[1] = f64::NAN;
+        let e = Robot::new("r", 1.0, [0.0; 3], 9.81, c, Source::Memory).unwrap_err();
+        assert!(e.to_string().contains("cable[3].anchor[1]"), "{e}");
+        let e = Robot::new("r", -1.0, [0.0; 3], 9.81, cables(6), Source::Memory).unwrap_err();
+        assert!(e.to_string().contains("platform.mass"), "{e}");
+    }
+
+    #[test]
+    fn rejects_duplicate_cables() {
+        let mut c = cables(7);
+        c[6] = c[1].clone();
+        let e = Robot::new("r", 1.0, [0.0; 3], 9.81, c, Source::Memory).unwrap_err();
+        assert_eq!(e.kind(), "duplicate_cable");
+    }
+}

@@ -1,0 +1,225 @@
+//! The robot file (TOML). The schema is fixed (issue 2):
+//!
+//! ```toml
+//! name = "merlet2015-8cable"
+//! gravity = 9.81                         # optional, m/s^2
+//! [platform]
+//! mass = 1.0                             # kg
+//! center_of_mass = [0.0, 0.0, 0.0]       # optional, platform frame, m
+//! [[cable]]
+//! anchor = [-7.175120, -5.243980, 5.462460]   # A_i, world frame, m
+//! attachment = [0.503210, -0.492830, 0.0]     # B_i, platform frame, m
+//! name = "c1"                                 # optional
+//! ```
+//!
+//! Unknown keys are ignored (other tools may add their own). Every error names the file,
+//! the field (`cable[3].anchor[1]`, numbered from 1 like the cables) and what was expected.
+
+use super::{Cable, Robot, DEFAULT_GRAVITY};
+use crate::error::{Error, Result, Source};
+use toml::Value;
+
+fn type_name(v: &Value) -> String {
+    match v {
+        Value::String(s) => format!("the string {s:?}"),
+        Value::Integer(i) => format!("the integer {i}"),
+        Value::Float(f) => format!("the number {f}"),
+        Value::Boolean(b) => format!("the boolean {b}"),
+        Value::Datetime(d) => format!("the date {d}"),
+        Value::Array(a) => format!("an array of {} elements", a.len()),
+        Value::Table(_) => "a table".to_string(),
+    }
+}
+
+fn number(origin: &Source, field: &str, v: &Value) -> Result<f64> {
+    let x = match v {
+        Value::Float(f) => *f,
+        Value::Integer(i) => *i as f64,
+        other => {
+            return Err(Error::Field {
+                origin: origin.clone(),
+                field: field.into(),
+                expected: "a number".into(),
+                found: type_name(other),
+            })
+        }
+    };
+    if !x.is_finite() {
+        return Err(Error::Field { origin: origin.clone(), field: field.into(), expected: "a finite number".into(), found: format!("{x}") });
+    }
+    Ok(x)
+}
+
+fn vec3(origin: &Source, field: &str, v: &Value) -> Result<[f64; 3]> {
+    match v {
+        Value::Array(a) if a.len() == 3 => {
+            let mut out = [0.0; 3];
+            for (k, x) in a.iter().enumerate() {
+                out[k] = number(origin, &format!("{field}[{k}]"), x)?;
+            }
+            Ok(out)
+        }
+        other => Err(Error::Field {
+            origin: origin.clone(),
+            field: field.into(),
+            expected: "an array of 3 numbers [x, y, z] in metres".into(),
+            found: type_name(other),
+        }),
+    }
+}
+
+fn missing(origin: &Source, field: &str, expected: &str) -> Error {
+    Error::Field { origin: origin.clone(), field: field.into(), expected: expected.into(), found: "nothing (the field is missing)".into() }
+}
+
+/// Parse a robot from TOML text. `origin` names the file in errors.
+pub fn from_toml_str(text: &str, origin: Source) -> Result<Robot> {
+    let table: toml::Table = text.parse().map_err(|e: toml::de::Error| Error::Syntax {
+        origin: origin.clone(),
+        format: "TOML".into(),
+        reason: e.to_string().trim().replace('\n', " "),
+    })?;
+    let name = match table.get("name") {
+        None => "robot".to_string(),
+        Some(Value::String(s)) => s.clone(),
+        Some(other) => return Err(Error::Field { origin, field: "name".into(), expected: "a string".into(), found: type_name(other) }),
+    };
+    let gravity = match table.get("gravity") {
+        None => DEFAULT_GRAVITY,
+        Some(v) => number(&origin, "gravity", v)?,
+    };
+    let platform = match table.get("platform") {
+        Some(Value::Table(t)) => t,
+        Some(other) => {
+            return Err(Error::Field { origin, field: "platform".into(), expected: "a table [platform] with `mass`".into(), found: type_name(other) })
+        }
+        None => return Err(missing(&origin, "platform", "a table [platform] with `mass` (kg)")),
+    };
+    let mass = match platform.get("mass") {
+        Some(v) => number(&origin, "platform.mass", v)?,
+        None => return Err(missing(&origin, "platform.mass", "the platform mass in kg")),
+    };
+    let center_of_mass = match platform.get("center_of_mass") {
+        Some(v) => vec3(&origin, "platform.center_of_mass", v)?,
+        None => [0.0; 3],
+    };
+    let list = match table.get("cable") {
+        Some(Value::Array(a)) => a,
+        Some(other) => {
+            return Err(Error::Field { origin, field: "cable".into(), expected: "an array of tables [[cable]]".into(), found: type_name(other) })
+        }
+        None => return Err(missing(&origin, "cable", "[[cable]] tables with `anchor` and `attachment`")),
+    };
+    let mut cables = Vec::with_capacity(list.len());
+    for (i, c) in list.iter().enumerate() {
+        let f = format!("cable[{}]", i + 1);
+        let t = match c {
+            Value::Table(t) => t,
+            other => return Err(Error::Field { origin, field: f, expected: "a table".into(), found: type_name(other) }),
+        };
+        let anchor = match t.get("anchor") {
+            Some(v) => vec3(&origin, &format!("{f}.anchor"), v)?,
+            None => return Err(missing(&origin, &format!("{f}.anchor"), "the anchor A_i [x, y, z], world frame, m")),
+        };
+        let attachment = match t.get("attachment") {
+            Some(v) => vec3(&origin, &format!("{f}.attachment"), v)?,
+            None => return Err(missing(&origin, &format!("{f}.attachment"), "the attachment B_i [x, y, z], platform frame, m")),
+        };
+        let name = match t.get("name") {
+            None => None,
+            Some(Value::String(s)) => Some(s.clone()),
+            Some(other) => return Err(Error::Field { origin, field: format!("{f}.name"), expected: "a string".into(), found: type_name(other) }),
+        };
+        cables.push(Cable { anchor, attachment, name });
+    }
+    Robot::new(name, mass, center_of_mass, gravity, cables, origin)
+}
+
+/// Load a TOML robot file.
+pub fn load_toml(path: &str) -> Result<Robot> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::Io { path: path.to_string(), reason: e.to_string() })?;
+    from_toml_str(&text, Source::File(path.to_string()))
+}
+
+fn fmt3(v: [f64; 3]) -> String {
+    // `{:?}` prints the shortest representation that reads back exactly.
+    format!("[{:?}, {:?}, {:?}]", v[0], v[1], v[2])
+}
+
+/// Write a robot in the TOML schema (round-trips exactly).
+pub fn to_toml_string(robot: &Robot) -> String {
+    let mut s = String::new();
+    s.push_str(&format!("name = {:?}\ngravity = {:?}                         # m/s^2\n\n", robot.name(), robot.gravity()));
+    s.push_str(&format!("[platform]\nmass = {:?}                             # kg\ncenter_of_mass = {}       # platform frame, m\n", robot.mass(), fmt3(robot.center_of_mass())));
+    for c in robot.cables() {
+        s.push_str("\n[[cable]]\n");
+        s.push_str(&format!("anchor = {}       # A_i, world frame, m\n", fmt3(c.anchor)));
+        s.push_str(&format!("attachment = {}   # B_i, platform frame, m\n", fmt3(c.attachment)));
+        if let Some(n) = &c.name {
+            s.push_str(&format!("name = {n:?}\n"));
+        }
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GOOD: &str = r#"
+name = "six"
+[platform]
+mass = 2
+[[cable]]
+anchor = [1, 0, 3]
+attachment = [0.1, 0, 0]
+[[cable]]
+anchor = [0, 1, 3]
+attachment = [0, 0.1, 0]
+[[cable]]
+anchor = [-1, 0, 3]
+attachment = [-0.1, 0, 0]
+[[cable]]
+anchor = [0, -1, 3]
+attachment = [0, -0.1, 0]
+[[cable]]
+anchor = [1, 1, 3]
+attachment = [0.1, 0.1, 0.1]
+[[cable]]
+anchor = [-1, -1, 3]
+attachment = [-0.1, -0.1, 0.1]
+name = "last"
+"#;
+
+    #[test]
+    fn parses_and_round_trips() {
+        let r = from_toml_str(GOOD, Source::Memory).unwrap();
+        assert_eq!(r.num_cables(), 6);
+        assert_eq!(r.mass(), 2.0);
+        assert_eq!(r.gravity(), DEFAULT_GRAVITY);
+        assert_eq!(r.cables()[5].name.as_deref(), Some("last"));
+        let back = from_toml_str(&to_toml_string(&r), Source::Memory).unwrap();
+        assert_eq!(back, r);
+    }
+
+    #[test]
+    fn errors_name_the_field() {
+        let bad = GOOD.replace("anchor = [0, 1, 3]", "anchor = [0, \"one\", 3]");
+        let e = from_toml_str(&bad, Source::File("r.toml".into())).unwrap_err();
+        let msg = e.to_string();
+        assert!(msg.contains("r.toml") && msg.contains("cable[2].anchor[1]") && msg.contains("a number"), "{msg}");
+
+        let bad = GOOD.replace("mass = 2", "");
+        let e = from_toml_str(&bad, Source::Memory).unwrap_err();
+        assert!(e.to_string().contains("platform.mass"), "{e}");
+
+        let bad = GOOD.replace("attachment = [0, 0.1, 0]", "attachment = [0, 0.1]");
+        assert!(from_toml_str(&bad, Source::Memory).unwrap_err().to_string().contains("cable[2].attachment"));
+
+        let bad = GOOD.replace("mass = 2", "mass = nan");
+        assert!(from_toml_str(&bad, Source::Memory).unwrap_err().to_string().contains("finite"));
+
+        let e = from_toml_str("[platform\n", Source::Memory).unwrap_err();
+        assert_eq!(e.kind(), "syntax");
+    }
+}

@@ -1,0 +1,214 @@
+//! Best-first branch and bound for certified minimisation.
+//!
+//! A [`MinProblem`] supplies a rigorous lower bound of the objective on a box and a
+//! `process` step (contract, exclude, split, certify). The driver keeps the boxes in a
+//! priority queue ordered by lower bound, the best certified upper bound with its witness
+//! (the incumbent), and stops when the smallest lower bound is within `tol` of the
+//! incumbent. Every box the problem does not exclude stays accounted for, so the returned
+//! `lo` is a proven lower bound of the minimum over the initial box, and `hi` is proven by
+//! its witness.
+
+use crate::interval::IBox;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+/// What `process` decided for a box.
+#[derive(Debug, Clone)]
+pub enum Step {
+    /// The box holds no feasible point (or none better than the incumbent).
+    Discard,
+    /// Continue with these boxes (a contraction, or the halves of a bisection); they
+    /// must cover every feasible point of the processed box.
+    Boxes(Vec<IBox>),
+    /// Stop refining this box: its lower bound stays part of the answer (a certified tiny
+    /// box around a proven minimiser, or a box too small to decide).
+    Final { boxes: IBox, decided: bool },
+}
+
+/// The answer of one `process` call: the step, and possibly a new certified upper bound
+/// of the minimum with its witness.
+#[derive(Debug, Clone)]
+pub struct Processed<W> {
+    pub step: Step,
+    pub found: Option<(f64, W)>,
+}
+
+/// A certified minimisation problem.
+pub trait MinProblem {
+    /// The certificate of an upper bound.
+    type Witness: Clone;
+    /// A rigorous lower bound of the objective over the feasible points of `b`.
+    fn lower_bound(&self, b: &IBox) -> f64;
+    /// Test, contract or split `b`, knowing the incumbent upper bound `ub`.
+    fn process(&self, b: IBox, ub: f64) -> Processed<Self::Witness>;
+}
+
+/// How a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RunStatus {
+    /// The requested precision was reached (or the problem was shown infeasible below the cap).
+    Complete,
+    /// The box budget ran out first.
+    BoxLimit,
+    /// Boxes too small to split were left undecided.
+    Unresolved,
+}
+
+/// Result of [`minimize`].
+#[derive(Debug, Clone)]
+pub struct MinResult<W> {
+    /// Proven lower bound of the minimum (or of `cap` when nothing is found below it).
+    pub lo: f64,
+    /// Proven upper bound, with its witness; `None` if no feasible point was certified
+    /// below `cap`.
+    pub hi: Option<(f64, W)>,
+    pub status: RunStatus,
+    /// Boxes processed.
+    pub boxes: usize,
+}
+
+struct Entry {
+    lb: f64,
+    b: IBox,
+}
+impl PartialEq for Entry {
+    fn eq(&self, o: &Self) -> bool {
+        self.lb == o.lb
+    }
+}
+impl Eq for Entry {}
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Entry {
+    fn cmp(&self, o: &Self) -> Ordering {
+        // BinaryHeap is a max-heap: reverse for smallest lower bound first.
+        o.lb.total_cmp(&self.lb)
+    }
+}
+
+/// Options of [`minimize`].
+#[derive(Debug, Clone, Copy)]
+pub struct MinOptions {
+    /// Absolute precision: stop when `hi - lo <= tol`.
+    pub tol: f64,
+    /// Search cap: feasible points with objective `>= cap` are not looked for.
+    pub cap: f64,
+    /// Box budget.
+    pub max_boxes: usize,
+}
+
+/// Certified minimisation of `problem` over `init`, starting from an optional certified
+/// incumbent.
+pub fn minimize<P: MinProblem>(problem: &P, init: IBox, incumbent: Option<(f64, P::Witness)>, opt: MinOptions) -> MinResult<P::Witness> {
+    let mut best: Option<(f64, P::Witness)> = incumbent.filter(|(u, _)| *u < opt.cap);
+    let ub = |best: &Option<(f64, P::Witness)>| best.as_ref().map(|b| b.0).unwrap_or(opt.cap);
+    let mut heap = BinaryHeap::new();
+    let lb0 = problem.lower_bound(&init);
+    heap.push(Entry { lb: lb0, b: init });
+    let mut finals_lb = f64::INFINITY;
+    let mut unresolved = false;
+    let mut boxes = 0usize;
+    let mut status = RunStatus::Complete;
+    let mut frontier = f64::INFINITY;
+    while let Some(e) = heap.pop() {
+        let u = ub(&best);
+        let stop_at = if best.is_some() { u - opt.tol } else { u };
+        if e.lb >= stop_at {
+            // Every remaining box has lower bound >= e.lb.
+            frontier = e.lb;
+            break;
+        }
+        if boxes >= opt.max_boxes {
+            frontier = e.lb;
+            status = RunStatus::BoxLimit;
+            break;
+        }
+        boxes += 1;
+        let out = problem.process(e.b, u);
+        if let Some((v, w)) = out.found {
+            if v < ub(&best) {
+                best = Some((v, w));
+            }
+        }
+        let u = ub(&best);
+        match out.step {
+            Step::Discard => {}
+            Step::Boxes(bs) => {
+                for b in bs {
+                    let lb = problem.lower_bound(&b).max(e.lb);
+                    if lb < u {
+                        heap.push(Entry { lb, b });
+                    }
+                }
+            }
+            Step::Final { boxes: b, decided } => {
+                let lb = problem.lower_bound(&b).max(e.lb);
+                if lb < u {
+                    finals_lb = finals_lb.min(lb);
+                    if !decided {
+                        unresolved = true;
+                    }
+                }
+            }
+        }
+    }
+    let u = ub(&best);
+    let lo = frontier.min(finals_lb).min(u);
+    let hi_ok = best.as_ref().map(|(h, _)| h - lo <= opt.tol).unwrap_or(lo >= opt.cap);
+    if status == RunStatus::Complete && !hi_ok && unresolved {
+        status = RunStatus::Unresolved;
+    }
+    MinResult { lo, hi: best, status, boxes }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::interval::{iv, pt, Interval};
+
+    /// Distance from the origin to the line x = 1 in the plane, with the witness being a
+    /// point on the line: minimum 1.
+    struct Line;
+    impl MinProblem for Line {
+        type Witness = f64;
+        fn lower_bound(&self, b: &IBox) -> f64 {
+            b.min_norm()
+        }
+        fn process(&self, b: IBox, _ub: f64) -> Processed<f64> {
+            let x: Interval = b.0[0];
+            if !x.contains(1.0) {
+                return Processed { step: Step::Discard, found: None };
+            }
+            let b = IBox(vec![pt(1.0), b.0[1]]);
+            let y = b.0[1];
+            // certified point (1, y_mid) on the line
+            let ym = y.mid();
+            let found = Some(((pt(1.0) + pt(ym).sqr()).sqrt().sup(), ym));
+            if y.wid() < 1e-12 {
+                return Processed { step: Step::Final { boxes: b, decided: true }, found };
+            }
+            let (l, r) = b.bisect(1);
+            Processed { step: Step::Boxes(vec![l, r]), found }
+        }
+    }
+
+    #[test]
+    fn finds_the_distance_to_a_line() {
+        let init = IBox(vec![iv(-3.0, 3.0), iv(-3.0, 3.0)]);
+        let r = minimize(&Line, init, None, MinOptions { tol: 1e-9, cap: 10.0, max_boxes: 10_000 });
+        assert_eq!(r.status, RunStatus::Complete);
+        let hi = r.hi.unwrap().0;
+        assert!(r.lo <= 1.0 && 1.0 <= hi && hi - r.lo <= 1e-9, "{} {}", r.lo, hi);
+    }
+
+    #[test]
+    fn reports_the_cap_when_nothing_is_below_it() {
+        let init = IBox(vec![iv(-0.5, 0.5), iv(-0.5, 0.5)]);
+        let r = minimize(&Line, init, None, MinOptions { tol: 1e-9, cap: 10.0, max_boxes: 10_000 });
+        assert!(r.hi.is_none());
+        assert_eq!(r.lo, 10.0);
+    }
+}

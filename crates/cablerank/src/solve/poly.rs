@@ -1,0 +1,477 @@
+//! Polynomials in three variables with interval coefficients, and their enclosures on boxes.
+//!
+//! A [`Poly3`] stores the coefficients of `sum c_(i,j,k) x^i y^j z^k` in graded order. Each
+//! coefficient is an interval that contains the exact coefficient, so every evaluation below
+//! encloses the exact polynomial. The box enclosure ([`Shifted`]) is the exact Taylor
+//! expansion at the centre `m` of the box, `p(m + h) = sum q_a h^a`, bounded with the ranges
+//! of the monomials `h^a` on `[-r, r]`: tight (quadratically convergent) on small boxes.
+
+use crate::interval::{iv, pt, Interval};
+
+/// Highest total degree supported.
+pub const MAX_DEGREE: usize = 6;
+
+/// Number of monomials of total degree at most `d` in 3 variables.
+pub const fn num_monomials(d: usize) -> usize {
+    (d + 1) * (d + 2) * (d + 3) / 6
+}
+
+/// Index of `x^i y^j z^k` in graded order.
+#[inline]
+pub fn monomial_index(i: usize, j: usize, k: usize) -> usize {
+    let d = i + j + k;
+    let s = j + k;
+    let off = if d == 0 { 0 } else { num_monomials(d - 1) };
+    off + s * (s + 1) / 2 + k
+}
+
+/// Exponents of every monomial of degree <= MAX_DEGREE, in graded order.
+fn exponents() -> &'static [[usize; 3]] {
+    use std::sync::OnceLock;
+    static E: OnceLock<Vec<[usize; 3]>> = OnceLock::new();
+    E.get_or_init(|| {
+        let mut v = vec![[0usize; 3]; num_monomials(MAX_DEGREE)];
+        for d in 0..=MAX_DEGREE {
+            for s in 0..=d {
+                for k in 0..=s {
+                    let (i, j) = (d - s, s - k);
+                    v[monomial_index(i, j, k)] = [i, j, k];
+                }
+            }
+        }
+        v
+    })
+}
+
+fn binom(n: usize, k: usize) -> f64 {
+    let mut r = 1.0;
+    for t in 0..k {
+        r = r * (n - t) as f64 / (t + 1) as f64;
+    }
+    r.round()
+}
+
+/// A polynomial in `(x, y, z)` with interval coefficients, of total degree at most `deg`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Poly3 {
+    deg: usize,
+    c: Vec<Interval>,
+}
+
+impl Poly3 {
+    /// The zero polynomial of (structural) degree `deg`.
+    pub fn zero(deg: usize) -> Poly3 {
+        assert!(deg <= MAX_DEGREE, "degree {deg} > {MAX_DEGREE}");
+        Poly3 { deg, c: vec![pt(0.0); num_monomials(deg)] }
+    }
+
+    /// A constant.
+    pub fn constant(a: Interval) -> Poly3 {
+        Poly3 { deg: 0, c: vec![a] }
+    }
+
+    /// `a + l . (x, y, z)`.
+    pub fn affine(a: Interval, l: [Interval; 3]) -> Poly3 {
+        Poly3 { deg: 1, c: vec![a, l[0], l[1], l[2]] }
+    }
+
+    /// Structural degree (an upper bound of the true degree).
+    pub fn degree(&self) -> usize {
+        self.deg
+    }
+
+    /// Coefficients in graded order.
+    pub fn coefficients(&self) -> &[Interval] {
+        &self.c
+    }
+
+    /// Coefficient of `x^i y^j z^k`.
+    pub fn coeff(&self, i: usize, j: usize, k: usize) -> Interval {
+        let n = monomial_index(i, j, k);
+        if n < self.c.len() {
+            self.c[n]
+        } else {
+            pt(0.0)
+        }
+    }
+
+    /// The highest total degree having a coefficient whose enclosure excludes 0: the
+    /// true degree is at least this; the terms above it are enclosed around 0 and kept.
+    pub fn proven_degree(&self) -> usize {
+        let e = exponents();
+        let mut d = 0;
+        for (n, a) in self.c.iter().enumerate() {
+            if !a.contains(0.0) {
+                d = d.max(e[n][0] + e[n][1] + e[n][2]);
+            }
+        }
+        d
+    }
+
+    /// Widest magnitude of the coefficients of total degree `d` (how close to zero they are).
+    pub fn max_coefficient_of_degree(&self, d: usize) -> f64 {
+        if d > self.deg {
+            return 0.0;
+        }
+        let e = exponents();
+        (num_monomials(d) - (d + 1) * (d + 2) / 2..num_monomials(d)).map(|n| {
+            debug_assert_eq!(e[n].iter().sum::<usize>(), d);
+            self.c[n].mag()
+        }).fold(0.0, f64::max)
+    }
+
+    pub fn add(&self, o: &Poly3) -> Poly3 {
+        let (big, small) = if self.deg >= o.deg { (self, o) } else { (o, self) };
+        let mut r = big.clone();
+        for (n, a) in small.c.iter().enumerate() {
+            r.c[n] = r.c[n] + *a;
+        }
+        r
+    }
+
+    pub fn sub(&self, o: &Poly3) -> Poly3 {
+        self.add(&o.scale(pt(-1.0)))
+    }
+
+    pub fn scale(&self, s: Interval) -> Poly3 {
+        Poly3 { deg: self.deg, c: self.c.iter().map(|a| *a * s).collect() }
+    }
+
+    pub fn mul(&self, o: &Poly3) -> Poly3 {
+        let deg = self.deg + o.deg;
+        assert!(deg <= MAX_DEGREE, "product degree {deg} > {MAX_DEGREE}");
+        let e = exponents();
+        let mut r = Poly3::zero(deg);
+        for (n1, a) in self.c.iter().enumerate() {
+            if a.inf() == 0.0 && a.sup() == 0.0 {
+                continue;
+            }
+            let e1 = e[n1];
+            for (n2, b) in o.c.iter().enumerate() {
+                let e2 = e[n2];
+                let n = monomial_index(e1[0] + e2[0], e1[1] + e2[1], e1[2] + e2[2]);
+                r.c[n] = r.c[n] + *a * *b;
+            }
+        }
+        r
+    }
+
+    /// Enclosure of `p` at the box `x` by the natural extension of the monomial sum.
+    pub fn eval_box(&self, x: &[Interval; 3]) -> Interval {
+        let pw = powers(x, self.deg);
+        let e = exponents();
+        let mut s = pt(0.0);
+        for (n, a) in self.c.iter().enumerate() {
+            let ex = e[n];
+            s = s + *a * pw[0][ex[0]] * pw[1][ex[1]] * pw[2][ex[2]];
+        }
+        s
+    }
+
+    /// Enclosure of `p` at a point.
+    pub fn eval_point(&self, x: [f64; 3]) -> Interval {
+        self.eval_box(&[pt(x[0]), pt(x[1]), pt(x[2])])
+    }
+
+    /// Floating-point value at a point, from the coefficients' midpoints (guidance only).
+    pub fn eval_f64(&self, x: [f64; 3]) -> f64 {
+        let e = exponents();
+        self.c.iter().enumerate().map(|(n, a)| {
+            let ex = e[n];
+            a.mid() * x[0].powi(ex[0] as i32) * x[1].powi(ex[1] as i32) * x[2].powi(ex[2] as i32)
+        }).sum()
+    }
+
+    /// Floating-point gradient (guidance only).
+    pub fn grad_f64(&self, x: [f64; 3]) -> [f64; 3] {
+        let e = exponents();
+        let mut g = [0.0; 3];
+        for (n, a) in self.c.iter().enumerate() {
+            let ex = e[n];
+            for l in 0..3 {
+                if ex[l] > 0 {
+                    let mut t = a.mid() * ex[l] as f64;
+                    for k in 0..3 {
+                        let p = if k == l { ex[k] - 1 } else { ex[k] };
+                        t *= x[k].powi(p as i32);
+                    }
+                    g[l] += t;
+                }
+            }
+        }
+        g
+    }
+
+    /// Floating-point Hessian (guidance only).
+    pub fn hess_f64(&self, x: [f64; 3]) -> [[f64; 3]; 3] {
+        let s = self.shift_f64(x);
+        let mut h = [[0.0; 3]; 3];
+        for l in 0..3 {
+            for k in 0..3 {
+                let mut ex = [0usize; 3];
+                ex[l] += 1;
+                ex[k] += 1;
+                let f = if l == k { 2.0 } else { 1.0 };
+                h[l][k] = f * s[monomial_index(ex[0], ex[1], ex[2])];
+            }
+        }
+        h
+    }
+
+    fn shift_f64(&self, m: [f64; 3]) -> Vec<f64> {
+        let e = exponents();
+        let mut q = vec![0.0; self.c.len()];
+        for (nb, a) in self.c.iter().enumerate() {
+            let b = e[nb];
+            for i in 0..=b[0] {
+                for j in 0..=b[1] {
+                    for k in 0..=b[2] {
+                        let coef = binom(b[0], i) * binom(b[1], j) * binom(b[2], k)
+                            * m[0].powi((b[0] - i) as i32) * m[1].powi((b[1] - j) as i32) * m[2].powi((b[2] - k) as i32);
+                        q[monomial_index(i, j, k)] += a.mid() * coef;
+                    }
+                }
+            }
+        }
+        q
+    }
+
+    /// Univariate restriction `t -> p(t u)` as floating-point coefficients `a_0..a_deg`
+    /// (guidance only).
+    pub fn along_ray_f64(&self, u: [f64; 3]) -> Vec<f64> {
+        let e = exponents();
+        let mut a = vec![0.0; self.deg + 1];
+        for (n, c) in self.c.iter().enumerate() {
+            let ex = e[n];
+            a[ex[0] + ex[1] + ex[2]] += c.mid() * u[0].powi(ex[0] as i32) * u[1].powi(ex[1] as i32) * u[2].powi(ex[2] as i32);
+        }
+        a
+    }
+
+    /// The exact Taylor expansion at the point `m` (interval coefficients), for box
+    /// enclosures around `m`.
+    pub fn shift(&self, m: [f64; 3]) -> Shifted {
+        let e = exponents();
+        let mp = powers(&[pt(m[0]), pt(m[1]), pt(m[2])], self.deg);
+        let mut q = vec![pt(0.0); self.c.len()];
+        for (nb, a) in self.c.iter().enumerate() {
+            let b = e[nb];
+            for i in 0..=b[0] {
+                let ci = pt(binom(b[0], i)) * mp[0][b[0] - i];
+                for j in 0..=b[1] {
+                    let cij = ci * pt(binom(b[1], j)) * mp[1][b[1] - j];
+                    for k in 0..=b[2] {
+                        let coef = cij * pt(binom(b[2], k)) * mp[2][b[2] - k];
+                        let n = monomial_index(i, j, k);
+                        q[n] = q[n] + *a * coef;
+                    }
+                }
+            }
+        }
+        Shifted { deg: self.deg, q }
+    }
+}
+
+/// `powers[l][e] = x_l^e` for `e <= deg`, enclosed (even powers via `sqr` are non-negative).
+fn powers(x: &[Interval; 3], deg: usize) -> [Vec<Interval>; 3] {
+    let one = |xl: Interval| {
+        let mut v = Vec::with_capacity(deg + 1);
+        v.push(pt(1.0));
+        for e in 1..=deg {
+            let next = if e % 2 == 0 { v[e / 2].sqr() } else { v[e - 1] * xl };
+            v.push(next);
+        }
+        v
+    };
+    [one(x[0]), one(x[1]), one(x[2])]
+}
+
+/// A polynomial expanded at a centre `m`: `p(m + h) = sum q_a h^a`.
+#[derive(Debug, Clone)]
+pub struct Shifted {
+    deg: usize,
+    q: Vec<Interval>,
+}
+
+/// Ranges of `h^e` for `h in [-r, r]`.
+fn monomial_ranges(r: [f64; 3], deg: usize) -> [Vec<Interval>; 3] {
+    let one = |rl: f64| {
+        let mut v = Vec::with_capacity(deg + 1);
+        v.push(pt(1.0));
+        let mut p = pt(1.0);
+        for e in 1..=deg {
+            p = p * pt(rl);
+            let s = p.sup();
+            v.push(if e % 2 == 0 { iv(0.0, s) } else { iv(-s, s) });
+        }
+        v
+    };
+    [one(r[0]), one(r[1]), one(r[2])]
+}
+
+impl Shifted {
+    /// `p(m)`, enclosed.
+    pub fn value_at_centre(&self) -> Interval {
+        self.q[0]
+    }
+
+    /// `grad p(m)`, enclosed.
+    pub fn grad_at_centre(&self) -> [Interval; 3] {
+        [self.coef([1, 0, 0]), self.coef([0, 1, 0]), self.coef([0, 0, 1])]
+    }
+
+    fn coef(&self, ex: [usize; 3]) -> Interval {
+        let n = monomial_index(ex[0], ex[1], ex[2]);
+        if n < self.q.len() {
+            self.q[n]
+        } else {
+            pt(0.0)
+        }
+    }
+
+    /// Enclosure of `p` on the box `m + [-r, r]`.
+    pub fn range(&self, r: [f64; 3]) -> Interval {
+        let h = monomial_ranges(r, self.deg);
+        let e = exponents();
+        let mut s = self.q[0];
+        for (n, a) in self.q.iter().enumerate().skip(1) {
+            let ex = e[n];
+            s = s + *a * (h[0][ex[0]] * h[1][ex[1]] * h[2][ex[2]]);
+        }
+        s
+    }
+
+    /// Enclosure of `grad p` on the box `m + [-r, r]`.
+    pub fn grad_range(&self, r: [f64; 3]) -> [Interval; 3] {
+        let h = monomial_ranges(r, self.deg);
+        let e = exponents();
+        let mut g = [pt(0.0); 3];
+        for (n, a) in self.q.iter().enumerate().skip(1) {
+            let ex = e[n];
+            for l in 0..3 {
+                if ex[l] > 0 {
+                    let mut d = ex;
+                    d[l] -= 1;
+                    g[l] = g[l] + *a * pt(ex[l] as f64) * (h[0][d[0]] * h[1][d[1]] * h[2][d[2]]);
+                }
+            }
+        }
+        g
+    }
+
+    /// Enclosure of the Hessian of `p` on the box `m + [-r, r]`.
+    pub fn hess_range(&self, r: [f64; 3]) -> [[Interval; 3]; 3] {
+        let h = monomial_ranges(r, self.deg);
+        let e = exponents();
+        let mut hs = [[pt(0.0); 3]; 3];
+        for (n, a) in self.q.iter().enumerate().skip(1) {
+            let ex = e[n];
+            for l in 0..3 {
+                for k in l..3 {
+                    let mut d = ex;
+                    if d[l] == 0 {
+                        continue;
+                    }
+                    d[l] -= 1;
+                    let fl = ex[l] as f64;
+                    if d[k] == 0 {
+                        continue;
+                    }
+                    let fk = d[k] as f64;
+                    d[k] -= 1;
+                    hs[l][k] = hs[l][k] + *a * pt(fl * fk) * (h[0][d[0]] * h[1][d[1]] * h[2][d[2]]);
+                }
+            }
+        }
+        for l in 0..3 {
+            for k in 0..l {
+                hs[l][k] = hs[k][l];
+            }
+        }
+        hs
+    }
+}
+
+/// Determinant of a 3x3 matrix of polynomials (expansion along the first row).
+pub fn det3(m: &[[Poly3; 3]; 3]) -> Poly3 {
+    let minor = |a: &Poly3, b: &Poly3, c: &Poly3, d: &Poly3| a.mul(d).sub(&b.mul(c));
+    let t0 = m[0][0].mul(&minor(&m[1][1], &m[1][2], &m[2][1], &m[2][2]));
+    let t1 = m[0][1].mul(&minor(&m[1][0], &m[1][2], &m[2][0], &m[2][2]));
+    let t2 = m[0][2].mul(&minor(&m[1][0], &m[1][1], &m[2][0], &m[2][1]));
+    t0.sub(&t1).add(&t2)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample() -> Poly3 {
+        // p = 1 + 2x - y z + 3 x^2 y - z^3
+        let mut p = Poly3::zero(3);
+        p.c[monomial_index(0, 0, 0)] = pt(1.0);
+        p.c[monomial_index(1, 0, 0)] = pt(2.0);
+        p.c[monomial_index(0, 1, 1)] = pt(-1.0);
+        p.c[monomial_index(2, 1, 0)] = pt(3.0);
+        p.c[monomial_index(0, 0, 3)] = pt(-1.0);
+        p
+    }
+
+    fn f(x: [f64; 3]) -> f64 {
+        1.0 + 2.0 * x[0] - x[1] * x[2] + 3.0 * x[0] * x[0] * x[1] - x[2].powi(3)
+    }
+
+    #[test]
+    fn indices_are_a_bijection() {
+        let e = exponents();
+        for (n, ex) in e.iter().enumerate() {
+            assert_eq!(monomial_index(ex[0], ex[1], ex[2]), n);
+        }
+        assert_eq!(num_monomials(3), 20);
+    }
+
+    #[test]
+    fn shift_and_range_enclose_samples() {
+        let p = sample();
+        let m = [0.3, -0.7, 1.1];
+        let r = [0.05, 0.1, 0.02];
+        let s = p.shift(m);
+        assert!(s.value_at_centre().contains(f(m)));
+        let range = s.range(r);
+        let g = s.grad_range(r);
+        let h = s.hess_range(r);
+        for a in 0..5 {
+            for b in 0..5 {
+                for c in 0..5 {
+                    let x = [m[0] + r[0] * (a as f64 / 2.0 - 1.0), m[1] + r[1] * (b as f64 / 2.0 - 1.0), m[2] + r[2] * (c as f64 / 2.0 - 1.0)];
+                    assert!(range.contains(f(x)));
+                    let gf = p.grad_f64(x);
+                    let hf = p.hess_f64(x);
+                    for l in 0..3 {
+                        assert!(g[l].inf() <= gf[l] + 1e-12 && gf[l] - 1e-12 <= g[l].sup());
+                        for k in 0..3 {
+                            assert!(h[l][k].inf() <= hf[l][k] + 1e-12 && hf[l][k] - 1e-12 <= h[l][k].sup(), "{l}{k}");
+                        }
+                    }
+                }
+            }
+        }
+        // analytic gradient at the centre: (2 + 6xy, -z + 3x^2, -y - 3z^2)
+        let gc = s.grad_at_centre();
+        assert!(gc[0].contains(2.0 + 6.0 * m[0] * m[1]));
+        assert!((gc[1].mid() - (-m[2] + 3.0 * m[0] * m[0])).abs() < 1e-14);
+    }
+
+    #[test]
+    fn products_and_det3() {
+        let x = Poly3::affine(pt(0.0), [pt(1.0), pt(0.0), pt(0.0)]);
+        let y = Poly3::affine(pt(0.0), [pt(0.0), pt(1.0), pt(0.0)]);
+        let one = Poly3::constant(pt(1.0));
+        let zero = Poly3::constant(pt(0.0));
+        // det [[x,1,0],[0,y,1],[1,0,x]] = x*y*x - 1*(0 - 1) = x^2 y + 1
+        let m = [[x.clone(), one.clone(), zero.clone()], [zero.clone(), y.clone(), one.clone()], [one.clone(), zero, x]];
+        let d = det3(&m);
+        assert!(d.coeff(2, 1, 0).contains(1.0) && d.coeff(0, 0, 0).contains(1.0));
+        assert_eq!(d.proven_degree(), 3);
+        assert!(d.eval_point([2.0, 3.0, 5.0]).contains(13.0));
+    }
+}

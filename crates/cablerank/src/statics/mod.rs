@@ -1,0 +1,263 @@
+//! Statics at a pose: poses and orientations, inverse kinematics, the wrench matrix of a
+//! set of cables, certified tensions of a 6-cable configuration and the enumeration of
+//! every configuration (SPEC sections 1 and 2). May depend on: `interval`, `robot`.
+
+mod pose;
+
+pub use pose::{Pose, Rotation};
+
+use crate::error::{Error, Result, Source};
+use crate::interval::{cross3, gauss_solve, preconditioned_solve, norm3, pt, pt3, sign, sub3, add3, mat3_vec, IVec3, Interval};
+use crate::robot::Robot;
+
+/// Geometry of every cable at one pose, shared by all configurations at that pose.
+#[derive(Debug, Clone)]
+pub struct PoseGeometry {
+    /// `R B_i`: attachment relative to `C`, world axes, m.
+    pub rb: Vec<IVec3>,
+    /// `b_i - a_i`: from the anchor to the attachment, m (the cable pulls along `-d_i`... no:
+    /// the platform is pulled towards the anchor; the wrench column uses `u_i` as in SPEC).
+    pub d: Vec<IVec3>,
+    /// Cable lengths `rho_i = |b_i - a_i|`, m.
+    pub rho: Vec<Interval>,
+    /// Unnormalised wrench columns `(b_i - a_i ; R B_i x (b_i - a_i))` (SPEC: `M_S`).
+    pub col: Vec<[Interval; 6]>,
+    /// The external wrench `F = (m g_vec ; R G x m g_vec)`, N and N m, moments about `C`.
+    pub wrench: [Interval; 6],
+}
+
+/// Orientation-dependent but position-independent data: `R B_i`, `R G` and `F`'s force.
+pub(crate) fn rotated_attachments(robot: &Robot, rot: &Rotation) -> Vec<IVec3> {
+    let r = rot.matrix();
+    robot.cables().iter().map(|c| mat3_vec(&r, &pt3(c.attachment))).collect()
+}
+
+/// The gravity wrench `F` for orientation `rot` (SPEC section 1).
+pub fn gravity_wrench(robot: &Robot, rot: &Rotation) -> [Interval; 6] {
+    let w = pt(robot.mass()) * pt(robot.gravity());
+    let f: IVec3 = [pt(0.0), pt(0.0), -w];
+    let rg = mat3_vec(&rot.matrix(), &pt3(robot.center_of_mass()));
+    let m = cross3(&rg, &f);
+    [f[0], f[1], f[2], m[0], m[1], m[2]]
+}
+
+/// Inverse kinematics and wrench columns at `pose`, with the checks every analysis needs:
+/// the pose lies within the frame (horizontal bounding box of the anchors), no attachment
+/// coincides with its anchor, and every anchor is strictly above its attachment point (the
+/// robot is suspended there: no cable can pull downward).
+pub fn pose_geometry(robot: &Robot, pose: &Pose) -> Result<PoseGeometry> {
+    pose.check_within_frame(robot)?;
+    let c = pt3(pose.position);
+    let rb = rotated_attachments(robot, &pose.rotation);
+    let mut d = Vec::with_capacity(rb.len());
+    let mut rho = Vec::with_capacity(rb.len());
+    let mut col = Vec::with_capacity(rb.len());
+    for (i, cable) in robot.cables().iter().enumerate() {
+        let di = sub3(&add3(&c, &rb[i]), &pt3(cable.anchor));
+        let r = norm3(&di);
+        if !(r.inf() > 0.0) {
+            return Err(Error::AttachmentAtAnchor { pose: pose.to_string(), cable: i + 1 });
+        }
+        // Suspended: the anchor is above the attachment, i.e. d_z = b_z - a_z < 0 (proven).
+        if !(di[2].sup() < 0.0) {
+            return Err(Error::NotSuspended { pose: pose.to_string(), cable: i + 1 });
+        }
+        let m = cross3(&rb[i], &di);
+        col.push([di[0], di[1], di[2], m[0], m[1], m[2]]);
+        d.push(di);
+        rho.push(r);
+    }
+    Ok(PoseGeometry { rb, d, rho, col, wrench: gravity_wrench(robot, &pose.rotation) })
+}
+
+/// Certified status of a cable configuration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Status {
+    /// `W_S` is proven regular and every tension proven positive.
+    Valid,
+    /// `W_S` is proven regular and some tension proven negative.
+    Invalid,
+    /// A sign could not be proven (singular or nearly singular `W_S`, or a tension
+    /// numerically zero).
+    Undecided,
+}
+
+impl Status {
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Status::Valid => "valid",
+            Status::Invalid => "invalid",
+            Status::Undecided => "undecided",
+        }
+    }
+}
+
+/// A 6-cable configuration at a pose, with its certified tensions.
+#[derive(Debug, Clone)]
+pub struct CcTensions {
+    /// The cables, numbered from 1, increasing.
+    pub cables: Vec<usize>,
+    pub status: Status,
+    /// Tension enclosures in N, one per cable of `cables` (same order); `None` when the
+    /// wrench matrix could not be proven regular.
+    pub tensions: Option<Vec<Interval>>,
+    /// Sign of `det M_S` when proven.
+    pub det_sign: Option<i8>,
+    /// Why the status is undecided or invalid, for people.
+    pub reason: Option<String>,
+}
+
+/// Check a configuration given by a user: 6 distinct cables numbered in `1..=m`.
+/// Returns them sorted.
+pub fn check_cc(robot: &Robot, cables: &[usize], origin: &str) -> Result<Vec<usize>> {
+    let m = robot.num_cables();
+    let err = |p: String| Error::InvalidConfiguration { origin: Source::Argument(origin.to_string()), problem: p };
+    if cables.len() != 6 {
+        return Err(err(format!("a cable configuration has 6 cables, {} given", cables.len())));
+    }
+    let mut s = cables.to_vec();
+    s.sort_unstable();
+    for w in s.windows(2) {
+        if w[0] == w[1] {
+            return Err(err(format!("cable {} is listed twice", w[0])));
+        }
+    }
+    if let Some(&bad) = s.iter().find(|&&c| c == 0 || c > m) {
+        return Err(err(format!("cable {bad} does not exist: cables are numbered 1 to {m}")));
+    }
+    Ok(s)
+}
+
+/// Certified tensions of the configuration `cables` (numbered from 1) at a pose whose
+/// geometry is `g`.
+///
+/// Proof: `M_S t = F` is solved by interval Gaussian elimination; when every pivot excludes
+/// 0 every real matrix in the enclosure of `M_S` is regular and `t` encloses the solution.
+/// The tensions are `tau_i = rho_i t_i` (since `W_S = M_S diag(1/rho)`), so their signs are
+/// those of `t`.
+pub fn cc_tensions(g: &PoseGeometry, cables: &[usize]) -> CcTensions {
+    debug_assert_eq!(cables.len(), 6);
+    let mut a = [[Interval::EMPTY; 6]; 6];
+    for (j, &c) in cables.iter().enumerate() {
+        let col = &g.col[c - 1];
+        for r in 0..6 {
+            a[r][j] = col[r];
+        }
+    }
+    // Fast path: plain interval elimination (also proves the sign of det M_S). Where its
+    // enclosure is wide (ill-conditioned M_S) or it fails, the preconditioned solve
+    // tightens it; both enclosures hold, so they are intersected.
+    let solved = match gauss_solve(a, g.wrench) {
+        Ok((t, s)) => {
+            if t.iter().all(|x| crate::interval::rel_width(*x) <= 1e-12) {
+                Ok((t, Some(s)))
+            } else {
+                match preconditioned_solve(&a, &g.wrench) {
+                    Ok(p) => {
+                        let mut out = t;
+                        for k in 0..6 {
+                            out[k] = t[k].intersection(p[k]);
+                        }
+                        Ok((out, Some(s)))
+                    }
+                    Err(_) => Ok((t, Some(s))),
+                }
+            }
+        }
+        Err(e) => preconditioned_solve(&a, &g.wrench).map(|t| (t, None)).map_err(|_| e),
+    };
+    match solved {
+        Err(_) => CcTensions {
+            cables: cables.to_vec(),
+            status: Status::Undecided,
+            tensions: None,
+            det_sign: None,
+            reason: Some("the wrench matrix is singular or too close to singular to prove it regular".into()),
+        },
+        Ok((t, det_sign)) => {
+            let tau: Vec<Interval> = cables.iter().zip(t.iter()).map(|(&c, &ti)| ti * g.rho[c - 1]).collect();
+            let mut status = Status::Valid;
+            let mut reason = None;
+            for (k, x) in tau.iter().enumerate() {
+                match sign(*x) {
+                    Some(1) => {}
+                    Some(_) => {
+                        status = Status::Invalid;
+                        reason = Some(format!("cable {} would have to push (tension < 0)", cables[k]));
+                        break;
+                    }
+                    None => {
+                        status = Status::Undecided;
+                        reason = Some(format!("the tension of cable {} is not provably nonzero", cables[k]));
+                    }
+                }
+            }
+            CcTensions { cables: cables.to_vec(), status, tensions: Some(tau), det_sign, reason }
+        }
+    }
+}
+
+/// Every `k`-subset of `0..m` in lexicographic order, as sorted index vectors.
+pub fn combinations(m: usize, k: usize) -> Vec<Vec<usize>> {
+    let mut out = Vec::new();
+    if k > m {
+        return out;
+    }
+    let mut idx: Vec<usize> = (0..k).collect();
+    loop {
+        out.push(idx.clone());
+        let mut i = k;
+        loop {
+            if i == 0 {
+                return out;
+            }
+            i -= 1;
+            if idx[i] != i + m - k {
+                break;
+            }
+            if i == 0 && idx[0] == m - k {
+                return out;
+            }
+        }
+        idx[i] += 1;
+        for j in (i + 1)..k {
+            idx[j] = idx[j - 1] + 1;
+        }
+    }
+}
+
+/// Certified status and tensions of every 6-cable configuration at `pose`, in
+/// lexicographic order of the cables.
+pub fn configurations(robot: &Robot, pose: &Pose) -> Result<Vec<CcTensions>> {
+    let g = pose_geometry(robot, pose)?;
+    Ok(combinations(robot.num_cables(), 6)
+        .into_iter()
+        .map(|s| {
+            let cables: Vec<usize> = s.iter().map(|i| i + 1).collect();
+            cc_tensions(&g, &cables)
+        })
+        .collect())
+}
+
+/// Certified tensions of one configuration at `pose`.
+pub fn tensions(robot: &Robot, pose: &Pose, cables: &[usize]) -> Result<CcTensions> {
+    let cc = check_cc(robot, cables, "cc")?;
+    let g = pose_geometry(robot, pose)?;
+    Ok(cc_tensions(&g, &cc))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn combinations_count() {
+        assert_eq!(combinations(8, 6).len(), 28);
+        assert_eq!(combinations(12, 6).len(), 924);
+        assert_eq!(combinations(6, 6), vec![vec![0, 1, 2, 3, 4, 5]]);
+        let c = combinations(5, 2);
+        assert_eq!(c.len(), 10);
+        assert_eq!(c[0], vec![0, 1]);
+        assert_eq!(c[9], vec![3, 4]);
+    }
+}
