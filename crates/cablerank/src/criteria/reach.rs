@@ -26,7 +26,7 @@
 use crate::error::{Error, Result};
 use crate::interval::{cross3, dot3, iv, pt, sign, IBox, IVec3, Interval};
 use crate::robot::Robot;
-use crate::solve::{det3, krawczyk_step, minimize, Krawczyk, MinOptions, MinProblem, Poly3, Processed, RunStatus, Step};
+use crate::solve::{det3, krawczyk_step, minimize, Krawczyk, MinOptions, MinProblem, Poly3, Processed, RunStatus, Step, TaylorForm, FloatPoly};
 use crate::statics::{self, combinations, configurations, rotated_attachments, CcTensions, Pose, Rotation, Status};
 
 /// Options of criterion 1.
@@ -235,6 +235,8 @@ pub fn cc_polynomials(robot: &Robot, rotation: &Rotation, c0: [f64; 3], cables: 
 /// `min |d|` subject to `p(d) = 0`, for the branch and bound.
 struct ZeroSetDistance<'a> {
     p: &'a Poly3,
+    tf: TaylorForm,
+    fp: FloatPoly,
     c0: [f64; 3],
     /// Boxes narrower than this are final.
     final_width: f64,
@@ -290,7 +292,7 @@ impl<'a> ZeroSetDistance<'a> {
             let rr = (1.0 - z * z).sqrt();
             let th = golden * k as f64;
             let u = [rr * th.cos(), rr * th.sin(), z];
-            let a = self.p.along_ray_f64(u);
+            let a = self.fp.along_ray(u);
             let ev = |t: f64| a.iter().rev().fold(0.0, |acc, c| acc * t + c);
             let mut t0 = 0.0;
             let mut f0 = ev(0.0);
@@ -319,9 +321,9 @@ impl<'a> ZeroSetDistance<'a> {
         cands.sort_by(|a, b| a.0.total_cmp(&b.0));
         let mut best: Option<(f64, Witness)> = None;
         for &(_, x) in cands.iter().take(4) {
-            let polished = polish_kkt(self.p, x).unwrap_or(x);
+            let polished = polish_kkt(&self.fp, x).unwrap_or(x);
             for pnt in [polished, x] {
-                let g = self.p.grad_f64(pnt);
+                let g = self.fp.eval_all(pnt).1;
                 let dir = if g.iter().all(|v| v.is_finite()) && g != [0.0; 3] { g } else { pnt };
                 let scale = (tol * 0.05).max(1e-14 * (1.0 + norm(pnt)));
                 if let Some((h, w)) = self.sign_change_witness(pnt, dir, scale) {
@@ -341,18 +343,17 @@ fn norm(x: [f64; 3]) -> f64 {
 
 /// Newton on the Lagrange system `d - l grad p(d) = 0, p(d) = 0` in floating point
 /// (guidance only).
-fn polish_kkt(p: &Poly3, x0: [f64; 3]) -> Option<[f64; 3]> {
+fn polish_kkt(p: &FloatPoly, x0: [f64; 3]) -> Option<[f64; 3]> {
     let mut x = x0;
-    let g = p.grad_f64(x);
+    let g = p.eval_all(x).1;
     let gg = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
     if !(gg > 0.0) {
         return None;
     }
     let mut l = (x[0] * g[0] + x[1] * g[1] + x[2] * g[2]) / gg;
     for _ in 0..40 {
-        let g = p.grad_f64(x);
-        let h = p.hess_f64(x);
-        let f = [x[0] - l * g[0], x[1] - l * g[1], x[2] - l * g[2], p.eval_f64(x)];
+        let (v, g, h) = p.eval_all(x);
+        let f = [x[0] - l * g[0], x[1] - l * g[1], x[2] - l * g[2], v];
         let mut j = vec![vec![0.0; 4]; 4];
         for r in 0..3 {
             for c in 0..3 {
@@ -435,13 +436,13 @@ impl<'a> MinProblem for ZeroSetDistance<'a> {
         for _round in 0..12 {
             let m = b.mid();
             let r = radii(&b, &m);
-            let s = self.p.shift([m[0], m[1], m[2]]);
+            let s = self.tf.expand([m[0], m[1], m[2]], r);
             // (a) no zero of p in the box
-            if !s.range(r).contains(0.0) {
+            if !s.range().contains(0.0) {
                 return Processed { step: Step::Discard, found };
             }
             // (b) no Fritz-John point: d x grad p(d) excludes 0 in some component
-            let g = s.grad_range(r);
+            let g = s.grad_range();
             let x: IVec3 = [b.0[0], b.0[1], b.0[2]];
             let cr = cross3(&x, &g);
             if cr.iter().any(|c| !c.contains(0.0)) {
@@ -466,7 +467,7 @@ impl<'a> MinProblem for ZeroSetDistance<'a> {
             let gc = s.grad_at_centre();
             let ly = pt(y[3]);
             let fy = vec![pt(y[0]) - ly * gc[0], pt(y[1]) - ly * gc[1], pt(y[2]) - ly * gc[2], s.value_at_centre()];
-            let h = s.hess_range(r);
+            let h = s.hess_range();
             let mut jac = vec![vec![pt(0.0); 4]; 4];
             for i in 0..3 {
                 for j in 0..3 {
@@ -493,7 +494,7 @@ impl<'a> MinProblem for ZeroSetDistance<'a> {
                 // A zero of p lies in nb (it is the unique Lagrange point of the box).
                 let c = nb.mid();
                 let c = [c[0], c[1], c[2]];
-                let grad = self.p.grad_f64(c);
+                let grad = self.fp.eval_all(c).1;
                 let scale = (self.final_width).max(1e-15 * (1.0 + mnorm));
                 found = self.sign_change_witness(c, grad, scale);
                 if found.is_none() {
@@ -528,7 +529,7 @@ fn zero_set_distance(p: &Poly3, c0: [f64; 3], rmax: f64, opt: &ReachOptions) -> 
             0,
         );
     }
-    let problem = ZeroSetDistance { p, c0, final_width: opt.tol * 0.05 };
+    let problem = ZeroSetDistance { p, tf: TaylorForm::new(p), fp: FloatPoly::new(p), c0, final_width: opt.tol * 0.05 };
     let inc = problem.initial_witness(rmax, opt.tol);
     let ub = inc.as_ref().map(|w| w.0).unwrap_or(rmax).min(rmax);
     let init = IBox(vec![iv(-ub, ub), iv(-ub, ub), iv(-ub, ub)]);

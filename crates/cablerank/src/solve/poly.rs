@@ -475,3 +475,374 @@ mod tests {
         assert!(d.eval_point([2.0, 3.0, 5.0]).contains(13.0));
     }
 }
+
+/// Number of monomials of degree <= 3.
+const N3: usize = 20;
+
+/// A fast box enclosure of a [`Poly3`]: the part of degree <= 3 is expanded exactly at the
+/// box centre (Taylor form); the terms of degree `k >= 4` are bounded as a remainder,
+/// `|sum_{|b|=k} c_b x^b| <= M_k X^k` with `M_k = sum |c_b|` and `X = max_l |x_l|`, and
+/// likewise their first derivatives (`<= k M_k X^(k-1)`) and second derivatives
+/// (`<= k(k-1) M_k X^(k-2)`). For the determinants of criterion 1 the terms of degree
+/// 4 are enclosures of 0 (SPEC section 1), so the remainder is tiny, but nothing relies on it.
+#[derive(Debug, Clone)]
+pub struct TaylorForm {
+    /// `(alpha, gamma, c_beta * binom(beta, alpha))` with `beta = alpha + gamma`:
+    /// `q_alpha = sum c_beta binom(beta, alpha) m^gamma`.
+    pairs: Vec<(u8, u8, Interval)>,
+    /// `M_k` (rounded up) for k = 4..=6; zero where absent.
+    m_high: [f64; 7],
+    /// Degree of the cubic part actually present (<= 3).
+    deg: usize,
+}
+
+/// A [`TaylorForm`] expanded at a box: `p(m + h) = sum_{|a|<=3} q_a h^a + remainder`.
+#[derive(Debug, Clone)]
+pub struct Expansion {
+    q: [Interval; N3],
+    h: [Interval; N3],
+    /// Remainder bounds on the box: value, gradient, Hessian.
+    rem_box: [f64; 3],
+    /// Remainder bounds at the centre point: value, gradient.
+    rem_centre: [f64; 2],
+}
+
+fn rem_bounds(m_high: &[f64; 7], x: f64) -> [f64; 3] {
+    // Rigorous: every product below is rounded up with intervals.
+    let xi = pt(x);
+    let mut r = [pt(0.0); 3];
+    for k in 4..=6 {
+        if m_high[k] == 0.0 {
+            continue;
+        }
+        let mk = pt(m_high[k]);
+        let kf = pt(k as f64);
+        let xk2 = xi.powi_up(k - 2);
+        r[2] = r[2] + mk * kf * pt((k - 1) as f64) * xk2;
+        r[1] = r[1] + mk * kf * xk2 * xi;
+        r[0] = r[0] + mk * xk2 * xi * xi;
+    }
+    [r[0].sup(), r[1].sup(), r[2].sup()]
+}
+
+trait PowUp {
+    fn powi_up(self, n: usize) -> Interval;
+}
+impl PowUp for Interval {
+    fn powi_up(self, n: usize) -> Interval {
+        let mut p = pt(1.0);
+        for _ in 0..n {
+            p = p * self;
+        }
+        p
+    }
+}
+
+impl TaylorForm {
+    pub fn new(p: &Poly3) -> TaylorForm {
+        let e = exponents();
+        let mut pairs = Vec::new();
+        let mut m_high = [0.0f64; 7];
+        let mut sums = [pt(0.0); 7];
+        let mut deg = 0;
+        for (nb, c) in p.c.iter().enumerate() {
+            let b = e[nb];
+            let k = b[0] + b[1] + b[2];
+            if k >= 4 {
+                sums[k] = sums[k] + pt(c.mag());
+                continue;
+            }
+            if c.inf() == 0.0 && c.sup() == 0.0 {
+                continue;
+            }
+            deg = deg.max(k);
+            for i in 0..=b[0] {
+                for j in 0..=b[1] {
+                    for l in 0..=b[2] {
+                        let f = binom(b[0], i) * binom(b[1], j) * binom(b[2], l);
+                        let a = monomial_index(i, j, l) as u8;
+                        let g = monomial_index(b[0] - i, b[1] - j, b[2] - l) as u8;
+                        pairs.push((a, g, *c * pt(f)));
+                    }
+                }
+            }
+        }
+        for k in 4..=6 {
+            m_high[k] = sums[k].sup();
+        }
+        TaylorForm { pairs, m_high, deg }
+    }
+
+    /// Expand on the box `m + [-r, r]` (`r` must make the box contain the true box).
+    pub fn expand(&self, m: [f64; 3], r: [f64; 3]) -> Expansion {
+        let e = exponents();
+        let mi = [pt(m[0]), pt(m[1]), pt(m[2])];
+        // m^gamma for |gamma| <= 3
+        let mut mp = [pt(1.0); N3];
+        let mut h = [pt(1.0); N3];
+        let hr = [iv(-r[0], r[0]), iv(-r[1], r[1]), iv(-r[2], r[2])];
+        let hr2 = [hr[0].sqr(), hr[1].sqr(), hr[2].sqr()];
+        for n in 1..N3 {
+            let ex = e[n];
+            // build from a lower monomial: divide out one variable
+            let l = if ex[0] > 0 { 0 } else if ex[1] > 0 { 1 } else { 2 };
+            let mut lower = ex;
+            lower[l] -= 1;
+            let ln = monomial_index(lower[0], lower[1], lower[2]);
+            mp[n] = mp[ln] * mi[l];
+            // h^a: use sqr for squares so even powers are non-negative
+            h[n] = if lower[l] >= 1 {
+                let mut l2 = lower;
+                l2[l] -= 1;
+                h[monomial_index(l2[0], l2[1], l2[2])] * hr2[l]
+            } else {
+                h[ln] * hr[l]
+            };
+        }
+        let mut q = [pt(0.0); N3];
+        for &(a, g, c) in &self.pairs {
+            q[a as usize] = q[a as usize] + c * mp[g as usize];
+        }
+        let xbox = (0..3).map(|l| (pt(m[l].abs()) + pt(r[l])).sup()).fold(0.0, f64::max);
+        let xc = m.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        let rb = rem_bounds(&self.m_high, xbox);
+        let rc = rem_bounds(&self.m_high, xc);
+        Expansion { q, h, rem_box: rb, rem_centre: [rc[0], rc[1]] }
+    }
+
+    /// Degree of the cubic part.
+    pub fn degree(&self) -> usize {
+        self.deg
+    }
+}
+
+impl Expansion {
+    /// Enclosure of `p(m)`.
+    pub fn value_at_centre(&self) -> Interval {
+        self.q[0] + iv(-self.rem_centre[0], self.rem_centre[0])
+    }
+
+    /// Enclosure of `grad p(m)`.
+    pub fn grad_at_centre(&self) -> [Interval; 3] {
+        let r = iv(-self.rem_centre[1], self.rem_centre[1]);
+        [self.q[1] + r, self.q[2] + r, self.q[3] + r]
+    }
+
+    /// Enclosure of `p` on the box.
+    pub fn range(&self) -> Interval {
+        let mut s = self.q[0];
+        for n in 1..N3 {
+            s = s + self.q[n] * self.h[n];
+        }
+        s + iv(-self.rem_box[0], self.rem_box[0])
+    }
+
+    /// Enclosure of `grad p` on the box.
+    pub fn grad_range(&self) -> [Interval; 3] {
+        let e = exponents();
+        let r = iv(-self.rem_box[1], self.rem_box[1]);
+        let mut g = [r; 3];
+        for n in 1..N3 {
+            let ex = e[n];
+            for l in 0..3 {
+                if ex[l] > 0 {
+                    let mut d = ex;
+                    d[l] -= 1;
+                    let f = if ex[l] == 1 { self.q[n] } else { self.q[n] * pt(ex[l] as f64) };
+                    g[l] = g[l] + f * self.h[monomial_index(d[0], d[1], d[2])];
+                }
+            }
+        }
+        g
+    }
+
+    /// Enclosure of the Hessian on the box.
+    pub fn hess_range(&self) -> [[Interval; 3]; 3] {
+        let e = exponents();
+        let r = iv(-self.rem_box[2], self.rem_box[2]);
+        let mut hs = [[r; 3]; 3];
+        for n in 4..N3 {
+            let ex = e[n];
+            for l in 0..3 {
+                for k in l..3 {
+                    let mut d = ex;
+                    if d[l] == 0 {
+                        continue;
+                    }
+                    d[l] -= 1;
+                    if d[k] == 0 {
+                        continue;
+                    }
+                    let f = (ex[l] * d[k]) as f64;
+                    d[k] -= 1;
+                    hs[l][k] = hs[l][k] + self.q[n] * pt(f) * self.h[monomial_index(d[0], d[1], d[2])];
+                }
+            }
+        }
+        for l in 0..3 {
+            for k in 0..l {
+                hs[l][k] = hs[k][l];
+            }
+        }
+        hs
+    }
+}
+
+#[cfg(test)]
+mod taylor_tests {
+    use super::*;
+
+    #[test]
+    fn taylor_form_agrees_with_the_exact_shift() {
+        // a quartic with a small quartic part
+        let mut p = Poly3::zero(4);
+        for (n, c) in p.c.iter_mut().enumerate() {
+            let v = ((n * 37 % 11) as f64 - 5.0) / 3.0;
+            *c = pt(if n >= num_monomials(3) { v * 1e-3 } else { v });
+        }
+        let tf = TaylorForm::new(&p);
+        let m = [0.4, -0.3, 0.9];
+        let r = [0.01, 0.02, 0.005];
+        let ex = tf.expand(m, r);
+        let exact = p.shift(m);
+        let (a, b) = (ex.range(), exact.range(r));
+        assert!(a.inf() <= b.inf() + 1e-3 && b.sup() - 1e-3 <= a.sup());
+        for i in 0..7 {
+            for j in 0..7 {
+                for k in 0..7 {
+                    let x = [m[0] + r[0] * (i as f64 / 3.0 - 1.0), m[1] + r[1] * (j as f64 / 3.0 - 1.0), m[2] + r[2] * (k as f64 / 3.0 - 1.0)];
+                    assert!(a.contains(p.eval_f64(x)));
+                    let g = p.grad_f64(x);
+                    let gr = ex.grad_range();
+                    let h = p.hess_f64(x);
+                    let hr = ex.hess_range();
+                    for l in 0..3 {
+                        assert!(gr[l].inf() <= g[l] + 1e-12 && g[l] - 1e-12 <= gr[l].sup());
+                        for q in 0..3 {
+                            assert!(hr[l][q].inf() <= h[l][q] + 1e-12 && h[l][q] - 1e-12 <= hr[l][q].sup());
+                        }
+                    }
+                }
+            }
+        }
+        assert!(ex.value_at_centre().contains(p.eval_f64(m)));
+    }
+}
+
+/// Floating-point copy of a [`Poly3`] (coefficient midpoints), to guide searches. Nothing
+/// certified is computed from it.
+#[derive(Debug, Clone)]
+pub struct FloatPoly {
+    c: Vec<f64>,
+    deg: usize,
+    /// For each monomial n and variable l: index of the monomial divided by x_l (or usize::MAX).
+    down: Vec<[usize; 3]>,
+}
+
+impl FloatPoly {
+    pub fn new(p: &Poly3) -> FloatPoly {
+        let e = exponents();
+        let down = (0..p.c.len())
+            .map(|n| {
+                let ex = e[n];
+                [0, 1, 2].map(|l| {
+                    if ex[l] == 0 {
+                        usize::MAX
+                    } else {
+                        let mut d = ex;
+                        d[l] -= 1;
+                        monomial_index(d[0], d[1], d[2])
+                    }
+                })
+            })
+            .collect();
+        FloatPoly { c: p.c.iter().map(|x| x.mid()).collect(), deg: p.deg, down }
+    }
+
+    fn monomials(&self, x: [f64; 3]) -> Vec<f64> {
+        let e = exponents();
+        let mut v = vec![1.0; self.c.len()];
+        for n in 1..self.c.len() {
+            let l = if e[n][0] > 0 { 0 } else if e[n][1] > 0 { 1 } else { 2 };
+            v[n] = v[self.down[n][l]] * x[l];
+        }
+        v
+    }
+
+    pub fn eval(&self, x: [f64; 3]) -> f64 {
+        self.monomials(x).iter().zip(&self.c).map(|(a, b)| a * b).sum()
+    }
+
+    /// Value, gradient and Hessian at `x`.
+    pub fn eval_all(&self, x: [f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]) {
+        let e = exponents();
+        let mv = self.monomials(x);
+        let mut v = 0.0;
+        let mut g = [0.0; 3];
+        let mut h = [[0.0; 3]; 3];
+        for n in 0..self.c.len() {
+            let c = self.c[n];
+            v += c * mv[n];
+            for l in 0..3 {
+                let d = self.down[n][l];
+                if d == usize::MAX {
+                    continue;
+                }
+                let fl = e[n][l] as f64;
+                g[l] += c * fl * mv[d];
+                for k in l..3 {
+                    let dd = self.down[d][k];
+                    if dd == usize::MAX {
+                        continue;
+                    }
+                    h[l][k] += c * fl * e[d][k] as f64 * mv[dd];
+                }
+            }
+        }
+        for l in 0..3 {
+            for k in 0..l {
+                h[l][k] = h[k][l];
+            }
+        }
+        (v, g, h)
+    }
+
+    /// Coefficients `a_0..a_deg` of `t -> p(t u)`.
+    pub fn along_ray(&self, u: [f64; 3]) -> Vec<f64> {
+        let e = exponents();
+        let mv = self.monomials(u);
+        let mut a = vec![0.0; self.deg + 1];
+        for n in 0..self.c.len() {
+            a[e[n][0] + e[n][1] + e[n][2]] += self.c[n] * mv[n];
+        }
+        a
+    }
+}
+
+#[cfg(test)]
+mod float_tests {
+    use super::*;
+
+    #[test]
+    fn float_poly_matches_the_reference_evaluations() {
+        let mut p = Poly3::zero(4);
+        for (n, c) in p.c.iter_mut().enumerate() {
+            *c = pt(((n * 13 % 7) as f64 - 3.0) * 0.5);
+        }
+        let f = FloatPoly::new(&p);
+        let x = [0.3, -1.2, 0.7];
+        let (v, g, h) = f.eval_all(x);
+        assert!((v - p.eval_f64(x)).abs() < 1e-12);
+        let (gr, hr) = (p.grad_f64(x), p.hess_f64(x));
+        for l in 0..3 {
+            assert!((g[l] - gr[l]).abs() < 1e-12);
+            for k in 0..3 {
+                assert!((h[l][k] - hr[l][k]).abs() < 1e-12, "{l}{k} {} {}", h[l][k], hr[l][k]);
+            }
+        }
+        let a = f.along_ray([0.6, 0.0, 0.8]);
+        let t = 1.7;
+        let direct = p.eval_f64([0.6 * t, 0.0, 0.8 * t]);
+        assert!((a.iter().rev().fold(0.0, |s, c| s * t + c) - direct).abs() < 1e-10);
+    }
+}

@@ -149,7 +149,7 @@ pub fn cc_tensions(g: &PoseGeometry, cables: &[usize]) -> CcTensions {
     // tightens it; both enclosures hold, so they are intersected.
     let solved = match gauss_solve(a, g.wrench) {
         Ok((t, s)) => {
-            if t.iter().all(|x| crate::interval::rel_width(*x) <= 1e-12) {
+            if t.iter().all(|x| crate::interval::rel_width(*x) <= 1e-11) {
                 Ok((t, Some(s)))
             } else {
                 match preconditioned_solve(&a, &g.wrench) {
