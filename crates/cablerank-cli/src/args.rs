@@ -1,0 +1,206 @@
+//! The command line, declared with clap derive. Every flag has a one-line `help` (shown by
+//! `-h`) and a `long_help` (shown by `--help`); every subcommand ends its long help with an
+//! example. Values that clap cannot judge (a pose, a tolerance) are taken as text and
+//! checked by the core, so that their errors name the option and exit with code 1.
+
+use clap::{Args, Parser, Subcommand};
+
+/// The text of the exit codes, a literal so that `concat!` can use it.
+macro_rules! exit_codes_text {
+    () => {
+        "\
+EXIT STATUS:
+    0  success: the answers were printed. Undecided configurations or distances are part
+       of the answer: they are labelled `undecided` with the reason, and do not change
+       the code.
+    1  bad input: the robot file (unreadable, invalid TOML, a missing or wrong field,
+       fewer than 6 cables, NaN), the pose (malformed, outside the frame, an attachment
+       at its anchor, not suspended) or an option value (e.g. a negative --tol).
+    2  usage error: unknown subcommand or option, missing argument (reported by the
+       command-line parser).
+
+Errors are printed to stderr as `cablerank: error: <message>`; the message names the
+file and field, or the option, and what was expected."
+    };
+}
+
+/// The exit codes, as documented in `cablerank --help` (and in [`crate::run`]).
+pub const EXIT_CODES: &str = exit_codes_text!();
+
+const TOP_LONG_AFTER: &str = concat!(
+    "\
+EXAMPLES:
+    cablerank ccs examples/merlet2015-8cable.toml --pose 0,1,2
+    cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2 --json
+
+Run `cablerank <COMMAND> --help` for the options of a command.
+
+",
+    exit_codes_text!()
+);
+
+/// Certified analysis of the cable configurations of suspended cable-driven parallel robots.
+#[derive(Debug, Parser)]
+#[command(
+    name = "cablerank",
+    version,
+    about = "Certified analysis of the cable configurations of suspended cable-driven parallel robots",
+    long_about = "Certified analysis of the cable configurations (CCs) of suspended cable-driven \
+parallel robots, with outward-rounded interval arithmetic.\n\n\
+A CC is a set of 6 cables under tension, the others slack. `cablerank ccs` tells which CCs \
+hold the platform at a pose (proven valid, proven invalid, or undecided) with enclosures of \
+their tensions; `cablerank rank` ranks the valid ones by how far the platform can move before \
+the CC stops being valid (criterion 1), with certified distance enclosures and witnesses.\n\n\
+Units: lengths in metres, tensions in newtons, angles in degrees. Cables are numbered from 1 \
+in the order of the robot file.",
+    after_help = "Run `cablerank <COMMAND> --help` for the options of a command.",
+    after_long_help = TOP_LONG_AFTER,
+    propagate_version = true,
+    subcommand_required = true,
+    arg_required_else_help = true
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Status and tensions of every 6-cable configuration at a pose
+    #[command(
+        long_about = "Status and certified tensions of every 6-cable configuration (CC) at a pose.\n\n\
+For each CC (in lexicographic order of its cables) the wrench matrix W_S is solved with \
+interval arithmetic: the CC is `valid` when W_S is proven regular and every tension proven \
+positive, `invalid` when some tension is proven negative, and `undecided` when a sign cannot \
+be proven (the reason is printed). Tensions are shown in N with the digits that both ends of \
+the certified enclosure share; `--json` gives the exact bounds.",
+        after_help = "Example: cablerank ccs examples/merlet2015-8cable.toml --pose 0,1,2",
+        after_long_help = "EXAMPLES:\n    \
+cablerank ccs examples/merlet2015-8cable.toml --pose 0,1,2\n    \
+cablerank ccs examples/merlet2015-8cable.toml --pose 0,1,2 --rpy 0,0,5 --valid-only\n    \
+cablerank ccs examples/merlet2015-8cable.toml --pose=-1,0.5,2 --json"
+    )]
+    Ccs(CcsArgs),
+    /// Rank the valid configurations at a pose by criterion 1 (distance to losing the CC)
+    #[command(
+        long_about = "Rank the valid cable configurations at a pose by criterion 1.\n\n\
+Orientation held constant, for each valid CC S: r_i is the distance from the pose to the set \
+where the tension of cable i vanishes, r_d the distance to the singularity set det W_S = 0, \
+and index = min(r_d, min r_i) is the radius of the largest ball in which S stays valid. \
+Every distance is a certified enclosure [lo, hi] of width at most --tol, with a witness point \
+(a segment with a proven sign change, or a Krawczyk box) for every upper bound; where there is \
+no zero within --max-radius only `r >= R_max` is proven and `>= R_max` is printed. CCs are \
+sorted by decreasing index; the order is certified when consecutive index enclosures are \
+disjoint. Undecided CCs follow with their reason; invalid CCs are left out.\n\n\
+In the table, a distance is printed with the digits that both ends of its enclosure share; \
+the number in parentheses is the cable, `d` the singularity. `--json` gives the exact \
+bounds and the witnesses.",
+        after_help = "Example: cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2",
+        after_long_help = "EXAMPLES:\n    \
+cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2\n    \
+cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2 --tol 1e-6 --max-radius 2\n    \
+cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2 --json"
+    )]
+    Rank(RankArgs),
+}
+
+/// The robot and the pose, shared by every subcommand.
+#[derive(Debug, Args)]
+pub struct PoseArgs {
+    /// Robot file (TOML)
+    #[arg(
+        value_name = "ROBOT",
+        long_help = "The robot file (TOML): `name`, optional `gravity` (m/s^2), a `[platform]` \
+table with `mass` (kg) and optional `center_of_mass` (platform frame, m), and at least six \
+`[[cable]]` tables with `anchor` (world frame, m) and `attachment` (platform frame, m). See \
+examples/merlet2015-8cable.toml."
+    )]
+    pub robot: String,
+
+    /// Position of the platform reference point: x,y,z in metres
+    #[arg(
+        long,
+        value_name = "X,Y,Z",
+        allow_hyphen_values = true,
+        long_help = "Position of the platform reference point C in the world frame: three \
+comma-separated numbers x,y,z in metres, e.g. `--pose 0,1,2`. Negative coordinates need no \
+quoting: `--pose -1,0.5,2`. The pose must lie within the frame (horizontally \
+within the anchors' bounding box, below the highest anchor)."
+    )]
+    pub pose: String,
+
+    /// Orientation: roll,pitch,yaw in degrees (default 0,0,0)
+    #[arg(
+        long,
+        value_name = "R,P,Y",
+        allow_hyphen_values = true,
+        long_help = "Orientation of the platform, held constant: roll, pitch and yaw in degrees, \
+comma-separated, with R = Rz(yaw) Ry(pitch) Rx(roll). Default: 0,0,0 (the platform frame is \
+parallel to the world frame)."
+    )]
+    pub rpy: Option<String>,
+
+    /// Print a JSON document instead of a table
+    #[arg(
+        long,
+        long_help = "Print one JSON document on stdout instead of the table: the exact bounds \
+of every enclosure (f64, full precision), statuses and reasons. Errors still go to stderr."
+    )]
+    pub json: bool,
+}
+
+/// Options of `cablerank ccs`.
+#[derive(Debug, Args)]
+pub struct CcsArgs {
+    #[command(flatten)]
+    pub common: PoseArgs,
+
+    /// Show only the valid configurations
+    #[arg(
+        long,
+        long_help = "Show only the configurations proven valid (in the table and in the JSON). \
+Without it, every 6-cable configuration is listed, invalid and undecided ones with their reason."
+    )]
+    pub valid_only: bool,
+}
+
+/// Options of `cablerank rank`.
+#[derive(Debug, Args)]
+pub struct RankArgs {
+    #[command(flatten)]
+    pub common: PoseArgs,
+
+    /// Width of every distance enclosure, in metres (default 1e-9)
+    #[arg(
+        long,
+        value_name = "T",
+        allow_hyphen_values = true,
+        long_help = "Absolute width, in metres, that every distance enclosure [lo, hi] must reach \
+to be certified; a positive number. Default: 1e-9. A distance that cannot reach it within the \
+box budget is reported as undecided (not certified), with its current enclosure."
+    )]
+    pub tol: Option<String>,
+
+    /// Search radius R_max in metres (default: diagonal of the anchors' bounding box)
+    #[arg(
+        long,
+        value_name = "R",
+        allow_hyphen_values = true,
+        long_help = "Search radius R_max in metres, a positive number. A zero set with no point \
+within R_max of the pose is reported as the one-sided `r >= R_max`. Default: the length of the \
+diagonal of the anchors' bounding box."
+    )]
+    pub max_radius: Option<String>,
+
+    /// Box budget of the branch and bound per distance (default 200000)
+    #[arg(
+        long,
+        value_name = "N",
+        allow_hyphen_values = true,
+        long_help = "Maximum number of boxes the branch and bound may process for each distance \
+(a positive integer). Default: 200000. When the budget is exhausted before the tolerance is \
+reached, the distance is reported as not certified with the enclosure reached so far."
+    )]
+    pub max_boxes: Option<String>,
+}

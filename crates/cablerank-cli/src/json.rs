@@ -1,0 +1,147 @@
+//! The JSON documents printed by `--json`, as [`serde_json::Value`]s. The Python bindings
+//! call [`ccs_json`] and [`ranking_json`] so that Python users get the same dictionaries as
+//! the command prints. Every number is copied from the core's results (enclosure bounds
+//! exactly as computed; serde_json prints `f64` with full round-trip precision). Nothing is
+//! computed here.
+//!
+//! Conventions: cables are numbered from 1; lengths in m, tensions in N, angles in degrees;
+//! an enclosure is `{"lo": .., "hi": ..}` with `"hi": null` when only `r >= lo` is proven.
+
+use cablerank::criteria::{CcReach, Condition, ConditionReach, Enclosure, Ranking, Witness};
+use cablerank::interval::Interval;
+use cablerank::statics::CcTensions;
+use cablerank::{Pose, Robot};
+use serde_json::{json, Value};
+
+/// The robot as identified in a JSON document: `{"name": .., "num_cables": .., "mass": ..,
+/// "gravity": ..}` (kg, m/s^2).
+pub fn robot_json(robot: &Robot) -> Value {
+    json!({
+        "name": robot.name(),
+        "num_cables": robot.num_cables(),
+        "mass": robot.mass(),
+        "gravity": robot.gravity(),
+    })
+}
+
+/// A pose: `{"position": [x, y, z] (m, world frame), "rpy_deg": [roll, pitch, yaw]}`.
+pub fn pose_json(pose: &Pose) -> Value {
+    json!({
+        "position": pose.position,
+        "rpy_deg": pose.rotation.rpy_deg(),
+    })
+}
+
+/// An interval `{"lo": inf, "hi": sup}`.
+pub fn interval_json(x: &Interval) -> Value {
+    json!({ "lo": x.inf(), "hi": x.sup() })
+}
+
+/// A distance enclosure `{"lo": .., "hi": .. or null}`.
+pub fn enclosure_json(e: &Enclosure) -> Value {
+    json!({ "lo": e.lo, "hi": e.hi })
+}
+
+fn tensions_json(t: &Option<Vec<Interval>>) -> Value {
+    match t {
+        Some(v) => Value::Array(v.iter().map(interval_json).collect()),
+        None => Value::Null,
+    }
+}
+
+/// A condition: `{"kind": "tension", "cable": 5}` or `{"kind": "singularity"}`.
+pub fn condition_json(c: &Condition) -> Value {
+    match c {
+        Condition::Tension { cable } => json!({ "kind": "tension", "cable": cable }),
+        Condition::Singularity => json!({ "kind": "singularity" }),
+        #[allow(unreachable_patterns)]
+        _ => json!({ "kind": "unknown" }),
+    }
+}
+
+/// A witness as `(points, kind)`: the two ends of a segment with proven sign change
+/// (`"sign_change"`) or the corners of a Krawczyk box (`"krawczyk"`), world frame, m.
+fn witness_json(w: &Option<Witness>) -> (Value, Value) {
+    match w {
+        Some(Witness::SignChange { ends }) => (json!(ends), json!("sign_change")),
+        Some(Witness::Krawczyk { lo, hi }) => (json!([lo, hi]), json!("krawczyk")),
+        #[allow(unreachable_patterns)]
+        Some(_) => (Value::Null, json!("unknown")),
+        None => (Value::Null, Value::Null),
+    }
+}
+
+/// One distance of criterion 1.
+pub fn condition_reach_json(c: &ConditionReach) -> Value {
+    let mut v = condition_json(&c.condition);
+    let (witness, witness_kind) = witness_json(&c.witness);
+    let o = v.as_object_mut().expect("condition_json returns an object");
+    o.insert("distance".into(), enclosure_json(&c.distance));
+    o.insert("witness".into(), witness);
+    o.insert("witness_kind".into(), witness_kind);
+    o.insert("certified".into(), json!(c.certified));
+    o.insert("reason".into(), json!(c.reason));
+    o.insert("boxes".into(), json!(c.boxes));
+    o.insert("proven_degree".into(), json!(c.proven_degree));
+    o.insert(
+        "max_coefficient_above_3".into(),
+        json!(c.max_coefficient_above_3),
+    );
+    v
+}
+
+/// One CC ranked by criterion 1.
+pub fn cc_reach_json(cc: &CcReach) -> Value {
+    json!({
+        "cables": cc.cables,
+        "status": cc.status.as_str(),
+        "tensions": tensions_json(&cc.tensions),
+        "index": enclosure_json(&cc.index),
+        "limiting": cc.limiting.as_ref().map(condition_json),
+        "certified": cc.certified,
+        "reason": cc.reason,
+        "conditions": cc.conditions.iter().map(condition_reach_json).collect::<Vec<_>>(),
+    })
+}
+
+/// One CC with its tensions at a pose.
+pub fn cc_tensions_json(cc: &CcTensions) -> Value {
+    json!({
+        "cables": cc.cables,
+        "status": cc.status.as_str(),
+        "tensions": tensions_json(&cc.tensions),
+        "det_sign": cc.det_sign,
+        "reason": cc.reason,
+    })
+}
+
+/// The document of `cablerank ccs --json`:
+/// `{"robot": {..}, "pose": {..}, "configurations": [{"cables", "status", "tensions",
+/// "det_sign", "reason"}, ..]}`, one entry per CC of `ccs`, in the given order. `tensions` is
+/// a list of `{"lo", "hi"}` in N in the order of `cables`, or `null` when the wrench matrix
+/// is not proven regular.
+pub fn ccs_json(robot: &Robot, pose: &Pose, ccs: &[CcTensions]) -> Value {
+    json!({
+        "robot": robot_json(robot),
+        "pose": pose_json(pose),
+        "configurations": ccs.iter().map(cc_tensions_json).collect::<Vec<_>>(),
+    })
+}
+
+/// The document of `cablerank rank --json`: `{"robot", "pose", "max_radius", "tol",
+/// "order_certified", "configurations": [..]}`, configurations in the core's order (valid
+/// CCs by decreasing index, then undecided ones). Each configuration has `cables`,
+/// `status`, `tensions`, `index`, `limiting`, `certified`, `reason` and `conditions`
+/// (tension conditions in cable order, then the singularity), each condition with `kind`,
+/// `cable` (tension only), `distance`, `witness`, `witness_kind`, `certified`, `reason`,
+/// `boxes`, `proven_degree`, `max_coefficient_above_3`.
+pub fn ranking_json(robot: &Robot, ranking: &Ranking) -> Value {
+    json!({
+        "robot": robot_json(robot),
+        "pose": pose_json(&ranking.pose),
+        "max_radius": ranking.max_radius,
+        "tol": ranking.tol,
+        "order_certified": ranking.order_certified,
+        "configurations": ranking.configurations.iter().map(cc_reach_json).collect::<Vec<_>>(),
+    })
+}

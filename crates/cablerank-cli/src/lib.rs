@@ -1,0 +1,204 @@
+//! The `cablerank` command-line interface, kept in a library so that the Rust binary and the
+//! Python package's console script run the same code ([`run`]), and the Python bindings
+//! produce the same dictionaries as `--json` ([`json`]).
+//!
+//! May depend on: the `cablerank` core, clap, serde_json. Holds no mathematics: every number
+//! comes from the core; this crate parses the command line, adds context to the core's
+//! typed errors, and lays out the answers.
+
+mod args;
+pub mod json;
+pub mod text;
+
+pub use args::EXIT_CODES;
+
+use args::{CcsArgs, Cli, Command, PoseArgs, RankArgs};
+use cablerank::criteria::{rank, ReachOptions};
+use cablerank::{configurations, Error, Pose, Robot, Rotation, Source, Status};
+use clap::Parser;
+use std::io::Write;
+
+/// Exit code: success (the answers were printed; undecided entries are part of them).
+pub const EXIT_SUCCESS: i32 = 0;
+/// Exit code: bad input (robot file, pose, option value).
+pub const EXIT_BAD_INPUT: i32 = 1;
+/// Exit code: usage error reported by the command-line parser.
+pub const EXIT_USAGE: i32 = 2;
+
+/// Run the `cablerank` command with `args` (the first item is the program name, as in
+/// [`std::env::args_os`]) and return the exit code. Output goes to stdout, errors to stderr
+/// as `cablerank: error: <message>`.
+///
+/// Exit codes:
+/// - `0` ([`EXIT_SUCCESS`]): success, including `--help` and `--version`. Undecided
+///   configurations or distances are part of the answer (labelled, with their reason).
+/// - `1` ([`EXIT_BAD_INPUT`]): bad input: the robot file (unreadable, invalid TOML, a missing
+///   or wrong field, fewer than 6 cables, NaN), the pose (malformed `--pose`/`--rpy`, outside
+///   the frame, an attachment at its anchor, not suspended), or an option value out of its
+///   domain (`--tol -1`).
+/// - `2` ([`EXIT_USAGE`]): usage error (unknown option or subcommand, missing argument), as
+///   reported by clap.
+///
+/// Never panics on bad input; an output pipe closed early (`cablerank ... | head`) ends the
+/// command quietly with code 0.
+pub fn run<I, T>(args: I) -> i32
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => {
+            // Help and version go to stdout with code 0; usage errors to stderr with code 2.
+            let _ = e.print();
+            return if e.use_stderr() {
+                EXIT_USAGE
+            } else {
+                EXIT_SUCCESS
+            };
+        }
+    };
+    let output = match cli.command {
+        Command::Ccs(a) => ccs(&a),
+        Command::Rank(a) => rank_cmd(&a),
+    };
+    match output {
+        Ok(text) => write_stdout(&text),
+        Err(message) => {
+            eprintln!("cablerank: error: {message}");
+            EXIT_BAD_INPUT
+        }
+    }
+}
+
+fn write_stdout(text: &str) -> i32 {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Ok(()) => EXIT_SUCCESS,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => EXIT_SUCCESS,
+        Err(e) => {
+            eprintln!("cablerank: error: cannot write the output: {e}");
+            EXIT_BAD_INPUT
+        }
+    }
+}
+
+/// The robot and the pose of a command, loaded and checked.
+struct Query {
+    robot: Robot,
+    pose: Pose,
+}
+
+/// Three comma-separated angles in degrees for `--rpy` (the core parses `x,y,z` positions
+/// only, with a message about metres).
+fn parse_rpy(text: &str) -> Result<[f64; 3], Error> {
+    let err = |p: String| Error::InvalidPose {
+        origin: Source::Argument("--rpy".into()),
+        problem: p,
+    };
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if parts.len() != 3 {
+        return Err(err(format!("expected three comma-separated angles roll,pitch,yaw in degrees (e.g. 0,0,10), found {text:?}")));
+    }
+    let mut v = [0.0; 3];
+    for (k, p) in parts.iter().enumerate() {
+        v[k] = p.parse().map_err(|_| {
+            err(format!(
+                "angle {} of {text:?} is not a number: {p:?}",
+                ["roll", "pitch", "yaw"][k]
+            ))
+        })?;
+    }
+    Ok(v)
+}
+
+impl Query {
+    fn load(a: &PoseArgs) -> Result<Query, String> {
+        let robot = Robot::load(&a.robot).map_err(|e| e.to_string())?;
+        let position = Pose::parse_position(&a.pose, "--pose").map_err(|e| e.to_string())?;
+        let rotation = match &a.rpy {
+            Some(t) => Rotation::from_rpy_deg(parse_rpy(t).map_err(|e| e.to_string())?)
+                .map_err(|e| e.to_string())?,
+            None => Rotation::identity(),
+        };
+        let pose = Pose::with_rotation(position, rotation).map_err(|e| e.to_string())?;
+        Ok(Query { robot, pose })
+    }
+
+    /// Context for the errors the core finds at the pose (outside the frame, a zero cable
+    /// length, not suspended): the robot file and the `--pose` given.
+    fn at_pose(&self, a: &PoseArgs, e: Error) -> String {
+        let place = format!("{}: --pose {}", a.robot, a.pose);
+        match &e {
+            // The core names its own `pose` argument; on the command line that is `--pose`.
+            Error::InvalidPose {
+                origin: Source::Argument(o),
+                problem,
+            } if o == "pose" => format!("{place}: {problem}"),
+            Error::AttachmentAtAnchor { .. } | Error::NotSuspended { .. } => {
+                format!("{place}: {e}")
+            }
+            _ => e.to_string(),
+        }
+    }
+}
+
+fn ccs(a: &CcsArgs) -> Result<String, String> {
+    let q = Query::load(&a.common)?;
+    let all = configurations(&q.robot, &q.pose).map_err(|e| q.at_pose(&a.common, e))?;
+    let shown: Vec<_> = all
+        .iter()
+        .filter(|c| !a.valid_only || c.status == Status::Valid)
+        .cloned()
+        .collect();
+    Ok(if a.common.json {
+        json_text(&json::ccs_json(&q.robot, &q.pose, &shown))
+    } else {
+        text::ccs_table(&q.robot, &q.pose, &all, &shown.iter().collect::<Vec<_>>())
+    })
+}
+
+fn parse_number(option: &str, text: &str, expected: &str) -> Result<f64, String> {
+    text.trim().parse::<f64>().map_err(|_| {
+        Error::argument(option, format!("expected {expected}, found {text:?}")).to_string()
+    })
+}
+
+fn rank_cmd(a: &RankArgs) -> Result<String, String> {
+    let mut opt = ReachOptions::default();
+    if let Some(t) = &a.tol {
+        opt.tol = parse_number("--tol", t, "a positive tolerance in metres (e.g. 1e-9)")?;
+    }
+    if let Some(r) = &a.max_radius {
+        opt.max_radius = Some(parse_number(
+            "--max-radius",
+            r,
+            "a positive radius in metres",
+        )?);
+    }
+    if let Some(n) = &a.max_boxes {
+        opt.max_boxes = match n.trim().parse::<usize>() {
+            Ok(n) if n > 0 => n,
+            _ => {
+                return Err(Error::argument(
+                    "--max-boxes",
+                    format!("expected a positive integer, found {n:?}"),
+                )
+                .to_string())
+            }
+        };
+    }
+    let q = Query::load(&a.common)?;
+    let ranking = rank(&q.robot, &q.pose, &opt).map_err(|e| q.at_pose(&a.common, e))?;
+    Ok(if a.common.json {
+        json_text(&json::ranking_json(&q.robot, &ranking))
+    } else {
+        text::ranking_table(&q.robot, &ranking)
+    })
+}
+
+fn json_text(v: &serde_json::Value) -> String {
+    let mut s = serde_json::to_string_pretty(v).expect("a serde_json::Value always serialises");
+    s.push('\n');
+    s
+}
