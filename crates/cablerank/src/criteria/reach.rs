@@ -26,7 +26,8 @@
 use crate::error::{Error, Result};
 use crate::interval::{cross3, dot3, iv, pt, sign, IBox, IVec3, Interval};
 use crate::robot::Robot;
-use crate::solve::{det3, krawczyk_step, minimize, Krawczyk, MinOptions, MinProblem, Poly3, Processed, RunStatus, Step, TaylorForm, FloatPoly};
+use crate::solve::poly::{det3_affine, mul_acc};
+use crate::solve::{krawczyk_step, minimize, Krawczyk, MinOptions, MinProblem, Poly3, Processed, RunStatus, Step, TaylorForm, FloatPoly};
 use crate::statics::{self, combinations, configurations, rotated_attachments, CcTensions, Pose, Rotation, Status};
 
 /// Options of criterion 1.
@@ -50,6 +51,9 @@ impl ReachOptions {
     fn check(&self) -> Result<()> {
         if !(self.tol.is_finite() && self.tol > 0.0) {
             return Err(Error::argument("--tol", format!("expected a positive tolerance in metres, found {}", self.tol)));
+        }
+        if self.max_boxes == 0 {
+            return Err(Error::argument("--max-boxes", "expected a positive number of boxes, found 0"));
         }
         if let Some(r) = self.max_radius {
             if !(r.is_finite() && r > 0.0) {
@@ -158,44 +162,56 @@ pub struct CcPolynomials {
     pub tension: Vec<Poly3>,
 }
 
-/// Columns of `M_S` as affine polynomials in `d`, and the constant column `F`.
-fn affine_column(rb: &IVec3, dc: &IVec3) -> [Poly3; 6] {
+/// Column of `M_S` as six affine polynomials `[a, l_x, l_y, l_z]` in `d`.
+type AffineColumn = [[Interval; 4]; 6];
+
+fn affine_column(rb: &IVec3, dc: &IVec3) -> AffineColumn {
     // top: d + dc ; bottom: rb x (d + dc) = rb x d + rb x dc
     let m = cross3(rb, dc);
     let z = pt(0.0);
     let one = pt(1.0);
     [
-        Poly3::affine(dc[0], [one, z, z]),
-        Poly3::affine(dc[1], [z, one, z]),
-        Poly3::affine(dc[2], [z, z, one]),
-        Poly3::affine(m[0], [z, -rb[2], rb[1]]),
-        Poly3::affine(m[1], [rb[2], z, -rb[0]]),
-        Poly3::affine(m[2], [-rb[1], rb[0], z]),
+        [dc[0], one, z, z],
+        [dc[1], z, one, z],
+        [dc[2], z, z, one],
+        [m[0], z, -rb[2], rb[1]],
+        [m[1], rb[2], z, -rb[0]],
+        [m[2], -rb[1], rb[0], z],
     ]
 }
 
-/// `det` of six polynomial columns; `fixed[j]` marks constant columns (`F`). Exact
-/// identities only: column subtraction, then Laplace along rows 1-3.
-fn det6(mut cols: Vec<[Poly3; 6]>, fixed: &[bool]) -> Poly3 {
-    if let Some(j0) = (0..6).find(|&j| !fixed[j]) {
-        let reference = cols[j0].clone();
+/// `det` of six affine polynomial columns. Exact identities only: one column (the first
+/// with a linear part) is subtracted from the others that have one, so that rows 1-3 are
+/// constant but in that column; then the generalised Laplace expansion along rows 1-3.
+fn det6(mut cols: [AffineColumn; 6]) -> Poly3 {
+    let has_lin = |c: &AffineColumn| c.iter().any(|e| e[1..].iter().any(|x| !(x.inf() == 0.0 && x.sup() == 0.0)));
+    if let Some(j0) = (0..6).find(|&j| has_lin(&cols[j])) {
+        let reference = cols[j0];
         for j in 0..6 {
-            if j != j0 && !fixed[j] {
+            if j != j0 && has_lin(&cols[j]) {
                 for r in 0..6 {
-                    cols[j][r] = cols[j][r].sub(&reference[r]);
+                    for k in 0..4 {
+                        cols[j][r][k] = cols[j][r][k] - reference[r][k];
+                    }
                 }
             }
         }
     }
-    let mut total = Poly3::zero(0);
+    let mut total = Poly3::zero(4);
+    let out = total.coefficients_mut();
     for jset in combinations(6, 3) {
         let comp: Vec<usize> = (0..6).filter(|j| !jset.contains(j)).collect();
-        let top = [0, 1, 2].map(|r| [0, 1, 2].map(|c| cols[jset[c]][r].clone()));
-        let bottom = [3, 4, 5].map(|r| [0, 1, 2].map(|c| cols[comp[c]][r].clone()));
-        let term = det3(&top).mul(&det3(&bottom));
+        let top = [0, 1, 2].map(|r| [0, 1, 2].map(|c| cols[jset[c]][r]));
+        let bottom = [3, 4, 5].map(|r| [0, 1, 2].map(|c| cols[comp[c]][r]));
+        let t = det3_affine(&top);
+        let b = det3_affine(&bottom);
+        // Rows 1-3 are constant but in one column, so the top minor is affine: its
+        // coefficients of degree 2 and 3 come out exactly 0 (checked, not assumed).
+        let top_deg = if t[4..].iter().all(|x| x.inf() == 0.0 && x.sup() == 0.0) { 1 } else { 3 };
+        assert!(top_deg == 1, "top minor of degree > 1: the column subtraction failed");
         // sign (-1)^(rows 1+2+3 + 1-based columns) = (-1)^(sum of 0-based columns + 1)
         let s: usize = jset.iter().sum();
-        total = if (s + 1) % 2 == 0 { total.add(&term) } else { total.sub(&term) };
+        mul_acc(&t, 1, &b, 3, (s + 1) % 2 == 0, out);
     }
     total
 }
@@ -206,7 +222,7 @@ pub fn cc_polynomials(robot: &Robot, rotation: &Rotation, c0: [f64; 3], cables: 
     let rb = rotated_attachments(robot, rotation);
     let f = statics::gravity_wrench(robot, rotation);
     let c0i = [pt(c0[0]), pt(c0[1]), pt(c0[2])];
-    let cols: Vec<[Poly3; 6]> = cables
+    let cols: Vec<AffineColumn> = cables
         .iter()
         .map(|&c| {
             let i = c - 1;
@@ -215,15 +231,15 @@ pub fn cc_polynomials(robot: &Robot, rotation: &Rotation, c0: [f64; 3], cables: 
             affine_column(&rb[i], &dc)
         })
         .collect();
-    let singularity = det6(cols.clone(), &[false; 6]);
-    let fcol: [Poly3; 6] = f.map(Poly3::constant);
+    let cols: [AffineColumn; 6] = cols.try_into().expect("six cables");
+    let singularity = det6(cols);
+    let z = pt(0.0);
+    let fcol: AffineColumn = f.map(|x| [x, z, z, z]);
     let tension = (0..6)
         .map(|k| {
-            let mut c = cols.clone();
-            c[k] = fcol.clone();
-            let mut fixed = [false; 6];
-            fixed[k] = true;
-            det6(c, &fixed)
+            let mut c = cols;
+            c[k] = fcol;
+            det6(c)
         })
         .collect();
     CcPolynomials { c0, cables: cables.to_vec(), singularity, tension }
@@ -538,7 +554,7 @@ fn zero_set_distance(p: &Poly3, c0: [f64; 3], rmax: f64, opt: &ReachOptions) -> 
         Some((h, w)) => (Some(h), Some(w)),
         None => (None, None),
     };
-    let enc = Enclosure { lo: res.lo, hi };
+    let enc = Enclosure { lo: res.lo.max(0.0), hi };
     let certified = match hi {
         Some(h) => h - res.lo <= opt.tol,
         None => res.lo >= rmax,

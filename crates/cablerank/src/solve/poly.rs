@@ -85,6 +85,11 @@ impl Poly3 {
         &self.c
     }
 
+    /// Mutable coefficients in graded order.
+    pub fn coefficients_mut(&mut self) -> &mut [Interval] {
+        &mut self.c
+    }
+
     /// Coefficient of `x^i y^j z^k`.
     pub fn coeff(&self, i: usize, j: usize, k: usize) -> Interval {
         let n = monomial_index(i, j, k);
@@ -845,4 +850,42 @@ mod float_tests {
         let direct = p.eval_f64([0.6 * t, 0.0, 0.8 * t]);
         assert!((a.iter().rev().fold(0.0, |s, c| s * t + c) - direct).abs() < 1e-10);
     }
+}
+
+/// Product of two polynomials given as coefficient slices in graded order, of total degrees
+/// `da` and `db`, accumulated into `out` (graded order, length >= num_monomials(da + db)).
+/// No allocation; used by the determinant expansions.
+pub fn mul_acc(a: &[Interval], da: usize, b: &[Interval], db: usize, sign_plus: bool, out: &mut [Interval]) {
+    let e = exponents();
+    let (na, nb) = (num_monomials(da), num_monomials(db));
+    for i in 0..na {
+        let x = a[i];
+        if x.inf() == 0.0 && x.sup() == 0.0 {
+            continue;
+        }
+        let ei = e[i];
+        for j in 0..nb {
+            let y = b[j];
+            if y.inf() == 0.0 && y.sup() == 0.0 {
+                continue;
+            }
+            let ej = e[j];
+            let n = monomial_index(ei[0] + ej[0], ei[1] + ej[1], ei[2] + ej[2]);
+            out[n] = if sign_plus { out[n] + x * y } else { out[n] - x * y };
+        }
+    }
+}
+
+/// Determinant of a 3x3 matrix of affine polynomials (`[a, l_x, l_y, l_z]` each), a cubic.
+pub fn det3_affine(m: &[[[Interval; 4]; 3]; 3]) -> [Interval; 20] {
+    let mut out = [pt(0.0); 20];
+    // sum over permutations: sign, (row0 col, row1 col, row2 col)
+    const PERMS: [(bool, [usize; 3]); 6] =
+        [(true, [0, 1, 2]), (false, [0, 2, 1]), (false, [1, 0, 2]), (true, [1, 2, 0]), (true, [2, 0, 1]), (false, [2, 1, 0])];
+    for (plus, p) in PERMS {
+        let mut q = [pt(0.0); 10];
+        mul_acc(&m[1][p[1]], 1, &m[2][p[2]], 1, true, &mut q);
+        mul_acc(&m[0][p[0]], 1, &q, 2, plus, &mut out);
+    }
+    out
 }

@@ -131,7 +131,7 @@ impl Pose {
                 return Err(Error::InvalidPose {
                     origin: Source::Argument("pose".into()),
                     problem: format!(
-                        "pose {self} is outside the frame: {} = {} is not within the anchors' range [{}, {}]",
+                        "{self} is outside the frame: {} = {} is not within the anchors' range [{}, {}]",
                         ["x", "y"][k], p[k], lo[k], hi[k]
                     ),
                 });
@@ -140,7 +140,7 @@ impl Pose {
         if p[2] >= hi[2] {
             return Err(Error::InvalidPose {
                 origin: Source::Argument("pose".into()),
-                problem: format!("pose {self} is outside the frame: z = {} is not below the highest anchor (z = {})", p[2], hi[2]),
+                problem: format!("{self} is outside the frame: z = {} is not below the highest anchor (z = {})", p[2], hi[2]),
             });
         }
         Ok(())

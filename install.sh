@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Install cablerank on this machine: the system packages a new machine lacks, then the
+# Python package (API + the `cablerank` command), built from source with maturin.
+set -euo pipefail
+cd "$(dirname "$0")"
+source scripts/env.sh
+
+need=()
+command -v m4 >/dev/null 2>&1 || need+=(m4)            # GMP/MPFR (inari's gmp feature) build with m4
+command -v cc >/dev/null 2>&1 || need+=(build-essential)
+if [ ${#need[@]} -gt 0 ]; then
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+    echo "install.sh: installing ${need[*]} (apt)"
+    apt-get update -qq >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need[@]}" >/dev/null
+  else
+    echo "install.sh: please install: ${need[*]}" >&2; exit 1
+  fi
+fi
+command -v cargo >/dev/null 2>&1 || { echo "install.sh: a Rust toolchain (cargo) is needed: https://rustup.rs" >&2; exit 1; }
+PY="${PYTHON:-python3}"
+echo "install.sh: building and installing the cablerank Python package and command (RUSTFLAGS=$RUSTFLAGS)"
+"$PY" -m pip install --quiet --disable-pip-version-check ./python
+command -v pyenv >/dev/null 2>&1 && pyenv rehash || true
+command -v cablerank >/dev/null 2>&1 || echo "install.sh: note: the 'cablerank' script is in $("$PY" -c 'import sysconfig; print(sysconfig.get_path("scripts"))'), add it to PATH"
+echo "install.sh: done"

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Run every test: the Rust workspace (unit, integration against ../shared/data, properties,
+# CLI) and the Python package (after installing it).
+set -euo pipefail
+cd "$(dirname "$0")"
+source scripts/env.sh
+bash install.sh
+PY="${PYTHON:-python3}"
+"$PY" -m pip install --quiet --disable-pip-version-check pytest numpy
+echo "== cargo test (release)"
+cargo test --release --workspace --exclude cablerank-python
+echo "== pytest"
+"$PY" -m pytest -q python/tests
