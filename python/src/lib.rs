@@ -1,0 +1,140 @@
+//! `cablerank._native`: the Python bindings of cablerank, private to the `cablerank`
+//! package, which re-exports them. `Py*` newtypes over the core's types only: every number
+//! is computed by the core crate (`cablerank`), and the command line is the CLI crate's
+//! (`cablerank_cli::run`). One file per core module: `robot`, `statics`, `criteria`, and
+//! `errors` for the exception classes. May depend on: `cablerank`, `cablerank_cli` (its
+//! `run` and its JSON documents), pyo3, numpy.
+//!
+//! Conventions (as in the core): lengths in m, forces in N, angles of `rpy` in degrees,
+//! cables numbered from 1. Core computations run with the GIL released.
+
+mod criteria;
+mod errors;
+mod robot;
+mod statics;
+
+use numpy::ndarray::Array2;
+use numpy::prelude::*;
+use numpy::{PyArray1, PyArray2, PyArrayDyn};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::io::Write;
+
+/// `numpy.asarray(obj, dtype=numpy.float64)`, or, when numpy cannot, a description of the
+/// value for an error message.
+pub(crate) fn float_array<'py>(
+    obj: &Bound<'py, PyAny>,
+) -> Result<Bound<'py, PyArrayDyn<f64>>, String> {
+    let py = obj.py();
+    let convert = || -> PyResult<Bound<'py, PyAny>> {
+        let np = py.import("numpy")?;
+        let kwargs = PyDict::new(py);
+        kwargs.set_item("dtype", np.getattr("float64")?)?;
+        np.getattr("asarray")?.call((obj,), Some(&kwargs))
+    };
+    let array = convert().map_err(|e| {
+        let ty = obj
+            .get_type()
+            .name()
+            .map(|n| n.to_string())
+            .unwrap_or_else(|_| "?".into());
+        format!("a {ty} that is not an array of numbers ({})", e.value(py))
+    })?;
+    array
+        .downcast_into::<PyArrayDyn<f64>>()
+        .map_err(|e| format!("{e}"))
+}
+
+/// Python's way of writing a shape: `(3,)`, `(8, 3)`.
+pub(crate) fn shape_str(shape: &[usize]) -> String {
+    match shape {
+        [n] => format!("({n},)"),
+        _ => format!(
+            "({})",
+            shape
+                .iter()
+                .map(|n| n.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    }
+}
+
+/// An array-like of shape `(m, 3)` as rows; `Err` describes what was found instead.
+pub(crate) fn rows3(obj: &Bound<'_, PyAny>) -> Result<Vec<[f64; 3]>, String> {
+    let a = float_array(obj)?;
+    let shape = a.shape().to_vec();
+    if shape.len() != 2 || shape[1] != 3 {
+        return Err(format!("an array of shape {}", shape_str(&shape)));
+    }
+    let ro = a.readonly();
+    let view = ro.as_array();
+    Ok((0..shape[0])
+        .map(|i| [view[[i, 0]], view[[i, 1]], view[[i, 2]]])
+        .collect())
+}
+
+/// An array-like of 3 numbers; `Err` describes what was found instead.
+pub(crate) fn vec3(obj: &Bound<'_, PyAny>) -> Result<[f64; 3], String> {
+    let a = float_array(obj)?;
+    let shape = a.shape().to_vec();
+    if shape != [3] {
+        return Err(if shape.len() == 1 {
+            format!("{} values", shape[0])
+        } else {
+            format!("an array of shape {}", shape_str(&shape))
+        });
+    }
+    let ro = a.readonly();
+    let view = ro.as_array();
+    Ok([view[[0]], view[[1]], view[[2]]])
+}
+
+/// Rows as a new numpy array of shape `(rows.len(), 3)`.
+pub(crate) fn array_rows<'py>(py: Python<'py>, rows: &[[f64; 3]]) -> Bound<'py, PyArray2<f64>> {
+    let flat: Vec<f64> = rows.iter().flatten().copied().collect();
+    Array2::from_shape_vec((rows.len(), 3), flat)
+        .expect("rows of 3")
+        .into_pyarray(py)
+}
+
+/// A new 1-D numpy array.
+pub(crate) fn array1<'py>(py: Python<'py>, v: &[f64]) -> Bound<'py, PyArray1<f64>> {
+    PyArray1::from_slice(py, v)
+}
+
+/// A JSON document of the CLI crate as the Python object `json.loads` gives, so that
+/// `to_dict()` and `cablerank ... --json` share one schema.
+pub(crate) fn json_to_py(py: Python<'_>, value: &serde_json::Value) -> PyResult<PyObject> {
+    let text = value.to_string();
+    Ok(py
+        .import("json")?
+        .getattr("loads")?
+        .call1((text,))?
+        .unbind())
+}
+
+/// Run the `cablerank` command line with `argv` (`argv[0]` is the program name) and
+/// return its exit code. Behind the package's console script `cablerank` and
+/// `python -m cablerank`; the same code as the Rust binary (`cablerank_cli::run`).
+#[pyfunction]
+fn main(py: Python<'_>, argv: Vec<std::ffi::OsString>) -> i32 {
+    py.allow_threads(|| {
+        let code = cablerank_cli::run(argv);
+        // In a shared library nothing flushes Rust's stdout at exit: do it here.
+        let _ = std::io::stdout().flush();
+        let _ = std::io::stderr().flush();
+        code
+    })
+}
+
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    errors::register(m)?;
+    robot::register(m)?;
+    statics::register(m)?;
+    criteria::register(m)?;
+    m.add_function(wrap_pyfunction!(main, m)?)?;
+    Ok(())
+}

@@ -1,0 +1,429 @@
+//! Criterion 1 (reach): `Ranking`, `RankedConfiguration`, `ConditionDistance` and
+//! `Enclosure`, newtypes over the core's `Ranking`, `CcReach`, `ConditionReach` and
+//! `Enclosure`, and the free functions `rank` and `reach` that mirror the core's.
+//! `to_dict()` returns the CLI's `--json` documents (`cablerank_cli::json`), so there is
+//! one schema. May depend on: the core's `criteria`, the CLI crate's JSON documents, this
+//! crate's `errors`, `robot` and `statics`.
+
+use crate::errors::{to_py_err, ToPyResult};
+use crate::robot::PyRobot;
+use crate::statics::{tensions_py, to_cables, to_pose, PyTensions};
+use crate::{array1, array_rows, json_to_py};
+use cablerank::criteria::{
+    CcReach, Condition, ConditionReach, Enclosure, Ranking, ReachOptions, Witness,
+};
+use cablerank::Error;
+use numpy::{PyArray1, PyArray2};
+use pyo3::prelude::*;
+use std::sync::Arc;
+
+fn options(tol: f64, max_radius: Option<f64>, max_boxes: i64) -> PyResult<ReachOptions> {
+    // As the CLI's `--max-boxes`: a budget of no box at all is refused.
+    let max_boxes = usize::try_from(max_boxes)
+        .ok()
+        .filter(|&n| n > 0)
+        .ok_or_else(|| {
+            to_py_err(Error::argument(
+                "max_boxes",
+                format!("expected a positive number of boxes, found {max_boxes}"),
+            ))
+        })?;
+    Ok(ReachOptions {
+        tol,
+        max_radius,
+        max_boxes,
+    })
+}
+
+/// A certified enclosure `lo <= r <= hi` of a distance, m; `hi` is None when only
+/// `r >= lo` is proven (no zero within the search radius; then `lo` is the radius).
+#[pyclass(module = "cablerank", name = "Enclosure", frozen, eq)]
+#[derive(Clone, PartialEq)]
+pub struct PyEnclosure(pub(crate) Enclosure);
+
+#[pymethods]
+impl PyEnclosure {
+    /// Proven lower bound, m.
+    #[getter]
+    fn lo(&self) -> f64 {
+        self.0.lo
+    }
+
+    /// Proven upper bound, m, or None when only the lower bound is proven.
+    #[getter]
+    fn hi(&self) -> Option<f64> {
+        self.0.hi
+    }
+
+    /// `hi - lo`, m (infinite when `hi` is None).
+    #[getter]
+    fn width(&self) -> f64 {
+        self.0.width()
+    }
+
+    /// Whether `lo <= x <= hi` (x in m).
+    fn contains(&self, x: f64) -> bool {
+        self.0.contains(x)
+    }
+
+    fn __repr__(&self) -> String {
+        match self.0.hi {
+            Some(h) => format!("Enclosure(lo={:?}, hi={:?})", self.0.lo, h),
+            None => format!("Enclosure(lo={:?}, hi=None)", self.0.lo),
+        }
+    }
+}
+
+/// The distance from the pose to the zero set of one determinant: a tension reaching zero
+/// (`kind == "tension"`, for cable `cable`) or a singularity (`kind == "singularity"`).
+#[pyclass(module = "cablerank", name = "ConditionDistance", frozen)]
+#[derive(Clone)]
+pub struct PyConditionDistance(pub(crate) ConditionReach);
+
+#[pymethods]
+impl PyConditionDistance {
+    /// `"tension"` or `"singularity"`.
+    #[getter]
+    fn kind(&self) -> &'static str {
+        match self.0.condition {
+            Condition::Tension { .. } => "tension",
+            Condition::Singularity => "singularity",
+        }
+    }
+
+    /// The cable whose tension reaches zero (numbered from 1); None for the singularity.
+    #[getter]
+    fn cable(&self) -> Option<usize> {
+        match self.0.condition {
+            Condition::Tension { cable } => Some(cable),
+            Condition::Singularity => None,
+        }
+    }
+
+    /// Certified enclosure of the distance, m.
+    #[getter]
+    fn distance(&self) -> PyEnclosure {
+        PyEnclosure(self.0.distance)
+    }
+
+    /// Certificate of the upper bound, world frame, m, shape (2, 3): the ends of a segment
+    /// on which the determinant has proven opposite signs (`witness_kind == "sign_change"`),
+    /// or the corners lo, hi of a box in which Krawczyk proved a zero (`"krawczyk"`); None
+    /// when there is no upper bound.
+    #[getter]
+    fn witness<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray2<f64>>> {
+        match &self.0.witness {
+            Some(Witness::SignChange { ends }) => Some(array_rows(py, ends)),
+            Some(Witness::Krawczyk { lo, hi }) => Some(array_rows(py, &[*lo, *hi])),
+            None => None,
+        }
+    }
+
+    /// `"sign_change"`, `"krawczyk"`, or None (see `witness`).
+    #[getter]
+    fn witness_kind(&self) -> Option<&'static str> {
+        match &self.0.witness {
+            Some(Witness::SignChange { .. }) => Some("sign_change"),
+            Some(Witness::Krawczyk { .. }) => Some("krawczyk"),
+            None => None,
+        }
+    }
+
+    /// True when the enclosure is as narrow as asked (width <= tol), or is the proven
+    /// one-sided `r >= max_radius`.
+    #[getter]
+    fn certified(&self) -> bool {
+        self.0.certified
+    }
+
+    /// Why not certified, for people; None when certified.
+    #[getter]
+    fn reason(&self) -> Option<String> {
+        self.0.reason.clone()
+    }
+
+    /// Boxes processed by the branch and bound.
+    #[getter]
+    fn boxes(&self) -> usize {
+        self.0.boxes
+    }
+
+    /// Highest degree of the determinant whose coefficients provably do not vanish.
+    #[getter]
+    fn proven_degree(&self) -> usize {
+        self.0.proven_degree
+    }
+
+    /// Largest magnitude of the determinant's coefficients above degree 3.
+    #[getter]
+    fn max_coefficient_above_3(&self) -> f64 {
+        self.0.max_coefficient_above_3
+    }
+
+    /// This condition as in `cablerank rank --json`.
+    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
+        json_to_py(py, &cablerank_cli::json::condition_reach_json(&self.0))
+    }
+
+    fn __repr__(&self) -> String {
+        let what = match self.0.condition {
+            Condition::Tension { cable } => format!("kind='tension', cable={cable}"),
+            Condition::Singularity => "kind='singularity'".to_string(),
+        };
+        format!(
+            "ConditionDistance({what}, distance={}, certified={})",
+            PyEnclosure(self.0.distance).__repr__(),
+            py_bool(self.0.certified)
+        )
+    }
+}
+
+fn py_bool(b: bool) -> &'static str {
+    if b {
+        "True"
+    } else {
+        "False"
+    }
+}
+
+/// One configuration ranked by criterion 1: its index is the smallest distance from the
+/// pose to a zero of a tension or to a singularity, at constant orientation.
+#[pyclass(module = "cablerank", name = "RankedConfiguration", frozen)]
+#[derive(Clone)]
+pub struct PyRankedConfiguration(pub(crate) CcReach);
+
+#[pymethods]
+impl PyRankedConfiguration {
+    /// The 6 cables, numbered from 1, increasing.
+    #[getter]
+    fn cables(&self) -> Vec<usize> {
+        self.0.cables.clone()
+    }
+
+    /// Status at the pose: `"valid"`, `"invalid"` or `"undecided"` (distances are computed
+    /// for valid configurations only).
+    #[getter]
+    fn status(&self) -> &'static str {
+        self.0.status.as_str()
+    }
+
+    /// Tension enclosures at the pose, N, in the order of `cables`, or None.
+    #[getter]
+    fn tensions(&self) -> Option<PyTensions> {
+        tensions_py(&self.0.tensions)
+    }
+
+    /// Certified enclosure of the index, m: the minimum of the distances.
+    #[getter]
+    fn index(&self) -> PyEnclosure {
+        PyEnclosure(self.0.index)
+    }
+
+    /// The condition giving the index's upper bound (the limiting one), or None.
+    #[getter]
+    fn limiting(&self) -> Option<PyConditionDistance> {
+        let l = self.0.limiting?;
+        self.0
+            .conditions
+            .iter()
+            .find(|c| c.condition == l)
+            .cloned()
+            .map(PyConditionDistance)
+    }
+
+    /// The distances: tension conditions in the order of `cables`, then the singularity.
+    #[getter]
+    fn conditions(&self) -> Vec<PyConditionDistance> {
+        self.0
+            .conditions
+            .iter()
+            .cloned()
+            .map(PyConditionDistance)
+            .collect()
+    }
+
+    /// True when every condition is certified.
+    #[getter]
+    fn certified(&self) -> bool {
+        self.0.certified
+    }
+
+    /// Why not certified (or why undecided), for people; None otherwise.
+    #[getter]
+    fn reason(&self) -> Option<String> {
+        self.0.reason.clone()
+    }
+
+    /// This configuration as in `cablerank rank --json`.
+    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
+        json_to_py(py, &cablerank_cli::json::cc_reach_json(&self.0))
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "RankedConfiguration(cables={:?}, status='{}', index={}, certified={})",
+            self.0.cables,
+            self.0.status.as_str(),
+            PyEnclosure(self.0.index).__repr__(),
+            py_bool(self.0.certified)
+        )
+    }
+}
+
+/// The configurations at a pose ranked by criterion 1: valid ones by decreasing index,
+/// then the undecided ones (with their reason); invalid ones are left out.
+#[pyclass(module = "cablerank", name = "Ranking", frozen)]
+pub struct PyRanking {
+    robot: Arc<cablerank::Robot>,
+    ranking: Ranking,
+}
+
+#[pymethods]
+impl PyRanking {
+    /// The ranked configurations, best first.
+    #[getter]
+    fn configurations(&self) -> Vec<PyRankedConfiguration> {
+        self.ranking
+            .configurations
+            .iter()
+            .cloned()
+            .map(PyRankedConfiguration)
+            .collect()
+    }
+
+    /// True when consecutive valid configurations have disjoint index enclosures (the
+    /// order is proven).
+    #[getter]
+    fn order_certified(&self) -> bool {
+        self.ranking.order_certified
+    }
+
+    /// Search radius used, m.
+    #[getter]
+    fn max_radius(&self) -> f64 {
+        self.ranking.max_radius
+    }
+
+    /// Width asked of every distance enclosure, m.
+    #[getter]
+    fn tol(&self) -> f64 {
+        self.ranking.tol
+    }
+
+    /// Position of the platform, world frame, m, shape (3,).
+    #[getter]
+    fn pose<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        array1(py, &self.ranking.pose.position)
+    }
+
+    /// Orientation of the platform: roll, pitch, yaw in degrees, shape (3,).
+    #[getter]
+    fn rpy<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        array1(py, &self.ranking.pose.rotation.rpy_deg())
+    }
+
+    /// The document printed by `cablerank rank --json`, as `json.loads` gives it.
+    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
+        json_to_py(
+            py,
+            &cablerank_cli::json::ranking_json(&self.robot, &self.ranking),
+        )
+    }
+
+    fn __len__(&self) -> usize {
+        self.ranking.configurations.len()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Ranking(pose={}, configurations={}, order_certified={})",
+            self.ranking.pose,
+            self.ranking.configurations.len(),
+            py_bool(self.ranking.order_certified)
+        )
+    }
+}
+
+pub(crate) fn rank(
+    py: Python<'_>,
+    robot: &PyRobot,
+    pose: &Bound<'_, PyAny>,
+    tol: f64,
+    max_radius: Option<f64>,
+    rpy: Option<&Bound<'_, PyAny>>,
+    max_boxes: i64,
+) -> PyResult<PyRanking> {
+    let pose = to_pose(pose, rpy)?;
+    let opt = options(tol, max_radius, max_boxes)?;
+    let r = robot.inner.clone();
+    let ranking = py
+        .allow_threads(|| cablerank::criteria::rank(&r, &pose, &opt))
+        .into_py_result()?;
+    Ok(PyRanking { robot: r, ranking })
+}
+
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn reach(
+    py: Python<'_>,
+    robot: &PyRobot,
+    pose: &Bound<'_, PyAny>,
+    cables: Vec<i64>,
+    tol: f64,
+    max_radius: Option<f64>,
+    rpy: Option<&Bound<'_, PyAny>>,
+    max_boxes: i64,
+) -> PyResult<PyRankedConfiguration> {
+    let pose = to_pose(pose, rpy)?;
+    let cables = to_cables(robot, cables)?;
+    let opt = options(tol, max_radius, max_boxes)?;
+    let r = robot.inner.clone();
+    py.allow_threads(|| cablerank::criteria::reach(&r, &pose, &cables, &opt))
+        .into_py_result()
+        .map(PyRankedConfiguration)
+}
+
+/// Criterion 1 for `robot` at `pose` (x, y, z in m; `rpy` in degrees): every valid
+/// configuration ranked by decreasing index, then the undecided ones. `tol` is the width
+/// asked of every distance enclosure (m), `max_radius` the search radius (m; None for the
+/// diagonal of the anchors' bounding box), `max_boxes` the box budget per condition.
+#[pyfunction(name = "rank")]
+#[pyo3(signature = (robot, pose, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000))]
+fn py_rank(
+    py: Python<'_>,
+    robot: &PyRobot,
+    pose: &Bound<'_, PyAny>,
+    tol: f64,
+    max_radius: Option<f64>,
+    rpy: Option<&Bound<'_, PyAny>>,
+    max_boxes: i64,
+) -> PyResult<PyRanking> {
+    rank(py, robot, pose, tol, max_radius, rpy, max_boxes)
+}
+
+/// Criterion 1 for one configuration `cables` (6 cables numbered from 1) of `robot` at
+/// `pose`; options as for `rank`.
+#[pyfunction(name = "reach")]
+#[pyo3(signature = (robot, pose, cables, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000))]
+#[allow(clippy::too_many_arguments)]
+fn py_reach(
+    py: Python<'_>,
+    robot: &PyRobot,
+    pose: &Bound<'_, PyAny>,
+    cables: Vec<i64>,
+    tol: f64,
+    max_radius: Option<f64>,
+    rpy: Option<&Bound<'_, PyAny>>,
+    max_boxes: i64,
+) -> PyResult<PyRankedConfiguration> {
+    reach(py, robot, pose, cables, tol, max_radius, rpy, max_boxes)
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyEnclosure>()?;
+    m.add_class::<PyConditionDistance>()?;
+    m.add_class::<PyRankedConfiguration>()?;
+    m.add_class::<PyRanking>()?;
+    m.add_function(wrap_pyfunction!(py_rank, m)?)?;
+    m.add_function(wrap_pyfunction!(py_reach, m)?)?;
+    Ok(())
+}

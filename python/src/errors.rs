@@ -1,0 +1,155 @@
+//! Python exceptions of cablerank, after polars: one base class, `CablerankError`, and one
+//! subclass per family of core errors, chosen by `cablerank::Error::kind()`. The message is
+//! the core's `Display` (naming the file, field or argument) and the exception carries the
+//! kind as `.kind`. May depend on: the `cablerank` core (its `Error`), pyo3.
+//!
+//! | class                | kinds                                                  |
+//! |----------------------|--------------------------------------------------------|
+//! | `RobotFileError`     | io, syntax, field, too_few_cables, duplicate_cable     |
+//! | `PoseError`          | invalid_pose, attachment_at_anchor, not_suspended      |
+//! | `ConfigurationError` | invalid_configuration                                  |
+//! | `ArgumentError`      | invalid_argument (also a `ValueError`)                 |
+//!
+//! A kind added to the core later and not listed here raises the base class.
+
+use cablerank::{Error, Source};
+use pyo3::exceptions::{PyException, PyValueError};
+use pyo3::prelude::*;
+use pyo3::sync::GILOnceCell;
+use pyo3::types::{PyDict, PyTuple, PyType};
+
+pyo3::create_exception!(
+    cablerank,
+    CablerankError,
+    PyException,
+    "Base class of every error raised by cablerank; `.kind` is the core's error kind."
+);
+pyo3::create_exception!(
+    cablerank,
+    RobotFileError,
+    CablerankError,
+    "A robot description could not be read or is not valid (kinds: io, syntax, field, \
+     too_few_cables, duplicate_cable). The message names the file (or `<robot given in \
+     memory>`) and the field, e.g. `cable[3].anchor[1]`."
+);
+pyo3::create_exception!(
+    cablerank,
+    PoseError,
+    CablerankError,
+    "A pose cannot be used (kinds: invalid_pose, attachment_at_anchor, not_suspended): \
+     malformed, not finite, outside the frame, or not a suspended equilibrium pose."
+);
+pyo3::create_exception!(
+    cablerank,
+    ConfigurationError,
+    CablerankError,
+    "A cable configuration given by the caller is not usable (kind: invalid_configuration): \
+     not 6 distinct cables numbered from 1 to m."
+);
+
+static ARGUMENT_ERROR: GILOnceCell<Py<PyType>> = GILOnceCell::new();
+
+/// `ArgumentError(CablerankError, ValueError)`: two bases, which `create_exception!` cannot
+/// express, so the class is made once by calling `type(name, bases, dict)`.
+pub fn argument_error(py: Python<'_>) -> PyResult<&Bound<'_, PyType>> {
+    ARGUMENT_ERROR
+        .get_or_try_init(py, || {
+            let bases = PyTuple::new(
+                py,
+                [
+                    py.get_type::<CablerankError>(),
+                    py.get_type::<PyValueError>(),
+                ],
+            )?;
+            let dict = PyDict::new(py);
+            dict.set_item("__module__", "cablerank")?;
+            dict.set_item("__qualname__", "ArgumentError")?;
+            dict.set_item(
+                "__doc__",
+                "An argument is out of its domain (kind: invalid_argument), e.g. a tolerance or a \
+                 radius that is not positive. Also a `ValueError`.",
+            )?;
+            let cls = py
+                .get_type::<PyType>()
+                .call1(("ArgumentError", bases, dict))?;
+            Ok(cls.downcast_into::<PyType>()?.unbind())
+        })
+        .map(|c| c.bind(py))
+}
+
+/// The names the core gives to its arguments in messages are the CLI's options; in Python
+/// the same arguments have Python names.
+const PYTHON_NAMES: &[(&str, &str)] = &[
+    ("--pose", "pose"),
+    ("--rpy", "rpy"),
+    ("--tol", "tol"),
+    ("--max-radius", "max_radius"),
+    ("--cc", "cables"),
+    ("cc", "cables"),
+];
+
+fn python_names(mut err: Error) -> Error {
+    let origin = match &mut err {
+        Error::Syntax { origin, .. }
+        | Error::Field { origin, .. }
+        | Error::TooFewCables { origin, .. }
+        | Error::DuplicateCable { origin, .. }
+        | Error::InvalidPose { origin, .. }
+        | Error::InvalidConfiguration { origin, .. }
+        | Error::InvalidArgument { origin, .. } => Some(origin),
+        _ => None,
+    };
+    if let Some(Source::Argument(name)) = origin {
+        if let Some((_, py_name)) = PYTHON_NAMES.iter().find(|(cli, _)| cli == name) {
+            *name = py_name.to_string();
+        }
+    }
+    err
+}
+
+fn class_of<'py>(py: Python<'py>, kind: &str) -> PyResult<Bound<'py, PyType>> {
+    Ok(match kind {
+        "io" | "syntax" | "field" | "too_few_cables" | "duplicate_cable" => {
+            py.get_type::<RobotFileError>()
+        }
+        "invalid_pose" | "attachment_at_anchor" | "not_suspended" => py.get_type::<PoseError>(),
+        "invalid_configuration" => py.get_type::<ConfigurationError>(),
+        "invalid_argument" => argument_error(py)?.clone(),
+        _ => py.get_type::<CablerankError>(),
+    })
+}
+
+/// The Python exception for a core error: its class by kind, its message, `.kind`.
+pub fn to_py_err(err: Error) -> PyErr {
+    let err = python_names(err);
+    Python::with_gil(|py| {
+        let build = || -> PyResult<PyErr> {
+            let value = class_of(py, err.kind())?.call1((err.to_string(),))?;
+            value.setattr("kind", err.kind())?;
+            Ok(PyErr::from_value(value))
+        };
+        build().unwrap_or_else(|e| e)
+    })
+}
+
+/// `core_result.map_err(to_py_err)`, spelled as a method.
+pub trait ToPyResult<T> {
+    fn into_py_result(self) -> PyResult<T>;
+}
+
+impl<T> ToPyResult<T> for cablerank::Result<T> {
+    fn into_py_result(self) -> PyResult<T> {
+        self.map_err(to_py_err)
+    }
+}
+
+/// Add the exception classes to the module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("CablerankError", py.get_type::<CablerankError>())?;
+    m.add("RobotFileError", py.get_type::<RobotFileError>())?;
+    m.add("PoseError", py.get_type::<PoseError>())?;
+    m.add("ConfigurationError", py.get_type::<ConfigurationError>())?;
+    m.add("ArgumentError", argument_error(py)?)?;
+    Ok(())
+}

@@ -1,0 +1,248 @@
+//! `cablerank.Robot`: newtype over the core's immutable [`cablerank::Robot`] (shared by
+//! `Arc`, so results can refer to their robot without copying it). Constructors check the
+//! robot as the core does; accessors copy into numpy arrays. The analyses are methods that
+//! call the free functions of `statics` and `criteria`. May depend on: the core's `robot`,
+//! and this crate's `errors`, `statics`, `criteria`.
+
+use crate::criteria::{self, PyRankedConfiguration, PyRanking};
+use crate::errors::{to_py_err, ToPyResult};
+use crate::statics::{self, PyConfiguration};
+use crate::{array1, array_rows, rows3, vec3};
+use cablerank::{Error, Robot, Source};
+use numpy::{PyArray1, PyArray2};
+use pyo3::prelude::*;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// A suspended cable-driven parallel robot with m >= 6 cables (immutable).
+///
+/// Anchors `A_i` are in the world frame, attachments `B_i` in the platform frame, in m;
+/// the platform mass is in kg, gravity in m/s^2; cables are numbered from 1.
+#[pyclass(module = "cablerank", name = "Robot", frozen, eq)]
+#[derive(Clone, PartialEq)]
+pub struct PyRobot {
+    pub(crate) inner: Arc<Robot>,
+}
+
+impl PyRobot {
+    pub(crate) fn new(robot: Robot) -> PyRobot {
+        PyRobot {
+            inner: Arc::new(robot),
+        }
+    }
+}
+
+fn memory_field(field: &str, expected: &str, found: String) -> PyErr {
+    to_py_err(Error::Field {
+        origin: Source::Memory,
+        field: field.into(),
+        expected: expected.into(),
+        found,
+    })
+}
+
+#[pymethods]
+impl PyRobot {
+    /// Load a robot file (TOML). Raises `RobotFileError` naming the file and the field.
+    #[staticmethod]
+    fn load(py: Python<'_>, path: PathBuf) -> PyResult<PyRobot> {
+        let path = path
+            .to_str()
+            .ok_or_else(|| {
+                to_py_err(Error::argument(
+                    "path",
+                    format!("the path {path:?} is not valid UTF-8"),
+                ))
+            })?
+            .to_string();
+        py.allow_threads(|| Robot::load(&path))
+            .into_py_result()
+            .map(PyRobot::new)
+    }
+
+    /// Build a robot from arrays of shape (m, 3): `anchors` (world frame, m) and
+    /// `attachments` (platform frame, m), one row per cable; `mass` in kg,
+    /// `center_of_mass` in the platform frame (m), `gravity` in m/s^2.
+    #[staticmethod]
+    #[pyo3(
+        signature = (anchors, attachments, mass = 1.0, center_of_mass = None, gravity = 9.81),
+        text_signature = "(anchors, attachments, mass=1.0, center_of_mass=(0.0, 0.0, 0.0), gravity=9.81)"
+    )]
+    fn from_arrays(
+        anchors: &Bound<'_, PyAny>,
+        attachments: &Bound<'_, PyAny>,
+        mass: f64,
+        center_of_mass: Option<&Bound<'_, PyAny>>,
+        gravity: f64,
+    ) -> PyResult<PyRobot> {
+        const ROWS: &str = "an array of shape (m, 3), one row [x, y, z] per cable, in metres";
+        let a = rows3(anchors).map_err(|found| memory_field("anchors", ROWS, found))?;
+        let b = rows3(attachments).map_err(|found| memory_field("attachments", ROWS, found))?;
+        let g = match center_of_mass {
+            None => [0.0; 3],
+            Some(obj) => vec3(obj).map_err(|found| {
+                memory_field(
+                    "platform.center_of_mass",
+                    "three coordinates [x, y, z] in metres",
+                    found,
+                )
+            })?,
+        };
+        Robot::from_arrays(&a, &b, mass, g, gravity)
+            .into_py_result()
+            .map(PyRobot::new)
+    }
+
+    /// The robot's name (from its file; `"robot"` for `from_arrays`).
+    #[getter]
+    fn name(&self) -> &str {
+        self.inner.name()
+    }
+
+    /// Number of cables m.
+    #[getter]
+    fn num_cables(&self) -> usize {
+        self.inner.num_cables()
+    }
+
+    /// Anchors `A_i`, shape (m, 3), world frame, m (a copy).
+    #[getter]
+    fn anchors<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let rows: Vec<[f64; 3]> = self.inner.cables().iter().map(|c| c.anchor).collect();
+        array_rows(py, &rows)
+    }
+
+    /// Attachments `B_i`, shape (m, 3), platform frame, m (a copy).
+    #[getter]
+    fn attachments<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let rows: Vec<[f64; 3]> = self.inner.cables().iter().map(|c| c.attachment).collect();
+        array_rows(py, &rows)
+    }
+
+    /// Optional cable names, in cable order (None where the file gives none).
+    #[getter]
+    fn cable_names(&self) -> Vec<Option<String>> {
+        self.inner.cables().iter().map(|c| c.name.clone()).collect()
+    }
+
+    /// Platform mass, kg.
+    #[getter]
+    fn mass(&self) -> f64 {
+        self.inner.mass()
+    }
+
+    /// Gravitational acceleration, m/s^2.
+    #[getter]
+    fn gravity(&self) -> f64 {
+        self.inner.gravity()
+    }
+
+    /// Centre of mass `G`, platform frame, m, shape (3,).
+    #[getter]
+    fn center_of_mass<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        array1(py, &self.inner.center_of_mass())
+    }
+
+    /// Default search radius of criterion 1 (m): the diagonal of the anchors' bounding box.
+    #[getter]
+    fn default_max_radius(&self) -> f64 {
+        self.inner.default_max_radius()
+    }
+
+    /// Axis-aligned bounding box of the anchors, `(lo, hi)`, each of shape (3,), m.
+    fn anchor_bounds<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>) {
+        let (lo, hi) = self.inner.anchor_bounds();
+        (array1(py, &lo), array1(py, &hi))
+    }
+
+    /// The same robot with another platform mass (kg).
+    fn with_mass(&self, mass: f64) -> PyResult<PyRobot> {
+        self.inner
+            .with_mass(mass)
+            .into_py_result()
+            .map(PyRobot::new)
+    }
+
+    /// The robot in the TOML schema of robot files (reads back exactly).
+    fn to_toml(&self) -> String {
+        cablerank::robot::to_toml_string(&self.inner)
+    }
+
+    /// Every 6-cable configuration at the pose with its certified status and tensions, in
+    /// lexicographic order of the cables. Same as `cablerank.configurations(robot, ...)`.
+    #[pyo3(signature = (pose, rpy = None))]
+    fn ccs(
+        &self,
+        py: Python<'_>,
+        pose: &Bound<'_, PyAny>,
+        rpy: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Vec<PyConfiguration>> {
+        statics::configurations(py, self, pose, rpy)
+    }
+
+    /// Certified tensions of one configuration (6 cables numbered from 1).
+    #[pyo3(signature = (pose, cables, rpy = None))]
+    fn tensions(
+        &self,
+        py: Python<'_>,
+        pose: &Bound<'_, PyAny>,
+        cables: Vec<i64>,
+        rpy: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<PyConfiguration> {
+        statics::tensions(py, self, pose, cables, rpy)
+    }
+
+    /// Criterion 1 at the pose: the valid configurations ranked by decreasing index, then
+    /// the undecided ones. Same as `cablerank.rank(robot, ...)`.
+    #[pyo3(signature = (pose, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000))]
+    fn rank(
+        &self,
+        py: Python<'_>,
+        pose: &Bound<'_, PyAny>,
+        tol: f64,
+        max_radius: Option<f64>,
+        rpy: Option<&Bound<'_, PyAny>>,
+        max_boxes: i64,
+    ) -> PyResult<PyRanking> {
+        criteria::rank(py, self, pose, tol, max_radius, rpy, max_boxes)
+    }
+
+    /// Criterion 1 for one configuration (6 cables numbered from 1).
+    #[pyo3(signature = (pose, cables, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000))]
+    #[allow(clippy::too_many_arguments)]
+    fn reach(
+        &self,
+        py: Python<'_>,
+        pose: &Bound<'_, PyAny>,
+        cables: Vec<i64>,
+        tol: f64,
+        max_radius: Option<f64>,
+        rpy: Option<&Bound<'_, PyAny>>,
+        max_boxes: i64,
+    ) -> PyResult<PyRankedConfiguration> {
+        criteria::reach(py, self, pose, cables, tol, max_radius, rpy, max_boxes)
+    }
+
+    fn __repr__(&self) -> String {
+        let r = &self.inner;
+        format!(
+            "Robot(name={}, num_cables={}, mass={:?}, gravity={:?})",
+            py_repr_str(r.name()),
+            r.num_cables(),
+            r.mass(),
+            r.gravity()
+        )
+    }
+}
+
+/// A string as Python's `repr` writes it (single quotes).
+fn py_repr_str(s: &str) -> String {
+    format!("'{}'", s.replace('\\', "\\\\").replace('\'', "\\'"))
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyRobot>()
+}

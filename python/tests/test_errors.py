@@ -1,0 +1,167 @@
+"""Layer: errors. Every core error raises its own class (by kind) with the core's message,
+which names the file and the field, or the argument."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import cablerank
+from cablerank import ArgumentError, CablerankError, ConfigurationError, PoseError, RobotFileError
+
+POSE = (0.0, 1.0, 2.0)
+
+SIX = """
+name = "six"
+[platform]
+mass = 2
+[[cable]]
+anchor = [5, 0, 4]
+attachment = [1, 0, 0]
+[[cable]]
+anchor = [0, 5, 4]
+attachment = [0, 1, 0]
+[[cable]]
+anchor = [-5, 0, 4]
+attachment = [-1, 0, 0]
+[[cable]]
+anchor = [0, -5, 4]
+attachment = [0, -1, 0]
+[[cable]]
+anchor = [4, 4, 5]
+attachment = [0.5, 0.5, 0.5]
+[[cable]]
+anchor = [-4, -4, 5]
+attachment = [-0.5, -0.5, 0.5]
+"""
+
+
+def test_hierarchy() -> None:
+    for cls in (RobotFileError, PoseError, ConfigurationError, ArgumentError):
+        assert issubclass(cls, CablerankError)
+        assert cls.__module__ == "cablerank"
+    assert issubclass(CablerankError, Exception)
+    assert issubclass(ArgumentError, ValueError)
+    assert not issubclass(PoseError, ValueError)
+
+
+def test_the_good_file_loads(write_robot) -> None:
+    assert cablerank.Robot.load(write_robot(SIX)).num_cables == 6
+
+
+def raises(cls, kind, fn, *words):
+    with pytest.raises(cls) as info:
+        fn()
+    err = info.value
+    assert type(err) is cls
+    assert err.kind == kind
+    for w in words:
+        assert w in str(err), (w, str(err))
+    return err
+
+
+@pytest.mark.parametrize(
+    "old, new, field, words",
+    [
+        ("mass = 2", "", "platform.mass", ["missing"]),
+        ("anchor = [0, 5, 4]", 'anchor = [0, "five", 4]', "cable[2].anchor[1]", ["a number", '"five"']),
+        ("anchor = [0, 5, 4]", "anchor = [0, 5]", "cable[2].anchor", ["3 numbers"]),
+        ("mass = 2", "mass = nan", "platform.mass", ["finite"]),
+        ("mass = 2", "mass = -1", "platform.mass", ["positive"]),
+        ("attachment = [0, -1, 0]", "attachment = [0, -1, inf]", "cable[4].attachment[2]", ["finite"]),
+    ],
+)
+def test_bad_fields_name_the_file_and_field(write_robot, old, new, field, words) -> None:
+    assert old in SIX
+    path = write_robot(SIX.replace(old, new, 1))
+    raises(RobotFileError, "field", lambda: cablerank.Robot.load(path), path, f"`{field}`", *words)
+
+
+def test_too_few_cables(write_robot) -> None:
+    five = SIX[: SIX.rindex("[[cable]]")]
+    path = write_robot(five)
+    raises(RobotFileError, "too_few_cables", lambda: cablerank.Robot.load(path), path, "at least 6 cables", "found 5")
+
+
+def test_duplicate_cables(write_robot) -> None:
+    path = write_robot(SIX + "[[cable]]\nanchor = [5, 0, 4]\nattachment = [1, 0, 0]\n")
+    raises(RobotFileError, "duplicate_cable", lambda: cablerank.Robot.load(path), "cables 1 and 7")
+
+
+def test_syntax_and_io(write_robot, tmp_path) -> None:
+    path = write_robot("[platform\n")
+    raises(RobotFileError, "syntax", lambda: cablerank.Robot.load(path), path, "TOML")
+    missing = str(tmp_path / "nope.toml")
+    raises(RobotFileError, "io", lambda: cablerank.Robot.load(missing), missing, "cannot read")
+
+
+def test_from_arrays_errors(vectors: dict) -> None:
+    a = np.array(vectors["anchors_A"])
+    b = np.array(vectors["attachments_B"])
+    bad = a.copy()
+    bad[2, 1] = np.nan
+    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(bad, b), "<robot given in memory>", "`cable[3].anchor[1]`", "finite")
+    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a[:, :2], b), "`anchors`", "shape (8, 2)")
+    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, [["x", 0, 0]] * 8), "`attachments`", "not an array of numbers")
+    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, b[:7]), "`attachments`", "8 rows", "7 rows")
+    raises(RobotFileError, "too_few_cables", lambda: cablerank.Robot.from_arrays(a[:5], b[:5]), "found 5")
+    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, b, mass=0.0), "`platform.mass`")
+    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, b, center_of_mass=(0, 0)), "`platform.center_of_mass`", "2 values")
+
+
+@pytest.mark.parametrize("pose, words", [((0, 1), ["pose:", "2 values"]), ((0, 1, 2, 3), ["pose:", "4 values"]), ([[0, 1, 2]], ["pose:", "shape (1, 3)"]), ("0,1,2", ["pose:"])])
+def test_malformed_pose(robot, pose, words) -> None:
+    raises(PoseError, "invalid_pose", lambda: robot.ccs(pose), *words)
+    raises(PoseError, "invalid_pose", lambda: robot.rank(pose), *words)
+
+
+def test_pose_not_finite(robot) -> None:
+    err = raises(PoseError, "invalid_pose", lambda: robot.ccs((0, float("nan"), 2)), "finite", "metres")
+    assert str(err).startswith("pose:")
+    raises(PoseError, "invalid_pose", lambda: robot.ccs(POSE, rpy=(0, float("inf"), 0)), "rpy:", "finite")
+    raises(PoseError, "invalid_pose", lambda: robot.ccs(POSE, rpy=(0, 0)), "rpy:", "degrees", "2 values")
+
+
+def test_pose_outside_the_frame(robot) -> None:
+    raises(PoseError, "invalid_pose", lambda: robot.ccs((10, 1, 2)), "outside the frame", "x = 10")
+    raises(PoseError, "invalid_pose", lambda: robot.rank((0, 1, 6)), "outside the frame", "z = 6")
+
+
+def test_not_suspended(robot) -> None:
+    # At z = 5 the attachment of cable 2 (z = 0.99753 on the platform) is above its anchor.
+    raises(PoseError, "not_suspended", lambda: robot.ccs((0, 0, 5)), "not suspended", "cable 2")
+
+
+def test_attachment_at_anchor(write_robot) -> None:
+    # A_1 = (5, 0, 4) and B_1 = (1, 0, 1): at C = A_1 - B_1 = (4, 0, 3) cable 1 has zero length.
+    raised = SIX.replace("attachment = [1, 0, 0]", "attachment = [1, 0, 1]", 1)
+    robot = cablerank.Robot.load(write_robot(raised))
+    raises(PoseError, "attachment_at_anchor", lambda: robot.ccs((4, 0, 3)), "cable 1", "coincides")
+
+
+def test_bad_configurations(robot) -> None:
+    for cables, words in [
+        ([1, 2, 3, 4, 5], ["cables:", "6 cables, 5 given"]),
+        ([1, 2, 3, 4, 5, 9], ["cable 9 does not exist", "1 to 8"]),
+        ([1, 2, 3, 4, 5, 5], ["cable 5 is listed twice"]),
+        ([0, 1, 2, 3, 4, 5], ["cable 0 does not exist"]),
+        ([-1, 1, 2, 3, 4, 5], ["cable -1 does not exist"]),
+    ]:
+        raises(ConfigurationError, "invalid_configuration", lambda: robot.tensions(POSE, cables), *words)
+        raises(ConfigurationError, "invalid_configuration", lambda: robot.reach(POSE, cables), *words)
+
+
+def test_bad_arguments(robot) -> None:
+    err = raises(ArgumentError, "invalid_argument", lambda: robot.rank(POSE, tol=-1.0), "tol:", "positive")
+    assert isinstance(err, ValueError) and "--tol" not in str(err)
+    raises(ArgumentError, "invalid_argument", lambda: robot.rank(POSE, tol=float("nan")), "tol:")
+    raises(ArgumentError, "invalid_argument", lambda: robot.rank(POSE, max_radius=0.0), "max_radius:", "positive")
+    raises(ArgumentError, "invalid_argument", lambda: robot.rank(POSE, max_boxes=-5), "max_boxes:", "positive")
+    raises(ArgumentError, "invalid_argument", lambda: robot.rank(POSE, max_boxes=0), "max_boxes:")
+    with pytest.raises(ValueError):
+        cablerank.rank(robot, POSE, tol=0.0)
+
+
+def test_errors_can_be_caught_by_the_base(robot) -> None:
+    with pytest.raises(CablerankError):
+        robot.ccs((100, 0, 0))
