@@ -83,3 +83,31 @@ fn criterion1_reproduces_every_distance_at_0_1_2() {
         assert!(w[0].index.lo >= w[1].index.lo);
     }
 }
+
+#[test]
+fn shared_elimination_agrees_with_the_per_configuration_solve() {
+    // `configurations` shares elimination steps between CCs; `statics::tensions` solves each
+    // CC on its own. Same statuses, overlapping enclosures, on the example and random robots.
+    use rand::SeedableRng;
+    let mut robots = vec![common::example_robot()];
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    for m in [7, 9, 12] {
+        robots.push(common::random_robot(&mut rng, m));
+    }
+    for robot in &robots {
+        for pos in [[0.0, 1.0, 2.0], [1.0, 0.0, 2.0], [-0.5, 0.3, 1.5]] {
+            let pose = Pose::new(pos).unwrap();
+            let Ok(all) = configurations(robot, &pose) else { continue };
+            assert_eq!(all.len(), cablerank::statics::combinations(robot.num_cables(), 6).len());
+            for cc in &all {
+                let one = cablerank::statics::tensions(robot, &pose, &cc.cables).unwrap();
+                assert_eq!(one.status, cc.status, "{:?}", cc.cables);
+                if let (Some(a), Some(b)) = (&one.tensions, &cc.tensions) {
+                    for (x, y) in a.iter().zip(b) {
+                        assert!(!x.intersection(*y).is_empty(), "{:?}: {x:?} vs {y:?}", cc.cables);
+                    }
+                }
+            }
+        }
+    }
+}

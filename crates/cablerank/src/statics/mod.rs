@@ -148,22 +148,11 @@ pub fn cc_tensions(g: &PoseGeometry, cables: &[usize]) -> CcTensions {
     // enclosure is wide (ill-conditioned M_S) or it fails, the preconditioned solve
     // tightens it; both enclosures hold, so they are intersected.
     let solved = match gauss_solve(a, g.wrench) {
-        Ok((t, s)) => {
-            if t.iter().all(|x| crate::interval::rel_width(*x) <= 1e-11) {
-                Ok((t, Some(s)))
-            } else {
-                match preconditioned_solve(&a, &g.wrench) {
-                    Ok(p) => {
-                        let mut out = t;
-                        for k in 0..6 {
-                            out[k] = t[k].intersection(p[k]);
-                        }
-                        Ok((out, Some(s)))
-                    }
-                    Err(_) => Ok((t, Some(s))),
-                }
-            }
-        }
+        Ok((t, s)) if t.iter().all(|x| crate::interval::rel_width(*x) <= TIGHT) => Ok((t, Some(s))),
+        Ok((t, s)) => match preconditioned_solve(&a, &g.wrench) {
+            Ok(p) => Ok((std::array::from_fn(|k| t[k].intersection(p[k])), Some(s))),
+            Err(_) => Ok((t, Some(s))),
+        },
         Err(e) => preconditioned_solve(&a, &g.wrench).map(|t| (t, None)).map_err(|_| e),
     };
     match solved {
@@ -174,27 +163,33 @@ pub fn cc_tensions(g: &PoseGeometry, cables: &[usize]) -> CcTensions {
             det_sign: None,
             reason: Some("the wrench matrix is singular or too close to singular to prove it regular".into()),
         },
-        Ok((t, det_sign)) => {
-            let tau: Vec<Interval> = cables.iter().zip(t.iter()).map(|(&c, &ti)| ti * g.rho[c - 1]).collect();
-            let mut status = Status::Valid;
-            let mut reason = None;
-            for (k, x) in tau.iter().enumerate() {
-                match sign(*x) {
-                    Some(1) => {}
-                    Some(_) => {
-                        status = Status::Invalid;
-                        reason = Some(format!("cable {} would have to push (tension < 0)", cables[k]));
-                        break;
-                    }
-                    None => {
-                        status = Status::Undecided;
-                        reason = Some(format!("the tension of cable {} is not provably nonzero", cables[k]));
-                    }
-                }
+        Ok((t, det_sign)) => classify(g, cables.to_vec(), t, det_sign),
+    }
+}
+
+/// Relative width below which a tension enclosure is not tightened further.
+const TIGHT: f64 = 2e-10;
+
+/// Tensions `tau_i = rho_i t_i` and the status they prove.
+fn classify(g: &PoseGeometry, cables: Vec<usize>, t: [Interval; 6], det_sign: Option<i8>) -> CcTensions {
+    let tau: Vec<Interval> = cables.iter().zip(t.iter()).map(|(&c, &ti)| ti * g.rho[c - 1]).collect();
+    let mut status = Status::Valid;
+    let mut reason = None;
+    for (k, x) in tau.iter().enumerate() {
+        match sign(*x) {
+            Some(1) => {}
+            Some(_) => {
+                status = Status::Invalid;
+                reason = Some(format!("cable {} would have to push (tension < 0)", cables[k]));
+                break;
             }
-            CcTensions { cables: cables.to_vec(), status, tensions: Some(tau), det_sign, reason }
+            None => {
+                status = Status::Undecided;
+                reason = Some(format!("the tension of cable {} is not provably nonzero", cables[k]));
+            }
         }
     }
+    CcTensions { cables, status, tensions: Some(tau), det_sign, reason }
 }
 
 /// Every `k`-subset of `0..m` in lexicographic order, as sorted index vectors.
@@ -228,15 +223,103 @@ pub fn combinations(m: usize, k: usize) -> Vec<Vec<usize>> {
 
 /// Certified status and tensions of every 6-cable configuration at `pose`, in
 /// lexicographic order of the cables.
+///
+/// The eliminations are shared: configurations are visited depth first in lexicographic
+/// order, and the interval Gaussian elimination step of each chosen column is done once for
+/// every configuration that starts with the same columns (each step is the same exact row
+/// operation as in [`cc_tensions`], so the enclosures and their proofs are the same).
 pub fn configurations(robot: &Robot, pose: &Pose) -> Result<Vec<CcTensions>> {
     let g = pose_geometry(robot, pose)?;
-    Ok(combinations(robot.num_cables(), 6)
-        .into_iter()
-        .map(|s| {
-            let cables: Vec<usize> = s.iter().map(|i| i + 1).collect();
-            cc_tensions(&g, &cables)
-        })
-        .collect())
+    let m = robot.num_cables();
+    let mut cols: Vec<[Interval; 6]> = g.col.clone();
+    cols.push(g.wrench);
+    let mut out = Vec::with_capacity(combinations(m, 6).len());
+    let mut chosen = [0usize; 6];
+    dfs(&g, m, &cols, 0, 0, 1, &mut chosen, &mut out);
+    Ok(out)
+}
+
+/// One level of the shared elimination: `state` holds every column (cables then `F`, index
+/// `m`) after `k` elimination steps on the columns `chosen[..k]`.
+#[allow(clippy::too_many_arguments)]
+fn dfs(g: &PoseGeometry, m: usize, state: &[[Interval; 6]], k: usize, start: usize, det_sign: i8, chosen: &mut [usize; 6], out: &mut Vec<CcTensions>) {
+    if k == 6 {
+        out.push(finish_leaf(g, m, state, chosen, det_sign));
+        return;
+    }
+    for c in start..=(m - (6 - k)) {
+        chosen[k] = c;
+        let mut st = state.to_vec();
+        // pivot row: largest magnitude among the rows not yet used (any choice is valid)
+        let mut p = k;
+        for r in k..6 {
+            if st[c][r].mag() > st[c][p].mag() {
+                p = r;
+            }
+        }
+        let mut sign_here = det_sign;
+        if p != k {
+            for col in st.iter_mut().skip(c) {
+                col.swap(p, k);
+            }
+            sign_here = -sign_here;
+        }
+        let piv = st[c][k];
+        match sign(piv) {
+            Some(s) => sign_here *= s,
+            None => {
+                // Regularity not proven along this prefix: decide each configuration that
+                // starts with it on its own (with preconditioning).
+                complete_separately(g, m, k + 1, c + 1, chosen, out);
+                continue;
+            }
+        }
+        for r in (k + 1)..6 {
+            let f = st[c][r] / piv;
+            for col in (c + 1)..=m {
+                st[col][r] = st[col][r] - f * st[col][k];
+            }
+        }
+        dfs(g, m, &st, k + 1, c + 1, sign_here, chosen, out);
+    }
+}
+
+fn complete_separately(g: &PoseGeometry, m: usize, k: usize, start: usize, chosen: &mut [usize; 6], out: &mut Vec<CcTensions>) {
+    if k == 6 {
+        let cables: Vec<usize> = chosen.iter().map(|i| i + 1).collect();
+        out.push(cc_tensions(g, &cables));
+        return;
+    }
+    for c in start..=(m - (6 - k)) {
+        chosen[k] = c;
+        complete_separately(g, m, k + 1, c + 1, chosen, out);
+    }
+}
+
+/// Back substitution on the shared elimination, then the same checks as [`cc_tensions`].
+fn finish_leaf(g: &PoseGeometry, m: usize, st: &[[Interval; 6]], chosen: &[usize; 6], det_sign: i8) -> CcTensions {
+    let mut t = [Interval::EMPTY; 6];
+    for i in (0..6).rev() {
+        let mut s = st[m][i];
+        for j in (i + 1)..6 {
+            s = s - st[chosen[j]][i] * t[j];
+        }
+        t[i] = s / st[chosen[i]][i];
+    }
+    let cables: Vec<usize> = chosen.iter().map(|i| i + 1).collect();
+    if t.iter().all(|x| crate::interval::rel_width(*x) <= TIGHT) {
+        classify(g, cables, t, Some(det_sign))
+    } else {
+        // Wide enclosure (ill-conditioned M_S): tighten with the preconditioned solve and
+        // intersect (both enclose the solution).
+        let a: [[Interval; 6]; 6] = std::array::from_fn(|r| std::array::from_fn(|j| g.col[chosen[j]][r]));
+        if let Ok(p) = preconditioned_solve(&a, &g.wrench) {
+            for k in 0..6 {
+                t[k] = t[k].intersection(p[k]);
+            }
+        }
+        classify(g, cables, t, Some(det_sign))
+    }
 }
 
 /// Certified tensions of one configuration at `pose`.
