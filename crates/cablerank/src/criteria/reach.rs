@@ -26,7 +26,7 @@
 use crate::error::{Error, Result};
 use crate::interval::{cross3, dot3, iv, pt, sign, IBox, IVec3, Interval};
 use crate::robot::Robot;
-use crate::solve::poly::{det3_affine, mul_acc};
+use crate::solve::poly::mul_acc;
 use crate::solve::{krawczyk_step, minimize, Krawczyk, MinOptions, MinProblem, Poly3, Processed, RunStatus, Step, TaylorForm, FloatPoly};
 use crate::statics::{self, combinations, configurations, rotated_attachments, CcTensions, Pose, Rotation, Status};
 
@@ -197,21 +197,39 @@ fn det6(mut cols: [AffineColumn; 6]) -> Poly3 {
             }
         }
     }
+    // 2x2 minors of rows (1,2) and of rows (4,5) for every pair of columns (shared by the
+    // 20 terms of the expansion), then 3x3 minors by expansion along rows 0 and 3.
+    let pairs = combinations(6, 2);
+    let pair_index = |x: usize, y: usize| pairs.iter().position(|p| p[0] == x && p[1] == y).expect("pair");
+    let minor2 = |r0: usize, r1: usize, x: usize, y: usize| {
+        let mut q = [pt(0.0); 10];
+        mul_acc(&cols[x][r0], 1, &cols[y][r1], 1, true, &mut q);
+        mul_acc(&cols[y][r0], 1, &cols[x][r1], 1, false, &mut q);
+        q
+    };
+    let top2: Vec<[Interval; 10]> = pairs.iter().map(|p| minor2(1, 2, p[0], p[1])).collect();
+    let bot2: Vec<[Interval; 10]> = pairs.iter().map(|p| minor2(4, 5, p[0], p[1])).collect();
+    let minor3 = |row: usize, m2: &Vec<[Interval; 10]>, c: [usize; 3]| {
+        // det [rows row..row+2, columns c] = sum_j (-1)^j a[row][c_j] M2(c without c_j)
+        let mut out = [pt(0.0); 20];
+        mul_acc(&cols[c[0]][row], 1, &m2[pair_index(c[1], c[2])], 2, true, &mut out);
+        mul_acc(&cols[c[1]][row], 1, &m2[pair_index(c[0], c[2])], 2, false, &mut out);
+        mul_acc(&cols[c[2]][row], 1, &m2[pair_index(c[0], c[1])], 2, true, &mut out);
+        out
+    };
     let mut total = Poly3::zero(4);
     let out = total.coefficients_mut();
     for jset in combinations(6, 3) {
         let comp: Vec<usize> = (0..6).filter(|j| !jset.contains(j)).collect();
-        let top = [0, 1, 2].map(|r| [0, 1, 2].map(|c| cols[jset[c]][r]));
-        let bottom = [3, 4, 5].map(|r| [0, 1, 2].map(|c| cols[comp[c]][r]));
-        let t = det3_affine(&top);
-        let b = det3_affine(&bottom);
+        let t = minor3(0, &top2, [jset[0], jset[1], jset[2]]);
+        let b = minor3(3, &bot2, [comp[0], comp[1], comp[2]]);
         // Rows 1-3 are constant but in one column, so the top minor is affine: its
         // coefficients of degree 2 and 3 come out exactly 0 (checked, not assumed).
-        let top_deg = if t[4..].iter().all(|x| x.inf() == 0.0 && x.sup() == 0.0) { 1 } else { 3 };
-        assert!(top_deg == 1, "top minor of degree > 1: the column subtraction failed");
+        assert!(t[4..].iter().all(|x| x.inf() == 0.0 && x.sup() == 0.0), "top minor of degree > 1: the column subtraction failed");
         // sign (-1)^(rows 1+2+3 + 1-based columns) = (-1)^(sum of 0-based columns + 1)
         let s: usize = jset.iter().sum();
-        mul_acc(&t, 1, &b, 3, (s + 1) % 2 == 0, out);
+        let top_deg = if t[1..4].iter().all(|x| x.inf() == 0.0 && x.sup() == 0.0) { 0 } else { 1 };
+        mul_acc(&t, top_deg, &b, 3, (s + 1) % 2 == 0, out);
     }
     total
 }

@@ -876,16 +876,3 @@ pub fn mul_acc(a: &[Interval], da: usize, b: &[Interval], db: usize, sign_plus: 
     }
 }
 
-/// Determinant of a 3x3 matrix of affine polynomials (`[a, l_x, l_y, l_z]` each), a cubic.
-pub fn det3_affine(m: &[[[Interval; 4]; 3]; 3]) -> [Interval; 20] {
-    let mut out = [pt(0.0); 20];
-    // sum over permutations: sign, (row0 col, row1 col, row2 col)
-    const PERMS: [(bool, [usize; 3]); 6] =
-        [(true, [0, 1, 2]), (false, [0, 2, 1]), (false, [1, 0, 2]), (true, [1, 2, 0]), (true, [2, 0, 1]), (false, [2, 1, 0])];
-    for (plus, p) in PERMS {
-        let mut q = [pt(0.0); 10];
-        mul_acc(&m[1][p[1]], 1, &m[2][p[2]], 1, true, &mut q);
-        mul_acc(&m[0][p[0]], 1, &q, 2, plus, &mut out);
-    }
-    out
-}
