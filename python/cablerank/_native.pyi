@@ -127,12 +127,14 @@ class Robot:
         max_radius: Optional[float] = None,
         rpy: Optional[_Angles] = None,
         max_boxes: int = 200000,
+        index_only: bool = False,
     ) -> Ranking:
         """Criterion 1 at ``pose`` (x, y, z in m; ``rpy`` in degrees): the valid
         configurations ranked by decreasing index, then the undecided ones. ``tol`` is the
         width asked of every distance enclosure (m), ``max_radius`` the search radius (m;
-        None for ``default_max_radius``), ``max_boxes`` the box budget per condition. Same
-        as ``cablerank.rank(robot, ...)``. Raises ``PoseError``, ``ArgumentError``."""
+        None for ``default_max_radius``), ``max_boxes`` the box budget per condition;
+        ``index_only`` certifies the index but gives conditions farther than it only a
+        lower bound (faster). Same as ``cablerank.rank(robot, ...)``. Raises ``PoseError``, ``ArgumentError``."""
     def reach(
         self,
         pose: _Position,
@@ -141,6 +143,7 @@ class Robot:
         max_radius: Optional[float] = None,
         rpy: Optional[_Angles] = None,
         max_boxes: int = 200000,
+        index_only: bool = False,
     ) -> RankedConfiguration:
         """Criterion 1 for one configuration (6 cables numbered from 1); options as for
         ``rank``. Distances are computed only when the configuration is valid."""
@@ -333,12 +336,14 @@ def rank(
     max_radius: Optional[float] = None,
     rpy: Optional[_Angles] = None,
     max_boxes: int = 200000,
+    index_only: bool = False,
 ) -> Ranking:
     """Criterion 1 for ``robot`` at ``pose`` (x, y, z in m; ``rpy`` in degrees): every
     valid configuration ranked by decreasing index, then the undecided ones. ``tol`` is the
     width asked of every distance enclosure (m), ``max_radius`` the search radius (m; None
     for the diagonal of the anchors' bounding box), ``max_boxes`` the box budget per
-    condition. Raises ``PoseError``, ``ArgumentError``."""
+    condition; ``index_only`` certifies the index but gives conditions farther than it
+    only a lower bound (faster). Raises ``PoseError``, ``ArgumentError``."""
 
 def reach(
     robot: Robot,
@@ -348,6 +353,7 @@ def reach(
     max_radius: Optional[float] = None,
     rpy: Optional[_Angles] = None,
     max_boxes: int = 200000,
+    index_only: bool = False,
 ) -> RankedConfiguration:
     """Criterion 1 for one configuration ``cables`` (6 cables numbered from 1) of
     ``robot`` at ``pose``; options as for ``rank``. Raises ``PoseError``,

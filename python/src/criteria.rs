@@ -17,7 +17,7 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use std::sync::Arc;
 
-fn options(tol: f64, max_radius: Option<f64>, max_boxes: i64) -> PyResult<ReachOptions> {
+fn options(tol: f64, max_radius: Option<f64>, max_boxes: i64, index_only: bool) -> PyResult<ReachOptions> {
     // As the CLI's `--max-boxes`: a budget of no box at all is refused.
     let max_boxes = usize::try_from(max_boxes)
         .ok()
@@ -32,6 +32,7 @@ fn options(tol: f64, max_radius: Option<f64>, max_boxes: i64) -> PyResult<ReachO
         tol,
         max_radius,
         max_boxes,
+        index_only,
     })
 }
 
@@ -344,6 +345,7 @@ impl PyRanking {
     }
 }
 
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn rank(
     py: Python<'_>,
     robot: &PyRobot,
@@ -352,9 +354,10 @@ pub(crate) fn rank(
     max_radius: Option<f64>,
     rpy: Option<&Bound<'_, PyAny>>,
     max_boxes: i64,
+    index_only: bool,
 ) -> PyResult<PyRanking> {
     let pose = to_pose(pose, rpy)?;
-    let opt = options(tol, max_radius, max_boxes)?;
+    let opt = options(tol, max_radius, max_boxes, index_only)?;
     let r = robot.inner.clone();
     let ranking = py
         .allow_threads(|| cablerank::criteria::rank(&r, &pose, &opt))
@@ -372,10 +375,11 @@ pub(crate) fn reach(
     max_radius: Option<f64>,
     rpy: Option<&Bound<'_, PyAny>>,
     max_boxes: i64,
+    index_only: bool,
 ) -> PyResult<PyRankedConfiguration> {
     let pose = to_pose(pose, rpy)?;
     let cables = to_cables(robot, cables)?;
-    let opt = options(tol, max_radius, max_boxes)?;
+    let opt = options(tol, max_radius, max_boxes, index_only)?;
     let r = robot.inner.clone();
     py.allow_threads(|| cablerank::criteria::reach(&r, &pose, &cables, &opt))
         .into_py_result()
@@ -387,7 +391,8 @@ pub(crate) fn reach(
 /// asked of every distance enclosure (m), `max_radius` the search radius (m; None for the
 /// diagonal of the anchors' bounding box), `max_boxes` the box budget per condition.
 #[pyfunction(name = "rank")]
-#[pyo3(signature = (robot, pose, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000))]
+#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (robot, pose, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false))]
 fn py_rank(
     py: Python<'_>,
     robot: &PyRobot,
@@ -396,14 +401,15 @@ fn py_rank(
     max_radius: Option<f64>,
     rpy: Option<&Bound<'_, PyAny>>,
     max_boxes: i64,
+    index_only: bool,
 ) -> PyResult<PyRanking> {
-    rank(py, robot, pose, tol, max_radius, rpy, max_boxes)
+    rank(py, robot, pose, tol, max_radius, rpy, max_boxes, index_only)
 }
 
 /// Criterion 1 for one configuration `cables` (6 cables numbered from 1) of `robot` at
 /// `pose`; options as for `rank`.
 #[pyfunction(name = "reach")]
-#[pyo3(signature = (robot, pose, cables, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000))]
+#[pyo3(signature = (robot, pose, cables, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false))]
 #[allow(clippy::too_many_arguments)]
 fn py_reach(
     py: Python<'_>,
@@ -414,8 +420,9 @@ fn py_reach(
     max_radius: Option<f64>,
     rpy: Option<&Bound<'_, PyAny>>,
     max_boxes: i64,
+    index_only: bool,
 ) -> PyResult<PyRankedConfiguration> {
-    reach(py, robot, pose, cables, tol, max_radius, rpy, max_boxes)
+    reach(py, robot, pose, cables, tol, max_radius, rpy, max_boxes, index_only)
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

@@ -197,7 +197,8 @@ impl PyRobot {
 
     /// Criterion 1 at the pose: the valid configurations ranked by decreasing index, then
     /// the undecided ones. Same as `cablerank.rank(robot, ...)`.
-    #[pyo3(signature = (pose, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000))]
+    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (pose, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false))]
     fn rank(
         &self,
         py: Python<'_>,
@@ -206,12 +207,13 @@ impl PyRobot {
         max_radius: Option<f64>,
         rpy: Option<&Bound<'_, PyAny>>,
         max_boxes: i64,
+        index_only: bool,
     ) -> PyResult<PyRanking> {
-        criteria::rank(py, self, pose, tol, max_radius, rpy, max_boxes)
+        criteria::rank(py, self, pose, tol, max_radius, rpy, max_boxes, index_only)
     }
 
     /// Criterion 1 for one configuration (6 cables numbered from 1).
-    #[pyo3(signature = (pose, cables, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000))]
+    #[pyo3(signature = (pose, cables, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false))]
     #[allow(clippy::too_many_arguments)]
     fn reach(
         &self,
@@ -222,8 +224,9 @@ impl PyRobot {
         max_radius: Option<f64>,
         rpy: Option<&Bound<'_, PyAny>>,
         max_boxes: i64,
+        index_only: bool,
     ) -> PyResult<PyRankedConfiguration> {
-        criteria::reach(py, self, pose, cables, tol, max_radius, rpy, max_boxes)
+        criteria::reach(py, self, pose, cables, tol, max_radius, rpy, max_boxes, index_only)
     }
 
     fn __repr__(&self) -> String {

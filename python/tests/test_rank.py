@@ -155,3 +155,15 @@ def test_rank_releases_the_gil(robot: cablerank.Robot) -> None:
     inside = [t0] + [t for t in ticks if t0 < t < t1] + [t1]
     gap = max(b - a for a, b in zip(inside, inside[1:]))
     assert gap < 0.5 * (t1 - t0), (gap, t1 - t0)
+
+
+def test_index_only_gives_the_same_index(robot: cablerank.Robot, ranking: cablerank.Ranking) -> None:
+    fast = robot.rank(POSE, index_only=True)
+    full = {tuple(c.cables): c for c in ranking.configurations}
+    assert [c.cables for c in fast.configurations] == [c.cables for c in ranking.configurations]
+    for c in fast.configurations:
+        ref = full[tuple(c.cables)].index
+        assert c.index.hi is not None and abs(c.index.lo - ref.lo) <= 1e-9 and abs(c.index.hi - ref.hi) <= 1e-9
+        for k in c.conditions:
+            # a condition is either enclosed tightly or proven farther than the index
+            assert k.distance.hi is not None or k.distance.lo >= c.index.hi - 1e-12

@@ -203,4 +203,14 @@ diagonal of the anchors' bounding box."
 reached, the distance is reported as not certified with the enclosure reached so far."
     )]
     pub max_boxes: Option<String>,
+
+    /// Certify only the index: conditions farther than it get a lower bound only
+    #[arg(
+        long,
+        long_help = "Certify the index of each CC (and which condition limits it) but not every \
+distance: the conditions are searched nearest first, and each search stops at the best certified \
+upper bound of the index found so far, so a condition farther than the index gets the one-sided \
+`r >= lo` (printed `>= lo`) instead of a tight enclosure. Faster; the ranking is the same."
+    )]
+    pub index_only: bool,
 }

@@ -188,6 +188,7 @@ fn rank_cmd(a: &RankArgs) -> Result<String, String> {
             }
         };
     }
+    opt.index_only = a.index_only;
     let q = Query::load(&a.common)?;
     let ranking = rank(&q.robot, &q.pose, &opt).map_err(|e| q.at_pose(&a.common, e))?;
     Ok(if a.common.json {

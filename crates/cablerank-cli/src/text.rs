@@ -91,13 +91,13 @@ fn interval(x: &Interval, digits: usize) -> String {
     shared_digits(x.inf(), x.sup(), digits)
 }
 
-/// A distance enclosure; `>= R_max` (or `>= lo`, exactly) when only the lower bound is
-/// proven.
+/// A distance enclosure; `>= R_max` (or `>= lo`, rounded down to 6 digits) when only the
+/// lower bound is proven.
 pub fn enclosure(e: &Enclosure, max_radius: f64) -> String {
     match e.hi {
         Some(hi) => shared_digits(e.lo, hi, DISTANCE_DIGITS),
         None if e.lo == max_radius => ">= R_max".to_string(),
-        None => format!(">= {}", e.lo),
+        None => format!(">= {}", sig_directed(e.lo, 6, true)),
     }
 }
 

@@ -111,3 +111,29 @@ fn shared_elimination_agrees_with_the_per_configuration_solve() {
         }
     }
 }
+
+#[test]
+fn index_only_mode_gives_the_same_index_with_fewer_boxes() {
+    let v = common::vectors();
+    let robot = common::example_robot();
+    let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
+    let full = rank(&robot, &pose, &ReachOptions::default()).unwrap();
+    let fast = rank(&robot, &pose, &ReachOptions { index_only: true, ..Default::default() }).unwrap();
+    let boxes = |r: &cablerank::criteria::Ranking| r.configurations.iter().flat_map(|c| c.conditions.iter().map(|k| k.boxes)).sum::<usize>();
+    assert!(boxes(&fast) < boxes(&full), "{} vs {}", boxes(&fast), boxes(&full));
+    for e in v["criterion1"].as_array().unwrap() {
+        let cables: Vec<usize> = serde_json::from_value(e["cables"].clone()).unwrap();
+        let want = e["index"].as_f64().unwrap();
+        let c = fast.configurations.iter().find(|c| c.cables == cables).unwrap();
+        let hi = c.index.hi.unwrap();
+        assert!(c.certified && hi - c.index.lo <= 1e-9 && (c.index.lo - want).abs() <= 1e-8, "{cables:?}");
+        for k in &c.conditions {
+            // every condition is either tight or proven farther than the index
+            assert!(k.certified);
+            match k.distance.hi {
+                Some(h) => assert!(h - k.distance.lo <= 1e-9),
+                None => assert!(k.distance.lo >= hi - 1e-12),
+            }
+        }
+    }
+}

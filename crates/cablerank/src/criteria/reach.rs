@@ -39,11 +39,15 @@ pub struct ReachOptions {
     pub max_radius: Option<f64>,
     /// Box budget per condition.
     pub max_boxes: usize,
+    /// Compute the index only: each condition is searched only up to the best certified
+    /// upper bound of the index found so far (nearest conditions first), so the conditions
+    /// farther than the index get the one-sided `r >= lo` instead of a tight enclosure.
+    pub index_only: bool,
 }
 
 impl Default for ReachOptions {
     fn default() -> Self {
-        ReachOptions { tol: 1e-9, max_radius: None, max_boxes: 200_000 }
+        ReachOptions { tol: 1e-9, max_radius: None, max_boxes: 200_000, index_only: false }
     }
 }
 
@@ -551,23 +555,22 @@ impl<'a> MinProblem for ZeroSetDistance<'a> {
     }
 }
 
-/// Certified distance from `c0` (the expansion point of `p`) to `{p = 0}`, up to `rmax`.
-fn zero_set_distance(p: &Poly3, c0: [f64; 3], rmax: f64, opt: &ReachOptions) -> (Enclosure, Option<Witness>, bool, Option<String>, usize) {
-    let at0 = p.eval_point([0.0; 3]);
-    if sign(at0).is_none() {
-        return (
-            Enclosure { lo: 0.0, hi: None },
-            None,
-            false,
-            Some("the determinant is not provably nonzero at the pose (the pose is on, or numerically on, this zero set)".into()),
-            0,
-        );
-    }
-    let problem = ZeroSetDistance { p, tf: TaylorForm::new(p), fp: FloatPoly::new(p), c0, final_width: opt.tol * 0.05 };
-    let inc = problem.initial_witness(rmax, opt.tol);
-    let ub = inc.as_ref().map(|w| w.0).unwrap_or(rmax).min(rmax);
+/// The outcome of one distance computation.
+struct DistanceOutcome {
+    enc: Enclosure,
+    witness: Option<Witness>,
+    certified: bool,
+    reason: Option<String>,
+    boxes: usize,
+}
+
+/// Certified distance from `c0` (the expansion point of `p`) to `{p = 0}`, searched up to
+/// `cap <= rmax`, starting from the certified incumbent `inc` (if any). When nothing is found
+/// below `cap`, the answer is the one-sided `r >= cap`: certified as such when `cap = rmax`.
+fn zero_set_distance(problem: &ZeroSetDistance, inc: Option<(f64, Witness)>, rmax: f64, cap: f64, opt: &ReachOptions) -> DistanceOutcome {
+    let ub = inc.as_ref().map(|w| w.0).unwrap_or(cap).min(cap);
     let init = IBox(vec![iv(-ub, ub), iv(-ub, ub), iv(-ub, ub)]);
-    let res = minimize(&problem, init, inc, MinOptions { tol: opt.tol, cap: rmax, max_boxes: opt.max_boxes });
+    let res = minimize(problem, init, inc, MinOptions { tol: opt.tol, cap, max_boxes: opt.max_boxes });
     let (hi, witness) = match res.hi {
         Some((h, w)) => (Some(h), Some(w)),
         None => (None, None),
@@ -575,10 +578,14 @@ fn zero_set_distance(p: &Poly3, c0: [f64; 3], rmax: f64, opt: &ReachOptions) -> 
     let enc = Enclosure { lo: res.lo.max(0.0), hi };
     let certified = match hi {
         Some(h) => h - res.lo <= opt.tol,
-        None => res.lo >= rmax,
+        None => res.lo >= cap,
     };
     let reason = if certified {
-        None
+        if hi.is_none() && cap < rmax {
+            Some(format!("not searched beyond {cap:.10} m, the index's certified upper bound (index-only mode): only r >= lo is proven"))
+        } else {
+            None
+        }
     } else {
         Some(match res.status {
             RunStatus::BoxLimit => format!("box budget of {} exhausted before reaching the tolerance", opt.max_boxes),
@@ -586,7 +593,7 @@ fn zero_set_distance(p: &Poly3, c0: [f64; 3], rmax: f64, opt: &ReachOptions) -> 
             RunStatus::Complete => "no certified zero found to close the enclosure (tangential zero without sign change?)".into(),
         })
     };
-    (enc, witness, certified, reason, res.boxes)
+    DistanceOutcome { enc, witness, certified, reason, boxes: res.boxes }
 }
 
 fn check_rmax(robot: &Robot, opt: &ReachOptions) -> Result<f64> {
@@ -618,19 +625,56 @@ fn reach_known(robot: &Robot, pose: &Pose, t: CcTensions, rmax: f64, opt: &Reach
         .map(|(&c, p)| (Condition::Tension { cable: c }, p))
         .chain(std::iter::once((Condition::Singularity, &polys.singularity)))
         .collect();
-    for (cond, p) in items {
-        let (distance, witness, certified, reason, boxes) = zero_set_distance(p, pose.position, rmax, opt);
-        conditions.push(ConditionReach {
-            condition: cond,
-            distance,
-            witness,
-            certified,
-            reason,
-            boxes,
+    // Floating point proposes a nearest zero for each condition; intervals certify it.
+    let prepared: Vec<(Condition, &Poly3, ZeroSetDistance, Option<(f64, Witness)>)> = items
+        .into_iter()
+        .map(|(cond, p)| {
+            let problem = ZeroSetDistance { p, tf: TaylorForm::new(p), fp: FloatPoly::new(p), c0: pose.position, final_width: opt.tol * 0.05 };
+            let inc = if sign(p.eval_point([0.0; 3])).is_some() { problem.initial_witness(rmax, opt.tol) } else { None };
+            (cond, p, problem, inc)
+        })
+        .collect();
+    // In index-only mode the conditions are taken nearest first, and each search stops at
+    // the best certified upper bound of the index so far (the cross-condition pruning).
+    let mut order: Vec<usize> = (0..prepared.len()).collect();
+    if opt.index_only {
+        order.sort_by(|&a, &b| {
+            let ha = prepared[a].3.as_ref().map(|w| w.0).unwrap_or(f64::INFINITY);
+            let hb = prepared[b].3.as_ref().map(|w| w.0).unwrap_or(f64::INFINITY);
+            ha.total_cmp(&hb)
+        });
+    }
+    let mut results: Vec<Option<ConditionReach>> = vec![None; prepared.len()];
+    let mut index_hi = rmax;
+    for k in order {
+        let (cond, p, problem, inc) = &prepared[k];
+        let out = if sign(p.eval_point([0.0; 3])).is_none() {
+            DistanceOutcome {
+                enc: Enclosure { lo: 0.0, hi: None },
+                witness: None,
+                certified: false,
+                reason: Some("the determinant is not provably nonzero at the pose (the pose is on, or numerically on, this zero set)".into()),
+                boxes: 0,
+            }
+        } else {
+            let cap = if opt.index_only { index_hi.min(rmax) } else { rmax };
+            zero_set_distance(problem, inc.clone(), rmax, cap, opt)
+        };
+        if let Some(h) = out.enc.hi {
+            index_hi = index_hi.min(h);
+        }
+        results[k] = Some(ConditionReach {
+            condition: *cond,
+            distance: out.enc,
+            witness: out.witness,
+            certified: out.certified,
+            reason: out.reason,
+            boxes: out.boxes,
             proven_degree: p.proven_degree(),
             max_coefficient_above_3: (4..=p.degree()).map(|d| p.max_coefficient_of_degree(d)).fold(0.0, f64::max),
         });
     }
+    conditions.extend(results.into_iter().flatten());
     let lo = conditions.iter().map(|c| c.distance.lo).fold(f64::INFINITY, f64::min);
     let mut hi: Option<f64> = None;
     let mut limiting = None;
