@@ -16,6 +16,10 @@
 //!
 //! The core prints nothing and has no Python; the CLI and the bindings hold no mathematics.
 
+// Index loops mirror the mathematics (rows, columns, monomials); NaN-aware comparisons
+// (`!(x > 0.0)`) are deliberate: a NaN must fail the test.
+#![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod criteria;
 pub mod error;
 pub mod interval;

@@ -195,7 +195,7 @@ fn det6(mut cols: [AffineColumn; 6]) -> Poly3 {
             if j != j0 && has_lin(&cols[j]) {
                 for r in 0..6 {
                     for k in 0..4 {
-                        cols[j][r][k] = cols[j][r][k] - reference[r][k];
+                        cols[j][r][k] -= reference[r][k];
                     }
                 }
             }
@@ -441,7 +441,7 @@ fn clip_to_ball(b: &IBox, ub: f64) -> Option<IBox> {
         let mut s = u2;
         for k in 0..3 {
             if k != l {
-                s = s - pt(out.0[k].mig()).sqr();
+                s -= pt(out.0[k].mig()).sqr();
             }
         }
         if s.sup() < 0.0 {
@@ -626,7 +626,8 @@ fn reach_known(robot: &Robot, pose: &Pose, t: CcTensions, rmax: f64, opt: &Reach
         .chain(std::iter::once((Condition::Singularity, &polys.singularity)))
         .collect();
     // Floating point proposes a nearest zero for each condition; intervals certify it.
-    let prepared: Vec<(Condition, &Poly3, ZeroSetDistance, Option<(f64, Witness)>)> = items
+    type Prepared<'p> = (Condition, &'p Poly3, ZeroSetDistance<'p>, Option<(f64, Witness)>);
+    let prepared: Vec<Prepared> = items
         .into_iter()
         .map(|(cond, p)| {
             let problem = ZeroSetDistance { p, tf: TaylorForm::new(p), fp: FloatPoly::new(p), c0: pose.position, final_width: opt.tol * 0.05 };

@@ -50,16 +50,16 @@ pub fn gauss_solve<const N: usize>(
         for r in (k + 1)..N {
             let f = a[r][k] / piv;
             for c in (k + 1)..N {
-                a[r][c] = a[r][c] - f * a[k][c];
+                a[r][c] -= f * a[k][c];
             }
-            b[r] = b[r] - f * b[k];
+            b[r] -= f * b[k];
         }
     }
     let mut x = [Interval::EMPTY; N];
     for k in (0..N).rev() {
         let mut s = b[k];
         for c in (k + 1)..N {
-            s = s - a[k][c] * x[c];
+            s -= a[k][c] * x[c];
         }
         x[k] = s / a[k][k];
     }
@@ -85,7 +85,7 @@ pub fn preconditioned_solve<const N: usize>(a: &[[Interval; N]; N], b: &[Interva
     for i in 0..N {
         let mut s = b[i];
         for j in 0..N {
-            s = s - a[i][j] * super::pt(x0[j]);
+            s -= a[i][j] * super::pt(x0[j]);
         }
         r[i] = s;
     }
@@ -95,13 +95,13 @@ pub fn preconditioned_solve<const N: usize>(a: &[[Interval; N]; N], b: &[Interva
         for j in 0..N {
             let mut s = super::pt(0.0);
             for l in 0..N {
-                s = s + super::pt(c[i][l]) * a[l][j];
+                s += super::pt(c[i][l]) * a[l][j];
             }
             ca[i][j] = s;
         }
         let mut s = super::pt(0.0);
         for l in 0..N {
-            s = s + super::pt(c[i][l]) * r[l];
+            s += super::pt(c[i][l]) * r[l];
         }
         cr[i] = s;
     }

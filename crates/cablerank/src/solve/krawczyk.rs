@@ -37,14 +37,14 @@ pub fn krawczyk_step(x: &IBox, y: &[f64], fy: &[Interval], jac: &[Vec<Interval>]
         // y_i - (C F(y))_i + sum_j (I - C J)_ij (X_j - y_j)
         let mut s = pt(y[i]);
         for j in 0..n {
-            s = s - pt(c[i][j]) * fy[j];
+            s -= pt(c[i][j]) * fy[j];
         }
         for j in 0..n {
             let mut g = if i == j { pt(1.0) } else { pt(0.0) };
             for l in 0..n {
-                g = g - pt(c[i][l]) * jac[l][j];
+                g -= pt(c[i][l]) * jac[l][j];
             }
-            s = s + g * (x.0[j] - pt(y[j]));
+            s += g * (x.0[j] - pt(y[j]));
         }
         k.push(s);
     }

@@ -129,7 +129,7 @@ impl Poly3 {
         let (big, small) = if self.deg >= o.deg { (self, o) } else { (o, self) };
         let mut r = big.clone();
         for (n, a) in small.c.iter().enumerate() {
-            r.c[n] = r.c[n] + *a;
+            r.c[n] += *a;
         }
         r
     }
@@ -155,7 +155,7 @@ impl Poly3 {
             for (n2, b) in o.c.iter().enumerate() {
                 let e2 = e[n2];
                 let n = monomial_index(e1[0] + e2[0], e1[1] + e2[1], e1[2] + e2[2]);
-                r.c[n] = r.c[n] + *a * *b;
+                r.c[n] += *a * *b;
             }
         }
         r
@@ -168,7 +168,7 @@ impl Poly3 {
         let mut s = pt(0.0);
         for (n, a) in self.c.iter().enumerate() {
             let ex = e[n];
-            s = s + *a * pw[0][ex[0]] * pw[1][ex[1]] * pw[2][ex[2]];
+            s += *a * pw[0][ex[0]] * pw[1][ex[1]] * pw[2][ex[2]];
         }
         s
     }
@@ -268,7 +268,7 @@ impl Poly3 {
                     for k in 0..=b[2] {
                         let coef = cij * pt(binom(b[2], k)) * mp[2][b[2] - k];
                         let n = monomial_index(i, j, k);
-                        q[n] = q[n] + *a * coef;
+                        q[n] += *a * coef;
                     }
                 }
             }
@@ -305,7 +305,7 @@ fn monomial_ranges(r: [f64; 3], deg: usize) -> [Vec<Interval>; 3] {
         v.push(pt(1.0));
         let mut p = pt(1.0);
         for e in 1..=deg {
-            p = p * pt(rl);
+            p *= pt(rl);
             let s = p.sup();
             v.push(if e % 2 == 0 { iv(0.0, s) } else { iv(-s, s) });
         }
@@ -341,7 +341,7 @@ impl Shifted {
         let mut s = self.q[0];
         for (n, a) in self.q.iter().enumerate().skip(1) {
             let ex = e[n];
-            s = s + *a * (h[0][ex[0]] * h[1][ex[1]] * h[2][ex[2]]);
+            s += *a * (h[0][ex[0]] * h[1][ex[1]] * h[2][ex[2]]);
         }
         s
     }
@@ -357,7 +357,7 @@ impl Shifted {
                 if ex[l] > 0 {
                     let mut d = ex;
                     d[l] -= 1;
-                    g[l] = g[l] + *a * pt(ex[l] as f64) * (h[0][d[0]] * h[1][d[1]] * h[2][d[2]]);
+                    g[l] += *a * pt(ex[l] as f64) * (h[0][d[0]] * h[1][d[1]] * h[2][d[2]]);
                 }
             }
         }
@@ -384,7 +384,7 @@ impl Shifted {
                     }
                     let fk = d[k] as f64;
                     d[k] -= 1;
-                    hs[l][k] = hs[l][k] + *a * pt(fl * fk) * (h[0][d[0]] * h[1][d[1]] * h[2][d[2]]);
+                    hs[l][k] += *a * pt(fl * fk) * (h[0][d[0]] * h[1][d[1]] * h[2][d[2]]);
                 }
             }
         }
@@ -523,9 +523,9 @@ fn rem_bounds(m_high: &[f64; 7], x: f64) -> [f64; 3] {
         let mk = pt(m_high[k]);
         let kf = pt(k as f64);
         let xk2 = xi.powi_up(k - 2);
-        r[2] = r[2] + mk * kf * pt((k - 1) as f64) * xk2;
-        r[1] = r[1] + mk * kf * xk2 * xi;
-        r[0] = r[0] + mk * xk2 * xi * xi;
+        r[2] += mk * kf * pt((k - 1) as f64) * xk2;
+        r[1] += mk * kf * xk2 * xi;
+        r[0] += mk * xk2 * xi * xi;
     }
     [r[0].sup(), r[1].sup(), r[2].sup()]
 }
@@ -537,7 +537,7 @@ impl PowUp for Interval {
     fn powi_up(self, n: usize) -> Interval {
         let mut p = pt(1.0);
         for _ in 0..n {
-            p = p * self;
+            p *= self;
         }
         p
     }
@@ -554,7 +554,7 @@ impl TaylorForm {
             let b = e[nb];
             let k = b[0] + b[1] + b[2];
             if k >= 4 {
-                sums[k] = sums[k] + pt(c.mag());
+                sums[k] += pt(c.mag());
                 continue;
             }
             if c.inf() == 0.0 && c.sup() == 0.0 {
@@ -606,7 +606,7 @@ impl TaylorForm {
         }
         let mut q = [pt(0.0); N3];
         for &(a, g, c) in &self.pairs {
-            q[a as usize] = q[a as usize] + c * mp[g as usize];
+            q[a as usize] += c * mp[g as usize];
         }
         let xbox = (0..3).map(|l| (pt(m[l].abs()) + pt(r[l])).sup()).fold(0.0, f64::max);
         let xc = m.iter().map(|v| v.abs()).fold(0.0, f64::max);
@@ -637,7 +637,7 @@ impl Expansion {
     pub fn range(&self) -> Interval {
         let mut s = self.q[0];
         for n in 1..N3 {
-            s = s + self.q[n] * self.h[n];
+            s += self.q[n] * self.h[n];
         }
         s + iv(-self.rem_box[0], self.rem_box[0])
     }
@@ -654,7 +654,7 @@ impl Expansion {
                     let mut d = ex;
                     d[l] -= 1;
                     let f = if ex[l] == 1 { self.q[n] } else { self.q[n] * pt(ex[l] as f64) };
-                    g[l] = g[l] + f * self.h[monomial_index(d[0], d[1], d[2])];
+                    g[l] += f * self.h[monomial_index(d[0], d[1], d[2])];
                 }
             }
         }
@@ -680,7 +680,7 @@ impl Expansion {
                     }
                     let f = (ex[l] * d[k]) as f64;
                     d[k] -= 1;
-                    hs[l][k] = hs[l][k] + self.q[n] * pt(f) * self.h[monomial_index(d[0], d[1], d[2])];
+                    hs[l][k] += self.q[n] * pt(f) * self.h[monomial_index(d[0], d[1], d[2])];
                 }
             }
         }

@@ -302,7 +302,7 @@ fn finish_leaf(g: &PoseGeometry, m: usize, st: &[[Interval; 6]], chosen: &[usize
     for i in (0..6).rev() {
         let mut s = st[m][i];
         for j in (i + 1)..6 {
-            s = s - st[chosen[j]][i] * t[j];
+            s -= st[chosen[j]][i] * t[j];
         }
         t[i] = s / st[chosen[i]][i];
     }
