@@ -153,10 +153,16 @@ impl Robot {
     }
 
     /// The same robot with its cables in another order: cable `k` of the result is cable
-    /// `order[k]` (0-based) of `self`.
-    pub fn permuted(&self, order: &[usize]) -> Robot {
+    /// `order[k]` (0-based) of `self`. `order` must be a permutation of `0..m`.
+    pub fn permuted(&self, order: &[usize]) -> Result<Robot> {
+        let m = self.cables.len();
+        let mut seen = vec![false; m];
+        let ok = order.len() == m && order.iter().all(|&i| i < m && !std::mem::replace(&mut seen[i], true));
+        if !ok {
+            return Err(Error::argument("order", format!("expected a permutation of 0..{m}, found {order:?}")));
+        }
         let cables = order.iter().map(|&i| self.cables[i].clone()).collect();
-        Robot { cables, ..self.clone() }
+        Ok(Robot { cables, ..self.clone() })
     }
 
     /// Axis-aligned bounding box of the anchors, `(min, max)`.
@@ -207,6 +213,15 @@ mod tests {
         assert!(e.to_string().contains("cable[3].anchor[1]"), "{e}");
         let e = Robot::new("r", -1.0, [0.0; 3], 9.81, cables(6), Source::Memory).unwrap_err();
         assert!(e.to_string().contains("platform.mass"), "{e}");
+    }
+
+    #[test]
+    fn permutation_is_checked() {
+        let r = Robot::new("r", 1.0, [0.0; 3], 9.81, cables(7), Source::Memory).unwrap();
+        assert_eq!(r.permuted(&[6, 5, 4, 3, 2, 1, 0]).unwrap().cables()[0], r.cables()[6]);
+        assert!(r.permuted(&[0, 1, 2, 3, 4, 5]).is_err());
+        assert!(r.permuted(&[0, 0, 1, 2, 3, 4, 5]).is_err());
+        assert!(r.permuted(&[0, 1, 2, 3, 4, 5, 7]).is_err());
     }
 
     #[test]
