@@ -80,6 +80,9 @@ fn summary() {
         let r = rank(&robot, &Pose::new(pos).unwrap(), &opt).unwrap();
         parts.push(ranking_summary(name, &r));
     }
+    let fast = ReachOptions { index_only: true, ..opt };
+    let r = rank(&robot, &Pose::new([0.0, 1.0, 2.0]).unwrap(), &fast).unwrap();
+    parts.push(ranking_summary("rank_index_only_0_1_2", &r));
     let (r12, p12) = random12();
     let r = rank(&r12, &Pose::new(p12).unwrap(), &opt).unwrap();
     parts.push(ranking_summary("rank_random12", &r));
@@ -121,6 +124,8 @@ fn benches(c: &mut Criterion) {
     g.bench_function("enumerate_28_ccs_0_1_2", |b| b.iter(|| configurations(black_box(&robot), black_box(&p012)).unwrap()));
     g.sample_size(20);
     g.bench_function("rank_0_1_2", |b| b.iter(|| rank(black_box(&robot), black_box(&p012), &opt).unwrap()));
+    let fast = ReachOptions { index_only: true, ..opt };
+    g.bench_function("rank_index_only_0_1_2", |b| b.iter(|| rank(black_box(&robot), black_box(&p012), &fast).unwrap()));
     g.bench_function("rank_1_0_2", |b| b.iter(|| rank(black_box(&robot), black_box(&p102), &opt).unwrap()));
     g.sample_size(10);
     let r = rank(&robot, &p012, &opt).unwrap();

@@ -322,9 +322,9 @@ impl<'a> ZeroSetDistance<'a> {
     /// Floating-point guess of the nearest zero (guidance only), and its certificate.
     fn initial_witness(&self, rmax: f64, tol: f64) -> Option<(f64, Witness)> {
         let mut cands: Vec<(f64, [f64; 3])> = Vec::new();
-        let ndir = 96;
+        let ndir = 64;
         let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
-        let nsamp = 64;
+        let nsamp = 48;
         for k in 0..ndir {
             let z = 1.0 - 2.0 * (k as f64 + 0.5) / ndir as f64;
             let rr = (1.0 - z * z).sqrt();
@@ -339,7 +339,7 @@ impl<'a> ZeroSetDistance<'a> {
                 let f1 = ev(t1);
                 if f0 == 0.0 || f0.signum() != f1.signum() {
                     let (mut lo, mut hi, flo) = (t0, t1, f0);
-                    for _ in 0..60 {
+                    for _ in 0..56 {
                         let mid = 0.5 * (lo + hi);
                         let fm = ev(mid);
                         if fm.signum() == flo.signum() {
@@ -358,7 +358,7 @@ impl<'a> ZeroSetDistance<'a> {
         }
         cands.sort_by(|a, b| a.0.total_cmp(&b.0));
         let mut best: Option<(f64, Witness)> = None;
-        for &(_, x) in cands.iter().take(4) {
+        for &(_, x) in cands.iter().take(2) {
             let polished = polish_kkt(&self.fp, x).unwrap_or(x);
             for pnt in [polished, x] {
                 let g = self.fp.eval_all(pnt).1;
