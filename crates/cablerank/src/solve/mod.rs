@@ -8,4 +8,4 @@ pub mod poly;
 
 pub use bnb::{minimize, MinOptions, MinProblem, MinResult, Processed, RunStatus, Step};
 pub use krawczyk::{krawczyk_step, Krawczyk};
-pub use poly::{det3, Expansion, FloatPoly, Poly3, Shifted, TaylorForm};
+pub use poly::{det3, Expansion, FloatPoly, Poly3, TaylorForm};

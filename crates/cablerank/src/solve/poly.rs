@@ -2,7 +2,7 @@
 //!
 //! A [`Poly3`] stores the coefficients of `sum c_(i,j,k) x^i y^j z^k` in graded order. Each
 //! coefficient is an interval that contains the exact coefficient, so every evaluation below
-//! encloses the exact polynomial. The box enclosure ([`Shifted`]) is the exact Taylor
+//! encloses the exact polynomial. The box enclosure ([`TaylorForm`]) is the exact Taylor
 //! expansion at the centre `m` of the box, `p(m + h) = sum q_a h^a`, bounded with the ranges
 //! of the monomials `h^a` on `[-r, r]`: tight (quadratically convergent) on small boxes.
 
@@ -178,103 +178,6 @@ impl Poly3 {
         self.eval_box(&[pt(x[0]), pt(x[1]), pt(x[2])])
     }
 
-    /// Floating-point value at a point, from the coefficients' midpoints (guidance only).
-    pub fn eval_f64(&self, x: [f64; 3]) -> f64 {
-        let e = exponents();
-        self.c.iter().enumerate().map(|(n, a)| {
-            let ex = e[n];
-            a.mid() * x[0].powi(ex[0] as i32) * x[1].powi(ex[1] as i32) * x[2].powi(ex[2] as i32)
-        }).sum()
-    }
-
-    /// Floating-point gradient (guidance only).
-    pub fn grad_f64(&self, x: [f64; 3]) -> [f64; 3] {
-        let e = exponents();
-        let mut g = [0.0; 3];
-        for (n, a) in self.c.iter().enumerate() {
-            let ex = e[n];
-            for l in 0..3 {
-                if ex[l] > 0 {
-                    let mut t = a.mid() * ex[l] as f64;
-                    for k in 0..3 {
-                        let p = if k == l { ex[k] - 1 } else { ex[k] };
-                        t *= x[k].powi(p as i32);
-                    }
-                    g[l] += t;
-                }
-            }
-        }
-        g
-    }
-
-    /// Floating-point Hessian (guidance only).
-    pub fn hess_f64(&self, x: [f64; 3]) -> [[f64; 3]; 3] {
-        let s = self.shift_f64(x);
-        let mut h = [[0.0; 3]; 3];
-        for l in 0..3 {
-            for k in 0..3 {
-                let mut ex = [0usize; 3];
-                ex[l] += 1;
-                ex[k] += 1;
-                let f = if l == k { 2.0 } else { 1.0 };
-                h[l][k] = f * s[monomial_index(ex[0], ex[1], ex[2])];
-            }
-        }
-        h
-    }
-
-    fn shift_f64(&self, m: [f64; 3]) -> Vec<f64> {
-        let e = exponents();
-        let mut q = vec![0.0; self.c.len()];
-        for (nb, a) in self.c.iter().enumerate() {
-            let b = e[nb];
-            for i in 0..=b[0] {
-                for j in 0..=b[1] {
-                    for k in 0..=b[2] {
-                        let coef = binom(b[0], i) * binom(b[1], j) * binom(b[2], k)
-                            * m[0].powi((b[0] - i) as i32) * m[1].powi((b[1] - j) as i32) * m[2].powi((b[2] - k) as i32);
-                        q[monomial_index(i, j, k)] += a.mid() * coef;
-                    }
-                }
-            }
-        }
-        q
-    }
-
-    /// Univariate restriction `t -> p(t u)` as floating-point coefficients `a_0..a_deg`
-    /// (guidance only).
-    pub fn along_ray_f64(&self, u: [f64; 3]) -> Vec<f64> {
-        let e = exponents();
-        let mut a = vec![0.0; self.deg + 1];
-        for (n, c) in self.c.iter().enumerate() {
-            let ex = e[n];
-            a[ex[0] + ex[1] + ex[2]] += c.mid() * u[0].powi(ex[0] as i32) * u[1].powi(ex[1] as i32) * u[2].powi(ex[2] as i32);
-        }
-        a
-    }
-
-    /// The exact Taylor expansion at the point `m` (interval coefficients), for box
-    /// enclosures around `m`.
-    pub fn shift(&self, m: [f64; 3]) -> Shifted {
-        let e = exponents();
-        let mp = powers(&[pt(m[0]), pt(m[1]), pt(m[2])], self.deg);
-        let mut q = vec![pt(0.0); self.c.len()];
-        for (nb, a) in self.c.iter().enumerate() {
-            let b = e[nb];
-            for i in 0..=b[0] {
-                let ci = pt(binom(b[0], i)) * mp[0][b[0] - i];
-                for j in 0..=b[1] {
-                    let cij = ci * pt(binom(b[1], j)) * mp[1][b[1] - j];
-                    for k in 0..=b[2] {
-                        let coef = cij * pt(binom(b[2], k)) * mp[2][b[2] - k];
-                        let n = monomial_index(i, j, k);
-                        q[n] += *a * coef;
-                    }
-                }
-            }
-        }
-        Shifted { deg: self.deg, q }
-    }
 }
 
 /// `powers[l][e] = x_l^e` for `e <= deg`, enclosed (even powers via `sqr` are non-negative).
@@ -289,112 +192,6 @@ fn powers(x: &[Interval; 3], deg: usize) -> [Vec<Interval>; 3] {
         v
     };
     [one(x[0]), one(x[1]), one(x[2])]
-}
-
-/// A polynomial expanded at a centre `m`: `p(m + h) = sum q_a h^a`.
-#[derive(Debug, Clone)]
-pub struct Shifted {
-    deg: usize,
-    q: Vec<Interval>,
-}
-
-/// Ranges of `h^e` for `h in [-r, r]`.
-fn monomial_ranges(r: [f64; 3], deg: usize) -> [Vec<Interval>; 3] {
-    let one = |rl: f64| {
-        let mut v = Vec::with_capacity(deg + 1);
-        v.push(pt(1.0));
-        let mut p = pt(1.0);
-        for e in 1..=deg {
-            p *= pt(rl);
-            let s = p.sup();
-            v.push(if e % 2 == 0 { iv(0.0, s) } else { iv(-s, s) });
-        }
-        v
-    };
-    [one(r[0]), one(r[1]), one(r[2])]
-}
-
-impl Shifted {
-    /// `p(m)`, enclosed.
-    pub fn value_at_centre(&self) -> Interval {
-        self.q[0]
-    }
-
-    /// `grad p(m)`, enclosed.
-    pub fn grad_at_centre(&self) -> [Interval; 3] {
-        [self.coef([1, 0, 0]), self.coef([0, 1, 0]), self.coef([0, 0, 1])]
-    }
-
-    fn coef(&self, ex: [usize; 3]) -> Interval {
-        let n = monomial_index(ex[0], ex[1], ex[2]);
-        if n < self.q.len() {
-            self.q[n]
-        } else {
-            pt(0.0)
-        }
-    }
-
-    /// Enclosure of `p` on the box `m + [-r, r]`.
-    pub fn range(&self, r: [f64; 3]) -> Interval {
-        let h = monomial_ranges(r, self.deg);
-        let e = exponents();
-        let mut s = self.q[0];
-        for (n, a) in self.q.iter().enumerate().skip(1) {
-            let ex = e[n];
-            s += *a * (h[0][ex[0]] * h[1][ex[1]] * h[2][ex[2]]);
-        }
-        s
-    }
-
-    /// Enclosure of `grad p` on the box `m + [-r, r]`.
-    pub fn grad_range(&self, r: [f64; 3]) -> [Interval; 3] {
-        let h = monomial_ranges(r, self.deg);
-        let e = exponents();
-        let mut g = [pt(0.0); 3];
-        for (n, a) in self.q.iter().enumerate().skip(1) {
-            let ex = e[n];
-            for l in 0..3 {
-                if ex[l] > 0 {
-                    let mut d = ex;
-                    d[l] -= 1;
-                    g[l] += *a * pt(ex[l] as f64) * (h[0][d[0]] * h[1][d[1]] * h[2][d[2]]);
-                }
-            }
-        }
-        g
-    }
-
-    /// Enclosure of the Hessian of `p` on the box `m + [-r, r]`.
-    pub fn hess_range(&self, r: [f64; 3]) -> [[Interval; 3]; 3] {
-        let h = monomial_ranges(r, self.deg);
-        let e = exponents();
-        let mut hs = [[pt(0.0); 3]; 3];
-        for (n, a) in self.q.iter().enumerate().skip(1) {
-            let ex = e[n];
-            for l in 0..3 {
-                for k in l..3 {
-                    let mut d = ex;
-                    if d[l] == 0 {
-                        continue;
-                    }
-                    d[l] -= 1;
-                    let fl = ex[l] as f64;
-                    if d[k] == 0 {
-                        continue;
-                    }
-                    let fk = d[k] as f64;
-                    d[k] -= 1;
-                    hs[l][k] += *a * pt(fl * fk) * (h[0][d[0]] * h[1][d[1]] * h[2][d[2]]);
-                }
-            }
-        }
-        for l in 0..3 {
-            for k in 0..l {
-                hs[l][k] = hs[k][l];
-            }
-        }
-        hs
-    }
 }
 
 /// Determinant of a 3x3 matrix of polynomials (expansion along the first row).
@@ -435,22 +232,22 @@ mod tests {
     }
 
     #[test]
-    fn shift_and_range_enclose_samples() {
+    fn taylor_form_encloses_value_gradient_and_hessian_of_a_cubic() {
         let p = sample();
+        let tf = TaylorForm::new(&p);
         let m = [0.3, -0.7, 1.1];
         let r = [0.05, 0.1, 0.02];
-        let s = p.shift(m);
-        assert!(s.value_at_centre().contains(f(m)));
-        let range = s.range(r);
-        let g = s.grad_range(r);
-        let h = s.hess_range(r);
+        let ex = tf.expand(m, r);
+        assert!(ex.value_at_centre().contains(f(m)));
+        let (range, g, h) = (ex.range(), ex.grad_range(), ex.hess_range());
         for a in 0..5 {
             for b in 0..5 {
                 for c in 0..5 {
                     let x = [m[0] + r[0] * (a as f64 / 2.0 - 1.0), m[1] + r[1] * (b as f64 / 2.0 - 1.0), m[2] + r[2] * (c as f64 / 2.0 - 1.0)];
                     assert!(range.contains(f(x)));
-                    let gf = p.grad_f64(x);
-                    let hf = p.hess_f64(x);
+                    // analytic: grad = (2 + 6xy, -z + 3x^2, -y - 3z^2); Hessian rows (6y, 6x, 0), (6x, 0, -1), (0, -1, -6z)
+                    let gf = [2.0 + 6.0 * x[0] * x[1], -x[2] + 3.0 * x[0] * x[0], -x[1] - 3.0 * x[2] * x[2]];
+                    let hf = [[6.0 * x[1], 6.0 * x[0], 0.0], [6.0 * x[0], 0.0, -1.0], [0.0, -1.0, -6.0 * x[2]]];
                     for l in 0..3 {
                         assert!(g[l].inf() <= gf[l] + 1e-12 && gf[l] - 1e-12 <= g[l].sup());
                         for k in 0..3 {
@@ -460,10 +257,6 @@ mod tests {
                 }
             }
         }
-        // analytic gradient at the centre: (2 + 6xy, -z + 3x^2, -y - 3z^2)
-        let gc = s.grad_at_centre();
-        assert!(gc[0].contains(2.0 + 6.0 * m[0] * m[1]));
-        assert!((gc[1].mid() - (-m[2] + 3.0 * m[0] * m[0])).abs() < 1e-14);
     }
 
     #[test]
@@ -693,12 +486,49 @@ impl Expansion {
     }
 }
 
+/// Direct floating-point evaluation of a polynomial from its monomials (test reference).
+#[cfg(test)]
+fn direct(p: &Poly3, x: [f64; 3]) -> f64 {
+    let e = exponents();
+    p.c.iter().enumerate().map(|(n, a)| a.mid() * x[0].powi(e[n][0] as i32) * x[1].powi(e[n][1] as i32) * x[2].powi(e[n][2] as i32)).sum()
+}
+
+/// Central finite-difference gradient and Hessian of `direct` (test reference).
+#[cfg(test)]
+fn direct_derivatives(p: &Poly3, x: [f64; 3]) -> ([f64; 3], [[f64; 3]; 3]) {
+    let hstep = 1e-4;
+    let at = |d: [f64; 3]| direct(p, [x[0] + d[0], x[1] + d[1], x[2] + d[2]]);
+    let mut g = [0.0; 3];
+    let mut h = [[0.0; 3]; 3];
+    for l in 0..3 {
+        let mut e = [0.0; 3];
+        e[l] = hstep;
+        g[l] = (at(e) - at(e.map(|v| -v))) / (2.0 * hstep);
+        for k in 0..3 {
+            let mut a = [0.0; 3];
+            a[l] += hstep;
+            a[k] += hstep;
+            let mut b = [0.0; 3];
+            b[l] += hstep;
+            b[k] -= hstep;
+            let mut c = [0.0; 3];
+            c[l] -= hstep;
+            c[k] += hstep;
+            let mut d = [0.0; 3];
+            d[l] -= hstep;
+            d[k] -= hstep;
+            h[l][k] = (at(a) - at(b) - at(c) + at(d)) / (4.0 * hstep * hstep);
+        }
+    }
+    (g, h)
+}
+
 #[cfg(test)]
 mod taylor_tests {
     use super::*;
 
     #[test]
-    fn taylor_form_agrees_with_the_exact_shift() {
+    fn taylor_form_encloses_a_quartic_with_its_remainder() {
         // a quartic with a small quartic part
         let mut p = Poly3::zero(4);
         for (n, c) in p.c.iter_mut().enumerate() {
@@ -709,28 +539,25 @@ mod taylor_tests {
         let m = [0.4, -0.3, 0.9];
         let r = [0.01, 0.02, 0.005];
         let ex = tf.expand(m, r);
-        let exact = p.shift(m);
-        let (a, b) = (ex.range(), exact.range(r));
-        assert!(a.inf() <= b.inf() + 1e-3 && b.sup() - 1e-3 <= a.sup());
+        let a = ex.range();
+        assert!(a.wid() < 0.2, "{a:?}");
+        let (gr, hr) = (ex.grad_range(), ex.hess_range());
         for i in 0..7 {
             for j in 0..7 {
                 for k in 0..7 {
                     let x = [m[0] + r[0] * (i as f64 / 3.0 - 1.0), m[1] + r[1] * (j as f64 / 3.0 - 1.0), m[2] + r[2] * (k as f64 / 3.0 - 1.0)];
-                    assert!(a.contains(p.eval_f64(x)));
-                    let g = p.grad_f64(x);
-                    let gr = ex.grad_range();
-                    let h = p.hess_f64(x);
-                    let hr = ex.hess_range();
+                    assert!(a.contains(direct(&p, x)));
+                    let (g, h) = direct_derivatives(&p, x);
                     for l in 0..3 {
-                        assert!(gr[l].inf() <= g[l] + 1e-12 && g[l] - 1e-12 <= gr[l].sup());
+                        assert!(gr[l].inf() <= g[l] + 1e-6 && g[l] - 1e-6 <= gr[l].sup());
                         for q in 0..3 {
-                            assert!(hr[l][q].inf() <= h[l][q] + 1e-12 && h[l][q] - 1e-12 <= hr[l][q].sup());
+                            assert!(hr[l][q].inf() <= h[l][q] + 1e-4 && h[l][q] - 1e-4 <= hr[l][q].sup());
                         }
                     }
                 }
             }
         }
-        assert!(ex.value_at_centre().contains(p.eval_f64(m)));
+        assert!(ex.value_at_centre().contains(direct(&p, m)));
     }
 }
 
@@ -837,17 +664,17 @@ mod float_tests {
         let f = FloatPoly::new(&p);
         let x = [0.3, -1.2, 0.7];
         let (v, g, h) = f.eval_all(x);
-        assert!((v - p.eval_f64(x)).abs() < 1e-12);
-        let (gr, hr) = (p.grad_f64(x), p.hess_f64(x));
+        assert!((v - direct(&p, x)).abs() < 1e-12);
+        let (gr, hr) = direct_derivatives(&p, x);
         for l in 0..3 {
-            assert!((g[l] - gr[l]).abs() < 1e-12);
+            assert!((g[l] - gr[l]).abs() < 1e-6);
             for k in 0..3 {
-                assert!((h[l][k] - hr[l][k]).abs() < 1e-12, "{l}{k} {} {}", h[l][k], hr[l][k]);
+                assert!((h[l][k] - hr[l][k]).abs() < 1e-4, "{l}{k} {} {}", h[l][k], hr[l][k]);
             }
         }
         let a = f.along_ray([0.6, 0.0, 0.8]);
         let t = 1.7;
-        let direct = p.eval_f64([0.6 * t, 0.0, 0.8 * t]);
+        let direct = direct(&p, [0.6 * t, 0.0, 0.8 * t]);
         assert!((a.iter().rev().fold(0.0, |s, c| s * t + c) - direct).abs() < 1e-10);
     }
 }
