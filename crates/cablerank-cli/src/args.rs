@@ -103,6 +103,23 @@ cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2 --tol 1e-6 --max-rad
 cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2 --json"
     )]
     Rank(RankArgs),
+    /// Validity intervals of every configuration along a path
+    #[command(
+        long_about = "Validity intervals of every 6-cable configuration (CC) along a path of the \
+platform reference point, at constant orientation.\n\n\
+For each CC, the maximal parameter intervals on which it is valid; each end is a certified \
+enclosure (width at most --tol in t) of the parameter where a determinant changes sign: the \
+tension of a cable (shown as its number) or det W_S (shown as d). No stretch of validity is \
+missed, however short: the parameter range is only discarded where no determinant can vanish. \
+Where a sign cannot be proven (a tangential zero) the stretch is reported undecided. The \
+table lists the CCs valid somewhere; --json lists every CC.",
+        after_help = "Example: cablerank segments examples/merlet2015-8cable.toml --path 'cos(t), sin(t), 2' --t 0:pi/2",
+        after_long_help = "EXAMPLES:\n    \
+cablerank segments examples/merlet2015-8cable.toml --path 'cos(t), sin(t), 2' --t 0:pi/2\n    \
+cablerank segments examples/merlet2015-8cable.toml --circle 1,0,2,0.4 --json\n    \
+cablerank segments examples/merlet2015-8cable.toml --polyline '0,0,1.5; 1,0,2; 1,1,2'"
+    )]
+    Segments(crate::paths::SegmentsArgs),
 }
 
 /// The robot and the pose, shared by every subcommand.

@@ -8,6 +8,7 @@
 
 mod args;
 pub mod json;
+mod paths;
 pub mod text;
 
 pub use args::EXIT_CODES;
@@ -61,6 +62,7 @@ where
     let output = match cli.command {
         Command::Ccs(a) => ccs(&a),
         Command::Rank(a) => rank_cmd(&a),
+        Command::Segments(a) => paths::segments_cmd(&a),
     };
     match output {
         Ok(text) => write_stdout(&text),

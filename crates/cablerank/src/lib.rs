@@ -23,6 +23,7 @@
 pub mod criteria;
 pub mod error;
 pub mod interval;
+pub mod path;
 pub mod robot;
 pub mod solve;
 pub mod statics;

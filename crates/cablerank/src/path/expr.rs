@@ -403,7 +403,7 @@ fn key(op: &Op) -> Key {
 }
 
 /// Where an evaluation left the domain of an operation.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Domain {
     /// Every operation is proven defined on the whole input box.
     Defined,
@@ -429,7 +429,7 @@ impl Domain {
     /// The worse of two (the first one on ties).
     fn worst(self, other: &Domain) -> Domain {
         if other.rank() > self.rank() {
-            other.clone()
+            *other
         } else {
             self
         }
@@ -677,17 +677,17 @@ impl Expr {
             let (val, d): (Interval, Domain) = match *op {
                 Op::Const(c, _) => (c, Domain::Defined),
                 Op::Var(k) => (x[k], Domain::Defined),
-                Op::Neg(a) => (-v[a], dom[a].clone()),
-                Op::Add(a, b) => (v[a] + v[b], dom[a].clone().worst(&dom[b])),
-                Op::Sub(a, b) => (v[a] - v[b], dom[a].clone().worst(&dom[b])),
-                Op::Mul(a, b) => (v[a] * v[b], dom[a].clone().worst(&dom[b])),
+                Op::Neg(a) => (-v[a], dom[a]),
+                Op::Add(a, b) => (v[a] + v[b], dom[a].worst(&dom[b])),
+                Op::Sub(a, b) => (v[a] - v[b], dom[a].worst(&dom[b])),
+                Op::Mul(a, b) => (v[a] * v[b], dom[a].worst(&dom[b])),
                 Op::Div(a, b) => {
-                    let d = dom[a].clone().worst(&dom[b]).worst(&div_domain(v[b], col));
+                    let d = dom[a].worst(&dom[b]).worst(&div_domain(v[b], col));
                     (v[a] / v[b], d)
                 }
-                Op::Powi(a, n) => (powi(v[a], n), dom[a].clone().worst(&powi_domain(v[a], n, col))),
-                Op::PowConst(a, y, _) => (v[a].pow(y), dom[a].clone().worst(&pow_const_domain(v[a], y, col))),
-                Op::Pow(a, b) => (v[a].pow(v[b]), dom[a].clone().worst(&dom[b]).worst(&pow_domain(v[a], col))),
+                Op::Powi(a, n) => (powi(v[a], n), dom[a].worst(&powi_domain(v[a], n, col))),
+                Op::PowConst(a, y, _) => (v[a].pow(y), dom[a].worst(&pow_const_domain(v[a], y, col))),
+                Op::Pow(a, b) => (v[a].pow(v[b]), dom[a].worst(&dom[b]).worst(&pow_domain(v[a], col))),
                 Op::Call(f, a) => {
                     let u = v[a];
                     let r = match f {
@@ -698,7 +698,7 @@ impl Expr {
                         Func::Log => u.ln(),
                         Func::Sqrt => u.sqrt(),
                     };
-                    (r, dom[a].clone().worst(&call_domain(f, u, col)))
+                    (r, dom[a].worst(&call_domain(f, u, col)))
                 }
             };
             v[i] = match d {
@@ -729,25 +729,25 @@ impl Expr {
             let (val, d): (Jet<N>, Domain) = match *op {
                 Op::Const(c, _) => (Jet::constant(c), Domain::Defined),
                 Op::Var(k) => (Jet::variable(x[k], k), Domain::Defined),
-                Op::Neg(a) => (Jet { v: -v[a].v, d: v[a].d.map(|q| -q) }, dom[a].clone()),
+                Op::Neg(a) => (Jet { v: -v[a].v, d: v[a].d.map(|q| -q) }, dom[a]),
                 Op::Add(a, b) => {
                     let (p, q) = (v[a], v[b]);
-                    (Jet { v: p.v + q.v, d: std::array::from_fn(|k| p.d[k] + q.d[k]) }, dom[a].clone().worst(&dom[b]))
+                    (Jet { v: p.v + q.v, d: std::array::from_fn(|k| p.d[k] + q.d[k]) }, dom[a].worst(&dom[b]))
                 }
                 Op::Sub(a, b) => {
                     let (p, q) = (v[a], v[b]);
-                    (Jet { v: p.v - q.v, d: std::array::from_fn(|k| p.d[k] - q.d[k]) }, dom[a].clone().worst(&dom[b]))
+                    (Jet { v: p.v - q.v, d: std::array::from_fn(|k| p.d[k] - q.d[k]) }, dom[a].worst(&dom[b]))
                 }
                 Op::Mul(a, b) => {
                     let (p, q) = (v[a], v[b]);
-                    (Jet { v: p.v * q.v, d: std::array::from_fn(|k| p.v * q.d[k] + p.d[k] * q.v) }, dom[a].clone().worst(&dom[b]))
+                    (Jet { v: p.v * q.v, d: std::array::from_fn(|k| p.v * q.d[k] + p.d[k] * q.v) }, dom[a].worst(&dom[b]))
                 }
                 Op::Div(a, b) => {
                     let (p, q) = (v[a], v[b]);
                     let r = p.v / q.v;
                     // (p/q)' = (p' - r q') / q
                     let d = std::array::from_fn(|k| (p.d[k] - r * q.d[k]) / q.v);
-                    (Jet { v: r, d }, dom[a].clone().worst(&dom[b]).worst(&div_domain(q.v, col)))
+                    (Jet { v: r, d }, dom[a].worst(&dom[b]).worst(&div_domain(q.v, col)))
                 }
                 Op::Powi(a, n) => {
                     let p = v[a];
@@ -760,14 +760,14 @@ impl Expr {
                             Jet { v: powi(p.v, n), d: p.map_d(s) }
                         }
                     };
-                    (jet, dom[a].clone().worst(&powi_domain(p.v, n, col)))
+                    (jet, dom[a].worst(&powi_domain(p.v, n, col)))
                 }
                 Op::PowConst(a, y, _) => {
                     let p = v[a];
                     let val = p.v.pow(y);
                     // (p^y)' = y p^(y-1) p'; unbounded at p = 0 when y < 1.
                     let s = if p.v.inf() > 0.0 || (y - pt(1.0)).inf() > 0.0 { y * p.v.pow(y - pt(1.0)) } else { Interval::ENTIRE };
-                    (Jet { v: val, d: p.map_d(s) }, dom[a].clone().worst(&pow_const_domain(p.v, y, col)))
+                    (Jet { v: val, d: p.map_d(s) }, dom[a].worst(&pow_const_domain(p.v, y, col)))
                 }
                 Op::Pow(a, b) => {
                     let (p, q) = (v[a], v[b]);
@@ -775,7 +775,7 @@ impl Expr {
                     // (p^q)' = p^q (q' log p + q p' / p)
                     let lp = p.v.ln();
                     let d = std::array::from_fn(|k| val * (q.d[k] * lp + q.v * p.d[k] / p.v));
-                    (Jet { v: val, d }, dom[a].clone().worst(&dom[b]).worst(&pow_domain(p.v, col)))
+                    (Jet { v: val, d }, dom[a].worst(&dom[b]).worst(&pow_domain(p.v, col)))
                 }
                 Op::Call(f, a) => {
                     let p = v[a];
@@ -803,7 +803,7 @@ impl Expr {
                             Jet { v: r, d }
                         }
                     };
-                    (jet, dom[a].clone().worst(&call_domain(f, p.v, col)))
+                    (jet, dom[a].worst(&call_domain(f, p.v, col)))
                 }
             };
             v[i] = match d {

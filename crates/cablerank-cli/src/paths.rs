@@ -1,0 +1,405 @@
+//! `cablerank segments`: the validity intervals of every cable configuration along a path.
+//! The path comes from `--path` (three expressions in `t`) with `--t`, or from a built-in
+//! shape (`--circle`, `--segment`, `--polyline`, `--spline`). Every number is computed by
+//! the core ([`cablerank::path::segments`]); this file parses the options and lays out the
+//! answer (a table, or `--json`).
+
+use crate::text::shared_digits;
+use cablerank::criteria::Condition;
+use cablerank::path::{
+    parse_points, parse_range, segments, CcSegments, IntervalEnd, Path, Plane, SegmentOptions,
+    Segments,
+};
+use cablerank::{Error, Robot, Rotation};
+use clap::{ArgGroup, Args};
+use serde_json::{json, Value};
+use std::fmt::Write as _;
+
+/// Digits shown for the parameter.
+const T_DIGITS: usize = 10;
+
+/// Options of `cablerank segments`.
+#[derive(Debug, Args)]
+#[command(group(ArgGroup::new("shape").required(true).args(["path", "circle", "segment", "polyline", "spline"])))]
+pub struct SegmentsArgs {
+    /// Robot file (TOML)
+    #[arg(
+        value_name = "ROBOT",
+        long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml."
+    )]
+    pub robot: String,
+
+    /// The path: three expressions x(t), y(t), z(t) in metres, e.g. 'cos(t), sin(t), 2'
+    #[arg(
+        long,
+        value_name = "X,Y,Z",
+        allow_hyphen_values = true,
+        requires = "t",
+        long_help = "The path of the platform reference point C: three comma-separated expressions \
+in the parameter t giving x, y and z in metres, e.g. 'cos(t), sin(t), 2'. The language has \
+numbers (2, 0.5, 1e-3), pi, t, + - * / ^ (integer and real powers), unary minus, parentheses \
+and the functions sin cos tan exp log sqrt. Needs --t. A syntax error names its column."
+    )]
+    pub path: Option<String>,
+
+    /// Parameter range a:b, e.g. 0:pi/2 (each end an expression)
+    #[arg(
+        long = "t",
+        value_name = "A:B",
+        allow_hyphen_values = true,
+        long_help = "The parameter range a:b, each end an expression without variables, e.g. \
+0:pi/2 or -1:2*pi; a < b. Required with --path; with a shape it restricts the shape's own \
+range (the angle in radians for --circle, the distance in metres along --segment and \
+--polyline, 0 to n-1 through the n waypoints of --spline). The ends are the doubles nearest \
+to their values."
+    )]
+    pub t: Option<String>,
+
+    /// A horizontal circle: cx,cy,cz,r in metres (t is the angle, default 0:2*pi)
+    #[arg(
+        long,
+        value_name = "CX,CY,CZ,R",
+        allow_hyphen_values = true,
+        long_help = "A horizontal circle of centre (cx, cy, cz) and radius r, in metres: \
+c(t) = (cx + r cos t, cy + r sin t, cz), t the angle in radians, by default 0:2*pi (the full \
+circle); with --t, an arc."
+    )]
+    pub circle: Option<String>,
+
+    /// A segment: 'x1,y1,z1; x2,y2,z2' in metres (t is the distance from the first point)
+    #[arg(
+        long,
+        value_name = "P;Q",
+        allow_hyphen_values = true,
+        long_help = "A straight segment between two points 'x1,y1,z1; x2,y2,z2' (metres); t is the distance from the first point, in metres."
+    )]
+    pub segment: Option<String>,
+
+    /// A polyline: 'x,y,z; x,y,z; ...' in metres (t is the distance along it)
+    #[arg(
+        long,
+        value_name = "POINTS",
+        allow_hyphen_values = true,
+        long_help = "A polyline through points 'x,y,z; x,y,z; ...' (metres, at least two); t is the distance along it from the first point, in metres."
+    )]
+    pub polyline: Option<String>,
+
+    /// A Catmull-Rom spline through waypoints 'x,y,z; x,y,z; ...' (t from 0 to n-1)
+    #[arg(
+        long,
+        value_name = "POINTS",
+        allow_hyphen_values = true,
+        long_help = "A uniform Catmull-Rom cubic spline through the waypoints 'x,y,z; x,y,z; ...' \
+(metres, at least two): C1, through every waypoint, tangent (P[k+1] - P[k-1]) / 2 at inner \
+waypoints and one-sided differences at the ends; waypoint k at t = k."
+    )]
+    pub spline: Option<String>,
+
+    /// Orientation: roll,pitch,yaw in degrees, held constant (default 0,0,0)
+    #[arg(
+        long,
+        value_name = "R,P,Y",
+        allow_hyphen_values = true,
+        long_help = "Orientation of the platform, held constant along the path: roll, pitch and yaw in degrees, with R = Rz(yaw) Ry(pitch) Rx(roll). Default: 0,0,0."
+    )]
+    pub rpy: Option<String>,
+
+    /// Width of each certified end enclosure, in units of t (default 1e-10)
+    #[arg(
+        long,
+        value_name = "T",
+        allow_hyphen_values = true,
+        long_help = "Largest width, in units of the parameter t, of the certified enclosure of each crossing (where a determinant changes sign); a positive number. Default: 1e-10."
+    )]
+    pub tol: Option<String>,
+
+    /// Budget of parameter boxes (default 2000000)
+    #[arg(
+        long,
+        value_name = "N",
+        long_help = "Maximum number of parameter boxes processed; when it runs out, what is left is reported undecided. Default: 2000000."
+    )]
+    pub max_boxes: Option<String>,
+
+    /// Print a JSON document instead of the table
+    #[arg(
+        long,
+        long_help = "Print one JSON document on stdout instead of the table: every configuration with its validity intervals (each end an enclosure {lo, hi} with `certified` and the `conditions` that vanish there), its certified crossings and its undecided stretches."
+    )]
+    pub json: bool,
+}
+
+fn numbers(text: &str, option: &str, n: usize, what: &str) -> Result<Vec<f64>, Error> {
+    let v: Vec<Option<f64>> = text
+        .split(',')
+        .map(|s| s.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
+        .collect();
+    if v.len() != n || v.iter().any(|x| x.is_none()) {
+        return Err(Error::argument(
+            option,
+            format!("expected {what}, found {text:?}"),
+        ));
+    }
+    Ok(v.into_iter().flatten().collect())
+}
+
+fn build_path(a: &SegmentsArgs) -> Result<Path, Error> {
+    let range = a.t.as_deref().map(|t| parse_range(t, "--t")).transpose()?;
+    let path = if let Some(text) = &a.path {
+        let (t0, t1) = range
+            .ok_or_else(|| Error::argument("--t", "--path needs the parameter range --t a:b"))?;
+        return Path::parse(text, t0, t1);
+    } else if let Some(c) = &a.circle {
+        let v = numbers(
+            c,
+            "--circle",
+            4,
+            "cx,cy,cz,r: the centre and the radius in metres (e.g. 1,0,2,0.4)",
+        )?;
+        match range {
+            Some((t0, t1)) => return Path::arc([v[0], v[1], v[2]], v[3], Plane::XY, t0, t1),
+            None => Path::circle([v[0], v[1], v[2]], v[3], Plane::XY)?,
+        }
+    } else if let Some(s) = &a.segment {
+        let p = parse_points(s, "--segment")?;
+        if p.len() != 2 {
+            return Err(Error::argument(
+                "--segment",
+                format!(
+                    "expected two points 'x1,y1,z1; x2,y2,z2', found {}",
+                    p.len()
+                ),
+            ));
+        }
+        Path::segment(p[0], p[1])?
+    } else if let Some(s) = &a.polyline {
+        Path::polyline(&parse_points(s, "--polyline")?)?
+    } else if let Some(s) = &a.spline {
+        Path::catmull_rom(&parse_points(s, "--spline")?)?
+    } else {
+        return Err(Error::argument(
+            "--path",
+            "give a path: --path with --t, --circle, --segment, --polyline or --spline",
+        ));
+    };
+    match range {
+        Some((t0, t1)) => path.with_range(t0, t1),
+        None => Ok(path),
+    }
+}
+
+/// Run `cablerank segments`.
+pub fn segments_cmd(a: &SegmentsArgs) -> Result<String, String> {
+    let mut opts = SegmentOptions::default();
+    if let Some(t) = &a.tol {
+        opts.tol = crate::parse_number(
+            "--tol",
+            t,
+            "a positive tolerance on the parameter (e.g. 1e-10)",
+        )?;
+    }
+    if let Some(n) = &a.max_boxes {
+        opts.max_boxes = match n.trim().parse::<usize>() {
+            Ok(n) if n > 0 => n,
+            _ => {
+                return Err(Error::argument(
+                    "--max-boxes",
+                    format!("expected a positive integer, found {n:?}"),
+                )
+                .to_string())
+            }
+        };
+    }
+    let robot = Robot::load(&a.robot).map_err(|e| e.to_string())?;
+    let rotation = match &a.rpy {
+        Some(t) => Rotation::from_rpy_deg(crate::parse_rpy(t).map_err(|e| e.to_string())?)
+            .map_err(|e| e.to_string())?,
+        None => Rotation::identity(),
+    };
+    let path = build_path(a).map_err(|e| e.to_string())?;
+    let s = segments(&robot, &path, &rotation, &opts).map_err(|e| match e {
+        // Where the path meets the robot: name the robot file.
+        Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
+            format!("{}: {e}", a.robot)
+        }
+        _ => e.to_string(),
+    })?;
+    Ok(if a.json {
+        crate::json_text(&segments_json(&robot, &path, &rotation, &s))
+    } else {
+        segments_table(&robot, &path, &rotation, &s)
+    })
+}
+
+fn condition_json(c: &Condition) -> Value {
+    crate::json::condition_json(c)
+}
+
+fn end_json(e: &IntervalEnd) -> Value {
+    json!({
+        "lo": e.lo,
+        "hi": e.hi,
+        "certified": e.certified,
+        "conditions": e.conditions.iter().map(condition_json).collect::<Vec<_>>(),
+    })
+}
+
+/// One configuration: cables, intervals, crossings, undecided stretches.
+pub fn cc_segments_json(c: &CcSegments) -> Value {
+    json!({
+        "cables": c.cables,
+        "valid_somewhere": c.valid_somewhere(),
+        "intervals": c.intervals.iter().map(|i| json!({"start": end_json(&i.start), "end": end_json(&i.end)})).collect::<Vec<_>>(),
+        "crossings": c.crossings.iter().map(|x| json!({"lo": x.lo, "hi": x.hi, "condition": condition_json(&x.condition), "simple": x.simple})).collect::<Vec<_>>(),
+        "undecided": c.undecided.iter().map(|u| json!({"lo": u.lo, "hi": u.hi, "condition": u.condition.as_ref().map(condition_json), "reason": u.reason})).collect::<Vec<_>>(),
+    })
+}
+
+/// The JSON document of `cablerank segments --json`.
+pub fn segments_json(robot: &Robot, path: &Path, rotation: &Rotation, s: &Segments) -> Value {
+    json!({
+        "robot": crate::json::robot_json(robot),
+        "path": {"description": path.description(), "t": [s.range.0, s.range.1]},
+        "rpy_deg": rotation.rpy_deg(),
+        "tol": s.tol,
+        "boxes": s.boxes,
+        "configurations": s.configurations.iter().map(cc_segments_json).collect::<Vec<_>>(),
+    })
+}
+
+fn cond_mark(c: &[Condition]) -> String {
+    if c.is_empty() {
+        return String::new();
+    }
+    let names: Vec<String> = c
+        .iter()
+        .map(|k| match k {
+            Condition::Tension { cable } => cable.to_string(),
+            Condition::Singularity => "d".to_string(),
+        })
+        .collect();
+    format!(" ({})", names.join(","))
+}
+
+fn end_cell(e: &IntervalEnd, path_end: f64, tol: f64) -> String {
+    if e.lo == path_end && e.hi == path_end {
+        return format!("{path_end}");
+    }
+    let mark = if !e.certified {
+        " ?"
+    } else if e.hi - e.lo > tol {
+        " *"
+    } else {
+        ""
+    };
+    format!(
+        "{}{}{mark}",
+        shared_digits(e.lo, e.hi, T_DIGITS),
+        cond_mark(&e.conditions)
+    )
+}
+
+/// The table of `cablerank segments`: each CC valid somewhere with its intervals.
+pub fn segments_table(robot: &Robot, path: &Path, rotation: &Rotation, s: &Segments) -> String {
+    let (t0, t1) = s.range;
+    let shown: Vec<&CcSegments> = s
+        .configurations
+        .iter()
+        .filter(|c| c.valid_somewhere())
+        .collect();
+    let mut out = String::new();
+    let rpy = rotation.rpy_deg();
+    let _ = writeln!(
+        out,
+        "robot {} ({} cables), path {}, t in [{t0}, {t1}]{}: {} of {} cable configurations valid somewhere, {} valid nowhere",
+        robot.name(),
+        robot.num_cables(),
+        path.description(),
+        if rotation.is_identity() { String::new() } else { format!(", rpy ({}, {}, {}) deg", rpy[0], rpy[1], rpy[2]) },
+        shown.len(),
+        s.configurations.len(),
+        s.configurations.len() - shown.len(),
+    );
+    let mut rows: Vec<[String; 3]> = Vec::new();
+    for c in &shown {
+        for (k, i) in c.intervals.iter().enumerate() {
+            let cc = if k == 0 {
+                c.cables
+                    .iter()
+                    .map(|x| x.to_string())
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            } else {
+                String::new()
+            };
+            rows.push([
+                cc,
+                end_cell(&i.start, t0, s.tol),
+                end_cell(&i.end, t1, s.tol),
+            ]);
+        }
+    }
+    let head = ["CC", "valid from t", "to t"];
+    let mut width = head.map(|h| h.chars().count());
+    for r in &rows {
+        for k in 0..3 {
+            width[k] = width[k].max(r[k].chars().count());
+        }
+    }
+    let line = |cells: [&str; 3]| -> String {
+        let mut l = String::new();
+        for (k, c) in cells.iter().enumerate() {
+            if k > 0 {
+                l.push_str("  ");
+            }
+            l.push_str(c);
+            if k < 2 {
+                l.push_str(&" ".repeat(width[k] - c.chars().count()));
+            }
+        }
+        l.trim_end().to_string() + "\n"
+    };
+    out.push_str(&line(head));
+    for r in &rows {
+        out.push_str(&line([&r[0], &r[1], &r[2]]));
+    }
+    let _ = writeln!(
+        out,
+        "An end shows the digits shared by both bounds of its certified enclosure (width <= {:e} in t).\n\
+(i): the tension of cable i changes sign there; (d): det W_S does; `*`: an enclosure wider than the\n\
+tolerance (rounding limit); `?`: an undecided stretch with the CC valid on both sides (the interval\n\
+may continue through it). --json gives the bounds and lists every configuration.",
+        s.tol
+    );
+    let undecided: Vec<(&CcSegments, usize)> = s
+        .configurations
+        .iter()
+        .filter(|c| !c.undecided.is_empty())
+        .map(|c| (c, c.undecided.len()))
+        .collect();
+    if !undecided.is_empty() {
+        out.push_str("undecided stretches:\n");
+        for (c, _) in undecided {
+            for u in &c.undecided {
+                let what = match u.condition {
+                    Some(Condition::Tension { cable }) => format!("tension of cable {cable}"),
+                    Some(Condition::Singularity) => "det W_S".to_string(),
+                    None => "status".to_string(),
+                };
+                let _ = writeln!(
+                    out,
+                    "  {}  t in [{}, {}]  {what}: {}",
+                    c.cables
+                        .iter()
+                        .map(|x| x.to_string())
+                        .collect::<Vec<_>>()
+                        .join(" "),
+                    u.lo,
+                    u.hi,
+                    u.reason
+                );
+            }
+        }
+    }
+    out
+}
