@@ -67,6 +67,9 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    // Help texts in src/import.rs; listed after the analyses.
+    #[command(display_order = 90)]
+    Import(crate::import::ImportArgs),
     /// Status and tensions of every 6-cable configuration at a pose
     #[command(
         long_about = "Status and certified tensions of every 6-cable configuration (CC) at a pose.\n\n\

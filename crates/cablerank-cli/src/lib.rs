@@ -7,6 +7,7 @@
 //! typed errors, and lays out the answers.
 
 mod args;
+mod import;
 pub mod json;
 pub mod text;
 
@@ -59,6 +60,7 @@ where
         }
     };
     let output = match cli.command {
+        Command::Import(a) => import::run(&a),
         Command::Ccs(a) => ccs(&a),
         Command::Rank(a) => rank_cmd(&a),
     };
@@ -114,7 +116,7 @@ fn parse_rpy(text: &str) -> Result<[f64; 3], Error> {
 
 impl Query {
     fn load(a: &PoseArgs) -> Result<Query, String> {
-        let robot = Robot::load(&a.robot).map_err(|e| e.to_string())?;
+        let robot = import::load_robot(&a.robot).map_err(|e| e.to_string())?;
         let position = Pose::parse_position(&a.pose, "--pose").map_err(|e| e.to_string())?;
         let rotation = match &a.rpy {
             Some(t) => Rotation::from_rpy_deg(parse_rpy(t).map_err(|e| e.to_string())?)

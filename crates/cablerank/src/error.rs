@@ -53,6 +53,10 @@ pub enum Error {
     /// At this pose some cable would pull the platform downward: the robot is not suspended.
     #[error("at pose {pose}: the robot is not suspended there: cable {cable} would pull downward or sideways (its anchor is not above its attachment point)")]
     NotSuspended { pose: String, cable: usize },
+    /// An imported robot is not a suspended CDPR (e.g. anchors on two levels, as in a
+    /// fully-constrained design): cablerank cannot analyse it.
+    #[error("{origin}: not a suspended robot: {reason}; cablerank analyses suspended CDPRs only (`cablerank import --allow-not-suspended` imports it anyway, and the analyses then reject the poses where a cable pulls down)")]
+    NotSuspendedRobot { origin: Source, reason: String },
     /// A cable configuration given by the user is not usable.
     #[error("{origin}: {problem}")]
     InvalidConfiguration { origin: Source, problem: String },
@@ -74,6 +78,7 @@ impl Error {
             Error::InvalidPose { .. } => "invalid_pose",
             Error::AttachmentAtAnchor { .. } => "attachment_at_anchor",
             Error::NotSuspended { .. } => "not_suspended",
+            Error::NotSuspendedRobot { .. } => "not_suspended_robot",
             Error::InvalidConfiguration { .. } => "invalid_configuration",
             Error::InvalidArgument { .. } => "invalid_argument",
         }

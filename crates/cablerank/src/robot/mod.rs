@@ -1,11 +1,16 @@
 //! [`Robot`]: the fixed description of a suspended cable-driven parallel robot, and its
-//! file formats. A `Robot` is immutable once built and always valid: every constructor
-//! checks it. May depend on: `error`.
+//! file formats (TOML; imports of CASPR and WireX files). A `Robot` is immutable once built
+//! and always valid: every constructor checks it. May depend on: `error`, roxmltree.
 
+mod caspr;
+pub mod import;
 mod toml_file;
+mod wirex;
 
 use crate::error::{Error, Result, Source};
 
+pub use caspr::bodies_beside;
+pub use import::{check_suspended, import, import_with, ImportOptions, Imported};
 pub use toml_file::{from_toml_str, load_toml, to_toml_string};
 
 /// Default gravitational acceleration, m/s^2.
@@ -119,9 +124,17 @@ impl Robot {
         Robot::new("robot", mass, center_of_mass, gravity, cables, Source::Memory)
     }
 
-    /// Load a robot file; the format is chosen by the extension (`.toml`).
+    /// Load a robot file; the format is chosen by the extension (case-insensitive):
+    /// `.wcrfx` is a WireX robot file and `.xml` a CASPR model (the cables file, its bodies
+    /// file `X_bodies.xml` beside `X_cables.xml`), both read by [`import()`] (which refuses a
+    /// robot that is not suspended); anything else, `.toml` included, is the TOML robot file.
+    /// Imported files are in metres like cablerank; nothing is converted.
     pub fn load(path: &str) -> Result<Robot> {
-        load_toml(path)
+        let ext = std::path::Path::new(path).extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
+        match ext.as_deref() {
+            Some("wcrfx") | Some("xml") => import(path, None).map(|i| i.robot),
+            _ => load_toml(path),
+        }
     }
 
     pub fn name(&self) -> &str {
