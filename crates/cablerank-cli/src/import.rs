@@ -177,6 +177,17 @@ pub fn run(a: &ImportArgs) -> Result<String, String> {
             .transpose()?,
         allow_not_suspended: a.allow_not_suspended,
     };
+    if let Some(out) = &a.output {
+        // Never overwrite what is being imported.
+        let same = |other: &str| match (std::fs::canonicalize(out), std::fs::canonicalize(other)) {
+            (Ok(x), Ok(y)) => x == y,
+            _ => false,
+        };
+        let inputs = [Some(a.file.clone()), a.bodies.clone(), cablerank::robot::bodies_beside(&a.file)];
+        if inputs.iter().flatten().any(|s| same(s)) {
+            return Err(Error::argument("-o", format!("{out} is a file being imported; choose another output file")).to_string());
+        }
+    }
     let imp = import_with(&a.file, &opts).map_err(|e| e.to_string())?;
     let r = &imp.robot;
     let g = r.center_of_mass();
@@ -208,13 +219,6 @@ pub fn run(a: &ImportArgs) -> Result<String, String> {
     match &a.output {
         None => Ok(text),
         Some(out) => {
-            let same = |other: &str| match (std::fs::canonicalize(out), std::fs::canonicalize(other)) {
-                (Ok(x), Ok(y)) => x == y,
-                _ => false,
-            };
-            if imp.sources.iter().any(|s| same(s)) {
-                return Err(Error::argument("-o", format!("{out} is the file being imported; choose another output file")).to_string());
-            }
             std::fs::write(out, &text).map_err(|e| format!("{out}: cannot write the file: {e}"))?;
             eprintln!("cablerank: wrote {out}");
             Ok(String::new())

@@ -208,8 +208,8 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str, opts: &ImportOpt
                     path: p,
                     reason: format!(
                         "{reason}: this is the CASPR bodies file expected beside {path} (it gives the platform mass and \
-                         centre of mass); give it with --bodies FILE{}",
-                        if any_com { "" } else { ", or give both --mass and --center-of-mass" }
+                         centre of mass); name it with `cablerank import {path} --bodies FILE`{}",
+                        if any_com { "" } else { " (or give both --mass and --center-of-mass)" }
                     ),
                 },
                 other => other,
@@ -224,8 +224,8 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str, opts: &ImportOpt
                 "--bodies",
                 format!(
                     "cannot find the CASPR bodies file of {path} (its name does not end in `_cables.xml`, so the \
-                     bodies file `X_bodies.xml` cannot be guessed): give it with --bodies FILE{}",
-                    if any_com { "" } else { ", or give both --mass and --center-of-mass" }
+                     bodies file `X_bodies.xml` cannot be guessed): name it with `cablerank import {path} --bodies FILE`{}",
+                    if any_com { "" } else { " (or give both --mass and --center-of-mass)" }
                 ),
             ))
         }
