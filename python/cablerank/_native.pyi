@@ -33,12 +33,13 @@ class CablerankError(Exception):
     (naming the file, field or argument); ``err.kind`` is the core's error kind."""
 
     kind: str
-    """One of io, syntax, field, too_few_cables, duplicate_cable, invalid_pose,
-    attachment_at_anchor, not_suspended, invalid_configuration, invalid_argument."""
+    """One of io, syntax, field, too_few_cables, duplicate_cable, not_suspended_robot,
+    invalid_pose, attachment_at_anchor, not_suspended, invalid_configuration,
+    invalid_argument."""
 
 class RobotFileError(CablerankError):
     """A robot description could not be read or is not valid (kinds io, syntax, field,
-    too_few_cables, duplicate_cable). The message names the file (or
+    too_few_cables, duplicate_cable, not_suspended_robot). The message names the file (or
     ``<robot given in memory>``) and the field, e.g. ``cable[3].anchor[1]``."""
 
 class PoseError(CablerankError):
@@ -65,8 +66,13 @@ class Robot:
 
     @staticmethod
     def load(path: Union[str, os.PathLike[str]]) -> Robot:
-        """Load a robot file (TOML). Raises ``RobotFileError`` naming the file and the
-        field (e.g. ``platform.mass``, ``cable[3].anchor[1]``)."""
+        """Load a robot file (TOML), or import one by its extension: ``.wcrfx`` (WireX) or
+        ``.xml`` (a CASPR cables file ``X_cables.xml``, with ``X_bodies.xml`` beside it), with
+        the file's mass and centre of mass; what the file holds beyond the geometry is not
+        carried over (``cablerank import`` lists it). Raises ``RobotFileError`` naming the
+        file and the field (e.g. ``platform.mass``, ``cable[3].anchor[1]``,
+        ``chain[3].base@x``); kind ``not_suspended_robot`` for an imported robot that is not
+        suspended."""
     @staticmethod
     def from_arrays(
         anchors: npt.ArrayLike,

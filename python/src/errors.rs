@@ -5,7 +5,8 @@
 //!
 //! | class                | kinds                                                  |
 //! |----------------------|--------------------------------------------------------|
-//! | `RobotFileError`     | io, syntax, field, too_few_cables, duplicate_cable     |
+//! | `RobotFileError`     | io, syntax, field, too_few_cables, duplicate_cable,    |
+//! |                      | not_suspended_robot (an imported robot)                |
 //! | `PoseError`          | invalid_pose, attachment_at_anchor, not_suspended      |
 //! | `ConfigurationError` | invalid_configuration                                  |
 //! | `ArgumentError`      | invalid_argument (also a `ValueError`)                 |
@@ -29,7 +30,7 @@ pyo3::create_exception!(
     RobotFileError,
     CablerankError,
     "A robot description could not be read or is not valid (kinds: io, syntax, field, \
-     too_few_cables, duplicate_cable). The message names the file (or `<robot given in \
+     too_few_cables, duplicate_cable, not_suspended_robot). The message names the file (or `<robot given in \
      memory>`) and the field, e.g. `cable[3].anchor[1]`."
 );
 pyo3::create_exception!(
@@ -109,7 +110,7 @@ fn python_names(mut err: Error) -> Error {
 
 fn class_of<'py>(py: Python<'py>, kind: &str) -> PyResult<Bound<'py, PyType>> {
     Ok(match kind {
-        "io" | "syntax" | "field" | "too_few_cables" | "duplicate_cable" => {
+        "io" | "syntax" | "field" | "too_few_cables" | "duplicate_cable" | "not_suspended_robot" => {
             py.get_type::<RobotFileError>()
         }
         "invalid_pose" | "attachment_at_anchor" | "not_suspended" => py.get_type::<PoseError>(),

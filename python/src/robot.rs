@@ -43,7 +43,10 @@ fn memory_field(field: &str, expected: &str, found: String) -> PyErr {
 
 #[pymethods]
 impl PyRobot {
-    /// Load a robot file (TOML). Raises `RobotFileError` naming the file and the field.
+    /// Load a robot file: TOML, or imported by extension, `.wcrfx` (WireX) and `.xml` (a CASPR
+    /// cables file, with `X_bodies.xml` beside `X_cables.xml`). Raises `RobotFileError` naming
+    /// the file and the field (kind `not_suspended_robot` for an imported robot that is not
+    /// suspended).
     #[staticmethod]
     fn load(py: Python<'_>, path: PathBuf) -> PyResult<PyRobot> {
         let path = path
