@@ -111,13 +111,14 @@ cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2 --json"
 /// The robot and the pose, shared by every subcommand.
 #[derive(Debug, Args)]
 pub struct PoseArgs {
-    /// Robot file (TOML)
+    /// Robot file (TOML, or a WireX .wcrfx / CASPR .xml file, imported)
     #[arg(
         value_name = "ROBOT",
         long_help = "The robot file (TOML): `name`, optional `gravity` (m/s^2), a `[platform]` \
 table with `mass` (kg) and optional `center_of_mass` (platform frame, m), and at least six \
 `[[cable]]` tables with `anchor` (world frame, m) and `attachment` (platform frame, m). See \
-examples/merlet2015-8cable.toml."
+examples/merlet2015-8cable.toml. A WireX `.wcrfx` or CASPR `.xml` file is imported on the fly \
+with the file's mass and centre of mass (see `cablerank import --help`)."
     )]
     pub robot: String,
 

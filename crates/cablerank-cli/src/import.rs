@@ -7,7 +7,8 @@ use cablerank::robot::{import_with, to_toml_string, ImportOptions, Imported};
 use cablerank::{Error, Pose, Robot};
 use clap::Args;
 
-const LONG_ABOUT: &str = "Import a robot described for another tool and write cablerank's TOML robot file.\n\n\
+const LONG_ABOUT: &str =
+    "Import a robot described for another tool and write cablerank's TOML robot file.\n\n\
 Formats (recognised by the root element; both in metres and kilograms, like cablerank: nothing \
 is converted):\n\
   - WireX / WireCenter `.wcrfx`: each <chain> is a cable, <base x y z> its anchor A (world frame) \
@@ -103,7 +104,11 @@ platform down, as for any robot."
 fn parse_mass(text: &str) -> Result<f64, String> {
     match text.trim().parse::<f64>() {
         Ok(m) if m.is_finite() && m > 0.0 => Ok(m),
-        _ => Err(Error::argument("--mass", format!("expected a positive mass in kg, found {text:?}")).to_string()),
+        _ => Err(Error::argument(
+            "--mass",
+            format!("expected a positive mass in kg, found {text:?}"),
+        )
+        .to_string()),
     }
 }
 
@@ -151,7 +156,11 @@ pub fn header(imp: &Imported) -> String {
             100,
         ));
     }
-    for (title, items) in [("Options:", &imp.notes), ("Warnings:", &imp.warnings), ("Not carried over:", &imp.dropped)] {
+    for (title, items) in [
+        ("Options:", &imp.notes),
+        ("Warnings:", &imp.warnings),
+        ("Not carried over:", &imp.dropped),
+    ] {
         if items.is_empty() {
             continue;
         }
@@ -183,9 +192,17 @@ pub fn run(a: &ImportArgs) -> Result<String, String> {
             (Ok(x), Ok(y)) => x == y,
             _ => false,
         };
-        let inputs = [Some(a.file.clone()), a.bodies.clone(), cablerank::robot::bodies_beside(&a.file)];
+        let inputs = [
+            Some(a.file.clone()),
+            a.bodies.clone(),
+            cablerank::robot::bodies_beside(&a.file),
+        ];
         if inputs.iter().flatten().any(|s| same(s)) {
-            return Err(Error::argument("-o", format!("{out} is a file being imported; choose another output file")).to_string());
+            return Err(Error::argument(
+                "-o",
+                format!("{out} is a file being imported; choose another output file"),
+            )
+            .to_string());
         }
     }
     let imp = import_with(&a.file, &opts).map_err(|e| e.to_string())?;
@@ -229,7 +246,9 @@ pub fn run(a: &ImportArgs) -> Result<String, String> {
 /// Load the robot of an analysis command: [`Robot::load`], except that for an imported file
 /// (.wcrfx, .xml) the import's warnings (placeholder values...) are printed to stderr.
 pub fn load_robot(path: &str) -> Result<Robot, cablerank::Error> {
-    let ext = std::path::Path::new(path).extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
+    let ext = std::path::Path::new(path)
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase());
     if !matches!(ext.as_deref(), Some("wcrfx") | Some("xml")) {
         return Robot::load(path);
     }
