@@ -67,6 +67,9 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    // Help texts in src/import.rs; listed after the analyses.
+    #[command(display_order = 90)]
+    Import(crate::import::ImportArgs),
     /// Status and tensions of every 6-cable configuration at a pose
     #[command(
         long_about = "Status and certified tensions of every 6-cable configuration (CC) at a pose.\n\n\
@@ -125,13 +128,14 @@ cablerank segments examples/merlet2015-8cable.toml --polyline '0,0,1.5; 1,0,2; 1
 /// The robot and the pose, shared by every subcommand.
 #[derive(Debug, Args)]
 pub struct PoseArgs {
-    /// Robot file (TOML)
+    /// Robot file (TOML, or a WireX .wcrfx / CASPR .xml file, imported)
     #[arg(
         value_name = "ROBOT",
         long_help = "The robot file (TOML): `name`, optional `gravity` (m/s^2), a `[platform]` \
 table with `mass` (kg) and optional `center_of_mass` (platform frame, m), and at least six \
 `[[cable]]` tables with `anchor` (world frame, m) and `attachment` (platform frame, m). See \
-examples/merlet2015-8cable.toml."
+examples/merlet2015-8cable.toml. A WireX `.wcrfx` or CASPR `.xml` file is imported on the fly \
+with the file's mass and centre of mass (see `cablerank import --help`)."
     )]
     pub robot: String,
 
