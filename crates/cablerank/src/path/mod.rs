@@ -2,7 +2,8 @@
 //! a [`Path`] `c(t)`, `t in [t0, t1]`, given by an analytic expression ([`expr`]) or a
 //! built-in shape, with rigorous enclosures of `c(T)` and `c'(T)` over parameter intervals
 //! `T`; and the certified validity intervals of every cable configuration along it
-//! ([`segments`]).
+//! ([`segments`]); criterion 1 along it ([`path_reach`], [`path_rank`]; here rather than in
+//! `criteria` because it builds on the validity intervals, and `path` depends on `criteria`).
 //!
 //! Parameters: for an expression, `t` is whatever the expression says; for circles and arcs
 //! `t` is the angle in radians; for segments and polylines `t` is the distance along the
@@ -13,9 +14,11 @@
 //! May depend on: `error`, `interval`, `solve`, `robot`, `statics`, `criteria`.
 
 pub mod expr;
+mod reach;
 mod segments;
 
 pub use expr::{parse_range, Domain, Evaluation, Expr, Func, Jet};
+pub use reach::{path_rank, path_reach, Argmin, CcPathReach, PathConditionReach, PathRanking, PathReachOptions, PathWitness};
 pub use segments::{segments, CcSegments, Crossing, IntervalEnd, SegmentOptions, Segments, Undecided, ValidInterval};
 
 use crate::error::{Error, Result};

@@ -65,6 +65,11 @@ pub struct MinResult<W> {
     pub status: RunStatus,
     /// Boxes processed.
     pub boxes: usize,
+    /// Hull of the boxes still open when the run ended (left in the queue with a lower
+    /// bound below the final upper bound, or final): every feasible point with objective
+    /// below the final upper bound (or below `cap` when none was found) that the problem
+    /// never excluded lies in it. `None` when no box is open.
+    pub open_hull: Option<IBox>,
 }
 
 struct Entry {
@@ -109,6 +114,13 @@ pub fn minimize<P: MinProblem>(problem: &P, init: IBox, incumbent: Option<(f64, 
     let lb0 = problem.lower_bound(&init);
     heap.push(Entry { lb: lb0, b: init });
     let mut finals_lb = f64::INFINITY;
+    let mut open_hull: Option<IBox> = None;
+    let add_open = |h: &mut Option<IBox>, b: &IBox| {
+        *h = Some(match h.take() {
+            Some(x) => x.hull(b),
+            None => b.clone(),
+        })
+    };
     let mut unresolved = false;
     let mut boxes = 0usize;
     let mut status = RunStatus::Complete;
@@ -119,10 +131,14 @@ pub fn minimize<P: MinProblem>(problem: &P, init: IBox, incumbent: Option<(f64, 
         if e.lb >= stop_at {
             // Every remaining box has lower bound >= e.lb.
             frontier = e.lb;
+            if e.lb < u {
+                add_open(&mut open_hull, &e.b);
+            }
             break;
         }
         if boxes >= opt.max_boxes {
             frontier = e.lb;
+            add_open(&mut open_hull, &e.b);
             status = RunStatus::BoxLimit;
             break;
         }
@@ -147,6 +163,7 @@ pub fn minimize<P: MinProblem>(problem: &P, init: IBox, incumbent: Option<(f64, 
             Step::Final { boxes: b, decided } => {
                 let lb = problem.lower_bound(&b).max(e.lb);
                 if lb < u {
+                    add_open(&mut open_hull, &b);
                     finals_lb = finals_lb.min(lb);
                     if !decided {
                         unresolved = true;
@@ -156,12 +173,15 @@ pub fn minimize<P: MinProblem>(problem: &P, init: IBox, incumbent: Option<(f64, 
         }
     }
     let u = ub(&best);
+    for e in heap.iter().filter(|e| e.lb < u) {
+        add_open(&mut open_hull, &e.b);
+    }
     let lo = frontier.min(finals_lb).min(u);
     let hi_ok = best.as_ref().map(|(h, _)| h - lo <= opt.tol).unwrap_or(lo >= opt.cap);
     if status == RunStatus::Complete && !hi_ok && unresolved {
         status = RunStatus::Unresolved;
     }
-    MinResult { lo, hi: best, status, boxes }
+    MinResult { lo, hi: best, status, boxes, open_hull }
 }
 
 #[cfg(test)]

@@ -1,0 +1,177 @@
+//! Integration tests of criterion 1 along a path (SPEC section 3, "Index on a path"): the
+//! paper's arc and circle on the example robot (which CCs are valid on the whole path, their
+//! path index, printed), the path index against criterion 1 at sampled points of the path,
+//! the witnesses re-checked independently, and CCs not valid on the whole path.
+
+mod common;
+
+use cablerank::criteria::{reach, Condition, ReachOptions};
+use cablerank::interval::{pt, Interval};
+use cablerank::path::{parse_range, path_rank, path_reach, CcPathReach, Path, PathRanking, PathReachOptions};
+use cablerank::statics::pose_geometry;
+use cablerank::{Pose, Robot, Rotation};
+use std::time::Instant;
+
+fn robot() -> Robot {
+    common::example_robot()
+}
+
+/// The paper's arc: `(cos t, sin t, 2)`, `t in [0, pi/2]`.
+fn arc() -> Path {
+    let (t0, t1) = parse_range("0:pi/2", "--t").unwrap();
+    Path::parse("cos(t), sin(t), 2", t0, t1).unwrap()
+}
+
+/// The paper's circle: radius 0.4 centred at (1, 0, 2) in the plane z = 2.
+fn circle() -> Path {
+    let (t0, t1) = parse_range("0:2*pi", "--t").unwrap();
+    Path::parse("1+0.4*cos(t), 0.4*sin(t), 2", t0, t1).unwrap()
+}
+
+fn show(c: &CcPathReach) -> String {
+    match (&c.index, &c.argmin) {
+        (Some(i), Some(a)) => format!(
+            "{:?} index [{:.12}, {:.12}] at t in [{:.10}, {:.10}] ({:?}, certain {}) certified {}",
+            c.cables,
+            i.lo,
+            i.hi.unwrap_or(f64::NAN),
+            a.t_lo,
+            a.t_hi,
+            a.condition,
+            a.condition_certified,
+            c.certified
+        ),
+        (Some(i), None) => format!("{:?} index >= {:.12} certified {}", c.cables, i.lo, c.certified),
+        _ => format!("{:?} not valid on the whole path ({} intervals)", c.cables, c.intervals.len()),
+    }
+}
+
+fn rank(path: &Path, what: &str) -> PathRanking {
+    let start = Instant::now();
+    let rk = path_rank(&robot(), path, &Rotation::identity(), &PathReachOptions::default()).unwrap();
+    let el = start.elapsed();
+    for c in rk.configurations.iter().filter(|c| c.valid_on_whole_path) {
+        println!("{what}: {}  boxes {:?}", show(c), c.conditions.iter().map(|k| k.boxes).collect::<Vec<_>>());
+    }
+    println!("{what}: {} of {} CCs valid on the whole path, rank in {el:?}", rk.configurations.iter().filter(|c| c.valid_on_whole_path).count(), rk.configurations.len());
+    rk
+}
+
+/// `c(t)` of the expression paths above, with intervals (independent of the core's path).
+fn point(path_is_arc: bool, t: f64) -> [Interval; 3] {
+    let t = pt(t);
+    if path_is_arc {
+        [t.cos(), t.sin(), pt(2.0)]
+    } else {
+        [pt(1.0) + pt(0.4) * t.cos(), pt(0.4) * t.sin(), pt(2.0)]
+    }
+}
+
+/// The witness of every condition with an upper bound, re-checked: the determinant's proven
+/// signs at the two ends (core pose geometry, interval elimination) are opposite, and both
+/// ends are within the upper bound of `c(t)`.
+fn check_witnesses(robot: &Robot, c: &CcPathReach, path_is_arc: bool) -> usize {
+    let mut n = 0;
+    for k in &c.conditions {
+        let (Some(h), Some(w)) = (k.distance.hi, &k.witness) else { continue };
+        let replace = match k.condition {
+            Condition::Tension { cable } => Some(c.cables.iter().position(|&x| x == cable).unwrap()),
+            Condition::Singularity => None,
+        };
+        let signs: Vec<i8> = w
+            .ends
+            .iter()
+            .map(|e| {
+                let g = pose_geometry(robot, &Pose::new(*e).unwrap()).unwrap();
+                common::interval_det_sign(&g.col, &g.wrench, &c.cables, replace).unwrap_or_else(|| panic!("sign not proven at {e:?}"))
+            })
+            .collect();
+        assert_ne!(signs[0], signs[1], "{:?} {:?}: no sign change on the witness", c.cables, k.condition);
+        let p = point(path_is_arc, w.t);
+        for e in &w.ends {
+            let d = (0..3).fold(pt(0.0), |s, l| s + (pt(e[l]) - p[l]).sqr()).sqrt();
+            assert!(d.sup() <= h, "{:?} {:?}: witness end {e:?} at {} > {h} from c({})", c.cables, k.condition, d.sup(), w.t);
+        }
+        let (a, b) = k.argmin_t.unwrap();
+        assert!(a <= w.t && w.t <= b);
+        n += 1;
+    }
+    n
+}
+
+/// The path index never exceeds the pose index at sampled points, and is within the
+/// sampling resolution (the index is 1-Lipschitz in the position) of the smallest one.
+fn check_against_samples(robot: &Robot, path: &Path, c: &CcPathReach, samples: usize) {
+    let (t0, t1) = path.range();
+    let idx = c.index.unwrap();
+    let hi = idx.hi.unwrap();
+    let opt = ReachOptions { tol: 1e-9, index_only: true, ..ReachOptions::default() };
+    let mut smallest = f64::INFINITY;
+    let mut step = 0.0f64;
+    let mut prev: Option<[f64; 3]> = None;
+    for k in 0..samples {
+        let t = t0 + (t1 - t0) * k as f64 / (samples - 1) as f64;
+        let p = path.point_f64(t);
+        if let Some(q) = prev {
+            step = step.max(((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt());
+        }
+        prev = Some(p);
+        let r = reach(robot, &Pose::new(p).unwrap(), &c.cables, &opt).unwrap();
+        assert!(r.certified, "{:?} at t = {t}", c.cables);
+        // The sample point is within 1e-15 of the path point c(t).
+        assert!(idx.lo <= r.index.hi.unwrap() + 1e-12, "{:?}: path index {idx:?} above the pose index {:?} at t = {t}", c.cables, r.index);
+        smallest = smallest.min(r.index.lo);
+    }
+    assert!(hi >= smallest - step / 2.0 - 1e-9, "{:?}: path index {idx:?} more than half a step ({step}) below the smallest sampled pose index {smallest}", c.cables);
+    println!("{:?}: path index {:.10}, smallest of {samples} sampled pose indices {:.10} (step {:.4} m)", c.cables, hi, smallest, step);
+}
+
+#[test]
+fn the_papers_arc() {
+    let r = robot();
+    let rk = rank(&arc(), "arc");
+    let whole: Vec<&CcPathReach> = rk.configurations.iter().filter(|c| c.valid_on_whole_path).collect();
+    assert!(!whole.is_empty());
+    for c in &whole {
+        assert!(c.certified, "{}", show(c));
+        let i = c.index.unwrap();
+        assert!(i.hi.unwrap() - i.lo <= 1e-9);
+        assert!(check_witnesses(&r, c, true) >= 1);
+        check_against_samples(&r, &arc(), c, 41);
+    }
+    // The others get their intervals (or none) and no index.
+    for c in rk.configurations.iter().filter(|c| !c.valid_on_whole_path) {
+        assert!(c.index.is_none() && c.conditions.is_empty() && c.reason.is_some());
+    }
+}
+
+#[test]
+fn the_papers_circle() {
+    let r = robot();
+    let rk = rank(&circle(), "circle");
+    for c in rk.configurations.iter().filter(|c| c.valid_on_whole_path) {
+        assert!(c.certified, "{}", show(c));
+        check_witnesses(&r, c, false);
+        check_against_samples(&r, &circle(), c, 61);
+    }
+}
+
+#[test]
+fn one_cc_on_the_arc_and_one_not_valid_on_it() {
+    let r = robot();
+    let opt = PathReachOptions::default();
+    let start = Instant::now();
+    let c = path_reach(&r, &arc(), &Rotation::identity(), &[8, 7, 6, 5, 4, 3], &opt).unwrap();
+    println!("one CC on the arc (validity intervals included): {:?}", start.elapsed());
+    assert_eq!(c.cables, vec![3, 4, 5, 6, 7, 8]);
+    if c.valid_on_whole_path {
+        assert!(c.certified);
+    }
+    let rk = path_rank(&r, &arc(), &Rotation::identity(), &opt).unwrap();
+    let partial = rk.configurations.iter().find(|c| !c.valid_on_whole_path && !c.intervals.is_empty()).expect("a CC valid on part of the arc");
+    let p = path_reach(&r, &arc(), &Rotation::identity(), &partial.cables, &opt).unwrap();
+    assert!(!p.valid_on_whole_path && p.index.is_none() && !p.intervals.is_empty());
+    assert_eq!(p.intervals, partial.intervals);
+    assert!(path_reach(&r, &arc(), &Rotation::identity(), &[1, 2, 3], &opt).is_err());
+    assert!(path_reach(&r, &arc(), &Rotation::identity(), &[1, 2, 3, 4, 5, 6], &PathReachOptions { tol: -1.0, ..opt }).is_err());
+}
