@@ -98,12 +98,18 @@ sorted by decreasing index; the order is certified when consecutive index enclos
 disjoint. Undecided CCs follow with their reason; invalid CCs are left out.\n\n\
 In the table, a distance is printed with the digits that both ends of its enclosure share; \
 the number in parentheses is the cable, `d` the singularity. `--json` gives the exact \
-bounds and the witnesses.",
+bounds and the witnesses.\n\n\
+Along a path (--path with --t, or a shape, instead of --pose): for each CC valid on the whole \
+path, the index on the path = min over t of the pose index = the distance from the path to the \
+nearest zero set, certified to --tol, with an enclosure of the parameter where it is reached, the \
+limiting condition and a witness; CCs valid on part of the path get their validity intervals.",
         after_help = "Example: cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2",
         after_long_help = "EXAMPLES:\n    \
 cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2\n    \
 cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2 --tol 1e-6 --max-radius 2\n    \
-cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2 --json"
+cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2 --json\n    \
+cablerank rank examples/merlet2015-8cable.toml --path 'cos(t), sin(t), 2' --t 0:pi/2\n    \
+cablerank rank examples/merlet2015-8cable.toml --circle 1,0,2,0.4 --cc 3,4,5,6,7,8 --json"
     )]
     Rank(RankArgs),
     /// Validity intervals of every configuration along a path
@@ -147,9 +153,10 @@ with the file's mass and centre of mass (see `cablerank import --help`)."
         long_help = "Position of the platform reference point C in the world frame: three \
 comma-separated numbers x,y,z in metres, e.g. `--pose 0,1,2`. Negative coordinates need no \
 quoting: `--pose -1,0.5,2`. The pose must lie within the frame (horizontally \
-within the anchors' bounding box, below the highest anchor)."
+within the anchors' bounding box, below the highest anchor). `rank` takes a path instead \
+(--path with --t, or a shape)."
     )]
-    pub pose: String,
+    pub pose: Option<String>,
 
     /// Orientation: roll,pitch,yaw in degrees (default 0,0,0)
     #[arg(
@@ -173,6 +180,7 @@ of every enclosure (f64, full precision), statuses and reasons. Errors still go 
 
 /// Options of `cablerank ccs`.
 #[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("at").required(true).args(["pose"])))]
 pub struct CcsArgs {
     #[command(flatten)]
     pub common: PoseArgs,
@@ -188,9 +196,24 @@ Without it, every 6-cable configuration is listed, invalid and undecided ones wi
 
 /// Options of `cablerank rank`.
 #[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("where").required(true).args(["pose", "path", "circle", "segment", "polyline", "spline"])))]
 pub struct RankArgs {
     #[command(flatten)]
     pub common: PoseArgs,
+
+    /// Along a path instead of at a pose (see src/paths.rs)
+    #[command(flatten)]
+    pub shape: crate::paths::PathArgs,
+
+    /// One configuration only: six cables, e.g. 3,4,5,6,7,8
+    #[arg(
+        long,
+        value_name = "CABLES",
+        long_help = "Compute criterion 1 for this cable configuration only: six distinct cable \
+numbers (from 1), comma-separated, e.g. --cc 3,4,5,6,7,8. At a pose it must be valid there; \
+along a path, a CC not valid on the whole path gets its validity intervals instead of an index."
+    )]
+    pub cc: Option<String>,
 
     /// Width of every distance enclosure, in metres (default 1e-9)
     #[arg(

@@ -15,7 +15,7 @@ pub mod text;
 pub use args::EXIT_CODES;
 
 use args::{CcsArgs, Cli, Command, PoseArgs, RankArgs};
-use cablerank::criteria::{rank, ReachOptions};
+use cablerank::criteria::{rank, reach, Ranking, ReachOptions};
 use cablerank::{configurations, Error, Pose, Robot, Rotation, Source, Status};
 use clap::Parser;
 use std::io::Write;
@@ -119,7 +119,10 @@ fn parse_rpy(text: &str) -> Result<[f64; 3], Error> {
 impl Query {
     fn load(a: &PoseArgs) -> Result<Query, String> {
         let robot = import::load_robot(&a.robot).map_err(|e| e.to_string())?;
-        let position = Pose::parse_position(&a.pose, "--pose").map_err(|e| e.to_string())?;
+        let text = a.pose.as_deref().ok_or_else(|| {
+            Error::argument("--pose", "expected the position x,y,z of the platform (m)").to_string()
+        })?;
+        let position = Pose::parse_position(text, "--pose").map_err(|e| e.to_string())?;
         let rotation = match &a.rpy {
             Some(t) => Rotation::from_rpy_deg(parse_rpy(t).map_err(|e| e.to_string())?)
                 .map_err(|e| e.to_string())?,
@@ -132,7 +135,7 @@ impl Query {
     /// Context for the errors the core finds at the pose (outside the frame, a zero cable
     /// length, not suspended): the robot file and the `--pose` given.
     fn at_pose(&self, a: &PoseArgs, e: Error) -> String {
-        let place = format!("{}: --pose {}", a.robot, a.pose);
+        let place = format!("{}: --pose {}", a.robot, a.pose.as_deref().unwrap_or(""));
         match &e {
             // The core names its own `pose` argument; on the command line that is `--pose`.
             Error::InvalidPose {
@@ -193,8 +196,29 @@ fn rank_cmd(a: &RankArgs) -> Result<String, String> {
         };
     }
     opt.index_only = a.index_only;
+    if a.common.pose.is_none() {
+        return paths::rank_path_cmd(a, &opt);
+    }
     let q = Query::load(&a.common)?;
-    let ranking = rank(&q.robot, &q.pose, &opt).map_err(|e| q.at_pose(&a.common, e))?;
+    let ranking = match &a.cc {
+        // One CC: criterion 1 for it alone, laid out as a ranking of one.
+        Some(text) => {
+            let cables = paths::parse_cc(text)?;
+            let cc =
+                reach(&q.robot, &q.pose, &cables, &opt).map_err(|e| q.at_pose(&a.common, e))?;
+            let max_radius = opt
+                .max_radius
+                .unwrap_or_else(|| q.robot.default_max_radius());
+            Ranking {
+                pose: q.pose,
+                max_radius,
+                tol: opt.tol,
+                configurations: vec![cc],
+                order_certified: true,
+            }
+        }
+        None => rank(&q.robot, &q.pose, &opt).map_err(|e| q.at_pose(&a.common, e))?,
+    };
     Ok(if a.common.json {
         json_text(&json::ranking_json(&q.robot, &ranking))
     } else {

@@ -6,9 +6,10 @@
 
 use crate::text::shared_digits;
 use cablerank::criteria::Condition;
+use cablerank::criteria::ReachOptions;
 use cablerank::path::{
-    parse_points, parse_range, segments, CcSegments, IntervalEnd, Path, Plane, SegmentOptions,
-    Segments,
+    parse_points, parse_range, path_rank, path_reach, segments, CcPathReach, CcSegments,
+    IntervalEnd, Path, PathReachOptions, PathWitness, Plane, SegmentOptions, Segments,
 };
 use cablerank::{Error, Robot, Rotation};
 use clap::{ArgGroup, Args};
@@ -18,17 +19,10 @@ use std::fmt::Write as _;
 /// Digits shown for the parameter.
 const T_DIGITS: usize = 10;
 
-/// Options of `cablerank segments`.
+/// The path options, shared by `segments`, `rank` and `plan`: `--path` with `--t`, or a
+/// built-in shape (exactly one; the command declares the group).
 #[derive(Debug, Args)]
-#[command(group(ArgGroup::new("shape").required(true).args(["path", "circle", "segment", "polyline", "spline"])))]
-pub struct SegmentsArgs {
-    /// Robot file (TOML)
-    #[arg(
-        value_name = "ROBOT",
-        long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml."
-    )]
-    pub robot: String,
-
+pub struct PathArgs {
     /// The path: three expressions x(t), y(t), z(t) in metres, e.g. 'cos(t), sin(t), 2'
     #[arg(
         long,
@@ -94,6 +88,21 @@ circle); with --t, an arc."
 waypoints and one-sided differences at the ends; waypoint k at t = k."
     )]
     pub spline: Option<String>,
+}
+
+/// Options of `cablerank segments`.
+#[derive(Debug, Args)]
+#[command(group(ArgGroup::new("shape").required(true).args(["path", "circle", "segment", "polyline", "spline"])))]
+pub struct SegmentsArgs {
+    /// Robot file (TOML)
+    #[arg(
+        value_name = "ROBOT",
+        long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml."
+    )]
+    pub robot: String,
+
+    #[command(flatten)]
+    pub shape: PathArgs,
 
     /// Orientation: roll,pitch,yaw in degrees, held constant (default 0,0,0)
     #[arg(
@@ -143,7 +152,8 @@ fn numbers(text: &str, option: &str, n: usize, what: &str) -> Result<Vec<f64>, E
     Ok(v.into_iter().flatten().collect())
 }
 
-fn build_path(a: &SegmentsArgs) -> Result<Path, Error> {
+/// The path of the options.
+pub fn build_path(a: &PathArgs) -> Result<Path, Error> {
     let range = a.t.as_deref().map(|t| parse_range(t, "--t")).transpose()?;
     let path = if let Some(text) = &a.path {
         let (t0, t1) = range
@@ -216,7 +226,7 @@ pub fn segments_cmd(a: &SegmentsArgs) -> Result<String, String> {
             .map_err(|e| e.to_string())?,
         None => Rotation::identity(),
     };
-    let path = build_path(a).map_err(|e| e.to_string())?;
+    let path = build_path(&a.shape).map_err(|e| e.to_string())?;
     let s = segments(&robot, &path, &rotation, &opts).map_err(|e| match e {
         // Where the path meets the robot: name the robot file.
         Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
@@ -402,4 +412,303 @@ may continue through it). --json gives the bounds and lists every configuration.
         }
     }
     out
+}
+
+// ---------------------------------------------------------------------------------------
+// `cablerank rank --path ...`: criterion 1 along a path.
+
+/// Six cable numbers `3,4,5,6,7,8` for `--cc` (the core checks them against the robot).
+pub fn parse_cc(text: &str) -> Result<Vec<usize>, String> {
+    text.split(',')
+        .map(|s| {
+            s.trim().parse::<usize>().map_err(|_| {
+                Error::argument(
+                    "--cc",
+                    format!("expected six cable numbers from 1, comma-separated (e.g. 3,4,5,6,7,8), found {text:?}"),
+                )
+                .to_string()
+            })
+        })
+        .collect()
+}
+
+fn witness_json(w: &Option<PathWitness>) -> Value {
+    match w {
+        Some(w) => json!({"t": w.t, "ends": w.ends, "kind": "sign_change"}),
+        None => Value::Null,
+    }
+}
+
+/// One CC along a path: `cables`, `valid_on_whole_path`, `intervals` (as in `segments`),
+/// and when valid on the whole path `index` `{lo, hi}` (m), `argmin` `{t: {lo, hi},
+/// condition, condition_certified}`, `witness` `{t, ends, kind}`, `certified`, `reason`,
+/// `conditions` (each with `kind`, `cable`, `distance`, `argmin_t`, `witness`, `certified`,
+/// `reason`, `boxes`).
+pub fn cc_path_reach_json(c: &CcPathReach) -> Value {
+    json!({
+        "cables": c.cables,
+        "valid_on_whole_path": c.valid_on_whole_path,
+        "intervals": c.intervals.iter().map(|i| json!({"start": end_json(&i.start), "end": end_json(&i.end)})).collect::<Vec<_>>(),
+        "index": c.index.as_ref().map(crate::json::enclosure_json),
+        "argmin": c.argmin.as_ref().map(|a| json!({
+            "t": {"lo": a.t_lo, "hi": a.t_hi},
+            "condition": condition_json(&a.condition),
+            "condition_certified": a.condition_certified,
+        })),
+        "witness": witness_json(&c.witness),
+        "certified": c.certified,
+        "reason": c.reason,
+        "conditions": c.conditions.iter().map(|k| {
+            let mut v = condition_json(&k.condition);
+            let o = v.as_object_mut().expect("condition_json returns an object");
+            o.insert("distance".into(), crate::json::enclosure_json(&k.distance));
+            o.insert("argmin_t".into(), match k.argmin_t { Some((a, b)) => json!({"lo": a, "hi": b}), None => Value::Null });
+            o.insert("witness".into(), witness_json(&k.witness));
+            o.insert("certified".into(), json!(k.certified));
+            o.insert("reason".into(), json!(k.reason));
+            o.insert("boxes".into(), json!(k.boxes));
+            v
+        }).collect::<Vec<_>>(),
+    })
+}
+
+/// The document of `cablerank rank --path ... --json`.
+pub fn path_ranking_json(
+    robot: &Robot,
+    path: &Path,
+    rotation: &Rotation,
+    max_radius: f64,
+    tol: f64,
+    order_certified: bool,
+    ccs: &[CcPathReach],
+) -> Value {
+    json!({
+        "robot": crate::json::robot_json(robot),
+        "path": {"description": path.description(), "t": [path.range().0, path.range().1]},
+        "rpy_deg": rotation.rpy_deg(),
+        "max_radius": max_radius,
+        "tol": tol,
+        "order_certified": order_certified,
+        "configurations": ccs.iter().map(cc_path_reach_json).collect::<Vec<_>>(),
+    })
+}
+
+fn cond_name(c: &Condition) -> String {
+    match c {
+        Condition::Tension { cable } => format!("tension {cable}"),
+        Condition::Singularity => "det W_S".to_string(),
+    }
+}
+
+/// The table of `cablerank rank --path ...`.
+pub fn path_ranking_table(
+    robot: &Robot,
+    path: &Path,
+    rotation: &Rotation,
+    max_radius: f64,
+    tol: f64,
+    order_certified: bool,
+    ccs: &[CcPathReach],
+) -> String {
+    let (t0, t1) = path.range();
+    let whole: Vec<&CcPathReach> = ccs.iter().filter(|c| c.valid_on_whole_path).collect();
+    let mut out = String::new();
+    let rpy = rotation.rpy_deg();
+    let _ = writeln!(
+        out,
+        "robot {} ({} cables), path {}, t in [{t0}, {t1}]{}: criterion 1 along the path with R_max = {} m, tol = {:e} m: {} of {} configurations valid on the whole path",
+        robot.name(),
+        robot.num_cables(),
+        path.description(),
+        if rotation.is_identity() { String::new() } else { format!(", rpy ({}, {}, {}) deg", rpy[0], rpy[1], rpy[2]) },
+        max_radius,
+        tol,
+        whole.len(),
+        ccs.len(),
+    );
+    if whole.len() > 1 {
+        let _ = writeln!(
+            out,
+            "order: {}",
+            if order_certified {
+                "certified (consecutive index enclosures are disjoint)"
+            } else {
+                "NOT certified: some consecutive index enclosures overlap"
+            }
+        );
+    }
+    let mut rows: Vec<[String; 5]> = Vec::new();
+    for (k, c) in whole.iter().enumerate() {
+        let idx = c
+            .index
+            .map(|e| crate::text::enclosure(&e, max_radius))
+            .unwrap_or_default();
+        let (at, cond) = match &c.argmin {
+            Some(a) => (
+                shared_digits(a.t_lo, a.t_hi, T_DIGITS),
+                format!(
+                    "{}{}",
+                    cond_name(&a.condition),
+                    if a.condition_certified { "" } else { " ?" }
+                ),
+            ),
+            None => (String::new(), String::new()),
+        };
+        let idx = if c.certified {
+            idx
+        } else {
+            format!(
+                "{idx} (not certified: {})",
+                c.reason.clone().unwrap_or_default()
+            )
+        };
+        rows.push([
+            (k + 1).to_string(),
+            c.cables
+                .iter()
+                .map(|x| x.to_string())
+                .collect::<Vec<_>>()
+                .join(" "),
+            idx,
+            cond,
+            at,
+        ]);
+    }
+    let head = [
+        "rank",
+        "CC",
+        "index on the path (m)",
+        "limiting",
+        "reached at t",
+    ];
+    let mut width = head.map(|h| h.chars().count());
+    for r in &rows {
+        for k in 0..5 {
+            width[k] = width[k].max(r[k].chars().count());
+        }
+    }
+    let line = |cells: [&str; 5]| -> String {
+        let mut l = String::new();
+        for (k, c) in cells.iter().enumerate() {
+            if k > 0 {
+                l.push_str("  ");
+            }
+            l.push_str(c);
+            l.push_str(&" ".repeat(width[k] - c.chars().count()));
+        }
+        l.trim_end().to_string() + "\n"
+    };
+    if !rows.is_empty() {
+        out.push_str(&line(head));
+        for r in &rows {
+            out.push_str(&line([&r[0], &r[1], &r[2], &r[3], &r[4]]));
+        }
+        out.push_str("index = min over the path of the pose index (certified enclosure, digits shared by both bounds); \
+`reached at t`: enclosure of the parameter where the limiting condition is nearest (`?`: another condition may tie).\n");
+    } else {
+        out.push_str("no configuration is valid on the whole path\n");
+    }
+    let partial: Vec<&CcPathReach> = ccs
+        .iter()
+        .filter(|c| !c.valid_on_whole_path && !c.intervals.is_empty())
+        .collect();
+    if !partial.is_empty() {
+        out.push_str("valid on part of the path only (no index; validity intervals in t):\n");
+        for c in partial {
+            let iv: Vec<String> = c
+                .intervals
+                .iter()
+                .map(|i| {
+                    format!(
+                        "[{}, {}]",
+                        end_cell(&i.start, t0, tol),
+                        end_cell(&i.end, t1, tol)
+                    )
+                })
+                .collect();
+            let _ = writeln!(
+                out,
+                "  {}  {}",
+                c.cables
+                    .iter()
+                    .map(|x| x.to_string())
+                    .collect::<Vec<_>>()
+                    .join(" "),
+                iv.join(" ")
+            );
+        }
+    }
+    let nowhere = ccs
+        .iter()
+        .filter(|c| !c.valid_on_whole_path && c.intervals.is_empty())
+        .count();
+    if nowhere > 0 {
+        let _ = writeln!(
+            out,
+            "{nowhere} configurations are valid nowhere on the path."
+        );
+    }
+    out
+}
+
+/// Run `cablerank rank` with a path instead of a pose.
+pub fn rank_path_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<String, String> {
+    let robot = crate::import::load_robot(&a.common.robot).map_err(|e| e.to_string())?;
+    let rotation = match &a.common.rpy {
+        Some(t) => Rotation::from_rpy_deg(crate::parse_rpy(t).map_err(|e| e.to_string())?)
+            .map_err(|e| e.to_string())?,
+        None => Rotation::identity(),
+    };
+    let path = build_path(&a.shape).map_err(|e| e.to_string())?;
+    let mut popt = PathReachOptions {
+        tol: opt.tol,
+        max_radius: opt.max_radius,
+        ..PathReachOptions::default()
+    };
+    if a.max_boxes.is_some() {
+        popt.max_boxes = opt.max_boxes;
+    }
+    let in_robot = |e: Error| match e {
+        Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
+            format!("{}: {e}", a.common.robot)
+        }
+        _ => e.to_string(),
+    };
+    let max_radius = popt
+        .max_radius
+        .unwrap_or_else(|| robot.default_max_radius());
+    let (ccs, order_certified) = match &a.cc {
+        Some(text) => {
+            let cables = parse_cc(text)?;
+            (
+                vec![path_reach(&robot, &path, &rotation, &cables, &popt).map_err(in_robot)?],
+                true,
+            )
+        }
+        None => {
+            let r = path_rank(&robot, &path, &rotation, &popt).map_err(in_robot)?;
+            (r.configurations, r.order_certified)
+        }
+    };
+    Ok(if a.common.json {
+        crate::json_text(&path_ranking_json(
+            &robot,
+            &path,
+            &rotation,
+            max_radius,
+            popt.tol,
+            order_certified,
+            &ccs,
+        ))
+    } else {
+        path_ranking_table(
+            &robot,
+            &path,
+            &rotation,
+            max_radius,
+            popt.tol,
+            order_certified,
+            &ccs,
+        )
+    })
 }

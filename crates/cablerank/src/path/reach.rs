@@ -209,7 +209,7 @@ impl<'a> PathZeroDistance<'a> {
     /// certified upper bound is the largest distance from an end to `c(t)`.
     fn sign_change_witness(&self, t: f64, d: [f64; 3], dir: [f64; 3], scale: f64) -> Option<(f64, PathWitness)> {
         let n = norm(dir);
-        if !(n > 0.0) || !n.is_finite() || !(self.t0 <= t && t <= self.t1) {
+        if !(n > 0.0 && n.is_finite() && self.t0 <= t && t <= self.t1) {
             return None;
         }
         let u = dir.map(|x| x / n);
@@ -553,7 +553,8 @@ fn reach_known(robot: &Robot, path: &Path, rotation: &Rotation, seg: &Segments, 
         .chain(std::iter::once((Condition::Singularity, &polys.singularity)))
         .collect();
     let final_width = opt.tol * 0.05;
-    let prepared: Vec<(Condition, PathZeroDistance, Option<(f64, PathWitness)>)> = items
+    type Prepared<'p> = (Condition, PathZeroDistance<'p>, Option<(f64, PathWitness)>);
+    let prepared: Vec<Prepared> = items
         .into_iter()
         .map(|(cond, p)| {
             let pr = PathZeroDistance { path, c0, tf: TaylorForm::new(p), fp: FloatPoly::new(p), p, t0, t1, final_width };

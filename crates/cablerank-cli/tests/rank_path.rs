@@ -1,0 +1,109 @@
+//! Integration tests of `cablerank rank` along a path (criterion 1 on a trajectory): the
+//! table, the JSON document (`index`, `valid_on_whole_path`, `argmin`, intervals), `--cc`,
+//! and usage errors (a pose and a path together, neither).
+
+use serde_json::Value;
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn example() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/merlet2015-8cable.toml")
+        .to_string_lossy()
+        .into_owned()
+}
+
+fn cablerank(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cablerank"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn ok(args: &[&str]) -> String {
+    let o = cablerank(args);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "cablerank {args:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+const ARC: [&str; 4] = ["--path", "cos(t), sin(t), 2", "--t", "0:pi/2"];
+
+#[test]
+fn the_arc_json_has_the_index_of_the_ccs_valid_on_the_whole_arc() {
+    let r = example();
+    let mut args = vec!["rank", &r];
+    args.extend(ARC);
+    args.push("--json");
+    let v: Value = serde_json::from_str(&ok(&args)).unwrap();
+    let ccs = v["configurations"].as_array().unwrap();
+    assert_eq!(ccs.len(), 28);
+    let whole: Vec<&Value> = ccs
+        .iter()
+        .filter(|c| c["valid_on_whole_path"] == Value::Bool(true))
+        .collect();
+    assert!(!whole.is_empty());
+    for c in &whole {
+        let (lo, hi) = (
+            c["index"]["lo"].as_f64().unwrap(),
+            c["index"]["hi"].as_f64().unwrap(),
+        );
+        assert!(lo <= hi && hi - lo <= 1e-9, "{c}");
+        let t = &c["argmin"]["t"];
+        assert!(t["lo"].as_f64().unwrap() <= t["hi"].as_f64().unwrap());
+        assert!(c["argmin"]["condition"]["kind"].is_string());
+        assert_eq!(c["witness"]["ends"].as_array().unwrap().len(), 2);
+    }
+    for c in ccs
+        .iter()
+        .filter(|c| c["valid_on_whole_path"] == Value::Bool(false))
+    {
+        assert!(c["index"].is_null());
+        assert!(c["intervals"].is_array());
+    }
+}
+
+#[test]
+fn the_arc_table_and_one_cc() {
+    let r = example();
+    let mut args = vec!["rank", &r];
+    args.extend(ARC);
+    let out = ok(&args);
+    assert!(
+        out.contains("configurations valid on the whole path"),
+        "{out}"
+    );
+    assert!(out.contains("valid on part of the path only"), "{out}");
+    args.extend(["--cc", "8,7,6,5,4,3"]);
+    let out = ok(&args);
+    assert!(out.contains("3 4 5 6 7 8"), "{out}");
+    // A CC valid on part of the arc only: its intervals, no index.
+    let mut args = vec!["rank", &r];
+    args.extend(ARC);
+    args.extend(["--cc", "1,2,5,6,7,8", "--json"]);
+    let v: Value = serde_json::from_str(&ok(&args)).unwrap();
+    let c = &v["configurations"][0];
+    assert_eq!(c["valid_on_whole_path"], Value::Bool(false));
+    assert!(c["index"].is_null() && !c["intervals"].as_array().unwrap().is_empty());
+}
+
+#[test]
+fn a_pose_and_a_path_together_or_neither_are_usage_errors() {
+    let r = example();
+    assert_eq!(
+        cablerank(&["rank", &r, "--pose", "0,1,2", "--circle", "1,0,2,0.4"])
+            .status
+            .code(),
+        Some(2)
+    );
+    assert_eq!(cablerank(&["rank", &r]).status.code(), Some(2));
+    let o = cablerank(&["rank", &r, "--circle", "1,0,2,0.4", "--cc", "1,2,x"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--cc"));
+    let o = cablerank(&["rank", &r, "--circle", "1,0,2,0.4", "--cc", "1,2,3"]);
+    assert_eq!(o.status.code(), Some(1));
+}
