@@ -12,7 +12,7 @@ reason.
 from __future__ import annotations
 
 import os
-from typing import Any, Dict, List, Literal, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Literal, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -126,6 +126,7 @@ class Robot:
     def tensions(self, pose: _Position, cables: Sequence[int], rpy: Optional[_Angles] = None) -> Configuration:
         """Certified tensions (N) of one configuration (6 cables numbered from 1) at
         ``pose``. Raises ``PoseError``, ``ConfigurationError``."""
+    @overload
     def rank(
         self,
         pose: _Position,
@@ -141,6 +142,35 @@ class Robot:
         None for ``default_max_radius``), ``max_boxes`` the box budget per condition;
         ``index_only`` certifies the index but gives conditions farther than it only a
         lower bound (faster). Same as ``cablerank.rank(robot, ...)``. Raises ``PoseError``, ``ArgumentError``."""
+    @overload
+    def rank(
+        self,
+        *,
+        path: Path,
+        tol: float = 1e-9,
+        max_radius: Optional[float] = None,
+        rpy: Optional[_Angles] = None,
+        max_boxes: int = 200000,
+        cables: Optional[Sequence[int]] = None,
+    ) -> PathRanking:
+        """Criterion 1 along ``path`` at constant orientation ``rpy`` (degrees): for every
+        configuration valid on the whole path, the index on the path (the minimum over the
+        path of the pose index, certified to ``tol`` m), where it is reached and a witness;
+        the others get their validity intervals. ``cables``: one configuration only.
+        Raises ``PoseError`` (a path leaving the frame), ``ConfigurationError`` (no CC
+        valid anywhere on the path, bad cables), ``ArgumentError``."""
+    def segments(
+        self,
+        path: Path,
+        rpy: Optional[_Angles] = None,
+        tol: float = 1e-10,
+        max_boxes: int = 2000000,
+    ) -> PathSegments:
+        """The validity intervals of every 6-cable configuration along ``path`` at constant
+        orientation ``rpy`` (degrees); each end is a certified enclosure of width at most
+        ``tol`` (units of t) of the parameter where a determinant changes sign. Raises
+        ``PoseError`` (a path leaving the frame), ``ConfigurationError`` (no CC valid
+        anywhere on the path), ``ArgumentError``."""
     def reach(
         self,
         pose: _Position,
@@ -364,6 +394,143 @@ def reach(
     """Criterion 1 for one configuration ``cables`` (6 cables numbered from 1) of
     ``robot`` at ``pose``; options as for ``rank``. Raises ``PoseError``,
     ``ConfigurationError``, ``ArgumentError``."""
+
+# --- paths --------------------------------------------------------------------------------
+
+_End = Tuple[float, float]
+
+class Path:
+    """A trajectory ``c(t)`` of the platform reference point, ``t`` in ``[t0, t1]``, at
+    constant orientation: three expressions in ``t`` or a built-in shape (m)."""
+
+    @staticmethod
+    def parse(text: str, t0: float, t1: float) -> Path:
+        """``c(t)`` from three comma-separated expressions in ``t`` (m), e.g.
+        ``"cos(t), sin(t), 2"``, for ``t`` in ``[t0, t1]``: numbers, ``pi``, ``+ - * / ^``,
+        unary minus, ``sin cos tan exp log sqrt``. Raises ``ArgumentError`` (a syntax error
+        names its column; an empty range)."""
+    @staticmethod
+    def circle(centre: _Position, radius: float, t0: Optional[float] = None, t1: Optional[float] = None) -> Path:
+        """The horizontal circle of centre ``centre`` and radius ``radius`` (m); ``t`` is the
+        angle in radians, 0 to 2 pi by default; with ``t0`` and ``t1``, an arc."""
+    @staticmethod
+    def segment(p: _Position, q: _Position) -> Path:
+        """The straight segment from ``p`` to ``q`` (m); ``t`` is the distance from ``p``
+        (m)."""
+    @staticmethod
+    def polyline(points: npt.ArrayLike) -> Path:
+        """The polyline through ``points`` (shape (n, 3), m); ``t`` is the distance along it
+        (m)."""
+    @staticmethod
+    def spline(points: npt.ArrayLike) -> Path:
+        """The uniform Catmull-Rom spline through ``points`` (shape (n, 3), m); waypoint
+        ``k`` at ``t = k``."""
+    @property
+    def range(self) -> Tuple[float, float]:
+        """The parameter range ``(t0, t1)``."""
+    @property
+    def description(self) -> str:
+        """The expression or the shape, for people."""
+    def points(self, t: Sequence[float]) -> _FloatArray:
+        """Floating-point points ``c(t)`` (m), shape (len(t), 3); for plots, not
+        certified."""
+    def __repr__(self) -> str: ...
+
+class ConfigurationSegments:
+    """The validity of one configuration along a path."""
+
+    @property
+    def cables(self) -> List[int]:
+        """The 6 cables, numbered from 1, increasing."""
+    @property
+    def intervals(self) -> List[Tuple[_End, _End]]:
+        """The maximal validity intervals in increasing t, each ``((start_lo, start_hi),
+        (end_lo, end_hi))``: certified enclosures of where it starts and stops being valid
+        (``(t0, t0)``, ``(t1, t1)`` at the path's ends)."""
+    @property
+    def valid_somewhere(self) -> bool:
+        """Valid on some interval of the path."""
+    def to_dict(self) -> Dict[str, Any]:
+        """This configuration as in ``cablerank segments --json``."""
+    def __repr__(self) -> str: ...
+
+class PathSegments:
+    """The validity intervals of every 6-cable configuration along a path."""
+
+    @property
+    def configurations(self) -> List[ConfigurationSegments]:
+        """Every configuration, in lexicographic order of the cables."""
+    @property
+    def range(self) -> Tuple[float, float]:
+        """The parameter range ``(t0, t1)``."""
+    @property
+    def tol(self) -> float:
+        """Largest width of an end enclosure, in units of t."""
+    def to_dict(self) -> Dict[str, Any]:
+        """The document printed by ``cablerank segments --json``."""
+    def __len__(self) -> int: ...
+    def __repr__(self) -> str: ...
+
+class PathRankedConfiguration:
+    """Criterion 1 along a path for one configuration."""
+
+    @property
+    def cables(self) -> List[int]:
+        """The 6 cables, numbered from 1, increasing."""
+    @property
+    def valid_on_whole_path(self) -> bool:
+        """Valid at every point of the path."""
+    @property
+    def intervals(self) -> List[Tuple[_End, _End]]:
+        """The validity intervals, as in ``ConfigurationSegments.intervals``."""
+    @property
+    def index(self) -> Optional[Enclosure]:
+        """Certified enclosure of the index on the path (m), the minimum over the path of
+        the pose index; None when not valid on the whole path."""
+    @property
+    def argmin_t(self) -> Optional[Tuple[float, float]]:
+        """Enclosure ``(lo, hi)`` of the parameter where the limiting condition is
+        nearest."""
+    @property
+    def limiting(self) -> Optional[Dict[str, Any]]:
+        """The limiting condition, ``{"kind": "tension", "cable": i}`` or ``{"kind":
+        "singularity"}``, with ``"condition_certified"`` (no other condition may tie)."""
+    @property
+    def witness(self) -> Optional[Tuple[float, _FloatArray]]:
+        """``(t, ends)``: the parameter of a path point and the ends (shape (2, 3), m) of a
+        segment on which the determinant has proven opposite signs, every point within
+        ``index.hi`` of ``c(t)``."""
+    @property
+    def certified(self) -> bool:
+        """Valid on the whole path and the index enclosure as narrow as asked."""
+    @property
+    def reason(self) -> Optional[str]:
+        """Why not certified (or not valid on the whole path), for people."""
+    def to_dict(self) -> Dict[str, Any]:
+        """This configuration as in ``cablerank rank --path ... --json``."""
+    def __repr__(self) -> str: ...
+
+class PathRanking:
+    """Criterion 1 along a path: the configurations valid on the whole path by decreasing
+    index, then those valid on part of it, then those valid nowhere."""
+
+    @property
+    def configurations(self) -> List[PathRankedConfiguration]:
+        """The configurations, best first."""
+    @property
+    def order_certified(self) -> bool:
+        """True when consecutive configurations valid on the whole path have disjoint
+        index enclosures."""
+    @property
+    def max_radius(self) -> float:
+        """Search radius around the path, m."""
+    @property
+    def tol(self) -> float:
+        """Width asked of the index enclosures, m."""
+    def to_dict(self) -> Dict[str, Any]:
+        """The document printed by ``cablerank rank --path ... --json``."""
+    def __len__(self) -> int: ...
+    def __repr__(self) -> str: ...
 
 # --- command line -------------------------------------------------------------------------
 

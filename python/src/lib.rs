@@ -1,7 +1,7 @@
 //! `cablerank._native`: the Python bindings of cablerank, private to the `cablerank`
 //! package, which re-exports them. `Py*` newtypes over the core's types only: every number
 //! is computed by the core crate (`cablerank`), and the command line is the CLI crate's
-//! (`cablerank_cli::run`). One file per core module: `robot`, `statics`, `criteria`, and
+//! (`cablerank_cli::run`). One file per core module: `robot`, `statics`, `criteria`, `paths`, and
 //! `errors` for the exception classes. May depend on: `cablerank`, `cablerank_cli` (its
 //! `run` and its JSON documents), pyo3, numpy.
 //!
@@ -10,6 +10,7 @@
 
 mod criteria;
 mod errors;
+mod paths;
 mod robot;
 mod statics;
 
@@ -135,6 +136,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     robot::register(m)?;
     statics::register(m)?;
     criteria::register(m)?;
+    paths::register(m)?;
     m.add_function(wrap_pyfunction!(main, m)?)?;
     Ok(())
 }

@@ -4,8 +4,9 @@
 //! call the free functions of `statics` and `criteria`. May depend on: the core's `robot`,
 //! and this crate's `errors`, `statics`, `criteria`.
 
-use crate::criteria::{self, PyRankedConfiguration, PyRanking};
+use crate::criteria::{self, PyRankedConfiguration};
 use crate::errors::{to_py_err, ToPyResult};
+use crate::paths::{self, PyPath, PyPathSegments};
 use crate::statics::{self, PyConfiguration};
 use crate::{array1, array_rows, rows3, vec3};
 use cablerank::{Error, Robot, Source};
@@ -199,20 +200,59 @@ impl PyRobot {
     }
 
     /// Criterion 1 at the pose: the valid configurations ranked by decreasing index, then
-    /// the undecided ones. Same as `cablerank.rank(robot, ...)`.
+    /// the undecided ones. Same as `cablerank.rank(robot, ...)`. With `path` (a `Path`)
+    /// instead of `pose`: criterion 1 along the path (a `PathRanking`), for every
+    /// configuration or only `cables`.
     #[allow(clippy::too_many_arguments)]
-    #[pyo3(signature = (pose, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false))]
+    #[pyo3(signature = (pose = None, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false, path = None, cables = None))]
     fn rank(
         &self,
         py: Python<'_>,
-        pose: &Bound<'_, PyAny>,
+        pose: Option<&Bound<'_, PyAny>>,
         tol: f64,
         max_radius: Option<f64>,
         rpy: Option<&Bound<'_, PyAny>>,
         max_boxes: i64,
         index_only: bool,
-    ) -> PyResult<PyRanking> {
-        criteria::rank(py, self, pose, tol, max_radius, rpy, max_boxes, index_only)
+        path: Option<PyRef<'_, PyPath>>,
+        cables: Option<Vec<i64>>,
+    ) -> PyResult<PyObject> {
+        match (pose, path) {
+            (Some(pose), None) => {
+                if cables.is_some() {
+                    return Err(to_py_err(Error::argument(
+                        "cables",
+                        "at a pose use Robot.reach(pose, cables) for one configuration",
+                    )));
+                }
+                let r =
+                    criteria::rank(py, self, pose, tol, max_radius, rpy, max_boxes, index_only)?;
+                Ok(Bound::new(py, r)?.into_any().unbind())
+            }
+            (None, Some(path)) => {
+                let r = paths::rank_path(py, self, &path, cables, tol, max_radius, rpy, max_boxes)?;
+                Ok(Bound::new(py, r)?.into_any().unbind())
+            }
+            _ => Err(to_py_err(Error::argument(
+                "pose",
+                "give either a pose or a path (path=...), not both nor neither",
+            ))),
+        }
+    }
+
+    /// The validity intervals of every 6-cable configuration along `path` (a `Path`), at
+    /// constant orientation `rpy` (degrees); `tol` is the width of each end enclosure in
+    /// units of t.
+    #[pyo3(signature = (path, rpy = None, tol = 1e-10, max_boxes = 2_000_000))]
+    fn segments(
+        &self,
+        py: Python<'_>,
+        path: PyRef<'_, PyPath>,
+        rpy: Option<&Bound<'_, PyAny>>,
+        tol: f64,
+        max_boxes: i64,
+    ) -> PyResult<PyPathSegments> {
+        paths::segments(py, self, &path, rpy, tol, max_boxes)
     }
 
     /// Criterion 1 for one configuration (6 cables numbered from 1).
@@ -229,7 +269,9 @@ impl PyRobot {
         max_boxes: i64,
         index_only: bool,
     ) -> PyResult<PyRankedConfiguration> {
-        criteria::reach(py, self, pose, cables, tol, max_radius, rpy, max_boxes, index_only)
+        criteria::reach(
+            py, self, pose, cables, tol, max_radius, rpy, max_boxes, index_only,
+        )
     }
 
     fn __repr__(&self) -> String {

@@ -9,7 +9,7 @@
 mod args;
 mod import;
 pub mod json;
-mod paths;
+pub mod paths;
 pub mod text;
 
 pub use args::EXIT_CODES;

@@ -1,0 +1,518 @@
+//! Paths: `Path` (newtype over the core's `path::Path`), the validity intervals along a path
+//! (`PathSegments`, `ConfigurationSegments`, from `path::segments`) and criterion 1 along a
+//! path (`PathRanking`, `PathRankedConfiguration`, from `path::path_rank` and
+//! `path::path_reach`). `to_dict()` returns the CLI's `--json` documents. May depend on: the
+//! core's `path`, the CLI crate's JSON documents, this crate's `errors`, `robot`, `criteria`.
+
+use crate::criteria::PyEnclosure;
+use crate::errors::{to_py_err, ToPyResult};
+use crate::robot::PyRobot;
+use crate::{array_rows, json_to_py, rows3, vec3};
+use cablerank::path::{
+    CcPathReach, CcSegments, Path, PathReachOptions, Plane, SegmentOptions, Segments, ValidInterval,
+};
+use cablerank::{Error, Rotation};
+use numpy::PyArray2;
+use pyo3::prelude::*;
+use std::sync::Arc;
+
+fn bad(name: &str, problem: String) -> PyErr {
+    to_py_err(Error::argument(name, problem))
+}
+
+fn point(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; 3]> {
+    vec3(obj).map_err(|found| {
+        bad(
+            name,
+            format!("expected three coordinates (x, y, z) in metres, found {found}"),
+        )
+    })
+}
+
+/// A trajectory `c(t)` of the platform reference point, `t in [t0, t1]`, at constant
+/// orientation: three expressions in `t`, or a built-in shape.
+#[pyclass(module = "cablerank", name = "Path", frozen)]
+#[derive(Clone)]
+pub struct PyPath(pub(crate) Arc<Path>);
+
+#[pymethods]
+impl PyPath {
+    /// `c(t)` from three comma-separated expressions in `t` (m), e.g. "cos(t), sin(t), 2",
+    /// for `t` in `[t0, t1]`.
+    #[staticmethod]
+    fn parse(text: &str, t0: f64, t1: f64) -> PyResult<PyPath> {
+        Path::parse(text, t0, t1)
+            .into_py_result()
+            .map(|p| PyPath(Arc::new(p)))
+    }
+
+    /// The horizontal circle of centre `centre` (m) and radius `radius` (m); `t` is the
+    /// angle (rad), by default 0 to 2 pi; with `t0`, `t1` an arc.
+    #[staticmethod]
+    #[pyo3(signature = (centre, radius, t0 = None, t1 = None))]
+    fn circle(
+        centre: &Bound<'_, PyAny>,
+        radius: f64,
+        t0: Option<f64>,
+        t1: Option<f64>,
+    ) -> PyResult<PyPath> {
+        let c = point(centre, "centre")?;
+        let p = match (t0, t1) {
+            (None, None) => Path::circle(c, radius, Plane::XY),
+            (Some(a), Some(b)) => Path::arc(c, radius, Plane::XY, a, b),
+            _ => return Err(bad("t0", "give both t0 and t1, or neither".into())),
+        };
+        p.into_py_result().map(|p| PyPath(Arc::new(p)))
+    }
+
+    /// The straight segment from `p` to `q` (m); `t` is the distance from `p` (m).
+    #[staticmethod]
+    fn segment(p: &Bound<'_, PyAny>, q: &Bound<'_, PyAny>) -> PyResult<PyPath> {
+        Path::segment(point(p, "p")?, point(q, "q")?)
+            .into_py_result()
+            .map(|p| PyPath(Arc::new(p)))
+    }
+
+    /// The polyline through `points` (shape (n, 3), m); `t` is the distance along it (m).
+    #[staticmethod]
+    fn polyline(points: &Bound<'_, PyAny>) -> PyResult<PyPath> {
+        let pts = rows3(points).map_err(|found| {
+            bad(
+                "points",
+                format!("expected an array of shape (n, 3), found {found}"),
+            )
+        })?;
+        Path::polyline(&pts)
+            .into_py_result()
+            .map(|p| PyPath(Arc::new(p)))
+    }
+
+    /// The Catmull-Rom spline through `points` (shape (n, 3), m); `t` from 0 to n - 1.
+    #[staticmethod]
+    fn spline(points: &Bound<'_, PyAny>) -> PyResult<PyPath> {
+        let pts = rows3(points).map_err(|found| {
+            bad(
+                "points",
+                format!("expected an array of shape (n, 3), found {found}"),
+            )
+        })?;
+        Path::catmull_rom(&pts)
+            .into_py_result()
+            .map(|p| PyPath(Arc::new(p)))
+    }
+
+    /// The parameter range `(t0, t1)`.
+    #[getter]
+    fn range(&self) -> (f64, f64) {
+        self.0.range()
+    }
+
+    /// The expression or the shape, for people.
+    #[getter]
+    fn description(&self) -> String {
+        self.0.description().to_string()
+    }
+
+    /// Floating-point points `c(t)` (m) at the parameters `t`, shape (len(t), 3); for plots.
+    fn points<'py>(&self, py: Python<'py>, t: Vec<f64>) -> Bound<'py, PyArray2<f64>> {
+        let rows: Vec<[f64; 3]> = t.iter().map(|&x| self.0.point_f64(x)).collect();
+        array_rows(py, &rows)
+    }
+
+    fn __repr__(&self) -> String {
+        let (a, b) = self.0.range();
+        format!("Path({:?}, t0={a:?}, t1={b:?})", self.0.description())
+    }
+}
+
+type End = (f64, f64);
+
+fn intervals_py(v: &[ValidInterval]) -> Vec<(End, End)> {
+    v.iter()
+        .map(|i| ((i.start.lo, i.start.hi), (i.end.lo, i.end.hi)))
+        .collect()
+}
+
+/// The validity of one configuration along the path.
+#[pyclass(module = "cablerank", name = "ConfigurationSegments", frozen)]
+pub struct PyConfigurationSegments(CcSegments);
+
+#[pymethods]
+impl PyConfigurationSegments {
+    /// The 6 cables, numbered from 1, increasing.
+    #[getter]
+    fn cables(&self) -> Vec<usize> {
+        self.0.cables.clone()
+    }
+
+    /// The maximal validity intervals, in increasing t, each `((start_lo, start_hi),
+    /// (end_lo, end_hi))`: certified enclosures of the parameters where it starts and stops
+    /// being valid (`(t0, t0)` and `(t1, t1)` at the path's ends).
+    #[getter]
+    fn intervals(&self) -> Vec<(End, End)> {
+        intervals_py(&self.0.intervals)
+    }
+
+    /// Valid on some interval of the path.
+    #[getter]
+    fn valid_somewhere(&self) -> bool {
+        self.0.valid_somewhere()
+    }
+
+    /// This configuration as in `cablerank segments --json`.
+    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
+        json_to_py(py, &cablerank_cli::paths::cc_segments_json(&self.0))
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "ConfigurationSegments(cables={:?}, intervals={})",
+            self.0.cables,
+            self.0.intervals.len()
+        )
+    }
+}
+
+/// The validity intervals of every 6-cable configuration along a path.
+#[pyclass(module = "cablerank", name = "PathSegments", frozen)]
+pub struct PyPathSegments {
+    robot: Arc<cablerank::Robot>,
+    path: Arc<Path>,
+    rotation: Rotation,
+    segments: Segments,
+}
+
+#[pymethods]
+impl PyPathSegments {
+    /// Every configuration, in lexicographic order of the cables.
+    #[getter]
+    fn configurations(&self) -> Vec<PyConfigurationSegments> {
+        self.segments
+            .configurations
+            .iter()
+            .map(|c| PyConfigurationSegments(c.clone()))
+            .collect()
+    }
+
+    /// The parameter range `(t0, t1)`.
+    #[getter]
+    fn range(&self) -> (f64, f64) {
+        self.segments.range
+    }
+
+    /// Largest width of an end enclosure, in units of t.
+    #[getter]
+    fn tol(&self) -> f64 {
+        self.segments.tol
+    }
+
+    /// The document printed by `cablerank segments --json`.
+    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
+        json_to_py(
+            py,
+            &cablerank_cli::paths::segments_json(
+                &self.robot,
+                &self.path,
+                &self.rotation,
+                &self.segments,
+            ),
+        )
+    }
+
+    fn __len__(&self) -> usize {
+        self.segments.configurations.len()
+    }
+
+    fn __repr__(&self) -> String {
+        let n = self
+            .segments
+            .configurations
+            .iter()
+            .filter(|c| c.valid_somewhere())
+            .count();
+        format!(
+            "PathSegments(path={:?}, configurations={}, valid_somewhere={n})",
+            self.path.description(),
+            self.segments.configurations.len()
+        )
+    }
+}
+
+/// Criterion 1 along a path for one configuration.
+#[pyclass(module = "cablerank", name = "PathRankedConfiguration", frozen)]
+pub struct PyPathRankedConfiguration(CcPathReach);
+
+#[pymethods]
+impl PyPathRankedConfiguration {
+    /// The 6 cables, numbered from 1, increasing.
+    #[getter]
+    fn cables(&self) -> Vec<usize> {
+        self.0.cables.clone()
+    }
+
+    /// Valid at every point of the path.
+    #[getter]
+    fn valid_on_whole_path(&self) -> bool {
+        self.0.valid_on_whole_path
+    }
+
+    /// The validity intervals, as in `ConfigurationSegments.intervals`.
+    #[getter]
+    fn intervals(&self) -> Vec<(End, End)> {
+        intervals_py(&self.0.intervals)
+    }
+
+    /// Certified enclosure of the index on the path (m): the minimum over the path of the
+    /// pose index; None when not valid on the whole path.
+    #[getter]
+    fn index(&self) -> Option<PyEnclosure> {
+        self.0.index.map(PyEnclosure)
+    }
+
+    /// Enclosure `(lo, hi)` of the parameter where the limiting condition is nearest.
+    #[getter]
+    fn argmin_t(&self) -> Option<(f64, f64)> {
+        self.0.argmin.as_ref().map(|a| (a.t_lo, a.t_hi))
+    }
+
+    /// The limiting condition, `{"kind": "tension", "cable": i}` or `{"kind":
+    /// "singularity"}`, with `"condition_certified"`; None when there is none.
+    #[getter]
+    fn limiting(&self, py: Python<'_>) -> PyResult<Option<PyObject>> {
+        match &self.0.argmin {
+            Some(a) => {
+                let mut v = cablerank_cli::json::condition_json(&a.condition);
+                v.as_object_mut()
+                    .expect("object")
+                    .insert("condition_certified".into(), a.condition_certified.into());
+                Ok(Some(json_to_py(py, &v)?))
+            }
+            None => Ok(None),
+        }
+    }
+
+    /// The witness of the index's upper bound: `(t, ends)`, the parameter of the path point
+    /// and the ends (shape (2, 3), m) of a segment on which the determinant has proven
+    /// opposite signs, every point within `index.hi` of `c(t)`.
+    #[getter]
+    fn witness<'py>(&self, py: Python<'py>) -> Option<(f64, Bound<'py, PyArray2<f64>>)> {
+        self.0
+            .witness
+            .as_ref()
+            .map(|w| (w.t, array_rows(py, &w.ends)))
+    }
+
+    /// Valid on the whole path and the index enclosure as narrow as asked.
+    #[getter]
+    fn certified(&self) -> bool {
+        self.0.certified
+    }
+
+    /// Why not certified (or not valid on the whole path), for people.
+    #[getter]
+    fn reason(&self) -> Option<String> {
+        self.0.reason.clone()
+    }
+
+    /// This configuration as in `cablerank rank --path ... --json`.
+    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
+        json_to_py(py, &cablerank_cli::paths::cc_path_reach_json(&self.0))
+    }
+
+    fn __repr__(&self) -> String {
+        match self.0.index {
+            Some(i) => format!(
+                "PathRankedConfiguration(cables={:?}, index=Enclosure(lo={:?}, hi={:?}))",
+                self.0.cables, i.lo, i.hi
+            ),
+            None => format!(
+                "PathRankedConfiguration(cables={:?}, valid_on_whole_path=False, intervals={})",
+                self.0.cables,
+                self.0.intervals.len()
+            ),
+        }
+    }
+}
+
+/// Criterion 1 along a path: the configurations valid on the whole path by decreasing
+/// index, then those valid on part of it, then those valid nowhere.
+#[pyclass(module = "cablerank", name = "PathRanking", frozen)]
+pub struct PyPathRanking {
+    robot: Arc<cablerank::Robot>,
+    path: Arc<Path>,
+    rotation: Rotation,
+    max_radius: f64,
+    tol: f64,
+    order_certified: bool,
+    configurations: Vec<CcPathReach>,
+}
+
+#[pymethods]
+impl PyPathRanking {
+    /// The configurations, best first.
+    #[getter]
+    fn configurations(&self) -> Vec<PyPathRankedConfiguration> {
+        self.configurations
+            .iter()
+            .map(|c| PyPathRankedConfiguration(c.clone()))
+            .collect()
+    }
+
+    /// True when consecutive configurations valid on the whole path have disjoint index
+    /// enclosures.
+    #[getter]
+    fn order_certified(&self) -> bool {
+        self.order_certified
+    }
+
+    /// Search radius around the path, m.
+    #[getter]
+    fn max_radius(&self) -> f64 {
+        self.max_radius
+    }
+
+    /// Width asked of the index enclosures, m.
+    #[getter]
+    fn tol(&self) -> f64 {
+        self.tol
+    }
+
+    /// The document printed by `cablerank rank --path ... --json`.
+    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
+        json_to_py(
+            py,
+            &cablerank_cli::paths::path_ranking_json(
+                &self.robot,
+                &self.path,
+                &self.rotation,
+                self.max_radius,
+                self.tol,
+                self.order_certified,
+                &self.configurations,
+            ),
+        )
+    }
+
+    fn __len__(&self) -> usize {
+        self.configurations.len()
+    }
+
+    fn __repr__(&self) -> String {
+        let n = self
+            .configurations
+            .iter()
+            .filter(|c| c.valid_on_whole_path)
+            .count();
+        format!(
+            "PathRanking(path={:?}, configurations={}, valid_on_whole_path={n})",
+            self.path.description(),
+            self.configurations.len()
+        )
+    }
+}
+
+fn rotation(rpy: Option<&Bound<'_, PyAny>>) -> PyResult<Rotation> {
+    match rpy {
+        None => Ok(Rotation::identity()),
+        Some(obj) => {
+            let a = vec3(obj).map_err(|found| {
+                bad(
+                    "rpy",
+                    format!("expected three angles (roll, pitch, yaw) in degrees, found {found}"),
+                )
+            })?;
+            Rotation::from_rpy_deg(a).into_py_result()
+        }
+    }
+}
+
+fn positive_boxes(n: i64) -> PyResult<usize> {
+    usize::try_from(n).ok().filter(|&n| n > 0).ok_or_else(|| {
+        bad(
+            "max_boxes",
+            format!("expected a positive number of boxes, found {n}"),
+        )
+    })
+}
+
+pub(crate) fn segments(
+    py: Python<'_>,
+    robot: &PyRobot,
+    path: &PyPath,
+    rpy: Option<&Bound<'_, PyAny>>,
+    tol: f64,
+    max_boxes: i64,
+) -> PyResult<PyPathSegments> {
+    let rotation = rotation(rpy)?;
+    let opts = SegmentOptions {
+        tol,
+        max_boxes: positive_boxes(max_boxes)?,
+    };
+    let (r, p) = (robot.inner.clone(), path.0.clone());
+    let segments = py
+        .allow_threads(|| cablerank::path::segments(&r, &p, &rotation, &opts))
+        .into_py_result()?;
+    Ok(PyPathSegments {
+        robot: r,
+        path: p,
+        rotation,
+        segments,
+    })
+}
+
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn rank_path(
+    py: Python<'_>,
+    robot: &PyRobot,
+    path: &PyPath,
+    cables: Option<Vec<i64>>,
+    tol: f64,
+    max_radius: Option<f64>,
+    rpy: Option<&Bound<'_, PyAny>>,
+    max_boxes: i64,
+) -> PyResult<PyPathRanking> {
+    let rotation = rotation(rpy)?;
+    let opt = PathReachOptions {
+        tol,
+        max_radius,
+        max_boxes: positive_boxes(max_boxes)?,
+        ..PathReachOptions::default()
+    };
+    let cables = cables
+        .map(|c| crate::statics::to_cables(robot, c))
+        .transpose()?;
+    let (r, p) = (robot.inner.clone(), path.0.clone());
+    let (configurations, order_certified) = py
+        .allow_threads(|| -> cablerank::Result<_> {
+            match &cables {
+                Some(c) => Ok((
+                    vec![cablerank::path::path_reach(&r, &p, &rotation, c, &opt)?],
+                    true,
+                )),
+                None => {
+                    let rk = cablerank::path::path_rank(&r, &p, &rotation, &opt)?;
+                    Ok((rk.configurations, rk.order_certified))
+                }
+            }
+        })
+        .into_py_result()?;
+    let max_radius = max_radius.unwrap_or_else(|| r.default_max_radius());
+    Ok(PyPathRanking {
+        robot: r,
+        path: p,
+        rotation,
+        max_radius,
+        tol,
+        order_certified,
+        configurations,
+    })
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyPath>()?;
+    m.add_class::<PyConfigurationSegments>()?;
+    m.add_class::<PyPathSegments>()?;
+    m.add_class::<PyPathRankedConfiguration>()?;
+    m.add_class::<PyPathRanking>()?;
+    Ok(())
+}
