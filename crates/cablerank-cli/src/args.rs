@@ -129,6 +129,15 @@ cablerank segments examples/merlet2015-8cable.toml --circle 1,0,2,0.4 --json\n  
 cablerank segments examples/merlet2015-8cable.toml --polyline '0,0,1.5; 1,0,2; 1,1,2'"
     )]
     Segments(crate::paths::SegmentsArgs),
+    /// A CC schedule along a path, with the lengths of the slack cables
+    #[command(
+        long_about = "Split a path into portions, each with one cable configuration valid on all of it, \
+choosing the CCs to maximise the smallest index (criterion 1) along the way; for each portion, the \
+certified index and the lengths to command for the cables outside the CC so that they stay slack \
+(their certified largest length on the portion plus --slack-margin).",
+        after_help = "Example: cablerank plan examples/merlet2015-8cable.toml --circle 1,0,2,0.4"
+    )]
+    Plan(crate::paths::PlanArgs),
 }
 
 /// The robot and the pose, shared by every subcommand.

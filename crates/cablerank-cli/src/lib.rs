@@ -65,6 +65,7 @@ where
         Command::Ccs(a) => ccs(&a),
         Command::Rank(a) => rank_cmd(&a),
         Command::Segments(a) => paths::segments_cmd(&a),
+        Command::Plan(a) => paths::plan_cmd(&a),
     };
     match output {
         Ok(text) => write_stdout(&text),

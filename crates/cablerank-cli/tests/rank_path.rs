@@ -107,3 +107,43 @@ fn a_pose_and_a_path_together_or_neither_are_usage_errors() {
     let o = cablerank(&["rank", &r, "--circle", "1,0,2,0.4", "--cc", "1,2,3"]);
     assert_eq!(o.status.code(), Some(1));
 }
+
+#[test]
+fn plan_on_the_circle() {
+    let r = example();
+    let v: Value = serde_json::from_str(&ok(&[
+        "plan",
+        &r,
+        "--circle",
+        "1,0,2,0.4",
+        "--slack-margin",
+        "0.02",
+        "--json",
+    ]))
+    .unwrap();
+    let portions = v["portions"].as_array().unwrap();
+    assert!(!portions.is_empty());
+    assert_eq!(portions[0]["t"]["lo"].as_f64().unwrap(), 0.0);
+    assert_eq!(
+        portions.last().unwrap()["t"]["hi"].as_f64().unwrap(),
+        2.0 * std::f64::consts::PI
+    );
+    for p in portions {
+        assert_eq!(p["valid_on_whole_portion"], Value::Bool(true));
+        assert_eq!(p["slack_cables"].as_array().unwrap().len(), 2);
+        for s in p["slack_cables"].as_array().unwrap() {
+            assert!(
+                (s["command"].as_f64().unwrap() - s["max_length"].as_f64().unwrap() - 0.02).abs()
+                    < 1e-12
+            );
+        }
+    }
+    assert!(v["index"]["lo"].as_f64().unwrap() > 0.0);
+    let out = ok(&["plan", &r, "--path", "cos(t), sin(t), 2", "--t", "0:pi/2"]);
+    assert!(
+        out.contains("CC schedule of") && out.contains("slack cables"),
+        "{out}"
+    );
+    let o = cablerank(&["plan", &r, "--circle", "1,0,2,0.4", "--slack-margin", "-1"]);
+    assert_eq!(o.status.code(), Some(1));
+}

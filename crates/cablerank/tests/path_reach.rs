@@ -175,3 +175,49 @@ fn one_cc_on_the_arc_and_one_not_valid_on_it() {
     assert!(path_reach(&r, &arc(), &Rotation::identity(), &[1, 2, 3], &opt).is_err());
     assert!(path_reach(&r, &arc(), &Rotation::identity(), &[1, 2, 3, 4, 5, 6], &PathReachOptions { tol: -1.0, ..opt }).is_err());
 }
+
+/// The CC schedule: portions cover the path end to end, each certified valid on all of it,
+/// the plan's index is the smallest portion index and never below the grid's best
+/// bottleneck by more than the grid's resolution; slack lengths exceed every sampled
+/// distance.
+fn check_plan(path: &Path, what: &str) {
+    use cablerank::path::{plan, PlanOptions};
+    let r = robot();
+    let start = Instant::now();
+    let p = plan(&r, path, &Rotation::identity(), &PlanOptions::default()).unwrap();
+    println!("{what}: plan in {:?}, index {:?}, grid bottleneck {:.9}", start.elapsed(), p.index, p.grid_bottleneck);
+    let (t0, t1) = path.range();
+    assert_eq!(p.portions.first().unwrap().t.0, t0);
+    assert_eq!(p.portions.last().unwrap().t.1, t1);
+    for w in p.portions.windows(2) {
+        assert_eq!(w[0].t.1, w[1].t.0);
+        assert_ne!(w[0].cables, w[1].cables);
+    }
+    assert!(p.certified);
+    for q in &p.portions {
+        let i = q.reach.index.unwrap();
+        println!("  t in [{:.6}, {:.6}]  CC {:?}  index [{:.10}, {:.10}]  slack {:?}", q.t.0, q.t.1, q.cables, i.lo, i.hi.unwrap(), q.slack.iter().map(|s| (s.cable, (s.command * 1e4).round() / 1e4)).collect::<Vec<_>>());
+        assert!(q.reach.valid_on_whole_path);
+        assert!(p.index.lo <= i.lo);
+        for s in &q.slack {
+            for k in 0..=20 {
+                let t = q.t.0 + (q.t.1 - q.t.0) * k as f64 / 20.0;
+                let c = path.point_f64(t);
+                let cab = &r.cables()[s.cable - 1];
+                let d = (0..3).map(|l| (c[l] + cab.attachment[l] - cab.anchor[l]).powi(2)).sum::<f64>().sqrt();
+                assert!(d <= s.max_length + 1e-12 && s.command >= s.max_length + 0.05 - 1e-12);
+            }
+        }
+    }
+    let step = {
+        let (a, b) = (path.point_f64(t0), path.point_f64(t0 + (t1 - t0) / 64.0));
+        ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+    };
+    assert!(p.index.hi.unwrap() >= p.grid_bottleneck - step - 1e-6, "{:?} {}", p.index, p.grid_bottleneck);
+}
+
+#[test]
+fn plans_on_the_papers_paths() {
+    check_plan(&arc(), "arc");
+    check_plan(&circle(), "circle");
+}

@@ -14,10 +14,12 @@
 //! May depend on: `error`, `interval`, `solve`, `robot`, `statics`, `criteria`.
 
 pub mod expr;
+mod plan;
 mod reach;
 mod segments;
 
 pub use expr::{parse_range, Domain, Evaluation, Expr, Func, Jet};
+pub use plan::{plan, Plan, PlanOptions, Portion, SlackLength};
 pub use reach::{path_rank, path_reach, Argmin, CcPathReach, PathConditionReach, PathRanking, PathReachOptions, PathWitness};
 pub use segments::{segments, CcSegments, Crossing, IntervalEnd, SegmentOptions, Segments, Undecided, ValidInterval};
 
