@@ -159,6 +159,20 @@ class Robot:
         the others get their validity intervals. ``cables``: one configuration only.
         Raises ``PoseError`` (a path leaving the frame), ``ConfigurationError`` (no CC
         valid anywhere on the path, bad cables), ``ArgumentError``."""
+    def plan(
+        self,
+        path: Path,
+        rpy: Optional[_Angles] = None,
+        slack_margin: float = 0.05,
+        grid: int = 64,
+        tol: float = 1e-9,
+    ) -> Plan:
+        """A CC schedule along ``path``: portions, each with one configuration valid on all
+        of it, chosen on a grid of ``grid`` steps to maximise the smallest index along the
+        way (ties within 1e-6 m: fewest switches), each portion's index certified to ``tol``
+        m; for the cables outside each portion's CC, the length to command (their certified
+        largest length on the portion + ``slack_margin``, m). Raises ``PoseError``,
+        ``ConfigurationError`` (no schedule), ``ArgumentError``."""
     def segments(
         self,
         path: Path,
@@ -529,6 +543,26 @@ class PathRanking:
         """Width asked of the index enclosures, m."""
     def to_dict(self) -> Dict[str, Any]:
         """The document printed by ``cablerank rank --path ... --json``."""
+    def __len__(self) -> int: ...
+    def __repr__(self) -> str: ...
+
+class Plan:
+    """A CC schedule along a path (``Robot.plan``)."""
+
+    @property
+    def index(self) -> Enclosure:
+        """The smallest index along the way (m): the minimum of the portions' certified
+        indices."""
+    @property
+    def certified(self) -> bool:
+        """Every portion valid on all of it with its index certified to tol."""
+    @property
+    def portions(self) -> List[Dict[str, Any]]:
+        """The portions as in ``cablerank plan --json``: ``t`` ``{lo, hi}``, ``cables``,
+        ``index``, ``valid_on_whole_portion``, ``argmin``, ``slack_cables`` (each ``cable``,
+        ``max_length``, ``command``, m)."""
+    def to_dict(self) -> Dict[str, Any]:
+        """The document printed by ``cablerank plan --json``."""
     def __len__(self) -> int: ...
     def __repr__(self) -> str: ...
 

@@ -9,7 +9,8 @@ use crate::errors::{to_py_err, ToPyResult};
 use crate::robot::PyRobot;
 use crate::{array_rows, json_to_py, rows3, vec3};
 use cablerank::path::{
-    CcPathReach, CcSegments, Path, PathReachOptions, Plane, SegmentOptions, Segments, ValidInterval,
+    CcPathReach, CcSegments, Path, PathReachOptions, Plan, PlanOptions, Plane, SegmentOptions,
+    Segments, ValidInterval,
 };
 use cablerank::{Error, Rotation};
 use numpy::PyArray2;
@@ -508,11 +509,104 @@ pub(crate) fn rank_path(
     })
 }
 
+/// A CC schedule along a path: portions, each with one configuration valid on all of it
+/// and the commanded lengths of the other cables.
+#[pyclass(module = "cablerank", name = "Plan", frozen)]
+pub struct PyPlan {
+    robot: Arc<cablerank::Robot>,
+    path: Arc<Path>,
+    rotation: Rotation,
+    plan: Plan,
+}
+
+#[pymethods]
+impl PyPlan {
+    /// The smallest index along the way (m): the minimum of the portions' certified indices.
+    #[getter]
+    fn index(&self) -> PyEnclosure {
+        PyEnclosure(self.plan.index)
+    }
+
+    /// Every portion valid on all of it with its index certified to tol.
+    #[getter]
+    fn certified(&self) -> bool {
+        self.plan.certified
+    }
+
+    /// The portions as dictionaries (as in `cablerank plan --json`): `t` `{lo, hi}`,
+    /// `cables`, `index`, `valid_on_whole_portion`, `argmin`, `slack_cables` (each `cable`,
+    /// `max_length`, `command`, m).
+    #[getter]
+    fn portions(&self, py: Python<'_>) -> PyResult<PyObject> {
+        let doc =
+            cablerank_cli::paths::plan_json(&self.robot, &self.path, &self.rotation, &self.plan);
+        json_to_py(py, &doc["portions"])
+    }
+
+    /// The document printed by `cablerank plan --json`.
+    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
+        json_to_py(
+            py,
+            &cablerank_cli::paths::plan_json(&self.robot, &self.path, &self.rotation, &self.plan),
+        )
+    }
+
+    fn __len__(&self) -> usize {
+        self.plan.portions.len()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Plan(path={:?}, portions={}, index=Enclosure(lo={:?}, hi={:?}))",
+            self.path.description(),
+            self.plan.portions.len(),
+            self.plan.index.lo,
+            self.plan.index.hi
+        )
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn plan(
+    py: Python<'_>,
+    robot: &PyRobot,
+    path: &PyPath,
+    rpy: Option<&Bound<'_, PyAny>>,
+    slack_margin: f64,
+    grid: i64,
+    tol: f64,
+) -> PyResult<PyPlan> {
+    let rotation = rotation(rpy)?;
+    let grid = usize::try_from(grid).map_err(|_| {
+        bad(
+            "grid",
+            format!("expected a positive number of grid steps, found {grid}"),
+        )
+    })?;
+    let mut opt = PlanOptions {
+        slack_margin,
+        grid,
+        ..PlanOptions::default()
+    };
+    opt.reach.tol = tol;
+    let (r, p) = (robot.inner.clone(), path.0.clone());
+    let plan = py
+        .allow_threads(|| cablerank::path::plan(&r, &p, &rotation, &opt))
+        .into_py_result()?;
+    Ok(PyPlan {
+        robot: r,
+        path: p,
+        rotation,
+        plan,
+    })
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyPath>()?;
     m.add_class::<PyConfigurationSegments>()?;
     m.add_class::<PyPathSegments>()?;
     m.add_class::<PyPathRankedConfiguration>()?;
     m.add_class::<PyPathRanking>()?;
+    m.add_class::<PyPlan>()?;
     Ok(())
 }

@@ -6,7 +6,7 @@
 
 use crate::criteria::{self, PyRankedConfiguration};
 use crate::errors::{to_py_err, ToPyResult};
-use crate::paths::{self, PyPath, PyPathSegments};
+use crate::paths::{self, PyPath, PyPathSegments, PyPlan};
 use crate::statics::{self, PyConfiguration};
 use crate::{array1, array_rows, rows3, vec3};
 use cablerank::{Error, Robot, Source};
@@ -238,6 +238,22 @@ impl PyRobot {
                 "give either a pose or a path (path=...), not both nor neither",
             ))),
         }
+    }
+
+    /// A CC schedule along `path`: portions each with one configuration valid on all of
+    /// it, chosen to maximise the smallest index along the way, and the lengths to command
+    /// for the other cables (their certified largest length + `slack_margin`, m).
+    #[pyo3(signature = (path, rpy = None, slack_margin = 0.05, grid = 64, tol = 1e-9))]
+    fn plan(
+        &self,
+        py: Python<'_>,
+        path: PyRef<'_, PyPath>,
+        rpy: Option<&Bound<'_, PyAny>>,
+        slack_margin: f64,
+        grid: i64,
+        tol: f64,
+    ) -> PyResult<PyPlan> {
+        paths::plan(py, self, &path, rpy, slack_margin, grid, tol)
     }
 
     /// The validity intervals of every 6-cable configuration along `path` (a `Path`), at

@@ -108,3 +108,21 @@ def test_rank_needs_a_pose_or_a_path(robot: cablerank.Robot, arc: cablerank.Path
     leaving = cablerank.Path.segment((0, 0, 2), (50, 0, 2))
     with pytest.raises(cablerank.PoseError):
         robot.segments(leaving)
+
+
+def test_plan_on_the_circle(robot: cablerank.Robot) -> None:
+    circle = cablerank.Path.circle((1, 0, 2), 0.4)
+    p = robot.plan(circle, slack_margin=0.02)
+    assert p.certified and len(p) >= 1
+    portions = p.portions
+    assert portions[0]["t"]["lo"] == 0.0 and portions[-1]["t"]["hi"] == circle.range[1]
+    for a, b in zip(portions, portions[1:]):
+        assert a["t"]["hi"] == b["t"]["lo"] and a["cables"] != b["cables"]
+    for q in portions:
+        assert q["valid_on_whole_portion"]
+        assert q["index"]["lo"] >= p.index.lo
+        for s in q["slack_cables"]:
+            assert abs(s["command"] - s["max_length"] - 0.02) < 1e-12
+    assert p.to_dict()["portions"] == portions
+    with pytest.raises(cablerank.ArgumentError):
+        robot.plan(circle, grid=0)

@@ -30,7 +30,9 @@
 //! only up to it (the cross-condition pruning), so the farther conditions get the one-sided
 //! `r >= lo`. The argmin enclosure is the hull of the parameter ranges of every box left
 //! open for the limiting condition and of the witness's parameter: it holds every `t` at
-//! which the distance to that condition's zero set reaches its minimum.
+//! which the distance to that condition's zero set reaches its minimum, whenever that
+//! minimum is below the (rounded-up) upper bound `hi` (a box is dropped only when it holds
+//! no Fritz-John point, or none with objective below the incumbent).
 //!
 //! May depend on: `error`, `interval`, `solve`, `robot`, `statics`, `criteria`, `path`.
 
@@ -94,7 +96,8 @@ pub struct PathWitness {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Argmin {
     /// Enclosure of every parameter where the distance to the limiting condition's zero set
-    /// reaches its minimum.
+    /// reaches its minimum (when the minimum is below the rounded-up bound `hi`, which it is
+    /// but in the degenerate case of equality).
     pub t_lo: f64,
     pub t_hi: f64,
     /// The condition giving the index's upper bound.
