@@ -147,3 +147,25 @@ fn plan_on_the_circle() {
     let o = cablerank(&["plan", &r, "--circle", "1,0,2,0.4", "--slack-margin", "-1"]);
     assert_eq!(o.status.code(), Some(1));
 }
+
+#[test]
+fn bad_paths_are_clear_errors() {
+    let r = example();
+    let cases: [(&[&str], &str); 4] = [
+        (&["--path", "cos(t), sin(t, 2", "--t", "0:1"], "column"),
+        (&["--path", "cos(t), sin(t), 2", "--t", "1:1"], "empty"),
+        (&["--segment", "0,0,2; 50,0,2"], "frame"),
+        (
+            &["--path", "t, 0, 2", "--t", "0:1", "--cc", "1,2,3,4,5,9"],
+            "cable 9",
+        ),
+    ];
+    for (args, needle) in cases {
+        let mut a = vec!["rank", &r];
+        a.extend(args);
+        let o = cablerank(&a);
+        let err = String::from_utf8_lossy(&o.stderr).into_owned();
+        assert_eq!(o.status.code(), Some(1), "{a:?}: {err}");
+        assert!(err.contains(needle), "{a:?}: {err}");
+    }
+}

@@ -71,6 +71,10 @@ fn point(path_is_arc: bool, t: f64) -> [Interval; 3] {
 /// signs at the two ends (core pose geometry, interval elimination) are opposite, and both
 /// ends are within the upper bound of `c(t)`.
 fn check_witnesses(robot: &Robot, c: &CcPathReach, path_is_arc: bool) -> usize {
+    check_witnesses_with(robot, c, &|t| point(path_is_arc, t))
+}
+
+fn check_witnesses_with(robot: &Robot, c: &CcPathReach, point: &dyn Fn(f64) -> [Interval; 3]) -> usize {
     let mut n = 0;
     for k in &c.conditions {
         let (Some(h), Some(w)) = (k.distance.hi, &k.witness) else { continue };
@@ -87,7 +91,7 @@ fn check_witnesses(robot: &Robot, c: &CcPathReach, path_is_arc: bool) -> usize {
             })
             .collect();
         assert_ne!(signs[0], signs[1], "{:?} {:?}: no sign change on the witness", c.cables, k.condition);
-        let p = point(path_is_arc, w.t);
+        let p = point(w.t);
         for e in &w.ends {
             let d = (0..3).fold(pt(0.0), |s, l| s + (pt(e[l]) - p[l]).sqr()).sqrt();
             assert!(d.sup() <= h, "{:?} {:?}: witness end {e:?} at {} > {h} from c({})", c.cables, k.condition, d.sup(), w.t);
@@ -220,4 +224,35 @@ fn check_plan(path: &Path, what: &str) {
 fn plans_on_the_papers_paths() {
     check_plan(&arc(), "arc");
     check_plan(&circle(), "circle");
+}
+
+/// Random robots, small horizontal circles around random poses: every CC valid on the whole
+/// circle has a certified path index below the pose index at every sampled point and within
+/// the sampling resolution of the smallest, and its witnesses check out.
+#[test]
+fn random_robots_and_circles() {
+    use cablerank::path::Plane;
+    use rand::SeedableRng;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2024);
+    let (mut paths, mut ccs) = (0, 0);
+    for _ in 0..40 {
+        let r = common::random_robot(&mut rng, 8);
+        let centre = common::random_position(&mut rng);
+        let radius = 0.05 + 0.2 * rand::Rng::gen::<f64>(&mut rng);
+        let Ok(path) = Path::circle(centre, radius, Plane::XY) else { continue };
+        let Ok(rk) = path_rank(&r, &path, &Rotation::identity(), &PathReachOptions::default()) else { continue };
+        paths += 1;
+        for c in rk.configurations.iter().filter(|c| c.valid_on_whole_path).take(3) {
+            assert!(c.certified, "{}", show(c));
+            let enclose = |t: f64| path.enclose_value(pt(t)).0;
+            assert!(check_witnesses_with(&r, c, &enclose) >= 1);
+            check_against_samples(&r, &path, c, 25);
+            ccs += 1;
+        }
+        if ccs >= 12 {
+            break;
+        }
+    }
+    println!("random robots: {paths} circles analysed, {ccs} CCs valid on the whole circle checked");
+    assert!(ccs >= 5, "only {ccs} CCs checked");
 }
