@@ -23,15 +23,15 @@ pub enum Krawczyk {
     Contracted(IBox),
 }
 
-/// One Krawczyk step. `fy` encloses `F(y)`, `jac` encloses the Jacobian on `x` (row-major,
-/// `n x n`), `y` is a point of `x`.
-pub fn krawczyk_step(x: &IBox, y: &[f64], fy: &[Interval], jac: &[Vec<Interval>]) -> Krawczyk {
+/// The Krawczyk operator `K(X) = y - C F(y) + (I - C J)(X - y)` itself (not intersected
+/// with `X`), with `C` the floating-point inverse of `mid J`; `None` when `mid J` is
+/// singular in floating point. `fy` encloses `F(y)`, `jac` the Jacobian on `x`
+/// (row-major, `n x n`), `y` must be a point of `x` (the mean-value argument needs the
+/// segment from `y` to every point of `x` inside `x`).
+pub fn krawczyk_operator(x: &IBox, y: &[f64], fy: &[Interval], jac: &[Vec<Interval>]) -> Option<IBox> {
     let n = x.dim();
     let mid: Vec<Vec<f64>> = jac.iter().map(|row| row.iter().map(|a| a.mid()).collect()).collect();
-    let c = match float_inverse(&mid) {
-        Some(c) => c,
-        None => return Krawczyk::Contracted(x.clone()),
-    };
+    let c = float_inverse(&mid)?;
     let mut k = Vec::with_capacity(n);
     for i in 0..n {
         // y_i - (C F(y))_i + sum_j (I - C J)_ij (X_j - y_j)
@@ -48,7 +48,16 @@ pub fn krawczyk_step(x: &IBox, y: &[f64], fy: &[Interval], jac: &[Vec<Interval>]
         }
         k.push(s);
     }
-    let kb = IBox(k);
+    Some(IBox(k))
+}
+
+/// One Krawczyk step. `fy` encloses `F(y)`, `jac` encloses the Jacobian on `x` (row-major,
+/// `n x n`), `y` is a point of `x`.
+pub fn krawczyk_step(x: &IBox, y: &[f64], fy: &[Interval], jac: &[Vec<Interval>]) -> Krawczyk {
+    let kb = match krawczyk_operator(x, y, fy, jac) {
+        Some(k) => k,
+        None => return Krawczyk::Contracted(x.clone()),
+    };
     if kb.is_empty() {
         return Krawczyk::Contracted(x.clone());
     }

@@ -1,11 +1,18 @@
 //! The certified machinery, knowing nothing of robots: polynomial enclosures, the Krawczyk
-//! operator, and the best-first branch-and-bound driver. Each result carries its
-//! certificate status. May depend on: `interval`.
+//! operator, the best-first branch-and-bound driver, and the general solver of systems of
+//! equations and inequalities (expression graphs, HC4 contraction, Krawczyk proofs,
+//! smear bisection). Each result carries its certificate status. May depend on: `interval`.
 
 pub mod bnb;
+pub mod expr;
+pub mod hc4;
 pub mod krawczyk;
 pub mod poly;
+pub mod solver;
 
 pub use bnb::{minimize, MinOptions, MinProblem, MinResult, Processed, RunStatus, Step};
-pub use krawczyk::{krawczyk_step, Krawczyk};
+pub use expr::{Builder, Expr, System};
+pub use hc4::{Contractor, Fixpoint, Hc4, Newton, Outcome, Sequence};
+pub use krawczyk::{krawczyk_operator, krawczyk_step, Krawczyk};
 pub use poly::{det3, Expansion, FloatPoly, Poly3, Shifted, TaylorForm};
+pub use solver::{Bisector, LargestFirst, Reason, Smear, SolveResult, SolveStatus, Solution, Solver, SolverOptions, Undecided};
