@@ -1,7 +1,10 @@
 //! The paper's ranking indices, each as free functions over `(&Robot, query)`:
-//! [`reach`] is criterion 1 (how far the platform can move and keep its CC).
+//! [`reach`] is criterion 1 (how far the platform can move and keep its CC), [`subcc`]
+//! criterion 2 (no nearby configuration with fewer cables).
 //! May depend on: `interval`, `solve`, `robot`, `statics`.
 
 pub mod reach;
+pub mod subcc;
 
 pub use reach::{cc_polynomials, rank, reach, CcPolynomials, CcReach, Condition, ConditionReach, Enclosure, Ranking, ReachOptions, Witness};
+pub use subcc::{safe_radius, subcc, subcc_all, CcSubcc, SafeRadius, SubccOptions, SubccReport, SubccSolution, SubsetAnswer, SubsetResult, UndecidedRegion, Verdict};

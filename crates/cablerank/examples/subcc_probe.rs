@@ -1,0 +1,20 @@
+//! Probe: tension enclosures of one CC over the region (development aid).
+use cablerank::criteria::{subcc, SubccOptions};
+use cablerank::{Pose, Robot};
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let radius = args.get(1).map(|s| s.parse().unwrap()).unwrap_or(0.03);
+    let max_rotation = args.get(2).map(|s| s.parse().unwrap()).unwrap_or(0.1);
+    let max_boxes = args.get(3).map(|s| s.parse().unwrap()).unwrap_or(2000);
+    let robot = Robot::load(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/merlet2015-8cable.toml")).unwrap();
+    let opts = SubccOptions { radius, max_rotation, max_boxes, ..Default::default() };
+    let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
+    let t = std::time::Instant::now();
+    let c = subcc(&robot, &pose, &[3, 4, 5, 6, 7, 8], &opts).unwrap();
+    println!("{:?} {} prune {} left {} {:.3}s", c.cables, c.verdict.as_str(), c.prune_boxes, c.prune_left, t.elapsed().as_secs_f64());
+    for s in &c.subsets {
+        if s.boxes > 0 || s.result != cablerank::criteria::SubsetResult::NoSolution {
+            println!("  {:?} {} boxes {} status {:?} sols {} und {}", s.cables, s.result.as_str(), s.boxes, s.status, s.solutions.len(), s.undecided.len());
+        }
+    }
+}
