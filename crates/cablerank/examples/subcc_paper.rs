@@ -8,7 +8,8 @@ fn main() {
     let radius = args.get(1).map(|s| s.parse().unwrap()).unwrap_or(0.03);
     let max_rotation = args.get(2).map(|s| s.parse().unwrap()).unwrap_or(0.1);
     let robot = Robot::load(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/merlet2015-8cable.toml")).unwrap();
-    let opts = SubccOptions { radius, max_rotation, ..Default::default() };
+    let prune_boxes = args.get(3).map(|s| s.parse().unwrap()).unwrap_or(4096);
+    let opts = SubccOptions { radius, max_rotation, prune_boxes, ..Default::default() };
     for p in [[0.0, 1.0, 2.0], [1.0, 0.0, 2.0]] {
         let pose = Pose::new(p).unwrap();
         let t = std::time::Instant::now();

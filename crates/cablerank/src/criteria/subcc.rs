@@ -47,7 +47,7 @@ use crate::interval::{gauss_solve, iv, preconditioned_solve, pt, rel_width, IBox
 use crate::robot::Robot;
 use crate::solve::expr::{Builder, Expr, System};
 use crate::solve::hc4::{Contractor, Fixpoint, Hc4, Newton, Outcome, Sequence};
-use crate::solve::solver::{SolveStatus, Solver, SolverOptions};
+use crate::solve::solver::{LargestFirst, SolveStatus, Solver, SolverOptions};
 use crate::statics::{self, check_cc, configurations, pose_geometry, Pose, Status};
 use std::time::{Duration, Instant};
 
@@ -60,7 +60,7 @@ pub struct SubccOptions {
     pub max_rotation: f64,
     /// Box budget of the solver, per subset (default 200000).
     pub max_boxes: usize,
-    /// Box budget of the shared pruning step (default 4096).
+    /// Box budget of the shared pruning step (default 256).
     pub prune_boxes: usize,
     /// Time limit per subset (default: none).
     pub time_limit: Option<Duration>,
@@ -68,7 +68,7 @@ pub struct SubccOptions {
 
 impl Default for SubccOptions {
     fn default() -> Self {
-        SubccOptions { radius: 0.03, max_rotation: 0.1, max_boxes: 200_000, prune_boxes: 4096, time_limit: None }
+        SubccOptions { radius: 0.03, max_rotation: 0.1, max_boxes: 200_000, prune_boxes: 256, time_limit: None }
     }
 }
 
@@ -705,7 +705,12 @@ fn solve_subset(statics: &Statics, mask: u32, left: &[Left], tmax: &[Option<f64>
         Box::new(Fixpoint::new(Hc4::new(&sys))),
         Box::new(Newton::new(&sys, ceil)),
     ]);
-    let mut solver = Solver::new(&sys, Box::new(ctc), SolverOptions { max_boxes: opts.max_boxes, time_limit: opts.time_limit, min_width_rel: 1e-9, ..Default::default() });
+    // Bisection: the widest component relative to the region (and tension range). On
+    // these systems it needs several times fewer cells than the smear heuristic, whose
+    // Jacobian-weighted impacts favour the tensions.
+    let scale = domain.0.iter().map(|x| if x.wid().is_finite() && x.wid() > 0.0 { x.wid() } else { 1.0 }).collect();
+    let mut solver = Solver::new(&sys, Box::new(ctc), SolverOptions { max_boxes: opts.max_boxes, time_limit: opts.time_limit, min_width_rel: 1e-9, ..Default::default() })
+        .with_bisector(Box::new(LargestFirst { scale }));
     let res = solver.solve_cells(domain, cells);
     let solutions: Vec<SubccSolution> = res.solutions.iter().map(|s| geo.solution(&kept, &s.enclosure)).collect();
     let undecided: Vec<UndecidedRegion> = res
@@ -876,3 +881,4 @@ mod tests {
         assert!(s.windows(2).all(|w| w[0].count_ones() <= w[1].count_ones()));
     }
 }
+

@@ -169,14 +169,22 @@ impl Bisector for LargestFirst {
 /// The smear heuristic (ibex `SmearMax`): split the variable with the largest
 /// `max_i |d f_i / d x_k| * wid(x_k)` over the equations and the inequalities not proven
 /// satisfied on the cell, from the interval Jacobian on the cell.
+///
+/// With `relative`, each row's impacts are divided by the row's total impact first (ibex
+/// `SmearMaxRelative`), so that equations of different scales weigh alike.
 pub struct Smear<'a> {
     sys: &'a System,
     vals: Vec<Interval>,
+    pub relative: bool,
 }
 
 impl<'a> Smear<'a> {
     pub fn new(sys: &'a System) -> Self {
-        Smear { sys, vals: Vec::new() }
+        Smear { sys, vals: Vec::new(), relative: false }
+    }
+
+    pub fn relative(sys: &'a System) -> Self {
+        Smear { sys, vals: Vec::new(), relative: true }
     }
 }
 
@@ -193,8 +201,10 @@ impl Bisector for Smear<'_> {
         let n = b.dim();
         let mut score = vec![0.0f64; n];
         for row in &jac {
+            let total: f64 = if self.relative { (0..n).map(|k| row[k].mag() * b.0[k].wid()).sum() } else { 1.0 };
+            let total = if total > 0.0 { total } else { 1.0 };
             for k in 0..n {
-                let s = row[k].mag() * b.0[k].wid();
+                let s = row[k].mag() * b.0[k].wid() / total;
                 if s > score[k] || s.is_nan() {
                     score[k] = if s.is_nan() { f64::INFINITY } else { s };
                 }
@@ -365,28 +375,46 @@ impl<'a> Solver<'a> {
         }
         if self.sys.is_square() {
             if let Some((k, x)) = self.prove_zero(&b) {
-                return self.record_zero(b, k, x);
+                let mut rest = difference(&b, &x);
+                if rest.len() == 1 && rest[0] == b {
+                    // The zero's uniqueness box misses the cell's interior: record it (it
+                    // decides other cells) and go on with the halves of the cell.
+                    match self.split(&b) {
+                        Some(parts) => rest = parts,
+                        None => {
+                            let _ = self.record_zero(k, x, vec![]);
+                            return Step::Undecided(Undecided { cell: b, reason: Reason::TooSmall });
+                        }
+                    }
+                }
+                return self.record_zero(k, x, rest);
             }
         }
-        match self.bisector.choose(&b, &self.min_width) {
+        match self.split(&b) {
             None => Step::Undecided(Undecided { cell: b, reason: Reason::TooSmall }),
-            Some(v) => {
-                let x = b.0[v];
-                let m = x.inf() + self.opts.ratio * (x.sup() - x.inf());
-                let m = if m > x.inf() && m < x.sup() { m } else { x.mid() };
-                let mut l = b.clone();
-                let mut r = b;
-                l.0[v] = iv(x.inf(), m);
-                r.0[v] = iv(m, x.sup());
-                Step::Split(vec![l, r])
-            }
+            Some(parts) => Step::Split(parts),
         }
     }
 
-    /// A zero proven unique in `x`, located in `k`: classify it, record its zone, and
-    /// return the parts of `b` outside `x`.
-    fn record_zero(&mut self, b: IBox, mut k: IBox, x: IBox) -> Step {
-        let rest = difference(&b, &x);
+    /// The two parts of the cell cut by the bisector, or `None` when it cannot be split.
+    fn split(&mut self, b: &IBox) -> Option<Vec<IBox>> {
+        let v = self.bisector.choose(b, &self.min_width)?;
+        let x = b.0[v];
+        let m = x.inf() + self.opts.ratio * (x.sup() - x.inf());
+        let m = if m > x.inf() && m < x.sup() { m } else { x.mid() };
+        if !(m > x.inf() && m < x.sup()) {
+            return None;
+        }
+        let mut l = b.clone();
+        let mut r = b.clone();
+        l.0[v] = iv(x.inf(), m);
+        r.0[v] = iv(m, x.sup());
+        Some(vec![l, r])
+    }
+
+    /// A zero proven unique in `x`, located in `k`: classify it, record its zone, and go
+    /// on with `rest` (the parts of the cell outside `x`, or its halves).
+    fn record_zero(&mut self, mut k: IBox, x: IBox, rest: Vec<IBox>) -> Step {
         // Same zero as a recorded one? (its enclosure lies in the other's uniqueness box, or
         // the other way round: then the two zeros coincide.)
         let known = self.zones.iter().any(|z| k.0.iter().zip(&z.x.0).all(|(a, c)| a.subset(*c)) || z.k.0.iter().zip(&x.0).all(|(a, c)| a.subset(*c)));
