@@ -547,7 +547,22 @@ impl<'a> Solver<'a> {
                 return None;
             }
             if k.interior_of(&x) {
-                return Some((k, x));
+                // Grow the uniqueness box while the test still succeeds (up to the cell's
+                // size): the larger it is, the more of the cell it decides, and the fewer
+                // thin slices of the cell are left next to it.
+                let mut best = (k, x);
+                let mut f = 8.0;
+                while (0..n).all(|i| f * r[i] <= scale[i]) {
+                    let xg = IBox((0..n).map(|i| pt(y[i]) + iv(-f * r[i], f * r[i])).collect());
+                    self.sys.eval_all(&xg.0, &mut self.vals);
+                    let jac = self.sys.jacobian_with(&self.vals, self.sys.equations());
+                    match krawczyk_operator(&xg, &y, &fy, &jac) {
+                        Some(kg) if !kg.is_empty() && kg.interior_of(&xg) => best = (best.0.intersection(&kg), xg),
+                        _ => break,
+                    }
+                    f *= 8.0;
+                }
+                return Some(best);
             }
             let mut grew = false;
             for i in 0..n {
