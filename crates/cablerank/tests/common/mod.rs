@@ -1,6 +1,8 @@
 //! Shared helpers of the integration tests: where the shared test vectors are, random robots.
 #![allow(dead_code)]
 
+pub mod subcc_float;
+
 use cablerank::{Cable, Robot, Source};
 use rand::Rng;
 use std::path::PathBuf;

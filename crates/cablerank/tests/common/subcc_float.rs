@@ -2,7 +2,7 @@
 //! written independently of the core's expression graphs (rotation by Rodrigues' formula
 //! from the rotation vector, finite-difference Jacobian), to cross-check the certified
 //! solver. Nothing here is rigorous.
-#![allow(dead_code)]
+
 
 use cablerank::Robot;
 
