@@ -103,6 +103,16 @@ cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2 --tol 1e-6 --max-rad
 cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2 --json"
     )]
     Rank(RankArgs),
+    /// Criterion 2: is a configuration with fewer cables reachable near the pose?
+    #[command(
+        long_about = "Criterion 2: for each CC valid at the pose, with its 6 cable lengths fixed at their values there, and for each of its 62 proper subsets S' of 1 to 5 cables, is there a pose within --radius (m) and --max-rotation (rad) of the nominal one where the cables of S' have their lengths and hold the platform in equilibrium with non-negative tensions, the other cables of the CC being slack? Each subset is answered `no_solution` (certified), `solution` (existence proven by the Krawczyk test in a small box, printed with its pose and tensions) or `undecided` (with the boxes left). A CC is `safe` when every subset has no solution, `unsafe` when one has a certified solution, `undecided` otherwise.",
+        after_help = "Example: cablerank subcc examples/merlet2015-8cable.toml --pose 0,1,2",
+        after_long_help = "EXAMPLES:\n    \
+cablerank subcc examples/merlet2015-8cable.toml --pose 0,1,2\n    \
+cablerank subcc examples/merlet2015-8cable.toml --pose 1,0,2 --cc 3,4,5,6,7,8 --safe-radius\n    \
+cablerank subcc examples/merlet2015-8cable.toml --pose 0,1,2 --radius 0.05 --max-rotation 0.2 --json"
+    )]
+    Subcc(crate::subcc::SubccArgs),
 }
 
 /// The robot and the pose, shared by every subcommand.

@@ -8,6 +8,7 @@
 
 mod args;
 pub mod json;
+pub mod subcc;
 pub mod text;
 
 pub use args::EXIT_CODES;
@@ -61,6 +62,7 @@ where
     let output = match cli.command {
         Command::Ccs(a) => ccs(&a),
         Command::Rank(a) => rank_cmd(&a),
+        Command::Subcc(a) => subcc::run(&a),
     };
     match output {
         Ok(text) => write_stdout(&text),

@@ -862,3 +862,60 @@ mod help {
         assert!(stdout(&o).starts_with("cablerank "), "{}", stdout(&o));
     }
 }
+
+// ---------------------------------------------------------------------------------------
+// subcc (criterion 2)
+
+#[test]
+fn subcc_json_paper_case_every_valid_cc_is_safe() {
+    let out = cablerank(&["subcc", &example(), "--pose", "0,1,2", "--json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["radius"], 0.03);
+    assert_eq!(v["max_rotation"], 0.1);
+    let ccs = v["configurations"].as_array().unwrap();
+    assert_eq!(ccs.len(), 4);
+    for c in ccs {
+        assert_eq!(c["verdict"], "safe");
+        let subsets = c["subsets"].as_array().unwrap();
+        assert_eq!(subsets.len(), 62);
+        for s in subsets {
+            assert_eq!(s["result"], "no_solution");
+            assert!(s["solutions"].as_array().unwrap().is_empty());
+            assert!(!s["cables"].as_array().unwrap().is_empty());
+        }
+        assert!(c["safe_radius"].is_null());
+    }
+}
+
+#[test]
+fn subcc_one_cc_with_safe_radius_table() {
+    let out = cablerank(&["subcc", &example(), "--pose", "1,0,2", "--cc", "3,4,5,6,7,8", "--safe-radius", "--safe-radius-cap", "0.05"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("3 4 5 6 7 8  safe"), "{text}");
+    assert!(text.contains("safe radius >= 0.05 m (the cap)"), "{text}");
+}
+
+#[test]
+fn subcc_bad_input_exits_1_with_the_option_named() {
+    for (args, needle) in [
+        (vec!["--cc", "3,4,5,6,7"], "--cc"),
+        (vec!["--cc", "1,2,3,4,5,7"], "valid at the pose"),
+        (vec!["--cc", "a,b"], "--cc"),
+        (vec!["--radius", "-1"], "--radius"),
+        (vec!["--max-rotation", "x"], "--max-rotation"),
+        (vec!["--max-boxes", "0"], "--max-boxes"),
+    ] {
+        let mut all = vec!["subcc", &example_str(), "--pose", "0,1,2"];
+        all.extend(args.iter().copied());
+        let out = cablerank(&all);
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(needle) && err.starts_with("cablerank: error:"), "{args:?}: {err}");
+    }
+}
+
+fn example_str() -> &'static str {
+    Box::leak(example().into_boxed_str())
+}

@@ -1,0 +1,251 @@
+//! `cablerank subcc`: criterion 2 (no nearby configuration with fewer cables), its options,
+//! its table and its JSON document ([`subcc_json`], also used by the Python bindings).
+//! Holds no mathematics: every number comes from `cablerank::criteria::subcc`.
+
+use crate::args::PoseArgs;
+use crate::json::{interval_json, pose_json, robot_json};
+use crate::{json_text, parse_number, Query};
+use cablerank::criteria::{safe_radius, subcc, subcc_all, CcSubcc, SafeRadius, SubccOptions, SubccSolution, SubsetResult, UndecidedRegion};
+use cablerank::{Error, Pose, Robot};
+use clap::Args;
+use serde_json::{json, Value};
+
+/// Options of `cablerank subcc`.
+#[derive(Debug, Args)]
+pub struct SubccArgs {
+    #[command(flatten)]
+    pub common: PoseArgs,
+
+    /// The CC to analyse: 6 cables, comma-separated (default: every valid CC)
+    #[arg(
+        long,
+        value_name = "C1,..,C6",
+        long_help = "The cable configuration to analyse: six distinct cable numbers (from 1), \
+comma-separated, e.g. `--cc 3,4,5,6,7,8`. It must be proven valid at the pose. Default: every \
+CC proven valid at the pose."
+    )]
+    pub cc: Option<String>,
+
+    /// Radius of the ball of positions, m (default 0.03)
+    #[arg(
+        long,
+        value_name = "R",
+        allow_hyphen_values = true,
+        long_help = "Radius in metres of the ball of positions |c' - c| <= R searched around the \
+nominal position (default 0.03)."
+    )]
+    pub radius: Option<String>,
+
+    /// Largest rotation angle, rad (default 0.1)
+    #[arg(
+        long,
+        value_name = "THETA",
+        allow_hyphen_values = true,
+        long_help = "Largest rotation angle in radians of R' R^T searched around the nominal \
+orientation, in [0, 3) (default 0.1)."
+    )]
+    pub max_rotation: Option<String>,
+
+    /// Box budget of the solver per subset (default 200000)
+    #[arg(
+        long,
+        value_name = "N",
+        allow_hyphen_values = true,
+        long_help = "Maximum number of boxes the certified solver may process for each subset \
+(a positive integer, default 200000). A subset not decided within it is `undecided`, with the \
+boxes left."
+    )]
+    pub max_boxes: Option<String>,
+
+    /// Also compute the largest radius for which each CC is safe
+    #[arg(
+        long,
+        long_help = "Also compute, for each CC, an enclosure [lo, hi] of the largest radius for \
+which it is safe (rotation bound unchanged), up to --safe-radius-cap, by bisection on proven \
+verdicts: safe at lo is proven, and a certified sub-CC solution lies within hi."
+    )]
+    pub safe_radius: bool,
+
+    /// Cap of the safe radius search, m (default 0.1)
+    #[arg(long, value_name = "R", allow_hyphen_values = true, long_help = "Largest radius, in metres, tried by --safe-radius (default 0.1).")]
+    pub safe_radius_cap: Option<String>,
+
+    /// Width of the safe radius enclosure, m (default 1e-3)
+    #[arg(long, value_name = "T", allow_hyphen_values = true, long_help = "The bisection of --safe-radius stops when hi - lo is at most this, in metres (default 1e-3).")]
+    pub safe_radius_tol: Option<String>,
+}
+
+/// The CC given with `--cc`.
+fn parse_cc(text: &str) -> Result<Vec<usize>, String> {
+    text.split(',')
+        .map(|p| {
+            p.trim().parse::<usize>().map_err(|_| {
+                Error::InvalidConfiguration {
+                    origin: cablerank::Source::Argument("--cc".into()),
+                    problem: format!("expected six cable numbers separated by commas (e.g. 3,4,5,6,7,8), found {text:?}"),
+                }
+                .to_string()
+            })
+        })
+        .collect()
+}
+
+pub(crate) fn run(a: &SubccArgs) -> Result<String, String> {
+    let mut opts = SubccOptions::default();
+    if let Some(r) = &a.radius {
+        opts.radius = parse_number("--radius", r, "a non-negative radius in metres")?;
+    }
+    if let Some(t) = &a.max_rotation {
+        opts.max_rotation = parse_number("--max-rotation", t, "an angle in radians")?;
+    }
+    if let Some(n) = &a.max_boxes {
+        opts.max_boxes = match n.trim().parse::<usize>() {
+            Ok(n) if n > 0 => n,
+            _ => return Err(Error::argument("--max-boxes", format!("expected a positive integer, found {n:?}")).to_string()),
+        };
+    }
+    let cap = match &a.safe_radius_cap {
+        Some(t) => parse_number("--safe-radius-cap", t, "a positive radius in metres")?,
+        None => 0.1,
+    };
+    let tol = match &a.safe_radius_tol {
+        Some(t) => parse_number("--safe-radius-tol", t, "a positive tolerance in metres")?,
+        None => 1e-3,
+    };
+    let cc = a.cc.as_deref().map(parse_cc).transpose()?;
+    let q = Query::load(&a.common)?;
+    let ccs: Vec<CcSubcc> = match &cc {
+        Some(c) => vec![subcc(&q.robot, &q.pose, c, &opts).map_err(|e| q.at_pose(&a.common, e))?],
+        None => subcc_all(&q.robot, &q.pose, &opts).map_err(|e| q.at_pose(&a.common, e))?.configurations,
+    };
+    let mut radii = vec![];
+    if a.safe_radius {
+        for c in &ccs {
+            radii.push(Some(safe_radius(&q.robot, &q.pose, &c.cables, &opts, cap, tol).map_err(|e| q.at_pose(&a.common, e))?));
+        }
+    } else {
+        radii.resize(ccs.len(), None);
+    }
+    Ok(if a.common.json {
+        json_text(&subcc_json(&q.robot, &q.pose, &opts, &ccs, &radii))
+    } else {
+        table(&q.robot, &q.pose, &opts, &ccs, &radii)
+    })
+}
+
+fn box3(v: &[cablerank::interval::Interval; 3]) -> Value {
+    Value::Array(v.iter().map(interval_json).collect())
+}
+
+/// One certified solution: `position` (world frame, m), `cgr` (CGR vector of `R' R^T`),
+/// `angle` (rad), `distance` (m), `rotation` (`R'`, rows), `tensions` (`{"cable", "lo",
+/// "hi"}`, N) and `lengths` (every cable of the CC, m), each an enclosure.
+pub fn solution_json(cables: &[usize], all: &[usize], s: &SubccSolution) -> Value {
+    json!({
+        "position": box3(&s.position),
+        "cgr": box3(&s.cgr),
+        "angle": interval_json(&s.angle),
+        "distance": interval_json(&s.distance),
+        "rotation": s.rotation.iter().map(box3).collect::<Vec<_>>(),
+        "tensions": cables.iter().zip(&s.tensions).map(|(c, t)| json!({"cable": c, "lo": t.inf(), "hi": t.sup()})).collect::<Vec<_>>(),
+        "lengths": all.iter().zip(&s.lengths).map(|(c, t)| json!({"cable": c, "lo": t.inf(), "hi": t.sup()})).collect::<Vec<_>>(),
+    })
+}
+
+fn undecided_json(u: &UndecidedRegion) -> Value {
+    json!({ "position": box3(&u.position), "cgr": box3(&u.cgr), "reason": u.reason })
+}
+
+/// The safe radius enclosure: `{"lo", "hi" (or null), "cap", "certified", "runs", "reason"}`.
+pub fn safe_radius_json(r: &SafeRadius) -> Value {
+    json!({ "lo": r.lo, "hi": r.hi, "cap": r.cap, "certified": r.certified, "runs": r.runs, "reason": r.reason })
+}
+
+/// One CC: `{"cables", "verdict", "lengths", "seconds", "prune_boxes", "prune_left",
+/// "subsets": [{"cables", "result", "status", "boxes", "solutions", "undecided"}],
+/// "safe_radius"}`.
+pub fn cc_subcc_json(c: &CcSubcc, radius: Option<&SafeRadius>) -> Value {
+    json!({
+        "cables": c.cables,
+        "verdict": c.verdict.as_str(),
+        "lengths": c.lengths.iter().map(interval_json).collect::<Vec<_>>(),
+        "seconds": c.seconds,
+        "prune_boxes": c.prune_boxes,
+        "prune_left": c.prune_left,
+        "subsets": c.subsets.iter().map(|s| json!({
+            "cables": s.cables,
+            "result": s.result.as_str(),
+            "status": s.status.as_str(),
+            "boxes": s.boxes,
+            "solutions": s.solutions.iter().map(|x| solution_json(&s.cables, &c.cables, x)).collect::<Vec<_>>(),
+            "undecided": s.undecided.iter().map(undecided_json).collect::<Vec<_>>(),
+        })).collect::<Vec<_>>(),
+        "safe_radius": radius.map(safe_radius_json),
+    })
+}
+
+/// The document of `cablerank subcc --json`: `{"robot", "pose", "radius", "max_rotation",
+/// "configurations": [..]}` (see [`cc_subcc_json`]); `radii[k]` is the safe radius of the
+/// k-th CC when it was asked for.
+pub fn subcc_json(robot: &Robot, pose: &Pose, opts: &SubccOptions, ccs: &[CcSubcc], radii: &[Option<SafeRadius>]) -> Value {
+    json!({
+        "robot": robot_json(robot),
+        "pose": pose_json(pose),
+        "radius": opts.radius,
+        "max_rotation": opts.max_rotation,
+        "configurations": ccs.iter().enumerate().map(|(k, c)| cc_subcc_json(c, radii.get(k).and_then(|r| r.as_ref()))).collect::<Vec<_>>(),
+    })
+}
+
+fn list(c: &[usize]) -> String {
+    c.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(" ")
+}
+
+fn table(robot: &Robot, pose: &Pose, opts: &SubccOptions, ccs: &[CcSubcc], radii: &[Option<SafeRadius>]) -> String {
+    let mut out = format!(
+        "robot {} ({} cables), pose {pose}: criterion 2 within {} m and {} rad, {} CC{}\n",
+        robot.name(),
+        robot.num_cables(),
+        opts.radius,
+        opts.max_rotation,
+        ccs.len(),
+        if ccs.len() == 1 { "" } else { "s" }
+    );
+    for (k, c) in ccs.iter().enumerate() {
+        let count = |r: SubsetResult| c.subsets.iter().filter(|s| s.result == r).count();
+        out += &format!(
+            "{:<12} {:<9} subsets: {} no solution, {} solution, {} undecided ({:.3} s)\n",
+            list(&c.cables),
+            c.verdict.as_str(),
+            count(SubsetResult::NoSolution),
+            count(SubsetResult::Solution),
+            count(SubsetResult::Undecided),
+            c.seconds
+        );
+        for s in &c.subsets {
+            for x in &s.solutions {
+                let p = x.position.map(|v| format!("{:.6}", v.mid()));
+                out += &format!(
+                    "    solution with cables {}: position ({}) m, angle {:.6} rad, distance {:.6} m, tensions {} N\n",
+                    list(&s.cables),
+                    p.join(", "),
+                    x.angle.mid(),
+                    x.distance.mid(),
+                    s.cables.iter().zip(&x.tensions).map(|(c, t)| format!("{c}:{:.6}", t.mid())).collect::<Vec<_>>().join(" ")
+                );
+            }
+            if s.result == SubsetResult::Undecided {
+                let why = s.undecided.first().map(|u| u.reason.clone()).unwrap_or_default();
+                out += &format!("    undecided: cables {} ({} boxes left: {why})\n", list(&s.cables), s.undecided.len());
+            }
+        }
+        if let Some(Some(r)) = radii.get(k) {
+            out += &match r.hi {
+                Some(h) => format!("    safe radius in [{:.6}, {:.6}] m{}\n", r.lo, h, if r.certified { "" } else { " (not certified to the tolerance)" }),
+                None if r.certified => format!("    safe radius >= {} m (the cap)\n", r.lo),
+                None => format!("    safe radius >= {:.6} m ({})\n", r.lo, r.reason.clone().unwrap_or_default()),
+            };
+        }
+    }
+    out
+}
