@@ -10,6 +10,7 @@ mod args;
 mod import;
 pub mod json;
 pub mod paths;
+pub mod subcc;
 pub mod text;
 
 pub use args::EXIT_CODES;
@@ -66,6 +67,7 @@ where
         Command::Rank(a) => rank_cmd(&a),
         Command::Segments(a) => paths::segments_cmd(&a),
         Command::Plan(a) => paths::plan_cmd(&a),
+        Command::Subcc(a) => subcc::run(&a),
     };
     match output {
         Ok(text) => write_stdout(&text),
