@@ -256,15 +256,27 @@ impl<'a> PathZeroDistance<'a> {
 
     /// The first root of `p` along the ray `q + s u`, `0 < s <= rmax` (floating point).
     fn first_root_along(&self, q: [f64; 3], u: [f64; 3], rmax: f64, nsamp: usize) -> Option<f64> {
-        let ev = |s: f64| self.fp.eval([q[0] + s * u[0], q[1] + s * u[1], q[2] + s * u[2]]);
+        // s -> p(q + s u) is a polynomial of degree <= deg: interpolate it at deg + 1 equally
+        // spaced nodes (Newton's divided differences), then scan and bisect with the cheap
+        // univariate form.
+        let deg = self.p.degree().max(1);
+        let nodes: Vec<f64> = (0..=deg).map(|k| rmax * k as f64 / deg as f64).collect();
+        let mut dd: Vec<f64> = nodes.iter().map(|&s| self.fp.eval([q[0] + s * u[0], q[1] + s * u[1], q[2] + s * u[2]])).collect();
+        for k in 1..=deg {
+            for i in (k..=deg).rev() {
+                dd[i] = (dd[i] - dd[i - 1]) / (nodes[i] - nodes[i - k]);
+            }
+        }
+        let ev = |s: f64| (0..deg).rev().fold(dd[deg], |acc, i| acc * (s - nodes[i]) + dd[i]);
         let mut s0 = 0.0;
         let mut f0 = ev(0.0);
         for j in 1..=nsamp {
             let s1 = rmax * j as f64 / nsamp as f64;
             let f1 = ev(s1);
             if f0 == 0.0 || f0.signum() != f1.signum() {
+                // 30 halvings: within 1e-9 of the step; Newton polishes the rest.
                 let (mut lo, mut hi) = (s0, s1);
-                for _ in 0..50 {
+                for _ in 0..30 {
                     let mid = 0.5 * (lo + hi);
                     if ev(mid).signum() == f0.signum() {
                         lo = mid;
@@ -348,7 +360,7 @@ impl<'a> PathZeroDistance<'a> {
     /// and its certificate.
     fn initial_witness(&self, rmax: f64, tol: f64) -> Option<(f64, PathWitness)> {
         let nt = 9;
-        let ndir = 48;
+        let ndir = 32;
         let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
         let dirs: Vec<[f64; 3]> = (0..ndir)
             .map(|k| {
