@@ -263,7 +263,8 @@ reached, the distance is reported as not certified with the enclosure reached so
         long_help = "Certify the index of each CC (and which condition limits it) but not every \
 distance: the conditions are searched nearest first, and each search stops at the best certified \
 upper bound of the index found so far, so a condition farther than the index gets the one-sided \
-`r >= lo` (printed `>= lo`) instead of a tight enclosure. Faster; the ranking is the same."
+`r >= lo` (printed `>= lo`) instead of a tight enclosure. Faster; the ranking is the same. Along a \
+path (--path or a shape) this is always the case."
     )]
     pub index_only: bool,
 }
