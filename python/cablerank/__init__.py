@@ -17,7 +17,8 @@ Robot(name='merlet2015-8cable', num_cables=8, mass=1.0, gravity=9.81)
 ([2, 3, 4, 5, 6, 7], 0.7601, 'tension', 5)
 
 The names mirror the Rust crate: ``Robot``, ``configurations``, ``tensions``, ``rank``,
-``reach``; ``Robot.ccs`` and ``Robot.rank`` are the same analyses as methods.
+``reach``, ``subcc``; ``Robot.ccs``, ``Robot.rank`` and ``Robot.subcc`` are the same analyses
+as methods.
 """
 
 from ._native import (
@@ -32,11 +33,14 @@ from ._native import (
     Ranking,
     Robot,
     RobotFileError,
+    SubccConfiguration,
+    SubccReport,
     Tensions,
     __version__,
     configurations,
     rank,
     reach,
+    subcc,
     tensions,
 )
 
@@ -52,10 +56,13 @@ __all__ = [
     "Ranking",
     "Robot",
     "RobotFileError",
+    "SubccConfiguration",
+    "SubccReport",
     "Tensions",
     "__version__",
     "configurations",
     "rank",
     "reach",
+    "subcc",
     "tensions",
 ]

@@ -147,6 +147,24 @@ class Robot:
     ) -> RankedConfiguration:
         """Criterion 1 for one configuration (6 cables numbered from 1); options as for
         ``rank``. Distances are computed only when the configuration is valid."""
+    def subcc(
+        self,
+        pose: _Position,
+        cc: Optional[Sequence[int]] = None,
+        radius: float = 0.03,
+        max_rotation: float = 0.1,
+        rpy: Optional[_Angles] = None,
+        max_boxes: int = 200000,
+        safe_radius: bool = False,
+        safe_radius_cap: float = 0.1,
+    ) -> SubccReport:
+        """Criterion 2 at ``pose`` (x, y, z in m; ``rpy`` in degrees): for the CC ``cc`` (6
+        cables numbered from 1, proven valid at the pose; None for every valid CC), is there
+        a pose within ``radius`` (m) and ``max_rotation`` (rad) where a proper subset of its
+        cables, at their nominal lengths, holds the platform with the others slack?
+        ``safe_radius`` also encloses the largest safe radius up to ``safe_radius_cap`` (m).
+        Same as ``cablerank.subcc(robot, ...)``. Raises ``PoseError``,
+        ``ConfigurationError``, ``ArgumentError``."""
     def __eq__(self, other: object) -> bool: ...
     def __repr__(self) -> str: ...
 
@@ -358,6 +376,72 @@ def reach(
     """Criterion 1 for one configuration ``cables`` (6 cables numbered from 1) of
     ``robot`` at ``pose``; options as for ``rank``. Raises ``PoseError``,
     ``ConfigurationError``, ``ArgumentError``."""
+
+# --- sub-configurations (criterion 2) -------------------------------------------------------
+
+class SubccConfiguration:
+    """Criterion 2 for one CC: ``verdict`` is ``"safe"`` (every one of the 62 subsets
+    certified without solution in the region), ``"unsafe"`` (some subset has a certified
+    solution) or ``"undecided"``."""
+
+    @property
+    def cables(self) -> List[int]:
+        """The 6 cables of the CC, numbered from 1."""
+    @property
+    def verdict(self) -> str:
+        """``"safe"``, ``"unsafe"`` or ``"undecided"``."""
+    @property
+    def lengths(self) -> _FloatArray:
+        """Midpoints of the nominal cable lengths, m, shape (6,) (enclosures in
+        ``to_dict()``)."""
+    @property
+    def subsets(self) -> List[Dict[str, Any]]:
+        """The 62 subsets as in ``cablerank subcc --json``: ``cables``, ``result``
+        (``"no_solution"``, ``"solution"``, ``"undecided"``), ``status``, ``boxes``,
+        ``solutions`` (``position``, ``cgr``, ``angle``, ``distance``, ``rotation``,
+        ``tensions``, ``lengths``, each an enclosure) and ``undecided`` (boxes left, with
+        the reason)."""
+    @property
+    def safe_radius(self) -> Optional[Dict[str, Any]]:
+        """Enclosure of the largest safe radius (``lo``, ``hi``, ``cap``, ``certified``,
+        ``runs``, ``reason``; m), or None when not asked for."""
+    @property
+    def seconds(self) -> float:
+        """Wall-clock time of the analysis, s."""
+    def to_dict(self) -> Dict[str, Any]:
+        """This CC's entry in ``cablerank subcc --json``."""
+    def __repr__(self) -> str: ...
+
+class SubccReport:
+    """Criterion 2 at a pose: one ``SubccConfiguration`` per CC analysed."""
+
+    @property
+    def configurations(self) -> List[SubccConfiguration]:
+        """The CCs analysed, in lexicographic order."""
+    @property
+    def radius(self) -> float:
+        """Radius of the ball of positions, m."""
+    @property
+    def max_rotation(self) -> float:
+        """Largest rotation angle, rad."""
+    def to_dict(self) -> Dict[str, Any]:
+        """The document printed by ``cablerank subcc --json``: ``robot``, ``pose``,
+        ``radius``, ``max_rotation``, ``configurations``."""
+    def __len__(self) -> int: ...
+    def __repr__(self) -> str: ...
+
+def subcc(
+    robot: Robot,
+    pose: _Position,
+    cc: Optional[Sequence[int]] = None,
+    radius: float = 0.03,
+    max_rotation: float = 0.1,
+    rpy: Optional[_Angles] = None,
+    max_boxes: int = 200000,
+    safe_radius: bool = False,
+    safe_radius_cap: float = 0.1,
+) -> SubccReport:
+    """Criterion 2 for ``robot`` at ``pose``; options as for ``Robot.subcc``."""
 
 # --- command line -------------------------------------------------------------------------
 

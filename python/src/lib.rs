@@ -1,7 +1,7 @@
 //! `cablerank._native`: the Python bindings of cablerank, private to the `cablerank`
 //! package, which re-exports them. `Py*` newtypes over the core's types only: every number
 //! is computed by the core crate (`cablerank`), and the command line is the CLI crate's
-//! (`cablerank_cli::run`). One file per core module: `robot`, `statics`, `criteria`, and
+//! (`cablerank_cli::run`). One file per core module: `robot`, `statics`, `criteria`, `subcc`, and
 //! `errors` for the exception classes. May depend on: `cablerank`, `cablerank_cli` (its
 //! `run` and its JSON documents), pyo3, numpy.
 //!
@@ -12,6 +12,7 @@ mod criteria;
 mod errors;
 mod robot;
 mod statics;
+mod subcc;
 
 use numpy::ndarray::Array2;
 use numpy::prelude::*;
@@ -135,6 +136,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     robot::register(m)?;
     statics::register(m)?;
     criteria::register(m)?;
+    subcc::register(m)?;
     m.add_function(wrap_pyfunction!(main, m)?)?;
     Ok(())
 }

@@ -229,6 +229,25 @@ impl PyRobot {
         criteria::reach(py, self, pose, cables, tol, max_radius, rpy, max_boxes, index_only)
     }
 
+    /// Criterion 2 at the pose (sub-configurations within `radius` m and `max_rotation`
+    /// rad). Same as `cablerank.subcc(robot, ...)`.
+    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (pose, cc = None, radius = 0.03, max_rotation = 0.1, rpy = None, max_boxes = 200_000, safe_radius = false, safe_radius_cap = 0.1))]
+    fn subcc(
+        &self,
+        py: Python<'_>,
+        pose: &Bound<'_, PyAny>,
+        cc: Option<Vec<i64>>,
+        radius: f64,
+        max_rotation: f64,
+        rpy: Option<&Bound<'_, PyAny>>,
+        max_boxes: i64,
+        safe_radius: bool,
+        safe_radius_cap: f64,
+    ) -> PyResult<crate::subcc::PySubccReport> {
+        crate::subcc::subcc(py, self, pose, cc, radius, max_rotation, rpy, max_boxes, safe_radius, safe_radius_cap)
+    }
+
     fn __repr__(&self) -> String {
         let r = &self.inner;
         format!(
