@@ -55,7 +55,7 @@ fn recheck(robot: &Robot, pose: &Pose, cc: &CcSubcc, kept: &[usize], s: &SubccSo
         let cab = &robot.cables()[j - 1];
         let rb0 = [0, 1, 2].map(|i| r0[i][0] * pt(cab.attachment[0]) + r0[i][1] * pt(cab.attachment[1]) + r0[i][2] * pt(cab.attachment[2]));
         let q = rot(rb0);
-        let p = [0, 1, 2].map(|i| s.position[i] + q[i] - pt(cab.anchor[0 + i]));
+        let p = [0, 1, 2].map(|i| s.position[i] + q[i] - pt(cab.anchor[i]));
         let len = (p[0].sqr() + p[1].sqr() + p[2].sqr()).sqrt();
         let rho = cc.lengths[k];
         if kept.contains(&j) {
@@ -68,8 +68,8 @@ fn recheck(robot: &Robot, pose: &Pose, cc: &CcSubcc, kept: &[usize], s: &SubccSo
             let u = [p[0] / len, p[1] / len, p[2] / len];
             let m = [q[1] * u[2] - q[2] * u[1], q[2] * u[0] - q[0] * u[2], q[0] * u[1] - q[1] * u[0]];
             for i in 0..3 {
-                force[i] = force[i] - tau * u[i];
-                moment[i] = moment[i] - tau * m[i];
+                force[i] -= tau * u[i];
+                moment[i] -= tau * m[i];
             }
         } else {
             assert!(len.sup() <= rho.inf(), "cable {j} not proven slack: {len:?} > {rho:?}");

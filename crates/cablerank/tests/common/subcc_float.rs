@@ -1,3 +1,4 @@
+#![allow(clippy::needless_range_loop)]
 //! A floating-point multi-start Newton solver of the sub-CC problem (SPEC section 4),
 //! written independently of the core's expression graphs (rotation by Rodrigues' formula
 //! from the rotation vector, finite-difference Jacobian), to cross-check the certified
