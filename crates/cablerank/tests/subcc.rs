@@ -296,3 +296,23 @@ fn bad_input_gives_clear_errors() {
     assert_eq!(e.kind(), "invalid_argument");
     let _ = iv(0.0, 1.0);
 }
+
+#[test]
+fn a_rotated_nominal_pose_composes_the_rotations_right() {
+    // The top-heavy case with the nominal orientation rotated by a few degrees: R' = R(g) R.
+    // Every certified solution is re-checked with the nominal rotation, and the float solver
+    // (which rotates R B_j by Rodrigues' formula) agrees.
+    let robot = with_com(&common::example_robot(), [0.0, 0.0, 2.0]);
+    let pose = Pose::with_rotation([1.0, 0.0, 2.0], cablerank::Rotation::from_rpy_deg([1.0, -0.5, 2.0]).unwrap()).unwrap();
+    let t = cablerank::statics::tensions(&robot, &pose, &[3, 4, 5, 6, 7, 8]).unwrap();
+    assert_eq!(t.status, Status::Valid);
+    let opts = SubccOptions::default();
+    let r = subcc(&robot, &pose, &[3, 4, 5, 6, 7, 8], &opts).unwrap();
+    print_cc(&r);
+    for s in &r.subsets {
+        for sol in &s.solutions {
+            assert!(recheck(&robot, &pose, &r, &s.cables, sol, opts.radius, opts.max_rotation) < 1e-8);
+        }
+    }
+    cross_check(&robot, &pose, &r, opts.radius, opts.max_rotation, 30, 17);
+}
