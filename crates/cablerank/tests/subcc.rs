@@ -55,7 +55,7 @@ fn recheck(robot: &Robot, pose: &Pose, cc: &CcSubcc, kept: &[usize], s: &SubccSo
         let cab = &robot.cables()[j - 1];
         let rb0 = [0, 1, 2].map(|i| r0[i][0] * pt(cab.attachment[0]) + r0[i][1] * pt(cab.attachment[1]) + r0[i][2] * pt(cab.attachment[2]));
         let q = rot(rb0);
-        let p = [0, 1, 2].map(|i| s.position[i] + q[i] - pt(cab.anchor[0 + i]));
+        let p = [0, 1, 2].map(|i| s.position[i] + q[i] - pt(cab.anchor[i]));
         let len = (p[0].sqr() + p[1].sqr() + p[2].sqr()).sqrt();
         let rho = cc.lengths[k];
         if kept.contains(&j) {
@@ -68,8 +68,8 @@ fn recheck(robot: &Robot, pose: &Pose, cc: &CcSubcc, kept: &[usize], s: &SubccSo
             let u = [p[0] / len, p[1] / len, p[2] / len];
             let m = [q[1] * u[2] - q[2] * u[1], q[2] * u[0] - q[0] * u[2], q[0] * u[1] - q[1] * u[0]];
             for i in 0..3 {
-                force[i] = force[i] - tau * u[i];
-                moment[i] = moment[i] - tau * m[i];
+                force[i] -= tau * u[i];
+                moment[i] -= tau * m[i];
             }
         } else {
             assert!(len.sup() <= rho.inf(), "cable {j} not proven slack: {len:?} > {rho:?}");
@@ -295,4 +295,24 @@ fn bad_input_gives_clear_errors() {
     let e = safe_radius(&robot, &pose, &[3, 4, 5, 6, 7, 8], &SubccOptions::default(), 0.0, 1e-3).unwrap_err();
     assert_eq!(e.kind(), "invalid_argument");
     let _ = iv(0.0, 1.0);
+}
+
+#[test]
+fn a_rotated_nominal_pose_composes_the_rotations_right() {
+    // The top-heavy case with the nominal orientation rotated by a few degrees: R' = R(g) R.
+    // Every certified solution is re-checked with the nominal rotation, and the float solver
+    // (which rotates R B_j by Rodrigues' formula) agrees.
+    let robot = with_com(&common::example_robot(), [0.0, 0.0, 2.0]);
+    let pose = Pose::with_rotation([1.0, 0.0, 2.0], cablerank::Rotation::from_rpy_deg([1.0, -0.5, 2.0]).unwrap()).unwrap();
+    let t = cablerank::statics::tensions(&robot, &pose, &[3, 4, 5, 6, 7, 8]).unwrap();
+    assert_eq!(t.status, Status::Valid);
+    let opts = SubccOptions::default();
+    let r = subcc(&robot, &pose, &[3, 4, 5, 6, 7, 8], &opts).unwrap();
+    print_cc(&r);
+    for s in &r.subsets {
+        for sol in &s.solutions {
+            assert!(recheck(&robot, &pose, &r, &s.cables, sol, opts.radius, opts.max_rotation) < 1e-8);
+        }
+    }
+    cross_check(&robot, &pose, &r, opts.radius, opts.max_rotation, 30, 17);
 }
