@@ -277,4 +277,8 @@ upper bound of the index found so far, so a condition farther than the index get
 path (--path or a shape) this is always the case."
     )]
     pub index_only: bool,
+
+    /// Along a path: write pictures to FILE.svg (stretches, timeline, index along the path)
+    #[arg(long, value_name = "FILE.svg", long_help = crate::paths::PLOT_HELP)]
+    pub plot: Option<String>,
 }

@@ -11,6 +11,7 @@ mod import;
 pub mod json;
 pub mod paths;
 pub mod subcc;
+pub mod svg;
 pub mod text;
 
 pub use args::EXIT_CODES;
@@ -201,6 +202,13 @@ fn rank_cmd(a: &RankArgs) -> Result<String, String> {
     opt.index_only = a.index_only;
     if a.common.pose.is_none() {
         return paths::rank_path_cmd(a, &opt);
+    }
+    if a.plot.is_some() {
+        return Err(Error::argument(
+            "--plot",
+            "pictures are drawn along a path: give --path with --t or a shape instead of --pose",
+        )
+        .to_string());
     }
     let q = Query::load(&a.common)?;
     let ranking = match &a.cc {

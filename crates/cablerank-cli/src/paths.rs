@@ -137,6 +137,68 @@ pub struct SegmentsArgs {
         long_help = "Print one JSON document on stdout instead of the table: every configuration with its validity intervals (each end an enclosure {lo, hi} with `certified` and the `conditions` that vanish there), its certified crossings and its undecided stretches."
     )]
     pub json: bool,
+
+    /// Write pictures to FILE.svg: the path with each CC's valid stretches, and a timeline
+    #[arg(
+        long,
+        value_name = "FILE.svg",
+        long_help = PLOT_HELP
+    )]
+    pub plot: Option<String>,
+}
+
+/// `--help` of `--plot` (segments and rank).
+pub const PLOT_HELP: &str =
+    "Also write the pictures to FILE.svg (the table or JSON is still printed): one SVG with \
+stacked panels. (1) The path in the plane of its first two coordinates x, y (or of the two \
+coordinates of largest extent when z varies more than x or y), with each CC valid somewhere \
+drawn along its valid stretches, offset outwards by one lane per CC along the path's in-plane \
+normal (concentric arcs for a circle), one colour per CC, as in Figure 2 of the paper; \
+stretches shorter than 3 pixels are drawn as a ringed dot. (2) A timeline: the parameter t on \
+the x axis, one row per CC valid somewhere, a bar per validity interval (at least 3 pixels \
+wide). (3) With `rank --path`: for each CC valid on the whole path, its pose index at 121 \
+sampled points of the path (criterion 1 at each point, computed by the core with the index \
+only, tolerance 1e-6 m) as a curve against t, and its certified path index as a dashed line \
+with the argmin marked. Only .svg is written (no PNG rasteriser is built in: convert with \
+rsvg-convert or a browser).";
+
+/// Write `svg` to `file` (`.svg` only).
+pub fn write_plot(file: &str, svg: &str) -> Result<(), String> {
+    let lower = file.to_ascii_lowercase();
+    if !lower.ends_with(".svg") {
+        return Err(Error::argument(
+            "--plot",
+            format!("expected a file name ending in .svg, found {file:?} (PNG is not supported: no rasteriser is built in; convert the SVG with rsvg-convert or a browser)"),
+        )
+        .to_string());
+    }
+    std::fs::write(file, svg).map_err(|e| format!("--plot: cannot write {file:?}: {e}"))
+}
+
+fn stretches(
+    cables: &[usize],
+    intervals: &[cablerank::path::ValidInterval],
+) -> crate::svg::CcStretches {
+    crate::svg::CcStretches {
+        cables: cables.to_vec(),
+        intervals: intervals.iter().map(|i| (i.start.lo, i.end.hi)).collect(),
+    }
+}
+
+fn plot_title(robot: &Robot, path: &Path) -> String {
+    let (t0, t1) = path.range();
+    format!(
+        "{}: path {}, t in [{}, {}]",
+        robot.name(),
+        path.description(),
+        short_t(t0),
+        short_t(t1)
+    )
+}
+
+fn short_t(t: f64) -> String {
+    let s = format!("{t:.6}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
 fn numbers(text: &str, option: &str, n: usize, what: &str) -> Result<Vec<f64>, Error> {
@@ -235,6 +297,21 @@ pub fn segments_cmd(a: &SegmentsArgs) -> Result<String, String> {
         }
         _ => e.to_string(),
     })?;
+    if let Some(file) = &a.plot {
+        let fig = crate::svg::Figure {
+            title: plot_title(&robot, &path),
+            path: &path,
+            ccs: s
+                .configurations
+                .iter()
+                .filter(|c| c.valid_somewhere())
+                .map(|c| stretches(&c.cables, &c.intervals))
+                .collect(),
+            index: Vec::new(),
+            index_panel: false,
+        };
+        write_plot(file, &crate::svg::figure_svg(&fig))?;
+    }
     Ok(if a.json {
         crate::json_text(&segments_json(&robot, &path, &rotation, &s))
     } else {
@@ -691,6 +768,12 @@ pub fn rank_path_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<St
             (r.configurations, r.order_certified)
         }
     };
+    if let Some(file) = &a.plot {
+        write_plot(
+            file,
+            &rank_path_svg(&robot, &path, &rotation, max_radius, &ccs)?,
+        )?;
+    }
     Ok(if a.common.json {
         crate::json_text(&path_ranking_json(
             &robot,
@@ -712,6 +795,63 @@ pub fn rank_path_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<St
             &ccs,
         )
     })
+}
+
+/// The pictures of `rank --path --plot`: the stretches, the timeline, and the index along
+/// the path (the pose index at sampled points computed by the core's `criteria::reach`).
+fn rank_path_svg(
+    robot: &Robot,
+    path: &Path,
+    rotation: &Rotation,
+    max_radius: f64,
+    ccs: &[CcPathReach],
+) -> Result<String, String> {
+    let (t0, t1) = path.range();
+    let samples = 120usize;
+    let ropt = ReachOptions {
+        tol: 1e-6,
+        max_radius: Some(max_radius),
+        index_only: true,
+        ..ReachOptions::default()
+    };
+    let mut index = Vec::new();
+    for c in ccs.iter().filter(|c| c.valid_on_whole_path) {
+        let mut pts = Vec::new();
+        for k in 0..=samples {
+            let t = t0 + (t1 - t0) * k as f64 / samples as f64;
+            let pose = cablerank::Pose::with_rotation(path.point_f64(t), rotation.clone())
+                .map_err(|e| e.to_string())?;
+            let r = cablerank::criteria::reach(robot, &pose, &c.cables, &ropt)
+                .map_err(|e| e.to_string())?;
+            if r.status == cablerank::Status::Valid {
+                pts.push((
+                    t,
+                    r.index
+                        .hi
+                        .map(|h| 0.5 * (r.index.lo + h))
+                        .unwrap_or(r.index.lo),
+                ));
+            }
+        }
+        index.push(crate::svg::IndexSeries {
+            cables: c.cables.clone(),
+            samples: pts,
+            index: c.index.map(|e| (e.lo, e.hi)).unwrap_or((f64::NAN, None)),
+            argmin_t: c.argmin.as_ref().map(|a| 0.5 * (a.t_lo + a.t_hi)),
+        });
+    }
+    let fig = crate::svg::Figure {
+        title: plot_title(robot, path),
+        path,
+        ccs: ccs
+            .iter()
+            .filter(|c| !c.intervals.is_empty())
+            .map(|c| stretches(&c.cables, &c.intervals))
+            .collect(),
+        index,
+        index_panel: true,
+    };
+    Ok(crate::svg::figure_svg(&fig))
 }
 
 // ---------------------------------------------------------------------------------------
