@@ -2,7 +2,7 @@
 //! Python package's console script run the same code ([`run`]), and the Python bindings
 //! produce the same dictionaries as `--json` ([`json`]).
 //!
-//! May depend on: the `cablerank` core, clap, serde_json. Holds no mathematics: every number
+//! May depend on: the `cablerank` core, clap, serde_json, resvg (PNG of `--plot`). Holds no mathematics: every number
 //! comes from the core; this crate parses the command line, adds context to the core's
 //! typed errors, and lays out the answers.
 

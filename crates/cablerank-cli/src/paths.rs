@@ -159,20 +159,25 @@ the x axis, one row per CC valid somewhere, a bar per validity interval (at leas
 wide). (3) With `rank --path`: for each CC valid on the whole path, its pose index at 121 \
 sampled points of the path (criterion 1 at each point, computed by the core with the index \
 only, tolerance 1e-6 m) as a curve against t, and its certified path index as a dashed line \
-with the argmin marked. Only .svg is written (no PNG rasteriser is built in: convert with \
-rsvg-convert or a browser).";
+with the argmin marked. A name ending in .png writes the picture rasterised at twice the SVG's \
+size (resvg, text in the system's fonts, e.g. DejaVu Sans in /usr/share/fonts; an error says \
+so when none is found).";
 
-/// Write `svg` to `file` (`.svg` only).
+/// Write `svg` to `file`: as it is for `.svg`, rasterised for `.png`.
 pub fn write_plot(file: &str, svg: &str) -> Result<(), String> {
     let lower = file.to_ascii_lowercase();
-    if !lower.ends_with(".svg") {
-        return Err(Error::argument(
+    if lower.ends_with(".svg") {
+        std::fs::write(file, svg).map_err(|e| format!("--plot: cannot write {file:?}: {e}"))
+    } else if lower.ends_with(".png") {
+        let png = crate::svg::rasterise(svg, 2.0).map_err(|e| format!("--plot {file:?}: {e}"))?;
+        std::fs::write(file, png).map_err(|e| format!("--plot: cannot write {file:?}: {e}"))
+    } else {
+        Err(Error::argument(
             "--plot",
-            format!("expected a file name ending in .svg, found {file:?} (PNG is not supported: no rasteriser is built in; convert the SVG with rsvg-convert or a browser)"),
+            format!("expected a file name ending in .svg or .png, found {file:?}"),
         )
-        .to_string());
+        .to_string())
     }
-    std::fs::write(file, svg).map_err(|e| format!("--plot: cannot write {file:?}: {e}"))
 }
 
 fn stretches(

@@ -14,6 +14,7 @@
 //! `<rect class="bar">` in panel 2, with `data-cc`, `data-t0`, `data-t1`; every legend entry
 //! is a `<g class="legend-entry" data-cc=...>`. Stretches shorter than 3 px are drawn as a
 //! dot (round cap) with a ring around it, bars narrower than 3 px are widened to 3 px.
+//! [`rasterise`] turns the SVG into a PNG (resvg, system fonts).
 
 use cablerank::path::Path;
 use std::fmt::Write as _;
@@ -679,4 +680,38 @@ fn short(t: f64) -> String {
     } else {
         s
     }
+}
+
+/// Rasterise an SVG of [`figure_svg`] to PNG bytes at `scale` times its size, with resvg and
+/// the system's fonts (an error when no font is found: the labels would be missing).
+pub fn rasterise(svg: &str, scale: f32) -> Result<Vec<u8>, String> {
+    use resvg::{tiny_skia, usvg};
+    let mut opt = usvg::Options::default();
+    {
+        let db = opt.fontdb_mut();
+        db.load_system_fonts();
+        if db.len() == 0 {
+            return Err("no font found in the system's font directories (e.g. /usr/share/fonts): \
+the labels cannot be drawn in a PNG; write an .svg instead, or install a font (Debian: fonts-dejavu-core)"
+                .to_string());
+        }
+        db.set_sans_serif_family("DejaVu Sans");
+        db.set_monospace_family("DejaVu Sans Mono");
+    }
+    let tree = usvg::Tree::from_str(svg, &opt).map_err(|e| format!("cannot read the SVG: {e}"))?;
+    let size = tree.size();
+    let (w, h) = (
+        (size.width() * scale).ceil() as u32,
+        (size.height() * scale).ceil() as u32,
+    );
+    let mut pixmap =
+        tiny_skia::Pixmap::new(w, h).ok_or_else(|| format!("cannot make a {w} x {h} image"))?;
+    resvg::render(
+        &tree,
+        tiny_skia::Transform::from_scale(scale, scale),
+        &mut pixmap.as_mut(),
+    );
+    pixmap
+        .encode_png()
+        .map_err(|e| format!("cannot encode the PNG: {e}"))
 }

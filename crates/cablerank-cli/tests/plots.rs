@@ -246,9 +246,14 @@ fn rank_path_plot_has_the_index_panel() {
 }
 
 #[test]
-fn png_and_pose_are_refused_with_a_message() {
+fn png_is_rasterised_and_pose_or_other_names_are_refused() {
     let r = example();
-    let o = cablerank(&["segments", &r, "--circle", "1,0,2,0.4", "--plot", "x.png"]);
+    let file = tmp("circle.png");
+    let f = file.to_str().unwrap();
+    ok(&["segments", &r, "--circle", "1,0,2,0.4", "--plot", f]);
+    let png = std::fs::read(&file).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    let o = cablerank(&["segments", &r, "--circle", "1,0,2,0.4", "--plot", "x.pdf"]);
     assert_eq!(o.status.code(), Some(1));
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(e.contains("--plot") && e.contains(".svg"), "{e}");
