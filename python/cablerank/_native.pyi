@@ -482,6 +482,10 @@ class PathSegments:
         """Largest width of an end enclosure, in units of t."""
     def to_dict(self) -> Dict[str, Any]:
         """The document printed by ``cablerank segments --json``."""
+    def to_svg(self) -> str:
+        """The pictures of ``cablerank segments --plot``, as an SVG document."""
+    def save_plot(self, file: str) -> None:
+        """Write the pictures to ``file`` (``.svg``, or ``.png`` rasterised), as ``--plot``."""
     def __len__(self) -> int: ...
     def __repr__(self) -> str: ...
 
@@ -543,6 +547,11 @@ class PathRanking:
         """Width asked of the index enclosures, m."""
     def to_dict(self) -> Dict[str, Any]:
         """The document printed by ``cablerank rank --path ... --json``."""
+    def to_svg(self) -> str:
+        """The pictures of ``cablerank rank --path ... --plot``, as an SVG document (the
+        pose index is computed at sampled points of the path)."""
+    def save_plot(self, file: str) -> None:
+        """Write the pictures to ``file`` (``.svg``, or ``.png`` rasterised), as ``--plot``."""
     def __len__(self) -> int: ...
     def __repr__(self) -> str: ...
 

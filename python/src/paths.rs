@@ -220,6 +220,17 @@ impl PyPathSegments {
         )
     }
 
+    /// The pictures of `cablerank segments --plot`, as an SVG document.
+    fn to_svg(&self) -> String {
+        cablerank_cli::paths::segments_svg(&self.robot, &self.path, &self.segments)
+    }
+
+    /// Write the pictures to `file` (`.svg`, or `.png` rasterised), as `--plot`.
+    fn save_plot(&self, file: &str) -> PyResult<()> {
+        cablerank_cli::paths::write_plot(file, &self.to_svg())
+            .map_err(pyo3::exceptions::PyValueError::new_err)
+    }
+
     fn __len__(&self) -> usize {
         self.segments.configurations.len()
     }
@@ -392,6 +403,28 @@ impl PyPathRanking {
                 &self.configurations,
             ),
         )
+    }
+
+    /// The pictures of `cablerank rank --path ... --plot`, as an SVG document (the pose
+    /// index is computed at sampled points of the path).
+    fn to_svg(&self, py: Python<'_>) -> PyResult<String> {
+        py.allow_threads(|| {
+            cablerank_cli::paths::rank_path_svg(
+                &self.robot,
+                &self.path,
+                &self.rotation,
+                self.max_radius,
+                &self.configurations,
+            )
+        })
+        .map_err(pyo3::exceptions::PyValueError::new_err)
+    }
+
+    /// Write the pictures to `file` (`.svg`, or `.png` rasterised), as `--plot`.
+    fn save_plot(&self, py: Python<'_>, file: &str) -> PyResult<()> {
+        let svg = self.to_svg(py)?;
+        cablerank_cli::paths::write_plot(file, &svg)
+            .map_err(pyo3::exceptions::PyValueError::new_err)
     }
 
     fn __len__(&self) -> usize {

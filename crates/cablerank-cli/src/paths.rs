@@ -180,6 +180,23 @@ pub fn write_plot(file: &str, svg: &str) -> Result<(), String> {
     }
 }
 
+/// The pictures of `segments --plot` (the path with the valid stretches, the timeline).
+pub fn segments_svg(robot: &Robot, path: &Path, s: &Segments) -> String {
+    let fig = crate::svg::Figure {
+        title: plot_title(robot, path),
+        path,
+        ccs: s
+            .configurations
+            .iter()
+            .filter(|c| c.valid_somewhere())
+            .map(|c| stretches(&c.cables, &c.intervals))
+            .collect(),
+        index: Vec::new(),
+        index_panel: false,
+    };
+    crate::svg::figure_svg(&fig)
+}
+
 fn stretches(
     cables: &[usize],
     intervals: &[cablerank::path::ValidInterval],
@@ -303,19 +320,7 @@ pub fn segments_cmd(a: &SegmentsArgs) -> Result<String, String> {
         _ => e.to_string(),
     })?;
     if let Some(file) = &a.plot {
-        let fig = crate::svg::Figure {
-            title: plot_title(&robot, &path),
-            path: &path,
-            ccs: s
-                .configurations
-                .iter()
-                .filter(|c| c.valid_somewhere())
-                .map(|c| stretches(&c.cables, &c.intervals))
-                .collect(),
-            index: Vec::new(),
-            index_panel: false,
-        };
-        write_plot(file, &crate::svg::figure_svg(&fig))?;
+        write_plot(file, &segments_svg(&robot, &path, &s))?;
     }
     Ok(if a.json {
         crate::json_text(&segments_json(&robot, &path, &rotation, &s))
@@ -804,7 +809,7 @@ pub fn rank_path_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<St
 
 /// The pictures of `rank --path --plot`: the stretches, the timeline, and the index along
 /// the path (the pose index at sampled points computed by the core's `criteria::reach`).
-fn rank_path_svg(
+pub fn rank_path_svg(
     robot: &Robot,
     path: &Path,
     rotation: &Rotation,
