@@ -829,7 +829,7 @@ pub fn rank_path_svg(
         let mut pts = Vec::new();
         for k in 0..=samples {
             let t = t0 + (t1 - t0) * k as f64 / samples as f64;
-            let pose = cablerank::Pose::with_rotation(path.point_f64(t), rotation.clone())
+            let pose = cablerank::Pose::with_rotation(path.point_f64(t), *rotation)
                 .map_err(|e| e.to_string())?;
             let r = cablerank::criteria::reach(robot, &pose, &c.cables, &ropt)
                 .map_err(|e| e.to_string())?;

@@ -554,7 +554,6 @@ pub fn figure_svg(f: &Figure) -> String {
         );
         y += 12.0;
         let m = f.index.len();
-        let legend_h = 16.0 * m as f64;
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for s in &f.index {
             for &(_, v) in &s.samples {
@@ -656,7 +655,6 @@ pub fn figure_svg(f: &Figure) -> String {
         }
         text(&mut body, 90.0, y + 6.0, "start", 10.0, "solid: pose index at sampled points; dashed: certified path index (lower bound); dot: its argmin");
         y += 20.0;
-        let _ = legend_h;
     }
 
     let h = (y + 10.0).ceil();
@@ -690,7 +688,7 @@ pub fn rasterise(svg: &str, scale: f32) -> Result<Vec<u8>, String> {
     {
         let db = opt.fontdb_mut();
         db.load_system_fonts();
-        if db.len() == 0 {
+        if db.is_empty() {
             return Err("no font found in the system's font directories (e.g. /usr/share/fonts): \
 the labels cannot be drawn in a PNG; write an .svg instead, or install a font (Debian: fonts-dejavu-core)"
                 .to_string());
