@@ -64,7 +64,7 @@ fn colour(k: usize, n: usize) -> String {
         "#bcbd22", "#7f7f7f", "#393b79", "#e6550d",
     ];
     const Q: [&str; 12] = [
-        "#aec7e8", "#ff9896", "#98df8a", "#ffbb78", "#c5b0d5", "#c49c94", "#f7b6d2", "#9edae5",
+        "#bf812d", "#ff9896", "#98df8a", "#ffbb78", "#c5b0d5", "#c49c94", "#f7b6d2", "#9edae5",
         "#dbdb8d", "#252525", "#6b6ecf", "#843c39",
     ];
     if n <= P.len() {
@@ -543,7 +543,17 @@ pub fn figure_svg(f: &Figure) -> String {
     y = tl.y0 + tl.h + 60.0;
 
     // ---- Panel 3: index along the path.
-    if f.index_panel {
+    if f.index_panel && f.index.is_empty() {
+        text(
+            &mut body,
+            W / 2.0,
+            y,
+            "middle",
+            13.0,
+            "index along the path: no CC is valid on the whole path",
+        );
+        y += 20.0;
+    } else if f.index_panel {
         text(
             &mut body,
             W / 2.0,
