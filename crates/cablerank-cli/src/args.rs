@@ -278,7 +278,7 @@ path (--path or a shape) this is always the case."
     )]
     pub index_only: bool,
 
-    /// Along a path: write pictures to FILE.svg (stretches, timeline, index along the path)
-    #[arg(long, value_name = "FILE.svg", long_help = crate::paths::PLOT_HELP)]
+    /// Along a path: write pictures to FILE.svg or .png (stretches, timeline, index along the path)
+    #[arg(long, value_name = "FILE.svg|FILE.png", long_help = crate::paths::PLOT_HELP)]
     pub plot: Option<String>,
 }

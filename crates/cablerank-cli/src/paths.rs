@@ -138,10 +138,10 @@ pub struct SegmentsArgs {
     )]
     pub json: bool,
 
-    /// Write pictures to FILE.svg: the path with each CC's valid stretches, and a timeline
+    /// Write pictures to FILE.svg (or .png): the path with each CC's valid stretches, and a timeline
     #[arg(
         long,
-        value_name = "FILE.svg",
+        value_name = "FILE.svg|FILE.png",
         long_help = PLOT_HELP
     )]
     pub plot: Option<String>,
