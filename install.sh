@@ -8,6 +8,7 @@ source scripts/env.sh
 need=()
 command -v m4 >/dev/null 2>&1 || need+=(m4)            # GMP/MPFR (inari's gmp feature) build with m4
 command -v cc >/dev/null 2>&1 || need+=(build-essential)
+ls /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf >/dev/null 2>&1 || need+=(fonts-dejavu-core)  # text of --plot FILE.png
 if [ ${#need[@]} -gt 0 ]; then
   if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
     echo "install.sh: installing ${need[*]} (apt)"
