@@ -2,7 +2,7 @@
 //! Python package's console script run the same code ([`run`]), and the Python bindings
 //! produce the same dictionaries as `--json` ([`json`]).
 //!
-//! May depend on: the `cablerank` core, clap, serde_json. Holds no mathematics: every number
+//! May depend on: the `cablerank` core, clap, serde_json, resvg (PNG of `--plot`). Holds no mathematics: every number
 //! comes from the core; this crate parses the command line, adds context to the core's
 //! typed errors, and lays out the answers.
 
@@ -11,6 +11,7 @@ mod import;
 pub mod json;
 pub mod paths;
 pub mod subcc;
+pub mod svg;
 pub mod text;
 
 pub use args::EXIT_CODES;
@@ -201,6 +202,13 @@ fn rank_cmd(a: &RankArgs) -> Result<String, String> {
     opt.index_only = a.index_only;
     if a.common.pose.is_none() {
         return paths::rank_path_cmd(a, &opt);
+    }
+    if a.plot.is_some() {
+        return Err(Error::argument(
+            "--plot",
+            "pictures are drawn along a path: give --path with --t or a shape instead of --pose",
+        )
+        .to_string());
     }
     let q = Query::load(&a.common)?;
     let ranking = match &a.cc {
