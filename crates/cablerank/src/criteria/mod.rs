@@ -1,7 +1,10 @@
 //! The paper's ranking indices, each as free functions over `(&Robot, query)`:
-//! [`reach`] is criterion 1 (how far the platform can move and keep its CC).
+//! [`reach`] is criterion 1 (how far the platform can move and keep its CC); [`map`] is
+//! criterion 1 over a grid of positions (the robustness map).
 //! May depend on: `interval`, `solve`, `robot`, `statics`.
 
+pub mod map;
 pub mod reach;
 
 pub use reach::{cc_polynomials, rank, reach, CcPolynomials, CcReach, Condition, ConditionReach, Enclosure, Ranking, ReachOptions, Witness};
+pub use map::{map, map_point, map_range, Grid, MapPoint, MapResult, PointStatus};

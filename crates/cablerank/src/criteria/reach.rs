@@ -52,7 +52,7 @@ impl Default for ReachOptions {
 }
 
 impl ReachOptions {
-    fn check(&self) -> Result<()> {
+    pub(crate) fn check(&self) -> Result<()> {
         if !(self.tol.is_finite() && self.tol > 0.0) {
             return Err(Error::argument("--tol", format!("expected a positive tolerance in metres, found {}", self.tol)));
         }

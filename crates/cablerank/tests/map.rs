@@ -1,0 +1,153 @@
+//! Integration tests of the robustness map (`criteria::map`), grouped by theme: agreement
+//! with `rank --index-only` at grid points (exactly); points the core rejects are `outside`,
+//! not errors; the CSV round trip; cancellation; bad grids.
+
+mod common;
+
+use cablerank::criteria::map::{from_csv, parse_axis, to_csv};
+use cablerank::criteria::{map, map_point, map_range, rank, Grid, PointStatus, ReachOptions};
+use cablerank::{Pose, Rotation, Status};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+fn no_progress(_: usize) {}
+
+fn opts() -> ReachOptions {
+    ReachOptions { index_only: true, ..ReachOptions::default() }
+}
+
+#[test]
+fn agrees_with_rank_exactly() {
+    let robot = common::example_robot();
+    // 3 x 2 points around the paper's pose, at z = 2.
+    let grid = Grid::new((-1.0, 1.0, 3), (0.0, 1.0, 2), (2.0, 2.0, 1)).unwrap();
+    let never = AtomicBool::new(false);
+    let m = map(&robot, &grid, &Rotation::identity(), &opts(), &no_progress, &never).unwrap();
+    assert_eq!(m.points.len(), 6);
+    assert!(!m.cancelled);
+    for (k, p) in m.points.iter().enumerate() {
+        assert_eq!(p.position, grid.point(k));
+        let r = rank(&robot, &Pose::new(p.position).unwrap(), &opts()).unwrap();
+        let valid: Vec<_> = r.configurations.iter().filter(|c| c.status == Status::Valid).collect();
+        assert_eq!(p.valid_ccs, valid.len(), "at {:?}", p.position);
+        let best = valid[0];
+        assert_eq!(p.best.as_ref(), Some(&best.cables), "at {:?}", p.position);
+        // The same numbers, bit for bit.
+        let e = p.index.unwrap();
+        assert_eq!(e.lo.to_bits(), best.index.lo.to_bits());
+        assert_eq!(e.hi.map(f64::to_bits), best.index.hi.map(f64::to_bits));
+        assert_eq!(p.status, PointStatus::Ok, "at {:?}: {:?}", p.position, p.reason);
+    }
+    // (0, 1, 2) is in the grid: the paper's best CC there.
+    let p = &m.points[4];
+    assert_eq!(p.position, [0.0, 1.0, 2.0]);
+    assert_eq!(p.best.as_deref(), Some(&[2, 3, 4, 5, 6, 7][..]));
+    assert!(p.best_certified);
+    assert!((p.index.unwrap().lo - 0.7601).abs() < 1e-4);
+}
+
+#[test]
+fn map_point_forces_index_only() {
+    // Asked without index_only, a map point still uses index-only mode (the same numbers).
+    let robot = common::example_robot();
+    let full = ReachOptions::default();
+    let a = map_point(&robot, [1.0, 0.0, 2.0], &Rotation::identity(), &full).unwrap();
+    let b = map_point(&robot, [1.0, 0.0, 2.0], &Rotation::identity(), &opts()).unwrap();
+    assert_eq!(a, b);
+}
+
+#[test]
+fn outside_points_are_marked_not_errors() {
+    let robot = common::example_robot();
+    // x = 8 is beyond the anchors (|x| <= 7.33); z = 6 is above every anchor.
+    let grid = Grid::new((0.0, 8.0, 2), (0.0, 0.0, 1), (2.0, 6.0, 2)).unwrap();
+    let never = AtomicBool::new(false);
+    let m = map(&robot, &grid, &Rotation::identity(), &opts(), &no_progress, &never).unwrap();
+    let st: Vec<_> = m.points.iter().map(|p| p.status).collect();
+    assert_eq!(st, [PointStatus::Ok, PointStatus::Outside, PointStatus::Outside, PointStatus::Outside]);
+    for p in &m.points[1..] {
+        assert!(p.reason.as_deref().unwrap().contains("outside the frame"), "{:?}", p.reason);
+        assert!(p.best.is_none() && p.index.is_none());
+    }
+}
+
+#[test]
+fn csv_round_trip() {
+    let robot = common::example_robot();
+    let grid = Grid::new((0.0, 8.0, 2), (0.0, 1.0, 2), (2.0, 2.0, 1)).unwrap();
+    let never = AtomicBool::new(false);
+    let m = map(&robot, &grid, &Rotation::identity(), &opts(), &no_progress, &never).unwrap();
+    let text = to_csv(&m.points);
+    assert!(text.starts_with("x,y,z,valid_ccs,best_cc,index_lo,index_hi,status\n"));
+    let rows = from_csv(&text).unwrap();
+    assert_eq!(rows.len(), m.points.len());
+    for (r, p) in rows.iter().zip(&m.points) {
+        assert_eq!(r.position, p.position);
+        assert_eq!(r.valid_ccs, p.valid_ccs);
+        assert_eq!(r.best, p.best);
+        assert_eq!(r.index, p.index);
+        assert_eq!(r.status, p.status);
+    }
+    assert!(from_csv("nonsense\n").is_err());
+}
+
+#[test]
+fn cancellation_returns_partial_results() {
+    let robot = common::example_robot();
+    let grid = Grid::new((-1.0, 1.0, 5), (0.0, 1.0, 4), (2.0, 2.0, 1)).unwrap();
+    let cancel = AtomicBool::new(false);
+    let done = AtomicUsize::new(0);
+    // Cancel after 3 points: the points already started finish, the others are skipped.
+    let progress = |n: usize| {
+        if done.fetch_add(n, Ordering::SeqCst) + n >= 3 {
+            cancel.store(true, Ordering::SeqCst);
+        }
+    };
+    let m = map(&robot, &grid, &Rotation::identity(), &opts(), &progress, &cancel).unwrap();
+    assert_eq!(m.points.len(), 20);
+    assert!(m.cancelled);
+    let computed = m.computed();
+    assert_eq!(computed, done.load(Ordering::SeqCst));
+    assert!((3..20).contains(&computed), "computed {computed}");
+    for (k, p) in m.points.iter().enumerate() {
+        assert_eq!(p.position, grid.point(k));
+        if p.status != PointStatus::NotComputed {
+            assert_eq!(p, &map_point(&robot, p.position, &Rotation::identity(), &opts()).unwrap());
+        }
+    }
+    // Cancelled before the start: nothing is computed, and that is not an error.
+    let m = map(&robot, &grid, &Rotation::identity(), &opts(), &no_progress, &AtomicBool::new(true)).unwrap();
+    assert_eq!(m.computed(), 0);
+}
+
+#[test]
+fn a_range_is_a_slice_of_the_map() {
+    let robot = common::example_robot();
+    let grid = Grid::new((-1.0, 1.0, 3), (0.0, 1.0, 2), (2.0, 2.0, 1)).unwrap();
+    let never = AtomicBool::new(false);
+    let all = map(&robot, &grid, &Rotation::identity(), &opts(), &no_progress, &never).unwrap();
+    let part = map_range(&robot, &grid, &Rotation::identity(), &opts(), 2..5, &no_progress, &never).unwrap();
+    assert_eq!(part.start, 2);
+    assert_eq!(part.points, all.points[2..5]);
+    assert!(map_range(&robot, &grid, &Rotation::identity(), &opts(), 2..7, &no_progress, &never).is_err());
+}
+
+#[test]
+fn grid_values_and_bad_grids() {
+    assert_eq!(parse_axis("-6:6:121", "--x").unwrap(), (-6.0, 6.0, 121));
+    assert_eq!(parse_axis("2", "--z").unwrap(), (2.0, 2.0, 1));
+    let g = Grid::new((-6.0, 6.0, 121), (-4.0, 4.0, 81), (2.0, 2.0, 1)).unwrap();
+    assert_eq!(g.len(), 9801);
+    assert_eq!(g.shape(), [1, 81, 121]);
+    let [xs, ys, _] = g.values();
+    assert_eq!((xs[0], xs[60], xs[120]), (-6.0, 0.0, 6.0));
+    assert_eq!((ys[0], ys[40], ys[80]), (-4.0, 0.0, 4.0));
+    assert_eq!(g.point(121), [-6.0, -4.0 + 8.0 / 80.0, 2.0]);
+    for (text, needle) in [("1:0:3", "lo < hi"), ("0:1:0", "at least one"), ("0:1", "lo:hi:n"), ("a:1:3", "lo:hi:n"), ("0:1:1", "lo = hi")] {
+        let e = parse_axis(text, "--x").unwrap_err();
+        assert!(e.to_string().contains("--x") && e.to_string().contains(needle), "{text}: {e}");
+    }
+    let robot = common::example_robot();
+    let bad = ReachOptions { tol: -1.0, ..opts() };
+    let e = map(&robot, &g, &Rotation::identity(), &bad, &no_progress, &AtomicBool::new(false)).unwrap_err();
+    assert!(e.to_string().contains("--tol"));
+}
