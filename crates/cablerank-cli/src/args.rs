@@ -123,6 +123,27 @@ cablerank segments examples/merlet2015-8cable.toml --circle 1,0,2,0.4 --json\n  
 cablerank segments examples/merlet2015-8cable.toml --polyline '0,0,1.5; 1,0,2; 1,1,2'"
     )]
     Segments(crate::paths::SegmentsArgs),
+    /// Robustness map: the best CC and its certified index over a grid of positions
+    #[command(
+        long_about = "Robustness map: criterion 1 over a grid of positions of the platform \
+reference point, at constant orientation (a horizontal slice with one --z value, or a 3D box).\n\n\
+At every point, exactly what `cablerank rank --index-only` computes there: the CCs proven valid, \
+the best one (the largest proven lower bound of the index) and its index enclosure [lo, hi]. \
+Each point has a status: `ok` (index certified, every CC decided), `undecided` (an undecided CC \
+or an index not certified, with the reason in --json), `no_valid_cc`, or `outside` (a pose the \
+analyses reject: outside the frame, a cable not suspended). When the best CC's enclosure overlaps \
+another's, `best_certified` is false. All cores are used (set RAYON_NUM_THREADS to limit them); \
+a progress bar is shown when stderr is a terminal. Ctrl-C stops the run: the points done are \
+written, the others marked `not_computed`, and the exit code is 130 (a second Ctrl-C quits at \
+once).",
+        after_help = "Example: cablerank map examples/merlet2015-8cable.toml --z 2 --x -6:6:121 --y -4:4:81 --data map.csv",
+        after_long_help = "EXAMPLES:\n    \
+cablerank map examples/merlet2015-8cable.toml --z 2 --x -6:6:121 --y -4:4:81 --data map.npz --out map.png\n    \
+cablerank map examples/merlet2015-8cable.toml --z 1.5:2.5:3 --x -2:2:9 --y -2:2:9 --json\n\n\
+EXIT STATUS: as the other commands (0, 1, 2), and 130 when interrupted with Ctrl-C (what was \
+computed is written)."
+    )]
+    Map(crate::map::MapArgs),
 }
 
 /// The robot and the pose, shared by every subcommand.

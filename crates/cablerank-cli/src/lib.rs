@@ -9,6 +9,7 @@
 mod args;
 mod import;
 pub mod json;
+mod map;
 mod paths;
 pub mod text;
 
@@ -65,6 +66,7 @@ where
         Command::Ccs(a) => ccs(&a),
         Command::Rank(a) => rank_cmd(&a),
         Command::Segments(a) => paths::segments_cmd(&a),
+        Command::Map(a) => return map::map_cmd(&a),
     };
     match output {
         Ok(text) => write_stdout(&text),
