@@ -12,6 +12,7 @@ pub mod json;
 pub mod paths;
 pub mod subcc;
 pub mod svg;
+mod map;
 pub mod text;
 
 pub use args::EXIT_CODES;
@@ -69,6 +70,7 @@ where
         Command::Segments(a) => paths::segments_cmd(&a),
         Command::Plan(a) => paths::plan_cmd(&a),
         Command::Subcc(a) => subcc::run(&a),
+        Command::Map(a) => return map::map_cmd(&a),
     };
     match output {
         Ok(text) => write_stdout(&text),
