@@ -2,35 +2,14 @@
 //! legend entry per CC valid somewhere and one stretch (and one timeline bar) per validity
 //! interval of the JSON of `segments`, and very short intervals are in the picture.
 
+mod common;
+use common::{cablerank, example, ok};
 use serde_json::Value;
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::PathBuf;
 
-fn example() -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/merlet2015-8cable.toml")
-        .to_string_lossy()
-        .into_owned()
-}
 
-fn cablerank(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cablerank"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
 
-fn ok(args: &[&str]) -> String {
-    let o = cablerank(args);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "cablerank {args:?}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
 
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("cablerank-plots-{}", std::process::id()));

@@ -2,34 +2,12 @@
 //! the JSON document, the shapes, and bad input (exit code 1 with a message naming the
 //! option and, for a syntax error, the column).
 
+mod common;
+use common::{cablerank, example, ok};
 use serde_json::Value;
-use std::path::Path;
-use std::process::{Command, Output};
 
-fn example() -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/merlet2015-8cable.toml")
-        .to_string_lossy()
-        .into_owned()
-}
 
-fn cablerank(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cablerank"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
 
-fn ok(args: &[&str]) -> String {
-    let o = cablerank(args);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "cablerank {args:?}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
 
 fn bad(args: &[&str]) -> String {
     let o = cablerank(args);
