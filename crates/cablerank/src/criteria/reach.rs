@@ -53,19 +53,25 @@ impl Default for ReachOptions {
 
 impl ReachOptions {
     pub(crate) fn check(&self) -> Result<()> {
-        if !(self.tol.is_finite() && self.tol > 0.0) {
-            return Err(Error::argument("--tol", format!("expected a positive tolerance in metres, found {}", self.tol)));
-        }
-        if self.max_boxes == 0 {
-            return Err(Error::argument("--max-boxes", "expected a positive number of boxes, found 0"));
-        }
-        if let Some(r) = self.max_radius {
-            if !(r.is_finite() && r > 0.0) {
-                return Err(Error::argument("--max-radius", format!("expected a positive radius in metres, found {r}")));
-            }
-        }
-        Ok(())
+        check_search(self.tol, self.max_radius, self.max_boxes)
     }
+}
+
+/// The checks shared by every distance search: a positive finite tolerance and radius, a
+/// positive box budget. Errors name the command-line options.
+pub(crate) fn check_search(tol: f64, max_radius: Option<f64>, max_boxes: usize) -> Result<()> {
+    if !(tol.is_finite() && tol > 0.0) {
+        return Err(Error::argument("--tol", format!("expected a positive tolerance in metres, found {tol}")));
+    }
+    if max_boxes == 0 {
+        return Err(Error::argument("--max-boxes", "expected a positive number of boxes, found 0"));
+    }
+    if let Some(r) = max_radius {
+        if !(r.is_finite() && r > 0.0) {
+            return Err(Error::argument("--max-radius", format!("expected a positive radius in metres, found {r}")));
+        }
+    }
+    Ok(())
 }
 
 /// Which determinant a distance is about.

@@ -38,7 +38,7 @@
 
 use super::{segments, Path, SegmentOptions, Segments, ValidInterval};
 use crate::criteria::{cc_polynomials, Condition, Enclosure};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::interval::{cross3, dot3, float_inverse, iv, pt, sign, IBox, IVec3, Interval};
 use crate::robot::Robot;
 use crate::solve::{minimize, FloatPoly, MinOptions, MinProblem, Poly3, Processed, RunStatus, Step, TaylorForm};
@@ -66,18 +66,7 @@ impl Default for PathReachOptions {
 
 impl PathReachOptions {
     fn check(&self) -> Result<()> {
-        if !(self.tol.is_finite() && self.tol > 0.0) {
-            return Err(Error::argument("--tol", format!("expected a positive tolerance in metres, found {}", self.tol)));
-        }
-        if self.max_boxes == 0 {
-            return Err(Error::argument("--max-boxes", "expected a positive number of boxes, found 0"));
-        }
-        if let Some(r) = self.max_radius {
-            if !(r.is_finite() && r > 0.0) {
-                return Err(Error::argument("--max-radius", format!("expected a positive radius in metres, found {r}")));
-            }
-        }
-        Ok(())
+        crate::criteria::reach::check_search(self.tol, self.max_radius, self.max_boxes)
     }
 }
 
