@@ -6,7 +6,7 @@ cd "$(dirname "$0")"
 source scripts/env.sh
 bash install.sh
 PY="${PYTHON:-python3}"
-"$PY" -m pip install --quiet --disable-pip-version-check pytest numpy
+"$PY" -m pip install --quiet --disable-pip-version-check pytest numpy pandas "dask[distributed]"
 echo "== cargo test (release)"
 cargo test --release --workspace --exclude cablerank-python
 echo "== pytest"

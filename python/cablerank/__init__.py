@@ -17,7 +17,9 @@ Robot(name='merlet2015-8cable', num_cables=8, mass=1.0, gravity=9.81)
 ([2, 3, 4, 5, 6, 7], 0.7601, 'tension', 5)
 
 The names mirror the Rust crate: ``Robot``, ``configurations``, ``tensions``, ``rank``,
-``reach``; ``Robot.ccs`` and ``Robot.rank`` are the same analyses as methods.
+``reach``, ``map`` (the robustness map over a ``Grid``, optionally on a
+``concurrent.futures``-style executor such as a ``dask.distributed.Client``);
+``Robot.ccs`` and ``Robot.rank`` are the same analyses as methods.
 """
 
 from ._native import (
@@ -39,6 +41,7 @@ from ._native import (
     reach,
     tensions,
 )
+from ._map import Grid, MapResult, map  # noqa: A004 - mirrors the Rust crate's `criteria::map`
 
 __all__ = [
     "ArgumentError",
@@ -47,6 +50,8 @@ __all__ = [
     "Configuration",
     "ConfigurationError",
     "Enclosure",
+    "Grid",
+    "MapResult",
     "PoseError",
     "RankedConfiguration",
     "Ranking",
@@ -55,6 +60,7 @@ __all__ = [
     "Tensions",
     "__version__",
     "configurations",
+    "map",
     "rank",
     "reach",
     "tensions",

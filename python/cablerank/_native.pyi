@@ -74,6 +74,11 @@ class Robot:
         ``chain[3].base@x``); kind ``not_suspended_robot`` for an imported robot that is not
         suspended."""
     @staticmethod
+    def from_toml(text: str) -> Robot:
+        """A robot from TOML text in the schema of robot files (the inverse of
+        ``to_toml``). Raises ``RobotFileError`` naming the field. Robots pickle as their
+        TOML text (for executors and dask workers)."""
+    @staticmethod
     def from_arrays(
         anchors: npt.ArrayLike,
         attachments: npt.ArrayLike,
@@ -370,3 +375,19 @@ def reach(
 def main(argv: Sequence[str]) -> int:
     """Run the ``cablerank`` command line with ``argv`` (``argv[0]`` is the program name)
     and return its exit code; the same code as the Rust binary."""
+
+# --- robustness map (native half of cablerank.map, in cablerank/_map.py) ------------------
+
+def _map_chunk(
+    robot: Robot,
+    x: Tuple[float, float, int],
+    y: Tuple[float, float, int],
+    z: Tuple[float, float, int],
+    start: int,
+    stop: int,
+    rpy: Optional[_Angles] = None,
+    tol: float = 1e-9,
+    max_radius: Optional[float] = None,
+    max_boxes: int = 200_000,
+) -> Dict[str, Any]:
+    """Points ``start..stop`` (x fastest) of the grid as flat arrays; see ``cablerank.map``."""

@@ -10,6 +10,7 @@
 
 mod criteria;
 mod errors;
+mod map;
 mod robot;
 mod statics;
 
@@ -135,6 +136,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     robot::register(m)?;
     statics::register(m)?;
     criteria::register(m)?;
+    map::register(m)?;
     m.add_function(wrap_pyfunction!(main, m)?)?;
     Ok(())
 }

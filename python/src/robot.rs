@@ -174,6 +174,22 @@ impl PyRobot {
         cablerank::robot::to_toml_string(&self.inner)
     }
 
+    /// A robot from TOML text in the schema of robot files (the inverse of `to_toml`).
+    /// Raises `RobotFileError` naming the field.
+    #[staticmethod]
+    fn from_toml(text: &str) -> PyResult<PyRobot> {
+        cablerank::robot::from_toml_str(text, Source::Memory)
+            .into_py_result()
+            .map(PyRobot::new)
+    }
+
+    /// Pickling (for `concurrent.futures` and dask workers): the robot travels as its TOML
+    /// text, which reads back to an equal robot.
+    fn __reduce__(&self, py: Python<'_>) -> PyResult<(PyObject, (String,))> {
+        let from_toml = py.get_type::<PyRobot>().getattr("from_toml")?.unbind();
+        Ok((from_toml, (self.to_toml(),)))
+    }
+
     /// Every 6-cable configuration at the pose with its certified status and tensions, in
     /// lexicographic order of the cables. Same as `cablerank.configurations(robot, ...)`.
     #[pyo3(signature = (pose, rpy = None))]

@@ -41,9 +41,13 @@ def test_package_files_ship() -> None:
     assert STUB.with_name("py.typed").is_file()
 
 
+#: Exported names written in pure Python (typed inline, not in the native stub).
+PURE_PYTHON = {"map", "Grid", "MapResult"}
+
+
 def test_every_exported_name_is_in_the_stub() -> None:
     declared = stub_top_level()
-    missing = [n for n in cablerank.__all__ if n not in declared]
+    missing = [n for n in cablerank.__all__ if n not in declared and n not in PURE_PYTHON]
     assert not missing, f"exported by cablerank but not in {STUB.name}: {missing}"
 
 
@@ -52,7 +56,7 @@ def test_stub_and_native_module_agree() -> None:
     runtime = public(dir(native))
     assert declared == runtime, (sorted(declared - runtime), sorted(runtime - declared))
     # Everything public in the native module but the CLI entry point is re-exported.
-    assert set(cablerank.__all__) - {"__version__"} == runtime - {"main"}
+    assert set(cablerank.__all__) - {"__version__"} - PURE_PYTHON == runtime - {"main"}
 
 
 def test_class_members_agree() -> None:
