@@ -81,8 +81,8 @@ configurations from 0, -1 for none), `best_cables` (int64, shape (nz, ny, nx, 6)
 cell per grid point, x to the right and y up, coloured by the certified lower bound of the best \
 CC's index (dark blue 0 to yellow at the largest value of the map), black lines between cells \
 whose best CC differs; grey: no valid CC, white: outside, red: undecided, black: not computed. \
-The picture has no axes or legend: for a labelled figure use Python's \
-`cablerank.plot.map(result)` (matplotlib)."
+The picture has no axes or legend: for a labelled figure, plot the arrays of \
+Python's `cablerank.map(...)` (or of --data map.npz) with matplotlib."
     )]
     pub out: Option<String>,
 
