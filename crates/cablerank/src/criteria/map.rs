@@ -120,19 +120,20 @@ impl Grid {
     }
 }
 
-/// The status of a map point.
+/// The status of a map point (the discriminant is the code of array outputs).
+#[repr(u8)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum PointStatus {
     /// The best CC's index is certified and every CC's status is decided.
-    Ok,
+    Ok = 0,
     /// Something is not proven (an undecided CC, an index not certified): see the reason.
-    Undecided,
+    Undecided = 1,
     /// Every CC is proven invalid.
-    NoValidCc,
+    NoValidCc = 2,
     /// The core rejects the pose (outside the frame, not suspended, zero cable length).
-    Outside,
+    Outside = 3,
     /// Not computed: the run was cancelled first.
-    NotComputed,
+    NotComputed = 4,
 }
 
 impl PointStatus {
