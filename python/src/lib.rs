@@ -12,6 +12,7 @@
 mod criteria;
 mod errors;
 mod paths;
+mod map;
 mod robot;
 mod statics;
 mod subcc;
@@ -140,6 +141,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     criteria::register(m)?;
     paths::register(m)?;
     subcc::register(m)?;
+    map::register(m)?;
     m.add_function(wrap_pyfunction!(main, m)?)?;
     Ok(())
 }
