@@ -4,28 +4,13 @@
 //! (`<repo>/../shared/data`, or `$CABLERANK_SHARED/data`). Regression tests are named after
 //! what broke.
 
+mod common;
+use common::{cablerank, example, shared_dir, stderr, stdout};
 use serde_json::Value;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::PathBuf;
 
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
 
-fn example() -> String {
-    repo()
-        .join("examples/merlet2015-8cable.toml")
-        .to_string_lossy()
-        .into_owned()
-}
 
-/// `../shared` beside the repository, or `$CABLERANK_SHARED`.
-fn shared_dir() -> PathBuf {
-    match std::env::var("CABLERANK_SHARED") {
-        Ok(p) => PathBuf::from(p),
-        Err(_) => repo().join("../shared"),
-    }
-}
 
 fn vectors() -> Value {
     let p = shared_dir().join("data/merlet2015_8cable.json");
@@ -34,20 +19,8 @@ fn vectors() -> Value {
     serde_json::from_str(&text).expect("test vectors are JSON")
 }
 
-fn cablerank(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cablerank"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
 
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
 
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 /// Run, expect success, parse stdout as JSON.
 fn json(args: &[&str]) -> Value {

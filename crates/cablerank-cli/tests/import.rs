@@ -4,27 +4,14 @@
 //! CoGiRo, imported with `--mass 1 --center-of-mass 0,0,0`, has at (0, 1, 2) the valid CCs
 //! of the example robot.
 
+mod common;
+use common::{cablerank, example, shared_dir, stderr, stdout};
 use serde_json::Value;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::PathBuf;
+use std::process::Output;
 
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
 
-fn example() -> String {
-    repo()
-        .join("examples/merlet2015-8cable.toml")
-        .to_string_lossy()
-        .into_owned()
-}
 
-fn shared_dir() -> PathBuf {
-    match std::env::var("CABLERANK_SHARED") {
-        Ok(p) => PathBuf::from(p),
-        Err(_) => repo().join("../shared"),
-    }
-}
 
 fn import_file(rel: &str) -> String {
     let p = shared_dir().join("data/imports").join(rel);
@@ -40,20 +27,8 @@ fn caspr_cables() -> String {
     import_file("caspr-CoGiRo/CoGiRo_cables.xml")
 }
 
-fn cablerank(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cablerank"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
 
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
 
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 fn ok(args: &[&str]) -> Output {
     let o = cablerank(args);

@@ -2,17 +2,13 @@
 //! data files (CSV, NPZ), the picture, quiet stderr when it is not a terminal, Ctrl-C, and
 //! bad input.
 
+mod common;
+use common::{cablerank, example};
 use serde_json::Value;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::path::PathBuf;
+use std::process::{Command, Stdio};
 
-fn example() -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/merlet2015-8cable.toml").to_string_lossy().into_owned()
-}
 
-fn cablerank(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cablerank")).args(args).output().expect("the binary runs")
-}
 
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("cablerank-map-test-{}", std::process::id()));

@@ -1,15 +1,26 @@
-//! Helpers shared by the CLI's integration tests: the example robot and running the binary.
+//! Helpers shared by the CLI's integration tests: where the repository, the example robot and
+//! the shared test data are, and running the binary.
 #![allow(dead_code)]
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+
+/// The repository's root.
+pub fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
 
 /// The example robot of the repository.
 pub fn example() -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/merlet2015-8cable.toml")
-        .to_string_lossy()
-        .into_owned()
+    repo().join("examples/merlet2015-8cable.toml").to_string_lossy().into_owned()
+}
+
+/// `../shared` beside the repository, or `$CABLERANK_SHARED`.
+pub fn shared_dir() -> PathBuf {
+    match std::env::var("CABLERANK_SHARED") {
+        Ok(p) => PathBuf::from(p),
+        Err(_) => repo().join("../shared"),
+    }
 }
 
 /// Run the built `cablerank` binary.
@@ -20,14 +31,17 @@ pub fn cablerank(args: &[&str]) -> Output {
         .expect("the binary runs")
 }
 
+pub fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
 /// Run it, assert exit code 0, return stdout.
 pub fn ok(args: &[&str]) -> String {
     let o = cablerank(args);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "cablerank {args:?}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    String::from_utf8_lossy(&o.stdout).into_owned()
+    assert_eq!(o.status.code(), Some(0), "cablerank {args:?}: {}", stderr(&o));
+    stdout(&o)
 }

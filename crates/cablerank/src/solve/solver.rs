@@ -629,8 +629,9 @@ mod tests {
         s.solve(dom)
     }
 
-    fn circles() -> System {
-        // (x-1)^2 + y^2 = 4, (x+1)^2 + y^2 = 4: (0, ±sqrt 3)
+    /// (x-1)^2 + y^2 = 4, (x+1)^2 + y^2 = 4: (0, ±sqrt 3). Returns the builder, `y` and the
+    /// two equations.
+    fn circle_equations() -> (Builder, Expr, Expr, Expr) {
         let mut b = Builder::new(2);
         let (x, y) = (b.var(0), b.var(1));
         let one = b.cst(1.0);
@@ -644,6 +645,11 @@ mod tests {
         let c = b.sqr(xp);
         let c = b.add(c, y2);
         let e2 = b.sub(c, four);
+        (b, y, e1, e2)
+    }
+
+    fn circles() -> System {
+        let (b, _, e1, e2) = circle_equations();
         b.system(vec![e1, e2], vec![])
     }
 
@@ -664,19 +670,7 @@ mod tests {
     #[test]
     fn an_inequality_selects_one_solution() {
         // the same circles with y <= 0 (g = y), and with y <= -2: none.
-        let mut b = Builder::new(2);
-        let (x, y) = (b.var(0), b.var(1));
-        let one = b.cst(1.0);
-        let four = b.cst(4.0);
-        let xm = b.sub(x, one);
-        let xp = b.add(x, one);
-        let y2 = b.sqr(y);
-        let a = b.sqr(xm);
-        let a = b.add(a, y2);
-        let e1 = b.sub(a, four);
-        let c = b.sqr(xp);
-        let c = b.add(c, y2);
-        let e2 = b.sub(c, four);
+        let (mut b, y, e1, e2) = circle_equations();
         let two = b.cst(2.0);
         let g2 = b.add(y, two);
         let sys = b.clone().system(vec![e1, e2], vec![y]);
