@@ -14,8 +14,16 @@ if [ -z "${RUSTFLAGS:-}" ]; then
   fi
 fi
 # Where the shared test vectors are (CI lays shared/ beside the clone).
+# A clone made elsewhere (e.g. in a temporary folder) looks beside the repository it was
+# cloned from.
 if [ -z "${CABLERANK_SHARED:-}" ]; then
   here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
   export CABLERANK_SHARED="$here/../shared"
+  if [ ! -d "$CABLERANK_SHARED" ]; then
+    origin="$(git -C "$here" remote get-url origin 2>/dev/null || true)"
+    if [ -n "$origin" ] && [ -d "$origin/../shared" ]; then
+      export CABLERANK_SHARED="$(cd "$origin/../shared" && pwd)"
+    fi
+  fi
 fi
 export CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-never}"
