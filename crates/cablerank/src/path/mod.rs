@@ -17,10 +17,12 @@ pub mod expr;
 mod plan;
 mod reach;
 mod segments;
+mod uncertain;
 
 pub use expr::{parse_range, Domain, Evaluation, Expr, Func, Jet};
 pub use plan::{plan, Plan, PlanOptions, Portion, SlackLength};
 pub use reach::{path_rank, path_reach, Argmin, CcPathReach, PathConditionReach, PathRanking, PathReachOptions, PathWitness};
+pub use uncertain::path_uncertain;
 pub use segments::{segments, CcSegments, Crossing, IntervalEnd, SegmentOptions, Segments, Undecided, ValidInterval};
 
 use crate::error::{Error, Result};

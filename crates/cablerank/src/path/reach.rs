@@ -522,7 +522,7 @@ fn distance(problem: &PathZeroDistance, hull: &IVec3, inc: Option<(f64, PathWitn
 }
 
 /// True when `intervals` is the single interval `[t0, t1]` with certified ends.
-fn covers_whole_path(intervals: &[ValidInterval], t0: f64, t1: f64) -> bool {
+pub(super) fn covers_whole_path(intervals: &[ValidInterval], t0: f64, t1: f64) -> bool {
     intervals.len() == 1 && {
         let i = &intervals[0];
         i.start.lo == t0 && i.start.hi == t0 && i.end.lo == t1 && i.end.hi == t1 && i.start.certified && i.end.certified
