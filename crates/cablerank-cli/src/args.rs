@@ -148,6 +148,17 @@ cablerank subcc examples/merlet2015-8cable.toml --pose 1,0,2 --cc 3,4,5,6,7,8 --
 cablerank subcc examples/merlet2015-8cable.toml --pose 0,1,2 --radius 0.05 --max-rotation 0.2 --json"
     )]
     Subcc(crate::subcc::SubccArgs),
+    /// Criterion 3: is a CC still valid under bounded errors of the geometry and the lengths?
+    #[command(
+        long_about = "Criterion 3 (SPEC section 5): the controller commands the nominal cable lengths of a CC; the real robot has anchors within --dA, attachments within --dB (per coordinate) and lengths within --drho of the nominal model. It reaches the forward-kinematics pose near the nominal one (within --ball and --ball-rotation). The CC is `robust` when every tension of the CC is proven positive at every such real pose for every model in the bounds; `not_robust` when a witness is certified: exact model values within the bounds whose real pose (enclosed, proven to exist in the ball) has a tension proven negative; `undecided` otherwise, with the reason. Also: whether the FK solution is proven unique in the ball, enclosures of the tensions and of the real position, whether the cables outside the CC stay slack with --slack-margin, and with --max-scale the largest uniform factor on the bounds that keeps the CC robust. Along a path (--path/--t or a shape instead of --pose), the path parameter is one more uncertain variable.",
+        after_help = "Example: cablerank uncertain examples/merlet2015-8cable.toml --pose 0,1,2 --cc 3,4,5,6,7,8 --dA 0.005 --dB 0.001 --drho 0.005",
+        after_long_help = "EXAMPLES:\n    \
+cablerank uncertain examples/merlet2015-8cable.toml --pose 0,1,2 --cc 3,4,5,6,7,8 --dA 0.005 --dB 0.001 --drho 0.005\n    \
+cablerank uncertain examples/merlet2015-8cable.toml --pose 0,1,2 --cc 3,4,5,6,7,8 --max-scale --json\n    \
+cablerank uncertain examples/merlet2015-8cable.toml --pose 0,1,2\n    \
+cablerank uncertain examples/merlet2015-8cable.toml --circle 1,0,2,0.4 --t 0:0.3 --cc 1,2,3,4,7,8"
+    )]
+    Uncertain(crate::uncertain::UncertainArgs),
     /// Robustness map: the best CC and its certified index over a grid of positions
     #[command(
         long_about = "Robustness map: criterion 1 over a grid of positions of the platform \

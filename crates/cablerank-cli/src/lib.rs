@@ -14,6 +14,7 @@ pub mod subcc;
 pub mod svg;
 mod map;
 pub mod text;
+pub mod uncertain;
 
 pub use args::EXIT_CODES;
 
@@ -70,6 +71,7 @@ where
         Command::Segments(a) => paths::segments_cmd(&a),
         Command::Plan(a) => paths::plan_cmd(&a),
         Command::Subcc(a) => subcc::run(&a),
+        Command::Uncertain(a) => uncertain::run(&a),
         Command::Map(a) => return map::map_cmd(&a),
     };
     match output {

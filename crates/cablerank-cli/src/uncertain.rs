@@ -1,0 +1,330 @@
+//! `cablerank uncertain`: criterion 3 (validity of a CC under bounded errors of the anchors,
+//! the attachments and the cable lengths), its options, its table and its JSON document
+//! ([`uncertain_json`], also used by the Python bindings). Holds no mathematics: every number
+//! comes from `cablerank::criteria::uncertain`.
+
+use crate::args::PoseArgs;
+use crate::json::{interval_json, robot_json};
+use crate::paths::{build_path, parse_cc, PathArgs};
+use crate::{json_text, parse_number, Query};
+use cablerank::criteria::{uncertain, uncertain_rank, uncertain_with_margin, CcUncertain, ScaleMargin, UncertainOptions, UncertainWitness};
+use cablerank::interval::Interval;
+use cablerank::path::path_uncertain;
+use cablerank::{Error, Robot, Rotation};
+use clap::Args;
+use serde_json::{json, Value};
+
+/// Options of `cablerank uncertain`.
+#[derive(Debug, Args)]
+pub struct UncertainArgs {
+    #[command(flatten)]
+    pub common: PoseArgs,
+
+    #[command(flatten)]
+    pub shape: PathArgs,
+
+    /// The CC to analyse: 6 cables, comma-separated (default: every valid CC, ranked by margin)
+    #[arg(
+        long,
+        value_name = "C1,..,C6",
+        long_help = "The cable configuration to analyse: six distinct cable numbers (from 1), \
+comma-separated, e.g. `--cc 3,4,5,6,7,8`. Default (at a pose): every CC proven valid at the \
+pose, each with its margin (--max-scale implied), best margin first. Required along a path."
+    )]
+    pub cc: Option<String>,
+
+    /// Bound on the anchor coordinates, m (default 0.005)
+    #[arg(long = "dA", value_name = "M", allow_hyphen_values = true, long_help = "Bound dA in metres on the error of each coordinate of each anchor (world frame): the real anchor lies in A +- dA. Default 0.005.")]
+    pub d_anchor: Option<String>,
+
+    /// Bound on the attachment coordinates, m (default 0.001)
+    #[arg(long = "dB", value_name = "M", allow_hyphen_values = true, long_help = "Bound dB in metres on the error of each coordinate of each attachment point (platform frame): the real attachment lies in B +- dB. Default 0.001.")]
+    pub d_attachment: Option<String>,
+
+    /// Bound on the cable lengths, m (default 0.005)
+    #[arg(long = "drho", value_name = "M", allow_hyphen_values = true, long_help = "Bound drho in metres on the error of each cable length: the real length lies in rho +- drho, rho the nominal length of the nominal model at the nominal pose. Default 0.005.")]
+    pub d_length: Option<String>,
+
+    /// Radius of the neighbourhood of the real pose, m (default 0.05)
+    #[arg(
+        long,
+        value_name = "R",
+        allow_hyphen_values = true,
+        long_help = "The real pose is the forward-kinematics solution near the nominal one: each \
+coordinate of its position within R metres of the nominal position (default 0.05), and its \
+orientation within --ball-rotation. Real poses beyond it are not considered (SPEC section 5); \
+the output says when the enclosure of the real poses reaches its edge."
+    )]
+    pub ball: Option<String>,
+
+    /// Bound on each angle of the rotation offset, rad (default: ball / largest |B_j| of the CC)
+    #[arg(
+        long,
+        value_name = "RAD",
+        allow_hyphen_values = true,
+        long_help = "Bound in radians on each angle of the rotation offset delta of the real pose, \
+R = R0 Rz(delta_3) Ry(delta_2) Rx(delta_1). Default: --ball divided by the largest distance of an \
+attachment of the CC from C (the rotation that moves no attachment by more than about --ball)."
+    )]
+    pub ball_rotation: Option<String>,
+
+    /// Extra length commanded to the cables outside the CC, m (default 0.01)
+    #[arg(
+        long,
+        value_name = "M",
+        allow_hyphen_values = true,
+        long_help = "The cables outside the CC are commanded their nominal length plus this margin \
+(metres, default 0.01) so that they stay slack; for a robust CC the output says, per cable, \
+whether it is proven slack at every real pose, and a margin that suffices."
+    )]
+    pub slack_margin: Option<String>,
+
+    /// Also compute the largest uniform scale of (dA, dB, drho) keeping the CC robust
+    #[arg(
+        long,
+        long_help = "Also compute an enclosure [lo, hi] of the largest factor s such that the CC \
+stays certified robust with bounds s*(dA, dB, drho): robust at lo is proven; not robust at hi \
+is proven by a witness (hi absent: not proven up to the cap, or undecided above lo). Bisection \
+on proven verdicts, to the relative precision --scale-tol."
+    )]
+    pub max_scale: bool,
+
+    /// Relative precision of --max-scale (default 0.01)
+    #[arg(long, value_name = "T", allow_hyphen_values = true, long_help = "The --max-scale bisection stops when (hi - lo) <= T lo (default 0.01).")]
+    pub scale_tol: Option<String>,
+
+    /// Box budget of one verdict (default 2000)
+    #[arg(
+        long,
+        value_name = "N",
+        allow_hyphen_values = true,
+        long_help = "Maximum number of parameter boxes of one verdict (a positive integer, default \
+2000; each step of --max-scale gets a quarter). A verdict not reached within it is `undecided`, \
+with the reason."
+    )]
+    pub max_boxes: Option<String>,
+}
+
+fn positive_count(option: &str, n: &str) -> Result<usize, String> {
+    match n.trim().parse::<usize>() {
+        Ok(n) if n > 0 => Ok(n),
+        _ => Err(Error::argument(option, format!("expected a positive integer, found {n:?}")).to_string()),
+    }
+}
+
+/// The options of the command (values checked by the core).
+fn options(a: &UncertainArgs) -> Result<UncertainOptions, String> {
+    let mut o = UncertainOptions::default();
+    if let Some(t) = &a.d_anchor {
+        o.bounds.anchor = parse_number("--dA", t, "a bound in metres")?;
+    }
+    if let Some(t) = &a.d_attachment {
+        o.bounds.attachment = parse_number("--dB", t, "a bound in metres")?;
+    }
+    if let Some(t) = &a.d_length {
+        o.bounds.length = parse_number("--drho", t, "a bound in metres")?;
+    }
+    if let Some(t) = &a.ball {
+        o.ball = parse_number("--ball", t, "a radius in metres")?;
+    }
+    if let Some(t) = &a.ball_rotation {
+        o.ball_rotation = Some(parse_number("--ball-rotation", t, "an angle in radians")?);
+    }
+    if let Some(t) = &a.slack_margin {
+        o.slack_margin = parse_number("--slack-margin", t, "a length in metres")?;
+    }
+    if let Some(t) = &a.scale_tol {
+        o.scale_tol = parse_number("--scale-tol", t, "a relative precision in (0, 1)")?;
+    }
+    if let Some(n) = &a.max_boxes {
+        o.max_boxes = positive_count("--max-boxes", n)?;
+    }
+    Ok(o)
+}
+
+pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
+    let opt = options(a)?;
+    let cc = a.cc.as_deref().map(parse_cc).transpose()?;
+    let started = std::time::Instant::now();
+    if a.common.pose.is_none() {
+        // along a path
+        let robot = crate::import::load_robot(&a.common.robot).map_err(|e| e.to_string())?;
+        let rotation = match &a.common.rpy {
+            Some(t) => Rotation::from_rpy_deg(crate::parse_rpy(t).map_err(|e| e.to_string())?).map_err(|e| e.to_string())?,
+            None => Rotation::identity(),
+        };
+        let path = build_path(&a.shape).map_err(|e| e.to_string())?;
+        let cables = cc.ok_or_else(|| Error::argument("--cc", "along a path, give the CC to analyse (six cables, e.g. --cc 3,4,5,6,7,8)").to_string())?;
+        if a.max_scale {
+            return Err(Error::argument("--max-scale", "the margin is computed at a pose; along a path the verdict is for the given bounds").to_string());
+        }
+        let r = path_uncertain(&robot, &path, &rotation, &cables, &opt).map_err(|e| format!("{}: {e}", a.common.robot))?;
+        let secs = started.elapsed().as_secs_f64();
+        let place = json!({ "path": path.description(), "range": [path.range().0, path.range().1], "rpy_deg": rotation.rpy_deg() });
+        return Ok(if a.common.json {
+            json_text(&uncertain_json(&robot, place, &opt, &[(r, secs)]))
+        } else {
+            table(&robot, &format!("path {} for t in [{}, {}]", path.description(), path.range().0, path.range().1), &opt, &[(r, secs)])
+        });
+    }
+    let q = Query::load(&a.common)?;
+    let mut out: Vec<(CcUncertain, f64)> = Vec::new();
+    match &cc {
+        Some(c) => {
+            let r = if a.max_scale { uncertain_with_margin(&q.robot, &q.pose, c, &opt) } else { uncertain(&q.robot, &q.pose, c, &opt) };
+            out.push((r.map_err(|e| q.at_pose(&a.common, e))?, started.elapsed().as_secs_f64()));
+        }
+        None => {
+            let all = uncertain_rank(&q.robot, &q.pose, &opt).map_err(|e| q.at_pose(&a.common, e))?;
+            let secs = started.elapsed().as_secs_f64() / all.len().max(1) as f64;
+            out.extend(all.into_iter().map(|r| (r, secs)));
+        }
+    }
+    Ok(if a.common.json {
+        json_text(&uncertain_json(&q.robot, crate::json::pose_json(&q.pose), &opt, &out))
+    } else {
+        table(&q.robot, &format!("pose {}", q.pose), &opt, &out)
+    })
+}
+
+fn box3(v: &[Interval; 3]) -> Value {
+    Value::Array(v.iter().map(interval_json).collect())
+}
+
+/// The witness: `{"cable", "anchors", "attachments", "lengths" (exact doubles within the
+/// bounds, CC order), "t", "nominal_position", "position", "rotation_offset" (enclosures),
+/// "tensions": [{"cable", "lo", "hi"}]}`.
+pub fn witness_json(cables: &[usize], w: &UncertainWitness) -> Value {
+    json!({
+        "cable": w.cable,
+        "anchors": w.anchors,
+        "attachments": w.attachments,
+        "lengths": w.lengths,
+        "t": w.t,
+        "nominal_position": w.nominal_position,
+        "position": box3(&w.position),
+        "rotation_offset": box3(&w.rotation_offset),
+        "tensions": cables.iter().zip(&w.tensions).map(|(c, t)| json!({"cable": c, "lo": t.inf(), "hi": t.sup()})).collect::<Vec<_>>(),
+    })
+}
+
+/// The margin: `{"lo", "hi" (or null), "undecided_at" (or null), "evaluations"}`.
+pub fn margin_json(m: &ScaleMargin) -> Value {
+    json!({ "lo": m.lo, "hi": m.hi, "undecided_at": m.undecided_at, "evaluations": m.evaluations })
+}
+
+/// One CC: `{"cables", "verdict", "nominal_status", "tensions": [{"cable", "lo", "hi"}] or
+/// null, "position", "rotation_offset", "unique_in_ball", "ball", "ball_rotation",
+/// "witness", "reason", "boxes", "seconds", "slack": [{"cable", "commanded_length",
+/// "max_distance", "sufficient_margin", "slack"}], "max_scale"}`.
+pub fn cc_uncertain_json(c: &CcUncertain, seconds: f64) -> Value {
+    json!({
+        "cables": c.cables,
+        "verdict": c.verdict.as_str(),
+        "nominal_status": c.nominal_status.as_str(),
+        "tensions": c.tensions.as_ref().map(|t| c.cables.iter().zip(t).map(|(k, x)| json!({"cable": k, "lo": x.inf(), "hi": x.sup()})).collect::<Vec<_>>()),
+        "position": c.position.as_ref().map(box3),
+        "rotation_offset": c.rotation_offset.as_ref().map(box3),
+        "unique_in_ball": c.unique_in_ball,
+        "ball": c.ball,
+        "ball_rotation": c.ball_rotation,
+        "witness": c.witness.as_ref().map(|w| witness_json(&c.cables, w)),
+        "reason": c.reason,
+        "boxes": c.boxes,
+        "seconds": seconds,
+        "slack": c.slack.iter().map(|s| json!({
+            "cable": s.cable,
+            "commanded_length": s.commanded_length,
+            "max_distance": s.max_distance,
+            "sufficient_margin": s.sufficient_margin,
+            "slack": s.slack,
+        })).collect::<Vec<_>>(),
+        "max_scale": c.max_scale.as_ref().map(margin_json),
+    })
+}
+
+/// The document of `cablerank uncertain --json`: `{"robot", "pose" (or "path"), "bounds":
+/// {"dA", "dB", "drho"}, "slack_margin", "configurations": [..]}`.
+pub fn uncertain_json(robot: &Robot, place: Value, opt: &UncertainOptions, ccs: &[(CcUncertain, f64)]) -> Value {
+    let key = if place.get("path").is_some() { "path" } else { "pose" };
+    json!({
+        "robot": robot_json(robot),
+        key: place,
+        "bounds": { "dA": opt.bounds.anchor, "dB": opt.bounds.attachment, "drho": opt.bounds.length },
+        "slack_margin": opt.slack_margin,
+        "configurations": ccs.iter().map(|(c, s)| cc_uncertain_json(c, *s)).collect::<Vec<_>>(),
+    })
+}
+
+fn list(c: &[usize]) -> String {
+    c.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(" ")
+}
+
+fn iv(x: &Interval) -> String {
+    format!("[{:.6}, {:.6}]", x.inf(), x.sup())
+}
+
+fn table(robot: &Robot, place: &str, opt: &UncertainOptions, ccs: &[(CcUncertain, f64)]) -> String {
+    let b = &opt.bounds;
+    let mut out = format!(
+        "robot {} ({} cables), {place}: criterion 3 with dA {} m, dB {} m, drho {} m, ball {} m, {} CC{}\n",
+        robot.name(),
+        robot.num_cables(),
+        b.anchor,
+        b.attachment,
+        b.length,
+        opt.ball,
+        ccs.len(),
+        if ccs.len() == 1 { "" } else { "s" }
+    );
+    for (c, secs) in ccs {
+        out += &format!("{:<12} {:<10} ({} boxes, {:.3} s; rotation bound {:.4} rad)\n", list(&c.cables), c.verdict.as_str(), c.boxes, secs, c.ball_rotation);
+        if let Some(t) = &c.tensions {
+            out += &format!(
+                "    tensions over the bounds (N): {}\n",
+                c.cables.iter().zip(t).map(|(k, x)| format!("{k}:{}", iv(x))).collect::<Vec<_>>().join(" ")
+            );
+        }
+        if let Some(p) = &c.position {
+            out += &format!("    real position (m): x {} y {} z {}\n", iv(&p[0]), iv(&p[1]), iv(&p[2]));
+        }
+        out += &format!(
+            "    forward kinematics solution unique in the ball: {}\n",
+            if c.unique_in_ball { "proven" } else { "not proven" }
+        );
+        if let Some(w) = &c.witness {
+            let k = c.cables.iter().position(|&x| x == w.cable).unwrap_or(0);
+            out += &format!(
+                "    witness: cable {} tension {} N at real position ({}){}\n",
+                w.cable,
+                iv(&w.tensions[k]),
+                w.position.iter().map(|x| format!("{:.6}", x.mid())).collect::<Vec<_>>().join(", "),
+                w.t.map(|t| format!(", t = {t}")).unwrap_or_default()
+            );
+            out += &format!("    witness lengths (m): {}\n", w.lengths.iter().map(|x| format!("{x:.6}")).collect::<Vec<_>>().join(" "));
+        }
+        if let Some(r) = &c.reason {
+            out += &format!("    {r}\n");
+        }
+        for s in &c.slack {
+            out += &format!(
+                "    cable {} outside the CC: {} with margin {} m (sufficient margin {:.4} m)\n",
+                s.cable,
+                if s.slack { "proven slack" } else { "not proven slack" },
+                opt.slack_margin,
+                s.sufficient_margin
+            );
+        }
+        if let Some(m) = &c.max_scale {
+            out += &match m.hi {
+                Some(h) => format!("    margin: robust up to scale {:.4} (proven), not robust at {:.4} (witness)\n", m.lo, h),
+                None => format!(
+                    "    margin: robust up to scale {:.4} (proven){}\n",
+                    m.lo,
+                    m.undecided_at.map(|u| format!(", undecided at {u:.4}")).unwrap_or_default()
+                ),
+            };
+        }
+    }
+    out
+}
