@@ -17,9 +17,9 @@ Robot(name='merlet2015-8cable', num_cables=8, mass=1.0, gravity=9.81)
 ([2, 3, 4, 5, 6, 7], 0.7601, 'tension', 5)
 
 The names mirror the Rust crate: ``Robot``, ``configurations``, ``tensions``, ``rank``,
-``reach``, ``subcc``, ``map`` (the robustness map over a ``Grid``, optionally on a
+``reach``, ``subcc``, ``uncertain``, ``map`` (the robustness map over a ``Grid``, optionally on a
 ``concurrent.futures``-style executor such as a ``dask.distributed.Client``);
-``Robot.ccs``, ``Robot.rank`` and ``Robot.subcc`` are the same analyses as methods.
+``Robot.ccs``, ``Robot.rank``, ``Robot.subcc`` and ``Robot.uncertain`` are the same analyses as methods.
 """
 
 from ._native import (
@@ -49,6 +49,7 @@ from ._native import (
     reach,
     subcc,
     tensions,
+    uncertain,
 )
 from ._map import Grid, MapResult, map  # noqa: A004 - mirrors the Rust crate's `criteria::map`
 
@@ -82,4 +83,5 @@ __all__ = [
     "reach",
     "subcc",
     "tensions",
+    "uncertain",
 ]

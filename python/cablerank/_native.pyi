@@ -220,6 +220,32 @@ class Robot:
         ``safe_radius`` also encloses the largest safe radius up to ``safe_radius_cap`` (m).
         Same as ``cablerank.subcc(robot, ...)``. Raises ``PoseError``,
         ``ConfigurationError``, ``ArgumentError``."""
+    def uncertain(
+        self,
+        pose: Optional[_Position] = None,
+        cc: Optional[Sequence[int]] = None,
+        dA: float = 0.005,
+        dB: float = 0.001,
+        drho: float = 0.005,
+        ball: float = 0.05,
+        ball_rotation: Optional[float] = None,
+        slack_margin: float = 0.01,
+        max_scale: bool = False,
+        max_boxes: int = 2000,
+        rpy: Optional[_Angles] = None,
+        path: Optional[Path] = None,
+    ) -> Dict[str, Any]:
+        """Criterion 3 at ``pose`` (or along ``path``, ``cc`` required): is the CC ``cc`` (6
+        cables numbered from 1) still valid with anchors within ``dA``, attachments within
+        ``dB`` (m, per coordinate) and lengths within ``drho`` (m)? The real pose is sought
+        within ``ball`` (m) and ``ball_rotation`` (rad; default ball / largest attachment
+        radius). ``max_scale`` also encloses the largest uniform factor on the bounds that
+        keeps it robust; ``cc=None``: every valid CC with its margin, best first. Returns
+        the ``cablerank uncertain --json`` document: each of ``configurations`` has
+        ``verdict`` ("robust", "not_robust" with a certified ``witness``, "undecided" with
+        the ``reason``), ``tensions`` enclosures, ``slack`` and ``max_scale``. Same as
+        ``cablerank.uncertain(robot, ...)``. Raises ``PoseError``, ``ConfigurationError``,
+        ``ArgumentError``."""
     def __eq__(self, other: object) -> bool: ...
     def __repr__(self) -> str: ...
 
@@ -662,6 +688,23 @@ def subcc(
     safe_radius_cap: float = 0.1,
 ) -> SubccReport:
     """Criterion 2 for ``robot`` at ``pose``; options as for ``Robot.subcc``."""
+
+def uncertain(
+    robot: Robot,
+    pose: Optional[_Position] = None,
+    cc: Optional[Sequence[int]] = None,
+    dA: float = 0.005,
+    dB: float = 0.001,
+    drho: float = 0.005,
+    ball: float = 0.05,
+    ball_rotation: Optional[float] = None,
+    slack_margin: float = 0.01,
+    max_scale: bool = False,
+    max_boxes: int = 2000,
+    rpy: Optional[_Angles] = None,
+    path: Optional[Path] = None,
+) -> Dict[str, Any]:
+    """Criterion 3 for ``robot``; options as for ``Robot.uncertain``."""
 
 # --- command line -------------------------------------------------------------------------
 

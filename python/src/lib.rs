@@ -16,6 +16,7 @@ mod map;
 mod robot;
 mod statics;
 mod subcc;
+mod uncertain;
 
 use numpy::ndarray::Array2;
 use numpy::prelude::*;
@@ -141,6 +142,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     criteria::register(m)?;
     paths::register(m)?;
     subcc::register(m)?;
+    uncertain::register(m)?;
     map::register(m)?;
     m.add_function(wrap_pyfunction!(main, m)?)?;
     Ok(())

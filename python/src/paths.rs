@@ -445,7 +445,7 @@ impl PyPathRanking {
     }
 }
 
-fn rotation(rpy: Option<&Bound<'_, PyAny>>) -> PyResult<Rotation> {
+pub(crate) fn rotation(rpy: Option<&Bound<'_, PyAny>>) -> PyResult<Rotation> {
     match rpy {
         None => Ok(Rotation::identity()),
         Some(obj) => {

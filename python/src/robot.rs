@@ -325,6 +325,30 @@ impl PyRobot {
         crate::subcc::subcc(py, self, pose, cc, radius, max_rotation, rpy, max_boxes, safe_radius, safe_radius_cap)
     }
 
+    /// Criterion 3 at `pose` (or along `path`): robustness of the CC `cc` to errors of the
+    /// anchors (`dA`), attachments (`dB`) and lengths (`drho`), in metres. Same as
+    /// `cablerank.uncertain(robot, ...)`; returns the `cablerank uncertain --json` document.
+    #[allow(clippy::too_many_arguments, non_snake_case)]
+    #[pyo3(signature = (pose = None, cc = None, dA = 0.005, dB = 0.001, drho = 0.005, ball = 0.05, ball_rotation = None, slack_margin = 0.01, max_scale = false, max_boxes = 2000, rpy = None, path = None))]
+    fn uncertain(
+        &self,
+        py: Python<'_>,
+        pose: Option<&Bound<'_, PyAny>>,
+        cc: Option<Vec<i64>>,
+        dA: f64,
+        dB: f64,
+        drho: f64,
+        ball: f64,
+        ball_rotation: Option<f64>,
+        slack_margin: f64,
+        max_scale: bool,
+        max_boxes: i64,
+        rpy: Option<&Bound<'_, PyAny>>,
+        path: Option<&crate::paths::PyPath>,
+    ) -> PyResult<PyObject> {
+        crate::uncertain::uncertain(py, self, pose, cc, dA, dB, drho, ball, ball_rotation, slack_margin, max_scale, max_boxes, rpy, path)
+    }
+
     fn __repr__(&self) -> String {
         let r = &self.inner;
         format!(

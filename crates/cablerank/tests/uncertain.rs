@@ -1,23 +1,322 @@
-//! Criterion 3: certified robustness under bounded uncertainty.
+//! Criterion 3 (SPEC section 5): verdicts against an independent floating-point model
+//! (forward kinematics by Newton with a finite-difference Jacobian, tensions by Gaussian
+//! elimination on the normalised wrench matrix), Monte Carlo over the bounds, witnesses,
+//! invariances and bad input.
 mod common;
 
-use cablerank::criteria::{uncertain, uncertain_with_margin, Bounds, UncertainOptions, UncertainVerdict as Verdict};
-use cablerank::Pose;
+use cablerank::criteria::{uncertain, uncertain_with_margin, CcUncertain, UncertainOptions, UncertainVerdict as Verdict};
+use cablerank::path::{path_uncertain, Path, Plane};
+use cablerank::{Pose, Robot, Rotation};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// `Rz(y) Ry(p) Rx(r)`, angles in radians.
+fn rot(r: f64, p: f64, y: f64) -> [[f64; 3]; 3] {
+    let (sr, cr, sp, cp, sy, cy) = (r.sin(), r.cos(), p.sin(), p.cos(), y.sin(), y.cos());
+    [[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr], [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr], [-sp, cp * sr, cp * cr]]
+}
+
+fn mv(m: &[[f64; 3]; 3], v: &[f64; 3]) -> [f64; 3] {
+    std::array::from_fn(|i| m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2])
+}
+
+/// Gaussian elimination with partial pivoting (float).
+fn solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
+    let n = b.len();
+    for k in 0..n {
+        let p = (k..n).max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs()))?;
+        if a[p][k] == 0.0 {
+            return None;
+        }
+        a.swap(p, k);
+        b.swap(p, k);
+        for r in k + 1..n {
+            let f = a[r][k] / a[k][k];
+            for c in k..n {
+                a[r][c] -= f * a[k][c];
+            }
+            b[r] -= f * b[k];
+        }
+    }
+    let mut x = vec![0.0; n];
+    for k in (0..n).rev() {
+        x[k] = (b[k] - (k + 1..n).map(|c| a[k][c] * x[c]).sum::<f64>()) / a[k][k];
+    }
+    Some(x)
+}
+
+/// A model of the CC's cables: anchors, attachments, lengths.
+#[derive(Clone)]
+struct Model {
+    a: Vec<[f64; 3]>,
+    b: Vec<[f64; 3]>,
+    rho: Vec<f64>,
+}
+
+/// Forward kinematics of the CC by Newton on (position, roll, pitch, yaw), from the nominal
+/// pose (identity orientation); `None` if it does not converge.
+fn float_fk(m: &Model, c0: [f64; 3]) -> Option<[f64; 6]> {
+    let res = |x: &[f64; 6]| -> Vec<f64> {
+        let r = rot(x[3], x[4], x[5]);
+        (0..6)
+            .map(|j| {
+                let rb = mv(&r, &m.b[j]);
+                let d: [f64; 3] = std::array::from_fn(|k| x[k] + rb[k] - m.a[j][k]);
+                (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() - m.rho[j]
+            })
+            .collect()
+    };
+    let mut x = [c0[0], c0[1], c0[2], 0.0, 0.0, 0.0];
+    for _ in 0..50 {
+        let f = res(&x);
+        let h = 1e-7;
+        let mut jac = vec![vec![0.0; 6]; 6];
+        for k in 0..6 {
+            let mut xp = x;
+            let mut xm = x;
+            xp[k] += h;
+            xm[k] -= h;
+            let (fp, fm) = (res(&xp), res(&xm));
+            for i in 0..6 {
+                jac[i][k] = (fp[i] - fm[i]) / (2.0 * h);
+            }
+        }
+        let dx = solve(jac, f.iter().map(|v| -v).collect())?;
+        for k in 0..6 {
+            x[k] += dx[k];
+        }
+        if dx.iter().map(|v| v.abs()).fold(0.0, f64::max) < 1e-13 {
+            return Some(x);
+        }
+    }
+    None
+}
+
+/// Tensions of the CC at pose `x` (float).
+fn float_tensions(robot: &Robot, m: &Model, x: &[f64; 6]) -> Option<Vec<f64>> {
+    let r = rot(x[3], x[4], x[5]);
+    let mut w = vec![vec![0.0; 6]; 6];
+    for j in 0..6 {
+        let rb = mv(&r, &m.b[j]);
+        let d: [f64; 3] = std::array::from_fn(|k| x[k] + rb[k] - m.a[j][k]);
+        let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        let u: [f64; 3] = std::array::from_fn(|k| d[k] / n);
+        let mo = [rb[1] * u[2] - rb[2] * u[1], rb[2] * u[0] - rb[0] * u[2], rb[0] * u[1] - rb[1] * u[0]];
+        for k in 0..3 {
+            w[k][j] = u[k];
+            w[3 + k][j] = mo[k];
+        }
+    }
+    let fz = -robot.mass() * robot.gravity();
+    let rg = mv(&r, &robot.center_of_mass());
+    let f = vec![0.0, 0.0, fz, rg[1] * fz, -rg[0] * fz, 0.0];
+    solve(w, f)
+}
+
+fn nominal(robot: &Robot, cc: &[usize], c0: [f64; 3]) -> Model {
+    let a: Vec<[f64; 3]> = cc.iter().map(|&c| robot.cables()[c - 1].anchor).collect();
+    let b: Vec<[f64; 3]> = cc.iter().map(|&c| robot.cables()[c - 1].attachment).collect();
+    let rho = (0..6).map(|j| (0..3).map(|k| (c0[k] + b[j][k] - a[j][k]).powi(2)).sum::<f64>().sqrt()).collect();
+    Model { a, b, rho }
+}
+
+/// A random model within the bounds: each coordinate uniform, or (half of the time) at an
+/// end of its interval, where the extreme tensions are.
+fn sample(rng: &mut ChaCha8Rng, nom: &Model, o: &UncertainOptions) -> Model {
+    let mut pick = |d: f64| if rng.gen_bool(0.5) { if rng.gen_bool(0.5) { d } else { -d } } else { rng.gen_range(-d..=d) };
+    let mut m = nom.clone();
+    for j in 0..6 {
+        for k in 0..3 {
+            m.a[j][k] += pick(o.bounds.anchor);
+            m.b[j][k] += pick(o.bounds.attachment);
+        }
+        m.rho[j] += pick(o.bounds.length);
+    }
+    m
+}
+
+/// Monte Carlo: the smallest float tension over sampled models whose FK pose lies in the
+/// ball (with the tool's rotation bound), and the samples' tensions.
+fn monte_carlo(robot: &Robot, cc: &[usize], c0: [f64; 3], o: &UncertainOptions, rot_bound: f64, n: usize, seed: u64) -> Vec<Vec<f64>> {
+    let nom = nominal(robot, cc, c0);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut out = Vec::new();
+    for _ in 0..n {
+        let m = sample(&mut rng, &nom, o);
+        let Some(x) = float_fk(&m, c0) else { continue };
+        let in_ball = (0..3).all(|k| (x[k] - c0[k]).abs() <= o.ball) && (3..6).all(|k| x[k].abs() <= rot_bound);
+        if in_ball {
+            if let Some(t) = float_tensions(robot, &m, &x) {
+                out.push(t);
+            }
+        }
+    }
+    out
+}
+
+fn paper() -> (Robot, Pose, Vec<usize>) {
+    (common::example_robot(), Pose::new([0.0, 1.0, 2.0]).unwrap(), vec![3, 4, 5, 6, 7, 8])
+}
+
+/// The paper's case is decided, and its enclosures hold every sampled model.
+#[test]
+fn paper_case_is_decided_and_encloses_monte_carlo() {
+    let (robot, pose, cc) = paper();
+    let o = UncertainOptions::default();
+    let r = uncertain(&robot, &pose, &cc, &o).unwrap();
+    assert_ne!(r.verdict, Verdict::Undecided, "{:?}", r.reason);
+    assert!(r.unique_in_ball);
+    let samples = monte_carlo(&robot, &cc, pose.position, &o, r.ball_rotation, 400, 1);
+    assert!(samples.len() > 100, "too few samples in the ball: {}", samples.len());
+    let tau = r.tensions.as_ref().expect("tension enclosures");
+    for t in &samples {
+        for k in 0..6 {
+            assert!(tau[k].inf() <= t[k] + 1e-9 && t[k] - 1e-9 <= tau[k].sup(), "cable {}: sample {} outside {:?}", cc[k], t[k], tau[k]);
+        }
+        if r.verdict == Verdict::Robust {
+            assert!(t.iter().all(|&x| x > 0.0));
+        }
+    }
+}
+
+/// Monte Carlo against the verdict at several scales, and at 95% of the proven margin.
+#[test]
+fn monte_carlo_never_contradicts_the_verdict() {
+    let (robot, pose, cc) = paper();
+    let base = UncertainOptions::default();
+    let r = uncertain_with_margin(&robot, &pose, &cc, &base).unwrap();
+    let m = r.max_scale.clone().unwrap();
+    assert!(m.lo > 0.0);
+    for (k, s) in [0.95 * m.lo, 2.0, 6.0].into_iter().enumerate() {
+        let o = UncertainOptions { bounds: base.bounds.scaled(s), ..base.clone() };
+        let v = uncertain(&robot, &pose, &cc, &o).unwrap();
+        let samples = monte_carlo(&robot, &cc, pose.position, &o, v.ball_rotation, 300, 10 + k as u64);
+        let negative = samples.iter().any(|t| t.iter().any(|&x| x < -1e-6));
+        if negative {
+            assert_ne!(v.verdict, Verdict::Robust, "scale {s}: a sampled model has a negative tension");
+        }
+        if s < m.lo {
+            assert_eq!(v.verdict, Verdict::Robust, "scale {s} below the proven margin {}", m.lo);
+            assert!(!negative);
+        }
+    }
+}
+
+/// Near the zero of a tension the CC is not robust; the witness is within the bounds and an
+/// independent float FK of the witness model confirms it.
+#[test]
+fn witness_is_confirmed_by_an_independent_float_fk() {
+    let robot = common::example_robot();
+    let cc = [3, 4, 5, 6, 7, 8];
+    let pose = Pose::new([-0.43, 0.40, 1.994]).unwrap();
+    let o = UncertainOptions::default();
+    let r = uncertain(&robot, &pose, &cc, &o).unwrap();
+    assert_eq!(r.verdict, Verdict::NotRobust, "{:?}", r.reason);
+    let w = r.witness.clone().unwrap();
+    let nom = nominal(&robot, &cc, pose.position);
+    for j in 0..6 {
+        for k in 0..3 {
+            assert!((w.anchors[j][k] - nom.a[j][k]).abs() <= o.bounds.anchor * (1.0 + 1e-12));
+            assert!((w.attachments[j][k] - nom.b[j][k]).abs() <= o.bounds.attachment * (1.0 + 1e-12));
+        }
+        assert!((w.lengths[j] - nom.rho[j]).abs() <= o.bounds.length * (1.0 + 1e-9));
+    }
+    let m = Model { a: w.anchors.clone(), b: w.attachments.clone(), rho: w.lengths.clone() };
+    let x = float_fk(&m, pose.position).expect("float FK of the witness");
+    for k in 0..3 {
+        assert!((x[k] - w.position[k].mid()).abs() < 1e-7, "position {k}: float {} vs {:?}", x[k], w.position[k]);
+        assert!((x[k] - pose.position[k]).abs() <= o.ball);
+        assert!((x[3 + k] - w.rotation_offset[k].mid()).abs() < 1e-7);
+    }
+    let t = float_tensions(&robot, &m, &x).unwrap();
+    let i = cc.iter().position(|&c| c == w.cable).unwrap();
+    assert!(t[i] < 0.0, "float tension {}", t[i]);
+    assert!(w.tensions[i].sup() < 0.0 && w.tensions[i].contains(t[i]));
+}
+
+fn key(r: &CcUncertain) -> Verdict {
+    r.verdict
+}
+
+/// Renumbering the cables, translating the whole robot, and scaling the mass change nothing
+/// but the numbering and the tensions' scale.
+#[test]
+fn invariances() {
+    let (robot, pose, cc) = paper();
+    let o = UncertainOptions::default();
+    let r = uncertain(&robot, &pose, &cc, &o).unwrap();
+    // renumbering: reverse the cables
+    let order: Vec<usize> = (0..robot.num_cables()).rev().collect();
+    let perm = robot.permuted(&order).unwrap();
+    let m = robot.num_cables();
+    let cc2: Vec<usize> = cc.iter().map(|&c| m + 1 - c).collect();
+    let r2 = uncertain(&perm, &pose, &cc2, &o).unwrap();
+    assert_eq!(key(&r), key(&r2));
+    // translation by (0.5, -0.25, 0.3)
+    let shift = [0.5, -0.25, 0.3];
+    let anchors: Vec<[f64; 3]> = robot.cables().iter().map(|c| std::array::from_fn(|k| c.anchor[k] + shift[k])).collect();
+    let att: Vec<[f64; 3]> = robot.cables().iter().map(|c| c.attachment).collect();
+    let moved = Robot::from_arrays(&anchors, &att, robot.mass(), robot.center_of_mass(), robot.gravity()).unwrap();
+    let p3 = Pose::new(std::array::from_fn(|k| pose.position[k] + shift[k])).unwrap();
+    let r3 = uncertain(&moved, &p3, &cc, &o).unwrap();
+    assert_eq!(key(&r), key(&r3));
+    // mass x 7: the FK does not depend on the mass, the tensions scale
+    let heavy = robot.with_mass(7.0 * robot.mass()).unwrap();
+    let r4 = uncertain(&heavy, &pose, &cc, &o).unwrap();
+    assert_eq!(key(&r), key(&r4));
+    if let (Some(a), Some(b)) = (&r.tensions, &r4.tensions) {
+        for k in 0..6 {
+            let (lo, hi) = (7.0 * a[k].inf(), 7.0 * a[k].sup());
+            assert!(b[k].inf() <= hi + 1e-9 && lo <= b[k].sup() + 1e-9, "cable {}: {:?} vs 7 x {:?}", cc[k], b[k], a[k]);
+        }
+    }
+}
+
+/// Along a short arc of the paper's circle where the CC is valid, the path verdict agrees
+/// with the verdicts at its ends (robust on the path implies robust at every point).
+#[test]
+fn along_a_path() {
+    let robot = common::example_robot();
+    let cc = [3, 4, 5, 6, 7, 8];
+    let path = Path::arc([0.0, 0.0, 2.0], 1.0, Plane::XY, 1.5, 1.6).unwrap();
+    let o = UncertainOptions::default();
+    let r = path_uncertain(&robot, &path, &Rotation::identity(), &cc, &o).unwrap();
+    assert_ne!(r.verdict, Verdict::Undecided, "{:?}", r.reason);
+    for t in [1.5f64, 1.6] {
+        let p = Pose::new([t.cos(), t.sin(), 2.0]).unwrap();
+        let v = uncertain(&robot, &p, &cc, &o).unwrap();
+        if r.verdict == Verdict::Robust {
+            assert_ne!(v.verdict, Verdict::NotRobust, "robust on the path but not at t = {t}");
+        }
+    }
+    if let Some(w) = &r.witness {
+        let t = w.t.expect("a path witness has its parameter");
+        assert!((1.5..=1.6).contains(&t));
+    }
+}
 
 #[test]
-fn scratch_paper_case() {
-    let robot = common::example_robot();
-    let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
-    for (ball, scale) in [(0.05, 1.0), (0.1, 1.0), (0.05, 3.0), (0.05, 10.0)] {
-        let t0 = std::time::Instant::now();
-        let mut o = UncertainOptions::default();
-        o.ball = ball;
-        o.bounds = o.bounds.scaled(scale);
-        let r = uncertain(&robot, &pose, &[3, 4, 5, 6, 7, 8], &o).unwrap();
-        eprintln!("ball {ball} scale {scale}: {:?} {:?} boxes {} reason {:?} witness {:?} tau {:?}", t0.elapsed(), r.verdict, r.boxes, r.reason, r.witness.as_ref().map(|w| (w.cable, w.tensions.clone())), r.tensions.as_ref().map(|t| t.iter().map(|x| (x.inf(), x.sup())).collect::<Vec<_>>()));
+fn bad_input_is_refused_with_the_option_named() {
+    let (robot, pose, cc) = paper();
+    let base = UncertainOptions::default();
+    let cases: Vec<(UncertainOptions, &str)> = vec![
+        (UncertainOptions { bounds: base.bounds.scaled(-1.0), ..base.clone() }, "--dA"),
+        (UncertainOptions { bounds: cablerank::criteria::Bounds { length: f64::NAN, ..base.bounds }, ..base.clone() }, "--drho"),
+        (UncertainOptions { bounds: cablerank::criteria::Bounds { length: 50.0, ..base.bounds }, ..base.clone() }, "--drho"),
+        (UncertainOptions { ball: 0.0, ..base.clone() }, "--ball"),
+        (UncertainOptions { ball_rotation: Some(-0.1), ..base.clone() }, "--ball-rotation"),
+        (UncertainOptions { slack_margin: f64::INFINITY, ..base.clone() }, "--slack-margin"),
+    ];
+    for (o, name) in cases {
+        let e = uncertain(&robot, &pose, &cc, &o).unwrap_err().to_string();
+        assert!(e.contains(name), "{name}: {e}");
     }
-    let t0 = std::time::Instant::now();
-    let r = uncertain_with_margin(&robot, &pose, &[3, 4, 5, 6, 7, 8], &UncertainOptions::default()).unwrap();
-    eprintln!("margin {:?} {:?}", t0.elapsed(), r.max_scale);
-    let _ = (Verdict::Robust, Bounds { anchor: 0.0, attachment: 0.0, length: 0.0 });
+    let e = uncertain(&robot, &pose, &[1, 2, 3], &base).unwrap_err().to_string();
+    assert!(e.contains("--cc"), "{e}");
+    let e = uncertain(&robot, &Pose::new([30.0, 0.0, 2.0]).unwrap(), &cc, &base).unwrap_err().to_string();
+    assert!(e.contains("outside the frame"), "{e}");
+    // a path on which the CC is not valid everywhere
+    let circle = Path::circle([1.0, 0.0, 2.0], 0.4, Plane::XY).unwrap();
+    let e = path_uncertain(&robot, &circle, &Rotation::identity(), &[1, 2, 3, 4, 5, 6], &base).unwrap_err().to_string();
+    assert!(e.contains("not proven valid on the whole path"), "{e}");
 }
