@@ -568,7 +568,7 @@ impl<'a> Model<'a> {
         let zti = points(&zt);
         // Fast path: a tight epsilon-inflation enclosure, which holds every solution of the
         // ball when the FK map is injective on the hull of the ball and the enclosure.
-        let inflated = self.block(p, &pm, &zt, &zti, 0).ok().filter(|x| {
+        let inflated = self.block(p, &pm, &zt, &zti, 0, None).ok().filter(|x| {
             let xb = self.ball_box();
             !from_ball || self.uniqueness_norm(&std::array::from_fn(|k| xb[k].convex_hull(x[k])), p) < 1.0
         });
@@ -585,7 +585,17 @@ impl<'a> Model<'a> {
         };
         let mut other = zti;
         other[..6].copy_from_slice(&x);
-        let mu = self.block(p, &pm, &zt, &other, 6).map_err(|_| EncloseFailure::NotContracted(sens.clone()))?;
+        let aff = self.affine(p, &pm, &zt, &x);
+        // Both enclosures hold: the pose-box form is tighter on wide boxes, the affine one on
+        // narrow boxes; intersect them.
+        let plain = self.block(p, &pm, &zt, &other, 6, None);
+        let lin = aff.as_ref().map(|a| self.block(p, &pm, &zt, &other, 6, Some(a)));
+        let mu: [Interval; 6] = match (plain, lin) {
+            (Ok(a), Some(Ok(b))) => std::array::from_fn(|k| a[k].intersection(b[k])),
+            (Ok(a), _) => a,
+            (Err(_), Some(Ok(b))) => b,
+            _ => return Err(EncloseFailure::NotContracted(sens)),
+        };
         let z = std::array::from_fn(|k| if k < 6 { x[k] } else { mu[k - 6] });
         Ok(Enclosure { z, sens, zt })
     }
@@ -664,13 +674,66 @@ impl<'a> Model<'a> {
         Ok(Some((x, unique)))
     }
 
+    /// The affine enclosure of the pose over `p`: `x(p) - x~ ∈ S (p - p~) + r` for every zero
+    /// `x(p)` in `x`, with `S = -mid(Y J_p(x~, P))` and the remainder `r = -Y h(x~, p~) - (Y
+    /// J_p - mid)(P - p~) + (I - Y J_x(X, P))(X - x~)` (the Krawczyk inclusion at each `p`).
+    fn affine(&self, p: &[Interval; NP], pm: &[Interval; NP], zt: &[f64; NZ], x: &[Interval; 6]) -> Option<(Vec<[f64; NP]>, [Interval; 6])> {
+        let zti = points(zt);
+        let g0 = self.geo(&zti, pm).ok()?;
+        let h0 = self.residual(&g0, &zti, pm);
+        let j0 = self.jac_z(&g0, &zti, pm);
+        let m: Vec<Vec<f64>> = (0..6).map(|i| (0..6).map(|j| j0[i][j].mid()).collect()).collect();
+        let y = float_inverse(&m)?;
+        let gp = self.geo(&zti, p).ok()?;
+        let jp = self.jac_p(&gp, &zti);
+        let mut zx = zti;
+        zx[..6].copy_from_slice(x);
+        let gx = self.geo(&zx, p).ok()?;
+        let jx = self.jac_z(&gx, &zx, p);
+        let mut s = vec![[0.0; NP]; 6];
+        let mut r = [pt(0.0); 6];
+        for i in 0..6 {
+            let mut ri = pt(0.0);
+            for l in 0..6 {
+                ri -= pt(y[i][l]) * h0[l];
+            }
+            for c in 0..NP {
+                if p[c].wid() == 0.0 {
+                    continue;
+                }
+                let mut a = pt(0.0);
+                for l in 0..6 {
+                    if jp[l][c] != pt(0.0) {
+                        a += pt(y[i][l]) * jp[l][c];
+                    }
+                }
+                s[i][c] = -a.mid();
+                ri -= (a - pt(a.mid())) * (p[c] - pm[c]);
+            }
+            for j in 0..6 {
+                let mut mm = if i == j { pt(1.0) } else { pt(0.0) };
+                for l in 0..6 {
+                    mm -= pt(y[i][l]) * jx[l][j];
+                }
+                ri += mm * (x[j] - zti[j]);
+            }
+            r[i] = ri;
+        }
+        Some((s, r))
+    }
+
     /// Krawczyk on one block of 6 unknowns (`b = 0`: pose from the FK rows; `b = 6`:
     /// tensions from the statics rows), the other block within `other` (its own block
     /// entries are ignored), parameters in `p`, around the float solution `zt`:
     /// `K = z~_b - Y [h_b(z~, p~) + J_{b,p}(z~, P)(P - p~) + J_{b,o}(z~_b, O, P)(O - z~_o)]
     /// + (I - Y J_{b,b}(Z_b, O, P))(Z_b - z~_b)`, with every `Y J` formed before it meets
     /// its box. Returns the verified enclosure of the block.
-    fn block(&self, p: &[Interval; NP], pm: &[Interval; NP], zt: &[f64; NZ], other: &[Interval; NZ], b: usize) -> std::result::Result<[Interval; 6], ()> {
+    ///
+    /// With `affine = (S, r)` (the other block is the pose, `x(p) - x~ ∈ S (p - p~) + r`,
+    /// see [`Model::affine`]), the other-block term is `(Y J_{b,o} S)(P - p~) + (Y J_{b,o}) r`:
+    /// the tensions' dependence on the parameters through the pose is then first-order
+    /// tight instead of spread over the pose box.
+    fn block(&self, p: &[Interval; NP], pm: &[Interval; NP], zt: &[f64; NZ], other: &[Interval; NZ], b: usize, affine: Option<&(Vec<[f64; NP]>, [Interval; 6])>) -> std::result::Result<[Interval; 6], ()> {
         let o = 6 - b; // the other block's first index
         let zti = points(zt);
         let g0 = self.geo(&zti, pm).map_err(|_| ())?;
@@ -694,6 +757,8 @@ impl<'a> Model<'a> {
             for l in 0..6 {
                 s += pt(y[i][l]) * h0[b + l];
             }
+            // Y J_{b,o}, row i
+            let yjo: [Interval; 6] = std::array::from_fn(|k| (0..6).fold(pt(0.0), |acc, l| acc + pt(y[i][l]) * jo[b + l][o + k]));
             for k in 0..NP {
                 if p[k].wid() == 0.0 {
                     continue;
@@ -705,7 +770,21 @@ impl<'a> Model<'a> {
                         a += pt(y[i][l]) * x;
                     }
                 }
+                if let Some((sx, _)) = affine {
+                    for q in 0..6 {
+                        if sx[q][k] != 0.0 {
+                            a += yjo[q] * pt(sx[q][k]);
+                        }
+                    }
+                }
                 s += a * (p[k] - pm[k]);
+            }
+            if let Some((_, r)) = affine {
+                for k in 0..6 {
+                    s += yjo[k] * r[k];
+                }
+                base[i] = s;
+                continue;
             }
             for k in 0..6 {
                 let d = other[o + k] - zti[o + k];
