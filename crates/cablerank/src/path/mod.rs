@@ -17,10 +17,14 @@ pub mod expr;
 mod plan;
 mod reach;
 mod segments;
+mod surface;
+mod surface_reach;
 
-pub use expr::{parse_range, Domain, Evaluation, Expr, Func, Jet};
+pub use expr::{parse_closed_range, parse_range, Domain, Evaluation, Expr, Func, Jet};
 pub use plan::{plan, Plan, PlanOptions, Portion, SlackLength};
 pub use reach::{path_rank, path_reach, Argmin, CcPathReach, PathConditionReach, PathRanking, PathReachOptions, PathWitness};
+pub use surface::{Surface, SurfaceEnclosure};
+pub use surface_reach::{surface_rank, surface_reach, CcSurfaceReach, NotValid, SurfaceArgmin, SurfaceConditionReach, SurfaceRanking, SurfaceReachOptions, SurfaceWitness};
 pub use segments::{segments, CcSegments, Crossing, IntervalEnd, SegmentOptions, Segments, Undecided, ValidInterval};
 
 use crate::error::{Error, Result};
@@ -74,7 +78,7 @@ pub struct Path {
     description: String,
 }
 
-fn check_point(name: &str, p: &[f64; 3]) -> Result<()> {
+pub(crate) fn check_point(name: &str, p: &[f64; 3]) -> Result<()> {
     if p.iter().any(|x| !x.is_finite()) {
         return Err(Error::argument(name, format!("expected finite coordinates in metres, found {p:?}")));
     }
@@ -91,7 +95,7 @@ fn check_range(name: &str, t0: f64, t1: f64) -> Result<()> {
     Ok(())
 }
 
-fn fmt_point(p: &[f64; 3]) -> String {
+pub(crate) fn fmt_point(p: &[f64; 3]) -> String {
     format!("({}, {}, {})", p[0], p[1], p[2])
 }
 
@@ -125,35 +129,8 @@ impl Path {
             return Err(Error::argument("--circle", format!("expected a positive radius in metres, found {radius}")));
         }
         check_range("--t", t0, t1)?;
-        let (e1, e2) = match plane {
-            Plane::XY => ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]),
-            Plane::YZ => ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0]),
-            Plane::ZX => ([0.0, 0.0, 1.0], [1.0, 0.0, 0.0]),
-            Plane::Normal(n) => {
-                let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
-                if !(len.is_finite() && len > 0.0) {
-                    return Err(Error::argument("--normal", format!("expected a nonzero finite normal vector, found {n:?}")));
-                }
-                let n = [n[0] / len, n[1] / len, n[2] / len];
-                // e1: the axis least aligned with n, made orthogonal to n.
-                let k = (0..3).min_by(|&a, &b| n[a].abs().total_cmp(&n[b].abs())).unwrap_or(0);
-                let mut a = [0.0; 3];
-                a[k] = 1.0;
-                let d = a[0] * n[0] + a[1] * n[1] + a[2] * n[2];
-                let mut e1 = [a[0] - d * n[0], a[1] - d * n[1], a[2] - d * n[2]];
-                let l1 = (e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]).sqrt();
-                e1 = e1.map(|x| x / l1);
-                let e2 = [n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2], n[0] * e1[1] - n[1] * e1[0]];
-                (e1, e2)
-            }
-        };
-        let plane_name = match plane {
-            Plane::XY => "horizontal".to_string(),
-            Plane::YZ => "in the plane x = const".to_string(),
-            Plane::ZX => "in the plane y = const".to_string(),
-            Plane::Normal(n) => format!("normal {}", fmt_point(&n)),
-        };
-        let description = format!("arc of centre {} and radius {} m, {plane_name}", fmt_point(&centre), radius);
+        let (e1, e2) = plane_frame(plane)?;
+        let description = format!("arc of centre {} and radius {} m, {}", fmt_point(&centre), radius, plane_name(plane));
         Ok(Path { shape: Shape::Arc { centre, radius, e1, e2 }, t0, t1, description })
     }
 
@@ -337,6 +314,43 @@ impl Path {
                 (e.c, e.domain)
             }
         }
+    }
+}
+
+/// The orthonormal vectors `(e1, e2)` spanning `plane` (see [`Plane`]); for
+/// [`Plane::Normal`] computed in floating point, `(e1, e2, n/|n|)` right-handed.
+pub(crate) fn plane_frame(plane: Plane) -> Result<([f64; 3], [f64; 3])> {
+    Ok(match plane {
+        Plane::XY => ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0]),
+        Plane::YZ => ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0]),
+        Plane::ZX => ([0.0, 0.0, 1.0], [1.0, 0.0, 0.0]),
+        Plane::Normal(n) => {
+            let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+            if !(len.is_finite() && len > 0.0) {
+                return Err(Error::argument("--normal", format!("expected a nonzero finite normal vector, found {n:?}")));
+            }
+            let n = [n[0] / len, n[1] / len, n[2] / len];
+            // e1: the axis least aligned with n, made orthogonal to n.
+            let k = (0..3).min_by(|&a, &b| n[a].abs().total_cmp(&n[b].abs())).unwrap_or(0);
+            let mut a = [0.0; 3];
+            a[k] = 1.0;
+            let d = a[0] * n[0] + a[1] * n[1] + a[2] * n[2];
+            let mut e1 = [a[0] - d * n[0], a[1] - d * n[1], a[2] - d * n[2]];
+            let l1 = (e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]).sqrt();
+            e1 = e1.map(|x| x / l1);
+            let e2 = [n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2], n[0] * e1[1] - n[1] * e1[0]];
+            (e1, e2)
+        }
+    })
+}
+
+/// For people: "horizontal", "in the plane x = const", ...
+pub(crate) fn plane_name(plane: Plane) -> String {
+    match plane {
+        Plane::XY => "horizontal".to_string(),
+        Plane::YZ => "in the plane x = const".to_string(),
+        Plane::ZX => "in the plane y = const".to_string(),
+        Plane::Normal(n) => format!("normal {}", fmt_point(&n)),
     }
 }
 

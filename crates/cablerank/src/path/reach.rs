@@ -150,17 +150,55 @@ pub struct PathRanking {
 }
 
 // ---------------------------------------------------------------------------------------
-// The distance problem.
+// The distance problem, for a path (one parameter) or a surface (two).
 
-/// `min |d - e(t)|` over `t in [t0, t1]` and `p(d) = 0`, boxes `[T, D_x, D_y, D_z]`.
-struct PathZeroDistance<'a> {
-    path: &'a Path,
+/// A set of positions `c(p)` parametrised over a box of `N` parameters (a path, `N = 1`, or
+/// a surface, `N = 2`), with interval enclosures of `c` and of its partial derivatives.
+pub(super) trait Carrier<const N: usize> {
+    /// The parameter box (a range may be a single value).
+    fn ranges(&self) -> [(f64, f64); N];
+    /// `c(P)`, world frame.
+    fn value(&self, p: &[Interval; N]) -> IVec3;
+    /// `c(P)` and `dc/dp_k (P)`.
+    fn jet(&self, p: &[Interval; N]) -> (IVec3, [IVec3; N]);
+    /// Floating-point `c(p)` (guidance only).
+    fn point_f64(&self, p: [f64; N]) -> [f64; 3];
+}
+
+impl Carrier<1> for Path {
+    fn ranges(&self) -> [(f64, f64); 1] {
+        [self.range()]
+    }
+    fn value(&self, p: &[Interval; 1]) -> IVec3 {
+        self.enclose_value(p[0]).0
+    }
+    fn jet(&self, p: &[Interval; 1]) -> (IVec3, [IVec3; 1]) {
+        let e = self.enclose(p[0]);
+        (e.c, [e.dc])
+    }
+    fn point_f64(&self, p: [f64; 1]) -> [f64; 3] {
+        Path::point_f64(self, p[0])
+    }
+}
+
+/// Certificate of an upper bound of the distance from a carrier point `c(p)` to a zero set:
+/// the determinant has proven opposite signs at the two ends of the segment (world, m), and
+/// both ends are proven within the bound of `c(p)`.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct ParamWitness<const N: usize> {
+    pub p: [f64; N],
+    pub ends: [[f64; 3]; 2],
+}
+
+/// `min |d - e(p)|` over the parameter box and `p(d) = 0`, boxes `[P_1..P_N, D_x, D_y, D_z]`,
+/// `e(p) = c(p) - c0`.
+struct ZeroDistance<'a, C: Carrier<N>, const N: usize> {
+    carrier: &'a C,
+    ranges: [(f64, f64); N],
     c0: [f64; 3],
     tf: TaylorForm,
     fp: FloatPoly,
     p: &'a Poly3,
-    t0: f64,
-    t1: f64,
     final_width: f64,
 }
 
@@ -172,40 +210,65 @@ fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
-impl<'a> PathZeroDistance<'a> {
-    /// `e(T) = c(T) - c0`.
-    fn e(&self, t: Interval) -> IVec3 {
-        let (c, _) = self.path.enclose_value(t);
+fn dotf(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
+    fn new(carrier: &'a C, c0: [f64; 3], p: &'a Poly3, final_width: f64) -> Self {
+        ZeroDistance { carrier, ranges: carrier.ranges(), c0, tf: TaylorForm::new(p), fp: FloatPoly::new(p), p, final_width }
+    }
+
+    /// `e(P) = c(P) - c0`.
+    fn e(&self, p: &[Interval; N]) -> IVec3 {
+        let c = self.carrier.value(p);
         std::array::from_fn(|l| c[l] - pt(self.c0[l]))
     }
 
-    /// `e(T)` and `c'(T)`.
-    fn e_de(&self, t: Interval) -> (IVec3, IVec3) {
-        let en = self.path.enclose(t);
-        (std::array::from_fn(|l| en.c[l] - pt(self.c0[l])), en.dc)
+    /// `e(P)` and the partial derivatives `c_k(P)`.
+    fn e_de(&self, p: &[Interval; N]) -> (IVec3, [IVec3; N]) {
+        let (c, dc) = self.carrier.jet(p);
+        (std::array::from_fn(|l| c[l] - pt(self.c0[l])), dc)
     }
 
-    /// Floating-point `e(t)`, `e'(t)`, `e''(t)` (guidance only).
-    fn e_f64(&self, t: f64) -> ([f64; 3], [f64; 3], [f64; 3]) {
-        let c = self.path.point_f64(t);
-        let e = sub(c, self.c0);
-        let d1 = self.path.enclose(pt(t)).dc.map(|x| x.mid());
-        let h = 1e-5 * (self.t1 - self.t0).max(1e-3);
-        let (a, b) = ((t - h).max(self.t0), (t + h).min(self.t1));
-        let (da, db) = (self.path.enclose(pt(a)).dc.map(|x| x.mid()), self.path.enclose(pt(b)).dc.map(|x| x.mid()));
-        let d2 = std::array::from_fn(|l| (db[l] - da[l]) / (b - a));
-        (e, d1, d2)
+    fn in_range(&self, p: &[f64; N]) -> bool {
+        (0..N).all(|k| self.ranges[k].0 <= p[k] && p[k] <= self.ranges[k].1)
+    }
+
+    /// Floating-point `e(p)`, its first and second partial derivatives (guidance only; the
+    /// second by differences of the first).
+    #[allow(clippy::type_complexity)]
+    fn e_f64(&self, p: [f64; N]) -> ([f64; 3], [[f64; 3]; N], [[[f64; 3]; N]; N]) {
+        let e = sub(self.carrier.point_f64(p), self.c0);
+        let d1 = |q: [f64; N]| -> [[f64; 3]; N] { self.carrier.jet(&q.map(pt)).1.map(|v| v.map(|x| x.mid())) };
+        let first = d1(p);
+        let mut second = [[[0.0; 3]; N]; N];
+        for j in 0..N {
+            let (lo, hi) = self.ranges[j];
+            let h = 1e-5 * (hi - lo).max(1e-3);
+            let (mut a, mut b) = (p, p);
+            a[j] = (p[j] - h).max(lo);
+            b[j] = (p[j] + h).min(hi);
+            if !(b[j] > a[j]) {
+                continue;
+            }
+            let (da, db) = (d1(a), d1(b));
+            for k in 0..N {
+                second[k][j] = std::array::from_fn(|l| (db[k][l] - da[k][l]) / (b[j] - a[j]));
+            }
+        }
+        (e, first, second)
     }
 
     /// Try to prove a sign change of `p` on a short segment through `d` along `dir`; the
-    /// certified upper bound is the largest distance from an end to `c(t)`.
-    fn sign_change_witness(&self, t: f64, d: [f64; 3], dir: [f64; 3], scale: f64) -> Option<(f64, PathWitness)> {
+    /// certified upper bound is the largest distance from an end to `c(q)`.
+    fn sign_change_witness(&self, q: [f64; N], d: [f64; 3], dir: [f64; 3], scale: f64) -> Option<(f64, ParamWitness<N>)> {
         let n = norm(dir);
-        if !(n > 0.0 && n.is_finite() && self.t0 <= t && t <= self.t1) {
+        if !(n > 0.0 && n.is_finite() && self.in_range(&q)) {
             return None;
         }
         let u = dir.map(|x| x / n);
-        let et = self.e(pt(t));
+        let et = self.e(&q.map(pt));
         let mut eps = scale;
         for _ in 0..24 {
             let a: [f64; 3] = std::array::from_fn(|l| self.c0[l] + d[l] - eps * u[l]);
@@ -213,7 +276,7 @@ impl<'a> PathZeroDistance<'a> {
             let da: IVec3 = std::array::from_fn(|l| pt(a[l]) - pt(self.c0[l]));
             let db: IVec3 = std::array::from_fn(|l| pt(b[l]) - pt(self.c0[l]));
             // Proof: p has proven opposite signs at the ends, so it vanishes on the segment
-            // [a, b]; both ends are within `hi` of c(t) (enclosed by et + c0), so the whole
+            // [a, b]; both ends are within `hi` of c(q) (enclosed by et + c0), so the whole
             // segment is (a ball is convex).
             if let (Some(sa), Some(sb)) = (sign(self.p.eval_box(&da)), sign(self.p.eval_box(&db))) {
                 if sa != sb {
@@ -222,7 +285,7 @@ impl<'a> PathZeroDistance<'a> {
                         (v[0].sqr() + v[1].sqr() + v[2].sqr()).sqrt().sup()
                     };
                     let hi = dist(&da).max(dist(&db));
-                    return Some((hi, PathWitness { t, ends: [a, b] }));
+                    return Some((hi, ParamWitness { p: q, ends: [a, b] }));
                 }
             }
             eps *= 4.0;
@@ -230,17 +293,17 @@ impl<'a> PathZeroDistance<'a> {
         None
     }
 
-    /// Certify a floating-point guess `(t, d)`: one Newton step onto `p = 0` along the
+    /// Certify a floating-point guess `(q, d)`: one Newton step onto `p = 0` along the
     /// gradient, then a sign change across it.
-    fn certify_guess(&self, t: f64, d: [f64; 3], scale: f64) -> Option<(f64, PathWitness)> {
+    fn certify_guess(&self, q: [f64; N], d: [f64; 3], scale: f64) -> Option<(f64, ParamWitness<N>)> {
         let (v, g, _) = self.fp.eval_all(d);
-        let gg = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+        let gg = dotf(g, g);
         if !(gg > 0.0) || !gg.is_finite() {
             return None;
         }
         let d1: [f64; 3] = std::array::from_fn(|l| d[l] - v * g[l] / gg);
         let s = scale.max(1e-14 * (1.0 + norm(d1)));
-        self.sign_change_witness(t, d1, g, s).or_else(|| self.sign_change_witness(t, d, g, s))
+        self.sign_change_witness(q, d1, g, s).or_else(|| self.sign_change_witness(q, d, g, s))
     }
 
     /// The first root of `p` along the ray `q + s u`, `0 < s <= rmax` (floating point).
@@ -281,25 +344,25 @@ impl<'a> PathZeroDistance<'a> {
         None
     }
 
-    /// Newton on the Lagrange system of `min |d - e(t)|^2 / 2` s.t. `p(d) = 0`:
-    /// `d - e(t) - l grad p(d) = 0`, `(d - e(t)) . e'(t) = 0`, `p(d) = 0` (the second
-    /// dropped, `t` fixed, when `t` reaches an end). Floating point, guidance only.
-    fn polish(&self, t_start: f64, d_start: [f64; 3]) -> (f64, [f64; 3]) {
-        let (mut t, mut d) = (t_start, d_start);
-        let (e, _, _) = self.e_f64(t);
+    /// Newton on the Lagrange system of `min |d - e(q)|^2 / 2` s.t. `p(d) = 0`:
+    /// `d - e(q) - l grad p(d) = 0`, `(d - e(q)) . e_k(q) = 0` for each parameter `k` inside
+    /// its range, `p(d) = 0` (a parameter that reaches an end of its range is fixed there
+    /// and its equation dropped). Floating point, guidance only.
+    fn polish(&self, q_start: [f64; N], d_start: [f64; 3]) -> ([f64; N], [f64; 3]) {
+        let (mut q, mut d) = (q_start, d_start);
+        let (e, _, _) = self.e_f64(q);
         let g = self.fp.eval_all(d).1;
-        let gg = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+        let gg = dotf(g, g);
         if !(gg > 0.0) {
-            return (t, d);
+            return (q, d);
         }
-        let w = sub(d, e);
-        let mut lam = (w[0] * g[0] + w[1] * g[1] + w[2] * g[2]) / gg;
-        let mut t_free = true;
+        let mut lam = dotf(sub(d, e), g) / gg;
+        let mut free: Vec<usize> = (0..N).filter(|&k| self.ranges[k].0 < self.ranges[k].1).collect();
         for _ in 0..40 {
-            let (e, e1, e2) = self.e_f64(t);
+            let (e, e1, e2) = self.e_f64(q);
             let (v, g, h) = self.fp.eval_all(d);
             let w = sub(d, e);
-            let n = if t_free { 5 } else { 4 };
+            let n = 4 + free.len();
             let mut f = vec![w[0] - lam * g[0], w[1] - lam * g[1], w[2] - lam * g[2], v];
             let mut j = vec![vec![0.0; n]; n];
             for r in 0..3 {
@@ -309,13 +372,15 @@ impl<'a> PathZeroDistance<'a> {
                 j[r][3] = -g[r];
                 j[3][r] = g[r];
             }
-            if t_free {
-                f.push(w[0] * e1[0] + w[1] * e1[1] + w[2] * e1[2]);
+            for (i, &k) in free.iter().enumerate() {
+                f.push(dotf(w, e1[k]));
                 for r in 0..3 {
-                    j[r][4] = -e1[r];
-                    j[4][r] = e1[r];
+                    j[r][4 + i] = -e1[k][r];
+                    j[4 + i][r] = e1[k][r];
                 }
-                j[4][4] = -(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]) + w[0] * e2[0] + w[1] * e2[1] + w[2] * e2[2];
+                for (i2, &k2) in free.iter().enumerate() {
+                    j[4 + i][4 + i2] = -dotf(e1[k2], e1[k]) + dotf(w, e2[k][k2]);
+                }
             }
             let inv = match float_inverse(&j) {
                 Some(i) => i,
@@ -328,27 +393,34 @@ impl<'a> PathZeroDistance<'a> {
             }
             d = nd;
             lam -= step[3];
-            if t_free {
-                let nt = t - step[4];
-                if nt <= self.t0 || nt >= self.t1 || !nt.is_finite() {
-                    t = nt.clamp(self.t0, self.t1);
-                    t_free = false;
-                    continue;
+            let mut left = None;
+            for (i, &k) in free.iter().enumerate() {
+                let nq = q[k] - step[4 + i];
+                let (lo, hi) = self.ranges[k];
+                if nq <= lo || nq >= hi || !nq.is_finite() {
+                    q[k] = if nq.is_finite() { nq.clamp(lo, hi) } else { q[k] };
+                    left = Some(k);
+                } else {
+                    q[k] = nq;
                 }
-                t = nt;
             }
-            let small = norm([step[0], step[1], step[2]]) <= 1e-15 * (1.0 + norm(d)) && (!t_free || step[4].abs() <= 1e-15 * (1.0 + t.abs()));
+            if let Some(k) = left {
+                free.retain(|&x| x != k);
+                continue;
+            }
+            let small = norm([step[0], step[1], step[2]]) <= 1e-15 * (1.0 + norm(d))
+                && free.iter().enumerate().all(|(i, &k)| step[4 + i].abs() <= 1e-15 * (1.0 + q[k].abs()));
             if small {
                 break;
             }
         }
-        (t, d)
+        (q, d)
     }
 
-    /// Floating-point guess of the nearest zero from sampled points of the path, polished,
-    /// and its certificate.
-    fn initial_witness(&self, rmax: f64, tol: f64) -> Option<(f64, PathWitness)> {
-        let nt = 9;
+    /// Floating-point guess of the nearest zero from sampled points of the carrier (9 along
+    /// a path, a 5 x 5 grid on a surface), polished, and its certificate.
+    fn initial_witness(&self, rmax: f64, tol: f64) -> Option<(f64, ParamWitness<N>)> {
+        let per_dim = if N == 1 { 9 } else { 5 };
         let ndir = 32;
         let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
         let dirs: Vec<[f64; 3]> = (0..ndir)
@@ -359,28 +431,27 @@ impl<'a> PathZeroDistance<'a> {
                 [rr * th.cos(), rr * th.sin(), z]
             })
             .collect();
-        let mut cands: Vec<(f64, f64, [f64; 3])> = Vec::new();
-        for i in 0..nt {
-            let t = self.t0 + (self.t1 - self.t0) * i as f64 / (nt - 1) as f64;
-            let q = sub(self.path.point_f64(t), self.c0);
+        let mut cands: Vec<(f64, [f64; N], [f64; 3])> = Vec::new();
+        for q in grid_points(&self.ranges, per_dim) {
+            let base = sub(self.carrier.point_f64(q), self.c0);
             let mut best: Option<(f64, [f64; 3])> = None;
             for u in &dirs {
-                if let Some(s) = self.first_root_along(q, *u, rmax, 32) {
+                if let Some(s) = self.first_root_along(base, *u, rmax, 32) {
                     if best.map(|b| s < b.0).unwrap_or(true) {
-                        best = Some((s, [q[0] + s * u[0], q[1] + s * u[1], q[2] + s * u[2]]));
+                        best = Some((s, [base[0] + s * u[0], base[1] + s * u[1], base[2] + s * u[2]]));
                     }
                 }
             }
             if let Some((s, d)) = best {
-                cands.push((s, t, d));
+                cands.push((s, q, d));
             }
         }
         cands.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut best: Option<(f64, PathWitness)> = None;
-        for &(_, t, d) in cands.iter().take(3) {
-            let (tp, dp) = self.polish(t, d);
-            for (tt, dd) in [(tp, dp), (t, d)] {
-                if let Some((h, w)) = self.certify_guess(tt, dd, tol * 0.05) {
+        let mut best: Option<(f64, ParamWitness<N>)> = None;
+        for &(_, q, d) in cands.iter().take(3) {
+            let (qp, dp) = self.polish(q, d);
+            for (qq, dd) in [(qp, dp), (q, d)] {
+                if let Some((h, w)) = self.certify_guess(qq, dd, tol * 0.05) {
                     if best.as_ref().map(|b| h < b.0).unwrap_or(true) {
                         best = Some((h, w));
                     }
@@ -389,24 +460,50 @@ impl<'a> PathZeroDistance<'a> {
         }
         best
     }
+
+    fn params(b: &IBox) -> [Interval; N] {
+        std::array::from_fn(|k| b.0[k])
+    }
 }
 
-impl<'a> MinProblem for PathZeroDistance<'a> {
-    type Witness = PathWitness;
+/// `n` equally spaced points per parameter (one for a range of a single value), the ends
+/// included.
+pub(super) fn grid_points<const N: usize>(ranges: &[(f64, f64); N], n: usize) -> Vec<[f64; N]> {
+    let axis = |k: usize| -> Vec<f64> {
+        let (lo, hi) = ranges[k];
+        if lo == hi {
+            return vec![lo];
+        }
+        (0..n).map(|i| if i + 1 == n { hi } else { lo + (hi - lo) * i as f64 / (n - 1) as f64 }).collect()
+    };
+    let axes: Vec<Vec<f64>> = (0..N).map(axis).collect();
+    let mut out = vec![[0.0; N]];
+    for (k, ax) in axes.iter().enumerate() {
+        out = out.iter().flat_map(|p| ax.iter().map(move |&x| {
+            let mut q = *p;
+            q[k] = x;
+            q
+        })).collect();
+    }
+    out
+}
+
+impl<'a, C: Carrier<N>, const N: usize> MinProblem for ZeroDistance<'a, C, N> {
+    type Witness = ParamWitness<N>;
 
     fn lower_bound(&self, b: &IBox) -> f64 {
-        let e = self.e(b.0[0]);
-        // min over the box of |d - e(t)| >= |mig(D - e(T))|.
-        let s = (0..3).fold(pt(0.0), |acc, l| acc + pt((b.0[l + 1] - e[l]).mig()).sqr());
+        let e = self.e(&Self::params(b));
+        // min over the box of |d - e(p)| >= |mig(D - e(P))|.
+        let s = (0..3).fold(pt(0.0), |acc, l| acc + pt((b.0[N + l] - e[l]).mig()).sqr());
         s.sqrt().inf()
     }
 
-    fn process(&self, b: IBox, ub: f64) -> Processed<PathWitness> {
+    fn process(&self, b: IBox, ub: f64) -> Processed<ParamWitness<N>> {
         let discard = Processed { step: Step::Discard, found: None };
-        let tb = b.0[0];
-        let (e, de) = self.e_de(tb);
-        // Clip D to the tube |d - e| <= ub around e(T).
-        let mut dd: IVec3 = [b.0[1], b.0[2], b.0[3]];
+        let pb = Self::params(&b);
+        let (e, de) = self.e_de(&pb);
+        // Clip D to the tube |d - e| <= ub around e(P).
+        let mut dd: IVec3 = [b.0[N], b.0[N + 1], b.0[N + 2]];
         let u2 = pt(ub).sqr();
         for l in 0..3 {
             let mut s = u2;
@@ -431,53 +528,97 @@ impl<'a> MinProblem for PathZeroDistance<'a> {
         if !s.range().contains(0.0) {
             return discard;
         }
-        // (b) Fritz-John in d: (d - e(t)) x grad p(d) = 0 at every minimiser.
+        // (b) Fritz-John in d: (d - e(q)) x grad p(d) = 0 at every minimiser.
         let v: IVec3 = std::array::from_fn(|l| dd[l] - e[l]);
         let g = s.grad_range();
         if cross3(&v, &g).iter().any(|c| !c.contains(0.0)) {
             return discard;
         }
-        // (c) stationarity in t at a minimiser strictly inside (t0, t1).
-        let interior = tb.inf() > self.t0 && tb.sup() < self.t1;
-        if interior && !dot3(&v, &de).contains(0.0) {
-            return discard;
+        // (c) stationarity in each parameter k at a minimiser with q_k strictly inside its
+        // range (the box constraints are separate): (d - e(q)) . c_k(q) = 0.
+        for k in 0..N {
+            let interior = pb[k].inf() > self.ranges[k].0 && pb[k].sup() < self.ranges[k].1;
+            if interior && !dot3(&v, &de[k]).contains(0.0) {
+                return discard;
+            }
         }
-        let speed = de.iter().map(|x| x.mag()).fold(0.0, f64::max);
-        let wt = tb.wid() * speed.max(1e-300);
+        // Widths in metres: a parameter's width times the speed of c along it.
+        let wp: [f64; N] = std::array::from_fn(|k| pb[k].wid() * de[k].iter().map(|x| x.mag()).fold(0.0, f64::max).max(1e-300));
+        let (kp, wt) = (0..N).map(|k| (k, wp[k])).fold((0, 0.0), |a, x| if x.1 > a.1 { x } else { a });
         let wd = dd.iter().map(|x| x.wid()).fold(0.0, f64::max);
         let w = wt.max(wd);
-        let nb = IBox(vec![tb, dd[0], dd[1], dd[2]]);
-        let found = if w < 1e-2 { self.certify_guess(tb.mid(), m, (0.05 * w).max(self.final_width)) } else { None };
+        let mut parts: Vec<Interval> = pb.to_vec();
+        parts.extend_from_slice(&dd);
+        let nb = IBox(parts);
+        let found = if w < 1e-2 { self.certify_guess(pb.map(|x| x.mid()), m, (0.05 * w).max(self.final_width)) } else { None };
         if w <= self.final_width {
             return Processed { step: Step::Final { boxes: nb, decided: true }, found };
         }
         let (l, rr) = if wt >= wd {
-            nb.bisect(0)
+            nb.bisect(kp)
         } else {
             let k = (0..3).max_by(|&a, &b| dd[a].wid().total_cmp(&dd[b].wid())).unwrap_or(0);
-            nb.bisect(k + 1)
+            nb.bisect(N + k)
         };
         Processed { step: Step::Boxes(vec![l, rr]), found }
     }
 }
 
-struct Outcome {
-    enc: Enclosure,
-    witness: Option<PathWitness>,
-    argmin_t: Option<(f64, f64)>,
-    certified: bool,
-    reason: Option<String>,
-    boxes: usize,
+/// The distance from a carrier to one zero set.
+#[derive(Debug, Clone)]
+pub(super) struct ParamConditionReach<const N: usize> {
+    pub condition: Condition,
+    pub distance: Enclosure,
+    pub witness: Option<ParamWitness<N>>,
+    /// Enclosure of the parameters where the minimum is reached (when `hi` is known).
+    pub argmin: Option<[(f64, f64); N]>,
+    pub certified: bool,
+    pub reason: Option<String>,
+    pub boxes: usize,
 }
 
-/// Enclosure of the path's positions `c([t0, t1]) - c0`, on `n` sub-intervals.
-fn path_hull(path: &Path, c0: [f64; 3], n: usize) -> IVec3 {
-    let (t0, t1) = path.range();
+/// Criterion 1 over a carrier for one CC (every determinant of it already proven of constant
+/// sign on the carrier).
+#[derive(Debug, Clone)]
+pub(super) struct ParamReach<const N: usize> {
+    /// Tension conditions in the order of the cables, then the singularity.
+    pub conditions: Vec<ParamConditionReach<N>>,
+    pub index: Enclosure,
+    /// Enclosure of the parameters, the condition, and whether it is certainly the one.
+    pub argmin: Option<([(f64, f64); N], Condition, bool)>,
+    pub witness: Option<ParamWitness<N>>,
+    pub certified: bool,
+    pub reason: Option<String>,
+}
+
+/// Enclosure of the carrier's positions `c(box) - c0`, on `n` sub-intervals per parameter.
+fn carrier_hull<C: Carrier<N>, const N: usize>(carrier: &C, c0: [f64; 3], n: usize) -> IVec3 {
+    let ranges = carrier.ranges();
+    let cuts = |k: usize| -> Vec<(f64, f64)> {
+        let (t0, t1) = ranges[k];
+        if t0 == t1 {
+            return vec![(t0, t1)];
+        }
+        (0..n)
+            .map(|i| {
+                let a = if i == 0 { t0 } else { t0 + (t1 - t0) * i as f64 / n as f64 };
+                let b = if i + 1 == n { t1 } else { t0 + (t1 - t0) * (i + 1) as f64 / n as f64 };
+                (a, b)
+            })
+            .collect()
+    };
+    let mut cells: Vec<[Interval; N]> = vec![[pt(0.0); N]];
+    for k in 0..N {
+        let c = cuts(k);
+        cells = cells.iter().flat_map(|p| c.iter().map(move |&(a, b)| {
+            let mut q = *p;
+            q[k] = iv(a, b);
+            q
+        })).collect();
+    }
     let mut h = [Interval::EMPTY; 3];
-    for k in 0..n {
-        let a = if k == 0 { t0 } else { t0 + (t1 - t0) * k as f64 / n as f64 };
-        let b = if k + 1 == n { t1 } else { t0 + (t1 - t0) * (k + 1) as f64 / n as f64 };
-        let (c, _) = path.enclose_value(iv(a, b));
+    for cell in &cells {
+        let c = carrier.value(cell);
         for l in 0..3 {
             h[l] = h[l].convex_hull(c[l] - pt(c0[l]));
         }
@@ -485,25 +626,36 @@ fn path_hull(path: &Path, c0: [f64; 3], n: usize) -> IVec3 {
     h
 }
 
-fn distance(problem: &PathZeroDistance, hull: &IVec3, inc: Option<(f64, PathWitness)>, rmax: f64, cap: f64, opt: &PathReachOptions) -> Outcome {
+struct Outcome<const N: usize> {
+    enc: Enclosure,
+    witness: Option<ParamWitness<N>>,
+    argmin: Option<[(f64, f64); N]>,
+    certified: bool,
+    reason: Option<String>,
+    boxes: usize,
+}
+
+fn distance<C: Carrier<N>, const N: usize>(problem: &ZeroDistance<C, N>, hull: &IVec3, inc: Option<(f64, ParamWitness<N>)>, rmax: f64, cap: f64, tol: f64, max_boxes: usize) -> Outcome<N> {
     let ub = inc.as_ref().map(|w| w.0).unwrap_or(cap).min(cap);
-    let (t0, t1) = (problem.t0, problem.t1);
-    let init = IBox(vec![iv(t0, t1), hull[0] + iv(-ub, ub), hull[1] + iv(-ub, ub), hull[2] + iv(-ub, ub)]);
-    let res = minimize(problem, init, inc, MinOptions { tol: opt.tol, cap, max_boxes: opt.max_boxes });
+    let mut parts: Vec<Interval> = problem.ranges.iter().map(|&(a, b)| iv(a, b)).collect();
+    parts.extend((0..3).map(|l| hull[l] + iv(-ub, ub)));
+    let res = minimize(problem, IBox(parts), inc, MinOptions { tol, cap, max_boxes });
     let (hi, witness) = match res.hi {
         Some((h, w)) => (Some(h), Some(w)),
         None => (None, None),
     };
     let enc = Enclosure { lo: res.lo.max(0.0), hi };
     let certified = match hi {
-        Some(h) => h - res.lo <= opt.tol,
+        Some(h) => h - res.lo <= tol,
         None => res.lo >= cap,
     };
     // Every minimiser with objective below hi lies in an open box; one with objective hi
     // is the witness's own point.
-    let argmin_t = witness.as_ref().map(|w| match &res.open_hull {
-        Some(b) => (b.0[0].inf().min(w.t), b.0[0].sup().max(w.t)),
-        None => (w.t, w.t),
+    let argmin = witness.as_ref().map(|w| {
+        std::array::from_fn(|k| match &res.open_hull {
+            Some(b) => (b.0[k].inf().min(w.p[k]), b.0[k].sup().max(w.p[k])),
+            None => (w.p[k], w.p[k]),
+        })
     });
     let reason = if certified {
         if hi.is_none() && cap < rmax {
@@ -513,12 +665,86 @@ fn distance(problem: &PathZeroDistance, hull: &IVec3, inc: Option<(f64, PathWitn
         }
     } else {
         Some(match res.status {
-            RunStatus::BoxLimit => format!("box budget of {} exhausted before reaching the tolerance", opt.max_boxes),
+            RunStatus::BoxLimit => format!("box budget of {max_boxes} exhausted before reaching the tolerance"),
             RunStatus::Unresolved => "boxes around a degenerate point could not be decided at this precision".into(),
             RunStatus::Complete => "no certified zero found to close the enclosure (tangential zero without sign change?)".into(),
         })
     };
-    Outcome { enc, witness, argmin_t, certified, reason, boxes: res.boxes }
+    Outcome { enc, witness, argmin, certified, reason, boxes: res.boxes }
+}
+
+/// Criterion 1 over `carrier` for the CC `cables`, every determinant of which is proven of
+/// constant sign on the carrier: one branch and bound per condition, nearest first (by the
+/// floating-point guess), each capped at the index's best certified upper bound so far.
+/// `c0` is the expansion point of the polynomials.
+pub(super) fn carrier_reach<C: Carrier<N>, const N: usize>(robot: &Robot, carrier: &C, rotation: &Rotation, c0: [f64; 3], cables: &[usize], rmax: f64, tol: f64, max_boxes: usize) -> ParamReach<N> {
+    let polys = cc_polynomials(robot, rotation, c0, cables);
+    let hull = carrier_hull(carrier, c0, if N == 1 { 64 } else { 12 });
+    let items: Vec<(Condition, &Poly3)> = cables
+        .iter()
+        .zip(&polys.tension)
+        .map(|(&c, p)| (Condition::Tension { cable: c }, p))
+        .chain(std::iter::once((Condition::Singularity, &polys.singularity)))
+        .collect();
+    let final_width = tol * 0.05;
+    type Prepared<'p, C, const N: usize> = (Condition, ZeroDistance<'p, C, N>, Option<(f64, ParamWitness<N>)>);
+    let prepared: Vec<Prepared<C, N>> = items
+        .into_iter()
+        .map(|(cond, p)| {
+            let pr = ZeroDistance::new(carrier, c0, p, final_width);
+            let inc = pr.initial_witness(rmax, tol);
+            (cond, pr, inc)
+        })
+        .collect();
+    let mut order: Vec<usize> = (0..prepared.len()).collect();
+    order.sort_by(|&a, &b| {
+        let ha = prepared[a].2.as_ref().map(|w| w.0).unwrap_or(f64::INFINITY);
+        let hb = prepared[b].2.as_ref().map(|w| w.0).unwrap_or(f64::INFINITY);
+        ha.total_cmp(&hb)
+    });
+    let mut results: Vec<Option<ParamConditionReach<N>>> = vec![None; prepared.len()];
+    let mut index_hi = rmax;
+    for k in order {
+        let (cond, pr, inc) = &prepared[k];
+        let out = distance(pr, &hull, inc.clone(), rmax, index_hi.min(rmax), tol, max_boxes);
+        if let Some(h) = out.enc.hi {
+            index_hi = index_hi.min(h);
+        }
+        results[k] = Some(ParamConditionReach {
+            condition: *cond,
+            distance: out.enc,
+            witness: out.witness,
+            argmin: out.argmin,
+            certified: out.certified,
+            reason: out.reason,
+            boxes: out.boxes,
+        });
+    }
+    let conditions: Vec<ParamConditionReach<N>> = results.into_iter().flatten().collect();
+    let lo = conditions.iter().map(|c| c.distance.lo).fold(f64::INFINITY, f64::min);
+    let mut best: Option<&ParamConditionReach<N>> = None;
+    for c in &conditions {
+        if let Some(h) = c.distance.hi {
+            if best.and_then(|b| b.distance.hi).map(|x| h < x).unwrap_or(true) {
+                best = Some(c);
+            }
+        }
+    }
+    let hi = best.and_then(|b| b.distance.hi);
+    let argmin = best.and_then(|b| {
+        let a = b.argmin?;
+        let h = b.distance.hi?;
+        let others_farther = conditions.iter().filter(|c| c.condition != b.condition).all(|c| c.distance.lo >= h);
+        Some((a, b.condition, others_farther))
+    });
+    let witness = best.and_then(|b| b.witness.clone());
+    let index = Enclosure { lo: lo.min(hi.unwrap_or(f64::INFINITY)), hi };
+    let certified = match hi {
+        Some(h) => h - index.lo <= tol,
+        None => index.lo >= rmax,
+    };
+    let reason = if certified { None } else { conditions.iter().find(|c| !c.certified).and_then(|c| c.reason.clone()) };
+    ParamReach { conditions, index, argmin, witness, certified, reason }
 }
 
 /// True when `intervals` is the single interval `[t0, t1]` with certified ends.
@@ -547,74 +773,33 @@ fn reach_known(robot: &Robot, path: &Path, rotation: &Rotation, seg: &Segments, 
             reason: Some(reason.into()),
         };
     }
-    let c0 = seg.c0;
-    let polys = cc_polynomials(robot, rotation, c0, cables);
-    let hull = path_hull(path, c0, 64);
-    let items: Vec<(Condition, &Poly3)> = cables
-        .iter()
-        .zip(&polys.tension)
-        .map(|(&c, p)| (Condition::Tension { cable: c }, p))
-        .chain(std::iter::once((Condition::Singularity, &polys.singularity)))
-        .collect();
-    let final_width = opt.tol * 0.05;
-    type Prepared<'p> = (Condition, PathZeroDistance<'p>, Option<(f64, PathWitness)>);
-    let prepared: Vec<Prepared> = items
+    let r = carrier_reach::<Path, 1>(robot, path, rotation, seg.c0, cables, rmax, opt.tol, opt.max_boxes);
+    let witness = |w: ParamWitness<1>| PathWitness { t: w.p[0], ends: w.ends };
+    let conditions = r
+        .conditions
         .into_iter()
-        .map(|(cond, p)| {
-            let pr = PathZeroDistance { path, c0, tf: TaylorForm::new(p), fp: FloatPoly::new(p), p, t0, t1, final_width };
-            let inc = pr.initial_witness(rmax, opt.tol);
-            (cond, pr, inc)
+        .map(|c| PathConditionReach {
+            condition: c.condition,
+            distance: c.distance,
+            witness: c.witness.map(witness),
+            argmin_t: c.argmin.map(|a| a[0]),
+            certified: c.certified,
+            reason: c.reason,
+            boxes: c.boxes,
         })
         .collect();
-    let mut order: Vec<usize> = (0..prepared.len()).collect();
-    order.sort_by(|&a, &b| {
-        let ha = prepared[a].2.as_ref().map(|w| w.0).unwrap_or(f64::INFINITY);
-        let hb = prepared[b].2.as_ref().map(|w| w.0).unwrap_or(f64::INFINITY);
-        ha.total_cmp(&hb)
-    });
-    let mut results: Vec<Option<PathConditionReach>> = vec![None; prepared.len()];
-    let mut index_hi = rmax;
-    for k in order {
-        let (cond, pr, inc) = &prepared[k];
-        let out = distance(pr, &hull, inc.clone(), rmax, index_hi.min(rmax), opt);
-        if let Some(h) = out.enc.hi {
-            index_hi = index_hi.min(h);
-        }
-        results[k] = Some(PathConditionReach {
-            condition: *cond,
-            distance: out.enc,
-            witness: out.witness,
-            argmin_t: out.argmin_t,
-            certified: out.certified,
-            reason: out.reason,
-            boxes: out.boxes,
-        });
+    let argmin = r.argmin.map(|(a, condition, condition_certified)| Argmin { t_lo: a[0].0, t_hi: a[0].1, condition, condition_certified });
+    CcPathReach {
+        cables: cables.to_vec(),
+        valid_on_whole_path: true,
+        intervals,
+        index: Some(r.index),
+        argmin,
+        witness: r.witness.map(witness),
+        conditions,
+        certified: r.certified,
+        reason: r.reason,
     }
-    let conditions: Vec<PathConditionReach> = results.into_iter().flatten().collect();
-    let lo = conditions.iter().map(|c| c.distance.lo).fold(f64::INFINITY, f64::min);
-    let mut best: Option<&PathConditionReach> = None;
-    for c in &conditions {
-        if let Some(h) = c.distance.hi {
-            if best.and_then(|b| b.distance.hi).map(|x| h < x).unwrap_or(true) {
-                best = Some(c);
-            }
-        }
-    }
-    let hi = best.and_then(|b| b.distance.hi);
-    let argmin = best.and_then(|b| {
-        let (a, z) = b.argmin_t?;
-        let h = b.distance.hi?;
-        let others_farther = conditions.iter().filter(|c| c.condition != b.condition).all(|c| c.distance.lo >= h);
-        Some(Argmin { t_lo: a, t_hi: z, condition: b.condition, condition_certified: others_farther })
-    });
-    let witness = best.and_then(|b| b.witness.clone());
-    let index = Enclosure { lo: lo.min(hi.unwrap_or(f64::INFINITY)), hi };
-    let certified = match hi {
-        Some(h) => h - index.lo <= opt.tol,
-        None => index.lo >= rmax,
-    };
-    let reason = if certified { None } else { conditions.iter().find(|c| !c.certified).and_then(|c| c.reason.clone()) };
-    CcPathReach { cables: cables.to_vec(), valid_on_whole_path: true, intervals, index: Some(index), argmin, witness, conditions, certified, reason }
 }
 
 fn check_rmax(robot: &Robot, opt: &PathReachOptions) -> Result<f64> {

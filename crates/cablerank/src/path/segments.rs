@@ -169,8 +169,43 @@ pub struct Segments {
 // ---------------------------------------------------------------------------------------
 // The frame.
 
-fn leaves(problem: String) -> Error {
-    Error::InvalidPose { origin: Source::Argument("path".into()), problem }
+fn leaves(noun: &str, problem: String) -> Error {
+    Error::InvalidPose { origin: Source::Argument(noun.into()), problem }
+}
+
+/// What is checked against the frame: a path (`N = 1`) or a surface (`N = 2`), through the
+/// enclosures of its positions over parameter boxes.
+pub(super) struct FrameQuery<'a, const N: usize> {
+    /// "path" or "surface", in messages.
+    pub noun: &'static str,
+    /// The option naming the expression: "--path" or "--surface".
+    pub option: &'static str,
+    /// The parameters' names: `["t"]` or `["u", "v"]`.
+    pub names: [&'static str; N],
+    pub ranges: [(f64, f64); N],
+    /// `c(P)` (world frame) and whether the expression is defined on `P`.
+    pub enclose: &'a dyn Fn(&[Interval; N]) -> ([Interval; 3], Domain),
+    /// Floating-point `c(p)`, for messages.
+    pub point: &'a dyn Fn([f64; N]) -> [f64; 3],
+}
+
+impl<const N: usize> FrameQuery<'_, N> {
+    /// "at t = 0.5", "at (u, v) = (0.1, 2)".
+    fn at(&self, p: [f64; N]) -> String {
+        if N == 1 {
+            format!("at {} = {}", self.names[0], p[0])
+        } else {
+            format!("at ({}) = ({})", self.names.join(", "), p.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(", "))
+        }
+    }
+
+    /// "for t in [0, 1]", "for u in [0, 1], v in [2, 3]" (or "at ..." for a single point).
+    fn over(&self, b: &[(f64, f64); N]) -> String {
+        if b.iter().all(|(lo, hi)| lo == hi) {
+            return self.at(b.map(|x| x.0));
+        }
+        format!("for {}", (0..N).map(|k| format!("{} in [{}, {}]", self.names[k], b[k].0, b[k].1)).collect::<Vec<_>>().join(", "))
+    }
 }
 
 /// What the frame check proves on a parameter box.
@@ -186,15 +221,15 @@ enum FrameCheck {
 /// The conditions of a suspended pose (SPEC section 1, as checked by `pose_geometry` at a
 /// point) on the box `c` of positions: `C` within the anchors' horizontal box and below
 /// the highest anchor, every attachment strictly below its anchor. `at` names the place.
-fn frame_check(robot: &Robot, rb: &[IVec3], c: &[Interval; 3], dom: Domain, at: &str, p: [f64; 3]) -> FrameCheck {
+fn frame_check(robot: &Robot, rb: &[IVec3], noun: &str, c: &[Interval; 3], dom: Domain, at: &str, p: [f64; 3]) -> FrameCheck {
     if let Domain::Undefined { .. } = dom {
-        return FrameCheck::Outside(format!("the path expression is undefined {at} ({dom})"));
+        return FrameCheck::Outside(format!("the {noun} expression is undefined {at} ({dom})"));
     }
     if !dom.is_defined() {
         return FrameCheck::Unknown;
     }
     let (lo, hi) = robot.anchor_bounds();
-    let place = format!("the path leaves the robot's frame {at}: C = ({}, {}, {})", p[0], p[1], p[2]);
+    let place = format!("the {noun} leaves the robot's frame {at}: C = ({}, {}, {})", p[0], p[1], p[2]);
     let mut unknown = false;
     for k in 0..2 {
         if c[k].sup() < lo[k] || c[k].inf() > hi[k] {
@@ -221,24 +256,26 @@ fn frame_check(robot: &Robot, rb: &[IVec3], c: &[Interval; 3], dom: Domain, at: 
     }
 }
 
-/// Prove that the path stays within the robot's frame and is defined on its whole range,
-/// bisecting the parameter range until every box is proven inside; returns the hull of the
-/// path (lower and upper corners, world frame).
-fn check_frame(robot: &Robot, path: &Path, rotation: &Rotation) -> Result<([f64; 3], [f64; 3])> {
+/// Prove that the path or surface stays within the robot's frame and is defined on its
+/// whole parameter box, bisecting until every box is proven inside; returns the hull of its
+/// positions (lower and upper corners, world frame).
+pub(super) fn check_frame<const N: usize>(robot: &Robot, rotation: &Rotation, q: &FrameQuery<N>) -> Result<([f64; 3], [f64; 3])> {
     const MAX_BOXES: usize = 200_000;
     let rb = rotated_attachments(robot, rotation);
-    let (t0, t1) = path.range();
+    let ranges = q.ranges;
     // Left first: the first box proven outside is where the path first leaves the frame
     // (up to the boxes left undecided before it).
-    let mut stack = vec![(t0, t1)];
+    let mut stack = vec![ranges];
     let mut hull = [Interval::EMPTY; 3];
     let mut boxes = 0usize;
-    while let Some((a, b)) = stack.pop() {
+    let undefined = |msg: String, dom: Domain| if matches!(dom, Domain::Undefined { .. }) { Error::argument(q.option, msg) } else { leaves(q.noun, msg) };
+    while let Some(b) = stack.pop() {
         boxes += 1;
-        let (c, dom) = path.enclose_value(iv(a, b));
-        // Proven on all of [a, b], so at t = a in particular.
-        let at = if a == b { format!("at t = {a}") } else { format!("for t in [{a}, {b}]") };
-        match frame_check(robot, &rb, &c, dom, &format!("at t = {a}"), path.point_f64(a)) {
+        let (c, dom) = (q.enclose)(&b.map(|(lo, hi)| iv(lo, hi)));
+        let lower = b.map(|x| x.0);
+        // Proven on all of the box, so at its lower corner in particular.
+        let at = q.at(lower);
+        match frame_check(robot, &rb, q.noun, &c, dom, &at, (q.point)(lower)) {
             FrameCheck::Inside => {
                 for k in 0..3 {
                     hull[k] = hull[k].convex_hull(c[k]);
@@ -246,33 +283,50 @@ fn check_frame(robot: &Robot, path: &Path, rotation: &Rotation) -> Result<([f64;
                 continue;
             }
             FrameCheck::Outside(msg) => {
-                return Err(if matches!(dom, Domain::Undefined { .. }) {
-                    Error::argument("--path", msg.replacen(&format!("at t = {a}"), &at, 1))
-                } else {
-                    leaves(msg)
-                })
+                // An undefined expression is named over the whole box; a position outside the
+                // frame at the box's lower corner.
+                let msg = if matches!(dom, Domain::Undefined { .. }) { msg.replacen(&at, &q.over(&b), 1) } else { msg };
+                return Err(undefined(msg, dom));
             }
             FrameCheck::Unknown => {}
         }
-        let tm = a + 0.5 * (b - a);
-        if b - a <= 1e-12 * a.abs().max(b.abs()).max(1.0) || !(tm > a && tm < b) || boxes > MAX_BOXES {
-            // Report a violation proven at one of the box's points when there is one (the
-            // box straddles the frame's boundary or the expression's domain).
-            for t in [a, tm, b] {
-                let (cm, dm) = path.enclose_value(pt(t));
-                if let FrameCheck::Outside(msg) = frame_check(robot, &rb, &cm, dm, &format!("at t = {t}"), path.point_f64(t)) {
-                    return Err(if matches!(dm, Domain::Undefined { .. }) { Error::argument("--path", msg) } else { leaves(msg) });
-                }
+        // Split the parameter of largest width relative to its range, when it can be.
+        let split = (0..N)
+            .filter(|&k| {
+                let (lo, hi) = b[k];
+                let m = lo + 0.5 * (hi - lo);
+                hi - lo > 1e-12 * lo.abs().max(hi.abs()).max(1.0) && m > lo && m < hi
+            })
+            .max_by(|&x, &y| {
+                let rel = |k: usize| (b[k].1 - b[k].0) / (ranges[k].1 - ranges[k].0);
+                rel(x).total_cmp(&rel(y))
+            });
+        let mid = b.map(|(lo, hi)| lo + 0.5 * (hi - lo));
+        match split {
+            Some(k) if boxes <= MAX_BOXES => {
+                let (mut left, mut right) = (b, b);
+                left[k].1 = mid[k];
+                right[k].0 = mid[k];
+                stack.push(right);
+                stack.push(left);
             }
-            let p = path.point_f64(tm);
-            let why = if !dom.is_defined() { format!("the expression may be undefined there ({dom})") } else { "it comes too close to the frame's boundary".to_string() };
-            return Err(leaves(format!(
-                "cannot prove that the path stays within the robot's frame near t = {tm} (C = ({}, {}, {})): {why}",
-                p[0], p[1], p[2]
-            )));
+            _ => {
+                // Report a violation proven at one of the box's points when there is one (the
+                // box straddles the frame's boundary or the expression's domain).
+                for p in [lower, mid, b.map(|x| x.1)] {
+                    let (cm, dm) = (q.enclose)(&p.map(pt));
+                    if let FrameCheck::Outside(msg) = frame_check(robot, &rb, q.noun, &cm, dm, &q.at(p), (q.point)(p)) {
+                        return Err(undefined(msg, dm));
+                    }
+                }
+                let p = (q.point)(mid);
+                let why = if !dom.is_defined() { format!("the expression may be undefined there ({dom})") } else { "it comes too close to the frame's boundary".to_string() };
+                return Err(leaves(
+                    q.noun,
+                    format!("cannot prove that the {} stays within the robot's frame near {} (C = ({}, {}, {})): {why}", q.noun, q.at(mid).trim_start_matches("at "), p[0], p[1], p[2]),
+                ));
+            }
         }
-        stack.push((tm, b));
-        stack.push((a, tm));
     }
     Ok((hull.map(|x| x.inf()), hull.map(|x| x.sup())))
 }
@@ -280,28 +334,29 @@ fn check_frame(robot: &Robot, path: &Path, rotation: &Rotation) -> Result<([f64;
 // ---------------------------------------------------------------------------------------
 // Enclosures of the determinants along the path.
 
-/// The path on a parameter box `T = [lo, hi]`, offset by `-c0`.
-struct Probe {
-    t: Interval,
-    tm: f64,
+/// A path or surface on a parameter box `T` (`N` parameters), offset by `-c0`.
+pub(super) struct Probe<const N: usize> {
+    pub t: [Interval; N],
+    /// The box's centre.
+    pub tm: [f64; N],
     /// `c(T) - c0`.
-    c: [Interval; 3],
-    /// `c'(T)`.
-    dc: [Interval; 3],
+    pub c: [Interval; 3],
+    /// `dc/dt_k (T)`.
+    pub dc: [[Interval; 3]; N],
     /// `c(t_m) - c0`.
-    cm: [Interval; 3],
-    defined: bool,
+    pub cm: [Interval; 3],
+    pub defined: bool,
 }
 
 /// Enclosures of one determinant on a probe.
 #[derive(Debug, Clone, Copy)]
-struct FEnc {
+pub(super) struct FEnc<const N: usize> {
     /// `f(T)`.
-    f: Interval,
+    pub f: Interval,
     /// `f(t_m)`.
-    fm: Interval,
-    /// `f'(T)`.
-    fp: Interval,
+    pub fm: Interval,
+    /// `df/dt_k (T)`.
+    pub fp: [Interval; N],
 }
 
 /// A centre `m` and radius `r` with `m +- r` containing the box `b` (rounded outward).
@@ -314,12 +369,14 @@ fn mid3(b: &[Interval; 3]) -> [f64; 3] {
 }
 
 /// `p` on the box `b` (a Taylor form), e.g. a tiny box around one point of the path.
-fn enclose_on_box(tf: &TaylorForm, b: &[Interval; 3]) -> Interval {
+pub(super) fn enclose_on_box(tf: &TaylorForm, b: &[Interval; 3]) -> Interval {
     let m = mid3(b);
     tf.expand(m, centre_radius(b, m)).range()
 }
 
-fn enclose(tf: &TaylorForm, p: &Probe) -> FEnc {
+/// The determinant `f(t) = p(c(t) - c0)` on a probe: the Taylor form of `p` on the box of
+/// positions, intersected with the mean-value form in the parameters.
+pub(super) fn enclose<const N: usize>(tf: &TaylorForm, p: &Probe<N>) -> FEnc<N> {
     let m = mid3(&p.cm);
     let hull: [Interval; 3] = std::array::from_fn(|l| p.c[l].convex_hull(p.cm[l]));
     let e = tf.expand(m, centre_radius(&hull, m));
@@ -327,11 +384,11 @@ fn enclose(tf: &TaylorForm, p: &Probe) -> FEnc {
     // f(t_m) = p(m + h) with h in c(t_m) - m: mean value theorem on the segment [m, m + h],
     // which lies in the box.
     let fm = e.value_at_centre() + g[0] * (p.cm[0] - pt(m[0])) + g[1] * (p.cm[1] - pt(m[1])) + g[2] * (p.cm[2] - pt(m[2]));
-    // f'(T) = grad p(c(T) - c0) . c'(T) (chain rule; one-sided derivatives at vertices).
-    let fp = g[0] * p.dc[0] + g[1] * p.dc[1] + g[2] * p.dc[2];
+    // df/dt_k (T) = grad p(c(T) - c0) . c_k(T) (chain rule; one-sided derivatives at vertices).
+    let fp: [Interval; N] = std::array::from_fn(|k| g[0] * p.dc[k][0] + g[1] * p.dc[k][1] + g[2] * p.dc[k][2]);
     let natural = e.range();
-    // Mean-value form: f(t) = f(t_m) + f'(xi)(t - t_m) with xi in T.
-    let mv = fm + fp * (p.t - pt(p.tm));
+    // Mean-value form: f(t) = f(t_m) + sum_k df/dt_k(xi) (t_k - t_m,k) with xi in T (T convex).
+    let mv = (0..N).fold(fm, |acc, k| acc + fp[k] * (p.t[k] - pt(p.tm[k])));
     let f = natural.intersection(mv);
     // Both contain f(T); an empty intersection is impossible, but never conclude from it.
     FEnc { f: if f.is_empty() { natural } else { f }, fm, fp }
@@ -440,6 +497,63 @@ fn det_sign(a: &[[Interval; 6]; 6]) -> Option<i8> {
     gauss_solve(b, [pt(0.0); N]).ok().map(|(_, s)| s * sign_p * sign_u)
 }
 
+/// What the direct determinants need: per cable `R B_i` and `A_i`, and the gravity wrench.
+pub(super) struct DirectGeometry {
+    cables: Vec<(IVec3, IVec3)>,
+    wrench: [Interval; 6],
+}
+
+impl DirectGeometry {
+    pub fn new(robot: &Robot, rotation: &Rotation) -> DirectGeometry {
+        let rb = rotated_attachments(robot, rotation);
+        DirectGeometry { cables: robot.cables().iter().zip(rb).map(|(c, r)| (r, pt3(c.anchor))).collect(), wrench: gravity_wrench(robot, rotation) }
+    }
+
+    /// Sign of determinant `j` of the CC `cables` (`j < 6`: `det M_S^(j)`, the `j`-th cable's
+    /// column replaced by `F`; `j = 6`: `det M_S`) for every position in the box `c` (world
+    /// frame), computed directly: interval Gaussian elimination on the 6x6 matrix proves it
+    /// regular and gives the sign of its determinant ([`det_sign`]). Tighter than the
+    /// expanded polynomial next to a zero, whose coefficients carry the rounding of the
+    /// expansion.
+    pub fn sign(&self, cables: &[usize], j: usize, c: &[Interval; 3]) -> Option<i8> {
+        let mut a = [[pt(0.0); 6]; 6];
+        for (k, &cable) in cables.iter().enumerate() {
+            let col: [Interval; 6] = if k == j {
+                self.wrench
+            } else {
+                let (rb, anchor) = &self.cables[cable - 1];
+                // b_i - a_i = c + R B_i - A_i; the moment row is (R B_i) x (b_i - a_i).
+                let dv: IVec3 = std::array::from_fn(|l| c[l] + rb[l] - anchor[l]);
+                let m = cross3(rb, &dv);
+                [dv[0], dv[1], dv[2], m[0], m[1], m[2]]
+            };
+            for r in 0..6 {
+                a[r][k] = col[r];
+            }
+        }
+        det_sign(&a)
+    }
+}
+
+/// The certified status of a CC from the proven signs of its 7 determinants (the six
+/// tensions in the order of its cables, then `det M_S`): valid when every `det M_S^(i)` has
+/// the sign of `det M_S` (Cramer, `rho_i > 0`), invalid when one has the opposite sign.
+pub(super) fn status_from_signs(s: &[Option<i8>]) -> Status {
+    let det = match s[6] {
+        Some(x) => x,
+        None => return Status::Undecided,
+    };
+    let mut status = Status::Valid;
+    for x in &s[..6] {
+        match x {
+            Some(y) if *y == det => {}
+            Some(_) => return Status::Invalid,
+            None => status = Status::Undecided,
+        }
+    }
+    status
+}
+
 /// One of the `7 x (number of CCs)` determinants.
 struct Det {
     cc: usize,
@@ -486,10 +600,8 @@ struct Work<'a> {
     path: &'a Path,
     c0: [Interval; 3],
     dets: Vec<Det>,
-    /// Per cable: `R B_i` and `A_i`, for the direct determinants.
-    cables: Vec<(IVec3, IVec3)>,
-    /// The gravity wrench `F`.
-    wrench: [Interval; 6],
+    /// For the direct determinants.
+    geometry: DirectGeometry,
     /// The cables of each CC, numbered from 1.
     ccs: Vec<Vec<usize>>,
     tol: f64,
@@ -500,7 +612,7 @@ struct Work<'a> {
 }
 
 impl<'a> Work<'a> {
-    fn probe(&mut self, lo: f64, hi: f64) -> Probe {
+    fn probe(&mut self, lo: f64, hi: f64) -> Probe<1> {
         self.boxes += 1;
         let tm = lo + 0.5 * (hi - lo);
         let t = iv(lo, hi);
@@ -508,10 +620,10 @@ impl<'a> Work<'a> {
         let (cm, dm) = if lo == hi { (e.c, e.domain) } else { self.path.enclose_value(pt(tm)) };
         let c0 = self.c0;
         Probe {
-            t,
-            tm,
+            t: [t],
+            tm: [tm],
             c: std::array::from_fn(|l| e.c[l] - c0[l]),
-            dc: e.dc,
+            dc: [e.dc],
             cm: std::array::from_fn(|l| cm[l] - c0[l]),
             defined: e.domain.is_defined() && dm.is_defined(),
         }
@@ -532,29 +644,10 @@ impl<'a> Work<'a> {
     }
 
     /// Sign of determinant `d` for every position in the box `c` (world frame), computed
-    /// directly: interval Gaussian elimination on the 6x6 matrix (`M_S`, or `M_S` with
-    /// column `j` replaced by `F`) proves it regular and gives the sign of its determinant
-    /// (the product of the pivots and the permutation's sign). Tighter than the expanded
-    /// polynomial next to a zero, whose coefficients carry the rounding of the expansion.
+    /// directly ([`DirectGeometry::sign`]).
     fn sign_direct(&self, d: usize, c: &[Interval; 3]) -> Option<i8> {
         let det = &self.dets[d];
-        let cables = &self.ccs[det.cc];
-        let mut a = [[pt(0.0); 6]; 6];
-        for (k, &cable) in cables.iter().enumerate() {
-            let col: [Interval; 6] = if k == det.j {
-                self.wrench
-            } else {
-                let (rb, anchor) = &self.cables[cable - 1];
-                // b_i - a_i = c + R B_i - A_i; the moment row is (R B_i) x (b_i - a_i).
-                let dv: IVec3 = std::array::from_fn(|l| c[l] + rb[l] - anchor[l]);
-                let m = cross3(rb, &dv);
-                [dv[0], dv[1], dv[2], m[0], m[1], m[2]]
-            };
-            for r in 0..6 {
-                a[r][k] = col[r];
-            }
-        }
-        det_sign(&a)
+        self.geometry.sign(&self.ccs[det.cc], det.j, c)
     }
 
     /// Proven sign of determinant `d` at `t`: from its polynomial, else computed directly.
@@ -576,7 +669,7 @@ impl<'a> Work<'a> {
             }
             let p = self.probe(lo, hi);
             let mut keep = Vec::new();
-            let can_split = hi - lo > self.tol && p.tm > lo && p.tm < hi;
+            let can_split = hi - lo > self.tol && p.tm[0] > lo && p.tm[0] < hi;
             for &d in &active {
                 if !p.defined {
                     keep.push(d);
@@ -586,7 +679,7 @@ impl<'a> Work<'a> {
                 if sign(e.f).is_some() {
                     continue; // no zero of f_d on T
                 }
-                if sign(e.fp).is_some() {
+                if sign(e.fp[0]).is_some() {
                     self.newton(d as usize, lo, hi, e, &p);
                     continue;
                 }
@@ -605,23 +698,23 @@ impl<'a> Work<'a> {
                 }
                 continue;
             }
-            stack.push((p.tm, hi, keep.clone()));
-            stack.push((lo, p.tm, keep));
+            stack.push((p.tm[0], hi, keep.clone()));
+            stack.push((lo, p.tm[0], keep));
         }
     }
 
     /// `f_d` is strictly monotone on `mono = [lo, hi]` (its derivative enclosure `e.fp`
     /// excludes 0): isolate its zero, if any, with the interval Newton operator.
-    fn newton(&mut self, d: usize, lo: f64, hi: f64, e: FEnc, p: &Probe) {
+    fn newton(&mut self, d: usize, lo: f64, hi: f64, e: FEnc<1>, p: &Probe<1>) {
         let mono = (lo, hi);
-        let (mut x, mut e, mut tm, mut fp_prev) = (iv(lo, hi), e, p.tm, e.fp);
+        let (mut x, mut e, mut tm, mut fp_prev) = (iv(lo, hi), e, p.tm[0], e.fp[0]);
         loop {
             if sign(e.f).is_some() {
                 return;
             }
             // Both enclose f' on X (X lies in every previous box).
             let fp = {
-                let i = e.fp.intersection(fp_prev);
+                let i = e.fp[0].intersection(fp_prev);
                 if i.is_empty() || sign(i).is_none() { fp_prev } else { i }
             };
             // Every zero of f in X lies in N(X) = t_m - f(t_m) / f'(X).
@@ -643,7 +736,7 @@ impl<'a> Work<'a> {
             if !q.defined {
                 break;
             }
-            tm = q.tm;
+            tm = q.tm[0];
             e = enclose(&self.dets[d].tf, &q);
         }
         self.certify(d, mono, x.inf(), x.sup());
@@ -782,19 +875,7 @@ impl<'a> Work<'a> {
         let s: Vec<Option<i8>> = (first..first + 7)
             .map(|d| sign(enclose_on_box(&self.dets[d].tf, &off)).or_else(|| self.sign_direct(d, &c)))
             .collect();
-        let det = match s[6] {
-            Some(x) => x,
-            None => return Status::Undecided,
-        };
-        let mut status = Status::Valid;
-        for x in &s[..6] {
-            match x {
-                Some(y) if *y == det => {}
-                Some(_) => return Status::Invalid,
-                None => status = Status::Undecided,
-            }
-        }
-        status
+        status_from_signs(&s)
     }
 }
 
@@ -813,7 +894,15 @@ struct Cluster {
 /// defined on the whole range; a path on which no CC is valid anywhere.
 pub fn segments(robot: &Robot, path: &Path, rotation: &Rotation, opts: &SegmentOptions) -> Result<Segments> {
     opts.check()?;
-    let (lo, hi) = check_frame(robot, path, rotation)?;
+    let query = FrameQuery {
+        noun: "path",
+        option: "--path",
+        names: ["t"],
+        ranges: [path.range()],
+        enclose: &|t: &[Interval; 1]| path.enclose_value(t[0]),
+        point: &|t: [f64; 1]| path.point_f64(t[0]),
+    };
+    let (lo, hi) = check_frame(robot, rotation, &query)?;
     let c0: [f64; 3] = std::array::from_fn(|l| lo[l] + 0.5 * (hi[l] - lo[l]));
     let ccs: Vec<Vec<usize>> = combinations(robot.num_cables(), 6).into_iter().map(|s| s.iter().map(|i| i + 1).collect()).collect();
     let mut dets = Vec::with_capacity(7 * ccs.len());
@@ -824,13 +913,11 @@ pub fn segments(robot: &Robot, path: &Path, rotation: &Rotation, opts: &SegmentO
         }
     }
     let n = dets.len();
-    let rb = rotated_attachments(robot, rotation);
     let mut w = Work {
         path,
         c0: c0.map(pt),
         dets,
-        cables: robot.cables().iter().zip(rb).map(|(c, r)| (r, pt3(c.anchor))).collect(),
-        wrench: gravity_wrench(robot, rotation),
+        geometry: DirectGeometry::new(robot, rotation),
         ccs: ccs.clone(),
         tol: opts.tol,
         max_boxes: opts.max_boxes,

@@ -1,0 +1,444 @@
+//! Criterion 1 over a surface (SPEC section 3, "On a surface"): for a CC valid at every
+//! point of the surface `c(u, v)`, `(u, v) in [u0, u1] x [v0, v1]`,
+//!
+//! `index(S, surface) = min_(u,v) index(S, c(u, v)) = min_k dist(surface, Z_k)`,
+//!
+//! certified, with where it is reached (an enclosure of `(u, v)` and the condition) and a
+//! witness; a CC not valid on the whole surface gets a certificate of that instead (a point
+//! where it is proven invalid, or two points between which `det W_S` provably vanishes), or
+//! is reported undecided with the reason.
+//!
+//! Method.
+//! 1. The surface is proven to stay within the robot's frame and its expression defined on
+//!    the whole parameter box (the same check as for paths, bisecting parameter boxes).
+//! 2. Validity on the whole surface, per CC. The status is proven at a 5 x 5 grid of
+//!    parameters (signs of the 7 determinants on the interval enclosure of `c(u, v)`); a point
+//!    where it is invalid ends the question. Otherwise, from a point where it is valid (the
+//!    reference signs), a branch and bound over parameter boxes `U x V` drops a determinant
+//!    on a box only when its enclosure there (Taylor form of its polynomial on the box of
+//!    positions `c(U, V) - c0`, intersected with the mean-value form in `(u, v)`) excludes 0
+//!    with the reference sign: when every determinant is dropped everywhere, each has a
+//!    constant proven sign on the surface, that of a valid point, so the CC is valid at every
+//!    point. A box where a determinant has the opposite proven sign gives the certificate of
+//!    non-validity at its centre `q`: if `det M_S` has the reference sign at `q`, the tension
+//!    whose determinant flipped is proven negative there; if not, `det M_S` has proven
+//!    opposite signs at the reference point and at `q`, so it vanishes on the image of the
+//!    parameter segment between them (the surface is continuous, the parameter box convex),
+//!    where `W_S` is singular. Boxes too small to split with an undecided determinant (a
+//!    tangential zero), or a budget run out, leave the CC undecided.
+//! 3. For a CC valid on the whole surface, the path branch and bound in two parameters
+//!    ([`super::reach`], shared): boxes `(U, V, D)`, minimising `|d - e(u, v)|` subject to
+//!    `p_k(d) = 0`, lower bound `|mig(D - e(U, V))|`, exclusion by the tube, the Taylor form
+//!    of `p_k`, the Fritz-John condition `(d - e) x grad p_k(d) = 0`, and the stationarity
+//!    `(d - e) . c_u = 0` on boxes with `U` inside `(u0, u1)` (likewise `v`; a minimiser at an
+//!    edge of the parameter box need not be stationary in that parameter). Upper bounds are
+//!    sign changes of `p_k` on short segments near floating-point guesses, all within a
+//!    certified distance of the enclosure of `c(u, v)`.
+//!
+//! May depend on: `error`, `interval`, `solve`, `robot`, `statics`, `criteria`, `path`.
+
+use super::reach::{carrier_reach, grid_points, Carrier, ParamWitness};
+use super::segments::{check_frame, enclose, enclose_on_box, status_from_signs, DirectGeometry, FrameQuery, Probe};
+use super::Surface;
+use crate::criteria::{cc_polynomials, Condition, Enclosure};
+use crate::error::Result;
+use crate::interval::{iv, pt, sign, IVec3, Interval};
+use crate::robot::Robot;
+use crate::solve::TaylorForm;
+use crate::statics::{check_cc, combinations, Rotation, Status};
+
+impl Carrier<2> for Surface {
+    fn ranges(&self) -> [(f64, f64); 2] {
+        let (u, v) = Surface::ranges(self);
+        [u, v]
+    }
+    fn value(&self, p: &[Interval; 2]) -> IVec3 {
+        self.enclose_value(p[0], p[1]).0
+    }
+    fn jet(&self, p: &[Interval; 2]) -> (IVec3, [IVec3; 2]) {
+        let e = self.enclose(p[0], p[1]);
+        (e.c, [e.du, e.dv])
+    }
+    fn point_f64(&self, p: [f64; 2]) -> [f64; 3] {
+        Surface::point_f64(self, p[0], p[1])
+    }
+}
+
+/// Options of [`surface_reach`] and [`surface_rank`].
+#[derive(Debug, Clone, Copy)]
+pub struct SurfaceReachOptions {
+    /// Absolute width of the index enclosure, m (default 1e-9).
+    pub tol: f64,
+    /// Search radius around the surface, m; `None` for the SPEC default (diagonal of the
+    /// anchors' box).
+    pub max_radius: Option<f64>,
+    /// Box budget per condition (default 400000).
+    pub max_boxes: usize,
+    /// Box budget of the validity check of each CC (default 200000).
+    pub validity_boxes: usize,
+}
+
+impl Default for SurfaceReachOptions {
+    fn default() -> Self {
+        SurfaceReachOptions { tol: 1e-9, max_radius: None, max_boxes: 400_000, validity_boxes: 200_000 }
+    }
+}
+
+/// Certificate of an upper bound of a distance from the surface: the determinant has proven
+/// opposite signs at the two ends of the segment (world coordinates, m), so it vanishes on
+/// it, and both ends are proven within `hi` of the surface point `c(u, v)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SurfaceWitness {
+    /// The parameters of the surface point (doubles; `c(u, v)` is enclosed with intervals).
+    pub u: f64,
+    pub v: f64,
+    pub ends: [[f64; 3]; 2],
+}
+
+/// Where the minimum over the surface is reached.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SurfaceArgmin {
+    /// Enclosures of every `(u, v)` where the distance to the limiting condition's zero set
+    /// reaches its minimum (when the minimum is below the rounded-up bound `hi`).
+    pub u: (f64, f64),
+    pub v: (f64, f64),
+    /// The condition giving the index's upper bound.
+    pub condition: Condition,
+    /// True when every other condition is proven farther.
+    pub condition_certified: bool,
+}
+
+/// The distance from the surface to one zero set.
+#[derive(Debug, Clone)]
+pub struct SurfaceConditionReach {
+    pub condition: Condition,
+    /// `min_(u,v) dist(c(u, v), Z_k)`, enclosed; `hi = None` when only `>= lo` is proven.
+    pub distance: Enclosure,
+    pub witness: Option<SurfaceWitness>,
+    /// Enclosures `(u, v)` of the parameters where the minimum is reached (when `hi` is known).
+    pub argmin: Option<((f64, f64), (f64, f64))>,
+    /// Width <= tol, or the proven one-sided bound at the cap.
+    pub certified: bool,
+    pub reason: Option<String>,
+    pub boxes: usize,
+}
+
+/// Certificate that a CC is not valid on the whole surface.
+#[derive(Debug, Clone, PartialEq)]
+pub enum NotValid {
+    /// At the surface point `c(u, v)` (enclosed with intervals) the tension of `cable` is
+    /// proven negative (its determinant and `det M_S` have proven opposite signs). `position`
+    /// is the floating-point `c(u, v)`, for people.
+    Invalid { u: f64, v: f64, position: [f64; 3], cable: usize },
+    /// `det M_S` has proven opposite signs at the surface points of parameters `ends[0]` and
+    /// `ends[1]` (each `(u, v)`): it vanishes, and the CC is singular, at a point of the
+    /// surface on the image of the parameter segment between them.
+    Singular { ends: [(f64, f64); 2] },
+}
+
+/// Criterion 1 over the surface for one CC.
+#[derive(Debug, Clone)]
+pub struct CcSurfaceReach {
+    pub cables: Vec<usize>,
+    /// Proven valid at every point of the surface.
+    pub valid_on_whole_surface: bool,
+    /// When not valid on the whole surface: the certificate (`None` when undecided; then
+    /// `reason` says why).
+    pub not_valid: Option<NotValid>,
+    /// The index over the surface (only when valid on the whole surface).
+    pub index: Option<Enclosure>,
+    pub argmin: Option<SurfaceArgmin>,
+    pub witness: Option<SurfaceWitness>,
+    /// Tension conditions in the order of `cables`, then the singularity (empty when not
+    /// valid on the whole surface).
+    pub conditions: Vec<SurfaceConditionReach>,
+    /// Valid on the whole surface and the index enclosure within tol.
+    pub certified: bool,
+    pub reason: Option<String>,
+}
+
+impl CcSurfaceReach {
+    /// Neither proven valid on the whole surface nor proven not valid on it.
+    pub fn undecided(&self) -> bool {
+        !self.valid_on_whole_surface && self.not_valid.is_none()
+    }
+}
+
+/// Every CC over a surface ranked by criterion 1.
+#[derive(Debug, Clone)]
+pub struct SurfaceRanking {
+    /// The parameter ranges `([u0, u1], [v0, v1])`.
+    pub ranges: ((f64, f64), (f64, f64)),
+    pub tol: f64,
+    pub max_radius: f64,
+    /// The CCs valid on the whole surface by decreasing index, then the undecided ones, then
+    /// those proven not valid on the whole surface (each group in lexicographic order).
+    pub configurations: Vec<CcSurfaceReach>,
+    /// True when consecutive CCs valid on the whole surface have disjoint index enclosures.
+    pub order_certified: bool,
+}
+
+// ---------------------------------------------------------------------------------------
+// Validity on the whole surface.
+
+enum Validity {
+    Whole,
+    Not(NotValid),
+    Undecided(String),
+}
+
+/// The determinants of one CC on the surface.
+struct CcDets<'a> {
+    surface: &'a Surface,
+    ranges: [(f64, f64); 2],
+    c0: IVec3,
+    cables: &'a [usize],
+    /// The six tensions in the order of `cables`, then `det M_S`.
+    tf: Vec<TaylorForm>,
+    geometry: &'a DirectGeometry,
+}
+
+impl CcDets<'_> {
+    /// Proven signs of the 7 determinants at the surface point `c(u, v)` (from the
+    /// polynomial on the enclosure of the point, else the 6x6 determinant itself).
+    fn signs_at(&self, q: [f64; 2]) -> Option<[Option<i8>; 7]> {
+        let (c, dom) = self.surface.enclose_value(pt(q[0]), pt(q[1]));
+        if !dom.is_defined() {
+            return None;
+        }
+        let off: IVec3 = std::array::from_fn(|l| c[l] - self.c0[l]);
+        Some(std::array::from_fn(|j| sign(enclose_on_box(&self.tf[j], &off)).or_else(|| self.geometry.sign(self.cables, j, &c))))
+    }
+
+    fn probe(&self, b: &[(f64, f64); 2]) -> Probe<2> {
+        let t = [iv(b[0].0, b[0].1), iv(b[1].0, b[1].1)];
+        let tm = b.map(|(lo, hi)| lo + 0.5 * (hi - lo));
+        let e = self.surface.enclose(t[0], t[1]);
+        let (cm, dm) = self.surface.enclose_value(pt(tm[0]), pt(tm[1]));
+        Probe {
+            t,
+            tm,
+            c: std::array::from_fn(|l| e.c[l] - self.c0[l]),
+            dc: [e.du, e.dv],
+            cm: std::array::from_fn(|l| cm[l] - self.c0[l]),
+            defined: e.domain.is_defined() && dm.is_defined(),
+        }
+    }
+
+    /// Determinant `j` has the sign opposite to the reference on a box containing `q`: the
+    /// certificate of non-validity at `q`, when `det M_S` has a proven sign there.
+    fn certificate(&self, reference: ([f64; 2], [Option<i8>; 7]), q: [f64; 2], j: usize) -> Option<NotValid> {
+        let (r, rs) = reference;
+        let det_q = if j == 6 { Some(-rs[6]?) } else { self.signs_at(q)?[6] };
+        let det_q = det_q?;
+        if Some(det_q) != rs[6] {
+            // det M_S: proven sign rs[6] at r, the opposite at q.
+            return Some(NotValid::Singular { ends: [(r[0], r[1]), (q[0], q[1])] });
+        }
+        // det M_S keeps its sign and det M_S^(j) flipped: at r they agree, so at q they have
+        // proven opposite signs, and tension j is negative there.
+        Some(NotValid::Invalid { u: q[0], v: q[1], position: self.surface.point_f64(q[0], q[1]), cable: self.cables[j] })
+    }
+
+    fn validity(&self, max_boxes: usize) -> Validity {
+        let mut reference: Option<([f64; 2], [Option<i8>; 7])> = None;
+        for q in grid_points(&self.ranges, 5) {
+            let Some(s) = self.signs_at(q) else { continue };
+            match status_from_signs(&s) {
+                Status::Invalid => {
+                    let j = (0..6).find(|&j| s[j].is_some() && s[j] != s[6]).expect("an invalid status has a tension of the opposite sign");
+                    return Validity::Not(NotValid::Invalid { u: q[0], v: q[1], position: self.surface.point_f64(q[0], q[1]), cable: self.cables[j] });
+                }
+                Status::Valid if reference.is_none() => reference = Some((q, s)),
+                _ => {}
+            }
+        }
+        let Some(reference) = reference else {
+            return Validity::Undecided("the status of the configuration could not be proven at any of the 5 x 5 sample points of the surface".into());
+        };
+        let rs = reference.1;
+        let mut stack: Vec<([(f64, f64); 2], Vec<usize>)> = vec![(self.ranges, (0..7).collect())];
+        let mut boxes = 0usize;
+        let mut undecided: Option<[(f64, f64); 2]> = None;
+        while let Some((b, active)) = stack.pop() {
+            boxes += 1;
+            if boxes > max_boxes {
+                return Validity::Undecided(format!("the box budget of the validity check ({max_boxes}) ran out"));
+            }
+            let p = self.probe(&b);
+            let mut keep = Vec::new();
+            for &j in &active {
+                if !p.defined {
+                    keep.push(j);
+                    continue;
+                }
+                match sign(enclose(&self.tf[j], &p).f) {
+                    Some(s) if Some(s) == rs[j] => {}
+                    Some(_) => match self.certificate(reference, p.tm, j) {
+                        Some(w) => return Validity::Not(w),
+                        None => undecided = Some(b),
+                    },
+                    None => keep.push(j),
+                }
+            }
+            if keep.is_empty() {
+                continue;
+            }
+            // Split the parameter of largest extent in metres (width times speed).
+            let metric = |k: usize| (b[k].1 - b[k].0) * p.dc[k].iter().map(|x| x.mag()).fold(0.0, f64::max);
+            let splittable = |k: usize| {
+                let m = p.tm[k];
+                m > b[k].0 && m < b[k].1
+            };
+            let k = (0..2).filter(|&k| splittable(k)).max_by(|&x, &y| metric(x).total_cmp(&metric(y)));
+            match k {
+                Some(k) if metric(k) > 1e-10 || !metric(k).is_finite() => {
+                    let (mut lo, mut hi) = (b, b);
+                    lo[k].1 = p.tm[k];
+                    hi[k].0 = p.tm[k];
+                    stack.push((hi, keep.clone()));
+                    stack.push((lo, keep));
+                }
+                _ => undecided = Some(b),
+            }
+        }
+        match undecided {
+            Some(b) => Validity::Undecided(format!(
+                "a determinant of the configuration could not be proven nonzero for u in [{}, {}], v in [{}, {}] (a tangential zero, or zeros closer together than the precision), and no point of the surface where it is not valid was found",
+                b[0].0, b[0].1, b[1].0, b[1].1
+            )),
+            None => Validity::Whole,
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// The index.
+
+/// The surface checked against the frame; its expansion point `c0` (the centre of its
+/// bounding box).
+fn prepare(robot: &Robot, surface: &Surface, rotation: &Rotation) -> Result<[f64; 3]> {
+    let query = FrameQuery {
+        noun: "surface",
+        option: "--surface",
+        names: ["u", "v"],
+        ranges: Carrier::<2>::ranges(surface),
+        enclose: &|p: &[Interval; 2]| surface.enclose_value(p[0], p[1]),
+        point: &|p: [f64; 2]| surface.point_f64(p[0], p[1]),
+    };
+    let (lo, hi) = check_frame(robot, rotation, &query)?;
+    Ok(std::array::from_fn(|l| lo[l] + 0.5 * (hi[l] - lo[l])))
+}
+
+fn check_rmax(robot: &Robot, opt: &SurfaceReachOptions) -> Result<f64> {
+    crate::criteria::reach::check_search(opt.tol, opt.max_radius, opt.max_boxes)?;
+    if opt.validity_boxes == 0 {
+        return Err(crate::error::Error::argument("--max-boxes", "expected a positive number of boxes for the validity check, found 0"));
+    }
+    Ok(opt.max_radius.unwrap_or_else(|| robot.default_max_radius()))
+}
+
+#[allow(clippy::too_many_arguments)]
+fn reach_checked(robot: &Robot, surface: &Surface, rotation: &Rotation, c0: [f64; 3], geometry: &DirectGeometry, cables: &[usize], rmax: f64, opt: &SurfaceReachOptions) -> CcSurfaceReach {
+    let polys = cc_polynomials(robot, rotation, c0, cables);
+    let dets = CcDets {
+        surface,
+        ranges: Carrier::<2>::ranges(surface),
+        c0: c0.map(pt),
+        cables,
+        tf: polys.tension.iter().chain(std::iter::once(&polys.singularity)).map(TaylorForm::new).collect(),
+        geometry,
+    };
+    let not_whole = |not_valid: Option<NotValid>, reason: String| CcSurfaceReach {
+        cables: cables.to_vec(),
+        valid_on_whole_surface: false,
+        not_valid,
+        index: None,
+        argmin: None,
+        witness: None,
+        conditions: vec![],
+        certified: false,
+        reason: Some(reason),
+    };
+    match dets.validity(opt.validity_boxes) {
+        Validity::Not(w) => {
+            let why = match &w {
+                NotValid::Invalid { u, v, cable, .. } => format!("not valid on the whole surface: the tension of cable {cable} is proven negative at (u, v) = ({u}, {v})"),
+                NotValid::Singular { ends } => format!(
+                    "not valid on the whole surface: det W_S has proven opposite signs at (u, v) = ({}, {}) and ({}, {}), so the configuration is singular between them",
+                    ends[0].0, ends[0].1, ends[1].0, ends[1].1
+                ),
+            };
+            return not_whole(Some(w), why);
+        }
+        Validity::Undecided(why) => return not_whole(None, format!("validity on the whole surface undecided: {why}")),
+        Validity::Whole => {}
+    }
+    let r = carrier_reach::<Surface, 2>(robot, surface, rotation, c0, cables, rmax, opt.tol, opt.max_boxes);
+    let witness = |w: ParamWitness<2>| SurfaceWitness { u: w.p[0], v: w.p[1], ends: w.ends };
+    let conditions = r
+        .conditions
+        .into_iter()
+        .map(|c| SurfaceConditionReach {
+            condition: c.condition,
+            distance: c.distance,
+            witness: c.witness.map(witness),
+            argmin: c.argmin.map(|a| (a[0], a[1])),
+            certified: c.certified,
+            reason: c.reason,
+            boxes: c.boxes,
+        })
+        .collect();
+    CcSurfaceReach {
+        cables: cables.to_vec(),
+        valid_on_whole_surface: true,
+        not_valid: None,
+        index: Some(r.index),
+        argmin: r.argmin.map(|(a, condition, condition_certified)| SurfaceArgmin { u: a[0], v: a[1], condition, condition_certified }),
+        witness: r.witness.map(witness),
+        conditions,
+        certified: r.certified,
+        reason: r.reason,
+    }
+}
+
+/// Criterion 1 over `surface` for the CC `cables` (numbered from 1), at constant orientation
+/// `rotation`. See the module documentation for the method and what is proven.
+///
+/// Errors: invalid options or cables; a surface leaving the robot's frame or whose
+/// expression is not defined on its whole parameter box.
+pub fn surface_reach(robot: &Robot, surface: &Surface, rotation: &Rotation, cables: &[usize], opt: &SurfaceReachOptions) -> Result<CcSurfaceReach> {
+    let rmax = check_rmax(robot, opt)?;
+    let cables = check_cc(robot, cables, "--cc")?;
+    let c0 = prepare(robot, surface, rotation)?;
+    let geometry = DirectGeometry::new(robot, rotation);
+    Ok(reach_checked(robot, surface, rotation, c0, &geometry, &cables, rmax, opt))
+}
+
+/// Criterion 1 over `surface` for every 6-cable CC: those valid on the whole surface ranked
+/// by decreasing index, then the undecided ones, then those proven not valid on it.
+pub fn surface_rank(robot: &Robot, surface: &Surface, rotation: &Rotation, opt: &SurfaceReachOptions) -> Result<SurfaceRanking> {
+    let rmax = check_rmax(robot, opt)?;
+    let c0 = prepare(robot, surface, rotation)?;
+    let geometry = DirectGeometry::new(robot, rotation);
+    let mut all: Vec<CcSurfaceReach> = combinations(robot.num_cables(), 6)
+        .into_iter()
+        .map(|s| {
+            let cables: Vec<usize> = s.iter().map(|i| i + 1).collect();
+            reach_checked(robot, surface, rotation, c0, &geometry, &cables, rmax, opt)
+        })
+        .collect();
+    let group = |c: &CcSurfaceReach| if c.valid_on_whole_surface { 0 } else if c.undecided() { 1 } else { 2 };
+    all.sort_by(|a, b| {
+        group(a).cmp(&group(b)).then_with(|| match (a.index, b.index) {
+            (Some(x), Some(y)) => y.lo.total_cmp(&x.lo).then_with(|| y.hi.unwrap_or(f64::INFINITY).total_cmp(&x.hi.unwrap_or(f64::INFINITY))),
+            _ => std::cmp::Ordering::Equal,
+        })
+    });
+    let whole: Vec<&CcSurfaceReach> = all.iter().filter(|c| c.valid_on_whole_surface).collect();
+    let order_certified = whole.windows(2).all(|w| match (w[0].index, w[1].index) {
+        (Some(a), Some(b)) => b.hi.map(|h| h < a.lo).unwrap_or(false),
+        _ => false,
+    });
+    Ok(SurfaceRanking { ranges: surface.ranges(), tol: opt.tol, max_radius: rmax, configurations: all, order_certified })
+}
