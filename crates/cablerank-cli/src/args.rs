@@ -102,14 +102,24 @@ bounds and the witnesses.\n\n\
 Along a path (--path with --t, or a shape, instead of --pose): for each CC valid on the whole \
 path, the index on the path = min over t of the pose index = the distance from the path to the \
 nearest zero set, certified to --tol, with an enclosure of the parameter where it is reached, the \
-limiting condition and a witness; CCs valid on part of the path get their validity intervals.",
+limiting condition and a witness; CCs valid on part of the path get their validity intervals.\n\n\
+Over a surface (--surface with --u and --v, --disk or --rectangle): for each CC proven valid at \
+every point of the surface, the index over the surface = min over (u, v) of the pose index = the \
+distance from the surface to the nearest zero set, certified to --tol, with enclosures of the \
+parameters (u, v) where it is reached, the limiting condition and a witness. A CC not valid on \
+the whole surface gets a certificate instead: a surface point where a tension is proven negative, \
+or two surface points between which det W_S changes sign; one whose validity cannot be proven \
+either way is reported undecided with the reason.",
         after_help = "Example: cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2",
         after_long_help = "EXAMPLES:\n    \
 cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2\n    \
 cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2 --tol 1e-6 --max-radius 2\n    \
 cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2 --json\n    \
 cablerank rank examples/merlet2015-8cable.toml --path 'cos(t), sin(t), 2' --t 0:pi/2\n    \
-cablerank rank examples/merlet2015-8cable.toml --circle 1,0,2,0.4 --cc 3,4,5,6,7,8 --json"
+cablerank rank examples/merlet2015-8cable.toml --circle 1,0,2,0.4 --cc 3,4,5,6,7,8 --json\n    \
+cablerank rank examples/merlet2015-8cable.toml --surface '1+u*cos(v), u*sin(v), 2' --u 0:0.4 --v 0:2*pi\n    \
+cablerank rank examples/merlet2015-8cable.toml --disk 1,0,2,0.4 --cc 3,4,5,6,7,8 --json\n    \
+cablerank rank examples/merlet2015-8cable.toml --rectangle '0.6,-0.4,2; 1.4,-0.4,2; 0.6,0.4,2'"
     )]
     Rank(RankArgs),
     /// Validity intervals of every configuration along a path
@@ -194,7 +204,7 @@ with the file's mass and centre of mass (see `cablerank import --help`)."
 comma-separated numbers x,y,z in metres, e.g. `--pose 0,1,2`. Negative coordinates need no \
 quoting: `--pose -1,0.5,2`. The pose must lie within the frame (horizontally \
 within the anchors' bounding box, below the highest anchor). `rank` takes a path instead \
-(--path with --t, or a shape)."
+(--path with --t, or a shape) or a surface (--surface with --u and --v, --disk, --rectangle)."
     )]
     pub pose: Option<String>,
 
@@ -236,7 +246,7 @@ Without it, every 6-cable configuration is listed, invalid and undecided ones wi
 
 /// Options of `cablerank rank`.
 #[derive(Debug, Args)]
-#[command(group(clap::ArgGroup::new("where").required(true).args(["pose", "path", "circle", "segment", "polyline", "spline"])))]
+#[command(group(clap::ArgGroup::new("where").required(true).args(["pose", "path", "circle", "segment", "polyline", "spline", "surface", "disk", "rectangle"])))]
 pub struct RankArgs {
     #[command(flatten)]
     pub common: PoseArgs,
@@ -245,13 +255,18 @@ pub struct RankArgs {
     #[command(flatten)]
     pub shape: crate::paths::PathArgs,
 
+    /// Over a surface instead of at a pose (see src/surfaces.rs)
+    #[command(flatten)]
+    pub surface: crate::surfaces::SurfaceArgs,
+
     /// One configuration only: six cables, e.g. 3,4,5,6,7,8
     #[arg(
         long,
         value_name = "CABLES",
         long_help = "Compute criterion 1 for this cable configuration only: six distinct cable \
 numbers (from 1), comma-separated, e.g. --cc 3,4,5,6,7,8. At a pose it must be valid there; \
-along a path, a CC not valid on the whole path gets its validity intervals instead of an index."
+along a path, a CC not valid on the whole path gets its validity intervals instead of an index; \
+over a surface, a certificate that it is not valid on the whole surface."
     )]
     pub cc: Option<String>,
 
@@ -295,7 +310,7 @@ reached, the distance is reported as not certified with the enclosure reached so
 distance: the conditions are searched nearest first, and each search stops at the best certified \
 upper bound of the index found so far, so a condition farther than the index gets the one-sided \
 `r >= lo` (printed `>= lo`) instead of a tight enclosure. Faster; the ranking is the same. Along a \
-path (--path or a shape) this is always the case."
+path or over a surface this is always the case."
     )]
     pub index_only: bool,
 

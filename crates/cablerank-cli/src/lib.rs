@@ -11,6 +11,7 @@ mod import;
 pub mod json;
 pub mod paths;
 pub mod subcc;
+pub mod surfaces;
 pub mod svg;
 mod map;
 pub mod text;
@@ -202,6 +203,11 @@ fn rank_cmd(a: &RankArgs) -> Result<String, String> {
         };
     }
     opt.index_only = a.index_only;
+    if a.surface.given() {
+        return surfaces::rank_surface_cmd(a, &opt);
+    }
+    // --u or --v without a surface: the error names the option.
+    surfaces::build_surface(&a.surface).map_err(|e| e.to_string())?;
     if a.common.pose.is_none() {
         return paths::rank_path_cmd(a, &opt);
     }

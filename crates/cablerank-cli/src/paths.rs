@@ -581,11 +581,38 @@ pub fn path_ranking_json(
     })
 }
 
-fn cond_name(c: &Condition) -> String {
+pub(crate) fn cond_name(c: &Condition) -> String {
     match c {
         Condition::Tension { cable } => format!("tension {cable}"),
         Condition::Singularity => "det W_S".to_string(),
     }
+}
+
+/// The index cell (digits shared by its bounds, and why it is not certified) and the
+/// limiting-condition cell (`?` when another condition may tie) of a ranking row, along a
+/// path or over a surface.
+pub(crate) fn index_cells(
+    index: Option<cablerank::criteria::Enclosure>,
+    certified: bool,
+    reason: &Option<String>,
+    max_radius: f64,
+    limiting: Option<(&Condition, bool)>,
+) -> (String, String) {
+    let idx = index
+        .map(|e| crate::text::enclosure(&e, max_radius))
+        .unwrap_or_default();
+    let idx = if certified {
+        idx
+    } else {
+        format!(
+            "{idx} (not certified: {})",
+            reason.clone().unwrap_or_default()
+        )
+    };
+    let cond = limiting
+        .map(|(c, sure)| format!("{}{}", cond_name(c), if sure { "" } else { " ?" }))
+        .unwrap_or_default();
+    (idx, cond)
 }
 
 /// The table of `cablerank rank --path ...`.
@@ -627,29 +654,18 @@ pub fn path_ranking_table(
     }
     let mut rows: Vec<[String; 5]> = Vec::new();
     for (k, c) in whole.iter().enumerate() {
-        let idx = c
-            .index
-            .map(|e| crate::text::enclosure(&e, max_radius))
+        let (idx, cond) = index_cells(
+            c.index,
+            c.certified,
+            &c.reason,
+            max_radius,
+            c.argmin.as_ref().map(|a| (&a.condition, a.condition_certified)),
+        );
+        let at = c
+            .argmin
+            .as_ref()
+            .map(|a| shared_digits(a.t_lo, a.t_hi, T_DIGITS))
             .unwrap_or_default();
-        let (at, cond) = match &c.argmin {
-            Some(a) => (
-                shared_digits(a.t_lo, a.t_hi, T_DIGITS),
-                format!(
-                    "{}{}",
-                    cond_name(&a.condition),
-                    if a.condition_certified { "" } else { " ?" }
-                ),
-            ),
-            None => (String::new(), String::new()),
-        };
-        let idx = if c.certified {
-            idx
-        } else {
-            format!(
-                "{idx} (not certified: {})",
-                c.reason.clone().unwrap_or_default()
-            )
-        };
         rows.push([
             (k + 1).to_string(),
             c.cables
@@ -669,28 +685,10 @@ pub fn path_ranking_table(
         "limiting",
         "reached at t",
     ];
-    let mut width = head.map(|h| h.chars().count());
-    for r in &rows {
-        for k in 0..5 {
-            width[k] = width[k].max(r[k].chars().count());
-        }
-    }
-    let line = |cells: [&str; 5]| -> String {
-        let mut l = String::new();
-        for (k, c) in cells.iter().enumerate() {
-            if k > 0 {
-                l.push_str("  ");
-            }
-            l.push_str(c);
-            l.push_str(&" ".repeat(width[k] - c.chars().count()));
-        }
-        l.trim_end().to_string() + "\n"
-    };
     if !rows.is_empty() {
-        out.push_str(&line(head));
-        for r in &rows {
-            out.push_str(&line([&r[0], &r[1], &r[2], &r[3], &r[4]]));
-        }
+        let mut table = vec![head.map(String::from).to_vec()];
+        table.extend(rows.iter().map(|r| r.to_vec()));
+        out.push_str(&crate::text::columns(&table));
         out.push_str("index = min over the path of the pose index (certified enclosure, digits shared by both bounds); \
 `reached at t`: enclosure of the parameter where the limiting condition is nearest (`?`: another condition may tie).\n");
     } else {

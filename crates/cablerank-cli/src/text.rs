@@ -101,6 +101,27 @@ pub fn enclosure(e: &Enclosure, max_radius: f64) -> String {
     }
 }
 
+/// Rows of cells laid out in columns two spaces apart (the first row is the header), each
+/// line without trailing spaces.
+pub fn columns(rows: &[Vec<String>]) -> String {
+    let n = rows.iter().map(|r| r.len()).max().unwrap_or(0);
+    let width: Vec<usize> = (0..n).map(|k| rows.iter().filter_map(|r| r.get(k)).map(|c| c.chars().count()).max().unwrap_or(0)).collect();
+    let mut out = String::new();
+    for r in rows {
+        let mut l = String::new();
+        for (k, c) in r.iter().enumerate() {
+            if k > 0 {
+                l.push_str("  ");
+            }
+            l.push_str(c);
+            l.push_str(&" ".repeat(width[k] - c.chars().count()));
+        }
+        out.push_str(l.trim_end());
+        out.push('\n');
+    }
+    out
+}
+
 fn cables(c: &[usize]) -> String {
     c.iter()
         .map(|i| i.to_string())

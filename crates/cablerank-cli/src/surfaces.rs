@@ -1,0 +1,345 @@
+//! `cablerank rank` over a surface: criterion 1 for every cable configuration valid on the
+//! whole surface. The surface comes from `--surface` (three expressions in `u`, `v`) with
+//! `--u` and `--v`, or from a built-in shape (`--disk`, `--rectangle`). Every number is
+//! computed by the core ([`cablerank::path::surface_rank`]); this file parses the options
+//! and lays out the answer (a table, or `--json`).
+
+use crate::paths::{index_cells, parse_cc};
+use crate::text::shared_digits;
+use cablerank::criteria::ReachOptions;
+use cablerank::path::{
+    parse_closed_range, parse_points, surface_rank, surface_reach, CcSurfaceReach, NotValid,
+    Plane, Surface, SurfaceReachOptions, SurfaceWitness,
+};
+use cablerank::{Error, Robot, Rotation};
+use clap::Args;
+use serde_json::{json, Value};
+use std::fmt::Write as _;
+
+/// Digits shown for the parameters.
+const UV_DIGITS: usize = 10;
+
+/// The surface options of `rank`: `--surface` with `--u` and `--v`, or a built-in shape.
+#[derive(Debug, Args)]
+pub struct SurfaceArgs {
+    /// Over a surface: three expressions x(u,v), y(u,v), z(u,v) in metres, e.g. '1+u*cos(v), u*sin(v), 2'
+    #[arg(
+        long,
+        value_name = "X,Y,Z",
+        allow_hyphen_values = true,
+        requires_all = ["u", "v"],
+        long_help = "A surface swept by the platform reference point C: three comma-separated \
+expressions in the parameters u and v giving x, y and z in metres, e.g. '1+u*cos(v), u*sin(v), 2' \
+(the disk of radius 0.4 around (1, 0, 2) with --u 0:0.4 --v 0:2*pi). Same language as --path \
+(numbers, pi, + - * / ^, sin cos tan exp log sqrt). Needs --u and --v. A syntax error names its \
+column."
+    )]
+    pub surface: Option<String>,
+
+    /// Range of the surface parameter u: a:b (each end an expression), e.g. 0:0.4
+    #[arg(
+        long = "u",
+        value_name = "A:B",
+        allow_hyphen_values = true,
+        long_help = "The range a:b of the surface parameter u, each end an expression without \
+variables, a <= b (a single value a:a makes the surface a curve). Required with --surface; with \
+--disk or --rectangle it restricts the shape's own range (the distance from the centre in \
+metres for --disk, 0 to the radius; the distance from P along PQ for --rectangle)."
+    )]
+    pub u: Option<String>,
+
+    /// Range of the surface parameter v: a:b, e.g. 0:2*pi
+    #[arg(
+        long = "v",
+        value_name = "A:B",
+        allow_hyphen_values = true,
+        long_help = "The range a:b of the surface parameter v, as --u. Required with --surface; \
+with --disk it restricts the angle (radians, default 0:2*pi; a sector), with --rectangle the \
+distance from P along PR."
+    )]
+    pub v: Option<String>,
+
+    /// A horizontal disk: cx,cy,cz,r in metres (u the distance from the centre, v the angle)
+    #[arg(
+        long,
+        value_name = "CX,CY,CZ,R",
+        allow_hyphen_values = true,
+        long_help = "The horizontal disk of centre (cx, cy, cz) and radius r, in metres: \
+c(u, v) = (cx + u cos v, cy + u sin v, cz), u in [0, r] (m), v in [0, 2*pi] (rad); its rim \
+u = r is the circle --circle cx,cy,cz,r with t = v. --u and --v restrict it (an annulus, a \
+sector)."
+    )]
+    pub disk: Option<String>,
+
+    /// A rectangle: 'P; Q; R', a corner and its two neighbours, x,y,z each in metres
+    #[arg(
+        long,
+        value_name = "P;Q;R",
+        allow_hyphen_values = true,
+        long_help = "The rectangle with corner P and the two neighbouring corners Q and R, \
+'x,y,z; x,y,z; x,y,z' in metres (the edges PQ and PR must be orthogonal; any orientation): \
+c(u, v) = P + u (Q - P)/|PQ| + v (R - P)/|PR|, u in [0, |PQ|] and v in [0, |PR|] in metres. \
+E.g. the horizontal square of side 0.8 around (1, 0, 2): --rectangle '0.6,-0.4,2; 1.4,-0.4,2; 0.6,0.4,2'."
+    )]
+    pub rectangle: Option<String>,
+}
+
+impl SurfaceArgs {
+    /// A surface was asked for.
+    pub fn given(&self) -> bool {
+        self.surface.is_some() || self.disk.is_some() || self.rectangle.is_some()
+    }
+}
+
+/// The surface of the options, `None` when none was given (then `--u` and `--v` are errors).
+pub fn build_surface(a: &SurfaceArgs) -> Result<Option<Surface>, Error> {
+    let u = a.u.as_deref().map(|t| parse_closed_range(t, "--u")).transpose()?;
+    let v = a.v.as_deref().map(|t| parse_closed_range(t, "--v")).transpose()?;
+    let surface = if let Some(text) = &a.surface {
+        let (Some(u), Some(v)) = (u, v) else {
+            return Err(Error::argument("--surface", "a surface needs the parameter ranges --u a:b and --v a:b"));
+        };
+        return Surface::parse(text, u, v).map(Some);
+    } else if let Some(d) = &a.disk {
+        let x: Vec<Option<f64>> = d.split(',').map(|s| s.trim().parse::<f64>().ok().filter(|x| x.is_finite())).collect();
+        if x.len() != 4 || x.iter().any(|x| x.is_none()) {
+            return Err(Error::argument("--disk", format!("expected cx,cy,cz,r: the centre and the radius in metres (e.g. 1,0,2,0.4), found {d:?}")));
+        }
+        let x: Vec<f64> = x.into_iter().flatten().collect();
+        Surface::disk([x[0], x[1], x[2]], x[3], Plane::XY)?
+    } else if let Some(r) = &a.rectangle {
+        let p = parse_points(r, "--rectangle")?;
+        if p.len() != 3 {
+            return Err(Error::argument("--rectangle", format!("expected three corners 'P; Q; R' (a corner and its two neighbours, x,y,z in metres), found {} points", p.len())));
+        }
+        Surface::rectangle(p[0], p[1], p[2])?
+    } else {
+        if a.u.is_some() || a.v.is_some() {
+            return Err(Error::argument(if a.u.is_some() { "--u" } else { "--v" }, "the surface parameter ranges go with --surface, --disk or --rectangle"));
+        }
+        return Ok(None);
+    };
+    let (u0, v0) = surface.ranges();
+    Ok(Some(surface.with_ranges(u.unwrap_or(u0), v.unwrap_or(v0))?))
+}
+
+fn witness_json(w: &Option<SurfaceWitness>) -> Value {
+    match w {
+        Some(w) => json!({"u": w.u, "v": w.v, "ends": w.ends, "kind": "sign_change"}),
+        None => Value::Null,
+    }
+}
+
+fn not_valid_json(n: &Option<NotValid>) -> Value {
+    match n {
+        Some(NotValid::Invalid { u, v, position, cable }) => json!({
+            "kind": "invalid", "u": u, "v": v, "position": position,
+            "condition": crate::json::condition_json(&cablerank::criteria::Condition::Tension { cable: *cable }),
+        }),
+        Some(NotValid::Singular { ends }) => json!({
+            "kind": "singular_between", "ends": ends.iter().map(|(u, v)| json!({"u": u, "v": v})).collect::<Vec<_>>(),
+        }),
+        #[allow(unreachable_patterns)]
+        Some(_) => json!({"kind": "unknown"}),
+        None => Value::Null,
+    }
+}
+
+fn range_json(r: (f64, f64)) -> Value {
+    json!({"lo": r.0, "hi": r.1})
+}
+
+/// One CC over a surface: `cables`, `valid_on_whole_surface`, `validity` (`"valid"`,
+/// `"not_valid"` or `"undecided"`), `not_valid` (the certificate: `{"kind": "invalid", "u",
+/// "v", "position", "condition"}`, a tension proven negative at that surface point, or
+/// `{"kind": "singular_between", "ends": [{"u", "v"}, {"u", "v"}]}`, det W_S with proven
+/// opposite signs at the two surface points), and when valid on the whole surface `index`
+/// `{lo, hi}` (m), `argmin` `{u: {lo, hi}, v: {lo, hi}, condition, condition_certified}`,
+/// `witness` `{u, v, ends, kind}`, `certified`, `reason`, `conditions` (each with `kind`,
+/// `cable`, `distance`, `argmin`, `witness`, `certified`, `reason`, `boxes`).
+pub fn cc_surface_reach_json(c: &CcSurfaceReach) -> Value {
+    let validity = if c.valid_on_whole_surface {
+        "valid"
+    } else if c.undecided() {
+        "undecided"
+    } else {
+        "not_valid"
+    };
+    json!({
+        "cables": c.cables,
+        "valid_on_whole_surface": c.valid_on_whole_surface,
+        "validity": validity,
+        "not_valid": not_valid_json(&c.not_valid),
+        "index": c.index.as_ref().map(crate::json::enclosure_json),
+        "argmin": c.argmin.as_ref().map(|a| json!({
+            "u": range_json(a.u),
+            "v": range_json(a.v),
+            "condition": crate::json::condition_json(&a.condition),
+            "condition_certified": a.condition_certified,
+        })),
+        "witness": witness_json(&c.witness),
+        "certified": c.certified,
+        "reason": c.reason,
+        "conditions": c.conditions.iter().map(|k| {
+            let mut v = crate::json::condition_json(&k.condition);
+            let o = v.as_object_mut().expect("condition_json returns an object");
+            o.insert("distance".into(), crate::json::enclosure_json(&k.distance));
+            o.insert("argmin".into(), match k.argmin { Some((u, v)) => json!({"u": range_json(u), "v": range_json(v)}), None => Value::Null });
+            o.insert("witness".into(), witness_json(&k.witness));
+            o.insert("certified".into(), json!(k.certified));
+            o.insert("reason".into(), json!(k.reason));
+            o.insert("boxes".into(), json!(k.boxes));
+            v
+        }).collect::<Vec<_>>(),
+    })
+}
+
+/// The document of `cablerank rank --surface ... --json`: `{"robot", "surface":
+/// {"description", "u": [u0, u1], "v": [v0, v1]}, "rpy_deg", "max_radius", "tol",
+/// "order_certified", "configurations": [..]}` (see [`cc_surface_reach_json`]).
+pub fn surface_ranking_json(robot: &Robot, surface: &Surface, rotation: &Rotation, max_radius: f64, tol: f64, order_certified: bool, ccs: &[CcSurfaceReach]) -> Value {
+    let (u, v) = surface.ranges();
+    json!({
+        "robot": crate::json::robot_json(robot),
+        "surface": {"description": surface.description(), "u": [u.0, u.1], "v": [v.0, v.1]},
+        "rpy_deg": rotation.rpy_deg(),
+        "max_radius": max_radius,
+        "tol": tol,
+        "order_certified": order_certified,
+        "configurations": ccs.iter().map(cc_surface_reach_json).collect::<Vec<_>>(),
+    })
+}
+
+fn cables_text(c: &[usize]) -> String {
+    c.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(" ")
+}
+
+/// The table of `cablerank rank --surface ...`.
+pub fn surface_ranking_table(robot: &Robot, surface: &Surface, rotation: &Rotation, max_radius: f64, tol: f64, order_certified: bool, ccs: &[CcSurfaceReach]) -> String {
+    let ((u0, u1), (v0, v1)) = surface.ranges();
+    let whole: Vec<&CcSurfaceReach> = ccs.iter().filter(|c| c.valid_on_whole_surface).collect();
+    let mut out = String::new();
+    let rpy = rotation.rpy_deg();
+    let _ = writeln!(
+        out,
+        "robot {} ({} cables), surface {}, u in [{u0}, {u1}], v in [{v0}, {v1}]{}: criterion 1 over the surface with R_max = {} m, tol = {:e} m: {} of {} configurations valid on the whole surface",
+        robot.name(),
+        robot.num_cables(),
+        surface.description(),
+        if rotation.is_identity() { String::new() } else { format!(", rpy ({}, {}, {}) deg", rpy[0], rpy[1], rpy[2]) },
+        max_radius,
+        tol,
+        whole.len(),
+        ccs.len(),
+    );
+    if whole.len() > 1 {
+        let _ = writeln!(
+            out,
+            "order: {}",
+            if order_certified { "certified (consecutive index enclosures are disjoint)" } else { "NOT certified: some consecutive index enclosures overlap" }
+        );
+    }
+    let mut table = vec![["rank", "CC", "index on the surface (m)", "limiting", "reached at (u, v)"].map(String::from).to_vec()];
+    for (k, c) in whole.iter().enumerate() {
+        let (idx, cond) = index_cells(c.index, c.certified, &c.reason, max_radius, c.argmin.as_ref().map(|a| (&a.condition, a.condition_certified)));
+        let at = c
+            .argmin
+            .as_ref()
+            .map(|a| format!("({}, {})", shared_digits(a.u.0, a.u.1, UV_DIGITS), shared_digits(a.v.0, a.v.1, UV_DIGITS)))
+            .unwrap_or_default();
+        table.push(vec![(k + 1).to_string(), cables_text(&c.cables), idx, cond, at]);
+    }
+    if whole.is_empty() {
+        out.push_str("no configuration is proven valid on the whole surface\n");
+    } else {
+        out.push_str(&crate::text::columns(&table));
+        out.push_str(
+            "index = min over the surface of the pose index (certified enclosure, digits shared by both bounds); \
+`reached at (u, v)`: enclosures of the parameters where the limiting condition is nearest (`?`: another condition may tie).\n",
+        );
+    }
+    let undecided: Vec<&CcSurfaceReach> = ccs.iter().filter(|c| c.undecided()).collect();
+    if !undecided.is_empty() {
+        out.push_str("undecided (validity on the whole surface not proven either way):\n");
+        for c in undecided {
+            let _ = writeln!(out, "  {}  {}", cables_text(&c.cables), c.reason.clone().unwrap_or_default());
+        }
+    }
+    let not_valid: Vec<&CcSurfaceReach> = ccs.iter().filter(|c| c.not_valid.is_some()).collect();
+    if !not_valid.is_empty() {
+        out.push_str("not valid on the whole surface (certified; no index):\n");
+        for c in not_valid {
+            let why = match c.not_valid.as_ref() {
+                Some(NotValid::Invalid { u, v, position, cable }) => {
+                    format!("tension {cable} < 0 at (u, v) = ({u}, {v}), C = ({}, {}, {})", position[0], position[1], position[2])
+                }
+                Some(NotValid::Singular { ends }) => format!("det W_S changes sign between (u, v) = ({}, {}) and ({}, {})", ends[0].0, ends[0].1, ends[1].0, ends[1].1),
+                _ => String::new(),
+            };
+            let _ = writeln!(out, "  {}  {why}", cables_text(&c.cables));
+        }
+    }
+    out
+}
+
+/// Run `cablerank rank` with a surface instead of a pose.
+pub fn rank_surface_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<String, String> {
+    if a.plot.is_some() {
+        return Err(Error::argument("--plot", "pictures are drawn along a path: give --path with --t or a path shape instead of a surface").to_string());
+    }
+    if a.shape.t.is_some() {
+        return Err(Error::argument("--t", "the path parameter range goes with a path: a surface takes --u and --v").to_string());
+    }
+    let robot = crate::import::load_robot(&a.common.robot).map_err(|e| e.to_string())?;
+    let rotation = match &a.common.rpy {
+        Some(t) => Rotation::from_rpy_deg(crate::parse_rpy(t).map_err(|e| e.to_string())?).map_err(|e| e.to_string())?,
+        None => Rotation::identity(),
+    };
+    let surface = build_surface(&a.surface).map_err(|e| e.to_string())?.ok_or_else(|| Error::argument("--surface", "give a surface: --surface with --u and --v, --disk or --rectangle").to_string())?;
+    let mut sopt = SurfaceReachOptions { tol: opt.tol, max_radius: opt.max_radius, ..SurfaceReachOptions::default() };
+    if a.max_boxes.is_some() {
+        sopt.max_boxes = opt.max_boxes;
+    }
+    let in_robot = |e: Error| match e {
+        Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => format!("{}: {e}", a.common.robot),
+        _ => e.to_string(),
+    };
+    let max_radius = sopt.max_radius.unwrap_or_else(|| robot.default_max_radius());
+    let (ccs, order_certified) = match &a.cc {
+        Some(text) => {
+            let cables = parse_cc(text)?;
+            (vec![surface_reach(&robot, &surface, &rotation, &cables, &sopt).map_err(in_robot)?], true)
+        }
+        None => {
+            let r = surface_rank(&robot, &surface, &rotation, &sopt).map_err(in_robot)?;
+            (r.configurations, r.order_certified)
+        }
+    };
+    Ok(if a.common.json {
+        crate::json_text(&surface_ranking_json(&robot, &surface, &rotation, max_radius, sopt.tol, order_certified, &ccs))
+    } else {
+        surface_ranking_table(&robot, &surface, &rotation, max_radius, sopt.tol, order_certified, &ccs)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(surface: Option<&str>, u: Option<&str>, v: Option<&str>, disk: Option<&str>, rectangle: Option<&str>) -> SurfaceArgs {
+        SurfaceArgs { surface: surface.map(String::from), u: u.map(String::from), v: v.map(String::from), disk: disk.map(String::from), rectangle: rectangle.map(String::from) }
+    }
+
+    #[test]
+    fn shapes_and_their_errors() {
+        let s = build_surface(&args(None, None, Some("0:pi"), Some("1,0,2,0.4"), None)).unwrap().unwrap();
+        assert_eq!(s.ranges(), ((0.0, 0.4), (0.0, std::f64::consts::PI)));
+        let e = |a: SurfaceArgs| build_surface(&a).unwrap_err().to_string();
+        assert!(e(args(None, None, None, Some("1,0,2"), None)).starts_with("--disk: expected cx,cy,cz,r"));
+        assert!(e(args(None, Some("0:1"), None, Some("1,0,2,0.4"), None)).starts_with("--u: the range [0, 1] is not within"));
+        assert!(e(args(None, None, None, None, Some("0,0,2; 1,0,2"))).starts_with("--rectangle: expected three corners"));
+        assert!(e(args(Some("u, v, 2"), Some("1:0"), Some("0:1"), None, None)).starts_with("--u: the range \"1:0\" is reversed"));
+        assert!(e(args(None, Some("0:1"), None, None, None)).starts_with("--u: the surface parameter ranges go with"));
+        assert!(build_surface(&args(None, None, None, None, None)).unwrap().is_none());
+    }
+}
