@@ -2,6 +2,7 @@
 //! package, which re-exports them. `Py*` newtypes over the core's types only: every number
 //! is computed by the core crate (`cablerank`), and the command line is the CLI crate's
 //! (`cablerank_cli::run`). One file per core module: `robot`, `statics`, `criteria`, `paths`,
+//! `surfaces` (the surfaces of the core's `path` module),
 //! `subcc`, and
 //! `errors` for the exception classes. May depend on: `cablerank`, `cablerank_cli` (its
 //! `run` and its JSON documents), pyo3, numpy.
@@ -16,6 +17,7 @@ mod map;
 mod robot;
 mod statics;
 mod subcc;
+mod surfaces;
 
 use numpy::ndarray::Array2;
 use numpy::prelude::*;
@@ -140,6 +142,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     statics::register(m)?;
     criteria::register(m)?;
     paths::register(m)?;
+    surfaces::register(m)?;
     subcc::register(m)?;
     map::register(m)?;
     m.add_function(wrap_pyfunction!(main, m)?)?;

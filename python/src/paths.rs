@@ -17,11 +17,11 @@ use numpy::PyArray2;
 use pyo3::prelude::*;
 use std::sync::Arc;
 
-fn bad(name: &str, problem: String) -> PyErr {
+pub(crate) fn bad(name: &str, problem: String) -> PyErr {
     to_py_err(Error::argument(name, problem))
 }
 
-fn point(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; 3]> {
+pub(crate) fn point(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; 3]> {
     vec3(obj).map_err(|found| {
         bad(
             name,
@@ -445,7 +445,7 @@ impl PyPathRanking {
     }
 }
 
-fn rotation(rpy: Option<&Bound<'_, PyAny>>) -> PyResult<Rotation> {
+pub(crate) fn rotation(rpy: Option<&Bound<'_, PyAny>>) -> PyResult<Rotation> {
     match rpy {
         None => Ok(Rotation::identity()),
         Some(obj) => {
@@ -460,7 +460,7 @@ fn rotation(rpy: Option<&Bound<'_, PyAny>>) -> PyResult<Rotation> {
     }
 }
 
-fn positive_boxes(n: i64) -> PyResult<usize> {
+pub(crate) fn positive_boxes(n: i64) -> PyResult<usize> {
     usize::try_from(n).ok().filter(|&n| n > 0).ok_or_else(|| {
         bad(
             "max_boxes",

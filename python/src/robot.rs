@@ -217,10 +217,11 @@ impl PyRobot {
 
     /// Criterion 1 at the pose: the valid configurations ranked by decreasing index, then
     /// the undecided ones. Same as `cablerank.rank(robot, ...)`. With `path` (a `Path`)
-    /// instead of `pose`: criterion 1 along the path (a `PathRanking`), for every
+    /// instead of `pose`: criterion 1 along the path (a `PathRanking`); with `surface` (a
+    /// `Surface`): criterion 1 over the surface (a `SurfaceRanking`); for every
     /// configuration or only `cables`.
     #[allow(clippy::too_many_arguments)]
-    #[pyo3(signature = (pose = None, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false, path = None, cables = None))]
+    #[pyo3(signature = (pose = None, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false, path = None, cables = None, surface = None))]
     fn rank(
         &self,
         py: Python<'_>,
@@ -232,9 +233,10 @@ impl PyRobot {
         index_only: bool,
         path: Option<PyRef<'_, PyPath>>,
         cables: Option<Vec<i64>>,
+        surface: Option<PyRef<'_, crate::surfaces::PySurface>>,
     ) -> PyResult<PyObject> {
-        match (pose, path) {
-            (Some(pose), None) => {
+        match (pose, path, surface) {
+            (Some(pose), None, None) => {
                 if cables.is_some() {
                     return Err(to_py_err(Error::argument(
                         "cables",
@@ -245,13 +247,19 @@ impl PyRobot {
                     criteria::rank(py, self, pose, tol, max_radius, rpy, max_boxes, index_only)?;
                 Ok(Bound::new(py, r)?.into_any().unbind())
             }
-            (None, Some(path)) => {
+            (None, Some(path), None) => {
                 let r = paths::rank_path(py, self, &path, cables, tol, max_radius, rpy, max_boxes)?;
+                Ok(Bound::new(py, r)?.into_any().unbind())
+            }
+            (None, None, Some(surface)) => {
+                let r = crate::surfaces::rank_surface(
+                    py, self, &surface, cables, tol, max_radius, rpy, max_boxes,
+                )?;
                 Ok(Bound::new(py, r)?.into_any().unbind())
             }
             _ => Err(to_py_err(Error::argument(
                 "pose",
-                "give either a pose or a path (path=...), not both nor neither",
+                "give exactly one of a pose, a path (path=...) or a surface (surface=...)",
             ))),
         }
     }

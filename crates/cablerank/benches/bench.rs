@@ -6,7 +6,10 @@
 //!     sampling of the float determinants, bisection of the first sign change to 1e-10,
 //!     minimum over rays) for one CC at (0,1,2);
 //! (e) criterion 1 for every valid CC of a 12-cable random robot (924 CCs);
-//! (f) 1000 dependent interval multiply-adds (the unit cost of everything above).
+//! (f) 1000 dependent interval multiply-adds (the unit cost of everything above);
+//! (g) criterion 1 over the disk of radius 0.4 around (1, 0, 2) in the plane z = 2 (the
+//!     paper's circle filled in) for the CC 3 4 5 6 7 8 (`path::surface_reach`, tol 1e-9 m;
+//!     includes its validity check on the whole disk).
 //!
 //! Before the measurements, `main` computes once what the table needs besides times (boxes
 //! processed, valid CCs, the agreement of the float baseline with the certified values) and
@@ -17,6 +20,7 @@ mod common;
 
 use cablerank::criteria::{rank, Ranking, ReachOptions};
 use cablerank::interval::Interval;
+use cablerank::path::{surface_reach, Plane, Surface, SurfaceReachOptions};
 use cablerank::{configurations, Pose, Robot, Status};
 use criterion::{black_box, Criterion};
 use rand::SeedableRng;
@@ -108,11 +112,27 @@ fn summary() {
         cc.index.hi.unwrap_or(f64::INFINITY),
         rows.join(", ")
     ));
+    let (disk, cc) = disk_case();
+    let d = surface_reach(&robot, &disk, &cablerank::Rotation::identity(), &cc, &SurfaceReachOptions::default()).unwrap();
+    let idx = d.index.unwrap();
+    parts.push(format!(
+        "\"surface_index_disk\": {{\"cc\": {:?}, \"boxes\": {}, \"certified\": {}, \"index\": [{:.12}, {:.12}]}}",
+        d.cables,
+        d.conditions.iter().map(|k| k.boxes).sum::<usize>(),
+        d.certified,
+        idx.lo,
+        idx.hi.unwrap_or(f64::INFINITY)
+    ));
     let json = format!("{{{}}}\n", parts.join(",\n "));
     print!("cablerank summary: {json}");
     let dir = std::path::PathBuf::from(std::env::var("CARGO_TARGET_DIR").unwrap_or_else(|_| concat!(env!("CARGO_MANIFEST_DIR"), "/../../target").into())).join("criterion");
     std::fs::create_dir_all(&dir).ok();
     std::fs::write(dir.join("cablerank-summary.json"), json).ok();
+}
+
+/// (g): the disk of radius 0.4 around (1, 0, 2), z = 2, and the CC 3 4 5 6 7 8.
+fn disk_case() -> (Surface, Vec<usize>) {
+    (Surface::disk([1.0, 0.0, 2.0], 0.4, Plane::XY).unwrap(), vec![3, 4, 5, 6, 7, 8])
 }
 
 fn benches(c: &mut Criterion) {
@@ -135,6 +155,9 @@ fn benches(c: &mut Criterion) {
     let (r12, p12) = random12();
     let p12 = Pose::new(p12).unwrap();
     g.bench_function("rank_random12", |b| b.iter(|| rank(black_box(&r12), black_box(&p12), &opt).unwrap()));
+    let (disk, cc) = disk_case();
+    let rot = cablerank::Rotation::identity();
+    g.bench_function("surface_index_disk_cc_345678", |b| b.iter(|| surface_reach(black_box(&robot), black_box(&disk), &rot, &cc, &SurfaceReachOptions::default()).unwrap()));
     // (f) the unit cost behind everything: one interval multiply-add (a dependent chain of
     // 1000, so the time per operation is latency, not throughput)
     let xs: Vec<Interval> = (0..1000).map(|i| cablerank::interval::iv(1.0 + i as f64 * 1e-3, 1.0 + i as f64 * 1e-3 + 1e-12)).collect();
