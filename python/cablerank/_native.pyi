@@ -164,6 +164,24 @@ class Robot:
         the others get their validity intervals. ``cables``: one configuration only.
         Raises ``PoseError`` (a path leaving the frame), ``ConfigurationError`` (no CC
         valid anywhere on the path, bad cables), ``ArgumentError``."""
+    @overload
+    def rank(
+        self,
+        *,
+        surface: Surface,
+        tol: float = 1e-9,
+        max_radius: Optional[float] = None,
+        rpy: Optional[_Angles] = None,
+        max_boxes: int = 200000,
+        cables: Optional[Sequence[int]] = None,
+    ) -> SurfaceRanking:
+        """Criterion 1 over ``surface`` at constant orientation ``rpy`` (degrees): for every
+        configuration proven valid on the whole surface, the index over the surface (the
+        minimum over the surface of the pose index, certified to ``tol`` m), where it is
+        reached (enclosures of ``u`` and ``v``) and a witness; the others get a certificate
+        that they are not valid on the whole surface, or are undecided with the reason.
+        ``cables``: one configuration only. Raises ``PoseError`` (a surface leaving the
+        frame), ``ConfigurationError`` (bad cables), ``ArgumentError``."""
     def plan(
         self,
         path: Path,
@@ -575,6 +593,114 @@ class PathRanking:
         pose index is computed at sampled points of the path)."""
     def save_plot(self, file: str) -> None:
         """Write the pictures to ``file`` (``.svg``, or ``.png`` rasterised), as ``--plot``."""
+    def __len__(self) -> int: ...
+    def __repr__(self) -> str: ...
+
+class Surface:
+    """A surface ``c(u, v)`` of the platform reference point over ``[u0, u1] x [v0, v1]``,
+    at constant orientation: three expressions in ``u`` and ``v`` or a built-in shape (m)."""
+
+    @staticmethod
+    def parse(text: str, u0: float, u1: float, v0: float, v1: float) -> Surface:
+        """``c(u, v)`` from three comma-separated expressions in ``u`` and ``v`` (m), e.g.
+        ``"1+u*cos(v), u*sin(v), 2"``, over ``[u0, u1] x [v0, v1]`` (a range may be a single
+        value; the surface is then a curve). Same language as ``Path.parse``. Raises
+        ``ArgumentError`` (a syntax error names its column; a reversed or non-finite
+        range)."""
+    @staticmethod
+    def disk(centre: _Position, radius: float) -> Surface:
+        """The horizontal disk of centre ``centre`` and radius ``radius`` (m):
+        ``c = centre + u (cos v, sin v, 0)``, ``u`` in ``[0, radius]`` (m), ``v`` in
+        ``[0, 2 pi]`` (rad); its rim is ``Path.circle(centre, radius)``."""
+    @staticmethod
+    def rectangle(p: _Position, q: _Position, r: _Position) -> Surface:
+        """The rectangle with corner ``p`` and neighbouring corners ``q`` and ``r`` (m; the
+        edges ``pq`` and ``pr`` orthogonal): ``u`` is the distance from ``p`` along ``pq``,
+        ``v`` along ``pr`` (m)."""
+    def with_ranges(self, u0: float, u1: float, v0: float, v1: float) -> Surface:
+        """The same surface on other parameter ranges (within a shape's own ranges; any
+        angle range for a disk: a sector)."""
+    @property
+    def u_range(self) -> Tuple[float, float]:
+        """The range ``(u0, u1)`` of ``u``."""
+    @property
+    def v_range(self) -> Tuple[float, float]:
+        """The range ``(v0, v1)`` of ``v``."""
+    @property
+    def description(self) -> str:
+        """The expression or the shape, for people."""
+    def points(self, u: Sequence[float], v: Sequence[float]) -> _FloatArray:
+        """Floating-point points ``c(u[k], v[k])`` (m), shape (len(u), 3); for plots, not
+        certified."""
+    def __repr__(self) -> str: ...
+
+class SurfaceRankedConfiguration:
+    """Criterion 1 over a surface for one configuration."""
+
+    @property
+    def cables(self) -> List[int]:
+        """The 6 cables, numbered from 1, increasing."""
+    @property
+    def valid_on_whole_surface(self) -> bool:
+        """Proven valid at every point of the surface."""
+    @property
+    def undecided(self) -> bool:
+        """Neither proven valid on the whole surface nor proven not valid (see ``reason``)."""
+    @property
+    def not_valid(self) -> Optional[Dict[str, Any]]:
+        """The certificate that it is not valid on the whole surface: ``{"kind":
+        "invalid", "u", "v", "position", "condition"}`` (a tension proven negative at that
+        surface point) or ``{"kind": "singular_between", "ends": [{"u", "v"}, {"u",
+        "v"}]}`` (``det W_S`` with proven opposite signs at the two surface points); None
+        when valid on the whole surface or undecided."""
+    @property
+    def index(self) -> Optional[Enclosure]:
+        """Certified enclosure of the index over the surface (m); None when not valid on
+        the whole surface."""
+    @property
+    def argmin_u(self) -> Optional[Tuple[float, float]]:
+        """Enclosure ``(lo, hi)`` of ``u`` where the limiting condition is nearest."""
+    @property
+    def argmin_v(self) -> Optional[Tuple[float, float]]:
+        """Enclosure ``(lo, hi)`` of ``v`` where the limiting condition is nearest."""
+    @property
+    def limiting(self) -> Optional[Dict[str, Any]]:
+        """The limiting condition, ``{"kind": "tension", "cable": i}`` or ``{"kind":
+        "singularity"}``, with ``"condition_certified"``."""
+    @property
+    def witness(self) -> Optional[Tuple[float, float, _FloatArray]]:
+        """``(u, v, ends)``: the parameters of the surface point and the ends (shape (2, 3),
+        m) of a segment on which the determinant has proven opposite signs, every point
+        within ``index.hi`` of ``c(u, v)``."""
+    @property
+    def certified(self) -> bool:
+        """Valid on the whole surface and the index enclosure as narrow as asked."""
+    @property
+    def reason(self) -> Optional[str]:
+        """Why not certified (or not valid on the whole surface), for people."""
+    def to_dict(self) -> Dict[str, Any]:
+        """This configuration as in ``cablerank rank --surface ... --json``."""
+    def __repr__(self) -> str: ...
+
+class SurfaceRanking:
+    """Criterion 1 over a surface: the configurations valid on the whole surface by
+    decreasing index, then the undecided ones, then those proven not valid on it."""
+
+    @property
+    def configurations(self) -> List[SurfaceRankedConfiguration]:
+        """The configurations, best first."""
+    @property
+    def order_certified(self) -> bool:
+        """True when consecutive configurations valid on the whole surface have disjoint
+        index enclosures."""
+    @property
+    def max_radius(self) -> float:
+        """Search radius around the surface, m."""
+    @property
+    def tol(self) -> float:
+        """Width asked of the index enclosures, m."""
+    def to_dict(self) -> Dict[str, Any]:
+        """The document printed by ``cablerank rank --surface ... --json``."""
     def __len__(self) -> int: ...
     def __repr__(self) -> str: ...
 

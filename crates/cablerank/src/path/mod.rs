@@ -4,6 +4,9 @@
 //! `T`; and the certified validity intervals of every cable configuration along it
 //! ([`segments`]); criterion 1 along it ([`path_reach`], [`path_rank`]; here rather than in
 //! `criteria` because it builds on the validity intervals, and `path` depends on `criteria`).
+//! Surfaces (SPEC section 3, "On a surface"): a [`Surface`] `c(u, v)` over a parameter box
+//! (expression or shape, [`surface`]), and criterion 1 over it ([`surface_reach`],
+//! [`surface_rank`]): the same branch and bound as along a path, in two parameters.
 //!
 //! Parameters: for an expression, `t` is whatever the expression says; for circles and arcs
 //! `t` is the angle in radians; for segments and polylines `t` is the distance along the
