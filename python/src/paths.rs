@@ -494,6 +494,25 @@ pub(crate) fn segments(
     })
 }
 
+/// Criterion 1 for the configuration `cables` only (`one`, a ranking of one) or for every
+/// configuration (`all`, with whether the order is certified), with the GIL released.
+pub(crate) fn one_or_all<T: Send>(
+    py: Python<'_>,
+    robot: &PyRobot,
+    cables: Option<Vec<i64>>,
+    one: impl FnOnce(&[usize]) -> cablerank::Result<T> + Send,
+    all: impl FnOnce() -> cablerank::Result<(Vec<T>, bool)> + Send,
+) -> PyResult<(Vec<T>, bool)> {
+    let cables = cables
+        .map(|c| crate::statics::to_cables(robot, c))
+        .transpose()?;
+    py.allow_threads(|| match &cables {
+        Some(c) => Ok((vec![one(c)?], true)),
+        None => all(),
+    })
+    .into_py_result()
+}
+
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn rank_path(
     py: Python<'_>,
@@ -512,24 +531,17 @@ pub(crate) fn rank_path(
         max_boxes: positive_boxes(max_boxes)?,
         ..PathReachOptions::default()
     };
-    let cables = cables
-        .map(|c| crate::statics::to_cables(robot, c))
-        .transpose()?;
     let (r, p) = (robot.inner.clone(), path.0.clone());
-    let (configurations, order_certified) = py
-        .allow_threads(|| -> cablerank::Result<_> {
-            match &cables {
-                Some(c) => Ok((
-                    vec![cablerank::path::path_reach(&r, &p, &rotation, c, &opt)?],
-                    true,
-                )),
-                None => {
-                    let rk = cablerank::path::path_rank(&r, &p, &rotation, &opt)?;
-                    Ok((rk.configurations, rk.order_certified))
-                }
-            }
-        })
-        .into_py_result()?;
+    let (configurations, order_certified) = one_or_all(
+        py,
+        robot,
+        cables,
+        |c| cablerank::path::path_reach(&r, &p, &rotation, c, &opt),
+        || {
+            let rk = cablerank::path::path_rank(&r, &p, &rotation, &opt)?;
+            Ok((rk.configurations, rk.order_certified))
+        },
+    )?;
     let max_radius = max_radius.unwrap_or_else(|| r.default_max_radius());
     Ok(PyPathRanking {
         robot: r,

@@ -6,7 +6,7 @@
 
 use crate::criteria::PyEnclosure;
 use crate::errors::ToPyResult;
-use crate::paths::{bad, point, positive_boxes, rotation};
+use crate::paths::{bad, one_or_all, point, positive_boxes, rotation};
 use crate::robot::PyRobot;
 use crate::{array_rows, json_to_py};
 use cablerank::path::{CcSurfaceReach, Plane, Surface, SurfaceReachOptions};
@@ -178,9 +178,10 @@ impl PySurfaceRankedConfiguration {
             return Ok(py.None());
         }
         let mut v = a["condition"].clone();
-        v.as_object_mut()
-            .expect("object")
-            .insert("condition_certified".into(), a["condition_certified"].clone());
+        v.as_object_mut().expect("object").insert(
+            "condition_certified".into(),
+            a["condition_certified"].clone(),
+        );
         json_to_py(py, &v)
     }
 
@@ -328,24 +329,17 @@ pub(crate) fn rank_surface(
         max_boxes: positive_boxes(max_boxes)?,
         ..SurfaceReachOptions::default()
     };
-    let cables = cables
-        .map(|c| crate::statics::to_cables(robot, c))
-        .transpose()?;
     let (r, s) = (robot.inner.clone(), surface.0.clone());
-    let (configurations, order_certified) = py
-        .allow_threads(|| -> cablerank::Result<_> {
-            match &cables {
-                Some(c) => Ok((
-                    vec![cablerank::path::surface_reach(&r, &s, &rotation, c, &opt)?],
-                    true,
-                )),
-                None => {
-                    let rk = cablerank::path::surface_rank(&r, &s, &rotation, &opt)?;
-                    Ok((rk.configurations, rk.order_certified))
-                }
-            }
-        })
-        .into_py_result()?;
+    let (configurations, order_certified) = one_or_all(
+        py,
+        robot,
+        cables,
+        |c| cablerank::path::surface_reach(&r, &s, &rotation, c, &opt),
+        || {
+            let rk = cablerank::path::surface_rank(&r, &s, &rotation, &opt)?;
+            Ok((rk.configurations, rk.order_certified))
+        },
+    )?;
     let max_radius = max_radius.unwrap_or_else(|| r.default_max_radius());
     Ok(PySurfaceRanking {
         robot: r,

@@ -8,8 +8,8 @@ use crate::paths::{index_cells, parse_cc};
 use crate::text::shared_digits;
 use cablerank::criteria::ReachOptions;
 use cablerank::path::{
-    parse_closed_range, parse_points, surface_rank, surface_reach, CcSurfaceReach, NotValid,
-    Plane, Surface, SurfaceReachOptions, SurfaceWitness,
+    parse_closed_range, parse_points, surface_rank, surface_reach, CcSurfaceReach, NotValid, Plane,
+    Surface, SurfaceReachOptions, SurfaceWitness,
 };
 use cablerank::{Error, Robot, Rotation};
 use clap::Args;
@@ -93,15 +93,27 @@ impl SurfaceArgs {
 
 /// The surface of the options, `None` when none was given (then `--u` and `--v` are errors).
 pub fn build_surface(a: &SurfaceArgs) -> Result<Option<Surface>, Error> {
-    let u = a.u.as_deref().map(|t| parse_closed_range(t, "--u")).transpose()?;
-    let v = a.v.as_deref().map(|t| parse_closed_range(t, "--v")).transpose()?;
+    let u =
+        a.u.as_deref()
+            .map(|t| parse_closed_range(t, "--u"))
+            .transpose()?;
+    let v =
+        a.v.as_deref()
+            .map(|t| parse_closed_range(t, "--v"))
+            .transpose()?;
     let surface = if let Some(text) = &a.surface {
         let (Some(u), Some(v)) = (u, v) else {
-            return Err(Error::argument("--surface", "a surface needs the parameter ranges --u a:b and --v a:b"));
+            return Err(Error::argument(
+                "--surface",
+                "a surface needs the parameter ranges --u a:b and --v a:b",
+            ));
         };
         return Surface::parse(text, u, v).map(Some);
     } else if let Some(d) = &a.disk {
-        let x: Vec<Option<f64>> = d.split(',').map(|s| s.trim().parse::<f64>().ok().filter(|x| x.is_finite())).collect();
+        let x: Vec<Option<f64>> = d
+            .split(',')
+            .map(|s| s.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
+            .collect();
         if x.len() != 4 || x.iter().any(|x| x.is_none()) {
             return Err(Error::argument("--disk", format!("expected cx,cy,cz,r: the centre and the radius in metres (e.g. 1,0,2,0.4), found {d:?}")));
         }
@@ -115,7 +127,10 @@ pub fn build_surface(a: &SurfaceArgs) -> Result<Option<Surface>, Error> {
         Surface::rectangle(p[0], p[1], p[2])?
     } else {
         if a.u.is_some() || a.v.is_some() {
-            return Err(Error::argument(if a.u.is_some() { "--u" } else { "--v" }, "the surface parameter ranges go with --surface, --disk or --rectangle"));
+            return Err(Error::argument(
+                if a.u.is_some() { "--u" } else { "--v" },
+                "the surface parameter ranges go with --surface, --disk or --rectangle",
+            ));
         }
         return Ok(None);
     };
@@ -132,7 +147,12 @@ fn witness_json(w: &Option<SurfaceWitness>) -> Value {
 
 fn not_valid_json(n: &Option<NotValid>) -> Value {
     match n {
-        Some(NotValid::Invalid { u, v, position, cable }) => json!({
+        Some(NotValid::Invalid {
+            u,
+            v,
+            position,
+            cable,
+        }) => json!({
             "kind": "invalid", "u": u, "v": v, "position": position,
             "condition": crate::json::condition_json(&cablerank::criteria::Condition::Tension { cable: *cable }),
         }),
@@ -197,7 +217,15 @@ pub fn cc_surface_reach_json(c: &CcSurfaceReach) -> Value {
 /// The document of `cablerank rank --surface ... --json`: `{"robot", "surface":
 /// {"description", "u": [u0, u1], "v": [v0, v1]}, "rpy_deg", "max_radius", "tol",
 /// "order_certified", "configurations": [..]}` (see [`cc_surface_reach_json`]).
-pub fn surface_ranking_json(robot: &Robot, surface: &Surface, rotation: &Rotation, max_radius: f64, tol: f64, order_certified: bool, ccs: &[CcSurfaceReach]) -> Value {
+pub fn surface_ranking_json(
+    robot: &Robot,
+    surface: &Surface,
+    rotation: &Rotation,
+    max_radius: f64,
+    tol: f64,
+    order_certified: bool,
+    ccs: &[CcSurfaceReach],
+) -> Value {
     let (u, v) = surface.ranges();
     json!({
         "robot": crate::json::robot_json(robot),
@@ -211,11 +239,22 @@ pub fn surface_ranking_json(robot: &Robot, surface: &Surface, rotation: &Rotatio
 }
 
 fn cables_text(c: &[usize]) -> String {
-    c.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(" ")
+    c.iter()
+        .map(|x| x.to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 /// The table of `cablerank rank --surface ...`.
-pub fn surface_ranking_table(robot: &Robot, surface: &Surface, rotation: &Rotation, max_radius: f64, tol: f64, order_certified: bool, ccs: &[CcSurfaceReach]) -> String {
+pub fn surface_ranking_table(
+    robot: &Robot,
+    surface: &Surface,
+    rotation: &Rotation,
+    max_radius: f64,
+    tol: f64,
+    order_certified: bool,
+    ccs: &[CcSurfaceReach],
+) -> String {
     let ((u0, u1), (v0, v1)) = surface.ranges();
     let whole: Vec<&CcSurfaceReach> = ccs.iter().filter(|c| c.valid_on_whole_surface).collect();
     let mut out = String::new();
@@ -236,18 +275,50 @@ pub fn surface_ranking_table(robot: &Robot, surface: &Surface, rotation: &Rotati
         let _ = writeln!(
             out,
             "order: {}",
-            if order_certified { "certified (consecutive index enclosures are disjoint)" } else { "NOT certified: some consecutive index enclosures overlap" }
+            if order_certified {
+                "certified (consecutive index enclosures are disjoint)"
+            } else {
+                "NOT certified: some consecutive index enclosures overlap"
+            }
         );
     }
-    let mut table = vec![["rank", "CC", "index on the surface (m)", "limiting", "reached at (u, v)"].map(String::from).to_vec()];
+    let mut table = vec![[
+        "rank",
+        "CC",
+        "index on the surface (m)",
+        "limiting",
+        "reached at (u, v)",
+    ]
+    .map(String::from)
+    .to_vec()];
     for (k, c) in whole.iter().enumerate() {
-        let (idx, cond) = index_cells(c.index, c.certified, &c.reason, max_radius, c.argmin.as_ref().map(|a| (&a.condition, a.condition_certified)));
+        let (idx, cond) = index_cells(
+            c.index,
+            c.certified,
+            &c.reason,
+            max_radius,
+            c.argmin
+                .as_ref()
+                .map(|a| (&a.condition, a.condition_certified)),
+        );
         let at = c
             .argmin
             .as_ref()
-            .map(|a| format!("({}, {})", shared_digits(a.u.0, a.u.1, UV_DIGITS), shared_digits(a.v.0, a.v.1, UV_DIGITS)))
+            .map(|a| {
+                format!(
+                    "({}, {})",
+                    shared_digits(a.u.0, a.u.1, UV_DIGITS),
+                    shared_digits(a.v.0, a.v.1, UV_DIGITS)
+                )
+            })
             .unwrap_or_default();
-        table.push(vec![(k + 1).to_string(), cables_text(&c.cables), idx, cond, at]);
+        table.push(vec![
+            (k + 1).to_string(),
+            cables_text(&c.cables),
+            idx,
+            cond,
+            at,
+        ]);
     }
     if whole.is_empty() {
         out.push_str("no configuration is proven valid on the whole surface\n");
@@ -262,7 +333,12 @@ pub fn surface_ranking_table(robot: &Robot, surface: &Surface, rotation: &Rotati
     if !undecided.is_empty() {
         out.push_str("undecided (validity on the whole surface not proven either way):\n");
         for c in undecided {
-            let _ = writeln!(out, "  {}  {}", cables_text(&c.cables), c.reason.clone().unwrap_or_default());
+            let _ = writeln!(
+                out,
+                "  {}  {}",
+                cables_text(&c.cables),
+                c.reason.clone().unwrap_or_default()
+            );
         }
     }
     let not_valid: Vec<&CcSurfaceReach> = ccs.iter().filter(|c| c.not_valid.is_some()).collect();
@@ -270,10 +346,21 @@ pub fn surface_ranking_table(robot: &Robot, surface: &Surface, rotation: &Rotati
         out.push_str("not valid on the whole surface (certified; no index):\n");
         for c in not_valid {
             let why = match c.not_valid.as_ref() {
-                Some(NotValid::Invalid { u, v, position, cable }) => {
-                    format!("tension {cable} < 0 at (u, v) = ({u}, {v}), C = ({}, {}, {})", position[0], position[1], position[2])
+                Some(NotValid::Invalid {
+                    u,
+                    v,
+                    position,
+                    cable,
+                }) => {
+                    format!(
+                        "tension {cable} < 0 at (u, v) = ({u}, {v}), C = ({}, {}, {})",
+                        position[0], position[1], position[2]
+                    )
                 }
-                Some(NotValid::Singular { ends }) => format!("det W_S changes sign between (u, v) = ({}, {}) and ({}, {})", ends[0].0, ends[0].1, ends[1].0, ends[1].1),
+                Some(NotValid::Singular { ends }) => format!(
+                    "det W_S changes sign between (u, v) = ({}, {}) and ({}, {})",
+                    ends[0].0, ends[0].1, ends[1].0, ends[1].1
+                ),
                 _ => String::new(),
             };
             let _ = writeln!(out, "  {}  {why}", cables_text(&c.cables));
@@ -288,27 +375,51 @@ pub fn rank_surface_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result
         return Err(Error::argument("--plot", "pictures are drawn along a path: give --path with --t or a path shape instead of a surface").to_string());
     }
     if a.shape.t.is_some() {
-        return Err(Error::argument("--t", "the path parameter range goes with a path: a surface takes --u and --v").to_string());
+        return Err(Error::argument(
+            "--t",
+            "the path parameter range goes with a path: a surface takes --u and --v",
+        )
+        .to_string());
     }
     let robot = crate::import::load_robot(&a.common.robot).map_err(|e| e.to_string())?;
     let rotation = match &a.common.rpy {
-        Some(t) => Rotation::from_rpy_deg(crate::parse_rpy(t).map_err(|e| e.to_string())?).map_err(|e| e.to_string())?,
+        Some(t) => Rotation::from_rpy_deg(crate::parse_rpy(t).map_err(|e| e.to_string())?)
+            .map_err(|e| e.to_string())?,
         None => Rotation::identity(),
     };
-    let surface = build_surface(&a.surface).map_err(|e| e.to_string())?.ok_or_else(|| Error::argument("--surface", "give a surface: --surface with --u and --v, --disk or --rectangle").to_string())?;
-    let mut sopt = SurfaceReachOptions { tol: opt.tol, max_radius: opt.max_radius, ..SurfaceReachOptions::default() };
+    let surface = build_surface(&a.surface)
+        .map_err(|e| e.to_string())?
+        .ok_or_else(|| {
+            Error::argument(
+                "--surface",
+                "give a surface: --surface with --u and --v, --disk or --rectangle",
+            )
+            .to_string()
+        })?;
+    let mut sopt = SurfaceReachOptions {
+        tol: opt.tol,
+        max_radius: opt.max_radius,
+        ..SurfaceReachOptions::default()
+    };
     if a.max_boxes.is_some() {
         sopt.max_boxes = opt.max_boxes;
     }
     let in_robot = |e: Error| match e {
-        Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => format!("{}: {e}", a.common.robot),
+        Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
+            format!("{}: {e}", a.common.robot)
+        }
         _ => e.to_string(),
     };
-    let max_radius = sopt.max_radius.unwrap_or_else(|| robot.default_max_radius());
+    let max_radius = sopt
+        .max_radius
+        .unwrap_or_else(|| robot.default_max_radius());
     let (ccs, order_certified) = match &a.cc {
         Some(text) => {
             let cables = parse_cc(text)?;
-            (vec![surface_reach(&robot, &surface, &rotation, &cables, &sopt).map_err(in_robot)?], true)
+            (
+                vec![surface_reach(&robot, &surface, &rotation, &cables, &sopt).map_err(in_robot)?],
+                true,
+            )
         }
         None => {
             let r = surface_rank(&robot, &surface, &rotation, &sopt).map_err(in_robot)?;
@@ -316,9 +427,25 @@ pub fn rank_surface_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result
         }
     };
     Ok(if a.common.json {
-        crate::json_text(&surface_ranking_json(&robot, &surface, &rotation, max_radius, sopt.tol, order_certified, &ccs))
+        crate::json_text(&surface_ranking_json(
+            &robot,
+            &surface,
+            &rotation,
+            max_radius,
+            sopt.tol,
+            order_certified,
+            &ccs,
+        ))
     } else {
-        surface_ranking_table(&robot, &surface, &rotation, max_radius, sopt.tol, order_certified, &ccs)
+        surface_ranking_table(
+            &robot,
+            &surface,
+            &rotation,
+            max_radius,
+            sopt.tol,
+            order_certified,
+            &ccs,
+        )
     })
 }
 
@@ -326,20 +453,43 @@ pub fn rank_surface_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result
 mod tests {
     use super::*;
 
-    fn args(surface: Option<&str>, u: Option<&str>, v: Option<&str>, disk: Option<&str>, rectangle: Option<&str>) -> SurfaceArgs {
-        SurfaceArgs { surface: surface.map(String::from), u: u.map(String::from), v: v.map(String::from), disk: disk.map(String::from), rectangle: rectangle.map(String::from) }
+    fn args(
+        surface: Option<&str>,
+        u: Option<&str>,
+        v: Option<&str>,
+        disk: Option<&str>,
+        rectangle: Option<&str>,
+    ) -> SurfaceArgs {
+        SurfaceArgs {
+            surface: surface.map(String::from),
+            u: u.map(String::from),
+            v: v.map(String::from),
+            disk: disk.map(String::from),
+            rectangle: rectangle.map(String::from),
+        }
     }
 
     #[test]
     fn shapes_and_their_errors() {
-        let s = build_surface(&args(None, None, Some("0:pi"), Some("1,0,2,0.4"), None)).unwrap().unwrap();
+        let s = build_surface(&args(None, None, Some("0:pi"), Some("1,0,2,0.4"), None))
+            .unwrap()
+            .unwrap();
         assert_eq!(s.ranges(), ((0.0, 0.4), (0.0, std::f64::consts::PI)));
         let e = |a: SurfaceArgs| build_surface(&a).unwrap_err().to_string();
-        assert!(e(args(None, None, None, Some("1,0,2"), None)).starts_with("--disk: expected cx,cy,cz,r"));
-        assert!(e(args(None, Some("0:1"), None, Some("1,0,2,0.4"), None)).starts_with("--u: the range [0, 1] is not within"));
-        assert!(e(args(None, None, None, None, Some("0,0,2; 1,0,2"))).starts_with("--rectangle: expected three corners"));
-        assert!(e(args(Some("u, v, 2"), Some("1:0"), Some("0:1"), None, None)).starts_with("--u: the range \"1:0\" is reversed"));
-        assert!(e(args(None, Some("0:1"), None, None, None)).starts_with("--u: the surface parameter ranges go with"));
-        assert!(build_surface(&args(None, None, None, None, None)).unwrap().is_none());
+        assert!(e(args(None, None, None, Some("1,0,2"), None))
+            .starts_with("--disk: expected cx,cy,cz,r"));
+        assert!(e(args(None, Some("0:1"), None, Some("1,0,2,0.4"), None))
+            .starts_with("--u: the range [0, 1] is not within"));
+        assert!(e(args(None, None, None, None, Some("0,0,2; 1,0,2")))
+            .starts_with("--rectangle: expected three corners"));
+        assert!(
+            e(args(Some("u, v, 2"), Some("1:0"), Some("0:1"), None, None))
+                .starts_with("--u: the range \"1:0\" is reversed")
+        );
+        assert!(e(args(None, Some("0:1"), None, None, None))
+            .starts_with("--u: the surface parameter ranges go with"));
+        assert!(build_surface(&args(None, None, None, None, None))
+            .unwrap()
+            .is_none());
     }
 }

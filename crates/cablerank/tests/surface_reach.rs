@@ -282,3 +282,38 @@ fn bad_input_names_the_option() {
     assert!(surface_rank(&r, &d, &rot, &SurfaceReachOptions { max_radius: Some(f64::NAN), ..opt }).unwrap_err().to_string().starts_with("--max-radius"));
     assert!(Surface::rectangle([0.0; 3], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0]).unwrap_err().to_string().starts_with("--rectangle: the edges PQ and PR are not orthogonal"));
 }
+
+/// Random robots, small horizontal disks around random poses: every CC proven valid on the
+/// whole disk has a certified index below the pose index at every sampled point and within
+/// the sampling resolution of the smallest, its witnesses check out, and every certificate of
+/// non-validity checks out.
+#[test]
+fn random_robots_and_disks() {
+    use rand::SeedableRng;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(4202);
+    let (mut disks, mut ccs, mut certificates) = (0, 0, 0);
+    for _ in 0..40 {
+        let r = common::random_robot(&mut rng, 8);
+        let centre = common::random_position(&mut rng);
+        let radius = 0.05 + 0.15 * rand::Rng::gen::<f64>(&mut rng);
+        let Ok(d) = Surface::disk(centre, radius, Plane::XY) else { continue };
+        let Ok(rk) = surface_rank(&r, &d, &Rotation::identity(), &SurfaceReachOptions::default()) else { continue };
+        disks += 1;
+        for c in rk.configurations.iter().filter(|c| c.valid_on_whole_surface).take(2) {
+            assert!(c.certified, "{}", show(c));
+            let point = |u: f64, v: f64| d.enclose(pt(u), pt(v)).c;
+            assert!(check_witnesses(&r, c, &point) >= 1);
+            check_against_samples(&r, &d, c, 7);
+            ccs += 1;
+        }
+        for c in rk.configurations.iter().filter(|c| c.not_valid.is_some()) {
+            check_not_valid(&r, &d, c);
+            certificates += 1;
+        }
+        if ccs >= 8 {
+            break;
+        }
+    }
+    println!("random robots: {disks} disks analysed, {ccs} CCs valid on the whole disk checked, {certificates} certificates of non-validity checked");
+    assert!(ccs >= 4, "only {ccs} CCs checked");
+}

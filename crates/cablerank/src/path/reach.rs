@@ -747,6 +747,22 @@ pub(super) fn carrier_reach<C: Carrier<N>, const N: usize>(robot: &Robot, carrie
     ParamReach { conditions, index, argmin, witness, certified, reason }
 }
 
+/// Decreasing index (by lower bound, then upper bound); `None` (no index) ties.
+pub(super) fn by_decreasing_index(a: Option<Enclosure>, b: Option<Enclosure>) -> std::cmp::Ordering {
+    match (a, b) {
+        (Some(x), Some(y)) => y.lo.total_cmp(&x.lo).then_with(|| y.hi.unwrap_or(f64::INFINITY).total_cmp(&x.hi.unwrap_or(f64::INFINITY))),
+        _ => std::cmp::Ordering::Equal,
+    }
+}
+
+/// True when consecutive index enclosures (best first) are disjoint: the order is proven.
+pub(super) fn order_certified(indices: &[Option<Enclosure>]) -> bool {
+    indices.windows(2).all(|w| match (w[0], w[1]) {
+        (Some(a), Some(b)) => b.hi.map(|h| h < a.lo).unwrap_or(false),
+        _ => false,
+    })
+}
+
 /// True when `intervals` is the single interval `[t0, t1]` with certified ends.
 fn covers_whole_path(intervals: &[ValidInterval], t0: f64, t1: f64) -> bool {
     intervals.len() == 1 && {
@@ -828,15 +844,9 @@ pub fn path_rank(robot: &Robot, path: &Path, rotation: &Rotation, opt: &PathReac
     let key = |c: &CcPathReach| (c.valid_on_whole_path, c.valid_on_whole_path || !c.intervals.is_empty());
     all.sort_by(|a, b| {
         let (ka, kb) = (key(a), key(b));
-        kb.cmp(&ka).then_with(|| match (a.index, b.index) {
-            (Some(x), Some(y)) => y.lo.total_cmp(&x.lo).then_with(|| y.hi.unwrap_or(f64::INFINITY).total_cmp(&x.hi.unwrap_or(f64::INFINITY))),
-            _ => std::cmp::Ordering::Equal,
-        })
+        kb.cmp(&ka).then_with(|| by_decreasing_index(a.index, b.index))
     });
-    let whole: Vec<&CcPathReach> = all.iter().filter(|c| c.valid_on_whole_path).collect();
-    let order_certified = whole.windows(2).all(|w| match (w[0].index, w[1].index) {
-        (Some(a), Some(b)) => b.hi.map(|h| h < a.lo).unwrap_or(false),
-        _ => false,
-    });
+    let whole: Vec<Option<Enclosure>> = all.iter().filter(|c| c.valid_on_whole_path).map(|c| c.index).collect();
+    let order_certified = order_certified(&whole);
     Ok(PathRanking { range: path.range(), tol: opt.tol, max_radius: rmax, configurations: all, order_certified, segments: seg })
 }

@@ -37,7 +37,7 @@
 //!
 //! May depend on: `error`, `interval`, `solve`, `robot`, `statics`, `criteria`, `path`.
 
-use super::reach::{carrier_reach, grid_points, Carrier, ParamWitness};
+use super::reach::{by_decreasing_index, carrier_reach, grid_points, order_certified, Carrier, ParamWitness};
 use super::segments::{check_frame, enclose, enclose_on_box, status_from_signs, DirectGeometry, FrameQuery, Probe};
 use super::Surface;
 use crate::criteria::{cc_polynomials, Condition, Enclosure};
@@ -430,15 +430,9 @@ pub fn surface_rank(robot: &Robot, surface: &Surface, rotation: &Rotation, opt: 
         .collect();
     let group = |c: &CcSurfaceReach| if c.valid_on_whole_surface { 0 } else if c.undecided() { 1 } else { 2 };
     all.sort_by(|a, b| {
-        group(a).cmp(&group(b)).then_with(|| match (a.index, b.index) {
-            (Some(x), Some(y)) => y.lo.total_cmp(&x.lo).then_with(|| y.hi.unwrap_or(f64::INFINITY).total_cmp(&x.hi.unwrap_or(f64::INFINITY))),
-            _ => std::cmp::Ordering::Equal,
-        })
+        group(a).cmp(&group(b)).then_with(|| by_decreasing_index(a.index, b.index))
     });
-    let whole: Vec<&CcSurfaceReach> = all.iter().filter(|c| c.valid_on_whole_surface).collect();
-    let order_certified = whole.windows(2).all(|w| match (w[0].index, w[1].index) {
-        (Some(a), Some(b)) => b.hi.map(|h| h < a.lo).unwrap_or(false),
-        _ => false,
-    });
+    let whole: Vec<Option<Enclosure>> = all.iter().filter(|c| c.valid_on_whole_surface).map(|c| c.index).collect();
+    let order_certified = order_certified(&whole);
     Ok(SurfaceRanking { ranges: surface.ranges(), tol: opt.tol, max_radius: rmax, configurations: all, order_certified })
 }
