@@ -82,7 +82,7 @@ def test_one_configuration_and_bad_arguments(robot: cablerank.Robot) -> None:
     assert not c.valid_on_whole_surface and c.not_valid["kind"] in ("invalid", "singular_between")
     with pytest.raises(cablerank.ArgumentError, match="exactly one of a pose, a path"):
         robot.rank((0, 1, 2), surface=d)
-    with pytest.raises(cablerank.ArgumentError, match="--tol"):
+    with pytest.raises(cablerank.ArgumentError, match="tol: expected a positive tolerance"):
         robot.rank(surface=d, tol=-1.0)
     with pytest.raises(cablerank.PoseError, match="the surface leaves the robot's frame"):
         robot.rank(surface=cablerank.Surface.disk((1, 0, 2), 20.0), cables=[3, 4, 5, 6, 7, 8])
