@@ -737,14 +737,40 @@ pub fn path_ranking_table(
     out
 }
 
-/// Run `cablerank rank` with a path instead of a pose.
-pub fn rank_path_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<String, String> {
+/// The robot and the orientation of `rank` along a path or over a surface.
+pub(crate) fn rank_robot(a: &crate::args::RankArgs) -> Result<(Robot, Rotation), String> {
     let robot = crate::import::load_robot(&a.common.robot).map_err(|e| e.to_string())?;
     let rotation = match &a.common.rpy {
         Some(t) => Rotation::from_rpy_deg(crate::parse_rpy(t).map_err(|e| e.to_string())?)
             .map_err(|e| e.to_string())?,
         None => Rotation::identity(),
     };
+    Ok((robot, rotation))
+}
+
+/// Criterion 1 of `rank` along a path or over a surface for the `--cc` only (`one`, a
+/// ranking of one) or for every CC (`all`, with whether the order is certified); the errors
+/// where the path or surface meets the robot name the robot file.
+pub(crate) fn rank_one_or_all<T>(
+    a: &crate::args::RankArgs,
+    one: impl FnOnce(&[usize]) -> Result<T, Error>,
+    all: impl FnOnce() -> Result<(Vec<T>, bool), Error>,
+) -> Result<(Vec<T>, bool), String> {
+    let in_robot = |e: Error| match e {
+        Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
+            format!("{}: {e}", a.common.robot)
+        }
+        _ => e.to_string(),
+    };
+    match &a.cc {
+        Some(text) => Ok((vec![one(&parse_cc(text)?).map_err(in_robot)?], true)),
+        None => all().map_err(in_robot),
+    }
+}
+
+/// Run `cablerank rank` with a path instead of a pose.
+pub fn rank_path_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<String, String> {
+    let (robot, rotation) = rank_robot(a)?;
     let path = build_path(&a.shape).map_err(|e| e.to_string())?;
     let mut popt = PathReachOptions {
         tol: opt.tol,
@@ -754,28 +780,17 @@ pub fn rank_path_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<St
     if a.max_boxes.is_some() {
         popt.max_boxes = opt.max_boxes;
     }
-    let in_robot = |e: Error| match e {
-        Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
-            format!("{}: {e}", a.common.robot)
-        }
-        _ => e.to_string(),
-    };
     let max_radius = popt
         .max_radius
         .unwrap_or_else(|| robot.default_max_radius());
-    let (ccs, order_certified) = match &a.cc {
-        Some(text) => {
-            let cables = parse_cc(text)?;
-            (
-                vec![path_reach(&robot, &path, &rotation, &cables, &popt).map_err(in_robot)?],
-                true,
-            )
-        }
-        None => {
-            let r = path_rank(&robot, &path, &rotation, &popt).map_err(in_robot)?;
-            (r.configurations, r.order_certified)
-        }
-    };
+    let (ccs, order_certified) = rank_one_or_all(
+        a,
+        |cables| path_reach(&robot, &path, &rotation, cables, &popt),
+        || {
+            let r = path_rank(&robot, &path, &rotation, &popt)?;
+            Ok((r.configurations, r.order_certified))
+        },
+    )?;
     if let Some(file) = &a.plot {
         write_plot(
             file,

@@ -4,7 +4,7 @@
 //! computed by the core ([`cablerank::path::surface_rank`]); this file parses the options
 //! and lays out the answer (a table, or `--json`).
 
-use crate::paths::{index_cells, parse_cc};
+use crate::paths::index_cells;
 use crate::text::shared_digits;
 use cablerank::criteria::ReachOptions;
 use cablerank::path::{
@@ -381,12 +381,7 @@ pub fn rank_surface_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result
         )
         .to_string());
     }
-    let robot = crate::import::load_robot(&a.common.robot).map_err(|e| e.to_string())?;
-    let rotation = match &a.common.rpy {
-        Some(t) => Rotation::from_rpy_deg(crate::parse_rpy(t).map_err(|e| e.to_string())?)
-            .map_err(|e| e.to_string())?,
-        None => Rotation::identity(),
-    };
+    let (robot, rotation) = crate::paths::rank_robot(a)?;
     let surface = build_surface(&a.surface)
         .map_err(|e| e.to_string())?
         .ok_or_else(|| {
@@ -404,28 +399,17 @@ pub fn rank_surface_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result
     if a.max_boxes.is_some() {
         sopt.max_boxes = opt.max_boxes;
     }
-    let in_robot = |e: Error| match e {
-        Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
-            format!("{}: {e}", a.common.robot)
-        }
-        _ => e.to_string(),
-    };
     let max_radius = sopt
         .max_radius
         .unwrap_or_else(|| robot.default_max_radius());
-    let (ccs, order_certified) = match &a.cc {
-        Some(text) => {
-            let cables = parse_cc(text)?;
-            (
-                vec![surface_reach(&robot, &surface, &rotation, &cables, &sopt).map_err(in_robot)?],
-                true,
-            )
-        }
-        None => {
-            let r = surface_rank(&robot, &surface, &rotation, &sopt).map_err(in_robot)?;
-            (r.configurations, r.order_certified)
-        }
-    };
+    let (ccs, order_certified) = crate::paths::rank_one_or_all(
+        a,
+        |cables| surface_reach(&robot, &surface, &rotation, cables, &sopt),
+        || {
+            let r = surface_rank(&robot, &surface, &rotation, &sopt)?;
+            Ok((r.configurations, r.order_certified))
+        },
+    )?;
     Ok(if a.common.json {
         crate::json_text(&surface_ranking_json(
             &robot,
