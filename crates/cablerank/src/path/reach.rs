@@ -585,6 +585,7 @@ pub(super) struct ParamReach<const N: usize> {
     pub conditions: Vec<ParamConditionReach<N>>,
     pub index: Enclosure,
     /// Enclosure of the parameters, the condition, and whether it is certainly the one.
+    #[allow(clippy::type_complexity)]
     pub argmin: Option<([(f64, f64); N], Condition, bool)>,
     pub witness: Option<ParamWitness<N>>,
     pub certified: bool,
@@ -677,6 +678,7 @@ fn distance<C: Carrier<N>, const N: usize>(problem: &ZeroDistance<C, N>, hull: &
 /// constant sign on the carrier: one branch and bound per condition, nearest first (by the
 /// floating-point guess), each capped at the index's best certified upper bound so far.
 /// `c0` is the expansion point of the polynomials.
+#[allow(clippy::too_many_arguments)]
 pub(super) fn carrier_reach<C: Carrier<N>, const N: usize>(robot: &Robot, carrier: &C, rotation: &Rotation, c0: [f64; 3], cables: &[usize], rmax: f64, tol: f64, max_boxes: usize) -> ParamReach<N> {
     let polys = cc_polynomials(robot, rotation, c0, cables);
     let hull = carrier_hull(carrier, c0, if N == 1 { 64 } else { 12 });

@@ -184,6 +184,7 @@ pub(super) struct FrameQuery<'a, const N: usize> {
     pub names: [&'static str; N],
     pub ranges: [(f64, f64); N],
     /// `c(P)` (world frame) and whether the expression is defined on `P`.
+    #[allow(clippy::type_complexity)]
     pub enclose: &'a dyn Fn(&[Interval; N]) -> ([Interval; 3], Domain),
     /// Floating-point `c(p)`, for messages.
     pub point: &'a dyn Fn([f64; N]) -> [f64; 3],

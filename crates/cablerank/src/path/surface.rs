@@ -119,7 +119,8 @@ impl Surface {
         let ea = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
         let eb = [r[0] - p[0], r[1] - p[1], r[2] - p[2]];
         let (la, lb) = (norm(ea), norm(eb));
-        if !(la > 0.0 && la.is_finite()) || !(lb > 0.0 && lb.is_finite()) {
+        let positive = |l: f64| l > 0.0 && l.is_finite();
+        if !positive(la) || !positive(lb) {
             return Err(Error::argument("--rectangle", format!("expected three distinct corners P; Q; R (the corner P and its two neighbours), found P = {}, Q = {}, R = {}", fmt_point(&p), fmt_point(&q), fmt_point(&r))));
         }
         let cos = (ea[0] * eb[0] + ea[1] * eb[1] + ea[2] * eb[2]) / (la * lb);

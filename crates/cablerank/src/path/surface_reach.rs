@@ -257,7 +257,9 @@ impl CcDets<'_> {
             return Validity::Undecided("the status of the configuration could not be proven at any of the 5 x 5 sample points of the surface".into());
         };
         let rs = reference.1;
-        let mut stack: Vec<([(f64, f64); 2], Vec<usize>)> = vec![(self.ranges, (0..7).collect())];
+        // Parameter boxes, each with the determinants not yet proven of the reference sign.
+        type Cell = ([(f64, f64); 2], Vec<usize>);
+        let mut stack: Vec<Cell> = vec![(self.ranges, (0..7).collect())];
         let mut boxes = 0usize;
         let mut undecided: Option<[(f64, f64); 2]> = None;
         while let Some((b, active)) = stack.pop() {
