@@ -581,11 +581,38 @@ pub fn path_ranking_json(
     })
 }
 
-fn cond_name(c: &Condition) -> String {
+pub(crate) fn cond_name(c: &Condition) -> String {
     match c {
         Condition::Tension { cable } => format!("tension {cable}"),
         Condition::Singularity => "det W_S".to_string(),
     }
+}
+
+/// The index cell (digits shared by its bounds, and why it is not certified) and the
+/// limiting-condition cell (`?` when another condition may tie) of a ranking row, along a
+/// path or over a surface.
+pub(crate) fn index_cells(
+    index: Option<cablerank::criteria::Enclosure>,
+    certified: bool,
+    reason: &Option<String>,
+    max_radius: f64,
+    limiting: Option<(&Condition, bool)>,
+) -> (String, String) {
+    let idx = index
+        .map(|e| crate::text::enclosure(&e, max_radius))
+        .unwrap_or_default();
+    let idx = if certified {
+        idx
+    } else {
+        format!(
+            "{idx} (not certified: {})",
+            reason.clone().unwrap_or_default()
+        )
+    };
+    let cond = limiting
+        .map(|(c, sure)| format!("{}{}", cond_name(c), if sure { "" } else { " ?" }))
+        .unwrap_or_default();
+    (idx, cond)
 }
 
 /// The table of `cablerank rank --path ...`.
@@ -627,29 +654,18 @@ pub fn path_ranking_table(
     }
     let mut rows: Vec<[String; 5]> = Vec::new();
     for (k, c) in whole.iter().enumerate() {
-        let idx = c
-            .index
-            .map(|e| crate::text::enclosure(&e, max_radius))
+        let (idx, cond) = index_cells(
+            c.index,
+            c.certified,
+            &c.reason,
+            max_radius,
+            c.argmin.as_ref().map(|a| (&a.condition, a.condition_certified)),
+        );
+        let at = c
+            .argmin
+            .as_ref()
+            .map(|a| shared_digits(a.t_lo, a.t_hi, T_DIGITS))
             .unwrap_or_default();
-        let (at, cond) = match &c.argmin {
-            Some(a) => (
-                shared_digits(a.t_lo, a.t_hi, T_DIGITS),
-                format!(
-                    "{}{}",
-                    cond_name(&a.condition),
-                    if a.condition_certified { "" } else { " ?" }
-                ),
-            ),
-            None => (String::new(), String::new()),
-        };
-        let idx = if c.certified {
-            idx
-        } else {
-            format!(
-                "{idx} (not certified: {})",
-                c.reason.clone().unwrap_or_default()
-            )
-        };
         rows.push([
             (k + 1).to_string(),
             c.cables
@@ -669,28 +685,10 @@ pub fn path_ranking_table(
         "limiting",
         "reached at t",
     ];
-    let mut width = head.map(|h| h.chars().count());
-    for r in &rows {
-        for k in 0..5 {
-            width[k] = width[k].max(r[k].chars().count());
-        }
-    }
-    let line = |cells: [&str; 5]| -> String {
-        let mut l = String::new();
-        for (k, c) in cells.iter().enumerate() {
-            if k > 0 {
-                l.push_str("  ");
-            }
-            l.push_str(c);
-            l.push_str(&" ".repeat(width[k] - c.chars().count()));
-        }
-        l.trim_end().to_string() + "\n"
-    };
     if !rows.is_empty() {
-        out.push_str(&line(head));
-        for r in &rows {
-            out.push_str(&line([&r[0], &r[1], &r[2], &r[3], &r[4]]));
-        }
+        let mut table = vec![head.map(String::from).to_vec()];
+        table.extend(rows.iter().map(|r| r.to_vec()));
+        out.push_str(&crate::text::columns(&table));
         out.push_str("index = min over the path of the pose index (certified enclosure, digits shared by both bounds); \
 `reached at t`: enclosure of the parameter where the limiting condition is nearest (`?`: another condition may tie).\n");
     } else {
@@ -739,14 +737,40 @@ pub fn path_ranking_table(
     out
 }
 
-/// Run `cablerank rank` with a path instead of a pose.
-pub fn rank_path_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<String, String> {
+/// The robot and the orientation of `rank` along a path or over a surface.
+pub(crate) fn rank_robot(a: &crate::args::RankArgs) -> Result<(Robot, Rotation), String> {
     let robot = crate::import::load_robot(&a.common.robot).map_err(|e| e.to_string())?;
     let rotation = match &a.common.rpy {
         Some(t) => Rotation::from_rpy_deg(crate::parse_rpy(t).map_err(|e| e.to_string())?)
             .map_err(|e| e.to_string())?,
         None => Rotation::identity(),
     };
+    Ok((robot, rotation))
+}
+
+/// Criterion 1 of `rank` along a path or over a surface for the `--cc` only (`one`, a
+/// ranking of one) or for every CC (`all`, with whether the order is certified); the errors
+/// where the path or surface meets the robot name the robot file.
+pub(crate) fn rank_one_or_all<T>(
+    a: &crate::args::RankArgs,
+    one: impl FnOnce(&[usize]) -> Result<T, Error>,
+    all: impl FnOnce() -> Result<(Vec<T>, bool), Error>,
+) -> Result<(Vec<T>, bool), String> {
+    let in_robot = |e: Error| match e {
+        Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
+            format!("{}: {e}", a.common.robot)
+        }
+        _ => e.to_string(),
+    };
+    match &a.cc {
+        Some(text) => Ok((vec![one(&parse_cc(text)?).map_err(in_robot)?], true)),
+        None => all().map_err(in_robot),
+    }
+}
+
+/// Run `cablerank rank` with a path instead of a pose.
+pub fn rank_path_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<String, String> {
+    let (robot, rotation) = rank_robot(a)?;
     let path = build_path(&a.shape).map_err(|e| e.to_string())?;
     let mut popt = PathReachOptions {
         tol: opt.tol,
@@ -756,28 +780,17 @@ pub fn rank_path_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<St
     if a.max_boxes.is_some() {
         popt.max_boxes = opt.max_boxes;
     }
-    let in_robot = |e: Error| match e {
-        Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
-            format!("{}: {e}", a.common.robot)
-        }
-        _ => e.to_string(),
-    };
     let max_radius = popt
         .max_radius
         .unwrap_or_else(|| robot.default_max_radius());
-    let (ccs, order_certified) = match &a.cc {
-        Some(text) => {
-            let cables = parse_cc(text)?;
-            (
-                vec![path_reach(&robot, &path, &rotation, &cables, &popt).map_err(in_robot)?],
-                true,
-            )
-        }
-        None => {
-            let r = path_rank(&robot, &path, &rotation, &popt).map_err(in_robot)?;
-            (r.configurations, r.order_certified)
-        }
-    };
+    let (ccs, order_certified) = rank_one_or_all(
+        a,
+        |cables| path_reach(&robot, &path, &rotation, cables, &popt),
+        || {
+            let r = path_rank(&robot, &path, &rotation, &popt)?;
+            Ok((r.configurations, r.order_certified))
+        },
+    )?;
     if let Some(file) = &a.plot {
         write_plot(
             file,
