@@ -32,6 +32,7 @@ const TOP_LONG_AFTER: &str = concat!(
 EXAMPLES:
     cablerank ccs examples/merlet2015-8cable.toml --pose 0,1,2
     cablerank rank examples/merlet2015-8cable.toml --pose 0,1,2 --json
+    cablerank report examples/merlet2015-8cable.toml --pose 0,1,2 -o report.html
 
 Run `cablerank <COMMAND> --help` for the options of a command.
 
@@ -169,6 +170,26 @@ EXIT STATUS: as the other commands (0, 1, 2), and 130 when interrupted with Ctrl
 computed is written)."
     )]
     Map(crate::map::MapArgs),
+    /// One self-contained HTML page: the robot, the tables of every criterion at a pose, the pictures
+    #[command(
+        long_about = "Write one self-contained HTML page (inline CSS and SVG; no script, no external \
+resource: it opens offline and can be mailed) about the robot at a pose: the robot (cables, anchors, \
+attachments, mass, centre of mass, cable lengths at the pose) with a top view of the best CC's cables \
+taut and the others slack; every 6-cable configuration with its status and tension enclosures \
+(as `ccs`); criterion 1 (as `rank`: every distance, the index and its limiting condition, the \
+witnesses); criterion 2 (as `subcc`, every valid CC). With a path (--path with --t, or a shape): \
+the validity intervals of every CC, the pictures of `rank --path --plot` (stretches, timeline, \
+index along the path), criterion 1 along the path, and a CC schedule (as `plan`). Certified \
+numbers are shown by the digits both ends of their enclosure share (the exact bounds in the \
+tooltip) or as bounds rounded outward; undecided answers are stated with their reason. A short \
+summary line is printed on stdout.",
+        after_help = "Example: cablerank report examples/merlet2015-8cable.toml --pose 0,1,2 -o report.html",
+        after_long_help = "EXAMPLES:\n    \
+cablerank report examples/merlet2015-8cable.toml --pose 0,1,2 -o report.html\n    \
+cablerank report examples/merlet2015-8cable.toml --pose 1,0,2 --circle 1,0,2,0.4 -o circle.html\n    \
+cablerank report examples/merlet2015-8cable.toml --pose 1,0,2 --path 'cos(t), sin(t), 2' --t 0:pi/2 -o arc.html"
+    )]
+    Report(crate::report::ReportArgs),
 }
 
 /// The robot and the pose, shared by every subcommand.

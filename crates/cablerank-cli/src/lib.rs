@@ -2,7 +2,7 @@
 //! Python package's console script run the same code ([`run`]), and the Python bindings
 //! produce the same dictionaries as `--json` ([`json`]).
 //!
-//! May depend on: the `cablerank` core, clap, serde_json, resvg (PNG of `--plot`). Holds no mathematics: every number
+//! May depend on: the `cablerank` core, clap, serde_json, resvg (PNG of `--plot`), indicatif and ctrlc (`map`). Holds no mathematics: every number
 //! comes from the core; this crate parses the command line, adds context to the core's
 //! typed errors, and lays out the answers.
 
@@ -13,6 +13,7 @@ pub mod paths;
 pub mod subcc;
 pub mod svg;
 mod map;
+pub mod report;
 pub mod text;
 
 pub use args::EXIT_CODES;
@@ -71,6 +72,7 @@ where
         Command::Plan(a) => paths::plan_cmd(&a),
         Command::Subcc(a) => subcc::run(&a),
         Command::Map(a) => return map::map_cmd(&a),
+        Command::Report(a) => report::run(&a),
     };
     match output {
         Ok(text) => write_stdout(&text),

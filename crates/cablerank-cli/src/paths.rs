@@ -365,7 +365,7 @@ pub fn segments_json(robot: &Robot, path: &Path, rotation: &Rotation, s: &Segmen
     })
 }
 
-fn cond_mark(c: &[Condition]) -> String {
+pub(crate) fn cond_mark(c: &[Condition]) -> String {
     if c.is_empty() {
         return String::new();
     }
@@ -379,7 +379,7 @@ fn cond_mark(c: &[Condition]) -> String {
     format!(" ({})", names.join(","))
 }
 
-fn end_cell(e: &IntervalEnd, path_end: f64, tol: f64) -> String {
+pub(crate) fn end_cell(e: &IntervalEnd, path_end: f64, tol: f64) -> String {
     if e.lo == path_end && e.hi == path_end {
         return format!("{path_end}");
     }
@@ -581,7 +581,7 @@ pub fn path_ranking_json(
     })
 }
 
-fn cond_name(c: &Condition) -> String {
+pub(crate) fn cond_name(c: &Condition) -> String {
     match c {
         Condition::Tension { cable } => format!("tension {cable}"),
         Condition::Singularity => "det W_S".to_string(),

@@ -56,7 +56,7 @@ const MONO: &str = "DejaVu Sans Mono, Menlo, Consolas, monospace";
 const MIN_PX: f64 = 3.0;
 
 /// Colour of CC number `k` among `n`.
-fn colour(k: usize, n: usize) -> String {
+pub(crate) fn colour(k: usize, n: usize) -> String {
     // Twelve well-separated colours; beyond, 24 (the 12 and darker/lighter variants
     // interleaved so that neighbouring rows differ), beyond that spread hues.
     const P: [&str; 12] = [
@@ -83,14 +83,14 @@ fn colour(k: usize, n: usize) -> String {
     }
 }
 
-fn esc(s: &str) -> String {
+pub(crate) fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
         .replace('"', "&quot;")
 }
 
-fn cc_name(c: &[usize]) -> String {
+pub(crate) fn cc_name(c: &[usize]) -> String {
     c.iter()
         .map(|x| x.to_string())
         .collect::<Vec<_>>()
@@ -118,7 +118,7 @@ fn ticks(a: f64, b: f64, target: usize) -> (Vec<f64>, usize) {
     (v, decimals)
 }
 
-fn text(out: &mut String, x: f64, y: f64, anchor: &str, size: f64, s: &str) {
+pub(crate) fn text(out: &mut String, x: f64, y: f64, anchor: &str, size: f64, s: &str) {
     let _ = writeln!(
         out,
         r#"<text x="{x:.2}" y="{y:.2}" text-anchor="{anchor}" font-size="{size}">{}</text>"#,
@@ -667,20 +667,151 @@ pub fn figure_svg(f: &Figure) -> String {
         y += 20.0;
     }
 
-    let h = (y + 10.0).ceil();
+    document(W, (y + 10.0).ceil(), &body)
+}
+
+/// A standalone SVG document of `w` x `h` pixels on a white background.
+fn document(w: f64, h: f64, body: &str) -> String {
     let mut out = String::new();
     let _ = writeln!(out, r#"<?xml version="1.0" encoding="UTF-8"?>"#);
     let _ = writeln!(
         out,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{h}" viewBox="0 0 {W} {h}" font-family="{FONT}">"#
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="{FONT}">"#
     );
     let _ = writeln!(out, r##"<rect width="100%" height="100%" fill="#fff"/>"##);
-    out.push_str(&body);
+    out.push_str(body);
     out.push_str("</svg>\n");
     out
 }
 
-fn short(t: f64) -> String {
+/// The `<svg>` element of a document of this module, for inlining in HTML (without the
+/// XML declaration).
+pub fn inline(svg: &str) -> &str {
+    svg.strip_prefix(r#"<?xml version="1.0" encoding="UTF-8"?>"#)
+        .unwrap_or(svg)
+        .trim_start()
+}
+
+/// Convex hull of points in the plane (Andrew's monotone chain), counter-clockwise, for
+/// drawing the platform's outline.
+pub(crate) fn convex_hull(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    let mut p: Vec<[f64; 2]> = points.to_vec();
+    p.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    p.dedup();
+    if p.len() < 3 {
+        return p;
+    }
+    let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+    let mut hull: Vec<[f64; 2]> = Vec::with_capacity(2 * p.len());
+    for pass in 0..2 {
+        let start = hull.len();
+        let iter: Box<dyn Iterator<Item = &[f64; 2]>> = if pass == 0 { Box::new(p.iter()) } else { Box::new(p.iter().rev()) };
+        for &q in iter {
+            while hull.len() >= start + 2 && cross(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 0.0 {
+                hull.pop();
+            }
+            hull.push(q);
+        }
+        hull.pop();
+    }
+    hull
+}
+
+/// A top view (x right, y up, equal scale) of the robot at a pose: anchors (squares,
+/// numbered), the platform (the convex hull of the attachment points in the world frame,
+/// computed in floating point for drawing), the reference point C, and every cable from its
+/// anchor to its attachment: solid in the cable's colour when it is in `taut` (the CC),
+/// dashed grey otherwise (slack). Each cable is a `<line class="cable taut|slack"
+/// data-cable=i>`, each anchor a `<rect class="anchor" data-cable=i>`.
+pub fn robot_top_svg(robot: &cablerank::Robot, pose: &cablerank::Pose, taut: &[usize], title: &str) -> String {
+    let m = robot.num_cables();
+    let anchors: Vec<[f64; 3]> = robot.cables().iter().map(|c| c.anchor).collect();
+    let b = pose.attachment_points_f64(robot);
+    let (mut xa, mut xb, mut ya, mut yb) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+    for p in anchors.iter().chain(&b) {
+        xa = xa.min(p[0]);
+        xb = xb.max(p[0]);
+        ya = ya.min(p[1]);
+        yb = yb.max(p[1]);
+    }
+    let pad = 0.08 * (xb - xa).max(yb - ya).max(1e-6);
+    let (xa, xb, ya, yb) = (xa - pad, xb + pad, ya - pad, yb + pad);
+    let w = 640.0;
+    let plot_w = w - 110.0;
+    let scale = plot_w / (xb - xa);
+    let plot_h = (yb - ya) * scale;
+    let fr = Frame { x0: 80.0, y0: 40.0, w: plot_w, h: plot_h, xa, xb, ya, yb };
+    let mut body = String::new();
+    text(&mut body, w / 2.0, 24.0, "middle", 14.0, title);
+    fr.axes(&mut body, "x (m)", "y (m)", true);
+    // Slack cables first, taut ones over them.
+    for pass in [false, true] {
+        for i in 0..m {
+            let is_taut = taut.contains(&(i + 1));
+            if is_taut != pass {
+                continue;
+            }
+            let (a, p) = (anchors[i], b[i]);
+            let style = if is_taut {
+                format!(r#"stroke="{}" stroke-width="2.2""#, colour(i, m))
+            } else {
+                r##"stroke="#999" stroke-width="1.2" stroke-dasharray="6,4""##.to_string()
+            };
+            let _ = writeln!(
+                body,
+                r#"<line class="cable {}" data-cable="{}" x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" {style}/>"#,
+                if is_taut { "taut" } else { "slack" },
+                i + 1,
+                fr.px(a[0]),
+                fr.py(a[1]),
+                fr.px(p[0]),
+                fr.py(p[1])
+            );
+        }
+    }
+    // The platform: hull of the attachment points, the points, C.
+    let hull = convex_hull(&b.iter().map(|p| [p[0], p[1]]).collect::<Vec<_>>());
+    let pts: Vec<String> = hull.iter().map(|p| format!("{:.2},{:.2}", fr.px(p[0]), fr.py(p[1]))).collect();
+    let _ = writeln!(body, r##"<polygon class="platform" points="{}" fill="#e8e8e8" stroke="#333" stroke-width="1"/>"##, pts.join(" "));
+    for p in &b {
+        let _ = writeln!(body, r##"<circle class="attachment" cx="{:.2}" cy="{:.2}" r="2.2" fill="#333"/>"##, fr.px(p[0]), fr.py(p[1]));
+    }
+    let (cx, cy) = (fr.px(pose.position[0]), fr.py(pose.position[1]));
+    let _ = writeln!(body, r##"<path class="reference-point" d="M{:.2},{cy:.2} h8 M{cx:.2},{:.2} v8" stroke="#000" stroke-width="1.2"/>"##, cx - 4.0, cy - 4.0);
+    // Anchors, numbered on the side away from the centre of the frame; anchors closer than
+    // 12 px share one label ("3,4").
+    let (mx, my) = ((xa + xb) / 2.0, (ya + yb) / 2.0);
+    let pix: Vec<(f64, f64)> = anchors.iter().map(|a| (fr.px(a[0]), fr.py(a[1]))).collect();
+    let mut labelled = vec![false; m];
+    for (i, a) in anchors.iter().enumerate() {
+        let (px, py) = pix[i];
+        let _ = writeln!(body, r##"<rect class="anchor" data-cable="{}" x="{:.2}" y="{:.2}" width="8" height="8" fill="#222"/>"##, i + 1, px - 4.0, py - 4.0);
+        if labelled[i] {
+            continue;
+        }
+        let group: Vec<usize> = (i..m).filter(|&j| !labelled[j] && (pix[j].0 - px).hypot(pix[j].1 - py) < 12.0).collect();
+        for &j in &group {
+            labelled[j] = true;
+        }
+        let (dx, dy) = (a[0] - mx, a[1] - my);
+        let l = (dx * dx + dy * dy).sqrt().max(1e-12);
+        let (lx, ly) = (px + 16.0 * dx / l, py - 16.0 * dy / l);
+        let label = group.iter().map(|j| (j + 1).to_string()).collect::<Vec<_>>().join(",");
+        text(&mut body, lx, ly + 4.0, "middle", 11.0, &label);
+    }
+    // Legend under the frame.
+    let mut y = fr.y0 + fr.h + 52.0;
+    let cc = if taut.is_empty() { "no valid CC: every cable drawn slack".to_string() } else { format!("taut: the cables of CC {}", cc_name(taut)) };
+    let _ = writeln!(body, r##"<line x1="90" y1="{y:.2}" x2="120" y2="{y:.2}" stroke="{}" stroke-width="2.2"/>"##, colour(taut.first().map_or(0, |c| c - 1), m));
+    text(&mut body, 126.0, y + 4.0, "start", 11.0, &cc);
+    y += 16.0;
+    let _ = writeln!(body, r##"<line x1="90" y1="{y:.2}" x2="120" y2="{y:.2}" stroke="#999" stroke-width="1.2" stroke-dasharray="6,4"/>"##);
+    text(&mut body, 126.0, y + 4.0, "start", 11.0, "slack cables; squares: anchors (numbered); grey: the platform; cross: C");
+    y += 16.0;
+    document(w, (y + 8.0).ceil(), &body)
+}
+
+pub(crate) fn short(t: f64) -> String {
     let s = format!("{t:.4}");
     let s = s.trim_end_matches('0').trim_end_matches('.').to_string();
     if s == "-0" {

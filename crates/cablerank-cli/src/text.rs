@@ -58,7 +58,7 @@ fn short(x: f64) -> String {
 /// `x` with at least `n` significant digits, rounded towards `down` or up: the shortest
 /// rounding to nearest that lies on the requested side of `x` (at 17 digits the decimal
 /// reads back as `x` exactly, so this ends).
-fn sig_directed(x: f64, n: usize, down: bool) -> String {
+pub fn sig_directed(x: f64, n: usize, down: bool) -> String {
     for k in n..=17 {
         let s = sig(x, k);
         match s.parse::<f64>() {
@@ -101,7 +101,7 @@ pub fn enclosure(e: &Enclosure, max_radius: f64) -> String {
     }
 }
 
-fn cables(c: &[usize]) -> String {
+pub(crate) fn cables(c: &[usize]) -> String {
     c.iter()
         .map(|i| i.to_string())
         .collect::<Vec<_>>()
@@ -241,7 +241,7 @@ pub fn ccs_table(robot: &Robot, pose: &Pose, all: &[CcTensions], shown: &[&CcTen
     out
 }
 
-fn condition_cell(c: &ConditionReach, max_radius: f64) -> String {
+pub(crate) fn condition_cell(c: &ConditionReach, max_radius: f64) -> String {
     let value = enclosure(&c.distance, max_radius);
     let mark = if c.certified { "" } else { "*" };
     match c.condition {
@@ -250,7 +250,7 @@ fn condition_cell(c: &ConditionReach, max_radius: f64) -> String {
     }
 }
 
-fn index_cell(cc: &CcReach, max_radius: f64) -> String {
+pub(crate) fn index_cell(cc: &CcReach, max_radius: f64) -> String {
     let value = enclosure(&cc.index, max_radius);
     match cc.limiting {
         Some(Condition::Tension { cable }) => format!("{value} ({cable})"),

@@ -103,6 +103,17 @@ impl Pose {
         Ok(Pose { position, rotation })
     }
 
+    /// World coordinates `b_i = c + R B_i` (m) of every attachment, in floating point (the
+    /// rotation's midpoint matrix): for drawing, not certified.
+    pub fn attachment_points_f64(&self, robot: &Robot) -> Vec<[f64; 3]> {
+        let r = self.rotation.matrix_f64();
+        robot
+            .cables()
+            .iter()
+            .map(|c| std::array::from_fn(|i| self.position[i] + (0..3).map(|j| r[i][j] * c.attachment[j]).sum::<f64>()))
+            .collect()
+    }
+
     /// Parse `x,y,z` (metres), as given on the command line. `option` names the option in
     /// error messages.
     pub fn parse_position(text: &str, option: &str) -> Result<[f64; 3]> {
