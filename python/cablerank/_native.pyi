@@ -220,6 +220,25 @@ class Robot:
         ``safe_radius`` also encloses the largest safe radius up to ``safe_radius_cap`` (m).
         Same as ``cablerank.subcc(robot, ...)``. Raises ``PoseError``,
         ``ConfigurationError``, ``ArgumentError``."""
+    def attachment_points(self, pose: _Position, rpy: Optional[_Angles] = None) -> _FloatArray:
+        """World coordinates ``b_i = c + R B_i`` of the attachments at ``pose`` (m; ``rpy``
+        in degrees), shape (m, 3): floating point, for plots (not certified). Raises
+        ``PoseError`` for a malformed pose."""
+    def report(
+        self,
+        pose: _Position,
+        path: Optional[Path] = None,
+        rpy: Optional[_Angles] = None,
+        radius: float = 0.03,
+        max_rotation: float = 0.1,
+        file: Optional[Union[str, os.PathLike[str]]] = None,
+    ) -> str:
+        """The page of ``cablerank report``: one self-contained HTML document (inline CSS
+        and SVG, no script) with the robot, the CC tables of every criterion at ``pose``
+        (enumeration, criterion 1, criterion 2 within ``radius`` m and ``max_rotation``
+        rad), a top view of the best CC, and with ``path`` the validity intervals, criterion
+        1 along the path and a CC schedule. Returned as a string, and written to ``file``
+        when given. Raises ``PoseError``, ``ConfigurationError``, ``ArgumentError``."""
     def __eq__(self, other: object) -> bool: ...
     def __repr__(self) -> str: ...
 
@@ -503,6 +522,12 @@ class PathSegments:
     @property
     def tol(self) -> float:
         """Largest width of an end enclosure, in units of t."""
+    @property
+    def path(self) -> Path:
+        """The path."""
+    @property
+    def rpy(self) -> Tuple[float, float, float]:
+        """The orientation held along the path: roll, pitch, yaw in degrees."""
     def to_dict(self) -> Dict[str, Any]:
         """The document printed by ``cablerank segments --json``."""
     def to_svg(self) -> str:
@@ -568,6 +593,20 @@ class PathRanking:
     @property
     def tol(self) -> float:
         """Width asked of the index enclosures, m."""
+    @property
+    def path(self) -> Path:
+        """The path."""
+    @property
+    def rpy(self) -> Tuple[float, float, float]:
+        """The orientation held along the path: roll, pitch, yaw in degrees."""
+    def index_samples(self, samples: int = 120) -> List[Dict[str, Any]]:
+        """The index along the path of every configuration valid on the whole path, as
+        ``to_svg()`` draws it: one dict per configuration with ``cables``, ``t`` and
+        ``index`` (numpy arrays: the pose index at ``samples + 1`` equally spaced
+        parameters, criterion 1 at each point with the index only, tolerance 1e-6 m, the
+        midpoint of its enclosure; m), ``path_index`` (the certified ``Enclosure`` of the
+        index on the path) and ``argmin_t`` (the midpoint of the enclosure of where it is
+        reached, or None)."""
     def to_dict(self) -> Dict[str, Any]:
         """The document printed by ``cablerank rank --path ... --json``."""
     def to_svg(self) -> str:
@@ -588,6 +627,9 @@ class Plan:
     @property
     def certified(self) -> bool:
         """Every portion valid on all of it with its index certified to tol."""
+    @property
+    def path(self) -> Path:
+        """The path."""
     @property
     def portions(self) -> List[Dict[str, Any]]:
         """The portions as in ``cablerank plan --json``: ``t`` ``{lo, hi}``, ``cables``,

@@ -207,6 +207,18 @@ impl PyPathSegments {
         self.segments.tol
     }
 
+    /// The path.
+    #[getter]
+    fn path(&self) -> PyPath {
+        PyPath(self.path.clone())
+    }
+
+    /// The orientation held along the path: roll, pitch, yaw in degrees.
+    #[getter]
+    fn rpy(&self) -> [f64; 3] {
+        self.rotation.rpy_deg()
+    }
+
     /// The document printed by `cablerank segments --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
         json_to_py(
@@ -389,6 +401,45 @@ impl PyPathRanking {
         self.tol
     }
 
+    /// The path.
+    #[getter]
+    fn path(&self) -> PyPath {
+        PyPath(self.path.clone())
+    }
+
+    /// The orientation held along the path: roll, pitch, yaw in degrees.
+    #[getter]
+    fn rpy(&self) -> [f64; 3] {
+        self.rotation.rpy_deg()
+    }
+
+    /// The index along the path of every configuration valid on the whole path, as drawn by
+    /// `to_svg()`: one dict per configuration with `cables`, `t` and `index` (numpy arrays:
+    /// the pose index at `samples + 1` equally spaced parameters, computed by criterion 1 at
+    /// each point, index only, tolerance 1e-6 m, midpoint of its enclosure; m), `path_index`
+    /// (the certified `Enclosure` of the index on the path) and `argmin_t` (midpoint of the
+    /// enclosure of where it is reached, or None).
+    #[pyo3(signature = (samples = cablerank_cli::paths::INDEX_SAMPLES))]
+    fn index_samples(&self, py: Python<'_>, samples: usize) -> PyResult<Vec<PyObject>> {
+        let series = py
+            .allow_threads(|| cablerank_cli::paths::index_series(&self.robot, &self.path, &self.rotation, self.max_radius, &self.configurations, samples))
+            .map_err(pyo3::exceptions::PyValueError::new_err)?;
+        let by_cables = |c: &[usize]| self.configurations.iter().find(|k| k.cables == c).and_then(|k| k.index);
+        series
+            .iter()
+            .map(|s| {
+                let d = pyo3::types::PyDict::new(py);
+                d.set_item("cables", s.cables.clone())?;
+                let (t, v): (Vec<f64>, Vec<f64>) = s.samples.iter().copied().unzip();
+                d.set_item("t", crate::array1(py, &t))?;
+                d.set_item("index", crate::array1(py, &v))?;
+                d.set_item("path_index", by_cables(&s.cables).map(PyEnclosure))?;
+                d.set_item("argmin_t", s.argmin_t)?;
+                Ok(d.into_any().unbind())
+            })
+            .collect()
+    }
+
     /// The document printed by `cablerank rank --path ... --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
         json_to_py(
@@ -564,6 +615,12 @@ impl PyPlan {
     #[getter]
     fn certified(&self) -> bool {
         self.plan.certified
+    }
+
+    /// The path.
+    #[getter]
+    fn path(&self) -> PyPath {
+        PyPath(self.path.clone())
     }
 
     /// The portions as dictionaries (as in `cablerank plan --json`): `t` `{lo, hi}`,

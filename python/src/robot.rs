@@ -325,6 +325,47 @@ impl PyRobot {
         crate::subcc::subcc(py, self, pose, cc, radius, max_rotation, rpy, max_boxes, safe_radius, safe_radius_cap)
     }
 
+    /// World coordinates `b_i = c + R B_i` (m) of the attachments at `pose` (`rpy` in
+    /// degrees), shape (m, 3): floating point, for plots (not certified).
+    #[pyo3(signature = (pose, rpy = None))]
+    fn attachment_points<'py>(&self, py: Python<'py>, pose: &Bound<'py, PyAny>, rpy: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let pose = statics::to_pose(pose, rpy)?;
+        Ok(array_rows(py, &pose.attachment_points_f64(&self.inner)))
+    }
+
+    /// The page of `cablerank report` as a string: one self-contained HTML document (inline
+    /// CSS and SVG, no script) with the robot, the CC tables of every criterion at `pose`
+    /// (enumeration, criterion 1, criterion 2 within `radius` m and `max_rotation` rad), a
+    /// top view, and with `path` the validity intervals, criterion 1 along the path and a
+    /// CC schedule. With `file`, also written there. Raises `PoseError`,
+    /// `ConfigurationError`, `ArgumentError` as the analyses do.
+    #[pyo3(signature = (pose, path = None, rpy = None, radius = 0.03, max_rotation = 0.1, file = None))]
+    #[allow(clippy::too_many_arguments)]
+    fn report(
+        &self,
+        py: Python<'_>,
+        pose: &Bound<'_, PyAny>,
+        path: Option<PyRef<'_, PyPath>>,
+        rpy: Option<&Bound<'_, PyAny>>,
+        radius: f64,
+        max_rotation: f64,
+        file: Option<PathBuf>,
+    ) -> PyResult<String> {
+        let pose = statics::to_pose(pose, rpy)?;
+        let mut opts = cablerank_cli::report::ReportOptions::default();
+        opts.subcc.radius = radius;
+        opts.subcc.max_rotation = max_rotation;
+        let robot = self.inner.clone();
+        let path = path.map(|p| p.0.clone());
+        let html = py
+            .allow_threads(|| cablerank_cli::report::report_html(&robot, None, &pose, path.as_deref(), &opts))
+            .into_py_result()?;
+        if let Some(f) = file {
+            std::fs::write(&f, &html).map_err(|e| to_py_err(Error::argument("file", format!("cannot write {}: {e}", f.display()))))?;
+        }
+        Ok(html)
+    }
+
     fn __repr__(&self) -> String {
         let r = &self.inner;
         format!(

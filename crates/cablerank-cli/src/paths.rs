@@ -807,6 +807,9 @@ pub fn rank_path_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<St
     })
 }
 
+/// Points of the index curve of `rank --path --plot`.
+pub const INDEX_SAMPLES: usize = 120;
+
 /// The pictures of `rank --path --plot`: the stretches, the timeline, and the index along
 /// the path (the pose index at sampled points computed by the core's `criteria::reach`).
 pub fn rank_path_svg(
@@ -816,8 +819,35 @@ pub fn rank_path_svg(
     max_radius: f64,
     ccs: &[CcPathReach],
 ) -> Result<String, String> {
+    let index = index_series(robot, path, rotation, max_radius, ccs, INDEX_SAMPLES)?;
+    let fig = crate::svg::Figure {
+        title: plot_title(robot, path),
+        path,
+        ccs: ccs
+            .iter()
+            .filter(|c| !c.intervals.is_empty())
+            .map(|c| stretches(&c.cables, &c.intervals))
+            .collect(),
+        index,
+        index_panel: true,
+    };
+    Ok(crate::svg::figure_svg(&fig))
+}
+
+/// The index along the path of every CC valid on the whole path, for the pictures: the pose
+/// index (criterion 1 by the core's `criteria::reach`, index only, tolerance 1e-6 m; the
+/// midpoint of its enclosure) at `samples + 1` equally spaced parameters, with the CC's
+/// certified path index and the midpoint of its argmin enclosure.
+pub fn index_series(
+    robot: &Robot,
+    path: &Path,
+    rotation: &Rotation,
+    max_radius: f64,
+    ccs: &[CcPathReach],
+    samples: usize,
+) -> Result<Vec<crate::svg::IndexSeries>, String> {
     let (t0, t1) = path.range();
-    let samples = 120usize;
+    let samples = samples.max(1);
     let ropt = ReachOptions {
         tol: 1e-6,
         max_radius: Some(max_radius),
@@ -850,18 +880,7 @@ pub fn rank_path_svg(
             argmin_t: c.argmin.as_ref().map(|a| 0.5 * (a.t_lo + a.t_hi)),
         });
     }
-    let fig = crate::svg::Figure {
-        title: plot_title(robot, path),
-        path,
-        ccs: ccs
-            .iter()
-            .filter(|c| !c.intervals.is_empty())
-            .map(|c| stretches(&c.cables, &c.intervals))
-            .collect(),
-        index,
-        index_panel: true,
-    };
-    Ok(crate::svg::figure_svg(&fig))
+    Ok(index)
 }
 
 // ---------------------------------------------------------------------------------------
