@@ -634,18 +634,19 @@ pub fn figure_svg(f: &Figure) -> String {
         for (k, s) in f.index.iter().enumerate() {
             let ci = f.ccs.iter().position(|c| c.cables == s.cables).unwrap_or(k);
             let col = colour(ci, ncol.max(m));
+            // Rounded outward: the printed interval holds the enclosure.
             let hi = s
                 .index
                 .1
-                .map(|h| format!("{h:.6}"))
+                .map(|h| crate::text::sig_directed(h, 6, false))
                 .unwrap_or_else(|| "?".into());
             let _ = writeln!(
                 body,
-                r#"<g class="index-legend" data-cc="{0}"><line x1="90" y1="{1:.2}" x2="110" y2="{1:.2}" stroke="{col}" stroke-width="2"/><text x="116" y="{2:.2}" font-size="11" font-family="{MONO}">CC {0}: path index in [{3:.6}, {hi}] m{4}</text></g>"#,
+                r#"<g class="index-legend" data-cc="{0}"><line x1="90" y1="{1:.2}" x2="110" y2="{1:.2}" stroke="{col}" stroke-width="2"/><text x="116" y="{2:.2}" font-size="11" font-family="{MONO}">CC {0}: path index in [{3}, {hi}] m{4}</text></g>"#,
                 cc_name(&s.cables),
                 y,
                 y + 4.0,
-                s.index.0,
+                crate::text::sig_directed(s.index.0, 6, true),
                 s.argmin_t
                     .map(|t| format!(", reached at t = {}", short(t)))
                     .unwrap_or_default()
