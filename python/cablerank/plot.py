@@ -392,10 +392,10 @@ def timeline(result: Any, ax: Any = None, *, plan: Any = None) -> Any:
     y = 0
     if plan is not None:
         index_of = {tuple(c.cables): k for k, c in enumerate(ccs)}
-        for q in plan.portions:
-            a, b = q["t"]["lo"], q["t"]["hi"]
-            k = index_of.get(tuple(q["cables"]))
-            ax.broken_barh([(a, max(b - a, least))], (y + 0.15, 0.7), facecolors=colour(k, n) if k is not None else "#444444", edgecolors="black", linewidth=0.6)
+        portions = plan.portions
+        spans = [(q["t"]["lo"], max(q["t"]["hi"] - q["t"]["lo"], least)) for q in portions]
+        fills = [colour(index_of[tuple(q["cables"])], n) if tuple(q["cables"]) in index_of else "#444444" for q in portions]
+        ax.broken_barh(spans, (y + 0.15, 0.7), facecolors=fills, edgecolors="black", linewidth=0.6)
         labels.append("plan")
         y += 1
     for k, c in enumerate(ccs):

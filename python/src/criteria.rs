@@ -68,10 +68,15 @@ impl PyEnclosure {
     }
 
     fn __repr__(&self) -> String {
-        match self.0.hi {
-            Some(h) => format!("Enclosure(lo={:?}, hi={:?})", self.0.lo, h),
-            None => format!("Enclosure(lo={:?}, hi=None)", self.0.lo),
-        }
+        enclosure_repr(&self.0)
+    }
+}
+
+/// `Enclosure(lo=.., hi=..)` as Python shows it (`hi=None` for a one-sided enclosure).
+pub(crate) fn enclosure_repr(e: &Enclosure) -> String {
+    match e.hi {
+        Some(h) => format!("Enclosure(lo={:?}, hi={:?})", e.lo, h),
+        None => format!("Enclosure(lo={:?}, hi=None)", e.lo),
     }
 }
 

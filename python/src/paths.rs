@@ -346,8 +346,9 @@ impl PyPathRankedConfiguration {
     fn __repr__(&self) -> String {
         match self.0.index {
             Some(i) => format!(
-                "PathRankedConfiguration(cables={:?}, index=Enclosure(lo={:?}, hi={:?}))",
-                self.0.cables, i.lo, i.hi
+                "PathRankedConfiguration(cables={:?}, index={})",
+                self.0.cables,
+                crate::criteria::enclosure_repr(&i)
             ),
             None => format!(
                 "PathRankedConfiguration(cables={:?}, valid_on_whole_path=False, intervals={})",
@@ -647,11 +648,10 @@ impl PyPlan {
 
     fn __repr__(&self) -> String {
         format!(
-            "Plan(path={:?}, portions={}, index=Enclosure(lo={:?}, hi={:?}))",
+            "Plan(path={:?}, portions={}, index={})",
             self.path.description(),
             self.plan.portions.len(),
-            self.plan.index.lo,
-            self.plan.index.hi
+            crate::criteria::enclosure_repr(&self.plan.index)
         )
     }
 }
