@@ -9,12 +9,18 @@ need=()
 command -v m4 >/dev/null 2>&1 || need+=(m4)            # GMP/MPFR (inari's gmp feature) build with m4
 command -v cc >/dev/null 2>&1 || need+=(build-essential)
 ls /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf >/dev/null 2>&1 || need+=(fonts-dejavu-core)  # text of --plot FILE.png
-if [ ${#need[@]} -gt 0 ]; then
+# Wanted, not needed: headless Chromium renders `cablerank report` pages in the tests
+# (python/tests/test_report.py; skipped without it, except in CI).
+want=()
+command -v chromium >/dev/null 2>&1 || command -v chromium-browser >/dev/null 2>&1 || want+=(chromium)
+if [ ${#need[@]} -gt 0 ] || [ ${#want[@]} -gt 0 ]; then
   if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
-    echo "install.sh: installing ${need[*]} (apt)"
-    apt-get update -qq >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need[@]}" >/dev/null
-  else
+    echo "install.sh: installing ${need[*]} ${want[*]} (apt)"
+    apt-get update -qq >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need[@]}" "${want[@]}" >/dev/null
+  elif [ ${#need[@]} -gt 0 ]; then
     echo "install.sh: please install: ${need[*]}" >&2; exit 1
+  else
+    echo "install.sh: note: ${want[*]} is not installed (the report's rendering test will be skipped)"
   fi
 fi
 command -v cargo >/dev/null 2>&1 || { echo "install.sh: a Rust toolchain (cargo) is needed: https://rustup.rs" >&2; exit 1; }

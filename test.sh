@@ -6,7 +6,9 @@ cd "$(dirname "$0")"
 source scripts/env.sh
 bash install.sh
 PY="${PYTHON:-python3}"
-"$PY" -m pip install --quiet --disable-pip-version-check pytest numpy pandas "dask[distributed]"
+# The test extras of python/pyproject.toml: pytest, dask (the map on a cluster), pandas,
+# matplotlib (cablerank.plot), nbclient/nbformat/ipykernel (the example notebook).
+"$PY" -m pip install --quiet --disable-pip-version-check pytest numpy pandas "dask[distributed]" matplotlib nbclient nbformat ipykernel
 echo "== cargo test (release)"
 cargo test --release --workspace --exclude cablerank-python
 echo "== pytest"
