@@ -525,9 +525,6 @@ class PathSegments:
     @property
     def path(self) -> Path:
         """The path."""
-    @property
-    def rpy(self) -> Tuple[float, float, float]:
-        """The orientation held along the path: roll, pitch, yaw in degrees."""
     def to_dict(self) -> Dict[str, Any]:
         """The document printed by ``cablerank segments --json``."""
     def to_svg(self) -> str:
@@ -596,9 +593,6 @@ class PathRanking:
     @property
     def path(self) -> Path:
         """The path."""
-    @property
-    def rpy(self) -> Tuple[float, float, float]:
-        """The orientation held along the path: roll, pitch, yaw in degrees."""
     def index_samples(self, samples: int = 120) -> List[Dict[str, Any]]:
         """The index along the path of every configuration valid on the whole path, as
         ``to_svg()`` draws it: one dict per configuration with ``cables``, ``t`` and

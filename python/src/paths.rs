@@ -213,12 +213,6 @@ impl PyPathSegments {
         PyPath(self.path.clone())
     }
 
-    /// The orientation held along the path: roll, pitch, yaw in degrees.
-    #[getter]
-    fn rpy(&self) -> [f64; 3] {
-        self.rotation.rpy_deg()
-    }
-
     /// The document printed by `cablerank segments --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
         json_to_py(
@@ -406,12 +400,6 @@ impl PyPathRanking {
     #[getter]
     fn path(&self) -> PyPath {
         PyPath(self.path.clone())
-    }
-
-    /// The orientation held along the path: roll, pitch, yaw in degrees.
-    #[getter]
-    fn rpy(&self) -> [f64; 3] {
-        self.rotation.rpy_deg()
     }
 
     /// The index along the path of every configuration valid on the whole path, as drawn by

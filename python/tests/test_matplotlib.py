@@ -202,7 +202,6 @@ def test_index_along_the_path(robot: cablerank.Robot, circle_ranking: cablerank.
 
 
 def test_results_know_their_path(arc: cablerank.PathSegments, circle_ranking: cablerank.PathRanking, robot: cablerank.Robot) -> None:
-    assert arc.path.description == "(cos(t), sin(t), 2)" or "cos(t)" in arc.path.description
+    assert arc.path.description == "(cos(t), sin(t), 2)"
     assert circle_ranking.path.range == (0.0, 2 * math.pi)
-    assert tuple(circle_ranking.rpy) == (0.0, 0.0, 0.0)
     assert robot.plan(circle_ranking.path).path.range == circle_ranking.path.range
