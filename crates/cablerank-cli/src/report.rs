@@ -477,7 +477,7 @@ pub struct ReportOptions {
 pub fn report_html(robot: &Robot, source: Option<&str>, pose: &Pose, path: Option<&Path>, opts: &ReportOptions) -> Result<String, Error> {
     let ccs = configurations(robot, pose)?;
     let ranking = rank(robot, pose, &ReachOptions::default())?;
-    let r = Report { robot, source, pose: *pose, path, subcc: opts.subcc.clone(), ccs, ranking };
+    let r = Report { robot, source, pose: *pose, path, subcc: opts.subcc, ccs, ranking };
     let mut sections = Vec::new();
     for f in SECTIONS {
         if let Some(s) = f(&r)? {
