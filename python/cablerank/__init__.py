@@ -19,7 +19,10 @@ Robot(name='merlet2015-8cable', num_cables=8, mass=1.0, gravity=9.81)
 The names mirror the Rust crate: ``Robot``, ``configurations``, ``tensions``, ``rank``,
 ``reach``, ``subcc``, ``map`` (the robustness map over a ``Grid``, optionally on a
 ``concurrent.futures``-style executor such as a ``dask.distributed.Client``);
-``Robot.ccs``, ``Robot.rank`` and ``Robot.subcc`` are the same analyses as methods.
+``Robot.ccs``, ``Robot.rank`` and ``Robot.subcc`` are the same analyses as methods;
+``Robot.report`` writes the page of ``cablerank report``. Pictures with matplotlib:
+``import cablerank.plot`` (``pip install 'cablerank[plot]'``; not imported here, so that
+``import cablerank`` does not load matplotlib).
 """
 
 from ._native import (
