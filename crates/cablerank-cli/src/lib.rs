@@ -2,7 +2,7 @@
 //! Python package's console script run the same code ([`run`]), and the Python bindings
 //! produce the same dictionaries as `--json` ([`json`]).
 //!
-//! May depend on: the `cablerank` core, clap, serde_json, resvg (PNG of `--plot`). Holds no mathematics: every number
+//! May depend on: the `cablerank` core, clap, serde_json, resvg (PNG of `--plot`), indicatif and ctrlc (`map`). Holds no mathematics: every number
 //! comes from the core; this crate parses the command line, adds context to the core's
 //! typed errors, and lays out the answers.
 
@@ -14,6 +14,7 @@ pub mod subcc;
 pub mod surfaces;
 pub mod svg;
 mod map;
+pub mod report;
 pub mod text;
 pub mod uncertain;
 
@@ -74,6 +75,7 @@ where
         Command::Subcc(a) => subcc::run(&a),
         Command::Uncertain(a) => uncertain::run(&a),
         Command::Map(a) => return map::map_cmd(&a),
+        Command::Report(a) => report::run(&a),
     };
     match output {
         Ok(text) => write_stdout(&text),
