@@ -355,6 +355,8 @@ impl PyRobot {
         path: Option<&crate::paths::PyPath>,
     ) -> PyResult<PyObject> {
         crate::uncertain::uncertain(py, self, pose, cc, dA, dB, drho, ball, ball_rotation, slack_margin, max_scale, max_boxes, rpy, path)
+    }
+
     /// World coordinates `b_i = c + R B_i` (m) of the attachments at `pose` (`rpy` in
     /// degrees), shape (m, 3): floating point, for plots (not certified).
     #[pyo3(signature = (pose, rpy = None))]
