@@ -18,7 +18,7 @@ use crate::paths::{build_path, cond_name, end_cell, PathArgs};
 use crate::svg::{esc, inline, robot_top_svg};
 use crate::text::{cables, condition_cell, enclosure, index_cell, shared_digits, sig, sig_directed};
 use crate::Query;
-use cablerank::criteria::{rank, subcc_all, Condition, Ranking, ReachOptions, SubccOptions, SubsetResult, Witness};
+use cablerank::criteria::{rank, subcc_all, uncertain, UncertainOptions, Condition, Ranking, ReachOptions, SubccOptions, SubsetResult, Witness};
 use cablerank::path::{path_rank, plan, Path, PathReachOptions, PlanOptions};
 use cablerank::statics::{pose_geometry, CcTensions};
 use cablerank::{configurations, Error, Pose, Robot, Rotation, Status};
@@ -58,6 +58,18 @@ pub struct ReportArgs {
     #[arg(long, value_name = "THETA", allow_hyphen_values = true, long_help = "Criterion 2: largest rotation angle in radians searched around the orientation (default 0.1), as `cablerank subcc --max-rotation`.")]
     pub max_rotation: Option<String>,
 
+    /// Criterion 3: bound on the anchor coordinates, m (default 0.005)
+    #[arg(long = "dA", value_name = "M", allow_hyphen_values = true, long_help = "Criterion 3: bound in metres on each anchor coordinate (default 0.005), as `cablerank uncertain --dA`.")]
+    pub d_anchor: Option<String>,
+
+    /// Criterion 3: bound on the attachment coordinates, m (default 0.001)
+    #[arg(long = "dB", value_name = "M", allow_hyphen_values = true, long_help = "Criterion 3: bound in metres on each attachment coordinate (default 0.001), as `cablerank uncertain --dB`.")]
+    pub d_attachment: Option<String>,
+
+    /// Criterion 3: bound on the cable lengths, m (default 0.005)
+    #[arg(long = "drho", value_name = "M", allow_hyphen_values = true, long_help = "Criterion 3: bound in metres on each cable length (default 0.005), as `cablerank uncertain --drho`.")]
+    pub d_length: Option<String>,
+
     /// The HTML file to write, e.g. report.html
     #[arg(short = 'o', long = "output", value_name = "FILE.html", required = true, long_help = "The file to write: one self-contained HTML page (inline CSS and SVG, no script, no external resource), a name ending in .html or .htm.")]
     pub output: Option<String>,
@@ -72,6 +84,7 @@ pub struct Report<'a> {
     pub pose: Pose,
     pub path: Option<&'a Path>,
     pub subcc: SubccOptions,
+    pub uncertain: UncertainOptions,
     pub ccs: Vec<CcTensions>,
     pub ranking: Ranking,
 }
@@ -86,16 +99,13 @@ pub struct Section {
 /// A section builder: `Ok(None)` when the section does not apply (no path given).
 pub type SectionFn = fn(&Report) -> Result<Option<Section>, Error>;
 
-/// The sections, in page order. To add criterion 3 (robustness under bounded uncertainty,
-/// `cablerank uncertain`): write `fn criterion3_section(r: &Report) -> Result<Option<Section>,
-/// Error>` calling the core for every valid CC of `r.ranking` and add it here, after
-/// criterion 2.
+/// The sections, in page order; a new criterion is one more function here.
 pub const SECTIONS: &[SectionFn] = &[
     robot_section,
     ccs_section,
     criterion1_section,
     criterion2_section,
-    // criterion3_section: the hook for `cablerank uncertain`.
+    criterion3_section,
     path_section,
 ];
 
@@ -104,7 +114,7 @@ h1{font-size:1.6em;margin-bottom:4px}h2{border-bottom:2px solid #1f77b4;padding-
 table{border-collapse:collapse;margin:8px 0 12px;font-size:13px}th,td{border:1px solid #ccc;padding:3px 5px;text-align:left;vertical-align:top}
 th{background:#eef3f8}td.num{font-family:'DejaVu Sans Mono',Menlo,Consolas,monospace;font-size:12px;white-space:nowrap}
 tr.valid td{background:#f1f9f1}.badge{display:inline-block;padding:0 6px;border-radius:3px;color:#fff;font-size:12px}
-.b-valid,.b-safe,.b-ok{background:#2ca02c}.b-invalid{background:#888}.b-undecided{background:#e6550d}.b-unsafe{background:#d62728}
+.b-valid,.b-safe,.b-ok,.b-robust{background:#2ca02c}.b-invalid{background:#888}.b-undecided{background:#e6550d}.b-unsafe,.b-not_robust{background:#d62728}
 .note{color:#555;font-size:13px}.bounds{color:#555;font-size:11px}nav ol{columns:2}figure{margin:12px 0}svg{max-width:100%;height:auto}
 dl.summary{display:grid;grid-template-columns:max-content auto;gap:2px 14px}dl.summary dt{font-weight:bold}dl.summary dd{margin:0}";
 
@@ -370,6 +380,48 @@ fn criterion2_section(r: &Report) -> Result<Option<Section>, Error> {
     Ok(Some(Section { id: "criterion2", title: "Criterion 2: no nearby configuration with fewer cables".into(), html: h }))
 }
 
+fn criterion3_section(r: &Report) -> Result<Option<Section>, Error> {
+    let o = &r.uncertain;
+    let b = &o.bounds;
+    let mut h = format!(
+        "<p>With the anchors within {} m, the attachments within {} m (per coordinate) and the cable lengths within {} m of the nominal model, is every tension of the CC positive at the real pose (the forward-kinematics solution within {} m of the pose)? <b>robust</b>: proven; <b>not_robust</b>: a certified witness (a model within the bounds whose real pose has a tension proven negative); <b>undecided</b>: neither, with the reason. As <code>cablerank uncertain</code>.</p>\n",
+        b.anchor, b.attachment, b.length, o.ball
+    );
+    let valid: Vec<&Vec<usize>> = r.ranking.configurations.iter().filter(|c| c.status == Status::Valid).map(|c| &c.cables).collect();
+    if valid.is_empty() {
+        h.push_str("<p><b>No configuration is proven valid at this pose: nothing to analyse.</b></p>\n");
+    }
+    let mut rows = Vec::new();
+    for cc in valid {
+        let started = std::time::Instant::now();
+        let c = uncertain(r.robot, &r.pose, cc, o)?;
+        let tens = match &c.tensions {
+            Some(t) => c.cables.iter().zip(t).map(|(k, x)| format!("{k}: {}", enc(x.inf(), x.sup(), 4))).collect::<Vec<_>>().join("<br>"),
+            None => "-".into(),
+        };
+        let what = match (&c.witness, &c.reason) {
+            (Some(w), _) => {
+                let k = c.cables.iter().position(|&x| x == w.cable).unwrap_or(0);
+                format!("cable {}: tension {} N at the real position ({}) m", w.cable, enc(w.tensions[k].inf(), w.tensions[k].sup(), 6), w.position.iter().map(|x| format!("{:.4}", x.mid())).collect::<Vec<_>>().join(", "))
+            }
+            (None, Some(reason)) => esc(reason),
+            (None, None) => String::new(),
+        };
+        rows.push(vec![
+            num(cables(&c.cables)),
+            badge(c.verdict.as_str()),
+            num(tens),
+            if c.unique_in_ball { "proven".into() } else { "not proven".into() },
+            what,
+            format!("{:.2}", started.elapsed().as_secs_f64()),
+        ]);
+    }
+    if !rows.is_empty() {
+        h.push_str(&table(&["CC", "verdict", "tensions over the bounds (N)", "FK unique in the ball", "witness or note", "time (s)"], &rows, &[]));
+    }
+    Ok(Some(Section { id: "criterion3", title: "Criterion 3: validity under bounded uncertainty".into(), html: h }))
+}
+
 fn path_section(r: &Report) -> Result<Option<Section>, Error> {
     let Some(path) = r.path else { return Ok(None) };
     let rotation = r.pose.rotation;
@@ -469,6 +521,8 @@ fn path_section(r: &Report) -> Result<Option<Section>, Error> {
 pub struct ReportOptions {
     /// Criterion 2's region (radius, rotation, budget).
     pub subcc: SubccOptions,
+    /// Criterion 3's bounds, ball and budget.
+    pub uncertain: UncertainOptions,
 }
 
 /// The page for `robot` at `pose` (and along `path`, if given), as a string. `source` is
@@ -477,7 +531,7 @@ pub struct ReportOptions {
 pub fn report_html(robot: &Robot, source: Option<&str>, pose: &Pose, path: Option<&Path>, opts: &ReportOptions) -> Result<String, Error> {
     let ccs = configurations(robot, pose)?;
     let ranking = rank(robot, pose, &ReachOptions::default())?;
-    let r = Report { robot, source, pose: *pose, path, subcc: opts.subcc, ccs, ranking };
+    let r = Report { robot, source, pose: *pose, path, subcc: opts.subcc, uncertain: opts.uncertain.clone(), ccs, ranking };
     let mut sections = Vec::new();
     for f in SECTIONS {
         if let Some(s) = f(&r)? {
@@ -518,6 +572,16 @@ pub fn run(a: &ReportArgs) -> Result<String, String> {
     }
     if let Some(x) = &a.max_rotation {
         opts.subcc.max_rotation = crate::parse_number("--max-rotation", x, "an angle in radians")?;
+    }
+    for (name, v, slot) in [("--dA", &a.d_anchor, 0), ("--dB", &a.d_attachment, 1), ("--drho", &a.d_length, 2)] {
+        if let Some(x) = v {
+            let d = crate::parse_number(name, x, "a bound in metres")?;
+            match slot {
+                0 => opts.uncertain.bounds.anchor = d,
+                1 => opts.uncertain.bounds.attachment = d,
+                _ => opts.uncertain.bounds.length = d,
+            }
+        }
     }
     let s = &a.shape;
     let has_path = s.path.is_some() || s.circle.is_some() || s.segment.is_some() || s.polyline.is_some() || s.spline.is_some();

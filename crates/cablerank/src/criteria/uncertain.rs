@@ -1546,7 +1546,12 @@ pub fn uncertain_with_margin(robot: &Robot, pose: &Pose, cables: &[usize], opt: 
     let mut r = uncertain(robot, pose, cables, opt)?;
     // A scale whose bounds leave the domain (e.g. drho longer than a cable) counts as
     // undecided: the nominal bounds' errors were reported by the first call.
+    // Scale 1 is the verdict just computed (with the full budget); the others get a quarter.
+    let first = r.verdict;
     let margin = max_scale(opt, |s| {
+        if s == 1.0 {
+            return first;
+        }
         let o = UncertainOptions { bounds: opt.bounds.scaled(s), max_boxes: (opt.max_boxes / 4).max(1), ..opt.clone() };
         uncertain(robot, pose, cables, &o).map(|r| r.verdict).unwrap_or(Verdict::Undecided)
     });
@@ -1555,13 +1560,13 @@ pub fn uncertain_with_margin(robot: &Robot, pose: &Pose, cables: &[usize], opt: 
 }
 
 /// Criterion 3 for every CC valid at the pose (nominal model), with margins, best margin
-/// first (by the proven lower bound).
+/// first (by the proven lower bound). The CCs run in parallel on all cores (rayon).
 pub fn uncertain_rank(robot: &Robot, pose: &Pose, opt: &UncertainOptions) -> Result<Vec<CcUncertain>> {
+    use rayon::prelude::*;
     let ccs = crate::statics::configurations(robot, pose)?;
-    let mut out = Vec::new();
-    for cc in ccs.iter().filter(|c| c.status == Status::Valid) {
-        out.push(uncertain_with_margin(robot, pose, &cc.cables, opt)?);
-    }
+    // one CC per core (RAYON_NUM_THREADS limits them)
+    let valid: Vec<&Vec<usize>> = ccs.iter().filter(|c| c.status == Status::Valid).map(|c| &c.cables).collect();
+    let mut out = valid.par_iter().map(|cc| uncertain_with_margin(robot, pose, cc, opt)).collect::<Result<Vec<_>>>()?;
     out.sort_by(|a, b| {
         let ka = a.max_scale.as_ref().map_or(0.0, |m| m.lo);
         let kb = b.max_scale.as_ref().map_or(0.0, |m| m.lo);
