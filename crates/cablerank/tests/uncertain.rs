@@ -321,16 +321,3 @@ fn bad_input_is_refused_with_the_option_named() {
     assert!(e.contains("not proven valid on the whole path"), "{e}");
 }
 
-#[test]
-#[ignore]
-fn scratch_scan() {
-    let (robot, pose, cc) = paper();
-    let base = UncertainOptions::default();
-    for s in [1.1, 1.2, 1.5, 2.0, 3.0] {
-        let o = UncertainOptions { bounds: base.bounds.scaled(s), ..base.clone() };
-        let v = uncertain(&robot, &pose, &cc, &o).unwrap();
-        let samples = monte_carlo(&robot, &cc, pose.position, &o, v.ball_rotation, 3000, 99);
-        let mn: Vec<f64> = (0..6).map(|k| samples.iter().map(|t| t[k]).fold(f64::INFINITY, f64::min)).collect();
-        eprintln!("scale {s}: {:?} samples {} min {:?}", v.verdict, samples.len(), mn);
-    }
-}
