@@ -296,6 +296,28 @@ fn rotation_offset(d: &[Interval; 3]) -> (Mat3, [Mat3; 3]) {
 }
 
 
+/// `(Y A)_{i,c}` for the rows `b..b + 6` of `a` (zero entries skipped): the product of a
+/// float preconditioner row with an interval column.
+fn y_col(y: &[Vec<f64>], i: usize, a: &[[Interval; NP]], b: usize, c: usize) -> Interval {
+    let mut s = pt(0.0);
+    for l in 0..6 {
+        let x = a[b + l][c];
+        if x != pt(0.0) {
+            s += pt(y[i][l]) * x;
+        }
+    }
+    s
+}
+
+/// `(I - Y J)_{i,j}` for the 6x6 block of `jz` at rows `b..` and columns `c..`.
+fn i_minus_yj(y: &[Vec<f64>], i: usize, j: usize, jz: &[[Interval; NZ]; NZ], b: usize, c: usize) -> Interval {
+    let mut a = if i == j { pt(1.0) } else { pt(0.0) };
+    for l in 0..6 {
+        a -= pt(y[i][l]) * jz[b + l][c + j];
+    }
+    a
+}
+
 fn mids<const N: usize>(x: &[Interval; N]) -> [f64; N] {
     std::array::from_fn(|k| x[k].mid())
 }
@@ -636,20 +658,10 @@ impl<'a> Model<'a> {
                     if p[c].wid() == 0.0 {
                         continue;
                     }
-                    let mut a = pt(0.0);
-                    for l in 0..6 {
-                        if jp[l][c] != pt(0.0) {
-                            a += pt(yinv[i][l]) * jp[l][c];
-                        }
-                    }
-                    s -= a * (p[c] - pm[c]);
+                    s -= y_col(&yinv, i, &jp, 0, c) * (p[c] - pm[c]);
                 }
                 for j in 0..6 {
-                    let mut a = if i == j { pt(1.0) } else { pt(0.0) };
-                    for l in 0..6 {
-                        a -= pt(yinv[i][l]) * jx[l][j];
-                    }
-                    s += a * (x[j] - pt(y[j]));
+                    s += i_minus_yj(&yinv, i, j, &jx, 0, 0) * (x[j] - pt(y[j]));
                 }
                 s
             });
@@ -701,21 +713,12 @@ impl<'a> Model<'a> {
                 if p[c].wid() == 0.0 {
                     continue;
                 }
-                let mut a = pt(0.0);
-                for l in 0..6 {
-                    if jp[l][c] != pt(0.0) {
-                        a += pt(y[i][l]) * jp[l][c];
-                    }
-                }
+                let a = y_col(&y, i, &jp, 0, c);
                 s[i][c] = -a.mid();
                 ri -= (a - pt(a.mid())) * (p[c] - pm[c]);
             }
             for j in 0..6 {
-                let mut mm = if i == j { pt(1.0) } else { pt(0.0) };
-                for l in 0..6 {
-                    mm -= pt(y[i][l]) * jx[l][j];
-                }
-                ri += mm * (x[j] - zti[j]);
+                ri += i_minus_yj(&y, i, j, &jx, 0, 0) * (x[j] - zti[j]);
             }
             r[i] = ri;
         }
@@ -763,13 +766,7 @@ impl<'a> Model<'a> {
                 if p[k].wid() == 0.0 {
                     continue;
                 }
-                let mut a = pt(0.0);
-                for l in 0..6 {
-                    let x = jp[b + l][k];
-                    if x != pt(0.0) {
-                        a += pt(y[i][l]) * x;
-                    }
-                }
+                let mut a = y_col(&y, i, &jp, b, k);
                 if let Some((sx, _)) = affine {
                     for q in 0..6 {
                         if sx[q][k] != 0.0 {
@@ -814,11 +811,7 @@ impl<'a> Model<'a> {
             let k: [Interval; 6] = std::array::from_fn(|i| {
                 let mut s = pt(zt[b + i]) - base[i];
                 for j in 0..6 {
-                    let mut a = if i == j { pt(1.0) } else { pt(0.0) };
-                    for l in 0..6 {
-                        a -= pt(y[i][l]) * jz[b + l][b + j];
-                    }
-                    s += a * (z[j] - zti[b + j]);
+                    s += i_minus_yj(&y, i, j, &jz, b, b) * (z[j] - zti[b + j]);
                 }
                 s
             });
@@ -857,11 +850,7 @@ impl<'a> Model<'a> {
         for i in 0..6 {
             let mut s = pt(0.0);
             for j in 0..6 {
-                let mut a = if i == j { pt(1.0) } else { pt(0.0) };
-                for l in 0..6 {
-                    a -= pt(y[i][l]) * jz[l][j];
-                }
-                s += pt(a.mag());
+                s += pt(i_minus_yj(&y, i, j, &jz, 0, 0).mag());
             }
             norm = norm.max(s.sup());
         }
