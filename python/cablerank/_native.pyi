@@ -249,7 +249,7 @@ class Robot:
         ball_rotation: Optional[float] = None,
         slack_margin: float = 0.01,
         max_scale: bool = False,
-        max_boxes: int = 2000,
+        max_boxes: Optional[int] = None,
         rpy: Optional[_Angles] = None,
         path: Optional[Path] = None,
     ) -> Dict[str, Any]:
@@ -258,7 +258,9 @@ class Robot:
         ``dB`` (m, per coordinate) and lengths within ``drho`` (m)? The real pose is sought
         within ``ball`` (m) and ``ball_rotation`` (rad; default ball / largest attachment
         radius). ``max_scale`` also encloses the largest uniform factor on the bounds that
-        keeps it robust; ``cc=None``: every valid CC with its margin, best first. Returns
+        keeps it robust; ``cc=None``: every valid CC with its margin, best first.
+        ``max_boxes`` (box budget of one verdict): default 2000 at a pose, 20000 along a
+        path. Returns
         the ``cablerank uncertain --json`` document: each of ``configurations`` has
         ``verdict`` ("robust", "not_robust" with a certified ``witness``, "undecided" with
         the ``reason``), ``tensions`` enclosures, ``slack`` and ``max_scale``. Same as
@@ -862,7 +864,7 @@ def uncertain(
     ball_rotation: Optional[float] = None,
     slack_margin: float = 0.01,
     max_scale: bool = False,
-    max_boxes: int = 2000,
+    max_boxes: Optional[int] = None,
     rpy: Optional[_Angles] = None,
     path: Optional[Path] = None,
 ) -> Dict[str, Any]:

@@ -337,7 +337,7 @@ impl PyRobot {
     /// anchors (`dA`), attachments (`dB`) and lengths (`drho`), in metres. Same as
     /// `cablerank.uncertain(robot, ...)`; returns the `cablerank uncertain --json` document.
     #[allow(clippy::too_many_arguments, non_snake_case)]
-    #[pyo3(signature = (pose = None, cc = None, dA = 0.005, dB = 0.001, drho = 0.005, ball = 0.05, ball_rotation = None, slack_margin = 0.01, max_scale = false, max_boxes = 2000, rpy = None, path = None))]
+    #[pyo3(signature = (pose = None, cc = None, dA = 0.005, dB = 0.001, drho = 0.005, ball = 0.05, ball_rotation = None, slack_margin = 0.01, max_scale = false, max_boxes = None, rpy = None, path = None))]
     fn uncertain(
         &self,
         py: Python<'_>,
@@ -350,7 +350,7 @@ impl PyRobot {
         ball_rotation: Option<f64>,
         slack_margin: f64,
         max_scale: bool,
-        max_boxes: i64,
+        max_boxes: Option<i64>,
         rpy: Option<&Bound<'_, PyAny>>,
         path: Option<&crate::paths::PyPath>,
     ) -> PyResult<PyObject> {

@@ -27,10 +27,11 @@ pub(crate) fn uncertain(
     ball_rotation: Option<f64>,
     slack_margin: f64,
     max_scale: bool,
-    max_boxes: i64,
+    max_boxes: Option<i64>,
     rpy: Option<&Bound<'_, PyAny>>,
     path: Option<&PyPath>,
 ) -> PyResult<PyObject> {
+    let max_boxes = max_boxes.unwrap_or(if path.is_some() { cablerank_cli::uncertain::PATH_MAX_BOXES as i64 } else { 2000 });
     let max_boxes = usize::try_from(max_boxes).ok().filter(|&n| n > 0).ok_or_else(|| {
         to_py_err(Error::argument("max_boxes", format!("expected a positive number of boxes, found {max_boxes}")))
     })?;
@@ -87,7 +88,7 @@ pub(crate) fn uncertain(
 /// "undecided" (with the `reason`). `cc=None` at a pose: every valid CC with its margin.
 #[pyfunction(name = "uncertain")]
 #[allow(clippy::too_many_arguments)]
-#[pyo3(signature = (robot, pose = None, cc = None, dA = 0.005, dB = 0.001, drho = 0.005, ball = 0.05, ball_rotation = None, slack_margin = 0.01, max_scale = false, max_boxes = 2000, rpy = None, path = None))]
+#[pyo3(signature = (robot, pose = None, cc = None, dA = 0.005, dB = 0.001, drho = 0.005, ball = 0.05, ball_rotation = None, slack_margin = 0.01, max_scale = false, max_boxes = None, rpy = None, path = None))]
 #[allow(non_snake_case)]
 fn py_uncertain(
     py: Python<'_>,
@@ -101,7 +102,7 @@ fn py_uncertain(
     ball_rotation: Option<f64>,
     slack_margin: f64,
     max_scale: bool,
-    max_boxes: i64,
+    max_boxes: Option<i64>,
     rpy: Option<&Bound<'_, PyAny>>,
     path: Option<&PyPath>,
 ) -> PyResult<PyObject> {

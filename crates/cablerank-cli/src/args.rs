@@ -167,7 +167,7 @@ cablerank subcc examples/merlet2015-8cable.toml --pose 0,1,2 --radius 0.05 --max
 cablerank uncertain examples/merlet2015-8cable.toml --pose 0,1,2 --cc 3,4,5,6,7,8 --dA 0.005 --dB 0.001 --drho 0.005\n    \
 cablerank uncertain examples/merlet2015-8cable.toml --pose 0,1,2 --cc 3,4,5,6,7,8 --max-scale --json\n    \
 cablerank uncertain examples/merlet2015-8cable.toml --pose 0,1,2\n    \
-cablerank uncertain examples/merlet2015-8cable.toml --circle 1,0,2,0.4 --t 0:0.3 --cc 1,2,3,4,7,8"
+cablerank uncertain examples/merlet2015-8cable.toml --circle 1,0,2,0.4 --t 0:0.3 --cc 3,4,5,6,7,8"
     )]
     Uncertain(crate::uncertain::UncertainArgs),
     /// Robustness map: the best CC and its certified index over a grid of positions

@@ -99,11 +99,14 @@ on proven verdicts, to the relative precision --scale-tol."
         value_name = "N",
         allow_hyphen_values = true,
         long_help = "Maximum number of parameter boxes of one verdict (a positive integer, default \
-2000; each step of --max-scale gets a quarter). A verdict not reached within it is `undecided`, \
-with the reason."
+2000 at a pose, 20000 along a path; each step of --max-scale gets a quarter). A verdict not \
+reached within it is `undecided`, with the reason."
     )]
     pub max_boxes: Option<String>,
 }
+
+/// The default box budget along a path (the path parameter is bisected too).
+pub const PATH_MAX_BOXES: usize = 20_000;
 
 fn positive_count(option: &str, n: &str) -> Result<usize, String> {
     match n.trim().parse::<usize>() {
@@ -143,7 +146,10 @@ fn options(a: &UncertainArgs) -> Result<UncertainOptions, String> {
 }
 
 pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
-    let opt = options(a)?;
+    let mut opt = options(a)?;
+    if a.common.pose.is_none() && a.max_boxes.is_none() {
+        opt.max_boxes = PATH_MAX_BOXES;
+    }
     let cc = a.cc.as_deref().map(parse_cc).transpose()?;
     let started = std::time::Instant::now();
     if a.common.pose.is_none() {
