@@ -857,6 +857,23 @@ impl<'a> Model<'a> {
         norm
     }
 
+    /// Uniqueness of the real FK solution in the ball for every model of `p`: the norm test
+    /// on `X_B`, the path parameter bisected up to `depth` times where it fails.
+    fn unique_in_ball(&self, p: &[Interval; NP], depth: usize) -> bool {
+        if self.uniqueness_norm(&self.ball_box(), p) < 1.0 {
+            return true;
+        }
+        if depth == 0 || p[T].wid() == 0.0 {
+            return false;
+        }
+        let (lo, hi) = (p[T].inf(), p[T].sup());
+        let mid = 0.5 * (lo + hi);
+        let (mut a, mut b) = (*p, *p);
+        a[T] = crate::interval::iv(lo, mid);
+        b[T] = crate::interval::iv(mid, hi);
+        self.unique_in_ball(&a, depth - 1) && self.unique_in_ball(&b, depth - 1)
+    }
+
     /// The ball box `X_B` of `(dc, delta)`.
     fn ball_box(&self) -> [Interval; 6] {
         let b = crate::interval::iv(-self.ball, self.ball);
@@ -1313,9 +1330,10 @@ fn decide(real: &Model, max_boxes: usize) -> Result<Outcome> {
         if !budget_left {
             undecided.get_or_insert_with(|| {
                 format!(
-                    "the tension of cable {} is neither proven positive nor proven negative over the bounds (enclosure {} on a box of the relaxed system; no witness found); box budget of {max_boxes} spent",
+                    "the tension of cable {} is neither proven positive nor proven negative over the bounds (enclosure {} on a box of the relaxed system{}; no witness found); box budget of {max_boxes} spent",
                     real.cables[i],
-                    fmt_iv(tau[i])
+                    fmt_iv(tau[i]),
+                    if is_path { format!(", t in [{}, {}]", node.p[T].inf(), node.p[T].sup()) } else { String::new() }
                 )
             });
             continue;
@@ -1323,7 +1341,7 @@ fn decide(real: &Model, max_boxes: usize) -> Result<Outcome> {
         let k = split_choice(&node.p, Some(&e.sens), Some(6 + i));
         split(&node, k, e.zt, Some(e.z), &mut stack);
     }
-    out.unique = real.uniqueness_norm(&xb, &real.root) < 1.0;
+    out.unique = real.unique_in_ball(&real.root, 6);
     if let Some(r) = undecided {
         out.verdict = Verdict::Undecided;
         out.reason = Some(r);
@@ -1357,7 +1375,7 @@ fn not_robust(mut out: Outcome, w: UncertainWitness, real: &Model) -> Outcome {
         w.t.map(|t| format!(" at t = {t}")).unwrap_or_default()
     ));
     out.witness = Some(w);
-    out.unique = real.uniqueness_norm(&real.ball_box(), &real.root) < 1.0;
+    out.unique = real.unique_in_ball(&real.root, 6);
     out
 }
 
