@@ -51,7 +51,11 @@ parallel robots, with outward-rounded interval arithmetic.\n\n\
 A CC is a set of 6 cables under tension, the others slack. `cablerank ccs` tells which CCs \
 hold the platform at a pose (proven valid, proven invalid, or undecided) with enclosures of \
 their tensions; `cablerank rank` ranks the valid ones by how far the platform can move before \
-the CC stops being valid (criterion 1), with certified distance enclosures and witnesses.\n\n\
+the CC stops being valid (criterion 1), with certified distance enclosures and witnesses; \
+`cablerank subcc` asks whether fewer cables can hold the platform nearby (criterion 2) and \
+`cablerank uncertain` whether the CC survives bounded errors of the geometry and the lengths \
+(criterion 3). Along paths and over surfaces: `segments`, `rank --path/--surface`, `plan`; over \
+the workspace: `map`; all of it on one page: `report`.\n\n\
 Units: lengths in metres, tensions in newtons, angles in degrees. Cables are numbered from 1 \
 in the order of the robot file.",
     after_help = "Run `cablerank <COMMAND> --help` for the options of a command.",
