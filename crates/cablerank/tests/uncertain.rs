@@ -20,30 +20,7 @@ fn mv(m: &[[f64; 3]; 3], v: &[f64; 3]) -> [f64; 3] {
     std::array::from_fn(|i| m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2])
 }
 
-/// Gaussian elimination with partial pivoting (float).
-fn solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
-    let n = b.len();
-    for k in 0..n {
-        let p = (k..n).max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs()))?;
-        if a[p][k] == 0.0 {
-            return None;
-        }
-        a.swap(p, k);
-        b.swap(p, k);
-        for r in k + 1..n {
-            let f = a[r][k] / a[k][k];
-            for c in k..n {
-                a[r][c] -= f * a[k][c];
-            }
-            b[r] -= f * b[k];
-        }
-    }
-    let mut x = vec![0.0; n];
-    for k in (0..n).rev() {
-        x[k] = (b[k] - (k + 1..n).map(|c| a[k][c] * x[c]).sum::<f64>()) / a[k][k];
-    }
-    Some(x)
-}
+use common::subcc_float::solve;
 
 /// A model of the CC's cables: anchors, attachments, lengths.
 #[derive(Clone)]
