@@ -259,7 +259,7 @@ class Robot:
         within ``ball`` (m) and ``ball_rotation`` (rad; default ball / largest attachment
         radius). ``max_scale`` also encloses the largest uniform factor on the bounds that
         keeps it robust; ``cc=None``: every valid CC with its margin, best first.
-        ``max_boxes`` (box budget of one verdict): default 2000 at a pose, 20000 along a
+        ``max_boxes`` (box budget of one verdict): default 10000 at a pose, 20000 along a
         path. Returns
         the ``cablerank uncertain --json`` document: each of ``configurations`` has
         ``verdict`` ("robust", "not_robust" with a certified ``witness``, "undecided" with

@@ -31,7 +31,7 @@ pub(crate) fn uncertain(
     rpy: Option<&Bound<'_, PyAny>>,
     path: Option<&PyPath>,
 ) -> PyResult<PyObject> {
-    let max_boxes = max_boxes.unwrap_or(if path.is_some() { cablerank_cli::uncertain::PATH_MAX_BOXES as i64 } else { 2000 });
+    let max_boxes = max_boxes.unwrap_or(if path.is_some() { cablerank_cli::uncertain::PATH_MAX_BOXES as i64 } else { 10_000 });
     let max_boxes = usize::try_from(max_boxes).ok().filter(|&n| n > 0).ok_or_else(|| {
         to_py_err(Error::argument("max_boxes", format!("expected a positive number of boxes, found {max_boxes}")))
     })?;

@@ -93,13 +93,13 @@ on proven verdicts, to the relative precision --scale-tol."
     #[arg(long, value_name = "T", allow_hyphen_values = true, long_help = "The --max-scale bisection stops when (hi - lo) <= T lo (default 0.01).")]
     pub scale_tol: Option<String>,
 
-    /// Box budget of one verdict (default 2000)
+    /// Box budget of one verdict (default 10000)
     #[arg(
         long,
         value_name = "N",
         allow_hyphen_values = true,
         long_help = "Maximum number of parameter boxes of one verdict (a positive integer, default \
-2000 at a pose, 20000 along a path; each step of --max-scale gets a quarter). A verdict not \
+10000 at a pose, 20000 along a path; each step of --max-scale gets a twentieth). A verdict not \
 reached within it is `undecided`, with the reason."
     )]
     pub max_boxes: Option<String>,

@@ -81,7 +81,8 @@ pub struct UncertainOptions {
     pub ball_rotation: Option<f64>,
     /// Extra length commanded to the cables outside the CC so that they stay slack, m.
     pub slack_margin: f64,
-    /// Budget of parameter boxes for one verdict.
+    /// Budget of parameter boxes for one verdict (each step of the margin search gets a
+    /// twentieth).
     pub max_boxes: usize,
     /// Relative precision of the margin search (`max_scale`).
     pub scale_tol: f64,
@@ -96,7 +97,7 @@ impl Default for UncertainOptions {
             ball: 0.05,
             ball_rotation: None,
             slack_margin: 0.01,
-            max_boxes: 2000,
+            max_boxes: 10_000,
             scale_tol: 0.01,
             scale_cap: 1000.0,
         }
@@ -1553,13 +1554,14 @@ pub fn uncertain_with_margin(robot: &Robot, pose: &Pose, cables: &[usize], opt: 
     let mut r = uncertain(robot, pose, cables, opt)?;
     // A scale whose bounds leave the domain (e.g. drho longer than a cable) counts as
     // undecided: the nominal bounds' errors were reported by the first call.
-    // Scale 1 is the verdict just computed (with the full budget); the others get a quarter.
+    // Scale 1 is the verdict just computed (with the full budget); the others get a
+    // twentieth (an undecided step spends all of its budget).
     let first = r.verdict;
     let margin = max_scale(opt, |s| {
         if s == 1.0 {
             return first;
         }
-        let o = UncertainOptions { bounds: opt.bounds.scaled(s), max_boxes: (opt.max_boxes / 4).max(1), ..opt.clone() };
+        let o = UncertainOptions { bounds: opt.bounds.scaled(s), max_boxes: (opt.max_boxes / 20).max(1), ..opt.clone() };
         uncertain(robot, pose, cables, &o).map(|r| r.verdict).unwrap_or(Verdict::Undecided)
     });
     r.max_scale = Some(margin);
