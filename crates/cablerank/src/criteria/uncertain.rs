@@ -729,9 +729,9 @@ impl<'a> Model<'a> {
     /// Krawczyk on one block of 6 unknowns (`b = 0`: pose from the FK rows; `b = 6`:
     /// tensions from the statics rows), the other block within `other` (its own block
     /// entries are ignored), parameters in `p`, around the float solution `zt`:
-    /// `K = z~_b - Y [h_b(z~, p~) + J_{b,p}(z~, P)(P - p~) + J_{b,o}(z~_b, O, P)(O - z~_o)]
-    /// + (I - Y J_{b,b}(Z_b, O, P))(Z_b - z~_b)`, with every `Y J` formed before it meets
-    /// its box. Returns the verified enclosure of the block.
+    /// `K = z~_b - Y [h_b(z~, p~) + J_{b,p}(z~, P)(P - p~) + J_{b,o}(z~_b, O, P)(O - z~_o)] +
+    /// (I - Y J_{b,b}(Z_b, O, P))(Z_b - z~_b)`, with every `Y J` formed before it meets its
+    /// box. Returns the verified enclosure of the block.
     ///
     /// With `affine = (S, r)` (the other block is the pose, `x(p) - x~ ∈ S (p - p~) + r`,
     /// see [`Model::affine`]), the other-block term is `(Y J_{b,o} S)(P - p~) + (Y J_{b,o}) r`:
@@ -750,9 +750,7 @@ impl<'a> Model<'a> {
         let jp = self.jac_p(&gp, &zti);
         // other-block term over (z~_b, O, P)
         let mut zo = zti;
-        for k in 0..6 {
-            zo[o + k] = other[o + k];
-        }
+        zo[o..o + 6].copy_from_slice(&other[o..o + 6]);
         let go = self.geo(&zo, p).map_err(|_| ())?;
         let jo = self.jac_z(&go, &zo, p);
         let mut base = [pt(0.0); 6];
@@ -804,9 +802,7 @@ impl<'a> Model<'a> {
         });
         for it in 0..10 {
             let mut zz = *other;
-            for k in 0..6 {
-                zz[b + k] = z[k];
-            }
+            zz[b..b + 6].copy_from_slice(&z);
             let g = self.geo(&zz, p).map_err(|_| ())?;
             let jz = self.jac_z(&g, &zz, p);
             let k: [Interval; 6] = std::array::from_fn(|i| {
@@ -1386,7 +1382,7 @@ fn not_robust(mut out: Outcome, w: UncertainWitness, real: &Model) -> Outcome {
 fn split_choice(p: &[Interval; NP], sens: Option<&[[f64; NP]]>, row: Option<usize>) -> usize {
     let cand: Vec<usize> = (0..6).map(|j| 7 * j + 6).chain(std::iter::once(T)).filter(|&k| p[k].wid() > 0.0).collect();
     let Some(s) = sens else {
-        return *cand.iter().max_by(|&&a, &&b| p[a].wid().total_cmp(&p[b].wid())).unwrap_or(&(7 * 0 + 6));
+        return *cand.iter().max_by(|&&a, &&b| p[a].wid().total_cmp(&p[b].wid())).unwrap_or(&6);
     };
     let score = |k: usize| -> f64 {
         match row {
