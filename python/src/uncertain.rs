@@ -54,7 +54,7 @@ pub(crate) fn uncertain(
             let cables = cc.ok_or_else(|| to_py_err(Error::argument("cc", "along a path, give the CC to analyse (six cables)")))?;
             let p = p.0.clone();
             let res = py.allow_threads(|| cablerank::path::path_uncertain(&r, &p, &rotation, &cables, &opt)).into_py_result()?;
-            let place = serde_json::json!({ "path": p.description(), "range": [p.range().0, p.range().1], "rpy_deg": rotation.rpy_deg() });
+            let place = cablerank_cli::uncertain::path_json(&p, &rotation);
             cablerank_cli::uncertain::uncertain_json(&r, place, &opt, &[(res, started.elapsed().as_secs_f64())])
         }
         (Some(pose), None) => {

@@ -127,6 +127,14 @@ fn parse_rpy(text: &str) -> Result<[f64; 3], Error> {
     Ok(v)
 }
 
+/// The orientation of `--rpy` (identity when absent), with the errors naming `--rpy`.
+pub(crate) fn rotation_arg(rpy: Option<&str>) -> Result<Rotation, Error> {
+    match rpy {
+        Some(t) => Rotation::from_rpy_deg(parse_rpy(t)?),
+        None => Ok(Rotation::identity()),
+    }
+}
+
 impl Query {
     fn load(a: &PoseArgs) -> Result<Query, String> {
         let robot = import::load_robot(&a.robot).map_err(|e| e.to_string())?;
@@ -134,11 +142,7 @@ impl Query {
             Error::argument("--pose", "expected the position x,y,z of the platform (m)").to_string()
         })?;
         let position = Pose::parse_position(text, "--pose").map_err(|e| e.to_string())?;
-        let rotation = match &a.rpy {
-            Some(t) => Rotation::from_rpy_deg(parse_rpy(t).map_err(|e| e.to_string())?)
-                .map_err(|e| e.to_string())?,
-            None => Rotation::identity(),
-        };
+        let rotation = rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
         let pose = Pose::with_rotation(position, rotation).map_err(|e| e.to_string())?;
         Ok(Query { robot, pose })
     }

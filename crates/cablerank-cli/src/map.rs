@@ -9,7 +9,7 @@ use crate::text::{sig, shared_digits};
 use cablerank::criteria::map::{map, parse_axis, to_csv, Grid, MapPoint, MapResult, PointStatus};
 use cablerank::criteria::ReachOptions;
 use cablerank::statics::combinations;
-use cablerank::{Error, Robot, Rotation};
+use cablerank::{Error, Robot};
 use clap::Args;
 use serde_json::{json, Value};
 use std::collections::BTreeMap;
@@ -162,10 +162,7 @@ fn run(a: &MapArgs) -> Result<(String, i32), String> {
     let s = |e: Error| e.to_string();
     let grid = Grid::new(parse_axis(&a.x, "--x").map_err(s)?, parse_axis(&a.y, "--y").map_err(s)?, parse_axis(&a.z, "--z").map_err(s)?).map_err(s)?;
     let opt = options(a).map_err(s)?;
-    let rotation = match &a.rpy {
-        Some(t) => Rotation::from_rpy_deg(crate::parse_rpy(t).map_err(s)?).map_err(s)?,
-        None => Rotation::identity(),
-    };
+    let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(s)?;
     // Check the output names before the long computation.
     let format = a.data.as_deref().map(data_format).transpose().map_err(s)?;
     if let Some(o) = &a.out {

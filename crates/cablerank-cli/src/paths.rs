@@ -306,11 +306,7 @@ pub fn segments_cmd(a: &SegmentsArgs) -> Result<String, String> {
         };
     }
     let robot = Robot::load(&a.robot).map_err(|e| e.to_string())?;
-    let rotation = match &a.rpy {
-        Some(t) => Rotation::from_rpy_deg(crate::parse_rpy(t).map_err(|e| e.to_string())?)
-            .map_err(|e| e.to_string())?,
-        None => Rotation::identity(),
-    };
+    let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
     let path = build_path(&a.shape).map_err(|e| e.to_string())?;
     let s = segments(&robot, &path, &rotation, &opts).map_err(|e| match e {
         // Where the path meets the robot: name the robot file.
@@ -740,11 +736,7 @@ pub fn path_ranking_table(
 /// The robot and the orientation of `rank` along a path or over a surface.
 pub(crate) fn rank_robot(a: &crate::args::RankArgs) -> Result<(Robot, Rotation), String> {
     let robot = crate::import::load_robot(&a.common.robot).map_err(|e| e.to_string())?;
-    let rotation = match &a.common.rpy {
-        Some(t) => Rotation::from_rpy_deg(crate::parse_rpy(t).map_err(|e| e.to_string())?)
-            .map_err(|e| e.to_string())?,
-        None => Rotation::identity(),
-    };
+    let rotation = crate::rotation_arg(a.common.rpy.as_deref()).map_err(|e| e.to_string())?;
     Ok((robot, rotation))
 }
 
@@ -1065,11 +1057,7 @@ pub fn plan_cmd(a: &PlanArgs) -> Result<String, String> {
             crate::parse_number("--tol", t, "a positive tolerance in metres (e.g. 1e-9)")?;
     }
     let robot = crate::import::load_robot(&a.robot).map_err(|e| e.to_string())?;
-    let rotation = match &a.rpy {
-        Some(t) => Rotation::from_rpy_deg(crate::parse_rpy(t).map_err(|e| e.to_string())?)
-            .map_err(|e| e.to_string())?,
-        None => Rotation::identity(),
-    };
+    let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
     let path = build_path(&a.shape).map_err(|e| e.to_string())?;
     let p = plan(&robot, &path, &rotation, &opt).map_err(|e| match e {
         Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {

@@ -10,7 +10,7 @@ use crate::{json_text, parse_number, Query};
 use cablerank::criteria::{uncertain, uncertain_rank, uncertain_with_margin, CcUncertain, ScaleMargin, UncertainOptions, UncertainWitness};
 use cablerank::interval::Interval;
 use cablerank::path::path_uncertain;
-use cablerank::{Error, Robot, Rotation};
+use cablerank::{Error, Robot};
 use clap::Args;
 use serde_json::{json, Value};
 
@@ -155,10 +155,7 @@ pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
     if a.common.pose.is_none() {
         // along a path
         let robot = crate::import::load_robot(&a.common.robot).map_err(|e| e.to_string())?;
-        let rotation = match &a.common.rpy {
-            Some(t) => Rotation::from_rpy_deg(crate::parse_rpy(t).map_err(|e| e.to_string())?).map_err(|e| e.to_string())?,
-            None => Rotation::identity(),
-        };
+        let rotation = crate::rotation_arg(a.common.rpy.as_deref()).map_err(|e| e.to_string())?;
         let path = build_path(&a.shape).map_err(|e| e.to_string())?;
         let cables = cc.ok_or_else(|| Error::argument("--cc", "along a path, give the CC to analyse (six cables, e.g. --cc 3,4,5,6,7,8)").to_string())?;
         if a.max_scale {
@@ -166,7 +163,7 @@ pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
         }
         let r = path_uncertain(&robot, &path, &rotation, &cables, &opt).map_err(|e| format!("{}: {e}", a.common.robot))?;
         let secs = started.elapsed().as_secs_f64();
-        let place = json!({ "path": path.description(), "range": [path.range().0, path.range().1], "rpy_deg": rotation.rpy_deg() });
+        let place = path_json(&path, &rotation);
         return Ok(if a.common.json {
             json_text(&uncertain_json(&robot, place, &opt, &[(r, secs)]))
         } else {
@@ -195,6 +192,11 @@ pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
 
 fn box3(v: &[Interval; 3]) -> Value {
     Value::Array(v.iter().map(interval_json).collect())
+}
+
+/// Where a path analysis was done: `{"path", "range": [t0, t1], "rpy_deg"}`.
+pub fn path_json(path: &cablerank::path::Path, rotation: &cablerank::Rotation) -> Value {
+    json!({ "path": path.description(), "range": [path.range().0, path.range().1], "rpy_deg": rotation.rpy_deg() })
 }
 
 /// The witness: `{"cable", "anchors", "attachments", "lengths" (exact doubles within the

@@ -1106,8 +1106,6 @@ struct Outcome {
     witness: Option<UncertainWitness>,
     reason: Option<String>,
     boxes: usize,
-    /// Boxes of models whose real poses are all outside the ball.
-    outside_ball: usize,
     /// Some enclosure of real poses was not inside the ball.
     leaves_ball: bool,
 }
@@ -1205,7 +1203,7 @@ fn decide(real: &Model, max_boxes: usize) -> Result<Outcome> {
     }
     let rm = Model { relaxed: true, root: real.relaxation(&real.root)?, ..real.clone() };
     let xb = real.ball_box();
-    let mut out = Outcome { verdict: Verdict::Robust, tensions: None, z: None, unique: false, witness: None, reason: None, boxes: 0, outside_ball: 0, leaves_ball: false };
+    let mut out = Outcome { verdict: Verdict::Robust, tensions: None, z: None, unique: false, witness: None, reason: None, boxes: 0, leaves_ball: false };
     let mut stack = vec![Node { p: rm.root, guess: [0.0; NZ], parent: None }];
     let mut hull_tau: Option<[Interval; 6]> = None;
     let mut hull_z: Option<[Interval; NZ]> = None;
@@ -1265,10 +1263,7 @@ fn decide(real: &Model, max_boxes: usize) -> Result<Outcome> {
             }
             Err(f) => {
                 let (why, sens) = match f {
-                    EncloseFailure::OutsideBall => {
-                        out.outside_ball += 1;
-                        continue;
-                    }
+                    EncloseFailure::OutsideBall => continue,
                     EncloseFailure::NoFloatSolution => ("no forward-kinematics solution was found near the nominal pose (Newton failed)", None),
                     EncloseFailure::NotContracted(s) => ("the Krawczyk test did not verify the pose and tensions over a parameter box", Some(s)),
                 };
@@ -1288,31 +1283,23 @@ fn decide(real: &Model, max_boxes: usize) -> Result<Outcome> {
         if !(0..6).all(|k| zx[k].interior(xb[k])) {
             out.leaves_ball = true;
         }
-        let unique = true; // every solution in the ball is in Z (contraction from the ball)
+        // Z holds every real solution of the ball (injectivity, or contraction from the ball).
         let tau = rm.tensions(&e.z, &node.p)?;
         if out.boxes == 1 {
             out.tensions = Some(tau);
         }
-        if unique && (0..6).any(|k| zx[k].disjoint(xb[k])) {
-            out.outside_ball += 1;
-            continue;
+        if (0..6).any(|k| zx[k].disjoint(xb[k])) {
+            continue; // no real pose in the ball for these models
         }
         if tau.iter().all(|x| x.inf() > 0.0) {
-            if unique {
-                hull_tau = Some(match hull_tau {
-                    None => tau,
-                    Some(h) => std::array::from_fn(|k| h[k].convex_hull(tau[k])),
-                });
-                hull_z = Some(match hull_z {
-                    None => e.z,
-                    Some(h) => std::array::from_fn(|k| h[k].convex_hull(e.z[k])),
-                });
-            } else if budget_left {
-                let k = split_choice(&node.p, Some(&e.sens), None);
-                split(&node, k, e.zt, Some(e.z), &mut stack);
-            } else {
-                undecided.get_or_insert_with(|| "injectivity of the forward kinematics over the ball and the enclosure is not proven (the FK Jacobian is not proven regular there)".to_string());
-            }
+            hull_tau = Some(match hull_tau {
+                None => tau,
+                Some(h) => std::array::from_fn(|k| h[k].convex_hull(tau[k])),
+            });
+            hull_z = Some(match hull_z {
+                None => e.z,
+                Some(h) => std::array::from_fn(|k| h[k].convex_hull(e.z[k])),
+            });
             continue;
         }
         let mut order: Vec<usize> = (0..6).filter(|&k| !(tau[k].inf() > 0.0)).collect();
