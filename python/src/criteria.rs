@@ -17,7 +17,12 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use std::sync::Arc;
 
-fn options(tol: f64, max_radius: Option<f64>, max_boxes: i64, index_only: bool) -> PyResult<ReachOptions> {
+fn options(
+    tol: f64,
+    max_radius: Option<f64>,
+    max_boxes: i64,
+    index_only: bool,
+) -> PyResult<ReachOptions> {
     // As the CLI's `--max-boxes`: a budget of no box at all is refused.
     let max_boxes = usize::try_from(max_boxes)
         .ok()
@@ -427,7 +432,9 @@ fn py_reach(
     max_boxes: i64,
     index_only: bool,
 ) -> PyResult<PyRankedConfiguration> {
-    reach(py, robot, pose, cables, tol, max_radius, rpy, max_boxes, index_only)
+    reach(
+        py, robot, pose, cables, tol, max_radius, rpy, max_boxes, index_only,
+    )
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

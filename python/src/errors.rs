@@ -110,9 +110,12 @@ fn python_names(mut err: Error) -> Error {
 
 fn class_of<'py>(py: Python<'py>, kind: &str) -> PyResult<Bound<'py, PyType>> {
     Ok(match kind {
-        "io" | "syntax" | "field" | "too_few_cables" | "duplicate_cable" | "not_suspended_robot" => {
-            py.get_type::<RobotFileError>()
-        }
+        "io"
+        | "syntax"
+        | "field"
+        | "too_few_cables"
+        | "duplicate_cable"
+        | "not_suspended_robot" => py.get_type::<RobotFileError>(),
         "invalid_pose" | "attachment_at_anchor" | "not_suspended" => py.get_type::<PoseError>(),
         "invalid_configuration" => py.get_type::<ConfigurationError>(),
         "invalid_argument" => argument_error(py)?.clone(),

@@ -12,13 +12,13 @@
 
 mod criteria;
 mod errors;
-mod paths;
 mod map;
+mod paths;
 mod robot;
 mod statics;
 mod subcc;
-mod uncertain;
 mod surfaces;
+mod uncertain;
 
 use numpy::ndarray::Array2;
 use numpy::prelude::*;

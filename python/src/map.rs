@@ -45,27 +45,102 @@ fn _map_chunk<'py>(
     let rotation = match rpy {
         None => Rotation::identity(),
         Some(obj) => {
-            let a = vec3(obj).map_err(|found| to_py_err(Error::argument("rpy", format!("expected three angles (roll, pitch, yaw) in degrees, found {found}"))))?;
+            let a = vec3(obj).map_err(|found| {
+                to_py_err(Error::argument(
+                    "rpy",
+                    format!("expected three angles (roll, pitch, yaw) in degrees, found {found}"),
+                ))
+            })?;
             Rotation::from_rpy_deg(a).into_py_result()?
         }
     };
-    let max_boxes = usize::try_from(max_boxes).ok().filter(|&n| n > 0).ok_or_else(|| to_py_err(Error::argument("max_boxes", format!("expected a positive number of boxes, found {max_boxes}"))))?;
-    let opts = ReachOptions { tol, max_radius, max_boxes, index_only: true };
+    let max_boxes = usize::try_from(max_boxes)
+        .ok()
+        .filter(|&n| n > 0)
+        .ok_or_else(|| {
+            to_py_err(Error::argument(
+                "max_boxes",
+                format!("expected a positive number of boxes, found {max_boxes}"),
+            ))
+        })?;
+    let opts = ReachOptions {
+        tol,
+        max_radius,
+        max_boxes,
+        index_only: true,
+    };
     let inner = robot.inner.clone();
     let never = AtomicBool::new(false);
-    let result = py.allow_threads(|| map_range(&inner, &grid, &rotation, &opts, start..stop, &|_| {}, &never)).into_py_result()?;
+    let result = py
+        .allow_threads(|| {
+            map_range(
+                &inner,
+                &grid,
+                &rotation,
+                &opts,
+                start..stop,
+                &|_| {},
+                &never,
+            )
+        })
+        .into_py_result()?;
     let pts = &result.points;
     let d = PyDict::new(py);
-    let ints = |f: &dyn Fn(&cablerank::criteria::MapPoint) -> i64| PyArray1::from_vec(py, pts.iter().map(f).collect());
+    let ints = |f: &dyn Fn(&cablerank::criteria::MapPoint) -> i64| {
+        PyArray1::from_vec(py, pts.iter().map(f).collect())
+    };
     d.set_item("valid_ccs", ints(&|p| p.valid_ccs as i64))?;
     d.set_item("undecided_ccs", ints(&|p| p.undecided_ccs as i64))?;
-    let cables: Vec<i64> = pts.iter().flat_map(|p| p.best.clone().unwrap_or_else(|| vec![0; 6]).into_iter().map(|c| c as i64)).collect();
-    d.set_item("best_cables", Array2::from_shape_vec((pts.len(), 6), cables).expect("6 per point").into_pyarray(py))?;
-    d.set_item("index_lo", PyArray1::from_vec(py, pts.iter().map(|p| p.index.map(|e| e.lo).unwrap_or(f64::NAN)).collect()))?;
-    d.set_item("index_hi", PyArray1::from_vec(py, pts.iter().map(|p| p.index.map(|e| e.hi.unwrap_or(f64::INFINITY)).unwrap_or(f64::NAN)).collect()))?;
-    d.set_item("best_certified", PyArray1::from_vec(py, pts.iter().map(|p| p.best_certified).collect()))?;
-    d.set_item("status", PyArray1::from_vec(py, pts.iter().map(|p| p.status.code()).collect()))?;
-    d.set_item("reason", pts.iter().map(|p| p.reason.clone()).collect::<Vec<_>>())?;
+    let cables: Vec<i64> = pts
+        .iter()
+        .flat_map(|p| {
+            p.best
+                .clone()
+                .unwrap_or_else(|| vec![0; 6])
+                .into_iter()
+                .map(|c| c as i64)
+        })
+        .collect();
+    d.set_item(
+        "best_cables",
+        Array2::from_shape_vec((pts.len(), 6), cables)
+            .expect("6 per point")
+            .into_pyarray(py),
+    )?;
+    d.set_item(
+        "index_lo",
+        PyArray1::from_vec(
+            py,
+            pts.iter()
+                .map(|p| p.index.map(|e| e.lo).unwrap_or(f64::NAN))
+                .collect(),
+        ),
+    )?;
+    d.set_item(
+        "index_hi",
+        PyArray1::from_vec(
+            py,
+            pts.iter()
+                .map(|p| {
+                    p.index
+                        .map(|e| e.hi.unwrap_or(f64::INFINITY))
+                        .unwrap_or(f64::NAN)
+                })
+                .collect(),
+        ),
+    )?;
+    d.set_item(
+        "best_certified",
+        PyArray1::from_vec(py, pts.iter().map(|p| p.best_certified).collect()),
+    )?;
+    d.set_item(
+        "status",
+        PyArray1::from_vec(py, pts.iter().map(|p| p.status.code()).collect()),
+    )?;
+    d.set_item(
+        "reason",
+        pts.iter().map(|p| p.reason.clone()).collect::<Vec<_>>(),
+    )?;
     d.set_item("max_radius", result.max_radius)?;
     Ok(d)
 }

@@ -411,9 +411,23 @@ impl PyPathRanking {
     #[pyo3(signature = (samples = cablerank_cli::paths::INDEX_SAMPLES))]
     fn index_samples(&self, py: Python<'_>, samples: usize) -> PyResult<Vec<PyObject>> {
         let series = py
-            .allow_threads(|| cablerank_cli::paths::index_series(&self.robot, &self.path, &self.rotation, self.max_radius, &self.configurations, samples))
+            .allow_threads(|| {
+                cablerank_cli::paths::index_series(
+                    &self.robot,
+                    &self.path,
+                    &self.rotation,
+                    self.max_radius,
+                    &self.configurations,
+                    samples,
+                )
+            })
             .map_err(pyo3::exceptions::PyValueError::new_err)?;
-        let by_cables = |c: &[usize]| self.configurations.iter().find(|k| k.cables == c).and_then(|k| k.index);
+        let by_cables = |c: &[usize]| {
+            self.configurations
+                .iter()
+                .find(|k| k.cables == c)
+                .and_then(|k| k.index)
+        };
         series
             .iter()
             .map(|s| {

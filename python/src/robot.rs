@@ -330,7 +330,18 @@ impl PyRobot {
         safe_radius: bool,
         safe_radius_cap: f64,
     ) -> PyResult<crate::subcc::PySubccReport> {
-        crate::subcc::subcc(py, self, pose, cc, radius, max_rotation, rpy, max_boxes, safe_radius, safe_radius_cap)
+        crate::subcc::subcc(
+            py,
+            self,
+            pose,
+            cc,
+            radius,
+            max_rotation,
+            rpy,
+            max_boxes,
+            safe_radius,
+            safe_radius_cap,
+        )
     }
 
     /// Criterion 3 at `pose` (or along `path`): robustness of the CC `cc` to errors of the
@@ -354,13 +365,33 @@ impl PyRobot {
         rpy: Option<&Bound<'_, PyAny>>,
         path: Option<&crate::paths::PyPath>,
     ) -> PyResult<PyObject> {
-        crate::uncertain::uncertain(py, self, pose, cc, dA, dB, drho, ball, ball_rotation, slack_margin, max_scale, max_boxes, rpy, path)
+        crate::uncertain::uncertain(
+            py,
+            self,
+            pose,
+            cc,
+            dA,
+            dB,
+            drho,
+            ball,
+            ball_rotation,
+            slack_margin,
+            max_scale,
+            max_boxes,
+            rpy,
+            path,
+        )
     }
 
     /// World coordinates `b_i = c + R B_i` (m) of the attachments at `pose` (`rpy` in
     /// degrees), shape (m, 3): floating point, for plots (not certified).
     #[pyo3(signature = (pose, rpy = None))]
-    fn attachment_points<'py>(&self, py: Python<'py>, pose: &Bound<'py, PyAny>, rpy: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    fn attachment_points<'py>(
+        &self,
+        py: Python<'py>,
+        pose: &Bound<'py, PyAny>,
+        rpy: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let pose = statics::to_pose(pose, rpy)?;
         Ok(array_rows(py, &pose.attachment_points_f64(&self.inner)))
     }
@@ -390,10 +421,17 @@ impl PyRobot {
         let robot = self.inner.clone();
         let path = path.map(|p| p.0.clone());
         let html = py
-            .allow_threads(|| cablerank_cli::report::report_html(&robot, None, &pose, path.as_deref(), &opts))
+            .allow_threads(|| {
+                cablerank_cli::report::report_html(&robot, None, &pose, path.as_deref(), &opts)
+            })
             .into_py_result()?;
         if let Some(f) = file {
-            std::fs::write(&f, &html).map_err(|e| to_py_err(Error::argument("file", format!("cannot write {}: {e}", f.display()))))?;
+            std::fs::write(&f, &html).map_err(|e| {
+                to_py_err(Error::argument(
+                    "file",
+                    format!("cannot write {}: {e}", f.display()),
+                ))
+            })?;
         }
         Ok(html)
     }

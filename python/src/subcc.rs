@@ -40,7 +40,10 @@ impl PySubccConfiguration {
     /// Midpoints of the nominal cable lengths rho_j, m (enclosures in `to_dict()`).
     #[getter]
     fn lengths<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        array1(py, &self.cc.lengths.iter().map(|x| x.mid()).collect::<Vec<_>>())
+        array1(
+            py,
+            &self.cc.lengths.iter().map(|x| x.mid()).collect::<Vec<_>>(),
+        )
     }
 
     /// The 62 subsets as dictionaries: `cables`, `result` ("no_solution", "solution" or
@@ -56,7 +59,10 @@ impl PySubccConfiguration {
     /// `runs`, `reason`), or None when it was not asked for.
     #[getter]
     fn safe_radius(&self, py: Python<'_>) -> PyResult<Option<PyObject>> {
-        self.safe_radius.as_ref().map(|r| json_to_py(py, &cablerank_cli::subcc::safe_radius_json(r))).transpose()
+        self.safe_radius
+            .as_ref()
+            .map(|r| json_to_py(py, &cablerank_cli::subcc::safe_radius_json(r)))
+            .transpose()
     }
 
     /// Wall-clock time of the analysis, s.
@@ -67,11 +73,18 @@ impl PySubccConfiguration {
 
     /// This CC as in `cablerank subcc --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
-        json_to_py(py, &cablerank_cli::subcc::cc_subcc_json(&self.cc, self.safe_radius.as_ref()))
+        json_to_py(
+            py,
+            &cablerank_cli::subcc::cc_subcc_json(&self.cc, self.safe_radius.as_ref()),
+        )
     }
 
     fn __repr__(&self) -> String {
-        format!("SubccConfiguration(cables={:?}, verdict='{}')", self.cc.cables, self.cc.verdict.as_str())
+        format!(
+            "SubccConfiguration(cables={:?}, verdict='{}')",
+            self.cc.cables,
+            self.cc.verdict.as_str()
+        )
     }
 }
 
@@ -107,8 +120,15 @@ impl PySubccReport {
     /// The document printed by `cablerank subcc --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
         let ccs: Vec<CcSubcc> = self.configurations.iter().map(|c| c.cc.clone()).collect();
-        let radii: Vec<Option<SafeRadius>> = self.configurations.iter().map(|c| c.safe_radius.clone()).collect();
-        json_to_py(py, &cablerank_cli::subcc::subcc_json(&self.robot, &self.pose, &self.opts, &ccs, &radii))
+        let radii: Vec<Option<SafeRadius>> = self
+            .configurations
+            .iter()
+            .map(|c| c.safe_radius.clone())
+            .collect();
+        json_to_py(
+            py,
+            &cablerank_cli::subcc::subcc_json(&self.robot, &self.pose, &self.opts, &ccs, &radii),
+        )
     }
 
     fn __len__(&self) -> usize {
@@ -116,7 +136,11 @@ impl PySubccReport {
     }
 
     fn __repr__(&self) -> String {
-        format!("SubccReport(pose={}, configurations={})", self.pose, self.configurations.len())
+        format!(
+            "SubccReport(pose={}, configurations={})",
+            self.pose,
+            self.configurations.len()
+        )
     }
 }
 
@@ -136,10 +160,21 @@ pub(crate) fn subcc(
 ) -> PyResult<PySubccReport> {
     let pose = to_pose(pose, rpy)?;
     let cc = cc.map(|c| to_cables(robot, c)).transpose()?;
-    let max_boxes = usize::try_from(max_boxes).ok().filter(|&n| n > 0).ok_or_else(|| {
-        to_py_err(Error::argument("max_boxes", format!("expected a positive number of boxes, found {max_boxes}")))
-    })?;
-    let opts = SubccOptions { radius, max_rotation, max_boxes, ..Default::default() };
+    let max_boxes = usize::try_from(max_boxes)
+        .ok()
+        .filter(|&n| n > 0)
+        .ok_or_else(|| {
+            to_py_err(Error::argument(
+                "max_boxes",
+                format!("expected a positive number of boxes, found {max_boxes}"),
+            ))
+        })?;
+    let opts = SubccOptions {
+        radius,
+        max_rotation,
+        max_boxes,
+        ..Default::default()
+    };
     let r = robot.inner.clone();
     let configurations = py
         .allow_threads(|| -> cablerank::Result<Vec<PySubccConfiguration>> {
@@ -149,13 +184,32 @@ pub(crate) fn subcc(
             };
             ccs.into_iter()
                 .map(|c| {
-                    let sr = if safe_radius { Some(cablerank::criteria::safe_radius(&r, &pose, &c.cables, &opts, safe_radius_cap, 1e-3)?) } else { None };
-                    Ok(PySubccConfiguration { cc: c, safe_radius: sr })
+                    let sr = if safe_radius {
+                        Some(cablerank::criteria::safe_radius(
+                            &r,
+                            &pose,
+                            &c.cables,
+                            &opts,
+                            safe_radius_cap,
+                            1e-3,
+                        )?)
+                    } else {
+                        None
+                    };
+                    Ok(PySubccConfiguration {
+                        cc: c,
+                        safe_radius: sr,
+                    })
                 })
                 .collect()
         })
         .into_py_result()?;
-    Ok(PySubccReport { robot: r, pose, opts, configurations })
+    Ok(PySubccReport {
+        robot: r,
+        pose,
+        opts,
+        configurations,
+    })
 }
 
 /// Criterion 2 for `robot` at `pose` (x, y, z in m; `rpy` in degrees): for the CC `cc` (6
@@ -176,7 +230,18 @@ fn py_subcc(
     safe_radius: bool,
     safe_radius_cap: f64,
 ) -> PyResult<PySubccReport> {
-    subcc(py, robot, pose, cc, radius, max_rotation, rpy, max_boxes, safe_radius, safe_radius_cap)
+    subcc(
+        py,
+        robot,
+        pose,
+        cc,
+        radius,
+        max_rotation,
+        rpy,
+        max_boxes,
+        safe_radius,
+        safe_radius_cap,
+    )
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

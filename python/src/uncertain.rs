@@ -9,7 +9,9 @@ use crate::json_to_py;
 use crate::paths::PyPath;
 use crate::robot::PyRobot;
 use crate::statics::{to_cables, to_pose};
-use cablerank::criteria::{uncertain as unc, uncertain_rank, uncertain_with_margin, Bounds, UncertainOptions};
+use cablerank::criteria::{
+    uncertain as unc, uncertain_rank, uncertain_with_margin, Bounds, UncertainOptions,
+};
 use cablerank::Error;
 use pyo3::prelude::*;
 
@@ -31,12 +33,26 @@ pub(crate) fn uncertain(
     rpy: Option<&Bound<'_, PyAny>>,
     path: Option<&PyPath>,
 ) -> PyResult<PyObject> {
-    let max_boxes = max_boxes.unwrap_or(if path.is_some() { cablerank_cli::uncertain::PATH_MAX_BOXES as i64 } else { 10_000 });
-    let max_boxes = usize::try_from(max_boxes).ok().filter(|&n| n > 0).ok_or_else(|| {
-        to_py_err(Error::argument("max_boxes", format!("expected a positive number of boxes, found {max_boxes}")))
-    })?;
+    let max_boxes = max_boxes.unwrap_or(if path.is_some() {
+        cablerank_cli::uncertain::PATH_MAX_BOXES as i64
+    } else {
+        10_000
+    });
+    let max_boxes = usize::try_from(max_boxes)
+        .ok()
+        .filter(|&n| n > 0)
+        .ok_or_else(|| {
+            to_py_err(Error::argument(
+                "max_boxes",
+                format!("expected a positive number of boxes, found {max_boxes}"),
+            ))
+        })?;
     let opt = UncertainOptions {
-        bounds: Bounds { anchor: d_a, attachment: d_b, length: drho },
+        bounds: Bounds {
+            anchor: d_a,
+            attachment: d_b,
+            length: drho,
+        },
         ball,
         ball_rotation,
         slack_margin,
@@ -47,34 +63,67 @@ pub(crate) fn uncertain(
     let r = robot.inner.clone();
     let started = std::time::Instant::now();
     let doc = match (pose, path) {
-        (Some(_), Some(_)) => return Err(to_py_err(Error::argument("path", "give either a pose or a path, not both"))),
-        (None, None) => return Err(to_py_err(Error::argument("pose", "expected a pose (x, y, z) or a path"))),
+        (Some(_), Some(_)) => {
+            return Err(to_py_err(Error::argument(
+                "path",
+                "give either a pose or a path, not both",
+            )))
+        }
+        (None, None) => {
+            return Err(to_py_err(Error::argument(
+                "pose",
+                "expected a pose (x, y, z) or a path",
+            )))
+        }
         (None, Some(p)) => {
             let rotation = crate::paths::rotation(rpy)?;
-            let cables = cc.ok_or_else(|| to_py_err(Error::argument("cc", "along a path, give the CC to analyse (six cables)")))?;
+            let cables = cc.ok_or_else(|| {
+                to_py_err(Error::argument(
+                    "cc",
+                    "along a path, give the CC to analyse (six cables)",
+                ))
+            })?;
             let p = p.0.clone();
-            let res = py.allow_threads(|| cablerank::path::path_uncertain(&r, &p, &rotation, &cables, &opt)).into_py_result()?;
+            let res = py
+                .allow_threads(|| cablerank::path::path_uncertain(&r, &p, &rotation, &cables, &opt))
+                .into_py_result()?;
             let place = cablerank_cli::uncertain::path_json(&p, &rotation);
-            cablerank_cli::uncertain::uncertain_json(&r, place, &opt, &[(res, started.elapsed().as_secs_f64())])
+            cablerank_cli::uncertain::uncertain_json(
+                &r,
+                place,
+                &opt,
+                &[(res, started.elapsed().as_secs_f64())],
+            )
         }
         (Some(pose), None) => {
             let pose = to_pose(pose, rpy)?;
             let out = py
-                .allow_threads(|| -> cablerank::Result<Vec<(cablerank::criteria::CcUncertain, f64)>> {
-                    Ok(match &cc {
-                        Some(c) => {
-                            let x = if max_scale { uncertain_with_margin(&r, &pose, c, &opt)? } else { unc(&r, &pose, c, &opt)? };
-                            vec![(x, started.elapsed().as_secs_f64())]
-                        }
-                        None => {
-                            let all = uncertain_rank(&r, &pose, &opt)?;
-                            let s = started.elapsed().as_secs_f64() / all.len().max(1) as f64;
-                            all.into_iter().map(|x| (x, s)).collect()
-                        }
-                    })
-                })
+                .allow_threads(
+                    || -> cablerank::Result<Vec<(cablerank::criteria::CcUncertain, f64)>> {
+                        Ok(match &cc {
+                            Some(c) => {
+                                let x = if max_scale {
+                                    uncertain_with_margin(&r, &pose, c, &opt)?
+                                } else {
+                                    unc(&r, &pose, c, &opt)?
+                                };
+                                vec![(x, started.elapsed().as_secs_f64())]
+                            }
+                            None => {
+                                let all = uncertain_rank(&r, &pose, &opt)?;
+                                let s = started.elapsed().as_secs_f64() / all.len().max(1) as f64;
+                                all.into_iter().map(|x| (x, s)).collect()
+                            }
+                        })
+                    },
+                )
                 .into_py_result()?;
-            cablerank_cli::uncertain::uncertain_json(&r, cablerank_cli::json::pose_json(&pose), &opt, &out)
+            cablerank_cli::uncertain::uncertain_json(
+                &r,
+                cablerank_cli::json::pose_json(&pose),
+                &opt,
+                &out,
+            )
         }
     };
     json_to_py(py, &doc)
@@ -106,7 +155,22 @@ fn py_uncertain(
     rpy: Option<&Bound<'_, PyAny>>,
     path: Option<&PyPath>,
 ) -> PyResult<PyObject> {
-    uncertain(py, robot, pose, cc, dA, dB, drho, ball, ball_rotation, slack_margin, max_scale, max_boxes, rpy, path)
+    uncertain(
+        py,
+        robot,
+        pose,
+        cc,
+        dA,
+        dB,
+        drho,
+        ball,
+        ball_rotation,
+        slack_margin,
+        max_scale,
+        max_boxes,
+        rpy,
+        path,
+    )
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

@@ -9,12 +9,12 @@
 mod args;
 mod import;
 pub mod json;
+mod map;
 pub mod paths;
+pub mod report;
 pub mod subcc;
 pub mod surfaces;
 pub mod svg;
-mod map;
-pub mod report;
 pub mod text;
 pub mod uncertain;
 

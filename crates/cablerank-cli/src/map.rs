@@ -5,7 +5,7 @@
 //! PNG). The NPZ and PNG encoders are small and local (stored zip entries, stored deflate
 //! blocks): layout, no mathematics.
 
-use crate::text::{sig, shared_digits};
+use crate::text::{shared_digits, sig};
 use cablerank::criteria::map::{map, parse_axis, to_csv, Grid, MapPoint, MapResult, PointStatus};
 use cablerank::criteria::ReachOptions;
 use cablerank::statics::combinations;
@@ -25,35 +25,72 @@ pub const EXIT_INTERRUPTED: i32 = 130;
 #[derive(Debug, Args)]
 pub struct MapArgs {
     /// Robot file (TOML, or a WireX .wcrfx / CASPR .xml file, imported)
-    #[arg(value_name = "ROBOT", long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml; a WireX `.wcrfx` or CASPR `.xml` file is imported on the fly.")]
+    #[arg(
+        value_name = "ROBOT",
+        long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml; a WireX `.wcrfx` or CASPR `.xml` file is imported on the fly."
+    )]
     pub robot: String,
 
     /// x values: lo:hi:n (m), or one value
-    #[arg(long, value_name = "LO:HI:N", allow_hyphen_values = true, long_help = "The x values of the grid: `lo:hi:n`, n equally spaced values from lo to hi in metres (both included), e.g. `-6:6:121`; or one value, e.g. `0`.")]
+    #[arg(
+        long,
+        value_name = "LO:HI:N",
+        allow_hyphen_values = true,
+        long_help = "The x values of the grid: `lo:hi:n`, n equally spaced values from lo to hi in metres (both included), e.g. `-6:6:121`; or one value, e.g. `0`."
+    )]
     pub x: String,
 
     /// y values: lo:hi:n (m), or one value
-    #[arg(long, value_name = "LO:HI:N", allow_hyphen_values = true, long_help = "The y values of the grid, as --x, e.g. `-4:4:81`.")]
+    #[arg(
+        long,
+        value_name = "LO:HI:N",
+        allow_hyphen_values = true,
+        long_help = "The y values of the grid, as --x, e.g. `-4:4:81`."
+    )]
     pub y: String,
 
     /// z values: one value (a horizontal slice) or lo:hi:n (a 3D box), m
-    #[arg(long, value_name = "Z|LO:HI:N", allow_hyphen_values = true, long_help = "The z values of the grid, as --x: one value for a horizontal slice (`--z 2`), or `lo:hi:n` for a 3D box.")]
+    #[arg(
+        long,
+        value_name = "Z|LO:HI:N",
+        allow_hyphen_values = true,
+        long_help = "The z values of the grid, as --x: one value for a horizontal slice (`--z 2`), or `lo:hi:n` for a 3D box."
+    )]
     pub z: String,
 
     /// Orientation: roll,pitch,yaw in degrees, held constant (default 0,0,0)
-    #[arg(long, value_name = "R,P,Y", allow_hyphen_values = true, long_help = "Orientation of the platform at every grid point: roll, pitch and yaw in degrees, with R = Rz(yaw) Ry(pitch) Rx(roll). Default: 0,0,0.")]
+    #[arg(
+        long,
+        value_name = "R,P,Y",
+        allow_hyphen_values = true,
+        long_help = "Orientation of the platform at every grid point: roll, pitch and yaw in degrees, with R = Rz(yaw) Ry(pitch) Rx(roll). Default: 0,0,0."
+    )]
     pub rpy: Option<String>,
 
     /// Width of every index enclosure, in metres (default 1e-9)
-    #[arg(long, value_name = "T", allow_hyphen_values = true, long_help = "Absolute width, in metres, that the index enclosure of a CC must reach to be certified (as `cablerank rank --tol`). Default: 1e-9.")]
+    #[arg(
+        long,
+        value_name = "T",
+        allow_hyphen_values = true,
+        long_help = "Absolute width, in metres, that the index enclosure of a CC must reach to be certified (as `cablerank rank --tol`). Default: 1e-9."
+    )]
     pub tol: Option<String>,
 
     /// Search radius R_max in metres (default: diagonal of the anchors' bounding box)
-    #[arg(long, value_name = "R", allow_hyphen_values = true, long_help = "Search radius R_max of criterion 1 in metres (as `cablerank rank --max-radius`).")]
+    #[arg(
+        long,
+        value_name = "R",
+        allow_hyphen_values = true,
+        long_help = "Search radius R_max of criterion 1 in metres (as `cablerank rank --max-radius`)."
+    )]
     pub max_radius: Option<String>,
 
     /// Box budget of the branch and bound per distance (default 200000)
-    #[arg(long, value_name = "N", long_help = "Maximum number of boxes per distance (as `cablerank rank --max-boxes`).")]
+    #[arg(
+        long,
+        value_name = "N",
+        long_help = "Maximum number of boxes per distance (as `cablerank rank --max-boxes`)."
+    )]
     pub max_boxes: Option<String>,
 
     /// Write every point to FILE: .csv or .npz (by the extension)
@@ -87,7 +124,10 @@ Python's `cablerank.map(...)` (or of --data map.npz) with matplotlib."
     pub out: Option<String>,
 
     /// Print a JSON document instead of the summary
-    #[arg(long, long_help = "Print one JSON document on stdout instead of the summary: the grid, the counts, and every point with its status, valid CCs, best CC, index enclosure {lo, hi} (exact bounds), best_certified and reason.")]
+    #[arg(
+        long,
+        long_help = "Print one JSON document on stdout instead of the summary: the grid, the counts, and every point with its status, valid CCs, best CC, index enclosure {lo, hi} (exact bounds), best_certified and reason."
+    )]
     pub json: bool,
 }
 
@@ -107,19 +147,38 @@ fn install_ctrlc() {
 }
 
 fn parse_number(option: &str, text: &str, expected: &str) -> Result<f64, Error> {
-    text.trim().parse::<f64>().map_err(|_| Error::argument(option, format!("expected {expected}, found {text:?}")))
+    text.trim()
+        .parse::<f64>()
+        .map_err(|_| Error::argument(option, format!("expected {expected}, found {text:?}")))
 }
 
 fn options(a: &MapArgs) -> Result<ReachOptions, Error> {
-    let mut opt = ReachOptions { index_only: true, ..ReachOptions::default() };
+    let mut opt = ReachOptions {
+        index_only: true,
+        ..ReachOptions::default()
+    };
     if let Some(t) = &a.tol {
         opt.tol = parse_number("--tol", t, "a positive tolerance in metres (e.g. 1e-9)")?;
     }
     if let Some(r) = &a.max_radius {
-        opt.max_radius = Some(parse_number("--max-radius", r, "a positive radius in metres")?);
+        opt.max_radius = Some(parse_number(
+            "--max-radius",
+            r,
+            "a positive radius in metres",
+        )?);
     }
     if let Some(n) = &a.max_boxes {
-        opt.max_boxes = n.trim().parse::<usize>().ok().filter(|&n| n > 0).ok_or_else(|| Error::argument("--max-boxes", format!("expected a positive integer, found {n:?}")))?;
+        opt.max_boxes = n
+            .trim()
+            .parse::<usize>()
+            .ok()
+            .filter(|&n| n > 0)
+            .ok_or_else(|| {
+                Error::argument(
+                    "--max-boxes",
+                    format!("expected a positive integer, found {n:?}"),
+                )
+            })?;
     }
     Ok(opt)
 }
@@ -136,7 +195,10 @@ fn data_format(path: &str) -> Result<DataFormat, Error> {
     } else if lower.ends_with(".npz") {
         Ok(DataFormat::Npz)
     } else {
-        Err(Error::argument("--data", format!("expected a file name ending in .csv or .npz, found {path:?}")))
+        Err(Error::argument(
+            "--data",
+            format!("expected a file name ending in .csv or .npz, found {path:?}"),
+        ))
     }
 }
 
@@ -160,14 +222,22 @@ pub fn map_cmd(a: &MapArgs) -> i32 {
 
 fn run(a: &MapArgs) -> Result<(String, i32), String> {
     let s = |e: Error| e.to_string();
-    let grid = Grid::new(parse_axis(&a.x, "--x").map_err(s)?, parse_axis(&a.y, "--y").map_err(s)?, parse_axis(&a.z, "--z").map_err(s)?).map_err(s)?;
+    let grid = Grid::new(
+        parse_axis(&a.x, "--x").map_err(s)?,
+        parse_axis(&a.y, "--y").map_err(s)?,
+        parse_axis(&a.z, "--z").map_err(s)?,
+    )
+    .map_err(s)?;
     let opt = options(a).map_err(s)?;
     let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(s)?;
     // Check the output names before the long computation.
     let format = a.data.as_deref().map(data_format).transpose().map_err(s)?;
     if let Some(o) = &a.out {
         if !o.to_ascii_lowercase().ends_with(".png") {
-            return Err(s(Error::argument("--out", format!("expected a file name ending in .png, found {o:?}"))));
+            return Err(s(Error::argument(
+                "--out",
+                format!("expected a file name ending in .png, found {o:?}"),
+            )));
         }
     }
     let robot = crate::import::load_robot(&a.robot).map_err(s)?;
@@ -176,7 +246,12 @@ fn run(a: &MapArgs) -> Result<(String, i32), String> {
     install_ctrlc();
     let bar = if std::io::stderr().is_terminal() {
         let b = indicatif::ProgressBar::new(grid.len() as u64);
-        b.set_style(indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} points, {elapsed} elapsed, ~{eta} left").expect("a valid template"));
+        b.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{bar:40} {pos}/{len} points, {elapsed} elapsed, ~{eta} left",
+            )
+            .expect("a valid template"),
+        );
         b
     } else {
         indicatif::ProgressBar::hidden()
@@ -194,11 +269,13 @@ fn run(a: &MapArgs) -> Result<(String, i32), String> {
             Some(DataFormat::Csv) => to_csv(&result.points).into_bytes(),
             _ => npz(&robot, &result),
         };
-        std::fs::write(path, bytes).map_err(|e| format!("--data {path}: cannot write the file: {e}"))?;
+        std::fs::write(path, bytes)
+            .map_err(|e| format!("--data {path}: cannot write the file: {e}"))?;
         writeln!(notes, "wrote {path}").unwrap();
     }
     if let Some(path) = &a.out {
-        std::fs::write(path, png_map(&result)).map_err(|e| format!("--out {path}: cannot write the file: {e}"))?;
+        std::fs::write(path, png_map(&result))
+            .map_err(|e| format!("--out {path}: cannot write the file: {e}"))?;
         writeln!(notes, "wrote {path}").unwrap();
     }
     let code = if result.cancelled {
@@ -209,7 +286,8 @@ fn run(a: &MapArgs) -> Result<(String, i32), String> {
         crate::EXIT_SUCCESS
     };
     let text = if a.json {
-        let mut t = serde_json::to_string_pretty(&map_json(&robot, &result, seconds)).expect("a Value serialises");
+        let mut t = serde_json::to_string_pretty(&map_json(&robot, &result, seconds))
+            .expect("a Value serialises");
         t.push('\n');
         t
     } else {
@@ -221,7 +299,10 @@ fn run(a: &MapArgs) -> Result<(String, i32), String> {
 }
 
 fn cables_text(c: &[usize]) -> String {
-    c.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(" ")
+    c.iter()
+        .map(|i| i.to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 fn axis_text(a: (f64, f64, usize)) -> String {
@@ -248,10 +329,41 @@ fn summary(robot: &Robot, r: &MapResult, seconds: f64) -> String {
     let mut t = String::new();
     let g = &r.grid;
     let rpy = r.rotation.rpy_deg();
-    writeln!(t, "robot {} ({} cables), grid x {} y {} z {}, rpy {},{},{} deg: {} points in {:.1} s", robot.name(), robot.num_cables(), axis_text(g.x), axis_text(g.y), axis_text(g.z), rpy[0], rpy[1], rpy[2], r.points.len(), seconds).unwrap();
+    writeln!(
+        t,
+        "robot {} ({} cables), grid x {} y {} z {}, rpy {},{},{} deg: {} points in {:.1} s",
+        robot.name(),
+        robot.num_cables(),
+        axis_text(g.x),
+        axis_text(g.y),
+        axis_text(g.z),
+        rpy[0],
+        rpy[1],
+        rpy[2],
+        r.points.len(),
+        seconds
+    )
+    .unwrap();
     let c = counts(r);
-    writeln!(t, "status: {} ok, {} undecided, {} no valid CC, {} outside{}", c["ok"], c["undecided"], c["no_valid_cc"], c["outside"], if c["not_computed"] > 0 { format!(", {} not computed (interrupted)", c["not_computed"]) } else { String::new() }).unwrap();
-    let not_proven_best = r.points.iter().filter(|p| p.best.is_some() && !p.best_certified).count();
+    writeln!(
+        t,
+        "status: {} ok, {} undecided, {} no valid CC, {} outside{}",
+        c["ok"],
+        c["undecided"],
+        c["no_valid_cc"],
+        c["outside"],
+        if c["not_computed"] > 0 {
+            format!(", {} not computed (interrupted)", c["not_computed"])
+        } else {
+            String::new()
+        }
+    )
+    .unwrap();
+    let not_proven_best = r
+        .points
+        .iter()
+        .filter(|p| p.best.is_some() && !p.best_certified)
+        .count();
     if not_proven_best > 0 {
         writeln!(t, "best CC not proven best (overlapping enclosures or undecided CCs) at {not_proven_best} points").unwrap();
     }
@@ -259,7 +371,9 @@ fn summary(robot: &Robot, r: &MapResult, seconds: f64) -> String {
     let mut regions: BTreeMap<Vec<usize>, (usize, f64, f64)> = BTreeMap::new();
     for p in &r.points {
         if let (Some(b), Some(e)) = (&p.best, &p.index) {
-            let en = regions.entry(b.clone()).or_insert((0, f64::INFINITY, f64::NEG_INFINITY));
+            let en = regions
+                .entry(b.clone())
+                .or_insert((0, f64::INFINITY, f64::NEG_INFINITY));
             en.0 += 1;
             en.1 = en.1.min(e.lo);
             en.2 = en.2.max(e.lo);
@@ -269,16 +383,49 @@ fn summary(robot: &Robot, r: &MapResult, seconds: f64) -> String {
         let mut rows: Vec<_> = regions.into_iter().collect();
         rows.sort_by(|a, b| b.1 .0.cmp(&a.1 .0).then(a.0.cmp(&b.0)));
         writeln!(t, "best CC (by the certified index, lower bounds in m):").unwrap();
-        let w = rows.iter().map(|(c, _)| cables_text(c).len()).max().unwrap_or(2).max(2);
-        writeln!(t, "  {:<w$}  {:>6}  {:>10}  {:>10}", "CC", "points", "index min", "index max").unwrap();
+        let w = rows
+            .iter()
+            .map(|(c, _)| cables_text(c).len())
+            .max()
+            .unwrap_or(2)
+            .max(2);
+        writeln!(
+            t,
+            "  {:<w$}  {:>6}  {:>10}  {:>10}",
+            "CC", "points", "index min", "index max"
+        )
+        .unwrap();
         for (cc, (n, lo, hi)) in rows {
-            writeln!(t, "  {:<w$}  {:>6}  {:>10}  {:>10}", cables_text(&cc), n, sig(lo, 6), sig(hi, 6)).unwrap();
+            writeln!(
+                t,
+                "  {:<w$}  {:>6}  {:>10}  {:>10}",
+                cables_text(&cc),
+                n,
+                sig(lo, 6),
+                sig(hi, 6)
+            )
+            .unwrap();
         }
     }
-    if let Some(p) = r.points.iter().filter(|p| p.index.is_some()).max_by(|a, b| a.index.unwrap().lo.total_cmp(&b.index.unwrap().lo)) {
+    if let Some(p) = r
+        .points
+        .iter()
+        .filter(|p| p.index.is_some())
+        .max_by(|a, b| a.index.unwrap().lo.total_cmp(&b.index.unwrap().lo))
+    {
         let e = p.index.unwrap();
-        let hi = e.hi.map(|h| shared_digits(e.lo, h, 10)).unwrap_or_else(|| ">= R_max".into());
-        writeln!(t, "most robust point: ({}, {}, {}), CC {}, index {hi} m", p.position[0], p.position[1], p.position[2], cables_text(p.best.as_ref().unwrap())).unwrap();
+        let hi =
+            e.hi.map(|h| shared_digits(e.lo, h, 10))
+                .unwrap_or_else(|| ">= R_max".into());
+        writeln!(
+            t,
+            "most robust point: ({}, {}, {}), CC {}, index {hi} m",
+            p.position[0],
+            p.position[1],
+            p.position[2],
+            cables_text(p.best.as_ref().unwrap())
+        )
+        .unwrap();
     }
     t
 }
@@ -323,7 +470,11 @@ fn crc32(data: &[u8]) -> u32 {
         for (i, e) in t.iter_mut().enumerate() {
             let mut c = i as u32;
             for _ in 0..8 {
-                c = if c & 1 != 0 { 0xEDB8_8320 ^ (c >> 1) } else { c >> 1 };
+                c = if c & 1 != 0 {
+                    0xEDB8_8320 ^ (c >> 1)
+                } else {
+                    c >> 1
+                };
             }
             *e = c;
         }
@@ -340,9 +491,17 @@ fn crc32(data: &[u8]) -> u32 {
 fn npy(descr: &str, shape: &[usize], data: &[u8]) -> Vec<u8> {
     let shape_text = match shape {
         [n] => format!("({n},)"),
-        _ => format!("({})", shape.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(", ")),
+        _ => format!(
+            "({})",
+            shape
+                .iter()
+                .map(|n| n.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
     };
-    let mut header = format!("{{'descr': '{descr}', 'fortran_order': False, 'shape': {shape_text}, }}");
+    let mut header =
+        format!("{{'descr': '{descr}', 'fortran_order': False, 'shape': {shape_text}, }}");
     // magic (6) + version (2) + length (2) + header + '\n' is a multiple of 64
     let total = 10 + header.len() + 1;
     header.push_str(&" ".repeat((64 - total % 64) % 64));
@@ -415,22 +574,98 @@ fn npz(robot: &Robot, r: &MapResult) -> Vec<u8> {
     let [xs, ys, zs] = r.grid.values();
     let ccs = combinations(robot.num_cables(), 6);
     let cc_number = |p: &MapPoint| -> i64 {
-        p.best.as_ref().and_then(|b| ccs.iter().position(|c| c.iter().map(|i| i + 1).eq(b.iter().copied()))).map(|k| k as i64).unwrap_or(-1)
+        p.best
+            .as_ref()
+            .and_then(|b| {
+                ccs.iter()
+                    .position(|c| c.iter().map(|i| i + 1).eq(b.iter().copied()))
+            })
+            .map(|k| k as i64)
+            .unwrap_or(-1)
     };
     let pts = &r.points;
     let mut shape6 = shape.clone();
     shape6.push(6);
     let entries = vec![
-        ("x.npy".to_string(), npy("<f8", &[xs.len()], &f64_bytes(xs.iter().copied()))),
-        ("y.npy".to_string(), npy("<f8", &[ys.len()], &f64_bytes(ys.iter().copied()))),
-        ("z.npy".to_string(), npy("<f8", &[zs.len()], &f64_bytes(zs.iter().copied()))),
-        ("valid_ccs.npy".to_string(), npy("<i8", &shape, &i64_bytes(pts.iter().map(|p| p.valid_ccs as i64)))),
-        ("best_cc.npy".to_string(), npy("<i8", &shape, &i64_bytes(pts.iter().map(cc_number)))),
-        ("best_cables.npy".to_string(), npy("<i8", &shape6, &i64_bytes(pts.iter().flat_map(|p| p.best.clone().unwrap_or_else(|| vec![0; 6]).into_iter().map(|c| c as i64))))),
-        ("index_lo.npy".to_string(), npy("<f8", &shape, &f64_bytes(pts.iter().map(|p| p.index.map(|e| e.lo).unwrap_or(f64::NAN))))),
-        ("index_hi.npy".to_string(), npy("<f8", &shape, &f64_bytes(pts.iter().map(|p| p.index.map(|e| e.hi.unwrap_or(f64::INFINITY)).unwrap_or(f64::NAN))))),
-        ("best_certified.npy".to_string(), npy("|b1", &shape, &pts.iter().map(|p| p.best_certified as u8).collect::<Vec<_>>())),
-        ("status.npy".to_string(), npy("|u1", &shape, &pts.iter().map(|p| p.status.code()).collect::<Vec<_>>())),
+        (
+            "x.npy".to_string(),
+            npy("<f8", &[xs.len()], &f64_bytes(xs.iter().copied())),
+        ),
+        (
+            "y.npy".to_string(),
+            npy("<f8", &[ys.len()], &f64_bytes(ys.iter().copied())),
+        ),
+        (
+            "z.npy".to_string(),
+            npy("<f8", &[zs.len()], &f64_bytes(zs.iter().copied())),
+        ),
+        (
+            "valid_ccs.npy".to_string(),
+            npy(
+                "<i8",
+                &shape,
+                &i64_bytes(pts.iter().map(|p| p.valid_ccs as i64)),
+            ),
+        ),
+        (
+            "best_cc.npy".to_string(),
+            npy("<i8", &shape, &i64_bytes(pts.iter().map(cc_number))),
+        ),
+        (
+            "best_cables.npy".to_string(),
+            npy(
+                "<i8",
+                &shape6,
+                &i64_bytes(pts.iter().flat_map(|p| {
+                    p.best
+                        .clone()
+                        .unwrap_or_else(|| vec![0; 6])
+                        .into_iter()
+                        .map(|c| c as i64)
+                })),
+            ),
+        ),
+        (
+            "index_lo.npy".to_string(),
+            npy(
+                "<f8",
+                &shape,
+                &f64_bytes(
+                    pts.iter()
+                        .map(|p| p.index.map(|e| e.lo).unwrap_or(f64::NAN)),
+                ),
+            ),
+        ),
+        (
+            "index_hi.npy".to_string(),
+            npy(
+                "<f8",
+                &shape,
+                &f64_bytes(pts.iter().map(|p| {
+                    p.index
+                        .map(|e| e.hi.unwrap_or(f64::INFINITY))
+                        .unwrap_or(f64::NAN)
+                })),
+            ),
+        ),
+        (
+            "best_certified.npy".to_string(),
+            npy(
+                "|b1",
+                &shape,
+                &pts.iter()
+                    .map(|p| p.best_certified as u8)
+                    .collect::<Vec<_>>(),
+            ),
+        ),
+        (
+            "status.npy".to_string(),
+            npy(
+                "|u1",
+                &shape,
+                &pts.iter().map(|p| p.status.code()).collect::<Vec<_>>(),
+            ),
+        ),
     ];
     zip_stored(&entries)
 }
@@ -487,8 +722,18 @@ fn png_rgb(width: usize, height: usize, rgb: &[u8]) -> Vec<u8> {
 
 /// A blue-green-yellow ramp (viridis-like), `t` in [0, 1].
 fn ramp(t: f64) -> [u8; 3] {
-    const STOPS: [[f64; 3]; 5] = [[68.0, 1.0, 84.0], [59.0, 82.0, 139.0], [33.0, 145.0, 140.0], [94.0, 201.0, 98.0], [253.0, 231.0, 37.0]];
-    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 } * 4.0;
+    const STOPS: [[f64; 3]; 5] = [
+        [68.0, 1.0, 84.0],
+        [59.0, 82.0, 139.0],
+        [33.0, 145.0, 140.0],
+        [94.0, 201.0, 98.0],
+        [253.0, 231.0, 37.0],
+    ];
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    } * 4.0;
     let k = (t.floor() as usize).min(3);
     let f = t - k as f64;
     std::array::from_fn(|c| (STOPS[k][c] + f * (STOPS[k + 1][c] - STOPS[k][c])).round() as u8)
@@ -501,14 +746,21 @@ fn png_map(r: &MapResult) -> Vec<u8> {
     let cell = (600 / nx.max(ny)).clamp(1, 40);
     let (w, h) = (nx * cell, ny * cell);
     let slice = &r.points[..nx * ny];
-    let top = slice.iter().filter_map(|p| p.index.map(|e| e.lo)).fold(0.0, f64::max);
+    let top = slice
+        .iter()
+        .filter_map(|p| p.index.map(|e| e.lo))
+        .fold(0.0, f64::max);
     let colour = |p: &MapPoint| -> [u8; 3] {
         match p.status {
             PointStatus::Outside => [255, 255, 255],
             PointStatus::NoValidCc => [160, 160, 160],
             PointStatus::NotComputed => [0, 0, 0],
             PointStatus::Undecided => [220, 40, 40],
-            PointStatus::Ok => ramp(if top > 0.0 { p.index.map(|e| e.lo).unwrap_or(0.0) / top } else { 0.0 }),
+            PointStatus::Ok => ramp(if top > 0.0 {
+                p.index.map(|e| e.lo).unwrap_or(0.0) / top
+            } else {
+                0.0
+            }),
         }
     };
     let mut rgb = vec![0u8; 3 * w * h];
@@ -519,7 +771,8 @@ fn png_map(r: &MapResult) -> Vec<u8> {
             let p = &slice[iy * nx + ix];
             let mut c = colour(p);
             // region boundary: the last pixel column/row of a cell whose neighbour differs
-            let right = px % cell == cell - 1 && ix + 1 < nx && slice[iy * nx + ix + 1].best != p.best;
+            let right =
+                px % cell == cell - 1 && ix + 1 < nx && slice[iy * nx + ix + 1].best != p.best;
             let below = py % cell == cell - 1 && iy > 0 && slice[(iy - 1) * nx + ix].best != p.best;
             if cell > 1 && (right || below) {
                 c = [0, 0, 0];

@@ -655,7 +655,9 @@ pub fn path_ranking_table(
             c.certified,
             &c.reason,
             max_radius,
-            c.argmin.as_ref().map(|a| (&a.condition, a.condition_certified)),
+            c.argmin
+                .as_ref()
+                .map(|a| (&a.condition, a.condition_certified)),
         );
         let at = c
             .argmin

@@ -5,7 +5,10 @@
 use crate::args::PoseArgs;
 use crate::json::{interval_json, pose_json, robot_json};
 use crate::{json_text, parse_number, Query};
-use cablerank::criteria::{safe_radius, subcc, subcc_all, CcSubcc, SafeRadius, SubccOptions, SubccSolution, SubsetResult, UndecidedRegion};
+use cablerank::criteria::{
+    safe_radius, subcc, subcc_all, CcSubcc, SafeRadius, SubccOptions, SubccSolution, SubsetResult,
+    UndecidedRegion,
+};
 use cablerank::{Error, Pose, Robot};
 use clap::Args;
 use serde_json::{json, Value};
@@ -67,11 +70,21 @@ verdicts: safe at lo is proven, and a certified sub-CC solution lies within hi."
     pub safe_radius: bool,
 
     /// Cap of the safe radius search, m (default 0.1)
-    #[arg(long, value_name = "R", allow_hyphen_values = true, long_help = "Largest radius, in metres, tried by --safe-radius (default 0.1).")]
+    #[arg(
+        long,
+        value_name = "R",
+        allow_hyphen_values = true,
+        long_help = "Largest radius, in metres, tried by --safe-radius (default 0.1)."
+    )]
     pub safe_radius_cap: Option<String>,
 
     /// Width of the safe radius enclosure, m (default 1e-3)
-    #[arg(long, value_name = "T", allow_hyphen_values = true, long_help = "The bisection of --safe-radius stops when hi - lo is at most this, in metres (default 1e-3).")]
+    #[arg(
+        long,
+        value_name = "T",
+        allow_hyphen_values = true,
+        long_help = "The bisection of --safe-radius stops when hi - lo is at most this, in metres (default 1e-3)."
+    )]
     pub safe_radius_tol: Option<String>,
 }
 
@@ -101,7 +114,13 @@ pub(crate) fn run(a: &SubccArgs) -> Result<String, String> {
     if let Some(n) = &a.max_boxes {
         opts.max_boxes = match n.trim().parse::<usize>() {
             Ok(n) if n > 0 => n,
-            _ => return Err(Error::argument("--max-boxes", format!("expected a positive integer, found {n:?}")).to_string()),
+            _ => {
+                return Err(Error::argument(
+                    "--max-boxes",
+                    format!("expected a positive integer, found {n:?}"),
+                )
+                .to_string())
+            }
         };
     }
     let cap = match &a.safe_radius_cap {
@@ -116,12 +135,19 @@ pub(crate) fn run(a: &SubccArgs) -> Result<String, String> {
     let q = Query::load(&a.common)?;
     let ccs: Vec<CcSubcc> = match &cc {
         Some(c) => vec![subcc(&q.robot, &q.pose, c, &opts).map_err(|e| q.at_pose(&a.common, e))?],
-        None => subcc_all(&q.robot, &q.pose, &opts).map_err(|e| q.at_pose(&a.common, e))?.configurations,
+        None => {
+            subcc_all(&q.robot, &q.pose, &opts)
+                .map_err(|e| q.at_pose(&a.common, e))?
+                .configurations
+        }
     };
     let mut radii = vec![];
     if a.safe_radius {
         for c in &ccs {
-            radii.push(Some(safe_radius(&q.robot, &q.pose, &c.cables, &opts, cap, tol).map_err(|e| q.at_pose(&a.common, e))?));
+            radii.push(Some(
+                safe_radius(&q.robot, &q.pose, &c.cables, &opts, cap, tol)
+                    .map_err(|e| q.at_pose(&a.common, e))?,
+            ));
         }
     } else {
         radii.resize(ccs.len(), None);
@@ -187,7 +213,13 @@ pub fn cc_subcc_json(c: &CcSubcc, radius: Option<&SafeRadius>) -> Value {
 /// The document of `cablerank subcc --json`: `{"robot", "pose", "radius", "max_rotation",
 /// "configurations": [..]}` (see [`cc_subcc_json`]); `radii[k]` is the safe radius of the
 /// k-th CC when it was asked for.
-pub fn subcc_json(robot: &Robot, pose: &Pose, opts: &SubccOptions, ccs: &[CcSubcc], radii: &[Option<SafeRadius>]) -> Value {
+pub fn subcc_json(
+    robot: &Robot,
+    pose: &Pose,
+    opts: &SubccOptions,
+    ccs: &[CcSubcc],
+    radii: &[Option<SafeRadius>],
+) -> Value {
     json!({
         "robot": robot_json(robot),
         "pose": pose_json(pose),
@@ -198,10 +230,19 @@ pub fn subcc_json(robot: &Robot, pose: &Pose, opts: &SubccOptions, ccs: &[CcSubc
 }
 
 fn list(c: &[usize]) -> String {
-    c.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(" ")
+    c.iter()
+        .map(|x| x.to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
-fn table(robot: &Robot, pose: &Pose, opts: &SubccOptions, ccs: &[CcSubcc], radii: &[Option<SafeRadius>]) -> String {
+fn table(
+    robot: &Robot,
+    pose: &Pose,
+    opts: &SubccOptions,
+    ccs: &[CcSubcc],
+    radii: &[Option<SafeRadius>],
+) -> String {
     let mut out = format!(
         "robot {} ({} cables), pose {pose}: criterion 2 within {} m and {} rad, {} CC{}\n",
         robot.name(),
@@ -235,15 +276,36 @@ fn table(robot: &Robot, pose: &Pose, opts: &SubccOptions, ccs: &[CcSubcc], radii
                 );
             }
             if s.result == SubsetResult::Undecided {
-                let why = s.undecided.first().map(|u| u.reason.clone()).unwrap_or_default();
-                out += &format!("    undecided: cables {} ({} boxes left: {why})\n", list(&s.cables), s.undecided.len());
+                let why = s
+                    .undecided
+                    .first()
+                    .map(|u| u.reason.clone())
+                    .unwrap_or_default();
+                out += &format!(
+                    "    undecided: cables {} ({} boxes left: {why})\n",
+                    list(&s.cables),
+                    s.undecided.len()
+                );
             }
         }
         if let Some(Some(r)) = radii.get(k) {
             out += &match r.hi {
-                Some(h) => format!("    safe radius in [{:.6}, {:.6}] m{}\n", r.lo, h, if r.certified { "" } else { " (not certified to the tolerance)" }),
+                Some(h) => format!(
+                    "    safe radius in [{:.6}, {:.6}] m{}\n",
+                    r.lo,
+                    h,
+                    if r.certified {
+                        ""
+                    } else {
+                        " (not certified to the tolerance)"
+                    }
+                ),
                 None if r.certified => format!("    safe radius >= {} m (the cap)\n", r.lo),
-                None => format!("    safe radius >= {:.6} m ({})\n", r.lo, r.reason.clone().unwrap_or_default()),
+                None => format!(
+                    "    safe radius >= {:.6} m ({})\n",
+                    r.lo,
+                    r.reason.clone().unwrap_or_default()
+                ),
             };
         }
     }

@@ -702,13 +702,21 @@ pub(crate) fn convex_hull(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
     if p.len() < 3 {
         return p;
     }
-    let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+    let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| {
+        (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    };
     let mut hull: Vec<[f64; 2]> = Vec::with_capacity(2 * p.len());
     for pass in 0..2 {
         let start = hull.len();
-        let iter: Box<dyn Iterator<Item = &[f64; 2]>> = if pass == 0 { Box::new(p.iter()) } else { Box::new(p.iter().rev()) };
+        let iter: Box<dyn Iterator<Item = &[f64; 2]>> = if pass == 0 {
+            Box::new(p.iter())
+        } else {
+            Box::new(p.iter().rev())
+        };
         for &q in iter {
-            while hull.len() >= start + 2 && cross(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 0.0 {
+            while hull.len() >= start + 2
+                && cross(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 0.0
+            {
                 hull.pop();
             }
             hull.push(q);
@@ -724,11 +732,21 @@ pub(crate) fn convex_hull(points: &[[f64; 2]]) -> Vec<[f64; 2]> {
 /// anchor to its attachment: solid in the cable's colour when it is in `taut` (the CC),
 /// dashed grey otherwise (slack). Each cable is a `<line class="cable taut|slack"
 /// data-cable=i>`, each anchor a `<rect class="anchor" data-cable=i>`.
-pub fn robot_top_svg(robot: &cablerank::Robot, pose: &cablerank::Pose, taut: &[usize], title: &str) -> String {
+pub fn robot_top_svg(
+    robot: &cablerank::Robot,
+    pose: &cablerank::Pose,
+    taut: &[usize],
+    title: &str,
+) -> String {
     let m = robot.num_cables();
     let anchors: Vec<[f64; 3]> = robot.cables().iter().map(|c| c.anchor).collect();
     let b = pose.attachment_points_f64(robot);
-    let (mut xa, mut xb, mut ya, mut yb) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+    let (mut xa, mut xb, mut ya, mut yb) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
     for p in anchors.iter().chain(&b) {
         xa = xa.min(p[0]);
         xb = xb.max(p[0]);
@@ -741,7 +759,16 @@ pub fn robot_top_svg(robot: &cablerank::Robot, pose: &cablerank::Pose, taut: &[u
     let plot_w = w - 110.0;
     let scale = plot_w / (xb - xa);
     let plot_h = (yb - ya) * scale;
-    let fr = Frame { x0: 80.0, y0: 40.0, w: plot_w, h: plot_h, xa, xb, ya, yb };
+    let fr = Frame {
+        x0: 80.0,
+        y0: 40.0,
+        w: plot_w,
+        h: plot_h,
+        xa,
+        xb,
+        ya,
+        yb,
+    };
     let mut body = String::new();
     text(&mut body, w / 2.0, 24.0, "middle", 14.0, title);
     fr.axes(&mut body, "x (m)", "y (m)", true);
@@ -772,13 +799,30 @@ pub fn robot_top_svg(robot: &cablerank::Robot, pose: &cablerank::Pose, taut: &[u
     }
     // The platform: hull of the attachment points, the points, C.
     let hull = convex_hull(&b.iter().map(|p| [p[0], p[1]]).collect::<Vec<_>>());
-    let pts: Vec<String> = hull.iter().map(|p| format!("{:.2},{:.2}", fr.px(p[0]), fr.py(p[1]))).collect();
-    let _ = writeln!(body, r##"<polygon class="platform" points="{}" fill="#e8e8e8" stroke="#333" stroke-width="1"/>"##, pts.join(" "));
+    let pts: Vec<String> = hull
+        .iter()
+        .map(|p| format!("{:.2},{:.2}", fr.px(p[0]), fr.py(p[1])))
+        .collect();
+    let _ = writeln!(
+        body,
+        r##"<polygon class="platform" points="{}" fill="#e8e8e8" stroke="#333" stroke-width="1"/>"##,
+        pts.join(" ")
+    );
     for p in &b {
-        let _ = writeln!(body, r##"<circle class="attachment" cx="{:.2}" cy="{:.2}" r="2.2" fill="#333"/>"##, fr.px(p[0]), fr.py(p[1]));
+        let _ = writeln!(
+            body,
+            r##"<circle class="attachment" cx="{:.2}" cy="{:.2}" r="2.2" fill="#333"/>"##,
+            fr.px(p[0]),
+            fr.py(p[1])
+        );
     }
     let (cx, cy) = (fr.px(pose.position[0]), fr.py(pose.position[1]));
-    let _ = writeln!(body, r##"<path class="reference-point" d="M{:.2},{cy:.2} h8 M{cx:.2},{:.2} v8" stroke="#000" stroke-width="1.2"/>"##, cx - 4.0, cy - 4.0);
+    let _ = writeln!(
+        body,
+        r##"<path class="reference-point" d="M{:.2},{cy:.2} h8 M{cx:.2},{:.2} v8" stroke="#000" stroke-width="1.2"/>"##,
+        cx - 4.0,
+        cy - 4.0
+    );
     // Anchors, numbered on the side away from the centre of the frame; anchors closer than
     // 12 px share one label ("3,4").
     let (mx, my) = ((xa + xb) / 2.0, (ya + yb) / 2.0);
@@ -786,28 +830,58 @@ pub fn robot_top_svg(robot: &cablerank::Robot, pose: &cablerank::Pose, taut: &[u
     let mut labelled = vec![false; m];
     for (i, a) in anchors.iter().enumerate() {
         let (px, py) = pix[i];
-        let _ = writeln!(body, r##"<rect class="anchor" data-cable="{}" x="{:.2}" y="{:.2}" width="8" height="8" fill="#222"/>"##, i + 1, px - 4.0, py - 4.0);
+        let _ = writeln!(
+            body,
+            r##"<rect class="anchor" data-cable="{}" x="{:.2}" y="{:.2}" width="8" height="8" fill="#222"/>"##,
+            i + 1,
+            px - 4.0,
+            py - 4.0
+        );
         if labelled[i] {
             continue;
         }
-        let group: Vec<usize> = (i..m).filter(|&j| !labelled[j] && (pix[j].0 - px).hypot(pix[j].1 - py) < 12.0).collect();
+        let group: Vec<usize> = (i..m)
+            .filter(|&j| !labelled[j] && (pix[j].0 - px).hypot(pix[j].1 - py) < 12.0)
+            .collect();
         for &j in &group {
             labelled[j] = true;
         }
         let (dx, dy) = (a[0] - mx, a[1] - my);
         let l = (dx * dx + dy * dy).sqrt().max(1e-12);
         let (lx, ly) = (px + 16.0 * dx / l, py - 16.0 * dy / l);
-        let label = group.iter().map(|j| (j + 1).to_string()).collect::<Vec<_>>().join(",");
+        let label = group
+            .iter()
+            .map(|j| (j + 1).to_string())
+            .collect::<Vec<_>>()
+            .join(",");
         text(&mut body, lx, ly + 4.0, "middle", 11.0, &label);
     }
     // Legend under the frame.
     let mut y = fr.y0 + fr.h + 52.0;
-    let cc = if taut.is_empty() { "no valid CC: every cable drawn slack".to_string() } else { format!("taut: the cables of CC {}", cc_name(taut)) };
-    let _ = writeln!(body, r##"<line x1="90" y1="{y:.2}" x2="120" y2="{y:.2}" stroke="{}" stroke-width="2.2"/>"##, colour(taut.first().map_or(0, |c| c - 1), m));
+    let cc = if taut.is_empty() {
+        "no valid CC: every cable drawn slack".to_string()
+    } else {
+        format!("taut: the cables of CC {}", cc_name(taut))
+    };
+    let _ = writeln!(
+        body,
+        r##"<line x1="90" y1="{y:.2}" x2="120" y2="{y:.2}" stroke="{}" stroke-width="2.2"/>"##,
+        colour(taut.first().map_or(0, |c| c - 1), m)
+    );
     text(&mut body, 126.0, y + 4.0, "start", 11.0, &cc);
     y += 16.0;
-    let _ = writeln!(body, r##"<line x1="90" y1="{y:.2}" x2="120" y2="{y:.2}" stroke="#999" stroke-width="1.2" stroke-dasharray="6,4"/>"##);
-    text(&mut body, 126.0, y + 4.0, "start", 11.0, "slack cables; squares: anchors (numbered); grey: the platform; cross: C");
+    let _ = writeln!(
+        body,
+        r##"<line x1="90" y1="{y:.2}" x2="120" y2="{y:.2}" stroke="#999" stroke-width="1.2" stroke-dasharray="6,4"/>"##
+    );
+    text(
+        &mut body,
+        126.0,
+        y + 4.0,
+        "start",
+        11.0,
+        "slack cables; squares: anchors (numbered); grey: the platform; cross: C",
+    );
     y += 16.0;
     document(w, (y + 8.0).ceil(), &body)
 }

@@ -7,7 +7,10 @@ use crate::args::PoseArgs;
 use crate::json::{interval_json, robot_json};
 use crate::paths::{build_path, parse_cc, PathArgs};
 use crate::{json_text, parse_number, Query};
-use cablerank::criteria::{uncertain, uncertain_rank, uncertain_with_margin, CcUncertain, ScaleMargin, UncertainOptions, UncertainWitness};
+use cablerank::criteria::{
+    uncertain, uncertain_rank, uncertain_with_margin, CcUncertain, ScaleMargin, UncertainOptions,
+    UncertainWitness,
+};
 use cablerank::interval::Interval;
 use cablerank::path::path_uncertain;
 use cablerank::{Error, Robot};
@@ -34,15 +37,30 @@ pose, each with its margin (--max-scale implied), best margin first. Required al
     pub cc: Option<String>,
 
     /// Bound on the anchor coordinates, m (default 0.005)
-    #[arg(long = "dA", value_name = "M", allow_hyphen_values = true, long_help = "Bound dA in metres on the error of each coordinate of each anchor (world frame): the real anchor lies in A +- dA. Default 0.005.")]
+    #[arg(
+        long = "dA",
+        value_name = "M",
+        allow_hyphen_values = true,
+        long_help = "Bound dA in metres on the error of each coordinate of each anchor (world frame): the real anchor lies in A +- dA. Default 0.005."
+    )]
     pub d_anchor: Option<String>,
 
     /// Bound on the attachment coordinates, m (default 0.001)
-    #[arg(long = "dB", value_name = "M", allow_hyphen_values = true, long_help = "Bound dB in metres on the error of each coordinate of each attachment point (platform frame): the real attachment lies in B +- dB. Default 0.001.")]
+    #[arg(
+        long = "dB",
+        value_name = "M",
+        allow_hyphen_values = true,
+        long_help = "Bound dB in metres on the error of each coordinate of each attachment point (platform frame): the real attachment lies in B +- dB. Default 0.001."
+    )]
     pub d_attachment: Option<String>,
 
     /// Bound on the cable lengths, m (default 0.005)
-    #[arg(long = "drho", value_name = "M", allow_hyphen_values = true, long_help = "Bound drho in metres on the error of each cable length: the real length lies in rho +- drho, rho the nominal length of the nominal model at the nominal pose. Default 0.005.")]
+    #[arg(
+        long = "drho",
+        value_name = "M",
+        allow_hyphen_values = true,
+        long_help = "Bound drho in metres on the error of each cable length: the real length lies in rho +- drho, rho the nominal length of the nominal model at the nominal pose. Default 0.005."
+    )]
     pub d_length: Option<String>,
 
     /// Radius of the neighbourhood of the real pose, m (default 0.05)
@@ -90,7 +108,12 @@ on proven verdicts, to the relative precision --scale-tol."
     pub max_scale: bool,
 
     /// Relative precision of --max-scale (default 0.01)
-    #[arg(long, value_name = "T", allow_hyphen_values = true, long_help = "The --max-scale bisection stops when (hi - lo) <= T lo (default 0.01).")]
+    #[arg(
+        long,
+        value_name = "T",
+        allow_hyphen_values = true,
+        long_help = "The --max-scale bisection stops when (hi - lo) <= T lo (default 0.01)."
+    )]
     pub scale_tol: Option<String>,
 
     /// Box budget of one verdict (default 10000)
@@ -111,7 +134,10 @@ pub const PATH_MAX_BOXES: usize = 20_000;
 fn positive_count(option: &str, n: &str) -> Result<usize, String> {
     match n.trim().parse::<usize>() {
         Ok(n) if n > 0 => Ok(n),
-        _ => Err(Error::argument(option, format!("expected a positive integer, found {n:?}")).to_string()),
+        _ => Err(
+            Error::argument(option, format!("expected a positive integer, found {n:?}"))
+                .to_string(),
+        ),
     }
 }
 
@@ -157,34 +183,64 @@ pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
         let robot = crate::import::load_robot(&a.common.robot).map_err(|e| e.to_string())?;
         let rotation = crate::rotation_arg(a.common.rpy.as_deref()).map_err(|e| e.to_string())?;
         let path = build_path(&a.shape).map_err(|e| e.to_string())?;
-        let cables = cc.ok_or_else(|| Error::argument("--cc", "along a path, give the CC to analyse (six cables, e.g. --cc 3,4,5,6,7,8)").to_string())?;
+        let cables = cc.ok_or_else(|| {
+            Error::argument(
+                "--cc",
+                "along a path, give the CC to analyse (six cables, e.g. --cc 3,4,5,6,7,8)",
+            )
+            .to_string()
+        })?;
         if a.max_scale {
             return Err(Error::argument("--max-scale", "the margin is computed at a pose; along a path the verdict is for the given bounds").to_string());
         }
-        let r = path_uncertain(&robot, &path, &rotation, &cables, &opt).map_err(|e| format!("{}: {e}", a.common.robot))?;
+        let r = path_uncertain(&robot, &path, &rotation, &cables, &opt)
+            .map_err(|e| format!("{}: {e}", a.common.robot))?;
         let secs = started.elapsed().as_secs_f64();
         let place = path_json(&path, &rotation);
         return Ok(if a.common.json {
             json_text(&uncertain_json(&robot, place, &opt, &[(r, secs)]))
         } else {
-            table(&robot, &format!("path {} for t in [{}, {}]", path.description(), path.range().0, path.range().1), &opt, &[(r, secs)])
+            table(
+                &robot,
+                &format!(
+                    "path {} for t in [{}, {}]",
+                    path.description(),
+                    path.range().0,
+                    path.range().1
+                ),
+                &opt,
+                &[(r, secs)],
+            )
         });
     }
     let q = Query::load(&a.common)?;
     let mut out: Vec<(CcUncertain, f64)> = Vec::new();
     match &cc {
         Some(c) => {
-            let r = if a.max_scale { uncertain_with_margin(&q.robot, &q.pose, c, &opt) } else { uncertain(&q.robot, &q.pose, c, &opt) };
-            out.push((r.map_err(|e| q.at_pose(&a.common, e))?, started.elapsed().as_secs_f64()));
+            let r = if a.max_scale {
+                uncertain_with_margin(&q.robot, &q.pose, c, &opt)
+            } else {
+                uncertain(&q.robot, &q.pose, c, &opt)
+            };
+            out.push((
+                r.map_err(|e| q.at_pose(&a.common, e))?,
+                started.elapsed().as_secs_f64(),
+            ));
         }
         None => {
-            let all = uncertain_rank(&q.robot, &q.pose, &opt).map_err(|e| q.at_pose(&a.common, e))?;
+            let all =
+                uncertain_rank(&q.robot, &q.pose, &opt).map_err(|e| q.at_pose(&a.common, e))?;
             let secs = started.elapsed().as_secs_f64() / all.len().max(1) as f64;
             out.extend(all.into_iter().map(|r| (r, secs)));
         }
     }
     Ok(if a.common.json {
-        json_text(&uncertain_json(&q.robot, crate::json::pose_json(&q.pose), &opt, &out))
+        json_text(&uncertain_json(
+            &q.robot,
+            crate::json::pose_json(&q.pose),
+            &opt,
+            &out,
+        ))
     } else {
         table(&q.robot, &format!("pose {}", q.pose), &opt, &out)
     })
@@ -253,8 +309,17 @@ pub fn cc_uncertain_json(c: &CcUncertain, seconds: f64) -> Value {
 
 /// The document of `cablerank uncertain --json`: `{"robot", "pose" (or "path"), "bounds":
 /// {"dA", "dB", "drho"}, "slack_margin", "configurations": [..]}`.
-pub fn uncertain_json(robot: &Robot, place: Value, opt: &UncertainOptions, ccs: &[(CcUncertain, f64)]) -> Value {
-    let key = if place.get("path").is_some() { "path" } else { "pose" };
+pub fn uncertain_json(
+    robot: &Robot,
+    place: Value,
+    opt: &UncertainOptions,
+    ccs: &[(CcUncertain, f64)],
+) -> Value {
+    let key = if place.get("path").is_some() {
+        "path"
+    } else {
+        "pose"
+    };
     json!({
         "robot": robot_json(robot),
         key: place,
@@ -265,7 +330,10 @@ pub fn uncertain_json(robot: &Robot, place: Value, opt: &UncertainOptions, ccs: 
 }
 
 fn list(c: &[usize]) -> String {
-    c.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(" ")
+    c.iter()
+        .map(|x| x.to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 fn iv(x: &Interval) -> String {
@@ -286,19 +354,40 @@ fn table(robot: &Robot, place: &str, opt: &UncertainOptions, ccs: &[(CcUncertain
         if ccs.len() == 1 { "" } else { "s" }
     );
     for (c, secs) in ccs {
-        out += &format!("{:<12} {:<10} ({} boxes, {:.3} s; rotation bound {:.4} rad)\n", list(&c.cables), c.verdict.as_str(), c.boxes, secs, c.ball_rotation);
+        out += &format!(
+            "{:<12} {:<10} ({} boxes, {:.3} s; rotation bound {:.4} rad)\n",
+            list(&c.cables),
+            c.verdict.as_str(),
+            c.boxes,
+            secs,
+            c.ball_rotation
+        );
         if let Some(t) = &c.tensions {
             out += &format!(
                 "    tensions over the bounds (N): {}\n",
-                c.cables.iter().zip(t).map(|(k, x)| format!("{k}:{}", iv(x))).collect::<Vec<_>>().join(" ")
+                c.cables
+                    .iter()
+                    .zip(t)
+                    .map(|(k, x)| format!("{k}:{}", iv(x)))
+                    .collect::<Vec<_>>()
+                    .join(" ")
             );
         }
         if let Some(p) = &c.position {
-            out += &format!("    real position (m): x {} y {} z {}\n", iv(&p[0]), iv(&p[1]), iv(&p[2]));
+            out += &format!(
+                "    real position (m): x {} y {} z {}\n",
+                iv(&p[0]),
+                iv(&p[1]),
+                iv(&p[2])
+            );
         }
         out += &format!(
             "    forward kinematics solution unique in the ball: {}\n",
-            if c.unique_in_ball { "proven" } else { "not proven" }
+            if c.unique_in_ball {
+                "proven"
+            } else {
+                "not proven"
+            }
         );
         if let Some(w) = &c.witness {
             let k = c.cables.iter().position(|&x| x == w.cable).unwrap_or(0);
@@ -306,16 +395,28 @@ fn table(robot: &Robot, place: &str, opt: &UncertainOptions, ccs: &[(CcUncertain
                 "    witness: cable {} tension {} N at real position ({}){}\n",
                 w.cable,
                 iv(&w.tensions[k]),
-                w.position.iter().map(|x| format!("{:.6}", x.mid())).collect::<Vec<_>>().join(", "),
+                w.position
+                    .iter()
+                    .map(|x| format!("{:.6}", x.mid()))
+                    .collect::<Vec<_>>()
+                    .join(", "),
                 w.t.map(|t| format!(", t = {t}")).unwrap_or_default()
             );
-            out += &format!("    witness lengths (m): {}\n", w.lengths.iter().map(|x| format!("{x:.6}")).collect::<Vec<_>>().join(" "));
+            out += &format!(
+                "    witness lengths (m): {}\n",
+                w.lengths
+                    .iter()
+                    .map(|x| format!("{x:.6}"))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            );
         }
         if let Some(r) = &c.reason {
             out += &format!("    {r}\n");
         }
         for s in &c.slack {
-            out += &format!(
+            out +=
+                &format!(
                 "    cable {} outside the CC: {} with margin {} m (sufficient margin {:.4} m)\n",
                 s.cable,
                 if s.slack { "proven slack" } else { "not proven slack" },

@@ -9,18 +9,12 @@ use common::{cablerank, example, shared_dir, stderr, stdout};
 use serde_json::Value;
 use std::path::PathBuf;
 
-
-
-
 fn vectors() -> Value {
     let p = shared_dir().join("data/merlet2015_8cable.json");
     let text = std::fs::read_to_string(&p)
         .unwrap_or_else(|e| panic!("cannot read the test vectors {}: {e}", p.display()));
     serde_json::from_str(&text).expect("test vectors are JSON")
 }
-
-
-
 
 /// Run, expect success, parse stdout as JSON.
 fn json(args: &[&str]) -> Value {
@@ -842,7 +836,11 @@ mod help {
 #[test]
 fn subcc_json_paper_case_every_valid_cc_is_safe() {
     let out = cablerank(&["subcc", &example(), "--pose", "0,1,2", "--json"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["radius"], 0.03);
     assert_eq!(v["max_rotation"], 0.1);
@@ -863,8 +861,22 @@ fn subcc_json_paper_case_every_valid_cc_is_safe() {
 
 #[test]
 fn subcc_one_cc_with_safe_radius_table() {
-    let out = cablerank(&["subcc", &example(), "--pose", "1,0,2", "--cc", "3,4,5,6,7,8", "--safe-radius", "--safe-radius-cap", "0.05"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = cablerank(&[
+        "subcc",
+        &example(),
+        "--pose",
+        "1,0,2",
+        "--cc",
+        "3,4,5,6,7,8",
+        "--safe-radius",
+        "--safe-radius-cap",
+        "0.05",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("3 4 5 6 7 8  safe"), "{text}");
     assert!(text.contains("safe radius >= 0.05 m (the cap)"), "{text}");
@@ -885,7 +897,10 @@ fn subcc_bad_input_exits_1_with_the_option_named() {
         let out = cablerank(&all);
         assert_eq!(out.status.code(), Some(1), "{args:?}");
         let err = String::from_utf8_lossy(&out.stderr);
-        assert!(err.contains(needle) && err.starts_with("cablerank: error:"), "{args:?}: {err}");
+        assert!(
+            err.contains(needle) && err.starts_with("cablerank: error:"),
+            "{args:?}: {err}"
+        );
     }
 }
 

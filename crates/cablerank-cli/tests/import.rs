@@ -10,9 +10,6 @@ use serde_json::Value;
 use std::path::PathBuf;
 use std::process::Output;
 
-
-
-
 fn import_file(rel: &str) -> String {
     let p = shared_dir().join("data/imports").join(rel);
     assert!(p.is_file(), "missing shared import file {}", p.display());
@@ -26,9 +23,6 @@ fn cogiro_wcrfx() -> String {
 fn caspr_cables() -> String {
     import_file("caspr-CoGiRo/CoGiRo_cables.xml")
 }
-
-
-
 
 fn ok(args: &[&str]) -> Output {
     let o = cablerank(args);

@@ -8,8 +8,6 @@ use serde_json::Value;
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
 
-
-
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("cablerank-map-test-{}", std::process::id()));
     std::fs::create_dir_all(&d).unwrap();
@@ -19,15 +17,31 @@ fn tmp(name: &str) -> PathBuf {
 #[test]
 fn json_agrees_with_rank_index_only() {
     let e = example();
-    let o = cablerank(&["map", &e, "--z", "2", "--x", "-1:1:3", "--y", "0:1:2", "--json"]);
-    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = cablerank(&[
+        "map", &e, "--z", "2", "--x", "-1:1:3", "--y", "0:1:2", "--json",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     // Not a terminal: no progress bar, nothing on stderr.
-    assert!(o.stderr.is_empty(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        o.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let m: Value = serde_json::from_slice(&o.stdout).unwrap();
     let pts = m["points"].as_array().unwrap();
     assert_eq!(pts.len(), 6);
     for p in pts.iter().step_by(2) {
-        let pos: Vec<f64> = p["position"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+        let pos: Vec<f64> = p["position"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
         let pose = format!("--pose={},{},{}", pos[0], pos[1], pos[2]);
         let r = cablerank(&["rank", &e, &pose, "--index-only", "--json"]);
         let r: Value = serde_json::from_slice(&r.stdout).unwrap();
@@ -44,17 +58,47 @@ fn json_agrees_with_rank_index_only() {
 fn data_files_and_picture() {
     let e = example();
     let (csv, npz, png) = (tmp("m.csv"), tmp("m.npz"), tmp("m.png"));
-    let o = cablerank(&["map", &e, "--z", "2", "--x", "0:8:3", "--y=-1:1:2", "--data", csv.to_str().unwrap(), "--out", png.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = cablerank(&[
+        "map",
+        &e,
+        "--z",
+        "2",
+        "--x",
+        "0:8:3",
+        "--y=-1:1:2",
+        "--data",
+        csv.to_str().unwrap(),
+        "--out",
+        png.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let out = String::from_utf8_lossy(&o.stdout);
-    assert!(out.contains("6 points") && out.contains("2 outside"), "{out}");
+    assert!(
+        out.contains("6 points") && out.contains("2 outside"),
+        "{out}"
+    );
     let text = std::fs::read_to_string(&csv).unwrap();
     let rows = cablerank::criteria::map::from_csv(&text).unwrap();
     assert_eq!(rows.len(), 6);
     assert_eq!(rows[2].status, cablerank::criteria::PointStatus::Outside); // x = 8
     let png_bytes = std::fs::read(&png).unwrap();
     assert!(png_bytes.starts_with(b"\x89PNG\r\n\x1a\n"));
-    let o = cablerank(&["map", &e, "--z", "2", "--x", "0:8:3", "--y=-1:1:2", "--data", npz.to_str().unwrap()]);
+    let o = cablerank(&[
+        "map",
+        &e,
+        "--z",
+        "2",
+        "--x",
+        "0:8:3",
+        "--y=-1:1:2",
+        "--data",
+        npz.to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(0));
     let z = std::fs::read(&npz).unwrap();
     assert!(z.starts_with(b"PK\x03\x04"));
@@ -67,16 +111,28 @@ fn bad_input_exits_1_naming_the_option() {
     for (args, needle) in [
         (vec!["--z", "2", "--x", "1:0:3", "--y", "0"], "--x"),
         (vec!["--z", "a", "--x", "0", "--y", "0"], "--z"),
-        (vec!["--z", "2", "--x", "0", "--y", "0", "--tol", "-1"], "--tol"),
-        (vec!["--z", "2", "--x", "0", "--y", "0", "--data", "m.txt"], "--data"),
-        (vec!["--z", "2", "--x", "0", "--y", "0", "--out", "m.jpg"], "--out"),
+        (
+            vec!["--z", "2", "--x", "0", "--y", "0", "--tol", "-1"],
+            "--tol",
+        ),
+        (
+            vec!["--z", "2", "--x", "0", "--y", "0", "--data", "m.txt"],
+            "--data",
+        ),
+        (
+            vec!["--z", "2", "--x", "0", "--y", "0", "--out", "m.jpg"],
+            "--out",
+        ),
     ] {
         let mut all = vec!["map", e.as_str()];
         all.extend(args.iter().copied());
         let o = cablerank(&all);
         assert_eq!(o.status.code(), Some(1), "{all:?}");
         let err = String::from_utf8_lossy(&o.stderr);
-        assert!(err.starts_with("cablerank: error:") && err.contains(needle), "{all:?}: {err}");
+        assert!(
+            err.starts_with("cablerank: error:") && err.contains(needle),
+            "{all:?}: {err}"
+        );
     }
 }
 
@@ -86,20 +142,46 @@ fn ctrl_c_writes_what_is_done() {
     let csv = tmp("interrupted.csv");
     // A grid far too large to finish before the signal.
     let child = Command::new(env!("CARGO_BIN_EXE_cablerank"))
-        .args(["map", &e, "--z", "2", "--x", "-6:6:200", "--y", "-4:4:200", "--data", csv.to_str().unwrap()])
+        .args([
+            "map",
+            &e,
+            "--z",
+            "2",
+            "--x",
+            "-6:6:200",
+            "--y",
+            "-4:4:200",
+            "--data",
+            csv.to_str().unwrap(),
+        ])
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
     std::thread::sleep(std::time::Duration::from_millis(1500));
     let pid = child.id().to_string();
-    assert!(Command::new("kill").args(["-INT", &pid]).status().unwrap().success());
+    assert!(Command::new("kill")
+        .args(["-INT", &pid])
+        .status()
+        .unwrap()
+        .success());
     let o = child.wait_with_output().unwrap();
-    assert_eq!(o.status.code(), Some(130), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        o.status.code(),
+        Some(130),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("interrupted") && err.contains("points not computed"), "{err}");
+    assert!(
+        err.contains("interrupted") && err.contains("points not computed"),
+        "{err}"
+    );
     let rows = cablerank::criteria::map::from_csv(&std::fs::read_to_string(&csv).unwrap()).unwrap();
     assert_eq!(rows.len(), 40_000);
-    let done = rows.iter().filter(|r| r.status != cablerank::criteria::PointStatus::NotComputed).count();
+    let done = rows
+        .iter()
+        .filter(|r| r.status != cablerank::criteria::PointStatus::NotComputed)
+        .count();
     assert!(done > 0 && done < 40_000, "{done} done");
 }

@@ -8,9 +8,6 @@ use serde_json::Value;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-
-
-
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("cablerank-plots-{}", std::process::id()));
     std::fs::create_dir_all(&d).unwrap();

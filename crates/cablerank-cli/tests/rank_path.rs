@@ -6,9 +6,6 @@ mod common;
 use common::{cablerank, example, ok};
 use serde_json::Value;
 
-
-
-
 const ARC: [&str; 4] = ["--path", "cos(t), sin(t), 2", "--t", "0:pi/2"];
 
 #[test]

@@ -34,12 +34,21 @@ fn json(args: &[&str]) -> Value {
 }
 
 fn cc_text(v: &Value) -> String {
-    v.as_array().unwrap().iter().map(|x| x.as_u64().unwrap().to_string()).collect::<Vec<_>>().join(" ")
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_u64().unwrap().to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 /// Outward-rounded bounds as the report prints them.
 fn bounds(lo: f64, hi: f64) -> String {
-    format!("[{}, {}]", sig_directed(lo, 10, true), sig_directed(hi, 10, false))
+    format!(
+        "[{}, {}]",
+        sig_directed(lo, 10, true),
+        sig_directed(hi, 10, false)
+    )
 }
 
 /// Every inline `<svg>...</svg>` of the page, parsed.
@@ -70,12 +79,17 @@ fn self_contained(html: &str) {
     assert!(html.starts_with("<!DOCTYPE html>"));
     assert!(html.trim_end().ends_with("</html>"));
     let lower = html.to_ascii_lowercase();
-    for bad in ["<script", "<link", "<img", "<iframe", "src=", "@import", "url("] {
+    for bad in [
+        "<script", "<link", "<img", "<iframe", "src=", "@import", "url(",
+    ] {
         assert!(!lower.contains(bad), "the page has {bad:?}");
     }
     // The only URL is the SVG namespace (a name, never fetched).
     let stripped = lower.replace("xmlns=\"http://www.w3.org/2000/svg\"", "");
-    assert!(!stripped.contains("http://") && !stripped.contains("https://"), "an external URL");
+    assert!(
+        !stripped.contains("http://") && !stripped.contains("https://"),
+        "an external URL"
+    );
     // Internal links only.
     for (k, _) in lower.match_indices("href=\"") {
         assert_eq!(&lower[k + 6..k + 7], "#", "a link that leaves the page");
@@ -87,7 +101,10 @@ fn report_at_a_pose_has_the_tables_of_every_criterion() {
     let html = report("pose.html", &["--pose", "0,1,2"]);
     self_contained(&html);
     for id in ["robot", "ccs", "criterion1", "criterion2"] {
-        assert!(html.contains(&format!("<section id=\"{id}\">")), "section {id}");
+        assert!(
+            html.contains(&format!("<section id=\"{id}\">")),
+            "section {id}"
+        );
     }
     assert!(!html.contains("<section id=\"path\">"), "no path was given");
     let ex = example();
@@ -102,7 +119,11 @@ fn report_at_a_pose_has_the_tables_of_every_criterion() {
             valid += 1;
             for t in c["tensions"].as_array().unwrap() {
                 let (lo, hi) = (t["lo"].as_f64().unwrap(), t["hi"].as_f64().unwrap());
-                assert!(titles.iter().any(|&(a, b)| near(a, lo) && near(b, hi)), "tension [{lo}, {hi}] of {}", cc_text(&c["cables"]));
+                assert!(
+                    titles.iter().any(|&(a, b)| near(a, lo) && near(b, hi)),
+                    "tension [{lo}, {hi}] of {}",
+                    cc_text(&c["cables"])
+                );
             }
         }
     }
@@ -112,15 +133,36 @@ fn report_at_a_pose_has_the_tables_of_every_criterion() {
     let rank = json(&["rank", &ex, "--pose", "0,1,2", "--json"]);
     let mut at = 0;
     let c1 = &html[html.find("<section id=\"criterion1\">").unwrap()..];
-    for (n, c) in rank["configurations"].as_array().unwrap().iter().filter(|c| c["status"] == "valid").enumerate() {
+    for (n, c) in rank["configurations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["status"] == "valid")
+        .enumerate()
+    {
         let row = format!("{}. {}", n + 1, cc_text(&c["cables"]));
-        let k = c1[at..].find(&row).unwrap_or_else(|| panic!("row {row} in ranking order")) + at;
+        let k = c1[at..]
+            .find(&row)
+            .unwrap_or_else(|| panic!("row {row} in ranking order"))
+            + at;
         at = k;
         let i = &c["index"];
-        assert!(c1.contains(&bounds(i["lo"].as_f64().unwrap(), i["hi"].as_f64().unwrap())), "index of {row}");
+        assert!(
+            c1.contains(&bounds(
+                i["lo"].as_f64().unwrap(),
+                i["hi"].as_f64().unwrap()
+            )),
+            "index of {row}"
+        );
         for d in c["conditions"].as_array().unwrap() {
             let e = &d["distance"];
-            assert!(c1.contains(&bounds(e["lo"].as_f64().unwrap(), e["hi"].as_f64().unwrap())), "a distance of {row}");
+            assert!(
+                c1.contains(&bounds(
+                    e["lo"].as_f64().unwrap(),
+                    e["hi"].as_f64().unwrap()
+                )),
+                "a distance of {row}"
+            );
         }
     }
     // Criterion 2: one verdict per valid CC, as `subcc` gives it.
@@ -128,7 +170,10 @@ fn report_at_a_pose_has_the_tables_of_every_criterion() {
     let c2 = &html[html.find("<section id=\"criterion2\">").unwrap()..];
     for c in sub["configurations"].as_array().unwrap() {
         let verdict = c["verdict"].as_str().unwrap();
-        let row = format!("<td class=\"num\">{}</td><td><span class=\"badge b-{verdict}\">{verdict}</span>", cc_text(&c["cables"]));
+        let row = format!(
+            "<td class=\"num\">{}</td><td><span class=\"badge b-{verdict}\">{verdict}</span>",
+            cc_text(&c["cables"])
+        );
         assert!(c2.contains(&row), "{row}");
     }
     // The top view: every cable drawn, the best CC's taut, the others slack.
@@ -138,7 +183,10 @@ fn report_at_a_pose_has_the_tables_of_every_criterion() {
     let doc = roxmltree::Document::parse(&pics[0]).expect("well-formed SVG");
     let mut taut: Vec<String> = Vec::new();
     let mut slack = 0;
-    for n in doc.descendants().filter(|n| n.attribute("class").is_some_and(|c| c.starts_with("cable "))) {
+    for n in doc.descendants().filter(|n| {
+        n.attribute("class")
+            .is_some_and(|c| c.starts_with("cable "))
+    }) {
         if n.attribute("class") == Some("cable taut") {
             taut.push(n.attribute("data-cable").unwrap().to_string());
         } else {
@@ -148,35 +196,73 @@ fn report_at_a_pose_has_the_tables_of_every_criterion() {
     taut.sort_by_key(|c| c.parse::<usize>().unwrap());
     assert_eq!(taut.join(" "), best);
     assert_eq!(slack, 8 - 6);
-    assert_eq!(doc.descendants().filter(|n| n.attribute("class") == Some("anchor")).count(), 8);
+    assert_eq!(
+        doc.descendants()
+            .filter(|n| n.attribute("class") == Some("anchor"))
+            .count(),
+        8
+    );
 }
 
 #[test]
 fn report_along_a_path_has_the_pictures_and_the_schedule() {
     let html = report("path.html", &["--pose", "1,0,2", "--circle", "1,0,2,0.4"]);
     self_contained(&html);
-    let p = &html[html.find("<section id=\"path\">").expect("the path section")..];
+    let p = &html[html
+        .find("<section id=\"path\">")
+        .expect("the path section")..];
     let ex = example();
     let rk = json(&["rank", &ex, "--circle", "1,0,2,0.4", "--json"]);
     let pics = svgs(p);
     assert_eq!(pics.len(), 1, "the figure of rank --path --plot");
     let doc = roxmltree::Document::parse(&pics[0]).expect("well-formed SVG");
-    let count = |class: &str| doc.descendants().filter(|n| n.attribute("class").is_some_and(|c| c.split_whitespace().any(|w| w == class))).count();
-    let intervals: usize = rk["configurations"].as_array().unwrap().iter().map(|c| c["intervals"].as_array().unwrap().len()).sum();
+    let count = |class: &str| {
+        doc.descendants()
+            .filter(|n| {
+                n.attribute("class")
+                    .is_some_and(|c| c.split_whitespace().any(|w| w == class))
+            })
+            .count()
+    };
+    let intervals: usize = rk["configurations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["intervals"].as_array().unwrap().len())
+        .sum();
     assert!(intervals > 0);
     assert_eq!(count("stretch"), intervals);
     assert_eq!(count("bar"), intervals);
-    let whole: Vec<&Value> = rk["configurations"].as_array().unwrap().iter().filter(|c| c["valid_on_whole_path"] == true).collect();
+    let whole: Vec<&Value> = rk["configurations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["valid_on_whole_path"] == true)
+        .collect();
     assert_eq!(count("index-curve"), whole.len());
     for c in &whole {
         let i = &c["index"];
-        assert!(p.contains(&bounds(i["lo"].as_f64().unwrap(), i["hi"].as_f64().unwrap())), "path index of {}", cc_text(&c["cables"]));
+        assert!(
+            p.contains(&bounds(
+                i["lo"].as_f64().unwrap(),
+                i["hi"].as_f64().unwrap()
+            )),
+            "path index of {}",
+            cc_text(&c["cables"])
+        );
     }
     let plan = json(&["plan", &ex, "--circle", "1,0,2,0.4", "--json"]);
     assert!(p.contains("<h3>CC schedule</h3>"));
     for q in plan["portions"].as_array().unwrap() {
         let i = &q["index"];
-        assert!(p.contains(&bounds(i["lo"].as_f64().unwrap(), i["hi"].as_f64().unwrap())), "portion {}", cc_text(&q["cables"]));
+        assert!(
+            p.contains(&bounds(
+                i["lo"].as_f64().unwrap(),
+                i["hi"].as_f64().unwrap()
+            )),
+            "portion {}",
+            cc_text(&q["cables"])
+        );
     }
 }
 
@@ -185,14 +271,64 @@ fn report_refuses_bad_input_with_a_message() {
     let ex = example();
     let out = tmp("bad.html").to_string_lossy().into_owned();
     let cases: Vec<(Vec<&str>, i32, Vec<&str>)> = vec![
-        (vec!["report", &ex, "--pose", "0,1,2", "-o", "report.txt"], 1, vec!["--output", ".html"]),
-        (vec!["report", &ex, "--pose", "0,1", "-o", &out], 1, vec!["--pose", "three"]),
-        (vec!["report", &ex, "--pose", "100,0,2", "-o", &out], 1, vec!["--pose", "merlet2015-8cable.toml"]),
-        (vec!["report", &ex, "--pose", "0,1,2", "--t", "0:1", "-o", &out], 1, vec!["--t", "--path"]),
-        (vec!["report", &ex, "--pose", "0,1,2", "--radius", "x", "-o", &out], 1, vec!["--radius"]),
-        (vec!["report", &ex, "--pose", "0,1,2", "--circle", "0,0,2,40", "-o", &out], 1, vec!["merlet2015-8cable.toml"]),
-        (vec!["report", "no-such-robot.toml", "--pose", "0,1,2", "-o", &out], 1, vec!["no-such-robot.toml"]),
-        (vec!["report", &ex, "--pose", "0,1,2", "-o", "/no-such-dir/r.html"], 1, vec!["--output", "/no-such-dir/r.html"]),
+        (
+            vec!["report", &ex, "--pose", "0,1,2", "-o", "report.txt"],
+            1,
+            vec!["--output", ".html"],
+        ),
+        (
+            vec!["report", &ex, "--pose", "0,1", "-o", &out],
+            1,
+            vec!["--pose", "three"],
+        ),
+        (
+            vec!["report", &ex, "--pose", "100,0,2", "-o", &out],
+            1,
+            vec!["--pose", "merlet2015-8cable.toml"],
+        ),
+        (
+            vec!["report", &ex, "--pose", "0,1,2", "--t", "0:1", "-o", &out],
+            1,
+            vec!["--t", "--path"],
+        ),
+        (
+            vec![
+                "report", &ex, "--pose", "0,1,2", "--radius", "x", "-o", &out,
+            ],
+            1,
+            vec!["--radius"],
+        ),
+        (
+            vec![
+                "report", &ex, "--pose", "0,1,2", "--circle", "0,0,2,40", "-o", &out,
+            ],
+            1,
+            vec!["merlet2015-8cable.toml"],
+        ),
+        (
+            vec![
+                "report",
+                "no-such-robot.toml",
+                "--pose",
+                "0,1,2",
+                "-o",
+                &out,
+            ],
+            1,
+            vec!["no-such-robot.toml"],
+        ),
+        (
+            vec![
+                "report",
+                &ex,
+                "--pose",
+                "0,1,2",
+                "-o",
+                "/no-such-dir/r.html",
+            ],
+            1,
+            vec!["--output", "/no-such-dir/r.html"],
+        ),
         (vec!["report", &ex, "--pose", "0,1,2"], 2, vec!["--output"]),
     ];
     for (args, code, words) in cases {
@@ -204,7 +340,10 @@ fn report_refuses_bad_input_with_a_message() {
             assert!(err.contains(w), "{args:?}: {w:?} not in {err}");
         }
     }
-    assert!(!std::path::Path::new(&out).exists(), "nothing is written on bad input");
+    assert!(
+        !std::path::Path::new(&out).exists(),
+        "nothing is written on bad input"
+    );
 }
 
 #[test]

@@ -6,9 +6,6 @@ mod common;
 use common::{cablerank, example, ok};
 use serde_json::Value;
 
-
-
-
 fn bad(args: &[&str]) -> String {
     let o = cablerank(args);
     assert_eq!(

@@ -7,7 +7,21 @@ use serde_json::Value;
 #[test]
 fn json_document_of_the_paper_case() {
     let ex = example();
-    let out = ok(&["uncertain", &ex, "--pose", "0,1,2", "--cc", "3,4,5,6,7,8", "--dA", "0.005", "--dB", "0.001", "--drho", "0.005", "--json"]);
+    let out = ok(&[
+        "uncertain",
+        &ex,
+        "--pose",
+        "0,1,2",
+        "--cc",
+        "3,4,5,6,7,8",
+        "--dA",
+        "0.005",
+        "--dB",
+        "0.001",
+        "--drho",
+        "0.005",
+        "--json",
+    ]);
     let d: Value = serde_json::from_str(&out).unwrap();
     assert_eq!(d["bounds"]["dA"], 0.005);
     let c = &d["configurations"][0];
@@ -28,20 +42,43 @@ fn json_document_of_the_paper_case() {
 #[test]
 fn not_robust_near_a_tension_zero() {
     let ex = example();
-    let out = ok(&["uncertain", &ex, "--pose", "-0.43,0.40,1.994", "--cc", "3,4,5,6,7,8", "--json"]);
+    let out = ok(&[
+        "uncertain",
+        &ex,
+        "--pose",
+        "-0.43,0.40,1.994",
+        "--cc",
+        "3,4,5,6,7,8",
+        "--json",
+    ]);
     let d: Value = serde_json::from_str(&out).unwrap();
     let c = &d["configurations"][0];
     assert_eq!(c["verdict"], "not_robust");
     let w = &c["witness"];
     let cable = w["cable"].as_u64().unwrap();
-    let t = w["tensions"].as_array().unwrap().iter().find(|t| t["cable"].as_u64() == Some(cable)).unwrap();
+    let t = w["tensions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|t| t["cable"].as_u64() == Some(cable))
+        .unwrap();
     assert!(t["hi"].as_f64().unwrap() < 0.0);
 }
 
 #[test]
 fn along_a_path() {
     let ex = example();
-    let out = ok(&["uncertain", &ex, "--path", "cos(t), sin(t), 2", "--t", "1.5:1.6", "--cc", "3,4,5,6,7,8", "--json"]);
+    let out = ok(&[
+        "uncertain",
+        &ex,
+        "--path",
+        "cos(t), sin(t), 2",
+        "--t",
+        "1.5:1.6",
+        "--cc",
+        "3,4,5,6,7,8",
+        "--json",
+    ]);
     let d: Value = serde_json::from_str(&out).unwrap();
     assert!(d.get("path").is_some());
     assert!(d["configurations"][0]["verdict"].is_string());
@@ -51,14 +88,49 @@ fn along_a_path() {
 fn bad_input() {
     let ex = example();
     for (args, needle) in [
-        (vec!["--pose", "0,1,2", "--cc", "3,4,5,6,7,8", "--dA", "-1"], "--dA"),
-        (vec!["--pose", "0,1,2", "--cc", "3,4,5,6,7,8", "--drho", "x"], "--drho"),
-        (vec!["--pose", "0,1,2", "--cc", "3,4,5,6,7,8", "--ball", "0"], "--ball"),
+        (
+            vec!["--pose", "0,1,2", "--cc", "3,4,5,6,7,8", "--dA", "-1"],
+            "--dA",
+        ),
+        (
+            vec!["--pose", "0,1,2", "--cc", "3,4,5,6,7,8", "--drho", "x"],
+            "--drho",
+        ),
+        (
+            vec!["--pose", "0,1,2", "--cc", "3,4,5,6,7,8", "--ball", "0"],
+            "--ball",
+        ),
         (vec!["--pose", "0,1,2", "--cc", "3,4,5"], "--cc"),
-        (vec!["--pose", "0,1,2", "--cc", "3,4,5,6,7,8", "--max-boxes", "0"], "--max-boxes"),
-        (vec!["--path", "cos(t), sin(t), 2", "--t", "1.5:1.6"], "--cc"),
-        (vec!["--path", "cos(t), sin(t), 2", "--t", "0:2*pi", "--cc", "3,4,5,6,7,8"], "not proven valid on the whole path"),
-        (vec!["--path", "cos(t), sin(t, 2", "--t", "0:1", "--cc", "3,4,5,6,7,8"], "--path"),
+        (
+            vec!["--pose", "0,1,2", "--cc", "3,4,5,6,7,8", "--max-boxes", "0"],
+            "--max-boxes",
+        ),
+        (
+            vec!["--path", "cos(t), sin(t), 2", "--t", "1.5:1.6"],
+            "--cc",
+        ),
+        (
+            vec![
+                "--path",
+                "cos(t), sin(t), 2",
+                "--t",
+                "0:2*pi",
+                "--cc",
+                "3,4,5,6,7,8",
+            ],
+            "not proven valid on the whole path",
+        ),
+        (
+            vec![
+                "--path",
+                "cos(t), sin(t, 2",
+                "--t",
+                "0:1",
+                "--cc",
+                "3,4,5,6,7,8",
+            ],
+            "--path",
+        ),
     ] {
         let mut a = vec!["uncertain", ex.as_str()];
         a.extend(args.iter());

@@ -8,10 +8,14 @@ fn main() {
     let n: usize = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1);
     match args.get(1).map(|s| s.as_str()) {
         Some("ccs") => {
-            for _ in 0..n { std::hint::black_box(configurations(&robot, &pose).unwrap()); }
+            for _ in 0..n {
+                std::hint::black_box(configurations(&robot, &pose).unwrap());
+            }
         }
         _ => {
-            for _ in 0..n { std::hint::black_box(rank(&robot, &pose, &ReachOptions::default()).unwrap()); }
+            for _ in 0..n {
+                std::hint::black_box(rank(&robot, &pose, &ReachOptions::default()).unwrap());
+            }
         }
     }
 }

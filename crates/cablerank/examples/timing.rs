@@ -7,14 +7,32 @@ fn main() {
         let pose = Pose::new(pos).unwrap();
         let t = Instant::now();
         let n = 2000;
-        for _ in 0..n { std::hint::black_box(configurations(&robot, &pose).unwrap()); }
-        println!("ccs {:?}: {:.2} us", pos, t.elapsed().as_secs_f64() / n as f64 * 1e6);
+        for _ in 0..n {
+            std::hint::black_box(configurations(&robot, &pose).unwrap());
+        }
+        println!(
+            "ccs {:?}: {:.2} us",
+            pos,
+            t.elapsed().as_secs_f64() / n as f64 * 1e6
+        );
         let t = Instant::now();
         let r = rank(&robot, &pose, &ReachOptions::default()).unwrap();
         println!("rank {:?}: {:.2} ms", pos, t.elapsed().as_secs_f64() * 1e3);
         for c in &r.configurations {
-            print!("{:?} idx [{:.10}, {:?}] boxes:", c.cables, c.index.lo, c.index.hi);
-            for k in &c.conditions { print!(" {:?}:{}:{:.3e}:deg{}:{:.1e}", k.condition, k.boxes, k.distance.width(), k.proven_degree, k.max_coefficient_above_3); }
+            print!(
+                "{:?} idx [{:.10}, {:?}] boxes:",
+                c.cables, c.index.lo, c.index.hi
+            );
+            for k in &c.conditions {
+                print!(
+                    " {:?}:{}:{:.3e}:deg{}:{:.1e}",
+                    k.condition,
+                    k.boxes,
+                    k.distance.width(),
+                    k.proven_degree,
+                    k.max_coefficient_above_3
+                );
+            }
             println!();
         }
     }

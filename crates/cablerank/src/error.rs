@@ -34,16 +34,29 @@ pub enum Error {
     Io { path: String, reason: String },
     /// The file is not syntactically valid (TOML, XML).
     #[error("{origin}: not a valid {format} file: {reason}")]
-    Syntax { origin: Source, format: String, reason: String },
+    Syntax {
+        origin: Source,
+        format: String,
+        reason: String,
+    },
     /// A field is missing, has the wrong type, or a forbidden value.
     #[error("{origin}: field `{field}`: expected {expected}, found {found}")]
-    Field { origin: Source, field: String, expected: String, found: String },
+    Field {
+        origin: Source,
+        field: String,
+        expected: String,
+        found: String,
+    },
     /// The robot has fewer than 6 cables.
     #[error("{origin}: field `cable`: a robot needs at least 6 cables, found {count}")]
     TooFewCables { origin: Source, count: usize },
     /// Two cables have the same anchor and the same attachment.
     #[error("{origin}: cables {first} and {second} coincide (same anchor and same attachment)")]
-    DuplicateCable { origin: Source, first: usize, second: usize },
+    DuplicateCable {
+        origin: Source,
+        first: usize,
+        second: usize,
+    },
     /// A pose given by the user cannot be used (malformed, NaN, outside the frame).
     #[error("{origin}: {problem}")]
     InvalidPose { origin: Source, problem: String },
@@ -86,7 +99,10 @@ impl Error {
 
     /// Helper for argument errors.
     pub fn argument(name: &str, problem: impl Into<String>) -> Error {
-        Error::InvalidArgument { origin: Source::Argument(name.to_string()), problem: problem.into() }
+        Error::InvalidArgument {
+            origin: Source::Argument(name.to_string()),
+            problem: problem.into(),
+        }
     }
 }
 

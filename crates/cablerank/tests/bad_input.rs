@@ -73,12 +73,32 @@ fn missing_fields_are_named() {
     let g = good_text();
     let p = write("no-mass.toml", &g.replace("mass = 2.0\n", ""));
     expect_err(Robot::load(&p), "field", &[&p, "platform.mass", "missing"]);
-    let p = write("no-platform.toml", &g.replace("[platform]\nmass = 2.0\ncenter_of_mass = [0.0, 0.0, 0.1]\n", ""));
+    let p = write(
+        "no-platform.toml",
+        &g.replace(
+            "[platform]\nmass = 2.0\ncenter_of_mass = [0.0, 0.0, 0.1]\n",
+            "",
+        ),
+    );
     expect_err(Robot::load(&p), "field", &[&p, "`platform`", "missing"]);
-    let p = write("no-anchor.toml", &g.replacen("anchor = [-2.0, 3.5, 5.0]\n", "", 1));
-    expect_err(Robot::load(&p), "field", &[&p, "cable[3].anchor", "missing"]);
-    let p = write("no-attachment.toml", &g.replacen("attachment = [0.1, -0.3, 0.5]\n", "", 1));
-    expect_err(Robot::load(&p), "field", &[&p, "cable[6].attachment", "missing"]);
+    let p = write(
+        "no-anchor.toml",
+        &g.replacen("anchor = [-2.0, 3.5, 5.0]\n", "", 1),
+    );
+    expect_err(
+        Robot::load(&p),
+        "field",
+        &[&p, "cable[3].anchor", "missing"],
+    );
+    let p = write(
+        "no-attachment.toml",
+        &g.replacen("attachment = [0.1, -0.3, 0.5]\n", "", 1),
+    );
+    expect_err(
+        Robot::load(&p),
+        "field",
+        &[&p, "cable[6].attachment", "missing"],
+    );
     let p = write("no-cable.toml", "name = \"x\"\n[platform]\nmass = 1.0\n");
     expect_err(Robot::load(&p), "field", &[&p, "`cable`", "missing"]);
 }
@@ -86,19 +106,45 @@ fn missing_fields_are_named() {
 #[test]
 fn non_numeric_fields_are_named() {
     let g = good_text();
-    let p = write("string-coord.toml", &g.replacen("[2.0, 3.5, 5.0]", "[2.0, \"three\", 5.0]", 1));
-    expect_err(Robot::load(&p), "field", &[&p, "cable[2].anchor[1]", "a number", "three"]);
-    let p = write("string-mass.toml", &g.replace("mass = 2.0", "mass = \"heavy\""));
+    let p = write(
+        "string-coord.toml",
+        &g.replacen("[2.0, 3.5, 5.0]", "[2.0, \"three\", 5.0]", 1),
+    );
+    expect_err(
+        Robot::load(&p),
+        "field",
+        &[&p, "cable[2].anchor[1]", "a number", "three"],
+    );
+    let p = write(
+        "string-mass.toml",
+        &g.replace("mass = 2.0", "mass = \"heavy\""),
+    );
     expect_err(Robot::load(&p), "field", &[&p, "platform.mass", "a number"]);
-    let p = write("bool-gravity.toml", &g.replace("gravity = 9.81", "gravity = true"));
+    let p = write(
+        "bool-gravity.toml",
+        &g.replace("gravity = 9.81", "gravity = true"),
+    );
     expect_err(Robot::load(&p), "field", &[&p, "gravity", "a number"]);
-    let p = write("short-attachment.toml", &g.replacen("[-0.3, 0.0, 0.5]", "[-0.3, 0.0]", 1));
-    expect_err(Robot::load(&p), "field", &[&p, "cable[4].attachment", "3 numbers"]);
-    let p = write("scalar-com.toml", &g.replace("center_of_mass = [0.0, 0.0, 0.1]", "center_of_mass = 0.1"));
+    let p = write(
+        "short-attachment.toml",
+        &g.replacen("[-0.3, 0.0, 0.5]", "[-0.3, 0.0]", 1),
+    );
+    expect_err(
+        Robot::load(&p),
+        "field",
+        &[&p, "cable[4].attachment", "3 numbers"],
+    );
+    let p = write(
+        "scalar-com.toml",
+        &g.replace("center_of_mass = [0.0, 0.0, 0.1]", "center_of_mass = 0.1"),
+    );
     expect_err(Robot::load(&p), "field", &[&p, "platform.center_of_mass"]);
     let p = write("number-name.toml", &g.replace("name = \"six\"", "name = 6"));
     expect_err(Robot::load(&p), "field", &[&p, "name", "a string"]);
-    let p = write("cable-not-table.toml", "cable = [1, 2]\n[platform]\nmass = 1.0\n");
+    let p = write(
+        "cable-not-table.toml",
+        "cable = [1, 2]\n[platform]\nmass = 1.0\n",
+    );
     expect_err(Robot::load(&p), "field", &[&p, "cable[1]"]);
 }
 
@@ -108,43 +154,122 @@ fn nan_and_infinite_values_are_rejected() {
     for (what, from, to, field) in [
         ("mass", "mass = 2.0", "mass = nan", "platform.mass"),
         ("gravity", "gravity = 9.81", "gravity = inf", "gravity"),
-        ("com", "center_of_mass = [0.0, 0.0, 0.1]", "center_of_mass = [0.0, -inf, 0.1]", "platform.center_of_mass[1]"),
-        ("anchor", "anchor = [4.0, 0.0, 5.0]", "anchor = [+inf, 0.0, 5.0]", "cable[1].anchor[0]"),
-        ("attachment", "attachment = [-0.1, -0.3, 0.0]", "attachment = [-0.1, -0.3, nan]", "cable[5].attachment[2]"),
+        (
+            "com",
+            "center_of_mass = [0.0, 0.0, 0.1]",
+            "center_of_mass = [0.0, -inf, 0.1]",
+            "platform.center_of_mass[1]",
+        ),
+        (
+            "anchor",
+            "anchor = [4.0, 0.0, 5.0]",
+            "anchor = [+inf, 0.0, 5.0]",
+            "cable[1].anchor[0]",
+        ),
+        (
+            "attachment",
+            "attachment = [-0.1, -0.3, 0.0]",
+            "attachment = [-0.1, -0.3, nan]",
+            "cable[5].attachment[2]",
+        ),
     ] {
         let p = write(&format!("nonfinite-{what}.toml"), &g.replacen(from, to, 1));
         expect_err(Robot::load(&p), "field", &[&p, field, "finite"]);
     }
     // in memory
-    let mut anchors: Vec<[f64; 3]> = (0..6).map(|i| [5.0 * (i as f64).cos(), 5.0 * (i as f64).sin(), 5.0]).collect();
-    let attachments: Vec<[f64; 3]> = (0..6).map(|i| [0.2 * (i as f64).cos(), 0.2 * (i as f64).sin(), 0.0]).collect();
+    let mut anchors: Vec<[f64; 3]> = (0..6)
+        .map(|i| [5.0 * (i as f64).cos(), 5.0 * (i as f64).sin(), 5.0])
+        .collect();
+    let attachments: Vec<[f64; 3]> = (0..6)
+        .map(|i| [0.2 * (i as f64).cos(), 0.2 * (i as f64).sin(), 0.0])
+        .collect();
     anchors[3][2] = f64::NAN;
-    expect_err(Robot::from_arrays(&anchors, &attachments, 1.0, [0.0; 3], 9.81), "field", &["in memory", "cable[4].anchor[2]", "finite"]);
+    expect_err(
+        Robot::from_arrays(&anchors, &attachments, 1.0, [0.0; 3], 9.81),
+        "field",
+        &["in memory", "cable[4].anchor[2]", "finite"],
+    );
     anchors[3][2] = 5.0;
-    expect_err(Robot::from_arrays(&anchors, &attachments, f64::INFINITY, [0.0; 3], 9.81), "field", &["platform.mass", "finite"]);
-    expect_err(Robot::from_arrays(&anchors, &attachments, 1.0, [0.0, f64::NAN, 0.0], 9.81), "field", &["platform.center_of_mass[1]"]);
-    expect_err(Robot::from_arrays(&anchors, &attachments[..5], 1.0, [0.0; 3], 9.81), "field", &["attachments", "6 rows"]);
+    expect_err(
+        Robot::from_arrays(&anchors, &attachments, f64::INFINITY, [0.0; 3], 9.81),
+        "field",
+        &["platform.mass", "finite"],
+    );
+    expect_err(
+        Robot::from_arrays(&anchors, &attachments, 1.0, [0.0, f64::NAN, 0.0], 9.81),
+        "field",
+        &["platform.center_of_mass[1]"],
+    );
+    expect_err(
+        Robot::from_arrays(&anchors, &attachments[..5], 1.0, [0.0; 3], 9.81),
+        "field",
+        &["attachments", "6 rows"],
+    );
     // poses and orientations
-    expect_err(Pose::new([0.0, f64::NAN, 2.0]), "invalid_pose", &["--pose", "finite"]);
-    expect_err(Pose::new([f64::INFINITY, 0.0, 2.0]), "invalid_pose", &["--pose", "finite"]);
-    expect_err(Rotation::from_rpy_deg([0.0, 0.0, f64::NAN]), "invalid_pose", &["--rpy", "finite"]);
+    expect_err(
+        Pose::new([0.0, f64::NAN, 2.0]),
+        "invalid_pose",
+        &["--pose", "finite"],
+    );
+    expect_err(
+        Pose::new([f64::INFINITY, 0.0, 2.0]),
+        "invalid_pose",
+        &["--pose", "finite"],
+    );
+    expect_err(
+        Rotation::from_rpy_deg([0.0, 0.0, f64::NAN]),
+        "invalid_pose",
+        &["--rpy", "finite"],
+    );
     // a non-finite option
     let robot = Robot::from_arrays(&anchors, &attachments, 1.0, [0.0; 3], 9.81).unwrap();
     let pose = Pose::new([0.0, 0.0, 2.0]).unwrap();
-    expect_err(rank(&robot, &pose, &ReachOptions { tol: f64::NAN, ..Default::default() }), "invalid_argument", &["--tol"]);
-    expect_err(rank(&robot, &pose, &ReachOptions { max_radius: Some(f64::INFINITY), ..Default::default() }), "invalid_argument", &["--max-radius"]);
+    expect_err(
+        rank(
+            &robot,
+            &pose,
+            &ReachOptions {
+                tol: f64::NAN,
+                ..Default::default()
+            },
+        ),
+        "invalid_argument",
+        &["--tol"],
+    );
+    expect_err(
+        rank(
+            &robot,
+            &pose,
+            &ReachOptions {
+                max_radius: Some(f64::INFINITY),
+                ..Default::default()
+            },
+        ),
+        "invalid_argument",
+        &["--max-radius"],
+    );
 }
 
 #[test]
 fn forbidden_values_are_rejected() {
     let g = good_text();
-    let p = write("negative-mass.toml", &g.replace("mass = 2.0", "mass = -2.0"));
+    let p = write(
+        "negative-mass.toml",
+        &g.replace("mass = 2.0", "mass = -2.0"),
+    );
     expect_err(Robot::load(&p), "field", &[&p, "platform.mass", "positive"]);
-    let p = write("zero-gravity.toml", &g.replace("gravity = 9.81", "gravity = 0"));
+    let p = write(
+        "zero-gravity.toml",
+        &g.replace("gravity = 9.81", "gravity = 0"),
+    );
     expect_err(Robot::load(&p), "field", &[&p, "gravity", "positive"]);
     let robot = Robot::load(&write("good2.toml", &g)).unwrap();
     expect_err(robot.with_mass(-1.0), "field", &["mass", "platform.mass"]);
-    expect_err(robot.with_mass(f64::NAN), "field", &["platform.mass", "finite"]);
+    expect_err(
+        robot.with_mass(f64::NAN),
+        "field",
+        &["platform.mass", "finite"],
+    );
     let mut dup = SIX.to_vec();
     dup.push(SIX[1]);
     let p = write("duplicate.toml", &robot_text(&dup));
@@ -155,7 +280,10 @@ fn forbidden_values_are_rejected() {
 fn syntax_and_io_errors_name_the_file() {
     let p = write("syntax.toml", "[platform\nmass = 1\n");
     expect_err(Robot::load(&p), "syntax", &[&p, "TOML"]);
-    let p = write("syntax2.toml", &good_text().replace("mass = 2.0", "mass = = 2.0"));
+    let p = write(
+        "syntax2.toml",
+        &good_text().replace("mass = 2.0", "mass = = 2.0"),
+    );
     expect_err(Robot::load(&p), "syntax", &[&p]);
     let p = tmp_dir().join("does-not-exist.toml");
     let p = p.to_str().unwrap();
@@ -171,11 +299,23 @@ fn fewer_than_six_cables() {
             // no [[cable]] table at all: the field is missing
             expect_err(r, "field", &[&p, "`cable`"]);
         } else {
-            expect_err(r, "too_few_cables", &[&p, "`cable`", "at least 6", &format!("found {n}")]);
+            expect_err(
+                r,
+                "too_few_cables",
+                &[&p, "`cable`", "at least 6", &format!("found {n}")],
+            );
         }
     }
-    let anchors = [[1.0, 0.0, 3.0]; 5].iter().enumerate().map(|(i, a)| [a[0] + i as f64, a[1], a[2]]).collect::<Vec<_>>();
-    expect_err(Robot::from_arrays(&anchors, &[[0.0; 3]; 5], 1.0, [0.0; 3], 9.81), "too_few_cables", &["in memory", "found 5"]);
+    let anchors = [[1.0, 0.0, 3.0]; 5]
+        .iter()
+        .enumerate()
+        .map(|(i, a)| [a[0] + i as f64, a[1], a[2]])
+        .collect::<Vec<_>>();
+    expect_err(
+        Robot::from_arrays(&anchors, &[[0.0; 3]; 5], 1.0, [0.0; 3], 9.81),
+        "too_few_cables",
+        &["in memory", "found 5"],
+    );
 }
 
 /// Every pose-level entry point must give the same error at `pos`.
@@ -198,17 +338,49 @@ fn attachment_at_its_anchor() {
     let robot = Robot::load(&write("six.toml", &good_text())).unwrap();
     let pos = [1.9, 3.2, 4.5];
     let c = &robot.cables()[1];
-    assert_eq!([pos[0] + c.attachment[0], pos[1] + c.attachment[1], pos[2] + c.attachment[2]], c.anchor);
-    every_entry_point_fails(&robot, pos, "attachment_at_anchor", &["cable 2", "(1.9, 3.2, 4.5)", "coincides"]);
+    assert_eq!(
+        [
+            pos[0] + c.attachment[0],
+            pos[1] + c.attachment[1],
+            pos[2] + c.attachment[2]
+        ],
+        c.anchor
+    );
+    every_entry_point_fails(
+        &robot,
+        pos,
+        "attachment_at_anchor",
+        &["cable 2", "(1.9, 3.2, 4.5)", "coincides"],
+    );
 }
 
 #[test]
 fn poses_outside_the_frame() {
     let robot = Robot::load(&write("six-frame.toml", &good_text())).unwrap();
-    every_entry_point_fails(&robot, [4.5, 0.0, 2.0], "invalid_pose", &["pose", "outside the frame", "x = 4.5"]);
-    every_entry_point_fails(&robot, [0.0, -3.6, 2.0], "invalid_pose", &["pose", "outside the frame", "y = -3.6"]);
-    every_entry_point_fails(&robot, [0.0, 0.0, 5.0], "invalid_pose", &["pose", "outside the frame", "z = 5"]);
-    every_entry_point_fails(&robot, [0.0, 0.0, 7.5], "invalid_pose", &["pose", "outside the frame", "z = 7.5"]);
+    every_entry_point_fails(
+        &robot,
+        [4.5, 0.0, 2.0],
+        "invalid_pose",
+        &["pose", "outside the frame", "x = 4.5"],
+    );
+    every_entry_point_fails(
+        &robot,
+        [0.0, -3.6, 2.0],
+        "invalid_pose",
+        &["pose", "outside the frame", "y = -3.6"],
+    );
+    every_entry_point_fails(
+        &robot,
+        [0.0, 0.0, 5.0],
+        "invalid_pose",
+        &["pose", "outside the frame", "z = 5"],
+    );
+    every_entry_point_fails(
+        &robot,
+        [0.0, 0.0, 7.5],
+        "invalid_pose",
+        &["pose", "outside the frame", "z = 7.5"],
+    );
 }
 
 #[test]
@@ -218,7 +390,12 @@ fn pose_where_the_robot_is_not_suspended() {
     cables[3].0 = "[-4.0, 0.0, 2.0]";
     let robot = Robot::load(&write("low-anchor.toml", &robot_text(&cables))).unwrap();
     // at z = 1.6 the attachment of cable 4 is at 2.1, above its anchor
-    every_entry_point_fails(&robot, [0.0, 0.0, 1.6], "not_suspended", &["cable 4", "(0, 0, 1.6)", "not suspended"]);
+    every_entry_point_fails(
+        &robot,
+        [0.0, 0.0, 1.6],
+        "not_suspended",
+        &["cable 4", "(0, 0, 1.6)", "not suspended"],
+    );
     // also when the attachment is level with the anchor
     every_entry_point_fails(&robot, [0.0, 0.0, 1.5], "not_suspended", &["cable 4"]);
     // and it is fine below
@@ -228,15 +405,46 @@ fn pose_where_the_robot_is_not_suspended() {
 #[test]
 fn malformed_pose_strings() {
     for s in ["0,1", "0,1,2,3", "", "0;1;2", "0 1 2"] {
-        expect_err(Pose::parse_position(s, "--pose"), "invalid_pose", &["--pose", "three comma-separated numbers"]);
+        expect_err(
+            Pose::parse_position(s, "--pose"),
+            "invalid_pose",
+            &["--pose", "three comma-separated numbers"],
+        );
     }
-    expect_err(Pose::parse_position("0,one,2", "--pose"), "invalid_pose", &["--pose", "coordinate y", "one"]);
-    expect_err(Pose::parse_position("(0,1,2)", "--pose"), "invalid_pose", &["--pose", "coordinate x", "(0"]);
-    expect_err(Pose::parse_position("0,,2", "--pose"), "invalid_pose", &["--pose", "coordinate y"]);
-    expect_err(Pose::parse_position("x,1,2", "--at"), "invalid_pose", &["--at", "coordinate x"]);
-    expect_err(Pose::parse_position("0,1,inf", "--pose"), "invalid_pose", &["--pose", "coordinate z", "finite"]);
-    expect_err(Pose::parse_position("nan,1,2", "--pose"), "invalid_pose", &["--pose", "coordinate x"]);
-    assert_eq!(Pose::parse_position(" 0.5 , -1e-3,2 ", "--pose").unwrap(), [0.5, -1e-3, 2.0]);
+    expect_err(
+        Pose::parse_position("0,one,2", "--pose"),
+        "invalid_pose",
+        &["--pose", "coordinate y", "one"],
+    );
+    expect_err(
+        Pose::parse_position("(0,1,2)", "--pose"),
+        "invalid_pose",
+        &["--pose", "coordinate x", "(0"],
+    );
+    expect_err(
+        Pose::parse_position("0,,2", "--pose"),
+        "invalid_pose",
+        &["--pose", "coordinate y"],
+    );
+    expect_err(
+        Pose::parse_position("x,1,2", "--at"),
+        "invalid_pose",
+        &["--at", "coordinate x"],
+    );
+    expect_err(
+        Pose::parse_position("0,1,inf", "--pose"),
+        "invalid_pose",
+        &["--pose", "coordinate z", "finite"],
+    );
+    expect_err(
+        Pose::parse_position("nan,1,2", "--pose"),
+        "invalid_pose",
+        &["--pose", "coordinate x"],
+    );
+    assert_eq!(
+        Pose::parse_position(" 0.5 , -1e-3,2 ", "--pose").unwrap(),
+        [0.5, -1e-3, 2.0]
+    );
 }
 
 #[test]
@@ -250,12 +458,27 @@ fn bad_cable_configurations() {
         (&[], "0 given"),
         (&[1, 2, 3, 3, 5, 6], "cable 3 is listed twice"),
         (&[0, 1, 2, 3, 4, 5], "cable 0 does not exist"),
-        (&[1, 2, 3, 4, 5, 9], "cable 9 does not exist: cables are numbered 1 to 8"),
+        (
+            &[1, 2, 3, 4, 5, 9],
+            "cable 9 does not exist: cables are numbered 1 to 8",
+        ),
     ];
     for (cc, what) in cases {
-        expect_err(tensions(&robot, &pose, cc), "invalid_configuration", &["cc", what]);
-        expect_err(reach(&robot, &pose, cc, &opt), "invalid_configuration", &["cc", what]);
-        expect_err(check_cc(&robot, cc, "--cc"), "invalid_configuration", &["--cc", what]);
+        expect_err(
+            tensions(&robot, &pose, cc),
+            "invalid_configuration",
+            &["cc", what],
+        );
+        expect_err(
+            reach(&robot, &pose, cc, &opt),
+            "invalid_configuration",
+            &["cc", what],
+        );
+        expect_err(
+            check_cc(&robot, cc, "--cc"),
+            "invalid_configuration",
+            &["--cc", what],
+        );
     }
     // a bad CC is reported even at a pose that is itself bad (either error is fine, but an
     // error, not a panic)
@@ -270,15 +493,48 @@ fn bad_reach_options() {
     let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
     let cc = [3, 4, 5, 6, 7, 8];
     for tol in [-1.0, 0.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-        let opt = ReachOptions { tol, ..Default::default() };
-        expect_err(rank(&robot, &pose, &opt), "invalid_argument", &["--tol", "positive tolerance"]);
-        expect_err(reach(&robot, &pose, &cc, &opt), "invalid_argument", &["--tol"]);
+        let opt = ReachOptions {
+            tol,
+            ..Default::default()
+        };
+        expect_err(
+            rank(&robot, &pose, &opt),
+            "invalid_argument",
+            &["--tol", "positive tolerance"],
+        );
+        expect_err(
+            reach(&robot, &pose, &cc, &opt),
+            "invalid_argument",
+            &["--tol"],
+        );
     }
     for r in [-1.0, 0.0, f64::NAN] {
-        let opt = ReachOptions { max_radius: Some(r), ..Default::default() };
-        expect_err(rank(&robot, &pose, &opt), "invalid_argument", &["--max-radius", "positive radius"]);
-        expect_err(reach(&robot, &pose, &cc, &opt), "invalid_argument", &["--max-radius"]);
+        let opt = ReachOptions {
+            max_radius: Some(r),
+            ..Default::default()
+        };
+        expect_err(
+            rank(&robot, &pose, &opt),
+            "invalid_argument",
+            &["--max-radius", "positive radius"],
+        );
+        expect_err(
+            reach(&robot, &pose, &cc, &opt),
+            "invalid_argument",
+            &["--max-radius"],
+        );
     }
-    let e = expect_err(rank(&robot, &pose, &ReachOptions { tol: -1.0, ..Default::default() }), "invalid_argument", &["-1"]);
+    let e = expect_err(
+        rank(
+            &robot,
+            &pose,
+            &ReachOptions {
+                tol: -1.0,
+                ..Default::default()
+            },
+        ),
+        "invalid_argument",
+        &["-1"],
+    );
     assert!(e.starts_with("--tol:"), "{e}");
 }

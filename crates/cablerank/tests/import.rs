@@ -37,7 +37,8 @@ struct TempDir(PathBuf);
 
 impl TempDir {
     fn new(test: &str) -> TempDir {
-        let p = std::env::temp_dir().join(format!("cablerank-import-{}-{test}", std::process::id()));
+        let p =
+            std::env::temp_dir().join(format!("cablerank-import-{}-{test}", std::process::id()));
         let _ = std::fs::remove_dir_all(&p);
         std::fs::create_dir_all(&p).unwrap();
         TempDir(p)
@@ -84,8 +85,20 @@ mod wirex {
         assert_eq!(r.name(), "CoGiRo");
         assert_eq!(r.num_cables(), 8);
         for (i, (a, b)) in r.cables().iter().zip(ex.cables()).enumerate() {
-            assert!(close(a.anchor, b.anchor, 1e-3), "cable {}: anchor {:?} vs {:?}", i + 1, a.anchor, b.anchor);
-            assert!(close(a.attachment, b.attachment, 1e-3), "cable {}: attachment {:?} vs {:?}", i + 1, a.attachment, b.attachment);
+            assert!(
+                close(a.anchor, b.anchor, 1e-3),
+                "cable {}: anchor {:?} vs {:?}",
+                i + 1,
+                a.anchor,
+                b.anchor
+            );
+            assert!(
+                close(a.attachment, b.attachment, 1e-3),
+                "cable {}: attachment {:?} vs {:?}",
+                i + 1,
+                a.attachment,
+                b.attachment
+            );
         }
         assert_eq!(r.cables()[0].anchor, [-7.175, -5.244, 5.462]);
         assert_eq!(r.cables()[0].name.as_deref(), Some("chain 1"));
@@ -98,7 +111,10 @@ mod wirex {
         assert_eq!(imp.robot.mass(), 25.0);
         assert_eq!(imp.robot.center_of_mass(), [0.0, 1.0, 0.2]);
         let w = imp.warnings.join("\n");
-        assert!(w.contains("placeholder") && w.contains("--mass") && w.contains("--center-of-mass"), "{w}");
+        assert!(
+            w.contains("placeholder") && w.contains("--mass") && w.contains("--center-of-mass"),
+            "{w}"
+        );
         assert!(w.contains("outside the platform"), "{w}");
         assert!(imp.notes.is_empty(), "{:?}", imp.notes);
     }
@@ -106,7 +122,18 @@ mod wirex {
     #[test]
     fn cogiro_lists_what_is_not_carried_over() {
         let d = import(&wirex("CoGiRo"), None).unwrap().dropped.join("\n");
-        for word in ["pulleys", "radius", "0.1 m for all 8", "a11..a33", "IPAnema-Winde", "inertia", "<cable \"defaultCable\">", "elasticity", "breaking_load", "<winch"] {
+        for word in [
+            "pulleys",
+            "radius",
+            "0.1 m for all 8",
+            "a11..a33",
+            "IPAnema-Winde",
+            "inertia",
+            "<cable \"defaultCable\">",
+            "elasticity",
+            "breaking_load",
+            "<winch",
+        ] {
             assert!(d.contains(word), "{word:?} not in the dropped list:\n{d}");
         }
     }
@@ -118,18 +145,31 @@ mod wirex {
     fn cogiro_with_its_centre_of_mass_at_the_origin_has_the_valid_ccs_of_the_example_at_0_1_2() {
         let ex = valid_ccs(&example_robot(), [0.0, 1.0, 2.0]);
         assert_eq!(ex.len(), 4, "{ex:?}");
-        let opts = ImportOptions { mass: Some(1.0), center_of_mass: Some([0.0; 3]), ..Default::default() };
+        let opts = ImportOptions {
+            mass: Some(1.0),
+            center_of_mass: Some([0.0; 3]),
+            ..Default::default()
+        };
         let imp = import_with(&wirex("CoGiRo"), &opts).unwrap();
         assert_eq!(imp.robot.mass(), 1.0);
         assert_eq!(valid_ccs(&imp.robot, [0.0, 1.0, 2.0]), ex);
         // The mass scales the tensions only: the file's 25 kg gives the same valid CCs.
-        let opts = ImportOptions { center_of_mass: Some([0.0; 3]), ..Default::default() };
+        let opts = ImportOptions {
+            center_of_mass: Some([0.0; 3]),
+            ..Default::default()
+        };
         let imp = import_with(&wirex("CoGiRo"), &opts).unwrap();
         assert_eq!(valid_ccs(&imp.robot, [0.0, 1.0, 2.0]), ex);
         let n = imp.notes.join("\n");
-        assert!(n.contains("(0, 0, 0) m (--center-of-mass) instead of the file's (0, 1, 0.2) m"), "{n}");
+        assert!(
+            n.contains("(0, 0, 0) m (--center-of-mass) instead of the file's (0, 1, 0.2) m"),
+            "{n}"
+        );
         let w = imp.warnings.join("\n");
-        assert!(w.contains("mass (25 kg) is a placeholder") && !w.contains("centre of gravity ((0"), "{w}");
+        assert!(
+            w.contains("mass (25 kg) is a placeholder") && !w.contains("centre of gravity ((0"),
+            "{w}"
+        );
     }
 
     /// What the placeholder does: G 1 m off the platform's centre (outside the platform)
@@ -144,9 +184,26 @@ mod wirex {
 
     #[test]
     fn the_options_are_checked() {
-        let e = import_with(&wirex("CoGiRo"), &ImportOptions { mass: Some(-1.0), ..Default::default() }).unwrap_err();
-        assert!(e.to_string().contains("--mass") && e.kind() == "invalid_argument", "{e}");
-        let e = import_with(&wirex("CoGiRo"), &ImportOptions { center_of_mass: Some([0.0, f64::NAN, 0.0]), ..Default::default() }).unwrap_err();
+        let e = import_with(
+            &wirex("CoGiRo"),
+            &ImportOptions {
+                mass: Some(-1.0),
+                ..Default::default()
+            },
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("--mass") && e.kind() == "invalid_argument",
+            "{e}"
+        );
+        let e = import_with(
+            &wirex("CoGiRo"),
+            &ImportOptions {
+                center_of_mass: Some([0.0, f64::NAN, 0.0]),
+                ..Default::default()
+            },
+        )
+        .unwrap_err();
         assert!(e.to_string().contains("--center-of-mass"), "{e}");
     }
 
@@ -156,11 +213,21 @@ mod wirex {
         let text = read(&wirex("CoGiRo"));
         let start = text.find("<platform name=").unwrap();
         let end = text.find("</platform>").unwrap() + "</platform>".len();
-        let p = t.file("NoPlatform.wcrfx", &format!("{}{}", &text[..start], &text[end..]));
+        let p = t.file(
+            "NoPlatform.wcrfx",
+            &format!("{}{}", &text[..start], &text[end..]),
+        );
         let e = import(&p, None).unwrap_err();
         let msg = e.to_string();
-        assert!(e.kind() == "field" && msg.contains("robot.platform@mass") && msg.contains("--mass"), "{msg}");
-        let opts = ImportOptions { mass: Some(1.0), center_of_mass: Some([0.0; 3]), ..Default::default() };
+        assert!(
+            e.kind() == "field" && msg.contains("robot.platform@mass") && msg.contains("--mass"),
+            "{msg}"
+        );
+        let opts = ImportOptions {
+            mass: Some(1.0),
+            center_of_mass: Some([0.0; 3]),
+            ..Default::default()
+        };
         assert_eq!(import_with(&p, &opts).unwrap().robot.mass(), 1.0);
     }
 }
@@ -208,7 +275,13 @@ mod caspr {
         assert_eq!(imp.reference_pose, Some([0.0, 0.0, 2.0]));
         assert!(imp.warnings.is_empty(), "{:?}", imp.warnings);
         let d = imp.dropped.join("\n");
-        for word in ["force_min (100 N for all 8)", "force_max (5000 N for all 8)", "inertia", "q_min", "end_location"] {
+        for word in [
+            "force_min (100 N for all 8)",
+            "force_max (5000 N for all 8)",
+            "inertia",
+            "q_min",
+            "end_location",
+        ] {
             assert!(d.contains(word), "{word:?} not in the dropped list:\n{d}");
         }
     }
@@ -223,7 +296,10 @@ mod caspr {
         assert_eq!(imp.sources, vec![cables.clone(), bodies]);
         // Without --bodies, a name not ending in `_cables.xml` says how to give it.
         let e = import(&cables, None).unwrap_err();
-        assert!(e.to_string().contains("--bodies") && e.to_string().contains("_cables.xml"), "{e}");
+        assert!(
+            e.to_string().contains("--bodies") && e.to_string().contains("_cables.xml"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -233,13 +309,26 @@ mod caspr {
         let e = import(&cables, None).unwrap_err();
         let msg = e.to_string();
         assert_eq!(e.kind(), "io");
-        assert!(msg.contains("Lone_bodies.xml") && msg.contains("--bodies") && msg.contains("bodies file"), "{msg}");
-        let opts = ImportOptions { mass: Some(91.0), center_of_mass: Some([0.0, 0.0, 0.3]), ..Default::default() };
+        assert!(
+            msg.contains("Lone_bodies.xml")
+                && msg.contains("--bodies")
+                && msg.contains("bodies file"),
+            "{msg}"
+        );
+        let opts = ImportOptions {
+            mass: Some(91.0),
+            center_of_mass: Some([0.0, 0.0, 0.3]),
+            ..Default::default()
+        };
         let imp = import_with(&cables, &opts).unwrap();
         assert_eq!(imp.robot.mass(), 91.0);
         assert_eq!(imp.robot.name(), "Lone");
         assert_eq!(imp.reference_pose, None);
-        assert!(imp.warnings.join(" ").contains("no CASPR bodies file"), "{:?}", imp.warnings);
+        assert!(
+            imp.warnings.join(" ").contains("no CASPR bodies file"),
+            "{:?}",
+            imp.warnings
+        );
         // A given --bodies that does not exist is an error even with both options.
         let mut opts = opts;
         opts.bodies = Some(t.0.join("nope.xml").to_string_lossy().into_owned());
@@ -249,20 +338,33 @@ mod caspr {
     #[test]
     fn attachments_relative_to_the_centre_of_mass_are_moved_to_the_joint_frame() {
         let t = TempDir::new("com-reference");
-        let text = read(&caspr_cables()).replacen("attachment_reference=\"joint\"", "attachment_reference=\"com\"", 1);
+        let text = read(&caspr_cables()).replacen(
+            "attachment_reference=\"joint\"",
+            "attachment_reference=\"com\"",
+            1,
+        );
         let cables = t.file("M_cables.xml", &text);
         t.file("M_bodies.xml", &read(&caspr_bodies()));
         let imp = import(&cables, None).unwrap();
         let b = imp.robot.cables()[0].attachment;
-        assert!(close(b, [0.5032 - 0.034, -0.4928 - 0.013, 0.264], 1e-15), "{b:?}");
+        assert!(
+            close(b, [0.5032 - 0.034, -0.4928 - 0.013, 0.264], 1e-15),
+            "{b:?}"
+        );
         assert_eq!(imp.robot.cables()[1].attachment, ATTACHMENTS[1]);
-        assert!(imp.warnings.join(" ").contains("attachment_reference=\"com\""));
+        assert!(imp
+            .warnings
+            .join(" ")
+            .contains("attachment_reference=\"com\""));
     }
 
     #[test]
     fn the_bodies_file_alone_is_refused_with_a_pointer_to_the_cables_file() {
         let e = import(&caspr_bodies(), None).unwrap_err();
-        assert!(e.kind() == "field" && e.to_string().contains("cables file"), "{e}");
+        assert!(
+            e.kind() == "field" && e.to_string().contains("cables file"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -271,12 +373,22 @@ mod caspr {
         let bodies = read(&caspr_bodies());
         let start = bodies.find("<link_rigid").unwrap();
         let end = bodies.find("</link_rigid>").unwrap() + "</link_rigid>".len();
-        let two = format!("{}{}{}", &bodies[..end], &bodies[start..end].replace("num=\"1\"", "num=\"2\""), &bodies[end..]);
+        let two = format!(
+            "{}{}{}",
+            &bodies[..end],
+            &bodies[start..end].replace("num=\"1\"", "num=\"2\""),
+            &bodies[end..]
+        );
         let cables = t.file("Two_cables.xml", &read(&caspr_cables()));
         let b = t.file("Two_bodies.xml", &two);
         let e = import(&cables, None).unwrap_err();
         let msg = e.to_string();
-        assert!(msg.contains(&b) && msg.contains("exactly one <link_rigid>") && msg.contains("2 elements"), "{msg}");
+        assert!(
+            msg.contains(&b)
+                && msg.contains("exactly one <link_rigid>")
+                && msg.contains("2 elements"),
+            "{msg}"
+        );
     }
 
     #[test]
@@ -285,14 +397,34 @@ mod caspr {
         let text = read(&caspr_cables());
         let body_start = text.find("<cable_set").unwrap();
         let body_end = text.find("</cable_set>").unwrap() + "</cable_set>".len();
-        let other = text[body_start..body_end].replace("id=\"original\"", "id=\"moved\"").replace("-7.1775 -5.4361 5.3911", "-7 -5 5");
+        let other = text[body_start..body_end]
+            .replace("id=\"original\"", "id=\"moved\"")
+            .replace("-7.1775 -5.4361 5.3911", "-7 -5 5");
         let both = format!("{}{}{}", &text[..body_start], other, &text[body_start..]);
         t.file("S_bodies.xml", &read(&caspr_bodies()));
         let imp = import(&t.file("S_cables.xml", &both), None).unwrap();
         assert_eq!(imp.robot.cables()[0].anchor, ANCHORS[0]);
-        assert!(imp.dropped.join(" ").contains("\"moved\""), "{:?}", imp.dropped);
-        let e = import(&t.file("S_cables.xml", &both.replace("default_cable_set=\"original\"", "default_cable_set=\"nope\"")), None).unwrap_err();
-        assert!(e.to_string().contains("cables@default_cable_set") && e.to_string().contains("\"moved\""), "{e}");
+        assert!(
+            imp.dropped.join(" ").contains("\"moved\""),
+            "{:?}",
+            imp.dropped
+        );
+        let e = import(
+            &t.file(
+                "S_cables.xml",
+                &both.replace(
+                    "default_cable_set=\"original\"",
+                    "default_cable_set=\"nope\"",
+                ),
+            ),
+            None,
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("cables@default_cable_set")
+                && e.to_string().contains("\"moved\""),
+            "{e}"
+        );
     }
 }
 
@@ -304,7 +436,15 @@ mod not_suspended {
         let e = import(&wirex("IPAnema"), None).unwrap_err();
         let msg = e.to_string();
         assert_eq!(e.kind(), "not_suspended_robot");
-        for word in [wirex("IPAnema").as_str(), "not a suspended robot", "anchors 5-8 are at z = 0", "2 m below", "z = 2", "suspended CDPRs only", "--allow-not-suspended"] {
+        for word in [
+            wirex("IPAnema").as_str(),
+            "not a suspended robot",
+            "anchors 5-8 are at z = 0",
+            "2 m below",
+            "z = 2",
+            "suspended CDPRs only",
+            "--allow-not-suspended",
+        ] {
             assert!(msg.contains(word), "{word:?} not in: {msg}");
         }
     }
@@ -314,35 +454,57 @@ mod not_suspended {
         let e = import(&wirex("Segesta"), None).unwrap_err();
         let msg = e.to_string();
         assert_eq!(e.kind(), "not_suspended_robot");
-        assert!(msg.contains("anchors 1, 3, 5, 7 are at z = 0") && msg.contains("1 m below"), "{msg}");
+        assert!(
+            msg.contains("anchors 1, 3, 5, 7 are at z = 0") && msg.contains("1 m below"),
+            "{msg}"
+        );
     }
 
     #[test]
     fn both_import_with_the_override_and_a_warning() {
         for (name, n) in [("IPAnema", 8), ("Segesta", 8)] {
-            let opts = ImportOptions { allow_not_suspended: true, ..Default::default() };
+            let opts = ImportOptions {
+                allow_not_suspended: true,
+                ..Default::default()
+            };
             let imp = import_with(&wirex(name), &opts).unwrap();
             assert_eq!(imp.robot.num_cables(), n);
             let w = imp.warnings.join("\n");
-            assert!(w.contains("not a suspended robot") && w.contains("imported anyway"), "{name}: {w}");
+            assert!(
+                w.contains("not a suspended robot") && w.contains("imported anyway"),
+                "{name}: {w}"
+            );
         }
         // Analyses then reject poses where a cable pulls down, as for any robot.
-        let imp = import_with(&wirex("IPAnema"), &ImportOptions { allow_not_suspended: true, ..Default::default() }).unwrap();
+        let imp = import_with(
+            &wirex("IPAnema"),
+            &ImportOptions {
+                allow_not_suspended: true,
+                ..Default::default()
+            },
+        )
+        .unwrap();
         let e = configurations(&imp.robot, &Pose::new([0.0, 0.0, 1.0]).unwrap()).unwrap_err();
         assert_eq!(e.kind(), "not_suspended");
     }
 
     #[test]
     fn robot_load_refuses_them_too() {
-        assert_eq!(Robot::load(&wirex("IPAnema")).unwrap_err().kind(), "not_suspended_robot");
+        assert_eq!(
+            Robot::load(&wirex("IPAnema")).unwrap_err().kind(),
+            "not_suspended_robot"
+        );
     }
 
     #[test]
     fn the_cogiro_files_and_the_example_are_suspended() {
         let ex = example_robot();
-        assert!(cablerank::robot::check_suspended(&ex, Some([0.0, 1.0, 2.0]), &Source::Memory).is_ok());
+        assert!(
+            cablerank::robot::check_suspended(&ex, Some([0.0, 1.0, 2.0]), &Source::Memory).is_ok()
+        );
         // A reference pose with the platform above some anchor is refused.
-        let e = cablerank::robot::check_suspended(&ex, Some([0.0, 0.0, 5.0]), &Source::Memory).unwrap_err();
+        let e = cablerank::robot::check_suspended(&ex, Some([0.0, 0.0, 5.0]), &Source::Memory)
+            .unwrap_err();
         assert!(e.to_string().contains("reference pose (0, 0, 5)"), "{e}");
     }
 }
@@ -353,12 +515,18 @@ mod bad_files {
     #[test]
     fn truncated_xml_is_a_syntax_error_naming_the_file() {
         let t = TempDir::new("truncated");
-        for (name, src) in [("CoGiRo.wcrfx", wirex("CoGiRo")), ("T_cables.xml", caspr_cables())] {
+        for (name, src) in [
+            ("CoGiRo.wcrfx", wirex("CoGiRo")),
+            ("T_cables.xml", caspr_cables()),
+        ] {
             let text = read(&src);
             let p = t.file(name, &text[..text.len() / 2]);
             let e = import(&p, None).unwrap_err();
             assert_eq!(e.kind(), "syntax", "{e}");
-            assert!(e.to_string().contains(&p) && e.to_string().contains("not a valid XML file"), "{e}");
+            assert!(
+                e.to_string().contains(&p) && e.to_string().contains("not a valid XML file"),
+                "{e}"
+            );
             assert_eq!(Robot::load(&p).unwrap_err().kind(), "syntax");
         }
         // A truncated bodies file is named too.
@@ -378,14 +546,34 @@ mod bad_files {
         let e = import(&p, None).unwrap_err();
         let msg = e.to_string();
         assert_eq!(e.kind(), "field");
-        assert!(msg.contains(&p) && msg.contains("chain[3].base@y") && msg.contains("missing") && msg.contains("line 13"), "{msg}");
+        assert!(
+            msg.contains(&p)
+                && msg.contains("chain[3].base@y")
+                && msg.contains("missing")
+                && msg.contains("line 13"),
+            "{msg}"
+        );
         // Not a number.
-        let p = t.file("BadX.wcrfx", &text.replacen("x=\"0.503000\"", "x=\"0.5.03\"", 1));
+        let p = t.file(
+            "BadX.wcrfx",
+            &text.replacen("x=\"0.503000\"", "x=\"0.5.03\"", 1),
+        );
         let msg = import(&p, None).unwrap_err().to_string();
-        assert!(msg.contains("chain[1].platform@x") && msg.contains("\"0.5.03\"") && msg.contains("in metres"), "{msg}");
+        assert!(
+            msg.contains("chain[1].platform@x")
+                && msg.contains("\"0.5.03\"")
+                && msg.contains("in metres"),
+            "{msg}"
+        );
         // NaN is not a finite number.
-        let p = t.file("Nan.wcrfx", &text.replacen("mass=\"25.000000\"", "mass=\"nan\"", 1));
-        assert!(import(&p, None).unwrap_err().to_string().contains("robot.platform@mass"));
+        let p = t.file(
+            "Nan.wcrfx",
+            &text.replacen("mass=\"25.000000\"", "mass=\"nan\"", 1),
+        );
+        assert!(import(&p, None)
+            .unwrap_err()
+            .to_string()
+            .contains("robot.platform@mass"));
     }
 
     #[test]
@@ -393,32 +581,63 @@ mod bad_files {
         let t = TempDir::new("caspr-fields");
         t.file("F_bodies.xml", &read(&caspr_bodies()));
         let text = read(&caspr_cables());
-        let no_ref = text.replacen("<cable_ideal name=\"cable 2\" attachment_reference=\"joint\">", "<cable_ideal name=\"cable 2\">", 1);
+        let no_ref = text.replacen(
+            "<cable_ideal name=\"cable 2\" attachment_reference=\"joint\">",
+            "<cable_ideal name=\"cable 2\">",
+            1,
+        );
         let e = import(&t.file("F_cables.xml", &no_ref), None).unwrap_err();
-        assert!(e.to_string().contains("cable_set[original].cable_ideal[2]@attachment_reference") && e.to_string().contains("missing"), "{e}");
+        assert!(
+            e.to_string()
+                .contains("cable_set[original].cable_ideal[2]@attachment_reference")
+                && e.to_string().contains("missing"),
+            "{e}"
+        );
         let bad_loc = text.replacen("-7.4594 -5.1504 5.3999", "-7.4594 -5.1504", 1);
         let e = import(&t.file("F_cables.xml", &bad_loc), None).unwrap_err();
-        assert!(e.to_string().contains("cable_set[original].cable_ideal[2].attachments.attachment[1].location") && e.to_string().contains("three numbers"), "{e}");
+        assert!(
+            e.to_string()
+                .contains("cable_set[original].cable_ideal[2].attachments.attachment[1].location")
+                && e.to_string().contains("three numbers"),
+            "{e}"
+        );
         let bad_link = text.replacen("<link>1</link>", "<link>2</link>", 1);
         let e = import(&t.file("F_cables.xml", &bad_link), None).unwrap_err();
-        assert!(e.to_string().contains("attachment[2].link") && e.to_string().contains("\"2\""), "{e}");
+        assert!(
+            e.to_string().contains("attachment[2].link") && e.to_string().contains("\"2\""),
+            "{e}"
+        );
         // The bodies file's fields are named in the bodies file.
-        let b = t.file("F_bodies.xml", &read(&caspr_bodies()).replace("<mass>91.058</mass>", "<mass>heavy</mass>"));
+        let b = t.file(
+            "F_bodies.xml",
+            &read(&caspr_bodies()).replace("<mass>91.058</mass>", "<mass>heavy</mass>"),
+        );
         let e = import(&t.file("F_cables.xml", &text), None).unwrap_err();
-        assert!(e.to_string().contains(&b) && e.to_string().contains("link_rigid[1].physical.mass"), "{e}");
+        assert!(
+            e.to_string().contains(&b) && e.to_string().contains("link_rigid[1].physical.mass"),
+            "{e}"
+        );
     }
 
     #[test]
     fn another_xml_file_is_refused_by_its_root_element() {
         let t = TempDir::new("other-xml");
         let e = import(&t.file("x.xml", "<?xml version=\"1.0\"?><svg/>"), None).unwrap_err();
-        assert!(e.kind() == "field" && e.to_string().contains("<svg>") && e.to_string().contains("WireX"), "{e}");
+        assert!(
+            e.kind() == "field"
+                && e.to_string().contains("<svg>")
+                && e.to_string().contains("WireX"),
+            "{e}"
+        );
     }
 
     #[test]
     fn a_missing_file_is_an_io_error() {
         let e = Robot::load("/nonexistent/robot.wcrfx").unwrap_err();
-        assert!(e.kind() == "io" && e.to_string().contains("/nonexistent/robot.wcrfx"), "{e}");
+        assert!(
+            e.kind() == "io" && e.to_string().contains("/nonexistent/robot.wcrfx"),
+            "{e}"
+        );
     }
 }
 
@@ -427,8 +646,14 @@ mod load_and_round_trip {
 
     #[test]
     fn robot_load_dispatches_on_the_extension() {
-        assert_eq!(Robot::load(&wirex("CoGiRo")).unwrap(), import(&wirex("CoGiRo"), None).unwrap().robot);
-        assert_eq!(Robot::load(&caspr_cables()).unwrap(), import(&caspr_cables(), None).unwrap().robot);
+        assert_eq!(
+            Robot::load(&wirex("CoGiRo")).unwrap(),
+            import(&wirex("CoGiRo"), None).unwrap().robot
+        );
+        assert_eq!(
+            Robot::load(&caspr_cables()).unwrap(),
+            import(&caspr_cables(), None).unwrap().robot
+        );
         let t = TempDir::new("upper-case");
         let p = t.file("COGIRO.WCRFX", &read(&wirex("CoGiRo")));
         assert_eq!(Robot::load(&p).unwrap().num_cables(), 8);
@@ -451,8 +676,14 @@ mod load_and_round_trip {
             assert_eq!(from_toml_str(&text, Source::Memory).unwrap(), r);
             assert_eq!(Robot::load(&t.file(name, &text)).unwrap(), r);
         }
-        let opts = ImportOptions { allow_not_suspended: true, ..Default::default() };
+        let opts = ImportOptions {
+            allow_not_suspended: true,
+            ..Default::default()
+        };
         let r = import_with(&wirex("Segesta"), &opts).unwrap().robot;
-        assert_eq!(Robot::load(&t.file("s.toml", &to_toml_string(&r))).unwrap(), r);
+        assert_eq!(
+            Robot::load(&t.file("s.toml", &to_toml_string(&r))).unwrap(),
+            r
+        );
     }
 }

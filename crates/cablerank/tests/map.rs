@@ -12,7 +12,10 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 fn no_progress(_: usize) {}
 
 fn opts() -> ReachOptions {
-    ReachOptions { index_only: true, ..ReachOptions::default() }
+    ReachOptions {
+        index_only: true,
+        ..ReachOptions::default()
+    }
 }
 
 #[test]
@@ -21,13 +24,25 @@ fn agrees_with_rank_exactly() {
     // 3 x 2 points around the paper's pose, at z = 2.
     let grid = Grid::new((-1.0, 1.0, 3), (0.0, 1.0, 2), (2.0, 2.0, 1)).unwrap();
     let never = AtomicBool::new(false);
-    let m = map(&robot, &grid, &Rotation::identity(), &opts(), &no_progress, &never).unwrap();
+    let m = map(
+        &robot,
+        &grid,
+        &Rotation::identity(),
+        &opts(),
+        &no_progress,
+        &never,
+    )
+    .unwrap();
     assert_eq!(m.points.len(), 6);
     assert!(!m.cancelled);
     for (k, p) in m.points.iter().enumerate() {
         assert_eq!(p.position, grid.point(k));
         let r = rank(&robot, &Pose::new(p.position).unwrap(), &opts()).unwrap();
-        let valid: Vec<_> = r.configurations.iter().filter(|c| c.status == Status::Valid).collect();
+        let valid: Vec<_> = r
+            .configurations
+            .iter()
+            .filter(|c| c.status == Status::Valid)
+            .collect();
         assert_eq!(p.valid_ccs, valid.len(), "at {:?}", p.position);
         let best = valid[0];
         assert_eq!(p.best.as_ref(), Some(&best.cables), "at {:?}", p.position);
@@ -35,7 +50,13 @@ fn agrees_with_rank_exactly() {
         let e = p.index.unwrap();
         assert_eq!(e.lo.to_bits(), best.index.lo.to_bits());
         assert_eq!(e.hi.map(f64::to_bits), best.index.hi.map(f64::to_bits));
-        assert_eq!(p.status, PointStatus::Ok, "at {:?}: {:?}", p.position, p.reason);
+        assert_eq!(
+            p.status,
+            PointStatus::Ok,
+            "at {:?}: {:?}",
+            p.position,
+            p.reason
+        );
     }
     // (0, 1, 2) is in the grid: the paper's best CC there.
     let p = &m.points[4];
@@ -61,11 +82,31 @@ fn outside_points_are_marked_not_errors() {
     // x = 8 is beyond the anchors (|x| <= 7.33); z = 6 is above every anchor.
     let grid = Grid::new((0.0, 8.0, 2), (0.0, 0.0, 1), (2.0, 6.0, 2)).unwrap();
     let never = AtomicBool::new(false);
-    let m = map(&robot, &grid, &Rotation::identity(), &opts(), &no_progress, &never).unwrap();
+    let m = map(
+        &robot,
+        &grid,
+        &Rotation::identity(),
+        &opts(),
+        &no_progress,
+        &never,
+    )
+    .unwrap();
     let st: Vec<_> = m.points.iter().map(|p| p.status).collect();
-    assert_eq!(st, [PointStatus::Ok, PointStatus::Outside, PointStatus::Outside, PointStatus::Outside]);
+    assert_eq!(
+        st,
+        [
+            PointStatus::Ok,
+            PointStatus::Outside,
+            PointStatus::Outside,
+            PointStatus::Outside
+        ]
+    );
     for p in &m.points[1..] {
-        assert!(p.reason.as_deref().unwrap().contains("outside the frame"), "{:?}", p.reason);
+        assert!(
+            p.reason.as_deref().unwrap().contains("outside the frame"),
+            "{:?}",
+            p.reason
+        );
         assert!(p.best.is_none() && p.index.is_none());
     }
 }
@@ -75,7 +116,15 @@ fn csv_round_trip() {
     let robot = common::example_robot();
     let grid = Grid::new((0.0, 8.0, 2), (0.0, 1.0, 2), (2.0, 2.0, 1)).unwrap();
     let never = AtomicBool::new(false);
-    let m = map(&robot, &grid, &Rotation::identity(), &opts(), &no_progress, &never).unwrap();
+    let m = map(
+        &robot,
+        &grid,
+        &Rotation::identity(),
+        &opts(),
+        &no_progress,
+        &never,
+    )
+    .unwrap();
     let text = to_csv(&m.points);
     assert!(text.starts_with("x,y,z,valid_ccs,best_cc,index_lo,index_hi,status\n"));
     let rows = from_csv(&text).unwrap();
@@ -102,7 +151,15 @@ fn cancellation_returns_partial_results() {
             cancel.store(true, Ordering::SeqCst);
         }
     };
-    let m = map(&robot, &grid, &Rotation::identity(), &opts(), &progress, &cancel).unwrap();
+    let m = map(
+        &robot,
+        &grid,
+        &Rotation::identity(),
+        &opts(),
+        &progress,
+        &cancel,
+    )
+    .unwrap();
     assert_eq!(m.points.len(), 20);
     assert!(m.cancelled);
     let computed = m.computed();
@@ -111,11 +168,22 @@ fn cancellation_returns_partial_results() {
     for (k, p) in m.points.iter().enumerate() {
         assert_eq!(p.position, grid.point(k));
         if p.status != PointStatus::NotComputed {
-            assert_eq!(p, &map_point(&robot, p.position, &Rotation::identity(), &opts()).unwrap());
+            assert_eq!(
+                p,
+                &map_point(&robot, p.position, &Rotation::identity(), &opts()).unwrap()
+            );
         }
     }
     // Cancelled before the start: nothing is computed, and that is not an error.
-    let m = map(&robot, &grid, &Rotation::identity(), &opts(), &no_progress, &AtomicBool::new(true)).unwrap();
+    let m = map(
+        &robot,
+        &grid,
+        &Rotation::identity(),
+        &opts(),
+        &no_progress,
+        &AtomicBool::new(true),
+    )
+    .unwrap();
     assert_eq!(m.computed(), 0);
 }
 
@@ -124,11 +192,37 @@ fn a_range_is_a_slice_of_the_map() {
     let robot = common::example_robot();
     let grid = Grid::new((-1.0, 1.0, 3), (0.0, 1.0, 2), (2.0, 2.0, 1)).unwrap();
     let never = AtomicBool::new(false);
-    let all = map(&robot, &grid, &Rotation::identity(), &opts(), &no_progress, &never).unwrap();
-    let part = map_range(&robot, &grid, &Rotation::identity(), &opts(), 2..5, &no_progress, &never).unwrap();
+    let all = map(
+        &robot,
+        &grid,
+        &Rotation::identity(),
+        &opts(),
+        &no_progress,
+        &never,
+    )
+    .unwrap();
+    let part = map_range(
+        &robot,
+        &grid,
+        &Rotation::identity(),
+        &opts(),
+        2..5,
+        &no_progress,
+        &never,
+    )
+    .unwrap();
     assert_eq!(part.start, 2);
     assert_eq!(part.points, all.points[2..5]);
-    assert!(map_range(&robot, &grid, &Rotation::identity(), &opts(), 2..7, &no_progress, &never).is_err());
+    assert!(map_range(
+        &robot,
+        &grid,
+        &Rotation::identity(),
+        &opts(),
+        2..7,
+        &no_progress,
+        &never
+    )
+    .is_err());
 }
 
 #[test]
@@ -142,12 +236,32 @@ fn grid_values_and_bad_grids() {
     assert_eq!((xs[0], xs[60], xs[120]), (-6.0, 0.0, 6.0));
     assert_eq!((ys[0], ys[40], ys[80]), (-4.0, 0.0, 4.0));
     assert_eq!(g.point(121), [-6.0, -4.0 + 8.0 / 80.0, 2.0]);
-    for (text, needle) in [("1:0:3", "lo < hi"), ("0:1:0", "at least one"), ("0:1", "lo:hi:n"), ("a:1:3", "lo:hi:n"), ("0:1:1", "lo = hi")] {
+    for (text, needle) in [
+        ("1:0:3", "lo < hi"),
+        ("0:1:0", "at least one"),
+        ("0:1", "lo:hi:n"),
+        ("a:1:3", "lo:hi:n"),
+        ("0:1:1", "lo = hi"),
+    ] {
         let e = parse_axis(text, "--x").unwrap_err();
-        assert!(e.to_string().contains("--x") && e.to_string().contains(needle), "{text}: {e}");
+        assert!(
+            e.to_string().contains("--x") && e.to_string().contains(needle),
+            "{text}: {e}"
+        );
     }
     let robot = common::example_robot();
-    let bad = ReachOptions { tol: -1.0, ..opts() };
-    let e = map(&robot, &g, &Rotation::identity(), &bad, &no_progress, &AtomicBool::new(false)).unwrap_err();
+    let bad = ReachOptions {
+        tol: -1.0,
+        ..opts()
+    };
+    let e = map(
+        &robot,
+        &g,
+        &Rotation::identity(),
+        &bad,
+        &no_progress,
+        &AtomicBool::new(false),
+    )
+    .unwrap_err();
     assert!(e.to_string().contains("--tol"));
 }

@@ -7,7 +7,9 @@ mod common;
 
 use cablerank::criteria::{reach, Condition, ReachOptions};
 use cablerank::interval::{pt, Interval};
-use cablerank::path::{parse_range, path_rank, path_reach, CcPathReach, Path, PathRanking, PathReachOptions};
+use cablerank::path::{
+    parse_range, path_rank, path_reach, CcPathReach, Path, PathRanking, PathReachOptions,
+};
 use cablerank::statics::pose_geometry;
 use cablerank::{Pose, Robot, Rotation};
 use std::time::Instant;
@@ -41,19 +43,43 @@ fn show(c: &CcPathReach) -> String {
             a.condition_certified,
             c.certified
         ),
-        (Some(i), None) => format!("{:?} index >= {:.12} certified {}", c.cables, i.lo, c.certified),
-        _ => format!("{:?} not valid on the whole path ({} intervals)", c.cables, c.intervals.len()),
+        (Some(i), None) => format!(
+            "{:?} index >= {:.12} certified {}",
+            c.cables, i.lo, c.certified
+        ),
+        _ => format!(
+            "{:?} not valid on the whole path ({} intervals)",
+            c.cables,
+            c.intervals.len()
+        ),
     }
 }
 
 fn rank(path: &Path, what: &str) -> PathRanking {
     let start = Instant::now();
-    let rk = path_rank(&robot(), path, &Rotation::identity(), &PathReachOptions::default()).unwrap();
+    let rk = path_rank(
+        &robot(),
+        path,
+        &Rotation::identity(),
+        &PathReachOptions::default(),
+    )
+    .unwrap();
     let el = start.elapsed();
     for c in rk.configurations.iter().filter(|c| c.valid_on_whole_path) {
-        println!("{what}: {}  boxes {:?}", show(c), c.conditions.iter().map(|k| k.boxes).collect::<Vec<_>>());
+        println!(
+            "{what}: {}  boxes {:?}",
+            show(c),
+            c.conditions.iter().map(|k| k.boxes).collect::<Vec<_>>()
+        );
     }
-    println!("{what}: {} of {} CCs valid on the whole path, rank in {el:?}", rk.configurations.iter().filter(|c| c.valid_on_whole_path).count(), rk.configurations.len());
+    println!(
+        "{what}: {} of {} CCs valid on the whole path, rank in {el:?}",
+        rk.configurations
+            .iter()
+            .filter(|c| c.valid_on_whole_path)
+            .count(),
+        rk.configurations.len()
+    );
     rk
 }
 
@@ -74,12 +100,20 @@ fn check_witnesses(robot: &Robot, c: &CcPathReach, path_is_arc: bool) -> usize {
     check_witnesses_with(robot, c, &|t| point(path_is_arc, t))
 }
 
-fn check_witnesses_with(robot: &Robot, c: &CcPathReach, point: &dyn Fn(f64) -> [Interval; 3]) -> usize {
+fn check_witnesses_with(
+    robot: &Robot,
+    c: &CcPathReach,
+    point: &dyn Fn(f64) -> [Interval; 3],
+) -> usize {
     let mut n = 0;
     for k in &c.conditions {
-        let (Some(h), Some(w)) = (k.distance.hi, &k.witness) else { continue };
+        let (Some(h), Some(w)) = (k.distance.hi, &k.witness) else {
+            continue;
+        };
         let replace = match k.condition {
-            Condition::Tension { cable } => Some(c.cables.iter().position(|&x| x == cable).unwrap()),
+            Condition::Tension { cable } => {
+                Some(c.cables.iter().position(|&x| x == cable).unwrap())
+            }
             Condition::Singularity => None,
         };
         let signs: Vec<i8> = w
@@ -87,14 +121,28 @@ fn check_witnesses_with(robot: &Robot, c: &CcPathReach, point: &dyn Fn(f64) -> [
             .iter()
             .map(|e| {
                 let g = pose_geometry(robot, &Pose::new(*e).unwrap()).unwrap();
-                common::interval_det_sign(&g.col, &g.wrench, &c.cables, replace).unwrap_or_else(|| panic!("sign not proven at {e:?}"))
+                common::interval_det_sign(&g.col, &g.wrench, &c.cables, replace)
+                    .unwrap_or_else(|| panic!("sign not proven at {e:?}"))
             })
             .collect();
-        assert_ne!(signs[0], signs[1], "{:?} {:?}: no sign change on the witness", c.cables, k.condition);
+        assert_ne!(
+            signs[0], signs[1],
+            "{:?} {:?}: no sign change on the witness",
+            c.cables, k.condition
+        );
         let p = point(w.t);
         for e in &w.ends {
-            let d = (0..3).fold(pt(0.0), |s, l| s + (pt(e[l]) - p[l]).sqr()).sqrt();
-            assert!(d.sup() <= h, "{:?} {:?}: witness end {e:?} at {} > {h} from c({})", c.cables, k.condition, d.sup(), w.t);
+            let d = (0..3)
+                .fold(pt(0.0), |s, l| s + (pt(e[l]) - p[l]).sqr())
+                .sqrt();
+            assert!(
+                d.sup() <= h,
+                "{:?} {:?}: witness end {e:?} at {} > {h} from c({})",
+                c.cables,
+                k.condition,
+                d.sup(),
+                w.t
+            );
         }
         let (a, b) = k.argmin_t.unwrap();
         assert!(a <= w.t && w.t <= b);
@@ -109,7 +157,11 @@ fn check_against_samples(robot: &Robot, path: &Path, c: &CcPathReach, samples: u
     let (t0, t1) = path.range();
     let idx = c.index.unwrap();
     let hi = idx.hi.unwrap();
-    let opt = ReachOptions { tol: 1e-9, index_only: true, ..ReachOptions::default() };
+    let opt = ReachOptions {
+        tol: 1e-9,
+        index_only: true,
+        ..ReachOptions::default()
+    };
     let mut smallest = f64::INFINITY;
     let mut step = 0.0f64;
     let mut prev: Option<[f64; 3]> = None;
@@ -117,24 +169,38 @@ fn check_against_samples(robot: &Robot, path: &Path, c: &CcPathReach, samples: u
         let t = t0 + (t1 - t0) * k as f64 / (samples - 1) as f64;
         let p = path.point_f64(t);
         if let Some(q) = prev {
-            step = step.max(((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt());
+            step = step.max(
+                ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt(),
+            );
         }
         prev = Some(p);
         let r = reach(robot, &Pose::new(p).unwrap(), &c.cables, &opt).unwrap();
         assert!(r.certified, "{:?} at t = {t}", c.cables);
         // The sample point is within 1e-15 of the path point c(t).
-        assert!(idx.lo <= r.index.hi.unwrap() + 1e-12, "{:?}: path index {idx:?} above the pose index {:?} at t = {t}", c.cables, r.index);
+        assert!(
+            idx.lo <= r.index.hi.unwrap() + 1e-12,
+            "{:?}: path index {idx:?} above the pose index {:?} at t = {t}",
+            c.cables,
+            r.index
+        );
         smallest = smallest.min(r.index.lo);
     }
     assert!(hi >= smallest - step / 2.0 - 1e-9, "{:?}: path index {idx:?} more than half a step ({step}) below the smallest sampled pose index {smallest}", c.cables);
-    println!("{:?}: path index {:.10}, smallest of {samples} sampled pose indices {:.10} (step {:.4} m)", c.cables, hi, smallest, step);
+    println!(
+        "{:?}: path index {:.10}, smallest of {samples} sampled pose indices {:.10} (step {:.4} m)",
+        c.cables, hi, smallest, step
+    );
 }
 
 #[test]
 fn the_papers_arc() {
     let r = robot();
     let rk = rank(&arc(), "arc");
-    let whole: Vec<&CcPathReach> = rk.configurations.iter().filter(|c| c.valid_on_whole_path).collect();
+    let whole: Vec<&CcPathReach> = rk
+        .configurations
+        .iter()
+        .filter(|c| c.valid_on_whole_path)
+        .collect();
     assert!(!whole.is_empty());
     for c in &whole {
         assert!(c.certified, "{}", show(c));
@@ -166,18 +232,32 @@ fn one_cc_on_the_arc_and_one_not_valid_on_it() {
     let opt = PathReachOptions::default();
     let start = Instant::now();
     let c = path_reach(&r, &arc(), &Rotation::identity(), &[8, 7, 6, 5, 4, 3], &opt).unwrap();
-    println!("one CC on the arc (validity intervals included): {:?}", start.elapsed());
+    println!(
+        "one CC on the arc (validity intervals included): {:?}",
+        start.elapsed()
+    );
     assert_eq!(c.cables, vec![3, 4, 5, 6, 7, 8]);
     if c.valid_on_whole_path {
         assert!(c.certified);
     }
     let rk = path_rank(&r, &arc(), &Rotation::identity(), &opt).unwrap();
-    let partial = rk.configurations.iter().find(|c| !c.valid_on_whole_path && !c.intervals.is_empty()).expect("a CC valid on part of the arc");
+    let partial = rk
+        .configurations
+        .iter()
+        .find(|c| !c.valid_on_whole_path && !c.intervals.is_empty())
+        .expect("a CC valid on part of the arc");
     let p = path_reach(&r, &arc(), &Rotation::identity(), &partial.cables, &opt).unwrap();
     assert!(!p.valid_on_whole_path && p.index.is_none() && !p.intervals.is_empty());
     assert_eq!(p.intervals, partial.intervals);
     assert!(path_reach(&r, &arc(), &Rotation::identity(), &[1, 2, 3], &opt).is_err());
-    assert!(path_reach(&r, &arc(), &Rotation::identity(), &[1, 2, 3, 4, 5, 6], &PathReachOptions { tol: -1.0, ..opt }).is_err());
+    assert!(path_reach(
+        &r,
+        &arc(),
+        &Rotation::identity(),
+        &[1, 2, 3, 4, 5, 6],
+        &PathReachOptions { tol: -1.0, ..opt }
+    )
+    .is_err());
 }
 
 /// The CC schedule: portions cover the path end to end, each certified valid on all of it,
@@ -189,7 +269,12 @@ fn check_plan(path: &Path, what: &str) {
     let r = robot();
     let start = Instant::now();
     let p = plan(&r, path, &Rotation::identity(), &PlanOptions::default()).unwrap();
-    println!("{what}: plan in {:?}, index {:?}, grid bottleneck {:.9}", start.elapsed(), p.index, p.grid_bottleneck);
+    println!(
+        "{what}: plan in {:?}, index {:?}, grid bottleneck {:.9}",
+        start.elapsed(),
+        p.index,
+        p.grid_bottleneck
+    );
     let (t0, t1) = path.range();
     assert_eq!(p.portions.first().unwrap().t.0, t0);
     assert_eq!(p.portions.last().unwrap().t.1, t1);
@@ -200,7 +285,18 @@ fn check_plan(path: &Path, what: &str) {
     assert!(p.certified);
     for q in &p.portions {
         let i = q.reach.index.unwrap();
-        println!("  t in [{:.6}, {:.6}]  CC {:?}  index [{:.10}, {:.10}]  slack {:?}", q.t.0, q.t.1, q.cables, i.lo, i.hi.unwrap(), q.slack.iter().map(|s| (s.cable, (s.command * 1e4).round() / 1e4)).collect::<Vec<_>>());
+        println!(
+            "  t in [{:.6}, {:.6}]  CC {:?}  index [{:.10}, {:.10}]  slack {:?}",
+            q.t.0,
+            q.t.1,
+            q.cables,
+            i.lo,
+            i.hi.unwrap(),
+            q.slack
+                .iter()
+                .map(|s| (s.cable, (s.command * 1e4).round() / 1e4))
+                .collect::<Vec<_>>()
+        );
         assert!(q.reach.valid_on_whole_path);
         assert!(p.index.lo <= i.lo);
         for s in &q.slack {
@@ -208,7 +304,10 @@ fn check_plan(path: &Path, what: &str) {
                 let t = q.t.0 + (q.t.1 - q.t.0) * k as f64 / 20.0;
                 let c = path.point_f64(t);
                 let cab = &r.cables()[s.cable - 1];
-                let d = (0..3).map(|l| (c[l] + cab.attachment[l] - cab.anchor[l]).powi(2)).sum::<f64>().sqrt();
+                let d = (0..3)
+                    .map(|l| (c[l] + cab.attachment[l] - cab.anchor[l]).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
                 assert!(d <= s.max_length + 1e-12 && s.command >= s.max_length + 0.05 - 1e-12);
             }
         }
@@ -217,7 +316,12 @@ fn check_plan(path: &Path, what: &str) {
         let (a, b) = (path.point_f64(t0), path.point_f64(t0 + (t1 - t0) / 64.0));
         ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
     };
-    assert!(p.index.hi.unwrap() >= p.grid_bottleneck - step - 1e-6, "{:?} {}", p.index, p.grid_bottleneck);
+    assert!(
+        p.index.hi.unwrap() >= p.grid_bottleneck - step - 1e-6,
+        "{:?} {}",
+        p.index,
+        p.grid_bottleneck
+    );
 }
 
 #[test]
@@ -239,10 +343,24 @@ fn random_robots_and_circles() {
         let r = common::random_robot(&mut rng, 8);
         let centre = common::random_position(&mut rng);
         let radius = 0.05 + 0.2 * rand::Rng::gen::<f64>(&mut rng);
-        let Ok(path) = Path::circle(centre, radius, Plane::XY) else { continue };
-        let Ok(rk) = path_rank(&r, &path, &Rotation::identity(), &PathReachOptions::default()) else { continue };
+        let Ok(path) = Path::circle(centre, radius, Plane::XY) else {
+            continue;
+        };
+        let Ok(rk) = path_rank(
+            &r,
+            &path,
+            &Rotation::identity(),
+            &PathReachOptions::default(),
+        ) else {
+            continue;
+        };
         paths += 1;
-        for c in rk.configurations.iter().filter(|c| c.valid_on_whole_path).take(3) {
+        for c in rk
+            .configurations
+            .iter()
+            .filter(|c| c.valid_on_whole_path)
+            .take(3)
+        {
             assert!(c.certified, "{}", show(c));
             let enclose = |t: f64| path.enclose_value(pt(t)).0;
             assert!(check_witnesses_with(&r, c, &enclose) >= 1);
@@ -253,6 +371,8 @@ fn random_robots_and_circles() {
             break;
         }
     }
-    println!("random robots: {paths} circles analysed, {ccs} CCs valid on the whole circle checked");
+    println!(
+        "random robots: {paths} circles analysed, {ccs} CCs valid on the whole circle checked"
+    );
     assert!(ccs >= 5, "only {ccs} CCs checked");
 }

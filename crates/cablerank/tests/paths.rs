@@ -16,7 +16,13 @@ fn robot() -> Robot {
 }
 
 fn run(robot: &Robot, path: &Path) -> Segments {
-    segments(robot, path, &Rotation::identity(), &SegmentOptions::default()).unwrap()
+    segments(
+        robot,
+        path,
+        &Rotation::identity(),
+        &SegmentOptions::default(),
+    )
+    .unwrap()
 }
 
 /// The paper's arc: `(cos t, sin t, 2)`, `t in [0, pi/2]`.
@@ -32,7 +38,13 @@ fn circle() -> Path {
 }
 
 fn inside_some(c: &CcSegments, t: f64, strict: bool) -> bool {
-    c.intervals.iter().any(|i| if strict { i.start.hi < t && t < i.end.lo } else { i.start.lo <= t && t <= i.end.hi })
+    c.intervals.iter().any(|i| {
+        if strict {
+            i.start.hi < t && t < i.end.lo
+        } else {
+            i.start.lo <= t && t <= i.end.hi
+        }
+    })
 }
 
 fn in_undecided(c: &CcSegments, a: f64, b: f64) -> bool {
@@ -51,28 +63,63 @@ fn in_undecided(c: &CcSegments, a: f64, b: f64) -> bool {
 #[allow(clippy::needless_range_loop)]
 fn check_against_grid(robot: &Robot, path: &Path, s: &Segments, n: usize) -> usize {
     let (t0, t1) = s.range;
-    let ts: Vec<f64> = (0..=n).map(|k| if k == n { t1 } else { t0 + (t1 - t0) * k as f64 / n as f64 }).collect();
+    let ts: Vec<f64> = (0..=n)
+        .map(|k| {
+            if k == n {
+                t1
+            } else {
+                t0 + (t1 - t0) * k as f64 / n as f64
+            }
+        })
+        .collect();
     let pts: Vec<[f64; 3]> = ts.iter().map(|&t| path.point_f64(t)).collect();
     let mut transitions = 0;
     for cc in &s.configurations {
         let p = cc_polynomials(robot, &Rotation::identity(), s.c0, &cc.cables);
-        let polys: Vec<FloatPoly> = p.tension.iter().chain(std::iter::once(&p.singularity)).map(FloatPoly::new).collect();
+        let polys: Vec<FloatPoly> = p
+            .tension
+            .iter()
+            .chain(std::iter::once(&p.singularity))
+            .map(FloatPoly::new)
+            .collect();
         let vals: Vec<Vec<f64>> = polys
             .iter()
-            .map(|f| pts.iter().map(|c| f.eval([c[0] - s.c0[0], c[1] - s.c0[1], c[2] - s.c0[2]])).collect())
+            .map(|f| {
+                pts.iter()
+                    .map(|c| f.eval([c[0] - s.c0[0], c[1] - s.c0[1], c[2] - s.c0[2]]))
+                    .collect()
+            })
             .collect();
-        let scale: Vec<f64> = vals.iter().map(|v| v.iter().fold(0.0f64, |m, x| m.max(x.abs()))).collect();
+        let scale: Vec<f64> = vals
+            .iter()
+            .map(|v| v.iter().fold(0.0f64, |m, x| m.max(x.abs())))
+            .collect();
         let clear = |j: usize, k: usize| vals[j][k].abs() > 1e-9 * scale[j];
-        let cond = |j: usize| if j == 6 { cablerank::criteria::Condition::Singularity } else { cablerank::criteria::Condition::Tension { cable: cc.cables[j] } };
+        let cond = |j: usize| {
+            if j == 6 {
+                cablerank::criteria::Condition::Singularity
+            } else {
+                cablerank::criteria::Condition::Tension {
+                    cable: cc.cables[j],
+                }
+            }
+        };
         for j in 0..7 {
             for k in 0..n {
                 if !(clear(j, k) && clear(j, k + 1)) {
                     continue;
                 }
                 let (a, b) = (ts[k], ts[k + 1]);
-                let found = cc.crossings.iter().filter(|x| x.condition == cond(j) && x.lo >= a && x.hi <= b).count();
+                let found = cc
+                    .crossings
+                    .iter()
+                    .filter(|x| x.condition == cond(j) && x.lo >= a && x.hi <= b)
+                    .count();
                 let float_change = (vals[j][k] > 0.0) != (vals[j][k + 1] > 0.0);
-                let undecided = cc.undecided.iter().any(|u| u.condition == Some(cond(j)) && u.lo <= b && a <= u.hi);
+                let undecided = cc
+                    .undecided
+                    .iter()
+                    .any(|u| u.condition == Some(cond(j)) && u.lo <= b && a <= u.hi);
                 if !undecided {
                     assert_eq!(found % 2 == 1, float_change, "CC {:?} {:?}: cell [{a}, {b}]: {found} certified crossings, float sign change {float_change}", cc.cables, cond(j));
                 }
@@ -88,8 +135,17 @@ fn check_against_grid(robot: &Robot, path: &Path, s: &Segments, n: usize) -> usi
         for k in 0..=n {
             let t = ts[k];
             match status(k) {
-                Some(true) => assert!(inside_some(cc, t, false) || in_undecided(cc, t, t), "CC {:?} valid at t = {t} in floating point, outside its intervals {:?}", cc.cables, cc.intervals),
-                Some(false) => assert!(!inside_some(cc, t, true), "CC {:?} invalid at t = {t} in floating point, inside an interval", cc.cables),
+                Some(true) => assert!(
+                    inside_some(cc, t, false) || in_undecided(cc, t, t),
+                    "CC {:?} valid at t = {t} in floating point, outside its intervals {:?}",
+                    cc.cables,
+                    cc.intervals
+                ),
+                Some(false) => assert!(
+                    !inside_some(cc, t, true),
+                    "CC {:?} invalid at t = {t} in floating point, inside an interval",
+                    cc.cables
+                ),
                 None => {}
             }
             if k < n {
@@ -102,7 +158,11 @@ fn check_against_grid(robot: &Robot, path: &Path, s: &Segments, n: usize) -> usi
                             let e_in = x && a <= i.end.lo && i.end.hi <= b;
                             s_in || e_in
                         });
-                        assert!(bracketed || in_undecided(cc, a, b), "CC {:?}: status changes in [{a}, {b}] with no interval end there", cc.cables);
+                        assert!(
+                            bracketed || in_undecided(cc, a, b),
+                            "CC {:?}: status changes in [{a}, {b}] with no interval end there",
+                            cc.cables
+                        );
                     }
                 }
             }
@@ -115,13 +175,29 @@ fn check_against_grid(robot: &Robot, path: &Path, s: &Segments, n: usize) -> usi
 fn check_against_configurations(robot: &Robot, path: &Path, s: &Segments, n: usize, step: usize) {
     let (t0, t1) = s.range;
     for k in (0..=n).step_by(step) {
-        let t = if k == n { t1 } else { t0 + (t1 - t0) * k as f64 / n as f64 };
+        let t = if k == n {
+            t1
+        } else {
+            t0 + (t1 - t0) * k as f64 / n as f64
+        };
         let pose = Pose::new(path.point_f64(t)).unwrap();
-        for (cc, at) in s.configurations.iter().zip(configurations(robot, &pose).unwrap()) {
+        for (cc, at) in s
+            .configurations
+            .iter()
+            .zip(configurations(robot, &pose).unwrap())
+        {
             assert_eq!(cc.cables, at.cables);
             match at.status {
-                Status::Valid => assert!(inside_some(cc, t, false) || in_undecided(cc, t, t), "{:?} valid at t = {t}", cc.cables),
-                Status::Invalid => assert!(!inside_some(cc, t, true), "{:?} invalid at t = {t}", cc.cables),
+                Status::Valid => assert!(
+                    inside_some(cc, t, false) || in_undecided(cc, t, t),
+                    "{:?} valid at t = {t}",
+                    cc.cables
+                ),
+                Status::Invalid => assert!(
+                    !inside_some(cc, t, true),
+                    "{:?} invalid at t = {t}",
+                    cc.cables
+                ),
                 Status::Undecided => {}
             }
         }
@@ -131,7 +207,11 @@ fn check_against_configurations(robot: &Robot, path: &Path, s: &Segments, n: usi
 fn assert_tight(s: &Segments) {
     for cc in &s.configurations {
         for x in &cc.crossings {
-            assert!(x.lo <= x.hi && x.hi - x.lo <= s.tol, "CC {:?}: crossing {x:?} wider than tol", cc.cables);
+            assert!(
+                x.lo <= x.hi && x.hi - x.lo <= s.tol,
+                "CC {:?}: crossing {x:?} wider than tol",
+                cc.cables
+            );
         }
         for i in &cc.intervals {
             assert!(i.start.hi <= i.end.lo, "CC {:?}: {i:?}", cc.cables);
@@ -154,7 +234,13 @@ fn arc_validity_ends_agree_with_float_sign_changes_on_a_fine_grid() {
     let transitions = check_against_grid(&r, &p, &s, 20_000);
     assert!(transitions >= 10, "{transitions}");
     check_against_configurations(&r, &p, &s, 20_000, 50);
-    assert_eq!(s.configurations.iter().filter(|c| c.valid_somewhere()).count(), 10);
+    assert_eq!(
+        s.configurations
+            .iter()
+            .filter(|c| c.valid_somewhere())
+            .count(),
+        10
+    );
 }
 
 #[test]
@@ -166,7 +252,13 @@ fn circle_validity_ends_agree_with_float_sign_changes_on_a_fine_grid() {
     check_against_grid(&r, &p, &s, 20_000);
     check_against_configurations(&r, &p, &s, 20_000, 50);
     // The determinants do change sign on the circle; the computation decides what follows.
-    assert!(s.configurations.iter().map(|c| c.crossings.len()).sum::<usize>() > 10);
+    assert!(
+        s.configurations
+            .iter()
+            .map(|c| c.crossings.len())
+            .sum::<usize>()
+            > 10
+    );
 }
 
 #[test]
@@ -176,9 +268,16 @@ fn the_start_of_each_path_has_the_ccs_valid_at_its_first_pose() {
         let s = run(&r, &p);
         let at = configurations(&r, &Pose::new(first).unwrap()).unwrap();
         for (cc, c) in s.configurations.iter().zip(&at) {
-            let from_start = cc.intervals.first().is_some_and(|i| i.start.lo == 0.0 && i.start.hi == 0.0);
+            let from_start = cc
+                .intervals
+                .first()
+                .is_some_and(|i| i.start.lo == 0.0 && i.start.hi == 0.0);
             match c.status {
-                Status::Valid => assert!(from_start, "{:?} valid at {first:?} but not from t = 0", cc.cables),
+                Status::Valid => assert!(
+                    from_start,
+                    "{:?} valid at {first:?} but not from t = 0",
+                    cc.cables
+                ),
                 Status::Invalid => assert!(!from_start, "{:?} invalid at {first:?}", cc.cables),
                 Status::Undecided => {}
             }
@@ -218,11 +317,21 @@ fn stretches_far_shorter_than_a_millimetre_are_found() {
                 short += 1;
                 for frac in [0.01, 0.5, 0.99] {
                     let t = i.start.hi + frac * len;
-                    let st = cablerank::statics::tensions(&r, &Pose::new(p.point_f64(t)).unwrap(), &cc.cables).unwrap();
+                    let st = cablerank::statics::tensions(
+                        &r,
+                        &Pose::new(p.point_f64(t)).unwrap(),
+                        &cc.cables,
+                    )
+                    .unwrap();
                     assert_eq!(st.status, Status::Valid, "{:?} at {t}", cc.cables);
                 }
                 for t in [i.start.lo - 1e-7, i.end.hi + 1e-7] {
-                    let st = cablerank::statics::tensions(&r, &Pose::new(p.point_f64(t)).unwrap(), &cc.cables).unwrap();
+                    let st = cablerank::statics::tensions(
+                        &r,
+                        &Pose::new(p.point_f64(t)).unwrap(),
+                        &cc.cables,
+                    )
+                    .unwrap();
                     assert_ne!(st.status, Status::Valid, "{:?} at {t}", cc.cables);
                 }
             }
@@ -236,7 +345,10 @@ fn stretches_far_shorter_than_a_millimetre_are_found() {
 fn a_coarser_tolerance_gives_enclosures_that_overlap_the_fine_ones() {
     let r = robot();
     let fine = run(&r, &arc());
-    let opts = SegmentOptions { tol: 1e-5, ..SegmentOptions::default() };
+    let opts = SegmentOptions {
+        tol: 1e-5,
+        ..SegmentOptions::default()
+    };
     let coarse = segments(&r, &arc(), &Rotation::identity(), &opts).unwrap();
     assert_tight(&coarse);
     for (f, c) in fine.configurations.iter().zip(&coarse.configurations) {
@@ -269,8 +381,17 @@ fn the_built_in_circle_agrees_with_the_expression() {
 #[test]
 fn polylines_and_splines_agree_with_float_grids() {
     let r = robot();
-    let pts = [[-2.0, -1.0, 1.0], [0.0, 1.0, 2.0], [2.0, 0.5, 2.5], [1.0, -2.0, 1.5]];
-    for p in [Path::polyline(&pts).unwrap(), Path::catmull_rom(&pts).unwrap(), Path::segment(pts[0], pts[2]).unwrap()] {
+    let pts = [
+        [-2.0, -1.0, 1.0],
+        [0.0, 1.0, 2.0],
+        [2.0, 0.5, 2.5],
+        [1.0, -2.0, 1.5],
+    ];
+    for p in [
+        Path::polyline(&pts).unwrap(),
+        Path::catmull_rom(&pts).unwrap(),
+        Path::segment(pts[0], pts[2]).unwrap(),
+    ] {
         let s = run(&r, &p);
         assert_tight(&s);
         check_against_grid(&r, &p, &s, 4000);
@@ -294,9 +415,16 @@ fn a_path_with_an_unbounded_derivative_is_handled() {
 
 #[test]
 fn an_unparsable_expression_names_its_column() {
-    let e = Path::parse("cos(t), sin(t)*, 2", 0.0, 1.0).unwrap_err().to_string();
-    assert_eq!(e, "--path: column 16: expected an expression after '*', found ','");
-    let e = Path::parse("cos(t), sin(t), 2 +", 0.0, 1.0).unwrap_err().to_string();
+    let e = Path::parse("cos(t), sin(t)*, 2", 0.0, 1.0)
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        e,
+        "--path: column 16: expected an expression after '*', found ','"
+    );
+    let e = Path::parse("cos(t), sin(t), 2 +", 0.0, 1.0)
+        .unwrap_err()
+        .to_string();
     assert_eq!(e, "--path: column 20: expected an expression after '+'");
     let e = parse_range("0:pi/", "--t").unwrap_err().to_string();
     assert_eq!(e, "--t: column 6: expected an expression after '/'");
@@ -304,10 +432,20 @@ fn an_unparsable_expression_names_its_column() {
 
 #[test]
 fn an_empty_parameter_range_is_an_error() {
-    assert!(parse_range("pi/2:0", "--t").unwrap_err().to_string().contains("is empty"));
-    assert!(parse_range("1:1", "--t").unwrap_err().to_string().contains("is empty"));
+    assert!(parse_range("pi/2:0", "--t")
+        .unwrap_err()
+        .to_string()
+        .contains("is empty"));
+    assert!(parse_range("1:1", "--t")
+        .unwrap_err()
+        .to_string()
+        .contains("is empty"));
     let e = Path::parse("cos(t), sin(t), 2", 1.0, 0.0).unwrap_err();
-    assert!(e.to_string().starts_with("--t: the parameter range [1, 0] is empty"), "{e}");
+    assert!(
+        e.to_string()
+            .starts_with("--t: the parameter range [1, 0] is empty"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -319,14 +457,31 @@ fn a_path_leaving_the_frame_is_an_error() {
         assert!(e.to_string().contains(want), "{text}: {e}");
         e
     };
-    let e = check("10*cos(t), 0, 2", 1.0, "the path leaves the robot's frame at t = ");
+    let e = check(
+        "10*cos(t), 0, 2",
+        1.0,
+        "the path leaves the robot's frame at t = ",
+    );
     assert_eq!(e.kind(), "invalid_pose");
     assert!(e.to_string().contains("has x outside the anchors' range"));
     // Leaves through the side y = 5.37281 at t = 0.767544...: the first proven point.
     let e = check("0, 7*t, 2", 1.0, "has y outside the anchors' range");
-    let t: f64 = e.to_string().split("at t = ").nth(1).unwrap().split(':').next().unwrap().parse().unwrap();
+    let t: f64 = e
+        .to_string()
+        .split("at t = ")
+        .nth(1)
+        .unwrap()
+        .split(':')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
     assert!((t - 5.37281 / 7.0).abs() < 1e-9, "{e}");
-    check("0, 0, 4+t", 1.0, "is not below its anchor (the robot is not suspended there)");
+    check(
+        "0, 0, 4+t",
+        1.0,
+        "is not below its anchor (the robot is not suspended there)",
+    );
     let p = Path::parse("log(t), 0, 2", -1.0, 1.0).unwrap();
     let e = segments(&r, &p, &Rotation::identity(), &SegmentOptions::default()).unwrap_err();
     assert_eq!(e.to_string(), "--path: the path expression is undefined for t in [-1, 0] (column 1: the logarithm of a number <= 0)");
@@ -341,14 +496,26 @@ fn a_path_on_which_no_cc_is_valid_is_an_error() {
     let r = robot();
     let p = Path::segment([0.0, -5.0, 2.0], [4.0, -5.0, 2.0]).unwrap();
     let e = segments(&r, &p, &Rotation::identity(), &SegmentOptions::default()).unwrap_err();
-    assert_eq!(e.to_string(), "path: no cable configuration is valid anywhere on this path");
+    assert_eq!(
+        e.to_string(),
+        "path: no cable configuration is valid anywhere on this path"
+    );
 }
 
 #[test]
 fn bad_options_are_errors() {
     let r = robot();
     for tol in [0.0, -1.0, f64::NAN] {
-        let e = segments(&r, &arc(), &Rotation::identity(), &SegmentOptions { tol, ..SegmentOptions::default() }).unwrap_err();
+        let e = segments(
+            &r,
+            &arc(),
+            &Rotation::identity(),
+            &SegmentOptions {
+                tol,
+                ..SegmentOptions::default()
+            },
+        )
+        .unwrap_err();
         assert!(e.to_string().starts_with("--tol:"), "{e}");
     }
 }
@@ -362,8 +529,16 @@ fn bad_options_are_errors() {
 fn a_tangential_zero_is_reported_not_missed() {
     let r = robot();
     let s = run(&r, &arc());
-    let cc = s.configurations.iter().find(|c| c.cables == [1, 2, 3, 5, 6, 7]).unwrap();
-    let x = cc.crossings.iter().find(|x| x.condition == cablerank::criteria::Condition::Tension { cable: 1 }).unwrap();
+    let cc = s
+        .configurations
+        .iter()
+        .find(|c| c.cables == [1, 2, 3, 5, 6, 7])
+        .unwrap();
+    let x = cc
+        .crossings
+        .iter()
+        .find(|x| x.condition == cablerank::criteria::Condition::Tension { cable: 1 })
+        .unwrap();
     let t = 0.5 * (x.lo + x.hi);
     let c = [t.cos(), t.sin(), 2.0];
     let p = cc_polynomials(&r, &Rotation::identity(), c, &cc.cables);
@@ -372,15 +547,38 @@ fn a_tangential_zero_is_reported_not_missed() {
     let n = (g[0] * g[0] + g[1] * g[1]).sqrt();
     let v = [-g[1] / n, g[0] / n, 0.0];
     let h = 0.1;
-    let path = Path::segment([c[0] - h * v[0], c[1] - h * v[1], 2.0], [c[0] + h * v[0], c[1] + h * v[1], 2.0]).unwrap();
+    let path = Path::segment(
+        [c[0] - h * v[0], c[1] - h * v[1], 2.0],
+        [c[0] + h * v[0], c[1] + h * v[1], 2.0],
+    )
+    .unwrap();
     let seg = run(&r, &path);
     let mid = 0.5 * (seg.range.0 + seg.range.1);
-    let cs = seg.configurations.iter().find(|k| k.cables == cc.cables).unwrap();
+    let cs = seg
+        .configurations
+        .iter()
+        .find(|k| k.cables == cc.cables)
+        .unwrap();
     let cond = cablerank::criteria::Condition::Tension { cable: 1 };
     let near = |lo: f64, hi: f64| lo <= mid + 1e-4 && mid - 1e-4 <= hi;
-    let crossings = cs.crossings.iter().filter(|x| x.condition == cond && near(x.lo, x.hi)).count();
-    let undecided = cs.undecided.iter().filter(|u| u.condition == Some(cond) && near(u.lo, u.hi)).count();
-    eprintln!("TANGENT {crossings} {undecided} {:?} {:?}", cs.crossings, cs.undecided);
-    assert!(undecided > 0 || crossings % 2 == 0, "{crossings} crossings, {undecided} undecided: {:?}", cs);
+    let crossings = cs
+        .crossings
+        .iter()
+        .filter(|x| x.condition == cond && near(x.lo, x.hi))
+        .count();
+    let undecided = cs
+        .undecided
+        .iter()
+        .filter(|u| u.condition == Some(cond) && near(u.lo, u.hi))
+        .count();
+    eprintln!(
+        "TANGENT {crossings} {undecided} {:?} {:?}",
+        cs.crossings, cs.undecided
+    );
+    assert!(
+        undecided > 0 || crossings % 2 == 0,
+        "{crossings} crossings, {undecided} undecided: {:?}",
+        cs
+    );
     check_against_grid(&r, &path, &seg, 4000);
 }

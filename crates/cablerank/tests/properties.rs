@@ -59,7 +59,11 @@ fn statics_agree_with_a_float_solve_on_random_robots() {
                 let pos = if k % 2 == 0 {
                     common::random_position(&mut rng)
                 } else {
-                    [rng.gen_range(-8.0..8.0), rng.gen_range(-6.5..6.5), rng.gen_range(0.0..6.5)]
+                    [
+                        rng.gen_range(-8.0..8.0),
+                        rng.gen_range(-6.5..6.5),
+                        rng.gen_range(0.0..6.5),
+                    ]
                 };
                 let pose = Pose::new(pos).unwrap();
                 let res = configurations(&robot, &pose);
@@ -70,7 +74,10 @@ fn statics_agree_with_a_float_solve_on_random_robots() {
                         continue;
                     }
                     (Ok(()), Ok(_)) => {}
-                    (p, r) => panic!("robot with {m} cables at {pos:?}: predicted {p:?}, core says {:?}", r.as_ref().map(|_| ()).map_err(|e| e.to_string())),
+                    (p, r) => panic!(
+                        "robot with {m} cables at {pos:?}: predicted {p:?}, core says {:?}",
+                        r.as_ref().map(|_| ()).map_err(|e| e.to_string())
+                    ),
                 }
                 let ccs = res.unwrap();
                 n_poses += 1;
@@ -95,7 +102,11 @@ fn statics_agree_with_a_float_solve_on_random_robots() {
                         margin_checked += 1;
                     }
                     if fmin < -clear - ferr {
-                        assert_ne!(cc.status, Status::Valid, "clearly negative float tension, {ctx}");
+                        assert_ne!(
+                            cc.status,
+                            Status::Valid,
+                            "clearly negative float tension, {ctx}"
+                        );
                     }
                     // certified claims against the float solve
                     match cc.status {
@@ -103,7 +114,10 @@ fn statics_agree_with_a_float_solve_on_random_robots() {
                         Status::Invalid => assert!(f.iter().any(|&x| x < ferr + 1e-9 * w), "{ctx}"),
                         Status::Undecided => {
                             assert!(cc.reason.is_some(), "{ctx}");
-                            assert!(!trustworthy || fmin.abs() <= clear, "undecided with a clear float margin: {ctx}");
+                            assert!(
+                                !trustworthy || fmin.abs() <= clear,
+                                "undecided with a clear float margin: {ctx}"
+                            );
                         }
                     }
                     if cc.status != Status::Undecided {
@@ -111,7 +125,10 @@ fn statics_agree_with_a_float_solve_on_random_robots() {
                         assert_eq!(t.len(), 6);
                         for (x, enc) in f.iter().zip(t) {
                             let slack = 1e-9 * enc.mag().max(x.abs()) + ferr;
-                            assert!(enc.inf() - slack <= *x && *x <= enc.sup() + slack, "enclosure {enc:?} misses {x}: {ctx}");
+                            assert!(
+                                enc.inf() - slack <= *x && *x <= enc.sup() + slack,
+                                "enclosure {enc:?} misses {x}: {ctx}"
+                            );
                         }
                         // the proven sign of det M_S agrees with the float determinant
                         let d = common::det6(common::float_matrix(&robot, pos, &cc.cables, None));
@@ -125,9 +142,18 @@ fn statics_agree_with_a_float_solve_on_random_robots() {
     }
     eprintln!("statics: {n_poses} poses ({n_rejected} rejected), {n_ccs} CCs, {counts:?}, {margin_checked} with a clear float margin");
     assert!(n_poses >= 60 && n_rejected >= 10, "{n_poses} {n_rejected}");
-    assert!(counts.get("valid").copied().unwrap_or(0) >= 100, "{counts:?}");
-    assert!(counts.get("invalid").copied().unwrap_or(0) >= 1000, "{counts:?}");
-    assert!(margin_checked as f64 >= 0.99 * n_ccs as f64, "{margin_checked} of {n_ccs}");
+    assert!(
+        counts.get("valid").copied().unwrap_or(0) >= 100,
+        "{counts:?}"
+    );
+    assert!(
+        counts.get("invalid").copied().unwrap_or(0) >= 1000,
+        "{counts:?}"
+    );
+    assert!(
+        margin_checked as f64 >= 0.99 * n_ccs as f64,
+        "{margin_checked} of {n_ccs}"
+    );
 }
 
 #[test]
@@ -147,7 +173,9 @@ fn single_cc_tensions_equal_the_enumeration() {
         assert_eq!(one.status, cc.status);
         assert_eq!(one.det_sign, cc.det_sign);
         match (&one.tensions, &cc.tensions) {
-            (Some(a), Some(b)) => assert!(a.iter().zip(b).all(|(x, y)| common::overlap(*x, *y, 0.0))),
+            (Some(a), Some(b)) => {
+                assert!(a.iter().zip(b).all(|(x, y)| common::overlap(*x, *y, 0.0)))
+            }
             (None, None) => {}
             other => panic!("{other:?}"),
         }
@@ -161,20 +189,42 @@ fn single_cc_tensions_equal_the_enumeration() {
 /// `map[k-1]` (1-based) of `a`; `scale` encloses the ratio of the tensions (b / a) and
 /// `rel_slack` the allowed relative floating-point discrepancy.
 #[allow(clippy::too_many_arguments)]
-fn compare_statics(a: &Robot, pa: [f64; 3], b: &Robot, pb: [f64; 3], map: &[usize], scale: Interval, rel_slack: f64, what: &str) -> usize {
+fn compare_statics(
+    a: &Robot,
+    pa: [f64; 3],
+    b: &Robot,
+    pb: [f64; 3],
+    map: &[usize],
+    scale: Interval,
+    rel_slack: f64,
+    what: &str,
+) -> usize {
     let ca = configurations(a, &Pose::new(pa).unwrap()).unwrap();
     let cb = configurations(b, &Pose::new(pb).unwrap()).unwrap();
     assert_eq!(ca.len(), cb.len());
-    let by_set: BTreeMap<Vec<usize>, &cablerank::statics::CcTensions> = ca.iter().map(|c| (c.cables.clone(), c)).collect();
-    let valid_a: BTreeSet<Vec<usize>> = ca.iter().filter(|c| c.status == Status::Valid).map(|c| c.cables.clone()).collect();
+    let by_set: BTreeMap<Vec<usize>, &cablerank::statics::CcTensions> =
+        ca.iter().map(|c| (c.cables.clone(), c)).collect();
+    let valid_a: BTreeSet<Vec<usize>> = ca
+        .iter()
+        .filter(|c| c.status == Status::Valid)
+        .map(|c| c.cables.clone())
+        .collect();
     let mut valid_b_mapped = BTreeSet::new();
     let mut compared = 0;
     for cbb in &cb {
-        let mut orig: Vec<(usize, usize)> = cbb.cables.iter().enumerate().map(|(j, &k)| (map[k - 1], j)).collect();
+        let mut orig: Vec<(usize, usize)> = cbb
+            .cables
+            .iter()
+            .enumerate()
+            .map(|(j, &k)| (map[k - 1], j))
+            .collect();
         orig.sort();
         let key: Vec<usize> = orig.iter().map(|x| x.0).collect();
         let caa = by_set[&key];
-        let ctx = format!("{what}: CC {:?} of the original = {:?} of the transformed: {:?} {:?} vs {:?} {:?}", key, cbb.cables, caa.status, caa.tensions, cbb.status, cbb.tensions);
+        let ctx = format!(
+            "{what}: CC {:?} of the original = {:?} of the transformed: {:?} {:?} vs {:?} {:?}",
+            key, cbb.cables, caa.status, caa.tensions, cbb.status, cbb.tensions
+        );
         assert_eq!(caa.status, cbb.status, "{ctx}");
         if cbb.status == Status::Valid {
             valid_b_mapped.insert(key.clone());
@@ -184,14 +234,21 @@ fn compare_statics(a: &Robot, pa: [f64; 3], b: &Robot, pb: [f64; 3], map: &[usiz
                 let expect = ta[ia] * scale;
                 let got = tb[jb];
                 let slack = rel_slack * expect.mag().max(got.mag());
-                assert!(common::overlap(expect, got, slack), "tension of cable {}: {expect:?} vs {got:?}; {ctx}", key[ia]);
+                assert!(
+                    common::overlap(expect, got, slack),
+                    "tension of cable {}: {expect:?} vs {got:?}; {ctx}",
+                    key[ia]
+                );
             }
             compared += 1;
         } else {
             assert!(caa.tensions.is_none() && cbb.tensions.is_none(), "{ctx}");
         }
     }
-    assert_eq!(valid_a, valid_b_mapped, "{what}: the valid CCs do not map through");
+    assert_eq!(
+        valid_a, valid_b_mapped,
+        "{what}: the valid CCs do not map through"
+    );
     compared
 }
 
@@ -199,7 +256,10 @@ fn compare_statics(a: &Robot, pa: [f64; 3], b: &Robot, pb: [f64; 3], map: &[usiz
 fn statics_are_invariant_under_renumbering_rigid_motion_and_mass() {
     let mut rng = ChaCha8Rng::seed_from_u64(0x5EED_0003);
     let mut compared = 0;
-    let mut robots = vec![(common::example_robot(), [0.0, 1.0, 2.0]), (common::example_robot(), [1.0, 0.0, 2.0])];
+    let mut robots = vec![
+        (common::example_robot(), [0.0, 1.0, 2.0]),
+        (common::example_robot(), [1.0, 0.0, 2.0]),
+    ];
     for m in [7, 8, 9, 10, 12] {
         let r = common::random_robot(&mut rng, m);
         let p = common::random_position(&mut rng);
@@ -215,30 +275,79 @@ fn statics_are_invariant_under_renumbering_rigid_motion_and_mass() {
         let mut order: Vec<usize> = (0..m).collect();
         order.shuffle(&mut rng);
         let map: Vec<usize> = order.iter().map(|i| i + 1).collect();
-        compared += compare_statics(robot, *pos, &robot.permuted(&order).unwrap(), *pos, &map, pt(1.0), 0.0, "renumbering");
+        compared += compare_statics(
+            robot,
+            *pos,
+            &robot.permuted(&order).unwrap(),
+            *pos,
+            &map,
+            pt(1.0),
+            0.0,
+            "renumbering",
+        );
         // translation (exact for the example robot: then the real problem is identical and
         // the enclosures must intersect with no slack)
         let v = [0.25, 0.25, 0.5];
         let moved = common::translated(robot, v);
-        let exact = robot.cables().iter().all(|c| (0..3).all(|k| common::exact_sum(c.anchor[k], v[k]))) && (0..3).all(|k| common::exact_sum(pos[k], v[k]));
+        let exact = robot
+            .cables()
+            .iter()
+            .all(|c| (0..3).all(|k| common::exact_sum(c.anchor[k], v[k])))
+            && (0..3).all(|k| common::exact_sum(pos[k], v[k]));
         if robot.name() == "merlet2015-8cable" {
             assert!(exact);
         }
         let pv = [pos[0] + v[0], pos[1] + v[1], pos[2] + v[2]];
-        compared += compare_statics(robot, *pos, &moved, pv, &id, pt(1.0), if exact { 0.0 } else { 1e-9 }, "translation");
+        compared += compare_statics(
+            robot,
+            *pos,
+            &moved,
+            pv,
+            &id,
+            pt(1.0),
+            if exact { 0.0 } else { 1e-9 },
+            "translation",
+        );
         // rotation by 90 degrees about z (exact) and by a generic angle
-        compared += compare_statics(robot, *pos, &common::rotated_z(robot, 0.0, 1.0), common::rot_z(*pos, 0.0, 1.0), &id, pt(1.0), 0.0, "rotation by 90 deg");
+        compared += compare_statics(
+            robot,
+            *pos,
+            &common::rotated_z(robot, 0.0, 1.0),
+            common::rot_z(*pos, 0.0, 1.0),
+            &id,
+            pt(1.0),
+            0.0,
+            "rotation by 90 deg",
+        );
         let (c, s) = (0.37f64.cos(), 0.37f64.sin());
         let rp = common::rot_z(*pos, c, s);
         let rr = common::rotated_z(robot, c, s);
         if predicted_pose_error(&rr, rp).is_ok() {
-            compared += compare_statics(robot, *pos, &rr, rp, &id, pt(1.0), 1e-9, "rotation by 0.37 rad");
+            compared += compare_statics(
+                robot,
+                *pos,
+                &rr,
+                rp,
+                &id,
+                pt(1.0),
+                1e-9,
+                "rotation by 0.37 rad",
+            );
         }
         // mass: tensions scale by exactly the ratio of the masses
         for k in [2.0, 3.7, 0.013] {
             let heavy = robot.with_mass(robot.mass() * k).unwrap();
             let ratio = pt(heavy.mass()) / pt(robot.mass());
-            compared += compare_statics(robot, *pos, &heavy, *pos, &id, ratio, 0.0, &format!("mass x{k}"));
+            compared += compare_statics(
+                robot,
+                *pos,
+                &heavy,
+                *pos,
+                &id,
+                ratio,
+                0.0,
+                &format!("mass x{k}"),
+            );
         }
     }
     assert!(compared > 2000, "{compared}");
@@ -249,12 +358,18 @@ fn statics_are_invariant_under_renumbering_rigid_motion_and_mass() {
 
 fn condition_key(c: Condition, map: &[usize]) -> Condition {
     match c {
-        Condition::Tension { cable } => Condition::Tension { cable: map[cable - 1] },
+        Condition::Tension { cable } => Condition::Tension {
+            cable: map[cable - 1],
+        },
         Condition::Singularity => Condition::Singularity,
     }
 }
 
-fn enclosures_overlap(a: cablerank::criteria::Enclosure, b: cablerank::criteria::Enclosure, slack: f64) -> bool {
+fn enclosures_overlap(
+    a: cablerank::criteria::Enclosure,
+    b: cablerank::criteria::Enclosure,
+    slack: f64,
+) -> bool {
     let ahi = a.hi.unwrap_or(f64::INFINITY);
     let bhi = b.hi.unwrap_or(f64::INFINITY);
     a.lo - slack <= bhi && b.lo - slack <= ahi
@@ -268,18 +383,44 @@ fn compare_rankings(a: &Ranking, b: &Ranking, map: &[usize], what: &str) {
         k
     };
     let id: Vec<usize> = (1..=64).collect();
-    let ma: BTreeMap<Vec<usize>, &CcReach> = a.configurations.iter().map(|c| (key(c, &id), c)).collect();
-    let mb: BTreeMap<Vec<usize>, &CcReach> = b.configurations.iter().map(|c| (key(c, map), c)).collect();
-    assert_eq!(ma.keys().collect::<Vec<_>>(), mb.keys().collect::<Vec<_>>(), "{what}: ranked CCs differ");
+    let ma: BTreeMap<Vec<usize>, &CcReach> =
+        a.configurations.iter().map(|c| (key(c, &id), c)).collect();
+    let mb: BTreeMap<Vec<usize>, &CcReach> =
+        b.configurations.iter().map(|c| (key(c, map), c)).collect();
+    assert_eq!(
+        ma.keys().collect::<Vec<_>>(),
+        mb.keys().collect::<Vec<_>>(),
+        "{what}: ranked CCs differ"
+    );
     for (k, ca) in &ma {
         let cb = mb[k];
         assert_eq!(ca.status, cb.status, "{what} {k:?}");
-        assert!(enclosures_overlap(ca.index, cb.index, 1e-8), "{what} {k:?}: index {:?} vs {:?}", ca.index, cb.index);
-        assert!(ca.index.width() <= 1e-9 && cb.index.width() <= 1e-9, "{what} {k:?}: {:?} {:?}", ca.index, cb.index);
+        assert!(
+            enclosures_overlap(ca.index, cb.index, 1e-8),
+            "{what} {k:?}: index {:?} vs {:?}",
+            ca.index,
+            cb.index
+        );
+        assert!(
+            ca.index.width() <= 1e-9 && cb.index.width() <= 1e-9,
+            "{what} {k:?}: {:?} {:?}",
+            ca.index,
+            cb.index
+        );
         assert_eq!(ca.conditions.len(), cb.conditions.len());
         for cond in &ca.conditions {
-            let other = cb.conditions.iter().find(|x| condition_key(x.condition, map) == cond.condition).expect("condition");
-            assert!(enclosures_overlap(cond.distance, other.distance, 1e-8), "{what} {k:?} {:?}: {:?} vs {:?}", cond.condition, cond.distance, other.distance);
+            let other = cb
+                .conditions
+                .iter()
+                .find(|x| condition_key(x.condition, map) == cond.condition)
+                .expect("condition");
+            assert!(
+                enclosures_overlap(cond.distance, other.distance, 1e-8),
+                "{what} {k:?} {:?}: {:?} vs {:?}",
+                cond.condition,
+                cond.distance,
+                other.distance
+            );
         }
     }
 }
@@ -288,29 +429,58 @@ fn compare_rankings(a: &Ranking, b: &Ranking, map: &[usize], what: &str) {
 fn criterion1_is_invariant_on_the_example_robot() {
     let robot = common::example_robot();
     let pos = [0.0, 1.0, 2.0];
-    let opt = ReachOptions { tol: 1e-9, ..Default::default() };
+    let opt = ReachOptions {
+        tol: 1e-9,
+        ..Default::default()
+    };
     let base = rank(&robot, &Pose::new(pos).unwrap(), &opt).unwrap();
     assert!(base.configurations.len() >= 4);
     let id: Vec<usize> = (1..=8).collect();
     // renumbering
     let order = [6, 2, 7, 0, 3, 5, 1, 4];
     let map: Vec<usize> = order.iter().map(|i| i + 1).collect();
-    let r = rank(&robot.permuted(&order).unwrap(), &Pose::new(pos).unwrap(), &opt).unwrap();
+    let r = rank(
+        &robot.permuted(&order).unwrap(),
+        &Pose::new(pos).unwrap(),
+        &opt,
+    )
+    .unwrap();
     compare_rankings(&base, &r, &map, "renumbering");
     // translation
     let v = [0.25, 0.25, 0.5];
-    let r = rank(&common::translated(&robot, v), &Pose::new([pos[0] + v[0], pos[1] + v[1], pos[2] + v[2]]).unwrap(), &opt).unwrap();
+    let r = rank(
+        &common::translated(&robot, v),
+        &Pose::new([pos[0] + v[0], pos[1] + v[1], pos[2] + v[2]]).unwrap(),
+        &opt,
+    )
+    .unwrap();
     compare_rankings(&base, &r, &id, "translation");
     // rotations about z (R_max is the diagonal of the anchors' box, which a rotation by a
     // generic angle changes: fix it so that the one-sided results compare)
-    let fixed = ReachOptions { max_radius: Some(robot.default_max_radius()), ..opt };
+    let fixed = ReachOptions {
+        max_radius: Some(robot.default_max_radius()),
+        ..opt
+    };
     let base_fixed = rank(&robot, &Pose::new(pos).unwrap(), &fixed).unwrap();
-    for (c, s, what) in [(0.0, 1.0, "rotation by 90 deg"), (0.6f64.cos(), 0.6f64.sin(), "rotation by 0.6 rad")] {
-        let r = rank(&common::rotated_z(&robot, c, s), &Pose::new(common::rot_z(pos, c, s)).unwrap(), &fixed).unwrap();
+    for (c, s, what) in [
+        (0.0, 1.0, "rotation by 90 deg"),
+        (0.6f64.cos(), 0.6f64.sin(), "rotation by 0.6 rad"),
+    ] {
+        let r = rank(
+            &common::rotated_z(&robot, c, s),
+            &Pose::new(common::rot_z(pos, c, s)).unwrap(),
+            &fixed,
+        )
+        .unwrap();
         compare_rankings(&base_fixed, &r, &id, what);
     }
     // mass
-    let r = rank(&robot.with_mass(2.5).unwrap(), &Pose::new(pos).unwrap(), &opt).unwrap();
+    let r = rank(
+        &robot.with_mass(2.5).unwrap(),
+        &Pose::new(pos).unwrap(),
+        &opt,
+    )
+    .unwrap();
     compare_rankings(&base, &r, &id, "mass x2.5");
 }
 
@@ -354,8 +524,16 @@ fn check_reach(robot: &Robot, pos: [f64; 3], cc: &CcReach, tol: f64, st: &mut Cr
     assert_eq!(cc.status, Status::Valid);
     assert_eq!(cc.conditions.len(), 7, "{:?}", cc.cables);
     st.ccs += 1;
-    let lo = cc.conditions.iter().map(|c| c.distance.lo).fold(f64::INFINITY, f64::min);
-    assert_eq!(cc.index.lo, lo, "{:?}: index.lo is not the minimum of the conditions", cc.cables);
+    let lo = cc
+        .conditions
+        .iter()
+        .map(|c| c.distance.lo)
+        .fold(f64::INFINITY, f64::min);
+    assert_eq!(
+        cc.index.lo, lo,
+        "{:?}: index.lo is not the minimum of the conditions",
+        cc.cables
+    );
     let his: Vec<f64> = cc.conditions.iter().filter_map(|c| c.distance.hi).collect();
     let hi = his.iter().cloned().fold(f64::INFINITY, f64::min);
     if his.is_empty() {
@@ -368,24 +546,43 @@ fn check_reach(robot: &Robot, pos: [f64; 3], cc: &CcReach, tol: f64, st: &mut Cr
     }
     for (k, cond) in cc.conditions.iter().enumerate() {
         st.conditions += 1;
-        let want = if k < 6 { Condition::Tension { cable: cc.cables[k] } } else { Condition::Singularity };
+        let want = if k < 6 {
+            Condition::Tension {
+                cable: cc.cables[k],
+            }
+        } else {
+            Condition::Singularity
+        };
         assert_eq!(cond.condition, want);
         let replace = if k < 6 { Some(k) } else { None };
-        let ctx = format!("CC {:?} {:?} at {pos:?}: {:?}", cc.cables, cond.condition, cond.distance);
+        let ctx = format!(
+            "CC {:?} {:?} at {pos:?}: {:?}",
+            cc.cables, cond.condition, cond.distance
+        );
         assert!(cond.distance.lo >= 0.0, "{ctx}");
         if let Some(h) = cond.distance.hi {
             assert!(cond.distance.lo <= h, "{ctx}");
             if cond.certified {
                 assert!(h - cond.distance.lo <= tol, "{ctx}");
             }
-            match cond.witness.as_ref().expect("a witness for every upper bound") {
+            match cond
+                .witness
+                .as_ref()
+                .expect("a witness for every upper bound")
+            {
                 Witness::SignChange { ends } => {
                     st.sign_witnesses += 1;
                     let s0 = proven_sign(robot, ends[0], &cc.cables, replace);
                     let s1 = proven_sign(robot, ends[1], &cc.cables, replace);
-                    assert!(s0.is_some() && s1.is_some() && s0 != s1, "witness {ends:?}: signs {s0:?} {s1:?}; {ctx}");
+                    assert!(
+                        s0.is_some() && s1.is_some() && s0 != s1,
+                        "witness {ends:?}: signs {s0:?} {s1:?}; {ctx}"
+                    );
                     let far = norm(sub(ends[0], pos)).max(norm(sub(ends[1], pos)));
-                    assert!(h >= far * (1.0 - 1e-14), "witness end {far} beyond hi: {ctx}");
+                    assert!(
+                        h >= far * (1.0 - 1e-14),
+                        "witness end {far} beyond hi: {ctx}"
+                    );
                 }
                 Witness::Krawczyk { lo, hi } => {
                     st.krawczyk_witnesses += 1;
@@ -413,11 +610,17 @@ fn sample_rays(robot: &Robot, pos: [f64; 3], rmax: f64, cc: &CcReach, st: &mut C
             None => rmax,
         };
         let rs = common::ray_search(robot, pos, &cc.cables, replace, 2000, 300, tmax, 1e-12, 3);
-        let ctx = format!("CC {:?} {:?} at {pos:?}: certified {:?}, float {rs:?}", cc.cables, cond.condition, cond.distance);
+        let ctx = format!(
+            "CC {:?} {:?} at {pos:?}: certified {:?}, float {rs:?}",
+            cc.cables, cond.condition, cond.distance
+        );
         let lo = cond.distance.lo;
         let slack = 1e-9 * (1.0 + lo);
         for t in [rs.coarse, rs.refined].into_iter().flatten() {
-            assert!(t >= lo - slack, "float sampling found a zero closer than lo: {ctx}");
+            assert!(
+                t >= lo - slack,
+                "float sampling found a zero closer than lo: {ctx}"
+            );
         }
         match (cond.distance.hi, rs.refined) {
             (Some(h), Some(t)) if cond.certified => {
@@ -429,10 +632,15 @@ fn sample_rays(robot: &Robot, pos: [f64; 3], rmax: f64, cc: &CcReach, st: &mut C
                 assert!(gap <= 1e-3 * h.max(1.0), "float minimum far from hi: {ctx}");
                 // the raw sampling (2000 directions, angular spacing ~0.08 rad) is coarser
                 let c = rs.coarse.unwrap();
-                assert!(c - h <= 5e-3 * h.max(1.0), "coarse float minimum far from hi: {ctx}");
+                assert!(
+                    c - h <= 5e-3 * h.max(1.0),
+                    "coarse float minimum far from hi: {ctx}"
+                );
                 st.sampled += 1;
             }
-            (Some(h), None) if matches!(cond.witness, Some(Witness::SignChange { .. })) => panic!("no float sign change within {tmax} although hi = {h}: {ctx}"),
+            (Some(h), None) if matches!(cond.witness, Some(Witness::SignChange { .. })) => {
+                panic!("no float sign change within {tmax} although hi = {h}: {ctx}")
+            }
             _ => {}
         }
     }
@@ -440,9 +648,20 @@ fn sample_rays(robot: &Robot, pos: [f64; 3], rmax: f64, cc: &CcReach, st: &mut C
 
 fn criterion1_random(seed: u64, sizes: &[usize]) -> Criterion1Stats {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut st = Criterion1Stats { ccs: 0, conditions: 0, sign_witnesses: 0, krawczyk_witnesses: 0, sampled: 0, worst_gap: 0.0, worst_coarse_gap: 0.0 };
+    let mut st = Criterion1Stats {
+        ccs: 0,
+        conditions: 0,
+        sign_witnesses: 0,
+        krawczyk_witnesses: 0,
+        sampled: 0,
+        worst_gap: 0.0,
+        worst_coarse_gap: 0.0,
+    };
     let tol = 1e-7;
-    let opt = ReachOptions { tol, ..Default::default() };
+    let opt = ReachOptions {
+        tol,
+        ..Default::default()
+    };
     for &m in sizes {
         // a random robot and a pose where some CC is valid
         let mut attempts = 0;
@@ -450,20 +669,31 @@ fn criterion1_random(seed: u64, sizes: &[usize]) -> Criterion1Stats {
             let robot = common::random_robot(&mut rng, m);
             for _ in 0..10 {
                 attempts += 1;
-                assert!(attempts < 500, "no pose with a valid CC for random robots with {m} cables");
+                assert!(
+                    attempts < 500,
+                    "no pose with a valid CC for random robots with {m} cables"
+                );
                 let pos = common::random_position(&mut rng);
                 if predicted_pose_error(&robot, pos).is_err() {
                     continue;
                 }
                 // cheap filter first
-                if !configurations(&robot, &Pose::new(pos).unwrap()).unwrap().iter().any(|c| c.status == Status::Valid) {
+                if !configurations(&robot, &Pose::new(pos).unwrap())
+                    .unwrap()
+                    .iter()
+                    .any(|c| c.status == Status::Valid)
+                {
                     continue;
                 }
                 let r = rank(&robot, &Pose::new(pos).unwrap(), &opt).unwrap();
                 break 'search (robot, pos, r);
             }
         };
-        let valid: Vec<&CcReach> = ranking.configurations.iter().filter(|c| c.status == Status::Valid).collect();
+        let valid: Vec<&CcReach> = ranking
+            .configurations
+            .iter()
+            .filter(|c| c.status == Status::Valid)
+            .collect();
         for cc in &valid {
             check_reach(&robot, pos, cc, tol, &mut st);
         }
@@ -484,7 +714,10 @@ fn criterion1_random(seed: u64, sizes: &[usize]) -> Criterion1Stats {
 #[test]
 fn criterion1_on_random_robots_a() {
     let st = criterion1_random(0x5EED_0004, &[7, 8, 9]);
-    eprintln!("sign evaluations through pose_geometry so far: {}", CORE_GEOMETRY_USED.load(std::sync::atomic::Ordering::Relaxed));
+    eprintln!(
+        "sign evaluations through pose_geometry so far: {}",
+        CORE_GEOMETRY_USED.load(std::sync::atomic::Ordering::Relaxed)
+    );
     eprintln!(
         "criterion 1 (a): {} CCs, {} conditions, {} sign-change witnesses, {} Krawczyk, {} sampled, worst float gap {:.2e} (coarse {:.2e})",
         st.ccs, st.conditions, st.sign_witnesses, st.krawczyk_witnesses, st.sampled, st.worst_gap, st.worst_coarse_gap
@@ -505,10 +738,22 @@ fn criterion1_on_random_robots_b() {
 #[test]
 fn criterion1_on_the_example_robot_against_float_sampling() {
     let robot = common::example_robot();
-    let mut st = Criterion1Stats { ccs: 0, conditions: 0, sign_witnesses: 0, krawczyk_witnesses: 0, sampled: 0, worst_gap: 0.0, worst_coarse_gap: 0.0 };
+    let mut st = Criterion1Stats {
+        ccs: 0,
+        conditions: 0,
+        sign_witnesses: 0,
+        krawczyk_witnesses: 0,
+        sampled: 0,
+        worst_gap: 0.0,
+        worst_coarse_gap: 0.0,
+    };
     for pos in [[0.0, 1.0, 2.0], [1.0, 0.0, 2.0]] {
         let r = rank(&robot, &Pose::new(pos).unwrap(), &ReachOptions::default()).unwrap();
-        for cc in r.configurations.iter().filter(|c| c.status == Status::Valid) {
+        for cc in r
+            .configurations
+            .iter()
+            .filter(|c| c.status == Status::Valid)
+        {
             check_reach(&robot, pos, cc, 1e-9, &mut st);
         }
         sample_rays(&robot, pos, r.max_radius, &r.configurations[0], &mut st);
@@ -524,7 +769,15 @@ fn the_criterion1_checks_catch_corrupted_results() {
     let pos = [0.0, 1.0, 2.0];
     let r = rank(&robot, &Pose::new(pos).unwrap(), &ReachOptions::default()).unwrap();
     let good = r.configurations[0].clone();
-    let stats = || Criterion1Stats { ccs: 0, conditions: 0, sign_witnesses: 0, krawczyk_witnesses: 0, sampled: 0, worst_gap: 0.0, worst_coarse_gap: 0.0 };
+    let stats = || Criterion1Stats {
+        ccs: 0,
+        conditions: 0,
+        sign_witnesses: 0,
+        krawczyk_witnesses: 0,
+        sampled: 0,
+        worst_gap: 0.0,
+        worst_coarse_gap: 0.0,
+    };
     check_reach(&robot, pos, &good, 1e-9, &mut stats());
     let caught = |cc: CcReach, rays: bool| {
         std::panic::catch_unwind(|| {
@@ -538,20 +791,49 @@ fn the_criterion1_checks_catch_corrupted_results() {
     // (each caught case prints its panic message in the captured output of this test)
     // a lower bound too large by 1 mm (and a consistent index): only the float sampling sees it
     let mut bad = good.clone();
-    let k = bad.conditions.iter().enumerate().min_by(|a, b| a.1.distance.lo.total_cmp(&b.1.distance.lo)).unwrap().0;
+    let k = bad
+        .conditions
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.distance.lo.total_cmp(&b.1.distance.lo))
+        .unwrap()
+        .0;
     bad.conditions[k].distance.lo += 1e-3;
     bad.conditions[k].distance.hi = bad.conditions[k].distance.hi.map(|h| h + 1e-3);
     bad.conditions[k].certified = false;
-    bad.index.lo = bad.conditions.iter().map(|c| c.distance.lo).fold(f64::INFINITY, f64::min);
-    bad.index.hi = bad.conditions.iter().filter_map(|c| c.distance.hi).fold(None, |m: Option<f64>, h| Some(m.map_or(h, |m| m.min(h))));
+    bad.index.lo = bad
+        .conditions
+        .iter()
+        .map(|c| c.distance.lo)
+        .fold(f64::INFINITY, f64::min);
+    bad.index.hi = bad
+        .conditions
+        .iter()
+        .filter_map(|c| c.distance.hi)
+        .fold(None, |m: Option<f64>, h| Some(m.map_or(h, |m| m.min(h))));
     let c1 = caught(bad, true);
     // an upper bound 1 mm too small: the float minimum is then farther than hi
     let mut bad = good.clone();
-    bad.conditions[0].distance.hi = bad.conditions[0].distance.hi.map(|h| h - 1e-3 * h.max(1.0) * 1.5);
+    bad.conditions[0].distance.hi = bad.conditions[0]
+        .distance
+        .hi
+        .map(|h| h - 1e-3 * h.max(1.0) * 1.5);
     bad.conditions[0].distance.lo = bad.conditions[0].distance.hi.unwrap() - 1e-10;
-    bad.index.lo = bad.conditions.iter().map(|c| c.distance.lo).fold(f64::INFINITY, f64::min);
-    bad.index.hi = bad.conditions.iter().filter_map(|c| c.distance.hi).fold(None, |m: Option<f64>, h| Some(m.map_or(h, |m| m.min(h))));
-    bad.limiting = bad.conditions.iter().min_by(|a, b| a.distance.hi.unwrap().total_cmp(&b.distance.hi.unwrap())).map(|c| c.condition);
+    bad.index.lo = bad
+        .conditions
+        .iter()
+        .map(|c| c.distance.lo)
+        .fold(f64::INFINITY, f64::min);
+    bad.index.hi = bad
+        .conditions
+        .iter()
+        .filter_map(|c| c.distance.hi)
+        .fold(None, |m: Option<f64>, h| Some(m.map_or(h, |m| m.min(h))));
+    bad.limiting = bad
+        .conditions
+        .iter()
+        .min_by(|a, b| a.distance.hi.unwrap().total_cmp(&b.distance.hi.unwrap()))
+        .map(|c| c.condition);
     let c2 = caught(bad, true);
     // a witness whose ends do not bracket a zero
     let mut bad = good.clone();
@@ -599,19 +881,35 @@ fn exact_zero_tension_is_undecided_with_a_reason() {
     let kappa = common::float_condition(&robot, pos, &[1, 2, 3, 4, 5, 6]);
     assert!(kappa < 1e3, "{kappa}");
     let f = common::float_tensions(&robot, pos, &[1, 2, 3, 4, 5, 6]).unwrap();
-    assert!(f[3..].iter().all(|x| x.abs() < 1e-12) && f[0] > 1.0 && (f[1] - f[2]).abs() < 1e-9, "{f:?}");
+    assert!(
+        f[3..].iter().all(|x| x.abs() < 1e-12) && f[0] > 1.0 && (f[1] - f[2]).abs() < 1e-9,
+        "{f:?}"
+    );
     let pose = Pose::new(pos).unwrap();
     let ccs = configurations(&robot, &pose).unwrap();
     assert_eq!(ccs.len(), 1);
     let cc = &ccs[0];
     assert_eq!(cc.status, Status::Undecided, "{cc:?}");
     let reason = cc.reason.as_deref().expect("a reason");
-    assert!(["cable 4", "cable 5", "cable 6"].iter().any(|c| reason.contains(c)), "{reason}");
-    let t = cc.tensions.as_ref().expect("regular matrix: tensions are enclosed");
+    assert!(
+        ["cable 4", "cable 5", "cable 6"]
+            .iter()
+            .any(|c| reason.contains(c)),
+        "{reason}"
+    );
+    let t = cc
+        .tensions
+        .as_ref()
+        .expect("regular matrix: tensions are enclosed");
     assert!(t[3..].iter().all(|x| x.contains(0.0)), "{t:?}");
     // tau = rho * t with t = (2, 1, 1) * w / 16: tau_1 / tau_2 = 2 sqrt(20) / sqrt(24)
     let ratio = pt(2.0) * (pt(20.0) / pt(24.0)).sqrt();
-    assert!(t[0].inf() > 0.0 && common::overlap(t[1], t[2], 0.0) && common::overlap(t[0], t[1] * ratio, 0.0), "{t:?}");
+    assert!(
+        t[0].inf() > 0.0
+            && common::overlap(t[1], t[2], 0.0)
+            && common::overlap(t[0], t[1] * ratio, 0.0),
+        "{t:?}"
+    );
     assert!(cc.det_sign.is_some());
     let r = rank(&robot, &pose, &ReachOptions::default()).unwrap();
     assert_eq!(r.configurations.len(), 1);
@@ -627,7 +925,15 @@ fn exact_zero_tension_is_undecided_with_a_reason() {
 fn singular_wrench_matrix_is_undecided_with_a_reason() {
     // all attachments at the platform origin: every cable line passes through C, the moment
     // rows of W_S vanish and W_S is singular at every pose
-    let anchors = [[5.0, 0.0, 4.0], [2.5, 4.0, 4.5], [-2.5, 4.0, 4.0], [-5.0, 0.0, 4.5], [-2.5, -4.0, 4.0], [2.5, -4.0, 4.5], [0.0, 0.0, 6.0]];
+    let anchors = [
+        [5.0, 0.0, 4.0],
+        [2.5, 4.0, 4.5],
+        [-2.5, 4.0, 4.0],
+        [-5.0, 0.0, 4.5],
+        [-2.5, -4.0, 4.0],
+        [2.5, -4.0, 4.5],
+        [0.0, 0.0, 6.0],
+    ];
     let pairs: Vec<([f64; 3], [f64; 3])> = anchors.iter().map(|&a| (a, [0.0; 3])).collect();
     let robot = common::robot_from(&pairs, 3.0, [0.0; 3]).unwrap();
     let pose = Pose::new([0.2, -0.3, 1.0]).unwrap();
@@ -636,7 +942,11 @@ fn singular_wrench_matrix_is_undecided_with_a_reason() {
     for cc in &ccs {
         assert_eq!(cc.status, Status::Undecided, "{cc:?}");
         assert!(cc.tensions.is_none() && cc.det_sign.is_none());
-        assert!(cc.reason.as_deref().unwrap().contains("singular"), "{:?}", cc.reason);
+        assert!(
+            cc.reason.as_deref().unwrap().contains("singular"),
+            "{:?}",
+            cc.reason
+        );
     }
     let r = rank(&robot, &pose, &ReachOptions::default()).unwrap();
     assert_eq!(r.configurations.len(), 7);
@@ -646,15 +956,35 @@ fn singular_wrench_matrix_is_undecided_with_a_reason() {
     }
     // the same 6 cables with the attachments of a real platform are decided
     let mut rng = ChaCha8Rng::seed_from_u64(7);
-    let pairs: Vec<([f64; 3], [f64; 3])> = anchors[..6].iter().map(|&a| (a, [rng.gen_range(-0.5..0.5), rng.gen_range(-0.5..0.5), rng.gen_range(0.0..0.5)])).collect();
+    let pairs: Vec<([f64; 3], [f64; 3])> = anchors[..6]
+        .iter()
+        .map(|&a| {
+            (
+                a,
+                [
+                    rng.gen_range(-0.5..0.5),
+                    rng.gen_range(-0.5..0.5),
+                    rng.gen_range(0.0..0.5),
+                ],
+            )
+        })
+        .collect();
     let ok = common::robot_from(&pairs, 3.0, [0.0; 3]).unwrap();
-    assert_ne!(configurations(&ok, &pose).unwrap()[0].status, Status::Undecided);
+    assert_ne!(
+        configurations(&ok, &pose).unwrap()[0].status,
+        Status::Undecided
+    );
 }
 
 /// The proven sign of the quantity a condition is about at `p`: `det M_S` for the
 /// singularity, the tension `tau_k` (sign of `det M_S^(k) / det M_S`) for cable `k`, computed
 /// by this file (not by the core).
-fn my_condition_sign(robot: &Robot, p: [f64; 3], cables: &[usize], replace: Option<usize>) -> Option<i8> {
+fn my_condition_sign(
+    robot: &Robot,
+    p: [f64; 3],
+    cables: &[usize],
+    replace: Option<usize>,
+) -> Option<i8> {
     let d = proven_sign(robot, p, cables, None)?;
     match replace {
         None => Some(d),
@@ -673,31 +1003,54 @@ fn poses_on_a_zero_set_found_by_criterion1_are_never_decided_wrongly() {
     let (mut checked, mut undecided) = (0, 0);
     for pos in [[0.0, 1.0, 2.0], [1.0, 0.0, 2.0]] {
         let r = rank(&robot, &Pose::new(pos).unwrap(), &ReachOptions::default()).unwrap();
-        for cc in r.configurations.iter().filter(|c| c.status == Status::Valid) {
+        for cc in r
+            .configurations
+            .iter()
+            .filter(|c| c.status == Status::Valid)
+        {
             for (k, cond) in cc.conditions.iter().enumerate() {
                 let replace = if k < 6 { Some(k) } else { None };
-                let Some(Witness::SignChange { ends }) = &cond.witness else { continue };
+                let Some(Witness::SignChange { ends }) = &cond.witness else {
+                    continue;
+                };
                 let (mut a, mut b) = (ends[0], ends[1]);
-                if predicted_pose_error(&robot, a).is_err() || predicted_pose_error(&robot, b).is_err() {
+                if predicted_pose_error(&robot, a).is_err()
+                    || predicted_pose_error(&robot, b).is_err()
+                {
                     continue;
                 }
                 let core_sign = |t: &cablerank::statics::CcTensions| -> Option<i8> {
                     match replace {
                         None => t.det_sign,
-                        Some(k) => t.tensions.as_ref().and_then(|v| cablerank::interval::sign(v[k])),
+                        Some(k) => t
+                            .tensions
+                            .as_ref()
+                            .and_then(|v| cablerank::interval::sign(v[k])),
                     }
                 };
-                let sa = my_condition_sign(&robot, a, &cc.cables, replace).expect("proven sign at a witness end");
-                let sb = my_condition_sign(&robot, b, &cc.cables, replace).expect("proven sign at a witness end");
+                let sa = my_condition_sign(&robot, a, &cc.cables, replace)
+                    .expect("proven sign at a witness end");
+                let sb = my_condition_sign(&robot, b, &cc.cables, replace)
+                    .expect("proven sign at a witness end");
                 assert_ne!(sa, sb, "{:?} {:?}", cc.cables, cond.condition);
                 for _ in 0..100 {
-                    let mid = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])];
+                    let mid = [
+                        0.5 * (a[0] + b[0]),
+                        0.5 * (a[1] + b[1]),
+                        0.5 * (a[2] + b[2]),
+                    ];
                     if mid == a || mid == b {
                         break;
                     }
                     let t = tensions(&robot, &Pose::new(mid).unwrap(), &cc.cables).unwrap();
-                    let (core, mine) = (core_sign(&t), my_condition_sign(&robot, mid, &cc.cables, replace));
-                    let ctx = format!("CC {:?} {:?} at {mid:?}: core {t:?}, independent sign {mine:?}", cc.cables, cond.condition);
+                    let (core, mine) = (
+                        core_sign(&t),
+                        my_condition_sign(&robot, mid, &cc.cables, replace),
+                    );
+                    let ctx = format!(
+                        "CC {:?} {:?} at {mid:?}: core {t:?}, independent sign {mine:?}",
+                        cc.cables, cond.condition
+                    );
                     if let (Some(x), Some(y)) = (core, mine) {
                         assert_eq!(x, y, "{ctx}");
                     }

@@ -6,7 +6,9 @@
 
 mod common;
 
-use cablerank::criteria::{safe_radius, subcc, subcc_all, CcSubcc, SubccOptions, SubccSolution, SubsetResult, Verdict};
+use cablerank::criteria::{
+    safe_radius, subcc, subcc_all, CcSubcc, SubccOptions, SubccSolution, SubsetResult, Verdict,
+};
 use cablerank::interval::{iv, pt, Interval};
 use cablerank::{configurations, Pose, Robot, Status};
 use common::subcc_float::FloatProblem;
@@ -25,12 +27,24 @@ fn with_com(robot: &Robot, com: [f64; 3]) -> Robot {
 /// rebuilt from the rotation vector `2 atan|g| g/|g|` by Rodrigues' formula (sin, cos; not
 /// the CGR formula of the core), lengths from the anchors and attachments, equilibrium
 /// with unit vectors and the tensions reported. Returns the widest residual.
-fn recheck(robot: &Robot, pose: &Pose, cc: &CcSubcc, kept: &[usize], s: &SubccSolution, radius: f64, max_rot: f64) -> f64 {
+fn recheck(
+    robot: &Robot,
+    pose: &Pose,
+    cc: &CcSubcc,
+    kept: &[usize],
+    s: &SubccSolution,
+    radius: f64,
+    max_rot: f64,
+) -> f64 {
     let g = s.cgr;
     let gn = (g[0].sqr() + g[1].sqr() + g[2].sqr()).sqrt();
     let th = pt(2.0) * gn.atan();
     assert!(th.sup() <= max_rot, "angle {th:?} > {max_rot}");
-    assert!(s.distance.sup() <= radius, "distance {:?} > {radius}", s.distance);
+    assert!(
+        s.distance.sup() <= radius,
+        "distance {:?} > {radius}",
+        s.distance
+    );
     // axis * sin(th), (1 - cos th): with k = g/|g|, R = I + sin th [k]x + (1 - cos th) [k]x^2
     let r0 = pose.rotation.matrix();
     let rot = |v: [Interval; 3]| -> [Interval; 3] {
@@ -38,8 +52,16 @@ fn recheck(robot: &Robot, pose: &Pose, cc: &CcSubcc, kept: &[usize], s: &SubccSo
             return v;
         }
         let k = [g[0] / gn, g[1] / gn, g[2] / gn];
-        let kv = [k[1] * v[2] - k[2] * v[1], k[2] * v[0] - k[0] * v[2], k[0] * v[1] - k[1] * v[0]];
-        let kkv = [k[1] * kv[2] - k[2] * kv[1], k[2] * kv[0] - k[0] * kv[2], k[0] * kv[1] - k[1] * kv[0]];
+        let kv = [
+            k[1] * v[2] - k[2] * v[1],
+            k[2] * v[0] - k[0] * v[2],
+            k[0] * v[1] - k[1] * v[0],
+        ];
+        let kkv = [
+            k[1] * kv[2] - k[2] * kv[1],
+            k[2] * kv[0] - k[0] * kv[2],
+            k[0] * kv[1] - k[1] * kv[0],
+        ];
         [0, 1, 2].map(|i| v[i] + th.sin() * kv[i] + (pt(1.0) - th.cos()) * kkv[i])
     };
     let mut worst: f64 = 0.0;
@@ -53,31 +75,48 @@ fn recheck(robot: &Robot, pose: &Pose, cc: &CcSubcc, kept: &[usize], s: &SubccSo
     let mut ti = 0;
     for (k, &j) in cc.cables.iter().enumerate() {
         let cab = &robot.cables()[j - 1];
-        let rb0 = [0, 1, 2].map(|i| r0[i][0] * pt(cab.attachment[0]) + r0[i][1] * pt(cab.attachment[1]) + r0[i][2] * pt(cab.attachment[2]));
+        let rb0 = [0, 1, 2].map(|i| {
+            r0[i][0] * pt(cab.attachment[0])
+                + r0[i][1] * pt(cab.attachment[1])
+                + r0[i][2] * pt(cab.attachment[2])
+        });
         let q = rot(rb0);
         let p = [0, 1, 2].map(|i| s.position[i] + q[i] - pt(cab.anchor[i]));
         let len = (p[0].sqr() + p[1].sqr() + p[2].sqr()).sqrt();
         let rho = cc.lengths[k];
         if kept.contains(&j) {
             let res = len - rho;
-            assert!(res.contains(0.0), "cable {j}: length {len:?} vs rho {rho:?}");
+            assert!(
+                res.contains(0.0),
+                "cable {j}: length {len:?} vs rho {rho:?}"
+            );
             worst = worst.max(res.wid());
             let tau = s.tensions[ti];
             ti += 1;
             assert!(tau.inf() >= 0.0, "cable {j}: tension {tau:?}");
             let u = [p[0] / len, p[1] / len, p[2] / len];
-            let m = [q[1] * u[2] - q[2] * u[1], q[2] * u[0] - q[0] * u[2], q[0] * u[1] - q[1] * u[0]];
+            let m = [
+                q[1] * u[2] - q[2] * u[1],
+                q[2] * u[0] - q[0] * u[2],
+                q[0] * u[1] - q[1] * u[0],
+            ];
             for i in 0..3 {
                 force[i] -= tau * u[i];
                 moment[i] -= tau * m[i];
             }
         } else {
-            assert!(len.sup() <= rho.inf(), "cable {j} not proven slack: {len:?} > {rho:?}");
+            assert!(
+                len.sup() <= rho.inf(),
+                "cable {j} not proven slack: {len:?} > {rho:?}"
+            );
         }
     }
     // force holds -(W tau - F): must contain 0
     for i in 0..3 {
-        assert!(force[i].contains(0.0) && moment[i].contains(0.0), "equilibrium residual {force:?} {moment:?}");
+        assert!(
+            force[i].contains(0.0) && moment[i].contains(0.0),
+            "equilibrium residual {force:?} {moment:?}"
+        );
         worst = worst.max(force[i].wid()).max(moment[i].wid());
     }
     worst
@@ -95,34 +134,69 @@ fn cgr_of(w: [f64; 3]) -> [f64; 3] {
 
 /// Every float solution of every subset, feasible with margin well inside the region, lies
 /// (to 1e-6) in a reported certified solution box; a `NoSolution` next to one is a bug.
-fn cross_check(robot: &Robot, pose: &Pose, cc: &CcSubcc, radius: f64, max_rot: f64, starts: usize, seed: u64) -> usize {
+fn cross_check(
+    robot: &Robot,
+    pose: &Pose,
+    cc: &CcSubcc,
+    radius: f64,
+    max_rot: f64,
+    starts: usize,
+    seed: u64,
+) -> usize {
     let mut found = 0;
     for s in &cc.subsets {
-        let fp = FloatProblem::new(robot, pose.position, pose.rotation.matrix_f64(), &cc.cables, &s.cables);
+        let fp = FloatProblem::new(
+            robot,
+            pose.position,
+            pose.rotation.matrix_f64(),
+            &cc.cables,
+            &s.cables,
+        );
         for z in fp.multistart(radius, max_rot, starts, seed) {
             if !fp.feasible(&z, radius, max_rot, 0.9, 1e-6) {
                 continue;
             }
             found += 1;
-            assert_ne!(s.result, SubsetResult::NoSolution, "float solution {z:?} of subset {:?} but NoSolution certified", s.cables);
+            assert_ne!(
+                s.result,
+                SubsetResult::NoSolution,
+                "float solution {z:?} of subset {:?} but NoSolution certified",
+                s.cables
+            );
             if s.result == SubsetResult::Undecided {
                 continue;
             }
             let g = cgr_of([z[3], z[4], z[5]]);
             let pt6 = [z[0], z[1], z[2], g[0], g[1], g[2]];
-            let near = s.solutions.iter().any(|sol| (0..6).all(|i| {
-                let x = sol.cell.0[i];
-                pt6[i] >= x.inf() - 1e-6 && pt6[i] <= x.sup() + 1e-6
-            }));
-            assert!(near, "float solution {z:?} of subset {:?} is in no reported box", s.cables);
+            let near = s.solutions.iter().any(|sol| {
+                (0..6).all(|i| {
+                    let x = sol.cell.0[i];
+                    pt6[i] >= x.inf() - 1e-6 && pt6[i] <= x.sup() + 1e-6
+                })
+            });
+            assert!(
+                near,
+                "float solution {z:?} of subset {:?} is in no reported box",
+                s.cables
+            );
         }
     }
     found
 }
 
 fn print_cc(c: &CcSubcc) {
-    let undecided: Vec<_> = c.subsets.iter().filter(|s| s.result == SubsetResult::Undecided).map(|s| s.cables.clone()).collect();
-    let solutions: Vec<_> = c.subsets.iter().filter(|s| s.result == SubsetResult::Solution).map(|s| s.cables.clone()).collect();
+    let undecided: Vec<_> = c
+        .subsets
+        .iter()
+        .filter(|s| s.result == SubsetResult::Undecided)
+        .map(|s| s.cables.clone())
+        .collect();
+    let solutions: Vec<_> = c
+        .subsets
+        .iter()
+        .filter(|s| s.result == SubsetResult::Solution)
+        .map(|s| s.cables.clone())
+        .collect();
     println!(
         "  CC {:?}: {} ({:.3} s; prune {} boxes, {} left; solver {} boxes){}{}",
         c.cables,
@@ -131,8 +205,16 @@ fn print_cc(c: &CcSubcc) {
         c.prune_boxes,
         c.prune_left,
         c.subsets.iter().map(|s| s.boxes).sum::<usize>(),
-        if solutions.is_empty() { String::new() } else { format!("; solutions for {solutions:?}") },
-        if undecided.is_empty() { String::new() } else { format!("; undecided {undecided:?}") },
+        if solutions.is_empty() {
+            String::new()
+        } else {
+            format!("; solutions for {solutions:?}")
+        },
+        if undecided.is_empty() {
+            String::new()
+        } else {
+            format!("; undecided {undecided:?}")
+        },
     );
 }
 
@@ -143,8 +225,15 @@ fn paper_case_both_poses_every_valid_cc() {
     for p in [[0.0, 1.0, 2.0], [1.0, 0.0, 2.0]] {
         let pose = Pose::new(p).unwrap();
         let r = subcc_all(&robot, &pose, &opts).unwrap();
-        println!("paper robot at {pose}, radius {} m, rotation {} rad:", r.radius, r.max_rotation);
-        let valid = configurations(&robot, &pose).unwrap().into_iter().filter(|c| c.status == Status::Valid).count();
+        println!(
+            "paper robot at {pose}, radius {} m, rotation {} rad:",
+            r.radius, r.max_rotation
+        );
+        let valid = configurations(&robot, &pose)
+            .unwrap()
+            .into_iter()
+            .filter(|c| c.status == Status::Valid)
+            .count();
         assert_eq!(r.configurations.len(), valid);
         for c in &r.configurations {
             print_cc(c);
@@ -167,15 +256,28 @@ fn near_a_zero_tension_boundary_the_five_cable_equilibrium_is_not_a_solution() {
     let cc = [1, 4, 5, 6, 7, 8];
     let fp = FloatProblem::new(&robot, pose.position, ID, &cc, &[1, 4, 5, 7, 8]);
     let zeros = fp.multistart(0.03, 0.1, 200, 1);
-    let inside: Vec<_> = zeros.iter().filter(|z| (z[0] * z[0] + z[1] * z[1] + z[2] * z[2]).sqrt() < 0.03 && (z[3] * z[3] + z[4] * z[4] + z[5] * z[5]).sqrt() < 0.1).collect();
-    assert!(!inside.is_empty(), "the float solver should find the 5-cable equilibrium");
+    let inside: Vec<_> = zeros
+        .iter()
+        .filter(|z| {
+            (z[0] * z[0] + z[1] * z[1] + z[2] * z[2]).sqrt() < 0.03
+                && (z[3] * z[3] + z[4] * z[4] + z[5] * z[5]).sqrt() < 0.1
+        })
+        .collect();
+    assert!(
+        !inside.is_empty(),
+        "the float solver should find the 5-cable equilibrium"
+    );
     for z in &inside {
         let (p, _) = fp.vectors([z[0], z[1], z[2]], [z[3], z[4], z[5]]);
         let l6 = (p[3][0].powi(2) + p[3][1].powi(2) + p[3][2].powi(2)).sqrt();
         assert!(l6 > fp.rho[3] + 0.01, "cable 6 is longer than rho there");
     }
     let r = subcc(&robot, &pose, &cc, &SubccOptions::default()).unwrap();
-    let s = r.subsets.iter().find(|s| s.cables == vec![1, 4, 5, 7, 8]).unwrap();
+    let s = r
+        .subsets
+        .iter()
+        .find(|s| s.cables == vec![1, 4, 5, 7, 8])
+        .unwrap();
     assert_eq!(s.result, SubsetResult::NoSolution);
     assert_eq!(r.verdict, Verdict::Safe);
 }
@@ -192,22 +294,51 @@ fn top_heavy_platform_has_a_certified_five_cable_solution_in_the_default_region(
     let r = subcc(&robot, &pose, &cc, &opts).unwrap();
     print_cc(&r);
     assert_eq!(r.verdict, Verdict::Unsafe);
-    let with_sol: Vec<_> = r.subsets.iter().filter(|s| s.result == SubsetResult::Solution).collect();
+    let with_sol: Vec<_> = r
+        .subsets
+        .iter()
+        .filter(|s| s.result == SubsetResult::Solution)
+        .collect();
     assert_eq!(with_sol.len(), 1);
     assert_eq!(with_sol[0].cables, vec![3, 4, 5, 7, 8]);
     assert_eq!(with_sol[0].solutions.len(), 1);
     for s in &with_sol[0].solutions {
-        let w = recheck(&robot, &pose, &r, &with_sol[0].cables, s, opts.radius, opts.max_rotation);
-        println!("    solution at {:?}, angle {:?} rad, tensions {:?} N; residual width {w:e}", s.position.map(|x| x.mid()), s.angle.mid(), s.tensions.iter().map(|x| x.mid()).collect::<Vec<_>>());
+        let w = recheck(
+            &robot,
+            &pose,
+            &r,
+            &with_sol[0].cables,
+            s,
+            opts.radius,
+            opts.max_rotation,
+        );
+        println!(
+            "    solution at {:?}, angle {:?} rad, tensions {:?} N; residual width {w:e}",
+            s.position.map(|x| x.mid()),
+            s.angle.mid(),
+            s.tensions.iter().map(|x| x.mid()).collect::<Vec<_>>()
+        );
         assert!(w < 1e-8);
         assert!((s.distance.mid() - 0.0162).abs() < 1e-3 && (s.angle.mid() - 0.0728).abs() < 1e-3);
         assert!(s.tensions.iter().all(|t| t.inf() > 0.0));
     }
     // every other subset is certified empty, and the float solver agrees
-    assert!(r.subsets.iter().all(|s| s.result != SubsetResult::Undecided));
+    assert!(r
+        .subsets
+        .iter()
+        .all(|s| s.result != SubsetResult::Undecided));
     assert!(cross_check(&robot, &pose, &r, opts.radius, opts.max_rotation, 30, 5) >= 1);
     // a smaller region excludes it: safe
-    let small = subcc(&robot, &pose, &cc, &SubccOptions { radius: 0.01, ..opts }).unwrap();
+    let small = subcc(
+        &robot,
+        &pose,
+        &cc,
+        &SubccOptions {
+            radius: 0.01,
+            ..opts
+        },
+    )
+    .unwrap();
     assert_eq!(small.verdict, Verdict::Safe);
 }
 
@@ -216,19 +347,38 @@ fn top_heavy_platform_four_and_five_cable_solutions_in_a_larger_region() {
     let robot = with_com(&common::example_robot(), [0.0, 0.0, 2.0]);
     let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
     let cc = [1, 3, 4, 5, 6, 8];
-    let opts = SubccOptions { radius: 0.08, max_rotation: 0.24, ..Default::default() };
+    let opts = SubccOptions {
+        radius: 0.08,
+        max_rotation: 0.24,
+        ..Default::default()
+    };
     let r = subcc(&robot, &pose, &cc, &opts).unwrap();
     print_cc(&r);
     assert_eq!(r.verdict, Verdict::Unsafe);
     let mut n = 0;
-    for s in r.subsets.iter().filter(|s| s.result == SubsetResult::Solution) {
+    for s in r
+        .subsets
+        .iter()
+        .filter(|s| s.result == SubsetResult::Solution)
+    {
         for sol in &s.solutions {
             n += 1;
-            let w = recheck(&robot, &pose, &r, &s.cables, sol, opts.radius, opts.max_rotation);
+            let w = recheck(
+                &robot,
+                &pose,
+                &r,
+                &s.cables,
+                sol,
+                opts.radius,
+                opts.max_rotation,
+            );
             assert!(w < 1e-8);
         }
     }
-    assert!(r.subsets.iter().any(|s| s.cables == vec![1, 4, 5, 8] && s.result == SubsetResult::Solution));
+    assert!(r
+        .subsets
+        .iter()
+        .any(|s| s.cables == vec![1, 4, 5, 8] && s.result == SubsetResult::Solution));
     assert!(n >= 3, "{n}");
     cross_check(&robot, &pose, &r, opts.radius, opts.max_rotation, 30, 11);
 }
@@ -239,13 +389,24 @@ fn safe_radius_encloses_the_nearest_solution() {
     let pose = Pose::new([1.0, 0.0, 2.0]).unwrap();
     let cc = [3, 4, 5, 6, 7, 8];
     let sr = safe_radius(&robot, &pose, &cc, &SubccOptions::default(), 0.03, 1e-3).unwrap();
-    println!("  safe radius of {cc:?}: [{}, {:?}] in {} runs", sr.lo, sr.hi, sr.runs);
+    println!(
+        "  safe radius of {cc:?}: [{}, {:?}] in {} runs",
+        sr.lo, sr.hi, sr.runs
+    );
     assert!(sr.certified, "{sr:?}");
     let hi = sr.hi.unwrap();
     assert!(sr.lo <= 0.0162 && 0.0162 <= hi + 1e-6 && hi - sr.lo <= 1e-3);
     // the paper's CC is safe up to the cap
     let paper = common::example_robot();
-    let sr = safe_radius(&paper, &Pose::new([0.0, 1.0, 2.0]).unwrap(), &[3, 4, 5, 6, 7, 8], &SubccOptions::default(), 0.05, 1e-3).unwrap();
+    let sr = safe_radius(
+        &paper,
+        &Pose::new([0.0, 1.0, 2.0]).unwrap(),
+        &[3, 4, 5, 6, 7, 8],
+        &SubccOptions::default(),
+        0.05,
+        1e-3,
+    )
+    .unwrap();
     assert!(sr.certified && sr.lo == 0.05 && sr.hi.is_none(), "{sr:?}");
 }
 
@@ -264,15 +425,44 @@ fn random_robots_cross_checked_against_float_multistart() {
         }
         let pos = common::random_position(&mut rng);
         let Ok(pose) = Pose::new(pos) else { continue };
-        let Ok(all) = configurations(&robot, &pose) else { continue };
-        let Some(cc) = all.into_iter().find(|c| c.status == Status::Valid) else { continue };
-        let opts = SubccOptions { radius: 0.05, max_rotation: 0.15, max_boxes: 20_000, ..Default::default() };
+        let Ok(all) = configurations(&robot, &pose) else {
+            continue;
+        };
+        let Some(cc) = all.into_iter().find(|c| c.status == Status::Valid) else {
+            continue;
+        };
+        let opts = SubccOptions {
+            radius: 0.05,
+            max_rotation: 0.15,
+            max_boxes: 20_000,
+            ..Default::default()
+        };
         let r = subcc(&robot, &pose, &cc.cables, &opts).unwrap();
         print_cc(&r);
-        for s in r.subsets.iter().flat_map(|s| s.solutions.iter().map(move |x| (s, x))) {
-            recheck(&robot, &pose, &r, &s.0.cables, s.1, opts.radius, opts.max_rotation);
+        for s in r
+            .subsets
+            .iter()
+            .flat_map(|s| s.solutions.iter().map(move |x| (s, x)))
+        {
+            recheck(
+                &robot,
+                &pose,
+                &r,
+                &s.0.cables,
+                s.1,
+                opts.radius,
+                opts.max_rotation,
+            );
         }
-        float_solutions += cross_check(&robot, &pose, &r, opts.radius, opts.max_rotation, 12, tries as u64);
+        float_solutions += cross_check(
+            &robot,
+            &pose,
+            &r,
+            opts.radius,
+            opts.max_rotation,
+            12,
+            tries as u64,
+        );
         cases += 1;
     }
     println!("  {cases} random cases, {float_solutions} float solutions well inside the regions");
@@ -288,11 +478,37 @@ fn bad_input_gives_clear_errors() {
     assert!(e.to_string().contains("valid at the pose"), "{e}");
     let e = subcc(&robot, &pose, &[1, 2, 3], &SubccOptions::default()).unwrap_err();
     assert_eq!(e.kind(), "invalid_configuration");
-    let e = subcc(&robot, &pose, &[3, 4, 5, 6, 7, 8], &SubccOptions { radius: -1.0, ..Default::default() }).unwrap_err();
+    let e = subcc(
+        &robot,
+        &pose,
+        &[3, 4, 5, 6, 7, 8],
+        &SubccOptions {
+            radius: -1.0,
+            ..Default::default()
+        },
+    )
+    .unwrap_err();
     assert!(e.to_string().contains("--radius"));
-    let e = subcc(&robot, &pose, &[3, 4, 5, 6, 7, 8], &SubccOptions { max_rotation: f64::NAN, ..Default::default() }).unwrap_err();
+    let e = subcc(
+        &robot,
+        &pose,
+        &[3, 4, 5, 6, 7, 8],
+        &SubccOptions {
+            max_rotation: f64::NAN,
+            ..Default::default()
+        },
+    )
+    .unwrap_err();
     assert!(e.to_string().contains("--max-rotation"));
-    let e = safe_radius(&robot, &pose, &[3, 4, 5, 6, 7, 8], &SubccOptions::default(), 0.0, 1e-3).unwrap_err();
+    let e = safe_radius(
+        &robot,
+        &pose,
+        &[3, 4, 5, 6, 7, 8],
+        &SubccOptions::default(),
+        0.0,
+        1e-3,
+    )
+    .unwrap_err();
     assert_eq!(e.kind(), "invalid_argument");
     let _ = iv(0.0, 1.0);
 }
@@ -303,7 +519,11 @@ fn a_rotated_nominal_pose_composes_the_rotations_right() {
     // Every certified solution is re-checked with the nominal rotation, and the float solver
     // (which rotates R B_j by Rodrigues' formula) agrees.
     let robot = with_com(&common::example_robot(), [0.0, 0.0, 2.0]);
-    let pose = Pose::with_rotation([1.0, 0.0, 2.0], cablerank::Rotation::from_rpy_deg([1.0, -0.5, 2.0]).unwrap()).unwrap();
+    let pose = Pose::with_rotation(
+        [1.0, 0.0, 2.0],
+        cablerank::Rotation::from_rpy_deg([1.0, -0.5, 2.0]).unwrap(),
+    )
+    .unwrap();
     let t = cablerank::statics::tensions(&robot, &pose, &[3, 4, 5, 6, 7, 8]).unwrap();
     assert_eq!(t.status, Status::Valid);
     let opts = SubccOptions::default();
@@ -311,7 +531,17 @@ fn a_rotated_nominal_pose_composes_the_rotations_right() {
     print_cc(&r);
     for s in &r.subsets {
         for sol in &s.solutions {
-            assert!(recheck(&robot, &pose, &r, &s.cables, sol, opts.radius, opts.max_rotation) < 1e-8);
+            assert!(
+                recheck(
+                    &robot,
+                    &pose,
+                    &r,
+                    &s.cables,
+                    sol,
+                    opts.radius,
+                    opts.max_rotation
+                ) < 1e-8
+            );
         }
     }
     cross_check(&robot, &pose, &r, opts.radius, opts.max_rotation, 30, 17);

@@ -9,8 +9,8 @@ mod common;
 use cablerank::criteria::{reach, Condition, ReachOptions};
 use cablerank::interval::{pt, Interval};
 use cablerank::path::{
-    parse_range, path_rank, path_reach, CcSurfaceReach, NotValid, Path, PathReachOptions, Plane, Surface, SurfaceRanking,
-    SurfaceReachOptions,
+    parse_range, path_rank, path_reach, CcSurfaceReach, NotValid, Path, PathReachOptions, Plane,
+    Surface, SurfaceRanking, SurfaceReachOptions,
 };
 use cablerank::path::{surface_rank, surface_reach};
 use cablerank::statics::pose_geometry;
@@ -56,14 +56,27 @@ fn show(c: &CcSurfaceReach) -> String {
 
 fn rank(s: &Surface, what: &str) -> SurfaceRanking {
     let start = Instant::now();
-    let rk = surface_rank(&robot(), s, &Rotation::identity(), &SurfaceReachOptions::default()).unwrap();
+    let rk = surface_rank(
+        &robot(),
+        s,
+        &Rotation::identity(),
+        &SurfaceReachOptions::default(),
+    )
+    .unwrap();
     let el = start.elapsed();
-    for c in rk.configurations.iter().filter(|c| c.valid_on_whole_surface) {
+    for c in rk
+        .configurations
+        .iter()
+        .filter(|c| c.valid_on_whole_surface)
+    {
         println!("{what}: {}", show(c));
     }
     println!(
         "{what}: {} of {} CCs valid on the whole surface, {} undecided, rank in {el:?}",
-        rk.configurations.iter().filter(|c| c.valid_on_whole_surface).count(),
+        rk.configurations
+            .iter()
+            .filter(|c| c.valid_on_whole_surface)
+            .count(),
         rk.configurations.len(),
         rk.configurations.iter().filter(|c| c.undecided()).count()
     );
@@ -80,20 +93,49 @@ fn det_sign_at(robot: &Robot, p: [f64; 3], cables: &[usize], replace: Option<usi
 
 /// Every witness re-checked: proven opposite signs at the ends (independent interval
 /// elimination), both ends within the upper bound of `c(u, v)` enclosed with intervals.
-fn check_witnesses(robot: &Robot, c: &CcSurfaceReach, point: &dyn Fn(f64, f64) -> [Interval; 3]) -> usize {
+fn check_witnesses(
+    robot: &Robot,
+    c: &CcSurfaceReach,
+    point: &dyn Fn(f64, f64) -> [Interval; 3],
+) -> usize {
     let mut n = 0;
     for k in &c.conditions {
-        let (Some(h), Some(w)) = (k.distance.hi, &k.witness) else { continue };
+        let (Some(h), Some(w)) = (k.distance.hi, &k.witness) else {
+            continue;
+        };
         let replace = match k.condition {
-            Condition::Tension { cable } => Some(c.cables.iter().position(|&x| x == cable).unwrap()),
+            Condition::Tension { cable } => {
+                Some(c.cables.iter().position(|&x| x == cable).unwrap())
+            }
             Condition::Singularity => None,
         };
-        let signs: Vec<i8> = w.ends.iter().map(|e| det_sign_at(robot, *e, &c.cables, replace).unwrap_or_else(|| panic!("sign not proven at {e:?}"))).collect();
-        assert_ne!(signs[0], signs[1], "{:?} {:?}: no sign change on the witness", c.cables, k.condition);
+        let signs: Vec<i8> = w
+            .ends
+            .iter()
+            .map(|e| {
+                det_sign_at(robot, *e, &c.cables, replace)
+                    .unwrap_or_else(|| panic!("sign not proven at {e:?}"))
+            })
+            .collect();
+        assert_ne!(
+            signs[0], signs[1],
+            "{:?} {:?}: no sign change on the witness",
+            c.cables, k.condition
+        );
         let p = point(w.u, w.v);
         for e in &w.ends {
-            let d = (0..3).fold(pt(0.0), |s, l| s + (pt(e[l]) - p[l]).sqr()).sqrt();
-            assert!(d.sup() <= h, "{:?} {:?}: witness end {e:?} at {} > {h} from c({}, {})", c.cables, k.condition, d.sup(), w.u, w.v);
+            let d = (0..3)
+                .fold(pt(0.0), |s, l| s + (pt(e[l]) - p[l]).sqr())
+                .sqrt();
+            assert!(
+                d.sup() <= h,
+                "{:?} {:?}: witness end {e:?} at {} > {h} from c({}, {})",
+                c.cables,
+                k.condition,
+                d.sup(),
+                w.u,
+                w.v
+            );
         }
         let (u, v) = k.argmin.unwrap();
         assert!(u.0 <= w.u && w.u <= u.1 && v.0 <= w.v && w.v <= v.1);
@@ -108,26 +150,47 @@ fn check_against_samples(robot: &Robot, s: &Surface, c: &CcSurfaceReach, n: usiz
     let ((u0, u1), (v0, v1)) = s.ranges();
     let idx = c.index.unwrap();
     let hi = idx.hi.unwrap();
-    let opt = ReachOptions { tol: 1e-9, index_only: true, ..ReachOptions::default() };
+    let opt = ReachOptions {
+        tol: 1e-9,
+        index_only: true,
+        ..ReachOptions::default()
+    };
     let mut smallest = f64::INFINITY;
     // Half the largest distance between neighbouring sample points: every surface point is
     // within it of a sample.
     let mut step = 0.0f64;
     let at = |i: usize, j: usize| {
-        let u = if n == 1 { u0 } else { u0 + (u1 - u0) * i as f64 / (n - 1) as f64 };
-        let v = if n == 1 { v0 } else { v0 + (v1 - v0) * j as f64 / (n - 1) as f64 };
+        let u = if n == 1 {
+            u0
+        } else {
+            u0 + (u1 - u0) * i as f64 / (n - 1) as f64
+        };
+        let v = if n == 1 {
+            v0
+        } else {
+            v0 + (v1 - v0) * j as f64 / (n - 1) as f64
+        };
         s.point_f64(u, v)
     };
-    let dist = |a: [f64; 3], b: [f64; 3]| ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt();
+    let dist = |a: [f64; 3], b: [f64; 3]| {
+        ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+    };
     for i in 0..n {
         for j in 0..n {
             let p = at(i, j);
             if i + 1 < n && j + 1 < n {
-                step = step.max(dist(p, at(i + 1, j + 1))).max(dist(at(i + 1, j), at(i, j + 1)));
+                step = step
+                    .max(dist(p, at(i + 1, j + 1)))
+                    .max(dist(at(i + 1, j), at(i, j + 1)));
             }
             let r = reach(robot, &Pose::new(p).unwrap(), &c.cables, &opt).unwrap();
             assert!(r.certified, "{:?} at {p:?}", c.cables);
-            assert!(idx.lo <= r.index.hi.unwrap() + 1e-12, "{:?}: surface index {idx:?} above the pose index {:?} at {p:?}", c.cables, r.index);
+            assert!(
+                idx.lo <= r.index.hi.unwrap() + 1e-12,
+                "{:?}: surface index {idx:?} above the pose index {:?} at {p:?}",
+                c.cables,
+                r.index
+            );
             smallest = smallest.min(r.index.lo);
         }
     }
@@ -143,12 +206,26 @@ fn check_not_valid(robot: &Robot, s: &Surface, c: &CcSurfaceReach) {
             // unless the point is within rounding of a zero, so check at the float point.
             let p = s.point_f64(*u, *v);
             let j = c.cables.iter().position(|x| x == cable).unwrap();
-            let (t, d) = (det_sign_at(robot, p, &c.cables, Some(j)), det_sign_at(robot, p, &c.cables, None));
-            assert!(t.is_some() && d.is_some() && t != d, "{:?}: tension {cable} not negative at {p:?}", c.cables);
+            let (t, d) = (
+                det_sign_at(robot, p, &c.cables, Some(j)),
+                det_sign_at(robot, p, &c.cables, None),
+            );
+            assert!(
+                t.is_some() && d.is_some() && t != d,
+                "{:?}: tension {cable} not negative at {p:?}",
+                c.cables
+            );
         }
         NotValid::Singular { ends } => {
-            let sg: Vec<Option<i8>> = ends.iter().map(|(u, v)| det_sign_at(robot, s.point_f64(*u, *v), &c.cables, None)).collect();
-            assert!(sg[0].is_some() && sg[1].is_some() && sg[0] != sg[1], "{:?}: det W_S has no sign change between {ends:?}", c.cables);
+            let sg: Vec<Option<i8>> = ends
+                .iter()
+                .map(|(u, v)| det_sign_at(robot, s.point_f64(*u, *v), &c.cables, None))
+                .collect();
+            assert!(
+                sg[0].is_some() && sg[1].is_some() && sg[0] != sg[1],
+                "{:?}: det W_S has no sign change between {ends:?}",
+                c.cables
+            );
         }
     }
 }
@@ -158,8 +235,18 @@ fn the_papers_circle_filled_in() {
     let r = robot();
     let disk = disk_expr();
     let rk = rank(&disk, "disk");
-    let circle_rk = path_rank(&r, &circle(), &Rotation::identity(), &PathReachOptions::default()).unwrap();
-    let whole: Vec<&CcSurfaceReach> = rk.configurations.iter().filter(|c| c.valid_on_whole_surface).collect();
+    let circle_rk = path_rank(
+        &r,
+        &circle(),
+        &Rotation::identity(),
+        &PathReachOptions::default(),
+    )
+    .unwrap();
+    let whole: Vec<&CcSurfaceReach> = rk
+        .configurations
+        .iter()
+        .filter(|c| c.valid_on_whole_surface)
+        .collect();
     assert!(!whole.is_empty());
     assert_eq!(rk.configurations.len(), 28);
     for c in &whole {
@@ -167,11 +254,28 @@ fn the_papers_circle_filled_in() {
         let i = c.index.unwrap();
         assert!(i.hi.unwrap() - i.lo <= 1e-9);
         // Valid on the disk, so on its rim: the circle's index is at least the disk's.
-        let on_circle = circle_rk.configurations.iter().find(|x| x.cables == c.cables).unwrap();
-        assert!(on_circle.valid_on_whole_path, "{:?} valid on the disk but not on its rim", c.cables);
+        let on_circle = circle_rk
+            .configurations
+            .iter()
+            .find(|x| x.cables == c.cables)
+            .unwrap();
+        assert!(
+            on_circle.valid_on_whole_path,
+            "{:?} valid on the disk but not on its rim",
+            c.cables
+        );
         let ci = on_circle.index.unwrap();
-        assert!(i.lo <= ci.hi.unwrap(), "{:?}: disk index {i:?} above the circle's {ci:?}", c.cables);
-        println!("{:?}: disk {:.9} <= circle {:.9}", c.cables, i.hi.unwrap(), ci.hi.unwrap());
+        assert!(
+            i.lo <= ci.hi.unwrap(),
+            "{:?}: disk index {i:?} above the circle's {ci:?}",
+            c.cables
+        );
+        println!(
+            "{:?}: disk {:.9} <= circle {:.9}",
+            c.cables,
+            i.hi.unwrap(),
+            ci.hi.unwrap()
+        );
         let point = |u: f64, v: f64| {
             let (u, v) = (pt(u), pt(v));
             [pt(1.0) + u * v.cos(), u * v.sin(), pt(2.0)]
@@ -180,7 +284,11 @@ fn the_papers_circle_filled_in() {
         check_against_samples(&r, &disk, c, 13);
     }
     // The others: a certificate, checked, or undecided with a reason; no index.
-    for c in rk.configurations.iter().filter(|c| !c.valid_on_whole_surface) {
+    for c in rk
+        .configurations
+        .iter()
+        .filter(|c| !c.valid_on_whole_surface)
+    {
         assert!(c.index.is_none() && c.conditions.is_empty() && c.reason.is_some());
         if c.not_valid.is_some() {
             check_not_valid(&r, &disk, c);
@@ -197,11 +305,25 @@ fn the_built_in_disk_agrees_with_the_expression() {
     let d = Surface::disk([1.0, 0.0, 2.0], 0.4, Plane::XY).unwrap();
     let start = Instant::now();
     let a = surface_reach(&r, &d, &Rotation::identity(), &[3, 4, 5, 6, 7, 8], &opt).unwrap();
-    println!("one CC over the built-in disk: {:?}: {}", start.elapsed(), show(&a));
-    let b = surface_reach(&r, &disk_expr(), &Rotation::identity(), &[3, 4, 5, 6, 7, 8], &opt).unwrap();
+    println!(
+        "one CC over the built-in disk: {:?}: {}",
+        start.elapsed(),
+        show(&a)
+    );
+    let b = surface_reach(
+        &r,
+        &disk_expr(),
+        &Rotation::identity(),
+        &[3, 4, 5, 6, 7, 8],
+        &opt,
+    )
+    .unwrap();
     let (x, y) = (a.index.unwrap(), b.index.unwrap());
     assert!(a.certified && b.certified);
-    assert!(x.lo <= y.hi.unwrap() && y.lo <= x.hi.unwrap(), "{x:?} {y:?}");
+    assert!(
+        x.lo <= y.hi.unwrap() && y.lo <= x.hi.unwrap(),
+        "{x:?} {y:?}"
+    );
 }
 
 /// A surface of zero extent in v is the curve `c(u, v0)`: the same index as the path.
@@ -212,19 +334,50 @@ fn a_surface_of_zero_extent_in_v_is_the_path() {
     let path = Path::parse("cos(t), sin(t), 2", t0, t1).unwrap();
     // u is the path's parameter; v has the single value 0.3 (and enters the expression).
     let s = Surface::parse("cos(u) + 0*v, sin(u) + v - 0.3, 2", (t0, t1), (0.3, 0.3)).unwrap();
-    let p = path_reach(&r, &path, &Rotation::identity(), &[3, 4, 5, 6, 7, 8], &PathReachOptions::default()).unwrap();
-    let q = surface_reach(&r, &s, &Rotation::identity(), &[3, 4, 5, 6, 7, 8], &SurfaceReachOptions::default()).unwrap();
+    let p = path_reach(
+        &r,
+        &path,
+        &Rotation::identity(),
+        &[3, 4, 5, 6, 7, 8],
+        &PathReachOptions::default(),
+    )
+    .unwrap();
+    let q = surface_reach(
+        &r,
+        &s,
+        &Rotation::identity(),
+        &[3, 4, 5, 6, 7, 8],
+        &SurfaceReachOptions::default(),
+    )
+    .unwrap();
     println!("path: {:?}\nsurface: {}", p.index, show(&q));
     assert!(p.valid_on_whole_path && q.valid_on_whole_surface);
     let (a, b) = (p.index.unwrap(), q.index.unwrap());
-    assert!(a.lo <= b.hi.unwrap() && b.lo <= a.hi.unwrap(), "path {a:?} surface {b:?}");
+    assert!(
+        a.lo <= b.hi.unwrap() && b.lo <= a.hi.unwrap(),
+        "path {a:?} surface {b:?}"
+    );
     let (pa, qa) = (p.argmin.unwrap(), q.argmin.unwrap());
     assert_eq!(pa.condition, qa.condition);
     assert!(qa.v == (0.3, 0.3));
-    assert!(qa.u.0 <= pa.t_hi + 1e-9 && pa.t_lo <= qa.u.1 + 1e-9, "{pa:?} {qa:?}");
+    assert!(
+        qa.u.0 <= pa.t_hi + 1e-9 && pa.t_lo <= qa.u.1 + 1e-9,
+        "{pa:?} {qa:?}"
+    );
     // Not valid on the whole arc: neither on the degenerate surface, with a certificate.
-    let q = surface_reach(&r, &s, &Rotation::identity(), &[1, 2, 5, 6, 7, 8], &SurfaceReachOptions::default()).unwrap();
-    assert!(!q.valid_on_whole_surface && q.not_valid.is_some(), "{}", show(&q));
+    let q = surface_reach(
+        &r,
+        &s,
+        &Rotation::identity(),
+        &[1, 2, 5, 6, 7, 8],
+        &SurfaceReachOptions::default(),
+    )
+    .unwrap();
+    assert!(
+        !q.valid_on_whole_surface && q.not_valid.is_some(),
+        "{}",
+        show(&q)
+    );
     check_not_valid(&r, &s, &q);
 }
 
@@ -236,7 +389,11 @@ fn a_rectangle_and_a_sector() {
     let rect = Surface::rectangle([0.8, -0.2, 1.9], [1.2, -0.2, 1.9], [0.8, 0.2, 2.1]).unwrap();
     let rk = rank(&rect, "rectangle");
     let mut n = 0;
-    for c in rk.configurations.iter().filter(|c| c.valid_on_whole_surface) {
+    for c in rk
+        .configurations
+        .iter()
+        .filter(|c| c.valid_on_whole_surface)
+    {
         assert!(c.certified, "{}", show(c));
         let point = |u: f64, v: f64| {
             let e = rect.enclose(pt(u), pt(v));
@@ -250,8 +407,18 @@ fn a_rectangle_and_a_sector() {
     for c in rk.configurations.iter().filter(|c| c.not_valid.is_some()) {
         check_not_valid(&r, &rect, c);
     }
-    let sector = Surface::disk([1.0, 0.0, 2.0], 0.4, Plane::XY).unwrap().with_ranges((0.2, 0.4), (1.0, 2.0)).unwrap();
-    let c = surface_reach(&r, &sector, &Rotation::identity(), &[3, 4, 5, 6, 7, 8], &SurfaceReachOptions::default()).unwrap();
+    let sector = Surface::disk([1.0, 0.0, 2.0], 0.4, Plane::XY)
+        .unwrap()
+        .with_ranges((0.2, 0.4), (1.0, 2.0))
+        .unwrap();
+    let c = surface_reach(
+        &r,
+        &sector,
+        &Rotation::identity(),
+        &[3, 4, 5, 6, 7, 8],
+        &SurfaceReachOptions::default(),
+    )
+    .unwrap();
     assert!(c.certified, "{}", show(&c));
     check_against_samples(&r, &sector, &c, 9);
 }
@@ -261,26 +428,74 @@ fn bad_input_names_the_option() {
     let r = robot();
     let opt = SurfaceReachOptions::default();
     let rot = Rotation::identity();
-    let e = |s: &str, u: (f64, f64), v: (f64, f64)| Surface::parse(s, u, v).unwrap_err().to_string();
-    assert_eq!(e("1+u*cos(v), u*sin(v)*, 2", (0.0, 0.4), (0.0, 1.0)), "--surface: column 22: expected an expression after '*', found ','");
-    assert!(e("1+u*cos(v), u*sin(v)", (0.0, 0.4), (0.0, 1.0)).contains("expected 3 comma-separated expressions"));
-    assert!(e("u, v, 2", (0.4, 0.0), (0.0, 1.0)).starts_with("--u: the parameter range [0.4, 0] is reversed"));
-    assert!(e("u, v, 2", (0.0, 0.4), (0.0, f64::NAN)).starts_with("--v: expected a finite parameter range"));
-    assert!(cablerank::path::parse_closed_range("1:0", "--v").unwrap_err().to_string().starts_with("--v: the range \"1:0\" is reversed"));
+    let e =
+        |s: &str, u: (f64, f64), v: (f64, f64)| Surface::parse(s, u, v).unwrap_err().to_string();
+    assert_eq!(
+        e("1+u*cos(v), u*sin(v)*, 2", (0.0, 0.4), (0.0, 1.0)),
+        "--surface: column 22: expected an expression after '*', found ','"
+    );
+    assert!(e("1+u*cos(v), u*sin(v)", (0.0, 0.4), (0.0, 1.0))
+        .contains("expected 3 comma-separated expressions"));
+    assert!(e("u, v, 2", (0.4, 0.0), (0.0, 1.0))
+        .starts_with("--u: the parameter range [0.4, 0] is reversed"));
+    assert!(e("u, v, 2", (0.0, 0.4), (0.0, f64::NAN))
+        .starts_with("--v: expected a finite parameter range"));
+    assert!(cablerank::path::parse_closed_range("1:0", "--v")
+        .unwrap_err()
+        .to_string()
+        .starts_with("--v: the range \"1:0\" is reversed"));
     // Leaving the frame: the anchors span x in [-7.2, 7.2] or so.
     let big = Surface::disk([1.0, 0.0, 2.0], 20.0, Plane::XY).unwrap();
-    let msg = surface_reach(&r, &big, &rot, &[3, 4, 5, 6, 7, 8], &opt).unwrap_err().to_string();
-    assert!(msg.contains("the surface leaves the robot's frame at (u, v) = ("), "{msg}");
+    let msg = surface_reach(&r, &big, &rot, &[3, 4, 5, 6, 7, 8], &opt)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        msg.contains("the surface leaves the robot's frame at (u, v) = ("),
+        "{msg}"
+    );
     // An expression undefined on part of the box.
     let s = Surface::parse("1+log(u)*0.1, v, 2", (-1.0, 1.0), (0.0, 0.5)).unwrap();
-    let msg = surface_reach(&r, &s, &rot, &[3, 4, 5, 6, 7, 8], &opt).unwrap_err().to_string();
-    assert!(msg.starts_with("--surface: the surface expression is undefined"), "{msg}");
+    let msg = surface_reach(&r, &s, &rot, &[3, 4, 5, 6, 7, 8], &opt)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        msg.starts_with("--surface: the surface expression is undefined"),
+        "{msg}"
+    );
     // Options and cables.
     let d = disk_expr();
-    assert!(surface_reach(&r, &d, &rot, &[1, 2, 3], &opt).unwrap_err().to_string().contains("--cc"));
-    assert!(surface_reach(&r, &d, &rot, &[3, 4, 5, 6, 7, 8], &SurfaceReachOptions { tol: -1.0, ..opt }).unwrap_err().to_string().starts_with("--tol"));
-    assert!(surface_rank(&r, &d, &rot, &SurfaceReachOptions { max_radius: Some(f64::NAN), ..opt }).unwrap_err().to_string().starts_with("--max-radius"));
-    assert!(Surface::rectangle([0.0; 3], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0]).unwrap_err().to_string().starts_with("--rectangle: the edges PQ and PR are not orthogonal"));
+    assert!(surface_reach(&r, &d, &rot, &[1, 2, 3], &opt)
+        .unwrap_err()
+        .to_string()
+        .contains("--cc"));
+    assert!(surface_reach(
+        &r,
+        &d,
+        &rot,
+        &[3, 4, 5, 6, 7, 8],
+        &SurfaceReachOptions { tol: -1.0, ..opt }
+    )
+    .unwrap_err()
+    .to_string()
+    .starts_with("--tol"));
+    assert!(surface_rank(
+        &r,
+        &d,
+        &rot,
+        &SurfaceReachOptions {
+            max_radius: Some(f64::NAN),
+            ..opt
+        }
+    )
+    .unwrap_err()
+    .to_string()
+    .starts_with("--max-radius"));
+    assert!(
+        Surface::rectangle([0.0; 3], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0])
+            .unwrap_err()
+            .to_string()
+            .starts_with("--rectangle: the edges PQ and PR are not orthogonal")
+    );
 }
 
 /// Random robots, small horizontal disks around random poses: every CC proven valid on the
@@ -296,10 +511,24 @@ fn random_robots_and_disks() {
         let r = common::random_robot(&mut rng, 8);
         let centre = common::random_position(&mut rng);
         let radius = 0.05 + 0.15 * rand::Rng::gen::<f64>(&mut rng);
-        let Ok(d) = Surface::disk(centre, radius, Plane::XY) else { continue };
-        let Ok(rk) = surface_rank(&r, &d, &Rotation::identity(), &SurfaceReachOptions::default()) else { continue };
+        let Ok(d) = Surface::disk(centre, radius, Plane::XY) else {
+            continue;
+        };
+        let Ok(rk) = surface_rank(
+            &r,
+            &d,
+            &Rotation::identity(),
+            &SurfaceReachOptions::default(),
+        ) else {
+            continue;
+        };
         disks += 1;
-        for c in rk.configurations.iter().filter(|c| c.valid_on_whole_surface).take(2) {
+        for c in rk
+            .configurations
+            .iter()
+            .filter(|c| c.valid_on_whole_surface)
+            .take(2)
+        {
             assert!(c.certified, "{}", show(c));
             let point = |u: f64, v: f64| d.enclose(pt(u), pt(v)).c;
             assert!(check_witnesses(&r, c, &point) >= 1);

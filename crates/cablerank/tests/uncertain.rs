@@ -4,7 +4,9 @@
 //! invariances and bad input.
 mod common;
 
-use cablerank::criteria::{uncertain, uncertain_with_margin, CcUncertain, UncertainOptions, UncertainVerdict as Verdict};
+use cablerank::criteria::{
+    uncertain, uncertain_with_margin, CcUncertain, UncertainOptions, UncertainVerdict as Verdict,
+};
 use cablerank::path::{path_uncertain, Path, Plane};
 use cablerank::{Pose, Robot, Rotation};
 use rand::{Rng, SeedableRng};
@@ -13,7 +15,11 @@ use rand_chacha::ChaCha8Rng;
 /// `Rz(y) Ry(p) Rx(r)`, angles in radians.
 fn rot(r: f64, p: f64, y: f64) -> [[f64; 3]; 3] {
     let (sr, cr, sp, cp, sy, cy) = (r.sin(), r.cos(), p.sin(), p.cos(), y.sin(), y.cos());
-    [[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr], [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr], [-sp, cp * sr, cp * cr]]
+    [
+        [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+        [-sp, cp * sr, cp * cr],
+    ]
 }
 
 fn mv(m: &[[f64; 3]; 3], v: &[f64; 3]) -> [f64; 3] {
@@ -78,7 +84,11 @@ fn float_tensions(robot: &Robot, m: &Model, x: &[f64; 6]) -> Option<Vec<f64>> {
         let d: [f64; 3] = std::array::from_fn(|k| x[k] + rb[k] - m.a[j][k]);
         let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
         let u: [f64; 3] = std::array::from_fn(|k| d[k] / n);
-        let mo = [rb[1] * u[2] - rb[2] * u[1], rb[2] * u[0] - rb[0] * u[2], rb[0] * u[1] - rb[1] * u[0]];
+        let mo = [
+            rb[1] * u[2] - rb[2] * u[1],
+            rb[2] * u[0] - rb[0] * u[2],
+            rb[0] * u[1] - rb[1] * u[0],
+        ];
         for k in 0..3 {
             w[k][j] = u[k];
             w[3 + k][j] = mo[k];
@@ -92,15 +102,35 @@ fn float_tensions(robot: &Robot, m: &Model, x: &[f64; 6]) -> Option<Vec<f64>> {
 
 fn nominal(robot: &Robot, cc: &[usize], c0: [f64; 3]) -> Model {
     let a: Vec<[f64; 3]> = cc.iter().map(|&c| robot.cables()[c - 1].anchor).collect();
-    let b: Vec<[f64; 3]> = cc.iter().map(|&c| robot.cables()[c - 1].attachment).collect();
-    let rho = (0..6).map(|j| (0..3).map(|k| (c0[k] + b[j][k] - a[j][k]).powi(2)).sum::<f64>().sqrt()).collect();
+    let b: Vec<[f64; 3]> = cc
+        .iter()
+        .map(|&c| robot.cables()[c - 1].attachment)
+        .collect();
+    let rho = (0..6)
+        .map(|j| {
+            (0..3)
+                .map(|k| (c0[k] + b[j][k] - a[j][k]).powi(2))
+                .sum::<f64>()
+                .sqrt()
+        })
+        .collect();
     Model { a, b, rho }
 }
 
 /// A random model within the bounds: each coordinate uniform, or (half of the time) at an
 /// end of its interval, where the extreme tensions are.
 fn sample(rng: &mut ChaCha8Rng, nom: &Model, o: &UncertainOptions) -> Model {
-    let mut pick = |d: f64| if rng.gen_bool(0.5) { if rng.gen_bool(0.5) { d } else { -d } } else { rng.gen_range(-d..=d) };
+    let mut pick = |d: f64| {
+        if rng.gen_bool(0.5) {
+            if rng.gen_bool(0.5) {
+                d
+            } else {
+                -d
+            }
+        } else {
+            rng.gen_range(-d..=d)
+        }
+    };
     let mut m = nom.clone();
     for j in 0..6 {
         for k in 0..3 {
@@ -114,14 +144,23 @@ fn sample(rng: &mut ChaCha8Rng, nom: &Model, o: &UncertainOptions) -> Model {
 
 /// Monte Carlo: the smallest float tension over sampled models whose FK pose lies in the
 /// ball (with the tool's rotation bound), and the samples' tensions.
-fn monte_carlo(robot: &Robot, cc: &[usize], c0: [f64; 3], o: &UncertainOptions, rot_bound: f64, n: usize, seed: u64) -> Vec<Vec<f64>> {
+fn monte_carlo(
+    robot: &Robot,
+    cc: &[usize],
+    c0: [f64; 3],
+    o: &UncertainOptions,
+    rot_bound: f64,
+    n: usize,
+    seed: u64,
+) -> Vec<Vec<f64>> {
     let nom = nominal(robot, cc, c0);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut out = Vec::new();
     for _ in 0..n {
         let m = sample(&mut rng, &nom, o);
         let Some(x) = float_fk(&m, c0) else { continue };
-        let in_ball = (0..3).all(|k| (x[k] - c0[k]).abs() <= o.ball) && (3..6).all(|k| x[k].abs() <= rot_bound);
+        let in_ball = (0..3).all(|k| (x[k] - c0[k]).abs() <= o.ball)
+            && (3..6).all(|k| x[k].abs() <= rot_bound);
         if in_ball {
             if let Some(t) = float_tensions(robot, &m, &x) {
                 out.push(t);
@@ -132,7 +171,11 @@ fn monte_carlo(robot: &Robot, cc: &[usize], c0: [f64; 3], o: &UncertainOptions, 
 }
 
 fn paper() -> (Robot, Pose, Vec<usize>) {
-    (common::example_robot(), Pose::new([0.0, 1.0, 2.0]).unwrap(), vec![3, 4, 5, 6, 7, 8])
+    (
+        common::example_robot(),
+        Pose::new([0.0, 1.0, 2.0]).unwrap(),
+        vec![3, 4, 5, 6, 7, 8],
+    )
 }
 
 /// The paper's case is decided, and its enclosures hold every sampled model.
@@ -144,11 +187,21 @@ fn paper_case_is_decided_and_encloses_monte_carlo() {
     assert_ne!(r.verdict, Verdict::Undecided, "{:?}", r.reason);
     assert!(r.unique_in_ball);
     let samples = monte_carlo(&robot, &cc, pose.position, &o, r.ball_rotation, 400, 1);
-    assert!(samples.len() > 100, "too few samples in the ball: {}", samples.len());
+    assert!(
+        samples.len() > 100,
+        "too few samples in the ball: {}",
+        samples.len()
+    );
     let tau = r.tensions.as_ref().expect("tension enclosures");
     for t in &samples {
         for k in 0..6 {
-            assert!(tau[k].inf() <= t[k] + 1e-9 && t[k] - 1e-9 <= tau[k].sup(), "cable {}: sample {} outside {:?}", cc[k], t[k], tau[k]);
+            assert!(
+                tau[k].inf() <= t[k] + 1e-9 && t[k] - 1e-9 <= tau[k].sup(),
+                "cable {}: sample {} outside {:?}",
+                cc[k],
+                t[k],
+                tau[k]
+            );
         }
         if r.verdict == Verdict::Robust {
             assert!(t.iter().all(|&x| x > 0.0));
@@ -165,15 +218,35 @@ fn monte_carlo_never_contradicts_the_verdict() {
     let m = r.max_scale.clone().unwrap();
     assert!(m.lo > 0.0);
     for (k, s) in [0.95 * m.lo, 2.0, 6.0].into_iter().enumerate() {
-        let o = UncertainOptions { bounds: base.bounds.scaled(s), ..base.clone() };
+        let o = UncertainOptions {
+            bounds: base.bounds.scaled(s),
+            ..base.clone()
+        };
         let v = uncertain(&robot, &pose, &cc, &o).unwrap();
-        let samples = monte_carlo(&robot, &cc, pose.position, &o, v.ball_rotation, 300, 10 + k as u64);
+        let samples = monte_carlo(
+            &robot,
+            &cc,
+            pose.position,
+            &o,
+            v.ball_rotation,
+            300,
+            10 + k as u64,
+        );
         let negative = samples.iter().any(|t| t.iter().any(|&x| x < -1e-6));
         if negative {
-            assert_ne!(v.verdict, Verdict::Robust, "scale {s}: a sampled model has a negative tension");
+            assert_ne!(
+                v.verdict,
+                Verdict::Robust,
+                "scale {s}: a sampled model has a negative tension"
+            );
         }
         if s < m.lo {
-            assert_eq!(v.verdict, Verdict::Robust, "scale {s} below the proven margin {}", m.lo);
+            assert_eq!(
+                v.verdict,
+                Verdict::Robust,
+                "scale {s} below the proven margin {}",
+                m.lo
+            );
             assert!(!negative);
         }
     }
@@ -194,14 +267,25 @@ fn witness_is_confirmed_by_an_independent_float_fk() {
     for j in 0..6 {
         for k in 0..3 {
             assert!((w.anchors[j][k] - nom.a[j][k]).abs() <= o.bounds.anchor * (1.0 + 1e-12));
-            assert!((w.attachments[j][k] - nom.b[j][k]).abs() <= o.bounds.attachment * (1.0 + 1e-12));
+            assert!(
+                (w.attachments[j][k] - nom.b[j][k]).abs() <= o.bounds.attachment * (1.0 + 1e-12)
+            );
         }
         assert!((w.lengths[j] - nom.rho[j]).abs() <= o.bounds.length * (1.0 + 1e-9));
     }
-    let m = Model { a: w.anchors.clone(), b: w.attachments.clone(), rho: w.lengths.clone() };
+    let m = Model {
+        a: w.anchors.clone(),
+        b: w.attachments.clone(),
+        rho: w.lengths.clone(),
+    };
     let x = float_fk(&m, pose.position).expect("float FK of the witness");
     for k in 0..3 {
-        assert!((x[k] - w.position[k].mid()).abs() < 1e-7, "position {k}: float {} vs {:?}", x[k], w.position[k]);
+        assert!(
+            (x[k] - w.position[k].mid()).abs() < 1e-7,
+            "position {k}: float {} vs {:?}",
+            x[k],
+            w.position[k]
+        );
         assert!((x[k] - pose.position[k]).abs() <= o.ball);
         assert!((x[3 + k] - w.rotation_offset[k].mid()).abs() < 1e-7);
     }
@@ -231,9 +315,20 @@ fn invariances() {
     assert_eq!(key(&r), key(&r2));
     // translation by (0.5, -0.25, 0.3)
     let shift = [0.5, -0.25, 0.3];
-    let anchors: Vec<[f64; 3]> = robot.cables().iter().map(|c| std::array::from_fn(|k| c.anchor[k] + shift[k])).collect();
+    let anchors: Vec<[f64; 3]> = robot
+        .cables()
+        .iter()
+        .map(|c| std::array::from_fn(|k| c.anchor[k] + shift[k]))
+        .collect();
     let att: Vec<[f64; 3]> = robot.cables().iter().map(|c| c.attachment).collect();
-    let moved = Robot::from_arrays(&anchors, &att, robot.mass(), robot.center_of_mass(), robot.gravity()).unwrap();
+    let moved = Robot::from_arrays(
+        &anchors,
+        &att,
+        robot.mass(),
+        robot.center_of_mass(),
+        robot.gravity(),
+    )
+    .unwrap();
     let p3 = Pose::new(std::array::from_fn(|k| pose.position[k] + shift[k])).unwrap();
     let r3 = uncertain(&moved, &p3, &cc, &o).unwrap();
     assert_eq!(key(&r), key(&r3));
@@ -244,7 +339,13 @@ fn invariances() {
     if let (Some(a), Some(b)) = (&r.tensions, &r4.tensions) {
         for k in 0..6 {
             let (lo, hi) = (7.0 * a[k].inf(), 7.0 * a[k].sup());
-            assert!(b[k].inf() <= hi + 1e-9 && lo <= b[k].sup() + 1e-9, "cable {}: {:?} vs 7 x {:?}", cc[k], b[k], a[k]);
+            assert!(
+                b[k].inf() <= hi + 1e-9 && lo <= b[k].sup() + 1e-9,
+                "cable {}: {:?} vs 7 x {:?}",
+                cc[k],
+                b[k],
+                a[k]
+            );
         }
     }
 }
@@ -263,7 +364,11 @@ fn along_a_path() {
         let p = Pose::new([t.cos(), t.sin(), 2.0]).unwrap();
         let v = uncertain(&robot, &p, &cc, &o).unwrap();
         if r.verdict == Verdict::Robust {
-            assert_ne!(v.verdict, Verdict::NotRobust, "robust on the path but not at t = {t}");
+            assert_ne!(
+                v.verdict,
+                Verdict::NotRobust,
+                "robust on the path but not at t = {t}"
+            );
         }
     }
     if let Some(w) = &r.witness {
@@ -277,24 +382,77 @@ fn bad_input_is_refused_with_the_option_named() {
     let (robot, pose, cc) = paper();
     let base = UncertainOptions::default();
     let cases: Vec<(UncertainOptions, &str)> = vec![
-        (UncertainOptions { bounds: base.bounds.scaled(-1.0), ..base.clone() }, "--dA"),
-        (UncertainOptions { bounds: cablerank::criteria::Bounds { length: f64::NAN, ..base.bounds }, ..base.clone() }, "--drho"),
-        (UncertainOptions { bounds: cablerank::criteria::Bounds { length: 50.0, ..base.bounds }, ..base.clone() }, "--drho"),
-        (UncertainOptions { ball: 0.0, ..base.clone() }, "--ball"),
-        (UncertainOptions { ball_rotation: Some(-0.1), ..base.clone() }, "--ball-rotation"),
-        (UncertainOptions { slack_margin: f64::INFINITY, ..base.clone() }, "--slack-margin"),
+        (
+            UncertainOptions {
+                bounds: base.bounds.scaled(-1.0),
+                ..base.clone()
+            },
+            "--dA",
+        ),
+        (
+            UncertainOptions {
+                bounds: cablerank::criteria::Bounds {
+                    length: f64::NAN,
+                    ..base.bounds
+                },
+                ..base.clone()
+            },
+            "--drho",
+        ),
+        (
+            UncertainOptions {
+                bounds: cablerank::criteria::Bounds {
+                    length: 50.0,
+                    ..base.bounds
+                },
+                ..base.clone()
+            },
+            "--drho",
+        ),
+        (
+            UncertainOptions {
+                ball: 0.0,
+                ..base.clone()
+            },
+            "--ball",
+        ),
+        (
+            UncertainOptions {
+                ball_rotation: Some(-0.1),
+                ..base.clone()
+            },
+            "--ball-rotation",
+        ),
+        (
+            UncertainOptions {
+                slack_margin: f64::INFINITY,
+                ..base.clone()
+            },
+            "--slack-margin",
+        ),
     ];
     for (o, name) in cases {
         let e = uncertain(&robot, &pose, &cc, &o).unwrap_err().to_string();
         assert!(e.contains(name), "{name}: {e}");
     }
-    let e = uncertain(&robot, &pose, &[1, 2, 3], &base).unwrap_err().to_string();
+    let e = uncertain(&robot, &pose, &[1, 2, 3], &base)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("--cc"), "{e}");
-    let e = uncertain(&robot, &Pose::new([30.0, 0.0, 2.0]).unwrap(), &cc, &base).unwrap_err().to_string();
+    let e = uncertain(&robot, &Pose::new([30.0, 0.0, 2.0]).unwrap(), &cc, &base)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("outside the frame"), "{e}");
     // a path on which the CC is not valid everywhere
     let circle = Path::circle([1.0, 0.0, 2.0], 0.4, Plane::XY).unwrap();
-    let e = path_uncertain(&robot, &circle, &Rotation::identity(), &[1, 2, 3, 4, 5, 6], &base).unwrap_err().to_string();
+    let e = path_uncertain(
+        &robot,
+        &circle,
+        &Rotation::identity(),
+        &[1, 2, 3, 4, 5, 6],
+        &base,
+    )
+    .unwrap_err()
+    .to_string();
     assert!(e.contains("not proven valid on the whole path"), "{e}");
 }
-

@@ -12,7 +12,11 @@ fn valid_ccs_at_0_1_2_are_the_published_ones() {
     let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
     let ccs = configurations(&robot, &pose).unwrap();
     assert_eq!(ccs.len(), 28);
-    let valid: Vec<Vec<usize>> = ccs.iter().filter(|c| c.status == Status::Valid).map(|c| c.cables.clone()).collect();
+    let valid: Vec<Vec<usize>> = ccs
+        .iter()
+        .filter(|c| c.status == Status::Valid)
+        .map(|c| c.cables.clone())
+        .collect();
     let expected: Vec<Vec<usize>> = serde_json::from_value(v["valid_ccs"].clone()).unwrap();
     assert_eq!(valid, expected);
     assert!(ccs.iter().all(|c| c.status != Status::Undecided));
@@ -64,19 +68,35 @@ fn criterion1_reproduces_every_distance_at_0_1_2() {
     assert_eq!(r.configurations.len(), expected.len());
     for e in expected {
         let cables: Vec<usize> = serde_json::from_value(e["cables"].clone()).unwrap();
-        let got = r.configurations.iter().find(|c| c.cables == cables).expect("CC ranked");
+        let got = r
+            .configurations
+            .iter()
+            .find(|c| c.cables == cables)
+            .expect("CC ranked");
         for c in &got.conditions {
             let want = match c.condition {
-                Condition::Tension { cable } => e["tension_zero_distance"][cable.to_string()].as_f64().unwrap(),
+                Condition::Tension { cable } => e["tension_zero_distance"][cable.to_string()]
+                    .as_f64()
+                    .unwrap(),
                 Condition::Singularity => e["singularity_distance"].as_f64().unwrap(),
             };
             let hi = c.distance.hi.expect("a zero within R_max");
             assert!(c.certified, "{:?} {:?} {:?}", cables, c.condition, c.reason);
             assert!(hi - c.distance.lo <= 1e-9, "{:?}", c.distance);
-            assert!((c.distance.lo - want).abs() <= 1e-8 && (hi - want).abs() <= 1e-8, "{cables:?} {:?}: [{}, {}] vs {want}", c.condition, c.distance.lo, hi);
+            assert!(
+                (c.distance.lo - want).abs() <= 1e-8 && (hi - want).abs() <= 1e-8,
+                "{cables:?} {:?}: [{}, {}] vs {want}",
+                c.condition,
+                c.distance.lo,
+                hi
+            );
         }
         let want = e["index"].as_f64().unwrap();
-        assert!((got.index.lo - want).abs() <= 1e-8, "{cables:?} index {} vs {want}", got.index.lo);
+        assert!(
+            (got.index.lo - want).abs() <= 1e-8,
+            "{cables:?} index {} vs {want}",
+            got.index.lo
+        );
     }
     // best first
     for w in r.configurations.windows(2) {
@@ -97,14 +117,23 @@ fn shared_elimination_agrees_with_the_per_configuration_solve() {
     for robot in &robots {
         for pos in [[0.0, 1.0, 2.0], [1.0, 0.0, 2.0], [-0.5, 0.3, 1.5]] {
             let pose = Pose::new(pos).unwrap();
-            let Ok(all) = configurations(robot, &pose) else { continue };
-            assert_eq!(all.len(), cablerank::statics::combinations(robot.num_cables(), 6).len());
+            let Ok(all) = configurations(robot, &pose) else {
+                continue;
+            };
+            assert_eq!(
+                all.len(),
+                cablerank::statics::combinations(robot.num_cables(), 6).len()
+            );
             for cc in &all {
                 let one = cablerank::statics::tensions(robot, &pose, &cc.cables).unwrap();
                 assert_eq!(one.status, cc.status, "{:?}", cc.cables);
                 if let (Some(a), Some(b)) = (&one.tensions, &cc.tensions) {
                     for (x, y) in a.iter().zip(b) {
-                        assert!(!x.intersection(*y).is_empty(), "{:?}: {x:?} vs {y:?}", cc.cables);
+                        assert!(
+                            !x.intersection(*y).is_empty(),
+                            "{:?}: {x:?} vs {y:?}",
+                            cc.cables
+                        );
                     }
                 }
             }
@@ -118,15 +147,40 @@ fn index_only_mode_gives_the_same_index_with_fewer_boxes() {
     let robot = common::example_robot();
     let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
     let full = rank(&robot, &pose, &ReachOptions::default()).unwrap();
-    let fast = rank(&robot, &pose, &ReachOptions { index_only: true, ..Default::default() }).unwrap();
-    let boxes = |r: &cablerank::criteria::Ranking| r.configurations.iter().flat_map(|c| c.conditions.iter().map(|k| k.boxes)).sum::<usize>();
-    assert!(boxes(&fast) < boxes(&full), "{} vs {}", boxes(&fast), boxes(&full));
+    let fast = rank(
+        &robot,
+        &pose,
+        &ReachOptions {
+            index_only: true,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let boxes = |r: &cablerank::criteria::Ranking| {
+        r.configurations
+            .iter()
+            .flat_map(|c| c.conditions.iter().map(|k| k.boxes))
+            .sum::<usize>()
+    };
+    assert!(
+        boxes(&fast) < boxes(&full),
+        "{} vs {}",
+        boxes(&fast),
+        boxes(&full)
+    );
     for e in v["criterion1"].as_array().unwrap() {
         let cables: Vec<usize> = serde_json::from_value(e["cables"].clone()).unwrap();
         let want = e["index"].as_f64().unwrap();
-        let c = fast.configurations.iter().find(|c| c.cables == cables).unwrap();
+        let c = fast
+            .configurations
+            .iter()
+            .find(|c| c.cables == cables)
+            .unwrap();
         let hi = c.index.hi.unwrap();
-        assert!(c.certified && hi - c.index.lo <= 1e-9 && (c.index.lo - want).abs() <= 1e-8, "{cables:?}");
+        assert!(
+            c.certified && hi - c.index.lo <= 1e-9 && (c.index.lo - want).abs() <= 1e-8,
+            "{cables:?}"
+        );
         for k in &c.conditions {
             // every condition is either tight or proven farther than the index
             assert!(k.certified);

@@ -12,7 +12,10 @@ pub fn repo() -> PathBuf {
 
 /// The example robot of the repository.
 pub fn example() -> String {
-    repo().join("examples/merlet2015-8cable.toml").to_string_lossy().into_owned()
+    repo()
+        .join("examples/merlet2015-8cable.toml")
+        .to_string_lossy()
+        .into_owned()
 }
 
 /// `../shared` beside the repository, or `$CABLERANK_SHARED`.
@@ -42,6 +45,11 @@ pub fn stderr(o: &Output) -> String {
 /// Run it, assert exit code 0, return stdout.
 pub fn ok(args: &[&str]) -> String {
     let o = cablerank(args);
-    assert_eq!(o.status.code(), Some(0), "cablerank {args:?}: {}", stderr(&o));
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "cablerank {args:?}: {}",
+        stderr(&o)
+    );
     stdout(&o)
 }

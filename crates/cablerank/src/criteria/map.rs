@@ -40,16 +40,28 @@ fn check_axis(a: Axis, name: &str) -> Result<()> {
     let (lo, hi, n) = a;
     let option = format!("--{name}");
     if !(lo.is_finite() && hi.is_finite()) {
-        return Err(Error::argument(&option, format!("expected finite bounds in metres, found {lo}:{hi}")));
+        return Err(Error::argument(
+            &option,
+            format!("expected finite bounds in metres, found {lo}:{hi}"),
+        ));
     }
     if n == 0 {
-        return Err(Error::argument(&option, "expected at least one point, found n = 0"));
+        return Err(Error::argument(
+            &option,
+            "expected at least one point, found n = 0",
+        ));
     }
     if n == 1 && lo != hi {
-        return Err(Error::argument(&option, format!("one point needs lo = hi, found {lo}:{hi}:1")));
+        return Err(Error::argument(
+            &option,
+            format!("one point needs lo = hi, found {lo}:{hi}:1"),
+        ));
     }
     if n > 1 && !(lo < hi) {
-        return Err(Error::argument(&option, format!("expected lo < hi, found {lo}:{hi}:{n}")));
+        return Err(Error::argument(
+            &option,
+            format!("expected lo < hi, found {lo}:{hi}:{n}"),
+        ));
     }
     Ok(())
 }
@@ -70,13 +82,19 @@ fn axis_value(a: Axis, i: usize) -> f64 {
 pub fn parse_axis(text: &str, option: &str) -> Result<Axis> {
     let parts: Vec<&str> = text.split(':').map(str::trim).collect();
     let num = |s: &str| s.parse::<f64>().ok().filter(|x| x.is_finite());
-    let bad = || Error::argument(option, format!("expected lo:hi:n (metres, metres, number of points, e.g. -6:6:121) or one value, found {text:?}"));
+    let bad = || {
+        Error::argument(option, format!("expected lo:hi:n (metres, metres, number of points, e.g. -6:6:121) or one value, found {text:?}"))
+    };
     let a = match parts.as_slice() {
         [v] => {
             let v = num(v).ok_or_else(bad)?;
             (v, v, 1)
         }
-        [lo, hi, n] => (num(lo).ok_or_else(bad)?, num(hi).ok_or_else(bad)?, n.parse::<usize>().map_err(|_| bad())?),
+        [lo, hi, n] => (
+            num(lo).ok_or_else(bad)?,
+            num(hi).ok_or_else(bad)?,
+            n.parse::<usize>().map_err(|_| bad())?,
+        ),
         _ => return Err(bad()),
     };
     check_axis(a, option.trim_start_matches('-'))?;
@@ -116,7 +134,11 @@ impl Grid {
     pub fn point(&self, k: usize) -> [f64; 3] {
         let (nx, ny) = (self.x.2, self.y.2);
         let (ix, iy, iz) = (k % nx, (k / nx) % ny, k / (nx * ny));
-        [axis_value(self.x, ix), axis_value(self.y, iy), axis_value(self.z, iz)]
+        [
+            axis_value(self.x, ix),
+            axis_value(self.y, iy),
+            axis_value(self.z, iz),
+        ]
     }
 }
 
@@ -189,7 +211,16 @@ pub struct MapPoint {
 
 impl MapPoint {
     fn empty(position: [f64; 3], status: PointStatus, reason: Option<String>) -> MapPoint {
-        MapPoint { position, status, valid_ccs: 0, undecided_ccs: 0, best: None, index: None, best_certified: false, reason }
+        MapPoint {
+            position,
+            status,
+            valid_ccs: 0,
+            undecided_ccs: 0,
+            best: None,
+            index: None,
+            best_certified: false,
+            reason,
+        }
     }
 }
 
@@ -212,23 +243,54 @@ pub struct MapResult {
 impl MapResult {
     /// Number of points computed (all but `not_computed`).
     pub fn computed(&self) -> usize {
-        self.points.iter().filter(|p| p.status != PointStatus::NotComputed).count()
+        self.points
+            .iter()
+            .filter(|p| p.status != PointStatus::NotComputed)
+            .count()
     }
 }
 
 /// The map at one point: [`rank`] in index-only mode, summarised.
-pub fn map_point(robot: &Robot, position: [f64; 3], rotation: &Rotation, opts: &ReachOptions) -> Result<MapPoint> {
+pub fn map_point(
+    robot: &Robot,
+    position: [f64; 3],
+    rotation: &Rotation,
+    opts: &ReachOptions,
+) -> Result<MapPoint> {
     let pose = Pose::with_rotation(position, *rotation)?;
-    let ranking = match rank(robot, &pose, &ReachOptions { index_only: true, ..*opts }) {
+    let ranking = match rank(
+        robot,
+        &pose,
+        &ReachOptions {
+            index_only: true,
+            ..*opts
+        },
+    ) {
         Ok(r) => r,
         // The pose is rejected by the core: a map point outside the workspace.
-        Err(e @ (Error::InvalidPose { .. } | Error::NotSuspended { .. } | Error::AttachmentAtAnchor { .. })) => {
-            return Ok(MapPoint::empty(position, PointStatus::Outside, Some(e.to_string())));
+        Err(
+            e @ (Error::InvalidPose { .. }
+            | Error::NotSuspended { .. }
+            | Error::AttachmentAtAnchor { .. }),
+        ) => {
+            return Ok(MapPoint::empty(
+                position,
+                PointStatus::Outside,
+                Some(e.to_string()),
+            ));
         }
         Err(e) => return Err(e),
     };
-    let valid: Vec<_> = ranking.configurations.iter().filter(|c| c.status == Status::Valid).collect();
-    let undecided: Vec<_> = ranking.configurations.iter().filter(|c| c.status == Status::Undecided).collect();
+    let valid: Vec<_> = ranking
+        .configurations
+        .iter()
+        .filter(|c| c.status == Status::Valid)
+        .collect();
+    let undecided: Vec<_> = ranking
+        .configurations
+        .iter()
+        .filter(|c| c.status == Status::Undecided)
+        .collect();
     let mut p = MapPoint::empty(position, PointStatus::Ok, None);
     p.valid_ccs = valid.len();
     p.undecided_ccs = undecided.len();
@@ -237,7 +299,12 @@ pub fn map_point(robot: &Robot, position: [f64; 3], rotation: &Rotation, opts: &
             p.status = PointStatus::NoValidCc;
         } else {
             p.status = PointStatus::Undecided;
-            p.reason = Some(format!("no CC proven valid, {} undecided (first: {:?}: {})", undecided.len(), undecided[0].cables, undecided[0].reason.as_deref().unwrap_or("status undecided")));
+            p.reason = Some(format!(
+                "no CC proven valid, {} undecided (first: {:?}: {})",
+                undecided.len(),
+                undecided[0].cables,
+                undecided[0].reason.as_deref().unwrap_or("status undecided")
+            ));
         }
         return Ok(p);
     };
@@ -245,22 +312,43 @@ pub fn map_point(robot: &Robot, position: [f64; 3], rotation: &Rotation, opts: &
     // largest proven lower bound; it is proven best only if it is above every other.
     p.best = Some(best.cables.clone());
     p.index = Some(best.index);
-    let disjoint = valid[1..].iter().all(|c| c.index.hi.map(|h| h < best.index.lo).unwrap_or(false));
+    let disjoint = valid[1..]
+        .iter()
+        .all(|c| c.index.hi.map(|h| h < best.index.lo).unwrap_or(false));
     p.best_certified = best.certified && disjoint && undecided.is_empty();
     if let Some(u) = undecided.first() {
         p.status = PointStatus::Undecided;
-        p.reason = Some(format!("{} CC(s) undecided (first: {:?}: {})", undecided.len(), u.cables, u.reason.as_deref().unwrap_or("status undecided")));
+        p.reason = Some(format!(
+            "{} CC(s) undecided (first: {:?}: {})",
+            undecided.len(),
+            u.cables,
+            u.reason.as_deref().unwrap_or("status undecided")
+        ));
     } else if !best.certified {
         p.status = PointStatus::Undecided;
-        p.reason = Some(format!("index of CC {:?} not certified: {}", best.cables, best.reason.as_deref().unwrap_or("not certified")));
+        p.reason = Some(format!(
+            "index of CC {:?} not certified: {}",
+            best.cables,
+            best.reason.as_deref().unwrap_or("not certified")
+        ));
     } else if !disjoint {
-        p.reason = Some("the best CC's index enclosure overlaps another valid CC's: the choice is not proven".into());
+        p.reason = Some(
+            "the best CC's index enclosure overlaps another valid CC's: the choice is not proven"
+                .into(),
+        );
     }
     Ok(p)
 }
 
 /// The map over the whole grid; see [`map_range`].
-pub fn map(robot: &Robot, grid: &Grid, rotation: &Rotation, opts: &ReachOptions, progress: &(dyn Fn(usize) + Sync), cancel: &AtomicBool) -> Result<MapResult> {
+pub fn map(
+    robot: &Robot,
+    grid: &Grid,
+    rotation: &Rotation,
+    opts: &ReachOptions,
+    progress: &(dyn Fn(usize) + Sync),
+    cancel: &AtomicBool,
+) -> Result<MapResult> {
     map_range(robot, grid, rotation, opts, 0..grid.len(), progress, cancel)
 }
 
@@ -268,20 +356,40 @@ pub fn map(robot: &Robot, grid: &Grid, rotation: &Rotation, opts: &ReachOptions,
 /// parallel. `progress(n)` is called (from any thread) each time `n` more points are done.
 /// When `cancel` becomes true, the points not started are returned `not_computed` and
 /// `cancelled` is set. Errors only for bad options or grid (a rejected pose is `outside`).
-pub fn map_range(robot: &Robot, grid: &Grid, rotation: &Rotation, opts: &ReachOptions, range: Range<usize>, progress: &(dyn Fn(usize) + Sync), cancel: &AtomicBool) -> Result<MapResult> {
+pub fn map_range(
+    robot: &Robot,
+    grid: &Grid,
+    rotation: &Rotation,
+    opts: &ReachOptions,
+    range: Range<usize>,
+    progress: &(dyn Fn(usize) + Sync),
+    cancel: &AtomicBool,
+) -> Result<MapResult> {
     let grid = Grid::new(grid.x, grid.y, grid.z)?;
     opts.check()?;
     if range.start > range.end || range.end > grid.len() {
-        return Err(Error::argument("range", format!("expected a range of points within 0..{}, found {range:?}", grid.len())));
+        return Err(Error::argument(
+            "range",
+            format!(
+                "expected a range of points within 0..{}, found {range:?}",
+                grid.len()
+            ),
+        ));
     }
-    let max_radius = opts.max_radius.unwrap_or_else(|| robot.default_max_radius());
+    let max_radius = opts
+        .max_radius
+        .unwrap_or_else(|| robot.default_max_radius());
     let start = range.start;
     let points: Vec<Result<MapPoint>> = range
         .into_par_iter()
         .map(|k| {
             let position = grid.point(k);
             if cancel.load(Ordering::Relaxed) {
-                return Ok(MapPoint::empty(position, PointStatus::NotComputed, Some("not computed: the run was cancelled".into())));
+                return Ok(MapPoint::empty(
+                    position,
+                    PointStatus::NotComputed,
+                    Some("not computed: the run was cancelled".into()),
+                ));
             }
             let p = map_point(robot, position, rotation, opts);
             progress(1);
@@ -290,7 +398,15 @@ pub fn map_range(robot: &Robot, grid: &Grid, rotation: &Rotation, opts: &ReachOp
         .collect();
     let points = points.into_iter().collect::<Result<Vec<_>>>()?;
     let cancelled = points.iter().any(|p| p.status == PointStatus::NotComputed);
-    Ok(MapResult { grid, rotation: *rotation, tol: opts.tol, max_radius, points, start, cancelled })
+    Ok(MapResult {
+        grid,
+        rotation: *rotation,
+        tol: opts.tol,
+        max_radius,
+        points,
+        start,
+        cancelled,
+    })
 }
 
 // ---------------------------------------------------------------------------------------
@@ -308,13 +424,30 @@ pub fn to_csv(points: &[MapPoint]) -> String {
     s.push_str(CSV_HEADER);
     s.push('\n');
     for p in points {
-        let cc = p.best.as_ref().map(|c| c.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(" ")).unwrap_or_default();
+        let cc = p
+            .best
+            .as_ref()
+            .map(|c| {
+                c.iter()
+                    .map(|i| i.to_string())
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            })
+            .unwrap_or_default();
         let (lo, hi) = match p.index {
-            Some(e) => (format!("{:?}", e.lo), e.hi.map(|h| format!("{h:?}")).unwrap_or_else(|| "inf".into())),
+            Some(e) => (
+                format!("{:?}", e.lo),
+                e.hi.map(|h| format!("{h:?}"))
+                    .unwrap_or_else(|| "inf".into()),
+            ),
             None => (String::new(), String::new()),
         };
         let [x, y, z] = p.position;
-        s.push_str(&format!("{x:?},{y:?},{z:?},{},{cc},{lo},{hi},{}\n", p.valid_ccs, p.status.as_str()));
+        s.push_str(&format!(
+            "{x:?},{y:?},{z:?},{},{cc},{lo},{hi},{}\n",
+            p.valid_ccs,
+            p.status.as_str()
+        ));
     }
     s
 }
@@ -331,7 +464,11 @@ pub struct CsvRow {
 
 /// Read a map's CSV (as written by [`to_csv`]).
 pub fn from_csv(text: &str) -> Result<Vec<CsvRow>> {
-    let bad = |line: usize, what: &str| Error::Syntax { origin: Source::Memory, format: "map CSV".into(), reason: format!("line {line}: {what}") };
+    let bad = |line: usize, what: &str| Error::Syntax {
+        origin: Source::Memory,
+        format: "map CSV".into(),
+        reason: format!("line {line}: {what}"),
+    };
     let mut lines = text.lines().enumerate();
     match lines.next() {
         Some((_, h)) if h.trim() == CSV_HEADER => {}
@@ -347,18 +484,44 @@ pub fn from_csv(text: &str) -> Result<Vec<CsvRow>> {
         if f.len() != 8 {
             return Err(bad(n, "expected 8 fields"));
         }
-        let num = |s: &str| s.parse::<f64>().map_err(|_| bad(n, &format!("not a number: {s:?}")));
+        let num = |s: &str| {
+            s.parse::<f64>()
+                .map_err(|_| bad(n, &format!("not a number: {s:?}")))
+        };
         let position = [num(f[0])?, num(f[1])?, num(f[2])?];
-        let valid_ccs = f[3].parse().map_err(|_| bad(n, "valid_ccs is not an integer"))?;
-        let best = if f[4].is_empty() { None } else { Some(f[4].split(' ').map(|c| c.parse::<usize>().map_err(|_| bad(n, "best_cc is not cables"))).collect::<Result<Vec<_>>>()?) };
+        let valid_ccs = f[3]
+            .parse()
+            .map_err(|_| bad(n, "valid_ccs is not an integer"))?;
+        let best = if f[4].is_empty() {
+            None
+        } else {
+            Some(
+                f[4].split(' ')
+                    .map(|c| {
+                        c.parse::<usize>()
+                            .map_err(|_| bad(n, "best_cc is not cables"))
+                    })
+                    .collect::<Result<Vec<_>>>()?,
+            )
+        };
         let index = if f[5].is_empty() {
             None
         } else {
             let hi = num(f[6])?;
-            Some(Enclosure { lo: num(f[5])?, hi: if hi == f64::INFINITY { None } else { Some(hi) } })
+            Some(Enclosure {
+                lo: num(f[5])?,
+                hi: if hi == f64::INFINITY { None } else { Some(hi) },
+            })
         };
-        let status = PointStatus::parse(f[7].trim()).ok_or_else(|| bad(n, &format!("unknown status {:?}", f[7])))?;
-        rows.push(CsvRow { position, valid_ccs, best, index, status });
+        let status = PointStatus::parse(f[7].trim())
+            .ok_or_else(|| bad(n, &format!("unknown status {:?}", f[7])))?;
+        rows.push(CsvRow {
+            position,
+            valid_ccs,
+            best,
+            index,
+            status,
+        });
     }
     Ok(rows)
 }

@@ -9,7 +9,17 @@ pub mod reach;
 pub mod subcc;
 pub mod uncertain;
 
-pub use reach::{cc_polynomials, rank, reach, CcPolynomials, CcReach, Condition, ConditionReach, Enclosure, Ranking, ReachOptions, Witness};
-pub use subcc::{safe_radius, subcc, subcc_all, CcSubcc, SafeRadius, SubccOptions, SubccReport, SubccSolution, SubsetAnswer, SubsetResult, UndecidedRegion, Verdict};
-pub use uncertain::{max_scale, uncertain, uncertain_along, uncertain_rank, uncertain_with_margin, Bounds, CcUncertain, NominalFn, ScaleMargin, SlackCheck, UncertainOptions, UncertainWitness, Verdict as UncertainVerdict};
 pub use map::{map, map_point, map_range, Grid, MapPoint, MapResult, PointStatus};
+pub use reach::{
+    cc_polynomials, rank, reach, CcPolynomials, CcReach, Condition, ConditionReach, Enclosure,
+    Ranking, ReachOptions, Witness,
+};
+pub use subcc::{
+    safe_radius, subcc, subcc_all, CcSubcc, SafeRadius, SubccOptions, SubccReport, SubccSolution,
+    SubsetAnswer, SubsetResult, UndecidedRegion, Verdict,
+};
+pub use uncertain::{
+    max_scale, uncertain, uncertain_along, uncertain_rank, uncertain_with_margin, Bounds,
+    CcUncertain, NominalFn, ScaleMargin, SlackCheck, UncertainOptions, UncertainWitness,
+    Verdict as UncertainVerdict,
+};

@@ -27,8 +27,13 @@ use crate::error::{Error, Result};
 use crate::interval::{cross3, dot3, iv, pt, sign, IBox, IVec3, Interval};
 use crate::robot::Robot;
 use crate::solve::poly::mul_acc;
-use crate::solve::{krawczyk_step, minimize, Krawczyk, MinOptions, MinProblem, Poly3, Processed, RunStatus, Step, TaylorForm, FloatPoly};
-use crate::statics::{self, combinations, configurations, rotated_attachments, CcTensions, Pose, Rotation, Status};
+use crate::solve::{
+    krawczyk_step, minimize, FloatPoly, Krawczyk, MinOptions, MinProblem, Poly3, Processed,
+    RunStatus, Step, TaylorForm,
+};
+use crate::statics::{
+    self, combinations, configurations, rotated_attachments, CcTensions, Pose, Rotation, Status,
+};
 
 /// Options of criterion 1.
 #[derive(Debug, Clone, Copy)]
@@ -47,7 +52,12 @@ pub struct ReachOptions {
 
 impl Default for ReachOptions {
     fn default() -> Self {
-        ReachOptions { tol: 1e-9, max_radius: None, max_boxes: 200_000, index_only: false }
+        ReachOptions {
+            tol: 1e-9,
+            max_radius: None,
+            max_boxes: 200_000,
+            index_only: false,
+        }
     }
 }
 
@@ -61,14 +71,23 @@ impl ReachOptions {
 /// positive box budget. Errors name the command-line options.
 pub(crate) fn check_search(tol: f64, max_radius: Option<f64>, max_boxes: usize) -> Result<()> {
     if !(tol.is_finite() && tol > 0.0) {
-        return Err(Error::argument("--tol", format!("expected a positive tolerance in metres, found {tol}")));
+        return Err(Error::argument(
+            "--tol",
+            format!("expected a positive tolerance in metres, found {tol}"),
+        ));
     }
     if max_boxes == 0 {
-        return Err(Error::argument("--max-boxes", "expected a positive number of boxes, found 0"));
+        return Err(Error::argument(
+            "--max-boxes",
+            "expected a positive number of boxes, found 0",
+        ));
     }
     if let Some(r) = max_radius {
         if !(r.is_finite() && r > 0.0) {
-            return Err(Error::argument("--max-radius", format!("expected a positive radius in metres, found {r}")));
+            return Err(Error::argument(
+                "--max-radius",
+                format!("expected a positive radius in metres, found {r}"),
+            ));
         }
     }
     Ok(())
@@ -194,7 +213,10 @@ fn affine_column(rb: &IVec3, dc: &IVec3) -> AffineColumn {
 /// with a linear part) is subtracted from the others that have one, so that rows 1-3 are
 /// constant but in that column; then the generalised Laplace expansion along rows 1-3.
 fn det6(mut cols: [AffineColumn; 6]) -> Poly3 {
-    let has_lin = |c: &AffineColumn| c.iter().any(|e| e[1..].iter().any(|x| !(x.inf() == 0.0 && x.sup() == 0.0)));
+    let has_lin = |c: &AffineColumn| {
+        c.iter()
+            .any(|e| e[1..].iter().any(|x| !(x.inf() == 0.0 && x.sup() == 0.0)))
+    };
     if let Some(j0) = (0..6).find(|&j| has_lin(&cols[j])) {
         let reference = cols[j0];
         for j in 0..6 {
@@ -210,7 +232,12 @@ fn det6(mut cols: [AffineColumn; 6]) -> Poly3 {
     // 2x2 minors of rows (1,2) and of rows (4,5) for every pair of columns (shared by the
     // 20 terms of the expansion), then 3x3 minors by expansion along rows 0 and 3.
     let pairs = combinations(6, 2);
-    let pair_index = |x: usize, y: usize| pairs.iter().position(|p| p[0] == x && p[1] == y).expect("pair");
+    let pair_index = |x: usize, y: usize| {
+        pairs
+            .iter()
+            .position(|p| p[0] == x && p[1] == y)
+            .expect("pair")
+    };
     let minor2 = |r0: usize, r1: usize, x: usize, y: usize| {
         let mut q = [pt(0.0); 10];
         mul_acc(&cols[x][r0], 1, &cols[y][r1], 1, true, &mut q);
@@ -222,9 +249,30 @@ fn det6(mut cols: [AffineColumn; 6]) -> Poly3 {
     let minor3 = |row: usize, m2: &Vec<[Interval; 10]>, c: [usize; 3]| {
         // det [rows row..row+2, columns c] = sum_j (-1)^j a[row][c_j] M2(c without c_j)
         let mut out = [pt(0.0); 20];
-        mul_acc(&cols[c[0]][row], 1, &m2[pair_index(c[1], c[2])], 2, true, &mut out);
-        mul_acc(&cols[c[1]][row], 1, &m2[pair_index(c[0], c[2])], 2, false, &mut out);
-        mul_acc(&cols[c[2]][row], 1, &m2[pair_index(c[0], c[1])], 2, true, &mut out);
+        mul_acc(
+            &cols[c[0]][row],
+            1,
+            &m2[pair_index(c[1], c[2])],
+            2,
+            true,
+            &mut out,
+        );
+        mul_acc(
+            &cols[c[1]][row],
+            1,
+            &m2[pair_index(c[0], c[2])],
+            2,
+            false,
+            &mut out,
+        );
+        mul_acc(
+            &cols[c[2]][row],
+            1,
+            &m2[pair_index(c[0], c[1])],
+            2,
+            true,
+            &mut out,
+        );
         out
     };
     let mut total = Poly3::zero(4);
@@ -235,10 +283,17 @@ fn det6(mut cols: [AffineColumn; 6]) -> Poly3 {
         let b = minor3(3, &bot2, [comp[0], comp[1], comp[2]]);
         // Rows 1-3 are constant but in one column, so the top minor is affine: its
         // coefficients of degree 2 and 3 come out exactly 0 (checked, not assumed).
-        assert!(t[4..].iter().all(|x| x.inf() == 0.0 && x.sup() == 0.0), "top minor of degree > 1: the column subtraction failed");
+        assert!(
+            t[4..].iter().all(|x| x.inf() == 0.0 && x.sup() == 0.0),
+            "top minor of degree > 1: the column subtraction failed"
+        );
         // sign (-1)^(rows 1+2+3 + 1-based columns) = (-1)^(sum of 0-based columns + 1)
         let s: usize = jset.iter().sum();
-        let top_deg = if t[1..4].iter().all(|x| x.inf() == 0.0 && x.sup() == 0.0) { 0 } else { 1 };
+        let top_deg = if t[1..4].iter().all(|x| x.inf() == 0.0 && x.sup() == 0.0) {
+            0
+        } else {
+            1
+        };
         mul_acc(&t, top_deg, &b, 3, (s + 1) % 2 == 0, out);
     }
     total
@@ -246,7 +301,12 @@ fn det6(mut cols: [AffineColumn; 6]) -> Poly3 {
 
 /// Expand the determinants of CC `cables` (numbered from 1) around `c0` at orientation
 /// `rotation`.
-pub fn cc_polynomials(robot: &Robot, rotation: &Rotation, c0: [f64; 3], cables: &[usize]) -> CcPolynomials {
+pub fn cc_polynomials(
+    robot: &Robot,
+    rotation: &Rotation,
+    c0: [f64; 3],
+    cables: &[usize],
+) -> CcPolynomials {
     let rb = rotated_attachments(robot, rotation);
     let f = statics::gravity_wrench(robot, rotation);
     let c0i = [pt(c0[0]), pt(c0[1]), pt(c0[2])];
@@ -255,7 +315,11 @@ pub fn cc_polynomials(robot: &Robot, rotation: &Rotation, c0: [f64; 3], cables: 
         .map(|&c| {
             let i = c - 1;
             let a = robot.cables()[i].anchor;
-            let dc = [c0i[0] + rb[i][0] - pt(a[0]), c0i[1] + rb[i][1] - pt(a[1]), c0i[2] + rb[i][2] - pt(a[2])];
+            let dc = [
+                c0i[0] + rb[i][0] - pt(a[0]),
+                c0i[1] + rb[i][1] - pt(a[1]),
+                c0i[2] + rb[i][2] - pt(a[2]),
+            ];
             affine_column(&rb[i], &dc)
         })
         .collect();
@@ -270,7 +334,12 @@ pub fn cc_polynomials(robot: &Robot, rotation: &Rotation, c0: [f64; 3], cables: 
             det6(c)
         })
         .collect();
-    CcPolynomials { c0, cables: cables.to_vec(), singularity, tension }
+    CcPolynomials {
+        c0,
+        cables: cables.to_vec(),
+        singularity,
+        tension,
+    }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -288,7 +357,11 @@ struct ZeroSetDistance<'a> {
 
 /// Enclosure of `d = w - c0` for a world point `w`.
 fn offset(w: [f64; 3], c0: [f64; 3]) -> [Interval; 3] {
-    [pt(w[0]) - pt(c0[0]), pt(w[1]) - pt(c0[1]), pt(w[2]) - pt(c0[2])]
+    [
+        pt(w[0]) - pt(c0[0]),
+        pt(w[1]) - pt(c0[1]),
+        pt(w[2]) - pt(c0[2]),
+    ]
 }
 
 fn norm_sup(d: &[Interval; 3]) -> f64 {
@@ -299,7 +372,12 @@ impl<'a> ZeroSetDistance<'a> {
     /// Try to prove a sign change of `p` on a short segment through the world point
     /// `c0 + d`, across the zero set along `dir` (normalised inside). Returns the upper bound
     /// of the distance and the witness.
-    fn sign_change_witness(&self, d: [f64; 3], dir: [f64; 3], scale: f64) -> Option<(f64, Witness)> {
+    fn sign_change_witness(
+        &self,
+        d: [f64; 3],
+        dir: [f64; 3],
+        scale: f64,
+    ) -> Option<(f64, Witness)> {
         let n = (dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]).sqrt();
         if !(n > 0.0) || !n.is_finite() {
             return None;
@@ -307,8 +385,16 @@ impl<'a> ZeroSetDistance<'a> {
         let u = [dir[0] / n, dir[1] / n, dir[2] / n];
         let mut eps = scale;
         for _ in 0..24 {
-            let a = [self.c0[0] + d[0] - eps * u[0], self.c0[1] + d[1] - eps * u[1], self.c0[2] + d[2] - eps * u[2]];
-            let b = [self.c0[0] + d[0] + eps * u[0], self.c0[1] + d[1] + eps * u[1], self.c0[2] + d[2] + eps * u[2]];
+            let a = [
+                self.c0[0] + d[0] - eps * u[0],
+                self.c0[1] + d[1] - eps * u[1],
+                self.c0[2] + d[2] - eps * u[2],
+            ];
+            let b = [
+                self.c0[0] + d[0] + eps * u[0],
+                self.c0[1] + d[1] + eps * u[1],
+                self.c0[2] + d[2] + eps * u[2],
+            ];
             let (da, db) = (offset(a, self.c0), offset(b, self.c0));
             // Proof: p has opposite proven signs at the ends; p is continuous, so it
             // vanishes on the segment, all of whose points are within max(|a|,|b|) of c0.
@@ -368,7 +454,11 @@ impl<'a> ZeroSetDistance<'a> {
             let polished = polish_kkt(&self.fp, x).unwrap_or(x);
             for pnt in [polished, x] {
                 let g = self.fp.eval_all(pnt).1;
-                let dir = if g.iter().all(|v| v.is_finite()) && g != [0.0; 3] { g } else { pnt };
+                let dir = if g.iter().all(|v| v.is_finite()) && g != [0.0; 3] {
+                    g
+                } else {
+                    pnt
+                };
                 let scale = (tol * 0.05).max(1e-14 * (1.0 + norm(pnt)));
                 if let Some((h, w)) = self.sign_change_witness(pnt, dir, scale) {
                     if best.as_ref().map(|b| h < b.0).unwrap_or(true) {
@@ -434,7 +524,9 @@ fn radii(b: &IBox, m: &[f64]) -> [f64; 3] {
     let mut r = [0.0; 3];
     for l in 0..3 {
         let x = b.0[l];
-        r[l] = (pt(m[l]) - pt(x.inf())).sup().max((pt(x.sup()) - pt(m[l])).sup());
+        r[l] = (pt(m[l]) - pt(x.inf()))
+            .sup()
+            .max((pt(x.sup()) - pt(m[l])).sup());
     }
     r
 }
@@ -470,7 +562,10 @@ impl<'a> MinProblem for ZeroSetDistance<'a> {
     }
 
     fn process(&self, b: IBox, ub: f64) -> Processed<Witness> {
-        let discard = Processed { step: Step::Discard, found: None };
+        let discard = Processed {
+            step: Step::Discard,
+            found: None,
+        };
         let mut b = match clip_to_ball(&b, ub) {
             Some(b) => b,
             None => return discard,
@@ -483,18 +578,30 @@ impl<'a> MinProblem for ZeroSetDistance<'a> {
             let s = self.tf.expand([m[0], m[1], m[2]], r);
             // (a) no zero of p in the box
             if !s.range().contains(0.0) {
-                return Processed { step: Step::Discard, found };
+                return Processed {
+                    step: Step::Discard,
+                    found,
+                };
             }
             // (b) no Fritz-John point: d x grad p(d) excludes 0 in some component
             let g = s.grad_range();
             let x: IVec3 = [b.0[0], b.0[1], b.0[2]];
             let cr = cross3(&x, &g);
             if cr.iter().any(|c| !c.contains(0.0)) {
-                return Processed { step: Step::Discard, found };
+                return Processed {
+                    step: Step::Discard,
+                    found,
+                };
             }
             let w = b.max_width();
             if w <= self.final_width {
-                return Processed { step: Step::Final { boxes: b, decided: true }, found };
+                return Processed {
+                    step: Step::Final {
+                        boxes: b,
+                        decided: true,
+                    },
+                    found,
+                };
             }
             let gg = dot3(&g, &g);
             let mnorm = norm([m[0], m[1], m[2]]);
@@ -510,7 +617,12 @@ impl<'a> MinProblem for ZeroSetDistance<'a> {
             let y = x4.mid();
             let gc = s.grad_at_centre();
             let ly = pt(y[3]);
-            let fy = vec![pt(y[0]) - ly * gc[0], pt(y[1]) - ly * gc[1], pt(y[2]) - ly * gc[2], s.value_at_centre()];
+            let fy = vec![
+                pt(y[0]) - ly * gc[0],
+                pt(y[1]) - ly * gc[1],
+                pt(y[2]) - ly * gc[2],
+                s.value_at_centre(),
+            ];
             let h = s.hess_range();
             let mut jac = vec![vec![pt(0.0); 4]; 4];
             for i in 0..3 {
@@ -523,7 +635,12 @@ impl<'a> MinProblem for ZeroSetDistance<'a> {
             // y's first three coordinates are m, the centre of the expansion.
             debug_assert!((0..3).all(|l| y[l] == m[l]));
             let next = match krawczyk_step(&x4, &y, &fy, &jac) {
-                Krawczyk::NoZero => return Processed { step: Step::Discard, found },
+                Krawczyk::NoZero => {
+                    return Processed {
+                        step: Step::Discard,
+                        found,
+                    }
+                }
                 Krawczyk::Unique(k) => {
                     certified = true;
                     k
@@ -532,7 +649,10 @@ impl<'a> MinProblem for ZeroSetDistance<'a> {
             };
             let nb = IBox(next.0[..3].to_vec()).intersection(&b);
             if nb.is_empty() {
-                return Processed { step: Step::Discard, found };
+                return Processed {
+                    step: Step::Discard,
+                    found,
+                };
             }
             if certified && found.is_none() {
                 // A zero of p lies in nb (it is the unique Lagrange point of the box).
@@ -554,10 +674,19 @@ impl<'a> MinProblem for ZeroSetDistance<'a> {
             }
         }
         if certified && b.max_width() <= self.final_width.max(1e-12 * (1.0 + b.max_norm())) {
-            return Processed { step: Step::Final { boxes: b, decided: true }, found };
+            return Processed {
+                step: Step::Final {
+                    boxes: b,
+                    decided: true,
+                },
+                found,
+            };
         }
         let (l, r) = b.bisect(b.widest());
-        Processed { step: Step::Boxes(vec![l, r]), found }
+        Processed {
+            step: Step::Boxes(vec![l, r]),
+            found,
+        }
     }
 }
 
@@ -573,15 +702,33 @@ struct DistanceOutcome {
 /// Certified distance from `c0` (the expansion point of `p`) to `{p = 0}`, searched up to
 /// `cap <= rmax`, starting from the certified incumbent `inc` (if any). When nothing is found
 /// below `cap`, the answer is the one-sided `r >= cap`: certified as such when `cap = rmax`.
-fn zero_set_distance(problem: &ZeroSetDistance, inc: Option<(f64, Witness)>, rmax: f64, cap: f64, opt: &ReachOptions) -> DistanceOutcome {
+fn zero_set_distance(
+    problem: &ZeroSetDistance,
+    inc: Option<(f64, Witness)>,
+    rmax: f64,
+    cap: f64,
+    opt: &ReachOptions,
+) -> DistanceOutcome {
     let ub = inc.as_ref().map(|w| w.0).unwrap_or(cap).min(cap);
     let init = IBox(vec![iv(-ub, ub), iv(-ub, ub), iv(-ub, ub)]);
-    let res = minimize(problem, init, inc, MinOptions { tol: opt.tol, cap, max_boxes: opt.max_boxes });
+    let res = minimize(
+        problem,
+        init,
+        inc,
+        MinOptions {
+            tol: opt.tol,
+            cap,
+            max_boxes: opt.max_boxes,
+        },
+    );
     let (hi, witness) = match res.hi {
         Some((h, w)) => (Some(h), Some(w)),
         None => (None, None),
     };
-    let enc = Enclosure { lo: res.lo.max(0.0), hi };
+    let enc = Enclosure {
+        lo: res.lo.max(0.0),
+        hi,
+    };
     let certified = match hi {
         Some(h) => h - res.lo <= opt.tol,
         None => res.lo >= cap,
@@ -599,7 +746,13 @@ fn zero_set_distance(problem: &ZeroSetDistance, inc: Option<(f64, Witness)>, rma
             RunStatus::Complete => "no certified zero found to close the enclosure (tangential zero without sign change?)".into(),
         })
     };
-    DistanceOutcome { enc, witness, certified, reason, boxes: res.boxes }
+    DistanceOutcome {
+        enc,
+        witness,
+        certified,
+        reason,
+        boxes: res.boxes,
+    }
 }
 
 fn check_rmax(robot: &Robot, opt: &ReachOptions) -> Result<f64> {
@@ -608,9 +761,18 @@ fn check_rmax(robot: &Robot, opt: &ReachOptions) -> Result<f64> {
 }
 
 /// Criterion 1 for a CC whose status at the pose is already known.
-fn reach_known(robot: &Robot, pose: &Pose, t: CcTensions, rmax: f64, opt: &ReachOptions) -> CcReach {
+fn reach_known(
+    robot: &Robot,
+    pose: &Pose,
+    t: CcTensions,
+    rmax: f64,
+    opt: &ReachOptions,
+) -> CcReach {
     if t.status != Status::Valid {
-        let reason = t.reason.clone().or_else(|| Some("the configuration is not valid at the pose".into()));
+        let reason = t
+            .reason
+            .clone()
+            .or_else(|| Some("the configuration is not valid at the pose".into()));
         return CcReach {
             cables: t.cables,
             status: t.status,
@@ -629,15 +791,33 @@ fn reach_known(robot: &Robot, pose: &Pose, t: CcTensions, rmax: f64, opt: &Reach
         .iter()
         .zip(&polys.tension)
         .map(|(&c, p)| (Condition::Tension { cable: c }, p))
-        .chain(std::iter::once((Condition::Singularity, &polys.singularity)))
+        .chain(std::iter::once((
+            Condition::Singularity,
+            &polys.singularity,
+        )))
         .collect();
     // Floating point proposes a nearest zero for each condition; intervals certify it.
-    type Prepared<'p> = (Condition, &'p Poly3, ZeroSetDistance<'p>, Option<(f64, Witness)>);
+    type Prepared<'p> = (
+        Condition,
+        &'p Poly3,
+        ZeroSetDistance<'p>,
+        Option<(f64, Witness)>,
+    );
     let prepared: Vec<Prepared> = items
         .into_iter()
         .map(|(cond, p)| {
-            let problem = ZeroSetDistance { p, tf: TaylorForm::new(p), fp: FloatPoly::new(p), c0: pose.position, final_width: opt.tol * 0.05 };
-            let inc = if sign(p.eval_point([0.0; 3])).is_some() { problem.initial_witness(rmax, opt.tol) } else { None };
+            let problem = ZeroSetDistance {
+                p,
+                tf: TaylorForm::new(p),
+                fp: FloatPoly::new(p),
+                c0: pose.position,
+                final_width: opt.tol * 0.05,
+            };
+            let inc = if sign(p.eval_point([0.0; 3])).is_some() {
+                problem.initial_witness(rmax, opt.tol)
+            } else {
+                None
+            };
             (cond, p, problem, inc)
         })
         .collect();
@@ -664,7 +844,11 @@ fn reach_known(robot: &Robot, pose: &Pose, t: CcTensions, rmax: f64, opt: &Reach
                 boxes: 0,
             }
         } else {
-            let cap = if opt.index_only { index_hi.min(rmax) } else { rmax };
+            let cap = if opt.index_only {
+                index_hi.min(rmax)
+            } else {
+                rmax
+            };
             zero_set_distance(problem, inc.clone(), rmax, cap, opt)
         };
         if let Some(h) = out.enc.hi {
@@ -678,11 +862,16 @@ fn reach_known(robot: &Robot, pose: &Pose, t: CcTensions, rmax: f64, opt: &Reach
             reason: out.reason,
             boxes: out.boxes,
             proven_degree: p.proven_degree(),
-            max_coefficient_above_3: (4..=p.degree()).map(|d| p.max_coefficient_of_degree(d)).fold(0.0, f64::max),
+            max_coefficient_above_3: (4..=p.degree())
+                .map(|d| p.max_coefficient_of_degree(d))
+                .fold(0.0, f64::max),
         });
     }
     conditions.extend(results.into_iter().flatten());
-    let lo = conditions.iter().map(|c| c.distance.lo).fold(f64::INFINITY, f64::min);
+    let lo = conditions
+        .iter()
+        .map(|c| c.distance.lo)
+        .fold(f64::INFINITY, f64::min);
     let mut hi: Option<f64> = None;
     let mut limiting = None;
     for c in &conditions {
@@ -697,9 +886,21 @@ fn reach_known(robot: &Robot, pose: &Pose, t: CcTensions, rmax: f64, opt: &Reach
     let reason = if certified {
         None
     } else {
-        conditions.iter().find(|c| !c.certified).and_then(|c| c.reason.clone())
+        conditions
+            .iter()
+            .find(|c| !c.certified)
+            .and_then(|c| c.reason.clone())
     };
-    CcReach { cables: t.cables, status: t.status, tensions: t.tensions, index: Enclosure { lo, hi }, limiting, conditions, certified, reason }
+    CcReach {
+        cables: t.cables,
+        status: t.status,
+        tensions: t.tensions,
+        index: Enclosure { lo, hi },
+        limiting,
+        conditions,
+        certified,
+        reason,
+    }
 }
 
 /// Criterion 1 for one CC at a pose (any status; distances only when valid).
@@ -720,10 +921,26 @@ pub fn rank(robot: &Robot, pose: &Pose, opt: &ReachOptions) -> Result<Ranking> {
         .map(|t| reach_known(robot, pose, t.clone(), rmax, opt))
         .collect();
     valid.sort_by(|a, b| {
-        b.index.lo.total_cmp(&a.index.lo).then_with(|| b.index.hi.unwrap_or(f64::INFINITY).total_cmp(&a.index.hi.unwrap_or(f64::INFINITY)))
+        b.index.lo.total_cmp(&a.index.lo).then_with(|| {
+            b.index
+                .hi
+                .unwrap_or(f64::INFINITY)
+                .total_cmp(&a.index.hi.unwrap_or(f64::INFINITY))
+        })
     });
-    let order_certified = valid.windows(2).all(|w| w[1].index.hi.map(|h| h < w[0].index.lo).unwrap_or(false));
-    let undecided = all.into_iter().filter(|t| t.status == Status::Undecided).map(|t| reach_known(robot, pose, t, rmax, opt));
+    let order_certified = valid
+        .windows(2)
+        .all(|w| w[1].index.hi.map(|h| h < w[0].index.lo).unwrap_or(false));
+    let undecided = all
+        .into_iter()
+        .filter(|t| t.status == Status::Undecided)
+        .map(|t| reach_known(robot, pose, t, rmax, opt));
     valid.extend(undecided);
-    Ok(Ranking { pose: *pose, max_radius: rmax, tol: opt.tol, configurations: valid, order_certified })
+    Ok(Ranking {
+        pose: *pose,
+        max_radius: rmax,
+        tol: opt.tol,
+        configurations: valid,
+        order_certified,
+    })
 }

@@ -43,7 +43,9 @@
 //! May depend on: `error`, `interval`, `solve`, `robot`, `statics`.
 
 use crate::error::{Error, Result, Source};
-use crate::interval::{gauss_solve, iv, preconditioned_solve, pt, rel_width, IBox, IVec3, Interval};
+use crate::interval::{
+    gauss_solve, iv, preconditioned_solve, pt, rel_width, IBox, IVec3, Interval,
+};
 use crate::robot::Robot;
 use crate::solve::expr::{Builder, Expr, System};
 use crate::solve::hc4::{Contractor, Fixpoint, Hc4, Newton, Outcome, Sequence};
@@ -68,20 +70,41 @@ pub struct SubccOptions {
 
 impl Default for SubccOptions {
     fn default() -> Self {
-        SubccOptions { radius: 0.03, max_rotation: 0.1, max_boxes: 200_000, prune_boxes: 256, time_limit: None }
+        SubccOptions {
+            radius: 0.03,
+            max_rotation: 0.1,
+            max_boxes: 200_000,
+            prune_boxes: 256,
+            time_limit: None,
+        }
     }
 }
 
 impl SubccOptions {
     fn check(&self) -> Result<()> {
         if !(self.radius.is_finite() && self.radius >= 0.0) {
-            return Err(Error::argument("--radius", format!("expected a non-negative radius in metres, found {}", self.radius)));
+            return Err(Error::argument(
+                "--radius",
+                format!(
+                    "expected a non-negative radius in metres, found {}",
+                    self.radius
+                ),
+            ));
         }
         if !(self.max_rotation.is_finite() && self.max_rotation >= 0.0 && self.max_rotation < 3.0) {
-            return Err(Error::argument("--max-rotation", format!("expected an angle in radians in [0, 3), found {}", self.max_rotation)));
+            return Err(Error::argument(
+                "--max-rotation",
+                format!(
+                    "expected an angle in radians in [0, 3), found {}",
+                    self.max_rotation
+                ),
+            ));
         }
         if self.max_boxes == 0 {
-            return Err(Error::argument("--max-boxes", "expected a positive number of boxes, found 0"));
+            return Err(Error::argument(
+                "--max-boxes",
+                "expected a positive number of boxes, found 0",
+            ));
         }
         Ok(())
     }
@@ -233,7 +256,11 @@ fn cgr_rotate(g: &[Interval], v: &IVec3) -> IVec3 {
     let two = pt(2.0);
     let s = one + gg;
     let a = one - gg;
-    let cx = [g[1] * v[2] - g[2] * v[1], g[2] * v[0] - g[0] * v[2], g[0] * v[1] - g[1] * v[0]];
+    let cx = [
+        g[1] * v[2] - g[2] * v[1],
+        g[2] * v[0] - g[0] * v[2],
+        g[0] * v[1] - g[1] * v[0],
+    ];
     let mut out = [pt(0.0); 3];
     for i in 0..3 {
         out[i] = (a * v[i] + two * gv * g[i] + two * cx[i]) / s;
@@ -248,7 +275,12 @@ fn cgr_rotate(g: &[Interval], v: &IVec3) -> IVec3 {
 }
 
 impl CcGeometry {
-    fn new(robot: &Robot, pose: &Pose, cables: &[usize], opts: &SubccOptions) -> Result<CcGeometry> {
+    fn new(
+        robot: &Robot,
+        pose: &Pose,
+        cables: &[usize],
+        opts: &SubccOptions,
+    ) -> Result<CcGeometry> {
         let g = pose_geometry(robot, pose)?;
         let c = pose.position;
         let mut ca = vec![];
@@ -257,7 +289,11 @@ impl CcGeometry {
         let mut rho = vec![];
         for &j in cables {
             let a = robot.cables()[j - 1].anchor;
-            ca.push([pt(c[0]) - pt(a[0]), pt(c[1]) - pt(a[1]), pt(c[2]) - pt(a[2])]);
+            ca.push([
+                pt(c[0]) - pt(a[0]),
+                pt(c[1]) - pt(a[1]),
+                pt(c[2]) - pt(a[2]),
+            ]);
             rb.push(g.rb[j - 1]);
             let d = g.d[j - 1];
             rho2.push(d[0].sqr() + d[1].sqr() + d[2].sqr());
@@ -285,7 +321,14 @@ impl CcGeometry {
     /// The region box `[-R, R]^3 x [-T, T]^3` (T the upper end of `tan(theta_max/2)`).
     fn region(&self) -> IBox {
         let (r, t) = (self.radius, self.tan_half.sup());
-        IBox(vec![iv(-r, r), iv(-r, r), iv(-r, r), iv(-t, t), iv(-t, t), iv(-t, t)])
+        IBox(vec![
+            iv(-r, r),
+            iv(-r, r),
+            iv(-r, r),
+            iv(-t, t),
+            iv(-t, t),
+            iv(-t, t),
+        ])
     }
 
     /// True if the pose box `x` (6 components) is proven outside the region.
@@ -303,7 +346,11 @@ impl CcGeometry {
         let mut a = [[Interval::EMPTY; 6]; 6];
         for j in 0..6 {
             let q = cgr_rotate(&g, &self.rb[j]);
-            let e = [self.ca[j][0] + d[0], self.ca[j][1] + d[1], self.ca[j][2] + d[2]];
+            let e = [
+                self.ca[j][0] + d[0],
+                self.ca[j][1] + d[1],
+                self.ca[j][2] + d[2],
+            ];
             let p = [e[0] + q[0], e[1] + q[1], e[2] + q[2]];
             let m = crate::interval::cross3(&q, &e);
             for r in 0..3 {
@@ -387,7 +434,14 @@ impl CcGeometry {
         let fc: Vec<Expr> = self.f.iter().map(|x| b.cst_interval(*x)).collect();
         let mf = b.cross(&qg, &[fc[0], fc[1], fc[2]]);
         let dd = b.norm2(&d);
-        PoseExprs { p, m, f: [fc[0], fc[1], fc[2]], mf, gg, dd }
+        PoseExprs {
+            p,
+            m,
+            f: [fc[0], fc[1], fc[2]],
+            mf,
+            gg,
+            dd,
+        }
     }
 
     /// The system of subset `mask` (bit `k` set: the k-th cable of the CC is in `S'`).
@@ -395,7 +449,14 @@ impl CcGeometry {
         let kept: Vec<usize> = (0..6).filter(|k| mask & (1 << k) != 0).collect();
         let n = 6 + kept.len();
         let mut b = Builder::new(n);
-        let PoseExprs { p, m, f, mf, gg, dd } = self.pose_exprs(&mut b);
+        let PoseExprs {
+            p,
+            m,
+            f,
+            mf,
+            gg,
+            dd,
+        } = self.pose_exprs(&mut b);
         let mut eqs = vec![];
         let mut ineqs = vec![];
         let len2: Vec<Expr> = (0..6)
@@ -411,13 +472,21 @@ impl CcGeometry {
         let t: Vec<Expr> = (6..n).map(|i| b.var(i)).collect();
         // force balance
         for i in 0..3 {
-            let terms: Vec<Expr> = kept.iter().zip(&t).map(|(&j, &tj)| b.mul(tj, p[j][i])).collect();
+            let terms: Vec<Expr> = kept
+                .iter()
+                .zip(&t)
+                .map(|(&j, &tj)| b.mul(tj, p[j][i]))
+                .collect();
             let s = b.sum(&terms);
             eqs.push(b.sub(s, f[i]));
         }
         // moment balance about C: sum t_j q_j x e_j = (R(g) R G) x f
         for i in 0..3 {
-            let terms: Vec<Expr> = kept.iter().zip(&t).map(|(&j, &tj)| b.mul(tj, m[j][i])).collect();
+            let terms: Vec<Expr> = kept
+                .iter()
+                .zip(&t)
+                .map(|(&j, &tj)| b.mul(tj, m[j][i]))
+                .collect();
             let s = b.sum(&terms);
             eqs.push(b.sub(s, mf[i]));
         }
@@ -438,7 +507,11 @@ impl CcGeometry {
     /// The answer's pose and tensions from a solver cell of subset `kept`.
     fn solution(&self, kept: &[usize], cell: &IBox) -> SubccSolution {
         let x = &cell.0;
-        let position = [pt(self.c[0]) + x[0], pt(self.c[1]) + x[1], pt(self.c[2]) + x[2]];
+        let position = [
+            pt(self.c[0]) + x[0],
+            pt(self.c[1]) + x[1],
+            pt(self.c[2]) + x[2],
+        ];
         let cgr = [x[3], x[4], x[5]];
         let gn = (x[3].sqr() + x[4].sqr() + x[5].sqr()).sqrt();
         let angle = pt(2.0) * gn.atan();
@@ -451,7 +524,11 @@ impl CcGeometry {
                 rotation[i][k] = col[i];
             }
         }
-        let tensions = kept.iter().enumerate().map(|(i, &j)| x[6 + i] * self.rho[j]).collect();
+        let tensions = kept
+            .iter()
+            .enumerate()
+            .map(|(i, &j)| x[6 + i] * self.rho[j])
+            .collect();
         let lengths = (0..6)
             .map(|j| {
                 let q = cgr_rotate(&cgr, &self.rb[j]);
@@ -459,7 +536,16 @@ impl CcGeometry {
                 (p[0].sqr() + p[1].sqr() + p[2].sqr()).sqrt()
             })
             .collect();
-        SubccSolution { position, cgr, angle, distance, rotation, tensions, lengths, cell: cell.clone() }
+        SubccSolution {
+            position,
+            cgr,
+            angle,
+            distance,
+            rotation,
+            tensions,
+            lengths,
+            cell: cell.clone(),
+        }
     }
 }
 
@@ -493,7 +579,10 @@ impl<'a> Statics<'a> {
         }
         out.extend_from_slice(&e.f);
         out.extend_from_slice(&e.mf);
-        Statics { geo, sys: b.system(out, vec![]) }
+        Statics {
+            geo,
+            sys: b.system(out, vec![]),
+        }
     }
 
     /// Enclosure of the unnormalised 6-cable tensions `t(X')` for every pose `X'` of the
@@ -511,10 +600,16 @@ impl<'a> Statics<'a> {
         let x0: Vec<f64> = x.iter().map(|v| v.mid()).collect();
         let xi: Vec<Interval> = x0.iter().map(|&v| pt(v)).collect();
         let v0 = self.sys.eval_equations(&xi);
-        let m0: Vec<Vec<f64>> = (0..6).map(|r| (0..6).map(|j| v0[6 * j + r].mid()).collect()).collect();
-        let Some(c) = crate::interval::float_inverse(&m0) else { return direct };
+        let m0: Vec<Vec<f64>> = (0..6)
+            .map(|r| (0..6).map(|j| v0[6 * j + r].mid()).collect())
+            .collect();
+        let Some(c) = crate::interval::float_inverse(&m0) else {
+            return direct;
+        };
         let f0: Vec<f64> = (36..42).map(|k| v0[k].mid()).collect();
-        let t0: Vec<f64> = (0..6).map(|i| (0..6).map(|k| c[i][k] * f0[k]).sum()).collect();
+        let t0: Vec<f64> = (0..6)
+            .map(|i| (0..6).map(|k| c[i][k] * f0[k]).sum())
+            .collect();
         // r(x0), enclosed
         let mut r0 = [pt(0.0); 6];
         for r in 0..6 {
@@ -564,7 +659,9 @@ impl<'a> Statics<'a> {
             }
             rhs[i] = s;
         }
-        let centred = gauss_solve(cm, rhs).ok().map(|(e, _)| -> [Interval; 6] { std::array::from_fn(|k| pt(t0[k]) + e[k]) });
+        let centred = gauss_solve(cm, rhs)
+            .ok()
+            .map(|(e, _)| -> [Interval; 6] { std::array::from_fn(|k| pt(t0[k]) + e[k]) });
         match (direct, centred) {
             (Some(a), Some(b)) => {
                 let t: [Interval; 6] = std::array::from_fn(|k| a[k].intersection(b[k]));
@@ -593,7 +690,9 @@ impl Contractor for StaticsCtc<'_> {
         if self.statics.geo.outside_region(&b.0[..6]) {
             return Outcome::Empty;
         }
-        let Some(t) = self.statics.tensions(&b.0[..6]) else { return Outcome::Nonempty };
+        let Some(t) = self.statics.tensions(&b.0[..6]) else {
+            return Outcome::Nonempty;
+        };
         let mut v = 6;
         for j in 0..6 {
             if self.mask & (1 << j) == 0 {
@@ -645,7 +744,9 @@ fn prune(statics: &Statics, budget: usize) -> (Vec<Left>, usize) {
             continue;
         }
         // split the widest relative component
-        let k = (0..6).max_by(|&i, &j| (b.0[i].wid() / scale[i]).total_cmp(&(b.0[j].wid() / scale[j]))).unwrap();
+        let k = (0..6)
+            .max_by(|&i, &j| (b.0[i].wid() / scale[i]).total_cmp(&(b.0[j].wid() / scale[j])))
+            .unwrap();
         let (l, r) = b.bisect(k);
         stack.push(l);
         stack.push(r);
@@ -665,7 +766,13 @@ fn subsets() -> Vec<u32> {
 }
 
 /// Criterion 2 for one subset, from the boxes left by the pruning.
-fn solve_subset(statics: &Statics, mask: u32, left: &[Left], tmax: &[Option<f64>], opts: &SubccOptions) -> SubsetAnswer {
+fn solve_subset(
+    statics: &Statics,
+    mask: u32,
+    left: &[Left],
+    tmax: &[Option<f64>],
+    opts: &SubccOptions,
+) -> SubsetAnswer {
     let geo = statics.geo;
     let kept: Vec<usize> = (0..6).filter(|k| mask & (1 << k) != 0).collect();
     let cables: Vec<usize> = kept.iter().map(|&k| geo.cables[k]).collect();
@@ -674,14 +781,30 @@ fn solve_subset(statics: &Statics, mask: u32, left: &[Left], tmax: &[Option<f64>
         .iter()
         .filter(|l| match &l.t {
             None => true,
-            Some(t) => (0..6).all(|j| if mask & (1 << j) == 0 { t[j].contains(0.0) } else { t[j].sup() >= 0.0 }),
+            Some(t) => (0..6).all(|j| {
+                if mask & (1 << j) == 0 {
+                    t[j].contains(0.0)
+                } else {
+                    t[j].sup() >= 0.0
+                }
+            }),
         })
         .collect();
     if possible.is_empty() {
-        return SubsetAnswer { cables, result: SubsetResult::NoSolution, solutions: vec![], undecided: vec![], boxes: 0, status: SolveStatus::Complete };
+        return SubsetAnswer {
+            cables,
+            result: SubsetResult::NoSolution,
+            solutions: vec![],
+            undecided: vec![],
+            boxes: 0,
+            status: SolveStatus::Complete,
+        };
     }
     let sys = geo.system(mask);
-    let tdom: Vec<Interval> = kept.iter().map(|&j| iv(0.0, tmax[j].unwrap_or(f64::INFINITY))).collect();
+    let tdom: Vec<Interval> = kept
+        .iter()
+        .map(|&j| iv(0.0, tmax[j].unwrap_or(f64::INFINITY)))
+        .collect();
     let mut domain = geo.region();
     domain.0.extend(tdom.iter().copied());
     let cells: Vec<IBox> = possible
@@ -699,7 +822,17 @@ fn solve_subset(statics: &Statics, mask: u32, left: &[Left], tmax: &[Option<f64>
         })
         .filter(|c| !c.is_empty())
         .collect();
-    let ceil: Vec<f64> = domain.0.iter().map(|x| if x.wid().is_finite() { 0.05 * x.wid() } else { 1.0 }).collect();
+    let ceil: Vec<f64> = domain
+        .0
+        .iter()
+        .map(|x| {
+            if x.wid().is_finite() {
+                0.05 * x.wid()
+            } else {
+                1.0
+            }
+        })
+        .collect();
     let ctc = Sequence(vec![
         Box::new(StaticsCtc { statics, mask }),
         Box::new(Fixpoint::new(Hc4::new(&sys))),
@@ -708,16 +841,43 @@ fn solve_subset(statics: &Statics, mask: u32, left: &[Left], tmax: &[Option<f64>
     // Bisection: the widest component relative to the region (and tension range). On
     // these systems it needs several times fewer cells than the smear heuristic, whose
     // Jacobian-weighted impacts favour the tensions.
-    let scale = domain.0.iter().map(|x| if x.wid().is_finite() && x.wid() > 0.0 { x.wid() } else { 1.0 }).collect();
-    let mut solver = Solver::new(&sys, Box::new(ctc), SolverOptions { max_boxes: opts.max_boxes, time_limit: opts.time_limit, min_width_rel: 1e-9, ..Default::default() })
-        .with_bisector(Box::new(LargestFirst { scale }));
+    let scale = domain
+        .0
+        .iter()
+        .map(|x| {
+            if x.wid().is_finite() && x.wid() > 0.0 {
+                x.wid()
+            } else {
+                1.0
+            }
+        })
+        .collect();
+    let mut solver = Solver::new(
+        &sys,
+        Box::new(ctc),
+        SolverOptions {
+            max_boxes: opts.max_boxes,
+            time_limit: opts.time_limit,
+            min_width_rel: 1e-9,
+            ..Default::default()
+        },
+    )
+    .with_bisector(Box::new(LargestFirst { scale }));
     let res = solver.solve_cells(domain, cells);
-    let solutions: Vec<SubccSolution> = res.solutions.iter().map(|s| geo.solution(&kept, &s.enclosure)).collect();
+    let solutions: Vec<SubccSolution> = res
+        .solutions
+        .iter()
+        .map(|s| geo.solution(&kept, &s.enclosure))
+        .collect();
     let undecided: Vec<UndecidedRegion> = res
         .undecided
         .iter()
         .map(|u| UndecidedRegion {
-            position: [pt(geo.c[0]) + u.cell.0[0], pt(geo.c[1]) + u.cell.0[1], pt(geo.c[2]) + u.cell.0[2]],
+            position: [
+                pt(geo.c[0]) + u.cell.0[0],
+                pt(geo.c[1]) + u.cell.0[1],
+                pt(geo.c[2]) + u.cell.0[2],
+            ],
             cgr: [u.cell.0[3], u.cell.0[4], u.cell.0[5]],
             reason: u.reason.describe(),
         })
@@ -729,17 +889,32 @@ fn solve_subset(statics: &Statics, mask: u32, left: &[Left], tmax: &[Option<f64>
     } else {
         SubsetResult::Undecided
     };
-    SubsetAnswer { cables, result, solutions, undecided, boxes: res.boxes, status: res.status }
+    SubsetAnswer {
+        cables,
+        result,
+        solutions,
+        undecided,
+        boxes: res.boxes,
+        status: res.status,
+    }
 }
 
 /// Criterion 2 for a CC already known valid at the pose.
-fn subcc_valid(robot: &Robot, pose: &Pose, cables: &[usize], opts: &SubccOptions) -> Result<CcSubcc> {
+fn subcc_valid(
+    robot: &Robot,
+    pose: &Pose,
+    cables: &[usize],
+    opts: &SubccOptions,
+) -> Result<CcSubcc> {
     let start = Instant::now();
     let geo = CcGeometry::new(robot, pose, cables, opts)?;
     let statics = Statics::new(&geo);
     let (left, prune_boxes) = prune(&statics, opts.prune_boxes);
     let tmax = geo.tension_bounds();
-    let subsets: Vec<SubsetAnswer> = subsets().into_iter().map(|m| solve_subset(&statics, m, &left, &tmax, opts)).collect();
+    let subsets: Vec<SubsetAnswer> = subsets()
+        .into_iter()
+        .map(|m| solve_subset(&statics, m, &left, &tmax, opts))
+        .collect();
     let verdict = if subsets.iter().any(|s| s.result == SubsetResult::Solution) {
         Verdict::Unsafe
     } else if subsets.iter().all(|s| s.result == SubsetResult::NoSolution) {
@@ -747,7 +922,15 @@ fn subcc_valid(robot: &Robot, pose: &Pose, cables: &[usize], opts: &SubccOptions
     } else {
         Verdict::Undecided
     };
-    Ok(CcSubcc { cables: cables.to_vec(), verdict, lengths: geo.rho.clone(), subsets, prune_boxes, prune_left: left.len(), seconds: start.elapsed().as_secs_f64() })
+    Ok(CcSubcc {
+        cables: cables.to_vec(),
+        verdict,
+        lengths: geo.rho.clone(),
+        subsets,
+        prune_boxes,
+        prune_left: left.len(),
+        seconds: start.elapsed().as_secs_f64(),
+    })
 }
 
 /// Criterion 2 for the CC `cables` (6 cables numbered from 1) at `pose`. The CC must be
@@ -778,7 +961,12 @@ pub fn subcc_all(robot: &Robot, pose: &Pose, opts: &SubccOptions) -> Result<Subc
     for t in all.iter().filter(|t| t.status == Status::Valid) {
         out.push(subcc_valid(robot, pose, &t.cables, opts)?);
     }
-    Ok(SubccReport { pose: *pose, radius: opts.radius, max_rotation: opts.max_rotation, configurations: out })
+    Ok(SubccReport {
+        pose: *pose,
+        radius: opts.radius,
+        max_rotation: opts.max_rotation,
+        configurations: out,
+    })
 }
 
 /// The largest radius for which a CC is safe, enclosed: `lo <= R* <= hi`, where `R*` is
@@ -804,16 +992,35 @@ pub struct SafeRadius {
 /// verdicts: a *safe* run at `r` proves `R* > r` (so `lo = r`); an *unsafe* run proves
 /// `R* <= hi`, with `hi` the largest distance in its solution's box; an undecided run
 /// narrows the search interval but proves nothing (the enclosure stays as proven).
-pub fn safe_radius(robot: &Robot, pose: &Pose, cables: &[usize], opts: &SubccOptions, cap: f64, tol: f64) -> Result<SafeRadius> {
+pub fn safe_radius(
+    robot: &Robot,
+    pose: &Pose,
+    cables: &[usize],
+    opts: &SubccOptions,
+    cap: f64,
+    tol: f64,
+) -> Result<SafeRadius> {
     if !(cap.is_finite() && cap > 0.0) {
-        return Err(Error::argument("--safe-radius-cap", format!("expected a positive radius in metres, found {cap}")));
+        return Err(Error::argument(
+            "--safe-radius-cap",
+            format!("expected a positive radius in metres, found {cap}"),
+        ));
     }
     if !(tol.is_finite() && tol > 0.0) {
-        return Err(Error::argument("--safe-radius-tol", format!("expected a positive tolerance in metres, found {tol}")));
+        return Err(Error::argument(
+            "--safe-radius-tol",
+            format!("expected a positive tolerance in metres, found {tol}"),
+        ));
     }
-    let run = |r: f64| -> Result<CcSubcc> { subcc(robot, pose, cables, &SubccOptions { radius: r, ..*opts }) };
+    let run = |r: f64| -> Result<CcSubcc> {
+        subcc(robot, pose, cables, &SubccOptions { radius: r, ..*opts })
+    };
     let closest = |c: &CcSubcc| -> Option<f64> {
-        c.subsets.iter().flat_map(|s| s.solutions.iter()).map(|s| s.distance.sup()).min_by(|a, b| a.total_cmp(b))
+        c.subsets
+            .iter()
+            .flat_map(|s| s.solutions.iter())
+            .map(|s| s.distance.sup())
+            .min_by(|a, b| a.total_cmp(b))
     };
     let mut runs = 1;
     let first = run(cap)?;
@@ -821,7 +1028,16 @@ pub fn safe_radius(robot: &Robot, pose: &Pose, cables: &[usize], opts: &SubccOpt
     let mut hi: Option<f64> = None;
     let mut reason = None;
     match first.verdict {
-        Verdict::Safe => return Ok(SafeRadius { lo: cap, hi: None, cap, certified: true, runs, reason: None }),
+        Verdict::Safe => {
+            return Ok(SafeRadius {
+                lo: cap,
+                hi: None,
+                cap,
+                certified: true,
+                runs,
+                reason: None,
+            })
+        }
         Verdict::Unsafe => hi = closest(&first),
         Verdict::Undecided => reason = Some(format!("undecided at radius {cap}")),
     }
@@ -845,9 +1061,17 @@ pub fn safe_radius(robot: &Robot, pose: &Pose, cables: &[usize], opts: &SubccOpt
     }
     let certified = hi.map(|h| h - lo <= tol).unwrap_or(false);
     if !certified && reason.is_none() {
-        reason = Some("no solution was certified below the cap, and the cap is not proven safe".into());
+        reason =
+            Some("no solution was certified below the cap, and the cap is not proven safe".into());
     }
-    Ok(SafeRadius { lo, hi, cap, certified, runs, reason: if certified { None } else { reason } })
+    Ok(SafeRadius {
+        lo,
+        hi,
+        cap,
+        certified,
+        runs,
+        reason: if certified { None } else { reason },
+    })
 }
 
 #[cfg(test)]
@@ -881,4 +1105,3 @@ mod tests {
         assert!(s.windows(2).all(|w| w[0].count_ones() <= w[1].count_ones()));
     }
 }
-

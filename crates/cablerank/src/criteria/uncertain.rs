@@ -64,7 +64,11 @@ pub struct Bounds {
 
 impl Bounds {
     pub fn scaled(&self, s: f64) -> Bounds {
-        Bounds { anchor: self.anchor * s, attachment: self.attachment * s, length: self.length * s }
+        Bounds {
+            anchor: self.anchor * s,
+            attachment: self.attachment * s,
+            length: self.length * s,
+        }
     }
 }
 
@@ -93,7 +97,11 @@ pub struct UncertainOptions {
 impl Default for UncertainOptions {
     fn default() -> Self {
         UncertainOptions {
-            bounds: Bounds { anchor: 0.005, attachment: 0.001, length: 0.005 },
+            bounds: Bounds {
+                anchor: 0.005,
+                attachment: 0.001,
+                length: 0.005,
+            },
             ball: 0.05,
             ball_rotation: None,
             slack_margin: 0.01,
@@ -262,7 +270,9 @@ struct Geo {
 type Mat3 = [[Interval; 3]; 3];
 
 fn mat_mul(a: &Mat3, b: &Mat3) -> Mat3 {
-    std::array::from_fn(|i| std::array::from_fn(|j| a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j]))
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j])
+    })
 }
 
 fn mat_vec(a: &Mat3, v: &IVec3) -> IVec3 {
@@ -296,7 +306,6 @@ fn rotation_offset(d: &[Interval; 3]) -> (Mat3, [Mat3; 3]) {
     (e, [e1, e2, e3])
 }
 
-
 /// `(Y A)_{i,c}` for the rows `b..b + 6` of `a` (zero entries skipped): the product of a
 /// float preconditioner row with an interval column.
 fn y_col(y: &[Vec<f64>], i: usize, a: &[[Interval; NP]], b: usize, c: usize) -> Interval {
@@ -311,7 +320,14 @@ fn y_col(y: &[Vec<f64>], i: usize, a: &[[Interval; NP]], b: usize, c: usize) -> 
 }
 
 /// `(I - Y J)_{i,j}` for the 6x6 block of `jz` at rows `b..` and columns `c..`.
-fn i_minus_yj(y: &[Vec<f64>], i: usize, j: usize, jz: &[[Interval; NZ]; NZ], b: usize, c: usize) -> Interval {
+fn i_minus_yj(
+    y: &[Vec<f64>],
+    i: usize,
+    j: usize,
+    jz: &[[Interval; NZ]; NZ],
+    b: usize,
+    c: usize,
+) -> Interval {
     let mut a = if i == j { pt(1.0) } else { pt(0.0) };
     for l in 0..6 {
         a -= pt(y[i][l]) * jz[b + l][c + j];
@@ -375,13 +391,24 @@ impl<'a> Model<'a> {
                 (pt3(self.anchors[j]), pt3(self.attach[j]), pt(0.0))
             } else {
                 (
-                    [pt(self.anchors[j][0]) + p[q], pt(self.anchors[j][1]) + p[q + 1], pt(self.anchors[j][2]) + p[q + 2]],
-                    [pt(self.attach[j][0]) + p[q + 3], pt(self.attach[j][1]) + p[q + 4], pt(self.attach[j][2]) + p[q + 5]],
+                    [
+                        pt(self.anchors[j][0]) + p[q],
+                        pt(self.anchors[j][1]) + p[q + 1],
+                        pt(self.anchors[j][2]) + p[q + 2],
+                    ],
+                    [
+                        pt(self.attach[j][0]) + p[q + 3],
+                        pt(self.attach[j][1]) + p[q + 4],
+                        pt(self.attach[j][2]) + p[q + 5],
+                    ],
                     p[q + 6],
                 )
             };
             // Nominal length along the path and its derivative in t.
-            let dn = sub(&add(&c0, &mat_vec(&self.r0, &pt3(self.attach[j]))), &pt3(self.anchors[j]));
+            let dn = sub(
+                &add(&c0, &mat_vec(&self.r0, &pt3(self.attach[j]))),
+                &pt3(self.anchors[j]),
+            );
             let rn = norm3(&dn);
             geo.rho[j] = rn + eps;
             geo.drho[j] = dot3(&dn, &dc0) / rn;
@@ -452,7 +479,13 @@ impl<'a> Model<'a> {
             }
         }
         // r x e_x = (0, r_z, -r_y), r x e_y = (-r_z, 0, r_x), r x e_z = (r_y, -r_x, 0)
-        let rxe = |r: &IVec3| -> [IVec3; 3] { [[zero, r[2], -r[1]], [-r[2], zero, r[0]], [r[1], -r[0], zero]] };
+        let rxe = |r: &IVec3| -> [IVec3; 3] {
+            [
+                [zero, r[2], -r[1]],
+                [-r[2], zero, r[0]],
+                [r[1], -r[0], zero],
+            ]
+        };
         let srx = rxe(&sr);
         for l in 0..3 {
             for k in 0..3 {
@@ -554,7 +587,10 @@ impl<'a> Model<'a> {
             let g = self.geo(&zi, p).ok()?;
             let h = self.residual(&g, &zi, p);
             let jz = self.jac_z(&g, &zi, p);
-            let m: Vec<Vec<f64>> = jz.iter().map(|r| r.iter().map(|x| x.mid()).collect()).collect();
+            let m: Vec<Vec<f64>> = jz
+                .iter()
+                .map(|r| r.iter().map(|x| x.mid()).collect())
+                .collect();
             let y = float_inverse(&m)?;
             let hm = mids(&h);
             let mut step = 0.0f64;
@@ -584,16 +620,26 @@ impl<'a> Model<'a> {
     /// With `from_ball`, the pose stage starts from the ball ([`Model::contract_ball`]) and
     /// the result holds every solution in the ball; without, it is an epsilon-inflation
     /// around the float solution and proves one solution (for witnesses).
-    fn enclose(&self, p: &[Interval; NP], guess: &[f64; NZ], from_ball: bool) -> std::result::Result<Enclosure, EncloseFailure> {
+    fn enclose(
+        &self,
+        p: &[Interval; NP],
+        guess: &[f64; NZ],
+        from_ball: bool,
+    ) -> std::result::Result<Enclosure, EncloseFailure> {
         let pm: [Interval; NP] = points(&mids(p));
-        let zt = self.newton(&pm, guess).ok_or(EncloseFailure::NoFloatSolution)?;
-        let sens = self.point_sensitivities(&pm, &zt).ok_or(EncloseFailure::NoFloatSolution)?;
+        let zt = self
+            .newton(&pm, guess)
+            .ok_or(EncloseFailure::NoFloatSolution)?;
+        let sens = self
+            .point_sensitivities(&pm, &zt)
+            .ok_or(EncloseFailure::NoFloatSolution)?;
         let zti = points(&zt);
         // Fast path: a tight epsilon-inflation enclosure, which holds every solution of the
         // ball when the FK map is injective on the hull of the ball and the enclosure.
         let inflated = self.block(p, &pm, &zt, &zti, 0, None).ok().filter(|x| {
             let xb = self.ball_box();
-            !from_ball || self.uniqueness_norm(&std::array::from_fn(|k| xb[k].convex_hull(x[k])), p) < 1.0
+            !from_ball
+                || self.uniqueness_norm(&std::array::from_fn(|k| xb[k].convex_hull(x[k])), p) < 1.0
         });
         let x = if let Some(x) = inflated {
             x
@@ -612,7 +658,9 @@ impl<'a> Model<'a> {
         // Both enclosures hold: the pose-box form is tighter on wide boxes, the affine one on
         // narrow boxes; intersect them.
         let plain = self.block(p, &pm, &zt, &other, 6, None);
-        let lin = aff.as_ref().map(|a| self.block(p, &pm, &zt, &other, 6, Some(a)));
+        let lin = aff
+            .as_ref()
+            .map(|a| self.block(p, &pm, &zt, &other, 6, Some(a)));
         let mu: [Interval; 6] = match (plain, lin) {
             (Ok(a), Some(Ok(b))) => std::array::from_fn(|k| a[k].intersection(b[k])),
             (Ok(a), _) => a,
@@ -628,7 +676,11 @@ impl<'a> Model<'a> {
     /// every zero of `X` (no uniqueness needed). `None`: the intersection is empty, no model
     /// of `p` has a real pose in the ball. The flag says whether `K(X) ⊂ int X` was reached
     /// (then the solution in the ball is unique).
-    fn contract_ball(&self, p: &[Interval; NP], zt: &[f64; NZ]) -> std::result::Result<Option<([Interval; 6], bool)>, ()> {
+    fn contract_ball(
+        &self,
+        p: &[Interval; NP],
+        zt: &[f64; NZ],
+    ) -> std::result::Result<Option<([Interval; 6], bool)>, ()> {
         let pm: [Interval; NP] = points(&mids(p));
         let mut x = self.ball_box();
         let mut unique = false;
@@ -644,7 +696,9 @@ impl<'a> Model<'a> {
             zx[..6].copy_from_slice(&x);
             let gx = self.geo(&zx, p).map_err(|_| ())?;
             let jx = self.jac_z(&gx, &zx, p);
-            let m: Vec<Vec<f64>> = (0..6).map(|i| (0..6).map(|j| jx[i][j].mid()).collect()).collect();
+            let m: Vec<Vec<f64>> = (0..6)
+                .map(|i| (0..6).map(|j| jx[i][j].mid()).collect())
+                .collect();
             let yinv = float_inverse(&m).ok_or(())?;
             let g0 = self.geo(&zy, &pm).map_err(|_| ())?;
             let h0 = self.residual(&g0, &zy, &pm);
@@ -673,7 +727,9 @@ impl<'a> Model<'a> {
             if next.iter().any(|v| v.is_empty()) {
                 return Ok(None);
             }
-            let shrink = (0..6).map(|i| next[i].wid() / x[i].wid().max(1e-300)).fold(0.0f64, f64::max);
+            let shrink = (0..6)
+                .map(|i| next[i].wid() / x[i].wid().max(1e-300))
+                .fold(0.0f64, f64::max);
             x = next;
             if unique {
                 extra += 1;
@@ -690,12 +746,20 @@ impl<'a> Model<'a> {
     /// The affine enclosure of the pose over `p`: `x(p) - x~ ∈ S (p - p~) + r` for every zero
     /// `x(p)` in `x`, with `S = -mid(Y J_p(x~, P))` and the remainder `r = -Y h(x~, p~) - (Y
     /// J_p - mid)(P - p~) + (I - Y J_x(X, P))(X - x~)` (the Krawczyk inclusion at each `p`).
-    fn affine(&self, p: &[Interval; NP], pm: &[Interval; NP], zt: &[f64; NZ], x: &[Interval; 6]) -> Option<(Vec<[f64; NP]>, [Interval; 6])> {
+    fn affine(
+        &self,
+        p: &[Interval; NP],
+        pm: &[Interval; NP],
+        zt: &[f64; NZ],
+        x: &[Interval; 6],
+    ) -> Option<(Vec<[f64; NP]>, [Interval; 6])> {
         let zti = points(zt);
         let g0 = self.geo(&zti, pm).ok()?;
         let h0 = self.residual(&g0, &zti, pm);
         let j0 = self.jac_z(&g0, &zti, pm);
-        let m: Vec<Vec<f64>> = (0..6).map(|i| (0..6).map(|j| j0[i][j].mid()).collect()).collect();
+        let m: Vec<Vec<f64>> = (0..6)
+            .map(|i| (0..6).map(|j| j0[i][j].mid()).collect())
+            .collect();
         let y = float_inverse(&m)?;
         let gp = self.geo(&zti, p).ok()?;
         let jp = self.jac_p(&gp, &zti);
@@ -737,13 +801,23 @@ impl<'a> Model<'a> {
     /// see [`Model::affine`]), the other-block term is `(Y J_{b,o} S)(P - p~) + (Y J_{b,o}) r`:
     /// the tensions' dependence on the parameters through the pose is then first-order
     /// tight instead of spread over the pose box.
-    fn block(&self, p: &[Interval; NP], pm: &[Interval; NP], zt: &[f64; NZ], other: &[Interval; NZ], b: usize, affine: Option<&(Vec<[f64; NP]>, [Interval; 6])>) -> std::result::Result<[Interval; 6], ()> {
+    fn block(
+        &self,
+        p: &[Interval; NP],
+        pm: &[Interval; NP],
+        zt: &[f64; NZ],
+        other: &[Interval; NZ],
+        b: usize,
+        affine: Option<&(Vec<[f64; NP]>, [Interval; 6])>,
+    ) -> std::result::Result<[Interval; 6], ()> {
         let o = 6 - b; // the other block's first index
         let zti = points(zt);
         let g0 = self.geo(&zti, pm).map_err(|_| ())?;
         let h0 = self.residual(&g0, &zti, pm);
         let jz0 = self.jac_z(&g0, &zti, pm);
-        let m: Vec<Vec<f64>> = (0..6).map(|i| (0..6).map(|j| jz0[b + i][b + j].mid()).collect()).collect();
+        let m: Vec<Vec<f64>> = (0..6)
+            .map(|i| (0..6).map(|j| jz0[b + i][b + j].mid()).collect())
+            .collect();
         let y = float_inverse(&m).ok_or(())?;
         // parameter term at z~
         let gp = self.geo(&zti, p).map_err(|_| ())?;
@@ -760,7 +834,9 @@ impl<'a> Model<'a> {
                 s += pt(y[i][l]) * h0[b + l];
             }
             // Y J_{b,o}, row i
-            let yjo: [Interval; 6] = std::array::from_fn(|k| (0..6).fold(pt(0.0), |acc, l| acc + pt(y[i][l]) * jo[b + l][o + k]));
+            let yjo: [Interval; 6] = std::array::from_fn(|k| {
+                (0..6).fold(pt(0.0), |acc, l| acc + pt(y[i][l]) * jo[b + l][o + k])
+            });
             for k in 0..NP {
                 if p[k].wid() == 0.0 {
                     continue;
@@ -814,7 +890,11 @@ impl<'a> Model<'a> {
             });
             if (0..6).all(|i| k[i].interior(z[i])) {
                 // tighten once more: K(Z) ∩ Z still holds every solution
-                return Ok(if it < 9 { std::array::from_fn(|i| k[i].intersection(z[i])) } else { k });
+                return Ok(if it < 9 {
+                    std::array::from_fn(|i| k[i].intersection(z[i]))
+                } else {
+                    k
+                });
             }
             z = std::array::from_fn(|i| {
                 let lo = z[i].inf().min(k[i].inf());
@@ -822,7 +902,9 @@ impl<'a> Model<'a> {
                 let w = hi - lo;
                 crate::interval::iv(lo - 0.5 * w, hi + 0.5 * w)
             });
-            if z.iter().any(|x| !(x.inf().is_finite() && x.sup().is_finite())) {
+            if z.iter()
+                .any(|x| !(x.inf().is_finite() && x.sup().is_finite()))
+            {
                 return Err(());
             }
         }
@@ -838,7 +920,9 @@ impl<'a> Model<'a> {
             Err(_) => return f64::INFINITY,
         };
         let jz = self.jac_z(&g, &z, p);
-        let m: Vec<Vec<f64>> = (0..6).map(|i| (0..6).map(|j| jz[i][j].mid()).collect()).collect();
+        let m: Vec<Vec<f64>> = (0..6)
+            .map(|i| (0..6).map(|j| jz[i][j].mid()).collect())
+            .collect();
         let y = match float_inverse(&m) {
             Some(y) => y,
             None => return f64::INFINITY,
@@ -883,8 +967,15 @@ impl<'a> Model<'a> {
         let (c0, _) = (self.nominal)(p[T])?;
         Ok(std::array::from_fn(|j| {
             let q = 7 * j;
-            let dn = sub(&add(&c0, &mat_vec(&self.r0, &pt3(self.attach[j]))), &pt3(self.anchors[j]));
-            let eps = if self.relaxed { crate::interval::iv(-self.dlen, self.dlen) } else { p[q + 6] };
+            let dn = sub(
+                &add(&c0, &mat_vec(&self.r0, &pt3(self.attach[j]))),
+                &pt3(self.anchors[j]),
+            );
+            let eps = if self.relaxed {
+                crate::interval::iv(-self.dlen, self.dlen)
+            } else {
+                p[q + 6]
+            };
             e[6 + j] * (norm3(&dn) + eps)
         }))
     }
@@ -913,7 +1004,9 @@ impl<'a> Model<'a> {
             let d = sub(&rbeta, &alpha);
             let rho = norm3(&sub(&add(&c0, &mat_vec(&self.r0, &bn)), &an));
             // |v + d|^2 - (rho + eps)^2 = |v|^2 - rho^2 + q
-            out[q + 6] = pt(2.0) * dot3(&v, &d) + (d[0].sqr() + d[1].sqr() + d[2].sqr()) - pt(2.0) * rho * eps - eps.sqr();
+            out[q + 6] = pt(2.0) * dot3(&v, &d) + (d[0].sqr() + d[1].sqr() + d[2].sqr())
+                - pt(2.0) * rho * eps
+                - eps.sqr();
             // (R b) x (c - a) - (R B) x (c - A) = (R beta) x (c - A - alpha) - (R B) x alpha
             let m1 = cross3(&rbeta, &sub(&sub(&c, &an), &alpha));
             let m2 = cross3(&rb, &alpha);
@@ -938,12 +1031,16 @@ impl<'a> Model<'a> {
             let mut g = zt;
             for _ in 0..3 {
                 let pp = points(&point);
-                let Some(zn) = self.newton(&pp, &g) else { break };
+                let Some(zn) = self.newton(&pp, &g) else {
+                    break;
+                };
                 g = zn;
                 if let Some(w) = self.certify(&point, &g, i) {
                     return Some(w);
                 }
-                let Some(s2) = self.point_sensitivities(&pp, &g) else { break };
+                let Some(s2) = self.point_sensitivities(&pp, &g) else {
+                    break;
+                };
                 let next = self.descent_point(p, &point, &g, &s2, i, constrained);
                 if next == point {
                     break;
@@ -959,26 +1056,57 @@ impl<'a> Model<'a> {
         let zti = points(zt);
         let g = self.geo(&zti, p).ok()?;
         let jz = self.jac_z(&g, &zti, p);
-        let m: Vec<Vec<f64>> = jz.iter().map(|r| r.iter().map(|x| x.mid()).collect()).collect();
+        let m: Vec<Vec<f64>> = jz
+            .iter()
+            .map(|r| r.iter().map(|x| x.mid()).collect())
+            .collect();
         let y = float_inverse(&m)?;
         let jp = self.jac_p(&g, &zti);
-        Some((0..NZ).map(|row| std::array::from_fn(|k| (0..NZ).map(|l| y[row][l] * jp[l][k].mid()).sum())).collect())
+        Some(
+            (0..NZ)
+                .map(|row| {
+                    std::array::from_fn(|k| (0..NZ).map(|l| y[row][l] * jp[l][k].mid()).sum())
+                })
+                .collect(),
+        )
     }
 
     /// The point of `p` that the linearisation at `(p0, z0)` says minimises `mu_i`: every
     /// parameter at the end that lowers it; with `constrained`, parameters are taken
     /// greedily (best ratio of tension decrease to pose displacement first) and only as far
     /// as the linearised pose stays within 90% of the ball.
-    fn descent_point(&self, p: &[Interval; NP], p0: &[f64; NP], z0: &[f64; NZ], sens: &[[f64; NP]], i: usize, constrained: bool) -> [f64; NP] {
+    fn descent_point(
+        &self,
+        p: &[Interval; NP],
+        p0: &[f64; NP],
+        z0: &[f64; NZ],
+        sens: &[[f64; NP]],
+        i: usize,
+        constrained: bool,
+    ) -> [f64; NP] {
         // d mu_i / dp_k = -sens[6 + i][k]: lowering mu_i means moving p_k along sens.
-        let target = |k: usize| if sens[6 + i][k] > 0.0 { p[k].sup() } else { p[k].inf() };
+        let target = |k: usize| {
+            if sens[6 + i][k] > 0.0 {
+                p[k].sup()
+            } else {
+                p[k].inf()
+            }
+        };
         if !constrained {
-            return std::array::from_fn(|k| if p[k].wid() == 0.0 || sens[6 + i][k] == 0.0 { p0[k] } else { target(k) });
+            return std::array::from_fn(|k| {
+                if p[k].wid() == 0.0 || sens[6 + i][k] == 0.0 {
+                    p0[k]
+                } else {
+                    target(k)
+                }
+            });
         }
         let lim: [f64; 6] = std::array::from_fn(|l| 0.9 * if l < 3 { self.ball } else { self.rot });
         let mut x: [f64; 6] = std::array::from_fn(|l| z0[l]);
         let mut out = *p0;
-        let mut order: Vec<usize> = (0..NP).filter(|&k| p[k].wid() > 0.0 && sens[6 + i][k] != 0.0).collect();
+        let mut order: Vec<usize> = (0..NP)
+            .filter(|&k| p[k].wid() > 0.0 && sens[6 + i][k] != 0.0)
+            .collect();
         let score = |k: usize| {
             let dmu = sens[6 + i][k].abs();
             let dx: f64 = (0..6).map(|l| sens[l][k].abs() / lim[l]).sum();
@@ -1026,11 +1154,18 @@ impl<'a> Model<'a> {
             let mut b = [0.0; 3];
             for l in 0..3 {
                 a[l] = inside(self.anchors[j][l], corner[q + l], self.root[q + l].sup());
-                b[l] = inside(self.attach[j][l], corner[q + 3 + l], self.root[q + 3 + l].sup());
+                b[l] = inside(
+                    self.attach[j][l],
+                    corner[q + 3 + l],
+                    self.root[q + 3 + l].sup(),
+                );
                 pp[q + l] = pt(a[l]) - pt(self.anchors[j][l]);
                 pp[q + 3 + l] = pt(b[l]) - pt(self.attach[j][l]);
             }
-            let dn = sub(&add(&c0, &mat_vec(&self.r0, &pt3(self.attach[j]))), &pt3(self.anchors[j]));
+            let dn = sub(
+                &add(&c0, &mat_vec(&self.r0, &pt3(self.attach[j]))),
+                &pt3(self.anchors[j]),
+            );
             let rn = norm3(&dn);
             let drho = self.root[q + 6].sup();
             let mut len = rn.mid() + corner[q + 6];
@@ -1040,7 +1175,11 @@ impl<'a> Model<'a> {
                 if e.inf() >= -drho && e.sup() <= drho {
                     break;
                 }
-                len = if e.sup() > drho { next_down(len) } else { next_up(len) };
+                len = if e.sup() > drho {
+                    next_down(len)
+                } else {
+                    next_up(len)
+                };
             }
             let e = pt(len) - rn;
             if !(e.inf() >= -drho && e.sup() <= drho) {
@@ -1065,7 +1204,11 @@ impl<'a> Model<'a> {
             anchors,
             attachments,
             lengths,
-            t: if self.root[T].wid() > 0.0 { Some(t) } else { None },
+            t: if self.root[T].wid() > 0.0 {
+                Some(t)
+            } else {
+                None
+            },
             nominal_position: mids(&c0),
             position: [c0[0] + e.z[0], c0[1] + e.z[1], c0[2] + e.z[2]],
             rotation_offset: [e.z[3], e.z[4], e.z[5]],
@@ -1111,33 +1254,69 @@ struct Outcome {
 }
 
 fn check_bounds(b: &Bounds, opt: &UncertainOptions) -> Result<()> {
-    for (name, v) in [("--dA", b.anchor), ("--dB", b.attachment), ("--drho", b.length)] {
+    for (name, v) in [
+        ("--dA", b.anchor),
+        ("--dB", b.attachment),
+        ("--drho", b.length),
+    ] {
         if !(v.is_finite() && v >= 0.0) {
-            return Err(Error::argument(name, format!("expected a bound in metres, finite and >= 0, found {v}")));
+            return Err(Error::argument(
+                name,
+                format!("expected a bound in metres, finite and >= 0, found {v}"),
+            ));
         }
     }
     if !(opt.ball.is_finite() && opt.ball > 0.0) {
-        return Err(Error::argument("--ball", format!("expected a radius in metres, finite and > 0, found {}", opt.ball)));
+        return Err(Error::argument(
+            "--ball",
+            format!(
+                "expected a radius in metres, finite and > 0, found {}",
+                opt.ball
+            ),
+        ));
     }
     if let Some(r) = opt.ball_rotation {
         if !(r.is_finite() && r > 0.0 && r < 0.5) {
-            return Err(Error::argument("--ball-rotation", format!("expected an angle bound in (0, 0.5) radians, found {r}")));
+            return Err(Error::argument(
+                "--ball-rotation",
+                format!("expected an angle bound in (0, 0.5) radians, found {r}"),
+            ));
         }
     }
     if !(opt.slack_margin.is_finite() && opt.slack_margin >= 0.0) {
-        return Err(Error::argument("--slack-margin", format!("expected a length in metres, finite and >= 0, found {}", opt.slack_margin)));
+        return Err(Error::argument(
+            "--slack-margin",
+            format!(
+                "expected a length in metres, finite and >= 0, found {}",
+                opt.slack_margin
+            ),
+        ));
     }
     if opt.max_boxes == 0 {
         return Err(Error::argument("--max-boxes", "expected at least 1 box"));
     }
     if !(opt.scale_tol.is_finite() && opt.scale_tol > 0.0 && opt.scale_tol < 1.0) {
-        return Err(Error::argument("--scale-tol", format!("expected a relative precision in (0, 1), found {}", opt.scale_tol)));
+        return Err(Error::argument(
+            "--scale-tol",
+            format!(
+                "expected a relative precision in (0, 1), found {}",
+                opt.scale_tol
+            ),
+        ));
     }
     Ok(())
 }
 
 /// The model of a CC for given bounds; `t` is the path parameter range (`[0, 0]` at a pose).
-fn model<'a>(robot: &Robot, rotation: &Rotation, cables: &[usize], b: &Bounds, opt: &UncertainOptions, t: Interval, nominal: &'a NominalFn<'a>) -> Result<Model<'a>> {
+fn model<'a>(
+    robot: &Robot,
+    rotation: &Rotation,
+    cables: &[usize],
+    b: &Bounds,
+    opt: &UncertainOptions,
+    t: Interval,
+    nominal: &'a NominalFn<'a>,
+) -> Result<Model<'a>> {
     let mut anchors = [[0.0; 3]; 6];
     let mut attach = [[0.0; 3]; 6];
     let mut rmax = 0.0f64;
@@ -1201,24 +1380,53 @@ fn decide(real: &Model, max_boxes: usize) -> Result<Outcome> {
         guess: [f64; NZ],
         parent: Option<[Interval; NZ]>,
     }
-    let rm = Model { relaxed: true, root: real.relaxation(&real.root)?, ..real.clone() };
+    let rm = Model {
+        relaxed: true,
+        root: real.relaxation(&real.root)?,
+        ..real.clone()
+    };
     let xb = real.ball_box();
-    let mut out = Outcome { verdict: Verdict::Robust, tensions: None, z: None, unique: false, witness: None, reason: None, boxes: 0, leaves_ball: false };
-    let mut stack = vec![Node { p: rm.root, guess: [0.0; NZ], parent: None }];
+    let mut out = Outcome {
+        verdict: Verdict::Robust,
+        tensions: None,
+        z: None,
+        unique: false,
+        witness: None,
+        reason: None,
+        boxes: 0,
+        leaves_ball: false,
+    };
+    let mut stack = vec![Node {
+        p: rm.root,
+        guess: [0.0; NZ],
+        parent: None,
+    }];
     let mut hull_tau: Option<[Interval; 6]> = None;
     let mut hull_z: Option<[Interval; NZ]> = None;
     let mut undecided: Option<String> = None;
     let mut attempts = 0usize;
     let is_path = real.root[T].wid() > 0.0;
-    let split = |node: &Node, k: usize, guess: [f64; NZ], parent: Option<[Interval; NZ]>, stack: &mut Vec<Node>| {
+    let split = |node: &Node,
+                 k: usize,
+                 guess: [f64; NZ],
+                 parent: Option<[Interval; NZ]>,
+                 stack: &mut Vec<Node>| {
         let (lo, hi) = (node.p[k].inf(), node.p[k].sup());
         let mid = 0.5 * (lo + hi);
         let mut a = node.p;
         let mut b = node.p;
         a[k] = crate::interval::iv(lo, mid);
         b[k] = crate::interval::iv(mid, hi);
-        stack.push(Node { p: b, guess, parent });
-        stack.push(Node { p: a, guess, parent });
+        stack.push(Node {
+            p: b,
+            guess,
+            parent,
+        });
+        stack.push(Node {
+            p: a,
+            guess,
+            parent,
+        });
     };
     // The real box with the node's path parameter (for witnesses and relaxations).
     let real_box = |t: Interval| -> [Interval; NP] {
@@ -1227,7 +1435,11 @@ fn decide(real: &Model, max_boxes: usize) -> Result<Outcome> {
         p
     };
     // A witness for the first tension that has one, in the real box at `t`.
-    let try_witness = |t: Interval, order: &[usize], guess: &[f64; NZ], attempts: &mut usize| -> Option<UncertainWitness> {
+    let try_witness = |t: Interval,
+                       order: &[usize],
+                       guess: &[f64; NZ],
+                       attempts: &mut usize|
+     -> Option<UncertainWitness> {
         *attempts += 1;
         let rb = real_box(t);
         order.iter().find_map(|&i| real.witness(&rb, i, guess))
@@ -1271,7 +1483,8 @@ fn decide(real: &Model, max_boxes: usize) -> Result<Outcome> {
                     let k = split_choice(&node.p, sens.as_deref(), None);
                     split(&node, k, node.guess, node.parent, &mut stack);
                 } else {
-                    undecided.get_or_insert_with(|| format!("{why}; box budget of {max_boxes} spent"));
+                    undecided
+                        .get_or_insert_with(|| format!("{why}; box budget of {max_boxes} spent"));
                 }
                 continue;
             }
@@ -1303,10 +1516,20 @@ fn decide(real: &Model, max_boxes: usize) -> Result<Outcome> {
             continue;
         }
         let mut order: Vec<usize> = (0..6).filter(|&k| !(tau[k].inf() > 0.0)).collect();
-        order.sort_by(|&a, &b| (tau[a].inf() / tau[a].wid().max(1e-300)).total_cmp(&(tau[b].inf() / tau[b].wid().max(1e-300))));
+        order.sort_by(|&a, &b| {
+            (tau[a].inf() / tau[a].wid().max(1e-300))
+                .total_cmp(&(tau[b].inf() / tau[b].wid().max(1e-300)))
+        });
         let negative = tau.iter().any(|x| x.sup() < 0.0);
         if (negative || !budget_left) && attempts < 64 {
-            if let Some(w) = try_witness(node.p[T], &order, &real.newton(&points(&mids(&real_box(node.p[T]))), &e.zt).unwrap_or(e.zt), &mut attempts) {
+            if let Some(w) = try_witness(
+                node.p[T],
+                &order,
+                &real
+                    .newton(&points(&mids(&real_box(node.p[T]))), &e.zt)
+                    .unwrap_or(e.zt),
+                &mut attempts,
+            ) {
                 return Ok(not_robust(out, w, real));
             }
         }
@@ -1367,9 +1590,16 @@ fn not_robust(mut out: Outcome, w: UncertainWitness, real: &Model) -> Outcome {
 /// largest effect (from the float sensitivities `sens`) on row `row`, or on all rows
 /// relative to their total when `row` is `None`; the widest when no sensitivity is known.
 fn split_choice(p: &[Interval; NP], sens: Option<&[[f64; NP]]>, row: Option<usize>) -> usize {
-    let cand: Vec<usize> = (0..6).map(|j| 7 * j + 6).chain(std::iter::once(T)).filter(|&k| p[k].wid() > 0.0).collect();
+    let cand: Vec<usize> = (0..6)
+        .map(|j| 7 * j + 6)
+        .chain(std::iter::once(T))
+        .filter(|&k| p[k].wid() > 0.0)
+        .collect();
     let Some(s) = sens else {
-        return *cand.iter().max_by(|&&a, &&b| p[a].wid().total_cmp(&p[b].wid())).unwrap_or(&6);
+        return *cand
+            .iter()
+            .max_by(|&&a, &&b| p[a].wid().total_cmp(&p[b].wid()))
+            .unwrap_or(&6);
     };
     let score = |k: usize| -> f64 {
         match row {
@@ -1382,7 +1612,10 @@ fn split_choice(p: &[Interval; NP], sens: Option<&[[f64; NP]]>, row: Option<usiz
                 .sum(),
         }
     };
-    *cand.iter().max_by(|&&a, &&b| score(a).total_cmp(&score(b))).unwrap_or(&6)
+    *cand
+        .iter()
+        .max_by(|&&a, &&b| score(a).total_cmp(&score(b)))
+        .unwrap_or(&6)
 }
 
 fn fmt_iv(x: Interval) -> String {
@@ -1390,7 +1623,14 @@ fn fmt_iv(x: Interval) -> String {
 }
 
 /// Slackness of the cables outside the CC over the enclosure of the real pose.
-fn slack_checks(robot: &Robot, m: &Model, z: &[Interval; NZ], b: &Bounds, slack_margin: f64, c0: [Interval; 3]) -> Vec<SlackCheck> {
+fn slack_checks(
+    robot: &Robot,
+    m: &Model,
+    z: &[Interval; NZ],
+    b: &Bounds,
+    slack_margin: f64,
+    c0: [Interval; 3],
+) -> Vec<SlackCheck> {
     let (e, _) = rotation_offset(&[z[3], z[4], z[5]]);
     let rmat = mat_mul(&m.r0, &e);
     let c = [c0[0] + z[0], c0[1] + z[1], c0[2] + z[2]];
@@ -1401,10 +1641,21 @@ fn slack_checks(robot: &Robot, m: &Model, z: &[Interval; NZ], b: &Bounds, slack_
         if m.cables.contains(&(k + 1)) {
             continue;
         }
-        let a = [pt(cable.anchor[0]) + da, pt(cable.anchor[1]) + da, pt(cable.anchor[2]) + da];
-        let bb = [pt(cable.attachment[0]) + db, pt(cable.attachment[1]) + db, pt(cable.attachment[2]) + db];
+        let a = [
+            pt(cable.anchor[0]) + da,
+            pt(cable.anchor[1]) + da,
+            pt(cable.anchor[2]) + da,
+        ];
+        let bb = [
+            pt(cable.attachment[0]) + db,
+            pt(cable.attachment[1]) + db,
+            pt(cable.attachment[2]) + db,
+        ];
         let d = norm3(&sub(&add(&c, &mat_vec(&rmat, &bb)), &a));
-        let dn = norm3(&sub(&add(&c0, &mat_vec(&m.r0, &pt3(cable.attachment))), &pt3(cable.anchor)));
+        let dn = norm3(&sub(
+            &add(&c0, &mat_vec(&m.r0, &pt3(cable.attachment))),
+            &pt3(cable.anchor),
+        ));
         // commanded length L = rho_nom + margin; real length within L +- drho; slack iff
         // distance < real length, proven when sup(d) < inf(rho_nom + margin - drho).
         let commanded = dn + pt(slack_margin);
@@ -1422,28 +1673,64 @@ fn slack_checks(robot: &Robot, m: &Model, z: &[Interval; NZ], b: &Bounds, slack_
 }
 
 /// Criterion 3 for one CC at a pose.
-pub fn uncertain(robot: &Robot, pose: &Pose, cables: &[usize], opt: &UncertainOptions) -> Result<CcUncertain> {
+pub fn uncertain(
+    robot: &Robot,
+    pose: &Pose,
+    cables: &[usize],
+    opt: &UncertainOptions,
+) -> Result<CcUncertain> {
     let cc = check_cc(robot, cables, "--cc")?;
     check_bounds(&opt.bounds, opt)?;
     let g = pose_geometry(robot, pose)?;
     let nominal_status = crate::statics::cc_tensions(&g, &cc).status;
     for &c in &cc {
         if !(g.rho[c - 1].inf() > opt.bounds.length) {
-            return Err(Error::argument("--drho", format!("the length bound {} m is not smaller than the length of cable {c} ({} m)", opt.bounds.length, g.rho[c - 1].mid())));
+            return Err(Error::argument(
+                "--drho",
+                format!(
+                    "the length bound {} m is not smaller than the length of cable {c} ({} m)",
+                    opt.bounds.length,
+                    g.rho[c - 1].mid()
+                ),
+            ));
         }
     }
     let c0 = pt3(pose.position);
     let zero = [pt(0.0); 3];
     let nominal = move |_t: Interval| -> Result<([Interval; 3], [Interval; 3])> { Ok((c0, zero)) };
-    let m = model(robot, &pose.rotation, &cc, &opt.bounds, opt, pt(0.0), &nominal)?;
+    let m = model(
+        robot,
+        &pose.rotation,
+        &cc,
+        &opt.bounds,
+        opt,
+        pt(0.0),
+        &nominal,
+    )?;
     let o = decide(&m, opt.max_boxes)?;
     Ok(report(robot, &m, o, nominal_status, &opt.bounds, opt, c0))
 }
 
-fn report(robot: &Robot, m: &Model, o: Outcome, nominal_status: Status, b: &Bounds, opt: &UncertainOptions, c0: [Interval; 3]) -> CcUncertain {
+fn report(
+    robot: &Robot,
+    m: &Model,
+    o: Outcome,
+    nominal_status: Status,
+    b: &Bounds,
+    opt: &UncertainOptions,
+    c0: [Interval; 3],
+) -> CcUncertain {
     // Only the real poses in the ball are considered (SPEC section 5).
     let xb = m.ball_box();
-    let z_ball: Option<[Interval; NZ]> = o.z.map(|z| std::array::from_fn(|k| if k < 6 { z[k].intersection(xb[k]) } else { z[k] }));
+    let z_ball: Option<[Interval; NZ]> = o.z.map(|z| {
+        std::array::from_fn(|k| {
+            if k < 6 {
+                z[k].intersection(xb[k])
+            } else {
+                z[k]
+            }
+        })
+    });
     let slack = match (&z_ball, o.verdict) {
         (Some(z), Verdict::Robust) => slack_checks(robot, m, z, b, opt.slack_margin, c0),
         _ => Vec::new(),
@@ -1529,11 +1816,21 @@ where
             }
         }
     }
-    ScaleMargin { lo, hi, undecided_at, evaluations: n }
+    ScaleMargin {
+        lo,
+        hi,
+        undecided_at,
+        evaluations: n,
+    }
 }
 
 /// Criterion 3 at a pose with the margin `max_scale` of the CC.
-pub fn uncertain_with_margin(robot: &Robot, pose: &Pose, cables: &[usize], opt: &UncertainOptions) -> Result<CcUncertain> {
+pub fn uncertain_with_margin(
+    robot: &Robot,
+    pose: &Pose,
+    cables: &[usize],
+    opt: &UncertainOptions,
+) -> Result<CcUncertain> {
     let mut r = uncertain(robot, pose, cables, opt)?;
     // A scale whose bounds leave the domain (e.g. drho longer than a cable) counts as
     // undecided: the nominal bounds' errors were reported by the first call.
@@ -1544,8 +1841,14 @@ pub fn uncertain_with_margin(robot: &Robot, pose: &Pose, cables: &[usize], opt: 
         if s == 1.0 {
             return first;
         }
-        let o = UncertainOptions { bounds: opt.bounds.scaled(s), max_boxes: (opt.max_boxes / 20).max(1), ..opt.clone() };
-        uncertain(robot, pose, cables, &o).map(|r| r.verdict).unwrap_or(Verdict::Undecided)
+        let o = UncertainOptions {
+            bounds: opt.bounds.scaled(s),
+            max_boxes: (opt.max_boxes / 20).max(1),
+            ..opt.clone()
+        };
+        uncertain(robot, pose, cables, &o)
+            .map(|r| r.verdict)
+            .unwrap_or(Verdict::Undecided)
     });
     r.max_scale = Some(margin);
     Ok(r)
@@ -1553,12 +1856,23 @@ pub fn uncertain_with_margin(robot: &Robot, pose: &Pose, cables: &[usize], opt: 
 
 /// Criterion 3 for every CC valid at the pose (nominal model), with margins, best margin
 /// first (by the proven lower bound). The CCs run in parallel on all cores (rayon).
-pub fn uncertain_rank(robot: &Robot, pose: &Pose, opt: &UncertainOptions) -> Result<Vec<CcUncertain>> {
+pub fn uncertain_rank(
+    robot: &Robot,
+    pose: &Pose,
+    opt: &UncertainOptions,
+) -> Result<Vec<CcUncertain>> {
     use rayon::prelude::*;
     let ccs = crate::statics::configurations(robot, pose)?;
     // one CC per core (RAYON_NUM_THREADS limits them)
-    let valid: Vec<&Vec<usize>> = ccs.iter().filter(|c| c.status == Status::Valid).map(|c| &c.cables).collect();
-    let mut out = valid.par_iter().map(|cc| uncertain_with_margin(robot, pose, cc, opt)).collect::<Result<Vec<_>>>()?;
+    let valid: Vec<&Vec<usize>> = ccs
+        .iter()
+        .filter(|c| c.status == Status::Valid)
+        .map(|c| &c.cables)
+        .collect();
+    let mut out = valid
+        .par_iter()
+        .map(|cc| uncertain_with_margin(robot, pose, cc, opt))
+        .collect::<Result<Vec<_>>>()?;
     out.sort_by(|a, b| {
         let ka = a.max_scale.as_ref().map_or(0.0, |m| m.lo);
         let kb = b.max_scale.as_ref().map_or(0.0, |m| m.lo);
@@ -1570,13 +1884,31 @@ pub fn uncertain_rank(robot: &Robot, pose: &Pose, opt: &UncertainOptions) -> Res
 /// Criterion 3 along a path: the nominal position follows `nominal(t)` for `t` in `t`,
 /// orientation `rotation`, nominal lengths those of the nominal model at `c0(t)`; `t` is
 /// one more uncertain parameter. `path_check` validates the path (frame) beforehand.
-pub fn uncertain_along(robot: &Robot, rotation: &Rotation, cables: &[usize], t: (f64, f64), nominal: &NominalFn, opt: &UncertainOptions) -> Result<CcUncertain> {
+pub fn uncertain_along(
+    robot: &Robot,
+    rotation: &Rotation,
+    cables: &[usize],
+    t: (f64, f64),
+    nominal: &NominalFn,
+    opt: &UncertainOptions,
+) -> Result<CcUncertain> {
     let cc = check_cc(robot, cables, "--cc")?;
     check_bounds(&opt.bounds, opt)?;
-    let m = model(robot, rotation, &cc, &opt.bounds, opt, crate::interval::iv(t.0, t.1), nominal)?;
+    let m = model(
+        robot,
+        rotation,
+        &cc,
+        &opt.bounds,
+        opt,
+        crate::interval::iv(t.0, t.1),
+        nominal,
+    )?;
     let (c_all, _) = nominal(crate::interval::iv(t.0, t.1))?;
     for (j, &c) in cc.iter().enumerate() {
-        let dn = sub(&add(&c_all, &mat_vec(&m.r0, &pt3(m.attach[j]))), &pt3(m.anchors[j]));
+        let dn = sub(
+            &add(&c_all, &mat_vec(&m.r0, &pt3(m.attach[j]))),
+            &pt3(m.anchors[j]),
+        );
         if !(norm3(&dn).inf() > opt.bounds.length) {
             return Err(Error::argument("--drho", format!("the length bound {} m is not proven smaller than the length of cable {c} along the path", opt.bounds.length)));
         }
@@ -1595,7 +1927,10 @@ mod tests {
     use super::*;
 
     fn example() -> Robot {
-        let p = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/merlet2015-8cable.toml");
+        let p = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../examples/merlet2015-8cable.toml"
+        );
         Robot::load(p).unwrap()
     }
 
@@ -1606,12 +1941,28 @@ mod tests {
         let c0 = pt3([0.0, 1.0, 2.0]);
         let zero = [pt(0.0); 3];
         let dc = [pt(0.1), pt(-0.2), pt(0.05)];
-        let nominal = move |t: Interval| -> Result<([Interval; 3], [Interval; 3])> { Ok(([c0[0] + t * dc[0], c0[1] + t * dc[1], c0[2] + t * dc[2]], dc)) };
+        let nominal = move |t: Interval| -> Result<([Interval; 3], [Interval; 3])> {
+            Ok((
+                [c0[0] + t * dc[0], c0[1] + t * dc[1], c0[2] + t * dc[2]],
+                dc,
+            ))
+        };
         let _ = zero;
         let opt = UncertainOptions::default();
         let rot = Rotation::from_rpy_deg([5.0, -3.0, 10.0]).unwrap();
-        let m = model(&robot, &rot, &[3, 4, 5, 6, 7, 8], &opt.bounds, &opt, pt(0.0), &nominal).unwrap();
-        let z0: [f64; NZ] = [0.01, -0.02, 0.005, 0.01, -0.02, 0.03, 1.0, 2.0, 0.5, 1.5, 0.7, 0.3];
+        let m = model(
+            &robot,
+            &rot,
+            &[3, 4, 5, 6, 7, 8],
+            &opt.bounds,
+            &opt,
+            pt(0.0),
+            &nominal,
+        )
+        .unwrap();
+        let z0: [f64; NZ] = [
+            0.01, -0.02, 0.005, 0.01, -0.02, 0.03, 1.0, 2.0, 0.5, 1.5, 0.7, 0.3,
+        ];
         let mut p0 = [0.0; NP];
         for k in 0..NP {
             p0[k] = 0.001 * ((k as f64) * 0.7).sin();
@@ -1632,7 +1983,11 @@ mod tests {
             let (ha, hb) = (h(&a, &p0), h(&b, &p0));
             for i in 0..NZ {
                 let fd = (ha[i] - hb[i]) / (2.0 * eps);
-                assert!((fd - jz[i][k].mid()).abs() < 1e-6 * (1.0 + fd.abs()), "dz: row {i} col {k}: fd {fd} vs {}", jz[i][k].mid());
+                assert!(
+                    (fd - jz[i][k].mid()).abs() < 1e-6 * (1.0 + fd.abs()),
+                    "dz: row {i} col {k}: fd {fd} vs {}",
+                    jz[i][k].mid()
+                );
             }
         }
         for k in 0..NP {
@@ -1642,7 +1997,11 @@ mod tests {
             let (ha, hb) = (h(&z0, &a), h(&z0, &b));
             for i in 0..NZ {
                 let fd = (ha[i] - hb[i]) / (2.0 * eps);
-                assert!((fd - jp[i][k].mid()).abs() < 1e-6 * (1.0 + fd.abs()), "dp: row {i} col {k}: fd {fd} vs {}", jp[i][k].mid());
+                assert!(
+                    (fd - jp[i][k].mid()).abs() < 1e-6 * (1.0 + fd.abs()),
+                    "dp: row {i} col {k}: fd {fd} vs {}",
+                    jp[i][k].mid()
+                );
             }
         }
     }

@@ -58,12 +58,24 @@ impl IBox {
 
     /// Componentwise intersection.
     pub fn intersection(&self, other: &IBox) -> IBox {
-        IBox(self.0.iter().zip(&other.0).map(|(a, b)| a.intersection(*b)).collect())
+        IBox(
+            self.0
+                .iter()
+                .zip(&other.0)
+                .map(|(a, b)| a.intersection(*b))
+                .collect(),
+        )
     }
 
     /// Componentwise convex hull.
     pub fn hull(&self, other: &IBox) -> IBox {
-        IBox(self.0.iter().zip(&other.0).map(|(a, b)| a.convex_hull(*b)).collect())
+        IBox(
+            self.0
+                .iter()
+                .zip(&other.0)
+                .map(|(a, b)| a.convex_hull(*b))
+                .collect(),
+        )
     }
 
     /// True if `self` lies in the interior of `other` (every component).
@@ -78,13 +90,19 @@ impl IBox {
 
     /// Rigorous lower bound of the Euclidean norm over the box (distance from the origin).
     pub fn min_norm(&self) -> f64 {
-        let s = self.0.iter().fold(super::pt(0.0), |acc, x| acc + super::pt(x.mig()).sqr());
+        let s = self
+            .0
+            .iter()
+            .fold(super::pt(0.0), |acc, x| acc + super::pt(x.mig()).sqr());
         s.sqrt().inf()
     }
 
     /// Rigorous upper bound of the Euclidean norm over the box.
     pub fn max_norm(&self) -> f64 {
-        let s = self.0.iter().fold(super::pt(0.0), |acc, x| acc + super::pt(x.mag()).sqr());
+        let s = self
+            .0
+            .iter()
+            .fold(super::pt(0.0), |acc, x| acc + super::pt(x.mag()).sqr());
         s.sqrt().sup()
     }
 }

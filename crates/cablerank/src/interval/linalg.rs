@@ -73,8 +73,14 @@ pub fn gauss_solve<const N: usize>(
 /// close to the identity, so interval Gaussian elimination on it has no growth, and
 /// `x0 + e` encloses every solution. Success (no pivot containing 0) proves `C A`, hence
 /// `A`, regular. `C` and `x0` only condition the computation.
-pub fn preconditioned_solve<const N: usize>(a: &[[Interval; N]; N], b: &[Interval; N]) -> Result<[Interval; N], GaussFailure> {
-    let mid: Vec<Vec<f64>> = a.iter().map(|r| r.iter().map(|x| x.mid()).collect()).collect();
+pub fn preconditioned_solve<const N: usize>(
+    a: &[[Interval; N]; N],
+    b: &[Interval; N],
+) -> Result<[Interval; N], GaussFailure> {
+    let mid: Vec<Vec<f64>> = a
+        .iter()
+        .map(|r| r.iter().map(|x| x.mid()).collect())
+        .collect();
     let c = float_inverse(&mid).ok_or(GaussFailure::PivotContainsZero { step: 0 })?;
     let bm: Vec<f64> = b.iter().map(|x| x.mid()).collect();
     let mut x0 = [0.0; N];
@@ -119,7 +125,9 @@ pub fn preconditioned_solve<const N: usize>(a: &[[Interval; N]; N], b: &[Interva
 pub fn float_inverse(m: &[Vec<f64>]) -> Option<Vec<Vec<f64>>> {
     let n = m.len();
     let mut a: Vec<Vec<f64>> = m.to_vec();
-    let mut inv: Vec<Vec<f64>> = (0..n).map(|i| (0..n).map(|j| if i == j { 1.0 } else { 0.0 }).collect()).collect();
+    let mut inv: Vec<Vec<f64>> = (0..n)
+        .map(|i| (0..n).map(|j| if i == j { 1.0 } else { 0.0 }).collect())
+        .collect();
     for k in 0..n {
         let mut p = k;
         for r in k..n {
@@ -159,7 +167,11 @@ mod tests {
 
     #[test]
     fn solves_and_encloses() {
-        let a = [[pt(2.0), pt(1.0), pt(0.0)], [pt(1.0), pt(3.0), pt(1.0)], [pt(0.0), pt(1.0), pt(4.0)]];
+        let a = [
+            [pt(2.0), pt(1.0), pt(0.0)],
+            [pt(1.0), pt(3.0), pt(1.0)],
+            [pt(0.0), pt(1.0), pt(4.0)],
+        ];
         let b = [pt(1.0), pt(2.0), pt(3.0)];
         let (x, s) = gauss_solve(a, b).unwrap();
         // exact solution: det = 2*(12-1) - 1*(4-0) = 18

@@ -123,7 +123,11 @@ mod tests {
         let a = [0.1, -2.5, 3.25];
         let b = [7.0, 0.3, -1.1];
         let c = cross3(&pt3(a), &pt3(b));
-        let f = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+        let f = [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ];
         for i in 0..3 {
             assert!(c[i].contains(f[i]));
         }

@@ -44,8 +44,14 @@ pub enum Func {
 }
 
 impl Func {
-    const ALL: [(&'static str, Func); 6] =
-        [("sin", Func::Sin), ("cos", Func::Cos), ("tan", Func::Tan), ("exp", Func::Exp), ("log", Func::Log), ("sqrt", Func::Sqrt)];
+    const ALL: [(&'static str, Func); 6] = [
+        ("sin", Func::Sin),
+        ("cos", Func::Cos),
+        ("tan", Func::Tan),
+        ("exp", Func::Exp),
+        ("log", Func::Log),
+        ("sqrt", Func::Sqrt),
+    ];
 
     fn from_name(s: &str) -> Option<Func> {
         Func::ALL.iter().find(|(n, _)| *n == s).map(|(_, f)| *f)
@@ -53,7 +59,11 @@ impl Func {
 
     /// The name in the language.
     pub fn name(&self) -> &'static str {
-        Func::ALL.iter().find(|(_, f)| f == self).map(|(n, _)| *n).unwrap_or("?")
+        Func::ALL
+            .iter()
+            .find(|(_, f)| f == self)
+            .map(|(n, _)| *n)
+            .unwrap_or("?")
     }
 }
 
@@ -99,7 +109,9 @@ fn tokenize(text: &str, option: &str) -> Result<Vec<Token>> {
         let col = i + 1;
         if c.is_whitespace() {
             i += 1;
-        } else if c.is_ascii_digit() || (c == '.' && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit())) {
+        } else if c.is_ascii_digit()
+            || (c == '.' && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit()))
+        {
             let start = i;
             while i < chars.len() && chars[i].is_ascii_digit() {
                 i += 1;
@@ -123,21 +135,33 @@ fn tokenize(text: &str, option: &str) -> Result<Vec<Token>> {
                     i = j;
                 }
             }
-            out.push(Token { tok: Tok::Num(chars[start..i].iter().collect()), col });
+            out.push(Token {
+                tok: Tok::Num(chars[start..i].iter().collect()),
+                col,
+            });
         } else if c.is_alphabetic() || c == '_' {
             let start = i;
             while i < chars.len() && (chars[i].is_alphanumeric() || chars[i] == '_') {
                 i += 1;
             }
-            out.push(Token { tok: Tok::Ident(chars[start..i].iter().collect()), col });
+            out.push(Token {
+                tok: Tok::Ident(chars[start..i].iter().collect()),
+                col,
+            });
         } else if "+-*/^(),:".contains(c) {
-            out.push(Token { tok: Tok::Sym(c), col });
+            out.push(Token {
+                tok: Tok::Sym(c),
+                col,
+            });
             i += 1;
         } else {
             return Err(syntax(option, col, format!("unexpected character '{c}' (expected a number, a name, or one of + - * / ^ ( ) ,)")));
         }
     }
-    out.push(Token { tok: Tok::End, col: chars.len() + 1 });
+    out.push(Token {
+        tok: Tok::End,
+        col: chars.len() + 1,
+    });
     Ok(out)
 }
 
@@ -146,7 +170,10 @@ fn tokenize(text: &str, option: &str) -> Result<Vec<Token>> {
 
 #[derive(Debug, Clone)]
 enum Node {
-    Const { value: Interval, f: f64 },
+    Const {
+        value: Interval,
+        f: f64,
+    },
     Var(usize),
     Neg(Box<Node>),
     Add(Box<Node>, Box<Node>),
@@ -166,7 +193,11 @@ impl Node {
             Node::Const { .. } => false,
             Node::Var(_) => true,
             Node::Neg(a) | Node::Call(_, a, _) => a.has_var(),
-            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b, _) | Node::Pow(a, b, _) => a.has_var() || b.has_var(),
+            Node::Add(a, b)
+            | Node::Sub(a, b)
+            | Node::Mul(a, b)
+            | Node::Div(a, b, _)
+            | Node::Pow(a, b, _) => a.has_var() || b.has_var(),
         }
     }
 }
@@ -202,7 +233,11 @@ impl<'a> Parser<'a> {
     /// The error for a missing operand after the token `after`.
     fn expected_operand(&self, after: Option<&Token>) -> Error {
         let t = self.peek();
-        let found = if t.tok == Tok::End { String::new() } else { format!(", found {}", t.describe()) };
+        let found = if t.tok == Tok::End {
+            String::new()
+        } else {
+            format!(", found {}", t.describe())
+        };
         match after {
             Some(a) => {
                 let what = match &a.tok {
@@ -220,7 +255,11 @@ impl<'a> Parser<'a> {
         while self.is_sym('+') || self.is_sym('-') {
             let op = self.next();
             let rhs = self.term(Some(&op))?;
-            lhs = if op.tok == Tok::Sym('+') { Node::Add(Box::new(lhs), Box::new(rhs)) } else { Node::Sub(Box::new(lhs), Box::new(rhs)) };
+            lhs = if op.tok == Tok::Sym('+') {
+                Node::Add(Box::new(lhs), Box::new(rhs))
+            } else {
+                Node::Sub(Box::new(lhs), Box::new(rhs))
+            };
         }
         Ok(lhs)
     }
@@ -230,7 +269,11 @@ impl<'a> Parser<'a> {
         while self.is_sym('*') || self.is_sym('/') {
             let op = self.next();
             let rhs = self.unary(Some(&op))?;
-            lhs = if op.tok == Tok::Sym('*') { Node::Mul(Box::new(lhs), Box::new(rhs)) } else { Node::Div(Box::new(lhs), Box::new(rhs), op.col) };
+            lhs = if op.tok == Tok::Sym('*') {
+                Node::Mul(Box::new(lhs), Box::new(rhs))
+            } else {
+                Node::Div(Box::new(lhs), Box::new(rhs), op.col)
+            };
         }
         Ok(lhs)
     }
@@ -263,7 +306,9 @@ impl<'a> Parser<'a> {
             Tok::Num(s) => {
                 self.next();
                 // Tightest enclosure of the decimal value (inari's correctly rounded parser).
-                let value: Interval = format!("[{s}]").parse().map_err(|_| self.err(t.col, format!("cannot read the number '{s}'")))?;
+                let value: Interval = format!("[{s}]")
+                    .parse()
+                    .map_err(|_| self.err(t.col, format!("cannot read the number '{s}'")))?;
                 if value.is_empty() || !value.inf().is_finite() || !value.sup().is_finite() {
                     return Err(self.err(t.col, format!("the number '{s}' is too large")));
                 }
@@ -275,7 +320,10 @@ impl<'a> Parser<'a> {
                 if let Some(f) = Func::from_name(name) {
                     if !self.is_sym('(') {
                         let found = self.peek().describe();
-                        return Err(self.err(self.peek().col, format!("expected '(' after the function '{name}', found {found}")));
+                        return Err(self.err(
+                            self.peek().col,
+                            format!("expected '(' after the function '{name}', found {found}"),
+                        ));
                     }
                     let open = self.next();
                     let arg = self.expr(Some(&open))?;
@@ -283,7 +331,10 @@ impl<'a> Parser<'a> {
                     return Ok(Node::Call(f, Box::new(arg), t.col));
                 }
                 if name == "pi" {
-                    return Ok(Node::Const { value: Interval::PI, f: std::f64::consts::PI });
+                    return Ok(Node::Const {
+                        value: Interval::PI,
+                        f: std::f64::consts::PI,
+                    });
                 }
                 if let Some(k) = self.vars.iter().position(|v| v == name) {
                     return Ok(Node::Var(k));
@@ -311,7 +362,14 @@ impl<'a> Parser<'a> {
             return Ok(());
         }
         let t = self.peek();
-        Err(self.err(t.col, format!("expected ')' to close the '(' at column {}, found {}", open.col, t.describe())))
+        Err(self.err(
+            t.col,
+            format!(
+                "expected ')' to close the '(' at column {}, found {}",
+                open.col,
+                t.describe()
+            ),
+        ))
     }
 
     /// After a complete expression: the next token must be one of `allowed` separators or
@@ -319,20 +377,37 @@ impl<'a> Parser<'a> {
     fn after_expression(&self, allowed: &str) -> Error {
         let t = self.peek();
         let seps: Vec<String> = allowed.chars().map(|c| format!("'{c}'")).collect();
-        let sep = if seps.is_empty() { String::new() } else { format!(", {}", seps.join(", ")) };
+        let sep = if seps.is_empty() {
+            String::new()
+        } else {
+            format!(", {}", seps.join(", "))
+        };
         let extra = match &t.tok {
             Tok::Sym(')') => " (a ')' without its '(')".to_string(),
-            Tok::Num(_) | Tok::Ident(_) | Tok::Sym('(') => " (multiplication needs '*')".to_string(),
+            Tok::Num(_) | Tok::Ident(_) | Tok::Sym('(') => {
+                " (multiplication needs '*')".to_string()
+            }
             _ => String::new(),
         };
-        self.err(t.col, format!("expected an operator (+ - * / ^){sep} or the end, found {}{extra}", t.describe()))
+        self.err(
+            t.col,
+            format!(
+                "expected an operator (+ - * / ^){sep} or the end, found {}{extra}",
+                t.describe()
+            ),
+        )
     }
 }
 
 /// Parse `text` as expressions separated by `sep`.
 fn parse_nodes(text: &str, vars: &[&str], sep: char, option: &str) -> Result<Vec<(Node, usize)>> {
     let toks = tokenize(text, option)?;
-    let mut p = Parser { toks, pos: 0, vars, option };
+    let mut p = Parser {
+        toks,
+        pos: 0,
+        vars,
+        option,
+    };
     let mut out = Vec::new();
     let mut after: Option<Token> = None;
     loop {
@@ -408,9 +483,15 @@ pub enum Domain {
     /// Every operation is proven defined on the whole input box.
     Defined,
     /// Some operation may be undefined on part of the box (the result is `ENTIRE`).
-    Partly { column: usize, problem: &'static str },
+    Partly {
+        column: usize,
+        problem: &'static str,
+    },
     /// Some operation is undefined on the whole box (the result is `EMPTY`).
-    Undefined { column: usize, problem: &'static str },
+    Undefined {
+        column: usize,
+        problem: &'static str,
+    },
 }
 
 impl Domain {
@@ -464,10 +545,16 @@ impl<const N: usize> Jet<N> {
         Jet { v, d }
     }
     fn entire() -> Jet<N> {
-        Jet { v: Interval::ENTIRE, d: [Interval::ENTIRE; N] }
+        Jet {
+            v: Interval::ENTIRE,
+            d: [Interval::ENTIRE; N],
+        }
     }
     fn empty() -> Jet<N> {
-        Jet { v: Interval::EMPTY, d: [Interval::EMPTY; N] }
+        Jet {
+            v: Interval::EMPTY,
+            d: [Interval::EMPTY; N],
+        }
     }
     fn map_d(&self, s: Interval) -> [Interval; N] {
         self.d.map(|x| x * s)
@@ -550,12 +637,28 @@ impl<'a> Compiler<'a> {
                     return Ok(self.push(Op::Pow(ai, bi), *col));
                 }
                 // A constant exponent: evaluate it once (rigorously).
-                let mut sub = Compiler { ops: Vec::new(), cols: Vec::new(), seen: HashMap::new(), option: self.option };
+                let mut sub = Compiler {
+                    ops: Vec::new(),
+                    cols: Vec::new(),
+                    seen: HashMap::new(),
+                    option: self.option,
+                };
                 let root = sub.compile(b)?;
-                let prog = Expr { text: String::new(), vars: Vec::new(), ops: sub.ops, cols: sub.cols, outputs: vec![root], varying: vec![false] };
+                let prog = Expr {
+                    text: String::new(),
+                    vars: Vec::new(),
+                    ops: sub.ops,
+                    cols: sub.cols,
+                    outputs: vec![root],
+                    varying: vec![false],
+                };
                 let e = prog.eval(&[]);
                 if !e.domain.is_defined() {
-                    return Err(syntax(self.option, *col + 1, format!("the exponent is undefined ({})", e.domain)));
+                    return Err(syntax(
+                        self.option,
+                        *col + 1,
+                        format!("the exponent is undefined ({})", e.domain),
+                    ));
                 }
                 let y = e.values[0];
                 let yf = prog.eval_f64(&[])[0];
@@ -589,20 +692,40 @@ impl Expr {
     pub fn parse_list(text: &str, vars: &[&str], count: usize, option: &str) -> Result<Expr> {
         let nodes = parse_nodes(text, vars, ',', option)?;
         if nodes.len() != count {
-            let what = if count == 3 { " (x, y and z in metres)" } else { "" };
+            let what = if count == 3 {
+                " (x, y and z in metres)"
+            } else {
+                ""
+            };
             return Err(Error::argument(
                 option,
-                format!("expected {count} comma-separated expression{}{what}, found {}", if count == 1 { "" } else { "s" }, nodes.len()),
+                format!(
+                    "expected {count} comma-separated expression{}{what}, found {}",
+                    if count == 1 { "" } else { "s" },
+                    nodes.len()
+                ),
             ));
         }
-        let mut c = Compiler { ops: Vec::new(), cols: Vec::new(), seen: HashMap::new(), option };
+        let mut c = Compiler {
+            ops: Vec::new(),
+            cols: Vec::new(),
+            seen: HashMap::new(),
+            option,
+        };
         let mut outputs = Vec::new();
         let mut varying = Vec::new();
         for (n, _) in &nodes {
             outputs.push(c.compile(n)?);
             varying.push(n.has_var());
         }
-        Ok(Expr { text: text.to_string(), vars: vars.iter().map(|s| s.to_string()).collect(), ops: c.ops, cols: c.cols, outputs, varying })
+        Ok(Expr {
+            text: text.to_string(),
+            vars: vars.iter().map(|s| s.to_string()).collect(),
+            ops: c.ops,
+            cols: c.cols,
+            outputs,
+            varying,
+        })
     }
 
     /// The text parsed.
@@ -686,8 +809,13 @@ impl Expr {
                     (v[a] / v[b], d)
                 }
                 Op::Powi(a, n) => (powi(v[a], n), dom[a].worst(&powi_domain(v[a], n, col))),
-                Op::PowConst(a, y, _) => (v[a].pow(y), dom[a].worst(&pow_const_domain(v[a], y, col))),
-                Op::Pow(a, b) => (v[a].pow(v[b]), dom[a].worst(&dom[b]).worst(&pow_domain(v[a], col))),
+                Op::PowConst(a, y, _) => {
+                    (v[a].pow(y), dom[a].worst(&pow_const_domain(v[a], y, col)))
+                }
+                Op::Pow(a, b) => (
+                    v[a].pow(v[b]),
+                    dom[a].worst(&dom[b]).worst(&pow_domain(v[a], col)),
+                ),
                 Op::Call(f, a) => {
                     let u = v[a];
                     let r = match f {
@@ -712,14 +840,22 @@ impl Expr {
         for &o in &self.outputs {
             domain = domain.worst(&dom[o]);
         }
-        Evaluation { values: self.outputs.iter().map(|&o| v[o]).collect(), domain }
+        Evaluation {
+            values: self.outputs.iter().map(|&o| v[o]).collect(),
+            domain,
+        }
     }
 
     /// Enclosures of the outputs and of their partial derivatives over the box `x`
     /// (forward mode). Where a function is not differentiable (`sqrt` at 0, `x^y` with
     /// `y < 1` at 0) the derivative enclosure is `ENTIRE`; the value stays tight.
     pub fn eval_jet<const N: usize>(&self, x: &[Interval; N]) -> Evaluation<Jet<N>> {
-        assert_eq!(N, self.vars.len(), "eval_jet: {} variables expected", self.vars.len());
+        assert_eq!(
+            N,
+            self.vars.len(),
+            "eval_jet: {} variables expected",
+            self.vars.len()
+        );
         let mut v: Vec<Jet<N>> = vec![Jet::constant(pt(0.0)); self.ops.len()];
         let mut dom = vec![Domain::Defined; self.ops.len()];
         // sin and cos of a node's value, computed once (both are needed by either's jet).
@@ -729,25 +865,52 @@ impl Expr {
             let (val, d): (Jet<N>, Domain) = match *op {
                 Op::Const(c, _) => (Jet::constant(c), Domain::Defined),
                 Op::Var(k) => (Jet::variable(x[k], k), Domain::Defined),
-                Op::Neg(a) => (Jet { v: -v[a].v, d: v[a].d.map(|q| -q) }, dom[a]),
+                Op::Neg(a) => (
+                    Jet {
+                        v: -v[a].v,
+                        d: v[a].d.map(|q| -q),
+                    },
+                    dom[a],
+                ),
                 Op::Add(a, b) => {
                     let (p, q) = (v[a], v[b]);
-                    (Jet { v: p.v + q.v, d: std::array::from_fn(|k| p.d[k] + q.d[k]) }, dom[a].worst(&dom[b]))
+                    (
+                        Jet {
+                            v: p.v + q.v,
+                            d: std::array::from_fn(|k| p.d[k] + q.d[k]),
+                        },
+                        dom[a].worst(&dom[b]),
+                    )
                 }
                 Op::Sub(a, b) => {
                     let (p, q) = (v[a], v[b]);
-                    (Jet { v: p.v - q.v, d: std::array::from_fn(|k| p.d[k] - q.d[k]) }, dom[a].worst(&dom[b]))
+                    (
+                        Jet {
+                            v: p.v - q.v,
+                            d: std::array::from_fn(|k| p.d[k] - q.d[k]),
+                        },
+                        dom[a].worst(&dom[b]),
+                    )
                 }
                 Op::Mul(a, b) => {
                     let (p, q) = (v[a], v[b]);
-                    (Jet { v: p.v * q.v, d: std::array::from_fn(|k| p.v * q.d[k] + p.d[k] * q.v) }, dom[a].worst(&dom[b]))
+                    (
+                        Jet {
+                            v: p.v * q.v,
+                            d: std::array::from_fn(|k| p.v * q.d[k] + p.d[k] * q.v),
+                        },
+                        dom[a].worst(&dom[b]),
+                    )
                 }
                 Op::Div(a, b) => {
                     let (p, q) = (v[a], v[b]);
                     let r = p.v / q.v;
                     // (p/q)' = (p' - r q') / q
                     let d = std::array::from_fn(|k| (p.d[k] - r * q.d[k]) / q.v);
-                    (Jet { v: r, d }, dom[a].worst(&dom[b]).worst(&div_domain(q.v, col)))
+                    (
+                        Jet { v: r, d },
+                        dom[a].worst(&dom[b]).worst(&div_domain(q.v, col)),
+                    )
                 }
                 Op::Powi(a, n) => {
                     let p = v[a];
@@ -757,7 +920,10 @@ impl Expr {
                         _ => {
                             // (p^n)' = n p^(n-1) p'
                             let s = pt(n as f64) * powi(p.v, n - 1);
-                            Jet { v: powi(p.v, n), d: p.map_d(s) }
+                            Jet {
+                                v: powi(p.v, n),
+                                d: p.map_d(s),
+                            }
                         }
                     };
                     (jet, dom[a].worst(&powi_domain(p.v, n, col)))
@@ -766,8 +932,18 @@ impl Expr {
                     let p = v[a];
                     let val = p.v.pow(y);
                     // (p^y)' = y p^(y-1) p'; unbounded at p = 0 when y < 1.
-                    let s = if p.v.inf() > 0.0 || (y - pt(1.0)).inf() > 0.0 { y * p.v.pow(y - pt(1.0)) } else { Interval::ENTIRE };
-                    (Jet { v: val, d: p.map_d(s) }, dom[a].worst(&pow_const_domain(p.v, y, col)))
+                    let s = if p.v.inf() > 0.0 || (y - pt(1.0)).inf() > 0.0 {
+                        y * p.v.pow(y - pt(1.0))
+                    } else {
+                        Interval::ENTIRE
+                    };
+                    (
+                        Jet {
+                            v: val,
+                            d: p.map_d(s),
+                        },
+                        dom[a].worst(&pow_const_domain(p.v, y, col)),
+                    )
                 }
                 Op::Pow(a, b) => {
                     let (p, q) = (v[a], v[b]);
@@ -775,7 +951,10 @@ impl Expr {
                     // (p^q)' = p^q (q' log p + q p' / p)
                     let lp = p.v.ln();
                     let d = std::array::from_fn(|k| val * (q.d[k] * lp + q.v * p.d[k] / p.v));
-                    (Jet { v: val, d }, dom[a].worst(&dom[b]).worst(&pow_domain(p.v, col)))
+                    (
+                        Jet { v: val, d },
+                        dom[a].worst(&dom[b]).worst(&pow_domain(p.v, col)),
+                    )
                 }
                 Op::Call(f, a) => {
                     let p = v[a];
@@ -783,23 +962,42 @@ impl Expr {
                         Func::Sin | Func::Cos => {
                             let (s, c) = *trig[a].get_or_insert_with(|| (p.v.sin(), p.v.cos()));
                             if f == Func::Sin {
-                                Jet { v: s, d: p.map_d(c) }
+                                Jet {
+                                    v: s,
+                                    d: p.map_d(c),
+                                }
                             } else {
-                                Jet { v: c, d: p.map_d(-s) }
+                                Jet {
+                                    v: c,
+                                    d: p.map_d(-s),
+                                }
                             }
                         }
                         Func::Tan => {
                             let t = p.v.tan();
-                            Jet { v: t, d: p.map_d(pt(1.0) + t.sqr()) }
+                            Jet {
+                                v: t,
+                                d: p.map_d(pt(1.0) + t.sqr()),
+                            }
                         }
                         Func::Exp => {
                             let e = p.v.exp();
-                            Jet { v: e, d: p.map_d(e) }
+                            Jet {
+                                v: e,
+                                d: p.map_d(e),
+                            }
                         }
-                        Func::Log => Jet { v: p.v.ln(), d: p.d.map(|q| q / p.v) },
+                        Func::Log => Jet {
+                            v: p.v.ln(),
+                            d: p.d.map(|q| q / p.v),
+                        },
                         Func::Sqrt => {
                             let r = p.v.sqrt();
-                            let d = if r.inf() > 0.0 { p.d.map(|q| q / (pt(2.0) * r)) } else { [Interval::ENTIRE; N] };
+                            let d = if r.inf() > 0.0 {
+                                p.d.map(|q| q / (pt(2.0) * r))
+                            } else {
+                                [Interval::ENTIRE; N]
+                            };
                             Jet { v: r, d }
                         }
                     };
@@ -817,7 +1015,10 @@ impl Expr {
         for &o in &self.outputs {
             domain = domain.worst(&dom[o]);
         }
-        Evaluation { values: self.outputs.iter().map(|&o| v[o]).collect(), domain }
+        Evaluation {
+            values: self.outputs.iter().map(|&o| v[o]).collect(),
+            domain,
+        }
     }
 }
 
@@ -859,7 +1060,11 @@ fn powi_domain(x: Interval, n: i32, column: usize) -> Domain {
 fn pow_const_domain(x: Interval, y: Interval, column: usize) -> Domain {
     // y > 0: defined for x >= 0 (0^y = 0); otherwise for x > 0.
     let positive = y.inf() > 0.0;
-    let problem = if positive { "a real power of a negative number" } else { "a real power of a number <= 0" };
+    let problem = if positive {
+        "a real power of a negative number"
+    } else {
+        "a real power of a number <= 0"
+    };
     if x.is_empty() || x.sup() < 0.0 || (!positive && x.sup() <= 0.0) {
         Domain::Undefined { column, problem }
     } else if x.inf() > 0.0 || (positive && x.inf() >= 0.0) {
@@ -882,7 +1087,10 @@ fn pow_domain(x: Interval, column: usize) -> Domain {
 
 fn call_domain(f: Func, x: Interval, column: usize) -> Domain {
     if x.is_empty() {
-        return Domain::Undefined { column, problem: "an empty argument" };
+        return Domain::Undefined {
+            column,
+            problem: "an empty argument",
+        };
     }
     match f {
         Func::Sin | Func::Cos | Func::Exp => Domain::Defined,
@@ -910,14 +1118,20 @@ fn call_domain(f: Func, x: Interval, column: usize) -> Domain {
             // Poles at (k + 1/2) pi: x is free of them when y = x/pi - 1/2 lies strictly
             // between two consecutive integers (y enclosed outward, so this is proven).
             if !(x.inf().is_finite() && x.sup().is_finite()) {
-                return Domain::Partly { column, problem: "tan at a pole (an odd multiple of pi/2)" };
+                return Domain::Partly {
+                    column,
+                    problem: "tan at a pole (an odd multiple of pi/2)",
+                };
             }
             let y = x / Interval::PI - pt(0.5);
             let k = y.inf().floor();
             if y.inf() > k && y.sup() < k + 1.0 {
                 Domain::Defined
             } else {
-                Domain::Partly { column, problem: "tan at a pole (an odd multiple of pi/2)" }
+                Domain::Partly {
+                    column,
+                    problem: "tan at a pole (an odd multiple of pi/2)",
+                }
             }
         }
     }
@@ -953,20 +1167,47 @@ pub fn parse_closed_range(text: &str, option: &str) -> Result<(f64, f64)> {
 fn range_ends(text: &str, option: &str, allow_point: bool) -> Result<(f64, f64)> {
     let nodes = parse_nodes(text, &[], ':', option)?;
     if nodes.len() != 2 {
-        return Err(Error::argument(option, format!("expected a range a:b (e.g. 0:2*pi), found {} part{} separated by ':' in {text:?}", nodes.len(), if nodes.len() == 1 { "" } else { "s" })));
+        return Err(Error::argument(
+            option,
+            format!(
+                "expected a range a:b (e.g. 0:2*pi), found {} part{} separated by ':' in {text:?}",
+                nodes.len(),
+                if nodes.len() == 1 { "" } else { "s" }
+            ),
+        ));
     }
     let mut ends = [0.0; 2];
     for (k, (node, col)) in nodes.iter().enumerate() {
-        let mut c = Compiler { ops: Vec::new(), cols: Vec::new(), seen: HashMap::new(), option };
+        let mut c = Compiler {
+            ops: Vec::new(),
+            cols: Vec::new(),
+            seen: HashMap::new(),
+            option,
+        };
         let root = c.compile(node)?;
-        let prog = Expr { text: String::new(), vars: Vec::new(), ops: c.ops, cols: c.cols, outputs: vec![root], varying: vec![false] };
+        let prog = Expr {
+            text: String::new(),
+            vars: Vec::new(),
+            ops: c.ops,
+            cols: c.cols,
+            outputs: vec![root],
+            varying: vec![false],
+        };
         let e = prog.eval(&[]);
         if !e.domain.is_defined() {
-            return Err(syntax(option, *col, format!("this end of the range is undefined ({})", e.domain)));
+            return Err(syntax(
+                option,
+                *col,
+                format!("this end of the range is undefined ({})", e.domain),
+            ));
         }
         let x = e.values[0];
         if !(x.inf().is_finite() && x.sup().is_finite()) {
-            return Err(syntax(option, *col, "this end of the range is not a finite number"));
+            return Err(syntax(
+                option,
+                *col,
+                "this end of the range is not a finite number",
+            ));
         }
         // The double nearest to the value: the evaluation in f64 when it lies in the
         // enclosure, else the enclosure's midpoint.
@@ -974,10 +1215,22 @@ fn range_ends(text: &str, option: &str, allow_point: bool) -> Result<(f64, f64)>
         ends[k] = if x.contains(f) { f } else { x.mid() };
     }
     if allow_point && ends[1] < ends[0] {
-        return Err(Error::argument(option, format!("the range {text:?} is reversed: expected a:b with a <= b, found a = {} and b = {}", ends[0], ends[1])));
+        return Err(Error::argument(
+            option,
+            format!(
+                "the range {text:?} is reversed: expected a:b with a <= b, found a = {} and b = {}",
+                ends[0], ends[1]
+            ),
+        ));
     }
     if !allow_point && !(ends[0] < ends[1]) {
-        return Err(Error::argument(option, format!("the range {text:?} is empty: expected a:b with a < b, found a = {} and b = {}", ends[0], ends[1])));
+        return Err(Error::argument(
+            option,
+            format!(
+                "the range {text:?} is empty: expected a:b with a < b, found a = {} and b = {}",
+                ends[0], ends[1]
+            ),
+        ));
     }
     Ok((ends[0], ends[1]))
 }
@@ -988,36 +1241,76 @@ mod tests {
     use crate::interval::iv;
 
     fn err(text: &str) -> String {
-        Expr::parse_list(text, &["t"], 3, "--path").unwrap_err().to_string()
+        Expr::parse_list(text, &["t"], 3, "--path")
+            .unwrap_err()
+            .to_string()
     }
 
     #[test]
     fn syntax_errors_name_the_column() {
-        assert_eq!(err("cos(t), sin(t)*, 2"), "--path: column 16: expected an expression after '*', found ','");
-        assert_eq!(Expr::parse("t*", &["t"], "--path").unwrap_err().to_string(), "--path: column 3: expected an expression after '*'");
-        assert_eq!(err("cos(t, sin(t), 2"), "--path: column 6: expected ')' to close the '(' at column 4, found ','");
-        assert!(err("cos(t), sin(t)").contains("expected 3 comma-separated expressions (x, y and z in metres), found 2"));
-        assert!(err("cos(x), sin(t), 2").starts_with("--path: column 5: unknown name 'x' (the variable is t"));
-        assert!(err("cos t, sin(t), 2").starts_with("--path: column 5: expected '(' after the function 'cos'"));
-        assert!(err("2t, 0, 1").starts_with("--path: column 2: expected an operator"), "{}", err("2t, 0, 1"));
+        assert_eq!(
+            err("cos(t), sin(t)*, 2"),
+            "--path: column 16: expected an expression after '*', found ','"
+        );
+        assert_eq!(
+            Expr::parse("t*", &["t"], "--path").unwrap_err().to_string(),
+            "--path: column 3: expected an expression after '*'"
+        );
+        assert_eq!(
+            err("cos(t, sin(t), 2"),
+            "--path: column 6: expected ')' to close the '(' at column 4, found ','"
+        );
+        assert!(err("cos(t), sin(t)")
+            .contains("expected 3 comma-separated expressions (x, y and z in metres), found 2"));
+        assert!(err("cos(x), sin(t), 2")
+            .starts_with("--path: column 5: unknown name 'x' (the variable is t"));
+        assert!(err("cos t, sin(t), 2")
+            .starts_with("--path: column 5: expected '(' after the function 'cos'"));
+        assert!(
+            err("2t, 0, 1").starts_with("--path: column 2: expected an operator"),
+            "{}",
+            err("2t, 0, 1")
+        );
         assert!(err("1, 2, 3)").starts_with("--path: column 8: expected an operator"));
         assert!(err("1, 2 $ 3, 4").starts_with("--path: column 6: unexpected character '$'"));
-        assert_eq!(err("1, , 3"), "--path: column 4: expected an expression after ',', found ','");
+        assert_eq!(
+            err("1, , 3"),
+            "--path: column 4: expected an expression after ',', found ','"
+        );
         assert_eq!(err(""), "--path: column 1: expected an expression");
-        assert!(err("(1, 2, 3").starts_with("--path: column 3: expected ')' to close the '(' at column 1"));
+        assert!(err("(1, 2, 3")
+            .starts_with("--path: column 3: expected ')' to close the '(' at column 1"));
         assert!(err("1, 2^, 3").starts_with("--path: column 6: expected an expression after '^'"));
         assert!(err("1, 0^(log(0-1)), 3").contains("the exponent is undefined"));
     }
 
     #[test]
     fn ranges() {
-        assert_eq!(parse_range("0:2*pi", "--t").unwrap(), (0.0, 2.0 * std::f64::consts::PI));
+        assert_eq!(
+            parse_range("0:2*pi", "--t").unwrap(),
+            (0.0, 2.0 * std::f64::consts::PI)
+        );
         assert_eq!(parse_range(" -1e-3 : 0.5 ", "--t").unwrap(), (-1e-3, 0.5));
-        assert!(parse_range("1:0", "--t").unwrap_err().to_string().contains("is empty"));
-        assert!(parse_range("1:1", "--t").unwrap_err().to_string().contains("is empty"));
-        assert!(parse_range("0:t", "--t").unwrap_err().to_string().starts_with("--t: column 3: unknown name 't' (no variable is allowed here"));
-        assert!(parse_range("0", "--t").unwrap_err().to_string().contains("expected a range a:b"));
-        assert!(parse_range("0:log(0)", "--t").unwrap_err().to_string().contains("undefined"));
+        assert!(parse_range("1:0", "--t")
+            .unwrap_err()
+            .to_string()
+            .contains("is empty"));
+        assert!(parse_range("1:1", "--t")
+            .unwrap_err()
+            .to_string()
+            .contains("is empty"));
+        assert!(parse_range("0:t", "--t")
+            .unwrap_err()
+            .to_string()
+            .starts_with("--t: column 3: unknown name 't' (no variable is allowed here"));
+        assert!(parse_range("0", "--t")
+            .unwrap_err()
+            .to_string()
+            .contains("expected a range a:b"));
+        assert!(parse_range("0:log(0)", "--t")
+            .unwrap_err()
+            .to_string()
+            .contains("undefined"));
         assert!(parse_range("0:1:2", "--t").is_err());
     }
 
@@ -1061,17 +1354,33 @@ mod tests {
                         for o in 0..3 {
                             let tolv = 1e-12 * (1.0 + f[o].abs());
                             let j = ev.values[o];
-                            assert!(j.v.inf() - tolv <= f[o] && f[o] <= j.v.sup() + tolv, "{text}[{o}] at {t}: {:?} vs {}", j.v, f[o]);
-                            assert!(plain.values[o].inf() - tolv <= f[o] && f[o] <= plain.values[o].sup() + tolv);
+                            assert!(
+                                j.v.inf() - tolv <= f[o] && f[o] <= j.v.sup() + tolv,
+                                "{text}[{o}] at {t}: {:?} vs {}",
+                                j.v,
+                                f[o]
+                            );
+                            assert!(
+                                plain.values[o].inf() - tolv <= f[o]
+                                    && f[o] <= plain.values[o].sup() + tolv
+                            );
                             let fd = (fp[o] - fm[o]) / (2.0 * h);
                             let told = 1e-5 * (1.0 + fd.abs());
-                            assert!(j.d[0].inf() - told <= fd && fd <= j.d[0].sup() + told, "{text}[{o}]' at {t}: {:?} vs {fd}", j.d[0]);
+                            assert!(
+                                j.d[0].inf() - told <= fd && fd <= j.d[0].sup() + told,
+                                "{text}[{o}]' at {t}: {:?} vs {fd}",
+                                j.d[0]
+                            );
                         }
                     }
                     if w == 0.0 {
                         // A point: the enclosures are tight.
                         for o in 0..3 {
-                            assert!(ev.values[o].v.wid() <= 1e-13 * (1.0 + ev.values[o].v.mag()), "{text}: {:?}", ev.values[o].v);
+                            assert!(
+                                ev.values[o].v.wid() <= 1e-13 * (1.0 + ev.values[o].v.mag()),
+                                "{text}: {:?}",
+                                ev.values[o].v
+                            );
                         }
                     }
                 }
@@ -1085,25 +1394,50 @@ mod tests {
         let inside = e.eval(&[iv(2.0, 3.0)]);
         assert!(inside.domain.is_defined());
         let partly = e.eval(&[iv(0.5, 3.0)]);
-        assert_eq!(partly.domain, Domain::Partly { column: 10, problem: "the square root of a negative number" });
+        assert_eq!(
+            partly.domain,
+            Domain::Partly {
+                column: 10,
+                problem: "the square root of a negative number"
+            }
+        );
         assert!(partly.values[0].is_entire());
         let outside = e.eval(&[iv(-2.0, -1.0)]);
-        assert_eq!(outside.domain, Domain::Undefined { column: 1, problem: "the logarithm of a number <= 0" });
+        assert_eq!(
+            outside.domain,
+            Domain::Undefined {
+                column: 1,
+                problem: "the logarithm of a number <= 0"
+            }
+        );
         assert!(outside.values[0].is_empty());
         let j = e.eval_jet::<1>(&[iv(-2.0, 0.5)]);
         assert!(!j.domain.is_defined() && (j.values[0].v.is_empty() || j.values[0].v.is_entire()));
         let d = Expr::parse("1/t", &["t"], "x").unwrap();
-        assert!(matches!(d.eval(&[iv(-1.0, 1.0)]).domain, Domain::Partly { .. }));
-        assert!(matches!(d.eval(&[iv(0.0, 0.0)]).domain, Domain::Undefined { .. }));
+        assert!(matches!(
+            d.eval(&[iv(-1.0, 1.0)]).domain,
+            Domain::Partly { .. }
+        ));
+        assert!(matches!(
+            d.eval(&[iv(0.0, 0.0)]).domain,
+            Domain::Undefined { .. }
+        ));
         let tan = Expr::parse("tan(t)", &["t"], "x").unwrap();
         assert!(tan.eval(&[iv(0.0, 1.5)]).domain.is_defined());
         assert!(!tan.eval(&[iv(1.5, 1.6)]).domain.is_defined());
         assert!(tan.eval(&[iv(1.6, 4.6)]).domain.is_defined());
         let neg = Expr::parse("t^-1 + t^(1/3)", &["t"], "x").unwrap();
-        assert!(matches!(neg.eval(&[iv(-2.0, -1.0)]).domain, Domain::Undefined { .. }));
+        assert!(matches!(
+            neg.eval(&[iv(-2.0, -1.0)]).domain,
+            Domain::Undefined { .. }
+        ));
         // sqrt at 0: value defined, derivative unbounded (ENTIRE, not wrong).
-        let s = Expr::parse("sqrt(t)", &["t"], "x").unwrap().eval_jet::<1>(&[iv(0.0, 1.0)]);
-        assert!(s.domain.is_defined() && s.values[0].v.contains(0.0) && s.values[0].d[0].is_entire());
+        let s = Expr::parse("sqrt(t)", &["t"], "x")
+            .unwrap()
+            .eval_jet::<1>(&[iv(0.0, 1.0)]);
+        assert!(
+            s.domain.is_defined() && s.values[0].v.contains(0.0) && s.values[0].d[0].is_entire()
+        );
     }
 
     #[test]
@@ -1119,7 +1453,10 @@ mod tests {
     fn two_variables() {
         let e = Expr::parse_list("1+u*cos(v), u*sin(v), 2", &["u", "v"], 3, "--surface").unwrap();
         let ev = e.eval_jet::<2>(&[pt(0.2), pt(0.5)]);
-        assert!(ev.values[0].d[0].contains(0.5f64.cos()) && ev.values[0].d[1].contains(-0.2 * 0.5f64.sin()));
+        assert!(
+            ev.values[0].d[0].contains(0.5f64.cos())
+                && ev.values[0].d[1].contains(-0.2 * 0.5f64.sin())
+        );
         assert!(ev.values[2].d[0].contains(0.0) && ev.values[2].d[1].inf() == 0.0);
     }
 }

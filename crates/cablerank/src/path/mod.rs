@@ -20,17 +20,25 @@ pub mod expr;
 mod plan;
 mod reach;
 mod segments;
-mod uncertain;
 mod surface;
 mod surface_reach;
+mod uncertain;
 
 pub use expr::{parse_closed_range, parse_range, Domain, Evaluation, Expr, Func, Jet};
 pub use plan::{plan, Plan, PlanOptions, Portion, SlackLength};
-pub use reach::{path_rank, path_reach, Argmin, CcPathReach, PathConditionReach, PathRanking, PathReachOptions, PathWitness};
-pub use uncertain::path_uncertain;
+pub use reach::{
+    path_rank, path_reach, Argmin, CcPathReach, PathConditionReach, PathRanking, PathReachOptions,
+    PathWitness,
+};
+pub use segments::{
+    segments, CcSegments, Crossing, IntervalEnd, SegmentOptions, Segments, Undecided, ValidInterval,
+};
 pub use surface::{Surface, SurfaceEnclosure};
-pub use surface_reach::{surface_rank, surface_reach, CcSurfaceReach, NotValid, SurfaceArgmin, SurfaceConditionReach, SurfaceRanking, SurfaceReachOptions, SurfaceWitness};
-pub use segments::{segments, CcSegments, Crossing, IntervalEnd, SegmentOptions, Segments, Undecided, ValidInterval};
+pub use surface_reach::{
+    surface_rank, surface_reach, CcSurfaceReach, NotValid, SurfaceArgmin, SurfaceConditionReach,
+    SurfaceRanking, SurfaceReachOptions, SurfaceWitness,
+};
+pub use uncertain::path_uncertain;
 
 use crate::error::{Error, Result};
 use crate::interval::{iv, pt, Interval};
@@ -67,10 +75,19 @@ pub enum Plane {
 #[derive(Debug, Clone)]
 enum Shape {
     Expression(Expr),
-    Arc { centre: [f64; 3], radius: f64, e1: [f64; 3], e2: [f64; 3] },
+    Arc {
+        centre: [f64; 3],
+        radius: f64,
+        e1: [f64; 3],
+        e2: [f64; 3],
+    },
     /// Piecewise polynomial: on `[breaks[k], breaks[k+1]]`, `c = sum_j coef[k][l][j] u^j`
     /// with `u = t - breaks[k]`.
-    Pieces { breaks: Vec<f64>, coef: Vec<[[Interval; 4]; 3]>, degree: usize },
+    Pieces {
+        breaks: Vec<f64>,
+        coef: Vec<[[Interval; 4]; 3]>,
+        degree: usize,
+    },
 }
 
 /// A trajectory `c(t)` of the platform reference point, `t in [t0, t1]`, at constant
@@ -85,17 +102,26 @@ pub struct Path {
 
 pub(crate) fn check_point(name: &str, p: &[f64; 3]) -> Result<()> {
     if p.iter().any(|x| !x.is_finite()) {
-        return Err(Error::argument(name, format!("expected finite coordinates in metres, found {p:?}")));
+        return Err(Error::argument(
+            name,
+            format!("expected finite coordinates in metres, found {p:?}"),
+        ));
     }
     Ok(())
 }
 
 fn check_range(name: &str, t0: f64, t1: f64) -> Result<()> {
     if !(t0.is_finite() && t1.is_finite()) {
-        return Err(Error::argument(name, format!("expected a finite parameter range, found [{t0}, {t1}]")));
+        return Err(Error::argument(
+            name,
+            format!("expected a finite parameter range, found [{t0}, {t1}]"),
+        ));
     }
     if !(t0 < t1) {
-        return Err(Error::argument(name, format!("the parameter range [{t0}, {t1}] is empty: expected t0 < t1")));
+        return Err(Error::argument(
+            name,
+            format!("the parameter range [{t0}, {t1}] is empty: expected t0 < t1"),
+        ));
     }
     Ok(())
 }
@@ -120,23 +146,49 @@ impl Path {
     /// A path from compiled expressions in one variable, three outputs.
     pub fn from_expression(e: Expr, t0: f64, t1: f64) -> Result<Path> {
         if e.num_outputs() != 3 || e.variables().len() != 1 {
-            return Err(Error::argument("--path", "a path needs three expressions x, y, z in one variable t"));
+            return Err(Error::argument(
+                "--path",
+                "a path needs three expressions x, y, z in one variable t",
+            ));
         }
         check_range("--t", t0, t1)?;
         let description = format!("({})", e.text().trim());
-        Ok(Path { shape: Shape::Expression(e), t0, t1, description })
+        Ok(Path {
+            shape: Shape::Expression(e),
+            t0,
+            t1,
+            description,
+        })
     }
 
     /// The arc `centre + radius (cos t e1 + sin t e2)`, `t in [t0, t1]` (radians), in `plane`.
     pub fn arc(centre: [f64; 3], radius: f64, plane: Plane, t0: f64, t1: f64) -> Result<Path> {
         check_point("--circle", &centre)?;
         if !(radius.is_finite() && radius > 0.0) {
-            return Err(Error::argument("--circle", format!("expected a positive radius in metres, found {radius}")));
+            return Err(Error::argument(
+                "--circle",
+                format!("expected a positive radius in metres, found {radius}"),
+            ));
         }
         check_range("--t", t0, t1)?;
         let (e1, e2) = plane_frame(plane)?;
-        let description = format!("arc of centre {} and radius {} m, {}", fmt_point(&centre), radius, plane_name(plane));
-        Ok(Path { shape: Shape::Arc { centre, radius, e1, e2 }, t0, t1, description })
+        let description = format!(
+            "arc of centre {} and radius {} m, {}",
+            fmt_point(&centre),
+            radius,
+            plane_name(plane)
+        );
+        Ok(Path {
+            shape: Shape::Arc {
+                centre,
+                radius,
+                e1,
+                e2,
+            },
+            t0,
+            t1,
+            description,
+        })
     }
 
     /// The full circle: [`Path::arc`] for `t in [0, 2 pi]` (the upper end is the double
@@ -165,16 +217,39 @@ impl Path {
             let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
             let s = breaks[k] + len;
             if !(s > breaks[k]) {
-                return Err(Error::argument("--polyline", format!("points {} and {} coincide (or are too close to be told apart)", k + 1, k + 2)));
+                return Err(Error::argument(
+                    "--polyline",
+                    format!(
+                        "points {} and {} coincide (or are too close to be told apart)",
+                        k + 1,
+                        k + 2
+                    ),
+                ));
             }
             breaks.push(s);
             // c = P_k + u (P_{k+1} - P_k) / (s_{k+1} - s_k), u = t - s_k: exactly P_{k+1} at u = s_{k+1} - s_k.
             let l = pt(s) - pt(breaks[k]);
-            coef.push(std::array::from_fn(|c| [pt(w[0][c]), (pt(w[1][c]) - pt(w[0][c])) / l, pt(0.0), pt(0.0)]));
+            coef.push(std::array::from_fn(|c| {
+                [
+                    pt(w[0][c]),
+                    (pt(w[1][c]) - pt(w[0][c])) / l,
+                    pt(0.0),
+                    pt(0.0),
+                ]
+            }));
         }
         let t1 = *breaks.last().expect("two points");
         let description = format!("polyline through {} points, length {} m", points.len(), t1);
-        Ok(Path { shape: Shape::Pieces { breaks, coef, degree: 1 }, t0: 0.0, t1, description })
+        Ok(Path {
+            shape: Shape::Pieces {
+                breaks,
+                coef,
+                degree: 1,
+            },
+            t0: 0.0,
+            t1,
+            description,
+        })
     }
 
     /// The uniform Catmull-Rom spline through `points` (at least 2): the cubic Hermite
@@ -204,12 +279,26 @@ impl Path {
             coef.push(std::array::from_fn(|c| {
                 let (a, b) = (p[k][c], p[k + 1][c]);
                 // Hermite: a + m0 u + (3(b - a) - 2 m0 - m1) u^2 + (2(a - b) + m0 + m1) u^3
-                [a, m0[c], pt(3.0) * (b - a) - pt(2.0) * m0[c] - m1[c], pt(2.0) * (a - b) + m0[c] + m1[c]]
+                [
+                    a,
+                    m0[c],
+                    pt(3.0) * (b - a) - pt(2.0) * m0[c] - m1[c],
+                    pt(2.0) * (a - b) + m0[c] + m1[c],
+                ]
             }));
             breaks.push((k + 1) as f64);
         }
         let description = format!("Catmull-Rom spline through {n} points");
-        Ok(Path { shape: Shape::Pieces { breaks, coef, degree: 3 }, t0: 0.0, t1: (n - 1) as f64, description })
+        Ok(Path {
+            shape: Shape::Pieces {
+                breaks,
+                coef,
+                degree: 3,
+            },
+            t0: 0.0,
+            t1: (n - 1) as f64,
+            description,
+        })
     }
 
     /// The same path on another parameter range: any range for expressions (on which they
@@ -245,7 +334,12 @@ impl Path {
                 let v = e.eval_f64(&[t]);
                 [v[0], v[1], v[2]]
             }
-            Shape::Arc { centre, radius, e1, e2 } => {
+            Shape::Arc {
+                centre,
+                radius,
+                e1,
+                e2,
+            } => {
                 let (s, c) = t.sin_cos();
                 std::array::from_fn(|k| centre[k] + radius * (c * e1[k] + s * e2[k]))
             }
@@ -263,9 +357,18 @@ impl Path {
             Shape::Expression(e) => {
                 let ev = e.eval_jet::<1>(&[t]);
                 let j = &ev.values;
-                PathEnclosure { c: [j[0].v, j[1].v, j[2].v], dc: [j[0].d[0], j[1].d[0], j[2].d[0]], domain: ev.domain }
+                PathEnclosure {
+                    c: [j[0].v, j[1].v, j[2].v],
+                    dc: [j[0].d[0], j[1].d[0], j[2].d[0]],
+                    domain: ev.domain,
+                }
             }
-            Shape::Arc { centre, radius, e1, e2 } => {
+            Shape::Arc {
+                centre,
+                radius,
+                e1,
+                e2,
+            } => {
                 let (s, c) = (t.sin(), t.cos());
                 let r = pt(*radius);
                 PathEnclosure {
@@ -274,7 +377,11 @@ impl Path {
                     domain: Domain::Defined,
                 }
             }
-            Shape::Pieces { breaks, coef, degree } => {
+            Shape::Pieces {
+                breaks,
+                coef,
+                degree,
+            } => {
                 let mut c = [Interval::EMPTY; 3];
                 let mut dc = [Interval::EMPTY; 3];
                 let (k0, k1) = (piece_of(breaks, t.inf()), piece_of(breaks, t.sup()));
@@ -291,13 +398,20 @@ impl Path {
                         let (v, d) = if *degree == 1 {
                             (a[0] + a[1] * u, a[1])
                         } else {
-                            (a[0] + u * (a[1] + u * (a[2] + u * a[3])), a[1] + u * (pt(2.0) * a[2] + pt(3.0) * a[3] * u))
+                            (
+                                a[0] + u * (a[1] + u * (a[2] + u * a[3])),
+                                a[1] + u * (pt(2.0) * a[2] + pt(3.0) * a[3] * u),
+                            )
                         };
                         c[l] = c[l].convex_hull(v);
                         dc[l] = dc[l].convex_hull(d);
                     }
                 }
-                PathEnclosure { c, dc, domain: Domain::Defined }
+                PathEnclosure {
+                    c,
+                    dc,
+                    domain: Domain::Defined,
+                }
             }
         }
     }
@@ -309,10 +423,18 @@ impl Path {
                 let ev = e.eval(&[t]);
                 ([ev.values[0], ev.values[1], ev.values[2]], ev.domain)
             }
-            Shape::Arc { centre, radius, e1, e2 } => {
+            Shape::Arc {
+                centre,
+                radius,
+                e1,
+                e2,
+            } => {
                 let (s, c) = (t.sin(), t.cos());
                 let r = pt(*radius);
-                (std::array::from_fn(|k| pt(centre[k]) + r * (c * pt(e1[k]) + s * pt(e2[k]))), Domain::Defined)
+                (
+                    std::array::from_fn(|k| pt(centre[k]) + r * (c * pt(e1[k]) + s * pt(e2[k]))),
+                    Domain::Defined,
+                )
             }
             Shape::Pieces { .. } => {
                 let e = self.enclose(t);
@@ -332,18 +454,27 @@ pub(crate) fn plane_frame(plane: Plane) -> Result<([f64; 3], [f64; 3])> {
         Plane::Normal(n) => {
             let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
             if !(len.is_finite() && len > 0.0) {
-                return Err(Error::argument("--normal", format!("expected a nonzero finite normal vector, found {n:?}")));
+                return Err(Error::argument(
+                    "--normal",
+                    format!("expected a nonzero finite normal vector, found {n:?}"),
+                ));
             }
             let n = [n[0] / len, n[1] / len, n[2] / len];
             // e1: the axis least aligned with n, made orthogonal to n.
-            let k = (0..3).min_by(|&a, &b| n[a].abs().total_cmp(&n[b].abs())).unwrap_or(0);
+            let k = (0..3)
+                .min_by(|&a, &b| n[a].abs().total_cmp(&n[b].abs()))
+                .unwrap_or(0);
             let mut a = [0.0; 3];
             a[k] = 1.0;
             let d = a[0] * n[0] + a[1] * n[1] + a[2] * n[2];
             let mut e1 = [a[0] - d * n[0], a[1] - d * n[1], a[2] - d * n[2]];
             let l1 = (e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]).sqrt();
             e1 = e1.map(|x| x / l1);
-            let e2 = [n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2], n[0] * e1[1] - n[1] * e1[0]];
+            let e2 = [
+                n[1] * e1[2] - n[2] * e1[1],
+                n[2] * e1[0] - n[0] * e1[2],
+                n[0] * e1[1] - n[1] * e1[0],
+            ];
             (e1, e2)
         }
     })
@@ -361,14 +492,20 @@ pub(crate) fn plane_name(plane: Plane) -> String {
 
 fn check_vertices(name: &str, points: &[[f64; 3]], min: usize) -> Result<()> {
     if points.len() < min {
-        return Err(Error::argument(name, format!("expected at least {min} points, found {}", points.len())));
+        return Err(Error::argument(
+            name,
+            format!("expected at least {min} points, found {}", points.len()),
+        ));
     }
     for p in points {
         check_point(name, p)?;
     }
     for (k, w) in points.windows(2).enumerate() {
         if w[0] == w[1] {
-            return Err(Error::argument(name, format!("points {} and {} coincide", k + 1, k + 2)));
+            return Err(Error::argument(
+                name,
+                format!("points {} and {} coincide", k + 1, k + 2),
+            ));
         }
     }
     Ok(())
@@ -397,9 +534,20 @@ pub fn parse_points(text: &str, option: &str) -> Result<Vec<[f64; 3]>> {
         }
         let mut p = [0.0; 3];
         for (c, s) in nums.iter().enumerate() {
-            p[c] = s.parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| {
-                Error::argument(option, format!("point {}: coordinate {} is not a finite number: {s:?}", k + 1, ["x", "y", "z"][c]))
-            })?;
+            p[c] = s
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| {
+                    Error::argument(
+                        option,
+                        format!(
+                            "point {}: coordinate {} is not a finite number: {s:?}",
+                            k + 1,
+                            ["x", "y", "z"][c]
+                        ),
+                    )
+                })?;
         }
         out.push(p);
     }
@@ -425,9 +573,20 @@ mod tests {
                     let (cp, cm) = (p.point_f64((t + h).min(t1)), p.point_f64((t - h).max(t0)));
                     let span = (t + h).min(t1) - (t - h).max(t0);
                     for l in 0..3 {
-                        assert!(e.c[l].inf() - 1e-12 <= c[l] && c[l] <= e.c[l].sup() + 1e-12, "{} at {t}: {:?} {}", p.description(), e.c[l], c[l]);
+                        assert!(
+                            e.c[l].inf() - 1e-12 <= c[l] && c[l] <= e.c[l].sup() + 1e-12,
+                            "{} at {t}: {:?} {}",
+                            p.description(),
+                            e.c[l],
+                            c[l]
+                        );
                         let fd = (cp[l] - cm[l]) / span;
-                        assert!(e.dc[l].inf() - 1e-5 <= fd && fd <= e.dc[l].sup() + 1e-5, "{}' at {t}: {:?} {fd}", p.description(), e.dc[l]);
+                        assert!(
+                            e.dc[l].inf() - 1e-5 <= fd && fd <= e.dc[l].sup() + 1e-5,
+                            "{}' at {t}: {:?} {fd}",
+                            p.description(),
+                            e.dc[l]
+                        );
                     }
                 }
             }
@@ -438,16 +597,46 @@ mod tests {
     fn shapes_enclose_their_points_and_derivatives() {
         check_enclosures(&Path::parse("1+0.4*cos(t), 0.4*sin(t), 2", 0.0, 6.0).unwrap());
         check_enclosures(&Path::circle([1.0, 0.0, 2.0], 0.4, Plane::XY).unwrap());
-        check_enclosures(&Path::arc([0.0, 0.5, 2.0], 0.3, Plane::Normal([1.0, 2.0, 3.0]), -1.0, 2.0).unwrap());
+        check_enclosures(
+            &Path::arc(
+                [0.0, 0.5, 2.0],
+                0.3,
+                Plane::Normal([1.0, 2.0, 3.0]),
+                -1.0,
+                2.0,
+            )
+            .unwrap(),
+        );
         check_enclosures(&Path::arc([0.0, 0.5, 2.0], 0.3, Plane::ZX, 0.0, 1.0).unwrap());
         check_enclosures(&Path::segment([0.0, 0.0, 1.0], [1.0, 2.0, 2.0]).unwrap());
-        check_enclosures(&Path::polyline(&[[0.0, 0.0, 1.0], [1.0, 0.0, 1.0], [1.0, 1.0, 2.0], [0.5, 0.5, 1.5]]).unwrap());
-        check_enclosures(&Path::catmull_rom(&[[0.0, 0.0, 1.0], [1.0, 0.0, 1.0], [1.0, 1.0, 2.0], [0.5, 0.5, 1.5]]).unwrap());
+        check_enclosures(
+            &Path::polyline(&[
+                [0.0, 0.0, 1.0],
+                [1.0, 0.0, 1.0],
+                [1.0, 1.0, 2.0],
+                [0.5, 0.5, 1.5],
+            ])
+            .unwrap(),
+        );
+        check_enclosures(
+            &Path::catmull_rom(&[
+                [0.0, 0.0, 1.0],
+                [1.0, 0.0, 1.0],
+                [1.0, 1.0, 2.0],
+                [0.5, 0.5, 1.5],
+            ])
+            .unwrap(),
+        );
     }
 
     #[test]
     fn shapes_pass_through_their_points() {
-        let pts = [[0.0, 0.0, 1.0], [1.0, 0.0, 1.0], [1.0, 1.0, 2.0], [0.5, 0.5, 1.5]];
+        let pts = [
+            [0.0, 0.0, 1.0],
+            [1.0, 0.0, 1.0],
+            [1.0, 1.0, 2.0],
+            [0.5, 0.5, 1.5],
+        ];
         let s = Path::catmull_rom(&pts).unwrap();
         for (k, q) in pts.iter().enumerate() {
             let e = s.enclose(pt(k as f64));
@@ -472,10 +661,31 @@ mod tests {
         assert!(Path::polyline(&[[0.0; 3]]).is_err());
         assert!(Path::circle([0.0; 3], -1.0, Plane::XY).is_err());
         assert!(Path::arc([0.0; 3], 1.0, Plane::Normal([0.0; 3]), 0.0, 1.0).is_err());
-        assert!(Path::parse("t, t, t", 1.0, 1.0).unwrap_err().to_string().contains("empty"));
-        assert!(Path::segment([0.0; 3], [1.0, 0.0, 0.0]).unwrap().with_range(0.5, 2.0).unwrap_err().to_string().contains("not within"));
-        assert_eq!(Path::segment([0.0; 3], [1.0, 0.0, 0.0]).unwrap().with_range(0.25, 0.5).unwrap().range(), (0.25, 0.5));
-        assert_eq!(parse_points("0,0,1; 1,2,3;", "--polyline").unwrap(), vec![[0.0, 0.0, 1.0], [1.0, 2.0, 3.0]]);
-        assert!(parse_points("0,0; 1,2,3", "--polyline").unwrap_err().to_string().contains("point 1"));
+        assert!(Path::parse("t, t, t", 1.0, 1.0)
+            .unwrap_err()
+            .to_string()
+            .contains("empty"));
+        assert!(Path::segment([0.0; 3], [1.0, 0.0, 0.0])
+            .unwrap()
+            .with_range(0.5, 2.0)
+            .unwrap_err()
+            .to_string()
+            .contains("not within"));
+        assert_eq!(
+            Path::segment([0.0; 3], [1.0, 0.0, 0.0])
+                .unwrap()
+                .with_range(0.25, 0.5)
+                .unwrap()
+                .range(),
+            (0.25, 0.5)
+        );
+        assert_eq!(
+            parse_points("0,0,1; 1,2,3;", "--polyline").unwrap(),
+            vec![[0.0, 0.0, 1.0], [1.0, 2.0, 3.0]]
+        );
+        assert!(parse_points("0,0; 1,2,3", "--polyline")
+            .unwrap_err()
+            .to_string()
+            .contains("point 1"));
     }
 }

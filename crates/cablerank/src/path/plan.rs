@@ -51,7 +51,12 @@ pub struct PlanOptions {
 
 impl Default for PlanOptions {
     fn default() -> Self {
-        PlanOptions { grid: 64, slack_margin: 0.05, tie_tol: 1e-6, reach: PathReachOptions::default() }
+        PlanOptions {
+            grid: 64,
+            slack_margin: 0.05,
+            tie_tol: 1e-6,
+            reach: PathReachOptions::default(),
+        }
     }
 }
 
@@ -102,8 +107,16 @@ fn strictly_inside(intervals: &[ValidInterval], a: f64, b: f64, t0: f64, t1: f64
 fn max_length(path: &Path, rb: &[Interval; 3], anchor: [f64; 3], a: f64, b: f64, n: usize) -> f64 {
     let mut m = 0.0f64;
     for k in 0..n {
-        let lo = if k == 0 { a } else { a + (b - a) * k as f64 / n as f64 };
-        let hi = if k + 1 == n { b } else { a + (b - a) * (k + 1) as f64 / n as f64 };
+        let lo = if k == 0 {
+            a
+        } else {
+            a + (b - a) * k as f64 / n as f64
+        };
+        let hi = if k + 1 == n {
+            b
+        } else {
+            a + (b - a) * (k + 1) as f64 / n as f64
+        };
         let (c, _) = path.enclose_value(iv(lo.min(hi), hi.max(lo)));
         let d = (0..3).fold(pt(0.0), |s, l| s + (c[l] + rb[l] - pt(anchor[l])).sqr());
         m = m.max(d.sqrt().sup());
@@ -119,25 +132,58 @@ fn max_length(path: &Path, rb: &[Interval; 3], anchor: [f64; 3], a: f64, b: f64,
 /// finer grid may help).
 pub fn plan(robot: &Robot, path: &Path, rotation: &Rotation, opt: &PlanOptions) -> Result<Plan> {
     if opt.grid == 0 || opt.grid > 100_000 {
-        return Err(Error::argument("--grid", format!("expected a number of grid steps in 1..=100000, found {}", opt.grid)));
+        return Err(Error::argument(
+            "--grid",
+            format!(
+                "expected a number of grid steps in 1..=100000, found {}",
+                opt.grid
+            ),
+        ));
     }
     if !(opt.slack_margin.is_finite() && opt.slack_margin >= 0.0) {
-        return Err(Error::argument("--slack-margin", format!("expected a margin >= 0 in metres, found {}", opt.slack_margin)));
+        return Err(Error::argument(
+            "--slack-margin",
+            format!(
+                "expected a margin >= 0 in metres, found {}",
+                opt.slack_margin
+            ),
+        ));
     }
     if !(opt.tie_tol.is_finite() && opt.tie_tol >= 0.0) {
-        return Err(Error::argument("--tie-tol", format!("expected a tolerance >= 0 in metres, found {}", opt.tie_tol)));
+        return Err(Error::argument(
+            "--tie-tol",
+            format!("expected a tolerance >= 0 in metres, found {}", opt.tie_tol),
+        ));
     }
     let (t0, t1) = path.range();
     let seg = segments(robot, path, rotation, &opt.reach.segments)?;
     let n = opt.grid;
-    let grid: Vec<f64> = (0..=n).map(|j| if j == n { t1 } else { t0 + (t1 - t0) * j as f64 / n as f64 }).collect();
-    let ccs: Vec<&super::CcSegments> = seg.configurations.iter().filter(|c| c.valid_somewhere()).collect();
-    let ropt = ReachOptions { tol: 1e-6, max_radius: opt.reach.max_radius, max_boxes: 50_000, index_only: true };
+    let grid: Vec<f64> = (0..=n)
+        .map(|j| {
+            if j == n {
+                t1
+            } else {
+                t0 + (t1 - t0) * j as f64 / n as f64
+            }
+        })
+        .collect();
+    let ccs: Vec<&super::CcSegments> = seg
+        .configurations
+        .iter()
+        .filter(|c| c.valid_somewhere())
+        .collect();
+    let ropt = ReachOptions {
+        tol: 1e-6,
+        max_radius: opt.reach.max_radius,
+        max_boxes: 50_000,
+        index_only: true,
+    };
     // value[s][j]: lower bound of the pose index of CC s at grid point j (None: not valid).
     let mut value: Vec<Vec<Option<f64>>> = vec![vec![None; n + 1]; ccs.len()];
     for (s, c) in ccs.iter().enumerate() {
         for j in 0..=n {
-            let near = (j > 0 && strictly_inside(&c.intervals, grid[j - 1], grid[j], t0, t1)) || (j < n && strictly_inside(&c.intervals, grid[j], grid[j + 1], t0, t1));
+            let near = (j > 0 && strictly_inside(&c.intervals, grid[j - 1], grid[j], t0, t1))
+                || (j < n && strictly_inside(&c.intervals, grid[j], grid[j + 1], t0, t1));
             if !near {
                 continue;
             }
@@ -161,14 +207,18 @@ pub fn plan(robot: &Robot, path: &Path, rotation: &Rotation, opt: &PlanOptions) 
                 .collect()
         })
         .collect();
-    let no_schedule = |j: usize| Error::InvalidConfiguration {
+    let no_schedule = |j: usize| {
+        Error::InvalidConfiguration {
         origin: Source::Argument("path".into()),
         problem: format!("no CC schedule on the grid of {n} steps: no configuration holds the step t in [{}, {}] (try a finer --grid)", grid[j], grid[j + 1]),
+    }
     };
     // Pass 1: the best bottleneck. best[s] after step j: the best bottleneck of a schedule of
     // [t0, t_(j+1)] whose last portion has CC s (switches at grid points).
     let ns = ccs.len();
-    let mut best: Vec<f64> = (0..ns).map(|s| step[s][0].unwrap_or(f64::NEG_INFINITY)).collect();
+    let mut best: Vec<f64> = (0..ns)
+        .map(|s| step[s][0].unwrap_or(f64::NEG_INFINITY))
+        .collect();
     for j in 1..n {
         let top = best.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
         best = (0..ns)
@@ -231,7 +281,11 @@ pub fn plan(robot: &Robot, path: &Path, rotation: &Rotation, opt: &PlanOptions) 
     // Portions: maximal runs of one CC; each certified on its sub-path.
     let rb: Vec<[Interval; 3]> = {
         let r = rotation.matrix();
-        robot.cables().iter().map(|c| mat3_vec(&r, &pt3(c.attachment))).collect()
+        robot
+            .cables()
+            .iter()
+            .map(|c| mat3_vec(&r, &pt3(c.attachment)))
+            .collect()
     };
     let mut portions = Vec::new();
     let mut j = 0;
@@ -248,14 +302,38 @@ pub fn plan(robot: &Robot, path: &Path, rotation: &Rotation, opt: &PlanOptions) 
             .filter(|c| !ccs[s].cables.contains(c))
             .map(|c| {
                 let m = max_length(&sub, &rb[c - 1], robot.cables()[c - 1].anchor, a, b, 64);
-                SlackLength { cable: c, max_length: m, command: (pt(m) + pt(opt.slack_margin)).sup() }
+                SlackLength {
+                    cable: c,
+                    max_length: m,
+                    command: (pt(m) + pt(opt.slack_margin)).sup(),
+                }
             })
             .collect();
-        portions.push(Portion { t: (a, b), cables: ccs[s].cables.clone(), reach: r, slack });
+        portions.push(Portion {
+            t: (a, b),
+            cables: ccs[s].cables.clone(),
+            reach: r,
+            slack,
+        });
         j = k + 1;
     }
-    let certified = portions.iter().all(|p| p.reach.valid_on_whole_path && p.reach.certified);
-    let lo = portions.iter().map(|p| p.reach.index.map(|e| e.lo).unwrap_or(0.0)).fold(f64::INFINITY, f64::min);
-    let hi = portions.iter().filter_map(|p| p.reach.index.and_then(|e| e.hi)).fold(None::<f64>, |acc, h| Some(acc.map_or(h, |x| x.min(h))));
-    Ok(Plan { range: (t0, t1), portions, index: Enclosure { lo, hi }, grid_bottleneck: bottleneck, certified, options: *opt })
+    let certified = portions
+        .iter()
+        .all(|p| p.reach.valid_on_whole_path && p.reach.certified);
+    let lo = portions
+        .iter()
+        .map(|p| p.reach.index.map(|e| e.lo).unwrap_or(0.0))
+        .fold(f64::INFINITY, f64::min);
+    let hi = portions
+        .iter()
+        .filter_map(|p| p.reach.index.and_then(|e| e.hi))
+        .fold(None::<f64>, |acc, h| Some(acc.map_or(h, |x| x.min(h))));
+    Ok(Plan {
+        range: (t0, t1),
+        portions,
+        index: Enclosure { lo, hi },
+        grid_bottleneck: bottleneck,
+        certified,
+        options: *opt,
+    })
 }

@@ -41,7 +41,9 @@ use crate::criteria::{cc_polynomials, Condition, Enclosure};
 use crate::error::Result;
 use crate::interval::{cross3, dot3, float_inverse, iv, pt, sign, IBox, IVec3, Interval};
 use crate::robot::Robot;
-use crate::solve::{minimize, FloatPoly, MinOptions, MinProblem, Poly3, Processed, RunStatus, Step, TaylorForm};
+use crate::solve::{
+    minimize, FloatPoly, MinOptions, MinProblem, Poly3, Processed, RunStatus, Step, TaylorForm,
+};
 use crate::statics::{check_cc, Rotation};
 
 /// Options of [`path_reach`] and [`path_rank`].
@@ -60,7 +62,12 @@ pub struct PathReachOptions {
 
 impl Default for PathReachOptions {
     fn default() -> Self {
-        PathReachOptions { tol: 1e-9, max_radius: None, max_boxes: 400_000, segments: SegmentOptions::default() }
+        PathReachOptions {
+            tol: 1e-9,
+            max_radius: None,
+            max_boxes: 400_000,
+            segments: SegmentOptions::default(),
+        }
     }
 }
 
@@ -216,7 +223,15 @@ fn dotf(a: [f64; 3], b: [f64; 3]) -> f64 {
 
 impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
     fn new(carrier: &'a C, c0: [f64; 3], p: &'a Poly3, final_width: f64) -> Self {
-        ZeroDistance { carrier, ranges: carrier.ranges(), c0, tf: TaylorForm::new(p), fp: FloatPoly::new(p), p, final_width }
+        ZeroDistance {
+            carrier,
+            ranges: carrier.ranges(),
+            c0,
+            tf: TaylorForm::new(p),
+            fp: FloatPoly::new(p),
+            p,
+            final_width,
+        }
     }
 
     /// `e(P) = c(P) - c0`.
@@ -240,7 +255,9 @@ impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
     #[allow(clippy::type_complexity)]
     fn e_f64(&self, p: [f64; N]) -> ([f64; 3], [[f64; 3]; N], [[[f64; 3]; N]; N]) {
         let e = sub(self.carrier.point_f64(p), self.c0);
-        let d1 = |q: [f64; N]| -> [[f64; 3]; N] { self.carrier.jet(&q.map(pt)).1.map(|v| v.map(|x| x.mid())) };
+        let d1 = |q: [f64; N]| -> [[f64; 3]; N] {
+            self.carrier.jet(&q.map(pt)).1.map(|v| v.map(|x| x.mid()))
+        };
         let first = d1(p);
         let mut second = [[[0.0; 3]; N]; N];
         for j in 0..N {
@@ -262,7 +279,13 @@ impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
 
     /// Try to prove a sign change of `p` on a short segment through `d` along `dir`; the
     /// certified upper bound is the largest distance from an end to `c(q)`.
-    fn sign_change_witness(&self, q: [f64; N], d: [f64; 3], dir: [f64; 3], scale: f64) -> Option<(f64, ParamWitness<N>)> {
+    fn sign_change_witness(
+        &self,
+        q: [f64; N],
+        d: [f64; 3],
+        dir: [f64; 3],
+        scale: f64,
+    ) -> Option<(f64, ParamWitness<N>)> {
         let n = norm(dir);
         if !(n > 0.0 && n.is_finite() && self.in_range(&q)) {
             return None;
@@ -295,7 +318,12 @@ impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
 
     /// Certify a floating-point guess `(q, d)`: one Newton step onto `p = 0` along the
     /// gradient, then a sign change across it.
-    fn certify_guess(&self, q: [f64; N], d: [f64; 3], scale: f64) -> Option<(f64, ParamWitness<N>)> {
+    fn certify_guess(
+        &self,
+        q: [f64; N],
+        d: [f64; 3],
+        scale: f64,
+    ) -> Option<(f64, ParamWitness<N>)> {
         let (v, g, _) = self.fp.eval_all(d);
         let gg = dotf(g, g);
         if !(gg > 0.0) || !gg.is_finite() {
@@ -303,7 +331,8 @@ impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
         }
         let d1: [f64; 3] = std::array::from_fn(|l| d[l] - v * g[l] / gg);
         let s = scale.max(1e-14 * (1.0 + norm(d1)));
-        self.sign_change_witness(q, d1, g, s).or_else(|| self.sign_change_witness(q, d, g, s))
+        self.sign_change_witness(q, d1, g, s)
+            .or_else(|| self.sign_change_witness(q, d, g, s))
     }
 
     /// The first root of `p` along the ray `q + s u`, `0 < s <= rmax` (floating point).
@@ -313,13 +342,23 @@ impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
         // univariate form.
         let deg = self.p.degree().max(1);
         let nodes: Vec<f64> = (0..=deg).map(|k| rmax * k as f64 / deg as f64).collect();
-        let mut dd: Vec<f64> = nodes.iter().map(|&s| self.fp.eval([q[0] + s * u[0], q[1] + s * u[1], q[2] + s * u[2]])).collect();
+        let mut dd: Vec<f64> = nodes
+            .iter()
+            .map(|&s| {
+                self.fp
+                    .eval([q[0] + s * u[0], q[1] + s * u[1], q[2] + s * u[2]])
+            })
+            .collect();
         for k in 1..=deg {
             for i in (k..=deg).rev() {
                 dd[i] = (dd[i] - dd[i - 1]) / (nodes[i] - nodes[i - k]);
             }
         }
-        let ev = |s: f64| (0..deg).rev().fold(dd[deg], |acc, i| acc * (s - nodes[i]) + dd[i]);
+        let ev = |s: f64| {
+            (0..deg)
+                .rev()
+                .fold(dd[deg], |acc, i| acc * (s - nodes[i]) + dd[i])
+        };
         let mut s0 = 0.0;
         let mut f0 = ev(0.0);
         for j in 1..=nsamp {
@@ -357,7 +396,9 @@ impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
             return (q, d);
         }
         let mut lam = dotf(sub(d, e), g) / gg;
-        let mut free: Vec<usize> = (0..N).filter(|&k| self.ranges[k].0 < self.ranges[k].1).collect();
+        let mut free: Vec<usize> = (0..N)
+            .filter(|&k| self.ranges[k].0 < self.ranges[k].1)
+            .collect();
         for _ in 0..40 {
             let (e, e1, e2) = self.e_f64(q);
             let (v, g, h) = self.fp.eval_all(d);
@@ -386,7 +427,9 @@ impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
                 Some(i) => i,
                 None => break,
             };
-            let step: Vec<f64> = (0..n).map(|r| (0..n).map(|c| inv[r][c] * f[c]).sum()).collect();
+            let step: Vec<f64> = (0..n)
+                .map(|r| (0..n).map(|c| inv[r][c] * f[c]).sum())
+                .collect();
             let nd = [d[0] - step[0], d[1] - step[1], d[2] - step[2]];
             if !nd.iter().all(|x| x.is_finite()) {
                 break;
@@ -398,7 +441,11 @@ impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
                 let nq = q[k] - step[4 + i];
                 let (lo, hi) = self.ranges[k];
                 if nq <= lo || nq >= hi || !nq.is_finite() {
-                    q[k] = if nq.is_finite() { nq.clamp(lo, hi) } else { q[k] };
+                    q[k] = if nq.is_finite() {
+                        nq.clamp(lo, hi)
+                    } else {
+                        q[k]
+                    };
                     left = Some(k);
                 } else {
                     q[k] = nq;
@@ -409,7 +456,10 @@ impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
                 continue;
             }
             let small = norm([step[0], step[1], step[2]]) <= 1e-15 * (1.0 + norm(d))
-                && free.iter().enumerate().all(|(i, &k)| step[4 + i].abs() <= 1e-15 * (1.0 + q[k].abs()));
+                && free
+                    .iter()
+                    .enumerate()
+                    .all(|(i, &k)| step[4 + i].abs() <= 1e-15 * (1.0 + q[k].abs()));
             if small {
                 break;
             }
@@ -438,7 +488,10 @@ impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
             for u in &dirs {
                 if let Some(s) = self.first_root_along(base, *u, rmax, 32) {
                     if best.map(|b| s < b.0).unwrap_or(true) {
-                        best = Some((s, [base[0] + s * u[0], base[1] + s * u[1], base[2] + s * u[2]]));
+                        best = Some((
+                            s,
+                            [base[0] + s * u[0], base[1] + s * u[1], base[2] + s * u[2]],
+                        ));
                     }
                 }
             }
@@ -474,16 +527,29 @@ pub(super) fn grid_points<const N: usize>(ranges: &[(f64, f64); N], n: usize) ->
         if lo == hi {
             return vec![lo];
         }
-        (0..n).map(|i| if i + 1 == n { hi } else { lo + (hi - lo) * i as f64 / (n - 1) as f64 }).collect()
+        (0..n)
+            .map(|i| {
+                if i + 1 == n {
+                    hi
+                } else {
+                    lo + (hi - lo) * i as f64 / (n - 1) as f64
+                }
+            })
+            .collect()
     };
     let axes: Vec<Vec<f64>> = (0..N).map(axis).collect();
     let mut out = vec![[0.0; N]];
     for (k, ax) in axes.iter().enumerate() {
-        out = out.iter().flat_map(|p| ax.iter().map(move |&x| {
-            let mut q = *p;
-            q[k] = x;
-            q
-        })).collect();
+        out = out
+            .iter()
+            .flat_map(|p| {
+                ax.iter().map(move |&x| {
+                    let mut q = *p;
+                    q[k] = x;
+                    q
+                })
+            })
+            .collect();
     }
     out
 }
@@ -499,7 +565,10 @@ impl<'a, C: Carrier<N>, const N: usize> MinProblem for ZeroDistance<'a, C, N> {
     }
 
     fn process(&self, b: IBox, ub: f64) -> Processed<ParamWitness<N>> {
-        let discard = Processed { step: Step::Discard, found: None };
+        let discard = Processed {
+            step: Step::Discard,
+            found: None,
+        };
         let pb = Self::params(&b);
         let (e, de) = self.e_de(&pb);
         // Clip D to the tube |d - e| <= ub around e(P).
@@ -522,7 +591,11 @@ impl<'a, C: Carrier<N>, const N: usize> MinProblem for ZeroDistance<'a, C, N> {
             }
         }
         let m = [dd[0].mid(), dd[1].mid(), dd[2].mid()];
-        let r: [f64; 3] = std::array::from_fn(|l| (pt(m[l]) - pt(dd[l].inf())).sup().max((pt(dd[l].sup()) - pt(m[l])).sup()));
+        let r: [f64; 3] = std::array::from_fn(|l| {
+            (pt(m[l]) - pt(dd[l].inf()))
+                .sup()
+                .max((pt(dd[l].sup()) - pt(m[l])).sup())
+        });
         let s = self.tf.expand(m, r);
         // (a) no zero of p in D.
         if !s.range().contains(0.0) {
@@ -543,24 +616,48 @@ impl<'a, C: Carrier<N>, const N: usize> MinProblem for ZeroDistance<'a, C, N> {
             }
         }
         // Widths in metres: a parameter's width times the speed of c along it.
-        let wp: [f64; N] = std::array::from_fn(|k| pb[k].wid() * de[k].iter().map(|x| x.mag()).fold(0.0, f64::max).max(1e-300));
-        let (kp, wt) = (0..N).map(|k| (k, wp[k])).fold((0, 0.0), |a, x| if x.1 > a.1 { x } else { a });
+        let wp: [f64; N] = std::array::from_fn(|k| {
+            pb[k].wid()
+                * de[k]
+                    .iter()
+                    .map(|x| x.mag())
+                    .fold(0.0, f64::max)
+                    .max(1e-300)
+        });
+        let (kp, wt) = (0..N)
+            .map(|k| (k, wp[k]))
+            .fold((0, 0.0), |a, x| if x.1 > a.1 { x } else { a });
         let wd = dd.iter().map(|x| x.wid()).fold(0.0, f64::max);
         let w = wt.max(wd);
         let mut parts: Vec<Interval> = pb.to_vec();
         parts.extend_from_slice(&dd);
         let nb = IBox(parts);
-        let found = if w < 1e-2 { self.certify_guess(pb.map(|x| x.mid()), m, (0.05 * w).max(self.final_width)) } else { None };
+        let found = if w < 1e-2 {
+            self.certify_guess(pb.map(|x| x.mid()), m, (0.05 * w).max(self.final_width))
+        } else {
+            None
+        };
         if w <= self.final_width {
-            return Processed { step: Step::Final { boxes: nb, decided: true }, found };
+            return Processed {
+                step: Step::Final {
+                    boxes: nb,
+                    decided: true,
+                },
+                found,
+            };
         }
         let (l, rr) = if wt >= wd {
             nb.bisect(kp)
         } else {
-            let k = (0..3).max_by(|&a, &b| dd[a].wid().total_cmp(&dd[b].wid())).unwrap_or(0);
+            let k = (0..3)
+                .max_by(|&a, &b| dd[a].wid().total_cmp(&dd[b].wid()))
+                .unwrap_or(0);
             nb.bisect(N + k)
         };
-        Processed { step: Step::Boxes(vec![l, rr]), found }
+        Processed {
+            step: Step::Boxes(vec![l, rr]),
+            found,
+        }
     }
 }
 
@@ -602,8 +699,16 @@ fn carrier_hull<C: Carrier<N>, const N: usize>(carrier: &C, c0: [f64; 3], n: usi
         }
         (0..n)
             .map(|i| {
-                let a = if i == 0 { t0 } else { t0 + (t1 - t0) * i as f64 / n as f64 };
-                let b = if i + 1 == n { t1 } else { t0 + (t1 - t0) * (i + 1) as f64 / n as f64 };
+                let a = if i == 0 {
+                    t0
+                } else {
+                    t0 + (t1 - t0) * i as f64 / n as f64
+                };
+                let b = if i + 1 == n {
+                    t1
+                } else {
+                    t0 + (t1 - t0) * (i + 1) as f64 / n as f64
+                };
                 (a, b)
             })
             .collect()
@@ -611,11 +716,16 @@ fn carrier_hull<C: Carrier<N>, const N: usize>(carrier: &C, c0: [f64; 3], n: usi
     let mut cells: Vec<[Interval; N]> = vec![[pt(0.0); N]];
     for k in 0..N {
         let c = cuts(k);
-        cells = cells.iter().flat_map(|p| c.iter().map(move |&(a, b)| {
-            let mut q = *p;
-            q[k] = iv(a, b);
-            q
-        })).collect();
+        cells = cells
+            .iter()
+            .flat_map(|p| {
+                c.iter().map(move |&(a, b)| {
+                    let mut q = *p;
+                    q[k] = iv(a, b);
+                    q
+                })
+            })
+            .collect();
     }
     let mut h = [Interval::EMPTY; 3];
     for cell in &cells {
@@ -636,16 +746,36 @@ struct Outcome<const N: usize> {
     boxes: usize,
 }
 
-fn distance<C: Carrier<N>, const N: usize>(problem: &ZeroDistance<C, N>, hull: &IVec3, inc: Option<(f64, ParamWitness<N>)>, rmax: f64, cap: f64, tol: f64, max_boxes: usize) -> Outcome<N> {
+fn distance<C: Carrier<N>, const N: usize>(
+    problem: &ZeroDistance<C, N>,
+    hull: &IVec3,
+    inc: Option<(f64, ParamWitness<N>)>,
+    rmax: f64,
+    cap: f64,
+    tol: f64,
+    max_boxes: usize,
+) -> Outcome<N> {
     let ub = inc.as_ref().map(|w| w.0).unwrap_or(cap).min(cap);
     let mut parts: Vec<Interval> = problem.ranges.iter().map(|&(a, b)| iv(a, b)).collect();
     parts.extend((0..3).map(|l| hull[l] + iv(-ub, ub)));
-    let res = minimize(problem, IBox(parts), inc, MinOptions { tol, cap, max_boxes });
+    let res = minimize(
+        problem,
+        IBox(parts),
+        inc,
+        MinOptions {
+            tol,
+            cap,
+            max_boxes,
+        },
+    );
     let (hi, witness) = match res.hi {
         Some((h, w)) => (Some(h), Some(w)),
         None => (None, None),
     };
-    let enc = Enclosure { lo: res.lo.max(0.0), hi };
+    let enc = Enclosure {
+        lo: res.lo.max(0.0),
+        hi,
+    };
     let certified = match hi {
         Some(h) => h - res.lo <= tol,
         None => res.lo >= cap,
@@ -671,7 +801,14 @@ fn distance<C: Carrier<N>, const N: usize>(problem: &ZeroDistance<C, N>, hull: &
             RunStatus::Complete => "no certified zero found to close the enclosure (tangential zero without sign change?)".into(),
         })
     };
-    Outcome { enc, witness, argmin, certified, reason, boxes: res.boxes }
+    Outcome {
+        enc,
+        witness,
+        argmin,
+        certified,
+        reason,
+        boxes: res.boxes,
+    }
 }
 
 /// Criterion 1 over `carrier` for the CC `cables`, every determinant of which is proven of
@@ -679,17 +816,33 @@ fn distance<C: Carrier<N>, const N: usize>(problem: &ZeroDistance<C, N>, hull: &
 /// floating-point guess), each capped at the index's best certified upper bound so far.
 /// `c0` is the expansion point of the polynomials.
 #[allow(clippy::too_many_arguments)]
-pub(super) fn carrier_reach<C: Carrier<N>, const N: usize>(robot: &Robot, carrier: &C, rotation: &Rotation, c0: [f64; 3], cables: &[usize], rmax: f64, tol: f64, max_boxes: usize) -> ParamReach<N> {
+pub(super) fn carrier_reach<C: Carrier<N>, const N: usize>(
+    robot: &Robot,
+    carrier: &C,
+    rotation: &Rotation,
+    c0: [f64; 3],
+    cables: &[usize],
+    rmax: f64,
+    tol: f64,
+    max_boxes: usize,
+) -> ParamReach<N> {
     let polys = cc_polynomials(robot, rotation, c0, cables);
     let hull = carrier_hull(carrier, c0, if N == 1 { 64 } else { 12 });
     let items: Vec<(Condition, &Poly3)> = cables
         .iter()
         .zip(&polys.tension)
         .map(|(&c, p)| (Condition::Tension { cable: c }, p))
-        .chain(std::iter::once((Condition::Singularity, &polys.singularity)))
+        .chain(std::iter::once((
+            Condition::Singularity,
+            &polys.singularity,
+        )))
         .collect();
     let final_width = tol * 0.05;
-    type Prepared<'p, C, const N: usize> = (Condition, ZeroDistance<'p, C, N>, Option<(f64, ParamWitness<N>)>);
+    type Prepared<'p, C, const N: usize> = (
+        Condition,
+        ZeroDistance<'p, C, N>,
+        Option<(f64, ParamWitness<N>)>,
+    );
     let prepared: Vec<Prepared<C, N>> = items
         .into_iter()
         .map(|(cond, p)| {
@@ -708,7 +861,15 @@ pub(super) fn carrier_reach<C: Carrier<N>, const N: usize>(robot: &Robot, carrie
     let mut index_hi = rmax;
     for k in order {
         let (cond, pr, inc) = &prepared[k];
-        let out = distance(pr, &hull, inc.clone(), rmax, index_hi.min(rmax), tol, max_boxes);
+        let out = distance(
+            pr,
+            &hull,
+            inc.clone(),
+            rmax,
+            index_hi.min(rmax),
+            tol,
+            max_boxes,
+        );
         if let Some(h) = out.enc.hi {
             index_hi = index_hi.min(h);
         }
@@ -723,11 +884,18 @@ pub(super) fn carrier_reach<C: Carrier<N>, const N: usize>(robot: &Robot, carrie
         });
     }
     let conditions: Vec<ParamConditionReach<N>> = results.into_iter().flatten().collect();
-    let lo = conditions.iter().map(|c| c.distance.lo).fold(f64::INFINITY, f64::min);
+    let lo = conditions
+        .iter()
+        .map(|c| c.distance.lo)
+        .fold(f64::INFINITY, f64::min);
     let mut best: Option<&ParamConditionReach<N>> = None;
     for c in &conditions {
         if let Some(h) = c.distance.hi {
-            if best.and_then(|b| b.distance.hi).map(|x| h < x).unwrap_or(true) {
+            if best
+                .and_then(|b| b.distance.hi)
+                .map(|x| h < x)
+                .unwrap_or(true)
+            {
                 best = Some(c);
             }
         }
@@ -736,23 +904,49 @@ pub(super) fn carrier_reach<C: Carrier<N>, const N: usize>(robot: &Robot, carrie
     let argmin = best.and_then(|b| {
         let a = b.argmin?;
         let h = b.distance.hi?;
-        let others_farther = conditions.iter().filter(|c| c.condition != b.condition).all(|c| c.distance.lo >= h);
+        let others_farther = conditions
+            .iter()
+            .filter(|c| c.condition != b.condition)
+            .all(|c| c.distance.lo >= h);
         Some((a, b.condition, others_farther))
     });
     let witness = best.and_then(|b| b.witness.clone());
-    let index = Enclosure { lo: lo.min(hi.unwrap_or(f64::INFINITY)), hi };
+    let index = Enclosure {
+        lo: lo.min(hi.unwrap_or(f64::INFINITY)),
+        hi,
+    };
     let certified = match hi {
         Some(h) => h - index.lo <= tol,
         None => index.lo >= rmax,
     };
-    let reason = if certified { None } else { conditions.iter().find(|c| !c.certified).and_then(|c| c.reason.clone()) };
-    ParamReach { conditions, index, argmin, witness, certified, reason }
+    let reason = if certified {
+        None
+    } else {
+        conditions
+            .iter()
+            .find(|c| !c.certified)
+            .and_then(|c| c.reason.clone())
+    };
+    ParamReach {
+        conditions,
+        index,
+        argmin,
+        witness,
+        certified,
+        reason,
+    }
 }
 
 /// Decreasing index (by lower bound, then upper bound); `None` (no index) ties.
-pub(super) fn by_decreasing_index(a: Option<Enclosure>, b: Option<Enclosure>) -> std::cmp::Ordering {
+pub(super) fn by_decreasing_index(
+    a: Option<Enclosure>,
+    b: Option<Enclosure>,
+) -> std::cmp::Ordering {
     match (a, b) {
-        (Some(x), Some(y)) => y.lo.total_cmp(&x.lo).then_with(|| y.hi.unwrap_or(f64::INFINITY).total_cmp(&x.hi.unwrap_or(f64::INFINITY))),
+        (Some(x), Some(y)) => y.lo.total_cmp(&x.lo).then_with(|| {
+            y.hi.unwrap_or(f64::INFINITY)
+                .total_cmp(&x.hi.unwrap_or(f64::INFINITY))
+        }),
         _ => std::cmp::Ordering::Equal,
     }
 }
@@ -769,16 +963,38 @@ pub(super) fn order_certified(indices: &[Option<Enclosure>]) -> bool {
 pub(super) fn covers_whole_path(intervals: &[ValidInterval], t0: f64, t1: f64) -> bool {
     intervals.len() == 1 && {
         let i = &intervals[0];
-        i.start.lo == t0 && i.start.hi == t0 && i.end.lo == t1 && i.end.hi == t1 && i.start.certified && i.end.certified
+        i.start.lo == t0
+            && i.start.hi == t0
+            && i.end.lo == t1
+            && i.end.hi == t1
+            && i.start.certified
+            && i.end.certified
     }
 }
 
 /// Criterion 1 along the path for one CC, given the validity intervals of every CC.
-fn reach_known(robot: &Robot, path: &Path, rotation: &Rotation, seg: &Segments, cables: &[usize], rmax: f64, opt: &PathReachOptions) -> CcPathReach {
+fn reach_known(
+    robot: &Robot,
+    path: &Path,
+    rotation: &Rotation,
+    seg: &Segments,
+    cables: &[usize],
+    rmax: f64,
+    opt: &PathReachOptions,
+) -> CcPathReach {
     let (t0, t1) = path.range();
-    let intervals = seg.configurations.iter().find(|c| c.cables == cables).map(|c| c.intervals.clone()).unwrap_or_default();
+    let intervals = seg
+        .configurations
+        .iter()
+        .find(|c| c.cables == cables)
+        .map(|c| c.intervals.clone())
+        .unwrap_or_default();
     if !covers_whole_path(&intervals, t0, t1) {
-        let reason = if intervals.is_empty() { "not valid anywhere on the path" } else { "not valid on the whole path: see its validity intervals" };
+        let reason = if intervals.is_empty() {
+            "not valid anywhere on the path"
+        } else {
+            "not valid on the whole path: see its validity intervals"
+        };
         return CcPathReach {
             cables: cables.to_vec(),
             valid_on_whole_path: false,
@@ -791,8 +1007,20 @@ fn reach_known(robot: &Robot, path: &Path, rotation: &Rotation, seg: &Segments, 
             reason: Some(reason.into()),
         };
     }
-    let r = carrier_reach::<Path, 1>(robot, path, rotation, seg.c0, cables, rmax, opt.tol, opt.max_boxes);
-    let witness = |w: ParamWitness<1>| PathWitness { t: w.p[0], ends: w.ends };
+    let r = carrier_reach::<Path, 1>(
+        robot,
+        path,
+        rotation,
+        seg.c0,
+        cables,
+        rmax,
+        opt.tol,
+        opt.max_boxes,
+    );
+    let witness = |w: ParamWitness<1>| PathWitness {
+        t: w.p[0],
+        ends: w.ends,
+    };
     let conditions = r
         .conditions
         .into_iter()
@@ -806,7 +1034,12 @@ fn reach_known(robot: &Robot, path: &Path, rotation: &Rotation, seg: &Segments, 
             boxes: c.boxes,
         })
         .collect();
-    let argmin = r.argmin.map(|(a, condition, condition_certified)| Argmin { t_lo: a[0].0, t_hi: a[0].1, condition, condition_certified });
+    let argmin = r.argmin.map(|(a, condition, condition_certified)| Argmin {
+        t_lo: a[0].0,
+        t_hi: a[0].1,
+        condition,
+        condition_certified,
+    });
     CcPathReach {
         cables: cables.to_vec(),
         valid_on_whole_path: true,
@@ -830,7 +1063,13 @@ fn check_rmax(robot: &Robot, opt: &PathReachOptions) -> Result<f64> {
 ///
 /// Errors: invalid options or cables; those of [`segments`] (a path leaving the frame, an
 /// undefined expression, a path on which no CC is valid).
-pub fn path_reach(robot: &Robot, path: &Path, rotation: &Rotation, cables: &[usize], opt: &PathReachOptions) -> Result<CcPathReach> {
+pub fn path_reach(
+    robot: &Robot,
+    path: &Path,
+    rotation: &Rotation,
+    cables: &[usize],
+    opt: &PathReachOptions,
+) -> Result<CcPathReach> {
     let rmax = check_rmax(robot, opt)?;
     let cables = check_cc(robot, cables, "--cc")?;
     let seg = segments(robot, path, rotation, &opt.segments)?;
@@ -839,16 +1078,42 @@ pub fn path_reach(robot: &Robot, path: &Path, rotation: &Rotation, cables: &[usi
 
 /// Criterion 1 along `path` for every CC: those valid on the whole path ranked by
 /// decreasing index, then the others with their validity intervals.
-pub fn path_rank(robot: &Robot, path: &Path, rotation: &Rotation, opt: &PathReachOptions) -> Result<PathRanking> {
+pub fn path_rank(
+    robot: &Robot,
+    path: &Path,
+    rotation: &Rotation,
+    opt: &PathReachOptions,
+) -> Result<PathRanking> {
     let rmax = check_rmax(robot, opt)?;
     let seg = segments(robot, path, rotation, &opt.segments)?;
-    let mut all: Vec<CcPathReach> = seg.configurations.iter().map(|c| reach_known(robot, path, rotation, &seg, &c.cables, rmax, opt)).collect();
-    let key = |c: &CcPathReach| (c.valid_on_whole_path, c.valid_on_whole_path || !c.intervals.is_empty());
+    let mut all: Vec<CcPathReach> = seg
+        .configurations
+        .iter()
+        .map(|c| reach_known(robot, path, rotation, &seg, &c.cables, rmax, opt))
+        .collect();
+    let key = |c: &CcPathReach| {
+        (
+            c.valid_on_whole_path,
+            c.valid_on_whole_path || !c.intervals.is_empty(),
+        )
+    };
     all.sort_by(|a, b| {
         let (ka, kb) = (key(a), key(b));
-        kb.cmp(&ka).then_with(|| by_decreasing_index(a.index, b.index))
+        kb.cmp(&ka)
+            .then_with(|| by_decreasing_index(a.index, b.index))
     });
-    let whole: Vec<Option<Enclosure>> = all.iter().filter(|c| c.valid_on_whole_path).map(|c| c.index).collect();
+    let whole: Vec<Option<Enclosure>> = all
+        .iter()
+        .filter(|c| c.valid_on_whole_path)
+        .map(|c| c.index)
+        .collect();
     let order_certified = order_certified(&whole);
-    Ok(PathRanking { range: path.range(), tol: opt.tol, max_radius: rmax, configurations: all, order_certified, segments: seg })
+    Ok(PathRanking {
+        range: path.range(),
+        tol: opt.tol,
+        max_radius: rmax,
+        configurations: all,
+        order_certified,
+        segments: seg,
+    })
 }

@@ -70,17 +70,29 @@ pub struct SegmentOptions {
 
 impl Default for SegmentOptions {
     fn default() -> Self {
-        SegmentOptions { tol: 1e-10, max_boxes: 2_000_000 }
+        SegmentOptions {
+            tol: 1e-10,
+            max_boxes: 2_000_000,
+        }
     }
 }
 
 impl SegmentOptions {
     fn check(&self) -> Result<()> {
         if !(self.tol.is_finite() && self.tol > 0.0) {
-            return Err(Error::argument("--tol", format!("expected a positive tolerance on the parameter t, found {}", self.tol)));
+            return Err(Error::argument(
+                "--tol",
+                format!(
+                    "expected a positive tolerance on the parameter t, found {}",
+                    self.tol
+                ),
+            ));
         }
         if self.max_boxes == 0 {
-            return Err(Error::argument("--max-boxes", "expected a positive number of boxes, found 0"));
+            return Err(Error::argument(
+                "--max-boxes",
+                "expected a positive number of boxes, found 0",
+            ));
         }
         Ok(())
     }
@@ -170,7 +182,10 @@ pub struct Segments {
 // The frame.
 
 fn leaves(noun: &str, problem: String) -> Error {
-    Error::InvalidPose { origin: Source::Argument(noun.into()), problem }
+    Error::InvalidPose {
+        origin: Source::Argument(noun.into()),
+        problem,
+    }
 }
 
 /// What is checked against the frame: a path (`N = 1`) or a surface (`N = 2`), through the
@@ -196,7 +211,14 @@ impl<const N: usize> FrameQuery<'_, N> {
         if N == 1 {
             format!("at {} = {}", self.names[0], p[0])
         } else {
-            format!("at ({}) = ({})", self.names.join(", "), p.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(", "))
+            format!(
+                "at ({}) = ({})",
+                self.names.join(", "),
+                p.iter()
+                    .map(|x| x.to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
         }
     }
 
@@ -205,7 +227,13 @@ impl<const N: usize> FrameQuery<'_, N> {
         if b.iter().all(|(lo, hi)| lo == hi) {
             return self.at(b.map(|x| x.0));
         }
-        format!("for {}", (0..N).map(|k| format!("{} in [{}, {}]", self.names[k], b[k].0, b[k].1)).collect::<Vec<_>>().join(", "))
+        format!(
+            "for {}",
+            (0..N)
+                .map(|k| format!("{} in [{}, {}]", self.names[k], b[k].0, b[k].1))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
     }
 }
 
@@ -222,7 +250,15 @@ enum FrameCheck {
 /// The conditions of a suspended pose (SPEC section 1, as checked by `pose_geometry` at a
 /// point) on the box `c` of positions: `C` within the anchors' horizontal box and below
 /// the highest anchor, every attachment strictly below its anchor. `at` names the place.
-fn frame_check(robot: &Robot, rb: &[IVec3], noun: &str, c: &[Interval; 3], dom: Domain, at: &str, p: [f64; 3]) -> FrameCheck {
+fn frame_check(
+    robot: &Robot,
+    rb: &[IVec3],
+    noun: &str,
+    c: &[Interval; 3],
+    dom: Domain,
+    at: &str,
+    p: [f64; 3],
+) -> FrameCheck {
     if let Domain::Undefined { .. } = dom {
         return FrameCheck::Outside(format!("the {noun} expression is undefined {at} ({dom})"));
     }
@@ -230,16 +266,27 @@ fn frame_check(robot: &Robot, rb: &[IVec3], noun: &str, c: &[Interval; 3], dom: 
         return FrameCheck::Unknown;
     }
     let (lo, hi) = robot.anchor_bounds();
-    let place = format!("the {noun} leaves the robot's frame {at}: C = ({}, {}, {})", p[0], p[1], p[2]);
+    let place = format!(
+        "the {noun} leaves the robot's frame {at}: C = ({}, {}, {})",
+        p[0], p[1], p[2]
+    );
     let mut unknown = false;
     for k in 0..2 {
         if c[k].sup() < lo[k] || c[k].inf() > hi[k] {
-            return FrameCheck::Outside(format!("{place} has {} outside the anchors' range [{}, {}]", ["x", "y"][k], lo[k], hi[k]));
+            return FrameCheck::Outside(format!(
+                "{place} has {} outside the anchors' range [{}, {}]",
+                ["x", "y"][k],
+                lo[k],
+                hi[k]
+            ));
         }
         unknown |= !(c[k].inf() >= lo[k] && c[k].sup() <= hi[k]);
     }
     if c[2].inf() >= hi[2] {
-        return FrameCheck::Outside(format!("{place} is not below the highest anchor (z = {})", hi[2]));
+        return FrameCheck::Outside(format!(
+            "{place} is not below the highest anchor (z = {})",
+            hi[2]
+        ));
     }
     unknown |= !(c[2].sup() < hi[2]);
     for (i, (r, cable)) in rb.iter().zip(robot.cables()).enumerate() {
@@ -260,7 +307,11 @@ fn frame_check(robot: &Robot, rb: &[IVec3], noun: &str, c: &[Interval; 3], dom: 
 /// Prove that the path or surface stays within the robot's frame and is defined on its
 /// whole parameter box, bisecting until every box is proven inside; returns the hull of its
 /// positions (lower and upper corners, world frame).
-pub(super) fn check_frame<const N: usize>(robot: &Robot, rotation: &Rotation, q: &FrameQuery<N>) -> Result<([f64; 3], [f64; 3])> {
+pub(super) fn check_frame<const N: usize>(
+    robot: &Robot,
+    rotation: &Rotation,
+    q: &FrameQuery<N>,
+) -> Result<([f64; 3], [f64; 3])> {
     const MAX_BOXES: usize = 200_000;
     let rb = rotated_attachments(robot, rotation);
     let ranges = q.ranges;
@@ -269,7 +320,13 @@ pub(super) fn check_frame<const N: usize>(robot: &Robot, rotation: &Rotation, q:
     let mut stack = vec![ranges];
     let mut hull = [Interval::EMPTY; 3];
     let mut boxes = 0usize;
-    let undefined = |msg: String, dom: Domain| if matches!(dom, Domain::Undefined { .. }) { Error::argument(q.option, msg) } else { leaves(q.noun, msg) };
+    let undefined = |msg: String, dom: Domain| {
+        if matches!(dom, Domain::Undefined { .. }) {
+            Error::argument(q.option, msg)
+        } else {
+            leaves(q.noun, msg)
+        }
+    };
     while let Some(b) = stack.pop() {
         boxes += 1;
         let (c, dom) = (q.enclose)(&b.map(|(lo, hi)| iv(lo, hi)));
@@ -286,7 +343,11 @@ pub(super) fn check_frame<const N: usize>(robot: &Robot, rotation: &Rotation, q:
             FrameCheck::Outside(msg) => {
                 // An undefined expression is named over the whole box; a position outside the
                 // frame at the box's lower corner.
-                let msg = if matches!(dom, Domain::Undefined { .. }) { msg.replacen(&at, &q.over(&b), 1) } else { msg };
+                let msg = if matches!(dom, Domain::Undefined { .. }) {
+                    msg.replacen(&at, &q.over(&b), 1)
+                } else {
+                    msg
+                };
                 return Err(undefined(msg, dom));
             }
             FrameCheck::Unknown => {}
@@ -316,12 +377,18 @@ pub(super) fn check_frame<const N: usize>(robot: &Robot, rotation: &Rotation, q:
                 // box straddles the frame's boundary or the expression's domain).
                 for p in [lower, mid, b.map(|x| x.1)] {
                     let (cm, dm) = (q.enclose)(&p.map(pt));
-                    if let FrameCheck::Outside(msg) = frame_check(robot, &rb, q.noun, &cm, dm, &q.at(p), (q.point)(p)) {
+                    if let FrameCheck::Outside(msg) =
+                        frame_check(robot, &rb, q.noun, &cm, dm, &q.at(p), (q.point)(p))
+                    {
                         return Err(undefined(msg, dm));
                     }
                 }
                 let p = (q.point)(mid);
-                let why = if !dom.is_defined() { format!("the expression may be undefined there ({dom})") } else { "it comes too close to the frame's boundary".to_string() };
+                let why = if !dom.is_defined() {
+                    format!("the expression may be undefined there ({dom})")
+                } else {
+                    "it comes too close to the frame's boundary".to_string()
+                };
                 return Err(leaves(
                     q.noun,
                     format!("cannot prove that the {} stays within the robot's frame near {} (C = ({}, {}, {})): {why}", q.noun, q.at(mid).trim_start_matches("at "), p[0], p[1], p[2]),
@@ -362,7 +429,12 @@ pub(super) struct FEnc<const N: usize> {
 
 /// A centre `m` and radius `r` with `m +- r` containing the box `b` (rounded outward).
 fn centre_radius(b: &[Interval; 3], m: [f64; 3]) -> [f64; 3] {
-    std::array::from_fn(|l| (pt(b[l].sup()) - pt(m[l])).sup().max((pt(m[l]) - pt(b[l].inf())).sup()).max(0.0))
+    std::array::from_fn(|l| {
+        (pt(b[l].sup()) - pt(m[l]))
+            .sup()
+            .max((pt(m[l]) - pt(b[l].inf())).sup())
+            .max(0.0)
+    })
 }
 
 fn mid3(b: &[Interval; 3]) -> [f64; 3] {
@@ -384,15 +456,23 @@ pub(super) fn enclose<const N: usize>(tf: &TaylorForm, p: &Probe<N>) -> FEnc<N> 
     let g = e.grad_range();
     // f(t_m) = p(m + h) with h in c(t_m) - m: mean value theorem on the segment [m, m + h],
     // which lies in the box.
-    let fm = e.value_at_centre() + g[0] * (p.cm[0] - pt(m[0])) + g[1] * (p.cm[1] - pt(m[1])) + g[2] * (p.cm[2] - pt(m[2]));
+    let fm = e.value_at_centre()
+        + g[0] * (p.cm[0] - pt(m[0]))
+        + g[1] * (p.cm[1] - pt(m[1]))
+        + g[2] * (p.cm[2] - pt(m[2]));
     // df/dt_k (T) = grad p(c(T) - c0) . c_k(T) (chain rule; one-sided derivatives at vertices).
-    let fp: [Interval; N] = std::array::from_fn(|k| g[0] * p.dc[k][0] + g[1] * p.dc[k][1] + g[2] * p.dc[k][2]);
+    let fp: [Interval; N] =
+        std::array::from_fn(|k| g[0] * p.dc[k][0] + g[1] * p.dc[k][1] + g[2] * p.dc[k][2]);
     let natural = e.range();
     // Mean-value form: f(t) = f(t_m) + sum_k df/dt_k(xi) (t_k - t_m,k) with xi in T (T convex).
     let mv = (0..N).fold(fm, |acc, k| acc + fp[k] * (p.t[k] - pt(p.tm[k])));
     let f = natural.intersection(mv);
     // Both contain f(T); an empty intersection is impossible, but never conclude from it.
-    FEnc { f: if f.is_empty() { natural } else { f }, fm, fp }
+    FEnc {
+        f: if f.is_empty() { natural } else { f },
+        fm,
+        fp,
+    }
 }
 
 /// Proven sign of `det A` for every real matrix in the interval matrix `a`, or `None`.
@@ -417,7 +497,9 @@ fn det_sign(a: &[[Interval; 6]; 6]) -> Option<i8> {
     let mut perm: [usize; N] = std::array::from_fn(|i| i);
     let mut sign_p: i8 = 1;
     for k in 0..N {
-        let p = (k..N).max_by(|&x, &y| lu[x][k].abs().total_cmp(&lu[y][k].abs())).unwrap_or(k);
+        let p = (k..N)
+            .max_by(|&x, &y| lu[x][k].abs().total_cmp(&lu[y][k].abs()))
+            .unwrap_or(k);
         if lu[p][k] == 0.0 {
             return None;
         }
@@ -495,7 +577,9 @@ fn det_sign(a: &[[Interval; 6]; 6]) -> Option<i8> {
             b[i][j] = s;
         }
     }
-    gauss_solve(b, [pt(0.0); N]).ok().map(|(_, s)| s * sign_p * sign_u)
+    gauss_solve(b, [pt(0.0); N])
+        .ok()
+        .map(|(_, s)| s * sign_p * sign_u)
 }
 
 /// What the direct determinants need: per cable `R B_i` and `A_i`, and the gravity wrench.
@@ -507,7 +591,15 @@ pub(super) struct DirectGeometry {
 impl DirectGeometry {
     pub fn new(robot: &Robot, rotation: &Rotation) -> DirectGeometry {
         let rb = rotated_attachments(robot, rotation);
-        DirectGeometry { cables: robot.cables().iter().zip(rb).map(|(c, r)| (r, pt3(c.anchor))).collect(), wrench: gravity_wrench(robot, rotation) }
+        DirectGeometry {
+            cables: robot
+                .cables()
+                .iter()
+                .zip(rb)
+                .map(|(c, r)| (r, pt3(c.anchor)))
+                .collect(),
+            wrench: gravity_wrench(robot, rotation),
+        }
     }
 
     /// Sign of determinant `j` of the CC `cables` (`j < 6`: `det M_S^(j)`, the `j`-th cable's
@@ -618,7 +710,11 @@ impl<'a> Work<'a> {
         let tm = lo + 0.5 * (hi - lo);
         let t = iv(lo, hi);
         let e = self.path.enclose(t);
-        let (cm, dm) = if lo == hi { (e.c, e.domain) } else { self.path.enclose_value(pt(tm)) };
+        let (cm, dm) = if lo == hi {
+            (e.c, e.domain)
+        } else {
+            self.path.enclose_value(pt(tm))
+        };
         let c0 = self.c0;
         Probe {
             t: [t],
@@ -660,7 +756,8 @@ impl<'a> Work<'a> {
     /// The joint branch and bound over `[t0, t1]`.
     fn run(&mut self) {
         let (t0, t1) = self.path.range();
-        let mut stack: Vec<(f64, f64, Vec<u32>)> = vec![(t0, t1, (0..self.dets.len() as u32).collect())];
+        let mut stack: Vec<(f64, f64, Vec<u32>)> =
+            vec![(t0, t1, (0..self.dets.len() as u32).collect())];
         while let Some((lo, hi, active)) = stack.pop() {
             if self.boxes >= self.max_boxes {
                 for &d in &active {
@@ -716,7 +813,11 @@ impl<'a> Work<'a> {
             // Both enclose f' on X (X lies in every previous box).
             let fp = {
                 let i = e.fp[0].intersection(fp_prev);
-                if i.is_empty() || sign(i).is_none() { fp_prev } else { i }
+                if i.is_empty() || sign(i).is_none() {
+                    fp_prev
+                } else {
+                    i
+                }
             };
             // Every zero of f in X lies in N(X) = t_m - f(t_m) / f'(X).
             let n = (pt(tm) - e.fm / fp).intersection(x);
@@ -821,14 +922,23 @@ impl<'a> Work<'a> {
             }
             for (lo, hi, mut why) in merged {
                 why.sort();
-                let pieces = if why.contains(&Pending::Budget) { vec![(lo, hi)] } else { self.refine_direct(d, lo, hi) };
+                let pieces = if why.contains(&Pending::Budget) {
+                    vec![(lo, hi)]
+                } else {
+                    self.refine_direct(d, lo, hi)
+                };
                 for (a, b) in pieces {
                     // f_d has no zero outside its events, so the signs at the ends of a
                     // piece are those next to it.
                     let (sa, sb) = (self.sign_at(d, a), self.sign_at(d, b));
                     let kind = match (sa, sb) {
                         (Some(x), Some(y)) if x != y => EventKind::Crossing { simple: false },
-                        _ => EventKind::Undecided(why.iter().map(|w| w.reason()).collect::<Vec<_>>().join("; ")),
+                        _ => EventKind::Undecided(
+                            why.iter()
+                                .map(|w| w.reason())
+                                .collect::<Vec<_>>()
+                                .join("; "),
+                        ),
                     };
                     self.events[d].push(Event { lo: a, hi: b, kind });
                 }
@@ -851,7 +961,8 @@ impl<'a> Work<'a> {
                 continue;
             }
             let m = a + 0.5 * (b - a);
-            if b - a <= self.tol || !(m > a && m < b) || budget == 0 || self.boxes >= self.max_boxes {
+            if b - a <= self.tol || !(m > a && m < b) || budget == 0 || self.boxes >= self.max_boxes
+            {
                 match out.last_mut() {
                     Some(l) if a <= l.1 => l.1 = l.1.max(b),
                     _ => out.push((a, b)),
@@ -874,7 +985,9 @@ impl<'a> Work<'a> {
         };
         let off = self.offset(&c);
         let s: Vec<Option<i8>> = (first..first + 7)
-            .map(|d| sign(enclose_on_box(&self.dets[d].tf, &off)).or_else(|| self.sign_direct(d, &c)))
+            .map(|d| {
+                sign(enclose_on_box(&self.dets[d].tf, &off)).or_else(|| self.sign_direct(d, &c))
+            })
             .collect();
         status_from_signs(&s)
     }
@@ -893,7 +1006,12 @@ struct Cluster {
 ///
 /// Errors: invalid options; a path that leaves the robot's frame or whose expression is not
 /// defined on the whole range; a path on which no CC is valid anywhere.
-pub fn segments(robot: &Robot, path: &Path, rotation: &Rotation, opts: &SegmentOptions) -> Result<Segments> {
+pub fn segments(
+    robot: &Robot,
+    path: &Path,
+    rotation: &Rotation,
+    opts: &SegmentOptions,
+) -> Result<Segments> {
     opts.check()?;
     let query = FrameQuery {
         noun: "path",
@@ -905,12 +1023,24 @@ pub fn segments(robot: &Robot, path: &Path, rotation: &Rotation, opts: &SegmentO
     };
     let (lo, hi) = check_frame(robot, rotation, &query)?;
     let c0: [f64; 3] = std::array::from_fn(|l| lo[l] + 0.5 * (hi[l] - lo[l]));
-    let ccs: Vec<Vec<usize>> = combinations(robot.num_cables(), 6).into_iter().map(|s| s.iter().map(|i| i + 1).collect()).collect();
+    let ccs: Vec<Vec<usize>> = combinations(robot.num_cables(), 6)
+        .into_iter()
+        .map(|s| s.iter().map(|i| i + 1).collect())
+        .collect();
     let mut dets = Vec::with_capacity(7 * ccs.len());
     for (k, cables) in ccs.iter().enumerate() {
         let p = cc_polynomials(robot, rotation, c0, cables);
-        for (j, q) in p.tension.iter().chain(std::iter::once(&p.singularity)).enumerate() {
-            dets.push(Det { cc: k, j, tf: TaylorForm::new(q) });
+        for (j, q) in p
+            .tension
+            .iter()
+            .chain(std::iter::once(&p.singularity))
+            .enumerate()
+        {
+            dets.push(Det {
+                cc: k,
+                j,
+                tf: TaylorForm::new(q),
+            });
         }
     }
     let n = dets.len();
@@ -933,7 +1063,13 @@ pub fn segments(robot: &Robot, path: &Path, rotation: &Rotation, opts: &SegmentO
     for (k, cables) in ccs.iter().enumerate() {
         let first = 7 * k;
         debug_assert!(w.dets[first].cc == k && w.dets[first + 6].j == 6);
-        let condition = |j: usize| if j == 6 { Condition::Singularity } else { Condition::Tension { cable: cables[j] } };
+        let condition = |j: usize| {
+            if j == 6 {
+                Condition::Singularity
+            } else {
+                Condition::Tension { cable: cables[j] }
+            }
+        };
         let mut crossings = Vec::new();
         let mut undecided = Vec::new();
         let mut all: Vec<(f64, f64, Option<Condition>)> = Vec::new();
@@ -941,11 +1077,21 @@ pub fn segments(robot: &Robot, path: &Path, rotation: &Rotation, opts: &SegmentO
             for ev in &w.events[first + j] {
                 match &ev.kind {
                     EventKind::Crossing { simple } => {
-                        crossings.push(Crossing { lo: ev.lo, hi: ev.hi, condition: condition(j), simple: *simple });
+                        crossings.push(Crossing {
+                            lo: ev.lo,
+                            hi: ev.hi,
+                            condition: condition(j),
+                            simple: *simple,
+                        });
                         all.push((ev.lo, ev.hi, Some(condition(j))));
                     }
                     EventKind::Undecided(reason) => {
-                        undecided.push(Undecided { lo: ev.lo, hi: ev.hi, condition: Some(condition(j)), reason: reason.clone() });
+                        undecided.push(Undecided {
+                            lo: ev.lo,
+                            hi: ev.hi,
+                            condition: Some(condition(j)),
+                            reason: reason.clone(),
+                        });
                         all.push((ev.lo, ev.hi, None));
                     }
                 }
@@ -963,7 +1109,11 @@ pub fn segments(robot: &Robot, path: &Path, rotation: &Rotation, opts: &SegmentO
                         }
                     }
                 }
-                _ => clusters.push(Cluster { lo, hi, crossings: c.into_iter().collect() }),
+                _ => clusters.push(Cluster {
+                    lo,
+                    hi,
+                    crossings: c.into_iter().collect(),
+                }),
             }
         }
         for cl in &mut clusters {
@@ -1011,21 +1161,52 @@ pub fn segments(robot: &Robot, path: &Path, rotation: &Rotation, opts: &SegmentO
         // maximal interval when a determinant provably vanishes in it, when it touches the
         // path's end, or when the CC is invalid on the other side.
         let end_at = |cl: &Cluster, other: usize| -> IntervalEnd {
-            let certified = !cl.crossings.is_empty() || cl.lo <= t0 || cl.hi >= t1 || statuses[other] == Some(Status::Invalid);
-            IntervalEnd { lo: cl.lo, hi: cl.hi, certified, conditions: cl.crossings.clone() }
+            let certified = !cl.crossings.is_empty()
+                || cl.lo <= t0
+                || cl.hi >= t1
+                || statuses[other] == Some(Status::Invalid);
+            IntervalEnd {
+                lo: cl.lo,
+                hi: cl.hi,
+                certified,
+                conditions: cl.crossings.clone(),
+            }
         };
         let mut intervals = Vec::new();
         for (g, gap) in gaps.iter().enumerate() {
             if gap.is_none() || statuses[g] != Some(Status::Valid) {
                 continue;
             }
-            let start = if g == 0 { IntervalEnd { lo: t0, hi: t0, certified: true, conditions: vec![] } } else { end_at(&clusters[g - 1], g - 1) };
-            let end = if g == nc { IntervalEnd { lo: t1, hi: t1, certified: true, conditions: vec![] } } else { end_at(&clusters[g], g + 1) };
+            let start = if g == 0 {
+                IntervalEnd {
+                    lo: t0,
+                    hi: t0,
+                    certified: true,
+                    conditions: vec![],
+                }
+            } else {
+                end_at(&clusters[g - 1], g - 1)
+            };
+            let end = if g == nc {
+                IntervalEnd {
+                    lo: t1,
+                    hi: t1,
+                    certified: true,
+                    conditions: vec![],
+                }
+            } else {
+                end_at(&clusters[g], g + 1)
+            };
             intervals.push(ValidInterval { start, end });
         }
         crossings.sort_by(|x, y| x.lo.total_cmp(&y.lo));
         undecided.sort_by(|x, y| x.lo.total_cmp(&y.lo));
-        configurations.push(CcSegments { cables: cables.clone(), intervals, crossings, undecided });
+        configurations.push(CcSegments {
+            cables: cables.clone(),
+            intervals,
+            crossings,
+            undecided,
+        });
     }
     if configurations.iter().all(|c| c.intervals.is_empty()) {
         return Err(Error::InvalidConfiguration {
@@ -1033,7 +1214,13 @@ pub fn segments(robot: &Robot, path: &Path, rotation: &Rotation, opts: &SegmentO
             problem: "no cable configuration is valid anywhere on this path".into(),
         });
     }
-    Ok(Segments { range: (t0, t1), tol: opts.tol, c0, configurations, boxes: w.boxes })
+    Ok(Segments {
+        range: (t0, t1),
+        tol: opts.tol,
+        c0,
+        configurations,
+        boxes: w.boxes,
+    })
 }
 
 #[cfg(test)]
@@ -1072,21 +1259,35 @@ mod tests {
     fn det_sign_is_right_next_to_the_singular_set() {
         let mut seed = 12345u64;
         let mut rnd = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             ((seed >> 33) % 19) as i64 - 9
         };
         let (mut rescued, mut cases, mut proven) = (0, 0, 0);
         for _ in 0..200 {
             let u: Vec<Vec<i64>> = (0..6).map(|_| (0..5).map(|_| rnd()).collect()).collect();
             let v: Vec<Vec<i64>> = (0..5).map(|_| (0..6).map(|_| rnd()).collect()).collect();
-            let s: Vec<Vec<i64>> = (0..6).map(|i| (0..6).map(|j| (0..5).map(|k| u[i][k] * v[k][j]).sum()).collect()).collect();
-            let minor: Vec<Vec<i128>> = (0..5).map(|i| (0..5).map(|j| s[i][j] as i128).collect()).collect();
+            let s: Vec<Vec<i64>> = (0..6)
+                .map(|i| {
+                    (0..6)
+                        .map(|j| (0..5).map(|k| u[i][k] * v[k][j]).sum())
+                        .collect()
+                })
+                .collect();
+            let minor: Vec<Vec<i128>> = (0..5)
+                .map(|i| (0..5).map(|j| s[i][j] as i128).collect())
+                .collect();
             let c = det_exact(&minor);
             if c == 0 {
                 continue;
             }
             let eps = 2f64.powi(-40);
-            let a: [[Interval; 6]; 6] = std::array::from_fn(|i| std::array::from_fn(|j| pt(s[i][j] as f64 + if i == 5 && j == 5 { eps } else { 0.0 })));
+            let a: [[Interval; 6]; 6] = std::array::from_fn(|i| {
+                std::array::from_fn(|j| {
+                    pt(s[i][j] as f64 + if i == 5 && j == 5 { eps } else { 0.0 })
+                })
+            });
             cases += 1;
             let plain = gauss_solve(a, [pt(0.0); 6]).is_ok();
             if let Some(sg) = det_sign(&a) {
@@ -1096,6 +1297,9 @@ mod tests {
             }
         }
         // Plain elimination fails on most of these; the preconditioned form decides most.
-        assert!(rescued > cases / 4 && proven > cases * 3 / 4, "{rescued} {proven} {cases}");
+        assert!(
+            rescued > cases / 4 && proven > cases * 3 / 4,
+            "{rescued} {proven} {cases}"
+        );
     }
 }

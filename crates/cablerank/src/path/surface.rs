@@ -40,9 +40,19 @@ pub struct SurfaceEnclosure {
 enum Shape {
     Expression(Expr),
     /// `c = centre + u (cos v e1 + sin v e2)`.
-    Disk { centre: [f64; 3], radius: f64, e1: [f64; 3], e2: [f64; 3] },
+    Disk {
+        centre: [f64; 3],
+        radius: f64,
+        e1: [f64; 3],
+        e2: [f64; 3],
+    },
     /// `c = corner + u a + v b` with `a`, `b` the enclosed unit edge vectors.
-    Rectangle { corner: [f64; 3], a: IVec3, b: IVec3, lengths: (f64, f64) },
+    Rectangle {
+        corner: [f64; 3],
+        a: IVec3,
+        b: IVec3,
+        lengths: (f64, f64),
+    },
 }
 
 /// A surface `c(u, v)` of the platform reference point over `[u0, u1] x [v0, v1]`, at
@@ -58,10 +68,16 @@ pub struct Surface {
 /// A finite range `a <= b` (a single value allowed) for the option `name`.
 fn check_closed_range(name: &str, (a, b): (f64, f64)) -> Result<()> {
     if !(a.is_finite() && b.is_finite()) {
-        return Err(Error::argument(name, format!("expected a finite parameter range, found [{a}, {b}]")));
+        return Err(Error::argument(
+            name,
+            format!("expected a finite parameter range, found [{a}, {b}]"),
+        ));
     }
     if b < a {
-        return Err(Error::argument(name, format!("the parameter range [{a}, {b}] is reversed: expected a <= b")));
+        return Err(Error::argument(
+            name,
+            format!("the parameter range [{a}, {b}] is reversed: expected a <= b"),
+        ));
     }
     Ok(())
 }
@@ -87,12 +103,20 @@ impl Surface {
     /// A surface from compiled expressions in two variables `u`, `v`, three outputs.
     pub fn from_expression(e: Expr, u: (f64, f64), v: (f64, f64)) -> Result<Surface> {
         if e.num_outputs() != 3 || e.variables().len() != 2 {
-            return Err(Error::argument("--surface", "a surface needs three expressions x, y, z in two variables u, v"));
+            return Err(Error::argument(
+                "--surface",
+                "a surface needs three expressions x, y, z in two variables u, v",
+            ));
         }
         check_closed_range("--u", u)?;
         check_closed_range("--v", v)?;
         let description = format!("({})", e.text().trim());
-        Ok(Surface { shape: Shape::Expression(e), u, v, description })
+        Ok(Surface {
+            shape: Shape::Expression(e),
+            u,
+            v,
+            description,
+        })
     }
 
     /// The disk of centre `centre` and radius `radius` (m) in `plane`:
@@ -102,11 +126,29 @@ impl Surface {
     pub fn disk(centre: [f64; 3], radius: f64, plane: Plane) -> Result<Surface> {
         check_point("--disk", &centre)?;
         if !(radius.is_finite() && radius > 0.0) {
-            return Err(Error::argument("--disk", format!("expected a positive radius in metres, found {radius}")));
+            return Err(Error::argument(
+                "--disk",
+                format!("expected a positive radius in metres, found {radius}"),
+            ));
         }
         let (e1, e2) = plane_frame(plane)?;
-        let description = format!("disk of centre {} and radius {} m, {}", fmt_point(&centre), radius, plane_name(plane));
-        Ok(Surface { shape: Shape::Disk { centre, radius, e1, e2 }, u: (0.0, radius), v: (0.0, 2.0 * std::f64::consts::PI), description })
+        let description = format!(
+            "disk of centre {} and radius {} m, {}",
+            fmt_point(&centre),
+            radius,
+            plane_name(plane)
+        );
+        Ok(Surface {
+            shape: Shape::Disk {
+                centre,
+                radius,
+                e1,
+                e2,
+            },
+            u: (0.0, radius),
+            v: (0.0, 2.0 * std::f64::consts::PI),
+            description,
+        })
     }
 
     /// The rectangle with corner `p` and the two neighbouring corners `q` and `r` (m; the
@@ -135,8 +177,23 @@ impl Surface {
         let (pi, qi, ri) = (pt3(p), pt3(q), pt3(r));
         let a: IVec3 = std::array::from_fn(|k| (qi[k] - pi[k]) / pt(la));
         let b: IVec3 = std::array::from_fn(|k| (ri[k] - pi[k]) / pt(lb));
-        let description = format!("rectangle with corner {} and edges to {} and {}", fmt_point(&p), fmt_point(&q), fmt_point(&r));
-        Ok(Surface { shape: Shape::Rectangle { corner: p, a, b, lengths: (la, lb) }, u: (0.0, la), v: (0.0, lb), description })
+        let description = format!(
+            "rectangle with corner {} and edges to {} and {}",
+            fmt_point(&p),
+            fmt_point(&q),
+            fmt_point(&r)
+        );
+        Ok(Surface {
+            shape: Shape::Rectangle {
+                corner: p,
+                a,
+                b,
+                lengths: (la, lb),
+            },
+            u: (0.0, la),
+            v: (0.0, lb),
+            description,
+        })
     }
 
     /// The same surface on other parameter ranges (each may be a single value): any ranges
@@ -147,7 +204,13 @@ impl Surface {
         check_closed_range("--v", v)?;
         let within = |name: &str, r: (f64, f64), own: (f64, f64)| -> Result<()> {
             if r.0 < own.0 || r.1 > own.1 {
-                return Err(Error::argument(name, format!("the range [{}, {}] is not within the shape's parameter range [{}, {}]", r.0, r.1, own.0, own.1)));
+                return Err(Error::argument(
+                    name,
+                    format!(
+                        "the range [{}, {}] is not within the shape's parameter range [{}, {}]",
+                        r.0, r.1, own.0, own.1
+                    ),
+                ));
             }
             Ok(())
         };
@@ -185,7 +248,9 @@ impl Surface {
                 let (s, c) = v.sin_cos();
                 std::array::from_fn(|k| centre[k] + u * (c * e1[k] + s * e2[k]))
             }
-            Shape::Rectangle { corner, a, b, .. } => std::array::from_fn(|k| corner[k] + u * a[k].mid() + v * b[k].mid()),
+            Shape::Rectangle { corner, a, b, .. } => {
+                std::array::from_fn(|k| corner[k] + u * a[k].mid() + v * b[k].mid())
+            }
         }
     }
 
@@ -259,12 +324,34 @@ mod tests {
                         let (u, v) = (ua + f * (ub - ua), va + f * (vb - va));
                         let c = s.point_f64(u, v);
                         let h = 1e-6;
-                        let du: Vec<f64> = (0..3).map(|l| (s.point_f64(u + h, v)[l] - s.point_f64(u - h, v)[l]) / (2.0 * h)).collect();
-                        let dv: Vec<f64> = (0..3).map(|l| (s.point_f64(u, v + h)[l] - s.point_f64(u, v - h)[l]) / (2.0 * h)).collect();
+                        let du: Vec<f64> = (0..3)
+                            .map(|l| {
+                                (s.point_f64(u + h, v)[l] - s.point_f64(u - h, v)[l]) / (2.0 * h)
+                            })
+                            .collect();
+                        let dv: Vec<f64> = (0..3)
+                            .map(|l| {
+                                (s.point_f64(u, v + h)[l] - s.point_f64(u, v - h)[l]) / (2.0 * h)
+                            })
+                            .collect();
                         for l in 0..3 {
-                            assert!(e.c[l].inf() - 1e-12 <= c[l] && c[l] <= e.c[l].sup() + 1e-12, "{} at ({u}, {v}): {:?} {}", s.description(), e.c[l], c[l]);
-                            assert!(e.du[l].inf() - 1e-6 <= du[l] && du[l] <= e.du[l].sup() + 1e-6, "{} c_u at ({u}, {v})", s.description());
-                            assert!(e.dv[l].inf() - 1e-6 <= dv[l] && dv[l] <= e.dv[l].sup() + 1e-6, "{} c_v at ({u}, {v})", s.description());
+                            assert!(
+                                e.c[l].inf() - 1e-12 <= c[l] && c[l] <= e.c[l].sup() + 1e-12,
+                                "{} at ({u}, {v}): {:?} {}",
+                                s.description(),
+                                e.c[l],
+                                c[l]
+                            );
+                            assert!(
+                                e.du[l].inf() - 1e-6 <= du[l] && du[l] <= e.du[l].sup() + 1e-6,
+                                "{} c_u at ({u}, {v})",
+                                s.description()
+                            );
+                            assert!(
+                                e.dv[l].inf() - 1e-6 <= dv[l] && dv[l] <= e.dv[l].sup() + 1e-6,
+                                "{} c_v at ({u}, {v})",
+                                s.description()
+                            );
                         }
                     }
                 }
@@ -274,10 +361,16 @@ mod tests {
 
     #[test]
     fn shapes_enclose_their_points_and_derivatives() {
-        check_enclosures(&Surface::parse("1+u*cos(v), u*sin(v), 2", (0.0, 0.4), (0.0, 6.0)).unwrap());
+        check_enclosures(
+            &Surface::parse("1+u*cos(v), u*sin(v), 2", (0.0, 0.4), (0.0, 6.0)).unwrap(),
+        );
         check_enclosures(&Surface::disk([1.0, 0.0, 2.0], 0.4, Plane::XY).unwrap());
-        check_enclosures(&Surface::disk([0.0, 0.5, 2.0], 0.3, Plane::Normal([1.0, 2.0, 3.0])).unwrap());
-        check_enclosures(&Surface::rectangle([0.0, 0.0, 2.0], [1.0, 0.0, 2.0], [0.0, 0.5, 2.5]).unwrap());
+        check_enclosures(
+            &Surface::disk([0.0, 0.5, 2.0], 0.3, Plane::Normal([1.0, 2.0, 3.0])).unwrap(),
+        );
+        check_enclosures(
+            &Surface::rectangle([0.0, 0.0, 2.0], [1.0, 0.0, 2.0], [0.0, 0.5, 2.5]).unwrap(),
+        );
     }
 
     #[test]
@@ -300,17 +393,33 @@ mod tests {
     #[test]
     fn bad_surfaces() {
         let e = |r: Result<Surface>| r.unwrap_err().to_string();
-        assert!(e(Surface::parse("u, v", (0.0, 1.0), (0.0, 1.0))).contains("expected 3 comma-separated expressions"));
-        assert!(e(Surface::parse("u, v, t", (0.0, 1.0), (0.0, 1.0))).starts_with("--surface: column 7: unknown name 't' (the variables are u, v"));
-        assert!(e(Surface::parse("u, v, 2", (1.0, 0.0), (0.0, 1.0))).starts_with("--u: the parameter range [1, 0] is reversed"));
-        assert!(e(Surface::parse("u, v, 2", (0.0, 1.0), (f64::NAN, 1.0))).starts_with("--v: expected a finite parameter range"));
+        assert!(e(Surface::parse("u, v", (0.0, 1.0), (0.0, 1.0)))
+            .contains("expected 3 comma-separated expressions"));
+        assert!(e(Surface::parse("u, v, t", (0.0, 1.0), (0.0, 1.0)))
+            .starts_with("--surface: column 7: unknown name 't' (the variables are u, v"));
+        assert!(e(Surface::parse("u, v, 2", (1.0, 0.0), (0.0, 1.0)))
+            .starts_with("--u: the parameter range [1, 0] is reversed"));
+        assert!(e(Surface::parse("u, v, 2", (0.0, 1.0), (f64::NAN, 1.0)))
+            .starts_with("--v: expected a finite parameter range"));
         assert!(Surface::parse("u, v, 2", (0.0, 1.0), (0.5, 0.5)).is_ok());
-        assert!(e(Surface::disk([0.0; 3], 0.0, Plane::XY)).starts_with("--disk: expected a positive radius"));
-        assert!(e(Surface::disk([f64::NAN, 0.0, 0.0], 1.0, Plane::XY)).starts_with("--disk: expected finite coordinates"));
-        assert!(e(Surface::rectangle([0.0; 3], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0])).contains("not orthogonal (angle 45"));
-        assert!(e(Surface::rectangle([0.0; 3], [0.0; 3], [1.0, 1.0, 0.0])).contains("three distinct corners"));
+        assert!(e(Surface::disk([0.0; 3], 0.0, Plane::XY))
+            .starts_with("--disk: expected a positive radius"));
+        assert!(e(Surface::disk([f64::NAN, 0.0, 0.0], 1.0, Plane::XY))
+            .starts_with("--disk: expected finite coordinates"));
+        assert!(e(Surface::rectangle(
+            [0.0; 3],
+            [1.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0]
+        ))
+        .contains("not orthogonal (angle 45"));
+        assert!(e(Surface::rectangle([0.0; 3], [0.0; 3], [1.0, 1.0, 0.0]))
+            .contains("three distinct corners"));
         let d = Surface::disk([0.0, 0.0, 2.0], 0.4, Plane::XY).unwrap();
-        assert!(e(d.clone().with_ranges((0.0, 0.5), (0.0, 1.0))).starts_with("--u: the range [0, 0.5] is not within"));
-        assert_eq!(d.with_ranges((0.1, 0.4), (-1.0, 7.0)).unwrap().ranges(), ((0.1, 0.4), (-1.0, 7.0)));
+        assert!(e(d.clone().with_ranges((0.0, 0.5), (0.0, 1.0)))
+            .starts_with("--u: the range [0, 0.5] is not within"));
+        assert_eq!(
+            d.with_ranges((0.1, 0.4), (-1.0, 7.0)).unwrap().ranges(),
+            ((0.1, 0.4), (-1.0, 7.0))
+        );
     }
 }

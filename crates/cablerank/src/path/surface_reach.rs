@@ -37,8 +37,12 @@
 //!
 //! May depend on: `error`, `interval`, `solve`, `robot`, `statics`, `criteria`, `path`.
 
-use super::reach::{by_decreasing_index, carrier_reach, grid_points, order_certified, Carrier, ParamWitness};
-use super::segments::{check_frame, enclose, enclose_on_box, status_from_signs, DirectGeometry, FrameQuery, Probe};
+use super::reach::{
+    by_decreasing_index, carrier_reach, grid_points, order_certified, Carrier, ParamWitness,
+};
+use super::segments::{
+    check_frame, enclose, enclose_on_box, status_from_signs, DirectGeometry, FrameQuery, Probe,
+};
 use super::Surface;
 use crate::criteria::{cc_polynomials, Condition, Enclosure};
 use crate::error::Result;
@@ -80,7 +84,12 @@ pub struct SurfaceReachOptions {
 
 impl Default for SurfaceReachOptions {
     fn default() -> Self {
-        SurfaceReachOptions { tol: 1e-9, max_radius: None, max_boxes: 400_000, validity_boxes: 200_000 }
+        SurfaceReachOptions {
+            tol: 1e-9,
+            max_radius: None,
+            max_boxes: 400_000,
+            validity_boxes: 200_000,
+        }
     }
 }
 
@@ -129,7 +138,12 @@ pub enum NotValid {
     /// At the surface point `c(u, v)` (enclosed with intervals) the tension of `cable` is
     /// proven negative (its determinant and `det M_S` have proven opposite signs). `position`
     /// is the floating-point `c(u, v)`, for people.
-    Invalid { u: f64, v: f64, position: [f64; 3], cable: usize },
+    Invalid {
+        u: f64,
+        v: f64,
+        position: [f64; 3],
+        cable: usize,
+    },
     /// `det M_S` has proven opposite signs at the surface points of parameters `ends[0]` and
     /// `ends[1]` (each `(u, v)`): it vanishes, and the CC is singular, at a point of the
     /// surface on the image of the parameter segment between them.
@@ -207,7 +221,10 @@ impl CcDets<'_> {
             return None;
         }
         let off: IVec3 = std::array::from_fn(|l| c[l] - self.c0[l]);
-        Some(std::array::from_fn(|j| sign(enclose_on_box(&self.tf[j], &off)).or_else(|| self.geometry.sign(self.cables, j, &c))))
+        Some(std::array::from_fn(|j| {
+            sign(enclose_on_box(&self.tf[j], &off))
+                .or_else(|| self.geometry.sign(self.cables, j, &c))
+        }))
     }
 
     fn probe(&self, b: &[(f64, f64); 2]) -> Probe<2> {
@@ -227,17 +244,33 @@ impl CcDets<'_> {
 
     /// Determinant `j` has the sign opposite to the reference on a box containing `q`: the
     /// certificate of non-validity at `q`, when `det M_S` has a proven sign there.
-    fn certificate(&self, reference: ([f64; 2], [Option<i8>; 7]), q: [f64; 2], j: usize) -> Option<NotValid> {
+    fn certificate(
+        &self,
+        reference: ([f64; 2], [Option<i8>; 7]),
+        q: [f64; 2],
+        j: usize,
+    ) -> Option<NotValid> {
         let (r, rs) = reference;
-        let det_q = if j == 6 { Some(-rs[6]?) } else { self.signs_at(q)?[6] };
+        let det_q = if j == 6 {
+            Some(-rs[6]?)
+        } else {
+            self.signs_at(q)?[6]
+        };
         let det_q = det_q?;
         if Some(det_q) != rs[6] {
             // det M_S: proven sign rs[6] at r, the opposite at q.
-            return Some(NotValid::Singular { ends: [(r[0], r[1]), (q[0], q[1])] });
+            return Some(NotValid::Singular {
+                ends: [(r[0], r[1]), (q[0], q[1])],
+            });
         }
         // det M_S keeps its sign and det M_S^(j) flipped: at r they agree, so at q they have
         // proven opposite signs, and tension j is negative there.
-        Some(NotValid::Invalid { u: q[0], v: q[1], position: self.surface.point_f64(q[0], q[1]), cable: self.cables[j] })
+        Some(NotValid::Invalid {
+            u: q[0],
+            v: q[1],
+            position: self.surface.point_f64(q[0], q[1]),
+            cable: self.cables[j],
+        })
     }
 
     fn validity(&self, max_boxes: usize) -> Validity {
@@ -246,8 +279,15 @@ impl CcDets<'_> {
             let Some(s) = self.signs_at(q) else { continue };
             match status_from_signs(&s) {
                 Status::Invalid => {
-                    let j = (0..6).find(|&j| s[j].is_some() && s[j] != s[6]).expect("an invalid status has a tension of the opposite sign");
-                    return Validity::Not(NotValid::Invalid { u: q[0], v: q[1], position: self.surface.point_f64(q[0], q[1]), cable: self.cables[j] });
+                    let j = (0..6)
+                        .find(|&j| s[j].is_some() && s[j] != s[6])
+                        .expect("an invalid status has a tension of the opposite sign");
+                    return Validity::Not(NotValid::Invalid {
+                        u: q[0],
+                        v: q[1],
+                        position: self.surface.point_f64(q[0], q[1]),
+                        cable: self.cables[j],
+                    });
                 }
                 Status::Valid if reference.is_none() => reference = Some((q, s)),
                 _ => {}
@@ -265,7 +305,9 @@ impl CcDets<'_> {
         while let Some((b, active)) = stack.pop() {
             boxes += 1;
             if boxes > max_boxes {
-                return Validity::Undecided(format!("the box budget of the validity check ({max_boxes}) ran out"));
+                return Validity::Undecided(format!(
+                    "the box budget of the validity check ({max_boxes}) ran out"
+                ));
             }
             let p = self.probe(&b);
             let mut keep = Vec::new();
@@ -287,12 +329,15 @@ impl CcDets<'_> {
                 continue;
             }
             // Split the parameter of largest extent in metres (width times speed).
-            let metric = |k: usize| (b[k].1 - b[k].0) * p.dc[k].iter().map(|x| x.mag()).fold(0.0, f64::max);
+            let metric =
+                |k: usize| (b[k].1 - b[k].0) * p.dc[k].iter().map(|x| x.mag()).fold(0.0, f64::max);
             let splittable = |k: usize| {
                 let m = p.tm[k];
                 m > b[k].0 && m < b[k].1
             };
-            let k = (0..2).filter(|&k| splittable(k)).max_by(|&x, &y| metric(x).total_cmp(&metric(y)));
+            let k = (0..2)
+                .filter(|&k| splittable(k))
+                .max_by(|&x, &y| metric(x).total_cmp(&metric(y)));
             match k {
                 Some(k) if metric(k) > 1e-10 || !metric(k).is_finite() => {
                     let (mut lo, mut hi) = (b, b);
@@ -335,20 +380,37 @@ fn prepare(robot: &Robot, surface: &Surface, rotation: &Rotation) -> Result<[f64
 fn check_rmax(robot: &Robot, opt: &SurfaceReachOptions) -> Result<f64> {
     crate::criteria::reach::check_search(opt.tol, opt.max_radius, opt.max_boxes)?;
     if opt.validity_boxes == 0 {
-        return Err(crate::error::Error::argument("--max-boxes", "expected a positive number of boxes for the validity check, found 0"));
+        return Err(crate::error::Error::argument(
+            "--max-boxes",
+            "expected a positive number of boxes for the validity check, found 0",
+        ));
     }
     Ok(opt.max_radius.unwrap_or_else(|| robot.default_max_radius()))
 }
 
 #[allow(clippy::too_many_arguments)]
-fn reach_checked(robot: &Robot, surface: &Surface, rotation: &Rotation, c0: [f64; 3], geometry: &DirectGeometry, cables: &[usize], rmax: f64, opt: &SurfaceReachOptions) -> CcSurfaceReach {
+fn reach_checked(
+    robot: &Robot,
+    surface: &Surface,
+    rotation: &Rotation,
+    c0: [f64; 3],
+    geometry: &DirectGeometry,
+    cables: &[usize],
+    rmax: f64,
+    opt: &SurfaceReachOptions,
+) -> CcSurfaceReach {
     let polys = cc_polynomials(robot, rotation, c0, cables);
     let dets = CcDets {
         surface,
         ranges: Carrier::<2>::ranges(surface),
         c0: c0.map(pt),
         cables,
-        tf: polys.tension.iter().chain(std::iter::once(&polys.singularity)).map(TaylorForm::new).collect(),
+        tf: polys
+            .tension
+            .iter()
+            .chain(std::iter::once(&polys.singularity))
+            .map(TaylorForm::new)
+            .collect(),
         geometry,
     };
     let not_whole = |not_valid: Option<NotValid>, reason: String| CcSurfaceReach {
@@ -373,11 +435,29 @@ fn reach_checked(robot: &Robot, surface: &Surface, rotation: &Rotation, c0: [f64
             };
             return not_whole(Some(w), why);
         }
-        Validity::Undecided(why) => return not_whole(None, format!("validity on the whole surface undecided: {why}")),
+        Validity::Undecided(why) => {
+            return not_whole(
+                None,
+                format!("validity on the whole surface undecided: {why}"),
+            )
+        }
         Validity::Whole => {}
     }
-    let r = carrier_reach::<Surface, 2>(robot, surface, rotation, c0, cables, rmax, opt.tol, opt.max_boxes);
-    let witness = |w: ParamWitness<2>| SurfaceWitness { u: w.p[0], v: w.p[1], ends: w.ends };
+    let r = carrier_reach::<Surface, 2>(
+        robot,
+        surface,
+        rotation,
+        c0,
+        cables,
+        rmax,
+        opt.tol,
+        opt.max_boxes,
+    );
+    let witness = |w: ParamWitness<2>| SurfaceWitness {
+        u: w.p[0],
+        v: w.p[1],
+        ends: w.ends,
+    };
     let conditions = r
         .conditions
         .into_iter()
@@ -396,7 +476,14 @@ fn reach_checked(robot: &Robot, surface: &Surface, rotation: &Rotation, c0: [f64
         valid_on_whole_surface: true,
         not_valid: None,
         index: Some(r.index),
-        argmin: r.argmin.map(|(a, condition, condition_certified)| SurfaceArgmin { u: a[0], v: a[1], condition, condition_certified }),
+        argmin: r
+            .argmin
+            .map(|(a, condition, condition_certified)| SurfaceArgmin {
+                u: a[0],
+                v: a[1],
+                condition,
+                condition_certified,
+            }),
         witness: r.witness.map(witness),
         conditions,
         certified: r.certified,
@@ -409,17 +496,30 @@ fn reach_checked(robot: &Robot, surface: &Surface, rotation: &Rotation, c0: [f64
 ///
 /// Errors: invalid options or cables; a surface leaving the robot's frame or whose
 /// expression is not defined on its whole parameter box.
-pub fn surface_reach(robot: &Robot, surface: &Surface, rotation: &Rotation, cables: &[usize], opt: &SurfaceReachOptions) -> Result<CcSurfaceReach> {
+pub fn surface_reach(
+    robot: &Robot,
+    surface: &Surface,
+    rotation: &Rotation,
+    cables: &[usize],
+    opt: &SurfaceReachOptions,
+) -> Result<CcSurfaceReach> {
     let rmax = check_rmax(robot, opt)?;
     let cables = check_cc(robot, cables, "--cc")?;
     let c0 = prepare(robot, surface, rotation)?;
     let geometry = DirectGeometry::new(robot, rotation);
-    Ok(reach_checked(robot, surface, rotation, c0, &geometry, &cables, rmax, opt))
+    Ok(reach_checked(
+        robot, surface, rotation, c0, &geometry, &cables, rmax, opt,
+    ))
 }
 
 /// Criterion 1 over `surface` for every 6-cable CC: those valid on the whole surface ranked
 /// by decreasing index, then the undecided ones, then those proven not valid on it.
-pub fn surface_rank(robot: &Robot, surface: &Surface, rotation: &Rotation, opt: &SurfaceReachOptions) -> Result<SurfaceRanking> {
+pub fn surface_rank(
+    robot: &Robot,
+    surface: &Surface,
+    rotation: &Rotation,
+    opt: &SurfaceReachOptions,
+) -> Result<SurfaceRanking> {
     let rmax = check_rmax(robot, opt)?;
     let c0 = prepare(robot, surface, rotation)?;
     let geometry = DirectGeometry::new(robot, rotation);
@@ -430,11 +530,31 @@ pub fn surface_rank(robot: &Robot, surface: &Surface, rotation: &Rotation, opt: 
             reach_checked(robot, surface, rotation, c0, &geometry, &cables, rmax, opt)
         })
         .collect();
-    let group = |c: &CcSurfaceReach| if c.valid_on_whole_surface { 0 } else if c.undecided() { 1 } else { 2 };
+    let group = |c: &CcSurfaceReach| {
+        if c.valid_on_whole_surface {
+            0
+        } else if c.undecided() {
+            1
+        } else {
+            2
+        }
+    };
     all.sort_by(|a, b| {
-        group(a).cmp(&group(b)).then_with(|| by_decreasing_index(a.index, b.index))
+        group(a)
+            .cmp(&group(b))
+            .then_with(|| by_decreasing_index(a.index, b.index))
     });
-    let whole: Vec<Option<Enclosure>> = all.iter().filter(|c| c.valid_on_whole_surface).map(|c| c.index).collect();
+    let whole: Vec<Option<Enclosure>> = all
+        .iter()
+        .filter(|c| c.valid_on_whole_surface)
+        .map(|c| c.index)
+        .collect();
     let order_certified = order_certified(&whole);
-    Ok(SurfaceRanking { ranges: surface.ranges(), tol: opt.tol, max_radius: rmax, configurations: all, order_certified })
+    Ok(SurfaceRanking {
+        ranges: surface.ranges(),
+        tol: opt.tol,
+        max_radius: rmax,
+        configurations: all,
+        order_certified,
+    })
 }

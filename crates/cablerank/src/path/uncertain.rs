@@ -13,12 +13,20 @@ use crate::statics::{check_cc, Rotation};
 /// Criterion 3 for one CC along `path`. The CC must be valid on the whole path in the
 /// nominal model (certified validity intervals, [`segments`]); the path must stay in the
 /// frame. Errors name `--path`/`--cc`.
-pub fn path_uncertain(robot: &Robot, path: &Path, rotation: &Rotation, cables: &[usize], opt: &UncertainOptions) -> Result<CcUncertain> {
+pub fn path_uncertain(
+    robot: &Robot,
+    path: &Path,
+    rotation: &Rotation,
+    cables: &[usize],
+    opt: &UncertainOptions,
+) -> Result<CcUncertain> {
     let cc = check_cc(robot, cables, "--cc")?;
     let seg = segments(robot, path, rotation, &SegmentOptions::default())?;
     let (t0, t1) = path.range();
     let mine = seg.configurations.iter().find(|c| c.cables == cc);
-    let whole = mine.map(|c| super::reach::covers_whole_path(&c.intervals, t0, t1)).unwrap_or(false);
+    let whole = mine
+        .map(|c| super::reach::covers_whole_path(&c.intervals, t0, t1))
+        .unwrap_or(false);
     if !whole {
         return Err(Error::argument(
             "--cc",
@@ -31,7 +39,14 @@ pub fn path_uncertain(robot: &Robot, path: &Path, rotation: &Rotation, cables: &
     let nominal = |t: Interval| -> Result<([Interval; 3], [Interval; 3])> {
         let e = path.enclose(t);
         if !e.domain.is_defined() {
-            return Err(Error::argument("--path", format!("the path's expression is not proven defined on [{}, {}]", t.inf(), t.sup())));
+            return Err(Error::argument(
+                "--path",
+                format!(
+                    "the path's expression is not proven defined on [{}, {}]",
+                    t.inf(),
+                    t.sup()
+                ),
+            ));
         }
         Ok((e.c, e.dc))
     };

@@ -21,7 +21,10 @@
 //! mass and the centre of mass are given as options (and no cable is attached relative to
 //! the centre of mass): then it is not needed, and there is no reference pose.
 
-use super::import::{child, elements, fmt_point, line, parse_xml, read_text, summary, text_numbers, ImportOptions, Parsed};
+use super::import::{
+    child, elements, fmt_point, line, parse_xml, read_text, summary, text_numbers, ImportOptions,
+    Parsed,
+};
 use super::Cable;
 use crate::error::{Error, Result, Source};
 use roxmltree::{Document, Node};
@@ -29,7 +32,9 @@ use std::path::Path;
 
 /// The default bodies file of a cables file: `X_cables.xml` -> `X_bodies.xml`.
 pub fn bodies_beside(cables_path: &str) -> Option<String> {
-    cables_path.strip_suffix("_cables.xml").map(|stem| format!("{stem}_bodies.xml"))
+    cables_path
+        .strip_suffix("_cables.xml")
+        .map(|stem| format!("{stem}_bodies.xml"))
 }
 
 /// What the bodies file gives.
@@ -42,8 +47,18 @@ struct Bodies {
     notes: Vec<String>,
 }
 
-fn field(origin: &Source, field: impl Into<String>, expected: impl Into<String>, found: impl Into<String>) -> Error {
-    Error::Field { origin: origin.clone(), field: field.into(), expected: expected.into(), found: found.into() }
+fn field(
+    origin: &Source,
+    field: impl Into<String>,
+    expected: impl Into<String>,
+    found: impl Into<String>,
+) -> Error {
+    Error::Field {
+        origin: origin.clone(),
+        field: field.into(),
+        expected: expected.into(),
+        found: found.into(),
+    }
 }
 
 /// A cable as read, before the bodies are known.
@@ -54,37 +69,64 @@ struct RawCable {
     relative_to_com: bool,
 }
 
-pub(super) fn read(doc: &Document, origin: &Source, path: &str, opts: &ImportOptions) -> Result<Parsed> {
+pub(super) fn read(
+    doc: &Document,
+    origin: &Source,
+    path: &str,
+    opts: &ImportOptions,
+) -> Result<Parsed> {
     let root = doc.root_element();
     let mut dropped = Vec::new();
     let mut warnings = Vec::new();
 
     // The cable set.
     let sets: Vec<Node> = elements(root, "cable_set").collect();
-    let ids: Vec<&str> = sets.iter().map(|s| s.attribute("id").unwrap_or("")).collect();
+    let ids: Vec<&str> = sets
+        .iter()
+        .map(|s| s.attribute("id").unwrap_or(""))
+        .collect();
     let set = match root.attribute("default_cable_set") {
-        Some(id) => *sets.iter().find(|s| s.attribute("id") == Some(id)).ok_or_else(|| {
-            field(
-                origin,
-                "cables@default_cable_set",
-                format!("the id of one of the <cable_set> elements ({})", ids.iter().map(|i| format!("{i:?}")).collect::<Vec<_>>().join(", ")),
-                format!("{id:?} (line {})", line(root)),
-            )
-        })?,
+        Some(id) => *sets
+            .iter()
+            .find(|s| s.attribute("id") == Some(id))
+            .ok_or_else(|| {
+                field(
+                    origin,
+                    "cables@default_cable_set",
+                    format!(
+                        "the id of one of the <cable_set> elements ({})",
+                        ids.iter()
+                            .map(|i| format!("{i:?}"))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                    format!("{id:?} (line {})", line(root)),
+                )
+            })?,
         None if sets.len() == 1 => sets[0],
         None => {
             return Err(field(
                 origin,
                 "cables@default_cable_set",
                 "the id of the cable set to read (the file has several <cable_set>)",
-                format!("nothing (the attribute is missing on <cables> at line {})", line(root)),
+                format!(
+                    "nothing (the attribute is missing on <cables> at line {})",
+                    line(root)
+                ),
             ))
         }
     };
     let set_id = set.attribute("id").unwrap_or("").to_string();
-    let others: Vec<String> = ids.iter().filter(|i| **i != set_id).map(|i| format!("{i:?}")).collect();
+    let others: Vec<String> = ids
+        .iter()
+        .filter(|i| **i != set_id)
+        .map(|i| format!("{i:?}"))
+        .collect();
     if !others.is_empty() {
-        dropped.push(format!("cable sets other than the default {set_id:?}: {}", others.join(", ")));
+        dropped.push(format!(
+            "cable sets other than the default {set_id:?}: {}",
+            others.join(", ")
+        ));
     }
 
     // The cables.
@@ -97,26 +139,38 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str, opts: &ImportOpt
         let tag = c.tag_name().name();
         let f = format!("cable_set[{set_id}].{tag}[{}]", k + 1);
         if !tag.starts_with("cable") {
-            return Err(field(origin, f, "a cable element such as <cable_ideal>", format!("<{tag}> (line {})", line(c))));
+            return Err(field(
+                origin,
+                f,
+                "a cable element such as <cable_ideal>",
+                format!("<{tag}> (line {})", line(c)),
+            ));
         }
         if tag != "cable_ideal" {
             non_ideal.push(format!("cable {} is <{tag}>", k + 1));
         }
-        let relative_to_com = match c.attribute("attachment_reference") {
-            Some("joint") => false,
-            Some("com") => true,
-            Some(other) => {
-                return Err(field(origin, format!("{f}@attachment_reference"), "\"joint\" or \"com\"", format!("{other:?} (line {})", line(c))))
-            }
-            None => {
-                return Err(field(
+        let relative_to_com =
+            match c.attribute("attachment_reference") {
+                Some("joint") => false,
+                Some("com") => true,
+                Some(other) => {
+                    return Err(field(
+                        origin,
+                        format!("{f}@attachment_reference"),
+                        "\"joint\" or \"com\"",
+                        format!("{other:?} (line {})", line(c)),
+                    ))
+                }
+                None => return Err(field(
                     origin,
                     format!("{f}@attachment_reference"),
                     "\"joint\" or \"com\" (what the platform attachment locations are relative to)",
-                    format!("nothing (the attribute is missing on <{tag}> at line {})", line(c)),
-                ))
-            }
-        };
+                    format!(
+                        "nothing (the attribute is missing on <{tag}> at line {})",
+                        line(c)
+                    ),
+                )),
+            };
         if let Some(props) = elements(c, "properties").next() {
             for p in props.children().filter(|p| p.is_element()) {
                 let v = p.text().and_then(|t| t.trim().parse::<f64>().ok());
@@ -131,7 +185,13 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str, opts: &ImportOpt
                 }
             }
         }
-        let atts = child(origin, c, "attachments", &format!("{f}.attachments"), "an <attachments> element with two <attachment>: link 0 (base) and link 1 (platform)")?;
+        let atts = child(
+            origin,
+            c,
+            "attachments",
+            &format!("{f}.attachments"),
+            "an <attachments> element with two <attachment>: link 0 (base) and link 1 (platform)",
+        )?;
         let list: Vec<Node> = atts.children().filter(|a| a.is_element()).collect();
         if list.len() != 2 || list.iter().any(|a| a.tag_name().name() != "attachment") {
             return Err(field(
@@ -151,10 +211,28 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str, opts: &ImportOpt
         let mut attachment = None;
         for (j, a) in list.iter().enumerate() {
             let fa = format!("{f}.attachments.attachment[{}]", j + 1);
-            let link_node = child(origin, *a, "link", &format!("{fa}.link"), "the link number: 0 (the base) or 1 (the platform)")?;
+            let link_node = child(
+                origin,
+                *a,
+                "link",
+                &format!("{fa}.link"),
+                "the link number: 0 (the base) or 1 (the platform)",
+            )?;
             let link_text = link_node.text().unwrap_or("").trim();
-            let loc_node = child(origin, *a, "location", &format!("{fa}.location"), "the location \"x y z\" in metres")?;
-            let loc = text_numbers(origin, loc_node, &format!("{fa}.location"), 3, "three numbers \"x y z\", in metres")?;
+            let loc_node = child(
+                origin,
+                *a,
+                "location",
+                &format!("{fa}.location"),
+                "the location \"x y z\" in metres",
+            )?;
+            let loc = text_numbers(
+                origin,
+                loc_node,
+                &format!("{fa}.location"),
+                3,
+                "three numbers \"x y z\", in metres",
+            )?;
             let loc = [loc[0], loc[1], loc[2]];
             match link_text {
                 "0" if anchor.is_none() => anchor = Some(loc),
@@ -169,8 +247,15 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str, opts: &ImportOpt
                 }
             }
         }
-        let (Some(anchor), Some(attachment)) = (anchor, attachment) else { unreachable!("two attachments, links 0 and 1") };
-        raw.push(RawCable { name: c.attribute("name").map(str::to_string), anchor, attachment, relative_to_com });
+        let (Some(anchor), Some(attachment)) = (anchor, attachment) else {
+            unreachable!("two attachments, links 0 and 1")
+        };
+        raw.push(RawCable {
+            name: c.attribute("name").map(str::to_string),
+            anchor,
+            attachment,
+            relative_to_com,
+        });
     }
     let n = raw.len();
     let mut limits = Vec::new();
@@ -187,7 +272,10 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str, opts: &ImportOpt
         ));
     }
     if !other_properties.is_empty() {
-        dropped.push(format!("other cable <properties>: {}", other_properties.join(", ")));
+        dropped.push(format!(
+            "other cable <properties>: {}",
+            other_properties.join(", ")
+        ));
     }
     if !non_ideal.is_empty() {
         dropped.push(format!(
@@ -241,10 +329,22 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str, opts: &ImportOpt
                 "no CASPR bodies file read{}: the mass and centre of mass are the options', and there is no reference pose",
                 bodies_path.map(|b| format!(" ({b} does not exist)")).unwrap_or_default()
             ));
-            let stem = Path::new(path).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+            let stem = Path::new(path)
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default();
             let name = stem.strip_suffix("_cables").unwrap_or(&stem).to_string();
             let unread = || field(origin, "bodies", "a CASPR bodies file", "nothing");
-            (if name.is_empty() { "robot".into() } else { name }, Err(unread()), Err(unread()), None)
+            (
+                if name.is_empty() {
+                    "robot".into()
+                } else {
+                    name
+                },
+                Err(unread()),
+                Err(unread()),
+                None,
+            )
         }
     };
     // Attachments given relative to the centre of mass: B = com_location + location
@@ -258,7 +358,11 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str, opts: &ImportOpt
                 b[k] += g[k];
             }
         }
-        cables.push(Cable { anchor: c.anchor, attachment: b, name: c.name });
+        cables.push(Cable {
+            anchor: c.anchor,
+            attachment: b,
+            name: c.name,
+        });
     }
     if any_com {
         warnings.push(
@@ -294,10 +398,22 @@ fn read_bodies(text: &str, origin: &Source) -> Result<Bodies> {
     }
     let mut dropped = Vec::new();
     let mut notes = Vec::new();
-    let links = child(origin, root, "links", "links", "a <links> element with one <link_rigid>")?;
-    let display: Vec<&str> = ["display_range", "view_angle"].into_iter().filter(|a| links.has_attribute(*a)).collect();
+    let links = child(
+        origin,
+        root,
+        "links",
+        "links",
+        "a <links> element with one <link_rigid>",
+    )?;
+    let display: Vec<&str> = ["display_range", "view_angle"]
+        .into_iter()
+        .filter(|a| links.has_attribute(*a))
+        .collect();
     if !display.is_empty() {
-        dropped.push(format!("display settings of <links> ({})", display.join(", ")));
+        dropped.push(format!(
+            "display settings of <links> ({})",
+            display.join(", ")
+        ));
     }
     let list: Vec<Node> = links.children().filter(|c| c.is_element()).collect();
     if list.len() != 1 || list[0].tag_name().name() != "link_rigid" {
@@ -308,33 +424,78 @@ fn read_bodies(text: &str, origin: &Source) -> Result<Bodies> {
             format!(
                 "{} elements ({}; line {})",
                 list.len(),
-                list.iter().map(|l| format!("<{}>", l.tag_name().name())).collect::<Vec<_>>().join(", "),
+                list.iter()
+                    .map(|l| format!("<{}>", l.tag_name().name()))
+                    .collect::<Vec<_>>()
+                    .join(", "),
                 line(links)
             ),
         ));
     }
     let link = list[0];
     let f = "link_rigid[1]";
-    let name = link.attribute("name").filter(|s| !s.trim().is_empty()).unwrap_or("robot").to_string();
+    let name = link
+        .attribute("name")
+        .filter(|s| !s.trim().is_empty())
+        .unwrap_or("robot")
+        .to_string();
 
     // Mass and centre of mass (kept as results: options may replace them).
-    let physical = child(origin, link, "physical", &format!("{f}.physical"), "a <physical> element with <mass> and <com_location>");
+    let physical = child(
+        origin,
+        link,
+        "physical",
+        &format!("{f}.physical"),
+        "a <physical> element with <mass> and <com_location>",
+    );
     let mass = physical.clone().and_then(|p| {
-        let m = child(origin, p, "mass", &format!("{f}.physical.mass"), "the platform mass in kg (or give --mass)")?;
-        let v = text_numbers(origin, m, &format!("{f}.physical.mass"), 1, "the platform mass in kg, a positive number")?[0];
+        let m = child(
+            origin,
+            p,
+            "mass",
+            &format!("{f}.physical.mass"),
+            "the platform mass in kg (or give --mass)",
+        )?;
+        let v = text_numbers(
+            origin,
+            m,
+            &format!("{f}.physical.mass"),
+            1,
+            "the platform mass in kg, a positive number",
+        )?[0];
         if v > 0.0 {
             Ok(v)
         } else {
-            Err(field(origin, format!("{f}.physical.mass"), "the platform mass in kg, a positive number", format!("{v} (line {})", line(m))))
+            Err(field(
+                origin,
+                format!("{f}.physical.mass"),
+                "the platform mass in kg, a positive number",
+                format!("{v} (line {})", line(m)),
+            ))
         }
     });
     let center_of_mass = physical.clone().and_then(|p| {
-        let g = child(origin, p, "com_location", &format!("{f}.physical.com_location"), "the centre of mass \"x y z\" in the link frame, m (or give --center-of-mass)")?;
-        let v = text_numbers(origin, g, &format!("{f}.physical.com_location"), 3, "three numbers \"x y z\", in metres")?;
+        let g = child(
+            origin,
+            p,
+            "com_location",
+            &format!("{f}.physical.com_location"),
+            "the centre of mass \"x y z\" in the link frame, m (or give --center-of-mass)",
+        )?;
+        let v = text_numbers(
+            origin,
+            g,
+            &format!("{f}.physical.com_location"),
+            3,
+            "three numbers \"x y z\", in metres",
+        )?;
         Ok([v[0], v[1], v[2]])
     });
     if let Ok(p) = &physical {
-        for e in p.children().filter(|c| c.is_element() && !matches!(c.tag_name().name(), "mass" | "com_location")) {
+        for e in p
+            .children()
+            .filter(|c| c.is_element() && !matches!(c.tag_name().name(), "mass" | "com_location"))
+        {
             dropped.push(match e.tag_name().name() {
                 "inertia" => format!("platform inertia (<inertia>, line {}): statics needs only the mass and centre of mass", line(e)),
                 "end_location" => format!(
@@ -353,11 +514,22 @@ fn read_bodies(text: &str, origin: &Source) -> Result<Bodies> {
         if let Some(num) = elements(parent, "num").next() {
             let t = num.text().unwrap_or("").trim();
             if t != "0" {
-                return Err(field(origin, format!("{f}.parent.num"), "0: the platform hangs from the base", format!("{t:?} (line {})", line(num))));
+                return Err(field(
+                    origin,
+                    format!("{f}.parent.num"),
+                    "0: the platform hangs from the base",
+                    format!("{t:?} (line {})", line(num)),
+                ));
             }
         }
         if let Some(loc) = elements(parent, "location").next() {
-            let v = text_numbers(origin, loc, &format!("{f}.parent.location"), 3, "three numbers \"x y z\", in metres")?;
+            let v = text_numbers(
+                origin,
+                loc,
+                &format!("{f}.parent.location"),
+                3,
+                "three numbers \"x y z\", in metres",
+            )?;
             offset = [v[0], v[1], v[2]];
             if offset != [0.0; 3] {
                 notes.push(format!(
@@ -379,12 +551,16 @@ fn read_bodies(text: &str, origin: &Source) -> Result<Bodies> {
             ));
         }
         if let Some(q) = joint.attribute("q_initial") {
-            let v: Option<Vec<f64>> = q.split_whitespace().map(|s| s.parse::<f64>().ok().filter(|x| x.is_finite())).collect();
+            let v: Option<Vec<f64>> = q
+                .split_whitespace()
+                .map(|s| s.parse::<f64>().ok().filter(|x| x.is_finite()))
+                .collect();
             match v {
                 Some(v) if spatial && v.len() >= 3 => {
                     reference_pose = Some([offset[0] + v[0], offset[1] + v[1], offset[2] + v[2]]);
                     let rot = &v[3..];
-                    let identity = rot.iter().all(|x| *x == 0.0) || (ty == "SPATIAL_QUATERNION" && rot == [1.0, 0.0, 0.0, 0.0]);
+                    let identity = rot.iter().all(|x| *x == 0.0)
+                        || (ty == "SPATIAL_QUATERNION" && rot == [1.0, 0.0, 0.0, 0.0]);
                     if !identity {
                         dropped.push(format!(
                             "the orientation part of q_initial ({}) of the {ty} joint: the reference pose keeps the position only",
@@ -393,26 +569,51 @@ fn read_bodies(text: &str, origin: &Source) -> Result<Bodies> {
                     }
                 }
                 Some(_) if !spatial => {}
-                _ => {
-                    return Err(field(
-                        origin,
-                        format!("{f}.joint@q_initial"),
-                        "whitespace-separated finite numbers, the first three the position in metres",
-                        format!("{q:?} (line {})", line(joint)),
-                    ))
-                }
+                _ => return Err(field(
+                    origin,
+                    format!("{f}.joint@q_initial"),
+                    "whitespace-separated finite numbers, the first three the position in metres",
+                    format!("{q:?} (line {})", line(joint)),
+                )),
             }
         }
-        let lim: Vec<&str> = ["q_min", "q_max", "q_dot_initial", "q_ddot_initial"].into_iter().filter(|a| joint.has_attribute(*a)).collect();
+        let lim: Vec<&str> = ["q_min", "q_max", "q_dot_initial", "q_ddot_initial"]
+            .into_iter()
+            .filter(|a| joint.has_attribute(*a))
+            .collect();
         if !lim.is_empty() {
-            dropped.push(format!("joint limits and initial rates of <joint> ({}, line {})", lim.join(", "), line(joint)));
+            dropped.push(format!(
+                "joint limits and initial rates of <joint> ({}, line {})",
+                lim.join(", "),
+                line(joint)
+            ));
         }
     }
-    for e in link.children().filter(|c| c.is_element() && !matches!(c.tag_name().name(), "joint" | "physical" | "parent")) {
-        dropped.push(format!("<{}> in <link_rigid> (line {}): not read", e.tag_name().name(), line(e)));
+    for e in link.children().filter(|c| {
+        c.is_element() && !matches!(c.tag_name().name(), "joint" | "physical" | "parent")
+    }) {
+        dropped.push(format!(
+            "<{}> in <link_rigid> (line {}): not read",
+            e.tag_name().name(),
+            line(e)
+        ));
     }
-    for e in root.children().filter(|c| c.is_element() && c.tag_name().name() != "links") {
-        dropped.push(format!("<{}> in <bodies_system> (line {}): not read", e.tag_name().name(), line(e)));
+    for e in root
+        .children()
+        .filter(|c| c.is_element() && c.tag_name().name() != "links")
+    {
+        dropped.push(format!(
+            "<{}> in <bodies_system> (line {}): not read",
+            e.tag_name().name(),
+            line(e)
+        ));
     }
-    Ok(Bodies { name, mass, center_of_mass, reference_pose, dropped, notes })
+    Ok(Bodies {
+        name,
+        mass,
+        center_of_mass,
+        reference_pose,
+        dropped,
+        notes,
+    })
 }

@@ -63,7 +63,13 @@ pub struct ImportOptions {
 /// and what was expected: [`Error::Io`], [`Error::Syntax`] (not well-formed XML),
 /// [`Error::Field`], [`Error::NotSuspendedRobot`], and those of [`Robot::new`].
 pub fn import(path: &str, bodies: Option<&str>) -> Result<Imported> {
-    import_with(path, &ImportOptions { bodies: bodies.map(str::to_string), ..ImportOptions::default() })
+    import_with(
+        path,
+        &ImportOptions {
+            bodies: bodies.map(str::to_string),
+            ..ImportOptions::default()
+        },
+    )
 }
 
 /// [`import`] with options: overrides of the mass and centre of mass, and
@@ -71,12 +77,18 @@ pub fn import(path: &str, bodies: Option<&str>) -> Result<Imported> {
 pub fn import_with(path: &str, opts: &ImportOptions) -> Result<Imported> {
     if let Some(m) = opts.mass {
         if !(m.is_finite() && m > 0.0) {
-            return Err(Error::argument("--mass", format!("expected a positive mass in kg, found {m}")));
+            return Err(Error::argument(
+                "--mass",
+                format!("expected a positive mass in kg, found {m}"),
+            ));
         }
     }
     if let Some(g) = opts.center_of_mass {
         if g.iter().any(|x| !x.is_finite()) {
-            return Err(Error::argument("--center-of-mass", format!("expected three finite coordinates x,y,z in metres, found {g:?}")));
+            return Err(Error::argument(
+                "--center-of-mass",
+                format!("expected three finite coordinates x,y,z in metres, found {g:?}"),
+            ));
         }
     }
     let text = read_text(path)?;
@@ -130,11 +142,15 @@ fn finish(p: Parsed, opts: &ImportOptions, origin: Source) -> Result<Imported> {
     let mut warnings = p.warnings;
     let mass = match (opts.mass, &p.mass) {
         (Some(m), Ok(f)) => {
-            notes.push(format!("platform mass: {m} kg (--mass) instead of the file's {f} kg"));
+            notes.push(format!(
+                "platform mass: {m} kg (--mass) instead of the file's {f} kg"
+            ));
             m
         }
         (Some(m), Err(_)) => {
-            notes.push(format!("platform mass: {m} kg (--mass); the file's was not read"));
+            notes.push(format!(
+                "platform mass: {m} kg (--mass); the file's was not read"
+            ));
             m
         }
         (None, Ok(f)) => *f,
@@ -142,11 +158,18 @@ fn finish(p: Parsed, opts: &ImportOptions, origin: Source) -> Result<Imported> {
     };
     let center_of_mass = match (opts.center_of_mass, &p.center_of_mass) {
         (Some(g), Ok(f)) => {
-            notes.push(format!("centre of mass: {} m (--center-of-mass) instead of the file's {} m", fmt_point(g), fmt_point(*f)));
+            notes.push(format!(
+                "centre of mass: {} m (--center-of-mass) instead of the file's {} m",
+                fmt_point(g),
+                fmt_point(*f)
+            ));
             g
         }
         (Some(g), Err(_)) => {
-            notes.push(format!("centre of mass: {} m (--center-of-mass); the file's was not read", fmt_point(g)));
+            notes.push(format!(
+                "centre of mass: {} m (--center-of-mass); the file's was not read",
+                fmt_point(g)
+            ));
             g
         }
         (None, Ok(f)) => *f,
@@ -158,7 +181,10 @@ fn finish(p: Parsed, opts: &ImportOptions, origin: Source) -> Result<Imported> {
             kept.push((format!("mass ({mass} kg)"), "--mass"));
         }
         if opts.center_of_mass.is_none() {
-            kept.push((format!("centre of gravity ({} m)", fmt_point(center_of_mass)), "--center-of-mass"));
+            kept.push((
+                format!("centre of gravity ({} m)", fmt_point(center_of_mass)),
+                "--center-of-mass",
+            ));
         }
         if !kept.is_empty() {
             let what: Vec<&str> = kept.iter().map(|k| k.0.as_str()).collect();
@@ -172,7 +198,14 @@ fn finish(p: Parsed, opts: &ImportOptions, origin: Source) -> Result<Imported> {
             ));
         }
     }
-    let robot = Robot::new(p.name, mass, center_of_mass, DEFAULT_GRAVITY, p.cables, origin.clone())?;
+    let robot = Robot::new(
+        p.name,
+        mass,
+        center_of_mass,
+        DEFAULT_GRAVITY,
+        p.cables,
+        origin.clone(),
+    )?;
     if let Some(w) = com_outside_platform(&robot) {
         warnings.push(w);
     }
@@ -212,7 +245,11 @@ pub const MAX_ANCHOR_DROP: f64 = 0.25;
 /// strictly above its attachment point there (platform frame parallel to the world frame).
 ///
 /// Returns [`Error::NotSuspendedRobot`] naming the anchors and their heights.
-pub fn check_suspended(robot: &Robot, reference_pose: Option<[f64; 3]>, origin: &Source) -> Result<()> {
+pub fn check_suspended(
+    robot: &Robot,
+    reference_pose: Option<[f64; 3]>,
+    origin: &Source,
+) -> Result<()> {
     let (lo, hi) = robot.anchor_bounds();
     let length = (hi[0] - lo[0]).max(hi[1] - lo[1]);
     let limit = MAX_ANCHOR_DROP * length;
@@ -224,11 +261,22 @@ pub fn check_suspended(robot: &Robot, reference_pose: Option<[f64; 3]>, origin: 
         .map(|(i, _)| i + 1)
         .collect();
     if !low.is_empty() {
-        let zs: Vec<f64> = low.iter().map(|&i| robot.cables()[i - 1].anchor[2]).collect();
+        let zs: Vec<f64> = low
+            .iter()
+            .map(|&i| robot.cables()[i - 1].anchor[2])
+            .collect();
         let zmin = zs.iter().cloned().fold(f64::INFINITY, f64::min);
         let zmax = zs.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-        let (noun, verb) = if low.len() == 1 { ("anchor", "is") } else { ("anchors", "are") };
-        let at = if zmin == zmax { format!("z = {zmin}") } else { format!("z = {zmin} to {zmax}") };
+        let (noun, verb) = if low.len() == 1 {
+            ("anchor", "is")
+        } else {
+            ("anchors", "are")
+        };
+        let at = if zmin == zmax {
+            format!("z = {zmin}")
+        } else {
+            format!("z = {zmin} to {zmax}")
+        };
         let reason = format!(
             "{noun} {} {verb} at {at}, {} m below the highest anchor (z = {}), more than {} of the frame's \
              length ({} m, the longer side of the anchors' footprint): the anchors are on two levels, \
@@ -239,7 +287,10 @@ pub fn check_suspended(robot: &Robot, reference_pose: Option<[f64; 3]>, origin: 
             "a quarter",
             round6(length)
         );
-        return Err(Error::NotSuspendedRobot { origin: origin.clone(), reason });
+        return Err(Error::NotSuspendedRobot {
+            origin: origin.clone(),
+            reason,
+        });
     }
     if let Some(p) = reference_pose {
         for (i, c) in robot.cables().iter().enumerate() {
@@ -276,7 +327,10 @@ fn com_outside_platform(robot: &Robot) -> Option<String> {
     let g = robot.center_of_mass();
     let size = (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max);
     let margin = 0.5 * size;
-    let outside: Vec<&str> = (0..3).filter(|&k| g[k] < lo[k] - margin || g[k] > hi[k] + margin).map(|k| ["x", "y", "z"][k]).collect();
+    let outside: Vec<&str> = (0..3)
+        .filter(|&k| g[k] < lo[k] - margin || g[k] > hi[k] + margin)
+        .map(|k| ["x", "y", "z"][k])
+        .collect();
     if outside.is_empty() {
         return None;
     }
@@ -326,14 +380,24 @@ pub(super) fn number_list(v: &[usize]) -> String {
 
 /// Read a file as text.
 pub(super) fn read_text(path: &str) -> Result<String> {
-    std::fs::read_to_string(path).map_err(|e| Error::Io { path: path.to_string(), reason: e.to_string() })
+    std::fs::read_to_string(path).map_err(|e| Error::Io {
+        path: path.to_string(),
+        reason: e.to_string(),
+    })
 }
 
 /// Parse XML text. A DOCTYPE is allowed (CASPR files name a DTD that is not needed and is
 /// never fetched).
 pub(super) fn parse_xml<'i>(text: &'i str, origin: &Source) -> Result<Document<'i>> {
-    let opt = roxmltree::ParsingOptions { allow_dtd: true, ..roxmltree::ParsingOptions::default() };
-    Document::parse_with_options(text, opt).map_err(|e| Error::Syntax { origin: origin.clone(), format: "XML".into(), reason: e.to_string() })
+    let opt = roxmltree::ParsingOptions {
+        allow_dtd: true,
+        ..roxmltree::ParsingOptions::default()
+    };
+    Document::parse_with_options(text, opt).map_err(|e| Error::Syntax {
+        origin: origin.clone(),
+        format: "XML".into(),
+        reason: e.to_string(),
+    })
 }
 
 /// Line of a node in its file, from 1.
@@ -342,17 +406,31 @@ pub(super) fn line(node: Node) -> u32 {
 }
 
 /// The element children of `node` named `name`.
-pub(super) fn elements<'a, 'i>(node: Node<'a, 'i>, name: &'a str) -> impl Iterator<Item = Node<'a, 'i>> + 'a {
-    node.children().filter(move |c| c.is_element() && c.tag_name().name() == name)
+pub(super) fn elements<'a, 'i>(
+    node: Node<'a, 'i>,
+    name: &'a str,
+) -> impl Iterator<Item = Node<'a, 'i>> + 'a {
+    node.children()
+        .filter(move |c| c.is_element() && c.tag_name().name() == name)
 }
 
 /// The first element child named `name`, required: a field error naming `field` otherwise.
-pub(super) fn child<'a, 'i>(origin: &Source, node: Node<'a, 'i>, name: &'a str, field: &str, expected: &str) -> Result<Node<'a, 'i>> {
+pub(super) fn child<'a, 'i>(
+    origin: &Source,
+    node: Node<'a, 'i>,
+    name: &'a str,
+    field: &str,
+    expected: &str,
+) -> Result<Node<'a, 'i>> {
     elements(node, name).next().ok_or_else(|| Error::Field {
         origin: origin.clone(),
         field: field.to_string(),
         expected: expected.to_string(),
-        found: format!("nothing (no <{name}> element in <{}> at line {})", node.tag_name().name(), line(node)),
+        found: format!(
+            "nothing (no <{name}> element in <{}> at line {})",
+            node.tag_name().name(),
+            line(node)
+        ),
     })
 }
 
@@ -362,14 +440,24 @@ fn number(s: &str) -> Option<f64> {
 }
 
 /// A required numeric attribute; the field is `{field}@{name}`.
-pub(super) fn attr_number(origin: &Source, node: Node, field: &str, name: &str, expected: &str) -> Result<f64> {
+pub(super) fn attr_number(
+    origin: &Source,
+    node: Node,
+    field: &str,
+    name: &str,
+    expected: &str,
+) -> Result<f64> {
     let f = format!("{field}@{name}");
     match node.attribute(name) {
         None => Err(Error::Field {
             origin: origin.clone(),
             field: f,
             expected: expected.to_string(),
-            found: format!("nothing (the attribute is missing on <{}> at line {})", node.tag_name().name(), line(node)),
+            found: format!(
+                "nothing (the attribute is missing on <{}> at line {})",
+                node.tag_name().name(),
+                line(node)
+            ),
         }),
         Some(s) => number(s).ok_or_else(|| Error::Field {
             origin: origin.clone(),
@@ -390,7 +478,13 @@ pub(super) fn attr_point(origin: &Source, node: Node, field: &str) -> Result<[f6
 }
 
 /// The text of an element as `n` whitespace-separated finite numbers.
-pub(super) fn text_numbers(origin: &Source, node: Node, field: &str, n: usize, expected: &str) -> Result<Vec<f64>> {
+pub(super) fn text_numbers(
+    origin: &Source,
+    node: Node,
+    field: &str,
+    n: usize,
+    expected: &str,
+) -> Result<Vec<f64>> {
     let text = node.text().unwrap_or("");
     let v: Option<Vec<f64>> = text.split_whitespace().map(number).collect();
     match v {
@@ -399,7 +493,11 @@ pub(super) fn text_numbers(origin: &Source, node: Node, field: &str, n: usize, e
             origin: origin.clone(),
             field: field.to_string(),
             expected: expected.to_string(),
-            found: if text.trim().is_empty() { format!("nothing (empty element, line {})", line(node)) } else { format!("{:?} (line {})", text.trim(), line(node)) },
+            found: if text.trim().is_empty() {
+                format!("nothing (empty element, line {})", line(node))
+            } else {
+                format!("{:?} (line {})", text.trim(), line(node))
+            },
         }),
     }
 }

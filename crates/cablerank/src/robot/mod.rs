@@ -42,7 +42,11 @@ fn check_finite(origin: &Source, field: &str, v: &[f64]) -> Result<()> {
         if !x.is_finite() {
             return Err(Error::Field {
                 origin: origin.clone(),
-                field: if v.len() > 1 { format!("{field}[{k}]") } else { field.to_string() },
+                field: if v.len() > 1 {
+                    format!("{field}[{k}]")
+                } else {
+                    field.to_string()
+                },
                 expected: "a finite number".into(),
                 found: format!("{x}"),
             });
@@ -84,20 +88,39 @@ impl Robot {
         }
         check_finite(&origin, "platform.center_of_mass", &center_of_mass)?;
         if cables.len() < 6 {
-            return Err(Error::TooFewCables { origin, count: cables.len() });
+            return Err(Error::TooFewCables {
+                origin,
+                count: cables.len(),
+            });
         }
         for (i, c) in cables.iter().enumerate() {
             check_finite(&origin, &format!("cable[{}].anchor", i + 1), &c.anchor)?;
-            check_finite(&origin, &format!("cable[{}].attachment", i + 1), &c.attachment)?;
+            check_finite(
+                &origin,
+                &format!("cable[{}].attachment", i + 1),
+                &c.attachment,
+            )?;
         }
         for i in 0..cables.len() {
             for j in (i + 1)..cables.len() {
-                if cables[i].anchor == cables[j].anchor && cables[i].attachment == cables[j].attachment {
-                    return Err(Error::DuplicateCable { origin, first: i + 1, second: j + 1 });
+                if cables[i].anchor == cables[j].anchor
+                    && cables[i].attachment == cables[j].attachment
+                {
+                    return Err(Error::DuplicateCable {
+                        origin,
+                        first: i + 1,
+                        second: j + 1,
+                    });
                 }
             }
         }
-        Ok(Robot { name: name.into(), gravity, mass, center_of_mass, cables })
+        Ok(Robot {
+            name: name.into(),
+            gravity,
+            mass,
+            center_of_mass,
+            cables,
+        })
     }
 
     /// Build from arrays (anchors and attachments, one row per cable), as the Python API does.
@@ -119,9 +142,20 @@ impl Robot {
         let cables = anchors
             .iter()
             .zip(attachments)
-            .map(|(a, b)| Cable { anchor: *a, attachment: *b, name: None })
+            .map(|(a, b)| Cable {
+                anchor: *a,
+                attachment: *b,
+                name: None,
+            })
             .collect();
-        Robot::new("robot", mass, center_of_mass, gravity, cables, Source::Memory)
+        Robot::new(
+            "robot",
+            mass,
+            center_of_mass,
+            gravity,
+            cables,
+            Source::Memory,
+        )
     }
 
     /// Load a robot file; the format is chosen by the extension (case-insensitive):
@@ -130,7 +164,9 @@ impl Robot {
     /// robot that is not suspended); anything else, `.toml` included, is the TOML robot file.
     /// Imported files are in metres like cablerank; nothing is converted.
     pub fn load(path: &str) -> Result<Robot> {
-        let ext = std::path::Path::new(path).extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
+        let ext = std::path::Path::new(path)
+            .extension()
+            .map(|e| e.to_string_lossy().to_ascii_lowercase());
         match ext.as_deref() {
             Some("wcrfx") | Some("xml") => import(path, None).map(|i| i.robot),
             _ => load_toml(path),
@@ -162,7 +198,14 @@ impl Robot {
 
     /// The same robot with another mass (kg).
     pub fn with_mass(&self, mass: f64) -> Result<Robot> {
-        Robot::new(self.name.clone(), mass, self.center_of_mass, self.gravity, self.cables.clone(), Source::Argument("mass".into()))
+        Robot::new(
+            self.name.clone(),
+            mass,
+            self.center_of_mass,
+            self.gravity,
+            self.cables.clone(),
+            Source::Argument("mass".into()),
+        )
     }
 
     /// The same robot with its cables in another order: cable `k` of the result is cable
@@ -170,12 +213,21 @@ impl Robot {
     pub fn permuted(&self, order: &[usize]) -> Result<Robot> {
         let m = self.cables.len();
         let mut seen = vec![false; m];
-        let ok = order.len() == m && order.iter().all(|&i| i < m && !std::mem::replace(&mut seen[i], true));
+        let ok = order.len() == m
+            && order
+                .iter()
+                .all(|&i| i < m && !std::mem::replace(&mut seen[i], true));
         if !ok {
-            return Err(Error::argument("order", format!("expected a permutation of 0..{m}, found {order:?}")));
+            return Err(Error::argument(
+                "order",
+                format!("expected a permutation of 0..{m}, found {order:?}"),
+            ));
         }
         let cables = order.iter().map(|&i| self.cables[i].clone()).collect();
-        Ok(Robot { cables, ..self.clone() })
+        Ok(Robot {
+            cables,
+            ..self.clone()
+        })
     }
 
     /// Axis-aligned bounding box of the anchors, `(min, max)`.
@@ -207,7 +259,11 @@ mod tests {
         (0..n)
             .map(|i| {
                 let t = i as f64;
-                Cable { anchor: [t.cos() * 5.0, t.sin() * 5.0, 4.0], attachment: [0.1 * t.cos(), 0.1 * t.sin(), 0.0], name: None }
+                Cable {
+                    anchor: [t.cos() * 5.0, t.sin() * 5.0, 4.0],
+                    attachment: [0.1 * t.cos(), 0.1 * t.sin(), 0.0],
+                    name: None,
+                }
             })
             .collect()
     }
@@ -231,7 +287,10 @@ mod tests {
     #[test]
     fn permutation_is_checked() {
         let r = Robot::new("r", 1.0, [0.0; 3], 9.81, cables(7), Source::Memory).unwrap();
-        assert_eq!(r.permuted(&[6, 5, 4, 3, 2, 1, 0]).unwrap().cables()[0], r.cables()[6]);
+        assert_eq!(
+            r.permuted(&[6, 5, 4, 3, 2, 1, 0]).unwrap().cables()[0],
+            r.cables()[6]
+        );
         assert!(r.permuted(&[0, 1, 2, 3, 4, 5]).is_err());
         assert!(r.permuted(&[0, 0, 1, 2, 3, 4, 5]).is_err());
         assert!(r.permuted(&[0, 1, 2, 3, 4, 5, 7]).is_err());

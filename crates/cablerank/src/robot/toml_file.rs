@@ -45,7 +45,12 @@ fn number(origin: &Source, field: &str, v: &Value) -> Result<f64> {
         }
     };
     if !x.is_finite() {
-        return Err(Error::Field { origin: origin.clone(), field: field.into(), expected: "a finite number".into(), found: format!("{x}") });
+        return Err(Error::Field {
+            origin: origin.clone(),
+            field: field.into(),
+            expected: "a finite number".into(),
+            found: format!("{x}"),
+        });
     }
     Ok(x)
 }
@@ -69,7 +74,12 @@ fn vec3(origin: &Source, field: &str, v: &Value) -> Result<[f64; 3]> {
 }
 
 fn missing(origin: &Source, field: &str, expected: &str) -> Error {
-    Error::Field { origin: origin.clone(), field: field.into(), expected: expected.into(), found: "nothing (the field is missing)".into() }
+    Error::Field {
+        origin: origin.clone(),
+        field: field.into(),
+        expected: expected.into(),
+        found: "nothing (the field is missing)".into(),
+    }
 }
 
 /// Parse a robot from TOML text. `origin` names the file in errors.
@@ -82,7 +92,14 @@ pub fn from_toml_str(text: &str, origin: Source) -> Result<Robot> {
     let name = match table.get("name") {
         None => "robot".to_string(),
         Some(Value::String(s)) => s.clone(),
-        Some(other) => return Err(Error::Field { origin, field: "name".into(), expected: "a string".into(), found: type_name(other) }),
+        Some(other) => {
+            return Err(Error::Field {
+                origin,
+                field: "name".into(),
+                expected: "a string".into(),
+                found: type_name(other),
+            })
+        }
     };
     let gravity = match table.get("gravity") {
         None => DEFAULT_GRAVITY,
@@ -91,9 +108,20 @@ pub fn from_toml_str(text: &str, origin: Source) -> Result<Robot> {
     let platform = match table.get("platform") {
         Some(Value::Table(t)) => t,
         Some(other) => {
-            return Err(Error::Field { origin, field: "platform".into(), expected: "a table [platform] with `mass`".into(), found: type_name(other) })
+            return Err(Error::Field {
+                origin,
+                field: "platform".into(),
+                expected: "a table [platform] with `mass`".into(),
+                found: type_name(other),
+            })
         }
-        None => return Err(missing(&origin, "platform", "a table [platform] with `mass` (kg)")),
+        None => {
+            return Err(missing(
+                &origin,
+                "platform",
+                "a table [platform] with `mass` (kg)",
+            ))
+        }
     };
     let mass = match platform.get("mass") {
         Some(v) => number(&origin, "platform.mass", v)?,
@@ -106,38 +134,82 @@ pub fn from_toml_str(text: &str, origin: Source) -> Result<Robot> {
     let list = match table.get("cable") {
         Some(Value::Array(a)) => a,
         Some(other) => {
-            return Err(Error::Field { origin, field: "cable".into(), expected: "an array of tables [[cable]]".into(), found: type_name(other) })
+            return Err(Error::Field {
+                origin,
+                field: "cable".into(),
+                expected: "an array of tables [[cable]]".into(),
+                found: type_name(other),
+            })
         }
-        None => return Err(missing(&origin, "cable", "[[cable]] tables with `anchor` and `attachment`")),
+        None => {
+            return Err(missing(
+                &origin,
+                "cable",
+                "[[cable]] tables with `anchor` and `attachment`",
+            ))
+        }
     };
     let mut cables = Vec::with_capacity(list.len());
     for (i, c) in list.iter().enumerate() {
         let f = format!("cable[{}]", i + 1);
         let t = match c {
             Value::Table(t) => t,
-            other => return Err(Error::Field { origin, field: f, expected: "a table".into(), found: type_name(other) }),
+            other => {
+                return Err(Error::Field {
+                    origin,
+                    field: f,
+                    expected: "a table".into(),
+                    found: type_name(other),
+                })
+            }
         };
         let anchor = match t.get("anchor") {
             Some(v) => vec3(&origin, &format!("{f}.anchor"), v)?,
-            None => return Err(missing(&origin, &format!("{f}.anchor"), "the anchor A_i [x, y, z], world frame, m")),
+            None => {
+                return Err(missing(
+                    &origin,
+                    &format!("{f}.anchor"),
+                    "the anchor A_i [x, y, z], world frame, m",
+                ))
+            }
         };
         let attachment = match t.get("attachment") {
             Some(v) => vec3(&origin, &format!("{f}.attachment"), v)?,
-            None => return Err(missing(&origin, &format!("{f}.attachment"), "the attachment B_i [x, y, z], platform frame, m")),
+            None => {
+                return Err(missing(
+                    &origin,
+                    &format!("{f}.attachment"),
+                    "the attachment B_i [x, y, z], platform frame, m",
+                ))
+            }
         };
         let name = match t.get("name") {
             None => None,
             Some(Value::String(s)) => Some(s.clone()),
-            Some(other) => return Err(Error::Field { origin, field: format!("{f}.name"), expected: "a string".into(), found: type_name(other) }),
+            Some(other) => {
+                return Err(Error::Field {
+                    origin,
+                    field: format!("{f}.name"),
+                    expected: "a string".into(),
+                    found: type_name(other),
+                })
+            }
         };
-        cables.push(Cable { anchor, attachment, name });
+        cables.push(Cable {
+            anchor,
+            attachment,
+            name,
+        });
     }
     Robot::new(name, mass, center_of_mass, gravity, cables, origin)
 }
 
 /// Load a TOML robot file.
 pub fn load_toml(path: &str) -> Result<Robot> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::Io { path: path.to_string(), reason: e.to_string() })?;
+    let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
+        path: path.to_string(),
+        reason: e.to_string(),
+    })?;
     from_toml_str(&text, Source::File(path.to_string()))
 }
 
@@ -149,12 +221,22 @@ fn fmt3(v: [f64; 3]) -> String {
 /// Write a robot in the TOML schema (round-trips exactly).
 pub fn to_toml_string(robot: &Robot) -> String {
     let mut s = String::new();
-    s.push_str(&format!("name = {:?}\ngravity = {:?}                         # m/s^2\n\n", robot.name(), robot.gravity()));
+    s.push_str(&format!(
+        "name = {:?}\ngravity = {:?}                         # m/s^2\n\n",
+        robot.name(),
+        robot.gravity()
+    ));
     s.push_str(&format!("[platform]\nmass = {:?}                             # kg\ncenter_of_mass = {}       # platform frame, m\n", robot.mass(), fmt3(robot.center_of_mass())));
     for c in robot.cables() {
         s.push_str("\n[[cable]]\n");
-        s.push_str(&format!("anchor = {}       # A_i, world frame, m\n", fmt3(c.anchor)));
-        s.push_str(&format!("attachment = {}   # B_i, platform frame, m\n", fmt3(c.attachment)));
+        s.push_str(&format!(
+            "anchor = {}       # A_i, world frame, m\n",
+            fmt3(c.anchor)
+        ));
+        s.push_str(&format!(
+            "attachment = {}   # B_i, platform frame, m\n",
+            fmt3(c.attachment)
+        ));
         if let Some(n) = &c.name {
             s.push_str(&format!("name = {n:?}\n"));
         }
@@ -207,17 +289,28 @@ name = "last"
         let bad = GOOD.replace("anchor = [0, 1, 3]", "anchor = [0, \"one\", 3]");
         let e = from_toml_str(&bad, Source::File("r.toml".into())).unwrap_err();
         let msg = e.to_string();
-        assert!(msg.contains("r.toml") && msg.contains("cable[2].anchor[1]") && msg.contains("a number"), "{msg}");
+        assert!(
+            msg.contains("r.toml")
+                && msg.contains("cable[2].anchor[1]")
+                && msg.contains("a number"),
+            "{msg}"
+        );
 
         let bad = GOOD.replace("mass = 2", "");
         let e = from_toml_str(&bad, Source::Memory).unwrap_err();
         assert!(e.to_string().contains("platform.mass"), "{e}");
 
         let bad = GOOD.replace("attachment = [0, 0.1, 0]", "attachment = [0, 0.1]");
-        assert!(from_toml_str(&bad, Source::Memory).unwrap_err().to_string().contains("cable[2].attachment"));
+        assert!(from_toml_str(&bad, Source::Memory)
+            .unwrap_err()
+            .to_string()
+            .contains("cable[2].attachment"));
 
         let bad = GOOD.replace("mass = 2", "mass = nan");
-        assert!(from_toml_str(&bad, Source::Memory).unwrap_err().to_string().contains("finite"));
+        assert!(from_toml_str(&bad, Source::Memory)
+            .unwrap_err()
+            .to_string()
+            .contains("finite"));
 
         let e = from_toml_str("[platform\n", Source::Memory).unwrap_err();
         assert_eq!(e.kind(), "syntax");

@@ -21,13 +21,20 @@ use roxmltree::{Document, Node};
 const PLACEHOLDER_MASS: f64 = 25.0;
 const PLACEHOLDER_COG: [f64; 3] = [0.0, 1.0, 0.2];
 
-const ORIENTATION: [&str; 9] = ["a11", "a21", "a31", "a12", "a22", "a32", "a13", "a23", "a33"];
+const ORIENTATION: [&str; 9] = [
+    "a11", "a21", "a31", "a12", "a22", "a32", "a13", "a23", "a33",
+];
 
 /// Whether the `a11..a33` attributes of `node` are absent or the identity.
 fn identity_orientation(node: Node) -> bool {
-    ORIENTATION.iter().enumerate().all(|(k, a)| match node.attribute(*a).and_then(|s| s.trim().parse::<f64>().ok()) {
-        None => true,
-        Some(v) => v == if k % 4 == 0 { 1.0 } else { 0.0 },
+    ORIENTATION.iter().enumerate().all(|(k, a)| {
+        match node
+            .attribute(*a)
+            .and_then(|s| s.trim().parse::<f64>().ok())
+        {
+            None => true,
+            Some(v) => v == if k % 4 == 0 { 1.0 } else { 0.0 },
+        }
     })
 }
 
@@ -37,7 +44,11 @@ fn has_orientation(node: Node) -> bool {
 
 /// Attribute names of an element, for the "not carried over" list.
 fn attribute_list(node: Node, skip: &[&str]) -> String {
-    node.attributes().map(|a| a.name()).filter(|n| !skip.contains(n)).collect::<Vec<_>>().join(", ")
+    node.attributes()
+        .map(|a| a.name())
+        .filter(|n| !skip.contains(n))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 pub(super) fn read(doc: &Document, origin: &Source, path: &str) -> Result<Parsed> {
@@ -52,15 +63,30 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str) -> Result<Parsed
     let mut dropped = Vec::new();
     let mut warnings = Vec::new();
     if robots.len() > 1 {
-        dropped.push(format!("the {} robots after the first in the file (only the first, line {}, is read)", robots.len() - 1, line(robot)));
+        dropped.push(format!(
+            "the {} robots after the first in the file (only the first, line {}, is read)",
+            robots.len() - 1,
+            line(robot)
+        ));
     }
     let name = robot
         .attribute("name")
         .filter(|s| !s.trim().is_empty())
         .map(str::to_string)
-        .unwrap_or_else(|| std::path::Path::new(path).file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "robot".into()));
+        .unwrap_or_else(|| {
+            std::path::Path::new(path)
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "robot".into())
+        });
 
-    let geometry = child(origin, robot, "geometry", "robot.geometry", "a <geometry> element with one <chain> per cable")?;
+    let geometry = child(
+        origin,
+        robot,
+        "geometry",
+        "robot.geometry",
+        "a <geometry> element with one <chain> per cable",
+    )?;
     let mut cables = Vec::new();
     let mut radii = Vec::new();
     let mut winch_types: Vec<String> = Vec::new();
@@ -69,12 +95,30 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str) -> Result<Parsed
     let mut orientation_given = false;
     for (k, chain) in elements(geometry, "chain").enumerate() {
         let f = format!("chain[{}]", k + 1);
-        let base = child(origin, chain, "base", &format!("{f}.base"), "a <base x y z> element: the anchor A (world frame, m)")?;
-        let platform = child(origin, chain, "platform", &format!("{f}.platform"), "a <platform x y z> element: the attachment B (platform frame, m)")?;
+        let base = child(
+            origin,
+            chain,
+            "base",
+            &format!("{f}.base"),
+            "a <base x y z> element: the anchor A (world frame, m)",
+        )?;
+        let platform = child(
+            origin,
+            chain,
+            "platform",
+            &format!("{f}.platform"),
+            "a <platform x y z> element: the attachment B (platform frame, m)",
+        )?;
         let anchor = attr_point(origin, base, &format!("{f}.base"))?;
         let attachment = attr_point(origin, platform, &format!("{f}.platform"))?;
         if base.attribute("radius").is_some() {
-            radii.push(attr_number(origin, base, &format!("{f}.base"), "radius", "the pulley radius, a finite number in metres")?);
+            radii.push(attr_number(
+                origin,
+                base,
+                &format!("{f}.base"),
+                "radius",
+                "the pulley radius, a finite number in metres",
+            )?);
         }
         if let Some(w) = chain.attribute("winchtype") {
             if !winch_types.iter().any(|t| t == w) {
@@ -89,7 +133,11 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str) -> Result<Parsed
             rotated_platform.push(k + 1);
         }
         let name = chain.attribute("id").map(|id| format!("chain {id}"));
-        cables.push(Cable { anchor, attachment, name });
+        cables.push(Cable {
+            anchor,
+            attachment,
+            name,
+        });
     }
     let n = cables.len();
     if let Some(s) = summary(&radii, " m", n) {
@@ -105,7 +153,11 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str) -> Result<Parsed
             format!(
                 "not the identity for chains {}",
                 number_list(&{
-                    let mut v: Vec<usize> = rotated_base.iter().chain(&rotated_platform).cloned().collect();
+                    let mut v: Vec<usize> = rotated_base
+                        .iter()
+                        .chain(&rotated_platform)
+                        .cloned()
+                        .collect();
                     v.sort_unstable();
                     v.dedup();
                     v
@@ -118,10 +170,24 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str) -> Result<Parsed
         ));
     }
     if !winch_types.is_empty() {
-        dropped.push(format!("winch type of the chains ({})", winch_types.iter().map(|w| format!("{w:?}")).collect::<Vec<_>>().join(", ")));
+        dropped.push(format!(
+            "winch type of the chains ({})",
+            winch_types
+                .iter()
+                .map(|w| format!("{w:?}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
     }
-    for e in geometry.children().filter(|c| c.is_element() && c.tag_name().name() != "chain") {
-        dropped.push(format!("<{}> in <geometry> (line {}): not read", e.tag_name().name(), line(e)));
+    for e in geometry
+        .children()
+        .filter(|c| c.is_element() && c.tag_name().name() != "chain")
+    {
+        dropped.push(format!(
+            "<{}> in <geometry> (line {}): not read",
+            e.tag_name().name(),
+            line(e)
+        ));
     }
 
     // The platform: mass and centre of gravity.
@@ -143,7 +209,13 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str) -> Result<Parsed
             )
         }
         Some(p) => {
-            let mass = attr_number(origin, p, "robot.platform", "mass", "the platform mass in kg, a positive number (or give --mass)");
+            let mass = attr_number(
+                origin,
+                p,
+                "robot.platform",
+                "mass",
+                "the platform mass in kg, a positive number (or give --mass)",
+            );
             let com = match elements(p, "centerofgravity").next() {
                 Some(g) => attr_point(origin, g, "robot.platform.centerofgravity"),
                 None => {
@@ -158,21 +230,31 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str) -> Result<Parsed
             if p.has_attribute("swing_angle") {
                 extra.push("swing_angle".to_string());
             }
-            for e in p.children().filter(|c| c.is_element() && c.tag_name().name() != "centerofgravity") {
+            for e in p
+                .children()
+                .filter(|c| c.is_element() && c.tag_name().name() != "centerofgravity")
+            {
                 extra.push(match e.tag_name().name() {
                     "inertiatensor" => "the inertia tensor (<inertiatensor>)".to_string(),
                     other => format!("<{other}>"),
                 });
             }
             if !extra.is_empty() {
-                dropped.push(format!("platform {} (line {}): statics needs only the mass and centre of mass", extra.join(" and "), line(p)));
+                dropped.push(format!(
+                    "platform {} (line {}): statics needs only the mass and centre of mass",
+                    extra.join(" and "),
+                    line(p)
+                ));
             }
             let placeholder = matches!((&mass, &com), (Ok(m), Ok(g)) if *m == PLACEHOLDER_MASS && *g == PLACEHOLDER_COG);
             (mass, com, placeholder)
         }
     };
 
-    for e in robot.children().filter(|c| c.is_element() && !matches!(c.tag_name().name(), "geometry" | "platform")) {
+    for e in robot
+        .children()
+        .filter(|c| c.is_element() && !matches!(c.tag_name().name(), "geometry" | "platform"))
+    {
         dropped.push(match e.tag_name().name() {
             "controller" => format!("<controller> ({}; line {})", attribute_list(e, &[]), line(e)),
             "application" => format!(
@@ -183,8 +265,14 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str) -> Result<Parsed
             other => format!("<{other}> in <robot> (line {}): not read", line(e)),
         });
     }
-    for e in models.children().filter(|c| c.is_element() && c.tag_name().name() != "robot") {
-        let what = e.attribute("name").map(|n| format!(" {n:?}")).unwrap_or_default();
+    for e in models
+        .children()
+        .filter(|c| c.is_element() && c.tag_name().name() != "robot")
+    {
+        let what = e
+            .attribute("name")
+            .map(|n| format!(" {n:?}"))
+            .unwrap_or_default();
         dropped.push(match e.tag_name().name() {
             "cable" => format!(
                 "cable properties <cable{what}> ({}; line {}): cablerank takes cables as ideal (massless, inextensible) \

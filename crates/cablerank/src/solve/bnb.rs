@@ -107,7 +107,12 @@ pub struct MinOptions {
 
 /// Certified minimisation of `problem` over `init`, starting from an optional certified
 /// incumbent.
-pub fn minimize<P: MinProblem>(problem: &P, init: IBox, incumbent: Option<(f64, P::Witness)>, opt: MinOptions) -> MinResult<P::Witness> {
+pub fn minimize<P: MinProblem>(
+    problem: &P,
+    init: IBox,
+    incumbent: Option<(f64, P::Witness)>,
+    opt: MinOptions,
+) -> MinResult<P::Witness> {
     let mut best: Option<(f64, P::Witness)> = incumbent.filter(|(u, _)| *u < opt.cap);
     let ub = |best: &Option<(f64, P::Witness)>| best.as_ref().map(|b| b.0).unwrap_or(opt.cap);
     let mut heap = BinaryHeap::new();
@@ -177,11 +182,20 @@ pub fn minimize<P: MinProblem>(problem: &P, init: IBox, incumbent: Option<(f64, 
         add_open(&mut open_hull, &e.b);
     }
     let lo = frontier.min(finals_lb).min(u);
-    let hi_ok = best.as_ref().map(|(h, _)| h - lo <= opt.tol).unwrap_or(lo >= opt.cap);
+    let hi_ok = best
+        .as_ref()
+        .map(|(h, _)| h - lo <= opt.tol)
+        .unwrap_or(lo >= opt.cap);
     if status == RunStatus::Complete && !hi_ok && unresolved {
         status = RunStatus::Unresolved;
     }
-    MinResult { lo, hi: best, status, boxes, open_hull }
+    MinResult {
+        lo,
+        hi: best,
+        status,
+        boxes,
+        open_hull,
+    }
 }
 
 #[cfg(test)]
@@ -200,7 +214,10 @@ mod tests {
         fn process(&self, b: IBox, _ub: f64) -> Processed<f64> {
             let x: Interval = b.0[0];
             if !x.contains(1.0) {
-                return Processed { step: Step::Discard, found: None };
+                return Processed {
+                    step: Step::Discard,
+                    found: None,
+                };
             }
             let b = IBox(vec![pt(1.0), b.0[1]]);
             let y = b.0[1];
@@ -208,26 +225,58 @@ mod tests {
             let ym = y.mid();
             let found = Some(((pt(1.0) + pt(ym).sqr()).sqrt().sup(), ym));
             if y.wid() < 1e-12 {
-                return Processed { step: Step::Final { boxes: b, decided: true }, found };
+                return Processed {
+                    step: Step::Final {
+                        boxes: b,
+                        decided: true,
+                    },
+                    found,
+                };
             }
             let (l, r) = b.bisect(1);
-            Processed { step: Step::Boxes(vec![l, r]), found }
+            Processed {
+                step: Step::Boxes(vec![l, r]),
+                found,
+            }
         }
     }
 
     #[test]
     fn finds_the_distance_to_a_line() {
         let init = IBox(vec![iv(-3.0, 3.0), iv(-3.0, 3.0)]);
-        let r = minimize(&Line, init, None, MinOptions { tol: 1e-9, cap: 10.0, max_boxes: 10_000 });
+        let r = minimize(
+            &Line,
+            init,
+            None,
+            MinOptions {
+                tol: 1e-9,
+                cap: 10.0,
+                max_boxes: 10_000,
+            },
+        );
         assert_eq!(r.status, RunStatus::Complete);
         let hi = r.hi.unwrap().0;
-        assert!(r.lo <= 1.0 && 1.0 <= hi && hi - r.lo <= 1e-9, "{} {}", r.lo, hi);
+        assert!(
+            r.lo <= 1.0 && 1.0 <= hi && hi - r.lo <= 1e-9,
+            "{} {}",
+            r.lo,
+            hi
+        );
     }
 
     #[test]
     fn reports_the_cap_when_nothing_is_below_it() {
         let init = IBox(vec![iv(-0.5, 0.5), iv(-0.5, 0.5)]);
-        let r = minimize(&Line, init, None, MinOptions { tol: 1e-9, cap: 10.0, max_boxes: 10_000 });
+        let r = minimize(
+            &Line,
+            init,
+            None,
+            MinOptions {
+                tol: 1e-9,
+                cap: 10.0,
+                max_boxes: 10_000,
+            },
+        );
         assert!(r.hi.is_none());
         assert_eq!(r.lo, 10.0);
     }

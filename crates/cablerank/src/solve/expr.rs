@@ -56,7 +56,9 @@ impl Op {
         match *self {
             Op::Const(_) | Op::Var(_) => (None, None),
             Op::Add(a, b) | Op::Sub(a, b) | Op::Mul(a, b) | Op::Div(a, b) => (Some(a), Some(b)),
-            Op::Neg(a) | Op::Sqr(a) | Op::Sqrt(a) | Op::Sin(a) | Op::Cos(a) | Op::Powi(a, _) => (Some(a), None),
+            Op::Neg(a) | Op::Sqr(a) | Op::Sqrt(a) | Op::Sin(a) | Op::Cos(a) | Op::Powi(a, _) => {
+                (Some(a), None)
+            }
         }
     }
 }
@@ -89,7 +91,13 @@ pub struct Builder {
 impl Builder {
     /// A builder for expressions in `n_vars` variables `x_0 .. x_{n-1}`.
     pub fn new(n_vars: usize) -> Builder {
-        Builder { n_vars, nodes: Vec::new(), consts: Vec::new(), memo: HashMap::new(), const_memo: HashMap::new() }
+        Builder {
+            n_vars,
+            nodes: Vec::new(),
+            consts: Vec::new(),
+            memo: HashMap::new(),
+            const_memo: HashMap::new(),
+        }
     }
 
     pub fn num_vars(&self) -> usize {
@@ -114,12 +122,18 @@ impl Builder {
     }
 
     fn is_const(&self, e: Expr, v: f64) -> bool {
-        self.const_value(e).map(|c| c.inf() == v && c.sup() == v).unwrap_or(false)
+        self.const_value(e)
+            .map(|c| c.inf() == v && c.sup() == v)
+            .unwrap_or(false)
     }
 
     /// The variable `x_k`.
     pub fn var(&mut self, k: usize) -> Expr {
-        assert!(k < self.n_vars, "variable {k} out of range (the builder has {} variables)", self.n_vars);
+        assert!(
+            k < self.n_vars,
+            "variable {k} out of range (the builder has {} variables)",
+            self.n_vars
+        );
         self.push(Op::Var(k as u32))
     }
 
@@ -287,7 +301,14 @@ impl Builder {
             };
             deps.push(d);
         }
-        System { n_vars: self.n_vars, nodes: self.nodes, consts: self.consts, eqs, ineqs, deps }
+        System {
+            n_vars: self.n_vars,
+            nodes: self.nodes,
+            consts: self.consts,
+            eqs,
+            ineqs,
+            deps,
+        }
     }
 }
 
@@ -449,7 +470,12 @@ impl System {
                         gi[k] = (ga(a, k) - vz * ga(b, k)) / vb;
                     }
                 }
-                Op::Neg(a) | Op::Sqr(a) | Op::Sqrt(a) | Op::Sin(a) | Op::Cos(a) | Op::Powi(a, _) => {
+                Op::Neg(a)
+                | Op::Sqr(a)
+                | Op::Sqrt(a)
+                | Op::Sin(a)
+                | Op::Cos(a)
+                | Op::Powi(a, _) => {
                     let va = vals[a.index()];
                     let f = match op {
                         Op::Neg(_) => pt(-1.0),
@@ -467,7 +493,9 @@ impl System {
                 }
             }
         }
-        rows.iter().map(|e| g[e.index() * n..(e.index() + 1) * n].to_vec()).collect()
+        rows.iter()
+            .map(|e| g[e.index() * n..(e.index() + 1) * n].to_vec())
+            .collect()
     }
 }
 

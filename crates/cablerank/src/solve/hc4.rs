@@ -56,7 +56,11 @@ pub struct Fixpoint<C> {
 
 impl<C: Contractor> Fixpoint<C> {
     pub fn new(inner: C) -> Self {
-        Fixpoint { inner, ratio: 0.1, max_iter: 20 }
+        Fixpoint {
+            inner,
+            ratio: 0.1,
+            max_iter: 20,
+        }
     }
 }
 
@@ -109,7 +113,10 @@ pub struct Hc4<'a> {
 
 impl<'a> Hc4<'a> {
     pub fn new(sys: &'a System) -> Self {
-        Hc4 { sys, vals: Vec::new() }
+        Hc4 {
+            sys,
+            vals: Vec::new(),
+        }
     }
 }
 
@@ -149,7 +156,11 @@ pub fn powi_rev(a: Interval, z: Interval, n: i32) -> Interval {
         if t.sup() == 0.0 {
             pt(0.0)
         } else {
-            t.pow(inv).convex_hull(if t.inf() == 0.0 { pt(0.0) } else { Interval::EMPTY })
+            t.pow(inv).convex_hull(if t.inf() == 0.0 {
+                pt(0.0)
+            } else {
+                Interval::EMPTY
+            })
         }
     };
     if n % 2 == 0 {
@@ -163,8 +174,16 @@ pub fn powi_rev(a: Interval, z: Interval, n: i32) -> Interval {
         // odd: a = sign(z) |z|^(1/n), monotone increasing
         let pos = z.intersection(iv(0.0, f64::INFINITY));
         let neg = -(z.intersection(iv(f64::NEG_INFINITY, 0.0)));
-        let rp = if pos.is_empty() { Interval::EMPTY } else { root(pos) };
-        let rn = if neg.is_empty() { Interval::EMPTY } else { -root(neg) };
+        let rp = if pos.is_empty() {
+            Interval::EMPTY
+        } else {
+            root(pos)
+        };
+        let rn = if neg.is_empty() {
+            Interval::EMPTY
+        } else {
+            -root(neg)
+        };
         meet_pair(a, [rp, rn])
     }
 }
@@ -253,7 +272,9 @@ impl Hc4<'_> {
                 }
             }
             let (a, b) = sys.op(i).args();
-            if a.map(|a| v[a.index()].is_empty()).unwrap_or(false) || b.map(|b| v[b.index()].is_empty()).unwrap_or(false) {
+            if a.map(|a| v[a.index()].is_empty()).unwrap_or(false)
+                || b.map(|b| v[b.index()].is_empty()).unwrap_or(false)
+            {
                 return Outcome::Empty;
             }
         }
@@ -280,8 +301,15 @@ pub struct Newton<'a> {
 impl<'a> Newton<'a> {
     /// `ceil[k]`: the widest `x_k` on which the contraction is attempted.
     pub fn new(sys: &'a System, ceil: Vec<f64>) -> Self {
-        assert!(sys.is_square(), "Newton needs as many equations as variables");
-        Newton { sys, ceil, vals: Vec::new() }
+        assert!(
+            sys.is_square(),
+            "Newton needs as many equations as variables"
+        );
+        Newton {
+            sys,
+            ceil,
+            vals: Vec::new(),
+        }
     }
 }
 
@@ -347,13 +375,20 @@ mod tests {
         }
         // and it contracts where it can: a * [1, 2] in [0.2, 0.7] gives a in [0.1, 0.7].
         let c = mul_rev(iv(-2.0, 3.0), iv(1.0, 2.0), z);
-        assert!(c.inf() >= 0.1 - 1e-15 && c.sup() <= 0.7 + 1e-15 && c.contains(0.1) && c.contains(0.7));
+        assert!(
+            c.inf() >= 0.1 - 1e-15 && c.sup() <= 0.7 + 1e-15 && c.contains(0.1) && c.contains(0.7)
+        );
         // a^2 in [1, 4] with a in [-3, 1]: a in [-2, -1] ∪ {1}, hull [-2, 1].
         let s = sqr_rev(iv(-3.0, 1.0), iv(1.0, 4.0));
         assert!(s.contains(-2.0) && s.contains(1.0) && s.inf() >= -2.0 - 1e-15);
         assert!(sqr_rev(iv(0.5, 3.0), iv(1.0, 4.0)).inf() >= 1.0 - 1e-15);
         let c = powi_rev(iv(-5.0, 5.0), iv(-8.0, 27.0), 3);
-        assert!(c.contains(-2.0) && c.contains(3.0) && c.inf() >= -2.0 - 1e-12 && c.sup() <= 3.0 + 1e-12);
+        assert!(
+            c.contains(-2.0)
+                && c.contains(3.0)
+                && c.inf() >= -2.0 - 1e-12
+                && c.sup() <= 3.0 + 1e-12
+        );
         let e = powi_rev(iv(-5.0, 5.0), iv(16.0, 16.0), 4);
         assert!(e.contains(2.0) && e.contains(-2.0));
         assert_eq!(powi_rev(iv(-5.0, 5.0), iv(-3.0, -1.0), 4), Interval::EMPTY);
@@ -399,7 +434,10 @@ mod tests {
         let g = b.sub(s, three);
         let sys = b.system(vec![e], vec![g]);
         let mut bx = IBox::new(&[-4.0, -4.0], &[4.0, 4.0]);
-        assert_eq!(Fixpoint::new(Hc4::new(&sys)).contract(&mut bx), Outcome::Nonempty);
+        assert_eq!(
+            Fixpoint::new(Hc4::new(&sys)).contract(&mut bx),
+            Outcome::Nonempty
+        );
         for i in 1..400 {
             let xv = 0.25 + 3.75 * i as f64 / 400.0;
             let yv = 1.0 / xv;

@@ -28,9 +28,17 @@ pub enum Krawczyk {
 /// singular in floating point. `fy` encloses `F(y)`, `jac` the Jacobian on `x`
 /// (row-major, `n x n`), `y` must be a point of `x` (the mean-value argument needs the
 /// segment from `y` to every point of `x` inside `x`).
-pub fn krawczyk_operator(x: &IBox, y: &[f64], fy: &[Interval], jac: &[Vec<Interval>]) -> Option<IBox> {
+pub fn krawczyk_operator(
+    x: &IBox,
+    y: &[f64],
+    fy: &[Interval],
+    jac: &[Vec<Interval>],
+) -> Option<IBox> {
     let n = x.dim();
-    let mid: Vec<Vec<f64>> = jac.iter().map(|row| row.iter().map(|a| a.mid()).collect()).collect();
+    let mid: Vec<Vec<f64>> = jac
+        .iter()
+        .map(|row| row.iter().map(|a| a.mid()).collect())
+        .collect();
     let c = float_inverse(&mid)?;
     let mut k = Vec::with_capacity(n);
     for i in 0..n {
@@ -80,8 +88,14 @@ mod tests {
     /// F(x, y) = (x^2 + y^2 - 1, x - y): zeros at ±(1/√2, 1/√2).
     fn step(b: &IBox) -> Krawczyk {
         let y = b.mid();
-        let fy = vec![pt(y[0]).sqr() + pt(y[1]).sqr() - pt(1.0), pt(y[0]) - pt(y[1])];
-        let jac = vec![vec![pt(2.0) * b.0[0], pt(2.0) * b.0[1]], vec![pt(1.0), pt(-1.0)]];
+        let fy = vec![
+            pt(y[0]).sqr() + pt(y[1]).sqr() - pt(1.0),
+            pt(y[0]) - pt(y[1]),
+        ];
+        let jac = vec![
+            vec![pt(2.0) * b.0[0], pt(2.0) * b.0[1]],
+            vec![pt(1.0), pt(-1.0)],
+        ];
         krawczyk_step(b, &y, &fy, &jac)
     }
 

@@ -62,7 +62,10 @@ impl Poly3 {
     /// The zero polynomial of (structural) degree `deg`.
     pub fn zero(deg: usize) -> Poly3 {
         assert!(deg <= MAX_DEGREE, "degree {deg} > {MAX_DEGREE}");
-        Poly3 { deg, c: vec![pt(0.0); num_monomials(deg)] }
+        Poly3 {
+            deg,
+            c: vec![pt(0.0); num_monomials(deg)],
+        }
     }
 
     /// A constant.
@@ -72,7 +75,10 @@ impl Poly3 {
 
     /// `a + l . (x, y, z)`.
     pub fn affine(a: Interval, l: [Interval; 3]) -> Poly3 {
-        Poly3 { deg: 1, c: vec![a, l[0], l[1], l[2]] }
+        Poly3 {
+            deg: 1,
+            c: vec![a, l[0], l[1], l[2]],
+        }
     }
 
     /// Structural degree (an upper bound of the true degree).
@@ -119,14 +125,20 @@ impl Poly3 {
             return 0.0;
         }
         let e = exponents();
-        (num_monomials(d) - (d + 1) * (d + 2) / 2..num_monomials(d)).map(|n| {
-            debug_assert_eq!(e[n].iter().sum::<usize>(), d);
-            self.c[n].mag()
-        }).fold(0.0, f64::max)
+        (num_monomials(d) - (d + 1) * (d + 2) / 2..num_monomials(d))
+            .map(|n| {
+                debug_assert_eq!(e[n].iter().sum::<usize>(), d);
+                self.c[n].mag()
+            })
+            .fold(0.0, f64::max)
     }
 
     pub fn add(&self, o: &Poly3) -> Poly3 {
-        let (big, small) = if self.deg >= o.deg { (self, o) } else { (o, self) };
+        let (big, small) = if self.deg >= o.deg {
+            (self, o)
+        } else {
+            (o, self)
+        };
         let mut r = big.clone();
         for (n, a) in small.c.iter().enumerate() {
             r.c[n] += *a;
@@ -139,7 +151,10 @@ impl Poly3 {
     }
 
     pub fn scale(&self, s: Interval) -> Poly3 {
-        Poly3 { deg: self.deg, c: self.c.iter().map(|a| *a * s).collect() }
+        Poly3 {
+            deg: self.deg,
+            c: self.c.iter().map(|a| *a * s).collect(),
+        }
     }
 
     pub fn mul(&self, o: &Poly3) -> Poly3 {
@@ -177,7 +192,6 @@ impl Poly3 {
     pub fn eval_point(&self, x: [f64; 3]) -> Interval {
         self.eval_box(&[pt(x[0]), pt(x[1]), pt(x[2])])
     }
-
 }
 
 /// `powers[l][e] = x_l^e` for `e <= deg`, enclosed (even powers via `sqr` are non-negative).
@@ -186,7 +200,11 @@ fn powers(x: &[Interval; 3], deg: usize) -> [Vec<Interval>; 3] {
         let mut v = Vec::with_capacity(deg + 1);
         v.push(pt(1.0));
         for e in 1..=deg {
-            let next = if e % 2 == 0 { v[e / 2].sqr() } else { v[e - 1] * xl };
+            let next = if e % 2 == 0 {
+                v[e / 2].sqr()
+            } else {
+                v[e - 1] * xl
+            };
             v.push(next);
         }
         v
@@ -243,15 +261,31 @@ mod tests {
         for a in 0..5 {
             for b in 0..5 {
                 for c in 0..5 {
-                    let x = [m[0] + r[0] * (a as f64 / 2.0 - 1.0), m[1] + r[1] * (b as f64 / 2.0 - 1.0), m[2] + r[2] * (c as f64 / 2.0 - 1.0)];
+                    let x = [
+                        m[0] + r[0] * (a as f64 / 2.0 - 1.0),
+                        m[1] + r[1] * (b as f64 / 2.0 - 1.0),
+                        m[2] + r[2] * (c as f64 / 2.0 - 1.0),
+                    ];
                     assert!(range.contains(f(x)));
                     // analytic: grad = (2 + 6xy, -z + 3x^2, -y - 3z^2); Hessian rows (6y, 6x, 0), (6x, 0, -1), (0, -1, -6z)
-                    let gf = [2.0 + 6.0 * x[0] * x[1], -x[2] + 3.0 * x[0] * x[0], -x[1] - 3.0 * x[2] * x[2]];
-                    let hf = [[6.0 * x[1], 6.0 * x[0], 0.0], [6.0 * x[0], 0.0, -1.0], [0.0, -1.0, -6.0 * x[2]]];
+                    let gf = [
+                        2.0 + 6.0 * x[0] * x[1],
+                        -x[2] + 3.0 * x[0] * x[0],
+                        -x[1] - 3.0 * x[2] * x[2],
+                    ];
+                    let hf = [
+                        [6.0 * x[1], 6.0 * x[0], 0.0],
+                        [6.0 * x[0], 0.0, -1.0],
+                        [0.0, -1.0, -6.0 * x[2]],
+                    ];
                     for l in 0..3 {
                         assert!(g[l].inf() <= gf[l] + 1e-12 && gf[l] - 1e-12 <= g[l].sup());
                         for k in 0..3 {
-                            assert!(h[l][k].inf() <= hf[l][k] + 1e-12 && hf[l][k] - 1e-12 <= h[l][k].sup(), "{l}{k}");
+                            assert!(
+                                h[l][k].inf() <= hf[l][k] + 1e-12
+                                    && hf[l][k] - 1e-12 <= h[l][k].sup(),
+                                "{l}{k}"
+                            );
                         }
                     }
                 }
@@ -266,7 +300,11 @@ mod tests {
         let one = Poly3::constant(pt(1.0));
         let zero = Poly3::constant(pt(0.0));
         // det [[x,1,0],[0,y,1],[1,0,x]] = x*y*x - 1*(0 - 1) = x^2 y + 1
-        let m = [[x.clone(), one.clone(), zero.clone()], [zero.clone(), y.clone(), one.clone()], [one.clone(), zero, x]];
+        let m = [
+            [x.clone(), one.clone(), zero.clone()],
+            [zero.clone(), y.clone(), one.clone()],
+            [one.clone(), zero, x],
+        ];
         let d = det3(&m);
         assert!(d.coeff(2, 1, 0).contains(1.0) && d.coeff(0, 0, 0).contains(1.0));
         assert_eq!(d.proven_degree(), 3);
@@ -383,7 +421,13 @@ impl TaylorForm {
         for n in 1..N3 {
             let ex = e[n];
             // build from a lower monomial: divide out one variable
-            let l = if ex[0] > 0 { 0 } else if ex[1] > 0 { 1 } else { 2 };
+            let l = if ex[0] > 0 {
+                0
+            } else if ex[1] > 0 {
+                1
+            } else {
+                2
+            };
             let mut lower = ex;
             lower[l] -= 1;
             let ln = monomial_index(lower[0], lower[1], lower[2]);
@@ -401,11 +445,18 @@ impl TaylorForm {
         for &(a, g, c) in &self.pairs {
             q[a as usize] += c * mp[g as usize];
         }
-        let xbox = (0..3).map(|l| (pt(m[l].abs()) + pt(r[l])).sup()).fold(0.0, f64::max);
+        let xbox = (0..3)
+            .map(|l| (pt(m[l].abs()) + pt(r[l])).sup())
+            .fold(0.0, f64::max);
         let xc = m.iter().map(|v| v.abs()).fold(0.0, f64::max);
         let rb = rem_bounds(&self.m_high, xbox);
         let rc = rem_bounds(&self.m_high, xc);
-        Expansion { q, h, rem_box: rb, rem_centre: [rc[0], rc[1]] }
+        Expansion {
+            q,
+            h,
+            rem_box: rb,
+            rem_centre: [rc[0], rc[1]],
+        }
     }
 
     /// Degree of the cubic part.
@@ -446,7 +497,11 @@ impl Expansion {
                 if ex[l] > 0 {
                     let mut d = ex;
                     d[l] -= 1;
-                    let f = if ex[l] == 1 { self.q[n] } else { self.q[n] * pt(ex[l] as f64) };
+                    let f = if ex[l] == 1 {
+                        self.q[n]
+                    } else {
+                        self.q[n] * pt(ex[l] as f64)
+                    };
                     g[l] += f * self.h[monomial_index(d[0], d[1], d[2])];
                 }
             }
@@ -490,7 +545,15 @@ impl Expansion {
 #[cfg(test)]
 fn direct(p: &Poly3, x: [f64; 3]) -> f64 {
     let e = exponents();
-    p.c.iter().enumerate().map(|(n, a)| a.mid() * x[0].powi(e[n][0] as i32) * x[1].powi(e[n][1] as i32) * x[2].powi(e[n][2] as i32)).sum()
+    p.c.iter()
+        .enumerate()
+        .map(|(n, a)| {
+            a.mid()
+                * x[0].powi(e[n][0] as i32)
+                * x[1].powi(e[n][1] as i32)
+                * x[2].powi(e[n][2] as i32)
+        })
+        .sum()
 }
 
 /// Central finite-difference gradient and Hessian of `direct` (test reference).
@@ -545,13 +608,20 @@ mod taylor_tests {
         for i in 0..7 {
             for j in 0..7 {
                 for k in 0..7 {
-                    let x = [m[0] + r[0] * (i as f64 / 3.0 - 1.0), m[1] + r[1] * (j as f64 / 3.0 - 1.0), m[2] + r[2] * (k as f64 / 3.0 - 1.0)];
+                    let x = [
+                        m[0] + r[0] * (i as f64 / 3.0 - 1.0),
+                        m[1] + r[1] * (j as f64 / 3.0 - 1.0),
+                        m[2] + r[2] * (k as f64 / 3.0 - 1.0),
+                    ];
                     assert!(a.contains(direct(&p, x)));
                     let (g, h) = direct_derivatives(&p, x);
                     for l in 0..3 {
                         assert!(gr[l].inf() <= g[l] + 1e-6 && g[l] - 1e-6 <= gr[l].sup());
                         for q in 0..3 {
-                            assert!(hr[l][q].inf() <= h[l][q] + 1e-4 && h[l][q] - 1e-4 <= hr[l][q].sup());
+                            assert!(
+                                hr[l][q].inf() <= h[l][q] + 1e-4
+                                    && h[l][q] - 1e-4 <= hr[l][q].sup()
+                            );
                         }
                     }
                 }
@@ -588,21 +658,35 @@ impl FloatPoly {
                 })
             })
             .collect();
-        FloatPoly { c: p.c.iter().map(|x| x.mid()).collect(), deg: p.deg, down }
+        FloatPoly {
+            c: p.c.iter().map(|x| x.mid()).collect(),
+            deg: p.deg,
+            down,
+        }
     }
 
     fn monomials(&self, x: [f64; 3]) -> Vec<f64> {
         let e = exponents();
         let mut v = vec![1.0; self.c.len()];
         for n in 1..self.c.len() {
-            let l = if e[n][0] > 0 { 0 } else if e[n][1] > 0 { 1 } else { 2 };
+            let l = if e[n][0] > 0 {
+                0
+            } else if e[n][1] > 0 {
+                1
+            } else {
+                2
+            };
             v[n] = v[self.down[n][l]] * x[l];
         }
         v
     }
 
     pub fn eval(&self, x: [f64; 3]) -> f64 {
-        self.monomials(x).iter().zip(&self.c).map(|(a, b)| a * b).sum()
+        self.monomials(x)
+            .iter()
+            .zip(&self.c)
+            .map(|(a, b)| a * b)
+            .sum()
     }
 
     /// Value, gradient and Hessian at `x`.
@@ -669,7 +753,12 @@ mod float_tests {
         for l in 0..3 {
             assert!((g[l] - gr[l]).abs() < 1e-6);
             for k in 0..3 {
-                assert!((h[l][k] - hr[l][k]).abs() < 1e-4, "{l}{k} {} {}", h[l][k], hr[l][k]);
+                assert!(
+                    (h[l][k] - hr[l][k]).abs() < 1e-4,
+                    "{l}{k} {} {}",
+                    h[l][k],
+                    hr[l][k]
+                );
             }
         }
         let a = f.along_ray([0.6, 0.0, 0.8]);
@@ -682,7 +771,14 @@ mod float_tests {
 /// Product of two polynomials given as coefficient slices in graded order, of total degrees
 /// `da` and `db`, accumulated into `out` (graded order, length >= num_monomials(da + db)).
 /// No allocation; used by the determinant expansions.
-pub fn mul_acc(a: &[Interval], da: usize, b: &[Interval], db: usize, sign_plus: bool, out: &mut [Interval]) {
+pub fn mul_acc(
+    a: &[Interval],
+    da: usize,
+    b: &[Interval],
+    db: usize,
+    sign_plus: bool,
+    out: &mut [Interval],
+) {
     let e = exponents();
     let (na, nb) = (num_monomials(da), num_monomials(db));
     for i in 0..na {
@@ -698,8 +794,11 @@ pub fn mul_acc(a: &[Interval], da: usize, b: &[Interval], db: usize, sign_plus: 
             }
             let ej = e[j];
             let n = monomial_index(ei[0] + ej[0], ei[1] + ej[1], ei[2] + ej[2]);
-            out[n] = if sign_plus { out[n] + x * y } else { out[n] - x * y };
+            out[n] = if sign_plus {
+                out[n] + x * y
+            } else {
+                out[n] - x * y
+            };
         }
     }
 }
-

@@ -47,7 +47,9 @@ impl Reason {
     pub fn describe(&self) -> String {
         match self {
             Reason::TooSmall => "box too small to split, not decided".into(),
-            Reason::Inequality { index } => format!("a zero is proven but inequality {index} is not decidable at it"),
+            Reason::Inequality { index } => {
+                format!("a zero is proven but inequality {index} is not decidable at it")
+            }
             Reason::DomainBoundary => "a zero is proven on the boundary of the domain".into(),
             Reason::Unbounded => "a component is unbounded".into(),
             Reason::BoxLimit => "box budget exhausted".into(),
@@ -180,11 +182,19 @@ pub struct Smear<'a> {
 
 impl<'a> Smear<'a> {
     pub fn new(sys: &'a System) -> Self {
-        Smear { sys, vals: Vec::new(), relative: false }
+        Smear {
+            sys,
+            vals: Vec::new(),
+            relative: false,
+        }
     }
 
     pub fn relative(sys: &'a System) -> Self {
-        Smear { sys, vals: Vec::new(), relative: true }
+        Smear {
+            sys,
+            vals: Vec::new(),
+            relative: true,
+        }
     }
 }
 
@@ -201,7 +211,11 @@ impl Bisector for Smear<'_> {
         let n = b.dim();
         let mut score = vec![0.0f64; n];
         for row in &jac {
-            let total: f64 = if self.relative { (0..n).map(|k| row[k].mag() * b.0[k].wid()).sum() } else { 1.0 };
+            let total: f64 = if self.relative {
+                (0..n).map(|k| row[k].mag() * b.0[k].wid()).sum()
+            } else {
+                1.0
+            };
             let total = if total > 0.0 { total } else { 1.0 };
             for k in 0..n {
                 let s = row[k].mag() * b.0[k].wid() / total;
@@ -220,7 +234,10 @@ impl Bisector for Smear<'_> {
         }
         if bs == 0.0 {
             // Nothing depends on the splittable variables here: split the widest.
-            return LargestFirst { scale: min_width.iter().map(|w| w.max(f64::MIN_POSITIVE)).collect() }.choose(b, min_width);
+            return LargestFirst {
+                scale: min_width.iter().map(|w| w.max(f64::MIN_POSITIVE)).collect(),
+            }
+            .choose(b, min_width);
         }
         best
     }
@@ -243,7 +260,12 @@ pub struct SolverOptions {
 
 impl Default for SolverOptions {
     fn default() -> Self {
-        SolverOptions { max_boxes: 1_000_000, time_limit: None, min_width_rel: 1e-10, ratio: 0.4531 }
+        SolverOptions {
+            max_boxes: 1_000_000,
+            time_limit: None,
+            min_width_rel: 1e-10,
+            ratio: 0.4531,
+        }
     }
 }
 
@@ -299,9 +321,22 @@ impl<'a> Solver<'a> {
         let start = Instant::now();
         self.set_domain(domain);
         let mut stack: Vec<IBox> = cells;
-        let mut res = SolveResult { solutions: vec![], undecided: vec![], status: SolveStatus::Complete, boxes: 0, excluded: 0, infeasible_zeros: 0 };
+        let mut res = SolveResult {
+            solutions: vec![],
+            undecided: vec![],
+            status: SolveStatus::Complete,
+            boxes: 0,
+            excluded: 0,
+            infeasible_zeros: 0,
+        };
         while let Some(b) = stack.pop() {
-            if res.boxes >= self.opts.max_boxes || self.opts.time_limit.map(|t| start.elapsed() > t).unwrap_or(false) {
+            if res.boxes >= self.opts.max_boxes
+                || self
+                    .opts
+                    .time_limit
+                    .map(|t| start.elapsed() > t)
+                    .unwrap_or(false)
+            {
                 let (status, reason) = if res.boxes >= self.opts.max_boxes {
                     (SolveStatus::BoxLimit, Reason::BoxLimit)
                 } else {
@@ -309,7 +344,8 @@ impl<'a> Solver<'a> {
                 };
                 res.status = status;
                 res.undecided.push(Undecided { cell: b, reason });
-                res.undecided.extend(stack.drain(..).map(|cell| Undecided { cell, reason }));
+                res.undecided
+                    .extend(stack.drain(..).map(|cell| Undecided { cell, reason }));
                 break;
             }
             res.boxes += 1;
@@ -343,20 +379,26 @@ impl<'a> Solver<'a> {
     /// zeros found so far. Called by [`Solver::solve_cells`]; call it before driving
     /// [`Solver::process`] yourself.
     pub fn set_domain(&mut self, domain: IBox) {
-        self.min_width = domain.0.iter().map(|x| {
-            let w = x.wid();
-            if w.is_finite() && w > 0.0 {
-                w * self.opts.min_width_rel
-            } else {
-                self.opts.min_width_rel * x.mag().max(1.0)
-            }
-        }).collect();
+        self.min_width = domain
+            .0
+            .iter()
+            .map(|x| {
+                let w = x.wid();
+                if w.is_finite() && w > 0.0 {
+                    w * self.opts.min_width_rel
+                } else {
+                    self.opts.min_width_rel * x.mag().max(1.0)
+                }
+            })
+            .collect();
         self.domain = domain;
         self.zones.clear();
     }
 
     fn in_zone(&self, b: &IBox) -> bool {
-        self.zones.iter().any(|z| b.0.iter().zip(&z.x.0).all(|(a, x)| a.subset(*x)))
+        self.zones
+            .iter()
+            .any(|z| b.0.iter().zip(&z.x.0).all(|(a, x)| a.subset(*x)))
     }
 
     /// Process one cell: contract, look for a zero and prove it, or split.
@@ -371,7 +413,10 @@ impl<'a> Solver<'a> {
             return Step::NoSolution;
         }
         if b.0.iter().any(|x| !x.wid().is_finite()) {
-            return Step::Undecided(Undecided { cell: b, reason: Reason::Unbounded });
+            return Step::Undecided(Undecided {
+                cell: b,
+                reason: Reason::Unbounded,
+            });
         }
         if self.sys.is_square() {
             if let Some((k, x)) = self.prove_zero(&b) {
@@ -383,7 +428,10 @@ impl<'a> Solver<'a> {
                         Some(parts) => rest = parts,
                         None => {
                             let _ = self.record_zero(k, x, vec![]);
-                            return Step::Undecided(Undecided { cell: b, reason: Reason::TooSmall });
+                            return Step::Undecided(Undecided {
+                                cell: b,
+                                reason: Reason::TooSmall,
+                            });
                         }
                     }
                 }
@@ -391,7 +439,10 @@ impl<'a> Solver<'a> {
             }
         }
         match self.split(&b) {
-            None => Step::Undecided(Undecided { cell: b, reason: Reason::TooSmall }),
+            None => Step::Undecided(Undecided {
+                cell: b,
+                reason: Reason::TooSmall,
+            }),
             Some(parts) => Step::Split(parts),
         }
     }
@@ -401,7 +452,11 @@ impl<'a> Solver<'a> {
         let v = self.bisector.choose(b, &self.min_width)?;
         let x = b.0[v];
         let m = x.inf() + self.opts.ratio * (x.sup() - x.inf());
-        let m = if m > x.inf() && m < x.sup() { m } else { x.mid() };
+        let m = if m > x.inf() && m < x.sup() {
+            m
+        } else {
+            x.mid()
+        };
         if !(m > x.inf() && m < x.sup()) {
             return None;
         }
@@ -417,14 +472,26 @@ impl<'a> Solver<'a> {
     fn record_zero(&mut self, mut k: IBox, x: IBox, rest: Vec<IBox>) -> Step {
         // Same zero as a recorded one? (its enclosure lies in the other's uniqueness box, or
         // the other way round: then the two zeros coincide.)
-        let known = self.zones.iter().any(|z| k.0.iter().zip(&z.x.0).all(|(a, c)| a.subset(*c)) || z.k.0.iter().zip(&x.0).all(|(a, c)| a.subset(*c)));
+        let known = self.zones.iter().any(|z| {
+            k.0.iter().zip(&z.x.0).all(|(a, c)| a.subset(*c))
+                || z.k.0.iter().zip(&x.0).all(|(a, c)| a.subset(*c))
+        });
         let verdict = self.classify(&mut k);
-        self.zones.push(Zone { x: x.clone(), k: k.clone() });
+        self.zones.push(Zone {
+            x: x.clone(),
+            k: k.clone(),
+        });
         if known {
             return Step::Split(rest);
         }
         match verdict {
-            Ok(true) => Step::Solution(Solution { enclosure: k, uniqueness: x }, rest),
+            Ok(true) => Step::Solution(
+                Solution {
+                    enclosure: k,
+                    uniqueness: x,
+                },
+                rest,
+            ),
             Ok(false) => Step::Zero(None, rest),
             Err(reason) => Step::Zero(Some(Undecided { cell: k, reason }), rest),
         }
@@ -466,7 +533,12 @@ impl<'a> Solver<'a> {
                     let y = k.mid();
                     let yi: Vec<Interval> = y.iter().map(|&t| pt(t)).collect();
                     self.sys.eval_all(&yi, &mut self.vals);
-                    let fy: Vec<Interval> = self.sys.equations().iter().map(|e| self.vals[e.index()]).collect();
+                    let fy: Vec<Interval> = self
+                        .sys
+                        .equations()
+                        .iter()
+                        .map(|e| self.vals[e.index()])
+                        .collect();
                     self.sys.eval_all(&k.0, &mut self.vals);
                     let jac = self.sys.jacobian_with(&self.vals, self.sys.equations());
                     match krawczyk_operator(k, &y, &fy, &jac) {
@@ -495,7 +567,11 @@ impl<'a> Solver<'a> {
     fn prove_zero(&mut self, b: &IBox) -> Option<(IBox, IBox)> {
         let n = b.dim();
         let mut y = b.mid();
-        let scale: Vec<f64> = b.0.iter().zip(&self.min_width).map(|(x, m)| x.wid().max(m * 1e3)).collect();
+        let scale: Vec<f64> =
+            b.0.iter()
+                .zip(&self.min_width)
+                .map(|(x, m)| x.wid().max(m * 1e3))
+                .collect();
         let mut last_step = vec![0.0; n];
         let mut converged = false;
         for _ in 0..12 {
@@ -503,7 +579,10 @@ impl<'a> Solver<'a> {
             let yi: Vec<Interval> = y.iter().map(|&t| pt(t)).collect();
             self.sys.eval_all(&yi, &mut self.vals);
             let jac = self.sys.jacobian_with(&self.vals, self.sys.equations());
-            let jm: Vec<Vec<f64>> = jac.iter().map(|r| r.iter().map(|a| a.mid()).collect()).collect();
+            let jm: Vec<Vec<f64>> = jac
+                .iter()
+                .map(|r| r.iter().map(|a| a.mid()).collect())
+                .collect();
             let c = float_inverse(&jm)?;
             let mut small = true;
             for i in 0..n {
@@ -534,10 +613,17 @@ impl<'a> Solver<'a> {
             return None;
         }
         // Inflation: X = y + [-r, r], r from the last Newton step and a floor.
-        let mut r: Vec<f64> = (0..n).map(|i| (10.0 * last_step[i].abs()).max(1e-12 * (y[i].abs() + scale[i]))).collect();
+        let mut r: Vec<f64> = (0..n)
+            .map(|i| (10.0 * last_step[i].abs()).max(1e-12 * (y[i].abs() + scale[i])))
+            .collect();
         let yi: Vec<Interval> = y.iter().map(|&t| pt(t)).collect();
         self.sys.eval_all(&yi, &mut self.vals);
-        let fy: Vec<Interval> = self.sys.equations().iter().map(|e| self.vals[e.index()]).collect();
+        let fy: Vec<Interval> = self
+            .sys
+            .equations()
+            .iter()
+            .map(|e| self.vals[e.index()])
+            .collect();
         for _ in 0..10 {
             let x = IBox((0..n).map(|i| pt(y[i]) + iv(-r[i], r[i])).collect());
             self.sys.eval_all(&x.0, &mut self.vals);
@@ -557,7 +643,9 @@ impl<'a> Solver<'a> {
                     self.sys.eval_all(&xg.0, &mut self.vals);
                     let jac = self.sys.jacobian_with(&self.vals, self.sys.equations());
                     match krawczyk_operator(&xg, &y, &fy, &jac) {
-                        Some(kg) if !kg.is_empty() && kg.interior_of(&xg) => best = (best.0.intersection(&kg), xg),
+                        Some(kg) if !kg.is_empty() && kg.interior_of(&xg) => {
+                            best = (best.0.intersection(&kg), xg)
+                        }
                         _ => break,
                     }
                     f *= 8.0;
@@ -621,7 +709,10 @@ mod tests {
 
     fn default_ctc<'a>(sys: &'a System, dom: &IBox) -> Box<dyn Contractor + 'a> {
         let ceil = dom.0.iter().map(|x| 0.1 * x.wid()).collect();
-        Box::new(Sequence(vec![Box::new(Fixpoint::new(Hc4::new(sys))), Box::new(Newton::new(sys, ceil))]))
+        Box::new(Sequence(vec![
+            Box::new(Fixpoint::new(Hc4::new(sys))),
+            Box::new(Newton::new(sys, ceil)),
+        ]))
     }
 
     fn run(sys: &System, dom: IBox) -> SolveResult {
@@ -700,7 +791,9 @@ mod tests {
         assert_eq!(r.solutions.len(), 2);
         let yv = (5f64.sqrt() - 1.0) / 2.0;
         for s in &r.solutions {
-            assert!(s.enclosure.contains(&[yv.sqrt(), yv]) || s.enclosure.contains(&[-yv.sqrt(), yv]));
+            assert!(
+                s.enclosure.contains(&[yv.sqrt(), yv]) || s.enclosure.contains(&[-yv.sqrt(), yv])
+            );
         }
     }
 
@@ -766,7 +859,14 @@ mod tests {
     fn box_limit_is_reported() {
         let sys = circles();
         let dom = IBox::new(&[-5.0, -5.0], &[5.0, 5.0]);
-        let mut s = Solver::new(&sys, default_ctc(&sys, &dom), SolverOptions { max_boxes: 2, ..Default::default() });
+        let mut s = Solver::new(
+            &sys,
+            default_ctc(&sys, &dom),
+            SolverOptions {
+                max_boxes: 2,
+                ..Default::default()
+            },
+        );
         let r = s.solve(dom);
         assert_eq!(r.status, SolveStatus::BoxLimit);
         assert!(r.undecided.iter().all(|u| u.reason == Reason::BoxLimit));
@@ -782,7 +882,14 @@ mod tests {
         let x2 = b.sqr(x);
         let sys = b.system(vec![x2, y], vec![]);
         let dom = IBox::new(&[-1.0, -1.0], &[1.0, 1.0]);
-        let mut s = Solver::new(&sys, default_ctc(&sys, &dom), SolverOptions { min_width_rel: 1e-6, ..Default::default() });
+        let mut s = Solver::new(
+            &sys,
+            default_ctc(&sys, &dom),
+            SolverOptions {
+                min_width_rel: 1e-6,
+                ..Default::default()
+            },
+        );
         let r = s.solve(dom);
         assert!(r.solutions.is_empty());
         assert_eq!(r.status, SolveStatus::Unresolved);

@@ -7,7 +7,10 @@ mod pose;
 pub use pose::{Pose, Rotation};
 
 use crate::error::{Error, Result, Source};
-use crate::interval::{cross3, gauss_solve, preconditioned_solve, norm3, pt, pt3, sign, sub3, add3, mat3_vec, IVec3, Interval};
+use crate::interval::{
+    add3, cross3, gauss_solve, mat3_vec, norm3, preconditioned_solve, pt, pt3, sign, sub3, IVec3,
+    Interval,
+};
 use crate::robot::Robot;
 
 /// Geometry of every cable at one pose, shared by all configurations at that pose.
@@ -29,7 +32,11 @@ pub struct PoseGeometry {
 /// Orientation-dependent but position-independent data: `R B_i`, `R G` and `F`'s force.
 pub(crate) fn rotated_attachments(robot: &Robot, rot: &Rotation) -> Vec<IVec3> {
     let r = rot.matrix();
-    robot.cables().iter().map(|c| mat3_vec(&r, &pt3(c.attachment))).collect()
+    robot
+        .cables()
+        .iter()
+        .map(|c| mat3_vec(&r, &pt3(c.attachment)))
+        .collect()
 }
 
 /// The gravity wrench `F` for orientation `rot` (SPEC section 1).
@@ -56,18 +63,30 @@ pub fn pose_geometry(robot: &Robot, pose: &Pose) -> Result<PoseGeometry> {
         let di = sub3(&add3(&c, &rb[i]), &pt3(cable.anchor));
         let r = norm3(&di);
         if !(r.inf() > 0.0) {
-            return Err(Error::AttachmentAtAnchor { pose: pose.to_string(), cable: i + 1 });
+            return Err(Error::AttachmentAtAnchor {
+                pose: pose.to_string(),
+                cable: i + 1,
+            });
         }
         // Suspended: the anchor is above the attachment, i.e. d_z = b_z - a_z < 0 (proven).
         if !(di[2].sup() < 0.0) {
-            return Err(Error::NotSuspended { pose: pose.to_string(), cable: i + 1 });
+            return Err(Error::NotSuspended {
+                pose: pose.to_string(),
+                cable: i + 1,
+            });
         }
         let m = cross3(&rb[i], &di);
         col.push([di[0], di[1], di[2], m[0], m[1], m[2]]);
         d.push(di);
         rho.push(r);
     }
-    Ok(PoseGeometry { rb, d, rho, col, wrench: gravity_wrench(robot, &pose.rotation) })
+    Ok(PoseGeometry {
+        rb,
+        d,
+        rho,
+        col,
+        wrench: gravity_wrench(robot, &pose.rotation),
+    })
 }
 
 /// Certified status of a cable configuration.
@@ -111,9 +130,15 @@ pub struct CcTensions {
 /// Returns them sorted.
 pub fn check_cc(robot: &Robot, cables: &[usize], origin: &str) -> Result<Vec<usize>> {
     let m = robot.num_cables();
-    let err = |p: String| Error::InvalidConfiguration { origin: Source::Argument(origin.to_string()), problem: p };
+    let err = |p: String| Error::InvalidConfiguration {
+        origin: Source::Argument(origin.to_string()),
+        problem: p,
+    };
     if cables.len() != 6 {
-        return Err(err(format!("a cable configuration has 6 cables, {} given", cables.len())));
+        return Err(err(format!(
+            "a cable configuration has 6 cables, {} given",
+            cables.len()
+        )));
     }
     let mut s = cables.to_vec();
     s.sort_unstable();
@@ -123,7 +148,9 @@ pub fn check_cc(robot: &Robot, cables: &[usize], origin: &str) -> Result<Vec<usi
         }
     }
     if let Some(&bad) = s.iter().find(|&&c| c == 0 || c > m) {
-        return Err(err(format!("cable {bad} does not exist: cables are numbered 1 to {m}")));
+        return Err(err(format!(
+            "cable {bad} does not exist: cables are numbered 1 to {m}"
+        )));
     }
     Ok(s)
 }
@@ -153,7 +180,9 @@ pub fn cc_tensions(g: &PoseGeometry, cables: &[usize]) -> CcTensions {
             Ok(p) => Ok((std::array::from_fn(|k| t[k].intersection(p[k])), Some(s))),
             Err(_) => Ok((t, Some(s))),
         },
-        Err(e) => preconditioned_solve(&a, &g.wrench).map(|t| (t, None)).map_err(|_| e),
+        Err(e) => preconditioned_solve(&a, &g.wrench)
+            .map(|t| (t, None))
+            .map_err(|_| e),
     };
     match solved {
         Err(_) => CcTensions {
@@ -161,7 +190,9 @@ pub fn cc_tensions(g: &PoseGeometry, cables: &[usize]) -> CcTensions {
             status: Status::Undecided,
             tensions: None,
             det_sign: None,
-            reason: Some("the wrench matrix is singular or too close to singular to prove it regular".into()),
+            reason: Some(
+                "the wrench matrix is singular or too close to singular to prove it regular".into(),
+            ),
         },
         Ok((t, det_sign)) => classify(g, cables.to_vec(), t, det_sign),
     }
@@ -171,8 +202,17 @@ pub fn cc_tensions(g: &PoseGeometry, cables: &[usize]) -> CcTensions {
 const TIGHT: f64 = 2e-10;
 
 /// Tensions `tau_i = rho_i t_i` and the status they prove.
-fn classify(g: &PoseGeometry, cables: Vec<usize>, t: [Interval; 6], det_sign: Option<i8>) -> CcTensions {
-    let tau: Vec<Interval> = cables.iter().zip(t.iter()).map(|(&c, &ti)| ti * g.rho[c - 1]).collect();
+fn classify(
+    g: &PoseGeometry,
+    cables: Vec<usize>,
+    t: [Interval; 6],
+    det_sign: Option<i8>,
+) -> CcTensions {
+    let tau: Vec<Interval> = cables
+        .iter()
+        .zip(t.iter())
+        .map(|(&c, &ti)| ti * g.rho[c - 1])
+        .collect();
     let mut status = Status::Valid;
     let mut reason = None;
     for (k, x) in tau.iter().enumerate() {
@@ -180,16 +220,28 @@ fn classify(g: &PoseGeometry, cables: Vec<usize>, t: [Interval; 6], det_sign: Op
             Some(1) => {}
             Some(_) => {
                 status = Status::Invalid;
-                reason = Some(format!("cable {} would have to push (tension < 0)", cables[k]));
+                reason = Some(format!(
+                    "cable {} would have to push (tension < 0)",
+                    cables[k]
+                ));
                 break;
             }
             None => {
                 status = Status::Undecided;
-                reason = Some(format!("the tension of cable {} is not provably nonzero", cables[k]));
+                reason = Some(format!(
+                    "the tension of cable {} is not provably nonzero",
+                    cables[k]
+                ));
             }
         }
     }
-    CcTensions { cables, status, tensions: Some(tau), det_sign, reason }
+    CcTensions {
+        cables,
+        status,
+        tensions: Some(tau),
+        det_sign,
+        reason,
+    }
 }
 
 /// Every `k`-subset of `0..m` in lexicographic order, as sorted index vectors.
@@ -242,7 +294,16 @@ pub fn configurations(robot: &Robot, pose: &Pose) -> Result<Vec<CcTensions>> {
 /// One level of the shared elimination: `state` holds every column (cables then `F`, index
 /// `m`) after `k` elimination steps on the columns `chosen[..k]`.
 #[allow(clippy::too_many_arguments)]
-fn dfs(g: &PoseGeometry, m: usize, state: &[[Interval; 6]], k: usize, start: usize, det_sign: i8, chosen: &mut [usize; 6], out: &mut Vec<CcTensions>) {
+fn dfs(
+    g: &PoseGeometry,
+    m: usize,
+    state: &[[Interval; 6]],
+    k: usize,
+    start: usize,
+    det_sign: i8,
+    chosen: &mut [usize; 6],
+    out: &mut Vec<CcTensions>,
+) {
     if k == 6 {
         out.push(finish_leaf(g, m, state, chosen, det_sign));
         return;
@@ -284,7 +345,14 @@ fn dfs(g: &PoseGeometry, m: usize, state: &[[Interval; 6]], k: usize, start: usi
     }
 }
 
-fn complete_separately(g: &PoseGeometry, m: usize, k: usize, start: usize, chosen: &mut [usize; 6], out: &mut Vec<CcTensions>) {
+fn complete_separately(
+    g: &PoseGeometry,
+    m: usize,
+    k: usize,
+    start: usize,
+    chosen: &mut [usize; 6],
+    out: &mut Vec<CcTensions>,
+) {
     if k == 6 {
         let cables: Vec<usize> = chosen.iter().map(|i| i + 1).collect();
         out.push(cc_tensions(g, &cables));
@@ -297,7 +365,13 @@ fn complete_separately(g: &PoseGeometry, m: usize, k: usize, start: usize, chose
 }
 
 /// Back substitution on the shared elimination, then the same checks as [`cc_tensions`].
-fn finish_leaf(g: &PoseGeometry, m: usize, st: &[[Interval; 6]], chosen: &[usize; 6], det_sign: i8) -> CcTensions {
+fn finish_leaf(
+    g: &PoseGeometry,
+    m: usize,
+    st: &[[Interval; 6]],
+    chosen: &[usize; 6],
+    det_sign: i8,
+) -> CcTensions {
     let mut t = [Interval::EMPTY; 6];
     for i in (0..6).rev() {
         let mut s = st[m][i];
@@ -312,7 +386,8 @@ fn finish_leaf(g: &PoseGeometry, m: usize, st: &[[Interval; 6]], chosen: &[usize
     } else {
         // Wide enclosure (ill-conditioned M_S): tighten with the preconditioned solve and
         // intersect (both enclose the solution).
-        let a: [[Interval; 6]; 6] = std::array::from_fn(|r| std::array::from_fn(|j| g.col[chosen[j]][r]));
+        let a: [[Interval; 6]; 6] =
+            std::array::from_fn(|r| std::array::from_fn(|j| g.col[chosen[j]][r]));
         if let Ok(p) = preconditioned_solve(&a, &g.wrench) {
             for k in 0..6 {
                 t[k] = t[k].intersection(p[k]);

@@ -27,7 +27,10 @@ impl Rotation {
     /// Roll, pitch, yaw in degrees (`R = Rz(yaw) Ry(pitch) Rx(roll)`).
     pub fn from_rpy_deg(rpy: [f64; 3]) -> Result<Rotation> {
         if rpy.iter().any(|x| !x.is_finite()) {
-            return Err(Error::InvalidPose { origin: Source::Argument("--rpy".into()), problem: format!("expected three finite angles in degrees, found {rpy:?}") });
+            return Err(Error::InvalidPose {
+                origin: Source::Argument("--rpy".into()),
+                problem: format!("expected three finite angles in degrees, found {rpy:?}"),
+            });
         }
         Ok(Rotation { rpy_deg: rpy })
     }
@@ -48,7 +51,11 @@ impl Rotation {
             return [[one, zero, zero], [zero, one, zero], [zero, zero, one]];
         }
         let rad = |d: f64| pt(d) * (Interval::PI / pt(180.0));
-        let (r, p, y) = (rad(self.rpy_deg[0]), rad(self.rpy_deg[1]), rad(self.rpy_deg[2]));
+        let (r, p, y) = (
+            rad(self.rpy_deg[0]),
+            rad(self.rpy_deg[1]),
+            rad(self.rpy_deg[2]),
+        );
         let (cr, sr, cp, sp, cy, sy) = (r.cos(), r.sin(), p.cos(), p.sin(), y.cos(), y.sin());
         [
             [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
@@ -98,7 +105,12 @@ impl Pose {
 
     pub fn with_rotation(position: [f64; 3], rotation: Rotation) -> Result<Pose> {
         if position.iter().any(|x| !x.is_finite()) {
-            return Err(Error::InvalidPose { origin: Source::Argument("--pose".into()), problem: format!("expected three finite coordinates x,y,z in metres, found {position:?}") });
+            return Err(Error::InvalidPose {
+                origin: Source::Argument("--pose".into()),
+                problem: format!(
+                    "expected three finite coordinates x,y,z in metres, found {position:?}"
+                ),
+            });
         }
         Ok(Pose { position, rotation })
     }
@@ -110,23 +122,38 @@ impl Pose {
         robot
             .cables()
             .iter()
-            .map(|c| std::array::from_fn(|i| self.position[i] + (0..3).map(|j| r[i][j] * c.attachment[j]).sum::<f64>()))
+            .map(|c| {
+                std::array::from_fn(|i| {
+                    self.position[i] + (0..3).map(|j| r[i][j] * c.attachment[j]).sum::<f64>()
+                })
+            })
             .collect()
     }
 
     /// Parse `x,y,z` (metres), as given on the command line. `option` names the option in
     /// error messages.
     pub fn parse_position(text: &str, option: &str) -> Result<[f64; 3]> {
-        let err = |p: String| Error::InvalidPose { origin: Source::Argument(option.to_string()), problem: p };
+        let err = |p: String| Error::InvalidPose {
+            origin: Source::Argument(option.to_string()),
+            problem: p,
+        };
         let parts: Vec<&str> = text.split(',').map(|s| s.trim()).collect();
         if parts.len() != 3 {
             return Err(err(format!("expected three comma-separated numbers x,y,z in metres (e.g. 0,1,2), found {text:?}")));
         }
         let mut v = [0.0; 3];
         for (k, p) in parts.iter().enumerate() {
-            v[k] = p.parse::<f64>().map_err(|_| err(format!("coordinate {} of {text:?} is not a number: {p:?}", ["x", "y", "z"][k])))?;
+            v[k] = p.parse::<f64>().map_err(|_| {
+                err(format!(
+                    "coordinate {} of {text:?} is not a number: {p:?}",
+                    ["x", "y", "z"][k]
+                ))
+            })?;
             if !v[k].is_finite() {
-                return Err(err(format!("coordinate {} of {text:?} is not finite", ["x", "y", "z"][k])));
+                return Err(err(format!(
+                    "coordinate {} of {text:?} is not finite",
+                    ["x", "y", "z"][k]
+                )));
             }
         }
         Ok(v)
@@ -151,7 +178,10 @@ impl Pose {
         if p[2] >= hi[2] {
             return Err(Error::InvalidPose {
                 origin: Source::Argument("pose".into()),
-                problem: format!("{self} is outside the frame: z = {} is not below the highest anchor (z = {})", p[2], hi[2]),
+                problem: format!(
+                    "{self} is outside the frame: z = {} is not below the highest anchor (z = {})",
+                    p[2], hi[2]
+                ),
             });
         }
         Ok(())
@@ -164,16 +194,24 @@ mod tests {
 
     #[test]
     fn parse_position_errors() {
-        assert_eq!(Pose::parse_position("0, 1,2", "--pose").unwrap(), [0.0, 1.0, 2.0]);
+        assert_eq!(
+            Pose::parse_position("0, 1,2", "--pose").unwrap(),
+            [0.0, 1.0, 2.0]
+        );
         let e = Pose::parse_position("0,1", "--pose").unwrap_err();
         assert!(e.to_string().contains("--pose"));
-        assert!(Pose::parse_position("0,x,2", "--pose").unwrap_err().to_string().contains("coordinate y"));
+        assert!(Pose::parse_position("0,x,2", "--pose")
+            .unwrap_err()
+            .to_string()
+            .contains("coordinate y"));
         assert!(Pose::parse_position("0,nan,2", "--pose").is_err());
     }
 
     #[test]
     fn rotation_is_orthonormal() {
-        let r = Rotation::from_rpy_deg([10.0, -20.0, 35.0]).unwrap().matrix();
+        let r = Rotation::from_rpy_deg([10.0, -20.0, 35.0])
+            .unwrap()
+            .matrix();
         for i in 0..3 {
             for j in 0..3 {
                 let d = r[i][0] * r[j][0] + r[i][1] * r[j][1] + r[i][2] * r[j][2];

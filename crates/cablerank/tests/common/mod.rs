@@ -22,7 +22,8 @@ pub fn repo_dir() -> PathBuf {
 
 pub fn vectors() -> serde_json::Value {
     let p = shared_dir().join("data/merlet2015_8cable.json");
-    let text = std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("cannot read {}: {e}", p.display()));
+    let text =
+        std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("cannot read {}: {e}", p.display()));
     serde_json::from_str(&text).unwrap()
 }
 
@@ -37,17 +38,45 @@ pub fn random_robot<R: Rng>(rng: &mut R, m: usize) -> Robot {
     let cables = (0..m)
         .map(|i| {
             let ang = 2.0 * std::f64::consts::PI * (i as f64 + rng.gen_range(-0.3..0.3)) / m as f64;
-            let anchor = [6.0 * ang.cos() + rng.gen_range(-0.5..0.5), 4.5 * ang.sin() + rng.gen_range(-0.5..0.5), rng.gen_range(4.0..6.0)];
-            let attachment = [rng.gen_range(-0.5..0.5), rng.gen_range(-0.5..0.5), rng.gen_range(0.0..1.0)];
-            Cable { anchor, attachment, name: None }
+            let anchor = [
+                6.0 * ang.cos() + rng.gen_range(-0.5..0.5),
+                4.5 * ang.sin() + rng.gen_range(-0.5..0.5),
+                rng.gen_range(4.0..6.0),
+            ];
+            let attachment = [
+                rng.gen_range(-0.5..0.5),
+                rng.gen_range(-0.5..0.5),
+                rng.gen_range(0.0..1.0),
+            ];
+            Cable {
+                anchor,
+                attachment,
+                name: None,
+            }
         })
         .collect();
-    Robot::new("random", rng.gen_range(0.5..50.0), [rng.gen_range(-0.1..0.1), rng.gen_range(-0.1..0.1), rng.gen_range(0.0..0.5)], 9.81, cables, Source::Memory).unwrap()
+    Robot::new(
+        "random",
+        rng.gen_range(0.5..50.0),
+        [
+            rng.gen_range(-0.1..0.1),
+            rng.gen_range(-0.1..0.1),
+            rng.gen_range(0.0..0.5),
+        ],
+        9.81,
+        cables,
+        Source::Memory,
+    )
+    .unwrap()
 }
 
 /// A random position inside the robot's frame, below the attachments' reach of the anchors.
 pub fn random_position<R: Rng>(rng: &mut R) -> [f64; 3] {
-    [rng.gen_range(-3.0..3.0), rng.gen_range(-2.0..2.0), rng.gen_range(0.5..2.5)]
+    [
+        rng.gen_range(-3.0..3.0),
+        rng.gen_range(-2.0..2.0),
+        rng.gen_range(0.5..2.5),
+    ]
 }
 
 /// Floating-point solve of `W_S tau = F` (the baseline a user would write).
@@ -55,12 +84,24 @@ pub fn float_tensions(robot: &Robot, pos: [f64; 3], cables: &[usize]) -> Option<
     let mut a = vec![vec![0.0; 7]; 6];
     for (j, &c) in cables.iter().enumerate() {
         let cab = &robot.cables()[c - 1];
-        let b = [pos[0] + cab.attachment[0], pos[1] + cab.attachment[1], pos[2] + cab.attachment[2]];
-        let d = [b[0] - cab.anchor[0], b[1] - cab.anchor[1], b[2] - cab.anchor[2]];
+        let b = [
+            pos[0] + cab.attachment[0],
+            pos[1] + cab.attachment[1],
+            pos[2] + cab.attachment[2],
+        ];
+        let d = [
+            b[0] - cab.anchor[0],
+            b[1] - cab.anchor[1],
+            b[2] - cab.anchor[2],
+        ];
         let rho = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
         let u = [d[0] / rho, d[1] / rho, d[2] / rho];
         let rb = cab.attachment;
-        let m = [rb[1] * u[2] - rb[2] * u[1], rb[2] * u[0] - rb[0] * u[2], rb[0] * u[1] - rb[1] * u[0]];
+        let m = [
+            rb[1] * u[2] - rb[2] * u[1],
+            rb[2] * u[0] - rb[0] * u[2],
+            rb[0] * u[1] - rb[1] * u[0],
+        ];
         for r in 0..3 {
             a[r][j] = u[r];
             a[r + 3][j] = m[r];
@@ -74,7 +115,9 @@ pub fn float_tensions(robot: &Robot, pos: [f64; 3], cables: &[usize]) -> Option<
     }
     // Gaussian elimination with partial pivoting
     for k in 0..6 {
-        let p = (k..6).max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs())).unwrap();
+        let p = (k..6)
+            .max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs()))
+            .unwrap();
         if a[p][k].abs() < 1e-300 {
             return None;
         }
@@ -101,8 +144,19 @@ pub fn float_tensions(robot: &Robot, pos: [f64; 3], cables: &[usize]) -> Option<
 use cablerank::interval::{pt, Interval};
 
 /// Build a robot from `(anchor, attachment)` pairs (platform frame attachments).
-pub fn robot_from(pairs: &[([f64; 3], [f64; 3])], mass: f64, com: [f64; 3]) -> cablerank::Result<Robot> {
-    let cables = pairs.iter().map(|&(anchor, attachment)| Cable { anchor, attachment, name: None }).collect();
+pub fn robot_from(
+    pairs: &[([f64; 3], [f64; 3])],
+    mass: f64,
+    com: [f64; 3],
+) -> cablerank::Result<Robot> {
+    let cables = pairs
+        .iter()
+        .map(|&(anchor, attachment)| Cable {
+            anchor,
+            attachment,
+            name: None,
+        })
+        .collect();
     Robot::new("test", mass, com, 9.81, cables, Source::Memory)
 }
 
@@ -112,9 +166,21 @@ pub fn translated(robot: &Robot, v: [f64; 3]) -> Robot {
     let cables = robot
         .cables()
         .iter()
-        .map(|c| Cable { anchor: [c.anchor[0] + v[0], c.anchor[1] + v[1], c.anchor[2] + v[2]], attachment: c.attachment, name: c.name.clone() })
+        .map(|c| Cable {
+            anchor: [c.anchor[0] + v[0], c.anchor[1] + v[1], c.anchor[2] + v[2]],
+            attachment: c.attachment,
+            name: c.name.clone(),
+        })
         .collect();
-    Robot::new(robot.name(), robot.mass(), robot.center_of_mass(), robot.gravity(), cables, Source::Memory).unwrap()
+    Robot::new(
+        robot.name(),
+        robot.mass(),
+        robot.center_of_mass(),
+        robot.gravity(),
+        cables,
+        Source::Memory,
+    )
+    .unwrap()
 }
 
 /// `p` rotated about the vertical axis by the angle whose cosine and sine are `(c, s)`.
@@ -128,9 +194,21 @@ pub fn rotated_z(robot: &Robot, c: f64, s: f64) -> Robot {
     let cables = robot
         .cables()
         .iter()
-        .map(|k| Cable { anchor: rot_z(k.anchor, c, s), attachment: rot_z(k.attachment, c, s), name: k.name.clone() })
+        .map(|k| Cable {
+            anchor: rot_z(k.anchor, c, s),
+            attachment: rot_z(k.attachment, c, s),
+            name: k.name.clone(),
+        })
         .collect();
-    Robot::new(robot.name(), robot.mass(), rot_z(robot.center_of_mass(), c, s), robot.gravity(), cables, Source::Memory).unwrap()
+    Robot::new(
+        robot.name(),
+        robot.mass(),
+        rot_z(robot.center_of_mass(), c, s),
+        robot.gravity(),
+        cables,
+        Source::Memory,
+    )
+    .unwrap()
 }
 
 /// True when `a + b` is exact in floating point (TwoSum error term is zero).
@@ -151,8 +229,19 @@ pub fn overlap(a: Interval, b: Interval, slack: f64) -> bool {
 pub fn float_column(robot: &Robot, pos: [f64; 3], c: usize) -> [f64; 6] {
     let cab = &robot.cables()[c - 1];
     let b = cab.attachment;
-    let d = [pos[0] + b[0] - cab.anchor[0], pos[1] + b[1] - cab.anchor[1], pos[2] + b[2] - cab.anchor[2]];
-    [d[0], d[1], d[2], b[1] * d[2] - b[2] * d[1], b[2] * d[0] - b[0] * d[2], b[0] * d[1] - b[1] * d[0]]
+    let d = [
+        pos[0] + b[0] - cab.anchor[0],
+        pos[1] + b[1] - cab.anchor[1],
+        pos[2] + b[2] - cab.anchor[2],
+    ];
+    [
+        d[0],
+        d[1],
+        d[2],
+        b[1] * d[2] - b[2] * d[1],
+        b[2] * d[0] - b[0] * d[2],
+        b[0] * d[1] - b[1] * d[0],
+    ]
 }
 
 /// The gravity wrench `F = (0, 0, -w ; G x (0, 0, -w))`, `w = m g`, in floating point.
@@ -164,11 +253,20 @@ pub fn float_wrench(robot: &Robot) -> [f64; 6] {
 
 /// `M_S` (row-major) of the CC `cables` at `pos`, or `M_S^(k)` (column `k`, 0-based in
 /// `cables`, replaced by `F`) when `replace = Some(k)`.
-pub fn float_matrix(robot: &Robot, pos: [f64; 3], cables: &[usize], replace: Option<usize>) -> [[f64; 6]; 6] {
+pub fn float_matrix(
+    robot: &Robot,
+    pos: [f64; 3],
+    cables: &[usize],
+    replace: Option<usize>,
+) -> [[f64; 6]; 6] {
     let f = float_wrench(robot);
     let mut a = [[0.0; 6]; 6];
     for (j, &c) in cables.iter().enumerate() {
-        let col = if replace == Some(j) { f } else { float_column(robot, pos, c) };
+        let col = if replace == Some(j) {
+            f
+        } else {
+            float_column(robot, pos, c)
+        };
         for r in 0..6 {
             a[r][j] = col[r];
         }
@@ -255,7 +353,14 @@ pub fn first_sign_change(f: impl Fn(f64) -> f64, tmax: f64, steps: usize, tol: f
 }
 
 /// The float determinant of a condition of a CC along the ray `c0 + t u`.
-pub fn det_along(robot: &Robot, c0: [f64; 3], cables: &[usize], replace: Option<usize>, u: [f64; 3], t: f64) -> f64 {
+pub fn det_along(
+    robot: &Robot,
+    c0: [f64; 3],
+    cables: &[usize],
+    replace: Option<usize>,
+    u: [f64; 3],
+    t: f64,
+) -> f64 {
     let p = [c0[0] + t * u[0], c0[1] + t * u[1], c0[2] + t * u[2]];
     det6(float_matrix(robot, p, cables, replace))
 }
@@ -281,23 +386,59 @@ fn normalise(v: [f64; 3]) -> [f64; 3] {
 /// sign change to `tol`; then `refine` best directions are polished by a pattern search on
 /// the direction (every distance found is that of a float sign change, so a float zero).
 #[allow(clippy::too_many_arguments)]
-pub fn ray_search(robot: &Robot, c0: [f64; 3], cables: &[usize], replace: Option<usize>, ndir: usize, steps: usize, tmax: f64, tol: f64, refine: usize) -> RaySearch {
-    let dist = |u: [f64; 3], tmax: f64, steps: usize| first_sign_change(|t| det_along(robot, c0, cables, replace, u, t), tmax, steps, tol);
-    let mut found: Vec<(f64, [f64; 3])> = fibonacci_sphere(ndir).into_iter().filter_map(|u| dist(u, tmax, steps).map(|t| (t, u))).collect();
+pub fn ray_search(
+    robot: &Robot,
+    c0: [f64; 3],
+    cables: &[usize],
+    replace: Option<usize>,
+    ndir: usize,
+    steps: usize,
+    tmax: f64,
+    tol: f64,
+    refine: usize,
+) -> RaySearch {
+    let dist = |u: [f64; 3], tmax: f64, steps: usize| {
+        first_sign_change(
+            |t| det_along(robot, c0, cables, replace, u, t),
+            tmax,
+            steps,
+            tol,
+        )
+    };
+    let mut found: Vec<(f64, [f64; 3])> = fibonacci_sphere(ndir)
+        .into_iter()
+        .filter_map(|u| dist(u, tmax, steps).map(|t| (t, u)))
+        .collect();
     found.sort_by(|a, b| a.0.total_cmp(&b.0));
     let coarse = found.first().map(|x| x.0);
     let mut refined = coarse;
     for &(t0, u0) in found.iter().take(refine) {
         // tangent basis at u0
-        let a = if u0[0].abs() < 0.9 { [1.0, 0.0, 0.0] } else { [0.0, 1.0, 0.0] };
-        let mut e1 = normalise([u0[1] * a[2] - u0[2] * a[1], u0[2] * a[0] - u0[0] * a[2], u0[0] * a[1] - u0[1] * a[0]]);
-        let mut e2 = [u0[1] * e1[2] - u0[2] * e1[1], u0[2] * e1[0] - u0[0] * e1[2], u0[0] * e1[1] - u0[1] * e1[0]];
+        let a = if u0[0].abs() < 0.9 {
+            [1.0, 0.0, 0.0]
+        } else {
+            [0.0, 1.0, 0.0]
+        };
+        let mut e1 = normalise([
+            u0[1] * a[2] - u0[2] * a[1],
+            u0[2] * a[0] - u0[0] * a[2],
+            u0[0] * a[1] - u0[1] * a[0],
+        ]);
+        let mut e2 = [
+            u0[1] * e1[2] - u0[2] * e1[1],
+            u0[2] * e1[0] - u0[0] * e1[2],
+            u0[0] * e1[1] - u0[1] * e1[0],
+        ];
         let (mut u, mut t) = (u0, t0);
         let mut h = 0.05;
         while h > 1e-8 {
             let mut improved = false;
             for (s1, s2) in [(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)] {
-                let v = normalise([u[0] + h * (s1 * e1[0] + s2 * e2[0]), u[1] + h * (s1 * e1[1] + s2 * e2[1]), u[2] + h * (s1 * e1[2] + s2 * e2[2])]);
+                let v = normalise([
+                    u[0] + h * (s1 * e1[0] + s2 * e2[0]),
+                    u[1] + h * (s1 * e1[1] + s2 * e2[1]),
+                    u[2] + h * (s1 * e1[2] + s2 * e2[2]),
+                ]);
                 if let Some(tv) = dist(v, (1.25 * t).min(tmax), 400) {
                     if tv < t {
                         t = tv;
@@ -306,7 +447,11 @@ pub fn ray_search(robot: &Robot, c0: [f64; 3], cables: &[usize], replace: Option
                             let d = e1[0] * v[0] + e1[1] * v[1] + e1[2] * v[2];
                             [e1[0] - d * v[0], e1[1] - d * v[1], e1[2] - d * v[2]]
                         });
-                        e2 = [v[1] * e1[2] - v[2] * e1[1], v[2] * e1[0] - v[0] * e1[2], v[0] * e1[1] - v[1] * e1[0]];
+                        e2 = [
+                            v[1] * e1[2] - v[2] * e1[1],
+                            v[2] * e1[0] - v[0] * e1[2],
+                            v[0] * e1[1] - v[1] * e1[0],
+                        ];
                         u = v;
                         improved = true;
                         break;
@@ -332,8 +477,19 @@ pub fn interval_geometry(robot: &Robot, pos: [f64; 3]) -> (Vec<[Interval; 6]>, [
         .iter()
         .map(|cab| {
             let b = cab.attachment.map(pt);
-            let d = [pt(pos[0]) + b[0] - pt(cab.anchor[0]), pt(pos[1]) + b[1] - pt(cab.anchor[1]), pt(pos[2]) + b[2] - pt(cab.anchor[2])];
-            [d[0], d[1], d[2], b[1] * d[2] - b[2] * d[1], b[2] * d[0] - b[0] * d[2], b[0] * d[1] - b[1] * d[0]]
+            let d = [
+                pt(pos[0]) + b[0] - pt(cab.anchor[0]),
+                pt(pos[1]) + b[1] - pt(cab.anchor[1]),
+                pt(pos[2]) + b[2] - pt(cab.anchor[2]),
+            ];
+            [
+                d[0],
+                d[1],
+                d[2],
+                b[1] * d[2] - b[2] * d[1],
+                b[2] * d[0] - b[0] * d[2],
+                b[0] * d[1] - b[1] * d[0],
+            ]
         })
         .collect();
     let w = pt(robot.mass()) * pt(robot.gravity());
@@ -345,15 +501,26 @@ pub fn interval_geometry(robot: &Robot, pos: [f64; 3]) -> (Vec<[Interval; 6]>, [
 
 /// Proven sign of `det M_S` (`replace = None`) or `det M_S^(k)` from interval columns, by
 /// interval Gaussian elimination (`None` when not proven).
-pub fn interval_det_sign(cols: &[[Interval; 6]], wrench: &[Interval; 6], cables: &[usize], replace: Option<usize>) -> Option<i8> {
+pub fn interval_det_sign(
+    cols: &[[Interval; 6]],
+    wrench: &[Interval; 6],
+    cables: &[usize],
+    replace: Option<usize>,
+) -> Option<i8> {
     let mut a = [[pt(0.0); 6]; 6];
     for (j, &c) in cables.iter().enumerate() {
-        let col = if replace == Some(j) { *wrench } else { cols[c - 1] };
+        let col = if replace == Some(j) {
+            *wrench
+        } else {
+            cols[c - 1]
+        };
         for r in 0..6 {
             a[r][j] = col[r];
         }
     }
-    cablerank::interval::gauss_solve(a, [pt(0.0); 6]).ok().map(|(_, s)| s)
+    cablerank::interval::gauss_solve(a, [pt(0.0); 6])
+        .ok()
+        .map(|(_, s)| s)
 }
 
 /// A rough floating-point condition number (1-norm) of `M_S`, to tell where a float solve
@@ -365,6 +532,10 @@ pub fn float_condition(robot: &Robot, pos: [f64; 3], cables: &[usize]) -> f64 {
         Some(i) => i,
         None => return f64::INFINITY,
     };
-    let n1 = |x: &Vec<Vec<f64>>| (0..6).map(|j| (0..6).map(|i| x[i][j].abs()).sum::<f64>()).fold(0.0, f64::max);
+    let n1 = |x: &Vec<Vec<f64>>| {
+        (0..6)
+            .map(|j| (0..6).map(|i| x[i][j].abs()).sum::<f64>())
+            .fold(0.0, f64::max)
+    };
     n1(&m) * n1(&inv)
 }

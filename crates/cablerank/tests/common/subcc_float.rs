@@ -4,7 +4,6 @@
 //! from the rotation vector, finite-difference Jacobian), to cross-check the certified
 //! solver. Nothing here is rigorous.
 
-
 use cablerank::Robot;
 
 /// The problem: CC `cables` (1-based) at nominal position `c` with rotation `r0`, kept
@@ -22,7 +21,11 @@ pub struct FloatProblem {
 }
 
 pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 fn norm(a: [f64; 3]) -> f64 {
     (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()
@@ -32,7 +35,11 @@ fn norm(a: [f64; 3]) -> f64 {
 pub fn rot_vec(w: [f64; 3]) -> [[f64; 3]; 3] {
     let th = norm(w);
     let (s, c) = (th.sin(), th.cos());
-    let (a, b) = if th < 1e-8 { (1.0 - th * th / 6.0, 0.5 - th * th / 24.0) } else { (s / th, (1.0 - c) / (th * th)) };
+    let (a, b) = if th < 1e-8 {
+        (1.0 - th * th / 6.0, 0.5 - th * th / 24.0)
+    } else {
+        (s / th, (1.0 - c) / (th * th))
+    };
     let k = [[0.0, -w[2], w[1]], [w[2], 0.0, -w[0]], [-w[1], w[0], 0.0]];
     let mut r = [[0.0; 3]; 3];
     for i in 0..3 {
@@ -52,13 +59,38 @@ pub fn mat_vec(m: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
 }
 
 impl FloatProblem {
-    pub fn new(robot: &Robot, c: [f64; 3], r0: [[f64; 3]; 3], cables: &[usize], kept: &[usize]) -> FloatProblem {
-        let anchors: Vec<[f64; 3]> = cables.iter().map(|&j| robot.cables()[j - 1].anchor).collect();
-        let rb: Vec<[f64; 3]> = cables.iter().map(|&j| mat_vec(&r0, robot.cables()[j - 1].attachment)).collect();
-        let rho = (0..6).map(|k| norm([0, 1, 2].map(|i| c[i] + rb[k][i] - anchors[k][i]))).collect();
-        let kept = kept.iter().map(|j| cables.iter().position(|c| c == j).unwrap()).collect();
+    pub fn new(
+        robot: &Robot,
+        c: [f64; 3],
+        r0: [[f64; 3]; 3],
+        cables: &[usize],
+        kept: &[usize],
+    ) -> FloatProblem {
+        let anchors: Vec<[f64; 3]> = cables
+            .iter()
+            .map(|&j| robot.cables()[j - 1].anchor)
+            .collect();
+        let rb: Vec<[f64; 3]> = cables
+            .iter()
+            .map(|&j| mat_vec(&r0, robot.cables()[j - 1].attachment))
+            .collect();
+        let rho = (0..6)
+            .map(|k| norm([0, 1, 2].map(|i| c[i] + rb[k][i] - anchors[k][i])))
+            .collect();
+        let kept = kept
+            .iter()
+            .map(|j| cables.iter().position(|c| c == j).unwrap())
+            .collect();
         let rg = mat_vec(&r0, robot.center_of_mass());
-        FloatProblem { anchors, rb, rho, kept, c, rg, weight: robot.mass() * robot.gravity() }
+        FloatProblem {
+            anchors,
+            rb,
+            rho,
+            kept,
+            c,
+            rg,
+            weight: robot.mass() * robot.gravity(),
+        }
     }
 
     pub fn n(&self) -> usize {
@@ -69,7 +101,9 @@ impl FloatProblem {
     pub fn vectors(&self, d: [f64; 3], w: [f64; 3]) -> (Vec<[f64; 3]>, Vec<[f64; 3]>) {
         let r = rot_vec(w);
         let q: Vec<[f64; 3]> = self.rb.iter().map(|v| mat_vec(&r, *v)).collect();
-        let p = (0..6).map(|j| [0, 1, 2].map(|i| self.c[i] + d[i] + q[j][i] - self.anchors[j][i])).collect();
+        let p = (0..6)
+            .map(|j| [0, 1, 2].map(|i| self.c[i] + d[i] + q[j][i] - self.anchors[j][i]))
+            .collect();
         (p, q)
     }
 
@@ -132,7 +166,10 @@ impl FloatProblem {
                 }
                 lam *= 0.5;
             }
-            if x.iter().any(|v| !v.is_finite()) || norm([x[0], x[1], x[2]]) > 1.0 || norm([x[3], x[4], x[5]]) > 1.5 {
+            if x.iter().any(|v| !v.is_finite())
+                || norm([x[0], x[1], x[2]]) > 1.0
+                || norm([x[3], x[4], x[5]]) > 1.5
+            {
                 return None;
             }
         }
@@ -176,9 +213,14 @@ impl FloatProblem {
     /// slack cables shorter than rho by eps, inside radius/angle scaled by `inner`)?
     pub fn feasible(&self, x: &[f64], radius: f64, max_rot: f64, inner: f64, eps: f64) -> bool {
         let (p, _) = self.vectors([x[0], x[1], x[2]], [x[3], x[4], x[5]]);
-        let slack = (0..6).filter(|j| !self.kept.contains(j)).all(|j| norm(p[j]) <= self.rho[j] - eps);
+        let slack = (0..6)
+            .filter(|j| !self.kept.contains(j))
+            .all(|j| norm(p[j]) <= self.rho[j] - eps);
         let tens = x[6..].iter().all(|&t| t >= eps);
-        slack && tens && norm([x[0], x[1], x[2]]) <= inner * radius && norm([x[3], x[4], x[5]]) <= inner * max_rot
+        slack
+            && tens
+            && norm([x[0], x[1], x[2]]) <= inner * radius
+            && norm([x[3], x[4], x[5]]) <= inner * max_rot
     }
 
     /// Multi-start: `starts` random points in the region (ball of `radius`, rotation
@@ -186,7 +228,9 @@ impl FloatProblem {
     pub fn multistart(&self, radius: f64, max_rot: f64, starts: usize, seed: u64) -> Vec<Vec<f64>> {
         let mut s = seed;
         let mut rnd = move || {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             ((s >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
         };
         let mut out: Vec<Vec<f64>> = vec![];
@@ -196,7 +240,11 @@ impl FloatProblem {
             let mut x = vec![d[0], d[1], d[2], w[0], w[1], w[2]];
             x.extend(self.tensions_guess(d, w));
             if let Some(z) = self.newton(x) {
-                if !out.iter().any(|o| o.iter().zip(&z).all(|(a, b)| (a - b).abs() < 1e-7 * (1.0 + a.abs()))) {
+                if !out.iter().any(|o| {
+                    o.iter()
+                        .zip(&z)
+                        .all(|(a, b)| (a - b).abs() < 1e-7 * (1.0 + a.abs()))
+                }) {
                     out.push(z);
                 }
             }
