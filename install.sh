@@ -6,7 +6,9 @@ cd "$(dirname "$0")"
 source scripts/env.sh
 
 need=()
-command -v m4 >/dev/null 2>&1 || need+=(m4)            # GMP/MPFR (inari's gmp feature) build with m4
+# inari's gmp feature links the distribution's GMP and MPFR (gmp-mpfr-sys, use-system-libs).
+[ -e /usr/include/gmp.h ] || [ -e /usr/include/x86_64-linux-gnu/gmp.h ] || need+=(libgmp-dev)
+[ -e /usr/include/mpfr.h ] || need+=(libmpfr-dev)
 command -v cc >/dev/null 2>&1 || need+=(build-essential)
 ls /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf >/dev/null 2>&1 || need+=(fonts-dejavu-core)  # text of --plot FILE.png
 # Wanted, not needed: headless Chromium renders `cablerank report` pages in the tests

@@ -1,17 +1,18 @@
 //! Paths: `Path` (newtype over the core's `path::Path`), the validity intervals along a path
-//! (`PathSegments`, `ConfigurationSegments`, from `path::segments`) and criterion 1 along a
-//! path (`PathRanking`, `PathRankedConfiguration`, from `path::path_rank` and
-//! `path::path_reach`). `to_dict()` returns the CLI's `--json` documents. May depend on: the
+//! (`PathSegments`, `ConfigurationSegments`, from `criteria::segments`) and criterion 1 along a
+//! path (`PathRanking`, `PathRankedConfiguration`, from `criteria::path_rank` and
+//! `criteria::path_reach`). `to_dict()` returns the CLI's `--json` documents. May depend on: the
 //! core's `path`, the CLI crate's JSON documents, this crate's `errors`, `robot`, `criteria`.
 
 use crate::criteria::PyEnclosure;
 use crate::errors::{to_py_err, ToPyResult};
 use crate::robot::PyRobot;
 use crate::{array_rows, json_to_py, rows3, vec3};
-use cablerank::path::{
-    CcPathReach, CcSegments, Path, PathReachOptions, Plan, PlanOptions, Plane, SegmentOptions,
-    Segments, ValidInterval,
+use cablerank::criteria::{
+    CcPathReach, CcSegments, PathReachOptions, Plan, PlanOptions, SegmentOptions, Segments,
+    ValidInterval,
 };
+use cablerank::path::{Path, Plane};
 use cablerank::{Error, Rotation};
 use numpy::PyArray2;
 use pyo3::prelude::*;
@@ -538,7 +539,7 @@ pub(crate) fn segments(
     };
     let (r, p) = (robot.inner.clone(), path.0.clone());
     let segments = py
-        .allow_threads(|| cablerank::path::segments(&r, &p, &rotation, &opts))
+        .allow_threads(|| cablerank::criteria::segments(&r, &p, &rotation, &opts))
         .into_py_result()?;
     Ok(PyPathSegments {
         robot: r,
@@ -590,9 +591,9 @@ pub(crate) fn rank_path(
         py,
         robot,
         cables,
-        |c| cablerank::path::path_reach(&r, &p, &rotation, c, &opt),
+        |c| cablerank::criteria::path_reach(&r, &p, &rotation, c, &opt),
         || {
-            let rk = cablerank::path::path_rank(&r, &p, &rotation, &opt)?;
+            let rk = cablerank::criteria::path_rank(&r, &p, &rotation, &opt)?;
             Ok((rk.configurations, rk.order_certified))
         },
     )?;
@@ -695,7 +696,7 @@ pub(crate) fn plan(
     opt.reach.tol = tol;
     let (r, p) = (robot.inner.clone(), path.0.clone());
     let plan = py
-        .allow_threads(|| cablerank::path::plan(&r, &p, &rotation, &opt))
+        .allow_threads(|| cablerank::criteria::plan(&r, &p, &rotation, &opt))
         .into_py_result()?;
     Ok(PyPlan {
         robot: r,

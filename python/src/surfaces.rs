@@ -1,6 +1,6 @@
 //! Surfaces: `Surface` (newtype over the core's `path::Surface`) and criterion 1 over a
-//! surface (`SurfaceRanking`, `SurfaceRankedConfiguration`, from `path::surface_rank` and
-//! `path::surface_reach`). `to_dict()` returns the CLI's `--json` documents. May depend on:
+//! surface (`SurfaceRanking`, `SurfaceRankedConfiguration`, from `criteria::surface_rank` and
+//! `criteria::surface_reach`). `to_dict()` returns the CLI's `--json` documents. May depend on:
 //! the core's `path`, the CLI crate's JSON documents, this crate's `errors`, `robot`,
 //! `criteria`, `paths`.
 
@@ -9,7 +9,8 @@ use crate::errors::ToPyResult;
 use crate::paths::{bad, one_or_all, point, positive_boxes, rotation};
 use crate::robot::PyRobot;
 use crate::{array_rows, json_to_py};
-use cablerank::path::{CcSurfaceReach, Plane, Surface, SurfaceReachOptions};
+use cablerank::criteria::{CcSurfaceReach, SurfaceReachOptions};
+use cablerank::path::{Plane, Surface};
 use cablerank::Rotation;
 use numpy::PyArray2;
 use pyo3::prelude::*;
@@ -334,9 +335,9 @@ pub(crate) fn rank_surface(
         py,
         robot,
         cables,
-        |c| cablerank::path::surface_reach(&r, &s, &rotation, c, &opt),
+        |c| cablerank::criteria::surface_reach(&r, &s, &rotation, c, &opt),
         || {
-            let rk = cablerank::path::surface_rank(&r, &s, &rotation, &opt)?;
+            let rk = cablerank::criteria::surface_rank(&r, &s, &rotation, &opt)?;
             Ok((rk.configurations, rk.order_certified))
         },
     )?;

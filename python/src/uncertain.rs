@@ -1,7 +1,7 @@
 //! Criterion 3 (uncertainty): `cablerank.uncertain` and `Robot.uncertain`, returning the
 //! document of `cablerank uncertain --json` as a dictionary (one schema,
 //! `cablerank_cli::uncertain`). May depend on: the core's `criteria::uncertain` and
-//! `path::path_uncertain`, the CLI crate's JSON documents, this crate's `errors`, `robot`,
+//! `criteria::path_uncertain`, the CLI crate's JSON documents, this crate's `errors`, `robot`,
 //! `statics` and `paths`.
 
 use crate::errors::{to_py_err, ToPyResult};
@@ -85,7 +85,9 @@ pub(crate) fn uncertain(
             })?;
             let p = p.0.clone();
             let res = py
-                .allow_threads(|| cablerank::path::path_uncertain(&r, &p, &rotation, &cables, &opt))
+                .allow_threads(|| {
+                    cablerank::criteria::path_uncertain(&r, &p, &rotation, &cables, &opt)
+                })
                 .into_py_result()?;
             let place = cablerank_cli::uncertain::path_json(&p, &rotation);
             cablerank_cli::uncertain::uncertain_json(

@@ -1,17 +1,17 @@
 //! `cablerank segments`: the validity intervals of every cable configuration along a path.
 //! The path comes from `--path` (three expressions in `t`) with `--t`, or from a built-in
 //! shape (`--circle`, `--segment`, `--polyline`, `--spline`). Every number is computed by
-//! the core ([`cablerank::path::segments`]); this file parses the options and lays out the
+//! the core ([`cablerank::criteria::segments`]); this file parses the options and lays out the
 //! answer (a table, or `--json`).
 
 use crate::text::shared_digits;
 use cablerank::criteria::Condition;
 use cablerank::criteria::ReachOptions;
-use cablerank::path::{
-    parse_points, parse_range, path_rank, path_reach, plan, segments, CcPathReach, CcSegments,
-    IntervalEnd, Path, PathReachOptions, PathWitness, Plan, PlanOptions, Plane, SegmentOptions,
-    Segments,
+use cablerank::criteria::{
+    path_rank, path_reach, plan, segments, CcPathReach, CcSegments, IntervalEnd, PathReachOptions,
+    PathWitness, Plan, PlanOptions, SegmentOptions, Segments,
 };
+use cablerank::path::{parse_points, parse_range, Path, Plane};
 use cablerank::{Error, Robot, Rotation};
 use clap::{ArgGroup, Args};
 use serde_json::{json, Value};
@@ -199,7 +199,7 @@ pub fn segments_svg(robot: &Robot, path: &Path, s: &Segments) -> String {
 
 fn stretches(
     cables: &[usize],
-    intervals: &[cablerank::path::ValidInterval],
+    intervals: &[cablerank::criteria::ValidInterval],
 ) -> crate::svg::CcStretches {
     crate::svg::CcStretches {
         cables: cables.to_vec(),

@@ -20,11 +20,12 @@ use crate::text::{
     cables, condition_cell, enclosure, index_cell, shared_digits, sig, sig_directed,
 };
 use crate::Query;
+use cablerank::criteria::{path_rank, plan, PathReachOptions, PlanOptions};
 use cablerank::criteria::{
     rank, subcc_all, uncertain, Condition, Ranking, ReachOptions, SubccOptions, SubsetResult,
     UncertainOptions, Witness,
 };
-use cablerank::path::{path_rank, plan, Path, PathReachOptions, PlanOptions};
+use cablerank::path::Path;
 use cablerank::statics::{pose_geometry, CcTensions};
 use cablerank::{configurations, Error, Pose, Robot, Rotation, Status};
 use clap::Args;

@@ -1,16 +1,16 @@
 //! `cablerank rank` over a surface: criterion 1 for every cable configuration valid on the
 //! whole surface. The surface comes from `--surface` (three expressions in `u`, `v`) with
 //! `--u` and `--v`, or from a built-in shape (`--disk`, `--rectangle`). Every number is
-//! computed by the core ([`cablerank::path::surface_rank`]); this file parses the options
+//! computed by the core ([`cablerank::criteria::surface_rank`]); this file parses the options
 //! and lays out the answer (a table, or `--json`).
 
 use crate::paths::index_cells;
 use crate::text::shared_digits;
 use cablerank::criteria::ReachOptions;
-use cablerank::path::{
-    parse_closed_range, parse_points, surface_rank, surface_reach, CcSurfaceReach, NotValid, Plane,
-    Surface, SurfaceReachOptions, SurfaceWitness,
+use cablerank::criteria::{
+    surface_rank, surface_reach, CcSurfaceReach, NotValid, SurfaceReachOptions, SurfaceWitness,
 };
+use cablerank::path::{parse_closed_range, parse_points, Plane, Surface};
 use cablerank::{Error, Robot, Rotation};
 use clap::Args;
 use serde_json::{json, Value};

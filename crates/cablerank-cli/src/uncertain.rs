@@ -7,12 +7,12 @@ use crate::args::PoseArgs;
 use crate::json::{interval_json, robot_json};
 use crate::paths::{build_path, parse_cc, PathArgs};
 use crate::{json_text, parse_number, Query};
+use cablerank::criteria::path_uncertain;
 use cablerank::criteria::{
     uncertain, uncertain_rank, uncertain_with_margin, CcUncertain, ScaleMargin, UncertainOptions,
     UncertainWitness,
 };
 use cablerank::interval::Interval;
-use cablerank::path::path_uncertain;
 use cablerank::{Error, Robot};
 use clap::Args;
 use serde_json::{json, Value};

@@ -8,7 +8,7 @@
 //! (e) criterion 1 for every valid CC of a 12-cable random robot (924 CCs);
 //! (f) 1000 dependent interval multiply-adds (the unit cost of everything above);
 //! (g) criterion 1 over the disk of radius 0.4 around (1, 0, 2) in the plane z = 2 (the
-//!     paper's circle filled in) for the CC 3 4 5 6 7 8 (`path::surface_reach`, tol 1e-9 m;
+//!     paper's circle filled in) for the CC 3 4 5 6 7 8 (`criteria::surface_reach`, tol 1e-9 m;
 //!     includes its validity check on the whole disk).
 //!
 //! Before the measurements, `main` computes once what the table needs besides times (boxes
@@ -19,8 +19,9 @@
 mod common;
 
 use cablerank::criteria::{rank, Ranking, ReachOptions};
+use cablerank::criteria::{surface_reach, SurfaceReachOptions};
 use cablerank::interval::Interval;
-use cablerank::path::{surface_reach, Plane, Surface, SurfaceReachOptions};
+use cablerank::path::{Plane, Surface};
 use cablerank::{configurations, Pose, Robot, Status};
 use criterion::{black_box, Criterion};
 use rand::SeedableRng;

@@ -1,9 +1,9 @@
 //! Benchmarks of the path analyses (criterion), on the example robot:
 //! (a) validity intervals of all 28 CCs on the full circle of radius 0.4 around (1, 0, 2)
-//!     in the plane z = 2 (`path::segments`, default tol 1e-10 in t);
+//!     in the plane z = 2 (`criteria::segments`, default tol 1e-10 in t);
 //! (b) criterion 1 along the paper's arc (cos t, sin t, 2), t in [0, pi/2], for the CC
-//!     3 4 5 6 7 8 (`path::path_reach`, tol 1e-9 m; includes its validity intervals);
-//! (c) the same for every CC (`path::path_rank`);
+//!     3 4 5 6 7 8 (`criteria::path_reach`, tol 1e-9 m; includes its validity intervals);
+//! (c) the same for every CC (`criteria::path_rank`);
 //! (d) criterion 1 along the circle of (a) for every CC.
 //!
 //! Run: `cargo bench -p cablerank --bench paths`.
@@ -11,9 +11,8 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 
-use cablerank::path::{
-    parse_range, path_rank, path_reach, segments, Path, PathReachOptions, SegmentOptions,
-};
+use cablerank::criteria::{path_rank, path_reach, segments, PathReachOptions, SegmentOptions};
+use cablerank::path::{parse_range, Path};
 use cablerank::Rotation;
 use criterion::{black_box, Criterion};
 use std::time::Duration;

@@ -6,19 +6,18 @@
 //! interval arithmetic ([`inari`]); every answer is proven, or reported as undecided with
 //! the reason.
 //!
-//! Layout (dependencies run downward only):
+//! Layout (dependencies run downward only; no `use` goes up a layer):
 //! - [`interval`]: boxes, interval vectors and small matrices;
 //! - [`solve`]: the certified machinery, knowing nothing of robots (polynomial enclosures,
-//!   Krawczyk, branch and bound);
+//!   Krawczyk, HC4, branch and bound, the general solver);
 //! - [`robot`]: the fixed description of a robot and its file formats;
-//! - [`statics`]: poses, wrench matrices, certified tensions, CC enumeration;
-//! - [`criteria`]: the ranking indices (criterion 1: reach).
+//! - [`statics`]: poses, wrench matrices, certified tensions, CC enumeration, the CC
+//!   determinants as polynomials of the position;
+//! - [`path`]: the carriers only: paths and surfaces, their expressions, enclosures and jets;
+//! - [`criteria`]: every criterion at a pose, along a path and over a surface (reach,
+//!   validity intervals, plan, sub-CCs, uncertainty, map).
 //!
 //! The core prints nothing and has no Python; the CLI and the bindings hold no mathematics.
-
-// Index loops mirror the mathematics (rows, columns, monomials); NaN-aware comparisons
-// (`!(x > 0.0)`) are deliberate: a NaN must fail the test.
-#![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod criteria;
 pub mod error;

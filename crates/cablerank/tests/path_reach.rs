@@ -5,11 +5,10 @@
 
 mod common;
 
+use cablerank::criteria::{path_rank, path_reach, CcPathReach, PathRanking, PathReachOptions};
 use cablerank::criteria::{reach, Condition, ReachOptions};
 use cablerank::interval::{pt, Interval};
-use cablerank::path::{
-    parse_range, path_rank, path_reach, CcPathReach, Path, PathRanking, PathReachOptions,
-};
+use cablerank::path::{parse_range, Path};
 use cablerank::statics::pose_geometry;
 use cablerank::{Pose, Robot, Rotation};
 use std::time::Instant;
@@ -265,7 +264,7 @@ fn one_cc_on_the_arc_and_one_not_valid_on_it() {
 /// bottleneck by more than the grid's resolution; slack lengths exceed every sampled
 /// distance.
 fn check_plan(path: &Path, what: &str) {
-    use cablerank::path::{plan, PlanOptions};
+    use cablerank::criteria::{plan, PlanOptions};
     let r = robot();
     let start = Instant::now();
     let p = plan(&r, path, &Rotation::identity(), &PlanOptions::default()).unwrap();

@@ -6,7 +6,8 @@
 mod common;
 
 use cablerank::criteria::cc_polynomials;
-use cablerank::path::{parse_range, segments, CcSegments, Path, Plane, SegmentOptions, Segments};
+use cablerank::criteria::{segments, CcSegments, SegmentOptions, Segments};
+use cablerank::path::{parse_range, Path, Plane};
 use cablerank::solve::FloatPoly;
 use cablerank::{configurations, Pose, Robot, Rotation, Status};
 use std::f64::consts::PI;

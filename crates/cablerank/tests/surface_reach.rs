@@ -6,13 +6,14 @@
 
 mod common;
 
-use cablerank::criteria::{reach, Condition, ReachOptions};
-use cablerank::interval::{pt, Interval};
-use cablerank::path::{
-    parse_range, path_rank, path_reach, CcSurfaceReach, NotValid, Path, PathReachOptions, Plane,
-    Surface, SurfaceRanking, SurfaceReachOptions,
+use cablerank::criteria::{
+    path_rank, path_reach, CcSurfaceReach, NotValid, PathReachOptions, SurfaceRanking,
+    SurfaceReachOptions,
 };
-use cablerank::path::{surface_rank, surface_reach};
+use cablerank::criteria::{reach, Condition, ReachOptions};
+use cablerank::criteria::{surface_rank, surface_reach};
+use cablerank::interval::{pt, Interval};
+use cablerank::path::{parse_range, Path, Plane, Surface};
 use cablerank::statics::pose_geometry;
 use cablerank::{Pose, Robot, Rotation};
 use std::time::Instant;

@@ -4,10 +4,11 @@
 //! invariances and bad input.
 mod common;
 
+use cablerank::criteria::path_uncertain;
 use cablerank::criteria::{
     uncertain, uncertain_with_margin, CcUncertain, UncertainOptions, UncertainVerdict as Verdict,
 };
-use cablerank::path::{path_uncertain, Path, Plane};
+use cablerank::path::{Path, Plane};
 use cablerank::{Pose, Robot, Rotation};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;

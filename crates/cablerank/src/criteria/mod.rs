@@ -1,19 +1,39 @@
 //! The paper's ranking indices, each as free functions over `(&Robot, query)`:
 //! [`reach`] is criterion 1 (how far the platform can move and keep its CC), [`subcc`]
-//! criterion 2 (no nearby configuration with fewer cables); [`map`] is criterion 1 over a grid
-//! of positions (the robustness map).
-//! May depend on: `interval`, `solve`, `robot`, `statics`.
+//! criterion 2 (no nearby configuration with fewer cables), [`uncertain`] criterion 3; [`map`]
+//! is criterion 1 over a grid of positions (the robustness map). Along a path or over a
+//! surface: the certified validity intervals of every CC ([`segments`]), criterion 1
+//! ([`path_reach`], [`surface_reach`]), the CC schedule ([`plan`]) and criterion 3
+//! ([`path_uncertain`]).
+//! May depend on: `interval`, `solve`, `robot`, `statics`, `path`.
 
 pub mod map;
+pub mod path_reach;
+pub mod path_uncertain;
+pub mod plan;
 pub mod reach;
+pub mod segments;
 pub mod subcc;
+pub mod surface_reach;
 pub mod uncertain;
 
-pub use map::{map, map_point, map_range, Grid, MapPoint, MapResult, PointStatus};
-pub use reach::{
-    cc_polynomials, rank, reach, CcPolynomials, CcReach, Condition, ConditionReach, Enclosure,
-    Ranking, ReachOptions, Witness,
+pub use crate::statics::{cc_polynomials, CcPolynomials, Condition};
+pub use path_reach::{
+    path_rank, path_reach, Argmin, CcPathReach, PathConditionReach, PathRanking, PathReachOptions,
+    PathWitness,
 };
+pub use path_uncertain::path_uncertain;
+pub use plan::{plan, Plan, PlanOptions, Portion, SlackLength};
+pub use segments::{
+    segments, CcSegments, Crossing, IntervalEnd, SegmentOptions, Segments, Undecided, ValidInterval,
+};
+pub use surface_reach::{
+    surface_rank, surface_reach, CcSurfaceReach, NotValid, SurfaceArgmin, SurfaceConditionReach,
+    SurfaceRanking, SurfaceReachOptions, SurfaceWitness,
+};
+
+pub use map::{map, map_point, map_range, Grid, MapPoint, MapResult, PointStatus};
+pub use reach::{rank, reach, CcReach, ConditionReach, Enclosure, Ranking, ReachOptions, Witness};
 pub use subcc::{
     safe_radius, subcc, subcc_all, CcSubcc, SafeRadius, SubccOptions, SubccReport, SubccSolution,
     SubsetAnswer, SubsetResult, UndecidedRegion, Verdict,

@@ -1914,7 +1914,7 @@ pub fn uncertain_along(
         }
     }
     let o = decide(&m, opt.max_boxes)?;
-    // Validity on the whole path is checked by the caller (path::path_uncertain).
+    // Validity on the whole path is checked by the caller (criteria::path_uncertain).
     let mut r = report(robot, &m, o, Status::Valid, &opt.bounds, opt, c_all);
     // The slack lengths along a path are per portion (`cablerank plan`); the position
     // enclosure is then over the whole path.

@@ -1,12 +1,10 @@
 //! Trajectories of the platform at constant orientation (SPEC section 3, "On a trajectory"):
 //! a [`Path`] `c(t)`, `t in [t0, t1]`, given by an analytic expression ([`expr`]) or a
 //! built-in shape, with rigorous enclosures of `c(T)` and `c'(T)` over parameter intervals
-//! `T`; and the certified validity intervals of every cable configuration along it
-//! ([`segments`]); criterion 1 along it ([`path_reach`], [`path_rank`]; here rather than in
-//! `criteria` because it builds on the validity intervals, and `path` depends on `criteria`).
+//! `T`.
 //! Surfaces (SPEC section 3, "On a surface"): a [`Surface`] `c(u, v)` over a parameter box
-//! (expression or shape, [`surface`]), and criterion 1 over it ([`surface_reach`],
-//! [`surface_rank`]): the same branch and bound as along a path, in two parameters.
+//! (expression or shape, [`surface`]). This module holds the carriers only; the criteria
+//! along them (validity intervals, criterion 1, the plan, criterion 3) are in `criteria`.
 //!
 //! Parameters: for an expression, `t` is whatever the expression says; for circles and arcs
 //! `t` is the angle in radians; for segments and polylines `t` is the distance along the
@@ -14,31 +12,13 @@
 //! and between vertices the path is exactly the straight segment); for Catmull-Rom splines
 //! `t` runs from 0 to `n - 1` through the `n` waypoints.
 //!
-//! May depend on: `error`, `interval`, `solve`, `robot`, `statics`, `criteria`.
+//! May depend on: `error`, `interval`, `solve`.
 
 pub mod expr;
-mod plan;
-mod reach;
-mod segments;
 mod surface;
-mod surface_reach;
-mod uncertain;
 
 pub use expr::{parse_closed_range, parse_range, Domain, Evaluation, Expr, Func, Jet};
-pub use plan::{plan, Plan, PlanOptions, Portion, SlackLength};
-pub use reach::{
-    path_rank, path_reach, Argmin, CcPathReach, PathConditionReach, PathRanking, PathReachOptions,
-    PathWitness,
-};
-pub use segments::{
-    segments, CcSegments, Crossing, IntervalEnd, SegmentOptions, Segments, Undecided, ValidInterval,
-};
 pub use surface::{Surface, SurfaceEnclosure};
-pub use surface_reach::{
-    surface_rank, surface_reach, CcSurfaceReach, NotValid, SurfaceArgmin, SurfaceConditionReach,
-    SurfaceRanking, SurfaceReachOptions, SurfaceWitness,
-};
-pub use uncertain::path_uncertain;
 
 use crate::error::{Error, Result};
 use crate::interval::{iv, pt, Interval};

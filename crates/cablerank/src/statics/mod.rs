@@ -2,8 +2,10 @@
 //! set of cables, certified tensions of a 6-cable configuration and the enumeration of
 //! every configuration (SPEC sections 1 and 2). May depend on: `interval`, `robot`.
 
+mod polynomials;
 mod pose;
 
+pub use polynomials::{cc_polynomials, CcPolynomials, Condition};
 pub use pose::{Pose, Rotation};
 
 use crate::error::{Error, Result, Source};

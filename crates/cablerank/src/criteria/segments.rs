@@ -49,13 +49,14 @@
 //! valid gaps: if no determinant vanishes there, the two intervals are one.
 //! May depend on: `error`, `interval`, `solve`, `robot`, `statics`, `criteria`, `path`.
 
-use super::{Domain, Path};
-use crate::criteria::{cc_polynomials, Condition};
 use crate::error::{Error, Result, Source};
 use crate::interval::{cross3, gauss_solve, iv, pt, pt3, sign, IVec3, Interval};
+use crate::path::{Domain, Path};
 use crate::robot::Robot;
 use crate::solve::TaylorForm;
-use crate::statics::{combinations, gravity_wrench, rotated_attachments, Rotation, Status};
+use crate::statics::{
+    cc_polynomials, combinations, gravity_wrench, rotated_attachments, Condition, Rotation, Status,
+};
 
 /// Options of [`segments`].
 #[derive(Debug, Clone, Copy)]

@@ -27,7 +27,7 @@
 //!    where `W_S` is singular. Boxes too small to split with an undecided determinant (a
 //!    tangential zero), or a budget run out, leave the CC undecided.
 //! 3. For a CC valid on the whole surface, the path branch and bound in two parameters
-//!    ([`super::reach`], shared): boxes `(U, V, D)`, minimising `|d - e(u, v)|` subject to
+//!    ([`super::path_reach`], shared): boxes `(U, V, D)`, minimising `|d - e(u, v)|` subject to
 //!    `p_k(d) = 0`, lower bound `|mig(D - e(U, V))|`, exclusion by the tube, the Taylor form
 //!    of `p_k`, the Fritz-John condition `(d - e) x grad p_k(d) = 0`, and the stationarity
 //!    `(d - e) . c_u = 0` on boxes with `U` inside `(u0, u1)` (likewise `v`; a minimiser at an
@@ -37,19 +37,19 @@
 //!
 //! May depend on: `error`, `interval`, `solve`, `robot`, `statics`, `criteria`, `path`.
 
-use super::reach::{
+use super::path_reach::{
     by_decreasing_index, carrier_reach, grid_points, order_certified, Carrier, ParamWitness,
 };
 use super::segments::{
     check_frame, enclose, enclose_on_box, status_from_signs, DirectGeometry, FrameQuery, Probe,
 };
-use super::Surface;
-use crate::criteria::{cc_polynomials, Condition, Enclosure};
+use super::Enclosure;
 use crate::error::Result;
 use crate::interval::{iv, pt, sign, IVec3, Interval};
+use crate::path::Surface;
 use crate::robot::Robot;
 use crate::solve::TaylorForm;
-use crate::statics::{check_cc, combinations, Rotation, Status};
+use crate::statics::{cc_polynomials, check_cc, combinations, Condition, Rotation, Status};
 
 impl Carrier<2> for Surface {
     fn ranges(&self) -> [(f64, f64); 2] {
@@ -378,7 +378,7 @@ fn prepare(robot: &Robot, surface: &Surface, rotation: &Rotation) -> Result<[f64
 }
 
 fn check_rmax(robot: &Robot, opt: &SurfaceReachOptions) -> Result<f64> {
-    crate::criteria::reach::check_search(opt.tol, opt.max_radius, opt.max_boxes)?;
+    super::reach::check_search(opt.tol, opt.max_radius, opt.max_boxes)?;
     if opt.validity_boxes == 0 {
         return Err(crate::error::Error::argument(
             "--max-boxes",

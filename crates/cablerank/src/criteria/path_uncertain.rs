@@ -3,10 +3,11 @@
 //! [`crate::criteria::uncertain`]; the branch and bound bisects `t` like the other
 //! parameters, and the nominal lengths are those of the nominal model at `c(t)`).
 
-use super::{segments, Path, SegmentOptions};
-use crate::criteria::uncertain::{uncertain_along, CcUncertain, UncertainOptions};
+use super::segments::{segments, SegmentOptions};
+use super::uncertain::{uncertain_along, CcUncertain, UncertainOptions};
 use crate::error::{Error, Result};
 use crate::interval::Interval;
+use crate::path::Path;
 use crate::robot::Robot;
 use crate::statics::{check_cc, Rotation};
 
@@ -25,7 +26,7 @@ pub fn path_uncertain(
     let (t0, t1) = path.range();
     let mine = seg.configurations.iter().find(|c| c.cables == cc);
     let whole = mine
-        .map(|c| super::reach::covers_whole_path(&c.intervals, t0, t1))
+        .map(|c| super::path_reach::covers_whole_path(&c.intervals, t0, t1))
         .unwrap_or(false);
     if !whole {
         return Err(Error::argument(

@@ -36,15 +36,16 @@
 //!
 //! May depend on: `error`, `interval`, `solve`, `robot`, `statics`, `criteria`, `path`.
 
-use super::{segments, Path, SegmentOptions, Segments, ValidInterval};
-use crate::criteria::{cc_polynomials, Condition, Enclosure};
+use super::segments::{segments, SegmentOptions, Segments, ValidInterval};
+use super::Enclosure;
 use crate::error::Result;
 use crate::interval::{cross3, dot3, float_inverse, iv, pt, sign, IBox, IVec3, Interval};
+use crate::path::Path;
 use crate::robot::Robot;
 use crate::solve::{
     minimize, FloatPoly, MinOptions, MinProblem, Poly3, Processed, RunStatus, Step, TaylorForm,
 };
-use crate::statics::{check_cc, Rotation};
+use crate::statics::{cc_polynomials, check_cc, Condition, Rotation};
 
 /// Options of [`path_reach`] and [`path_rank`].
 #[derive(Debug, Clone, Copy)]
@@ -73,7 +74,7 @@ impl Default for PathReachOptions {
 
 impl PathReachOptions {
     fn check(&self) -> Result<()> {
-        crate::criteria::reach::check_search(self.tol, self.max_radius, self.max_boxes)
+        super::reach::check_search(self.tol, self.max_radius, self.max_boxes)
     }
 }
 

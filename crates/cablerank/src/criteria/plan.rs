@@ -29,10 +29,12 @@
 //!
 //! May depend on: `error`, `interval`, `robot`, `statics`, `criteria`, `path`.
 
-use super::{path_reach, segments, CcPathReach, Path, PathReachOptions, ValidInterval};
-use crate::criteria::{reach, Enclosure, ReachOptions};
+use super::path_reach::{path_reach, CcPathReach, PathReachOptions};
+use super::segments::{segments, CcSegments, ValidInterval};
+use super::{reach, Enclosure, ReachOptions};
 use crate::error::{Error, Result, Source};
 use crate::interval::{iv, mat3_vec, pt, pt3, Interval};
+use crate::path::Path;
 use crate::robot::Robot;
 use crate::statics::{Pose, Rotation, Status};
 
@@ -167,7 +169,7 @@ pub fn plan(robot: &Robot, path: &Path, rotation: &Rotation, opt: &PlanOptions) 
             }
         })
         .collect();
-    let ccs: Vec<&super::CcSegments> = seg
+    let ccs: Vec<&CcSegments> = seg
         .configurations
         .iter()
         .filter(|c| c.valid_somewhere())
