@@ -536,6 +536,7 @@ pub(crate) fn segments(
     let opts = SegmentOptions {
         tol,
         max_boxes: positive_boxes(max_boxes)?,
+        ..SegmentOptions::default()
     };
     let (r, p) = (robot.inner.clone(), path.0.clone());
     let segments = py

@@ -131,6 +131,14 @@ pub struct SegmentsArgs {
     )]
     pub max_boxes: Option<String>,
 
+    /// Time budget in seconds (default 60)
+    #[arg(
+        long,
+        value_name = "SECONDS",
+        long_help = "Wall-clock budget in seconds; when it runs out, what is left is reported undecided (like the box budget). Default: 60."
+    )]
+    pub time_limit: Option<String>,
+
     /// Print a JSON document instead of the table
     #[arg(
         long,
@@ -305,6 +313,17 @@ pub fn segments_cmd(a: &SegmentsArgs) -> Result<String, String> {
             }
         };
     }
+    if let Some(t) = &a.time_limit {
+        let secs = crate::parse_number("--time-limit", t, "a positive number of seconds")?;
+        if !(secs > 0.0 && secs <= 1e9) {
+            return Err(Error::argument(
+                "--time-limit",
+                format!("expected a positive number of seconds (at most 1e9), found {t:?}"),
+            )
+            .to_string());
+        }
+        opts.time_limit = Some(std::time::Duration::from_secs_f64(secs));
+    }
     let robot = Robot::load(&a.robot).map_err(|e| e.to_string())?;
     let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
     let path = build_path(&a.shape).map_err(|e| e.to_string())?;
@@ -401,18 +420,25 @@ pub fn segments_table(robot: &Robot, path: &Path, rotation: &Rotation, s: &Segme
         .iter()
         .filter(|c| c.valid_somewhere())
         .collect();
+    let nowhere = s
+        .configurations
+        .iter()
+        .filter(|c| !c.valid_somewhere() && c.undecided.is_empty())
+        .count();
+    let open = s.configurations.len() - shown.len() - nowhere;
     let mut out = String::new();
     let rpy = rotation.rpy_deg();
     let _ = writeln!(
         out,
-        "robot {} ({} cables), path {}, t in [{t0}, {t1}]{}: {} of {} cable configurations valid somewhere, {} valid nowhere",
+        "robot {} ({} cables), path {}, t in [{t0}, {t1}]{}: {} of {} cable configurations valid somewhere, {} valid nowhere{}",
         robot.name(),
         robot.num_cables(),
         path.description(),
         if rotation.is_identity() { String::new() } else { format!(", rpy ({}, {}, {}) deg", rpy[0], rpy[1], rpy[2]) },
         shown.len(),
         s.configurations.len(),
-        s.configurations.len() - shown.len(),
+        nowhere,
+        if open > 0 { format!(", {open} undecided (no valid stretch proven, see below)") } else { String::new() },
     );
     let mut rows: Vec<[String; 3]> = Vec::new();
     for c in &shown {
@@ -724,12 +750,31 @@ pub fn path_ranking_table(
     }
     let nowhere = ccs
         .iter()
-        .filter(|c| !c.valid_on_whole_path && c.intervals.is_empty())
+        .filter(|c| !c.valid_on_whole_path && c.intervals.is_empty() && !c.undecided)
         .count();
     if nowhere > 0 {
         let _ = writeln!(
             out,
             "{nowhere} configurations are valid nowhere on the path."
+        );
+    }
+    let open: Vec<String> = ccs
+        .iter()
+        .filter(|c| !c.valid_on_whole_path && c.intervals.is_empty() && c.undecided)
+        .map(|c| {
+            c.cables
+                .iter()
+                .map(|x| x.to_string())
+                .collect::<Vec<_>>()
+                .join(" ")
+        })
+        .collect();
+    if !open.is_empty() {
+        let _ = writeln!(
+            out,
+            "{} configurations are undecided (no valid stretch proven, stretches left undecided; `cablerank segments` lists them): {}",
+            open.len(),
+            open.join(", ")
         );
     }
     out

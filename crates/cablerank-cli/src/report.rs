@@ -812,12 +812,23 @@ fn path_section(r: &Report) -> Result<Option<Section>, Error> {
     let nowhere = ranking
         .configurations
         .iter()
-        .filter(|c| c.intervals.is_empty())
+        .filter(|c| c.intervals.is_empty() && !c.undecided)
         .count();
     let _ = writeln!(
         h,
         "<p>{nowhere} configurations are valid nowhere on the path.</p>"
     );
+    let open = ranking
+        .configurations
+        .iter()
+        .filter(|c| c.intervals.is_empty() && c.undecided)
+        .count();
+    if open > 0 {
+        let _ = writeln!(
+            h,
+            "<p>{open} configurations are undecided: no valid stretch is proven, but stretches of the path are left undecided.</p>"
+        );
+    }
     h.push_str("<h3>CC schedule</h3>\n");
     let popt = PlanOptions::default();
     match plan(r.robot, path, &rotation, &popt) {

@@ -140,6 +140,9 @@ pub struct CcPathReach {
     /// Valid on the whole path and the index enclosure within tol.
     pub certified: bool,
     pub reason: Option<String>,
+    /// Some stretch of the path is left undecided for this CC (a budget ran out or a sign
+    /// could not be proven): it may be valid there, even when `intervals` is empty.
+    pub undecided: bool,
 }
 
 /// Every CC along a path ranked by criterion 1.
@@ -984,17 +987,15 @@ fn reach_known(
     opt: &PathReachOptions,
 ) -> CcPathReach {
     let (t0, t1) = path.range();
-    let intervals = seg
-        .configurations
-        .iter()
-        .find(|c| c.cables == cables)
-        .map(|c| c.intervals.clone())
-        .unwrap_or_default();
+    let found = seg.configurations.iter().find(|c| c.cables == cables);
+    let intervals = found.map(|c| c.intervals.clone()).unwrap_or_default();
+    let undecided = found.is_some_and(|c| !c.undecided.is_empty());
     if !covers_whole_path(&intervals, t0, t1) {
-        let reason = if intervals.is_empty() {
-            "not valid anywhere on the path"
-        } else {
-            "not valid on the whole path: see its validity intervals"
+        let reason = match (intervals.is_empty(), undecided) {
+            (true, false) => "not valid anywhere on the path",
+            (false, false) => "not valid on the whole path: see its validity intervals",
+            (true, true) => "undecided: no valid stretch is proven, but stretches of the path are left undecided (see its segments)",
+            (false, true) => "not proven valid on the whole path: see its validity intervals and the stretches left undecided",
         };
         return CcPathReach {
             cables: cables.to_vec(),
@@ -1006,6 +1007,7 @@ fn reach_known(
             conditions: vec![],
             certified: false,
             reason: Some(reason.into()),
+            undecided,
         };
     }
     let r = carrier_reach::<Path, 1>(
@@ -1051,6 +1053,7 @@ fn reach_known(
         conditions,
         certified: r.certified,
         reason: r.reason,
+        undecided,
     }
 }
 

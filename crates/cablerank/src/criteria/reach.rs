@@ -64,6 +64,12 @@ impl ReachOptions {
     }
 }
 
+/// The range of the distance tolerance (m): below `MIN_TOL` rounding in double precision
+/// cannot narrow an enclosure that far at robot coordinates of a few hundred metres; above
+/// `MAX_TOL` an enclosure says nothing.
+pub(crate) const MIN_TOL: f64 = 1e-13;
+pub(crate) const MAX_TOL: f64 = 1.0;
+
 /// The checks shared by every distance search: a positive finite tolerance and radius, a
 /// positive box budget. Errors name the command-line options.
 pub(crate) fn check_search(tol: f64, max_radius: Option<f64>, max_boxes: usize) -> Result<()> {
@@ -71,6 +77,12 @@ pub(crate) fn check_search(tol: f64, max_radius: Option<f64>, max_boxes: usize) 
         return Err(Error::argument(
             "--tol",
             format!("expected a positive tolerance in metres, found {tol}"),
+        ));
+    }
+    if !(MIN_TOL..=MAX_TOL).contains(&tol) {
+        return Err(Error::argument(
+            "--tol",
+            format!("expected a positive tolerance in metres between {MIN_TOL:e} (below it, rounding in double precision cannot reach it) and {MAX_TOL} m, found {tol:e}"),
         ));
     }
     if max_boxes == 0 {

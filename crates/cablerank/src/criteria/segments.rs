@@ -67,6 +67,9 @@ pub struct SegmentOptions {
     /// Budget of parameter boxes (joint branch and bound plus Newton steps); when it runs
     /// out, what is left is reported undecided.
     pub max_boxes: usize,
+    /// Wall-clock budget (default 60 s); when it runs out, what is left is reported
+    /// undecided, like the box budget. `None`: no time limit.
+    pub time_limit: Option<std::time::Duration>,
 }
 
 impl Default for SegmentOptions {
@@ -74,6 +77,7 @@ impl Default for SegmentOptions {
         SegmentOptions {
             tol: 1e-10,
             max_boxes: 2_000_000,
+            time_limit: Some(std::time::Duration::from_secs(60)),
         }
     }
 }
@@ -93,6 +97,21 @@ impl SegmentOptions {
             return Err(Error::argument(
                 "--max-boxes",
                 "expected a positive number of boxes, found 0",
+            ));
+        }
+        if !(1e-15..=1.0).contains(&self.tol) {
+            return Err(Error::argument(
+                "--tol",
+                format!(
+                    "expected a positive tolerance on the parameter t between 1e-15 and 1, found {:e}",
+                    self.tol
+                ),
+            ));
+        }
+        if self.time_limit.is_some_and(|d| d.is_zero()) {
+            return Err(Error::argument(
+                "--time-limit",
+                "expected a positive time limit in seconds, found 0",
             ));
         }
         Ok(())
@@ -672,7 +691,7 @@ impl Pending {
         match self {
             Pending::Width => "no sign of the determinant can be proven on this stretch narrower than the tolerance, and no sign change either (a tangential zero, or zeros closer together than the tolerance)",
             Pending::Noise => "the determinant is within rounding error of 0 on this stretch (a tangential zero, or it vanishes identically along the path)",
-            Pending::Budget => "the box budget ran out before this stretch was decided",
+            Pending::Budget => "the box or time budget ran out before this stretch was decided",
         }
     }
 }
@@ -700,12 +719,21 @@ struct Work<'a> {
     ccs: Vec<Vec<usize>>,
     tol: f64,
     max_boxes: usize,
+    deadline: Option<std::time::Instant>,
     boxes: usize,
     events: Vec<Vec<Event>>,
     pending: Vec<Vec<(f64, f64, Pending)>>,
 }
 
 impl<'a> Work<'a> {
+    /// The box or the time budget has run out.
+    fn exhausted(&self) -> bool {
+        self.boxes >= self.max_boxes
+            || self
+                .deadline
+                .is_some_and(|d| std::time::Instant::now() >= d)
+    }
+
     fn probe(&mut self, lo: f64, hi: f64) -> Probe<1> {
         self.boxes += 1;
         let tm = lo + 0.5 * (hi - lo);
@@ -760,7 +788,7 @@ impl<'a> Work<'a> {
         let mut stack: Vec<(f64, f64, Vec<u32>)> =
             vec![(t0, t1, (0..self.dets.len() as u32).collect())];
         while let Some((lo, hi, active)) = stack.pop() {
-            if self.boxes >= self.max_boxes {
+            if self.exhausted() {
                 for &d in &active {
                     self.pending[d as usize].push((lo, hi, Pending::Budget));
                 }
@@ -830,7 +858,7 @@ impl<'a> Work<'a> {
             if x.wid() <= self.tol || !progress {
                 break;
             }
-            if self.boxes >= self.max_boxes {
+            if self.exhausted() {
                 self.pending[d].push((x.inf(), x.sup(), Pending::Budget));
                 return;
             }
@@ -962,8 +990,7 @@ impl<'a> Work<'a> {
                 continue;
             }
             let m = a + 0.5 * (b - a);
-            if b - a <= self.tol || !(m > a && m < b) || budget == 0 || self.boxes >= self.max_boxes
-            {
+            if b - a <= self.tol || !(m > a && m < b) || budget == 0 || self.exhausted() {
                 match out.last_mut() {
                     Some(l) if a <= l.1 => l.1 = l.1.max(b),
                     _ => out.push((a, b)),
@@ -994,6 +1021,38 @@ impl<'a> Work<'a> {
     }
 }
 
+/// The tolerance must be representable at the parameter values of the range (at least 4
+/// ulps of its largest end) and below the range's length, else no box can be split to it.
+fn check_tol_range(tol: f64, (t0, t1): (f64, f64)) -> Result<()> {
+    let ulps = 4.0 * f64::EPSILON * t0.abs().max(t1.abs());
+    if tol < ulps || (t1 > t0 && tol >= t1 - t0) {
+        return Err(Error::argument(
+            "--tol",
+            format!(
+                "expected a tolerance on the parameter t between {ulps:e} (4 ulps of the range's ends) and the range's length {:e}, found {tol:e}",
+                t1 - t0
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// True when every event of the cluster `cl` is a certified simple crossing of `condition`
+/// (no undecided event and no non-simple crossing lies in it).
+fn all_events_simple(
+    crossings: &[Crossing],
+    undecided: &[Undecided],
+    cl: &Cluster,
+    condition: Condition,
+) -> bool {
+    let inside = |lo: f64, hi: f64| lo >= cl.lo && hi <= cl.hi;
+    !undecided.iter().any(|u| inside(u.lo, u.hi))
+        && crossings
+            .iter()
+            .filter(|c| inside(c.lo, c.hi))
+            .all(|c| c.simple && c.condition == condition)
+}
+
 /// A cluster of overlapping events of the determinants of one CC.
 struct Cluster {
     lo: f64,
@@ -1014,6 +1073,7 @@ pub fn segments(
     opts: &SegmentOptions,
 ) -> Result<Segments> {
     opts.check()?;
+    check_tol_range(opts.tol, path.range())?;
     let query = FrameQuery {
         noun: "path",
         option: "--path",
@@ -1053,6 +1113,7 @@ pub fn segments(
         ccs: ccs.clone(),
         tol: opts.tol,
         max_boxes: opts.max_boxes,
+        deadline: opts.time_limit.map(|d| std::time::Instant::now() + d),
         boxes: 0,
         events: vec![Vec::new(); n],
         pending: vec![Vec::new(); n],
@@ -1200,6 +1261,31 @@ pub fn segments(
             };
             intervals.push(ValidInterval { start, end });
         }
+        // A cluster that no valid neighbour accounts for (an end of a valid interval) is
+        // proven invalid only when both neighbouring gaps exist and are proven invalid and
+        // it is one certified simple crossing of one condition (the other determinants keep
+        // their signs across it, so one of them keeps the CC invalid on the whole cluster).
+        // Any other cluster (several conditions, a non-simple crossing, an undecided event,
+        // a cluster touching an end of the path) may hold a stretch where the CC is valid:
+        // it is reported undecided, so that a budget never turns "may be valid" into
+        // "valid nowhere".
+        for (i, cl) in clusters.iter().enumerate() {
+            let (before, after) = (statuses[i], statuses[i + 1]);
+            if before == Some(Status::Valid) || after == Some(Status::Valid) {
+                continue;
+            }
+            let simple_alone = cl.crossings.len() == 1
+                && all_events_simple(&crossings, &undecided, cl, cl.crossings[0]);
+            if before == Some(Status::Invalid) && after == Some(Status::Invalid) && simple_alone {
+                continue;
+            }
+            undecided.push(Undecided {
+                lo: cl.lo,
+                hi: cl.hi,
+                condition: None,
+                reason: "the configuration may be valid somewhere in this stretch (determinants change sign in it and their order is not proven)".into(),
+            });
+        }
         crossings.sort_by(|x, y| x.lo.total_cmp(&y.lo));
         undecided.sort_by(|x, y| x.lo.total_cmp(&y.lo));
         configurations.push(CcSegments {
@@ -1209,7 +1295,10 @@ pub fn segments(
             undecided,
         });
     }
-    if configurations.iter().all(|c| c.intervals.is_empty()) {
+    if configurations
+        .iter()
+        .all(|c| c.intervals.is_empty() && c.undecided.is_empty())
+    {
         return Err(Error::InvalidConfiguration {
             origin: Source::Argument("path".into()),
             problem: "no cable configuration is valid anywhere on this path".into(),

@@ -202,9 +202,19 @@ impl Node {
     }
 }
 
+/// The deepest nesting accepted (parentheses, function calls, unary signs, powers): far
+/// beyond any path a user writes, far below what overflows a thread's stack.
+pub const MAX_NESTING: usize = 256;
+
+/// The deepest expression tree accepted (a chain of 2,000 operands `a + b + ...` is a tree
+/// that deep; the compiler and the tree's drop recurse along it).
+pub const MAX_DEPTH: usize = 2000;
+
 struct Parser<'a> {
     toks: Vec<Token>,
     pos: usize,
+    /// Current recursion depth of [`Parser::unary`].
+    nesting: usize,
     vars: &'a [&'a str],
     option: &'a str,
 }
@@ -250,38 +260,72 @@ impl<'a> Parser<'a> {
         }
     }
 
+    /// A node of depth `d` (the longest chain from it to a leaf): refused beyond
+    /// [`MAX_DEPTH`], so that neither the parser nor the compiler (both recursive) nor the
+    /// tree's drop can overflow the stack on deeply nested input.
+    fn deep(&self, d: usize, col: usize) -> Result<usize> {
+        if d > MAX_DEPTH {
+            return Err(self.err(
+                col,
+                format!("the expression is too deep (more than {MAX_DEPTH} levels of operations; a chain of {MAX_DEPTH} operands is that deep)"),
+            ));
+        }
+        Ok(d)
+    }
+
     fn expr(&mut self, after: Option<&Token>) -> Result<Node> {
-        let mut lhs = self.term(after)?;
+        self.expr_d(after).map(|(n, _)| n)
+    }
+
+    fn expr_d(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
+        let (mut lhs, mut d) = self.term(after)?;
         while self.is_sym('+') || self.is_sym('-') {
             let op = self.next();
-            let rhs = self.term(Some(&op))?;
+            let (rhs, e) = self.term(Some(&op))?;
+            d = self.deep(d.max(e) + 1, op.col)?;
             lhs = if op.tok == Tok::Sym('+') {
                 Node::Add(Box::new(lhs), Box::new(rhs))
             } else {
                 Node::Sub(Box::new(lhs), Box::new(rhs))
             };
         }
-        Ok(lhs)
+        Ok((lhs, d))
     }
 
-    fn term(&mut self, after: Option<&Token>) -> Result<Node> {
-        let mut lhs = self.unary(after)?;
+    fn term(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
+        let (mut lhs, mut d) = self.unary(after)?;
         while self.is_sym('*') || self.is_sym('/') {
             let op = self.next();
-            let rhs = self.unary(Some(&op))?;
+            let (rhs, e) = self.unary(Some(&op))?;
+            d = self.deep(d.max(e) + 1, op.col)?;
             lhs = if op.tok == Tok::Sym('*') {
                 Node::Mul(Box::new(lhs), Box::new(rhs))
             } else {
                 Node::Div(Box::new(lhs), Box::new(rhs), op.col)
             };
         }
-        Ok(lhs)
+        Ok((lhs, d))
     }
 
-    fn unary(&mut self, after: Option<&Token>) -> Result<Node> {
+    fn unary(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
+        // The recursion depth of the parser itself (every nesting passes here).
+        self.nesting += 1;
+        let col = self.peek().col;
+        let r = if self.nesting > MAX_NESTING {
+            Err(self.err(col, format!("the expression is nested too deeply (more than {MAX_NESTING} levels of parentheses, function calls, unary signs or powers)")))
+        } else {
+            self.unary_inner(after)
+        };
+        self.nesting -= 1;
+        r
+    }
+
+    fn unary_inner(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
         if self.is_sym('-') {
             let op = self.next();
-            return Ok(Node::Neg(Box::new(self.unary(Some(&op))?)));
+            let (a, d) = self.unary(Some(&op))?;
+            let d = self.deep(d + 1, op.col)?;
+            return Ok((Node::Neg(Box::new(a)), d));
         }
         if self.is_sym('+') {
             let op = self.next();
@@ -290,17 +334,18 @@ impl<'a> Parser<'a> {
         self.power(after)
     }
 
-    fn power(&mut self, after: Option<&Token>) -> Result<Node> {
-        let base = self.atom(after)?;
+    fn power(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
+        let (base, d) = self.atom(after)?;
         if self.is_sym('^') {
             let op = self.next();
-            let exponent = self.unary(Some(&op))?;
-            return Ok(Node::Pow(Box::new(base), Box::new(exponent), op.col));
+            let (exponent, e) = self.unary(Some(&op))?;
+            let d = self.deep(d.max(e) + 1, op.col)?;
+            return Ok((Node::Pow(Box::new(base), Box::new(exponent), op.col), d));
         }
-        Ok(base)
+        Ok((base, d))
     }
 
-    fn atom(&mut self, after: Option<&Token>) -> Result<Node> {
+    fn atom(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
         let t = self.peek().clone();
         match &t.tok {
             Tok::Num(s) => {
@@ -313,7 +358,7 @@ impl<'a> Parser<'a> {
                     return Err(self.err(t.col, format!("the number '{s}' is too large")));
                 }
                 let f = s.parse::<f64>().unwrap_or(value.mid());
-                Ok(Node::Const { value, f })
+                Ok((Node::Const { value, f }, 1))
             }
             Tok::Ident(name) => {
                 self.next();
@@ -326,18 +371,22 @@ impl<'a> Parser<'a> {
                         ));
                     }
                     let open = self.next();
-                    let arg = self.expr(Some(&open))?;
+                    let (arg, d) = self.expr_d(Some(&open))?;
                     self.close(&open)?;
-                    return Ok(Node::Call(f, Box::new(arg), t.col));
+                    let d = self.deep(d + 1, t.col)?;
+                    return Ok((Node::Call(f, Box::new(arg), t.col), d));
                 }
                 if name == "pi" {
-                    return Ok(Node::Const {
-                        value: Interval::PI,
-                        f: std::f64::consts::PI,
-                    });
+                    return Ok((
+                        Node::Const {
+                            value: Interval::PI,
+                            f: std::f64::consts::PI,
+                        },
+                        1,
+                    ));
                 }
                 if let Some(k) = self.vars.iter().position(|v| v == name) {
-                    return Ok(Node::Var(k));
+                    return Ok((Node::Var(k), 1));
                 }
                 let vars = match self.vars.len() {
                     0 => "no variable is allowed here".to_string(),
@@ -348,7 +397,7 @@ impl<'a> Parser<'a> {
             }
             Tok::Sym('(') => {
                 let open = self.next();
-                let inner = self.expr(Some(&open))?;
+                let inner = self.expr_d(Some(&open))?;
                 self.close(&open)?;
                 Ok(inner)
             }
@@ -405,6 +454,7 @@ fn parse_nodes(text: &str, vars: &[&str], sep: char, option: &str) -> Result<Vec
     let mut p = Parser {
         toks,
         pos: 0,
+        nesting: 0,
         vars,
         option,
     };
@@ -1458,5 +1508,46 @@ mod tests {
                 && ev.values[0].d[1].contains(-0.2 * 0.5f64.sin())
         );
         assert!(ev.values[2].d[0].contains(0.0) && ev.values[2].d[1].inf() == 0.0);
+    }
+
+    /// Issue 11: deep nesting used to overflow the stack (a segfault of the CLI and of the
+    /// Python interpreter). Run on a test thread (2 MB stack), smaller than the main one.
+    #[test]
+    fn deep_nesting_is_a_clear_error_not_a_stack_overflow() {
+        let chain = |op: &str, n: usize| vec!["t"; n].join(op);
+        let cases = [
+            format!("{}t{}", "(".repeat(10_000), ")".repeat(10_000)),
+            format!("{}t", "-".repeat(100_000)),
+            format!("{}t{}", "sin(".repeat(20_000), ")".repeat(20_000)),
+            chain("^", 5_000),
+            chain("+", 100_000),
+            chain("*", 100_000),
+        ];
+        for c in &cases {
+            let msg = Expr::parse(c, &["t"], "--path").unwrap_err().to_string();
+            assert!(
+                msg.starts_with("--path: column") && msg.contains("deep"),
+                "{}",
+                &msg[..msg.len().min(200)]
+            );
+            let three = format!("{c}, 0, 0");
+            assert!(Expr::parse_list(&three, &["t"], 3, "--path").is_err());
+            let msg = parse_range(&format!("0:{c}").replace('t', "1"), "--t")
+                .unwrap_err()
+                .to_string();
+            assert!(msg.contains("deep"), "{}", &msg[..msg.len().min(200)]);
+        }
+        // Within the limits the same shapes parse and evaluate like their float value.
+        let ok = [
+            format!("{}t{}", "(".repeat(200), ")".repeat(200)),
+            format!("{}t", "-".repeat(200)),
+            format!("{}t{}", "sin(".repeat(200), ")".repeat(200)),
+            chain("+", 1_500),
+        ];
+        for c in &ok {
+            let e = Expr::parse(c, &["t"], "--path").unwrap();
+            let f = e.eval_f64(&[0.5])[0];
+            assert!(e.eval(&[Interval::try_from((0.5, 0.5)).unwrap()]).values[0].contains(f));
+        }
     }
 }

@@ -251,6 +251,129 @@ impl Robot {
     }
 }
 
+/// The error for an unknown key `key` of a table (`field` its prefix, `platform.`;
+/// `shown` the table as the user sees it, `[platform]`), with the nearest of `known`.
+pub(crate) fn unknown_key(
+    origin: &Source,
+    field: &str,
+    shown: &str,
+    key: &str,
+    known: &[&str],
+) -> Error {
+    let list = known
+        .iter()
+        .map(|k| format!("`{k}`"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let hint = nearest(key, known)
+        .map(|k| format!("did you mean `{k}`? "))
+        .unwrap_or_default();
+    Error::Field {
+        origin: origin.clone(),
+        field: format!("{field}{key}"),
+        expected: format!("a known key of {shown} ({hint}the keys of {shown} are {list})"),
+        found: format!("the unknown key `{key}`"),
+    }
+}
+
+/// The known key nearest to `key` (edit distance, case-insensitive), if it is close
+/// enough to be a likely misspelling (at most a third of its letters wrong, at least 1).
+pub(crate) fn nearest<'a>(key: &str, known: &[&'a str]) -> Option<&'a str> {
+    let key = key.to_lowercase();
+    known
+        .iter()
+        .map(|k| (edit_distance(&key, &k.to_lowercase()), *k))
+        .min()
+        .filter(|(d, k)| *d <= (k.len().max(key.len()) / 3).max(1))
+        .map(|(_, k)| k)
+}
+
+/// Levenshtein distance between two strings, by characters.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.iter().enumerate() {
+        let mut cur = vec![i + 1; b.len() + 1];
+        for (j, cb) in b.iter().enumerate() {
+            cur[j + 1] = (prev[j] + usize::from(ca != cb))
+                .min(prev[j + 1] + 1)
+                .min(cur[j] + 1);
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
+/// A parser's message with each quoted source line clipped to a window of `2 * CLIP`
+/// characters around the error's column (a TOML error quotes the offending line, which
+/// may be 200 kB long), and the caret line (`^`) shifted so that it stays under the
+/// column; other lines are clipped to `2 * CLIP` characters.
+pub(crate) fn clip_syntax_error(msg: &str) -> String {
+    const CLIP: usize = 60;
+    let lines: Vec<&str> = msg.trim().lines().collect();
+    // A snippet line is `gutter | body`; the caret line's body is spaces then `^`s.
+    let split = |l: &str| -> Option<(String, Vec<char>)> {
+        let g = l.find("| ")?;
+        Some((l[..g + 2].to_string(), l[g + 2..].chars().collect()))
+    };
+    let caret = lines.iter().find_map(|l| {
+        let (_, body) = split(l).or_else(|| {
+            let g = l.find('|')?;
+            Some((String::new(), l[g + 1..].chars().collect()))
+        })?;
+        let c = body.iter().position(|&ch| ch == '^')?;
+        let rest = &body[c..];
+        (body[..c].iter().all(|&ch| ch == ' ') && rest.iter().all(|&ch| ch == '^'))
+            .then_some((c, rest.len()))
+    });
+    let (col, width) = caret.unwrap_or((0, 0));
+    let start = col.saturating_sub(CLIP);
+    let lead = if start > 0 { 3 } else { 0 };
+    let window = |body: &[char]| -> String {
+        if body.len() <= start + 2 * CLIP && start == 0 {
+            return body.iter().collect();
+        }
+        let a = start.min(body.len());
+        let b = (start + 2 * CLIP).min(body.len());
+        format!(
+            "{}{}{}",
+            if a > 0 { "..." } else { "" },
+            body[a..b].iter().collect::<String>(),
+            if b < body.len() { "..." } else { "" }
+        )
+    };
+    let mut out = Vec::with_capacity(lines.len());
+    for l in lines {
+        match split(l) {
+            Some((gutter, body))
+                if caret.is_some()
+                    && body.contains(&'^')
+                    && body.iter().all(|&c| c == ' ' || c == '^') =>
+            {
+                let w = width.min(2 * CLIP).max(1);
+                out.push(format!(
+                    "{gutter}{}{}",
+                    " ".repeat(col - start + lead),
+                    "^".repeat(w)
+                ));
+            }
+            Some((gutter, body)) => out.push(format!("{gutter}{}", window(&body))),
+            None => {
+                let chars: Vec<char> = l.chars().collect();
+                if chars.len() > 2 * CLIP {
+                    out.push(format!(
+                        "{}...",
+                        chars[..2 * CLIP].iter().collect::<String>()
+                    ));
+                } else {
+                    out.push(l.to_string());
+                }
+            }
+        }
+    }
+    out.join("\n")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -12,12 +12,47 @@
 //! name = "c1"                                 # optional
 //! ```
 //!
-//! Unknown keys are ignored (other tools may add their own). Every error names the file,
-//! the field (`cable[3].anchor[1]`, numbered from 1 like the cables) and what was expected.
+//! Unknown keys are errors (a misspelt `centre_of_mass` or `gravty` would otherwise fall
+//! back to a default and change the answer): the error names the key, its table and the
+//! nearest known key. The known keys of each table are listed once, in [`KEYS`]. Every
+//! error names the file, the field (`cable[3].anchor[1]`, numbered from 1 like the cables)
+//! and what was expected.
 
 use super::{Cable, Robot, DEFAULT_GRAVITY};
 use crate::error::{Error, Result, Source};
 use toml::Value;
+
+/// The known keys of each table of the robot file: `""` is the top level, `platform` the
+/// `[platform]` table, `cable` each `[[cable]]` table. Adding a key to the schema is one
+/// entry here (and its reading below).
+pub(crate) const KEYS: &[(&str, &[&str])] = &[
+    ("", &["name", "gravity", "platform", "cable"]),
+    ("platform", &["mass", "center_of_mass"]),
+    ("cable", &["anchor", "attachment", "name"]),
+];
+
+fn known_keys(table: &str) -> &'static [&'static str] {
+    KEYS.iter()
+        .find(|(t, _)| *t == table)
+        .map(|(_, k)| *k)
+        .unwrap_or(&[])
+}
+
+/// Refuse a key of `t` (the table `table` of [`KEYS`], shown as `shown` in errors: `the
+/// top level`, `[platform]`, `[[cable]] 3`) that the schema does not know.
+fn check_keys(
+    origin: &Source,
+    table: &str,
+    field: &str,
+    shown: &str,
+    t: &toml::Table,
+) -> Result<()> {
+    let known = known_keys(table);
+    match t.keys().find(|k| !known.contains(&k.as_str())) {
+        None => Ok(()),
+        Some(k) => Err(super::unknown_key(origin, field, shown, k, known)),
+    }
+}
 
 fn type_name(v: &Value) -> String {
     match v {
@@ -87,8 +122,9 @@ pub fn from_toml_str(text: &str, origin: Source) -> Result<Robot> {
     let table: toml::Table = text.parse().map_err(|e: toml::de::Error| Error::Syntax {
         origin: origin.clone(),
         format: "TOML".into(),
-        reason: e.to_string().trim().replace('\n', " "),
+        reason: super::clip_syntax_error(&e.to_string()),
     })?;
+    check_keys(&origin, "", "", "the top level", &table)?;
     let name = match table.get("name") {
         None => "robot".to_string(),
         Some(Value::String(s)) => s.clone(),
@@ -123,6 +159,7 @@ pub fn from_toml_str(text: &str, origin: Source) -> Result<Robot> {
             ))
         }
     };
+    check_keys(&origin, "platform", "platform.", "[platform]", platform)?;
     let mass = match platform.get("mass") {
         Some(v) => number(&origin, "platform.mass", v)?,
         None => return Err(missing(&origin, "platform.mass", "the platform mass in kg")),
@@ -163,6 +200,13 @@ pub fn from_toml_str(text: &str, origin: Source) -> Result<Robot> {
                 })
             }
         };
+        check_keys(
+            &origin,
+            "cable",
+            &format!("{f}."),
+            &format!("[[cable]] {}", i + 1),
+            t,
+        )?;
         let anchor = match t.get("anchor") {
             Some(v) => vec3(&origin, &format!("{f}.anchor"), v)?,
             None => {
@@ -314,5 +358,104 @@ name = "last"
 
         let e = from_toml_str("[platform\n", Source::Memory).unwrap_err();
         assert_eq!(e.kind(), "syntax");
+    }
+
+    /// Issue 11: a misspelt key used to be ignored (the default taking its place).
+    #[test]
+    fn unknown_keys_are_errors_naming_the_key_the_table_and_the_nearest_key() {
+        let cases = [
+            (
+                "mass = 2",
+                "mass = 2\ncentre_of_mass = [0.3, 0, 0]",
+                "platform.centre_of_mass",
+                "[platform]",
+                "center_of_mass",
+            ),
+            (
+                "name = \"six\"",
+                "name = \"six\"\ngravty = 3.0",
+                "gravty",
+                "the top level",
+                "gravity",
+            ),
+            (
+                "mass = 2",
+                "masss = 2",
+                "platform.masss",
+                "[platform]",
+                "mass",
+            ),
+            (
+                "attachment = [0, 0.1, 0]",
+                "attachmnt = [0, 0.1, 0]",
+                "cable[2].attachmnt",
+                "[[cable]] 2",
+                "attachment",
+            ),
+        ];
+        for (from, to, field, table, near) in cases {
+            let bad = GOOD.replacen(from, to, 1);
+            let msg = from_toml_str(&bad, Source::File("r.toml".into()))
+                .unwrap_err()
+                .to_string();
+            assert!(
+                msg.starts_with("r.toml: field `")
+                    && msg.contains(&format!("`{field}`"))
+                    && msg.contains(table)
+                    && msg.contains(&format!("did you mean `{near}`?")),
+                "{msg}"
+            );
+        }
+        // A key far from every known one gets no suggestion, but still the list.
+        let msg = from_toml_str(
+            &GOOD.replace("mass = 2", "mass = 2\nzzzzzzzz = 1"),
+            Source::Memory,
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            msg.contains("platform.zzzzzzzz")
+                && !msg.contains("did you mean")
+                && msg.contains("`mass`, `center_of_mass`"),
+            "{msg}"
+        );
+        // Every known key of KEYS is accepted (the file written by to_toml_string uses them).
+        let r = from_toml_str(GOOD, Source::Memory).unwrap();
+        assert!(from_toml_str(&to_toml_string(&r), Source::Memory).is_ok());
+    }
+
+    /// Issue 11: a parse error on a 200 kB line used to quote the whole line.
+    #[test]
+    fn a_syntax_error_on_a_long_line_is_clipped_with_the_caret_under_the_column() {
+        let long = format!("name = \"{}\" @", "x".repeat(200_000));
+        let msg = from_toml_str(&long, Source::Memory)
+            .unwrap_err()
+            .to_string();
+        assert!(msg.len() < 1_000, "{} characters", msg.len());
+        let lines: Vec<&str> = msg.lines().collect();
+        let caret = lines
+            .iter()
+            .position(|l| l.trim_end().ends_with('^'))
+            .expect("a caret line");
+        let col = lines[caret].find('^').unwrap();
+        // The character above the caret is the offending `@`.
+        let above = lines[caret - 1].chars().nth(col);
+        assert_eq!(above, Some('@'), "{msg}");
+        // A short line is kept as it was.
+        let msg = from_toml_str("name = \"six\" @", Source::Memory)
+            .unwrap_err()
+            .to_string();
+        let lines: Vec<&str> = msg.lines().collect();
+        let caret = lines
+            .iter()
+            .position(|l| l.trim_end().ends_with('^'))
+            .unwrap();
+        assert_eq!(
+            lines[caret - 1]
+                .chars()
+                .nth(lines[caret].find('^').unwrap()),
+            Some('@'),
+            "{msg}"
+        );
     }
 }
