@@ -205,6 +205,9 @@ pub fn run(a: &ImportArgs) -> Result<String, String> {
             .to_string());
         }
     }
+    if let Some(out) = &a.output {
+        crate::check_output("-o", out)?;
+    }
     let imp = import_with(&a.file, &opts).map_err(|e| e.to_string())?;
     let r = &imp.robot;
     let g = r.center_of_mass();

@@ -180,6 +180,46 @@ fn ccs(a: &CcsArgs) -> Result<String, String> {
     })
 }
 
+/// Check, before any work, that `file` can be written (the output of option `flag`): its
+/// directory exists, it is not a directory, and it can be opened for writing (an existing
+/// file is not truncated; a new one is created empty and removed again).
+pub(crate) fn check_output(flag: &str, file: &str) -> Result<(), String> {
+    let path = std::path::Path::new(file);
+    let fail =
+        |what: String| Error::argument(flag, format!("cannot write {file:?}: {what}")).to_string();
+    if file.is_empty() {
+        return Err(fail("the file name is empty".into()));
+    }
+    if path.is_dir() {
+        return Err(fail("it is a directory".into()));
+    }
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => std::path::Path::new("."),
+    };
+    if !dir.is_dir() {
+        return Err(fail(format!(
+            "the directory {:?} does not exist",
+            dir.display().to_string()
+        )));
+    }
+    if path.exists() {
+        std::fs::OpenOptions::new()
+            .append(true)
+            .open(path)
+            .map(|_| ())
+            .map_err(|e| fail(e.to_string()))
+    } else {
+        std::fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(path)
+            .map_err(|e| fail(e.to_string()))?;
+        let _ = std::fs::remove_file(path);
+        Ok(())
+    }
+}
+
 fn parse_number(option: &str, text: &str, expected: &str) -> Result<f64, String> {
     text.trim().parse::<f64>().map_err(|_| {
         Error::argument(option, format!("expected {expected}, found {text:?}")).to_string()

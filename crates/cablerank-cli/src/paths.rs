@@ -171,6 +171,20 @@ with the argmin marked. A name ending in .png writes the picture rasterised at t
 size (resvg, text in the system's fonts, e.g. DejaVu Sans in /usr/share/fonts; an error says \
 so when none is found).";
 
+/// Check the `--plot` file before any work: a name ending in .svg or .png that can be
+/// written.
+pub fn check_plot(file: &str) -> Result<(), String> {
+    let lower = file.to_ascii_lowercase();
+    if !(lower.ends_with(".svg") || lower.ends_with(".png")) {
+        return Err(Error::argument(
+            "--plot",
+            format!("expected a file name ending in .svg or .png, found {file:?}"),
+        )
+        .to_string());
+    }
+    crate::check_output("--plot", file)
+}
+
 /// Write `svg` to `file`: as it is for `.svg`, rasterised for `.png`.
 pub fn write_plot(file: &str, svg: &str) -> Result<(), String> {
     let lower = file.to_ascii_lowercase();
@@ -323,6 +337,9 @@ pub fn segments_cmd(a: &SegmentsArgs) -> Result<String, String> {
             .to_string());
         }
         opts.time_limit = Some(std::time::Duration::from_secs_f64(secs));
+    }
+    if let Some(file) = &a.plot {
+        check_plot(file)?;
     }
     let robot = Robot::load(&a.robot).map_err(|e| e.to_string())?;
     let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
@@ -811,6 +828,9 @@ pub(crate) fn rank_one_or_all<T>(
 pub fn rank_path_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<String, String> {
     let (robot, rotation) = rank_robot(a)?;
     let path = build_path(&a.shape).map_err(|e| e.to_string())?;
+    if let Some(file) = &a.plot {
+        check_plot(file)?;
+    }
     let mut popt = PathReachOptions {
         tol: opt.tol,
         max_radius: opt.max_radius,

@@ -977,6 +977,7 @@ pub fn run(a: &ReportArgs) -> Result<String, String> {
         )
         .to_string());
     }
+    crate::check_output("--output", file)?;
     let mut opts = ReportOptions::default();
     if let Some(x) = &a.radius {
         opts.subcc.radius = crate::parse_number("--radius", x, "a non-negative radius in metres")?;

@@ -1029,7 +1029,7 @@ fn check_tol_range(tol: f64, (t0, t1): (f64, f64)) -> Result<()> {
         return Err(Error::argument(
             "--tol",
             format!(
-                "expected a tolerance on the parameter t between {ulps:e} (4 ulps of the range's ends) and the range's length {:e}, found {tol:e}",
+                "the tolerance {tol:e} on the parameter t does not fit the range [{t0:e}, {t1:e}] of t: expected --tol between {ulps:e} (4 ulps of the range's ends, the finest doubles there can resolve) and the range's length {:e}",
                 t1 - t0
             ),
         ));
@@ -1074,6 +1074,7 @@ pub fn segments(
 ) -> Result<Segments> {
     opts.check()?;
     check_tol_range(opts.tol, path.range())?;
+    crate::statics::check_cc_count(robot)?;
     let query = FrameQuery {
         noun: "path",
         option: "--path",

@@ -521,6 +521,7 @@ pub fn surface_rank(
     opt: &SurfaceReachOptions,
 ) -> Result<SurfaceRanking> {
     let rmax = check_rmax(robot, opt)?;
+    crate::statics::check_cc_count(robot)?;
     let c0 = prepare(robot, surface, rotation)?;
     let geometry = DirectGeometry::new(robot, rotation);
     let mut all: Vec<CcSurfaceReach> = combinations(robot.num_cables(), 6)

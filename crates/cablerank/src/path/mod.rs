@@ -106,6 +106,10 @@ fn check_range(name: &str, t0: f64, t1: f64) -> Result<()> {
     Ok(())
 }
 
+/// The end of a full turn: the smallest double above 2 pi (twice the upper bound of the
+/// enclosure of pi, an exact doubling), so that `[0, FULL_TURN]` contains `[0, 2 pi]`.
+pub const FULL_TURN: f64 = 2.0 * f64::from_bits(std::f64::consts::PI.to_bits() + 1);
+
 pub(crate) fn fmt_point(p: &[f64; 3]) -> String {
     format!("({}, {}, {})", p[0], p[1], p[2])
 }
@@ -171,16 +175,30 @@ impl Path {
         })
     }
 
-    /// The full circle: [`Path::arc`] for `t in [0, 2 pi]` (the upper end is the double
-    /// nearest to 2 pi).
+    /// The full circle: [`Path::arc`] for `t in [0, T]`, `T` = [`FULL_TURN`], the smallest
+    /// double above 2 pi, so that the whole circle is analysed (the double nearest to 2 pi
+    /// lies below it and would leave a sliver of 2.4e-16 rad out).
     pub fn circle(centre: [f64; 3], radius: f64, plane: Plane) -> Result<Path> {
-        let mut p = Path::arc(centre, radius, plane, 0.0, 2.0 * std::f64::consts::PI)?;
+        let mut p = Path::arc(centre, radius, plane, 0.0, FULL_TURN)?;
         p.description = p.description.replacen("arc", "circle", 1);
         Ok(p)
     }
 
     /// The segment from `p` to `q`; `t` is the distance from `p`, in `[0, |q - p|]` (m).
     pub fn segment(p: [f64; 3], q: [f64; 3]) -> Result<Path> {
+        check_point("--segment", &p)?;
+        check_point("--segment", &q)?;
+        let d = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
+        if !((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() > 0.0) {
+            return Err(Error::argument(
+                "--segment",
+                format!(
+                    "the two ends {} and {} coincide (or are too close to be told apart): expected two distinct points",
+                    fmt_point(&p),
+                    fmt_point(&q)
+                ),
+            ));
+        }
         let mut path = Path::polyline(&[p, q])?;
         path.description = format!("segment from {} to {}", fmt_point(&p), fmt_point(&q));
         Ok(path)
@@ -667,5 +685,24 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("point 1"));
+    }
+
+    /// Issue 11: the full circle used to end at the double below 2 pi.
+    #[test]
+    fn full_circles_and_disks_cover_two_pi() {
+        let two_pi = Interval::PI * pt(2.0);
+        assert!(FULL_TURN >= two_pi.sup() && FULL_TURN > 2.0 * std::f64::consts::PI);
+        let c = Path::circle([0.0, 0.0, 2.0], 1.0, Plane::XY).unwrap();
+        assert!(c.range().1 >= two_pi.sup(), "{:?}", c.range());
+        let d = crate::path::Surface::disk([0.0, 0.0, 2.0], 1.0, Plane::XY).unwrap();
+        assert!(d.ranges().1 .1 >= two_pi.sup(), "{:?}", d.ranges());
+    }
+
+    #[test]
+    fn a_segment_with_equal_ends_blames_segment() {
+        let e = Path::segment([1.0, 2.0, 3.0], [1.0, 2.0, 3.0])
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("--segment:") && e.contains("coincide"), "{e}");
     }
 }

@@ -146,7 +146,7 @@ impl Surface {
                 e2,
             },
             u: (0.0, radius),
-            v: (0.0, 2.0 * std::f64::consts::PI),
+            v: (0.0, super::FULL_TURN),
             description,
         })
     }

@@ -246,6 +246,44 @@ fn classify(
     }
 }
 
+/// The most 6-cable configurations a command enumerates: `C(20, 6)`, every CC of a robot
+/// with 20 cables. Beyond it the enumeration alone takes minutes and gigabytes (a robot
+/// with 40 cables has 3.8 million CCs, one with 1,000 cables 1.4e15): the command refuses
+/// before starting, and the analyses of one given CC (`--cc`) still work.
+pub const MAX_CCS: u64 = 38_760;
+
+/// The number of `k`-subsets of `m` elements, saturating at `u64::MAX`.
+pub fn binomial(m: usize, k: usize) -> u64 {
+    if k > m {
+        return 0;
+    }
+    let mut c: u128 = 1;
+    for i in 0..k.min(m - k) as u128 {
+        c = c * (m as u128 - i) / (i + 1);
+        if c > u64::MAX as u128 {
+            return u64::MAX;
+        }
+    }
+    c as u64
+}
+
+/// Refuse, before any work, a robot whose 6-cable configurations are more than
+/// [`MAX_CCS`].
+pub fn check_cc_count(robot: &Robot) -> Result<()> {
+    let m = robot.num_cables();
+    let n = binomial(m, 6);
+    if n > MAX_CCS {
+        return Err(Error::argument(
+            "robot",
+            format!(
+                "the robot has {m} cables, hence {} cable configurations of 6 cables: more than the {MAX_CCS} (every CC of 20 cables) that a command enumerates; analyse given configurations instead (`--cc`)",
+                if n == u64::MAX { "more than 1.8e19".to_string() } else { n.to_string() }
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Every `k`-subset of `0..m` in lexicographic order, as sorted index vectors.
 pub fn combinations(m: usize, k: usize) -> Vec<Vec<usize>> {
     let mut out = Vec::new();
@@ -283,6 +321,7 @@ pub fn combinations(m: usize, k: usize) -> Vec<Vec<usize>> {
 /// every configuration that starts with the same columns (each step is the same exact row
 /// operation as in [`cc_tensions`], so the enclosures and their proofs are the same).
 pub fn configurations(robot: &Robot, pose: &Pose) -> Result<Vec<CcTensions>> {
+    check_cc_count(robot)?;
     let g = pose_geometry(robot, pose)?;
     let m = robot.num_cables();
     let mut cols: Vec<[Interval; 6]> = g.col.clone();
