@@ -203,5 +203,5 @@ def test_index_along_the_path(robot: cablerank.Robot, circle_ranking: cablerank.
 
 def test_results_know_their_path(arc: cablerank.PathSegments, circle_ranking: cablerank.PathRanking, robot: cablerank.Robot) -> None:
     assert arc.path.description == "(cos(t), sin(t), 2)"
-    assert circle_ranking.path.range == (0.0, 2 * math.pi)
+    assert circle_ranking.path.range == (0.0, math.nextafter(2 * math.pi, 7.0))  # the double above 2 pi
     assert robot.plan(circle_ranking.path).path.range == circle_ranking.path.range

@@ -185,8 +185,9 @@ fn ccs(a: &CcsArgs) -> Result<String, String> {
 /// file is not truncated; a new one is created empty and removed again).
 pub(crate) fn check_output(flag: &str, file: &str) -> Result<(), String> {
     let path = std::path::Path::new(file);
-    let fail =
-        |what: String| Error::argument(flag, format!("cannot write {file:?}: {what}")).to_string();
+    let fail = |what: String| {
+        Error::argument(flag, format!("cannot write the file {file:?}: {what}")).to_string()
+    };
     if file.is_empty() {
         return Err(fail("the file name is empty".into()));
     }
