@@ -1,0 +1,5 @@
+#![no_main]
+//! Fuzz target `wirex`: see fuzz/src/lib.rs.
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| cablerank_fuzz::wirex(data));
