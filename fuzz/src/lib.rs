@@ -8,10 +8,10 @@
 //! of `fuzz/corpus/` and every input of `fuzz/regressions/` through them, so a crash the
 //! fuzzer once found stays a regression test in the ordinary `cargo test`.
 
+use cablerank::interval::{iv, Interval};
 use cablerank::path::{parse_closed_range, parse_points, parse_range, Expr, Path, Surface};
 use cablerank::robot::{from_toml_str, import_with, to_toml_string, ImportOptions};
 use cablerank::{Pose, Rotation, Source};
-use cablerank::interval::{iv, Interval};
 
 /// At most this many bytes are parsed (the fuzzer's inputs are small; the limit keeps a
 /// replay of a huge regression input fast).
@@ -52,7 +52,10 @@ fn import_file(path: &std::path::Path) {
         if let Ok(imp) = import_with(&p, &opts) {
             // What is imported is a robot file that reads back.
             let t = to_toml_string(&imp.robot);
-            assert!(from_toml_str(&t, Source::Memory).is_ok(), "imported robot reads back");
+            assert!(
+                from_toml_str(&t, Source::Memory).is_ok(),
+                "imported robot reads back"
+            );
         }
     }
 }

@@ -82,13 +82,13 @@ class Robot:
     def from_arrays(
         anchors: npt.ArrayLike,
         attachments: npt.ArrayLike,
-        mass: float = 1.0,
+        mass: float,
         center_of_mass: Optional[_Position] = (0.0, 0.0, 0.0),
         gravity: float = 9.81,
     ) -> Robot:
         """Build a robot from arrays of shape (m, 3): ``anchors`` (world frame, m) and
-        ``attachments`` (platform frame, m), one row per cable; ``mass`` in kg,
-        ``center_of_mass`` in the platform frame (m; None for the origin), ``gravity`` in
+        ``attachments`` (platform frame, m), one row per cable; ``mass`` in kg (required:
+        without it, ``RobotFileError`` naming ``platform.mass``), ``center_of_mass`` in the platform frame (m; None for the origin), ``gravity`` in
         m/s^2. Raises ``RobotFileError`` (kind field, too_few_cables, duplicate_cable)."""
     @property
     def name(self) -> str:

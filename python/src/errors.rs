@@ -78,16 +78,80 @@ pub fn argument_error(py: Python<'_>) -> PyResult<&Bound<'_, PyType>> {
         .map(|c| c.bind(py))
 }
 
-/// The names the core gives to its arguments in messages are the CLI's options; in Python
-/// the same arguments have Python names.
+/// The names the core gives to its arguments in messages are the CLI's options (`--tol`,
+/// `--max-boxes`); in Python the same arguments are keyword arguments (`tol`,
+/// `max_boxes`). Every `--flag` in the error's origin and in its message becomes the
+/// argument's name: from the overrides of the call being run ([`with_names`]), else from
+/// this table, else by the rule `--max-boxes` -> `max_boxes`.
 const PYTHON_NAMES: &[(&str, &str)] = &[
-    ("--pose", "pose"),
-    ("--rpy", "rpy"),
-    ("--tol", "tol"),
-    ("--max-radius", "max_radius"),
     ("--cc", "cables"),
     ("cc", "cables"),
+    ("--dA", "dA"),
+    ("--dB", "dB"),
 ];
+
+thread_local! {
+    /// Per-call names ([`with_names`]): e.g. `subcc(cc=...)` calls its CC `cc`, not `cables`.
+    static OVERRIDES: std::cell::RefCell<Vec<(&'static str, &'static str)>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Run `f` with the argument names `names` (CLI name, Python name) taking precedence in
+/// the errors it converts (the binding of a function whose keyword differs from the
+/// common one, e.g. `cc` for `--cc` in `subcc` and `uncertain`).
+pub fn with_names<T>(names: &[(&'static str, &'static str)], f: impl FnOnce() -> T) -> T {
+    let before = OVERRIDES.with(|o| std::mem::replace(&mut *o.borrow_mut(), names.to_vec()));
+    let out = f();
+    OVERRIDES.with(|o| *o.borrow_mut() = before);
+    out
+}
+
+/// The Python name of a CLI option name (`--max-boxes` -> `max_boxes`); other names as
+/// they are.
+fn python_name(cli: &str) -> String {
+    let over = OVERRIDES.with(|o| {
+        o.borrow()
+            .iter()
+            .find(|(c, _)| *c == cli)
+            .map(|(_, p)| p.to_string())
+    });
+    if let Some(p) = over {
+        return p;
+    }
+    if let Some((_, p)) = PYTHON_NAMES.iter().find(|(c, _)| *c == cli) {
+        return p.to_string();
+    }
+    match cli.strip_prefix("--") {
+        Some(rest) if !rest.is_empty() => rest.replace('-', "_"),
+        _ => cli.to_string(),
+    }
+}
+
+/// Every `--flag` token of `text` replaced by its Python name.
+fn python_text(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(i) = rest.find("--") {
+        out.push_str(&rest[..i]);
+        let tail = &rest[i + 2..];
+        let n = tail
+            .find(|c: char| !(c.is_ascii_alphanumeric() || c == '-'))
+            .unwrap_or(tail.len());
+        let flag = &tail[..n];
+        if flag.is_empty() || !flag.starts_with(|c: char| c.is_ascii_alphabetic()) {
+            out.push_str("--");
+        } else {
+            out.push_str(&python_name(&format!("--{flag}")));
+        }
+        rest = &tail[if flag.is_empty() || !flag.starts_with(|c: char| c.is_ascii_alphabetic()) {
+            0
+        } else {
+            n
+        }..];
+    }
+    out.push_str(rest);
+    out
+}
 
 fn python_names(mut err: Error) -> Error {
     let origin = match &mut err {
@@ -101,9 +165,14 @@ fn python_names(mut err: Error) -> Error {
         _ => None,
     };
     if let Some(Source::Argument(name)) = origin {
-        if let Some((_, py_name)) = PYTHON_NAMES.iter().find(|(cli, _)| cli == name) {
-            *name = py_name.to_string();
-        }
+        *name = python_name(name);
+    }
+    match &mut err {
+        Error::InvalidPose { problem, .. }
+        | Error::InvalidConfiguration { problem, .. }
+        | Error::InvalidArgument { problem, .. } => *problem = python_text(problem),
+        Error::Syntax { reason, .. } => *reason = python_text(reason),
+        _ => {}
     }
     err
 }

@@ -65,17 +65,18 @@ impl PyRobot {
     }
 
     /// Build a robot from arrays of shape (m, 3): `anchors` (world frame, m) and
-    /// `attachments` (platform frame, m), one row per cable; `mass` in kg,
+    /// `attachments` (platform frame, m), one row per cable; `mass` in kg (required: no
+    /// default mass is assumed),
     /// `center_of_mass` in the platform frame (m), `gravity` in m/s^2.
     #[staticmethod]
     #[pyo3(
-        signature = (anchors, attachments, mass = 1.0, center_of_mass = None, gravity = 9.81),
-        text_signature = "(anchors, attachments, mass=1.0, center_of_mass=(0.0, 0.0, 0.0), gravity=9.81)"
+        signature = (anchors, attachments, mass = None, center_of_mass = None, gravity = 9.81),
+        text_signature = "(anchors, attachments, mass, center_of_mass=(0.0, 0.0, 0.0), gravity=9.81)"
     )]
     fn from_arrays(
         anchors: &Bound<'_, PyAny>,
         attachments: &Bound<'_, PyAny>,
-        mass: f64,
+        mass: Option<f64>,
         center_of_mass: Option<&Bound<'_, PyAny>>,
         gravity: f64,
     ) -> PyResult<PyRobot> {
@@ -92,6 +93,14 @@ impl PyRobot {
                 )
             })?,
         };
+        // No default mass: a silent 1 kg would scale every tension (issue 11).
+        let mass = mass.ok_or_else(|| {
+            memory_field(
+                "platform.mass",
+                "the platform mass in kg (the argument `mass` is required)",
+                "nothing (mass was not given)".into(),
+            )
+        })?;
         Robot::from_arrays(&a, &b, mass, g, gravity)
             .into_py_result()
             .map(PyRobot::new)
@@ -330,18 +339,20 @@ impl PyRobot {
         safe_radius: bool,
         safe_radius_cap: f64,
     ) -> PyResult<crate::subcc::PySubccReport> {
-        crate::subcc::subcc(
-            py,
-            self,
-            pose,
-            cc,
-            radius,
-            max_rotation,
-            rpy,
-            max_boxes,
-            safe_radius,
-            safe_radius_cap,
-        )
+        crate::errors::with_names(&[("--cc", "cc"), ("cc", "cc")], || {
+            crate::subcc::subcc(
+                py,
+                self,
+                pose,
+                cc,
+                radius,
+                max_rotation,
+                rpy,
+                max_boxes,
+                safe_radius,
+                safe_radius_cap,
+            )
+        })
     }
 
     /// Criterion 3 at `pose` (or along `path`): robustness of the CC `cc` to errors of the
@@ -365,22 +376,24 @@ impl PyRobot {
         rpy: Option<&Bound<'_, PyAny>>,
         path: Option<&crate::paths::PyPath>,
     ) -> PyResult<PyObject> {
-        crate::uncertain::uncertain(
-            py,
-            self,
-            pose,
-            cc,
-            dA,
-            dB,
-            drho,
-            ball,
-            ball_rotation,
-            slack_margin,
-            max_scale,
-            max_boxes,
-            rpy,
-            path,
-        )
+        crate::errors::with_names(&[("--cc", "cc"), ("cc", "cc")], || {
+            crate::uncertain::uncertain(
+                py,
+                self,
+                pose,
+                cc,
+                dA,
+                dB,
+                drho,
+                ball,
+                ball_rotation,
+                slack_margin,
+                max_scale,
+                max_boxes,
+                rpy,
+                path,
+            )
+        })
     }
 
     /// World coordinates `b_i = c + R B_i` (m) of the attachments at `pose` (`rpy` in

@@ -165,3 +165,28 @@ def test_bad_arguments(robot) -> None:
 def test_errors_can_be_caught_by_the_base(robot) -> None:
     with pytest.raises(CablerankError):
         robot.ccs((100, 0, 0))
+
+
+def test_issue11_errors_name_the_keyword_arguments(robot: cablerank.Robot) -> None:
+    # subcc and uncertain call the CC `cc=`, not the CLI's `--cc` nor rank's `cables=`.
+    for fn in (lambda: robot.subcc(POSE, cc=[1, 2, 3]), lambda: robot.uncertain(POSE, cc=[1, 2, 3])):
+        with pytest.raises(ConfigurationError) as info:
+            fn()
+        msg = str(info.value)
+        assert msg.startswith("cc:") and "--cc" not in msg, msg
+    # Every option in a message is the keyword argument, not the flag.
+    for fn, word in [
+        (lambda: robot.rank(POSE, tol=1e300), "tol"),
+        (lambda: robot.rank(POSE, max_boxes=0), "max_boxes"),
+        (lambda: robot.segments(cablerank.Path.parse("cos(t), sin(t), 2", 0.0, 1.0), max_boxes=0), "max_boxes"),
+    ]:
+        with pytest.raises(ArgumentError) as info:
+            fn()
+        msg = str(info.value)
+        assert msg.startswith(word) and "--" not in msg, msg
+
+
+def test_issue11_deep_nesting_is_an_error_not_a_crash() -> None:
+    for text in ["(" * 10_000 + "t" + ")" * 10_000, "-" * 100_000 + "t", "sin(" * 20_000 + "t" + ")" * 20_000, "^".join(["t"] * 5_000)]:
+        with pytest.raises(CablerankError, match="deep"):
+            cablerank.Path.parse(text + ", 0, 2", 0.0, 1.0)

@@ -56,7 +56,10 @@ def test_from_arrays_equals_load(robot: cablerank.Robot, vectors: dict) -> None:
 def test_from_arrays_defaults_and_integer_input() -> None:
     anchors = [[5, 0, 4], [0, 5, 4], [-5, 0, 4], [0, -5, 4], [4, 4, 5], [-4, -4, 5]]
     attach = [[1, 0, 0], [0, 1, 0], [-1, 0, 0], [0, -1, 0], [1, 1, 1], [-1, -1, 1]]
-    r = cablerank.Robot.from_arrays(anchors, attach)
+    # Issue 11: no silent 1 kg when the mass is not given.
+    with pytest.raises(cablerank.RobotFileError, match="platform.mass"):
+        cablerank.Robot.from_arrays(anchors, attach)
+    r = cablerank.Robot.from_arrays(anchors, attach, mass=1.0)
     assert r.mass == 1.0 and r.gravity == 9.81
     np.testing.assert_array_equal(r.center_of_mass, [0.0, 0.0, 0.0])
     assert r.anchors.dtype == np.float64
