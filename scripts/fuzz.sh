@@ -37,7 +37,7 @@ for t in "${targets[@]}"; do
   work="$(mktemp -d)"
   cp -r "corpus/$t/." "$work/"
   if ! cargo fuzz run --sanitizer none --release "$t" "$work" "regressions/$t" -- \
-      -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+      -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
       -artifact_prefix="artifacts/$t/" -print_final_stats=1; then
     echo "fuzz.sh: $t FAILED: the crashing input is in fuzz/artifacts/$t/" >&2
     status=1

@@ -385,7 +385,9 @@ def timeline(result: Any, ax: Any = None, *, plan: Any = None) -> Any:
     ccs = _valid_somewhere(result)
     n = len(ccs)
     rows = n + (1 if plan is not None else 0)
-    ax = _axes(ax, figsize=(8.0, 0.8 + 0.28 * max(rows, 1)))
+    created = ax is None
+    # Room for the title, the x axis and its label (about 1.3 in) above and below the rows.
+    ax = _axes(ax, figsize=(8.0, 1.4 + 0.28 * max(rows, 1)))
     t0, t1 = result.path.range
     least = (t1 - t0) * 4e-3
     labels = []
@@ -414,6 +416,10 @@ def timeline(result: Any, ax: Any = None, *, plan: Any = None) -> Any:
     ax.set_title("validity intervals along the path" if n else "no CC is valid anywhere on the path", fontsize=10)
     ax.grid(axis="x", color="#dddddd", linewidth=0.6)
     ax.set_axisbelow(True)
+    if created:
+        # A figure of its own: lay it out so that a plain savefig() keeps the title, the
+        # row labels and the x axis inside the picture (issue 11).
+        ax.figure.set_layout_engine("constrained")
     return ax
 
 

@@ -205,3 +205,21 @@ def test_results_know_their_path(arc: cablerank.PathSegments, circle_ranking: ca
     assert arc.path.description == "(cos(t), sin(t), 2)"
     assert circle_ranking.path.range == (0.0, math.nextafter(2 * math.pi, 7.0))  # the double above 2 pi
     assert robot.plan(circle_ranking.path).path.range == circle_ranking.path.range
+
+
+def test_issue11_timeline_saved_with_default_settings_keeps_its_labels(arc: cablerank.PathSegments, tmp_path: Path) -> None:
+    # Saved with a plain savefig(), the title, the row labels and the x axis used to be cut.
+    for result in (arc, type("OneRow", (), {"path": arc.path, "configurations": [c for c in arc.configurations if c.intervals][:1]})()):
+        ax = cp.timeline(result)
+        fig = ax.figure
+        fig.savefig(tmp_path / "timeline-default.png")
+        renderer = fig.canvas.get_renderer()
+        box = fig.bbox
+        lo, hi = ax.get_xlim()
+        texts = [ax.title, ax.xaxis.label, *ax.get_yticklabels()]
+        texts += [t for t, x in zip(ax.get_xticklabels(), ax.get_xticks()) if lo <= x <= hi]
+        for t in texts:
+            if not t.get_text():
+                continue
+            e = t.get_window_extent(renderer)
+            assert box.x0 - 0.5 <= e.x0 and e.x1 <= box.x1 + 0.5 and box.y0 - 0.5 <= e.y0 and e.y1 <= box.y1 + 0.5, t.get_text()
