@@ -101,7 +101,7 @@ fn plan_on_the_circle() {
     assert_eq!(portions[0]["t"]["lo"].as_f64().unwrap(), 0.0);
     assert_eq!(
         portions.last().unwrap()["t"]["hi"].as_f64().unwrap(),
-        (2.0 * std::f64::consts::PI).next_up()
+        f64::from_bits((2.0 * std::f64::consts::PI).to_bits() + 1)
     );
     for p in portions {
         assert_eq!(p["valid_on_whole_portion"], Value::Bool(true));

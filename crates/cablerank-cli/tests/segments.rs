@@ -52,7 +52,7 @@ fn json_has_every_cc_with_enclosed_ends() {
     assert_eq!(ccs.len(), 28);
     assert_eq!(
         v["path"]["t"][1].as_f64().unwrap(),
-        (2.0 * std::f64::consts::PI).next_up()
+        f64::from_bits((2.0 * std::f64::consts::PI).to_bits() + 1)
     );
     let mut valid = 0;
     for c in ccs {

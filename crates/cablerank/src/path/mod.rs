@@ -108,7 +108,8 @@ fn check_range(name: &str, t0: f64, t1: f64) -> Result<()> {
 
 /// The end of a full turn: the smallest double above 2 pi (twice the upper bound of the
 /// enclosure of pi, an exact doubling), so that `[0, FULL_TURN]` contains `[0, 2 pi]`.
-pub const FULL_TURN: f64 = 2.0 * f64::from_bits(std::f64::consts::PI.to_bits() + 1);
+#[allow(clippy::excessive_precision)]
+pub const FULL_TURN: f64 = 6.283_185_307_179_587;
 
 pub(crate) fn fmt_point(p: &[f64; 3]) -> String {
     format!("({}, {}, {})", p[0], p[1], p[2])
@@ -692,6 +693,12 @@ mod tests {
     fn full_circles_and_disks_cover_two_pi() {
         let two_pi = Interval::PI * pt(2.0);
         assert!(FULL_TURN >= two_pi.sup() && FULL_TURN > 2.0 * std::f64::consts::PI);
+        // The smallest such double: the one below it is the double nearest 2 pi, below 2 pi.
+        assert_eq!(
+            f64::from_bits(FULL_TURN.to_bits() - 1),
+            2.0 * std::f64::consts::PI
+        );
+        assert!(2.0 * std::f64::consts::PI < two_pi.sup());
         let c = Path::circle([0.0, 0.0, 2.0], 1.0, Plane::XY).unwrap();
         assert!(c.range().1 >= two_pi.sup(), "{:?}", c.range());
         let d = crate::path::Surface::disk([0.0, 0.0, 2.0], 1.0, Plane::XY).unwrap();

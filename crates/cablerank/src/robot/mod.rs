@@ -350,7 +350,7 @@ pub(crate) fn clip_syntax_error(msg: &str) -> String {
                     && body.contains(&'^')
                     && body.iter().all(|&c| c == ' ' || c == '^') =>
             {
-                let w = width.min(2 * CLIP).max(1);
+                let w = width.clamp(1, 2 * CLIP);
                 out.push(format!(
                     "{gutter}{}{}",
                     " ".repeat(col - start + lead),
