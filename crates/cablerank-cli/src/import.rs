@@ -210,6 +210,12 @@ pub fn run(a: &ImportArgs) -> Result<String, String> {
     }
     let imp = import_with(&a.file, &opts).map_err(|e| e.to_string())?;
     let r = &imp.robot;
+    let text = format!("{}{}", header(&imp), to_toml_string(r));
+    // Written before anything is said about the import: a failure to write is the only
+    // message, never after an "imported" line.
+    if let Some(out) = &a.output {
+        std::fs::write(out, &text).map_err(|e| format!("{out}: cannot write the file: {e}"))?;
+    }
     let g = r.center_of_mass();
     eprintln!(
         "cablerank: imported {} ({}): robot {:?}, {} cables, mass {} kg, centre of mass ({}, {}, {}) m{}",
@@ -235,11 +241,9 @@ pub fn run(a: &ImportArgs) -> Result<String, String> {
             eprintln!("  - {d}");
         }
     }
-    let text = format!("{}{}", header(&imp), to_toml_string(r));
     match &a.output {
         None => Ok(text),
         Some(out) => {
-            std::fs::write(out, &text).map_err(|e| format!("{out}: cannot write the file: {e}"))?;
             eprintln!("cablerank: wrote {out}");
             Ok(String::new())
         }

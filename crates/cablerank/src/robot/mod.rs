@@ -304,74 +304,62 @@ fn edit_distance(a: &str, b: &str) -> usize {
     prev[b.len()]
 }
 
-/// A parser's message with each quoted source line clipped to a window of `2 * CLIP`
-/// characters around the error's column (a TOML error quotes the offending line, which
-/// may be 200 kB long), and the caret line (`^`) shifted so that it stays under the
-/// column; other lines are clipped to `2 * CLIP` characters.
+/// A parser's message on one line (the project's errors are one line): its header
+/// (`TOML parse error at line 1, column 12`), its explanation, and the offending source line
+/// clipped to `2 * CLIP` characters around the column (a TOML error quotes the whole line,
+/// which may be 200 kB long), the character at the column marked `>>c<<` where the parser's
+/// caret pointed.
 pub(crate) fn clip_syntax_error(msg: &str) -> String {
     const CLIP: usize = 60;
     let lines: Vec<&str> = msg.trim().lines().collect();
     // A snippet line is `gutter | body`; the caret line's body is spaces then `^`s.
-    let split = |l: &str| -> Option<(String, Vec<char>)> {
-        let g = l.find("| ")?;
-        Some((l[..g + 2].to_string(), l[g + 2..].chars().collect()))
+    let body_of = |l: &str| -> Option<Vec<char>> {
+        let g = l.find('|')?;
+        let rest = &l[g + 1..];
+        Some(rest.strip_prefix(' ').unwrap_or(rest).chars().collect())
     };
-    let caret = lines.iter().find_map(|l| {
-        let (_, body) = split(l).or_else(|| {
-            let g = l.find('|')?;
-            Some((String::new(), l[g + 1..].chars().collect()))
-        })?;
-        let c = body.iter().position(|&ch| ch == '^')?;
-        let rest = &body[c..];
-        (body[..c].iter().all(|&ch| ch == ' ') && rest.iter().all(|&ch| ch == '^'))
-            .then_some((c, rest.len()))
-    });
-    let (col, width) = caret.unwrap_or((0, 0));
-    let start = col.saturating_sub(CLIP);
-    let lead = if start > 0 { 3 } else { 0 };
-    let window = |body: &[char]| -> String {
-        if body.len() <= start + 2 * CLIP && start == 0 {
-            return body.iter().collect();
-        }
-        let a = start.min(body.len());
-        let b = (start + 2 * CLIP).min(body.len());
-        format!(
-            "{}{}{}",
-            if a > 0 { "..." } else { "" },
-            body[a..b].iter().collect::<String>(),
-            if b < body.len() { "..." } else { "" }
-        )
-    };
-    let mut out = Vec::with_capacity(lines.len());
-    for l in lines {
-        match split(l) {
-            Some((gutter, body))
-                if caret.is_some()
-                    && body.contains(&'^')
-                    && body.iter().all(|&c| c == ' ' || c == '^') =>
-            {
-                let w = width.clamp(1, 2 * CLIP);
-                out.push(format!(
-                    "{gutter}{}{}",
-                    " ".repeat(col - start + lead),
-                    "^".repeat(w)
-                ));
+    let is_caret = |b: &[char]| b.contains(&'^') && b.iter().all(|&c| c == ' ' || c == '^');
+    let mut source: Option<Vec<char>> = None;
+    let mut col: Option<usize> = None;
+    let mut text: Vec<String> = Vec::new();
+    for l in &lines {
+        match body_of(l) {
+            Some(b) if is_caret(&b) => col = b.iter().position(|&c| c == '^'),
+            Some(b) => {
+                if !b.iter().all(|c| c.is_whitespace()) {
+                    source = Some(b);
+                }
             }
-            Some((gutter, body)) => out.push(format!("{gutter}{}", window(&body))),
             None => {
                 let chars: Vec<char> = l.chars().collect();
-                if chars.len() > 2 * CLIP {
-                    out.push(format!(
-                        "{}...",
-                        chars[..2 * CLIP].iter().collect::<String>()
-                    ));
+                text.push(if chars.len() > 2 * CLIP {
+                    format!("{}...", chars[..2 * CLIP].iter().collect::<String>())
                 } else {
-                    out.push(l.to_string());
-                }
+                    l.trim().to_string()
+                });
             }
         }
     }
-    out.join("\n")
+    let mut out = text.join(": ");
+    if let Some(src) = source {
+        let c = col.unwrap_or(0).min(src.len());
+        let a = c.saturating_sub(CLIP);
+        let b = (c + CLIP).min(src.len());
+        let piece = |x: usize, y: usize| src[x..y].iter().collect::<String>();
+        let at = if c < src.len() {
+            format!(">>{}<<{}", src[c], piece(c + 1, b))
+        } else {
+            ">><<".to_string()
+        };
+        out.push_str(&format!(
+            " (at: `{}{}{}{}`)",
+            if a > 0 { "..." } else { "" },
+            piece(a, c),
+            at,
+            if b < src.len() { "..." } else { "" }
+        ));
+    }
+    out
 }
 
 #[cfg(test)]

@@ -424,38 +424,15 @@ name = "last"
         assert!(from_toml_str(&to_toml_string(&r), Source::Memory).is_ok());
     }
 
-    /// Issue 11: a parse error on a 200 kB line used to quote the whole line.
+    /// Issue 11: a parse error on a 200 kB line used to quote the whole line. One line,
+    /// clipped around the column, the character at the column marked.
     #[test]
-    fn a_syntax_error_on_a_long_line_is_clipped_with_the_caret_under_the_column() {
+    fn a_syntax_error_on_a_long_line_is_clipped_around_the_column() {
         let long = format!("name = \"{}\" @", "x".repeat(200_000));
-        let msg = from_toml_str(&long, Source::Memory)
-            .unwrap_err()
-            .to_string();
-        assert!(msg.len() < 1_000, "{} characters", msg.len());
-        let lines: Vec<&str> = msg.lines().collect();
-        let caret = lines
-            .iter()
-            .position(|l| l.trim_end().ends_with('^'))
-            .expect("a caret line");
-        let col = lines[caret].find('^').unwrap();
-        // The character above the caret is the offending `@`.
-        let above = lines[caret - 1].chars().nth(col);
-        assert_eq!(above, Some('@'), "{msg}");
-        // A short line is kept as it was.
-        let msg = from_toml_str("name = \"six\" @", Source::Memory)
-            .unwrap_err()
-            .to_string();
-        let lines: Vec<&str> = msg.lines().collect();
-        let caret = lines
-            .iter()
-            .position(|l| l.trim_end().ends_with('^'))
-            .unwrap();
-        assert_eq!(
-            lines[caret - 1]
-                .chars()
-                .nth(lines[caret].find('^').unwrap()),
-            Some('@'),
-            "{msg}"
-        );
+        let msg = from_toml_str(&long, Source::Memory).unwrap_err().to_string();
+        assert!(msg.len() < 1_000 && !msg.contains('\n'), "{} characters: {}", msg.len(), &msg[..msg.len().min(300)]);
+        assert!(msg.contains("line 1") && msg.contains(">>@<<") && msg.contains("...x"), "{msg}");
+        let msg = from_toml_str("name = \"six\" @", Source::Memory).unwrap_err().to_string();
+        assert!(!msg.contains('\n') && msg.contains("`name = \"six\" >>@<<`"), "{msg}");
     }
 }
