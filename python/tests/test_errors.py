@@ -100,13 +100,15 @@ def test_from_arrays_errors(vectors: dict) -> None:
     b = np.array(vectors["attachments_B"])
     bad = a.copy()
     bad[2, 1] = np.nan
-    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(bad, b), "<robot given in memory>", "`cable[3].anchor[1]`", "finite")
-    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a[:, :2], b), "`anchors`", "shape (8, 2)")
-    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, [["x", 0, 0]] * 8), "`attachments`", "not an array of numbers")
-    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, b[:7]), "`attachments`", "8 rows", "7 rows")
-    raises(RobotFileError, "too_few_cables", lambda: cablerank.Robot.from_arrays(a[:5], b[:5]), "found 5")
+    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(bad, b, mass=1.0), "<robot given in memory>", "`cable[3].anchor[1]`", "finite")
+    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a[:, :2], b, mass=1.0), "`anchors`", "shape (8, 2)")
+    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, [["x", 0, 0]] * 8, mass=1.0), "`attachments`", "not an array of numbers")
+    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, b[:7], mass=1.0), "`attachments`", "8 rows", "7 rows")
+    raises(RobotFileError, "too_few_cables", lambda: cablerank.Robot.from_arrays(a[:5], b[:5], mass=1.0), "found 5")
     raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, b, mass=0.0), "`platform.mass`")
-    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, b, center_of_mass=(0, 0)), "`platform.center_of_mass`", "2 values")
+    # Issue 11: no silent 1 kg.
+    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, b), "`platform.mass`", "required")
+    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, b, mass=1.0, center_of_mass=(0, 0)), "`platform.center_of_mass`", "2 values")
 
 
 @pytest.mark.parametrize("pose, words", [((0, 1), ["pose:", "2 values"]), ((0, 1, 2, 3), ["pose:", "4 values"]), ([[0, 1, 2]], ["pose:", "shape (1, 3)"]), ("0,1,2", ["pose:"])])

@@ -97,7 +97,7 @@ def test_conversions(local: cablerank.MapResult) -> None:
 
 
 def test_bad_grid_raises_argument_error(robot: cablerank.Robot) -> None:
-    with pytest.raises(cablerank.ArgumentError, match="--x"):
+    with pytest.raises(cablerank.ArgumentError, match=r"^x: "):  # the keyword, not the CLI flag (issue 11)
         cablerank.map(robot, cablerank.Grid(x=(1.0, 0.0, 3), y=0.0, z=2.0))
     with pytest.raises(cablerank.ArgumentError, match="tol"):
         cablerank.map(robot, GRID, tol=-1.0)

@@ -30,17 +30,17 @@ def test_surfaces_from_expressions_and_shapes(disk: cablerank.Surface) -> None:
 
 
 def test_bad_surfaces_raise_argument_errors() -> None:
-    with pytest.raises(cablerank.ArgumentError, match="--surface: column 22"):
+    with pytest.raises(cablerank.ArgumentError, match="^surface: column 22"):
         cablerank.Surface.parse("1+u*cos(v), u*sin(v)*, 2", 0, 0.4, 0, 1)
-    with pytest.raises(cablerank.ArgumentError, match="--u: the parameter range .* is reversed"):
+    with pytest.raises(cablerank.ArgumentError, match="^u: the parameter range .* is reversed"):
         cablerank.Surface.parse("u, v, 2", 0.4, 0, 0, 1)
-    with pytest.raises(cablerank.ArgumentError, match="--v: expected a finite parameter range"):
+    with pytest.raises(cablerank.ArgumentError, match="^v: expected a finite parameter range"):
         cablerank.Surface.parse("u, v, 2", 0, 0.4, 0, math.nan)
-    with pytest.raises(cablerank.ArgumentError, match="--disk: expected a positive radius"):
+    with pytest.raises(cablerank.ArgumentError, match="^disk: expected a positive radius"):
         cablerank.Surface.disk((1, 0, 2), -0.4)
     with pytest.raises(cablerank.ArgumentError, match="not orthogonal"):
         cablerank.Surface.rectangle((0, 0, 2), (1, 0, 2), (1, 1, 2))
-    with pytest.raises(cablerank.ArgumentError, match="--u: the range .* is not within"):
+    with pytest.raises(cablerank.ArgumentError, match="^u: the range .* is not within"):
         cablerank.Surface.disk((1, 0, 2), 0.4).with_ranges(0, 1, 0, 1)
     with pytest.raises(cablerank.ArgumentError, match="as many v as u"):
         cablerank.Surface.disk((1, 0, 2), 0.4).points([0.0], [])

@@ -49,7 +49,7 @@ def test_margin_and_path(robot):
 
 def test_bad_input(robot):
     r = robot
-    with pytest.raises(cablerank.ArgumentError, match="--dA"):
+    with pytest.raises(cablerank.ArgumentError, match="^dA: "):  # the keyword, not the CLI flag (issue 11)
         r.uncertain((0, 1, 2), cc=[3, 4, 5, 6, 7, 8], dA=-1)
     with pytest.raises(cablerank.ArgumentError, match="pose"):
         r.uncertain(cc=[3, 4, 5, 6, 7, 8])
