@@ -429,10 +429,25 @@ name = "last"
     #[test]
     fn a_syntax_error_on_a_long_line_is_clipped_around_the_column() {
         let long = format!("name = \"{}\" @", "x".repeat(200_000));
-        let msg = from_toml_str(&long, Source::Memory).unwrap_err().to_string();
-        assert!(msg.len() < 1_000 && !msg.contains('\n'), "{} characters: {}", msg.len(), &msg[..msg.len().min(300)]);
-        assert!(msg.contains("line 1") && msg.contains(">>@<<") && msg.contains("...x"), "{msg}");
-        let msg = from_toml_str("name = \"six\" @", Source::Memory).unwrap_err().to_string();
-        assert!(!msg.contains('\n') && msg.contains("`name = \"six\" >>@<<`"), "{msg}");
+        let msg = from_toml_str(&long, Source::Memory)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            msg.len() < 1_000 && !msg.contains('\n'),
+            "{} characters: {}",
+            msg.len(),
+            &msg[..msg.len().min(300)]
+        );
+        assert!(
+            msg.contains("line 1") && msg.contains(">>@<<") && msg.contains("...x"),
+            "{msg}"
+        );
+        let msg = from_toml_str("name = \"six\" @", Source::Memory)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            !msg.contains('\n') && msg.contains("`name = \"six\" >>@<<`"),
+            "{msg}"
+        );
     }
 }
