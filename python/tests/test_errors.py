@@ -100,13 +100,15 @@ def test_from_arrays_errors(vectors: dict) -> None:
     b = np.array(vectors["attachments_B"])
     bad = a.copy()
     bad[2, 1] = np.nan
-    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(bad, b), "<robot given in memory>", "`cable[3].anchor[1]`", "finite")
-    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a[:, :2], b), "`anchors`", "shape (8, 2)")
-    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, [["x", 0, 0]] * 8), "`attachments`", "not an array of numbers")
-    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, b[:7]), "`attachments`", "8 rows", "7 rows")
-    raises(RobotFileError, "too_few_cables", lambda: cablerank.Robot.from_arrays(a[:5], b[:5]), "found 5")
+    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(bad, b, mass=1.0), "<robot given in memory>", "`cable[3].anchor[1]`", "finite")
+    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a[:, :2], b, mass=1.0), "`anchors`", "shape (8, 2)")
+    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, [["x", 0, 0]] * 8, mass=1.0), "`attachments`", "not an array of numbers")
+    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, b[:7], mass=1.0), "`attachments`", "8 rows", "7 rows")
+    raises(RobotFileError, "too_few_cables", lambda: cablerank.Robot.from_arrays(a[:5], b[:5], mass=1.0), "found 5")
     raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, b, mass=0.0), "`platform.mass`")
-    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, b, center_of_mass=(0, 0)), "`platform.center_of_mass`", "2 values")
+    # Issue 11: no silent 1 kg.
+    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, b), "`platform.mass`", "required")
+    raises(RobotFileError, "field", lambda: cablerank.Robot.from_arrays(a, b, mass=1.0, center_of_mass=(0, 0)), "`platform.center_of_mass`", "2 values")
 
 
 @pytest.mark.parametrize("pose, words", [((0, 1), ["pose:", "2 values"]), ((0, 1, 2, 3), ["pose:", "4 values"]), ([[0, 1, 2]], ["pose:", "shape (1, 3)"]), ("0,1,2", ["pose:"])])
@@ -165,3 +167,28 @@ def test_bad_arguments(robot) -> None:
 def test_errors_can_be_caught_by_the_base(robot) -> None:
     with pytest.raises(CablerankError):
         robot.ccs((100, 0, 0))
+
+
+def test_issue11_errors_name_the_keyword_arguments(robot: cablerank.Robot) -> None:
+    # subcc and uncertain call the CC `cc=`, not the CLI's `--cc` nor rank's `cables=`.
+    for fn in (lambda: robot.subcc(POSE, cc=[1, 2, 3]), lambda: robot.uncertain(POSE, cc=[1, 2, 3])):
+        with pytest.raises(ConfigurationError) as info:
+            fn()
+        msg = str(info.value)
+        assert msg.startswith("cc:") and "--cc" not in msg, msg
+    # Every option in a message is the keyword argument, not the flag.
+    for fn, word in [
+        (lambda: robot.rank(POSE, tol=1e300), "tol"),
+        (lambda: robot.rank(POSE, max_boxes=0), "max_boxes"),
+        (lambda: robot.segments(cablerank.Path.parse("cos(t), sin(t), 2", 0.0, 1.0), max_boxes=0), "max_boxes"),
+    ]:
+        with pytest.raises(ArgumentError) as info:
+            fn()
+        msg = str(info.value)
+        assert msg.startswith(word) and "--" not in msg, msg
+
+
+def test_issue11_deep_nesting_is_an_error_not_a_crash() -> None:
+    for text in ["(" * 10_000 + "t" + ")" * 10_000, "-" * 100_000 + "t", "sin(" * 20_000 + "t" + ")" * 20_000, "^".join(["t"] * 5_000)]:
+        with pytest.raises(CablerankError, match="deep"):
+            cablerank.Path.parse(text + ", 0, 2", 0.0, 1.0)

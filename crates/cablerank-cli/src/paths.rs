@@ -131,6 +131,14 @@ pub struct SegmentsArgs {
     )]
     pub max_boxes: Option<String>,
 
+    /// Time budget in seconds (default 60)
+    #[arg(
+        long,
+        value_name = "SECONDS",
+        long_help = "Wall-clock budget in seconds; when it runs out, what is left is reported undecided (like the box budget). Default: 60."
+    )]
+    pub time_limit: Option<String>,
+
     /// Print a JSON document instead of the table
     #[arg(
         long,
@@ -162,6 +170,20 @@ only, tolerance 1e-6 m) as a curve against t, and its certified path index as a 
 with the argmin marked. A name ending in .png writes the picture rasterised at twice the SVG's \
 size (resvg, text in the system's fonts, e.g. DejaVu Sans in /usr/share/fonts; an error says \
 so when none is found).";
+
+/// Check the `--plot` file before any work: a name ending in .svg or .png that can be
+/// written.
+pub fn check_plot(file: &str) -> Result<(), String> {
+    let lower = file.to_ascii_lowercase();
+    if !(lower.ends_with(".svg") || lower.ends_with(".png")) {
+        return Err(Error::argument(
+            "--plot",
+            format!("expected a file name ending in .svg or .png, found {file:?}"),
+        )
+        .to_string());
+    }
+    crate::check_output("--plot", file)
+}
 
 /// Write `svg` to `file`: as it is for `.svg`, rasterised for `.png`.
 pub fn write_plot(file: &str, svg: &str) -> Result<(), String> {
@@ -305,6 +327,20 @@ pub fn segments_cmd(a: &SegmentsArgs) -> Result<String, String> {
             }
         };
     }
+    if let Some(t) = &a.time_limit {
+        let secs = crate::parse_number("--time-limit", t, "a positive number of seconds")?;
+        if !(secs > 0.0 && secs <= 1e9) {
+            return Err(Error::argument(
+                "--time-limit",
+                format!("expected a positive number of seconds (at most 1e9), found {t:?}"),
+            )
+            .to_string());
+        }
+        opts.time_limit = Some(std::time::Duration::from_secs_f64(secs));
+    }
+    if let Some(file) = &a.plot {
+        check_plot(file)?;
+    }
     let robot = Robot::load(&a.robot).map_err(|e| e.to_string())?;
     let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
     let path = build_path(&a.shape).map_err(|e| e.to_string())?;
@@ -401,18 +437,25 @@ pub fn segments_table(robot: &Robot, path: &Path, rotation: &Rotation, s: &Segme
         .iter()
         .filter(|c| c.valid_somewhere())
         .collect();
+    let nowhere = s
+        .configurations
+        .iter()
+        .filter(|c| !c.valid_somewhere() && c.undecided.is_empty())
+        .count();
+    let open = s.configurations.len() - shown.len() - nowhere;
     let mut out = String::new();
     let rpy = rotation.rpy_deg();
     let _ = writeln!(
         out,
-        "robot {} ({} cables), path {}, t in [{t0}, {t1}]{}: {} of {} cable configurations valid somewhere, {} valid nowhere",
+        "robot {} ({} cables), path {}, t in [{t0}, {t1}]{}: {} of {} cable configurations valid somewhere, {} valid nowhere{}",
         robot.name(),
         robot.num_cables(),
         path.description(),
         if rotation.is_identity() { String::new() } else { format!(", rpy ({}, {}, {}) deg", rpy[0], rpy[1], rpy[2]) },
         shown.len(),
         s.configurations.len(),
-        s.configurations.len() - shown.len(),
+        nowhere,
+        if open > 0 { format!(", {open} undecided (no valid stretch proven, see below)") } else { String::new() },
     );
     let mut rows: Vec<[String; 3]> = Vec::new();
     for c in &shown {
@@ -724,12 +767,31 @@ pub fn path_ranking_table(
     }
     let nowhere = ccs
         .iter()
-        .filter(|c| !c.valid_on_whole_path && c.intervals.is_empty())
+        .filter(|c| !c.valid_on_whole_path && c.intervals.is_empty() && !c.undecided)
         .count();
     if nowhere > 0 {
         let _ = writeln!(
             out,
             "{nowhere} configurations are valid nowhere on the path."
+        );
+    }
+    let open: Vec<String> = ccs
+        .iter()
+        .filter(|c| !c.valid_on_whole_path && c.intervals.is_empty() && c.undecided)
+        .map(|c| {
+            c.cables
+                .iter()
+                .map(|x| x.to_string())
+                .collect::<Vec<_>>()
+                .join(" ")
+        })
+        .collect();
+    if !open.is_empty() {
+        let _ = writeln!(
+            out,
+            "{} configurations are undecided (no valid stretch proven, stretches left undecided; `cablerank segments` lists them): {}",
+            open.len(),
+            open.join(", ")
         );
     }
     out
@@ -766,6 +828,9 @@ pub(crate) fn rank_one_or_all<T>(
 pub fn rank_path_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<String, String> {
     let (robot, rotation) = rank_robot(a)?;
     let path = build_path(&a.shape).map_err(|e| e.to_string())?;
+    if let Some(file) = &a.plot {
+        check_plot(file)?;
+    }
     let mut popt = PathReachOptions {
         tol: opt.tol,
         max_radius: opt.max_radius,

@@ -251,6 +251,117 @@ impl Robot {
     }
 }
 
+/// The error for an unknown key `key` of a table (`field` its prefix, `platform.`;
+/// `shown` the table as the user sees it, `[platform]`), with the nearest of `known`.
+pub(crate) fn unknown_key(
+    origin: &Source,
+    field: &str,
+    shown: &str,
+    key: &str,
+    known: &[&str],
+) -> Error {
+    let list = known
+        .iter()
+        .map(|k| format!("`{k}`"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let hint = nearest(key, known)
+        .map(|k| format!("did you mean `{k}`? "))
+        .unwrap_or_default();
+    Error::Field {
+        origin: origin.clone(),
+        field: format!("{field}{key}"),
+        expected: format!("a known key of {shown} ({hint}the keys of {shown} are {list})"),
+        found: format!("the unknown key `{key}`"),
+    }
+}
+
+/// The known key nearest to `key` (edit distance, case-insensitive), if it is close
+/// enough to be a likely misspelling (at most a third of its letters wrong, at least 1).
+pub(crate) fn nearest<'a>(key: &str, known: &[&'a str]) -> Option<&'a str> {
+    let key = key.to_lowercase();
+    known
+        .iter()
+        .map(|k| (edit_distance(&key, &k.to_lowercase()), *k))
+        .min()
+        .filter(|(d, k)| *d <= (k.len().max(key.len()) / 3).max(1))
+        .map(|(_, k)| k)
+}
+
+/// Levenshtein distance between two strings, by characters.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.iter().enumerate() {
+        let mut cur = vec![i + 1; b.len() + 1];
+        for (j, cb) in b.iter().enumerate() {
+            cur[j + 1] = (prev[j] + usize::from(ca != cb))
+                .min(prev[j + 1] + 1)
+                .min(cur[j] + 1);
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
+/// A parser's message on one line (the project's errors are one line): its header
+/// (`TOML parse error at line 1, column 12`), its explanation, and the offending source line
+/// clipped to `2 * CLIP` characters around the column (a TOML error quotes the whole line,
+/// which may be 200 kB long), the character at the column marked `>>c<<` where the parser's
+/// caret pointed.
+pub(crate) fn clip_syntax_error(msg: &str) -> String {
+    const CLIP: usize = 60;
+    let lines: Vec<&str> = msg.trim().lines().collect();
+    // A snippet line is `gutter | body`; the caret line's body is spaces then `^`s.
+    let body_of = |l: &str| -> Option<Vec<char>> {
+        let g = l.find('|')?;
+        let rest = &l[g + 1..];
+        Some(rest.strip_prefix(' ').unwrap_or(rest).chars().collect())
+    };
+    let is_caret = |b: &[char]| b.contains(&'^') && b.iter().all(|&c| c == ' ' || c == '^');
+    let mut source: Option<Vec<char>> = None;
+    let mut col: Option<usize> = None;
+    let mut text: Vec<String> = Vec::new();
+    for l in &lines {
+        match body_of(l) {
+            Some(b) if is_caret(&b) => col = b.iter().position(|&c| c == '^'),
+            Some(b) => {
+                if !b.iter().all(|c| c.is_whitespace()) {
+                    source = Some(b);
+                }
+            }
+            None => {
+                let chars: Vec<char> = l.chars().collect();
+                text.push(if chars.len() > 2 * CLIP {
+                    format!("{}...", chars[..2 * CLIP].iter().collect::<String>())
+                } else {
+                    l.trim().to_string()
+                });
+            }
+        }
+    }
+    let mut out = text.join(": ");
+    if let Some(src) = source {
+        let c = col.unwrap_or(0).min(src.len());
+        let a = c.saturating_sub(CLIP);
+        let b = (c + CLIP).min(src.len());
+        let piece = |x: usize, y: usize| src[x..y].iter().collect::<String>();
+        let at = if c < src.len() {
+            format!(">>{}<<{}", src[c], piece(c + 1, b))
+        } else {
+            ">><<".to_string()
+        };
+        out.push_str(&format!(
+            " (at: `{}{}{}{}`)",
+            if a > 0 { "..." } else { "" },
+            piece(a, c),
+            at,
+            if b < src.len() { "..." } else { "" }
+        ));
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
