@@ -53,7 +53,8 @@ hold the platform at a pose (proven valid, proven invalid, or undecided) with en
 their tensions; `cablerank rank` ranks the valid ones by how far the platform can move before \
 the CC stops being valid (criterion 1), with certified distance enclosures and witnesses; \
 `cablerank subcc` asks whether fewer cables can hold the platform nearby (criterion 2) and \
-`cablerank uncertain` whether the CC survives bounded errors of the geometry and the lengths \
+`cablerank fk` where given cable lengths take the platform (every equilibrium, its taut \
+cables and its stability); `cablerank uncertain` whether the CC survives bounded errors of the geometry and the lengths \
 (criterion 3). Along paths and over surfaces: `segments`, `rank --path/--surface`, `plan`; over \
 the workspace: `map`; all of it on one page: `report`.\n\n\
 Units: lengths in metres, tensions in newtons, angles in degrees. Cables are numbered from 1 \
@@ -163,6 +164,16 @@ cablerank subcc examples/merlet2015-8cable.toml --pose 1,0,2 --cc 3,4,5,6,7,8 --
 cablerank subcc examples/merlet2015-8cable.toml --pose 0,1,2 --radius 0.05 --max-rotation 0.2 --json"
     )]
     Subcc(crate::subcc::SubccArgs),
+    /// Forward kinematics: every equilibrium for given cable lengths, with its stability
+    #[command(
+        long_about = "Forward kinematics of the whole robot (SPEC section 8): for the given cable lengths (--lengths, or --from-pose with --cc and --slack), every equilibrium of the platform: a pose (any orientation) with a set of 1 to 6 taut cables at their lengths holding it with tensions >= 0, every other cable no longer than its length. Each is a certified box (exactly one solution of its taut set's system in it, the inequalities proven) with its taut cables, tension enclosures, position, roll-pitch-yaw and stability (stable / unstable / undecided, from the reduced Hessian of the potential on the taut cables' tangent space). Boxes the solver could not decide within the budgets are listed with their reason; the search is complete only when there are none. Orientations are searched over all of SO(3) in four quaternion charts. With --geometric: the forward kinematics of a 6-leg Gough-Stewart platform (lengths only) over --region.",
+        after_help = "Example: cablerank fk examples/merlet2015-8cable.toml --from-pose 0,1,2 --cc 3,4,5,6,7,8 --region -0.2:0.2,0.8:1.2,1.8:2.2 --max-rotation 0.3",
+        after_long_help = "EXAMPLES:\n    \
+cablerank fk examples/merlet2015-8cable.toml --from-pose 0,1,2 --cc 3,4,5,6,7,8 --slack 0.05\n    \
+cablerank fk examples/merlet2015-8cable.toml --from-pose 0,1,2 --cc 3,4,5,6,7,8 --region -0.2:0.2,0.8:1.2,1.8:2.2 --max-rotation 0.3 --json\n    \
+cablerank fk ROBOT6.toml --lengths 1,1,1,1,1,1 --geometric --region -2:2,-2:2,0:2"
+    )]
+    Fk(crate::fk::FkArgs),
     /// Criterion 3: is a CC still valid under bounded errors of the geometry and the lengths?
     #[command(
         long_about = "Criterion 3 (SPEC section 5): the controller commands the nominal cable lengths of a CC; the real robot has anchors within --dA, attachments within --dB (per coordinate) and lengths within --drho of the nominal model. It reaches the forward-kinematics pose near the nominal one (within --ball and --ball-rotation). The CC is `robust` when every tension of the CC is proven positive at every such real pose for every model in the bounds; `not_robust` when a witness is certified: exact model values within the bounds whose real pose (enclosed, proven to exist in the ball) has a tension proven negative; `undecided` otherwise, with the reason. Also: whether the FK solution is proven unique in the ball, enclosures of the tensions and of the real position, whether the cables outside the CC stay slack with --slack-margin, and with --max-scale the largest uniform factor on the bounds that keeps the CC robust. Along a path (--path/--t or a shape instead of --pose), the path parameter is one more uncertain variable.",

@@ -7,6 +7,7 @@
 //! typed errors, and lays out the answers.
 
 mod args;
+pub mod fk;
 mod import;
 pub mod json;
 mod map;
@@ -73,6 +74,7 @@ where
         Command::Segments(a) => paths::segments_cmd(&a),
         Command::Plan(a) => paths::plan_cmd(&a),
         Command::Subcc(a) => subcc::run(&a),
+        Command::Fk(a) => fk::run(&a),
         Command::Uncertain(a) => uncertain::run(&a),
         Command::Map(a) => return map::map_cmd(&a),
         Command::Report(a) => report::run(&a),

@@ -4,9 +4,11 @@
 //! is criterion 1 over a grid of positions (the robustness map). Along a path or over a
 //! surface: the certified validity intervals of every CC ([`segments`]), criterion 1
 //! ([`path_reach`], [`surface_reach`]), the CC schedule ([`plan`]) and criterion 3
-//! ([`path_uncertain`]).
+//! ([`path_uncertain`]). [`fk`] is the forward kinematics of the whole robot (SPEC section 8):
+//! every equilibrium for given cable lengths, with its taut cables and its stability.
 //! May depend on: `interval`, `solve`, `robot`, `statics`, `path`.
 
+pub mod fk;
 pub mod map;
 pub mod path_reach;
 pub mod path_uncertain;
@@ -32,6 +34,10 @@ pub use surface_reach::{
     SurfaceRanking, SurfaceReachOptions, SurfaceWitness,
 };
 
+pub use fk::{
+    fk, fk_geometric, lengths_from_pose, Equilibrium, FkOptions, FkResult, FkUndecided,
+    GeometricResult, GeometricSolution, Stability,
+};
 pub use map::{map, map_point, map_range, Grid, MapPoint, MapResult, PointStatus};
 pub use reach::{rank, reach, CcReach, ConditionReach, Enclosure, Ranking, ReachOptions, Witness};
 pub use subcc::{

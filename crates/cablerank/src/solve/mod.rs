@@ -1,13 +1,17 @@
 //! The certified machinery, knowing nothing of robots: polynomial enclosures, the Krawczyk
 //! operator, the best-first branch-and-bound driver, and the general solver of systems of
 //! equations and inequalities (expression graphs, HC4 contraction, Krawczyk proofs,
-//! smear bisection). Each result carries its certificate status. May depend on: `interval`.
+//! smear bisection), quaternion charts of SO(3), Farkas cone exclusion and second-order jets.
+//! Each result carries its certificate status. May depend on: `interval`.
 
 pub mod bnb;
+pub mod cone;
 pub mod expr;
 pub mod hc4;
+pub mod jet2;
 pub mod krawczyk;
 pub mod poly;
+pub mod so3;
 pub mod solver;
 
 pub use bnb::{minimize, MinOptions, MinProblem, MinResult, Processed, RunStatus, Step};

@@ -1,0 +1,407 @@
+//! `cablerank fk`: the forward kinematics of the whole robot (SPEC section 8), its options,
+//! its table and its JSON document ([`fk_json`], [`geometric_json`], also used by the Python
+//! bindings). Holds no mathematics: every number comes from `cablerank::criteria::fk`.
+
+use crate::json::{interval_json, robot_json};
+use crate::{json_text, parse_number, rotation_arg};
+use cablerank::criteria::{
+    fk, fk_geometric, lengths_from_pose, Equilibrium, FkOptions, FkResult, FkUndecided,
+    GeometricResult,
+};
+use cablerank::interval::Interval;
+use cablerank::{Error, Pose, Robot};
+use clap::Args;
+use serde_json::{json, Value};
+use std::collections::BTreeMap;
+use std::time::Duration;
+
+/// Options of `cablerank fk`.
+#[derive(Debug, Args)]
+pub struct FkArgs {
+    /// Robot file (TOML, or a WireX .wcrfx / CASPR .xml file, imported)
+    #[arg(value_name = "ROBOT")]
+    pub robot: String,
+
+    /// The cable lengths, m: one per cable, comma-separated
+    #[arg(
+        long,
+        value_name = "L1,..,Lm",
+        allow_hyphen_values = true,
+        long_help = "The commanded cable lengths in metres, one per cable in the order of the \
+robot file, comma-separated. Each is taken as the exact double written. Either --lengths or \
+--from-pose."
+    )]
+    pub lengths: Option<String>,
+
+    /// Set the lengths from the inverse kinematics at this position, x,y,z in m
+    #[arg(
+        long,
+        value_name = "X,Y,Z",
+        allow_hyphen_values = true,
+        long_help = "Set the lengths from the inverse kinematics at this position (with --rpy): \
+the cables of --cc at their lengths there (the nearest double), every other cable longer by \
+--slack, which is what `cablerank plan` commands."
+    )]
+    pub from_pose: Option<String>,
+
+    /// Orientation of --from-pose (roll,pitch,yaw, degrees), and centre of --max-rotation
+    #[arg(long, value_name = "R,P,Y", allow_hyphen_values = true)]
+    pub rpy: Option<String>,
+
+    /// The CC whose cables are at their lengths with --from-pose (6 cables)
+    #[arg(long, value_name = "C1,..,C6")]
+    pub cc: Option<String>,
+
+    /// Extra length of the cables outside --cc with --from-pose, m (default 0.05)
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    pub slack: Option<String>,
+
+    /// Restrict the positions: xmin:xmax,ymin:ymax,zmin:zmax (m)
+    #[arg(
+        long,
+        value_name = "X0:X1,Y0:Y1,Z0:Z1",
+        allow_hyphen_values = true,
+        long_help = "Restrict the positions of C to this box (metres). Without it the search \
+covers every position the lengths allow (the intersection of the balls of radius \
+l_i + |B_i| around the anchors). Required with --geometric."
+    )]
+    pub region: Option<String>,
+
+    /// Restrict the orientations to within this angle (rad) of --rpy
+    #[arg(
+        long,
+        value_name = "THETA",
+        allow_hyphen_values = true,
+        long_help = "Restrict the orientations to those whose rotation angle from the --rpy \
+orientation (identity by default) is at most THETA radians. Without it every orientation \
+(all of SO(3)) is searched."
+    )]
+    pub max_rotation: Option<String>,
+
+    /// Box budget (default 2000000)
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    pub max_boxes: Option<String>,
+
+    /// Time budget in seconds (default 60)
+    #[arg(
+        long,
+        value_name = "S",
+        allow_hyphen_values = true,
+        long_help = "Wall-clock budget in seconds (default 60). What it leaves open is listed \
+as undecided boxes (the reason says time limit) and the search is not complete."
+    )]
+    pub time_limit: Option<String>,
+
+    /// The geometric forward kinematics of a 6-leg Gough-Stewart platform
+    #[arg(
+        long,
+        long_help = "The geometric variant (SPEC section 8): a 6-cable robot read as a \
+Gough-Stewart platform, lengths only (no statics, no slackness, legs in any direction): every \
+pose with C in --region (required) and any orientation where each leg has its length. At most \
+40 solutions exist."
+    )]
+    pub geometric: bool,
+
+    /// Print a JSON document instead of the table
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn parse_list(option: &str, text: &str) -> Result<Vec<f64>, String> {
+    text.split(',')
+        .map(|p| parse_number(option, p, "comma-separated numbers in metres"))
+        .collect()
+}
+
+fn parse_cc(text: &str) -> Result<Vec<usize>, String> {
+    text.split(',')
+        .map(|p| {
+            p.trim().parse::<usize>().map_err(|_| {
+                Error::argument(
+                    "--cc",
+                    format!("expected six cable numbers separated by commas, found {text:?}"),
+                )
+                .to_string()
+            })
+        })
+        .collect()
+}
+
+/// `xmin:xmax,ymin:ymax,zmin:zmax`.
+fn parse_region(text: &str) -> Result<[[f64; 2]; 3], String> {
+    let err = || {
+        Error::argument(
+            "--region",
+            format!("expected xmin:xmax,ymin:ymax,zmin:zmax in metres, found {text:?}"),
+        )
+        .to_string()
+    };
+    let axes: Vec<&str> = text.split(',').collect();
+    if axes.len() != 3 {
+        return Err(err());
+    }
+    let mut r = [[0.0; 2]; 3];
+    for (k, a) in axes.iter().enumerate() {
+        let ends: Vec<&str> = a.split(':').collect();
+        if ends.len() != 2 {
+            return Err(err());
+        }
+        for e in 0..2 {
+            r[k][e] = ends[e].trim().parse().map_err(|_| err())?;
+        }
+    }
+    Ok(r)
+}
+
+/// The lengths and the options of the command line (shared with the Python bindings).
+pub fn options(a: &FkArgs, robot: &Robot) -> Result<(Vec<f64>, FkOptions), String> {
+    let lengths = match (&a.lengths, &a.from_pose) {
+        (Some(l), None) => parse_list("--lengths", l)?,
+        (None, Some(p)) => {
+            let pos = Pose::parse_position(p, "--from-pose").map_err(|e| e.to_string())?;
+            let rot = rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
+            let pose = Pose::with_rotation(pos, rot).map_err(|e| e.to_string())?;
+            let cc = match &a.cc {
+                Some(c) => parse_cc(c)?,
+                None => {
+                    return Err(Error::argument(
+                        "--cc",
+                        "--from-pose needs --cc: the 6 cables at their lengths",
+                    )
+                    .to_string())
+                }
+            };
+            let slack = match &a.slack {
+                Some(s) => parse_number("--slack", s, "a non-negative length in metres")?,
+                None => 0.05,
+            };
+            lengths_from_pose(robot, &pose, &cc, slack).map_err(|e| e.to_string())?
+        }
+        _ => {
+            return Err(Error::argument(
+                "--lengths",
+                "give either --lengths l1,...,lm or --from-pose x,y,z with --cc",
+            )
+            .to_string())
+        }
+    };
+    let mut opts = FkOptions {
+        time_limit: Some(Duration::from_secs(60)),
+        ..Default::default()
+    };
+    if let Some(r) = &a.region {
+        opts.region = Some(parse_region(r)?);
+    }
+    if let Some(t) = &a.max_rotation {
+        let th = parse_number("--max-rotation", t, "an angle in radians")?;
+        let rot = rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
+        opts.max_rotation = Some((rot, th));
+    }
+    if let Some(n) = &a.max_boxes {
+        opts.max_boxes = match n.trim().parse::<usize>() {
+            Ok(n) if n > 0 => n,
+            _ => {
+                return Err(Error::argument(
+                    "--max-boxes",
+                    format!("expected a positive integer, found {n:?}"),
+                )
+                .to_string())
+            }
+        };
+    }
+    if let Some(t) = &a.time_limit {
+        let s = parse_number("--time-limit", t, "a positive number of seconds")?;
+        if !(s.is_finite() && s > 0.0) {
+            return Err(Error::argument(
+                "--time-limit",
+                format!("expected a positive number of seconds, found {t:?}"),
+            )
+            .to_string());
+        }
+        opts.time_limit = Some(Duration::from_secs_f64(s));
+    }
+    Ok((lengths, opts))
+}
+
+pub(crate) fn run(a: &FkArgs) -> Result<String, String> {
+    let robot = crate::import::load_robot(&a.robot).map_err(|e| e.to_string())?;
+    let (lengths, opts) = options(a, &robot)?;
+    if a.geometric {
+        let Some(region) = opts.region else {
+            return Err(Error::argument(
+                "--region",
+                "--geometric needs --region xmin:xmax,ymin:ymax,zmin:zmax",
+            )
+            .to_string());
+        };
+        let r = fk_geometric(&robot, &lengths, region, &opts).map_err(|e| e.to_string())?;
+        return Ok(if a.json {
+            json_text(&geometric_json(&robot, &r))
+        } else {
+            geometric_table(&robot, &r)
+        });
+    }
+    let r = fk(&robot, &lengths, &opts).map_err(|e| e.to_string())?;
+    Ok(if a.json {
+        json_text(&fk_json(&robot, &r))
+    } else {
+        table(&robot, &r)
+    })
+}
+
+fn box3(v: &[Interval; 3]) -> Value {
+    Value::Array(v.iter().map(interval_json).collect())
+}
+
+fn equilibrium_json(e: &Equilibrium) -> Value {
+    json!({
+        "taut": e.taut,
+        "position": box3(&e.position),
+        "rpy_deg": box3(&e.rpy_deg),
+        "rotation": e.rotation.iter().map(box3).collect::<Vec<_>>(),
+        "tensions": e.taut.iter().zip(&e.tensions).map(|(c, t)| json!({"cable": c, "lo": t.inf(), "hi": t.sup()})).collect::<Vec<_>>(),
+        "cable_lengths": e.cable_lengths.iter().enumerate().map(|(i, t)| json!({"cable": i + 1, "lo": t.inf(), "hi": t.sup()})).collect::<Vec<_>>(),
+        "stability": e.stability.as_str(),
+        "stability_reason": e.stability_reason,
+        "chart": e.chart,
+    })
+}
+
+fn undecided_json(u: &FkUndecided) -> Value {
+    json!({
+        "taut": u.taut,
+        "chart": u.chart,
+        "position": box3(&u.position),
+        "chart_coordinates": box3(&u.chart_coordinates),
+        "reason": u.reason,
+    })
+}
+
+/// The document of `cablerank fk --json`: `{"robot", "lengths", "search_box", "complete",
+/// "equilibria": [{"taut", "position", "rpy_deg", "rotation", "tensions", "cable_lengths",
+/// "stability", "stability_reason", "chart"}], "undecided": [{"taut", "chart", "position",
+/// "chart_coordinates", "reason"}], "boxes", "seconds"}`.
+pub fn fk_json(robot: &Robot, r: &FkResult) -> Value {
+    json!({
+        "robot": robot_json(robot),
+        "lengths": r.lengths,
+        "search_box": box3(&r.search_box),
+        "complete": r.complete,
+        "equilibria": r.equilibria.iter().map(equilibrium_json).collect::<Vec<_>>(),
+        "undecided": r.undecided.iter().map(undecided_json).collect::<Vec<_>>(),
+        "boxes": r.boxes,
+        "prune_boxes": r.prune_boxes,
+        "leaves": r.leaves,
+        "seconds": r.seconds,
+    })
+}
+
+/// The document of `cablerank fk --geometric --json`: `{"robot", "geometric": true,
+/// "lengths", "complete", "count", "solutions": [{"position", "rpy_deg", "rotation",
+/// "chart"}], "undecided", "boxes", "seconds"}`.
+pub fn geometric_json(robot: &Robot, r: &GeometricResult) -> Value {
+    json!({
+        "robot": robot_json(robot),
+        "geometric": true,
+        "lengths": r.lengths,
+        "complete": r.complete,
+        "count": r.solutions.len(),
+        "solutions": r.solutions.iter().map(|s| json!({
+            "position": box3(&s.position),
+            "rpy_deg": box3(&s.rpy_deg),
+            "rotation": s.rotation.iter().map(box3).collect::<Vec<_>>(),
+            "chart": s.chart,
+        })).collect::<Vec<_>>(),
+        "undecided": r.undecided.iter().map(undecided_json).collect::<Vec<_>>(),
+        "boxes": r.boxes,
+        "seconds": r.seconds,
+    })
+}
+
+fn mid3(v: &[Interval; 3], digits: usize) -> String {
+    v.iter()
+        .map(|x| format!("{:.*}", digits, x.mid()))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn summary(u: &[FkUndecided]) -> String {
+    let mut by: BTreeMap<String, usize> = BTreeMap::new();
+    for x in u {
+        *by.entry(x.reason.clone()).or_default() += 1;
+    }
+    by.iter()
+        .map(|(r, n)| format!("  {n} box{}: {r}\n", if *n == 1 { "" } else { "es" }))
+        .collect()
+}
+
+fn table(robot: &Robot, r: &FkResult) -> String {
+    let mut out = format!(
+        "robot {} ({} cables), lengths {}: {} equilibri{}, search {} ({} boxes, {:.2} s)\n",
+        robot.name(),
+        robot.num_cables(),
+        r.lengths
+            .iter()
+            .map(|l| format!("{l:.6}"))
+            .collect::<Vec<_>>()
+            .join(","),
+        r.equilibria.len(),
+        if r.equilibria.len() == 1 { "um" } else { "a" },
+        if r.complete { "complete" } else { "NOT complete" },
+        r.boxes,
+        r.seconds
+    );
+    out += "taut cables       position (m)                   rpy (deg)                  tensions (N)                                 stability\n";
+    for e in &r.equilibria {
+        out += &format!(
+            "{:<17} ({})  ({})  {:<44} {}\n",
+            e.taut
+                .iter()
+                .map(|c| c.to_string())
+                .collect::<Vec<_>>()
+                .join(" "),
+            mid3(&e.position, 6),
+            mid3(&e.rpy_deg, 3),
+            e.tensions
+                .iter()
+                .map(|t| format!("{:.4}", t.mid()))
+                .collect::<Vec<_>>()
+                .join(" "),
+            e.stability.as_str()
+        );
+    }
+    if !r.undecided.is_empty() {
+        out += &format!(
+            "undecided: {} box{} (the search is not complete; --json lists them)\n",
+            r.undecided.len(),
+            if r.undecided.len() == 1 { "" } else { "es" }
+        );
+        out += &summary(&r.undecided);
+    }
+    out += "(midpoints of certified enclosures; --json gives the bounds)\n";
+    out
+}
+
+fn geometric_table(robot: &Robot, r: &GeometricResult) -> String {
+    let mut out = format!(
+        "robot {} as a Gough-Stewart platform: {} solution{}, search {} ({} boxes, {:.2} s)\n",
+        robot.name(),
+        r.solutions.len(),
+        if r.solutions.len() == 1 { "" } else { "s" },
+        if r.complete { "complete" } else { "NOT complete" },
+        r.boxes,
+        r.seconds
+    );
+    for s in &r.solutions {
+        out += &format!(
+            "  position ({})  rpy ({}) deg\n",
+            mid3(&s.position, 6),
+            mid3(&s.rpy_deg, 3)
+        );
+    }
+    if !r.undecided.is_empty() {
+        out += &format!("undecided: {} boxes\n", r.undecided.len());
+        out += &summary(&r.undecided);
+    }
+    out
+}

@@ -1,0 +1,705 @@
+//! The search of the forward kinematics: shared pruning over pose boxes per chart, then the
+//! general solver per taut set on the boxes left; the geometric (Gough–Stewart) variant.
+
+use super::stability::stability;
+use super::{Equilibrium, FkOptions, FkResult, FkUndecided};
+use crate::error::{Error, Result};
+use crate::interval::{iv, pt, IBox, Interval};
+use crate::robot::Robot;
+use crate::solve::cone::cone_excluded_with;
+use crate::solve::expr::{Builder, Expr, System};
+use crate::solve::hc4::{Contractor, Fixpoint, Hc4, Newton, Outcome, Sequence};
+use crate::solve::so3::{chart_quaternion, chart_rotation, rpy_deg, ChartExprs};
+use crate::solve::solver::{LargestFirst, Reason, SolveResult, Solver, SolverOptions};
+use std::collections::BTreeMap;
+use std::time::{Duration, Instant};
+
+/// Half-width of a chart's box of accepted solutions: the search cells cover `[-1, 1]^3`,
+/// zeros proven a little outside (in the overlap with the next chart) are kept too.
+const CHART_MARGIN: f64 = 1.25;
+
+/// The robot and the lengths, as the systems need them.
+pub(super) struct Model {
+    pub anchors: Vec<[f64; 3]>,
+    pub att: Vec<[f64; 3]>,
+    pub rho: Vec<f64>,
+    pub rho2: Vec<Interval>,
+    pub com: [f64; 3],
+    /// `m g`, N.
+    pub weight: Interval,
+    /// Largest `|B_i|`, m (scales the rotation coordinates for bisection).
+    pub bmax: f64,
+    /// Reference rotation and `1 + 2 cos(theta_max)` (orientation restriction).
+    pub orient: Option<([[Interval; 3]; 3], Interval)>,
+}
+
+/// The pose-dependent expressions of one chart.
+pub(super) struct PoseExprs {
+    pub p: Vec<[Expr; 3]>,
+    pub mom: Vec<[Expr; 3]>,
+    pub mf: [Expr; 3],
+    pub len2: Vec<Expr>,
+    pub orient: Option<Expr>,
+}
+
+impl Model {
+    pub fn new(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> Model {
+        let anchors: Vec<[f64; 3]> = robot.cables().iter().map(|c| c.anchor).collect();
+        let att: Vec<[f64; 3]> = robot.cables().iter().map(|c| c.attachment).collect();
+        let bmax = att
+            .iter()
+            .map(|b| (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt())
+            .fold(0.0, f64::max);
+        let orient = opts.max_rotation.map(|(r, t)| {
+            let c = pt(1.0) + pt(2.0) * pt(t.min(std::f64::consts::PI)).cos();
+            (r.matrix(), c)
+        });
+        Model {
+            anchors,
+            att,
+            rho: lengths.to_vec(),
+            rho2: lengths.iter().map(|&l| pt(l).sqr()).collect(),
+            com: robot.center_of_mass(),
+            weight: pt(robot.mass()) * pt(robot.gravity()),
+            bmax,
+            orient,
+        }
+    }
+
+    pub fn m(&self) -> usize {
+        self.anchors.len()
+    }
+
+    /// Expressions in the variables `c = x_0..2`, `v = x_3..5` of `b`, chart `chart`.
+    pub fn pose_exprs(&self, b: &mut Builder, chart: usize) -> PoseExprs {
+        let c = [b.var(0), b.var(1), b.var(2)];
+        let v = [b.var(3), b.var(4), b.var(5)];
+        let ch = ChartExprs::new(b, chart, v);
+        let mut p = vec![];
+        let mut mom = vec![];
+        let mut len2 = vec![];
+        for i in 0..self.m() {
+            let rb = ch.rotate(b, &self.att[i].map(pt));
+            let e: [Expr; 3] = [0, 1, 2].map(|k| {
+                let a = b.cst(self.anchors[i][k]);
+                b.sub(c[k], a)
+            });
+            let pi: [Expr; 3] = [0, 1, 2].map(|k| b.add(e[k], rb[k]));
+            let n = b.norm2(&pi);
+            let r = b.cst_interval(self.rho2[i]);
+            len2.push(b.sub(n, r));
+            mom.push(b.cross(&rb, &e));
+            p.push(pi);
+        }
+        // (R G) x (0, 0, -w) = (-w (RG)_y, w (RG)_x, 0)
+        let rg = ch.rotate(b, &self.com.map(pt));
+        let w = b.cst_interval(self.weight);
+        let mx = b.mul(w, rg[1]);
+        let mx = b.neg(mx);
+        let my = b.mul(w, rg[0]);
+        let zero = b.cst(0.0);
+        let orient = self.orient.map(|(r0, c)| {
+            // trace(R R0^T) = sum_ij M_ij R0_ij / s >= 1 + 2 cos(theta_max)
+            let mut terms = vec![];
+            for i in 0..3 {
+                for j in 0..3 {
+                    let k = b.cst_interval(r0[i][j]);
+                    terms.push(b.mul(ch.m[i][j], k));
+                }
+            }
+            let s = b.sum(&terms);
+            let tr = b.div(s, ch.s);
+            let cc = b.cst_interval(c);
+            b.sub(cc, tr)
+        });
+        PoseExprs {
+            p,
+            mom,
+            mf: [mx, my, zero],
+            len2,
+            orient,
+        }
+    }
+
+    /// The bounding box of the positions every cable allows (`|c - a_i| <= rho_i + |B_i|`),
+    /// cut by the region if given; `None` when empty.
+    pub fn search_box(&self, region: Option<[[f64; 2]; 3]>) -> Option<[Interval; 3]> {
+        let mut bx = [Interval::ENTIRE; 3];
+        for i in 0..self.m() {
+            let bn = (self.att[i].map(pt).iter().map(|x| x.sqr()).fold(pt(0.0), |a, b| a + b))
+                .sqrt();
+            let r = (pt(self.rho[i]) + bn).sup();
+            for k in 0..3 {
+                bx[k] = bx[k].intersection(pt(self.anchors[i][k]) + iv(-r, r));
+            }
+        }
+        if let Some(reg) = region {
+            for k in 0..3 {
+                bx[k] = bx[k].intersection(iv(reg[k][0], reg[k][1]));
+            }
+        }
+        if bx.iter().any(|x| x.is_empty()) {
+            None
+        } else {
+            Some(bx)
+        }
+    }
+
+    /// Bisection weights: positions in m, chart coordinates scaled to the displacement of
+    /// the farthest attachment (about `2 |B| dv`).
+    fn weights(&self, n: usize) -> Vec<f64> {
+        let wv = (2.0 * self.bmax).max(1e-3);
+        (0..n)
+            .map(|k| if (3..6).contains(&k) { wv } else { 1.0 })
+            .collect()
+    }
+}
+
+/// A box the shared pruning could not exclude, with its candidate taut cables and their
+/// wrench enclosures.
+struct Leaf {
+    b: IBox,
+    cand: Vec<usize>,
+    cols: Vec<Vec<Interval>>,
+    f: Vec<Interval>,
+    tmax: Vec<f64>,
+}
+
+/// The shared system of a chart: the length inequalities (and the orientation bound).
+struct Shared {
+    sys: System,
+    pe: PoseExprs,
+}
+
+fn shared_system(model: &Model, chart: usize) -> Shared {
+    let mut b = Builder::new(6);
+    let pe = model.pose_exprs(&mut b, chart);
+    let mut ineqs = pe.len2.clone();
+    ineqs.extend(pe.orient);
+    Shared {
+        sys: b.system(vec![], ineqs),
+        pe,
+    }
+}
+
+/// Candidates, wrenches and tension bounds on a contracted box; `None` when the box is
+/// proven free of equilibria (no candidate, or gravity outside their cone).
+fn analyse(model: &Model, sh: &Shared, b: &IBox, vals: &mut Vec<Interval>) -> Option<Leaf> {
+    sh.sys.eval_all(&b.0, vals);
+    let cand: Vec<usize> = (0..model.m())
+        .filter(|&i| vals[sh.pe.len2[i].index()].sup() >= 0.0)
+        .collect();
+    if cand.is_empty() {
+        return None;
+    }
+    let f: Vec<Interval> = vec![
+        pt(0.0),
+        pt(0.0),
+        -model.weight,
+        vals[sh.pe.mf[0].index()],
+        vals[sh.pe.mf[1].index()],
+        pt(0.0),
+    ];
+    let mut cols = vec![];
+    let mut tmax = vec![];
+    for &i in &cand {
+        let p = sh.pe.p[i].map(|e| vals[e.index()]);
+        let m = sh.pe.mom[i].map(|e| vals[e.index()]);
+        cols.push(vec![p[0], p[1], p[2], m[0], m[1], m[2]]);
+        // vertical balance: sum t_j (-p_jz) = m g with every term >= 0
+        let down = -p[2];
+        tmax.push(if down.inf() > 0.0 {
+            (model.weight / down).sup()
+        } else {
+            f64::INFINITY
+        });
+    }
+    if cone_excluded_with(&cols, &f, &tmax, &vertical()) {
+        return None;
+    }
+    Some(Leaf {
+        b: b.clone(),
+        cand,
+        cols,
+        f,
+        tmax,
+    })
+}
+
+/// The Farkas vector of the vertical balance: no cable pulling the platform up (every
+/// candidate attachment at or above its anchor) cannot hold it against gravity.
+fn vertical() -> [Vec<f64>; 1] {
+    [vec![0.0, 0.0, -1.0, 0.0, 0.0, 0.0]]
+}
+
+struct Budget {
+    start: Instant,
+    max_boxes: usize,
+    time_limit: Option<Duration>,
+    boxes: usize,
+}
+
+impl Budget {
+    fn exhausted(&self) -> Option<Reason> {
+        if self.boxes >= self.max_boxes {
+            Some(Reason::BoxLimit)
+        } else if self
+            .time_limit
+            .map(|t| self.start.elapsed() > t)
+            .unwrap_or(false)
+        {
+            Some(Reason::TimeLimit)
+        } else {
+            None
+        }
+    }
+
+    fn remaining_time(&self) -> Option<Duration> {
+        self.time_limit
+            .map(|t| t.saturating_sub(self.start.elapsed()))
+    }
+}
+
+fn undecided_of(chart: usize, taut: Option<Vec<usize>>, b: &IBox, reason: &str) -> FkUndecided {
+    FkUndecided {
+        taut,
+        chart,
+        position: [b.0[0], b.0[1], b.0[2]],
+        chart_coordinates: [b.0[3], b.0[4], b.0[5]],
+        reason: reason.to_string(),
+    }
+}
+
+/// Step 1 for one chart.
+fn prune(
+    model: &Model,
+    sh: &Shared,
+    chart: usize,
+    sbox: &[Interval; 3],
+    leaf_width: f64,
+    budget: &mut Budget,
+    undecided: &mut Vec<FkUndecided>,
+) -> (Vec<Leaf>, usize) {
+    let mut root = IBox(vec![
+        sbox[0],
+        sbox[1],
+        sbox[2],
+        iv(-1.0, 1.0),
+        iv(-1.0, 1.0),
+        iv(-1.0, 1.0),
+    ]);
+    let _ = &mut root;
+    let w = model.weights(6);
+    let mut ctc = Fixpoint::new(Hc4::new(&sh.sys));
+    let mut vals = vec![];
+    let mut stack = vec![root];
+    let mut leaves = vec![];
+    let mut boxes = 0;
+    while let Some(mut b) = stack.pop() {
+        if let Some(r) = budget.exhausted() {
+            undecided.push(undecided_of(chart, None, &b, &r.describe()));
+            undecided.extend(
+                stack
+                    .drain(..)
+                    .map(|b| undecided_of(chart, None, &b, &r.describe())),
+            );
+            break;
+        }
+        budget.boxes += 1;
+        boxes += 1;
+        if ctc.contract(&mut b) == Outcome::Empty || b.is_empty() {
+            continue;
+        }
+        let Some(leaf) = analyse(model, sh, &b, &mut vals) else {
+            continue;
+        };
+        let (k, wk) = (0..6)
+            .map(|k| (k, b.0[k].wid() * w[k]))
+            .max_by(|x, y| x.1.total_cmp(&y.1))
+            .unwrap();
+        if wk <= leaf_width {
+            leaves.push(leaf);
+            continue;
+        }
+        let (l, r) = b.bisect(k);
+        stack.push(r);
+        stack.push(l);
+    }
+    (leaves, boxes)
+}
+
+/// The system of taut set `mask` (bit `i`: cable `i + 1`) in chart `chart`; variables
+/// `(c, v, t)`.
+pub(super) fn taut_system(model: &Model, chart: usize, kept: &[usize]) -> System {
+    let n = 6 + kept.len();
+    let mut b = Builder::new(n);
+    let pe = model.pose_exprs(&mut b, chart);
+    let t: Vec<Expr> = (6..n).map(|i| b.var(i)).collect();
+    let mut eqs: Vec<Expr> = kept.iter().map(|&i| pe.len2[i]).collect();
+    let f = [b.cst(0.0), b.cst(0.0), b.cst_interval(-model.weight)];
+    for k in 0..3 {
+        let terms: Vec<Expr> = kept
+            .iter()
+            .zip(&t)
+            .map(|(&i, &ti)| b.mul(ti, pe.p[i][k]))
+            .collect();
+        let s = b.sum(&terms);
+        eqs.push(b.sub(s, f[k]));
+    }
+    for k in 0..3 {
+        let terms: Vec<Expr> = kept
+            .iter()
+            .zip(&t)
+            .map(|(&i, &ti)| b.mul(ti, pe.mom[i][k]))
+            .collect();
+        let s = b.sum(&terms);
+        eqs.push(b.sub(s, pe.mf[k]));
+    }
+    let mut ineqs: Vec<Expr> = (0..model.m())
+        .filter(|i| !kept.contains(i))
+        .map(|i| pe.len2[i])
+        .collect();
+    ineqs.extend(pe.orient);
+    b.system(eqs, ineqs)
+}
+
+/// Run the general solver on `cells` of `sys` (first 6 variables the pose).
+fn run_solver(
+    sys: &System,
+    domain: IBox,
+    cells: Vec<IBox>,
+    weights: &[f64],
+    budget: &Budget,
+) -> SolveResult {
+    let n = sys.num_vars();
+    let ceil: Vec<f64> = (0..n)
+        .map(|k| if k < 6 { 0.5 / weights[k] } else { f64::INFINITY })
+        .collect();
+    let ctc = Sequence(vec![
+        Box::new(Fixpoint::new(Hc4::new(sys))),
+        Box::new(Newton::new(sys, ceil)),
+    ]);
+    let scale: Vec<f64> = (0..n)
+        .map(|k| {
+            if k < 6 {
+                1.0 / weights[k]
+            } else {
+                cells
+                    .iter()
+                    .map(|c| c.0[k].wid())
+                    .fold(0.0, f64::max)
+                    .max(1e-9)
+            }
+        })
+        .collect();
+    let mut solver = Solver::new(
+        sys,
+        Box::new(ctc),
+        SolverOptions {
+            max_boxes: budget.max_boxes.saturating_sub(budget.boxes).max(1),
+            time_limit: budget.remaining_time(),
+            min_width_rel: 1e-9,
+            ..Default::default()
+        },
+    )
+    .with_bisector(Box::new(LargestFirst { scale }));
+    solver.solve_cells(domain, cells)
+}
+
+/// Same zero, proven: `a`'s enclosure mapped into `b`'s chart lies in `b`'s uniqueness box.
+fn maps_into(a_chart: usize, a: &IBox, b_chart: usize, b: &IBox) -> bool {
+    let q = chart_quaternion(a_chart, [a.0[3], a.0[4], a.0[5]], pt(1.0));
+    let qb = q[b_chart];
+    if qb.contains(0.0) {
+        return false;
+    }
+    let others: Vec<Interval> = (0..4).filter(|&l| l != b_chart).map(|l| q[l] / qb).collect();
+    let mut m = a.clone();
+    for k in 0..3 {
+        m.0[3 + k] = others[k];
+    }
+    m.dim() == b.dim() && m.0.iter().zip(&b.0).all(|(x, y)| x.subset(*y))
+}
+
+fn same_zero(a_chart: usize, a_k: &IBox, a_x: &IBox, b_chart: usize, b_k: &IBox, b_x: &IBox) -> bool {
+    if a_chart == b_chart {
+        return a_k.0.iter().zip(&b_x.0).all(|(x, y)| x.subset(*y))
+            || b_k.0.iter().zip(&a_x.0).all(|(x, y)| x.subset(*y));
+    }
+    maps_into(a_chart, a_k, b_chart, b_x) || maps_into(b_chart, b_k, a_chart, a_x)
+}
+
+fn mask_cables(mask: u32) -> Vec<usize> {
+    (0..32).filter(|i| mask & (1 << i) != 0).collect()
+}
+
+/// The whole-robot search.
+pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResult {
+    let model = Model::new(robot, lengths, opts);
+    let mut budget = Budget {
+        start: Instant::now(),
+        max_boxes: opts.max_boxes,
+        time_limit: opts.time_limit,
+        boxes: 0,
+    };
+    let mut res = FkResult {
+        lengths: lengths.to_vec(),
+        search_box: [Interval::EMPTY; 3],
+        equilibria: vec![],
+        undecided: vec![],
+        complete: true,
+        boxes: 0,
+        prune_boxes: 0,
+        leaves: 0,
+        set_runs: 0,
+        seconds: 0.0,
+    };
+    let Some(sbox) = model.search_box(opts.region) else {
+        res.seconds = budget.start.elapsed().as_secs_f64();
+        return res;
+    };
+    res.search_box = sbox;
+    let weights = model.weights(6);
+    for chart in 0..4 {
+        let sh = shared_system(&model, chart);
+        let (leaves, nb) = prune(
+            &model,
+            &sh,
+            chart,
+            &sbox,
+            opts.leaf_width,
+            &mut budget,
+            &mut res.undecided,
+        );
+        res.prune_boxes += nb;
+        res.leaves += leaves.len();
+        // Cells per taut set.
+        let mut cells: BTreeMap<u32, Vec<IBox>> = BTreeMap::new();
+        for leaf in &leaves {
+            let c = leaf.cand.len();
+            for sub in 1u32..(1 << c) {
+                if sub.count_ones() > 6 {
+                    continue;
+                }
+                let idx: Vec<usize> = (0..c).filter(|j| sub & (1 << j) != 0).collect();
+                let cols: Vec<Vec<Interval>> = idx.iter().map(|&j| leaf.cols[j].clone()).collect();
+                let tm: Vec<f64> = idx.iter().map(|&j| leaf.tmax[j]).collect();
+                if cone_excluded_with(&cols, &leaf.f, &tm, &vertical()) {
+                    continue;
+                }
+                let mask: u32 = idx.iter().map(|&j| 1u32 << leaf.cand[j]).sum();
+                let mut cell = leaf.b.clone();
+                for &j in &idx {
+                    cell.0.push(iv(0.0, tm_or(leaf.tmax[j])));
+                }
+                cells.entry(mask).or_default().push(cell);
+            }
+        }
+        for (mask, cs) in cells {
+            if let Some(r) = budget.exhausted() {
+                let kept = mask_cables(mask);
+                let taut: Vec<usize> = kept.iter().map(|i| i + 1).collect();
+                res.undecided.extend(
+                    cs.iter()
+                        .map(|b| undecided_of(chart, Some(taut.clone()), b, &r.describe())),
+                );
+                continue;
+            }
+            let kept = mask_cables(mask);
+            let taut: Vec<usize> = kept.iter().map(|i| i + 1).collect();
+            let sys = taut_system(&model, chart, &kept);
+            let mut domain = IBox(vec![
+                sbox[0],
+                sbox[1],
+                sbox[2],
+                iv(-CHART_MARGIN, CHART_MARGIN),
+                iv(-CHART_MARGIN, CHART_MARGIN),
+                iv(-CHART_MARGIN, CHART_MARGIN),
+            ]);
+            // t in [0, T]: T the largest bound of the cells (finite, so that the solver's
+            // minimum widths are finite); zeros with a larger t are outside every cell.
+            for j in 0..kept.len() {
+                let hi = cs.iter().map(|c| c.0[6 + j].sup()).fold(0.0, f64::max);
+                domain.0.push(iv(0.0, hi));
+            }
+            res.set_runs += 1;
+            let r = run_solver(&sys, domain, cs, &weights, &budget);
+            budget.boxes += r.boxes;
+            for u in &r.undecided {
+                res.undecided
+                    .push(undecided_of(chart, Some(taut.clone()), &u.cell, &u.reason.describe()));
+            }
+            for s in &r.solutions {
+                let dup = res.equilibria.iter().any(|e| {
+                    e.taut == taut
+                        && same_zero(e.chart, &e.enclosure, &e.uniqueness, chart, &s.enclosure, &s.uniqueness)
+                });
+                if dup {
+                    continue;
+                }
+                res.equilibria
+                    .push(equilibrium(&model, chart, &kept, &s.enclosure, &s.uniqueness));
+            }
+        }
+    }
+    res.equilibria.sort_by(|a, b| {
+        (a.taut.len(), &a.taut, a.position[2].mid())
+            .partial_cmp(&(b.taut.len(), &b.taut, b.position[2].mid()))
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    res.equilibria.reverse();
+    res.complete = res.undecided.is_empty();
+    res.boxes = budget.boxes;
+    res.seconds = budget.start.elapsed().as_secs_f64();
+    res
+}
+
+fn tm_or(t: f64) -> f64 {
+    if t.is_finite() {
+        t
+    } else {
+        f64::MAX
+    }
+}
+
+/// The reported equilibrium of a proven zero.
+fn equilibrium(model: &Model, chart: usize, kept: &[usize], k: &IBox, x: &IBox) -> Equilibrium {
+    let v = [k.0[3], k.0[4], k.0[5]];
+    let rot = chart_rotation(chart, v);
+    let c = [k.0[0], k.0[1], k.0[2]];
+    let cable_lengths = (0..model.m())
+        .map(|i| {
+            let rb = crate::solve::so3::rotate(&rot, &model.att[i].map(pt));
+            let p: Vec<Interval> = (0..3)
+                .map(|j| c[j] + rb[j] - pt(model.anchors[i][j]))
+                .collect();
+            (p[0].sqr() + p[1].sqr() + p[2].sqr()).sqrt()
+        })
+        .collect();
+    let tensions = kept
+        .iter()
+        .enumerate()
+        .map(|(j, &i)| k.0[6 + j] * pt(model.rho[i]))
+        .collect();
+    let (st, why) = stability(model, chart, kept, k);
+    Equilibrium {
+        taut: kept.iter().map(|i| i + 1).collect(),
+        position: c,
+        rotation: rot,
+        rpy_deg: rpy_deg(&rot),
+        tensions,
+        cable_lengths,
+        stability: st,
+        stability_reason: why,
+        chart,
+        enclosure: k.clone(),
+        uniqueness: x.clone(),
+    }
+}
+
+/// A certified solution of the geometric forward kinematics.
+#[derive(Debug, Clone)]
+pub struct GeometricSolution {
+    pub position: [Interval; 3],
+    pub rotation: [[Interval; 3]; 3],
+    pub rpy_deg: [Interval; 3],
+    pub chart: usize,
+    pub enclosure: IBox,
+    pub uniqueness: IBox,
+}
+
+/// The answer of the geometric variant.
+#[derive(Debug, Clone)]
+pub struct GeometricResult {
+    pub lengths: Vec<f64>,
+    pub solutions: Vec<GeometricSolution>,
+    pub undecided: Vec<FkUndecided>,
+    pub complete: bool,
+    pub boxes: usize,
+    pub seconds: f64,
+}
+
+/// The forward kinematics of a 6-leg Gough–Stewart platform (SPEC section 8, geometric
+/// variant): every pose with `|c + R B_i - a_i| = rho_i` for the 6 legs, `c` in `region`,
+/// any orientation. Statics and slackness play no part. At most 40 solutions exist.
+pub fn fk_geometric(
+    robot: &Robot,
+    lengths: &[f64],
+    region: [[f64; 2]; 3],
+    opts: &FkOptions,
+) -> Result<GeometricResult> {
+    if robot.num_cables() != 6 {
+        return Err(Error::argument(
+            "--geometric",
+            format!(
+                "the geometric forward kinematics is for 6 legs, the robot has {} cables",
+                robot.num_cables()
+            ),
+        ));
+    }
+    super::check_lengths(robot, lengths, "--lengths")?;
+    let o = FkOptions {
+        region: Some(region),
+        ..opts.clone()
+    };
+    super::check_options(&o)?;
+    let model = Model::new(robot, lengths, &o);
+    let start = Instant::now();
+    let budget = Budget {
+        start,
+        max_boxes: o.max_boxes,
+        time_limit: o.time_limit,
+        boxes: 0,
+    };
+    let mut budget = budget;
+    let sbox = [0, 1, 2].map(|k| iv(region[k][0], region[k][1]));
+    let weights = model.weights(6);
+    let mut out = GeometricResult {
+        lengths: lengths.to_vec(),
+        solutions: vec![],
+        undecided: vec![],
+        complete: true,
+        boxes: 0,
+        seconds: 0.0,
+    };
+    for chart in 0..4 {
+        let mut b = Builder::new(6);
+        let pe = model.pose_exprs(&mut b, chart);
+        let sys = b.system(pe.len2.clone(), pe.orient.into_iter().collect());
+        let mut domain = IBox(sbox.to_vec());
+        domain.0.extend([iv(-CHART_MARGIN, CHART_MARGIN); 3]);
+        let mut cell = IBox(sbox.to_vec());
+        cell.0.extend([iv(-1.0, 1.0); 3]);
+        if budget.exhausted().is_some() {
+            let r = budget.exhausted().unwrap();
+            out.undecided.push(undecided_of(chart, None, &cell, &r.describe()));
+            continue;
+        }
+        let r = run_solver(&sys, domain, vec![cell], &weights, &budget);
+        budget.boxes += r.boxes;
+        for u in &r.undecided {
+            out.undecided
+                .push(undecided_of(chart, None, &u.cell, &u.reason.describe()));
+        }
+        for s in &r.solutions {
+            if out.solutions.iter().any(|e| {
+                same_zero(e.chart, &e.enclosure, &e.uniqueness, chart, &s.enclosure, &s.uniqueness)
+            }) {
+                continue;
+            }
+            let rot = chart_rotation(chart, [s.enclosure.0[3], s.enclosure.0[4], s.enclosure.0[5]]);
+            out.solutions.push(GeometricSolution {
+                position: [s.enclosure.0[0], s.enclosure.0[1], s.enclosure.0[2]],
+                rotation: rot,
+                rpy_deg: rpy_deg(&rot),
+                chart,
+                enclosure: s.enclosure.clone(),
+                uniqueness: s.uniqueness.clone(),
+            });
+        }
+    }
+    out.complete = out.undecided.is_empty();
+    out.boxes = budget.boxes;
+    out.seconds = start.elapsed().as_secs_f64();
+    Ok(out)
+}

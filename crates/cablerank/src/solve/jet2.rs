@@ -1,0 +1,224 @@
+//! Second-order jets over intervals: value, gradient and Hessian of an expression in `N`
+//! variables, propagated by the rules of calculus with interval arithmetic (forward-mode
+//! automatic differentiation of order 2). Over a box, every component encloses the
+//! corresponding derivative at every point of the box. Also: certified definiteness of a
+//! symmetric interval matrix (interval Cholesky) and a certified negative direction.
+//! May depend on: `interval`.
+
+use crate::interval::{pt, Interval};
+
+/// Value, gradient and Hessian.
+#[derive(Debug, Clone, Copy)]
+pub struct Jet2<const N: usize> {
+    pub v: Interval,
+    pub g: [Interval; N],
+    pub h: [[Interval; N]; N],
+}
+
+impl<const N: usize> Jet2<N> {
+    /// A constant.
+    pub fn cst(c: Interval) -> Self {
+        Jet2 {
+            v: c,
+            g: [pt(0.0); N],
+            h: [[pt(0.0); N]; N],
+        }
+    }
+
+    /// The variable `x_k` over the interval `x`.
+    pub fn var(k: usize, x: Interval) -> Self {
+        let mut j = Self::cst(x);
+        j.g[k] = pt(1.0);
+        j
+    }
+
+    pub fn add(&self, o: &Self) -> Self {
+        let mut r = *self;
+        r.v = self.v + o.v;
+        for i in 0..N {
+            r.g[i] = self.g[i] + o.g[i];
+            for k in 0..N {
+                r.h[i][k] = self.h[i][k] + o.h[i][k];
+            }
+        }
+        r
+    }
+
+    pub fn sub(&self, o: &Self) -> Self {
+        self.add(&o.scale(pt(-1.0)))
+    }
+
+    pub fn scale(&self, c: Interval) -> Self {
+        let mut r = *self;
+        r.v = c * self.v;
+        for i in 0..N {
+            r.g[i] = c * self.g[i];
+            for k in 0..N {
+                r.h[i][k] = c * self.h[i][k];
+            }
+        }
+        r
+    }
+
+    /// `(ab)'' = a'' b + a b'' + a' b'^T + b' a'^T`.
+    pub fn mul(&self, o: &Self) -> Self {
+        let mut r = *self;
+        r.v = self.v * o.v;
+        for i in 0..N {
+            r.g[i] = self.g[i] * o.v + self.v * o.g[i];
+            for k in 0..N {
+                r.h[i][k] = self.h[i][k] * o.v
+                    + self.v * o.h[i][k]
+                    + self.g[i] * o.g[k]
+                    + o.g[i] * self.g[k];
+            }
+        }
+        r
+    }
+
+    /// `z = a / b`: `z' = (a' - z b') / b`, `z'' = (a'' - z b'' - z' b'^T - b' z'^T) / b`.
+    pub fn div(&self, o: &Self) -> Self {
+        let mut r = *self;
+        let z = self.v / o.v;
+        r.v = z;
+        let mut zg = [pt(0.0); N];
+        for i in 0..N {
+            zg[i] = (self.g[i] - z * o.g[i]) / o.v;
+        }
+        for i in 0..N {
+            for k in 0..N {
+                r.h[i][k] =
+                    (self.h[i][k] - z * o.h[i][k] - zg[i] * o.g[k] - o.g[i] * zg[k]) / o.v;
+            }
+        }
+        r.g = zg;
+        r
+    }
+}
+
+/// Proven positive definite: interval Cholesky of the symmetric enclosure `a` succeeds
+/// with every pivot's lower end positive. Then every symmetric real matrix in `a` is
+/// positive definite (the pivots of the real factorisation lie in the interval pivots).
+pub fn proven_positive_definite(a: &[Vec<Interval>]) -> bool {
+    let n = a.len();
+    let mut l = vec![vec![pt(0.0); n]; n];
+    for j in 0..n {
+        let mut d = a[j][j];
+        for k in 0..j {
+            d -= l[j][k].sqr();
+        }
+        if !(d.inf() > 0.0) {
+            return false;
+        }
+        let s = d.sqrt();
+        l[j][j] = s;
+        for i in (j + 1)..n {
+            let mut x = a[i][j];
+            for k in 0..j {
+                x -= l[i][k] * l[j][k];
+            }
+            l[i][j] = x / s;
+        }
+    }
+    true
+}
+
+/// A float vector `w` with `w^T A w < 0` proven for every matrix in the enclosure `a`, if
+/// one is found (eigenvector of the smallest eigenvalue of the midpoint, by Jacobi
+/// rotations; the conclusion is the interval evaluation of `w^T A w`).
+pub fn negative_direction(a: &[Vec<Interval>]) -> Option<Vec<f64>> {
+    let n = a.len();
+    let mut m: Vec<Vec<f64>> = a
+        .iter()
+        .map(|r| r.iter().map(|x| x.mid()).collect())
+        .collect();
+    let mut v = vec![vec![0.0; n]; n];
+    for (i, row) in v.iter_mut().enumerate() {
+        row[i] = 1.0;
+    }
+    for _sweep in 0..60 {
+        let mut off = 0.0;
+        for p in 0..n {
+            for q in (p + 1)..n {
+                off += m[p][q] * m[p][q];
+            }
+        }
+        if off < 1e-30 {
+            break;
+        }
+        for p in 0..n {
+            for q in (p + 1)..n {
+                if m[p][q].abs() < 1e-300 {
+                    continue;
+                }
+                let theta = (m[q][q] - m[p][p]) / (2.0 * m[p][q]);
+                let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
+                let t = if theta == 0.0 { 1.0 } else { t };
+                let c = 1.0 / (t * t + 1.0).sqrt();
+                let s = t * c;
+                for k in 0..n {
+                    let (mkp, mkq) = (m[k][p], m[k][q]);
+                    m[k][p] = c * mkp - s * mkq;
+                    m[k][q] = s * mkp + c * mkq;
+                }
+                for k in 0..n {
+                    let (mpk, mqk) = (m[p][k], m[q][k]);
+                    m[p][k] = c * mpk - s * mqk;
+                    m[q][k] = s * mpk + c * mqk;
+                }
+                for row in v.iter_mut() {
+                    let (a1, a2) = (row[p], row[q]);
+                    row[p] = c * a1 - s * a2;
+                    row[q] = s * a1 + c * a2;
+                }
+            }
+        }
+    }
+    let k = (0..n).min_by(|&x, &y| m[x][x].total_cmp(&m[y][y]))?;
+    let w: Vec<f64> = (0..n).map(|i| v[i][k]).collect();
+    let mut q = pt(0.0);
+    for i in 0..n {
+        for j in 0..n {
+            q += pt(w[i]) * a[i][j] * pt(w[j]);
+        }
+    }
+    if q.sup() < 0.0 {
+        Some(w)
+    } else {
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::interval::iv;
+
+    #[test]
+    fn hessian_of_a_rational_function() {
+        // f = x^2 y / (1 + y^2) at (1.5, 0.5)
+        let x = Jet2::<2>::var(0, pt(1.5));
+        let y = Jet2::<2>::var(1, pt(0.5));
+        let one = Jet2::<2>::cst(pt(1.0));
+        let f = x.mul(&x).mul(&y).div(&one.add(&y.mul(&y)));
+        let (xv, yv) = (1.5f64, 0.5f64);
+        let d = 1.0 + yv * yv;
+        let fxx = 2.0 * yv / d;
+        let fxy = 2.0 * xv * (1.0 - yv * yv) / (d * d);
+        let fyy = xv * xv * (2.0 * yv * yv * yv - 6.0 * yv) / (d * d * d);
+        assert!(f.h[0][0].contains(fxx) || (f.h[0][0].mid() - fxx).abs() < 1e-14);
+        assert!((f.h[0][1].mid() - fxy).abs() < 1e-13);
+        assert!((f.h[1][1].mid() - fyy).abs() < 1e-13, "{:?} {fyy}", f.h[1][1]);
+    }
+
+    #[test]
+    fn definiteness_verdicts() {
+        let e = iv(-0.01, 0.01);
+        let a = vec![vec![pt(2.0) + e, pt(1.0) + e], vec![pt(1.0) + e, pt(2.0) + e]];
+        assert!(proven_positive_definite(&a));
+        assert!(negative_direction(&a).is_none());
+        let b = vec![vec![pt(1.0) + e, pt(2.0) + e], vec![pt(2.0) + e, pt(1.0) + e]];
+        assert!(!proven_positive_definite(&b));
+        assert!(negative_direction(&b).is_some());
+    }
+}
