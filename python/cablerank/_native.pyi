@@ -220,6 +220,26 @@ class Robot:
     ) -> RankedConfiguration:
         """Criterion 1 for one configuration (6 cables numbered from 1); options as for
         ``rank``. Distances are computed only when the configuration is valid."""
+    def fk(
+        self,
+        lengths: Optional[Sequence[float]] = None,
+        from_pose: Optional[_Position] = None,
+        cc: Optional[Sequence[int]] = None,
+        slack: float = 0.05,
+        rpy: Optional[_Angles] = None,
+        region: Optional[Sequence[Tuple[float, float]]] = None,
+        max_rotation: Optional[float] = None,
+        max_boxes: int = 2000000,
+        time_limit: Optional[float] = 60.0,
+        geometric: bool = False,
+    ) -> Dict[str, Any]:
+        """Forward kinematics (SPEC section 8): every equilibrium for the cable lengths
+        ``lengths`` (m, one per cable), or for the lengths at ``from_pose`` with ``cc`` at its
+        lengths and the other cables ``slack`` m longer; ``region`` ((lo, hi) per axis, m) and
+        ``max_rotation`` (rad, around ``rpy``) restrict the search; ``time_limit`` (s) and
+        ``max_boxes`` are the budgets. Returns the dictionary of ``cablerank fk --json``
+        (``complete``, ``equilibria``, ``undecided``). ``geometric=True``: the Gough-Stewart
+        forward kinematics of a 6-cable robot over ``region``. Same as ``cablerank.fk``."""
     def subcc(
         self,
         pose: _Position,
@@ -839,6 +859,21 @@ class SubccReport:
         ``radius``, ``max_rotation``, ``configurations``."""
     def __len__(self) -> int: ...
     def __repr__(self) -> str: ...
+
+def fk(
+    robot: Robot,
+    lengths: Optional[Sequence[float]] = None,
+    from_pose: Optional[_Position] = None,
+    cc: Optional[Sequence[int]] = None,
+    slack: float = 0.05,
+    rpy: Optional[_Angles] = None,
+    region: Optional[Sequence[Tuple[float, float]]] = None,
+    max_rotation: Optional[float] = None,
+    max_boxes: int = 2000000,
+    time_limit: Optional[float] = 60.0,
+    geometric: bool = False,
+) -> Dict[str, Any]:
+    """Forward kinematics for ``robot``; options as for ``Robot.fk``."""
 
 def subcc(
     robot: Robot,

@@ -4,6 +4,8 @@
   lower bound of the best CC's index, the best-CC regions outlined and numbered;
 - ``robot(robot, pose, cc=None)``: the robot in 3D, the CC's cables taut and the others
   slack;
+- ``equilibria(robot, result)``: the robot drawn at each equilibrium of ``Robot.fk``, its
+  taut cables solid and the slack ones dashed, with the stability in the title;
 - ``segments(result)``, ``timeline(result)``, ``index_along(ranking)``: the pictures of a
   path (``Robot.segments``, ``Robot.rank(path=...)``), as the SVG of ``to_svg()`` and
   ``cablerank segments|rank --path ... --plot`` draws them (same colours, same lanes).
@@ -25,7 +27,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-__all__ = ["colour", "index_along", "map", "robot", "segments", "timeline"]
+__all__ = ["colour", "equilibria", "index_along", "map", "robot", "segments", "timeline"]
 
 # The palettes of the SVG pictures (crates/cablerank-cli/src/svg.rs, `colour`).
 _STRONG = ("#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f", "#393b79", "#e6550d")
@@ -449,3 +451,31 @@ def index_along(ranking: Any, ax: Any = None, *, samples: int = 120) -> Any:
         ax.set_title("index along the path", fontsize=10)
         ax.text(0.5, 0.5, "no CC is valid on the whole path", transform=ax.transAxes, ha="center")
     return ax
+
+
+def equilibria(robot: Any, result: Dict[str, Any], *, max_plots: int = 6) -> List[Any]:
+    """The robot at each equilibrium of ``result`` (the dictionary of ``Robot.fk``), one 3D
+    Axes per equilibrium (at most ``max_plots``, in the order listed): the taut cables solid,
+    the others dashed, the title giving the taut set and the stability. Positions and
+    orientations drawn are the midpoints of the certified enclosures. Returns the Axes."""
+    plt = _pyplot()
+    eqs = list(result.get("equilibria", []))[: max(0, int(max_plots))]
+    if not eqs:
+        ax = _axes(None, projection="3d", figsize=(8.0, 6.5))
+        state = "complete" if result.get("complete") else "not complete"
+        ax.set_title(f"{robot.name}: no equilibrium found (search {state})", fontsize=10)
+        return [ax]
+    n = len(eqs)
+    cols = min(n, 3)
+    rows = (n + cols - 1) // cols
+    fig = plt.figure(figsize=(5.5 * cols, 4.8 * rows))
+    axes = []
+    for k, e in enumerate(eqs):
+        ax = fig.add_subplot(rows, cols, k + 1, projection="3d")
+        pos = [0.5 * (x["lo"] + x["hi"]) for x in e["position"]]
+        rpy = [0.5 * (x["lo"] + x["hi"]) for x in e["rpy_deg"]]
+        robot_ax = globals()["robot"]
+        robot_ax(robot, pos, cc=e["taut"], ax=ax, rpy=rpy)
+        ax.set_title(f"taut {_cc_name(e['taut'])}: {e['stability']}", fontsize=9)
+        axes.append(ax)
+    return axes

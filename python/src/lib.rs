@@ -16,6 +16,7 @@ mod map;
 mod paths;
 mod robot;
 mod statics;
+mod fk;
 mod subcc;
 mod surfaces;
 mod uncertain;
@@ -145,6 +146,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     paths::register(m)?;
     surfaces::register(m)?;
     subcc::register(m)?;
+    fk::register(m)?;
     uncertain::register(m)?;
     map::register(m)?;
     m.add_function(wrap_pyfunction!(main, m)?)?;

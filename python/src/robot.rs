@@ -314,6 +314,41 @@ impl PyRobot {
         )
     }
 
+    /// Forward kinematics: every equilibrium for the cable lengths (or the lengths at
+    /// `from_pose` with `cc` taut and the others `slack` m longer), as the dictionary of
+    /// `cablerank fk --json`. Same as `cablerank.fk(robot, ...)`.
+    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (lengths = None, from_pose = None, cc = None, slack = 0.05, rpy = None, region = None, max_rotation = None, max_boxes = 2_000_000, time_limit = Some(60.0), geometric = false))]
+    fn fk(
+        &self,
+        py: Python<'_>,
+        lengths: Option<Vec<f64>>,
+        from_pose: Option<&Bound<'_, PyAny>>,
+        cc: Option<Vec<i64>>,
+        slack: f64,
+        rpy: Option<&Bound<'_, PyAny>>,
+        region: Option<Vec<(f64, f64)>>,
+        max_rotation: Option<f64>,
+        max_boxes: i64,
+        time_limit: Option<f64>,
+        geometric: bool,
+    ) -> PyResult<PyObject> {
+        crate::fk::fk(
+            py,
+            self,
+            lengths,
+            from_pose,
+            cc,
+            slack,
+            rpy,
+            region,
+            max_rotation,
+            max_boxes,
+            time_limit,
+            geometric,
+        )
+    }
+
     /// Criterion 2 at the pose (sub-configurations within `radius` m and `max_rotation`
     /// rad). Same as `cablerank.subcc(robot, ...)`.
     #[allow(clippy::too_many_arguments)]

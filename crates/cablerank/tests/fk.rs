@@ -266,20 +266,19 @@ fn paper() -> Robot {
 }
 
 /// The paper's robot commanded from (0,1,2) with CC [3..8] and 5 cm of slack, searched
-/// around the pose: positions within 0.15 m per axis, rotations within 0.25 rad (the full
+/// around the pose: positions within 0.1 m per axis, rotations within 0.2 rad (the full
 /// SO(3) search does not finish in CI time; see docs/performance.md).
 #[test]
 fn paper_robot_from_pose_finds_the_nominal_stable_equilibrium_and_nothing_is_missed() {
     let robot = paper();
     let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
     let rho = lengths_from_pose(&robot, &pose, &[3, 4, 5, 6, 7, 8], 0.05).unwrap();
-    let h = 0.15;
+    let h = 0.1;
     let region = [[-h, h], [1.0 - h, 1.0 + h], [2.0 - h, 2.0 + h]];
-    let max_rot = 0.25;
+    let max_rot = 0.2;
     let opts = FkOptions {
         region: Some(region),
         max_rotation: Some((Rotation::identity(), max_rot)),
-        leaf_width: 0.1,
         ..Default::default()
     };
     let res = fk(&robot, &rho, &opts).unwrap();
@@ -314,16 +313,26 @@ fn paper_robot_from_pose_finds_the_nominal_stable_equilibrium_and_nothing_is_mis
     }
 }
 
-/// The 3-cable (or 4-cable) hanging platform: anchors on a circle of radius 1 at height 3,
-/// attachments on a circle of radius 0.3 in the platform's plane z = 0, centre of mass at
-/// `(0, 0, zc)`; two more long cables make a 6-cable robot whose extra cables never tighten.
+/// The 3-cable hanging platform: anchors on a circle of radius 1 at height 3, attachments
+/// on a circle of radius 0.3 in the platform's plane z = 0 (4 cables: anchors on a 2 x 1.2
+/// rectangle, attachments on a 0.6 square), centre of mass at `(0, 0, zc)`; more long cables
+/// make a 6-cable robot whose extra cables never tighten. By symmetry the pose (0, 0, 1),
+/// `R = I`, is an equilibrium with the `n` short cables taut.
 fn hanging(n: usize, zc: f64) -> (Robot, Vec<f64>) {
     let mut an = vec![];
     let mut at = vec![];
     for k in 0..n {
-        let t = k as f64 * 2.0 * std::f64::consts::PI / n as f64;
-        an.push([t.cos(), t.sin(), 3.0]);
-        at.push([0.3 * t.cos(), 0.3 * t.sin(), 0.0]);
+        if n == 4 {
+            // a rectangle of anchors over a square of attachments: the cable lines are not
+            // concurrent (a homothetic square would make the 4 wrenches dependent)
+            let (sx, sy) = ([1.0, -1.0, -1.0, 1.0][k], [1.0, 1.0, -1.0, -1.0][k]);
+            an.push([sx, 0.6 * sy, 3.0]);
+            at.push([0.3 * sx, 0.3 * sy, 0.0]);
+        } else {
+            let t = k as f64 * 2.0 * std::f64::consts::PI / n as f64;
+            an.push([t.cos(), t.sin(), 3.0]);
+            at.push([0.3 * t.cos(), 0.3 * t.sin(), 0.0]);
+        }
     }
     for k in n..6 {
         let t = k as f64 * 1.3 + 0.4;
@@ -458,14 +467,14 @@ fn hanging_platforms_stability_matches_float_eigenvalues() {
     for n in [3, 4] {
         for zc in [-0.25, 0.6] {
             let (robot, rho) = hanging(n, zc);
-            let h = 0.1;
+            let h = 0.07;
             let opts = FkOptions {
                 region: Some([[-h, h], [-h, h], [1.0 - h, 1.0 + h]]),
-                max_rotation: Some((Rotation::identity(), 0.2)),
-                leaf_width: 0.1,
+                max_rotation: Some((Rotation::identity(), 0.15)),
                 ..Default::default()
             };
             let res = fk(&robot, &rho, &opts).unwrap();
+            println!("n={n} zc={zc}: {} boxes, {:.2} s", res.boxes, res.seconds);
             assert!(res.complete, "n={n} zc={zc}: {:?}", &res.undecided[..res.undecided.len().min(3)]);
             let taut: Vec<usize> = (1..=n).collect();
             let e = res

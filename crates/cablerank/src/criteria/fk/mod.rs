@@ -61,7 +61,7 @@ pub struct FkOptions {
     /// Wall-clock limit (default none).
     pub time_limit: Option<Duration>,
     /// Size (m; rotation coordinates weighted by `2 max |B_i|`) below which the shared
-    /// pruning hands a box to the per-taut-set solver (default 0.25). A tuning knob: it
+    /// pruning hands a box to the per-taut-set solver (default 0.06). A tuning knob: it
     /// changes the time, never the answer.
     pub leaf_width: f64,
 }
@@ -73,7 +73,7 @@ impl Default for FkOptions {
             max_rotation: None,
             max_boxes: 2_000_000,
             time_limit: None,
-            leaf_width: 0.25,
+            leaf_width: 0.06,
         }
     }
 }
