@@ -64,7 +64,10 @@ pub(crate) fn fk(
     }
     if let Some(t) = max_rotation {
         let rot = match rpy {
-            Some(_) => to_pose(&pyo3::types::PyTuple::new(py, [0.0, 0.0, 0.0])?, rpy)?.rotation,
+            Some(_) => {
+                let origin = pyo3::types::PyTuple::new(py, [0.0, 0.0, 0.0])?.into_any();
+                to_pose(&origin, rpy)?.rotation
+            }
             None => Rotation::identity(),
         };
         opts.max_rotation = Some((rot, t));

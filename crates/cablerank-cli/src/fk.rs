@@ -351,17 +351,20 @@ fn table(robot: &Robot, r: &FkResult) -> String {
         r.boxes,
         r.seconds
     );
-    out += "taut cables       position (m)                   rpy (deg)                  tensions (N)                                 stability\n";
+    out += &format!(
+        "{:<17} {:<32} {:<23} {:<44} {}\n",
+        "taut cables", "position (m)", "rpy (deg)", "tensions (N)", "stability"
+    );
     for e in &r.equilibria {
         out += &format!(
-            "{:<17} ({})  ({})  {:<44} {}\n",
+            "{:<17} {:<32} {:<23} {:<44} {}\n",
             e.taut
                 .iter()
                 .map(|c| c.to_string())
                 .collect::<Vec<_>>()
                 .join(" "),
-            mid3(&e.position, 6),
-            mid3(&e.rpy_deg, 3),
+            format!("({})", mid3(&e.position, 6)),
+            format!("({})", mid3(&e.rpy_deg, 3)),
             e.tensions
                 .iter()
                 .map(|t| format!("{:.4}", t.mid()))

@@ -300,6 +300,16 @@ fn paper_robot_from_pose_finds_the_nominal_stable_equilibrium_and_nothing_is_mis
     assert_eq!(e.taut, vec![3, 4, 5, 6, 7, 8]);
     assert_eq!(e.stability, Stability::Stable);
     assert!(e.tensions.iter().all(|t| t.inf() > 0.0));
+    // the tensions agree with the 6-cable statics at the pose (statics::tensions, an
+    // independent interval elimination at the nominal pose; the equilibrium is within 1e-9 m)
+    let cc = cablerank::configurations(&robot, &pose)
+        .unwrap()
+        .into_iter()
+        .find(|t| t.cables == vec![3, 4, 5, 6, 7, 8])
+        .unwrap();
+    for (a, b) in e.tensions.iter().zip(cc.tensions.as_ref().unwrap()) {
+        assert!((a.mid() - b.mid()).abs() < 1e-6, "{a:?} vs {b:?}");
+    }
     // the slack cables are proven shorter than their lengths
     for i in [0, 1] {
         assert!(e.cable_lengths[i].sup() <= rho[i]);

@@ -201,19 +201,27 @@ fn analyse(model: &Model, sh: &Shared, b: &IBox, vals: &mut Vec<Interval>) -> Op
         pt(0.0),
     ];
     let mut cols = vec![];
-    let mut tmax = vec![];
+    let mut downs = vec![];
     for &i in &cand {
         let p = sh.pe.p[i].map(|e| vals[e.index()]);
         let m = sh.pe.mom[i].map(|e| vals[e.index()]);
         cols.push(vec![p[0], p[1], p[2], m[0], m[1], m[2]]);
-        // vertical balance: sum t_j (-p_jz) = m g with every term >= 0
-        let down = -p[2];
-        tmax.push(if down.inf() > 0.0 {
-            (model.weight / down).sup()
-        } else {
-            f64::INFINITY
-        });
+        downs.push(-p[2]);
     }
+    // Vertical balance: sum_j t_j (-p_jz) = m g. When every candidate pulls up on the whole
+    // box (-p_jz > 0), every term is >= 0, so t_i <= m g / inf(-p_iz) for any taut set of
+    // candidates; otherwise no bound (one cable pulling down lets the others pull more).
+    let all_up = downs.iter().all(|d| d.inf() > 0.0);
+    let tmax: Vec<f64> = downs
+        .iter()
+        .map(|&d| {
+            if all_up {
+                (model.weight / d).sup()
+            } else {
+                f64::INFINITY
+            }
+        })
+        .collect();
     if cone_excluded_with(&cols, &f, &tmax, &vertical()) {
         return None;
     }
@@ -475,7 +483,8 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
         res.leaves += leaves.len();
         // Cells per taut set.
         let mut cells: BTreeMap<u32, Vec<IBox>> = BTreeMap::new();
-        for leaf in &leaves {
+        let mut leaf_of: BTreeMap<u32, Vec<usize>> = BTreeMap::new();
+        for (li, leaf) in leaves.iter().enumerate() {
             let c = leaf.cand.len();
             for sub in 1u32..(1 << c) {
                 if sub.count_ones() > 6 {
@@ -493,16 +502,20 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
                     cell.0.push(iv(0.0, tm_or(leaf.tmax[j])));
                 }
                 cells.entry(mask).or_default().push(cell);
+                leaf_of.entry(mask).or_default().push(li);
             }
         }
+        // Leaves reported undecided for want of budget (each once, for every taut set).
+        let mut reported = vec![false; leaves.len()];
         for (mask, cs) in cells {
             if let Some(r) = budget.exhausted() {
-                let kept = mask_cables(mask);
-                let taut: Vec<usize> = kept.iter().map(|i| i + 1).collect();
-                res.undecided.extend(
-                    cs.iter()
-                        .map(|b| undecided_of(chart, Some(taut.clone()), b, &r.describe())),
-                );
+                for &li in &leaf_of[&mask] {
+                    if !reported[li] {
+                        reported[li] = true;
+                        res.undecided
+                            .push(undecided_of(chart, None, &leaves[li].b, &r.describe()));
+                    }
+                }
                 continue;
             }
             let kept = mask_cables(mask);
