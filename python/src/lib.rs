@@ -12,11 +12,11 @@
 
 mod criteria;
 mod errors;
+mod fk;
 mod map;
 mod paths;
 mod robot;
 mod statics;
-mod fk;
 mod subcc;
 mod surfaces;
 mod uncertain;

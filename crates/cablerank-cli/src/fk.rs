@@ -347,7 +347,11 @@ fn table(robot: &Robot, r: &FkResult) -> String {
             .join(","),
         r.equilibria.len(),
         if r.equilibria.len() == 1 { "um" } else { "a" },
-        if r.complete { "complete" } else { "NOT complete" },
+        if r.complete {
+            "complete"
+        } else {
+            "NOT complete"
+        },
         r.boxes,
         r.seconds
     );
@@ -391,7 +395,11 @@ fn geometric_table(robot: &Robot, r: &GeometricResult) -> String {
         robot.name(),
         r.solutions.len(),
         if r.solutions.len() == 1 { "" } else { "s" },
-        if r.complete { "complete" } else { "NOT complete" },
+        if r.complete {
+            "complete"
+        } else {
+            "NOT complete"
+        },
         r.boxes,
         r.seconds
     );

@@ -64,7 +64,9 @@ fn exp_so3(w: [f64; 3]) -> M3 {
 }
 
 fn angle_of(r: &M3) -> f64 {
-    ((r[0][0] + r[1][1] + r[2][2] - 1.0) / 2.0).clamp(-1.0, 1.0).acos()
+    ((r[0][0] + r[1][1] + r[2][2] - 1.0) / 2.0)
+        .clamp(-1.0, 1.0)
+        .acos()
 }
 
 /// A random rotation within `max` rad of the identity (uniform axis, uniform angle).
@@ -231,7 +233,8 @@ fn float_equilibria(
                 continue;
             };
             let margin = 1e-6;
-            let inside = (0..3).all(|k| c[k] > region[k][0] + margin && c[k] < region[k][1] - margin)
+            let inside = (0..3)
+                .all(|k| c[k] > region[k][0] + margin && c[k] < region[k][1] - margin)
                 && angle_of(&r) < max_rot - margin;
             let feasible = tau.iter().all(|&t| t > margin)
                 && (0..robot.num_cables())
@@ -251,18 +254,23 @@ fn covers(res: &FkResult, s: &[usize], c: [f64; 3], r: &M3, tol: f64) -> bool {
     let taut: Vec<usize> = s.iter().map(|i| i + 1).collect();
     res.equilibria.iter().any(|e| {
         e.taut == taut
-            && (0..3).all(|k| e.position[k].inf() - tol <= c[k] && c[k] <= e.position[k].sup() + tol)
+            && (0..3)
+                .all(|k| e.position[k].inf() - tol <= c[k] && c[k] <= e.position[k].sup() + tol)
             && (0..3).all(|i| {
                 (0..3).all(|j| {
-                    e.rotation[i][j].inf() - tol <= r[i][j] && r[i][j] <= e.rotation[i][j].sup() + tol
+                    e.rotation[i][j].inf() - tol <= r[i][j]
+                        && r[i][j] <= e.rotation[i][j].sup() + tol
                 })
             })
     })
 }
 
 fn paper() -> Robot {
-    Robot::load(concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/merlet2015-8cable.toml"))
-        .unwrap()
+    Robot::load(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/merlet2015-8cable.toml"
+    ))
+    .unwrap()
 }
 
 /// The paper's robot commanded from (0,1,2) with CC [3..8] and 5 cm of slack, searched
@@ -289,11 +297,21 @@ fn paper_robot_from_pose_finds_the_nominal_stable_equilibrium_and_nothing_is_mis
         res.boxes,
         res.seconds
     );
-    assert!(res.complete, "{:?}", &res.undecided[..res.undecided.len().min(5)]);
+    assert!(
+        res.complete,
+        "{:?}",
+        &res.undecided[..res.undecided.len().min(5)]
+    );
     let nominal: Vec<_> = res
         .equilibria
         .iter()
-        .filter(|e| (0..3).all(|k| e.position[k].contains(pose.position[k]) || e.position[k].wid() < 1e-6 && (e.position[k].mid() - pose.position[k]).abs() < 1e-9))
+        .filter(|e| {
+            (0..3).all(|k| {
+                e.position[k].contains(pose.position[k])
+                    || e.position[k].wid() < 1e-6
+                        && (e.position[k].mid() - pose.position[k]).abs() < 1e-9
+            })
+        })
         .collect();
     assert_eq!(nominal.len(), 1, "{:?}", res.equilibria);
     let e = nominal[0];
@@ -319,7 +337,10 @@ fn paper_robot_from_pose_finds_the_nominal_stable_equilibrium_and_nothing_is_mis
     println!("float multistart: {} solutions", found.len());
     assert!(!found.is_empty(), "the float oracle finds the nominal pose");
     for (s, c, r) in &found {
-        assert!(covers(&res, s, *c, r, 1e-6), "float equilibrium {s:?} at {c:?} missed");
+        assert!(
+            covers(&res, s, *c, r, 1e-6),
+            "float equilibrium {s:?} at {c:?} missed"
+        );
     }
 }
 
@@ -360,7 +381,14 @@ fn hanging(n: usize, zc: f64) -> (Robot, Vec<f64>) {
 /// Float reduced Hessian of `U - sum tau_i h_i` (h_i = rho_i - |p_i|) at an equilibrium, in
 /// coordinates `(dc, w)` with `R = exp(w) R*`, by central differences; its eigenvalues on
 /// the null space of the taut constraints' gradients.
-fn reduced_eigenvalues(robot: &Robot, rho: &[f64], s: &[usize], c: [f64; 3], r: &M3, tau: &[f64]) -> Vec<f64> {
+fn reduced_eigenvalues(
+    robot: &Robot,
+    rho: &[f64],
+    s: &[usize],
+    c: [f64; 3],
+    r: &M3,
+    tau: &[f64],
+) -> Vec<f64> {
     let geo = Geo::of(robot);
     let lag = |x: &[f64]| -> f64 {
         let c2 = [c[0] + x[0], c[1] + x[1], c[2] + x[2]];
@@ -485,13 +513,25 @@ fn hanging_platforms_stability_matches_float_eigenvalues() {
             };
             let res = fk(&robot, &rho, &opts).unwrap();
             println!("n={n} zc={zc}: {} boxes, {:.2} s", res.boxes, res.seconds);
-            assert!(res.complete, "n={n} zc={zc}: {:?}", &res.undecided[..res.undecided.len().min(3)]);
+            assert!(
+                res.complete,
+                "n={n} zc={zc}: {:?}",
+                &res.undecided[..res.undecided.len().min(3)]
+            );
             let taut: Vec<usize> = (1..=n).collect();
             let e = res
                 .equilibria
                 .iter()
-                .find(|e| e.taut == taut && (0..3).all(|k| (e.position[k].mid() - [0.0, 0.0, 1.0][k]).abs() < 1e-6))
-                .unwrap_or_else(|| panic!("n={n} zc={zc}: symmetric pose not found: {:?}", res.equilibria));
+                .find(|e| {
+                    e.taut == taut
+                        && (0..3).all(|k| (e.position[k].mid() - [0.0, 0.0, 1.0][k]).abs() < 1e-6)
+                })
+                .unwrap_or_else(|| {
+                    panic!(
+                        "n={n} zc={zc}: symmetric pose not found: {:?}",
+                        res.equilibria
+                    )
+                });
             let r: M3 = std::array::from_fn(|i| std::array::from_fn(|j| e.rotation[i][j].mid()));
             let c = e.position.map(|x| x.mid());
             let tau: Vec<f64> = e.tensions.iter().map(|t| t.mid()).collect();
@@ -502,7 +542,9 @@ fn hanging_platforms_stability_matches_float_eigenvalues() {
             match e.stability {
                 Stability::Stable => assert!(min > 0.0, "stable but eigenvalue {min}"),
                 Stability::Unstable => assert!(min < 0.0, "unstable but eigenvalues {eig:?}"),
-                Stability::Undecided => assert!(min.abs() < 1e-3, "undecided with eigenvalues {eig:?}"),
+                Stability::Undecided => {
+                    assert!(min.abs() < 1e-3, "undecided with eigenvalues {eig:?}")
+                }
             }
             verdicts.push(e.stability);
         }
@@ -525,7 +567,11 @@ fn random_platform(rng: &mut impl Rng) -> (Robot, Vec<f64>) {
         at.push([0.5 * u.cos(), 0.5 * u.sin(), rng.gen_range(-0.05..0.05)]);
     }
     let robot = Robot::from_arrays(&an, &at, 1.0, [0.0; 3], 9.81).unwrap();
-    let c = [rng.gen_range(-0.1..0.1), rng.gen_range(-0.1..0.1), rng.gen_range(0.8..1.2)];
+    let c = [
+        rng.gen_range(-0.1..0.1),
+        rng.gen_range(-0.1..0.1),
+        rng.gen_range(0.8..1.2),
+    ];
     let r = random_rotation(rng, 0.2);
     let geo = Geo::of(&robot);
     let rho = (0..6).map(|i| norm(geo.p(i, c, &r))).collect();
@@ -533,7 +579,14 @@ fn random_platform(rng: &mut impl Rng) -> (Robot, Vec<f64>) {
 }
 
 /// Float solves of the geometric forward kinematics from many starts.
-fn float_geometric(robot: &Robot, rho: &[f64], region: [[f64; 2]; 3], max_rot: f64, starts: usize, rng: &mut impl Rng) -> Vec<([f64; 3], M3)> {
+fn float_geometric(
+    robot: &Robot,
+    rho: &[f64],
+    region: [[f64; 2]; 3],
+    max_rot: f64,
+    starts: usize,
+    rng: &mut impl Rng,
+) -> Vec<([f64; 3], M3)> {
     let geo = Geo::of(robot);
     let mut out: Vec<([f64; 3], M3)> = vec![];
     for _ in 0..starts {
@@ -541,7 +594,9 @@ fn float_geometric(robot: &Robot, rho: &[f64], region: [[f64; 2]; 3], max_rot: f
         let mut r = random_rotation(rng, max_rot);
         let mut ok = false;
         for _ in 0..60 {
-            let res = |c: [f64; 3], r: &M3| -> Vec<f64> { (0..6).map(|i| norm(geo.p(i, c, r)) - rho[i]).collect() };
+            let res = |c: [f64; 3], r: &M3| -> Vec<f64> {
+                (0..6).map(|i| norm(geo.p(i, c, r)) - rho[i]).collect()
+            };
             let f0 = res(c, &r);
             if f0.iter().map(|x| x * x).sum::<f64>().sqrt() < 1e-12 {
                 ok = true;
@@ -552,22 +607,36 @@ fn float_geometric(robot: &Robot, rho: &[f64], region: [[f64; 2]; 3], max_rot: f
             for k in 0..6 {
                 let mut x = [0.0; 6];
                 x[k] = h;
-                let fp = res([c[0] + x[0], c[1] + x[1], c[2] + x[2]], &mat_mul(&exp_so3([x[3], x[4], x[5]]), &r));
+                let fp = res(
+                    [c[0] + x[0], c[1] + x[1], c[2] + x[2]],
+                    &mat_mul(&exp_so3([x[3], x[4], x[5]]), &r),
+                );
                 x[k] = -h;
-                let fm = res([c[0] + x[0], c[1] + x[1], c[2] + x[2]], &mat_mul(&exp_so3([x[3], x[4], x[5]]), &r));
+                let fm = res(
+                    [c[0] + x[0], c[1] + x[1], c[2] + x[2]],
+                    &mat_mul(&exp_so3([x[3], x[4], x[5]]), &r),
+                );
                 for i in 0..6 {
                     jac[i][k] = (fp[i] - fm[i]) / (2.0 * h);
                 }
             }
-            let Some(dx) = solve(jac, f0.iter().map(|x| -x).collect()) else { break };
+            let Some(dx) = solve(jac, f0.iter().map(|x| -x).collect()) else {
+                break;
+            };
             let step = dx.iter().fold(0.0f64, |m, x| m.max(x.abs()));
             let d = if step > 0.2 { 0.2 / step } else { 1.0 };
             c = [c[0] + d * dx[0], c[1] + d * dx[1], c[2] + d * dx[2]];
             r = mat_mul(&exp_so3([d * dx[3], d * dx[4], d * dx[5]]), &r);
         }
         let m = 1e-6;
-        if ok && (0..3).all(|k| c[k] > region[k][0] + m && c[k] < region[k][1] - m) && angle_of(&r) < max_rot - m {
-            let dup = out.iter().any(|(c2, r2)| (0..3).all(|k| (c[k] - c2[k]).abs() < 1e-7) && (0..3).all(|i| (0..3).all(|j| (r[i][j] - r2[i][j]).abs() < 1e-7)));
+        if ok
+            && (0..3).all(|k| c[k] > region[k][0] + m && c[k] < region[k][1] - m)
+            && angle_of(&r) < max_rot - m
+        {
+            let dup = out.iter().any(|(c2, r2)| {
+                (0..3).all(|k| (c[k] - c2[k]).abs() < 1e-7)
+                    && (0..3).all(|i| (0..3).all(|j| (r[i][j] - r2[i][j]).abs() < 1e-7))
+            });
             if !dup {
                 out.push((c, r));
             }
@@ -579,7 +648,12 @@ fn float_geometric(robot: &Robot, rho: &[f64], region: [[f64; 2]; 3], max_rot: f
 fn geometric_covers(res: &GeometricResult, c: [f64; 3], r: &M3, tol: f64) -> bool {
     res.solutions.iter().any(|e| {
         (0..3).all(|k| e.position[k].inf() - tol <= c[k] && c[k] <= e.position[k].sup() + tol)
-            && (0..3).all(|i| (0..3).all(|j| e.rotation[i][j].inf() - tol <= r[i][j] && r[i][j] <= e.rotation[i][j].sup() + tol))
+            && (0..3).all(|i| {
+                (0..3).all(|j| {
+                    e.rotation[i][j].inf() - tol <= r[i][j]
+                        && r[i][j] <= e.rotation[i][j].sup() + tol
+                })
+            })
     })
 }
 
@@ -611,9 +685,15 @@ fn geometric_variant_on_random_platforms() {
         assert!(res.complete);
         assert!(res.solutions.len() <= 40);
         assert!(res.solutions.len() >= float.len());
-        assert!(float.len() >= 2, "the pose and its mirror image are found by the float solver");
+        assert!(
+            float.len() >= 2,
+            "the pose and its mirror image are found by the float solver"
+        );
         for (c, r) in &float {
-            assert!(geometric_covers(&res, *c, r, 1e-6), "float solution {c:?} missed");
+            assert!(
+                geometric_covers(&res, *c, r, 1e-6),
+                "float solution {c:?} missed"
+            );
         }
     }
 }
@@ -622,13 +702,24 @@ fn geometric_variant_on_random_platforms() {
 fn bad_input_names_the_option() {
     let robot = paper();
     let e = fk(&robot, &[1.0; 7], &FkOptions::default()).unwrap_err();
-    assert!(e.to_string().contains("--lengths") && e.to_string().contains("8"), "{e}");
-    let e = fk(&robot, &[1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, -1.0], &FkOptions::default()).unwrap_err();
+    assert!(
+        e.to_string().contains("--lengths") && e.to_string().contains("8"),
+        "{e}"
+    );
+    let e = fk(
+        &robot,
+        &[1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, -1.0],
+        &FkOptions::default(),
+    )
+    .unwrap_err();
     assert!(e.to_string().contains("cable 8"), "{e}");
     let e = fk(
         &robot,
         &[10.0; 8],
-        &FkOptions { region: Some([[1.0, 0.0], [0.0, 1.0], [0.0, 1.0]]), ..Default::default() },
+        &FkOptions {
+            region: Some([[1.0, 0.0], [0.0, 1.0], [0.0, 1.0]]),
+            ..Default::default()
+        },
     )
     .unwrap_err();
     assert!(e.to_string().contains("--region"), "{e}");

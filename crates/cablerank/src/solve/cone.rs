@@ -127,7 +127,10 @@ pub fn cone_excluded_with(
     tmax: &[f64],
     extra: &[Vec<f64>],
 ) -> bool {
-    if extra.iter().any(|y| !cols.is_empty() && certify(cols, f, tmax, y)) {
+    if extra
+        .iter()
+        .any(|y| !cols.is_empty() && certify(cols, f, tmax, y))
+    {
         return true;
     }
     if cols.is_empty() {
@@ -155,9 +158,7 @@ pub fn cone_excluded_with(
 /// The interval check of a Farkas vector `y` (see the module doc).
 pub fn certify(cols: &[Vec<Interval>], f: &[Interval], tmax: &[f64], y: &[f64]) -> bool {
     let dot = |v: &[Interval]| -> Interval {
-        v.iter()
-            .zip(y)
-            .fold(pt(0.0), |s, (a, &yy)| s + *a * pt(yy))
+        v.iter().zip(y).fold(pt(0.0), |s, (a, &yy)| s + *a * pt(yy))
     };
     let mut lo = dot(f);
     for (c, &tm) in cols.iter().zip(tmax) {

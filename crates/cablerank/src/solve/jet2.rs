@@ -87,8 +87,7 @@ impl<const N: usize> Jet2<N> {
         }
         for i in 0..N {
             for k in 0..N {
-                r.h[i][k] =
-                    (self.h[i][k] - z * o.h[i][k] - zg[i] * o.g[k] - o.g[i] * zg[k]) / o.v;
+                r.h[i][k] = (self.h[i][k] - z * o.h[i][k] - zg[i] * o.g[k] - o.g[i] * zg[k]) / o.v;
             }
         }
         r.g = zg;
@@ -208,16 +207,26 @@ mod tests {
         let fyy = xv * xv * (2.0 * yv * yv * yv - 6.0 * yv) / (d * d * d);
         assert!(f.h[0][0].contains(fxx) || (f.h[0][0].mid() - fxx).abs() < 1e-14);
         assert!((f.h[0][1].mid() - fxy).abs() < 1e-13);
-        assert!((f.h[1][1].mid() - fyy).abs() < 1e-13, "{:?} {fyy}", f.h[1][1]);
+        assert!(
+            (f.h[1][1].mid() - fyy).abs() < 1e-13,
+            "{:?} {fyy}",
+            f.h[1][1]
+        );
     }
 
     #[test]
     fn definiteness_verdicts() {
         let e = iv(-0.01, 0.01);
-        let a = vec![vec![pt(2.0) + e, pt(1.0) + e], vec![pt(1.0) + e, pt(2.0) + e]];
+        let a = vec![
+            vec![pt(2.0) + e, pt(1.0) + e],
+            vec![pt(1.0) + e, pt(2.0) + e],
+        ];
         assert!(proven_positive_definite(&a));
         assert!(negative_direction(&a).is_none());
-        let b = vec![vec![pt(1.0) + e, pt(2.0) + e], vec![pt(2.0) + e, pt(1.0) + e]];
+        let b = vec![
+            vec![pt(1.0) + e, pt(2.0) + e],
+            vec![pt(2.0) + e, pt(1.0) + e],
+        ];
         assert!(!proven_positive_definite(&b));
         assert!(negative_direction(&b).is_some());
     }

@@ -195,7 +195,7 @@ pub fn matrix_quaternion_f64(r: &[[f64; 3]; 3]) -> [f64; 4] {
     ];
     let k = (0..4).max_by(|&a, &b| t[a].total_cmp(&t[b])).unwrap();
     let s = 0.5 / t[k].max(1e-300).sqrt();
-    let q = match k {
+    match k {
         0 => [
             0.25 / s,
             (r[2][1] - r[1][2]) * s,
@@ -220,8 +220,7 @@ pub fn matrix_quaternion_f64(r: &[[f64; 3]; 3]) -> [f64; 4] {
             (r[1][2] + r[2][1]) * s,
             0.25 / s,
         ],
-    };
-    q
+    }
 }
 
 /// Enclosure of roll, pitch, yaw (degrees, `R = Rz(yaw) Ry(pitch) Rx(roll)`) of every
@@ -272,7 +271,9 @@ mod tests {
             for i in 0..3 {
                 for j in 0..3 {
                     assert!((r[i][j] - r2[i][j]).abs() < 1e-12);
-                    assert!(ri[i][j].contains(r2[i][j]) || (ri[i][j].mid() - r2[i][j]).abs() < 1e-15);
+                    assert!(
+                        ri[i][j].contains(r2[i][j]) || (ri[i][j].mid() - r2[i][j]).abs() < 1e-15
+                    );
                 }
             }
         }

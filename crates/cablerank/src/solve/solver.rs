@@ -610,7 +610,17 @@ impl<'a> Solver<'a> {
             }
         }
         if !converged {
-            return None;
+            // Rounding noise can keep the last step above the relative threshold for a
+            // component whose zero is at 0 in a tiny cell: accept a step that is negligible
+            // against the domain (only the Krawczyk test below concludes anything).
+            let tiny = (0..n).all(|i| {
+                let w = self.domain.0.get(i).map(|x| x.wid()).unwrap_or(1.0);
+                let w = if w.is_finite() { w } else { 1.0 };
+                last_step[i].abs() <= 1e-10 * (y[i].abs() + w)
+            });
+            if !tiny {
+                return None;
+            }
         }
         // Inflation: X = y + [-r, r], r from the last Newton step and a floor.
         let mut r: Vec<f64> = (0..n)

@@ -207,7 +207,10 @@ fn check_options(opts: &FkOptions) -> Result<()> {
     if !(opts.leaf_width.is_finite() && opts.leaf_width > 0.0) {
         return Err(Error::argument(
             "--leaf-width",
-            format!("expected a positive width in metres, found {}", opts.leaf_width),
+            format!(
+                "expected a positive width in metres, found {}",
+                opts.leaf_width
+            ),
         ));
     }
     if opts.max_boxes == 0 {

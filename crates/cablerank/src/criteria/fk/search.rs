@@ -126,8 +126,12 @@ impl Model {
     pub fn search_box(&self, region: Option<[[f64; 2]; 3]>) -> Option<[Interval; 3]> {
         let mut bx = [Interval::ENTIRE; 3];
         for i in 0..self.m() {
-            let bn = (self.att[i].map(pt).iter().map(|x| x.sqr()).fold(pt(0.0), |a, b| a + b))
-                .sqrt();
+            let bn = (self.att[i]
+                .map(pt)
+                .iter()
+                .map(|x| x.sqr())
+                .fold(pt(0.0), |a, b| a + b))
+            .sqrt();
             let r = (pt(self.rho[i]) + bn).sup();
             for k in 0..3 {
                 bx[k] = bx[k].intersection(pt(self.anchors[i][k]) + iv(-r, r));
@@ -329,7 +333,13 @@ fn prune(
             leaves.push(leaf);
             continue;
         }
-        let (l, r) = b.bisect(k);
+        // cut off the midpoint (as the solver does), so that a zero at a round point is
+        // not on the corner of many leaves
+        let x = b.0[k];
+        let m = x.inf() + 0.4531 * (x.sup() - x.inf());
+        let (mut l, mut r) = (b.clone(), b.clone());
+        l.0[k] = iv(x.inf(), m);
+        r.0[k] = iv(m, x.sup());
         stack.push(r);
         stack.push(l);
     }
@@ -381,7 +391,13 @@ fn run_solver(
 ) -> SolveResult {
     let n = sys.num_vars();
     let ceil: Vec<f64> = (0..n)
-        .map(|k| if k < 6 { 0.5 / weights[k] } else { f64::INFINITY })
+        .map(|k| {
+            if k < 6 {
+                0.5 / weights[k]
+            } else {
+                f64::INFINITY
+            }
+        })
         .collect();
     let ctc = Sequence(vec![
         Box::new(Fixpoint::new(Hc4::new(sys))),
@@ -421,15 +437,23 @@ fn maps_into(a_chart: usize, a: &IBox, b_chart: usize, b: &IBox) -> bool {
     if qb.contains(0.0) {
         return false;
     }
-    let others: Vec<Interval> = (0..4).filter(|&l| l != b_chart).map(|l| q[l] / qb).collect();
+    let others: Vec<Interval> = (0..4)
+        .filter(|&l| l != b_chart)
+        .map(|l| q[l] / qb)
+        .collect();
     let mut m = a.clone();
-    for k in 0..3 {
-        m.0[3 + k] = others[k];
-    }
+    m.0[3..6].copy_from_slice(&others);
     m.dim() == b.dim() && m.0.iter().zip(&b.0).all(|(x, y)| x.subset(*y))
 }
 
-fn same_zero(a_chart: usize, a_k: &IBox, a_x: &IBox, b_chart: usize, b_k: &IBox, b_x: &IBox) -> bool {
+fn same_zero(
+    a_chart: usize,
+    a_k: &IBox,
+    a_x: &IBox,
+    b_chart: usize,
+    b_k: &IBox,
+    b_x: &IBox,
+) -> bool {
     if a_chart == b_chart {
         return a_k.0.iter().zip(&b_x.0).all(|(x, y)| x.subset(*y))
             || b_k.0.iter().zip(&a_x.0).all(|(x, y)| x.subset(*y));
@@ -539,19 +563,35 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
             let r = run_solver(&sys, domain, cs, &weights, &budget);
             budget.boxes += r.boxes;
             for u in &r.undecided {
-                res.undecided
-                    .push(undecided_of(chart, Some(taut.clone()), &u.cell, &u.reason.describe()));
+                res.undecided.push(undecided_of(
+                    chart,
+                    Some(taut.clone()),
+                    &u.cell,
+                    &u.reason.describe(),
+                ));
             }
             for s in &r.solutions {
                 let dup = res.equilibria.iter().any(|e| {
                     e.taut == taut
-                        && same_zero(e.chart, &e.enclosure, &e.uniqueness, chart, &s.enclosure, &s.uniqueness)
+                        && same_zero(
+                            e.chart,
+                            &e.enclosure,
+                            &e.uniqueness,
+                            chart,
+                            &s.enclosure,
+                            &s.uniqueness,
+                        )
                 });
                 if dup {
                     continue;
                 }
-                res.equilibria
-                    .push(equilibrium(&model, chart, &kept, &s.enclosure, &s.uniqueness));
+                res.equilibria.push(equilibrium(
+                    &model,
+                    chart,
+                    &kept,
+                    &s.enclosure,
+                    &s.uniqueness,
+                ));
             }
         }
     }
@@ -685,7 +725,8 @@ pub fn fk_geometric(
         cell.0.extend([iv(-1.0, 1.0); 3]);
         if budget.exhausted().is_some() {
             let r = budget.exhausted().unwrap();
-            out.undecided.push(undecided_of(chart, None, &cell, &r.describe()));
+            out.undecided
+                .push(undecided_of(chart, None, &cell, &r.describe()));
             continue;
         }
         let r = run_solver(&sys, domain, vec![cell], &weights, &budget);
@@ -696,11 +737,21 @@ pub fn fk_geometric(
         }
         for s in &r.solutions {
             if out.solutions.iter().any(|e| {
-                same_zero(e.chart, &e.enclosure, &e.uniqueness, chart, &s.enclosure, &s.uniqueness)
+                same_zero(
+                    e.chart,
+                    &e.enclosure,
+                    &e.uniqueness,
+                    chart,
+                    &s.enclosure,
+                    &s.uniqueness,
+                )
             }) {
                 continue;
             }
-            let rot = chart_rotation(chart, [s.enclosure.0[3], s.enclosure.0[4], s.enclosure.0[5]]);
+            let rot = chart_rotation(
+                chart,
+                [s.enclosure.0[3], s.enclosure.0[4], s.enclosure.0[5]],
+            );
             out.solutions.push(GeometricSolution {
                 position: [s.enclosure.0[0], s.enclosure.0[1], s.enclosure.0[2]],
                 rotation: rot,

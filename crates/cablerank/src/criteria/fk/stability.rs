@@ -36,7 +36,10 @@ pub(super) fn stability(
         if !(k.0[6 + j].inf() > 0.0) {
             return (
                 Stability::Undecided,
-                Some(format!("the tension of cable {} is not proven positive", i + 1)),
+                Some(format!(
+                    "the tension of cable {} is not proven positive",
+                    i + 1
+                )),
             );
         }
     }
