@@ -28,15 +28,26 @@ fn json_of_the_paper_case_near_the_pose() {
     let eqs = v["equilibria"].as_array().unwrap();
     assert_eq!(eqs.len(), 1);
     let e = &eqs[0];
-    let taut: Vec<u64> = e["taut"].as_array().unwrap().iter().map(|x| x.as_u64().unwrap()).collect();
+    let taut: Vec<u64> = e["taut"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_u64().unwrap())
+        .collect();
     assert_eq!(taut, vec![3, 4, 5, 6, 7, 8]);
     assert_eq!(e["stability"], "stable");
     for (k, want) in [0.0, 1.0, 2.0].iter().enumerate() {
         let p = &e["position"][k];
-        assert!(p["lo"].as_f64().unwrap() <= want + 1e-9 && p["hi"].as_f64().unwrap() >= want - 1e-9);
+        assert!(
+            p["lo"].as_f64().unwrap() <= want + 1e-9 && p["hi"].as_f64().unwrap() >= want - 1e-9
+        );
     }
     assert_eq!(e["rpy_deg"].as_array().unwrap().len(), 3);
-    assert!(e["tensions"].as_array().unwrap().iter().all(|t| t["lo"].as_f64().unwrap() > 0.0));
+    assert!(e["tensions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(|t| t["lo"].as_f64().unwrap() > 0.0));
     assert!(v["undecided"].as_array().unwrap().is_empty());
     // the lengths: cables 3..8 at the pose, 1 and 2 five centimetres longer (recomputed here)
     let robot = cablerank::Robot::load(&ex).unwrap();
@@ -44,9 +55,16 @@ fn json_of_the_paper_case_near_the_pose() {
     for (i, c) in robot.cables().iter().enumerate() {
         let (a, b) = (c.anchor, c.attachment);
         let p = [0.0, 1.0, 2.0];
-        let d: f64 = (0..3).map(|k| (p[k] + b[k] - a[k]).powi(2)).sum::<f64>().sqrt();
+        let d: f64 = (0..3)
+            .map(|k| (p[k] + b[k] - a[k]).powi(2))
+            .sum::<f64>()
+            .sqrt();
         let want = if i < 2 { d + 0.05 } else { d };
-        assert!((lengths[i].as_f64().unwrap() - want).abs() < 1e-12, "cable {}", i + 1);
+        assert!(
+            (lengths[i].as_f64().unwrap() - want).abs() < 1e-12,
+            "cable {}",
+            i + 1
+        );
     }
 }
 
@@ -56,9 +74,38 @@ fn bad_input_names_the_flag() {
     for (args, flag) in [
         (vec!["fk", ex.as_str(), "--lengths", "1,2,3"], "--lengths"),
         (vec!["fk", ex.as_str(), "--from-pose", "0,1,2"], "--cc"),
-        (vec!["fk", ex.as_str(), "--lengths", "9,9,9,9,9,9,9,9", "--region", "0:1,0:1"], "--region"),
-        (vec!["fk", ex.as_str(), "--lengths", "9,9,9,9,9,9,9,9", "--time-limit", "-3"], "--time-limit"),
-        (vec!["fk", ex.as_str(), "--lengths", "9,9,9,9,9,9,9,9", "--geometric"], "--region"),
+        (
+            vec![
+                "fk",
+                ex.as_str(),
+                "--lengths",
+                "9,9,9,9,9,9,9,9",
+                "--region",
+                "0:1,0:1",
+            ],
+            "--region",
+        ),
+        (
+            vec![
+                "fk",
+                ex.as_str(),
+                "--lengths",
+                "9,9,9,9,9,9,9,9",
+                "--time-limit",
+                "-3",
+            ],
+            "--time-limit",
+        ),
+        (
+            vec![
+                "fk",
+                ex.as_str(),
+                "--lengths",
+                "9,9,9,9,9,9,9,9",
+                "--geometric",
+            ],
+            "--region",
+        ),
     ] {
         let o = cablerank(&args);
         assert_eq!(o.status.code(), Some(1), "{args:?}: {}", stdout(&o));
