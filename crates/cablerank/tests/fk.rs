@@ -739,3 +739,41 @@ fn impossible_lengths_give_a_complete_empty_answer() {
     let res = fk(&robot, &[1.0; 8], &FkOptions::default()).unwrap();
     assert!(res.complete && res.equilibria.is_empty(), "{res:?}");
 }
+
+/// An equilibrium with a tension exactly 0: the 3-cable hanging platform with a fourth cable
+/// whose length is its distance at the symmetric pose (taut, no tension). The systems of
+/// {1,2,3} and {1,2,3,4} both have their zero there, neither sign is decidable: it is
+/// reported once, undecided, naming both taut sets, and not as an equilibrium.
+#[test]
+fn a_zero_tension_equilibrium_is_reported_once() {
+    let (robot, mut rho) = hanging(3, -0.25);
+    let geo = Geo::of(&robot);
+    let id = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    rho[3] = norm(geo.p(3, [0.0, 0.0, 1.0], &id));
+    let h = 0.07;
+    let opts = FkOptions {
+        region: Some([[-h, h], [-h, h], [1.0 - h, 1.0 + h]]),
+        max_rotation: Some((Rotation::identity(), 0.15)),
+        ..Default::default()
+    };
+    let res = fk(&robot, &rho, &opts).unwrap();
+    for u in &res.undecided {
+        println!("{:?} {:?} {}", u.taut, u.position, u.reason);
+    }
+    let near = |p: &[cablerank::interval::Interval; 3]| {
+        (0..3).all(|k| (p[k].mid() - [0.0, 0.0, 1.0][k]).abs() < 1e-6)
+    };
+    assert!(
+        !res.equilibria.iter().any(|e| near(&e.position)),
+        "the zero-tension pose is not a proven equilibrium: {:?}",
+        res.equilibria
+    );
+    let at: Vec<_> = res.undecided.iter().filter(|u| near(&u.position)).collect();
+    assert_eq!(at.len(), 1, "reported once: {at:?}");
+    assert!(
+        at[0].reason.contains("[1, 2, 3]") && at[0].reason.contains("[1, 2, 3, 4]"),
+        "{}",
+        at[0].reason
+    );
+    assert!(!res.complete);
+}

@@ -492,6 +492,9 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
     };
     res.search_box = sbox;
     let weights = model.weights(6);
+    // Proven zeros whose sign conditions are undecidable (a tension at 0 or a slack cable at
+    // its length, to the precision of the arithmetic): merged below.
+    let mut zeros: Vec<FkUndecided> = vec![];
     for chart in 0..4 {
         let sh = shared_system(&model, chart);
         let (leaves, nb) = prune(
@@ -563,12 +566,13 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
             let r = run_solver(&sys, domain, cs, &weights, &budget);
             budget.boxes += r.boxes;
             for u in &r.undecided {
-                res.undecided.push(undecided_of(
-                    chart,
-                    Some(taut.clone()),
-                    &u.cell,
-                    &u.reason.describe(),
-                ));
+                let zero = matches!(u.reason, Reason::DomainBoundary | Reason::Inequality { .. });
+                let und = undecided_of(chart, Some(taut.clone()), &u.cell, &u.reason.describe());
+                if zero {
+                    zeros.push(und);
+                } else {
+                    res.undecided.push(und);
+                }
             }
             for s in &r.solutions {
                 let dup = res.equilibria.iter().any(|e| {
@@ -601,10 +605,56 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
             .unwrap_or(std::cmp::Ordering::Equal)
     });
     res.equilibria.reverse();
+    res.undecided.extend(merge_zeros(zeros));
     res.complete = res.undecided.is_empty();
     res.boxes = budget.boxes;
     res.seconds = budget.start.elapsed().as_secs_f64();
     res
+}
+
+/// An equilibrium with a tension exactly 0 solves the system of `S` (tension 0 on the
+/// boundary of its domain) and that of `S` without the cable (its slack inequality at 0):
+/// both are undecided at the same pose. Proven zeros whose poses (rotation matrix and
+/// position enclosures, widened by 1e-7) meet are reported once, naming every taut set.
+fn merge_zeros(zeros: Vec<FkUndecided>) -> Vec<FkUndecided> {
+    let pose = |u: &FkUndecided| -> Vec<Interval> {
+        let r = chart_rotation(u.chart, u.chart_coordinates);
+        let mut v: Vec<Interval> = u.position.to_vec();
+        v.extend(r.iter().flatten().copied());
+        v.iter().map(|x| *x + iv(-1e-7, 1e-7)).collect()
+    };
+    let mut groups: Vec<(Vec<Interval>, FkUndecided, Vec<Vec<usize>>)> = vec![];
+    for u in zeros {
+        let p = pose(&u);
+        let t = u.taut.clone().unwrap_or_default();
+        match groups.iter_mut().find(|(q, _, _)| {
+            q.iter()
+                .zip(&p)
+                .all(|(a, b)| !a.intersection(*b).is_empty())
+        }) {
+            Some((_, _, sets)) => {
+                if !sets.contains(&t) {
+                    sets.push(t);
+                }
+            }
+            None => groups.push((p, u, vec![t])),
+        }
+    }
+    groups
+        .into_iter()
+        .map(|(_, mut u, sets)| {
+            if sets.len() > 1 {
+                let names: Vec<String> = sets.iter().map(|s| format!("{s:?}")).collect();
+                u.reason = format!(
+                    "one equilibrium with a tension at 0 or a slack cable exactly at its length \
+                     (to the precision of the arithmetic), the proven zero of the taut sets {}: \
+                     the signs are not decidable",
+                    names.join(" and ")
+                );
+            }
+            u
+        })
+        .collect()
 }
 
 fn tm_or(t: f64) -> f64 {
