@@ -35,7 +35,8 @@
 //!    quadratic form proves a descent direction (unstable).
 //!
 //! An equilibrium with a tension exactly 0 solves the systems of `S` and of `S` minus that
-//! cable; neither can prove the sign, so it is reported once, as undecided, with the reason.
+//! cable; neither can prove the sign, so the two proven zeros (poses that meet) are merged and
+//! reported once, as undecided, naming both taut sets.
 //! May depend on: `error`, `interval`, `solve`, `robot`, `statics`.
 
 mod search;
