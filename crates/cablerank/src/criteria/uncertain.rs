@@ -335,6 +335,16 @@ fn i_minus_yj(
     a
 }
 
+/// `zt` with its block of 6 unknowns at `b..` projected onto the box `x` (a point of `x`,
+/// the centre of an expansion whose segments must stay in `x`).
+fn centred(zt: &[f64; NZ], x: &[Interval; 6], b: usize) -> [f64; NZ] {
+    let mut z = *zt;
+    for k in 0..6 {
+        z[b + k] = z[b + k].clamp(x[k].inf(), x[k].sup());
+    }
+    z
+}
+
 fn mids<const N: usize>(x: &[Interval; N]) -> [f64; N] {
     std::array::from_fn(|k| x[k].mid())
 }
@@ -744,8 +754,11 @@ impl<'a> Model<'a> {
     }
 
     /// The affine enclosure of the pose over `p`: `x(p) - x~ ∈ S (p - p~) + r` for every zero
-    /// `x(p)` in `x`, with `S = -mid(Y J_p(x~, P))` and the remainder `r = -Y h(x~, p~) - (Y
-    /// J_p - mid)(P - p~) + (I - Y J_x(X, P))(X - x~)` (the Krawczyk inclusion at each `p`).
+    /// `x(p)` in `x`, where `x~` is the float solution `zt` (which need not lie in `x`). The
+    /// expansion is centred at `x^c`, the projection of `x~` onto `x`, so that the segment
+    /// from the centre to every zero stays in `x` (the mean-value theorem needs the Jacobian
+    /// on it): `S = -mid(Y J_p(x^c, P))` and `r = -Y h(x^c, p~) - (Y J_p - mid)(P - p~) + (I -
+    /// Y J_x(X, P))(X - x^c) + (x^c - x~)` (the Krawczyk inclusion at each `p`).
     fn affine(
         &self,
         p: &[Interval; NP],
@@ -753,7 +766,8 @@ impl<'a> Model<'a> {
         zt: &[f64; NZ],
         x: &[Interval; 6],
     ) -> Option<(Vec<[f64; NP]>, [Interval; 6])> {
-        let zti = points(zt);
+        let zc = centred(zt, x, 0);
+        let zti = points(&zc);
         let g0 = self.geo(&zti, pm).ok()?;
         let h0 = self.residual(&g0, &zti, pm);
         let j0 = self.jac_z(&g0, &zti, pm);
@@ -785,14 +799,17 @@ impl<'a> Model<'a> {
             for j in 0..6 {
                 ri += i_minus_yj(&y, i, j, &jx, 0, 0) * (x[j] - zti[j]);
             }
-            r[i] = ri;
+            // back from the centre to x~
+            r[i] = ri + (zti[i] - pt(zt[i]));
         }
         Some((s, r))
     }
 
     /// Krawczyk on one block of 6 unknowns (`b = 0`: pose from the FK rows; `b = 6`:
     /// tensions from the statics rows), the other block within `other` (its own block
-    /// entries are ignored), parameters in `p`, around the float solution `zt`:
+    /// entries are ignored), parameters in `p`, around the float solution `zt` with its
+    /// other block projected onto `other` (so that the expansion's segments stay in the boxes
+    /// where the Jacobians are enclosed; written `z~` below):
     /// `K = z~_b - Y [h_b(z~, p~) + J_{b,p}(z~, P)(P - p~) + J_{b,o}(z~_b, O, P)(O - z~_o)] +
     /// (I - Y J_{b,b}(Z_b, O, P))(Z_b - z~_b)`, with every `Y J` formed before it meets its
     /// box. Returns the verified enclosure of the block.
@@ -810,7 +827,10 @@ impl<'a> Model<'a> {
         b: usize,
         affine: Option<&(Vec<[f64; NP]>, [Interval; 6])>,
     ) -> std::result::Result<[Interval; 6], ()> {
+        let zt0 = zt;
         let o = 6 - b; // the other block's first index
+        let zc = centred(zt, &std::array::from_fn(|k| other[o + k]), o);
+        let zt = &zc;
         let zti = points(zt);
         let g0 = self.geo(&zti, pm).map_err(|_| ())?;
         let h0 = self.residual(&g0, &zti, pm);
@@ -852,8 +872,10 @@ impl<'a> Model<'a> {
                 s += a * (p[k] - pm[k]);
             }
             if let Some((_, r)) = affine {
+                // the affine form is relative to the float solution `zt0`, the
+                // expansion to the centre: x - x^c = (x - x~) + (x~ - x^c)
                 for k in 0..6 {
-                    s += yjo[k] * r[k];
+                    s += yjo[k] * (r[k] + (pt(zt0[o + k]) - zti[o + k]));
                 }
                 base[i] = s;
                 continue;
@@ -1932,6 +1954,94 @@ mod tests {
             "/../../examples/merlet2015-8cable.toml"
         );
         Robot::load(p).unwrap()
+    }
+
+    /// The proof gap of issue 12: the expansions of `affine` and of the other-block term of
+    /// `block` must hold for every zero in the pose box `X` even when the float solution
+    /// `zt` at the box centre lies outside `X` (which happens when `contract_ball` returns
+    /// `X ∩ K`). Here `X` is a tiny box around the pose of one corner model `p*` of a wide
+    /// relaxed box, far from `zt`: the mean-value theorem needs the Jacobian on the segment
+    /// from `zt` to `x(p*)`, which a Jacobian enclosed over `X` alone misses by a
+    /// second-order term (about `|x(p*) - zt|^2 / |v|`, 1e-4 m here).
+    #[test]
+    fn expansions_hold_when_the_centre_is_outside_the_pose_box() {
+        let robot = example();
+        let c0 = pt3([0.0, 1.0, 2.0]);
+        let zero = [pt(0.0); 3];
+        let nominal = move |_t: Interval| -> Result<([Interval; 3], [Interval; 3])> {
+            Ok((c0, zero))
+        };
+        let opt = UncertainOptions {
+            bounds: Bounds {
+                anchor: 0.02,
+                attachment: 0.001,
+                length: 0.005,
+            },
+            ball: 0.1,
+            ..UncertainOptions::default()
+        };
+        let real = model(
+            &robot,
+            &Rotation::identity(),
+            &[3, 4, 5, 6, 7, 8],
+            &opt.bounds,
+            &opt,
+            pt(0.0),
+            &nominal,
+        )
+        .unwrap();
+        let rm = Model {
+            relaxed: true,
+            root: real.relaxation(&real.root).unwrap(),
+            ..real.clone()
+        };
+        let p = rm.root;
+        let pm = points(&mids(&p));
+        let zt = rm.newton(&pm, &[0.0; NZ]).unwrap();
+        // the corner model: every q_j at the end that moves the pose most (the position
+        // coordinate most sensitive to them, by the float sensitivities), Delta at the centre
+        let sens = rm.point_sensitivities(&pm, &zt).unwrap();
+        let effect = |l: usize| -> f64 {
+            (0..6)
+                .map(|j| (sens[l][7 * j + 6] * p[7 * j + 6].wid()).abs())
+                .sum()
+        };
+        let l = (0..3).max_by(|&a, &b| effect(a).total_cmp(&effect(b))).unwrap();
+        let mut ps = mids(&p);
+        for j in 0..6 {
+            let q = 7 * j + 6;
+            ps[q] = if sens[l][q] < 0.0 { p[q].sup() } else { p[q].inf() };
+        }
+        let zs = rm.newton(&points(&ps), &zt).unwrap();
+        let d = (0..3).map(|k| (zs[k] - zt[k]).abs()).fold(0.0, f64::max);
+        assert!(d > 0.01, "the corner pose is only {d} m from the centre");
+        let x: [Interval; 6] =
+            std::array::from_fn(|k| crate::interval::iv(zs[k] - 1e-9, zs[k] + 1e-9));
+        // affine: x(p*) - zt in S (p* - p~) + r
+        let (s, r) = rm.affine(&p, &pm, &zt, &x).unwrap();
+        for i in 0..6 {
+            let mut v = pt(zs[i]) - pt(zt[i]);
+            for c in 0..NP {
+                v -= pt(s[i][c]) * (pt(ps[c]) - pm[c]);
+            }
+            let v = v + crate::interval::iv(-1e-8, 1e-8);
+            assert!(
+                !v.disjoint(r[i]),
+                "affine, row {i}: x(p*) - zt - S (p* - p~) = {v:?} not in r = {:?}",
+                r[i]
+            );
+        }
+        // block of the tensions with the pose box X: mu(p*) inside
+        let mut other = points(&zt);
+        other[..6].copy_from_slice(&x);
+        let mu = rm.block(&p, &pm, &zt, &other, 6, None).unwrap();
+        let aff = rm.affine(&p, &pm, &zt, &x).unwrap();
+        let mu2 = rm.block(&p, &pm, &zt, &other, 6, Some(&aff)).unwrap();
+        for k in 0..6 {
+            let m = crate::interval::iv(zs[6 + k] - 1e-9, zs[6 + k] + 1e-9);
+            assert!(!m.disjoint(mu[k]), "block, mu {k}: {} not in {:?}", zs[6 + k], mu[k]);
+            assert!(!m.disjoint(mu2[k]), "block (affine), mu {k}: {} not in {:?}", zs[6 + k], mu2[k]);
+        }
     }
 
     /// The hand-written Jacobians agree with central differences of the residual.
