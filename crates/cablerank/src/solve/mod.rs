@@ -1,5 +1,5 @@
 //! The certified machinery, knowing nothing of robots: polynomial enclosures, the Krawczyk
-//! operator, the best-first branch-and-bound driver, and the general solver of systems of
+//! operator (also parametric, with epsilon-inflation), the bisection on a monotone proven verdict, the best-first branch-and-bound driver, and the general solver of systems of
 //! equations and inequalities (expression graphs, HC4 contraction, Krawczyk proofs,
 //! smear bisection). Each result carries its certificate status. May depend on: `interval`.
 
@@ -7,6 +7,8 @@ pub mod bnb;
 pub mod expr;
 pub mod hc4;
 pub mod krawczyk;
+pub mod monotone;
+pub mod param_krawczyk;
 pub mod poly;
 pub mod solver;
 
@@ -14,6 +16,7 @@ pub use bnb::{minimize, MinOptions, MinProblem, MinResult, Processed, RunStatus,
 pub use expr::{Builder, Expr, System};
 pub use hc4::{Contractor, Fixpoint, Hc4, Newton, Outcome, Sequence};
 pub use krawczyk::{krawczyk_operator, krawczyk_step, Krawczyk};
+pub use monotone::{threshold, MonotoneOptions, Proven, Threshold};
 pub use poly::{det3, Expansion, FloatPoly, Poly3, TaylorForm};
 pub use solver::{
     Bisector, LargestFirst, Reason, Smear, Solution, SolveResult, SolveStatus, Solver,

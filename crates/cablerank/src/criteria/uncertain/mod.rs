@@ -1,0 +1,594 @@
+//! Criterion 3 (SPEC section 5): is a cable configuration still valid when the anchors,
+//! the attachments and the cable lengths are only known within bounds?
+//!
+//! ## The system
+//! For a CC `S = {j_1..j_6}` the controller commands the nominal lengths `rho_j` of the
+//! nominal model at the nominal pose `(c0, R0)`. The real robot has anchors `a_j = A_j +
+//! alpha_j`, attachments `b_j = B_j + beta_j` (platform frame) and lengths `rho_j + eps_j`,
+//! with `|alpha|, |beta|, |eps|` within `dA`, `dB`, `drho` per coordinate: **42 uncertain
+//! parameters** `p` (7 per cable, laid out `alpha_j, beta_j, eps_j`), plus the path
+//! parameter `t` along a path (slot 42, degenerate at a pose). It reaches a pose
+//! `c = c0 + dc`, `R = R0 E(delta)` with `E = Rz(delta_3) Ry(delta_2) Rx(delta_1)`: **6 pose
+//! unknowns** `x = (dc, delta)` near 0. Its tensions are `tau_j = mu_j rho_j^r` where `mu`
+//! solves the statics with the unnormalised columns. Unknowns `z = (dc, delta, mu)`, 12
+//! equations `h(z, p) = 0`:
+//!
+//! - forward kinematics `f_j = (|v_j|^2 - (rho_j + eps_j)^2) / 2`, `v_j = c + R b_j - a_j`;
+//! - statics `sum_j mu_j v_j = F_f`, `sum_j mu_j (R b_j) x (c - a_j) = (R G) x F_f`.
+//!
+//! ## The proof
+//! 1. **Uniqueness in the ball.** Over the ball box `X_B = [-ball, ball]^3 x [-rot, rot]^3`
+//!    and the parameter box `P`, with `Y` a float inverse of the midpoint, `||I - Y J_x(X_B,
+//!    P)||_inf < 1` proves every matrix in the interval FK Jacobian regular, so for each
+//!    `p` the map `x -> f(x, p)` is injective on the convex `X_B`: at most one FK solution
+//!    in the ball.
+//! 2. **Parametric Krawczyk.** Around a float solution `z~` at the box centre `p~`,
+//!    `K(Z, P) = z~ - Y [h(z~, p~) + J_p(z~, P)(P - p~)] + (I - Y J_z(Z, P))(Z - z~)`, with
+//!    `Y J_p` formed as an interval matrix before it meets `P - p~` (first-order tight).
+//!    `K(Z, P) ⊂ int Z` proves that for every `p` in `P` exactly one `z` lies in `Z`; with
+//!    `Z_x ⊂ X_B` and step 1 it is the FK solution of the ball, and `Z_mu` encloses its
+//!    statics.
+//! 3. **Verdict.** All `mu > 0` on every box: *robust*. Otherwise the parameter box is
+//!    bisected (on the parameter that contributes most to the undecided tension), and a
+//!    witness is sought at the corner of the box that the linearisation says minimises the
+//!    tension: its FK solution is certified by a Krawczyk step on a point parameter, and a
+//!    tension proven `< 0` there makes the CC *not robust*. What remains undecided when the
+//!    box budget is spent is said, with the reason.
+//!
+//! Floating point (Newton, the preconditioner, the choice of corners and of bisections)
+//! only guides; every conclusion is an interval inclusion test.
+
+mod model;
+#[cfg(test)]
+mod tests;
+mod verdict;
+mod witness;
+
+use crate::error::{Error, Result};
+use crate::interval::{norm3, pt, pt3, Interval};
+use crate::robot::Robot;
+use crate::statics::{check_cc, pose_geometry, Pose, Rotation, Status};
+use model::*;
+use verdict::{decide, Outcome};
+
+/// Bounds on the errors of the model, in metres (per coordinate for anchors and
+/// attachments, the attachments in the platform frame).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bounds {
+    /// `dA`: anchor coordinates, world frame, m.
+    pub anchor: f64,
+    /// `dB`: attachment coordinates, platform frame, m.
+    pub attachment: f64,
+    /// `drho`: cable lengths, m.
+    pub length: f64,
+}
+
+impl Bounds {
+    pub fn scaled(&self, s: f64) -> Bounds {
+        Bounds {
+            anchor: self.anchor * s,
+            attachment: self.attachment * s,
+            length: self.length * s,
+        }
+    }
+}
+
+/// Options of criterion 3.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UncertainOptions {
+    pub bounds: Bounds,
+    /// Radius of the neighbourhood of the nominal position where the real pose is sought
+    /// (each coordinate of `c - c0` within it), m.
+    pub ball: f64,
+    /// Bound on each angle of the rotation offset `delta`, radians. `None`: `ball` divided by
+    /// the largest distance of an attachment of the CC from `C` (the rotation that moves no
+    /// attachment by more than about `ball`).
+    pub ball_rotation: Option<f64>,
+    /// Extra length commanded to the cables outside the CC so that they stay slack, m.
+    pub slack_margin: f64,
+    /// Budget of parameter boxes for one verdict (each step of the margin search gets a
+    /// twentieth).
+    pub max_boxes: usize,
+    /// Relative precision of the margin search (`max_scale`).
+    pub scale_tol: f64,
+    /// Largest scale the margin search tries.
+    pub scale_cap: f64,
+}
+
+impl Default for UncertainOptions {
+    fn default() -> Self {
+        UncertainOptions {
+            bounds: Bounds {
+                anchor: 0.005,
+                attachment: 0.001,
+                length: 0.005,
+            },
+            ball: 0.05,
+            ball_rotation: None,
+            slack_margin: 0.01,
+            max_boxes: 10_000,
+            scale_tol: 0.01,
+            scale_cap: 1000.0,
+        }
+    }
+}
+
+/// Answer of criterion 3 for one CC.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Verdict {
+    /// Proven: every tension of the CC stays positive for every model in the bounds.
+    Robust,
+    /// Proven by a witness: a model in the bounds whose FK pose in the ball has a tension
+    /// `< 0`.
+    NotRobust,
+    /// Neither could be proven (the reason says why).
+    Undecided,
+}
+
+impl Verdict {
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Verdict::Robust => "robust",
+            Verdict::NotRobust => "not_robust",
+            Verdict::Undecided => "undecided",
+        }
+    }
+}
+
+/// A concrete model in the bounds, the certified FK pose it reaches and its tensions.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UncertainWitness {
+    /// The cable (numbered from 1) whose tension is proven negative.
+    pub cable: usize,
+    /// Real anchors of the CC's cables (CC order), world frame, m. Exact doubles, proven
+    /// within `A +- dA`.
+    pub anchors: Vec<[f64; 3]>,
+    /// Real attachments (platform frame), exact doubles within `B +- dB`.
+    pub attachments: Vec<[f64; 3]>,
+    /// Real cable lengths, exact doubles within `rho +- drho`.
+    pub lengths: Vec<f64>,
+    /// Path parameter of the nominal pose (paths only).
+    pub t: Option<f64>,
+    /// Nominal position at `t` (the pose itself at a pose), m.
+    pub nominal_position: [f64; 3],
+    /// Certified enclosure of the real position of `C`, m.
+    pub position: [Interval; 3],
+    /// Certified enclosure of the rotation offset `delta` (radians): the real orientation is
+    /// `R0 Rz(delta_3) Ry(delta_2) Rx(delta_1)`.
+    pub rotation_offset: [Interval; 3],
+    /// Certified tensions there, N (CC order).
+    pub tensions: Vec<Interval>,
+}
+
+/// Is a cable outside the CC slack at every real pose?
+#[derive(Debug, Clone, PartialEq)]
+pub struct SlackCheck {
+    pub cable: usize,
+    /// Commanded length: nominal length plus the slack margin, m.
+    pub commanded_length: f64,
+    /// Upper bound of the distance from its real anchor to its real attachment over every
+    /// model in the bounds and every real pose enclosed, m.
+    pub max_distance: f64,
+    /// A slack margin that is sufficient (upper bound of the least sufficient one), m.
+    pub sufficient_margin: f64,
+    /// Proven slack with the given margin (`false`: not proven, the cable may be taut).
+    pub slack: bool,
+}
+
+/// The largest uniform scale `s` of the bounds for which the CC stays certified robust.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScaleMargin {
+    /// Proven robust at `lo` (0 when not even at the smallest scale tried).
+    pub lo: f64,
+    /// Proven not robust at `hi` (a witness exists); `None`: not proven up to the cap, or
+    /// only undecided above `lo`.
+    pub hi: Option<f64>,
+    /// The smallest scale at which the verdict was undecided, if any (the search treats it
+    /// as not proven robust).
+    pub undecided_at: Option<f64>,
+    /// Number of verdicts computed.
+    pub evaluations: usize,
+}
+
+/// Criterion 3 for one CC.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CcUncertain {
+    /// The cables, numbered from 1, increasing.
+    pub cables: Vec<usize>,
+    pub verdict: Verdict,
+    /// Status of the CC in the nominal model at the nominal pose.
+    pub nominal_status: Status,
+    /// Certified enclosure of each tension over every model in the bounds (CC order), N;
+    /// `None` when no enclosure over the whole box was proven.
+    pub tensions: Option<Vec<Interval>>,
+    /// Enclosure of the real position of `C`, m (over every model in the bounds).
+    pub position: Option<[Interval; 3]>,
+    /// Enclosure of the rotation offset, radians.
+    pub rotation_offset: Option<[Interval; 3]>,
+    /// Uniqueness of the FK solution in the ball proven for every model in the bounds.
+    pub unique_in_ball: bool,
+    /// The ball used: position radius (m) and rotation bound (radians).
+    pub ball: f64,
+    pub ball_rotation: f64,
+    pub witness: Option<UncertainWitness>,
+    /// For people: why undecided, or what the witness shows.
+    pub reason: Option<String>,
+    /// Parameter boxes examined.
+    pub boxes: usize,
+    /// Slackness of the cables outside the CC (when the whole box is enclosed).
+    pub slack: Vec<SlackCheck>,
+    pub max_scale: Option<ScaleMargin>,
+}
+
+/// The nominal position over a parameter interval: `c0(T)` and `c0'(T)`.
+pub type NominalFn<'a> = dyn Fn(Interval) -> Result<([Interval; 3], [Interval; 3])> + Sync + 'a;
+
+fn check_bounds(b: &Bounds, opt: &UncertainOptions) -> Result<()> {
+    for (name, v) in [
+        ("--dA", b.anchor),
+        ("--dB", b.attachment),
+        ("--drho", b.length),
+    ] {
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(Error::argument(
+                name,
+                format!("expected a bound in metres, finite and >= 0, found {v}"),
+            ));
+        }
+    }
+    if !(opt.ball.is_finite() && opt.ball > 0.0) {
+        return Err(Error::argument(
+            "--ball",
+            format!(
+                "expected a radius in metres, finite and > 0, found {}",
+                opt.ball
+            ),
+        ));
+    }
+    if let Some(r) = opt.ball_rotation {
+        if !(r.is_finite() && r > 0.0 && r < 0.5) {
+            return Err(Error::argument(
+                "--ball-rotation",
+                format!("expected an angle bound in (0, 0.5) radians, found {r}"),
+            ));
+        }
+    }
+    if !(opt.slack_margin.is_finite() && opt.slack_margin >= 0.0) {
+        return Err(Error::argument(
+            "--slack-margin",
+            format!(
+                "expected a length in metres, finite and >= 0, found {}",
+                opt.slack_margin
+            ),
+        ));
+    }
+    if opt.max_boxes == 0 {
+        return Err(Error::argument("--max-boxes", "expected at least 1 box"));
+    }
+    if !(opt.scale_tol.is_finite() && opt.scale_tol > 0.0 && opt.scale_tol < 1.0) {
+        return Err(Error::argument(
+            "--scale-tol",
+            format!(
+                "expected a relative precision in (0, 1), found {}",
+                opt.scale_tol
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The model of a CC for given bounds; `t` is the path parameter range (`[0, 0]` at a pose).
+fn model<'a>(
+    robot: &Robot,
+    rotation: &Rotation,
+    cables: &[usize],
+    b: &Bounds,
+    opt: &UncertainOptions,
+    t: Interval,
+    nominal: &'a NominalFn<'a>,
+) -> Result<Model<'a>> {
+    let mut anchors = [[0.0; 3]; 6];
+    let mut attach = [[0.0; 3]; 6];
+    let mut rmax = 0.0f64;
+    for (j, &c) in cables.iter().enumerate() {
+        anchors[j] = robot.cables()[c - 1].anchor;
+        attach[j] = robot.cables()[c - 1].attachment;
+        rmax = rmax.max(attach[j].iter().map(|x| x * x).sum::<f64>().sqrt());
+    }
+    let rot = match opt.ball_rotation {
+        Some(r) => r,
+        None => {
+            if !(rmax > 0.0) {
+                return Err(Error::argument("--ball-rotation", "every attachment of the CC is at C, so the orientation is not determined by the lengths: give --ball-rotation"));
+            }
+            (opt.ball / rmax).min(0.49)
+        }
+    };
+    let mut root = [pt(0.0); NP];
+    for j in 0..6 {
+        let q = 7 * j;
+        for l in 0..3 {
+            root[q + l] = crate::interval::iv(-b.anchor, b.anchor);
+            root[q + 3 + l] = crate::interval::iv(-b.attachment, b.attachment);
+        }
+        root[q + 6] = crate::interval::iv(-b.length, b.length);
+    }
+    root[T] = t;
+    Ok(Model {
+        cables: cables.to_vec(),
+        anchors,
+        attach,
+        r0: rotation.matrix(),
+        com: robot.center_of_mass(),
+        fz: -(pt(robot.mass()) * pt(robot.gravity())),
+        nominal,
+        root,
+        ball: opt.ball,
+        rot,
+        relaxed: false,
+        dlen: b.length,
+    })
+}
+
+/// Slackness of the cables outside the CC over the enclosure of the real pose.
+fn slack_checks(
+    robot: &Robot,
+    m: &Model,
+    z: &[Interval; NZ],
+    b: &Bounds,
+    slack_margin: f64,
+    c0: [Interval; 3],
+) -> Vec<SlackCheck> {
+    let (e, _) = rotation_offset(&[z[3], z[4], z[5]]);
+    let rmat = mat_mul(&m.r0, &e);
+    let c = [c0[0] + z[0], c0[1] + z[1], c0[2] + z[2]];
+    let da = crate::interval::iv(-b.anchor, b.anchor);
+    let db = crate::interval::iv(-b.attachment, b.attachment);
+    let mut out = Vec::new();
+    for (k, cable) in robot.cables().iter().enumerate() {
+        if m.cables.contains(&(k + 1)) {
+            continue;
+        }
+        let a = [
+            pt(cable.anchor[0]) + da,
+            pt(cable.anchor[1]) + da,
+            pt(cable.anchor[2]) + da,
+        ];
+        let bb = [
+            pt(cable.attachment[0]) + db,
+            pt(cable.attachment[1]) + db,
+            pt(cable.attachment[2]) + db,
+        ];
+        let d = norm3(&sub(&add(&c, &mat_vec(&rmat, &bb)), &a));
+        let dn = norm3(&sub(
+            &add(&c0, &mat_vec(&m.r0, &pt3(cable.attachment))),
+            &pt3(cable.anchor),
+        ));
+        // commanded length L = rho_nom + margin; real length within L +- drho; slack iff
+        // distance < real length, proven when sup(d) < inf(rho_nom + margin - drho).
+        let commanded = dn + pt(slack_margin);
+        let real_lo = commanded - pt(b.length);
+        let suff = d - dn + pt(b.length);
+        out.push(SlackCheck {
+            cable: k + 1,
+            commanded_length: commanded.mid(),
+            max_distance: d.sup(),
+            sufficient_margin: suff.sup().max(0.0),
+            slack: d.sup() < real_lo.inf(),
+        });
+    }
+    out
+}
+
+/// Criterion 3 for one CC at a pose.
+pub fn uncertain(
+    robot: &Robot,
+    pose: &Pose,
+    cables: &[usize],
+    opt: &UncertainOptions,
+) -> Result<CcUncertain> {
+    let cc = check_cc(robot, cables, "--cc")?;
+    check_bounds(&opt.bounds, opt)?;
+    let g = pose_geometry(robot, pose)?;
+    let nominal_status = crate::statics::cc_tensions(&g, &cc).status;
+    for &c in &cc {
+        if !(g.rho[c - 1].inf() > opt.bounds.length) {
+            return Err(Error::argument(
+                "--drho",
+                format!(
+                    "the length bound {} m is not smaller than the length of cable {c} ({} m)",
+                    opt.bounds.length,
+                    g.rho[c - 1].mid()
+                ),
+            ));
+        }
+    }
+    let c0 = pt3(pose.position);
+    let zero = [pt(0.0); 3];
+    let nominal = move |_t: Interval| -> Result<([Interval; 3], [Interval; 3])> { Ok((c0, zero)) };
+    let m = model(
+        robot,
+        &pose.rotation,
+        &cc,
+        &opt.bounds,
+        opt,
+        pt(0.0),
+        &nominal,
+    )?;
+    let o = decide(&m, opt.max_boxes)?;
+    Ok(report(robot, &m, o, nominal_status, &opt.bounds, opt, c0))
+}
+
+fn report(
+    robot: &Robot,
+    m: &Model,
+    o: Outcome,
+    nominal_status: Status,
+    b: &Bounds,
+    opt: &UncertainOptions,
+    c0: [Interval; 3],
+) -> CcUncertain {
+    // Only the real poses in the ball are considered (SPEC section 5).
+    let xb = m.ball_box();
+    let z_ball: Option<[Interval; NZ]> = o.z.map(|z| {
+        std::array::from_fn(|k| {
+            if k < 6 {
+                z[k].intersection(xb[k])
+            } else {
+                z[k]
+            }
+        })
+    });
+    let slack = match (&z_ball, o.verdict) {
+        (Some(z), Verdict::Robust) => slack_checks(robot, m, z, b, opt.slack_margin, c0),
+        _ => Vec::new(),
+    };
+    CcUncertain {
+        cables: m.cables.clone(),
+        verdict: o.verdict,
+        nominal_status,
+        tensions: o.tensions.map(|t| t.to_vec()),
+        position: z_ball.map(|z| [c0[0] + z[0], c0[1] + z[1], c0[2] + z[2]]),
+        rotation_offset: z_ball.map(|z| [z[3], z[4], z[5]]),
+        unique_in_ball: o.unique,
+        ball: m.ball,
+        ball_rotation: m.rot,
+        witness: o.witness,
+        reason: o.reason,
+        boxes: o.boxes,
+        slack,
+        max_scale: None,
+    }
+}
+
+/// The margin: bisection on the uniform scale `s` of the bounds, on proven verdicts
+/// (robustness is monotone in `s`: the parameter boxes are nested), by
+/// [`crate::solve::monotone::threshold`]: doubling from 1 while robust (up to the cap), then
+/// bisecting between the largest robust scale and the smallest one not proven robust. A
+/// witnessed scale is an upper bound of the margin; an undecided one narrows the search only.
+pub fn max_scale<F>(opt: &UncertainOptions, mut verdict_at: F) -> ScaleMargin
+where
+    F: FnMut(f64) -> Verdict,
+{
+    use crate::solve::monotone::{threshold, MonotoneOptions, Proven};
+    let t = threshold(
+        &MonotoneOptions {
+            start: 1.0,
+            cap: opt.scale_cap,
+            growth: 2.0,
+            abs_tol: 0.0,
+            rel_tol: opt.scale_tol,
+            floor: 1e-6,
+            max_evals: 60,
+        },
+        |s| match verdict_at(s) {
+            Verdict::Robust => Proven::Yes,
+            Verdict::NotRobust => Proven::No { bound: s },
+            Verdict::Undecided => Proven::Unknown,
+        },
+    );
+    ScaleMargin {
+        lo: t.lo,
+        hi: t.hi,
+        undecided_at: t.unknown_at,
+        evaluations: t.evaluations,
+    }
+}
+
+/// Criterion 3 at a pose with the margin `max_scale` of the CC.
+pub fn uncertain_with_margin(
+    robot: &Robot,
+    pose: &Pose,
+    cables: &[usize],
+    opt: &UncertainOptions,
+) -> Result<CcUncertain> {
+    let mut r = uncertain(robot, pose, cables, opt)?;
+    // A scale whose bounds leave the domain (e.g. drho longer than a cable) counts as
+    // undecided: the nominal bounds' errors were reported by the first call.
+    // Scale 1 is the verdict just computed (with the full budget); the others get a
+    // twentieth (an undecided step spends all of its budget).
+    let first = r.verdict;
+    let margin = max_scale(opt, |s| {
+        if s == 1.0 {
+            return first;
+        }
+        let o = UncertainOptions {
+            bounds: opt.bounds.scaled(s),
+            max_boxes: (opt.max_boxes / 20).max(1),
+            ..opt.clone()
+        };
+        uncertain(robot, pose, cables, &o)
+            .map(|r| r.verdict)
+            .unwrap_or(Verdict::Undecided)
+    });
+    r.max_scale = Some(margin);
+    Ok(r)
+}
+
+/// Criterion 3 for every CC valid at the pose (nominal model), with margins, best margin
+/// first (by the proven lower bound). The CCs run in parallel on all cores (rayon).
+pub fn uncertain_rank(
+    robot: &Robot,
+    pose: &Pose,
+    opt: &UncertainOptions,
+) -> Result<Vec<CcUncertain>> {
+    use rayon::prelude::*;
+    let ccs = crate::statics::configurations(robot, pose)?;
+    // one CC per core (RAYON_NUM_THREADS limits them)
+    let valid: Vec<&Vec<usize>> = ccs
+        .iter()
+        .filter(|c| c.status == Status::Valid)
+        .map(|c| &c.cables)
+        .collect();
+    let mut out = valid
+        .par_iter()
+        .map(|cc| uncertain_with_margin(robot, pose, cc, opt))
+        .collect::<Result<Vec<_>>>()?;
+    out.sort_by(|a, b| {
+        let ka = a.max_scale.as_ref().map_or(0.0, |m| m.lo);
+        let kb = b.max_scale.as_ref().map_or(0.0, |m| m.lo);
+        kb.total_cmp(&ka).then_with(|| a.cables.cmp(&b.cables))
+    });
+    Ok(out)
+}
+
+/// Criterion 3 along a path: the nominal position follows `nominal(t)` for `t` in `t`,
+/// orientation `rotation`, nominal lengths those of the nominal model at `c0(t)`; `t` is
+/// one more uncertain parameter. `path_check` validates the path (frame) beforehand.
+pub fn uncertain_along(
+    robot: &Robot,
+    rotation: &Rotation,
+    cables: &[usize],
+    t: (f64, f64),
+    nominal: &NominalFn,
+    opt: &UncertainOptions,
+) -> Result<CcUncertain> {
+    let cc = check_cc(robot, cables, "--cc")?;
+    check_bounds(&opt.bounds, opt)?;
+    let m = model(
+        robot,
+        rotation,
+        &cc,
+        &opt.bounds,
+        opt,
+        crate::interval::iv(t.0, t.1),
+        nominal,
+    )?;
+    let (c_all, _) = nominal(crate::interval::iv(t.0, t.1))?;
+    for (j, &c) in cc.iter().enumerate() {
+        let dn = sub(
+            &add(&c_all, &mat_vec(&m.r0, &pt3(m.attach[j]))),
+            &pt3(m.anchors[j]),
+        );
+        if !(norm3(&dn).inf() > opt.bounds.length) {
+            return Err(Error::argument("--drho", format!("the length bound {} m is not proven smaller than the length of cable {c} along the path", opt.bounds.length)));
+        }
+    }
+    let o = decide(&m, opt.max_boxes)?;
+    // Validity on the whole path is checked by the caller (criteria::path_uncertain).
+    let mut r = report(robot, &m, o, Status::Valid, &opt.bounds, opt, c_all);
+    // The slack lengths along a path are per portion (`cablerank plan`); the position
+    // enclosure is then over the whole path.
+    r.slack.clear();
+    Ok(r)
+}

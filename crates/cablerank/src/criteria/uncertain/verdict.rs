@@ -1,0 +1,285 @@
+//! One verdict: the branch and bound over the relaxed system.
+
+use super::model::*;
+use super::{UncertainWitness, Verdict};
+use crate::error::Result;
+use crate::interval::Interval;
+
+/// What one verdict found over the whole parameter box.
+pub(super) struct Outcome {
+    pub(super) verdict: Verdict,
+    pub(super) tensions: Option<[Interval; 6]>,
+    pub(super) z: Option<[Interval; NZ]>,
+    pub(super) unique: bool,
+    pub(super) witness: Option<UncertainWitness>,
+    pub(super) reason: Option<String>,
+    pub(super) boxes: usize,
+    /// Some enclosure of real poses was not inside the ball.
+    pub(super) leaves_ball: bool,
+}
+
+/// One verdict: branch and bound over the relaxed system.
+///
+/// The 42 parameters act on the FK equation of cable `j` only through the scalar `q_j`
+/// (its value is `2 v_j.(R beta_j - alpha_j) + |R beta_j - alpha_j|^2 - 2 rho_j eps_j -
+/// eps_j^2`), and on the statics through the column perturbations `Delta_j`; over the ball
+/// both are enclosed ([`Model::relaxation`]). The **relaxed system** (nominal geometry plus
+/// `q_j / 2` and `Delta_j`, with `q` and `Delta` free in their boxes) has every real
+/// solution in the ball among its solutions, so positivity on it proves robustness; the
+/// branch and bound needs to bisect only the 6 `q_j` (and `t` on a path) instead of 42
+/// parameters. Each box gets the parametric Krawczyk enclosure `Z` of its solutions
+/// (intersected with its parent's), and injectivity of the nominal FK map on `U =
+/// hull(X_B, Z_x)` makes `Z` hold every real solution of the ball. Then: tensions positive
+/// on `Z`: proven; `Z_x` disjoint from the ball: no real pose in the ball for these `q`;
+/// otherwise a witness is sought in the real model, and failing that the box is bisected.
+pub(super) fn decide(real: &Model, max_boxes: usize) -> Result<Outcome> {
+    struct Node {
+        p: [Interval; NP],
+        guess: [f64; NZ],
+        parent: Option<[Interval; NZ]>,
+    }
+    let rm = Model {
+        relaxed: true,
+        root: real.relaxation(&real.root)?,
+        ..real.clone()
+    };
+    let xb = real.ball_box();
+    let mut out = Outcome {
+        verdict: Verdict::Robust,
+        tensions: None,
+        z: None,
+        unique: false,
+        witness: None,
+        reason: None,
+        boxes: 0,
+        leaves_ball: false,
+    };
+    let mut stack = vec![Node {
+        p: rm.root,
+        guess: [0.0; NZ],
+        parent: None,
+    }];
+    let mut hull_tau: Option<[Interval; 6]> = None;
+    let mut hull_z: Option<[Interval; NZ]> = None;
+    let mut undecided: Option<String> = None;
+    let mut attempts = 0usize;
+    let is_path = real.root[T].wid() > 0.0;
+    let split = |node: &Node,
+                 k: usize,
+                 guess: [f64; NZ],
+                 parent: Option<[Interval; NZ]>,
+                 stack: &mut Vec<Node>| {
+        let (lo, hi) = (node.p[k].inf(), node.p[k].sup());
+        let mid = 0.5 * (lo + hi);
+        let mut a = node.p;
+        let mut b = node.p;
+        a[k] = crate::interval::iv(lo, mid);
+        b[k] = crate::interval::iv(mid, hi);
+        stack.push(Node {
+            p: b,
+            guess,
+            parent,
+        });
+        stack.push(Node {
+            p: a,
+            guess,
+            parent,
+        });
+    };
+    // The real box with the node's path parameter (for witnesses and relaxations).
+    let real_box = |t: Interval| -> [Interval; NP] {
+        let mut p = real.root;
+        p[T] = t;
+        p
+    };
+    // A witness for the first tension that has one, in the real box at `t`.
+    let try_witness = |t: Interval,
+                       order: &[usize],
+                       guess: &[f64; NZ],
+                       attempts: &mut usize|
+     -> Option<UncertainWitness> {
+        *attempts += 1;
+        let rb = real_box(t);
+        order.iter().find_map(|&i| real.witness(&rb, i, guess))
+    };
+    // At the root, a witness is looked for first: a CC that is not robust is usually
+    // shown so at once by the linearisation's worst model.
+    let mut root_order: Vec<usize> = (0..6).collect();
+    if let Some(z0) = real.newton(&points(&mids(&real.root)), &[0.0; NZ]) {
+        let tau0 = real.tensions(&points(&z0), &points(&mids(&real.root)))?;
+        root_order.sort_by(|&a, &b| tau0[a].mid().total_cmp(&tau0[b].mid()));
+        if let Some(w) = try_witness(real.root[T], &root_order[..2], &z0, &mut attempts) {
+            return Ok(not_robust(out, w, real));
+        }
+    }
+    while let Some(mut node) = stack.pop() {
+        out.boxes += 1;
+        if is_path && out.boxes > 1 {
+            // a narrower path interval: tighter relaxation
+            let r = real.relaxation(&real_box(node.p[T]))?;
+            for k in 0..NP {
+                if k != T {
+                    node.p[k] = node.p[k].intersection(r[k]);
+                }
+            }
+        }
+        let budget_left = out.boxes + stack.len() + 2 <= max_boxes;
+        let e = match rm.enclose(&node.p, &node.guess, true) {
+            Ok(mut e) => {
+                if let Some(pz) = node.parent {
+                    e.z = std::array::from_fn(|k| e.z[k].intersection(pz[k]));
+                }
+                e
+            }
+            Err(f) => {
+                let (why, sens) = match f {
+                    EncloseFailure::OutsideBall => continue,
+                    EncloseFailure::NoFloatSolution => ("no forward-kinematics solution was found near the nominal pose (Newton failed)", None),
+                    EncloseFailure::NotContracted(s) => ("the Krawczyk test did not verify the pose and tensions over a parameter box", Some(s)),
+                };
+                if budget_left {
+                    let k = split_choice(&node.p, sens.as_deref(), None);
+                    split(&node, k, node.guess, node.parent, &mut stack);
+                } else {
+                    undecided
+                        .get_or_insert_with(|| format!("{why}; box budget of {max_boxes} spent"));
+                }
+                continue;
+            }
+        };
+        if out.boxes == 1 {
+            out.z = Some(e.z);
+        }
+        let zx: [Interval; 6] = std::array::from_fn(|k| e.z[k]);
+        if !(0..6).all(|k| zx[k].interior(xb[k])) {
+            out.leaves_ball = true;
+        }
+        // Z holds every real solution of the ball (injectivity, or contraction from the ball).
+        let tau = rm.tensions(&e.z, &node.p)?;
+        if out.boxes == 1 {
+            out.tensions = Some(tau);
+        }
+        if (0..6).any(|k| zx[k].disjoint(xb[k])) {
+            continue; // no real pose in the ball for these models
+        }
+        if tau.iter().all(|x| x.inf() > 0.0) {
+            hull_tau = Some(match hull_tau {
+                None => tau,
+                Some(h) => std::array::from_fn(|k| h[k].convex_hull(tau[k])),
+            });
+            hull_z = Some(match hull_z {
+                None => e.z,
+                Some(h) => std::array::from_fn(|k| h[k].convex_hull(e.z[k])),
+            });
+            continue;
+        }
+        let mut order: Vec<usize> = (0..6).filter(|&k| !(tau[k].inf() > 0.0)).collect();
+        order.sort_by(|&a, &b| {
+            (tau[a].inf() / tau[a].wid().max(1e-300))
+                .total_cmp(&(tau[b].inf() / tau[b].wid().max(1e-300)))
+        });
+        let negative = tau.iter().any(|x| x.sup() < 0.0);
+        if (negative || !budget_left) && attempts < 64 {
+            if let Some(w) = try_witness(
+                node.p[T],
+                &order,
+                &real
+                    .newton(&points(&mids(&real_box(node.p[T]))), &e.zt)
+                    .unwrap_or(e.zt),
+                &mut attempts,
+            ) {
+                return Ok(not_robust(out, w, real));
+            }
+        }
+        let i = order[0];
+        if !budget_left {
+            undecided.get_or_insert_with(|| {
+                format!(
+                    "the tension of cable {} is neither proven positive nor proven negative over the bounds (enclosure {} on a box of the relaxed system{}; no witness found); box budget of {max_boxes} spent",
+                    real.cables[i],
+                    fmt_iv(tau[i]),
+                    if is_path { format!(", t in [{}, {}]", node.p[T].inf(), node.p[T].sup()) } else { String::new() }
+                )
+            });
+            continue;
+        }
+        let k = split_choice(&node.p, Some(&e.sens), Some(6 + i));
+        split(&node, k, e.zt, Some(e.z), &mut stack);
+    }
+    out.unique = real.unique_in_ball(&real.root, 6);
+    if let Some(r) = undecided {
+        out.verdict = Verdict::Undecided;
+        out.reason = Some(r);
+        return Ok(out);
+    }
+    // Tighten the reported enclosures with the union over the proven boxes (boxes whose
+    // poses all leave the ball carry nothing to prove and are not in the union).
+    out.tensions = hull_tau.map(|h| match out.tensions {
+        Some(r) => std::array::from_fn(|k| h[k].intersection(r[k])),
+        None => h,
+    });
+    out.z = hull_z.map(|h| match out.z {
+        Some(r) => std::array::from_fn(|k| h[k].intersection(r[k])),
+        None => h,
+    });
+    if hull_tau.is_none() {
+        out.reason = Some("no model within the bounds has its real pose in the ball: nothing to prove (enlarge --ball)".into());
+    } else if out.leaves_ball {
+        out.reason = Some("the enclosure of the real poses reaches the edge of the ball: models whose real pose lies beyond it are not covered (enlarge --ball to include them)".into());
+    }
+    Ok(out)
+}
+
+pub(super) fn not_robust(mut out: Outcome, w: UncertainWitness, real: &Model) -> Outcome {
+    let k = real.cables.iter().position(|&c| c == w.cable).unwrap_or(0);
+    out.verdict = Verdict::NotRobust;
+    out.reason = Some(format!(
+        "the tension of cable {} is proven negative ({}) for a model within the bounds{}, with the real pose in the ball",
+        w.cable,
+        fmt_iv(w.tensions[k]),
+        w.t.map(|t| format!(" at t = {t}")).unwrap_or_default()
+    ));
+    out.witness = Some(w);
+    out.unique = real.unique_in_ball(&real.root, 6);
+    out
+}
+
+/// The parameter of the relaxed system to bisect: among the `q_j` and `t`, the one with the
+/// largest effect (from the float sensitivities `sens`) on row `row`, or on all rows
+/// relative to their total when `row` is `None`; the widest when no sensitivity is known.
+pub(super) fn split_choice(
+    p: &[Interval; NP],
+    sens: Option<&[[f64; NP]]>,
+    row: Option<usize>,
+) -> usize {
+    let cand: Vec<usize> = (0..6)
+        .map(|j| 7 * j + 6)
+        .chain(std::iter::once(T))
+        .filter(|&k| p[k].wid() > 0.0)
+        .collect();
+    let Some(s) = sens else {
+        return *cand
+            .iter()
+            .max_by(|&&a, &&b| p[a].wid().total_cmp(&p[b].wid()))
+            .unwrap_or(&6);
+    };
+    let score = |k: usize| -> f64 {
+        match row {
+            Some(r) => s[r][k].abs() * p[k].wid(),
+            None => (0..NZ)
+                .map(|r| {
+                    let tot: f64 = cand.iter().map(|&c| s[r][c].abs() * p[c].wid()).sum();
+                    s[r][k].abs() * p[k].wid() / (tot + 1e-300)
+                })
+                .sum(),
+        }
+    };
+    *cand
+        .iter()
+        .max_by(|&&a, &&b| score(a).total_cmp(&score(b)))
+        .unwrap_or(&6)
+}
+
+pub(super) fn fmt_iv(x: Interval) -> String {
+    format!("[{:.6e}, {:.6e}] N", x.inf(), x.sup())
+}

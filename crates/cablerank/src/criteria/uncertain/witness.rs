@@ -1,0 +1,243 @@
+//! Witnesses: a concrete model in the bounds, chosen by the linearisation, whose FK pose
+//! is certified in the ball with a tension proven negative.
+
+use super::model::*;
+use super::UncertainWitness;
+use crate::interval::{float_inverse, norm3, pt, pt3, Interval};
+
+impl<'a> Model<'a> {
+    /// A witness for tension `i` in the real parameter box `p`: candidates chosen by the
+    /// linearisation at the box centre (the corner minimising `mu_i`, then the greedy point
+    /// that keeps the linearised pose in the ball), refined by re-linearising, each
+    /// certified by a Krawczyk step on the point parameter.
+    pub(super) fn witness(
+        &self,
+        p: &[Interval; NP],
+        i: usize,
+        guess: &[f64; NZ],
+    ) -> Option<UncertainWitness> {
+        let pm = points(&mids(p));
+        let zt = self.newton(&pm, guess)?;
+        let sens = self.point_sensitivities(&pm, &zt)?;
+        for constrained in [false, true] {
+            let mut point = self.descent_point(p, &mids(p), &zt, &sens, i, constrained);
+            let mut g = zt;
+            for _ in 0..3 {
+                let pp = points(&point);
+                let Some(zn) = self.newton(&pp, &g) else {
+                    break;
+                };
+                g = zn;
+                if let Some(w) = self.certify(&point, &g, i) {
+                    return Some(w);
+                }
+                let Some(s2) = self.point_sensitivities(&pp, &g) else {
+                    break;
+                };
+                let next = self.descent_point(p, &point, &g, &s2, i, constrained);
+                if next == point {
+                    break;
+                }
+                point = next;
+            }
+        }
+        None
+    }
+
+    /// Float `Y J_p` at a point (so `dz/dp = -Y J_p`).
+    pub(super) fn point_sensitivities(
+        &self,
+        p: &[Interval; NP],
+        zt: &[f64; NZ],
+    ) -> Option<Vec<[f64; NP]>> {
+        let zti = points(zt);
+        let g = self.geo(&zti, p).ok()?;
+        let jz = self.jac_z(&g, &zti, p);
+        let m: Vec<Vec<f64>> = jz
+            .iter()
+            .map(|r| r.iter().map(|x| x.mid()).collect())
+            .collect();
+        let y = float_inverse(&m)?;
+        let jp = self.jac_p(&g, &zti);
+        Some(
+            (0..NZ)
+                .map(|row| {
+                    std::array::from_fn(|k| (0..NZ).map(|l| y[row][l] * jp[l][k].mid()).sum())
+                })
+                .collect(),
+        )
+    }
+
+    /// The point of `p` that the linearisation at `(p0, z0)` says minimises `mu_i`: every
+    /// parameter at the end that lowers it; with `constrained`, parameters are taken
+    /// greedily (best ratio of tension decrease to pose displacement first) and only as far
+    /// as the linearised pose stays within 90% of the ball.
+    pub(super) fn descent_point(
+        &self,
+        p: &[Interval; NP],
+        p0: &[f64; NP],
+        z0: &[f64; NZ],
+        sens: &[[f64; NP]],
+        i: usize,
+        constrained: bool,
+    ) -> [f64; NP] {
+        // d mu_i / dp_k = -sens[6 + i][k]: lowering mu_i means moving p_k along sens.
+        let target = |k: usize| {
+            if sens[6 + i][k] > 0.0 {
+                p[k].sup()
+            } else {
+                p[k].inf()
+            }
+        };
+        if !constrained {
+            return std::array::from_fn(|k| {
+                if p[k].wid() == 0.0 || sens[6 + i][k] == 0.0 {
+                    p0[k]
+                } else {
+                    target(k)
+                }
+            });
+        }
+        let lim: [f64; 6] = std::array::from_fn(|l| 0.9 * if l < 3 { self.ball } else { self.rot });
+        let mut x: [f64; 6] = std::array::from_fn(|l| z0[l]);
+        let mut out = *p0;
+        let mut order: Vec<usize> = (0..NP)
+            .filter(|&k| p[k].wid() > 0.0 && sens[6 + i][k] != 0.0)
+            .collect();
+        let score = |k: usize| {
+            let dmu = sens[6 + i][k].abs();
+            let dx: f64 = (0..6).map(|l| sens[l][k].abs() / lim[l]).sum();
+            dmu / (dx + 1e-300)
+        };
+        order.sort_by(|&a, &b| score(b).total_cmp(&score(a)));
+        for k in order {
+            let step = target(k) - out[k];
+            // largest fraction of the step keeping every linearised pose coordinate in lim
+            let mut frac = 1.0f64;
+            for l in 0..6 {
+                let dx = -sens[l][k] * step;
+                if dx > 0.0 {
+                    frac = frac.min(((lim[l] - x[l]) / dx).max(0.0));
+                } else if dx < 0.0 {
+                    frac = frac.min(((-lim[l] - x[l]) / dx).max(0.0));
+                }
+            }
+            if frac <= 0.0 {
+                continue;
+            }
+            out[k] += frac * step;
+            out[k] = out[k].clamp(p[k].inf(), p[k].sup());
+            for l in 0..6 {
+                x[l] -= sens[l][k] * frac * step;
+            }
+        }
+        out
+    }
+
+    /// Turn a parameter point into exact model values within the bounds, certify its FK
+    /// solution in the ball and check that tension `i` is proven negative.
+    pub(super) fn certify(
+        &self,
+        corner: &[f64; NP],
+        guess: &[f64; NZ],
+        i: usize,
+    ) -> Option<UncertainWitness> {
+        debug_assert!(!self.relaxed);
+        let t = corner[T];
+        let (c0, _) = (self.nominal)(pt(t)).ok()?;
+        let mut anchors = Vec::with_capacity(6);
+        let mut attachments = Vec::with_capacity(6);
+        let mut lengths = Vec::with_capacity(6);
+        let mut pp = [pt(0.0); NP];
+        pp[T] = pt(t);
+        for j in 0..6 {
+            let q = 7 * j;
+            let mut a = [0.0; 3];
+            let mut b = [0.0; 3];
+            for l in 0..3 {
+                a[l] = inside(self.anchors[j][l], corner[q + l], self.root[q + l].sup());
+                b[l] = inside(
+                    self.attach[j][l],
+                    corner[q + 3 + l],
+                    self.root[q + 3 + l].sup(),
+                );
+                pp[q + l] = pt(a[l]) - pt(self.anchors[j][l]);
+                pp[q + 3 + l] = pt(b[l]) - pt(self.attach[j][l]);
+            }
+            let dn = sub(
+                &add(&c0, &mat_vec(&self.r0, &pt3(self.attach[j]))),
+                &pt3(self.anchors[j]),
+            );
+            let rn = norm3(&dn);
+            let drho = self.root[q + 6].sup();
+            let mut len = rn.mid() + corner[q + 6];
+            // exact double within rho +- drho (proven), moved inward if rounding put it out
+            for _ in 0..64 {
+                let e = pt(len) - rn;
+                if e.inf() >= -drho && e.sup() <= drho {
+                    break;
+                }
+                len = if e.sup() > drho {
+                    next_down(len)
+                } else {
+                    next_up(len)
+                };
+            }
+            let e = pt(len) - rn;
+            if !(e.inf() >= -drho && e.sup() <= drho) {
+                return None;
+            }
+            pp[q + 6] = e;
+            anchors.push(a);
+            attachments.push(b);
+            lengths.push(len);
+        }
+        let e = self.enclose(&pp, guess, false).ok()?;
+        let xb = self.ball_box();
+        if !(0..6).all(|k| e.z[k].subset(xb[k])) {
+            return None;
+        }
+        let tau = self.tensions(&e.z, &pp).ok()?;
+        if !(tau[i].sup() < 0.0) {
+            return None;
+        }
+        Some(UncertainWitness {
+            cable: self.cables[i],
+            anchors,
+            attachments,
+            lengths,
+            t: if self.root[T].wid() > 0.0 {
+                Some(t)
+            } else {
+                None
+            },
+            nominal_position: mids(&c0),
+            position: [c0[0] + e.z[0], c0[1] + e.z[1], c0[2] + e.z[2]],
+            rotation_offset: [e.z[3], e.z[4], e.z[5]],
+            tensions: tau.to_vec(),
+        })
+    }
+}
+
+pub(super) fn next_up(x: f64) -> f64 {
+    let b = x.to_bits();
+    f64::from_bits(if x >= 0.0 { b + 1 } else { b - 1 })
+}
+
+pub(super) fn next_down(x: f64) -> f64 {
+    -next_up(-x)
+}
+
+/// `centre + offset` as an exact double proven within `centre +- radius` (moved toward the
+/// centre where rounding put it out).
+pub(super) fn inside(centre: f64, offset: f64, radius: f64) -> f64 {
+    let mut x = centre + offset;
+    for _ in 0..64 {
+        let d = pt(x) - pt(centre);
+        if d.inf() >= -radius && d.sup() <= radius {
+            return x;
+        }
+        x = if x > centre { next_down(x) } else { next_up(x) };
+    }
+    centre
+}
