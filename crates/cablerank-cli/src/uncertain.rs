@@ -126,6 +126,18 @@ on proven verdicts, to the relative precision --scale-tol."
 reached within it is `undecided`, with the reason."
     )]
     pub max_boxes: Option<String>,
+
+    /// Extra boxes to tighten the tension enclosures of a robust CC (default 0)
+    #[arg(
+        long,
+        value_name = "N",
+        allow_hyphen_values = true,
+        long_help = "Once the CC is proven robust, spend up to N more parameter boxes (a \
+non-negative integer, default 0) bisecting the proven boxes whose tension lower bounds are \
+furthest below a floating-point estimate of the worst case, so that the reported tension \
+enclosures are tighter (every bound stays proven). About 1.5 ms per box."
+    )]
+    pub tighten_boxes: Option<String>,
 }
 
 /// The default box budget along a path (the path parameter is bisected too).
@@ -167,6 +179,15 @@ fn options(a: &UncertainArgs) -> Result<UncertainOptions, String> {
     }
     if let Some(n) = &a.max_boxes {
         o.max_boxes = positive_count("--max-boxes", n)?;
+    }
+    if let Some(n) = &a.tighten_boxes {
+        o.tighten_boxes = n.trim().parse::<usize>().map_err(|_| {
+            Error::argument(
+                "--tighten-boxes",
+                format!("expected a non-negative integer, found {n:?}"),
+            )
+            .to_string()
+        })?;
     }
     Ok(o)
 }

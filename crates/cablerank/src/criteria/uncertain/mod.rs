@@ -93,6 +93,10 @@ pub struct UncertainOptions {
     pub scale_tol: f64,
     /// Largest scale the margin search tries.
     pub scale_cap: f64,
+    /// Budget of extra parameter boxes spent, once the CC is proven robust, on tightening
+    /// the tension enclosures toward the float worst case (0: none; the margin steps never
+    /// tighten).
+    pub tighten_boxes: usize,
 }
 
 impl Default for UncertainOptions {
@@ -109,6 +113,7 @@ impl Default for UncertainOptions {
             max_boxes: 10_000,
             scale_tol: 0.01,
             scale_cap: 1000.0,
+            tighten_boxes: 0,
         }
     }
 }
@@ -415,7 +420,7 @@ pub fn uncertain(
         pt(0.0),
         &nominal,
     )?;
-    let o = decide(&m, opt.max_boxes)?;
+    let o = decide(&m, opt.max_boxes, opt.tighten_boxes)?;
     Ok(report(robot, &m, o, nominal_status, &opt.bounds, opt, c0))
 }
 
@@ -515,6 +520,7 @@ pub fn uncertain_with_margin(
         let o = UncertainOptions {
             bounds: opt.bounds.scaled(s),
             max_boxes: (opt.max_boxes / 20).max(1),
+            tighten_boxes: 0,
             ..opt.clone()
         };
         uncertain(robot, pose, cables, &o)
@@ -584,7 +590,7 @@ pub fn uncertain_along(
             return Err(Error::argument("--drho", format!("the length bound {} m is not proven smaller than the length of cable {c} along the path", opt.bounds.length)));
         }
     }
-    let o = decide(&m, opt.max_boxes)?;
+    let o = decide(&m, opt.max_boxes, opt.tighten_boxes)?;
     // Validity on the whole path is checked by the caller (criteria::path_uncertain).
     let mut r = report(robot, &m, o, Status::Valid, &opt.bounds, opt, c_all);
     // The slack lengths along a path are per portion (`cablerank plan`); the position

@@ -32,7 +32,10 @@ pub(super) struct Outcome {
 /// hull(X_B, Z_x)` makes `Z` hold every real solution of the ball. Then: tensions positive
 /// on `Z`: proven; `Z_x` disjoint from the ball: no real pose in the ball for these `q`;
 /// otherwise a witness is sought in the real model, and failing that the box is bisected.
-pub(super) fn decide(real: &Model, max_boxes: usize) -> Result<Outcome> {
+///
+/// When robust, the proven boxes are then tightened ([`refine`], at most `tighten` more
+/// boxes) so that the reported tension bounds approach the float worst case.
+pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<Outcome> {
     struct Node {
         p: [Interval; NP],
         guess: [f64; NZ],
@@ -59,8 +62,7 @@ pub(super) fn decide(real: &Model, max_boxes: usize) -> Result<Outcome> {
         guess: [0.0; NZ],
         parent: None,
     }];
-    let mut hull_tau: Option<[Interval; 6]> = None;
-    let mut hull_z: Option<[Interval; NZ]> = None;
+    let mut leaves: Vec<Leaf> = Vec::new();
     let mut undecided: Option<String> = None;
     let mut attempts = 0usize;
     let is_path = real.root[T].wid() > 0.0;
@@ -163,14 +165,7 @@ pub(super) fn decide(real: &Model, max_boxes: usize) -> Result<Outcome> {
             continue; // no real pose in the ball for these models
         }
         if tau.iter().all(|x| x.inf() > 0.0) {
-            hull_tau = Some(match hull_tau {
-                None => tau,
-                Some(h) => std::array::from_fn(|k| h[k].convex_hull(tau[k])),
-            });
-            hull_z = Some(match hull_z {
-                None => e.z,
-                Some(h) => std::array::from_fn(|k| h[k].convex_hull(e.z[k])),
-            });
+            leaves.push(Leaf::new(node.p, &e, e.z, tau));
             continue;
         }
         let mut order: Vec<usize> = (0..6).filter(|&k| !(tau[k].inf() > 0.0)).collect();
@@ -212,8 +207,29 @@ pub(super) fn decide(real: &Model, max_boxes: usize) -> Result<Outcome> {
         out.reason = Some(r);
         return Ok(out);
     }
-    // Tighten the reported enclosures with the union over the proven boxes (boxes whose
-    // poses all leave the ball carry nothing to prove and are not in the union).
+    // Tighten the proven boxes where their tension bounds are far below the float worst
+    // case, then report the union over them (boxes whose poses all leave the ball carry
+    // nothing to prove and are not in the union).
+    if !leaves.is_empty() && tighten > 0 {
+        let goal: [f64; 6] = std::array::from_fn(|i| {
+            real.float_worst(&real.root, i, &leaves[0].zt)
+                .unwrap_or(f64::NAN)
+        });
+        out.boxes += refine(&rm, &mut leaves, &goal, tighten);
+    }
+    out.leaves_ball = leaves
+        .iter()
+        .any(|l| !(0..6).all(|k| l.z[k].interior(xb[k])));
+    let hull_tau = leaves
+        .iter()
+        .map(|l| -> [Interval; 6] {
+            std::array::from_fn(|k| crate::interval::iv(l.lo[k], l.tau[k].sup()))
+        })
+        .reduce(|h, t| std::array::from_fn(|k| h[k].convex_hull(t[k])));
+    let hull_z = leaves
+        .iter()
+        .map(|l| l.z)
+        .reduce(|h, t| std::array::from_fn(|k| h[k].convex_hull(t[k])));
     out.tensions = hull_tau.map(|h| match out.tensions {
         Some(r) => std::array::from_fn(|k| h[k].intersection(r[k])),
         None => h,
@@ -282,4 +298,99 @@ pub(super) fn split_choice(
 
 pub(super) fn fmt_iv(x: Interval) -> String {
     format!("[{:.6e}, {:.6e}] N", x.inf(), x.sup())
+}
+
+/// A parameter box of the relaxed system whose tensions are proven positive.
+pub(super) struct Leaf {
+    pub(super) p: [Interval; NP],
+    pub(super) zt: [f64; NZ],
+    pub(super) z: [Interval; NZ],
+    pub(super) tau: [Interval; 6],
+    /// Proven lower bound of each tension over the box (`>= tau.inf()`: a box keeps the
+    /// best bound of its ancestors).
+    pub(super) lo: [f64; 6],
+}
+
+impl Leaf {
+    fn new(p: [Interval; NP], e: &Enclosure, z: [Interval; NZ], tau: [Interval; 6]) -> Leaf {
+        Leaf {
+            p,
+            zt: e.zt,
+            z,
+            tau,
+            lo: std::array::from_fn(|i| tau[i].inf()),
+        }
+    }
+}
+
+/// Tightening of the proven boxes (best first): while some box's lower bound of a tension
+/// `i` is below 95% of `goal_i` (a float estimate of the worst case, which only guides),
+/// the box with the lowest ratio is bisected (on the parameter that moves that tension
+/// most) and its halves enclosed; halves with no real pose in the ball are dropped, a half
+/// that fails to be enclosed keeps its parent. At most `budget` boxes. Returns the number of
+/// boxes enclosed. Every box stays proven: an enclosure of a half is intersected with its
+/// parent's.
+pub(super) fn refine(rm: &Model, leaves: &mut Vec<Leaf>, goal: &[f64; 6], budget: usize) -> usize {
+    let xb = rm.ball_box();
+    let score = |l: &Leaf| -> (f64, usize) {
+        (0..6)
+            .filter(|&i| goal[i] > 0.0)
+            .map(|i| (l.lo[i] / goal[i], i))
+            .fold((f64::INFINITY, 0), |a, b| if b.0 < a.0 { b } else { a })
+    };
+    let mut frozen: Vec<Leaf> = Vec::new();
+    let mut n = 0;
+    while n + 2 <= budget {
+        let Some((at, (r, i))) = leaves
+            .iter()
+            .enumerate()
+            .map(|(k, l)| (k, score(l)))
+            .min_by(|a, b| a.1 .0.total_cmp(&b.1 .0))
+        else {
+            break;
+        };
+        if r >= 0.95 {
+            break;
+        }
+        let leaf = leaves.swap_remove(at);
+        let Some(sens) = rm.point_sensitivities(&points(&mids(&leaf.p)), &leaf.zt) else {
+            frozen.push(leaf);
+            continue;
+        };
+        let k = split_choice(&leaf.p, Some(&sens), Some(6 + i));
+        let (lo, hi) = (leaf.p[k].inf(), leaf.p[k].sup());
+        let mid = 0.5 * (lo + hi);
+        let mut halves = Vec::with_capacity(2);
+        let mut ok = true;
+        for part in [crate::interval::iv(lo, mid), crate::interval::iv(mid, hi)] {
+            let mut p = leaf.p;
+            p[k] = part;
+            n += 1;
+            match rm.enclose(&p, &leaf.zt, true) {
+                Ok(e) => {
+                    let z: [Interval; NZ] = std::array::from_fn(|c| e.z[c].intersection(leaf.z[c]));
+                    if (0..6).any(|c| z[c].disjoint(xb[c]) || z[c].is_empty()) {
+                        continue;
+                    }
+                    match rm.tensions(&z, &p) {
+                        Ok(tau) if tau.iter().all(|x| x.inf() > 0.0) => {
+                            let mut h = Leaf::new(p, &e, z, tau);
+                            h.lo = std::array::from_fn(|c| h.lo[c].max(leaf.lo[c]));
+                            halves.push(h)
+                        }
+                        _ => ok = false,
+                    }
+                }
+                Err(EncloseFailure::OutsideBall) => {}
+                Err(_) => ok = false,
+            }
+        }
+        if ok {
+            leaves.extend(halves);
+        } else {
+            frozen.push(leaf);
+        }
+    }
+    leaves.extend(frozen);
+    n
 }

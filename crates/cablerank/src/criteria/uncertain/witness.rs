@@ -44,6 +44,47 @@ impl<'a> Model<'a> {
         None
     }
 
+    /// A float estimate (guide only) of the smallest value of tension `i` over the real
+    /// parameter box `p`, poses in the ball: the worst points of [`Model::descent_point`]
+    /// (free and constrained), re-linearised three times, solved by Newton.
+    pub(super) fn float_worst(
+        &self,
+        p: &[Interval; NP],
+        i: usize,
+        guess: &[f64; NZ],
+    ) -> Option<f64> {
+        let pm = points(&mids(p));
+        let zt = self.newton(&pm, guess)?;
+        let sens = self.point_sensitivities(&pm, &zt)?;
+        let mut best = self.tensions(&points(&zt), &pm).ok()?[i].mid();
+        for constrained in [false, true] {
+            let mut point = self.descent_point(p, &mids(p), &zt, &sens, i, constrained);
+            let mut g = zt;
+            for _ in 0..3 {
+                let pp = points(&point);
+                let Some(zn) = self.newton(&pp, &g) else {
+                    break;
+                };
+                g = zn;
+                let inball = (0..6).all(|k| g[k].abs() <= if k < 3 { self.ball } else { self.rot });
+                if inball {
+                    if let Ok(t) = self.tensions(&points(&g), &pp) {
+                        best = best.min(t[i].mid());
+                    }
+                }
+                let Some(s2) = self.point_sensitivities(&pp, &g) else {
+                    break;
+                };
+                let next = self.descent_point(p, &point, &g, &s2, i, constrained);
+                if next == point {
+                    break;
+                }
+                point = next;
+            }
+        }
+        Some(best)
+    }
+
     /// Float `Y J_p` at a point (so `dz/dp = -Y J_p`).
     pub(super) fn point_sensitivities(
         &self,
