@@ -300,7 +300,9 @@ pub fn margin_json(m: &ScaleMargin) -> Value {
 
 /// One CC: `{"cables", "verdict", "nominal_status", "tensions": [{"cable", "lo", "hi"}] or
 /// null, "position", "rotation_offset", "unique_in_ball", "ball", "ball_rotation",
-/// "witness", "reason", "boxes", "seconds", "slack": [{"cable", "commanded_length",
+/// "witness", "pose_escape" (a model whose FK pose is certified outside the ball: "anchors",
+/// "attachments", "lengths", "position", "rotation_offset", "coordinate", "no_pose_in_ball"),
+/// "reason", "boxes", "seconds", "slack": [{"cable", "commanded_length",
 /// "max_distance", "sufficient_margin", "slack"}], "max_scale"}`.
 pub fn cc_uncertain_json(c: &CcUncertain, seconds: f64) -> Value {
     json!({
@@ -314,6 +316,15 @@ pub fn cc_uncertain_json(c: &CcUncertain, seconds: f64) -> Value {
         "ball": c.ball,
         "ball_rotation": c.ball_rotation,
         "witness": c.witness.as_ref().map(|w| witness_json(&c.cables, w)),
+        "pose_escape": c.pose_escape.as_ref().map(|e| json!({
+            "anchors": e.anchors,
+            "attachments": e.attachments,
+            "lengths": e.lengths,
+            "position": box3(&e.position),
+            "rotation_offset": box3(&e.rotation_offset),
+            "coordinate": e.coordinate,
+            "no_pose_in_ball": e.no_pose_in_ball,
+        })),
         "reason": c.reason,
         "boxes": c.boxes,
         "seconds": seconds,

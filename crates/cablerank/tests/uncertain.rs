@@ -457,3 +457,136 @@ fn bad_input_is_refused_with_the_option_named() {
     .to_string();
     assert!(e.contains("not proven valid on the whole path"), "{e}");
 }
+
+/// The model with the 42 parameters `p` (7 per cable: anchor offset, attachment offset,
+/// length error) applied to the nominal one.
+fn perturbed(nom: &Model, p: &[f64]) -> Model {
+    let mut m = nom.clone();
+    for j in 0..6 {
+        for k in 0..3 {
+            m.a[j][k] += p[7 * j + k];
+            m.b[j][k] += p[7 * j + 3 + k];
+        }
+        m.rho[j] += p[7 * j + 6];
+    }
+    m
+}
+
+/// An independent float estimate of the worst model for tension `i`: the gradient of the
+/// tension in the 42 parameters by central differences (float FK and statics of this file),
+/// every parameter at the end that lowers it, re-linearised twice at the corner. Returns the
+/// pose and the tensions of the worst model found.
+fn float_worst_case(
+    robot: &Robot,
+    nom: &Model,
+    c0: [f64; 3],
+    o: &UncertainOptions,
+    i: usize,
+) -> ([f64; 6], Vec<f64>) {
+    let bound = |k: usize| match k % 7 {
+        0..=2 => o.bounds.anchor,
+        3..=5 => o.bounds.attachment,
+        _ => o.bounds.length,
+    };
+    let eval = |p: &[f64]| -> Option<([f64; 6], Vec<f64>)> {
+        let m = perturbed(nom, p);
+        let x = float_fk(&m, c0)?;
+        Some((x, float_tensions(robot, &m, &x)?))
+    };
+    let mut p = vec![0.0; 42];
+    let mut best = eval(&p).unwrap();
+    for _ in 0..3 {
+        let h = 1e-6;
+        let mut next = p.clone();
+        for k in 0..42 {
+            let (mut a, mut b) = (p.clone(), p.clone());
+            a[k] += h;
+            b[k] -= h;
+            let g = eval(&a).unwrap().1[i] - eval(&b).unwrap().1[i];
+            next[k] = if g > 0.0 { -bound(k) } else { bound(k) };
+        }
+        p = next;
+        let r = eval(&p).unwrap();
+        if r.1[i] < best.1[i] {
+            best = r;
+        }
+    }
+    best
+}
+
+/// The paper's case with tightening: the certified enclosures hold every Monte Carlo sample
+/// in the ball and the independent float worst case of each tension (when its pose is in
+/// the ball), and tightening raises the lower bounds. The default ball does not hold every
+/// model: the pose-escape model is confirmed outside it by the independent float FK.
+#[test]
+fn tightened_enclosures_are_bracketed_by_the_float_worst_case() {
+    let (robot, pose, cc) = paper();
+    let o = UncertainOptions::default();
+    let plain = uncertain(&robot, &pose, &cc, &o).unwrap();
+    let tight = uncertain(
+        &robot,
+        &pose,
+        &cc,
+        &UncertainOptions {
+            tighten_boxes: 1000,
+            ..o.clone()
+        },
+    )
+    .unwrap();
+    assert_eq!(tight.verdict, Verdict::Robust, "{:?}", tight.reason);
+    let (a, b) = (plain.tensions.unwrap(), tight.tensions.clone().unwrap());
+    let nom = nominal(&robot, &cc, pose.position);
+    let in_ball = |x: &[f64; 6]| {
+        (0..3).all(|k| (x[k] - pose.position[k]).abs() <= o.ball)
+            && (3..6).all(|k| x[k].abs() <= tight.ball_rotation)
+    };
+    for k in 0..6 {
+        assert!(
+            b[k].inf() >= a[k].inf(),
+            "cable {}: {:?} vs {:?}",
+            cc[k],
+            b[k],
+            a[k]
+        );
+        let (x, t) = float_worst_case(&robot, &nom, pose.position, &o, k);
+        if in_ball(&x) {
+            for j in 0..6 {
+                assert!(b[j].inf() <= t[j] + 1e-9 && t[j] <= b[j].sup() + 1e-9);
+            }
+        }
+    }
+    // cable 5 (the weakest): tightened at least fourfold from 0.096 N
+    assert!(b[2].inf() > 4.0 * a[2].inf(), "{:?} vs {:?}", b[2], a[2]);
+    for t in monte_carlo(&robot, &cc, pose.position, &o, tight.ball_rotation, 200, 3) {
+        for k in 0..6 {
+            assert!(b[k].inf() <= t[k] + 1e-9 && t[k] <= b[k].sup() + 1e-9);
+        }
+    }
+    let e = tight
+        .pose_escape
+        .expect("a model whose pose leaves the default ball");
+    let m = Model {
+        a: e.anchors.clone(),
+        b: e.attachments.clone(),
+        rho: e.lengths.clone(),
+    };
+    for j in 0..6 {
+        for k in 0..3 {
+            assert!((m.a[j][k] - nom.a[j][k]).abs() <= o.bounds.anchor * (1.0 + 1e-12));
+            assert!((m.b[j][k] - nom.b[j][k]).abs() <= o.bounds.attachment * (1.0 + 1e-12));
+        }
+        assert!((m.rho[j] - nom.rho[j]).abs() <= o.bounds.length * (1.0 + 1e-9));
+    }
+    let x = float_fk(&m, pose.position).expect("float FK of the escaping model");
+    assert!(!in_ball(&x), "float pose {x:?} in the ball");
+    let c = e.coordinate;
+    let enc = if c < 3 {
+        e.position[c]
+    } else {
+        e.rotation_offset[c - 3]
+    };
+    assert!(
+        enc.inf() - 1e-9 <= x[c] && x[c] <= enc.sup() + 1e-9,
+        "{x:?} vs {enc:?}"
+    );
+}

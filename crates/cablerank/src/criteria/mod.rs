@@ -40,6 +40,6 @@ pub use subcc::{
 };
 pub use uncertain::{
     max_scale, uncertain, uncertain_along, uncertain_rank, uncertain_with_margin, Bounds,
-    CcUncertain, NominalFn, ScaleMargin, SlackCheck, UncertainOptions, UncertainWitness,
-    Verdict as UncertainVerdict,
+    CcUncertain, NominalFn, PoseEscape, ScaleMargin, SlackCheck, UncertainOptions,
+    UncertainWitness, Verdict as UncertainVerdict,
 };

@@ -165,6 +165,26 @@ pub struct UncertainWitness {
     pub tensions: Vec<Interval>,
 }
 
+/// A model in the bounds whose forward-kinematics pose is certified outside the ball: the
+/// ball is then a restriction (the verdict covers only the models whose real pose is in it).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PoseEscape {
+    /// Real anchors (CC order), attachments (platform frame) and lengths: exact doubles
+    /// proven within the bounds.
+    pub anchors: Vec<[f64; 3]>,
+    pub attachments: Vec<[f64; 3]>,
+    pub lengths: Vec<f64>,
+    /// Certified enclosure of an FK solution of this model (found by Newton from the
+    /// nominal pose): position of `C` (m) and rotation offset (radians).
+    pub position: [Interval; 3],
+    pub rotation_offset: [Interval; 3],
+    /// The pose coordinate proven beyond the ball: 0..3 position x, y, z; 3..6 the
+    /// rotation offsets `delta_1..3`.
+    pub coordinate: usize,
+    /// Also proven: this model has no FK solution at all in the ball.
+    pub no_pose_in_ball: bool,
+}
+
 /// Is a cable outside the CC slack at every real pose?
 #[derive(Debug, Clone, PartialEq)]
 pub struct SlackCheck {
@@ -216,6 +236,9 @@ pub struct CcUncertain {
     pub ball: f64,
     pub ball_rotation: f64,
     pub witness: Option<UncertainWitness>,
+    /// When the real-pose enclosure reaches the edge of the ball: a model whose FK pose is
+    /// certified outside it (so the ball restricts the models covered), if one was found.
+    pub pose_escape: Option<PoseEscape>,
     /// For people: why undecided, or what the witness shows.
     pub reason: Option<String>,
     /// Parameter boxes examined.
@@ -459,6 +482,7 @@ fn report(
         ball: m.ball,
         ball_rotation: m.rot,
         witness: o.witness,
+        pose_escape: o.escape,
         reason: o.reason,
         boxes: o.boxes,
         slack,

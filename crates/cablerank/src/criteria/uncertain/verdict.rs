@@ -1,7 +1,7 @@
 //! One verdict: the branch and bound over the relaxed system.
 
 use super::model::*;
-use super::{UncertainWitness, Verdict};
+use super::{PoseEscape, UncertainWitness, Verdict};
 use crate::error::Result;
 use crate::interval::Interval;
 
@@ -16,6 +16,8 @@ pub(super) struct Outcome {
     pub(super) boxes: usize,
     /// Some enclosure of real poses was not inside the ball.
     pub(super) leaves_ball: bool,
+    /// A model whose FK pose is certified outside the ball.
+    pub(super) escape: Option<PoseEscape>,
 }
 
 /// One verdict: branch and bound over the relaxed system.
@@ -56,6 +58,7 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
         reason: None,
         boxes: 0,
         leaves_ball: false,
+        escape: None,
     };
     let mut stack = vec![Node {
         p: rm.root,
@@ -202,6 +205,9 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
         split(&node, k, e.zt, Some(e.z), &mut stack);
     }
     out.unique = real.unique_in_ball(&real.root, 6);
+    if undecided.is_some() || out.leaves_ball {
+        out.escape = real.pose_escape(&[0.0; NZ]);
+    }
     if let Some(r) = undecided {
         out.verdict = Verdict::Undecided;
         out.reason = Some(r);
@@ -241,7 +247,16 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
     if hull_tau.is_none() {
         out.reason = Some("no model within the bounds has its real pose in the ball: nothing to prove (enlarge --ball)".into());
     } else if out.leaves_ball {
-        out.reason = Some("the enclosure of the real poses reaches the edge of the ball: models whose real pose lies beyond it are not covered (enlarge --ball to include them)".into());
+        out.reason = Some(match &out.escape {
+            Some(e) => format!(
+                "the enclosure of the real poses reaches the edge of the ball, and a model within the bounds has its forward-kinematics pose certified outside it ({} in [{:.6}, {:.6}]{}): the verdict covers only the models whose real pose is in the ball (enlarge --ball or --ball-rotation)",
+                ["x - x0", "y - y0", "z - z0", "delta_1", "delta_2", "delta_3"][e.coordinate],
+                if e.coordinate < 3 { e.position[e.coordinate].inf() - real_c0(real)[e.coordinate] } else { e.rotation_offset[e.coordinate - 3].inf() },
+                if e.coordinate < 3 { e.position[e.coordinate].sup() - real_c0(real)[e.coordinate] } else { e.rotation_offset[e.coordinate - 3].sup() },
+                if e.no_pose_in_ball { "; proven: no forward-kinematics solution of that model in the ball" } else { "" }
+            ),
+            None => "the enclosure of the real poses reaches the edge of the ball: models whose real pose lies beyond it are not covered (enlarge --ball to include them)".into(),
+        });
     }
     Ok(out)
 }
@@ -393,4 +408,11 @@ pub(super) fn refine(rm: &Model, leaves: &mut Vec<Leaf>, goal: &[f64; 6], budget
     }
     leaves.extend(frozen);
     n
+}
+
+/// The nominal position (float, for messages).
+fn real_c0(real: &Model) -> [f64; 3] {
+    (real.nominal)(real.root[T])
+        .map(|(c, _)| mids(&c))
+        .unwrap_or([0.0; 3])
 }

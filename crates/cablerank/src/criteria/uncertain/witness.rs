@@ -2,7 +2,7 @@
 //! is certified in the ball with a tension proven negative.
 
 use super::model::*;
-use super::UncertainWitness;
+use super::{PoseEscape, UncertainWitness};
 use crate::interval::{float_inverse, norm3, pt, pt3, Interval};
 
 impl<'a> Model<'a> {
@@ -183,6 +183,114 @@ impl<'a> Model<'a> {
         guess: &[f64; NZ],
         i: usize,
     ) -> Option<UncertainWitness> {
+        let (anchors, attachments, lengths, pp, c0) = self.exact_model(corner)?;
+        let t = corner[T];
+        let e = self.enclose(&pp, guess, false).ok()?;
+        let xb = self.ball_box();
+        if !(0..6).all(|k| e.z[k].subset(xb[k])) {
+            return None;
+        }
+        let tau = self.tensions(&e.z, &pp).ok()?;
+        if !(tau[i].sup() < 0.0) {
+            return None;
+        }
+        Some(UncertainWitness {
+            cable: self.cables[i],
+            anchors,
+            attachments,
+            lengths,
+            t: if self.root[T].wid() > 0.0 {
+                Some(t)
+            } else {
+                None
+            },
+            nominal_position: mids(&c0),
+            position: [c0[0] + e.z[0], c0[1] + e.z[1], c0[2] + e.z[2]],
+            rotation_offset: [e.z[3], e.z[4], e.z[5]],
+            tensions: tau.to_vec(),
+        })
+    }
+
+    /// A model in the bounds whose forward-kinematics pose is certified outside the ball:
+    /// candidates are the corners that the linearisation at the centre says move each pose
+    /// coordinate furthest either way, and the corners minimising each tension; each is
+    /// solved by Newton, turned into exact doubles within the bounds, and its FK solution
+    /// certified (a Krawczyk step on the point parameter) with a coordinate strictly beyond
+    /// the ball. Whether the model has no FK solution at all in the ball is then tested
+    /// (Krawczyk from the ball box). Poses only (not along a path).
+    pub(super) fn pose_escape(&self, guess: &[f64; NZ]) -> Option<PoseEscape> {
+        let p = self.root;
+        if p[T].wid() > 0.0 {
+            return None;
+        }
+        let pm = points(&mids(&p));
+        let zt = self.newton(&pm, guess)?;
+        let sens = self.point_sensitivities(&pm, &zt)?;
+        let xb = self.ball_box();
+        let mut cands: Vec<[f64; NP]> = Vec::new();
+        for l in 0..6 {
+            for dir in [1.0, -1.0] {
+                // dx_l / dp_k = -sens[l][k]
+                cands.push(std::array::from_fn(|k| {
+                    if p[k].wid() == 0.0 || sens[l][k] == 0.0 {
+                        mids(&p)[k]
+                    } else if -sens[l][k] * dir > 0.0 {
+                        p[k].sup()
+                    } else {
+                        p[k].inf()
+                    }
+                }));
+            }
+        }
+        for i in 0..6 {
+            cands.push(self.descent_point(&p, &mids(&p), &zt, &sens, i, false));
+        }
+        for corner in cands {
+            let Some(g) = self.newton(&points(&corner), &zt) else {
+                continue;
+            };
+            if (0..6).all(|k| xb[k].contains(g[k])) {
+                continue;
+            }
+            let Some((anchors, attachments, lengths, pp, c0)) = self.exact_model(&corner) else {
+                continue;
+            };
+            let Ok(e) = self.enclose(&pp, &g, false) else {
+                continue;
+            };
+            let Some(coordinate) =
+                (0..6).find(|&k| e.z[k].inf() > xb[k].sup() || e.z[k].sup() < xb[k].inf())
+            else {
+                continue;
+            };
+            let no_pose_in_ball = matches!(self.contract_ball(&pp, &g), Ok(None));
+            return Some(PoseEscape {
+                anchors,
+                attachments,
+                lengths,
+                position: [c0[0] + e.z[0], c0[1] + e.z[1], c0[2] + e.z[2]],
+                rotation_offset: [e.z[3], e.z[4], e.z[5]],
+                coordinate,
+                no_pose_in_ball,
+            });
+        }
+        None
+    }
+
+    /// A parameter point as exact model values within the bounds: anchors, attachments,
+    /// lengths, the parameter box they make (point intervals of the offsets) and the
+    /// nominal position.
+    #[allow(clippy::type_complexity)]
+    fn exact_model(
+        &self,
+        corner: &[f64; NP],
+    ) -> Option<(
+        Vec<[f64; 3]>,
+        Vec<[f64; 3]>,
+        Vec<f64>,
+        [Interval; NP],
+        [Interval; 3],
+    )> {
         debug_assert!(!self.relaxed);
         let t = corner[T];
         let (c0, _) = (self.nominal)(pt(t)).ok()?;
@@ -233,30 +341,7 @@ impl<'a> Model<'a> {
             attachments.push(b);
             lengths.push(len);
         }
-        let e = self.enclose(&pp, guess, false).ok()?;
-        let xb = self.ball_box();
-        if !(0..6).all(|k| e.z[k].subset(xb[k])) {
-            return None;
-        }
-        let tau = self.tensions(&e.z, &pp).ok()?;
-        if !(tau[i].sup() < 0.0) {
-            return None;
-        }
-        Some(UncertainWitness {
-            cable: self.cables[i],
-            anchors,
-            attachments,
-            lengths,
-            t: if self.root[T].wid() > 0.0 {
-                Some(t)
-            } else {
-                None
-            },
-            nominal_position: mids(&c0),
-            position: [c0[0] + e.z[0], c0[1] + e.z[1], c0[2] + e.z[2]],
-            rotation_offset: [e.z[3], e.z[4], e.z[5]],
-            tensions: tau.to_vec(),
-        })
+        Some((anchors, attachments, lengths, pp, c0))
     }
 }
 
