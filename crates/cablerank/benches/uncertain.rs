@@ -3,7 +3,8 @@
 //!     (target: under 1 s; the paper took 598 s);
 //! (b) a not-robust case (witness): the same CC at (-0.43, 0.40, 1.994), near a zero of
 //!     cable 5's tension;
-//! (c) the margin (max scale) of every valid CC at (0,1,2) (target: under 10 s).
+//! (c) the margin (max scale) of every valid CC at (0,1,2) (target: under 10 s);
+//! (d) the paper's case with 1000 tightening boxes (`--tighten-boxes 1000`).
 //!
 //! `cargo bench -p cablerank --bench uncertain` (or `bench/uncertain.sh` for a table)
 
@@ -31,6 +32,13 @@ fn main() {
     });
     c.bench_function("uncertain not robust [3..8] at (-0.43,0.40,1.994)", |b| {
         b.iter(|| uncertain(&robot, &near, black_box(&cc), &opt).unwrap())
+    });
+    let tight = UncertainOptions {
+        tighten_boxes: 1000,
+        ..opt.clone()
+    };
+    c.bench_function("uncertain paper case tightened 1000 boxes", |b| {
+        b.iter(|| uncertain(&robot, &p012, black_box(&cc), &tight).unwrap())
     });
     let mut slow = Criterion::default()
         .sample_size(10)
