@@ -139,3 +139,65 @@ fn bad_input() {
         assert!(stderr(&o).contains(needle), "{a:?}: {}", stderr(&o));
     }
 }
+
+/// `--tighten-boxes` raises the proven lower bounds (never below the plain ones' union), the
+/// pose-escape model is in the JSON document with its coordinate beyond the ball, and a bad
+/// value names the flag.
+#[test]
+fn tighten_boxes_and_pose_escape() {
+    let ex = example();
+    let run = |extra: &[&str]| -> Value {
+        let mut args = vec![
+            "uncertain",
+            &ex,
+            "--pose",
+            "0,1,2",
+            "--cc",
+            "3,4,5,6,7,8",
+            "--json",
+        ];
+        args.extend_from_slice(extra);
+        let d: Value = serde_json::from_str(&ok(&args)).unwrap();
+        d["configurations"][0].clone()
+    };
+    let plain = run(&[]);
+    let tight = run(&["--tighten-boxes", "300"]);
+    assert_eq!(tight["verdict"], "robust");
+    for k in 0..6 {
+        let (a, b) = (&plain["tensions"][k], &tight["tensions"][k]);
+        assert!(
+            b["lo"].as_f64().unwrap() >= a["lo"].as_f64().unwrap(),
+            "{a} {b}"
+        );
+        assert!(
+            b["hi"].as_f64().unwrap() <= a["hi"].as_f64().unwrap() + 1e-12,
+            "{a} {b}"
+        );
+    }
+    assert!(
+        tight["tensions"][2]["lo"].as_f64().unwrap() > plain["tensions"][2]["lo"].as_f64().unwrap()
+    );
+    let e = &tight["pose_escape"];
+    let c = e["coordinate"].as_u64().unwrap() as usize;
+    let (enc, bound) = if c < 3 {
+        (&e["position"][c], tight["ball"].as_f64().unwrap())
+    } else {
+        (
+            &e["rotation_offset"][c - 3],
+            tight["ball_rotation"].as_f64().unwrap(),
+        )
+    };
+    let (lo, hi) = (enc["lo"].as_f64().unwrap(), enc["hi"].as_f64().unwrap());
+    let centre = if c < 3 { [0.0, 1.0, 2.0][c] } else { 0.0 };
+    assert!(lo - centre > bound || hi - centre < -bound, "{e}");
+    assert_eq!(e["lengths"].as_array().unwrap().len(), 6);
+    let err = stderr(&cablerank(&[
+        "uncertain",
+        &ex,
+        "--pose",
+        "0,1,2",
+        "--tighten-boxes",
+        "-3",
+    ]));
+    assert!(err.contains("--tighten-boxes"), "{err}");
+}
