@@ -126,6 +126,18 @@ on proven verdicts, to the relative precision --scale-tol."
 reached within it is `undecided`, with the reason."
     )]
     pub max_boxes: Option<String>,
+
+    /// Extra boxes to tighten the tension enclosures of a robust CC (default 0)
+    #[arg(
+        long,
+        value_name = "N",
+        allow_hyphen_values = true,
+        long_help = "Once the CC is proven robust, spend up to N more parameter boxes (a \
+non-negative integer, default 0) bisecting the proven boxes whose tension lower bounds are \
+furthest below a floating-point estimate of the worst case, so that the reported tension \
+enclosures are tighter (every bound stays proven). About 1.5 ms per box."
+    )]
+    pub tighten_boxes: Option<String>,
 }
 
 /// The default box budget along a path (the path parameter is bisected too).
@@ -167,6 +179,15 @@ fn options(a: &UncertainArgs) -> Result<UncertainOptions, String> {
     }
     if let Some(n) = &a.max_boxes {
         o.max_boxes = positive_count("--max-boxes", n)?;
+    }
+    if let Some(n) = &a.tighten_boxes {
+        o.tighten_boxes = n.trim().parse::<usize>().map_err(|_| {
+            Error::argument(
+                "--tighten-boxes",
+                format!("expected a non-negative integer, found {n:?}"),
+            )
+            .to_string()
+        })?;
     }
     Ok(o)
 }
@@ -279,7 +300,9 @@ pub fn margin_json(m: &ScaleMargin) -> Value {
 
 /// One CC: `{"cables", "verdict", "nominal_status", "tensions": [{"cable", "lo", "hi"}] or
 /// null, "position", "rotation_offset", "unique_in_ball", "ball", "ball_rotation",
-/// "witness", "reason", "boxes", "seconds", "slack": [{"cable", "commanded_length",
+/// "witness", "pose_escape" (a model whose FK pose is certified outside the ball: "anchors",
+/// "attachments", "lengths", "position", "rotation_offset", "coordinate", "no_pose_in_ball"),
+/// "reason", "boxes", "seconds", "slack": [{"cable", "commanded_length",
 /// "max_distance", "sufficient_margin", "slack"}], "max_scale"}`.
 pub fn cc_uncertain_json(c: &CcUncertain, seconds: f64) -> Value {
     json!({
@@ -293,6 +316,15 @@ pub fn cc_uncertain_json(c: &CcUncertain, seconds: f64) -> Value {
         "ball": c.ball,
         "ball_rotation": c.ball_rotation,
         "witness": c.witness.as_ref().map(|w| witness_json(&c.cables, w)),
+        "pose_escape": c.pose_escape.as_ref().map(|e| json!({
+            "anchors": e.anchors,
+            "attachments": e.attachments,
+            "lengths": e.lengths,
+            "position": box3(&e.position),
+            "rotation_offset": box3(&e.rotation_offset),
+            "coordinate": e.coordinate,
+            "no_pose_in_ball": e.no_pose_in_ball,
+        })),
         "reason": c.reason,
         "boxes": c.boxes,
         "seconds": seconds,
