@@ -215,6 +215,30 @@ cablerank report examples/merlet2015-8cable.toml --pose 1,0,2 --circle 1,0,2,0.4
 cablerank report examples/merlet2015-8cable.toml --pose 1,0,2 --path 'cos(t), sin(t), 2' --t 0:pi/2 -o arc.html"
     )]
     Report(crate::report::ReportArgs),
+    /// The certified workspace of each CC: cells proven inside, outside or boundary
+    #[command(
+        long_about = "Pave a horizontal rectangle at height --z (or a box, --zrange) at a fixed \
+orientation (--rpy) into cells, each certified for each CC as inside (the CC is valid at every \
+point of the cell: W_S regular and every tension positive, proven with intervals), outside \
+(invalid at every point) or boundary (neither proven; such cells are no larger than \
+--resolution). A position outside the frame or where a cable is not suspended is outside for \
+every CC. Reported for each CC: the enclosure of its valid area (volume with --zrange): inside \
+<= area <= inside + boundary; per cell (in --data) the CCs valid on the whole cell and the best \
+one, the CC with the largest certified lower bound of the index over the cell (criterion 1, \
+the minimum over the cell of the distance to the nearest zero set). All cores are used \
+(RAYON_NUM_THREADS limits them); a progress bar is shown when stderr is a terminal. Ctrl-C \
+stops the run: the cells not examined are reported not_computed (counted in the upper bounds, \
+so the enclosures stay true), the run is marked incomplete and the exit code is 130. The cell \
+budget --max-cells bounds the time and the memory (about 100 bytes per cell with 28 CCs).",
+        after_help = "Example: cablerank workspace examples/merlet2015-8cable.toml --z 2 --x=-6:6 --y=-4:4 --out ws.png",
+        after_long_help = "EXAMPLES:\n    \
+cablerank workspace examples/merlet2015-8cable.toml --z 2 --x=-6:6 --y=-4:4 --out ws.png --data ws.npz\n    \
+cablerank workspace examples/merlet2015-8cable.toml --z 2 --cc 3,4,5,6,7,8 --json\n    \
+cablerank workspace examples/merlet2015-8cable.toml --zrange 0.5:5 --resolution 0.05\n\n\
+EXIT STATUS: as the other commands (0, 1, 2), and 130 when interrupted with Ctrl-C (what was \
+computed is written)."
+    )]
+    Workspace(crate::workspace::WorkspaceArgs),
 }
 
 /// The robot and the pose, shared by every subcommand.

@@ -7,9 +7,11 @@
 //! typed errors, and lays out the answers.
 
 mod args;
+mod figure;
 mod import;
 pub mod json;
 mod map;
+mod npz;
 pub mod paths;
 pub mod report;
 pub mod subcc;
@@ -17,6 +19,7 @@ pub mod surfaces;
 pub mod svg;
 pub mod text;
 pub mod uncertain;
+pub mod workspace;
 
 pub use args::EXIT_CODES;
 
@@ -76,6 +79,7 @@ where
         Command::Uncertain(a) => uncertain::run(&a),
         Command::Map(a) => return map::map_cmd(&a),
         Command::Report(a) => report::run(&a),
+        Command::Workspace(a) => return workspace::workspace_cmd(&a),
     };
     match output {
         Ok(text) => write_stdout(&text),

@@ -132,9 +132,9 @@ Python's `cablerank.map(...)` (or of --data map.npz) with matplotlib."
 }
 
 /// The cancel flag set by Ctrl-C (one handler per process; reset at each run).
-static CANCEL: AtomicBool = AtomicBool::new(false);
+pub(crate) static CANCEL: AtomicBool = AtomicBool::new(false);
 
-fn install_ctrlc() {
+pub(crate) fn install_ctrlc() {
     static INSTALLED: std::sync::Once = std::sync::Once::new();
     INSTALLED.call_once(|| {
         // A second Ctrl-C while the points in flight finish ends the process at once.

@@ -4,7 +4,8 @@
 //! is criterion 1 over a grid of positions (the robustness map). Along a path or over a
 //! surface: the certified validity intervals of every CC ([`segments`]), criterion 1
 //! ([`path_reach`], [`surface_reach`]), the CC schedule ([`plan`]) and criterion 3
-//! ([`path_uncertain`]).
+//! ([`path_uncertain`]). [`workspace`] paves a region into cells certified inside / outside /
+//! boundary for each CC (the certified workspace, SPEC section 9).
 //! May depend on: `interval`, `solve`, `robot`, `statics`, `path`.
 
 pub mod map;
@@ -16,6 +17,7 @@ pub mod segments;
 pub mod subcc;
 pub mod surface_reach;
 pub mod uncertain;
+pub mod workspace;
 
 pub use crate::statics::{cc_polynomials, CcPolynomials, Condition};
 pub use path_reach::{
@@ -42,4 +44,8 @@ pub use uncertain::{
     max_scale, uncertain, uncertain_along, uncertain_rank, uncertain_with_margin, Bounds,
     CcUncertain, NominalFn, ScaleMargin, SlackCheck, UncertainOptions, UncertainWitness,
     Verdict as UncertainVerdict,
+};
+pub use workspace::{
+    cell_verdict, workspace, workspace_blocks, workspace_range, Cell, CellStatus, Measure, Region,
+    WorkspaceOptions, WorkspaceResult,
 };

@@ -14,7 +14,7 @@ pub use bnb::{minimize, MinOptions, MinProblem, MinResult, Processed, RunStatus,
 pub use expr::{Builder, Expr, System};
 pub use hc4::{Contractor, Fixpoint, Hc4, Newton, Outcome, Sequence};
 pub use krawczyk::{krawczyk_operator, krawczyk_step, Krawczyk};
-pub use poly::{det3, Expansion, FloatPoly, Poly3, TaylorForm};
+pub use poly::{det3, Expansion, FloatPoly, Monomials, Poly3, TaylorForm};
 pub use solver::{
     Bisector, LargestFirst, Reason, Smear, Solution, SolveResult, SolveStatus, Solver,
     SolverOptions, Undecided,

@@ -411,9 +411,123 @@ impl TaylorForm {
 
     /// Expand on the box `m + [-r, r]` (`r` must make the box contain the true box).
     pub fn expand(&self, m: [f64; 3], r: [f64; 3]) -> Expansion {
+        self.expand_with(&Monomials::new(m, r))
+    }
+
+    /// Expand on the box of `mo` (the monomials of its centre and of its half-widths,
+    /// shared by every polynomial expanded on the same box).
+    pub fn expand_with(&self, mo: &Monomials) -> Expansion {
+        let mut q = [pt(0.0); N3];
+        for &(a, g, c) in &self.pairs {
+            q[a as usize] += c * mo.mp[g as usize];
+        }
+        let rb = rem_bounds(&self.m_high, mo.xbox);
+        let rc = rem_bounds(&self.m_high, mo.xc);
+        Expansion {
+            q,
+            h: mo.h,
+            rem_box: rb,
+            rem_centre: [rc[0], rc[1]],
+        }
+    }
+
+    /// Degree of the cubic part.
+    pub fn degree(&self) -> usize {
+        self.deg
+    }
+
+    /// A proven zero-free neighbourhood of the box `B = m + [-r, r]` of `mo`, from the
+    /// expansion `ex` of `p` on it: a `delta` in `[0, cap]` such that `p` has no zero at any
+    /// point within Euclidean distance `delta` of `B`. `0` when `p` may vanish on `B` itself.
+    ///
+    /// Proof: a point of the neighbourhood is `m + v` with `v = h + u`, `|h_l| <= r_l`,
+    /// `|u| <= delta`, so `|v_l| <= r_l + delta`. Then `p(m + v) = q_0 + g . v + sum_{|a|>=2}
+    /// q_a v^a + remainder`, with `|g . v| <= sum |g_l| r_l + |g| delta` (Cauchy-Schwarz) and
+    /// the other terms bounded on the box `m + [-(r + delta), r + delta]`; `p != 0` when
+    /// `|q_0|` exceeds the sum, evaluated with outward rounding. Floating point proposes
+    /// `delta` (bisection on the same bound); the interval evaluation proves it (halved up to
+    /// four times if the proof fails).
+    pub fn zero_free_neighbourhood(&self, mo: &Monomials, ex: &Expansion, cap: f64) -> f64 {
+        if !(cap > 0.0) || ex.range().contains(0.0) {
+            return 0.0;
+        }
+        let e = exponents();
+        let r = mo.r;
+        let q0 = ex.q[0].mig();
+        let gl = [ex.q[1].mag(), ex.q[2].mag(), ex.q[3].mag()];
+        let high: Vec<(usize, f64)> = (4..N3)
+            .map(|n| (n, ex.q[n].mag()))
+            .filter(|&(_, a)| a > 0.0)
+            .collect();
+        // Guidance only: the bound in floating point, decreasing in t.
+        let gnorm = (gl[0] * gl[0] + gl[1] * gl[1] + gl[2] * gl[2]).sqrt();
+        let lin_box = gl[0] * r[0] + gl[1] * r[1] + gl[2] * r[2];
+        let g = |t: f64| {
+            let s: f64 = high
+                .iter()
+                .map(|&(n, a)| {
+                    let x = e[n];
+                    a * (r[0] + t).powi(x[0] as i32)
+                        * (r[1] + t).powi(x[1] as i32)
+                        * (r[2] + t).powi(x[2] as i32)
+                })
+                .sum();
+            q0 - lin_box - gnorm * t - s
+        };
+        let mut delta = if g(cap) > 0.0 {
+            cap
+        } else {
+            let (mut lo, mut hi) = (0.0, cap);
+            for _ in 0..40 {
+                let mid = 0.5 * (lo + hi);
+                if g(mid) > 0.0 {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            lo * 0.999
+        };
+        let gi = [pt(gl[0]), pt(gl[1]), pt(gl[2])];
+        let lin_box_i = gi[0] * pt(r[0]) + gi[1] * pt(r[1]) + gi[2] * pt(r[2]);
+        let gnorm_i = (gi[0].sqr() + gi[1].sqr() + gi[2].sqr()).sqrt();
+        for _ in 0..5 {
+            if !(delta > 0.0) {
+                return 0.0;
+            }
+            let rr = [0, 1, 2].map(|l| (pt(r[l]) + pt(delta)).sup());
+            let big = Monomials::new(mo.m, rr);
+            let rem = rem_bounds(&self.m_high, big.xbox)[0];
+            let mut bound = lin_box_i + gnorm_i * pt(delta) + pt(rem);
+            for &(n, _) in &high {
+                bound += pt(ex.q[n].mag()) * pt(big.h[n].mag());
+            }
+            if pt(q0).inf() > bound.sup() {
+                return delta;
+            }
+            delta *= 0.5;
+        }
+        0.0
+    }
+
+}
+
+/// The monomials of a box `m + [-r, r]` shared by every expansion on it: `m^g` and the
+/// ranges of `h^a` on `[-r, r]` (even powers via `sqr`, non-negative), `|a| <= 3`.
+#[derive(Debug, Clone)]
+pub struct Monomials {
+    m: [f64; 3],
+    r: [f64; 3],
+    mp: [Interval; N3],
+    h: [Interval; N3],
+    xbox: f64,
+    xc: f64,
+}
+
+impl Monomials {
+    pub fn new(m: [f64; 3], r: [f64; 3]) -> Monomials {
         let e = exponents();
         let mi = [pt(m[0]), pt(m[1]), pt(m[2])];
-        // m^gamma for |gamma| <= 3
         let mut mp = [pt(1.0); N3];
         let mut h = [pt(1.0); N3];
         let hr = [iv(-r[0], r[0]), iv(-r[1], r[1]), iv(-r[2], r[2])];
@@ -432,7 +546,6 @@ impl TaylorForm {
             lower[l] -= 1;
             let ln = monomial_index(lower[0], lower[1], lower[2]);
             mp[n] = mp[ln] * mi[l];
-            // h^a: use sqr for squares so even powers are non-negative
             h[n] = if lower[l] >= 1 {
                 let mut l2 = lower;
                 l2[l] -= 1;
@@ -441,27 +554,18 @@ impl TaylorForm {
                 h[ln] * hr[l]
             };
         }
-        let mut q = [pt(0.0); N3];
-        for &(a, g, c) in &self.pairs {
-            q[a as usize] += c * mp[g as usize];
-        }
         let xbox = (0..3)
             .map(|l| (pt(m[l].abs()) + pt(r[l])).sup())
             .fold(0.0, f64::max);
         let xc = m.iter().map(|v| v.abs()).fold(0.0, f64::max);
-        let rb = rem_bounds(&self.m_high, xbox);
-        let rc = rem_bounds(&self.m_high, xc);
-        Expansion {
-            q,
+        Monomials {
+            m,
+            r,
+            mp,
             h,
-            rem_box: rb,
-            rem_centre: [rc[0], rc[1]],
+            xbox,
+            xc,
         }
-    }
-
-    /// Degree of the cubic part.
-    pub fn degree(&self) -> usize {
-        self.deg
     }
 }
 

@@ -1,0 +1,266 @@
+//! Raster figures that a user can read alone: one or more panels, each a raster of colours
+//! over an `x, y` extent (m), with axes, ticks, a title, a legend of colour swatches and
+//! optionally a colour bar. The raster is painted into a tiny-skia pixmap, the labels are an
+//! SVG drawn over it by resvg (system fonts), and tiny-skia encodes the PNG (with the `png`
+//! crate). Layout only: the colours and labels come from the caller.
+
+use resvg::{tiny_skia, usvg};
+use std::fmt::Write as _;
+
+/// A colour bar: a label and the values at the two ends of `ramp` (t from 0 to 1).
+pub struct ColourBar {
+    pub label: String,
+    pub lo: f64,
+    pub hi: f64,
+    pub ramp: fn(f64) -> [u8; 3],
+}
+
+/// One panel: `colour(x, y)` gives the colour at a point of the extent (None: white).
+pub struct Panel<'a> {
+    pub title: String,
+    pub colour: Box<dyn Fn(f64, f64) -> Option<[u8; 3]> + 'a>,
+    pub legend: Vec<([u8; 3], String)>,
+    pub bar: Option<ColourBar>,
+}
+
+/// A figure: a title over panels side by side, all over the same extent.
+pub struct Figure<'a> {
+    pub title: String,
+    /// `[x0, x1, y0, y1]`, m.
+    pub extent: [f64; 4],
+    pub x_label: String,
+    pub y_label: String,
+    pub panels: Vec<Panel<'a>>,
+}
+
+const LEFT: u32 = 70;
+const TOP: u32 = 60;
+const BOTTOM: u32 = 55;
+const SIDE: u32 = 210;
+
+/// Ticks at a "nice" step covering `[a, b]`.
+fn ticks(a: f64, b: f64) -> Vec<f64> {
+    let span = (b - a).abs().max(1e-12);
+    let raw = span / 6.0;
+    let p = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 2.5, 5.0, 10.0]
+        .iter()
+        .map(|m| m * p)
+        .find(|s| *s >= raw)
+        .unwrap_or(10.0 * p);
+    let mut v = Vec::new();
+    let mut t = (a / step).ceil() * step;
+    while t <= b + 1e-9 * span {
+        v.push(if t.abs() < 1e-12 * span { 0.0 } else { t });
+        t += step;
+    }
+    v
+}
+
+pub fn num(v: f64) -> String {
+    let s = format!("{v:.3}");
+    let s = s.trim_end_matches('0').trim_end_matches('.').to_string();
+    if s == "-0" {
+        "0".into()
+    } else {
+        s
+    }
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+fn hex(c: [u8; 3]) -> String {
+    format!("#{:02x}{:02x}{:02x}", c[0], c[1], c[2])
+}
+
+/// Render the figure as PNG bytes; the plot area of each panel is about `plot_width`
+/// pixels wide (its height follows the extent's aspect ratio).
+pub fn render_png(fig: &Figure, plot_width: u32) -> Result<Vec<u8>, String> {
+    let [x0, x1, y0, y1] = fig.extent;
+    let pw = plot_width.max(100);
+    let ph = (((y1 - y0) / (x1 - x0)) * pw as f64).round().clamp(60.0, 2000.0) as u32;
+    let panel_w = LEFT + pw + SIDE;
+    let legend_rows = fig
+        .panels
+        .iter()
+        .map(|p| p.legend.len() as u32 + if p.bar.is_some() { 9 } else { 0 })
+        .max()
+        .unwrap_or(0);
+    let h = TOP + ph.max(legend_rows * 20 + 10) + BOTTOM;
+    let w = panel_w * fig.panels.len() as u32;
+    let mut pixmap =
+        tiny_skia::Pixmap::new(w, h).ok_or_else(|| format!("cannot make a {w} x {h} image"))?;
+    pixmap.fill(tiny_skia::Color::WHITE);
+    // The rasters: one sample per pixel, at the pixel's centre.
+    {
+        let data = pixmap.data_mut();
+        for (k, p) in fig.panels.iter().enumerate() {
+            let ox = k as u32 * panel_w + LEFT;
+            for py in 0..ph {
+                let y = y1 - (py as f64 + 0.5) / ph as f64 * (y1 - y0);
+                for px in 0..pw {
+                    let x = x0 + (px as f64 + 0.5) / pw as f64 * (x1 - x0);
+                    if let Some(c) = (p.colour)(x, y) {
+                        let i = 4 * (((TOP + py) * w + ox + px) as usize);
+                        data[i..i + 4].copy_from_slice(&[c[0], c[1], c[2], 255]);
+                    }
+                }
+            }
+        }
+    }
+    // The labels, over the rasters.
+    let mut s = String::new();
+    write!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" font-family="sans-serif" font-size="13">"#
+    )
+    .unwrap();
+    write!(
+        s,
+        r#"<text x="{}" y="22" font-size="16" text-anchor="middle" font-weight="bold">{}</text>"#,
+        w / 2,
+        esc(&fig.title)
+    )
+    .unwrap();
+    for (k, p) in fig.panels.iter().enumerate() {
+        let ox = k as u32 * panel_w + LEFT;
+        let (l, t, r, b) = (ox, TOP, ox + pw, TOP + ph);
+        write!(
+            s,
+            r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
+            (l + r) / 2,
+            TOP - 10,
+            esc(&p.title)
+        )
+        .unwrap();
+        write!(
+            s,
+            r#"<rect x="{l}" y="{t}" width="{pw}" height="{ph}" fill="none" stroke="black"/>"#
+        )
+        .unwrap();
+        for tx in ticks(x0, x1) {
+            let px = l as f64 + (tx - x0) / (x1 - x0) * pw as f64;
+            write!(s, r#"<line x1="{px:.1}" y1="{b}" x2="{px:.1}" y2="{}" stroke="black"/><text x="{px:.1}" y="{}" text-anchor="middle">{}</text>"#, b + 5, b + 19, num(tx)).unwrap();
+        }
+        for ty in ticks(y0, y1) {
+            let py = b as f64 - (ty - y0) / (y1 - y0) * ph as f64;
+            write!(s, r#"<line x1="{}" y1="{py:.1}" x2="{l}" y2="{py:.1}" stroke="black"/><text x="{}" y="{:.1}" text-anchor="end">{}</text>"#, l - 5, l - 8, py + 4.0, num(ty)).unwrap();
+        }
+        write!(
+            s,
+            r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
+            (l + r) / 2,
+            b + 40,
+            esc(&fig.x_label)
+        )
+        .unwrap();
+        write!(
+            s,
+            r#"<text transform="translate({},{}) rotate(-90)" text-anchor="middle">{}</text>"#,
+            l - 48,
+            (t + b) / 2,
+            esc(&fig.y_label)
+        )
+        .unwrap();
+        // Legend and colour bar at the right of the panel.
+        let lx = r + 12;
+        let mut ly = t;
+        for (c, label) in &p.legend {
+            write!(s, r#"<rect x="{lx}" y="{ly}" width="14" height="14" fill="{}" stroke="black" stroke-width="0.5"/><text x="{}" y="{}" font-size="12">{}</text>"#, hex(*c), lx + 20, ly + 12, esc(label)).unwrap();
+            ly += 20;
+        }
+        if let Some(bar) = &p.bar {
+            let id = format!("g{k}");
+            write!(
+                s,
+                r#"<defs><linearGradient id="{id}" x1="0" y1="1" x2="0" y2="0">"#
+            )
+            .unwrap();
+            for i in 0..=10 {
+                let f = i as f64 / 10.0;
+                write!(
+                    s,
+                    r#"<stop offset="{f}" stop-color="{}"/>"#,
+                    hex((bar.ramp)(f))
+                )
+                .unwrap();
+            }
+            let (bt, bh) = (ly + 24, 140);
+            write!(s, r#"</linearGradient></defs><text x="{lx}" y="{}" font-size="12">{}</text><rect x="{lx}" y="{bt}" width="16" height="{bh}" fill="url(#{id})" stroke="black" stroke-width="0.5"/>"#, ly + 14, esc(&bar.label)).unwrap();
+            for (f, v) in [(0.0, bar.lo), (0.5, 0.5 * (bar.lo + bar.hi)), (1.0, bar.hi)] {
+                let y = bt as f64 + (1.0 - f) * bh as f64;
+                write!(
+                    s,
+                    r#"<text x="{}" y="{:.1}" font-size="12">{}</text>"#,
+                    lx + 22,
+                    y + 4.0,
+                    num(v)
+                )
+                .unwrap();
+            }
+        }
+    }
+    s.push_str("</svg>");
+    let mut opt = usvg::Options::default();
+    {
+        let db = opt.fontdb_mut();
+        db.load_system_fonts();
+        if db.is_empty() {
+            return Err("no font found in the system's font directories (e.g. /usr/share/fonts): \
+the labels cannot be drawn in a PNG; install a font (Debian: fonts-dejavu-core)"
+                .to_string());
+        }
+        db.set_sans_serif_family("DejaVu Sans");
+    }
+    let tree = usvg::Tree::from_str(&s, &opt).map_err(|e| format!("cannot read the SVG: {e}"))?;
+    resvg::render(&tree, tiny_skia::Transform::identity(), &mut pixmap.as_mut());
+    pixmap
+        .encode_png()
+        .map_err(|e| format!("cannot encode the PNG: {e}"))
+}
+
+/// A blue-green-yellow ramp (viridis-like), `t` in [0, 1].
+pub fn viridis(t: f64) -> [u8; 3] {
+    const STOPS: [[f64; 3]; 5] = [
+        [68.0, 1.0, 84.0],
+        [59.0, 82.0, 139.0],
+        [33.0, 145.0, 140.0],
+        [94.0, 201.0, 98.0],
+        [253.0, 231.0, 37.0],
+    ];
+    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 } * 4.0;
+    let k = (t.floor() as usize).min(3);
+    let f = t - k as f64;
+    std::array::from_fn(|c| (STOPS[k][c] + f * (STOPS[k + 1][c] - STOPS[k][c])).round() as u8)
+}
+
+/// Distinct colours for categories (tab10 then lighter variants).
+pub fn category(k: usize) -> [u8; 3] {
+    const C: [[u8; 3]; 20] = [
+        [31, 119, 180],
+        [255, 127, 14],
+        [44, 160, 44],
+        [148, 103, 189],
+        [140, 86, 75],
+        [227, 119, 194],
+        [188, 189, 34],
+        [23, 190, 207],
+        [174, 199, 232],
+        [255, 187, 120],
+        [152, 223, 138],
+        [197, 176, 213],
+        [196, 156, 148],
+        [247, 182, 210],
+        [219, 219, 141],
+        [158, 218, 229],
+        [57, 59, 121],
+        [99, 121, 57],
+        [140, 109, 49],
+        [132, 60, 57],
+    ];
+    C[k % C.len()]
+}
