@@ -18,7 +18,8 @@ Robot(name='merlet2015-8cable', num_cables=8, mass=1.0, gravity=9.81)
 
 The names mirror the Rust crate: ``Robot``, ``configurations``, ``tensions``, ``rank``,
 ``reach``, ``subcc``, ``uncertain``, ``map`` (the robustness map over a ``Grid``, optionally on a
-``concurrent.futures``-style executor such as a ``dask.distributed.Client``);
+``concurrent.futures``-style executor such as a ``dask.distributed.Client``), ``workspace``
+(the certified workspace of each CC: cells proven inside, outside or boundary, same executors);
 ``Robot.ccs``, ``Robot.rank``, ``Robot.subcc`` and ``Robot.uncertain`` are the same analyses as methods;
 ``Robot.report`` writes the page of ``cablerank report``. Pictures with matplotlib:
 ``import cablerank.plot`` (``pip install 'cablerank[plot]'``; not imported here, so that
@@ -58,6 +59,7 @@ from ._native import (
     uncertain,
 )
 from ._map import Grid, MapResult, map  # noqa: A004 - mirrors the Rust crate's `criteria::map`
+from ._workspace import CELL_STATUS_NAMES, WorkspaceResult, workspace
 
 __all__ = [
     "ArgumentError",
@@ -85,6 +87,8 @@ __all__ = [
     "SurfaceRankedConfiguration",
     "SurfaceRanking",
     "Tensions",
+    "WorkspaceResult",
+    "CELL_STATUS_NAMES",
     "__version__",
     "configurations",
     "map",
@@ -93,4 +97,5 @@ __all__ = [
     "subcc",
     "tensions",
     "uncertain",
+    "workspace",
 ]

@@ -19,6 +19,7 @@ mod statics;
 mod subcc;
 mod surfaces;
 mod uncertain;
+mod workspace;
 
 use numpy::ndarray::Array2;
 use numpy::prelude::*;
@@ -147,6 +148,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     subcc::register(m)?;
     uncertain::register(m)?;
     map::register(m)?;
+    workspace::register(m)?;
     m.add_function(wrap_pyfunction!(main, m)?)?;
     Ok(())
 }

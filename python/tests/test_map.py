@@ -40,9 +40,11 @@ def test_shape_axes_and_agreement_with_rank(robot: cablerank.Robot, local: cable
         pos = (local.x[ix], local.y[iy], 2.0)
         best = robot.rank(pos, index_only=True).configurations[0]
         assert list(local.best_cables[0, iy, ix]) == best.cables
-        # exactly the same floats
-        assert local.index_lo[0, iy, ix] == best.index.lo
-        assert local.index_hi[0, iy, ix] == best.index.hi
+        # the same index: both enclosures certified, of width <= tol, overlapping (the map
+        # shares one expansion of the determinants, so the last bits may differ)
+        lo, hi = local.index_lo[0, iy, ix], local.index_hi[0, iy, ix]
+        assert lo <= best.index.hi and best.index.lo <= hi
+        assert hi - lo <= 1e-9 and best.index.hi - best.index.lo <= 1e-9
     # (0, 1, 2): the paper's pose; CC 2..7 is number 21 (from 0) of the 28 in lexicographic order.
     assert list(local.best_cables[0, 2, 2]) == [2, 3, 4, 5, 6, 7]
     assert local.best_cc[0, 2, 2] == 21

@@ -2,11 +2,15 @@
 //! orientation ([`cablerank::criteria::map`]). This file parses the options, shows a
 //! progress bar on a terminal, turns Ctrl-C into the core's cancel flag, and writes the
 //! answer: a summary (or `--json`), the data (`--data` CSV or NPZ) and a picture (`--out`
-//! PNG). The NPZ and PNG encoders are small and local (stored zip entries, stored deflate
-//! blocks): layout, no mathematics.
+//! PNG). The grid is computed in chunks and the answer streamed: the CSV is written as the
+//! chunks come, the summary is accumulated, and only the compact columns of the NPZ and the
+//! picture (or the points of `--json`) are kept, so memory does not grow with the grid
+//! otherwise. Before the work: the size of the job (points, memory, an estimate of the
+//! time) is checked, a job too large for the memory is refused, and a long one needs `--yes`.
+//! NPZ: npyz and zip ([`crate::npz`]); PNG: [`crate::figure`] (tiny-skia, the png crate).
 
 use crate::text::{shared_digits, sig};
-use cablerank::criteria::map::{map, parse_axis, to_csv, Grid, MapPoint, MapResult, PointStatus};
+use cablerank::criteria::map::{map_range, parse_axis, to_csv, Grid, MapPoint, MapResult, PointStatus};
 use cablerank::criteria::ReachOptions;
 use cablerank::statics::combinations;
 use cablerank::{Error, Robot};
@@ -14,7 +18,7 @@ use clap::Args;
 use serde_json::{json, Value};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
-use std::io::IsTerminal;
+use std::io::{IsTerminal, Write as _};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
@@ -117,11 +121,17 @@ configurations from 0, -1 for none), `best_cables` (int64, shape (nz, ny, nx, 6)
         long_help = "Write a picture of a horizontal slice (the first z) to FILE (.png): one \
 cell per grid point, x to the right and y up, coloured by the certified lower bound of the best \
 CC's index (dark blue 0 to yellow at the largest value of the map), black lines between cells \
-whose best CC differs; grey: no valid CC, white: outside, red: undecided, black: not computed. \
-The picture has no axes or legend: for a labelled figure, plot the arrays of \
-Python's `cablerank.map(...)` (or of --data map.npz) with matplotlib."
+whose best CC differs; grey: no valid CC, white: outside, red: undecided, black: not computed; \
+with axes in metres, a title, a legend of these colours and a colour bar of the index."
     )]
     pub out: Option<String>,
+
+    /// Run a long job (over 1000000 points) without asking
+    #[arg(
+        long,
+        long_help = "Run a map of more than 1000000 points (hours of computation): without --yes such a map is refused with an estimate of its time. A map whose --data .npz, --out or --json would not fit in the available memory is refused whatever --yes says (--data .csv is streamed to the file and needs no memory per point)."
+    )]
+    pub yes: bool,
 
     /// Print a JSON document instead of the summary
     #[arg(
@@ -220,6 +230,121 @@ pub fn map_cmd(a: &MapArgs) -> i32 {
     }
 }
 
+/// Points per chunk of the streamed computation.
+const CHUNK: usize = 2048;
+/// Maps above this many points need `--yes`.
+const LARGE_MAP: usize = 1_000_000;
+/// Bytes kept per point for the NPZ arrays and the picture; for `--json`.
+const BYTES_COLUMNS: usize = 96;
+const BYTES_JSON: usize = 600;
+
+/// Available memory in bytes (Linux `MemAvailable`), if known.
+fn available_memory() -> Option<usize> {
+    let t = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let line = t.lines().find(|l| l.starts_with("MemAvailable:"))?;
+    let kb: usize = line.split_whitespace().nth(1)?.parse().ok()?;
+    kb.checked_mul(1024)
+}
+
+fn gib(b: f64) -> String {
+    format!("{:.1} GB", b / 1e9)
+}
+
+/// The summary's running totals (streamed: a fixed size whatever the grid).
+struct Stats {
+    counts: BTreeMap<&'static str, usize>,
+    not_proven_best: usize,
+    regions: BTreeMap<Vec<usize>, (usize, f64, f64)>,
+    most_robust: Option<MapPoint>,
+}
+
+impl Stats {
+    fn new() -> Stats {
+        let mut counts = BTreeMap::new();
+        for s in ["ok", "undecided", "no_valid_cc", "outside", "not_computed"] {
+            counts.insert(s, 0);
+        }
+        Stats {
+            counts,
+            not_proven_best: 0,
+            regions: BTreeMap::new(),
+            most_robust: None,
+        }
+    }
+
+    fn add(&mut self, p: &MapPoint) {
+        *self
+            .counts
+            .get_mut(p.status.as_str())
+            .expect("every status counted") += 1;
+        if p.best.is_some() && !p.best_certified {
+            self.not_proven_best += 1;
+        }
+        if let (Some(b), Some(e)) = (&p.best, &p.index) {
+            let en = self
+                .regions
+                .entry(b.clone())
+                .or_insert((0, f64::INFINITY, f64::NEG_INFINITY));
+            en.0 += 1;
+            en.1 = en.1.min(e.lo);
+            en.2 = en.2.max(e.lo);
+            let better = self
+                .most_robust
+                .as_ref()
+                .map(|m| e.lo > m.index.unwrap().lo)
+                .unwrap_or(true);
+            if better {
+                self.most_robust = Some(p.clone());
+            }
+        }
+    }
+}
+
+/// The compact columns of the NPZ and the picture, in grid order.
+#[derive(Default)]
+struct Columns {
+    valid_ccs: Vec<i64>,
+    best: Vec<Option<[u8; 6]>>,
+    index_lo: Vec<f64>,
+    index_hi: Vec<f64>,
+    best_certified: Vec<bool>,
+    status: Vec<u8>,
+}
+
+impl Columns {
+    fn add(&mut self, p: &MapPoint) {
+        self.valid_ccs.push(p.valid_ccs as i64);
+        self.best.push(p.best.as_ref().map(|b| {
+            let mut c = [0u8; 6];
+            for (k, v) in b.iter().enumerate().take(6) {
+                c[k] = *v as u8;
+            }
+            c
+        }));
+        self.index_lo
+            .push(p.index.map(|e| e.lo).unwrap_or(f64::NAN));
+        self.index_hi.push(
+            p.index
+                .map(|e| e.hi.unwrap_or(f64::INFINITY))
+                .unwrap_or(f64::NAN),
+        );
+        self.best_certified.push(p.best_certified);
+        self.status.push(p.status.code());
+    }
+
+    /// Pad the points never computed (an interrupted run).
+    fn pad(&mut self, n: usize) {
+        while self.status.len() < n {
+            self.valid_ccs.push(0);
+            self.best.push(None);
+            self.index_lo.push(f64::NAN);
+            self.index_hi.push(f64::NAN);
+            self.best_certified.push(false);
+            self.status.push(PointStatus::NotComputed.code());
+        }
+    }
+}
+
 fn run(a: &MapArgs) -> Result<(String, i32), String> {
     let s = |e: Error| e.to_string();
     let grid = Grid::new(
@@ -230,22 +355,53 @@ fn run(a: &MapArgs) -> Result<(String, i32), String> {
     .map_err(s)?;
     let opt = options(a).map_err(s)?;
     let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(s)?;
-    // Check the output names before the long computation.
+    // Check the output names (extension, directory) before the long computation.
     let format = a.data.as_deref().map(data_format).transpose().map_err(s)?;
+    if let Some(d) = &a.data {
+        crate::workspace::check_output(d, "--data", &[".csv", ".npz"]).map_err(s)?;
+    }
     if let Some(o) = &a.out {
-        if !o.to_ascii_lowercase().ends_with(".png") {
-            return Err(s(Error::argument(
-                "--out",
-                format!("expected a file name ending in .png, found {o:?}"),
-            )));
-        }
+        crate::workspace::check_output(o, "--out", &[".png"]).map_err(s)?;
     }
     let robot = crate::import::load_robot(&a.robot).map_err(s)?;
+
+    // The size of the job, before the job.
+    let n = grid.len();
+    let columns = matches!(format, Some(DataFormat::Npz)) || a.out.is_some();
+    let per_point = if columns { BYTES_COLUMNS } else { 0 } + if a.json { BYTES_JSON } else { 0 };
+    let need = (n as f64) * per_point as f64;
+    if let Some(avail) = available_memory() {
+        if need > 0.8 * avail as f64 {
+            return Err(format!(
+                "--x/--y/--z: a map of {n} points needs about {} of memory for {}, more than the {} available: use a smaller grid, or --data FILE.csv alone (streamed to the file)",
+                gib(need),
+                [
+                    (matches!(format, Some(DataFormat::Npz)), "--data .npz"),
+                    (a.out.is_some(), "--out"),
+                    (a.json, "--json"),
+                ]
+                .iter()
+                .filter(|x| x.0)
+                .map(|x| x.1)
+                .collect::<Vec<_>>()
+                .join(", "),
+                gib(avail as f64)
+            ));
+        }
+    }
+    let threads = rayon::current_num_threads().max(1);
+    if n > LARGE_MAP && !a.yes {
+        // About 4 ms per point and core on the example robot (docs/performance.md).
+        let hours = n as f64 * 0.004 / threads as f64 / 3600.0;
+        return Err(format!(
+            "--x/--y/--z: a map of {n} points would take roughly {hours:.1} hours on {threads} cores (about 4 ms per point and core); pass --yes to run it (Ctrl-C stops it and keeps what is done)"
+        ));
+    }
 
     CANCEL.store(false, Ordering::SeqCst);
     install_ctrlc();
     let bar = if std::io::stderr().is_terminal() {
-        let b = indicatif::ProgressBar::new(grid.len() as u64);
+        let b = indicatif::ProgressBar::new(n as u64);
         b.set_style(
             indicatif::ProgressStyle::with_template(
                 "{bar:40} {pos}/{len} points, {elapsed} elapsed, ~{eta} left",
@@ -256,42 +412,112 @@ fn run(a: &MapArgs) -> Result<(String, i32), String> {
     } else {
         indicatif::ProgressBar::hidden()
     };
+    let mut csv = match (&a.data, &format) {
+        (Some(path), Some(DataFormat::Csv)) => Some(std::io::BufWriter::new(
+            std::fs::File::create(path)
+                .map_err(|e| format!("--data {path}: cannot write the file: {e}"))?,
+        )),
+        _ => None,
+    };
     let start = Instant::now();
-    let progress = |n: usize| bar.inc(n as u64);
-    let result = map(&robot, &grid, &rotation, &opt, &progress, &CANCEL);
+    let progress = |k: usize| bar.inc(k as u64);
+    let mut stats = Stats::new();
+    let mut cols = Columns::default();
+    let mut points: Vec<MapPoint> = Vec::new();
+    let mut max_radius = opt
+        .max_radius
+        .unwrap_or_else(|| robot.default_max_radius());
+    let mut done = 0;
+    let mut first = true;
+    let chunk = CHUNK * threads;
+    while done < n {
+        let end = (done + chunk).min(n);
+        let r = map_range(&robot, &grid, &rotation, &opt, done..end, &progress, &CANCEL)
+            .map_err(s)?;
+        max_radius = r.max_radius;
+        let computed: Vec<&MapPoint> = r
+            .points
+            .iter()
+            .filter(|p| p.status != PointStatus::NotComputed)
+            .collect();
+        if let (Some(w), Some(path)) = (csv.as_mut(), &a.data) {
+            let rows: Vec<MapPoint> = computed.iter().map(|p| (*p).clone()).collect();
+            let text = to_csv(&rows);
+            let body = if first {
+                text.as_str()
+            } else {
+                text.split_once('\n').map(|x| x.1).unwrap_or("")
+            };
+            w.write_all(body.as_bytes())
+                .map_err(|e| format!("--data {path}: cannot write the file: {e}"))?;
+        }
+        first = false;
+        for p in &r.points {
+            if p.status == PointStatus::NotComputed {
+                continue;
+            }
+            stats.add(p);
+            if columns {
+                cols.add(p);
+            }
+        }
+        if a.json {
+            points.extend(r.points.iter().filter(|p| p.status != PointStatus::NotComputed).cloned());
+        }
+        if r.cancelled {
+            break;
+        }
+        done = end;
+    }
     bar.finish_and_clear();
-    let result = result.map_err(s)?;
     let seconds = start.elapsed().as_secs_f64();
+    let computed: usize = stats.counts.values().sum();
+    let cancelled = computed < n;
+    *stats.counts.get_mut("not_computed").expect("counted") = n - computed;
 
     let mut notes = String::new();
-    if let Some(path) = &a.data {
-        let bytes = match format {
-            Some(DataFormat::Csv) => to_csv(&result.points).into_bytes(),
-            _ => npz(&robot, &result),
-        };
+    if let (Some(w), Some(path)) = (csv.as_mut(), &a.data) {
+        w.flush()
+            .map_err(|e| format!("--data {path}: cannot write the file: {e}"))?;
+        writeln!(notes, "wrote {path}{}", if cancelled { format!(" ({computed} computed points)") } else { String::new() }).unwrap();
+    }
+    if columns {
+        cols.pad(n);
+    }
+    if let (Some(path), Some(DataFormat::Npz)) = (&a.data, &format) {
+        let bytes = npz(&robot, &grid, &cols).map_err(|e| format!("--data {path}: {e}"))?;
         std::fs::write(path, bytes)
             .map_err(|e| format!("--data {path}: cannot write the file: {e}"))?;
         writeln!(notes, "wrote {path}").unwrap();
     }
     if let Some(path) = &a.out {
-        std::fs::write(path, png_map(&result))
+        let png = png_map(&robot, &grid, &rotation, &cols).map_err(|e| format!("--out {path}: {e}"))?;
+        std::fs::write(path, png)
             .map_err(|e| format!("--out {path}: cannot write the file: {e}"))?;
         writeln!(notes, "wrote {path}").unwrap();
     }
-    let code = if result.cancelled {
-        let missing = result.points.len() - result.computed();
-        eprintln!("cablerank: interrupted: {missing} of {} points not computed (marked not_computed in the output)", result.points.len());
+    let code = if cancelled {
+        eprintln!("cablerank: interrupted: {} of {n} points not computed (marked not_computed in the output)", n - computed);
         EXIT_INTERRUPTED
     } else {
         crate::EXIT_SUCCESS
     };
     let text = if a.json {
-        let mut t = serde_json::to_string_pretty(&map_json(&robot, &result, seconds))
+        let result = MapResult {
+            grid,
+            rotation,
+            tol: opt.tol,
+            max_radius,
+            points,
+            start: 0,
+            cancelled,
+        };
+        let mut t = serde_json::to_string_pretty(&map_json(&robot, &result, seconds, n))
             .expect("a Value serialises");
         t.push('\n');
         t
     } else {
-        let mut t = summary(&robot, &result, seconds);
+        let mut t = summary(&robot, &grid, &rotation, &stats, n, seconds);
         t.push_str(&notes);
         t
     };
@@ -313,25 +539,27 @@ fn axis_text(a: (f64, f64, usize)) -> String {
     }
 }
 
-fn counts(r: &MapResult) -> BTreeMap<&'static str, usize> {
-    let mut c = BTreeMap::new();
-    for s in ["ok", "undecided", "no_valid_cc", "outside", "not_computed"] {
-        c.insert(s, 0);
-    }
-    for p in &r.points {
-        *c.get_mut(p.status.as_str()).expect("every status counted") += 1;
-    }
-    c
-}
-
 /// The summary printed without `--json`.
-fn summary(robot: &Robot, r: &MapResult, seconds: f64) -> String {
+fn summary(
+    robot: &Robot,
+    g: &Grid,
+    rotation: &cablerank::Rotation,
+    st: &Stats,
+    n: usize,
+    seconds: f64,
+) -> String {
     let mut t = String::new();
-    let g = &r.grid;
-    let rpy = r.rotation.rpy_deg();
+    let rpy = rotation.rpy_deg();
+    let c = &st.counts;
+    let computed = n - c["not_computed"];
+    let done = if computed == n {
+        format!("{n} points in {seconds:.1} s")
+    } else {
+        format!("{computed} of {n} points computed in {seconds:.1} s (interrupted)")
+    };
     writeln!(
         t,
-        "robot {} ({} cables), grid x {} y {} z {}, rpy {},{},{} deg: {} points in {:.1} s",
+        "robot {} ({} cables), grid x {} y {} z {}, rpy {},{},{} deg: {done}",
         robot.name(),
         robot.num_cables(),
         axis_text(g.x),
@@ -340,11 +568,8 @@ fn summary(robot: &Robot, r: &MapResult, seconds: f64) -> String {
         rpy[0],
         rpy[1],
         rpy[2],
-        r.points.len(),
-        seconds
     )
     .unwrap();
-    let c = counts(r);
     writeln!(
         t,
         "status: {} ok, {} undecided, {} no valid CC, {} outside{}",
@@ -359,29 +584,12 @@ fn summary(robot: &Robot, r: &MapResult, seconds: f64) -> String {
         }
     )
     .unwrap();
-    let not_proven_best = r
-        .points
-        .iter()
-        .filter(|p| p.best.is_some() && !p.best_certified)
-        .count();
-    if not_proven_best > 0 {
-        writeln!(t, "best CC not proven best (overlapping enclosures or undecided CCs) at {not_proven_best} points").unwrap();
+    if st.not_proven_best > 0 {
+        writeln!(t, "best CC not proven best (overlapping enclosures or undecided CCs) at {} points", st.not_proven_best).unwrap();
     }
-    // Regions of the best CC: points, and the range of the certified lower bound there.
-    let mut regions: BTreeMap<Vec<usize>, (usize, f64, f64)> = BTreeMap::new();
-    for p in &r.points {
-        if let (Some(b), Some(e)) = (&p.best, &p.index) {
-            let en = regions
-                .entry(b.clone())
-                .or_insert((0, f64::INFINITY, f64::NEG_INFINITY));
-            en.0 += 1;
-            en.1 = en.1.min(e.lo);
-            en.2 = en.2.max(e.lo);
-        }
-    }
-    if !regions.is_empty() {
-        let mut rows: Vec<_> = regions.into_iter().collect();
-        rows.sort_by(|a, b| b.1 .0.cmp(&a.1 .0).then(a.0.cmp(&b.0)));
+    if !st.regions.is_empty() {
+        let mut rows: Vec<_> = st.regions.iter().collect();
+        rows.sort_by(|a, b| b.1 .0.cmp(&a.1 .0).then(a.0.cmp(b.0)));
         writeln!(t, "best CC (by the certified index, lower bounds in m):").unwrap();
         let w = rows
             .iter()
@@ -399,20 +607,15 @@ fn summary(robot: &Robot, r: &MapResult, seconds: f64) -> String {
             writeln!(
                 t,
                 "  {:<w$}  {:>6}  {:>10}  {:>10}",
-                cables_text(&cc),
+                cables_text(cc),
                 n,
-                sig(lo, 6),
-                sig(hi, 6)
+                sig(*lo, 6),
+                sig(*hi, 6)
             )
             .unwrap();
         }
     }
-    if let Some(p) = r
-        .points
-        .iter()
-        .filter(|p| p.index.is_some())
-        .max_by(|a, b| a.index.unwrap().lo.total_cmp(&b.index.unwrap().lo))
-    {
+    if let Some(p) = &st.most_robust {
         let e = p.index.unwrap();
         let hi =
             e.hi.map(|h| shared_digits(e.lo, h, 10))
@@ -443,10 +646,21 @@ fn point_json(p: &MapPoint) -> Value {
     })
 }
 
-/// The `--json` document.
-pub fn map_json(robot: &Robot, r: &MapResult, seconds: f64) -> Value {
+/// The `--json` document: the points computed (all of them unless interrupted; then
+/// `cancelled` is true and `counts.not_computed` says how many are missing); `total` is the
+/// number of grid points.
+pub fn map_json(robot: &Robot, r: &MapResult, seconds: f64, total: usize) -> Value {
     let g = &r.grid;
     let axis = |a: (f64, f64, usize)| json!({"lo": a.0, "hi": a.1, "n": a.2});
+    let mut counts = BTreeMap::new();
+    for s in ["ok", "undecided", "no_valid_cc", "outside", "not_computed"] {
+        counts.insert(s, 0usize);
+    }
+    for p in &r.points {
+        *counts.get_mut(p.status.as_str()).expect("every status counted") += 1;
+    }
+    let computed: usize = r.points.len() - counts["not_computed"];
+    *counts.get_mut("not_computed").expect("counted") = total - computed;
     json!({
         "robot": crate::json::robot_json(robot),
         "grid": {"x": axis(g.x), "y": axis(g.y), "z": axis(g.z), "order": "x fastest, then y, then z"},
@@ -454,333 +668,139 @@ pub fn map_json(robot: &Robot, r: &MapResult, seconds: f64) -> Value {
         "tol": r.tol,
         "max_radius": r.max_radius,
         "cancelled": r.cancelled,
+        "total": total,
+        "computed": computed,
         "seconds": seconds,
-        "counts": counts(r),
+        "counts": counts,
         "points": r.points.iter().map(point_json).collect::<Vec<_>>(),
     })
 }
 
-// ---------------------------------------------------------------------------------------
-// NPZ: a zip of .npy arrays, stored (not compressed).
-
-fn crc32(data: &[u8]) -> u32 {
-    static TABLE: std::sync::OnceLock<[u32; 256]> = std::sync::OnceLock::new();
-    let table = TABLE.get_or_init(|| {
-        let mut t = [0u32; 256];
-        for (i, e) in t.iter_mut().enumerate() {
-            let mut c = i as u32;
-            for _ in 0..8 {
-                c = if c & 1 != 0 {
-                    0xEDB8_8320 ^ (c >> 1)
-                } else {
-                    c >> 1
-                };
-            }
-            *e = c;
-        }
-        t
-    });
-    let mut c = 0xFFFF_FFFFu32;
-    for &b in data {
-        c = table[((c ^ b as u32) & 0xFF) as usize] ^ (c >> 8);
-    }
-    c ^ 0xFFFF_FFFF
-}
-
-/// One `.npy` file (format 1.0): `descr` a numpy type string (`<f8`), C order.
-fn npy(descr: &str, shape: &[usize], data: &[u8]) -> Vec<u8> {
-    let shape_text = match shape {
-        [n] => format!("({n},)"),
-        _ => format!(
-            "({})",
-            shape
-                .iter()
-                .map(|n| n.to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
-        ),
-    };
-    let mut header =
-        format!("{{'descr': '{descr}', 'fortran_order': False, 'shape': {shape_text}, }}");
-    // magic (6) + version (2) + length (2) + header + '\n' is a multiple of 64
-    let total = 10 + header.len() + 1;
-    header.push_str(&" ".repeat((64 - total % 64) % 64));
-    header.push('\n');
-    let mut out = Vec::with_capacity(10 + header.len() + data.len());
-    out.extend_from_slice(b"\x93NUMPY\x01\x00");
-    out.extend_from_slice(&(header.len() as u16).to_le_bytes());
-    out.extend_from_slice(header.as_bytes());
-    out.extend_from_slice(data);
-    out
-}
-
-/// A zip archive of stored entries (no compression, no zip64: under 4 GiB).
-fn zip_stored(entries: &[(String, Vec<u8>)]) -> Vec<u8> {
-    let mut out = Vec::new();
-    let mut central = Vec::new();
-    for (name, data) in entries {
-        let offset = out.len() as u32;
-        let crc = crc32(data);
-        let size = data.len() as u32;
-        let mut local = Vec::new();
-        local.extend_from_slice(&0x0403_4b50u32.to_le_bytes());
-        local.extend_from_slice(&20u16.to_le_bytes()); // version needed
-        local.extend_from_slice(&0u16.to_le_bytes()); // flags
-        local.extend_from_slice(&0u16.to_le_bytes()); // method: stored
-        local.extend_from_slice(&0u16.to_le_bytes()); // time
-        local.extend_from_slice(&0x0021u16.to_le_bytes()); // date 1980-01-01
-        local.extend_from_slice(&crc.to_le_bytes());
-        local.extend_from_slice(&size.to_le_bytes());
-        local.extend_from_slice(&size.to_le_bytes());
-        local.extend_from_slice(&(name.len() as u16).to_le_bytes());
-        local.extend_from_slice(&0u16.to_le_bytes()); // extra
-        local.extend_from_slice(name.as_bytes());
-        out.extend_from_slice(&local);
-        out.extend_from_slice(data);
-        central.extend_from_slice(&0x0201_4b50u32.to_le_bytes());
-        central.extend_from_slice(&20u16.to_le_bytes()); // version made by
-        central.extend_from_slice(&local[4..30]); // version needed .. name length, extra length
-        central.extend_from_slice(&0u16.to_le_bytes()); // comment
-        central.extend_from_slice(&0u16.to_le_bytes()); // disk
-        central.extend_from_slice(&0u16.to_le_bytes()); // internal attributes
-        central.extend_from_slice(&0u32.to_le_bytes()); // external attributes
-        central.extend_from_slice(&offset.to_le_bytes());
-        central.extend_from_slice(name.as_bytes());
-    }
-    let cd_offset = out.len() as u32;
-    out.extend_from_slice(&central);
-    out.extend_from_slice(&0x0605_4b50u32.to_le_bytes());
-    out.extend_from_slice(&0u16.to_le_bytes());
-    out.extend_from_slice(&0u16.to_le_bytes());
-    out.extend_from_slice(&(entries.len() as u16).to_le_bytes());
-    out.extend_from_slice(&(entries.len() as u16).to_le_bytes());
-    out.extend_from_slice(&(central.len() as u32).to_le_bytes());
-    out.extend_from_slice(&cd_offset.to_le_bytes());
-    out.extend_from_slice(&0u16.to_le_bytes());
-    out
-}
-
-fn f64_bytes(v: impl Iterator<Item = f64>) -> Vec<u8> {
-    v.flat_map(f64::to_le_bytes).collect()
-}
-
-fn i64_bytes(v: impl Iterator<Item = i64>) -> Vec<u8> {
-    v.flat_map(i64::to_le_bytes).collect()
-}
-
 /// The map as NPZ (see `--data` in the help).
-fn npz(robot: &Robot, r: &MapResult) -> Vec<u8> {
-    let shape = r.grid.shape().to_vec();
-    let [xs, ys, zs] = r.grid.values();
+fn npz(robot: &Robot, grid: &Grid, c: &Columns) -> Result<Vec<u8>, String> {
+    let shape = grid.shape().to_vec();
+    let [xs, ys, zs] = grid.values();
     let ccs = combinations(robot.num_cables(), 6);
-    let cc_number = |p: &MapPoint| -> i64 {
-        p.best
-            .as_ref()
-            .and_then(|b| {
-                ccs.iter()
-                    .position(|c| c.iter().map(|i| i + 1).eq(b.iter().copied()))
-            })
-            .map(|k| k as i64)
-            .unwrap_or(-1)
+    let cc_number = |b: &Option<[u8; 6]>| -> i64 {
+        b.and_then(|b| {
+            ccs.iter()
+                .position(|c| c.iter().map(|i| i + 1).eq(b.iter().map(|&v| v as usize)))
+        })
+        .map(|k| k as i64)
+        .unwrap_or(-1)
     };
-    let pts = &r.points;
     let mut shape6 = shape.clone();
     shape6.push(6);
-    let entries = vec![
-        (
-            "x.npy".to_string(),
-            npy("<f8", &[xs.len()], &f64_bytes(xs.iter().copied())),
-        ),
-        (
-            "y.npy".to_string(),
-            npy("<f8", &[ys.len()], &f64_bytes(ys.iter().copied())),
-        ),
-        (
-            "z.npy".to_string(),
-            npy("<f8", &[zs.len()], &f64_bytes(zs.iter().copied())),
-        ),
-        (
-            "valid_ccs.npy".to_string(),
-            npy(
-                "<i8",
-                &shape,
-                &i64_bytes(pts.iter().map(|p| p.valid_ccs as i64)),
-            ),
-        ),
-        (
-            "best_cc.npy".to_string(),
-            npy("<i8", &shape, &i64_bytes(pts.iter().map(cc_number))),
-        ),
-        (
-            "best_cables.npy".to_string(),
-            npy(
-                "<i8",
-                &shape6,
-                &i64_bytes(pts.iter().flat_map(|p| {
-                    p.best
-                        .clone()
-                        .unwrap_or_else(|| vec![0; 6])
-                        .into_iter()
-                        .map(|c| c as i64)
-                })),
-            ),
-        ),
-        (
-            "index_lo.npy".to_string(),
-            npy(
-                "<f8",
-                &shape,
-                &f64_bytes(
-                    pts.iter()
-                        .map(|p| p.index.map(|e| e.lo).unwrap_or(f64::NAN)),
-                ),
-            ),
-        ),
-        (
-            "index_hi.npy".to_string(),
-            npy(
-                "<f8",
-                &shape,
-                &f64_bytes(pts.iter().map(|p| {
-                    p.index
-                        .map(|e| e.hi.unwrap_or(f64::INFINITY))
-                        .unwrap_or(f64::NAN)
-                })),
-            ),
-        ),
-        (
-            "best_certified.npy".to_string(),
-            npy(
-                "|b1",
-                &shape,
-                &pts.iter()
-                    .map(|p| p.best_certified as u8)
-                    .collect::<Vec<_>>(),
-            ),
-        ),
-        (
-            "status.npy".to_string(),
-            npy(
-                "|u1",
-                &shape,
-                &pts.iter().map(|p| p.status.code()).collect::<Vec<_>>(),
-            ),
-        ),
-    ];
-    zip_stored(&entries)
+    let mut z = crate::npz::Npz::new();
+    z.add_f64("x", &[xs.len()], &xs)?;
+    z.add_f64("y", &[ys.len()], &ys)?;
+    z.add_f64("z", &[zs.len()], &zs)?;
+    z.add_i64("valid_ccs", &shape, &c.valid_ccs)?;
+    z.add_i64("best_cc", &shape, &c.best.iter().map(cc_number).collect::<Vec<_>>())?;
+    z.add_i64(
+        "best_cables",
+        &shape6,
+        &c.best
+            .iter()
+            .flat_map(|b| b.unwrap_or([0; 6]).map(|v| v as i64))
+            .collect::<Vec<_>>(),
+    )?;
+    z.add_f64("index_lo", &shape, &c.index_lo)?;
+    z.add_f64("index_hi", &shape, &c.index_hi)?;
+    z.add_bool("best_certified", &shape, &c.best_certified)?;
+    z.add_u8("status", &shape, &c.status)?;
+    z.finish()
 }
 
-// ---------------------------------------------------------------------------------------
-// PNG: RGB, deflate with stored blocks.
-
-fn adler32(data: &[u8]) -> u32 {
-    let (mut a, mut b) = (1u32, 0u32);
-    for chunk in data.chunks(5552) {
-        for &x in chunk {
-            a += x as u32;
-            b += a;
-        }
-        a %= 65521;
-        b %= 65521;
-    }
-    (b << 16) | a
-}
-
-fn png_chunk(out: &mut Vec<u8>, kind: &[u8; 4], data: &[u8]) {
-    out.extend_from_slice(&(data.len() as u32).to_be_bytes());
-    let mut body = kind.to_vec();
-    body.extend_from_slice(data);
-    out.extend_from_slice(&body);
-    out.extend_from_slice(&crc32(&body).to_be_bytes());
-}
-
-fn png_rgb(width: usize, height: usize, rgb: &[u8]) -> Vec<u8> {
-    let mut raw = Vec::with_capacity(height * (3 * width + 1));
-    for row in rgb.chunks(3 * width) {
-        raw.push(0); // filter: none
-        raw.extend_from_slice(row);
-    }
-    let mut z = vec![0x78, 0x01];
-    let blocks: Vec<&[u8]> = raw.chunks(65535).collect();
-    for (i, blk) in blocks.iter().enumerate() {
-        z.push(if i + 1 == blocks.len() { 1 } else { 0 });
-        z.extend_from_slice(&(blk.len() as u16).to_le_bytes());
-        z.extend_from_slice(&(!(blk.len() as u16)).to_le_bytes());
-        z.extend_from_slice(blk);
-    }
-    z.extend_from_slice(&adler32(&raw).to_be_bytes());
-    let mut out = b"\x89PNG\r\n\x1a\n".to_vec();
-    let mut ihdr = Vec::new();
-    ihdr.extend_from_slice(&(width as u32).to_be_bytes());
-    ihdr.extend_from_slice(&(height as u32).to_be_bytes());
-    ihdr.extend_from_slice(&[8, 2, 0, 0, 0]); // 8 bits, RGB
-    png_chunk(&mut out, b"IHDR", &ihdr);
-    png_chunk(&mut out, b"IDAT", &z);
-    png_chunk(&mut out, b"IEND", &[]);
-    out
-}
-
-/// A blue-green-yellow ramp (viridis-like), `t` in [0, 1].
-fn ramp(t: f64) -> [u8; 3] {
-    const STOPS: [[f64; 3]; 5] = [
-        [68.0, 1.0, 84.0],
-        [59.0, 82.0, 139.0],
-        [33.0, 145.0, 140.0],
-        [94.0, 201.0, 98.0],
-        [253.0, 231.0, 37.0],
-    ];
-    let t = if t.is_finite() {
-        t.clamp(0.0, 1.0)
-    } else {
-        0.0
-    } * 4.0;
-    let k = (t.floor() as usize).min(3);
-    let f = t - k as f64;
-    std::array::from_fn(|c| (STOPS[k][c] + f * (STOPS[k + 1][c] - STOPS[k][c])).round() as u8)
-}
-
-/// The first z slice as a picture: cells coloured by the best index's lower bound, black
-/// lines between cells of different best CCs.
-fn png_map(r: &MapResult) -> Vec<u8> {
-    let (nx, ny) = (r.grid.x.2, r.grid.y.2);
-    let cell = (600 / nx.max(ny)).clamp(1, 40);
-    let (w, h) = (nx * cell, ny * cell);
-    let slice = &r.points[..nx * ny];
-    let top = slice
+/// The first z slice as a labelled picture: cells coloured by the best index's lower
+/// bound, black lines between cells of different best CCs, axes, legend and colour bar.
+fn png_map(
+    robot: &Robot,
+    grid: &Grid,
+    rotation: &cablerank::Rotation,
+    c: &Columns,
+) -> Result<Vec<u8>, String> {
+    use crate::figure::{render_png, viridis, ColourBar, Figure, Panel};
+    let (nx, ny) = (grid.x.2, grid.y.2);
+    let [xs, ys, _] = grid.values();
+    let top = c.index_lo[..nx * ny]
         .iter()
-        .filter_map(|p| p.index.map(|e| e.lo))
-        .fold(0.0, f64::max);
-    let colour = |p: &MapPoint| -> [u8; 3] {
-        match p.status {
-            PointStatus::Outside => [255, 255, 255],
-            PointStatus::NoValidCc => [160, 160, 160],
-            PointStatus::NotComputed => [0, 0, 0],
-            PointStatus::Undecided => [220, 40, 40],
-            PointStatus::Ok => ramp(if top > 0.0 {
-                p.index.map(|e| e.lo).unwrap_or(0.0) / top
-            } else {
-                0.0
-            }),
+        .filter(|v| v.is_finite())
+        .fold(0.0, |a: f64, b| a.max(*b));
+    const OUTSIDE: [u8; 3] = [255, 255, 255];
+    const NONE: [u8; 3] = [160, 160, 160];
+    const UNDECIDED: [u8; 3] = [220, 40, 40];
+    const NOT_COMPUTED: [u8; 3] = [0, 0, 0];
+    // Cell of grid point i along an axis: halfway to the neighbours.
+    let half = |v: &[f64], lo: f64, hi: f64| -> (f64, f64) {
+        if v.len() == 1 {
+            (lo - 0.5, hi + 0.5)
+        } else {
+            let h = 0.5 * (v[1] - v[0]);
+            (v[0] - h, v[v.len() - 1] + h)
         }
     };
-    let mut rgb = vec![0u8; 3 * w * h];
-    for py in 0..h {
-        let iy = ny - 1 - py / cell; // y up
-        for px in 0..w {
-            let ix = px / cell;
-            let p = &slice[iy * nx + ix];
-            let mut c = colour(p);
-            // region boundary: the last pixel column/row of a cell whose neighbour differs
-            let right =
-                px % cell == cell - 1 && ix + 1 < nx && slice[iy * nx + ix + 1].best != p.best;
-            let below = py % cell == cell - 1 && iy > 0 && slice[(iy - 1) * nx + ix].best != p.best;
-            if cell > 1 && (right || below) {
-                c = [0, 0, 0];
-            }
-            rgb[3 * (py * w + px)..3 * (py * w + px) + 3].copy_from_slice(&c);
+    let (x0, x1) = half(&xs, grid.x.0, grid.x.1);
+    let (y0, y1) = half(&ys, grid.y.0, grid.y.1);
+    let cell = |x: f64, y: f64| -> (usize, usize) {
+        let ix = (((x - x0) / (x1 - x0) * nx as f64).floor().max(0.0) as usize).min(nx - 1);
+        let iy = (((y - y0) / (y1 - y0) * ny as f64).floor().max(0.0) as usize).min(ny - 1);
+        (ix, iy)
+    };
+    let colour = move |x: f64, y: f64| -> Option<[u8; 3]> {
+        let (ix, iy) = cell(x, y);
+        let k = iy * nx + ix;
+        // A black line where the best CC differs from the right or the upper neighbour.
+        let edge = |jx: usize, jy: usize| c.best[jy * nx + jx] != c.best[k];
+        let fx = (x - x0) / (x1 - x0) * nx as f64 - ix as f64;
+        let fy = (y - y0) / (y1 - y0) * ny as f64 - iy as f64;
+        let w = 0.08;
+        if (fx > 1.0 - w && ix + 1 < nx && edge(ix + 1, iy))
+            || (fy > 1.0 - w && iy + 1 < ny && edge(ix, iy + 1))
+        {
+            return Some([0, 0, 0]);
         }
-    }
-    png_rgb(w, h, &rgb)
+        Some(match c.status[k] {
+            3 => OUTSIDE,
+            2 => NONE,
+            4 => NOT_COMPUTED,
+            1 => UNDECIDED,
+            _ => viridis(if top > 0.0 { c.index_lo[k] / top } else { 0.0 }),
+        })
+    };
+    let rpy = rotation.rpy_deg();
+    let fig = Figure {
+        title: format!(
+            "{}: robustness map at z = {} m (rpy {},{},{} deg), {} x {} points",
+            robot.name(),
+            crate::figure::num(grid.z.0),
+            rpy[0],
+            rpy[1],
+            rpy[2],
+            nx,
+            ny
+        ),
+        extent: [x0, x1, y0, y1],
+        x_label: "x (m)".into(),
+        y_label: "y (m)".into(),
+        panels: vec![Panel {
+            title: "certified lower bound of the best CC's index; lines: best CC changes".into(),
+            colour: Box::new(colour),
+            legend: vec![
+                (NONE, "no valid CC".into()),
+                (OUTSIDE, "outside (pose rejected)".into()),
+                (UNDECIDED, "undecided".into()),
+                (NOT_COMPUTED, "not computed (interrupted)".into()),
+            ],
+            bar: Some(ColourBar {
+                label: "best index >= (m)".into(),
+                lo: 0.0,
+                hi: top,
+                ramp: viridis,
+            }),
+        }],
+    };
+    render_png(&fig, 600)
 }
 
 #[cfg(test)]
@@ -788,16 +808,10 @@ mod tests {
     use super::*;
 
     #[test]
-    fn crc_and_adler_known_values() {
-        assert_eq!(crc32(b"123456789"), 0xCBF4_3926);
-        assert_eq!(adler32(b"Wikipedia"), 0x11E6_0398);
-    }
-
-    #[test]
-    fn npy_header_is_aligned() {
-        let a = npy("<f8", &[2, 3], &[0u8; 48]);
-        let hl = u16::from_le_bytes([a[8], a[9]]) as usize;
-        assert_eq!((10 + hl) % 64, 0);
-        assert_eq!(a[10 + hl - 1], b'\n');
+    fn columns_pad_marks_the_rest_not_computed() {
+        let mut c = Columns::default();
+        c.pad(3);
+        assert_eq!(c.status, vec![PointStatus::NotComputed.code(); 3]);
+        assert!(c.index_lo.iter().all(|v| v.is_nan()));
     }
 }

@@ -47,8 +47,13 @@ fn json_agrees_with_rank_index_only() {
         let r: Value = serde_json::from_slice(&r.stdout).unwrap();
         let best = &r["configurations"][0];
         assert_eq!(p["best_cc"], best["cables"], "at {pos:?}");
-        assert_eq!(p["index"]["lo"], best["index"]["lo"], "at {pos:?}");
-        assert_eq!(p["index"]["hi"], best["index"]["hi"], "at {pos:?}");
+        // Both certified to the tolerance: overlapping enclosures (the map shares one
+        // expansion of the determinants; the last bits may differ).
+        let f = |v: &Value| v.as_f64().unwrap();
+        let (lo, hi) = (f(&p["index"]["lo"]), f(&p["index"]["hi"]));
+        let (blo, bhi) = (f(&best["index"]["lo"]), f(&best["index"]["hi"]));
+        assert!(lo <= bhi && blo <= hi, "at {pos:?}");
+        assert!(hi - lo <= 1e-9 && bhi - blo <= 1e-9, "at {pos:?}");
         assert_eq!(p["status"], "ok");
     }
     assert_eq!(m["counts"]["ok"], 6);

@@ -1,5 +1,5 @@
 //! Integration tests of the robustness map (`criteria::map`), grouped by theme: agreement
-//! with `rank --index-only` at grid points (exactly); points the core rejects are `outside`,
+//! with `rank --index-only` at grid points (within the tolerance, both certified); points the core rejects are `outside`,
 //! not errors; the CSV round trip; cancellation; bad grids.
 
 mod common;
@@ -19,7 +19,7 @@ fn opts() -> ReachOptions {
 }
 
 #[test]
-fn agrees_with_rank_exactly() {
+fn agrees_with_rank_index_only() {
     let robot = common::example_robot();
     // 3 x 2 points around the paper's pose, at z = 2.
     let grid = Grid::new((-1.0, 1.0, 3), (0.0, 1.0, 2), (2.0, 2.0, 1)).unwrap();
@@ -46,10 +46,13 @@ fn agrees_with_rank_exactly() {
         assert_eq!(p.valid_ccs, valid.len(), "at {:?}", p.position);
         let best = valid[0];
         assert_eq!(p.best.as_ref(), Some(&best.cables), "at {:?}", p.position);
-        // The same numbers, bit for bit.
+        // The same index: both enclosures are certified, of width <= tol, so they overlap
+        // (the map's coefficients come from one shared expansion, `rank`'s from one at the
+        // point: the last bits may differ).
         let e = p.index.unwrap();
-        assert_eq!(e.lo.to_bits(), best.index.lo.to_bits());
-        assert_eq!(e.hi.map(f64::to_bits), best.index.hi.map(f64::to_bits));
+        let (h, bh) = (e.hi.unwrap(), best.index.hi.unwrap());
+        assert!(e.lo <= bh && best.index.lo <= h, "{e:?} vs {:?}", best.index);
+        assert!(h - e.lo <= 1e-9 && bh - best.index.lo <= 1e-9);
         assert_eq!(
             p.status,
             PointStatus::Ok,

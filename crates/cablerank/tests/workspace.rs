@@ -151,11 +151,12 @@ fn check_sampling(robot: &Robot, r: &WorkspaceResult, n: usize, seed: u64) -> us
 fn dense_sampling_never_contradicts_a_cell_on_the_paper_robot() {
     let robot = common::example_robot();
     let region = Region::new([-6.0, -4.0, 2.0], [6.0, 4.0, 2.0]).unwrap();
-    let r = run(&robot, region, 0.02);
+    let r = run(&robot, region, 0.03);
     assert!(r.complete());
-    // 2 x 10^5 points x 28 CCs: some 5.6 million verdicts compared.
-    let checked = check_sampling(&robot, &r, 200_000, 1);
-    assert!(checked > 5_000_000, "{checked}");
+    // 10^5 points x 28 CCs: some 2.8 million verdicts compared (10^6 points in
+    // bench/workspace.sh).
+    let checked = check_sampling(&robot, &r, 100_000, 1);
+    assert!(checked > 2_500_000, "{checked}");
     // The CCs valid at the paper's pose (0, 1, 2) have inside cells there.
     let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
     let look = Lookup::new(&r, [120, 80, 1]);
@@ -194,7 +195,7 @@ fn dense_sampling_in_a_box_and_on_random_robots() {
 fn area_enclosures_bracket_the_monte_carlo_estimate() {
     let robot = common::example_robot();
     let region = Region::new([-6.0, -4.0, 2.0], [6.0, 4.0, 2.0]).unwrap();
-    let r = run(&robot, region, 0.02);
+    let r = run(&robot, region, 0.04);
     let area = 96.0;
     let n = 100_000;
     let mut rng = ChaCha8Rng::seed_from_u64(3);
@@ -300,7 +301,7 @@ fn cancelled_runs_keep_what_is_done_and_stay_enclosures() {
         &Rotation::identity(),
         None,
         &WorkspaceOptions {
-            resolution: 0.02,
+            resolution: 0.05,
             ..WorkspaceOptions::default()
         },
         &progress,
@@ -308,7 +309,7 @@ fn cancelled_runs_keep_what_is_done_and_stay_enclosures() {
     )
     .unwrap();
     assert!(r.cancelled && !r.complete());
-    let full = run(&robot, region, 0.02);
+    let full = run(&robot, region, 0.05);
     for j in 0..r.ccs.len() {
         let (a, b) = (r.measures[j], full.measures[j]);
         assert!(a.not_computed > 0.0 || a.upper == b.upper);

@@ -1,24 +1,27 @@
 //! The robustness map: criterion 1 over a grid of positions at constant orientation. At
-//! every grid point, [`rank`] with `index_only: true` (the same function, so a map point
-//! agrees exactly with `cablerank rank --index-only` there): how many CCs are valid, which
-//! one has the best certified index, and that index's enclosure `[lo, hi]`.
+//! every grid point, what [`rank`](crate::criteria::rank) with `index_only: true` computes
+//! there: how many CCs are valid, which one has the best certified index, and that index's
+//! enclosure `[lo, hi]`. The CCs' determinants are expanded once, around the grid's centre,
+//! and shifted to each point ([`SharedExpansions`]): the same polynomials (SPEC section 1),
+//! so each point's enclosures are certified like `rank`'s and agree with them to the
+//! tolerance (their last bits may differ: the coefficients are enclosed along another route).
 //!
 //! Each point carries its status: `ok` (the best CC's index is certified and no CC is
 //! undecided), `undecided` (with the reason: an undecided CC, an index not certified),
 //! `no_valid_cc`, `outside` (the core rejects the pose: outside the frame, a cable that
 //! would not be suspended; part of a map, not an error) or `not_computed` (the run was
 //! cancelled first). The best CC is the one with the largest proven lower bound (the first
-//! of [`rank`]'s order); when its enclosure overlaps another valid CC's, `best_certified`
+//! of `rank`'s order); when its enclosure overlaps another valid CC's, `best_certified`
 //! is false: the choice is then not proven.
 //!
 //! Points are computed in parallel (rayon's global pool, `RAYON_NUM_THREADS`), results in
 //! grid order. The CSV layout of a map is here too (written and read back), as the robot's
 //! TOML is in `robot`. May depend on: `robot`, `statics`, `criteria::reach`.
 
-use crate::criteria::reach::{rank, Enclosure, ReachOptions};
+use crate::criteria::reach::{rank_with, Enclosure, ReachOptions, SharedPolynomials};
 use crate::error::{Error, Result, Source};
 use crate::robot::Robot;
-use crate::statics::{Pose, Rotation, Status};
+use crate::statics::{cc_polynomials, combinations, CcPolynomials, Pose, Rotation, Status};
 use rayon::prelude::*;
 use std::ops::Range;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -107,6 +110,15 @@ impl Grid {
         check_axis(x, "x")?;
         check_axis(y, "y")?;
         check_axis(z, "z")?;
+        if x.2.checked_mul(y.2).and_then(|n| n.checked_mul(z.2)).is_none() {
+            return Err(Error::argument(
+                "grid",
+                format!(
+                    "a grid of {} x {} x {} points is more than this machine can count",
+                    x.2, y.2, z.2
+                ),
+            ));
+        }
         Ok(Grid { x, y, z })
     }
 
@@ -250,21 +262,76 @@ impl MapResult {
     }
 }
 
-/// The map at one point: [`rank`] in index-only mode, summarised.
+/// The map at one point: [`rank`](crate::criteria::rank) in index-only mode, summarised.
 pub fn map_point(
     robot: &Robot,
     position: [f64; 3],
     rotation: &Rotation,
     opts: &ReachOptions,
 ) -> Result<MapPoint> {
+    map_point_with(robot, position, rotation, opts, None)
+}
+
+/// The CCs' determinants expanded once around one centre, shared by every point of a map:
+/// at constant orientation they are the same polynomials of the position (SPEC section 1),
+/// so each point shifts them ([`CcPolynomials::shifted`]) instead of expanding them anew.
+pub struct SharedExpansions {
+    ccs: Vec<Vec<usize>>,
+    polys: Vec<CcPolynomials>,
+}
+
+impl SharedExpansions {
+    /// Every 6-cable CC of the robot expanded around `centre` at `rotation`.
+    pub fn new(robot: &Robot, rotation: &Rotation, centre: [f64; 3]) -> SharedExpansions {
+        let ccs: Vec<Vec<usize>> = combinations(robot.num_cables(), 6)
+            .into_iter()
+            .map(|c| c.into_iter().map(|i| i + 1).collect())
+            .collect();
+        let polys = ccs
+            .iter()
+            .map(|c| cc_polynomials(robot, rotation, centre, c))
+            .collect();
+        SharedExpansions { ccs, polys }
+    }
+
+    /// The determinants of `cables` expanded around `position`.
+    pub fn at(&self, cables: &[usize], position: [f64; 3]) -> CcPolynomials {
+        let k = self
+            .ccs
+            .binary_search_by(|c| c.as_slice().cmp(cables))
+            .expect("a CC of the robot");
+        self.polys[k].shifted(position)
+    }
+}
+
+/// [`map_point`] with the CCs' expansions shared among the points of a map.
+pub fn map_point_shared(
+    robot: &Robot,
+    position: [f64; 3],
+    rotation: &Rotation,
+    opts: &ReachOptions,
+    shared: &SharedExpansions,
+) -> Result<MapPoint> {
+    let f = |c: &[usize]| shared.at(c, position);
+    map_point_with(robot, position, rotation, opts, Some(&f))
+}
+
+fn map_point_with(
+    robot: &Robot,
+    position: [f64; 3],
+    rotation: &Rotation,
+    opts: &ReachOptions,
+    shared: Option<&SharedPolynomials>,
+) -> Result<MapPoint> {
     let pose = Pose::with_rotation(position, *rotation)?;
-    let ranking = match rank(
+    let ranking = match rank_with(
         robot,
         &pose,
         &ReachOptions {
             index_only: true,
             ..*opts
         },
+        shared,
     ) {
         Ok(r) => r,
         // The pose is rejected by the core: a map point outside the workspace.
@@ -380,6 +447,9 @@ pub fn map_range(
         .max_radius
         .unwrap_or_else(|| robot.default_max_radius());
     let start = range.start;
+    // One expansion per CC, around the grid's centre, shared by every point.
+    let [xs, ys, zs] = [grid.x, grid.y, grid.z].map(|a| 0.5 * (a.0 + a.1));
+    let shared = SharedExpansions::new(robot, rotation, [xs, ys, zs]);
     let points: Vec<Result<MapPoint>> = range
         .into_par_iter()
         .map(|k| {
@@ -391,7 +461,7 @@ pub fn map_range(
                     Some("not computed: the run was cancelled".into()),
                 ));
             }
-            let p = map_point(robot, position, rotation, opts);
+            let p = map_point_shared(robot, position, rotation, opts, &shared);
             progress(1);
             p
         })

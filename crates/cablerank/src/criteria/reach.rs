@@ -593,6 +593,7 @@ fn reach_known(
     t: CcTensions,
     rmax: f64,
     opt: &ReachOptions,
+    shared: Option<&SharedPolynomials>,
 ) -> CcReach {
     if t.status != Status::Valid {
         let reason = t
@@ -610,7 +611,10 @@ fn reach_known(
             reason,
         };
     }
-    let polys = cc_polynomials(robot, &pose.rotation, pose.position, &t.cables);
+    let polys = match shared {
+        Some(f) => f(&t.cables),
+        None => cc_polynomials(robot, &pose.rotation, pose.position, &t.cables),
+    };
     let mut conditions = Vec::with_capacity(7);
     let items: Vec<(Condition, &Poly3)> = t
         .cables
@@ -733,18 +737,33 @@ fn reach_known(
 pub fn reach(robot: &Robot, pose: &Pose, cables: &[usize], opt: &ReachOptions) -> Result<CcReach> {
     let rmax = check_rmax(robot, opt)?;
     let t = statics::tensions(robot, pose, cables)?;
-    Ok(reach_known(robot, pose, t, rmax, opt))
+    Ok(reach_known(robot, pose, t, rmax, opt, None))
 }
+
+/// The determinants of a CC expanded around the pose, from elsewhere (a map shares one
+/// expansion per CC among its poses): `f(cables)` must return [`cc_polynomials`] of those
+/// cables around the pose's position, or an enclosure of them.
+pub(crate) type SharedPolynomials<'a> = dyn Fn(&[usize]) -> statics::CcPolynomials + Sync + 'a;
 
 /// Criterion 1 for every CC valid at the pose, ranked by decreasing index; undecided CCs
 /// follow with their reason; invalid CCs are left out.
 pub fn rank(robot: &Robot, pose: &Pose, opt: &ReachOptions) -> Result<Ranking> {
+    rank_with(robot, pose, opt, None)
+}
+
+/// [`rank`] with the CCs' polynomials given by `shared` (see [`SharedPolynomials`]).
+pub(crate) fn rank_with(
+    robot: &Robot,
+    pose: &Pose,
+    opt: &ReachOptions,
+    shared: Option<&SharedPolynomials>,
+) -> Result<Ranking> {
     let rmax = check_rmax(robot, opt)?;
     let all = configurations(robot, pose)?;
     let mut valid: Vec<CcReach> = all
         .iter()
         .filter(|t| t.status == Status::Valid)
-        .map(|t| reach_known(robot, pose, t.clone(), rmax, opt))
+        .map(|t| reach_known(robot, pose, t.clone(), rmax, opt, shared))
         .collect();
     valid.sort_by(|a, b| {
         b.index.lo.total_cmp(&a.index.lo).then_with(|| {
@@ -760,7 +779,7 @@ pub fn rank(robot: &Robot, pose: &Pose, opt: &ReachOptions) -> Result<Ranking> {
     let undecided = all
         .into_iter()
         .filter(|t| t.status == Status::Undecided)
-        .map(|t| reach_known(robot, pose, t, rmax, opt));
+        .map(|t| reach_known(robot, pose, t, rmax, opt, shared));
     valid.extend(undecided);
     Ok(Ranking {
         pose: *pose,

@@ -176,6 +176,39 @@ impl Poly3 {
         r
     }
 
+    /// The same polynomial in the shifted variable: `q(h) = p(d + h)` for every `d` in the
+    /// box `d` (each coefficient `q_a = sum_b c_b binom(b, a) d^(b - a)` enclosed over `d`), of
+    /// the same structural degree. Exact algebra with outward rounding: `q` encloses the
+    /// expansion of the exact polynomial around every point of `d`.
+    pub fn shift(&self, d: [Interval; 3]) -> Poly3 {
+        let e = exponents();
+        let pw: [Vec<Interval>; 3] = std::array::from_fn(|l| {
+            let mut v = vec![pt(1.0); self.deg + 1];
+            for k in 1..=self.deg {
+                v[k] = if k % 2 == 0 { v[k / 2].sqr() } else { v[k - 1] * d[l] };
+            }
+            v
+        });
+        let mut q = Poly3::zero(self.deg);
+        for (nb, c) in self.c.iter().enumerate() {
+            if c.inf() == 0.0 && c.sup() == 0.0 {
+                continue;
+            }
+            let b = e[nb];
+            for i in 0..=b[0] {
+                for j in 0..=b[1] {
+                    for l in 0..=b[2] {
+                        let f = binom(b[0], i) * binom(b[1], j) * binom(b[2], l);
+                        let g = pw[0][b[0] - i] * pw[1][b[1] - j] * pw[2][b[2] - l];
+                        let t = if f == 1.0 { *c * g } else { *c * pt(f) * g };
+                        q.c[monomial_index(i, j, l)] += t;
+                    }
+                }
+            }
+        }
+        q
+    }
+
     /// Enclosure of `p` at the box `x` by the natural extension of the monomial sum.
     pub fn eval_box(&self, x: &[Interval; 3]) -> Interval {
         let pw = powers(x, self.deg);
@@ -291,6 +324,20 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn shift_encloses_the_expansion_at_the_new_centre() {
+        let p = sample();
+        let d = [0.3, -0.7, 1.1];
+        let q = p.shift([pt(d[0]), pt(d[1]), pt(d[2])]);
+        for h in [[0.0, 0.0, 0.0], [0.5, -1.0, 2.0], [-2.0, 0.25, -0.5]] {
+            let v = f([d[0] + h[0], d[1] + h[1], d[2] + h[2]]);
+            assert!(q.eval_point(h).contains(v), "{h:?}");
+        }
+        // An interval shift encloses every point shift.
+        let wide = p.shift([iv(0.29, 0.31), pt(d[1]), pt(d[2])]);
+        assert!(wide.eval_point([0.01, 0.0, 0.0]).contains(f([0.3, d[1], d[2]])));
     }
 
     #[test]

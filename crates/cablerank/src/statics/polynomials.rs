@@ -182,3 +182,19 @@ pub fn cc_polynomials(
         tension,
     }
 }
+
+impl CcPolynomials {
+    /// The same determinants expanded around `c1` instead of `c0`: each polynomial shifted
+    /// by an enclosure of `c1 - c0` ([`Poly3::shift`]), so one exact expansion serves every
+    /// pose of a map (SPEC section 1: at constant orientation the determinants are the same
+    /// polynomials of the position).
+    pub fn shifted(&self, c1: [f64; 3]) -> CcPolynomials {
+        let d = [0, 1, 2].map(|k| pt(c1[k]) - pt(self.c0[k]));
+        CcPolynomials {
+            c0: c1,
+            cables: self.cables.clone(),
+            singularity: self.singularity.shift(d),
+            tension: self.tension.iter().map(|p| p.shift(d)).collect(),
+        }
+    }
+}
