@@ -14,12 +14,13 @@ Units: positions in m, the index in m, ``rpy`` in degrees; cables numbered from 
 from __future__ import annotations
 
 import itertools
+import numbers
 from dataclasses import dataclass
 from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-from ._native import Robot, _map_chunk
+from ._native import ArgumentError, Robot, _map_chunk
 
 Axis = Tuple[float, float, int]
 AxisLike = Union[float, int, Sequence[float]]
@@ -29,13 +30,26 @@ STATUS_NAMES = ("ok", "undecided", "no_valid_cc", "outside", "not_computed")
 
 
 def _axis(value: AxisLike, name: str) -> Axis:
-    if isinstance(value, (int, float)):
+    if isinstance(value, bool):
+        raise ArgumentError(f"grid axis {name}: expected a number or (lo, hi, n), found {value!r}")
+    if isinstance(value, numbers.Real):
         return (float(value), float(value), 1)
     try:
         lo, hi, n = value  # type: ignore[misc]
     except (TypeError, ValueError):
-        raise ValueError(f"grid axis {name}: expected a number or (lo, hi, n), found {value!r}") from None
-    return (float(lo), float(hi), int(n))
+        raise ArgumentError(f"grid axis {name}: expected a number or (lo, hi, n), found {value!r}") from None
+    # n must be a whole positive number: 2.5 points is an error, not 2.
+    if isinstance(n, bool) or not isinstance(n, numbers.Integral):
+        if isinstance(n, numbers.Real) and float(n).is_integer():
+            n = int(n)
+        else:
+            raise ArgumentError(f"grid axis {name}: n (the number of points) must be a whole number, found {n!r}")
+    if n < 1:
+        raise ArgumentError(f"grid axis {name}: n (the number of points) must be at least 1, found {n}")
+    try:
+        return (float(lo), float(hi), int(n))
+    except (TypeError, ValueError):
+        raise ArgumentError(f"grid axis {name}: lo and hi must be numbers in metres, found {lo!r}, {hi!r}") from None
 
 
 @dataclass(frozen=True)
@@ -81,8 +95,14 @@ def _as_grid(grid: Any) -> Grid:
     if isinstance(grid, Grid):
         return grid
     if isinstance(grid, dict):
+        missing = [k for k in ("x", "y", "z") if k not in grid]
+        if missing:
+            raise ArgumentError(f"grid: the dict lacks the axes {missing} (expected keys x, y, z)")
         return Grid(grid["x"], grid["y"], grid["z"])
-    x, y, z = grid
+    try:
+        x, y, z = grid
+    except (TypeError, ValueError):
+        raise ArgumentError(f"grid: expected a Grid, a dict {{'x', 'y', 'z'}} or three axes, found {grid!r}") from None
     return Grid(x, y, z)
 
 
@@ -237,7 +257,9 @@ def map(  # noqa: A001 - the name mirrors the Rust crate's `criteria::map`
     n = g.size
     if chunk_size is None:
         chunk_size = n if executor is None else 1000
-    chunk_size = max(1, int(chunk_size))
+    elif isinstance(chunk_size, bool) or not isinstance(chunk_size, numbers.Integral) or chunk_size < 1:
+        raise ArgumentError(f"chunk_size: expected a positive whole number of points per task, found {chunk_size!r}")
+    chunk_size = int(chunk_size)
     bounds = [(s, min(n, s + chunk_size)) for s in range(0, n, chunk_size)] or [(0, 0)]
     if executor is None:
         parts = [_compute_chunk(robot, axes, s, e, rpy_t, tol, max_radius, max_boxes) for s, e in bounds]

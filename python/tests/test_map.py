@@ -120,3 +120,19 @@ def test_cli_data_files_match(tmp_path, example_path, local: cablerank.MapResult
     assert lines[0] == "x,y,z,valid_ccs,best_cc,index_lo,index_hi,status"
     assert lines[13].split(",")[4] == "2 3 4 5 6 7"
     assert float(lines[13].split(",")[5]) == local.index_lo[0, 2, 2]
+
+
+@pytest.mark.parametrize(
+    "make, needle",
+    [
+        (lambda r: cablerank.Grid(x=(-1.0, 1.0, 2.5), y=0.0, z=2.0), "whole number"),
+        (lambda r: cablerank.Grid(x=(-1.0, 1.0, -3), y=0.0, z=2.0), "at least 1"),
+        (lambda r: cablerank.map(r, None), "grid"),
+        (lambda r: cablerank.map(r, {"x": 0.0, "y": 0.0}), "grid"),
+        (lambda r: cablerank.map(r, GRID, chunk_size=0), "chunk_size"),
+        (lambda r: cablerank.map(r, GRID, chunk_size=2.5), "chunk_size"),
+    ],
+)
+def test_bad_grids_and_chunks_are_clear_errors(robot: cablerank.Robot, make, needle: str) -> None:
+    with pytest.raises(cablerank.ArgumentError, match=needle):
+        make(robot)

@@ -264,3 +264,61 @@ pub fn category(k: usize) -> [u8; 3] {
     ];
     C[k % C.len()]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A picture a user can read alone: text (title, tick labels, legend) is drawn outside
+    /// the raster, and the colour bar's ramp appears beside the plot.
+    #[test]
+    fn labels_legend_and_colour_bar_are_drawn() {
+        let fig = Figure {
+            title: "title".into(),
+            extent: [0.0, 2.0, 0.0, 1.0],
+            x_label: "x (m)".into(),
+            y_label: "y (m)".into(),
+            panels: vec![Panel {
+                title: "panel".into(),
+                colour: Box::new(|x, _| Some(viridis(x / 2.0))),
+                legend: vec![([255, 0, 0], "red".into())],
+                bar: Some(ColourBar {
+                    label: "v".into(),
+                    lo: 0.0,
+                    hi: 1.0,
+                    ramp: viridis,
+                }),
+            }],
+        };
+        let png = match render_png(&fig, 200) {
+            Ok(p) => p,
+            // No font on this machine: the error says so (checked), nothing else to test.
+            Err(e) => {
+                assert!(e.contains("font"), "{e}");
+                return;
+            }
+        };
+        let img = tiny_skia::Pixmap::decode_png(&png).unwrap();
+        let (w, h) = (img.width(), img.height());
+        assert_eq!(w, LEFT + 200 + SIDE);
+        let px = |x: u32, y: u32| {
+            let p = img.pixel(x, y).unwrap();
+            [p.red(), p.green(), p.blue()]
+        };
+        let dark = |x0: u32, x1: u32, y0: u32, y1: u32| {
+            (y0..y1)
+                .flat_map(|y| (x0..x1).map(move |x| (x, y)))
+                .filter(|&(x, y)| px(x, y).iter().all(|&c| c < 100))
+                .count()
+        };
+        // title band, the y tick labels left of the plot, the x tick labels below it
+        assert!(dark(0, w, 0, 30) > 20);
+        assert!(dark(0, LEFT - 5, TOP, TOP + 100) > 20);
+        assert!(dark(LEFT, LEFT + 200, TOP + 100 + 5, h) > 20);
+        // the legend's red swatch
+        let red = (LEFT + 200..w)
+            .flat_map(|x| (TOP..TOP + 30).map(move |y| (x, y)))
+            .any(|(x, y)| px(x, y) == [255, 0, 0]);
+        assert!(red);
+    }
+}

@@ -182,11 +182,53 @@ fn ctrl_c_writes_what_is_done() {
         err.contains("interrupted") && err.contains("points not computed"),
         "{err}"
     );
+    // The CSV holds the points computed (streamed as they come), every one of them.
     let rows = cablerank::criteria::map::from_csv(&std::fs::read_to_string(&csv).unwrap()).unwrap();
-    assert_eq!(rows.len(), 40_000);
-    let done = rows
-        .iter()
-        .filter(|r| r.status != cablerank::criteria::PointStatus::NotComputed)
-        .count();
+    let done = rows.len();
     assert!(done > 0 && done < 40_000, "{done} done");
+    assert!(rows
+        .iter()
+        .all(|r| r.status != cablerank::criteria::PointStatus::NotComputed));
+    // The summary says how many were computed, not the size of the grid.
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        out.contains(&format!("{done} of 40000 points computed")),
+        "{out}"
+    );
+}
+
+#[test]
+fn huge_maps_are_refused_before_any_work() {
+    let e = example();
+    // 10^8 points: refused without --yes, with an estimate, at once.
+    let t = std::time::Instant::now();
+    let o = cablerank(&[
+        "map", &e, "--z", "2", "--x=-6:6:10000", "--y=-4:4:10000",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("--yes") && err.contains("100000000 points"), "{err}");
+    // 10^12 points with --json: refused for memory even with --yes.
+    let o = cablerank(&[
+        "map", &e, "--z", "2", "--x=-6:6:1000000", "--y=-4:4:1000000", "--json", "--yes",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("memory"));
+    // --z 1:2:1000000 (was a capacity-overflow panic).
+    let o = cablerank(&["map", &e, "--z", "1:2:1000000", "--x=-6:6:121", "--y=-4:4:81"]);
+    assert_eq!(o.status.code(), Some(1), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(t.elapsed().as_secs() < 20);
+}
+
+#[test]
+fn output_paths_are_checked_before_the_work() {
+    let e = example();
+    for flag in ["--data", "--out"] {
+        let file = if flag == "--data" { "m.csv" } else { "m.png" };
+        let missing = format!("/nonexistent-dir-cablerank/{file}");
+        let o = cablerank(&["map", &e, "--z", "2", "--x=-6:6:121", "--y=-4:4:81", flag, &missing]);
+        assert_eq!(o.status.code(), Some(1));
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains(flag) && err.contains("does not exist"), "{err}");
+    }
 }

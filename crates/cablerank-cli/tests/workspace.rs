@@ -1,0 +1,153 @@
+//! Integration tests of `cablerank workspace`: the JSON's enclosures agree with the point
+//! statuses of `cablerank ccs`, the data files (NPZ, CSV, GeoJSON) and the picture, Ctrl-C,
+//! and bad input naming the flag.
+
+mod common;
+use common::{cablerank, example};
+use serde_json::Value;
+use std::path::PathBuf;
+use std::process::{Command, Stdio};
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("cablerank-ws-test-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d.join(name)
+}
+
+#[test]
+fn json_enclosures_and_agreement_with_ccs() {
+    let e = example();
+    let csv = tmp("ws.csv");
+    let o = cablerank(&[
+        "workspace", &e, "--z", "2", "--x=-1:1", "--y=0:2", "--resolution", "0.05", "--json",
+        "--data", csv.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    let w: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let confs = w["configurations"].as_array().unwrap();
+    assert_eq!(confs.len(), 28);
+    for c in confs {
+        let a = &c["area"];
+        let (lo, hi) = (a["inside"].as_f64().unwrap(), a["upper"].as_f64().unwrap());
+        assert!(0.0 <= lo && lo <= hi && hi <= 4.0 + 1e-12, "{c}");
+    }
+    // CCs valid at (0, 1, 2) (certified by `ccs`) have a positive upper bound there; the
+    // invalid ones are not inside at the cell of that point (from the CSV).
+    let ccs = cablerank(&["ccs", &e, "--pose", "0,1,2", "--json"]);
+    let ccs: Value = serde_json::from_slice(&ccs.stdout).unwrap();
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "x_lo,x_hi,y_lo,y_hi,z_lo,z_hi,inside,boundary,best_cc,index_lo"
+    );
+    let at: Vec<Vec<&str>> = lines
+        .map(|l| l.split(',').collect::<Vec<_>>())
+        .filter(|f| {
+            let n = |i: usize| f[i].parse::<f64>().unwrap();
+            n(0) <= 0.0 && 0.0 <= n(1) && n(2) <= 1.0 && 1.0 <= n(3)
+        })
+        .collect();
+    assert!(!at.is_empty());
+    for c in ccs["configurations"].as_array().unwrap() {
+        let cables: Vec<String> = c["cables"].as_array().unwrap().iter().map(|v| v.to_string()).collect();
+        let name = cables.join("-");
+        for f in &at {
+            let inside = f[6].split(' ').any(|x| x == name);
+            match c["status"].as_str().unwrap() {
+                "valid" => assert!(inside || f[7].split(' ').any(|x| x == name), "{name}"),
+                "invalid" => assert!(!inside, "{name}"),
+                _ => {}
+            }
+        }
+    }
+}
+
+#[test]
+fn data_files_and_picture() {
+    let e = example();
+    let (npz, geo, png) = (tmp("ws.npz"), tmp("ws.geojson"), tmp("ws.png"));
+    let o = cablerank(&[
+        "workspace", &e, "--z", "2", "--x=-1:1", "--y=0:1", "--resolution", "0.05",
+        "--cc", "3,4,5,6,7,8", "--cc", "2,3,4,5,6,7",
+        "--data", npz.to_str().unwrap(), "--out", png.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.contains("3 4 5 6 7 8") && out.contains("inside"), "{out}");
+    let z = std::fs::read(&npz).unwrap();
+    assert!(z.starts_with(b"PK\x03\x04"));
+    for name in ["lo.npy", "hi.npy", "status.npy", "ccs.npy", "best.npy", "index_lo.npy"] {
+        assert!(z.windows(name.len()).any(|w| w == name.as_bytes()), "{name}");
+    }
+    assert!(std::fs::read(&png).unwrap().starts_with(b"\x89PNG\r\n\x1a\n"));
+    let o = cablerank(&[
+        "workspace", &e, "--z", "2", "--x=-1:1", "--y=0:1", "--resolution", "0.05",
+        "--cc", "3,4,5,6,7,8", "--data", geo.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0));
+    let g: Value = serde_json::from_slice(&std::fs::read(&geo).unwrap()).unwrap();
+    let feats = g["features"].as_array().unwrap();
+    assert!(!feats.is_empty());
+    assert_eq!(feats[0]["geometry"]["type"], "Polygon");
+}
+
+#[test]
+fn volume_with_zrange() {
+    let e = example();
+    let o = cablerank(&[
+        "workspace", &e, "--zrange", "1.5:2.5", "--x=-1:1", "--y=0:1", "--resolution", "0.1",
+        "--cc", "3,4,5,6,7,8", "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    let w: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let v = &w["configurations"][0]["volume"];
+    assert!(v["inside"].as_f64().unwrap() > 0.0 && v["upper"].as_f64().unwrap() <= 2.0 + 1e-12);
+    assert_eq!(w["region"]["dims"], 3);
+}
+
+#[test]
+fn ctrl_c_keeps_what_is_done_and_says_incomplete() {
+    let e = example();
+    let child = Command::new(env!("CARGO_BIN_EXE_cablerank"))
+        .args(["workspace", &e, "--zrange", "0.5:5", "--resolution", "0.01", "--json"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    assert!(Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap()
+        .success());
+    let t = std::time::Instant::now();
+    let o = child.wait_with_output().unwrap();
+    assert!(t.elapsed().as_secs_f64() < 10.0, "stopped after {:?}", t.elapsed());
+    assert_eq!(o.status.code(), Some(130), "{}", String::from_utf8_lossy(&o.stderr));
+    let w: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(w["complete"], false);
+    assert!(w["configurations"][0]["volume"]["not_computed"].as_f64().unwrap() > 0.0);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("incomplete"));
+}
+
+#[test]
+fn bad_input_exits_1_naming_the_flag() {
+    let e = example();
+    for (args, needle) in [
+        (vec!["--z", "2", "--x=1:0"], "--x"),
+        (vec!["--z", "a"], "--z"),
+        (vec!["--z", "2", "--resolution", "0"], "--resolution"),
+        (vec!["--z", "2", "--cc", "1,2,3,4,5,9"], "--cc"),
+        (vec!["--z", "2", "--data", "w.txt"], "--data"),
+        (vec!["--z", "2", "--out", "/nonexistent-dir-cablerank/w.png"], "--out"),
+        (vec!["--zrange", "2:1"], "--zrange"),
+    ] {
+        let mut all = vec!["workspace", e.as_str()];
+        all.extend(args.iter().copied());
+        let o = cablerank(&all);
+        assert_eq!(o.status.code(), Some(1), "{all:?}: {}", String::from_utf8_lossy(&o.stderr));
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.starts_with("cablerank: error:") && err.contains(needle), "{all:?}: {err}");
+    }
+}
