@@ -69,13 +69,15 @@ def _cc_name(cables: Sequence[int]) -> str:
     return " ".join(str(int(c)) for c in cables)
 
 
-def _axes(ax: Any, projection: Optional[str] = None, figsize: Tuple[float, float] = (7.0, 5.0)) -> Any:
+def _axes(ax: Any, projection: Optional[str] = None, figsize: Tuple[float, float] = (7.0, 5.0), layout: Optional[str] = None) -> Any:
     if ax is not None:
         if projection == "3d" and getattr(ax, "name", "") != "3d":
             raise ValueError("cablerank.plot.robot draws in 3D: give an Axes made with projection='3d', or ax=None")
         return ax
     plt = _pyplot()
-    fig = plt.figure(figsize=figsize)
+    # layout="constrained" makes room for a legend and a colour bar beside the axes, so a
+    # figure saved with the default settings keeps them whole.
+    fig = plt.figure(figsize=figsize, layout=layout) if layout else plt.figure(figsize=figsize)
     return fig.add_subplot(projection=projection) if projection else fig.add_subplot()
 
 
@@ -108,7 +110,7 @@ def map(result: Any, ax: Any = None, *, z_index: int = 0, kind: str = "index", l
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
-    ax = _axes(ax, figsize=(8.0, 5.6))
+    ax = _axes(ax, figsize=(10.0, 5.6), layout="constrained")
     x, y = np.asarray(result.x, float), np.asarray(result.y, float)
     xe, ye = _edges(x), _edges(y)
     status = np.asarray(result.status[z_index])
@@ -167,7 +169,9 @@ def map(result: Any, ax: Any = None, *, z_index: int = 0, kind: str = "index", l
     ax.set_ylabel("y (m)")
     ax.set_title(f"{result.robot.name}: best CC and its index at z = {result.z[z_index]:g} m")
     if legend:
-        ax.legend(handles=legend, title="best CC regions" if order else None, fontsize=8, title_fontsize=8, loc="upper left", bbox_to_anchor=(1.22 if kind == "index" else 1.02, 1.0), borderaxespad=0.0, prop={"family": "monospace", "size": 8})
+        # Left of the colour bar's label when there is one; constrained layout keeps both in
+        # the saved figure.
+        ax.legend(handles=legend, title="best CC regions" if order else None, fontsize=8, title_fontsize=8, loc="upper left", bbox_to_anchor=(1.30 if kind == "index" else 1.02, 1.0), borderaxespad=0.0, prop={"family": "monospace", "size": 8})
     return ax
 
 

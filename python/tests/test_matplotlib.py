@@ -205,3 +205,15 @@ def test_results_know_their_path(arc: cablerank.PathSegments, circle_ranking: ca
     assert arc.path.description == "(cos(t), sin(t), 2)"
     assert circle_ranking.path.range == (0.0, 2 * math.pi)
     assert robot.plan(circle_ranking.path).path.range == circle_ranking.path.range
+
+
+@pytest.mark.parametrize("kind", ["index", "cc"])
+def test_map_saved_with_default_settings_keeps_its_legend_and_labels(small_map: cablerank.MapResult, tmp_path: Path, kind: str) -> None:
+    ax = cp.map(small_map, kind=kind)
+    fig = ax.figure
+    fig.savefig(tmp_path / "m.png")  # default settings: no bbox_inches="tight"
+    renderer = fig.canvas.get_renderer()
+    page = fig.bbox
+    for artist in [ax.get_legend(), ax.xaxis.label, ax.yaxis.label, ax.title]:
+        bb = artist.get_window_extent(renderer)
+        assert page.x0 - 1 <= bb.x0 and bb.x1 <= page.x1 + 1 and page.y0 - 1 <= bb.y0 and bb.y1 <= page.y1 + 1, f"{artist} is cut: {bb} outside {page}"

@@ -377,3 +377,24 @@ fn bad_options_are_errors_naming_the_quantity() {
     .unwrap_err();
     assert!(e.to_string().contains("cc"), "{e}");
 }
+
+/// The acceptance run of the issue (bench/workspace.sh runs it; a minute or more): the
+/// paper's robot at z = 2 over 12 m x 8 m at 1 cm, 10^6 random points never contradict a
+/// cell, and the boundary share of every CC is under 2% of the rectangle.
+#[test]
+#[ignore]
+fn acceptance_a_million_points_at_one_centimetre() {
+    let robot = common::example_robot();
+    let region = Region::new([-6.0, -4.0, 2.0], [6.0, 4.0, 2.0]).unwrap();
+    let r = run(&robot, region, 0.01);
+    assert!(r.complete());
+    let checked = check_sampling(&robot, &r, 1_000_000, 42);
+    assert!(checked > 25_000_000, "{checked}");
+    let worst = r
+        .measures
+        .iter()
+        .map(|m| m.boundary / 96.0)
+        .fold(0.0, f64::max);
+    assert!(worst < 0.02, "boundary share {worst}");
+    println!("verdicts compared: {checked}; largest boundary share: {:.4}%", 100.0 * worst);
+}
