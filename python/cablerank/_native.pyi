@@ -891,3 +891,35 @@ def _map_chunk(
     max_boxes: int = 200_000,
 ) -> Dict[str, Any]:
     """Points ``start..stop`` (x fastest) of the grid as flat arrays; see ``cablerank.map``."""
+
+# --- certified workspace (native half of cablerank.workspace, in cablerank/_workspace.py) ---
+
+def _workspace_blocks(x: Tuple[float, float], y: Tuple[float, float], z: Tuple[float, float]) -> int:
+    """Number of blocks of the region (each range ``(lo, hi)`` in m; ``z`` lo = hi for a slice)."""
+
+def _workspace_chunk(
+    robot: Robot,
+    x: Tuple[float, float],
+    y: Tuple[float, float],
+    z: Tuple[float, float],
+    start: int,
+    stop: int,
+    rpy: Optional[_Angles] = None,
+    ccs: Optional[Sequence[Sequence[int]]] = None,
+    resolution: float = 0.01,
+    max_cell: Optional[float] = None,
+    max_cells: int = 20_000_000,
+    max_radius: Optional[float] = None,
+) -> Dict[str, Any]:
+    """The cells of the blocks ``start..stop`` as arrays; see ``cablerank.workspace``."""
+
+def _workspace_join(
+    robot: Robot,
+    x: Tuple[float, float],
+    y: Tuple[float, float],
+    z: Tuple[float, float],
+    parts: Sequence[Dict[str, Any]],
+    rpy: Optional[_Angles] = None,
+    seconds: float = 0.0,
+) -> Dict[str, Any]:
+    """Join the parts in block order: the ``cablerank workspace --json`` document, plus ``arrays``."""

@@ -73,7 +73,7 @@ class WorkspaceResult:
             if c["cables"] == want:
                 m = c[self.measure]
                 return (m["inside"], m["upper"])
-        raise ArgumentError(f"cc: {want} is not among the CCs of this workspace")
+        raise ArgumentError(f"cables: {want} is not among the CCs of this workspace")
 
     def to_dict(self) -> Dict[str, Any]:
         """The document of ``cablerank workspace --json`` (plain Python)."""
@@ -96,7 +96,7 @@ def workspace(
     zrange: Optional[Sequence[float]] = None,
     x: Optional[Sequence[float]] = None,
     y: Optional[Sequence[float]] = None,
-    cc: Optional[Sequence[Sequence[int]]] = None,
+    ccs: Optional[Sequence[Sequence[int]]] = None,
     rpy: Optional[Sequence[float]] = None,
     resolution: float = 0.01,
     max_cell: Optional[float] = None,
@@ -107,7 +107,7 @@ def workspace(
 ) -> WorkspaceResult:
     """The certified workspace of each CC of ``robot`` over the rectangle ``x`` x ``y`` at
     height ``z`` (m), or over the box with ``zrange=(lo, hi)``, at the orientation ``rpy``
-    (degrees); ``x`` and ``y`` default to the anchors' range. ``cc``: only these CCs (lists
+    (degrees); ``x`` and ``y`` default to the anchors' range. ``ccs``: only these CCs (lists
     of six cables from 1). ``resolution``: the largest boundary cell (m). ``executor``: None
     to compute here (all cores), or a ``concurrent.futures``-style executor or a
     ``dask.distributed.Client``; ``blocks_per_task`` (default: all the blocks locally, 16
@@ -131,7 +131,7 @@ def workspace(
     region = (xr, yr, zr)
     kw: Dict[str, Any] = {
         "rpy": None if rpy is None else tuple(float(a) for a in rpy),
-        "cc": None if cc is None else [[int(c) for c in s] for s in cc],
+        "ccs": None if ccs is None else [[int(c) for c in s] for s in ccs],
         "resolution": float(resolution),
         "max_cell": None if max_cell is None else float(max_cell),
         "max_cells": int(max_cells),

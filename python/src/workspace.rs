@@ -11,8 +11,7 @@ use crate::errors::{to_py_err, ToPyResult};
 use crate::robot::PyRobot;
 use crate::{json_to_py, vec3};
 use cablerank::criteria::workspace::{
-    workspace_blocks, workspace_range, Cell, CellStatus, Region, WorkspaceOptions,
-    WorkspaceResult,
+    workspace_blocks, workspace_range, Cell, CellStatus, Region, WorkspaceOptions, WorkspaceResult,
 };
 use cablerank::{Error, Rotation};
 use numpy::ndarray::Array2;
@@ -53,7 +52,7 @@ fn _workspace_blocks(x: Range2, y: Range2, z: Range2) -> PyResult<usize> {
 /// `index_lo` (float64, (n,), m), and `ccs`, `examined`, `cancelled`, `incomplete`,
 /// `max_cell`, `max_radius`.
 #[pyfunction]
-#[pyo3(signature = (robot, x, y, z, start, stop, rpy = None, cc = None, resolution = 0.01, max_cell = None, max_cells = 20_000_000, max_radius = None))]
+#[pyo3(signature = (robot, x, y, z, start, stop, rpy = None, ccs = None, resolution = 0.01, max_cell = None, max_cells = 20_000_000, max_radius = None))]
 #[allow(clippy::too_many_arguments)]
 fn _workspace_chunk<'py>(
     py: Python<'py>,
@@ -64,7 +63,7 @@ fn _workspace_chunk<'py>(
     start: usize,
     stop: usize,
     rpy: Option<&Bound<'py, PyAny>>,
-    cc: Option<Vec<Vec<usize>>>,
+    ccs: Option<Vec<Vec<usize>>>,
     resolution: f64,
     max_cell: Option<f64>,
     max_cells: i64,
@@ -95,7 +94,7 @@ fn _workspace_chunk<'py>(
                 &inner,
                 &reg,
                 &rot,
-                cc.as_deref(),
+                ccs.as_deref(),
                 &opts,
                 start..stop,
                 &|_| {},
@@ -159,11 +158,7 @@ fn status_of(code: u8) -> PyResult<CellStatus> {
     })
 }
 
-fn part_from(
-    part: &Bound<'_, PyDict>,
-    reg: Region,
-    rot: Rotation,
-) -> PyResult<WorkspaceResult> {
+fn part_from(part: &Bound<'_, PyDict>, reg: Region, rot: Rotation) -> PyResult<WorkspaceResult> {
     let get = |k: &str| {
         part.get_item(k)?.ok_or_else(|| {
             to_py_err(Error::argument(

@@ -82,7 +82,9 @@ fn hex(c: [u8; 3]) -> String {
 pub fn render_png(fig: &Figure, plot_width: u32) -> Result<Vec<u8>, String> {
     let [x0, x1, y0, y1] = fig.extent;
     let pw = plot_width.max(100);
-    let ph = (((y1 - y0) / (x1 - x0)) * pw as f64).round().clamp(60.0, 2000.0) as u32;
+    let ph = (((y1 - y0) / (x1 - x0)) * pw as f64)
+        .round()
+        .clamp(60.0, 2000.0) as u32;
     let panel_w = LEFT + pw + SIDE;
     let legend_rows = fig
         .panels
@@ -210,14 +212,20 @@ pub fn render_png(fig: &Figure, plot_width: u32) -> Result<Vec<u8>, String> {
         let db = opt.fontdb_mut();
         db.load_system_fonts();
         if db.is_empty() {
-            return Err("no font found in the system's font directories (e.g. /usr/share/fonts): \
+            return Err(
+                "no font found in the system's font directories (e.g. /usr/share/fonts): \
 the labels cannot be drawn in a PNG; install a font (Debian: fonts-dejavu-core)"
-                .to_string());
+                    .to_string(),
+            );
         }
         db.set_sans_serif_family("DejaVu Sans");
     }
     let tree = usvg::Tree::from_str(&s, &opt).map_err(|e| format!("cannot read the SVG: {e}"))?;
-    resvg::render(&tree, tiny_skia::Transform::identity(), &mut pixmap.as_mut());
+    resvg::render(
+        &tree,
+        tiny_skia::Transform::identity(),
+        &mut pixmap.as_mut(),
+    );
     pixmap
         .encode_png()
         .map_err(|e| format!("cannot encode the PNG: {e}"))
@@ -232,7 +240,11 @@ pub fn viridis(t: f64) -> [u8; 3] {
         [94.0, 201.0, 98.0],
         [253.0, 231.0, 37.0],
     ];
-    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 } * 4.0;
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    } * 4.0;
     let k = (t.floor() as usize).min(3);
     let f = t - k as f64;
     std::array::from_fn(|c| (STOPS[k][c] + f * (STOPS[k + 1][c] - STOPS[k][c])).round() as u8)

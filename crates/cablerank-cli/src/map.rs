@@ -10,7 +10,9 @@
 //! NPZ: npyz and zip ([`crate::npz`]); PNG: [`crate::figure`] (tiny-skia, the png crate).
 
 use crate::text::{shared_digits, sig};
-use cablerank::criteria::map::{map_range, parse_axis, to_csv, Grid, MapPoint, MapResult, PointStatus};
+use cablerank::criteria::map::{
+    map_range, parse_axis, to_csv, Grid, MapPoint, MapResult, PointStatus,
+};
 use cablerank::criteria::ReachOptions;
 use cablerank::statics::combinations;
 use cablerank::{Error, Robot};
@@ -424,16 +426,22 @@ fn run(a: &MapArgs) -> Result<(String, i32), String> {
     let mut stats = Stats::new();
     let mut cols = Columns::default();
     let mut points: Vec<MapPoint> = Vec::new();
-    let mut max_radius = opt
-        .max_radius
-        .unwrap_or_else(|| robot.default_max_radius());
+    let mut max_radius = opt.max_radius.unwrap_or_else(|| robot.default_max_radius());
     let mut done = 0;
     let mut first = true;
     let chunk = CHUNK * threads;
     while done < n {
         let end = (done + chunk).min(n);
-        let r = map_range(&robot, &grid, &rotation, &opt, done..end, &progress, &CANCEL)
-            .map_err(s)?;
+        let r = map_range(
+            &robot,
+            &grid,
+            &rotation,
+            &opt,
+            done..end,
+            &progress,
+            &CANCEL,
+        )
+        .map_err(s)?;
         max_radius = r.max_radius;
         let computed: Vec<&MapPoint> = r
             .points
@@ -462,7 +470,12 @@ fn run(a: &MapArgs) -> Result<(String, i32), String> {
             }
         }
         if a.json {
-            points.extend(r.points.iter().filter(|p| p.status != PointStatus::NotComputed).cloned());
+            points.extend(
+                r.points
+                    .iter()
+                    .filter(|p| p.status != PointStatus::NotComputed)
+                    .cloned(),
+            );
         }
         if r.cancelled {
             break;
@@ -479,7 +492,16 @@ fn run(a: &MapArgs) -> Result<(String, i32), String> {
     if let (Some(w), Some(path)) = (csv.as_mut(), &a.data) {
         w.flush()
             .map_err(|e| format!("--data {path}: cannot write the file: {e}"))?;
-        writeln!(notes, "wrote {path}{}", if cancelled { format!(" ({computed} computed points)") } else { String::new() }).unwrap();
+        writeln!(
+            notes,
+            "wrote {path}{}",
+            if cancelled {
+                format!(" ({computed} computed points)")
+            } else {
+                String::new()
+            }
+        )
+        .unwrap();
     }
     if columns {
         cols.pad(n);
@@ -491,7 +513,8 @@ fn run(a: &MapArgs) -> Result<(String, i32), String> {
         writeln!(notes, "wrote {path}").unwrap();
     }
     if let Some(path) = &a.out {
-        let png = png_map(&robot, &grid, &rotation, &cols).map_err(|e| format!("--out {path}: {e}"))?;
+        let png =
+            png_map(&robot, &grid, &rotation, &cols).map_err(|e| format!("--out {path}: {e}"))?;
         std::fs::write(path, png)
             .map_err(|e| format!("--out {path}: cannot write the file: {e}"))?;
         writeln!(notes, "wrote {path}").unwrap();
@@ -585,7 +608,12 @@ fn summary(
     )
     .unwrap();
     if st.not_proven_best > 0 {
-        writeln!(t, "best CC not proven best (overlapping enclosures or undecided CCs) at {} points", st.not_proven_best).unwrap();
+        writeln!(
+            t,
+            "best CC not proven best (overlapping enclosures or undecided CCs) at {} points",
+            st.not_proven_best
+        )
+        .unwrap();
     }
     if !st.regions.is_empty() {
         let mut rows: Vec<_> = st.regions.iter().collect();
@@ -657,7 +685,9 @@ pub fn map_json(robot: &Robot, r: &MapResult, seconds: f64, total: usize) -> Val
         counts.insert(s, 0usize);
     }
     for p in &r.points {
-        *counts.get_mut(p.status.as_str()).expect("every status counted") += 1;
+        *counts
+            .get_mut(p.status.as_str())
+            .expect("every status counted") += 1;
     }
     let computed: usize = r.points.len() - counts["not_computed"];
     *counts.get_mut("not_computed").expect("counted") = total - computed;
@@ -696,7 +726,11 @@ fn npz(robot: &Robot, grid: &Grid, c: &Columns) -> Result<Vec<u8>, String> {
     z.add_f64("y", &[ys.len()], &ys)?;
     z.add_f64("z", &[zs.len()], &zs)?;
     z.add_i64("valid_ccs", &shape, &c.valid_ccs)?;
-    z.add_i64("best_cc", &shape, &c.best.iter().map(cc_number).collect::<Vec<_>>())?;
+    z.add_i64(
+        "best_cc",
+        &shape,
+        &c.best.iter().map(cc_number).collect::<Vec<_>>(),
+    )?;
     z.add_i64(
         "best_cables",
         &shape6,

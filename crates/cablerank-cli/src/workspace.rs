@@ -158,10 +158,7 @@ pub(crate) fn check_output(path: &str, flag: &str, exts: &[&str]) -> Result<(), 
     if !dir.is_dir() {
         return Err(Error::argument(
             flag,
-            format!(
-                "the directory {} of {path:?} does not exist",
-                dir.display()
-            ),
+            format!("the directory {} of {path:?} does not exist", dir.display()),
         ));
     }
     if p.is_dir() {
@@ -218,11 +215,10 @@ fn run(a: &WorkspaceArgs) -> Result<(String, i32), String> {
             })?;
     }
     let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(s)?;
-    let ccs = a
-        .cc
-        .iter()
-        .map(|t| crate::paths::parse_cc(t))
-        .collect::<Result<Vec<_>, _>>()?;
+    let ccs =
+        a.cc.iter()
+            .map(|t| crate::paths::parse_cc(t))
+            .collect::<Result<Vec<_>, _>>()?;
     if let Some(d) = &a.data {
         check_output(d, "--data", &[".npz", ".csv", ".geojson"]).map_err(s)?;
     }
@@ -264,7 +260,7 @@ fn run(a: &WorkspaceArgs) -> Result<(String, i32), String> {
     };
     // Checks before the work (the CCs' cables, the options).
     cablerank::criteria::workspace::workspace_ccs(&robot, ccs_opt)
-        .map_err(|e| e.to_string().replacen("cc:", "--cc:", 1))?;
+        .map_err(|e| e.to_string().replacen("ccs:", "--cc:", 1))?;
     opts.check().map_err(|e| {
         let t = e.to_string();
         for (core, flag) in [
@@ -326,7 +322,8 @@ fn run(a: &WorkspaceArgs) -> Result<(String, i32), String> {
     }
     if let Some(path) = &a.out {
         let png = picture(&robot, &r).map_err(|e| format!("--out {path}: {e}"))?;
-        std::fs::write(path, png).map_err(|e| format!("--out {path}: cannot write the file: {e}"))?;
+        std::fs::write(path, png)
+            .map_err(|e| format!("--out {path}: cannot write the file: {e}"))?;
         writeln!(notes, "wrote {path}").unwrap();
     }
     let code = if let Some(why) = &r.incomplete {
@@ -524,8 +521,7 @@ fn cc_list(r: &WorkspaceResult, k: usize, s: CellStatus) -> Vec<&Vec<usize>> {
 }
 
 fn to_csv(r: &WorkspaceResult) -> String {
-    let mut s =
-        String::from("x_lo,x_hi,y_lo,y_hi,z_lo,z_hi,inside,boundary,best_cc,index_lo\n");
+    let mut s = String::from("x_lo,x_hi,y_lo,y_hi,z_lo,z_hi,inside,boundary,best_cc,index_lo\n");
     let join = |v: Vec<&Vec<usize>>| {
         v.iter()
             .map(|c| {
@@ -538,9 +534,7 @@ fn to_csv(r: &WorkspaceResult) -> String {
             .join(" ")
     };
     for (k, c) in r.cells.iter().enumerate() {
-        let best = r.best[k]
-            .map(|j| join(vec![&r.ccs[j]]))
-            .unwrap_or_default();
+        let best = r.best[k].map(|j| join(vec![&r.ccs[j]])).unwrap_or_default();
         let idx = if r.index_lo[k].is_nan() {
             String::new()
         } else {
@@ -679,7 +673,10 @@ fn picture(robot: &Robot, r: &WorkspaceResult) -> Result<Vec<u8>, String> {
             legend.push((category(11), format!("{} other CCs", best.len() - 11)));
         }
         if single {
-            legend = vec![([31, 119, 180], format!("CC {}: inside (proven)", cc_text(&r.ccs[0])))];
+            legend = vec![(
+                [31, 119, 180],
+                format!("CC {}: inside (proven)", cc_text(&r.ccs[0])),
+            )];
         }
         legend.push((BOUNDARY, "boundary: no CC proven valid".into()));
         legend.push((NONE, "no CC valid (proven)".into()));

@@ -202,21 +202,41 @@ fn huge_maps_are_refused_before_any_work() {
     let e = example();
     // 10^8 points: refused without --yes, with an estimate, at once.
     let t = std::time::Instant::now();
-    let o = cablerank(&[
-        "map", &e, "--z", "2", "--x=-6:6:10000", "--y=-4:4:10000",
-    ]);
+    let o = cablerank(&["map", &e, "--z", "2", "--x=-6:6:10000", "--y=-4:4:10000"]);
     assert_eq!(o.status.code(), Some(1));
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("--yes") && err.contains("100000000 points"), "{err}");
+    assert!(
+        err.contains("--yes") && err.contains("100000000 points"),
+        "{err}"
+    );
     // 10^12 points with --json: refused for memory even with --yes.
     let o = cablerank(&[
-        "map", &e, "--z", "2", "--x=-6:6:1000000", "--y=-4:4:1000000", "--json", "--yes",
+        "map",
+        &e,
+        "--z",
+        "2",
+        "--x=-6:6:1000000",
+        "--y=-4:4:1000000",
+        "--json",
+        "--yes",
     ]);
     assert_eq!(o.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&o.stderr).contains("memory"));
     // --z 1:2:1000000 (was a capacity-overflow panic).
-    let o = cablerank(&["map", &e, "--z", "1:2:1000000", "--x=-6:6:121", "--y=-4:4:81"]);
-    assert_eq!(o.status.code(), Some(1), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = cablerank(&[
+        "map",
+        &e,
+        "--z",
+        "1:2:1000000",
+        "--x=-6:6:121",
+        "--y=-4:4:81",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     assert!(t.elapsed().as_secs() < 20);
 }
 
@@ -226,9 +246,21 @@ fn output_paths_are_checked_before_the_work() {
     for flag in ["--data", "--out"] {
         let file = if flag == "--data" { "m.csv" } else { "m.png" };
         let missing = format!("/nonexistent-dir-cablerank/{file}");
-        let o = cablerank(&["map", &e, "--z", "2", "--x=-6:6:121", "--y=-4:4:81", flag, &missing]);
+        let o = cablerank(&[
+            "map",
+            &e,
+            "--z",
+            "2",
+            "--x=-6:6:121",
+            "--y=-4:4:81",
+            flag,
+            &missing,
+        ]);
         assert_eq!(o.status.code(), Some(1));
         let err = String::from_utf8_lossy(&o.stderr);
-        assert!(err.contains(flag) && err.contains("does not exist"), "{err}");
+        assert!(
+            err.contains(flag) && err.contains("does not exist"),
+            "{err}"
+        );
     }
 }

@@ -19,10 +19,24 @@ fn json_enclosures_and_agreement_with_ccs() {
     let e = example();
     let csv = tmp("ws.csv");
     let o = cablerank(&[
-        "workspace", &e, "--z", "2", "--x=-1:1", "--y=0:2", "--resolution", "0.05", "--json",
-        "--data", csv.to_str().unwrap(),
+        "workspace",
+        &e,
+        "--z",
+        "2",
+        "--x=-1:1",
+        "--y=0:2",
+        "--resolution",
+        "0.05",
+        "--json",
+        "--data",
+        csv.to_str().unwrap(),
     ]);
-    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let w: Value = serde_json::from_slice(&o.stdout).unwrap();
     let confs = w["configurations"].as_array().unwrap();
     assert_eq!(confs.len(), 28);
@@ -50,7 +64,12 @@ fn json_enclosures_and_agreement_with_ccs() {
         .collect();
     assert!(!at.is_empty());
     for c in ccs["configurations"].as_array().unwrap() {
-        let cables: Vec<String> = c["cables"].as_array().unwrap().iter().map(|v| v.to_string()).collect();
+        let cables: Vec<String> = c["cables"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.to_string())
+            .collect();
         let name = cables.join("-");
         for f in &at {
             let inside = f[6].split(' ').any(|x| x == name);
@@ -68,22 +87,65 @@ fn data_files_and_picture() {
     let e = example();
     let (npz, geo, png) = (tmp("ws.npz"), tmp("ws.geojson"), tmp("ws.png"));
     let o = cablerank(&[
-        "workspace", &e, "--z", "2", "--x=-1:1", "--y=0:1", "--resolution", "0.05",
-        "--cc", "3,4,5,6,7,8", "--cc", "2,3,4,5,6,7",
-        "--data", npz.to_str().unwrap(), "--out", png.to_str().unwrap(),
+        "workspace",
+        &e,
+        "--z",
+        "2",
+        "--x=-1:1",
+        "--y=0:1",
+        "--resolution",
+        "0.05",
+        "--cc",
+        "3,4,5,6,7,8",
+        "--cc",
+        "2,3,4,5,6,7",
+        "--data",
+        npz.to_str().unwrap(),
+        "--out",
+        png.to_str().unwrap(),
     ]);
-    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let out = String::from_utf8_lossy(&o.stdout);
-    assert!(out.contains("3 4 5 6 7 8") && out.contains("inside"), "{out}");
+    assert!(
+        out.contains("3 4 5 6 7 8") && out.contains("inside"),
+        "{out}"
+    );
     let z = std::fs::read(&npz).unwrap();
     assert!(z.starts_with(b"PK\x03\x04"));
-    for name in ["lo.npy", "hi.npy", "status.npy", "ccs.npy", "best.npy", "index_lo.npy"] {
-        assert!(z.windows(name.len()).any(|w| w == name.as_bytes()), "{name}");
+    for name in [
+        "lo.npy",
+        "hi.npy",
+        "status.npy",
+        "ccs.npy",
+        "best.npy",
+        "index_lo.npy",
+    ] {
+        assert!(
+            z.windows(name.len()).any(|w| w == name.as_bytes()),
+            "{name}"
+        );
     }
-    assert!(std::fs::read(&png).unwrap().starts_with(b"\x89PNG\r\n\x1a\n"));
+    assert!(std::fs::read(&png)
+        .unwrap()
+        .starts_with(b"\x89PNG\r\n\x1a\n"));
     let o = cablerank(&[
-        "workspace", &e, "--z", "2", "--x=-1:1", "--y=0:1", "--resolution", "0.05",
-        "--cc", "3,4,5,6,7,8", "--data", geo.to_str().unwrap(),
+        "workspace",
+        &e,
+        "--z",
+        "2",
+        "--x=-1:1",
+        "--y=0:1",
+        "--resolution",
+        "0.05",
+        "--cc",
+        "3,4,5,6,7,8",
+        "--data",
+        geo.to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(0));
     let g: Value = serde_json::from_slice(&std::fs::read(&geo).unwrap()).unwrap();
@@ -96,10 +158,24 @@ fn data_files_and_picture() {
 fn volume_with_zrange() {
     let e = example();
     let o = cablerank(&[
-        "workspace", &e, "--zrange", "1.5:2.5", "--x=-1:1", "--y=0:1", "--resolution", "0.1",
-        "--cc", "3,4,5,6,7,8", "--json",
+        "workspace",
+        &e,
+        "--zrange",
+        "1.5:2.5",
+        "--x=-1:1",
+        "--y=0:1",
+        "--resolution",
+        "0.1",
+        "--cc",
+        "3,4,5,6,7,8",
+        "--json",
     ]);
-    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let w: Value = serde_json::from_slice(&o.stdout).unwrap();
     let v = &w["configurations"][0]["volume"];
     assert!(v["inside"].as_f64().unwrap() > 0.0 && v["upper"].as_f64().unwrap() <= 2.0 + 1e-12);
@@ -110,7 +186,15 @@ fn volume_with_zrange() {
 fn ctrl_c_keeps_what_is_done_and_says_incomplete() {
     let e = example();
     let child = Command::new(env!("CARGO_BIN_EXE_cablerank"))
-        .args(["workspace", &e, "--zrange", "0.5:5", "--resolution", "0.01", "--json"])
+        .args([
+            "workspace",
+            &e,
+            "--zrange",
+            "0.5:5",
+            "--resolution",
+            "0.01",
+            "--json",
+        ])
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
@@ -123,11 +207,25 @@ fn ctrl_c_keeps_what_is_done_and_says_incomplete() {
         .success());
     let t = std::time::Instant::now();
     let o = child.wait_with_output().unwrap();
-    assert!(t.elapsed().as_secs_f64() < 10.0, "stopped after {:?}", t.elapsed());
-    assert_eq!(o.status.code(), Some(130), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        t.elapsed().as_secs_f64() < 10.0,
+        "stopped after {:?}",
+        t.elapsed()
+    );
+    assert_eq!(
+        o.status.code(),
+        Some(130),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let w: Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(w["complete"], false);
-    assert!(w["configurations"][0]["volume"]["not_computed"].as_f64().unwrap() > 0.0);
+    assert!(
+        w["configurations"][0]["volume"]["not_computed"]
+            .as_f64()
+            .unwrap()
+            > 0.0
+    );
     assert!(String::from_utf8_lossy(&o.stderr).contains("incomplete"));
 }
 
@@ -140,14 +238,25 @@ fn bad_input_exits_1_naming_the_flag() {
         (vec!["--z", "2", "--resolution", "0"], "--resolution"),
         (vec!["--z", "2", "--cc", "1,2,3,4,5,9"], "--cc"),
         (vec!["--z", "2", "--data", "w.txt"], "--data"),
-        (vec!["--z", "2", "--out", "/nonexistent-dir-cablerank/w.png"], "--out"),
+        (
+            vec!["--z", "2", "--out", "/nonexistent-dir-cablerank/w.png"],
+            "--out",
+        ),
         (vec!["--zrange", "2:1"], "--zrange"),
     ] {
         let mut all = vec!["workspace", e.as_str()];
         all.extend(args.iter().copied());
         let o = cablerank(&all);
-        assert_eq!(o.status.code(), Some(1), "{all:?}: {}", String::from_utf8_lossy(&o.stderr));
+        assert_eq!(
+            o.status.code(),
+            Some(1),
+            "{all:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
         let err = String::from_utf8_lossy(&o.stderr);
-        assert!(err.starts_with("cablerank: error:") && err.contains(needle), "{all:?}: {err}");
+        assert!(
+            err.starts_with("cablerank: error:") && err.contains(needle),
+            "{all:?}: {err}"
+        );
     }
 }

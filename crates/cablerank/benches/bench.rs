@@ -10,6 +10,11 @@
 //! (g) criterion 1 over the disk of radius 0.4 around (1, 0, 2) in the plane z = 2 (the
 //!     paper's circle filled in) for the CC 3 4 5 6 7 8 (`criteria::surface_reach`, tol 1e-9 m;
 //!     includes its validity check on the whole disk).
+//! (h) the map's points: 11 points along y = 1 at z = 2, criterion 1 index only, each with
+//!     its own expansion of the CCs' determinants (`map_point`) or shifting one shared
+//!     expansion (`map_point_shared`, what `criteria::map` does);
+//! (i) the certified workspace of the 28 CCs over the 12 m x 8 m slice at z = 2, resolution
+//!     5 cm (`criteria::workspace`, all cores).
 //!
 //! Before the measurements, `main` computes once what the table needs besides times (boxes
 //! processed, valid CCs, the agreement of the float baseline with the certified values) and
@@ -243,6 +248,51 @@ fn benches(c: &mut Criterion) {
                 &rot,
                 &cc,
                 &SurfaceReachOptions::default(),
+            )
+            .unwrap()
+        })
+    });
+    // (h) the map's points, with and without the shared expansion
+    let row: Vec<[f64; 3]> = (0..11).map(|i| [-5.0 + i as f64, 1.0, 2.0]).collect();
+    let id = cablerank::Rotation::identity();
+    g.bench_function("map_11_points_own_expansions", |b| {
+        b.iter(|| {
+            for p in &row {
+                cablerank::criteria::map_point(black_box(&robot), *p, &id, &fast).unwrap();
+            }
+        })
+    });
+    let shared = cablerank::criteria::map::SharedExpansions::new(&robot, &id, [0.0, 0.0, 2.0]);
+    g.bench_function("map_11_points_shared_expansions", |b| {
+        b.iter(|| {
+            for p in &row {
+                cablerank::criteria::map::map_point_shared(
+                    black_box(&robot),
+                    *p,
+                    &id,
+                    &fast,
+                    &shared,
+                )
+                .unwrap();
+            }
+        })
+    });
+    // (i) the certified workspace, 12 m x 8 m at 5 cm
+    let region = cablerank::criteria::Region::new([-6.0, -4.0, 2.0], [6.0, 4.0, 2.0]).unwrap();
+    let never = std::sync::atomic::AtomicBool::new(false);
+    g.bench_function("workspace_12x8_5cm", |b| {
+        b.iter(|| {
+            cablerank::criteria::workspace(
+                black_box(&robot),
+                &region,
+                &id,
+                None,
+                &cablerank::criteria::WorkspaceOptions {
+                    resolution: 0.05,
+                    ..Default::default()
+                },
+                &|_| {},
+                &never,
             )
             .unwrap()
         })

@@ -51,7 +51,11 @@ fn agrees_with_rank_index_only() {
         // point: the last bits may differ).
         let e = p.index.unwrap();
         let (h, bh) = (e.hi.unwrap(), best.index.hi.unwrap());
-        assert!(e.lo <= bh && best.index.lo <= h, "{e:?} vs {:?}", best.index);
+        assert!(
+            e.lo <= bh && best.index.lo <= h,
+            "{e:?} vs {:?}",
+            best.index
+        );
         assert!(h - e.lo <= 1e-9 && bh - best.index.lo <= 1e-9);
         assert_eq!(
             p.status,

@@ -49,7 +49,8 @@ impl Lookup {
         let step: [f64; 3] =
             std::array::from_fn(|k| ((r.region.hi[k] - lo[k]) / n[k] as f64).max(1e-300));
         let mut buckets = vec![vec![]; n[0] * n[1] * n[2]];
-        let idx = |k: usize, v: f64| (((v - lo[k]) / step[k]).floor().max(0.0) as usize).min(n[k] - 1);
+        let idx =
+            |k: usize, v: f64| (((v - lo[k]) / step[k]).floor().max(0.0) as usize).min(n[k] - 1);
         for (c, cell) in r.cells.iter().enumerate() {
             let a: [usize; 3] = std::array::from_fn(|k| idx(k, cell.lo[k]));
             let b: [usize; 3] = std::array::from_fn(|k| idx(k, cell.hi[k]));
@@ -69,7 +70,11 @@ impl Lookup {
         }
     }
 
-    fn cells_at<'a>(&'a self, r: &'a WorkspaceResult, p: [f64; 3]) -> impl Iterator<Item = usize> + 'a {
+    fn cells_at<'a>(
+        &'a self,
+        r: &'a WorkspaceResult,
+        p: [f64; 3],
+    ) -> impl Iterator<Item = usize> + 'a {
         let i: [usize; 3] = std::array::from_fn(|k| {
             (((p[k] - self.lo[k]) / self.step[k]).floor().max(0.0) as usize).min(self.n[k] - 1)
         });
@@ -91,7 +96,8 @@ fn float_verdict(robot: &Robot, p: [f64; 3], cables: &[usize]) -> Option<bool> {
         .cables()
         .iter()
         .all(|c| p[2] + c.attachment[2] < c.anchor[2] - m);
-    let outside_frame = p[0] < lo[0] - m || p[0] > hi[0] + m || p[1] < lo[1] - m || p[1] > hi[1] + m;
+    let outside_frame =
+        p[0] < lo[0] - m || p[0] > hi[0] + m || p[1] < lo[1] - m || p[1] > hi[1] + m;
     if outside_frame
         || robot
             .cables()
@@ -123,8 +129,9 @@ fn check_sampling(robot: &Robot, r: &WorkspaceResult, n: usize, seed: u64) -> us
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut checked = 0;
     for _ in 0..n {
-        let p: [f64; 3] =
-            std::array::from_fn(|k| r.region.lo[k] + rng.gen::<f64>() * (r.region.hi[k] - r.region.lo[k]));
+        let p: [f64; 3] = std::array::from_fn(|k| {
+            r.region.lo[k] + rng.gen::<f64>() * (r.region.hi[k] - r.region.lo[k])
+        });
         let cells: Vec<usize> = look.cells_at(r, p).collect();
         assert!(!cells.is_empty(), "no cell contains {p:?}");
         for (j, cc) in r.ccs.iter().enumerate() {
@@ -208,7 +215,9 @@ fn area_enclosures_bracket_the_monte_carlo_estimate() {
         assert!(m.inside <= m.upper && m.upper <= area * (1.0 + 1e-12));
         let hits = pts
             .iter()
-            .filter(|p| common::float_tensions(&robot, **p, cc).is_some_and(|t| t.iter().all(|x| *x > 0.0)))
+            .filter(|p| {
+                common::float_tensions(&robot, **p, cc).is_some_and(|t| t.iter().all(|x| *x > 0.0))
+            })
             .count();
         let est = area * hits as f64 / n as f64;
         // 5 standard deviations of the binomial estimate, plus one sample's area.
@@ -222,7 +231,11 @@ fn area_enclosures_bracket_the_monte_carlo_estimate() {
             m.upper
         );
         // The boundary is thin: the enclosure is tight.
-        assert!(m.boundary < 0.04 * area, "CC {cc:?}: boundary {} m2", m.boundary);
+        assert!(
+            m.boundary < 0.04 * area,
+            "CC {cc:?}: boundary {} m2",
+            m.boundary
+        );
         if m.inside > 0.0 {
             some_valid += 1;
         }
@@ -241,18 +254,50 @@ fn blocks_and_threads_do_not_change_the_result() {
     };
     let never = AtomicBool::new(false);
     let rot = Rotation::identity();
-    let whole = workspace(&robot, &region, &rot, Some(&ccs), &opts, &no_progress, &never).unwrap();
+    let whole = workspace(
+        &robot,
+        &region,
+        &rot,
+        Some(&ccs),
+        &opts,
+        &no_progress,
+        &never,
+    )
+    .unwrap();
     let n = workspace_blocks(&region).len();
     let parts: Vec<_> = [0..n / 3, n / 3..n / 2, n / 2..n]
         .into_iter()
-        .map(|rg| workspace_range(&robot, &region, &rot, Some(&ccs), &opts, rg, &no_progress, &never).unwrap())
+        .map(|rg| {
+            workspace_range(
+                &robot,
+                &region,
+                &rot,
+                Some(&ccs),
+                &opts,
+                rg,
+                &no_progress,
+                &never,
+            )
+            .unwrap()
+        })
         .collect();
     let joined = WorkspaceResult::join(parts).unwrap();
     let one = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
         .build()
         .unwrap()
-        .install(|| workspace(&robot, &region, &rot, Some(&ccs), &opts, &no_progress, &never).unwrap());
+        .install(|| {
+            workspace(
+                &robot,
+                &region,
+                &rot,
+                Some(&ccs),
+                &opts,
+                &no_progress,
+                &never,
+            )
+            .unwrap()
+        });
     for other in [&joined, &one] {
         assert_eq!(whole.cells, other.cells);
         assert_eq!(whole.status, other.status);
@@ -277,10 +322,18 @@ fn the_best_cc_has_the_largest_index_bound_and_it_is_a_lower_bound() {
         let b = r.best[c].expect("a CC is inside around (0, 1, 2)");
         let lo = r.index_lo[c];
         let cc = &r.ccs[b];
-        let reach = ranking.configurations.iter().find(|x| &x.cables == cc).unwrap();
+        let reach = ranking
+            .configurations
+            .iter()
+            .find(|x| &x.cables == cc)
+            .unwrap();
         assert!(lo <= reach.index.hi.unwrap(), "{lo} > {:?}", reach.index);
         // The bound is useful: within 0.2 m of the index for a cell of 2-8 cm.
-        assert!(lo > reach.index.lo - 0.2 - r.cells[c].width(), "{lo} vs {:?}", reach.index);
+        assert!(
+            lo > reach.index.lo - 0.2 - r.cells[c].width(),
+            "{lo} vs {:?}",
+            reach.index
+        );
     }
 }
 
@@ -375,7 +428,7 @@ fn bad_options_are_errors_naming_the_quantity() {
         &never,
     )
     .unwrap_err();
-    assert!(e.to_string().contains("cc"), "{e}");
+    assert!(e.to_string().starts_with("ccs"), "{e}");
 }
 
 /// The acceptance run of the issue (bench/workspace.sh runs it; a minute or more): the
@@ -396,5 +449,8 @@ fn acceptance_a_million_points_at_one_centimetre() {
         .map(|m| m.boundary / 96.0)
         .fold(0.0, f64::max);
     assert!(worst < 0.02, "boundary share {worst}");
-    println!("verdicts compared: {checked}; largest boundary share: {:.4}%", 100.0 * worst);
+    println!(
+        "verdicts compared: {checked}; largest boundary share: {:.4}%",
+        100.0 * worst
+    );
 }

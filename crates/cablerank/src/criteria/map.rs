@@ -110,7 +110,11 @@ impl Grid {
         check_axis(x, "x")?;
         check_axis(y, "y")?;
         check_axis(z, "z")?;
-        if x.2.checked_mul(y.2).and_then(|n| n.checked_mul(z.2)).is_none() {
+        if x.2
+            .checked_mul(y.2)
+            .and_then(|n| n.checked_mul(z.2))
+            .is_none()
+        {
             return Err(Error::argument(
                 "grid",
                 format!(

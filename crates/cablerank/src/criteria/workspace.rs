@@ -76,14 +76,13 @@ impl Region {
             if !(lo[k].is_finite() && hi[k].is_finite()) {
                 return Err(Error::argument(
                     name,
-                    format!("expected finite bounds in metres, found {}:{}", lo[k], hi[k]),
+                    format!(
+                        "expected finite bounds in metres, found {}:{}",
+                        lo[k], hi[k]
+                    ),
                 ));
             }
-            let ok = if k < 2 {
-                lo[k] < hi[k]
-            } else {
-                lo[k] <= hi[k]
-            };
+            let ok = if k < 2 { lo[k] < hi[k] } else { lo[k] <= hi[k] };
             if !ok {
                 return Err(Error::argument(
                     name,
@@ -589,9 +588,9 @@ pub fn workspace_ccs(robot: &Robot, ccs: Option<&[Vec<usize>]>) -> Result<Vec<Ve
     match ccs {
         Some(list) => {
             if list.is_empty() {
-                return Err(Error::argument("cc", "expected at least one CC"));
+                return Err(Error::argument("ccs", "expected at least one CC"));
             }
-            list.iter().map(|c| check_cc(robot, c, "cc")).collect()
+            list.iter().map(|c| check_cc(robot, c, "ccs")).collect()
         }
         None => Ok(combinations(robot.num_cables(), 6)
             .into_iter()

@@ -185,7 +185,11 @@ impl Poly3 {
         let pw: [Vec<Interval>; 3] = std::array::from_fn(|l| {
             let mut v = vec![pt(1.0); self.deg + 1];
             for k in 1..=self.deg {
-                v[k] = if k % 2 == 0 { v[k / 2].sqr() } else { v[k - 1] * d[l] };
+                v[k] = if k % 2 == 0 {
+                    v[k / 2].sqr()
+                } else {
+                    v[k - 1] * d[l]
+                };
             }
             v
         });
@@ -337,7 +341,9 @@ mod tests {
         }
         // An interval shift encloses every point shift.
         let wide = p.shift([iv(0.29, 0.31), pt(d[1]), pt(d[2])]);
-        assert!(wide.eval_point([0.01, 0.0, 0.0]).contains(f([0.3, d[1], d[2]])));
+        assert!(wide
+            .eval_point([0.01, 0.0, 0.0])
+            .contains(f([0.3, d[1], d[2]])));
     }
 
     #[test]
@@ -556,7 +562,6 @@ impl TaylorForm {
         }
         0.0
     }
-
 }
 
 /// The monomials of a box `m + [-r, r]` shared by every expansion on it: `m^g` and the
