@@ -42,7 +42,7 @@ def test_package_files_ship() -> None:
 
 
 #: Exported names written in pure Python (typed inline, not in the native stub).
-PURE_PYTHON = {"map", "Grid", "MapResult"}
+PURE_PYTHON = {"map", "Grid", "MapResult", "workspace", "WorkspaceResult", "CELL_STATUS_NAMES"}
 
 
 def test_every_exported_name_is_in_the_stub() -> None:
