@@ -63,7 +63,7 @@ pub struct WorkspaceArgs {
     #[arg(long, value_name = "M", allow_hyphen_values = true)]
     pub resolution: Option<String>,
 
-    /// Cells where a CC is valid are split down to this width for the index, m (default: longest side / 128)
+    /// Cells where a CC is valid are split down to this width for the index, m (default: longest side / 128, / 48 for a box)
     #[arg(long, value_name = "M", allow_hyphen_values = true)]
     pub max_cell: Option<String>,
 

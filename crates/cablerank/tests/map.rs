@@ -172,12 +172,23 @@ fn cancellation_returns_partial_results() {
     let computed = m.computed();
     assert_eq!(computed, done.load(Ordering::SeqCst));
     assert!((3..20).contains(&computed), "computed {computed}");
+    // Each point computed is exactly the point function with the map's shared expansion
+    // (around the grid's centre).
+    let rot = Rotation::identity();
+    let shared = cablerank::criteria::map::SharedExpansions::new(&robot, &rot, [0.0, 0.5, 2.0]);
     for (k, p) in m.points.iter().enumerate() {
         assert_eq!(p.position, grid.point(k));
         if p.status != PointStatus::NotComputed {
             assert_eq!(
                 p,
-                &map_point(&robot, p.position, &Rotation::identity(), &opts()).unwrap()
+                &cablerank::criteria::map::map_point_shared(
+                    &robot,
+                    p.position,
+                    &rot,
+                    &opts(),
+                    &shared
+                )
+                .unwrap()
             );
         }
     }

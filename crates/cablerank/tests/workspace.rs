@@ -142,7 +142,11 @@ fn check_sampling(robot: &Robot, r: &WorkspaceResult, n: usize, seed: u64) -> us
                 let s = r.cell_status(c, j);
                 checked += 1;
                 assert!(
-                    !(v && s == CellStatus::Outside) && !(!v && s == CellStatus::Inside),
+                    s != if v {
+                        CellStatus::Outside
+                    } else {
+                        CellStatus::Inside
+                    },
                     "CC {cc:?} at {p:?}: float says {} but cell {:?} is {}",
                     if v { "valid" } else { "invalid" },
                     r.cells[c],

@@ -54,8 +54,10 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 pub const DEFAULT_RESOLUTION: f64 = 0.01;
 /// Default cell budget (cells examined, all blocks together).
 pub const DEFAULT_MAX_CELLS: usize = 20_000_000;
-/// Default number of `max_cell` per longest side of the region.
+/// Default number of `max_cell` per longest side of the region: a slice, a box (coarser:
+/// the index bounds of a box are computed on as many cells as a slice's, not 128 times more).
 pub const DEFAULT_CELLS_PER_SIDE: f64 = 128.0;
+pub const DEFAULT_CELLS_PER_SIDE_3D: f64 = 48.0;
 /// Blocks per longest side of the region (the unit of parallel work and of progress).
 const BLOCKS_PER_SIDE: f64 = 16.0;
 
@@ -129,7 +131,7 @@ pub struct WorkspaceOptions {
     /// Boundary cells are at most this wide (every side), m. Default 0.01.
     pub resolution: f64,
     /// Cells where some CC is inside are split down to this width, for the index's
-    /// granularity, m; `None`: the region's longest side / 128.
+    /// granularity, m; `None`: the region's longest side / 128 (a slice) or / 48 (a box).
     pub max_cell: Option<f64>,
     /// Budget: cells examined in all. What it leaves open is `not_computed`, with the reason.
     pub max_cells: usize,
@@ -665,7 +667,14 @@ pub fn workspace_range(
         .collect();
     let max_cell = opts
         .max_cell
-        .unwrap_or(region.longest_side() / DEFAULT_CELLS_PER_SIDE)
+        .unwrap_or(
+            region.longest_side()
+                / if region.dims() == 2 {
+                    DEFAULT_CELLS_PER_SIDE
+                } else {
+                    DEFAULT_CELLS_PER_SIDE_3D
+                },
+        )
         .max(opts.resolution);
     let rmax = opts
         .max_radius
