@@ -237,9 +237,10 @@ def map(  # noqa: A001 - the name mirrors the Rust crate's `criteria::map`
     chunk_size: Optional[int] = None,
 ) -> MapResult:
     """The robustness map of ``robot`` over ``grid`` at constant orientation ``rpy``
-    (degrees): at every point, exactly what ``robot.rank(point, index_only=True)`` gives
-    (the number of valid CCs, the best CC by the largest proven lower bound of the index,
-    its index enclosure, and the point's status).
+    (degrees): at every point, what ``robot.rank(point, index_only=True)`` gives (the
+    number of valid CCs, the best CC by the largest proven lower bound of the index, its
+    index enclosure, and the point's status; the enclosures agree with ``rank``'s to
+    ``tol``: the map shares one expansion of the determinants among its points).
 
     ``grid``: a ``Grid``, a dict ``{"x": .., "y": .., "z": ..}`` or a triple, each axis
     ``(lo, hi, n)`` in m or one number. ``executor``: None to compute here (all cores), or

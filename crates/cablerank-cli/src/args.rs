@@ -178,7 +178,8 @@ cablerank uncertain examples/merlet2015-8cable.toml --circle 1,0,2,0.4 --t 0:0.3
     #[command(
         long_about = "Robustness map: criterion 1 over a grid of positions of the platform \
 reference point, at constant orientation (a horizontal slice with one --z value, or a 3D box).\n\n\
-At every point, exactly what `cablerank rank --index-only` computes there: the CCs proven valid, \
+At every point, what `cablerank rank --index-only` computes there (the enclosures agree with it to \
+--tol: the CCs' determinants are expanded once and shifted to each point): the CCs proven valid, \
 the best one (the largest proven lower bound of the index) and its index enclosure [lo, hi]. \
 Each point has a status: `ok` (index certified, every CC decided), `undecided` (an undecided CC \
 or an index not certified, with the reason in --json), `no_valid_cc`, or `outside` (a pose the \
