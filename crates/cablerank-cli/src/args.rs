@@ -55,7 +55,8 @@ the CC stops being valid (criterion 1), with certified distance enclosures and w
 `cablerank subcc` asks whether fewer cables can hold the platform nearby (criterion 2) and \
 `cablerank uncertain` whether the CC survives bounded errors of the geometry and the lengths \
 (criterion 3). Along paths and over surfaces: `segments`, `rank --path/--surface`, `plan`; over \
-the workspace: `map`; all of it on one page: `report`.\n\n\
+the workspace: `map` (points) and `workspace` (cells proven inside or outside for each CC); all \
+of it on one page: `report`.\n\n\
 Units: lengths in metres, tensions in newtons, angles in degrees. Cables are numbered from 1 \
 in the order of the robot file.",
     after_help = "Run `cablerank <COMMAND> --help` for the options of a command.",
