@@ -20,6 +20,7 @@ mod statics;
 mod subcc;
 mod surfaces;
 mod uncertain;
+mod workspace;
 
 use numpy::ndarray::Array2;
 use numpy::prelude::*;
@@ -149,6 +150,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     fk::register(m)?;
     uncertain::register(m)?;
     map::register(m)?;
+    workspace::register(m)?;
     m.add_function(wrap_pyfunction!(main, m)?)?;
     Ok(())
 }

@@ -223,3 +223,15 @@ def test_issue11_timeline_saved_with_default_settings_keeps_its_labels(arc: cabl
                 continue
             e = t.get_window_extent(renderer)
             assert box.x0 - 0.5 <= e.x0 and e.x1 <= box.x1 + 0.5 and box.y0 - 0.5 <= e.y0 and e.y1 <= box.y1 + 0.5, t.get_text()
+
+
+@pytest.mark.parametrize("kind", ["index", "cc"])
+def test_map_saved_with_default_settings_keeps_its_legend_and_labels(small_map: cablerank.MapResult, tmp_path: Path, kind: str) -> None:
+    ax = cp.map(small_map, kind=kind)
+    fig = ax.figure
+    fig.savefig(tmp_path / "m.png")  # default settings: no bbox_inches="tight"
+    renderer = fig.canvas.get_renderer()
+    page = fig.bbox
+    for artist in [ax.get_legend(), ax.xaxis.label, ax.yaxis.label, ax.title]:
+        bb = artist.get_window_extent(renderer)
+        assert page.x0 - 1 <= bb.x0 and bb.x1 <= page.x1 + 1 and page.y0 - 1 <= bb.y0 and bb.y1 <= page.y1 + 1, f"{artist} is cut: {bb} outside {page}"

@@ -8,9 +8,11 @@
 
 mod args;
 pub mod fk;
+mod figure;
 mod import;
 pub mod json;
 mod map;
+mod npz;
 pub mod paths;
 pub mod report;
 pub mod subcc;
@@ -18,6 +20,7 @@ pub mod surfaces;
 pub mod svg;
 pub mod text;
 pub mod uncertain;
+pub mod workspace;
 
 pub use args::EXIT_CODES;
 
@@ -78,6 +81,7 @@ where
         Command::Uncertain(a) => uncertain::run(&a),
         Command::Map(a) => return map::map_cmd(&a),
         Command::Report(a) => report::run(&a),
+        Command::Workspace(a) => return workspace::workspace_cmd(&a),
     };
     match output {
         Ok(text) => write_stdout(&text),

@@ -6,6 +6,8 @@
 //! ([`path_reach`], [`surface_reach`]), the CC schedule ([`plan`]) and criterion 3
 //! ([`path_uncertain`]). [`fk`] is the forward kinematics of the whole robot (SPEC section 8):
 //! every equilibrium for given cable lengths, with its taut cables and its stability.
+//! [`workspace`] paves a region into cells certified inside / outside /
+//! boundary for each CC (the certified workspace, SPEC section 9).
 //! May depend on: `interval`, `solve`, `robot`, `statics`, `path`.
 
 pub mod fk;
@@ -18,6 +20,7 @@ pub mod segments;
 pub mod subcc;
 pub mod surface_reach;
 pub mod uncertain;
+pub mod workspace;
 
 pub use crate::statics::{cc_polynomials, CcPolynomials, Condition};
 pub use path_reach::{
@@ -48,4 +51,8 @@ pub use uncertain::{
     max_scale, uncertain, uncertain_along, uncertain_rank, uncertain_with_margin, Bounds,
     CcUncertain, NominalFn, PoseEscape, ScaleMargin, SlackCheck, UncertainOptions,
     UncertainWitness, Verdict as UncertainVerdict,
+};
+pub use workspace::{
+    cell_verdict, workspace, workspace_blocks, workspace_range, Cell, CellStatus, Measure, Region,
+    WorkspaceOptions, WorkspaceResult,
 };
