@@ -67,6 +67,8 @@ struct RawCable {
     anchor: [f64; 3],
     attachment: [f64; 3],
     relative_to_com: bool,
+    /// `force_min`, `force_max` of the cable's `<properties>`, N (tension limits).
+    limits: (Option<f64>, Option<f64>),
 }
 
 pub(super) fn read(
@@ -171,12 +173,19 @@ pub(super) fn read(
                     ),
                 )),
             };
+        let mut limits = (None, None);
         if let Some(props) = elements(c, "properties").next() {
             for p in props.children().filter(|p| p.is_element()) {
                 let v = p.text().and_then(|t| t.trim().parse::<f64>().ok());
                 match (p.tag_name().name(), v) {
-                    ("force_min", Some(v)) => force_min.push(v),
-                    ("force_max", Some(v)) => force_max.push(v),
+                    ("force_min", Some(v)) => {
+                        force_min.push(v);
+                        limits.0 = Some(v);
+                    }
+                    ("force_max", Some(v)) => {
+                        force_max.push(v);
+                        limits.1 = Some(v);
+                    }
                     (name, _) => {
                         if !other_properties.iter().any(|n| n == name) {
                             other_properties.push(name.to_string());
@@ -255,6 +264,7 @@ pub(super) fn read(
             anchor,
             attachment,
             relative_to_com,
+            limits,
         });
     }
     let n = raw.len();
@@ -266,8 +276,8 @@ pub(super) fn read(
         limits.push(format!("force_max ({s})"));
     }
     if !limits.is_empty() {
-        dropped.push(format!(
-            "cable force limits {}: cablerank proves tensions positive and applies no bounds",
+        warnings.push(format!(
+            "cable force limits {} read as the tension limits of the cables",
             limits.join(" and ")
         ));
     }
@@ -358,11 +368,10 @@ pub(super) fn read(
                 b[k] += g[k];
             }
         }
-        cables.push(Cable {
-            anchor: c.anchor,
-            attachment: b,
-            name: c.name,
-        });
+        let mut cable = Cable::new(c.anchor, b, c.name);
+        cable.tau_min = c.limits.0.unwrap_or(0.0);
+        cable.tau_max = c.limits.1.unwrap_or(f64::INFINITY);
+        cables.push(cable);
     }
     if any_com {
         warnings.push(

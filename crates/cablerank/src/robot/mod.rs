@@ -25,6 +25,55 @@ pub struct Cable {
     pub attachment: [f64; 3],
     /// Optional name (numbering is always 1..m in file order).
     pub name: Option<String>,
+    /// Tension limits `tau_min <= tau_i <= tau_max`, N (SPEC section 1): default `0` and
+    /// `+inf` (the paper's model: a cable only has to pull).
+    pub tau_min: f64,
+    pub tau_max: f64,
+}
+
+impl Cable {
+    /// A cable without tension limits (`0` and `+inf`).
+    pub fn new(anchor: [f64; 3], attachment: [f64; 3], name: Option<String>) -> Cable {
+        Cable {
+            anchor,
+            attachment,
+            name,
+            tau_min: 0.0,
+            tau_max: f64::INFINITY,
+        }
+    }
+
+    /// True when the limits are the default ones (`0` and `+inf`).
+    pub fn unlimited(&self) -> bool {
+        self.tau_min == 0.0 && self.tau_max == f64::INFINITY
+    }
+}
+
+/// Check tension limits: `min` finite and `>= 0`, `max` not NaN and `>= min` (`+inf` for
+/// none). The errors name `fields` (`["cable[3].tension[0]", "cable[3].tension[1]"]`,
+/// `["tension.min", "tension.max"]`).
+pub fn check_tension_limits(origin: &Source, fields: [&str; 2], min: f64, max: f64) -> Result<()> {
+    let bad = |f: String, expected: &str, found: f64| Error::Field {
+        origin: origin.clone(),
+        field: f,
+        expected: expected.into(),
+        found: format!("{found}"),
+    };
+    if !(min.is_finite() && min >= 0.0) {
+        return Err(bad(
+            fields[0].to_string(),
+            "a finite tension >= 0 in N",
+            min,
+        ));
+    }
+    if max.is_nan() || max < min {
+        return Err(bad(
+            fields[1].to_string(),
+            &format!("a tension >= the minimum {min} N (or none for no upper limit)"),
+            max,
+        ));
+    }
+    Ok(())
 }
 
 /// A suspended CDPR with `m >= 6` cables.
@@ -100,6 +149,15 @@ impl Robot {
                 &format!("cable[{}].attachment", i + 1),
                 &c.attachment,
             )?;
+            check_tension_limits(
+                &origin,
+                [
+                    &format!("cable[{}].tension[0]", i + 1),
+                    &format!("cable[{}].tension[1]", i + 1),
+                ],
+                c.tau_min,
+                c.tau_max,
+            )?;
         }
         for i in 0..cables.len() {
             for j in (i + 1)..cables.len() {
@@ -142,11 +200,7 @@ impl Robot {
         let cables = anchors
             .iter()
             .zip(attachments)
-            .map(|(a, b)| Cable {
-                anchor: *a,
-                attachment: *b,
-                name: None,
-            })
+            .map(|(a, b)| Cable::new(*a, *b, None))
             .collect();
         Robot::new(
             "robot",
@@ -208,6 +262,59 @@ impl Robot {
         )
     }
 
+    /// The same robot with every cable's tension limits replaced: `min` (N) and `max` (N,
+    /// `f64::INFINITY` for none) where given, the cable's own limits otherwise (the command
+    /// line's `--tension-min` and `--tension-max`). Errors name `option_min`/`option_max`.
+    pub fn with_tension_limits(
+        &self,
+        min: Option<f64>,
+        max: Option<f64>,
+        option_min: &str,
+        option_max: &str,
+    ) -> Result<Robot> {
+        let mut cables = self.cables.clone();
+        for (i, c) in cables.iter_mut().enumerate() {
+            if let Some(m) = min {
+                c.tau_min = m;
+            }
+            if let Some(m) = max {
+                c.tau_max = m;
+            }
+            let which = match (min.is_some(), max.is_some()) {
+                (true, false) => option_min,
+                (false, true) => option_max,
+                _ if !(c.tau_min.is_finite() && c.tau_min >= 0.0) => option_min,
+                _ => option_max,
+            };
+            if !(c.tau_min.is_finite() && c.tau_min >= 0.0)
+                || c.tau_max.is_nan()
+                || c.tau_max < c.tau_min
+            {
+                return Err(Error::argument(
+                    which,
+                    format!(
+                        "expected tension limits 0 <= min <= max (N), found min {} and max {} for cable {}",
+                        c.tau_min, c.tau_max, i + 1
+                    ),
+                ));
+            }
+        }
+        Ok(Robot {
+            cables,
+            ..self.clone()
+        })
+    }
+
+    /// Tension limits `(tau_min, tau_max)` of every cable, N.
+    pub fn tension_limits(&self) -> Vec<(f64, f64)> {
+        self.cables.iter().map(|c| (c.tau_min, c.tau_max)).collect()
+    }
+
+    /// True when no cable has limits other than `0` and `+inf` (the paper's model).
+    pub fn unlimited(&self) -> bool {
+        self.cables.iter().all(Cable::unlimited)
+    }
+
     /// The same robot with its cables in another order: cable `k` of the result is cable
     /// `order[k]` (0-based) of `self`. `order` must be a permutation of `0..m`.
     pub fn permuted(&self, order: &[usize]) -> Result<Robot> {
@@ -259,11 +366,11 @@ mod tests {
         (0..n)
             .map(|i| {
                 let t = i as f64;
-                Cable {
-                    anchor: [t.cos() * 5.0, t.sin() * 5.0, 4.0],
-                    attachment: [0.1 * t.cos(), 0.1 * t.sin(), 0.0],
-                    name: None,
-                }
+                Cable::new(
+                    [t.cos() * 5.0, t.sin() * 5.0, 4.0],
+                    [0.1 * t.cos(), 0.1 * t.sin(), 0.0],
+                    None,
+                )
             })
             .collect()
     }
@@ -294,6 +401,37 @@ mod tests {
         assert!(r.permuted(&[0, 1, 2, 3, 4, 5]).is_err());
         assert!(r.permuted(&[0, 0, 1, 2, 3, 4, 5]).is_err());
         assert!(r.permuted(&[0, 1, 2, 3, 4, 5, 7]).is_err());
+    }
+
+    #[test]
+    fn tension_limits_are_checked() {
+        let mut c = cables(6);
+        c[1].tau_min = 2.0;
+        c[1].tau_max = 1.0;
+        let e = Robot::new("r", 1.0, [0.0; 3], 9.81, c, Source::Memory).unwrap_err();
+        assert!(e.to_string().contains("cable[2].tension[1]"), "{e}");
+        let mut c = cables(6);
+        c[3].tau_min = -1.0;
+        let e = Robot::new("r", 1.0, [0.0; 3], 9.81, c, Source::Memory).unwrap_err();
+        assert!(e.to_string().contains("cable[4].tension[0]"), "{e}");
+        let mut c = cables(6);
+        c[0].tau_max = f64::NAN;
+        assert!(Robot::new("r", 1.0, [0.0; 3], 9.81, c, Source::Memory).is_err());
+        let r = Robot::new("r", 1.0, [0.0; 3], 9.81, cables(6), Source::Memory).unwrap();
+        assert!(r.unlimited());
+        let l = r
+            .with_tension_limits(Some(0.5), Some(8.0), "--tension-min", "--tension-max")
+            .unwrap();
+        assert!(!l.unlimited());
+        assert_eq!(l.tension_limits()[5], (0.5, 8.0));
+        let e = r
+            .with_tension_limits(Some(9.0), Some(8.0), "--tension-min", "--tension-max")
+            .unwrap_err();
+        assert!(e.to_string().contains("--tension-max"), "{e}");
+        let e = r
+            .with_tension_limits(Some(f64::NAN), None, "--tension-min", "--tension-max")
+            .unwrap_err();
+        assert!(e.to_string().contains("--tension-min"), "{e}");
     }
 
     #[test]

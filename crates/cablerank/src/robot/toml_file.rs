@@ -10,12 +10,18 @@
 //! anchor = [-7.175120, -5.243980, 5.462460]   # A_i, world frame, m
 //! attachment = [0.503210, -0.492830, 0.0]     # B_i, platform frame, m
 //! name = "c1"                                 # optional
+//! tension = [0.5, 800.0]                      # optional limits [min, max] in N (SPEC 1)
 //! ```
+//!
+//! Tension limits (SPEC section 1; default `0` and no maximum): a top-level table
+//! `[tension]` with `min` and `max` (either may be omitted) applies to every cable, and
+//! `tension = [min, max]` (or `[min]`, or `[min, inf]`: no maximum) on a `[[cable]]`
+//! overrides it for that cable.
 //!
 //! Unknown keys are ignored (other tools may add their own). Every error names the file,
 //! the field (`cable[3].anchor[1]`, numbered from 1 like the cables) and what was expected.
 
-use super::{Cable, Robot, DEFAULT_GRAVITY};
+use super::{check_tension_limits, Cable, Robot, DEFAULT_GRAVITY};
 use crate::error::{Error, Result, Source};
 use toml::Value;
 
@@ -79,6 +85,62 @@ fn missing(origin: &Source, field: &str, expected: &str) -> Error {
         field: field.into(),
         expected: expected.into(),
         found: "nothing (the field is missing)".into(),
+    }
+}
+
+/// A tension limit in N: a number, `inf` allowed (no maximum) where `allow_inf`.
+fn limit(origin: &Source, field: &str, v: &Value, allow_inf: bool) -> Result<f64> {
+    match v {
+        Value::Float(f) if allow_inf && *f == f64::INFINITY => Ok(*f),
+        _ => number(origin, field, v),
+    }
+}
+
+/// The top-level `[tension]` table: `(min, max)`, defaults `0` and `+inf`.
+fn tension_table(origin: &Source, table: &toml::Table) -> Result<(f64, f64)> {
+    let t = match table.get("tension") {
+        None => return Ok((0.0, f64::INFINITY)),
+        Some(Value::Table(t)) => t,
+        Some(other) => {
+            return Err(Error::Field {
+                origin: origin.clone(),
+                field: "tension".into(),
+                expected: "a table [tension] with `min` and optional `max` (N)".into(),
+                found: type_name(other),
+            })
+        }
+    };
+    let min = match t.get("min") {
+        Some(v) => limit(origin, "tension.min", v, false)?,
+        None => 0.0,
+    };
+    let max = match t.get("max") {
+        Some(v) => limit(origin, "tension.max", v, true)?,
+        None => f64::INFINITY,
+    };
+    check_tension_limits(origin, ["tension.min", "tension.max"], min, max)?;
+    Ok((min, max))
+}
+
+/// A cable's `tension = [min, max]` (or `[min]`), over the defaults.
+fn cable_tension(origin: &Source, f: &str, v: &Value) -> Result<(f64, f64)> {
+    let fields = [format!("{f}.tension[0]"), format!("{f}.tension[1]")];
+    match v {
+        Value::Array(a) if a.len() == 1 || a.len() == 2 => {
+            let min = limit(origin, &fields[0], &a[0], false)?;
+            let max = match a.get(1) {
+                Some(x) => limit(origin, &fields[1], x, true)?,
+                None => f64::INFINITY,
+            };
+            check_tension_limits(origin, [&fields[0], &fields[1]], min, max)?;
+            Ok((min, max))
+        }
+        other => Err(Error::Field {
+            origin: origin.clone(),
+            field: format!("{f}.tension"),
+            expected: "an array [min, max] of tensions in N (max may be omitted or inf)".into(),
+            found: type_name(other),
+        }),
     }
 }
 
@@ -149,6 +211,7 @@ pub fn from_toml_str(text: &str, origin: Source) -> Result<Robot> {
             ))
         }
     };
+    let default_tension = tension_table(&origin, &table)?;
     let mut cables = Vec::with_capacity(list.len());
     for (i, c) in list.iter().enumerate() {
         let f = format!("cable[{}]", i + 1);
@@ -195,10 +258,16 @@ pub fn from_toml_str(text: &str, origin: Source) -> Result<Robot> {
                 })
             }
         };
+        let (tau_min, tau_max) = match t.get("tension") {
+            Some(v) => cable_tension(&origin, &f, v)?,
+            None => default_tension,
+        };
         cables.push(Cable {
             anchor,
             attachment,
             name,
+            tau_min,
+            tau_max,
         });
     }
     Robot::new(name, mass, center_of_mass, gravity, cables, origin)
@@ -239,6 +308,13 @@ pub fn to_toml_string(robot: &Robot) -> String {
         ));
         if let Some(n) = &c.name {
             s.push_str(&format!("name = {n:?}\n"));
+        }
+        if !c.unlimited() {
+            // `{:?}` of +inf is `inf`, which TOML reads back as +inf.
+            s.push_str(&format!(
+                "tension = [{:?}, {:?}]          # [min, max], N\n",
+                c.tau_min, c.tau_max
+            ));
         }
     }
     s
@@ -282,6 +358,42 @@ name = "last"
         assert_eq!(r.cables()[5].name.as_deref(), Some("last"));
         let back = from_toml_str(&to_toml_string(&r), Source::Memory).unwrap();
         assert_eq!(back, r);
+    }
+
+    #[test]
+    fn tension_limits_parse_and_round_trip() {
+        let text = GOOD
+            .replace(
+                "name = \"six\"",
+                "name = \"six\"\n[tension]\nmin = 0.5\nmax = 8",
+            )
+            .replace("name = \"last\"", "name = \"last\"\ntension = [1, inf]");
+        let r = from_toml_str(&text, Source::Memory).unwrap();
+        assert_eq!(r.cables()[0].tau_min, 0.5);
+        assert_eq!(r.cables()[0].tau_max, 8.0);
+        assert_eq!(r.cables()[5].tau_min, 1.0);
+        assert_eq!(r.cables()[5].tau_max, f64::INFINITY);
+        let back = from_toml_str(&to_toml_string(&r), Source::Memory).unwrap();
+        assert_eq!(back, r);
+        let plain = from_toml_str(GOOD, Source::Memory).unwrap();
+        assert!(plain.unlimited());
+        assert!(!to_toml_string(&plain).contains("tension"));
+
+        let bad = GOOD.replace("name = \"last\"", "tension = [3, 2]");
+        let e = from_toml_str(&bad, Source::File("r.toml".into())).unwrap_err();
+        assert!(
+            e.to_string().contains("r.toml") && e.to_string().contains("cable[6].tension[1]"),
+            "{e}"
+        );
+        let bad = GOOD.replace("name = \"last\"", "tension = [-1, 2]");
+        let e = from_toml_str(&bad, Source::Memory).unwrap_err();
+        assert!(e.to_string().contains("cable[6].tension[0]"), "{e}");
+        let bad = GOOD.replace("name = \"six\"", "name = \"six\"\n[tension]\nmin = nan");
+        let e = from_toml_str(&bad, Source::Memory).unwrap_err();
+        assert!(e.to_string().contains("tension.min"), "{e}");
+        let bad = GOOD.replace("name = \"six\"", "tension = 3");
+        let e = from_toml_str(&bad, Source::Memory).unwrap_err();
+        assert!(e.to_string().contains("tension"), "{e}");
     }
 
     #[test]

@@ -133,11 +133,7 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str) -> Result<Parsed
             rotated_platform.push(k + 1);
         }
         let name = chain.attribute("id").map(|id| format!("chain {id}"));
-        cables.push(Cable {
-            anchor,
-            attachment,
-            name,
-        });
+        cables.push(Cable::new(anchor, attachment, name));
     }
     let n = cables.len();
     if let Some(s) = summary(&radii, " m", n) {
@@ -281,12 +277,47 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str) -> Result<Parsed
                 line(e)
             ),
             "winch" => format!(
-                "winch <winch{what}> ({}; line {}): drums, motors and force limits are not modelled",
+                "winch <winch{what}> ({}; line {}): drums and motors are not modelled",
                 e.children().filter(|c| c.is_element()).map(|c| c.tag_name().name().to_string()).collect::<Vec<_>>().join(", "),
                 line(e)
             ),
             other => format!("<{other}{what}> (line {}): not read", line(e)),
         });
+    }
+    // Tension limits: `f_min` / `f_max` on a winch's `<cable>` (every chain uses the winch).
+    let winch_cables: Vec<Node> = elements(models, "winch")
+        .flat_map(|w| elements(w, "cable").collect::<Vec<_>>())
+        .collect();
+    for (attr, is_min) in [("f_min", true), ("f_max", false)] {
+        let Some(node) = winch_cables.iter().find(|c| c.attribute(attr).is_some()) else {
+            continue;
+        };
+        let v = attr_number(
+            origin,
+            *node,
+            "winch.cable",
+            attr,
+            "a tension limit in N, a finite number",
+        )?;
+        if !is_min && v <= 0.0 {
+            warnings.push(format!(
+                "winch <cable {attr}=\"{v}\"> (line {}): not a usable maximum tension, no upper limit applied",
+                line(*node)
+            ));
+            continue;
+        }
+        for c in cables.iter_mut() {
+            if is_min {
+                c.tau_min = v;
+            } else {
+                c.tau_max = v;
+            }
+        }
+        warnings.push(format!(
+            "winch <cable {attr}=\"{v}\"> (line {}) read as the {} tension of every cable, N",
+            line(*node),
+            if is_min { "minimum" } else { "maximum" }
+        ));
     }
     Ok(Parsed {
         name,

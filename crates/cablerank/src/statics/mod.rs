@@ -29,6 +29,26 @@ pub struct PoseGeometry {
     pub col: Vec<[Interval; 6]>,
     /// The external wrench `F = (m g_vec ; R G x m g_vec)`, N and N m, moments about `C`.
     pub wrench: [Interval; 6],
+    /// Tension limits `(tau_min, tau_max)` of every cable, N (SPEC section 1).
+    pub limits: Vec<(f64, f64)>,
+}
+
+/// Which tension limit of a cable (SPEC section 1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Limit {
+    /// `tau_min` (0 by default: the cable must pull).
+    Min,
+    /// `tau_max` (none by default).
+    Max,
+}
+
+impl Limit {
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Limit::Min => "min",
+            Limit::Max => "max",
+        }
+    }
 }
 
 /// Orientation-dependent but position-independent data: `R B_i`, `R G` and `F`'s force.
@@ -88,15 +108,17 @@ pub fn pose_geometry(robot: &Robot, pose: &Pose) -> Result<PoseGeometry> {
         rho,
         col,
         wrench: gravity_wrench(robot, &pose.rotation),
+        limits: robot.tension_limits(),
     })
 }
 
 /// Certified status of a cable configuration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Status {
-    /// `W_S` is proven regular and every tension proven positive.
+    /// `W_S` is proven regular and every tension proven positive (within its limits, when
+    /// the cables have limits: `tau_min < tau_i < tau_max`).
     Valid,
-    /// `W_S` is proven regular and some tension proven negative.
+    /// `W_S` is proven regular and some tension proven negative (outside its limits).
     Invalid,
     /// A sign could not be proven (singular or nearly singular `W_S`, or a tension
     /// numerically zero).
@@ -126,6 +148,9 @@ pub struct CcTensions {
     pub det_sign: Option<i8>,
     /// Why the status is undecided or invalid, for people.
     pub reason: Option<String>,
+    /// For an invalid CC: the cable (numbered from 1) whose tension is proven outside its
+    /// limits, and which limit.
+    pub violation: Option<(usize, Limit)>,
 }
 
 /// Check a configuration given by a user: 6 distinct cables numbered in `1..=m`.
@@ -195,6 +220,7 @@ pub fn cc_tensions(g: &PoseGeometry, cables: &[usize]) -> CcTensions {
             reason: Some(
                 "the wrench matrix is singular or too close to singular to prove it regular".into(),
             ),
+            violation: None,
         },
         Ok((t, det_sign)) => classify(g, cables.to_vec(), t, det_sign),
     }
@@ -217,24 +243,55 @@ fn classify(
         .collect();
     let mut status = Status::Valid;
     let mut reason = None;
+    let mut violation = None;
     for (k, x) in tau.iter().enumerate() {
-        match sign(*x) {
-            Some(1) => {}
-            Some(_) => {
-                status = Status::Invalid;
-                reason = Some(format!(
-                    "cable {} would have to push (tension < 0)",
+        let (lo, hi) = g.limits[cables[k] - 1];
+        // Proof: the sign of tau_i - tau_min (and of tau_max - tau_i) is proven with
+        // intervals; with the default limits (0, +inf) this is the sign of tau_i alone.
+        let above = sign(*x - pt(lo));
+        let below = if hi == f64::INFINITY {
+            Some(1)
+        } else {
+            sign(pt(hi) - *x)
+        };
+        let out = match (above, below) {
+            (Some(a), _) if a < 0 => Some(Limit::Min),
+            (_, Some(b)) if b < 0 => Some(Limit::Max),
+            _ => None,
+        };
+        if let Some(l) = out {
+            status = Status::Invalid;
+            violation = Some((cables[k], l));
+            reason = Some(match (l, lo == 0.0) {
+                (Limit::Min, true) => {
+                    format!("cable {} would have to push (tension < 0)", cables[k])
+                }
+                (Limit::Min, false) => format!(
+                    "the tension of cable {} is below its minimum {lo} N",
                     cables[k]
-                ));
-                break;
-            }
-            None => {
-                status = Status::Undecided;
-                reason = Some(format!(
-                    "the tension of cable {} is not provably nonzero",
+                ),
+                (Limit::Max, _) => format!(
+                    "the tension of cable {} is above its maximum {hi} N",
                     cables[k]
-                ));
-            }
+                ),
+            });
+            break;
+        }
+        if above != Some(1) || below != Some(1) {
+            status = Status::Undecided;
+            reason = Some(match (above == Some(1), lo == 0.0) {
+                (false, true) => {
+                    format!("the tension of cable {} is not provably nonzero", cables[k])
+                }
+                (false, false) => format!(
+                    "the tension of cable {} is not provably different from its minimum {lo} N",
+                    cables[k]
+                ),
+                (true, _) => format!(
+                    "the tension of cable {} is not provably different from its maximum {hi} N",
+                    cables[k]
+                ),
+            });
         }
     }
     CcTensions {
@@ -243,6 +300,7 @@ fn classify(
         tensions: Some(tau),
         det_sign,
         reason,
+        violation,
     }
 }
 

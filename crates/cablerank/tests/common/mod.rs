@@ -48,11 +48,7 @@ pub fn random_robot<R: Rng>(rng: &mut R, m: usize) -> Robot {
                 rng.gen_range(-0.5..0.5),
                 rng.gen_range(0.0..1.0),
             ];
-            Cable {
-                anchor,
-                attachment,
-                name: None,
-            }
+            Cable::new(anchor, attachment, None)
         })
         .collect();
     Robot::new(
@@ -151,11 +147,7 @@ pub fn robot_from(
 ) -> cablerank::Result<Robot> {
     let cables = pairs
         .iter()
-        .map(|&(anchor, attachment)| Cable {
-            anchor,
-            attachment,
-            name: None,
-        })
+        .map(|&(anchor, attachment)| Cable::new(anchor, attachment, None))
         .collect();
     Robot::new("test", mass, com, 9.81, cables, Source::Memory)
 }
@@ -168,8 +160,7 @@ pub fn translated(robot: &Robot, v: [f64; 3]) -> Robot {
         .iter()
         .map(|c| Cable {
             anchor: [c.anchor[0] + v[0], c.anchor[1] + v[1], c.anchor[2] + v[2]],
-            attachment: c.attachment,
-            name: c.name.clone(),
+            ..c.clone()
         })
         .collect();
     Robot::new(
@@ -197,7 +188,7 @@ pub fn rotated_z(robot: &Robot, c: f64, s: f64) -> Robot {
         .map(|k| Cable {
             anchor: rot_z(k.anchor, c, s),
             attachment: rot_z(k.attachment, c, s),
-            name: k.name.clone(),
+            ..k.clone()
         })
         .collect();
     Robot::new(
