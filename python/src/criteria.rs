@@ -97,16 +97,33 @@ impl PyConditionDistance {
     #[getter]
     fn kind(&self) -> &'static str {
         match self.0.condition {
-            Condition::Tension { .. } => "tension",
+            Condition::Tension { .. } | Condition::TensionMax { .. } => "tension",
             Condition::Singularity => "singularity",
         }
+    }
+
+    /// For a tension: `"min"` (the tension reaches its minimum, 0 by default) or `"max"`
+    /// (its maximum); None for the singularity.
+    #[getter]
+    fn limit(&self) -> Option<&'static str> {
+        match self.0.condition {
+            Condition::Tension { .. } => Some("min"),
+            Condition::TensionMax { .. } => Some("max"),
+            Condition::Singularity => None,
+        }
+    }
+
+    /// The value of that limit, N; None for the singularity.
+    #[getter]
+    fn limit_value(&self) -> Option<f64> {
+        self.0.limit
     }
 
     /// The cable whose tension reaches zero (numbered from 1); None for the singularity.
     #[getter]
     fn cable(&self) -> Option<usize> {
         match self.0.condition {
-            Condition::Tension { cable } => Some(cable),
+            Condition::Tension { cable } | Condition::TensionMax { cable } => Some(cable),
             Condition::Singularity => None,
         }
     }
@@ -179,6 +196,9 @@ impl PyConditionDistance {
     fn __repr__(&self) -> String {
         let what = match self.0.condition {
             Condition::Tension { cable } => format!("kind='tension', cable={cable}"),
+            Condition::TensionMax { cable } => {
+                format!("kind='tension', cable={cable}, limit='max'")
+            }
             Condition::Singularity => "kind='singularity'".to_string(),
         };
         format!(

@@ -255,6 +255,29 @@ parallel to the world frame)."
     )]
     pub rpy: Option<String>,
 
+    /// Minimum tension of every cable, N (overrides the robot file)
+    #[arg(
+        long,
+        value_name = "N",
+        allow_hyphen_values = true,
+        long_help = "Minimum tension of every cable, in newtons (a number >= 0), replacing the \
+robot file's limits (`[tension] min` and the cables' `tension = [min, max]`; default 0). A CC is \
+then valid where every tension is proven within its limits, and criterion 1 measures the distance \
+to where a tension reaches its minimum or its maximum (SPEC section 1)."
+    )]
+    pub tension_min: Option<String>,
+
+    /// Maximum tension of every cable, N (overrides the robot file; `inf` for none)
+    #[arg(
+        long,
+        value_name = "N",
+        allow_hyphen_values = true,
+        long_help = "Maximum tension of every cable, in newtons (a number >= the minimum, or \
+`inf` for no maximum), replacing the robot file's limits (default: none). With a maximum, \
+criterion 1 has one more condition per cable: the tension reaching its maximum, shown `(i max)`."
+    )]
+    pub tension_max: Option<String>,
+
     /// Print a JSON document instead of a table
     #[arg(
         long,

@@ -21,6 +21,12 @@ pub fn robot_json(robot: &Robot) -> Value {
         "num_cables": robot.num_cables(),
         "mass": robot.mass(),
         "gravity": robot.gravity(),
+        // Tension limits [min, max] per cable, N (max null: none).
+        "tension_limits": robot
+            .tension_limits()
+            .iter()
+            .map(|&(lo, hi)| json!([lo, if hi.is_finite() { Some(hi) } else { None }]))
+            .collect::<Vec<_>>(),
     })
 }
 
@@ -49,10 +55,15 @@ fn tensions_json(t: &Option<Vec<Interval>>) -> Value {
     }
 }
 
-/// A condition: `{"kind": "tension", "cable": 5}` or `{"kind": "singularity"}`.
+/// A condition: `{"kind": "tension", "cable": 5}` (the tension reaches its minimum, 0 by
+/// default), `{"kind": "tension", "cable": 5, "limit": "max"}` (its maximum) or
+/// `{"kind": "singularity"}`.
 pub fn condition_json(c: &Condition) -> Value {
     match c {
         Condition::Tension { cable } => json!({ "kind": "tension", "cable": cable }),
+        Condition::TensionMax { cable } => {
+            json!({ "kind": "tension", "cable": cable, "limit": "max" })
+        }
         Condition::Singularity => json!({ "kind": "singularity" }),
         #[allow(unreachable_patterns)]
         _ => json!({ "kind": "unknown" }),
@@ -76,6 +87,11 @@ pub fn condition_reach_json(c: &ConditionReach) -> Value {
     let mut v = condition_json(&c.condition);
     let (witness, witness_kind) = witness_json(&c.witness);
     let o = v.as_object_mut().expect("condition_json returns an object");
+    if let Some(l) = c.limit {
+        // The limit the condition concerns: which one, and its value in N.
+        o.entry("limit").or_insert(json!("min"));
+        o.insert("limit_value".into(), json!(l));
+    }
     o.insert("distance".into(), enclosure_json(&c.distance));
     o.insert("witness".into(), witness);
     o.insert("witness_kind".into(), witness_kind);
@@ -112,6 +128,7 @@ pub fn cc_tensions_json(cc: &CcTensions) -> Value {
         "tensions": tensions_json(&cc.tensions),
         "det_sign": cc.det_sign,
         "reason": cc.reason,
+        "violation": cc.violation.map(|(cable, limit)| json!({"cable": cable, "limit": limit.as_str()})),
     })
 }
 

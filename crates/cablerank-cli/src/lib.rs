@@ -135,9 +135,30 @@ pub(crate) fn rotation_arg(rpy: Option<&str>) -> Result<Rotation, Error> {
     }
 }
 
+/// The robot of a command with `--tension-min` / `--tension-max` applied (SPEC section 1).
+pub(crate) fn load_robot_with_limits(a: &PoseArgs) -> Result<Robot, String> {
+    let robot = import::load_robot(&a.robot).map_err(|e| e.to_string())?;
+    if a.tension_min.is_none() && a.tension_max.is_none() {
+        return Ok(robot);
+    }
+    let min = a
+        .tension_min
+        .as_deref()
+        .map(|t| parse_number("--tension-min", t, "a tension >= 0 in N"))
+        .transpose()?;
+    let max = a
+        .tension_max
+        .as_deref()
+        .map(|t| parse_number("--tension-max", t, "a tension in N, or inf for none"))
+        .transpose()?;
+    robot
+        .with_tension_limits(min, max, "--tension-min", "--tension-max")
+        .map_err(|e| e.to_string())
+}
+
 impl Query {
     fn load(a: &PoseArgs) -> Result<Query, String> {
-        let robot = import::load_robot(&a.robot).map_err(|e| e.to_string())?;
+        let robot = load_robot_with_limits(a)?;
         let text = a.pose.as_deref().ok_or_else(|| {
             Error::argument("--pose", "expected the position x,y,z of the platform (m)").to_string()
         })?;

@@ -369,6 +369,7 @@ pub(crate) fn cond_mark(c: &[Condition]) -> String {
         .iter()
         .map(|k| match k {
             Condition::Tension { cable } => cable.to_string(),
+            Condition::TensionMax { cable } => format!("{cable} max"),
             Condition::Singularity => "d".to_string(),
         })
         .collect();
@@ -477,6 +478,9 @@ may continue through it). --json gives the bounds and lists every configuration.
             for u in &c.undecided {
                 let what = match u.condition {
                     Some(Condition::Tension { cable }) => format!("tension of cable {cable}"),
+                    Some(Condition::TensionMax { cable }) => {
+                        format!("tension of cable {cable} (maximum)")
+                    }
                     Some(Condition::Singularity) => "det W_S".to_string(),
                     None => "status".to_string(),
                 };
@@ -580,6 +584,7 @@ pub fn path_ranking_json(
 pub(crate) fn cond_name(c: &Condition) -> String {
     match c {
         Condition::Tension { cable } => format!("tension {cable}"),
+        Condition::TensionMax { cable } => format!("tension {cable} max"),
         Condition::Singularity => "det W_S".to_string(),
     }
 }
@@ -737,7 +742,7 @@ pub fn path_ranking_table(
 
 /// The robot and the orientation of `rank` along a path or over a surface.
 pub(crate) fn rank_robot(a: &crate::args::RankArgs) -> Result<(Robot, Rotation), String> {
-    let robot = crate::import::load_robot(&a.common.robot).map_err(|e| e.to_string())?;
+    let robot = crate::load_robot_with_limits(&a.common)?;
     let rotation = crate::rotation_arg(a.common.rpy.as_deref()).map_err(|e| e.to_string())?;
     Ok((robot, rotation))
 }

@@ -443,6 +443,7 @@ fn criterion1_section(r: &Report) -> Result<Option<Section>, Error> {
             for d in &c.conditions {
                 let what = match d.condition {
                     Condition::Tension { cable } => format!("tension {cable}"),
+                    Condition::TensionMax { cable } => format!("tension {cable} max"),
                     Condition::Singularity => "det W_S".into(),
                     #[allow(unreachable_patterns)]
                     _ => "other".into(),
@@ -1004,6 +1005,8 @@ pub fn run(a: &ReportArgs) -> Result<String, String> {
         robot: a.robot.clone(),
         pose: a.pose.clone(),
         rpy: a.rpy.clone(),
+        tension_min: None,
+        tension_max: None,
         json: false,
     };
     let q = Query::load(&common)?;

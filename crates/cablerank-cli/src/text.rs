@@ -230,6 +230,9 @@ pub fn ccs_table(robot: &Robot, pose: &Pose, all: &[CcTensions], shown: &[&CcTen
             String::new()
         }
     );
+    if !robot.unlimited() {
+        out.push_str(&tension_limits_line(robot));
+    }
     if nv == 0 {
         out.push_str("no configuration is proven valid at this pose\n");
     }
@@ -270,11 +273,35 @@ pub fn ccs_table(robot: &Robot, pose: &Pose, all: &[CcTensions], shown: &[&CcTen
     out
 }
 
+/// `tension limits (N): ...` for a robot with limits: one range when every cable has the
+/// same, else one per cable.
+pub fn tension_limits_line(robot: &Robot) -> String {
+    let l = robot.tension_limits();
+    let one = |(lo, hi): (f64, f64)| {
+        if hi == f64::INFINITY {
+            format!(">= {}", short(lo))
+        } else {
+            format!("[{}, {}]", short(lo), short(hi))
+        }
+    };
+    if l.iter().all(|x| *x == l[0]) {
+        format!("tension limits (N): {} for every cable\n", one(l[0]))
+    } else {
+        let per: Vec<String> = l
+            .iter()
+            .enumerate()
+            .map(|(i, x)| format!("{}:{}", i + 1, one(*x)))
+            .collect();
+        format!("tension limits (N): {}\n", per.join(" "))
+    }
+}
+
 pub(crate) fn condition_cell(c: &ConditionReach, max_radius: f64) -> String {
     let value = enclosure(&c.distance, max_radius);
     let mark = if c.certified { "" } else { "*" };
     match c.condition {
         Condition::Tension { cable } => format!("{value} ({cable}){mark}"),
+        Condition::TensionMax { cable } => format!("{value} ({cable} max){mark}"),
         Condition::Singularity => format!("{value}{mark}"),
     }
 }
@@ -283,6 +310,7 @@ pub(crate) fn index_cell(cc: &CcReach, max_radius: f64) -> String {
     let value = enclosure(&cc.index, max_radius);
     match cc.limiting {
         Some(Condition::Tension { cable }) => format!("{value} ({cable})"),
+        Some(Condition::TensionMax { cable }) => format!("{value} ({cable} max)"),
         Some(Condition::Singularity) => format!("{value} (d)"),
         None => value,
     }
@@ -330,7 +358,12 @@ pub fn ranking_table(robot: &Robot, ranking: &Ranking) -> String {
             .map(|c| {
                 c.conditions
                     .iter()
-                    .filter(|k| matches!(k.condition, Condition::Tension { .. }))
+                    .filter(|k| {
+                        matches!(
+                            k.condition,
+                            Condition::Tension { .. } | Condition::TensionMax { .. }
+                        )
+                    })
                     .count()
             })
             .max()
@@ -352,7 +385,12 @@ pub fn ranking_table(robot: &Robot, ranking: &Ranking) -> String {
             let tens: Vec<String> = cc
                 .conditions
                 .iter()
-                .filter(|c| matches!(c.condition, Condition::Tension { .. }))
+                .filter(|c| {
+                    matches!(
+                        c.condition,
+                        Condition::Tension { .. } | Condition::TensionMax { .. }
+                    )
+                })
                 .map(|c| condition_cell(c, ranking.max_radius))
                 .collect();
             let nt = tens.len();
@@ -379,8 +417,16 @@ pub fn ranking_table(robot: &Robot, ranking: &Ranking) -> String {
             rows.push(row);
         }
         out.push_str(&layout(&head, &rows));
+        if !robot.unlimited() {
+            out.push_str(&tension_limits_line(robot));
+        }
+        out.push_str(if robot.unlimited() {
+            "r_i: distance (m) to where the tension of cable i vanishes; "
+        } else {
+            "r_i: distance (m) to where the tension of cable i reaches its minimum, `(i max)` its maximum; "
+        });
         out.push_str(
-            "r_i: distance (m) to where the tension of cable i vanishes; r_d: to the singularity; (d): limited by r_d.\n\
+            "r_d: to the singularity; (d): limited by r_d.\n\
              Digits shown are shared by both ends of the certified enclosure; `>= R_max`: no zero within R_max; \
              `*` marks a distance not certified to the tolerance. --json gives the bounds and witnesses.\n",
         );

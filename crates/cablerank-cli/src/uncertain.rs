@@ -180,7 +180,7 @@ pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
     let started = std::time::Instant::now();
     if a.common.pose.is_none() {
         // along a path
-        let robot = crate::import::load_robot(&a.common.robot).map_err(|e| e.to_string())?;
+        let robot = crate::load_robot_with_limits(&a.common)?;
         let rotation = crate::rotation_arg(a.common.rpy.as_deref()).map_err(|e| e.to_string())?;
         let path = build_path(&a.shape).map_err(|e| e.to_string())?;
         let cables = cc.ok_or_else(|| {

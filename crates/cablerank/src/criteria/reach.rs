@@ -26,11 +26,15 @@
 use crate::error::{Error, Result};
 use crate::interval::{cross3, dot3, iv, pt, sign, IBox, IVec3, Interval};
 use crate::robot::Robot;
+use crate::solve::field::{NormWeightedLocal, PolyField};
+use crate::solve::poly::Expansion;
 use crate::solve::{
-    krawczyk_step, minimize, FloatPoly, Krawczyk, MinOptions, MinProblem, Poly3, Processed,
-    RunStatus, Step, TaylorForm,
+    krawczyk_step, minimize, Field3, Krawczyk, LocalForm, MinOptions, MinProblem, NormWeighted,
+    Poly3, Processed, RunStatus, Step,
 };
-use crate::statics::{self, cc_polynomials, configurations, CcTensions, Condition, Pose, Status};
+use crate::statics::{
+    self, cc_polynomials, configurations, CcPolynomials, CcTensions, Condition, Pose, Status,
+};
 
 /// Options of criterion 1.
 #[derive(Debug, Clone, Copy)]
@@ -122,6 +126,10 @@ impl Enclosure {
 #[derive(Debug, Clone)]
 pub struct ConditionReach {
     pub condition: Condition,
+    /// The tension limit this condition is about, N (`tau_min`, 0 by default, for
+    /// [`Condition::Tension`]; `tau_max` for [`Condition::TensionMax`]); `None` for the
+    /// singularity.
+    pub limit: Option<f64>,
     pub distance: Enclosure,
     pub witness: Option<Witness>,
     /// True when the enclosure is as precise as asked (width <= tol), or is the proven
@@ -171,14 +179,13 @@ pub struct Ranking {
 // ---------------------------------------------------------------------------------------
 // The distance problem.
 
-/// `min |d|` subject to `p(d) = 0`, for the branch and bound.
-struct ZeroSetDistance<'a> {
-    p: &'a Poly3,
-    tf: TaylorForm,
-    fp: FloatPoly,
-    c0: [f64; 3],
+/// `min |d|` subject to `p(d) = 0`, for the branch and bound (`p` any [`Field3`]: a
+/// determinant, or a tension compared with its limit).
+pub(crate) struct ZeroSetDistance<F: Field3> {
+    pub(crate) p: F,
+    pub(crate) c0: [f64; 3],
     /// Boxes narrower than this are final.
-    final_width: f64,
+    pub(crate) final_width: f64,
 }
 
 /// Enclosure of `d = w - c0` for a world point `w`.
@@ -194,7 +201,7 @@ fn norm_sup(d: &[Interval; 3]) -> f64 {
     (d[0].sqr() + d[1].sqr() + d[2].sqr()).sqrt().sup()
 }
 
-impl<'a> ZeroSetDistance<'a> {
+impl<F: Field3> ZeroSetDistance<F> {
     /// Try to prove a sign change of `p` on a short segment through the world point
     /// `c0 + d`, across the zero set along `dir` (normalised inside). Returns the upper bound
     /// of the distance and the witness.
@@ -238,7 +245,7 @@ impl<'a> ZeroSetDistance<'a> {
     }
 
     /// Floating-point guess of the nearest zero (guidance only), and its certificate.
-    fn initial_witness(&self, rmax: f64, tol: f64) -> Option<(f64, Witness)> {
+    pub(crate) fn initial_witness(&self, rmax: f64, tol: f64) -> Option<(f64, Witness)> {
         let mut cands: Vec<(f64, [f64; 3])> = Vec::new();
         let ndir = 64;
         let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
@@ -248,8 +255,7 @@ impl<'a> ZeroSetDistance<'a> {
             let rr = (1.0 - z * z).sqrt();
             let th = golden * k as f64;
             let u = [rr * th.cos(), rr * th.sin(), z];
-            let a = self.fp.along_ray(u);
-            let ev = |t: f64| a.iter().rev().fold(0.0, |acc, c| acc * t + c);
+            let ev = self.p.ray(u);
             let mut t0 = 0.0;
             let mut f0 = ev(0.0);
             for j in 1..=nsamp {
@@ -277,9 +283,9 @@ impl<'a> ZeroSetDistance<'a> {
         cands.sort_by(|a, b| a.0.total_cmp(&b.0));
         let mut best: Option<(f64, Witness)> = None;
         for &(_, x) in cands.iter().take(2) {
-            let polished = polish_kkt(&self.fp, x).unwrap_or(x);
+            let polished = polish_kkt(&self.p, x).unwrap_or(x);
             for pnt in [polished, x] {
-                let g = self.fp.eval_all(pnt).1;
+                let g = self.p.eval_float(pnt).1;
                 let dir = if g.iter().all(|v| v.is_finite()) && g != [0.0; 3] {
                     g
                 } else {
@@ -303,16 +309,16 @@ fn norm(x: [f64; 3]) -> f64 {
 
 /// Newton on the Lagrange system `d - l grad p(d) = 0, p(d) = 0` in floating point
 /// (guidance only).
-fn polish_kkt(p: &FloatPoly, x0: [f64; 3]) -> Option<[f64; 3]> {
+fn polish_kkt<F: Field3>(p: &F, x0: [f64; 3]) -> Option<[f64; 3]> {
     let mut x = x0;
-    let g = p.eval_all(x).1;
+    let g = p.eval_float(x).1;
     let gg = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
     if !(gg > 0.0) {
         return None;
     }
     let mut l = (x[0] * g[0] + x[1] * g[1] + x[2] * g[2]) / gg;
     for _ in 0..40 {
-        let (v, g, h) = p.eval_all(x);
+        let (v, g, h) = p.eval_float(x);
         let f = [x[0] - l * g[0], x[1] - l * g[1], x[2] - l * g[2], v];
         let mut j = vec![vec![0.0; 4]; 4];
         for r in 0..3 {
@@ -380,7 +386,7 @@ fn clip_to_ball(b: &IBox, ub: f64) -> Option<IBox> {
     Some(out)
 }
 
-impl<'a> MinProblem for ZeroSetDistance<'a> {
+impl<F: Field3> MinProblem for ZeroSetDistance<F> {
     type Witness = Witness;
 
     fn lower_bound(&self, b: &IBox) -> f64 {
@@ -401,7 +407,7 @@ impl<'a> MinProblem for ZeroSetDistance<'a> {
         for _round in 0..12 {
             let m = b.mid();
             let r = radii(&b, &m);
-            let s = self.tf.expand([m[0], m[1], m[2]], r);
+            let s = self.p.expand([m[0], m[1], m[2]], r);
             // (a) no zero of p in the box
             if !s.range().contains(0.0) {
                 return Processed {
@@ -484,7 +490,7 @@ impl<'a> MinProblem for ZeroSetDistance<'a> {
                 // A zero of p lies in nb (it is the unique Lagrange point of the box).
                 let c = nb.mid();
                 let c = [c[0], c[1], c[2]];
-                let grad = self.fp.eval_all(c).1;
+                let grad = self.p.eval_float(c).1;
                 let scale = (self.final_width).max(1e-15 * (1.0 + mnorm));
                 found = self.sign_change_witness(c, grad, scale);
                 if found.is_none() {
@@ -517,19 +523,19 @@ impl<'a> MinProblem for ZeroSetDistance<'a> {
 }
 
 /// The outcome of one distance computation.
-struct DistanceOutcome {
-    enc: Enclosure,
-    witness: Option<Witness>,
-    certified: bool,
-    reason: Option<String>,
-    boxes: usize,
+pub(crate) struct DistanceOutcome {
+    pub(crate) enc: Enclosure,
+    pub(crate) witness: Option<Witness>,
+    pub(crate) certified: bool,
+    pub(crate) reason: Option<String>,
+    pub(crate) boxes: usize,
 }
 
 /// Certified distance from `c0` (the expansion point of `p`) to `{p = 0}`, searched up to
 /// `cap <= rmax`, starting from the certified incumbent `inc` (if any). When nothing is found
 /// below `cap`, the answer is the one-sided `r >= cap`: certified as such when `cap = rmax`.
-fn zero_set_distance(
-    problem: &ZeroSetDistance,
+pub(crate) fn zero_set_distance<F: Field3>(
+    problem: &ZeroSetDistance<F>,
     inc: Option<(f64, Witness)>,
     rmax: f64,
     cap: f64,
@@ -586,6 +592,211 @@ fn check_rmax(robot: &Robot, opt: &ReachOptions) -> Result<f64> {
     Ok(opt.max_radius.unwrap_or_else(|| robot.default_max_radius()))
 }
 
+/// The field of one condition of criterion 1: a determinant (a tension reaching 0, the
+/// singularity), or a tension compared with a limit other than 0.
+pub(crate) enum CondField<'a> {
+    Poly(PolyField<'a>),
+    Weighted(NormWeighted<'a>),
+}
+
+/// The local enclosures of a [`CondField`].
+pub(crate) enum CondLocal {
+    Poly(Expansion),
+    Weighted(NormWeightedLocal),
+}
+
+macro_rules! both {
+    ($self:expr, $x:ident => $e:expr) => {
+        match $self {
+            CondLocal::Poly($x) => $e,
+            CondLocal::Weighted($x) => $e,
+        }
+    };
+}
+
+impl LocalForm for CondLocal {
+    fn range(&self) -> Interval {
+        both!(self, x => x.range())
+    }
+    fn grad_range(&self) -> [Interval; 3] {
+        both!(self, x => x.grad_range())
+    }
+    fn hess_range(&self) -> [[Interval; 3]; 3] {
+        both!(self, x => x.hess_range())
+    }
+    fn value_at_centre(&self) -> Interval {
+        both!(self, x => x.value_at_centre())
+    }
+    fn grad_at_centre(&self) -> [Interval; 3] {
+        both!(self, x => x.grad_at_centre())
+    }
+}
+
+impl<'a> Field3 for CondField<'a> {
+    type Local = CondLocal;
+    fn expand(&self, m: [f64; 3], r: [f64; 3]) -> CondLocal {
+        match self {
+            CondField::Poly(f) => CondLocal::Poly(f.expand(m, r)),
+            CondField::Weighted(f) => CondLocal::Weighted(f.expand(m, r)),
+        }
+    }
+    fn eval_box(&self, d: &[Interval; 3]) -> Interval {
+        match self {
+            CondField::Poly(f) => f.eval_box(d),
+            CondField::Weighted(f) => f.eval_box(d),
+        }
+    }
+    fn eval_float(&self, x: [f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]) {
+        match self {
+            CondField::Poly(f) => f.eval_float(x),
+            CondField::Weighted(f) => f.eval_float(x),
+        }
+    }
+    fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_> {
+        match self {
+            CondField::Poly(f) => f.ray(u),
+            CondField::Weighted(f) => f.ray(u),
+        }
+    }
+}
+
+/// One condition of criterion 1 with its field and the polynomial whose degree is reported.
+pub(crate) struct CondItem<'a> {
+    pub(crate) condition: Condition,
+    /// The tension limit the condition concerns, N (`None` for the singularity).
+    pub(crate) limit: Option<f64>,
+    pub(crate) field: CondField<'a>,
+    pub(crate) poly: &'a Poly3,
+}
+
+/// The conditions of a CC (SPEC sections 1 and 3): for each cable, its tension reaching its
+/// minimum (the zero set of `det M_S^(i)` when the minimum is 0, as in the paper; otherwise
+/// of `g = rho_i det M_S^(i) - tau_min det M_S`, which is `det M_S (tau_i - tau_min)`) and,
+/// when it has one, its maximum (the same with `tau_max`); then the singularity
+/// `det M_S = 0`. Off the singularity set `g` vanishes exactly where `tau_i` reaches the limit,
+/// and on it `g = rho_i det M_S^(i)`, whose zeros there are within `r_d` at most... so
+/// `min(r_d, r_i...)` is the index whatever the limits.
+pub(crate) fn condition_fields<'a>(robot: &Robot, polys: &'a CcPolynomials) -> Vec<CondItem<'a>> {
+    let mut items = Vec::with_capacity(13);
+    for (k, &c) in polys.cables.iter().enumerate() {
+        let cable = &robot.cables()[c - 1];
+        let p = &polys.tension[k];
+        let weighted = |lim: f64| {
+            CondField::Weighted(NormWeighted::new(
+                p,
+                &polys.singularity,
+                polys.offsets[k],
+                pt(lim),
+            ))
+        };
+        items.push(CondItem {
+            condition: Condition::Tension { cable: c },
+            limit: Some(cable.tau_min),
+            field: if cable.tau_min == 0.0 {
+                CondField::Poly(PolyField::new(p))
+            } else {
+                weighted(cable.tau_min)
+            },
+            poly: p,
+        });
+        if cable.tau_max.is_finite() {
+            items.push(CondItem {
+                condition: Condition::TensionMax { cable: c },
+                limit: Some(cable.tau_max),
+                field: weighted(cable.tau_max),
+                poly: p,
+            });
+        }
+    }
+    items.push(CondItem {
+        condition: Condition::Singularity,
+        limit: None,
+        field: CondField::Poly(PolyField::new(&polys.singularity)),
+        poly: &polys.singularity,
+    });
+    items
+}
+
+/// The certified distances of every condition from `c0` (the expansion point of the fields).
+/// In index-only mode the conditions are taken nearest first, and each search stops at the
+/// best certified upper bound of the index so far (the cross-condition pruning).
+pub(crate) fn condition_distances(
+    items: &[CondItem],
+    c0: [f64; 3],
+    rmax: f64,
+    opt: &ReachOptions,
+) -> Vec<ConditionReach> {
+    // Floating point proposes a nearest zero for each condition; intervals certify it.
+    let prepared: Vec<(ZeroSetDistance<&CondField>, bool, Option<(f64, Witness)>)> = items
+        .iter()
+        .map(|it| {
+            let problem = ZeroSetDistance {
+                p: &it.field,
+                c0,
+                final_width: opt.tol * 0.05,
+            };
+            let nonzero = sign(it.field.eval_box(&[pt(0.0); 3])).is_some();
+            let inc = if nonzero {
+                problem.initial_witness(rmax, opt.tol)
+            } else {
+                None
+            };
+            (problem, nonzero, inc)
+        })
+        .collect();
+    let mut order: Vec<usize> = (0..prepared.len()).collect();
+    if opt.index_only {
+        order.sort_by(|&a, &b| {
+            let ha = prepared[a].2.as_ref().map(|w| w.0).unwrap_or(f64::INFINITY);
+            let hb = prepared[b].2.as_ref().map(|w| w.0).unwrap_or(f64::INFINITY);
+            ha.total_cmp(&hb)
+        });
+    }
+    let mut results: Vec<Option<ConditionReach>> = (0..prepared.len()).map(|_| None).collect();
+    let mut index_hi = rmax;
+    for k in order {
+        let (problem, nonzero, inc) = &prepared[k];
+        let it = &items[k];
+        let out = if !nonzero {
+            DistanceOutcome {
+                enc: Enclosure { lo: 0.0, hi: None },
+                witness: None,
+                certified: false,
+                reason: Some(match it.condition {
+                    Condition::Singularity | Condition::Tension { .. } if it.limit.unwrap_or(0.0) == 0.0 => "the determinant is not provably nonzero at the pose (the pose is on, or numerically on, this zero set)".into(),
+                    _ => "the tension is not provably different from its limit at the pose (the pose is on, or numerically on, this zero set)".into(),
+                }),
+                boxes: 0,
+            }
+        } else {
+            let cap = if opt.index_only {
+                index_hi.min(rmax)
+            } else {
+                rmax
+            };
+            zero_set_distance(problem, inc.clone(), rmax, cap, opt)
+        };
+        if let Some(h) = out.enc.hi {
+            index_hi = index_hi.min(h);
+        }
+        let p = it.poly;
+        results[k] = Some(ConditionReach {
+            condition: it.condition,
+            limit: it.limit,
+            distance: out.enc,
+            witness: out.witness,
+            certified: out.certified,
+            reason: out.reason,
+            boxes: out.boxes,
+            proven_degree: p.proven_degree(),
+            max_coefficient_above_3: (4..=p.degree())
+                .map(|d| p.max_coefficient_of_degree(d))
+                .fold(0.0, f64::max),
+        });
+    }
+    results.into_iter().flatten().collect()
+}
+
 /// Criterion 1 for a CC whose status at the pose is already known.
 fn reach_known(
     robot: &Robot,
@@ -611,89 +822,10 @@ fn reach_known(
         };
     }
     let polys = cc_polynomials(robot, &pose.rotation, pose.position, &t.cables);
-    let mut conditions = Vec::with_capacity(7);
-    let items: Vec<(Condition, &Poly3)> = t
-        .cables
-        .iter()
-        .zip(&polys.tension)
-        .map(|(&c, p)| (Condition::Tension { cable: c }, p))
-        .chain(std::iter::once((
-            Condition::Singularity,
-            &polys.singularity,
-        )))
-        .collect();
-    // Floating point proposes a nearest zero for each condition; intervals certify it.
-    type Prepared<'p> = (
-        Condition,
-        &'p Poly3,
-        ZeroSetDistance<'p>,
-        Option<(f64, Witness)>,
-    );
-    let prepared: Vec<Prepared> = items
-        .into_iter()
-        .map(|(cond, p)| {
-            let problem = ZeroSetDistance {
-                p,
-                tf: TaylorForm::new(p),
-                fp: FloatPoly::new(p),
-                c0: pose.position,
-                final_width: opt.tol * 0.05,
-            };
-            let inc = if sign(p.eval_point([0.0; 3])).is_some() {
-                problem.initial_witness(rmax, opt.tol)
-            } else {
-                None
-            };
-            (cond, p, problem, inc)
-        })
-        .collect();
-    // In index-only mode the conditions are taken nearest first, and each search stops at
-    // the best certified upper bound of the index so far (the cross-condition pruning).
-    let mut order: Vec<usize> = (0..prepared.len()).collect();
-    if opt.index_only {
-        order.sort_by(|&a, &b| {
-            let ha = prepared[a].3.as_ref().map(|w| w.0).unwrap_or(f64::INFINITY);
-            let hb = prepared[b].3.as_ref().map(|w| w.0).unwrap_or(f64::INFINITY);
-            ha.total_cmp(&hb)
-        });
-    }
-    let mut results: Vec<Option<ConditionReach>> = vec![None; prepared.len()];
-    let mut index_hi = rmax;
-    for k in order {
-        let (cond, p, problem, inc) = &prepared[k];
-        let out = if sign(p.eval_point([0.0; 3])).is_none() {
-            DistanceOutcome {
-                enc: Enclosure { lo: 0.0, hi: None },
-                witness: None,
-                certified: false,
-                reason: Some("the determinant is not provably nonzero at the pose (the pose is on, or numerically on, this zero set)".into()),
-                boxes: 0,
-            }
-        } else {
-            let cap = if opt.index_only {
-                index_hi.min(rmax)
-            } else {
-                rmax
-            };
-            zero_set_distance(problem, inc.clone(), rmax, cap, opt)
-        };
-        if let Some(h) = out.enc.hi {
-            index_hi = index_hi.min(h);
-        }
-        results[k] = Some(ConditionReach {
-            condition: *cond,
-            distance: out.enc,
-            witness: out.witness,
-            certified: out.certified,
-            reason: out.reason,
-            boxes: out.boxes,
-            proven_degree: p.proven_degree(),
-            max_coefficient_above_3: (4..=p.degree())
-                .map(|d| p.max_coefficient_of_degree(d))
-                .fold(0.0, f64::max),
-        });
-    }
-    conditions.extend(results.into_iter().flatten());
+    let items = condition_fields(robot, &polys);
+    let results = condition_distances(&items, pose.position, rmax, opt);
+    let mut conditions = Vec::with_capacity(results.len());
+    conditions.extend(results);
     let lo = conditions
         .iter()
         .map(|c| c.distance.lo)

@@ -5,6 +5,7 @@
 
 pub mod bnb;
 pub mod expr;
+pub mod field;
 pub mod hc4;
 pub mod krawczyk;
 pub mod poly;
@@ -12,6 +13,7 @@ pub mod solver;
 
 pub use bnb::{minimize, MinOptions, MinProblem, MinResult, Processed, RunStatus, Step};
 pub use expr::{Builder, Expr, System};
+pub use field::{Field3, LocalForm, NormWeighted, PolyField};
 pub use hc4::{Contractor, Fixpoint, Hc4, Newton, Outcome, Sequence};
 pub use krawczyk::{krawczyk_operator, krawczyk_step, Krawczyk};
 pub use poly::{det3, Expansion, FloatPoly, Poly3, TaylorForm};

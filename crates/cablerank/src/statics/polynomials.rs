@@ -15,8 +15,11 @@ use crate::statics::{self, combinations, rotated_attachments, Rotation};
 /// Which determinant a distance is about.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Condition {
-    /// `det M_S^(i) = 0`: the tension of cable `cable` (numbered from 1) reaches zero.
+    /// The tension of cable `cable` (numbered from 1) reaches its minimum: `det M_S^(i) = 0`
+    /// when the minimum is 0 (the paper's model), `tau_i = tau_min` otherwise (SPEC 1).
     Tension { cable: usize },
+    /// The tension of cable `cable` reaches its maximum `tau_max` (cables with one only).
+    TensionMax { cable: usize },
     /// `det M_S = 0`: singularity.
     Singularity,
 }
@@ -30,6 +33,8 @@ pub struct CcPolynomials {
     pub singularity: Poly3,
     /// `det M_S^(i)(c0 + d)`, in the order of `cables`.
     pub tension: Vec<Poly3>,
+    /// `c0 + R B_i - A_i` for each cable of `cables` (so that `rho_i = |d + offset_i|`), m.
+    pub offsets: Vec<IVec3>,
 }
 
 /// Column of `M_S` as six affine polynomials `[a, l_x, l_y, l_z]` in `d`.
@@ -151,18 +156,22 @@ pub fn cc_polynomials(
     let rb = rotated_attachments(robot, rotation);
     let f = statics::gravity_wrench(robot, rotation);
     let c0i = [pt(c0[0]), pt(c0[1]), pt(c0[2])];
-    let cols: Vec<AffineColumn> = cables
+    let offsets: Vec<IVec3> = cables
         .iter()
         .map(|&c| {
             let i = c - 1;
             let a = robot.cables()[i].anchor;
-            let dc = [
+            [
                 c0i[0] + rb[i][0] - pt(a[0]),
                 c0i[1] + rb[i][1] - pt(a[1]),
                 c0i[2] + rb[i][2] - pt(a[2]),
-            ];
-            affine_column(&rb[i], &dc)
+            ]
         })
+        .collect();
+    let cols: Vec<AffineColumn> = cables
+        .iter()
+        .zip(&offsets)
+        .map(|(&c, dc)| affine_column(&rb[c - 1], dc))
         .collect();
     let cols: [AffineColumn; 6] = cols.try_into().expect("six cables");
     let singularity = det6(cols);
@@ -180,5 +189,6 @@ pub fn cc_polynomials(
         cables: cables.to_vec(),
         singularity,
         tension,
+        offsets,
     }
 }

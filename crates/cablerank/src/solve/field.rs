@@ -1,0 +1,335 @@
+//! Smooth scalar functions of `d` in R^3 with rigorous local enclosures, for the distance
+//! searches of criterion 1 (a branch and bound over boxes in `d`).
+//!
+//! A [`Field3`] gives, on a box `m + [-r, r]`, enclosures of its value, gradient and
+//! Hessian over the box and of its value and gradient at the centre `m` ([`LocalForm`]),
+//! plus floating-point evaluations that only guide searches. Two fields are provided:
+//! [`PolyField`], a [`Poly3`] through its Taylor form (the determinants of criterion 1),
+//! and [`NormWeighted`], `f(d) = |d + e| p(d) - s q(d)` for polynomials `p`, `q`, an
+//! interval vector `e` and an interval `s` (a tension `rho_i det M^(i) / det M` compared
+//! with a limit `s`, multiplied out by `det M`).
+
+use crate::interval::{iv, pt, Interval};
+use crate::solve::poly::{Expansion, FloatPoly, Poly3, TaylorForm};
+
+/// Enclosures of a function on a box `m + [-r, r]`.
+pub trait LocalForm {
+    /// Enclosure of `f` on the box.
+    fn range(&self) -> Interval;
+    /// Enclosure of `grad f` on the box.
+    fn grad_range(&self) -> [Interval; 3];
+    /// Enclosure of the Hessian of `f` on the box.
+    fn hess_range(&self) -> [[Interval; 3]; 3];
+    /// Enclosure of `f(m)`.
+    fn value_at_centre(&self) -> Interval;
+    /// Enclosure of `grad f(m)`.
+    fn grad_at_centre(&self) -> [Interval; 3];
+}
+
+/// A C^2 function of `d` in R^3 with rigorous enclosures.
+pub trait Field3 {
+    type Local: LocalForm;
+    /// Enclosures on the box `m + [-r, r]` (`r` must make it contain the true box).
+    fn expand(&self, m: [f64; 3], r: [f64; 3]) -> Self::Local;
+    /// Enclosure of `f` on the box (or point) `d`.
+    fn eval_box(&self, d: &[Interval; 3]) -> Interval;
+    /// Floating-point value, gradient and Hessian at `x` (guidance only).
+    fn eval_float(&self, x: [f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]);
+    /// Floating-point `t -> f(t u)` (guidance only).
+    fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_>;
+}
+
+impl<F: Field3 + ?Sized> Field3 for &F {
+    type Local = F::Local;
+    fn expand(&self, m: [f64; 3], r: [f64; 3]) -> F::Local {
+        (**self).expand(m, r)
+    }
+    fn eval_box(&self, d: &[Interval; 3]) -> Interval {
+        (**self).eval_box(d)
+    }
+    fn eval_float(&self, x: [f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]) {
+        (**self).eval_float(x)
+    }
+    fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_> {
+        (**self).ray(u)
+    }
+}
+
+impl LocalForm for Expansion {
+    fn range(&self) -> Interval {
+        Expansion::range(self)
+    }
+    fn grad_range(&self) -> [Interval; 3] {
+        Expansion::grad_range(self)
+    }
+    fn hess_range(&self) -> [[Interval; 3]; 3] {
+        Expansion::hess_range(self)
+    }
+    fn value_at_centre(&self) -> Interval {
+        Expansion::value_at_centre(self)
+    }
+    fn grad_at_centre(&self) -> [Interval; 3] {
+        Expansion::grad_at_centre(self)
+    }
+}
+
+/// A polynomial as a field: its Taylor form on boxes, its coefficient midpoints to guide.
+#[derive(Debug, Clone)]
+pub struct PolyField<'a> {
+    pub p: &'a Poly3,
+    tf: TaylorForm,
+    fp: FloatPoly,
+}
+
+impl<'a> PolyField<'a> {
+    pub fn new(p: &'a Poly3) -> PolyField<'a> {
+        PolyField {
+            p,
+            tf: TaylorForm::new(p),
+            fp: FloatPoly::new(p),
+        }
+    }
+}
+
+impl<'a> Field3 for PolyField<'a> {
+    type Local = Expansion;
+    fn expand(&self, m: [f64; 3], r: [f64; 3]) -> Expansion {
+        self.tf.expand(m, r)
+    }
+    fn eval_box(&self, d: &[Interval; 3]) -> Interval {
+        self.p.eval_box(d)
+    }
+    fn eval_float(&self, x: [f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]) {
+        self.fp.eval_all(x)
+    }
+    fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_> {
+        let a = self.fp.along_ray(u);
+        Box::new(move |t: f64| a.iter().rev().fold(0.0, |acc, c| acc * t + c))
+    }
+}
+
+/// `f(d) = |d + e| p(d) - s q(d)`: `e` an interval vector (the field is enclosed for every
+/// real `e` in it), `s` an interval. Smooth where `d + e != 0`; on boxes that reach
+/// `d = -e` the derivative enclosures are unbounded (never wrong).
+#[derive(Debug, Clone)]
+pub struct NormWeighted<'a> {
+    pub p: PolyField<'a>,
+    pub q: PolyField<'a>,
+    pub e: [Interval; 3],
+    pub s: Interval,
+    e_mid: [f64; 3],
+    s_mid: f64,
+}
+
+impl<'a> NormWeighted<'a> {
+    pub fn new(p: &'a Poly3, q: &'a Poly3, e: [Interval; 3], s: Interval) -> NormWeighted<'a> {
+        NormWeighted {
+            p: PolyField::new(p),
+            q: PolyField::new(q),
+            e,
+            s,
+            e_mid: [e[0].mid(), e[1].mid(), e[2].mid()],
+            s_mid: s.mid(),
+        }
+    }
+}
+
+/// The enclosures of a [`NormWeighted`] field on a box (computed at once).
+#[derive(Debug, Clone)]
+pub struct NormWeightedLocal {
+    range: Interval,
+    grad: [Interval; 3],
+    hess: [[Interval; 3]; 3],
+    value_c: Interval,
+    grad_c: [Interval; 3],
+}
+
+impl LocalForm for NormWeightedLocal {
+    fn range(&self) -> Interval {
+        self.range
+    }
+    fn grad_range(&self) -> [Interval; 3] {
+        self.grad
+    }
+    fn hess_range(&self) -> [[Interval; 3]; 3] {
+        self.hess
+    }
+    fn value_at_centre(&self) -> Interval {
+        self.value_c
+    }
+    fn grad_at_centre(&self) -> [Interval; 3] {
+        self.grad_c
+    }
+}
+
+/// `(rho, u)` with `rho = |v|` and `u = v / rho`, enclosed.
+fn norm_and_unit(v: &[Interval; 3]) -> (Interval, [Interval; 3]) {
+    let rho = (v[0].sqr() + v[1].sqr() + v[2].sqr()).sqrt();
+    (rho, [v[0] / rho, v[1] / rho, v[2] / rho])
+}
+
+impl<'a> NormWeighted<'a> {
+    fn shifted(&self, d: &[Interval; 3]) -> [Interval; 3] {
+        [d[0] + self.e[0], d[1] + self.e[1], d[2] + self.e[2]]
+    }
+}
+
+impl<'a> Field3 for NormWeighted<'a> {
+    type Local = NormWeightedLocal;
+
+    fn expand(&self, m: [f64; 3], r: [f64; 3]) -> NormWeightedLocal {
+        let ep = self.p.expand(m, r);
+        let eq = self.q.expand(m, r);
+        let bx = [
+            pt(m[0]) + iv(-r[0], r[0]),
+            pt(m[1]) + iv(-r[1], r[1]),
+            pt(m[2]) + iv(-r[2], r[2]),
+        ];
+        let (rho, u) = norm_and_unit(&self.shifted(&bx));
+        let (pv, pg, ph) = (ep.range(), ep.grad_range(), ep.hess_range());
+        let (qg, qh) = (eq.grad_range(), eq.hess_range());
+        // grad f = u p + rho grad p - s grad q   (grad rho = u)
+        let grad: [Interval; 3] = std::array::from_fn(|l| u[l] * pv + rho * pg[l] - self.s * qg[l]);
+        // Hess f = (I - u u^T)/rho p + u grad p^T + grad p u^T + rho Hess p - s Hess q
+        let hess: [[Interval; 3]; 3] = std::array::from_fn(|l| {
+            std::array::from_fn(|k| {
+                let delta = if l == k { pt(1.0) } else { pt(0.0) };
+                (delta - u[l] * u[k]) / rho * pv + u[l] * pg[k] + pg[l] * u[k] + rho * ph[l][k]
+                    - self.s * qh[l][k]
+            })
+        });
+        let mc = [pt(m[0]), pt(m[1]), pt(m[2])];
+        let (rho_c, u_c) = norm_and_unit(&self.shifted(&mc));
+        let (pvc, pgc) = (ep.value_at_centre(), ep.grad_at_centre());
+        let (qvc, qgc) = (eq.value_at_centre(), eq.grad_at_centre());
+        let value_c = rho_c * pvc - self.s * qvc;
+        let grad_c: [Interval; 3] =
+            std::array::from_fn(|l| u_c[l] * pvc + rho_c * pgc[l] - self.s * qgc[l]);
+        // Two enclosures of f on the box, both valid: the natural one and the mean-value
+        // form f(m) + grad f(box) . (box - m).
+        let natural = rho * pv - self.s * eq.range();
+        let mut mv = value_c;
+        for l in 0..3 {
+            mv += grad[l] * iv(-r[l], r[l]);
+        }
+        let inter = natural.intersection(mv);
+        NormWeightedLocal {
+            range: if inter.is_empty() { natural } else { inter },
+            grad,
+            hess,
+            value_c,
+            grad_c,
+        }
+    }
+
+    fn eval_box(&self, d: &[Interval; 3]) -> Interval {
+        let (rho, _) = norm_and_unit(&self.shifted(d));
+        rho * self.p.eval_box(d) - self.s * self.q.eval_box(d)
+    }
+
+    fn eval_float(&self, x: [f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]) {
+        let (pv, pg, ph) = self.p.eval_float(x);
+        let (qv, qg, qh) = self.q.eval_float(x);
+        let v = [
+            x[0] + self.e_mid[0],
+            x[1] + self.e_mid[1],
+            x[2] + self.e_mid[2],
+        ];
+        let rho = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        let u = [v[0] / rho, v[1] / rho, v[2] / rho];
+        let s = self.s_mid;
+        let g = std::array::from_fn(|l| u[l] * pv + rho * pg[l] - s * qg[l]);
+        let h = std::array::from_fn(|l| {
+            std::array::from_fn(|k| {
+                let delta = if l == k { 1.0 } else { 0.0 };
+                (delta - u[l] * u[k]) / rho * pv + u[l] * pg[k] + pg[l] * u[k] + rho * ph[l][k]
+                    - s * qh[l][k]
+            })
+        });
+        (rho * pv - s * qv, g, h)
+    }
+
+    fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_> {
+        let (a, b) = (self.p.fp.along_ray(u), self.q.fp.along_ray(u));
+        let (e, s) = (self.e_mid, self.s_mid);
+        Box::new(move |t: f64| {
+            let h = |c: &Vec<f64>| c.iter().rev().fold(0.0, |acc, x| acc * t + x);
+            let v = [t * u[0] + e[0], t * u[1] + e[1], t * u[2] + e[2]];
+            (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt() * h(&a) - s * h(&b)
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn wide(x: Interval, eps: f64) -> Interval {
+        iv(x.inf() - eps, x.sup() + eps)
+    }
+
+    fn sample_polys() -> (Poly3, Poly3) {
+        let mut p = Poly3::zero(3);
+        let mut q = Poly3::zero(3);
+        for (n, c) in p.coefficients_mut().iter_mut().enumerate() {
+            *c = pt(((n * 7 % 5) as f64 - 2.0) * 0.3);
+        }
+        for (n, c) in q.coefficients_mut().iter_mut().enumerate() {
+            *c = pt(((n * 3 % 7) as f64 - 3.0) * 0.2);
+        }
+        (p, q)
+    }
+
+    /// The box enclosures of `|d + e| p - s q` contain dense floating-point samples of the
+    /// value and of finite-difference derivatives.
+    #[test]
+    fn norm_weighted_enclosures_contain_samples() {
+        let (p, q) = sample_polys();
+        let e = [pt(0.4), pt(-1.1), pt(2.0)];
+        let f = NormWeighted::new(&p, &q, e, pt(0.7));
+        let m = [0.2, -0.1, 0.3];
+        let r = [0.05, 0.08, 0.03];
+        let loc = f.expand(m, r);
+        let fl = |x: [f64; 3]| f.eval_float(x).0;
+        for k in 0..200 {
+            let t = k as f64 * 0.618;
+            let x = [
+                m[0] + r[0] * (t.sin()),
+                m[1] + r[1] * ((1.3 * t).cos()),
+                m[2] + r[2] * ((0.7 * t).sin()),
+            ];
+            let (v, g, h) = f.eval_float(x);
+            assert!(
+                wide(loc.range(), 1e-12).contains(v),
+                "{v} {:?}",
+                loc.range()
+            );
+            // the float derivatives against finite differences
+            let eps = 1e-6;
+            for l in 0..3 {
+                let mut xp = x;
+                xp[l] += eps;
+                let mut xm = x;
+                xm[l] -= eps;
+                let fd = (fl(xp) - fl(xm)) / (2.0 * eps);
+                assert!(
+                    (fd - g[l]).abs() < 1e-6 * (1.0 + g[l].abs()),
+                    "{fd} {}",
+                    g[l]
+                );
+                assert!(wide(loc.grad_range()[l], 1e-9).contains(g[l]));
+                for kk in 0..3 {
+                    assert!(wide(loc.hess_range()[l][kk], 1e-9).contains(h[l][kk]));
+                }
+            }
+        }
+        let (v, g, _) = f.eval_float(m);
+        assert!(wide(loc.value_at_centre(), 1e-12).contains(v));
+        for l in 0..3 {
+            assert!(wide(loc.grad_at_centre()[l], 1e-12).contains(g[l]));
+        }
+        assert!(wide(f.eval_box(&[pt(m[0]), pt(m[1]), pt(m[2])]), 1e-12).contains(v));
+        let ray = f.ray([0.6, 0.0, 0.8]);
+        assert!((ray(0.5) - fl([0.3, 0.0, 0.4])).abs() < 1e-12);
+    }
+}
