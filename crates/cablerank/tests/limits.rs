@@ -1,0 +1,232 @@
+//! Tension limits (SPEC section 1, issue 15): validity within the limits and criterion 1's
+//! conditions "tension i reaches its minimum / maximum", against independent floating-point
+//! checks written here (a float solve of `W_S tau = F`, dense ray sampling with bisection).
+
+mod common;
+
+use cablerank::criteria::{rank, ReachOptions, Witness};
+use cablerank::statics::{Condition, Limit};
+use cablerank::{configurations, Pose, Status};
+use common::{example_robot, fibonacci_sphere, first_sign_change, float_tensions};
+
+const MIN: f64 = 0.5;
+const MAX: f64 = 8.0;
+
+fn limited() -> cablerank::Robot {
+    example_robot()
+        .with_tension_limits(Some(MIN), Some(MAX), "min", "max")
+        .unwrap()
+}
+
+/// With limits 0 and none given explicitly, every distance at (0,1,2) is the unlimited one,
+/// bit for bit (all 28 of the 4 valid CCs).
+#[test]
+fn zero_and_no_limits_change_nothing() {
+    let plain = example_robot();
+    let explicit = plain
+        .with_tension_limits(Some(0.0), Some(f64::INFINITY), "min", "max")
+        .unwrap();
+    let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
+    let opt = ReachOptions::default();
+    let a = rank(&plain, &pose, &opt).unwrap();
+    let b = rank(&explicit, &pose, &opt).unwrap();
+    assert_eq!(a.configurations.len(), b.configurations.len());
+    let mut n = 0;
+    for (x, y) in a.configurations.iter().zip(&b.configurations) {
+        assert_eq!(x.cables, y.cables);
+        assert_eq!(x.conditions.len(), 7);
+        for (p, q) in x.conditions.iter().zip(&y.conditions) {
+            assert_eq!(p.condition, q.condition);
+            assert_eq!(p.distance, q.distance, "{:?} {:?}", x.cables, p.condition);
+            n += 1;
+        }
+    }
+    assert_eq!(n, 28);
+}
+
+/// The float tension of `cables[k]` at `c` (NaN where the float solve fails).
+fn tau(robot: &cablerank::Robot, c: [f64; 3], cables: &[usize], k: usize) -> f64 {
+    float_tensions(robot, c, cables).map(|t| t[k]).unwrap_or(f64::NAN)
+}
+
+/// Valid CCs within [0.5, 8] N at (0,1,2) agree with a float solve and the limits; an
+/// invalid CC names a cable and a limit the float tensions violate.
+#[test]
+fn validity_within_limits_agrees_with_a_float_solve() {
+    let robot = limited();
+    let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
+    let all = configurations(&robot, &pose).unwrap();
+    let mut valid = 0;
+    for cc in &all {
+        let t = float_tensions(&robot, pose.position, &cc.cables).unwrap();
+        let inside = t.iter().all(|&x| x > MIN && x < MAX);
+        match cc.status {
+            Status::Valid => {
+                assert!(inside, "{:?} {t:?}", cc.cables);
+                valid += 1;
+            }
+            Status::Invalid => {
+                assert!(!inside, "{:?}", cc.cables);
+                let (cable, limit) = cc.violation.expect("an invalid CC names its violation");
+                let k = cc.cables.iter().position(|&c| c == cable).unwrap();
+                match limit {
+                    Limit::Min => assert!(t[k] < MIN, "{:?} {t:?}", cc.cables),
+                    Limit::Max => assert!(t[k] > MAX, "{:?} {t:?}", cc.cables),
+                }
+            }
+            Status::Undecided => {}
+        }
+    }
+    // the float check agrees on the count (computed, not assumed)
+    let float_valid = all
+        .iter()
+        .filter(|cc| {
+            float_tensions(&robot, pose.position, &cc.cables)
+                .map(|t| t.iter().all(|&x| x > MIN && x < MAX))
+                .unwrap_or(false)
+        })
+        .count();
+    assert_eq!(valid, float_valid);
+}
+
+/// Every distance with limits: dense ray sampling of the float tension minus its limit (and
+/// of the float determinant for the singularity) never finds a violation closer than the
+/// certified lower bound; every witness segment has float ends on both sides of the limit
+/// within the upper bound.
+#[test]
+fn distances_with_limits_agree_with_float_ray_search() {
+    let robot = limited();
+    let c0 = [0.0, 1.0, 2.0];
+    let pose = Pose::new(c0).unwrap();
+    let r = rank(&robot, &pose, &ReachOptions::default()).unwrap();
+    let dirs = fibonacci_sphere(300);
+    let mut checked = 0;
+    for cc in r.configurations.iter().filter(|c| c.status == Status::Valid) {
+        for cond in &cc.conditions {
+            assert!(cond.certified, "{:?} {:?}", cc.cables, cond.condition);
+            let (k, lim) = match cond.condition {
+                Condition::Tension { cable } => (cc.cables.iter().position(|&c| c == cable), MIN),
+                Condition::TensionMax { cable } => {
+                    (cc.cables.iter().position(|&c| c == cable), MAX)
+                }
+                Condition::Singularity => (None, 0.0),
+            };
+            assert_eq!(cond.limit, k.map(|_| lim));
+            // The zero set is that of det M_S (tau_i - limit): a tension crossing its limit
+            // through the singularity (a pole) is not a zero of it, and is within r_d anyway.
+            let f = |p: [f64; 3]| {
+                let d = common::det6(common::float_matrix(&robot, p, &cc.cables, None));
+                match k {
+                    Some(k) => d * (tau(&robot, p, &cc.cables, k) - lim),
+                    None => d,
+                }
+            };
+            // lower bound: no float sign change before lo along any sampled ray
+            let lo = cond.distance.lo;
+            for u in &dirs {
+                let g = |t: f64| f([c0[0] + t * u[0], c0[1] + t * u[1], c0[2] + t * u[2]]);
+                if let Some(t) = first_sign_change(g, lo * 0.999_999, 200, 1e-12) {
+                    panic!(
+                        "{:?} {:?}: float sign change at {t} < lo {lo}",
+                        cc.cables, cond.condition
+                    );
+                }
+            }
+            // upper bound: the witness ends straddle the limit (float) and lie within hi
+            let hi = cond.distance.hi.expect("a zero within R_max");
+            assert!(hi - lo <= 1e-9);
+            match &cond.witness {
+                Some(Witness::SignChange { ends }) => {
+                    for e in ends {
+                        let d = ((e[0] - c0[0]).powi(2)
+                            + (e[1] - c0[1]).powi(2)
+                            + (e[2] - c0[2]).powi(2))
+                        .sqrt();
+                        assert!(d <= hi + 1e-12, "{d} {hi}");
+                    }
+                    let (a, b) = (f(ends[0]), f(ends[1]));
+                    // The ends are within ~1e-10 of the zero set: the float values may be
+                    // rounding noise, so only a clear same-sign pair is a contradiction.
+                    let scale = f(c0).abs();
+                    assert!(
+                        a.signum() != b.signum() || a.abs().min(b.abs()) < 1e-6 * scale,
+                        "{:?} {:?}: {a} {b}",
+                        cc.cables,
+                        cond.condition
+                    );
+                }
+                Some(Witness::Krawczyk { .. }) => {}
+                None => panic!("an upper bound without a witness"),
+            }
+            checked += 1;
+        }
+    }
+    // 3 valid CCs, 6 cables with two limits each, plus the singularity
+    assert_eq!(checked, 3 * 13);
+}
+
+/// Renumbering the cables does not change the distances with limits (per-cable limits
+/// travel with their cables).
+#[test]
+fn per_cable_limits_follow_renumbering() {
+    let base = example_robot();
+    let mut cables = base.cables().to_vec();
+    for (i, c) in cables.iter_mut().enumerate() {
+        c.tau_min = 0.2 + 0.1 * i as f64;
+        c.tau_max = 8.0 + i as f64;
+    }
+    let robot = cablerank::Robot::new(
+        "r",
+        base.mass(),
+        base.center_of_mass(),
+        base.gravity(),
+        cables,
+        cablerank::Source::Memory,
+    )
+    .unwrap();
+    let order = [7, 6, 5, 4, 3, 2, 1, 0];
+    let perm = robot.permuted(&order).unwrap();
+    let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
+    let opt = ReachOptions {
+        index_only: true,
+        ..Default::default()
+    };
+    let a = rank(&robot, &pose, &opt).unwrap();
+    let b = rank(&perm, &pose, &opt).unwrap();
+    assert_eq!(a.configurations.len(), b.configurations.len());
+    for x in &a.configurations {
+        let mapped: Vec<usize> = {
+            let mut v: Vec<usize> = x
+                .cables
+                .iter()
+                .map(|&c| order.iter().position(|&o| o == c - 1).unwrap() + 1)
+                .collect();
+            v.sort_unstable();
+            v
+        };
+        let y = b
+            .configurations
+            .iter()
+            .find(|y| y.cables == mapped)
+            .expect("the same CC");
+        let (ha, hb) = (x.index.hi.unwrap(), y.index.hi.unwrap());
+        assert!(x.index.lo <= hb + 1e-12 && y.index.lo <= ha + 1e-12);
+    }
+}
+
+/// Errors name the option.
+#[test]
+fn bad_limits_are_refused() {
+    let r = example_robot();
+    for (min, max, name) in [
+        (Some(-1.0), None, "--tension-min"),
+        (Some(f64::NAN), None, "--tension-min"),
+        (Some(9.0), Some(8.0), "--tension-max"),
+        (None, Some(f64::NAN), "--tension-max"),
+    ] {
+        let e = r
+            .with_tension_limits(min, max, "--tension-min", "--tension-max")
+            .unwrap_err();
+        assert!(e.to_string().contains(name), "{e}");
+    }
+}
