@@ -373,6 +373,30 @@ path or over a surface this is always the case."
     )]
     pub index_only: bool,
 
+    /// Tilt-tolerant index r(THETA): valid for every orientation within THETA rad
+    #[arg(
+        long,
+        value_name = "THETA",
+        allow_hyphen_values = true,
+        long_help = "Criterion 1 when the platform tilts (SPEC section 7): for each valid CC, the \
+tilt-tolerant index r(THETA), the radius of the largest ball of positions around the pose in \
+which the CC stays valid for every orientation within THETA radians of the nominal one (the \
+angle of R R0^T). A certified enclosure (width --tol, default here 1e-6 m) with a witness: an \
+orientation within THETA and a segment of positions on which a condition has a proven sign \
+change. r(0) is the index. Example: --tilt 0.035 (2 degrees)."
+    )]
+    pub tilt: Option<String>,
+
+    /// Rotation index: the largest tilt (rad) for which each valid CC holds at the pose
+    #[arg(
+        long,
+        long_help = "For each valid CC, the rotation index (SPEC section 7): the largest angle \
+theta (rad) such that the CC is valid at the pose's position for every orientation within theta \
+of the nominal one, as a certified enclosure (width 1e-6 rad) with a witness: two orientations \
+on one ray, one proven valid and one proven not valid. Searched up to 1 rad."
+    )]
+    pub rotation_index: bool,
+
     /// Along a path: write pictures to FILE.svg or .png (stretches, timeline, index along the path)
     #[arg(long, value_name = "FILE.svg|FILE.png", long_help = crate::paths::PLOT_HELP)]
     pub plot: Option<String>,

@@ -120,6 +120,64 @@ pub fn cc_reach_json(cc: &CcReach) -> Value {
     })
 }
 
+/// The document of `cablerank rank --tilt THETA` / `--rotation-index`: `{"robot", "pose",
+/// "tilt": [{"cables", "theta", "index", "certified", "reason", "orientation_boxes",
+/// "witness": {"q", "angle", "condition", "points", "kind"}}], "rotation_index": [{"cables",
+/// "index" (rad), "certified", "reason", "boxes", "witness": {"q_valid", "q_invalid",
+/// "reason"}}]}`; `q` are the Cayley parameters of `R R0^T` (angle `2 atan |q|`).
+pub fn tilt_json(
+    robot: &Robot,
+    pose: &Pose,
+    tilt: Option<&[cablerank::criteria::TiltReach]>,
+    rot: Option<&[cablerank::criteria::RotationIndex]>,
+) -> Value {
+    let tilt = tilt.map(|v| {
+        v.iter()
+            .map(|t| {
+                let w = t.witness.as_ref().map(|w| {
+                    let (points, kind) = witness_json(&Some(w.witness.clone()));
+                    let mut c = condition_json(&w.condition);
+                    c.as_object_mut()
+                        .expect("object")
+                        .insert("q".into(), json!(w.q));
+                    json!({"q": w.q, "angle": w.angle, "condition": condition_json(&w.condition), "points": points, "kind": kind})
+                });
+                json!({
+                    "cables": t.cables,
+                    "status": t.status.as_str(),
+                    "theta": t.theta,
+                    "index": enclosure_json(&t.index),
+                    "certified": t.certified,
+                    "reason": t.reason,
+                    "orientation_boxes": t.orientation_boxes,
+                    "witness": w,
+                })
+            })
+            .collect::<Vec<_>>()
+    });
+    let rot = rot.map(|v| {
+        v.iter()
+            .map(|r| {
+                json!({
+                    "cables": r.cables,
+                    "status": r.status.as_str(),
+                    "index": enclosure_json(&r.index),
+                    "certified": r.certified,
+                    "reason": r.reason,
+                    "boxes": r.boxes,
+                    "witness": r.witness.as_ref().map(|w| json!({"q_valid": w.q_valid, "q_invalid": w.q_invalid, "reason": w.reason})),
+                })
+            })
+            .collect::<Vec<_>>()
+    });
+    json!({
+        "robot": robot_json(robot),
+        "pose": pose_json(pose),
+        "tilt": tilt,
+        "rotation_index": rot,
+    })
+}
+
 /// One CC with its tensions at a pose.
 pub fn cc_tensions_json(cc: &CcTensions) -> Value {
     json!({

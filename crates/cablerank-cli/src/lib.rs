@@ -248,6 +248,9 @@ fn rank_cmd(a: &RankArgs) -> Result<String, String> {
         .to_string());
     }
     let q = Query::load(&a.common)?;
+    if a.tilt.is_some() || a.rotation_index {
+        return tilt_cmd(a, &q, &opt);
+    }
     let ranking = match &a.cc {
         // One CC: criterion 1 for it alone, laid out as a ranking of one.
         Some(text) => {
@@ -271,6 +274,62 @@ fn rank_cmd(a: &RankArgs) -> Result<String, String> {
         json_text(&json::ranking_json(&q.robot, &ranking))
     } else {
         text::ranking_table(&q.robot, &ranking)
+    })
+}
+
+/// `rank --tilt THETA` and `rank --rotation-index` at a pose.
+fn tilt_cmd(a: &RankArgs, q: &Query, opt: &ReachOptions) -> Result<String, String> {
+    use cablerank::criteria::{rotation_index, rotation_rank, tilt_rank, tilt_reach, TiltOptions};
+    let mut t = TiltOptions {
+        max_radius: opt.max_radius,
+        ..TiltOptions::default()
+    };
+    if a.tol.is_some() {
+        t.tol = opt.tol;
+    }
+    let cc = a.cc.as_deref().map(paths::parse_cc).transpose()?;
+    let at = |e| q.at_pose(&a.common, e);
+    let theta = match &a.tilt {
+        Some(s) => Some(parse_number(
+            "--tilt",
+            s,
+            "a rotation radius in radians (e.g. 0.035)",
+        )?),
+        None => None,
+    };
+    let tilt = match theta {
+        Some(th) => Some(match &cc {
+            Some(c) => vec![tilt_reach(&q.robot, &q.pose, c, th, &t).map_err(at)?],
+            None => tilt_rank(&q.robot, &q.pose, th, &t).map_err(at)?,
+        }),
+        None => None,
+    };
+    let rot = if a.rotation_index {
+        Some(match &cc {
+            Some(c) => vec![rotation_index(&q.robot, &q.pose, c, None, &t).map_err(at)?],
+            None => rotation_rank(&q.robot, &q.pose, &t).map_err(at)?,
+        })
+    } else {
+        None
+    };
+    let max_radius = opt
+        .max_radius
+        .unwrap_or_else(|| q.robot.default_max_radius());
+    Ok(if a.common.json {
+        json_text(&json::tilt_json(
+            &q.robot,
+            &q.pose,
+            tilt.as_deref(),
+            rot.as_deref(),
+        ))
+    } else {
+        text::tilt_table(
+            &q.robot,
+            &q.pose,
+            tilt.as_deref(),
+            rot.as_deref(),
+            max_radius,
+        )
     })
 }
 

@@ -273,6 +273,101 @@ pub fn ccs_table(robot: &Robot, pose: &Pose, all: &[CcTensions], shown: &[&CcTen
     out
 }
 
+/// The table of `rank --tilt THETA` and `rank --rotation-index`.
+pub fn tilt_table(
+    robot: &Robot,
+    pose: &Pose,
+    tilt: Option<&[cablerank::criteria::TiltReach]>,
+    rot: Option<&[cablerank::criteria::RotationIndex]>,
+    max_radius: f64,
+) -> String {
+    let mut out = String::new();
+    if let Some(v) = tilt {
+        let theta = v.first().map(|t| t.theta).unwrap_or(0.0);
+        let _ = writeln!(
+            out,
+            "{}: tilt-tolerant index r(theta), theta = {} rad ({} deg): valid at every position within r and every orientation within theta",
+            context(robot, pose),
+            short(theta),
+            short(theta.to_degrees())
+        );
+        if !robot.unlimited() {
+            out.push_str(&tension_limits_line(robot));
+        }
+        let head = vec![
+            "rank".to_string(),
+            "CC".to_string(),
+            "r(theta) (m)".to_string(),
+            "limiting (at orientation angle)".to_string(),
+            String::new(),
+        ];
+        let rows: Vec<Vec<String>> = v
+            .iter()
+            .enumerate()
+            .map(|(k, t)| {
+                vec![
+                    (k + 1).to_string(),
+                    cables(&t.cables),
+                    enclosure(&t.index, max_radius),
+                    t.witness
+                        .as_ref()
+                        .map(|w| {
+                            let c = match w.condition {
+                                Condition::Tension { cable } => format!("tension {cable}"),
+                                Condition::TensionMax { cable } => format!("tension {cable} max"),
+                                Condition::Singularity => "det W_S".into(),
+                            };
+                            format!("{c} ({} rad)", sig_directed(w.angle, 4, false))
+                        })
+                        .unwrap_or_default(),
+                    if t.certified {
+                        String::new()
+                    } else {
+                        format!("not certified: {}", t.reason.as_deref().unwrap_or(""))
+                    },
+                ]
+            })
+            .collect();
+        out.push_str(&layout(&head, &rows));
+    }
+    if let Some(v) = rot {
+        let _ = writeln!(
+            out,
+            "{}: rotation index: the largest tilt (rad) for which the CC stays valid at this position",
+            context(robot, pose)
+        );
+        let head = vec![
+            "rank".to_string(),
+            "CC".to_string(),
+            "rotation index (rad)".to_string(),
+            "(deg)".to_string(),
+            "limited by".to_string(),
+        ];
+        let rows: Vec<Vec<String>> = v
+            .iter()
+            .enumerate()
+            .map(|(k, r)| {
+                vec![
+                    (k + 1).to_string(),
+                    cables(&r.cables),
+                    match r.index.hi {
+                        Some(h) => shared_digits(r.index.lo, h, 7),
+                        None => format!(">= {}", sig_directed(r.index.lo, 6, true)),
+                    },
+                    short(r.index.lo.to_degrees()),
+                    r.witness
+                        .as_ref()
+                        .map(|w| w.reason.clone())
+                        .or_else(|| r.reason.clone())
+                        .unwrap_or_default(),
+                ]
+            })
+            .collect();
+        out.push_str(&layout(&head, &rows));
+    }
+    out
+}
+
 /// `tension limits (N): ...` for a robot with limits: one range when every cable has the
 /// same, else one per cable.
 pub fn tension_limits_line(robot: &Robot) -> String {

@@ -46,7 +46,9 @@ fn zero_and_no_limits_change_nothing() {
 
 /// The float tension of `cables[k]` at `c` (NaN where the float solve fails).
 fn tau(robot: &cablerank::Robot, c: [f64; 3], cables: &[usize], k: usize) -> f64 {
-    float_tensions(robot, c, cables).map(|t| t[k]).unwrap_or(f64::NAN)
+    float_tensions(robot, c, cables)
+        .map(|t| t[k])
+        .unwrap_or(f64::NAN)
 }
 
 /// Valid CCs within [0.5, 8] N at (0,1,2) agree with a float solve and the limits; an
@@ -101,7 +103,11 @@ fn distances_with_limits_agree_with_float_ray_search() {
     let r = rank(&robot, &pose, &ReachOptions::default()).unwrap();
     let dirs = fibonacci_sphere(300);
     let mut checked = 0;
-    for cc in r.configurations.iter().filter(|c| c.status == Status::Valid) {
+    for cc in r
+        .configurations
+        .iter()
+        .filter(|c| c.status == Status::Valid)
+    {
         for cond in &cc.conditions {
             assert!(cond.certified, "{:?} {:?}", cc.cables, cond.condition);
             let (k, lim) = match cond.condition {

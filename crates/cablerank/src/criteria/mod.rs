@@ -4,7 +4,7 @@
 //! is criterion 1 over a grid of positions (the robustness map). Along a path or over a
 //! surface: the certified validity intervals of every CC ([`segments`]), criterion 1
 //! ([`path_reach`], [`surface_reach`]), the CC schedule ([`plan`]) and criterion 3
-//! ([`path_uncertain`]).
+//! ([`path_uncertain`]). [`tilt`] is criterion 1 when the platform tilts (SPEC section 7).
 //! May depend on: `interval`, `solve`, `robot`, `statics`, `path`.
 
 pub mod map;
@@ -15,6 +15,7 @@ pub mod reach;
 pub mod segments;
 pub mod subcc;
 pub mod surface_reach;
+pub mod tilt;
 pub mod uncertain;
 
 pub use crate::statics::{cc_polynomials, CcPolynomials, Condition};
@@ -37,6 +38,10 @@ pub use reach::{rank, reach, CcReach, ConditionReach, Enclosure, Ranking, ReachO
 pub use subcc::{
     safe_radius, subcc, subcc_all, CcSubcc, SafeRadius, SubccOptions, SubccReport, SubccSolution,
     SubsetAnswer, SubsetResult, UndecidedRegion, Verdict,
+};
+pub use tilt::{
+    rotation_index, rotation_rank, tilt_rank, tilt_reach, RotationIndex, RotationWitness,
+    TiltOptions, TiltReach, TiltWitness,
 };
 pub use uncertain::{
     max_scale, uncertain, uncertain_along, uncertain_rank, uncertain_with_margin, Bounds,

@@ -726,6 +726,18 @@ pub(crate) fn condition_distances(
     rmax: f64,
     opt: &ReachOptions,
 ) -> Vec<ConditionReach> {
+    condition_distances_capped(items, c0, rmax, rmax, opt)
+}
+
+/// [`condition_distances`], in index-only mode searching no farther than `cap0 <= rmax`
+/// from the start (a bound known from elsewhere).
+pub(crate) fn condition_distances_capped(
+    items: &[CondItem],
+    c0: [f64; 3],
+    rmax: f64,
+    cap0: f64,
+    opt: &ReachOptions,
+) -> Vec<ConditionReach> {
     // Floating point proposes a nearest zero for each condition; intervals certify it.
     let prepared: Vec<(ZeroSetDistance<&CondField>, bool, Option<(f64, Witness)>)> = items
         .iter()
@@ -753,7 +765,7 @@ pub(crate) fn condition_distances(
         });
     }
     let mut results: Vec<Option<ConditionReach>> = (0..prepared.len()).map(|_| None).collect();
-    let mut index_hi = rmax;
+    let mut index_hi = cap0.min(rmax);
     for k in order {
         let (problem, nonzero, inc) = &prepared[k];
         let it = &items[k];

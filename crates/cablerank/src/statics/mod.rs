@@ -5,7 +5,7 @@
 mod polynomials;
 mod pose;
 
-pub use polynomials::{cc_polynomials, CcPolynomials, Condition};
+pub use polynomials::{cc_polynomials, cc_polynomials_matrix, CcPolynomials, Condition};
 pub use pose::{Pose, Rotation};
 
 use crate::error::{Error, Result, Source};
@@ -53,19 +53,28 @@ impl Limit {
 
 /// Orientation-dependent but position-independent data: `R B_i`, `R G` and `F`'s force.
 pub(crate) fn rotated_attachments(robot: &Robot, rot: &Rotation) -> Vec<IVec3> {
-    let r = rot.matrix();
+    rotated_attachments_matrix(robot, &rot.matrix())
+}
+
+/// `R B_i` for an enclosure `r` of the rotation matrix (every rotation in it).
+pub(crate) fn rotated_attachments_matrix(robot: &Robot, r: &[[Interval; 3]; 3]) -> Vec<IVec3> {
     robot
         .cables()
         .iter()
-        .map(|c| mat3_vec(&r, &pt3(c.attachment)))
+        .map(|c| mat3_vec(r, &pt3(c.attachment)))
         .collect()
 }
 
 /// The gravity wrench `F` for orientation `rot` (SPEC section 1).
 pub fn gravity_wrench(robot: &Robot, rot: &Rotation) -> [Interval; 6] {
+    gravity_wrench_matrix(robot, &rot.matrix())
+}
+
+/// The gravity wrench `F` for an enclosure `r` of the rotation matrix.
+pub fn gravity_wrench_matrix(robot: &Robot, r: &[[Interval; 3]; 3]) -> [Interval; 6] {
     let w = pt(robot.mass()) * pt(robot.gravity());
     let f: IVec3 = [pt(0.0), pt(0.0), -w];
-    let rg = mat3_vec(&rot.matrix(), &pt3(robot.center_of_mass()));
+    let rg = mat3_vec(r, &pt3(robot.center_of_mass()));
     let m = cross3(&rg, &f);
     [f[0], f[1], f[2], m[0], m[1], m[2]]
 }
@@ -76,8 +85,29 @@ pub fn gravity_wrench(robot: &Robot, rot: &Rotation) -> [Interval; 6] {
 /// robot is suspended there: no cable can pull downward).
 pub fn pose_geometry(robot: &Robot, pose: &Pose) -> Result<PoseGeometry> {
     pose.check_within_frame(robot)?;
-    let c = pt3(pose.position);
-    let rb = rotated_attachments(robot, &pose.rotation);
+    pose_geometry_matrix(robot, pose, &pose.rotation.matrix())
+}
+
+/// [`pose_geometry`] at the position of `pose` for every rotation in the enclosure `r` of
+/// the rotation matrix (the frame check is the caller's): the columns, lengths and wrench
+/// enclose those of every such orientation.
+pub fn pose_geometry_matrix(
+    robot: &Robot,
+    pose: &Pose,
+    r: &[[Interval; 3]; 3],
+) -> Result<PoseGeometry> {
+    geometry_over(robot, &pt3(pose.position), r, pose)
+}
+
+/// [`pose_geometry_matrix`] for every position in the box `c` (errors name `pose`).
+pub fn geometry_over(
+    robot: &Robot,
+    c: &IVec3,
+    r: &[[Interval; 3]; 3],
+    pose: &Pose,
+) -> Result<PoseGeometry> {
+    let c = *c;
+    let rb = rotated_attachments_matrix(robot, r);
     let mut d = Vec::with_capacity(rb.len());
     let mut rho = Vec::with_capacity(rb.len());
     let mut col = Vec::with_capacity(rb.len());
@@ -107,7 +137,7 @@ pub fn pose_geometry(robot: &Robot, pose: &Pose) -> Result<PoseGeometry> {
         d,
         rho,
         col,
-        wrench: gravity_wrench(robot, &pose.rotation),
+        wrench: gravity_wrench_matrix(robot, r),
         limits: robot.tension_limits(),
     })
 }

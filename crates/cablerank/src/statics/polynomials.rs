@@ -10,7 +10,7 @@ use crate::interval::{cross3, pt, IVec3, Interval};
 use crate::robot::Robot;
 use crate::solve::poly::mul_acc;
 use crate::solve::Poly3;
-use crate::statics::{self, combinations, rotated_attachments, Rotation};
+use crate::statics::{self, combinations, rotated_attachments_matrix, Rotation};
 
 /// Which determinant a distance is about.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -153,8 +153,19 @@ pub fn cc_polynomials(
     c0: [f64; 3],
     cables: &[usize],
 ) -> CcPolynomials {
-    let rb = rotated_attachments(robot, rotation);
-    let f = statics::gravity_wrench(robot, rotation);
+    cc_polynomials_matrix(robot, &rotation.matrix(), c0, cables)
+}
+
+/// [`cc_polynomials`] for an enclosure `r` of the rotation matrix: each coefficient encloses
+/// the coefficients of every rotation in it (a family of polynomials, SPEC section 7).
+pub fn cc_polynomials_matrix(
+    robot: &Robot,
+    r: &[[Interval; 3]; 3],
+    c0: [f64; 3],
+    cables: &[usize],
+) -> CcPolynomials {
+    let rb = rotated_attachments_matrix(robot, r);
+    let f = statics::gravity_wrench_matrix(robot, r);
     let c0i = [pt(c0[0]), pt(c0[1]), pt(c0[2])];
     let offsets: Vec<IVec3> = cables
         .iter()

@@ -1,0 +1,612 @@
+//! Criterion 1 when the platform tilts (SPEC section 7): the tilt-tolerant index `r(theta)`,
+//! the radius of the largest ball of positions around `c0` in which the CC is valid for
+//! every orientation within `theta` of the nominal `R0`, and the rotation index, the
+//! largest `theta` for which the CC is valid at `c0` for every such orientation.
+//!
+//! Orientations. `R = C(q) R0` with the Cayley (rational) parametrisation
+//! `C(q) = ((1 - |q|^2) I + 2 q q^T + 2 [q]x) / (1 + |q|^2)`, whose rotation angle is
+//! `2 atan |q|`: the orientations within `theta` are exactly `|q| <= tan(theta / 2)`. Over a
+//! box of `q` the entries of `C(q)` are enclosed by interval arithmetic (every rotation of
+//! the box is inside), so the columns of `M_S`, the wrench and the determinants' coefficients
+//! enclose those of every orientation of the box.
+//!
+//! `r(theta)`: best-first branch and bound over boxes of `q` covering the ball
+//! `|q| <= tan(theta/2)`. On each box, criterion 1 on the *family* of determinants (interval
+//! coefficients over the box, [`cc_polynomials_matrix`]) gives a lower bound of the distance
+//! for every orientation of the box (a box is discarded when that bound is within `tol` of
+//! the best upper bound); at the box's centre orientation (a point) criterion 1 gives an upper
+//! bound with its witness: a segment of positions with a proven sign change at that
+//! orientation. The CC's validity at `c0` for every orientation is part of it: each box's
+//! determinants are proven nonzero at `d = 0` (else the box is split), and the ball of `q` is
+//! connected.
+//!
+//! Rotation index: best-first branch and bound over boxes of `q` minimising `|q|` subject to
+//! the CC not being valid at `c0`: a box on which the interval tensions at `c0` are proven
+//! within their limits (and `W_S` regular) is discarded; the upper bound is a pair of
+//! orientations on one ray, valid and proven invalid.
+
+use crate::error::{Error, Result};
+use crate::interval::{iv, pt, IBox, Interval};
+use crate::robot::Robot;
+use crate::solve::{minimize, MinOptions, MinProblem, Processed, RunStatus, Step};
+use crate::statics::{
+    self, cc_polynomials_matrix, cc_tensions, pose_geometry_matrix, CcTensions, Condition, Pose,
+    Status,
+};
+
+use super::reach::{
+    condition_distances_capped, condition_fields, Enclosure, ReachOptions, Witness,
+};
+
+/// Options of the tilt criteria.
+#[derive(Debug, Clone, Copy)]
+pub struct TiltOptions {
+    /// Absolute width of the `r(theta)` enclosure, m (default 1e-6).
+    pub tol: f64,
+    /// Absolute width of the rotation index enclosure, rad (default 1e-4).
+    pub rotation_tol: f64,
+    /// Search radius `R_max`, m; `None` for the SPEC default.
+    pub max_radius: Option<f64>,
+    /// Budget of boxes of positions and orientations of `r(theta)` (default 100000).
+    pub max_orientation_boxes: usize,
+    /// Budget of position boxes per condition and orientation box (default 300).
+    pub max_boxes: usize,
+    /// Budget of orientation boxes of the rotation index (default 50000).
+    pub max_rotation_boxes: usize,
+}
+
+impl Default for TiltOptions {
+    fn default() -> Self {
+        TiltOptions {
+            tol: 1e-6,
+            rotation_tol: 1e-4,
+            max_radius: None,
+            max_orientation_boxes: 100_000,
+            max_boxes: 300,
+            max_rotation_boxes: 50_000,
+        }
+    }
+}
+
+/// Certificate of an upper bound of `r(theta)`: at the orientation `C(q) R0` (|q| <=
+/// tan(theta/2)), the condition's function has proven opposite signs at the ends of the
+/// segment (world frame, m), so the CC is not valid somewhere on it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TiltWitness {
+    /// Cayley parameters of the orientation relative to the nominal one.
+    pub q: [f64; 3],
+    /// Its rotation angle, rad (enclosure upper bound).
+    pub angle: f64,
+    pub condition: Condition,
+    pub witness: Witness,
+}
+
+/// `r(theta)` of one CC.
+#[derive(Debug, Clone)]
+pub struct TiltReach {
+    pub cables: Vec<usize>,
+    pub status: Status,
+    pub theta: f64,
+    pub index: Enclosure,
+    pub witness: Option<TiltWitness>,
+    pub certified: bool,
+    pub reason: Option<String>,
+    /// Orientation boxes processed.
+    pub orientation_boxes: usize,
+}
+
+/// Certificate of an upper bound of the rotation index: at `C(q_valid) R0` the CC is proven
+/// valid at `c0`, at `C(q_invalid) R0` (same ray) proven not valid; the angle of `q_invalid`
+/// bounds the index.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RotationWitness {
+    pub q_valid: [f64; 3],
+    pub q_invalid: [f64; 3],
+    /// Why the CC is not valid at `q_invalid`.
+    pub reason: String,
+}
+
+/// The rotation index of one CC at a pose, rad.
+#[derive(Debug, Clone)]
+pub struct RotationIndex {
+    pub cables: Vec<usize>,
+    pub status: Status,
+    pub index: Enclosure,
+    pub witness: Option<RotationWitness>,
+    pub certified: bool,
+    pub reason: Option<String>,
+    pub boxes: usize,
+}
+
+/// Enclosure of `C(q) R0` for every `q` in the box.
+pub fn cayley_matrix(q: &[Interval; 3], r0: &[[Interval; 3]; 3]) -> [[Interval; 3]; 3] {
+    let n2 = q[0].sqr() + q[1].sqr() + q[2].sqr();
+    let den = pt(1.0) + n2;
+    let one = pt(1.0) - n2;
+    let two = pt(2.0);
+    // (1 - |q|^2) I + 2 q q^T + 2 [q]x, [q]x v = q x v
+    let cx = [
+        [pt(0.0), -q[2], q[1]],
+        [q[2], pt(0.0), -q[0]],
+        [-q[1], q[0], pt(0.0)],
+    ];
+    let c: [[Interval; 3]; 3] = std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            let diag = if i == j { one } else { pt(0.0) };
+            // q_i q_i via sqr on the diagonal keeps it non-negative
+            let qq = if i == j { q[i].sqr() } else { q[i] * q[j] };
+            (diag + two * qq + two * cx[i][j]) / den
+        })
+    });
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            (0..3)
+                .map(|k| c[i][k] * r0[k][j])
+                .fold(pt(0.0), |a, b| a + b)
+        })
+    })
+}
+
+/// Angle `2 atan |q|` rounded up, rad.
+fn angle_up(q: [f64; 3]) -> f64 {
+    let n = (pt(q[0]).sqr() + pt(q[1]).sqr() + pt(q[2]).sqr()).sqrt();
+    (pt(2.0) * n.atan()).sup()
+}
+
+/// `tan(theta / 2)` rounded down and up.
+fn half_tan(theta: f64) -> Interval {
+    (pt(theta) / pt(2.0)).tan()
+}
+
+fn check_theta(theta: f64) -> Result<()> {
+    if !(theta.is_finite() && theta >= 0.0 && theta < 3.0) {
+        return Err(Error::argument(
+            "--tilt",
+            format!("expected a rotation radius in radians in [0, 3), found {theta}"),
+        ));
+    }
+    Ok(())
+}
+
+fn q_box(q: &IBox) -> [Interval; 3] {
+    [q.0[0], q.0[1], q.0[2]]
+}
+
+/// The tilt-tolerant index `r(theta)` of CC `cables` at `pose` (SPEC section 7).
+pub fn tilt_reach(
+    robot: &Robot,
+    pose: &Pose,
+    cables: &[usize],
+    theta: f64,
+    opt: &TiltOptions,
+) -> Result<TiltReach> {
+    check_theta(theta)?;
+    let inner = ReachOptions {
+        tol: opt.tol,
+        max_radius: opt.max_radius,
+        max_boxes: opt.max_boxes,
+        index_only: true,
+    };
+    inner.check()?;
+    let rmax = opt.max_radius.unwrap_or_else(|| robot.default_max_radius());
+    let t = statics::tensions(robot, pose, cables)?;
+    let cables = t.cables.clone();
+    let mut out = TiltReach {
+        cables: cables.clone(),
+        status: t.status,
+        theta,
+        index: Enclosure { lo: 0.0, hi: None },
+        witness: None,
+        certified: false,
+        reason: None,
+        orientation_boxes: 0,
+    };
+    if t.status != Status::Valid {
+        out.reason = t
+            .reason
+            .or_else(|| Some("the configuration is not valid at the pose".into()));
+        return Ok(out);
+    }
+    let r0 = pose.rotation.matrix();
+    let qmax = half_tan(theta).sup();
+    // Criterion 1 at the orientations of a box of q: (lo over the family, whether every
+    // condition is proven nonzero at c0, the best upper bound with its witness).
+    let family = |q: [Interval; 3], cap: f64| {
+        let r = cayley_matrix(&q, &r0);
+        let polys = cc_polynomials_matrix(robot, &r, pose.position, &cables);
+        let items = condition_fields(robot, &polys);
+        let res = condition_distances_capped(&items, pose.position, rmax, cap, &inner);
+        let nonzero = res
+            .iter()
+            .all(|c| c.boxes > 0 || c.distance.hi.is_some() || c.distance.lo > 0.0);
+        let lo = res
+            .iter()
+            .map(|c| c.distance.lo)
+            .fold(f64::INFINITY, f64::min);
+        let best = res
+            .iter()
+            .filter_map(|c| c.distance.hi.map(|h| (h, c)))
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+            .and_then(|(h, c)| c.witness.clone().map(|w| (h, c.condition, w)));
+        (lo, nonzero, best)
+    };
+    // Upper bound at a point orientation q (inside the ball).
+    let mut ub = rmax;
+    let mut best: Option<TiltWitness> = None;
+    let try_point = |qp: [f64; 3], ub: &mut f64, best: &mut Option<TiltWitness>| {
+        let qi = qp.map(pt);
+        if (qi[0].sqr() + qi[1].sqr() + qi[2].sqr()).sqrt().sup() > qmax {
+            return;
+        }
+        let (_, _, found) = family(qi, *ub);
+        if let Some((h, cond, w)) = found {
+            if h < *ub {
+                *ub = h;
+                *best = Some(TiltWitness {
+                    q: qp,
+                    angle: angle_up(qp),
+                    condition: cond,
+                    witness: w,
+                });
+            }
+        }
+    };
+    try_point([0.0; 3], &mut ub, &mut best);
+    if qmax > 0.0 {
+        // Upper bounds first: orientations on the sphere |q| = qmax (the worst tilt is on it
+        // for small theta), then a pattern search around the best one. Each is certified.
+        let inside = qmax * (1.0 - 1e-9);
+        let dirs = sphere_directions(26);
+        let mut best_dir = None;
+        for u in &dirs {
+            let before = ub;
+            try_point(u.map(|x| x * inside), &mut ub, &mut best);
+            if ub < before {
+                best_dir = Some(*u);
+            }
+        }
+        if let Some(mut u) = best_dir {
+            let mut h = 0.3;
+            while h > 0.02 {
+                let mut improved = false;
+                for k in 0..3 {
+                    for s in [-1.0, 1.0] {
+                        let mut v = u;
+                        v[k] += s * h;
+                        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+                        let v = v.map(|x| x / n);
+                        let before = ub;
+                        try_point(v.map(|x| x * inside), &mut ub, &mut best);
+                        if ub < before {
+                            u = v;
+                            improved = true;
+                        }
+                    }
+                }
+                if !improved {
+                    h *= 0.5;
+                }
+            }
+        }
+    }
+    // Lower bound: best-first branch and bound over boxes of (d, q), each discarded when the
+    // interval statics prove the CC valid at every position and orientation of the box.
+    let bmax = robot
+        .cables()
+        .iter()
+        .map(|c| {
+            (c.attachment[0].powi(2) + c.attachment[1].powi(2) + c.attachment[2].powi(2)).sqrt()
+        })
+        .fold(0.0, f64::max)
+        .max(1e-3);
+    let problem = TiltProblem {
+        robot,
+        pose,
+        r0,
+        cables: &cables,
+        qmax,
+        q_scale: 2.0 * bmax,
+    };
+    let cap = ub;
+    let mut init = vec![iv(-cap, cap); 3];
+    init.extend(vec![iv(-qmax, qmax); 3]);
+    let res = minimize(
+        &problem,
+        IBox(init),
+        best.clone().map(|w| (ub, w)),
+        MinOptions {
+            tol: opt.tol,
+            cap: rmax,
+            max_boxes: opt.max_orientation_boxes,
+        },
+    );
+    out.orientation_boxes = res.boxes;
+    let lo = res.lo.min(ub).max(0.0);
+    out.index = Enclosure {
+        lo,
+        hi: best.as_ref().map(|_| ub),
+    };
+    out.witness = best;
+    out.certified = match out.index.hi {
+        Some(h) => h - lo <= opt.tol,
+        None => lo >= rmax,
+    };
+    if !out.certified {
+        out.reason = Some(match res.status {
+            RunStatus::BoxLimit => format!(
+                "budget of {} boxes of positions and orientations exhausted: the lower bound is where the interval statics stopped",
+                opt.max_orientation_boxes
+            ),
+            _ => "boxes of positions and orientations too small to decide".into(),
+        });
+    }
+    Ok(out)
+}
+
+/// The lower bound of `r(theta)`: `min |d|` over the boxes of `(d, q)` on which the CC is not
+/// proven valid.
+struct TiltProblem<'a> {
+    robot: &'a Robot,
+    pose: &'a Pose,
+    r0: [[Interval; 3]; 3],
+    cables: &'a [usize],
+    qmax: f64,
+    /// Metres moved by an attachment per unit of `q` (about `2 |B|`): to compare widths.
+    q_scale: f64,
+}
+
+impl<'a> MinProblem for TiltProblem<'a> {
+    type Witness = TiltWitness;
+    fn lower_bound(&self, b: &IBox) -> f64 {
+        IBox(b.0[..3].to_vec()).min_norm()
+    }
+    fn process(&self, b: IBox, _ub: f64) -> Processed<TiltWitness> {
+        let discard = Processed {
+            step: Step::Discard,
+            found: None,
+        };
+        let q = IBox(b.0[3..].to_vec());
+        if q.min_norm() > self.qmax {
+            return discard;
+        }
+        let c = std::array::from_fn(|l| pt(self.pose.position[l]) + b.0[l]);
+        let r = cayley_matrix(&q_box(&q), &self.r0);
+        // Proof: every position and orientation of the box is enclosed by the columns and
+        // the wrench, so a valid verdict holds at each of them.
+        if let Ok(g) = statics::geometry_over(self.robot, &c, &r, self.pose) {
+            if cc_tensions(&g, self.cables).status == Status::Valid {
+                return discard;
+            }
+        }
+        let widths: Vec<f64> = (0..6)
+            .map(|l| b.0[l].wid() * if l < 3 { 1.0 } else { self.q_scale })
+            .collect();
+        let k = (0..6)
+            .max_by(|&x, &y| widths[x].total_cmp(&widths[y]))
+            .unwrap_or(0);
+        if widths[k] < 1e-12 {
+            return Processed {
+                step: Step::Final {
+                    boxes: b,
+                    decided: false,
+                },
+                found: None,
+            };
+        }
+        let (l, r) = b.bisect(k);
+        Processed {
+            step: Step::Boxes(vec![l, r]),
+            found: None,
+        }
+    }
+}
+
+/// `n` unit vectors on a Fibonacci sphere (guidance only).
+fn sphere_directions(n: usize) -> Vec<[f64; 3]> {
+    let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+    (0..n)
+        .map(|k| {
+            let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
+            let r = (1.0 - z * z).sqrt();
+            let th = golden * k as f64;
+            [r * th.cos(), r * th.sin(), z]
+        })
+        .collect()
+}
+
+/// The CC at `c0` for every orientation of a box of `q`.
+fn tensions_over(
+    robot: &Robot,
+    pose: &Pose,
+    r0: &[[Interval; 3]; 3],
+    q: [Interval; 3],
+    cables: &[usize],
+) -> Option<CcTensions> {
+    let r = cayley_matrix(&q, r0);
+    pose_geometry_matrix(robot, pose, &r)
+        .ok()
+        .map(|g| cc_tensions(&g, cables))
+}
+
+struct RotationProblem<'a> {
+    robot: &'a Robot,
+    pose: &'a Pose,
+    r0: [[Interval; 3]; 3],
+    cables: &'a [usize],
+    final_width: f64,
+}
+
+impl<'a> RotationProblem<'a> {
+    fn status_at(&self, q: [f64; 3]) -> (Status, Option<String>) {
+        match tensions_over(self.robot, self.pose, &self.r0, q.map(pt), self.cables) {
+            Some(t) => (t.status, t.reason),
+            None => (Status::Undecided, None),
+        }
+    }
+
+    /// Bisect along the ray from 0 (valid) to `q` (proven not valid) for a tight pair.
+    fn witness_on_ray(&self, q: [f64; 3], reason: String) -> (f64, RotationWitness) {
+        let (mut a, mut b, mut why) = (0.0f64, 1.0f64, reason);
+        for _ in 0..60 {
+            let mid = 0.5 * (a + b);
+            match self.status_at(q.map(|x| x * mid)) {
+                (Status::Valid, _) => a = mid,
+                (Status::Invalid, r) => {
+                    b = mid;
+                    why = r.unwrap_or(why);
+                }
+                _ => break,
+            }
+        }
+        let qb = q.map(|x| x * b);
+        (
+            (pt(qb[0]).sqr() + pt(qb[1]).sqr() + pt(qb[2]).sqr())
+                .sqrt()
+                .sup(),
+            RotationWitness {
+                q_valid: q.map(|x| x * a),
+                q_invalid: qb,
+                reason: why,
+            },
+        )
+    }
+}
+
+impl<'a> MinProblem for RotationProblem<'a> {
+    type Witness = RotationWitness;
+    fn lower_bound(&self, b: &IBox) -> f64 {
+        b.min_norm()
+    }
+    fn process(&self, b: IBox, _ub: f64) -> Processed<RotationWitness> {
+        let t = tensions_over(self.robot, self.pose, &self.r0, q_box(&b), self.cables);
+        if t.as_ref()
+            .map(|t| t.status == Status::Valid)
+            .unwrap_or(false)
+        {
+            return Processed {
+                step: Step::Discard,
+                found: None,
+            };
+        }
+        let m = b.mid();
+        let m = [m[0], m[1], m[2]];
+        let found = match self.status_at(m) {
+            (Status::Invalid, r) => Some(self.witness_on_ray(m, r.unwrap_or_default())),
+            _ => None,
+        };
+        if b.max_width() <= self.final_width {
+            return Processed {
+                step: Step::Final {
+                    boxes: b,
+                    decided: false,
+                },
+                found,
+            };
+        }
+        let (l, r) = b.bisect(b.widest());
+        Processed {
+            step: Step::Boxes(vec![l, r]),
+            found,
+        }
+    }
+}
+
+/// The rotation index of CC `cables` at `pose` (SPEC section 7), searched up to
+/// `max_angle` rad (default 1 rad when `None`).
+pub fn rotation_index(
+    robot: &Robot,
+    pose: &Pose,
+    cables: &[usize],
+    max_angle: Option<f64>,
+    opt: &TiltOptions,
+) -> Result<RotationIndex> {
+    let cap_angle = max_angle.unwrap_or(1.0);
+    check_theta(cap_angle)?;
+    let t = statics::tensions(robot, pose, cables)?;
+    let mut out = RotationIndex {
+        cables: t.cables.clone(),
+        status: t.status,
+        index: Enclosure { lo: 0.0, hi: None },
+        witness: None,
+        certified: false,
+        reason: None,
+        boxes: 0,
+    };
+    if t.status != Status::Valid {
+        out.reason = t
+            .reason
+            .or_else(|| Some("the configuration is not valid at the pose".into()));
+        return Ok(out);
+    }
+    let qcap = half_tan(cap_angle).sup();
+    let problem = RotationProblem {
+        robot,
+        pose,
+        r0: pose.rotation.matrix(),
+        cables: &t.cables,
+        final_width: 1e-13,
+    };
+    // |q| tolerance from the angle tolerance: d(2 atan x)/dx <= 2
+    let res = minimize(
+        &problem,
+        IBox(vec![iv(-qcap, qcap); 3]),
+        None,
+        MinOptions {
+            tol: 0.5 * opt.rotation_tol,
+            cap: qcap,
+            max_boxes: opt.max_rotation_boxes,
+        },
+    );
+    let lo = (pt(2.0) * pt(res.lo.max(0.0)).atan()).inf().max(0.0);
+    out.boxes = res.boxes;
+    match res.hi {
+        Some((h, w)) => {
+            let hi = (pt(2.0) * pt(h).atan()).sup();
+            out.index = Enclosure { lo, hi: Some(hi) };
+            out.certified = hi - lo <= opt.rotation_tol;
+            out.witness = Some(w);
+        }
+        None => {
+            out.index = Enclosure {
+                lo: if res.lo >= qcap { cap_angle } else { lo },
+                hi: None,
+            };
+            out.certified = res.lo >= qcap;
+        }
+    }
+    if !out.certified {
+        out.reason = Some(format!(
+            "the enclosure did not reach {:e} rad within {} orientation boxes",
+            opt.rotation_tol, opt.max_rotation_boxes
+        ));
+    }
+    Ok(out)
+}
+
+/// `r(theta)` of every CC valid at the pose, by decreasing lower bound.
+pub fn tilt_rank(
+    robot: &Robot,
+    pose: &Pose,
+    theta: f64,
+    opt: &TiltOptions,
+) -> Result<Vec<TiltReach>> {
+    check_theta(theta)?;
+    let all = statics::configurations(robot, pose)?;
+    let mut v = Vec::new();
+    for t in all.iter().filter(|t| t.status == Status::Valid) {
+        v.push(tilt_reach(robot, pose, &t.cables, theta, opt)?);
+    }
+    v.sort_by(|a, b| b.index.lo.total_cmp(&a.index.lo));
+    Ok(v)
+}
+
+/// The rotation index of every CC valid at the pose, by decreasing lower bound.
+pub fn rotation_rank(robot: &Robot, pose: &Pose, opt: &TiltOptions) -> Result<Vec<RotationIndex>> {
+    let all = statics::configurations(robot, pose)?;
+    let mut v = Vec::new();
+    for t in all.iter().filter(|t| t.status == Status::Valid) {
+        v.push(rotation_index(robot, pose, &t.cables, None, opt)?);
+    }
+    v.sort_by(|a, b| b.index.lo.total_cmp(&a.index.lo));
+    Ok(v)
+}
