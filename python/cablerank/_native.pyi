@@ -65,8 +65,14 @@ class Robot:
     """
 
     @staticmethod
-    def load(path: Union[str, os.PathLike[str]]) -> Robot:
+    def load(
+        path: Union[str, os.PathLike[str]],
+        tension_min: Optional[float] = None,
+        tension_max: Optional[float] = None,
+    ) -> Robot:
         """Load a robot file (TOML), or import one by its extension: ``.wcrfx`` (WireX) or
+        ``.xml`` (CASPR); ``tension_min`` / ``tension_max`` (N) replace every cable's tension
+        limits (the file's ``[tension]`` and ``tension = [min, max]``). Robot files are TOML or
         ``.xml`` (a CASPR cables file ``X_cables.xml``, with ``X_bodies.xml`` beside it), with
         the file's mass and centre of mass; what the file holds beyond the geometry is not
         carried over (``cablerank import`` lists it). Raises ``RobotFileError`` naming the
@@ -85,11 +91,22 @@ class Robot:
         mass: float = 1.0,
         center_of_mass: Optional[_Position] = (0.0, 0.0, 0.0),
         gravity: float = 9.81,
+        tension_min: Optional[float] = None,
+        tension_max: Optional[float] = None,
     ) -> Robot:
         """Build a robot from arrays of shape (m, 3): ``anchors`` (world frame, m) and
         ``attachments`` (platform frame, m), one row per cable; ``mass`` in kg,
         ``center_of_mass`` in the platform frame (m; None for the origin), ``gravity`` in
-        m/s^2. Raises ``RobotFileError`` (kind field, too_few_cables, duplicate_cable)."""
+        m/s^2; ``tension_min`` / ``tension_max`` the tension limits of every cable (N; default
+        0 and none). Raises ``RobotFileError`` (kind field, too_few_cables, duplicate_cable)."""
+    def with_tension_limits(self, min: Optional[float] = None, max: Optional[float] = None) -> Robot:
+        """The same robot with every cable's tension limits replaced where given (N;
+        ``float("inf")`` for no maximum). A configuration is then valid where every tension
+        is proven within its limits, and criterion 1 measures the distance to where a tension
+        reaches its minimum or its maximum. Raises ``ArgumentError`` naming the limit."""
+    @property
+    def tension_limits(self) -> List[Tuple[float, float]]:
+        """``(min, max)`` of every cable, N (``max`` is ``inf`` when there is none)."""
     @property
     def name(self) -> str:
         """The robot's name (from its file; ``"robot"`` for ``from_arrays``)."""
@@ -124,7 +141,13 @@ class Robot:
         """The same robot with another platform mass (kg)."""
     def to_toml(self) -> str:
         """The robot in the TOML schema of robot files (reads back exactly)."""
-    def ccs(self, pose: _Position, rpy: Optional[_Angles] = None) -> List[Configuration]:
+    def ccs(
+        self,
+        pose: _Position,
+        rpy: Optional[_Angles] = None,
+        tension_min: Optional[float] = None,
+        tension_max: Optional[float] = None,
+    ) -> List[Configuration]:
         """Every 6-cable configuration at ``pose`` (x, y, z in m; ``rpy`` in degrees) with
         its certified status and tensions, in lexicographic order of the cables. Same as
         ``cablerank.configurations(robot, pose, rpy)``. Raises ``PoseError``."""
@@ -140,13 +163,35 @@ class Robot:
         rpy: Optional[_Angles] = None,
         max_boxes: int = 200000,
         index_only: bool = False,
+        tension_min: Optional[float] = None,
+        tension_max: Optional[float] = None,
     ) -> Ranking:
         """Criterion 1 at ``pose`` (x, y, z in m; ``rpy`` in degrees): the valid
         configurations ranked by decreasing index, then the undecided ones. ``tol`` is the
         width asked of every distance enclosure (m), ``max_radius`` the search radius (m;
         None for ``default_max_radius``), ``max_boxes`` the box budget per condition;
         ``index_only`` certifies the index but gives conditions farther than it only a
-        lower bound (faster). Same as ``cablerank.rank(robot, ...)``. Raises ``PoseError``, ``ArgumentError``."""
+        lower bound (faster). ``tension_min`` / ``tension_max`` (N) replace the cables' tension
+        limits. Same as ``cablerank.rank(robot, ...)``. Raises ``PoseError``, ``ArgumentError``."""
+    @overload
+    def rank(
+        self,
+        pose: _Position,
+        *,
+        tilt: Optional[float] = None,
+        rotation_index: bool = False,
+        max_radius: Optional[float] = None,
+        rpy: Optional[_Angles] = None,
+        cables: Optional[Sequence[int]] = None,
+        tension_min: Optional[float] = None,
+        tension_max: Optional[float] = None,
+    ) -> Dict[str, Any]:
+        """Criterion 1 when the platform tilts (SPEC section 7), as the dictionary of
+        ``cablerank rank --tilt THETA --rotation-index --json``: with ``tilt`` (rad), the
+        tilt-tolerant index r(tilt) of every valid configuration (or of ``cables``), an
+        enclosure ``{"lo", "hi"}`` (m) with a witness (an orientation within ``tilt``, Cayley
+        parameters ``q``, and a segment with a proven sign change); with ``rotation_index``,
+        the largest tilt (rad) each configuration survives at the pose."""
     @overload
     def rank(
         self,
@@ -372,6 +417,13 @@ class ConditionDistance:
     def cable(self) -> Optional[int]:
         """The cable whose tension reaches zero (numbered from 1); None for the
         singularity."""
+    @property
+    def limit(self) -> Optional[Literal["min", "max"]]:
+        """For a tension: ``"min"`` (it reaches its minimum, 0 by default) or ``"max"`` (its
+        maximum, for cables with one); None for the singularity."""
+    @property
+    def limit_value(self) -> Optional[float]:
+        """The value of that limit, N; None for the singularity."""
     @property
     def distance(self) -> Enclosure:
         """Certified enclosure of the distance, m."""

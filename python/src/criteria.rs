@@ -395,6 +395,55 @@ pub(crate) fn rank(
     Ok(PyRanking { robot: r, ranking })
 }
 
+/// `rank(..., tilt=THETA)` / `rotation_index=True` at a pose: the dictionary of
+/// `cablerank rank --tilt THETA --rotation-index --json`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn tilt(
+    py: Python<'_>,
+    robot: &PyRobot,
+    pose: &Bound<'_, PyAny>,
+    rpy: Option<&Bound<'_, PyAny>>,
+    cables: Option<Vec<i64>>,
+    tilt: Option<f64>,
+    rotation_index: bool,
+    max_radius: Option<f64>,
+) -> PyResult<PyObject> {
+    use cablerank::criteria::{
+        rotation_index as rot1, rotation_rank, tilt_rank, tilt_reach, TiltOptions,
+    };
+    let pose = to_pose(pose, rpy)?;
+    let cables = cables.map(|c| to_cables(robot, c)).transpose()?;
+    let opt = TiltOptions {
+        max_radius,
+        ..TiltOptions::default()
+    };
+    let r = robot.inner.clone();
+    let (t, rot) = py
+        .allow_threads(|| -> cablerank::Result<_> {
+            let t = match tilt {
+                Some(th) => Some(match &cables {
+                    Some(c) => vec![tilt_reach(&r, &pose, c, th, &opt)?],
+                    None => tilt_rank(&r, &pose, th, &opt)?,
+                }),
+                None => None,
+            };
+            let rot = if rotation_index {
+                Some(match &cables {
+                    Some(c) => vec![rot1(&r, &pose, c, None, &opt)?],
+                    None => rotation_rank(&r, &pose, &opt)?,
+                })
+            } else {
+                None
+            };
+            Ok((t, rot))
+        })
+        .into_py_result()?;
+    json_to_py(
+        py,
+        &cablerank_cli::json::tilt_json(&r, &pose, t.as_deref(), rot.as_deref()),
+    )
+}
+
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn reach(
     py: Python<'_>,

@@ -31,6 +31,21 @@ impl PyRobot {
             inner: Arc::new(robot),
         }
     }
+
+    /// The robot with `tension_min` / `tension_max` (N) applied to every cable, or itself.
+    pub(crate) fn limited(
+        &self,
+        tension_min: Option<f64>,
+        tension_max: Option<f64>,
+    ) -> PyResult<PyRobot> {
+        if tension_min.is_none() && tension_max.is_none() {
+            return Ok(self.clone());
+        }
+        self.inner
+            .with_tension_limits(tension_min, tension_max, "tension_min", "tension_max")
+            .into_py_result()
+            .map(PyRobot::new)
+    }
 }
 
 fn memory_field(field: &str, expected: &str, found: String) -> PyErr {
@@ -49,7 +64,13 @@ impl PyRobot {
     /// the file and the field (kind `not_suspended_robot` for an imported robot that is not
     /// suspended).
     #[staticmethod]
-    fn load(py: Python<'_>, path: PathBuf) -> PyResult<PyRobot> {
+    #[pyo3(signature = (path, tension_min = None, tension_max = None))]
+    fn load(
+        py: Python<'_>,
+        path: PathBuf,
+        tension_min: Option<f64>,
+        tension_max: Option<f64>,
+    ) -> PyResult<PyRobot> {
         let path = path
             .to_str()
             .ok_or_else(|| {
@@ -61,7 +82,21 @@ impl PyRobot {
             .to_string();
         py.allow_threads(|| Robot::load(&path))
             .into_py_result()
-            .map(PyRobot::new)
+            .map(PyRobot::new)?
+            .limited(tension_min, tension_max)
+    }
+
+    /// The same robot with every cable's tension limits replaced where given: `min` and
+    /// `max` in N (`float("inf")` for no maximum). Raises `ArgumentError` naming the limit.
+    #[pyo3(signature = (min = None, max = None))]
+    fn with_tension_limits(&self, min: Option<f64>, max: Option<f64>) -> PyResult<PyRobot> {
+        self.limited(min, max)
+    }
+
+    /// Tension limits `(min, max)` of every cable, N (`max` is `inf` when there is none).
+    #[getter]
+    fn tension_limits(&self) -> Vec<(f64, f64)> {
+        self.inner.tension_limits()
     }
 
     /// Build a robot from arrays of shape (m, 3): `anchors` (world frame, m) and
@@ -69,8 +104,8 @@ impl PyRobot {
     /// `center_of_mass` in the platform frame (m), `gravity` in m/s^2.
     #[staticmethod]
     #[pyo3(
-        signature = (anchors, attachments, mass = 1.0, center_of_mass = None, gravity = 9.81),
-        text_signature = "(anchors, attachments, mass=1.0, center_of_mass=(0.0, 0.0, 0.0), gravity=9.81)"
+        signature = (anchors, attachments, mass = 1.0, center_of_mass = None, gravity = 9.81, tension_min = None, tension_max = None),
+        text_signature = "(anchors, attachments, mass=1.0, center_of_mass=(0.0, 0.0, 0.0), gravity=9.81, tension_min=None, tension_max=None)"
     )]
     fn from_arrays(
         anchors: &Bound<'_, PyAny>,
@@ -78,6 +113,8 @@ impl PyRobot {
         mass: f64,
         center_of_mass: Option<&Bound<'_, PyAny>>,
         gravity: f64,
+        tension_min: Option<f64>,
+        tension_max: Option<f64>,
     ) -> PyResult<PyRobot> {
         const ROWS: &str = "an array of shape (m, 3), one row [x, y, z] per cable, in metres";
         let a = rows3(anchors).map_err(|found| memory_field("anchors", ROWS, found))?;
@@ -94,7 +131,8 @@ impl PyRobot {
         };
         Robot::from_arrays(&a, &b, mass, g, gravity)
             .into_py_result()
-            .map(PyRobot::new)
+            .map(PyRobot::new)?
+            .limited(tension_min, tension_max)
     }
 
     /// The robot's name (from its file; `"robot"` for `from_arrays`).
@@ -193,14 +231,17 @@ impl PyRobot {
 
     /// Every 6-cable configuration at the pose with its certified status and tensions, in
     /// lexicographic order of the cables. Same as `cablerank.configurations(robot, ...)`.
-    #[pyo3(signature = (pose, rpy = None))]
+    #[pyo3(signature = (pose, rpy = None, tension_min = None, tension_max = None))]
     fn ccs(
         &self,
         py: Python<'_>,
         pose: &Bound<'_, PyAny>,
         rpy: Option<&Bound<'_, PyAny>>,
+        tension_min: Option<f64>,
+        tension_max: Option<f64>,
     ) -> PyResult<Vec<PyConfiguration>> {
-        statics::configurations(py, self, pose, rpy)
+        let me = self.limited(tension_min, tension_max)?;
+        statics::configurations(py, &me, pose, rpy)
     }
 
     /// Certified tensions of one configuration (6 cables numbered from 1).
@@ -221,7 +262,7 @@ impl PyRobot {
     /// `Surface`): criterion 1 over the surface (a `SurfaceRanking`); for every
     /// configuration or only `cables`.
     #[allow(clippy::too_many_arguments)]
-    #[pyo3(signature = (pose = None, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false, path = None, cables = None, surface = None))]
+    #[pyo3(signature = (pose = None, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false, path = None, cables = None, surface = None, tension_min = None, tension_max = None, tilt = None, rotation_index = false))]
     fn rank(
         &self,
         py: Python<'_>,
@@ -234,7 +275,31 @@ impl PyRobot {
         path: Option<PyRef<'_, PyPath>>,
         cables: Option<Vec<i64>>,
         surface: Option<PyRef<'_, crate::surfaces::PySurface>>,
+        tension_min: Option<f64>,
+        tension_max: Option<f64>,
+        tilt: Option<f64>,
+        rotation_index: bool,
     ) -> PyResult<PyObject> {
+        let me = self.limited(tension_min, tension_max)?;
+        let this = &me;
+        if tilt.is_some() || rotation_index {
+            let pose = pose.ok_or_else(|| {
+                to_py_err(Error::argument(
+                    "pose",
+                    "tilt= and rotation_index= are at a pose",
+                ))
+            })?;
+            return criteria::tilt(
+                py,
+                this,
+                pose,
+                rpy,
+                cables,
+                tilt,
+                rotation_index,
+                max_radius,
+            );
+        }
         match (pose, path, surface) {
             (Some(pose), None, None) => {
                 if cables.is_some() {
@@ -244,16 +309,16 @@ impl PyRobot {
                     )));
                 }
                 let r =
-                    criteria::rank(py, self, pose, tol, max_radius, rpy, max_boxes, index_only)?;
+                    criteria::rank(py, this, pose, tol, max_radius, rpy, max_boxes, index_only)?;
                 Ok(Bound::new(py, r)?.into_any().unbind())
             }
             (None, Some(path), None) => {
-                let r = paths::rank_path(py, self, &path, cables, tol, max_radius, rpy, max_boxes)?;
+                let r = paths::rank_path(py, this, &path, cables, tol, max_radius, rpy, max_boxes)?;
                 Ok(Bound::new(py, r)?.into_any().unbind())
             }
             (None, None, Some(surface)) => {
                 let r = crate::surfaces::rank_surface(
-                    py, self, &surface, cables, tol, max_radius, rpy, max_boxes,
+                    py, this, &surface, cables, tol, max_radius, rpy, max_boxes,
                 )?;
                 Ok(Bound::new(py, r)?.into_any().unbind())
             }

@@ -1,0 +1,242 @@
+//! Criterion 1 when the platform tilts (SPEC section 7, issue 15): r(0) is the index,
+//! r(theta) decreases with theta, and float searches over positions and orientations (an
+//! independent float solve with the rotation written here) never contradict the enclosures
+//! or the witnesses.
+
+mod common;
+
+use cablerank::criteria::{rank, rotation_index, tilt_reach, ReachOptions, TiltOptions, Witness};
+use cablerank::statics::Condition;
+use cablerank::{Pose, Robot};
+use common::example_robot;
+use rand::{Rng, SeedableRng};
+
+const CC: [usize; 6] = [3, 4, 5, 6, 7, 8];
+
+/// Rotation matrix of the Cayley parameters q (float, written independently of the core:
+/// the rotation about the axis q/|q| by the angle 2 atan |q|, by Rodrigues' formula).
+fn rotation(q: [f64; 3]) -> [[f64; 3]; 3] {
+    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]).sqrt();
+    if n == 0.0 {
+        return [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    }
+    let k = [q[0] / n, q[1] / n, q[2] / n];
+    let th = 2.0 * n.atan();
+    let (s, c) = th.sin_cos();
+    let mut r = [[0.0; 3]; 3];
+    let kx = [[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]];
+    for i in 0..3 {
+        for j in 0..3 {
+            let kk: f64 = (0..3).map(|l| kx[i][l] * kx[l][j]).sum();
+            r[i][j] = if i == j { 1.0 } else { 0.0 } + s * kx[i][j] + (1.0 - c) * kk;
+        }
+    }
+    r
+}
+
+fn mat(r: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
+    std::array::from_fn(|i| r[i][0] * v[0] + r[i][1] * v[1] + r[i][2] * v[2])
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// Float tensions of `cables` at position `c` and orientation `r` (Gaussian elimination),
+/// and the float determinant of the unnormalised matrix.
+fn tensions(robot: &Robot, c: [f64; 3], r: &[[f64; 3]; 3], cables: &[usize]) -> ([f64; 6], f64) {
+    let mut a = [[0.0; 7]; 6];
+    for (j, &k) in cables.iter().enumerate() {
+        let cab = &robot.cables()[k - 1];
+        let rb = mat(r, cab.attachment);
+        let d: [f64; 3] = std::array::from_fn(|l| c[l] + rb[l] - cab.anchor[l]);
+        let m = cross(rb, d);
+        for l in 0..3 {
+            a[l][j] = d[l];
+            a[l + 3][j] = m[l];
+        }
+    }
+    let w = robot.mass() * robot.gravity();
+    let f = [0.0, 0.0, -w];
+    let mm = cross(mat(r, robot.center_of_mass()), f);
+    for l in 0..3 {
+        a[l][6] = f[l];
+        a[l + 3][6] = mm[l];
+    }
+    let mut det = 1.0;
+    for k in 0..6 {
+        let p = (k..6)
+            .max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs()))
+            .unwrap();
+        if p != k {
+            a.swap(p, k);
+            det = -det;
+        }
+        det *= a[k][k];
+        for i in (k + 1)..6 {
+            let f = a[i][k] / a[k][k];
+            for j in k..7 {
+                a[i][j] -= f * a[k][j];
+            }
+        }
+    }
+    let mut t = [0.0; 6];
+    for k in (0..6).rev() {
+        let s: f64 = ((k + 1)..6).map(|j| a[k][j] * t[j]).sum();
+        t[k] = (a[k][6] - s) / a[k][k];
+    }
+    // tau = rho t
+    let mut tau = [0.0; 6];
+    for (j, &k) in cables.iter().enumerate() {
+        let cab = &robot.cables()[k - 1];
+        let rb = mat(r, cab.attachment);
+        let d: [f64; 3] = std::array::from_fn(|l| c[l] + rb[l] - cab.anchor[l]);
+        tau[j] = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() * t[j];
+    }
+    (tau, det)
+}
+
+fn valid(robot: &Robot, c: [f64; 3], q: [f64; 3], cables: &[usize]) -> bool {
+    let (tau, _) = tensions(robot, c, &rotation(q), cables);
+    let lim = robot.tension_limits();
+    cables
+        .iter()
+        .zip(tau)
+        .all(|(&k, t)| t > lim[k - 1].0 && t < lim[k - 1].1)
+}
+
+fn random_ball<R: Rng>(rng: &mut R, r: f64) -> [f64; 3] {
+    loop {
+        let v: [f64; 3] = std::array::from_fn(|_| rng.gen_range(-1.0..1.0));
+        let n2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+        if n2 <= 1.0 && n2 > 1e-6 {
+            // radius uniform in [0, r], biased to the rim where violations would be
+            let s = r * rng.gen_range(0.0f64..1.0).powf(0.25) / n2.sqrt();
+            return v.map(|x| x * s);
+        }
+    }
+}
+
+#[test]
+fn tilt_zero_is_the_index() {
+    let robot = example_robot();
+    let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
+    let r = rank(&robot, &pose, &ReachOptions::default()).unwrap();
+    for cc in &r.configurations {
+        let t = tilt_reach(&robot, &pose, &cc.cables, 0.0, &TiltOptions::default()).unwrap();
+        let (lo, hi) = (cc.index.lo, cc.index.hi.unwrap());
+        let th = t.index.hi.unwrap();
+        assert!(
+            t.index.lo <= hi && lo <= th,
+            "{:?}: {:?} vs {lo} {hi}",
+            cc.cables,
+            t.index
+        );
+        assert!((th - hi).abs() <= 1e-6, "{:?} {th} {hi}", cc.cables);
+    }
+}
+
+#[test]
+fn tilt_index_decreases_and_float_search_agrees() {
+    let robot = example_robot();
+    let c0 = [0.0, 1.0, 2.0];
+    let pose = Pose::new(c0).unwrap();
+    let opt = TiltOptions::default();
+    let thetas = [0.0, 0.01, 0.035];
+    let rs: Vec<_> = thetas
+        .iter()
+        .map(|&th| tilt_reach(&robot, &pose, &CC, th, &opt).unwrap())
+        .collect();
+    for w in rs.windows(2) {
+        // the enclosures are consistent with a non-increasing r(theta)...
+        assert!(w[1].index.lo <= w[0].index.hi.unwrap());
+        assert!(w[1].index.hi.unwrap() <= w[0].index.hi.unwrap());
+    }
+    // ... and the decrease from 0 to 2 degrees is proven
+    assert!(
+        rs[2].index.hi.unwrap() < rs[0].index.lo,
+        "{:?} {:?}",
+        rs[0].index,
+        rs[2].index
+    );
+    let mut rng = rand::rngs::StdRng::seed_from_u64(15);
+    for (t, &th) in rs.iter().zip(&thetas) {
+        let qmax = (th / 2.0).tan();
+        // no violation inside the certified lower bound
+        for _ in 0..3000 {
+            let d = random_ball(&mut rng, t.index.lo * (1.0 - 1e-9));
+            let q = if qmax > 0.0 {
+                random_ball(&mut rng, qmax)
+            } else {
+                [0.0; 3]
+            };
+            let c = [c0[0] + d[0], c0[1] + d[1], c0[2] + d[2]];
+            assert!(
+                valid(&robot, c, q, &CC),
+                "theta {th}: violation at d {d:?} q {q:?}"
+            );
+        }
+        // the witness: an orientation within theta, ends within hi, opposite float signs
+        let w = t.witness.as_ref().expect("an upper bound has a witness");
+        let n = (w.q[0] * w.q[0] + w.q[1] * w.q[1] + w.q[2] * w.q[2]).sqrt();
+        assert!(2.0 * n.atan() <= th + 1e-15);
+        let Witness::SignChange { ends } = &w.witness else {
+            panic!("a sign-change witness")
+        };
+        let g = |c: [f64; 3]| {
+            let (tau, det) = tensions(&robot, c, &rotation(w.q), &CC);
+            match w.condition {
+                Condition::Tension { cable } => {
+                    det * tau[CC.iter().position(|&k| k == cable).unwrap()]
+                }
+                Condition::TensionMax { .. } => unreachable!("no maximum here"),
+                Condition::Singularity => det,
+            }
+        };
+        let (a, b) = (g(ends[0]), g(ends[1]));
+        assert!(
+            a.signum() != b.signum() || a.abs().min(b.abs()) < 1e-9,
+            "{a} {b}"
+        );
+        for e in ends {
+            let dist =
+                ((e[0] - c0[0]).powi(2) + (e[1] - c0[1]).powi(2) + (e[2] - c0[2]).powi(2)).sqrt();
+            assert!(dist <= t.index.hi.unwrap() + 1e-12);
+        }
+    }
+}
+
+#[test]
+fn rotation_index_agrees_with_float_orientations() {
+    let robot = example_robot();
+    let c0 = [0.0, 1.0, 2.0];
+    let pose = Pose::new(c0).unwrap();
+    let r = rotation_index(&robot, &pose, &CC, None, &TiltOptions::default()).unwrap();
+    let (lo, hi) = (r.index.lo, r.index.hi.expect("a tilt that breaks the CC"));
+    assert!(lo > 0.05 && hi - lo < 0.01, "{lo} {hi}");
+    let mut rng = rand::rngs::StdRng::seed_from_u64(7);
+    let qlo = (lo / 2.0).tan();
+    for _ in 0..5000 {
+        let q = random_ball(&mut rng, qlo * (1.0 - 1e-9));
+        assert!(valid(&robot, c0, q, &CC), "violation at q {q:?}");
+    }
+    let w = r.witness.unwrap();
+    assert!(valid(&robot, c0, w.q_valid, &CC));
+    assert!(!valid(&robot, c0, w.q_invalid, &CC));
+    let n = (w.q_invalid.iter().map(|x| x * x).sum::<f64>()).sqrt();
+    assert!(2.0 * n.atan() <= hi + 1e-12);
+}
+
+#[test]
+fn bad_tilt_is_refused() {
+    let robot = example_robot();
+    let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
+    for th in [-0.1, f64::NAN, 4.0] {
+        let e = tilt_reach(&robot, &pose, &CC, th, &TiltOptions::default()).unwrap_err();
+        assert!(e.to_string().contains("--tilt"), "{e}");
+    }
+}

@@ -1,0 +1,76 @@
+"""Layer: tension limits (SPEC section 1) and the tilt (SPEC section 7) from Python, checked
+against numpy float solves and the unlimited results."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import cablerank
+
+POSE = (0.0, 1.0, 2.0)
+
+
+def float_tensions(robot: cablerank.Robot, pos, cables) -> np.ndarray:
+    """numpy solve of W_S tau = F at `pos` (R = I)."""
+    a, b = robot.anchors, robot.attachments
+    cols = []
+    for c in cables:
+        d = np.asarray(pos) + b[c - 1] - a[c - 1]
+        u = d / np.linalg.norm(d)
+        cols.append(np.concatenate([u, np.cross(b[c - 1], u)]))
+    w = robot.mass * robot.gravity
+    g = robot.center_of_mass
+    f = np.concatenate([[0.0, 0.0, -w], np.cross(g, [0.0, 0.0, -w])])
+    return np.linalg.solve(np.array(cols).T, f)
+
+
+def test_limits_0_and_none_change_no_distance(robot: cablerank.Robot) -> None:
+    plain = robot.rank(POSE)
+    same = robot.rank(POSE, tension_min=0.0, tension_max=float("inf"))
+    for a, b in zip(plain.configurations, same.configurations):
+        assert a.cables == b.cables
+        for x, y in zip(a.conditions, b.conditions):
+            assert (x.distance.lo, x.distance.hi) == (y.distance.lo, y.distance.hi)
+
+
+def test_validity_and_conditions_with_limits(robot: cablerank.Robot) -> None:
+    limited = robot.with_tension_limits(0.5, 8.0)
+    assert limited.tension_limits == [(0.5, 8.0)] * robot.num_cables
+    ccs = limited.ccs(POSE)
+    for cc in ccs:
+        t = float_tensions(robot, POSE, cc.cables)
+        inside = bool(np.all((t > 0.5) & (t < 8.0)))
+        if cc.status == "valid":
+            assert inside
+        elif cc.status == "invalid":
+            assert not inside
+    r = robot.rank(POSE, tension_min=0.5, tension_max=8.0)
+    valid = [c for c in r.configurations if c.status == "valid"]
+    assert {tuple(c.cables) for c in valid} == {tuple(c.cables) for c in ccs if c.status == "valid"}
+    for cc in valid:
+        limits = [(c.limit, c.limit_value) for c in cc.conditions if c.kind == "tension"]
+        assert limits.count(("min", 0.5)) == 6 and limits.count(("max", 8.0)) == 6
+        d = cc.to_dict()
+        assert {c.get("limit") for c in d["conditions"] if c["kind"] == "tension"} == {"min", "max"}
+
+
+def test_load_and_from_arrays_take_limits(robot: cablerank.Robot, example_path) -> None:
+    r = cablerank.Robot.load(example_path, tension_min=1.0)
+    assert r.tension_limits[0] == (1.0, float("inf"))
+    r2 = cablerank.Robot.from_arrays(robot.anchors, robot.attachments, robot.mass, tension_max=5.0)
+    assert r2.tension_limits[0] == (0.0, 5.0)
+    with pytest.raises(cablerank.ArgumentError, match="tension_max"):
+        robot.with_tension_limits(9.0, 8.0)
+    with pytest.raises(cablerank.ArgumentError, match="tension_min"):
+        robot.rank(POSE, tension_min=-1.0)
+
+
+def test_tilt_zero_is_the_index_and_a_tilt_lowers_it(robot: cablerank.Robot) -> None:
+    plain = {tuple(c.cables): c.index for c in robot.rank(POSE).configurations}
+    t0 = robot.rank(POSE, tilt=0.0, cables=[3, 4, 5, 6, 7, 8])["tilt"][0]
+    idx = plain[(3, 4, 5, 6, 7, 8)]
+    assert t0["index"]["lo"] <= idx.hi + 1e-12 and idx.lo <= t0["index"]["hi"] + 1e-12
+    t1 = robot.rank(POSE, tilt=0.02, cables=[3, 4, 5, 6, 7, 8])["tilt"][0]
+    assert t1["index"]["hi"] < t0["index"]["lo"]
+    assert t1["witness"]["angle"] <= 0.02
