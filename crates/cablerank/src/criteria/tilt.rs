@@ -26,7 +26,7 @@
 //! orientations on one ray, valid and proven invalid.
 
 use crate::error::{Error, Result};
-use crate::interval::{iv, pt, IBox, Interval};
+use crate::interval::{iv, preconditioned_solve, pt, IBox, Interval};
 use crate::robot::Robot;
 use crate::solve::{minimize, MinOptions, MinProblem, Processed, RunStatus, Step};
 use crate::statics::{
@@ -251,8 +251,35 @@ pub fn tilt_reach(
             }
         }
     };
+    if qmax == 0.0 {
+        // No tilt: r(0) is criterion 1 at the nominal orientation (SPEC section 7).
+        let (lo, nonzero, found) = family([pt(0.0); 3], rmax);
+        let hi = found.as_ref().map(|f| f.0);
+        out.index = Enclosure {
+            lo: if nonzero {
+                lo.min(hi.unwrap_or(lo))
+            } else {
+                0.0
+            },
+            hi,
+        };
+        out.witness = found.map(|(_, condition, witness)| TiltWitness {
+            q: [0.0; 3],
+            angle: 0.0,
+            condition,
+            witness,
+        });
+        out.certified = match hi {
+            Some(h) => nonzero && h - out.index.lo <= opt.tol,
+            None => nonzero && lo >= rmax,
+        };
+        if !out.certified {
+            out.reason = Some("criterion 1 at the nominal orientation is not certified".into());
+        }
+        return Ok(out);
+    }
     try_point([0.0; 3], &mut ub, &mut best);
-    if qmax > 0.0 {
+    {
         // Upper bounds first: orientations on the sphere |q| = qmax (the worst tilt is on it
         // for small theta), then a pattern search around the best one. Each is certified.
         let inside = qmax * (1.0 - 1e-9);
@@ -355,6 +382,154 @@ struct TiltProblem<'a> {
     q_scale: f64,
 }
 
+/// `C(q) w` and its partial derivatives in `q`, enclosed for every `q` of the box.
+fn cayley_apply(q: &[Interval; 3], w: &[Interval; 3]) -> ([Interval; 3], [[Interval; 3]; 3]) {
+    let two = pt(2.0);
+    let n2 = q[0].sqr() + q[1].sqr() + q[2].sqr();
+    let s = pt(1.0) + n2;
+    let qw = q[0] * w[0] + q[1] * w[1] + q[2] * w[2];
+    let qxw = cross(q, w);
+    // N w = (1 - |q|^2) w + 2 q (q.w) + 2 q x w
+    let nw: [Interval; 3] =
+        std::array::from_fn(|k| (pt(1.0) - n2) * w[k] + two * q[k] * qw + two * qxw[k]);
+    let cw = nw.map(|x| x / s);
+    // d(N w)/dq_l = -2 q_l w + 2 e_l (q.w) + 2 q w_l + 2 e_l x w;  d(1/s)/dq_l = -2 q_l / s^2
+    let dcw: [[Interval; 3]; 3] = std::array::from_fn(|l| {
+        let mut el = [pt(0.0); 3];
+        el[l] = pt(1.0);
+        let exw = cross(&el, w);
+        std::array::from_fn(|k| {
+            let dn = -two * q[l] * w[k] + two * el[k] * qw + two * q[k] * w[l] + two * exw[k];
+            dn / s - nw[k] * two * q[l] / s.sqr()
+        })
+    });
+    (cw, dcw)
+}
+
+fn cross(a: &[Interval; 3], b: &[Interval; 3]) -> [Interval; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// The unnormalised system `M(p) t = F(p)` of the CC at `p = (d, q)` over a box: `M` (row
+/// major), `F`, `d_i = b_i - a_i`, and the partial derivatives of `M`, `F`, `d_i` in the six
+/// parameters (`d` then `q`), all enclosed.
+#[allow(clippy::type_complexity)]
+fn system_with_derivatives(
+    robot: &Robot,
+    pose: &Pose,
+    r0: &[[Interval; 3]; 3],
+    cables: &[usize],
+    b: &[Interval],
+) -> (
+    [[Interval; 6]; 6],
+    [Interval; 6],
+    [[Interval; 3]; 6],
+    [[[Interval; 6]; 6]; 6],
+    [[Interval; 6]; 6],
+    [[[Interval; 3]; 6]; 6],
+) {
+    let q = [b[3], b[4], b[5]];
+    let c: [Interval; 3] = std::array::from_fn(|l| pt(pose.position[l]) + b[l]);
+    let mut m = [[pt(0.0); 6]; 6];
+    let mut dm = [[[pt(0.0); 6]; 6]; 6];
+    let mut dvec = [[pt(0.0); 3]; 6];
+    let mut dd = [[[pt(0.0); 3]; 6]; 6];
+    let r0w = |v: [f64; 3]| -> [Interval; 3] {
+        std::array::from_fn(|i| {
+            (0..3)
+                .map(|k| r0[i][k] * pt(v[k]))
+                .fold(pt(0.0), |a, x| a + x)
+        })
+    };
+    for (j, &k) in cables.iter().enumerate() {
+        let cab = &robot.cables()[k - 1];
+        let (rb, drb) = cayley_apply(&q, &r0w(cab.attachment));
+        let ca: [Interval; 3] = std::array::from_fn(|l| c[l] - pt(cab.anchor[l]));
+        let d: [Interval; 3] = std::array::from_fn(|l| ca[l] + rb[l]);
+        let mo = cross(&rb, &ca); // RB x (c - A) = RB x d
+        for l in 0..3 {
+            m[l][j] = d[l];
+            m[l + 3][j] = mo[l];
+        }
+        dvec[j] = d;
+        for p in 0..6 {
+            // derivative of column j in parameter p
+            let (ddp, dmo) = if p < 3 {
+                let mut e = [pt(0.0); 3];
+                e[p] = pt(1.0);
+                (e, cross(&rb, &e))
+            } else {
+                let v = drb[p - 3];
+                (v, cross(&v, &ca))
+            };
+            dd[p][j] = ddp;
+            for l in 0..3 {
+                dm[p][l][j] = ddp[l];
+                dm[p][l + 3][j] = dmo[l];
+            }
+        }
+    }
+    let w = pt(robot.mass()) * pt(robot.gravity());
+    let f = [pt(0.0), pt(0.0), -w];
+    let (rg, drg) = cayley_apply(&q, &r0w(robot.center_of_mass()));
+    let mg = cross(&rg, &f);
+    let fv = [f[0], f[1], f[2], mg[0], mg[1], mg[2]];
+    let mut df = [[pt(0.0); 6]; 6];
+    for p in 3..6 {
+        let t = cross(&drg[p - 3], &f);
+        df[p] = [pt(0.0), pt(0.0), pt(0.0), t[0], t[1], t[2]];
+    }
+    (m, fv, dvec, dm, df, dd)
+}
+
+impl<'a> TiltProblem<'a> {
+    /// Mean-value form of the tensions over the box of `(d, q)`:
+    /// `tau(p) in tau(p_c) + sum_l dtau/dp_l(box) (p_l - p_c,l)`, with
+    /// `dt/dp = M^{-1} (dF/dp - dM/dp t)` (implicit differentiation of `M t = F`, `M` proven
+    /// regular on the box) and `tau_i = rho_i t_i`. True when every tension is proven
+    /// within its limits on the box.
+    fn valid_mean_value(&self, b: &IBox) -> bool {
+        let (m, f, dv, dm, df, dd) =
+            system_with_derivatives(self.robot, self.pose, &self.r0, self.cables, &b.0);
+        let Ok(t) = preconditioned_solve(&m, &f) else {
+            return false;
+        };
+        let centre: Vec<Interval> = b.0.iter().map(|x| pt(x.mid())).collect();
+        let (mc, fc, dvc, _, _, _) =
+            system_with_derivatives(self.robot, self.pose, &self.r0, self.cables, &centre);
+        let Ok(tc) = preconditioned_solve(&mc, &fc) else {
+            return false;
+        };
+        let rho: [Interval; 6] = dv.map(|d| (d[0].sqr() + d[1].sqr() + d[2].sqr()).sqrt());
+        let mut tau: [Interval; 6] = std::array::from_fn(|i| {
+            let d = dvc[i];
+            (d[0].sqr() + d[1].sqr() + d[2].sqr()).sqrt() * tc[i]
+        });
+        for p in 0..6 {
+            let rhs: [Interval; 6] =
+                std::array::from_fn(|r| (0..6).fold(df[p][r], |acc, j| acc - dm[p][r][j] * t[j]));
+            let Ok(dt) = preconditioned_solve(&m, &rhs) else {
+                return false;
+            };
+            let h = b.0[p] - centre[p];
+            for i in 0..6 {
+                let d = dv[i];
+                let drho = (d[0] * dd[p][i][0] + d[1] * dd[p][i][1] + d[2] * dd[p][i][2]) / rho[i];
+                tau[i] += (drho * t[i] + rho[i] * dt[i]) * h;
+            }
+        }
+        let lim = self.robot.tension_limits();
+        self.cables.iter().zip(tau).all(|(&k, x)| {
+            let (lo, hi) = lim[k - 1];
+            x.inf() > lo && (hi == f64::INFINITY || x.sup() < hi)
+        })
+    }
+}
+
 impl<'a> MinProblem for TiltProblem<'a> {
     type Witness = TiltWitness;
     fn lower_bound(&self, b: &IBox) -> f64 {
@@ -377,6 +552,9 @@ impl<'a> MinProblem for TiltProblem<'a> {
             if cc_tensions(&g, self.cables).status == Status::Valid {
                 return discard;
             }
+        }
+        if self.valid_mean_value(&b) {
+            return discard;
         }
         let widths: Vec<f64> = (0..6)
             .map(|l| b.0[l].wid() * if l < 3 { 1.0 } else { self.q_scale })
