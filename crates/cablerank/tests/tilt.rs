@@ -145,7 +145,11 @@ fn tilt_index_decreases_and_float_search_agrees() {
     let robot = example_robot();
     let c0 = [0.0, 1.0, 2.0];
     let pose = Pose::new(c0).unwrap();
-    let opt = TiltOptions::default();
+    // a smaller budget than the default keeps the test short; the bounds stay certified
+    let opt = TiltOptions {
+        max_orientation_boxes: 3000,
+        ..TiltOptions::default()
+    };
     let thetas = [0.0, 0.01, 0.035];
     let rs: Vec<_> = thetas
         .iter()

@@ -134,31 +134,66 @@ impl<'a> NormWeighted<'a> {
     }
 }
 
-/// The enclosures of a [`NormWeighted`] field on a box (computed at once).
+/// The enclosures of a [`NormWeighted`] field on a box, each computed when first asked
+/// (most boxes are decided by the range alone).
 #[derive(Debug, Clone)]
 pub struct NormWeightedLocal {
-    range: Interval,
-    grad: [Interval; 3],
-    hess: [[Interval; 3]; 3],
-    value_c: Interval,
-    grad_c: [Interval; 3],
+    ep: Expansion,
+    eq: Expansion,
+    s: Interval,
+    r: [f64; 3],
+    /// `|d + e|` and `(d + e) / |d + e|` on the box and at the centre.
+    rho: Interval,
+    u: [Interval; 3],
+    rho_c: Interval,
+    u_c: [Interval; 3],
+    grad: std::cell::OnceCell<[Interval; 3]>,
 }
 
 impl LocalForm for NormWeightedLocal {
     fn range(&self) -> Interval {
-        self.range
+        // Two enclosures of f on the box, both valid: the natural one and the mean-value
+        // form f(m) + grad f(box) . (box - m).
+        let natural = self.rho * self.ep.range() - self.s * self.eq.range();
+        let g = self.grad_range();
+        let mut mv = self.value_at_centre();
+        for l in 0..3 {
+            mv += g[l] * iv(-self.r[l], self.r[l]);
+        }
+        let inter = natural.intersection(mv);
+        if inter.is_empty() {
+            natural
+        } else {
+            inter
+        }
     }
     fn grad_range(&self) -> [Interval; 3] {
-        self.grad
+        *self.grad.get_or_init(|| {
+            // grad f = u p + rho grad p - s grad q   (grad rho = u)
+            let (pv, pg, qg) = (self.ep.range(), self.ep.grad_range(), self.eq.grad_range());
+            std::array::from_fn(|l| self.u[l] * pv + self.rho * pg[l] - self.s * qg[l])
+        })
     }
     fn hess_range(&self) -> [[Interval; 3]; 3] {
-        self.hess
+        // Hess f = (I - u u^T)/rho p + u grad p^T + grad p u^T + rho Hess p - s Hess q
+        let (pv, pg, ph) = (self.ep.range(), self.ep.grad_range(), self.ep.hess_range());
+        let qh = self.eq.hess_range();
+        let (u, rho) = (self.u, self.rho);
+        std::array::from_fn(|l| {
+            std::array::from_fn(|k| {
+                let delta = if l == k { pt(1.0) } else { pt(0.0) };
+                (delta - u[l] * u[k]) / rho * pv + u[l] * pg[k] + pg[l] * u[k] + rho * ph[l][k]
+                    - self.s * qh[l][k]
+            })
+        })
     }
     fn value_at_centre(&self) -> Interval {
-        self.value_c
+        self.rho_c * self.ep.value_at_centre() - self.s * self.eq.value_at_centre()
     }
     fn grad_at_centre(&self) -> [Interval; 3] {
-        self.grad_c
+        let (pvc, pgc) = (self.ep.value_at_centre(), self.ep.grad_at_centre());
+        let qgc = self.eq.grad_at_centre();
+        std::array::from_fn(|l| self.u_c[l] * pvc + self.rho_c * pgc[l] - self.s * qgc[l])
     }
 }
 
@@ -178,47 +213,23 @@ impl<'a> Field3 for NormWeighted<'a> {
     type Local = NormWeightedLocal;
 
     fn expand(&self, m: [f64; 3], r: [f64; 3]) -> NormWeightedLocal {
-        let ep = self.p.expand(m, r);
-        let eq = self.q.expand(m, r);
         let bx = [
             pt(m[0]) + iv(-r[0], r[0]),
             pt(m[1]) + iv(-r[1], r[1]),
             pt(m[2]) + iv(-r[2], r[2]),
         ];
         let (rho, u) = norm_and_unit(&self.shifted(&bx));
-        let (pv, pg, ph) = (ep.range(), ep.grad_range(), ep.hess_range());
-        let (qg, qh) = (eq.grad_range(), eq.hess_range());
-        // grad f = u p + rho grad p - s grad q   (grad rho = u)
-        let grad: [Interval; 3] = std::array::from_fn(|l| u[l] * pv + rho * pg[l] - self.s * qg[l]);
-        // Hess f = (I - u u^T)/rho p + u grad p^T + grad p u^T + rho Hess p - s Hess q
-        let hess: [[Interval; 3]; 3] = std::array::from_fn(|l| {
-            std::array::from_fn(|k| {
-                let delta = if l == k { pt(1.0) } else { pt(0.0) };
-                (delta - u[l] * u[k]) / rho * pv + u[l] * pg[k] + pg[l] * u[k] + rho * ph[l][k]
-                    - self.s * qh[l][k]
-            })
-        });
-        let mc = [pt(m[0]), pt(m[1]), pt(m[2])];
-        let (rho_c, u_c) = norm_and_unit(&self.shifted(&mc));
-        let (pvc, pgc) = (ep.value_at_centre(), ep.grad_at_centre());
-        let (qvc, qgc) = (eq.value_at_centre(), eq.grad_at_centre());
-        let value_c = rho_c * pvc - self.s * qvc;
-        let grad_c: [Interval; 3] =
-            std::array::from_fn(|l| u_c[l] * pvc + rho_c * pgc[l] - self.s * qgc[l]);
-        // Two enclosures of f on the box, both valid: the natural one and the mean-value
-        // form f(m) + grad f(box) . (box - m).
-        let natural = rho * pv - self.s * eq.range();
-        let mut mv = value_c;
-        for l in 0..3 {
-            mv += grad[l] * iv(-r[l], r[l]);
-        }
-        let inter = natural.intersection(mv);
+        let (rho_c, u_c) = norm_and_unit(&self.shifted(&[pt(m[0]), pt(m[1]), pt(m[2])]));
         NormWeightedLocal {
-            range: if inter.is_empty() { natural } else { inter },
-            grad,
-            hess,
-            value_c,
-            grad_c,
+            ep: self.p.expand(m, r),
+            eq: self.q.expand(m, r),
+            s: self.s,
+            r,
+            rho,
+            u,
+            rho_c,
+            u_c,
+            grad: std::cell::OnceCell::new(),
         }
     }
 
