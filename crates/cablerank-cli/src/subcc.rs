@@ -133,6 +133,13 @@ pub(crate) fn run(a: &SubccArgs) -> Result<String, String> {
     };
     let cc = a.cc.as_deref().map(parse_cc).transpose()?;
     let q = Query::load(&a.common)?;
+    if !q.robot.unlimited() {
+        return Err(cablerank::Error::argument(
+            "--tension-min/--tension-max",
+            "criterion 2 does not take tension limits into account yet: run it without limits (tension min 0, no max, in the robot file and the options)",
+        )
+        .to_string());
+    }
     let ccs: Vec<CcSubcc> = match &cc {
         Some(c) => vec![subcc(&q.robot, &q.pose, c, &opts).map_err(|e| q.at_pose(&a.common, e))?],
         None => {

@@ -181,6 +181,13 @@ pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
     if a.common.pose.is_none() {
         // along a path
         let robot = crate::load_robot_with_limits(&a.common)?;
+        if !robot.unlimited() {
+            return Err(cablerank::Error::argument(
+                "--tension-min/--tension-max",
+                "criterion 3 does not take tension limits into account yet: run it without limits (tension min 0, no max, in the robot file and the options)",
+            )
+            .to_string());
+        }
         let rotation = crate::rotation_arg(a.common.rpy.as_deref()).map_err(|e| e.to_string())?;
         let path = build_path(&a.shape).map_err(|e| e.to_string())?;
         let cables = cc.ok_or_else(|| {
@@ -214,6 +221,13 @@ pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
         });
     }
     let q = Query::load(&a.common)?;
+    if !q.robot.unlimited() {
+        return Err(cablerank::Error::argument(
+            "--tension-min/--tension-max",
+            "criterion 3 does not take tension limits into account yet: run it without limits (tension min 0, no max, in the robot file and the options)",
+        )
+        .to_string());
+    }
     let mut out: Vec<(CcUncertain, f64)> = Vec::new();
     match &cc {
         Some(c) => {

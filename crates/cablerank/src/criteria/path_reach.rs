@@ -1071,6 +1071,7 @@ pub fn path_reach(
     cables: &[usize],
     opt: &PathReachOptions,
 ) -> Result<CcPathReach> {
+    super::reach::require_unlimited(robot, "criterion 1 along a path")?;
     let rmax = check_rmax(robot, opt)?;
     let cables = check_cc(robot, cables, "--cc")?;
     let seg = segments(robot, path, rotation, &opt.segments)?;
@@ -1085,6 +1086,7 @@ pub fn path_rank(
     rotation: &Rotation,
     opt: &PathReachOptions,
 ) -> Result<PathRanking> {
+    super::reach::require_unlimited(robot, "criterion 1 along a path")?;
     let rmax = check_rmax(robot, opt)?;
     let seg = segments(robot, path, rotation, &opt.segments)?;
     let mut all: Vec<CcPathReach> = seg

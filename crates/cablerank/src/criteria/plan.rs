@@ -133,6 +133,7 @@ fn max_length(path: &Path, rb: &[Interval; 3], anchor: [f64; 3], a: f64, b: f64,
 /// on which no CC is valid, or where no switch is possible at the grid's resolution: a
 /// finer grid may help).
 pub fn plan(robot: &Robot, path: &Path, rotation: &Rotation, opt: &PlanOptions) -> Result<Plan> {
+    super::reach::require_unlimited(robot, "the CC schedule")?;
     if opt.grid == 0 || opt.grid > 100_000 {
         return Err(Error::argument(
             "--grid",

@@ -94,6 +94,21 @@ pub(crate) fn check_search(tol: f64, max_radius: Option<f64>, max_boxes: usize) 
     Ok(())
 }
 
+/// Refuse a computation that does not honour tension limits yet, rather than answer for the
+/// paper's model silently (the error names the limits and what to do).
+pub(crate) fn require_unlimited(robot: &Robot, what: &str) -> Result<()> {
+    if robot.unlimited() {
+        return Ok(());
+    }
+    Err(Error::argument(
+        "--tension-min/--tension-max",
+        format!(
+            "{what} does not take tension limits into account yet: run it without limits \
+             (tension min 0, no max, in the robot file and the options), or use criterion 1 at a pose"
+        ),
+    ))
+}
+
 /// Certificate of an upper bound on a distance, in world coordinates (m).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Witness {

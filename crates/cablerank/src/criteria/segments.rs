@@ -1013,6 +1013,7 @@ pub fn segments(
     rotation: &Rotation,
     opts: &SegmentOptions,
 ) -> Result<Segments> {
+    super::reach::require_unlimited(robot, "the validity intervals along a path")?;
     opts.check()?;
     let query = FrameQuery {
         noun: "path",

@@ -503,6 +503,7 @@ pub fn surface_reach(
     cables: &[usize],
     opt: &SurfaceReachOptions,
 ) -> Result<CcSurfaceReach> {
+    super::reach::require_unlimited(robot, "criterion 1 over a surface")?;
     let rmax = check_rmax(robot, opt)?;
     let cables = check_cc(robot, cables, "--cc")?;
     let c0 = prepare(robot, surface, rotation)?;
@@ -520,6 +521,7 @@ pub fn surface_rank(
     rotation: &Rotation,
     opt: &SurfaceReachOptions,
 ) -> Result<SurfaceRanking> {
+    super::reach::require_unlimited(robot, "criterion 1 over a surface")?;
     let rmax = check_rmax(robot, opt)?;
     let c0 = prepare(robot, surface, rotation)?;
     let geometry = DirectGeometry::new(robot, rotation);

@@ -1,0 +1,107 @@
+//! `--tension-min` / `--tension-max`, `--tilt` and `--rotation-index` on the command line:
+//! the JSON against the robot file's own limits and the unlimited run, and the errors.
+
+mod common;
+
+use common::{cablerank, example, ok, stderr};
+
+fn json(args: &[&str]) -> serde_json::Value {
+    serde_json::from_str(&ok(args)).expect("JSON")
+}
+
+#[test]
+fn options_and_file_limits_agree_and_name_the_limit() {
+    let ex = example();
+    let by_option = json(&[
+        "rank", &ex, "--pose", "0,1,2", "--tension-min", "0.5", "--tension-max", "8", "--json",
+        "--index-only",
+    ]);
+    // the same limits in the robot file: [tension] min, max
+    let text = std::fs::read_to_string(&ex).unwrap();
+    let with_table = text.replacen("[platform]", "[tension]\nmin = 0.5\nmax = 8\n\n[platform]", 1);
+    let dir = std::env::temp_dir().join(format!("cablerank-limits-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("limited.toml");
+    std::fs::write(&file, with_table).unwrap();
+    let by_file = json(&[
+        "rank",
+        file.to_str().unwrap(),
+        "--pose",
+        "0,1,2",
+        "--json",
+        "--index-only",
+    ]);
+    assert_eq!(by_option["configurations"], by_file["configurations"]);
+    let confs = by_option["configurations"].as_array().unwrap();
+    assert!(!confs.is_empty());
+    let mut maxes = 0;
+    for c in confs {
+        for k in c["conditions"].as_array().unwrap() {
+            if k["kind"] == "tension" {
+                let l = k["limit"].as_str().unwrap();
+                let v = k["limit_value"].as_f64().unwrap();
+                assert!((l == "min" && v == 0.5) || (l == "max" && v == 8.0), "{k}");
+                maxes += (l == "max") as usize;
+            }
+        }
+    }
+    assert_eq!(maxes, 6 * confs.len());
+    // ccs: an invalid CC names the cable and the limit
+    let ccs = json(&[
+        "ccs", &ex, "--pose", "0,1,2", "--tension-min", "0.5", "--tension-max", "8", "--json",
+    ]);
+    let c = ccs["configurations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["cables"] == serde_json::json!([1, 3, 4, 5, 6, 8]))
+        .unwrap();
+    assert_eq!(c["status"], "invalid");
+    assert_eq!(c["violation"], serde_json::json!({"cable": 4, "limit": "max"}));
+    let t4 = c["tensions"][2]["lo"].as_f64().unwrap();
+    assert!(t4 > 8.0);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn zero_limits_print_the_unlimited_table() {
+    let ex = example();
+    let plain = ok(&["rank", &ex, "--pose", "0,1,2"]);
+    let zero = ok(&["rank", &ex, "--pose", "0,1,2", "--tension-min", "0", "--tension-max", "inf"]);
+    assert_eq!(plain, zero);
+}
+
+#[test]
+fn bad_limits_name_the_flag() {
+    let ex = example();
+    for (args, flag) in [
+        (vec!["--tension-min", "-1"], "--tension-min"),
+        (vec!["--tension-min", "abc"], "--tension-min"),
+        (vec!["--tension-min", "9", "--tension-max", "8"], "--tension-max"),
+        (vec!["--tilt", "-0.1"], "--tilt"),
+    ] {
+        let mut a = vec!["rank", ex.as_str(), "--pose", "0,1,2"];
+        a.extend(args);
+        let o = cablerank(&a);
+        assert_eq!(o.status.code(), Some(1), "{a:?}");
+        assert!(stderr(&o).contains(flag), "{a:?}: {}", stderr(&o));
+    }
+}
+
+#[test]
+fn tilt_zero_is_the_index() {
+    let ex = example();
+    let r = json(&["rank", &ex, "--pose", "0,1,2", "--json"]);
+    let t = json(&["rank", &ex, "--pose", "0,1,2", "--tilt", "0", "--json"]);
+    for c in r["configurations"].as_array().unwrap() {
+        let tc = t["tilt"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|x| x["cables"] == c["cables"])
+            .unwrap();
+        let (lo, hi) = (c["index"]["lo"].as_f64().unwrap(), c["index"]["hi"].as_f64().unwrap());
+        let (tl, th) = (tc["index"]["lo"].as_f64().unwrap(), tc["index"]["hi"].as_f64().unwrap());
+        assert!(tl <= hi && lo <= th && (th - hi).abs() < 1e-6, "{c} {tc}");
+    }
+}
