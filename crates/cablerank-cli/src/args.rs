@@ -383,7 +383,9 @@ tilt-tolerant index r(THETA), the radius of the largest ball of positions around
 which the CC stays valid for every orientation within THETA radians of the nominal one (the \
 angle of R R0^T). A certified enclosure (width --tol, default here 1e-6 m) with a witness: an \
 orientation within THETA and a segment of positions on which a condition has a proven sign \
-change. r(0) is the index. Example: --tilt 0.035 (2 degrees)."
+change. r(0) is the index. The lower bound comes from a branch and bound over boxes of positions \
+and orientations (budget --max-boxes, default here 5000) and is usually not tight: the output says \
+when the enclosure is not certified to --tol. Example: --tilt 0.035 (2 degrees)."
     )]
     pub tilt: Option<String>,
 
@@ -393,7 +395,8 @@ change. r(0) is the index. Example: --tilt 0.035 (2 degrees)."
         long_help = "For each valid CC, the rotation index (SPEC section 7): the largest angle \
 theta (rad) such that the CC is valid at the pose's position for every orientation within theta \
 of the nominal one, as a certified enclosure (width 1e-6 rad) with a witness: two orientations \
-on one ray, one proven valid and one proven not valid. Searched up to 1 rad."
+on one ray, one proven valid and one proven not valid. Searched up to 1 rad, budget --max-boxes \
+(default here 50000) orientation boxes."
     )]
     pub rotation_index: bool,
 

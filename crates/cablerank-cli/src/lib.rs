@@ -287,6 +287,11 @@ fn tilt_cmd(a: &RankArgs, q: &Query, opt: &ReachOptions) -> Result<String, Strin
     if a.tol.is_some() {
         t.tol = opt.tol;
     }
+    if a.max_boxes.is_some() {
+        // the box budget of r(theta) (positions x orientations) and of the rotation index
+        t.max_orientation_boxes = opt.max_boxes;
+        t.max_rotation_boxes = opt.max_boxes;
+    }
     let cc = a.cc.as_deref().map(paths::parse_cc).transpose()?;
     let at = |e| q.at_pose(&a.common, e);
     let theta = match &a.tilt {

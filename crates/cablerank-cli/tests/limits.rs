@@ -13,12 +13,24 @@ fn json(args: &[&str]) -> serde_json::Value {
 fn options_and_file_limits_agree_and_name_the_limit() {
     let ex = example();
     let by_option = json(&[
-        "rank", &ex, "--pose", "0,1,2", "--tension-min", "0.5", "--tension-max", "8", "--json",
+        "rank",
+        &ex,
+        "--pose",
+        "0,1,2",
+        "--tension-min",
+        "0.5",
+        "--tension-max",
+        "8",
+        "--json",
         "--index-only",
     ]);
     // the same limits in the robot file: [tension] min, max
     let text = std::fs::read_to_string(&ex).unwrap();
-    let with_table = text.replacen("[platform]", "[tension]\nmin = 0.5\nmax = 8\n\n[platform]", 1);
+    let with_table = text.replacen(
+        "[platform]",
+        "[tension]\nmin = 0.5\nmax = 8\n\n[platform]",
+        1,
+    );
     let dir = std::env::temp_dir().join(format!("cablerank-limits-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("limited.toml");
@@ -48,7 +60,15 @@ fn options_and_file_limits_agree_and_name_the_limit() {
     assert_eq!(maxes, 6 * confs.len());
     // ccs: an invalid CC names the cable and the limit
     let ccs = json(&[
-        "ccs", &ex, "--pose", "0,1,2", "--tension-min", "0.5", "--tension-max", "8", "--json",
+        "ccs",
+        &ex,
+        "--pose",
+        "0,1,2",
+        "--tension-min",
+        "0.5",
+        "--tension-max",
+        "8",
+        "--json",
     ]);
     let c = ccs["configurations"]
         .as_array()
@@ -57,7 +77,10 @@ fn options_and_file_limits_agree_and_name_the_limit() {
         .find(|c| c["cables"] == serde_json::json!([1, 3, 4, 5, 6, 8]))
         .unwrap();
     assert_eq!(c["status"], "invalid");
-    assert_eq!(c["violation"], serde_json::json!({"cable": 4, "limit": "max"}));
+    assert_eq!(
+        c["violation"],
+        serde_json::json!({"cable": 4, "limit": "max"})
+    );
     let t4 = c["tensions"][2]["lo"].as_f64().unwrap();
     assert!(t4 > 8.0);
     std::fs::remove_dir_all(&dir).ok();
@@ -67,7 +90,16 @@ fn options_and_file_limits_agree_and_name_the_limit() {
 fn zero_limits_print_the_unlimited_table() {
     let ex = example();
     let plain = ok(&["rank", &ex, "--pose", "0,1,2"]);
-    let zero = ok(&["rank", &ex, "--pose", "0,1,2", "--tension-min", "0", "--tension-max", "inf"]);
+    let zero = ok(&[
+        "rank",
+        &ex,
+        "--pose",
+        "0,1,2",
+        "--tension-min",
+        "0",
+        "--tension-max",
+        "inf",
+    ]);
     assert_eq!(plain, zero);
 }
 
@@ -77,7 +109,10 @@ fn bad_limits_name_the_flag() {
     for (args, flag) in [
         (vec!["--tension-min", "-1"], "--tension-min"),
         (vec!["--tension-min", "abc"], "--tension-min"),
-        (vec!["--tension-min", "9", "--tension-max", "8"], "--tension-max"),
+        (
+            vec!["--tension-min", "9", "--tension-max", "8"],
+            "--tension-max",
+        ),
         (vec!["--tilt", "-0.1"], "--tilt"),
     ] {
         let mut a = vec!["rank", ex.as_str(), "--pose", "0,1,2"];
@@ -100,8 +135,14 @@ fn tilt_zero_is_the_index() {
             .iter()
             .find(|x| x["cables"] == c["cables"])
             .unwrap();
-        let (lo, hi) = (c["index"]["lo"].as_f64().unwrap(), c["index"]["hi"].as_f64().unwrap());
-        let (tl, th) = (tc["index"]["lo"].as_f64().unwrap(), tc["index"]["hi"].as_f64().unwrap());
+        let (lo, hi) = (
+            c["index"]["lo"].as_f64().unwrap(),
+            c["index"]["hi"].as_f64().unwrap(),
+        );
+        let (tl, th) = (
+            tc["index"]["lo"].as_f64().unwrap(),
+            tc["index"]["hi"].as_f64().unwrap(),
+        );
         assert!(tl <= hi && lo <= th && (th - hi).abs() < 1e-6, "{c} {tc}");
     }
 }

@@ -271,17 +271,18 @@ mod caspr {
             assert_eq!(c.anchor, ANCHORS[i], "cable {}", i + 1);
             assert_eq!(c.attachment, ATTACHMENTS[i], "cable {}", i + 1);
             assert_eq!(c.name.as_deref(), Some(format!("cable {}", i + 1).as_str()));
+            // the cables' force limits are carried as tension limits (issue 15)
+            assert_eq!((c.tau_min, c.tau_max), (100.0, 5000.0), "cable {}", i + 1);
         }
         assert_eq!(imp.reference_pose, Some([0.0, 0.0, 2.0]));
-        assert!(imp.warnings.is_empty(), "{:?}", imp.warnings);
+        let w = imp.warnings.join("\n");
+        assert!(
+            w.contains("force_min (100 N for all 8)") && w.contains("force_max (5000 N for all 8)"),
+            "{w}"
+        );
         let d = imp.dropped.join("\n");
-        for word in [
-            "force_min (100 N for all 8)",
-            "force_max (5000 N for all 8)",
-            "inertia",
-            "q_min",
-            "end_location",
-        ] {
+        assert!(!d.contains("force_min"), "{d}");
+        for word in ["inertia", "q_min", "end_location"] {
             assert!(d.contains(word), "{word:?} not in the dropped list:\n{d}");
         }
     }

@@ -361,6 +361,9 @@ fn condition_key(c: Condition, map: &[usize]) -> Condition {
         Condition::Tension { cable } => Condition::Tension {
             cable: map[cable - 1],
         },
+        Condition::TensionMax { cable } => Condition::TensionMax {
+            cable: map[cable - 1],
+        },
         Condition::Singularity => Condition::Singularity,
     }
 }

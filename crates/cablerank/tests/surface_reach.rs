@@ -109,6 +109,7 @@ fn check_witnesses(
                 Some(c.cables.iter().position(|&x| x == cable).unwrap())
             }
             Condition::Singularity => None,
+            Condition::TensionMax { .. } => unreachable!("no tension limits here"),
         };
         let signs: Vec<i8> = w
             .ends

@@ -79,6 +79,7 @@ fn criterion1_reproduces_every_distance_at_0_1_2() {
                     .as_f64()
                     .unwrap(),
                 Condition::Singularity => e["singularity_distance"].as_f64().unwrap(),
+                Condition::TensionMax { .. } => unreachable!("the paper's robot has no limits"),
             };
             let hi = c.distance.hi.expect("a zero within R_max");
             assert!(c.certified, "{:?} {:?} {:?}", cables, c.condition, c.reason);

@@ -609,12 +609,16 @@ fn check_rmax(robot: &Robot, opt: &ReachOptions) -> Result<f64> {
 
 /// The field of one condition of criterion 1: a determinant (a tension reaching 0, the
 /// singularity), or a tension compared with a limit other than 0.
+// One per condition, built once: the size difference does not matter.
+#[allow(clippy::large_enum_variant)]
 pub(crate) enum CondField<'a> {
     Poly(PolyField<'a>),
     Weighted(NormWeighted<'a>),
 }
 
 /// The local enclosures of a [`CondField`].
+// On the stack per box, never stored: boxing would allocate per box.
+#[allow(clippy::large_enum_variant)]
 pub(crate) enum CondLocal {
     Poly(Expansion),
     Weighted(NormWeightedLocal),
@@ -754,7 +758,12 @@ pub(crate) fn condition_distances_capped(
     opt: &ReachOptions,
 ) -> Vec<ConditionReach> {
     // Floating point proposes a nearest zero for each condition; intervals certify it.
-    let prepared: Vec<(ZeroSetDistance<&CondField>, bool, Option<(f64, Witness)>)> = items
+    type Prepared<'p> = (
+        ZeroSetDistance<&'p CondField<'p>>,
+        bool,
+        Option<(f64, Witness)>,
+    );
+    let prepared: Vec<Prepared> = items
         .iter()
         .map(|it| {
             let problem = ZeroSetDistance {

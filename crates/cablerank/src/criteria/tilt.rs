@@ -47,7 +47,7 @@ pub struct TiltOptions {
     pub rotation_tol: f64,
     /// Search radius `R_max`, m; `None` for the SPEC default.
     pub max_radius: Option<f64>,
-    /// Budget of boxes of positions and orientations of `r(theta)` (default 20000).
+    /// Budget of boxes of positions and orientations of `r(theta)` (default 5000).
     pub max_orientation_boxes: usize,
     /// Budget of position boxes per condition and orientation box (default 300).
     pub max_boxes: usize,
@@ -61,7 +61,7 @@ impl Default for TiltOptions {
             tol: 1e-6,
             rotation_tol: 1e-4,
             max_radius: None,
-            max_orientation_boxes: 20_000,
+            max_orientation_boxes: 5_000,
             max_boxes: 300,
             max_rotation_boxes: 50_000,
         }
@@ -159,7 +159,7 @@ fn half_tan(theta: f64) -> Interval {
 }
 
 fn check_theta(theta: f64) -> Result<()> {
-    if !(theta.is_finite() && theta >= 0.0 && theta < 3.0) {
+    if !(0.0..3.0).contains(&theta) {
         return Err(Error::argument(
             "--tilt",
             format!("expected a rotation radius in radians in [0, 3), found {theta}"),
