@@ -371,6 +371,11 @@ class Configuration:
     @property
     def reason(self) -> Optional[str]:
         """Why the status is undecided or invalid, for people; None otherwise."""
+    @property
+    def violation(self) -> Optional[Tuple[int, Literal["min", "max"]]]:
+        """For an invalid configuration: the cable whose tension is proven outside its
+        limits and which limit (``"min"``: 0 by default, the cable would have to push);
+        None otherwise."""
     def to_dict(self) -> Dict[str, Any]:
         """This configuration's entry in ``cablerank ccs --json``: ``cables``, ``status``,
         ``tensions`` (list of ``{"lo", "hi"}`` in N, or None), ``det_sign``, ``reason``."""

@@ -145,6 +145,13 @@ impl PyConfiguration {
         self.0.reason.clone()
     }
 
+    /// For an invalid configuration: `(cable, "min" or "max")`, the cable whose tension is
+    /// proven outside its limits and which limit; None otherwise.
+    #[getter]
+    fn violation(&self) -> Option<(usize, &'static str)> {
+        self.0.violation.map(|(c, l)| (c, l.as_str()))
+    }
+
     /// The entry of this configuration in `cablerank ccs --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
         json_to_py(py, &cablerank_cli::json::cc_tensions_json(&self.0))

@@ -45,6 +45,9 @@ def test_validity_and_conditions_with_limits(robot: cablerank.Robot) -> None:
             assert inside
         elif cc.status == "invalid":
             assert not inside
+            cable, limit = cc.violation
+            t_c = t[cc.cables.index(cable)]
+            assert (limit == "min" and t_c < 0.5) or (limit == "max" and t_c > 8.0)
     r = robot.rank(POSE, tension_min=0.5, tension_max=8.0)
     valid = [c for c in r.configurations if c.status == "valid"]
     assert {tuple(c.cables) for c in valid} == {tuple(c.cables) for c in ccs if c.status == "valid"}
