@@ -63,7 +63,11 @@ def test_caspr_cogiro_has_its_mass_and_centre_of_mass() -> None:
     np.testing.assert_array_equal(r.anchors[0], [-7.1775, -5.4361, 5.3911])
     np.testing.assert_array_equal(r.attachments[6], [0.5021, 0.2750, -0.0007])
     assert r.cable_names == [f"cable {i}" for i in range(1, 9)]
-    assert len(valid(r, (0.0, 0.0, 2.0))) > 0
+    # the cables' force_min / force_max are carried as tension limits (issue 15) ...
+    assert r.tension_limits == [(100.0, 5000.0)] * 8
+    # ... and without them some CC holds the 91 kg platform at the reference pose
+    unlimited = r.with_tension_limits(0.0, float("inf"))
+    assert len(valid(unlimited, (0.0, 0.0, 2.0))) > 0
 
 
 @pytest.mark.parametrize("name, anchors", [("IPAnema", "anchors 5-8"), ("Segesta", "anchors 1, 3, 5, 7")])
