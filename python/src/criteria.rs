@@ -97,16 +97,33 @@ impl PyConditionDistance {
     #[getter]
     fn kind(&self) -> &'static str {
         match self.0.condition {
-            Condition::Tension { .. } => "tension",
+            Condition::Tension { .. } | Condition::TensionMax { .. } => "tension",
             Condition::Singularity => "singularity",
         }
+    }
+
+    /// For a tension: `"min"` (the tension reaches its minimum, 0 by default) or `"max"`
+    /// (its maximum); None for the singularity.
+    #[getter]
+    fn limit(&self) -> Option<&'static str> {
+        match self.0.condition {
+            Condition::Tension { .. } => Some("min"),
+            Condition::TensionMax { .. } => Some("max"),
+            Condition::Singularity => None,
+        }
+    }
+
+    /// The value of that limit, N; None for the singularity.
+    #[getter]
+    fn limit_value(&self) -> Option<f64> {
+        self.0.limit
     }
 
     /// The cable whose tension reaches zero (numbered from 1); None for the singularity.
     #[getter]
     fn cable(&self) -> Option<usize> {
         match self.0.condition {
-            Condition::Tension { cable } => Some(cable),
+            Condition::Tension { cable } | Condition::TensionMax { cable } => Some(cable),
             Condition::Singularity => None,
         }
     }
@@ -179,6 +196,9 @@ impl PyConditionDistance {
     fn __repr__(&self) -> String {
         let what = match self.0.condition {
             Condition::Tension { cable } => format!("kind='tension', cable={cable}"),
+            Condition::TensionMax { cable } => {
+                format!("kind='tension', cable={cable}, limit='max'")
+            }
             Condition::Singularity => "kind='singularity'".to_string(),
         };
         format!(
@@ -373,6 +393,55 @@ pub(crate) fn rank(
         .allow_threads(|| cablerank::criteria::rank(&r, &pose, &opt))
         .into_py_result()?;
     Ok(PyRanking { robot: r, ranking })
+}
+
+/// `rank(..., tilt=THETA)` / `rotation_index=True` at a pose: the dictionary of
+/// `cablerank rank --tilt THETA --rotation-index --json`.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn tilt(
+    py: Python<'_>,
+    robot: &PyRobot,
+    pose: &Bound<'_, PyAny>,
+    rpy: Option<&Bound<'_, PyAny>>,
+    cables: Option<Vec<i64>>,
+    tilt: Option<f64>,
+    rotation_index: bool,
+    max_radius: Option<f64>,
+) -> PyResult<PyObject> {
+    use cablerank::criteria::{
+        rotation_index as rot1, rotation_rank, tilt_rank, tilt_reach, TiltOptions,
+    };
+    let pose = to_pose(pose, rpy)?;
+    let cables = cables.map(|c| to_cables(robot, c)).transpose()?;
+    let opt = TiltOptions {
+        max_radius,
+        ..TiltOptions::default()
+    };
+    let r = robot.inner.clone();
+    let (t, rot) = py
+        .allow_threads(|| -> cablerank::Result<_> {
+            let t = match tilt {
+                Some(th) => Some(match &cables {
+                    Some(c) => vec![tilt_reach(&r, &pose, c, th, &opt)?],
+                    None => tilt_rank(&r, &pose, th, &opt)?,
+                }),
+                None => None,
+            };
+            let rot = if rotation_index {
+                Some(match &cables {
+                    Some(c) => vec![rot1(&r, &pose, c, None, &opt)?],
+                    None => rotation_rank(&r, &pose, &opt)?,
+                })
+            } else {
+                None
+            };
+            Ok((t, rot))
+        })
+        .into_py_result()?;
+    json_to_py(
+        py,
+        &cablerank_cli::json::tilt_json(&r, &pose, t.as_deref(), rot.as_deref()),
+    )
 }
 
 #[allow(clippy::too_many_arguments)]

@@ -292,6 +292,29 @@ parallel to the world frame)."
     )]
     pub rpy: Option<String>,
 
+    /// Minimum tension of every cable, N (overrides the robot file)
+    #[arg(
+        long,
+        value_name = "N",
+        allow_hyphen_values = true,
+        long_help = "Minimum tension of every cable, in newtons (a number >= 0), replacing the \
+robot file's limits (`[tension] min` and the cables' `tension = [min, max]`; default 0). A CC is \
+then valid where every tension is proven within its limits, and criterion 1 measures the distance \
+to where a tension reaches its minimum or its maximum (SPEC section 1)."
+    )]
+    pub tension_min: Option<String>,
+
+    /// Maximum tension of every cable, N (overrides the robot file; `inf` for none)
+    #[arg(
+        long,
+        value_name = "N",
+        allow_hyphen_values = true,
+        long_help = "Maximum tension of every cable, in newtons (a number >= the minimum, or \
+`inf` for no maximum), replacing the robot file's limits (default: none). With a maximum, \
+criterion 1 has one more condition per cable: the tension reaching its maximum, shown `(i max)`."
+    )]
+    pub tension_max: Option<String>,
+
     /// Print a JSON document instead of a table
     #[arg(
         long,
@@ -386,6 +409,33 @@ upper bound of the index found so far, so a condition farther than the index get
 path or over a surface this is always the case."
     )]
     pub index_only: bool,
+
+    /// Tilt-tolerant index r(THETA): valid for every orientation within THETA rad
+    #[arg(
+        long,
+        value_name = "THETA",
+        allow_hyphen_values = true,
+        long_help = "Criterion 1 when the platform tilts (SPEC section 7): for each valid CC, the \
+tilt-tolerant index r(THETA), the radius of the largest ball of positions around the pose in \
+which the CC stays valid for every orientation within THETA radians of the nominal one (the \
+angle of R R0^T). A certified enclosure (width --tol, default here 1e-6 m) with a witness: an \
+orientation within THETA and a segment of positions on which a condition has a proven sign \
+change. r(0) is the index. The lower bound comes from a branch and bound over boxes of positions \
+and orientations (budget --max-boxes, default here 5000) and is usually not tight: the output says \
+when the enclosure is not certified to --tol. Example: --tilt 0.035 (2 degrees)."
+    )]
+    pub tilt: Option<String>,
+
+    /// Rotation index: the largest tilt (rad) for which each valid CC holds at the pose
+    #[arg(
+        long,
+        long_help = "For each valid CC, the rotation index (SPEC section 7): the largest angle \
+theta (rad) such that the CC is valid at the pose's position for every orientation within theta \
+of the nominal one, as a certified enclosure (width 1e-6 rad) with a witness: two orientations \
+on one ray, one proven valid and one proven not valid. Searched up to 1 rad, budget --max-boxes \
+(default here 50000) orientation boxes."
+    )]
+    pub rotation_index: bool,
 
     /// Along a path: write pictures to FILE.svg or .png (stretches, timeline, index along the path)
     #[arg(long, value_name = "FILE.svg|FILE.png", long_help = crate::paths::PLOT_HELP)]

@@ -21,6 +21,12 @@ pub fn robot_json(robot: &Robot) -> Value {
         "num_cables": robot.num_cables(),
         "mass": robot.mass(),
         "gravity": robot.gravity(),
+        // Tension limits [min, max] per cable, N (max null: none).
+        "tension_limits": robot
+            .tension_limits()
+            .iter()
+            .map(|&(lo, hi)| json!([lo, if hi.is_finite() { Some(hi) } else { None }]))
+            .collect::<Vec<_>>(),
     })
 }
 
@@ -49,10 +55,15 @@ fn tensions_json(t: &Option<Vec<Interval>>) -> Value {
     }
 }
 
-/// A condition: `{"kind": "tension", "cable": 5}` or `{"kind": "singularity"}`.
+/// A condition: `{"kind": "tension", "cable": 5}` (the tension reaches its minimum, 0 by
+/// default), `{"kind": "tension", "cable": 5, "limit": "max"}` (its maximum) or
+/// `{"kind": "singularity"}`.
 pub fn condition_json(c: &Condition) -> Value {
     match c {
         Condition::Tension { cable } => json!({ "kind": "tension", "cable": cable }),
+        Condition::TensionMax { cable } => {
+            json!({ "kind": "tension", "cable": cable, "limit": "max" })
+        }
         Condition::Singularity => json!({ "kind": "singularity" }),
         #[allow(unreachable_patterns)]
         _ => json!({ "kind": "unknown" }),
@@ -76,6 +87,11 @@ pub fn condition_reach_json(c: &ConditionReach) -> Value {
     let mut v = condition_json(&c.condition);
     let (witness, witness_kind) = witness_json(&c.witness);
     let o = v.as_object_mut().expect("condition_json returns an object");
+    if let Some(l) = c.limit {
+        // The limit the condition concerns: which one, and its value in N.
+        o.entry("limit").or_insert(json!("min"));
+        o.insert("limit_value".into(), json!(l));
+    }
     o.insert("distance".into(), enclosure_json(&c.distance));
     o.insert("witness".into(), witness);
     o.insert("witness_kind".into(), witness_kind);
@@ -104,6 +120,64 @@ pub fn cc_reach_json(cc: &CcReach) -> Value {
     })
 }
 
+/// The document of `cablerank rank --tilt THETA` / `--rotation-index`: `{"robot", "pose",
+/// "tilt": [{"cables", "theta", "index", "certified", "reason", "orientation_boxes",
+/// "witness": {"q", "angle", "condition", "points", "kind"}}], "rotation_index": [{"cables",
+/// "index" (rad), "certified", "reason", "boxes", "witness": {"q_valid", "q_invalid",
+/// "reason"}}]}`; `q` are the Cayley parameters of `R R0^T` (angle `2 atan |q|`).
+pub fn tilt_json(
+    robot: &Robot,
+    pose: &Pose,
+    tilt: Option<&[cablerank::criteria::TiltReach]>,
+    rot: Option<&[cablerank::criteria::RotationIndex]>,
+) -> Value {
+    let tilt = tilt.map(|v| {
+        v.iter()
+            .map(|t| {
+                let w = t.witness.as_ref().map(|w| {
+                    let (points, kind) = witness_json(&Some(w.witness.clone()));
+                    let mut c = condition_json(&w.condition);
+                    c.as_object_mut()
+                        .expect("object")
+                        .insert("q".into(), json!(w.q));
+                    json!({"q": w.q, "angle": w.angle, "condition": condition_json(&w.condition), "points": points, "kind": kind})
+                });
+                json!({
+                    "cables": t.cables,
+                    "status": t.status.as_str(),
+                    "theta": t.theta,
+                    "index": enclosure_json(&t.index),
+                    "certified": t.certified,
+                    "reason": t.reason,
+                    "orientation_boxes": t.orientation_boxes,
+                    "witness": w,
+                })
+            })
+            .collect::<Vec<_>>()
+    });
+    let rot = rot.map(|v| {
+        v.iter()
+            .map(|r| {
+                json!({
+                    "cables": r.cables,
+                    "status": r.status.as_str(),
+                    "index": enclosure_json(&r.index),
+                    "certified": r.certified,
+                    "reason": r.reason,
+                    "boxes": r.boxes,
+                    "witness": r.witness.as_ref().map(|w| json!({"q_valid": w.q_valid, "q_invalid": w.q_invalid, "reason": w.reason})),
+                })
+            })
+            .collect::<Vec<_>>()
+    });
+    json!({
+        "robot": robot_json(robot),
+        "pose": pose_json(pose),
+        "tilt": tilt,
+        "rotation_index": rot,
+    })
+}
+
 /// One CC with its tensions at a pose.
 pub fn cc_tensions_json(cc: &CcTensions) -> Value {
     json!({
@@ -112,6 +186,7 @@ pub fn cc_tensions_json(cc: &CcTensions) -> Value {
         "tensions": tensions_json(&cc.tensions),
         "det_sign": cc.det_sign,
         "reason": cc.reason,
+        "violation": cc.violation.map(|(cable, limit)| json!({"cable": cable, "limit": limit.as_str()})),
     })
 }
 

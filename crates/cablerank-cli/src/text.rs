@@ -230,6 +230,9 @@ pub fn ccs_table(robot: &Robot, pose: &Pose, all: &[CcTensions], shown: &[&CcTen
             String::new()
         }
     );
+    if !robot.unlimited() {
+        out.push_str(&tension_limits_line(robot));
+    }
     if nv == 0 {
         out.push_str("no configuration is proven valid at this pose\n");
     }
@@ -270,11 +273,130 @@ pub fn ccs_table(robot: &Robot, pose: &Pose, all: &[CcTensions], shown: &[&CcTen
     out
 }
 
+/// The table of `rank --tilt THETA` and `rank --rotation-index`.
+pub fn tilt_table(
+    robot: &Robot,
+    pose: &Pose,
+    tilt: Option<&[cablerank::criteria::TiltReach]>,
+    rot: Option<&[cablerank::criteria::RotationIndex]>,
+    max_radius: f64,
+) -> String {
+    let mut out = String::new();
+    if let Some(v) = tilt {
+        let theta = v.first().map(|t| t.theta).unwrap_or(0.0);
+        let _ = writeln!(
+            out,
+            "{}: tilt-tolerant index r(theta), theta = {} rad ({} deg): valid at every position within r and every orientation within theta",
+            context(robot, pose),
+            short(theta),
+            short(theta.to_degrees())
+        );
+        if !robot.unlimited() {
+            out.push_str(&tension_limits_line(robot));
+        }
+        let head = vec![
+            "rank".to_string(),
+            "CC".to_string(),
+            "r(theta) (m)".to_string(),
+            "limiting (at orientation angle)".to_string(),
+            String::new(),
+        ];
+        let rows: Vec<Vec<String>> = v
+            .iter()
+            .enumerate()
+            .map(|(k, t)| {
+                vec![
+                    (k + 1).to_string(),
+                    cables(&t.cables),
+                    enclosure(&t.index, max_radius),
+                    t.witness
+                        .as_ref()
+                        .map(|w| {
+                            let c = match w.condition {
+                                Condition::Tension { cable } => format!("tension {cable}"),
+                                Condition::TensionMax { cable } => format!("tension {cable} max"),
+                                Condition::Singularity => "det W_S".into(),
+                            };
+                            format!("{c} ({} rad)", sig_directed(w.angle, 4, false))
+                        })
+                        .unwrap_or_default(),
+                    if t.certified {
+                        String::new()
+                    } else {
+                        format!("not certified: {}", t.reason.as_deref().unwrap_or(""))
+                    },
+                ]
+            })
+            .collect();
+        out.push_str(&layout(&head, &rows));
+    }
+    if let Some(v) = rot {
+        let _ = writeln!(
+            out,
+            "{}: rotation index: the largest tilt (rad) for which the CC stays valid at this position",
+            context(robot, pose)
+        );
+        let head = vec![
+            "rank".to_string(),
+            "CC".to_string(),
+            "rotation index (rad)".to_string(),
+            "(deg)".to_string(),
+            "limited by".to_string(),
+        ];
+        let rows: Vec<Vec<String>> = v
+            .iter()
+            .enumerate()
+            .map(|(k, r)| {
+                vec![
+                    (k + 1).to_string(),
+                    cables(&r.cables),
+                    match r.index.hi {
+                        Some(h) => shared_digits(r.index.lo, h, 7),
+                        None => format!(">= {}", sig_directed(r.index.lo, 6, true)),
+                    },
+                    short(r.index.lo.to_degrees()),
+                    r.witness
+                        .as_ref()
+                        .map(|w| w.reason.clone())
+                        .or_else(|| r.reason.clone())
+                        .unwrap_or_default(),
+                ]
+            })
+            .collect();
+        out.push_str(&layout(&head, &rows));
+    }
+    out
+}
+
+/// `tension limits (N): ...` for a robot with limits: one range when every cable has the
+/// same, else one per cable.
+pub fn tension_limits_line(robot: &Robot) -> String {
+    let l = robot.tension_limits();
+    let one = |(lo, hi): (f64, f64)| {
+        if hi == f64::INFINITY {
+            format!(">= {}", short(lo))
+        } else {
+            format!("[{}, {}]", short(lo), short(hi))
+        }
+    };
+    if l.iter().all(|x| *x == l[0]) {
+        format!("tension limits (N): {} for every cable\n", one(l[0]))
+    } else {
+        let per: Vec<String> = l
+            .iter()
+            .enumerate()
+            .map(|(i, x)| format!("{}:{}", i + 1, one(*x)))
+            .collect();
+        format!("tension limits (N): {}\n", per.join(" "))
+    }
+}
+
 pub(crate) fn condition_cell(c: &ConditionReach, max_radius: f64) -> String {
     let value = enclosure(&c.distance, max_radius);
     let mark = if c.certified { "" } else { "*" };
     match c.condition {
         Condition::Tension { cable } => format!("{value} ({cable}){mark}"),
+        Condition::TensionMax { cable } => format!("{value} ({cable} max){mark}"),
         Condition::Singularity => format!("{value}{mark}"),
     }
 }
@@ -283,6 +405,7 @@ pub(crate) fn index_cell(cc: &CcReach, max_radius: f64) -> String {
     let value = enclosure(&cc.index, max_radius);
     match cc.limiting {
         Some(Condition::Tension { cable }) => format!("{value} ({cable})"),
+        Some(Condition::TensionMax { cable }) => format!("{value} ({cable} max)"),
         Some(Condition::Singularity) => format!("{value} (d)"),
         None => value,
     }
@@ -330,7 +453,12 @@ pub fn ranking_table(robot: &Robot, ranking: &Ranking) -> String {
             .map(|c| {
                 c.conditions
                     .iter()
-                    .filter(|k| matches!(k.condition, Condition::Tension { .. }))
+                    .filter(|k| {
+                        matches!(
+                            k.condition,
+                            Condition::Tension { .. } | Condition::TensionMax { .. }
+                        )
+                    })
                     .count()
             })
             .max()
@@ -352,7 +480,12 @@ pub fn ranking_table(robot: &Robot, ranking: &Ranking) -> String {
             let tens: Vec<String> = cc
                 .conditions
                 .iter()
-                .filter(|c| matches!(c.condition, Condition::Tension { .. }))
+                .filter(|c| {
+                    matches!(
+                        c.condition,
+                        Condition::Tension { .. } | Condition::TensionMax { .. }
+                    )
+                })
                 .map(|c| condition_cell(c, ranking.max_radius))
                 .collect();
             let nt = tens.len();
@@ -379,8 +512,16 @@ pub fn ranking_table(robot: &Robot, ranking: &Ranking) -> String {
             rows.push(row);
         }
         out.push_str(&layout(&head, &rows));
+        if !robot.unlimited() {
+            out.push_str(&tension_limits_line(robot));
+        }
+        out.push_str(if robot.unlimited() {
+            "r_i: distance (m) to where the tension of cable i vanishes; "
+        } else {
+            "r_i: distance (m) to where the tension of cable i reaches its minimum, `(i max)` its maximum; "
+        });
         out.push_str(
-            "r_i: distance (m) to where the tension of cable i vanishes; r_d: to the singularity; (d): limited by r_d.\n\
+            "r_d: to the singularity; (d): limited by r_d.\n\
              Digits shown are shared by both ends of the certified enclosure; `>= R_max`: no zero within R_max; \
              `*` marks a distance not certified to the tolerance. --json gives the bounds and witnesses.\n",
         );

@@ -8,6 +8,7 @@
 //! every equilibrium for given cable lengths, with its taut cables and its stability.
 //! [`workspace`] paves a region into cells certified inside / outside /
 //! boundary for each CC (the certified workspace, SPEC section 9).
+//! [`tilt`] is criterion 1 when the platform tilts (SPEC section 7).
 //! May depend on: `interval`, `solve`, `robot`, `statics`, `path`.
 
 pub mod fk;
@@ -19,6 +20,7 @@ pub mod reach;
 pub mod segments;
 pub mod subcc;
 pub mod surface_reach;
+pub mod tilt;
 pub mod uncertain;
 pub mod workspace;
 
@@ -46,6 +48,10 @@ pub use reach::{rank, reach, CcReach, ConditionReach, Enclosure, Ranking, ReachO
 pub use subcc::{
     safe_radius, subcc, subcc_all, CcSubcc, SafeRadius, SubccOptions, SubccReport, SubccSolution,
     SubsetAnswer, SubsetResult, UndecidedRegion, Verdict,
+};
+pub use tilt::{
+    rotation_index, rotation_rank, tilt_rank, tilt_reach, RotationIndex, RotationWitness,
+    TiltOptions, TiltReach, TiltWitness,
 };
 pub use uncertain::{
     max_scale, uncertain, uncertain_along, uncertain_rank, uncertain_with_margin, Bounds,

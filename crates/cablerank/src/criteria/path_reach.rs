@@ -1074,6 +1074,7 @@ pub fn path_reach(
     cables: &[usize],
     opt: &PathReachOptions,
 ) -> Result<CcPathReach> {
+    super::reach::require_unlimited(robot, "criterion 1 along a path")?;
     let rmax = check_rmax(robot, opt)?;
     let cables = check_cc(robot, cables, "--cc")?;
     let seg = segments(robot, path, rotation, &opt.segments)?;
@@ -1088,6 +1089,7 @@ pub fn path_rank(
     rotation: &Rotation,
     opt: &PathReachOptions,
 ) -> Result<PathRanking> {
+    super::reach::require_unlimited(robot, "criterion 1 along a path")?;
     let rmax = check_rmax(robot, opt)?;
     let seg = segments(robot, path, rotation, &opt.segments)?;
     let mut all: Vec<CcPathReach> = seg

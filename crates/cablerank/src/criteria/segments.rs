@@ -1072,6 +1072,7 @@ pub fn segments(
     rotation: &Rotation,
     opts: &SegmentOptions,
 ) -> Result<Segments> {
+    super::reach::require_unlimited(robot, "the validity intervals along a path")?;
     opts.check()?;
     check_tol_range(opts.tol, path.range())?;
     crate::statics::check_cc_count(robot)?;

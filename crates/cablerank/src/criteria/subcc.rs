@@ -936,6 +936,7 @@ fn subcc_valid(
 /// Criterion 2 for the CC `cables` (6 cables numbered from 1) at `pose`. The CC must be
 /// proven valid at the pose (otherwise an `InvalidConfiguration` error says why).
 pub fn subcc(robot: &Robot, pose: &Pose, cables: &[usize], opts: &SubccOptions) -> Result<CcSubcc> {
+    super::reach::require_unlimited(robot, "criterion 2")?;
     opts.check()?;
     let cc = check_cc(robot, cables, "--cc")?;
     let t = statics::tensions(robot, pose, &cc)?;
@@ -955,6 +956,7 @@ pub fn subcc(robot: &Robot, pose: &Pose, cables: &[usize], opts: &SubccOptions) 
 
 /// Criterion 2 for every CC proven valid at `pose`, in lexicographic order.
 pub fn subcc_all(robot: &Robot, pose: &Pose, opts: &SubccOptions) -> Result<SubccReport> {
+    super::reach::require_unlimited(robot, "criterion 2")?;
     opts.check()?;
     let all = configurations(robot, pose)?;
     let mut out = vec![];

@@ -634,6 +634,7 @@ pub fn workspace_range(
 ) -> Result<WorkspaceResult> {
     let region = Region::new(region.lo, region.hi)?;
     opts.check()?;
+    super::reach::require_unlimited(robot, "the certified workspace")?;
     let ccs = workspace_ccs(robot, ccs)?;
     let blocks = workspace_blocks(&region);
     if range.start > range.end || range.end > blocks.len() {

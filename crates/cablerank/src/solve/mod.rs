@@ -7,6 +7,7 @@
 pub mod bnb;
 pub mod cone;
 pub mod expr;
+pub mod field;
 pub mod hc4;
 pub mod jet2;
 pub mod krawczyk;
@@ -18,6 +19,7 @@ pub mod solver;
 
 pub use bnb::{minimize, MinOptions, MinProblem, MinResult, Processed, RunStatus, Step};
 pub use expr::{Builder, Expr, System};
+pub use field::{Field3, LocalForm, NormWeighted, PolyField};
 pub use hc4::{Contractor, Fixpoint, Hc4, Newton, Outcome, Sequence};
 pub use krawczyk::{krawczyk_operator, krawczyk_step, Krawczyk};
 pub use monotone::{threshold, MonotoneOptions, Proven, Threshold};

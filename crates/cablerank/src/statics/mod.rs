@@ -5,7 +5,7 @@
 mod polynomials;
 mod pose;
 
-pub use polynomials::{cc_polynomials, CcPolynomials, Condition};
+pub use polynomials::{cc_polynomials, cc_polynomials_matrix, CcPolynomials, Condition};
 pub use pose::{Pose, Rotation};
 
 use crate::error::{Error, Result, Source};
@@ -29,23 +29,52 @@ pub struct PoseGeometry {
     pub col: Vec<[Interval; 6]>,
     /// The external wrench `F = (m g_vec ; R G x m g_vec)`, N and N m, moments about `C`.
     pub wrench: [Interval; 6],
+    /// Tension limits `(tau_min, tau_max)` of every cable, N (SPEC section 1).
+    pub limits: Vec<(f64, f64)>,
+}
+
+/// Which tension limit of a cable (SPEC section 1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Limit {
+    /// `tau_min` (0 by default: the cable must pull).
+    Min,
+    /// `tau_max` (none by default).
+    Max,
+}
+
+impl Limit {
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Limit::Min => "min",
+            Limit::Max => "max",
+        }
+    }
 }
 
 /// Orientation-dependent but position-independent data: `R B_i`, `R G` and `F`'s force.
 pub(crate) fn rotated_attachments(robot: &Robot, rot: &Rotation) -> Vec<IVec3> {
-    let r = rot.matrix();
+    rotated_attachments_matrix(robot, &rot.matrix())
+}
+
+/// `R B_i` for an enclosure `r` of the rotation matrix (every rotation in it).
+pub(crate) fn rotated_attachments_matrix(robot: &Robot, r: &[[Interval; 3]; 3]) -> Vec<IVec3> {
     robot
         .cables()
         .iter()
-        .map(|c| mat3_vec(&r, &pt3(c.attachment)))
+        .map(|c| mat3_vec(r, &pt3(c.attachment)))
         .collect()
 }
 
 /// The gravity wrench `F` for orientation `rot` (SPEC section 1).
 pub fn gravity_wrench(robot: &Robot, rot: &Rotation) -> [Interval; 6] {
+    gravity_wrench_matrix(robot, &rot.matrix())
+}
+
+/// The gravity wrench `F` for an enclosure `r` of the rotation matrix.
+pub fn gravity_wrench_matrix(robot: &Robot, r: &[[Interval; 3]; 3]) -> [Interval; 6] {
     let w = pt(robot.mass()) * pt(robot.gravity());
     let f: IVec3 = [pt(0.0), pt(0.0), -w];
-    let rg = mat3_vec(&rot.matrix(), &pt3(robot.center_of_mass()));
+    let rg = mat3_vec(r, &pt3(robot.center_of_mass()));
     let m = cross3(&rg, &f);
     [f[0], f[1], f[2], m[0], m[1], m[2]]
 }
@@ -56,8 +85,29 @@ pub fn gravity_wrench(robot: &Robot, rot: &Rotation) -> [Interval; 6] {
 /// robot is suspended there: no cable can pull downward).
 pub fn pose_geometry(robot: &Robot, pose: &Pose) -> Result<PoseGeometry> {
     pose.check_within_frame(robot)?;
-    let c = pt3(pose.position);
-    let rb = rotated_attachments(robot, &pose.rotation);
+    pose_geometry_matrix(robot, pose, &pose.rotation.matrix())
+}
+
+/// [`pose_geometry`] at the position of `pose` for every rotation in the enclosure `r` of
+/// the rotation matrix (the frame check is the caller's): the columns, lengths and wrench
+/// enclose those of every such orientation.
+pub fn pose_geometry_matrix(
+    robot: &Robot,
+    pose: &Pose,
+    r: &[[Interval; 3]; 3],
+) -> Result<PoseGeometry> {
+    geometry_over(robot, &pt3(pose.position), r, pose)
+}
+
+/// [`pose_geometry_matrix`] for every position in the box `c` (errors name `pose`).
+pub fn geometry_over(
+    robot: &Robot,
+    c: &IVec3,
+    r: &[[Interval; 3]; 3],
+    pose: &Pose,
+) -> Result<PoseGeometry> {
+    let c = *c;
+    let rb = rotated_attachments_matrix(robot, r);
     let mut d = Vec::with_capacity(rb.len());
     let mut rho = Vec::with_capacity(rb.len());
     let mut col = Vec::with_capacity(rb.len());
@@ -87,16 +137,18 @@ pub fn pose_geometry(robot: &Robot, pose: &Pose) -> Result<PoseGeometry> {
         d,
         rho,
         col,
-        wrench: gravity_wrench(robot, &pose.rotation),
+        wrench: gravity_wrench_matrix(robot, r),
+        limits: robot.tension_limits(),
     })
 }
 
 /// Certified status of a cable configuration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Status {
-    /// `W_S` is proven regular and every tension proven positive.
+    /// `W_S` is proven regular and every tension proven positive (within its limits, when
+    /// the cables have limits: `tau_min < tau_i < tau_max`).
     Valid,
-    /// `W_S` is proven regular and some tension proven negative.
+    /// `W_S` is proven regular and some tension proven negative (outside its limits).
     Invalid,
     /// A sign could not be proven (singular or nearly singular `W_S`, or a tension
     /// numerically zero).
@@ -126,6 +178,9 @@ pub struct CcTensions {
     pub det_sign: Option<i8>,
     /// Why the status is undecided or invalid, for people.
     pub reason: Option<String>,
+    /// For an invalid CC: the cable (numbered from 1) whose tension is proven outside its
+    /// limits, and which limit.
+    pub violation: Option<(usize, Limit)>,
 }
 
 /// Check a configuration given by a user: 6 distinct cables numbered in `1..=m`.
@@ -195,6 +250,7 @@ pub fn cc_tensions(g: &PoseGeometry, cables: &[usize]) -> CcTensions {
             reason: Some(
                 "the wrench matrix is singular or too close to singular to prove it regular".into(),
             ),
+            violation: None,
         },
         Ok((t, det_sign)) => classify(g, cables.to_vec(), t, det_sign),
     }
@@ -217,24 +273,55 @@ fn classify(
         .collect();
     let mut status = Status::Valid;
     let mut reason = None;
+    let mut violation = None;
     for (k, x) in tau.iter().enumerate() {
-        match sign(*x) {
-            Some(1) => {}
-            Some(_) => {
-                status = Status::Invalid;
-                reason = Some(format!(
-                    "cable {} would have to push (tension < 0)",
+        let (lo, hi) = g.limits[cables[k] - 1];
+        // Proof: the sign of tau_i - tau_min (and of tau_max - tau_i) is proven with
+        // intervals; with the default limits (0, +inf) this is the sign of tau_i alone.
+        let above = sign(*x - pt(lo));
+        let below = if hi == f64::INFINITY {
+            Some(1)
+        } else {
+            sign(pt(hi) - *x)
+        };
+        let out = match (above, below) {
+            (Some(a), _) if a < 0 => Some(Limit::Min),
+            (_, Some(b)) if b < 0 => Some(Limit::Max),
+            _ => None,
+        };
+        if let Some(l) = out {
+            status = Status::Invalid;
+            violation = Some((cables[k], l));
+            reason = Some(match (l, lo == 0.0) {
+                (Limit::Min, true) => {
+                    format!("cable {} would have to push (tension < 0)", cables[k])
+                }
+                (Limit::Min, false) => format!(
+                    "the tension of cable {} is below its minimum {lo} N",
                     cables[k]
-                ));
-                break;
-            }
-            None => {
-                status = Status::Undecided;
-                reason = Some(format!(
-                    "the tension of cable {} is not provably nonzero",
+                ),
+                (Limit::Max, _) => format!(
+                    "the tension of cable {} is above its maximum {hi} N",
                     cables[k]
-                ));
-            }
+                ),
+            });
+            break;
+        }
+        if above != Some(1) || below != Some(1) {
+            status = Status::Undecided;
+            reason = Some(match (above == Some(1), lo == 0.0) {
+                (false, true) => {
+                    format!("the tension of cable {} is not provably nonzero", cables[k])
+                }
+                (false, false) => format!(
+                    "the tension of cable {} is not provably different from its minimum {lo} N",
+                    cables[k]
+                ),
+                (true, _) => format!(
+                    "the tension of cable {} is not provably different from its maximum {hi} N",
+                    cables[k]
+                ),
+            });
         }
     }
     CcTensions {
@@ -243,6 +330,7 @@ fn classify(
         tensions: Some(tau),
         det_sign,
         reason,
+        violation,
     }
 }
 

@@ -10,13 +10,16 @@ use crate::interval::{cross3, pt, IVec3, Interval};
 use crate::robot::Robot;
 use crate::solve::poly::mul_acc;
 use crate::solve::Poly3;
-use crate::statics::{self, combinations, rotated_attachments, Rotation};
+use crate::statics::{self, combinations, rotated_attachments_matrix, Rotation};
 
 /// Which determinant a distance is about.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Condition {
-    /// `det M_S^(i) = 0`: the tension of cable `cable` (numbered from 1) reaches zero.
+    /// The tension of cable `cable` (numbered from 1) reaches its minimum: `det M_S^(i) = 0`
+    /// when the minimum is 0 (the paper's model), `tau_i = tau_min` otherwise (SPEC 1).
     Tension { cable: usize },
+    /// The tension of cable `cable` reaches its maximum `tau_max` (cables with one only).
+    TensionMax { cable: usize },
     /// `det M_S = 0`: singularity.
     Singularity,
 }
@@ -30,6 +33,8 @@ pub struct CcPolynomials {
     pub singularity: Poly3,
     /// `det M_S^(i)(c0 + d)`, in the order of `cables`.
     pub tension: Vec<Poly3>,
+    /// `c0 + R B_i - A_i` for each cable of `cables` (so that `rho_i = |d + offset_i|`), m.
+    pub offsets: Vec<IVec3>,
 }
 
 /// Column of `M_S` as six affine polynomials `[a, l_x, l_y, l_z]` in `d`.
@@ -148,21 +153,36 @@ pub fn cc_polynomials(
     c0: [f64; 3],
     cables: &[usize],
 ) -> CcPolynomials {
-    let rb = rotated_attachments(robot, rotation);
-    let f = statics::gravity_wrench(robot, rotation);
+    cc_polynomials_matrix(robot, &rotation.matrix(), c0, cables)
+}
+
+/// [`cc_polynomials`] for an enclosure `r` of the rotation matrix: each coefficient encloses
+/// the coefficients of every rotation in it (a family of polynomials, SPEC section 7).
+pub fn cc_polynomials_matrix(
+    robot: &Robot,
+    r: &[[Interval; 3]; 3],
+    c0: [f64; 3],
+    cables: &[usize],
+) -> CcPolynomials {
+    let rb = rotated_attachments_matrix(robot, r);
+    let f = statics::gravity_wrench_matrix(robot, r);
     let c0i = [pt(c0[0]), pt(c0[1]), pt(c0[2])];
-    let cols: Vec<AffineColumn> = cables
+    let offsets: Vec<IVec3> = cables
         .iter()
         .map(|&c| {
             let i = c - 1;
             let a = robot.cables()[i].anchor;
-            let dc = [
+            [
                 c0i[0] + rb[i][0] - pt(a[0]),
                 c0i[1] + rb[i][1] - pt(a[1]),
                 c0i[2] + rb[i][2] - pt(a[2]),
-            ];
-            affine_column(&rb[i], &dc)
+            ]
         })
+        .collect();
+    let cols: Vec<AffineColumn> = cables
+        .iter()
+        .zip(&offsets)
+        .map(|(&c, dc)| affine_column(&rb[c - 1], dc))
         .collect();
     let cols: [AffineColumn; 6] = cols.try_into().expect("six cables");
     let singularity = det6(cols);
@@ -180,6 +200,7 @@ pub fn cc_polynomials(
         cables: cables.to_vec(),
         singularity,
         tension,
+        offsets,
     }
 }
 
@@ -195,6 +216,12 @@ impl CcPolynomials {
             cables: self.cables.clone(),
             singularity: self.singularity.shift(d),
             tension: self.tension.iter().map(|p| p.shift(d)).collect(),
+            // c1 + R B_i - A_i = (c0 + R B_i - A_i) + (c1 - c0)
+            offsets: self
+                .offsets
+                .iter()
+                .map(|o| [o[0] + d[0], o[1] + d[1], o[2] + d[2]])
+                .collect(),
         }
     }
 }

@@ -250,6 +250,7 @@ pub fn lengths_from_pose(robot: &Robot, pose: &Pose, cc: &[usize], slack: f64) -
 /// Every equilibrium of the robot for the cable lengths `lengths` (m, one per cable), over
 /// all of SO(3) and every position the lengths allow (optionally restricted by `opts`).
 pub fn fk(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> Result<FkResult> {
+    crate::criteria::reach::require_unlimited(robot, "the forward kinematics with statics")?;
     check_lengths(robot, lengths, "--lengths")?;
     check_options(opts)?;
     Ok(search::search(robot, lengths, opts))

@@ -415,6 +415,7 @@ pub fn uncertain(
     cables: &[usize],
     opt: &UncertainOptions,
 ) -> Result<CcUncertain> {
+    super::reach::require_unlimited(robot, "criterion 3")?;
     let cc = check_cc(robot, cables, "--cc")?;
     check_bounds(&opt.bounds, opt)?;
     let g = pose_geometry(robot, pose)?;
@@ -562,6 +563,7 @@ pub fn uncertain_rank(
     pose: &Pose,
     opt: &UncertainOptions,
 ) -> Result<Vec<CcUncertain>> {
+    super::reach::require_unlimited(robot, "criterion 3")?;
     use rayon::prelude::*;
     let ccs = crate::statics::configurations(robot, pose)?;
     // one CC per core (RAYON_NUM_THREADS limits them)
@@ -593,6 +595,7 @@ pub fn uncertain_along(
     nominal: &NominalFn,
     opt: &UncertainOptions,
 ) -> Result<CcUncertain> {
+    super::reach::require_unlimited(robot, "criterion 3")?;
     let cc = check_cc(robot, cables, "--cc")?;
     check_bounds(&opt.bounds, opt)?;
     let m = model(
