@@ -9,7 +9,10 @@
 //!   one, and one proven so with the full budget is, with any budget, proven so or
 //!   undecided; an index not certified has its reason;
 //! - `plan`: every portion's CC is valid (full budget) on the portion;
-//! - `subcc` and `uncertain`: a decided verdict is the full-budget verdict.
+//! - `subcc` and `uncertain`: a decided verdict is the full-budget verdict;
+//! - `map`: at each point the valid and undecided counts do not depend on the budget, the
+//!   best CC's index overlaps the full-budget one (when it is the same CC), a best CC proven best with a small budget
+//!   is the full-budget best, and a point not `ok` says why.
 //!
 //! The first budgets are consecutive (1, 2, 3, ...), then they grow geometrically, so
 //! that each test runs in seconds.
@@ -17,9 +20,9 @@
 mod common;
 
 use cablerank::criteria::{
-    path_rank, plan, rank, segments, subcc, surface_rank, uncertain, CcSegments, PathReachOptions,
-    PlanOptions, ReachOptions, SegmentOptions, SubccOptions, SurfaceReachOptions, UncertainOptions,
-    UncertainVerdict, Verdict,
+    map_point, path_rank, plan, rank, segments, subcc, surface_rank, uncertain, CcSegments,
+    PathReachOptions, PlanOptions, PointStatus, ReachOptions, SegmentOptions, SubccOptions,
+    SurfaceReachOptions, UncertainOptions, UncertainVerdict, Verdict,
 };
 use cablerank::path::{parse_range, Path, Plane, Surface};
 use cablerank::{Pose, Robot, Rotation};
@@ -355,6 +358,39 @@ fn uncertain_for_every_budget() {
         if got.verdict != UncertainVerdict::Undecided && full.verdict != UncertainVerdict::Undecided
         {
             assert_eq!(got.verdict, full.verdict, "budget {b}, CC {cc:?}");
+        }
+    }
+}
+
+#[test]
+fn map_points_for_every_budget() {
+    let r = robot();
+    let rot = Rotation::identity();
+    for position in [[0.0, 1.0, 2.0], [1.0, 0.0, 2.0], [-2.0, -1.5, 1.0]] {
+        let full = map_point(&r, position, &rot, &ReachOptions::default()).unwrap();
+        for b in budgets(20_000) {
+            let opt = ReachOptions {
+                max_boxes: b,
+                ..ReachOptions::default()
+            };
+            let got = map_point(&r, position, &rot, &opt).unwrap();
+            assert_eq!(got.valid_ccs, full.valid_ccs, "budget {b} at {position:?}");
+            assert_eq!(got.undecided_ccs, full.undecided_ccs, "budget {b}");
+            if let (Some(g), Some(f), true) = (got.index, full.index, got.best == full.best) {
+                assert!(
+                    overlap((g.lo, g.hi), (f.lo, f.hi)),
+                    "budget {b} at {position:?}: best index {g:?} vs full {f:?}"
+                );
+            }
+            if got.best_certified {
+                assert_eq!(got.best, full.best, "budget {b} at {position:?}");
+            }
+            if got.status != PointStatus::Ok {
+                assert!(got.reason.is_some(), "budget {b} at {position:?}");
+            }
+            if got.status == PointStatus::NoValidCc {
+                assert_eq!(full.status, PointStatus::NoValidCc, "budget {b}");
+            }
         }
     }
 }
