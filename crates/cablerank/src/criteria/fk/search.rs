@@ -18,6 +18,9 @@ use std::time::{Duration, Instant};
 /// zeros proven a little outside (in the overlap with the next chart) are kept too.
 const CHART_MARGIN: f64 = 1.25;
 
+/// The geometric variant's bisection weight of the chart coordinates, in units of `|B|`.
+const GEOMETRIC_ROTATION_WEIGHT: f64 = 8.0;
+
 /// The robot and the lengths, as the systems need them.
 pub(super) struct Model {
     pub anchors: Vec<[f64; 3]>,
@@ -152,7 +155,12 @@ impl Model {
     /// Bisection weights: positions in m, chart coordinates scaled to the displacement of
     /// the farthest attachment (about `2 |B| dv`).
     fn weights(&self, n: usize) -> Vec<f64> {
-        let wv = (2.0 * self.bmax).max(1e-3);
+        self.weights_with(n, 2.0)
+    }
+
+    /// Bisection weights with the chart coordinates scaled by `f |B|`.
+    fn weights_with(&self, n: usize, f: f64) -> Vec<f64> {
+        let wv = (f * self.bmax).max(1e-3);
         (0..n)
             .map(|k| if (3..6).contains(&k) { wv } else { 1.0 })
             .collect()
@@ -756,7 +764,9 @@ pub fn fk_geometric(
     };
     let mut budget = budget;
     let sbox = [0, 1, 2].map(|k| iv(region[k][0], region[k][1]));
-    let weights = model.weights(6);
+    // Rotation coordinates split first while wide (weight 8 |B| instead of the 2 |B| of
+    // their displacement): about 4x fewer boxes on random hexapods (docs/performance.md).
+    let weights = model.weights_with(6, GEOMETRIC_ROTATION_WEIGHT);
     let mut out = GeometricResult {
         lengths: lengths.to_vec(),
         solutions: vec![],
