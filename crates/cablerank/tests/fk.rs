@@ -659,15 +659,15 @@ fn geometric_covers(res: &GeometricResult, c: [f64; 3], r: &M3, tol: f64) -> boo
 
 /// Random Gough–Stewart platforms: the certified count is at least the float count, every
 /// float solution lies in a certified box, and the count never exceeds 40. Positions in a
-/// box around the base (both sides of it: mirror solutions), rotations within 0.6 rad of
-/// the identity (the whole of SO(3) takes minutes per platform; docs/performance.md).
+/// box around the base (both sides of it: mirror solutions), rotations within 1.2 rad of
+/// the identity (the whole of SO(3) takes a minute or more per platform; docs/performance.md).
 #[test]
 fn geometric_variant_on_random_platforms() {
     let mut rng = rand::rngs::StdRng::seed_from_u64(2024);
     for trial in 0..3 {
         let (robot, rho) = random_platform(&mut rng);
         let region = [[-0.6, 0.6], [-0.6, 0.6], [-1.6, 1.6]];
-        let max_rot = 0.6;
+        let max_rot = 1.2;
         let opts = FkOptions {
             max_rotation: Some((Rotation::identity(), max_rot)),
             ..Default::default()
