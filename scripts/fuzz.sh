@@ -11,6 +11,9 @@
 # memory-safe, so the fuzzer looks for panics, stack overflows, aborts and hangs
 # (-timeout), with -rss_limit_mb for memory. Installs cargo-fuzz when missing.
 #
+# The random seed is fixed (FUZZ_SEED, default 1) so that a CI run explores the same inputs
+# each time; set FUZZ_SEED=0 for a fresh seed.
+#
 # Usage: scripts/fuzz.sh [TARGET...]     FUZZ_SECONDS=60 scripts/fuzz.sh expression
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -37,7 +40,7 @@ for t in "${targets[@]}"; do
   work="$(mktemp -d)"
   cp -r "corpus/$t/." "$work/"
   if ! cargo fuzz run --sanitizer none --release "$t" "$work" "regressions/$t" -- \
-      -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+      -max_total_time="$seconds" -seed="${FUZZ_SEED:-1}" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
       -artifact_prefix="artifacts/$t/" -print_final_stats=1; then
     echo "fuzz.sh: $t FAILED: the crashing input is in fuzz/artifacts/$t/" >&2
     status=1

@@ -350,6 +350,22 @@ impl<'a> Parser<'a> {
         match &t.tok {
             Tok::Num(s) => {
                 self.next();
+                // A decimal exponent beyond +-9999 is out of the range of doubles by thousands
+                // of orders of magnitude, and the exact decimal parser below would take time
+                // proportional to it (found by fuzzing: `1e800000000`): refuse it first.
+                if let Some(k) = s.find(['e', 'E']) {
+                    let digits = s[k + 1..]
+                        .trim_start_matches(['+', '-'])
+                        .trim_start_matches('0');
+                    if digits.len() > 4 {
+                        return Err(self.err(
+                            t.col,
+                            format!(
+                                "the number '{s}' is out of range (its exponent is beyond +-9999)"
+                            ),
+                        ));
+                    }
+                }
                 // Tightest enclosure of the decimal value (inari's correctly rounded parser).
                 let value: Interval = format!("[{s}]")
                     .parse()
@@ -1332,6 +1348,10 @@ mod tests {
             .starts_with("--path: column 3: expected ')' to close the '(' at column 1"));
         assert!(err("1, 2^, 3").starts_with("--path: column 6: expected an expression after '^'"));
         assert!(err("1, 0^(log(0-1)), 3").contains("the exponent is undefined"));
+        // found by the fuzzer (a timeout): a huge decimal exponent is refused at once
+        assert!(err("1e10, 1/5, 01e00000800000000^t^").contains("out of range"));
+        assert!(err("1, 2, 3e-123456").contains("out of range"));
+        assert!(Expr::parse_list("1e-400 + t, 2e300, 0.5e+0009", &["t"], 3, "--path").is_ok());
     }
 
     #[test]
