@@ -104,6 +104,22 @@ fn write_stdout(text: &str) -> i32 {
     }
 }
 
+/// The exit code of a command that returns its text and its own exit code, or a message for
+/// bad input: prints the text (or the error) and keeps the command's code unless the output
+/// itself fails.
+fn finish(result: std::result::Result<(String, i32), String>) -> i32 {
+    match result {
+        Ok((text, code)) => match write_stdout(&text) {
+            EXIT_SUCCESS => code,
+            c => c,
+        },
+        Err(message) => {
+            eprintln!("cablerank: error: {message}");
+            EXIT_BAD_INPUT
+        }
+    }
+}
+
 /// The robot and the pose of a command, loaded and checked.
 struct Query {
     robot: Robot,

@@ -216,20 +216,7 @@ fn data_format(path: &str) -> Result<DataFormat, Error> {
 
 /// Run `cablerank map`; returns the exit code (output and errors printed here).
 pub fn map_cmd(a: &MapArgs) -> i32 {
-    match run(a) {
-        Ok((text, code)) => {
-            let c = crate::write_stdout(&text);
-            if c != crate::EXIT_SUCCESS {
-                c
-            } else {
-                code
-            }
-        }
-        Err(message) => {
-            eprintln!("cablerank: error: {message}");
-            crate::EXIT_BAD_INPUT
-        }
-    }
+    crate::finish(run(a))
 }
 
 /// Points per chunk of the streamed computation.

@@ -172,20 +172,7 @@ pub(crate) fn check_output(path: &str, flag: &str, exts: &[&str]) -> Result<(), 
 
 /// Run `cablerank workspace`; returns the exit code.
 pub fn workspace_cmd(a: &WorkspaceArgs) -> i32 {
-    match run(a) {
-        Ok((text, code)) => {
-            let c = crate::write_stdout(&text);
-            if c != crate::EXIT_SUCCESS {
-                c
-            } else {
-                code
-            }
-        }
-        Err(message) => {
-            eprintln!("cablerank: error: {message}");
-            crate::EXIT_BAD_INPUT
-        }
-    }
+    crate::finish(run(a))
 }
 
 fn run(a: &WorkspaceArgs) -> Result<(String, i32), String> {
