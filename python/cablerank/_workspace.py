@@ -102,6 +102,8 @@ def workspace(
     max_cell: Optional[float] = None,
     max_cells: int = 20_000_000,
     max_radius: Optional[float] = None,
+    tension_min: Optional[float] = None,
+    tension_max: Optional[float] = None,
     executor: Any = None,
     blocks_per_task: Optional[int] = None,
 ) -> WorkspaceResult:
@@ -111,8 +113,12 @@ def workspace(
     of six cables from 1). ``resolution``: the largest boundary cell (m). ``executor``: None
     to compute here (all cores), or a ``concurrent.futures``-style executor or a
     ``dask.distributed.Client``; ``blocks_per_task`` (default: all the blocks locally, 16
-    per task with an executor). The same as ``cablerank workspace``; the result does not
-    depend on the executor. Raises ``ArgumentError`` for a bad region or option."""
+    per task with an executor). ``tension_min`` / ``tension_max`` (N) replace the robot's
+    tension limits for every cable (SPEC section 1): a cell is inside only where every
+    tension is proven within its limits. The same as ``cablerank workspace``; the result does
+    not depend on the executor. Raises ``ArgumentError`` for a bad region or option."""
+    if tension_min is not None or tension_max is not None:
+        robot = robot.with_tension_limits(tension_min, tension_max)
     if (z is None) == (zrange is None):
         raise ArgumentError("z: give z (a slice) or zrange=(lo, hi) (a box), not both")
     lo_a, hi_a = robot.anchor_bounds()

@@ -95,3 +95,44 @@ def test_volume(robot: cablerank.Robot) -> None:
 def test_bad_arguments(robot: cablerank.Robot, kw, needle: str) -> None:
     with pytest.raises(cablerank.CablerankError, match=needle):
         cablerank.workspace(robot, **kw)
+
+
+def test_tension_limits(robot: cablerank.Robot, local: cablerank.WorkspaceResult, example_path) -> None:
+    """Issue 15: ``tension_min`` / ``tension_max`` give the workspace within the limits, the same
+    as a robot loaded with them, as the CLI's ``--tension-min/--tension-max``, and in worker
+    processes (the limits travel with the robot); the cells agree with the certified statics."""
+    lim = cablerank.workspace(robot, **KW, tension_min=0.5, tension_max=8.0)
+    limited = robot.with_tension_limits(0.5, 8.0)
+    assert_identical(lim, cablerank.workspace(limited, **KW))
+    ctx = multiprocessing.get_context("spawn")
+    with concurrent.futures.ProcessPoolExecutor(2, mp_context=ctx) as ex:
+        assert_identical(lim, cablerank.workspace(limited, **KW, executor=ex, blocks_per_task=7))
+    out = subprocess.run(
+        [sys.executable, "-m", "cablerank", "workspace", str(example_path), "--z", "2", "--x=-1:1", "--y=0:2",
+         "--resolution", "0.05", "--tension-min", "0.5", "--tension-max", "8", "--json"],
+        capture_output=True, text=True, check=True,
+    )
+    assert json.loads(out.stdout)["configurations"] == lim.configurations
+    ccs = [list(c) for c in lim.ccs]
+    rng = np.random.default_rng(6)
+    for _ in range(40):
+        p = (rng.uniform(-1, 1), rng.uniform(0, 2), 2.0)
+        cells = np.nonzero(np.all((lim.lo <= p) & (p <= lim.hi), axis=1))[0]
+        for c in limited.ccs(p):
+            j = ccs.index(c.cables)
+            for k in cells:
+                s = cablerank.CELL_STATUS_NAMES[lim.status[k, j]]
+                if c.status == "valid":
+                    assert s != "outside", (p, c.cables)
+                elif c.status == "invalid":
+                    assert s != "inside", (p, c.cables)
+    # The limits cut the areas: within them <= without them, and strictly less for some CC.
+    cut = False
+    for c in ccs:
+        lo, hi = lim.enclosure(c)
+        lo0, hi0 = local.enclosure(c)
+        assert lo <= hi0
+        cut |= hi < lo0
+    assert cut
+    with pytest.raises(cablerank.ArgumentError, match="tension_min"):
+        cablerank.workspace(robot, **KW, tension_min=-1.0)

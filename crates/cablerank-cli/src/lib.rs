@@ -160,17 +160,22 @@ pub(crate) fn rotation_arg(rpy: Option<&str>) -> Result<Rotation, Error> {
 /// The robot of a command with `--tension-min` / `--tension-max` applied (SPEC section 1).
 pub(crate) fn load_robot_with_limits(a: &PoseArgs) -> Result<Robot, String> {
     let robot = import::load_robot(&a.robot).map_err(|e| e.to_string())?;
-    if a.tension_min.is_none() && a.tension_max.is_none() {
+    apply_tension_limits(robot, a.tension_min.as_deref(), a.tension_max.as_deref())
+}
+
+/// `robot` with the limits of `--tension-min` / `--tension-max` where given.
+pub(crate) fn apply_tension_limits(
+    robot: Robot,
+    tension_min: Option<&str>,
+    tension_max: Option<&str>,
+) -> Result<Robot, String> {
+    if tension_min.is_none() && tension_max.is_none() {
         return Ok(robot);
     }
-    let min = a
-        .tension_min
-        .as_deref()
+    let min = tension_min
         .map(|t| parse_number("--tension-min", t, "a tension >= 0 in N"))
         .transpose()?;
-    let max = a
-        .tension_max
-        .as_deref()
+    let max = tension_max
         .map(|t| parse_number("--tension-max", t, "a tension in N, or inf for none"))
         .transpose()?;
     robot

@@ -95,6 +95,21 @@ inside, boundary (lists of CCs), best_cc and index_lo."
     #[arg(long, value_name = "FILE")]
     pub out: Option<String>,
 
+    /// Minimum tension of every cable, N (overrides the robot file)
+    #[arg(
+        long,
+        value_name = "N",
+        allow_hyphen_values = true,
+        long_help = "Minimum tension of every cable, in newtons (a number >= 0), replacing the \
+robot file's limits (default 0): a cell is inside for a CC only where every tension is proven \
+within its limits, outside where one is proven beyond a limit on the whole cell."
+    )]
+    pub tension_min: Option<String>,
+
+    /// Maximum tension of every cable, N (overrides the robot file; `inf` for none)
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    pub tension_max: Option<String>,
+
     /// Print a JSON document instead of the summary
     #[arg(long)]
     pub json: bool,
@@ -213,6 +228,8 @@ fn run(a: &WorkspaceArgs) -> Result<(String, i32), String> {
         check_output(o, "--out", &[".png"]).map_err(s)?;
     }
     let robot = crate::import::load_robot(&a.robot).map_err(s)?;
+    let robot =
+        crate::apply_tension_limits(robot, a.tension_min.as_deref(), a.tension_max.as_deref())?;
     let (alo, ahi) = robot.anchor_bounds();
     let x = match &a.x {
         Some(t) => range_arg(t, "--x").map_err(s)?,
@@ -399,6 +416,9 @@ fn summary(robot: &Robot, r: &WorkspaceResult, seconds: f64) -> String {
         if r.complete() { "" } else { " (INCOMPLETE)" }
     )
     .unwrap();
+    if !robot.unlimited() {
+        t.push_str(&crate::text::tension_limits_line(robot));
+    }
     if let Some(why) = &r.incomplete {
         writeln!(t, "incomplete: {why}").unwrap();
     }

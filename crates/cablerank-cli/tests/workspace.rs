@@ -243,6 +243,11 @@ fn bad_input_exits_1_naming_the_flag() {
             "--out",
         ),
         (vec!["--zrange", "2:1"], "--zrange"),
+        (vec!["--z", "2", "--tension-min", "-1"], "--tension-min"),
+        (
+            vec!["--z", "2", "--tension-min", "3", "--tension-max", "2"],
+            "--tension-max",
+        ),
     ] {
         let mut all = vec!["workspace", e.as_str()];
         all.extend(args.iter().copied());
@@ -259,4 +264,61 @@ fn bad_input_exits_1_naming_the_flag() {
             "{all:?}: {err}"
         );
     }
+}
+
+/// Issue 15: `--tension-min/--tension-max` give the workspace within the limits: the JSON names
+/// the limits, the areas shrink, and a CC valid within them at (0, 1, 2) (certified by `ccs`
+/// with the same limits) is not outside there while one out of them is not inside.
+#[test]
+fn tension_limits_shrink_the_workspace() {
+    let e = example();
+    let run = |extra: &[&str]| {
+        let mut a = vec![
+            "workspace",
+            e.as_str(),
+            "--z",
+            "2",
+            "--x=-1:1",
+            "--y=0:2",
+            "--resolution",
+            "0.05",
+            "--cc",
+            "3,4,5,6,7,8",
+            "--cc",
+            "1,2,3,4,7,8",
+            "--json",
+        ];
+        a.extend_from_slice(extra);
+        let o = cablerank(&a);
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        serde_json::from_slice::<Value>(&o.stdout).unwrap()
+    };
+    let plain = run(&[]);
+    let lim = run(&["--tension-min", "0.5", "--tension-max", "8"]);
+    assert_eq!(
+        lim["robot"]["tension_limits"][0],
+        serde_json::json!([0.5, 8.0])
+    );
+    for k in 0..2 {
+        let a = &lim["configurations"][k]["area"];
+        let b = &plain["configurations"][k]["area"];
+        assert!(a["inside"].as_f64().unwrap() <= b["upper"].as_f64().unwrap());
+    }
+    // The limits cut [3,4,5,6,7,8] (cable 5 falls below 0.5 N near (-0.9, 0.95, 2)): its area
+    // within them is below its area without.
+    let a = &lim["configurations"][0]["area"];
+    let b = &plain["configurations"][0]["area"];
+    assert_eq!(
+        lim["configurations"][0]["cables"],
+        serde_json::json!([3, 4, 5, 6, 7, 8])
+    );
+    assert!(
+        a["upper"].as_f64().unwrap() < b["inside"].as_f64().unwrap(),
+        "{a} {b}"
+    );
 }

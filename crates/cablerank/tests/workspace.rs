@@ -86,8 +86,8 @@ impl Lookup {
 }
 
 /// The float verdict at a point: `Some(true)` clearly valid, `Some(false)` clearly invalid
-/// (a tension clearly negative, or the pose not admissible by a clear margin), `None` too
-/// close to call (within the relative margin).
+/// (a tension clearly below its minimum, 0 without limits, or above its maximum, or the pose
+/// not admissible by a clear margin), `None` too close to call (within the relative margin).
 fn float_verdict(robot: &Robot, p: [f64; 3], cables: &[usize]) -> Option<bool> {
     let (lo, hi) = robot.anchor_bounds();
     let m = 1e-9;
@@ -115,9 +115,18 @@ fn float_verdict(robot: &Robot, p: [f64; 3], cables: &[usize]) -> Option<bool> {
         return None; // near a singularity: too close to call in floating point
     }
     let margin = 1e-7 * scale.max(1.0);
-    if t.iter().all(|&x| x > margin) {
+    let limits = robot.tension_limits();
+    let lim: Vec<(f64, f64)> = cables.iter().map(|&c| limits[c - 1]).collect();
+    if t.iter()
+        .zip(&lim)
+        .all(|(&x, &(lo, hi))| x > lo + margin && x < hi - margin)
+    {
         Some(true)
-    } else if t.iter().any(|&x| x < -margin) {
+    } else if t
+        .iter()
+        .zip(&lim)
+        .any(|(&x, &(lo, hi))| x < lo - margin || x > hi + margin)
+    {
         Some(false)
     } else {
         None
@@ -457,4 +466,135 @@ fn acceptance_a_million_points_at_one_centimetre() {
         "verdicts compared: {checked}; largest boundary share: {:.4}%",
         100.0 * worst
     );
+}
+
+/// Issue 15 in the workspace: with tension limits, dense sampling never contradicts a cell
+/// (a point of an inside cell has every float tension within its limits, a point of an
+/// outside cell one beyond a limit), on the paper's robot with the acceptance's limits and on
+/// random robots with random limits per cable.
+#[test]
+fn with_tension_limits_dense_sampling_never_contradicts_a_cell() {
+    let robot = common::example_robot()
+        .with_tension_limits(Some(0.5), Some(8.0), "min", "max")
+        .unwrap();
+    let region = Region::new([-4.0, -3.0, 2.0], [4.0, 3.0, 2.0]).unwrap();
+    let r = run(&robot, region, 0.08);
+    assert!(r.complete());
+    assert!(check_sampling(&robot, &r, 30_000, 21) > 500_000);
+    // The limits cut the workspaces: inside with limits <= upper without, and the CCs valid
+    // at (0, 1, 2) within the limits are inside there.
+    let plain = run(&common::example_robot(), region, 0.08);
+    for j in 0..r.ccs.len() {
+        assert!(r.measures[j].inside <= plain.measures[j].upper);
+    }
+    assert!(r.measures.iter().any(|m| m.inside > 1.0));
+    assert!(r
+        .measures
+        .iter()
+        .zip(&plain.measures)
+        .any(|(a, b)| a.upper < b.inside));
+    let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
+    let look = Lookup::new(&r, [80, 60, 1]);
+    let at: Vec<usize> = look.cells_at(&r, [0.0, 1.0, 2.0]).collect();
+    for t in configurations(&robot, &pose).unwrap() {
+        let j = r.ccs.iter().position(|c| *c == t.cables).unwrap();
+        for &c in &at {
+            let s = r.cell_status(c, j);
+            match t.status {
+                Status::Valid => assert_ne!(s, CellStatus::Outside, "{:?}", t.cables),
+                Status::Invalid => assert_ne!(s, CellStatus::Inside, "{:?}", t.cables),
+                Status::Undecided => {}
+            }
+        }
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(23);
+    for seed in 0..1 {
+        let base = common::random_robot(&mut rng, 7);
+        // Per-cable limits: a minimum for every other cable, a maximum for each.
+        let cables: Vec<cablerank::robot::Cable> = base
+            .cables()
+            .iter()
+            .enumerate()
+            .map(|(k, c)| {
+                let mut c = c.clone();
+                c.tau_min = if k % 2 == 1 {
+                    rng.gen_range(0.2..2.0) * base.mass()
+                } else {
+                    0.0
+                };
+                c.tau_max = rng.gen_range(8.0..20.0) * base.mass();
+                c
+            })
+            .collect();
+        let robot = Robot::new(
+            "random with limits",
+            base.mass(),
+            base.center_of_mass(),
+            base.gravity(),
+            cables,
+            cablerank::Source::Memory,
+        )
+        .unwrap();
+        assert!(!robot.unlimited());
+        let region = Region::new([-3.0, -2.0, 1.5], [3.0, 2.0, 1.5]).unwrap();
+        let r = run(&robot, region, 0.05);
+        assert!(r.complete());
+        assert!(check_sampling(&robot, &r, 10_000, 30 + seed) > 10_000);
+    }
+}
+
+/// With tension limits the index bound of an inside cell is a lower bound: every point within
+/// it of the cell is valid within the limits (float, where it can tell).
+#[test]
+fn with_tension_limits_the_index_bound_of_a_cell_is_a_lower_bound() {
+    let robot = common::example_robot()
+        .with_tension_limits(Some(0.5), Some(8.0), "min", "max")
+        .unwrap();
+    let region = Region::new([-1.5, -0.5, 2.0], [1.5, 2.0, 2.0]).unwrap();
+    let r = run(&robot, region, 0.05);
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let (mut checked, mut positive) = (0, 0);
+    for (c, cell) in r.cells.iter().enumerate() {
+        let Some(b) = r.best[c] else { continue };
+        let d = r.index_lo[c];
+        assert!(d >= 0.0, "{d}");
+        if d > 0.0 {
+            positive += 1;
+        }
+        for _ in 0..4 {
+            let p0: [f64; 3] =
+                std::array::from_fn(|k| cell.lo[k] + rng.gen::<f64>() * (cell.hi[k] - cell.lo[k]));
+            let a = rng.gen_range(0.0..std::f64::consts::TAU);
+            let z = rng.gen_range(-1.0f64..1.0);
+            let h = (1.0 - z * z).sqrt();
+            let u = [h * a.cos(), h * a.sin(), z];
+            let s = d * rng.gen::<f64>().sqrt();
+            let p = std::array::from_fn(|k| p0[k] + s * u[k]);
+            let v = float_verdict(&robot, p, &r.ccs[b]);
+            assert_ne!(
+                v,
+                Some(false),
+                "CC {:?} invalid at {p:?}, within {d} of {cell:?}",
+                r.ccs[b]
+            );
+            checked += usize::from(v.is_some());
+        }
+    }
+    assert!(checked > 1000 && positive > 100, "{checked} {positive}");
+}
+
+/// Limits 0 and none are the paper's model: the same paving, cell for cell.
+#[test]
+fn zero_and_no_tension_limits_change_nothing() {
+    let plain = common::example_robot();
+    let robot = plain
+        .with_tension_limits(Some(0.0), Some(f64::INFINITY), "min", "max")
+        .unwrap();
+    let region = Region::new([-2.0, -1.0, 2.0], [2.0, 2.0, 2.0]).unwrap();
+    let a = run(&plain, region, 0.08);
+    let b = run(&robot, region, 0.08);
+    assert_eq!(a.cells, b.cells);
+    assert_eq!(a.status, b.status);
+    assert_eq!(a.best, b.best);
+    assert_eq!(format!("{:?}", a.index_lo), format!("{:?}", b.index_lo));
 }

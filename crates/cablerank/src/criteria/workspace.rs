@@ -21,11 +21,19 @@
 //!    cannot both share the sign of `det M_S`, even where `det M_S` changes sign inside the
 //!    cell), or no admissible point in the cell. Otherwise the cell is bisected along its
 //!    widest side until it is no larger than the resolution.
+//!    With tension limits (SPEC section 1) valid also needs `tau_min,i <= tau_i <= tau_max,i`:
+//!    on a cell where `det M_S` has a proven sign, `tau_i = rho_i det M_S^(i) / det M_S` is
+//!    enclosed from the determinants' ranges and `rho_i = |c + R B_i - a_i|` over the cell.
+//!    *Inside* needs every tension proven within its limits as well; one tension proven
+//!    below its minimum (or above its maximum) on the whole cell makes it *outside*.
 //! 4. Per cell, for each CC inside on it, a certified lower bound of the index over the
 //!    cell (SPEC section 3, the minimum over the cell of the distance to the nearest zero
 //!    set): a `delta` (the largest the method proves)
 //!    `delta` such that no determinant vanishes within distance `delta` of the cell
-//!    ([`TaylorForm::zero_free_neighbourhood`]), capped at `R_max`. The best CC of a cell is
+//!    ([`TaylorForm::zero_free_neighbourhood`]), capped at `R_max`; with tension limits,
+//!    also such that every tension is proven strictly within its limits on the cell grown by
+//!    `delta` (the largest such `delta` by bisection on that proven verdict,
+//!    [`crate::solve::threshold`]). The best CC of a cell is
 //!    the one with the largest such bound. Cells where a CC is inside are split down to
 //!    `max_cell` so that the index has a useful granularity; a bound is computed once on the
 //!    first cell no wider than `max_cell` where its CC is inside and kept by the sub-cells
@@ -42,9 +50,9 @@
 //! May depend on: `interval`, `solve`, `robot`, `statics`.
 
 use crate::error::{Error, Result};
-use crate::interval::{iv, pt, sign, Interval};
+use crate::interval::{iv, pt, sign, IVec3, Interval};
 use crate::robot::Robot;
-use crate::solve::{Monomials, TaylorForm};
+use crate::solve::{threshold, Monomials, MonotoneOptions, Proven, TaylorForm};
 use crate::statics::{cc_polynomials, check_cc, combinations, rotated_attachments, Rotation};
 use rayon::prelude::*;
 use std::ops::Range;
@@ -340,12 +348,67 @@ enum Admissible {
     Some,
 }
 
+/// The tension limits of one CC's cables (in the order of its cables) and the offsets that
+/// give the cable lengths, `rho_i = |d + e_i|` (`d` the offset from the region's centre).
+struct CcLimits {
+    offsets: Vec<IVec3>,
+    limits: Vec<(f64, f64)>,
+}
+
+impl CcLimits {
+    /// The cable tensions `tau_i = rho_i det M_S^(i) / det M_S` on the box `m + [-r, r]` (in
+    /// offsets), from the determinants' ranges on it (`ranges[6]` is `det M_S`), and whether
+    /// they are proven within the limits on the whole box (`Some(true)`), proven out of a
+    /// limit on the whole box (`Some(false)`: one tension below its minimum or above its
+    /// maximum everywhere), or neither. `strict`: within means strictly inside the limits
+    /// (no tension reaches a limit on the box). Needs `det M_S` of one proven sign on the box,
+    /// `None` otherwise. A minimum of 0 is not tested here: the sign condition of
+    /// [`cell_verdict`] is that limit, proven from the determinants' signs.
+    fn verdict(
+        &self,
+        m: [f64; 3],
+        r: [f64; 3],
+        ranges: &[Interval; 7],
+        strict: bool,
+    ) -> Option<bool> {
+        sign(ranges[6])?;
+        let d: [Interval; 3] = std::array::from_fn(|k| pt(m[k]) + iv(-r[k], r[k]));
+        let mut within = true;
+        for (i, &(lo, hi)) in self.limits.iter().enumerate() {
+            if lo == 0.0 && hi == f64::INFINITY {
+                continue;
+            }
+            let e = &self.offsets[i];
+            let rho = ((d[0] + e[0]).sqr() + (d[1] + e[1]).sqr() + (d[2] + e[2]).sqr()).sqrt();
+            let tau = rho * ranges[i] / ranges[6];
+            if (lo > 0.0 && tau.sup() < lo) || tau.inf() > hi {
+                return Some(false);
+            }
+            let above_min = lo == 0.0
+                || if strict {
+                    tau.inf() > lo
+                } else {
+                    tau.inf() >= lo
+                };
+            let below_max = if strict {
+                tau.sup() < hi
+            } else {
+                tau.sup() <= hi
+            };
+            within &= above_min && below_max;
+        }
+        within.then_some(true)
+    }
+}
+
 /// What the paving needs of a robot: the CCs' Taylor forms around the region's centre and
 /// the admissibility data.
 struct Prepared {
     c0: [f64; 3],
     /// Per CC: the forms of `det M_S^(i)` (in the order of the cables), then `det M_S`.
     forms: Vec<Vec<TaylorForm>>,
+    /// Per CC: its cables' tension limits, `None` when they are the paper's (`0`, `+inf`).
+    limits: Vec<Option<CcLimits>>,
     frame_lo: [f64; 2],
     frame_hi: [f64; 3],
     /// Per cable: `(R B_i)_z - a_z` enclosed (suspended iff `c_z + this < 0`).
@@ -396,26 +459,68 @@ impl Prepared {
         (m, r)
     }
 
-    /// Verdict of CC `j` on the cell of `mo`.
-    fn verdict(&self, j: usize, mo: &Monomials) -> Option<bool> {
-        let f = &self.forms[j];
+    /// The ranges of CC `j`'s determinants on the box of `mo` (`det M_S` last).
+    fn ranges(&self, j: usize, mo: &Monomials) -> [Interval; 7] {
         let mut ranges = [pt(0.0); 7];
-        for (k, t) in f.iter().enumerate() {
+        for (k, t) in self.forms[j].iter().enumerate() {
             ranges[k] = t.expand_with(mo).range();
         }
-        cell_verdict(ranges[6], &ranges[..6])
+        ranges
     }
 
-    /// Certified lower bound of the index of CC `j` over the cell of `mo`.
-    fn index_lower_bound(&self, j: usize, mo: &Monomials) -> f64 {
+    /// Verdict of CC `j` on the cell `m + [-r, r]` (offsets) of `mo`: the signs of the
+    /// determinants ([`cell_verdict`]), and the tension limits when the CC has any.
+    fn verdict(&self, j: usize, m: [f64; 3], r: [f64; 3], mo: &Monomials) -> Option<bool> {
+        let ranges = self.ranges(j, mo);
+        let signs = cell_verdict(ranges[6], &ranges[..6]);
+        let Some(lim) = &self.limits[j] else {
+            return signs;
+        };
+        if signs == Some(false) {
+            return signs;
+        }
+        match lim.verdict(m, r, &ranges, false) {
+            Some(false) => Some(false),
+            Some(true) => signs,
+            None => None,
+        }
+    }
+
+    /// Certified lower bound of the index of CC `j` over the cell `m + [-r, r]` of `mo`,
+    /// for a CC inside on it: the largest `delta` (up to `R_max`) such that no determinant
+    /// vanishes on the cell grown by `delta` on every side, and, with tension limits, that
+    /// every tension is proven strictly within its limits there (the grown box is
+    /// connected and holds the cell, where they are within, so no limit is reached in it).
+    fn index_lower_bound(&self, j: usize, m: [f64; 3], r: [f64; 3], mo: &Monomials) -> f64 {
         let mut d = self.rmax;
         for t in &self.forms[j] {
             d = d.min(t.zero_free_neighbourhood(mo, &t.expand_with(mo), d));
             if d == 0.0 {
-                break;
+                return 0.0;
             }
         }
-        d
+        let Some(lim) = &self.limits[j] else {
+            return d;
+        };
+        let opt = MonotoneOptions {
+            start: d,
+            cap: d,
+            growth: 1.0,
+            abs_tol: 0.0,
+            rel_tol: 0.1,
+            floor: d * 1e-3,
+            max_evals: 12,
+        };
+        threshold(&opt, |delta| {
+            let big: [f64; 3] = std::array::from_fn(|k| (pt(r[k]) + pt(delta)).sup());
+            let ranges = self.ranges(j, &Monomials::new(m, big));
+            if lim.verdict(m, big, &ranges, true) == Some(true) {
+                Proven::Yes
+            } else {
+                Proven::Unknown
+            }
+        })
+        .lo
     }
 }
 
@@ -471,7 +576,7 @@ fn pave_block(p: &Prepared, block: Cell, nccs: usize, stop: &Stop) -> Leaves {
                 *s = CellStatus::Outside as u8;
                 continue;
             }
-            match p.verdict(j, &mo) {
+            match p.verdict(j, m, r, &mo) {
                 Some(false) => *s = CellStatus::Outside as u8,
                 Some(true) if adm == Admissible::All => *s = CellStatus::Inside as u8,
                 _ => {}
@@ -482,7 +587,7 @@ fn pave_block(p: &Prepared, block: Cell, nccs: usize, stop: &Stop) -> Leaves {
             // The index bounds of the CCs inside, once per cell of the index's granularity.
             for j in 0..nccs {
                 if st[j] == CellStatus::Inside as u8 && idx[j].is_nan() {
-                    idx[j] = p.index_lower_bound(j, &mo);
+                    idx[j] = p.index_lower_bound(j, m, r, &mo);
                 }
             }
         }
@@ -516,11 +621,11 @@ fn emit(
             continue;
         }
         if idx[j].is_nan() {
-            let mo = mo.get_or_insert_with(|| {
+            let (m, r, mo) = mo.get_or_insert_with(|| {
                 let (m, r) = p.offsets(&cell);
-                Monomials::new(m, r)
+                (m, r, Monomials::new(m, r))
             });
-            idx[j] = p.index_lower_bound(j, mo);
+            idx[j] = p.index_lower_bound(j, *m, *r, mo);
         }
         if best.map(|b| idx[j] > b.1).unwrap_or(true) {
             best = Some((j, idx[j]));
@@ -634,7 +739,6 @@ pub fn workspace_range(
 ) -> Result<WorkspaceResult> {
     let region = Region::new(region.lo, region.hi)?;
     opts.check()?;
-    super::reach::require_unlimited(robot, "the certified workspace")?;
     let ccs = workspace_ccs(robot, ccs)?;
     let blocks = workspace_blocks(&region);
     if range.start > range.end || range.end > blocks.len() {
@@ -647,17 +751,28 @@ pub fn workspace_range(
         ));
     }
     let c0: [f64; 3] = std::array::from_fn(|k| 0.5 * (region.lo[k] + region.hi[k]));
-    let forms = ccs
-        .iter()
-        .map(|cc| {
-            let p = cc_polynomials(robot, rotation, c0, cc);
+    let limits_of = robot.tension_limits();
+    let mut forms = Vec::with_capacity(ccs.len());
+    let mut limits = Vec::with_capacity(ccs.len());
+    for cc in &ccs {
+        let p = cc_polynomials(robot, rotation, c0, cc);
+        forms.push(
             p.tension
                 .iter()
                 .chain(std::iter::once(&p.singularity))
                 .map(TaylorForm::new)
-                .collect()
-        })
-        .collect();
+                .collect(),
+        );
+        let l: Vec<(f64, f64)> = cc.iter().map(|&c| limits_of[c - 1]).collect();
+        limits.push(
+            l.iter()
+                .any(|&(lo, hi)| lo != 0.0 || hi != f64::INFINITY)
+                .then(|| CcLimits {
+                    offsets: p.offsets.clone(),
+                    limits: l,
+                }),
+        );
+    }
     let (alo, ahi) = robot.anchor_bounds();
     let rb = rotated_attachments(robot, rotation);
     let lift = robot
@@ -683,6 +798,7 @@ pub fn workspace_range(
     let p = Prepared {
         c0,
         forms,
+        limits,
         frame_lo: [alo[0], alo[1]],
         frame_hi: ahi,
         lift,
