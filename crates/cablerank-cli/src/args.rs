@@ -292,6 +292,21 @@ parallel to the world frame)."
     )]
     pub rpy: Option<String>,
 
+    #[command(flatten)]
+    pub tension: TensionArgs,
+
+    /// Print a JSON document instead of a table
+    #[arg(
+        long,
+        long_help = "Print one JSON document on stdout instead of the table: the exact bounds \
+of every enclosure (f64, full precision), statuses and reasons. Errors still go to stderr."
+    )]
+    pub json: bool,
+}
+
+/// `--tension-min` and `--tension-max` (SPEC section 1), on every command that honours them.
+#[derive(Args, Debug, Clone, Default)]
+pub struct TensionArgs {
     /// Minimum tension of every cable, N (overrides the robot file)
     #[arg(
         long,
@@ -314,14 +329,6 @@ to where a tension reaches its minimum or its maximum (SPEC section 1)."
 criterion 1 has one more condition per cable: the tension reaching its maximum, shown `(i max)`."
     )]
     pub tension_max: Option<String>,
-
-    /// Print a JSON document instead of a table
-    #[arg(
-        long,
-        long_help = "Print one JSON document on stdout instead of the table: the exact bounds \
-of every enclosure (f64, full precision), statuses and reasons. Errors still go to stderr."
-    )]
-    pub json: bool,
 }
 
 /// Options of `cablerank ccs`.

@@ -160,6 +160,11 @@ pub(crate) fn rotation_arg(rpy: Option<&str>) -> Result<Rotation, Error> {
 /// The robot of a command with `--tension-min` / `--tension-max` applied (SPEC section 1).
 pub(crate) fn load_robot_with_limits(a: &PoseArgs) -> Result<Robot, String> {
     let robot = import::load_robot(&a.robot).map_err(|e| e.to_string())?;
+    with_limits(robot, &a.tension)
+}
+
+/// `robot` with `--tension-min` / `--tension-max` applied, when given.
+pub(crate) fn with_limits(robot: Robot, a: &args::TensionArgs) -> Result<Robot, String> {
     if a.tension_min.is_none() && a.tension_max.is_none() {
         return Ok(robot);
     }

@@ -114,6 +114,9 @@ pub struct SegmentsArgs {
     )]
     pub rpy: Option<String>,
 
+    #[command(flatten)]
+    pub tension: crate::args::TensionArgs,
+
     /// Width of each certified end enclosure, in units of t (default 1e-10)
     #[arg(
         long,
@@ -342,6 +345,7 @@ pub fn segments_cmd(a: &SegmentsArgs) -> Result<String, String> {
         check_plot(file)?;
     }
     let robot = Robot::load(&a.robot).map_err(|e| e.to_string())?;
+    let robot = crate::with_limits(robot, &a.tension)?;
     let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
     let path = build_path(&a.shape).map_err(|e| e.to_string())?;
     let s = segments(&robot, &path, &rotation, &opts).map_err(|e| match e {
@@ -509,6 +513,11 @@ tolerance (rounding limit); `?`: an undecided stretch with the CC valid on both 
 may continue through it). --json gives the bounds and lists every configuration.",
         s.tol
     );
+    if !robot.unlimited() {
+        out.push_str(
+            "With tension limits: (i) is where the tension of cable i reaches its minimum, (i max) its maximum.\n",
+        );
+    }
     let undecided: Vec<(&CcSegments, usize)> = s
         .configurations
         .iter()
@@ -986,6 +995,9 @@ pub struct PlanArgs {
     )]
     pub rpy: Option<String>,
 
+    #[command(flatten)]
+    pub tension: crate::args::TensionArgs,
+
     /// Margin added to the length of the cables outside the CC, in metres (default 0.05)
     #[arg(
         long,
@@ -1129,6 +1141,7 @@ pub fn plan_cmd(a: &PlanArgs) -> Result<String, String> {
             crate::parse_number("--tol", t, "a positive tolerance in metres (e.g. 1e-9)")?;
     }
     let robot = crate::import::load_robot(&a.robot).map_err(|e| e.to_string())?;
+    let robot = crate::with_limits(robot, &a.tension)?;
     let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
     let path = build_path(&a.shape).map_err(|e| e.to_string())?;
     let p = plan(&robot, &path, &rotation, &opt).map_err(|e| match e {

@@ -1017,8 +1017,7 @@ pub fn run(a: &ReportArgs) -> Result<String, String> {
         robot: a.robot.clone(),
         pose: a.pose.clone(),
         rpy: a.rpy.clone(),
-        tension_min: None,
-        tension_max: None,
+        tension: Default::default(),
         json: false,
     };
     let q = Query::load(&common)?;

@@ -12,6 +12,7 @@
 //! May depend on: `interval`, `solve`, `robot`, `statics`, `path`.
 
 pub mod fk;
+mod limits_path;
 pub mod map;
 pub mod path_reach;
 pub mod path_uncertain;

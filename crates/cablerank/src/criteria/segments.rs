@@ -49,13 +49,15 @@
 //! valid gaps: if no determinant vanishes there, the two intervals are one.
 //! May depend on: `error`, `interval`, `solve`, `robot`, `statics`, `criteria`, `path`.
 
+use super::limits_path::{cc_functions, direct_sign, status_with_wants, BoxForm, CcFunction};
 use crate::error::{Error, Result, Source};
 use crate::interval::{cross3, gauss_solve, iv, pt, pt3, sign, IVec3, Interval};
 use crate::path::{Domain, Path};
 use crate::robot::Robot;
-use crate::solve::TaylorForm;
+use crate::solve::LocalForm;
 use crate::statics::{
-    cc_polynomials, combinations, gravity_wrench, rotated_attachments, Condition, Rotation, Status,
+    cc_polynomials, combinations, gravity_wrench, rotated_attachments, CcPolynomials, Condition,
+    Rotation, Status,
 };
 
 /// Options of [`segments`].
@@ -461,18 +463,19 @@ fn mid3(b: &[Interval; 3]) -> [f64; 3] {
     [b[0].mid(), b[1].mid(), b[2].mid()]
 }
 
-/// `p` on the box `b` (a Taylor form), e.g. a tiny box around one point of the path.
-pub(super) fn enclose_on_box(tf: &TaylorForm, b: &[Interval; 3]) -> Interval {
+/// `p` on the box `b` (a Taylor form, or a tension compared with its limit), e.g. a tiny
+/// box around one point of the path.
+pub(super) fn enclose_on_box<F: BoxForm>(tf: &F, b: &[Interval; 3]) -> Interval {
     let m = mid3(b);
-    tf.expand(m, centre_radius(b, m)).range()
+    tf.expand_on(m, centre_radius(b, m)).range()
 }
 
 /// The determinant `f(t) = p(c(t) - c0)` on a probe: the Taylor form of `p` on the box of
 /// positions, intersected with the mean-value form in the parameters.
-pub(super) fn enclose<const N: usize>(tf: &TaylorForm, p: &Probe<N>) -> FEnc<N> {
+pub(super) fn enclose<F: BoxForm, const N: usize>(tf: &F, p: &Probe<N>) -> FEnc<N> {
     let m = mid3(&p.cm);
     let hull: [Interval; 3] = std::array::from_fn(|l| p.c[l].convex_hull(p.cm[l]));
-    let e = tf.expand(m, centre_radius(&hull, m));
+    let e = tf.expand_on(m, centre_radius(&hull, m));
     let g = e.grad_range();
     // f(t_m) = p(m + h) with h in c(t_m) - m: mean value theorem on the segment [m, m + h],
     // which lies in the box.
@@ -629,9 +632,20 @@ impl DirectGeometry {
     /// expanded polynomial next to a zero, whose coefficients carry the rounding of the
     /// expansion.
     pub fn sign(&self, cables: &[usize], j: usize, c: &[Interval; 3]) -> Option<i8> {
+        det_sign(&self.matrix(cables, Some(j).filter(|&j| j < 6), c))
+    }
+
+    /// `M_S` on the box `c` of positions (world frame), with the column of the `j`-th cable
+    /// replaced by `F` when `j` is given.
+    pub(super) fn matrix(
+        &self,
+        cables: &[usize],
+        j: Option<usize>,
+        c: &[Interval; 3],
+    ) -> [[Interval; 6]; 6] {
         let mut a = [[pt(0.0); 6]; 6];
         for (k, &cable) in cables.iter().enumerate() {
-            let col: [Interval; 6] = if k == j {
+            let col: [Interval; 6] = if Some(k) == j {
                 self.wrench
             } else {
                 let (rb, anchor) = &self.cables[cable - 1];
@@ -644,7 +658,20 @@ impl DirectGeometry {
                 a[r][k] = col[r];
             }
         }
-        det_sign(&a)
+        a
+    }
+
+    /// The gravity wrench `F`.
+    pub(super) fn wrench(&self) -> [Interval; 6] {
+        self.wrench
+    }
+
+    /// The length `rho = |c + R B_i - A_i|` of cable `cable` (numbered from 1) on the box `c`.
+    pub(super) fn length(&self, cable: usize, c: &[Interval; 3]) -> Interval {
+        let (rb, anchor) = &self.cables[cable - 1];
+        (0..3)
+            .fold(pt(0.0), |s, l| s + (c[l] + rb[l] - anchor[l]).sqr())
+            .sqrt()
     }
 }
 
@@ -652,27 +679,13 @@ impl DirectGeometry {
 /// tensions in the order of its cables, then `det M_S`): valid when every `det M_S^(i)` has
 /// the sign of `det M_S` (Cramer, `rho_i > 0`), invalid when one has the opposite sign.
 pub(super) fn status_from_signs(s: &[Option<i8>]) -> Status {
-    let det = match s[6] {
-        Some(x) => x,
-        None => return Status::Undecided,
-    };
-    let mut status = Status::Valid;
-    for x in &s[..6] {
-        match x {
-            Some(y) if *y == det => {}
-            Some(_) => return Status::Invalid,
-            None => status = Status::Undecided,
-        }
-    }
-    status
+    status_with_wants(s, &[1; 6])
 }
 
-/// One of the `7 x (number of CCs)` determinants.
-struct Det {
+/// One of the functions of every CC (its 7 determinants without limits).
+struct Det<'a> {
     cc: usize,
-    /// 0..6: the tension of the `j`-th cable of the CC; 6: the singularity.
-    j: usize,
-    tf: TaylorForm,
+    f: CcFunction<'a>,
 }
 
 /// Why a stretch of one determinant was left undecided.
@@ -712,7 +725,9 @@ struct Event {
 struct Work<'a> {
     path: &'a Path,
     c0: [Interval; 3],
-    dets: Vec<Det>,
+    dets: Vec<Det<'a>>,
+    /// The functions of CC `k` are `dets[starts[k]..starts[k + 1]]`.
+    starts: Vec<usize>,
     /// For the direct determinants.
     geometry: DirectGeometry,
     /// The cables of each CC, numbered from 1.
@@ -773,13 +788,14 @@ impl<'a> Work<'a> {
     /// directly ([`DirectGeometry::sign`]).
     fn sign_direct(&self, d: usize, c: &[Interval; 3]) -> Option<i8> {
         let det = &self.dets[d];
-        self.geometry.sign(&self.ccs[det.cc], det.j, c)
+        direct_sign(&self.geometry, &self.ccs[det.cc], &det.f, c)
     }
 
     /// Proven sign of determinant `d` at `t`: from its polynomial, else computed directly.
     fn sign_at(&mut self, d: usize, t: f64) -> Option<i8> {
         let c = self.point(t)?;
-        sign(enclose_on_box(&self.dets[d].tf, &self.offset(&c))).or_else(|| self.sign_direct(d, &c))
+        sign(enclose_on_box(&self.dets[d].f.field, &self.offset(&c)))
+            .or_else(|| self.sign_direct(d, &c))
     }
 
     /// The joint branch and bound over `[t0, t1]`.
@@ -802,7 +818,7 @@ impl<'a> Work<'a> {
                     keep.push(d);
                     continue;
                 }
-                let e = enclose(&self.dets[d as usize].tf, &p);
+                let e = enclose(&self.dets[d as usize].f.field, &p);
                 if sign(e.f).is_some() {
                     continue; // no zero of f_d on T
                 }
@@ -868,7 +884,7 @@ impl<'a> Work<'a> {
                 break;
             }
             tm = q.tm[0];
-            e = enclose(&self.dets[d].tf, &q);
+            e = enclose(&self.dets[d].f.field, &q);
         }
         self.certify(d, mono, x.inf(), x.sup());
     }
@@ -1004,20 +1020,24 @@ impl<'a> Work<'a> {
         out
     }
 
-    /// Certified status of CC `dets[first..first + 7]` at the parameter `t`, from the signs
-    /// of its 7 determinants (valid when every `det M_S^(i)` has the sign of `det M_S`).
-    fn status_at(&mut self, first: usize, t: f64) -> Status {
+    /// Certified status of CC `k` at the parameter `t`, from the signs of its functions
+    /// (without limits: valid when every `det M_S^(i)` has the sign of `det M_S`).
+    fn status_at(&mut self, k: usize, t: f64) -> Status {
         let c = match self.point(t) {
             Some(c) => c,
             None => return Status::Undecided,
         };
         let off = self.offset(&c);
-        let s: Vec<Option<i8>> = (first..first + 7)
+        let fs = self.starts[k]..self.starts[k + 1];
+        let s: Vec<Option<i8>> = fs
+            .clone()
             .map(|d| {
-                sign(enclose_on_box(&self.dets[d].tf, &off)).or_else(|| self.sign_direct(d, &c))
+                sign(enclose_on_box(&self.dets[d].f.field, &off))
+                    .or_else(|| self.sign_direct(d, &c))
             })
             .collect();
-        status_from_signs(&s)
+        let want: Vec<i8> = fs.map(|d| self.dets[d].f.want).collect();
+        status_with_wants(&s, &want)
     }
 }
 
@@ -1072,7 +1092,6 @@ pub fn segments(
     rotation: &Rotation,
     opts: &SegmentOptions,
 ) -> Result<Segments> {
-    super::reach::require_unlimited(robot, "the validity intervals along a path")?;
     opts.check()?;
     check_tol_range(opts.tol, path.range())?;
     crate::statics::check_cc_count(robot)?;
@@ -1090,27 +1109,30 @@ pub fn segments(
         .into_iter()
         .map(|s| s.iter().map(|i| i + 1).collect())
         .collect();
+    // The polynomials are kept only for the limit fields, which borrow them.
+    let limited: Vec<CcPolynomials> = if robot.unlimited() {
+        Vec::new()
+    } else {
+        ccs.iter()
+            .map(|cables| cc_polynomials(robot, rotation, c0, cables))
+            .collect()
+    };
     let mut dets = Vec::with_capacity(7 * ccs.len());
+    let mut starts = vec![0];
     for (k, cables) in ccs.iter().enumerate() {
-        let p = cc_polynomials(robot, rotation, c0, cables);
-        for (j, q) in p
-            .tension
-            .iter()
-            .chain(std::iter::once(&p.singularity))
-            .enumerate()
-        {
-            dets.push(Det {
-                cc: k,
-                j,
-                tf: TaylorForm::new(q),
-            });
-        }
+        let functions = match limited.get(k) {
+            Some(p) => cc_functions(robot, p, Some(p)),
+            None => cc_functions(robot, &cc_polynomials(robot, rotation, c0, cables), None),
+        };
+        dets.extend(functions.into_iter().map(|f| Det { cc: k, f }));
+        starts.push(dets.len());
     }
     let n = dets.len();
     let mut w = Work {
         path,
         c0: c0.map(pt),
         dets,
+        starts,
         geometry: DirectGeometry::new(robot, rotation),
         ccs: ccs.clone(),
         tol: opts.tol,
@@ -1125,35 +1147,28 @@ pub fn segments(
     let (t0, t1) = path.range();
     let mut configurations = Vec::with_capacity(ccs.len());
     for (k, cables) in ccs.iter().enumerate() {
-        let first = 7 * k;
-        debug_assert!(w.dets[first].cc == k && w.dets[first + 6].j == 6);
-        let condition = |j: usize| {
-            if j == 6 {
-                Condition::Singularity
-            } else {
-                Condition::Tension { cable: cables[j] }
-            }
-        };
+        let fs = w.starts[k]..w.starts[k + 1];
         let mut crossings = Vec::new();
         let mut undecided = Vec::new();
         let mut all: Vec<(f64, f64, Option<Condition>)> = Vec::new();
-        for j in 0..7 {
-            for ev in &w.events[first + j] {
+        for j in fs {
+            let condition = w.dets[j].f.condition;
+            for ev in &w.events[j] {
                 match &ev.kind {
                     EventKind::Crossing { simple } => {
                         crossings.push(Crossing {
                             lo: ev.lo,
                             hi: ev.hi,
-                            condition: condition(j),
+                            condition,
                             simple: *simple,
                         });
-                        all.push((ev.lo, ev.hi, Some(condition(j))));
+                        all.push((ev.lo, ev.hi, Some(condition)));
                     }
                     EventKind::Undecided(reason) => {
                         undecided.push(Undecided {
                             lo: ev.lo,
                             hi: ev.hi,
-                            condition: Some(condition(j)),
+                            condition: Some(condition),
                             reason: reason.clone(),
                         });
                         all.push((ev.lo, ev.hi, None));
@@ -1207,7 +1222,7 @@ pub fn segments(
                 for frac in [0.5, 0.25, 0.75, 0.125, 0.875, 0.0, 1.0] {
                     let t = a + frac * (b - a);
                     if (t > a || g == 0) && (t < b || g == nc) {
-                        st = w.status_at(first, t);
+                        st = w.status_at(k, t);
                         if st != Status::Undecided {
                             break;
                         }

@@ -1,0 +1,223 @@
+//! Tension limits along a path (SPEC sections 1 and 3, issue 15): the validity intervals of
+//! `segments` with limits, against an independent floating-point check written here (dense
+//! sampling of `t` with a float solve of `W_S tau = F`), on the paper's robot and on random
+//! robots; and limits 0 and none change nothing.
+
+mod common;
+
+use cablerank::criteria::Condition;
+use cablerank::criteria::{segments, CcSegments, SegmentOptions, Segments};
+use cablerank::path::{Path, Plane};
+use cablerank::{Robot, Rotation};
+use common::{example_robot, float_tensions, random_position, random_robot};
+use rand::{rngs::StdRng, SeedableRng};
+
+const MIN: f64 = 0.5;
+const MAX: f64 = 8.0;
+
+fn limited(robot: &Robot, min: f64, max: f64) -> Robot {
+    robot
+        .with_tension_limits(Some(min), Some(max), "min", "max")
+        .unwrap()
+}
+
+fn arc() -> Path {
+    Path::parse("cos(t), sin(t), 2", 0.0, std::f64::consts::FRAC_PI_2).unwrap()
+}
+
+fn circle() -> Path {
+    Path::circle([1.0, 0.0, 2.0], 0.4, Plane::XY).unwrap()
+}
+
+fn run(robot: &Robot, path: &Path) -> Segments {
+    segments(
+        robot,
+        path,
+        &Rotation::identity(),
+        &SegmentOptions::default(),
+    )
+    .unwrap()
+}
+
+/// How far the float tensions of `cables` at `c(t)` are inside the limits: positive inside,
+/// negative outside (NaN where the float solve fails). Scaled by the limits' size.
+fn margin(robot: &Robot, path: &Path, t: f64, cables: &[usize]) -> f64 {
+    let Some(tau) = float_tensions(robot, path.point_f64(t), cables) else {
+        return f64::NAN;
+    };
+    cables
+        .iter()
+        .zip(&tau)
+        .map(|(&c, &x)| {
+            let (lo, hi) = robot.tension_limits()[c - 1];
+            (x - lo).min(hi - x)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The float value of the condition `cond` at `c(t)`: `tau_i - limit` (its sign is the
+/// side of the limit), or NaN for the singularity.
+fn condition_value(robot: &Robot, path: &Path, t: f64, cables: &[usize], cond: Condition) -> f64 {
+    let tau = float_tensions(robot, path.point_f64(t), cables);
+    let limits = robot.tension_limits();
+    match (cond, tau) {
+        (Condition::Tension { cable }, Some(tau)) => {
+            tau[cables.iter().position(|&c| c == cable).unwrap()] - limits[cable - 1].0
+        }
+        (Condition::TensionMax { cable }, Some(tau)) => {
+            tau[cables.iter().position(|&c| c == cable).unwrap()] - limits[cable - 1].1
+        }
+        _ => f64::NAN,
+    }
+}
+
+/// The independent check of one CC's validity intervals and crossings; returns how many
+/// interval ends at a limit other than 0 were checked.
+fn check_cc(robot: &Robot, path: &Path, cc: &CcSegments) -> usize {
+    let (t0, t1) = path.range();
+    let scale = robot.mass() * robot.gravity();
+    let mut limit_ends = 0;
+    for iv in &cc.intervals {
+        let (a, b) = (iv.start.hi, iv.end.lo);
+        // Valid on every sample strictly inside (a float solve, with a rounding slack).
+        for k in 0..=400 {
+            let t = a + (b - a) * (k as f64 / 400.0);
+            if (t <= a && a > t0) || (t >= b && b < t1) {
+                continue;
+            }
+            let m = margin(robot, path, t, &cc.cables);
+            assert!(
+                !(m < -1e-9 * scale),
+                "{:?} at t = {t}: a tension is outside its limits by {m} N inside the certified interval [{a}, {b}]",
+                cc.cables
+            );
+        }
+        // Just beyond a certified end at a tension condition: that tension is beyond its limit.
+        for (end, beyond) in [(&iv.start, iv.start.lo - 1e-7), (&iv.end, iv.end.hi + 1e-7)] {
+            if !end.certified || end.lo <= t0 || end.hi >= t1 || end.conditions.len() != 1 {
+                continue;
+            }
+            let cond = end.conditions[0];
+            let v = condition_value(robot, path, beyond, &cc.cables, cond);
+            match cond {
+                Condition::Tension { cable } if robot.tension_limits()[cable - 1].0 > 0.0 => {
+                    assert!(v < 0.0, "{:?} beyond {end:?}: {v}", cc.cables);
+                    limit_ends += 1;
+                }
+                Condition::TensionMax { .. } => {
+                    assert!(v > 0.0, "{:?} beyond {end:?}: {v}", cc.cables);
+                    limit_ends += 1;
+                }
+                _ => {}
+            }
+        }
+    }
+    // Every certified simple crossing of a limit: the float tension crosses the limit on it.
+    for x in &cc.crossings {
+        if !x.simple || matches!(x.condition, Condition::Singularity) {
+            continue;
+        }
+        let (u, v) = (
+            condition_value(robot, path, x.lo - 1e-8, &cc.cables, x.condition),
+            condition_value(robot, path, x.hi + 1e-8, &cc.cables, x.condition),
+        );
+        assert!(
+            u * v <= 0.0 || u.is_nan() || v.is_nan(),
+            "{:?} {x:?}: float values {u} {v} on both sides",
+            cc.cables
+        );
+    }
+    limit_ends
+}
+
+/// Limits 0 and none, given explicitly, give exactly today's validity intervals.
+#[test]
+fn zero_and_no_limits_change_nothing_along_paths() {
+    let plain = example_robot();
+    let explicit = limited(&plain, 0.0, f64::INFINITY);
+    assert!(explicit.unlimited());
+    for path in [arc(), circle()] {
+        let (a, b) = (run(&plain, &path), run(&explicit, &path));
+        assert_eq!(a.configurations, b.configurations);
+        assert_eq!(a.boxes, b.boxes);
+    }
+}
+
+/// The paper's robot with limits [0.5, 8] N on the arc and on the circle of radius 0.4:
+/// every certified interval agrees with dense float sampling, and the limits do end some.
+#[test]
+fn paper_robot_with_limits_agrees_with_float_sampling() {
+    let robot = limited(&example_robot(), MIN, MAX);
+    let mut limit_ends = 0;
+    let mut max_ends = 0;
+    for path in [arc(), circle()] {
+        let s = run(&robot, &path);
+        for cc in &s.configurations {
+            limit_ends += check_cc(&robot, &path, cc);
+            max_ends += cc
+                .intervals
+                .iter()
+                .flat_map(|i| [&i.start, &i.end])
+                .filter(|e| {
+                    e.conditions
+                        .iter()
+                        .any(|c| matches!(c, Condition::TensionMax { .. }))
+                })
+                .count();
+        }
+    }
+    assert!(limit_ends >= 4 && max_ends >= 3, "{limit_ends} {max_ends}");
+}
+
+/// A limit makes the validity intervals shrink: each interval with limits lies inside one
+/// without them.
+#[test]
+fn limits_only_shrink_the_validity_intervals() {
+    let plain = example_robot();
+    let robot = limited(&plain, MIN, MAX);
+    for path in [arc(), circle()] {
+        let (a, b) = (run(&plain, &path), run(&robot, &path));
+        for (x, y) in a.configurations.iter().zip(&b.configurations) {
+            for iv in &y.intervals {
+                assert!(
+                    x.intervals
+                        .iter()
+                        .any(|w| w.start.lo <= iv.start.hi && iv.end.lo <= w.end.hi),
+                    "{:?} {iv:?} not in {:?}",
+                    y.cables,
+                    x.intervals
+                );
+            }
+        }
+    }
+}
+
+/// Random robots and straight segments, with limits around the tensions met: the float
+/// check holds on every CC.
+#[test]
+fn random_robots_with_limits_agree_with_float_sampling() {
+    let mut rng = StdRng::seed_from_u64(15);
+    let mut checked = 0;
+    for _ in 0..12 {
+        let robot = random_robot(&mut rng, 8);
+        let (p, q) = (random_position(&mut rng), random_position(&mut rng));
+        let Ok(path) = Path::segment(p, q) else {
+            continue;
+        };
+        let w = robot.mass() * robot.gravity();
+        let robot = limited(&robot, 0.05 * w, 0.8 * w);
+        let Ok(s) = segments(
+            &robot,
+            &path,
+            &Rotation::identity(),
+            &SegmentOptions::default(),
+        ) else {
+            continue;
+        };
+        for cc in &s.configurations {
+            check_cc(&robot, &path, cc);
+            checked += cc.intervals.len();
+        }
+    }
+    assert!(checked >= 5, "{checked}");
+}
