@@ -1,15 +1,24 @@
 //! Tension limits along a path (SPEC sections 1 and 3, issue 15): the validity intervals of
 //! `segments` with limits, against an independent floating-point check written here (dense
 //! sampling of `t` with a float solve of `W_S tau = F`), on the paper's robot and on random
-//! robots; and limits 0 and none change nothing.
+//! robots; criterion 1 along a path with limits (float ray search from sampled path points,
+//! witnesses re-checked, the pose index at sampled points); and limits 0 and none change
+//! nothing.
 
 mod common;
 
 use cablerank::criteria::Condition;
-use cablerank::criteria::{segments, CcSegments, SegmentOptions, Segments};
+use cablerank::criteria::{
+    path_rank, reach, segments, CcPathReach, CcSegments, PathReachOptions, ReachOptions,
+    SegmentOptions, Segments,
+};
 use cablerank::path::{Path, Plane};
+use cablerank::Pose;
 use cablerank::{Robot, Rotation};
-use common::{example_robot, float_tensions, random_position, random_robot};
+use common::{
+    det6, example_robot, fibonacci_sphere, first_sign_change, float_matrix, float_tensions,
+    random_position, random_robot,
+};
 use rand::{rngs::StdRng, SeedableRng};
 
 const MIN: f64 = 0.5;
@@ -220,4 +229,116 @@ fn random_robots_with_limits_agree_with_float_sampling() {
         }
     }
     assert!(checked >= 5, "{checked}");
+}
+
+/// The float function of a condition at `p`: `det M_S (tau_i - limit)` (the zero set
+/// criterion 1 measures), or `det M_S` for the singularity.
+fn condition_field(robot: &Robot, p: [f64; 3], cables: &[usize], cond: Condition) -> f64 {
+    let d = det6(float_matrix(robot, p, cables, None));
+    let limits = robot.tension_limits();
+    let (cable, lim) = match cond {
+        Condition::Tension { cable } => (cable, limits[cable - 1].0),
+        Condition::TensionMax { cable } => (cable, limits[cable - 1].1),
+        Condition::Singularity => return d,
+    };
+    let k = cables.iter().position(|&c| c == cable).unwrap();
+    match float_tensions(robot, p, cables) {
+        Some(t) => d * (t[k] - lim),
+        None => f64::NAN,
+    }
+}
+
+/// The independent checks of criterion 1 along a path for one CC valid on all of it;
+/// returns the number of limit conditions checked.
+fn check_path_cc(robot: &Robot, path: &Path, cc: &CcPathReach, dirs: &[[f64; 3]]) -> usize {
+    let (t0, t1) = path.range();
+    let idx = cc.index.expect("an index on a whole-path CC");
+    let mut limits = 0;
+    for k in &cc.conditions {
+        let f = |p: [f64; 3]| condition_field(robot, p, &cc.cables, k.condition);
+        // The lower bound: no float sign change closer to any sampled path point.
+        let lo = k.distance.lo;
+        for j in 0..=20 {
+            let c = path.point_f64(t0 + (t1 - t0) * j as f64 / 20.0);
+            for u in dirs {
+                let g = |s: f64| f([c[0] + s * u[0], c[1] + s * u[1], c[2] + s * u[2]]);
+                if let Some(s) = first_sign_change(g, lo * 0.999_999, 100, 1e-12) {
+                    panic!(
+                        "{:?} {:?}: float sign change at {s} < lo {lo} from c({})",
+                        cc.cables,
+                        k.condition,
+                        t0 + (t1 - t0) * j as f64 / 20.0
+                    );
+                }
+            }
+        }
+        // The upper bound: the witness ends straddle the zero set (float) within hi of c(t).
+        if let (Some(hi), Some(w)) = (k.distance.hi, &k.witness) {
+            let c = path.point_f64(w.t);
+            for e in &w.ends {
+                let d =
+                    ((e[0] - c[0]).powi(2) + (e[1] - c[1]).powi(2) + (e[2] - c[2]).powi(2)).sqrt();
+                assert!(d <= hi + 1e-12, "{d} {hi}");
+            }
+            let (a, b) = (f(w.ends[0]), f(w.ends[1]));
+            let scale = f(c).abs();
+            assert!(
+                a.signum() != b.signum() || a.abs().min(b.abs()) < 1e-6 * scale,
+                "{:?} {:?}: {a} {b}",
+                cc.cables,
+                k.condition
+            );
+        }
+        if !matches!(k.condition, Condition::Singularity) {
+            limits += 1;
+        }
+    }
+    // The path index is at most the pose index (with limits) at every sampled point.
+    let opt = ReachOptions {
+        index_only: true,
+        ..ReachOptions::default()
+    };
+    for j in 0..=10 {
+        let p = path.point_f64(t0 + (t1 - t0) * j as f64 / 10.0);
+        let r = reach(robot, &Pose::new(p).unwrap(), &cc.cables, &opt).unwrap();
+        assert!(
+            idx.lo <= r.index.hi.unwrap() + 1e-12,
+            "{:?}: path index {idx:?} above the pose index {:?}",
+            cc.cables,
+            r.index
+        );
+    }
+    limits
+}
+
+/// Criterion 1 along the paper's arc and a short segment with limits [0.5, 8] N: every
+/// distance (minimum, maximum, singularity) of every CC valid on the whole path agrees with
+/// the float checks, and limits 0 and none give today's ranking.
+#[test]
+fn path_index_with_limits_agrees_with_float_checks() {
+    let plain = example_robot();
+    let robot = limited(&plain, MIN, MAX);
+    let dirs = fibonacci_sphere(60);
+    let opt = PathReachOptions::default();
+    let segment = Path::segment([0.0, 1.0, 2.0], [0.3, 0.8, 2.1]).unwrap();
+    let mut limits = 0;
+    for path in [arc(), segment] {
+        let r = path_rank(&robot, &path, &Rotation::identity(), &opt).unwrap();
+        for cc in r.configurations.iter().filter(|c| c.valid_on_whole_path) {
+            assert!(cc.certified, "{:?} {:?}", cc.cables, cc.reason);
+            assert_eq!(cc.conditions.len(), 13);
+            limits += check_path_cc(&robot, &path, cc, &dirs);
+        }
+        let explicit = limited(&plain, 0.0, f64::INFINITY);
+        let (a, b) = (
+            path_rank(&plain, &path, &Rotation::identity(), &opt).unwrap(),
+            path_rank(&explicit, &path, &Rotation::identity(), &opt).unwrap(),
+        );
+        for (x, y) in a.configurations.iter().zip(&b.configurations) {
+            assert_eq!(x.cables, y.cables);
+            assert_eq!(x.index, y.index);
+            assert_eq!(x.witness, y.witness);
+        }
+    }
+    assert!(limits >= 24, "{limits}");
 }

@@ -34,8 +34,16 @@
 //! minimum is below the (rounded-up) upper bound `hi` (a box is dropped only when it holds
 //! no Fritz-John point, or none with objective below the incumbent).
 //!
+//! With tension limits (SPEC section 1) the conditions are those of the pose case
+//! ([`super::reach`]): a minimum other than 0 and a maximum are the zero sets of
+//! `rho_i det M_S^(i) - limit det M_S` (a [`crate::solve::NormWeighted`] field instead of a
+//! polynomial; its floating-point guesses along rays are sampled, not interpolated), searched
+//! by the same branch and bound; validity on the whole path comes from [`segments`] with the
+//! limits. Without limits the fields are the polynomials and every result is unchanged.
+//!
 //! May depend on: `error`, `interval`, `solve`, `robot`, `statics`, `criteria`, `path`.
 
+use super::reach::{condition_fields, CondField};
 use super::segments::{segments, SegmentOptions, Segments, ValidInterval};
 use super::Enclosure;
 use crate::error::Result;
@@ -43,7 +51,7 @@ use crate::interval::{cross3, dot3, float_inverse, iv, pt, sign, IBox, IVec3, In
 use crate::path::Path;
 use crate::robot::Robot;
 use crate::solve::{
-    minimize, FloatPoly, MinOptions, MinProblem, Poly3, Processed, RunStatus, Step, TaylorForm,
+    minimize, Field3, LocalForm, MinOptions, MinProblem, Processed, RunStatus, Step,
 };
 use crate::statics::{cc_polynomials, check_cc, Condition, Rotation};
 
@@ -207,9 +215,8 @@ struct ZeroDistance<'a, C: Carrier<N>, const N: usize> {
     carrier: &'a C,
     ranges: [(f64, f64); N],
     c0: [f64; 3],
-    tf: TaylorForm,
-    fp: FloatPoly,
-    p: &'a Poly3,
+    /// The condition's field: a determinant, or a tension compared with its limit.
+    f: CondField<'a>,
     final_width: f64,
 }
 
@@ -226,14 +233,12 @@ fn dotf(a: [f64; 3], b: [f64; 3]) -> f64 {
 }
 
 impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
-    fn new(carrier: &'a C, c0: [f64; 3], p: &'a Poly3, final_width: f64) -> Self {
+    fn new(carrier: &'a C, c0: [f64; 3], f: CondField<'a>, final_width: f64) -> Self {
         ZeroDistance {
             carrier,
             ranges: carrier.ranges(),
             c0,
-            tf: TaylorForm::new(p),
-            fp: FloatPoly::new(p),
-            p,
+            f,
             final_width,
         }
     }
@@ -305,7 +310,7 @@ impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
             // Proof: p has proven opposite signs at the ends, so it vanishes on the segment
             // [a, b]; both ends are within `hi` of c(q) (enclosed by et + c0), so the whole
             // segment is (a ball is convex).
-            if let (Some(sa), Some(sb)) = (sign(self.p.eval_box(&da)), sign(self.p.eval_box(&db))) {
+            if let (Some(sa), Some(sb)) = (sign(self.f.eval_box(&da)), sign(self.f.eval_box(&db))) {
                 if sa != sb {
                     let dist = |x: &IVec3| {
                         let v: IVec3 = std::array::from_fn(|l| x[l] - et[l]);
@@ -328,7 +333,7 @@ impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
         d: [f64; 3],
         scale: f64,
     ) -> Option<(f64, ParamWitness<N>)> {
-        let (v, g, _) = self.fp.eval_all(d);
+        let (v, g, _) = self.f.eval_float(d);
         let gg = dotf(g, g);
         if !(gg > 0.0) || !gg.is_finite() {
             return None;
@@ -341,27 +346,28 @@ impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
 
     /// The first root of `p` along the ray `q + s u`, `0 < s <= rmax` (floating point).
     fn first_root_along(&self, q: [f64; 3], u: [f64; 3], rmax: f64, nsamp: usize) -> Option<f64> {
-        // s -> p(q + s u) is a polynomial of degree <= deg: interpolate it at deg + 1 equally
-        // spaced nodes (Newton's divided differences), then scan and bisect with the cheap
-        // univariate form.
-        let deg = self.p.degree().max(1);
-        let nodes: Vec<f64> = (0..=deg).map(|k| rmax * k as f64 / deg as f64).collect();
-        let mut dd: Vec<f64> = nodes
-            .iter()
-            .map(|&s| {
-                self.fp
-                    .eval([q[0] + s * u[0], q[1] + s * u[1], q[2] + s * u[2]])
-            })
-            .collect();
-        for k in 1..=deg {
-            for i in (k..=deg).rev() {
-                dd[i] = (dd[i] - dd[i - 1]) / (nodes[i] - nodes[i - k]);
+        let at = |s: f64| [q[0] + s * u[0], q[1] + s * u[1], q[2] + s * u[2]];
+        let ev: Box<dyn Fn(f64) -> f64 + '_> = match &self.f {
+            // A tension against its limit is not polynomial: evaluated as it is.
+            CondField::Weighted(f) => Box::new(move |s: f64| f.eval_float(at(s)).0),
+            CondField::Poly(f) => {
+                // s -> p(q + s u) is a polynomial of degree <= deg: interpolate it at deg + 1
+                // equally spaced nodes (Newton's divided differences), then scan and bisect
+                // with the cheap univariate form.
+                let deg = f.p.degree().max(1);
+                let nodes: Vec<f64> = (0..=deg).map(|k| rmax * k as f64 / deg as f64).collect();
+                let mut dd: Vec<f64> = nodes.iter().map(|&s| f.float_poly().eval(at(s))).collect();
+                for k in 1..=deg {
+                    for i in (k..=deg).rev() {
+                        dd[i] = (dd[i] - dd[i - 1]) / (nodes[i] - nodes[i - k]);
+                    }
+                }
+                Box::new(move |s: f64| {
+                    (0..deg)
+                        .rev()
+                        .fold(dd[deg], |acc, i| acc * (s - nodes[i]) + dd[i])
+                })
             }
-        }
-        let ev = |s: f64| {
-            (0..deg)
-                .rev()
-                .fold(dd[deg], |acc, i| acc * (s - nodes[i]) + dd[i])
         };
         let mut s0 = 0.0;
         let mut f0 = ev(0.0);
@@ -394,7 +400,7 @@ impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
     fn polish(&self, q_start: [f64; N], d_start: [f64; 3]) -> ([f64; N], [f64; 3]) {
         let (mut q, mut d) = (q_start, d_start);
         let (e, _, _) = self.e_f64(q);
-        let g = self.fp.eval_all(d).1;
+        let g = self.f.eval_float(d).1;
         let gg = dotf(g, g);
         if !(gg > 0.0) {
             return (q, d);
@@ -405,7 +411,7 @@ impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
             .collect();
         for _ in 0..40 {
             let (e, e1, e2) = self.e_f64(q);
-            let (v, g, h) = self.fp.eval_all(d);
+            let (v, g, h) = self.f.eval_float(d);
             let w = sub(d, e);
             let n = 4 + free.len();
             let mut f = vec![w[0] - lam * g[0], w[1] - lam * g[1], w[2] - lam * g[2], v];
@@ -600,7 +606,7 @@ impl<'a, C: Carrier<N>, const N: usize> MinProblem for ZeroDistance<'a, C, N> {
                 .sup()
                 .max((pt(dd[l].sup()) - pt(m[l])).sup())
         });
-        let s = self.tf.expand(m, r);
+        let s = self.f.expand(m, r);
         // (a) no zero of p in D.
         if !s.range().contains(0.0) {
             return discard;
@@ -832,15 +838,9 @@ pub(super) fn carrier_reach<C: Carrier<N>, const N: usize>(
 ) -> ParamReach<N> {
     let polys = cc_polynomials(robot, rotation, c0, cables);
     let hull = carrier_hull(carrier, c0, if N == 1 { 64 } else { 12 });
-    let items: Vec<(Condition, &Poly3)> = cables
-        .iter()
-        .zip(&polys.tension)
-        .map(|(&c, p)| (Condition::Tension { cable: c }, p))
-        .chain(std::iter::once((
-            Condition::Singularity,
-            &polys.singularity,
-        )))
-        .collect();
+    // The conditions of the pose case: each tension reaching its minimum (and its maximum,
+    // when it has one), then the singularity.
+    let items = condition_fields(robot, &polys);
     let final_width = tol * 0.05;
     type Prepared<'p, C, const N: usize> = (
         Condition,
@@ -849,10 +849,10 @@ pub(super) fn carrier_reach<C: Carrier<N>, const N: usize>(
     );
     let prepared: Vec<Prepared<C, N>> = items
         .into_iter()
-        .map(|(cond, p)| {
-            let pr = ZeroDistance::new(carrier, c0, p, final_width);
+        .map(|it| {
+            let pr = ZeroDistance::new(carrier, c0, it.field, final_width);
             let inc = pr.initial_witness(rmax, tol);
-            (cond, pr, inc)
+            (it.condition, pr, inc)
         })
         .collect();
     let mut order: Vec<usize> = (0..prepared.len()).collect();
@@ -1074,7 +1074,6 @@ pub fn path_reach(
     cables: &[usize],
     opt: &PathReachOptions,
 ) -> Result<CcPathReach> {
-    super::reach::require_unlimited(robot, "criterion 1 along a path")?;
     let rmax = check_rmax(robot, opt)?;
     let cables = check_cc(robot, cables, "--cc")?;
     let seg = segments(robot, path, rotation, &opt.segments)?;
@@ -1089,7 +1088,6 @@ pub fn path_rank(
     rotation: &Rotation,
     opt: &PathReachOptions,
 ) -> Result<PathRanking> {
-    super::reach::require_unlimited(robot, "criterion 1 along a path")?;
     let rmax = check_rmax(robot, opt)?;
     let seg = segments(robot, path, rotation, &opt.segments)?;
     let mut all: Vec<CcPathReach> = seg

@@ -91,6 +91,13 @@ impl<'a> PolyField<'a> {
     }
 }
 
+impl PolyField<'_> {
+    /// The coefficient midpoints, to guide.
+    pub fn float_poly(&self) -> &FloatPoly {
+        &self.fp
+    }
+}
+
 impl<'a> Field3 for PolyField<'a> {
     type Local = Expansion;
     fn expand(&self, m: [f64; 3], r: [f64; 3]) -> Expansion {
