@@ -9,8 +9,8 @@ mod common;
 
 use cablerank::criteria::Condition;
 use cablerank::criteria::{
-    path_rank, reach, segments, CcPathReach, CcSegments, PathReachOptions, ReachOptions,
-    SegmentOptions, Segments,
+    path_rank, plan, reach, segments, CcPathReach, CcSegments, PathReachOptions, PlanOptions,
+    ReachOptions, SegmentOptions, Segments,
 };
 use cablerank::path::{Path, Plane};
 use cablerank::Pose;
@@ -341,4 +341,40 @@ fn path_index_with_limits_agrees_with_float_checks() {
         }
     }
     assert!(limits >= 24, "{limits}");
+}
+
+/// The CC schedule on the circle of radius 0.4 with limits [0.5, 8] N (no CC is valid on
+/// all of it within the limits): every portion is certified, its CC's float tensions are
+/// within the limits all along it, and its index is at most the pose index at its ends.
+#[test]
+fn plan_with_limits_keeps_every_portion_within_the_limits() {
+    let robot = limited(&example_robot(), MIN, MAX);
+    let path = circle();
+    let p = plan(
+        &robot,
+        &path,
+        &Rotation::identity(),
+        &PlanOptions::default(),
+    )
+    .unwrap();
+    assert!(p.certified);
+    assert!(p.portions.len() >= 2, "{}", p.portions.len());
+    let opt = ReachOptions {
+        index_only: true,
+        ..ReachOptions::default()
+    };
+    for q in &p.portions {
+        let (a, b) = q.t;
+        for k in 0..=200 {
+            let t = a + (b - a) * k as f64 / 200.0;
+            let m = margin(&robot, &path, t, &q.cables);
+            assert!(m > 0.0, "{:?} at t = {t}: margin {m}", q.cables);
+        }
+        let idx = q.reach.index.unwrap();
+        for t in [a, b] {
+            let pose = Pose::new(path.point_f64(t)).unwrap();
+            let r = reach(&robot, &pose, &q.cables, &opt).unwrap();
+            assert!(idx.lo <= r.index.hi.unwrap() + 1e-12);
+        }
+    }
 }

@@ -27,6 +27,11 @@
 //! over the portion (interval enclosures on 64 sub-intervals) and the commanded length
 //! `upper bound + margin`.
 //!
+//! Tension limits (SPEC section 1) are honoured through its three parts: the validity
+//! intervals, the pose indices of the grid and the certified index of each portion all
+//! measure validity within the limits of the CC's cables (the cables outside the CC are
+//! slack, as at a pose).
+//!
 //! May depend on: `error`, `interval`, `robot`, `statics`, `criteria`, `path`.
 
 use super::path_reach::{path_reach, CcPathReach, PathReachOptions};
@@ -133,7 +138,6 @@ fn max_length(path: &Path, rb: &[Interval; 3], anchor: [f64; 3], a: f64, b: f64,
 /// on which no CC is valid, or where no switch is possible at the grid's resolution: a
 /// finer grid may help).
 pub fn plan(robot: &Robot, path: &Path, rotation: &Rotation, opt: &PlanOptions) -> Result<Plan> {
-    super::reach::require_unlimited(robot, "the CC schedule")?;
     if opt.grid == 0 || opt.grid > 100_000 {
         return Err(Error::argument(
             "--grid",
