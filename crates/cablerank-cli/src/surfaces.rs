@@ -8,7 +8,8 @@ use crate::paths::index_cells;
 use crate::text::shared_digits;
 use cablerank::criteria::ReachOptions;
 use cablerank::criteria::{
-    surface_rank, surface_reach, CcSurfaceReach, NotValid, SurfaceReachOptions, SurfaceWitness,
+    surface_rank, surface_reach, CcSurfaceReach, Condition, NotValid, SurfaceReachOptions,
+    SurfaceWitness,
 };
 use cablerank::path::{parse_closed_range, parse_points, Plane, Surface};
 use cablerank::{Error, Robot, Rotation};
@@ -151,10 +152,11 @@ fn not_valid_json(n: &Option<NotValid>) -> Value {
             u,
             v,
             position,
-            cable,
+            condition,
+            ..
         }) => json!({
             "kind": "invalid", "u": u, "v": v, "position": position,
-            "condition": crate::json::condition_json(&cablerank::criteria::Condition::Tension { cable: *cable }),
+            "condition": crate::json::condition_json(condition),
         }),
         Some(NotValid::Singular { ends }) => json!({
             "kind": "singular_between", "ends": ends.iter().map(|(u, v)| json!({"u": u, "v": v})).collect::<Vec<_>>(),
@@ -351,9 +353,15 @@ pub fn surface_ranking_table(
                     v,
                     position,
                     cable,
+                    condition,
                 }) => {
+                    let what = match condition {
+                        Condition::TensionMax { .. } => "> max",
+                        _ if robot.cables()[cable - 1].tau_min > 0.0 => "< min",
+                        _ => "< 0",
+                    };
                     format!(
-                        "tension {cable} < 0 at (u, v) = ({u}, {v}), C = ({}, {}, {})",
+                        "tension {cable} {what} at (u, v) = ({u}, {v}), C = ({}, {}, {})",
                         position[0], position[1], position[2]
                     )
                 }

@@ -3,16 +3,16 @@
 //! sampling of `t` with a float solve of `W_S tau = F`), on the paper's robot and on random
 //! robots; criterion 1 along a path with limits (float ray search from sampled path points,
 //! witnesses re-checked, the pose index at sampled points); and limits 0 and none change
-//! nothing.
+//! nothing. Over a surface too (the disk of radius 0.2 around (1, 0, 2)).
 
 mod common;
 
 use cablerank::criteria::Condition;
 use cablerank::criteria::{
-    path_rank, plan, reach, segments, CcPathReach, CcSegments, PathReachOptions, PlanOptions,
-    ReachOptions, SegmentOptions, Segments,
+    path_rank, plan, reach, segments, surface_rank, CcPathReach, CcSegments, NotValid,
+    PathReachOptions, PlanOptions, ReachOptions, SegmentOptions, Segments, SurfaceReachOptions,
 };
-use cablerank::path::{Path, Plane};
+use cablerank::path::{Path, Plane, Surface};
 use cablerank::Pose;
 use cablerank::{Robot, Rotation};
 use common::{
@@ -67,7 +67,12 @@ fn margin(robot: &Robot, path: &Path, t: f64, cables: &[usize]) -> f64 {
 /// The float value of the condition `cond` at `c(t)`: `tau_i - limit` (its sign is the
 /// side of the limit), or NaN for the singularity.
 fn condition_value(robot: &Robot, path: &Path, t: f64, cables: &[usize], cond: Condition) -> f64 {
-    let tau = float_tensions(robot, path.point_f64(t), cables);
+    condition_value_at(robot, path.point_f64(t), cables, cond)
+}
+
+/// `tau_i - limit` of the condition `cond` at the position `p` (NaN for the singularity).
+fn condition_value_at(robot: &Robot, p: [f64; 3], cables: &[usize], cond: Condition) -> f64 {
+    let tau = float_tensions(robot, p, cables);
     let limits = robot.tension_limits();
     match (cond, tau) {
         (Condition::Tension { cable }, Some(tau)) => {
@@ -376,5 +381,90 @@ fn plan_with_limits_keeps_every_portion_within_the_limits() {
             let r = reach(&robot, &pose, &q.cables, &opt).unwrap();
             assert!(idx.lo <= r.index.hi.unwrap() + 1e-12);
         }
+    }
+}
+
+/// Criterion 1 over the disk of radius 0.2 around (1, 0, 2) with limits [0.5, 8] N: a CC
+/// valid on the whole disk has float tensions within the limits on a grid of it and its
+/// distances pass the float ray search from sampled disk points; a certificate of
+/// non-validity names a tension beyond its limit (float) there; limits 0 and none change
+/// nothing.
+#[test]
+fn surface_index_with_limits_agrees_with_float_checks() {
+    let plain = example_robot();
+    let robot = limited(&plain, MIN, MAX);
+    let disk = Surface::disk([1.0, 0.0, 2.0], 0.2, Plane::XY).unwrap();
+    let opt = SurfaceReachOptions::default();
+    let r = surface_rank(&robot, &disk, &Rotation::identity(), &opt).unwrap();
+    let ((u0, u1), (v0, v1)) = disk.ranges();
+    let grid: Vec<(f64, f64)> = (0..=6)
+        .flat_map(|i| (0..=6).map(move |j| (i as f64 / 6.0, j as f64 / 6.0)))
+        .map(|(a, b)| (u0 + a * (u1 - u0), v0 + b * (v1 - v0)))
+        .collect();
+    let dirs = fibonacci_sphere(40);
+    let (mut whole, mut not_valid) = (0, 0);
+    for cc in &r.configurations {
+        if cc.valid_on_whole_surface {
+            whole += 1;
+            assert!(cc.certified, "{:?} {:?}", cc.cables, cc.reason);
+            for &(u, v) in &grid {
+                let p = disk.point_f64(u, v);
+                let t = float_tensions(&robot, p, &cc.cables).unwrap();
+                assert!(
+                    t.iter().all(|&x| x > MIN && x < MAX),
+                    "{:?} {t:?}",
+                    cc.cables
+                );
+            }
+            for k in &cc.conditions {
+                let lo = k.distance.lo;
+                for &(u, v) in grid.iter().step_by(4) {
+                    let c = disk.point_f64(u, v);
+                    for d in &dirs {
+                        let g = |s: f64| {
+                            let p = [c[0] + s * d[0], c[1] + s * d[1], c[2] + s * d[2]];
+                            condition_field(&robot, p, &cc.cables, k.condition)
+                        };
+                        assert!(
+                            first_sign_change(g, lo * 0.999_999, 100, 1e-12).is_none(),
+                            "{:?} {:?}: a float zero closer than lo {lo} to c({u}, {v})",
+                            cc.cables,
+                            k.condition
+                        );
+                    }
+                }
+            }
+        }
+        if let Some(NotValid::Invalid {
+            position,
+            condition,
+            ..
+        }) = &cc.not_valid
+        {
+            not_valid += 1;
+            let v = condition_value_at(&robot, *position, &cc.cables, *condition);
+            let beyond = match condition {
+                Condition::TensionMax { .. } => v > 0.0,
+                _ => v < 0.0,
+            };
+            assert!(
+                beyond || v.is_nan(),
+                "{:?} {condition:?} at {position:?}: {v}",
+                cc.cables
+            );
+        }
+    }
+    assert!(whole >= 1 && not_valid >= 10, "{whole} {not_valid}");
+    let explicit = limited(&plain, 0.0, f64::INFINITY);
+    let (a, b) = (
+        surface_rank(&plain, &disk, &Rotation::identity(), &opt).unwrap(),
+        surface_rank(&explicit, &disk, &Rotation::identity(), &opt).unwrap(),
+    );
+    for (x, y) in a.configurations.iter().zip(&b.configurations) {
+        assert_eq!(
+            (&x.cables, x.index, &x.witness),
+            (&y.cables, y.index, &y.witness)
+        );
+        assert_eq!(x.not_valid, y.not_valid);
     }
 }

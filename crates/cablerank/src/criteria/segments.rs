@@ -675,13 +675,6 @@ impl DirectGeometry {
     }
 }
 
-/// The certified status of a CC from the proven signs of its 7 determinants (the six
-/// tensions in the order of its cables, then `det M_S`): valid when every `det M_S^(i)` has
-/// the sign of `det M_S` (Cramer, `rho_i > 0`), invalid when one has the opposite sign.
-pub(super) fn status_from_signs(s: &[Option<i8>]) -> Status {
-    status_with_wants(s, &[1; 6])
-}
-
 /// One of the functions of every CC (its 7 determinants without limits).
 struct Det<'a> {
     cc: usize,

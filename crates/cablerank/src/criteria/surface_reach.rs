@@ -37,18 +37,16 @@
 //!
 //! May depend on: `error`, `interval`, `solve`, `robot`, `statics`, `criteria`, `path`.
 
+use super::limits_path::{cc_functions, direct_sign, status_with_wants, CcFunction};
 use super::path_reach::{
     by_decreasing_index, carrier_reach, grid_points, order_certified, Carrier, ParamWitness,
 };
-use super::segments::{
-    check_frame, enclose, enclose_on_box, status_from_signs, DirectGeometry, FrameQuery, Probe,
-};
+use super::segments::{check_frame, enclose, enclose_on_box, DirectGeometry, FrameQuery, Probe};
 use super::Enclosure;
 use crate::error::Result;
 use crate::interval::{iv, pt, sign, IVec3, Interval};
 use crate::path::Surface;
 use crate::robot::Robot;
-use crate::solve::TaylorForm;
 use crate::statics::{cc_polynomials, check_cc, combinations, Condition, Rotation, Status};
 
 impl Carrier<2> for Surface {
@@ -136,13 +134,15 @@ pub struct SurfaceConditionReach {
 #[derive(Debug, Clone, PartialEq)]
 pub enum NotValid {
     /// At the surface point `c(u, v)` (enclosed with intervals) the tension of `cable` is
-    /// proven negative (its determinant and `det M_S` have proven opposite signs). `position`
-    /// is the floating-point `c(u, v)`, for people.
+    /// proven negative (its determinant and `det M_S` have proven opposite signs), or, with
+    /// tension limits, proven beyond the limit `condition` names (its minimum, or its
+    /// maximum). `position` is the floating-point `c(u, v)`, for people.
     Invalid {
         u: f64,
         v: f64,
         position: [f64; 3],
         cable: usize,
+        condition: Condition,
     },
     /// `det M_S` has proven opposite signs at the surface points of parameters `ends[0]` and
     /// `ends[1]` (each `(u, v)`): it vanishes, and the CC is singular, at a point of the
@@ -207,24 +207,50 @@ struct CcDets<'a> {
     ranges: [(f64, f64); 2],
     c0: IVec3,
     cables: &'a [usize],
-    /// The six tensions in the order of `cables`, then `det M_S`.
-    tf: Vec<TaylorForm>,
+    /// The functions of the CC ([`cc_functions`]: the tensions in the order of `cables`,
+    /// each against its minimum and its maximum when it has one), then `det M_S`.
+    fs: Vec<CcFunction<'a>>,
     geometry: &'a DirectGeometry,
 }
 
+/// Proven signs of the functions of a CC at a point, `det M_S` last.
+type Signs = Vec<Option<i8>>;
+
 impl CcDets<'_> {
-    /// Proven signs of the 7 determinants at the surface point `c(u, v)` (from the
-    /// polynomial on the enclosure of the point, else the 6x6 determinant itself).
-    fn signs_at(&self, q: [f64; 2]) -> Option<[Option<i8>; 7]> {
+    /// Proven signs of the functions (without limits, the 7 determinants) at the surface
+    /// point `c(u, v)` (from the polynomial or field on the enclosure of the point, else the
+    /// 6x6 matrices themselves).
+    fn signs_at(&self, q: [f64; 2]) -> Option<Signs> {
         let (c, dom) = self.surface.enclose_value(pt(q[0]), pt(q[1]));
         if !dom.is_defined() {
             return None;
         }
         let off: IVec3 = std::array::from_fn(|l| c[l] - self.c0[l]);
-        Some(std::array::from_fn(|j| {
-            sign(enclose_on_box(&self.tf[j], &off))
-                .or_else(|| self.geometry.sign(self.cables, j, &c))
-        }))
+        Some(
+            self.fs
+                .iter()
+                .map(|f| {
+                    sign(enclose_on_box(&f.field, &off))
+                        .or_else(|| direct_sign(self.geometry, self.cables, f, &c))
+                })
+                .collect(),
+        )
+    }
+
+    fn wants(&self) -> Vec<i8> {
+        self.fs.iter().map(|f| f.want).collect()
+    }
+
+    /// Function `j` has the sign the CC does not want at `q`.
+    fn invalid_at(&self, q: [f64; 2], j: usize) -> NotValid {
+        let f = &self.fs[j];
+        NotValid::Invalid {
+            u: q[0],
+            v: q[1],
+            position: self.surface.point_f64(q[0], q[1]),
+            cable: self.cables[f.column.unwrap_or(0)],
+            condition: f.condition,
+        }
     }
 
     fn probe(&self, b: &[(f64, f64); 2]) -> Probe<2> {
@@ -246,48 +272,45 @@ impl CcDets<'_> {
     /// certificate of non-validity at `q`, when `det M_S` has a proven sign there.
     fn certificate(
         &self,
-        reference: ([f64; 2], [Option<i8>; 7]),
+        reference: &([f64; 2], Signs),
         q: [f64; 2],
         j: usize,
     ) -> Option<NotValid> {
         let (r, rs) = reference;
-        let det_q = if j == 6 {
-            Some(-rs[6]?)
+        let last = rs.len() - 1;
+        let det_q = if j == last {
+            Some(-rs[last]?)
         } else {
-            self.signs_at(q)?[6]
+            self.signs_at(q)?[last]
         };
         let det_q = det_q?;
-        if Some(det_q) != rs[6] {
+        if Some(det_q) != rs[last] {
             // det M_S: proven sign rs[6] at r, the opposite at q.
             return Some(NotValid::Singular {
                 ends: [(r[0], r[1]), (q[0], q[1])],
             });
         }
-        // det M_S keeps its sign and det M_S^(j) flipped: at r they agree, so at q they have
-        // proven opposite signs, and tension j is negative there.
-        Some(NotValid::Invalid {
-            u: q[0],
-            v: q[1],
-            position: self.surface.point_f64(q[0], q[1]),
-            cable: self.cables[j],
-        })
+        // det M_S keeps its sign and function j flipped: at r it has the wanted sign
+        // relative to det M_S, so at q the other one, and tension j is negative there (beyond
+        // its limit).
+        Some(self.invalid_at(q, j))
     }
 
     fn validity(&self, max_boxes: usize) -> Validity {
-        let mut reference: Option<([f64; 2], [Option<i8>; 7])> = None;
+        let mut reference: Option<([f64; 2], Signs)> = None;
+        let want = self.wants();
+        let last = self.fs.len() - 1;
         for q in grid_points(&self.ranges, 5) {
             let Some(s) = self.signs_at(q) else { continue };
-            match status_from_signs(&s) {
+            match status_with_wants(&s, &want) {
                 Status::Invalid => {
-                    let j = (0..6)
-                        .find(|&j| s[j].is_some() && s[j] != s[6])
-                        .expect("an invalid status has a tension of the opposite sign");
-                    return Validity::Not(NotValid::Invalid {
-                        u: q[0],
-                        v: q[1],
-                        position: self.surface.point_f64(q[0], q[1]),
-                        cable: self.cables[j],
-                    });
+                    // An invalid status has a function of the unwanted sign.
+                    let Some(j) =
+                        (0..last).find(|&j| s[j].is_some() && s[j] != s[last].map(|d| d * want[j]))
+                    else {
+                        continue;
+                    };
+                    return Validity::Not(self.invalid_at(q, j));
                 }
                 Status::Valid if reference.is_none() => reference = Some((q, s)),
                 _ => {}
@@ -296,10 +319,10 @@ impl CcDets<'_> {
         let Some(reference) = reference else {
             return Validity::Undecided("the status of the configuration could not be proven at any of the 5 x 5 sample points of the surface".into());
         };
-        let rs = reference.1;
+        let rs = &reference.1;
         // Parameter boxes, each with the determinants not yet proven of the reference sign.
         type Cell = ([(f64, f64); 2], Vec<usize>);
-        let mut stack: Vec<Cell> = vec![(self.ranges, (0..7).collect())];
+        let mut stack: Vec<Cell> = vec![(self.ranges, (0..self.fs.len()).collect())];
         let mut boxes = 0usize;
         let mut undecided: Option<[(f64, f64); 2]> = None;
         while let Some((b, active)) = stack.pop() {
@@ -316,9 +339,9 @@ impl CcDets<'_> {
                     keep.push(j);
                     continue;
                 }
-                match sign(enclose(&self.tf[j], &p).f) {
+                match sign(enclose(&self.fs[j].field, &p).f) {
                     Some(s) if Some(s) == rs[j] => {}
-                    Some(_) => match self.certificate(reference, p.tm, j) {
+                    Some(_) => match self.certificate(&reference, p.tm, j) {
                         Some(w) => return Validity::Not(w),
                         None => undecided = Some(b),
                     },
@@ -405,12 +428,7 @@ fn reach_checked(
         ranges: Carrier::<2>::ranges(surface),
         c0: c0.map(pt),
         cables,
-        tf: polys
-            .tension
-            .iter()
-            .chain(std::iter::once(&polys.singularity))
-            .map(TaylorForm::new)
-            .collect(),
+        fs: cc_functions(robot, &polys, Some(&polys)),
         geometry,
     };
     let not_whole = |not_valid: Option<NotValid>, reason: String| CcSurfaceReach {
@@ -427,7 +445,14 @@ fn reach_checked(
     match dets.validity(opt.validity_boxes) {
         Validity::Not(w) => {
             let why = match &w {
-                NotValid::Invalid { u, v, cable, .. } => format!("not valid on the whole surface: the tension of cable {cable} is proven negative at (u, v) = ({u}, {v})"),
+                NotValid::Invalid { u, v, cable, condition, .. } => {
+                    let what = match (condition, robot.cables()[cable - 1].tau_min) {
+                        (Condition::TensionMax { .. }, _) => "above its maximum",
+                        (_, m) if m > 0.0 => "below its minimum",
+                        _ => "negative",
+                    };
+                    format!("not valid on the whole surface: the tension of cable {cable} is proven {what} at (u, v) = ({u}, {v})")
+                }
                 NotValid::Singular { ends } => format!(
                     "not valid on the whole surface: det W_S has proven opposite signs at (u, v) = ({}, {}) and ({}, {}), so the configuration is singular between them",
                     ends[0].0, ends[0].1, ends[1].0, ends[1].1
@@ -503,7 +528,6 @@ pub fn surface_reach(
     cables: &[usize],
     opt: &SurfaceReachOptions,
 ) -> Result<CcSurfaceReach> {
-    super::reach::require_unlimited(robot, "criterion 1 over a surface")?;
     let rmax = check_rmax(robot, opt)?;
     let cables = check_cc(robot, cables, "--cc")?;
     let c0 = prepare(robot, surface, rotation)?;
@@ -521,7 +545,6 @@ pub fn surface_rank(
     rotation: &Rotation,
     opt: &SurfaceReachOptions,
 ) -> Result<SurfaceRanking> {
-    super::reach::require_unlimited(robot, "criterion 1 over a surface")?;
     let rmax = check_rmax(robot, opt)?;
     crate::statics::check_cc_count(robot)?;
     let c0 = prepare(robot, surface, rotation)?;
