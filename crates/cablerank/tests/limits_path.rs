@@ -7,10 +7,12 @@
 
 mod common;
 
+use common::segments_at_identity as run;
+
 use cablerank::criteria::Condition;
 use cablerank::criteria::{
     path_rank, plan, reach, segments, surface_rank, CcPathReach, CcSegments, NotValid,
-    PathReachOptions, PlanOptions, ReachOptions, SegmentOptions, Segments, SurfaceReachOptions,
+    PathReachOptions, PlanOptions, ReachOptions, SegmentOptions, SurfaceReachOptions,
 };
 use cablerank::path::{Path, Plane, Surface};
 use cablerank::Pose;
@@ -36,16 +38,6 @@ fn arc() -> Path {
 
 fn circle() -> Path {
     Path::circle([1.0, 0.0, 2.0], 0.4, Plane::XY).unwrap()
-}
-
-fn run(robot: &Robot, path: &Path) -> Segments {
-    segments(
-        robot,
-        path,
-        &Rotation::identity(),
-        &SegmentOptions::default(),
-    )
-    .unwrap()
 }
 
 /// How far the float tensions of `cables` at `c(t)` are inside the limits: positive inside,

@@ -5,6 +5,8 @@
 
 mod common;
 
+use common::segments_at_identity as run;
+
 use cablerank::criteria::cc_polynomials;
 use cablerank::criteria::{segments, CcSegments, SegmentOptions, Segments};
 use cablerank::path::{parse_range, Path, Plane};
@@ -14,16 +16,6 @@ use std::f64::consts::PI;
 
 fn robot() -> Robot {
     common::example_robot()
-}
-
-fn run(robot: &Robot, path: &Path) -> Segments {
-    segments(
-        robot,
-        path,
-        &Rotation::identity(),
-        &SegmentOptions::default(),
-    )
-    .unwrap()
 }
 
 /// The paper's arc: `(cos t, sin t, 2)`, `t in [0, pi/2]`.

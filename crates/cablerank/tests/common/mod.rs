@@ -530,3 +530,17 @@ pub fn float_condition(robot: &Robot, pos: [f64; 3], cables: &[usize]) -> f64 {
     };
     n1(&m) * n1(&inv)
 }
+
+/// The validity intervals along `path` at the identity orientation, default options.
+pub fn segments_at_identity(
+    robot: &Robot,
+    path: &cablerank::path::Path,
+) -> cablerank::criteria::Segments {
+    cablerank::criteria::segments(
+        robot,
+        path,
+        &cablerank::Rotation::identity(),
+        &cablerank::criteria::SegmentOptions::default(),
+    )
+    .unwrap()
+}
