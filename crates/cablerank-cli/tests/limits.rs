@@ -146,3 +146,44 @@ fn tilt_zero_is_the_index() {
         assert!(tl <= hi && lo <= th && (th - hi).abs() < 1e-6, "{c} {tc}");
     }
 }
+
+/// Along a path: `segments`, `rank --path` and `plan` take the limits; 0 and none print
+/// exactly the unlimited output, and with limits an interval end names a maximum.
+#[test]
+fn limits_along_a_path() {
+    let ex = example();
+    let arc = ["--path", "cos(t), sin(t), 2", "--t", "0:pi/2"];
+    let zero = ["--tension-min", "0", "--tension-max", "inf"];
+    for cmd in ["segments", "rank"] {
+        let mut plain = vec![cmd, &ex];
+        plain.extend(arc);
+        let mut explicit = plain.clone();
+        explicit.extend(zero);
+        assert_eq!(ok(&plain), ok(&explicit), "{cmd}");
+    }
+    let mut args = vec!["segments", &ex];
+    args.extend(arc);
+    args.extend(["--tension-min", "0.5", "--tension-max", "8", "--json"]);
+    let s = json(&args);
+    let maxes = s["configurations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|c| c["intervals"].as_array().unwrap().clone())
+        .flat_map(|i| [i["start"].clone(), i["end"].clone()])
+        .flat_map(|e| e["conditions"].as_array().unwrap().clone())
+        .filter(|k| k["limit"] == "max")
+        .count();
+    assert!(maxes >= 3, "{maxes}");
+    let plan = ok(&[
+        "plan",
+        &ex,
+        "--circle",
+        "1,0,2,0.4",
+        "--tension-min",
+        "0.5",
+        "--tension-max",
+        "8",
+    ]);
+    assert!(plan.contains("3 4 5 6 7 8"), "{plan}");
+}
