@@ -203,6 +203,8 @@ class Robot:
         rpy: Optional[_Angles] = None,
         max_boxes: int = 200000,
         cables: Optional[Sequence[int]] = None,
+        tension_min: Optional[float] = None,
+        tension_max: Optional[float] = None,
     ) -> PathRanking:
         """Criterion 1 along ``path`` at constant orientation ``rpy`` (degrees): for every
         configuration valid on the whole path, the index on the path (the minimum over the
@@ -220,6 +222,8 @@ class Robot:
         rpy: Optional[_Angles] = None,
         max_boxes: int = 200000,
         cables: Optional[Sequence[int]] = None,
+        tension_min: Optional[float] = None,
+        tension_max: Optional[float] = None,
     ) -> SurfaceRanking:
         """Criterion 1 over ``surface`` at constant orientation ``rpy`` (degrees): for every
         configuration proven valid on the whole surface, the index over the surface (the
@@ -235,6 +239,8 @@ class Robot:
         slack_margin: float = 0.05,
         grid: int = 64,
         tol: float = 1e-9,
+        tension_min: Optional[float] = None,
+        tension_max: Optional[float] = None,
     ) -> Plan:
         """A CC schedule along ``path``: portions, each with one configuration valid on all
         of it, chosen on a grid of ``grid`` steps to maximise the smallest index along the
@@ -248,6 +254,8 @@ class Robot:
         rpy: Optional[_Angles] = None,
         tol: float = 1e-10,
         max_boxes: int = 2000000,
+        tension_min: Optional[float] = None,
+        tension_max: Optional[float] = None,
     ) -> PathSegments:
         """The validity intervals of every 6-cable configuration along ``path`` at constant
         orientation ``rpy`` (degrees); each end is a certified enclosure of width at most

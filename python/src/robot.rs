@@ -341,7 +341,8 @@ impl PyRobot {
     /// A CC schedule along `path`: portions each with one configuration valid on all of
     /// it, chosen to maximise the smallest index along the way, and the lengths to command
     /// for the other cables (their certified largest length + `slack_margin`, m).
-    #[pyo3(signature = (path, rpy = None, slack_margin = 0.05, grid = 64, tol = 1e-9))]
+    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (path, rpy = None, slack_margin = 0.05, grid = 64, tol = 1e-9, tension_min = None, tension_max = None))]
     fn plan(
         &self,
         py: Python<'_>,
@@ -350,14 +351,18 @@ impl PyRobot {
         slack_margin: f64,
         grid: i64,
         tol: f64,
+        tension_min: Option<f64>,
+        tension_max: Option<f64>,
     ) -> PyResult<PyPlan> {
-        paths::plan(py, self, &path, rpy, slack_margin, grid, tol)
+        let me = self.limited(tension_min, tension_max)?;
+        paths::plan(py, &me, &path, rpy, slack_margin, grid, tol)
     }
 
     /// The validity intervals of every 6-cable configuration along `path` (a `Path`), at
     /// constant orientation `rpy` (degrees); `tol` is the width of each end enclosure in
     /// units of t.
-    #[pyo3(signature = (path, rpy = None, tol = 1e-10, max_boxes = 2_000_000))]
+    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (path, rpy = None, tol = 1e-10, max_boxes = 2_000_000, tension_min = None, tension_max = None))]
     fn segments(
         &self,
         py: Python<'_>,
@@ -365,8 +370,11 @@ impl PyRobot {
         rpy: Option<&Bound<'_, PyAny>>,
         tol: f64,
         max_boxes: i64,
+        tension_min: Option<f64>,
+        tension_max: Option<f64>,
     ) -> PyResult<PyPathSegments> {
-        paths::segments(py, self, &path, rpy, tol, max_boxes)
+        let me = self.limited(tension_min, tension_max)?;
+        paths::segments(py, &me, &path, rpy, tol, max_boxes)
     }
 
     /// Criterion 1 for one configuration (6 cables numbered from 1).

@@ -77,3 +77,30 @@ def test_tilt_zero_is_the_index_and_a_tilt_lowers_it(robot: cablerank.Robot) -> 
     t1 = robot.rank(POSE, tilt=0.02, cables=[3, 4, 5, 6, 7, 8])["tilt"][0]
     assert t1["index"]["hi"] < t0["index"]["lo"]
     assert t1["witness"]["angle"] <= 0.02
+
+
+def test_limits_along_a_path(robot: cablerank.Robot) -> None:
+    """`segments`, `rank(path=...)` and `plan` take the limits: 0 and none change nothing;
+    with [0.5, 8] N every certified valid stretch keeps the numpy tensions within them."""
+    circle = cablerank.Path.circle((1.0, 0.0, 2.0), 0.4)
+    plain = robot.segments(circle).to_dict()
+    assert robot.segments(circle, tension_min=0.0, tension_max=float("inf")).to_dict() == plain
+    limited = robot.segments(circle, tension_min=0.5, tension_max=8.0).to_dict()
+    ends = 0
+    for cc in limited["configurations"]:
+        for iv in cc["intervals"]:
+            a, b = iv["start"]["hi"], iv["end"]["lo"]
+            for t in np.linspace(a, b, 50)[1:-1]:
+                pos = (1.0 + 0.4 * np.cos(t), 0.4 * np.sin(t), 2.0)
+                tau = float_tensions(robot, pos, cc["cables"])
+                assert np.all(tau > 0.5 - 1e-9) and np.all(tau < 8.0 + 1e-9), (cc["cables"], t)
+            conds = iv["start"]["conditions"] + iv["end"]["conditions"]
+            ends += sum(k.get("limit") == "max" for k in conds)
+    assert ends >= 1
+    small = cablerank.Path.circle((1.0, 0.0, 2.0), 0.2)
+    by_option = robot.rank(path=small, tension_min=0.5, tension_max=8.0)
+    whole = [c for c in by_option.configurations if c.valid_on_whole_path]
+    assert len(whole) == 3
+    assert all(c.index.hi < 0.06 for c in whole)
+    plan = robot.plan(circle, tension_min=0.5, tension_max=8.0)
+    assert plan.index.lo > 0.0
