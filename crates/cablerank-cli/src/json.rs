@@ -70,6 +70,35 @@ pub fn condition_json(c: &Condition) -> Value {
     }
 }
 
+/// For a robot with tension limits, every tension condition in the document `v` (along a
+/// path or over a surface) names its limit as at a pose: `"limit"` (`"min"` or `"max"`) and
+/// `"limit_value"` (N). Without limits `v` is returned unchanged.
+pub fn with_limit_names(mut v: Value, robot: &Robot) -> Value {
+    fn walk(v: &mut Value, limits: &[(f64, f64)]) {
+        match v {
+            Value::Object(o) => {
+                let cable = o.get("cable").and_then(Value::as_u64).map(|c| c as usize);
+                if let (Some(c), true) = (cable, o.get("kind") == Some(&json!("tension"))) {
+                    if let Some(&(lo, hi)) = c.checked_sub(1).and_then(|i| limits.get(i)) {
+                        let max = o.get("limit") == Some(&json!("max"));
+                        o.entry("limit").or_insert(json!("min"));
+                        o.insert("limit_value".into(), json!(if max { hi } else { lo }));
+                    }
+                }
+                for x in o.values_mut() {
+                    walk(x, limits);
+                }
+            }
+            Value::Array(a) => a.iter_mut().for_each(|x| walk(x, limits)),
+            _ => {}
+        }
+    }
+    if !robot.unlimited() {
+        walk(&mut v, &robot.tension_limits());
+    }
+    v
+}
+
 /// A witness as `(points, kind)`: the two ends of a segment with proven sign change
 /// (`"sign_change"`) or the corners of a Krawczyk box (`"krawczyk"`), world frame, m.
 fn witness_json(w: &Option<Witness>) -> (Value, Value) {

@@ -391,14 +391,15 @@ pub fn cc_segments_json(c: &CcSegments) -> Value {
 
 /// The JSON document of `cablerank segments --json`.
 pub fn segments_json(robot: &Robot, path: &Path, rotation: &Rotation, s: &Segments) -> Value {
-    json!({
+    let doc = json!({
         "robot": crate::json::robot_json(robot),
         "path": {"description": path.description(), "t": [s.range.0, s.range.1]},
         "rpy_deg": rotation.rpy_deg(),
         "tol": s.tol,
         "boxes": s.boxes,
         "configurations": s.configurations.iter().map(cc_segments_json).collect::<Vec<_>>(),
-    })
+    });
+    crate::json::with_limit_names(doc, robot)
 }
 
 pub(crate) fn cond_mark(c: &[Condition]) -> String {
@@ -622,7 +623,7 @@ pub fn path_ranking_json(
     order_certified: bool,
     ccs: &[CcPathReach],
 ) -> Value {
-    json!({
+    let doc = json!({
         "robot": crate::json::robot_json(robot),
         "path": {"description": path.description(), "t": [path.range().0, path.range().1]},
         "rpy_deg": rotation.rpy_deg(),
@@ -630,7 +631,8 @@ pub fn path_ranking_json(
         "tol": tol,
         "order_certified": order_certified,
         "configurations": ccs.iter().map(cc_path_reach_json).collect::<Vec<_>>(),
-    })
+    });
+    crate::json::with_limit_names(doc, robot)
 }
 
 pub(crate) fn cond_name(c: &Condition) -> String {
@@ -1034,7 +1036,7 @@ pub struct PlanArgs {
 
 /// The document of `cablerank plan --json`.
 pub fn plan_json(robot: &Robot, path: &Path, rotation: &Rotation, p: &Plan) -> Value {
-    json!({
+    let doc = json!({
         "robot": crate::json::robot_json(robot),
         "path": {"description": path.description(), "t": [p.range.0, p.range.1]},
         "rpy_deg": rotation.rpy_deg(),
@@ -1053,7 +1055,8 @@ pub fn plan_json(robot: &Robot, path: &Path, rotation: &Rotation, p: &Plan) -> V
             "argmin": q.reach.argmin.as_ref().map(|a| json!({"t": {"lo": a.t_lo, "hi": a.t_hi}, "condition": condition_json(&a.condition)})),
             "slack_cables": q.slack.iter().map(|s| json!({"cable": s.cable, "max_length": s.max_length, "command": s.command})).collect::<Vec<_>>(),
         })).collect::<Vec<_>>(),
-    })
+    });
+    crate::json::with_limit_names(doc, robot)
 }
 
 /// The table of `cablerank plan`.

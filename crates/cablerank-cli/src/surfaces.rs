@@ -229,7 +229,7 @@ pub fn surface_ranking_json(
     ccs: &[CcSurfaceReach],
 ) -> Value {
     let (u, v) = surface.ranges();
-    json!({
+    let doc = json!({
         "robot": crate::json::robot_json(robot),
         "surface": {"description": surface.description(), "u": [u.0, u.1], "v": [v.0, v.1]},
         "rpy_deg": rotation.rpy_deg(),
@@ -237,7 +237,8 @@ pub fn surface_ranking_json(
         "tol": tol,
         "order_certified": order_certified,
         "configurations": ccs.iter().map(cc_surface_reach_json).collect::<Vec<_>>(),
-    })
+    });
+    crate::json::with_limit_names(doc, robot)
 }
 
 fn cables_text(c: &[usize]) -> String {

@@ -148,7 +148,7 @@ fn tilt_zero_is_the_index() {
 }
 
 /// Along a path: `segments`, `rank --path` and `plan` take the limits; 0 and none print
-/// exactly the unlimited output, and with limits an interval end names a maximum.
+/// exactly the unlimited output, and with limits every interval end names its limit.
 #[test]
 fn limits_along_a_path() {
     let ex = example();
@@ -172,6 +172,14 @@ fn limits_along_a_path() {
         .flat_map(|c| c["intervals"].as_array().unwrap().clone())
         .flat_map(|i| [i["start"].clone(), i["end"].clone()])
         .flat_map(|e| e["conditions"].as_array().unwrap().clone())
+        .inspect(|k| {
+            // every tension condition names its limit and its value, as at a pose
+            let v = k["limit_value"].as_f64();
+            assert!(
+                (k["limit"] == "min" && v == Some(0.5)) || (k["limit"] == "max" && v == Some(8.0)),
+                "{k}"
+            );
+        })
         .filter(|k| k["limit"] == "max")
         .count();
     assert!(maxes >= 3, "{maxes}");
