@@ -203,7 +203,7 @@ fn limits_only_shrink_the_validity_intervals() {
 #[test]
 fn random_robots_with_limits_agree_with_float_sampling() {
     let mut rng = StdRng::seed_from_u64(15);
-    let mut checked = 0;
+    let (mut checked, mut limit_ends) = (0, 0);
     for _ in 0..12 {
         let robot = random_robot(&mut rng, 8);
         let (p, q) = (random_position(&mut rng), random_position(&mut rng));
@@ -221,11 +221,11 @@ fn random_robots_with_limits_agree_with_float_sampling() {
             continue;
         };
         for cc in &s.configurations {
-            check_cc(&robot, &path, cc);
+            limit_ends += check_cc(&robot, &path, cc);
             checked += cc.intervals.len();
         }
     }
-    assert!(checked >= 5, "{checked}");
+    assert!(checked >= 5 && limit_ends >= 3, "{checked} {limit_ends}");
 }
 
 /// The float function of a condition at `p`: `det M_S (tau_i - limit)` (the zero set
