@@ -114,6 +114,9 @@ pub struct SegmentsArgs {
     )]
     pub rpy: Option<String>,
 
+    #[command(flatten)]
+    pub tension: crate::args::TensionArgs,
+
     /// Width of each certified end enclosure, in units of t (default 1e-10)
     #[arg(
         long,
@@ -342,6 +345,7 @@ pub fn segments_cmd(a: &SegmentsArgs) -> Result<String, String> {
         check_plot(file)?;
     }
     let robot = Robot::load(&a.robot).map_err(|e| e.to_string())?;
+    let robot = crate::with_limits(robot, &a.tension)?;
     let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
     let path = build_path(&a.shape).map_err(|e| e.to_string())?;
     let s = segments(&robot, &path, &rotation, &opts).map_err(|e| match e {
@@ -387,14 +391,15 @@ pub fn cc_segments_json(c: &CcSegments) -> Value {
 
 /// The JSON document of `cablerank segments --json`.
 pub fn segments_json(robot: &Robot, path: &Path, rotation: &Rotation, s: &Segments) -> Value {
-    json!({
+    let doc = json!({
         "robot": crate::json::robot_json(robot),
         "path": {"description": path.description(), "t": [s.range.0, s.range.1]},
         "rpy_deg": rotation.rpy_deg(),
         "tol": s.tol,
         "boxes": s.boxes,
         "configurations": s.configurations.iter().map(cc_segments_json).collect::<Vec<_>>(),
-    })
+    });
+    crate::json::with_limit_names(doc, robot)
 }
 
 pub(crate) fn cond_mark(c: &[Condition]) -> String {
@@ -509,6 +514,11 @@ tolerance (rounding limit); `?`: an undecided stretch with the CC valid on both 
 may continue through it). --json gives the bounds and lists every configuration.",
         s.tol
     );
+    if !robot.unlimited() {
+        out.push_str(
+            "With tension limits: (i) is where the tension of cable i reaches its minimum, (i max) its maximum.\n",
+        );
+    }
     let undecided: Vec<(&CcSegments, usize)> = s
         .configurations
         .iter()
@@ -613,7 +623,7 @@ pub fn path_ranking_json(
     order_certified: bool,
     ccs: &[CcPathReach],
 ) -> Value {
-    json!({
+    let doc = json!({
         "robot": crate::json::robot_json(robot),
         "path": {"description": path.description(), "t": [path.range().0, path.range().1]},
         "rpy_deg": rotation.rpy_deg(),
@@ -621,7 +631,8 @@ pub fn path_ranking_json(
         "tol": tol,
         "order_certified": order_certified,
         "configurations": ccs.iter().map(cc_path_reach_json).collect::<Vec<_>>(),
-    })
+    });
+    crate::json::with_limit_names(doc, robot)
 }
 
 pub(crate) fn cond_name(c: &Condition) -> String {
@@ -986,6 +997,9 @@ pub struct PlanArgs {
     )]
     pub rpy: Option<String>,
 
+    #[command(flatten)]
+    pub tension: crate::args::TensionArgs,
+
     /// Margin added to the length of the cables outside the CC, in metres (default 0.05)
     #[arg(
         long,
@@ -1022,7 +1036,7 @@ pub struct PlanArgs {
 
 /// The document of `cablerank plan --json`.
 pub fn plan_json(robot: &Robot, path: &Path, rotation: &Rotation, p: &Plan) -> Value {
-    json!({
+    let doc = json!({
         "robot": crate::json::robot_json(robot),
         "path": {"description": path.description(), "t": [p.range.0, p.range.1]},
         "rpy_deg": rotation.rpy_deg(),
@@ -1041,7 +1055,8 @@ pub fn plan_json(robot: &Robot, path: &Path, rotation: &Rotation, p: &Plan) -> V
             "argmin": q.reach.argmin.as_ref().map(|a| json!({"t": {"lo": a.t_lo, "hi": a.t_hi}, "condition": condition_json(&a.condition)})),
             "slack_cables": q.slack.iter().map(|s| json!({"cable": s.cable, "max_length": s.max_length, "command": s.command})).collect::<Vec<_>>(),
         })).collect::<Vec<_>>(),
-    })
+    });
+    crate::json::with_limit_names(doc, robot)
 }
 
 /// The table of `cablerank plan`.
@@ -1129,6 +1144,7 @@ pub fn plan_cmd(a: &PlanArgs) -> Result<String, String> {
             crate::parse_number("--tol", t, "a positive tolerance in metres (e.g. 1e-9)")?;
     }
     let robot = crate::import::load_robot(&a.robot).map_err(|e| e.to_string())?;
+    let robot = crate::with_limits(robot, &a.tension)?;
     let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
     let path = build_path(&a.shape).map_err(|e| e.to_string())?;
     let p = plan(&robot, &path, &rotation, &opt).map_err(|e| match e {
