@@ -1,0 +1,194 @@
+//! `cablerank plan`: the options, the command, and the layout of the CC schedule along a
+//! path.
+
+use super::rank::cond_name;
+use super::validity::condition_json;
+use super::{build_path, PathArgs, T_DIGITS};
+use crate::text::shared_digits;
+use cablerank::criteria::{plan, Plan, PlanOptions};
+use cablerank::path::Path;
+use cablerank::{Error, Robot, Rotation};
+use clap::{ArgGroup, Args};
+use serde_json::{json, Value};
+use std::fmt::Write as _;
+
+/// Options of `cablerank plan`.
+#[derive(Debug, Args)]
+#[command(group(ArgGroup::new("shape").required(true).args(["path", "circle", "segment", "polyline", "spline"])))]
+pub struct PlanArgs {
+    /// Robot file (TOML, or a WireX .wcrfx / CASPR .xml file, imported)
+    #[arg(
+        value_name = "ROBOT",
+        long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml."
+    )]
+    pub robot: String,
+
+    #[command(flatten)]
+    pub shape: PathArgs,
+
+    /// Orientation: roll,pitch,yaw in degrees, held constant (default 0,0,0)
+    #[arg(
+        long,
+        value_name = "R,P,Y",
+        allow_hyphen_values = true,
+        long_help = "Orientation of the platform, held constant along the path: roll, pitch and yaw in degrees. Default: 0,0,0."
+    )]
+    pub rpy: Option<String>,
+
+    /// Margin added to the length of the cables outside the CC, in metres (default 0.05)
+    #[arg(
+        long,
+        value_name = "M",
+        allow_hyphen_values = true,
+        long_help = "For each portion, the cables outside its CC are commanded to their largest length over the portion (a certified upper bound of |c(t) + R B_j - A_j|) plus this margin in metres, so that they stay slack. Default: 0.05."
+    )]
+    pub slack_margin: Option<String>,
+
+    /// Grid steps along the path for the choice of the CCs (default 64)
+    #[arg(
+        long,
+        value_name = "N",
+        long_help = "The schedule is chosen on a grid of N equal parameter steps (switches at grid points, portions at least one step long); each portion is then certified. Default: 64."
+    )]
+    pub grid: Option<String>,
+
+    /// Width of each portion's index enclosure, in metres (default 1e-9)
+    #[arg(
+        long,
+        value_name = "T",
+        allow_hyphen_values = true,
+        long_help = "Absolute width, in metres, of the certified enclosure of each portion's index. Default: 1e-9."
+    )]
+    pub tol: Option<String>,
+
+    /// Print a JSON document instead of the table
+    #[arg(
+        long,
+        long_help = "Print one JSON document: the portions with their parameter range, CC, certified index, argmin and the commanded lengths of the other cables."
+    )]
+    pub json: bool,
+}
+
+/// The document of `cablerank plan --json`.
+pub fn plan_json(robot: &Robot, path: &Path, rotation: &Rotation, p: &Plan) -> Value {
+    json!({
+        "robot": crate::json::robot_json(robot),
+        "path": {"description": path.description(), "t": [p.range.0, p.range.1]},
+        "rpy_deg": rotation.rpy_deg(),
+        "objective": "maximise the smallest index along the way (certified per portion); ties within tie_tol: fewest switches",
+        "grid": p.options.grid,
+        "slack_margin": p.options.slack_margin,
+        "tie_tol": p.options.tie_tol,
+        "index": crate::json::enclosure_json(&p.index),
+        "grid_bottleneck": p.grid_bottleneck,
+        "certified": p.certified,
+        "portions": p.portions.iter().map(|q| json!({
+            "t": {"lo": q.t.0, "hi": q.t.1},
+            "cables": q.cables,
+            "index": q.reach.index.as_ref().map(crate::json::enclosure_json),
+            "valid_on_whole_portion": q.reach.valid_on_whole_path,
+            "argmin": q.reach.argmin.as_ref().map(|a| json!({"t": {"lo": a.t_lo, "hi": a.t_hi}, "condition": condition_json(&a.condition)})),
+            "slack_cables": q.slack.iter().map(|s| json!({"cable": s.cable, "max_length": s.max_length, "command": s.command})).collect::<Vec<_>>(),
+        })).collect::<Vec<_>>(),
+    })
+}
+
+/// The table of `cablerank plan`.
+pub fn plan_table(robot: &Robot, path: &Path, p: &Plan) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "robot {} ({} cables), path {}, t in [{}, {}]: CC schedule of {} portions, smallest index along the way {} m{}",
+        robot.name(),
+        robot.num_cables(),
+        path.description(),
+        p.range.0,
+        p.range.1,
+        p.portions.len(),
+        crate::text::enclosure(&p.index, f64::INFINITY),
+        if p.certified { "" } else { " (NOT certified)" }
+    );
+    for q in &p.portions {
+        let idx = q
+            .reach
+            .index
+            .map(|e| crate::text::enclosure(&e, f64::INFINITY))
+            .unwrap_or_else(|| "?".into());
+        let at = q
+            .reach
+            .argmin
+            .as_ref()
+            .map(|a| {
+                format!(
+                    " at t = {} ({})",
+                    shared_digits(a.t_lo, a.t_hi, T_DIGITS),
+                    cond_name(&a.condition)
+                )
+            })
+            .unwrap_or_default();
+        let _ = writeln!(
+            out,
+            "t in [{}, {}]  CC {}  index {idx} m{at}",
+            q.t.0,
+            q.t.1,
+            q.cables
+                .iter()
+                .map(|x| x.to_string())
+                .collect::<Vec<_>>()
+                .join(" ")
+        );
+        let cmds: Vec<String> = q
+            .slack
+            .iter()
+            .map(|s| {
+                format!(
+                    "cable {} <= {:.6} m -> command {:.6} m",
+                    s.cable, s.max_length, s.command
+                )
+            })
+            .collect();
+        let _ = writeln!(out, "    slack cables: {}", cmds.join("; "));
+    }
+    let _ = writeln!(
+        out,
+        "Objective: maximise the smallest index along the way, chosen on a grid of {} steps (switches at grid points), ties within {:e} m broken by fewer switches; each portion's CC and index are certified on the whole portion. Commanded length = certified upper bound of the cable's largest length on the portion + {} m.",
+        p.options.grid, p.options.tie_tol, p.options.slack_margin
+    );
+    out
+}
+
+/// Run `cablerank plan`.
+pub fn plan_cmd(a: &PlanArgs) -> Result<String, String> {
+    let mut opt = PlanOptions::default();
+    if let Some(m) = &a.slack_margin {
+        opt.slack_margin =
+            crate::parse_number("--slack-margin", m, "a margin >= 0 in metres (e.g. 0.05)")?;
+    }
+    if let Some(g) = &a.grid {
+        opt.grid = g.trim().parse::<usize>().map_err(|_| {
+            Error::argument(
+                "--grid",
+                format!("expected a positive integer, found {g:?}"),
+            )
+            .to_string()
+        })?;
+    }
+    if let Some(t) = &a.tol {
+        opt.reach.tol =
+            crate::parse_number("--tol", t, "a positive tolerance in metres (e.g. 1e-9)")?;
+    }
+    let robot = crate::import::load_robot(&a.robot).map_err(|e| e.to_string())?;
+    let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
+    let path = build_path(&a.shape).map_err(|e| e.to_string())?;
+    let p = plan(&robot, &path, &rotation, &opt).map_err(|e| match e {
+        Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
+            format!("{}: {e}", a.robot)
+        }
+        _ => e.to_string(),
+    })?;
+    Ok(if a.json {
+        crate::json_text(&plan_json(&robot, &path, &rotation, &p))
+    } else {
+        plan_table(&robot, &path, &p)
+    })
+}

@@ -1,0 +1,317 @@
+//! `cablerank segments`: the options, the command, and its layout (the table and `--json`)
+//! of the validity intervals of every cable configuration along a path.
+
+use super::plot::{check_plot, segments_svg, write_plot, PLOT_HELP};
+use super::{build_path, PathArgs, T_DIGITS};
+use crate::text::shared_digits;
+use cablerank::criteria::Condition;
+use cablerank::criteria::{segments, CcSegments, IntervalEnd, SegmentOptions, Segments};
+use cablerank::path::Path;
+use cablerank::{Error, Robot, Rotation};
+use clap::{ArgGroup, Args};
+use serde_json::{json, Value};
+use std::fmt::Write as _;
+
+/// Options of `cablerank segments`.
+#[derive(Debug, Args)]
+#[command(group(ArgGroup::new("shape").required(true).args(["path", "circle", "segment", "polyline", "spline"])))]
+pub struct SegmentsArgs {
+    /// Robot file (TOML)
+    #[arg(
+        value_name = "ROBOT",
+        long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml."
+    )]
+    pub robot: String,
+
+    #[command(flatten)]
+    pub shape: PathArgs,
+
+    /// Orientation: roll,pitch,yaw in degrees, held constant (default 0,0,0)
+    #[arg(
+        long,
+        value_name = "R,P,Y",
+        allow_hyphen_values = true,
+        long_help = "Orientation of the platform, held constant along the path: roll, pitch and yaw in degrees, with R = Rz(yaw) Ry(pitch) Rx(roll). Default: 0,0,0."
+    )]
+    pub rpy: Option<String>,
+
+    /// Width of each certified end enclosure, in units of t (default 1e-10)
+    #[arg(
+        long,
+        value_name = "T",
+        allow_hyphen_values = true,
+        long_help = "Largest width, in units of the parameter t, of the certified enclosure of each crossing (where a determinant changes sign); a positive number. Default: 1e-10."
+    )]
+    pub tol: Option<String>,
+
+    /// Budget of parameter boxes (default 2000000)
+    #[arg(
+        long,
+        value_name = "N",
+        long_help = "Maximum number of parameter boxes processed; when it runs out, what is left is reported undecided. Default: 2000000."
+    )]
+    pub max_boxes: Option<String>,
+
+    /// Time budget in seconds (default 60)
+    #[arg(
+        long,
+        value_name = "SECONDS",
+        long_help = "Wall-clock budget in seconds; when it runs out, what is left is reported undecided (like the box budget). Default: 60."
+    )]
+    pub time_limit: Option<String>,
+
+    /// Print a JSON document instead of the table
+    #[arg(
+        long,
+        long_help = "Print one JSON document on stdout instead of the table: every configuration with its validity intervals (each end an enclosure {lo, hi} with `certified` and the `conditions` that vanish there), its certified crossings and its undecided stretches."
+    )]
+    pub json: bool,
+
+    /// Write pictures to FILE.svg (or .png): the path with each CC's valid stretches, and a timeline
+    #[arg(
+        long,
+        value_name = "FILE.svg|FILE.png",
+        long_help = PLOT_HELP
+    )]
+    pub plot: Option<String>,
+}
+
+/// Run `cablerank segments`.
+pub fn segments_cmd(a: &SegmentsArgs) -> Result<String, String> {
+    let mut opts = SegmentOptions::default();
+    if let Some(t) = &a.tol {
+        opts.tol = crate::parse_number(
+            "--tol",
+            t,
+            "a positive tolerance on the parameter (e.g. 1e-10)",
+        )?;
+    }
+    if let Some(n) = &a.max_boxes {
+        opts.max_boxes = match n.trim().parse::<usize>() {
+            Ok(n) if n > 0 => n,
+            _ => {
+                return Err(Error::argument(
+                    "--max-boxes",
+                    format!("expected a positive integer, found {n:?}"),
+                )
+                .to_string())
+            }
+        };
+    }
+    if let Some(t) = &a.time_limit {
+        let secs = crate::parse_number("--time-limit", t, "a positive number of seconds")?;
+        if !(secs > 0.0 && secs <= 1e9) {
+            return Err(Error::argument(
+                "--time-limit",
+                format!("expected a positive number of seconds (at most 1e9), found {t:?}"),
+            )
+            .to_string());
+        }
+        opts.time_limit = Some(std::time::Duration::from_secs_f64(secs));
+    }
+    if let Some(file) = &a.plot {
+        check_plot(file)?;
+    }
+    let robot = Robot::load(&a.robot).map_err(|e| e.to_string())?;
+    let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
+    let path = build_path(&a.shape).map_err(|e| e.to_string())?;
+    let s = segments(&robot, &path, &rotation, &opts).map_err(|e| match e {
+        // Where the path meets the robot: name the robot file.
+        Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
+            format!("{}: {e}", a.robot)
+        }
+        _ => e.to_string(),
+    })?;
+    if let Some(file) = &a.plot {
+        write_plot(file, &segments_svg(&robot, &path, &s))?;
+    }
+    Ok(if a.json {
+        crate::json_text(&segments_json(&robot, &path, &rotation, &s))
+    } else {
+        segments_table(&robot, &path, &rotation, &s)
+    })
+}
+
+pub(super) fn condition_json(c: &Condition) -> Value {
+    crate::json::condition_json(c)
+}
+
+pub(super) fn end_json(e: &IntervalEnd) -> Value {
+    json!({
+        "lo": e.lo,
+        "hi": e.hi,
+        "certified": e.certified,
+        "conditions": e.conditions.iter().map(condition_json).collect::<Vec<_>>(),
+    })
+}
+
+/// One configuration: cables, intervals, crossings, undecided stretches.
+pub fn cc_segments_json(c: &CcSegments) -> Value {
+    json!({
+        "cables": c.cables,
+        "valid_somewhere": c.valid_somewhere(),
+        "intervals": c.intervals.iter().map(|i| json!({"start": end_json(&i.start), "end": end_json(&i.end)})).collect::<Vec<_>>(),
+        "crossings": c.crossings.iter().map(|x| json!({"lo": x.lo, "hi": x.hi, "condition": condition_json(&x.condition), "simple": x.simple})).collect::<Vec<_>>(),
+        "undecided": c.undecided.iter().map(|u| json!({"lo": u.lo, "hi": u.hi, "condition": u.condition.as_ref().map(condition_json), "reason": u.reason})).collect::<Vec<_>>(),
+    })
+}
+
+/// The JSON document of `cablerank segments --json`.
+pub fn segments_json(robot: &Robot, path: &Path, rotation: &Rotation, s: &Segments) -> Value {
+    json!({
+        "robot": crate::json::robot_json(robot),
+        "path": {"description": path.description(), "t": [s.range.0, s.range.1]},
+        "rpy_deg": rotation.rpy_deg(),
+        "tol": s.tol,
+        "boxes": s.boxes,
+        "configurations": s.configurations.iter().map(cc_segments_json).collect::<Vec<_>>(),
+    })
+}
+
+pub(crate) fn cond_mark(c: &[Condition]) -> String {
+    if c.is_empty() {
+        return String::new();
+    }
+    let names: Vec<String> = c
+        .iter()
+        .map(|k| match k {
+            Condition::Tension { cable } => cable.to_string(),
+            Condition::TensionMax { cable } => format!("{cable} max"),
+            Condition::Singularity => "d".to_string(),
+        })
+        .collect();
+    format!(" ({})", names.join(","))
+}
+
+pub(crate) fn end_cell(e: &IntervalEnd, path_end: f64, tol: f64) -> String {
+    if e.lo == path_end && e.hi == path_end {
+        return format!("{path_end}");
+    }
+    let mark = if !e.certified {
+        " ?"
+    } else if e.hi - e.lo > tol {
+        " *"
+    } else {
+        ""
+    };
+    format!(
+        "{}{}{mark}",
+        shared_digits(e.lo, e.hi, T_DIGITS),
+        cond_mark(&e.conditions)
+    )
+}
+
+/// The table of `cablerank segments`: each CC valid somewhere with its intervals.
+pub fn segments_table(robot: &Robot, path: &Path, rotation: &Rotation, s: &Segments) -> String {
+    let (t0, t1) = s.range;
+    let shown: Vec<&CcSegments> = s
+        .configurations
+        .iter()
+        .filter(|c| c.valid_somewhere())
+        .collect();
+    let nowhere = s
+        .configurations
+        .iter()
+        .filter(|c| !c.valid_somewhere() && c.undecided.is_empty())
+        .count();
+    let open = s.configurations.len() - shown.len() - nowhere;
+    let mut out = String::new();
+    let rpy = rotation.rpy_deg();
+    let _ = writeln!(
+        out,
+        "robot {} ({} cables), path {}, t in [{t0}, {t1}]{}: {} of {} cable configurations valid somewhere, {} valid nowhere{}",
+        robot.name(),
+        robot.num_cables(),
+        path.description(),
+        if rotation.is_identity() { String::new() } else { format!(", rpy ({}, {}, {}) deg", rpy[0], rpy[1], rpy[2]) },
+        shown.len(),
+        s.configurations.len(),
+        nowhere,
+        if open > 0 { format!(", {open} undecided (no valid stretch proven, see below)") } else { String::new() },
+    );
+    let mut rows: Vec<[String; 3]> = Vec::new();
+    for c in &shown {
+        for (k, i) in c.intervals.iter().enumerate() {
+            let cc = if k == 0 {
+                c.cables
+                    .iter()
+                    .map(|x| x.to_string())
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            } else {
+                String::new()
+            };
+            rows.push([
+                cc,
+                end_cell(&i.start, t0, s.tol),
+                end_cell(&i.end, t1, s.tol),
+            ]);
+        }
+    }
+    let head = ["CC", "valid from t", "to t"];
+    let mut width = head.map(|h| h.chars().count());
+    for r in &rows {
+        for k in 0..3 {
+            width[k] = width[k].max(r[k].chars().count());
+        }
+    }
+    let line = |cells: [&str; 3]| -> String {
+        let mut l = String::new();
+        for (k, c) in cells.iter().enumerate() {
+            if k > 0 {
+                l.push_str("  ");
+            }
+            l.push_str(c);
+            if k < 2 {
+                l.push_str(&" ".repeat(width[k] - c.chars().count()));
+            }
+        }
+        l.trim_end().to_string() + "\n"
+    };
+    out.push_str(&line(head));
+    for r in &rows {
+        out.push_str(&line([&r[0], &r[1], &r[2]]));
+    }
+    let _ = writeln!(
+        out,
+        "An end shows the digits shared by both bounds of its certified enclosure (width <= {:e} in t).\n\
+(i): the tension of cable i changes sign there; (d): det W_S does; `*`: an enclosure wider than the\n\
+tolerance (rounding limit); `?`: an undecided stretch with the CC valid on both sides (the interval\n\
+may continue through it). --json gives the bounds and lists every configuration.",
+        s.tol
+    );
+    let undecided: Vec<(&CcSegments, usize)> = s
+        .configurations
+        .iter()
+        .filter(|c| !c.undecided.is_empty())
+        .map(|c| (c, c.undecided.len()))
+        .collect();
+    if !undecided.is_empty() {
+        out.push_str("undecided stretches:\n");
+        for (c, _) in undecided {
+            for u in &c.undecided {
+                let what = match u.condition {
+                    Some(Condition::Tension { cable }) => format!("tension of cable {cable}"),
+                    Some(Condition::TensionMax { cable }) => {
+                        format!("tension of cable {cable} (maximum)")
+                    }
+                    Some(Condition::Singularity) => "det W_S".to_string(),
+                    None => "status".to_string(),
+                };
+                let _ = writeln!(
+                    out,
+                    "  {}  t in [{}, {}]  {what}: {}",
+                    c.cables
+                        .iter()
+                        .map(|x| x.to_string())
+                        .collect::<Vec<_>>()
+                        .join(" "),
+                    u.lo,
+                    u.hi,
+                    u.reason
+                );
+            }
+        }
+    }
+    out
+}
