@@ -1,0 +1,309 @@
+//! `cablerank report`: one self-contained HTML page (inline CSS and SVG, no script, no
+//! external resource) with the robot, the tables of every criterion available at a pose,
+//! and the pictures; with a path, the validity intervals, criterion 1 along the path and a
+//! CC schedule.
+//!
+//! Holds no mathematics: every number comes from the core (`configurations`, `rank`,
+//! `subcc_all`, `path_rank`, `plan`, `pose_geometry`) and is only formatted here, with
+//! the conventions of the tables ([`crate::text`]): a certified number is shown by the
+//! digits both ends of its enclosure share, with the exact bounds in the cell's tooltip,
+//! and indices also as explicit outward-rounded bounds `[lo, hi]`.
+//!
+//! The page is a list of sections ([`SECTIONS`]), each built by one function from the
+//! [`Report`] (the inputs and the results shared by several sections). A new criterion is
+//! one more function in that list.
+//!
+//! Files: this one holds the options, the shared inputs and the page; `html` the style
+//! sheet and the small HTML pieces (badges, enclosures, tables); `pose` the sections at a
+//! pose (robot, configurations, criteria 1 to 3); `path` the section along a path.
+
+mod html;
+mod path;
+mod pose;
+
+use html::STYLE;
+use path::path_section;
+use pose::{
+    ccs_section, criterion1_section, criterion2_section, criterion3_section, robot_section,
+};
+
+use crate::args::PoseArgs;
+use crate::paths::{build_path, PathArgs};
+use crate::svg::esc;
+use crate::Query;
+use cablerank::criteria::{rank, Ranking, ReachOptions, SubccOptions, UncertainOptions};
+use cablerank::path::Path;
+use cablerank::statics::{pose_geometry, CcTensions};
+use cablerank::{configurations, Error, Pose, Robot};
+use clap::Args;
+use std::fmt::Write as _;
+
+/// Options of `cablerank report`.
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// Robot file (TOML, or a WireX .wcrfx / CASPR .xml file, imported)
+    #[arg(
+        value_name = "ROBOT",
+        long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml; a WireX `.wcrfx` or CASPR `.xml` file is imported on the fly."
+    )]
+    pub robot: String,
+
+    /// Position of the platform reference point: x,y,z in metres
+    #[arg(
+        long,
+        value_name = "X,Y,Z",
+        allow_hyphen_values = true,
+        required = true,
+        long_help = "Position of the platform reference point C in the world frame, x,y,z in metres (e.g. --pose 0,1,2): the pose of the CC tables (enumeration, criterion 1, criterion 2) and of the top view."
+    )]
+    pub pose: Option<String>,
+
+    /// Orientation: roll,pitch,yaw in degrees (default 0,0,0)
+    #[arg(
+        long,
+        value_name = "R,P,Y",
+        allow_hyphen_values = true,
+        long_help = "Orientation of the platform, roll, pitch and yaw in degrees (R = Rz(yaw) Ry(pitch) Rx(roll)), held constant at the pose and along the path. Default: 0,0,0."
+    )]
+    pub rpy: Option<String>,
+
+    /// Along a path too (optional): --path with --t, or a shape
+    #[command(flatten)]
+    pub shape: PathArgs,
+
+    /// Criterion 2: radius of the ball of positions, m (default 0.03)
+    #[arg(
+        long,
+        value_name = "R",
+        allow_hyphen_values = true,
+        long_help = "Criterion 2: radius in metres of the ball of positions searched around the pose (default 0.03), as `cablerank subcc --radius`."
+    )]
+    pub radius: Option<String>,
+
+    /// Criterion 2: largest rotation angle, rad (default 0.1)
+    #[arg(
+        long,
+        value_name = "THETA",
+        allow_hyphen_values = true,
+        long_help = "Criterion 2: largest rotation angle in radians searched around the orientation (default 0.1), as `cablerank subcc --max-rotation`."
+    )]
+    pub max_rotation: Option<String>,
+
+    /// Criterion 3: bound on the anchor coordinates, m (default 0.005)
+    #[arg(
+        long = "dA",
+        value_name = "M",
+        allow_hyphen_values = true,
+        long_help = "Criterion 3: bound in metres on each anchor coordinate (default 0.005), as `cablerank uncertain --dA`."
+    )]
+    pub d_anchor: Option<String>,
+
+    /// Criterion 3: bound on the attachment coordinates, m (default 0.001)
+    #[arg(
+        long = "dB",
+        value_name = "M",
+        allow_hyphen_values = true,
+        long_help = "Criterion 3: bound in metres on each attachment coordinate (default 0.001), as `cablerank uncertain --dB`."
+    )]
+    pub d_attachment: Option<String>,
+
+    /// Criterion 3: bound on the cable lengths, m (default 0.005)
+    #[arg(
+        long = "drho",
+        value_name = "M",
+        allow_hyphen_values = true,
+        long_help = "Criterion 3: bound in metres on each cable length (default 0.005), as `cablerank uncertain --drho`."
+    )]
+    pub d_length: Option<String>,
+
+    /// The HTML file to write, e.g. report.html
+    #[arg(
+        short = 'o',
+        long = "output",
+        value_name = "FILE.html",
+        required = true,
+        long_help = "The file to write: one self-contained HTML page (inline CSS and SVG, no script, no external resource), a name ending in .html or .htm."
+    )]
+    pub output: Option<String>,
+}
+
+/// What the page is made of: the inputs and the results that several sections share.
+/// Criterion 1 at the pose is computed once (the top view draws its best CC).
+pub struct Report<'a> {
+    pub robot: &'a Robot,
+    /// The robot file, when the robot came from one.
+    pub source: Option<&'a str>,
+    pub pose: Pose,
+    pub path: Option<&'a Path>,
+    pub subcc: SubccOptions,
+    pub uncertain: UncertainOptions,
+    pub ccs: Vec<CcTensions>,
+    pub ranking: Ranking,
+}
+
+/// One section of the page: an `id` for the contents' links, a title, and the HTML body.
+pub struct Section {
+    pub id: &'static str,
+    pub title: String,
+    pub html: String,
+}
+
+/// A section builder: `Ok(None)` when the section does not apply (no path given).
+pub type SectionFn = fn(&Report) -> Result<Option<Section>, Error>;
+
+/// The sections, in page order; a new criterion is one more function here.
+pub const SECTIONS: &[SectionFn] = &[
+    robot_section,
+    ccs_section,
+    criterion1_section,
+    criterion2_section,
+    criterion3_section,
+    path_section,
+];
+
+/// The options of a report beyond the robot, the pose and the path.
+#[derive(Debug, Clone, Default)]
+pub struct ReportOptions {
+    /// Criterion 2's region (radius, rotation, budget).
+    pub subcc: SubccOptions,
+    /// Criterion 3's bounds, ball and budget.
+    pub uncertain: UncertainOptions,
+}
+
+/// The page for `robot` at `pose` (and along `path`, if given), as a string. `source` is
+/// the robot file's name, shown in the summary. Errors are the core's (a pose or a path the
+/// analyses reject); an answer the core cannot decide is part of the page, with its reason.
+pub fn report_html(
+    robot: &Robot,
+    source: Option<&str>,
+    pose: &Pose,
+    path: Option<&Path>,
+    opts: &ReportOptions,
+) -> Result<String, Error> {
+    let ccs = configurations(robot, pose)?;
+    let ranking = rank(robot, pose, &ReachOptions::default())?;
+    let r = Report {
+        robot,
+        source,
+        pose: *pose,
+        path,
+        subcc: opts.subcc,
+        uncertain: opts.uncertain.clone(),
+        ccs,
+        ranking,
+    };
+    let mut sections = Vec::new();
+    for f in SECTIONS {
+        if let Some(s) = f(&r)? {
+            sections.push(s);
+        }
+    }
+    let title = format!("cablerank report: {} at {}", robot.name(), pose);
+    let mut out = String::new();
+    let _ = writeln!(out, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n<style>\n{STYLE}\n</style>\n</head>\n<body>", esc(&title));
+    let _ = writeln!(
+        out,
+        "<h1>{}</h1>\n<p class=\"note\">Made by cablerank {}. Every number computed by cablerank is certified with outward-rounded interval arithmetic: shown by the digits that both ends of its enclosure share (hover for the exact bounds) or as bounds rounded outward; what could not be proven is marked undecided, with the reason. Lengths in m, tensions in N, angles of the orientation in degrees, cables numbered from 1 in file order.</p>",
+        esc(&title),
+        env!("CARGO_PKG_VERSION")
+    );
+    out.push_str("<nav><h2>Contents</h2><ol>\n");
+    for s in &sections {
+        let _ = writeln!(out, "<li><a href=\"#{}\">{}</a></li>", s.id, esc(&s.title));
+    }
+    out.push_str("</ol></nav>\n");
+    for (k, s) in sections.iter().enumerate() {
+        let _ = writeln!(
+            out,
+            "<section id=\"{}\">\n<h2>{}. {}</h2>\n{}</section>",
+            s.id,
+            k + 1,
+            esc(&s.title),
+            s.html
+        );
+    }
+    out.push_str("</body>\n</html>\n");
+    Ok(out)
+}
+
+/// Run `cablerank report`.
+pub fn run(a: &ReportArgs) -> Result<String, String> {
+    let file = a.output.as_deref().unwrap_or_default();
+    let lower = file.to_ascii_lowercase();
+    if !(lower.ends_with(".html") || lower.ends_with(".htm")) {
+        return Err(Error::argument(
+            "--output",
+            format!("expected a file name ending in .html or .htm, found {file:?}"),
+        )
+        .to_string());
+    }
+    crate::check_output("--output", file)?;
+    let mut opts = ReportOptions::default();
+    if let Some(x) = &a.radius {
+        opts.subcc.radius = crate::parse_number("--radius", x, "a non-negative radius in metres")?;
+    }
+    if let Some(x) = &a.max_rotation {
+        opts.subcc.max_rotation = crate::parse_number("--max-rotation", x, "an angle in radians")?;
+    }
+    for (name, v, slot) in [
+        ("--dA", &a.d_anchor, 0),
+        ("--dB", &a.d_attachment, 1),
+        ("--drho", &a.d_length, 2),
+    ] {
+        if let Some(x) = v {
+            let d = crate::parse_number(name, x, "a bound in metres")?;
+            match slot {
+                0 => opts.uncertain.bounds.anchor = d,
+                1 => opts.uncertain.bounds.attachment = d,
+                _ => opts.uncertain.bounds.length = d,
+            }
+        }
+    }
+    let s = &a.shape;
+    let has_path = s.path.is_some()
+        || s.circle.is_some()
+        || s.segment.is_some()
+        || s.polyline.is_some()
+        || s.spline.is_some();
+    if s.t.is_some() && !has_path {
+        return Err(Error::argument(
+            "--t",
+            "restricts a path: give --path (or a shape such as --circle) with it",
+        )
+        .to_string());
+    }
+    let common = PoseArgs {
+        robot: a.robot.clone(),
+        pose: a.pose.clone(),
+        rpy: a.rpy.clone(),
+        tension_min: None,
+        tension_max: None,
+        json: false,
+    };
+    let q = Query::load(&common)?;
+    // The pose first, so that its errors name --pose; what fails later is the path's.
+    pose_geometry(&q.robot, &q.pose).map_err(|e| q.at_pose(&common, e))?;
+    let path = if has_path {
+        Some(build_path(s).map_err(|e| e.to_string())?)
+    } else {
+        None
+    };
+    let html = report_html(&q.robot, Some(&a.robot), &q.pose, path.as_ref(), &opts).map_err(
+        |e| match e {
+            // Along the path: name the robot file (as `segments` and `rank --path` do).
+            Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
+                format!("{}: {e}", a.robot)
+            }
+            _ => q.at_pose(&common, e),
+        },
+    )?;
+    std::fs::write(file, &html).map_err(|e| format!("--output: cannot write {file:?}: {e}"))?;
+    Ok(format!(
+        "wrote {file} ({} bytes): robot {}, pose {}{}\n",
+        html.len(),
+        q.robot.name(),
+        q.pose,
+        path.map(|p| format!(", path {}", p.description()))
+            .unwrap_or_default()
+    ))
+}
