@@ -1,0 +1,233 @@
+//! The method of criterion 2: step 1 prunes the region for all subsets at once (regular
+//! `M_S` and all 6-cable tensions positive proves no subset has a solution in a box); step
+//! 2 decides each subset on the boxes left, with the statics contractor, HC4 and Krawczyk
+//! in the general solver (`solve::solver`).
+//! May depend on: `interval`, `solve`.
+
+use super::system::Statics;
+use super::{SubccOptions, SubccSolution, SubsetAnswer, SubsetResult, UndecidedRegion};
+use crate::interval::{iv, pt, IBox, Interval};
+use crate::solve::hc4::{Contractor, Fixpoint, Hc4, Newton, Outcome, Sequence};
+use crate::solve::solver::{LargestFirst, SolveStatus, Solver, SolverOptions};
+
+/// The statics contractor of one subset: on the pose part of a cell, the 6-cable tensions
+/// must vanish for the dropped cables and equal the kept cables' tensions (when `M_S` is
+/// proven regular on the cell; otherwise it does nothing).
+struct StaticsCtc<'a> {
+    statics: &'a Statics<'a>,
+    mask: u32,
+}
+
+impl Contractor for StaticsCtc<'_> {
+    fn contract(&mut self, b: &mut IBox) -> Outcome {
+        if self.statics.geo.outside_region(&b.0[..6]) {
+            return Outcome::Empty;
+        }
+        let Some(t) = self.statics.tensions(&b.0[..6]) else {
+            return Outcome::Nonempty;
+        };
+        let mut v = 6;
+        for j in 0..6 {
+            if self.mask & (1 << j) == 0 {
+                // A dropped cable: the padded equilibrium has t_j = 0.
+                if !t[j].contains(0.0) {
+                    return Outcome::Empty;
+                }
+            } else {
+                let nt = b.0[v].intersection(t[j]);
+                if nt.is_empty() {
+                    return Outcome::Empty;
+                }
+                b.0[v] = nt;
+                v += 1;
+            }
+        }
+        Outcome::Nonempty
+    }
+}
+
+/// A pose box left by the shared pruning, with its 6-cable tension enclosure.
+pub(super) struct Left {
+    pose: IBox,
+    t: Option<[Interval; 6]>,
+}
+
+/// Step 1: bisect the region until each box is proven free of sub-CC solutions for every
+/// subset (regular `M_S`, all 6-cable tensions positive) or the budget is spent.
+pub(super) fn prune(statics: &Statics, budget: usize) -> (Vec<Left>, usize) {
+    let geo = statics.geo;
+    let region = geo.region();
+    let scale: Vec<f64> = region.0.iter().map(|x| x.wid().max(1e-300)).collect();
+    let mut stack = vec![region.clone()];
+    let mut left = vec![];
+    let mut boxes = 0;
+    while let Some(b) = stack.pop() {
+        if geo.outside_region(&b.0) {
+            continue;
+        }
+        boxes += 1;
+        let t = statics.tensions(&b.0);
+        if let Some(t) = &t {
+            if t.iter().all(|x| x.inf() > 0.0) {
+                continue;
+            }
+        }
+        if boxes + stack.len() >= budget || b.max_width() == 0.0 {
+            left.push(Left { pose: b, t });
+            continue;
+        }
+        // split the widest relative component
+        let k = (0..6)
+            .max_by(|&i, &j| (b.0[i].wid() / scale[i]).total_cmp(&(b.0[j].wid() / scale[j])))
+            .unwrap();
+        let (l, r) = b.bisect(k);
+        stack.push(l);
+        stack.push(r);
+    }
+    (left, boxes)
+}
+
+/// Every non-empty proper subset of the 6 cables as a bit mask, by size then
+/// lexicographically.
+pub(super) fn subsets() -> Vec<u32> {
+    let mut v: Vec<u32> = (1..63).collect();
+    v.sort_by_key(|m| {
+        let bits: Vec<u32> = (0..6).filter(|k| m & (1 << k) != 0).collect();
+        (m.count_ones(), bits)
+    });
+    v
+}
+
+/// Criterion 2 for one subset, from the boxes left by the pruning.
+pub(super) fn solve_subset(
+    statics: &Statics,
+    mask: u32,
+    left: &[Left],
+    tmax: &[Option<f64>],
+    opts: &SubccOptions,
+) -> SubsetAnswer {
+    let geo = statics.geo;
+    let kept: Vec<usize> = (0..6).filter(|k| mask & (1 << k) != 0).collect();
+    let cables: Vec<usize> = kept.iter().map(|&k| geo.cables[k]).collect();
+    // Boxes where this subset is still possible.
+    let possible: Vec<&Left> = left
+        .iter()
+        .filter(|l| match &l.t {
+            None => true,
+            Some(t) => (0..6).all(|j| {
+                if mask & (1 << j) == 0 {
+                    t[j].contains(0.0)
+                } else {
+                    t[j].sup() >= 0.0
+                }
+            }),
+        })
+        .collect();
+    if possible.is_empty() {
+        return SubsetAnswer {
+            cables,
+            result: SubsetResult::NoSolution,
+            solutions: vec![],
+            undecided: vec![],
+            boxes: 0,
+            status: SolveStatus::Complete,
+        };
+    }
+    let sys = geo.system(mask);
+    let tdom: Vec<Interval> = kept
+        .iter()
+        .map(|&j| iv(0.0, tmax[j].unwrap_or(f64::INFINITY)))
+        .collect();
+    let mut domain = geo.region();
+    domain.0.extend(tdom.iter().copied());
+    let cells: Vec<IBox> = possible
+        .iter()
+        .map(|l| {
+            let mut c = l.pose.clone();
+            for (i, &j) in kept.iter().enumerate() {
+                let mut x = tdom[i];
+                if let Some(t) = &l.t {
+                    x = x.intersection(t[j]);
+                }
+                c.0.push(x);
+            }
+            c
+        })
+        .filter(|c| !c.is_empty())
+        .collect();
+    let ceil: Vec<f64> = domain
+        .0
+        .iter()
+        .map(|x| {
+            if x.wid().is_finite() {
+                0.05 * x.wid()
+            } else {
+                1.0
+            }
+        })
+        .collect();
+    let ctc = Sequence(vec![
+        Box::new(StaticsCtc { statics, mask }),
+        Box::new(Fixpoint::new(Hc4::new(&sys))),
+        Box::new(Newton::new(&sys, ceil)),
+    ]);
+    // Bisection: the widest component relative to the region (and tension range). On
+    // these systems it needs several times fewer cells than the smear heuristic, whose
+    // Jacobian-weighted impacts favour the tensions.
+    let scale = domain
+        .0
+        .iter()
+        .map(|x| {
+            if x.wid().is_finite() && x.wid() > 0.0 {
+                x.wid()
+            } else {
+                1.0
+            }
+        })
+        .collect();
+    let mut solver = Solver::new(
+        &sys,
+        Box::new(ctc),
+        SolverOptions {
+            max_boxes: opts.max_boxes,
+            time_limit: opts.time_limit,
+            min_width_rel: 1e-9,
+            ..Default::default()
+        },
+    )
+    .with_bisector(Box::new(LargestFirst { scale }));
+    let res = solver.solve_cells(domain, cells);
+    let solutions: Vec<SubccSolution> = res
+        .solutions
+        .iter()
+        .map(|s| geo.solution(&kept, &s.enclosure))
+        .collect();
+    let undecided: Vec<UndecidedRegion> = res
+        .undecided
+        .iter()
+        .map(|u| UndecidedRegion {
+            position: [
+                pt(geo.c[0]) + u.cell.0[0],
+                pt(geo.c[1]) + u.cell.0[1],
+                pt(geo.c[2]) + u.cell.0[2],
+            ],
+            cgr: [u.cell.0[3], u.cell.0[4], u.cell.0[5]],
+            reason: u.reason.describe(),
+        })
+        .collect();
+    let result = if !solutions.is_empty() {
+        SubsetResult::Solution
+    } else if res.status == SolveStatus::Complete {
+        SubsetResult::NoSolution
+    } else {
+        SubsetResult::Undecided
+    };
+    SubsetAnswer {
+        cables,
+        result,
+        solutions,
+        undecided,
+        boxes: res.boxes,
+        status: res.status,
+    }
+}
