@@ -182,7 +182,7 @@ pub fn run(a: &ImportArgs) -> Result<String, String> {
         center_of_mass: a
             .center_of_mass
             .as_deref()
-            .map(|t| Pose::parse_position(t, "--center-of-mass").map_err(|e| e.to_string()))
+            .map(|t| Pose::parse_position(t, "--center-of-mass").map_err(crate::cli_message))
             .transpose()?,
         allow_not_suspended: a.allow_not_suspended,
     };
@@ -208,7 +208,7 @@ pub fn run(a: &ImportArgs) -> Result<String, String> {
     if let Some(out) = &a.output {
         crate::check_output("-o", out)?;
     }
-    let imp = import_with(&a.file, &opts).map_err(|e| e.to_string())?;
+    let imp = import_with(&a.file, &opts).map_err(crate::cli_message)?;
     let r = &imp.robot;
     let text = format!("{}{}", header(&imp), to_toml_string(r));
     // Written before anything is said about the import: a failure to write is the only

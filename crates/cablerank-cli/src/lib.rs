@@ -126,6 +126,60 @@ struct Query {
     pose: Pose,
 }
 
+/// The flag of each quantity the core names in its errors (`max_boxes` is `--max-boxes`):
+/// the one place where the command line renames the core's names. The core names the
+/// quantity (`tol`), each front end its own flag (Python its keyword, in
+/// `python/src/errors.rs`); a name not listed here is shown as the core gives it.
+const FLAGS: &[(&str, &str)] = &[
+    ("tol", "--tol"),
+    ("max_boxes", "--max-boxes"),
+    ("max_radius", "--max-radius"),
+    ("tension limits", "--tension-min/--tension-max"),
+    ("radius", "--radius"),
+    ("max_rotation", "--max-rotation"),
+    ("safe_radius_cap", "--safe-radius-cap"),
+    ("safe_radius_tol", "--safe-radius-tol"),
+    ("tilt", "--tilt"),
+    ("dA", "--dA"),
+    ("dB", "--dB"),
+    ("drho", "--drho"),
+    ("ball", "--ball"),
+    ("ball_rotation", "--ball-rotation"),
+    ("slack_margin", "--slack-margin"),
+    ("scale_tol", "--scale-tol"),
+    ("resolution", "--resolution"),
+    ("max_cell", "--max-cell"),
+    ("max_cells", "--max-cells"),
+    ("ccs", "--cc"),
+];
+
+/// A core error with the quantity it names replaced by its flag ([`FLAGS`]).
+pub(crate) fn flag_names(mut e: Error) -> Error {
+    if let Error::InvalidArgument {
+        origin: Source::Argument(name),
+        ..
+    }
+    | Error::InvalidConfiguration {
+        origin: Source::Argument(name),
+        ..
+    }
+    | Error::InvalidPose {
+        origin: Source::Argument(name),
+        ..
+    } = &mut e
+    {
+        if let Some((_, flag)) = FLAGS.iter().find(|(q, _)| q == name) {
+            *name = flag.to_string();
+        }
+    }
+    e
+}
+
+/// The message of a core error as the command line shows it (naming the flags).
+pub(crate) fn cli_message(e: Error) -> String {
+    flag_names(e).to_string()
+}
+
 /// Three comma-separated angles in degrees for `--rpy` (the core parses `x,y,z` positions
 /// only, with a message about metres).
 fn parse_rpy(text: &str) -> Result<[f64; 3], Error> {
@@ -159,7 +213,7 @@ pub(crate) fn rotation_arg(rpy: Option<&str>) -> Result<Rotation, Error> {
 
 /// The robot of a command with `--tension-min` / `--tension-max` applied (SPEC section 1).
 pub(crate) fn load_robot_with_limits(a: &PoseArgs) -> Result<Robot, String> {
-    let robot = import::load_robot(&a.robot).map_err(|e| e.to_string())?;
+    let robot = import::load_robot(&a.robot).map_err(crate::cli_message)?;
     if a.tension_min.is_none() && a.tension_max.is_none() {
         return Ok(robot);
     }
@@ -175,7 +229,7 @@ pub(crate) fn load_robot_with_limits(a: &PoseArgs) -> Result<Robot, String> {
         .transpose()?;
     robot
         .with_tension_limits(min, max, "--tension-min", "--tension-max")
-        .map_err(|e| e.to_string())
+        .map_err(crate::cli_message)
 }
 
 impl Query {
@@ -184,9 +238,9 @@ impl Query {
         let text = a.pose.as_deref().ok_or_else(|| {
             Error::argument("--pose", "expected the position x,y,z of the platform (m)").to_string()
         })?;
-        let position = Pose::parse_position(text, "--pose").map_err(|e| e.to_string())?;
-        let rotation = rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
-        let pose = Pose::with_rotation(position, rotation).map_err(|e| e.to_string())?;
+        let position = Pose::parse_position(text, "--pose").map_err(crate::cli_message)?;
+        let rotation = rotation_arg(a.rpy.as_deref()).map_err(crate::cli_message)?;
+        let pose = Pose::with_rotation(position, rotation).map_err(crate::cli_message)?;
         Ok(Query { robot, pose })
     }
 
@@ -203,7 +257,7 @@ impl Query {
             Error::AttachmentAtAnchor { .. } | Error::NotSuspended { .. } => {
                 format!("{place}: {e}")
             }
-            _ => e.to_string(),
+            _ => cli_message(e),
         }
     }
 }
@@ -299,7 +353,7 @@ fn rank_cmd(a: &RankArgs) -> Result<String, String> {
         return surfaces::rank_surface_cmd(a, &opt);
     }
     // --u or --v without a surface: the error names the option.
-    surfaces::build_surface(&a.surface).map_err(|e| e.to_string())?;
+    surfaces::build_surface(&a.surface).map_err(crate::cli_message)?;
     if a.common.pose.is_none() {
         return paths::rank_path_cmd(a, &opt);
     }

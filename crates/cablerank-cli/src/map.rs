@@ -335,7 +335,7 @@ impl Columns {
 }
 
 fn run(a: &MapArgs) -> Result<(String, i32), String> {
-    let s = |e: Error| e.to_string();
+    let s = crate::cli_message;
     let grid = Grid::new(
         parse_axis(&a.x, "--x").map_err(s)?,
         parse_axis(&a.y, "--y").map_err(s)?,

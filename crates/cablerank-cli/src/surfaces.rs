@@ -383,7 +383,7 @@ pub fn rank_surface_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result
     }
     let (robot, rotation) = crate::paths::rank_robot(a)?;
     let surface = build_surface(&a.surface)
-        .map_err(|e| e.to_string())?
+        .map_err(crate::cli_message)?
         .ok_or_else(|| {
             Error::argument(
                 "--surface",

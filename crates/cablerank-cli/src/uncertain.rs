@@ -209,8 +209,8 @@ pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
             )
             .to_string());
         }
-        let rotation = crate::rotation_arg(a.common.rpy.as_deref()).map_err(|e| e.to_string())?;
-        let path = build_path(&a.shape).map_err(|e| e.to_string())?;
+        let rotation = crate::rotation_arg(a.common.rpy.as_deref()).map_err(crate::cli_message)?;
+        let path = build_path(&a.shape).map_err(crate::cli_message)?;
         let cables = cc.ok_or_else(|| {
             Error::argument(
                 "--cc",
@@ -222,7 +222,7 @@ pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
             return Err(Error::argument("--max-scale", "the margin is computed at a pose; along a path the verdict is for the given bounds").to_string());
         }
         let r = path_uncertain(&robot, &path, &rotation, &cables, &opt)
-            .map_err(|e| format!("{}: {e}", a.common.robot))?;
+            .map_err(|e| format!("{}: {}", a.common.robot, crate::flag_names(e)))?;
         let secs = started.elapsed().as_secs_f64();
         let place = path_json(&path, &rotation);
         return Ok(if a.common.json {

@@ -176,7 +176,7 @@ pub fn workspace_cmd(a: &WorkspaceArgs) -> i32 {
 }
 
 fn run(a: &WorkspaceArgs) -> Result<(String, i32), String> {
-    let s = |e: Error| e.to_string();
+    let s = crate::cli_message;
     let mut opts = WorkspaceOptions::default();
     if let Some(r) = &a.resolution {
         opts.resolution = positive(r, "--resolution").map_err(s)?;
@@ -236,32 +236,15 @@ fn run(a: &WorkspaceArgs) -> Result<(String, i32), String> {
         (None, Some(t)) => range_arg(t, "--zrange").map_err(s)?,
         (None, None) => return Err(s(Error::argument("--z", "give --z Z or --zrange LO:HI"))),
     };
-    let region = Region::new([x.0, y.0, z.0], [x.1, y.1, z.1]).map_err(|e| {
-        // The core names the coordinate; the command line names the flag.
-        e.to_string()
-    })?;
+    let region = Region::new([x.0, y.0, z.0], [x.1, y.1, z.1]).map_err(crate::cli_message)?;
     let ccs_opt = if ccs.is_empty() {
         None
     } else {
         Some(ccs.as_slice())
     };
     // Checks before the work (the CCs' cables, the options).
-    cablerank::criteria::workspace::workspace_ccs(&robot, ccs_opt)
-        .map_err(|e| e.to_string().replacen("ccs:", "--cc:", 1))?;
-    opts.check().map_err(|e| {
-        let t = e.to_string();
-        for (core, flag) in [
-            ("resolution", "--resolution"),
-            ("max_cell", "--max-cell"),
-            ("max_cells", "--max-cells"),
-            ("max_radius", "--max-radius"),
-        ] {
-            if t.starts_with(core) {
-                return t.replacen(core, flag, 1);
-            }
-        }
-        t
-    })?;
+    cablerank::criteria::workspace::workspace_ccs(&robot, ccs_opt).map_err(crate::cli_message)?;
+    opts.check().map_err(crate::cli_message)?;
 
     crate::map::CANCEL.store(false, Ordering::SeqCst);
     crate::map::install_ctrlc();

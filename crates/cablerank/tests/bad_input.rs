@@ -234,7 +234,7 @@ fn nan_and_infinite_values_are_rejected() {
             },
         ),
         "invalid_argument",
-        &["--tol"],
+        &["tol: "],
     );
     expect_err(
         rank(
@@ -246,7 +246,7 @@ fn nan_and_infinite_values_are_rejected() {
             },
         ),
         "invalid_argument",
-        &["--max-radius"],
+        &["max_radius: "],
     );
 }
 
@@ -500,12 +500,12 @@ fn bad_reach_options() {
         expect_err(
             rank(&robot, &pose, &opt),
             "invalid_argument",
-            &["--tol", "positive tolerance"],
+            &["tol: ", "positive tolerance"],
         );
         expect_err(
             reach(&robot, &pose, &cc, &opt),
             "invalid_argument",
-            &["--tol"],
+            &["tol: "],
         );
     }
     for r in [-1.0, 0.0, f64::NAN] {
@@ -516,12 +516,12 @@ fn bad_reach_options() {
         expect_err(
             rank(&robot, &pose, &opt),
             "invalid_argument",
-            &["--max-radius", "positive radius"],
+            &["max_radius: ", "positive radius"],
         );
         expect_err(
             reach(&robot, &pose, &cc, &opt),
             "invalid_argument",
-            &["--max-radius"],
+            &["max_radius: "],
         );
     }
     let e = expect_err(
@@ -536,5 +536,5 @@ fn bad_reach_options() {
         "invalid_argument",
         &["-1"],
     );
-    assert!(e.starts_with("--tol:"), "{e}");
+    assert!(e.starts_with("tol:"), "{e}");
 }

@@ -281,5 +281,5 @@ fn grid_values_and_bad_grids() {
         &AtomicBool::new(false),
     )
     .unwrap_err();
-    assert!(e.to_string().contains("--tol"));
+    assert!(e.to_string().starts_with("tol:"), "{e}");
 }

@@ -488,7 +488,7 @@ fn bad_input_gives_clear_errors() {
         },
     )
     .unwrap_err();
-    assert!(e.to_string().contains("--radius"));
+    assert!(e.to_string().starts_with("radius:"), "{e}");
     let e = subcc(
         &robot,
         &pose,
@@ -499,7 +499,7 @@ fn bad_input_gives_clear_errors() {
         },
     )
     .unwrap_err();
-    assert!(e.to_string().contains("--max-rotation"));
+    assert!(e.to_string().starts_with("max_rotation:"), "{e}");
     let e = safe_radius(
         &robot,
         &pose,

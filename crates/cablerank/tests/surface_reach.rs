@@ -479,7 +479,7 @@ fn bad_input_names_the_option() {
     )
     .unwrap_err()
     .to_string()
-    .starts_with("--tol"));
+    .starts_with("tol:"));
     assert!(surface_rank(
         &r,
         &d,
@@ -491,7 +491,7 @@ fn bad_input_names_the_option() {
     )
     .unwrap_err()
     .to_string()
-    .starts_with("--max-radius"));
+    .starts_with("max_radius:"));
     assert!(
         Surface::rectangle([0.0; 3], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0])
             .unwrap_err()

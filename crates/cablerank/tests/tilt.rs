@@ -241,6 +241,6 @@ fn bad_tilt_is_refused() {
     let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
     for th in [-0.1, f64::NAN, 4.0] {
         let e = tilt_reach(&robot, &pose, &CC, th, &TiltOptions::default()).unwrap_err();
-        assert!(e.to_string().contains("--tilt"), "{e}");
+        assert!(e.to_string().starts_with("tilt:"), "{e}");
     }
 }

@@ -379,7 +379,7 @@ fn along_a_path() {
 }
 
 #[test]
-fn bad_input_is_refused_with_the_option_named() {
+fn bad_input_is_refused_with_the_quantity_named() {
     let (robot, pose, cc) = paper();
     let base = UncertainOptions::default();
     let cases: Vec<(UncertainOptions, &str)> = vec![
@@ -388,7 +388,7 @@ fn bad_input_is_refused_with_the_option_named() {
                 bounds: base.bounds.scaled(-1.0),
                 ..base.clone()
             },
-            "--dA",
+            "dA: ",
         ),
         (
             UncertainOptions {
@@ -398,7 +398,7 @@ fn bad_input_is_refused_with_the_option_named() {
                 },
                 ..base.clone()
             },
-            "--drho",
+            "drho: ",
         ),
         (
             UncertainOptions {
@@ -408,28 +408,28 @@ fn bad_input_is_refused_with_the_option_named() {
                 },
                 ..base.clone()
             },
-            "--drho",
+            "drho: ",
         ),
         (
             UncertainOptions {
                 ball: 0.0,
                 ..base.clone()
             },
-            "--ball",
+            "ball: ",
         ),
         (
             UncertainOptions {
                 ball_rotation: Some(-0.1),
                 ..base.clone()
             },
-            "--ball-rotation",
+            "ball_rotation: ",
         ),
         (
             UncertainOptions {
                 slack_margin: f64::INFINITY,
                 ..base.clone()
             },
-            "--slack-margin",
+            "slack_margin: ",
         ),
     ];
     for (o, name) in cases {

@@ -149,9 +149,9 @@ pub fn index_series(
         for k in 0..=samples {
             let t = t0 + (t1 - t0) * k as f64 / samples as f64;
             let pose = cablerank::Pose::with_rotation(path.point_f64(t), *rotation)
-                .map_err(|e| e.to_string())?;
+                .map_err(crate::cli_message)?;
             let r = cablerank::criteria::reach(robot, &pose, &c.cables, &ropt)
-                .map_err(|e| e.to_string())?;
+                .map_err(crate::cli_message)?;
             if r.status == cablerank::Status::Valid {
                 pts.push((
                     t,

@@ -270,7 +270,7 @@ pub fn path_ranking_table(
 /// The robot and the orientation of `rank` along a path or over a surface.
 pub(crate) fn rank_robot(a: &crate::args::RankArgs) -> Result<(Robot, Rotation), String> {
     let robot = crate::load_robot_with_limits(&a.common)?;
-    let rotation = crate::rotation_arg(a.common.rpy.as_deref()).map_err(|e| e.to_string())?;
+    let rotation = crate::rotation_arg(a.common.rpy.as_deref()).map_err(crate::cli_message)?;
     Ok((robot, rotation))
 }
 
@@ -284,9 +284,9 @@ pub(crate) fn rank_one_or_all<T>(
 ) -> Result<(Vec<T>, bool), String> {
     let in_robot = |e: Error| match e {
         Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
-            format!("{}: {e}", a.common.robot)
+            format!("{}: {}", a.common.robot, crate::flag_names(e))
         }
-        _ => e.to_string(),
+        _ => crate::cli_message(e),
     };
     match &a.cc {
         Some(text) => Ok((vec![one(&parse_cc(text)?).map_err(in_robot)?], true)),
@@ -297,7 +297,7 @@ pub(crate) fn rank_one_or_all<T>(
 /// Run `cablerank rank` with a path instead of a pose.
 pub fn rank_path_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<String, String> {
     let (robot, rotation) = rank_robot(a)?;
-    let path = build_path(&a.shape).map_err(|e| e.to_string())?;
+    let path = build_path(&a.shape).map_err(crate::cli_message)?;
     if let Some(file) = &a.plot {
         check_plot(file)?;
     }

@@ -177,14 +177,14 @@ pub fn plan_cmd(a: &PlanArgs) -> Result<String, String> {
         opt.reach.tol =
             crate::parse_number("--tol", t, "a positive tolerance in metres (e.g. 1e-9)")?;
     }
-    let robot = crate::import::load_robot(&a.robot).map_err(|e| e.to_string())?;
-    let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
-    let path = build_path(&a.shape).map_err(|e| e.to_string())?;
+    let robot = crate::import::load_robot(&a.robot).map_err(crate::cli_message)?;
+    let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(crate::cli_message)?;
+    let path = build_path(&a.shape).map_err(crate::cli_message)?;
     let p = plan(&robot, &path, &rotation, &opt).map_err(|e| match e {
         Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
-            format!("{}: {e}", a.robot)
+            format!("{}: {}", a.robot, crate::flag_names(e))
         }
-        _ => e.to_string(),
+        _ => crate::cli_message(e),
     })?;
     Ok(if a.json {
         crate::json_text(&plan_json(&robot, &path, &rotation, &p))

@@ -112,15 +112,15 @@ pub fn segments_cmd(a: &SegmentsArgs) -> Result<String, String> {
     if let Some(file) = &a.plot {
         check_plot(file)?;
     }
-    let robot = Robot::load(&a.robot).map_err(|e| e.to_string())?;
-    let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
-    let path = build_path(&a.shape).map_err(|e| e.to_string())?;
+    let robot = Robot::load(&a.robot).map_err(crate::cli_message)?;
+    let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(crate::cli_message)?;
+    let path = build_path(&a.shape).map_err(crate::cli_message)?;
     let s = segments(&robot, &path, &rotation, &opts).map_err(|e| match e {
         // Where the path meets the robot: name the robot file.
         Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
-            format!("{}: {e}", a.robot)
+            format!("{}: {}", a.robot, crate::flag_names(e))
         }
-        _ => e.to_string(),
+        _ => crate::cli_message(e),
     })?;
     if let Some(file) = &a.plot {
         write_plot(file, &segments_svg(&robot, &path, &s))?;

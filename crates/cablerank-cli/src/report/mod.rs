@@ -284,7 +284,7 @@ pub fn run(a: &ReportArgs) -> Result<String, String> {
     // The pose first, so that its errors name --pose; what fails later is the path's.
     pose_geometry(&q.robot, &q.pose).map_err(|e| q.at_pose(&common, e))?;
     let path = if has_path {
-        Some(build_path(s).map_err(|e| e.to_string())?)
+        Some(build_path(s).map_err(crate::cli_message)?)
     } else {
         None
     };
@@ -292,7 +292,7 @@ pub fn run(a: &ReportArgs) -> Result<String, String> {
         |e| match e {
             // Along the path: name the robot file (as `segments` and `rank --path` do).
             Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
-                format!("{}: {e}", a.robot)
+                format!("{}: {}", a.robot, crate::flag_names(e))
             }
             _ => q.at_pose(&common, e),
         },

@@ -222,7 +222,11 @@ pub(super) fn path_section(r: &Report) -> Result<Option<Section>, Error> {
             ));
         }
         Err(e) => {
-            let _ = writeln!(h, "<p><b>No schedule:</b> {}</p>", esc(&e.to_string()));
+            let _ = writeln!(
+                h,
+                "<p><b>No schedule:</b> {}</p>",
+                esc(&crate::cli_message(e))
+            );
         }
     }
     Ok(Some(Section {

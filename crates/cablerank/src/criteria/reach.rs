@@ -75,30 +75,31 @@ pub(crate) const MIN_TOL: f64 = 1e-13;
 pub(crate) const MAX_TOL: f64 = 1.0;
 
 /// The checks shared by every distance search: a positive finite tolerance and radius, a
-/// positive box budget. Errors name the command-line options.
+/// positive box budget. Errors name the quantity (`tol`, `max_boxes`, `max_radius`); the
+/// front ends name their own flag.
 pub(crate) fn check_search(tol: f64, max_radius: Option<f64>, max_boxes: usize) -> Result<()> {
     if !(tol.is_finite() && tol > 0.0) {
         return Err(Error::argument(
-            "--tol",
+            "tol",
             format!("expected a positive tolerance in metres, found {tol}"),
         ));
     }
     if !(MIN_TOL..=MAX_TOL).contains(&tol) {
         return Err(Error::argument(
-            "--tol",
+            "tol",
             format!("expected a positive tolerance in metres between {MIN_TOL:e} (below it, rounding in double precision cannot reach it) and {MAX_TOL} m, found {tol:e}"),
         ));
     }
     if max_boxes == 0 {
         return Err(Error::argument(
-            "--max-boxes",
+            "max_boxes",
             "expected a positive number of boxes, found 0",
         ));
     }
     if let Some(r) = max_radius {
         if !(r.is_finite() && r > 0.0) {
             return Err(Error::argument(
-                "--max-radius",
+                "max_radius",
                 format!("expected a positive radius in metres, found {r}"),
             ));
         }
@@ -113,7 +114,7 @@ pub(crate) fn require_unlimited(robot: &Robot, what: &str) -> Result<()> {
         return Ok(());
     }
     Err(Error::argument(
-        "--tension-min/--tension-max",
+        "tension limits",
         format!(
             "{what} does not take tension limits into account yet: run it without limits \
              (tension min 0, no max, in the robot file and the options), or use criterion 1 at a pose"

@@ -161,7 +161,7 @@ fn half_tan(theta: f64) -> Interval {
 fn check_theta(theta: f64) -> Result<()> {
     if !(0.0..3.0).contains(&theta) {
         return Err(Error::argument(
-            "--tilt",
+            "tilt",
             format!("expected a rotation radius in radians in [0, 3), found {theta}"),
         ));
     }

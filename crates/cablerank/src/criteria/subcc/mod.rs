@@ -96,7 +96,7 @@ impl SubccOptions {
     fn check(&self) -> Result<()> {
         if !(self.radius.is_finite() && self.radius >= 0.0) {
             return Err(Error::argument(
-                "--radius",
+                "radius",
                 format!(
                     "expected a non-negative radius in metres, found {}",
                     self.radius
@@ -105,7 +105,7 @@ impl SubccOptions {
         }
         if !(self.max_rotation.is_finite() && self.max_rotation >= 0.0 && self.max_rotation < 3.0) {
             return Err(Error::argument(
-                "--max-rotation",
+                "max_rotation",
                 format!(
                     "expected an angle in radians in [0, 3), found {}",
                     self.max_rotation
@@ -114,7 +114,7 @@ impl SubccOptions {
         }
         if self.max_boxes == 0 {
             return Err(Error::argument(
-                "--max-boxes",
+                "max_boxes",
                 "expected a positive number of boxes, found 0",
             ));
         }

@@ -40,13 +40,13 @@ pub fn safe_radius(
 ) -> Result<SafeRadius> {
     if !(cap.is_finite() && cap > 0.0) {
         return Err(Error::argument(
-            "--safe-radius-cap",
+            "safe_radius_cap",
             format!("expected a positive radius in metres, found {cap}"),
         ));
     }
     if !(tol.is_finite() && tol > 0.0) {
         return Err(Error::argument(
-            "--safe-radius-tol",
+            "safe_radius_tol",
             format!("expected a positive tolerance in metres, found {tol}"),
         ));
     }

@@ -252,11 +252,7 @@ pub struct CcUncertain {
 pub type NominalFn<'a> = dyn Fn(Interval) -> Result<([Interval; 3], [Interval; 3])> + Sync + 'a;
 
 fn check_bounds(b: &Bounds, opt: &UncertainOptions) -> Result<()> {
-    for (name, v) in [
-        ("--dA", b.anchor),
-        ("--dB", b.attachment),
-        ("--drho", b.length),
-    ] {
+    for (name, v) in [("dA", b.anchor), ("dB", b.attachment), ("drho", b.length)] {
         if !(v.is_finite() && v >= 0.0) {
             return Err(Error::argument(
                 name,
@@ -266,7 +262,7 @@ fn check_bounds(b: &Bounds, opt: &UncertainOptions) -> Result<()> {
     }
     if !(opt.ball.is_finite() && opt.ball > 0.0) {
         return Err(Error::argument(
-            "--ball",
+            "ball",
             format!(
                 "expected a radius in metres, finite and > 0, found {}",
                 opt.ball
@@ -276,14 +272,14 @@ fn check_bounds(b: &Bounds, opt: &UncertainOptions) -> Result<()> {
     if let Some(r) = opt.ball_rotation {
         if !(r.is_finite() && r > 0.0 && r < 0.5) {
             return Err(Error::argument(
-                "--ball-rotation",
+                "ball_rotation",
                 format!("expected an angle bound in (0, 0.5) radians, found {r}"),
             ));
         }
     }
     if !(opt.slack_margin.is_finite() && opt.slack_margin >= 0.0) {
         return Err(Error::argument(
-            "--slack-margin",
+            "slack_margin",
             format!(
                 "expected a length in metres, finite and >= 0, found {}",
                 opt.slack_margin
@@ -291,11 +287,11 @@ fn check_bounds(b: &Bounds, opt: &UncertainOptions) -> Result<()> {
         ));
     }
     if opt.max_boxes == 0 {
-        return Err(Error::argument("--max-boxes", "expected at least 1 box"));
+        return Err(Error::argument("max_boxes", "expected at least 1 box"));
     }
     if !(opt.scale_tol.is_finite() && opt.scale_tol > 0.0 && opt.scale_tol < 1.0) {
         return Err(Error::argument(
-            "--scale-tol",
+            "scale_tol",
             format!(
                 "expected a relative precision in (0, 1), found {}",
                 opt.scale_tol
@@ -327,7 +323,7 @@ fn model<'a>(
         Some(r) => r,
         None => {
             if !(rmax > 0.0) {
-                return Err(Error::argument("--ball-rotation", "every attachment of the CC is at C, so the orientation is not determined by the lengths: give --ball-rotation"));
+                return Err(Error::argument("ball_rotation", "every attachment of the CC is at C, so the orientation is not determined by the lengths: give --ball-rotation"));
             }
             (opt.ball / rmax).min(0.49)
         }
@@ -423,7 +419,7 @@ pub fn uncertain(
     for &c in &cc {
         if !(g.rho[c - 1].inf() > opt.bounds.length) {
             return Err(Error::argument(
-                "--drho",
+                "drho",
                 format!(
                     "the length bound {} m is not smaller than the length of cable {c} ({} m)",
                     opt.bounds.length,
@@ -614,7 +610,7 @@ pub fn uncertain_along(
             &pt3(m.anchors[j]),
         );
         if !(norm3(&dn).inf() > opt.bounds.length) {
-            return Err(Error::argument("--drho", format!("the length bound {} m is not proven smaller than the length of cable {c} along the path", opt.bounds.length)));
+            return Err(Error::argument("drho", format!("the length bound {} m is not proven smaller than the length of cable {c} along the path", opt.bounds.length)));
         }
     }
     let o = decide(&m, opt.max_boxes, opt.tighten_boxes)?;
