@@ -347,7 +347,7 @@ pub struct RankArgs {
     #[command(flatten)]
     pub common: PoseArgs,
 
-    /// Along a path instead of at a pose (see src/paths.rs)
+    /// Along a path instead of at a pose (see src/paths/)
     #[command(flatten)]
     pub shape: crate::paths::PathArgs,
 

@@ -134,7 +134,7 @@ pub fn float_tensions(robot: &Robot, pos: [f64; 3], cables: &[usize]) -> Option<
 }
 
 // ---------------------------------------------------------------------------------------
-// Helpers of properties.rs / bad_input.rs / the benchmarks (independent of the core's
+// Helpers of properties/ / bad_input.rs / the benchmarks (independent of the core's
 // polynomials: everything here is built from the geometry).
 
 use cablerank::interval::{pt, Interval};
