@@ -29,7 +29,7 @@ pub(super) enum Op {
 }
 
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
-pub(super) enum Key {
+enum Key {
     Const(u64, u64, u64),
     Var(usize),
     Neg(usize),
@@ -62,11 +62,36 @@ fn key(op: &Op) -> Key {
 pub(super) struct Compiler<'a> {
     pub(super) ops: Vec<Op>,
     pub(super) cols: Vec<usize>,
-    pub(super) seen: HashMap<Key, usize>,
-    pub(super) option: &'a str,
+    seen: HashMap<Key, usize>,
+    option: &'a str,
 }
 
 impl<'a> Compiler<'a> {
+    /// An empty tape; `option` names the input in error messages.
+    pub(super) fn new(option: &'a str) -> Compiler<'a> {
+        Compiler {
+            ops: Vec::new(),
+            cols: Vec::new(),
+            seen: HashMap::new(),
+            option,
+        }
+    }
+
+    /// The program of one expression without variables (an exponent, the end of a range),
+    /// to be evaluated once.
+    pub(super) fn constant(node: &Node, option: &str) -> Result<Expr> {
+        let mut c = Compiler::new(option);
+        let root = c.compile(node)?;
+        Ok(Expr {
+            text: String::new(),
+            vars: Vec::new(),
+            ops: c.ops,
+            cols: c.cols,
+            outputs: vec![root],
+            varying: vec![false],
+        })
+    }
+
     fn push(&mut self, op: Op, col: usize) -> usize {
         let k = key(&op);
         if let Some(&i) = self.seen.get(&k) {
@@ -113,21 +138,7 @@ impl<'a> Compiler<'a> {
                     return Ok(self.push(Op::Pow(ai, bi), *col));
                 }
                 // A constant exponent: evaluate it once (rigorously).
-                let mut sub = Compiler {
-                    ops: Vec::new(),
-                    cols: Vec::new(),
-                    seen: HashMap::new(),
-                    option: self.option,
-                };
-                let root = sub.compile(b)?;
-                let prog = Expr {
-                    text: String::new(),
-                    vars: Vec::new(),
-                    ops: sub.ops,
-                    cols: sub.cols,
-                    outputs: vec![root],
-                    varying: vec![false],
-                };
+                let prog = Compiler::constant(b, self.option)?;
                 let e = prog.eval(&[]);
                 if !e.domain.is_defined() {
                     return Err(syntax(

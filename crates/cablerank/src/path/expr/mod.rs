@@ -48,7 +48,6 @@ use crate::error::{Error, Result};
 use crate::interval::{pt, Interval};
 use compile::{Compiler, Op};
 use parser::parse_nodes;
-use std::collections::HashMap;
 use std::fmt;
 
 /// The elementary functions of the language.
@@ -226,12 +225,7 @@ impl Expr {
                 ),
             ));
         }
-        let mut c = Compiler {
-            ops: Vec::new(),
-            cols: Vec::new(),
-            seen: HashMap::new(),
-            option,
-        };
+        let mut c = Compiler::new(option);
         let mut outputs = Vec::new();
         let mut varying = Vec::new();
         for (n, _) in &nodes {

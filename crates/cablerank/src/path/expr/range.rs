@@ -4,9 +4,7 @@
 use super::compile::Compiler;
 use super::lexer::syntax;
 use super::parser::parse_nodes;
-use super::Expr;
 use crate::error::{Error, Result};
-use std::collections::HashMap;
 
 /// A parameter range `a:b` (each end an expression without variables, e.g. `0:2*pi`),
 /// returned as the doubles nearest to the ends' values. The range must not be empty
@@ -49,21 +47,7 @@ fn range_ends(text: &str, option: &str, allow_point: bool) -> Result<(f64, f64)>
     }
     let mut ends = [0.0; 2];
     for (k, (node, col)) in nodes.iter().enumerate() {
-        let mut c = Compiler {
-            ops: Vec::new(),
-            cols: Vec::new(),
-            seen: HashMap::new(),
-            option,
-        };
-        let root = c.compile(node)?;
-        let prog = Expr {
-            text: String::new(),
-            vars: Vec::new(),
-            ops: c.ops,
-            cols: c.cols,
-            outputs: vec![root],
-            varying: vec![false],
-        };
+        let prog = Compiler::constant(node, option)?;
         let e = prog.eval(&[]);
         if !e.domain.is_defined() {
             return Err(syntax(
