@@ -149,10 +149,161 @@ pub fn cone_excluded_with(
     let y: Vec<f64> = (0..b.len())
         .map(|r| b[r] - (0..a.len()).map(|j| a[j][r] * t[j]).sum::<f64>())
         .collect();
-    if y.iter().all(|&v| v == 0.0) {
-        return false;
+    if y.iter().any(|&v| v != 0.0) && certify(cols, f, tmax, &y) {
+        return true;
     }
-    certify(cols, f, tmax, &y)
+    match box_farkas_vector(cols, f, tmax) {
+        Some(y) => certify(cols, f, tmax, &y),
+        None => false,
+    }
+}
+
+/// The Farkas vectors worth trying on a box (floating point, for guidance): the
+/// least-squares residual at the midpoint, and [`box_farkas_vector`].
+pub fn farkas_vectors(cols: &[Vec<Interval>], f: &[Interval], tmax: &[f64]) -> Vec<Vec<f64>> {
+    let mut out = vec![];
+    let a: Vec<Vec<f64>> = cols
+        .iter()
+        .map(|c| c.iter().map(|x| x.mid()).collect())
+        .collect();
+    let b: Vec<f64> = f.iter().map(|x| x.mid()).collect();
+    if cols.is_empty() || a.iter().flatten().chain(&b).any(|x| !x.is_finite()) {
+        return out;
+    }
+    let t = nnls(&a, &b);
+    let y: Vec<f64> = (0..b.len())
+        .map(|r| b[r] - (0..a.len()).map(|j| a[j][r] * t[j]).sum::<f64>())
+        .collect();
+    if y.iter().any(|&v| v != 0.0) {
+        out.push(y);
+    }
+    out.extend(box_farkas_vector(cols, f, tmax));
+    out
+}
+
+/// A Farkas vector optimised for the whole box (floating point, for guidance): the `y`
+/// with `|y_k| <= 1` that maximises the bound [`certify`] checks, in the interval model of
+/// the box (`sup(y . w) = y . mid(w) + |y| . rad(w)` for interval `w`),
+///
+/// `y . mid(F) - |y| . rad(F) - sum_i T_i max(0, y . mid(w_i) + |y| . rad(w_i))`
+///
+/// (a hard constraint `sup(y . w_i) <= 0` where `T_i` is infinite). A linear program in
+/// `y = y+ - y-`, `u_i >= max(0, sup(y . w_i))`. Where the least-squares residual at the
+/// midpoint leaves a column with `y . w_i` at 0 and a wide enclosure (large `T_i`), this
+/// one keeps a margin. `None` when the optimum is not positive (or the data not finite).
+pub fn box_farkas_vector(cols: &[Vec<Interval>], f: &[Interval], tmax: &[f64]) -> Option<Vec<f64>> {
+    let n = f.len();
+    let mr = |x: &Interval| -> Option<(f64, f64)> {
+        let (m, r) = (x.mid(), x.rad());
+        // a slightly wider radius, so that rounding leaves the margin on the safe side
+        (m.is_finite() && r.is_finite()).then_some((m, r * (1.0 + 1e-9) + 1e-300))
+    };
+    let fm: Vec<(f64, f64)> = f.iter().map(mr).collect::<Option<_>>()?;
+    let wm: Vec<Vec<(f64, f64)>> = cols
+        .iter()
+        .map(|c| c.iter().map(mr).collect::<Option<Vec<_>>>())
+        .collect::<Option<_>>()?;
+    // variables: y+ (n), y- (n), then u_i for every column with a finite T_i
+    let fin: Vec<usize> = (0..cols.len()).filter(|&i| tmax[i].is_finite()).collect();
+    let nv = 2 * n + fin.len();
+    let mut obj = vec![0.0; nv];
+    for k in 0..n {
+        obj[k] = fm[k].0 - fm[k].1;
+        obj[n + k] = -fm[k].0 - fm[k].1;
+    }
+    for (j, &i) in fin.iter().enumerate() {
+        obj[2 * n + j] = -tmax[i];
+    }
+    let mut rows = vec![];
+    let mut rhs = vec![];
+    for (i, w) in wm.iter().enumerate() {
+        // sup(y . w_i) <= y+ . (m + r) + y- . (r - m) <= u_i (or 0)
+        let mut r = vec![0.0; nv];
+        for k in 0..n {
+            r[k] = w[k].0 + w[k].1;
+            r[n + k] = w[k].1 - w[k].0;
+        }
+        if let Some(j) = fin.iter().position(|&x| x == i) {
+            r[2 * n + j] = -1.0;
+        }
+        rows.push(r);
+        rhs.push(0.0);
+    }
+    for k in 0..n {
+        let mut r = vec![0.0; nv];
+        r[k] = 1.0;
+        r[n + k] = 1.0;
+        rows.push(r);
+        rhs.push(1.0);
+    }
+    let (x, val) = simplex_max(&obj, &rows, &rhs)?;
+    if !(val > 0.0) {
+        return None;
+    }
+    Some((0..n).map(|k| x[k] - x[n + k]).collect())
+}
+
+/// `max c . x` subject to `A x <= b`, `x >= 0`, with `b >= 0` (the origin feasible): the
+/// dense tableau simplex with Bland's rule (no cycling), at most `50 (rows + cols)`
+/// pivots. Floating point, for guidance; `None` if unbounded or out of pivots.
+fn simplex_max(c: &[f64], a: &[Vec<f64>], b: &[f64]) -> Option<(Vec<f64>, f64)> {
+    let (m, nv) = (a.len(), c.len());
+    let w = nv + m + 1;
+    // tableau rows: constraints with slacks, then the objective row (reduced costs -c)
+    let mut t = vec![0.0; (m + 1) * w];
+    for i in 0..m {
+        t[i * w..i * w + nv].copy_from_slice(&a[i]);
+        t[i * w + nv + i] = 1.0;
+        t[i * w + w - 1] = b[i];
+    }
+    for j in 0..nv {
+        t[m * w + j] = -c[j];
+    }
+    let mut basis: Vec<usize> = (nv..nv + m).collect();
+    let eps = 1e-12;
+    for _ in 0..50 * (m + nv) {
+        let Some(e) = (0..nv + m).find(|&j| t[m * w + j] < -eps) else {
+            let mut x = vec![0.0; nv];
+            for (i, &bi) in basis.iter().enumerate() {
+                if bi < nv {
+                    x[bi] = t[i * w + w - 1];
+                }
+            }
+            return Some((x, t[m * w + w - 1]));
+        };
+        // ratio test, ties by the smallest basic index (Bland)
+        let mut leave: Option<(usize, f64)> = None;
+        for i in 0..m {
+            let aie = t[i * w + e];
+            if aie > eps {
+                let r = t[i * w + w - 1] / aie;
+                let better = match leave {
+                    None => true,
+                    Some((l, rl)) => r < rl || (r == rl && basis[i] < basis[l]),
+                };
+                if better {
+                    leave = Some((i, r));
+                }
+            }
+        }
+        let (l, _) = leave?;
+        let p = t[l * w + e];
+        for j in 0..w {
+            t[l * w + j] /= p;
+        }
+        for i in 0..=m {
+            if i != l {
+                let fct = t[i * w + e];
+                if fct != 0.0 {
+                    for j in 0..w {
+                        t[i * w + j] -= fct * t[l * w + j];
+                    }
+                }
+            }
+        }
+        basis[l] = e;
+    }
+    None
 }
 
 /// The interval check of a Farkas vector `y` (see the module doc).
@@ -160,9 +311,16 @@ pub fn certify(cols: &[Vec<Interval>], f: &[Interval], tmax: &[f64], y: &[f64]) 
     let dot = |v: &[Interval]| -> Interval {
         v.iter().zip(y).fold(pt(0.0), |s, (a, &yy)| s + *a * pt(yy))
     };
-    let mut lo = dot(f);
-    for (c, &tm) in cols.iter().zip(tmax) {
-        let s = dot(c).sup();
+    let yw: Vec<Interval> = cols.iter().map(|c| dot(c)).collect();
+    certify_dots(dot(f), &yw, tmax)
+}
+
+/// The interval check from enclosures of `y . F` and of every `y . w_i` over the box
+/// (however they were computed): `inf(y . F) - sum_i T_i max(0, sup(y . w_i)) > 0`.
+pub fn certify_dots(yf: Interval, yw: &[Interval], tmax: &[f64]) -> bool {
+    let mut lo = yf;
+    for (d, &tm) in yw.iter().zip(tmax) {
+        let s = d.sup();
         if s > 0.0 {
             if !tm.is_finite() {
                 return false;
@@ -186,6 +344,23 @@ mod tests {
         assert!((x[0] - 2.0).abs() < 1e-12 && (x[1] - 3.0).abs() < 1e-12);
         let x = nnls(&cols, &[2.0, -3.0]);
         assert!((x[0] - 2.0).abs() < 1e-12 && x[1] == 0.0);
+    }
+
+    #[test]
+    fn the_box_optimised_vector_keeps_a_margin_where_the_residual_has_none() {
+        // one column (1, 0) +- 0.01 with a large tension bound, F = (0, 1): the residual
+        // (0, 1) has y . w up to 0.01 on the box, times T = 1000 beats y . F = 1; the LP
+        // vector leans away from the column.
+        let e = iv(-0.01, 0.01);
+        let cols = vec![vec![pt(1.0) + e, e]];
+        let f = [pt(0.0), pt(1.0)];
+        assert!(!certify(&cols, &f, &[1000.0], &[0.0, 1.0]));
+        let y = box_farkas_vector(&cols, &f, &[1000.0]).unwrap();
+        assert!(certify(&cols, &f, &[1000.0], &y));
+        assert!(certify(&cols, &f, &[f64::INFINITY], &y));
+        assert!(cone_excluded(&cols, &f, &[1000.0]));
+        // inside the cone (F = (1, 0.005) is t w for some w of the box): no vector.
+        assert!(!cone_excluded(&cols, &[pt(1.0), pt(0.005)], &[1000.0]));
     }
 
     #[test]

@@ -6,7 +6,7 @@ use super::{Equilibrium, FkOptions, FkResult, FkUndecided};
 use crate::error::{Error, Result};
 use crate::interval::{iv, pt, IBox, Interval};
 use crate::robot::Robot;
-use crate::solve::cone::cone_excluded_with;
+use crate::solve::cone::{certify_dots, cone_excluded_with, farkas_vectors};
 use crate::solve::expr::{Builder, Expr, System};
 use crate::solve::hc4::{Contractor, Fixpoint, Hc4, Newton, Outcome, Sequence};
 use crate::solve::so3::{chart_quaternion, chart_rotation, rpy_deg, ChartExprs};
@@ -213,13 +213,30 @@ fn analyse(model: &Model, sh: &Shared, b: &IBox, vals: &mut Vec<Interval>) -> Op
         pt(0.0),
     ];
     let mut cols = vec![];
-    let mut downs = vec![];
+    let mut rows = vec![];
     for &i in &cand {
         let p = sh.pe.p[i].map(|e| vals[e.index()]);
         let m = sh.pe.mom[i].map(|e| vals[e.index()]);
         cols.push(vec![p[0], p[1], p[2], m[0], m[1], m[2]]);
-        downs.push(-p[2]);
+        rows.extend(sh.pe.p[i]);
+        rows.extend(sh.pe.mom[i]);
     }
+    let mut f = f;
+    rows.extend(&sh.pe.mf[..2]);
+    // Mean-value forms about the midpoint `m` of the box: for `x` in the box,
+    // `w(x) = w(m) + J(xi) (x - m)` for some `xi` in the box (componentwise), `J(xi)` in
+    // the interval Jacobian; each component is the intersection with its natural
+    // enclosure. `mv` keeps the Jacobian rows and the point values for the scalar forms.
+    let mv = mean_value(sh, b, vals, &rows);
+    for (j, col) in cols.iter_mut().enumerate() {
+        for (k, x) in col.iter_mut().enumerate() {
+            *x = tighten(*x, &mv, 6 * j + k);
+        }
+    }
+    let nf = rows.len() - 2;
+    f[3] = tighten(f[3], &mv, nf);
+    f[4] = tighten(f[4], &mv, nf + 1);
+    let downs: Vec<Interval> = cols.iter().map(|c| -c[2]).collect();
     // Vertical balance: sum_j t_j (-p_jz) = m g. When every candidate pulls up on the whole
     // box (-p_jz > 0), every term is >= 0, so t_i <= m g / inf(-p_iz) for any taut set of
     // candidates; otherwise no bound (one cable pulling down lets the others pull more).
@@ -237,6 +254,22 @@ fn analyse(model: &Model, sh: &Shared, b: &IBox, vals: &mut Vec<Interval>) -> Op
     if cone_excluded_with(&cols, &f, &tmax, &vertical()) {
         return None;
     }
+    // The same Farkas vectors with the scalar mean-value forms of `y . w_i` and `y . F`:
+    // the first-order correlations between the components (one rotation moves them all)
+    // cancel in the sum.
+    for y in farkas_vectors(&cols, &f, &tmax) {
+        let yw: Vec<Interval> = (0..cols.len())
+            .map(|j| mv.dot(&y, 6 * j, &cols[j]))
+            .collect();
+        let yf = f[..3]
+            .iter()
+            .zip(&y)
+            .fold(pt(0.0), |s, (x, &yy)| s + *x * pt(yy))
+            + mv.dot(&y[3..5], nf, &f[3..5]);
+        if certify_dots(yf, &yw, &tmax) {
+            return None;
+        }
+    }
     Some(Leaf {
         b: b.clone(),
         cand,
@@ -244,6 +277,73 @@ fn analyse(model: &Model, sh: &Shared, b: &IBox, vals: &mut Vec<Interval>) -> Op
         f,
         tmax,
     })
+}
+
+/// Point values and interval Jacobian rows of some expressions over a box, for
+/// mean-value forms about the box's midpoint.
+struct MeanValue {
+    /// `x - m` over the box, per variable.
+    dx: Vec<Interval>,
+    /// Enclosure of each expression at the midpoint.
+    at_mid: Vec<Interval>,
+    /// Interval gradient of each expression over the box.
+    jac: Vec<Vec<Interval>>,
+}
+
+fn mean_value(sh: &Shared, b: &IBox, vals: &[Interval], rows: &[Expr]) -> MeanValue {
+    let m = b.mid();
+    let jac = sh.sys.jacobian_with(vals, rows);
+    let mb: Vec<Interval> = m.iter().map(|&x| pt(x)).collect();
+    let mut vm = vec![];
+    sh.sys.eval_all(&mb, &mut vm);
+    MeanValue {
+        dx: b.0.iter().zip(&m).map(|(x, &c)| *x - pt(c)).collect(),
+        at_mid: rows.iter().map(|e| vm[e.index()]).collect(),
+        jac,
+    }
+}
+
+impl MeanValue {
+    /// Enclosure over the box of `sum_j y_j e_{r0 + j}` (the expressions `r0..r0+len(y)`):
+    /// `sum_j y_j e_j(m) + sum_k (sum_j y_j J_jk) (x_k - m_k)`, intersected with the sum of
+    /// the natural enclosures `nat`.
+    fn dot(&self, y: &[f64], r0: usize, nat: &[Interval]) -> Interval {
+        let mut v = pt(0.0);
+        let mut natural = pt(0.0);
+        for (j, &yy) in y.iter().enumerate() {
+            v += pt(yy) * self.at_mid[r0 + j];
+            natural += pt(yy) * nat[j];
+        }
+        for (k, dk) in self.dx.iter().enumerate() {
+            let g = y
+                .iter()
+                .enumerate()
+                .fold(pt(0.0), |s, (j, &yy)| s + pt(yy) * self.jac[r0 + j][k]);
+            v += g * *dk;
+        }
+        let both = v.intersection(natural);
+        if both.is_empty() {
+            natural
+        } else {
+            both
+        }
+    }
+}
+
+/// `x` (the natural enclosure of expression `r` over the box) intersected with its
+/// mean-value form.
+fn tighten(x: Interval, mv: &MeanValue, r: usize) -> Interval {
+    let v = mv
+        .dx
+        .iter()
+        .zip(&mv.jac[r])
+        .fold(mv.at_mid[r], |s, (d, g)| s + *g * *d);
+    let both = x.intersection(v);
+    if both.is_empty() {
+        x
+    } else {
+        both
+    }
 }
 
 /// The Farkas vector of the vertical balance: no cable pulling the platform up (every
