@@ -221,45 +221,53 @@ fn analyse(model: &Model, sh: &Shared, b: &IBox, vals: &mut Vec<Interval>) -> Op
         rows.extend(sh.pe.p[i]);
         rows.extend(sh.pe.mom[i]);
     }
-    let mut f = f;
-    rows.extend(&sh.pe.mf[..2]);
-    // Mean-value forms about the midpoint `m` of the box: for `x` in the box,
-    // `w(x) = w(m) + J(xi) (x - m)` for some `xi` in the box (componentwise), `J(xi)` in
-    // the interval Jacobian; each component is the intersection with its natural
-    // enclosure. `mv` keeps the Jacobian rows and the point values for the scalar forms.
-    let mv = mean_value(sh, b, vals, &rows);
-    for (j, col) in cols.iter_mut().enumerate() {
-        for (k, x) in col.iter_mut().enumerate() {
-            *x = tighten(*x, &mv, 6 * j + k);
-        }
-    }
-    let nf = rows.len() - 2;
-    f[3] = tighten(f[3], &mv, nf);
-    f[4] = tighten(f[4], &mv, nf + 1);
-    let downs: Vec<Interval> = cols.iter().map(|c| -c[2]).collect();
-    // Vertical balance: sum_j t_j (-p_jz) = m g. When every candidate pulls up on the whole
-    // box (-p_jz > 0), every term is >= 0, so t_i <= m g / inf(-p_iz) for any taut set of
-    // candidates; otherwise no bound (one cable pulling down lets the others pull more).
-    let all_up = downs.iter().all(|d| d.inf() > 0.0);
-    let tmax: Vec<f64> = downs
-        .iter()
-        .map(|&d| {
-            if all_up {
-                (model.weight / d).sup()
-            } else {
-                f64::INFINITY
-            }
-        })
-        .collect();
+    // First the natural enclosures (cheap); then, on the boxes they leave, the mean-value
+    // forms.
+    let tmax = tension_bounds(model, &cols);
     if cone_excluded_with(&cols, &f, &tmax, &vertical()) {
         return None;
     }
-    // The same Farkas vectors with the scalar mean-value forms of `y . w_i` and `y . F`:
-    // the first-order correlations between the components (one rotation moves them all)
-    // cancel in the sum.
-    for y in farkas_vectors(&cols, &f, &tmax) {
-        let yw: Vec<Interval> = (0..cols.len())
-            .map(|j| mv.dot(&y, 6 * j, &cols[j]))
+    let mut f = f;
+    let nf = rows.len();
+    rows.extend(&sh.pe.mf[..2]);
+    rows.extend(cand.iter().map(|&i| sh.pe.len2[i]));
+    // Mean-value forms about the midpoint `m` of the box: for `x` in the box,
+    // `e(x) = e(m) + grad e(xi) . (x - m)` for some `xi` in the box, `grad e(xi)` in the
+    // interval Jacobian; each is intersected with the natural enclosure. `mv` keeps the
+    // Jacobian rows and the point values (rows: the candidates' wrenches, 6 each, the
+    // moment of gravity, 2, the candidates' length inequalities).
+    let mv = mean_value(sh, b, vals, &rows);
+    // A candidate whose length inequality is proven strict on the box is slack there.
+    let keep: Vec<usize> = (0..cand.len())
+        .filter(|&j| tighten(vals[sh.pe.len2[cand[j]].index()], &mv, nf + 2 + j).sup() >= 0.0)
+        .collect();
+    if keep.is_empty() {
+        return None;
+    }
+    let cand: Vec<usize> = keep.iter().map(|&j| cand[j]).collect();
+    let cols: Vec<Vec<Interval>> = keep
+        .iter()
+        .map(|&j| {
+            cols[j]
+                .iter()
+                .enumerate()
+                .map(|(k, x)| tighten(*x, &mv, 6 * j + k))
+                .collect()
+        })
+        .collect();
+    f[3] = tighten(f[3], &mv, nf);
+    f[4] = tighten(f[4], &mv, nf + 1);
+    let tmax = tension_bounds(model, &cols);
+    // The Farkas vectors with the scalar mean-value forms of `y . w_i` and `y . F` (each
+    // within the componentwise bound): the first-order correlations between the
+    // components (one rotation moves them all) cancel in the sum.
+    let mut ys = vertical().to_vec();
+    ys.extend(farkas_vectors(&cols, &f, &tmax));
+    for y in ys {
+        let yw: Vec<Interval> = keep
+            .iter()
+            .zip(&cols)
+            .map(|(&j, col)| mv.dot(&y, 6 * j, col))
             .collect();
         let yf = f[..3]
             .iter()
@@ -344,6 +352,22 @@ fn tighten(x: Interval, mv: &MeanValue, r: usize) -> Interval {
     } else {
         both
     }
+}
+
+/// Vertical balance: `sum_j t_j (-p_jz) = m g`. When every candidate pulls up on the whole
+/// box (`-p_jz > 0`), every term is `>= 0`, so `t_i <= m g / inf(-p_iz)` for any taut set
+/// of candidates; otherwise no bound (one cable pulling down lets the others pull more).
+fn tension_bounds(model: &Model, cols: &[Vec<Interval>]) -> Vec<f64> {
+    let all_up = cols.iter().all(|c| c[2].sup() < 0.0);
+    cols.iter()
+        .map(|c| {
+            if all_up {
+                (model.weight / -c[2]).sup()
+            } else {
+                f64::INFINITY
+            }
+        })
+        .collect()
 }
 
 /// The Farkas vector of the vertical balance: no cable pulling the platform up (every
