@@ -4,8 +4,11 @@
 //! Farkas' lemma: `F` is not in the cone of the `w_i` iff some `y` has `y . w_i <= 0` for
 //! every `i` and `y . F > 0`. Floating point picks `y`: the residual `y = F - W t*` of the
 //! non-negative least-squares solution `t*` at the box's midpoint (Lawson–Hanson; its
-//! optimality conditions give `W^T y <= 0` and `y . F = |y|^2`). The conclusion is drawn
-//! with intervals only: for every `X` in the box and every `t` in `[0, T]`,
+//! optimality conditions give `W^T y <= 0` and `y . F = |y|^2`), and when that one fails,
+//! the `y` a small linear program optimises for the whole box ([`box_farkas_vector`]: the
+//! residual has `y . w_i = 0` on the columns it uses, so any width of their enclosures
+//! defeats it). The conclusion is drawn with intervals only: for every `X` in the box and
+//! every `t` in `[0, T]`,
 //!
 //! `y . (F(X) - sum t_i w_i(X)) >= inf(y . F) - sum_i T_i max(0, sup(y . w_i))`,
 //!

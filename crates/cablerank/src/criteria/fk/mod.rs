@@ -23,6 +23,11 @@
 //!    a Farkas certificate ([`crate::solve::cone`]) proves that gravity is not a
 //!    non-negative combination of the candidates' wrenches anywhere in the box (the tensions
 //!    bounded by the vertical balance). Such boxes hold no equilibrium of any taut set.
+//!    The natural interval enclosures are tried first; on the boxes they leave, the
+//!    wrenches, the moment of gravity and the length inequalities get mean-value forms
+//!    about the box's midpoint (interval Jacobian), a candidate proven slack by its form is
+//!    dropped, and each Farkas vector `y` is checked on the mean-value form of the scalar
+//!    `y . w_i` (the first-order correlations between the components cancel there).
 //! 2. **Per taut set**: on each leaf box, every `S ⊆ P` (`|S| <= 6`) whose own cone test
 //!    fails goes to the general solver (`solve::solver`: HC4, Krawczyk, bisection) on the
 //!    system above; a solution is a Krawczyk box with exactly one zero, every tension proven
