@@ -4,7 +4,7 @@
 use super::stability::stability;
 use super::{Equilibrium, FkOptions, FkResult, FkUndecided};
 use crate::error::{Error, Result};
-use crate::interval::{iv, pt, IBox, Interval};
+use crate::interval::{float_inverse, iv, pt, IBox, Interval};
 use crate::robot::Robot;
 use crate::solve::cone::{certify_dots, cone_excluded_with, farkas_vectors};
 use crate::solve::expr::{Builder, Expr, System};
@@ -478,9 +478,19 @@ fn prune(
     (leaves, boxes)
 }
 
-/// The system of taut set `mask` (bit `i`: cable `i + 1`) in chart `chart`; variables
+/// The system of a taut set with the handles of its wrench columns and of the moment of
+/// gravity (for [`TensionContractor`]).
+pub(super) struct TautSystem {
+    pub sys: System,
+    /// Per taut cable, `(p_i, (R B_i) x (c - a_i))`.
+    cols: Vec<[Expr; 6]>,
+    mf: [Expr; 3],
+    weight: Interval,
+}
+
+/// The system of taut set `kept` (cable indices from 0) in chart `chart`; variables
 /// `(c, v, t)`.
-pub(super) fn taut_system(model: &Model, chart: usize, kept: &[usize]) -> System {
+pub(super) fn taut_system(model: &Model, chart: usize, kept: &[usize]) -> TautSystem {
     let n = 6 + kept.len();
     let mut b = Builder::new(n);
     let pe = model.pose_exprs(&mut b, chart);
@@ -510,12 +520,144 @@ pub(super) fn taut_system(model: &Model, chart: usize, kept: &[usize]) -> System
         .map(|i| pe.len2[i])
         .collect();
     ineqs.extend(pe.orient);
-    b.system(eqs, ineqs)
+    let cols = kept
+        .iter()
+        .map(|&i| {
+            let (p, m) = (pe.p[i], pe.mom[i]);
+            [p[0], p[1], p[2], m[0], m[1], m[2]]
+        })
+        .collect();
+    TautSystem {
+        sys: b.system(eqs, ineqs),
+        cols,
+        mf: pe.mf,
+        weight: model.weight,
+    }
+}
+
+/// The equilibrium of a taut set is linear in the tensions: `W(x) t = F(x)` (`W` the
+/// `6 x k` wrench columns, `F` gravity's wrench). On a box, with `W` and `F` enclosed over
+/// its poses and `P` a float left inverse of `mid W` (a preconditioner, nothing concluded
+/// from it): every solution has `t = P F - (P W - I) t` (Gauss–Seidel, each `t_j` narrowed in
+/// turn), and `y . (W t - F) = 0` for every `y`, here the rows of `I - mid W P` (the
+/// directions `mid W` cannot reach): when `0` is outside its enclosure with the narrowed
+/// `t`, the box holds no solution. HC4 alone leaves the tensions at their whole range
+/// (products `t_i p_i` of wide factors), and Krawczyk then fails on the wide Jacobian.
+struct TensionContractor<'a> {
+    ts: &'a TautSystem,
+    vals: Vec<Interval>,
+}
+
+impl Contractor for TensionContractor<'_> {
+    fn contract(&mut self, b: &mut IBox) -> Outcome {
+        let ts = self.ts;
+        let k = ts.cols.len();
+        ts.sys.eval_all(&b.0, &mut self.vals);
+        let w: Vec<Vec<Interval>> = ts
+            .cols
+            .iter()
+            .map(|c| c.iter().map(|e| self.vals[e.index()]).collect())
+            .collect();
+        let f = [
+            pt(0.0),
+            pt(0.0),
+            -ts.weight,
+            self.vals[ts.mf[0].index()],
+            self.vals[ts.mf[1].index()],
+            self.vals[ts.mf[2].index()],
+        ];
+        if w.iter()
+            .flatten()
+            .chain(&f)
+            .any(|x| !x.is_common_interval())
+        {
+            return Outcome::Nonempty;
+        }
+        let m: Vec<Vec<f64>> = w
+            .iter()
+            .map(|c| c.iter().map(|x| x.mid()).collect())
+            .collect();
+        let g: Vec<Vec<f64>> = (0..k)
+            .map(|a| {
+                (0..k)
+                    .map(|c| m[a].iter().zip(&m[c]).map(|(x, y)| x * y).sum())
+                    .collect()
+            })
+            .collect();
+        let Some(gi) = float_inverse(&g) else {
+            return Outcome::Nonempty;
+        };
+        // P = (M^T M)^-1 M^T, k x 6
+        let pm: Vec<Vec<f64>> = (0..k)
+            .map(|j| {
+                (0..6)
+                    .map(|r| (0..k).map(|l| gi[j][l] * m[l][r]).sum())
+                    .collect()
+            })
+            .collect();
+        let mut t: Vec<Interval> = (0..k).map(|j| b.0[6 + j]).collect();
+        // y = M (M^T M)^-1 1 has y . mid w_l = 1 for every l: where every `y . w_l > 0` on the
+        // box, `y . F = sum_l (y . w_l) t_l` with `t >= 0` bounds each `t_l` above.
+        let y: Vec<f64> = (0..6).map(|r| (0..k).map(|j| pm[j][r]).sum()).collect();
+        let dot = |v: &[Interval], y: &[f64]| {
+            v.iter().zip(y).fold(pt(0.0), |s, (x, &yy)| s + *x * pt(yy))
+        };
+        let yw: Vec<Interval> = w.iter().map(|c| dot(c, &y)).collect();
+        if yw.iter().all(|x| x.inf() > 0.0) {
+            let yf = dot(&f, &y);
+            for l in 0..k {
+                let rest = (0..k)
+                    .filter(|&o| o != l)
+                    .fold(pt(0.0), |s, o| s + yw[o] * pt(t[o].inf().max(0.0)));
+                let hi = ((yf - rest) / yw[l]).sup();
+                if hi < t[l].inf() {
+                    return Outcome::Empty;
+                }
+                if hi < t[l].sup() {
+                    t[l] = iv(t[l].inf(), hi);
+                }
+            }
+        }
+        for _ in 0..2 {
+            for j in 0..k {
+                let mut v = (0..6).fold(pt(0.0), |s, r| s + pt(pm[j][r]) * f[r]);
+                for l in 0..k {
+                    let pw = (0..6).fold(pt(0.0), |s, r| s + pt(pm[j][r]) * w[l][r]);
+                    let a = if l == j { pw - pt(1.0) } else { pw };
+                    v -= a * t[l];
+                }
+                t[j] = t[j].intersection(v);
+                if t[j].is_empty() {
+                    return Outcome::Empty;
+                }
+            }
+        }
+        for r in 0..6 {
+            // y = row r of I - M P
+            let y: Vec<f64> = (0..6)
+                .map(|s| {
+                    let mp: f64 = (0..k).map(|l| m[l][r] * pm[l][s]).sum();
+                    if r == s {
+                        1.0 - mp
+                    } else {
+                        -mp
+                    }
+                })
+                .collect();
+            let res = (0..k).fold(-dot(&f, &y), |s, l| s + dot(&w[l], &y) * t[l]);
+            if !res.contains(0.0) {
+                return Outcome::Empty;
+            }
+        }
+        b.0[6..6 + k].copy_from_slice(&t);
+        Outcome::Nonempty
+    }
 }
 
 /// Run the general solver on `cells` of `sys` (first 6 variables the pose).
 fn run_solver(
     sys: &System,
+    tension: Option<&TautSystem>,
     domain: IBox,
     cells: Vec<IBox>,
     weights: &[f64],
@@ -531,10 +673,12 @@ fn run_solver(
             }
         })
         .collect();
-    let ctc = Sequence(vec![
-        Box::new(Fixpoint::new(Hc4::new(sys))),
-        Box::new(Newton::new(sys, ceil)),
-    ]);
+    let mut steps: Vec<Box<dyn Contractor + '_>> = vec![Box::new(Fixpoint::new(Hc4::new(sys)))];
+    if let Some(ts) = tension {
+        steps.push(Box::new(TensionContractor { ts, vals: vec![] }));
+    }
+    steps.push(Box::new(Newton::new(sys, ceil)));
+    let ctc = Sequence(steps);
     let scale: Vec<f64> = (0..n)
         .map(|k| {
             if k < 6 {
@@ -651,14 +795,21 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
                 }
                 let idx: Vec<usize> = (0..c).filter(|j| sub & (1 << j) != 0).collect();
                 let cols: Vec<Vec<Interval>> = idx.iter().map(|&j| leaf.cols[j].clone()).collect();
-                let tm: Vec<f64> = idx.iter().map(|&j| leaf.tmax[j]).collect();
+                // The vertical balance of this set alone (its cables may all pull up where
+                // some other candidate does not): the smaller bound of the two.
+                let own = tension_bounds(&model, &cols);
+                let tm: Vec<f64> = idx
+                    .iter()
+                    .zip(&own)
+                    .map(|(&j, &o)| leaf.tmax[j].min(o))
+                    .collect();
                 if cone_excluded_with(&cols, &leaf.f, &tm, &vertical()) {
                     continue;
                 }
                 let mask: u32 = idx.iter().map(|&j| 1u32 << leaf.cand[j]).sum();
                 let mut cell = leaf.b.clone();
-                for &j in &idx {
-                    cell.0.push(iv(0.0, tm_or(leaf.tmax[j])));
+                for &t in &tm {
+                    cell.0.push(iv(0.0, tm_or(t)));
                 }
                 cells.entry(mask).or_default().push(cell);
                 leaf_of.entry(mask).or_default().push(li);
@@ -679,7 +830,8 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
             }
             let kept = mask_cables(mask);
             let taut: Vec<usize> = kept.iter().map(|i| i + 1).collect();
-            let sys = taut_system(&model, chart, &kept);
+            let ts = taut_system(&model, chart, &kept);
+            let sys = &ts.sys;
             let mut domain = IBox(vec![
                 sbox[0],
                 sbox[1],
@@ -695,7 +847,7 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
                 domain.0.push(iv(0.0, hi));
             }
             res.set_runs += 1;
-            let r = run_solver(&sys, domain, cs, &weights, &budget);
+            let r = run_solver(sys, Some(&ts), domain, cs, &weights, &budget);
             budget.boxes += r.boxes;
             for u in &r.undecided {
                 let zero = matches!(u.reason, Reason::DomainBoundary | Reason::Inequality { .. });
@@ -913,7 +1065,7 @@ pub fn fk_geometric(
                 .push(undecided_of(chart, None, &cell, &r.describe()));
             continue;
         }
-        let r = run_solver(&sys, domain, vec![cell], &weights, &budget);
+        let r = run_solver(&sys, None, domain, vec![cell], &weights, &budget);
         budget.boxes += r.boxes;
         for u in &r.undecided {
             out.undecided
