@@ -1,0 +1,283 @@
+//! The search of criterion 1 over a carrier (a path or a surface), per CC: the conditions
+//! nearest first by their floating-point guess, each capped at the best certified upper
+//! bound so far (the cross-condition pruning), the argmin enclosure as the hull of the boxes
+//! left open for the limiting condition and of the witness's parameter.
+//! May depend on: `interval`, `solve`, `robot`, `statics`, `criteria`.
+
+use super::problem::{Carrier, ParamWitness, ZeroDistance};
+use crate::criteria::reach::condition_fields;
+use crate::criteria::Enclosure;
+use crate::interval::{iv, pt, IBox, IVec3, Interval};
+use crate::robot::Robot;
+use crate::solve::{minimize, MinOptions, RunStatus};
+use crate::statics::{cc_polynomials, Condition, Rotation};
+
+/// The distance from a carrier to one zero set.
+#[derive(Debug, Clone)]
+pub(in crate::criteria) struct ParamConditionReach<const N: usize> {
+    pub condition: Condition,
+    pub distance: Enclosure,
+    pub witness: Option<ParamWitness<N>>,
+    /// Enclosure of the parameters where the minimum is reached (when `hi` is known).
+    pub argmin: Option<[(f64, f64); N]>,
+    pub certified: bool,
+    pub reason: Option<String>,
+    pub boxes: usize,
+}
+
+/// Criterion 1 over a carrier for one CC (every determinant of it already proven of constant
+/// sign on the carrier).
+#[derive(Debug, Clone)]
+pub(in crate::criteria) struct ParamReach<const N: usize> {
+    /// Tension conditions in the order of the cables, then the singularity.
+    pub conditions: Vec<ParamConditionReach<N>>,
+    pub index: Enclosure,
+    /// Enclosure of the parameters, the condition, and whether it is certainly the one.
+    #[allow(clippy::type_complexity)]
+    pub argmin: Option<([(f64, f64); N], Condition, bool)>,
+    pub witness: Option<ParamWitness<N>>,
+    pub certified: bool,
+    pub reason: Option<String>,
+}
+
+/// Enclosure of the carrier's positions `c(box) - c0`, on `n` sub-intervals per parameter.
+fn carrier_hull<C: Carrier<N>, const N: usize>(carrier: &C, c0: [f64; 3], n: usize) -> IVec3 {
+    let ranges = carrier.ranges();
+    let cuts = |k: usize| -> Vec<(f64, f64)> {
+        let (t0, t1) = ranges[k];
+        if t0 == t1 {
+            return vec![(t0, t1)];
+        }
+        (0..n)
+            .map(|i| {
+                let a = if i == 0 {
+                    t0
+                } else {
+                    t0 + (t1 - t0) * i as f64 / n as f64
+                };
+                let b = if i + 1 == n {
+                    t1
+                } else {
+                    t0 + (t1 - t0) * (i + 1) as f64 / n as f64
+                };
+                (a, b)
+            })
+            .collect()
+    };
+    let mut cells: Vec<[Interval; N]> = vec![[pt(0.0); N]];
+    for k in 0..N {
+        let c = cuts(k);
+        cells = cells
+            .iter()
+            .flat_map(|p| {
+                c.iter().map(move |&(a, b)| {
+                    let mut q = *p;
+                    q[k] = iv(a, b);
+                    q
+                })
+            })
+            .collect();
+    }
+    let mut h = [Interval::EMPTY; 3];
+    for cell in &cells {
+        let c = carrier.value(cell);
+        for l in 0..3 {
+            h[l] = h[l].convex_hull(c[l] - pt(c0[l]));
+        }
+    }
+    h
+}
+
+struct Outcome<const N: usize> {
+    enc: Enclosure,
+    witness: Option<ParamWitness<N>>,
+    argmin: Option<[(f64, f64); N]>,
+    certified: bool,
+    reason: Option<String>,
+    boxes: usize,
+}
+
+fn distance<C: Carrier<N>, const N: usize>(
+    problem: &ZeroDistance<C, N>,
+    hull: &IVec3,
+    inc: Option<(f64, ParamWitness<N>)>,
+    rmax: f64,
+    cap: f64,
+    tol: f64,
+    max_boxes: usize,
+) -> Outcome<N> {
+    let ub = inc.as_ref().map(|w| w.0).unwrap_or(cap).min(cap);
+    let mut parts: Vec<Interval> = problem.ranges.iter().map(|&(a, b)| iv(a, b)).collect();
+    parts.extend((0..3).map(|l| hull[l] + iv(-ub, ub)));
+    let res = minimize(
+        problem,
+        IBox(parts),
+        inc,
+        MinOptions {
+            tol,
+            cap,
+            max_boxes,
+        },
+    );
+    let (hi, witness) = match res.hi {
+        Some((h, w)) => (Some(h), Some(w)),
+        None => (None, None),
+    };
+    let enc = Enclosure {
+        lo: res.lo.max(0.0),
+        hi,
+    };
+    let certified = match hi {
+        Some(h) => h - res.lo <= tol,
+        None => res.lo >= cap,
+    };
+    // Every minimiser with objective below hi lies in an open box; one with objective hi
+    // is the witness's own point.
+    let argmin = witness.as_ref().map(|w| {
+        std::array::from_fn(|k| match &res.open_hull {
+            Some(b) => (b.0[k].inf().min(w.p[k]), b.0[k].sup().max(w.p[k])),
+            None => (w.p[k], w.p[k]),
+        })
+    });
+    let reason = if certified {
+        if hi.is_none() && cap < rmax {
+            Some(format!("not searched beyond {cap:.10} m, the index's certified upper bound: only r >= lo is proven"))
+        } else {
+            None
+        }
+    } else {
+        Some(match res.status {
+            RunStatus::BoxLimit => format!("box budget of {max_boxes} exhausted before reaching the tolerance"),
+            RunStatus::Unresolved => "boxes around a degenerate point could not be decided at this precision".into(),
+            RunStatus::Complete => "no certified zero found to close the enclosure (tangential zero without sign change?)".into(),
+        })
+    };
+    Outcome {
+        enc,
+        witness,
+        argmin,
+        certified,
+        reason,
+        boxes: res.boxes,
+    }
+}
+
+/// Criterion 1 over `carrier` for the CC `cables`, every determinant of which is proven of
+/// constant sign on the carrier: one branch and bound per condition, nearest first (by the
+/// floating-point guess), each capped at the index's best certified upper bound so far.
+/// `c0` is the expansion point of the polynomials.
+#[allow(clippy::too_many_arguments)]
+pub(in crate::criteria) fn carrier_reach<C: Carrier<N>, const N: usize>(
+    robot: &Robot,
+    carrier: &C,
+    rotation: &Rotation,
+    c0: [f64; 3],
+    cables: &[usize],
+    rmax: f64,
+    tol: f64,
+    max_boxes: usize,
+) -> ParamReach<N> {
+    let polys = cc_polynomials(robot, rotation, c0, cables);
+    let hull = carrier_hull(carrier, c0, if N == 1 { 64 } else { 12 });
+    // The conditions of the pose case: each tension reaching its minimum (and its maximum,
+    // when it has one), then the singularity.
+    let items = condition_fields(robot, &polys);
+    let final_width = tol * 0.05;
+    type Prepared<'p, C, const N: usize> = (
+        Condition,
+        ZeroDistance<'p, C, N>,
+        Option<(f64, ParamWitness<N>)>,
+    );
+    let prepared: Vec<Prepared<C, N>> = items
+        .into_iter()
+        .map(|it| {
+            let pr = ZeroDistance::new(carrier, c0, it.field, final_width);
+            let inc = pr.initial_witness(rmax, tol);
+            (it.condition, pr, inc)
+        })
+        .collect();
+    let mut order: Vec<usize> = (0..prepared.len()).collect();
+    order.sort_by(|&a, &b| {
+        let ha = prepared[a].2.as_ref().map(|w| w.0).unwrap_or(f64::INFINITY);
+        let hb = prepared[b].2.as_ref().map(|w| w.0).unwrap_or(f64::INFINITY);
+        ha.total_cmp(&hb)
+    });
+    let mut results: Vec<Option<ParamConditionReach<N>>> = vec![None; prepared.len()];
+    let mut index_hi = rmax;
+    for k in order {
+        let (cond, pr, inc) = &prepared[k];
+        let out = distance(
+            pr,
+            &hull,
+            inc.clone(),
+            rmax,
+            index_hi.min(rmax),
+            tol,
+            max_boxes,
+        );
+        if let Some(h) = out.enc.hi {
+            index_hi = index_hi.min(h);
+        }
+        results[k] = Some(ParamConditionReach {
+            condition: *cond,
+            distance: out.enc,
+            witness: out.witness,
+            argmin: out.argmin,
+            certified: out.certified,
+            reason: out.reason,
+            boxes: out.boxes,
+        });
+    }
+    let conditions: Vec<ParamConditionReach<N>> = results.into_iter().flatten().collect();
+    let lo = conditions
+        .iter()
+        .map(|c| c.distance.lo)
+        .fold(f64::INFINITY, f64::min);
+    let mut best: Option<&ParamConditionReach<N>> = None;
+    for c in &conditions {
+        if let Some(h) = c.distance.hi {
+            if best
+                .and_then(|b| b.distance.hi)
+                .map(|x| h < x)
+                .unwrap_or(true)
+            {
+                best = Some(c);
+            }
+        }
+    }
+    let hi = best.and_then(|b| b.distance.hi);
+    let argmin = best.and_then(|b| {
+        let a = b.argmin?;
+        let h = b.distance.hi?;
+        let others_farther = conditions
+            .iter()
+            .filter(|c| c.condition != b.condition)
+            .all(|c| c.distance.lo >= h);
+        Some((a, b.condition, others_farther))
+    });
+    let witness = best.and_then(|b| b.witness.clone());
+    let index = Enclosure {
+        lo: lo.min(hi.unwrap_or(f64::INFINITY)),
+        hi,
+    };
+    let certified = match hi {
+        Some(h) => h - index.lo <= tol,
+        None => index.lo >= rmax,
+    };
+    let reason = if certified {
+        None
+    } else {
+        conditions
+            .iter()
+            .find(|c| !c.certified)
+            .and_then(|c| c.reason.clone())
+    };
+    ParamReach {
+        conditions,
+        index,
+        argmin,
+        witness,
+        certified,
+        reason,
+    }
+}
