@@ -1,9 +1,10 @@
 //! The largest radius for which a CC is safe ([`SafeRadius`]), enclosed by bisection on the
-//! radius between proven verdicts of criterion 2.
-//! May depend on: `error`, `robot`, `statics`.
+//! radius between proven verdicts of criterion 2 ([`threshold`]).
+//! May depend on: `error`, `solve`, `robot`, `statics`.
 
 use super::{subcc, CcSubcc, SubccOptions, Verdict};
 use crate::error::{Error, Result};
+use crate::solve::monotone::{threshold, MonotoneOptions, Proven};
 use crate::robot::Robot;
 use crate::statics::Pose;
 
@@ -60,42 +61,65 @@ pub fn safe_radius(
             .map(|s| s.distance.sup())
             .min_by(|a, b| a.total_cmp(b))
     };
-    let mut runs = 1;
-    let first = run(cap)?;
-    let mut lo = 0.0;
+    // Bisection on the monotone proven verdict (safe at `r` implies safe at every smaller
+    // radius): `threshold` tries the cap first, then halves between the largest safe radius
+    // and the smallest one not proven safe. An unsafe run bounds the search by the largest
+    // distance of its solution (`hi` keeps that distance, the search `min(h, r)`); an error
+    // stops the search (bound -inf) and is returned.
     let mut hi: Option<f64> = None;
     let mut reason = None;
-    match first.verdict {
-        Verdict::Safe => {
-            return Ok(SafeRadius {
-                lo: cap,
-                hi: None,
-                cap,
-                certified: true,
-                runs,
-                reason: None,
-            })
-        }
-        Verdict::Unsafe => hi = closest(&first),
-        Verdict::Undecided => reason = Some(format!("undecided at radius {cap}")),
+    let mut error = None;
+    let t = threshold(
+        &MonotoneOptions {
+            start: cap,
+            cap,
+            growth: 1.0,
+            abs_tol: tol,
+            rel_tol: 0.0,
+            floor: 0.0,
+            max_evals: 64,
+        },
+        |r| match run(r) {
+            Err(e) => {
+                error = Some(e);
+                Proven::No {
+                    bound: f64::NEG_INFINITY,
+                }
+            }
+            Ok(c) => match c.verdict {
+                Verdict::Safe => Proven::Yes,
+                Verdict::Unsafe => match closest(&c) {
+                    Some(h) => {
+                        hi = Some(hi.map_or(h, |x: f64| x.min(h)));
+                        Proven::No { bound: h }
+                    }
+                    // At the cap without a solution: the search stays below the cap.
+                    None if r == cap => Proven::No { bound: cap },
+                    None => {
+                        hi = Some(hi.map_or(r, |x: f64| x.min(r)));
+                        Proven::No { bound: r }
+                    }
+                },
+                Verdict::Undecided => {
+                    reason = Some(format!("undecided at radius {r}"));
+                    Proven::Unknown
+                }
+            },
+        },
+    );
+    if let Some(e) = error {
+        return Err(e);
     }
-    let mut upper = hi.unwrap_or(cap);
-    while upper - lo > tol && runs < 64 {
-        let r = 0.5 * (lo + upper);
-        runs += 1;
-        let c = run(r)?;
-        match c.verdict {
-            Verdict::Safe => lo = r,
-            Verdict::Unsafe => {
-                let h = closest(&c).unwrap_or(r);
-                hi = Some(hi.map_or(h, |x: f64| x.min(h)));
-                upper = h.min(r);
-            }
-            Verdict::Undecided => {
-                reason = Some(format!("undecided at radius {r}"));
-                upper = r;
-            }
-        }
+    let (lo, runs) = (t.lo, t.evaluations);
+    if t.evaluations == 1 && lo == cap {
+        return Ok(SafeRadius {
+            lo: cap,
+            hi: None,
+            cap,
+            certified: true,
+            runs,
+            reason: None,
+        });
     }
     let certified = hi.map(|h| h - lo <= tol).unwrap_or(false);
     if !certified && reason.is_none() {
