@@ -1,5 +1,5 @@
 //! The certified machinery, knowing nothing of robots: polynomial enclosures, the Krawczyk
-//! operator (also parametric, with epsilon-inflation), the bisection on a monotone proven verdict, the best-first branch-and-bound driver, and the general solver of systems of
+//! operator (also parametric, with epsilon-inflation), the bisection on a monotone proven verdict and of a stretch on proven signs, the best-first branch-and-bound driver, and the general solver of systems of
 //! equations and inequalities (expression graphs, HC4 contraction, Krawczyk proofs,
 //! smear bisection), quaternion charts of SO(3), Farkas cone exclusion and second-order jets.
 //! Each result carries its certificate status. May depend on: `interval`.
@@ -16,6 +16,7 @@ pub mod param_krawczyk;
 pub mod poly;
 pub mod so3;
 pub mod solver;
+pub mod stretch;
 
 pub use bnb::{minimize, MinOptions, MinProblem, MinResult, Processed, RunStatus, Step};
 pub use expr::{Builder, Expr, System};
@@ -28,3 +29,4 @@ pub use solver::{
     Bisector, LargestFirst, Reason, Smear, Solution, SolveResult, SolveStatus, Solver,
     SolverOptions, Undecided,
 };
+pub use stretch::{narrow_sign_change, shrink_stretch, StretchTest};

@@ -5,11 +5,12 @@
 //!
 //! What is proven: every zero of the determinant in the monotone box lies in the recorded
 //! event; a `Crossing { simple: true }` event has proven opposite signs at its ends.
-//! May depend on: `interval`, `criteria`.
+//! May depend on: `interval`, `solve`, `criteria`.
 
 use super::enclose::{enclose, FEnc, Probe};
 use super::search::{Event, EventKind, Pending, Work};
 use crate::interval::{iv, pt, sign};
+use crate::solve::narrow_sign_change;
 
 impl Work<'_> {
     /// `f_d` is strictly monotone on `mono = [lo, hi]` (its derivative enclosure `e.fp`
@@ -84,23 +85,8 @@ impl Work<'_> {
         match (slo, shi) {
             (Some(x), Some(y)) if x != y => {
                 // Bisection on proven signs: the sign change stays between lo and hi.
-                // When the sign at the middle is within rounding of 0, a point a quarter
-                // away still halves the stretch on one side.
-                'bisect: while hi - lo > self.tol {
-                    for frac in [0.5, 0.25, 0.75] {
-                        let m = lo + frac * (hi - lo);
-                        if !(m > lo && m < hi) {
-                            break 'bisect;
-                        }
-                        match self.sign_at(d, m) {
-                            Some(s) if s == x => lo = m,
-                            Some(_) => hi = m,
-                            None => continue,
-                        }
-                        continue 'bisect;
-                    }
-                    break;
-                }
+                let tol = self.tol;
+                (lo, hi) = narrow_sign_change(lo, hi, x, tol, |m| self.sign_at(d, m));
                 self.events[d].push(Event { lo, hi, kind: EventKind::Crossing { simple: true } });
             }
             // Monotone with the same sign at both ends: no zero.

@@ -6,13 +6,14 @@
 //! of the functions not yet decided on it, and a function is dropped from a box only when 0
 //! is proven outside its enclosure there, so no zero is missed. The events recorded per
 //! determinant (certified crossings, undecided stretches) enclose all its zeros.
-//! May depend on: `interval`, `statics`, `criteria`, `path`.
+//! May depend on: `interval`, `solve`, `statics`, `criteria`, `path`.
 
 use super::direct::DirectGeometry;
 use super::enclose::{enclose, enclose_on_box, Probe};
 use crate::criteria::limits_path::{direct_sign, status_with_wants, CcFunction};
 use crate::interval::{iv, pt, sign, Interval};
 use crate::path::Path;
+use crate::solve::{shrink_stretch, StretchTest};
 use crate::statics::Status;
 
 /// One of the functions of every CC (its 7 determinants without limits).
@@ -228,28 +229,18 @@ impl<'a> Work<'a> {
     /// position in `c(T)`, the determinant has no zero on `T`. Returns what is left, merged,
     /// in increasing order.
     pub(super) fn refine_direct(&mut self, d: usize, lo: f64, hi: f64) -> Vec<(f64, f64)> {
-        let mut out: Vec<(f64, f64)> = Vec::new();
-        let mut stack = vec![(lo, hi)];
-        let mut budget = 20_000usize;
-        while let Some((a, b)) = stack.pop() {
+        let tol = self.tol;
+        shrink_stretch(lo, hi, tol, 20_000, |a, b| {
             self.boxes += 1;
             let (c, dom) = self.path.enclose_value(iv(a, b));
             if dom.is_defined() && self.sign_direct(d, &c).is_some() {
-                continue;
+                StretchTest::Proven
+            } else if self.exhausted() {
+                StretchTest::Exhausted
+            } else {
+                StretchTest::Open
             }
-            let m = a + 0.5 * (b - a);
-            if b - a <= self.tol || !(m > a && m < b) || budget == 0 || self.exhausted() {
-                match out.last_mut() {
-                    Some(l) if a <= l.1 => l.1 = l.1.max(b),
-                    _ => out.push((a, b)),
-                }
-                continue;
-            }
-            budget -= 1;
-            stack.push((m, b));
-            stack.push((a, m));
-        }
-        out
+        })
     }
 
     /// Certified status of CC `k` at the parameter `t`, from the signs of its functions

@@ -4,8 +4,8 @@
 
 use super::{subcc, CcSubcc, SubccOptions, Verdict};
 use crate::error::{Error, Result};
-use crate::solve::monotone::{threshold, MonotoneOptions, Proven};
 use crate::robot::Robot;
+use crate::solve::monotone::{threshold, MonotoneOptions, Proven};
 use crate::statics::Pose;
 
 /// The largest radius for which a CC is safe, enclosed: `lo <= R* <= hi`, where `R*` is
