@@ -133,6 +133,8 @@ struct Query {
 const FLAGS: &[(&str, &str)] = &[
     ("tol", "--tol"),
     ("max_boxes", "--max-boxes"),
+    ("time_limit", "--time-limit"),
+    ("tie_tol", "--tie-tol"),
     ("max_radius", "--max-radius"),
     ("tension limits", "--tension-min/--tension-max"),
     ("radius", "--radius"),

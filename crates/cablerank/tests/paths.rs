@@ -509,7 +509,7 @@ fn bad_options_are_errors() {
             },
         )
         .unwrap_err();
-        assert!(e.to_string().starts_with("--tol:"), "{e}");
+        assert!(e.to_string().starts_with("tol:"), "{e}");
     }
 }
 

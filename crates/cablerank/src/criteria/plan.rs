@@ -149,7 +149,7 @@ pub fn plan(robot: &Robot, path: &Path, rotation: &Rotation, opt: &PlanOptions) 
     }
     if !(opt.slack_margin.is_finite() && opt.slack_margin >= 0.0) {
         return Err(Error::argument(
-            "--slack-margin",
+            "slack_margin",
             format!(
                 "expected a margin >= 0 in metres, found {}",
                 opt.slack_margin
@@ -158,7 +158,7 @@ pub fn plan(robot: &Robot, path: &Path, rotation: &Rotation, opt: &PlanOptions) 
     }
     if !(opt.tie_tol.is_finite() && opt.tie_tol >= 0.0) {
         return Err(Error::argument(
-            "--tie-tol",
+            "tie_tol",
             format!("expected a tolerance >= 0 in metres, found {}", opt.tie_tol),
         ));
     }

@@ -404,7 +404,7 @@ fn check_rmax(robot: &Robot, opt: &SurfaceReachOptions) -> Result<f64> {
     super::reach::check_search(opt.tol, opt.max_radius, opt.max_boxes)?;
     if opt.validity_boxes == 0 {
         return Err(crate::error::Error::argument(
-            "--max-boxes",
+            "max_boxes",
             "expected a positive number of boxes for the validity check, found 0",
         ));
     }

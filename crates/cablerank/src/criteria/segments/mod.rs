@@ -100,7 +100,7 @@ impl SegmentOptions {
     fn check(&self) -> Result<()> {
         if !(self.tol.is_finite() && self.tol > 0.0) {
             return Err(Error::argument(
-                "--tol",
+                "tol",
                 format!(
                     "expected a positive tolerance on the parameter t, found {}",
                     self.tol
@@ -109,13 +109,13 @@ impl SegmentOptions {
         }
         if self.max_boxes == 0 {
             return Err(Error::argument(
-                "--max-boxes",
+                "max_boxes",
                 "expected a positive number of boxes, found 0",
             ));
         }
         if !(1e-15..=1.0).contains(&self.tol) {
             return Err(Error::argument(
-                "--tol",
+                "tol",
                 format!(
                     "expected a positive tolerance on the parameter t between 1e-15 and 1, found {:e}",
                     self.tol
@@ -124,7 +124,7 @@ impl SegmentOptions {
         }
         if self.time_limit.is_some_and(|d| d.is_zero()) {
             return Err(Error::argument(
-                "--time-limit",
+                "time_limit",
                 "expected a positive time limit in seconds, found 0",
             ));
         }
@@ -218,7 +218,7 @@ fn check_tol_range(tol: f64, (t0, t1): (f64, f64)) -> Result<()> {
     let ulps = 4.0 * f64::EPSILON * t0.abs().max(t1.abs());
     if tol < ulps || (t1 > t0 && tol >= t1 - t0) {
         return Err(Error::argument(
-            "--tol",
+            "tol",
             format!(
                 "the tolerance {tol:e} on the parameter t does not fit the range [{t0:e}, {t1:e}] of t: expected --tol between {ulps:e} (4 ulps of the range's ends, the finest doubles there can resolve) and the range's length {:e}",
                 t1 - t0
