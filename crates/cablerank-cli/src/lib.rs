@@ -153,6 +153,7 @@ const FLAGS: &[(&str, &str)] = &[
     ("max_cell", "--max-cell"),
     ("max_cells", "--max-cells"),
     ("ccs", "--cc"),
+    ("cc", "--cc"),
 ];
 
 /// A core error with the quantity it names replaced by its flag ([`FLAGS`]).

@@ -469,7 +469,7 @@ fn bad_input_names_the_option() {
     assert!(surface_reach(&r, &d, &rot, &[1, 2, 3], &opt)
         .unwrap_err()
         .to_string()
-        .contains("--cc"));
+        .starts_with("cc: "));
     assert!(surface_reach(
         &r,
         &d,

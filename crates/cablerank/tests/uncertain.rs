@@ -439,7 +439,7 @@ fn bad_input_is_refused_with_the_quantity_named() {
     let e = uncertain(&robot, &pose, &[1, 2, 3], &base)
         .unwrap_err()
         .to_string();
-    assert!(e.contains("--cc"), "{e}");
+    assert!(e.starts_with("cc: "), "{e}");
     let e = uncertain(&robot, &Pose::new([30.0, 0.0, 2.0]).unwrap(), &cc, &base)
         .unwrap_err()
         .to_string();

@@ -21,7 +21,7 @@ pub fn path_uncertain(
     cables: &[usize],
     opt: &UncertainOptions,
 ) -> Result<CcUncertain> {
-    let cc = check_cc(robot, cables, "--cc")?;
+    let cc = check_cc(robot, cables, "cc")?;
     let seg = segments(robot, path, rotation, &SegmentOptions::default())?;
     let (t0, t1) = path.range();
     let mine = seg.configurations.iter().find(|c| c.cables == cc);
@@ -30,7 +30,7 @@ pub fn path_uncertain(
         .unwrap_or(false);
     if !whole {
         return Err(Error::argument(
-            "--cc",
+            "cc",
             format!(
                 "CC {:?} is not proven valid on the whole path in the nominal model (see `cablerank segments`): criterion 3 along a path needs a CC valid everywhere on it",
                 cc

@@ -529,7 +529,7 @@ pub fn surface_reach(
     opt: &SurfaceReachOptions,
 ) -> Result<CcSurfaceReach> {
     let rmax = check_rmax(robot, opt)?;
-    let cables = check_cc(robot, cables, "--cc")?;
+    let cables = check_cc(robot, cables, "cc")?;
     let c0 = prepare(robot, surface, rotation)?;
     let geometry = DirectGeometry::new(robot, rotation);
     Ok(reach_checked(

@@ -311,7 +311,7 @@ pub fn path_reach(
     opt: &PathReachOptions,
 ) -> Result<CcPathReach> {
     let rmax = check_rmax(robot, opt)?;
-    let cables = check_cc(robot, cables, "--cc")?;
+    let cables = check_cc(robot, cables, "cc")?;
     let seg = segments(robot, path, rotation, &opt.segments)?;
     Ok(reach_known(robot, path, rotation, &seg, &cables, rmax, opt))
 }

@@ -275,11 +275,11 @@ fn subcc_valid(
 pub fn subcc(robot: &Robot, pose: &Pose, cables: &[usize], opts: &SubccOptions) -> Result<CcSubcc> {
     super::reach::require_unlimited(robot, "criterion 2")?;
     opts.check()?;
-    let cc = check_cc(robot, cables, "--cc")?;
+    let cc = check_cc(robot, cables, "cc")?;
     let t = statics::tensions(robot, pose, &cc)?;
     if t.status != Status::Valid {
         return Err(Error::InvalidConfiguration {
-            origin: Source::Argument("--cc".into()),
+            origin: Source::Argument("cc".into()),
             problem: format!(
                 "criterion 2 needs a CC valid at the pose; {:?} is {} at {pose}{}",
                 cc,

@@ -412,7 +412,7 @@ pub fn uncertain(
     opt: &UncertainOptions,
 ) -> Result<CcUncertain> {
     super::reach::require_unlimited(robot, "criterion 3")?;
-    let cc = check_cc(robot, cables, "--cc")?;
+    let cc = check_cc(robot, cables, "cc")?;
     check_bounds(&opt.bounds, opt)?;
     let g = pose_geometry(robot, pose)?;
     let nominal_status = crate::statics::cc_tensions(&g, &cc).status;
@@ -592,7 +592,7 @@ pub fn uncertain_along(
     opt: &UncertainOptions,
 ) -> Result<CcUncertain> {
     super::reach::require_unlimited(robot, "criterion 3")?;
-    let cc = check_cc(robot, cables, "--cc")?;
+    let cc = check_cc(robot, cables, "cc")?;
     check_bounds(&opt.bounds, opt)?;
     let m = model(
         robot,
