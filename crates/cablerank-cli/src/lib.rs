@@ -133,6 +133,8 @@ struct Query {
 const FLAGS: &[(&str, &str)] = &[
     ("tol", "--tol"),
     ("max_boxes", "--max-boxes"),
+    ("time_limit", "--time-limit"),
+    ("tie_tol", "--tie-tol"),
     ("max_radius", "--max-radius"),
     ("tension limits", "--tension-min/--tension-max"),
     ("radius", "--radius"),
@@ -151,6 +153,7 @@ const FLAGS: &[(&str, &str)] = &[
     ("max_cell", "--max-cell"),
     ("max_cells", "--max-cells"),
     ("ccs", "--cc"),
+    ("cc", "--cc"),
 ];
 
 /// A core error with the quantity it names replaced by its flag ([`FLAGS`]).

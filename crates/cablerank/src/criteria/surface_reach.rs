@@ -404,7 +404,7 @@ fn check_rmax(robot: &Robot, opt: &SurfaceReachOptions) -> Result<f64> {
     super::reach::check_search(opt.tol, opt.max_radius, opt.max_boxes)?;
     if opt.validity_boxes == 0 {
         return Err(crate::error::Error::argument(
-            "--max-boxes",
+            "max_boxes",
             "expected a positive number of boxes for the validity check, found 0",
         ));
     }
@@ -529,7 +529,7 @@ pub fn surface_reach(
     opt: &SurfaceReachOptions,
 ) -> Result<CcSurfaceReach> {
     let rmax = check_rmax(robot, opt)?;
-    let cables = check_cc(robot, cables, "--cc")?;
+    let cables = check_cc(robot, cables, "cc")?;
     let c0 = prepare(robot, surface, rotation)?;
     let geometry = DirectGeometry::new(robot, rotation);
     Ok(reach_checked(
