@@ -331,6 +331,54 @@ criterion 1 has one more condition per cable: the tension reaching its maximum, 
     pub tension_max: Option<String>,
 }
 
+/// `--dA`, `--dB` and `--drho`: the bounds on the errors of the model (criterion 3), shared by
+/// `uncertain` and `report`.
+#[derive(Args, Debug, Clone, Default)]
+pub struct ModelErrorArgs {
+    /// Bound on the anchor coordinates, m (default 0.005)
+    #[arg(
+        long = "dA",
+        value_name = "M",
+        allow_hyphen_values = true,
+        long_help = "Bound dA in metres on the error of each coordinate of each anchor (world frame): the real anchor lies in A +- dA. Default 0.005."
+    )]
+    pub d_anchor: Option<String>,
+
+    /// Bound on the attachment coordinates, m (default 0.001)
+    #[arg(
+        long = "dB",
+        value_name = "M",
+        allow_hyphen_values = true,
+        long_help = "Bound dB in metres on the error of each coordinate of each attachment point (platform frame): the real attachment lies in B +- dB. Default 0.001."
+    )]
+    pub d_attachment: Option<String>,
+
+    /// Bound on the cable lengths, m (default 0.005)
+    #[arg(
+        long = "drho",
+        value_name = "M",
+        allow_hyphen_values = true,
+        long_help = "Bound drho in metres on the error of each cable length: the real length lies in rho +- drho, rho the nominal length of the nominal model at the nominal pose. Default 0.005."
+    )]
+    pub d_length: Option<String>,
+}
+
+impl ModelErrorArgs {
+    /// Replace the bounds given on the command line (the core checks their values).
+    pub fn apply(&self, b: &mut cablerank::criteria::Bounds) -> Result<(), String> {
+        for (name, v, slot) in [
+            ("--dA", &self.d_anchor, &mut b.anchor),
+            ("--dB", &self.d_attachment, &mut b.attachment),
+            ("--drho", &self.d_length, &mut b.length),
+        ] {
+            if let Some(x) = v {
+                *slot = crate::parse_number(name, x, "a bound in metres")?;
+            }
+        }
+        Ok(())
+    }
+}
+
 /// Options of `cablerank ccs`.
 #[derive(Debug, Args)]
 #[command(group(clap::ArgGroup::new("at").required(true).args(["pose"])))]

@@ -362,11 +362,7 @@ fn table(robot: &Robot, r: &FkResult) -> String {
     for e in &r.equilibria {
         out += &format!(
             "{:<17} {:<32} {:<23} {:<44} {}\n",
-            e.taut
-                .iter()
-                .map(|c| c.to_string())
-                .collect::<Vec<_>>()
-                .join(" "),
+            crate::text::cables(&e.taut),
             format!("({})", mid3(&e.position, 6)),
             format!("({})", mid3(&e.rpy_deg, 3)),
             e.tensions

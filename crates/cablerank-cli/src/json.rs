@@ -55,6 +55,29 @@ fn tensions_json(t: &Option<Vec<Interval>>) -> Value {
     }
 }
 
+/// One condition of criterion 1 along a path or over a surface: [`condition_json`] with its
+/// `distance`, where it is nearest (under `argmin_key`), its `witness`, `certified`, `reason` and
+/// `boxes`.
+pub fn reach_condition_json(
+    condition: &Condition,
+    distance: &Enclosure,
+    (argmin_key, argmin): (&str, Value),
+    witness: Value,
+    certified: bool,
+    reason: &Option<String>,
+    boxes: usize,
+) -> Value {
+    let mut v = condition_json(condition);
+    let o = v.as_object_mut().expect("condition_json returns an object");
+    o.insert("distance".into(), enclosure_json(distance));
+    o.insert(argmin_key.into(), argmin);
+    o.insert("witness".into(), witness);
+    o.insert("certified".into(), json!(certified));
+    o.insert("reason".into(), json!(reason));
+    o.insert("boxes".into(), json!(boxes));
+    v
+}
+
 /// A condition: `{"kind": "tension", "cable": 5}` (the tension reaches its minimum, 0 by
 /// default), `{"kind": "tension", "cable": 5, "limit": "max"}` (its maximum) or
 /// `{"kind": "singularity"}`.

@@ -534,13 +534,6 @@ fn run(a: &MapArgs) -> Result<(String, i32), String> {
     Ok((text, code))
 }
 
-fn cables_text(c: &[usize]) -> String {
-    c.iter()
-        .map(|i| i.to_string())
-        .collect::<Vec<_>>()
-        .join(" ")
-}
-
 fn axis_text(a: (f64, f64, usize)) -> String {
     if a.2 == 1 {
         format!("{}", a.0)
@@ -608,7 +601,7 @@ fn summary(
         writeln!(t, "best CC (by the certified index, lower bounds in m):").unwrap();
         let w = rows
             .iter()
-            .map(|(c, _)| cables_text(c).len())
+            .map(|(c, _)| crate::text::cables(c).len())
             .max()
             .unwrap_or(2)
             .max(2);
@@ -622,7 +615,7 @@ fn summary(
             writeln!(
                 t,
                 "  {:<w$}  {:>6}  {:>10}  {:>10}",
-                cables_text(cc),
+                crate::text::cables(cc),
                 n,
                 sig(*lo, 6),
                 sig(*hi, 6)
@@ -641,7 +634,7 @@ fn summary(
             p.position[0],
             p.position[1],
             p.position[2],
-            cables_text(p.best.as_ref().unwrap())
+            crate::text::cables(p.best.as_ref().unwrap())
         )
         .unwrap();
     }

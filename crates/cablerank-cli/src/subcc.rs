@@ -236,13 +236,6 @@ pub fn subcc_json(
     })
 }
 
-fn list(c: &[usize]) -> String {
-    c.iter()
-        .map(|x| x.to_string())
-        .collect::<Vec<_>>()
-        .join(" ")
-}
-
 fn table(
     robot: &Robot,
     pose: &Pose,
@@ -263,7 +256,7 @@ fn table(
         let count = |r: SubsetResult| c.subsets.iter().filter(|s| s.result == r).count();
         out += &format!(
             "{:<12} {:<9} subsets: {} no solution, {} solution, {} undecided ({:.3} s)\n",
-            list(&c.cables),
+            crate::text::cables(&c.cables),
             c.verdict.as_str(),
             count(SubsetResult::NoSolution),
             count(SubsetResult::Solution),
@@ -275,7 +268,7 @@ fn table(
                 let p = x.position.map(|v| format!("{:.6}", v.mid()));
                 out += &format!(
                     "    solution with cables {}: position ({}) m, angle {:.6} rad, distance {:.6} m, tensions {} N\n",
-                    list(&s.cables),
+                    crate::text::cables(&s.cables),
                     p.join(", "),
                     x.angle.mid(),
                     x.distance.mid(),
@@ -290,7 +283,7 @@ fn table(
                     .unwrap_or_default();
                 out += &format!(
                     "    undecided: cables {} ({} boxes left: {why})\n",
-                    list(&s.cables),
+                    crate::text::cables(&s.cables),
                     s.undecided.len()
                 );
             }

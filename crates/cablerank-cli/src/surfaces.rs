@@ -202,17 +202,15 @@ pub fn cc_surface_reach_json(c: &CcSurfaceReach) -> Value {
         "witness": witness_json(&c.witness),
         "certified": c.certified,
         "reason": c.reason,
-        "conditions": c.conditions.iter().map(|k| {
-            let mut v = crate::json::condition_json(&k.condition);
-            let o = v.as_object_mut().expect("condition_json returns an object");
-            o.insert("distance".into(), crate::json::enclosure_json(&k.distance));
-            o.insert("argmin".into(), match k.argmin { Some((u, v)) => json!({"u": range_json(u), "v": range_json(v)}), None => Value::Null });
-            o.insert("witness".into(), witness_json(&k.witness));
-            o.insert("certified".into(), json!(k.certified));
-            o.insert("reason".into(), json!(k.reason));
-            o.insert("boxes".into(), json!(k.boxes));
-            v
-        }).collect::<Vec<_>>(),
+        "conditions": c.conditions.iter().map(|k| crate::json::reach_condition_json(
+            &k.condition,
+            &k.distance,
+            ("argmin", match k.argmin { Some((u, v)) => json!({"u": range_json(u), "v": range_json(v)}), None => Value::Null }),
+            witness_json(&k.witness),
+            k.certified,
+            &k.reason,
+            k.boxes,
+        )).collect::<Vec<_>>(),
     })
 }
 
@@ -241,13 +239,6 @@ pub fn surface_ranking_json(
     crate::json::with_limit_names(doc, robot)
 }
 
-fn cables_text(c: &[usize]) -> String {
-    c.iter()
-        .map(|x| x.to_string())
-        .collect::<Vec<_>>()
-        .join(" ")
-}
-
 /// The table of `cablerank rank --surface ...`.
 pub fn surface_ranking_table(
     robot: &Robot,
@@ -274,17 +265,7 @@ pub fn surface_ranking_table(
         whole.len(),
         ccs.len(),
     );
-    if whole.len() > 1 {
-        let _ = writeln!(
-            out,
-            "order: {}",
-            if order_certified {
-                "certified (consecutive index enclosures are disjoint)"
-            } else {
-                "NOT certified: some consecutive index enclosures overlap"
-            }
-        );
-    }
+    crate::text::order_line(&mut out, whole.len(), order_certified);
     let mut table = vec![[
         "rank",
         "CC",
@@ -317,7 +298,7 @@ pub fn surface_ranking_table(
             .unwrap_or_default();
         table.push(vec![
             (k + 1).to_string(),
-            cables_text(&c.cables),
+            crate::text::cables(&c.cables),
             idx,
             cond,
             at,
@@ -339,7 +320,7 @@ pub fn surface_ranking_table(
             let _ = writeln!(
                 out,
                 "  {}  {}",
-                cables_text(&c.cables),
+                crate::text::cables(&c.cables),
                 c.reason.clone().unwrap_or_default()
             );
         }
@@ -372,7 +353,7 @@ pub fn surface_ranking_table(
                 ),
                 _ => String::new(),
             };
-            let _ = writeln!(out, "  {}  {why}", cables_text(&c.cables));
+            let _ = writeln!(out, "  {}  {why}", crate::text::cables(&c.cables));
         }
     }
     out

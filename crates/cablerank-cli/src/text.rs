@@ -130,6 +130,23 @@ pub fn columns(rows: &[Vec<String>]) -> String {
     out
 }
 
+/// The line on the order of a ranking along a path or over a surface (only when it ranks two
+/// configurations or more).
+pub(crate) fn order_line(out: &mut String, ranked: usize, order_certified: bool) {
+    if ranked > 1 {
+        let _ = writeln!(
+            out,
+            "order: {}",
+            if order_certified {
+                "certified (consecutive index enclosures are disjoint)"
+            } else {
+                "NOT certified: some consecutive index enclosures overlap"
+            }
+        );
+    }
+}
+
+/// Cable numbers separated by spaces.
 pub(crate) fn cables(c: &[usize]) -> String {
     c.iter()
         .map(|i| i.to_string())

@@ -36,32 +36,8 @@ pose, each with its margin (--max-scale implied), best margin first. Required al
     )]
     pub cc: Option<String>,
 
-    /// Bound on the anchor coordinates, m (default 0.005)
-    #[arg(
-        long = "dA",
-        value_name = "M",
-        allow_hyphen_values = true,
-        long_help = "Bound dA in metres on the error of each coordinate of each anchor (world frame): the real anchor lies in A +- dA. Default 0.005."
-    )]
-    pub d_anchor: Option<String>,
-
-    /// Bound on the attachment coordinates, m (default 0.001)
-    #[arg(
-        long = "dB",
-        value_name = "M",
-        allow_hyphen_values = true,
-        long_help = "Bound dB in metres on the error of each coordinate of each attachment point (platform frame): the real attachment lies in B +- dB. Default 0.001."
-    )]
-    pub d_attachment: Option<String>,
-
-    /// Bound on the cable lengths, m (default 0.005)
-    #[arg(
-        long = "drho",
-        value_name = "M",
-        allow_hyphen_values = true,
-        long_help = "Bound drho in metres on the error of each cable length: the real length lies in rho +- drho, rho the nominal length of the nominal model at the nominal pose. Default 0.005."
-    )]
-    pub d_length: Option<String>,
+    #[command(flatten)]
+    pub model_errors: crate::args::ModelErrorArgs,
 
     /// Radius of the neighbourhood of the real pose, m (default 0.05)
     #[arg(
@@ -156,15 +132,7 @@ fn positive_count(option: &str, n: &str) -> Result<usize, String> {
 /// The options of the command (values checked by the core).
 fn options(a: &UncertainArgs) -> Result<UncertainOptions, String> {
     let mut o = UncertainOptions::default();
-    if let Some(t) = &a.d_anchor {
-        o.bounds.anchor = parse_number("--dA", t, "a bound in metres")?;
-    }
-    if let Some(t) = &a.d_attachment {
-        o.bounds.attachment = parse_number("--dB", t, "a bound in metres")?;
-    }
-    if let Some(t) = &a.d_length {
-        o.bounds.length = parse_number("--drho", t, "a bound in metres")?;
-    }
+    a.model_errors.apply(&mut o.bounds)?;
     if let Some(t) = &a.ball {
         o.ball = parse_number("--ball", t, "a radius in metres")?;
     }
@@ -375,13 +343,6 @@ pub fn uncertain_json(
     })
 }
 
-fn list(c: &[usize]) -> String {
-    c.iter()
-        .map(|x| x.to_string())
-        .collect::<Vec<_>>()
-        .join(" ")
-}
-
 fn iv(x: &Interval) -> String {
     format!("[{:.6}, {:.6}]", x.inf(), x.sup())
 }
@@ -402,7 +363,7 @@ fn table(robot: &Robot, place: &str, opt: &UncertainOptions, ccs: &[(CcUncertain
     for (c, secs) in ccs {
         out += &format!(
             "{:<12} {:<10} ({} boxes, {:.3} s; rotation bound {:.4} rad)\n",
-            list(&c.cables),
+            crate::text::cables(&c.cables),
             c.verdict.as_str(),
             c.boxes,
             secs,

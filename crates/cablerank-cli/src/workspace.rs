@@ -325,13 +325,6 @@ fn run(a: &WorkspaceArgs) -> Result<(String, i32), String> {
     Ok((text, code))
 }
 
-fn cc_text(c: &[usize]) -> String {
-    c.iter()
-        .map(|i| i.to_string())
-        .collect::<Vec<_>>()
-        .join(" ")
-}
-
 fn unit(r: &WorkspaceResult) -> (&'static str, &'static str) {
     if r.region.dims() == 2 {
         ("area", "m2")
@@ -418,7 +411,7 @@ fn summary(robot: &Robot, r: &WorkspaceResult, seconds: f64) -> String {
         writeln!(
             t,
             "  {:<12}  {:>12.6}  {:>12.6}  {:>12.6}  {:>8.3}%",
-            cc_text(&r.ccs[j]),
+            crate::text::cables(&r.ccs[j]),
             m.inside,
             m.boundary,
             m.upper,
@@ -440,7 +433,7 @@ fn summary(robot: &Robot, r: &WorkspaceResult, seconds: f64) -> String {
             writeln!(
                 t,
                 "  {:<12}  {n:>8} cells  {a:>12.6} {u}",
-                cc_text(&r.ccs[j])
+                crate::text::cables(&r.ccs[j])
             )
             .unwrap();
         }
@@ -646,7 +639,7 @@ fn picture(robot: &Robot, r: &WorkspaceResult) -> Result<Vec<u8>, String> {
             .iter()
             .take(11)
             .enumerate()
-            .map(|(i, (j, _, _))| (category(i), format!("CC {}", cc_text(&r.ccs[*j]))))
+            .map(|(i, (j, _, _))| (category(i), format!("CC {}", crate::text::cables(&r.ccs[*j]))))
             .collect();
         if best.len() > 11 {
             legend.push((category(11), format!("{} other CCs", best.len() - 11)));
@@ -654,7 +647,7 @@ fn picture(robot: &Robot, r: &WorkspaceResult) -> Result<Vec<u8>, String> {
         if single {
             legend = vec![(
                 [31, 119, 180],
-                format!("CC {}: inside (proven)", cc_text(&r.ccs[0])),
+                format!("CC {}: inside (proven)", crate::text::cables(&r.ccs[0])),
             )];
         }
         legend.push((BOUNDARY, "boundary: no CC proven valid".into()));

@@ -20,8 +20,8 @@ pub use schedule::*;
 pub use validity::*;
 
 use cablerank::path::{parse_points, parse_range, Path, Plane};
-use cablerank::Error;
-use clap::Args;
+use cablerank::{Error, Robot, Rotation};
+use clap::{ArgGroup, Args};
 
 /// Digits shown for the parameter.
 const T_DIGITS: usize = 10;
@@ -95,6 +95,56 @@ circle); with --t, an arc."
 waypoints and one-sided differences at the ends; waypoint k at t = k."
     )]
     pub spline: Option<String>,
+}
+
+/// The robot, the path and the orientation held along it, shared by `segments` and `plan`
+/// (exactly one path option: the group `shape`).
+#[derive(Debug, Args)]
+#[command(group(ArgGroup::new("shape").required(true).args(["path", "circle", "segment", "polyline", "spline"])))]
+pub struct PathQueryArgs {
+    /// Robot file (TOML, or a WireX .wcrfx / CASPR .xml file, imported)
+    #[arg(
+        value_name = "ROBOT",
+        long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml."
+    )]
+    pub robot: String,
+
+    #[command(flatten)]
+    pub shape: PathArgs,
+
+    /// Orientation: roll,pitch,yaw in degrees, held constant (default 0,0,0)
+    #[arg(
+        long,
+        value_name = "R,P,Y",
+        allow_hyphen_values = true,
+        long_help = "Orientation of the platform, held constant along the path: roll, pitch and yaw in degrees, with R = Rz(yaw) Ry(pitch) Rx(roll). Default: 0,0,0."
+    )]
+    pub rpy: Option<String>,
+
+    #[command(flatten)]
+    pub tension: crate::args::TensionArgs,
+}
+
+impl PathQueryArgs {
+    /// The robot (with the tension limits of the options), the path and the orientation.
+    pub fn load(&self) -> Result<(Robot, Path, Rotation), String> {
+        let robot = crate::import::load_robot(&self.robot).map_err(crate::cli_message)?;
+        let robot = crate::with_limits(robot, &self.tension)?;
+        let rotation = crate::rotation_arg(self.rpy.as_deref()).map_err(crate::cli_message)?;
+        let path = build_path(&self.shape).map_err(crate::cli_message)?;
+        Ok((robot, path, rotation))
+    }
+
+    /// The message of an error of the core along the path: where the path meets the robot, it
+    /// names the robot file.
+    pub fn error(&self, e: Error) -> String {
+        match e {
+            Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
+                format!("{}: {}", self.robot, crate::flag_names(e))
+            }
+            _ => crate::cli_message(e),
+        }
+    }
 }
 
 fn numbers(text: &str, option: &str, n: usize, what: &str) -> Result<Vec<f64>, Error> {

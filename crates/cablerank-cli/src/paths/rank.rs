@@ -54,17 +54,15 @@ pub fn cc_path_reach_json(c: &CcPathReach) -> Value {
         "witness": witness_json(&c.witness),
         "certified": c.certified,
         "reason": c.reason,
-        "conditions": c.conditions.iter().map(|k| {
-            let mut v = condition_json(&k.condition);
-            let o = v.as_object_mut().expect("condition_json returns an object");
-            o.insert("distance".into(), crate::json::enclosure_json(&k.distance));
-            o.insert("argmin_t".into(), match k.argmin_t { Some((a, b)) => json!({"lo": a, "hi": b}), None => Value::Null });
-            o.insert("witness".into(), witness_json(&k.witness));
-            o.insert("certified".into(), json!(k.certified));
-            o.insert("reason".into(), json!(k.reason));
-            o.insert("boxes".into(), json!(k.boxes));
-            v
-        }).collect::<Vec<_>>(),
+        "conditions": c.conditions.iter().map(|k| crate::json::reach_condition_json(
+            &k.condition,
+            &k.distance,
+            ("argmin_t", match k.argmin_t { Some((a, b)) => json!({"lo": a, "hi": b}), None => Value::Null }),
+            witness_json(&k.witness),
+            k.certified,
+            &k.reason,
+            k.boxes,
+        )).collect::<Vec<_>>(),
     })
 }
 
@@ -151,17 +149,7 @@ pub fn path_ranking_table(
         whole.len(),
         ccs.len(),
     );
-    if whole.len() > 1 {
-        let _ = writeln!(
-            out,
-            "order: {}",
-            if order_certified {
-                "certified (consecutive index enclosures are disjoint)"
-            } else {
-                "NOT certified: some consecutive index enclosures overlap"
-            }
-        );
-    }
+    crate::text::order_line(&mut out, whole.len(), order_certified);
     let mut rows: Vec<[String; 5]> = Vec::new();
     for (k, c) in whole.iter().enumerate() {
         let (idx, cond) = index_cells(
@@ -180,11 +168,7 @@ pub fn path_ranking_table(
             .unwrap_or_default();
         rows.push([
             (k + 1).to_string(),
-            c.cables
-                .iter()
-                .map(|x| x.to_string())
-                .collect::<Vec<_>>()
-                .join(" "),
+            crate::text::cables(&c.cables),
             idx,
             cond,
             at,
@@ -227,11 +211,7 @@ pub fn path_ranking_table(
             let _ = writeln!(
                 out,
                 "  {}  {}",
-                c.cables
-                    .iter()
-                    .map(|x| x.to_string())
-                    .collect::<Vec<_>>()
-                    .join(" "),
+                crate::text::cables(&c.cables),
                 iv.join(" ")
             );
         }
@@ -250,11 +230,7 @@ pub fn path_ranking_table(
         .iter()
         .filter(|c| !c.valid_on_whole_path && c.intervals.is_empty() && c.undecided)
         .map(|c| {
-            c.cables
-                .iter()
-                .map(|x| x.to_string())
-                .collect::<Vec<_>>()
-                .join(" ")
+            crate::text::cables(&c.cables)
         })
         .collect();
     if !open.is_empty() {

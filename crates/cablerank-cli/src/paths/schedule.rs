@@ -3,40 +3,20 @@
 
 use super::rank::cond_name;
 use super::validity::condition_json;
-use super::{build_path, PathArgs, T_DIGITS};
+use super::T_DIGITS;
 use crate::text::shared_digits;
 use cablerank::criteria::{plan, Plan, PlanOptions};
 use cablerank::path::Path;
 use cablerank::{Error, Robot, Rotation};
-use clap::{ArgGroup, Args};
+use clap::Args;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
 
 /// Options of `cablerank plan`.
 #[derive(Debug, Args)]
-#[command(group(ArgGroup::new("shape").required(true).args(["path", "circle", "segment", "polyline", "spline"])))]
 pub struct PlanArgs {
-    /// Robot file (TOML, or a WireX .wcrfx / CASPR .xml file, imported)
-    #[arg(
-        value_name = "ROBOT",
-        long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml."
-    )]
-    pub robot: String,
-
     #[command(flatten)]
-    pub shape: PathArgs,
-
-    /// Orientation: roll,pitch,yaw in degrees, held constant (default 0,0,0)
-    #[arg(
-        long,
-        value_name = "R,P,Y",
-        allow_hyphen_values = true,
-        long_help = "Orientation of the platform, held constant along the path: roll, pitch and yaw in degrees. Default: 0,0,0."
-    )]
-    pub rpy: Option<String>,
-
-    #[command(flatten)]
-    pub tension: crate::args::TensionArgs,
+    pub query: super::PathQueryArgs,
 
     /// Margin added to the length of the cables outside the CC, in metres (default 0.05)
     #[arg(
@@ -135,11 +115,7 @@ pub fn plan_table(robot: &Robot, path: &Path, p: &Plan) -> String {
             "t in [{}, {}]  CC {}  index {idx} m{at}",
             q.t.0,
             q.t.1,
-            q.cables
-                .iter()
-                .map(|x| x.to_string())
-                .collect::<Vec<_>>()
-                .join(" ")
+            crate::text::cables(&q.cables)
         );
         let cmds: Vec<String> = q
             .slack
@@ -181,16 +157,8 @@ pub fn plan_cmd(a: &PlanArgs) -> Result<String, String> {
         opt.reach.tol =
             crate::parse_number("--tol", t, "a positive tolerance in metres (e.g. 1e-9)")?;
     }
-    let robot = crate::import::load_robot(&a.robot).map_err(crate::cli_message)?;
-    let robot = crate::with_limits(robot, &a.tension)?;
-    let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(crate::cli_message)?;
-    let path = build_path(&a.shape).map_err(crate::cli_message)?;
-    let p = plan(&robot, &path, &rotation, &opt).map_err(|e| match e {
-        Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
-            format!("{}: {}", a.robot, crate::flag_names(e))
-        }
-        _ => crate::cli_message(e),
-    })?;
+    let (robot, path, rotation) = a.query.load()?;
+    let p = plan(&robot, &path, &rotation, &opt).map_err(|e| a.query.error(e))?;
     Ok(if a.json {
         crate::json_text(&plan_json(&robot, &path, &rotation, &p))
     } else {

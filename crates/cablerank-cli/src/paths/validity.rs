@@ -2,41 +2,21 @@
 //! of the validity intervals of every cable configuration along a path.
 
 use super::plot::{check_plot, segments_svg, write_plot, PLOT_HELP};
-use super::{build_path, PathArgs, T_DIGITS};
+use super::T_DIGITS;
 use crate::text::shared_digits;
 use cablerank::criteria::Condition;
 use cablerank::criteria::{segments, CcSegments, IntervalEnd, SegmentOptions, Segments};
 use cablerank::path::Path;
 use cablerank::{Error, Robot, Rotation};
-use clap::{ArgGroup, Args};
+use clap::Args;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
 
 /// Options of `cablerank segments`.
 #[derive(Debug, Args)]
-#[command(group(ArgGroup::new("shape").required(true).args(["path", "circle", "segment", "polyline", "spline"])))]
 pub struct SegmentsArgs {
-    /// Robot file (TOML)
-    #[arg(
-        value_name = "ROBOT",
-        long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml."
-    )]
-    pub robot: String,
-
     #[command(flatten)]
-    pub shape: PathArgs,
-
-    /// Orientation: roll,pitch,yaw in degrees, held constant (default 0,0,0)
-    #[arg(
-        long,
-        value_name = "R,P,Y",
-        allow_hyphen_values = true,
-        long_help = "Orientation of the platform, held constant along the path: roll, pitch and yaw in degrees, with R = Rz(yaw) Ry(pitch) Rx(roll). Default: 0,0,0."
-    )]
-    pub rpy: Option<String>,
-
-    #[command(flatten)]
-    pub tension: crate::args::TensionArgs,
+    pub query: super::PathQueryArgs,
 
     /// Width of each certified end enclosure, in units of t (default 1e-10)
     #[arg(
@@ -115,17 +95,8 @@ pub fn segments_cmd(a: &SegmentsArgs) -> Result<String, String> {
     if let Some(file) = &a.plot {
         check_plot(file)?;
     }
-    let robot = Robot::load(&a.robot).map_err(crate::cli_message)?;
-    let robot = crate::with_limits(robot, &a.tension)?;
-    let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(crate::cli_message)?;
-    let path = build_path(&a.shape).map_err(crate::cli_message)?;
-    let s = segments(&robot, &path, &rotation, &opts).map_err(|e| match e {
-        // Where the path meets the robot: name the robot file.
-        Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
-            format!("{}: {}", a.robot, crate::flag_names(e))
-        }
-        _ => crate::cli_message(e),
-    })?;
+    let (robot, path, rotation) = a.query.load()?;
+    let s = segments(&robot, &path, &rotation, &opts).map_err(|e| a.query.error(e))?;
     if let Some(file) = &a.plot {
         write_plot(file, &segments_svg(&robot, &path, &s))?;
     }
@@ -238,11 +209,7 @@ pub fn segments_table(robot: &Robot, path: &Path, rotation: &Rotation, s: &Segme
     for c in &shown {
         for (k, i) in c.intervals.iter().enumerate() {
             let cc = if k == 0 {
-                c.cables
-                    .iter()
-                    .map(|x| x.to_string())
-                    .collect::<Vec<_>>()
-                    .join(" ")
+                crate::text::cables(&c.cables)
             } else {
                 String::new()
             };
@@ -311,11 +278,7 @@ may continue through it). --json gives the bounds and lists every configuration.
                 let _ = writeln!(
                     out,
                     "  {}  t in [{}, {}]  {what}: {}",
-                    c.cables
-                        .iter()
-                        .map(|x| x.to_string())
-                        .collect::<Vec<_>>()
-                        .join(" "),
+                    crate::text::cables(&c.cables),
                     u.lo,
                     u.hi,
                     u.reason

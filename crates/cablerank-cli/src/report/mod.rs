@@ -89,32 +89,9 @@ pub struct ReportArgs {
     )]
     pub max_rotation: Option<String>,
 
-    /// Criterion 3: bound on the anchor coordinates, m (default 0.005)
-    #[arg(
-        long = "dA",
-        value_name = "M",
-        allow_hyphen_values = true,
-        long_help = "Criterion 3: bound in metres on each anchor coordinate (default 0.005), as `cablerank uncertain --dA`."
-    )]
-    pub d_anchor: Option<String>,
-
-    /// Criterion 3: bound on the attachment coordinates, m (default 0.001)
-    #[arg(
-        long = "dB",
-        value_name = "M",
-        allow_hyphen_values = true,
-        long_help = "Criterion 3: bound in metres on each attachment coordinate (default 0.001), as `cablerank uncertain --dB`."
-    )]
-    pub d_attachment: Option<String>,
-
-    /// Criterion 3: bound on the cable lengths, m (default 0.005)
-    #[arg(
-        long = "drho",
-        value_name = "M",
-        allow_hyphen_values = true,
-        long_help = "Criterion 3: bound in metres on each cable length (default 0.005), as `cablerank uncertain --drho`."
-    )]
-    pub d_length: Option<String>,
+    /// Criterion 3: the bounds on the errors of the model, as `cablerank uncertain`
+    #[command(flatten)]
+    pub model_errors: crate::args::ModelErrorArgs,
 
     /// The HTML file to write, e.g. report.html
     #[arg(
@@ -245,20 +222,7 @@ pub fn run(a: &ReportArgs) -> Result<String, String> {
     if let Some(x) = &a.max_rotation {
         opts.subcc.max_rotation = crate::parse_number("--max-rotation", x, "an angle in radians")?;
     }
-    for (name, v, slot) in [
-        ("--dA", &a.d_anchor, 0),
-        ("--dB", &a.d_attachment, 1),
-        ("--drho", &a.d_length, 2),
-    ] {
-        if let Some(x) = v {
-            let d = crate::parse_number(name, x, "a bound in metres")?;
-            match slot {
-                0 => opts.uncertain.bounds.anchor = d,
-                1 => opts.uncertain.bounds.attachment = d,
-                _ => opts.uncertain.bounds.length = d,
-            }
-        }
-    }
+    a.model_errors.apply(&mut opts.uncertain.bounds)?;
     let s = &a.shape;
     let has_path = s.path.is_some()
         || s.circle.is_some()
