@@ -5,14 +5,13 @@
 //! one schema. May depend on: the core's `criteria`, the CLI crate's JSON documents, this
 //! crate's `errors`, `robot` and `statics`.
 
-use crate::errors::{to_py_err, ToPyResult};
+use crate::errors::ToPyResult;
 use crate::robot::PyRobot;
 use crate::statics::{tensions_py, to_cables, to_pose, PyTensions};
 use crate::{array1, array_rows, json_to_py};
 use cablerank::criteria::{
     CcReach, Condition, ConditionReach, Enclosure, Ranking, ReachOptions, Witness,
 };
-use cablerank::Error;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use std::sync::Arc;
@@ -24,15 +23,7 @@ fn options(
     index_only: bool,
 ) -> PyResult<ReachOptions> {
     // As the CLI's `--max-boxes`: a budget of no box at all is refused.
-    let max_boxes = usize::try_from(max_boxes)
-        .ok()
-        .filter(|&n| n > 0)
-        .ok_or_else(|| {
-            to_py_err(Error::argument(
-                "max_boxes",
-                format!("expected a positive number of boxes, found {max_boxes}"),
-            ))
-        })?;
+    let max_boxes = crate::paths::positive_boxes(max_boxes)?;
     Ok(ReachOptions {
         tol,
         max_radius,

@@ -5,11 +5,9 @@
 //! points are exactly those of a local run. May depend on: the core's `criteria::map`,
 //! this crate's `errors`, `robot` and `statics`.
 
-use crate::errors::{to_py_err, ToPyResult};
+use crate::errors::ToPyResult;
 use crate::robot::PyRobot;
-use crate::vec3;
 use cablerank::criteria::{map_range, Grid, ReachOptions};
-use cablerank::{Error, Rotation};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
@@ -42,27 +40,8 @@ fn _map_chunk<'py>(
     max_boxes: i64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let grid = Grid::new(x, y, z).into_py_result()?;
-    let rotation = match rpy {
-        None => Rotation::identity(),
-        Some(obj) => {
-            let a = vec3(obj).map_err(|found| {
-                to_py_err(Error::argument(
-                    "rpy",
-                    format!("expected three angles (roll, pitch, yaw) in degrees, found {found}"),
-                ))
-            })?;
-            Rotation::from_rpy_deg(a).into_py_result()?
-        }
-    };
-    let max_boxes = usize::try_from(max_boxes)
-        .ok()
-        .filter(|&n| n > 0)
-        .ok_or_else(|| {
-            to_py_err(Error::argument(
-                "max_boxes",
-                format!("expected a positive number of boxes, found {max_boxes}"),
-            ))
-        })?;
+    let rotation = crate::paths::rotation(rpy)?;
+    let max_boxes = crate::paths::positive_boxes(max_boxes)?;
     let opts = ReachOptions {
         tol,
         max_radius,

@@ -515,13 +515,20 @@ pub(crate) fn rotation(rpy: Option<&Bound<'_, PyAny>>) -> PyResult<Rotation> {
     }
 }
 
-pub(crate) fn positive_boxes(n: i64) -> PyResult<usize> {
+/// A positive budget `name` of `units` (as the CLI's `--max-boxes`: a budget of nothing at all
+/// is refused).
+pub(crate) fn positive(name: &str, units: &str, n: i64) -> PyResult<usize> {
     usize::try_from(n).ok().filter(|&n| n > 0).ok_or_else(|| {
         bad(
-            "max_boxes",
-            format!("expected a positive number of boxes, found {n}"),
+            name,
+            format!("expected a positive number of {units}, found {n}"),
         )
     })
+}
+
+/// The budget `max_boxes`, positive.
+pub(crate) fn positive_boxes(n: i64) -> PyResult<usize> {
+    positive("max_boxes", "boxes", n)
 }
 
 pub(crate) fn segments(

@@ -5,12 +5,12 @@
 //! schema. May depend on: the core's `criteria::subcc`, the CLI crate's JSON documents,
 //! this crate's `errors`, `robot` and `statics`.
 
-use crate::errors::{to_py_err, ToPyResult};
+use crate::errors::ToPyResult;
 use crate::robot::PyRobot;
 use crate::statics::{to_cables, to_pose};
 use crate::{array1, json_to_py};
 use cablerank::criteria::{CcSubcc, SafeRadius, SubccOptions};
-use cablerank::{Error, Pose, Robot};
+use cablerank::{Pose, Robot};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 
@@ -160,15 +160,7 @@ pub(crate) fn subcc(
 ) -> PyResult<PySubccReport> {
     let pose = to_pose(pose, rpy)?;
     let cc = cc.map(|c| to_cables(robot, c)).transpose()?;
-    let max_boxes = usize::try_from(max_boxes)
-        .ok()
-        .filter(|&n| n > 0)
-        .ok_or_else(|| {
-            to_py_err(Error::argument(
-                "max_boxes",
-                format!("expected a positive number of boxes, found {max_boxes}"),
-            ))
-        })?;
+    let max_boxes = crate::paths::positive_boxes(max_boxes)?;
     let opts = SubccOptions {
         radius,
         max_rotation,

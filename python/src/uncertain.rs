@@ -38,15 +38,7 @@ pub(crate) fn uncertain(
     } else {
         10_000
     });
-    let max_boxes = usize::try_from(max_boxes)
-        .ok()
-        .filter(|&n| n > 0)
-        .ok_or_else(|| {
-            to_py_err(Error::argument(
-                "max_boxes",
-                format!("expected a positive number of boxes, found {max_boxes}"),
-            ))
-        })?;
+    let max_boxes = crate::paths::positive_boxes(max_boxes)?;
     let opt = UncertainOptions {
         bounds: Bounds {
             anchor: d_a,

@@ -8,8 +8,8 @@
 //! `robot`.
 
 use crate::errors::{to_py_err, ToPyResult};
+use crate::json_to_py;
 use crate::robot::PyRobot;
-use crate::{json_to_py, vec3};
 use cablerank::criteria::workspace::{
     workspace_blocks, workspace_range, Cell, CellStatus, Region, WorkspaceOptions, WorkspaceResult,
 };
@@ -24,21 +24,6 @@ type Range2 = (f64, f64);
 
 fn region(x: Range2, y: Range2, z: Range2) -> PyResult<Region> {
     Region::new([x.0, y.0, z.0], [x.1, y.1, z.1]).into_py_result()
-}
-
-fn rotation(rpy: Option<&Bound<'_, PyAny>>) -> PyResult<Rotation> {
-    match rpy {
-        None => Ok(Rotation::identity()),
-        Some(obj) => {
-            let a = vec3(obj).map_err(|found| {
-                to_py_err(Error::argument(
-                    "rpy",
-                    format!("expected three angles (roll, pitch, yaw) in degrees, found {found}"),
-                ))
-            })?;
-            Rotation::from_rpy_deg(a).into_py_result()
-        }
-    }
 }
 
 /// Number of blocks of the region `x, y, z` (each `(lo, hi)` in m; `z` lo = hi for a slice).
@@ -70,16 +55,8 @@ fn _workspace_chunk<'py>(
     max_radius: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let reg = region(x, y, z)?;
-    let rot = rotation(rpy)?;
-    let max_cells = usize::try_from(max_cells)
-        .ok()
-        .filter(|&n| n > 0)
-        .ok_or_else(|| {
-            to_py_err(Error::argument(
-                "max_cells",
-                format!("expected a positive number of cells, found {max_cells}"),
-            ))
-        })?;
+    let rot = crate::paths::rotation(rpy)?;
+    let max_cells = crate::paths::positive("max_cells", "cells", max_cells)?;
     let opts = WorkspaceOptions {
         resolution,
         max_cell,
@@ -220,7 +197,7 @@ fn _workspace_join<'py>(
     seconds: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
     let reg = region(x, y, z)?;
-    let rot = rotation(rpy)?;
+    let rot = crate::paths::rotation(rpy)?;
     let parts = parts
         .iter()
         .map(|p| part_from(p, reg, rot))
