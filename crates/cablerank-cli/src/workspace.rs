@@ -639,7 +639,12 @@ fn picture(robot: &Robot, r: &WorkspaceResult) -> Result<Vec<u8>, String> {
             .iter()
             .take(11)
             .enumerate()
-            .map(|(i, (j, _, _))| (category(i), format!("CC {}", crate::text::cables(&r.ccs[*j]))))
+            .map(|(i, (j, _, _))| {
+                (
+                    category(i),
+                    format!("CC {}", crate::text::cables(&r.ccs[*j])),
+                )
+            })
             .collect();
         if best.len() > 11 {
             legend.push((category(11), format!("{} other CCs", best.len() - 11)));

@@ -5,7 +5,7 @@
 //! what broke.
 
 mod common;
-use common::{cablerank, example, shared_dir, stderr, stdout};
+use common::{cablerank, example, json, shared_dir, stderr, stdout};
 use serde_json::Value;
 use std::path::PathBuf;
 
@@ -14,23 +14,6 @@ fn vectors() -> Value {
     let text = std::fs::read_to_string(&p)
         .unwrap_or_else(|e| panic!("cannot read the test vectors {}: {e}", p.display()));
     serde_json::from_str(&text).expect("test vectors are JSON")
-}
-
-/// Run, expect success, parse stdout as JSON.
-fn json(args: &[&str]) -> Value {
-    let o = cablerank(args);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "cablerank {args:?} failed: {}",
-        stderr(&o)
-    );
-    serde_json::from_slice(&o.stdout).unwrap_or_else(|e| {
-        panic!(
-            "cablerank {args:?}: stdout is not JSON: {e}\n{}",
-            stdout(&o)
-        )
-    })
 }
 
 fn cables_of(v: &Value) -> Vec<u64> {

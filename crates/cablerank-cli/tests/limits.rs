@@ -3,11 +3,7 @@
 
 mod common;
 
-use common::{cablerank, example, ok, stderr};
-
-fn json(args: &[&str]) -> serde_json::Value {
-    serde_json::from_str(&ok(args)).expect("JSON")
-}
+use common::{cablerank, example, json, ok, stderr};
 
 #[test]
 fn options_and_file_limits_agree_and_name_the_limit() {

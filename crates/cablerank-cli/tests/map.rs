@@ -3,16 +3,9 @@
 //! bad input.
 
 mod common;
-use common::{cablerank, example};
+use common::{cablerank, example, interrupted, is_png, ok, tmp, zip_names};
 use serde_json::Value;
-use std::path::PathBuf;
-use std::process::{Command, Stdio};
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("cablerank-map-test-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d.join(name)
-}
+use std::time::Duration;
 
 #[test]
 fn json_agrees_with_rank_index_only() {
@@ -63,7 +56,7 @@ fn json_agrees_with_rank_index_only() {
 fn data_files_and_picture() {
     let e = example();
     let (csv, npz, png) = (tmp("m.csv"), tmp("m.npz"), tmp("m.png"));
-    let o = cablerank(&[
+    let out = ok(&[
         "map",
         &e,
         "--z",
@@ -76,13 +69,6 @@ fn data_files_and_picture() {
         "--out",
         png.to_str().unwrap(),
     ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let out = String::from_utf8_lossy(&o.stdout);
     assert!(
         out.contains("6 points") && out.contains("2 outside"),
         "{out}"
@@ -91,9 +77,8 @@ fn data_files_and_picture() {
     let rows = cablerank::criteria::map::from_csv(&text).unwrap();
     assert_eq!(rows.len(), 6);
     assert_eq!(rows[2].status, cablerank::criteria::PointStatus::Outside); // x = 8
-    let png_bytes = std::fs::read(&png).unwrap();
-    assert!(png_bytes.starts_with(b"\x89PNG\r\n\x1a\n"));
-    let o = cablerank(&[
+    assert!(is_png(&std::fs::read(&png).unwrap()));
+    ok(&[
         "map",
         &e,
         "--z",
@@ -104,10 +89,7 @@ fn data_files_and_picture() {
         "--data",
         npz.to_str().unwrap(),
     ]);
-    assert_eq!(o.status.code(), Some(0));
-    let z = std::fs::read(&npz).unwrap();
-    assert!(z.starts_with(b"PK\x03\x04"));
-    assert!(z.windows(12).any(|w| w == b"index_lo.npy"));
+    assert!(zip_names(&std::fs::read(&npz).unwrap(), "index_lo.npy"));
 }
 
 #[test]
@@ -146,8 +128,8 @@ fn ctrl_c_writes_what_is_done() {
     let e = example();
     let csv = tmp("interrupted.csv");
     // A grid far too large to finish before the signal.
-    let child = Command::new(env!("CARGO_BIN_EXE_cablerank"))
-        .args([
+    let (o, _) = interrupted(
+        &[
             "map",
             &e,
             "--z",
@@ -158,19 +140,9 @@ fn ctrl_c_writes_what_is_done() {
             "-4:4:200",
             "--data",
             csv.to_str().unwrap(),
-        ])
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(1500));
-    let pid = child.id().to_string();
-    assert!(Command::new("kill")
-        .args(["-INT", &pid])
-        .status()
-        .unwrap()
-        .success());
-    let o = child.wait_with_output().unwrap();
+        ],
+        Duration::from_millis(1500),
+    );
     assert_eq!(
         o.status.code(),
         Some(130),

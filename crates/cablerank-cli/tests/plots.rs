@@ -3,16 +3,10 @@
 //! interval of the JSON of `segments`, and very short intervals are in the picture.
 
 mod common;
-use common::{cablerank, example, ok};
+use common::{cablerank, example, ok, tmp};
 use serde_json::Value;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("cablerank-plots-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d.join(name)
-}
 
 /// CC name "3 4 5 6 7 8" -> number of validity intervals, from `segments --json`.
 fn intervals_of(json: &str) -> BTreeMap<String, Vec<(f64, f64)>> {

@@ -5,15 +5,9 @@
 
 mod common;
 
-use common::{cablerank, example, stderr, stdout};
+use common::{cablerank, example, stderr, stdout, tmp};
 use serde_json::Value;
 use std::process::{Command, Output};
-
-fn tmp(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("cablerank-reliability-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d.join(name)
-}
 
 /// Exit code 1, one error naming `flag`, no panic, no signal.
 fn refused(o: &Output, flag: &str) -> String {

@@ -7,15 +7,9 @@
 
 mod common;
 use cablerank_cli::text::sig_directed;
-use common::{cablerank, example, ok, stderr};
+use common::{cablerank, example, json, ok, stderr, tmp};
 use serde_json::Value;
 use std::path::PathBuf;
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("cablerank-report-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d.join(name)
-}
 
 fn report(name: &str, extra: &[&str]) -> String {
     let out = tmp(name);
@@ -27,10 +21,6 @@ fn report(name: &str, extra: &[&str]) -> String {
     let printed = ok(&args);
     assert!(printed.starts_with("wrote "), "{printed}");
     std::fs::read_to_string(&out).unwrap()
-}
-
-fn json(args: &[&str]) -> Value {
-    serde_json::from_str(&ok(args)).unwrap()
 }
 
 fn cc_text(v: &Value) -> String {

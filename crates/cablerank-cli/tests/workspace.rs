@@ -3,16 +3,9 @@
 //! and bad input naming the flag.
 
 mod common;
-use common::{cablerank, example};
+use common::{cablerank, example, interrupted, is_png, ok, tmp, zip_names};
 use serde_json::Value;
-use std::path::PathBuf;
-use std::process::{Command, Stdio};
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("cablerank-ws-test-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d.join(name)
-}
+use std::time::Duration;
 
 #[test]
 fn json_enclosures_and_agreement_with_ccs() {
@@ -86,7 +79,7 @@ fn json_enclosures_and_agreement_with_ccs() {
 fn data_files_and_picture() {
     let e = example();
     let (npz, geo, png) = (tmp("ws.npz"), tmp("ws.geojson"), tmp("ws.png"));
-    let o = cablerank(&[
+    let out = ok(&[
         "workspace",
         &e,
         "--z",
@@ -104,19 +97,11 @@ fn data_files_and_picture() {
         "--out",
         png.to_str().unwrap(),
     ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let out = String::from_utf8_lossy(&o.stdout);
     assert!(
         out.contains("3 4 5 6 7 8") && out.contains("inside"),
         "{out}"
     );
     let z = std::fs::read(&npz).unwrap();
-    assert!(z.starts_with(b"PK\x03\x04"));
     for name in [
         "lo.npy",
         "hi.npy",
@@ -125,14 +110,9 @@ fn data_files_and_picture() {
         "best.npy",
         "index_lo.npy",
     ] {
-        assert!(
-            z.windows(name.len()).any(|w| w == name.as_bytes()),
-            "{name}"
-        );
+        assert!(zip_names(&z, name), "{name}");
     }
-    assert!(std::fs::read(&png)
-        .unwrap()
-        .starts_with(b"\x89PNG\r\n\x1a\n"));
+    assert!(is_png(&std::fs::read(&png).unwrap()));
     let o = cablerank(&[
         "workspace",
         &e,
@@ -185,8 +165,8 @@ fn volume_with_zrange() {
 #[test]
 fn ctrl_c_keeps_what_is_done_and_says_incomplete() {
     let e = example();
-    let child = Command::new(env!("CARGO_BIN_EXE_cablerank"))
-        .args([
+    let (o, stopping) = interrupted(
+        &[
             "workspace",
             &e,
             "--zrange",
@@ -194,24 +174,10 @@ fn ctrl_c_keeps_what_is_done_and_says_incomplete() {
             "--resolution",
             "0.01",
             "--json",
-        ])
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(1500));
-    assert!(Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap()
-        .success());
-    let t = std::time::Instant::now();
-    let o = child.wait_with_output().unwrap();
-    assert!(
-        t.elapsed().as_secs_f64() < 10.0,
-        "stopped after {:?}",
-        t.elapsed()
+        ],
+        Duration::from_millis(1500),
     );
+    assert!(stopping.as_secs_f64() < 10.0, "stopped after {stopping:?}");
     assert_eq!(
         o.status.code(),
         Some(130),

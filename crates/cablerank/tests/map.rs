@@ -5,11 +5,39 @@
 mod common;
 
 use cablerank::criteria::map::{from_csv, parse_axis, to_csv};
-use cablerank::criteria::{map, map_point, map_range, rank, Grid, PointStatus, ReachOptions};
-use cablerank::{Pose, Rotation, Status};
+use cablerank::criteria::{
+    map, map_point, map_range, rank, Grid, MapResult, PointStatus, ReachOptions,
+};
+use cablerank::{Pose, Robot, Rotation, Status};
+use std::ops::Range;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 fn no_progress(_: usize) {}
+
+/// The points `range` of the map at the identity rotation, with no progress report and no
+/// cancellation.
+fn map_part(
+    robot: &Robot,
+    grid: &Grid,
+    opts: &ReachOptions,
+    range: Range<usize>,
+) -> cablerank::Result<MapResult> {
+    let never = AtomicBool::new(false);
+    map_range(
+        robot,
+        grid,
+        &Rotation::identity(),
+        opts,
+        range,
+        &no_progress,
+        &never,
+    )
+}
+
+/// The whole map at the identity rotation, with no progress report and no cancellation.
+fn map_all(robot: &Robot, grid: &Grid, opts: &ReachOptions) -> cablerank::Result<MapResult> {
+    map_part(robot, grid, opts, 0..grid.len())
+}
 
 fn opts() -> ReachOptions {
     ReachOptions {
@@ -23,16 +51,7 @@ fn agrees_with_rank_index_only() {
     let robot = common::example_robot();
     // 3 x 2 points around the paper's pose, at z = 2.
     let grid = Grid::new((-1.0, 1.0, 3), (0.0, 1.0, 2), (2.0, 2.0, 1)).unwrap();
-    let never = AtomicBool::new(false);
-    let m = map(
-        &robot,
-        &grid,
-        &Rotation::identity(),
-        &opts(),
-        &no_progress,
-        &never,
-    )
-    .unwrap();
+    let m = map_all(&robot, &grid, &opts()).unwrap();
     assert_eq!(m.points.len(), 6);
     assert!(!m.cancelled);
     for (k, p) in m.points.iter().enumerate() {
@@ -88,16 +107,7 @@ fn outside_points_are_marked_not_errors() {
     let robot = common::example_robot();
     // x = 8 is beyond the anchors (|x| <= 7.33); z = 6 is above every anchor.
     let grid = Grid::new((0.0, 8.0, 2), (0.0, 0.0, 1), (2.0, 6.0, 2)).unwrap();
-    let never = AtomicBool::new(false);
-    let m = map(
-        &robot,
-        &grid,
-        &Rotation::identity(),
-        &opts(),
-        &no_progress,
-        &never,
-    )
-    .unwrap();
+    let m = map_all(&robot, &grid, &opts()).unwrap();
     let st: Vec<_> = m.points.iter().map(|p| p.status).collect();
     assert_eq!(
         st,
@@ -122,16 +132,7 @@ fn outside_points_are_marked_not_errors() {
 fn csv_round_trip() {
     let robot = common::example_robot();
     let grid = Grid::new((0.0, 8.0, 2), (0.0, 1.0, 2), (2.0, 2.0, 1)).unwrap();
-    let never = AtomicBool::new(false);
-    let m = map(
-        &robot,
-        &grid,
-        &Rotation::identity(),
-        &opts(),
-        &no_progress,
-        &never,
-    )
-    .unwrap();
+    let m = map_all(&robot, &grid, &opts()).unwrap();
     let text = to_csv(&m.points);
     assert!(text.starts_with("x,y,z,valid_ccs,best_cc,index_lo,index_hi,status\n"));
     let rows = from_csv(&text).unwrap();
@@ -209,38 +210,11 @@ fn cancellation_returns_partial_results() {
 fn a_range_is_a_slice_of_the_map() {
     let robot = common::example_robot();
     let grid = Grid::new((-1.0, 1.0, 3), (0.0, 1.0, 2), (2.0, 2.0, 1)).unwrap();
-    let never = AtomicBool::new(false);
-    let all = map(
-        &robot,
-        &grid,
-        &Rotation::identity(),
-        &opts(),
-        &no_progress,
-        &never,
-    )
-    .unwrap();
-    let part = map_range(
-        &robot,
-        &grid,
-        &Rotation::identity(),
-        &opts(),
-        2..5,
-        &no_progress,
-        &never,
-    )
-    .unwrap();
+    let all = map_all(&robot, &grid, &opts()).unwrap();
+    let part = map_part(&robot, &grid, &opts(), 2..5).unwrap();
     assert_eq!(part.start, 2);
     assert_eq!(part.points, all.points[2..5]);
-    assert!(map_range(
-        &robot,
-        &grid,
-        &Rotation::identity(),
-        &opts(),
-        2..7,
-        &no_progress,
-        &never
-    )
-    .is_err());
+    assert!(map_part(&robot, &grid, &opts(), 2..7).is_err());
 }
 
 #[test]
@@ -272,14 +246,6 @@ fn grid_values_and_bad_grids() {
         tol: -1.0,
         ..opts()
     };
-    let e = map(
-        &robot,
-        &g,
-        &Rotation::identity(),
-        &bad,
-        &no_progress,
-        &AtomicBool::new(false),
-    )
-    .unwrap_err();
+    let e = map_all(&robot, &g, &bad).unwrap_err();
     assert!(e.to_string().starts_with("tol:"), "{e}");
 }

@@ -229,9 +229,7 @@ pub fn path_ranking_table(
     let open: Vec<String> = ccs
         .iter()
         .filter(|c| !c.valid_on_whole_path && c.intervals.is_empty() && c.undecided)
-        .map(|c| {
-            crate::text::cables(&c.cables)
-        })
+        .map(|c| crate::text::cables(&c.cables))
         .collect();
     if !open.is_empty() {
         let _ = writeln!(

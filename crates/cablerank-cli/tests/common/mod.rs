@@ -3,7 +3,8 @@
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
 
 /// The repository's root.
 pub fn repo() -> PathBuf {
@@ -52,4 +53,52 @@ pub fn ok(args: &[&str]) -> String {
         stderr(&o)
     );
     stdout(&o)
+}
+
+/// Run it, assert exit code 0, parse stdout as JSON.
+pub fn json(args: &[&str]) -> serde_json::Value {
+    let out = ok(args);
+    serde_json::from_str(&out)
+        .unwrap_or_else(|e| panic!("cablerank {args:?}: stdout is not JSON: {e}\n{out}"))
+}
+
+/// A file `name` in a temporary folder of this test binary (and this process).
+pub fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!(
+        "cablerank-{}-test-{}",
+        env!("CARGO_CRATE_NAME"),
+        std::process::id()
+    ));
+    std::fs::create_dir_all(&d).unwrap();
+    d.join(name)
+}
+
+/// Start the binary, send it SIGINT (Ctrl-C) after `after`, and return what it wrote with the
+/// time it took to stop after the signal.
+pub fn interrupted(args: &[&str], after: Duration) -> (Output, Duration) {
+    let child = Command::new(env!("CARGO_BIN_EXE_cablerank"))
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(after);
+    assert!(Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap()
+        .success());
+    let t = Instant::now();
+    let o = child.wait_with_output().unwrap();
+    (o, t.elapsed())
+}
+
+/// Whether the bytes start with the PNG signature.
+pub fn is_png(bytes: &[u8]) -> bool {
+    bytes.starts_with(b"\x89PNG\r\n\x1a\n")
+}
+
+/// Whether the bytes are a zip archive (an NPZ file) that names `member` somewhere.
+pub fn zip_names(bytes: &[u8], member: &str) -> bool {
+    bytes.starts_with(b"PK\x03\x04") && bytes.windows(member.len()).any(|w| w == member.as_bytes())
 }
