@@ -323,6 +323,17 @@ pub(crate) fn check_output(flag: &str, file: &str) -> Result<(), String> {
     }
 }
 
+/// A positive integer option such as `--max-boxes` (a budget of nothing at all is refused).
+fn positive_count(option: &str, n: &str) -> Result<usize, String> {
+    match n.trim().parse::<usize>() {
+        Ok(n) if n > 0 => Ok(n),
+        _ => Err(
+            Error::argument(option, format!("expected a positive integer, found {n:?}"))
+                .to_string(),
+        ),
+    }
+}
+
 fn parse_number(option: &str, text: &str, expected: &str) -> Result<f64, String> {
     text.trim().parse::<f64>().map_err(|_| {
         Error::argument(option, format!("expected {expected}, found {text:?}")).to_string()
@@ -342,16 +353,7 @@ fn rank_cmd(a: &RankArgs) -> Result<String, String> {
         )?);
     }
     if let Some(n) = &a.max_boxes {
-        opt.max_boxes = match n.trim().parse::<usize>() {
-            Ok(n) if n > 0 => n,
-            _ => {
-                return Err(Error::argument(
-                    "--max-boxes",
-                    format!("expected a positive integer, found {n:?}"),
-                )
-                .to_string())
-            }
-        };
+        opt.max_boxes = positive_count("--max-boxes", n)?;
     }
     opt.index_only = a.index_only;
     if a.surface.given() {

@@ -112,16 +112,7 @@ pub(crate) fn run(a: &SubccArgs) -> Result<String, String> {
         opts.max_rotation = parse_number("--max-rotation", t, "an angle in radians")?;
     }
     if let Some(n) = &a.max_boxes {
-        opts.max_boxes = match n.trim().parse::<usize>() {
-            Ok(n) if n > 0 => n,
-            _ => {
-                return Err(Error::argument(
-                    "--max-boxes",
-                    format!("expected a positive integer, found {n:?}"),
-                )
-                .to_string())
-            }
-        };
+        opts.max_boxes = crate::positive_count("--max-boxes", n)?;
     }
     let cap = match &a.safe_radius_cap {
         Some(t) => parse_number("--safe-radius-cap", t, "a positive radius in metres")?,

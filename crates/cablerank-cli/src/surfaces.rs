@@ -4,7 +4,7 @@
 //! computed by the core ([`cablerank::criteria::surface_rank`]); this file parses the options
 //! and lays out the answer (a table, or `--json`).
 
-use crate::paths::index_cells;
+use crate::paths::ranking_row;
 use crate::text::shared_digits;
 use cablerank::criteria::ReachOptions;
 use cablerank::criteria::{
@@ -276,15 +276,6 @@ pub fn surface_ranking_table(
     .map(String::from)
     .to_vec()];
     for (k, c) in whole.iter().enumerate() {
-        let (idx, cond) = index_cells(
-            c.index,
-            c.certified,
-            &c.reason,
-            max_radius,
-            c.argmin
-                .as_ref()
-                .map(|a| (&a.condition, a.condition_certified)),
-        );
         let at = c
             .argmin
             .as_ref()
@@ -296,13 +287,18 @@ pub fn surface_ranking_table(
                 )
             })
             .unwrap_or_default();
-        table.push(vec![
-            (k + 1).to_string(),
-            crate::text::cables(&c.cables),
-            idx,
-            cond,
+        table.push(ranking_row(
+            k + 1,
+            &c.cables,
+            c.index,
+            c.certified,
+            &c.reason,
+            max_radius,
+            c.argmin
+                .as_ref()
+                .map(|a| (&a.condition, a.condition_certified)),
             at,
-        ]);
+        ));
     }
     if whole.is_empty() {
         out.push_str("no configuration is proven valid on the whole surface\n");

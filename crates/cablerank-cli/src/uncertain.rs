@@ -119,16 +119,6 @@ enclosures are tighter (every bound stays proven). About 1.5 ms per box."
 /// The default box budget along a path (the path parameter is bisected too).
 pub const PATH_MAX_BOXES: usize = 20_000;
 
-fn positive_count(option: &str, n: &str) -> Result<usize, String> {
-    match n.trim().parse::<usize>() {
-        Ok(n) if n > 0 => Ok(n),
-        _ => Err(
-            Error::argument(option, format!("expected a positive integer, found {n:?}"))
-                .to_string(),
-        ),
-    }
-}
-
 /// The options of the command (values checked by the core).
 fn options(a: &UncertainArgs) -> Result<UncertainOptions, String> {
     let mut o = UncertainOptions::default();
@@ -146,7 +136,7 @@ fn options(a: &UncertainArgs) -> Result<UncertainOptions, String> {
         o.scale_tol = parse_number("--scale-tol", t, "a relative precision in (0, 1)")?;
     }
     if let Some(n) = &a.max_boxes {
-        o.max_boxes = positive_count("--max-boxes", n)?;
+        o.max_boxes = crate::positive_count("--max-boxes", n)?;
     }
     if let Some(n) = &a.tighten_boxes {
         o.tighten_boxes = n.trim().parse::<usize>().map_err(|_| {

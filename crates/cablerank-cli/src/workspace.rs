@@ -193,18 +193,7 @@ fn run(a: &WorkspaceArgs) -> Result<(String, i32), String> {
         opts.max_radius = Some(positive(r, "--max-radius").map_err(s)?);
     }
     if let Some(n) = &a.max_cells {
-        opts.max_cells = n
-            .trim()
-            .parse::<usize>()
-            .ok()
-            .filter(|&n| n > 0)
-            .ok_or_else(|| {
-                Error::argument(
-                    "--max-cells",
-                    format!("expected a positive integer, found {n:?}"),
-                )
-                .to_string()
-            })?;
+        opts.max_cells = crate::positive_count("--max-cells", n)?;
     }
     let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(s)?;
     let ccs =

@@ -96,16 +96,20 @@ pub(crate) fn cond_name(c: &Condition) -> String {
     }
 }
 
-/// The index cell (digits shared by its bounds, and why it is not certified) and the
-/// limiting-condition cell (`?` when another condition may tie) of a ranking row, along a
-/// path or over a surface.
-pub(crate) fn index_cells(
+/// A row of a ranking along a path or over a surface: the rank, the CC, the index cell (digits
+/// shared by its bounds, and why it is not certified), the limiting-condition cell (`?` when
+/// another condition may tie) and where it is reached (`at`).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn ranking_row(
+    rank: usize,
+    cables: &[usize],
     index: Option<cablerank::criteria::Enclosure>,
     certified: bool,
     reason: &Option<String>,
     max_radius: f64,
     limiting: Option<(&Condition, bool)>,
-) -> (String, String) {
+    at: String,
+) -> Vec<String> {
     let idx = index
         .map(|e| crate::text::enclosure(&e, max_radius))
         .unwrap_or_default();
@@ -120,7 +124,7 @@ pub(crate) fn index_cells(
     let cond = limiting
         .map(|(c, sure)| format!("{}{}", cond_name(c), if sure { "" } else { " ?" }))
         .unwrap_or_default();
-    (idx, cond)
+    vec![rank.to_string(), crate::text::cables(cables), idx, cond, at]
 }
 
 /// The table of `cablerank rank --path ...`.
@@ -150,9 +154,16 @@ pub fn path_ranking_table(
         ccs.len(),
     );
     crate::text::order_line(&mut out, whole.len(), order_certified);
-    let mut rows: Vec<[String; 5]> = Vec::new();
+    let mut rows: Vec<Vec<String>> = Vec::new();
     for (k, c) in whole.iter().enumerate() {
-        let (idx, cond) = index_cells(
+        let at = c
+            .argmin
+            .as_ref()
+            .map(|a| shared_digits(a.t_lo, a.t_hi, T_DIGITS))
+            .unwrap_or_default();
+        rows.push(ranking_row(
+            k + 1,
+            &c.cables,
             c.index,
             c.certified,
             &c.reason,
@@ -160,19 +171,8 @@ pub fn path_ranking_table(
             c.argmin
                 .as_ref()
                 .map(|a| (&a.condition, a.condition_certified)),
-        );
-        let at = c
-            .argmin
-            .as_ref()
-            .map(|a| shared_digits(a.t_lo, a.t_hi, T_DIGITS))
-            .unwrap_or_default();
-        rows.push([
-            (k + 1).to_string(),
-            crate::text::cables(&c.cables),
-            idx,
-            cond,
             at,
-        ]);
+        ));
     }
     let head = [
         "rank",
@@ -183,7 +183,7 @@ pub fn path_ranking_table(
     ];
     if !rows.is_empty() {
         let mut table = vec![head.map(String::from).to_vec()];
-        table.extend(rows.iter().map(|r| r.to_vec()));
+        table.extend(rows);
         out.push_str(&crate::text::columns(&table));
         out.push_str("index = min over the path of the pose index (certified enclosure, digits shared by both bounds); \
 `reached at t`: enclosure of the parameter where the limiting condition is nearest (`?`: another condition may tie).\n");

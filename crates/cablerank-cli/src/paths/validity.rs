@@ -70,16 +70,7 @@ pub fn segments_cmd(a: &SegmentsArgs) -> Result<String, String> {
         )?;
     }
     if let Some(n) = &a.max_boxes {
-        opts.max_boxes = match n.trim().parse::<usize>() {
-            Ok(n) if n > 0 => n,
-            _ => {
-                return Err(Error::argument(
-                    "--max-boxes",
-                    format!("expected a positive integer, found {n:?}"),
-                )
-                .to_string())
-            }
-        };
+        opts.max_boxes = crate::positive_count("--max-boxes", n)?;
     }
     if let Some(t) = &a.time_limit {
         let secs = crate::parse_number("--time-limit", t, "a positive number of seconds")?;
