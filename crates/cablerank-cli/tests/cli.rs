@@ -5,7 +5,7 @@
 //! what broke.
 
 mod common;
-use common::{cablerank, example, json, shared_dir, stderr, stdout};
+use common::{cablerank, example, json, ok, shared_dir, stderr, stdout};
 use serde_json::Value;
 use std::path::PathBuf;
 
@@ -113,9 +113,7 @@ mod ccs {
 
     #[test]
     fn table_has_context_and_every_configuration() {
-        let o = cablerank(&["ccs", &example(), "--pose", "0,1,2"]);
-        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-        let out = stdout(&o);
+        let out = ok(&["ccs", &example(), "--pose", "0,1,2"]);
         let first = out.lines().next().unwrap();
         assert!(
             first.contains("merlet2015-8cable")
@@ -298,9 +296,7 @@ mod rank {
 
     #[test]
     fn table_has_context_and_ranks() {
-        let o = cablerank(&["rank", &example(), "--pose", "0,1,2"]);
-        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-        let out = stdout(&o);
+        let out = ok(&["rank", &example(), "--pose", "0,1,2"]);
         let first = out.lines().next().unwrap();
         assert!(
             first.contains("merlet2015-8cable")
@@ -446,12 +442,6 @@ mod library {
     //! as text: serde_json's default float parser may miss the last bit, the printer not.
     use super::*;
 
-    fn printed(args: &[&str]) -> String {
-        let o = cablerank(args);
-        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-        stdout(&o)
-    }
-
     fn pretty(v: &Value) -> String {
         serde_json::to_string_pretty(v).unwrap() + "\n"
     }
@@ -466,7 +456,7 @@ mod library {
         let ours = cablerank_cli::json::ccs_json(&robot, &pose, &ccs);
         assert_eq!(
             pretty(&ours),
-            printed(&["ccs", &example(), "--pose", "0,1,2", "--json"])
+            ok(&["ccs", &example(), "--pose", "0,1,2", "--json"])
         );
     }
 
@@ -478,7 +468,7 @@ mod library {
         let ours = cablerank_cli::json::ranking_json(&robot, &ranking);
         assert_eq!(
             pretty(&ours),
-            printed(&["rank", &example(), "--pose", "0,1,2", "--json"])
+            ok(&["rank", &example(), "--pose", "0,1,2", "--json"])
         );
     }
 

@@ -56,19 +56,17 @@ fn json_agrees_with_rank_index_only() {
 fn data_files_and_picture() {
     let e = example();
     let (csv, npz, png) = (tmp("m.csv"), tmp("m.npz"), tmp("m.png"));
+    let grid = ["map", &e, "--z", "2", "--x", "0:8:3", "--y=-1:1:2"];
     let out = ok(&[
-        "map",
-        &e,
-        "--z",
-        "2",
-        "--x",
-        "0:8:3",
-        "--y=-1:1:2",
-        "--data",
-        csv.to_str().unwrap(),
-        "--out",
-        png.to_str().unwrap(),
-    ]);
+        &grid[..],
+        &[
+            "--data",
+            csv.to_str().unwrap(),
+            "--out",
+            png.to_str().unwrap(),
+        ],
+    ]
+    .concat());
     assert!(
         out.contains("6 points") && out.contains("2 outside"),
         "{out}"
@@ -78,17 +76,7 @@ fn data_files_and_picture() {
     assert_eq!(rows.len(), 6);
     assert_eq!(rows[2].status, cablerank::criteria::PointStatus::Outside); // x = 8
     assert!(is_png(&std::fs::read(&png).unwrap()));
-    ok(&[
-        "map",
-        &e,
-        "--z",
-        "2",
-        "--x",
-        "0:8:3",
-        "--y=-1:1:2",
-        "--data",
-        npz.to_str().unwrap(),
-    ]);
+    ok(&[&grid[..], &["--data", npz.to_str().unwrap()]].concat());
     assert!(zip_names(&std::fs::read(&npz).unwrap(), "index_lo.npy"));
 }
 

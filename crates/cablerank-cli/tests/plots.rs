@@ -6,7 +6,6 @@ mod common;
 use common::{cablerank, example, ok, tmp};
 use serde_json::Value;
 use std::collections::BTreeMap;
-use std::path::PathBuf;
 
 /// CC name "3 4 5 6 7 8" -> number of validity intervals, from `segments --json`.
 fn intervals_of(json: &str) -> BTreeMap<String, Vec<(f64, f64)>> {

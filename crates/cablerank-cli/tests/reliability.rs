@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{cablerank, example, stderr, stdout, tmp};
+use common::{cablerank, example, json, stderr, stdout, tmp};
 use serde_json::Value;
 use std::process::{Command, Output};
 
@@ -31,9 +31,7 @@ fn segments_json(extra: &[&str]) -> Value {
     args.extend(ARC);
     args.extend(extra);
     args.push("--json");
-    let o = cablerank(&args);
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    serde_json::from_str(&stdout(&o)).unwrap()
+    json(&args)
 }
 
 /// The first case: with 50 boxes, CC [1,2,5,6,7,8] (valid at t = 0, proven by

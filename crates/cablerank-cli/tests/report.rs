@@ -9,7 +9,6 @@ mod common;
 use cablerank_cli::text::sig_directed;
 use common::{cablerank, example, json, ok, stderr, tmp};
 use serde_json::Value;
-use std::path::PathBuf;
 
 fn report(name: &str, extra: &[&str]) -> String {
     let out = tmp(name);

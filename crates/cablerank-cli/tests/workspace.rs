@@ -79,7 +79,7 @@ fn json_enclosures_and_agreement_with_ccs() {
 fn data_files_and_picture() {
     let e = example();
     let (npz, geo, png) = (tmp("ws.npz"), tmp("ws.geojson"), tmp("ws.png"));
-    let out = ok(&[
+    let region = [
         "workspace",
         &e,
         "--z",
@@ -90,13 +90,19 @@ fn data_files_and_picture() {
         "0.05",
         "--cc",
         "3,4,5,6,7,8",
-        "--cc",
-        "2,3,4,5,6,7",
-        "--data",
-        npz.to_str().unwrap(),
-        "--out",
-        png.to_str().unwrap(),
-    ]);
+    ];
+    let out = ok(&[
+        &region[..],
+        &[
+            "--cc",
+            "2,3,4,5,6,7",
+            "--data",
+            npz.to_str().unwrap(),
+            "--out",
+            png.to_str().unwrap(),
+        ],
+    ]
+    .concat());
     assert!(
         out.contains("3 4 5 6 7 8") && out.contains("inside"),
         "{out}"
@@ -113,21 +119,7 @@ fn data_files_and_picture() {
         assert!(zip_names(&z, name), "{name}");
     }
     assert!(is_png(&std::fs::read(&png).unwrap()));
-    let o = cablerank(&[
-        "workspace",
-        &e,
-        "--z",
-        "2",
-        "--x=-1:1",
-        "--y=0:1",
-        "--resolution",
-        "0.05",
-        "--cc",
-        "3,4,5,6,7,8",
-        "--data",
-        geo.to_str().unwrap(),
-    ]);
-    assert_eq!(o.status.code(), Some(0));
+    ok(&[&region[..], &["--data", geo.to_str().unwrap()]].concat());
     let g: Value = serde_json::from_slice(&std::fs::read(&geo).unwrap()).unwrap();
     let feats = g["features"].as_array().unwrap();
     assert!(!feats.is_empty());

@@ -18,22 +18,18 @@
 //! that each test runs in seconds.
 
 mod common;
+use common::arc;
 
 use cablerank::criteria::{
     map_point, path_rank, plan, rank, segments, subcc, surface_rank, uncertain, CcSegments,
     PathReachOptions, PlanOptions, PointStatus, ReachOptions, SegmentOptions, SubccOptions,
     SurfaceReachOptions, UncertainOptions, UncertainVerdict, Verdict,
 };
-use cablerank::path::{parse_range, Path, Plane, Surface};
+use cablerank::path::{Path, Plane, Surface};
 use cablerank::{Pose, Robot, Rotation};
 
 fn robot() -> Robot {
     common::example_robot()
-}
-
-fn arc() -> Path {
-    let (t0, t1) = parse_range("0:pi/2", "--t").unwrap();
-    Path::parse("cos(t), sin(t), 2", t0, t1).unwrap()
 }
 
 /// Budgets 1..=12, then x1.6 up to `max`.

@@ -4,29 +4,18 @@
 //! the witnesses re-checked independently, and CCs not valid on the whole path.
 
 mod common;
+use common::{arc, circle};
 
 use cablerank::criteria::{path_rank, path_reach, CcPathReach, PathRanking, PathReachOptions};
 use cablerank::criteria::{reach, Condition, ReachOptions};
 use cablerank::interval::{pt, Interval};
-use cablerank::path::{parse_range, Path};
+use cablerank::path::Path;
 use cablerank::statics::pose_geometry;
 use cablerank::{Pose, Robot, Rotation};
 use std::time::Instant;
 
 fn robot() -> Robot {
     common::example_robot()
-}
-
-/// The paper's arc: `(cos t, sin t, 2)`, `t in [0, pi/2]`.
-fn arc() -> Path {
-    let (t0, t1) = parse_range("0:pi/2", "--t").unwrap();
-    Path::parse("cos(t), sin(t), 2", t0, t1).unwrap()
-}
-
-/// The paper's circle: radius 0.4 centred at (1, 0, 2) in the plane z = 2.
-fn circle() -> Path {
-    let (t0, t1) = parse_range("0:2*pi", "--t").unwrap();
-    Path::parse("1+0.4*cos(t), 0.4*sin(t), 2", t0, t1).unwrap()
 }
 
 fn show(c: &CcPathReach) -> String {

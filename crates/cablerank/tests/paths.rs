@@ -4,6 +4,7 @@
 //! shorter than a millimetre; the built-in shapes; bad input.
 
 mod common;
+use common::{arc, circle};
 
 use common::segments_at_identity as run;
 
@@ -16,18 +17,6 @@ use std::f64::consts::PI;
 
 fn robot() -> Robot {
     common::example_robot()
-}
-
-/// The paper's arc: `(cos t, sin t, 2)`, `t in [0, pi/2]`.
-fn arc() -> Path {
-    let (t0, t1) = parse_range("0:pi/2", "--t").unwrap();
-    Path::parse("cos(t), sin(t), 2", t0, t1).unwrap()
-}
-
-/// The paper's circle: radius 0.4 centred at (1, 0, 2) in the plane z = 2.
-fn circle() -> Path {
-    let (t0, t1) = parse_range("0:2*pi", "--t").unwrap();
-    Path::parse("1+0.4*cos(t), 0.4*sin(t), 2", t0, t1).unwrap()
 }
 
 fn inside_some(c: &CcSegments, t: f64, strict: bool) -> bool {

@@ -5,6 +5,7 @@
 //! certificates of non-validity re-checked independently, and bad input.
 
 mod common;
+use common::circle;
 
 use cablerank::criteria::{
     path_rank, path_reach, CcSurfaceReach, NotValid, PathReachOptions, SurfaceRanking,
@@ -27,11 +28,6 @@ fn robot() -> Robot {
 fn disk_expr() -> Surface {
     let (v0, v1) = parse_range("0:2*pi", "--v").unwrap();
     Surface::parse("1+u*cos(v), u*sin(v), 2", (0.0, 0.4), (v0, v1)).unwrap()
-}
-
-fn circle() -> Path {
-    let (t0, t1) = parse_range("0:2*pi", "--t").unwrap();
-    Path::parse("1+0.4*cos(t), 0.4*sin(t), 2", t0, t1).unwrap()
 }
 
 fn show(c: &CcSurfaceReach) -> String {

@@ -27,6 +27,18 @@ pub fn vectors() -> serde_json::Value {
     serde_json::from_str(&text).unwrap()
 }
 
+/// The paper's arc: `(cos t, sin t, 2)`, `t in [0, pi/2]`.
+pub fn arc() -> cablerank::path::Path {
+    let (t0, t1) = cablerank::path::parse_range("0:pi/2", "--t").unwrap();
+    cablerank::path::Path::parse("cos(t), sin(t), 2", t0, t1).unwrap()
+}
+
+/// The paper's circle: radius 0.4 centred at (1, 0, 2) in the plane z = 2.
+pub fn circle() -> cablerank::path::Path {
+    let (t0, t1) = cablerank::path::parse_range("0:2*pi", "--t").unwrap();
+    cablerank::path::Path::parse("1+0.4*cos(t), 0.4*sin(t), 2", t0, t1).unwrap()
+}
+
 pub fn example_robot() -> Robot {
     let p = repo_dir().join("examples/merlet2015-8cable.toml");
     Robot::load(p.to_str().unwrap()).unwrap()
