@@ -252,14 +252,13 @@ pub fn surface_ranking_table(
     let ((u0, u1), (v0, v1)) = surface.ranges();
     let whole: Vec<&CcSurfaceReach> = ccs.iter().filter(|c| c.valid_on_whole_surface).collect();
     let mut out = String::new();
-    let rpy = rotation.rpy_deg();
     let _ = writeln!(
         out,
         "robot {} ({} cables), surface {}, u in [{u0}, {u1}], v in [{v0}, {v1}]{}: criterion 1 over the surface with R_max = {} m, tol = {:e} m: {} of {} configurations valid on the whole surface",
         robot.name(),
         robot.num_cables(),
         surface.description(),
-        if rotation.is_identity() { String::new() } else { format!(", rpy ({}, {}, {}) deg", rpy[0], rpy[1], rpy[2]) },
+        crate::text::rpy_suffix(rotation),
         max_radius,
         tol,
         whole.len(),

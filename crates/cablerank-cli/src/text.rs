@@ -130,6 +130,16 @@ pub fn columns(rows: &[Vec<String>]) -> String {
     out
 }
 
+/// `, rpy (r, p, y) deg` in a table's title, or nothing at the identity rotation.
+pub(crate) fn rpy_suffix(rotation: &cablerank::Rotation) -> String {
+    if rotation.is_identity() {
+        String::new()
+    } else {
+        let rpy = rotation.rpy_deg();
+        format!(", rpy ({}, {}, {}) deg", rpy[0], rpy[1], rpy[2])
+    }
+}
+
 /// The line on the order of a ranking along a path or over a surface (only when it ranks two
 /// configurations or more).
 pub(crate) fn order_line(out: &mut String, ranked: usize, order_certified: bool) {

@@ -140,14 +140,13 @@ pub fn path_ranking_table(
     let (t0, t1) = path.range();
     let whole: Vec<&CcPathReach> = ccs.iter().filter(|c| c.valid_on_whole_path).collect();
     let mut out = String::new();
-    let rpy = rotation.rpy_deg();
     let _ = writeln!(
         out,
         "robot {} ({} cables), path {}, t in [{t0}, {t1}]{}: criterion 1 along the path with R_max = {} m, tol = {:e} m: {} of {} configurations valid on the whole path",
         robot.name(),
         robot.num_cables(),
         path.description(),
-        if rotation.is_identity() { String::new() } else { format!(", rpy ({}, {}, {}) deg", rpy[0], rpy[1], rpy[2]) },
+        crate::text::rpy_suffix(rotation),
         max_radius,
         tol,
         whole.len(),

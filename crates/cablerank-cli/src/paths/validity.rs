@@ -183,14 +183,13 @@ pub fn segments_table(robot: &Robot, path: &Path, rotation: &Rotation, s: &Segme
         .count();
     let open = s.configurations.len() - shown.len() - nowhere;
     let mut out = String::new();
-    let rpy = rotation.rpy_deg();
     let _ = writeln!(
         out,
         "robot {} ({} cables), path {}, t in [{t0}, {t1}]{}: {} of {} cable configurations valid somewhere, {} valid nowhere{}",
         robot.name(),
         robot.num_cables(),
         path.description(),
-        if rotation.is_identity() { String::new() } else { format!(", rpy ({}, {}, {}) deg", rpy[0], rpy[1], rpy[2]) },
+        crate::text::rpy_suffix(rotation),
         shown.len(),
         s.configurations.len(),
         nowhere,
