@@ -2,7 +2,7 @@
 //! configuration valid on the whole path), its options' parsing (`--cc`) and its layout.
 
 use super::plot::{check_plot, rank_path_svg, write_plot};
-use super::validity::{condition_json, end_cell, end_json};
+use super::validity::{condition_json, end_json, interval_cells};
 use super::{build_path, T_DIGITS};
 use crate::text::shared_digits;
 use cablerank::criteria::Condition;
@@ -196,17 +196,7 @@ pub fn path_ranking_table(
     if !partial.is_empty() {
         out.push_str("valid on part of the path only (no index; validity intervals in t):\n");
         for c in partial {
-            let iv: Vec<String> = c
-                .intervals
-                .iter()
-                .map(|i| {
-                    format!(
-                        "[{}, {}]",
-                        end_cell(&i.start, t0, tol),
-                        end_cell(&i.end, t1, tol)
-                    )
-                })
-                .collect();
+            let iv = interval_cells(&c.intervals, (t0, t1), tol);
             let _ = writeln!(
                 out,
                 "  {}  {}",

@@ -5,7 +5,9 @@ use super::plot::{check_plot, segments_svg, write_plot, PLOT_HELP};
 use super::T_DIGITS;
 use crate::text::shared_digits;
 use cablerank::criteria::Condition;
-use cablerank::criteria::{segments, CcSegments, IntervalEnd, SegmentOptions, Segments};
+use cablerank::criteria::{
+    segments, CcSegments, IntervalEnd, SegmentOptions, Segments, ValidInterval,
+};
 use cablerank::path::Path;
 use cablerank::{Error, Robot, Rotation};
 use clap::Args;
@@ -148,6 +150,25 @@ pub(crate) fn cond_mark(c: &[Condition]) -> String {
         })
         .collect();
     format!(" ({})", names.join(","))
+}
+
+/// Validity intervals `[start, end]` as text, each end as [`end_cell`] writes it; `range` is
+/// the path's parameter range.
+pub(crate) fn interval_cells(
+    intervals: &[ValidInterval],
+    (t0, t1): (f64, f64),
+    tol: f64,
+) -> Vec<String> {
+    intervals
+        .iter()
+        .map(|i| {
+            format!(
+                "[{}, {}]",
+                end_cell(&i.start, t0, tol),
+                end_cell(&i.end, t1, tol)
+            )
+        })
+        .collect()
 }
 
 pub(crate) fn end_cell(e: &IntervalEnd, path_end: f64, tol: f64) -> String {

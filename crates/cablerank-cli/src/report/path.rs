@@ -3,7 +3,7 @@
 
 use super::html::{bounds, enc, num, rpy_text, table};
 use super::{Report, Section};
-use crate::paths::{cond_name, end_cell};
+use crate::paths::{cond_name, interval_cells};
 use crate::svg::{esc, inline};
 use crate::text::{cables, enclosure, sig_directed};
 use cablerank::criteria::{path_rank, plan, PathReachOptions, PlanOptions};
@@ -123,17 +123,7 @@ pub(super) fn path_section(r: &Report) -> Result<Option<Section>, Error> {
         let rows: Vec<Vec<String>> = partial
             .iter()
             .map(|c| {
-                let iv: Vec<String> = c
-                    .intervals
-                    .iter()
-                    .map(|i| {
-                        format!(
-                            "[{}, {}]",
-                            end_cell(&i.start, t0, ranking.tol),
-                            end_cell(&i.end, t1, ranking.tol)
-                        )
-                    })
-                    .collect();
+                let iv = interval_cells(&c.intervals, (t0, t1), ranking.tol);
                 vec![num(cables(&c.cables)), num(esc(&iv.join("  ")))]
             })
             .collect();
