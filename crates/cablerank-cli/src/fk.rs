@@ -198,16 +198,7 @@ pub fn options(a: &FkArgs, robot: &Robot) -> Result<(Vec<f64>, FkOptions), Strin
         opts.max_rotation = Some((rot, th));
     }
     if let Some(n) = &a.max_boxes {
-        opts.max_boxes = match n.trim().parse::<usize>() {
-            Ok(n) if n > 0 => n,
-            _ => {
-                return Err(Error::argument(
-                    "--max-boxes",
-                    format!("expected a positive integer, found {n:?}"),
-                )
-                .to_string())
-            }
-        };
+        opts.max_boxes = crate::positive_count("--max-boxes", n)?;
     }
     if let Some(t) = &a.time_limit {
         let s = parse_number("--time-limit", t, "a positive number of seconds")?;
@@ -362,11 +353,7 @@ fn table(robot: &Robot, r: &FkResult) -> String {
     for e in &r.equilibria {
         out += &format!(
             "{:<17} {:<32} {:<23} {:<44} {}\n",
-            e.taut
-                .iter()
-                .map(|c| c.to_string())
-                .collect::<Vec<_>>()
-                .join(" "),
+            crate::text::cables(&e.taut),
             format!("({})", mid3(&e.position, 6)),
             format!("({})", mid3(&e.rpy_deg, 3)),
             e.tensions

@@ -4,7 +4,7 @@
 //! computed by the core ([`cablerank::criteria::surface_rank`]); this file parses the options
 //! and lays out the answer (a table, or `--json`).
 
-use crate::paths::index_cells;
+use crate::paths::ranking_row;
 use crate::text::shared_digits;
 use cablerank::criteria::ReachOptions;
 use cablerank::criteria::{
@@ -202,17 +202,15 @@ pub fn cc_surface_reach_json(c: &CcSurfaceReach) -> Value {
         "witness": witness_json(&c.witness),
         "certified": c.certified,
         "reason": c.reason,
-        "conditions": c.conditions.iter().map(|k| {
-            let mut v = crate::json::condition_json(&k.condition);
-            let o = v.as_object_mut().expect("condition_json returns an object");
-            o.insert("distance".into(), crate::json::enclosure_json(&k.distance));
-            o.insert("argmin".into(), match k.argmin { Some((u, v)) => json!({"u": range_json(u), "v": range_json(v)}), None => Value::Null });
-            o.insert("witness".into(), witness_json(&k.witness));
-            o.insert("certified".into(), json!(k.certified));
-            o.insert("reason".into(), json!(k.reason));
-            o.insert("boxes".into(), json!(k.boxes));
-            v
-        }).collect::<Vec<_>>(),
+        "conditions": c.conditions.iter().map(|k| crate::json::reach_condition_json(
+            &k.condition,
+            &k.distance,
+            ("argmin", match k.argmin { Some((u, v)) => json!({"u": range_json(u), "v": range_json(v)}), None => Value::Null }),
+            witness_json(&k.witness),
+            k.certified,
+            &k.reason,
+            k.boxes,
+        )).collect::<Vec<_>>(),
     })
 }
 
@@ -241,13 +239,6 @@ pub fn surface_ranking_json(
     crate::json::with_limit_names(doc, robot)
 }
 
-fn cables_text(c: &[usize]) -> String {
-    c.iter()
-        .map(|x| x.to_string())
-        .collect::<Vec<_>>()
-        .join(" ")
-}
-
 /// The table of `cablerank rank --surface ...`.
 pub fn surface_ranking_table(
     robot: &Robot,
@@ -261,30 +252,19 @@ pub fn surface_ranking_table(
     let ((u0, u1), (v0, v1)) = surface.ranges();
     let whole: Vec<&CcSurfaceReach> = ccs.iter().filter(|c| c.valid_on_whole_surface).collect();
     let mut out = String::new();
-    let rpy = rotation.rpy_deg();
     let _ = writeln!(
         out,
         "robot {} ({} cables), surface {}, u in [{u0}, {u1}], v in [{v0}, {v1}]{}: criterion 1 over the surface with R_max = {} m, tol = {:e} m: {} of {} configurations valid on the whole surface",
         robot.name(),
         robot.num_cables(),
         surface.description(),
-        if rotation.is_identity() { String::new() } else { format!(", rpy ({}, {}, {}) deg", rpy[0], rpy[1], rpy[2]) },
+        crate::text::rpy_suffix(rotation),
         max_radius,
         tol,
         whole.len(),
         ccs.len(),
     );
-    if whole.len() > 1 {
-        let _ = writeln!(
-            out,
-            "order: {}",
-            if order_certified {
-                "certified (consecutive index enclosures are disjoint)"
-            } else {
-                "NOT certified: some consecutive index enclosures overlap"
-            }
-        );
-    }
+    crate::text::order_line(&mut out, whole.len(), order_certified);
     let mut table = vec![[
         "rank",
         "CC",
@@ -295,15 +275,6 @@ pub fn surface_ranking_table(
     .map(String::from)
     .to_vec()];
     for (k, c) in whole.iter().enumerate() {
-        let (idx, cond) = index_cells(
-            c.index,
-            c.certified,
-            &c.reason,
-            max_radius,
-            c.argmin
-                .as_ref()
-                .map(|a| (&a.condition, a.condition_certified)),
-        );
         let at = c
             .argmin
             .as_ref()
@@ -315,13 +286,18 @@ pub fn surface_ranking_table(
                 )
             })
             .unwrap_or_default();
-        table.push(vec![
-            (k + 1).to_string(),
-            cables_text(&c.cables),
-            idx,
-            cond,
+        table.push(ranking_row(
+            k + 1,
+            &c.cables,
+            c.index,
+            c.certified,
+            &c.reason,
+            max_radius,
+            c.argmin
+                .as_ref()
+                .map(|a| (&a.condition, a.condition_certified)),
             at,
-        ]);
+        ));
     }
     if whole.is_empty() {
         out.push_str("no configuration is proven valid on the whole surface\n");
@@ -339,7 +315,7 @@ pub fn surface_ranking_table(
             let _ = writeln!(
                 out,
                 "  {}  {}",
-                cables_text(&c.cables),
+                crate::text::cables(&c.cables),
                 c.reason.clone().unwrap_or_default()
             );
         }
@@ -372,7 +348,7 @@ pub fn surface_ranking_table(
                 ),
                 _ => String::new(),
             };
-            let _ = writeln!(out, "  {}  {why}", cables_text(&c.cables));
+            let _ = writeln!(out, "  {}  {why}", crate::text::cables(&c.cables));
         }
     }
     out

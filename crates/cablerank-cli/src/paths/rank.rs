@@ -2,7 +2,7 @@
 //! configuration valid on the whole path), its options' parsing (`--cc`) and its layout.
 
 use super::plot::{check_plot, rank_path_svg, write_plot};
-use super::validity::{condition_json, end_cell, end_json};
+use super::validity::{condition_json, end_json, interval_cells};
 use super::{build_path, T_DIGITS};
 use crate::text::shared_digits;
 use cablerank::criteria::Condition;
@@ -54,17 +54,15 @@ pub fn cc_path_reach_json(c: &CcPathReach) -> Value {
         "witness": witness_json(&c.witness),
         "certified": c.certified,
         "reason": c.reason,
-        "conditions": c.conditions.iter().map(|k| {
-            let mut v = condition_json(&k.condition);
-            let o = v.as_object_mut().expect("condition_json returns an object");
-            o.insert("distance".into(), crate::json::enclosure_json(&k.distance));
-            o.insert("argmin_t".into(), match k.argmin_t { Some((a, b)) => json!({"lo": a, "hi": b}), None => Value::Null });
-            o.insert("witness".into(), witness_json(&k.witness));
-            o.insert("certified".into(), json!(k.certified));
-            o.insert("reason".into(), json!(k.reason));
-            o.insert("boxes".into(), json!(k.boxes));
-            v
-        }).collect::<Vec<_>>(),
+        "conditions": c.conditions.iter().map(|k| crate::json::reach_condition_json(
+            &k.condition,
+            &k.distance,
+            ("argmin_t", match k.argmin_t { Some((a, b)) => json!({"lo": a, "hi": b}), None => Value::Null }),
+            witness_json(&k.witness),
+            k.certified,
+            &k.reason,
+            k.boxes,
+        )).collect::<Vec<_>>(),
     })
 }
 
@@ -98,16 +96,20 @@ pub(crate) fn cond_name(c: &Condition) -> String {
     }
 }
 
-/// The index cell (digits shared by its bounds, and why it is not certified) and the
-/// limiting-condition cell (`?` when another condition may tie) of a ranking row, along a
-/// path or over a surface.
-pub(crate) fn index_cells(
+/// A row of a ranking along a path or over a surface: the rank, the CC, the index cell (digits
+/// shared by its bounds, and why it is not certified), the limiting-condition cell (`?` when
+/// another condition may tie) and where it is reached (`at`).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn ranking_row(
+    rank: usize,
+    cables: &[usize],
     index: Option<cablerank::criteria::Enclosure>,
     certified: bool,
     reason: &Option<String>,
     max_radius: f64,
     limiting: Option<(&Condition, bool)>,
-) -> (String, String) {
+    at: String,
+) -> Vec<String> {
     let idx = index
         .map(|e| crate::text::enclosure(&e, max_radius))
         .unwrap_or_default();
@@ -122,7 +124,7 @@ pub(crate) fn index_cells(
     let cond = limiting
         .map(|(c, sure)| format!("{}{}", cond_name(c), if sure { "" } else { " ?" }))
         .unwrap_or_default();
-    (idx, cond)
+    vec![rank.to_string(), crate::text::cables(cables), idx, cond, at]
 }
 
 /// The table of `cablerank rank --path ...`.
@@ -138,33 +140,29 @@ pub fn path_ranking_table(
     let (t0, t1) = path.range();
     let whole: Vec<&CcPathReach> = ccs.iter().filter(|c| c.valid_on_whole_path).collect();
     let mut out = String::new();
-    let rpy = rotation.rpy_deg();
     let _ = writeln!(
         out,
         "robot {} ({} cables), path {}, t in [{t0}, {t1}]{}: criterion 1 along the path with R_max = {} m, tol = {:e} m: {} of {} configurations valid on the whole path",
         robot.name(),
         robot.num_cables(),
         path.description(),
-        if rotation.is_identity() { String::new() } else { format!(", rpy ({}, {}, {}) deg", rpy[0], rpy[1], rpy[2]) },
+        crate::text::rpy_suffix(rotation),
         max_radius,
         tol,
         whole.len(),
         ccs.len(),
     );
-    if whole.len() > 1 {
-        let _ = writeln!(
-            out,
-            "order: {}",
-            if order_certified {
-                "certified (consecutive index enclosures are disjoint)"
-            } else {
-                "NOT certified: some consecutive index enclosures overlap"
-            }
-        );
-    }
-    let mut rows: Vec<[String; 5]> = Vec::new();
+    crate::text::order_line(&mut out, whole.len(), order_certified);
+    let mut rows: Vec<Vec<String>> = Vec::new();
     for (k, c) in whole.iter().enumerate() {
-        let (idx, cond) = index_cells(
+        let at = c
+            .argmin
+            .as_ref()
+            .map(|a| shared_digits(a.t_lo, a.t_hi, T_DIGITS))
+            .unwrap_or_default();
+        rows.push(ranking_row(
+            k + 1,
+            &c.cables,
             c.index,
             c.certified,
             &c.reason,
@@ -172,23 +170,8 @@ pub fn path_ranking_table(
             c.argmin
                 .as_ref()
                 .map(|a| (&a.condition, a.condition_certified)),
-        );
-        let at = c
-            .argmin
-            .as_ref()
-            .map(|a| shared_digits(a.t_lo, a.t_hi, T_DIGITS))
-            .unwrap_or_default();
-        rows.push([
-            (k + 1).to_string(),
-            c.cables
-                .iter()
-                .map(|x| x.to_string())
-                .collect::<Vec<_>>()
-                .join(" "),
-            idx,
-            cond,
             at,
-        ]);
+        ));
     }
     let head = [
         "rank",
@@ -199,7 +182,7 @@ pub fn path_ranking_table(
     ];
     if !rows.is_empty() {
         let mut table = vec![head.map(String::from).to_vec()];
-        table.extend(rows.iter().map(|r| r.to_vec()));
+        table.extend(rows);
         out.push_str(&crate::text::columns(&table));
         out.push_str("index = min over the path of the pose index (certified enclosure, digits shared by both bounds); \
 `reached at t`: enclosure of the parameter where the limiting condition is nearest (`?`: another condition may tie).\n");
@@ -213,25 +196,11 @@ pub fn path_ranking_table(
     if !partial.is_empty() {
         out.push_str("valid on part of the path only (no index; validity intervals in t):\n");
         for c in partial {
-            let iv: Vec<String> = c
-                .intervals
-                .iter()
-                .map(|i| {
-                    format!(
-                        "[{}, {}]",
-                        end_cell(&i.start, t0, tol),
-                        end_cell(&i.end, t1, tol)
-                    )
-                })
-                .collect();
+            let iv = interval_cells(&c.intervals, (t0, t1), tol);
             let _ = writeln!(
                 out,
                 "  {}  {}",
-                c.cables
-                    .iter()
-                    .map(|x| x.to_string())
-                    .collect::<Vec<_>>()
-                    .join(" "),
+                crate::text::cables(&c.cables),
                 iv.join(" ")
             );
         }
@@ -249,13 +218,7 @@ pub fn path_ranking_table(
     let open: Vec<String> = ccs
         .iter()
         .filter(|c| !c.valid_on_whole_path && c.intervals.is_empty() && c.undecided)
-        .map(|c| {
-            c.cables
-                .iter()
-                .map(|x| x.to_string())
-                .collect::<Vec<_>>()
-                .join(" ")
-        })
+        .map(|c| crate::text::cables(&c.cables))
         .collect();
     if !open.is_empty() {
         let _ = writeln!(
