@@ -104,6 +104,7 @@ def workspace(
     max_radius: Optional[float] = None,
     tension_min: Optional[float] = None,
     tension_max: Optional[float] = None,
+    tilt: Optional[float] = None,
     executor: Any = None,
     blocks_per_task: Optional[int] = None,
 ) -> WorkspaceResult:
@@ -115,7 +116,9 @@ def workspace(
     ``dask.distributed.Client``; ``blocks_per_task`` (default: all the blocks locally, 16
     per task with an executor). ``tension_min`` / ``tension_max`` (N) replace the robot's
     tension limits for every cable (SPEC section 1): a cell is inside only where every
-    tension is proven within its limits. The same as ``cablerank workspace``; the result does
+    tension is proven within its limits. ``tilt`` (rad): inside only where the CC is proven
+    valid for every orientation within ``tilt`` of ``rpy`` (SPEC section 7; slower, and a
+    band of boundary cells remains). The same as ``cablerank workspace``; the result does
     not depend on the executor. Raises ``ArgumentError`` for a bad region or option."""
     if tension_min is not None or tension_max is not None:
         robot = robot.with_tension_limits(tension_min, tension_max)
@@ -142,6 +145,7 @@ def workspace(
         "max_cell": None if max_cell is None else float(max_cell),
         "max_cells": int(max_cells),
         "max_radius": None if max_radius is None else float(max_radius),
+        "tilt": None if tilt is None else float(tilt),
     }
     n = _workspace_blocks(xr, yr, zr)
     per = blocks_per_task or (n if executor is None else 16)

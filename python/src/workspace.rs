@@ -37,7 +37,7 @@ fn _workspace_blocks(x: Range2, y: Range2, z: Range2) -> PyResult<usize> {
 /// `index_lo` (float64, (n,), m), and `ccs`, `examined`, `cancelled`, `incomplete`,
 /// `max_cell`, `max_radius`.
 #[pyfunction]
-#[pyo3(signature = (robot, x, y, z, start, stop, rpy = None, ccs = None, resolution = 0.01, max_cell = None, max_cells = 20_000_000, max_radius = None))]
+#[pyo3(signature = (robot, x, y, z, start, stop, rpy = None, ccs = None, resolution = 0.01, max_cell = None, max_cells = 20_000_000, max_radius = None, tilt = None))]
 #[allow(clippy::too_many_arguments)]
 fn _workspace_chunk<'py>(
     py: Python<'py>,
@@ -53,6 +53,7 @@ fn _workspace_chunk<'py>(
     max_cell: Option<f64>,
     max_cells: i64,
     max_radius: Option<f64>,
+    tilt: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let reg = region(x, y, z)?;
     let rot = crate::paths::rotation(rpy)?;
@@ -62,6 +63,7 @@ fn _workspace_chunk<'py>(
         max_cell,
         max_cells,
         max_radius,
+        tilt,
     };
     let inner = robot.inner.clone();
     let never = AtomicBool::new(false);
@@ -116,6 +118,7 @@ fn part_dict<'py>(py: Python<'py>, r: &WorkspaceResult) -> PyResult<Bound<'py, P
     d.set_item("incomplete", r.incomplete.clone())?;
     d.set_item("max_cell", r.max_cell)?;
     d.set_item("max_radius", r.max_radius)?;
+    d.set_item("tilt", r.tilt)?;
     d.set_item("resolution", r.resolution)?;
     Ok(d)
 }
@@ -163,6 +166,7 @@ fn part_from(part: &Bound<'_, PyDict>, reg: Region, rot: Rotation) -> PyResult<W
         resolution: get("resolution")?.extract()?,
         max_cell: get("max_cell")?.extract()?,
         max_radius: get("max_radius")?.extract()?,
+        tilt: get("tilt")?.extract()?,
         ccs: get("ccs")?.extract()?,
         cells,
         status,

@@ -136,3 +136,25 @@ def test_tension_limits(robot: cablerank.Robot, local: cablerank.WorkspaceResult
     assert cut
     with pytest.raises(cablerank.ArgumentError, match="tension_min"):
         cablerank.workspace(robot, **KW, tension_min=-1.0)
+
+
+def test_tilt(robot: cablerank.Robot, example_path) -> None:
+    """Issue 15/16: ``tilt=`` gives the same document as ``--tilt``, in worker processes too,
+    and the workspace for every orientation within the tilt lies within the untilted one."""
+    kw = dict(z=2.0, x=(-0.5, 0.5), y=(0.5, 1.5), resolution=0.1, ccs=[[3, 4, 5, 6, 7, 8]])
+    t = cablerank.workspace(robot, **kw, tilt=0.035)
+    flat = cablerank.workspace(robot, **kw)
+    with concurrent.futures.ThreadPoolExecutor(2) as ex:
+        assert_identical(t, cablerank.workspace(robot, **kw, tilt=0.035, executor=ex, blocks_per_task=3))
+    out = subprocess.run(
+        [sys.executable, "-m", "cablerank", "workspace", str(example_path), "--z", "2", "--x=-0.5:0.5", "--y=0.5:1.5",
+         "--resolution", "0.1", "--cc", "3,4,5,6,7,8", "--tilt", "0.035", "--json"],
+        capture_output=True, text=True, check=True,
+    )
+    cli = json.loads(out.stdout)
+    assert cli["configurations"] == t.configurations and cli["tilt"] == 0.035
+    lo, hi = t.enclosure([3, 4, 5, 6, 7, 8])
+    lo0, hi0 = flat.enclosure([3, 4, 5, 6, 7, 8])
+    assert 0 < lo <= hi0
+    with pytest.raises(cablerank.ArgumentError, match="tilt"):
+        cablerank.workspace(robot, **kw, tilt=5.0)

@@ -232,7 +232,8 @@ cablerank report examples/merlet2015-8cable.toml --pose 1,0,2 --path 'cos(t), si
     #[command(
         long_about = "Pave a horizontal rectangle at height --z (or a box, --zrange) at a fixed \
 orientation (--rpy) into cells, each certified for each CC as inside (the CC is valid at every \
-point of the cell: W_S regular and every tension positive, proven with intervals), outside \
+point of the cell: W_S regular and every tension positive, or within --tension-min/--tension-max \
+and the robot file's limits, proven with intervals), outside \
 (invalid at every point) or boundary (neither proven; such cells are no larger than \
 --resolution). A position outside the frame or where a cable is not suspended is outside for \
 every CC. Reported for each CC: the enclosure of its valid area (volume with --zrange): inside \

@@ -75,6 +75,20 @@ pub struct WorkspaceArgs {
     #[arg(long, value_name = "R", allow_hyphen_values = true)]
     pub max_radius: Option<String>,
 
+    /// Tilt THETA, rad: inside only where the CC is valid for every orientation within THETA
+    #[arg(
+        long,
+        value_name = "THETA",
+        allow_hyphen_values = true,
+        long_help = "Tilt (SPEC section 7), in radians, in [0, 3): a cell is inside for a CC only \
+where it is proven valid at every point of the cell and every orientation within THETA of --rpy \
+(the Cayley matrices of |q_k| <= tan(THETA/2), a superset of those orientations), outside where \
+it is proven invalid at every point at the nominal orientation; the band between stays boundary \
+at --resolution. The index bound of a cell is then the tilt-tolerant one, r(THETA). Example: \
+--tilt 0.035 (2 degrees)."
+    )]
+    pub tilt: Option<String>,
+
     /// Write the cells to FILE: .npz, .csv or .geojson (by the extension)
     #[arg(
         long,
@@ -191,6 +205,13 @@ fn run(a: &WorkspaceArgs) -> Result<(String, i32), String> {
     }
     if let Some(r) = &a.max_radius {
         opts.max_radius = Some(positive(r, "--max-radius").map_err(s)?);
+    }
+    if let Some(t) = &a.tilt {
+        opts.tilt = Some(crate::parse_number(
+            "--tilt",
+            t,
+            "a rotation radius in radians in [0, 3)",
+        )?);
     }
     if let Some(n) = &a.max_cells {
         opts.max_cells = crate::positive_count("--max-cells", n)?;
@@ -463,6 +484,7 @@ pub fn workspace_json(robot: &Robot, r: &WorkspaceResult, seconds: f64) -> Value
         "resolution": r.resolution,
         "max_cell": r.max_cell,
         "max_radius": r.max_radius,
+        "tilt": r.tilt,
         "complete": r.complete(),
         "cancelled": r.cancelled,
         "incomplete": r.incomplete,

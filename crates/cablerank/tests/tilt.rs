@@ -244,3 +244,103 @@ fn bad_tilt_is_refused() {
         assert!(e.to_string().starts_with("tilt:"), "{e}");
     }
 }
+
+/// The certified workspace with a tilt (issues 15 and 16): a point of an inside cell is valid
+/// (float, independent rotation) at random orientations within the tilt, with and without
+/// tension limits; a point of an outside cell is not valid at some orientation within the tilt
+/// (here: the nominal one, or a float witness); the tilted workspace lies within the untilted
+/// one; and the index bound of a cell holds at sampled points and orientations.
+#[test]
+fn workspace_with_a_tilt_agrees_with_float_orientations() {
+    use cablerank::criteria::workspace::{workspace, CellStatus, Region, WorkspaceOptions};
+    use cablerank::Rotation;
+    use std::sync::atomic::AtomicBool;
+    let theta = 0.035;
+    let qmax = (theta / 2.0f64).tan();
+    let never = AtomicBool::new(false);
+    let region = Region::new([-1.5, -0.5, 2.0], [1.5, 2.5, 2.0]).unwrap();
+    let ccs = vec![CC.to_vec(), vec![1, 2, 3, 4, 5, 6]];
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(41);
+    for robot in [
+        example_robot(),
+        example_robot()
+            .with_tension_limits(Some(0.5), Some(8.0), "min", "max")
+            .unwrap(),
+    ] {
+        let run = |tilt| {
+            let opts = WorkspaceOptions {
+                resolution: 0.05,
+                tilt,
+                ..WorkspaceOptions::default()
+            };
+            workspace(
+                &robot,
+                &region,
+                &Rotation::identity(),
+                Some(&ccs),
+                &opts,
+                &|_| {},
+                &never,
+            )
+            .unwrap()
+        };
+        let flat = run(None);
+        let r = run(Some(theta));
+        assert!(r.complete());
+        assert_eq!(r.tilt, theta);
+        let (mut inside, mut checked) = (0, 0);
+        for (k, cell) in r.cells.iter().enumerate() {
+            for (j, cc) in r.ccs.iter().enumerate() {
+                let s = r.cell_status(k, j);
+                let p: [f64; 3] = std::array::from_fn(|l| {
+                    cell.lo[l] + rng.gen::<f64>() * (cell.hi[l] - cell.lo[l])
+                });
+                match s {
+                    CellStatus::Inside => {
+                        inside += 1;
+                        for _ in 0..3 {
+                            let q = random_ball(&mut rng, qmax);
+                            assert!(
+                                valid(&robot, p, q, cc),
+                                "CC {cc:?} invalid at {p:?}, q {q:?}"
+                            );
+                            checked += 1;
+                        }
+                        // The index bound: valid within it of the cell, at an orientation
+                        // within the tilt.
+                        if r.best[k] == Some(j) && r.index_lo[k] > 0.0 {
+                            let u = random_ball(&mut rng, r.index_lo[k]);
+                            let p2 = std::array::from_fn(|l| p[l] + u[l]);
+                            let q = random_ball(&mut rng, qmax);
+                            assert!(valid(&robot, p2, q, cc), "CC {cc:?} invalid at {p2:?}");
+                        }
+                    }
+                    CellStatus::Outside => {
+                        // Invalid at the nominal orientation (or close to a limit there).
+                        let (tau, _) = tensions(&robot, p, &rotation([0.0; 3]), cc);
+                        let lim = robot.tension_limits();
+                        let clearly_valid = cc
+                            .iter()
+                            .zip(tau)
+                            .all(|(&c, t)| t > lim[c - 1].0 + 1e-6 && t < lim[c - 1].1 - 1e-6);
+                        if clearly_valid {
+                            // then some orientation within the tilt must be invalid: search
+                            let found = (0..2000)
+                                .any(|_| !valid(&robot, p, random_ball(&mut rng, qmax), cc));
+                            assert!(
+                                found,
+                                "CC {cc:?} outside at {p:?} but valid at every sampled orientation"
+                            );
+                        }
+                    }
+                    _ => {}
+                }
+            }
+        }
+        assert!(inside > 100 && checked > 300, "{inside} {checked}");
+        // Valid for every orientation implies valid at the nominal one.
+        for j in 0..r.ccs.len() {
+            assert!(r.measures[j].inside <= flat.measures[j].upper);
+        }
+    }
+}

@@ -154,11 +154,11 @@ fn angle_up(q: [f64; 3]) -> f64 {
 }
 
 /// `tan(theta / 2)` rounded down and up.
-fn half_tan(theta: f64) -> Interval {
+pub(crate) fn half_tan(theta: f64) -> Interval {
     (pt(theta) / pt(2.0)).tan()
 }
 
-fn check_theta(theta: f64) -> Result<()> {
+pub(crate) fn check_theta(theta: f64) -> Result<()> {
     if !(0.0..3.0).contains(&theta) {
         return Err(Error::argument(
             "tilt",

@@ -49,11 +49,15 @@
 //! flag or the cell budget leaves the remaining cells `not_computed`, with the reason.
 //! May depend on: `interval`, `solve`, `robot`, `statics`.
 
+use super::tilt::{cayley_matrix, half_tan};
 use crate::error::{Error, Result};
 use crate::interval::{iv, pt, sign, IVec3, Interval};
 use crate::robot::Robot;
 use crate::solve::{threshold, Monomials, MonotoneOptions, Proven, TaylorForm};
-use crate::statics::{cc_polynomials, check_cc, combinations, rotated_attachments, Rotation};
+use crate::statics::{
+    cc_polynomials_matrix, cc_tensions, check_cc, combinations, geometry_over, rotated_attachments,
+    rotated_attachments_matrix, Pose, PoseGeometry, Rotation, Status,
+};
 use rayon::prelude::*;
 use std::ops::Range;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -66,6 +70,11 @@ pub const DEFAULT_MAX_CELLS: usize = 20_000_000;
 /// the index bounds of a box are computed on as many cells as a slice's, not 128 times more).
 pub const DEFAULT_CELLS_PER_SIDE: f64 = 128.0;
 pub const DEFAULT_CELLS_PER_SIDE_3D: f64 = 48.0;
+/// With a tilt, a cell no wider than this many resolutions that the whole box of
+/// orientations leaves open is decided by splitting the orientations, in at most
+/// `TILT_REFINE_BOXES` boxes per CC.
+const TILT_REFINE_CELLS: f64 = 1.0;
+const TILT_REFINE_BOXES: usize = 16;
 /// Blocks per longest side of the region (the unit of parallel work and of progress).
 const BLOCKS_PER_SIDE: f64 = 16.0;
 
@@ -145,6 +154,10 @@ pub struct WorkspaceOptions {
     pub max_cells: usize,
     /// Cap of the index's lower bound (`R_max`), m; `None` for the SPEC default.
     pub max_radius: Option<f64>,
+    /// Tilt (SPEC section 7), rad: a cell is inside only where the CC is valid for every
+    /// orientation within this angle of the nominal one, and the index bound is the
+    /// tilt-tolerant one. `None` (or 0): the nominal orientation only.
+    pub tilt: Option<f64>,
 }
 
 impl Default for WorkspaceOptions {
@@ -154,13 +167,14 @@ impl Default for WorkspaceOptions {
             max_cell: None,
             max_cells: DEFAULT_MAX_CELLS,
             max_radius: None,
+            tilt: None,
         }
     }
 }
 
 impl WorkspaceOptions {
     /// Check the options; errors name the quantity (`resolution`, `max_cell`, `max_cells`,
-    /// `max_radius`).
+    /// `max_radius`, `tilt`).
     pub fn check(&self) -> Result<()> {
         let pos = |v: f64, name: &str| {
             if v.is_finite() && v > 0.0 {
@@ -184,6 +198,9 @@ impl WorkspaceOptions {
                 "max_cells",
                 "expected a positive number of cells, found 0",
             ));
+        }
+        if let Some(t) = self.tilt {
+            super::tilt::check_theta(t)?;
         }
         Ok(())
     }
@@ -278,6 +295,8 @@ pub struct WorkspaceResult {
     pub max_cell: f64,
     /// The index's cap `R_max`, m.
     pub max_radius: f64,
+    /// The tilt, rad (0: the nominal orientation only).
+    pub tilt: f64,
     /// The CCs, cables numbered from 1.
     pub ccs: Vec<Vec<usize>>,
     /// The cells, in block order, each block depth first.
@@ -401,53 +420,54 @@ impl CcLimits {
     }
 }
 
-/// What the paving needs of a robot: the CCs' Taylor forms around the region's centre and
-/// the admissibility data.
-struct Prepared {
+/// A cell in the coordinates of a [`FormSet`]: the centre and half-widths of a box holding
+/// it, in offsets from the set's expansion point, and the box's monomials.
+struct Local {
+    m: [f64; 3],
+    r: [f64; 3],
+    mo: Monomials,
+}
+
+/// The CCs' determinants expanded once around `c0` (for one orientation, or for a family of
+/// orientations: interval coefficients enclosing every member), with their tension limits.
+struct FormSet {
     c0: [f64; 3],
     /// Per CC: the forms of `det M_S^(i)` (in the order of the cables), then `det M_S`.
     forms: Vec<Vec<TaylorForm>>,
     /// Per CC: its cables' tension limits, `None` when they are the paper's (`0`, `+inf`).
     limits: Vec<Option<CcLimits>>,
-    frame_lo: [f64; 2],
-    frame_hi: [f64; 3],
-    /// Per cable: `(R B_i)_z - a_z` enclosed (suspended iff `c_z + this < 0`).
-    lift: Vec<Interval>,
-    rmax: f64,
-    resolution: f64,
-    max_cell: f64,
-    dims: usize,
 }
 
-impl Prepared {
-    fn admissible(&self, c: &Cell) -> Admissible {
-        let mut all = true;
-        for k in 0..2 {
-            if c.hi[k] < self.frame_lo[k] || c.lo[k] > self.frame_hi[k] {
-                return Admissible::None;
-            }
-            all &= c.lo[k] >= self.frame_lo[k] && c.hi[k] <= self.frame_hi[k];
+impl FormSet {
+    /// The forms of `ccs` at the orientations of the interval matrix `rot` around `c0`.
+    fn new(robot: &Robot, rot: &[[Interval; 3]; 3], c0: [f64; 3], ccs: &[Vec<usize>]) -> FormSet {
+        let limits_of = robot.tension_limits();
+        let mut forms = Vec::with_capacity(ccs.len());
+        let mut limits = Vec::with_capacity(ccs.len());
+        for cc in ccs {
+            let p = cc_polynomials_matrix(robot, rot, c0, cc);
+            forms.push(
+                p.tension
+                    .iter()
+                    .chain(std::iter::once(&p.singularity))
+                    .map(TaylorForm::new)
+                    .collect(),
+            );
+            let l: Vec<(f64, f64)> = cc.iter().map(|&c| limits_of[c - 1]).collect();
+            limits.push(
+                l.iter()
+                    .any(|&(lo, hi)| lo != 0.0 || hi != f64::INFINITY)
+                    .then(|| CcLimits {
+                        offsets: p.offsets.clone(),
+                        limits: l,
+                    }),
+            );
         }
-        if c.lo[2] >= self.frame_hi[2] {
-            return Admissible::None;
-        }
-        all &= c.hi[2] < self.frame_hi[2];
-        for l in &self.lift {
-            // Proof: d_z = c_z + (R B_i)_z - a_z, increasing in c_z.
-            if (pt(c.lo[2]) + *l).inf() >= 0.0 {
-                return Admissible::None;
-            }
-            all &= (pt(c.hi[2]) + *l).sup() < 0.0;
-        }
-        if all {
-            Admissible::All
-        } else {
-            Admissible::Some
-        }
+        FormSet { c0, forms, limits }
     }
 
-    /// Centre and half-widths, in offsets from `c0`, of a box containing the cell.
-    fn offsets(&self, c: &Cell) -> ([f64; 3], [f64; 3]) {
+    /// The cell in this set's coordinates: a box containing it, in offsets from `c0`.
+    fn local(&self, c: &Cell) -> Local {
         let mut m = [0.0; 3];
         let mut r = [0.0; 3];
         for k in 0..3 {
@@ -456,7 +476,11 @@ impl Prepared {
             m[k] = 0.5 * (lo + hi);
             r[k] = (pt(m[k]) - pt(lo)).sup().max((pt(hi) - pt(m[k])).sup());
         }
-        (m, r)
+        Local {
+            m,
+            r,
+            mo: Monomials::new(m, r),
+        }
     }
 
     /// The ranges of CC `j`'s determinants on the box of `mo` (`det M_S` last).
@@ -468,10 +492,10 @@ impl Prepared {
         ranges
     }
 
-    /// Verdict of CC `j` on the cell `m + [-r, r]` (offsets) of `mo`: the signs of the
-    /// determinants ([`cell_verdict`]), and the tension limits when the CC has any.
-    fn verdict(&self, j: usize, m: [f64; 3], r: [f64; 3], mo: &Monomials) -> Option<bool> {
-        let ranges = self.ranges(j, mo);
+    /// Verdict of CC `j` on the cell: the signs of the determinants ([`cell_verdict`]), and
+    /// the tension limits when the CC has any.
+    fn verdict(&self, j: usize, l: &Local) -> Option<bool> {
+        let ranges = self.ranges(j, &l.mo);
         let signs = cell_verdict(ranges[6], &ranges[..6]);
         let Some(lim) = &self.limits[j] else {
             return signs;
@@ -479,22 +503,22 @@ impl Prepared {
         if signs == Some(false) {
             return signs;
         }
-        match lim.verdict(m, r, &ranges, false) {
+        match lim.verdict(l.m, l.r, &ranges, false) {
             Some(false) => Some(false),
             Some(true) => signs,
             None => None,
         }
     }
 
-    /// Certified lower bound of the index of CC `j` over the cell `m + [-r, r]` of `mo`,
-    /// for a CC inside on it: the largest `delta` (up to `R_max`) such that no determinant
-    /// vanishes on the cell grown by `delta` on every side, and, with tension limits, that
-    /// every tension is proven strictly within its limits there (the grown box is
-    /// connected and holds the cell, where they are within, so no limit is reached in it).
-    fn index_lower_bound(&self, j: usize, m: [f64; 3], r: [f64; 3], mo: &Monomials) -> f64 {
-        let mut d = self.rmax;
+    /// Certified lower bound (capped at `rmax`) of the index of CC `j` over the cell, for a
+    /// CC inside on it: the largest `delta` such that no determinant vanishes on the cell
+    /// grown by `delta` on every side, and, with tension limits, that every tension is proven
+    /// strictly within its limits there (the grown box is connected and holds the cell,
+    /// where they are within, so no limit is reached in it).
+    fn index_lower_bound(&self, j: usize, l: &Local, rmax: f64) -> f64 {
+        let mut d = rmax;
         for t in &self.forms[j] {
-            d = d.min(t.zero_free_neighbourhood(mo, &t.expand_with(mo), d));
+            d = d.min(t.zero_free_neighbourhood(&l.mo, &t.expand_with(&l.mo), d));
             if d == 0.0 {
                 return 0.0;
             }
@@ -512,15 +536,187 @@ impl Prepared {
             max_evals: 12,
         };
         threshold(&opt, |delta| {
-            let big: [f64; 3] = std::array::from_fn(|k| (pt(r[k]) + pt(delta)).sup());
-            let ranges = self.ranges(j, &Monomials::new(m, big));
-            if lim.verdict(m, big, &ranges, true) == Some(true) {
+            let big: [f64; 3] = std::array::from_fn(|k| (pt(l.r[k]) + pt(delta)).sup());
+            let ranges = self.ranges(j, &Monomials::new(l.m, big));
+            if lim.verdict(l.m, big, &ranges, true) == Some(true) {
                 Proven::Yes
             } else {
                 Proven::Unknown
             }
         })
         .lo
+    }
+}
+
+/// The tilt of the platform (SPEC section 7): every orientation within `theta` of the
+/// nominal one, enclosed by the Cayley matrices of the box `|q_k| <= tan(theta / 2)`. The
+/// cell test is the interval statics over the cell and that box at once (the 6x6 system
+/// `M_S t = F` solved with interval elimination, preconditioned where wide): the expanded
+/// determinants with interval coefficients lose too much to the correlation of their terms.
+struct Tilt {
+    /// Enclosure of every orientation of the box.
+    rot: [[Interval; 3]; 3],
+    /// Per cable: `(R B_i)_z - a_z` enclosed for every orientation of the box.
+    lift: Vec<Interval>,
+    /// A pose for the messages of the statics (never shown: their errors make a cell open).
+    pose: Pose,
+    /// The nominal orientation, `tan(theta / 2)` (rounded up) and its square (enclosed).
+    r0: [[Interval; 3]; 3],
+    qmax: f64,
+    qmax2: Interval,
+}
+
+impl Tilt {
+    /// The statics over the box of positions `c` (world) and every orientation of the tilt,
+    /// `None` where it cannot be set up (a cable not proven suspended, or of zero length).
+    fn geometry(&self, robot: &Robot, c: &Cell, grow: f64) -> Option<PoseGeometry> {
+        let b: IVec3 = std::array::from_fn(|k| {
+            iv(
+                (pt(c.lo[k]) - pt(grow)).inf(),
+                (pt(c.hi[k]) + pt(grow)).sup(),
+            )
+        });
+        geometry_over(robot, &b, &self.rot, &self.pose).ok()
+    }
+
+    /// The verdict of `cc` on the cell for every orientation of the tilt, by a small branch
+    /// and bound over boxes of `q` (at most `budget` of them): `Some(true)` when every box
+    /// meeting the ball `|q| <= tan(theta/2)` is proven valid (the boxes cover the ball),
+    /// `Some(false)` when one such box is proven invalid (an orientation within the tilt is
+    /// invalid at every point of the cell), `None` otherwise.
+    fn refine(&self, robot: &Robot, cc: &[usize], c: &Cell, budget: usize) -> Option<bool> {
+        let mut stack = vec![[self.qmax; 3].map(|t| (-t, t))];
+        let mut used = 0;
+        while let Some(q) = stack.pop() {
+            // The box's nearest point to 0 (rounded down): beyond the ball, nothing to prove.
+            let near2: Interval = q
+                .iter()
+                .map(|&(lo, hi)| {
+                    let m = if lo > 0.0 {
+                        lo
+                    } else if hi < 0.0 {
+                        -hi
+                    } else {
+                        0.0
+                    };
+                    pt(m).sqr()
+                })
+                .fold(pt(0.0), |a, b| a + b);
+            if near2.inf() > self.qmax2.sup() {
+                continue;
+            }
+            used += 1;
+            if used > budget {
+                return None;
+            }
+            let qi = q.map(|(lo, hi)| iv(lo, hi));
+            let rot = cayley_matrix(&qi, &self.r0);
+            let b: IVec3 = std::array::from_fn(|k| iv(c.lo[k], c.hi[k]));
+            let status = geometry_over(robot, &b, &rot, &self.pose)
+                .map(|g| cc_tensions(&g, cc).status)
+                .unwrap_or(Status::Undecided);
+            match status {
+                Status::Valid => {}
+                Status::Invalid if near2.sup() <= self.qmax2.inf() => return Some(false),
+                _ => {
+                    let k = (0..3)
+                        .max_by(|&a, &b| (q[a].1 - q[a].0).total_cmp(&(q[b].1 - q[b].0)))
+                        .expect("three axes");
+                    let mid = 0.5 * (q[k].0 + q[k].1);
+                    let (mut x, mut y) = (q, q);
+                    x[k].1 = mid;
+                    y[k].0 = mid;
+                    stack.push(x);
+                    stack.push(y);
+                }
+            }
+        }
+        Some(true)
+    }
+
+    /// Certified lower bound (capped at `rmax`) of the tilt-tolerant index of `cc` over the
+    /// cell: the largest `delta` found such that the CC is proven valid (every tension
+    /// strictly within its limits, `M_S` regular) at every position within `delta` of the
+    /// cell (a box, connected) and every orientation of the tilt.
+    fn index_lower_bound(&self, robot: &Robot, cc: &[usize], c: &Cell, rmax: f64) -> f64 {
+        let opt = MonotoneOptions {
+            start: (c.width()).clamp(1e-6, rmax),
+            cap: rmax,
+            growth: 2.0,
+            abs_tol: 0.0,
+            rel_tol: 0.1,
+            floor: 1e-6,
+            max_evals: 16,
+        };
+        threshold(&opt, |delta| match self.geometry(robot, c, delta) {
+            Some(g) if cc_tensions(&g, cc).status == Status::Valid => Proven::Yes,
+            _ => Proven::Unknown,
+        })
+        .lo
+    }
+}
+
+/// What the paving needs of a robot: the CCs' Taylor forms around the region's centre and
+/// the admissibility data.
+struct Prepared<'a> {
+    robot: &'a Robot,
+    ccs: &'a [Vec<usize>],
+    /// The forms at the nominal orientation, around the region's centre.
+    nominal: FormSet,
+    /// With a tilt: the orientations' enclosure.
+    tilt: Option<Tilt>,
+    frame_lo: [f64; 2],
+    frame_hi: [f64; 3],
+    /// Per cable: `(R B_i)_z - a_z` enclosed (suspended iff `c_z + this < 0`).
+    lift: Vec<Interval>,
+    rmax: f64,
+    resolution: f64,
+    max_cell: f64,
+    dims: usize,
+}
+
+impl Prepared<'_> {
+    /// Certified lower bound of the index of CC `j` over the cell (the tilt-tolerant one with
+    /// a tilt), for a CC inside on it; `local` is the cell in the nominal forms' coordinates.
+    fn index_lower_bound(&self, j: usize, cell: &Cell, local: Option<&Local>) -> f64 {
+        match &self.tilt {
+            Some(t) => t.index_lower_bound(self.robot, &self.ccs[j], cell, self.rmax),
+            None => {
+                let l = match local {
+                    Some(l) => l,
+                    None => &self.nominal.local(cell),
+                };
+                self.nominal.index_lower_bound(j, l, self.rmax)
+            }
+        }
+    }
+
+    /// Admissibility of the cell with the attachments' heights `lift` (nominal, or enclosing
+    /// every orientation of the tilt).
+    fn admissible(&self, c: &Cell, lift: &[Interval]) -> Admissible {
+        let mut all = true;
+        for k in 0..2 {
+            if c.hi[k] < self.frame_lo[k] || c.lo[k] > self.frame_hi[k] {
+                return Admissible::None;
+            }
+            all &= c.lo[k] >= self.frame_lo[k] && c.hi[k] <= self.frame_hi[k];
+        }
+        if c.lo[2] >= self.frame_hi[2] {
+            return Admissible::None;
+        }
+        all &= c.hi[2] < self.frame_hi[2];
+        for l in lift {
+            // Proof: d_z = c_z + (R B_i)_z - a_z, increasing in c_z.
+            if (pt(c.lo[2]) + *l).inf() >= 0.0 {
+                return Admissible::None;
+            }
+            all &= (pt(c.hi[2]) + *l).sup() < 0.0;
+        }
+        if all {
+            Admissible::All
+        } else {
+            Admissible::Some
+        }
     }
 }
 
@@ -565,9 +761,16 @@ fn pave_block(p: &Prepared, block: Cell, nccs: usize, stop: &Stop) -> Leaves {
             emit(p, &mut out, cell, &st, &mut idx, CellStatus::NotComputed);
             continue;
         }
-        let adm = p.admissible(&cell);
-        let (m, r) = p.offsets(&cell);
-        let mo = Monomials::new(m, r);
+        let adm = p.admissible(&cell, &p.lift);
+        let local = p.nominal.local(&cell);
+        // With a tilt: inside (and outside, when proven for every orientation) from the
+        // statics over the cell and the orientations; outside also from the nominal
+        // orientation (invalid there at every point, so for some orientation of the tilt).
+        let tilted = p.tilt.as_ref().and_then(|t| {
+            (p.admissible(&cell, &t.lift) == Admissible::All && st.contains(&UNKNOWN))
+                .then(|| t.geometry(p.robot, &cell, 0.0))
+                .flatten()
+        });
         for (j, s) in st.iter_mut().enumerate() {
             if *s != UNKNOWN {
                 continue;
@@ -576,10 +779,25 @@ fn pave_block(p: &Prepared, block: Cell, nccs: usize, stop: &Stop) -> Leaves {
                 *s = CellStatus::Outside as u8;
                 continue;
             }
-            match p.verdict(j, m, r, &mo) {
+            let nominal = p.nominal.verdict(j, &local);
+            let verdict = match (&p.tilt, &tilted) {
+                (None, _) => nominal.filter(|&v| !v || adm == Admissible::All),
+                (Some(_), _) if nominal == Some(false) => nominal,
+                (Some(_), None) => None,
+                (Some(t), Some(g)) => match cc_tensions(g, &p.ccs[j]).status {
+                    Status::Valid => Some(true),
+                    Status::Invalid => Some(false),
+                    // Near the band where the rotations decide, split the orientations.
+                    Status::Undecided if cell.width() <= TILT_REFINE_CELLS * p.resolution => {
+                        t.refine(p.robot, &p.ccs[j], &cell, TILT_REFINE_BOXES)
+                    }
+                    Status::Undecided => None,
+                },
+            };
+            match verdict {
                 Some(false) => *s = CellStatus::Outside as u8,
-                Some(true) if adm == Admissible::All => *s = CellStatus::Inside as u8,
-                _ => {}
+                Some(true) => *s = CellStatus::Inside as u8,
+                None => {}
             }
         }
         let width = cell.width();
@@ -587,7 +805,7 @@ fn pave_block(p: &Prepared, block: Cell, nccs: usize, stop: &Stop) -> Leaves {
             // The index bounds of the CCs inside, once per cell of the index's granularity.
             for j in 0..nccs {
                 if st[j] == CellStatus::Inside as u8 && idx[j].is_nan() {
-                    idx[j] = p.index_lower_bound(j, m, r, &mo);
+                    idx[j] = p.index_lower_bound(j, &cell, Some(&local));
                 }
             }
         }
@@ -615,17 +833,14 @@ fn emit(
     open_as: CellStatus,
 ) {
     let mut best: Option<(usize, f64)> = None;
-    let mut mo = None;
+    let mut local = None;
     for j in 0..st.len() {
         if st[j] != CellStatus::Inside as u8 {
             continue;
         }
         if idx[j].is_nan() {
-            let (m, r, mo) = mo.get_or_insert_with(|| {
-                let (m, r) = p.offsets(&cell);
-                (m, r, Monomials::new(m, r))
-            });
-            idx[j] = p.index_lower_bound(j, *m, *r, mo);
+            let l = local.get_or_insert_with(|| p.nominal.local(&cell));
+            idx[j] = p.index_lower_bound(j, &cell, Some(l));
         }
         if best.map(|b| idx[j] > b.1).unwrap_or(true) {
             best = Some((j, idx[j]));
@@ -751,28 +966,26 @@ pub fn workspace_range(
         ));
     }
     let c0: [f64; 3] = std::array::from_fn(|k| 0.5 * (region.lo[k] + region.hi[k]));
-    let limits_of = robot.tension_limits();
-    let mut forms = Vec::with_capacity(ccs.len());
-    let mut limits = Vec::with_capacity(ccs.len());
-    for cc in &ccs {
-        let p = cc_polynomials(robot, rotation, c0, cc);
-        forms.push(
-            p.tension
-                .iter()
-                .chain(std::iter::once(&p.singularity))
-                .map(TaylorForm::new)
-                .collect(),
-        );
-        let l: Vec<(f64, f64)> = cc.iter().map(|&c| limits_of[c - 1]).collect();
-        limits.push(
-            l.iter()
-                .any(|&(lo, hi)| lo != 0.0 || hi != f64::INFINITY)
-                .then(|| CcLimits {
-                    offsets: p.offsets.clone(),
-                    limits: l,
-                }),
-        );
-    }
+    let nominal = FormSet::new(robot, &rotation.matrix(), c0, &ccs);
+    let pose_for_messages = Pose::with_rotation(c0, *rotation)?;
+    let tilt = opts.tilt.filter(|&t| t > 0.0).map(|theta| {
+        let q = iv(-half_tan(theta).sup(), half_tan(theta).sup());
+        let rot = cayley_matrix(&[q, q, q], &rotation.matrix());
+        let lift = robot
+            .cables()
+            .iter()
+            .zip(rotated_attachments_matrix(robot, &rot))
+            .map(|(c, b)| b[2] - pt(c.anchor[2]))
+            .collect();
+        Tilt {
+            rot,
+            lift,
+            pose: pose_for_messages,
+            r0: rotation.matrix(),
+            qmax: half_tan(theta).sup(),
+            qmax2: half_tan(theta).sqr(),
+        }
+    });
     let (alo, ahi) = robot.anchor_bounds();
     let rb = rotated_attachments(robot, rotation);
     let lift = robot
@@ -796,9 +1009,10 @@ pub fn workspace_range(
         .max_radius
         .unwrap_or_else(|| robot.default_max_radius());
     let p = Prepared {
-        c0,
-        forms,
-        limits,
+        robot,
+        ccs: &ccs,
+        nominal,
+        tilt,
         frame_lo: [alo[0], alo[1]],
         frame_hi: ahi,
         lift,
@@ -846,6 +1060,7 @@ pub fn workspace_range(
         resolution: opts.resolution,
         max_cell,
         max_radius: rmax,
+        tilt: opts.tilt.unwrap_or(0.0),
         ccs,
         cells: all.cells,
         status: all.status,
