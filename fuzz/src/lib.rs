@@ -94,9 +94,15 @@ fn check_enclosure(e: &Expr, x: &[f64]) {
     if ev.domain.is_defined() {
         for (k, (v, fv)) in ev.values.iter().zip(&f).enumerate() {
             // A float evaluation of a defined expression lies in its enclosure (or is not
-            // finite: an overflow in floating point the intervals enclose as unbounded).
+            // finite: an overflow in floating point the intervals enclose as unbounded), up to
+            // the float evaluation's own rounding: it is not correctly rounded (`t^123` by
+            // repeated products is 3 ulps off at t = -1.25, while the enclosure holds the true
+            // value, fuzz/regressions/expression/pow-123-ulps), so a relative slack of 1e-12
+            // (thousands of ulps, far below any real error of the enclosure) is allowed.
+            let slack = 1e-12 * fv.abs();
+            let near = v.inf() - slack <= *fv && *fv <= v.sup() + slack;
             assert!(
-                !fv.is_finite() || v.contains(*fv) || v.is_empty(),
+                !fv.is_finite() || near || v.is_empty(),
                 "output {k} of {:?} at {x:?}: {fv} not in {v:?}",
                 e.text()
             );
