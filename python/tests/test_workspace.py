@@ -54,21 +54,26 @@ def test_dask_local_cluster(robot: cablerank.Robot, local: cablerank.WorkspaceRe
             assert_identical(local, cablerank.workspace(robot, **KW, executor=client))
 
 
-def test_cells_agree_with_the_statics(robot: cablerank.Robot, local: cablerank.WorkspaceResult) -> None:
-    rng = np.random.default_rng(5)
-    ccs = [list(c) for c in local.ccs]
+def check_statics(robot: cablerank.Robot, ws: cablerank.WorkspaceResult, seed: int) -> None:
+    """At random points of KW's rectangle the cells agree with the certified statics."""
+    rng = np.random.default_rng(seed)
+    ccs = [list(c) for c in ws.ccs]
     for _ in range(40):
         p = (rng.uniform(-1, 1), rng.uniform(0, 2), 2.0)
-        cells = np.nonzero(np.all((local.lo <= p) & (p <= local.hi), axis=1))[0]
+        cells = np.nonzero(np.all((ws.lo <= p) & (p <= ws.hi), axis=1))[0]
         assert len(cells) >= 1
         for c in robot.ccs(p):
             j = ccs.index(c.cables)
             for k in cells:
-                s = cablerank.CELL_STATUS_NAMES[local.status[k, j]]
+                s = cablerank.CELL_STATUS_NAMES[ws.status[k, j]]
                 if c.status == "valid":
                     assert s != "outside", (p, c.cables)
                 elif c.status == "invalid":
                     assert s != "inside", (p, c.cables)
+
+
+def test_cells_agree_with_the_statics(robot: cablerank.Robot, local: cablerank.WorkspaceResult) -> None:
+    check_statics(robot, local, 5)
     lo, hi = local.enclosure([3, 4, 5, 6, 7, 8])
     assert 0 < lo <= hi <= 4.0
 
@@ -113,19 +118,8 @@ def test_tension_limits(robot: cablerank.Robot, local: cablerank.WorkspaceResult
         capture_output=True, text=True, check=True,
     )
     assert json.loads(out.stdout)["configurations"] == lim.configurations
+    check_statics(limited, lim, 6)
     ccs = [list(c) for c in lim.ccs]
-    rng = np.random.default_rng(6)
-    for _ in range(40):
-        p = (rng.uniform(-1, 1), rng.uniform(0, 2), 2.0)
-        cells = np.nonzero(np.all((lim.lo <= p) & (p <= lim.hi), axis=1))[0]
-        for c in limited.ccs(p):
-            j = ccs.index(c.cables)
-            for k in cells:
-                s = cablerank.CELL_STATUS_NAMES[lim.status[k, j]]
-                if c.status == "valid":
-                    assert s != "outside", (p, c.cables)
-                elif c.status == "invalid":
-                    assert s != "inside", (p, c.cables)
     # The limits cut the areas: within them <= without them, and strictly less for some CC.
     cut = False
     for c in ccs:

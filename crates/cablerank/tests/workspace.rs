@@ -133,6 +133,25 @@ fn float_verdict(robot: &Robot, p: [f64; 3], cables: &[usize]) -> Option<bool> {
     }
 }
 
+/// The cells holding the point `p` agree with the certified statics there (`ccs`): a CC
+/// valid at `p` is not outside on them, an invalid one not inside.
+fn check_cells_at(robot: &Robot, r: &WorkspaceResult, p: [f64; 3]) {
+    let look = Lookup::new(r, [80, 60, 1]);
+    let at: Vec<usize> = look.cells_at(r, p).collect();
+    assert!(!at.is_empty());
+    for t in configurations(robot, &Pose::new(p).unwrap()).unwrap() {
+        let j = r.ccs.iter().position(|c| *c == t.cables).unwrap();
+        for &c in &at {
+            let s = r.cell_status(c, j);
+            match t.status {
+                Status::Valid => assert_ne!(s, CellStatus::Outside, "{:?}", t.cables),
+                Status::Invalid => assert_ne!(s, CellStatus::Inside, "{:?}", t.cables),
+                Status::Undecided => {}
+            }
+        }
+    }
+}
+
 fn check_sampling(robot: &Robot, r: &WorkspaceResult, n: usize, seed: u64) -> usize {
     let look = Lookup::new(r, [120, 80, if r.region.dims() == 3 { 20 } else { 1 }]);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
@@ -178,20 +197,7 @@ fn dense_sampling_never_contradicts_a_cell_on_the_paper_robot() {
     let checked = check_sampling(&robot, &r, 100_000, 1);
     assert!(checked > 2_500_000, "{checked}");
     // The CCs valid at the paper's pose (0, 1, 2) have inside cells there.
-    let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
-    let look = Lookup::new(&r, [120, 80, 1]);
-    let at: Vec<usize> = look.cells_at(&r, [0.0, 1.0, 2.0]).collect();
-    for t in configurations(&robot, &pose).unwrap() {
-        let j = r.ccs.iter().position(|c| *c == t.cables).unwrap();
-        for &c in &at {
-            let s = r.cell_status(c, j);
-            match t.status {
-                Status::Valid => assert_ne!(s, CellStatus::Outside),
-                Status::Invalid => assert_ne!(s, CellStatus::Inside),
-                Status::Undecided => {}
-            }
-        }
-    }
+    check_cells_at(&robot, &r, [0.0, 1.0, 2.0]);
 }
 
 #[test]
@@ -493,20 +499,7 @@ fn with_tension_limits_dense_sampling_never_contradicts_a_cell() {
         .iter()
         .zip(&plain.measures)
         .any(|(a, b)| a.upper < b.inside));
-    let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
-    let look = Lookup::new(&r, [80, 60, 1]);
-    let at: Vec<usize> = look.cells_at(&r, [0.0, 1.0, 2.0]).collect();
-    for t in configurations(&robot, &pose).unwrap() {
-        let j = r.ccs.iter().position(|c| *c == t.cables).unwrap();
-        for &c in &at {
-            let s = r.cell_status(c, j);
-            match t.status {
-                Status::Valid => assert_ne!(s, CellStatus::Outside, "{:?}", t.cables),
-                Status::Invalid => assert_ne!(s, CellStatus::Inside, "{:?}", t.cables),
-                Status::Undecided => {}
-            }
-        }
-    }
+    check_cells_at(&robot, &r, [0.0, 1.0, 2.0]);
     let mut rng = ChaCha8Rng::seed_from_u64(23);
     for seed in 0..1 {
         let base = common::random_robot(&mut rng, 7);
