@@ -10,6 +10,9 @@ PY="${PYTHON:-python3}"
 # matplotlib (cablerank.plot), nbclient/nbformat/ipykernel (the example notebook).
 "$PY" -m pip install --quiet --disable-pip-version-check pytest numpy pandas "dask[distributed]" matplotlib nbclient nbformat ipykernel
 echo "== cargo test (release)"
-cargo test --release --workspace --exclude cablerank-python
+# The whole workspace but the benchmarks: cablerank-python has no Rust tests (pytest below) but is
+# selected so that the shared dependencies get the features of the wheel install.sh just built,
+# and cargo reuses that build of the core and the CLI instead of compiling them again.
+cargo test --release --workspace --exclude cablerank-bench
 echo "== pytest"
 "$PY" -m pytest -q python/tests

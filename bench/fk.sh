@@ -2,7 +2,7 @@
 # Forward kinematics (issue 14): one timed run of each case with the release CLI, printed
 # as a table (case, seconds, complete, equilibria, boxes, target).   bench/fk.sh
 # Single runs: the long cases take minutes; the criterion benches of the short ones are in
-# crates/cablerank/benches/fk.rs (`cargo bench -p cablerank --bench fk`).
+# crates/cablerank-bench/benches/fk.rs (`cargo bench -p cablerank-bench --bench fk`).
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$repo"

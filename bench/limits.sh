@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# Tension limits and tilt benchmarks (crates/cablerank/benches/limits.rs), printed as a table:
+# Tension limits and tilt benchmarks (crates/cablerank-bench/benches/limits.rs), printed as a table:
 # operation, median, target.   bench/limits.sh
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$repo"
 source scripts/env.sh
 target="${CARGO_TARGET_DIR:-$repo/target}"
-cargo bench -p cablerank --bench limits >/dev/null 2>&1 || { echo "bench/limits.sh: cargo bench failed" >&2; exit 1; }
+cargo bench -p cablerank-bench --bench limits >/dev/null 2>&1 || { echo "bench/limits.sh: cargo bench failed" >&2; exit 1; }
 printf '| operation | median | target |\n|---|---|---|\n'
 for id in "rank with limits [0.5, 8] at (0,1,2)|< 20 ms" "rank --index-only with limits [0.5, 8] at (0,1,2)|-" "rank --tilt 0.035 at (0,1,2)|< 200 ms" "rank --rotation-index at (0,1,2)|-"; do
     name="${id%%|*}"; goal="${id##*|}"

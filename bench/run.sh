@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Run the criterion benchmarks of the core (crates/cablerank/benches/bench.rs) and print a
+# Run the criterion benchmarks of the core (crates/cablerank-bench/benches/bench.rs) and print a
 # markdown table: operation, median time, boxes processed (criterion 1), notes.
 #
 #   bench/run.sh                 # everything (~1.5 min once built)
@@ -39,7 +39,7 @@ PY
 
 log="$(mktemp)"
 trap 'rm -f "$log"' EXIT
-if ! cargo bench -p cablerank --bench bench -- "$@" >"$log" 2>&1; then
+if ! cargo bench -p cablerank-bench --bench bench -- "$@" >"$log" 2>&1; then
     cat "$log" >&2
     echo "bench/run.sh: cargo bench failed" >&2
     exit 1

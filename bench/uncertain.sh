@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# Criterion 3 benchmarks (crates/cablerank/benches/uncertain.rs), printed as a table:
+# Criterion 3 benchmarks (crates/cablerank-bench/benches/uncertain.rs), printed as a table:
 # operation, median, target.   bench/uncertain.sh
 set -euo pipefail
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$repo"
 source scripts/env.sh
 target="${CARGO_TARGET_DIR:-$repo/target}"
-cargo bench -p cablerank --bench uncertain >/dev/null 2>&1 || { echo "bench/uncertain.sh: cargo bench failed" >&2; exit 1; }
+cargo bench -p cablerank-bench --bench uncertain >/dev/null 2>&1 || { echo "bench/uncertain.sh: cargo bench failed" >&2; exit 1; }
 printf '| operation | median | target |\n|---|---|---|\n'
 for id in "uncertain paper case [3..8] at (0,1,2)|< 0.2 s" "uncertain not robust [3..8] at (-0.43,0.40,1.994)|-" "uncertain margins of every valid CC at (0,1,2)|< 10 s" "uncertain paper case tightened 1000 boxes|-"; do
     name="${id%%|*}"; goal="${id##*|}"

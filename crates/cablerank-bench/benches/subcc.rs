@@ -5,7 +5,7 @@
 //! (c) a CC with a certified sub-CC solution (top-heavy platform, centre of mass 2 m above
 //!     C, [3,4,5,6,7,8] at (1,0,2)).
 //!
-//! `cargo bench -p cablerank --bench subcc`
+//! `cargo bench -p cablerank-bench --bench subcc`
 
 use cablerank::criteria::{subcc, subcc_all, SubccOptions};
 use cablerank::{Pose, Robot};

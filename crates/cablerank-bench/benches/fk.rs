@@ -6,7 +6,7 @@
 //!     [-0.6,0.6]x[-0.6,0.6]x[-1.6,1.6], rotations within 0.6 rad.
 //! The whole-SO(3) search and the long runs are timed by `bench/fk.sh` (one run each).
 //!
-//! `cargo bench -p cablerank --bench fk`
+//! `cargo bench -p cablerank-bench --bench fk`
 
 use cablerank::criteria::{fk, fk_geometric, lengths_from_pose, FkOptions};
 use cablerank::{Pose, Robot, Rotation};

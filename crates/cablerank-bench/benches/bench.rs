@@ -20,7 +20,7 @@
 //! processed, valid CCs, the agreement of the float baseline with the certified values) and
 //! writes it to `$CARGO_TARGET_DIR/criterion/cablerank-summary.json`.
 
-#[path = "../tests/common/mod.rs"]
+#[path = "../../cablerank/tests/common/mod.rs"]
 mod common;
 
 use cablerank::criteria::{rank, Ranking, ReachOptions};

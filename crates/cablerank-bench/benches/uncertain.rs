@@ -6,7 +6,7 @@
 //! (c) the margin (max scale) of every valid CC at (0,1,2) (target: under 10 s);
 //! (d) the paper's case with 1000 tightening boxes (`--tighten-boxes 1000`).
 //!
-//! `cargo bench -p cablerank --bench uncertain` (or `bench/uncertain.sh` for a table)
+//! `cargo bench -p cablerank-bench --bench uncertain` (or `bench/uncertain.sh` for a table)
 
 use cablerank::criteria::{uncertain, uncertain_rank, UncertainOptions};
 use cablerank::{Pose, Robot};

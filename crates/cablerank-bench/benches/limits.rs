@@ -5,7 +5,7 @@
 //! (b) `rank --tilt 0.035` (r(theta) of every valid CC with the default budgets; target under
 //!     200 ms), and the rotation index of every valid CC.
 //!
-//! `cargo bench -p cablerank --bench limits` (or `bench/limits.sh` for a table).
+//! `cargo bench -p cablerank-bench --bench limits` (or `bench/limits.sh` for a table).
 
 use cablerank::criteria::{rank, rotation_rank, tilt_rank, ReachOptions, TiltOptions};
 use cablerank::{Pose, Robot};

@@ -6,9 +6,9 @@
 //! (c) the same for every CC (`criteria::path_rank`);
 //! (d) criterion 1 along the circle of (a) for every CC.
 //!
-//! Run: `cargo bench -p cablerank --bench paths`.
+//! Run: `cargo bench -p cablerank-bench --bench paths`.
 
-#[path = "../tests/common/mod.rs"]
+#[path = "../../cablerank/tests/common/mod.rs"]
 mod common;
 
 use cablerank::criteria::{path_rank, path_reach, segments, PathReachOptions, SegmentOptions};
