@@ -352,13 +352,19 @@ class Robot:
         radius: float = 0.03,
         max_rotation: float = 0.1,
         file: Optional[Union[str, os.PathLike[str]]] = None,
+        dA: float = 0.005,
+        dB: float = 0.001,
+        drho: float = 0.005,
+        max_boxes: Optional[int] = None,
     ) -> str:
         """The page of ``cablerank report``: one self-contained HTML document (inline CSS
         and SVG, no script) with the robot, the CC tables of every criterion at ``pose``
         (enumeration, criterion 1, criterion 2 within ``radius`` m and ``max_rotation``
-        rad), a top view of the best CC, and with ``path`` the validity intervals, criterion
-        1 along the path and a CC schedule. Returned as a string, and written to ``file``
-        when given. Raises ``PoseError``, ``ConfigurationError``, ``ArgumentError``."""
+        rad, criterion 3 with the bounds ``dA``, ``dB``, ``drho`` in m and ``max_boxes``
+        boxes per CC, default 10000), a top view of the best CC, and with ``path`` the
+        validity intervals, criterion 1 along the path and a CC schedule. Returned as a
+        string, and written to ``file`` when given (an unwritable ``file`` is refused before
+        the analyses). Raises ``PoseError``, ``ConfigurationError``, ``ArgumentError``."""
     def __eq__(self, other: object) -> bool: ...
     def __repr__(self) -> str: ...
 

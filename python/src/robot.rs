@@ -521,9 +521,12 @@ impl PyRobot {
     /// CSS and SVG, no script) with the robot, the CC tables of every criterion at `pose`
     /// (enumeration, criterion 1, criterion 2 within `radius` m and `max_rotation` rad), a
     /// top view, and with `path` the validity intervals, criterion 1 along the path and a
-    /// CC schedule. With `file`, also written there. Raises `PoseError`,
+    /// CC schedule. Criterion 3 with the bounds `dA`, `dB`, `drho` (m) and `max_boxes` boxes
+    /// per CC (default 10000), as `cablerank report --dA --dB --drho --max-boxes`. With
+    /// `file`, also written there (checked before the analyses). Raises `PoseError`,
     /// `ConfigurationError`, `ArgumentError` as the analyses do.
-    #[pyo3(signature = (pose, path = None, rpy = None, radius = 0.03, max_rotation = 0.1, file = None))]
+    #[pyo3(signature = (pose, path = None, rpy = None, radius = 0.03, max_rotation = 0.1, file = None, dA = 0.005, dB = 0.001, drho = 0.005, max_boxes = None))]
+    #[allow(non_snake_case)]
     #[allow(clippy::too_many_arguments)]
     fn report(
         &self,
@@ -534,11 +537,43 @@ impl PyRobot {
         radius: f64,
         max_rotation: f64,
         file: Option<PathBuf>,
+        dA: f64,
+        dB: f64,
+        drho: f64,
+        max_boxes: Option<i64>,
     ) -> PyResult<String> {
         let pose = statics::to_pose(pose, rpy)?;
+        // Refuse an unwritable file before the analyses, not after.
+        if let Some(f) = &file {
+            let dir = match f.parent() {
+                Some(d) if !d.as_os_str().is_empty() => d,
+                _ => std::path::Path::new("."),
+            };
+            if f.is_dir() || !dir.is_dir() {
+                return Err(to_py_err(Error::argument(
+                    "file",
+                    format!(
+                        "cannot write {}: {}",
+                        f.display(),
+                        if f.is_dir() {
+                            "it is a directory".to_string()
+                        } else {
+                            format!("the directory {} does not exist", dir.display())
+                        }
+                    ),
+                )));
+            }
+        }
         let mut opts = cablerank_cli::report::ReportOptions::default();
         opts.subcc.radius = radius;
         opts.subcc.max_rotation = max_rotation;
+        // The core checks the bounds' values (and names dA, dB, drho in its errors).
+        opts.uncertain.bounds.anchor = dA;
+        opts.uncertain.bounds.attachment = dB;
+        opts.uncertain.bounds.length = drho;
+        if let Some(n) = max_boxes {
+            opts.uncertain.max_boxes = paths::positive_boxes(n)?;
+        }
         let robot = self.inner.clone();
         let path = path.map(|p| p.0.clone());
         let html = py

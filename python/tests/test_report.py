@@ -44,7 +44,8 @@ def near(img: np.ndarray, rgb: tuple, tol: int = 40) -> int:
 
 def test_report_renders_in_headless_chromium(tmp_path: Path) -> None:
     html = tmp_path / "report.html"
-    assert main(["report", str(EXAMPLE), "--pose", "0,1,2", "--circle", "1,0,2,0.4", "-o", str(html)]) == 0
+    # A small criterion-3 budget: this test is about the page, not the verdicts.
+    assert main(["report", str(EXAMPLE), "--pose", "0,1,2", "--circle", "1,0,2,0.4", "--max-boxes", "200", "-o", str(html)]) == 0
     img = screenshot(html, tmp_path / "report.png")
     assert img.shape[:2] == (2000, 1200)
     ink = (img < 235).any(axis=-1).mean()
@@ -60,7 +61,7 @@ def test_report_renders_in_headless_chromium(tmp_path: Path) -> None:
 def test_robot_report_is_the_page_of_the_command(robot: cablerank.Robot, tmp_path: Path) -> None:
     path = cablerank.Path.circle((1, 0, 2), 0.4)
     out = tmp_path / "r.html"
-    html = robot.report((1, 0, 2), path=path, file=out)
+    html = robot.report((1, 0, 2), path=path, file=out, dA=0.004, max_boxes=300)
     assert out.read_text() == html
     assert html.startswith("<!DOCTYPE html>") and "<script" not in html
     for section in ("robot", "ccs", "criterion1", "criterion2", "path"):
@@ -69,7 +70,8 @@ def test_robot_report_is_the_page_of_the_command(robot: cablerank.Robot, tmp_pat
     assert f'<line class="cable taut" data-cable="{best.cables[0]}"' in html
     # The command gives the same page (but for the file name shown in the summary).
     cli = tmp_path / "cli.html"
-    assert main(["report", str(EXAMPLE), "--pose", "1,0,2", "--circle", "1,0,2,0.4", "-o", str(cli)]) == 0
+    assert "With the anchors within 0.004 m" in html
+    assert main(["report", str(EXAMPLE), "--pose", "1,0,2", "--circle", "1,0,2,0.4", "--dA", "0.004", "--max-boxes", "300", "-o", str(cli)]) == 0
     strip = lambda s: s.replace(str(EXAMPLE), "(given in memory)")  # noqa: E731
     # Criterion 2 prints its run times: compare the rest.
     import re
@@ -85,3 +87,7 @@ def test_robot_report_errors(robot: cablerank.Robot, tmp_path: Path) -> None:
         robot.report((0, 1))
     with pytest.raises(cablerank.ArgumentError, match="file"):
         robot.report(POSE, file=tmp_path / "no-such-dir" / "r.html")
+    with pytest.raises(cablerank.ArgumentError, match="max_boxes"):
+        robot.report(POSE, max_boxes=0)
+    with pytest.raises(cablerank.ArgumentError, match="dA"):
+        robot.report(POSE, dA=-1.0)

@@ -87,9 +87,9 @@ fn self_contained(html: &str) {
 
 #[test]
 fn report_at_a_pose_has_the_tables_of_every_criterion() {
-    let html = report("pose.html", &["--pose", "0,1,2"]);
+    let html = report("pose.html", &["--pose", "0,1,2", "--max-boxes", "500"]);
     self_contained(&html);
-    for id in ["robot", "ccs", "criterion1", "criterion2"] {
+    for id in ["robot", "ccs", "criterion1", "criterion2", "criterion3"] {
         assert!(
             html.contains(&format!("<section id=\"{id}\">")),
             "section {id}"
@@ -165,6 +165,28 @@ fn report_at_a_pose_has_the_tables_of_every_criterion() {
         );
         assert!(c2.contains(&row), "{row}");
     }
+    // Criterion 3: one verdict per valid CC, as `uncertain` gives it with the same budget.
+    let c3 = &html[html.find("<section id=\"criterion3\">").unwrap()..];
+    for c in sub["configurations"].as_array().unwrap() {
+        let cc = cc_text(&c["cables"]).replace(' ', ",");
+        let u = json(&[
+            "uncertain",
+            &ex,
+            "--pose",
+            "0,1,2",
+            "--cc",
+            &cc,
+            "--max-boxes",
+            "500",
+            "--json",
+        ]);
+        let verdict = u["configurations"][0]["verdict"].as_str().unwrap();
+        let row = format!(
+            "<td class=\"num\">{}</td><td><span class=\"badge b-{verdict}\">{verdict}</span>",
+            cc_text(&c["cables"])
+        );
+        assert!(c3.contains(&row), "{row}");
+    }
     // The top view: every cable drawn, the best CC's taut, the others slack.
     let best = cc_text(&rank["configurations"][0]["cables"]);
     let pics = svgs(&html);
@@ -195,7 +217,18 @@ fn report_at_a_pose_has_the_tables_of_every_criterion() {
 
 #[test]
 fn report_along_a_path_has_the_pictures_and_the_schedule() {
-    let html = report("path.html", &["--pose", "1,0,2", "--circle", "1,0,2,0.4"]);
+    // A small criterion-3 budget (its verdicts are the pose test's business): the path part.
+    let html = report(
+        "path.html",
+        &[
+            "--pose",
+            "1,0,2",
+            "--circle",
+            "1,0,2,0.4",
+            "--max-boxes",
+            "300",
+        ],
+    );
     self_contained(&html);
     let p = &html[html
         .find("<section id=\"path\">")
@@ -286,6 +319,20 @@ fn report_refuses_bad_input_with_a_message() {
             ],
             1,
             vec!["--radius"],
+        ),
+        (
+            vec![
+                "report",
+                &ex,
+                "--pose",
+                "0,1,2",
+                "--max-boxes",
+                "0",
+                "-o",
+                &out,
+            ],
+            1,
+            vec!["--max-boxes", "positive"],
         ),
         (
             vec![

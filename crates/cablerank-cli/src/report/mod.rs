@@ -31,7 +31,10 @@ use crate::args::PoseArgs;
 use crate::paths::{build_path, PathArgs};
 use crate::svg::esc;
 use crate::Query;
-use cablerank::criteria::{rank, Ranking, ReachOptions, SubccOptions, UncertainOptions};
+use cablerank::criteria::{
+    path_rank, rank, PathRanking, PathReachOptions, Ranking, ReachOptions, SubccOptions,
+    UncertainOptions,
+};
 use cablerank::path::Path;
 use cablerank::statics::{pose_geometry, CcTensions};
 use cablerank::{configurations, Error, Pose, Robot};
@@ -93,6 +96,17 @@ pub struct ReportArgs {
     #[command(flatten)]
     pub model_errors: crate::args::ModelErrorArgs,
 
+    /// Criterion 3: box budget of each CC's verdict (default 10000)
+    #[arg(
+        long,
+        value_name = "N",
+        allow_hyphen_values = true,
+        long_help = "Criterion 3: the maximum number of parameter boxes of each valid CC's verdict (a \
+positive integer, default 10000), as `cablerank uncertain --max-boxes`. A verdict not reached \
+within it is shown as undecided, with the reason."
+    )]
+    pub max_boxes: Option<String>,
+
     /// The HTML file to write, e.g. report.html
     #[arg(
         short = 'o',
@@ -116,6 +130,8 @@ pub struct Report<'a> {
     pub uncertain: UncertainOptions,
     pub ccs: Vec<CcTensions>,
     pub ranking: Ranking,
+    /// Criterion 1 along the path (with its validity intervals), when a path is given.
+    pub path_ranking: Option<PathRanking>,
 }
 
 /// One section of the page: an `id` for the contents' links, a title, and the HTML body.
@@ -159,6 +175,17 @@ pub fn report_html(
 ) -> Result<String, Error> {
     let ccs = configurations(robot, pose)?;
     let ranking = rank(robot, pose, &ReachOptions::default())?;
+    // The path's analysis before the long ones at the pose (criteria 2 and 3), so that a path
+    // the core refuses (outside the frame, no CC valid anywhere) is refused at once.
+    let path_ranking = match path {
+        Some(p) => Some(path_rank(
+            robot,
+            p,
+            &pose.rotation,
+            &PathReachOptions::default(),
+        )?),
+        None => None,
+    };
     let r = Report {
         robot,
         source,
@@ -168,6 +195,7 @@ pub fn report_html(
         uncertain: opts.uncertain.clone(),
         ccs,
         ranking,
+        path_ranking,
     };
     let mut sections = Vec::new();
     for f in SECTIONS {
@@ -223,6 +251,9 @@ pub fn run(a: &ReportArgs) -> Result<String, String> {
         opts.subcc.max_rotation = crate::parse_number("--max-rotation", x, "an angle in radians")?;
     }
     a.model_errors.apply(&mut opts.uncertain.bounds)?;
+    if let Some(n) = &a.max_boxes {
+        opts.uncertain.max_boxes = crate::positive_count("--max-boxes", n)?;
+    }
     let s = &a.shape;
     let has_path = s.path.is_some()
         || s.circle.is_some()

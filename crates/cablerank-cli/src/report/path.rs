@@ -6,15 +6,15 @@ use super::{Report, Section};
 use crate::paths::{cond_name, interval_cells};
 use crate::svg::{esc, inline};
 use crate::text::{cables, enclosure, sig_directed};
-use cablerank::criteria::{path_rank, plan, PathReachOptions, PlanOptions};
+use cablerank::criteria::{plan, PlanOptions};
 use cablerank::Error;
 use std::fmt::Write as _;
 
 pub(super) fn path_section(r: &Report) -> Result<Option<Section>, Error> {
-    let Some(path) = r.path else { return Ok(None) };
+    let (Some(path), Some(ranking)) = (r.path, &r.path_ranking) else {
+        return Ok(None);
+    };
     let rotation = r.pose.rotation;
-    let opt = PathReachOptions::default();
-    let ranking = path_rank(r.robot, path, &rotation, &opt)?;
     let (t0, t1) = path.range();
     let mut h = format!(
         "<p>Path {}, t in [{t0}, {t1}], orientation {} (constant). For every CC, the maximal parameter intervals on which it is valid (each end a certified enclosure of where a determinant changes sign); for the CCs valid on the whole path, the index on the path (criterion 1: the minimum over the path of the pose index), where it is reached and by which condition.</p>\n",
