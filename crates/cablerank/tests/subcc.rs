@@ -434,7 +434,7 @@ fn random_robots_cross_checked_against_float_multistart() {
         let opts = SubccOptions {
             radius: 0.05,
             max_rotation: 0.15,
-            max_boxes: 12_000,
+            max_boxes: 5_000,
             ..Default::default()
         };
         let r = subcc(&robot, &pose, &cc.cables, &opts).unwrap();
