@@ -18,10 +18,16 @@
 //! grid order. The CSV layout of a map is here too (written and read back), as the robot's
 //! TOML is in `robot`. May depend on: `robot`, `statics`, `criteria::reach`.
 
-use crate::criteria::reach::{rank_with, Enclosure, ReachOptions, SharedPolynomials};
+use crate::criteria::reach::{
+    by_decreasing_index, check_rmax, condition_fields, reach_items, reach_known, CcReach, CondItem,
+    Enclosure, ReachOptions, SharedPolynomials, ZeroSetDistance,
+};
 use crate::error::{Error, Result, Source};
 use crate::robot::Robot;
-use crate::statics::{cc_polynomials, combinations, CcPolynomials, Pose, Rotation, Status};
+use crate::solve::Field3;
+use crate::statics::{
+    cc_polynomials, combinations, configurations, CcPolynomials, CcTensions, Pose, Rotation, Status,
+};
 use rayon::prelude::*;
 use std::ops::Range;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -328,16 +334,13 @@ fn map_point_with(
     shared: Option<&SharedPolynomials>,
 ) -> Result<MapPoint> {
     let pose = Pose::with_rotation(position, *rotation)?;
-    let ranking = match rank_with(
-        robot,
-        &pose,
-        &ReachOptions {
-            index_only: true,
-            ..*opts
-        },
-        shared,
-    ) {
-        Ok(r) => r,
+    let opt = ReachOptions {
+        index_only: true,
+        ..*opts
+    };
+    let rmax = check_rmax(robot, &opt)?;
+    let all = match configurations(robot, &pose) {
+        Ok(all) => all,
         // The pose is rejected by the core: a map point outside the workspace.
         Err(
             e @ (Error::InvalidPose { .. }
@@ -352,18 +355,14 @@ fn map_point_with(
         }
         Err(e) => return Err(e),
     };
-    let valid: Vec<_> = ranking
-        .configurations
-        .iter()
-        .filter(|c| c.status == Status::Valid)
-        .collect();
-    let undecided: Vec<_> = ranking
-        .configurations
-        .iter()
-        .filter(|c| c.status == Status::Undecided)
+    let (valid_ccs, valid) = best_candidates(robot, &pose, &all, rmax, &opt, shared);
+    let undecided: Vec<CcReach> = all
+        .into_iter()
+        .filter(|t| t.status == Status::Undecided)
+        .map(|t| reach_known(robot, &pose, t, rmax, &opt, shared))
         .collect();
     let mut p = MapPoint::empty(position, PointStatus::Ok, None);
-    p.valid_ccs = valid.len();
+    p.valid_ccs = valid_ccs;
     p.undecided_ccs = undecided.len();
     let Some(best) = valid.first() else {
         if undecided.is_empty() {
@@ -409,6 +408,86 @@ fn map_point_with(
         );
     }
     Ok(p)
+}
+
+/// The valid CCs at the pose that can be the best one, with their criterion 1 as `rank`
+/// computes it (index-only mode), in `rank`'s order; and the number of valid CCs.
+///
+/// Only the best CC's enclosure, and whether every other valid CC's upper bound is below
+/// its lower bound, reach the map. So the CCs are taken by decreasing first-order estimate
+/// of their index (floating point, guidance only), and a CC is left out, unsearched, when a
+/// zero of one of its conditions is proven within `lo - tol` of the pose, `lo` the largest
+/// lower bound computed so far ([`ZeroSetDistance::zero_within`]): its index is then below
+/// `lo - tol`, so it is not the best, and its upper bound, if computed and certified, would
+/// be below `lo` (that of a certified enclosure is within `tol` of the index). The CCs that
+/// are searched are searched exactly as by `rank`, so the best CC and its enclosure are
+/// `rank`'s. (An uncertified CC left out would have counted as overlapping the best; it is
+/// now proven below it.)
+fn best_candidates(
+    robot: &Robot,
+    pose: &Pose,
+    all: &[CcTensions],
+    rmax: f64,
+    opt: &ReachOptions,
+    shared: Option<&SharedPolynomials>,
+) -> (usize, Vec<CcReach>) {
+    let c0 = pose.position;
+    let valid: Vec<&CcTensions> = all.iter().filter(|t| t.status == Status::Valid).collect();
+    let polys: Vec<CcPolynomials> = valid
+        .iter()
+        .map(|t| match shared {
+            Some(f) => f(&t.cables),
+            None => cc_polynomials(robot, &pose.rotation, c0, &t.cables),
+        })
+        .collect();
+    let items: Vec<Vec<CondItem>> = polys.iter().map(|p| condition_fields(robot, p)).collect();
+    // First-order distance estimates |p| / |grad p| at the pose, per condition.
+    let estimates: Vec<Vec<f64>> = items
+        .iter()
+        .map(|cc| {
+            cc.iter()
+                .map(|it| {
+                    let (v, g, _) = it.field.eval_float([0.0; 3]);
+                    let e = v.abs() / (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
+                    if e.is_nan() {
+                        0.0
+                    } else {
+                        e
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let estimate = |k: usize| estimates[k].iter().copied().fold(f64::INFINITY, f64::min);
+    let mut order: Vec<usize> = (0..valid.len()).collect();
+    order.sort_by(|&a, &b| estimate(b).total_cmp(&estimate(a)));
+    let mut searched: Vec<Option<CcReach>> = (0..valid.len()).map(|_| None).collect();
+    let mut best_lo = f64::NEG_INFINITY;
+    for k in order {
+        let below = best_lo - opt.tol;
+        if below > 0.0 {
+            let mut conds: Vec<usize> = (0..items[k].len()).collect();
+            conds.sort_by(|&a, &b| estimates[k][a].total_cmp(&estimates[k][b]));
+            let proven_below = conds.iter().any(|&i| {
+                ZeroSetDistance {
+                    p: &items[k][i].field,
+                    c0,
+                    final_width: opt.tol * 0.05,
+                }
+                .zero_within(below, opt.tol)
+                .is_some()
+            });
+            if proven_below {
+                continue;
+            }
+        }
+        let r = reach_items(c0, valid[k].clone(), &items[k], rmax, opt);
+        best_lo = best_lo.max(r.index.lo);
+        searched[k] = Some(r);
+    }
+    let mut out: Vec<CcReach> = searched.into_iter().flatten().collect();
+    out.sort_by(by_decreasing_index);
+    (valid.len(), out)
 }
 
 /// The map over the whole grid; see [`map_range`].

@@ -331,6 +331,68 @@ impl<F: Field3> ZeroSetDistance<F> {
     }
 }
 
+impl<F: Field3> ZeroSetDistance<F> {
+    /// A certified upper bound below `t_max` on the distance from `c0` to the zero set, found
+    /// cheaply (floating point proposes, intervals prove the sign change): the first zero on
+    /// the ray from `c0` down the gradient of `|p|`, then the Lagrange point near the
+    /// first-order estimate `-p grad p / |grad p|^2`. `None` says nothing about the distance
+    /// (neither was proven below `t_max`).
+    pub(crate) fn zero_within(&self, t_max: f64, tol: f64) -> Option<f64> {
+        let (v, g, _) = self.p.eval_float([0.0; 3]);
+        let gg = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+        if !(gg > 0.0 && gg.is_finite() && v.is_finite() && v != 0.0 && t_max > 0.0) {
+            return None;
+        }
+        let s = -v.signum() / gg.sqrt();
+        let u = [g[0] * s, g[1] * s, g[2] * s];
+        let mut cands: Vec<[f64; 3]> = Vec::with_capacity(2);
+        let ev = self.p.ray(u);
+        let nsamp = 16;
+        let (mut t0, mut f0) = (0.0, ev(0.0));
+        for j in 1..=nsamp {
+            let t1 = t_max * j as f64 / nsamp as f64;
+            let f1 = ev(t1);
+            if f0.signum() != f1.signum() {
+                let (mut lo, mut hi) = (t0, t1);
+                for _ in 0..52 {
+                    let mid = 0.5 * (lo + hi);
+                    if ev(mid).signum() == f0.signum() {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                let t = 0.5 * (lo + hi);
+                cands.push([t * u[0], t * u[1], t * u[2]]);
+                break;
+            }
+            t0 = t1;
+            f0 = f1;
+        }
+        let x0 = [-v * g[0] / gg, -v * g[1] / gg, -v * g[2] / gg];
+        if norm(x0) < t_max {
+            if let Some(x) = polish_kkt(&self.p, x0) {
+                cands.push(x);
+            }
+        }
+        for pnt in cands {
+            let g = self.p.eval_float(pnt).1;
+            let dir = if g.iter().all(|v| v.is_finite()) && g != [0.0; 3] {
+                g
+            } else {
+                pnt
+            };
+            let scale = (tol * 0.05).max(1e-14 * (1.0 + norm(pnt)));
+            if let Some((h, _)) = self.sign_change_witness(pnt, dir, scale) {
+                if h < t_max {
+                    return Some(h);
+                }
+            }
+        }
+        None
+    }
+}
+
 fn norm(x: [f64; 3]) -> f64 {
     (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt()
 }
@@ -615,7 +677,7 @@ pub(crate) fn zero_set_distance<F: Field3>(
     }
 }
 
-fn check_rmax(robot: &Robot, opt: &ReachOptions) -> Result<f64> {
+pub(crate) fn check_rmax(robot: &Robot, opt: &ReachOptions) -> Result<f64> {
     opt.check()?;
     Ok(opt.max_radius.unwrap_or_else(|| robot.default_max_radius()))
 }
@@ -847,7 +909,7 @@ pub(crate) fn condition_distances_capped(
 }
 
 /// Criterion 1 for a CC whose status at the pose is already known.
-fn reach_known(
+pub(crate) fn reach_known(
     robot: &Robot,
     pose: &Pose,
     t: CcTensions,
@@ -876,7 +938,19 @@ fn reach_known(
         None => cc_polynomials(robot, &pose.rotation, pose.position, &t.cables),
     };
     let items = condition_fields(robot, &polys);
-    let results = condition_distances(&items, pose.position, rmax, opt);
+    reach_items(pose.position, t, &items, rmax, opt)
+}
+
+/// Criterion 1 for a CC valid at the pose `c0`, from its conditions ([`condition_fields`]
+/// of its determinants expanded around `c0`).
+pub(crate) fn reach_items(
+    c0: [f64; 3],
+    t: CcTensions,
+    items: &[CondItem],
+    rmax: f64,
+    opt: &ReachOptions,
+) -> CcReach {
+    let results = condition_distances(items, c0, rmax, opt);
     let mut conditions = Vec::with_capacity(results.len());
     conditions.extend(results);
     let lo = conditions
@@ -926,6 +1000,17 @@ pub fn reach(robot: &Robot, pose: &Pose, cables: &[usize], opt: &ReachOptions) -
 /// cables around the pose's position, or an enclosure of them.
 pub(crate) type SharedPolynomials<'a> = dyn Fn(&[usize]) -> statics::CcPolynomials + Sync + 'a;
 
+/// `rank`'s order of the valid CCs: by decreasing lower bound of the index, then by
+/// decreasing upper bound (none above every bound).
+pub(crate) fn by_decreasing_index(a: &CcReach, b: &CcReach) -> std::cmp::Ordering {
+    b.index.lo.total_cmp(&a.index.lo).then_with(|| {
+        b.index
+            .hi
+            .unwrap_or(f64::INFINITY)
+            .total_cmp(&a.index.hi.unwrap_or(f64::INFINITY))
+    })
+}
+
 /// Criterion 1 for every CC valid at the pose, ranked by decreasing index; undecided CCs
 /// follow with their reason; invalid CCs are left out.
 pub fn rank(robot: &Robot, pose: &Pose, opt: &ReachOptions) -> Result<Ranking> {
@@ -946,14 +1031,7 @@ pub(crate) fn rank_with(
         .filter(|t| t.status == Status::Valid)
         .map(|t| reach_known(robot, pose, t.clone(), rmax, opt, shared))
         .collect();
-    valid.sort_by(|a, b| {
-        b.index.lo.total_cmp(&a.index.lo).then_with(|| {
-            b.index
-                .hi
-                .unwrap_or(f64::INFINITY)
-                .total_cmp(&a.index.hi.unwrap_or(f64::INFINITY))
-        })
-    });
+    valid.sort_by(by_decreasing_index);
     let order_certified = valid
         .windows(2)
         .all(|w| w[1].index.hi.map(|h| h < w[0].index.lo).unwrap_or(false));
