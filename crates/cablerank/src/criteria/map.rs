@@ -19,8 +19,8 @@
 //! TOML is in `robot`. May depend on: `robot`, `statics`, `criteria::reach`.
 
 use crate::criteria::reach::{
-    by_decreasing_index, check_rmax, condition_fields, reach_items, reach_known, CcReach, CondItem,
-    Enclosure, ReachOptions, SharedPolynomials, ZeroSetDistance,
+    by_decreasing_index, check_rmax, condition_fields, polish_kkt, reach_items, reach_known,
+    CcReach, CondItem, Enclosure, ReachOptions, SharedPolynomials, ZeroSetDistance,
 };
 use crate::error::{Error, Result, Source};
 use crate::robot::Robot;
@@ -441,16 +441,28 @@ fn best_candidates(
         })
         .collect();
     let items: Vec<Vec<CondItem>> = polys.iter().map(|p| condition_fields(robot, p)).collect();
-    // First-order distance estimates |p| / |grad p| at the pose, per condition.
+    // Distance estimates per condition (floating point, guidance only): the first-order
+    // point -p grad p / |grad p|^2 at the pose, polished to the nearest Lagrange point for
+    // the conditions whose first-order distance is within 1.5 times the CC's smallest.
     let estimates: Vec<Vec<f64>> = items
         .iter()
         .map(|cc| {
-            cc.iter()
+            let first: Vec<([f64; 3], f64)> = cc
+                .iter()
                 .map(|it| {
                     let (v, g, _) = it.field.eval_float([0.0; 3]);
-                    let e = v.abs() / (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
-                    if e.is_nan() {
-                        0.0
+                    let gg = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+                    let x = [-v * g[0] / gg, -v * g[1] / gg, -v * g[2] / gg];
+                    let e = norm(x);
+                    (x, if e.is_nan() { 0.0 } else { e })
+                })
+                .collect();
+            let least = first.iter().map(|f| f.1).fold(f64::INFINITY, f64::min);
+            cc.iter()
+                .zip(&first)
+                .map(|(it, &(x, e))| {
+                    if e > 0.0 && e.is_finite() && e <= 1.5 * least {
+                        polish_kkt(&it.field, x).map(norm).unwrap_or(e)
                     } else {
                         e
                     }
@@ -488,6 +500,10 @@ fn best_candidates(
     let mut out: Vec<CcReach> = searched.into_iter().flatten().collect();
     out.sort_by(by_decreasing_index);
     (valid.len(), out)
+}
+
+fn norm(x: [f64; 3]) -> f64 {
+    (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt()
 }
 
 /// The map over the whole grid; see [`map_range`].

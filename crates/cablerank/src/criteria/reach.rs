@@ -334,9 +334,10 @@ impl<F: Field3> ZeroSetDistance<F> {
 impl<F: Field3> ZeroSetDistance<F> {
     /// A certified upper bound below `t_max` on the distance from `c0` to the zero set, found
     /// cheaply (floating point proposes, intervals prove the sign change): the first zero on
-    /// the ray from `c0` down the gradient of `|p|`, then the Lagrange point near the
-    /// first-order estimate `-p grad p / |grad p|^2`. `None` says nothing about the distance
-    /// (neither was proven below `t_max`).
+    /// the ray from `c0` down the gradient of `|p|` (searched to `2 t_max`) and the
+    /// first-order estimate `-p grad p / |grad p|^2`, each polished to the nearest Lagrange
+    /// point and tried as is. `None` says nothing about the distance (no candidate was proven
+    /// below `t_max`).
     pub(crate) fn zero_within(&self, t_max: f64, tol: f64) -> Option<f64> {
         let (v, g, _) = self.p.eval_float([0.0; 3]);
         let gg = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
@@ -345,12 +346,12 @@ impl<F: Field3> ZeroSetDistance<F> {
         }
         let s = -v.signum() / gg.sqrt();
         let u = [g[0] * s, g[1] * s, g[2] * s];
-        let mut cands: Vec<[f64; 3]> = Vec::with_capacity(2);
+        let mut starts: Vec<[f64; 3]> = Vec::with_capacity(2);
         let ev = self.p.ray(u);
-        let nsamp = 16;
+        let nsamp = 24;
         let (mut t0, mut f0) = (0.0, ev(0.0));
         for j in 1..=nsamp {
-            let t1 = t_max * j as f64 / nsamp as f64;
+            let t1 = 2.0 * t_max * j as f64 / nsamp as f64;
             let f1 = ev(t1);
             if f0.signum() != f1.signum() {
                 let (mut lo, mut hi) = (t0, t1);
@@ -363,19 +364,17 @@ impl<F: Field3> ZeroSetDistance<F> {
                     }
                 }
                 let t = 0.5 * (lo + hi);
-                cands.push([t * u[0], t * u[1], t * u[2]]);
+                starts.push([t * u[0], t * u[1], t * u[2]]);
                 break;
             }
             t0 = t1;
             f0 = f1;
         }
-        let x0 = [-v * g[0] / gg, -v * g[1] / gg, -v * g[2] / gg];
-        if norm(x0) < t_max {
-            if let Some(x) = polish_kkt(&self.p, x0) {
-                cands.push(x);
+        starts.push([-v * g[0] / gg, -v * g[1] / gg, -v * g[2] / gg]);
+        let try_point = |pnt: [f64; 3]| -> Option<f64> {
+            if !(norm(pnt) < t_max) {
+                return None;
             }
-        }
-        for pnt in cands {
             let g = self.p.eval_float(pnt).1;
             let dir = if g.iter().all(|v| v.is_finite()) && g != [0.0; 3] {
                 g
@@ -383,10 +382,14 @@ impl<F: Field3> ZeroSetDistance<F> {
                 pnt
             };
             let scale = (tol * 0.05).max(1e-14 * (1.0 + norm(pnt)));
-            if let Some((h, _)) = self.sign_change_witness(pnt, dir, scale) {
-                if h < t_max {
-                    return Some(h);
-                }
+            self.sign_change_witness(pnt, dir, scale)
+                .map(|(h, _)| h)
+                .filter(|&h| h < t_max)
+        };
+        for x in starts {
+            let polished = polish_kkt(&self.p, x);
+            if let Some(h) = polished.and_then(try_point).or_else(|| try_point(x)) {
+                return Some(h);
             }
         }
         None
@@ -399,7 +402,7 @@ fn norm(x: [f64; 3]) -> f64 {
 
 /// Newton on the Lagrange system `d - l grad p(d) = 0, p(d) = 0` in floating point
 /// (guidance only).
-fn polish_kkt<F: Field3>(p: &F, x0: [f64; 3]) -> Option<[f64; 3]> {
+pub(crate) fn polish_kkt<F: Field3>(p: &F, x0: [f64; 3]) -> Option<[f64; 3]> {
     let mut x = x0;
     let g = p.eval_float(x).1;
     let gg = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
