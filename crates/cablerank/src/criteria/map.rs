@@ -16,11 +16,12 @@
 //!
 //! Points are computed in parallel (rayon's global pool, `RAYON_NUM_THREADS`), results in
 //! grid order. The CSV layout of a map is here too (written and read back), as the robot's
-//! TOML is in `robot`. May depend on: `robot`, `statics`, `criteria::reach`.
+//! TOML is in `robot`. May depend on: `robot`, `statics`, `solve`, `criteria::reach`.
 
 use crate::criteria::reach::{
-    by_decreasing_index, check_rmax, condition_fields, polish_kkt, reach_items, reach_known,
-    CcReach, CondItem, Enclosure, ReachOptions, SharedPolynomials, ZeroSetDistance,
+    by_decreasing_index, check_rmax, condition_fields, index_distances, polish_kkt, reach_from,
+    reach_items, reach_known, CcReach, CondItem, Enclosure, ReachOptions, SharedPolynomials,
+    ZeroSetDistance,
 };
 use crate::error::{Error, Result, Source};
 use crate::robot::Robot;
@@ -410,19 +411,19 @@ fn map_point_with(
     Ok(p)
 }
 
-/// The valid CCs at the pose that can be the best one, with their criterion 1 as `rank`
+/// The valid CCs at the pose that can be the best one, with their index as `rank`
 /// computes it (index-only mode), in `rank`'s order; and the number of valid CCs.
 ///
 /// Only the best CC's enclosure, and whether every other valid CC's upper bound is below
-/// its lower bound, reach the map. So the CCs are taken by decreasing first-order estimate
-/// of their index (floating point, guidance only), and a CC is left out, unsearched, when a
-/// zero of one of its conditions is proven within `lo - tol` of the pose, `lo` the largest
-/// lower bound computed so far ([`ZeroSetDistance::zero_within`]): its index is then below
+/// its lower bound, reach the map. So the CCs are taken by decreasing estimate of their
+/// index (floating point, guidance only), and a CC is left out, unsearched, when a zero of
+/// one of its conditions is proven within `lo - tol` of the pose, `lo` the largest lower
+/// bound computed so far ([`ZeroSetDistance::zero_within`]): its index is then below
 /// `lo - tol`, so it is not the best, and its upper bound, if computed and certified, would
-/// be below `lo` (that of a certified enclosure is within `tol` of the index). The CCs that
-/// are searched are searched exactly as by `rank`, so the best CC and its enclosure are
-/// `rank`'s. (An uncertified CC left out would have counted as overlapping the best; it is
-/// now proven below it.)
+/// be below `lo` (that of a certified enclosure is within `tol` of the index). The index of
+/// a CC that is searched is `rank`'s, bit for bit ([`index_distances`], or `rank`'s own
+/// computation), so the best CC and its enclosure are `rank`'s. (An uncertified CC left out
+/// would have counted as overlapping the best; it is now proven below it.)
 fn best_candidates(
     robot: &Robot,
     pose: &Pose,
@@ -461,7 +462,7 @@ fn best_candidates(
             cc.iter()
                 .zip(&first)
                 .map(|(it, &(x, e))| {
-                    if e > 0.0 && e.is_finite() && e <= 1.5 * least {
+                    if e > 0.0 && e.is_finite() && e <= 3.0 * least {
                         polish_kkt(&it.field, x).map(norm).unwrap_or(e)
                     } else {
                         e
@@ -493,7 +494,29 @@ fn best_candidates(
                 continue;
             }
         }
-        let r = reach_items(c0, valid[k].clone(), &items[k], rmax, opt);
+        // Only the index of a CC reaches the map: ray searches for the conditions
+        // estimated nearest only (`rank`'s own computation when that shortcut does not
+        // hold).
+        let least = estimates[k].iter().copied().fold(f64::INFINITY, f64::min);
+        let mut guess: Vec<usize> = (0..items[k].len())
+            .filter(|&i| estimates[k][i] <= 1.5 * least)
+            .collect();
+        let mut results = None;
+        for _ in 0..3 {
+            match index_distances(&items[k], c0, rmax, opt, &guess) {
+                Ok(r) => {
+                    results = Some(r);
+                    break;
+                }
+                // Another condition is nearer: guess it.
+                Err(Some(nearer)) => guess = vec![nearer],
+                Err(None) => break,
+            }
+        }
+        let r = match results {
+            Some(results) => reach_from(valid[k].clone(), results),
+            None => reach_items(c0, valid[k].clone(), &items[k], rmax, opt),
+        };
         best_lo = best_lo.max(r.index.lo);
         searched[k] = Some(r);
     }

@@ -893,22 +893,108 @@ pub(crate) fn condition_distances_capped(
         if let Some(h) = out.enc.hi {
             index_hi = index_hi.min(h);
         }
-        let p = it.poly;
-        results[k] = Some(ConditionReach {
-            condition: it.condition,
-            limit: it.limit,
-            distance: out.enc,
-            witness: out.witness,
-            certified: out.certified,
-            reason: out.reason,
-            boxes: out.boxes,
-            proven_degree: p.proven_degree(),
-            max_coefficient_above_3: (4..=p.degree())
-                .map(|d| p.max_coefficient_of_degree(d))
-                .fold(0.0, f64::max),
-        });
+        results[k] = Some(condition_reach(it, out));
     }
     results.into_iter().flatten().collect()
+}
+
+fn condition_reach(it: &CondItem, out: DistanceOutcome) -> ConditionReach {
+    let p = it.poly;
+    ConditionReach {
+        condition: it.condition,
+        limit: it.limit,
+        distance: out.enc,
+        witness: out.witness,
+        certified: out.certified,
+        reason: out.reason,
+        boxes: out.boxes,
+        proven_degree: p.proven_degree(),
+        max_coefficient_above_3: (4..=p.degree())
+            .map(|d| p.max_coefficient_of_degree(d))
+            .fold(0.0, f64::max),
+    }
+}
+
+/// [`condition_distances`] in index-only mode when only the CC's index is wanted (its
+/// enclosure, whether it is certified and why not), with floating-point ray searches for
+/// the `candidates` only (the conditions guessed nearest) instead of for every condition.
+///
+/// `condition_distances` searches first the condition `a` whose ray-search witness `h_a`
+/// is the smallest, then the others capped at the index's upper bound `hi_a <= h_a`, where
+/// the witness of each no longer matters (an incumbent at or above the cap is dropped).
+/// Here the candidate with the smallest witness is searched first, as there, and every
+/// other condition without a witness, capped just above `h_a` (the next float): when none
+/// has a zero there, each has its witness above `h_a` (a witness bounds its distance from
+/// above), so that candidate was `a`, the others find no zero below `hi_a` either, and the
+/// CC's index (the smallest lower bound, the smallest upper bound) is the same, bit for
+/// bit. The others' own lower bounds differ (they are searched to another cap), which is
+/// why this is for the index only. `Err` whenever that argument does not hold, for the
+/// caller to run `condition_distances`: `Err(Some(k))` when condition `k` has a zero below
+/// the cap (a better guess), `Err(None)` for a condition not provably nonzero at the pose,
+/// no witness, or anything not certified (a searched condition that `condition_distances`
+/// might leave uncertified is not proven the same, so it is not claimed).
+pub(crate) fn index_distances(
+    items: &[CondItem],
+    c0: [f64; 3],
+    rmax: f64,
+    opt: &ReachOptions,
+    candidates: &[usize],
+) -> std::result::Result<Vec<ConditionReach>, Option<usize>> {
+    let problems: Vec<ZeroSetDistance<&CondField>> = items
+        .iter()
+        .map(|it| ZeroSetDistance {
+            p: &it.field,
+            c0,
+            final_width: opt.tol * 0.05,
+        })
+        .collect();
+    if problems
+        .iter()
+        .any(|p| sign(p.p.eval_box(&[pt(0.0); 3])).is_none())
+    {
+        return Err(None);
+    }
+    // The candidates' witnesses; the first searched is the one with the smallest (the
+    // first of them on a tie, as `condition_distances` sorts).
+    let mut best: Option<(usize, (f64, Witness))> = None;
+    for &k in candidates {
+        if let Some(w) = problems.get(k).ok_or(None)?.initial_witness(rmax, opt.tol) {
+            let better = match &best {
+                None => true,
+                Some((b, bw)) => w.0 < bw.0 || (w.0 == bw.0 && k < *b),
+            };
+            if better {
+                best = Some((k, w));
+            }
+        }
+    }
+    let (first, inc) = best.ok_or(None)?;
+    let h_a = inc.0;
+    if !(h_a > 0.0 && h_a < rmax) {
+        return Err(None);
+    }
+    let cap = f64::from_bits(h_a.to_bits() + 1).min(rmax);
+    let mut results: Vec<ConditionReach> = Vec::with_capacity(items.len());
+    for (k, (it, problem)) in items.iter().zip(&problems).enumerate() {
+        let out = if k == first {
+            let out = zero_set_distance(problem, Some(inc.clone()), rmax, rmax, opt);
+            if out.enc.hi.is_none() {
+                return Err(None);
+            }
+            out
+        } else {
+            let out = zero_set_distance(problem, None, rmax, cap, opt);
+            if out.enc.hi.is_some() {
+                return Err(Some(k));
+            }
+            out
+        };
+        if !out.certified {
+            return Err(None);
+        }
+        results.push(condition_reach(it, out));
+    }
+    Ok(results)
 }
 
 /// Criterion 1 for a CC whose status at the pose is already known.
@@ -954,6 +1040,11 @@ pub(crate) fn reach_items(
     opt: &ReachOptions,
 ) -> CcReach {
     let results = condition_distances(items, c0, rmax, opt);
+    reach_from(t, results)
+}
+
+/// A CC's criterion 1 from its conditions' distances.
+pub(crate) fn reach_from(t: CcTensions, results: Vec<ConditionReach>) -> CcReach {
     let mut conditions = Vec::with_capacity(results.len());
     conditions.extend(results);
     let lo = conditions
