@@ -1,12 +1,13 @@
 //! Integration tests of the robustness map (`criteria::map`), grouped by theme: agreement
-//! with `rank --index-only` at grid points (within the tolerance, both certified); points the core rejects are `outside`,
+//! with `rank --index-only` at grid points (within the tolerance, both certified; bit for bit
+//! at a point expanded there); points the core rejects are `outside`,
 //! not errors; the CSV round trip; cancellation; bad grids.
 
 mod common;
 
 use cablerank::criteria::map::{from_csv, parse_axis, to_csv};
 use cablerank::criteria::{
-    map, map_point, map_range, rank, Grid, MapResult, PointStatus, ReachOptions,
+    map, map_point, map_range, rank, Enclosure, Grid, MapResult, PointStatus, ReachOptions,
 };
 use cablerank::{Pose, Robot, Rotation, Status};
 use std::ops::Range;
@@ -248,4 +249,75 @@ fn grid_values_and_bad_grids() {
     };
     let e = map_all(&robot, &g, &bad).unwrap_err();
     assert!(e.to_string().starts_with("tol:"), "{e}");
+}
+
+/// The map's summary of `rank --index-only` at a pose, computed from `rank` itself: the
+/// number of valid CCs, the best one (the first of `rank`'s order), its index, and whether
+/// it is proven best.
+fn summary_of_rank(
+    robot: &Robot,
+    pose: &Pose,
+    opt: &ReachOptions,
+) -> (usize, Option<Vec<usize>>, Option<Enclosure>, bool) {
+    let r = rank(robot, pose, opt).unwrap();
+    let valid: Vec<_> = r
+        .configurations
+        .iter()
+        .filter(|c| c.status == Status::Valid)
+        .collect();
+    let undecided = r
+        .configurations
+        .iter()
+        .any(|c| c.status == Status::Undecided);
+    let Some(best) = valid.first() else {
+        return (0, None, None, false);
+    };
+    let disjoint = valid[1..]
+        .iter()
+        .all(|c| c.index.hi.map(|h| h < best.index.lo).unwrap_or(false));
+    (
+        valid.len(),
+        Some(best.cables.clone()),
+        Some(best.index),
+        best.certified && disjoint && !undecided,
+    )
+}
+
+#[test]
+fn a_point_is_ranks_summary_bit_for_bit() {
+    // The map searches only the CCs that can be the best, each with one ray search
+    // (`criteria::map`): at a point it must still give exactly what `rank` gives there
+    // (`map_point` expands the determinants at the point, as `rank` does). Points where
+    // CCs tie (two CCs sharing five cables share a tension zero set), near the frame's
+    // edge, tilted, with a small box budget.
+    let robot = common::example_robot();
+    let tilted = Rotation::from_rpy_deg([5.0, 0.0, 10.0]).unwrap();
+    let small = ReachOptions {
+        max_boxes: 300,
+        tol: 1e-12,
+        ..opts()
+    };
+    let cases = [
+        ([-6.0, 0.0, 2.0], Rotation::identity(), opts()),
+        ([-3.6, -4.0, 2.0], Rotation::identity(), opts()),
+        ([0.0, 1.0, 2.0], Rotation::identity(), opts()),
+        ([2.4, 3.2, 2.0], Rotation::identity(), opts()),
+        ([1.0, -2.0, 3.5], tilted, opts()),
+        ([-6.5, 4.5, 1.0], tilted, opts()),
+        ([-2.0, -1.0, 2.0], Rotation::identity(), small),
+        ([4.0, 2.0, 2.0], Rotation::identity(), small),
+    ];
+    for (position, rot, opt) in cases {
+        let p = map_point(&robot, position, &rot, &opt).unwrap();
+        let pose = Pose::with_rotation(position, rot).unwrap();
+        if p.status == PointStatus::Outside {
+            assert!(rank(&robot, &pose, &opt).is_err(), "at {position:?}");
+            continue;
+        }
+        let (n, best, index, certified) = summary_of_rank(&robot, &pose, &opt);
+        assert_eq!(p.valid_ccs, n, "at {position:?}");
+        assert_eq!(p.best, best, "at {position:?}");
+        assert_eq!(p.index, index, "at {position:?}");
+        assert_eq!(p.best_certified, certified, "at {position:?}");
+    }
 }
