@@ -331,13 +331,78 @@ impl<F: Field3> ZeroSetDistance<F> {
     }
 }
 
+impl<F: Field3> ZeroSetDistance<F> {
+    /// A certified upper bound below `t_max` on the distance from `c0` to the zero set, found
+    /// cheaply (floating point proposes, intervals prove the sign change): the first zero on
+    /// the ray from `c0` down the gradient of `|p|` (searched to `2 t_max`) and the
+    /// first-order estimate `-p grad p / |grad p|^2`, each polished to the nearest Lagrange
+    /// point and tried as is. `None` says nothing about the distance (no candidate was proven
+    /// below `t_max`).
+    pub(crate) fn zero_within(&self, t_max: f64, tol: f64) -> Option<f64> {
+        let (v, g, _) = self.p.eval_float([0.0; 3]);
+        let gg = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+        if !(gg > 0.0 && gg.is_finite() && v.is_finite() && v != 0.0 && t_max > 0.0) {
+            return None;
+        }
+        let s = -v.signum() / gg.sqrt();
+        let u = [g[0] * s, g[1] * s, g[2] * s];
+        let mut starts: Vec<[f64; 3]> = Vec::with_capacity(2);
+        let ev = self.p.ray(u);
+        let nsamp = 24;
+        let (mut t0, mut f0) = (0.0, ev(0.0));
+        for j in 1..=nsamp {
+            let t1 = 2.0 * t_max * j as f64 / nsamp as f64;
+            let f1 = ev(t1);
+            if f0.signum() != f1.signum() {
+                let (mut lo, mut hi) = (t0, t1);
+                for _ in 0..52 {
+                    let mid = 0.5 * (lo + hi);
+                    if ev(mid).signum() == f0.signum() {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                let t = 0.5 * (lo + hi);
+                starts.push([t * u[0], t * u[1], t * u[2]]);
+                break;
+            }
+            t0 = t1;
+            f0 = f1;
+        }
+        starts.push([-v * g[0] / gg, -v * g[1] / gg, -v * g[2] / gg]);
+        let try_point = |pnt: [f64; 3]| -> Option<f64> {
+            if !(norm(pnt) < t_max) {
+                return None;
+            }
+            let g = self.p.eval_float(pnt).1;
+            let dir = if g.iter().all(|v| v.is_finite()) && g != [0.0; 3] {
+                g
+            } else {
+                pnt
+            };
+            let scale = (tol * 0.05).max(1e-14 * (1.0 + norm(pnt)));
+            self.sign_change_witness(pnt, dir, scale)
+                .map(|(h, _)| h)
+                .filter(|&h| h < t_max)
+        };
+        for x in starts {
+            let polished = polish_kkt(&self.p, x);
+            if let Some(h) = polished.and_then(try_point).or_else(|| try_point(x)) {
+                return Some(h);
+            }
+        }
+        None
+    }
+}
+
 fn norm(x: [f64; 3]) -> f64 {
     (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt()
 }
 
 /// Newton on the Lagrange system `d - l grad p(d) = 0, p(d) = 0` in floating point
 /// (guidance only).
-fn polish_kkt<F: Field3>(p: &F, x0: [f64; 3]) -> Option<[f64; 3]> {
+pub(crate) fn polish_kkt<F: Field3>(p: &F, x0: [f64; 3]) -> Option<[f64; 3]> {
     let mut x = x0;
     let g = p.eval_float(x).1;
     let gg = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
@@ -615,7 +680,7 @@ pub(crate) fn zero_set_distance<F: Field3>(
     }
 }
 
-fn check_rmax(robot: &Robot, opt: &ReachOptions) -> Result<f64> {
+pub(crate) fn check_rmax(robot: &Robot, opt: &ReachOptions) -> Result<f64> {
     opt.check()?;
     Ok(opt.max_radius.unwrap_or_else(|| robot.default_max_radius()))
 }
@@ -828,26 +893,112 @@ pub(crate) fn condition_distances_capped(
         if let Some(h) = out.enc.hi {
             index_hi = index_hi.min(h);
         }
-        let p = it.poly;
-        results[k] = Some(ConditionReach {
-            condition: it.condition,
-            limit: it.limit,
-            distance: out.enc,
-            witness: out.witness,
-            certified: out.certified,
-            reason: out.reason,
-            boxes: out.boxes,
-            proven_degree: p.proven_degree(),
-            max_coefficient_above_3: (4..=p.degree())
-                .map(|d| p.max_coefficient_of_degree(d))
-                .fold(0.0, f64::max),
-        });
+        results[k] = Some(condition_reach(it, out));
     }
     results.into_iter().flatten().collect()
 }
 
+fn condition_reach(it: &CondItem, out: DistanceOutcome) -> ConditionReach {
+    let p = it.poly;
+    ConditionReach {
+        condition: it.condition,
+        limit: it.limit,
+        distance: out.enc,
+        witness: out.witness,
+        certified: out.certified,
+        reason: out.reason,
+        boxes: out.boxes,
+        proven_degree: p.proven_degree(),
+        max_coefficient_above_3: (4..=p.degree())
+            .map(|d| p.max_coefficient_of_degree(d))
+            .fold(0.0, f64::max),
+    }
+}
+
+/// [`condition_distances`] in index-only mode when only the CC's index is wanted (its
+/// enclosure, whether it is certified and why not), with floating-point ray searches for
+/// the `candidates` only (the conditions guessed nearest) instead of for every condition.
+///
+/// `condition_distances` searches first the condition `a` whose ray-search witness `h_a`
+/// is the smallest, then the others capped at the index's upper bound `hi_a <= h_a`, where
+/// the witness of each no longer matters (an incumbent at or above the cap is dropped).
+/// Here the candidate with the smallest witness is searched first, as there, and every
+/// other condition without a witness, capped just above `h_a` (the next float): when none
+/// has a zero there, each has its witness above `h_a` (a witness bounds its distance from
+/// above), so that candidate was `a`, the others find no zero below `hi_a` either, and the
+/// CC's index (the smallest lower bound, the smallest upper bound) is the same, bit for
+/// bit. The others' own lower bounds differ (they are searched to another cap), which is
+/// why this is for the index only. `Err` whenever that argument does not hold, for the
+/// caller to run `condition_distances`: `Err(Some(k))` when condition `k` has a zero below
+/// the cap (a better guess), `Err(None)` for a condition not provably nonzero at the pose,
+/// no witness, or anything not certified (a searched condition that `condition_distances`
+/// might leave uncertified is not proven the same, so it is not claimed).
+pub(crate) fn index_distances(
+    items: &[CondItem],
+    c0: [f64; 3],
+    rmax: f64,
+    opt: &ReachOptions,
+    candidates: &[usize],
+) -> std::result::Result<Vec<ConditionReach>, Option<usize>> {
+    let problems: Vec<ZeroSetDistance<&CondField>> = items
+        .iter()
+        .map(|it| ZeroSetDistance {
+            p: &it.field,
+            c0,
+            final_width: opt.tol * 0.05,
+        })
+        .collect();
+    if problems
+        .iter()
+        .any(|p| sign(p.p.eval_box(&[pt(0.0); 3])).is_none())
+    {
+        return Err(None);
+    }
+    // The candidates' witnesses; the first searched is the one with the smallest (the
+    // first of them on a tie, as `condition_distances` sorts).
+    let mut best: Option<(usize, (f64, Witness))> = None;
+    for &k in candidates {
+        if let Some(w) = problems.get(k).ok_or(None)?.initial_witness(rmax, opt.tol) {
+            let better = match &best {
+                None => true,
+                Some((b, bw)) => w.0 < bw.0 || (w.0 == bw.0 && k < *b),
+            };
+            if better {
+                best = Some((k, w));
+            }
+        }
+    }
+    let (first, inc) = best.ok_or(None)?;
+    let h_a = inc.0;
+    if !(h_a > 0.0 && h_a < rmax) {
+        return Err(None);
+    }
+    let cap = f64::from_bits(h_a.to_bits() + 1).min(rmax);
+    let mut results: Vec<ConditionReach> = Vec::with_capacity(items.len());
+    for (k, (it, problem)) in items.iter().zip(&problems).enumerate() {
+        let out = if k == first {
+            let out = zero_set_distance(problem, Some(inc.clone()), rmax, rmax, opt);
+            if out.enc.hi.is_none() {
+                return Err(None);
+            }
+            out
+        } else {
+            let out = zero_set_distance(problem, None, rmax, cap, opt);
+            if out.enc.hi.is_some() {
+                return Err(Some(k));
+            }
+            out
+        };
+        if !out.certified {
+            return Err(None);
+        }
+        results.push(condition_reach(it, out));
+    }
+    Ok(results)
+}
+
 /// Criterion 1 for a CC whose status at the pose is already known.
-fn reach_known(
+pub(crate) fn reach_known(
     robot: &Robot,
     pose: &Pose,
     t: CcTensions,
@@ -876,7 +1027,24 @@ fn reach_known(
         None => cc_polynomials(robot, &pose.rotation, pose.position, &t.cables),
     };
     let items = condition_fields(robot, &polys);
-    let results = condition_distances(&items, pose.position, rmax, opt);
+    reach_items(pose.position, t, &items, rmax, opt)
+}
+
+/// Criterion 1 for a CC valid at the pose `c0`, from its conditions ([`condition_fields`]
+/// of its determinants expanded around `c0`).
+pub(crate) fn reach_items(
+    c0: [f64; 3],
+    t: CcTensions,
+    items: &[CondItem],
+    rmax: f64,
+    opt: &ReachOptions,
+) -> CcReach {
+    let results = condition_distances(items, c0, rmax, opt);
+    reach_from(t, results)
+}
+
+/// A CC's criterion 1 from its conditions' distances.
+pub(crate) fn reach_from(t: CcTensions, results: Vec<ConditionReach>) -> CcReach {
     let mut conditions = Vec::with_capacity(results.len());
     conditions.extend(results);
     let lo = conditions
@@ -926,6 +1094,17 @@ pub fn reach(robot: &Robot, pose: &Pose, cables: &[usize], opt: &ReachOptions) -
 /// cables around the pose's position, or an enclosure of them.
 pub(crate) type SharedPolynomials<'a> = dyn Fn(&[usize]) -> statics::CcPolynomials + Sync + 'a;
 
+/// `rank`'s order of the valid CCs: by decreasing lower bound of the index, then by
+/// decreasing upper bound (none above every bound).
+pub(crate) fn by_decreasing_index(a: &CcReach, b: &CcReach) -> std::cmp::Ordering {
+    b.index.lo.total_cmp(&a.index.lo).then_with(|| {
+        b.index
+            .hi
+            .unwrap_or(f64::INFINITY)
+            .total_cmp(&a.index.hi.unwrap_or(f64::INFINITY))
+    })
+}
+
 /// Criterion 1 for every CC valid at the pose, ranked by decreasing index; undecided CCs
 /// follow with their reason; invalid CCs are left out.
 pub fn rank(robot: &Robot, pose: &Pose, opt: &ReachOptions) -> Result<Ranking> {
@@ -946,14 +1125,7 @@ pub(crate) fn rank_with(
         .filter(|t| t.status == Status::Valid)
         .map(|t| reach_known(robot, pose, t.clone(), rmax, opt, shared))
         .collect();
-    valid.sort_by(|a, b| {
-        b.index.lo.total_cmp(&a.index.lo).then_with(|| {
-            b.index
-                .hi
-                .unwrap_or(f64::INFINITY)
-                .total_cmp(&a.index.hi.unwrap_or(f64::INFINITY))
-        })
-    });
+    valid.sort_by(by_decreasing_index);
     let order_certified = valid
         .windows(2)
         .all(|w| w[1].index.hi.map(|h| h < w[0].index.lo).unwrap_or(false));
