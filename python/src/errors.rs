@@ -78,14 +78,16 @@ pub fn argument_error(py: Python<'_>) -> PyResult<&Bound<'_, PyType>> {
         .map(|c| c.bind(py))
 }
 
-/// The names the core gives to its arguments in messages are the CLI's options (`--tol`,
-/// `--max-boxes`); in Python the same arguments are keyword arguments (`tol`,
-/// `max_boxes`). Every `--flag` in the error's origin and in its message becomes the
-/// argument's name: from the overrides of the call being run ([`with_names`]), else from
-/// this table, else by the rule `--max-boxes` -> `max_boxes`.
+/// The core names its arguments by the quantity (`tol`, `max_boxes`, `position`), which is
+/// the keyword argument unless this table says otherwise; a few messages still name a CLI
+/// option (`--max-boxes`, in a hint of the text, or a name the CLI passes to the core).
+/// Every such `--flag` in the error's origin and in its message becomes the argument's
+/// name: from the overrides of the call being run ([`with_names`]), else from this table,
+/// else by the rule `--max-boxes` -> `max_boxes`.
 const PYTHON_NAMES: &[(&str, &str)] = &[
     ("--cc", "cables"),
     ("cc", "cables"),
+    ("position", "pose"),
     ("--dA", "dA"),
     ("--dB", "dB"),
 ];

@@ -158,9 +158,9 @@ pub fn options(a: &FkArgs, robot: &Robot) -> Result<(Vec<f64>, FkOptions), Strin
     let lengths = match (&a.lengths, &a.from_pose) {
         (Some(l), None) => parse_list("--lengths", l)?,
         (None, Some(p)) => {
-            let pos = Pose::parse_position(p, "--from-pose").map_err(|e| e.to_string())?;
-            let rot = rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
-            let pose = Pose::with_rotation(pos, rot).map_err(|e| e.to_string())?;
+            let pos = Pose::parse_position(p, "--from-pose").map_err(crate::cli_message)?;
+            let rot = rotation_arg(a.rpy.as_deref()).map_err(crate::cli_message)?;
+            let pose = Pose::with_rotation(pos, rot).map_err(crate::cli_message)?;
             let cc = match &a.cc {
                 Some(c) => parse_cc(c)?,
                 None => {
@@ -175,7 +175,7 @@ pub fn options(a: &FkArgs, robot: &Robot) -> Result<(Vec<f64>, FkOptions), Strin
                 Some(s) => parse_number("--slack", s, "a non-negative length in metres")?,
                 None => 0.05,
             };
-            lengths_from_pose(robot, &pose, &cc, slack).map_err(|e| e.to_string())?
+            lengths_from_pose(robot, &pose, &cc, slack).map_err(crate::cli_message)?
         }
         _ => {
             return Err(Error::argument(
@@ -194,7 +194,7 @@ pub fn options(a: &FkArgs, robot: &Robot) -> Result<(Vec<f64>, FkOptions), Strin
     }
     if let Some(t) = &a.max_rotation {
         let th = parse_number("--max-rotation", t, "an angle in radians")?;
-        let rot = rotation_arg(a.rpy.as_deref()).map_err(|e| e.to_string())?;
+        let rot = rotation_arg(a.rpy.as_deref()).map_err(crate::cli_message)?;
         opts.max_rotation = Some((rot, th));
     }
     if let Some(n) = &a.max_boxes {
@@ -215,7 +215,7 @@ pub fn options(a: &FkArgs, robot: &Robot) -> Result<(Vec<f64>, FkOptions), Strin
 }
 
 pub(crate) fn run(a: &FkArgs) -> Result<String, String> {
-    let robot = crate::import::load_robot(&a.robot).map_err(|e| e.to_string())?;
+    let robot = crate::import::load_robot(&a.robot).map_err(crate::cli_message)?;
     let (lengths, opts) = options(a, &robot)?;
     if a.geometric {
         let Some(region) = opts.region else {
@@ -225,14 +225,14 @@ pub(crate) fn run(a: &FkArgs) -> Result<String, String> {
             )
             .to_string());
         };
-        let r = fk_geometric(&robot, &lengths, region, &opts).map_err(|e| e.to_string())?;
+        let r = fk_geometric(&robot, &lengths, region, &opts).map_err(crate::cli_message)?;
         return Ok(if a.json {
             json_text(&geometric_json(&robot, &r))
         } else {
             geometric_table(&robot, &r)
         });
     }
-    let r = fk(&robot, &lengths, &opts).map_err(|e| e.to_string())?;
+    let r = fk(&robot, &lengths, &opts).map_err(crate::cli_message)?;
     Ok(if a.json {
         json_text(&fk_json(&robot, &r))
     } else {

@@ -154,10 +154,39 @@ const FLAGS: &[(&str, &str)] = &[
     ("max_cells", "--max-cells"),
     ("ccs", "--cc"),
     ("cc", "--cc"),
+    ("position", "--pose"),
+    ("rpy", "--rpy"),
+    ("path", "--path"),
+    ("t", "--t"),
+    ("circle", "--circle"),
+    ("segment", "--segment"),
+    ("polyline", "--polyline"),
+    ("spline", "--spline"),
+    ("normal", "--normal"),
+    ("surface", "--surface"),
+    ("u", "--u"),
+    ("v", "--v"),
+    ("disk", "--disk"),
+    ("rectangle", "--rectangle"),
+    ("grid", "--grid"),
+    ("mass", "--mass"),
+    ("center_of_mass", "--center-of-mass"),
+    ("bodies", "--bodies"),
+    ("lengths", "--lengths"),
+    ("geometric", "--geometric"),
+    ("region", "--region"),
+    ("leaf_width", "--leaf-width"),
+    ("slack", "--slack"),
 ];
+
+/// The names that are also the place of an error found along a path or over a surface
+/// ("path: the path leaves the robot's frame", "path: no cable configuration is valid
+/// anywhere"): renamed to their flag only in an invalid argument (the expression itself).
+const PLACES: &[&str] = &["path", "surface"];
 
 /// A core error with the quantity it names replaced by its flag ([`FLAGS`]).
 pub(crate) fn flag_names(mut e: Error) -> Error {
+    let argument = matches!(e, Error::InvalidArgument { .. });
     if let Error::InvalidArgument {
         origin: Source::Argument(name),
         ..
@@ -171,8 +200,10 @@ pub(crate) fn flag_names(mut e: Error) -> Error {
         ..
     } = &mut e
     {
-        if let Some((_, flag)) = FLAGS.iter().find(|(q, _)| q == name) {
-            *name = flag.to_string();
+        if argument || !PLACES.contains(&name.as_str()) {
+            if let Some((_, flag)) = FLAGS.iter().find(|(q, _)| q == name) {
+                *name = flag.to_string();
+            }
         }
     }
     e

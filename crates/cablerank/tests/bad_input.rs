@@ -209,17 +209,17 @@ fn nan_and_infinite_values_are_rejected() {
     expect_err(
         Pose::new([0.0, f64::NAN, 2.0]),
         "invalid_pose",
-        &["--pose", "finite"],
+        &["position", "finite"],
     );
     expect_err(
         Pose::new([f64::INFINITY, 0.0, 2.0]),
         "invalid_pose",
-        &["--pose", "finite"],
+        &["position", "finite"],
     );
     expect_err(
         Rotation::from_rpy_deg([0.0, 0.0, f64::NAN]),
         "invalid_pose",
-        &["--rpy", "finite"],
+        &["rpy", "finite"],
     );
     // a non-finite option
     let robot = Robot::from_arrays(&anchors, &attachments, 1.0, [0.0; 3], 9.81).unwrap();

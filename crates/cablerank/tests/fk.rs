@@ -703,7 +703,7 @@ fn bad_input_names_the_option() {
     let robot = paper();
     let e = fk(&robot, &[1.0; 7], &FkOptions::default()).unwrap_err();
     assert!(
-        e.to_string().contains("--lengths") && e.to_string().contains("8"),
+        e.to_string().starts_with("lengths: ") && e.to_string().contains("8"),
         "{e}"
     );
     let e = fk(
@@ -722,10 +722,10 @@ fn bad_input_names_the_option() {
         },
     )
     .unwrap_err();
-    assert!(e.to_string().contains("--region"), "{e}");
+    assert!(e.to_string().starts_with("region: "), "{e}");
     let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
     let e = lengths_from_pose(&robot, &pose, &[3, 4, 5, 6, 7, 8], -1.0).unwrap_err();
-    assert!(e.to_string().contains("--slack"), "{e}");
+    assert!(e.to_string().starts_with("slack: "), "{e}");
     let e = fk_geometric(&robot, &[10.0; 8], [[0.0, 1.0]; 3], &FkOptions::default()).unwrap_err();
     assert!(e.to_string().contains("6 legs"), "{e}");
 }

@@ -193,7 +193,7 @@ mod wirex {
         )
         .unwrap_err();
         assert!(
-            e.to_string().contains("--mass") && e.kind() == "invalid_argument",
+            e.to_string().starts_with("mass: ") && e.kind() == "invalid_argument",
             "{e}"
         );
         let e = import_with(
@@ -204,7 +204,7 @@ mod wirex {
             },
         )
         .unwrap_err();
-        assert!(e.to_string().contains("--center-of-mass"), "{e}");
+        assert!(e.to_string().starts_with("center_of_mass: "), "{e}");
     }
 
     #[test]

@@ -402,12 +402,12 @@ fn an_unparsable_expression_names_its_column() {
         .to_string();
     assert_eq!(
         e,
-        "--path: column 16: expected an expression after '*', found ','"
+        "path: column 16: expected an expression after '*', found ','"
     );
     let e = Path::parse("cos(t), sin(t), 2 +", 0.0, 1.0)
         .unwrap_err()
         .to_string();
-    assert_eq!(e, "--path: column 20: expected an expression after '+'");
+    assert_eq!(e, "path: column 20: expected an expression after '+'");
     let e = parse_range("0:pi/", "--t").unwrap_err().to_string();
     assert_eq!(e, "--t: column 6: expected an expression after '/'");
 }
@@ -425,7 +425,7 @@ fn an_empty_parameter_range_is_an_error() {
     let e = Path::parse("cos(t), sin(t), 2", 1.0, 0.0).unwrap_err();
     assert!(
         e.to_string()
-            .starts_with("--t: the parameter range [1, 0] is empty"),
+            .starts_with("t: the parameter range [1, 0] is empty"),
         "{e}"
     );
 }
@@ -466,11 +466,11 @@ fn a_path_leaving_the_frame_is_an_error() {
     );
     let p = Path::parse("log(t), 0, 2", -1.0, 1.0).unwrap();
     let e = segments(&r, &p, &Rotation::identity(), &SegmentOptions::default()).unwrap_err();
-    assert_eq!(e.to_string(), "--path: the path expression is undefined for t in [-1, 0] (column 1: the logarithm of a number <= 0)");
+    assert_eq!(e.to_string(), "path: the path expression is undefined for t in [-1, 0] (column 1: the logarithm of a number <= 0)");
     // Undefined at the single point t = 0 only.
     let p = Path::parse("log(t), 0, 2", 0.0, 1.0).unwrap();
     let e = segments(&r, &p, &Rotation::identity(), &SegmentOptions::default()).unwrap_err();
-    assert_eq!(e.to_string(), "--path: the path expression is undefined at t = 0 (column 1: the logarithm of a number <= 0)");
+    assert_eq!(e.to_string(), "path: the path expression is undefined at t = 0 (column 1: the logarithm of a number <= 0)");
 }
 
 #[test]

@@ -430,14 +430,14 @@ fn bad_input_names_the_option() {
         |s: &str, u: (f64, f64), v: (f64, f64)| Surface::parse(s, u, v).unwrap_err().to_string();
     assert_eq!(
         e("1+u*cos(v), u*sin(v)*, 2", (0.0, 0.4), (0.0, 1.0)),
-        "--surface: column 22: expected an expression after '*', found ','"
+        "surface: column 22: expected an expression after '*', found ','"
     );
     assert!(e("1+u*cos(v), u*sin(v)", (0.0, 0.4), (0.0, 1.0))
         .contains("expected 3 comma-separated expressions"));
     assert!(e("u, v, 2", (0.4, 0.0), (0.0, 1.0))
-        .starts_with("--u: the parameter range [0.4, 0] is reversed"));
+        .starts_with("u: the parameter range [0.4, 0] is reversed"));
     assert!(e("u, v, 2", (0.0, 0.4), (0.0, f64::NAN))
-        .starts_with("--v: expected a finite parameter range"));
+        .starts_with("v: expected a finite parameter range"));
     assert!(cablerank::path::parse_closed_range("1:0", "--v")
         .unwrap_err()
         .to_string()
@@ -457,7 +457,7 @@ fn bad_input_names_the_option() {
         .unwrap_err()
         .to_string();
     assert!(
-        msg.starts_with("--surface: the surface expression is undefined"),
+        msg.starts_with("surface: the surface expression is undefined"),
         "{msg}"
     );
     // Options and cables.
@@ -492,7 +492,7 @@ fn bad_input_names_the_option() {
         Surface::rectangle([0.0; 3], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0])
             .unwrap_err()
             .to_string()
-            .starts_with("--rectangle: the edges PQ and PR are not orthogonal")
+            .starts_with("rectangle: the edges PQ and PR are not orthogonal")
     );
 }
 

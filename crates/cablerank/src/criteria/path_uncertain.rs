@@ -41,7 +41,7 @@ pub fn path_uncertain(
         let e = path.enclose(t);
         if !e.domain.is_defined() {
             return Err(Error::argument(
-                "--path",
+                "path",
                 format!(
                     "the path's expression is not proven defined on [{}, {}]",
                     t.inf(),

@@ -140,7 +140,7 @@ fn max_length(path: &Path, rb: &[Interval; 3], anchor: [f64; 3], a: f64, b: f64,
 pub fn plan(robot: &Robot, path: &Path, rotation: &Rotation, opt: &PlanOptions) -> Result<Plan> {
     if opt.grid == 0 || opt.grid > 100_000 {
         return Err(Error::argument(
-            "--grid",
+            "grid",
             format!(
                 "expected a number of grid steps in 1..=100000, found {}",
                 opt.grid

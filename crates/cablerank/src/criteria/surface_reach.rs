@@ -47,6 +47,7 @@ use crate::error::Result;
 use crate::interval::{iv, pt, sign, IVec3, Interval};
 use crate::path::Surface;
 use crate::robot::Robot;
+use crate::solve::{halves, pave, Visit};
 use crate::statics::{cc_polynomials, check_cc, combinations, Condition, Rotation, Status};
 
 impl Carrier<2> for Surface {
@@ -322,15 +323,15 @@ impl CcDets<'_> {
         let rs = &reference.1;
         // Parameter boxes, each with the determinants not yet proven of the reference sign.
         type Cell = ([(f64, f64); 2], Vec<usize>);
-        let mut stack: Vec<Cell> = vec![(self.ranges, (0..self.fs.len()).collect())];
         let mut boxes = 0usize;
         let mut undecided: Option<[(f64, f64); 2]> = None;
-        while let Some((b, active)) = stack.pop() {
+        let root: Cell = (self.ranges, (0..self.fs.len()).collect());
+        let paving = pave(root, |(b, active), _| {
             boxes += 1;
             if boxes > max_boxes {
-                return Validity::Undecided(format!(
+                return Visit::Stop(Validity::Undecided(format!(
                     "the box budget of the validity check ({max_boxes}) ran out"
-                ));
+                )));
             }
             let p = self.probe(&b);
             let mut keep = Vec::new();
@@ -342,14 +343,14 @@ impl CcDets<'_> {
                 match sign(enclose(&self.fs[j].field, &p).f) {
                     Some(s) if Some(s) == rs[j] => {}
                     Some(_) => match self.certificate(&reference, p.tm, j) {
-                        Some(w) => return Validity::Not(w),
+                        Some(w) => return Visit::Stop(Validity::Not(w)),
                         None => undecided = Some(b),
                     },
                     None => keep.push(j),
                 }
             }
             if keep.is_empty() {
-                continue;
+                return Visit::Done;
             }
             // Split the parameter of largest extent in metres (width times speed).
             let metric =
@@ -363,14 +364,17 @@ impl CcDets<'_> {
                 .max_by(|&x, &y| metric(x).total_cmp(&metric(y)));
             match k {
                 Some(k) if metric(k) > 1e-10 || !metric(k).is_finite() => {
-                    let (mut lo, mut hi) = (b, b);
-                    lo[k].1 = p.tm[k];
-                    hi[k].0 = p.tm[k];
-                    stack.push((hi, keep.clone()));
-                    stack.push((lo, keep));
+                    let (lo, hi) = halves(b, k, p.tm[k]);
+                    Visit::Split((lo, keep.clone()), (hi, keep))
                 }
-                _ => undecided = Some(b),
+                _ => {
+                    undecided = Some(b);
+                    Visit::Done
+                }
             }
+        });
+        if let Some(v) = paving.stopped {
+            return v;
         }
         match undecided {
             Some(b) => Validity::Undecided(format!(
@@ -390,7 +394,7 @@ impl CcDets<'_> {
 fn prepare(robot: &Robot, surface: &Surface, rotation: &Rotation) -> Result<[f64; 3]> {
     let query = FrameQuery {
         noun: "surface",
-        option: "--surface",
+        option: "surface",
         names: ["u", "v"],
         ranges: Carrier::<2>::ranges(surface),
         enclose: &|p: &[Interval; 2]| surface.enclose_value(p[0], p[1]),

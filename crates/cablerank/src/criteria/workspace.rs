@@ -53,12 +53,15 @@ use super::tilt::{cayley_matrix, half_tan};
 use crate::error::{Error, Result};
 use crate::interval::{iv, pt, sign, IVec3, Interval};
 use crate::robot::Robot;
-use crate::solve::{threshold, Monomials, MonotoneOptions, Proven, TaylorForm};
+use crate::solve::{
+    halves, pave, threshold, Monomials, MonotoneOptions, Proven, TaylorForm, Visit,
+};
 use crate::statics::{
     cc_polynomials_matrix, cc_tensions, check_cc, combinations, geometry_over, rotated_attachments,
     rotated_attachments_matrix, Pose, PoseGeometry, Rotation, Status,
 };
 use rayon::prelude::*;
+use std::convert::Infallible;
 use std::ops::Range;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
@@ -585,9 +588,8 @@ impl Tilt {
     /// `Some(false)` when one such box is proven invalid (an orientation within the tilt is
     /// invalid at every point of the cell), `None` otherwise.
     fn refine(&self, robot: &Robot, cc: &[usize], c: &Cell, budget: usize) -> Option<bool> {
-        let mut stack = vec![[self.qmax; 3].map(|t| (-t, t))];
         let mut used = 0;
-        while let Some(q) = stack.pop() {
+        let paving = pave([self.qmax; 3].map(|t| (-t, t)), |q, _| {
             // The box's nearest point to 0 (rounded down): beyond the ball, nothing to prove.
             let near2: Interval = q
                 .iter()
@@ -603,11 +605,11 @@ impl Tilt {
                 })
                 .fold(pt(0.0), |a, b| a + b);
             if near2.inf() > self.qmax2.sup() {
-                continue;
+                return Visit::Done;
             }
             used += 1;
             if used > budget {
-                return None;
+                return Visit::Stop(None);
             }
             let qi = q.map(|(lo, hi)| iv(lo, hi));
             let rot = cayley_matrix(&qi, &self.r0);
@@ -616,20 +618,20 @@ impl Tilt {
                 .map(|g| cc_tensions(&g, cc).status)
                 .unwrap_or(Status::Undecided);
             match status {
-                Status::Valid => {}
-                Status::Invalid if near2.sup() <= self.qmax2.inf() => return Some(false),
+                Status::Valid => Visit::Done,
+                Status::Invalid if near2.sup() <= self.qmax2.inf() => Visit::Stop(Some(false)),
                 _ => {
                     let k = (0..3)
                         .max_by(|&a, &b| (q[a].1 - q[a].0).total_cmp(&(q[b].1 - q[b].0)))
                         .expect("three axes");
                     let mid = 0.5 * (q[k].0 + q[k].1);
-                    let (mut x, mut y) = (q, q);
-                    x[k].1 = mid;
-                    y[k].0 = mid;
-                    stack.push(x);
-                    stack.push(y);
+                    let (x, y) = halves(q, k, mid);
+                    Visit::Split(y, x)
                 }
             }
+        });
+        if let Some(v) = paving.stopped {
+            return v;
         }
         Some(true)
     }
@@ -750,76 +752,79 @@ fn pave_block(p: &Prepared, block: Cell, nccs: usize, stop: &Stop) -> Leaves {
     // Per cell: the statuses decided so far (UNKNOWN: open) and the index bounds computed
     // so far (NaN: not yet; a bound over a cell holds on each of its sub-cells).
     type Item = (Cell, Vec<u8>, Vec<f64>);
-    let mut stack: Vec<Item> = vec![(block, vec![UNKNOWN; nccs], vec![f64::NAN; nccs])];
-    while let Some((cell, mut st, mut idx)) = stack.pop() {
-        if stop.stopped() {
-            emit(p, &mut out, cell, &st, &mut idx, CellStatus::NotComputed);
-            continue;
-        }
-        if stop.examined.fetch_add(1, Ordering::Relaxed) >= stop.max_cells {
-            stop.budget_hit.store(true, Ordering::Relaxed);
-            emit(p, &mut out, cell, &st, &mut idx, CellStatus::NotComputed);
-            continue;
-        }
-        let adm = p.admissible(&cell, &p.lift);
-        let local = p.nominal.local(&cell);
-        // With a tilt: inside (and outside, when proven for every orientation) from the
-        // statics over the cell and the orientations; outside also from the nominal
-        // orientation (invalid there at every point, so for some orientation of the tilt).
-        let tilted = p.tilt.as_ref().and_then(|t| {
-            (p.admissible(&cell, &t.lift) == Admissible::All && st.contains(&UNKNOWN))
-                .then(|| t.geometry(p.robot, &cell, 0.0))
-                .flatten()
-        });
-        for (j, s) in st.iter_mut().enumerate() {
-            if *s != UNKNOWN {
-                continue;
+    let root: Item = (block, vec![UNKNOWN; nccs], vec![f64::NAN; nccs]);
+    pave(
+        root,
+        |(cell, mut st, mut idx), _| -> Visit<Item, Infallible> {
+            if stop.stopped() {
+                emit(p, &mut out, cell, &st, &mut idx, CellStatus::NotComputed);
+                return Visit::Done;
             }
-            if adm == Admissible::None {
-                *s = CellStatus::Outside as u8;
-                continue;
+            if stop.examined.fetch_add(1, Ordering::Relaxed) >= stop.max_cells {
+                stop.budget_hit.store(true, Ordering::Relaxed);
+                emit(p, &mut out, cell, &st, &mut idx, CellStatus::NotComputed);
+                return Visit::Done;
             }
-            let nominal = p.nominal.verdict(j, &local);
-            let verdict = match (&p.tilt, &tilted) {
-                (None, _) => nominal.filter(|&v| !v || adm == Admissible::All),
-                (Some(_), _) if nominal == Some(false) => nominal,
-                (Some(_), None) => None,
-                (Some(t), Some(g)) => match cc_tensions(g, &p.ccs[j]).status {
-                    Status::Valid => Some(true),
-                    Status::Invalid => Some(false),
-                    // Near the band where the rotations decide, split the orientations.
-                    Status::Undecided if cell.width() <= TILT_REFINE_CELLS * p.resolution => {
-                        t.refine(p.robot, &p.ccs[j], &cell, TILT_REFINE_BOXES)
-                    }
-                    Status::Undecided => None,
-                },
-            };
-            match verdict {
-                Some(false) => *s = CellStatus::Outside as u8,
-                Some(true) => *s = CellStatus::Inside as u8,
-                None => {}
-            }
-        }
-        let width = cell.width();
-        if width <= p.max_cell {
-            // The index bounds of the CCs inside, once per cell of the index's granularity.
-            for j in 0..nccs {
-                if st[j] == CellStatus::Inside as u8 && idx[j].is_nan() {
-                    idx[j] = p.index_lower_bound(j, &cell, Some(&local));
+            let adm = p.admissible(&cell, &p.lift);
+            let local = p.nominal.local(&cell);
+            // With a tilt: inside (and outside, when proven for every orientation) from the
+            // statics over the cell and the orientations; outside also from the nominal
+            // orientation (invalid there at every point, so for some orientation of the tilt).
+            let tilted = p.tilt.as_ref().and_then(|t| {
+                (p.admissible(&cell, &t.lift) == Admissible::All && st.contains(&UNKNOWN))
+                    .then(|| t.geometry(p.robot, &cell, 0.0))
+                    .flatten()
+            });
+            for (j, s) in st.iter_mut().enumerate() {
+                if *s != UNKNOWN {
+                    continue;
+                }
+                if adm == Admissible::None {
+                    *s = CellStatus::Outside as u8;
+                    continue;
+                }
+                let nominal = p.nominal.verdict(j, &local);
+                let verdict = match (&p.tilt, &tilted) {
+                    (None, _) => nominal.filter(|&v| !v || adm == Admissible::All),
+                    (Some(_), _) if nominal == Some(false) => nominal,
+                    (Some(_), None) => None,
+                    (Some(t), Some(g)) => match cc_tensions(g, &p.ccs[j]).status {
+                        Status::Valid => Some(true),
+                        Status::Invalid => Some(false),
+                        // Near the band where the rotations decide, split the orientations.
+                        Status::Undecided if cell.width() <= TILT_REFINE_CELLS * p.resolution => {
+                            t.refine(p.robot, &p.ccs[j], &cell, TILT_REFINE_BOXES)
+                        }
+                        Status::Undecided => None,
+                    },
+                };
+                match verdict {
+                    Some(false) => *s = CellStatus::Outside as u8,
+                    Some(true) => *s = CellStatus::Inside as u8,
+                    None => {}
                 }
             }
-        }
-        let open = st.contains(&UNKNOWN);
-        let inside = st.contains(&(CellStatus::Inside as u8));
-        if (open && width > p.resolution) || (inside && width > p.max_cell) {
-            let (a, b) = bisect(&cell, p.dims);
-            // Depth first, the lower half first in the output.
-            stack.push((b, st.clone(), idx.clone()));
-            stack.push((a, st, idx));
-        } else {
-            emit(p, &mut out, cell, &st, &mut idx, CellStatus::Boundary);
-        }
-    }
+            let width = cell.width();
+            if width <= p.max_cell {
+                // The index bounds of the CCs inside, once per cell of the index's granularity.
+                for j in 0..nccs {
+                    if st[j] == CellStatus::Inside as u8 && idx[j].is_nan() {
+                        idx[j] = p.index_lower_bound(j, &cell, Some(&local));
+                    }
+                }
+            }
+            let open = st.contains(&UNKNOWN);
+            let inside = st.contains(&(CellStatus::Inside as u8));
+            if (open && width > p.resolution) || (inside && width > p.max_cell) {
+                let (a, b) = bisect(&cell, p.dims);
+                // Depth first, the lower half first in the output.
+                Visit::Split((a, st.clone(), idx.clone()), (b, st, idx))
+            } else {
+                emit(p, &mut out, cell, &st, &mut idx, CellStatus::Boundary);
+                Visit::Done
+            }
+        },
+    );
     out
 }
 

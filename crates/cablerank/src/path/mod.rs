@@ -117,14 +117,14 @@ pub(crate) fn fmt_point(p: &[f64; 3]) -> String {
 
 impl Path {
     /// `c(t)` from three comma-separated expressions in `t` (`"cos(t), sin(t), 2"`), for `t`
-    /// in `[t0, t1]`. Syntax errors name `--path` and the column; an empty range names `--t`.
+    /// in `[t0, t1]`. Syntax errors name `path` and the column; an empty range names `t`.
     ///
     /// ```
     /// let p = cablerank::path::Path::parse("cos(t), sin(t), 2", 0.0, 1.0).unwrap();
     /// assert_eq!(p.point_f64(0.0), [1.0, 0.0, 2.0]);
     /// ```
     pub fn parse(text: &str, t0: f64, t1: f64) -> Result<Path> {
-        let e = Expr::parse_list(text, &["t"], 3, "--path")?;
+        let e = Expr::parse_list(text, &["t"], 3, "path")?;
         Path::from_expression(e, t0, t1)
     }
 
@@ -132,11 +132,11 @@ impl Path {
     pub fn from_expression(e: Expr, t0: f64, t1: f64) -> Result<Path> {
         if e.num_outputs() != 3 || e.variables().len() != 1 {
             return Err(Error::argument(
-                "--path",
+                "path",
                 "a path needs three expressions x, y, z in one variable t",
             ));
         }
-        check_range("--t", t0, t1)?;
+        check_range("t", t0, t1)?;
         let description = format!("({})", e.text().trim());
         Ok(Path {
             shape: Shape::Expression(e),
@@ -148,14 +148,14 @@ impl Path {
 
     /// The arc `centre + radius (cos t e1 + sin t e2)`, `t in [t0, t1]` (radians), in `plane`.
     pub fn arc(centre: [f64; 3], radius: f64, plane: Plane, t0: f64, t1: f64) -> Result<Path> {
-        check_point("--circle", &centre)?;
+        check_point("circle", &centre)?;
         if !(radius.is_finite() && radius > 0.0) {
             return Err(Error::argument(
-                "--circle",
+                "circle",
                 format!("expected a positive radius in metres, found {radius}"),
             ));
         }
-        check_range("--t", t0, t1)?;
+        check_range("t", t0, t1)?;
         let (e1, e2) = plane_frame(plane)?;
         let description = format!(
             "arc of centre {} and radius {} m, {}",
@@ -187,12 +187,12 @@ impl Path {
 
     /// The segment from `p` to `q`; `t` is the distance from `p`, in `[0, |q - p|]` (m).
     pub fn segment(p: [f64; 3], q: [f64; 3]) -> Result<Path> {
-        check_point("--segment", &p)?;
-        check_point("--segment", &q)?;
+        check_point("segment", &p)?;
+        check_point("segment", &q)?;
         let d = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
         if !((d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() > 0.0) {
             return Err(Error::argument(
-                "--segment",
+                "segment",
                 format!(
                     "the two ends {} and {} coincide (or are too close to be told apart): expected two distinct points",
                     fmt_point(&p),
@@ -208,7 +208,7 @@ impl Path {
     /// The polyline through `points` (at least 2, consecutive ones distinct); `t` is the
     /// distance along it from the first point (m), cumulated in floating point.
     pub fn polyline(points: &[[f64; 3]]) -> Result<Path> {
-        check_vertices("--polyline", points, 2)?;
+        check_vertices("polyline", points, 2)?;
         let mut breaks = vec![0.0];
         let mut coef = Vec::new();
         for (k, w) in points.windows(2).enumerate() {
@@ -217,7 +217,7 @@ impl Path {
             let s = breaks[k] + len;
             if !(s > breaks[k]) {
                 return Err(Error::argument(
-                    "--polyline",
+                    "polyline",
                     format!(
                         "points {} and {} coincide (or are too close to be told apart)",
                         k + 1,
@@ -256,7 +256,7 @@ impl Path {
     /// one-sided differences `P_1 - P_0`, `P_{n-1} - P_{n-2}` at the ends; `t in [0, n-1]`,
     /// waypoint `k` at `t = k`. C1, exact at the waypoints, local.
     pub fn catmull_rom(points: &[[f64; 3]]) -> Result<Path> {
-        check_vertices("--spline", points, 2)?;
+        check_vertices("spline", points, 2)?;
         let n = points.len();
         let p: Vec<[Interval; 3]> = points.iter().map(|q| q.map(pt)).collect();
         let half = pt(0.5);
@@ -304,11 +304,11 @@ impl Path {
     /// must be defined) and arcs; within the shape's own range for segments, polylines and
     /// splines.
     pub fn with_range(mut self, t0: f64, t1: f64) -> Result<Path> {
-        check_range("--t", t0, t1)?;
+        check_range("t", t0, t1)?;
         if let Shape::Pieces { breaks, .. } = &self.shape {
             let (s0, s1) = (breaks[0], breaks[breaks.len() - 1]);
             if t0 < s0 || t1 > s1 {
-                return Err(Error::argument("--t", format!("the range [{t0}, {t1}] is not within the shape's parameter range [{s0}, {s1}]")));
+                return Err(Error::argument("t", format!("the range [{t0}, {t1}] is not within the shape's parameter range [{s0}, {s1}]")));
             }
         }
         self.t0 = t0;
@@ -454,7 +454,7 @@ pub(crate) fn plane_frame(plane: Plane) -> Result<([f64; 3], [f64; 3])> {
             let len = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
             if !(len.is_finite() && len > 0.0) {
                 return Err(Error::argument(
-                    "--normal",
+                    "normal",
                     format!("expected a nonzero finite normal vector, found {n:?}"),
                 ));
             }
@@ -710,6 +710,6 @@ mod tests {
         let e = Path::segment([1.0, 2.0, 3.0], [1.0, 2.0, 3.0])
             .unwrap_err()
             .to_string();
-        assert!(e.starts_with("--segment:") && e.contains("coincide"), "{e}");
+        assert!(e.starts_with("segment:") && e.contains("coincide"), "{e}");
     }
 }

@@ -89,14 +89,14 @@ fn norm(x: [f64; 3]) -> f64 {
 impl Surface {
     /// `c(u, v)` from three comma-separated expressions in `u` and `v`
     /// (`"1+u*cos(v), u*sin(v), 2"`), over `[u0, u1] x [v0, v1]`. Syntax errors name
-    /// `--surface` and the column; a reversed range names `--u` or `--v`.
+    /// `surface` and the column; a reversed range names `u` or `v`.
     ///
     /// ```
     /// let s = cablerank::path::Surface::parse("1+u*cos(v), u*sin(v), 2", (0.0, 0.4), (0.0, 1.0)).unwrap();
     /// assert_eq!(s.point_f64(0.0, 0.5), [1.0, 0.0, 2.0]);
     /// ```
     pub fn parse(text: &str, u: (f64, f64), v: (f64, f64)) -> Result<Surface> {
-        let e = Expr::parse_list(text, &["u", "v"], 3, "--surface")?;
+        let e = Expr::parse_list(text, &["u", "v"], 3, "surface")?;
         Surface::from_expression(e, u, v)
     }
 
@@ -104,12 +104,12 @@ impl Surface {
     pub fn from_expression(e: Expr, u: (f64, f64), v: (f64, f64)) -> Result<Surface> {
         if e.num_outputs() != 3 || e.variables().len() != 2 {
             return Err(Error::argument(
-                "--surface",
+                "surface",
                 "a surface needs three expressions x, y, z in two variables u, v",
             ));
         }
-        check_closed_range("--u", u)?;
-        check_closed_range("--v", v)?;
+        check_closed_range("u", u)?;
+        check_closed_range("v", v)?;
         let description = format!("({})", e.text().trim());
         Ok(Surface {
             shape: Shape::Expression(e),
@@ -124,10 +124,10 @@ impl Surface {
     /// the upper end is the double nearest to 2 pi). [`Surface::with_ranges`] makes it an
     /// annulus or a sector.
     pub fn disk(centre: [f64; 3], radius: f64, plane: Plane) -> Result<Surface> {
-        check_point("--disk", &centre)?;
+        check_point("disk", &centre)?;
         if !(radius.is_finite() && radius > 0.0) {
             return Err(Error::argument(
-                "--disk",
+                "disk",
                 format!("expected a positive radius in metres, found {radius}"),
             ));
         }
@@ -156,19 +156,19 @@ impl Surface {
     /// `c = p + u (q - p)/|pq| + v (r - p)/|pr|`, `u in [0, |pq|]`, `v in [0, |pr|]` (m).
     pub fn rectangle(p: [f64; 3], q: [f64; 3], r: [f64; 3]) -> Result<Surface> {
         for x in [&p, &q, &r] {
-            check_point("--rectangle", x)?;
+            check_point("rectangle", x)?;
         }
         let ea = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
         let eb = [r[0] - p[0], r[1] - p[1], r[2] - p[2]];
         let (la, lb) = (norm(ea), norm(eb));
         let positive = |l: f64| l > 0.0 && l.is_finite();
         if !positive(la) || !positive(lb) {
-            return Err(Error::argument("--rectangle", format!("expected three distinct corners P; Q; R (the corner P and its two neighbours), found P = {}, Q = {}, R = {}", fmt_point(&p), fmt_point(&q), fmt_point(&r))));
+            return Err(Error::argument("rectangle", format!("expected three distinct corners P; Q; R (the corner P and its two neighbours), found P = {}, Q = {}, R = {}", fmt_point(&p), fmt_point(&q), fmt_point(&r))));
         }
         let cos = (ea[0] * eb[0] + ea[1] * eb[1] + ea[2] * eb[2]) / (la * lb);
         if !(cos.abs() <= 1e-9) {
             return Err(Error::argument(
-                "--rectangle",
+                "rectangle",
                 format!("the edges PQ and PR are not orthogonal (angle {:.6} degrees): expected the corner P and its two neighbours Q and R of a rectangle", cos.clamp(-1.0, 1.0).acos().to_degrees()),
             ));
         }
@@ -200,8 +200,8 @@ impl Surface {
     /// for expressions (on which they must be defined); for a disk, `u` within `[0, radius]`
     /// and any `v`; for a rectangle, within its own ranges.
     pub fn with_ranges(mut self, u: (f64, f64), v: (f64, f64)) -> Result<Surface> {
-        check_closed_range("--u", u)?;
-        check_closed_range("--v", v)?;
+        check_closed_range("u", u)?;
+        check_closed_range("v", v)?;
         let within = |name: &str, r: (f64, f64), own: (f64, f64)| -> Result<()> {
             if r.0 < own.0 || r.1 > own.1 {
                 return Err(Error::argument(
@@ -216,10 +216,10 @@ impl Surface {
         };
         match &self.shape {
             Shape::Expression(_) => {}
-            Shape::Disk { radius, .. } => within("--u", u, (0.0, *radius))?,
+            Shape::Disk { radius, .. } => within("u", u, (0.0, *radius))?,
             Shape::Rectangle { lengths, .. } => {
-                within("--u", u, (0.0, lengths.0))?;
-                within("--v", v, (0.0, lengths.1))?;
+                within("u", u, (0.0, lengths.0))?;
+                within("v", v, (0.0, lengths.1))?;
             }
         }
         self.u = u;
@@ -396,16 +396,16 @@ mod tests {
         assert!(e(Surface::parse("u, v", (0.0, 1.0), (0.0, 1.0)))
             .contains("expected 3 comma-separated expressions"));
         assert!(e(Surface::parse("u, v, t", (0.0, 1.0), (0.0, 1.0)))
-            .starts_with("--surface: column 7: unknown name 't' (the variables are u, v"));
+            .starts_with("surface: column 7: unknown name 't' (the variables are u, v"));
         assert!(e(Surface::parse("u, v, 2", (1.0, 0.0), (0.0, 1.0)))
-            .starts_with("--u: the parameter range [1, 0] is reversed"));
+            .starts_with("u: the parameter range [1, 0] is reversed"));
         assert!(e(Surface::parse("u, v, 2", (0.0, 1.0), (f64::NAN, 1.0)))
-            .starts_with("--v: expected a finite parameter range"));
+            .starts_with("v: expected a finite parameter range"));
         assert!(Surface::parse("u, v, 2", (0.0, 1.0), (0.5, 0.5)).is_ok());
         assert!(e(Surface::disk([0.0; 3], 0.0, Plane::XY))
-            .starts_with("--disk: expected a positive radius"));
+            .starts_with("disk: expected a positive radius"));
         assert!(e(Surface::disk([f64::NAN, 0.0, 0.0], 1.0, Plane::XY))
-            .starts_with("--disk: expected finite coordinates"));
+            .starts_with("disk: expected finite coordinates"));
         assert!(e(Surface::rectangle(
             [0.0; 3],
             [1.0, 0.0, 0.0],
@@ -416,7 +416,7 @@ mod tests {
             .contains("three distinct corners"));
         let d = Surface::disk([0.0, 0.0, 2.0], 0.4, Plane::XY).unwrap();
         assert!(e(d.clone().with_ranges((0.0, 0.5), (0.0, 1.0)))
-            .starts_with("--u: the range [0, 0.5] is not within"));
+            .starts_with("u: the range [0, 0.5] is not within"));
         assert_eq!(
             d.with_ranges((0.1, 0.4), (-1.0, 7.0)).unwrap().ranges(),
             ((0.1, 0.4), (-1.0, 7.0))

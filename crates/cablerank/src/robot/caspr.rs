@@ -319,7 +319,7 @@ pub(super) fn read(
         None if overridden && !any_com => None,
         None => {
             return Err(Error::argument(
-                "--bodies",
+                "bodies",
                 format!(
                     "cannot find the CASPR bodies file of {path} (its name does not end in `_cables.xml`, so the \
                      bodies file `X_bodies.xml` cannot be guessed): name it with `cablerank import {path} --bodies FILE`{}",

@@ -78,7 +78,7 @@ pub fn import_with(path: &str, opts: &ImportOptions) -> Result<Imported> {
     if let Some(m) = opts.mass {
         if !(m.is_finite() && m > 0.0) {
             return Err(Error::argument(
-                "--mass",
+                "mass",
                 format!("expected a positive mass in kg, found {m}"),
             ));
         }
@@ -86,7 +86,7 @@ pub fn import_with(path: &str, opts: &ImportOptions) -> Result<Imported> {
     if let Some(g) = opts.center_of_mass {
         if g.iter().any(|x| !x.is_finite()) {
             return Err(Error::argument(
-                "--center-of-mass",
+                "center_of_mass",
                 format!("expected three finite coordinates x,y,z in metres, found {g:?}"),
             ));
         }

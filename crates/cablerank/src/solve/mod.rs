@@ -1,5 +1,6 @@
 //! The certified machinery, knowing nothing of robots: polynomial enclosures, the Krawczyk
-//! operator (also parametric, with epsilon-inflation), the bisection on a monotone proven verdict and of a stretch on proven signs, the best-first branch-and-bound driver, and the general solver of systems of
+//! operator (also parametric, with epsilon-inflation), the bisection on a monotone proven verdict and of a stretch on proven signs, the depth-first paver every
+//! subdivision outside the best-first driver runs on, the best-first branch-and-bound driver, and the general solver of systems of
 //! equations and inequalities (expression graphs, HC4 contraction, Krawczyk proofs,
 //! smear bisection), quaternion charts of SO(3), Farkas cone exclusion and second-order jets.
 //! Each result carries its certificate status. May depend on: `interval`.
@@ -13,6 +14,7 @@ pub mod jet2;
 pub mod krawczyk;
 pub mod monotone;
 pub mod param_krawczyk;
+pub mod paver;
 pub mod poly;
 pub mod so3;
 pub mod solver;
@@ -24,6 +26,7 @@ pub use field::{Field3, LocalForm, NormWeighted, PolyField};
 pub use hc4::{Contractor, Fixpoint, Hc4, Newton, Outcome, Sequence};
 pub use krawczyk::{krawczyk_operator, krawczyk_step, Krawczyk};
 pub use monotone::{threshold, MonotoneOptions, Proven, Threshold};
+pub use paver::{halves, pave, Paving, Visit};
 pub use poly::{det3, Expansion, FloatPoly, Monomials, Poly3, TaylorForm};
 pub use solver::{
     Bisector, LargestFirst, Reason, Smear, Solution, SolveResult, SolveStatus, Solver,

@@ -8,7 +8,10 @@
 //!   left, merged, holds every point where the property was not proven.
 //!
 //! Both only combine the proofs of their callback: the conclusion is as certified as they
-//! are. May depend on: nothing.
+//! are. The second is a [`pave`](super::paver::pave). May depend on: `solve::paver`.
+
+use super::paver::{pave, Visit};
+use std::convert::Infallible;
 
 /// Narrow the enclosure `[lo, hi]` of a sign change by bisection on proven signs.
 ///
@@ -63,12 +66,11 @@ where
     F: FnMut(f64, f64) -> StretchTest,
 {
     let mut out: Vec<(f64, f64)> = Vec::new();
-    let mut stack = vec![(lo, hi)];
     let mut budget = budget;
-    while let Some((a, b)) = stack.pop() {
+    pave((lo, hi), |(a, b), _| -> Visit<(f64, f64), Infallible> {
         let t = test(a, b);
         if t == StretchTest::Proven {
-            continue;
+            return Visit::Done;
         }
         let m = a + 0.5 * (b - a);
         if b - a <= tol || !(m > a && m < b) || budget == 0 || t == StretchTest::Exhausted {
@@ -76,12 +78,11 @@ where
                 Some(l) if a <= l.1 => l.1 = l.1.max(b),
                 _ => out.push((a, b)),
             }
-            continue;
+            return Visit::Done;
         }
         budget -= 1;
-        stack.push((m, b));
-        stack.push((a, m));
-    }
+        Visit::Split((a, m), (m, b))
+    });
     out
 }
 

@@ -28,7 +28,7 @@ impl Rotation {
     pub fn from_rpy_deg(rpy: [f64; 3]) -> Result<Rotation> {
         if rpy.iter().any(|x| !x.is_finite()) {
             return Err(Error::InvalidPose {
-                origin: Source::Argument("--rpy".into()),
+                origin: Source::Argument("rpy".into()),
                 problem: format!("expected three finite angles in degrees, found {rpy:?}"),
             });
         }
@@ -106,7 +106,7 @@ impl Pose {
     pub fn with_rotation(position: [f64; 3], rotation: Rotation) -> Result<Pose> {
         if position.iter().any(|x| !x.is_finite()) {
             return Err(Error::InvalidPose {
-                origin: Source::Argument("--pose".into()),
+                origin: Source::Argument("position".into()),
                 problem: format!(
                     "expected three finite coordinates x,y,z in metres, found {position:?}"
                 ),

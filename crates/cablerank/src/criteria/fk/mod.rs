@@ -191,7 +191,7 @@ fn check_options(opts: &FkOptions) -> Result<()> {
         for (k, ax) in r.iter().enumerate() {
             if !(ax[0].is_finite() && ax[1].is_finite() && ax[0] <= ax[1]) {
                 return Err(Error::argument(
-                    "--region",
+                    "region",
                     format!(
                         "expected lo:hi with lo <= hi for axis {}, found {}:{}",
                         ["x", "y", "z"][k],
@@ -205,14 +205,14 @@ fn check_options(opts: &FkOptions) -> Result<()> {
     if let Some((_, t)) = &opts.max_rotation {
         if !(t.is_finite() && *t >= 0.0) {
             return Err(Error::argument(
-                "--max-rotation",
+                "max_rotation",
                 format!("expected a non-negative angle in radians, found {t}"),
             ));
         }
     }
     if !(opts.leaf_width.is_finite() && opts.leaf_width > 0.0) {
         return Err(Error::argument(
-            "--leaf-width",
+            "leaf_width",
             format!(
                 "expected a positive width in metres, found {}",
                 opts.leaf_width
@@ -221,7 +221,7 @@ fn check_options(opts: &FkOptions) -> Result<()> {
     }
     if opts.max_boxes == 0 {
         return Err(Error::argument(
-            "--max-boxes",
+            "max_boxes",
             "expected a positive number of boxes, found 0",
         ));
     }
@@ -234,11 +234,11 @@ fn check_options(opts: &FkOptions) -> Result<()> {
 pub fn lengths_from_pose(robot: &Robot, pose: &Pose, cc: &[usize], slack: f64) -> Result<Vec<f64>> {
     if !(slack.is_finite() && slack >= 0.0) {
         return Err(Error::argument(
-            "--slack",
+            "slack",
             format!("expected a non-negative length in metres, found {slack}"),
         ));
     }
-    let cc = crate::statics::check_cc(robot, cc, "--cc")?;
+    let cc = crate::statics::check_cc(robot, cc, "cc")?;
     let g = pose_geometry(robot, pose)?;
     Ok((0..robot.num_cables())
         .map(|i| {
@@ -256,7 +256,7 @@ pub fn lengths_from_pose(robot: &Robot, pose: &Pose, cc: &[usize], slack: f64) -
 /// all of SO(3) and every position the lengths allow (optionally restricted by `opts`).
 pub fn fk(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> Result<FkResult> {
     crate::criteria::reach::require_unlimited(robot, "the forward kinematics with statics")?;
-    check_lengths(robot, lengths, "--lengths")?;
+    check_lengths(robot, lengths, "lengths")?;
     check_options(opts)?;
     Ok(search::search(robot, lengths, opts))
 }

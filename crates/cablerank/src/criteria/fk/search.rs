@@ -11,6 +11,7 @@ use crate::solve::expr::{Builder, Expr, System};
 use crate::solve::hc4::{Contractor, Fixpoint, Hc4, Newton, Outcome, Sequence};
 use crate::solve::so3::{chart_quaternion, chart_rotation, rpy_deg, ChartExprs};
 use crate::solve::solver::{LargestFirst, Reason, SolveResult, Solver, SolverOptions};
+use crate::solve::{pave, Visit};
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
@@ -436,26 +437,20 @@ fn prune(
     let w = model.weights(6);
     let mut ctc = Fixpoint::new(Hc4::new(&sh.sys));
     let mut vals = vec![];
-    let mut stack = vec![root];
     let mut leaves = vec![];
     let mut boxes = 0;
-    while let Some(mut b) = stack.pop() {
+    let paving = pave(root, |mut b, _| {
         if let Some(r) = budget.exhausted() {
             undecided.push(undecided_of(chart, None, &b, &r.describe()));
-            undecided.extend(
-                stack
-                    .drain(..)
-                    .map(|b| undecided_of(chart, None, &b, &r.describe())),
-            );
-            break;
+            return Visit::Stop(r);
         }
         budget.boxes += 1;
         boxes += 1;
         if ctc.contract(&mut b) == Outcome::Empty || b.is_empty() {
-            continue;
+            return Visit::Done;
         }
         let Some(leaf) = analyse(model, sh, &b, &mut vals) else {
-            continue;
+            return Visit::Done;
         };
         let (k, wk) = (0..6)
             .map(|k| (k, b.0[k].wid() * w[k]))
@@ -463,7 +458,7 @@ fn prune(
             .unwrap();
         if wk <= leaf_width {
             leaves.push(leaf);
-            continue;
+            return Visit::Done;
         }
         // cut off the midpoint (as the solver does), so that a zero at a round point is
         // not on the corner of many leaves
@@ -472,8 +467,15 @@ fn prune(
         let (mut l, mut r) = (b.clone(), b.clone());
         l.0[k] = iv(x.inf(), m);
         r.0[k] = iv(m, x.sup());
-        stack.push(r);
-        stack.push(l);
+        Visit::Split(l, r)
+    });
+    if let Some(r) = paving.stopped {
+        undecided.extend(
+            paving
+                .waiting
+                .iter()
+                .map(|b| undecided_of(chart, None, b, &r.describe())),
+        );
     }
     (leaves, boxes)
 }
@@ -1017,14 +1019,14 @@ pub fn fk_geometric(
 ) -> Result<GeometricResult> {
     if robot.num_cables() != 6 {
         return Err(Error::argument(
-            "--geometric",
+            "geometric",
             format!(
                 "the geometric forward kinematics is for 6 legs, the robot has {} cables",
                 robot.num_cables()
             ),
         ));
     }
-    super::check_lengths(robot, lengths, "--lengths")?;
+    super::check_lengths(robot, lengths, "lengths")?;
     let o = FkOptions {
         region: Some(region),
         ..opts.clone()

@@ -6,12 +6,14 @@
 //! attachment strictly below its anchor, the expression defined. A box proven outside (or a
 //! point of an undecidable box proven outside) is the error; a box that cannot be decided
 //! within the budget is an error too, never a silent pass. Returns the hull of the positions.
-//! May depend on: `error`, `interval`, `robot`, `statics`, `path`.
+//! The bisection is a [`pave`](crate::solve::pave), left first.
+//! May depend on: `error`, `interval`, `robot`, `solve`, `statics`, `path`.
 
 use crate::error::{Error, Result, Source};
 use crate::interval::{iv, pt, IVec3, Interval};
 use crate::path::Domain;
 use crate::robot::Robot;
+use crate::solve::{halves, pave, Visit};
 use crate::statics::{rotated_attachments, Rotation};
 
 fn leaves(noun: &str, problem: String) -> Error {
@@ -26,7 +28,7 @@ fn leaves(noun: &str, problem: String) -> Error {
 pub(in crate::criteria) struct FrameQuery<'a, const N: usize> {
     /// "path" or "surface", in messages.
     pub noun: &'static str,
-    /// The option naming the expression: "--path" or "--surface".
+    /// The quantity naming the expression: "path" or "surface".
     pub option: &'static str,
     /// The parameters' names: `["t"]` or `["u", "v"]`.
     pub names: [&'static str; N],
@@ -150,7 +152,6 @@ pub(in crate::criteria) fn check_frame<const N: usize>(
     let ranges = q.ranges;
     // Left first: the first box proven outside is where the path first leaves the frame
     // (up to the boxes left undecided before it).
-    let mut stack = vec![ranges];
     let mut hull = [Interval::EMPTY; 3];
     let mut boxes = 0usize;
     let undefined = |msg: String, dom: Domain| {
@@ -160,7 +161,7 @@ pub(in crate::criteria) fn check_frame<const N: usize>(
             leaves(q.noun, msg)
         }
     };
-    while let Some(b) = stack.pop() {
+    let paving = pave(ranges, |b, _| {
         boxes += 1;
         let (c, dom) = (q.enclose)(&b.map(|(lo, hi)| iv(lo, hi)));
         let lower = b.map(|x| x.0);
@@ -171,7 +172,7 @@ pub(in crate::criteria) fn check_frame<const N: usize>(
                 for k in 0..3 {
                     hull[k] = hull[k].convex_hull(c[k]);
                 }
-                continue;
+                return Visit::Done;
             }
             FrameCheck::Outside(msg) => {
                 // An undefined expression is named over the whole box; a position outside the
@@ -181,7 +182,7 @@ pub(in crate::criteria) fn check_frame<const N: usize>(
                 } else {
                     msg
                 };
-                return Err(undefined(msg, dom));
+                return Visit::Stop(undefined(msg, dom));
             }
             FrameCheck::Unknown => {}
         }
@@ -199,11 +200,8 @@ pub(in crate::criteria) fn check_frame<const N: usize>(
         let mid = b.map(|(lo, hi)| lo + 0.5 * (hi - lo));
         match split {
             Some(k) if boxes <= MAX_BOXES => {
-                let (mut left, mut right) = (b, b);
-                left[k].1 = mid[k];
-                right[k].0 = mid[k];
-                stack.push(right);
-                stack.push(left);
+                let (left, right) = halves(b, k, mid[k]);
+                Visit::Split(left, right)
             }
             _ => {
                 // Report a violation proven at one of the box's points when there is one (the
@@ -213,7 +211,7 @@ pub(in crate::criteria) fn check_frame<const N: usize>(
                     if let FrameCheck::Outside(msg) =
                         frame_check(robot, &rb, q.noun, &cm, dm, &q.at(p), (q.point)(p))
                     {
-                        return Err(undefined(msg, dm));
+                        return Visit::Stop(undefined(msg, dm));
                     }
                 }
                 let p = (q.point)(mid);
@@ -222,12 +220,15 @@ pub(in crate::criteria) fn check_frame<const N: usize>(
                 } else {
                     "it comes too close to the frame's boundary".to_string()
                 };
-                return Err(leaves(
+                Visit::Stop(leaves(
                     q.noun,
                     format!("cannot prove that the {} stays within the robot's frame near {} (C = ({}, {}, {})): {why}", q.noun, q.at(mid).trim_start_matches("at "), p[0], p[1], p[2]),
-                ));
+                ))
             }
         }
+    });
+    if let Some(e) = paving.stopped {
+        return Err(e);
     }
     Ok((hull.map(|x| x.inf()), hull.map(|x| x.sup())))
 }

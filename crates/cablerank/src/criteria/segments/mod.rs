@@ -268,7 +268,7 @@ pub fn segments(
     crate::statics::check_cc_count(robot)?;
     let query = FrameQuery {
         noun: "path",
-        option: "--path",
+        option: "path",
         names: ["t"],
         ranges: [path.range()],
         enclose: &|t: &[Interval; 1]| path.enclose_value(t[0]),

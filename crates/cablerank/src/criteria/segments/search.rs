@@ -13,8 +13,9 @@ use super::enclose::{enclose, enclose_on_box, Probe};
 use crate::criteria::limits_path::{direct_sign, status_with_wants, CcFunction};
 use crate::interval::{iv, pt, sign, Interval};
 use crate::path::Path;
-use crate::solve::{shrink_stretch, StretchTest};
+use crate::solve::{pave, shrink_stretch, StretchTest, Visit};
 use crate::statics::Status;
+use std::convert::Infallible;
 
 /// One of the functions of every CC (its 7 determinants without limits).
 pub(super) struct Det<'a> {
@@ -132,17 +133,16 @@ impl<'a> Work<'a> {
             .or_else(|| self.sign_direct(d, &c))
     }
 
-    /// The joint branch and bound over `[t0, t1]`.
+    /// The joint branch and bound over `[t0, t1]`, depth first (left before right).
     pub(super) fn run(&mut self) {
         let (t0, t1) = self.path.range();
-        let mut stack: Vec<(f64, f64, Vec<u32>)> =
-            vec![(t0, t1, (0..self.dets.len() as u32).collect())];
-        while let Some((lo, hi, active)) = stack.pop() {
+        let root = (t0, t1, (0..self.dets.len() as u32).collect::<Vec<u32>>());
+        pave(root, |(lo, hi, active), _| -> Visit<_, Infallible> {
             if self.exhausted() {
                 for &d in &active {
                     self.pending[d as usize].push((lo, hi, Pending::Budget));
                 }
-                continue;
+                return Visit::Done;
             }
             let p = self.probe(lo, hi);
             let mut keep = Vec::new();
@@ -167,17 +167,16 @@ impl<'a> Work<'a> {
                 keep.push(d);
             }
             if keep.is_empty() {
-                continue;
+                return Visit::Done;
             }
             if !can_split {
                 for &d in &keep {
                     self.pending[d as usize].push((lo, hi, Pending::Width));
                 }
-                continue;
+                return Visit::Done;
             }
-            stack.push((p.tm[0], hi, keep.clone()));
-            stack.push((lo, p.tm[0], keep));
-        }
+            Visit::Split((lo, p.tm[0], keep.clone()), (p.tm[0], hi, keep))
+        });
     }
 
     /// Merge the undecided boxes of each determinant into stretches; a stretch with proven

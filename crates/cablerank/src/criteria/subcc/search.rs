@@ -9,6 +9,8 @@ use super::{SubccOptions, SubccSolution, SubsetAnswer, SubsetResult, UndecidedRe
 use crate::interval::{iv, pt, IBox, Interval};
 use crate::solve::hc4::{Contractor, Fixpoint, Hc4, Newton, Outcome, Sequence};
 use crate::solve::solver::{LargestFirst, SolveStatus, Solver, SolverOptions};
+use crate::solve::{pave, Visit};
+use std::convert::Infallible;
 
 /// The statics contractor of one subset: on the pose part of a cell, the 6-cable tensions
 /// must vanish for the dropped cables and equal the kept cables' tensions (when `M_S` is
@@ -58,32 +60,31 @@ pub(super) fn prune(statics: &Statics, budget: usize) -> (Vec<Left>, usize) {
     let geo = statics.geo;
     let region = geo.region();
     let scale: Vec<f64> = region.0.iter().map(|x| x.wid().max(1e-300)).collect();
-    let mut stack = vec![region.clone()];
     let mut left = vec![];
     let mut boxes = 0;
-    while let Some(b) = stack.pop() {
+    // The right half first (the order the results were recorded in before the paver).
+    pave(region.clone(), |b, waiting| -> Visit<IBox, Infallible> {
         if geo.outside_region(&b.0) {
-            continue;
+            return Visit::Done;
         }
         boxes += 1;
         let t = statics.tensions(&b.0);
         if let Some(t) = &t {
             if t.iter().all(|x| x.inf() > 0.0) {
-                continue;
+                return Visit::Done;
             }
         }
-        if boxes + stack.len() >= budget || b.max_width() == 0.0 {
+        if boxes + waiting >= budget || b.max_width() == 0.0 {
             left.push(Left { pose: b, t });
-            continue;
+            return Visit::Done;
         }
         // split the widest relative component
         let k = (0..6)
             .max_by(|&i, &j| (b.0[i].wid() / scale[i]).total_cmp(&(b.0[j].wid() / scale[j])))
             .unwrap();
         let (l, r) = b.bisect(k);
-        stack.push(l);
-        stack.push(r);
-    }
+        Visit::Split(r, l)
+    });
     (left, boxes)
 }
 

@@ -1,9 +1,11 @@
-//! One verdict: the branch and bound over the relaxed system.
+//! One verdict: the branch and bound over the relaxed system (a depth-first
+//! [`pave`](crate::solve::pave), the lower half first).
 
 use super::model::*;
 use super::{PoseEscape, UncertainWitness, Verdict};
 use crate::error::Result;
 use crate::interval::Interval;
+use crate::solve::{pave, Visit};
 
 /// What one verdict found over the whole parameter box.
 pub(super) struct Outcome {
@@ -60,36 +62,34 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
         leaves_ball: false,
         escape: None,
     };
-    let mut stack = vec![Node {
-        p: rm.root,
-        guess: [0.0; NZ],
-        parent: None,
-    }];
     let mut leaves: Vec<Leaf> = Vec::new();
     let mut undecided: Option<String> = None;
     let mut attempts = 0usize;
     let is_path = real.root[T].wid() > 0.0;
+    // The halves of a node's box in parameter `k`, the lower one first.
     let split = |node: &Node,
                  k: usize,
                  guess: [f64; NZ],
-                 parent: Option<[Interval; NZ]>,
-                 stack: &mut Vec<Node>| {
+                 parent: Option<[Interval; NZ]>|
+     -> Visit<Node, Result<UncertainWitness>> {
         let (lo, hi) = (node.p[k].inf(), node.p[k].sup());
         let mid = 0.5 * (lo + hi);
         let mut a = node.p;
         let mut b = node.p;
         a[k] = crate::interval::iv(lo, mid);
         b[k] = crate::interval::iv(mid, hi);
-        stack.push(Node {
-            p: b,
-            guess,
-            parent,
-        });
-        stack.push(Node {
-            p: a,
-            guess,
-            parent,
-        });
+        Visit::Split(
+            Node {
+                p: a,
+                guess,
+                parent,
+            },
+            Node {
+                p: b,
+                guess,
+                parent,
+            },
+        )
     };
     // The real box with the node's path parameter (for witnesses and relaxations).
     let real_box = |t: Interval| -> [Interval; NP] {
@@ -117,18 +117,26 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
             return Ok(not_robust(out, w, real));
         }
     }
-    while let Some(mut node) = stack.pop() {
+    let root = Node {
+        p: rm.root,
+        guess: [0.0; NZ],
+        parent: None,
+    };
+    let paving = pave(root, |mut node, waiting| {
         out.boxes += 1;
         if is_path && out.boxes > 1 {
             // a narrower path interval: tighter relaxation
-            let r = real.relaxation(&real_box(node.p[T]))?;
+            let r = match real.relaxation(&real_box(node.p[T])) {
+                Ok(r) => r,
+                Err(e) => return Visit::Stop(Err(e)),
+            };
             for k in 0..NP {
                 if k != T {
                     node.p[k] = node.p[k].intersection(r[k]);
                 }
             }
         }
-        let budget_left = out.boxes + stack.len() + 2 <= max_boxes;
+        let budget_left = out.boxes + waiting + 2 <= max_boxes;
         let e = match rm.enclose(&node.p, &node.guess, true) {
             Ok(mut e) => {
                 if let Some(pz) = node.parent {
@@ -138,18 +146,16 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
             }
             Err(f) => {
                 let (why, sens) = match f {
-                    EncloseFailure::OutsideBall => continue,
+                    EncloseFailure::OutsideBall => return Visit::Done,
                     EncloseFailure::NoFloatSolution => ("no forward-kinematics solution was found near the nominal pose (Newton failed)", None),
                     EncloseFailure::NotContracted(s) => ("the Krawczyk test did not verify the pose and tensions over a parameter box", Some(s)),
                 };
                 if budget_left {
                     let k = split_choice(&node.p, sens.as_deref(), None);
-                    split(&node, k, node.guess, node.parent, &mut stack);
-                } else {
-                    undecided
-                        .get_or_insert_with(|| format!("{why}; box budget of {max_boxes} spent"));
+                    return split(&node, k, node.guess, node.parent);
                 }
-                continue;
+                undecided.get_or_insert_with(|| format!("{why}; box budget of {max_boxes} spent"));
+                return Visit::Done;
             }
         };
         if out.boxes == 1 {
@@ -160,16 +166,19 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
             out.leaves_ball = true;
         }
         // Z holds every real solution of the ball (injectivity, or contraction from the ball).
-        let tau = rm.tensions(&e.z, &node.p)?;
+        let tau = match rm.tensions(&e.z, &node.p) {
+            Ok(tau) => tau,
+            Err(e) => return Visit::Stop(Err(e)),
+        };
         if out.boxes == 1 {
             out.tensions = Some(tau);
         }
         if (0..6).any(|k| zx[k].disjoint(xb[k])) {
-            continue; // no real pose in the ball for these models
+            return Visit::Done; // no real pose in the ball for these models
         }
         if tau.iter().all(|x| x.inf() > 0.0) {
             leaves.push(Leaf::new(node.p, &e, e.z, tau));
-            continue;
+            return Visit::Done;
         }
         let mut order: Vec<usize> = (0..6).filter(|&k| !(tau[k].inf() > 0.0)).collect();
         order.sort_by(|&a, &b| {
@@ -186,7 +195,7 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
                     .unwrap_or(e.zt),
                 &mut attempts,
             ) {
-                return Ok(not_robust(out, w, real));
+                return Visit::Stop(Ok(w));
             }
         }
         let i = order[0];
@@ -199,10 +208,15 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
                     if is_path { format!(", t in [{}, {}]", node.p[T].inf(), node.p[T].sup()) } else { String::new() }
                 )
             });
-            continue;
+            return Visit::Done;
         }
         let k = split_choice(&node.p, Some(&e.sens), Some(6 + i));
-        split(&node, k, e.zt, Some(e.z), &mut stack);
+        split(&node, k, e.zt, Some(e.z))
+    });
+    match paving.stopped {
+        Some(Ok(w)) => return Ok(not_robust(out, w, real)),
+        Some(Err(e)) => return Err(e),
+        None => {}
     }
     out.unique = real.unique_in_ball(&real.root, 6);
     if undecided.is_some() || out.leaves_ball {
