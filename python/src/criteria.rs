@@ -366,24 +366,34 @@ impl PyRanking {
     }
 }
 
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn rank(
-    py: Python<'_>,
-    robot: &PyRobot,
-    pose: &Bound<'_, PyAny>,
-    tol: f64,
-    max_radius: Option<f64>,
-    rpy: Option<&Bound<'_, PyAny>>,
-    max_boxes: i64,
-    index_only: bool,
-) -> PyResult<PyRanking> {
-    let pose = to_pose(pose, rpy)?;
-    let opt = options(tol, max_radius, max_boxes, index_only)?;
-    let r = robot.inner.clone();
-    let ranking = py
-        .allow_threads(|| cablerank::criteria::rank(&r, &pose, &opt))
-        .into_py_result()?;
-    Ok(PyRanking { robot: r, ranking })
+shared_with_module_function! {
+    /// Criterion 1 for `robot` at `pose` (x, y, z in m; `rpy` in degrees): every valid
+    /// configuration ranked by decreasing index, then the undecided ones. `tol` is the width
+    /// asked of every distance enclosure (m), `max_radius` the search radius (m; None for the
+    /// diagonal of the anchors' bounding box), `max_boxes` the box budget per condition.
+    #[pyfunction(name = "rank")]
+    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (robot, pose, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false))]
+    pyfunction py_rank;
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn rank(
+        py: Python<'_>,
+        robot: &PyRobot,
+        pose: &Bound<'_, PyAny>,
+        tol: f64,
+        max_radius: Option<f64>,
+        rpy: Option<&Bound<'_, PyAny>>,
+        max_boxes: i64,
+        index_only: bool,
+    ) -> PyResult<PyRanking> {
+        let pose = to_pose(pose, rpy)?;
+        let opt = options(tol, max_radius, max_boxes, index_only)?;
+        let r = robot.inner.clone();
+        let ranking = py
+            .allow_threads(|| cablerank::criteria::rank(&r, &pose, &opt))
+            .into_py_result()?;
+        Ok(PyRanking { robot: r, ranking })
+    }
 }
 
 /// `rank(..., tilt=THETA)` / `rotation_index=True` at a pose: the dictionary of
@@ -435,66 +445,33 @@ pub(crate) fn tilt(
     )
 }
 
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn reach(
-    py: Python<'_>,
-    robot: &PyRobot,
-    pose: &Bound<'_, PyAny>,
-    cables: Vec<i64>,
-    tol: f64,
-    max_radius: Option<f64>,
-    rpy: Option<&Bound<'_, PyAny>>,
-    max_boxes: i64,
-    index_only: bool,
-) -> PyResult<PyRankedConfiguration> {
-    let pose = to_pose(pose, rpy)?;
-    let cables = to_cables(robot, cables)?;
-    let opt = options(tol, max_radius, max_boxes, index_only)?;
-    let r = robot.inner.clone();
-    py.allow_threads(|| cablerank::criteria::reach(&r, &pose, &cables, &opt))
-        .into_py_result()
-        .map(PyRankedConfiguration)
-}
-
-/// Criterion 1 for `robot` at `pose` (x, y, z in m; `rpy` in degrees): every valid
-/// configuration ranked by decreasing index, then the undecided ones. `tol` is the width
-/// asked of every distance enclosure (m), `max_radius` the search radius (m; None for the
-/// diagonal of the anchors' bounding box), `max_boxes` the box budget per condition.
-#[pyfunction(name = "rank")]
-#[allow(clippy::too_many_arguments)]
-#[pyo3(signature = (robot, pose, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false))]
-fn py_rank(
-    py: Python<'_>,
-    robot: &PyRobot,
-    pose: &Bound<'_, PyAny>,
-    tol: f64,
-    max_radius: Option<f64>,
-    rpy: Option<&Bound<'_, PyAny>>,
-    max_boxes: i64,
-    index_only: bool,
-) -> PyResult<PyRanking> {
-    rank(py, robot, pose, tol, max_radius, rpy, max_boxes, index_only)
-}
-
-/// Criterion 1 for one configuration `cables` (6 cables numbered from 1) of `robot` at
-/// `pose`; options as for `rank`.
-#[pyfunction(name = "reach")]
-#[pyo3(signature = (robot, pose, cables, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false))]
-#[allow(clippy::too_many_arguments)]
-fn py_reach(
-    py: Python<'_>,
-    robot: &PyRobot,
-    pose: &Bound<'_, PyAny>,
-    cables: Vec<i64>,
-    tol: f64,
-    max_radius: Option<f64>,
-    rpy: Option<&Bound<'_, PyAny>>,
-    max_boxes: i64,
-    index_only: bool,
-) -> PyResult<PyRankedConfiguration> {
-    reach(
-        py, robot, pose, cables, tol, max_radius, rpy, max_boxes, index_only,
-    )
+shared_with_module_function! {
+    /// Criterion 1 for one configuration `cables` (6 cables numbered from 1) of `robot` at
+    /// `pose`; options as for `rank`.
+    #[pyfunction(name = "reach")]
+    #[pyo3(signature = (robot, pose, cables, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false))]
+    #[allow(clippy::too_many_arguments)]
+    pyfunction py_reach;
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn reach(
+        py: Python<'_>,
+        robot: &PyRobot,
+        pose: &Bound<'_, PyAny>,
+        cables: Vec<i64>,
+        tol: f64,
+        max_radius: Option<f64>,
+        rpy: Option<&Bound<'_, PyAny>>,
+        max_boxes: i64,
+        index_only: bool,
+    ) -> PyResult<PyRankedConfiguration> {
+        let pose = to_pose(pose, rpy)?;
+        let cables = to_cables(robot, cables)?;
+        let opt = options(tol, max_radius, max_boxes, index_only)?;
+        let r = robot.inner.clone();
+        py.allow_threads(|| cablerank::criteria::reach(&r, &pose, &cables, &opt))
+            .into_py_result()
+            .map(PyRankedConfiguration)
+    }
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

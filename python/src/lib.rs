@@ -10,6 +10,32 @@
 //! Conventions (as in the core): lengths in m, forces in N, angles of `rpy` in degrees,
 //! cables numbered from 1. Core computations run with the GIL released.
 
+/// A function shared by a `Robot` method and the module-level function of the same name:
+/// defines the shared function (which the method calls) and the `#[pyfunction]` that
+/// forwards to it, from one parameter list (its names are the Python keywords). The
+/// attributes before `pyfunction NAME;` are the module function's (its docstring, name and
+/// signature), those after it the shared function's.
+macro_rules! shared_with_module_function {
+    (
+        $(#[$py_attr:meta])*
+        pyfunction $py_name:ident;
+        $(#[$attr:meta])*
+        $vis:vis fn $name:ident(
+            $py:ident: Python<'_>,
+            $robot:ident: &PyRobot,
+            $($arg:ident: $ty:ty),* $(,)?
+        ) -> $ret:ty $body:block
+    ) => {
+        $(#[$attr])*
+        $vis fn $name($py: Python<'_>, $robot: &PyRobot, $($arg: $ty),*) -> $ret $body
+
+        $(#[$py_attr])*
+        fn $py_name($py: Python<'_>, $robot: &PyRobot, $($arg: $ty),*) -> $ret {
+            $name($py, $robot, $($arg),*)
+        }
+    };
+}
+
 mod criteria;
 mod errors;
 mod fk;

@@ -482,7 +482,7 @@ impl PyRobot {
         max_scale: bool,
         max_boxes: Option<i64>,
         rpy: Option<&Bound<'_, PyAny>>,
-        path: Option<&crate::paths::PyPath>,
+        path: Option<PyRef<'_, crate::paths::PyPath>>,
     ) -> PyResult<PyObject> {
         crate::errors::with_names(&[("--cc", "cc"), ("cc", "cc")], || {
             crate::uncertain::uncertain(

@@ -166,62 +166,49 @@ impl PyConfiguration {
     }
 }
 
-/// Every 6-cable configuration at the pose, in lexicographic order of the cables.
-pub(crate) fn configurations(
-    py: Python<'_>,
-    robot: &PyRobot,
-    pose: &Bound<'_, PyAny>,
-    rpy: Option<&Bound<'_, PyAny>>,
-) -> PyResult<Vec<PyConfiguration>> {
-    let pose = to_pose(pose, rpy)?;
-    let r = robot.inner.clone();
-    let ccs = py
-        .allow_threads(|| cablerank::configurations(&r, &pose))
-        .into_py_result()?;
-    Ok(ccs.into_iter().map(PyConfiguration).collect())
+shared_with_module_function! {
+    /// Every 6-cable configuration of `robot` at `pose` (x, y, z in m; `rpy` in degrees) with
+    /// its certified status and tensions, in lexicographic order of the cables.
+    #[pyfunction(name = "configurations")]
+    #[pyo3(signature = (robot, pose, rpy = None))]
+    pyfunction py_configurations;
+    /// Every 6-cable configuration at the pose, in lexicographic order of the cables.
+    pub(crate) fn configurations(
+        py: Python<'_>,
+        robot: &PyRobot,
+        pose: &Bound<'_, PyAny>,
+        rpy: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Vec<PyConfiguration>> {
+        let pose = to_pose(pose, rpy)?;
+        let r = robot.inner.clone();
+        let ccs = py
+            .allow_threads(|| cablerank::configurations(&r, &pose))
+            .into_py_result()?;
+        Ok(ccs.into_iter().map(PyConfiguration).collect())
+    }
 }
 
-/// Certified tensions of one configuration.
-pub(crate) fn tensions(
-    py: Python<'_>,
-    robot: &PyRobot,
-    pose: &Bound<'_, PyAny>,
-    cables: Vec<i64>,
-    rpy: Option<&Bound<'_, PyAny>>,
-) -> PyResult<PyConfiguration> {
-    let pose = to_pose(pose, rpy)?;
-    let cables = to_cables(robot, cables)?;
-    let r = robot.inner.clone();
-    py.allow_threads(|| cablerank::statics::tensions(&r, &pose, &cables))
-        .into_py_result()
-        .map(PyConfiguration)
-}
-
-/// Every 6-cable configuration of `robot` at `pose` (x, y, z in m; `rpy` in degrees) with
-/// its certified status and tensions, in lexicographic order of the cables.
-#[pyfunction(name = "configurations")]
-#[pyo3(signature = (robot, pose, rpy = None))]
-fn py_configurations(
-    py: Python<'_>,
-    robot: &PyRobot,
-    pose: &Bound<'_, PyAny>,
-    rpy: Option<&Bound<'_, PyAny>>,
-) -> PyResult<Vec<PyConfiguration>> {
-    configurations(py, robot, pose, rpy)
-}
-
-/// Certified tensions of the configuration `cables` (6 cables numbered from 1) of `robot`
-/// at `pose` (x, y, z in m; `rpy` in degrees).
-#[pyfunction(name = "tensions")]
-#[pyo3(signature = (robot, pose, cables, rpy = None))]
-fn py_tensions(
-    py: Python<'_>,
-    robot: &PyRobot,
-    pose: &Bound<'_, PyAny>,
-    cables: Vec<i64>,
-    rpy: Option<&Bound<'_, PyAny>>,
-) -> PyResult<PyConfiguration> {
-    tensions(py, robot, pose, cables, rpy)
+shared_with_module_function! {
+    /// Certified tensions of the configuration `cables` (6 cables numbered from 1) of `robot`
+    /// at `pose` (x, y, z in m; `rpy` in degrees).
+    #[pyfunction(name = "tensions")]
+    #[pyo3(signature = (robot, pose, cables, rpy = None))]
+    pyfunction py_tensions;
+    /// Certified tensions of one configuration.
+    pub(crate) fn tensions(
+        py: Python<'_>,
+        robot: &PyRobot,
+        pose: &Bound<'_, PyAny>,
+        cables: Vec<i64>,
+        rpy: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<PyConfiguration> {
+        let pose = to_pose(pose, rpy)?;
+        let cables = to_cables(robot, cables)?;
+        let r = robot.inner.clone();
+        py.allow_threads(|| cablerank::statics::tensions(&r, &pose, &cables))
+            .into_py_result()
+            .map(PyConfiguration)
+    }
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

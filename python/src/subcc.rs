@@ -144,96 +144,73 @@ impl PySubccReport {
     }
 }
 
-/// Shared by `Robot.subcc` and `cablerank.subcc`.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn subcc(
-    py: Python<'_>,
-    robot: &PyRobot,
-    pose: &Bound<'_, PyAny>,
-    cc: Option<Vec<i64>>,
-    radius: f64,
-    max_rotation: f64,
-    rpy: Option<&Bound<'_, PyAny>>,
-    max_boxes: i64,
-    safe_radius: bool,
-    safe_radius_cap: f64,
-) -> PyResult<PySubccReport> {
-    let pose = to_pose(pose, rpy)?;
-    let cc = cc.map(|c| to_cables(robot, c)).transpose()?;
-    let max_boxes = crate::paths::positive_boxes(max_boxes)?;
-    let opts = SubccOptions {
-        radius,
-        max_rotation,
-        max_boxes,
-        ..Default::default()
-    };
-    let r = robot.inner.clone();
-    let configurations = py
-        .allow_threads(|| -> cablerank::Result<Vec<PySubccConfiguration>> {
-            let ccs = match &cc {
-                Some(c) => vec![cablerank::criteria::subcc(&r, &pose, c, &opts)?],
-                None => cablerank::criteria::subcc_all(&r, &pose, &opts)?.configurations,
-            };
-            ccs.into_iter()
-                .map(|c| {
-                    let sr = if safe_radius {
-                        Some(cablerank::criteria::safe_radius(
-                            &r,
-                            &pose,
-                            &c.cables,
-                            &opts,
-                            safe_radius_cap,
-                            1e-3,
-                        )?)
-                    } else {
-                        None
-                    };
-                    Ok(PySubccConfiguration {
-                        cc: c,
-                        safe_radius: sr,
+shared_with_module_function! {
+    /// Criterion 2 for `robot` at `pose` (x, y, z in m; `rpy` in degrees): for the CC `cc` (6
+    /// cables numbered from 1; None for every CC valid at the pose), is there a pose within
+    /// `radius` (m) and `max_rotation` (rad) where fewer cables hold the platform?
+    #[pyfunction(name = "subcc")]
+    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (robot, pose, cc = None, radius = 0.03, max_rotation = 0.1, rpy = None, max_boxes = 200_000, safe_radius = false, safe_radius_cap = 0.1))]
+    pyfunction py_subcc;
+    /// Shared by `Robot.subcc` and `cablerank.subcc`.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn subcc(
+        py: Python<'_>,
+        robot: &PyRobot,
+        pose: &Bound<'_, PyAny>,
+        cc: Option<Vec<i64>>,
+        radius: f64,
+        max_rotation: f64,
+        rpy: Option<&Bound<'_, PyAny>>,
+        max_boxes: i64,
+        safe_radius: bool,
+        safe_radius_cap: f64,
+    ) -> PyResult<PySubccReport> {
+        let pose = to_pose(pose, rpy)?;
+        let cc = cc.map(|c| to_cables(robot, c)).transpose()?;
+        let max_boxes = crate::paths::positive_boxes(max_boxes)?;
+        let opts = SubccOptions {
+            radius,
+            max_rotation,
+            max_boxes,
+            ..Default::default()
+        };
+        let r = robot.inner.clone();
+        let configurations = py
+            .allow_threads(|| -> cablerank::Result<Vec<PySubccConfiguration>> {
+                let ccs = match &cc {
+                    Some(c) => vec![cablerank::criteria::subcc(&r, &pose, c, &opts)?],
+                    None => cablerank::criteria::subcc_all(&r, &pose, &opts)?.configurations,
+                };
+                ccs.into_iter()
+                    .map(|c| {
+                        let sr = if safe_radius {
+                            Some(cablerank::criteria::safe_radius(
+                                &r,
+                                &pose,
+                                &c.cables,
+                                &opts,
+                                safe_radius_cap,
+                                1e-3,
+                            )?)
+                        } else {
+                            None
+                        };
+                        Ok(PySubccConfiguration {
+                            cc: c,
+                            safe_radius: sr,
+                        })
                     })
-                })
-                .collect()
+                    .collect()
+            })
+            .into_py_result()?;
+        Ok(PySubccReport {
+            robot: r,
+            pose,
+            opts,
+            configurations,
         })
-        .into_py_result()?;
-    Ok(PySubccReport {
-        robot: r,
-        pose,
-        opts,
-        configurations,
-    })
-}
-
-/// Criterion 2 for `robot` at `pose` (x, y, z in m; `rpy` in degrees): for the CC `cc` (6
-/// cables numbered from 1; None for every CC valid at the pose), is there a pose within
-/// `radius` (m) and `max_rotation` (rad) where fewer cables hold the platform?
-#[pyfunction(name = "subcc")]
-#[allow(clippy::too_many_arguments)]
-#[pyo3(signature = (robot, pose, cc = None, radius = 0.03, max_rotation = 0.1, rpy = None, max_boxes = 200_000, safe_radius = false, safe_radius_cap = 0.1))]
-fn py_subcc(
-    py: Python<'_>,
-    robot: &PyRobot,
-    pose: &Bound<'_, PyAny>,
-    cc: Option<Vec<i64>>,
-    radius: f64,
-    max_rotation: f64,
-    rpy: Option<&Bound<'_, PyAny>>,
-    max_boxes: i64,
-    safe_radius: bool,
-    safe_radius_cap: f64,
-) -> PyResult<PySubccReport> {
-    subcc(
-        py,
-        robot,
-        pose,
-        cc,
-        radius,
-        max_rotation,
-        rpy,
-        max_boxes,
-        safe_radius,
-        safe_radius_cap,
-    )
+    }
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

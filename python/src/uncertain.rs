@@ -15,156 +15,125 @@ use cablerank::criteria::{
 use cablerank::Error;
 use pyo3::prelude::*;
 
-/// Shared by `Robot.uncertain` and `cablerank.uncertain`.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn uncertain(
-    py: Python<'_>,
-    robot: &PyRobot,
-    pose: Option<&Bound<'_, PyAny>>,
-    cc: Option<Vec<i64>>,
-    d_a: f64,
-    d_b: f64,
-    drho: f64,
-    ball: f64,
-    ball_rotation: Option<f64>,
-    slack_margin: f64,
-    max_scale: bool,
-    max_boxes: Option<i64>,
-    rpy: Option<&Bound<'_, PyAny>>,
-    path: Option<&PyPath>,
-) -> PyResult<PyObject> {
-    let max_boxes = max_boxes.unwrap_or(if path.is_some() {
-        cablerank_cli::uncertain::PATH_MAX_BOXES as i64
-    } else {
-        10_000
-    });
-    let max_boxes = crate::paths::positive_boxes(max_boxes)?;
-    let opt = UncertainOptions {
-        bounds: Bounds {
-            anchor: d_a,
-            attachment: d_b,
-            length: drho,
-        },
-        ball,
-        ball_rotation,
-        slack_margin,
-        max_boxes,
-        ..UncertainOptions::default()
-    };
-    let cc = cc.map(|c| to_cables(robot, c)).transpose()?;
-    let r = robot.inner.clone();
-    let started = std::time::Instant::now();
-    let doc = match (pose, path) {
-        (Some(_), Some(_)) => {
-            return Err(to_py_err(Error::argument(
-                "path",
-                "give either a pose or a path, not both",
-            )))
-        }
-        (None, None) => {
-            return Err(to_py_err(Error::argument(
-                "pose",
-                "expected a pose (x, y, z) or a path",
-            )))
-        }
-        (None, Some(p)) => {
-            let rotation = crate::paths::rotation(rpy)?;
-            let cables = cc.ok_or_else(|| {
-                to_py_err(Error::argument(
-                    "cc",
-                    "along a path, give the CC to analyse (six cables)",
-                ))
-            })?;
-            let p = p.0.clone();
-            let res = py
-                .allow_threads(|| {
-                    cablerank::criteria::path_uncertain(&r, &p, &rotation, &cables, &opt)
-                })
-                .into_py_result()?;
-            let place = cablerank_cli::uncertain::path_json(&p, &rotation);
-            cablerank_cli::uncertain::uncertain_json(
-                &r,
-                place,
-                &opt,
-                &[(res, started.elapsed().as_secs_f64())],
-            )
-        }
-        (Some(pose), None) => {
-            let pose = to_pose(pose, rpy)?;
-            let out = py
-                .allow_threads(
-                    || -> cablerank::Result<Vec<(cablerank::criteria::CcUncertain, f64)>> {
-                        Ok(match &cc {
-                            Some(c) => {
-                                let x = if max_scale {
-                                    uncertain_with_margin(&r, &pose, c, &opt)?
-                                } else {
-                                    unc(&r, &pose, c, &opt)?
-                                };
-                                vec![(x, started.elapsed().as_secs_f64())]
-                            }
-                            None => {
-                                let all = uncertain_rank(&r, &pose, &opt)?;
-                                let s = started.elapsed().as_secs_f64() / all.len().max(1) as f64;
-                                all.into_iter().map(|x| (x, s)).collect()
-                            }
-                        })
-                    },
+shared_with_module_function! {
+    /// Criterion 3 for `robot`: is the CC `cc` (6 cables numbered from 1) still valid when the
+    /// anchors are known to `dA`, the attachments to `dB` (m, per coordinate) and the cable
+    /// lengths to `drho` (m)? At a `pose` (x, y, z; `rpy` in degrees) or along a `path` (a
+    /// `Path`; `cc` required). Returns the document of `cablerank uncertain --json` as a dict:
+    /// `configurations[k]["verdict"]` is "robust", "not_robust" (with a certified `witness`) or
+    /// "undecided" (with the `reason`). `cc=None` at a pose: every valid CC with its margin.
+    #[pyfunction(name = "uncertain")]
+    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (robot, pose = None, cc = None, dA = 0.005, dB = 0.001, drho = 0.005, ball = 0.05, ball_rotation = None, slack_margin = 0.01, max_scale = false, max_boxes = None, rpy = None, path = None))]
+    #[allow(non_snake_case)]
+    pyfunction py_uncertain;
+    /// Shared by `Robot.uncertain` and `cablerank.uncertain`.
+    #[allow(clippy::too_many_arguments, non_snake_case)]
+    pub(crate) fn uncertain(
+        py: Python<'_>,
+        robot: &PyRobot,
+        pose: Option<&Bound<'_, PyAny>>,
+        cc: Option<Vec<i64>>,
+        dA: f64,
+        dB: f64,
+        drho: f64,
+        ball: f64,
+        ball_rotation: Option<f64>,
+        slack_margin: f64,
+        max_scale: bool,
+        max_boxes: Option<i64>,
+        rpy: Option<&Bound<'_, PyAny>>,
+        path: Option<PyRef<'_, PyPath>>,
+    ) -> PyResult<PyObject> {
+        let max_boxes = max_boxes.unwrap_or(if path.is_some() {
+            cablerank_cli::uncertain::PATH_MAX_BOXES as i64
+        } else {
+            10_000
+        });
+        let max_boxes = crate::paths::positive_boxes(max_boxes)?;
+        let opt = UncertainOptions {
+            bounds: Bounds {
+                anchor: dA,
+                attachment: dB,
+                length: drho,
+            },
+            ball,
+            ball_rotation,
+            slack_margin,
+            max_boxes,
+            ..UncertainOptions::default()
+        };
+        let cc = cc.map(|c| to_cables(robot, c)).transpose()?;
+        let r = robot.inner.clone();
+        let started = std::time::Instant::now();
+        let doc = match (pose, path) {
+            (Some(_), Some(_)) => {
+                return Err(to_py_err(Error::argument(
+                    "path",
+                    "give either a pose or a path, not both",
+                )))
+            }
+            (None, None) => {
+                return Err(to_py_err(Error::argument(
+                    "pose",
+                    "expected a pose (x, y, z) or a path",
+                )))
+            }
+            (None, Some(p)) => {
+                let rotation = crate::paths::rotation(rpy)?;
+                let cables = cc.ok_or_else(|| {
+                    to_py_err(Error::argument(
+                        "cc",
+                        "along a path, give the CC to analyse (six cables)",
+                    ))
+                })?;
+                let p = p.0.clone();
+                let res = py
+                    .allow_threads(|| {
+                        cablerank::criteria::path_uncertain(&r, &p, &rotation, &cables, &opt)
+                    })
+                    .into_py_result()?;
+                let place = cablerank_cli::uncertain::path_json(&p, &rotation);
+                cablerank_cli::uncertain::uncertain_json(
+                    &r,
+                    place,
+                    &opt,
+                    &[(res, started.elapsed().as_secs_f64())],
                 )
-                .into_py_result()?;
-            cablerank_cli::uncertain::uncertain_json(
-                &r,
-                cablerank_cli::json::pose_json(&pose),
-                &opt,
-                &out,
-            )
-        }
-    };
-    json_to_py(py, &doc)
-}
-
-/// Criterion 3 for `robot`: is the CC `cc` (6 cables numbered from 1) still valid when the
-/// anchors are known to `dA`, the attachments to `dB` (m, per coordinate) and the cable
-/// lengths to `drho` (m)? At a `pose` (x, y, z; `rpy` in degrees) or along a `path` (a
-/// `Path`; `cc` required). Returns the document of `cablerank uncertain --json` as a dict:
-/// `configurations[k]["verdict"]` is "robust", "not_robust" (with a certified `witness`) or
-/// "undecided" (with the `reason`). `cc=None` at a pose: every valid CC with its margin.
-#[pyfunction(name = "uncertain")]
-#[allow(clippy::too_many_arguments)]
-#[pyo3(signature = (robot, pose = None, cc = None, dA = 0.005, dB = 0.001, drho = 0.005, ball = 0.05, ball_rotation = None, slack_margin = 0.01, max_scale = false, max_boxes = None, rpy = None, path = None))]
-#[allow(non_snake_case)]
-fn py_uncertain(
-    py: Python<'_>,
-    robot: &PyRobot,
-    pose: Option<&Bound<'_, PyAny>>,
-    cc: Option<Vec<i64>>,
-    dA: f64,
-    dB: f64,
-    drho: f64,
-    ball: f64,
-    ball_rotation: Option<f64>,
-    slack_margin: f64,
-    max_scale: bool,
-    max_boxes: Option<i64>,
-    rpy: Option<&Bound<'_, PyAny>>,
-    path: Option<&PyPath>,
-) -> PyResult<PyObject> {
-    uncertain(
-        py,
-        robot,
-        pose,
-        cc,
-        dA,
-        dB,
-        drho,
-        ball,
-        ball_rotation,
-        slack_margin,
-        max_scale,
-        max_boxes,
-        rpy,
-        path,
-    )
+            }
+            (Some(pose), None) => {
+                let pose = to_pose(pose, rpy)?;
+                let out = py
+                    .allow_threads(
+                        || -> cablerank::Result<Vec<(cablerank::criteria::CcUncertain, f64)>> {
+                            Ok(match &cc {
+                                Some(c) => {
+                                    let x = if max_scale {
+                                        uncertain_with_margin(&r, &pose, c, &opt)?
+                                    } else {
+                                        unc(&r, &pose, c, &opt)?
+                                    };
+                                    vec![(x, started.elapsed().as_secs_f64())]
+                                }
+                                None => {
+                                    let all = uncertain_rank(&r, &pose, &opt)?;
+                                    let s = started.elapsed().as_secs_f64() / all.len().max(1) as f64;
+                                    all.into_iter().map(|x| (x, s)).collect()
+                                }
+                            })
+                        },
+                    )
+                    .into_py_result()?;
+                cablerank_cli::uncertain::uncertain_json(
+                    &r,
+                    cablerank_cli::json::pose_json(&pose),
+                    &opt,
+                    &out,
+                )
+            }
+        };
+        json_to_py(py, &doc)
+    }
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

@@ -598,39 +598,50 @@ mod bad_input {
         fails(&["rank", &f, "--pose", "0,1,2"], &[&f, "cannot read"]);
     }
 
-    #[test]
-    fn malformed_pose() {
-        for cmd in ["ccs", "rank"] {
-            fails(
-                &[cmd, &example(), "--pose", "0,1"],
-                &["--pose", "three", "\"0,1\""],
-            );
-            fails(
-                &[cmd, &example(), "--pose", "0,a,2"],
-                &["--pose", "coordinate y", "not a number"],
-            );
-            fails(&[cmd, &example(), "--pose", "0,1,2,"], &["--pose"]);
-            fails(
-                &[cmd, &example(), "--pose", "0,nan,2"],
-                &["--pose", "finite"],
-            );
-            fails(&[cmd, &example(), "--pose", ""], &["--pose"]);
+    /// `cmd` on the example robot with `rest` fails, naming each of `mentions`.
+    fn fails_on_example(cmds: &[&str], cases: &[(&[&str], &[&str])]) {
+        let ex = example();
+        for cmd in cmds {
+            for (rest, mentions) in cases {
+                let mut args = vec![*cmd, ex.as_str()];
+                args.extend_from_slice(rest);
+                fails(&args, mentions);
+            }
         }
     }
 
     #[test]
+    fn malformed_pose() {
+        fails_on_example(
+            &["ccs", "rank"],
+            &[
+                (&["--pose", "0,1"], &["--pose", "three", "\"0,1\""]),
+                (
+                    &["--pose", "0,a,2"],
+                    &["--pose", "coordinate y", "not a number"],
+                ),
+                (&["--pose", "0,1,2,"], &["--pose"]),
+                (&["--pose", "0,nan,2"], &["--pose", "finite"]),
+                (&["--pose", ""], &["--pose"]),
+            ],
+        );
+    }
+
+    #[test]
     fn malformed_rpy() {
-        fails(
-            &["ccs", &example(), "--pose", "0,1,2", "--rpy", "1,2"],
-            &["--rpy", "degrees"],
-        );
-        fails(
-            &["ccs", &example(), "--pose", "0,1,2", "--rpy", "0,x,0"],
-            &["--rpy", "pitch", "not a number"],
-        );
-        fails(
-            &["ccs", &example(), "--pose", "0,1,2", "--rpy", "0,inf,0"],
-            &["--rpy", "finite"],
+        fails_on_example(
+            &["ccs"],
+            &[
+                (&["--pose", "0,1,2", "--rpy", "1,2"], &["--rpy", "degrees"]),
+                (
+                    &["--pose", "0,1,2", "--rpy", "0,x,0"],
+                    &["--rpy", "pitch", "not a number"],
+                ),
+                (
+                    &["--pose", "0,1,2", "--rpy", "0,inf,0"],
+                    &["--rpy", "finite"],
+                ),
+            ],
         );
     }
 
@@ -674,48 +685,38 @@ mod bad_input {
 
     #[test]
     fn pose_outside_the_frame() {
-        for cmd in ["ccs", "rank"] {
-            fails(
-                &[cmd, &example(), "--pose", "100,1,2"],
-                &["--pose", "outside the frame", "x = 100"],
-            );
-            fails(
-                &[cmd, &example(), "--pose", "0,1,6"],
-                &["--pose", "outside the frame", "z = 6"],
-            );
-        }
+        fails_on_example(
+            &["ccs", "rank"],
+            &[
+                (
+                    &["--pose", "100,1,2"],
+                    &["--pose", "outside the frame", "x = 100"],
+                ),
+                (
+                    &["--pose", "0,1,6"],
+                    &["--pose", "outside the frame", "z = 6"],
+                ),
+            ],
+        );
     }
 
     #[test]
     fn option_values_out_of_their_domain() {
-        fails(
-            &["rank", &example(), "--pose", "0,1,2", "--tol", "-1"],
-            &["--tol", "positive", "-1"],
-        );
-        fails(
-            &["rank", &example(), "--pose", "0,1,2", "--tol", "0"],
-            &["--tol", "positive"],
-        );
-        fails(
-            &["rank", &example(), "--pose", "0,1,2", "--tol", "abc"],
-            &["--tol", "abc"],
-        );
-        fails(
-            &["rank", &example(), "--pose", "0,1,2", "--tol", "nan"],
-            &["--tol"],
-        );
-        fails(
-            &["rank", &example(), "--pose", "0,1,2", "--max-radius", "-2"],
-            &["--max-radius", "positive"],
-        );
-        fails(
-            &["rank", &example(), "--pose", "0,1,2", "--max-boxes", "0"],
-            &["--max-boxes", "positive integer"],
-        );
-        fails(
-            &["rank", &example(), "--pose", "0,1,2", "--max-boxes", "-5"],
-            &["--max-boxes", "positive integer"],
-        );
+        let at = |flag: &'static str, value: &'static str| ["--pose", "0,1,2", flag, value];
+        let cases: Vec<([&str; 4], &[&str])> = vec![
+            (at("--tol", "-1"), &["--tol", "positive", "-1"]),
+            (at("--tol", "0"), &["--tol", "positive"]),
+            (at("--tol", "abc"), &["--tol", "abc"]),
+            (at("--tol", "nan"), &["--tol"]),
+            (at("--max-radius", "-2"), &["--max-radius", "positive"]),
+            (at("--max-boxes", "0"), &["--max-boxes", "positive integer"]),
+            (
+                at("--max-boxes", "-5"),
+                &["--max-boxes", "positive integer"],
+            ),
+        ];
+        let cases: Vec<(&[&str], &[&str])> = cases.iter().map(|(a, m)| (&a[..], *m)).collect();
+        fails_on_example(&["rank"], &cases);
     }
 
     #[test]

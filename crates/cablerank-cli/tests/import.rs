@@ -5,7 +5,7 @@
 //! of the example robot.
 
 mod common;
-use common::{cablerank, example, shared_dir, stderr, stdout};
+use common::{cablerank, cables_of, example, shared_dir, stderr, stdout};
 use serde_json::Value;
 use std::path::PathBuf;
 use std::process::Output;
@@ -42,14 +42,7 @@ fn valid_ccs(robot: &str) -> Vec<Vec<u64>> {
         .as_array()
         .unwrap()
         .iter()
-        .map(|c| {
-            c["cables"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|x| x.as_u64().unwrap())
-                .collect()
-        })
+        .map(cables_of)
         .collect()
 }
 

@@ -104,23 +104,21 @@ fn check(svg: &str, expected: &BTreeMap<String, Vec<(f64, f64)>>) -> Vec<(String
     stretches
 }
 
-#[test]
-fn arc_plot_matches_the_json() {
-    let file = tmp("arc.svg");
+/// `segments` along the unit circle at z = 2 for `t` in `range`: the SVG of `--plot` (in a
+/// file `name`) and the intervals of `--json`.
+fn circle_plot_and_json(name: &str, range: &str) -> (String, BTreeMap<String, Vec<(f64, f64)>>) {
+    let file = tmp(name);
     let f = file.to_str().unwrap();
     let r = example();
-    let args = [
-        "segments",
-        &r,
-        "--path",
-        "cos(t), sin(t), 2",
-        "--t",
-        "0:pi/2",
-    ];
+    let args = ["segments", &r, "--path", "cos(t), sin(t), 2", "--t", range];
     let json = ok(&[&args[..], &["--json"]].concat());
     ok(&[&args[..], &["--plot", f]].concat());
-    let svg = std::fs::read_to_string(&file).unwrap();
-    let expected = intervals_of(&json);
+    (std::fs::read_to_string(&file).unwrap(), intervals_of(&json))
+}
+
+#[test]
+fn arc_plot_matches_the_json() {
+    let (svg, expected) = circle_plot_and_json("arc.svg", "0:pi/2");
     assert!(!expected.is_empty());
     check(&svg, &expected);
     assert!(svg.contains("x (m)") && svg.contains("y (m)"));
@@ -128,21 +126,7 @@ fn arc_plot_matches_the_json() {
 
 #[test]
 fn full_circle_shows_the_very_short_stretch() {
-    let file = tmp("circle.svg");
-    let f = file.to_str().unwrap();
-    let r = example();
-    let args = [
-        "segments",
-        &r,
-        "--path",
-        "cos(t), sin(t), 2",
-        "--t",
-        "0:2*pi",
-    ];
-    let json = ok(&[&args[..], &["--json"]].concat());
-    ok(&[&args[..], &["--plot", f]].concat());
-    let svg = std::fs::read_to_string(&file).unwrap();
-    let expected = intervals_of(&json);
+    let (svg, expected) = circle_plot_and_json("circle.svg", "0:2*pi");
     let stretches = check(&svg, &expected);
     // CC 2 3 4 6 7 8 is valid on t in [2.465475318, 2.465589797] (about 0.1 mm of path).
     let is_short = |cc: Option<&str>, t0: Option<&str>| {

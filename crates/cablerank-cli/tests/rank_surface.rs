@@ -3,7 +3,7 @@
 //! built-in shapes against the expression, and bad input (each message names the option).
 
 mod common;
-use common::{cablerank, example, ok, stderr};
+use common::{cablerank, cables_of, example, ok, stderr};
 use serde_json::Value;
 
 const DISK: [&str; 6] = [
@@ -29,17 +29,7 @@ fn the_disk_json_has_the_index_of_the_ccs_valid_on_the_whole_disk() {
         .iter()
         .filter(|c| c["valid_on_whole_surface"] == Value::Bool(true))
         .collect();
-    let cables: Vec<Vec<u64>> = whole
-        .iter()
-        .map(|c| {
-            c["cables"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|x| x.as_u64().unwrap())
-                .collect()
-        })
-        .collect();
+    let cables: Vec<Vec<u64>> = whole.iter().map(|c| cables_of(c)).collect();
     // The four CCs valid on the whole circle of radius 0.4 (the disk's rim), best first.
     assert_eq!(
         cables,

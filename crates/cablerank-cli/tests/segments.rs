@@ -3,7 +3,7 @@
 //! option and, for a syntax error, the column).
 
 mod common;
-use common::{cablerank, example, ok};
+use common::{cablerank, example, ok, ok_ex};
 use serde_json::Value;
 
 fn bad(args: &[&str]) -> String {
@@ -19,15 +19,10 @@ fn bad(args: &[&str]) -> String {
 
 #[test]
 fn the_arc_table_lists_the_ccs_valid_somewhere() {
-    let r = example();
-    let out = ok(&[
+    let out = ok_ex(
         "segments",
-        &r,
-        "--path",
-        "cos(t), sin(t), 2",
-        "--t",
-        "0:pi/2",
-    ]);
+        &["--path", "cos(t), sin(t), 2", "--t", "0:pi/2"],
+    );
     assert!(
         out.contains("10 of 28 cable configurations valid somewhere, 18 valid nowhere"),
         "{out}"

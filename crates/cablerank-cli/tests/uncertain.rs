@@ -1,7 +1,7 @@
 //! `cablerank uncertain`: the JSON document, the table, a path, and bad input.
 mod common;
 
-use common::{cablerank, example, ok, stderr};
+use common::{cablerank, example, ok, ok_ex, stderr};
 use serde_json::Value;
 
 #[test]
@@ -41,16 +41,16 @@ fn json_document_of_the_paper_case() {
 
 #[test]
 fn not_robust_near_a_tension_zero() {
-    let ex = example();
-    let out = ok(&[
+    let out = ok_ex(
         "uncertain",
-        &ex,
-        "--pose",
-        "-0.43,0.40,1.994",
-        "--cc",
-        "3,4,5,6,7,8",
-        "--json",
-    ]);
+        &[
+            "--pose",
+            "-0.43,0.40,1.994",
+            "--cc",
+            "3,4,5,6,7,8",
+            "--json",
+        ],
+    );
     let d: Value = serde_json::from_str(&out).unwrap();
     let c = &d["configurations"][0];
     assert_eq!(c["verdict"], "not_robust");
@@ -67,18 +67,18 @@ fn not_robust_near_a_tension_zero() {
 
 #[test]
 fn along_a_path() {
-    let ex = example();
-    let out = ok(&[
+    let out = ok_ex(
         "uncertain",
-        &ex,
-        "--path",
-        "cos(t), sin(t), 2",
-        "--t",
-        "1.5:1.6",
-        "--cc",
-        "3,4,5,6,7,8",
-        "--json",
-    ]);
+        &[
+            "--path",
+            "cos(t), sin(t), 2",
+            "--t",
+            "1.5:1.6",
+            "--cc",
+            "3,4,5,6,7,8",
+            "--json",
+        ],
+    );
     let d: Value = serde_json::from_str(&out).unwrap();
     assert!(d.get("path").is_some());
     assert!(d["configurations"][0]["verdict"].is_string());

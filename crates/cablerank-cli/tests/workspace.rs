@@ -3,7 +3,7 @@
 //! and bad input naming the flag.
 
 mod common;
-use common::{cablerank, example, interrupted, is_png, ok, tmp, zip_names};
+use common::{cablerank, example, interrupted, is_png, ok, run_ex, tmp, zip_names};
 use serde_json::Value;
 use std::time::Duration;
 
@@ -128,20 +128,20 @@ fn data_files_and_picture() {
 
 #[test]
 fn volume_with_zrange() {
-    let e = example();
-    let o = cablerank(&[
+    let o = run_ex(
         "workspace",
-        &e,
-        "--zrange",
-        "1.5:2.5",
-        "--x=-1:1",
-        "--y=0:1",
-        "--resolution",
-        "0.1",
-        "--cc",
-        "3,4,5,6,7,8",
-        "--json",
-    ]);
+        &[
+            "--zrange",
+            "1.5:2.5",
+            "--x=-1:1",
+            "--y=0:1",
+            "--resolution",
+            "0.1",
+            "--cc",
+            "3,4,5,6,7,8",
+            "--json",
+        ],
+    );
     assert_eq!(
         o.status.code(),
         Some(0),

@@ -62,6 +62,38 @@ pub fn json(args: &[&str]) -> serde_json::Value {
         .unwrap_or_else(|e| panic!("cablerank {args:?}: stdout is not JSON: {e}\n{out}"))
 }
 
+/// `cmd`, then the example robot, then `rest`: the arguments of a command on the example.
+pub fn on_example<'a>(cmd: &'a str, robot: &'a str, rest: &[&'a str]) -> Vec<&'a str> {
+    let mut v = vec![cmd, robot];
+    v.extend_from_slice(rest);
+    v
+}
+
+/// Run `cablerank cmd <example robot> rest...`.
+pub fn run_ex(cmd: &str, rest: &[&str]) -> Output {
+    cablerank(&on_example(cmd, &example(), rest))
+}
+
+/// [`run_ex`], assert exit code 0, return stdout.
+pub fn ok_ex(cmd: &str, rest: &[&str]) -> String {
+    ok(&on_example(cmd, &example(), rest))
+}
+
+/// [`run_ex`], assert exit code 0, parse stdout as JSON.
+pub fn json_ex(cmd: &str, rest: &[&str]) -> serde_json::Value {
+    json(&on_example(cmd, &example(), rest))
+}
+
+/// The cables of a configuration of a JSON document (`{"cables": [1, 2, ...], ..}`).
+pub fn cables_of(c: &serde_json::Value) -> Vec<u64> {
+    c["cables"]
+        .as_array()
+        .expect("an array of cables")
+        .iter()
+        .map(|x| x.as_u64().expect("a cable number"))
+        .collect()
+}
+
 /// A file `name` in a temporary folder of this test binary (and this process).
 pub fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!(
