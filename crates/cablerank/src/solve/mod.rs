@@ -1,9 +1,11 @@
 //! The certified machinery, knowing nothing of robots: polynomial enclosures, the Krawczyk
-//! operator (also parametric, with epsilon-inflation), the bisection on a monotone proven verdict and of a stretch on proven signs, the depth-first paver every
-//! subdivision outside the best-first driver runs on, the best-first branch-and-bound driver, and the general solver of systems of
-//! equations and inequalities (expression graphs, HC4 contraction, Krawczyk proofs,
-//! smear bisection), quaternion charts of SO(3), Farkas cone exclusion and second-order jets.
-//! Each result carries its certificate status. May depend on: `interval`.
+//! operator (also parametric, with epsilon-inflation), the bisection on a monotone proven
+//! verdict and of a stretch on proven signs, the depth-first paver every subdivision outside
+//! the best-first driver runs on ([`paver`]), the best-first branch-and-bound driver, and the
+//! general solver of systems of equations and inequalities (expression graphs, HC4
+//! contraction, Krawczyk proofs, smear bisection), quaternion charts of SO(3), Farkas cone
+//! exclusion and second-order jets. Each result carries its certificate status. May depend
+//! on: `interval`.
 
 pub mod bnb;
 pub mod cone;
