@@ -444,7 +444,7 @@ mod tests {
             .unwrap()
             .unwrap();
         assert_eq!(s.ranges(), ((0.0, 0.4), (0.0, std::f64::consts::PI)));
-        let e = |a: SurfaceArgs| build_surface(&a).unwrap_err().to_string();
+        let e = |a: SurfaceArgs| crate::cli_message(build_surface(&a).unwrap_err());
         assert!(e(args(None, None, None, Some("1,0,2"), None))
             .starts_with("--disk: expected cx,cy,cz,r"));
         assert!(e(args(None, Some("0:1"), None, Some("1,0,2,0.4"), None))
