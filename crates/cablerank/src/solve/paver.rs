@@ -71,13 +71,12 @@ where
     }
 }
 
+/// A box of `N` parameter ranges `(lo, hi)`.
+pub type Ranges<const N: usize> = [(f64, f64); N];
+
 /// The two halves of a box of `N` parameter ranges, split at `m` in coordinate `k`: the
 /// lower half first.
-pub fn halves<const N: usize>(
-    b: [(f64, f64); N],
-    k: usize,
-    m: f64,
-) -> ([(f64, f64); N], [(f64, f64); N]) {
+pub fn halves<const N: usize>(b: Ranges<N>, k: usize, m: f64) -> (Ranges<N>, Ranges<N>) {
     let (mut lo, mut hi) = (b, b);
     lo[k].1 = m;
     hi[k].0 = m;
