@@ -3,25 +3,26 @@
 //! anchors and attachments), and bad input (exit code 1, the option named).
 
 mod common;
-use common::{cablerank, example, stderr, stdout};
+use common::{cablerank, example, run_ex, stderr, stdout};
 use serde_json::Value;
 
 #[test]
 fn json_of_the_paper_case_near_the_pose() {
-    let ex = example();
-    let o = cablerank(&[
+    let o = run_ex(
         "fk",
-        &ex,
-        "--from-pose",
-        "0,1,2",
-        "--cc",
-        "3,4,5,6,7,8",
-        "--region",
-        "-0.05:0.05,0.95:1.05,1.95:2.05",
-        "--max-rotation",
-        "0.1",
-        "--json",
-    ]);
+        &[
+            "--from-pose",
+            "0,1,2",
+            "--cc",
+            "3,4,5,6,7,8",
+            "--region",
+            "-0.05:0.05,0.95:1.05,1.95:2.05",
+            "--max-rotation",
+            "0.1",
+            "--json",
+        ],
+    );
+    let ex = example();
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let v: Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["complete"], Value::Bool(true), "{}", stdout(&o));

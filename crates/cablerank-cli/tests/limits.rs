@@ -3,23 +3,26 @@
 
 mod common;
 
-use common::{cablerank, example, json, ok, stderr};
+use common::{cablerank, example, json, json_ex, ok, stderr};
 
-#[test]
-fn options_and_file_limits_agree_and_name_the_limit() {
-    let ex = example();
-    let by_option = json(&[
-        "rank",
-        &ex,
+/// The pose of the paper with the limits 0.5 N and 8 N, then `extra`.
+fn limited(extra: &[&'static str]) -> Vec<&'static str> {
+    let mut v = vec![
         "--pose",
         "0,1,2",
         "--tension-min",
         "0.5",
         "--tension-max",
         "8",
-        "--json",
-        "--index-only",
-    ]);
+    ];
+    v.extend_from_slice(extra);
+    v
+}
+
+#[test]
+fn options_and_file_limits_agree_and_name_the_limit() {
+    let by_option = json_ex("rank", &limited(&["--json", "--index-only"]));
+    let ex = example();
     // the same limits in the robot file: [tension] min, max
     let text = std::fs::read_to_string(&ex).unwrap();
     let with_table = text.replacen(
@@ -55,17 +58,7 @@ fn options_and_file_limits_agree_and_name_the_limit() {
     }
     assert_eq!(maxes, 6 * confs.len());
     // ccs: an invalid CC names the cable and the limit
-    let ccs = json(&[
-        "ccs",
-        &ex,
-        "--pose",
-        "0,1,2",
-        "--tension-min",
-        "0.5",
-        "--tension-max",
-        "8",
-        "--json",
-    ]);
+    let ccs = json_ex("ccs", &limited(&["--json"]));
     let c = ccs["configurations"]
         .as_array()
         .unwrap()

@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{cablerank, example, json, stderr, stdout, tmp};
+use common::{cablerank, example, json, run_ex, stderr, stdout, tmp};
 use serde_json::Value;
 use std::process::{Command, Output};
 
@@ -71,20 +71,21 @@ fn a_budget_never_turns_a_valid_cc_into_valid_nowhere() {
 /// ends it with the rest undecided (the reason says which budget).
 #[test]
 fn the_time_budget_ends_a_long_path_with_an_honest_undecided() {
-    let r = example();
-    let o = cablerank(&[
+    let o = run_ex(
         "segments",
-        &r,
-        "--path",
-        "cos(t), sin(t), 2",
-        "--t",
-        "0:1000",
-        "--tol",
-        "1e-8",
-        "--time-limit",
-        "0.3",
-        "--json",
-    ]);
+        &[
+            "--path",
+            "cos(t), sin(t), 2",
+            "--t",
+            "0:1000",
+            "--tol",
+            "1e-8",
+            "--time-limit",
+            "0.3",
+            "--json",
+        ],
+    );
+    let r = example();
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let s: Value = serde_json::from_str(&stdout(&o)).unwrap();
     let reasons: Vec<String> = s["configurations"]

@@ -6,22 +6,22 @@ use serde_json::Value;
 
 #[test]
 fn json_document_of_the_paper_case() {
-    let ex = example();
-    let out = ok(&[
+    let out = ok_ex(
         "uncertain",
-        &ex,
-        "--pose",
-        "0,1,2",
-        "--cc",
-        "3,4,5,6,7,8",
-        "--dA",
-        "0.005",
-        "--dB",
-        "0.001",
-        "--drho",
-        "0.005",
-        "--json",
-    ]);
+        &[
+            "--pose",
+            "0,1,2",
+            "--cc",
+            "3,4,5,6,7,8",
+            "--dA",
+            "0.005",
+            "--dB",
+            "0.001",
+            "--drho",
+            "0.005",
+            "--json",
+        ],
+    );
     let d: Value = serde_json::from_str(&out).unwrap();
     assert_eq!(d["bounds"]["dA"], 0.005);
     let c = &d["configurations"][0];
@@ -35,7 +35,7 @@ fn json_document_of_the_paper_case() {
     }
     assert!(c.get("max_scale").is_some() && c.get("witness").is_some());
     // the table says the same verdict
-    let table = ok(&["uncertain", &ex, "--pose", "0,1,2", "--cc", "3,4,5,6,7,8"]);
+    let table = ok_ex("uncertain", &["--pose", "0,1,2", "--cc", "3,4,5,6,7,8"]);
     assert!(table.lines().nth(1).unwrap().contains(v), "{table}");
 }
 
