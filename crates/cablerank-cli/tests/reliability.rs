@@ -309,59 +309,21 @@ fn under_a_4_gb_address_space_limit_nothing_crashes() {
     let long = tmp("biglong.toml");
     std::fs::write(&long, format!("name = \"{}\" @\n", "x".repeat(200_000))).unwrap();
     let deep = format!("{}t{}, 0, 2", "(".repeat(30_000), ")".repeat(30_000));
-    let cases: Vec<Vec<String>> = vec![
-        vec![
-            "ccs".into(),
-            big.to_str().unwrap().into(),
-            "--pose".into(),
-            "0,0,2".into(),
-        ],
-        vec![
-            "rank".into(),
-            big.to_str().unwrap().into(),
-            "--pose".into(),
-            "0,0,2".into(),
-        ],
-        vec![
-            "ccs".into(),
-            long.to_str().unwrap().into(),
-            "--pose".into(),
-            "0,1,2".into(),
-        ],
-        vec![
-            "segments".into(),
-            r.clone(),
-            "--path".into(),
-            deep.clone(),
-            "--t".into(),
-            "0:1".into(),
-        ],
-        vec![
-            "segments".into(),
-            r.clone(),
-            "--path".into(),
-            "cos(t), sin(t), 2".into(),
-            "--t".into(),
-            "0:1e300".into(),
-        ],
-        vec![
-            "plan".into(),
-            r.clone(),
-            "--path".into(),
-            "cos(t), sin(t), 2".into(),
-            "--t".into(),
-            "0:1e300".into(),
-        ],
-        vec![
-            "segments".into(),
-            r.clone(),
-            "--path".into(),
-            "cos(t), sin(t), 2".into(),
-            "--t".into(),
-            "0:pi/2".into(),
-            "--max-boxes".into(),
-            "50".into(),
-        ],
+    let (big, long) = (big.to_str().unwrap(), long.to_str().unwrap());
+    let arc = ["--path", "cos(t), sin(t), 2", "--t"];
+    let cases: Vec<Vec<&str>> = vec![
+        vec!["ccs", big, "--pose", "0,0,2"],
+        vec!["rank", big, "--pose", "0,0,2"],
+        vec!["ccs", long, "--pose", "0,1,2"],
+        vec!["segments", &r, "--path", &deep, "--t", "0:1"],
+        [&["segments", &r][..], &arc, &["0:1e300"]].concat(),
+        [&["plan", &r][..], &arc, &["0:1e300"]].concat(),
+        [
+            &["segments", &r][..],
+            &arc,
+            &["0:pi/2", "--max-boxes", "50"],
+        ]
+        .concat(),
     ];
     for args in cases {
         let o = Command::new("sh")
