@@ -3,7 +3,7 @@
 //! and bad input naming the flag.
 
 mod common;
-use common::{cablerank, example, interrupted, is_png, ok, run_ex, tmp, zip_names};
+use common::{cablerank, example, interrupted, is_png, json, json_ex, ok, tmp, zip_names};
 use serde_json::Value;
 use std::time::Duration;
 
@@ -11,7 +11,7 @@ use std::time::Duration;
 fn json_enclosures_and_agreement_with_ccs() {
     let e = example();
     let csv = tmp("ws.csv");
-    let o = cablerank(&[
+    let w = json(&[
         "workspace",
         &e,
         "--z",
@@ -24,13 +24,6 @@ fn json_enclosures_and_agreement_with_ccs() {
         "--data",
         csv.to_str().unwrap(),
     ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let w: Value = serde_json::from_slice(&o.stdout).unwrap();
     let confs = w["configurations"].as_array().unwrap();
     assert_eq!(confs.len(), 28);
     for c in confs {
@@ -128,7 +121,7 @@ fn data_files_and_picture() {
 
 #[test]
 fn volume_with_zrange() {
-    let o = run_ex(
+    let w = json_ex(
         "workspace",
         &[
             "--zrange",
@@ -142,13 +135,6 @@ fn volume_with_zrange() {
             "--json",
         ],
     );
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let w: Value = serde_json::from_slice(&o.stdout).unwrap();
     let v = &w["configurations"][0]["volume"];
     assert!(v["inside"].as_f64().unwrap() > 0.0 && v["upper"].as_f64().unwrap() <= 2.0 + 1e-12);
     assert_eq!(w["region"]["dims"], 3);
