@@ -28,6 +28,7 @@ use crate::interval::{cross3, dot3, iv, pt, sign, IBox, IVec3, Interval};
 use crate::robot::Robot;
 use crate::solve::field::{NormWeightedLocal, PolyField};
 use crate::solve::poly::Expansion;
+use crate::solve::roots::first_sign_change;
 use crate::solve::{
     krawczyk_step, minimize, Field3, Krawczyk, LocalForm, MinOptions, MinProblem, NormWeighted,
     Poly3, Processed, RunStatus, Step,
@@ -283,29 +284,8 @@ impl<F: Field3> ZeroSetDistance<F> {
             let rr = (1.0 - z * z).sqrt();
             let th = golden * k as f64;
             let u = [rr * th.cos(), rr * th.sin(), z];
-            let ev = self.p.ray(u);
-            let mut t0 = 0.0;
-            let mut f0 = ev(0.0);
-            for j in 1..=nsamp {
-                let t1 = rmax * j as f64 / nsamp as f64;
-                let f1 = ev(t1);
-                if f0 == 0.0 || f0.signum() != f1.signum() {
-                    let (mut lo, mut hi, flo) = (t0, t1, f0);
-                    for _ in 0..56 {
-                        let mid = 0.5 * (lo + hi);
-                        let fm = ev(mid);
-                        if fm.signum() == flo.signum() {
-                            lo = mid;
-                        } else {
-                            hi = mid;
-                        }
-                    }
-                    let t = 0.5 * (lo + hi);
-                    cands.push((t, [t * u[0], t * u[1], t * u[2]]));
-                    break;
-                }
-                t0 = t1;
-                f0 = f1;
+            if let Some(t) = first_sign_change(self.p.ray(u), rmax, nsamp, 56) {
+                cands.push((t, [t * u[0], t * u[1], t * u[2]]));
             }
         }
         cands.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -347,28 +327,8 @@ impl<F: Field3> ZeroSetDistance<F> {
         let s = -v.signum() / gg.sqrt();
         let u = [g[0] * s, g[1] * s, g[2] * s];
         let mut starts: Vec<[f64; 3]> = Vec::with_capacity(2);
-        let ev = self.p.ray(u);
-        let nsamp = 24;
-        let (mut t0, mut f0) = (0.0, ev(0.0));
-        for j in 1..=nsamp {
-            let t1 = 2.0 * t_max * j as f64 / nsamp as f64;
-            let f1 = ev(t1);
-            if f0.signum() != f1.signum() {
-                let (mut lo, mut hi) = (t0, t1);
-                for _ in 0..52 {
-                    let mid = 0.5 * (lo + hi);
-                    if ev(mid).signum() == f0.signum() {
-                        lo = mid;
-                    } else {
-                        hi = mid;
-                    }
-                }
-                let t = 0.5 * (lo + hi);
-                starts.push([t * u[0], t * u[1], t * u[2]]);
-                break;
-            }
-            t0 = t1;
-            f0 = f1;
+        if let Some(t) = first_sign_change(self.p.ray(u), 2.0 * t_max, 24, 52) {
+            starts.push([t * u[0], t * u[1], t * u[2]]);
         }
         starts.push([-v * g[0] / gg, -v * g[1] / gg, -v * g[2] / gg]);
         let try_point = |pnt: [f64; 3]| -> Option<f64> {

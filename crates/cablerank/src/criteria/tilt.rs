@@ -28,6 +28,7 @@
 use crate::error::{Error, Result};
 use crate::interval::{iv, preconditioned_solve, pt, IBox, Interval};
 use crate::robot::Robot;
+use crate::solve::roots::bisect_predicate;
 use crate::solve::{minimize, MinOptions, MinProblem, Processed, RunStatus, Step};
 use crate::statics::{
     self, cc_polynomials_matrix, cc_tensions, pose_geometry_matrix, CcTensions, Condition, Pose,
@@ -624,18 +625,22 @@ impl<'a> RotationProblem<'a> {
 
     /// Bisect along the ray from 0 (valid) to `q` (proven not valid) for a tight pair.
     fn witness_on_ray(&self, q: [f64; 3], reason: String) -> (f64, RotationWitness) {
-        let (mut a, mut b, mut why) = (0.0f64, 1.0f64, reason);
-        for _ in 0..60 {
-            let mid = 0.5 * (a + b);
-            match self.status_at(q.map(|x| x * mid)) {
-                (Status::Valid, _) => a = mid,
+        let mut why = reason;
+        let (a, b) = bisect_predicate(
+            |mid| match self.status_at(q.map(|x| x * mid)) {
+                (Status::Valid, _) => Some(true),
                 (Status::Invalid, r) => {
-                    b = mid;
-                    why = r.unwrap_or(why);
+                    if let Some(r) = r {
+                        why = r;
+                    }
+                    Some(false)
                 }
-                _ => break,
-            }
-        }
+                _ => None,
+            },
+            0.0,
+            1.0,
+            60,
+        );
         let qb = q.map(|x| x * b);
         (
             (pt(qb[0]).sqr() + pt(qb[1]).sqr() + pt(qb[2]).sqr())

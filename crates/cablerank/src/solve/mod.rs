@@ -4,7 +4,8 @@
 //! the best-first driver runs on ([`paver`]), the best-first branch-and-bound driver, and the
 //! general solver of systems of equations and inequalities (expression graphs, HC4
 //! contraction, Krawczyk proofs, smear bisection), quaternion charts of SO(3), Farkas cone
-//! exclusion and second-order jets. Each result carries its certificate status. May depend
+//! exclusion, second-order jets, and the floating-point sign-change bisection the searches
+//! are guided by ([`roots`]). Each result carries its certificate status. May depend
 //! on: `interval`.
 
 pub mod bnb;
@@ -18,6 +19,7 @@ pub mod monotone;
 pub mod param_krawczyk;
 pub mod paver;
 pub mod poly;
+pub mod roots;
 pub mod so3;
 pub mod solver;
 pub mod stretch;

@@ -7,6 +7,7 @@
 use super::problem::{dotf, norm, sub, Carrier, ParamWitness, ZeroDistance};
 use crate::criteria::reach::CondField;
 use crate::interval::{float_inverse, pt};
+use crate::solve::roots::first_sign_change;
 use crate::solve::Field3;
 
 impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
@@ -68,28 +69,8 @@ impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
                 })
             }
         };
-        let mut s0 = 0.0;
-        let mut f0 = ev(0.0);
-        for j in 1..=nsamp {
-            let s1 = rmax * j as f64 / nsamp as f64;
-            let f1 = ev(s1);
-            if f0 == 0.0 || f0.signum() != f1.signum() {
-                // 30 halvings: within 1e-9 of the step; Newton polishes the rest.
-                let (mut lo, mut hi) = (s0, s1);
-                for _ in 0..30 {
-                    let mid = 0.5 * (lo + hi);
-                    if ev(mid).signum() == f0.signum() {
-                        lo = mid;
-                    } else {
-                        hi = mid;
-                    }
-                }
-                return Some(0.5 * (lo + hi));
-            }
-            s0 = s1;
-            f0 = f1;
-        }
-        None
+        // 30 halvings: within 1e-9 of the step; Newton polishes the rest.
+        first_sign_change(ev, rmax, nsamp, 30)
     }
 
     /// Newton on the Lagrange system of `min |d - e(q)|^2 / 2` s.t. `p(d) = 0`:
