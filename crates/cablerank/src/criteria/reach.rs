@@ -26,8 +26,8 @@
 use crate::error::{Error, Result};
 use crate::interval::{cross3, dot3, iv, pt, sign, IBox, IVec3, Interval};
 use crate::robot::Robot;
-use crate::solve::field::{NormWeightedLocal, PolyField};
-use crate::solve::poly::Expansion;
+use crate::solve::field::{NormWeightedLocal, PolyField, Prediction};
+use crate::solve::poly::{Expansion, Fi};
 use crate::solve::{
     krawczyk_step, minimize, Field3, Krawczyk, LocalForm, MinOptions, MinProblem, NormWeighted,
     Poly3, Processed, RunStatus, Step,
@@ -414,6 +414,41 @@ fn clip_to_ball(b: &IBox, ub: f64) -> Option<IBox> {
     Some(out)
 }
 
+/// The relative margin by which a predicted enclosure must contain 0 for the prediction to
+/// count: far above the rounding of the formulas (about 1e-16 of their terms), so that the
+/// interval tests the prediction stands for fail too (the box sequence is the one the
+/// interval tests alone give); a wrong prediction would only cost boxes.
+const PREDICT_MARGIN: f64 = 1e-9;
+
+impl<F: Field3> ZeroSetDistance<F> {
+    /// True when floating point predicts what `process` would conclude after evaluating the
+    /// box `b` (centre `m`, half-widths `r`, width `w`) with intervals: neither test (a) nor
+    /// (b) discards it, it is wider than final and too wide for Krawczyk, so it is split.
+    fn surely_split(&self, b: &IBox, m: [f64; 3], r: [f64; 3], w: f64) -> bool {
+        if w <= self.final_width || w <= 0.125 * norm(m).max(1e-9) {
+            return false;
+        }
+        let Some(f) = self.p.predict(m, r) else {
+            return false;
+        };
+        if !f.range.surely_contains_zero(PREDICT_MARGIN) {
+            return false;
+        }
+        // The cross product d x grad p of test (b), on the box itself.
+        let x: [Fi; 3] = std::array::from_fn(|l| Fi {
+            lo: b.0[l].inf(),
+            hi: b.0[l].sup(),
+        });
+        let g = f.grad;
+        let cr = [
+            x[1].mul(g[2]).sub(x[2].mul(g[1])),
+            x[2].mul(g[0]).sub(x[0].mul(g[2])),
+            x[0].mul(g[1]).sub(x[1].mul(g[0])),
+        ];
+        cr.iter().all(|c| c.surely_contains_zero(PREDICT_MARGIN))
+    }
+}
+
 impl<F: Field3> MinProblem for ZeroSetDistance<F> {
     type Witness = Witness;
 
@@ -432,12 +467,23 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
         };
         let mut certified = false;
         let mut found: Option<(f64, Witness)> = None;
-        for _round in 0..12 {
+        for round in 0..12 {
             let m = b.mid();
             let r = radii(&b, &m);
+            let w = b.max_width();
+            if round == 0 && self.surely_split(&b, [m[0], m[1], m[2]], r, w) {
+                // Floating point predicts that the tests (a) and (b) below fail and that the
+                // box is too wide for Krawczyk: split it without the interval evaluation
+                // (splitting never loses a point; only a discard needs a proof).
+                let (l, r) = b.bisect(b.widest());
+                return Processed {
+                    step: Step::Boxes(vec![l, r]),
+                    found,
+                };
+            }
             let s = self.p.expand([m[0], m[1], m[2]], r);
             // (a) no zero of p in the box
-            if !s.range().contains(0.0) {
+            if s.excludes_zero() {
                 return Processed {
                     step: Step::Discard,
                     found,
@@ -453,7 +499,6 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
                     found,
                 };
             }
-            let w = b.max_width();
             if w <= self.final_width {
                 return Processed {
                     step: Step::Final {
@@ -662,6 +707,9 @@ impl LocalForm for CondLocal {
     fn grad_at_centre(&self) -> [Interval; 3] {
         both!(self, x => x.grad_at_centre())
     }
+    fn excludes_zero(&self) -> bool {
+        both!(self, x => x.excludes_zero())
+    }
 }
 
 impl<'a> Field3 for CondField<'a> {
@@ -688,6 +736,12 @@ impl<'a> Field3 for CondField<'a> {
         match self {
             CondField::Poly(f) => f.ray(u),
             CondField::Weighted(f) => f.ray(u),
+        }
+    }
+    fn predict(&self, m: [f64; 3], r: [f64; 3]) -> Option<Prediction> {
+        match self {
+            CondField::Poly(f) => f.predict(m, r),
+            CondField::Weighted(f) => f.predict(m, r),
         }
     }
 }

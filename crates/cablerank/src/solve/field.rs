@@ -10,7 +10,9 @@
 //! with a limit `s`, multiplied out by `det M`).
 
 use crate::interval::{iv, pt, Interval};
-use crate::solve::poly::{Expansion, FloatPoly, Poly3, TaylorForm};
+use crate::solve::poly::{
+    Expansion, Fi, FloatMonomials, FloatPoly, FloatTaylor, Monomials, Poly3, TaylorForm,
+};
 
 /// Enclosures of a function on a box `m + [-r, r]`.
 pub trait LocalForm {
@@ -24,6 +26,18 @@ pub trait LocalForm {
     fn value_at_centre(&self) -> Interval;
     /// Enclosure of `grad f(m)`.
     fn grad_at_centre(&self) -> [Interval; 3];
+    /// `!self.range().contains(0.0)`, possibly computed with less work.
+    fn excludes_zero(&self) -> bool {
+        !self.range().contains(0.0)
+    }
+}
+
+/// A floating-point prediction of a [`LocalForm`]'s range and gradient range on a box (the
+/// same formulas rounded to nearest; guidance only).
+#[derive(Debug, Clone, Copy)]
+pub struct Prediction {
+    pub range: Fi,
+    pub grad: [Fi; 3],
 }
 
 /// A C^2 function of `d` in R^3 with rigorous enclosures.
@@ -37,6 +51,12 @@ pub trait Field3 {
     fn eval_float(&self, x: [f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]);
     /// Floating-point `t -> f(t u)` (guidance only).
     fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_>;
+    /// Floating-point prediction of `expand(m, r)`'s range and gradient range (guidance
+    /// only: a search may split a box the prediction says no interval test can decide);
+    /// `None` when there is none.
+    fn predict(&self, _m: [f64; 3], _r: [f64; 3]) -> Option<Prediction> {
+        None
+    }
 }
 
 impl<F: Field3 + ?Sized> Field3 for &F {
@@ -52,6 +72,9 @@ impl<F: Field3 + ?Sized> Field3 for &F {
     }
     fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_> {
         (**self).ray(u)
+    }
+    fn predict(&self, m: [f64; 3], r: [f64; 3]) -> Option<Prediction> {
+        (**self).predict(m, r)
     }
 }
 
@@ -79,14 +102,18 @@ pub struct PolyField<'a> {
     pub p: &'a Poly3,
     tf: TaylorForm,
     fp: FloatPoly,
+    ft: FloatTaylor,
 }
 
 impl<'a> PolyField<'a> {
     pub fn new(p: &'a Poly3) -> PolyField<'a> {
+        let tf = TaylorForm::new(p);
+        let ft = FloatTaylor::new(&tf);
         PolyField {
             p,
-            tf: TaylorForm::new(p),
+            tf,
             fp: FloatPoly::new(p),
+            ft,
         }
     }
 }
@@ -112,6 +139,13 @@ impl<'a> Field3 for PolyField<'a> {
     fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_> {
         let a = self.fp.along_ray(u);
         Box::new(move |t: f64| a.iter().rev().fold(0.0, |acc, c| acc * t + c))
+    }
+    fn predict(&self, m: [f64; 3], r: [f64; 3]) -> Option<Prediction> {
+        let ex = self.ft.expand_with(&FloatMonomials::new(m, r));
+        Some(Prediction {
+            range: ex.range(),
+            grad: ex.grad_range(),
+        })
     }
 }
 
@@ -157,11 +191,23 @@ pub struct NormWeightedLocal {
     grad: std::cell::OnceCell<[Interval; 3]>,
 }
 
+impl NormWeightedLocal {
+    /// The natural enclosure of `f` on the box.
+    fn natural(&self) -> Interval {
+        self.rho * self.ep.range() - self.s * self.eq.range()
+    }
+}
+
 impl LocalForm for NormWeightedLocal {
+    fn excludes_zero(&self) -> bool {
+        // `range` is the natural enclosure intersected with another: when the natural one
+        // excludes 0, so does `range`, and the gradient need not be computed.
+        !self.natural().contains(0.0) || !self.range().contains(0.0)
+    }
     fn range(&self) -> Interval {
         // Two enclosures of f on the box, both valid: the natural one and the mean-value
         // form f(m) + grad f(box) . (box - m).
-        let natural = self.rho * self.ep.range() - self.s * self.eq.range();
+        let natural = self.natural();
         let g = self.grad_range();
         let mut mv = self.value_at_centre();
         for l in 0..3 {
@@ -210,6 +256,12 @@ fn norm_and_unit(v: &[Interval; 3]) -> (Interval, [Interval; 3]) {
     (rho, [v[0] / rho, v[1] / rho, v[2] / rho])
 }
 
+/// The float twin of [`norm_and_unit`]; `None` when the norm may vanish.
+fn norm_and_unit_float(v: [Fi; 3]) -> Option<(Fi, [Fi; 3])> {
+    let rho = v[0].sqr().add(v[1].sqr()).add(v[2].sqr()).sqrt();
+    Some((rho, [v[0].div(rho)?, v[1].div(rho)?, v[2].div(rho)?]))
+}
+
 impl<'a> NormWeighted<'a> {
     fn shifted(&self, d: &[Interval; 3]) -> [Interval; 3] {
         [d[0] + self.e[0], d[1] + self.e[1], d[2] + self.e[2]]
@@ -227,9 +279,11 @@ impl<'a> Field3 for NormWeighted<'a> {
         ];
         let (rho, u) = norm_and_unit(&self.shifted(&bx));
         let (rho_c, u_c) = norm_and_unit(&self.shifted(&[pt(m[0]), pt(m[1]), pt(m[2])]));
+        // One set of monomials for both polynomials (the same box).
+        let mo = Monomials::new(m, r);
         NormWeightedLocal {
-            ep: self.p.expand(m, r),
-            eq: self.q.expand(m, r),
+            ep: self.p.tf.expand_with(&mo),
+            eq: self.q.tf.expand_with(&mo),
             s: self.s,
             r,
             rho,
@@ -265,6 +319,33 @@ impl<'a> Field3 for NormWeighted<'a> {
             })
         });
         (rho * pv - s * qv, g, h)
+    }
+
+    fn predict(&self, m: [f64; 3], r: [f64; 3]) -> Option<Prediction> {
+        // The formulas of `expand` and of `NormWeightedLocal::range`/`grad_range`, in floats.
+        let mo = FloatMonomials::new(m, r);
+        let (ep, eq) = (self.p.ft.expand_with(&mo), self.q.ft.expand_with(&mo));
+        let (rho, u) = norm_and_unit_float(std::array::from_fn(|l| {
+            Fi::point(m[l] + self.e_mid[l]).add(Fi::sym(r[l]))
+        }))?;
+        let (rho_c, _) =
+            norm_and_unit_float(std::array::from_fn(|l| Fi::point(m[l] + self.e_mid[l])))?;
+        let s = self.s_mid;
+        let pv: Fi = ep.range();
+        let natural = rho.mul(pv).sub(eq.range().scale(s));
+        let (pg, qg) = (ep.grad_range(), eq.grad_range());
+        let grad: [Fi; 3] =
+            std::array::from_fn(|l| u[l].mul(pv).add(rho.mul(pg[l])).sub(qg[l].scale(s)));
+        let mut mv = rho_c
+            .mul(ep.value_at_centre())
+            .sub(eq.value_at_centre().scale(s));
+        for l in 0..3 {
+            mv = mv.add(grad[l].mul(Fi::sym(r[l])));
+        }
+        Some(Prediction {
+            range: natural.intersection(mv).unwrap_or(natural),
+            grad,
+        })
     }
 
     fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_> {

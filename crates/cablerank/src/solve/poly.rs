@@ -958,3 +958,242 @@ pub fn mul_acc(
         }
     }
 }
+
+/// A pair `[lo, hi]` of doubles with round-to-nearest operations: the floating-point twin of
+/// an interval, to predict what an interval enclosure will be (guidance only: rounding may
+/// put its ends on either side of the true range; nothing certified is computed from it).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fi {
+    pub lo: f64,
+    pub hi: f64,
+}
+
+impl Fi {
+    pub fn point(x: f64) -> Fi {
+        Fi { lo: x, hi: x }
+    }
+    /// `[-r, r]`.
+    pub fn sym(r: f64) -> Fi {
+        Fi { lo: -r, hi: r }
+    }
+    pub fn add(self, o: Fi) -> Fi {
+        Fi {
+            lo: self.lo + o.lo,
+            hi: self.hi + o.hi,
+        }
+    }
+    pub fn sub(self, o: Fi) -> Fi {
+        Fi {
+            lo: self.lo - o.hi,
+            hi: self.hi - o.lo,
+        }
+    }
+    pub fn mul(self, o: Fi) -> Fi {
+        let (a, b, c, d) = (
+            self.lo * o.lo,
+            self.lo * o.hi,
+            self.hi * o.lo,
+            self.hi * o.hi,
+        );
+        Fi {
+            lo: a.min(b).min(c.min(d)),
+            hi: a.max(b).max(c.max(d)),
+        }
+    }
+    /// `s * self` for a double `s`.
+    pub fn scale(self, s: f64) -> Fi {
+        if s >= 0.0 {
+            Fi {
+                lo: s * self.lo,
+                hi: s * self.hi,
+            }
+        } else {
+            Fi {
+                lo: s * self.hi,
+                hi: s * self.lo,
+            }
+        }
+    }
+    /// `self / o`; `None` when `o` may vanish.
+    pub fn div(self, o: Fi) -> Option<Fi> {
+        if o.lo > 0.0 || o.hi < 0.0 {
+            let (a, b, c, d) = (
+                self.lo / o.lo,
+                self.lo / o.hi,
+                self.hi / o.lo,
+                self.hi / o.hi,
+            );
+            Some(Fi {
+                lo: a.min(b).min(c.min(d)),
+                hi: a.max(b).max(c.max(d)),
+            })
+        } else {
+            None
+        }
+    }
+    pub fn sqr(self) -> Fi {
+        if self.lo >= 0.0 {
+            Fi {
+                lo: self.lo * self.lo,
+                hi: self.hi * self.hi,
+            }
+        } else if self.hi <= 0.0 {
+            Fi {
+                lo: self.hi * self.hi,
+                hi: self.lo * self.lo,
+            }
+        } else {
+            Fi {
+                lo: 0.0,
+                hi: (self.lo * self.lo).max(self.hi * self.hi),
+            }
+        }
+    }
+    pub fn sqrt(self) -> Fi {
+        Fi {
+            lo: self.lo.max(0.0).sqrt(),
+            hi: self.hi.max(0.0).sqrt(),
+        }
+    }
+    /// The intersection, `None` when empty.
+    pub fn intersection(self, o: Fi) -> Option<Fi> {
+        let (lo, hi) = (self.lo.max(o.lo), self.hi.min(o.hi));
+        (lo <= hi).then_some(Fi { lo, hi })
+    }
+    /// True when `0` lies inside with a margin of `rel` times the larger end's magnitude on
+    /// each side (then the interval twin surely contains 0 too, rounding notwithstanding),
+    /// false otherwise (including NaN ends).
+    pub fn surely_contains_zero(self, rel: f64) -> bool {
+        let mag = self.lo.abs().max(self.hi.abs());
+        self.lo < -rel * mag && self.hi > rel * mag
+    }
+}
+
+/// Floating-point twin of a [`TaylorForm`] (coefficient midpoints) and of its
+/// [`Expansion`]s: the same formulas rounded to nearest, to predict the interval enclosures
+/// on a box (guidance only).
+#[derive(Debug, Clone)]
+pub struct FloatTaylor {
+    pairs: Vec<(u8, u8, f64)>,
+    m_high: [f64; 7],
+}
+
+/// The float twin of [`Monomials`].
+#[derive(Debug, Clone)]
+pub struct FloatMonomials {
+    mp: [f64; N3],
+    h: [Fi; N3],
+    xbox: f64,
+    xc: f64,
+}
+
+impl FloatMonomials {
+    pub fn new(m: [f64; 3], r: [f64; 3]) -> FloatMonomials {
+        let e = exponents();
+        let mut mp = [1.0; N3];
+        let mut h = [Fi::point(1.0); N3];
+        let hr = [Fi::sym(r[0]), Fi::sym(r[1]), Fi::sym(r[2])];
+        let hr2 = [hr[0].sqr(), hr[1].sqr(), hr[2].sqr()];
+        for n in 1..N3 {
+            let ex = e[n];
+            let l = if ex[0] > 0 {
+                0
+            } else if ex[1] > 0 {
+                1
+            } else {
+                2
+            };
+            let mut lower = ex;
+            lower[l] -= 1;
+            let ln = monomial_index(lower[0], lower[1], lower[2]);
+            mp[n] = mp[ln] * m[l];
+            h[n] = if lower[l] >= 1 {
+                let mut l2 = lower;
+                l2[l] -= 1;
+                h[monomial_index(l2[0], l2[1], l2[2])].mul(hr2[l])
+            } else {
+                h[ln].mul(hr[l])
+            };
+        }
+        let xbox = (0..3).map(|l| m[l].abs() + r[l]).fold(0.0, f64::max);
+        let xc = m.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        FloatMonomials { mp, h, xbox, xc }
+    }
+}
+
+/// The float twin of an [`Expansion`].
+#[derive(Debug, Clone)]
+pub struct FloatExpansion {
+    q: [f64; N3],
+    h: [Fi; N3],
+    rem_box: [f64; 3],
+    rem_centre: [f64; 2],
+}
+
+fn rem_bounds_float(m_high: &[f64; 7], x: f64) -> [f64; 3] {
+    let mut r = [0.0; 3];
+    for (k, &mk) in m_high.iter().enumerate().skip(4) {
+        if mk == 0.0 {
+            continue;
+        }
+        let kf = k as f64;
+        let xk2 = x.powi(k as i32 - 2);
+        r[2] += mk * kf * (kf - 1.0) * xk2;
+        r[1] += mk * kf * xk2 * x;
+        r[0] += mk * xk2 * x * x;
+    }
+    r
+}
+
+impl FloatTaylor {
+    pub fn new(tf: &TaylorForm) -> FloatTaylor {
+        FloatTaylor {
+            pairs: tf.pairs.iter().map(|&(a, g, c)| (a, g, c.mid())).collect(),
+            m_high: tf.m_high,
+        }
+    }
+
+    pub fn expand_with(&self, mo: &FloatMonomials) -> FloatExpansion {
+        let mut q = [0.0; N3];
+        for &(a, g, c) in &self.pairs {
+            q[a as usize] += c * mo.mp[g as usize];
+        }
+        let rb = rem_bounds_float(&self.m_high, mo.xbox);
+        let rc = rem_bounds_float(&self.m_high, mo.xc);
+        FloatExpansion {
+            q,
+            h: mo.h,
+            rem_box: rb,
+            rem_centre: [rc[0], rc[1]],
+        }
+    }
+}
+
+impl FloatExpansion {
+    pub fn value_at_centre(&self) -> Fi {
+        Fi::point(self.q[0]).add(Fi::sym(self.rem_centre[0]))
+    }
+    pub fn range(&self) -> Fi {
+        let mut s = Fi::point(self.q[0]);
+        for n in 1..N3 {
+            s = s.add(self.h[n].scale(self.q[n]));
+        }
+        s.add(Fi::sym(self.rem_box[0]))
+    }
+    pub fn grad_range(&self) -> [Fi; 3] {
+        let e = exponents();
+        let mut g = [Fi::sym(self.rem_box[1]); 3];
+        for n in 1..N3 {
+            let ex = e[n];
+            for l in 0..3 {
+                if ex[l] > 0 {
+                    let mut d = ex;
+                    d[l] -= 1;
+                    let f = self.q[n] * ex[l] as f64;
+                    g[l] = g[l].add(self.h[monomial_index(d[0], d[1], d[2])].scale(f));
+                }
+            }
+        }
+        g
+    }
+}
