@@ -26,7 +26,7 @@
 //! orientations on one ray, valid and proven invalid.
 
 use crate::error::{Error, Result};
-use crate::interval::{iv, preconditioned_solve, pt, IBox, Interval};
+use crate::interval::{iv, preconditioned_solve, pt, IBox, Interval, Preconditioned};
 use crate::robot::Robot;
 use crate::solve::{minimize, MinOptions, MinProblem, Processed, RunStatus, Step};
 use crate::statics::{
@@ -382,8 +382,12 @@ struct TiltProblem<'a> {
     q_scale: f64,
 }
 
-/// `C(q) w` and its partial derivatives in `q`, enclosed for every `q` of the box.
-fn cayley_apply(q: &[Interval; 3], w: &[Interval; 3]) -> ([Interval; 3], [[Interval; 3]; 3]) {
+/// `C(q) w = N w / s` enclosed for every `q` of the box, with `N w`, `s = 1 + |q|^2` and `q.w`.
+#[allow(clippy::type_complexity)]
+fn cayley_value(
+    q: &[Interval; 3],
+    w: &[Interval; 3],
+) -> ([Interval; 3], [Interval; 3], Interval, Interval) {
     let two = pt(2.0);
     let n2 = q[0].sqr() + q[1].sqr() + q[2].sqr();
     let s = pt(1.0) + n2;
@@ -392,7 +396,13 @@ fn cayley_apply(q: &[Interval; 3], w: &[Interval; 3]) -> ([Interval; 3], [[Inter
     // N w = (1 - |q|^2) w + 2 q (q.w) + 2 q x w
     let nw: [Interval; 3] =
         std::array::from_fn(|k| (pt(1.0) - n2) * w[k] + two * q[k] * qw + two * qxw[k]);
-    let cw = nw.map(|x| x / s);
+    (nw.map(|x| x / s), nw, s, qw)
+}
+
+/// `C(q) w` and its partial derivatives in `q`, enclosed for every `q` of the box.
+fn cayley_apply(q: &[Interval; 3], w: &[Interval; 3]) -> ([Interval; 3], [[Interval; 3]; 3]) {
+    let two = pt(2.0);
+    let (cw, nw, s, qw) = cayley_value(q, w);
     // d(N w)/dq_l = -2 q_l w + 2 e_l (q.w) + 2 q w_l + 2 e_l x w;  d(1/s)/dq_l = -2 q_l / s^2
     let dcw: [[Interval; 3]; 3] = std::array::from_fn(|l| {
         let mut el = [pt(0.0); 3];
@@ -416,7 +426,8 @@ fn cross(a: &[Interval; 3], b: &[Interval; 3]) -> [Interval; 3] {
 
 /// The unnormalised system `M(p) t = F(p)` of the CC at `p = (d, q)` over a box: `M` (row
 /// major), `F`, `d_i = b_i - a_i`, and the partial derivatives of `M`, `F`, `d_i` in the six
-/// parameters (`d` then `q`), all enclosed.
+/// parameters (`d` then `q`), all enclosed (left 0 when `derivatives` is false: the same
+/// `M`, `F` and `d_i` for less work).
 #[allow(clippy::type_complexity)]
 fn system_with_derivatives(
     robot: &Robot,
@@ -424,6 +435,7 @@ fn system_with_derivatives(
     r0: &[[Interval; 3]; 3],
     cables: &[usize],
     b: &[Interval],
+    derivatives: bool,
 ) -> (
     [[Interval; 6]; 6],
     [Interval; 6],
@@ -447,7 +459,11 @@ fn system_with_derivatives(
     };
     for (j, &k) in cables.iter().enumerate() {
         let cab = &robot.cables()[k - 1];
-        let (rb, drb) = cayley_apply(&q, &r0w(cab.attachment));
+        let (rb, drb) = if derivatives {
+            cayley_apply(&q, &r0w(cab.attachment))
+        } else {
+            (cayley_value(&q, &r0w(cab.attachment)).0, [[pt(0.0); 3]; 3])
+        };
         let ca: [Interval; 3] = std::array::from_fn(|l| c[l] - pt(cab.anchor[l]));
         let d: [Interval; 3] = std::array::from_fn(|l| ca[l] + rb[l]);
         let mo = cross(&rb, &ca); // RB x (c - A) = RB x d
@@ -456,7 +472,7 @@ fn system_with_derivatives(
             m[l + 3][j] = mo[l];
         }
         dvec[j] = d;
-        for p in 0..6 {
+        for p in 0..if derivatives { 6 } else { 0 } {
             // derivative of column j in parameter p
             let (ddp, dmo) = if p < 3 {
                 let mut e = [pt(0.0); 3];
@@ -475,11 +491,18 @@ fn system_with_derivatives(
     }
     let w = pt(robot.mass()) * pt(robot.gravity());
     let f = [pt(0.0), pt(0.0), -w];
-    let (rg, drg) = cayley_apply(&q, &r0w(robot.center_of_mass()));
+    let (rg, drg) = if derivatives {
+        cayley_apply(&q, &r0w(robot.center_of_mass()))
+    } else {
+        (
+            cayley_value(&q, &r0w(robot.center_of_mass())).0,
+            [[pt(0.0); 3]; 3],
+        )
+    };
     let mg = cross(&rg, &f);
     let fv = [f[0], f[1], f[2], mg[0], mg[1], mg[2]];
     let mut df = [[pt(0.0); 6]; 6];
-    for p in 3..6 {
+    for p in (3..6).filter(|_| derivatives) {
         let t = cross(&drg[p - 3], &f);
         df[p] = [pt(0.0), pt(0.0), pt(0.0), t[0], t[1], t[2]];
     }
@@ -494,13 +517,15 @@ impl<'a> TiltProblem<'a> {
     /// within its limits on the box.
     fn valid_mean_value(&self, b: &IBox) -> bool {
         let (m, f, dv, dm, df, dd) =
-            system_with_derivatives(self.robot, self.pose, &self.r0, self.cables, &b.0);
-        let Ok(t) = preconditioned_solve(&m, &f) else {
+            system_with_derivatives(self.robot, self.pose, &self.r0, self.cables, &b.0, true);
+        // One preconditioning and elimination of M for its seven right-hand sides.
+        let Ok(msolve) = Preconditioned::new(&m) else {
             return false;
         };
+        let t = msolve.solve(&f);
         let centre: Vec<Interval> = b.0.iter().map(|x| pt(x.mid())).collect();
         let (mc, fc, dvc, _, _, _) =
-            system_with_derivatives(self.robot, self.pose, &self.r0, self.cables, &centre);
+            system_with_derivatives(self.robot, self.pose, &self.r0, self.cables, &centre, false);
         let Ok(tc) = preconditioned_solve(&mc, &fc) else {
             return false;
         };
@@ -512,9 +537,7 @@ impl<'a> TiltProblem<'a> {
         for p in 0..6 {
             let rhs: [Interval; 6] =
                 std::array::from_fn(|r| (0..6).fold(df[p][r], |acc, j| acc - dm[p][r][j] * t[j]));
-            let Ok(dt) = preconditioned_solve(&m, &rhs) else {
-                return false;
-            };
+            let dt = msolve.solve(&rhs);
             let h = b.0[p] - centre[p];
             for i in 0..6 {
                 let d = dv[i];

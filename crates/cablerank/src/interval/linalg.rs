@@ -77,46 +77,117 @@ pub fn preconditioned_solve<const N: usize>(
     a: &[[Interval; N]; N],
     b: &[Interval; N],
 ) -> Result<[Interval; N], GaussFailure> {
-    let mid: Vec<Vec<f64>> = a
-        .iter()
-        .map(|r| r.iter().map(|x| x.mid()).collect())
-        .collect();
-    let c = float_inverse(&mid).ok_or(GaussFailure::PivotContainsZero { step: 0 })?;
-    let bm: Vec<f64> = b.iter().map(|x| x.mid()).collect();
-    let mut x0 = [0.0; N];
-    for i in 0..N {
-        x0[i] = (0..N).map(|j| c[i][j] * bm[j]).sum();
-    }
-    let mut r = [Interval::EMPTY; N];
-    for i in 0..N {
-        let mut s = b[i];
-        for j in 0..N {
-            s -= a[i][j] * super::pt(x0[j]);
+    Ok(Preconditioned::new(a)?.solve(b))
+}
+
+/// [`preconditioned_solve`] with one matrix and several right-hand sides: the preconditioner
+/// `C`, the product `C A` and its elimination (pivots and multipliers) are computed once, and
+/// [`Preconditioned::solve`] performs on each right-hand side the operations
+/// [`preconditioned_solve`] performs, in the same order (the same enclosures).
+pub struct Preconditioned<'a, const N: usize> {
+    a: &'a [[Interval; N]; N],
+    c: Vec<Vec<f64>>,
+    /// `C A` after elimination (its upper triangle is used).
+    u: [[Interval; N]; N],
+    /// The row swapped with row `k` at step `k`.
+    swap: [usize; N],
+    /// The multipliers `f[r][k]` of the elimination, `r > k`.
+    f: [[Interval; N]; N],
+}
+
+impl<'a, const N: usize> Preconditioned<'a, N> {
+    /// Precondition and eliminate; fails as [`gauss_solve`] on `C A` does (a pivot
+    /// containing 0), or when `mid A` is singular in floating point.
+    pub fn new(a: &'a [[Interval; N]; N]) -> Result<Self, GaussFailure> {
+        let mid: Vec<Vec<f64>> = a
+            .iter()
+            .map(|r| r.iter().map(|x| x.mid()).collect())
+            .collect();
+        let c = float_inverse(&mid).ok_or(GaussFailure::PivotContainsZero { step: 0 })?;
+        let mut u = [[Interval::EMPTY; N]; N];
+        for i in 0..N {
+            for j in 0..N {
+                let mut s = super::pt(0.0);
+                for l in 0..N {
+                    s += super::pt(c[i][l]) * a[l][j];
+                }
+                u[i][j] = s;
+            }
         }
-        r[i] = s;
+        // The elimination of `gauss_solve`, recording its row operations.
+        let mut swap = [0; N];
+        let mut f = [[Interval::EMPTY; N]; N];
+        for k in 0..N {
+            let mut p = k;
+            let mut best = -1.0;
+            for r in k..N {
+                let m = u[r][k].mag();
+                if m > best {
+                    best = m;
+                    p = r;
+                }
+            }
+            swap[k] = p;
+            if p != k {
+                u.swap(p, k);
+            }
+            let piv = u[k][k];
+            if super::sign(piv).is_none() {
+                return Err(GaussFailure::PivotContainsZero { step: k });
+            }
+            for r in (k + 1)..N {
+                let fr = u[r][k] / piv;
+                for col in (k + 1)..N {
+                    u[r][col] -= fr * u[k][col];
+                }
+                f[r][k] = fr;
+            }
+        }
+        Ok(Preconditioned { a, c, u, swap, f })
     }
-    let mut ca = [[Interval::EMPTY; N]; N];
-    let mut cr = [Interval::EMPTY; N];
-    for i in 0..N {
-        for j in 0..N {
+
+    /// The enclosure of `A^{-1} b` (every solution for every real matrix in `A`).
+    pub fn solve(&self, b: &[Interval; N]) -> [Interval; N] {
+        let (a, c) = (self.a, &self.c);
+        let bm: Vec<f64> = b.iter().map(|x| x.mid()).collect();
+        let mut x0 = [0.0; N];
+        for i in 0..N {
+            x0[i] = (0..N).map(|j| c[i][j] * bm[j]).sum();
+        }
+        let mut r = [Interval::EMPTY; N];
+        for i in 0..N {
+            let mut s = b[i];
+            for j in 0..N {
+                s -= a[i][j] * super::pt(x0[j]);
+            }
+            r[i] = s;
+        }
+        let mut e = [Interval::EMPTY; N];
+        for i in 0..N {
             let mut s = super::pt(0.0);
             for l in 0..N {
-                s += super::pt(c[i][l]) * a[l][j];
+                s += super::pt(c[i][l]) * r[l];
             }
-            ca[i][j] = s;
+            e[i] = s;
         }
-        let mut s = super::pt(0.0);
-        for l in 0..N {
-            s += super::pt(c[i][l]) * r[l];
+        for k in 0..N {
+            if self.swap[k] != k {
+                e.swap(self.swap[k], k);
+            }
+            for rr in (k + 1)..N {
+                e[rr] -= self.f[rr][k] * e[k];
+            }
         }
-        cr[i] = s;
+        let mut x = [Interval::EMPTY; N];
+        for k in (0..N).rev() {
+            let mut s = e[k];
+            for col in (k + 1)..N {
+                s -= self.u[k][col] * x[col];
+            }
+            x[k] = s / self.u[k][k];
+        }
+        std::array::from_fn(|i| super::pt(x0[i]) + x[i])
     }
-    let (e, _) = gauss_solve(ca, cr)?;
-    let mut x = [Interval::EMPTY; N];
-    for i in 0..N {
-        x[i] = super::pt(x0[i]) + e[i];
-    }
-    Ok(x)
 }
 
 /// Approximate inverse of a floating-point matrix (Gauss-Jordan, partial pivoting).

@@ -9,7 +9,7 @@ mod linalg;
 
 pub use boxes::IBox;
 pub use inari::Interval;
-pub use linalg::{float_inverse, gauss_solve, preconditioned_solve, GaussFailure};
+pub use linalg::{float_inverse, gauss_solve, preconditioned_solve, GaussFailure, Preconditioned};
 
 /// A 3-vector of intervals.
 pub type IVec3 = [Interval; 3];
