@@ -515,7 +515,31 @@ impl<'a> TiltProblem<'a> {
     /// `dt/dp = M^{-1} (dF/dp - dM/dp t)` (implicit differentiation of `M t = F`, `M` proven
     /// regular on the box) and `tau_i = rho_i t_i`. True when every tension is proven
     /// within its limits on the box.
+    ///
+    /// Each term of the sum is an enclosure containing 0 (`p_l - p_c,l` does), so the partial
+    /// sums only widen: once a partial sum (from `tau(p_c)` on) leaves the limits, the whole
+    /// does, and the test stops there with the same verdict.
     fn valid_mean_value(&self, b: &IBox) -> bool {
+        let lim = self.robot.tension_limits();
+        let within = |tau: &[Interval; 6]| {
+            self.cables.iter().zip(tau).all(|(&k, x)| {
+                let (lo, hi) = lim[k - 1];
+                x.inf() > lo && (hi == f64::INFINITY || x.sup() < hi)
+            })
+        };
+        let centre: Vec<Interval> = b.0.iter().map(|x| pt(x.mid())).collect();
+        let (mc, fc, dvc, _, _, _) =
+            system_with_derivatives(self.robot, self.pose, &self.r0, self.cables, &centre, false);
+        let Ok(tc) = preconditioned_solve(&mc, &fc) else {
+            return false;
+        };
+        let mut tau: [Interval; 6] = std::array::from_fn(|i| {
+            let d = dvc[i];
+            (d[0].sqr() + d[1].sqr() + d[2].sqr()).sqrt() * tc[i]
+        });
+        if !within(&tau) {
+            return false;
+        }
         let (m, f, dv, dm, df, dd) =
             system_with_derivatives(self.robot, self.pose, &self.r0, self.cables, &b.0, true);
         // One preconditioning and elimination of M for its seven right-hand sides.
@@ -523,17 +547,7 @@ impl<'a> TiltProblem<'a> {
             return false;
         };
         let t = msolve.solve(&f);
-        let centre: Vec<Interval> = b.0.iter().map(|x| pt(x.mid())).collect();
-        let (mc, fc, dvc, _, _, _) =
-            system_with_derivatives(self.robot, self.pose, &self.r0, self.cables, &centre, false);
-        let Ok(tc) = preconditioned_solve(&mc, &fc) else {
-            return false;
-        };
         let rho: [Interval; 6] = dv.map(|d| (d[0].sqr() + d[1].sqr() + d[2].sqr()).sqrt());
-        let mut tau: [Interval; 6] = std::array::from_fn(|i| {
-            let d = dvc[i];
-            (d[0].sqr() + d[1].sqr() + d[2].sqr()).sqrt() * tc[i]
-        });
         for p in 0..6 {
             let rhs: [Interval; 6] =
                 std::array::from_fn(|r| (0..6).fold(df[p][r], |acc, j| acc - dm[p][r][j] * t[j]));
@@ -544,12 +558,11 @@ impl<'a> TiltProblem<'a> {
                 let drho = (d[0] * dd[p][i][0] + d[1] * dd[p][i][1] + d[2] * dd[p][i][2]) / rho[i];
                 tau[i] += (drho * t[i] + rho[i] * dt[i]) * h;
             }
+            if !within(&tau) {
+                return false;
+            }
         }
-        let lim = self.robot.tension_limits();
-        self.cables.iter().zip(tau).all(|(&k, x)| {
-            let (lo, hi) = lim[k - 1];
-            x.inf() > lo && (hi == f64::INFINITY || x.sup() < hi)
-        })
+        true
     }
 }
 

@@ -236,6 +236,45 @@ mod tests {
     use super::super::{iv, pt};
     use super::*;
 
+    /// One elimination, several right-hand sides: each solve encloses the solutions of
+    /// point systems sampled in the interval matrix and right-hand side.
+    #[test]
+    fn preconditioned_solves_share_one_elimination() {
+        let w = 1e-6;
+        let base = [
+            [4.0, 1.0, 0.5, 0.0],
+            [1.0, 3.0, 0.0, 0.2],
+            [0.0, 2.0, 5.0, 1.0],
+            [0.3, 0.0, 1.0, 2.0],
+        ];
+        let a: [[Interval; 4]; 4] =
+            std::array::from_fn(|i| std::array::from_fn(|j| iv(base[i][j] - w, base[i][j] + w)));
+        let s = Preconditioned::new(&a).unwrap();
+        for (k, rhs) in [[1.0, 2.0, 3.0, 4.0], [-1.0, 0.5, 0.0, 7.0]]
+            .iter()
+            .enumerate()
+        {
+            let b: [Interval; 4] = std::array::from_fn(|i| iv(rhs[i] - w, rhs[i] + w));
+            let x = s.solve(&b);
+            assert_eq!(x, preconditioned_solve(&a, &b).unwrap());
+            for t in 0..20 {
+                let z = |i: usize, j: usize| ((i * 7 + j * 3 + t + k) % 5) as f64 / 2.0 - 1.0;
+                let am: Vec<Vec<f64>> = (0..4)
+                    .map(|i| (0..4).map(|j| base[i][j] + w * z(i, j)).collect())
+                    .collect();
+                let inv = float_inverse(&am).unwrap();
+                for i in 0..4 {
+                    let xi: f64 = (0..4).map(|j| inv[i][j] * (rhs[j] + w * z(j, 4))).sum();
+                    assert!(
+                        x[i].inf() - 1e-12 <= xi && xi <= x[i].sup() + 1e-12,
+                        "{xi} {:?}",
+                        x[i]
+                    );
+                }
+            }
+        }
+    }
+
     #[test]
     fn solves_and_encloses() {
         let a = [

@@ -379,6 +379,38 @@ mod tests {
         (p, q)
     }
 
+    /// The floating-point predictions (guidance) agree with the interval enclosures they
+    /// stand for, to rounding, for both fields, on boxes near and far from the centre.
+    #[test]
+    fn predictions_agree_with_the_interval_enclosures() {
+        let (p, q) = sample_polys();
+        let nw = NormWeighted::new(&p, &q, [pt(0.4), pt(-1.1), pt(2.0)], pt(0.7));
+        let pf = PolyField::new(&p);
+        let close = |f: Fi, x: Interval| {
+            let scale = 1.0 + x.mag();
+            (f.lo - x.inf()).abs() <= 1e-12 * scale && (f.hi - x.sup()).abs() <= 1e-12 * scale
+        };
+        for (m, r) in [
+            ([0.2, -0.1, 0.3], [0.05, 0.08, 0.03]),
+            ([1.5, 0.7, -2.0], [0.6, 0.2, 0.9]),
+            ([-0.01, 0.02, 0.0], [1e-4, 3e-5, 2e-4]),
+        ] {
+            let loc = nw.expand(m, r);
+            let pr = nw.predict(m, r).unwrap();
+            assert!(close(pr.range, loc.range()), "{pr:?} {:?}", loc.range());
+            for l in 0..3 {
+                assert!(close(pr.grad[l], loc.grad_range()[l]));
+            }
+            assert_eq!(loc.excludes_zero(), !loc.range().contains(0.0));
+            let ex = pf.expand(m, r);
+            let pr = pf.predict(m, r).unwrap();
+            assert!(close(pr.range, ex.range()));
+            for l in 0..3 {
+                assert!(close(pr.grad[l], ex.grad_range()[l]));
+            }
+        }
+    }
+
     /// The box enclosures of `|d + e| p - s q` contain dense floating-point samples of the
     /// value and of finite-difference derivatives.
     #[test]
