@@ -17,6 +17,21 @@ pub enum GaussFailure {
     PivotContainsZero { step: usize },
 }
 
+/// The pivot row of step `k`: the row `r >= k` with the largest magnitude of `a[r][k]` (a
+/// heuristic; any choice keeps the enclosure valid).
+fn pivot_row<const N: usize>(a: &[[Interval; N]; N], k: usize) -> usize {
+    let mut p = k;
+    let mut best = -1.0;
+    for r in k..N {
+        let m = a[r][k].mag();
+        if m > best {
+            best = m;
+            p = r;
+        }
+    }
+    p
+}
+
 /// Solve `A x = b` for an `N x N` interval matrix (row-major). Returns the enclosure of
 /// `x` and the proven sign of `det A`.
 pub fn gauss_solve<const N: usize>(
@@ -25,17 +40,7 @@ pub fn gauss_solve<const N: usize>(
 ) -> Result<([Interval; N], i8), GaussFailure> {
     let mut sign: i8 = 1;
     for k in 0..N {
-        // Pivot: the row with the largest magnitude of the midpoint (a heuristic; any
-        // choice keeps the enclosure valid).
-        let mut p = k;
-        let mut best = -1.0;
-        for r in k..N {
-            let m = a[r][k].mag();
-            if m > best {
-                best = m;
-                p = r;
-            }
-        }
+        let p = pivot_row(&a, k);
         if p != k {
             a.swap(p, k);
             b.swap(p, k);
@@ -118,15 +123,7 @@ impl<'a, const N: usize> Preconditioned<'a, N> {
         let mut swap = [0; N];
         let mut f = [[Interval::EMPTY; N]; N];
         for k in 0..N {
-            let mut p = k;
-            let mut best = -1.0;
-            for r in k..N {
-                let m = u[r][k].mag();
-                if m > best {
-                    best = m;
-                    p = r;
-                }
-            }
+            let p = pivot_row(&u, k);
             swap[k] = p;
             if p != k {
                 u.swap(p, k);

@@ -374,56 +374,165 @@ const N3: usize = 20;
 /// likewise their first derivatives (`<= k M_k X^(k-1)`) and second derivatives
 /// (`<= k(k-1) M_k X^(k-2)`). For the determinants of criterion 1 the terms of degree
 /// 4 are enclosures of 0 (SPEC section 1), so the remainder is tiny, but nothing relies on it.
+///
+/// Generic over its arithmetic ([`TaylorNum`]): [`TaylorForm`] with intervals (certified),
+/// [`FloatTaylor`] its floating-point twin (coefficient midpoints, to guide).
 #[derive(Debug, Clone)]
-pub struct TaylorForm {
+pub struct TaylorFormOf<T> {
     /// `(alpha, gamma, c_beta * binom(beta, alpha))` with `beta = alpha + gamma`:
     /// `q_alpha = sum c_beta binom(beta, alpha) m^gamma`.
-    pairs: Vec<(u8, u8, Interval)>,
+    pairs: Vec<(u8, u8, T)>,
     /// `M_k` (rounded up) for k = 4..=6; zero where absent.
     m_high: [f64; 7],
     /// Degree of the cubic part actually present (<= 3).
     deg: usize,
 }
 
-/// A [`TaylorForm`] expanded at a box: `p(m + h) = sum_{|a|<=3} q_a h^a + remainder`.
+/// The Taylor form with interval arithmetic: every enclosure is certified.
+pub type TaylorForm = TaylorFormOf<Interval>;
+/// The floating-point twin of a [`TaylorForm`] (guidance only).
+pub type FloatTaylor = TaylorFormOf<Fi>;
+/// [`ExpansionOf`] with intervals.
+pub type Expansion = ExpansionOf<Interval>;
+/// [`ExpansionOf`] in floating point (guidance only).
+pub type FloatExpansion = ExpansionOf<Fi>;
+/// [`MonomialsOf`] with intervals.
+pub type Monomials = MonomialsOf<Interval>;
+/// [`MonomialsOf`] in floating point (guidance only).
+pub type FloatMonomials = MonomialsOf<Fi>;
+
+/// The arithmetic of the Taylor form: intervals (outward rounding, certified), or their
+/// floating-point twin [`Fi`] (the same formulas rounded to nearest, to guide).
+pub trait TaylorNum: Copy + std::fmt::Debug {
+    fn num(x: f64) -> Self;
+    /// `[-r, r]`.
+    fn sym(r: f64) -> Self;
+    fn plus(self, o: Self) -> Self;
+    fn times(self, o: Self) -> Self;
+    fn square(self) -> Self;
+    /// The upper end.
+    fn upper(self) -> f64;
+}
+
+impl TaylorNum for Interval {
+    fn num(x: f64) -> Self {
+        pt(x)
+    }
+    fn sym(r: f64) -> Self {
+        iv(-r, r)
+    }
+    fn plus(self, o: Self) -> Self {
+        self + o
+    }
+    fn times(self, o: Self) -> Self {
+        self * o
+    }
+    fn square(self) -> Self {
+        self.sqr()
+    }
+    fn upper(self) -> f64 {
+        self.sup()
+    }
+}
+
+impl TaylorNum for Fi {
+    fn num(x: f64) -> Self {
+        Fi::point(x)
+    }
+    fn sym(r: f64) -> Self {
+        Fi::sym(r)
+    }
+    fn plus(self, o: Self) -> Self {
+        self.add(o)
+    }
+    fn times(self, o: Self) -> Self {
+        self.mul(o)
+    }
+    fn square(self) -> Self {
+        self.sqr()
+    }
+    fn upper(self) -> f64 {
+        self.hi
+    }
+}
+
+/// A [`TaylorFormOf`] expanded at a box: `p(m + h) = sum_{|a|<=3} q_a h^a + remainder`.
 #[derive(Debug, Clone)]
-pub struct Expansion {
-    q: [Interval; N3],
-    h: [Interval; N3],
+pub struct ExpansionOf<T> {
+    q: [T; N3],
+    h: [T; N3],
     /// Remainder bounds on the box: value, gradient, Hessian.
     rem_box: [f64; 3],
     /// Remainder bounds at the centre point: value, gradient.
     rem_centre: [f64; 2],
 }
 
-fn rem_bounds(m_high: &[f64; 7], x: f64) -> [f64; 3] {
-    // Rigorous: every product below is rounded up with intervals.
-    let xi = pt(x);
-    let mut r = [pt(0.0); 3];
+fn rem_bounds<T: TaylorNum>(m_high: &[f64; 7], x: f64) -> [f64; 3] {
+    // Rigorous with intervals: every product below is rounded up.
+    let xi = T::num(x);
+    let mut r = [T::num(0.0); 3];
     for k in 4..=6 {
         if m_high[k] == 0.0 {
             continue;
         }
-        let mk = pt(m_high[k]);
-        let kf = pt(k as f64);
-        let xk2 = xi.powi_up(k - 2);
-        r[2] += mk * kf * pt((k - 1) as f64) * xk2;
-        r[1] += mk * kf * xk2 * xi;
-        r[0] += mk * xk2 * xi * xi;
+        let mk = T::num(m_high[k]);
+        let kf = T::num(k as f64);
+        let xk2 = powi_up(xi, k - 2);
+        r[2] = r[2].plus(mk.times(kf).times(T::num((k - 1) as f64)).times(xk2));
+        r[1] = r[1].plus(mk.times(kf).times(xk2).times(xi));
+        r[0] = r[0].plus(mk.times(xk2).times(xi).times(xi));
     }
-    [r[0].sup(), r[1].sup(), r[2].sup()]
+    [r[0].upper(), r[1].upper(), r[2].upper()]
 }
 
-trait PowUp {
-    fn powi_up(self, n: usize) -> Interval;
+fn powi_up<T: TaylorNum>(x: T, n: usize) -> T {
+    let mut p = T::num(1.0);
+    for _ in 0..n {
+        p = p.times(x);
+    }
+    p
 }
-impl PowUp for Interval {
-    fn powi_up(self, n: usize) -> Interval {
-        let mut p = pt(1.0);
-        for _ in 0..n {
-            p *= self;
+
+impl<T: TaylorNum> TaylorFormOf<T> {
+    /// Expand on the box `m + [-r, r]` (`r` must make the box contain the true box).
+    pub fn expand(&self, m: [f64; 3], r: [f64; 3]) -> ExpansionOf<T> {
+        self.expand_with(&MonomialsOf::new(m, r))
+    }
+
+    /// Expand on the box of `mo` (the monomials of its centre and of its half-widths,
+    /// shared by every polynomial expanded on the same box).
+    pub fn expand_with(&self, mo: &MonomialsOf<T>) -> ExpansionOf<T> {
+        let mut q = [T::num(0.0); N3];
+        for &(a, g, c) in &self.pairs {
+            q[a as usize] = q[a as usize].plus(c.times(mo.mp[g as usize]));
         }
-        p
+        let rb = rem_bounds::<T>(&self.m_high, mo.xbox);
+        let rc = rem_bounds::<T>(&self.m_high, mo.xc);
+        ExpansionOf {
+            q,
+            h: mo.h,
+            rem_box: rb,
+            rem_centre: [rc[0], rc[1]],
+        }
+    }
+
+    /// Degree of the cubic part.
+    pub fn degree(&self) -> usize {
+        self.deg
+    }
+}
+
+impl FloatTaylor {
+    pub fn new(tf: &TaylorForm) -> FloatTaylor {
+        TaylorFormOf {
+            pairs: tf
+                .pairs
+                .iter()
+                .map(|&(a, g, c)| (a, g, Fi::point(c.mid())))
+                .collect(),
+            m_high: tf.m_high,
+            deg: tf.deg,
+        }
     }
 }
 
@@ -460,33 +569,6 @@ impl TaylorForm {
             m_high[k] = sums[k].sup();
         }
         TaylorForm { pairs, m_high, deg }
-    }
-
-    /// Expand on the box `m + [-r, r]` (`r` must make the box contain the true box).
-    pub fn expand(&self, m: [f64; 3], r: [f64; 3]) -> Expansion {
-        self.expand_with(&Monomials::new(m, r))
-    }
-
-    /// Expand on the box of `mo` (the monomials of its centre and of its half-widths,
-    /// shared by every polynomial expanded on the same box).
-    pub fn expand_with(&self, mo: &Monomials) -> Expansion {
-        let mut q = [pt(0.0); N3];
-        for &(a, g, c) in &self.pairs {
-            q[a as usize] += c * mo.mp[g as usize];
-        }
-        let rb = rem_bounds(&self.m_high, mo.xbox);
-        let rc = rem_bounds(&self.m_high, mo.xc);
-        Expansion {
-            q,
-            h: mo.h,
-            rem_box: rb,
-            rem_centre: [rc[0], rc[1]],
-        }
-    }
-
-    /// Degree of the cubic part.
-    pub fn degree(&self) -> usize {
-        self.deg
     }
 
     /// A proven zero-free neighbourhood of the box `B = m + [-r, r]` of `mo`, from the
@@ -550,7 +632,7 @@ impl TaylorForm {
             }
             let rr = [0, 1, 2].map(|l| (pt(r[l]) + pt(delta)).sup());
             let big = Monomials::new(mo.m, rr);
-            let rem = rem_bounds(&self.m_high, big.xbox)[0];
+            let rem = rem_bounds::<Interval>(&self.m_high, big.xbox)[0];
             let mut bound = lin_box_i + gnorm_i * pt(delta) + pt(rem);
             for &(n, _) in &high {
                 bound += pt(ex.q[n].mag()) * pt(big.h[n].mag());
@@ -564,27 +646,19 @@ impl TaylorForm {
     }
 }
 
-/// The monomials of a box `m + [-r, r]` shared by every expansion on it: `m^g` and the
-/// ranges of `h^a` on `[-r, r]` (even powers via `sqr`, non-negative), `|a| <= 3`.
-#[derive(Debug, Clone)]
-pub struct Monomials {
-    m: [f64; 3],
-    r: [f64; 3],
-    mp: [Interval; N3],
-    h: [Interval; N3],
-    xbox: f64,
-    xc: f64,
-}
-
-impl Monomials {
-    pub fn new(m: [f64; 3], r: [f64; 3]) -> Monomials {
+/// How each monomial `x^a` of degree 1..=3 is built from a lower one (index `n` of
+/// [`exponents`]; entry 0 unused): `x^a = x^lower * x_l` with `lower` = `(ln, l)`, and, when
+/// `x_l` divides `x^lower` too, the index `Some(k)` of `x^a / x_l^2`, so that the range of
+/// `h^a` is built with the non-negative range of `h_l^2`.
+fn recipes() -> &'static [(usize, usize, Option<usize>); N3] {
+    use std::sync::OnceLock;
+    static R: OnceLock<[(usize, usize, Option<usize>); N3]> = OnceLock::new();
+    R.get_or_init(|| {
         let e = exponents();
-        let mi = [pt(m[0]), pt(m[1]), pt(m[2])];
-        let mut mp = [pt(1.0); N3];
-        let mut h = [pt(1.0); N3];
-        let hr = [iv(-r[0], r[0]), iv(-r[1], r[1]), iv(-r[2], r[2])];
-        let hr2 = [hr[0].sqr(), hr[1].sqr(), hr[2].sqr()];
-        for n in 1..N3 {
+        std::array::from_fn(|n| {
+            if n == 0 {
+                return (0, 0, None);
+            }
             let ex = e[n];
             // build from a lower monomial: divide out one variable
             let l = if ex[0] > 0 {
@@ -597,20 +671,47 @@ impl Monomials {
             let mut lower = ex;
             lower[l] -= 1;
             let ln = monomial_index(lower[0], lower[1], lower[2]);
-            mp[n] = mp[ln] * mi[l];
-            h[n] = if lower[l] >= 1 {
+            let l2 = (lower[l] >= 1).then(|| {
                 let mut l2 = lower;
                 l2[l] -= 1;
-                h[monomial_index(l2[0], l2[1], l2[2])] * hr2[l]
-            } else {
-                h[ln] * hr[l]
+                monomial_index(l2[0], l2[1], l2[2])
+            });
+            (ln, l, l2)
+        })
+    })
+}
+
+/// The monomials of a box `m + [-r, r]` shared by every expansion on it: `m^g` and the
+/// ranges of `h^a` on `[-r, r]` (even powers via `sqr`, non-negative), `|a| <= 3`.
+#[derive(Debug, Clone)]
+pub struct MonomialsOf<T> {
+    m: [f64; 3],
+    r: [f64; 3],
+    mp: [T; N3],
+    h: [T; N3],
+    xbox: f64,
+    xc: f64,
+}
+
+impl<T: TaylorNum> MonomialsOf<T> {
+    pub fn new(m: [f64; 3], r: [f64; 3]) -> MonomialsOf<T> {
+        let mi = [T::num(m[0]), T::num(m[1]), T::num(m[2])];
+        let mut mp = [T::num(1.0); N3];
+        let mut h = [T::num(1.0); N3];
+        let hr = [T::sym(r[0]), T::sym(r[1]), T::sym(r[2])];
+        let hr2 = [hr[0].square(), hr[1].square(), hr[2].square()];
+        for (n, &(ln, l, l2)) in recipes().iter().enumerate().skip(1) {
+            mp[n] = mp[ln].times(mi[l]);
+            h[n] = match l2 {
+                Some(k) => h[k].times(hr2[l]),
+                None => h[ln].times(hr[l]),
             };
         }
         let xbox = (0..3)
-            .map(|l| (pt(m[l].abs()) + pt(r[l])).sup())
+            .map(|l| T::num(m[l].abs()).plus(T::num(r[l])).upper())
             .fold(0.0, f64::max);
         let xc = m.iter().map(|v| v.abs()).fold(0.0, f64::max);
-        Monomials {
+        MonomialsOf {
             m,
             r,
             mp,
@@ -621,31 +722,31 @@ impl Monomials {
     }
 }
 
-impl Expansion {
+impl<T: TaylorNum> ExpansionOf<T> {
     /// Enclosure of `p(m)`.
-    pub fn value_at_centre(&self) -> Interval {
-        self.q[0] + iv(-self.rem_centre[0], self.rem_centre[0])
+    pub fn value_at_centre(&self) -> T {
+        self.q[0].plus(T::sym(self.rem_centre[0]))
     }
 
     /// Enclosure of `grad p(m)`.
-    pub fn grad_at_centre(&self) -> [Interval; 3] {
-        let r = iv(-self.rem_centre[1], self.rem_centre[1]);
-        [self.q[1] + r, self.q[2] + r, self.q[3] + r]
+    pub fn grad_at_centre(&self) -> [T; 3] {
+        let r = T::sym(self.rem_centre[1]);
+        [self.q[1].plus(r), self.q[2].plus(r), self.q[3].plus(r)]
     }
 
     /// Enclosure of `p` on the box.
-    pub fn range(&self) -> Interval {
+    pub fn range(&self) -> T {
         let mut s = self.q[0];
         for n in 1..N3 {
-            s += self.q[n] * self.h[n];
+            s = s.plus(self.q[n].times(self.h[n]));
         }
-        s + iv(-self.rem_box[0], self.rem_box[0])
+        s.plus(T::sym(self.rem_box[0]))
     }
 
     /// Enclosure of `grad p` on the box.
-    pub fn grad_range(&self) -> [Interval; 3] {
+    pub fn grad_range(&self) -> [T; 3] {
         let e = exponents();
-        let r = iv(-self.rem_box[1], self.rem_box[1]);
+        let r = T::sym(self.rem_box[1]);
         let mut g = [r; 3];
         for n in 1..N3 {
             let ex = e[n];
@@ -656,9 +757,9 @@ impl Expansion {
                     let f = if ex[l] == 1 {
                         self.q[n]
                     } else {
-                        self.q[n] * pt(ex[l] as f64)
+                        self.q[n].times(T::num(ex[l] as f64))
                     };
-                    g[l] += f * self.h[monomial_index(d[0], d[1], d[2])];
+                    g[l] = g[l].plus(f.times(self.h[monomial_index(d[0], d[1], d[2])]));
                 }
             }
         }
@@ -666,9 +767,9 @@ impl Expansion {
     }
 
     /// Enclosure of the Hessian on the box.
-    pub fn hess_range(&self) -> [[Interval; 3]; 3] {
+    pub fn hess_range(&self) -> [[T; 3]; 3] {
         let e = exponents();
-        let r = iv(-self.rem_box[2], self.rem_box[2]);
+        let r = T::sym(self.rem_box[2]);
         let mut hs = [[r; 3]; 3];
         for n in 4..N3 {
             let ex = e[n];
@@ -684,7 +785,11 @@ impl Expansion {
                     }
                     let f = (ex[l] * d[k]) as f64;
                     d[k] -= 1;
-                    hs[l][k] += self.q[n] * pt(f) * self.h[monomial_index(d[0], d[1], d[2])];
+                    hs[l][k] = hs[l][k].plus(
+                        self.q[n]
+                            .times(T::num(f))
+                            .times(self.h[monomial_index(d[0], d[1], d[2])]),
+                    );
                 }
             }
         }
@@ -1066,134 +1171,5 @@ impl Fi {
     pub fn surely_contains_zero(self, rel: f64) -> bool {
         let mag = self.lo.abs().max(self.hi.abs());
         self.lo < -rel * mag && self.hi > rel * mag
-    }
-}
-
-/// Floating-point twin of a [`TaylorForm`] (coefficient midpoints) and of its
-/// [`Expansion`]s: the same formulas rounded to nearest, to predict the interval enclosures
-/// on a box (guidance only).
-#[derive(Debug, Clone)]
-pub struct FloatTaylor {
-    pairs: Vec<(u8, u8, f64)>,
-    m_high: [f64; 7],
-}
-
-/// The float twin of [`Monomials`].
-#[derive(Debug, Clone)]
-pub struct FloatMonomials {
-    mp: [f64; N3],
-    h: [Fi; N3],
-    xbox: f64,
-    xc: f64,
-}
-
-impl FloatMonomials {
-    pub fn new(m: [f64; 3], r: [f64; 3]) -> FloatMonomials {
-        let e = exponents();
-        let mut mp = [1.0; N3];
-        let mut h = [Fi::point(1.0); N3];
-        let hr = [Fi::sym(r[0]), Fi::sym(r[1]), Fi::sym(r[2])];
-        let hr2 = [hr[0].sqr(), hr[1].sqr(), hr[2].sqr()];
-        for n in 1..N3 {
-            let ex = e[n];
-            let l = if ex[0] > 0 {
-                0
-            } else if ex[1] > 0 {
-                1
-            } else {
-                2
-            };
-            let mut lower = ex;
-            lower[l] -= 1;
-            let ln = monomial_index(lower[0], lower[1], lower[2]);
-            mp[n] = mp[ln] * m[l];
-            h[n] = if lower[l] >= 1 {
-                let mut l2 = lower;
-                l2[l] -= 1;
-                h[monomial_index(l2[0], l2[1], l2[2])].mul(hr2[l])
-            } else {
-                h[ln].mul(hr[l])
-            };
-        }
-        let xbox = (0..3).map(|l| m[l].abs() + r[l]).fold(0.0, f64::max);
-        let xc = m.iter().map(|v| v.abs()).fold(0.0, f64::max);
-        FloatMonomials { mp, h, xbox, xc }
-    }
-}
-
-/// The float twin of an [`Expansion`].
-#[derive(Debug, Clone)]
-pub struct FloatExpansion {
-    q: [f64; N3],
-    h: [Fi; N3],
-    rem_box: [f64; 3],
-    rem_centre: [f64; 2],
-}
-
-fn rem_bounds_float(m_high: &[f64; 7], x: f64) -> [f64; 3] {
-    let mut r = [0.0; 3];
-    for (k, &mk) in m_high.iter().enumerate().skip(4) {
-        if mk == 0.0 {
-            continue;
-        }
-        let kf = k as f64;
-        let xk2 = x.powi(k as i32 - 2);
-        r[2] += mk * kf * (kf - 1.0) * xk2;
-        r[1] += mk * kf * xk2 * x;
-        r[0] += mk * xk2 * x * x;
-    }
-    r
-}
-
-impl FloatTaylor {
-    pub fn new(tf: &TaylorForm) -> FloatTaylor {
-        FloatTaylor {
-            pairs: tf.pairs.iter().map(|&(a, g, c)| (a, g, c.mid())).collect(),
-            m_high: tf.m_high,
-        }
-    }
-
-    pub fn expand_with(&self, mo: &FloatMonomials) -> FloatExpansion {
-        let mut q = [0.0; N3];
-        for &(a, g, c) in &self.pairs {
-            q[a as usize] += c * mo.mp[g as usize];
-        }
-        let rb = rem_bounds_float(&self.m_high, mo.xbox);
-        let rc = rem_bounds_float(&self.m_high, mo.xc);
-        FloatExpansion {
-            q,
-            h: mo.h,
-            rem_box: rb,
-            rem_centre: [rc[0], rc[1]],
-        }
-    }
-}
-
-impl FloatExpansion {
-    pub fn value_at_centre(&self) -> Fi {
-        Fi::point(self.q[0]).add(Fi::sym(self.rem_centre[0]))
-    }
-    pub fn range(&self) -> Fi {
-        let mut s = Fi::point(self.q[0]);
-        for n in 1..N3 {
-            s = s.add(self.h[n].scale(self.q[n]));
-        }
-        s.add(Fi::sym(self.rem_box[0]))
-    }
-    pub fn grad_range(&self) -> [Fi; 3] {
-        let e = exponents();
-        let mut g = [Fi::sym(self.rem_box[1]); 3];
-        for n in 1..N3 {
-            let ex = e[n];
-            for l in 0..3 {
-                if ex[l] > 0 {
-                    let mut d = ex;
-                    d[l] -= 1;
-                    let f = self.q[n] * ex[l] as f64;
-                    g[l] = g[l].add(self.h[monomial_index(d[0], d[1], d[2])].scale(f));
-                }
-            }
-        }
-        g
     }
 }
