@@ -441,9 +441,9 @@ impl<F: Field3> ZeroSetDistance<F> {
         });
         let g = f.grad;
         let cr = [
-            x[1].mul(g[2]).sub(x[2].mul(g[1])),
-            x[2].mul(g[0]).sub(x[0].mul(g[2])),
-            x[0].mul(g[1]).sub(x[1].mul(g[0])),
+            x[1] * g[2] - x[2] * g[1],
+            x[2] * g[0] - x[0] * g[2],
+            x[0] * g[1] - x[1] * g[0],
         ];
         cr.iter().all(|c| c.surely_contains_zero(PREDICT_MARGIN))
     }

@@ -258,8 +258,15 @@ fn norm_and_unit(v: &[Interval; 3]) -> (Interval, [Interval; 3]) {
 
 /// The float twin of [`norm_and_unit`]; `None` when the norm may vanish.
 fn norm_and_unit_float(v: [Fi; 3]) -> Option<(Fi, [Fi; 3])> {
-    let rho = v[0].sqr().add(v[1].sqr()).add(v[2].sqr()).sqrt();
-    Some((rho, [v[0].div(rho)?, v[1].div(rho)?, v[2].div(rho)?]))
+    let rho = (v[0].sqr() + v[1].sqr() + v[2].sqr()).sqrt();
+    Some((
+        rho,
+        [
+            v[0].checked_div(rho)?,
+            v[1].checked_div(rho)?,
+            v[2].checked_div(rho)?,
+        ],
+    ))
 }
 
 impl<'a> NormWeighted<'a> {
@@ -326,21 +333,18 @@ impl<'a> Field3 for NormWeighted<'a> {
         let mo = FloatMonomials::new(m, r);
         let (ep, eq) = (self.p.ft.expand_with(&mo), self.q.ft.expand_with(&mo));
         let (rho, u) = norm_and_unit_float(std::array::from_fn(|l| {
-            Fi::point(m[l] + self.e_mid[l]).add(Fi::sym(r[l]))
+            Fi::point(m[l] + self.e_mid[l]) + Fi::sym(r[l])
         }))?;
         let (rho_c, _) =
             norm_and_unit_float(std::array::from_fn(|l| Fi::point(m[l] + self.e_mid[l])))?;
         let s = self.s_mid;
         let pv: Fi = ep.range();
-        let natural = rho.mul(pv).sub(eq.range().scale(s));
+        let natural = rho * pv - eq.range().scale(s);
         let (pg, qg) = (ep.grad_range(), eq.grad_range());
-        let grad: [Fi; 3] =
-            std::array::from_fn(|l| u[l].mul(pv).add(rho.mul(pg[l])).sub(qg[l].scale(s)));
-        let mut mv = rho_c
-            .mul(ep.value_at_centre())
-            .sub(eq.value_at_centre().scale(s));
+        let grad: [Fi; 3] = std::array::from_fn(|l| u[l] * pv + rho * pg[l] - qg[l].scale(s));
+        let mut mv = rho_c * ep.value_at_centre() - eq.value_at_centre().scale(s);
         for l in 0..3 {
-            mv = mv.add(grad[l].mul(Fi::sym(r[l])));
+            mv = mv + grad[l] * Fi::sym(r[l]);
         }
         Some(Prediction {
             range: natural.intersection(mv).unwrap_or(natural),

@@ -443,10 +443,10 @@ impl TaylorNum for Fi {
         Fi::sym(r)
     }
     fn plus(self, o: Self) -> Self {
-        self.add(o)
+        self + o
     }
     fn times(self, o: Self) -> Self {
-        self.mul(o)
+        self * o
     }
     fn square(self) -> Self {
         self.sqr()
@@ -1081,30 +1081,6 @@ impl Fi {
     pub fn sym(r: f64) -> Fi {
         Fi { lo: -r, hi: r }
     }
-    pub fn add(self, o: Fi) -> Fi {
-        Fi {
-            lo: self.lo + o.lo,
-            hi: self.hi + o.hi,
-        }
-    }
-    pub fn sub(self, o: Fi) -> Fi {
-        Fi {
-            lo: self.lo - o.hi,
-            hi: self.hi - o.lo,
-        }
-    }
-    pub fn mul(self, o: Fi) -> Fi {
-        let (a, b, c, d) = (
-            self.lo * o.lo,
-            self.lo * o.hi,
-            self.hi * o.lo,
-            self.hi * o.hi,
-        );
-        Fi {
-            lo: a.min(b).min(c.min(d)),
-            hi: a.max(b).max(c.max(d)),
-        }
-    }
     /// `s * self` for a double `s`.
     pub fn scale(self, s: f64) -> Fi {
         if s >= 0.0 {
@@ -1120,7 +1096,7 @@ impl Fi {
         }
     }
     /// `self / o`; `None` when `o` may vanish.
-    pub fn div(self, o: Fi) -> Option<Fi> {
+    pub fn checked_div(self, o: Fi) -> Option<Fi> {
         if o.lo > 0.0 || o.hi < 0.0 {
             let (a, b, c, d) = (
                 self.lo / o.lo,
@@ -1171,5 +1147,41 @@ impl Fi {
     pub fn surely_contains_zero(self, rel: f64) -> bool {
         let mag = self.lo.abs().max(self.hi.abs());
         self.lo < -rel * mag && self.hi > rel * mag
+    }
+}
+
+impl std::ops::Add for Fi {
+    type Output = Fi;
+    fn add(self, o: Fi) -> Fi {
+        Fi {
+            lo: self.lo + o.lo,
+            hi: self.hi + o.hi,
+        }
+    }
+}
+
+impl std::ops::Sub for Fi {
+    type Output = Fi;
+    fn sub(self, o: Fi) -> Fi {
+        Fi {
+            lo: self.lo - o.hi,
+            hi: self.hi - o.lo,
+        }
+    }
+}
+
+impl std::ops::Mul for Fi {
+    type Output = Fi;
+    fn mul(self, o: Fi) -> Fi {
+        let (a, b, c, d) = (
+            self.lo * o.lo,
+            self.lo * o.hi,
+            self.hi * o.lo,
+            self.hi * o.hi,
+        );
+        Fi {
+            lo: a.min(b).min(c.min(d)),
+            hi: a.max(b).max(c.max(d)),
+        }
     }
 }
