@@ -403,12 +403,12 @@ pub type FloatMonomials = MonomialsOf<Fi>;
 
 /// The arithmetic of the Taylor form: intervals (outward rounding, certified), or their
 /// floating-point twin [`Fi`] (the same formulas rounded to nearest, to guide).
-pub trait TaylorNum: Copy + std::fmt::Debug {
+pub trait TaylorNum:
+    Copy + std::fmt::Debug + std::ops::Add<Output = Self> + std::ops::Mul<Output = Self>
+{
     fn num(x: f64) -> Self;
     /// `[-r, r]`.
     fn sym(r: f64) -> Self;
-    fn plus(self, o: Self) -> Self;
-    fn times(self, o: Self) -> Self;
     fn square(self) -> Self;
     /// The upper end.
     fn upper(self) -> f64;
@@ -420,12 +420,6 @@ impl TaylorNum for Interval {
     }
     fn sym(r: f64) -> Self {
         iv(-r, r)
-    }
-    fn plus(self, o: Self) -> Self {
-        self + o
-    }
-    fn times(self, o: Self) -> Self {
-        self * o
     }
     fn square(self) -> Self {
         self.sqr()
@@ -441,12 +435,6 @@ impl TaylorNum for Fi {
     }
     fn sym(r: f64) -> Self {
         Fi::sym(r)
-    }
-    fn plus(self, o: Self) -> Self {
-        self + o
-    }
-    fn times(self, o: Self) -> Self {
-        self * o
     }
     fn square(self) -> Self {
         self.sqr()
@@ -478,9 +466,9 @@ fn rem_bounds<T: TaylorNum>(m_high: &[f64; 7], x: f64) -> [f64; 3] {
         let mk = T::num(m_high[k]);
         let kf = T::num(k as f64);
         let xk2 = powi_up(xi, k - 2);
-        r[2] = r[2].plus(mk.times(kf).times(T::num((k - 1) as f64)).times(xk2));
-        r[1] = r[1].plus(mk.times(kf).times(xk2).times(xi));
-        r[0] = r[0].plus(mk.times(xk2).times(xi).times(xi));
+        r[2] = r[2] + mk * kf * T::num((k - 1) as f64) * xk2;
+        r[1] = r[1] + mk * kf * xk2 * xi;
+        r[0] = r[0] + mk * xk2 * xi * xi;
     }
     [r[0].upper(), r[1].upper(), r[2].upper()]
 }
@@ -488,7 +476,7 @@ fn rem_bounds<T: TaylorNum>(m_high: &[f64; 7], x: f64) -> [f64; 3] {
 fn powi_up<T: TaylorNum>(x: T, n: usize) -> T {
     let mut p = T::num(1.0);
     for _ in 0..n {
-        p = p.times(x);
+        p = p * x;
     }
     p
 }
@@ -504,7 +492,7 @@ impl<T: TaylorNum> TaylorFormOf<T> {
     pub fn expand_with(&self, mo: &MonomialsOf<T>) -> ExpansionOf<T> {
         let mut q = [T::num(0.0); N3];
         for &(a, g, c) in &self.pairs {
-            q[a as usize] = q[a as usize].plus(c.times(mo.mp[g as usize]));
+            q[a as usize] = q[a as usize] + c * mo.mp[g as usize];
         }
         let rb = rem_bounds::<T>(&self.m_high, mo.xbox);
         let rc = rem_bounds::<T>(&self.m_high, mo.xc);
@@ -701,14 +689,14 @@ impl<T: TaylorNum> MonomialsOf<T> {
         let hr = [T::sym(r[0]), T::sym(r[1]), T::sym(r[2])];
         let hr2 = [hr[0].square(), hr[1].square(), hr[2].square()];
         for (n, &(ln, l, l2)) in recipes().iter().enumerate().skip(1) {
-            mp[n] = mp[ln].times(mi[l]);
+            mp[n] = mp[ln] * mi[l];
             h[n] = match l2 {
-                Some(k) => h[k].times(hr2[l]),
-                None => h[ln].times(hr[l]),
+                Some(k) => h[k] * hr2[l],
+                None => h[ln] * hr[l],
             };
         }
         let xbox = (0..3)
-            .map(|l| T::num(m[l].abs()).plus(T::num(r[l])).upper())
+            .map(|l| (T::num(m[l].abs()) + T::num(r[l])).upper())
             .fold(0.0, f64::max);
         let xc = m.iter().map(|v| v.abs()).fold(0.0, f64::max);
         MonomialsOf {
@@ -725,22 +713,22 @@ impl<T: TaylorNum> MonomialsOf<T> {
 impl<T: TaylorNum> ExpansionOf<T> {
     /// Enclosure of `p(m)`.
     pub fn value_at_centre(&self) -> T {
-        self.q[0].plus(T::sym(self.rem_centre[0]))
+        self.q[0] + T::sym(self.rem_centre[0])
     }
 
     /// Enclosure of `grad p(m)`.
     pub fn grad_at_centre(&self) -> [T; 3] {
         let r = T::sym(self.rem_centre[1]);
-        [self.q[1].plus(r), self.q[2].plus(r), self.q[3].plus(r)]
+        [self.q[1] + r, self.q[2] + r, self.q[3] + r]
     }
 
     /// Enclosure of `p` on the box.
     pub fn range(&self) -> T {
         let mut s = self.q[0];
         for n in 1..N3 {
-            s = s.plus(self.q[n].times(self.h[n]));
+            s = s + self.q[n] * self.h[n];
         }
-        s.plus(T::sym(self.rem_box[0]))
+        s + T::sym(self.rem_box[0])
     }
 
     /// Enclosure of `grad p` on the box.
@@ -757,9 +745,9 @@ impl<T: TaylorNum> ExpansionOf<T> {
                     let f = if ex[l] == 1 {
                         self.q[n]
                     } else {
-                        self.q[n].times(T::num(ex[l] as f64))
+                        self.q[n] * T::num(ex[l] as f64)
                     };
-                    g[l] = g[l].plus(f.times(self.h[monomial_index(d[0], d[1], d[2])]));
+                    g[l] = g[l] + f * self.h[monomial_index(d[0], d[1], d[2])];
                 }
             }
         }
@@ -785,11 +773,8 @@ impl<T: TaylorNum> ExpansionOf<T> {
                     }
                     let f = (ex[l] * d[k]) as f64;
                     d[k] -= 1;
-                    hs[l][k] = hs[l][k].plus(
-                        self.q[n]
-                            .times(T::num(f))
-                            .times(self.h[monomial_index(d[0], d[1], d[2])]),
-                    );
+                    hs[l][k] =
+                        hs[l][k] + self.q[n] * T::num(f) * self.h[monomial_index(d[0], d[1], d[2])];
                 }
             }
         }
