@@ -17,6 +17,21 @@ pub enum GaussFailure {
     PivotContainsZero { step: usize },
 }
 
+/// The pivot row of step `k`: the row `r >= k` with the largest magnitude of `a[r][k]` (a
+/// heuristic; any choice keeps the enclosure valid).
+fn pivot_row<const N: usize>(a: &[[Interval; N]; N], k: usize) -> usize {
+    let mut p = k;
+    let mut best = -1.0;
+    for r in k..N {
+        let m = a[r][k].mag();
+        if m > best {
+            best = m;
+            p = r;
+        }
+    }
+    p
+}
+
 /// Solve `A x = b` for an `N x N` interval matrix (row-major). Returns the enclosure of
 /// `x` and the proven sign of `det A`.
 pub fn gauss_solve<const N: usize>(
@@ -25,17 +40,7 @@ pub fn gauss_solve<const N: usize>(
 ) -> Result<([Interval; N], i8), GaussFailure> {
     let mut sign: i8 = 1;
     for k in 0..N {
-        // Pivot: the row with the largest magnitude of the midpoint (a heuristic; any
-        // choice keeps the enclosure valid).
-        let mut p = k;
-        let mut best = -1.0;
-        for r in k..N {
-            let m = a[r][k].mag();
-            if m > best {
-                best = m;
-                p = r;
-            }
-        }
+        let p = pivot_row(&a, k);
         if p != k {
             a.swap(p, k);
             b.swap(p, k);
@@ -77,46 +82,109 @@ pub fn preconditioned_solve<const N: usize>(
     a: &[[Interval; N]; N],
     b: &[Interval; N],
 ) -> Result<[Interval; N], GaussFailure> {
-    let mid: Vec<Vec<f64>> = a
-        .iter()
-        .map(|r| r.iter().map(|x| x.mid()).collect())
-        .collect();
-    let c = float_inverse(&mid).ok_or(GaussFailure::PivotContainsZero { step: 0 })?;
-    let bm: Vec<f64> = b.iter().map(|x| x.mid()).collect();
-    let mut x0 = [0.0; N];
-    for i in 0..N {
-        x0[i] = (0..N).map(|j| c[i][j] * bm[j]).sum();
-    }
-    let mut r = [Interval::EMPTY; N];
-    for i in 0..N {
-        let mut s = b[i];
-        for j in 0..N {
-            s -= a[i][j] * super::pt(x0[j]);
+    Ok(Preconditioned::new(a)?.solve(b))
+}
+
+/// [`preconditioned_solve`] with one matrix and several right-hand sides: the preconditioner
+/// `C`, the product `C A` and its elimination (pivots and multipliers) are computed once, and
+/// [`Preconditioned::solve`] performs on each right-hand side the operations
+/// [`preconditioned_solve`] performs, in the same order (the same enclosures).
+pub struct Preconditioned<'a, const N: usize> {
+    a: &'a [[Interval; N]; N],
+    c: Vec<Vec<f64>>,
+    /// `C A` after elimination (its upper triangle is used).
+    u: [[Interval; N]; N],
+    /// The row swapped with row `k` at step `k`.
+    swap: [usize; N],
+    /// The multipliers `f[r][k]` of the elimination, `r > k`.
+    f: [[Interval; N]; N],
+}
+
+impl<'a, const N: usize> Preconditioned<'a, N> {
+    /// Precondition and eliminate; fails as [`gauss_solve`] on `C A` does (a pivot
+    /// containing 0), or when `mid A` is singular in floating point.
+    pub fn new(a: &'a [[Interval; N]; N]) -> Result<Self, GaussFailure> {
+        let mid: Vec<Vec<f64>> = a
+            .iter()
+            .map(|r| r.iter().map(|x| x.mid()).collect())
+            .collect();
+        let c = float_inverse(&mid).ok_or(GaussFailure::PivotContainsZero { step: 0 })?;
+        let mut u = [[Interval::EMPTY; N]; N];
+        for i in 0..N {
+            for j in 0..N {
+                let mut s = super::pt(0.0);
+                for l in 0..N {
+                    s += super::pt(c[i][l]) * a[l][j];
+                }
+                u[i][j] = s;
+            }
         }
-        r[i] = s;
+        // The elimination of `gauss_solve`, recording its row operations.
+        let mut swap = [0; N];
+        let mut f = [[Interval::EMPTY; N]; N];
+        for k in 0..N {
+            let p = pivot_row(&u, k);
+            swap[k] = p;
+            if p != k {
+                u.swap(p, k);
+            }
+            let piv = u[k][k];
+            if super::sign(piv).is_none() {
+                return Err(GaussFailure::PivotContainsZero { step: k });
+            }
+            for r in (k + 1)..N {
+                let fr = u[r][k] / piv;
+                for col in (k + 1)..N {
+                    u[r][col] -= fr * u[k][col];
+                }
+                f[r][k] = fr;
+            }
+        }
+        Ok(Preconditioned { a, c, u, swap, f })
     }
-    let mut ca = [[Interval::EMPTY; N]; N];
-    let mut cr = [Interval::EMPTY; N];
-    for i in 0..N {
-        for j in 0..N {
+
+    /// The enclosure of `A^{-1} b` (every solution for every real matrix in `A`).
+    pub fn solve(&self, b: &[Interval; N]) -> [Interval; N] {
+        let (a, c) = (self.a, &self.c);
+        let bm: Vec<f64> = b.iter().map(|x| x.mid()).collect();
+        let mut x0 = [0.0; N];
+        for i in 0..N {
+            x0[i] = (0..N).map(|j| c[i][j] * bm[j]).sum();
+        }
+        let mut r = [Interval::EMPTY; N];
+        for i in 0..N {
+            let mut s = b[i];
+            for j in 0..N {
+                s -= a[i][j] * super::pt(x0[j]);
+            }
+            r[i] = s;
+        }
+        let mut e = [Interval::EMPTY; N];
+        for i in 0..N {
             let mut s = super::pt(0.0);
             for l in 0..N {
-                s += super::pt(c[i][l]) * a[l][j];
+                s += super::pt(c[i][l]) * r[l];
             }
-            ca[i][j] = s;
+            e[i] = s;
         }
-        let mut s = super::pt(0.0);
-        for l in 0..N {
-            s += super::pt(c[i][l]) * r[l];
+        for k in 0..N {
+            if self.swap[k] != k {
+                e.swap(self.swap[k], k);
+            }
+            for rr in (k + 1)..N {
+                e[rr] -= self.f[rr][k] * e[k];
+            }
         }
-        cr[i] = s;
+        let mut x = [Interval::EMPTY; N];
+        for k in (0..N).rev() {
+            let mut s = e[k];
+            for col in (k + 1)..N {
+                s -= self.u[k][col] * x[col];
+            }
+            x[k] = s / self.u[k][k];
+        }
+        std::array::from_fn(|i| super::pt(x0[i]) + x[i])
     }
-    let (e, _) = gauss_solve(ca, cr)?;
-    let mut x = [Interval::EMPTY; N];
-    for i in 0..N {
-        x[i] = super::pt(x0[i]) + e[i];
-    }
-    Ok(x)
 }
 
 /// Approximate inverse of a floating-point matrix (Gauss-Jordan, partial pivoting).
@@ -164,6 +232,45 @@ pub fn float_inverse(m: &[Vec<f64>]) -> Option<Vec<Vec<f64>>> {
 mod tests {
     use super::super::{iv, pt};
     use super::*;
+
+    /// One elimination, several right-hand sides: each solve encloses the solutions of
+    /// point systems sampled in the interval matrix and right-hand side.
+    #[test]
+    fn preconditioned_solves_share_one_elimination() {
+        let w = 1e-6;
+        let base = [
+            [4.0, 1.0, 0.5, 0.0],
+            [1.0, 3.0, 0.0, 0.2],
+            [0.0, 2.0, 5.0, 1.0],
+            [0.3, 0.0, 1.0, 2.0],
+        ];
+        let a: [[Interval; 4]; 4] =
+            std::array::from_fn(|i| std::array::from_fn(|j| iv(base[i][j] - w, base[i][j] + w)));
+        let s = Preconditioned::new(&a).unwrap();
+        for (k, rhs) in [[1.0, 2.0, 3.0, 4.0], [-1.0, 0.5, 0.0, 7.0]]
+            .iter()
+            .enumerate()
+        {
+            let b: [Interval; 4] = std::array::from_fn(|i| iv(rhs[i] - w, rhs[i] + w));
+            let x = s.solve(&b);
+            assert_eq!(x, preconditioned_solve(&a, &b).unwrap());
+            for t in 0..20 {
+                let z = |i: usize, j: usize| ((i * 7 + j * 3 + t + k) % 5) as f64 / 2.0 - 1.0;
+                let am: Vec<Vec<f64>> = (0..4)
+                    .map(|i| (0..4).map(|j| base[i][j] + w * z(i, j)).collect())
+                    .collect();
+                let inv = float_inverse(&am).unwrap();
+                for i in 0..4 {
+                    let xi: f64 = (0..4).map(|j| inv[i][j] * (rhs[j] + w * z(j, 4))).sum();
+                    assert!(
+                        x[i].inf() - 1e-12 <= xi && xi <= x[i].sup() + 1e-12,
+                        "{xi} {:?}",
+                        x[i]
+                    );
+                }
+            }
+        }
+    }
 
     #[test]
     fn solves_and_encloses() {

@@ -10,7 +10,9 @@
 //! with a limit `s`, multiplied out by `det M`).
 
 use crate::interval::{iv, pt, Interval};
-use crate::solve::poly::{Expansion, FloatPoly, Poly3, TaylorForm};
+use crate::solve::poly::{
+    Expansion, Fi, FloatMonomials, FloatPoly, FloatTaylor, Monomials, Poly3, TaylorForm,
+};
 
 /// Enclosures of a function on a box `m + [-r, r]`.
 pub trait LocalForm {
@@ -24,6 +26,18 @@ pub trait LocalForm {
     fn value_at_centre(&self) -> Interval;
     /// Enclosure of `grad f(m)`.
     fn grad_at_centre(&self) -> [Interval; 3];
+    /// `!self.range().contains(0.0)`, possibly computed with less work.
+    fn excludes_zero(&self) -> bool {
+        !self.range().contains(0.0)
+    }
+}
+
+/// A floating-point prediction of a [`LocalForm`]'s range and gradient range on a box (the
+/// same formulas rounded to nearest; guidance only).
+#[derive(Debug, Clone, Copy)]
+pub struct Prediction {
+    pub range: Fi,
+    pub grad: [Fi; 3],
 }
 
 /// A C^2 function of `d` in R^3 with rigorous enclosures.
@@ -37,6 +51,12 @@ pub trait Field3 {
     fn eval_float(&self, x: [f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]);
     /// Floating-point `t -> f(t u)` (guidance only).
     fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_>;
+    /// Floating-point prediction of `expand(m, r)`'s range and gradient range (guidance
+    /// only: a search may split a box the prediction says no interval test can decide);
+    /// `None` when there is none.
+    fn predict(&self, _m: [f64; 3], _r: [f64; 3]) -> Option<Prediction> {
+        None
+    }
 }
 
 impl<F: Field3 + ?Sized> Field3 for &F {
@@ -52,6 +72,9 @@ impl<F: Field3 + ?Sized> Field3 for &F {
     }
     fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_> {
         (**self).ray(u)
+    }
+    fn predict(&self, m: [f64; 3], r: [f64; 3]) -> Option<Prediction> {
+        (**self).predict(m, r)
     }
 }
 
@@ -79,14 +102,18 @@ pub struct PolyField<'a> {
     pub p: &'a Poly3,
     tf: TaylorForm,
     fp: FloatPoly,
+    ft: FloatTaylor,
 }
 
 impl<'a> PolyField<'a> {
     pub fn new(p: &'a Poly3) -> PolyField<'a> {
+        let tf = TaylorForm::new(p);
+        let ft = FloatTaylor::new(&tf);
         PolyField {
             p,
-            tf: TaylorForm::new(p),
+            tf,
             fp: FloatPoly::new(p),
+            ft,
         }
     }
 }
@@ -112,6 +139,13 @@ impl<'a> Field3 for PolyField<'a> {
     fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_> {
         let a = self.fp.along_ray(u);
         Box::new(move |t: f64| a.iter().rev().fold(0.0, |acc, c| acc * t + c))
+    }
+    fn predict(&self, m: [f64; 3], r: [f64; 3]) -> Option<Prediction> {
+        let ex = self.ft.expand_with(&FloatMonomials::new(m, r));
+        Some(Prediction {
+            range: ex.range(),
+            grad: ex.grad_range(),
+        })
     }
 }
 
@@ -157,11 +191,23 @@ pub struct NormWeightedLocal {
     grad: std::cell::OnceCell<[Interval; 3]>,
 }
 
+impl NormWeightedLocal {
+    /// The natural enclosure of `f` on the box.
+    fn natural(&self) -> Interval {
+        self.rho * self.ep.range() - self.s * self.eq.range()
+    }
+}
+
 impl LocalForm for NormWeightedLocal {
+    fn excludes_zero(&self) -> bool {
+        // `range` is the natural enclosure intersected with another: when the natural one
+        // excludes 0, so does `range`, and the gradient need not be computed.
+        !self.natural().contains(0.0) || !self.range().contains(0.0)
+    }
     fn range(&self) -> Interval {
         // Two enclosures of f on the box, both valid: the natural one and the mean-value
         // form f(m) + grad f(box) . (box - m).
-        let natural = self.rho * self.ep.range() - self.s * self.eq.range();
+        let natural = self.natural();
         let g = self.grad_range();
         let mut mv = self.value_at_centre();
         for l in 0..3 {
@@ -210,6 +256,19 @@ fn norm_and_unit(v: &[Interval; 3]) -> (Interval, [Interval; 3]) {
     (rho, [v[0] / rho, v[1] / rho, v[2] / rho])
 }
 
+/// The float twin of [`norm_and_unit`]; `None` when the norm may vanish.
+fn norm_and_unit_float(v: [Fi; 3]) -> Option<(Fi, [Fi; 3])> {
+    let rho = (v[0].sqr() + v[1].sqr() + v[2].sqr()).sqrt();
+    Some((
+        rho,
+        [
+            v[0].checked_div(rho)?,
+            v[1].checked_div(rho)?,
+            v[2].checked_div(rho)?,
+        ],
+    ))
+}
+
 impl<'a> NormWeighted<'a> {
     fn shifted(&self, d: &[Interval; 3]) -> [Interval; 3] {
         [d[0] + self.e[0], d[1] + self.e[1], d[2] + self.e[2]]
@@ -227,9 +286,11 @@ impl<'a> Field3 for NormWeighted<'a> {
         ];
         let (rho, u) = norm_and_unit(&self.shifted(&bx));
         let (rho_c, u_c) = norm_and_unit(&self.shifted(&[pt(m[0]), pt(m[1]), pt(m[2])]));
+        // One set of monomials for both polynomials (the same box).
+        let mo = Monomials::new(m, r);
         NormWeightedLocal {
-            ep: self.p.expand(m, r),
-            eq: self.q.expand(m, r),
+            ep: self.p.tf.expand_with(&mo),
+            eq: self.q.tf.expand_with(&mo),
             s: self.s,
             r,
             rho,
@@ -267,6 +328,30 @@ impl<'a> Field3 for NormWeighted<'a> {
         (rho * pv - s * qv, g, h)
     }
 
+    fn predict(&self, m: [f64; 3], r: [f64; 3]) -> Option<Prediction> {
+        // The formulas of `expand` and of `NormWeightedLocal::range`/`grad_range`, in floats.
+        let mo = FloatMonomials::new(m, r);
+        let (ep, eq) = (self.p.ft.expand_with(&mo), self.q.ft.expand_with(&mo));
+        let (rho, u) = norm_and_unit_float(std::array::from_fn(|l| {
+            Fi::point(m[l] + self.e_mid[l]) + Fi::sym(r[l])
+        }))?;
+        let (rho_c, _) =
+            norm_and_unit_float(std::array::from_fn(|l| Fi::point(m[l] + self.e_mid[l])))?;
+        let s = self.s_mid;
+        let pv: Fi = ep.range();
+        let natural = rho * pv - eq.range().scale(s);
+        let (pg, qg) = (ep.grad_range(), eq.grad_range());
+        let grad: [Fi; 3] = std::array::from_fn(|l| u[l] * pv + rho * pg[l] - qg[l].scale(s));
+        let mut mv = rho_c * ep.value_at_centre() - eq.value_at_centre().scale(s);
+        for l in 0..3 {
+            mv = mv + grad[l] * Fi::sym(r[l]);
+        }
+        Some(Prediction {
+            range: natural.intersection(mv).unwrap_or(natural),
+            grad,
+        })
+    }
+
     fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_> {
         let (a, b) = (self.p.fp.along_ray(u), self.q.fp.along_ray(u));
         let (e, s) = (self.e_mid, self.s_mid);
@@ -296,6 +381,38 @@ mod tests {
             *c = pt(((n * 3 % 7) as f64 - 3.0) * 0.2);
         }
         (p, q)
+    }
+
+    /// The floating-point predictions (guidance) agree with the interval enclosures they
+    /// stand for, to rounding, for both fields, on boxes near and far from the centre.
+    #[test]
+    fn predictions_agree_with_the_interval_enclosures() {
+        let (p, q) = sample_polys();
+        let nw = NormWeighted::new(&p, &q, [pt(0.4), pt(-1.1), pt(2.0)], pt(0.7));
+        let pf = PolyField::new(&p);
+        let close = |f: Fi, x: Interval| {
+            let scale = 1.0 + x.mag();
+            (f.lo - x.inf()).abs() <= 1e-12 * scale && (f.hi - x.sup()).abs() <= 1e-12 * scale
+        };
+        for (m, r) in [
+            ([0.2, -0.1, 0.3], [0.05, 0.08, 0.03]),
+            ([1.5, 0.7, -2.0], [0.6, 0.2, 0.9]),
+            ([-0.01, 0.02, 0.0], [1e-4, 3e-5, 2e-4]),
+        ] {
+            let loc = nw.expand(m, r);
+            let pr = nw.predict(m, r).unwrap();
+            assert!(close(pr.range, loc.range()), "{pr:?} {:?}", loc.range());
+            for l in 0..3 {
+                assert!(close(pr.grad[l], loc.grad_range()[l]));
+            }
+            assert_eq!(loc.excludes_zero(), !loc.range().contains(0.0));
+            let ex = pf.expand(m, r);
+            let pr = pf.predict(m, r).unwrap();
+            assert!(close(pr.range, ex.range()));
+            for l in 0..3 {
+                assert!(close(pr.grad[l], ex.grad_range()[l]));
+            }
+        }
     }
 
     /// The box enclosures of `|d + e| p - s q` contain dense floating-point samples of the
