@@ -1,0 +1,483 @@
+//! The distance problem of criterion 1: `min |d|` subject to `p(d) = 0` for one condition
+//! (a determinant, or a tension against its limit), its floating-point guesses and their
+//! certificates (a sign change on a short segment), and the branch and bound
+//! ([`ZeroSetDistance`], [`zero_set_distance`]).
+
+use super::*;
+
+/// `min |d|` subject to `p(d) = 0`, for the branch and bound (`p` any [`Field3`]: a
+/// determinant, or a tension compared with its limit).
+pub(crate) struct ZeroSetDistance<F: Field3> {
+    pub(crate) p: F,
+    pub(crate) c0: [f64; 3],
+    /// Boxes narrower than this are final.
+    pub(crate) final_width: f64,
+}
+
+/// Enclosure of `d = w - c0` for a world point `w`.
+fn offset(w: [f64; 3], c0: [f64; 3]) -> [Interval; 3] {
+    [
+        pt(w[0]) - pt(c0[0]),
+        pt(w[1]) - pt(c0[1]),
+        pt(w[2]) - pt(c0[2]),
+    ]
+}
+
+fn norm_sup(d: &[Interval; 3]) -> f64 {
+    (d[0].sqr() + d[1].sqr() + d[2].sqr()).sqrt().sup()
+}
+
+impl<F: Field3> ZeroSetDistance<F> {
+    /// Try to prove a sign change of `p` on a short segment through the world point
+    /// `c0 + d`, across the zero set along `dir` (normalised inside). Returns the upper bound
+    /// of the distance and the witness.
+    fn sign_change_witness(
+        &self,
+        d: [f64; 3],
+        dir: [f64; 3],
+        scale: f64,
+    ) -> Option<(f64, Witness)> {
+        let n = (dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]).sqrt();
+        if !(n > 0.0) || !n.is_finite() {
+            return None;
+        }
+        let u = [dir[0] / n, dir[1] / n, dir[2] / n];
+        let mut eps = scale;
+        for _ in 0..24 {
+            let a = [
+                self.c0[0] + d[0] - eps * u[0],
+                self.c0[1] + d[1] - eps * u[1],
+                self.c0[2] + d[2] - eps * u[2],
+            ];
+            let b = [
+                self.c0[0] + d[0] + eps * u[0],
+                self.c0[1] + d[1] + eps * u[1],
+                self.c0[2] + d[2] + eps * u[2],
+            ];
+            let (da, db) = (offset(a, self.c0), offset(b, self.c0));
+            // Proof: p has opposite proven signs at the ends; p is continuous, so it
+            // vanishes on the segment, all of whose points are within max(|a|,|b|) of c0.
+            if let (Some(sa), Some(sb)) = (sign(self.p.eval_box(&da)), sign(self.p.eval_box(&db))) {
+                if sa != sb {
+                    let hi = norm_sup(&da).max(norm_sup(&db));
+                    return Some((hi, Witness::SignChange { ends: [a, b] }));
+                }
+                // Same sign on both sides: maybe a tangential zero; widening won't help much
+                // but a larger step may jump a thin layer.
+            }
+            eps *= 4.0;
+        }
+        None
+    }
+
+    /// Floating-point guess of the nearest zero (guidance only), and its certificate.
+    pub(crate) fn initial_witness(&self, rmax: f64, tol: f64) -> Option<(f64, Witness)> {
+        let mut cands: Vec<(f64, [f64; 3])> = Vec::new();
+        let ndir = 64;
+        let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+        let nsamp = 48;
+        for k in 0..ndir {
+            let z = 1.0 - 2.0 * (k as f64 + 0.5) / ndir as f64;
+            let rr = (1.0 - z * z).sqrt();
+            let th = golden * k as f64;
+            let u = [rr * th.cos(), rr * th.sin(), z];
+            if let Some(t) = first_sign_change(self.p.ray(u), rmax, nsamp, 56) {
+                cands.push((t, [t * u[0], t * u[1], t * u[2]]));
+            }
+        }
+        cands.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut best: Option<(f64, Witness)> = None;
+        for &(_, x) in cands.iter().take(2) {
+            let polished = polish_kkt(&self.p, x).unwrap_or(x);
+            for pnt in [polished, x] {
+                let g = self.p.eval_float(pnt).1;
+                let dir = if g.iter().all(|v| v.is_finite()) && g != [0.0; 3] {
+                    g
+                } else {
+                    pnt
+                };
+                let scale = (tol * 0.05).max(1e-14 * (1.0 + norm(pnt)));
+                if let Some((h, w)) = self.sign_change_witness(pnt, dir, scale) {
+                    if best.as_ref().map(|b| h < b.0).unwrap_or(true) {
+                        best = Some((h, w));
+                    }
+                }
+            }
+        }
+        best
+    }
+}
+
+impl<F: Field3> ZeroSetDistance<F> {
+    /// A certified upper bound below `t_max` on the distance from `c0` to the zero set, found
+    /// cheaply (floating point proposes, intervals prove the sign change): the first zero on
+    /// the ray from `c0` down the gradient of `|p|` (searched to `2 t_max`) and the
+    /// first-order estimate `-p grad p / |grad p|^2`, each polished to the nearest Lagrange
+    /// point and tried as is. `None` says nothing about the distance (no candidate was proven
+    /// below `t_max`).
+    pub(crate) fn zero_within(&self, t_max: f64, tol: f64) -> Option<f64> {
+        let (v, g, _) = self.p.eval_float([0.0; 3]);
+        let gg = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+        if !(gg > 0.0 && gg.is_finite() && v.is_finite() && v != 0.0 && t_max > 0.0) {
+            return None;
+        }
+        let s = -v.signum() / gg.sqrt();
+        let u = [g[0] * s, g[1] * s, g[2] * s];
+        let mut starts: Vec<[f64; 3]> = Vec::with_capacity(2);
+        if let Some(t) = first_sign_change(self.p.ray(u), 2.0 * t_max, 24, 52) {
+            starts.push([t * u[0], t * u[1], t * u[2]]);
+        }
+        starts.push([-v * g[0] / gg, -v * g[1] / gg, -v * g[2] / gg]);
+        let try_point = |pnt: [f64; 3]| -> Option<f64> {
+            if !(norm(pnt) < t_max) {
+                return None;
+            }
+            let g = self.p.eval_float(pnt).1;
+            let dir = if g.iter().all(|v| v.is_finite()) && g != [0.0; 3] {
+                g
+            } else {
+                pnt
+            };
+            let scale = (tol * 0.05).max(1e-14 * (1.0 + norm(pnt)));
+            self.sign_change_witness(pnt, dir, scale)
+                .map(|(h, _)| h)
+                .filter(|&h| h < t_max)
+        };
+        for x in starts {
+            let polished = polish_kkt(&self.p, x);
+            if let Some(h) = polished.and_then(try_point).or_else(|| try_point(x)) {
+                return Some(h);
+            }
+        }
+        None
+    }
+}
+
+fn norm(x: [f64; 3]) -> f64 {
+    (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt()
+}
+
+/// Newton on the Lagrange system `d - l grad p(d) = 0, p(d) = 0` in floating point
+/// (guidance only).
+pub(crate) fn polish_kkt<F: Field3>(p: &F, x0: [f64; 3]) -> Option<[f64; 3]> {
+    let mut x = x0;
+    let g = p.eval_float(x).1;
+    let gg = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+    if !(gg > 0.0) {
+        return None;
+    }
+    let mut l = (x[0] * g[0] + x[1] * g[1] + x[2] * g[2]) / gg;
+    for _ in 0..40 {
+        let (v, g, h) = p.eval_float(x);
+        let f = [x[0] - l * g[0], x[1] - l * g[1], x[2] - l * g[2], v];
+        let mut j = vec![vec![0.0; 4]; 4];
+        for r in 0..3 {
+            for c in 0..3 {
+                j[r][c] = if r == c { 1.0 } else { 0.0 } - l * h[r][c];
+            }
+            j[r][3] = -g[r];
+            j[3][r] = g[r];
+        }
+        let inv = crate::interval::float_inverse(&j)?;
+        let mut step = [0.0; 4];
+        for r in 0..4 {
+            step[r] = (0..4).map(|c| inv[r][c] * f[c]).sum();
+        }
+        x = [x[0] - step[0], x[1] - step[1], x[2] - step[2]];
+        l -= step[3];
+        if !x.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        if norm([step[0], step[1], step[2]]) <= 1e-15 * (1.0 + norm(x)) {
+            break;
+        }
+    }
+    // Accept only a point that moved little relative to the start: the aim is the nearest
+    // zero, not some other critical point.
+    if norm([x[0] - x0[0], x[1] - x0[1], x[2] - x0[2]]) <= 0.5 * norm(x0).max(1e-12) {
+        Some(x)
+    } else {
+        None
+    }
+}
+
+/// Half-widths `r` with `[m - r, m + r]` containing each component.
+fn radii(b: &IBox, m: &[f64]) -> [f64; 3] {
+    let mut r = [0.0; 3];
+    for l in 0..3 {
+        let x = b.0[l];
+        r[l] = (pt(m[l]) - pt(x.inf()))
+            .sup()
+            .max((pt(x.sup()) - pt(m[l])).sup());
+    }
+    r
+}
+
+/// Intersect with the ball `|d| <= ub`. `None` if empty.
+fn clip_to_ball(b: &IBox, ub: f64) -> Option<IBox> {
+    let mut out = b.clone();
+    let u2 = pt(ub).sqr();
+    for l in 0..3 {
+        let mut s = u2;
+        for k in 0..3 {
+            if k != l {
+                s -= pt(out.0[k].mig()).sqr();
+            }
+        }
+        if s.sup() < 0.0 {
+            return None;
+        }
+        let a = pt(s.sup()).sqrt().sup();
+        out.0[l] = out.0[l].intersection(iv(-a, a));
+        if out.0[l].is_empty() {
+            return None;
+        }
+    }
+    Some(out)
+}
+
+/// The relative margin by which a predicted enclosure must contain 0 for the prediction to
+/// count: far above the rounding of the formulas (about 1e-16 of their terms), so that the
+/// interval tests the prediction stands for fail too (the box sequence is the one the
+/// interval tests alone give); a wrong prediction would only cost boxes.
+const PREDICT_MARGIN: f64 = 1e-9;
+
+impl<F: Field3> ZeroSetDistance<F> {
+    /// True when floating point predicts what `process` would conclude after evaluating the
+    /// box `b` (centre `m`, half-widths `r`, width `w`) with intervals: neither test (a) nor
+    /// (b) discards it, it is wider than final and too wide for Krawczyk, so it is split.
+    fn surely_split(&self, b: &IBox, m: [f64; 3], r: [f64; 3], w: f64) -> bool {
+        if w <= self.final_width || w <= 0.125 * norm(m).max(1e-9) {
+            return false;
+        }
+        let Some(f) = self.p.predict(m, r) else {
+            return false;
+        };
+        if !f.range.surely_contains_zero(PREDICT_MARGIN) {
+            return false;
+        }
+        // The cross product d x grad p of test (b), on the box itself.
+        let x: [Fi; 3] = std::array::from_fn(|l| Fi {
+            lo: b.0[l].inf(),
+            hi: b.0[l].sup(),
+        });
+        let g = f.grad;
+        let cr = [
+            x[1] * g[2] - x[2] * g[1],
+            x[2] * g[0] - x[0] * g[2],
+            x[0] * g[1] - x[1] * g[0],
+        ];
+        cr.iter().all(|c| c.surely_contains_zero(PREDICT_MARGIN))
+    }
+}
+
+impl<F: Field3> MinProblem for ZeroSetDistance<F> {
+    type Witness = Witness;
+
+    fn lower_bound(&self, b: &IBox) -> f64 {
+        b.min_norm()
+    }
+
+    fn process(&self, b: IBox, ub: f64) -> Processed<Witness> {
+        let discard = Processed {
+            step: Step::Discard,
+            found: None,
+        };
+        let mut b = match clip_to_ball(&b, ub) {
+            Some(b) => b,
+            None => return discard,
+        };
+        let mut certified = false;
+        let mut found: Option<(f64, Witness)> = None;
+        for round in 0..12 {
+            let m = b.mid();
+            let r = radii(&b, &m);
+            let w = b.max_width();
+            if round == 0 && self.surely_split(&b, [m[0], m[1], m[2]], r, w) {
+                // Floating point predicts that the tests (a) and (b) below fail and that the
+                // box is too wide for Krawczyk: split it without the interval evaluation
+                // (splitting never loses a point; only a discard needs a proof).
+                let (l, r) = b.bisect(b.widest());
+                return Processed {
+                    step: Step::Boxes(vec![l, r]),
+                    found,
+                };
+            }
+            let s = self.p.expand([m[0], m[1], m[2]], r);
+            // (a) no zero of p in the box
+            if s.excludes_zero() {
+                return Processed {
+                    step: Step::Discard,
+                    found,
+                };
+            }
+            // (b) no Fritz-John point: d x grad p(d) excludes 0 in some component
+            let g = s.grad_range();
+            let x: IVec3 = [b.0[0], b.0[1], b.0[2]];
+            let cr = cross3(&x, &g);
+            if cr.iter().any(|c| !c.contains(0.0)) {
+                return Processed {
+                    step: Step::Discard,
+                    found,
+                };
+            }
+            if w <= self.final_width {
+                return Processed {
+                    step: Step::Final {
+                        boxes: b,
+                        decided: true,
+                    },
+                    found,
+                };
+            }
+            let gg = dot3(&g, &g);
+            let mnorm = norm([m[0], m[1], m[2]]);
+            if !(gg.inf() > 0.0) || w > 0.125 * mnorm.max(1e-9) {
+                break;
+            }
+            // (c) Krawczyk on (d, l): every Fritz-John point with grad p != 0 has
+            // l = d.grad p / |grad p|^2, enclosed by `lam`.
+            let lam = dot3(&x, &g) / gg;
+            let mut x4 = b.0.clone();
+            x4.push(lam);
+            let x4 = IBox(x4);
+            let y = x4.mid();
+            let gc = s.grad_at_centre();
+            let ly = pt(y[3]);
+            let fy = vec![
+                pt(y[0]) - ly * gc[0],
+                pt(y[1]) - ly * gc[1],
+                pt(y[2]) - ly * gc[2],
+                s.value_at_centre(),
+            ];
+            let h = s.hess_range();
+            let mut jac = vec![vec![pt(0.0); 4]; 4];
+            for i in 0..3 {
+                for j in 0..3 {
+                    jac[i][j] = if i == j { pt(1.0) } else { pt(0.0) } - lam * h[i][j];
+                }
+                jac[i][3] = -g[i];
+                jac[3][i] = g[i];
+            }
+            // y's first three coordinates are m, the centre of the expansion.
+            debug_assert!((0..3).all(|l| y[l] == m[l]));
+            let next = match krawczyk_step(&x4, &y, &fy, &jac) {
+                Krawczyk::NoZero => {
+                    return Processed {
+                        step: Step::Discard,
+                        found,
+                    }
+                }
+                Krawczyk::Unique(k) => {
+                    certified = true;
+                    k
+                }
+                Krawczyk::Contracted(k) => k,
+            };
+            let nb = IBox(next.0[..3].to_vec()).intersection(&b);
+            if nb.is_empty() {
+                return Processed {
+                    step: Step::Discard,
+                    found,
+                };
+            }
+            if certified && found.is_none() {
+                // A zero of p lies in nb (it is the unique Lagrange point of the box).
+                let c = nb.mid();
+                let c = [c[0], c[1], c[2]];
+                let grad = self.p.eval_float(c).1;
+                let scale = (self.final_width).max(1e-15 * (1.0 + mnorm));
+                found = self.sign_change_witness(c, grad, scale);
+                if found.is_none() {
+                    let lo = [0, 1, 2].map(|l| (pt(self.c0[l]) + pt(nb.0[l].inf())).inf());
+                    let hi = [0, 1, 2].map(|l| (pt(self.c0[l]) + pt(nb.0[l].sup())).sup());
+                    found = Some((nb.max_norm(), Witness::Krawczyk { lo, hi }));
+                }
+            }
+            let shrunk = nb.max_width() < 0.7 * w;
+            b = nb;
+            if !shrunk {
+                break;
+            }
+        }
+        if certified && b.max_width() <= self.final_width.max(1e-12 * (1.0 + b.max_norm())) {
+            return Processed {
+                step: Step::Final {
+                    boxes: b,
+                    decided: true,
+                },
+                found,
+            };
+        }
+        let (l, r) = b.bisect(b.widest());
+        Processed {
+            step: Step::Boxes(vec![l, r]),
+            found,
+        }
+    }
+}
+
+/// The outcome of one distance computation.
+pub(crate) struct DistanceOutcome {
+    pub(crate) enc: Enclosure,
+    pub(crate) witness: Option<Witness>,
+    pub(crate) certified: bool,
+    pub(crate) reason: Option<String>,
+    pub(crate) boxes: usize,
+}
+
+/// Certified distance from `c0` (the expansion point of `p`) to `{p = 0}`, searched up to
+/// `cap <= rmax`, starting from the certified incumbent `inc` (if any). When nothing is found
+/// below `cap`, the answer is the one-sided `r >= cap`: certified as such when `cap = rmax`.
+pub(crate) fn zero_set_distance<F: Field3>(
+    problem: &ZeroSetDistance<F>,
+    inc: Option<(f64, Witness)>,
+    rmax: f64,
+    cap: f64,
+    opt: &ReachOptions,
+) -> DistanceOutcome {
+    let ub = inc.as_ref().map(|w| w.0).unwrap_or(cap).min(cap);
+    let init = IBox(vec![iv(-ub, ub), iv(-ub, ub), iv(-ub, ub)]);
+    let res = minimize(
+        problem,
+        init,
+        inc,
+        MinOptions {
+            tol: opt.tol,
+            cap,
+            max_boxes: opt.max_boxes,
+        },
+    );
+    let (hi, witness) = match res.hi {
+        Some((h, w)) => (Some(h), Some(w)),
+        None => (None, None),
+    };
+    let enc = Enclosure {
+        lo: res.lo.max(0.0),
+        hi,
+    };
+    let certified = match hi {
+        Some(h) => h - res.lo <= opt.tol,
+        None => res.lo >= cap,
+    };
+    let reason = if certified {
+        if hi.is_none() && cap < rmax {
+            Some(format!("not searched beyond {cap:.10} m, the index's certified upper bound (index-only mode): only r >= lo is proven"))
+        } else {
+            None
+        }
+    } else {
+        Some(match res.status {
+            RunStatus::BoxLimit => format!("box budget of {} exhausted before reaching the tolerance", opt.max_boxes),
+            RunStatus::Unresolved => "boxes around a degenerate point of the zero set could not be decided at this precision".into(),
+            RunStatus::Complete => "no certified zero found to close the enclosure (tangential zero without sign change?)".into(),
+        })
+    };
+    DistanceOutcome {
+        enc,
+        witness,
+        certified,
+        reason,
+        boxes: res.boxes,
+    }
+}

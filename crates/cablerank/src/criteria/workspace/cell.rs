@@ -1,0 +1,318 @@
+//! The enclosures of one cell: the CC polynomials re-centred on it ([`FormSet`]), the
+//! tension limits as more conditions ([`CcLimits`]) and, with a tilt, the interval statics over
+//! the cell times the box of orientations with its refinement ([`Tilt`]).
+
+use super::*;
+
+/// Admissibility of a cell: every point, no point, or some.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Admissible {
+    All,
+    None,
+    Some,
+}
+
+/// The tension limits of one CC's cables (in the order of its cables) and the offsets that
+/// give the cable lengths, `rho_i = |d + e_i|` (`d` the offset from the region's centre).
+pub(super) struct CcLimits {
+    pub(super) offsets: Vec<IVec3>,
+    pub(super) limits: Vec<(f64, f64)>,
+}
+
+impl CcLimits {
+    /// The cable tensions `tau_i = rho_i det M_S^(i) / det M_S` on the box `m + [-r, r]` (in
+    /// offsets), from the determinants' ranges on it (`ranges[6]` is `det M_S`), and whether
+    /// they are proven within the limits on the whole box (`Some(true)`), proven out of a
+    /// limit on the whole box (`Some(false)`: one tension below its minimum or above its
+    /// maximum everywhere), or neither. `strict`: within means strictly inside the limits
+    /// (no tension reaches a limit on the box). Needs `det M_S` of one proven sign on the box,
+    /// `None` otherwise. A minimum of 0 is not tested here: the sign condition of
+    /// [`cell_verdict`] is that limit, proven from the determinants' signs.
+    pub(super) fn verdict(
+        &self,
+        m: [f64; 3],
+        r: [f64; 3],
+        ranges: &[Interval; 7],
+        strict: bool,
+    ) -> Option<bool> {
+        sign(ranges[6])?;
+        let d: [Interval; 3] = std::array::from_fn(|k| pt(m[k]) + iv(-r[k], r[k]));
+        let mut within = true;
+        for (i, &(lo, hi)) in self.limits.iter().enumerate() {
+            if lo == 0.0 && hi == f64::INFINITY {
+                continue;
+            }
+            let e = &self.offsets[i];
+            let rho = ((d[0] + e[0]).sqr() + (d[1] + e[1]).sqr() + (d[2] + e[2]).sqr()).sqrt();
+            let tau = rho * ranges[i] / ranges[6];
+            if (lo > 0.0 && tau.sup() < lo) || tau.inf() > hi {
+                return Some(false);
+            }
+            let above_min = lo == 0.0
+                || if strict {
+                    tau.inf() > lo
+                } else {
+                    tau.inf() >= lo
+                };
+            let below_max = if strict {
+                tau.sup() < hi
+            } else {
+                tau.sup() <= hi
+            };
+            within &= above_min && below_max;
+        }
+        within.then_some(true)
+    }
+}
+
+/// A cell in the coordinates of a [`FormSet`]: the centre and half-widths of a box holding
+/// it, in offsets from the set's expansion point, and the box's monomials.
+pub(super) struct Local {
+    pub(super) m: [f64; 3],
+    pub(super) r: [f64; 3],
+    pub(super) mo: Monomials,
+}
+
+/// The CCs' determinants expanded once around `c0` (for one orientation, or for a family of
+/// orientations: interval coefficients enclosing every member), with their tension limits.
+pub(super) struct FormSet {
+    pub(super) c0: [f64; 3],
+    /// Per CC: the forms of `det M_S^(i)` (in the order of the cables), then `det M_S`.
+    pub(super) forms: Vec<Vec<TaylorForm>>,
+    /// Per CC: its cables' tension limits, `None` when they are the paper's (`0`, `+inf`).
+    pub(super) limits: Vec<Option<CcLimits>>,
+}
+
+impl FormSet {
+    /// The forms of `ccs` at the orientations of the interval matrix `rot` around `c0`.
+    pub(super) fn new(
+        robot: &Robot,
+        rot: &[[Interval; 3]; 3],
+        c0: [f64; 3],
+        ccs: &[Vec<usize>],
+    ) -> FormSet {
+        let limits_of = robot.tension_limits();
+        let mut forms = Vec::with_capacity(ccs.len());
+        let mut limits = Vec::with_capacity(ccs.len());
+        for cc in ccs {
+            let p = cc_polynomials_matrix(robot, rot, c0, cc);
+            forms.push(
+                p.tension
+                    .iter()
+                    .chain(std::iter::once(&p.singularity))
+                    .map(TaylorForm::new)
+                    .collect(),
+            );
+            let l: Vec<(f64, f64)> = cc.iter().map(|&c| limits_of[c - 1]).collect();
+            limits.push(
+                l.iter()
+                    .any(|&(lo, hi)| lo != 0.0 || hi != f64::INFINITY)
+                    .then(|| CcLimits {
+                        offsets: p.offsets.clone(),
+                        limits: l,
+                    }),
+            );
+        }
+        FormSet { c0, forms, limits }
+    }
+
+    /// The cell in this set's coordinates: a box containing it, in offsets from `c0`.
+    pub(super) fn local(&self, c: &Cell) -> Local {
+        let mut m = [0.0; 3];
+        let mut r = [0.0; 3];
+        for k in 0..3 {
+            let lo = (pt(c.lo[k]) - pt(self.c0[k])).inf();
+            let hi = (pt(c.hi[k]) - pt(self.c0[k])).sup();
+            m[k] = 0.5 * (lo + hi);
+            r[k] = (pt(m[k]) - pt(lo)).sup().max((pt(hi) - pt(m[k])).sup());
+        }
+        Local {
+            m,
+            r,
+            mo: Monomials::new(m, r),
+        }
+    }
+
+    /// The ranges of CC `j`'s determinants on the box of `mo` (`det M_S` last).
+    pub(super) fn ranges(&self, j: usize, mo: &Monomials) -> [Interval; 7] {
+        let mut ranges = [pt(0.0); 7];
+        for (k, t) in self.forms[j].iter().enumerate() {
+            ranges[k] = t.expand_with(mo).range();
+        }
+        ranges
+    }
+
+    /// Verdict of CC `j` on the cell: the signs of the determinants ([`cell_verdict`]), and
+    /// the tension limits when the CC has any.
+    pub(super) fn verdict(&self, j: usize, l: &Local) -> Option<bool> {
+        let ranges = self.ranges(j, &l.mo);
+        let signs = cell_verdict(ranges[6], &ranges[..6]);
+        let Some(lim) = &self.limits[j] else {
+            return signs;
+        };
+        if signs == Some(false) {
+            return signs;
+        }
+        match lim.verdict(l.m, l.r, &ranges, false) {
+            Some(false) => Some(false),
+            Some(true) => signs,
+            None => None,
+        }
+    }
+
+    /// Certified lower bound (capped at `rmax`) of the index of CC `j` over the cell, for a
+    /// CC inside on it: the largest `delta` such that no determinant vanishes on the cell
+    /// grown by `delta` on every side, and, with tension limits, that every tension is proven
+    /// strictly within its limits there (the grown box is connected and holds the cell,
+    /// where they are within, so no limit is reached in it).
+    pub(super) fn index_lower_bound(&self, j: usize, l: &Local, rmax: f64) -> f64 {
+        let mut d = rmax;
+        for t in &self.forms[j] {
+            d = d.min(t.zero_free_neighbourhood(&l.mo, &t.expand_with(&l.mo), d));
+            if d == 0.0 {
+                return 0.0;
+            }
+        }
+        let Some(lim) = &self.limits[j] else {
+            return d;
+        };
+        let opt = MonotoneOptions {
+            start: d,
+            cap: d,
+            growth: 1.0,
+            abs_tol: 0.0,
+            rel_tol: 0.1,
+            floor: d * 1e-3,
+            max_evals: 12,
+        };
+        threshold(&opt, |delta| {
+            let big: [f64; 3] = std::array::from_fn(|k| (pt(l.r[k]) + pt(delta)).sup());
+            let ranges = self.ranges(j, &Monomials::new(l.m, big));
+            if lim.verdict(l.m, big, &ranges, true) == Some(true) {
+                Proven::Yes
+            } else {
+                Proven::Unknown
+            }
+        })
+        .lo
+    }
+}
+
+/// The tilt of the platform (SPEC section 7): every orientation within `theta` of the
+/// nominal one, enclosed by the Cayley matrices of the box `|q_k| <= tan(theta / 2)`. The
+/// cell test is the interval statics over the cell and that box at once (the 6x6 system
+/// `M_S t = F` solved with interval elimination, preconditioned where wide): the expanded
+/// determinants with interval coefficients lose too much to the correlation of their terms.
+pub(super) struct Tilt {
+    /// Enclosure of every orientation of the box.
+    pub(super) rot: [[Interval; 3]; 3],
+    /// Per cable: `(R B_i)_z - a_z` enclosed for every orientation of the box.
+    pub(super) lift: Vec<Interval>,
+    /// A pose for the messages of the statics (never shown: their errors make a cell open).
+    pub(super) pose: Pose,
+    /// The nominal orientation, `tan(theta / 2)` (rounded up) and its square (enclosed).
+    pub(super) r0: [[Interval; 3]; 3],
+    pub(super) qmax: f64,
+    pub(super) qmax2: Interval,
+}
+
+impl Tilt {
+    /// The statics over the box of positions `c` (world) and every orientation of the tilt,
+    /// `None` where it cannot be set up (a cable not proven suspended, or of zero length).
+    pub(super) fn geometry(&self, robot: &Robot, c: &Cell, grow: f64) -> Option<PoseGeometry> {
+        let b: IVec3 = std::array::from_fn(|k| {
+            iv(
+                (pt(c.lo[k]) - pt(grow)).inf(),
+                (pt(c.hi[k]) + pt(grow)).sup(),
+            )
+        });
+        geometry_over(robot, &b, &self.rot, &self.pose).ok()
+    }
+
+    /// The verdict of `cc` on the cell for every orientation of the tilt, by a small branch
+    /// and bound over boxes of `q` (at most `budget` of them): `Some(true)` when every box
+    /// meeting the ball `|q| <= tan(theta/2)` is proven valid (the boxes cover the ball),
+    /// `Some(false)` when one such box is proven invalid (an orientation within the tilt is
+    /// invalid at every point of the cell), `None` otherwise.
+    pub(super) fn refine(
+        &self,
+        robot: &Robot,
+        cc: &[usize],
+        c: &Cell,
+        budget: usize,
+    ) -> Option<bool> {
+        let mut used = 0;
+        let paving = pave([self.qmax; 3].map(|t| (-t, t)), |q, _| {
+            // The box's nearest point to 0 (rounded down): beyond the ball, nothing to prove.
+            let near2: Interval = q
+                .iter()
+                .map(|&(lo, hi)| {
+                    let m = if lo > 0.0 {
+                        lo
+                    } else if hi < 0.0 {
+                        -hi
+                    } else {
+                        0.0
+                    };
+                    pt(m).sqr()
+                })
+                .fold(pt(0.0), |a, b| a + b);
+            if near2.inf() > self.qmax2.sup() {
+                return Visit::Done;
+            }
+            used += 1;
+            if used > budget {
+                return Visit::Stop(None);
+            }
+            let qi = q.map(|(lo, hi)| iv(lo, hi));
+            let rot = cayley_matrix(&qi, &self.r0);
+            let b: IVec3 = std::array::from_fn(|k| iv(c.lo[k], c.hi[k]));
+            let status = geometry_over(robot, &b, &rot, &self.pose)
+                .map(|g| cc_tensions(&g, cc).status)
+                .unwrap_or(Status::Undecided);
+            match status {
+                Status::Valid => Visit::Done,
+                Status::Invalid if near2.sup() <= self.qmax2.inf() => Visit::Stop(Some(false)),
+                _ => {
+                    let k = (0..3)
+                        .max_by(|&a, &b| (q[a].1 - q[a].0).total_cmp(&(q[b].1 - q[b].0)))
+                        .expect("three axes");
+                    let mid = 0.5 * (q[k].0 + q[k].1);
+                    let (x, y) = halves(q, k, mid);
+                    Visit::Split(y, x)
+                }
+            }
+        });
+        if let Some(v) = paving.stopped {
+            return v;
+        }
+        Some(true)
+    }
+
+    /// Certified lower bound (capped at `rmax`) of the tilt-tolerant index of `cc` over the
+    /// cell: the largest `delta` found such that the CC is proven valid (every tension
+    /// strictly within its limits, `M_S` regular) at every position within `delta` of the
+    /// cell (a box, connected) and every orientation of the tilt.
+    pub(super) fn index_lower_bound(
+        &self,
+        robot: &Robot,
+        cc: &[usize],
+        c: &Cell,
+        rmax: f64,
+    ) -> f64 {
+        let opt = MonotoneOptions {
+            start: (c.width()).clamp(1e-6, rmax),
+            cap: rmax,
+            growth: 2.0,
+            abs_tol: 0.0,
+            rel_tol: 0.1,
+            floor: 1e-6,
+            max_evals: 16,
+        };
+        threshold(&opt, |delta| match self.geometry(robot, c, delta) {
+            Some(g) if cc_tensions(&g, cc).status == Status::Valid => Proven::Yes,
+            _ => Proven::Unknown,
+        })
+        .lo
+    }
+}

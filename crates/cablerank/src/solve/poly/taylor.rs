@@ -1,0 +1,472 @@
+//! The box enclosures of a [`Poly3`]: its exact Taylor expansion at the centre of a box
+//! ([`TaylorForm`], [`Expansion`], [`Monomials`]), generic over intervals and their
+//! floating-point twin [`Fi`] (one copy of the formulas for the proof and its guidance).
+
+use super::*;
+
+/// Number of monomials of degree <= 3.
+const N3: usize = 20;
+
+/// A fast box enclosure of a [`Poly3`]: the part of degree <= 3 is expanded exactly at the
+/// box centre (Taylor form); the terms of degree `k >= 4` are bounded as a remainder,
+/// `|sum_{|b|=k} c_b x^b| <= M_k X^k` with `M_k = sum |c_b|` and `X = max_l |x_l|`, and
+/// likewise their first derivatives (`<= k M_k X^(k-1)`) and second derivatives
+/// (`<= k(k-1) M_k X^(k-2)`). For the determinants of criterion 1 the terms of degree
+/// 4 are enclosures of 0 (SPEC section 1), so the remainder is tiny, but nothing relies on it.
+///
+/// Generic over its arithmetic ([`TaylorNum`]): [`TaylorForm`] with intervals (certified),
+/// [`FloatTaylor`] its floating-point twin (coefficient midpoints, to guide).
+#[derive(Debug, Clone)]
+pub struct TaylorFormOf<T> {
+    /// `(alpha, gamma, c_beta * binom(beta, alpha))` with `beta = alpha + gamma`:
+    /// `q_alpha = sum c_beta binom(beta, alpha) m^gamma`.
+    pairs: Vec<(u8, u8, T)>,
+    /// `M_k` (rounded up) for k = 4..=6; zero where absent.
+    m_high: [f64; 7],
+    /// Degree of the cubic part actually present (<= 3).
+    deg: usize,
+}
+
+/// The Taylor form with interval arithmetic: every enclosure is certified.
+pub type TaylorForm = TaylorFormOf<Interval>;
+/// The floating-point twin of a [`TaylorForm`] (guidance only).
+pub type FloatTaylor = TaylorFormOf<Fi>;
+/// [`ExpansionOf`] with intervals.
+pub type Expansion = ExpansionOf<Interval>;
+/// [`ExpansionOf`] in floating point (guidance only).
+pub type FloatExpansion = ExpansionOf<Fi>;
+/// [`MonomialsOf`] with intervals.
+pub type Monomials = MonomialsOf<Interval>;
+/// [`MonomialsOf`] in floating point (guidance only).
+pub type FloatMonomials = MonomialsOf<Fi>;
+
+/// The arithmetic of the Taylor form: intervals (outward rounding, certified), or their
+/// floating-point twin [`Fi`] (the same formulas rounded to nearest, to guide).
+pub trait TaylorNum:
+    Copy + std::fmt::Debug + std::ops::Add<Output = Self> + std::ops::Mul<Output = Self>
+{
+    fn num(x: f64) -> Self;
+    /// `[-r, r]`.
+    fn sym(r: f64) -> Self;
+    fn square(self) -> Self;
+    /// The upper end.
+    fn upper(self) -> f64;
+}
+
+impl TaylorNum for Interval {
+    fn num(x: f64) -> Self {
+        pt(x)
+    }
+    fn sym(r: f64) -> Self {
+        iv(-r, r)
+    }
+    fn square(self) -> Self {
+        self.sqr()
+    }
+    fn upper(self) -> f64 {
+        self.sup()
+    }
+}
+
+impl TaylorNum for Fi {
+    fn num(x: f64) -> Self {
+        Fi::point(x)
+    }
+    fn sym(r: f64) -> Self {
+        Fi::sym(r)
+    }
+    fn square(self) -> Self {
+        self.sqr()
+    }
+    fn upper(self) -> f64 {
+        self.hi
+    }
+}
+
+/// A [`TaylorFormOf`] expanded at a box: `p(m + h) = sum_{|a|<=3} q_a h^a + remainder`.
+#[derive(Debug, Clone)]
+pub struct ExpansionOf<T> {
+    q: [T; N3],
+    h: [T; N3],
+    /// Remainder bounds on the box: value, gradient, Hessian.
+    rem_box: [f64; 3],
+    /// Remainder bounds at the centre point: value, gradient.
+    rem_centre: [f64; 2],
+}
+
+fn rem_bounds<T: TaylorNum>(m_high: &[f64; 7], x: f64) -> [f64; 3] {
+    // Rigorous with intervals: every product below is rounded up.
+    let xi = T::num(x);
+    let mut r = [T::num(0.0); 3];
+    for k in 4..=6 {
+        if m_high[k] == 0.0 {
+            continue;
+        }
+        let mk = T::num(m_high[k]);
+        let kf = T::num(k as f64);
+        let xk2 = powi_up(xi, k - 2);
+        r[2] = r[2] + mk * kf * T::num((k - 1) as f64) * xk2;
+        r[1] = r[1] + mk * kf * xk2 * xi;
+        r[0] = r[0] + mk * xk2 * xi * xi;
+    }
+    [r[0].upper(), r[1].upper(), r[2].upper()]
+}
+
+fn powi_up<T: TaylorNum>(x: T, n: usize) -> T {
+    let mut p = T::num(1.0);
+    for _ in 0..n {
+        p = p * x;
+    }
+    p
+}
+
+impl<T: TaylorNum> TaylorFormOf<T> {
+    /// Expand on the box `m + [-r, r]` (`r` must make the box contain the true box).
+    pub fn expand(&self, m: [f64; 3], r: [f64; 3]) -> ExpansionOf<T> {
+        self.expand_with(&MonomialsOf::new(m, r))
+    }
+
+    /// Expand on the box of `mo` (the monomials of its centre and of its half-widths,
+    /// shared by every polynomial expanded on the same box).
+    pub fn expand_with(&self, mo: &MonomialsOf<T>) -> ExpansionOf<T> {
+        let mut q = [T::num(0.0); N3];
+        for &(a, g, c) in &self.pairs {
+            q[a as usize] = q[a as usize] + c * mo.mp[g as usize];
+        }
+        let rb = rem_bounds::<T>(&self.m_high, mo.xbox);
+        let rc = rem_bounds::<T>(&self.m_high, mo.xc);
+        ExpansionOf {
+            q,
+            h: mo.h,
+            rem_box: rb,
+            rem_centre: [rc[0], rc[1]],
+        }
+    }
+
+    /// Degree of the cubic part.
+    pub fn degree(&self) -> usize {
+        self.deg
+    }
+}
+
+impl FloatTaylor {
+    pub fn new(tf: &TaylorForm) -> FloatTaylor {
+        TaylorFormOf {
+            pairs: tf
+                .pairs
+                .iter()
+                .map(|&(a, g, c)| (a, g, Fi::point(c.mid())))
+                .collect(),
+            m_high: tf.m_high,
+            deg: tf.deg,
+        }
+    }
+}
+
+impl TaylorForm {
+    pub fn new(p: &Poly3) -> TaylorForm {
+        let e = exponents();
+        let mut pairs = Vec::new();
+        let mut m_high = [0.0f64; 7];
+        let mut sums = [pt(0.0); 7];
+        let mut deg = 0;
+        for (nb, c) in p.c.iter().enumerate() {
+            let b = e[nb];
+            let k = b[0] + b[1] + b[2];
+            if k >= 4 {
+                sums[k] += pt(c.mag());
+                continue;
+            }
+            if c.inf() == 0.0 && c.sup() == 0.0 {
+                continue;
+            }
+            deg = deg.max(k);
+            for i in 0..=b[0] {
+                for j in 0..=b[1] {
+                    for l in 0..=b[2] {
+                        let f = binom(b[0], i) * binom(b[1], j) * binom(b[2], l);
+                        let a = monomial_index(i, j, l) as u8;
+                        let g = monomial_index(b[0] - i, b[1] - j, b[2] - l) as u8;
+                        pairs.push((a, g, *c * pt(f)));
+                    }
+                }
+            }
+        }
+        for k in 4..=6 {
+            m_high[k] = sums[k].sup();
+        }
+        TaylorForm { pairs, m_high, deg }
+    }
+
+    /// A proven zero-free neighbourhood of the box `B = m + [-r, r]` of `mo`, from the
+    /// expansion `ex` of `p` on it: a `delta` in `[0, cap]` such that `p` has no zero at any
+    /// point within Euclidean distance `delta` of `B`. `0` when `p` may vanish on `B` itself.
+    ///
+    /// Proof: a point of the neighbourhood is `m + v` with `v = h + u`, `|h_l| <= r_l`,
+    /// `|u| <= delta`, so `|v_l| <= r_l + delta`. Then `p(m + v) = q_0 + g . v + sum_{|a|>=2}
+    /// q_a v^a + remainder`, with `|g . v| <= sum |g_l| r_l + |g| delta` (Cauchy-Schwarz) and
+    /// the other terms bounded on the box `m + [-(r + delta), r + delta]`; `p != 0` when
+    /// `|q_0|` exceeds the sum, evaluated with outward rounding. Floating point proposes
+    /// `delta` (bisection on the same bound); the interval evaluation proves it (halved up to
+    /// four times if the proof fails).
+    pub fn zero_free_neighbourhood(&self, mo: &Monomials, ex: &Expansion, cap: f64) -> f64 {
+        if !(cap > 0.0) || ex.range().contains(0.0) {
+            return 0.0;
+        }
+        let e = exponents();
+        let r = mo.r;
+        let q0 = ex.q[0].mig();
+        let gl = [ex.q[1].mag(), ex.q[2].mag(), ex.q[3].mag()];
+        let high: Vec<(usize, f64)> = (4..N3)
+            .map(|n| (n, ex.q[n].mag()))
+            .filter(|&(_, a)| a > 0.0)
+            .collect();
+        // Guidance only: the bound in floating point, decreasing in t.
+        let gnorm = (gl[0] * gl[0] + gl[1] * gl[1] + gl[2] * gl[2]).sqrt();
+        let lin_box = gl[0] * r[0] + gl[1] * r[1] + gl[2] * r[2];
+        let g = |t: f64| {
+            let s: f64 = high
+                .iter()
+                .map(|&(n, a)| {
+                    let x = e[n];
+                    a * (r[0] + t).powi(x[0] as i32)
+                        * (r[1] + t).powi(x[1] as i32)
+                        * (r[2] + t).powi(x[2] as i32)
+                })
+                .sum();
+            q0 - lin_box - gnorm * t - s
+        };
+        let mut delta = if g(cap) > 0.0 {
+            cap
+        } else {
+            let (mut lo, mut hi) = (0.0, cap);
+            for _ in 0..40 {
+                let mid = 0.5 * (lo + hi);
+                if g(mid) > 0.0 {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            lo * 0.999
+        };
+        let gi = [pt(gl[0]), pt(gl[1]), pt(gl[2])];
+        let lin_box_i = gi[0] * pt(r[0]) + gi[1] * pt(r[1]) + gi[2] * pt(r[2]);
+        let gnorm_i = (gi[0].sqr() + gi[1].sqr() + gi[2].sqr()).sqrt();
+        for _ in 0..5 {
+            if !(delta > 0.0) {
+                return 0.0;
+            }
+            let rr = [0, 1, 2].map(|l| (pt(r[l]) + pt(delta)).sup());
+            let big = Monomials::new(mo.m, rr);
+            let rem = rem_bounds::<Interval>(&self.m_high, big.xbox)[0];
+            let mut bound = lin_box_i + gnorm_i * pt(delta) + pt(rem);
+            for &(n, _) in &high {
+                bound += pt(ex.q[n].mag()) * pt(big.h[n].mag());
+            }
+            if pt(q0).inf() > bound.sup() {
+                return delta;
+            }
+            delta *= 0.5;
+        }
+        0.0
+    }
+}
+
+/// How each monomial `x^a` of degree 1..=3 is built from a lower one (index `n` of
+/// [`exponents`]; entry 0 unused): `x^a = x^lower * x_l` with `lower` = `(ln, l)`, and, when
+/// `x_l` divides `x^lower` too, the index `Some(k)` of `x^a / x_l^2`, so that the range of
+/// `h^a` is built with the non-negative range of `h_l^2`.
+fn recipes() -> &'static [(usize, usize, Option<usize>); N3] {
+    use std::sync::OnceLock;
+    static R: OnceLock<[(usize, usize, Option<usize>); N3]> = OnceLock::new();
+    R.get_or_init(|| {
+        let e = exponents();
+        std::array::from_fn(|n| {
+            if n == 0 {
+                return (0, 0, None);
+            }
+            let ex = e[n];
+            // build from a lower monomial: divide out one variable
+            let l = if ex[0] > 0 {
+                0
+            } else if ex[1] > 0 {
+                1
+            } else {
+                2
+            };
+            let mut lower = ex;
+            lower[l] -= 1;
+            let ln = monomial_index(lower[0], lower[1], lower[2]);
+            let l2 = (lower[l] >= 1).then(|| {
+                let mut l2 = lower;
+                l2[l] -= 1;
+                monomial_index(l2[0], l2[1], l2[2])
+            });
+            (ln, l, l2)
+        })
+    })
+}
+
+/// The monomials of a box `m + [-r, r]` shared by every expansion on it: `m^g` and the
+/// ranges of `h^a` on `[-r, r]` (even powers via `sqr`, non-negative), `|a| <= 3`.
+#[derive(Debug, Clone)]
+pub struct MonomialsOf<T> {
+    m: [f64; 3],
+    r: [f64; 3],
+    mp: [T; N3],
+    h: [T; N3],
+    xbox: f64,
+    xc: f64,
+}
+
+impl<T: TaylorNum> MonomialsOf<T> {
+    pub fn new(m: [f64; 3], r: [f64; 3]) -> MonomialsOf<T> {
+        let mi = [T::num(m[0]), T::num(m[1]), T::num(m[2])];
+        let mut mp = [T::num(1.0); N3];
+        let mut h = [T::num(1.0); N3];
+        let hr = [T::sym(r[0]), T::sym(r[1]), T::sym(r[2])];
+        let hr2 = [hr[0].square(), hr[1].square(), hr[2].square()];
+        for (n, &(ln, l, l2)) in recipes().iter().enumerate().skip(1) {
+            mp[n] = mp[ln] * mi[l];
+            h[n] = match l2 {
+                Some(k) => h[k] * hr2[l],
+                None => h[ln] * hr[l],
+            };
+        }
+        let xbox = (0..3)
+            .map(|l| (T::num(m[l].abs()) + T::num(r[l])).upper())
+            .fold(0.0, f64::max);
+        let xc = m.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        MonomialsOf {
+            m,
+            r,
+            mp,
+            h,
+            xbox,
+            xc,
+        }
+    }
+}
+
+impl<T: TaylorNum> ExpansionOf<T> {
+    /// Enclosure of `p(m)`.
+    pub fn value_at_centre(&self) -> T {
+        self.q[0] + T::sym(self.rem_centre[0])
+    }
+
+    /// Enclosure of `grad p(m)`.
+    pub fn grad_at_centre(&self) -> [T; 3] {
+        let r = T::sym(self.rem_centre[1]);
+        [self.q[1] + r, self.q[2] + r, self.q[3] + r]
+    }
+
+    /// Enclosure of `p` on the box.
+    pub fn range(&self) -> T {
+        let mut s = self.q[0];
+        for n in 1..N3 {
+            s = s + self.q[n] * self.h[n];
+        }
+        s + T::sym(self.rem_box[0])
+    }
+
+    /// Enclosure of `grad p` on the box.
+    pub fn grad_range(&self) -> [T; 3] {
+        let e = exponents();
+        let r = T::sym(self.rem_box[1]);
+        let mut g = [r; 3];
+        for n in 1..N3 {
+            let ex = e[n];
+            for l in 0..3 {
+                if ex[l] > 0 {
+                    let mut d = ex;
+                    d[l] -= 1;
+                    let f = if ex[l] == 1 {
+                        self.q[n]
+                    } else {
+                        self.q[n] * T::num(ex[l] as f64)
+                    };
+                    g[l] = g[l] + f * self.h[monomial_index(d[0], d[1], d[2])];
+                }
+            }
+        }
+        g
+    }
+
+    /// Enclosure of the Hessian on the box.
+    pub fn hess_range(&self) -> [[T; 3]; 3] {
+        let e = exponents();
+        let r = T::sym(self.rem_box[2]);
+        let mut hs = [[r; 3]; 3];
+        for n in 4..N3 {
+            let ex = e[n];
+            for l in 0..3 {
+                for k in l..3 {
+                    let mut d = ex;
+                    if d[l] == 0 {
+                        continue;
+                    }
+                    d[l] -= 1;
+                    if d[k] == 0 {
+                        continue;
+                    }
+                    let f = (ex[l] * d[k]) as f64;
+                    d[k] -= 1;
+                    hs[l][k] =
+                        hs[l][k] + self.q[n] * T::num(f) * self.h[monomial_index(d[0], d[1], d[2])];
+                }
+            }
+        }
+        for l in 0..3 {
+            for k in 0..l {
+                hs[l][k] = hs[k][l];
+            }
+        }
+        hs
+    }
+}
+
+#[cfg(test)]
+mod taylor_tests {
+    use super::*;
+
+    #[test]
+    fn taylor_form_encloses_a_quartic_with_its_remainder() {
+        // a quartic with a small quartic part
+        let mut p = Poly3::zero(4);
+        for (n, c) in p.c.iter_mut().enumerate() {
+            let v = ((n * 37 % 11) as f64 - 5.0) / 3.0;
+            *c = pt(if n >= num_monomials(3) { v * 1e-3 } else { v });
+        }
+        let tf = TaylorForm::new(&p);
+        let m = [0.4, -0.3, 0.9];
+        let r = [0.01, 0.02, 0.005];
+        let ex = tf.expand(m, r);
+        let a = ex.range();
+        assert!(a.wid() < 0.2, "{a:?}");
+        let (gr, hr) = (ex.grad_range(), ex.hess_range());
+        for i in 0..7 {
+            for j in 0..7 {
+                for k in 0..7 {
+                    let x = [
+                        m[0] + r[0] * (i as f64 / 3.0 - 1.0),
+                        m[1] + r[1] * (j as f64 / 3.0 - 1.0),
+                        m[2] + r[2] * (k as f64 / 3.0 - 1.0),
+                    ];
+                    assert!(a.contains(direct(&p, x)));
+                    let (g, h) = direct_derivatives(&p, x);
+                    for l in 0..3 {
+                        assert!(gr[l].inf() <= g[l] + 1e-6 && g[l] - 1e-6 <= gr[l].sup());
+                        for q in 0..3 {
+                            assert!(
+                                hr[l][q].inf() <= h[l][q] + 1e-4
+                                    && h[l][q] - 1e-4 <= hr[l][q].sup()
+                            );
+                        }
+                    }
+                }
+            }
+        }
+        assert!(ex.value_at_centre().contains(direct(&p, m)));
+    }
+}
