@@ -2,21 +2,5 @@
 # Criterion 3 benchmarks (crates/cablerank-bench/benches/uncertain.rs), printed as a table:
 # operation, median, target.   bench/uncertain.sh
 set -euo pipefail
-repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$repo"
-source scripts/env.sh
-target="${CARGO_TARGET_DIR:-$repo/target}"
-cargo bench -p cablerank-bench --bench uncertain >/dev/null 2>&1 || { echo "bench/uncertain.sh: cargo bench failed" >&2; exit 1; }
-printf '| operation | median | target |\n|---|---|---|\n'
-for id in "uncertain paper case [3..8] at (0,1,2)|< 0.2 s" "uncertain not robust [3..8] at (-0.43,0.40,1.994)|-" "uncertain margins of every valid CC at (0,1,2)|< 10 s" "uncertain paper case tightened 1000 boxes|-"; do
-    name="${id%%|*}"; goal="${id##*|}"
-    dir="$target/criterion/$name"
-    f="$dir/new/estimates.json"
-    if [[ -f "$f" ]]; then
-        ns=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['median']['point_estimate'])" "$f")
-        t=$(awk -v x="$ns" 'BEGIN { if (x < 1e6) printf "%.2f µs", x/1e3; else if (x < 1e9) printf "%.2f ms", x/1e6; else printf "%.3f s", x/1e9 }')
-    else
-        t="? (no estimates in $dir)"
-    fi
-    printf '| %s | %s | %s |\n' "$name" "$t" "$goal"
-done
+exec "$(dirname "${BASH_SOURCE[0]}")/criterion_table.sh" bench/uncertain.sh uncertain \
+    "uncertain paper case [3..8] at (0,1,2)|< 0.2 s" "uncertain not robust [3..8] at (-0.43,0.40,1.994)|-" "uncertain margins of every valid CC at (0,1,2)|< 10 s" "uncertain paper case tightened 1000 boxes|-"
