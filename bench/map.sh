@@ -10,12 +10,7 @@
 # Honours CARGO_TARGET_DIR (default <repo>/target), RUSTFLAGS (default scripts/env.sh) and
 # PYTHON (default python3).
 set -euo pipefail
-repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$repo"
-source scripts/env.sh
-target="${CARGO_TARGET_DIR:-$repo/target}"
-cargo build --release -q -p cablerank-cli
-bin="$target/release/cablerank"
+source "$(dirname "${BASH_SOURCE[0]}")/cli.sh"
 args=(map examples/merlet2015-8cable.toml --z 2 --x=-6:6:121 --y=-4:4:81)
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load average before: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -11,12 +11,7 @@
 #
 # Honours CARGO_TARGET_DIR (default <repo>/target) and RUSTFLAGS (default scripts/env.sh).
 set -euo pipefail
-repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-cd "$repo"
-source scripts/env.sh
-target="${CARGO_TARGET_DIR:-$repo/target}"
-cargo build --release -q -p cablerank-cli
-bin="$target/release/cablerank"
+source "$(dirname "${BASH_SOURCE[0]}")/cli.sh"
 export RAYON_NUM_THREADS="${RAYON_NUM_THREADS:-2}"
 what="${1:-all}"
 robot=examples/merlet2015-8cable.toml
