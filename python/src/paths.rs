@@ -448,15 +448,15 @@ impl PyPathRanking {
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
         json_to_py(
             py,
-            &cablerank_cli::paths::path_ranking_json(
-                &self.robot,
-                &self.path,
-                &self.rotation,
-                self.max_radius,
-                self.tol,
-                self.order_certified,
-                &self.configurations,
-            ),
+            &cablerank_cli::paths::path_ranking_json(&cablerank_cli::paths::Ranking {
+                robot: &self.robot,
+                carrier: &self.path,
+                rotation: &self.rotation,
+                max_radius: self.max_radius,
+                tol: self.tol,
+                order_certified: self.order_certified,
+                ccs: &self.configurations,
+            }),
         )
     }
 

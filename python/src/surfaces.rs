@@ -282,15 +282,15 @@ impl PySurfaceRanking {
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
         json_to_py(
             py,
-            &cablerank_cli::surfaces::surface_ranking_json(
-                &self.robot,
-                &self.surface,
-                &self.rotation,
-                self.max_radius,
-                self.tol,
-                self.order_certified,
-                &self.configurations,
-            ),
+            &cablerank_cli::surfaces::surface_ranking_json(&cablerank_cli::paths::Ranking {
+                robot: &self.robot,
+                carrier: &self.surface,
+                rotation: &self.rotation,
+                max_radius: self.max_radius,
+                tol: self.tol,
+                order_certified: self.order_certified,
+                ccs: &self.configurations,
+            }),
         )
     }
 

@@ -4,7 +4,7 @@
 //! computed by the core ([`cablerank::criteria::surface_rank`]); this file parses the options
 //! and lays out the answer (a table, or `--json`).
 
-use crate::paths::ranking_row;
+use crate::paths::{ranking_row, Ranking};
 use crate::text::shared_digits;
 use cablerank::criteria::ReachOptions;
 use cablerank::criteria::{
@@ -12,7 +12,7 @@ use cablerank::criteria::{
     SurfaceWitness,
 };
 use cablerank::path::{parse_closed_range, parse_points, Plane, Surface};
-use cablerank::{Error, Robot, Rotation};
+use cablerank::Error;
 use clap::Args;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
@@ -217,15 +217,9 @@ pub fn cc_surface_reach_json(c: &CcSurfaceReach) -> Value {
 /// The document of `cablerank rank --surface ... --json`: `{"robot", "surface":
 /// {"description", "u": [u0, u1], "v": [v0, v1]}, "rpy_deg", "max_radius", "tol",
 /// "order_certified", "configurations": [..]}` (see [`cc_surface_reach_json`]).
-pub fn surface_ranking_json(
-    robot: &Robot,
-    surface: &Surface,
-    rotation: &Rotation,
-    max_radius: f64,
-    tol: f64,
-    order_certified: bool,
-    ccs: &[CcSurfaceReach],
-) -> Value {
+pub fn surface_ranking_json(r: &Ranking<Surface, CcSurfaceReach>) -> Value {
+    let (robot, surface, rotation, ccs) = (r.robot, r.carrier, r.rotation, r.ccs);
+    let (max_radius, tol, order_certified) = (r.max_radius, r.tol, r.order_certified);
     let (u, v) = surface.ranges();
     let doc = json!({
         "robot": crate::json::robot_json(robot),
@@ -240,15 +234,9 @@ pub fn surface_ranking_json(
 }
 
 /// The table of `cablerank rank --surface ...`.
-pub fn surface_ranking_table(
-    robot: &Robot,
-    surface: &Surface,
-    rotation: &Rotation,
-    max_radius: f64,
-    tol: f64,
-    order_certified: bool,
-    ccs: &[CcSurfaceReach],
-) -> String {
+pub fn surface_ranking_table(r: &Ranking<Surface, CcSurfaceReach>) -> String {
+    let (robot, surface, rotation, ccs) = (r.robot, r.carrier, r.rotation, r.ccs);
+    let (max_radius, tol, order_certified) = (r.max_radius, r.tol, r.order_certified);
     let ((u0, u1), (v0, v1)) = surface.ranges();
     let whole: Vec<&CcSurfaceReach> = ccs.iter().filter(|c| c.valid_on_whole_surface).collect();
     let mut out = String::new();
@@ -395,27 +383,16 @@ pub fn rank_surface_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result
             Ok((r.configurations, r.order_certified))
         },
     )?;
-    Ok(if a.common.json {
-        crate::json_text(&surface_ranking_json(
-            &robot,
-            &surface,
-            &rotation,
-            max_radius,
-            sopt.tol,
-            order_certified,
-            &ccs,
-        ))
-    } else {
-        surface_ranking_table(
-            &robot,
-            &surface,
-            &rotation,
-            max_radius,
-            sopt.tol,
-            order_certified,
-            &ccs,
-        )
-    })
+    let ranking = Ranking {
+        robot: &robot,
+        carrier: &surface,
+        rotation: &rotation,
+        max_radius,
+        tol: sopt.tol,
+        order_certified,
+        ccs: &ccs,
+    };
+    Ok(ranking.print(a.common.json, surface_ranking_json, surface_ranking_table))
 }
 
 #[cfg(test)]

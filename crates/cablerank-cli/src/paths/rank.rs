@@ -66,16 +66,39 @@ pub fn cc_path_reach_json(c: &CcPathReach) -> Value {
     })
 }
 
+/// A ranking along a path or over a surface (the `carrier`) with what its table and its
+/// document show: `rank --path` and `rank --surface` print it, Python's `to_dict` returns it.
+#[derive(Debug)]
+pub struct Ranking<'a, S, C> {
+    pub robot: &'a Robot,
+    pub carrier: &'a S,
+    pub rotation: &'a Rotation,
+    pub max_radius: f64,
+    pub tol: f64,
+    pub order_certified: bool,
+    pub ccs: &'a [C],
+}
+
+impl<S, C> Ranking<'_, S, C> {
+    /// The output of `rank`: the document (`json`, by `doc`) or the table (by `table`).
+    pub(crate) fn print(
+        &self,
+        json: bool,
+        doc: fn(&Self) -> Value,
+        table: fn(&Self) -> String,
+    ) -> String {
+        if json {
+            crate::json_text(&doc(self))
+        } else {
+            table(self)
+        }
+    }
+}
+
 /// The document of `cablerank rank --path ... --json`.
-pub fn path_ranking_json(
-    robot: &Robot,
-    path: &Path,
-    rotation: &Rotation,
-    max_radius: f64,
-    tol: f64,
-    order_certified: bool,
-    ccs: &[CcPathReach],
-) -> Value {
+pub fn path_ranking_json(r: &Ranking<Path, CcPathReach>) -> Value {
+    let (robot, path, rotation, ccs) = (r.robot, r.carrier, r.rotation, r.ccs);
+    let (max_radius, tol, order_certified) = (r.max_radius, r.tol, r.order_certified);
     let doc = json!({
         "robot": crate::json::robot_json(robot),
         "path": {"description": path.description(), "t": [path.range().0, path.range().1]},
@@ -128,15 +151,9 @@ pub(crate) fn ranking_row(
 }
 
 /// The table of `cablerank rank --path ...`.
-pub fn path_ranking_table(
-    robot: &Robot,
-    path: &Path,
-    rotation: &Rotation,
-    max_radius: f64,
-    tol: f64,
-    order_certified: bool,
-    ccs: &[CcPathReach],
-) -> String {
+pub fn path_ranking_table(r: &Ranking<Path, CcPathReach>) -> String {
+    let (robot, path, rotation, ccs) = (r.robot, r.carrier, r.rotation, r.ccs);
+    let (max_radius, tol, order_certified) = (r.max_radius, r.tol, r.order_certified);
     let (t0, t1) = path.range();
     let whole: Vec<&CcPathReach> = ccs.iter().filter(|c| c.valid_on_whole_path).collect();
     let mut out = String::new();
@@ -290,25 +307,14 @@ pub fn rank_path_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<St
             &rank_path_svg(&robot, &path, &rotation, max_radius, &ccs)?,
         )?;
     }
-    Ok(if a.common.json {
-        crate::json_text(&path_ranking_json(
-            &robot,
-            &path,
-            &rotation,
-            max_radius,
-            popt.tol,
-            order_certified,
-            &ccs,
-        ))
-    } else {
-        path_ranking_table(
-            &robot,
-            &path,
-            &rotation,
-            max_radius,
-            popt.tol,
-            order_certified,
-            &ccs,
-        )
-    })
+    let ranking = Ranking {
+        robot: &robot,
+        carrier: &path,
+        rotation: &rotation,
+        max_radius,
+        tol: popt.tol,
+        order_certified,
+        ccs: &ccs,
+    };
+    Ok(ranking.print(a.common.json, path_ranking_json, path_ranking_table))
 }
