@@ -374,21 +374,49 @@ fn parse_number(option: &str, text: &str, expected: &str) -> Result<f64, String>
     })
 }
 
+/// `opt` with the criterion-1 options that `rank` and `map` share: `--tol`, `--max-radius` and
+/// `--max-boxes`, where given.
+pub(crate) fn reach_options(
+    mut opt: ReachOptions,
+    tol: Option<&str>,
+    max_radius: Option<&str>,
+    max_boxes: Option<&str>,
+) -> Result<ReachOptions, Error> {
+    let number = |option: &str, text: &str, expected: &str| {
+        text.trim()
+            .parse::<f64>()
+            .map_err(|_| Error::argument(option, format!("expected {expected}, found {text:?}")))
+    };
+    if let Some(t) = tol {
+        opt.tol = number("--tol", t, "a positive tolerance in metres (e.g. 1e-9)")?;
+    }
+    if let Some(r) = max_radius {
+        opt.max_radius = Some(number("--max-radius", r, "a positive radius in metres")?);
+    }
+    if let Some(n) = max_boxes {
+        opt.max_boxes = n
+            .trim()
+            .parse::<usize>()
+            .ok()
+            .filter(|&n| n > 0)
+            .ok_or_else(|| {
+                Error::argument(
+                    "--max-boxes",
+                    format!("expected a positive integer, found {n:?}"),
+                )
+            })?;
+    }
+    Ok(opt)
+}
+
 fn rank_cmd(a: &RankArgs) -> Result<String, String> {
-    let mut opt = ReachOptions::default();
-    if let Some(t) = &a.tol {
-        opt.tol = parse_number("--tol", t, "a positive tolerance in metres (e.g. 1e-9)")?;
-    }
-    if let Some(r) = &a.max_radius {
-        opt.max_radius = Some(parse_number(
-            "--max-radius",
-            r,
-            "a positive radius in metres",
-        )?);
-    }
-    if let Some(n) = &a.max_boxes {
-        opt.max_boxes = positive_count("--max-boxes", n)?;
-    }
+    let mut opt = reach_options(
+        ReachOptions::default(),
+        a.tol.as_deref(),
+        a.max_radius.as_deref(),
+        a.max_boxes.as_deref(),
+    )
+    .map_err(|e| e.to_string())?;
     opt.index_only = a.index_only;
     if a.surface.given() {
         return surfaces::rank_surface_cmd(a, &opt);

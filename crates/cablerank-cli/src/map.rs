@@ -158,41 +158,17 @@ pub(crate) fn install_ctrlc() {
     });
 }
 
-fn parse_number(option: &str, text: &str, expected: &str) -> Result<f64, Error> {
-    text.trim()
-        .parse::<f64>()
-        .map_err(|_| Error::argument(option, format!("expected {expected}, found {text:?}")))
-}
-
 fn options(a: &MapArgs) -> Result<ReachOptions, Error> {
-    let mut opt = ReachOptions {
+    let opt = ReachOptions {
         index_only: true,
         ..ReachOptions::default()
     };
-    if let Some(t) = &a.tol {
-        opt.tol = parse_number("--tol", t, "a positive tolerance in metres (e.g. 1e-9)")?;
-    }
-    if let Some(r) = &a.max_radius {
-        opt.max_radius = Some(parse_number(
-            "--max-radius",
-            r,
-            "a positive radius in metres",
-        )?);
-    }
-    if let Some(n) = &a.max_boxes {
-        opt.max_boxes = n
-            .trim()
-            .parse::<usize>()
-            .ok()
-            .filter(|&n| n > 0)
-            .ok_or_else(|| {
-                Error::argument(
-                    "--max-boxes",
-                    format!("expected a positive integer, found {n:?}"),
-                )
-            })?;
-    }
-    Ok(opt)
+    crate::reach_options(
+        opt,
+        a.tol.as_deref(),
+        a.max_radius.as_deref(),
+        a.max_boxes.as_deref(),
+    )
 }
 
 enum DataFormat {
