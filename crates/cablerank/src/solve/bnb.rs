@@ -241,10 +241,9 @@ mod tests {
         }
     }
 
-    #[test]
-    fn finds_the_distance_to_a_line() {
-        let init = IBox(vec![iv(-3.0, 3.0), iv(-3.0, 3.0)]);
-        let r = minimize(
+    /// [`minimize`] of [`Line`] over `init`: tol 1e-9, cap 10, 10,000 boxes.
+    fn minimize_line(init: IBox) -> MinResult<f64> {
+        minimize(
             &Line,
             init,
             None,
@@ -253,7 +252,12 @@ mod tests {
                 cap: 10.0,
                 max_boxes: 10_000,
             },
-        );
+        )
+    }
+
+    #[test]
+    fn finds_the_distance_to_a_line() {
+        let r = minimize_line(IBox(vec![iv(-3.0, 3.0), iv(-3.0, 3.0)]));
         assert_eq!(r.status, RunStatus::Complete);
         let hi = r.hi.unwrap().0;
         assert!(
@@ -266,17 +270,7 @@ mod tests {
 
     #[test]
     fn reports_the_cap_when_nothing_is_below_it() {
-        let init = IBox(vec![iv(-0.5, 0.5), iv(-0.5, 0.5)]);
-        let r = minimize(
-            &Line,
-            init,
-            None,
-            MinOptions {
-                tol: 1e-9,
-                cap: 10.0,
-                max_boxes: 10_000,
-            },
-        );
+        let r = minimize_line(IBox(vec![iv(-0.5, 0.5), iv(-0.5, 0.5)]));
         assert!(r.hi.is_none());
         assert_eq!(r.lo, 10.0);
     }

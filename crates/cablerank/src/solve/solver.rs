@@ -784,15 +784,20 @@ mod tests {
         assert!(r.proves_no_solution(), "{r:?}");
     }
 
+    /// The variables x, y of `b` (two variables) and x^2 + y^2 - 1.
+    fn unit_circle(b: &mut Builder) -> (Expr, Expr, Expr) {
+        let (x, y) = (b.var(0), b.var(1));
+        let n = b.norm2(&[x, y]);
+        let one = b.cst(1.0);
+        (x, y, b.sub(n, one))
+    }
+
     #[test]
     fn parabola_and_circle() {
         // x^2 + y^2 = 1, y = x^2: y = (sqrt 5 - 1)/2, x = ±sqrt y (the negative root of
         // y^2 + y - 1 = 0 gives y < 0, not x^2): 2 real solutions.
         let mut b = Builder::new(2);
-        let (x, y) = (b.var(0), b.var(1));
-        let n = b.norm2(&[x, y]);
-        let one = b.cst(1.0);
-        let e1 = b.sub(n, one);
+        let (x, y, e1) = unit_circle(&mut b);
         let x2 = b.sqr(x);
         let e2 = b.sub(y, x2);
         let sys = b.system(vec![e1, e2], vec![]);
@@ -811,10 +816,7 @@ mod tests {
     fn no_solution_is_proven() {
         // x^2 + y^2 = 1 and x + y = 3: the line misses the circle.
         let mut b = Builder::new(2);
-        let (x, y) = (b.var(0), b.var(1));
-        let n = b.norm2(&[x, y]);
-        let one = b.cst(1.0);
-        let e1 = b.sub(n, one);
+        let (x, y, e1) = unit_circle(&mut b);
         let s = b.add(x, y);
         let three = b.cst(3.0);
         let e2 = b.sub(s, three);

@@ -154,32 +154,30 @@ fn jacobians_match_finite_differences() {
     let g = m.geo(&points(&z0), &points(&p0)).unwrap();
     let jz = m.jac_z(&g, &points(&z0), &points(&p0));
     let jp = m.jac_p(&g, &points(&z0));
+    finite_differences("dz", |z| h(z, &p0), z0, |i, k| jz[i][k].mid());
+    finite_differences("dp", |p| h(&z0, p), p0, |i, k| jp[i][k].mid());
+}
+
+/// Checks `jac(i, k)`, the derivative of row `i` of `f` in `x[k]` at `x0`, against the central
+/// difference with step 1e-6 (relative error 1e-6).
+fn finite_differences<const N: usize>(
+    what: &str,
+    f: impl Fn(&[f64; N]) -> [f64; NZ],
+    x0: [f64; N],
+    jac: impl Fn(usize, usize) -> f64,
+) {
     let eps = 1e-6;
-    for k in 0..NZ {
-        let (mut a, mut b) = (z0, z0);
+    for k in 0..N {
+        let (mut a, mut b) = (x0, x0);
         a[k] += eps;
         b[k] -= eps;
-        let (ha, hb) = (h(&a, &p0), h(&b, &p0));
+        let (ha, hb) = (f(&a), f(&b));
         for i in 0..NZ {
             let fd = (ha[i] - hb[i]) / (2.0 * eps);
             assert!(
-                (fd - jz[i][k].mid()).abs() < 1e-6 * (1.0 + fd.abs()),
-                "dz: row {i} col {k}: fd {fd} vs {}",
-                jz[i][k].mid()
-            );
-        }
-    }
-    for k in 0..NP {
-        let (mut a, mut b) = (p0, p0);
-        a[k] += eps;
-        b[k] -= eps;
-        let (ha, hb) = (h(&z0, &a), h(&z0, &b));
-        for i in 0..NZ {
-            let fd = (ha[i] - hb[i]) / (2.0 * eps);
-            assert!(
-                (fd - jp[i][k].mid()).abs() < 1e-6 * (1.0 + fd.abs()),
-                "dp: row {i} col {k}: fd {fd} vs {}",
-                jp[i][k].mid()
+                (fd - jac(i, k)).abs() < 1e-6 * (1.0 + fd.abs()),
+                "{what}: row {i} col {k}: fd {fd} vs {}",
+                jac(i, k)
             );
         }
     }
