@@ -379,16 +379,19 @@ impl System {
 
     /// Enclosures of the equations' values over `x`.
     pub fn eval_equations(&self, x: &[Interval]) -> Vec<Interval> {
-        let mut vals = Vec::new();
-        self.eval_all(x, &mut vals);
-        self.eqs.iter().map(|e| vals[e.index()]).collect()
+        self.eval_roots(x, &self.eqs)
     }
 
     /// Enclosures of the inequalities' left-hand sides over `x`.
     pub fn eval_inequalities(&self, x: &[Interval]) -> Vec<Interval> {
+        self.eval_roots(x, &self.ineqs)
+    }
+
+    /// Enclosures of the values of `roots` (nodes of this system) over `x`.
+    fn eval_roots(&self, x: &[Interval], roots: &[Expr]) -> Vec<Interval> {
         let mut vals = Vec::new();
         self.eval_all(x, &mut vals);
-        self.ineqs.iter().map(|e| vals[e.index()]).collect()
+        roots.iter().map(|e| vals[e.index()]).collect()
     }
 
     /// Floating-point values of the equations at a point (guidance only: rounding errors
