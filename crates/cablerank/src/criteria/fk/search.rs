@@ -499,23 +499,17 @@ pub(super) fn taut_system(model: &Model, chart: usize, kept: &[usize]) -> TautSy
     let t: Vec<Expr> = (6..n).map(|i| b.var(i)).collect();
     let mut eqs: Vec<Expr> = kept.iter().map(|&i| pe.len2[i]).collect();
     let f = [b.cst(0.0), b.cst(0.0), b.cst_interval(-model.weight)];
-    for k in 0..3 {
-        let terms: Vec<Expr> = kept
-            .iter()
-            .zip(&t)
-            .map(|(&i, &ti)| b.mul(ti, pe.p[i][k]))
-            .collect();
-        let s = b.sum(&terms);
-        eqs.push(b.sub(s, f[k]));
-    }
-    for k in 0..3 {
-        let terms: Vec<Expr> = kept
-            .iter()
-            .zip(&t)
-            .map(|(&i, &ti)| b.mul(ti, pe.mom[i][k]))
-            .collect();
-        let s = b.sum(&terms);
-        eqs.push(b.sub(s, pe.mf[k]));
+    // Forces, then moments: sum_i t_i row_i[k] = rhs[k].
+    for (rows, rhs) in [(&pe.p, f), (&pe.mom, pe.mf)] {
+        for k in 0..3 {
+            let terms: Vec<Expr> = kept
+                .iter()
+                .zip(&t)
+                .map(|(&i, &ti)| b.mul(ti, rows[i][k]))
+                .collect();
+            let s = b.sum(&terms);
+            eqs.push(b.sub(s, rhs[k]));
+        }
     }
     let mut ineqs: Vec<Expr> = (0..model.m())
         .filter(|i| !kept.contains(i))
