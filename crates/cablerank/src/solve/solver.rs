@@ -500,6 +500,23 @@ impl<'a> Solver<'a> {
     /// `Ok(true)`: the zero in `k` is a solution (in the domain, every inequality `<= 0`);
     /// `Ok(false)`: proven not; `Err`: undecided. `k` is tightened by Krawczyk iterations
     /// while undecided.
+    /// Evaluates every node of the system at the point `y` (degenerate intervals) into
+    /// `self.vals`.
+    fn eval_at_point(&mut self, y: &[f64]) {
+        let yi: Vec<Interval> = y.iter().map(|&t| pt(t)).collect();
+        self.sys.eval_all(&yi, &mut self.vals);
+    }
+
+    /// Enclosures of the equations at the point `y` (every node's is left in `self.vals`).
+    fn equations_at_point(&mut self, y: &[f64]) -> Vec<Interval> {
+        self.eval_at_point(y);
+        self.sys
+            .equations()
+            .iter()
+            .map(|e| self.vals[e.index()])
+            .collect()
+    }
+
     fn classify(&mut self, k: &mut IBox) -> Result<bool, Reason> {
         for round in 0..6 {
             let mut undecided = None;
@@ -531,14 +548,7 @@ impl<'a> Solver<'a> {
                 Some(_) => {
                     // K(K) ⊂ K contains the zero (it is in K); iterate to tighten.
                     let y = k.mid();
-                    let yi: Vec<Interval> = y.iter().map(|&t| pt(t)).collect();
-                    self.sys.eval_all(&yi, &mut self.vals);
-                    let fy: Vec<Interval> = self
-                        .sys
-                        .equations()
-                        .iter()
-                        .map(|e| self.vals[e.index()])
-                        .collect();
+                    let fy = self.equations_at_point(&y);
                     self.sys.eval_all(&k.0, &mut self.vals);
                     let jac = self.sys.jacobian_with(&self.vals, self.sys.equations());
                     match krawczyk_operator(k, &y, &fy, &jac) {
@@ -576,8 +586,7 @@ impl<'a> Solver<'a> {
         let mut converged = false;
         for _ in 0..12 {
             let f = self.sys.eval_equations_f64(&y, &mut self.fvals);
-            let yi: Vec<Interval> = y.iter().map(|&t| pt(t)).collect();
-            self.sys.eval_all(&yi, &mut self.vals);
+            self.eval_at_point(&y);
             let jac = self.sys.jacobian_with(&self.vals, self.sys.equations());
             let jm: Vec<Vec<f64>> = jac
                 .iter()
@@ -626,14 +635,7 @@ impl<'a> Solver<'a> {
         let mut r: Vec<f64> = (0..n)
             .map(|i| (10.0 * last_step[i].abs()).max(1e-12 * (y[i].abs() + scale[i])))
             .collect();
-        let yi: Vec<Interval> = y.iter().map(|&t| pt(t)).collect();
-        self.sys.eval_all(&yi, &mut self.vals);
-        let fy: Vec<Interval> = self
-            .sys
-            .equations()
-            .iter()
-            .map(|e| self.vals[e.index()])
-            .collect();
+        let fy = self.equations_at_point(&y);
         for _ in 0..10 {
             let x = IBox((0..n).map(|i| pt(y[i]) + iv(-r[i], r[i])).collect());
             self.sys.eval_all(&x.0, &mut self.vals);
