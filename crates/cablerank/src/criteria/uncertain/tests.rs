@@ -12,6 +12,25 @@ fn example() -> Robot {
     Robot::load(p).unwrap()
 }
 
+/// The model of the paper's CC [3..8] at t = 0, with the bounds of `opt`.
+fn paper_cc_model<'a>(
+    robot: &Robot,
+    rotation: &Rotation,
+    opt: &UncertainOptions,
+    nominal: &'a NominalFn<'a>,
+) -> Model<'a> {
+    model(
+        robot,
+        rotation,
+        &[3, 4, 5, 6, 7, 8],
+        &opt.bounds,
+        opt,
+        pt(0.0),
+        nominal,
+    )
+    .unwrap()
+}
+
 /// The proof gap of issue 12: the expansions of `affine` and of the other-block term of
 /// `block` must hold for every zero in the pose box `X` even when the float solution
 /// `zt` at the box centre lies outside `X` (which happens when `contract_ball` returns
@@ -34,16 +53,7 @@ fn expansions_hold_when_the_centre_is_outside_the_pose_box() {
         ball: 0.1,
         ..UncertainOptions::default()
     };
-    let real = model(
-        &robot,
-        &Rotation::identity(),
-        &[3, 4, 5, 6, 7, 8],
-        &opt.bounds,
-        &opt,
-        pt(0.0),
-        &nominal,
-    )
-    .unwrap();
+    let real = paper_cc_model(&robot, &Rotation::identity(), &opt, &nominal);
     let rm = Model {
         relaxed: true,
         root: real.relaxation(&real.root).unwrap(),
@@ -129,16 +139,7 @@ fn jacobians_match_finite_differences() {
     let _ = zero;
     let opt = UncertainOptions::default();
     let rot = Rotation::from_rpy_deg([5.0, -3.0, 10.0]).unwrap();
-    let m = model(
-        &robot,
-        &rot,
-        &[3, 4, 5, 6, 7, 8],
-        &opt.bounds,
-        &opt,
-        pt(0.0),
-        &nominal,
-    )
-    .unwrap();
+    let m = paper_cc_model(&robot, &rot, &opt, &nominal);
     let z0: [f64; NZ] = [
         0.01, -0.02, 0.005, 0.01, -0.02, 0.03, 1.0, 2.0, 0.5, 1.5, 0.7, 0.3,
     ];
