@@ -496,6 +496,17 @@ fn jacobi_eigenvalues(mut m: Vec<Vec<f64>>) -> Vec<f64> {
     (0..n).map(|i| m[i][i]).collect()
 }
 
+/// The search of the hanging platforms: positions within 7 cm of (0, 0, 1), orientations
+/// within 0.15 rad of the identity.
+fn near_the_rest_pose() -> FkOptions {
+    let h = 0.07;
+    FkOptions {
+        region: Some([[-h, h], [-h, h], [1.0 - h, 1.0 + h]]),
+        max_rotation: Some((Rotation::identity(), 0.15)),
+        ..Default::default()
+    }
+}
+
 /// Hanging platforms, upright (centre of mass below the attachments) and upside down
 /// (above): the symmetric pose is found with the `n` short cables taut, and its verdict
 /// agrees with the float eigenvalues of the reduced Hessian.
@@ -505,12 +516,7 @@ fn hanging_platforms_stability_matches_float_eigenvalues() {
     for n in [3, 4] {
         for zc in [-0.25, 0.6] {
             let (robot, rho) = hanging(n, zc);
-            let h = 0.07;
-            let opts = FkOptions {
-                region: Some([[-h, h], [-h, h], [1.0 - h, 1.0 + h]]),
-                max_rotation: Some((Rotation::identity(), 0.15)),
-                ..Default::default()
-            };
+            let opts = near_the_rest_pose();
             let res = fk(&robot, &rho, &opts).unwrap();
             println!("n={n} zc={zc}: {} boxes, {:.2} s", res.boxes, res.seconds);
             assert!(
@@ -750,12 +756,7 @@ fn a_zero_tension_equilibrium_is_reported_once() {
     let geo = Geo::of(&robot);
     let id = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
     rho[3] = norm(geo.p(3, [0.0, 0.0, 1.0], &id));
-    let h = 0.07;
-    let opts = FkOptions {
-        region: Some([[-h, h], [-h, h], [1.0 - h, 1.0 + h]]),
-        max_rotation: Some((Rotation::identity(), 0.15)),
-        ..Default::default()
-    };
+    let opts = near_the_rest_pose();
     let res = fk(&robot, &rho, &opts).unwrap();
     for u in &res.undecided {
         println!("{:?} {:?} {}", u.taut, u.position, u.reason);

@@ -181,15 +181,7 @@ fn per_cable_limits_follow_renumbering() {
         c.tau_min = 0.2 + 0.1 * i as f64;
         c.tau_max = 8.0 + i as f64;
     }
-    let robot = cablerank::Robot::new(
-        "r",
-        base.mass(),
-        base.center_of_mass(),
-        base.gravity(),
-        cables,
-        cablerank::Source::Memory,
-    )
-    .unwrap();
+    let robot = common::with_cables(&base, "r", cables);
     let order = [7, 6, 5, 4, 3, 2, 1, 0];
     let perm = robot.permuted(&order).unwrap();
     let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();

@@ -519,15 +519,7 @@ fn with_tension_limits_dense_sampling_never_contradicts_a_cell() {
                 c
             })
             .collect();
-        let robot = Robot::new(
-            "random with limits",
-            base.mass(),
-            base.center_of_mass(),
-            base.gravity(),
-            cables,
-            cablerank::Source::Memory,
-        )
-        .unwrap();
+        let robot = common::with_cables(&base, "random with limits", cables);
         assert!(!robot.unlimited());
         let region = Region::new([-3.0, -2.0, 1.5], [3.0, 2.0, 1.5]).unwrap();
         let r = run(&robot, region, 0.05);

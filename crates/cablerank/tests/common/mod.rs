@@ -175,11 +175,16 @@ pub fn translated(robot: &Robot, v: [f64; 3]) -> Robot {
             ..c.clone()
         })
         .collect();
+    with_cables(robot, robot.name(), cables)
+}
+
+/// `base` (mass, centre of mass, gravity) with other cables, named `name`.
+pub fn with_cables(base: &Robot, name: &str, cables: Vec<Cable>) -> Robot {
     Robot::new(
-        robot.name(),
-        robot.mass(),
-        robot.center_of_mass(),
-        robot.gravity(),
+        name,
+        base.mass(),
+        base.center_of_mass(),
+        base.gravity(),
         cables,
         Source::Memory,
     )
@@ -231,11 +236,19 @@ pub fn overlap(a: Interval, b: Interval, slack: f64) -> bool {
 /// identity orientation, in floating point.
 pub fn float_column(robot: &Robot, pos: [f64; 3], c: usize) -> [f64; 6] {
     let cab = &robot.cables()[c - 1];
-    let b = cab.attachment;
+    column(pos, cab.attachment, cab.anchor)
+}
+
+/// The column `(d ; B x d)`, `d = pos + B - A`, in the arithmetic of `T` (floating point, or
+/// outward-rounded intervals).
+fn column<T>(pos: [T; 3], b: [T; 3], a: [T; 3]) -> [T; 6]
+where
+    T: Copy + std::ops::Add<Output = T> + std::ops::Sub<Output = T> + std::ops::Mul<Output = T>,
+{
     let d = [
-        pos[0] + b[0] - cab.anchor[0],
-        pos[1] + b[1] - cab.anchor[1],
-        pos[2] + b[2] - cab.anchor[2],
+        pos[0] + b[0] - a[0],
+        pos[1] + b[1] - a[1],
+        pos[2] + b[2] - a[2],
     ];
     [
         d[0],
@@ -478,22 +491,7 @@ pub fn interval_geometry(robot: &Robot, pos: [f64; 3]) -> (Vec<[Interval; 6]>, [
     let cols = robot
         .cables()
         .iter()
-        .map(|cab| {
-            let b = cab.attachment.map(pt);
-            let d = [
-                pt(pos[0]) + b[0] - pt(cab.anchor[0]),
-                pt(pos[1]) + b[1] - pt(cab.anchor[1]),
-                pt(pos[2]) + b[2] - pt(cab.anchor[2]),
-            ];
-            [
-                d[0],
-                d[1],
-                d[2],
-                b[1] * d[2] - b[2] * d[1],
-                b[2] * d[0] - b[0] * d[2],
-                b[0] * d[1] - b[1] * d[0],
-            ]
-        })
+        .map(|cab| column(pos.map(pt), cab.attachment.map(pt), cab.anchor.map(pt)))
         .collect();
     let w = pt(robot.mass()) * pt(robot.gravity());
     let g = robot.center_of_mass().map(pt);
