@@ -718,14 +718,10 @@ fn maps_into(a_chart: usize, a: &IBox, b_chart: usize, b: &IBox) -> bool {
     m.dim() == b.dim() && m.0.iter().zip(&b.0).all(|(x, y)| x.subset(*y))
 }
 
-fn same_zero(
-    a_chart: usize,
-    a_k: &IBox,
-    a_x: &IBox,
-    b_chart: usize,
-    b_k: &IBox,
-    b_x: &IBox,
-) -> bool {
+/// A zero of a chart's system: the chart, the enclosure `K` and the box `X` where it is unique.
+type Zero<'a> = (usize, &'a IBox, &'a IBox);
+
+fn same_zero((a_chart, a_k, a_x): Zero<'_>, (b_chart, b_k, b_x): Zero<'_>) -> bool {
     if a_chart == b_chart {
         return a_k.0.iter().zip(&b_x.0).all(|(x, y)| x.subset(*y))
             || b_k.0.iter().zip(&a_x.0).all(|(x, y)| x.subset(*y));
@@ -858,12 +854,8 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
                 let dup = res.equilibria.iter().any(|e| {
                     e.taut == taut
                         && same_zero(
-                            e.chart,
-                            &e.enclosure,
-                            &e.uniqueness,
-                            chart,
-                            &s.enclosure,
-                            &s.uniqueness,
+                            (e.chart, &e.enclosure, &e.uniqueness),
+                            (chart, &s.enclosure, &s.uniqueness),
                         )
                 });
                 if dup {
@@ -1070,12 +1062,8 @@ pub fn fk_geometric(
         for s in &r.solutions {
             if out.solutions.iter().any(|e| {
                 same_zero(
-                    e.chart,
-                    &e.enclosure,
-                    &e.uniqueness,
-                    chart,
-                    &s.enclosure,
-                    &s.uniqueness,
+                    (e.chart, &e.enclosure, &e.uniqueness),
+                    (chart, &s.enclosure, &s.uniqueness),
                 )
             }) {
                 continue;
