@@ -173,25 +173,17 @@ fn output_paths_are_checked_before_computing() {
     let r = example();
     let missing = tmp("no/such/dir");
     let html = missing.join("r.html");
-    let o = cablerank(&[
-        "report",
-        &r,
-        "--pose",
-        "0,1,2",
-        "-o",
-        html.to_str().unwrap(),
-    ]);
+    let report_to = |out: &str| cablerank(&["report", &r, "--pose", "0,1,2", "-o", out]);
+    let o = report_to(html.to_str().unwrap());
     let e = refused(&o, "--output");
     assert!(e.contains("does not exist"), "{e}");
     let svg = missing.join("p.svg");
-    let mut args = vec!["rank", r.as_str()];
-    args.extend(ARC);
-    args.extend(["--plot", svg.to_str().unwrap()]);
-    refused(&cablerank(&args), "--plot");
-    let mut args = vec!["segments", r.as_str()];
-    args.extend(ARC);
-    args.extend(["--plot", svg.to_str().unwrap()]);
-    refused(&cablerank(&args), "--plot");
+    for command in ["rank", "segments"] {
+        let mut args = vec![command, r.as_str()];
+        args.extend(ARC);
+        args.extend(["--plot", svg.to_str().unwrap()]);
+        refused(&cablerank(&args), "--plot");
+    }
     // import -o: no "imported" line before the error.
     let w = common::shared_dir().join("data/imports/wirex/CoGiRo.wcrfx");
     let wcrfx = w.exists().then_some(w);
@@ -203,14 +195,7 @@ fn output_paths_are_checked_before_computing() {
     }
     // A directory as the output file.
     let dir = std::env::temp_dir();
-    let o = cablerank(&[
-        "report",
-        &r,
-        "--pose",
-        "0,1,2",
-        "-o",
-        dir.join(".").join("").to_str().unwrap(),
-    ]);
+    let o = report_to(dir.join(".").join("").to_str().unwrap());
     assert_eq!(o.status.code(), Some(1));
 }
 

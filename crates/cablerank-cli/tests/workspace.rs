@@ -7,23 +7,17 @@ use common::{cablerank, example, interrupted, is_png, json, json_ex, ok, tmp, zi
 use serde_json::Value;
 use std::time::Duration;
 
+/// The slice of most tests: z = 2, x in [-1, 1], y in [0, 2], 5 cm cells.
+const SLICE: [&str; 6] = ["--z", "2", "--x=-1:1", "--y=0:2", "--resolution", "0.05"];
+
 #[test]
 fn json_enclosures_and_agreement_with_ccs() {
     let e = example();
     let csv = tmp("ws.csv");
-    let w = json(&[
-        "workspace",
-        &e,
-        "--z",
-        "2",
-        "--x=-1:1",
-        "--y=0:2",
-        "--resolution",
-        "0.05",
-        "--json",
-        "--data",
-        csv.to_str().unwrap(),
-    ]);
+    let mut args = vec!["workspace", e.as_str()];
+    args.extend(SLICE);
+    args.extend(["--json", "--data", csv.to_str().unwrap()]);
+    let w = json(&args);
     let confs = w["configurations"].as_array().unwrap();
     assert_eq!(confs.len(), 28);
     for c in confs {
@@ -217,21 +211,9 @@ fn bad_input_exits_1_naming_the_flag() {
 fn tension_limits_shrink_the_workspace() {
     let e = example();
     let run = |extra: &[&str]| {
-        let mut a = vec![
-            "workspace",
-            e.as_str(),
-            "--z",
-            "2",
-            "--x=-1:1",
-            "--y=0:2",
-            "--resolution",
-            "0.05",
-            "--cc",
-            "3,4,5,6,7,8",
-            "--cc",
-            "1,2,3,4,7,8",
-            "--json",
-        ];
+        let mut a = vec!["workspace", e.as_str()];
+        a.extend(SLICE);
+        a.extend(["--cc", "3,4,5,6,7,8", "--cc", "1,2,3,4,7,8", "--json"]);
         a.extend_from_slice(extra);
         let o = cablerank(&a);
         assert_eq!(
