@@ -19,29 +19,7 @@ impl<'a> Model<'a> {
         let pm = points(&mids(p));
         let zt = self.newton(&pm, guess)?;
         let sens = self.point_sensitivities(&pm, &zt)?;
-        for constrained in [false, true] {
-            let mut point = self.descent_point(p, &mids(p), &zt, &sens, i, constrained);
-            let mut g = zt;
-            for _ in 0..3 {
-                let pp = points(&point);
-                let Some(zn) = self.newton(&pp, &g) else {
-                    break;
-                };
-                g = zn;
-                if let Some(w) = self.certify(&point, &g, i) {
-                    return Some(w);
-                }
-                let Some(s2) = self.point_sensitivities(&pp, &g) else {
-                    break;
-                };
-                let next = self.descent_point(p, &point, &g, &s2, i, constrained);
-                if next == point {
-                    break;
-                }
-                point = next;
-            }
-        }
-        None
+        self.descent_walk(p, i, &zt, &sens, |point, _, g| self.certify(point, g, i))
     }
 
     /// A float estimate (guide only) of the smallest value of tension `i` over the real
@@ -57,20 +35,42 @@ impl<'a> Model<'a> {
         let zt = self.newton(&pm, guess)?;
         let sens = self.point_sensitivities(&pm, &zt)?;
         let mut best = self.tensions(&points(&zt), &pm).ok()?[i].mid();
+        self.descent_walk::<()>(p, i, &zt, &sens, |_, pp, g| {
+            let inball = (0..6).all(|k| g[k].abs() <= if k < 3 { self.ball } else { self.rot });
+            if inball {
+                if let Ok(t) = self.tensions(&points(g), pp) {
+                    best = best.min(t[i].mid());
+                }
+            }
+            None
+        });
+        Some(best)
+    }
+
+    /// The walk of [`Model::witness`] and [`Model::float_worst`] (floating point, a guide):
+    /// for the free then the constrained [`Model::descent_point`] from the centre of `p`
+    /// (pose `zt`, sensitivities `sens`), up to three points, each solved by Newton and
+    /// re-linearised; `visit(point, its point box, its pose)` sees each and ends the walk by
+    /// returning `Some`.
+    fn descent_walk<T>(
+        &self,
+        p: &[Interval; NP],
+        i: usize,
+        zt: &[f64; NZ],
+        sens: &[[f64; NP]],
+        mut visit: impl FnMut(&[f64; NP], &[Interval; NP], &[f64; NZ]) -> Option<T>,
+    ) -> Option<T> {
         for constrained in [false, true] {
-            let mut point = self.descent_point(p, &mids(p), &zt, &sens, i, constrained);
-            let mut g = zt;
+            let mut point = self.descent_point(p, &mids(p), zt, sens, i, constrained);
+            let mut g = *zt;
             for _ in 0..3 {
                 let pp = points(&point);
                 let Some(zn) = self.newton(&pp, &g) else {
                     break;
                 };
                 g = zn;
-                let inball = (0..6).all(|k| g[k].abs() <= if k < 3 { self.ball } else { self.rot });
-                if inball {
-                    if let Ok(t) = self.tensions(&points(&g), &pp) {
-                        best = best.min(t[i].mid());
-                    }
+                if let Some(found) = visit(&point, &pp, &g) {
+                    return Some(found);
                 }
                 let Some(s2) = self.point_sensitivities(&pp, &g) else {
                     break;
@@ -82,7 +82,7 @@ impl<'a> Model<'a> {
                 point = next;
             }
         }
-        Some(best)
+        None
     }
 
     /// Float `Y J_p` at a point (so `dz/dp = -Y J_p`).
