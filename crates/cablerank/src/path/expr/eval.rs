@@ -292,29 +292,29 @@ fn powi(x: Interval, n: i32) -> Interval {
     }
 }
 
-fn div_domain(den: Interval, column: usize) -> Domain {
-    let problem = "a division by zero";
-    if den.is_empty() || (den.inf() == 0.0 && den.sup() == 0.0) {
+/// `Undefined` where the operation is proven undefined on the whole box (`undefined`),
+/// else `Defined` where proven defined on it (`defined`), else `Partly`, with `problem`.
+fn verdict(undefined: bool, defined: bool, column: usize, problem: &'static str) -> Domain {
+    if undefined {
         Domain::Undefined { column, problem }
-    } else if den.contains(0.0) {
-        Domain::Partly { column, problem }
-    } else {
+    } else if defined {
         Domain::Defined
+    } else {
+        Domain::Partly { column, problem }
     }
+}
+
+fn div_domain(den: Interval, column: usize) -> Domain {
+    let zero = den.is_empty() || (den.inf() == 0.0 && den.sup() == 0.0);
+    verdict(zero, !den.contains(0.0), column, "a division by zero")
 }
 
 fn powi_domain(x: Interval, n: i32, column: usize) -> Domain {
     if n >= 0 {
         return Domain::Defined;
     }
-    let problem = "a negative power of zero";
-    if x.is_empty() || (x.inf() == 0.0 && x.sup() == 0.0) {
-        Domain::Undefined { column, problem }
-    } else if x.contains(0.0) {
-        Domain::Partly { column, problem }
-    } else {
-        Domain::Defined
-    }
+    let zero = x.is_empty() || (x.inf() == 0.0 && x.sup() == 0.0);
+    verdict(zero, !x.contains(0.0), column, "a negative power of zero")
 }
 
 fn pow_const_domain(x: Interval, y: Interval, column: usize) -> Domain {
@@ -325,24 +325,22 @@ fn pow_const_domain(x: Interval, y: Interval, column: usize) -> Domain {
     } else {
         "a real power of a number <= 0"
     };
-    if x.is_empty() || x.sup() < 0.0 || (!positive && x.sup() <= 0.0) {
-        Domain::Undefined { column, problem }
-    } else if x.inf() > 0.0 || (positive && x.inf() >= 0.0) {
-        Domain::Defined
-    } else {
-        Domain::Partly { column, problem }
-    }
+    verdict(
+        x.is_empty() || x.sup() < 0.0 || (!positive && x.sup() <= 0.0),
+        x.inf() > 0.0 || (positive && x.inf() >= 0.0),
+        column,
+        problem,
+    )
 }
 
 fn pow_domain(x: Interval, column: usize) -> Domain {
     let problem = "a real power of a number <= 0";
-    if x.is_empty() || x.sup() <= 0.0 {
-        Domain::Undefined { column, problem }
-    } else if x.inf() > 0.0 {
-        Domain::Defined
-    } else {
-        Domain::Partly { column, problem }
-    }
+    verdict(
+        x.is_empty() || x.sup() <= 0.0,
+        x.inf() > 0.0,
+        column,
+        problem,
+    )
 }
 
 fn call_domain(f: Func, x: Interval, column: usize) -> Domain {
@@ -354,26 +352,18 @@ fn call_domain(f: Func, x: Interval, column: usize) -> Domain {
     }
     match f {
         Func::Sin | Func::Cos | Func::Exp => Domain::Defined,
-        Func::Log => {
-            let problem = "the logarithm of a number <= 0";
-            if x.sup() <= 0.0 {
-                Domain::Undefined { column, problem }
-            } else if x.inf() > 0.0 {
-                Domain::Defined
-            } else {
-                Domain::Partly { column, problem }
-            }
-        }
-        Func::Sqrt => {
-            let problem = "the square root of a negative number";
-            if x.sup() < 0.0 {
-                Domain::Undefined { column, problem }
-            } else if x.inf() >= 0.0 {
-                Domain::Defined
-            } else {
-                Domain::Partly { column, problem }
-            }
-        }
+        Func::Log => verdict(
+            x.sup() <= 0.0,
+            x.inf() > 0.0,
+            column,
+            "the logarithm of a number <= 0",
+        ),
+        Func::Sqrt => verdict(
+            x.sup() < 0.0,
+            x.inf() >= 0.0,
+            column,
+            "the square root of a negative number",
+        ),
         Func::Tan => {
             // Poles at (k + 1/2) pi: x is free of them when y = x/pi - 1/2 lies strictly
             // between two consecutive integers (y enclosed outward, so this is proven).
