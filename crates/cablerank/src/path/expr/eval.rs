@@ -8,6 +8,18 @@ use super::{Domain, Evaluation, Expr, Func, Jet};
 use crate::interval::{pt, Interval};
 
 impl Expr {
+    /// The outputs' values among the nodes' `v`, and the worst of their domains `dom`.
+    fn evaluation<T: Copy>(&self, v: &[T], dom: &[Domain]) -> Evaluation<T> {
+        let mut domain = Domain::Defined;
+        for &o in &self.outputs {
+            domain = domain.worst(&dom[o]);
+        }
+        Evaluation {
+            values: self.outputs.iter().map(|&o| v[o]).collect(),
+            domain,
+        }
+    }
+
     /// Floating-point values (guidance only; NaN outside the domain).
     pub fn eval_f64(&self, x: &[f64]) -> Vec<f64> {
         let mut v = vec![0.0; self.ops.len()];
@@ -96,14 +108,7 @@ impl Expr {
             };
             dom[i] = d;
         }
-        let mut domain = Domain::Defined;
-        for &o in &self.outputs {
-            domain = domain.worst(&dom[o]);
-        }
-        Evaluation {
-            values: self.outputs.iter().map(|&o| v[o]).collect(),
-            domain,
-        }
+        self.evaluation(&v, &dom)
     }
 
     /// Enclosures of the outputs and of their partial derivatives over the box `x`
@@ -271,14 +276,7 @@ impl Expr {
             };
             dom[i] = d;
         }
-        let mut domain = Domain::Defined;
-        for &o in &self.outputs {
-            domain = domain.worst(&dom[o]);
-        }
-        Evaluation {
-            values: self.outputs.iter().map(|&o| v[o]).collect(),
-            domain,
-        }
+        self.evaluation(&v, &dom)
     }
 }
 
