@@ -500,6 +500,23 @@ impl<'a> Solver<'a> {
     /// `Ok(true)`: the zero in `k` is a solution (in the domain, every inequality `<= 0`);
     /// `Ok(false)`: proven not; `Err`: undecided. `k` is tightened by Krawczyk iterations
     /// while undecided.
+    /// Evaluates every node of the system at the point `y` (degenerate intervals) into
+    /// `self.vals`.
+    fn eval_at_point(&mut self, y: &[f64]) {
+        let yi: Vec<Interval> = y.iter().map(|&t| pt(t)).collect();
+        self.sys.eval_all(&yi, &mut self.vals);
+    }
+
+    /// Enclosures of the equations at the point `y` (every node's is left in `self.vals`).
+    fn equations_at_point(&mut self, y: &[f64]) -> Vec<Interval> {
+        self.eval_at_point(y);
+        self.sys
+            .equations()
+            .iter()
+            .map(|e| self.vals[e.index()])
+            .collect()
+    }
+
     fn classify(&mut self, k: &mut IBox) -> Result<bool, Reason> {
         for round in 0..6 {
             let mut undecided = None;
@@ -531,14 +548,7 @@ impl<'a> Solver<'a> {
                 Some(_) => {
                     // K(K) ⊂ K contains the zero (it is in K); iterate to tighten.
                     let y = k.mid();
-                    let yi: Vec<Interval> = y.iter().map(|&t| pt(t)).collect();
-                    self.sys.eval_all(&yi, &mut self.vals);
-                    let fy: Vec<Interval> = self
-                        .sys
-                        .equations()
-                        .iter()
-                        .map(|e| self.vals[e.index()])
-                        .collect();
+                    let fy = self.equations_at_point(&y);
                     self.sys.eval_all(&k.0, &mut self.vals);
                     let jac = self.sys.jacobian_with(&self.vals, self.sys.equations());
                     match krawczyk_operator(k, &y, &fy, &jac) {
@@ -576,8 +586,7 @@ impl<'a> Solver<'a> {
         let mut converged = false;
         for _ in 0..12 {
             let f = self.sys.eval_equations_f64(&y, &mut self.fvals);
-            let yi: Vec<Interval> = y.iter().map(|&t| pt(t)).collect();
-            self.sys.eval_all(&yi, &mut self.vals);
+            self.eval_at_point(&y);
             let jac = self.sys.jacobian_with(&self.vals, self.sys.equations());
             let jm: Vec<Vec<f64>> = jac
                 .iter()
@@ -626,14 +635,7 @@ impl<'a> Solver<'a> {
         let mut r: Vec<f64> = (0..n)
             .map(|i| (10.0 * last_step[i].abs()).max(1e-12 * (y[i].abs() + scale[i])))
             .collect();
-        let yi: Vec<Interval> = y.iter().map(|&t| pt(t)).collect();
-        self.sys.eval_all(&yi, &mut self.vals);
-        let fy: Vec<Interval> = self
-            .sys
-            .equations()
-            .iter()
-            .map(|e| self.vals[e.index()])
-            .collect();
+        let fy = self.equations_at_point(&y);
         for _ in 0..10 {
             let x = IBox((0..n).map(|i| pt(y[i]) + iv(-r[i], r[i])).collect());
             self.sys.eval_all(&x.0, &mut self.vals);
@@ -784,15 +786,20 @@ mod tests {
         assert!(r.proves_no_solution(), "{r:?}");
     }
 
+    /// The variables x, y of `b` (two variables) and x^2 + y^2 - 1.
+    fn unit_circle(b: &mut Builder) -> (Expr, Expr, Expr) {
+        let (x, y) = (b.var(0), b.var(1));
+        let n = b.norm2(&[x, y]);
+        let one = b.cst(1.0);
+        (x, y, b.sub(n, one))
+    }
+
     #[test]
     fn parabola_and_circle() {
         // x^2 + y^2 = 1, y = x^2: y = (sqrt 5 - 1)/2, x = ±sqrt y (the negative root of
         // y^2 + y - 1 = 0 gives y < 0, not x^2): 2 real solutions.
         let mut b = Builder::new(2);
-        let (x, y) = (b.var(0), b.var(1));
-        let n = b.norm2(&[x, y]);
-        let one = b.cst(1.0);
-        let e1 = b.sub(n, one);
+        let (x, y, e1) = unit_circle(&mut b);
         let x2 = b.sqr(x);
         let e2 = b.sub(y, x2);
         let sys = b.system(vec![e1, e2], vec![]);
@@ -811,10 +818,7 @@ mod tests {
     fn no_solution_is_proven() {
         // x^2 + y^2 = 1 and x + y = 3: the line misses the circle.
         let mut b = Builder::new(2);
-        let (x, y) = (b.var(0), b.var(1));
-        let n = b.norm2(&[x, y]);
-        let one = b.cst(1.0);
-        let e1 = b.sub(n, one);
+        let (x, y, e1) = unit_circle(&mut b);
         let s = b.add(x, y);
         let three = b.cst(3.0);
         let e2 = b.sub(s, three);

@@ -502,23 +502,17 @@ pub(super) fn taut_system(model: &Model, chart: usize, kept: &[usize]) -> TautSy
     let t: Vec<Expr> = (6..n).map(|i| b.var(i)).collect();
     let mut eqs: Vec<Expr> = kept.iter().map(|&i| pe.len2[i]).collect();
     let f = [b.cst(0.0), b.cst(0.0), b.cst_interval(-model.weight)];
-    for k in 0..3 {
-        let terms: Vec<Expr> = kept
-            .iter()
-            .zip(&t)
-            .map(|(&i, &ti)| b.mul(ti, pe.p[i][k]))
-            .collect();
-        let s = b.sum(&terms);
-        eqs.push(b.sub(s, f[k]));
-    }
-    for k in 0..3 {
-        let terms: Vec<Expr> = kept
-            .iter()
-            .zip(&t)
-            .map(|(&i, &ti)| b.mul(ti, pe.mom[i][k]))
-            .collect();
-        let s = b.sum(&terms);
-        eqs.push(b.sub(s, pe.mf[k]));
+    // Forces, then moments: sum_i t_i row_i[k] = rhs[k].
+    for (rows, rhs) in [(&pe.p, f), (&pe.mom, pe.mf)] {
+        for k in 0..3 {
+            let terms: Vec<Expr> = kept
+                .iter()
+                .zip(&t)
+                .map(|(&i, &ti)| b.mul(ti, rows[i][k]))
+                .collect();
+            let s = b.sum(&terms);
+            eqs.push(b.sub(s, rhs[k]));
+        }
     }
     let mut ineqs: Vec<Expr> = (0..model.m())
         .filter(|i| !kept.contains(i))
@@ -556,14 +550,10 @@ fn maps_into(a_chart: usize, a: &IBox, b_chart: usize, b: &IBox) -> bool {
     m.dim() == b.dim() && m.0.iter().zip(&b.0).all(|(x, y)| x.subset(*y))
 }
 
-fn same_zero(
-    a_chart: usize,
-    a_k: &IBox,
-    a_x: &IBox,
-    b_chart: usize,
-    b_k: &IBox,
-    b_x: &IBox,
-) -> bool {
+/// A zero of a chart's system: the chart, the enclosure `K` and the box `X` where it is unique.
+type Zero<'a> = (usize, &'a IBox, &'a IBox);
+
+fn same_zero((a_chart, a_k, a_x): Zero<'_>, (b_chart, b_k, b_x): Zero<'_>) -> bool {
     if a_chart == b_chart {
         return a_k.0.iter().zip(&b_x.0).all(|(x, y)| x.subset(*y))
             || b_k.0.iter().zip(&a_x.0).all(|(x, y)| x.subset(*y));
@@ -696,12 +686,8 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
                 let dup = res.equilibria.iter().any(|e| {
                     e.taut == taut
                         && same_zero(
-                            e.chart,
-                            &e.enclosure,
-                            &e.uniqueness,
-                            chart,
-                            &s.enclosure,
-                            &s.uniqueness,
+                            (e.chart, &e.enclosure, &e.uniqueness),
+                            (chart, &s.enclosure, &s.uniqueness),
                         )
                 });
                 if dup {
@@ -908,12 +894,8 @@ pub fn fk_geometric(
         for s in &r.solutions {
             if out.solutions.iter().any(|e| {
                 same_zero(
-                    e.chart,
-                    &e.enclosure,
-                    &e.uniqueness,
-                    chart,
-                    &s.enclosure,
-                    &s.uniqueness,
+                    (e.chart, &e.enclosure, &e.uniqueness),
+                    (chart, &s.enclosure, &s.uniqueness),
                 )
             }) {
                 continue;

@@ -12,6 +12,25 @@ fn example() -> Robot {
     Robot::load(p).unwrap()
 }
 
+/// The model of the paper's CC [3..8] at t = 0, with the bounds of `opt`.
+fn paper_cc_model<'a>(
+    robot: &Robot,
+    rotation: &Rotation,
+    opt: &UncertainOptions,
+    nominal: &'a NominalFn<'a>,
+) -> Model<'a> {
+    model(
+        robot,
+        rotation,
+        &[3, 4, 5, 6, 7, 8],
+        &opt.bounds,
+        opt,
+        pt(0.0),
+        nominal,
+    )
+    .unwrap()
+}
+
 /// The proof gap of issue 12: the expansions of `affine` and of the other-block term of
 /// `block` must hold for every zero in the pose box `X` even when the float solution
 /// `zt` at the box centre lies outside `X` (which happens when `contract_ball` returns
@@ -34,16 +53,7 @@ fn expansions_hold_when_the_centre_is_outside_the_pose_box() {
         ball: 0.1,
         ..UncertainOptions::default()
     };
-    let real = model(
-        &robot,
-        &Rotation::identity(),
-        &[3, 4, 5, 6, 7, 8],
-        &opt.bounds,
-        &opt,
-        pt(0.0),
-        &nominal,
-    )
-    .unwrap();
+    let real = paper_cc_model(&robot, &Rotation::identity(), &opt, &nominal);
     let rm = Model {
         relaxed: true,
         root: real.relaxation(&real.root).unwrap(),
@@ -129,16 +139,7 @@ fn jacobians_match_finite_differences() {
     let _ = zero;
     let opt = UncertainOptions::default();
     let rot = Rotation::from_rpy_deg([5.0, -3.0, 10.0]).unwrap();
-    let m = model(
-        &robot,
-        &rot,
-        &[3, 4, 5, 6, 7, 8],
-        &opt.bounds,
-        &opt,
-        pt(0.0),
-        &nominal,
-    )
-    .unwrap();
+    let m = paper_cc_model(&robot, &rot, &opt, &nominal);
     let z0: [f64; NZ] = [
         0.01, -0.02, 0.005, 0.01, -0.02, 0.03, 1.0, 2.0, 0.5, 1.5, 0.7, 0.3,
     ];
@@ -154,32 +155,30 @@ fn jacobians_match_finite_differences() {
     let g = m.geo(&points(&z0), &points(&p0)).unwrap();
     let jz = m.jac_z(&g, &points(&z0), &points(&p0));
     let jp = m.jac_p(&g, &points(&z0));
+    finite_differences("dz", |z| h(z, &p0), z0, |i, k| jz[i][k].mid());
+    finite_differences("dp", |p| h(&z0, p), p0, |i, k| jp[i][k].mid());
+}
+
+/// Checks `jac(i, k)`, the derivative of row `i` of `f` in `x[k]` at `x0`, against the central
+/// difference with step 1e-6 (relative error 1e-6).
+fn finite_differences<const N: usize>(
+    what: &str,
+    f: impl Fn(&[f64; N]) -> [f64; NZ],
+    x0: [f64; N],
+    jac: impl Fn(usize, usize) -> f64,
+) {
     let eps = 1e-6;
-    for k in 0..NZ {
-        let (mut a, mut b) = (z0, z0);
+    for k in 0..N {
+        let (mut a, mut b) = (x0, x0);
         a[k] += eps;
         b[k] -= eps;
-        let (ha, hb) = (h(&a, &p0), h(&b, &p0));
+        let (ha, hb) = (f(&a), f(&b));
         for i in 0..NZ {
             let fd = (ha[i] - hb[i]) / (2.0 * eps);
             assert!(
-                (fd - jz[i][k].mid()).abs() < 1e-6 * (1.0 + fd.abs()),
-                "dz: row {i} col {k}: fd {fd} vs {}",
-                jz[i][k].mid()
-            );
-        }
-    }
-    for k in 0..NP {
-        let (mut a, mut b) = (p0, p0);
-        a[k] += eps;
-        b[k] -= eps;
-        let (ha, hb) = (h(&z0, &a), h(&z0, &b));
-        for i in 0..NZ {
-            let fd = (ha[i] - hb[i]) / (2.0 * eps);
-            assert!(
-                (fd - jp[i][k].mid()).abs() < 1e-6 * (1.0 + fd.abs()),
-                "dp: row {i} col {k}: fd {fd} vs {}",
-                jp[i][k].mid()
+                (fd - jac(i, k)).abs() < 1e-6 * (1.0 + fd.abs()),
+                "{what}: row {i} col {k}: fd {fd} vs {}",
+                jac(i, k)
             );
         }
     }
