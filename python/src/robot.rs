@@ -292,6 +292,12 @@ impl PyRobot {
         let me = self.limited(tension_min, tension_max)?;
         let this = &me;
         if tilt.is_some() || rotation_index {
+            if path.is_some() || surface.is_some() {
+                return Err(to_py_err(Error::argument(
+                    if tilt.is_some() { "tilt" } else { "rotation_index" },
+                    "the tilt-tolerant index and the rotation index are computed at a pose only; along a path or over a surface they are not implemented",
+                )));
+            }
             let pose = pose.ok_or_else(|| {
                 to_py_err(Error::argument(
                     "pose",

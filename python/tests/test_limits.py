@@ -77,6 +77,12 @@ def test_tilt_zero_is_the_index_and_a_tilt_lowers_it(robot: cablerank.Robot) -> 
     t1 = robot.rank(POSE, tilt=0.02, cables=[3, 4, 5, 6, 7, 8])["tilt"][0]
     assert t1["index"]["hi"] < t0["index"]["lo"]
     assert t1["witness"]["angle"] <= 0.02
+    # along a path or over a surface the tilt is refused, never silently dropped
+    circle = cablerank.Path.circle((1.0, 0.0, 2.0), 0.4)
+    with pytest.raises(cablerank.ArgumentError, match="tilt.*at a pose"):
+        robot.rank(POSE, path=circle, tilt=0.02)
+    with pytest.raises(cablerank.ArgumentError, match="rotation_index.*at a pose"):
+        robot.rank(path=circle, rotation_index=True)
 
 
 def test_limits_along_a_path(robot: cablerank.Robot) -> None:

@@ -418,6 +418,15 @@ fn rank_cmd(a: &RankArgs) -> Result<String, String> {
     )
     .map_err(|e| e.to_string())?;
     opt.index_only = a.index_only;
+    // The tilt-tolerant index is computed at a pose only: along a path or over a surface it
+    // is refused, never silently dropped.
+    if (a.tilt.is_some() || a.rotation_index) && (a.surface.given() || a.common.pose.is_none()) {
+        return Err(Error::argument(
+            if a.tilt.is_some() { "--tilt" } else { "--rotation-index" },
+            "the tilt-tolerant index and the rotation index are computed at a pose (--pose) only; along a path or over a surface they are not implemented",
+        )
+        .to_string());
+    }
     if a.surface.given() {
         return surfaces::rank_surface_cmd(a, &opt);
     }

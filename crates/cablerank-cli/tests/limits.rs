@@ -93,6 +93,25 @@ fn zero_limits_print_the_unlimited_table() {
 }
 
 #[test]
+fn tilt_along_a_path_or_a_surface_is_refused_not_dropped() {
+    let ex = example();
+    for (place, flag) in [
+        (["--circle", "1,0,2,0.4"], "--tilt"),
+        (["--disk", "1,0,2,0.4"], "--tilt"),
+        (["--circle", "1,0,2,0.4"], "--rotation-index"),
+    ] {
+        let mut a = vec!["rank", ex.as_str(), place[0], place[1], flag];
+        if flag == "--tilt" {
+            a.push("0.035");
+        }
+        let o = cablerank(&a);
+        assert_eq!(o.status.code(), Some(1), "{a:?}");
+        let e = stderr(&o);
+        assert!(e.contains(flag) && e.contains("at a pose"), "{a:?}: {e}");
+    }
+}
+
+#[test]
 fn bad_limits_name_the_flag() {
     let ex = example();
     for (args, flag) in [
