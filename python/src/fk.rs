@@ -43,7 +43,24 @@ shared_with_module_function! {
     ) -> PyResult<PyObject> {
         let r = robot.inner.clone();
         let lengths = match (lengths, from_pose) {
-            (Some(l), None) => l,
+            (Some(l), None) => {
+                // cc, slack (and rpy, unless it centres max_rotation) only shape the lengths
+                // of from_pose: with lengths they would be silently dropped.
+                let unused = [
+                    ("cc", cc.is_some()),
+                    ("slack", slack != 0.05),
+                    ("rpy", rpy.is_some() && max_rotation.is_none()),
+                ]
+                .into_iter()
+                .find(|&(_, given)| given);
+                if let Some((keyword, _)) = unused {
+                    return Err(to_py_err(Error::argument(
+                        keyword,
+                        "applies with from_pose only (rpy also as the centre of max_rotation); with lengths it would be ignored",
+                    )));
+                }
+                l
+            }
             (None, Some(p)) => {
                 let pose = to_pose(p, rpy)?;
                 let Some(cc) = cc else {

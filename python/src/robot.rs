@@ -298,6 +298,21 @@ impl PyRobot {
                     "the tilt-tolerant index and the rotation index are computed at a pose only; along a path or over a surface they are not implemented",
                 )));
             }
+            // tol, max_boxes and index_only are criterion 1's: tilt= and rotation_index= use
+            // their own defaults, so a value given here would be silently dropped.
+            let unused = [
+                ("index_only", index_only),
+                ("tol", tol != 1e-9),
+                ("max_boxes", max_boxes != 200_000),
+            ]
+            .into_iter()
+            .find(|&(_, given)| given);
+            if let Some((keyword, _)) = unused {
+                return Err(to_py_err(Error::argument(
+                    keyword,
+                    "not used by tilt= and rotation_index=, which have their own precision and budget",
+                )));
+            }
             let pose = pose.ok_or_else(|| {
                 to_py_err(Error::argument(
                     "pose",

@@ -5,12 +5,12 @@
 //! schema. May depend on: the core's `criteria::subcc`, the CLI crate's JSON documents,
 //! this crate's `errors`, `robot` and `statics`.
 
-use crate::errors::ToPyResult;
+use crate::errors::{to_py_err, ToPyResult};
 use crate::robot::PyRobot;
 use crate::statics::{to_cables, to_pose};
 use crate::{array1, json_to_py};
 use cablerank::criteria::{CcSubcc, SafeRadius, SubccOptions};
-use cablerank::{Pose, Robot};
+use cablerank::{Error, Pose, Robot};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 
@@ -166,6 +166,12 @@ shared_with_module_function! {
         safe_radius: bool,
         safe_radius_cap: f64,
     ) -> PyResult<PySubccReport> {
+        if !safe_radius && safe_radius_cap != 0.1 {
+            return Err(to_py_err(Error::argument(
+                "safe_radius_cap",
+                "applies with safe_radius=True only; without it no safe radius is computed",
+            )));
+        }
         let pose = to_pose(pose, rpy)?;
         let cc = cc.map(|c| to_cables(robot, c)).transpose()?;
         let max_boxes = crate::paths::positive_boxes(max_boxes)?;

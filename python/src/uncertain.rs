@@ -64,6 +64,12 @@ shared_with_module_function! {
             ..UncertainOptions::default()
         };
         let cc = cc.map(|c| to_cables(robot, c)).transpose()?;
+        if max_scale && (path.is_some() || cc.is_none()) {
+            return Err(to_py_err(Error::argument(
+                "max_scale",
+                "the margin is computed at a pose for one CC: give pose= and cc=",
+            )));
+        }
         let r = robot.inner.clone();
         let started = std::time::Instant::now();
         let doc = match (pose, path) {

@@ -156,7 +156,22 @@ fn parse_region(text: &str) -> Result<[[f64; 2]; 3], String> {
 /// The lengths and the options of the command line (shared with the Python bindings).
 pub fn options(a: &FkArgs, robot: &Robot) -> Result<(Vec<f64>, FkOptions), String> {
     let lengths = match (&a.lengths, &a.from_pose) {
-        (Some(l), None) => parse_list("--lengths", l)?,
+        (Some(l), None) => {
+            // --cc, --slack (and --rpy, unless it centres --max-rotation) only shape the
+            // lengths of --from-pose: with --lengths they would be silently dropped.
+            let unused = [("--cc", a.cc.is_some()), ("--slack", a.slack.is_some())]
+                .into_iter()
+                .chain([("--rpy", a.rpy.is_some() && a.max_rotation.is_none())])
+                .find(|&(_, given)| given);
+            if let Some((flag, _)) = unused {
+                return Err(Error::argument(
+                    flag,
+                    "applies with --from-pose only (--rpy also as the centre of --max-rotation); with --lengths it would be ignored",
+                )
+                .to_string());
+            }
+            parse_list("--lengths", l)?
+        }
         (None, Some(p)) => {
             let pos = Pose::parse_position(p, "--from-pose").map_err(crate::cli_message)?;
             let rot = rotation_arg(a.rpy.as_deref()).map_err(crate::cli_message)?;

@@ -444,6 +444,13 @@ fn rank_cmd(a: &RankArgs) -> Result<String, String> {
     }
     let q = Query::load(&a.common)?;
     if a.tilt.is_some() || a.rotation_index {
+        if a.index_only {
+            return Err(Error::argument(
+                "--index-only",
+                "applies to criterion 1 at the nominal orientation; --tilt and --rotation-index always give an enclosure of their own",
+            )
+            .to_string());
+        }
         return tilt_cmd(a, &q, &opt);
     }
     let ranking = match &a.cc {

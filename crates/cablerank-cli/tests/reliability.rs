@@ -329,3 +329,44 @@ fn under_a_4_gb_address_space_limit_nothing_crashes() {
         assert!(!stderr(&o).contains("panicked"), "{}", stderr(&o));
     }
 }
+
+/// Options accepted but ignored in some combination (the audit after `rank --circle --tilt`):
+/// each is refused, naming the option, before any work; the combination where the option
+/// does apply is still accepted.
+#[test]
+fn options_that_would_be_ignored_are_refused() {
+    let r = example();
+    let lengths = ["--lengths", "1,1,1,1,1,1,1,1", "--max-boxes", "100"];
+    let fk = |extra: &[&str]| {
+        let mut a = vec!["fk", r.as_str()];
+        a.extend(lengths);
+        a.extend(extra);
+        cablerank(&a)
+    };
+    for (extra, flag) in [
+        (vec!["--cc", "1,2,3,4,5,6"], "--cc"),
+        (vec!["--slack", "0.1"], "--slack"),
+        (vec!["--rpy", "10,0,0"], "--rpy"),
+    ] {
+        refused(&fk(&extra), flag);
+    }
+    // --rpy centres --max-rotation: accepted with it.
+    let o = fk(&["--rpy", "10,0,0", "--max-rotation", "0.1"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let at = ["--pose", "0,1,2"];
+    for (cmd, extra, flag) in [
+        ("subcc", vec!["--safe-radius-cap", "0.05"], "--safe-radius-cap"),
+        ("subcc", vec!["--safe-radius-tol", "1e-2"], "--safe-radius-tol"),
+        ("uncertain", vec!["--scale-tol", "0.1", "--cc", "3,4,5,6,7,8"], "--scale-tol"),
+        ("uncertain", vec!["--max-scale"], "--max-scale"),
+        ("rank", vec!["--tilt", "0.035", "--index-only"], "--index-only"),
+        ("rank", vec!["--rotation-index", "--index-only"], "--index-only"),
+    ] {
+        let mut a = vec![cmd, r.as_str()];
+        a.extend(at);
+        a.extend(&extra);
+        let t = std::time::Instant::now();
+        refused(&cablerank(&a), flag);
+        assert!(t.elapsed().as_secs_f64() < 5.0, "{cmd} {extra:?}: refused late");
+    }
+}
