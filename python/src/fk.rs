@@ -54,10 +54,13 @@ shared_with_module_function! {
                 .into_iter()
                 .find(|&(_, given)| given);
                 if let Some((keyword, _)) = unused {
-                    return Err(to_py_err(Error::argument(
-                        keyword,
-                        "applies with from_pose only (rpy also as the centre of max_rotation); with lengths it would be ignored",
-                    )));
+                    // fk's keyword is `cc` (rank's `cables` elsewhere)
+                    return Err(crate::errors::with_names(&[("cc", "cc")], || {
+                        to_py_err(Error::argument(
+                            keyword,
+                            "applies with from_pose only (rpy also as the centre of max_rotation); with lengths it would be ignored",
+                        ))
+                    }));
                 }
                 l
             }

@@ -192,3 +192,27 @@ def test_issue11_deep_nesting_is_an_error_not_a_crash() -> None:
     for text in ["(" * 10_000 + "t" + ")" * 10_000, "-" * 100_000 + "t", "sin(" * 20_000 + "t" + ")" * 20_000, "^".join(["t"] * 5_000)]:
         with pytest.raises(CablerankError, match="deep"):
             cablerank.Path.parse(text + ", 0, 2", 0.0, 1.0)
+
+
+def test_keywords_that_would_be_ignored_are_refused(robot: cablerank.Robot) -> None:
+    # Accepted but ignored in some combination (the audit after rank(path, tilt=)): each is
+    # refused naming the keyword, before any work.
+    lengths = [1.0] * 8
+    for kwargs, word in [
+        ({"cc": [1, 2, 3, 4, 5, 6]}, "cc"),
+        ({"slack": 0.1}, "slack"),
+        ({"rpy": (10, 0, 0)}, "rpy"),
+    ]:
+        raises(ArgumentError, "invalid_argument", lambda: robot.fk(lengths, max_boxes=100, **kwargs), word + ":")
+    # rpy centres max_rotation: accepted with it.
+    robot.fk(lengths, rpy=(10, 0, 0), max_rotation=0.1, max_boxes=100)
+    for fn, word in [
+        (lambda: robot.subcc(POSE, safe_radius_cap=0.05), "safe_radius_cap:"),
+        (lambda: robot.uncertain(POSE, max_scale=True), "max_scale:"),
+        (lambda: robot.uncertain(path=cablerank.Path.parse("cos(t), sin(t), 2", 0.0, 1.0), cc=[3, 4, 5, 6, 7, 8], max_scale=True), "max_scale:"),
+        (lambda: robot.rank(POSE, tilt=0.035, index_only=True), "index_only:"),
+        (lambda: robot.rank(POSE, rotation_index=True, tol=1e-6), "tol:"),
+        (lambda: robot.rank(POSE, tilt=0.035, max_boxes=100), "max_boxes:"),
+    ]:
+        err = raises(ArgumentError, "invalid_argument", fn, word)
+        assert str(err).startswith(word) and "--" not in str(err), str(err)
