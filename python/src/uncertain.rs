@@ -64,10 +64,10 @@ shared_with_module_function! {
             ..UncertainOptions::default()
         };
         let cc = cc.map(|c| to_cables(robot, c)).transpose()?;
-        if max_scale && (path.is_some() || cc.is_none()) {
+        if max_scale && path.is_some() {
             return Err(to_py_err(Error::argument(
                 "max_scale",
-                "the margin is computed at a pose for one CC: give pose= and cc=",
+                "the margin is computed at a pose; along a path the verdict is for the given bounds",
             )));
         }
         let r = robot.inner.clone();

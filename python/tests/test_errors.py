@@ -208,7 +208,6 @@ def test_keywords_that_would_be_ignored_are_refused(robot: cablerank.Robot) -> N
     robot.fk(lengths, rpy=(10, 0, 0), max_rotation=0.1, max_boxes=100)
     for fn, word in [
         (lambda: robot.subcc(POSE, safe_radius_cap=0.05), "safe_radius_cap:"),
-        (lambda: robot.uncertain(POSE, max_scale=True), "max_scale:"),
         (lambda: robot.uncertain(path=cablerank.Path.parse("cos(t), sin(t), 2", 0.0, 1.0), cc=[3, 4, 5, 6, 7, 8], max_scale=True), "max_scale:"),
         (lambda: robot.rank(POSE, tilt=0.035, index_only=True), "index_only:"),
         (lambda: robot.rank(POSE, rotation_index=True, tol=1e-6), "tol:"),

@@ -156,17 +156,12 @@ pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
         opt.max_boxes = PATH_MAX_BOXES;
     }
     let cc = a.cc.as_deref().map(parse_cc).transpose()?;
-    if a.scale_tol.is_some() && !a.max_scale {
+    // The margins are computed at a pose for every valid CC (without --cc) or with
+    // --max-scale: elsewhere their precision would be silently dropped.
+    if a.scale_tol.is_some() && (a.common.pose.is_none() || (cc.is_some() && !a.max_scale)) {
         return Err(Error::argument(
             "--scale-tol",
-            "the precision of --max-scale: give --max-scale too, or drop it",
-        )
-        .to_string());
-    }
-    if a.max_scale && cc.is_none() && a.common.pose.is_some() {
-        return Err(Error::argument(
-            "--max-scale",
-            "the margin is computed for one CC: give it with --cc (e.g. --cc 3,4,5,6,7,8)",
+            "the precision of the margin (--max-scale), computed at a pose for every valid CC or with --max-scale for the one of --cc",
         )
         .to_string());
     }

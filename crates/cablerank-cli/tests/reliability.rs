@@ -350,7 +350,8 @@ fn options_that_would_be_ignored_are_refused() {
     ] {
         refused(&fk(&extra), flag);
     }
-    // --rpy centres --max-rotation: accepted with it.
+    // --rpy centres --max-rotation: accepted with it. (Without --cc, `uncertain` computes
+    // every valid CC's margin: --max-scale and --scale-tol apply there, not tested here.)
     let o = fk(&["--rpy", "10,0,0", "--max-rotation", "0.1"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let at = ["--pose", "0,1,2"];
@@ -358,12 +359,14 @@ fn options_that_would_be_ignored_are_refused() {
         ("subcc", vec!["--safe-radius-cap", "0.05"], "--safe-radius-cap"),
         ("subcc", vec!["--safe-radius-tol", "1e-2"], "--safe-radius-tol"),
         ("uncertain", vec!["--scale-tol", "0.1", "--cc", "3,4,5,6,7,8"], "--scale-tol"),
-        ("uncertain", vec!["--max-scale"], "--max-scale"),
+        ("uncertain", vec!["--scale-tol", "0.1", "--circle", "0,1,2,0.1"], "--scale-tol"),
         ("rank", vec!["--tilt", "0.035", "--index-only"], "--index-only"),
         ("rank", vec!["--rotation-index", "--index-only"], "--index-only"),
     ] {
         let mut a = vec![cmd, r.as_str()];
-        a.extend(at);
+        if !extra.contains(&"--circle") {
+            a.extend(at);
+        }
         a.extend(&extra);
         let t = std::time::Instant::now();
         refused(&cablerank(&a), flag);
