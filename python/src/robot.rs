@@ -304,6 +304,7 @@ impl PyRobot {
                 ("index_only", index_only),
                 ("tol", tol != 1e-9),
                 ("max_boxes", max_boxes != 200_000),
+                ("max_radius", tilt.is_none() && max_radius.is_some()),
             ]
             .into_iter()
             .find(|&(_, given)| given);

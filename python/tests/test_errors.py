@@ -212,6 +212,7 @@ def test_keywords_that_would_be_ignored_are_refused(robot: cablerank.Robot) -> N
         (lambda: robot.rank(POSE, tilt=0.035, index_only=True), "index_only:"),
         (lambda: robot.rank(POSE, rotation_index=True, tol=1e-6), "tol:"),
         (lambda: robot.rank(POSE, tilt=0.035, max_boxes=100), "max_boxes:"),
+        (lambda: robot.rank(POSE, rotation_index=True, max_radius=0.5), "max_radius:"),
     ]:
         err = raises(ArgumentError, "invalid_argument", fn, word)
         assert str(err).startswith(word) and "--" not in str(err), str(err)

@@ -487,7 +487,7 @@ when the enclosure is not certified to --tol. Example: --tilt 0.035 (2 degrees).
         long,
         long_help = "For each valid CC, the rotation index (SPEC section 7): the largest angle \
 theta (rad) such that the CC is valid at the pose's position for every orientation within theta \
-of the nominal one, as a certified enclosure (width 1e-6 rad) with a witness: two orientations \
+of the nominal one, as a certified enclosure (width 1e-4 rad) with a witness: two orientations \
 on one ray, one proven valid and one proven not valid. Searched up to 1 rad, budget --max-boxes \
 (default here 50000) orientation boxes."
     )]

@@ -444,10 +444,19 @@ fn rank_cmd(a: &RankArgs) -> Result<String, String> {
     }
     let q = Query::load(&a.common)?;
     if a.tilt.is_some() || a.rotation_index {
-        if a.index_only {
+        // --index-only is criterion 1's; --tol and --max-radius are r(THETA)'s, not the
+        // rotation index's (an angle, to its own precision): refused where they would be dropped.
+        let unused = [
+            ("--index-only", a.index_only),
+            ("--tol", a.tilt.is_none() && a.tol.is_some()),
+            ("--max-radius", a.tilt.is_none() && a.max_radius.is_some()),
+        ]
+        .into_iter()
+        .find(|&(_, given)| given);
+        if let Some((flag, _)) = unused {
             return Err(Error::argument(
-                "--index-only",
-                "applies to criterion 1 at the nominal orientation; --tilt and --rotation-index always give an enclosure of their own",
+                flag,
+                "not used here: --index-only is criterion 1's at the nominal orientation, --tol and --max-radius apply with --tilt (the rotation index is an angle with its own precision, 1e-4 rad)",
             )
             .to_string());
         }

@@ -362,6 +362,8 @@ fn options_that_would_be_ignored_are_refused() {
         ("uncertain", vec!["--scale-tol", "0.1", "--circle", "0,1,2,0.1"], "--scale-tol"),
         ("rank", vec!["--tilt", "0.035", "--index-only"], "--index-only"),
         ("rank", vec!["--rotation-index", "--index-only"], "--index-only"),
+        ("rank", vec!["--rotation-index", "--tol", "1e-3"], "--tol"),
+        ("rank", vec!["--rotation-index", "--max-radius", "0.5"], "--max-radius"),
     ] {
         let mut a = vec![cmd, r.as_str()];
         if !extra.contains(&"--circle") {
