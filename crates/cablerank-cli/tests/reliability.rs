@@ -356,14 +356,42 @@ fn options_that_would_be_ignored_are_refused() {
     assert!(o.status.success(), "{}", stderr(&o));
     let at = ["--pose", "0,1,2"];
     for (cmd, extra, flag) in [
-        ("subcc", vec!["--safe-radius-cap", "0.05"], "--safe-radius-cap"),
-        ("subcc", vec!["--safe-radius-tol", "1e-2"], "--safe-radius-tol"),
-        ("uncertain", vec!["--scale-tol", "0.1", "--cc", "3,4,5,6,7,8"], "--scale-tol"),
-        ("uncertain", vec!["--scale-tol", "0.1", "--circle", "0,1,2,0.1"], "--scale-tol"),
-        ("rank", vec!["--tilt", "0.035", "--index-only"], "--index-only"),
-        ("rank", vec!["--rotation-index", "--index-only"], "--index-only"),
+        (
+            "subcc",
+            vec!["--safe-radius-cap", "0.05"],
+            "--safe-radius-cap",
+        ),
+        (
+            "subcc",
+            vec!["--safe-radius-tol", "1e-2"],
+            "--safe-radius-tol",
+        ),
+        (
+            "uncertain",
+            vec!["--scale-tol", "0.1", "--cc", "3,4,5,6,7,8"],
+            "--scale-tol",
+        ),
+        (
+            "uncertain",
+            vec!["--scale-tol", "0.1", "--circle", "0,1,2,0.1"],
+            "--scale-tol",
+        ),
+        (
+            "rank",
+            vec!["--tilt", "0.035", "--index-only"],
+            "--index-only",
+        ),
+        (
+            "rank",
+            vec!["--rotation-index", "--index-only"],
+            "--index-only",
+        ),
         ("rank", vec!["--rotation-index", "--tol", "1e-3"], "--tol"),
-        ("rank", vec!["--rotation-index", "--max-radius", "0.5"], "--max-radius"),
+        (
+            "rank",
+            vec!["--rotation-index", "--max-radius", "0.5"],
+            "--max-radius",
+        ),
     ] {
         let mut a = vec![cmd, r.as_str()];
         if !extra.contains(&"--circle") {
@@ -372,6 +400,9 @@ fn options_that_would_be_ignored_are_refused() {
         a.extend(&extra);
         let t = std::time::Instant::now();
         refused(&cablerank(&a), flag);
-        assert!(t.elapsed().as_secs_f64() < 5.0, "{cmd} {extra:?}: refused late");
+        assert!(
+            t.elapsed().as_secs_f64() < 5.0,
+            "{cmd} {extra:?}: refused late"
+        );
     }
 }
