@@ -159,17 +159,14 @@ pub fn options(a: &FkArgs, robot: &Robot) -> Result<(Vec<f64>, FkOptions), Strin
         (Some(l), None) => {
             // --cc, --slack (and --rpy, unless it centres --max-rotation) only shape the
             // lengths of --from-pose: with --lengths they would be silently dropped.
-            let unused = [("--cc", a.cc.is_some()), ("--slack", a.slack.is_some())]
-                .into_iter()
-                .chain([("--rpy", a.rpy.is_some() && a.max_rotation.is_none())])
-                .find(|&(_, given)| given);
-            if let Some((flag, _)) = unused {
-                return Err(Error::argument(
-                    flag,
-                    "applies with --from-pose only (--rpy also as the centre of --max-rotation); with --lengths it would be ignored",
-                )
-                .to_string());
-            }
+            crate::refuse_unused(
+                &[
+                    ("--cc", a.cc.is_some()),
+                    ("--slack", a.slack.is_some()),
+                    ("--rpy", a.rpy.is_some() && a.max_rotation.is_none()),
+                ],
+                "applies with --from-pose only (--rpy also as the centre of --max-rotation); with --lengths it would be ignored",
+            )?;
             parse_list("--lengths", l)?
         }
         (None, Some(p)) => {

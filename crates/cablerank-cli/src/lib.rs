@@ -357,6 +357,15 @@ pub(crate) fn check_output(flag: &str, file: &str) -> Result<(), String> {
     }
 }
 
+/// The error naming the first of `options` given (`true`) where it would be ignored, `why` it
+/// does not apply: an option accepted but ignored is refused, never silently dropped.
+pub(crate) fn refuse_unused(options: &[(&str, bool)], why: &str) -> Result<(), String> {
+    match options.iter().find(|&&(_, given)| given) {
+        Some(&(option, _)) => Err(Error::argument(option, why).to_string()),
+        None => Ok(()),
+    }
+}
+
 /// A positive integer option such as `--max-boxes` (a budget of nothing at all is refused).
 fn positive_count(option: &str, n: &str) -> Result<usize, String> {
     match n.trim().parse::<usize>() {
@@ -446,20 +455,14 @@ fn rank_cmd(a: &RankArgs) -> Result<String, String> {
     if a.tilt.is_some() || a.rotation_index {
         // --index-only is criterion 1's; --tol and --max-radius are r(THETA)'s, not the
         // rotation index's (an angle, to its own precision): refused where they would be dropped.
-        let unused = [
-            ("--index-only", a.index_only),
-            ("--tol", a.tilt.is_none() && a.tol.is_some()),
-            ("--max-radius", a.tilt.is_none() && a.max_radius.is_some()),
-        ]
-        .into_iter()
-        .find(|&(_, given)| given);
-        if let Some((flag, _)) = unused {
-            return Err(Error::argument(
-                flag,
-                "not used here: --index-only is criterion 1's at the nominal orientation, --tol and --max-radius apply with --tilt (the rotation index is an angle with its own precision, 1e-4 rad)",
-            )
-            .to_string());
-        }
+        refuse_unused(
+            &[
+                ("--index-only", a.index_only),
+                ("--tol", a.tilt.is_none() && a.tol.is_some()),
+                ("--max-radius", a.tilt.is_none() && a.max_radius.is_some()),
+            ],
+            "not used here: --index-only is criterion 1's at the nominal orientation, --tol and --max-radius apply with --tilt (the rotation index is an angle with its own precision, 1e-4 rad)",
+        )?;
         return tilt_cmd(a, &q, &opt);
     }
     let ranking = match &a.cc {

@@ -115,19 +115,13 @@ pub(crate) fn run(a: &SubccArgs) -> Result<String, String> {
         opts.max_boxes = crate::positive_count("--max-boxes", n)?;
     }
     if !a.safe_radius {
-        let unused = [
-            ("--safe-radius-cap", a.safe_radius_cap.is_some()),
-            ("--safe-radius-tol", a.safe_radius_tol.is_some()),
-        ]
-        .into_iter()
-        .find(|&(_, given)| given);
-        if let Some((flag, _)) = unused {
-            return Err(Error::argument(
-                flag,
-                "applies with --safe-radius only; without it no safe radius is computed",
-            )
-            .to_string());
-        }
+        crate::refuse_unused(
+            &[
+                ("--safe-radius-cap", a.safe_radius_cap.is_some()),
+                ("--safe-radius-tol", a.safe_radius_tol.is_some()),
+            ],
+            "applies with --safe-radius only; without it no safe radius is computed",
+        )?;
     }
     let cap = match &a.safe_radius_cap {
         Some(t) => parse_number("--safe-radius-cap", t, "a positive radius in metres")?,
