@@ -156,6 +156,15 @@ pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
         opt.max_boxes = PATH_MAX_BOXES;
     }
     let cc = a.cc.as_deref().map(parse_cc).transpose()?;
+    // The margins are computed at a pose for every valid CC (without --cc) or with
+    // --max-scale: elsewhere their precision would be silently dropped.
+    if a.scale_tol.is_some() && (a.common.pose.is_none() || (cc.is_some() && !a.max_scale)) {
+        return Err(Error::argument(
+            "--scale-tol",
+            "the precision of the margin (--max-scale), computed at a pose for every valid CC or with --max-scale for the one of --cc",
+        )
+        .to_string());
+    }
     let started = std::time::Instant::now();
     if a.common.pose.is_none() {
         // along a path
