@@ -67,10 +67,13 @@ shared_with_module_function! {
             (None, Some(p)) => {
                 let pose = to_pose(p, rpy)?;
                 let Some(cc) = cc else {
-                    return Err(to_py_err(Error::argument(
-                        "cc",
-                        "from_pose needs cc: the 6 cables at their lengths",
-                    )));
+                    // fk's keyword is `cc` (rank's `cables` elsewhere)
+                    return Err(crate::errors::with_names(&[("cc", "cc")], || {
+                        to_py_err(Error::argument(
+                            "cc",
+                            "from_pose needs cc: the 6 cables at their lengths",
+                        ))
+                    }));
                 };
                 let cc = to_cables(robot, cc)?;
                 lengths_from_pose(&r, &pose, &cc, slack).into_py_result()?

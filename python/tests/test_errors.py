@@ -206,6 +206,9 @@ def test_keywords_that_would_be_ignored_are_refused(robot: cablerank.Robot) -> N
         raises(ArgumentError, "invalid_argument", lambda: robot.fk(lengths, max_boxes=100, **kwargs), word + ":")
     # rpy centres max_rotation: accepted with it.
     robot.fk(lengths, rpy=(10, 0, 0), max_rotation=0.1, max_boxes=100)
+    # fk's keyword is cc (not rank's cables)
+    err = raises(ArgumentError, "invalid_argument", lambda: robot.fk(from_pose=POSE), "cc:")
+    assert str(err).startswith("cc: from_pose needs cc"), str(err)
     for fn, word in [
         (lambda: robot.subcc(POSE, safe_radius_cap=0.05), "safe_radius_cap:"),
         (lambda: robot.uncertain(path=cablerank.Path.parse("cos(t), sin(t), 2", 0.0, 1.0), cc=[3, 4, 5, 6, 7, 8], max_scale=True), "max_scale:"),
