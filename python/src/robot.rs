@@ -565,26 +565,9 @@ impl PyRobot {
         max_boxes: Option<i64>,
     ) -> PyResult<String> {
         let pose = statics::to_pose(pose, rpy)?;
-        // Refuse an unwritable file before the analyses, not after.
+        // Refuse an unwritable file before the analyses, not after (the command's check).
         if let Some(f) = &file {
-            let dir = match f.parent() {
-                Some(d) if !d.as_os_str().is_empty() => d,
-                _ => std::path::Path::new("."),
-            };
-            if f.is_dir() || !dir.is_dir() {
-                return Err(to_py_err(Error::argument(
-                    "file",
-                    format!(
-                        "cannot write {}: {}",
-                        f.display(),
-                        if f.is_dir() {
-                            "it is a directory".to_string()
-                        } else {
-                            format!("the directory {} does not exist", dir.display())
-                        }
-                    ),
-                )));
-            }
+            cablerank_cli::output_writable("file", &f.to_string_lossy()).map_err(to_py_err)?;
         }
         let mut opts = cablerank_cli::report::ReportOptions::default();
         opts.subcc.radius = radius;

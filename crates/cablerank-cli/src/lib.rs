@@ -320,10 +320,15 @@ fn ccs(a: &CcsArgs) -> Result<String, String> {
 /// directory exists, it is not a directory, and it can be opened for writing (an existing
 /// file is not truncated; a new one is created empty and removed again).
 pub(crate) fn check_output(flag: &str, file: &str) -> Result<(), String> {
+    output_writable(flag, file).map_err(|e| e.to_string())
+}
+
+/// [`check_output`] with the core's typed error (`option` the flag or keyword named), for the
+/// front ends that map errors by kind (Python).
+pub fn output_writable(option: &str, file: &str) -> Result<(), Error> {
     let path = std::path::Path::new(file);
-    let fail = |what: String| {
-        Error::argument(flag, format!("cannot write the file {file:?}: {what}")).to_string()
-    };
+    let fail =
+        |what: String| Error::argument(option, format!("cannot write the file {file:?}: {what}"));
     if file.is_empty() {
         return Err(fail("the file name is empty".into()));
     }
@@ -429,12 +434,11 @@ fn rank_cmd(a: &RankArgs) -> Result<String, String> {
     opt.index_only = a.index_only;
     // The tilt-tolerant index is computed at a pose only: along a path or over a surface it
     // is refused, never silently dropped.
-    if (a.tilt.is_some() || a.rotation_index) && (a.surface.given() || a.common.pose.is_none()) {
-        return Err(Error::argument(
-            if a.tilt.is_some() { "--tilt" } else { "--rotation-index" },
+    if a.surface.given() || a.common.pose.is_none() {
+        refuse_unused(
+            &[("--tilt", a.tilt.is_some()), ("--rotation-index", a.rotation_index)],
             "the tilt-tolerant index and the rotation index are computed at a pose (--pose) only; along a path or over a surface they are not implemented",
-        )
-        .to_string());
+        )?;
     }
     if a.surface.given() {
         return surfaces::rank_surface_cmd(a, &opt);
