@@ -727,13 +727,7 @@ mod bad_input {
             &["ccs", &*example(), "--pose", "0,1,2", "--bogus"][..],
             &[][..],
         ] {
-            let o = cablerank(args);
-            assert_eq!(
-                o.status.code(),
-                Some(2),
-                "cablerank {args:?}: {}",
-                stderr(&o)
-            );
+            let o = common::run_expect(args, 2);
             assert!(!stderr(&o).contains("panicked"));
         }
     }

@@ -3,12 +3,12 @@
 //! anchors and attachments), and bad input (exit code 1, the option named).
 
 mod common;
-use common::{cablerank, example, run_ex, stderr, stdout};
+use common::{cablerank, example, json_ex, stderr, stdout, u64s};
 use serde_json::Value;
 
 #[test]
 fn json_of_the_paper_case_near_the_pose() {
-    let o = run_ex(
+    let v = json_ex(
         "fk",
         &[
             "--from-pose",
@@ -23,18 +23,11 @@ fn json_of_the_paper_case_near_the_pose() {
         ],
     );
     let ex = example();
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
-    assert_eq!(v["complete"], Value::Bool(true), "{}", stdout(&o));
+    assert_eq!(v["complete"], Value::Bool(true), "{v}");
     let eqs = v["equilibria"].as_array().unwrap();
     assert_eq!(eqs.len(), 1);
     let e = &eqs[0];
-    let taut: Vec<u64> = e["taut"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_u64().unwrap())
-        .collect();
+    let taut = u64s(&e["taut"]);
     assert_eq!(taut, vec![3, 4, 5, 6, 7, 8]);
     assert_eq!(e["stability"], "stable");
     for (k, want) in [0.0, 1.0, 2.0].iter().enumerate() {

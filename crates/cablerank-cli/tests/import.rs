@@ -25,14 +25,7 @@ fn caspr_cables() -> String {
 }
 
 fn ok(args: &[&str]) -> Output {
-    let o = cablerank(args);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "cablerank {args:?} failed: {}",
-        stderr(&o)
-    );
-    o
+    common::run_expect(args, 0)
 }
 
 fn valid_ccs(robot: &str) -> Vec<Vec<u64>> {

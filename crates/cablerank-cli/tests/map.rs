@@ -29,12 +29,7 @@ fn json_agrees_with_rank_index_only() {
     let pts = m["points"].as_array().unwrap();
     assert_eq!(pts.len(), 6);
     for p in pts.iter().step_by(2) {
-        let pos: Vec<f64> = p["position"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|v| v.as_f64().unwrap())
-            .collect();
+        let pos = common::f64s(&p["position"]);
         let pose = format!("--pose={},{},{}", pos[0], pos[1], pos[2]);
         let r = cablerank(&["rank", &e, &pose, "--index-only", "--json"]);
         let r: Value = serde_json::from_slice(&r.stdout).unwrap();

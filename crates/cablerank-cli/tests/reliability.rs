@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{cablerank, example, json, run_ex, stderr, stdout, tmp};
+use common::{cablerank, example, json, stderr, stdout, tmp};
 use serde_json::Value;
 use std::process::{Command, Output};
 
@@ -71,7 +71,7 @@ fn a_budget_never_turns_a_valid_cc_into_valid_nowhere() {
 /// ends it with the rest undecided (the reason says which budget).
 #[test]
 fn the_time_budget_ends_a_long_path_with_an_honest_undecided() {
-    let o = run_ex(
+    let s = common::json_ex(
         "segments",
         &[
             "--path",
@@ -86,8 +86,6 @@ fn the_time_budget_ends_a_long_path_with_an_honest_undecided() {
         ],
     );
     let r = example();
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-    let s: Value = serde_json::from_str(&stdout(&o)).unwrap();
     let reasons: Vec<String> = s["configurations"]
         .as_array()
         .unwrap()

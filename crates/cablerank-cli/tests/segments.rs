@@ -7,14 +7,7 @@ use common::{cablerank, example, ok, ok_ex};
 use serde_json::Value;
 
 fn bad(args: &[&str]) -> String {
-    let o = cablerank(args);
-    assert_eq!(
-        o.status.code(),
-        Some(1),
-        "cablerank {args:?} should fail with 1: {}",
-        String::from_utf8_lossy(&o.stdout)
-    );
-    String::from_utf8_lossy(&o.stderr).into_owned()
+    common::stderr(&common::run_expect(args, 1))
 }
 
 #[test]

@@ -189,14 +189,7 @@ fn bad_input_exits_1_naming_the_flag() {
     ] {
         let mut all = vec!["workspace", e.as_str()];
         all.extend(args.iter().copied());
-        let o = cablerank(&all);
-        assert_eq!(
-            o.status.code(),
-            Some(1),
-            "{all:?}: {}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        let err = String::from_utf8_lossy(&o.stderr);
+        let err = common::stderr(&common::run_expect(&all, 1));
         assert!(
             err.starts_with("cablerank: error:") && err.contains(needle),
             "{all:?}: {err}"
@@ -215,14 +208,7 @@ fn tension_limits_shrink_the_workspace() {
         a.extend(SLICE);
         a.extend(["--cc", "3,4,5,6,7,8", "--cc", "1,2,3,4,7,8", "--json"]);
         a.extend_from_slice(extra);
-        let o = cablerank(&a);
-        assert_eq!(
-            o.status.code(),
-            Some(0),
-            "{}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-        serde_json::from_slice::<Value>(&o.stdout).unwrap()
+        common::json(&a)
     };
     let plain = run(&[]);
     let lim = run(&["--tension-min", "0.5", "--tension-max", "8"]);

@@ -22,8 +22,8 @@ use common::arc;
 
 use cablerank::criteria::{
     map_point, path_rank, plan, rank, segments, subcc, surface_rank, uncertain, CcSegments,
-    PathReachOptions, PlanOptions, PointStatus, ReachOptions, SegmentOptions, SubccOptions,
-    SurfaceReachOptions, UncertainOptions, UncertainVerdict, Verdict,
+    Enclosure, PathReachOptions, PlanOptions, PointStatus, ReachOptions, SegmentOptions,
+    SubccOptions, SurfaceReachOptions, UncertainOptions, UncertainVerdict, Verdict,
 };
 use cablerank::path::{Path, Plane, Surface};
 use cablerank::{Pose, Robot, Rotation};
@@ -81,18 +81,17 @@ fn check_segments(robot: &Robot, path: &Path, max: usize) {
         };
         for (f, c) in full.configurations.iter().zip(&s.configurations) {
             assert_eq!(f.cables, c.cables);
+            let cc = &c.cables;
             for t in interior_points(c) {
                 assert!(
                     in_outer(f, t),
-                    "budget {b}: CC {:?} proven valid at t = {t}, not with the full budget",
-                    c.cables
+                    "budget {b}: CC {cc:?} proven valid at t = {t}, not with the full budget"
                 );
             }
             for t in interior_points(f) {
                 assert!(
                     in_outer(c, t) || in_undecided(c, t),
-                    "budget {b}: CC {:?} is valid at t = {t} (full budget) but neither valid nor undecided there",
-                    c.cables
+                    "budget {b}: CC {cc:?} is valid at t = {t} (full budget) but neither valid nor undecided there"
                 );
             }
         }
@@ -124,6 +123,31 @@ fn overlap(a: (f64, Option<f64>), b: (f64, Option<f64>)) -> bool {
     a.0 <= bhi && b.0 <= ahi
 }
 
+/// The full-budget answer of the CC `cables` in `full` (`cables_of` reads a CC's cables).
+fn full_of<'a, T>(full: &'a [T], cables_of: impl Fn(&T) -> &Vec<usize>, cables: &[usize]) -> &'a T {
+    full.iter()
+        .find(|f| cables_of(f) == cables)
+        .unwrap_or_else(|| panic!("CC {cables:?} not in the full-budget answer"))
+}
+
+/// A CC proven valid on the whole path or surface with the budget `b` (its validity and
+/// index first) is so with the full budget (second), and the two indices overlap.
+fn check_valid_as_full(
+    b: usize,
+    cables: &[usize],
+    (valid, x): (bool, Option<Enclosure>),
+    (full_valid, y): (bool, Option<Enclosure>),
+) {
+    if valid {
+        assert!(full_valid, "budget {b}: {cables:?}");
+        let (x, y) = (x.unwrap(), y.unwrap());
+        assert!(
+            overlap((x.lo, x.hi), (y.lo, y.hi)),
+            "budget {b}: {cables:?}"
+        );
+    }
+}
+
 #[test]
 fn rank_at_a_pose_for_every_budget() {
     let r = robot();
@@ -136,11 +160,9 @@ fn rank_at_a_pose_for_every_budget() {
         };
         let got = rank(&r, &pose, &opt).unwrap();
         for c in &got.configurations {
-            let f = full
-                .configurations
-                .iter()
-                .find(|f| f.cables == c.cables)
-                .expect("the same valid CCs (status does not depend on the budget)");
+            let cc = &c.cables;
+            // The same valid CCs (status does not depend on the budget).
+            let f = full_of(&full.configurations, |f| &f.cables, cc);
             assert!(
                 overlap((c.index.lo, c.index.hi), (f.index.lo, f.index.hi)),
                 "budget {b}: CC {:?} index {:?} vs full {:?}",
@@ -154,15 +176,10 @@ fn rank_at_a_pose_for_every_budget() {
                         (x.distance.lo, x.distance.hi),
                         (y.distance.lo, y.distance.hi)
                     ),
-                    "budget {b}: CC {:?}",
-                    c.cables
+                    "budget {b}: CC {cc:?}"
                 );
             }
-            assert!(
-                c.certified || c.reason.is_some(),
-                "budget {b}: {:?}",
-                c.cables
-            );
+            assert!(c.certified || c.reason.is_some(), "budget {b}: {cc:?}");
         }
         assert_eq!(got.configurations.len(), full.configurations.len());
     }
@@ -188,39 +205,23 @@ fn rank_along_a_path_for_every_budget() {
             Err(e) => panic!("budget {b}: {e}"),
         };
         for c in &got.configurations {
-            let f = full
-                .configurations
-                .iter()
-                .find(|f| f.cables == c.cables)
-                .unwrap();
-            if c.valid_on_whole_path {
-                assert!(f.valid_on_whole_path, "budget {b}: {:?}", c.cables);
-                let (x, y) = (c.index.unwrap(), f.index.unwrap());
-                assert!(
-                    overlap((x.lo, x.hi), (y.lo, y.hi)),
-                    "budget {b}: {:?}",
-                    c.cables
-                );
-            }
+            let cc = &c.cables;
+            let f = full_of(&full.configurations, |f| &f.cables, cc);
+            let (valid, full_valid) = (c.valid_on_whole_path, f.valid_on_whole_path);
+            check_valid_as_full(b, cc, (valid, c.index), (full_valid, f.index));
             if f.valid_on_whole_path {
                 assert!(
                     c.valid_on_whole_path || c.undecided,
-                    "budget {b}: CC {:?} valid on the whole path, reported neither valid nor undecided",
-                    c.cables
+                    "budget {b}: CC {cc:?} valid on the whole path, reported neither valid nor undecided"
                 );
             }
             if f.valid_on_whole_path || !f.intervals.is_empty() {
                 assert!(
                     !c.intervals.is_empty() || c.undecided,
-                    "budget {b}: CC {:?} valid on part of the path, reported valid nowhere",
-                    c.cables
+                    "budget {b}: CC {cc:?} valid on part of the path, reported valid nowhere"
                 );
             }
-            assert!(
-                c.certified || c.reason.is_some(),
-                "budget {b}: {:?}",
-                c.cables
-            );
+            assert!(c.certified || c.reason.is_some(), "budget {b}: {cc:?}");
         }
     }
 }
@@ -239,28 +240,17 @@ fn rank_over_a_surface_for_every_budget() {
         };
         let got = surface_rank(&r, &disk, &rot, &opt).unwrap();
         for c in &got.configurations {
-            let f = full
-                .configurations
-                .iter()
-                .find(|f| f.cables == c.cables)
-                .unwrap();
-            if c.valid_on_whole_surface {
-                assert!(f.valid_on_whole_surface, "budget {b}: {:?}", c.cables);
-                let (x, y) = (c.index.unwrap(), f.index.unwrap());
-                assert!(
-                    overlap((x.lo, x.hi), (y.lo, y.hi)),
-                    "budget {b}: {:?}",
-                    c.cables
-                );
-            }
+            let cc = &c.cables;
+            let f = full_of(&full.configurations, |f| &f.cables, cc);
+            let (valid, full_valid) = (c.valid_on_whole_surface, f.valid_on_whole_surface);
+            check_valid_as_full(b, cc, (valid, c.index), (full_valid, f.index));
             if c.not_valid.is_some() {
                 assert!(!f.valid_on_whole_surface, "budget {b}: {:?}", c.cables);
             }
             if f.valid_on_whole_surface {
                 assert!(
                     c.valid_on_whole_surface || c.undecided(),
-                    "budget {b}: {:?}",
-                    c.cables
+                    "budget {b}: {cc:?}"
                 );
             }
             if c.undecided() {
@@ -272,9 +262,7 @@ fn rank_over_a_surface_for_every_budget() {
 
 #[test]
 fn plan_for_every_budget() {
-    let r = robot();
-    let path = arc();
-    let rot = Rotation::identity();
+    let (r, path, rot) = (robot(), arc(), Rotation::identity());
     let full = segments(&r, &path, &rot, &SegmentOptions::default()).unwrap();
     for b in [1, 2, 3, 5, 8, 20, 60, 200, 1000] {
         let mut opt = PlanOptions::default();
@@ -283,11 +271,7 @@ fn plan_for_every_budget() {
         // A plan either exists (each portion's CC valid there) or is refused with an error.
         if let Ok(p) = plan(&r, &path, &rot, &opt) {
             for portion in &p.portions {
-                let f = full
-                    .configurations
-                    .iter()
-                    .find(|c| c.cables == portion.cables)
-                    .unwrap();
+                let f = full_of(&full.configurations, |c| &c.cables, &portion.cables);
                 let (a, z) = portion.t;
                 for k in 1..16 {
                     let t = a + (z - a) * k as f64 / 16.0;
@@ -308,11 +292,15 @@ fn plan_for_every_budget() {
     }
 }
 
+/// The paper's robot, the pose (0, 1, 2) and the CC 3..8.
+fn robot_pose_and_cc() -> (Robot, Pose, [usize; 6]) {
+    let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
+    (robot(), pose, [3, 4, 5, 6, 7, 8])
+}
+
 #[test]
 fn subcc_for_every_budget() {
-    let r = robot();
-    let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
-    let cc = [3, 4, 5, 6, 7, 8];
+    let (r, pose, cc) = robot_pose_and_cc();
     let full = subcc(&r, &pose, &cc, &SubccOptions::default()).unwrap();
     for b in budgets(2_000) {
         let opt = SubccOptions {
@@ -341,9 +329,7 @@ fn subcc_for_every_budget() {
 
 #[test]
 fn uncertain_for_every_budget() {
-    let r = robot();
-    let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
-    let cc = [3, 4, 5, 6, 7, 8];
+    let (r, pose, cc) = robot_pose_and_cc();
     let full = uncertain(&r, &pose, &cc, &UncertainOptions::default()).unwrap();
     for b in [1, 2, 3, 4, 6, 10, 30, 100, 300, 1000] {
         let opt = UncertainOptions {

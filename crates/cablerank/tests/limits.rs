@@ -7,6 +7,7 @@ mod common;
 use cablerank::criteria::{rank, ReachOptions, Witness};
 use cablerank::statics::{Condition, Limit};
 use cablerank::{configurations, Pose, Status};
+use common::reach_checks::check_float_witness;
 use common::{example_robot, fibonacci_sphere, first_sign_change, float_tensions};
 
 const MIN: f64 = 0.5;
@@ -103,11 +104,7 @@ fn distances_with_limits_agree_with_float_ray_search() {
     let r = rank(&robot, &pose, &ReachOptions::default()).unwrap();
     let dirs = fibonacci_sphere(300);
     let mut checked = 0;
-    for cc in r
-        .configurations
-        .iter()
-        .filter(|c| c.status == Status::Valid)
-    {
+    for cc in common::valid_ccs(&r) {
         for cond in &cc.conditions {
             assert!(cond.certified, "{:?} {:?}", cc.cables, cond.condition);
             let (k, lim) = match cond.condition {
@@ -143,23 +140,8 @@ fn distances_with_limits_agree_with_float_ray_search() {
             assert!(hi - lo <= 1e-9);
             match &cond.witness {
                 Some(Witness::SignChange { ends }) => {
-                    for e in ends {
-                        let d = ((e[0] - c0[0]).powi(2)
-                            + (e[1] - c0[1]).powi(2)
-                            + (e[2] - c0[2]).powi(2))
-                        .sqrt();
-                        assert!(d <= hi + 1e-12, "{d} {hi}");
-                    }
-                    let (a, b) = (f(ends[0]), f(ends[1]));
-                    // The ends are within ~1e-10 of the zero set: the float values may be
-                    // rounding noise, so only a clear same-sign pair is a contradiction.
-                    let scale = f(c0).abs();
-                    assert!(
-                        a.signum() != b.signum() || a.abs().min(b.abs()) < 1e-6 * scale,
-                        "{:?} {:?}: {a} {b}",
-                        cc.cables,
-                        cond.condition
-                    );
+                    let what = format!("{:?} {:?}", cc.cables, cond.condition);
+                    check_float_witness(&f, c0, ends, hi, &what);
                 }
                 Some(Witness::Krawczyk { .. }) => {}
                 None => panic!("an upper bound without a witness"),

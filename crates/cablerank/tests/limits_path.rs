@@ -17,6 +17,7 @@ use cablerank::criteria::{
 use cablerank::path::{Path, Plane, Surface};
 use cablerank::Pose;
 use cablerank::{Robot, Rotation};
+use common::reach_checks::check_float_witness;
 use common::{
     det6, example_robot, fibonacci_sphere, first_sign_change, float_matrix, float_tensions,
     random_position, random_robot,
@@ -204,6 +205,7 @@ fn limits_only_shrink_the_validity_intervals() {
 fn random_robots_with_limits_agree_with_float_sampling() {
     let mut rng = StdRng::seed_from_u64(15);
     let (mut checked, mut limit_ends) = (0, 0);
+    let opt = SegmentOptions::default();
     for _ in 0..12 {
         let robot = random_robot(&mut rng, 8);
         let (p, q) = (random_position(&mut rng), random_position(&mut rng));
@@ -212,12 +214,7 @@ fn random_robots_with_limits_agree_with_float_sampling() {
         };
         let w = robot.mass() * robot.gravity();
         let robot = limited(&robot, 0.05 * w, 0.8 * w);
-        let Ok(s) = segments(
-            &robot,
-            &path,
-            &Rotation::identity(),
-            &SegmentOptions::default(),
-        ) else {
+        let Ok(s) = segments(&robot, &path, &Rotation::identity(), &opt) else {
             continue;
         };
         for cc in &s.configurations {
@@ -271,20 +268,8 @@ fn check_path_cc(robot: &Robot, path: &Path, cc: &CcPathReach, dirs: &[[f64; 3]]
         }
         // The upper bound: the witness ends straddle the zero set (float) within hi of c(t).
         if let (Some(hi), Some(w)) = (k.distance.hi, &k.witness) {
-            let c = path.point_f64(w.t);
-            for e in &w.ends {
-                let d =
-                    ((e[0] - c[0]).powi(2) + (e[1] - c[1]).powi(2) + (e[2] - c[2]).powi(2)).sqrt();
-                assert!(d <= hi + 1e-12, "{d} {hi}");
-            }
-            let (a, b) = (f(w.ends[0]), f(w.ends[1]));
-            let scale = f(c).abs();
-            assert!(
-                a.signum() != b.signum() || a.abs().min(b.abs()) < 1e-6 * scale,
-                "{:?} {:?}: {a} {b}",
-                cc.cables,
-                k.condition
-            );
+            let what = format!("{:?} {:?}", cc.cables, k.condition);
+            check_float_witness(&f, path.point_f64(w.t), &w.ends, hi, &what);
         }
         if !matches!(k.condition, Condition::Singularity) {
             limits += 1;

@@ -58,11 +58,7 @@ fn agrees_with_rank_index_only() {
     for (k, p) in m.points.iter().enumerate() {
         assert_eq!(p.position, grid.point(k));
         let r = rank(&robot, &Pose::new(p.position).unwrap(), &opts()).unwrap();
-        let valid: Vec<_> = r
-            .configurations
-            .iter()
-            .filter(|c| c.status == Status::Valid)
-            .collect();
+        let valid: Vec<_> = common::valid_ccs(&r);
         assert_eq!(p.valid_ccs, valid.len(), "at {:?}", p.position);
         let best = valid[0];
         assert_eq!(p.best.as_ref(), Some(&best.cables), "at {:?}", p.position);
@@ -155,20 +151,9 @@ fn cancellation_returns_partial_results() {
     let cancel = AtomicBool::new(false);
     let done = AtomicUsize::new(0);
     // Cancel after 3 points: the points already started finish, the others are skipped.
-    let progress = |n: usize| {
-        if done.fetch_add(n, Ordering::SeqCst) + n >= 3 {
-            cancel.store(true, Ordering::SeqCst);
-        }
-    };
-    let m = map(
-        &robot,
-        &grid,
-        &Rotation::identity(),
-        &opts(),
-        &progress,
-        &cancel,
-    )
-    .unwrap();
+    let progress = common::cancel_after(3, &done, &cancel);
+    let rot = Rotation::identity();
+    let m = map(&robot, &grid, &rot, &opts(), &progress, &cancel).unwrap();
     assert_eq!(m.points.len(), 20);
     assert!(m.cancelled);
     let computed = m.computed();
@@ -176,7 +161,6 @@ fn cancellation_returns_partial_results() {
     assert!((3..20).contains(&computed), "computed {computed}");
     // Each point computed is exactly the point function with the map's shared expansion
     // (around the grid's centre).
-    let rot = Rotation::identity();
     let shared = cablerank::criteria::map::SharedExpansions::new(&robot, &rot, [0.0, 0.5, 2.0]);
     for (k, p) in m.points.iter().enumerate() {
         assert_eq!(p.position, grid.point(k));
@@ -195,15 +179,8 @@ fn cancellation_returns_partial_results() {
         }
     }
     // Cancelled before the start: nothing is computed, and that is not an error.
-    let m = map(
-        &robot,
-        &grid,
-        &Rotation::identity(),
-        &opts(),
-        &no_progress,
-        &AtomicBool::new(true),
-    )
-    .unwrap();
+    let cancelled = AtomicBool::new(true);
+    let m = map(&robot, &grid, &rot, &opts(), &no_progress, &cancelled).unwrap();
     assert_eq!(m.computed(), 0);
 }
 
@@ -260,11 +237,7 @@ fn summary_of_rank(
     opt: &ReachOptions,
 ) -> (usize, Option<Vec<usize>>, Option<Enclosure>, bool) {
     let r = rank(robot, pose, opt).unwrap();
-    let valid: Vec<_> = r
-        .configurations
-        .iter()
-        .filter(|c| c.status == Status::Valid)
-        .collect();
+    let valid: Vec<_> = common::valid_ccs(&r);
     let undecided = r
         .configurations
         .iter()

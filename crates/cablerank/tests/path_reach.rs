@@ -7,11 +7,10 @@ mod common;
 use common::{arc, circle};
 
 use cablerank::criteria::{path_rank, path_reach, CcPathReach, PathRanking, PathReachOptions};
-use cablerank::criteria::{reach, Condition, ReachOptions};
 use cablerank::interval::{pt, Interval};
 use cablerank::path::Path;
-use cablerank::statics::pose_geometry;
-use cablerank::{Pose, Robot, Rotation};
+use cablerank::{Robot, Rotation};
+use common::reach_checks::{check_witness_ends, dist3, pose_index_at_sample, random_robots_around};
 use std::time::Instant;
 
 fn robot() -> Robot {
@@ -19,10 +18,10 @@ fn robot() -> Robot {
 }
 
 fn show(c: &CcPathReach) -> String {
+    let cables = &c.cables;
     match (&c.index, &c.argmin) {
         (Some(i), Some(a)) => format!(
-            "{:?} index [{:.12}, {:.12}] at t in [{:.10}, {:.10}] ({:?}, certain {}) certified {}",
-            c.cables,
+            "{cables:?} index [{:.12}, {:.12}] at t in [{:.10}, {:.10}] ({:?}, certain {}) certified {}",
             i.lo,
             i.hi.unwrap_or(f64::NAN),
             a.t_lo,
@@ -45,15 +44,10 @@ fn show(c: &CcPathReach) -> String {
 
 fn rank(path: &Path, what: &str) -> PathRanking {
     let start = Instant::now();
-    let rk = path_rank(
-        &robot(),
-        path,
-        &Rotation::identity(),
-        &PathReachOptions::default(),
-    )
-    .unwrap();
+    let opt = PathReachOptions::default();
+    let rk = path_rank(&robot(), path, &Rotation::identity(), &opt).unwrap();
     let el = start.elapsed();
-    for c in rk.configurations.iter().filter(|c| c.valid_on_whole_path) {
+    for c in whole(&rk) {
         println!(
             "{what}: {}  boxes {:?}",
             show(c),
@@ -62,13 +56,18 @@ fn rank(path: &Path, what: &str) -> PathRanking {
     }
     println!(
         "{what}: {} of {} CCs valid on the whole path, rank in {el:?}",
-        rk.configurations
-            .iter()
-            .filter(|c| c.valid_on_whole_path)
-            .count(),
+        whole(&rk).len(),
         rk.configurations.len()
     );
     rk
+}
+
+/// The CCs of `rk` valid on the whole path.
+fn whole(rk: &PathRanking) -> Vec<&CcPathReach> {
+    rk.configurations
+        .iter()
+        .filter(|c| c.valid_on_whole_path)
+        .collect()
 }
 
 /// `c(t)` of the expression paths above, with intervals (independent of the core's path).
@@ -98,41 +97,8 @@ fn check_witnesses_with(
         let (Some(h), Some(w)) = (k.distance.hi, &k.witness) else {
             continue;
         };
-        let replace = match k.condition {
-            Condition::Tension { cable } => {
-                Some(c.cables.iter().position(|&x| x == cable).unwrap())
-            }
-            Condition::Singularity => None,
-            Condition::TensionMax { .. } => unreachable!("no tension limits here"),
-        };
-        let signs: Vec<i8> = w
-            .ends
-            .iter()
-            .map(|e| {
-                let g = pose_geometry(robot, &Pose::new(*e).unwrap()).unwrap();
-                common::interval_det_sign(&g.col, &g.wrench, &c.cables, replace)
-                    .unwrap_or_else(|| panic!("sign not proven at {e:?}"))
-            })
-            .collect();
-        assert_ne!(
-            signs[0], signs[1],
-            "{:?} {:?}: no sign change on the witness",
-            c.cables, k.condition
-        );
-        let p = point(w.t);
-        for e in &w.ends {
-            let d = (0..3)
-                .fold(pt(0.0), |s, l| s + (pt(e[l]) - p[l]).sqr())
-                .sqrt();
-            assert!(
-                d.sup() <= h,
-                "{:?} {:?}: witness end {e:?} at {} > {h} from c({})",
-                c.cables,
-                k.condition,
-                d.sup(),
-                w.t
-            );
-        }
+        let at = format!("c({})", w.t);
+        check_witness_ends(robot, &c.cables, k.condition, h, &w.ends, &point(w.t), &at);
         let (a, b) = k.argmin_t.unwrap();
         assert!(a <= w.t && w.t <= b);
         n += 1;
@@ -146,11 +112,6 @@ fn check_against_samples(robot: &Robot, path: &Path, c: &CcPathReach, samples: u
     let (t0, t1) = path.range();
     let idx = c.index.unwrap();
     let hi = idx.hi.unwrap();
-    let opt = ReachOptions {
-        tol: 1e-9,
-        index_only: true,
-        ..ReachOptions::default()
-    };
     let mut smallest = f64::INFINITY;
     let mut step = 0.0f64;
     let mut prev: Option<[f64; 3]> = None;
@@ -158,21 +119,11 @@ fn check_against_samples(robot: &Robot, path: &Path, c: &CcPathReach, samples: u
         let t = t0 + (t1 - t0) * k as f64 / (samples - 1) as f64;
         let p = path.point_f64(t);
         if let Some(q) = prev {
-            step = step.max(
-                ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt(),
-            );
+            step = step.max(dist3(p, q));
         }
         prev = Some(p);
-        let r = reach(robot, &Pose::new(p).unwrap(), &c.cables, &opt).unwrap();
-        assert!(r.certified, "{:?} at t = {t}", c.cables);
-        // The sample point is within 1e-15 of the path point c(t).
-        assert!(
-            idx.lo <= r.index.hi.unwrap() + 1e-12,
-            "{:?}: path index {idx:?} above the pose index {:?} at t = {t}",
-            c.cables,
-            r.index
-        );
-        smallest = smallest.min(r.index.lo);
+        let lo = pose_index_at_sample(robot, p, &c.cables, idx, "path", &format!("t = {t}"));
+        smallest = smallest.min(lo);
     }
     assert!(hi >= smallest - step / 2.0 - 1e-9, "{:?}: path index {idx:?} more than half a step ({step}) below the smallest sampled pose index {smallest}", c.cables);
     println!(
@@ -185,11 +136,7 @@ fn check_against_samples(robot: &Robot, path: &Path, c: &CcPathReach, samples: u
 fn the_papers_arc() {
     let r = robot();
     let rk = rank(&arc(), "arc");
-    let whole: Vec<&CcPathReach> = rk
-        .configurations
-        .iter()
-        .filter(|c| c.valid_on_whole_path)
-        .collect();
+    let whole = whole(&rk);
     assert!(!whole.is_empty());
     for c in &whole {
         assert!(c.certified, "{}", show(c));
@@ -208,7 +155,7 @@ fn the_papers_arc() {
 fn the_papers_circle() {
     let r = robot();
     let rk = rank(&circle(), "circle");
-    for c in rk.configurations.iter().filter(|c| c.valid_on_whole_path) {
+    for c in whole(&rk) {
         assert!(c.certified, "{}", show(c));
         check_witnesses(&r, c, false);
         check_against_samples(&r, &circle(), c, 61);
@@ -301,10 +248,7 @@ fn check_plan(path: &Path, what: &str) {
             }
         }
     }
-    let step = {
-        let (a, b) = (path.point_f64(t0), path.point_f64(t0 + (t1 - t0) / 64.0));
-        ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
-    };
+    let step = dist3(path.point_f64(t0), path.point_f64(t0 + (t1 - t0) / 64.0));
     assert!(
         p.index.hi.unwrap() >= p.grid_bottleneck - step - 1e-6,
         "{:?} {}",
@@ -325,41 +269,18 @@ fn plans_on_the_papers_paths() {
 #[test]
 fn random_robots_and_circles() {
     use cablerank::path::Plane;
-    use rand::SeedableRng;
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2024);
-    let (mut paths, mut ccs) = (0, 0);
-    for _ in 0..40 {
-        let r = common::random_robot(&mut rng, 8);
-        let centre = common::random_position(&mut rng);
-        let radius = 0.05 + 0.2 * rand::Rng::gen::<f64>(&mut rng);
-        let Ok(path) = Path::circle(centre, radius, Plane::XY) else {
-            continue;
-        };
-        let Ok(rk) = path_rank(
-            &r,
-            &path,
-            &Rotation::identity(),
-            &PathReachOptions::default(),
-        ) else {
-            continue;
-        };
-        paths += 1;
-        for c in rk
-            .configurations
-            .iter()
-            .filter(|c| c.valid_on_whole_path)
-            .take(3)
-        {
+    let (rot, opt) = (Rotation::identity(), PathReachOptions::default());
+    let (paths, ccs) = random_robots_around(2024, 0.2, 12, |r, centre, radius| {
+        let path = Path::circle(centre, radius, Plane::XY).ok()?;
+        let rk = path_rank(r, &path, &rot, &opt).ok()?;
+        let checked = whole(&rk).into_iter().take(3).inspect(|c| {
             assert!(c.certified, "{}", show(c));
             let enclose = |t: f64| path.enclose_value(pt(t)).0;
-            assert!(check_witnesses_with(&r, c, &enclose) >= 1);
-            check_against_samples(&r, &path, c, 25);
-            ccs += 1;
-        }
-        if ccs >= 12 {
-            break;
-        }
-    }
+            assert!(check_witnesses_with(r, c, &enclose) >= 1);
+            check_against_samples(r, &path, c, 25);
+        });
+        Some(checked.count())
+    });
     println!(
         "random robots: {paths} circles analysed, {ccs} CCs valid on the whole circle checked"
     );

@@ -11,12 +11,13 @@ use cablerank::criteria::{
     path_rank, path_reach, CcSurfaceReach, NotValid, PathReachOptions, SurfaceRanking,
     SurfaceReachOptions,
 };
-use cablerank::criteria::{reach, Condition, ReachOptions};
 use cablerank::criteria::{surface_rank, surface_reach};
 use cablerank::interval::{pt, Interval};
 use cablerank::path::{parse_range, Path, Plane, Surface};
-use cablerank::statics::pose_geometry;
-use cablerank::{Pose, Robot, Rotation};
+use cablerank::{Robot, Rotation};
+use common::reach_checks::{
+    check_witness_ends, det_sign_at, dist3, pose_index_at_sample, random_robots_around,
+};
 use std::time::Instant;
 
 fn robot() -> Robot {
@@ -51,6 +52,14 @@ fn show(c: &CcSurfaceReach) -> String {
     }
 }
 
+/// The CCs of `rk` valid on the whole shape.
+fn whole(rk: &SurfaceRanking) -> Vec<&CcSurfaceReach> {
+    rk.configurations
+        .iter()
+        .filter(|c| c.valid_on_whole_surface)
+        .collect()
+}
+
 fn rank(s: &Surface, what: &str) -> SurfaceRanking {
     let start = Instant::now();
     let rk = surface_rank(
@@ -61,31 +70,28 @@ fn rank(s: &Surface, what: &str) -> SurfaceRanking {
     )
     .unwrap();
     let el = start.elapsed();
-    for c in rk
-        .configurations
-        .iter()
-        .filter(|c| c.valid_on_whole_surface)
-    {
+    for c in whole(&rk) {
         println!("{what}: {}", show(c));
     }
     println!(
         "{what}: {} of {} CCs valid on the whole surface, {} undecided, rank in {el:?}",
-        rk.configurations
-            .iter()
-            .filter(|c| c.valid_on_whole_surface)
-            .count(),
+        whole(&rk).len(),
         rk.configurations.len(),
         rk.configurations.iter().filter(|c| c.undecided()).count()
     );
     rk
 }
 
-/// The proven sign of determinant `replace` (None: the singularity) of the CC at every
-/// position of the box `c`, from the core's pose geometry at its corners... at a point:
-/// interval elimination on the matrix built independently (tests/common).
-fn det_sign_at(robot: &Robot, p: [f64; 3], cables: &[usize], replace: Option<usize>) -> Option<i8> {
-    let g = pose_geometry(robot, &Pose::new(p).unwrap()).unwrap();
-    common::interval_det_sign(&g.col, &g.wrench, cables, replace)
+/// One CC over `s` at the identity orientation, default options.
+fn reach_cc(r: &Robot, s: &Surface, cables: &[usize]) -> CcSurfaceReach {
+    surface_reach(
+        r,
+        s,
+        &Rotation::identity(),
+        cables,
+        &SurfaceReachOptions::default(),
+    )
+    .unwrap()
 }
 
 /// Every witness re-checked: proven opposite signs at the ends (independent interval
@@ -100,41 +106,16 @@ fn check_witnesses(
         let (Some(h), Some(w)) = (k.distance.hi, &k.witness) else {
             continue;
         };
-        let replace = match k.condition {
-            Condition::Tension { cable } => {
-                Some(c.cables.iter().position(|&x| x == cable).unwrap())
-            }
-            Condition::Singularity => None,
-            Condition::TensionMax { .. } => unreachable!("no tension limits here"),
-        };
-        let signs: Vec<i8> = w
-            .ends
-            .iter()
-            .map(|e| {
-                det_sign_at(robot, *e, &c.cables, replace)
-                    .unwrap_or_else(|| panic!("sign not proven at {e:?}"))
-            })
-            .collect();
-        assert_ne!(
-            signs[0], signs[1],
-            "{:?} {:?}: no sign change on the witness",
-            c.cables, k.condition
+        let at = format!("c({}, {})", w.u, w.v);
+        check_witness_ends(
+            robot,
+            &c.cables,
+            k.condition,
+            h,
+            &w.ends,
+            &point(w.u, w.v),
+            &at,
         );
-        let p = point(w.u, w.v);
-        for e in &w.ends {
-            let d = (0..3)
-                .fold(pt(0.0), |s, l| s + (pt(e[l]) - p[l]).sqr())
-                .sqrt();
-            assert!(
-                d.sup() <= h,
-                "{:?} {:?}: witness end {e:?} at {} > {h} from c({}, {})",
-                c.cables,
-                k.condition,
-                d.sup(),
-                w.u,
-                w.v
-            );
-        }
         let (u, v) = k.argmin.unwrap();
         assert!(u.0 <= w.u && w.u <= u.1 && v.0 <= w.v && w.v <= v.1);
         n += 1;
@@ -148,11 +129,6 @@ fn check_against_samples(robot: &Robot, s: &Surface, c: &CcSurfaceReach, n: usiz
     let ((u0, u1), (v0, v1)) = s.ranges();
     let idx = c.index.unwrap();
     let hi = idx.hi.unwrap();
-    let opt = ReachOptions {
-        tol: 1e-9,
-        index_only: true,
-        ..ReachOptions::default()
-    };
     let mut smallest = f64::INFINITY;
     // Half the largest distance between neighbouring sample points: every surface point is
     // within it of a sample.
@@ -170,26 +146,16 @@ fn check_against_samples(robot: &Robot, s: &Surface, c: &CcSurfaceReach, n: usiz
         };
         s.point_f64(u, v)
     };
-    let dist = |a: [f64; 3], b: [f64; 3]| {
-        ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
-    };
     for i in 0..n {
         for j in 0..n {
             let p = at(i, j);
             if i + 1 < n && j + 1 < n {
                 step = step
-                    .max(dist(p, at(i + 1, j + 1)))
-                    .max(dist(at(i + 1, j), at(i, j + 1)));
+                    .max(dist3(p, at(i + 1, j + 1)))
+                    .max(dist3(at(i + 1, j), at(i, j + 1)));
             }
-            let r = reach(robot, &Pose::new(p).unwrap(), &c.cables, &opt).unwrap();
-            assert!(r.certified, "{:?} at {p:?}", c.cables);
-            assert!(
-                idx.lo <= r.index.hi.unwrap() + 1e-12,
-                "{:?}: surface index {idx:?} above the pose index {:?} at {p:?}",
-                c.cables,
-                r.index
-            );
-            smallest = smallest.min(r.index.lo);
+            let lo = pose_index_at_sample(robot, p, &c.cables, idx, "surface", &format!("{p:?}"));
+            smallest = smallest.min(lo);
         }
     }
     assert!(hi >= smallest - step / 2.0 - 1e-9, "{:?}: surface index {idx:?} more than half a cell diagonal ({step}) below the smallest sampled pose index {smallest}", c.cables);
@@ -240,11 +206,7 @@ fn the_papers_circle_filled_in() {
         &PathReachOptions::default(),
     )
     .unwrap();
-    let whole: Vec<&CcSurfaceReach> = rk
-        .configurations
-        .iter()
-        .filter(|c| c.valid_on_whole_surface)
-        .collect();
+    let whole = whole(&rk);
     assert!(!whole.is_empty());
     assert_eq!(rk.configurations.len(), 28);
     for c in &whole {
@@ -299,23 +261,15 @@ fn the_papers_circle_filled_in() {
 #[test]
 fn the_built_in_disk_agrees_with_the_expression() {
     let r = robot();
-    let opt = SurfaceReachOptions::default();
     let d = Surface::disk([1.0, 0.0, 2.0], 0.4, Plane::XY).unwrap();
     let start = Instant::now();
-    let a = surface_reach(&r, &d, &Rotation::identity(), &[3, 4, 5, 6, 7, 8], &opt).unwrap();
+    let a = reach_cc(&r, &d, &[3, 4, 5, 6, 7, 8]);
     println!(
         "one CC over the built-in disk: {:?}: {}",
         start.elapsed(),
         show(&a)
     );
-    let b = surface_reach(
-        &r,
-        &disk_expr(),
-        &Rotation::identity(),
-        &[3, 4, 5, 6, 7, 8],
-        &opt,
-    )
-    .unwrap();
+    let b = reach_cc(&r, &disk_expr(), &[3, 4, 5, 6, 7, 8]);
     let (x, y) = (a.index.unwrap(), b.index.unwrap());
     assert!(a.certified && b.certified);
     assert!(
@@ -340,14 +294,7 @@ fn a_surface_of_zero_extent_in_v_is_the_path() {
         &PathReachOptions::default(),
     )
     .unwrap();
-    let q = surface_reach(
-        &r,
-        &s,
-        &Rotation::identity(),
-        &[3, 4, 5, 6, 7, 8],
-        &SurfaceReachOptions::default(),
-    )
-    .unwrap();
+    let q = reach_cc(&r, &s, &[3, 4, 5, 6, 7, 8]);
     println!("path: {:?}\nsurface: {}", p.index, show(&q));
     assert!(p.valid_on_whole_path && q.valid_on_whole_surface);
     let (a, b) = (p.index.unwrap(), q.index.unwrap());
@@ -363,14 +310,7 @@ fn a_surface_of_zero_extent_in_v_is_the_path() {
         "{pa:?} {qa:?}"
     );
     // Not valid on the whole arc: neither on the degenerate surface, with a certificate.
-    let q = surface_reach(
-        &r,
-        &s,
-        &Rotation::identity(),
-        &[1, 2, 5, 6, 7, 8],
-        &SurfaceReachOptions::default(),
-    )
-    .unwrap();
+    let q = reach_cc(&r, &s, &[1, 2, 5, 6, 7, 8]);
     assert!(
         !q.valid_on_whole_surface && q.not_valid.is_some(),
         "{}",
@@ -387,11 +327,7 @@ fn a_rectangle_and_a_sector() {
     let rect = Surface::rectangle([0.8, -0.2, 1.9], [1.2, -0.2, 1.9], [0.8, 0.2, 2.1]).unwrap();
     let rk = rank(&rect, "rectangle");
     let mut n = 0;
-    for c in rk
-        .configurations
-        .iter()
-        .filter(|c| c.valid_on_whole_surface)
-    {
+    for c in whole(&rk) {
         assert!(c.certified, "{}", show(c));
         let point = |u: f64, v: f64| {
             let e = rect.enclose(pt(u), pt(v));
@@ -409,14 +345,7 @@ fn a_rectangle_and_a_sector() {
         .unwrap()
         .with_ranges((0.2, 0.4), (1.0, 2.0))
         .unwrap();
-    let c = surface_reach(
-        &r,
-        &sector,
-        &Rotation::identity(),
-        &[3, 4, 5, 6, 7, 8],
-        &SurfaceReachOptions::default(),
-    )
-    .unwrap();
+    let c = reach_cc(&r, &sector, &[3, 4, 5, 6, 7, 8]);
     assert!(c.certified, "{}", show(&c));
     check_against_samples(&r, &sector, &c, 9);
 }
@@ -444,18 +373,18 @@ fn bad_input_names_the_option() {
         .starts_with("--v: the range \"1:0\" is reversed"));
     // Leaving the frame: the anchors span x in [-7.2, 7.2] or so.
     let big = Surface::disk([1.0, 0.0, 2.0], 20.0, Plane::XY).unwrap();
-    let msg = surface_reach(&r, &big, &rot, &[3, 4, 5, 6, 7, 8], &opt)
-        .unwrap_err()
-        .to_string();
+    let reach_err = |s: &Surface| {
+        let e = surface_reach(&r, s, &rot, &[3, 4, 5, 6, 7, 8], &opt);
+        e.unwrap_err().to_string()
+    };
+    let msg = reach_err(&big);
     assert!(
         msg.contains("the surface leaves the robot's frame at (u, v) = ("),
         "{msg}"
     );
     // An expression undefined on part of the box.
     let s = Surface::parse("1+log(u)*0.1, v, 2", (-1.0, 1.0), (0.0, 0.5)).unwrap();
-    let msg = surface_reach(&r, &s, &rot, &[3, 4, 5, 6, 7, 8], &opt)
-        .unwrap_err()
-        .to_string();
+    let msg = reach_err(&s);
     assert!(
         msg.starts_with("surface: the surface expression is undefined"),
         "{msg}"
@@ -502,45 +431,25 @@ fn bad_input_names_the_option() {
 /// non-validity checks out.
 #[test]
 fn random_robots_and_disks() {
-    use rand::SeedableRng;
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(4202);
-    let (mut disks, mut ccs, mut certificates) = (0, 0, 0);
-    for _ in 0..40 {
-        let r = common::random_robot(&mut rng, 8);
-        let centre = common::random_position(&mut rng);
-        let radius = 0.05 + 0.15 * rand::Rng::gen::<f64>(&mut rng);
-        let Ok(d) = Surface::disk(centre, radius, Plane::XY) else {
-            continue;
-        };
-        let Ok(rk) = surface_rank(
-            &r,
-            &d,
-            &Rotation::identity(),
-            &SurfaceReachOptions::default(),
-        ) else {
-            continue;
-        };
-        disks += 1;
-        for c in rk
-            .configurations
-            .iter()
-            .filter(|c| c.valid_on_whole_surface)
-            .take(2)
-        {
+    let (rot, opt) = (Rotation::identity(), SurfaceReachOptions::default());
+    let mut certificates = 0;
+    let (disks, ccs) = random_robots_around(4202, 0.15, 8, |r, centre, radius| {
+        let d = Surface::disk(centre, radius, Plane::XY).ok()?;
+        let rk = surface_rank(r, &d, &rot, &opt).ok()?;
+        let mut ccs = 0;
+        for c in whole(&rk).into_iter().take(2) {
             assert!(c.certified, "{}", show(c));
             let point = |u: f64, v: f64| d.enclose(pt(u), pt(v)).c;
-            assert!(check_witnesses(&r, c, &point) >= 1);
-            check_against_samples(&r, &d, c, 7);
+            assert!(check_witnesses(r, c, &point) >= 1);
+            check_against_samples(r, &d, c, 7);
             ccs += 1;
         }
         for c in rk.configurations.iter().filter(|c| c.not_valid.is_some()) {
-            check_not_valid(&r, &d, c);
+            check_not_valid(r, &d, c);
             certificates += 1;
         }
-        if ccs >= 8 {
-            break;
-        }
-    }
+        Some(ccs)
+    });
     println!("random robots: {disks} disks analysed, {ccs} CCs valid on the whole disk checked, {certificates} certificates of non-validity checked");
     assert!(ccs >= 4, "only {ccs} CCs checked");
 }

@@ -14,25 +14,28 @@ use cablerank::statics::configurations;
 use cablerank::{Pose, Robot, Rotation, Status};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 
 fn no_progress(_: usize) {}
 
 fn run(robot: &Robot, region: Region, resolution: f64) -> WorkspaceResult {
-    let never = AtomicBool::new(false);
-    workspace(
-        robot,
-        &region,
-        &Rotation::identity(),
-        None,
-        &WorkspaceOptions {
-            resolution,
-            ..WorkspaceOptions::default()
-        },
-        &no_progress,
-        &never,
-    )
-    .unwrap()
+    let opts = WorkspaceOptions {
+        resolution,
+        ..WorkspaceOptions::default()
+    };
+    run_with(robot, region, &opts, &no_progress, &AtomicBool::new(false))
+}
+
+/// The workspace of every CC over `region` at the identity orientation.
+fn run_with(
+    robot: &Robot,
+    region: Region,
+    opts: &WorkspaceOptions,
+    progress: &(dyn Fn(usize) + Sync),
+    cancel: &AtomicBool,
+) -> WorkspaceResult {
+    let rot = Rotation::identity();
+    workspace(robot, &region, &rot, None, opts, progress, cancel).unwrap()
 }
 
 /// Cells by bucket of a uniform grid over the region, to find the cells containing a point.
@@ -186,12 +189,19 @@ fn check_sampling(robot: &Robot, r: &WorkspaceResult, n: usize, seed: u64) -> us
     checked
 }
 
-#[test]
-fn dense_sampling_never_contradicts_a_cell_on_the_paper_robot() {
+/// The paper's robot and its complete workspace over the rectangle 12 m x 8 m at z = 2,
+/// cells of `step`.
+fn paper_rectangle(step: f64) -> (Robot, WorkspaceResult) {
     let robot = common::example_robot();
     let region = Region::new([-6.0, -4.0, 2.0], [6.0, 4.0, 2.0]).unwrap();
-    let r = run(&robot, region, 0.03);
+    let r = run(&robot, region, step);
     assert!(r.complete());
+    (robot, r)
+}
+
+#[test]
+fn dense_sampling_never_contradicts_a_cell_on_the_paper_robot() {
+    let (robot, r) = paper_rectangle(0.03);
     // 10^5 points x 28 CCs: some 2.8 million verdicts compared (10^6 points in
     // bench/workspace.sh).
     let checked = check_sampling(&robot, &r, 100_000, 1);
@@ -362,24 +372,12 @@ fn cancelled_runs_keep_what_is_done_and_stay_enclosures() {
     let region = Region::new([-6.0, -4.0, 2.0], [6.0, 4.0, 2.0]).unwrap();
     let cancel = AtomicBool::new(false);
     let count = std::sync::atomic::AtomicUsize::new(0);
-    let progress = |n: usize| {
-        if count.fetch_add(n, Ordering::SeqCst) + n >= 10 {
-            cancel.store(true, Ordering::SeqCst);
-        }
+    let progress = common::cancel_after(10, &count, &cancel);
+    let opts = WorkspaceOptions {
+        resolution: 0.05,
+        ..WorkspaceOptions::default()
     };
-    let r = workspace(
-        &robot,
-        &region,
-        &Rotation::identity(),
-        None,
-        &WorkspaceOptions {
-            resolution: 0.05,
-            ..WorkspaceOptions::default()
-        },
-        &progress,
-        &cancel,
-    )
-    .unwrap();
+    let r = run_with(&robot, region, &opts, &progress, &cancel);
     assert!(r.cancelled && !r.complete());
     let full = run(&robot, region, 0.05);
     for j in 0..r.ccs.len() {
@@ -389,20 +387,11 @@ fn cancelled_runs_keep_what_is_done_and_stay_enclosures() {
         assert!(a.inside <= b.inside + 1e-9 && b.upper <= a.upper + 1e-9);
     }
     // Budget: the same, with a reason.
-    let never = AtomicBool::new(false);
-    let r = workspace(
-        &robot,
-        &region,
-        &Rotation::identity(),
-        None,
-        &WorkspaceOptions {
-            max_cells: 500,
-            ..WorkspaceOptions::default()
-        },
-        &no_progress,
-        &never,
-    )
-    .unwrap();
+    let opts = WorkspaceOptions {
+        max_cells: 500,
+        ..WorkspaceOptions::default()
+    };
+    let r = run_with(&robot, region, &opts, &no_progress, &AtomicBool::new(false));
     assert!(r.incomplete.as_deref().unwrap().contains("budget"));
     assert!(r.status.contains(&CellStatus::NotComputed));
 }
@@ -456,10 +445,7 @@ fn bad_options_are_errors_naming_the_quantity() {
 #[test]
 #[ignore]
 fn acceptance_a_million_points_at_one_centimetre() {
-    let robot = common::example_robot();
-    let region = Region::new([-6.0, -4.0, 2.0], [6.0, 4.0, 2.0]).unwrap();
-    let r = run(&robot, region, 0.01);
-    assert!(r.complete());
+    let (robot, r) = paper_rectangle(0.01);
     let checked = check_sampling(&robot, &r, 1_000_000, 42);
     assert!(checked > 25_000_000, "{checked}");
     let worst = r

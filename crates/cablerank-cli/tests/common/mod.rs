@@ -43,16 +43,22 @@ pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-/// Run it, assert exit code 0, return stdout.
-pub fn ok(args: &[&str]) -> String {
+/// Run it, assert the exit code `code`, return what it wrote.
+pub fn run_expect(args: &[&str], code: i32) -> Output {
     let o = cablerank(args);
-    assert_eq!(
+    assert!(
+        o.status.code() == Some(code),
+        "cablerank {args:?}: exit code {:?}, not {code}\nstdout: {}\nstderr: {}",
         o.status.code(),
-        Some(0),
-        "cablerank {args:?}: {}",
+        stdout(&o),
         stderr(&o)
     );
-    stdout(&o)
+    o
+}
+
+/// Run it, assert exit code 0, return stdout.
+pub fn ok(args: &[&str]) -> String {
+    stdout(&run_expect(args, 0))
 }
 
 /// Run it, assert exit code 0, parse stdout as JSON.
@@ -86,12 +92,21 @@ pub fn json_ex(cmd: &str, rest: &[&str]) -> serde_json::Value {
 
 /// The cables of a configuration of a JSON document (`{"cables": [1, 2, ...], ..}`).
 pub fn cables_of(c: &serde_json::Value) -> Vec<u64> {
-    c["cables"]
-        .as_array()
-        .expect("an array of cables")
-        .iter()
-        .map(|x| x.as_u64().expect("a cable number"))
+    u64s(&c["cables"])
+}
+
+/// The whole numbers of a JSON array.
+pub fn u64s(v: &serde_json::Value) -> Vec<u64> {
+    let a = v.as_array().unwrap_or_else(|| panic!("not an array: {v}"));
+    a.iter()
+        .map(|x| x.as_u64().expect("a whole number"))
         .collect()
+}
+
+/// The numbers of a JSON array.
+pub fn f64s(v: &serde_json::Value) -> Vec<f64> {
+    let a = v.as_array().unwrap_or_else(|| panic!("not an array: {v}"));
+    a.iter().map(|x| x.as_f64().expect("a number")).collect()
 }
 
 /// A file `name` in a temporary folder of this test binary (and this process).

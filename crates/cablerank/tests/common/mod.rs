@@ -1,6 +1,7 @@
 //! Shared helpers of the integration tests: where the shared test vectors are, random robots.
 #![allow(dead_code)]
 
+pub mod reach_checks;
 pub mod subcc_float;
 
 use cablerank::{Cable, Robot, Source};
@@ -539,6 +540,29 @@ pub fn float_condition(robot: &Robot, pos: [f64; 3], cables: &[usize]) -> f64 {
             .fold(0.0, f64::max)
     };
     n1(&m) * n1(&inv)
+}
+
+/// A progress callback that adds the points done to `done` and sets `cancel` once `n` are
+/// done.
+pub fn cancel_after<'a>(
+    n: usize,
+    done: &'a std::sync::atomic::AtomicUsize,
+    cancel: &'a std::sync::atomic::AtomicBool,
+) -> impl Fn(usize) + Sync + 'a {
+    use std::sync::atomic::Ordering::SeqCst;
+    move |k| {
+        if done.fetch_add(k, SeqCst) + k >= n {
+            cancel.store(true, SeqCst);
+        }
+    }
+}
+
+/// The CCs of a ranking at a pose that are valid there.
+pub fn valid_ccs(r: &cablerank::criteria::Ranking) -> Vec<&cablerank::criteria::CcReach> {
+    r.configurations
+        .iter()
+        .filter(|c| c.status == cablerank::Status::Valid)
+        .collect()
 }
 
 /// The validity intervals along `path` at the identity orientation, default options.

@@ -148,6 +148,7 @@ fn criterion1_is_invariant_on_the_example_robot() {
     compare_rankings(&base, &r, &id, "mass x2.5");
 }
 
+#[derive(Default)]
 struct Criterion1Stats {
     ccs: usize,
     conditions: usize,
@@ -287,15 +288,7 @@ fn sample_rays(robot: &Robot, pos: [f64; 3], rmax: f64, cc: &CcReach, st: &mut C
 
 fn criterion1_random(seed: u64, sizes: &[usize]) -> Criterion1Stats {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut st = Criterion1Stats {
-        ccs: 0,
-        conditions: 0,
-        sign_witnesses: 0,
-        krawczyk_witnesses: 0,
-        sampled: 0,
-        worst_gap: 0.0,
-        worst_coarse_gap: 0.0,
-    };
+    let mut st = Criterion1Stats::default();
     let tol = 1e-7;
     let opt = ReachOptions {
         tol,
@@ -328,11 +321,7 @@ fn criterion1_random(seed: u64, sizes: &[usize]) -> Criterion1Stats {
                 break 'search (robot, pos, r);
             }
         };
-        let valid: Vec<&CcReach> = ranking
-            .configurations
-            .iter()
-            .filter(|c| c.status == Status::Valid)
-            .collect();
+        let valid: Vec<&CcReach> = common::valid_ccs(&ranking);
         for cc in &valid {
             check_reach(&robot, pos, cc, tol, &mut st);
         }
@@ -350,6 +339,15 @@ fn criterion1_random(seed: u64, sizes: &[usize]) -> Criterion1Stats {
     st
 }
 
+/// The statistics of a run on random robots, printed; enough witnesses and samples checked.
+fn report_random(label: &str, st: &Criterion1Stats) {
+    eprintln!(
+        "criterion 1 ({label}): {} CCs, {} conditions, {} sign-change witnesses, {} Krawczyk, {} sampled, worst float gap {:.2e} (coarse {:.2e})",
+        st.ccs, st.conditions, st.sign_witnesses, st.krawczyk_witnesses, st.sampled, st.worst_gap, st.worst_coarse_gap
+    );
+    assert!(st.sign_witnesses >= 10 && st.sampled >= 10);
+}
+
 #[test]
 fn criterion1_on_random_robots_a() {
     let st = criterion1_random(0x5EED_0004, &[7, 8, 9]);
@@ -357,47 +355,39 @@ fn criterion1_on_random_robots_a() {
         "sign evaluations through pose_geometry so far: {}",
         CORE_GEOMETRY_USED.load(std::sync::atomic::Ordering::Relaxed)
     );
-    eprintln!(
-        "criterion 1 (a): {} CCs, {} conditions, {} sign-change witnesses, {} Krawczyk, {} sampled, worst float gap {:.2e} (coarse {:.2e})",
-        st.ccs, st.conditions, st.sign_witnesses, st.krawczyk_witnesses, st.sampled, st.worst_gap, st.worst_coarse_gap
-    );
-    assert!(st.sign_witnesses >= 10 && st.sampled >= 10);
+    report_random("a", &st);
 }
 
 #[test]
 fn criterion1_on_random_robots_b() {
     let st = criterion1_random(0x5EED_0005, &[8, 7, 10]);
-    eprintln!(
-        "criterion 1 (b): {} CCs, {} conditions, {} sign-change witnesses, {} Krawczyk, {} sampled, worst float gap {:.2e} (coarse {:.2e})",
-        st.ccs, st.conditions, st.sign_witnesses, st.krawczyk_witnesses, st.sampled, st.worst_gap, st.worst_coarse_gap
-    );
-    assert!(st.sign_witnesses >= 10 && st.sampled >= 10);
+    report_random("b", &st);
 }
 
 #[test]
 fn criterion1_on_the_example_robot_against_float_sampling() {
     let robot = common::example_robot();
-    let mut st = Criterion1Stats {
-        ccs: 0,
-        conditions: 0,
-        sign_witnesses: 0,
-        krawczyk_witnesses: 0,
-        sampled: 0,
-        worst_gap: 0.0,
-        worst_coarse_gap: 0.0,
-    };
-    for pos in [[0.0, 1.0, 2.0], [1.0, 0.0, 2.0]] {
-        let r = rank(&robot, &Pose::new(pos).unwrap(), &ReachOptions::default()).unwrap();
-        for cc in r
-            .configurations
-            .iter()
-            .filter(|c| c.status == Status::Valid)
-        {
+    let mut st = Criterion1Stats::default();
+    for (pos, r) in super::paper_rankings(&robot) {
+        for cc in common::valid_ccs(&r) {
             check_reach(&robot, pos, cc, 1e-9, &mut st);
         }
         sample_rays(&robot, pos, r.max_radius, &r.configurations[0], &mut st);
     }
     eprintln!("criterion 1 (example): {} CCs, {} sign-change witnesses, worst float gap {:.2e} (coarse {:.2e})", st.ccs, st.sign_witnesses, st.worst_gap, st.worst_coarse_gap);
+}
+
+/// The index of `cc` made the minimum of its conditions' distances again (after altering
+/// them).
+fn consistent_index(cc: &mut CcReach) {
+    let (mut lo, mut hi) = (f64::INFINITY, None::<f64>);
+    for c in &cc.conditions {
+        lo = lo.min(c.distance.lo);
+        if let Some(h) = c.distance.hi {
+            hi = Some(hi.map_or(h, |m| m.min(h)));
+        }
+    }
+    (cc.index.lo, cc.index.hi) = (lo, hi);
 }
 
 #[test]
@@ -408,15 +398,7 @@ fn the_criterion1_checks_catch_corrupted_results() {
     let pos = [0.0, 1.0, 2.0];
     let r = rank(&robot, &Pose::new(pos).unwrap(), &ReachOptions::default()).unwrap();
     let good = r.configurations[0].clone();
-    let stats = || Criterion1Stats {
-        ccs: 0,
-        conditions: 0,
-        sign_witnesses: 0,
-        krawczyk_witnesses: 0,
-        sampled: 0,
-        worst_gap: 0.0,
-        worst_coarse_gap: 0.0,
-    };
+    let stats = || Criterion1Stats::default();
     check_reach(&robot, pos, &good, 1e-9, &mut stats());
     let caught = |cc: CcReach, rays: bool| {
         std::panic::catch_unwind(|| {
@@ -440,16 +422,7 @@ fn the_criterion1_checks_catch_corrupted_results() {
     bad.conditions[k].distance.lo += 1e-3;
     bad.conditions[k].distance.hi = bad.conditions[k].distance.hi.map(|h| h + 1e-3);
     bad.conditions[k].certified = false;
-    bad.index.lo = bad
-        .conditions
-        .iter()
-        .map(|c| c.distance.lo)
-        .fold(f64::INFINITY, f64::min);
-    bad.index.hi = bad
-        .conditions
-        .iter()
-        .filter_map(|c| c.distance.hi)
-        .fold(None, |m: Option<f64>, h| Some(m.map_or(h, |m| m.min(h))));
+    consistent_index(&mut bad);
     let c1 = caught(bad, true);
     // an upper bound 1 mm too small: the float minimum is then farther than hi
     let mut bad = good.clone();
@@ -458,16 +431,7 @@ fn the_criterion1_checks_catch_corrupted_results() {
         .hi
         .map(|h| h - 1e-3 * h.max(1.0) * 1.5);
     bad.conditions[0].distance.lo = bad.conditions[0].distance.hi.unwrap() - 1e-10;
-    bad.index.lo = bad
-        .conditions
-        .iter()
-        .map(|c| c.distance.lo)
-        .fold(f64::INFINITY, f64::min);
-    bad.index.hi = bad
-        .conditions
-        .iter()
-        .filter_map(|c| c.distance.hi)
-        .fold(None, |m: Option<f64>, h| Some(m.map_or(h, |m| m.min(h))));
+    consistent_index(&mut bad);
     bad.limiting = bad
         .conditions
         .iter()

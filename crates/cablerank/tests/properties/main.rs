@@ -18,6 +18,21 @@ mod undecided;
 use cablerank::statics::pose_geometry;
 use cablerank::{Pose, Robot};
 
+/// The paper's poses (0, 1, 2) and (1, 0, 2) of `robot`, each with its ranking (default
+/// options).
+fn paper_rankings(robot: &Robot) -> Vec<([f64; 3], cablerank::criteria::Ranking)> {
+    let opt = cablerank::criteria::ReachOptions::default();
+    [[0.0, 1.0, 2.0], [1.0, 0.0, 2.0]]
+        .into_iter()
+        .map(|pos| {
+            (
+                pos,
+                cablerank::criteria::rank(robot, &Pose::new(pos).unwrap(), &opt).unwrap(),
+            )
+        })
+        .collect()
+}
+
 /// What the core must say about a pose, predicted in floating point from the geometry:
 /// `Ok(())`, or the error kind.
 fn predicted_pose_error(robot: &Robot, pos: [f64; 3]) -> Result<(), &'static str> {

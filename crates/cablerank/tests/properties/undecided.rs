@@ -154,13 +154,8 @@ fn poses_on_a_zero_set_found_by_criterion1_are_never_decided_wrongly() {
     // negative, and on the zero itself (no sign provable) it is undecided with a reason.
     let robot = common::example_robot();
     let (mut checked, mut undecided) = (0, 0);
-    for pos in [[0.0, 1.0, 2.0], [1.0, 0.0, 2.0]] {
-        let r = rank(&robot, &Pose::new(pos).unwrap(), &ReachOptions::default()).unwrap();
-        for cc in r
-            .configurations
-            .iter()
-            .filter(|c| c.status == Status::Valid)
-        {
+    for (_, r) in super::paper_rankings(&robot) {
+        for cc in common::valid_ccs(&r) {
             for (k, cond) in cc.conditions.iter().enumerate() {
                 let replace = if k < 6 { Some(k) } else { None };
                 let Some(Witness::SignChange { ends }) = &cond.witness else {
