@@ -11,29 +11,19 @@ from cablerank import ArgumentError, CablerankError, ConfigurationError, PoseErr
 
 POSE = (0.0, 1.0, 2.0)
 
-SIX = """
-name = "six"
-[platform]
-mass = 2
-[[cable]]
-anchor = [5, 0, 4]
-attachment = [1, 0, 0]
-[[cable]]
-anchor = [0, 5, 4]
-attachment = [0, 1, 0]
-[[cable]]
-anchor = [-5, 0, 4]
-attachment = [-1, 0, 0]
-[[cable]]
-anchor = [0, -5, 4]
-attachment = [0, -1, 0]
-[[cable]]
-anchor = [4, 4, 5]
-attachment = [0.5, 0.5, 0.5]
-[[cable]]
-anchor = [-4, -4, 5]
-attachment = [-0.5, -0.5, 0.5]
-"""
+# The anchors and attachments of a small valid robot file, six cables.
+CABLES = [
+    ("[5, 0, 4]", "[1, 0, 0]"),
+    ("[0, 5, 4]", "[0, 1, 0]"),
+    ("[-5, 0, 4]", "[-1, 0, 0]"),
+    ("[0, -5, 4]", "[0, -1, 0]"),
+    ("[4, 4, 5]", "[0.5, 0.5, 0.5]"),
+    ("[-4, -4, 5]", "[-0.5, -0.5, 0.5]"),
+]
+
+SIX = '\nname = "six"\n[platform]\nmass = 2\n' + "".join(
+    f"[[cable]]\nanchor = {a}\nattachment = {b}\n" for a, b in CABLES
+)
 
 
 def test_hierarchy() -> None:

@@ -5,7 +5,7 @@
 //! what broke.
 
 mod common;
-use common::{cablerank, example, json, ok, shared_dir, stderr, stdout};
+use common::{assert_has_all, cablerank, example, json, json_ex, ok, shared_dir, stderr, stdout};
 use serde_json::Value;
 use std::path::PathBuf;
 
@@ -58,7 +58,7 @@ mod ccs {
 
     #[test]
     fn json_lists_all_28_configurations_and_the_valid_ones_of_the_vectors() {
-        let v = json(&["ccs", &example(), "--pose", "0,1,2", "--json"]);
+        let v = json_ex("ccs", &["--pose", "0,1,2", "--json"]);
         assert_eq!(v["pose"]["position"], serde_json::json!([0.0, 1.0, 2.0]));
         assert_eq!(v["robot"]["name"], "merlet2015-8cable");
         let ccs = v["configurations"].as_array().expect("configurations");
@@ -98,14 +98,7 @@ mod ccs {
 
     #[test]
     fn valid_only_keeps_the_valid_configurations() {
-        let v = json(&[
-            "ccs",
-            &example(),
-            "--pose",
-            "0,1,2",
-            "--json",
-            "--valid-only",
-        ]);
+        let v = json_ex("ccs", &["--pose", "0,1,2", "--json", "--valid-only"]);
         let ccs = v["configurations"].as_array().unwrap();
         assert_eq!(ccs.len(), vectors()["valid_ccs"].as_array().unwrap().len());
         assert!(ccs.iter().all(|c| c["status"] == "valid"));
@@ -115,13 +108,7 @@ mod ccs {
     fn table_has_context_and_every_configuration() {
         let out = ok(&["ccs", &example(), "--pose", "0,1,2"]);
         let first = out.lines().next().unwrap();
-        assert!(
-            first.contains("merlet2015-8cable")
-                && first.contains("(0, 1, 2)")
-                && first.contains("28"),
-            "{first}"
-        );
-        assert!(first.contains("4 valid"), "{first}");
+        assert_has_all(first, &["merlet2015-8cable", "(0, 1, 2)", "28", "4 valid"]);
         assert_eq!(
             out.lines()
                 .filter(|l| l.contains(" valid ") || l.contains(" invalid "))
@@ -137,15 +124,7 @@ mod ccs {
 
     #[test]
     fn rotation_is_accepted_and_reported() {
-        let v = json(&[
-            "ccs",
-            &example(),
-            "--pose",
-            "0,1,2",
-            "--rpy",
-            "0,0,5",
-            "--json",
-        ]);
+        let v = json_ex("ccs", &["--pose", "0,1,2", "--rpy", "0,0,5", "--json"]);
         assert_eq!(v["pose"]["rpy_deg"], serde_json::json!([0.0, 0.0, 5.0]));
         assert_eq!(v["configurations"].as_array().unwrap().len(), 28);
     }
@@ -161,7 +140,7 @@ mod rank {
     use super::*;
 
     fn ranking() -> Value {
-        json(&["rank", &example(), "--pose", "0,1,2", "--json"])
+        json_ex("rank", &["--pose", "0,1,2", "--json"])
     }
 
     fn enclosure(v: &Value) -> (f64, Option<f64>) {
@@ -298,12 +277,7 @@ mod rank {
     fn table_has_context_and_ranks() {
         let out = ok(&["rank", &example(), "--pose", "0,1,2"]);
         let first = out.lines().next().unwrap();
-        assert!(
-            first.contains("merlet2015-8cable")
-                && first.contains("(0, 1, 2)")
-                && first.contains("4 valid"),
-            "{first}"
-        );
+        assert_has_all(first, &["merlet2015-8cable", "(0, 1, 2)", "4 valid"]);
         let row1 = out
             .lines()
             .find(|l| l.starts_with("1 "))
@@ -324,31 +298,13 @@ mod rank {
 
     #[test]
     fn exhausted_box_budget_is_labelled_not_certified_and_exits_0() {
-        let v = json(&[
-            "rank",
-            &example(),
-            "--pose",
-            "0,1,2",
-            "--json",
-            "--max-boxes",
-            "3",
-        ]);
+        let v = json_ex("rank", &["--pose", "0,1,2", "--json", "--max-boxes", "3"]);
         for c in v["configurations"].as_array().unwrap() {
             assert_eq!(c["certified"], false, "{c}");
             assert!(c["reason"].as_str().unwrap().contains("box budget"), "{c}");
         }
-        let o = cablerank(&["rank", &example(), "--pose", "0,1,2", "--max-boxes", "3"]);
-        assert_eq!(o.status.code(), Some(0));
-        assert!(
-            stdout(&o).contains("not certified: box budget"),
-            "{}",
-            stdout(&o)
-        );
-        assert!(
-            stdout(&o).contains("order: NOT certified"),
-            "{}",
-            stdout(&o)
-        );
+        let out = ok(&["rank", &example(), "--pose", "0,1,2", "--max-boxes", "3"]);
+        assert_has_all(&out, &["not certified: box budget", "order: NOT certified"]);
     }
 
     #[test]
@@ -366,15 +322,7 @@ mod rank {
 
     #[test]
     fn coarse_tolerance_is_honoured() {
-        let v = json(&[
-            "rank",
-            &example(),
-            "--pose",
-            "0,1,2",
-            "--json",
-            "--tol",
-            "1e-4",
-        ]);
+        let v = json_ex("rank", &["--pose", "0,1,2", "--json", "--tol", "1e-4"]);
         assert_eq!(v["tol"].as_f64(), Some(1e-4));
         for c in v["configurations"].as_array().unwrap() {
             let (lo, hi) = enclosure(&c["index"]);
@@ -527,27 +475,34 @@ mod bad_input {
         err
     }
 
+    /// The robot file `name` with `text` in `d` makes `cmd` at (0, 1, 2) fail, naming the
+    /// file and each of `mentions`.
+    fn file_fails(d: &TempDir, name: &str, text: &str, cmd: &str, mentions: &[&str]) {
+        let f = d.file(name, text);
+        let mut all = vec![f.as_str()];
+        all.extend_from_slice(mentions);
+        fails(&[cmd, &f, "--pose", "0,1,2"], &all);
+    }
+
     #[test]
     fn missing_platform_mass() {
         let d = TempDir::new("missing_mass");
-        let f = d.file("robot.toml", &example_text().replace("mass = 1.0", ""));
-        fails(
-            &["ccs", &f, "--pose", "0,1,2"],
-            &[&f, "platform.mass", "missing"],
+        let text = example_text().replace("mass = 1.0", "");
+        file_fails(
+            &d,
+            "robot.toml",
+            &text,
+            "ccs",
+            &["platform.mass", "missing"],
         );
     }
 
     #[test]
     fn non_numeric_anchor_coordinate() {
         let d = TempDir::new("abc");
-        let f = d.file(
-            "robot.toml",
-            &example_text().replacen("-7.17512", "\"abc\"", 1),
-        );
-        fails(
-            &["ccs", &f, "--pose", "0,1,2"],
-            &[&f, "cable[1].anchor[0]", "a number", "abc"],
-        );
+        let text = example_text().replacen("-7.17512", "\"abc\"", 1);
+        let mentions = ["cable[1].anchor[0]", "a number", "abc"];
+        file_fails(&d, "robot.toml", &text, "ccs", &mentions);
     }
 
     #[test]
@@ -555,29 +510,18 @@ mod bad_input {
         let d = TempDir::new("five");
         let text = example_text();
         let parts: Vec<&str> = text.split("[[cable]]").collect();
-        let f = d.file("robot.toml", &parts[..6].join("[[cable]]"));
-        fails(
-            &["rank", &f, "--pose", "0,1,2"],
-            &[&f, "at least 6 cables", "5"],
-        );
+        let five = parts[..6].join("[[cable]]");
+        file_fails(&d, "robot.toml", &five, "rank", &["at least 6 cables", "5"]);
     }
 
     #[test]
     fn nan_in_the_file() {
         let d = TempDir::new("nan");
-        let f = d.file("robot.toml", &example_text().replacen("0.50321", "nan", 1));
-        fails(
-            &["ccs", &f, "--pose", "0,1,2"],
-            &[&f, "cable[1].attachment[0]", "finite"],
-        );
-        let f = d.file(
-            "mass.toml",
-            &example_text().replace("mass = 1.0", "mass = nan"),
-        );
-        fails(
-            &["ccs", &f, "--pose", "0,1,2"],
-            &[&f, "platform.mass", "finite"],
-        );
+        let text = example_text().replacen("0.50321", "nan", 1);
+        let mentions = ["cable[1].attachment[0]", "finite"];
+        file_fails(&d, "robot.toml", &text, "ccs", &mentions);
+        let text = example_text().replace("mass = 1.0", "mass = nan");
+        file_fails(&d, "mass.toml", &text, "ccs", &["platform.mass", "finite"]);
     }
 
     #[test]
@@ -773,19 +717,15 @@ mod help {
     fn every_flag_has_a_long_help() {
         let o = cablerank(&["rank", "--help"]);
         let out = stdout(&o);
-        for flag in [
+        let flags = [
             "--pose",
             "--rpy",
             "--json",
             "--tol",
             "--max-radius",
             "--max-boxes",
-        ] {
-            assert!(
-                out.contains(flag),
-                "{flag} missing from rank --help:\n{out}"
-            );
-        }
+        ];
+        assert_has_all(&out, &flags);
         let o = cablerank(&["ccs", "--help"]);
         assert!(stdout(&o).contains("--valid-only"));
     }

@@ -360,15 +360,9 @@ fn round_trip_import_toml_load_gives_the_same_robot() {
 fn help_has_an_example() {
     let o = ok(&["import", "--help"]);
     let h = stdout(&o);
-    for word in [
-        "EXAMPLES:",
-        "cablerank import CoGiRo.wcrfx --mass 1 --center-of-mass 0,0,0 -o cogiro.toml",
-        "--allow-not-suspended",
-        "--bodies",
-        "not carried over",
-        "placeholder",
-    ] {
-        assert!(h.contains(word), "{word:?} not in the help:\n{h}");
-    }
+    let example = "cablerank import CoGiRo.wcrfx --mass 1 --center-of-mass 0,0,0 -o cogiro.toml";
+    let words = ["EXAMPLES:", example, "--allow-not-suspended", "--bodies"];
+    common::assert_has_all(&h, &words);
+    common::assert_has_all(&h, &["not carried over", "placeholder"]);
     assert!(stdout(&ok(&["--help"])).contains("import"));
 }

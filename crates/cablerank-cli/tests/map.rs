@@ -52,20 +52,14 @@ fn data_files_and_picture() {
     let e = example();
     let (csv, npz, png) = (tmp("m.csv"), tmp("m.npz"), tmp("m.png"));
     let grid = ["map", &e, "--z", "2", "--x", "0:8:3", "--y=-1:1:2"];
-    let out = ok(&[
-        &grid[..],
-        &[
-            "--data",
-            csv.to_str().unwrap(),
-            "--out",
-            png.to_str().unwrap(),
-        ],
-    ]
-    .concat());
-    assert!(
-        out.contains("6 points") && out.contains("2 outside"),
-        "{out}"
-    );
+    let files = [
+        "--data",
+        csv.to_str().unwrap(),
+        "--out",
+        png.to_str().unwrap(),
+    ];
+    let out = ok(&[&grid[..], &files].concat());
+    common::assert_has_all(&out, &["6 points", "2 outside"]);
     let text = std::fs::read_to_string(&csv).unwrap();
     let rows = cablerank::criteria::map::from_csv(&text).unwrap();
     assert_eq!(rows.len(), 6);
@@ -77,7 +71,6 @@ fn data_files_and_picture() {
 
 #[test]
 fn bad_input_exits_1_naming_the_option() {
-    let e = example();
     for (args, needle) in [
         (vec!["--z", "2", "--x", "1:0:3", "--y", "0"], "--x"),
         (vec!["--z", "a", "--x", "0", "--y", "0"], "--z"),
@@ -94,15 +87,7 @@ fn bad_input_exits_1_naming_the_option() {
             "--out",
         ),
     ] {
-        let mut all = vec!["map", e.as_str()];
-        all.extend(args.iter().copied());
-        let o = cablerank(&all);
-        assert_eq!(o.status.code(), Some(1), "{all:?}");
-        let err = String::from_utf8_lossy(&o.stderr);
-        assert!(
-            err.starts_with("cablerank: error:") && err.contains(needle),
-            "{all:?}: {err}"
-        );
+        common::refused_naming("map", &args, needle);
     }
 }
 

@@ -10,17 +10,10 @@ const ARC: [&str; 4] = ["--path", "cos(t), sin(t), 2", "--t", "0:pi/2"];
 
 #[test]
 fn the_arc_json_has_the_index_of_the_ccs_valid_on_the_whole_arc() {
-    let r = example();
-    let mut args = vec!["rank", &r];
-    args.extend(ARC);
-    args.push("--json");
-    let v: Value = serde_json::from_str(&ok(&args)).unwrap();
+    let v = common::json_ex("rank", &[&ARC[..], &["--json"]].concat());
     let ccs = v["configurations"].as_array().unwrap();
     assert_eq!(ccs.len(), 28);
-    let whole: Vec<&Value> = ccs
-        .iter()
-        .filter(|c| c["valid_on_whole_path"] == Value::Bool(true))
-        .collect();
+    let whole = common::where_flag(ccs, "valid_on_whole_path", true);
     assert!(!whole.is_empty());
     for c in &whole {
         let (lo, hi) = (
@@ -33,10 +26,7 @@ fn the_arc_json_has_the_index_of_the_ccs_valid_on_the_whole_arc() {
         assert!(c["argmin"]["condition"]["kind"].is_string());
         assert_eq!(c["witness"]["ends"].as_array().unwrap().len(), 2);
     }
-    for c in ccs
-        .iter()
-        .filter(|c| c["valid_on_whole_path"] == Value::Bool(false))
-    {
+    for c in common::where_flag(ccs, "valid_on_whole_path", false) {
         assert!(c["index"].is_null());
         assert!(c["intervals"].is_array());
     }
@@ -45,16 +35,13 @@ fn the_arc_json_has_the_index_of_the_ccs_valid_on_the_whole_arc() {
 #[test]
 fn the_arc_table_and_one_cc() {
     let r = example();
-    let mut args = vec!["rank", &r];
-    args.extend(ARC);
-    let out = ok(&args);
-    assert!(
-        out.contains("configurations valid on the whole path"),
-        "{out}"
-    );
-    assert!(out.contains("valid on part of the path only"), "{out}");
-    args.extend(["--cc", "8,7,6,5,4,3"]);
-    let out = ok(&args);
+    let out = common::ok_ex("rank", &ARC);
+    let rows = [
+        "configurations valid on the whole path",
+        "valid on part of the path only",
+    ];
+    common::assert_has_all(&out, &rows);
+    let out = common::ok_ex("rank", &[&ARC[..], &["--cc", "8,7,6,5,4,3"]].concat());
     assert!(out.contains("3 4 5 6 7 8"), "{out}");
     // A CC valid on part of the arc only: its intervals, no index.
     let mut args = vec!["rank", &r];

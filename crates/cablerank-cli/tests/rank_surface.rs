@@ -17,18 +17,11 @@ const DISK: [&str; 6] = [
 
 #[test]
 fn the_disk_json_has_the_index_of_the_ccs_valid_on_the_whole_disk() {
-    let r = example();
-    let mut args = vec!["rank", &r];
-    args.extend(DISK);
-    args.push("--json");
-    let v: Value = serde_json::from_str(&ok(&args)).unwrap();
+    let v = common::json_ex("rank", &[&DISK[..], &["--json"]].concat());
     assert_eq!(v["surface"]["u"][1].as_f64(), Some(0.4));
     let ccs = v["configurations"].as_array().unwrap();
     assert_eq!(ccs.len(), 28);
-    let whole: Vec<&Value> = ccs
-        .iter()
-        .filter(|c| c["valid_on_whole_surface"] == Value::Bool(true))
-        .collect();
+    let whole = common::where_flag(ccs, "valid_on_whole_surface", true);
     let cables: Vec<Vec<u64>> = whole.iter().map(|c| cables_of(c)).collect();
     // The four CCs valid on the whole circle of radius 0.4 (the disk's rim), best first.
     assert_eq!(
@@ -54,10 +47,7 @@ fn the_disk_json_has_the_index_of_the_ccs_valid_on_the_whole_disk() {
         assert_eq!(c["witness"]["ends"].as_array().unwrap().len(), 2);
         assert_eq!(c["conditions"].as_array().unwrap().len(), 7);
     }
-    for c in ccs
-        .iter()
-        .filter(|c| c["valid_on_whole_surface"] == Value::Bool(false))
-    {
+    for c in common::where_flag(ccs, "valid_on_whole_surface", false) {
         assert!(c["index"].is_null());
         assert_eq!(c["validity"], "not_valid");
         assert_eq!(c["not_valid"]["kind"], "invalid");
@@ -68,17 +58,14 @@ fn the_disk_json_has_the_index_of_the_ccs_valid_on_the_whole_disk() {
 #[test]
 fn the_table_the_shapes_and_one_cc() {
     let r = example();
-    let mut args = vec!["rank", &r];
-    args.extend(DISK);
-    let out = ok(&args);
-    assert!(
-        out.contains("4 of 28 configurations valid on the whole surface"),
-        "{out}"
-    );
-    assert!(
-        out.contains("reached at (u, v)")
-            && out.contains("not valid on the whole surface (certified; no index)"),
-        "{out}"
+    let out = common::ok_ex("rank", &DISK);
+    common::assert_has_all(
+        &out,
+        &[
+            "4 of 28 configurations valid on the whole surface",
+            "reached at (u, v)",
+            "not valid on the whole surface (certified; no index)",
+        ],
     );
     // The built-in disk and the expression give overlapping enclosures.
     let one = |shape: &[&str]| -> (f64, f64) {

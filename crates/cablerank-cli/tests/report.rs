@@ -32,7 +32,9 @@ fn cc_text(v: &Value) -> String {
 }
 
 /// Outward-rounded bounds as the report prints them.
-fn bounds(lo: f64, hi: f64) -> String {
+/// The enclosure `e` of a JSON document (`{"lo": .., "hi": ..}`) as the page prints it.
+fn bounds(e: &Value) -> String {
+    let (lo, hi) = (e["lo"].as_f64().unwrap(), e["hi"].as_f64().unwrap());
     format!(
         "[{}, {}]",
         sig_directed(lo, 10, true),
@@ -136,22 +138,10 @@ fn report_at_a_pose_has_the_tables_of_every_criterion() {
             + at;
         at = k;
         let i = &c["index"];
-        assert!(
-            c1.contains(&bounds(
-                i["lo"].as_f64().unwrap(),
-                i["hi"].as_f64().unwrap()
-            )),
-            "index of {row}"
-        );
+        assert!(c1.contains(&bounds(i)), "index of {row}");
         for d in c["conditions"].as_array().unwrap() {
             let e = &d["distance"];
-            assert!(
-                c1.contains(&bounds(
-                    e["lo"].as_f64().unwrap(),
-                    e["hi"].as_f64().unwrap()
-                )),
-                "a distance of {row}"
-            );
+            assert!(c1.contains(&bounds(e)), "a distance of {row}");
         }
     }
     // Criterion 2: one verdict per valid CC, as `subcc` gives it.
@@ -246,45 +236,25 @@ fn report_along_a_path_has_the_pictures_and_the_schedule() {
             })
             .count()
     };
-    let intervals: usize = rk["configurations"]
-        .as_array()
-        .unwrap()
+    let ccs = rk["configurations"].as_array().unwrap();
+    let intervals: usize = ccs
         .iter()
         .map(|c| c["intervals"].as_array().unwrap().len())
         .sum();
     assert!(intervals > 0);
     assert_eq!(count("stretch"), intervals);
     assert_eq!(count("bar"), intervals);
-    let whole: Vec<&Value> = rk["configurations"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|c| c["valid_on_whole_path"] == true)
-        .collect();
+    let whole = common::where_flag(ccs, "valid_on_whole_path", true);
     assert_eq!(count("index-curve"), whole.len());
     for c in &whole {
-        let i = &c["index"];
-        assert!(
-            p.contains(&bounds(
-                i["lo"].as_f64().unwrap(),
-                i["hi"].as_f64().unwrap()
-            )),
-            "path index of {}",
-            cc_text(&c["cables"])
-        );
+        let i = bounds(&c["index"]);
+        assert!(p.contains(&i), "path index of {}", cc_text(&c["cables"]));
     }
     let plan = json(&["plan", &ex, "--circle", "1,0,2,0.4", "--json"]);
     assert!(p.contains("<h3>CC schedule</h3>"));
     for q in plan["portions"].as_array().unwrap() {
-        let i = &q["index"];
-        assert!(
-            p.contains(&bounds(
-                i["lo"].as_f64().unwrap(),
-                i["hi"].as_f64().unwrap()
-            )),
-            "portion {}",
-            cc_text(&q["cables"])
-        );
+        let i = bounds(&q["index"]);
+        assert!(p.contains(&i), "portion {}", cc_text(&q["cables"]));
     }
 }
 
@@ -292,87 +262,38 @@ fn report_along_a_path_has_the_pictures_and_the_schedule() {
 fn report_refuses_bad_input_with_a_message() {
     let ex = example();
     let out = tmp("bad.html").to_string_lossy().into_owned();
-    let cases: Vec<(Vec<&str>, i32, Vec<&str>)> = vec![
-        (
-            vec!["report", &ex, "--pose", "0,1,2", "-o", "report.txt"],
-            1,
-            vec!["--output", ".html"],
-        ),
-        (
-            vec!["report", &ex, "--pose", "0,1", "-o", &out],
-            1,
-            vec!["--pose", "three"],
-        ),
-        (
-            vec!["report", &ex, "--pose", "100,0,2", "-o", &out],
-            1,
-            vec!["--pose", "merlet2015-8cable.toml"],
-        ),
-        (
-            vec!["report", &ex, "--pose", "0,1,2", "--t", "0:1", "-o", &out],
-            1,
-            vec!["--t", "--path"],
-        ),
-        (
-            vec![
-                "report", &ex, "--pose", "0,1,2", "--radius", "x", "-o", &out,
-            ],
-            1,
-            vec!["--radius"],
-        ),
-        (
-            vec![
-                "report",
-                &ex,
-                "--pose",
-                "0,1,2",
-                "--max-boxes",
-                "0",
-                "-o",
-                &out,
-            ],
-            1,
-            vec!["--max-boxes", "positive"],
-        ),
-        (
-            vec![
-                "report", &ex, "--pose", "0,1,2", "--circle", "0,0,2,40", "-o", &out,
-            ],
-            1,
-            vec!["merlet2015-8cable.toml"],
-        ),
-        (
-            vec![
-                "report",
-                "no-such-robot.toml",
-                "--pose",
-                "0,1,2",
-                "-o",
-                &out,
-            ],
-            1,
-            vec!["no-such-robot.toml"],
-        ),
-        (
-            vec![
-                "report",
-                &ex,
-                "--pose",
-                "0,1,2",
-                "-o",
-                "/no-such-dir/r.html",
-            ],
-            1,
-            vec!["--output", "/no-such-dir/r.html"],
-        ),
-        (vec!["report", &ex, "--pose", "0,1,2"], 2, vec!["--output"]),
+    // "arguments after `report` => exit code: words of the message", split at spaces; EX is
+    // the example robot, OUT a writable output file.
+    let cases = [
+        "EX --pose 0,1,2 -o report.txt => 1: --output .html",
+        "EX --pose 0,1 -o OUT => 1: --pose three",
+        "EX --pose 100,0,2 -o OUT => 1: --pose merlet2015-8cable.toml",
+        "EX --pose 0,1,2 --t 0:1 -o OUT => 1: --t --path",
+        "EX --pose 0,1,2 --radius x -o OUT => 1: --radius",
+        "EX --pose 0,1,2 --max-boxes 0 -o OUT => 1: --max-boxes positive",
+        "EX --pose 0,1,2 --circle 0,0,2,40 -o OUT => 1: merlet2015-8cable.toml",
+        "no-such-robot.toml --pose 0,1,2 -o OUT => 1: no-such-robot.toml",
+        "EX --pose 0,1,2 -o /no-such-dir/r.html => 1: --output /no-such-dir/r.html",
+        "EX --pose 0,1,2 => 2: --output",
     ];
-    for (args, code, words) in cases {
+    for case in cases {
+        let (args, rest) = case.split_once(" => ").unwrap();
+        let (code, words) = rest.split_once(": ").unwrap();
+        let code: i32 = code.parse().unwrap();
+        let mut args: Vec<&str> = args
+            .split(' ')
+            .map(|a| match a {
+                "EX" => ex.as_str(),
+                "OUT" => out.as_str(),
+                a => a,
+            })
+            .collect();
+        args.insert(0, "report");
         let o = cablerank(&args);
         assert_eq!(o.status.code(), Some(code), "{args:?}: {}", stderr(&o));
         let err = stderr(&o);
         assert!(!err.contains("panicked"), "{args:?}: {err}");
-        for w in words {
+        for w in words.split(' ') {
             assert!(err.contains(w), "{args:?}: {w:?} not in {err}");
         }
     }

@@ -78,22 +78,14 @@ fn data_files_and_picture() {
         "--cc",
         "3,4,5,6,7,8",
     ];
-    let out = ok(&[
-        &region[..],
-        &[
-            "--cc",
-            "2,3,4,5,6,7",
-            "--data",
-            npz.to_str().unwrap(),
-            "--out",
-            png.to_str().unwrap(),
-        ],
-    ]
-    .concat());
-    assert!(
-        out.contains("3 4 5 6 7 8") && out.contains("inside"),
-        "{out}"
-    );
+    let files = [
+        "--data",
+        npz.to_str().unwrap(),
+        "--out",
+        png.to_str().unwrap(),
+    ];
+    let out = ok(&[&region[..], &["--cc", "2,3,4,5,6,7"], &files].concat());
+    common::assert_has_all(&out, &["3 4 5 6 7 8", "inside"]);
     let z = std::fs::read(&npz).unwrap();
     for name in [
         "lo.npy",
@@ -169,7 +161,6 @@ fn ctrl_c_keeps_what_is_done_and_says_incomplete() {
 
 #[test]
 fn bad_input_exits_1_naming_the_flag() {
-    let e = example();
     for (args, needle) in [
         (vec!["--z", "2", "--x=1:0"], "--x"),
         (vec!["--z", "a"], "--z"),
@@ -187,13 +178,7 @@ fn bad_input_exits_1_naming_the_flag() {
             "--tension-max",
         ),
     ] {
-        let mut all = vec!["workspace", e.as_str()];
-        all.extend(args.iter().copied());
-        let err = common::stderr(&common::run_expect(&all, 1));
-        assert!(
-            err.starts_with("cablerank: error:") && err.contains(needle),
-            "{all:?}: {err}"
-        );
+        common::refused_naming("workspace", &args, needle);
     }
 }
 

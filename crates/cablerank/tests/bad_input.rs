@@ -68,36 +68,46 @@ fn the_base_file_is_good() {
     configurations(&r, &Pose::new([0.0, 0.0, 2.0]).unwrap()).unwrap();
 }
 
+/// Each case `(file, from, to, needles)`: the good file with its first `from` replaced by
+/// `to` is an error of kind `kind` naming the file and every needle.
+#[track_caller]
+fn expect_edit_errors(kind: &str, cases: &[(&str, &str, &str, &[&str])]) {
+    let g = good_text();
+    for &(name, from, to, needles) in cases {
+        assert!(g.contains(from), "{name}: {from:?} is not in the good file");
+        let p = write(name, &g.replacen(from, to, 1));
+        let mut all = vec![p.as_str()];
+        all.extend_from_slice(needles);
+        expect_err(Robot::load(&p), kind, &all);
+    }
+}
+
 #[test]
 fn missing_fields_are_named() {
-    let g = good_text();
-    let p = write("no-mass.toml", &g.replace("mass = 2.0\n", ""));
-    expect_err(Robot::load(&p), "field", &[&p, "platform.mass", "missing"]);
-    let p = write(
-        "no-platform.toml",
-        &g.replace(
-            "[platform]\nmass = 2.0\ncenter_of_mass = [0.0, 0.0, 0.1]\n",
-            "",
-        ),
-    );
-    expect_err(Robot::load(&p), "field", &[&p, "`platform`", "missing"]);
-    let p = write(
-        "no-anchor.toml",
-        &g.replacen("anchor = [-2.0, 3.5, 5.0]\n", "", 1),
-    );
-    expect_err(
-        Robot::load(&p),
+    let platform = "[platform]\nmass = 2.0\ncenter_of_mass = [0.0, 0.0, 0.1]\n";
+    expect_edit_errors(
         "field",
-        &[&p, "cable[3].anchor", "missing"],
-    );
-    let p = write(
-        "no-attachment.toml",
-        &g.replacen("attachment = [0.1, -0.3, 0.5]\n", "", 1),
-    );
-    expect_err(
-        Robot::load(&p),
-        "field",
-        &[&p, "cable[6].attachment", "missing"],
+        &[
+            (
+                "no-mass.toml",
+                "mass = 2.0\n",
+                "",
+                &["platform.mass", "missing"],
+            ),
+            ("no-platform.toml", platform, "", &["`platform`", "missing"]),
+            (
+                "no-anchor.toml",
+                "anchor = [-2.0, 3.5, 5.0]\n",
+                "",
+                &["cable[3].anchor", "missing"],
+            ),
+            (
+                "no-attachment.toml",
+                "attachment = [0.1, -0.3, 0.5]\n",
+                "",
+                &["cable[6].attachment", "missing"],
+            ),
+        ],
     );
     let p = write("no-cable.toml", "name = \"x\"\n[platform]\nmass = 1.0\n");
     expect_err(Robot::load(&p), "field", &[&p, "`cable`", "missing"]);
@@ -105,42 +115,48 @@ fn missing_fields_are_named() {
 
 #[test]
 fn non_numeric_fields_are_named() {
-    let g = good_text();
-    let p = write(
-        "string-coord.toml",
-        &g.replacen("[2.0, 3.5, 5.0]", "[2.0, \"three\", 5.0]", 1),
-    );
-    expect_err(
-        Robot::load(&p),
+    let com = "center_of_mass = [0.0, 0.0, 0.1]";
+    expect_edit_errors(
         "field",
-        &[&p, "cable[2].anchor[1]", "a number", "three"],
+        &[
+            (
+                "string-coord.toml",
+                "[2.0, 3.5, 5.0]",
+                "[2.0, \"three\", 5.0]",
+                &["cable[2].anchor[1]", "a number", "three"],
+            ),
+            (
+                "string-mass.toml",
+                "mass = 2.0",
+                "mass = \"heavy\"",
+                &["platform.mass", "a number"],
+            ),
+            (
+                "bool-gravity.toml",
+                "gravity = 9.81",
+                "gravity = true",
+                &["gravity", "a number"],
+            ),
+            (
+                "short-attachment.toml",
+                "[-0.3, 0.0, 0.5]",
+                "[-0.3, 0.0]",
+                &["cable[4].attachment", "3 numbers"],
+            ),
+            (
+                "scalar-com.toml",
+                com,
+                "center_of_mass = 0.1",
+                &["platform.center_of_mass"],
+            ),
+            (
+                "number-name.toml",
+                "name = \"six\"",
+                "name = 6",
+                &["name", "a string"],
+            ),
+        ],
     );
-    let p = write(
-        "string-mass.toml",
-        &g.replace("mass = 2.0", "mass = \"heavy\""),
-    );
-    expect_err(Robot::load(&p), "field", &[&p, "platform.mass", "a number"]);
-    let p = write(
-        "bool-gravity.toml",
-        &g.replace("gravity = 9.81", "gravity = true"),
-    );
-    expect_err(Robot::load(&p), "field", &[&p, "gravity", "a number"]);
-    let p = write(
-        "short-attachment.toml",
-        &g.replacen("[-0.3, 0.0, 0.5]", "[-0.3, 0.0]", 1),
-    );
-    expect_err(
-        Robot::load(&p),
-        "field",
-        &[&p, "cable[4].attachment", "3 numbers"],
-    );
-    let p = write(
-        "scalar-com.toml",
-        &g.replace("center_of_mass = [0.0, 0.0, 0.1]", "center_of_mass = 0.1"),
-    );
-    expect_err(Robot::load(&p), "field", &[&p, "platform.center_of_mass"]);
-    let p = write("number-name.toml", &g.replace("name = \"six\"", "name = 6"));
-    expect_err(Robot::load(&p), "field", &[&p, "name", "a string"]);
     let p = write(
         "cable-not-table.toml",
         "cable = [1, 2]\n[platform]\nmass = 1.0\n",
@@ -253,16 +269,23 @@ fn nan_and_infinite_values_are_rejected() {
 #[test]
 fn forbidden_values_are_rejected() {
     let g = good_text();
-    let p = write(
-        "negative-mass.toml",
-        &g.replace("mass = 2.0", "mass = -2.0"),
+    expect_edit_errors(
+        "field",
+        &[
+            (
+                "negative-mass.toml",
+                "mass = 2.0",
+                "mass = -2.0",
+                &["platform.mass", "positive"],
+            ),
+            (
+                "zero-gravity.toml",
+                "gravity = 9.81",
+                "gravity = 0",
+                &["gravity", "positive"],
+            ),
+        ],
     );
-    expect_err(Robot::load(&p), "field", &[&p, "platform.mass", "positive"]);
-    let p = write(
-        "zero-gravity.toml",
-        &g.replace("gravity = 9.81", "gravity = 0"),
-    );
-    expect_err(Robot::load(&p), "field", &[&p, "gravity", "positive"]);
     let robot = Robot::load(&write("good2.toml", &g)).unwrap();
     expect_err(robot.with_mass(-1.0), "field", &["mass", "platform.mass"]);
     expect_err(
@@ -357,30 +380,15 @@ fn attachment_at_its_anchor() {
 #[test]
 fn poses_outside_the_frame() {
     let robot = Robot::load(&write("six-frame.toml", &good_text())).unwrap();
-    every_entry_point_fails(
-        &robot,
-        [4.5, 0.0, 2.0],
-        "invalid_pose",
-        &["pose", "outside the frame", "x = 4.5"],
-    );
-    every_entry_point_fails(
-        &robot,
-        [0.0, -3.6, 2.0],
-        "invalid_pose",
-        &["pose", "outside the frame", "y = -3.6"],
-    );
-    every_entry_point_fails(
-        &robot,
-        [0.0, 0.0, 5.0],
-        "invalid_pose",
-        &["pose", "outside the frame", "z = 5"],
-    );
-    every_entry_point_fails(
-        &robot,
-        [0.0, 0.0, 7.5],
-        "invalid_pose",
-        &["pose", "outside the frame", "z = 7.5"],
-    );
+    for (pos, coordinate) in [
+        ([4.5, 0.0, 2.0], "x = 4.5"),
+        ([0.0, -3.6, 2.0], "y = -3.6"),
+        ([0.0, 0.0, 5.0], "z = 5"),
+        ([0.0, 0.0, 7.5], "z = 7.5"),
+    ] {
+        let needles = ["pose", "outside the frame", coordinate];
+        every_entry_point_fails(&robot, pos, "invalid_pose", &needles);
+    }
 }
 
 #[test]
@@ -411,36 +419,19 @@ fn malformed_pose_strings() {
             &["--pose", "three comma-separated numbers"],
         );
     }
-    expect_err(
-        Pose::parse_position("0,one,2", "--pose"),
-        "invalid_pose",
-        &["--pose", "coordinate y", "one"],
-    );
-    expect_err(
-        Pose::parse_position("(0,1,2)", "--pose"),
-        "invalid_pose",
-        &["--pose", "coordinate x", "(0"],
-    );
-    expect_err(
-        Pose::parse_position("0,,2", "--pose"),
-        "invalid_pose",
-        &["--pose", "coordinate y"],
-    );
-    expect_err(
-        Pose::parse_position("x,1,2", "--at"),
-        "invalid_pose",
-        &["--at", "coordinate x"],
-    );
-    expect_err(
-        Pose::parse_position("0,1,inf", "--pose"),
-        "invalid_pose",
-        &["--pose", "coordinate z", "finite"],
-    );
-    expect_err(
-        Pose::parse_position("nan,1,2", "--pose"),
-        "invalid_pose",
-        &["--pose", "coordinate x"],
-    );
+    // (text, option, needles after the option)
+    for (s, option, needles) in [
+        ("0,one,2", "--pose", &["coordinate y", "one"][..]),
+        ("(0,1,2)", "--pose", &["coordinate x", "(0"]),
+        ("0,,2", "--pose", &["coordinate y"]),
+        ("x,1,2", "--at", &["coordinate x"]),
+        ("0,1,inf", "--pose", &["coordinate z", "finite"]),
+        ("nan,1,2", "--pose", &["coordinate x"]),
+    ] {
+        let mut all = vec![option];
+        all.extend_from_slice(needles);
+        expect_err(Pose::parse_position(s, option), "invalid_pose", &all);
+    }
     assert_eq!(
         Pose::parse_position(" 0.5 , -1e-3,2 ", "--pose").unwrap(),
         [0.5, -1e-3, 2.0]
@@ -492,37 +483,28 @@ fn bad_reach_options() {
     let robot = common::example_robot();
     let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
     let cc = [3, 4, 5, 6, 7, 8];
+    // rank and reach refuse the options alike; rank says what is expected.
+    let refused = |opt: &ReachOptions, name: &str, expected: &str| {
+        expect_err(
+            rank(&robot, &pose, opt),
+            "invalid_argument",
+            &[name, expected],
+        );
+        expect_err(reach(&robot, &pose, &cc, opt), "invalid_argument", &[name]);
+    };
     for tol in [-1.0, 0.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         let opt = ReachOptions {
             tol,
             ..Default::default()
         };
-        expect_err(
-            rank(&robot, &pose, &opt),
-            "invalid_argument",
-            &["tol: ", "positive tolerance"],
-        );
-        expect_err(
-            reach(&robot, &pose, &cc, &opt),
-            "invalid_argument",
-            &["tol: "],
-        );
+        refused(&opt, "tol: ", "positive tolerance");
     }
     for r in [-1.0, 0.0, f64::NAN] {
         let opt = ReachOptions {
             max_radius: Some(r),
             ..Default::default()
         };
-        expect_err(
-            rank(&robot, &pose, &opt),
-            "invalid_argument",
-            &["max_radius: ", "positive radius"],
-        );
-        expect_err(
-            reach(&robot, &pose, &cc, &opt),
-            "invalid_argument",
-            &["max_radius: "],
-        );
+        refused(&opt, "max_radius: ", "positive radius");
     }
     let e = expect_err(
         rank(

@@ -480,15 +480,13 @@ fn jacobi_eigenvalues(mut m: Vec<Vec<f64>>) -> Vec<f64> {
                 }
                 let th = 0.5 * (2.0 * m[p][q]).atan2(m[q][q] - m[p][p]);
                 let (c, s) = (th.cos(), th.sin());
+                // The plane rotation of the pair (a, b) by th.
+                let rotate = |a: f64, b: f64| (c * a - s * b, s * a + c * b);
                 for k in 0..n {
-                    let (a, b) = (m[k][p], m[k][q]);
-                    m[k][p] = c * a - s * b;
-                    m[k][q] = s * a + c * b;
+                    (m[k][p], m[k][q]) = rotate(m[k][p], m[k][q]);
                 }
                 for k in 0..n {
-                    let (a, b) = (m[p][k], m[q][k]);
-                    m[p][k] = c * a - s * b;
-                    m[q][k] = s * a + c * b;
+                    (m[p][k], m[q][k]) = rotate(m[p][k], m[q][k]);
                 }
             }
         }

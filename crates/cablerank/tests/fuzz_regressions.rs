@@ -32,27 +32,22 @@ fn replay(target: &str, f: fn(&[u8])) {
     }
 }
 
-#[test]
-fn robot_toml_seeds_and_regressions() {
-    replay("robot_toml", targets::robot_toml);
+/// One test per fuzz target: `test` replays the seeds and regressions of `target`.
+macro_rules! replay_tests {
+    ($($target:ident => $test:ident),* $(,)?) => {
+        $(
+            #[test]
+            fn $test() {
+                replay(stringify!($target), targets::$target);
+            }
+        )*
+    };
 }
 
-#[test]
-fn wirex_seeds_and_regressions() {
-    replay("wirex", targets::wirex);
-}
-
-#[test]
-fn caspr_seeds_and_regressions() {
-    replay("caspr", targets::caspr);
-}
-
-#[test]
-fn expression_seeds_and_regressions() {
-    replay("expression", targets::expression);
-}
-
-#[test]
-fn options_seeds_and_regressions() {
-    replay("options", targets::options);
+replay_tests! {
+    robot_toml => robot_toml_seeds_and_regressions,
+    wirex => wirex_seeds_and_regressions,
+    caspr => caspr_seeds_and_regressions,
+    expression => expression_seeds_and_regressions,
+    options => options_seeds_and_regressions,
 }

@@ -85,20 +85,12 @@ mod wirex {
         assert_eq!(r.name(), "CoGiRo");
         assert_eq!(r.num_cables(), 8);
         for (i, (a, b)) in r.cables().iter().zip(ex.cables()).enumerate() {
-            assert!(
-                close(a.anchor, b.anchor, 1e-3),
-                "cable {}: anchor {:?} vs {:?}",
-                i + 1,
-                a.anchor,
-                b.anchor
-            );
-            assert!(
-                close(a.attachment, b.attachment, 1e-3),
-                "cable {}: attachment {:?} vs {:?}",
-                i + 1,
-                a.attachment,
-                b.attachment
-            );
+            for (what, x, y) in [
+                ("anchor", a.anchor, b.anchor),
+                ("attachment", a.attachment, b.attachment),
+            ] {
+                assert!(close(x, y, 1e-3), "cable {}: {what} {x:?} vs {y:?}", i + 1);
+            }
         }
         assert_eq!(r.cables()[0].anchor, [-7.175, -5.244, 5.462]);
         assert_eq!(r.cables()[0].name.as_deref(), Some("chain 1"));
@@ -368,12 +360,18 @@ mod caspr {
         );
     }
 
+    /// The bytes of the first `<tag ...>...</tag>` element of `text`.
+    fn element_span(text: &str, tag: &str) -> std::ops::Range<usize> {
+        let start = text.find(&format!("<{tag}")).unwrap();
+        let close = format!("</{tag}>");
+        start..text.find(&close).unwrap() + close.len()
+    }
+
     #[test]
     fn a_model_of_several_links_is_refused() {
         let t = TempDir::new("two-links");
         let bodies = read(&caspr_bodies());
-        let start = bodies.find("<link_rigid").unwrap();
-        let end = bodies.find("</link_rigid>").unwrap() + "</link_rigid>".len();
+        let std::ops::Range { start, end } = element_span(&bodies, "link_rigid");
         let two = format!(
             "{}{}{}",
             &bodies[..end],
@@ -396,8 +394,10 @@ mod caspr {
     fn the_default_cable_set_is_read() {
         let t = TempDir::new("cable-sets");
         let text = read(&caspr_cables());
-        let body_start = text.find("<cable_set").unwrap();
-        let body_end = text.find("</cable_set>").unwrap() + "</cable_set>".len();
+        let std::ops::Range {
+            start: body_start,
+            end: body_end,
+        } = element_span(&text, "cable_set");
         let other = text[body_start..body_end]
             .replace("id=\"original\"", "id=\"moved\"")
             .replace("-7.1775 -5.4361 5.3911", "-7 -5 5");
@@ -547,25 +547,14 @@ mod bad_files {
         let e = import(&p, None).unwrap_err();
         let msg = e.to_string();
         assert_eq!(e.kind(), "field");
-        assert!(
-            msg.contains(&p)
-                && msg.contains("chain[3].base@y")
-                && msg.contains("missing")
-                && msg.contains("line 13"),
-            "{msg}"
-        );
+        common::assert_has_all(&msg, &[&p, "chain[3].base@y", "missing", "line 13"]);
         // Not a number.
         let p = t.file(
             "BadX.wcrfx",
             &text.replacen("x=\"0.503000\"", "x=\"0.5.03\"", 1),
         );
         let msg = import(&p, None).unwrap_err().to_string();
-        assert!(
-            msg.contains("chain[1].platform@x")
-                && msg.contains("\"0.5.03\"")
-                && msg.contains("in metres"),
-            "{msg}"
-        );
+        common::assert_has_all(&msg, &["chain[1].platform@x", "\"0.5.03\"", "in metres"]);
         // NaN is not a finite number.
         let p = t.file(
             "Nan.wcrfx",
@@ -587,37 +576,24 @@ mod bad_files {
             "<cable_ideal name=\"cable 2\">",
             1,
         );
-        let e = import(&t.file("F_cables.xml", &no_ref), None).unwrap_err();
-        assert!(
-            e.to_string()
-                .contains("cable_set[original].cable_ideal[2]@attachment_reference")
-                && e.to_string().contains("missing"),
-            "{e}"
-        );
+        // The cables file `text` is refused, naming every needle.
+        let refused = |text: &str, needles: &[&str]| {
+            let e = import(&t.file("F_cables.xml", text), None).unwrap_err();
+            common::assert_has_all(&e.to_string(), needles);
+        };
+        let field = "cable_set[original].cable_ideal[2]@attachment_reference";
+        refused(&no_ref, &[field, "missing"]);
         let bad_loc = text.replacen("-7.4594 -5.1504 5.3999", "-7.4594 -5.1504", 1);
-        let e = import(&t.file("F_cables.xml", &bad_loc), None).unwrap_err();
-        assert!(
-            e.to_string()
-                .contains("cable_set[original].cable_ideal[2].attachments.attachment[1].location")
-                && e.to_string().contains("three numbers"),
-            "{e}"
-        );
+        let field = "cable_set[original].cable_ideal[2].attachments.attachment[1].location";
+        refused(&bad_loc, &[field, "three numbers"]);
         let bad_link = text.replacen("<link>1</link>", "<link>2</link>", 1);
-        let e = import(&t.file("F_cables.xml", &bad_link), None).unwrap_err();
-        assert!(
-            e.to_string().contains("attachment[2].link") && e.to_string().contains("\"2\""),
-            "{e}"
-        );
+        refused(&bad_link, &["attachment[2].link", "\"2\""]);
         // The bodies file's fields are named in the bodies file.
         let b = t.file(
             "F_bodies.xml",
             &read(&caspr_bodies()).replace("<mass>91.058</mass>", "<mass>heavy</mass>"),
         );
-        let e = import(&t.file("F_cables.xml", &text), None).unwrap_err();
-        assert!(
-            e.to_string().contains(&b) && e.to_string().contains("link_rigid[1].physical.mass"),
-            "{e}"
-        );
+        refused(&text, &[&b, "link_rigid[1].physical.mass"]);
     }
 
     #[test]

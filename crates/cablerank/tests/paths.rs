@@ -45,15 +45,11 @@ fn in_undecided(c: &CcSegments, a: f64, b: f64) -> bool {
 #[allow(clippy::needless_range_loop)]
 fn check_against_grid(robot: &Robot, path: &Path, s: &Segments, n: usize) -> usize {
     let (t0, t1) = s.range;
-    let ts: Vec<f64> = (0..=n)
-        .map(|k| {
-            if k == n {
-                t1
-            } else {
-                t0 + (t1 - t0) * k as f64 / n as f64
-            }
-        })
+    // n equal steps, the last grid point exactly t1.
+    let mut ts: Vec<f64> = (0..n)
+        .map(|k| t0 + (t1 - t0) * k as f64 / n as f64)
         .collect();
+    ts.push(t1);
     let pts: Vec<[f64; 3]> = ts.iter().map(|&t| path.point_f64(t)).collect();
     let mut transitions = 0;
     for cc in &s.configurations {
@@ -227,8 +223,7 @@ fn arc_validity_ends_agree_with_float_sign_changes_on_a_fine_grid() {
 
 #[test]
 fn circle_validity_ends_agree_with_float_sign_changes_on_a_fine_grid() {
-    let r = robot();
-    let p = circle();
+    let (r, p) = (robot(), circle());
     let s = run(&r, &p);
     assert_tight(&s);
     check_against_grid(&r, &p, &s, 20_000);
@@ -297,24 +292,18 @@ fn stretches_far_shorter_than_a_millimetre_are_found() {
             let len = i.end.lo - i.start.hi; // radius 1 m: parameter length = arc length, m
             if len < 1e-3 {
                 short += 1;
+                let status_at = |t: f64| {
+                    let pose = Pose::new(p.point_f64(t)).unwrap();
+                    cablerank::statics::tensions(&r, &pose, &cc.cables)
+                        .unwrap()
+                        .status
+                };
                 for frac in [0.01, 0.5, 0.99] {
                     let t = i.start.hi + frac * len;
-                    let st = cablerank::statics::tensions(
-                        &r,
-                        &Pose::new(p.point_f64(t)).unwrap(),
-                        &cc.cables,
-                    )
-                    .unwrap();
-                    assert_eq!(st.status, Status::Valid, "{:?} at {t}", cc.cables);
+                    assert_eq!(status_at(t), Status::Valid, "{:?} at {t}", cc.cables);
                 }
                 for t in [i.start.lo - 1e-7, i.end.hi + 1e-7] {
-                    let st = cablerank::statics::tensions(
-                        &r,
-                        &Pose::new(p.point_f64(t)).unwrap(),
-                        &cc.cables,
-                    )
-                    .unwrap();
-                    assert_ne!(st.status, Status::Valid, "{:?} at {t}", cc.cables);
+                    assert_ne!(status_at(t), Status::Valid, "{:?} at {t}", cc.cables);
                 }
             }
         }
@@ -414,14 +403,10 @@ fn an_unparsable_expression_names_its_column() {
 
 #[test]
 fn an_empty_parameter_range_is_an_error() {
-    assert!(parse_range("pi/2:0", "--t")
-        .unwrap_err()
-        .to_string()
-        .contains("is empty"));
-    assert!(parse_range("1:1", "--t")
-        .unwrap_err()
-        .to_string()
-        .contains("is empty"));
+    for range in ["pi/2:0", "1:1"] {
+        let e = parse_range(range, "--t").unwrap_err().to_string();
+        assert!(e.contains("is empty"), "{range}: {e}");
+    }
     let e = Path::parse("cos(t), sin(t), 2", 1.0, 0.0).unwrap_err();
     assert!(
         e.to_string()

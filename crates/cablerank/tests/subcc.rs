@@ -7,7 +7,8 @@
 mod common;
 
 use cablerank::criteria::{
-    safe_radius, subcc, subcc_all, CcSubcc, SubccOptions, SubccSolution, SubsetResult, Verdict,
+    safe_radius, subcc, subcc_all, CcSubcc, SubccOptions, SubccSolution, SubsetAnswer,
+    SubsetResult, Verdict,
 };
 use cablerank::interval::{iv, pt, Interval};
 use cablerank::{configurations, Pose, Robot, Status};
@@ -23,6 +24,25 @@ fn with_com(robot: &Robot, com: [f64; 3]) -> Robot {
     Robot::from_arrays(&an, &at, robot.mass(), com, robot.gravity()).unwrap()
 }
 
+/// The paper's robot with its centre of mass 2 m above C.
+fn top_heavy() -> Robot {
+    with_com(&common::example_robot(), [0.0, 0.0, 2.0])
+}
+
+/// [`top_heavy`] at (1, 0, 2) with the CC [3, 4, 5, 6, 7, 8] (unsafe for the default region).
+fn top_heavy_at_1_0_2() -> (Robot, Pose, [usize; 6]) {
+    let pose = Pose::new([1.0, 0.0, 2.0]).unwrap();
+    (top_heavy(), pose, [3, 4, 5, 6, 7, 8])
+}
+
+/// The subsets of `S` with a certified solution.
+fn with_solutions(c: &CcSubcc) -> Vec<&SubsetAnswer> {
+    c.subsets
+        .iter()
+        .filter(|s| s.result == SubsetResult::Solution)
+        .collect()
+}
+
 /// Independent interval re-check of a reported solution at its box: the rotation is
 /// rebuilt from the rotation vector `2 atan|g| g/|g|` by Rodrigues' formula (sin, cos; not
 /// the CGR formula of the core), lengths from the anchors and attachments, equilibrium
@@ -33,9 +53,9 @@ fn recheck(
     cc: &CcSubcc,
     kept: &[usize],
     s: &SubccSolution,
-    radius: f64,
-    max_rot: f64,
+    opts: &SubccOptions,
 ) -> f64 {
+    let (radius, max_rot) = (opts.radius, opts.max_rotation);
     let g = s.cgr;
     let gn = (g[0].sqr() + g[1].sqr() + g[2].sqr()).sqrt();
     let th = pt(2.0) * gn.atan();
@@ -185,18 +205,14 @@ fn cross_check(
 }
 
 fn print_cc(c: &CcSubcc) {
-    let undecided: Vec<_> = c
-        .subsets
-        .iter()
-        .filter(|s| s.result == SubsetResult::Undecided)
-        .map(|s| s.cables.clone())
-        .collect();
-    let solutions: Vec<_> = c
-        .subsets
-        .iter()
-        .filter(|s| s.result == SubsetResult::Solution)
-        .map(|s| s.cables.clone())
-        .collect();
+    let cables_with = |result: SubsetResult| -> Vec<Vec<usize>> {
+        let with = c.subsets.iter().filter(|s| s.result == result);
+        with.map(|s| s.cables.clone()).collect()
+    };
+    let (undecided, solutions) = (
+        cables_with(SubsetResult::Undecided),
+        cables_with(SubsetResult::Solution),
+    );
     println!(
         "  CC {:?}: {} ({:.3} s; prune {} boxes, {} left; solver {} boxes){}{}",
         c.cables,
@@ -287,31 +303,17 @@ fn top_heavy_platform_has_a_certified_five_cable_solution_in_the_default_region(
     // The paper's robot with the centre of mass 2 m above C: at (1,0,2) the 5-cable
     // equilibrium of [3,4,5,7,8] (an unstable one) lies where cable 6 is slack, 0.016 m and
     // 0.073 rad away: CC [3,4,5,6,7,8] is unsafe for the default region.
-    let robot = with_com(&common::example_robot(), [0.0, 0.0, 2.0]);
-    let pose = Pose::new([1.0, 0.0, 2.0]).unwrap();
-    let cc = [3, 4, 5, 6, 7, 8];
+    let (robot, pose, cc) = top_heavy_at_1_0_2();
     let opts = SubccOptions::default();
     let r = subcc(&robot, &pose, &cc, &opts).unwrap();
     print_cc(&r);
     assert_eq!(r.verdict, Verdict::Unsafe);
-    let with_sol: Vec<_> = r
-        .subsets
-        .iter()
-        .filter(|s| s.result == SubsetResult::Solution)
-        .collect();
+    let with_sol: Vec<_> = with_solutions(&r);
     assert_eq!(with_sol.len(), 1);
     assert_eq!(with_sol[0].cables, vec![3, 4, 5, 7, 8]);
     assert_eq!(with_sol[0].solutions.len(), 1);
     for s in &with_sol[0].solutions {
-        let w = recheck(
-            &robot,
-            &pose,
-            &r,
-            &with_sol[0].cables,
-            s,
-            opts.radius,
-            opts.max_rotation,
-        );
+        let w = recheck(&robot, &pose, &r, &with_sol[0].cables, s, &opts);
         println!(
             "    solution at {:?}, angle {:?} rad, tensions {:?} N; residual width {w:e}",
             s.position.map(|x| x.mid()),
@@ -344,7 +346,7 @@ fn top_heavy_platform_has_a_certified_five_cable_solution_in_the_default_region(
 
 #[test]
 fn top_heavy_platform_four_and_five_cable_solutions_in_a_larger_region() {
-    let robot = with_com(&common::example_robot(), [0.0, 0.0, 2.0]);
+    let robot = top_heavy();
     let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
     let cc = [1, 3, 4, 5, 6, 8];
     let opts = SubccOptions {
@@ -356,22 +358,10 @@ fn top_heavy_platform_four_and_five_cable_solutions_in_a_larger_region() {
     print_cc(&r);
     assert_eq!(r.verdict, Verdict::Unsafe);
     let mut n = 0;
-    for s in r
-        .subsets
-        .iter()
-        .filter(|s| s.result == SubsetResult::Solution)
-    {
+    for s in with_solutions(&r) {
         for sol in &s.solutions {
             n += 1;
-            let w = recheck(
-                &robot,
-                &pose,
-                &r,
-                &s.cables,
-                sol,
-                opts.radius,
-                opts.max_rotation,
-            );
+            let w = recheck(&robot, &pose, &r, &s.cables, sol, &opts);
             assert!(w < 1e-8);
         }
     }
@@ -385,9 +375,7 @@ fn top_heavy_platform_four_and_five_cable_solutions_in_a_larger_region() {
 
 #[test]
 fn safe_radius_encloses_the_nearest_solution() {
-    let robot = with_com(&common::example_robot(), [0.0, 0.0, 2.0]);
-    let pose = Pose::new([1.0, 0.0, 2.0]).unwrap();
-    let cc = [3, 4, 5, 6, 7, 8];
+    let (robot, pose, cc) = top_heavy_at_1_0_2();
     let sr = safe_radius(&robot, &pose, &cc, &SubccOptions::default(), 0.03, 1e-3).unwrap();
     println!(
         "  safe radius of {cc:?}: [{}, {:?}] in {} runs",
@@ -444,15 +432,7 @@ fn random_robots_cross_checked_against_float_multistart() {
             .iter()
             .flat_map(|s| s.solutions.iter().map(move |x| (s, x)))
         {
-            recheck(
-                &robot,
-                &pose,
-                &r,
-                &s.0.cables,
-                s.1,
-                opts.radius,
-                opts.max_rotation,
-            );
+            recheck(&robot, &pose, &r, &s.0.cables, s.1, &opts);
         }
         float_solutions += cross_check(
             &robot,
@@ -478,28 +458,19 @@ fn bad_input_gives_clear_errors() {
     assert!(e.to_string().contains("valid at the pose"), "{e}");
     let e = subcc(&robot, &pose, &[1, 2, 3], &SubccOptions::default()).unwrap_err();
     assert_eq!(e.kind(), "invalid_configuration");
-    let e = subcc(
-        &robot,
-        &pose,
-        &[3, 4, 5, 6, 7, 8],
-        &SubccOptions {
-            radius: -1.0,
-            ..Default::default()
-        },
-    )
-    .unwrap_err();
-    assert!(e.to_string().starts_with("radius:"), "{e}");
-    let e = subcc(
-        &robot,
-        &pose,
-        &[3, 4, 5, 6, 7, 8],
-        &SubccOptions {
-            max_rotation: f64::NAN,
-            ..Default::default()
-        },
-    )
-    .unwrap_err();
-    assert!(e.to_string().starts_with("max_rotation:"), "{e}");
+    let cc = [3, 4, 5, 6, 7, 8];
+    let bad_radius = SubccOptions {
+        radius: -1.0,
+        ..Default::default()
+    };
+    let bad_rotation = SubccOptions {
+        max_rotation: f64::NAN,
+        ..Default::default()
+    };
+    for (opts, name) in [(bad_radius, "radius:"), (bad_rotation, "max_rotation:")] {
+        let e = subcc(&robot, &pose, &cc, &opts).unwrap_err();
+        assert!(e.to_string().starts_with(name), "{e}");
+    }
     let e = safe_radius(
         &robot,
         &pose,
@@ -518,7 +489,7 @@ fn a_rotated_nominal_pose_composes_the_rotations_right() {
     // The top-heavy case with the nominal orientation rotated by a few degrees: R' = R(g) R.
     // Every certified solution is re-checked with the nominal rotation, and the float solver
     // (which rotates R B_j by Rodrigues' formula) agrees.
-    let robot = with_com(&common::example_robot(), [0.0, 0.0, 2.0]);
+    let robot = top_heavy();
     let pose = Pose::with_rotation(
         [1.0, 0.0, 2.0],
         cablerank::Rotation::from_rpy_deg([1.0, -0.5, 2.0]).unwrap(),
@@ -531,17 +502,7 @@ fn a_rotated_nominal_pose_composes_the_rotations_right() {
     print_cc(&r);
     for s in &r.subsets {
         for sol in &s.solutions {
-            assert!(
-                recheck(
-                    &robot,
-                    &pose,
-                    &r,
-                    &s.cables,
-                    sol,
-                    opts.radius,
-                    opts.max_rotation
-                ) < 1e-8
-            );
+            assert!(recheck(&robot, &pose, &r, &s.cables, sol, &opts) < 1e-8);
         }
     }
     cross_check(&robot, &pose, &r, opts.radius, opts.max_rotation, 30, 17);

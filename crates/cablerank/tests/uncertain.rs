@@ -85,11 +85,7 @@ fn float_tensions(robot: &Robot, m: &Model, x: &[f64; 6]) -> Option<Vec<f64>> {
         let d: [f64; 3] = std::array::from_fn(|k| x[k] + rb[k] - m.a[j][k]);
         let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
         let u: [f64; 3] = std::array::from_fn(|k| d[k] / n);
-        let mo = [
-            rb[1] * u[2] - rb[2] * u[1],
-            rb[2] * u[0] - rb[0] * u[2],
-            rb[0] * u[1] - rb[1] * u[0],
-        ];
+        let mo = common::cross(rb, u);
         for k in 0..3 {
             w[k][j] = u[k];
             w[3 + k][j] = mo[k];

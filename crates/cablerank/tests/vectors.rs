@@ -145,8 +145,7 @@ fn shared_elimination_agrees_with_the_per_configuration_solve() {
 #[test]
 fn index_only_mode_gives_the_same_index_with_fewer_boxes() {
     let v = common::vectors();
-    let robot = common::example_robot();
-    let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
+    let (robot, pose) = (common::example_robot(), Pose::new([0.0, 1.0, 2.0]).unwrap());
     let full = rank(&robot, &pose, &ReachOptions::default()).unwrap();
     let fast = rank(
         &robot,

@@ -23,19 +23,27 @@ fn run(robot: &Robot, region: Region, resolution: f64) -> WorkspaceResult {
         resolution,
         ..WorkspaceOptions::default()
     };
-    run_with(robot, region, &opts, &no_progress, &AtomicBool::new(false))
+    run_with(
+        robot,
+        region,
+        None,
+        &opts,
+        &no_progress,
+        &AtomicBool::new(false),
+    )
 }
 
 /// The workspace of every CC over `region` at the identity orientation.
 fn run_with(
     robot: &Robot,
     region: Region,
+    ccs: Option<&[Vec<usize>]>,
     opts: &WorkspaceOptions,
     progress: &(dyn Fn(usize) + Sync),
     cancel: &AtomicBool,
 ) -> WorkspaceResult {
     let rot = Rotation::identity();
-    workspace(robot, &region, &rot, None, opts, progress, cancel).unwrap()
+    workspace(robot, &region, &rot, ccs, opts, progress, cancel).unwrap()
 }
 
 /// Cells by bucket of a uniform grid over the region, to find the cells containing a point.
@@ -283,16 +291,8 @@ fn blocks_and_threads_do_not_change_the_result() {
     };
     let never = AtomicBool::new(false);
     let rot = Rotation::identity();
-    let whole = workspace(
-        &robot,
-        &region,
-        &rot,
-        Some(&ccs),
-        &opts,
-        &no_progress,
-        &never,
-    )
-    .unwrap();
+    let run_all = || run_with(&robot, region, Some(&ccs), &opts, &no_progress, &never);
+    let whole = run_all();
     let n = workspace_blocks(&region).len();
     let parts: Vec<_> = [0..n / 3, n / 3..n / 2, n / 2..n]
         .into_iter()
@@ -315,18 +315,7 @@ fn blocks_and_threads_do_not_change_the_result() {
         .num_threads(1)
         .build()
         .unwrap()
-        .install(|| {
-            workspace(
-                &robot,
-                &region,
-                &rot,
-                Some(&ccs),
-                &opts,
-                &no_progress,
-                &never,
-            )
-            .unwrap()
-        });
+        .install(run_all);
     for other in [&joined, &one] {
         assert_eq!(whole.cells, other.cells);
         assert_eq!(whole.status, other.status);
@@ -377,7 +366,7 @@ fn cancelled_runs_keep_what_is_done_and_stay_enclosures() {
         resolution: 0.05,
         ..WorkspaceOptions::default()
     };
-    let r = run_with(&robot, region, &opts, &progress, &cancel);
+    let r = run_with(&robot, region, None, &opts, &progress, &cancel);
     assert!(r.cancelled && !r.complete());
     let full = run(&robot, region, 0.05);
     for j in 0..r.ccs.len() {
@@ -391,7 +380,14 @@ fn cancelled_runs_keep_what_is_done_and_stay_enclosures() {
         max_cells: 500,
         ..WorkspaceOptions::default()
     };
-    let r = run_with(&robot, region, &opts, &no_progress, &AtomicBool::new(false));
+    let r = run_with(
+        &robot,
+        region,
+        None,
+        &opts,
+        &no_progress,
+        &AtomicBool::new(false),
+    );
     assert!(r.incomplete.as_deref().unwrap().contains("budget"));
     assert!(r.status.contains(&CellStatus::NotComputed));
 }
@@ -460,15 +456,21 @@ fn acceptance_a_million_points_at_one_centimetre() {
     );
 }
 
+/// The paper's robot with the acceptance's tension limits, 0.5 N to 8 N.
+fn paper_robot_with_limits() -> Robot {
+    let robot = common::example_robot();
+    robot
+        .with_tension_limits(Some(0.5), Some(8.0), "min", "max")
+        .unwrap()
+}
+
 /// Issue 15 in the workspace: with tension limits, dense sampling never contradicts a cell
 /// (a point of an inside cell has every float tension within its limits, a point of an
 /// outside cell one beyond a limit), on the paper's robot with the acceptance's limits and on
 /// random robots with random limits per cable.
 #[test]
 fn with_tension_limits_dense_sampling_never_contradicts_a_cell() {
-    let robot = common::example_robot()
-        .with_tension_limits(Some(0.5), Some(8.0), "min", "max")
-        .unwrap();
+    let robot = paper_robot_with_limits();
     let region = Region::new([-4.0, -3.0, 2.0], [4.0, 3.0, 2.0]).unwrap();
     let r = run(&robot, region, 0.08);
     assert!(r.complete());
@@ -518,9 +520,7 @@ fn with_tension_limits_dense_sampling_never_contradicts_a_cell() {
 /// it of the cell is valid within the limits (float, where it can tell).
 #[test]
 fn with_tension_limits_the_index_bound_of_a_cell_is_a_lower_bound() {
-    let robot = common::example_robot()
-        .with_tension_limits(Some(0.5), Some(8.0), "min", "max")
-        .unwrap();
+    let robot = paper_robot_with_limits();
     let region = Region::new([-1.5, -0.5, 2.0], [1.5, 2.0, 2.0]).unwrap();
     let r = run(&robot, region, 0.05);
     let mut rng = ChaCha8Rng::seed_from_u64(5);

@@ -61,6 +61,26 @@ pub fn ok(args: &[&str]) -> String {
     stdout(&run_expect(args, 0))
 }
 
+/// `cablerank cmd <example robot> rest...` exits with 1 and an error message naming `needle`.
+#[track_caller]
+pub fn refused_naming(cmd: &str, rest: &[&str], needle: &str) {
+    let ex = example();
+    let all = on_example(cmd, &ex, rest);
+    let err = stderr(&run_expect(&all, 1));
+    assert!(
+        err.starts_with("cablerank: error:") && err.contains(needle),
+        "{all:?}: {err}"
+    );
+}
+
+/// Assert that `text` contains every needle.
+#[track_caller]
+pub fn assert_has_all(text: &str, needles: &[&str]) {
+    for n in needles {
+        assert!(text.contains(n), "no {n:?} in:\n{text}");
+    }
+}
+
 /// Run it, assert exit code 0, parse stdout as JSON.
 pub fn json(args: &[&str]) -> serde_json::Value {
     let out = ok(args);
@@ -93,6 +113,15 @@ pub fn json_ex(cmd: &str, rest: &[&str]) -> serde_json::Value {
 /// The cables of a configuration of a JSON document (`{"cables": [1, 2, ...], ..}`).
 pub fn cables_of(c: &serde_json::Value) -> Vec<u64> {
     u64s(&c["cables"])
+}
+
+/// The entries of `ccs` whose boolean `field` is `value`.
+pub fn where_flag<'a>(
+    ccs: &'a [serde_json::Value],
+    field: &str,
+    value: bool,
+) -> Vec<&'a serde_json::Value> {
+    ccs.iter().filter(|c| c[field] == value).collect()
 }
 
 /// The whole numbers of a JSON array.

@@ -28,6 +28,14 @@ pub fn vectors() -> serde_json::Value {
     serde_json::from_str(&text).unwrap()
 }
 
+/// Assert that `text` contains every needle.
+#[track_caller]
+pub fn assert_has_all(text: &str, needles: &[&str]) {
+    for n in needles {
+        assert!(text.contains(n), "no {n:?} in:\n{text}");
+    }
+}
+
 /// The paper's arc: `(cos t, sin t, 2)`, `t in [0, pi/2]`.
 pub fn arc() -> cablerank::path::Path {
     let (t0, t1) = cablerank::path::parse_range("0:pi/2", "--t").unwrap();
@@ -88,6 +96,15 @@ pub fn random_position<R: Rng>(rng: &mut R) -> [f64; 3] {
     ]
 }
 
+/// The cross product `a x b` in floating point.
+pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
 /// Floating-point solve of `W_S tau = F` (the baseline a user would write).
 pub fn float_tensions(robot: &Robot, pos: [f64; 3], cables: &[usize]) -> Option<Vec<f64>> {
     let mut a = vec![vec![0.0; 7]; 6];
@@ -105,12 +122,7 @@ pub fn float_tensions(robot: &Robot, pos: [f64; 3], cables: &[usize]) -> Option<
         ];
         let rho = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
         let u = [d[0] / rho, d[1] / rho, d[2] / rho];
-        let rb = cab.attachment;
-        let m = [
-            rb[1] * u[2] - rb[2] * u[1],
-            rb[2] * u[0] - rb[0] * u[2],
-            rb[0] * u[1] - rb[1] * u[0],
-        ];
+        let m = cross(cab.attachment, u);
         for r in 0..3 {
             a[r][j] = u[r];
             a[r + 3][j] = m[r];
@@ -324,14 +336,13 @@ pub fn det6(mut a: [[f64; 6]; 6]) -> f64 {
 /// `n` unit vectors on a Fibonacci sphere.
 pub fn fibonacci_sphere(n: usize) -> Vec<[f64; 3]> {
     let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
-    (0..n)
-        .map(|k| {
-            let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
-            let r = (1.0 - z * z).sqrt();
-            let th = golden * k as f64;
-            [r * th.cos(), r * th.sin(), z]
-        })
-        .collect()
+    // Point k: height z, on the circle of radius r at the angle k times the golden angle.
+    let point = |k: usize| {
+        let z = 1.0 - 2.0 * (k as f64 + 0.5) / n as f64;
+        let (r, th) = ((1.0 - z * z).sqrt(), golden * k as f64);
+        [r * th.cos(), r * th.sin(), z]
+    };
+    (0..n).map(point).collect()
 }
 
 /// First sign change of `f` on `(0, tmax]` sampled with `steps` equal steps, then bisected
@@ -436,16 +447,8 @@ pub fn ray_search(
         } else {
             [0.0, 1.0, 0.0]
         };
-        let mut e1 = normalise([
-            u0[1] * a[2] - u0[2] * a[1],
-            u0[2] * a[0] - u0[0] * a[2],
-            u0[0] * a[1] - u0[1] * a[0],
-        ]);
-        let mut e2 = [
-            u0[1] * e1[2] - u0[2] * e1[1],
-            u0[2] * e1[0] - u0[0] * e1[2],
-            u0[0] * e1[1] - u0[1] * e1[0],
-        ];
+        let mut e1 = normalise(cross(u0, a));
+        let mut e2 = cross(u0, e1);
         let (mut u, mut t) = (u0, t0);
         let mut h = 0.05;
         while h > 1e-8 {
@@ -464,11 +467,7 @@ pub fn ray_search(
                             let d = e1[0] * v[0] + e1[1] * v[1] + e1[2] * v[2];
                             [e1[0] - d * v[0], e1[1] - d * v[1], e1[2] - d * v[2]]
                         });
-                        e2 = [
-                            v[1] * e1[2] - v[2] * e1[1],
-                            v[2] * e1[0] - v[0] * e1[2],
-                            v[0] * e1[1] - v[1] * e1[0],
-                        ];
+                        e2 = cross(v, e1);
                         u = v;
                         improved = true;
                         break;
