@@ -262,9 +262,19 @@ impl Hc4<'_> {
                     let zp = z.intersection(iv(0.0, f64::INFINITY));
                     v[ia] = v[ia].intersection(zp.sqr());
                 }
-                Op::Sin(_) | Op::Cos(_) => {
-                    // No backward projection (periodic): the operand keeps its interval,
-                    // which is always sound.
+                Op::Exp(a) => {
+                    // z = exp(a): a in log(z) (log increasing, rounded outward).
+                    let ia = a.index();
+                    v[ia] = v[ia].intersection(z.ln());
+                }
+                Op::Log(a) => {
+                    // z = log(a): a in exp(z).
+                    let ia = a.index();
+                    v[ia] = v[ia].intersection(z.exp());
+                }
+                Op::Sin(_) | Op::Cos(_) | Op::Tan(_) | Op::PowConst(..) | Op::Pow(..) => {
+                    // No backward projection (periodic, or not needed by the solver): the
+                    // operands keep their intervals, which is always sound.
                 }
                 Op::Powi(a, n) => {
                     let ia = a.index();

@@ -26,12 +26,17 @@
 //! of it the result is `EMPTY`, and the [`Domain`] of the evaluation says which operation
 //! (and at which column of the text) failed. Plain `f64` evaluation is for guidance only.
 //!
+//! One engine: this module holds only the language. The text compiles into a graph of
+//! [`crate::solve::expr`] (the solver's expression engine, each operation taken exactly as
+//! written, common subexpressions merged) and is evaluated by its modes: `f64`, and the
+//! strict evaluation over intervals and jets, whose [`crate::solve::expr::Status`] names
+//! the failing node; this module maps it to the column of the text and the message.
+//!
 //! Layout: `lexer` cuts the text into tokens, `parser` builds the syntax tree (recursive
-//! descent, depth-limited), `compile` turns the trees into one tape with common
-//! subexpressions merged, `eval` evaluates the tape (floats for guidance, intervals, and
-//! interval jets) and states where a domain was left; `range` parses parameter ranges
-//! `a:b`. This file holds the public types.
-//! May depend on: `error`, `interval`.
+//! descent, depth-limited), `compile` turns the trees into one graph, `eval` runs the
+//! engine's evaluations and states where a domain was left (column and message); `range`
+//! parses parameter ranges `a:b`. This file holds the public types.
+//! May depend on: `error`, `interval`, `solve::expr`.
 
 mod compile;
 mod eval;
@@ -44,9 +49,11 @@ mod tests;
 pub use parser::{MAX_DEPTH, MAX_NESTING};
 pub use range::{parse_closed_range, parse_range};
 
+pub use crate::solve::expr::Jet;
+
 use crate::error::{Error, Result};
-use crate::interval::{pt, Interval};
-use compile::{Compiler, Op};
+use crate::solve::expr::System;
+use compile::Compiler;
 use parser::parse_nodes;
 use std::fmt;
 
@@ -106,23 +113,6 @@ impl Domain {
     pub fn is_defined(&self) -> bool {
         matches!(self, Domain::Defined)
     }
-
-    fn rank(&self) -> u8 {
-        match self {
-            Domain::Defined => 0,
-            Domain::Partly { .. } => 1,
-            Domain::Undefined { .. } => 2,
-        }
-    }
-
-    /// The worse of two (the first one on ties).
-    fn worst(self, other: &Domain) -> Domain {
-        if other.rank() > self.rank() {
-            *other
-        } else {
-            self
-        }
-    }
 }
 
 impl fmt::Display for Domain {
@@ -135,40 +125,6 @@ impl fmt::Display for Domain {
     }
 }
 
-/// A value with its partial derivatives with respect to the `N` variables, as intervals.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Jet<const N: usize> {
-    pub v: Interval,
-    pub d: [Interval; N],
-}
-
-impl<const N: usize> Jet<N> {
-    pub fn constant(v: Interval) -> Jet<N> {
-        Jet { v, d: [pt(0.0); N] }
-    }
-    /// The `k`-th variable at `v`.
-    pub fn variable(v: Interval, k: usize) -> Jet<N> {
-        let mut d = [pt(0.0); N];
-        d[k] = pt(1.0);
-        Jet { v, d }
-    }
-    fn entire() -> Jet<N> {
-        Jet {
-            v: Interval::ENTIRE,
-            d: [Interval::ENTIRE; N],
-        }
-    }
-    fn empty() -> Jet<N> {
-        Jet {
-            v: Interval::EMPTY,
-            d: [Interval::EMPTY; N],
-        }
-    }
-    fn map_d(&self, s: Interval) -> [Interval; N] {
-        self.d.map(|x| x * s)
-    }
-}
-
 /// The result of an interval evaluation: one enclosure per output, and the domain status
 /// (when it is not [`Domain::Defined`], the affected outputs are `ENTIRE` or `EMPTY`).
 #[derive(Debug, Clone)]
@@ -178,15 +134,14 @@ pub struct Evaluation<T> {
 }
 
 /// Parsed and compiled expressions over named variables: one or more outputs sharing one
-/// tape.
+/// graph (its equations are the outputs).
 #[derive(Debug, Clone)]
 pub struct Expr {
     text: String,
     vars: Vec<String>,
-    ops: Vec<Op>,
-    /// Column of each op in the text (for domain messages).
+    graph: System,
+    /// Column of each node in the text (for domain messages).
     cols: Vec<usize>,
-    outputs: Vec<usize>,
     /// Per output: does it depend on some variable?
     varying: Vec<bool>,
 }
@@ -225,21 +180,14 @@ impl Expr {
                 ),
             ));
         }
-        let mut c = Compiler::new(option);
+        let mut c = Compiler::new(vars.len(), option);
         let mut outputs = Vec::new();
         let mut varying = Vec::new();
         for (n, _) in &nodes {
             outputs.push(c.compile(n)?);
             varying.push(n.has_var());
         }
-        Ok(Expr {
-            text: text.to_string(),
-            vars: vars.iter().map(|s| s.to_string()).collect(),
-            ops: c.ops,
-            cols: c.cols,
-            outputs,
-            varying,
-        })
+        Ok(c.finish(text, vars, outputs, varying))
     }
 
     /// The text parsed.
@@ -249,7 +197,7 @@ impl Expr {
 
     /// Number of outputs.
     pub fn num_outputs(&self) -> usize {
-        self.outputs.len()
+        self.graph.equations().len()
     }
 
     /// The variables' names.

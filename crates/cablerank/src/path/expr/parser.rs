@@ -119,30 +119,32 @@ impl<'a> Parser<'a> {
     }
 
     fn expr_d(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
-        let (mut lhs, mut d) = self.term(after)?;
-        while self.is_sym('+') || self.is_sym('-') {
-            let op = self.next();
-            let (rhs, e) = self.term(Some(&op))?;
-            d = self.deep(d.max(e) + 1, op.col)?;
-            lhs = if op.tok == Tok::Sym('+') {
-                Node::Add(Box::new(lhs), Box::new(rhs))
-            } else {
-                Node::Sub(Box::new(lhs), Box::new(rhs))
-            };
-        }
-        Ok((lhs, d))
+        self.chain(after, ['+', '-'], Parser::term)
     }
 
     fn term(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
-        let (mut lhs, mut d) = self.unary(after)?;
-        while self.is_sym('*') || self.is_sym('/') {
+        self.chain(after, ['*', '/'], Parser::unary)
+    }
+
+    /// A left-associative chain of `operand`s joined by the operators `ops` (one level of
+    /// precedence), with its depth.
+    fn chain(
+        &mut self,
+        after: Option<&Token>,
+        ops: [char; 2],
+        operand: fn(&mut Self, Option<&Token>) -> Result<(Node, usize)>,
+    ) -> Result<(Node, usize)> {
+        let (mut lhs, mut d) = operand(self, after)?;
+        while self.is_sym(ops[0]) || self.is_sym(ops[1]) {
             let op = self.next();
-            let (rhs, e) = self.unary(Some(&op))?;
+            let (rhs, e) = operand(self, Some(&op))?;
             d = self.deep(d.max(e) + 1, op.col)?;
-            lhs = if op.tok == Tok::Sym('*') {
-                Node::Mul(Box::new(lhs), Box::new(rhs))
-            } else {
-                Node::Div(Box::new(lhs), Box::new(rhs), op.col)
+            let (l, r) = (Box::new(lhs), Box::new(rhs));
+            lhs = match op.tok {
+                Tok::Sym('+') => Node::Add(l, r),
+                Tok::Sym('-') => Node::Sub(l, r),
+                Tok::Sym('*') => Node::Mul(l, r),
+                _ => Node::Div(l, r, op.col),
             };
         }
         Ok((lhs, d))

@@ -2,7 +2,7 @@
 //! against float evaluation, jets against finite differences, domain statuses, ranges.
 
 use super::*;
-use crate::interval::iv;
+use crate::interval::{iv, pt, Interval};
 
 fn err(text: &str) -> String {
     Expr::parse_list(text, &["t"], 3, "--path")
@@ -211,7 +211,7 @@ fn domain_errors_never_give_wrong_answers() {
 fn common_subexpressions_are_shared() {
     let e = Expr::parse_list("cos(t), sin(t), cos(t)*sin(t)", &["t"], 3, "x").unwrap();
     // t, cos t, sin t, product
-    assert_eq!(e.ops.len(), 4);
+    assert_eq!(e.graph.num_nodes(), 4);
     let two = Expr::parse_list("t, 2*t, 2", &["u", "t"], 3, "x");
     assert!(two.is_ok());
 }
