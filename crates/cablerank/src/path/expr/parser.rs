@@ -51,6 +51,9 @@ pub const MAX_NESTING: usize = 256;
 /// that deep; the compiler and the tree's drop recurse along it).
 pub const MAX_DEPTH: usize = 2000;
 
+/// A parsed node and its depth (the longest chain from it to a leaf).
+type Parsed = Result<(Node, usize)>;
+
 struct Parser<'a> {
     toks: Vec<Token>,
     pos: usize,
@@ -118,11 +121,11 @@ impl<'a> Parser<'a> {
         self.expr_d(after).map(|(n, _)| n)
     }
 
-    fn expr_d(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
+    fn expr_d(&mut self, after: Option<&Token>) -> Parsed {
         self.chain(after, ['+', '-'], Parser::term)
     }
 
-    fn term(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
+    fn term(&mut self, after: Option<&Token>) -> Parsed {
         self.chain(after, ['*', '/'], Parser::unary)
     }
 
@@ -132,8 +135,8 @@ impl<'a> Parser<'a> {
         &mut self,
         after: Option<&Token>,
         ops: [char; 2],
-        operand: fn(&mut Self, Option<&Token>) -> Result<(Node, usize)>,
-    ) -> Result<(Node, usize)> {
+        operand: fn(&mut Self, Option<&Token>) -> Parsed,
+    ) -> Parsed {
         let (mut lhs, mut d) = operand(self, after)?;
         while self.is_sym(ops[0]) || self.is_sym(ops[1]) {
             let op = self.next();
@@ -150,7 +153,7 @@ impl<'a> Parser<'a> {
         Ok((lhs, d))
     }
 
-    fn unary(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
+    fn unary(&mut self, after: Option<&Token>) -> Parsed {
         // The recursion depth of the parser itself (every nesting passes here).
         self.nesting += 1;
         let col = self.peek().col;
@@ -163,7 +166,7 @@ impl<'a> Parser<'a> {
         r
     }
 
-    fn unary_inner(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
+    fn unary_inner(&mut self, after: Option<&Token>) -> Parsed {
         if self.is_sym('-') {
             let op = self.next();
             let (a, d) = self.unary(Some(&op))?;
@@ -177,7 +180,7 @@ impl<'a> Parser<'a> {
         self.power(after)
     }
 
-    fn power(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
+    fn power(&mut self, after: Option<&Token>) -> Parsed {
         let (base, d) = self.atom(after)?;
         if self.is_sym('^') {
             let op = self.next();
@@ -188,7 +191,7 @@ impl<'a> Parser<'a> {
         Ok((base, d))
     }
 
-    fn atom(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
+    fn atom(&mut self, after: Option<&Token>) -> Parsed {
         let t = self.peek().clone();
         match &t.tok {
             Tok::Num(s) => {
