@@ -74,9 +74,11 @@ fn verdict(undefined: bool, defined: bool, node: usize, fault: Fault) -> Status 
     }
 }
 
-/// True if `x` is empty or `[0, 0]`.
-fn is_zero(x: Interval) -> bool {
-    x.is_empty() || (x.inf() == 0.0 && x.sup() == 0.0)
+/// The verdict of an operation defined where its operand `x` is not 0: undefined where `x`
+/// is empty or `[0, 0]`.
+fn nonzero(x: Interval, node: usize, fault: Fault) -> Status {
+    let zero = x.is_empty() || (x.inf() == 0.0 && x.sup() == 0.0);
+    verdict(zero, !x.contains(0.0), node, fault)
 }
 
 /// The verdict of the operation `op` of `node` alone, its operands enclosed by `arg` and
@@ -88,24 +90,8 @@ pub(super) fn own_status(
     constant: impl Fn(u32) -> Interval,
 ) -> Status {
     match op {
-        Op::Div(_, b) => {
-            let den = arg(b);
-            verdict(
-                is_zero(den),
-                !den.contains(0.0),
-                node,
-                Fault::DivisionByZero,
-            )
-        }
-        Op::Powi(a, n) if n < 0 => {
-            let x = arg(a);
-            verdict(
-                is_zero(x),
-                !x.contains(0.0),
-                node,
-                Fault::NegativePowerOfZero,
-            )
-        }
+        Op::Div(_, b) => nonzero(arg(b), node, Fault::DivisionByZero),
+        Op::Powi(a, n) if n < 0 => nonzero(arg(a), node, Fault::NegativePowerOfZero),
         Op::PowConst(a, k) => {
             let (x, y) = (arg(a), constant(k));
             // y > 0: defined for x >= 0 (0^y = 0); otherwise for x > 0.

@@ -71,16 +71,9 @@ impl System {
                         gi[k] = vz * (ga(b, k) * la + vb * ga(a, k) / va);
                     }
                 }
-                Op::Neg(a)
-                | Op::Sqr(a)
-                | Op::Sqrt(a)
-                | Op::Sin(a)
-                | Op::Cos(a)
-                | Op::Tan(a)
-                | Op::Exp(a)
-                | Op::Log(a)
-                | Op::Powi(a, _)
-                | Op::PowConst(a, _) => {
+                _ => {
+                    // One operand: the chain rule with the derivative `f` of the function.
+                    let a = op.args().0.expect("an operation of one operand");
                     let va = vals[a.index()];
                     let f = match op {
                         Op::Neg(_) => pt(-1.0),

@@ -105,6 +105,18 @@ impl Op {
     }
 }
 
+/// The builder's methods making one operation of one operand.
+macro_rules! unary {
+    ($($(#[$doc:meta])* $name:ident => $op:ident,)*) => {
+        $(
+            $(#[$doc])*
+            pub fn $name(&mut self, a: Expr) -> Expr {
+                self.push(Op::$op(a))
+            }
+        )*
+    };
+}
+
 /// Builds an expression graph. Every method returns the node of the result; the same
 /// operation on the same operands returns the same node (shared subexpressions).
 ///
@@ -288,33 +300,15 @@ impl Builder {
         self.push(Op::Neg(a))
     }
 
-    pub fn sqr(&mut self, a: Expr) -> Expr {
-        self.push(Op::Sqr(a))
-    }
-
-    pub fn sqrt(&mut self, a: Expr) -> Expr {
-        self.push(Op::Sqrt(a))
-    }
-
-    pub fn sin(&mut self, a: Expr) -> Expr {
-        self.push(Op::Sin(a))
-    }
-
-    pub fn cos(&mut self, a: Expr) -> Expr {
-        self.push(Op::Cos(a))
-    }
-
-    pub fn tan(&mut self, a: Expr) -> Expr {
-        self.push(Op::Tan(a))
-    }
-
-    pub fn exp(&mut self, a: Expr) -> Expr {
-        self.push(Op::Exp(a))
-    }
-
-    /// The natural logarithm.
-    pub fn log(&mut self, a: Expr) -> Expr {
-        self.push(Op::Log(a))
+    unary! {
+        sqr => Sqr,
+        sqrt => Sqrt,
+        sin => Sin,
+        cos => Cos,
+        tan => Tan,
+        exp => Exp,
+        /// The natural logarithm.
+        log => Log,
     }
 
     /// The real power `a^b = exp(b log a)` (defined for `a > 0`).

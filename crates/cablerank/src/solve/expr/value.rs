@@ -58,46 +58,54 @@ pub(super) fn powi(x: Interval, n: i32) -> Interval {
     }
 }
 
+/// The operations `f64` and [`Interval`] share by name: the arithmetic operators and the
+/// elementary functions.
+macro_rules! shared_operations {
+    ($t:ty) => {
+        fn add(self, b: $t) -> $t {
+            self + b
+        }
+        fn sub(self, b: $t) -> $t {
+            self - b
+        }
+        fn mul(self, b: $t) -> $t {
+            self * b
+        }
+        fn div(self, b: $t) -> $t {
+            self / b
+        }
+        fn neg(self) -> $t {
+            -self
+        }
+        fn sqrt(self) -> $t {
+            <$t>::sqrt(self)
+        }
+        fn sin(self) -> $t {
+            <$t>::sin(self)
+        }
+        fn cos(self) -> $t {
+            <$t>::cos(self)
+        }
+        fn tan(self) -> $t {
+            <$t>::tan(self)
+        }
+        fn exp(self) -> $t {
+            <$t>::exp(self)
+        }
+        fn log(self) -> $t {
+            self.ln()
+        }
+    };
+}
+
 /// Guidance only: rounding errors are not accounted for; NaN outside a domain.
 impl Value for f64 {
+    shared_operations!(f64);
     fn constant(_: Interval, guide: f64) -> f64 {
         guide
     }
-    fn add(self, b: f64) -> f64 {
-        self + b
-    }
-    fn sub(self, b: f64) -> f64 {
-        self - b
-    }
-    fn mul(self, b: f64) -> f64 {
-        self * b
-    }
-    fn div(self, b: f64) -> f64 {
-        self / b
-    }
-    fn neg(self) -> f64 {
-        -self
-    }
     fn sqr(self) -> f64 {
         self * self
-    }
-    fn sqrt(self) -> f64 {
-        f64::sqrt(self)
-    }
-    fn sin(self) -> f64 {
-        f64::sin(self)
-    }
-    fn cos(self) -> f64 {
-        f64::cos(self)
-    }
-    fn tan(self) -> f64 {
-        f64::tan(self)
-    }
-    fn exp(self) -> f64 {
-        f64::exp(self)
-    }
-    fn log(self) -> f64 {
-        self.ln()
     }
     fn powi(self, n: i32) -> f64 {
         f64::powi(self, n)
@@ -120,44 +128,12 @@ impl Value for f64 {
 
 /// inari's operations, rounded outward: an enclosure of the value on the domain.
 impl Value for Interval {
+    shared_operations!(Interval);
     fn constant(x: Interval, _: f64) -> Interval {
         x
     }
-    fn add(self, b: Interval) -> Interval {
-        self + b
-    }
-    fn sub(self, b: Interval) -> Interval {
-        self - b
-    }
-    fn mul(self, b: Interval) -> Interval {
-        self * b
-    }
-    fn div(self, b: Interval) -> Interval {
-        self / b
-    }
-    fn neg(self) -> Interval {
-        -self
-    }
     fn sqr(self) -> Interval {
         Interval::sqr(self)
-    }
-    fn sqrt(self) -> Interval {
-        Interval::sqrt(self)
-    }
-    fn sin(self) -> Interval {
-        Interval::sin(self)
-    }
-    fn cos(self) -> Interval {
-        Interval::cos(self)
-    }
-    fn tan(self) -> Interval {
-        Interval::tan(self)
-    }
-    fn exp(self) -> Interval {
-        Interval::exp(self)
-    }
-    fn log(self) -> Interval {
-        self.ln()
     }
     fn powi(self, n: i32) -> Interval {
         powi(self, n)
