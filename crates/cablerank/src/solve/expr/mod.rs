@@ -1,6 +1,6 @@
 //! The expression engine: a small DAG of operations with shared subexpressions, built
-//! programmatically ([`Builder`]) by the solver's users or compiled from text by the path
-//! language (`crate::path::Expr`), and evaluated in several modes over one graph:
+//! programmatically ([`Builder`]) by the solver's users or compiled from a text by a front
+//! end (the language of paths and surfaces), and evaluated in several modes over one graph:
 //!
 //! - forward, generic over a [`Value`] ([`System::forward`]): `f64` (guidance only),
 //!   [`Interval`] (an enclosure), [`Jet`] (interval value and first derivatives);
