@@ -51,6 +51,9 @@ pub const MAX_NESTING: usize = 256;
 /// that deep; the compiler and the tree's drop recurse along it).
 pub const MAX_DEPTH: usize = 2000;
 
+/// A parsed node and its depth (the longest chain from it to a leaf).
+type Parsed = Result<(Node, usize)>;
+
 struct Parser<'a> {
     toks: Vec<Token>,
     pos: usize,
@@ -118,37 +121,39 @@ impl<'a> Parser<'a> {
         self.expr_d(after).map(|(n, _)| n)
     }
 
-    fn expr_d(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
-        let (mut lhs, mut d) = self.term(after)?;
-        while self.is_sym('+') || self.is_sym('-') {
+    fn expr_d(&mut self, after: Option<&Token>) -> Parsed {
+        self.chain(after, ['+', '-'], Parser::term)
+    }
+
+    fn term(&mut self, after: Option<&Token>) -> Parsed {
+        self.chain(after, ['*', '/'], Parser::unary)
+    }
+
+    /// A left-associative chain of `operand`s joined by the operators `ops` (one level of
+    /// precedence), with its depth.
+    fn chain(
+        &mut self,
+        after: Option<&Token>,
+        ops: [char; 2],
+        operand: fn(&mut Self, Option<&Token>) -> Parsed,
+    ) -> Parsed {
+        let (mut lhs, mut d) = operand(self, after)?;
+        while self.is_sym(ops[0]) || self.is_sym(ops[1]) {
             let op = self.next();
-            let (rhs, e) = self.term(Some(&op))?;
+            let (rhs, e) = operand(self, Some(&op))?;
             d = self.deep(d.max(e) + 1, op.col)?;
-            lhs = if op.tok == Tok::Sym('+') {
-                Node::Add(Box::new(lhs), Box::new(rhs))
-            } else {
-                Node::Sub(Box::new(lhs), Box::new(rhs))
+            let (l, r) = (Box::new(lhs), Box::new(rhs));
+            lhs = match op.tok {
+                Tok::Sym('+') => Node::Add(l, r),
+                Tok::Sym('-') => Node::Sub(l, r),
+                Tok::Sym('*') => Node::Mul(l, r),
+                _ => Node::Div(l, r, op.col),
             };
         }
         Ok((lhs, d))
     }
 
-    fn term(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
-        let (mut lhs, mut d) = self.unary(after)?;
-        while self.is_sym('*') || self.is_sym('/') {
-            let op = self.next();
-            let (rhs, e) = self.unary(Some(&op))?;
-            d = self.deep(d.max(e) + 1, op.col)?;
-            lhs = if op.tok == Tok::Sym('*') {
-                Node::Mul(Box::new(lhs), Box::new(rhs))
-            } else {
-                Node::Div(Box::new(lhs), Box::new(rhs), op.col)
-            };
-        }
-        Ok((lhs, d))
-    }
-
-    fn unary(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
+    fn unary(&mut self, after: Option<&Token>) -> Parsed {
         // The recursion depth of the parser itself (every nesting passes here).
         self.nesting += 1;
         let col = self.peek().col;
@@ -161,7 +166,7 @@ impl<'a> Parser<'a> {
         r
     }
 
-    fn unary_inner(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
+    fn unary_inner(&mut self, after: Option<&Token>) -> Parsed {
         if self.is_sym('-') {
             let op = self.next();
             let (a, d) = self.unary(Some(&op))?;
@@ -175,7 +180,7 @@ impl<'a> Parser<'a> {
         self.power(after)
     }
 
-    fn power(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
+    fn power(&mut self, after: Option<&Token>) -> Parsed {
         let (base, d) = self.atom(after)?;
         if self.is_sym('^') {
             let op = self.next();
@@ -186,7 +191,7 @@ impl<'a> Parser<'a> {
         Ok((base, d))
     }
 
-    fn atom(&mut self, after: Option<&Token>) -> Result<(Node, usize)> {
+    fn atom(&mut self, after: Option<&Token>) -> Parsed {
         let t = self.peek().clone();
         match &t.tok {
             Tok::Num(s) => {
