@@ -97,6 +97,21 @@ impl Error {
         }
     }
 
+    /// A field error: `field` of `origin` is not what was `expected`.
+    pub fn field(
+        origin: &Source,
+        field: impl Into<String>,
+        expected: impl Into<String>,
+        found: impl Into<String>,
+    ) -> Error {
+        Error::Field {
+            origin: origin.clone(),
+            field: field.into(),
+            expected: expected.into(),
+            found: found.into(),
+        }
+    }
+
     /// Helper for argument errors.
     pub fn argument(name: &str, problem: impl Into<String>) -> Error {
         Error::InvalidArgument {
@@ -104,6 +119,45 @@ impl Error {
             problem: problem.into(),
         }
     }
+}
+
+/// The usual check of an argument: `Ok(())` when `ok`, otherwise the argument error of
+/// `name` saying "expected {expected}, found {found}".
+pub(crate) fn check_argument(
+    ok: bool,
+    name: &str,
+    expected: &str,
+    found: impl fmt::Display,
+) -> Result<()> {
+    if ok {
+        Ok(())
+    } else {
+        Err(Error::argument(
+            name,
+            format!("expected {expected}, found {found}"),
+        ))
+    }
+}
+
+/// The check of a field of a robot description: `Ok(())` when `ok`, otherwise the field
+/// error of `field` of `origin`.
+pub(crate) fn check_field(
+    ok: bool,
+    origin: &Source,
+    field: impl Into<String>,
+    expected: &str,
+    found: impl fmt::Display,
+) -> Result<()> {
+    if ok {
+        Ok(())
+    } else {
+        Err(Error::field(origin, field, expected, found.to_string()))
+    }
+}
+
+/// The check of a box budget: at least one box.
+pub(crate) fn check_boxes(max_boxes: usize) -> Result<()> {
+    check_argument(max_boxes > 0, "max_boxes", "a positive number of boxes", 0)
 }
 
 /// Result alias of the core.

@@ -22,8 +22,8 @@
 //! the centre of mass): then it is not needed, and there is no reference pose.
 
 use super::import::{
-    child, elements, fmt_point, line, parse_xml, read_text, summary, text_numbers, ImportOptions,
-    Parsed,
+    child, drop_unread, elements, fmt_point, line, not_read, parse_xml, read_text, summary,
+    text_numbers, unread, ImportOptions, Parsed,
 };
 use super::Cable;
 use crate::error::{Error, Result, Source};
@@ -45,20 +45,6 @@ struct Bodies {
     reference_pose: Option<[f64; 3]>,
     dropped: Vec<String>,
     notes: Vec<String>,
-}
-
-fn field(
-    origin: &Source,
-    field: impl Into<String>,
-    expected: impl Into<String>,
-    found: impl Into<String>,
-) -> Error {
-    Error::Field {
-        origin: origin.clone(),
-        field: field.into(),
-        expected: expected.into(),
-        found: found.into(),
-    }
 }
 
 /// A cable as read, before the bodies are known.
@@ -92,7 +78,7 @@ pub(super) fn read(
             .iter()
             .find(|s| s.attribute("id") == Some(id))
             .ok_or_else(|| {
-                field(
+                Error::field(
                     origin,
                     "cables@default_cable_set",
                     format!(
@@ -107,7 +93,7 @@ pub(super) fn read(
             })?,
         None if sets.len() == 1 => sets[0],
         None => {
-            return Err(field(
+            return Err(Error::field(
                 origin,
                 "cables@default_cable_set",
                 "the id of the cable set to read (the file has several <cable_set>)",
@@ -141,7 +127,7 @@ pub(super) fn read(
         let tag = c.tag_name().name();
         let f = format!("cable_set[{set_id}].{tag}[{}]", k + 1);
         if !tag.starts_with("cable") {
-            return Err(field(
+            return Err(Error::field(
                 origin,
                 f,
                 "a cable element such as <cable_ideal>",
@@ -156,14 +142,14 @@ pub(super) fn read(
                 Some("joint") => false,
                 Some("com") => true,
                 Some(other) => {
-                    return Err(field(
+                    return Err(Error::field(
                         origin,
                         format!("{f}@attachment_reference"),
                         "\"joint\" or \"com\"",
                         format!("{other:?} (line {})", line(c)),
                     ))
                 }
-                None => return Err(field(
+                None => return Err(Error::field(
                     origin,
                     format!("{f}@attachment_reference"),
                     "\"joint\" or \"com\" (what the platform attachment locations are relative to)",
@@ -203,7 +189,7 @@ pub(super) fn read(
         )?;
         let list: Vec<Node> = atts.children().filter(|a| a.is_element()).collect();
         if list.len() != 2 || list.iter().any(|a| a.tag_name().name() != "attachment") {
-            return Err(field(
+            return Err(Error::field(
                 origin,
                 format!("{f}.attachments"),
                 "exactly two <attachment> elements, on link 0 (the base) and link 1 (the platform): cablerank models \
@@ -247,7 +233,7 @@ pub(super) fn read(
                 "0" if anchor.is_none() => anchor = Some(loc),
                 "1" if attachment.is_none() => attachment = Some(loc),
                 other => {
-                    return Err(field(
+                    return Err(Error::field(
                         origin,
                         format!("{fa}.link"),
                         "0 (the base) for one attachment and 1 (the platform) for the other",
@@ -344,7 +330,7 @@ pub(super) fn read(
                 .map(|s| s.to_string_lossy().into_owned())
                 .unwrap_or_default();
             let name = stem.strip_suffix("_cables").unwrap_or(&stem).to_string();
-            let unread = || field(origin, "bodies", "a CASPR bodies file", "nothing");
+            let unread = || Error::field(origin, "bodies", "a CASPR bodies file", "nothing");
             (
                 if name.is_empty() {
                     "robot".into()
@@ -398,7 +384,7 @@ fn read_bodies(text: &str, origin: &Source) -> Result<Bodies> {
     let doc = parse_xml(text, origin)?;
     let root = doc.root_element();
     if root.tag_name().name() != "bodies_system" {
-        return Err(field(
+        return Err(Error::field(
             origin,
             root.tag_name().name(),
             "a CASPR bodies file (root element <bodies_system>)",
@@ -426,7 +412,7 @@ fn read_bodies(text: &str, origin: &Source) -> Result<Bodies> {
     }
     let list: Vec<Node> = links.children().filter(|c| c.is_element()).collect();
     if list.len() != 1 || list[0].tag_name().name() != "link_rigid" {
-        return Err(field(
+        return Err(Error::field(
             origin,
             "links",
             "exactly one <link_rigid>, the platform: cablerank analyses single-link CDPRs",
@@ -457,54 +443,37 @@ fn read_bodies(text: &str, origin: &Source) -> Result<Bodies> {
         &format!("{f}.physical"),
         "a <physical> element with <mass> and <com_location>",
     );
-    let mass = physical.clone().and_then(|p| {
-        let m = child(
+    // The numbers of the child `name` of <physical> (required), and its line.
+    let physical_numbers = |name: &'static str, count: usize, missing: &str, expected: &str| {
+        let field = format!("{f}.physical.{name}");
+        let e = child(origin, physical.clone()?, name, &field, missing)?;
+        Ok::<_, Error>((text_numbers(origin, e, &field, count, expected)?, line(e)))
+    };
+    let mass_expected = "the platform mass in kg, a positive number";
+    let mass = physical_numbers(
+        "mass",
+        1,
+        "the platform mass in kg (or give --mass)",
+        mass_expected,
+    )
+    .and_then(|(v, at)| match v[0] {
+        m if m > 0.0 => Ok(m),
+        m => Err(Error::field(
             origin,
-            p,
-            "mass",
-            &format!("{f}.physical.mass"),
-            "the platform mass in kg (or give --mass)",
-        )?;
-        let v = text_numbers(
-            origin,
-            m,
-            &format!("{f}.physical.mass"),
-            1,
-            "the platform mass in kg, a positive number",
-        )?[0];
-        if v > 0.0 {
-            Ok(v)
-        } else {
-            Err(field(
-                origin,
-                format!("{f}.physical.mass"),
-                "the platform mass in kg, a positive number",
-                format!("{v} (line {})", line(m)),
-            ))
-        }
+            format!("{f}.physical.mass"),
+            mass_expected,
+            format!("{m} (line {at})"),
+        )),
     });
-    let center_of_mass = physical.clone().and_then(|p| {
-        let g = child(
-            origin,
-            p,
-            "com_location",
-            &format!("{f}.physical.com_location"),
-            "the centre of mass \"x y z\" in the link frame, m (or give --center-of-mass)",
-        )?;
-        let v = text_numbers(
-            origin,
-            g,
-            &format!("{f}.physical.com_location"),
-            3,
-            "three numbers \"x y z\", in metres",
-        )?;
-        Ok([v[0], v[1], v[2]])
-    });
+    let center_of_mass = physical_numbers(
+        "com_location",
+        3,
+        "the centre of mass \"x y z\" in the link frame, m (or give --center-of-mass)",
+        "three numbers \"x y z\", in metres",
+    )
+    .map(|(v, _)| [v[0], v[1], v[2]]);
     if let Ok(p) = &physical {
-        for e in p
-            .children()
-            .filter(|c| c.is_element() && !matches!(c.tag_name().name(), "mass" | "com_location"))
-        {
+        for e in unread(*p, &["mass", "com_location"]) {
             dropped.push(match e.tag_name().name() {
                 "inertia" => format!("platform inertia (<inertia>, line {}): statics needs only the mass and centre of mass", line(e)),
                 "end_location" => format!(
@@ -512,7 +481,7 @@ fn read_bodies(text: &str, origin: &Source) -> Result<Bodies> {
                     e.text().map(|t| t.trim().to_string()).unwrap_or_default(),
                     line(e)
                 ),
-                other => format!("<{other}> in <physical> (line {}): not read", line(e)),
+                _ => not_read(*p, e),
             });
         }
     }
@@ -523,7 +492,7 @@ fn read_bodies(text: &str, origin: &Source) -> Result<Bodies> {
         if let Some(num) = elements(parent, "num").next() {
             let t = num.text().unwrap_or("").trim();
             if t != "0" {
-                return Err(field(
+                return Err(Error::field(
                     origin,
                     format!("{f}.parent.num"),
                     "0: the platform hangs from the base",
@@ -578,7 +547,7 @@ fn read_bodies(text: &str, origin: &Source) -> Result<Bodies> {
                     }
                 }
                 Some(_) if !spatial => {}
-                _ => return Err(field(
+                _ => return Err(Error::field(
                     origin,
                     format!("{f}.joint@q_initial"),
                     "whitespace-separated finite numbers, the first three the position in metres",
@@ -598,25 +567,8 @@ fn read_bodies(text: &str, origin: &Source) -> Result<Bodies> {
             ));
         }
     }
-    for e in link.children().filter(|c| {
-        c.is_element() && !matches!(c.tag_name().name(), "joint" | "physical" | "parent")
-    }) {
-        dropped.push(format!(
-            "<{}> in <link_rigid> (line {}): not read",
-            e.tag_name().name(),
-            line(e)
-        ));
-    }
-    for e in root
-        .children()
-        .filter(|c| c.is_element() && c.tag_name().name() != "links")
-    {
-        dropped.push(format!(
-            "<{}> in <bodies_system> (line {}): not read",
-            e.tag_name().name(),
-            line(e)
-        ));
-    }
+    drop_unread(link, &["joint", "physical", "parent"], &mut dropped);
+    drop_unread(root, &["links"], &mut dropped);
     Ok(Bodies {
         name,
         mass,

@@ -414,6 +414,28 @@ pub(super) fn elements<'a, 'i>(
         .filter(move |c| c.is_element() && c.tag_name().name() == name)
 }
 
+/// The element children of `node` not named in `read`: what an import does not read.
+pub(super) fn unread<'a, 'i>(node: Node<'a, 'i>, read: &[&str]) -> Vec<Node<'a, 'i>> {
+    node.children()
+        .filter(|c| c.is_element() && !read.contains(&c.tag_name().name()))
+        .collect()
+}
+
+/// The note of a child `e` of `node` that is not read.
+pub(super) fn not_read(node: Node, e: Node) -> String {
+    format!(
+        "<{}> in <{}> (line {}): not read",
+        e.tag_name().name(),
+        node.tag_name().name(),
+        line(e)
+    )
+}
+
+/// Note in `dropped` each element child of `node` not named in `read`.
+pub(super) fn drop_unread(node: Node, read: &[&str], dropped: &mut Vec<String>) {
+    dropped.extend(unread(node, read).into_iter().map(|e| not_read(node, e)));
+}
+
 /// The first element child named `name`, required: a field error naming `field` otherwise.
 pub(super) fn child<'a, 'i>(
     origin: &Source,

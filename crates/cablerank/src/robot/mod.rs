@@ -7,7 +7,7 @@ pub mod import;
 mod toml_file;
 mod wirex;
 
-use crate::error::{Error, Result, Source};
+use crate::error::{check_field, Error, Result, Source};
 
 pub use caspr::bodies_beside;
 pub use import::{check_suspended, import, import_with, ImportOptions, Imported};
@@ -53,27 +53,20 @@ impl Cable {
 /// none). The errors name `fields` (`["cable[3].tension[0]", "cable[3].tension[1]"]`,
 /// `["tension.min", "tension.max"]`).
 pub fn check_tension_limits(origin: &Source, fields: [&str; 2], min: f64, max: f64) -> Result<()> {
-    let bad = |f: String, expected: &str, found: f64| Error::Field {
-        origin: origin.clone(),
-        field: f,
-        expected: expected.into(),
-        found: format!("{found}"),
-    };
-    if !(min.is_finite() && min >= 0.0) {
-        return Err(bad(
-            fields[0].to_string(),
-            "a finite tension >= 0 in N",
-            min,
-        ));
-    }
-    if max.is_nan() || max < min {
-        return Err(bad(
-            fields[1].to_string(),
-            &format!("a tension >= the minimum {min} N (or none for no upper limit)"),
-            max,
-        ));
-    }
-    Ok(())
+    check_field(
+        min.is_finite() && min >= 0.0,
+        origin,
+        fields[0],
+        "a finite tension >= 0 in N",
+        min,
+    )?;
+    check_field(
+        !(max.is_nan() || max < min),
+        origin,
+        fields[1],
+        &format!("a tension >= the minimum {min} N (or none for no upper limit)"),
+        max,
+    )
 }
 
 /// A suspended CDPR with `m >= 6` cables.
@@ -88,20 +81,20 @@ pub struct Robot {
 
 fn check_finite(origin: &Source, field: &str, v: &[f64]) -> Result<()> {
     for (k, x) in v.iter().enumerate() {
-        if !x.is_finite() {
-            return Err(Error::Field {
-                origin: origin.clone(),
-                field: if v.len() > 1 {
-                    format!("{field}[{k}]")
-                } else {
-                    field.to_string()
-                },
-                expected: "a finite number".into(),
-                found: format!("{x}"),
-            });
-        }
+        let name = if v.len() > 1 {
+            format!("{field}[{k}]")
+        } else {
+            field.to_string()
+        };
+        check_field(x.is_finite(), origin, name, "a finite number", x)?;
     }
     Ok(())
+}
+
+/// A finite positive number (the mass, gravity).
+fn check_positive(origin: &Source, field: &str, x: f64, expected: &str) -> Result<()> {
+    check_finite(origin, field, &[x])?;
+    check_field(x > 0.0, origin, field, expected, x)
 }
 
 impl Robot {
@@ -117,24 +110,13 @@ impl Robot {
         cables: Vec<Cable>,
         origin: Source,
     ) -> Result<Robot> {
-        check_finite(&origin, "platform.mass", &[mass])?;
-        if mass <= 0.0 {
-            return Err(Error::Field {
-                origin,
-                field: "platform.mass".into(),
-                expected: "a positive mass in kg".into(),
-                found: format!("{mass}"),
-            });
-        }
-        check_finite(&origin, "gravity", &[gravity])?;
-        if gravity <= 0.0 {
-            return Err(Error::Field {
-                origin,
-                field: "gravity".into(),
-                expected: "a positive acceleration in m/s^2".into(),
-                found: format!("{gravity}"),
-            });
-        }
+        check_positive(&origin, "platform.mass", mass, "a positive mass in kg")?;
+        check_positive(
+            &origin,
+            "gravity",
+            gravity,
+            "a positive acceleration in m/s^2",
+        )?;
         check_finite(&origin, "platform.center_of_mass", &center_of_mass)?;
         if cables.len() < 6 {
             return Err(Error::TooFewCables {
@@ -190,12 +172,12 @@ impl Robot {
         gravity: f64,
     ) -> Result<Robot> {
         if anchors.len() != attachments.len() {
-            return Err(Error::Field {
-                origin: Source::Memory,
-                field: "attachments".into(),
-                expected: format!("{} rows, one per anchor", anchors.len()),
-                found: format!("{} rows", attachments.len()),
-            });
+            return Err(Error::field(
+                &Source::Memory,
+                "attachments",
+                format!("{} rows, one per anchor", anchors.len()),
+                format!("{} rows", attachments.len()),
+            ));
         }
         let cables = anchors
             .iter()
@@ -375,12 +357,12 @@ pub(crate) fn unknown_key(
     let hint = nearest(key, known)
         .map(|k| format!("did you mean `{k}`? "))
         .unwrap_or_default();
-    Error::Field {
-        origin: origin.clone(),
-        field: format!("{field}{key}"),
-        expected: format!("a known key of {shown} ({hint}the keys of {shown} are {list})"),
-        found: format!("the unknown key `{key}`"),
-    }
+    Error::field(
+        origin,
+        format!("{field}{key}"),
+        format!("a known key of {shown} ({hint}the keys of {shown} are {list})"),
+        format!("the unknown key `{key}`"),
+    )
 }
 
 /// The known key nearest to `key` (edit distance, case-insensitive), if it is close

@@ -77,22 +77,15 @@ fn number(origin: &Source, field: &str, v: &Value) -> Result<f64> {
     let x = match v {
         Value::Float(f) => *f,
         Value::Integer(i) => *i as f64,
-        other => {
-            return Err(Error::Field {
-                origin: origin.clone(),
-                field: field.into(),
-                expected: "a number".into(),
-                found: type_name(other),
-            })
-        }
+        other => return Err(wrong(origin, field, "a number", other)),
     };
     if !x.is_finite() {
-        return Err(Error::Field {
-            origin: origin.clone(),
-            field: field.into(),
-            expected: "a finite number".into(),
-            found: format!("{x}"),
-        });
+        return Err(Error::field(
+            origin,
+            field,
+            "a finite number",
+            format!("{x}"),
+        ));
     }
     Ok(x)
 }
@@ -106,22 +99,42 @@ fn vec3(origin: &Source, field: &str, v: &Value) -> Result<[f64; 3]> {
             }
             Ok(out)
         }
-        other => Err(Error::Field {
-            origin: origin.clone(),
-            field: field.into(),
-            expected: "an array of 3 numbers [x, y, z] in metres".into(),
-            found: type_name(other),
-        }),
+        other => Err(wrong(
+            origin,
+            field,
+            "an array of 3 numbers [x, y, z] in metres",
+            other,
+        )),
     }
 }
 
-fn missing(origin: &Source, field: &str, expected: &str) -> Error {
-    Error::Field {
-        origin: origin.clone(),
-        field: field.into(),
-        expected: expected.into(),
-        found: "nothing (the field is missing)".into(),
+/// A string (the robot's or a cable's name).
+fn string(origin: &Source, field: &str, v: &Value) -> Result<String> {
+    match v {
+        Value::String(s) => Ok(s.clone()),
+        other => Err(wrong(origin, field, "a string", other)),
     }
+}
+
+/// The error of a value of the wrong type.
+fn wrong(origin: &Source, field: impl Into<String>, expected: &str, v: &Value) -> Error {
+    Error::field(origin, field, expected, type_name(v))
+}
+
+fn missing(origin: &Source, field: &str, expected: &str) -> Error {
+    Error::field(origin, field, expected, "nothing (the field is missing)")
+}
+
+/// The entry `key` of `t`, which must be there (`field` and `expected` name it in the
+/// error).
+fn required<'a>(
+    origin: &Source,
+    t: &'a toml::Table,
+    key: &str,
+    field: &str,
+    expected: &str,
+) -> Result<&'a Value> {
+    t.get(key).ok_or_else(|| missing(origin, field, expected))
 }
 
 /// A tension limit in N: a number, `inf` allowed (no maximum) where `allow_inf`.
@@ -138,12 +151,12 @@ fn tension_table(origin: &Source, table: &toml::Table) -> Result<(f64, f64)> {
         None => return Ok((0.0, f64::INFINITY)),
         Some(Value::Table(t)) => t,
         Some(other) => {
-            return Err(Error::Field {
-                origin: origin.clone(),
-                field: "tension".into(),
-                expected: "a table [tension] with `min` and optional `max` (N)".into(),
-                found: type_name(other),
-            })
+            return Err(wrong(
+                origin,
+                "tension",
+                "a table [tension] with `min` and optional `max` (N)",
+                other,
+            ))
         }
     };
     check_keys(origin, "tension", "tension.", "[tension]", t)?;
@@ -172,12 +185,12 @@ fn cable_tension(origin: &Source, f: &str, v: &Value) -> Result<(f64, f64)> {
             check_tension_limits(origin, [&fields[0], &fields[1]], min, max)?;
             Ok((min, max))
         }
-        other => Err(Error::Field {
-            origin: origin.clone(),
-            field: format!("{f}.tension"),
-            expected: "an array [min, max] of tensions in N (max may be omitted or inf)".into(),
-            found: type_name(other),
-        }),
+        other => Err(wrong(
+            origin,
+            format!("{f}.tension"),
+            "an array [min, max] of tensions in N (max may be omitted or inf)",
+            other,
+        )),
     }
 }
 
@@ -191,62 +204,56 @@ pub fn from_toml_str(text: &str, origin: Source) -> Result<Robot> {
     check_keys(&origin, "", "", "the top level", &table)?;
     let name = match table.get("name") {
         None => "robot".to_string(),
-        Some(Value::String(s)) => s.clone(),
-        Some(other) => {
-            return Err(Error::Field {
-                origin,
-                field: "name".into(),
-                expected: "a string".into(),
-                found: type_name(other),
-            })
-        }
+        Some(v) => string(&origin, "name", v)?,
     };
     let gravity = match table.get("gravity") {
         None => DEFAULT_GRAVITY,
         Some(v) => number(&origin, "gravity", v)?,
     };
-    let platform = match table.get("platform") {
-        Some(Value::Table(t)) => t,
-        Some(other) => {
-            return Err(Error::Field {
-                origin,
-                field: "platform".into(),
-                expected: "a table [platform] with `mass`".into(),
-                found: type_name(other),
-            })
-        }
-        None => {
-            return Err(missing(
+    let platform = match required(
+        &origin,
+        &table,
+        "platform",
+        "platform",
+        "a table [platform] with `mass` (kg)",
+    )? {
+        Value::Table(t) => t,
+        other => {
+            return Err(wrong(
                 &origin,
                 "platform",
-                "a table [platform] with `mass` (kg)",
+                "a table [platform] with `mass`",
+                other,
             ))
         }
     };
     check_keys(&origin, "platform", "platform.", "[platform]", platform)?;
-    let mass = match platform.get("mass") {
-        Some(v) => number(&origin, "platform.mass", v)?,
-        None => return Err(missing(&origin, "platform.mass", "the platform mass in kg")),
-    };
+    let mass = required(
+        &origin,
+        platform,
+        "mass",
+        "platform.mass",
+        "the platform mass in kg",
+    )?;
+    let mass = number(&origin, "platform.mass", mass)?;
     let center_of_mass = match platform.get("center_of_mass") {
         Some(v) => vec3(&origin, "platform.center_of_mass", v)?,
         None => [0.0; 3],
     };
-    let list = match table.get("cable") {
-        Some(Value::Array(a)) => a,
-        Some(other) => {
-            return Err(Error::Field {
-                origin,
-                field: "cable".into(),
-                expected: "an array of tables [[cable]]".into(),
-                found: type_name(other),
-            })
-        }
-        None => {
-            return Err(missing(
+    let list = match required(
+        &origin,
+        &table,
+        "cable",
+        "cable",
+        "[[cable]] tables with `anchor` and `attachment`",
+    )? {
+        Value::Array(a) => a,
+        other => {
+            return Err(wrong(
                 &origin,
                 "cable",
-                "[[cable]] tables with `anchor` and `attachment`",
+                "an array of tables [[cable]]",
+                other,
             ))
         }
     };
@@ -256,14 +263,7 @@ pub fn from_toml_str(text: &str, origin: Source) -> Result<Robot> {
         let f = format!("cable[{}]", i + 1);
         let t = match c {
             Value::Table(t) => t,
-            other => {
-                return Err(Error::Field {
-                    origin,
-                    field: f,
-                    expected: "a table".into(),
-                    found: type_name(other),
-                })
-            }
+            other => return Err(wrong(&origin, f, "a table", other)),
         };
         check_keys(
             &origin,
@@ -272,37 +272,22 @@ pub fn from_toml_str(text: &str, origin: Source) -> Result<Robot> {
             &format!("[[cable]] {}", i + 1),
             t,
         )?;
-        let anchor = match t.get("anchor") {
-            Some(v) => vec3(&origin, &format!("{f}.anchor"), v)?,
-            None => {
-                return Err(missing(
-                    &origin,
-                    &format!("{f}.anchor"),
-                    "the anchor A_i [x, y, z], world frame, m",
-                ))
-            }
+        let point = |key: &str, expected: &str| -> Result<[f64; 3]> {
+            let field = format!("{f}.{key}");
+            vec3(
+                &origin,
+                &field,
+                required(&origin, t, key, &field, expected)?,
+            )
         };
-        let attachment = match t.get("attachment") {
-            Some(v) => vec3(&origin, &format!("{f}.attachment"), v)?,
-            None => {
-                return Err(missing(
-                    &origin,
-                    &format!("{f}.attachment"),
-                    "the attachment B_i [x, y, z], platform frame, m",
-                ))
-            }
-        };
+        let anchor = point("anchor", "the anchor A_i [x, y, z], world frame, m")?;
+        let attachment = point(
+            "attachment",
+            "the attachment B_i [x, y, z], platform frame, m",
+        )?;
         let name = match t.get("name") {
             None => None,
-            Some(Value::String(s)) => Some(s.clone()),
-            Some(other) => {
-                return Err(Error::Field {
-                    origin,
-                    field: format!("{f}.name"),
-                    expected: "a string".into(),
-                    found: type_name(other),
-                })
-            }
+            Some(v) => Some(string(&origin, &format!("{f}.name"), v)?),
         };
         let (tau_min, tau_max) = match t.get("tension") {
             Some(v) => cable_tension(&origin, &f, v)?,

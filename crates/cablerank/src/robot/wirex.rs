@@ -12,7 +12,10 @@
 //! winch type and `<winch>` definitions, `<cable>` properties, the platform's inertia and
 //! swing angle, `<controller>`, `<application>`, robots after the first.
 
-use super::import::{attr_number, attr_point, child, elements, line, number_list, summary, Parsed};
+use super::import::{
+    attr_number, attr_point, child, drop_unread, elements, line, not_read, number_list, summary,
+    unread, Parsed,
+};
 use super::Cable;
 use crate::error::{Error, Result, Source};
 use roxmltree::{Document, Node};
@@ -175,16 +178,7 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str) -> Result<Parsed
                 .join(", ")
         ));
     }
-    for e in geometry
-        .children()
-        .filter(|c| c.is_element() && c.tag_name().name() != "chain")
-    {
-        dropped.push(format!(
-            "<{}> in <geometry> (line {}): not read",
-            e.tag_name().name(),
-            line(e)
-        ));
-    }
+    drop_unread(geometry, &["chain"], &mut dropped);
 
     // The platform: mass and centre of gravity.
     let (mass, center_of_mass, placeholder) = match elements(robot, "platform").next() {
@@ -247,10 +241,7 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str) -> Result<Parsed
         }
     };
 
-    for e in robot
-        .children()
-        .filter(|c| c.is_element() && !matches!(c.tag_name().name(), "geometry" | "platform"))
-    {
+    for e in unread(robot, &["geometry", "platform"]) {
         dropped.push(match e.tag_name().name() {
             "controller" => format!("<controller> ({}; line {})", attribute_list(e, &[]), line(e)),
             "application" => format!(
@@ -258,13 +249,10 @@ pub(super) fn read(doc: &Document, origin: &Source, path: &str) -> Result<Parsed
                 attribute_list(e, &["name", "id", "description"]),
                 line(e)
             ),
-            other => format!("<{other}> in <robot> (line {}): not read", line(e)),
+            _ => not_read(robot, e),
         });
     }
-    for e in models
-        .children()
-        .filter(|c| c.is_element() && c.tag_name().name() != "robot")
-    {
+    for e in unread(models, &["robot"]) {
         let what = e
             .attribute("name")
             .map(|n| format!(" {n:?}"))
