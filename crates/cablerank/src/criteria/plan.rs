@@ -37,7 +37,7 @@
 use super::path_reach::{path_reach, CcPathReach, PathReachOptions};
 use super::segments::{segments, CcSegments, ValidInterval};
 use super::{reach, Enclosure, ReachOptions};
-use crate::error::{Error, Result, Source};
+use crate::error::{check_argument, Error, Result, Source};
 use crate::interval::{iv, mat3_vec, pt, pt3, Interval};
 use crate::path::Path;
 use crate::robot::Robot;
@@ -138,30 +138,24 @@ fn max_length(path: &Path, rb: &[Interval; 3], anchor: [f64; 3], a: f64, b: f64,
 /// on which no CC is valid, or where no switch is possible at the grid's resolution: a
 /// finer grid may help).
 pub fn plan(robot: &Robot, path: &Path, rotation: &Rotation, opt: &PlanOptions) -> Result<Plan> {
-    if opt.grid == 0 || opt.grid > 100_000 {
-        return Err(Error::argument(
-            "grid",
-            format!(
-                "expected a number of grid steps in 1..=100000, found {}",
-                opt.grid
-            ),
-        ));
-    }
-    if !(opt.slack_margin.is_finite() && opt.slack_margin >= 0.0) {
-        return Err(Error::argument(
-            "slack_margin",
-            format!(
-                "expected a margin >= 0 in metres, found {}",
-                opt.slack_margin
-            ),
-        ));
-    }
-    if !(opt.tie_tol.is_finite() && opt.tie_tol >= 0.0) {
-        return Err(Error::argument(
-            "tie_tol",
-            format!("expected a tolerance >= 0 in metres, found {}", opt.tie_tol),
-        ));
-    }
+    check_argument(
+        (1..=100_000).contains(&opt.grid),
+        "grid",
+        "a number of grid steps in 1..=100000",
+        opt.grid,
+    )?;
+    check_argument(
+        opt.slack_margin.is_finite() && opt.slack_margin >= 0.0,
+        "slack_margin",
+        "a margin >= 0 in metres",
+        opt.slack_margin,
+    )?;
+    check_argument(
+        opt.tie_tol.is_finite() && opt.tie_tol >= 0.0,
+        "tie_tol",
+        "a tolerance >= 0 in metres",
+        opt.tie_tol,
+    )?;
     let (t0, t1) = path.range();
     let seg = segments(robot, path, rotation, &opt.reach.segments)?;
     let n = opt.grid;

@@ -29,7 +29,7 @@ use crate::error::{Error, Result};
 use crate::interval::{iv, preconditioned_solve, pt, IBox, Interval, Preconditioned};
 use crate::robot::Robot;
 use crate::solve::roots::bisect_predicate;
-use crate::solve::{minimize, MinOptions, MinProblem, Processed, RunStatus, Step};
+use crate::solve::{minimize, MinOptions, MinProblem, Processed, RunStatus};
 use crate::statics::{
     self, cc_polynomials_matrix, cc_tensions, pose_geometry_matrix, CcTensions, Condition, Pose,
     Status,
@@ -573,10 +573,7 @@ impl<'a> MinProblem for TiltProblem<'a> {
         IBox(b.0[..3].to_vec()).min_norm()
     }
     fn process(&self, b: IBox, _ub: f64) -> Processed<TiltWitness> {
-        let discard = Processed {
-            step: Step::Discard,
-            found: None,
-        };
+        let discard = Processed::discard(None);
         let q = IBox(b.0[3..].to_vec());
         if q.min_norm() > self.qmax {
             return discard;
@@ -600,19 +597,9 @@ impl<'a> MinProblem for TiltProblem<'a> {
             .max_by(|&x, &y| widths[x].total_cmp(&widths[y]))
             .unwrap_or(0);
         if widths[k] < 1e-12 {
-            return Processed {
-                step: Step::Final {
-                    boxes: b,
-                    decided: false,
-                },
-                found: None,
-            };
+            return Processed::last(b, false, None);
         }
-        let (l, r) = b.bisect(k);
-        Processed {
-            step: Step::Boxes(vec![l, r]),
-            found: None,
-        }
+        Processed::split(&b, k, None)
     }
 }
 
@@ -702,10 +689,7 @@ impl<'a> MinProblem for RotationProblem<'a> {
             .map(|t| t.status == Status::Valid)
             .unwrap_or(false)
         {
-            return Processed {
-                step: Step::Discard,
-                found: None,
-            };
+            return Processed::discard(None);
         }
         let m = b.mid();
         let m = [m[0], m[1], m[2]];
@@ -714,19 +698,9 @@ impl<'a> MinProblem for RotationProblem<'a> {
             _ => None,
         };
         if b.max_width() <= self.final_width {
-            return Processed {
-                step: Step::Final {
-                    boxes: b,
-                    decided: false,
-                },
-                found,
-            };
+            return Processed::last(b, false, found);
         }
-        let (l, r) = b.bisect(b.widest());
-        Processed {
-            step: Step::Boxes(vec![l, r]),
-            found,
-        }
+        Processed::split(&b, b.widest(), found)
     }
 }
 

@@ -58,22 +58,21 @@ impl IBox {
 
     /// Componentwise intersection.
     pub fn intersection(&self, other: &IBox) -> IBox {
-        IBox(
-            self.0
-                .iter()
-                .zip(&other.0)
-                .map(|(a, b)| a.intersection(*b))
-                .collect(),
-        )
+        self.zip_with(other, Interval::intersection)
     }
 
     /// Componentwise convex hull.
     pub fn hull(&self, other: &IBox) -> IBox {
+        self.zip_with(other, Interval::convex_hull)
+    }
+
+    /// The box of `f` applied to the components of `self` and `other`.
+    fn zip_with(&self, other: &IBox, f: impl Fn(Interval, Interval) -> Interval) -> IBox {
         IBox(
             self.0
                 .iter()
                 .zip(&other.0)
-                .map(|(a, b)| a.convex_hull(*b))
+                .map(|(&a, &b)| f(a, b))
                 .collect(),
         )
     }
@@ -90,20 +89,21 @@ impl IBox {
 
     /// Rigorous lower bound of the Euclidean norm over the box (distance from the origin).
     pub fn min_norm(&self) -> f64 {
-        let s = self
-            .0
-            .iter()
-            .fold(super::pt(0.0), |acc, x| acc + super::pt(x.mig()).sqr());
-        s.sqrt().inf()
+        self.norm_of(Interval::mig).inf()
     }
 
     /// Rigorous upper bound of the Euclidean norm over the box.
     pub fn max_norm(&self) -> f64 {
+        self.norm_of(Interval::mag).sup()
+    }
+
+    /// The enclosure of the Euclidean norm of the point of components `m(x_i)`.
+    fn norm_of(&self, m: fn(Interval) -> f64) -> Interval {
         let s = self
             .0
             .iter()
-            .fold(super::pt(0.0), |acc, x| acc + super::pt(x.mag()).sqr());
-        s.sqrt().sup()
+            .fold(super::pt(0.0), |acc, x| acc + super::pt(m(*x)).sqr());
+        s.sqrt()
     }
 }
 

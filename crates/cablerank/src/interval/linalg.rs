@@ -104,11 +104,7 @@ impl<'a, const N: usize> Preconditioned<'a, N> {
     /// Precondition and eliminate; fails as [`gauss_solve`] on `C A` does (a pivot
     /// containing 0), or when `mid A` is singular in floating point.
     pub fn new(a: &'a [[Interval; N]; N]) -> Result<Self, GaussFailure> {
-        let mid: Vec<Vec<f64>> = a
-            .iter()
-            .map(|r| r.iter().map(|x| x.mid()).collect())
-            .collect();
-        let c = float_inverse(&mid).ok_or(GaussFailure::PivotContainsZero { step: 0 })?;
+        let c = float_inverse(&mid_rows(a)).ok_or(GaussFailure::PivotContainsZero { step: 0 })?;
         let mut u = [[Interval::EMPTY; N]; N];
         for i in 0..N {
             for j in 0..N {
@@ -185,6 +181,13 @@ impl<'a, const N: usize> Preconditioned<'a, N> {
         }
         std::array::from_fn(|i| super::pt(x0[i]) + x[i])
     }
+}
+
+/// The midpoints of a matrix given by rows (or columns), in floating point: a guide.
+pub fn mid_rows<R: AsRef<[Interval]>>(m: &[R]) -> Vec<Vec<f64>> {
+    m.iter()
+        .map(|r| r.as_ref().iter().map(|x| x.mid()).collect())
+        .collect()
 }
 
 /// Approximate inverse of a floating-point matrix (Gauss-Jordan, partial pivoting).

@@ -9,7 +9,9 @@ mod linalg;
 
 pub use boxes::IBox;
 pub use inari::Interval;
-pub use linalg::{float_inverse, gauss_solve, preconditioned_solve, GaussFailure, Preconditioned};
+pub use linalg::{
+    float_inverse, gauss_solve, mid_rows, preconditioned_solve, GaussFailure, Preconditioned,
+};
 
 /// A 3-vector of intervals.
 pub type IVec3 = [Interval; 3];

@@ -33,6 +33,34 @@ pub struct Processed<W> {
     pub found: Option<(f64, W)>,
 }
 
+impl<W> Processed<W> {
+    /// Drop the box.
+    pub fn discard(found: Option<(f64, W)>) -> Self {
+        Processed {
+            step: Step::Discard,
+            found,
+        }
+    }
+
+    /// Continue with `boxes`.
+    pub fn boxes(boxes: Vec<IBox>, found: Option<(f64, W)>) -> Self {
+        let step = Step::Boxes(boxes);
+        Processed { step, found }
+    }
+
+    /// Continue with the halves of `b` split at component `k` ([`IBox::bisect`]).
+    pub fn split(b: &IBox, k: usize, found: Option<(f64, W)>) -> Self {
+        let (l, r) = b.bisect(k);
+        Self::boxes(vec![l, r], found)
+    }
+
+    /// Stop refining `b` ([`Step::Final`]).
+    pub fn last(b: IBox, decided: bool, found: Option<(f64, W)>) -> Self {
+        let step = Step::Final { boxes: b, decided };
+        Processed { step, found }
+    }
+}
+
 /// A certified minimisation problem.
 pub trait MinProblem {
     /// The certificate of an upper bound.
@@ -214,10 +242,7 @@ mod tests {
         fn process(&self, b: IBox, _ub: f64) -> Processed<f64> {
             let x: Interval = b.0[0];
             if !x.contains(1.0) {
-                return Processed {
-                    step: Step::Discard,
-                    found: None,
-                };
+                return Processed::discard(None);
             }
             let b = IBox(vec![pt(1.0), b.0[1]]);
             let y = b.0[1];
@@ -225,19 +250,9 @@ mod tests {
             let ym = y.mid();
             let found = Some(((pt(1.0) + pt(ym).sqr()).sqrt().sup(), ym));
             if y.wid() < 1e-12 {
-                return Processed {
-                    step: Step::Final {
-                        boxes: b,
-                        decided: true,
-                    },
-                    found,
-                };
+                return Processed::last(b, true, found);
             }
-            let (l, r) = b.bisect(1);
-            Processed {
-                step: Step::Boxes(vec![l, r]),
-                found,
-            }
+            Processed::split(&b, 1, found)
         }
     }
 

@@ -16,7 +16,7 @@
 //! (with bounded `T_i`; an unbounded `T_i` is allowed where `sup(y . w_i) <= 0`).
 //! May depend on: `interval`.
 
-use crate::interval::{pt, Interval};
+use crate::interval::{mid_rows, pt, Interval};
 
 /// Non-negative least squares `min |A x - b|, x >= 0` (Lawson–Hanson active set), `A`
 /// given by columns of length `n`. Floating point, for guidance.
@@ -140,10 +140,7 @@ pub fn cone_excluded_with(
         // only t = () : excluded when f is proven nonzero
         return f.iter().any(|x| !x.contains(0.0));
     }
-    let a: Vec<Vec<f64>> = cols
-        .iter()
-        .map(|c| c.iter().map(|x| x.mid()).collect())
-        .collect();
+    let a = mid_rows(cols);
     let b: Vec<f64> = f.iter().map(|x| x.mid()).collect();
     if a.iter().flatten().chain(&b).any(|x| !x.is_finite()) {
         return false;
@@ -165,10 +162,7 @@ pub fn cone_excluded_with(
 /// least-squares residual at the midpoint, and [`box_farkas_vector`].
 pub fn farkas_vectors(cols: &[Vec<Interval>], f: &[Interval], tmax: &[f64]) -> Vec<Vec<f64>> {
     let mut out = vec![];
-    let a: Vec<Vec<f64>> = cols
-        .iter()
-        .map(|c| c.iter().map(|x| x.mid()).collect())
-        .collect();
+    let a = mid_rows(cols);
     let b: Vec<f64> = f.iter().map(|x| x.mid()).collect();
     if cols.is_empty() || a.iter().flatten().chain(&b).any(|x| !x.is_finite()) {
         return out;

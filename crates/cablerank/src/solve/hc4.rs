@@ -351,8 +351,21 @@ impl Contractor for Newton<'_> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::expr::Builder;
+    use super::super::expr::{Builder, Expr};
     use super::*;
+
+    /// A builder of two variables `x`, `y`.
+    fn plane() -> (Builder, Expr, Expr) {
+        let mut b = Builder::new(2);
+        let (x, y) = (b.var(0), b.var(1));
+        (b, x, y)
+    }
+
+    /// `e - c`.
+    fn minus(b: &mut Builder, e: Expr, c: f64) -> Expr {
+        let c = b.cst(c);
+        b.sub(e, c)
+    }
 
     #[test]
     fn backward_projections_enclose_the_true_projections() {
@@ -397,11 +410,9 @@ mod tests {
     #[test]
     fn hc4_contracts_a_linear_system_and_excludes() {
         // x + y = 1, x - y = 0 on [-10, 10]^2: HC4 keeps (0.5, 0.5).
-        let mut b = Builder::new(2);
-        let (x, y) = (b.var(0), b.var(1));
+        let (mut b, x, y) = plane();
         let s = b.add(x, y);
-        let one = b.cst(1.0);
-        let e1 = b.sub(s, one);
+        let e1 = minus(&mut b, s, 1.0);
         let e2 = b.sub(x, y);
         let sys = b.system(vec![e1, e2], vec![]);
         let mut c = Fixpoint::new(Hc4::new(&sys));
@@ -410,11 +421,9 @@ mod tests {
         assert!(bx.contains(&[0.5, 0.5]));
         assert!(bx.max_width() < 20.0);
         // x^2 + y^2 + 1 = 0 has no real point.
-        let mut b = Builder::new(2);
-        let (x, y) = (b.var(0), b.var(1));
+        let (mut b, x, y) = plane();
         let n = b.norm2(&[x, y]);
-        let one = b.cst(1.0);
-        let e = b.add(n, one);
+        let e = minus(&mut b, n, -1.0);
         let sys = b.system(vec![e], vec![]);
         let mut bx = IBox::new(&[-10.0, -10.0], &[10.0, 10.0]);
         assert_eq!(Hc4::new(&sys).contract(&mut bx), Outcome::Empty);
@@ -423,15 +432,12 @@ mod tests {
     #[test]
     fn hc4_keeps_every_sampled_solution() {
         // x*y = 1, x + sqrt(y) <= 3 on a box: every sampled feasible point stays.
-        let mut b = Builder::new(2);
-        let (x, y) = (b.var(0), b.var(1));
+        let (mut b, x, y) = plane();
         let xy = b.mul(x, y);
-        let one = b.cst(1.0);
-        let e = b.sub(xy, one);
+        let e = minus(&mut b, xy, 1.0);
         let sy = b.sqrt(y);
         let s = b.add(x, sy);
-        let three = b.cst(3.0);
-        let g = b.sub(s, three);
+        let g = minus(&mut b, s, 3.0);
         let sys = b.system(vec![e], vec![g]);
         let mut bx = IBox::new(&[-4.0, -4.0], &[4.0, 4.0]);
         assert_eq!(

@@ -5,7 +5,7 @@
 //! symmetric interval matrix (interval Cholesky) and a certified negative direction.
 //! May depend on: `interval`.
 
-use crate::interval::{pt, Interval};
+use crate::interval::{mid_rows, pt, Interval};
 
 /// Value, gradient and Hessian.
 #[derive(Debug, Clone, Copy)]
@@ -127,10 +127,7 @@ pub fn proven_positive_definite(a: &[Vec<Interval>]) -> bool {
 /// rotations; the conclusion is the interval evaluation of `w^T A w`).
 pub fn negative_direction(a: &[Vec<Interval>]) -> Option<Vec<f64>> {
     let n = a.len();
-    let mut m: Vec<Vec<f64>> = a
-        .iter()
-        .map(|r| r.iter().map(|x| x.mid()).collect())
-        .collect();
+    let mut m = mid_rows(a);
     let mut v = vec![vec![0.0; n]; n];
     for (i, row) in v.iter_mut().enumerate() {
         row[i] = 1.0;

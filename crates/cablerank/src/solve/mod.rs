@@ -37,3 +37,15 @@ pub use solver::{
     SolverOptions, Undecided,
 };
 pub use stretch::{narrow_sign_change, shrink_stretch, StretchTest};
+
+/// A reproducible pseudo-random sequence for the tests: the states of Knuth's 64-bit linear
+/// congruential generator from `seed`.
+#[cfg(test)]
+pub(crate) fn lcg(mut seed: u64) -> impl FnMut() -> u64 {
+    move || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        seed
+    }
+}

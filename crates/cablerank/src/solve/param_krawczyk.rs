@@ -99,10 +99,7 @@ mod tests {
         let y = [1.001, 1.998];
         let jac = |z: &[Interval]| [[pt(1.0), pt(1.0)], [z[1], z[0]]];
         let j0 = jac(&[pt(y[0]), pt(y[1])]);
-        let m: Vec<Vec<f64>> = j0
-            .iter()
-            .map(|r| r.iter().map(|x| x.mid()).collect())
-            .collect();
+        let m = crate::interval::mid_rows(&j0);
         let c = crate::interval::float_inverse(&m).unwrap();
         // h(y, p) = (y1 + y2 - p1, y1 y2 - p2): centre residual and dh/dp = -I
         let h = [pt(y[0]) + pt(y[1]) - p1, pt(y[0]) * pt(y[1]) - p2];

@@ -251,13 +251,8 @@ mod tests {
     fn charts_cover_random_rotations_inside_the_unit_box() {
         // For random unit quaternions, the chart of the largest component gives the same
         // matrix with |v| <= 1 componentwise.
-        let mut seed = 12345u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-        };
+        let mut next = super::super::lcg(12345);
+        let mut rnd = || ((next() >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0;
         for _ in 0..200 {
             let q = [rnd(), rnd(), rnd(), rnd()];
             let r = quaternion_matrix_f64(q);

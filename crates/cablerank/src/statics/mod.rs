@@ -1,6 +1,7 @@
 //! Statics at a pose: poses and orientations, inverse kinematics, the wrench matrix of a
 //! set of cables, certified tensions of a 6-cable configuration and the enumeration of
-//! every configuration (SPEC sections 1 and 2). May depend on: `interval`, `robot`.
+//! every configuration (SPEC sections 1 and 2), and the equilibrium as expressions of the
+//! general solver ([`balance_exprs`]). May depend on: `interval`, `solve`, `robot`.
 
 mod polynomials;
 mod pose;
@@ -14,6 +15,28 @@ use crate::interval::{
     Interval,
 };
 use crate::robot::Robot;
+use crate::solve::expr::{Builder, Expr};
+
+/// Three rows of an equilibrium as expressions: `sum_j t[j] rows[kept[j]][k] - rhs[k]`
+/// (`k = 0..3`), `t[j]` the tension variable of the taut cable `kept[j]`; the force balance
+/// (`rows` the cable vectors, `rhs` the weight) or the moment balance.
+pub fn balance_exprs(
+    b: &mut Builder,
+    kept: &[usize],
+    t: &[Expr],
+    rows: &[[Expr; 3]],
+    rhs: [Expr; 3],
+) -> [Expr; 3] {
+    std::array::from_fn(|k| {
+        let terms: Vec<Expr> = kept
+            .iter()
+            .zip(t)
+            .map(|(&i, &ti)| b.mul(ti, rows[i][k]))
+            .collect();
+        let s = b.sum(&terms);
+        b.sub(s, rhs[k])
+    })
+}
 
 /// Geometry of every cable at one pose, shared by all configurations at that pose.
 #[derive(Debug, Clone)]
@@ -474,22 +497,24 @@ fn dfs(
     }
 }
 
+/// Decide on its own each configuration that starts with `chosen[..k]` and goes on with
+/// cables from `start`, in lexicographic order.
 fn complete_separately(
     g: &PoseGeometry,
     m: usize,
     k: usize,
     start: usize,
-    chosen: &mut [usize; 6],
+    chosen: &[usize; 6],
     out: &mut Vec<CcTensions>,
 ) {
-    if k == 6 {
-        let cables: Vec<usize> = chosen.iter().map(|i| i + 1).collect();
+    for rest in combinations(m - start, 6 - k) {
+        let cables: Vec<usize> = chosen[..k]
+            .iter()
+            .copied()
+            .chain(rest.iter().map(|r| r + start))
+            .map(|i| i + 1)
+            .collect();
         out.push(cc_tensions(g, &cables));
-        return;
-    }
-    for c in start..=(m - (6 - k)) {
-        chosen[k] = c;
-        complete_separately(g, m, k + 1, c + 1, chosen, out);
     }
 }
 

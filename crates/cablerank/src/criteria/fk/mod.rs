@@ -47,7 +47,7 @@
 mod search;
 mod stability;
 
-use crate::error::{Error, Result};
+use crate::error::{check_argument, check_boxes, Result};
 use crate::interval::{IBox, Interval};
 use crate::robot::Robot;
 use crate::statics::{pose_geometry, Pose, Rotation};
@@ -162,82 +162,59 @@ pub struct FkResult {
 }
 
 fn check_lengths(robot: &Robot, lengths: &[f64], option: &str) -> Result<()> {
-    if lengths.len() != robot.num_cables() {
-        return Err(Error::argument(
-            option,
-            format!(
-                "expected {} cable lengths (one per cable), found {}",
-                robot.num_cables(),
-                lengths.len()
-            ),
-        ));
-    }
+    check_argument(
+        lengths.len() == robot.num_cables(),
+        option,
+        &format!("{} cable lengths (one per cable)", robot.num_cables()),
+        lengths.len(),
+    )?;
     for (i, &l) in lengths.iter().enumerate() {
-        if !(l.is_finite() && l > 0.0) {
-            return Err(Error::argument(
-                option,
-                format!(
-                    "expected a positive length in metres for cable {}, found {l}",
-                    i + 1
-                ),
-            ));
-        }
+        check_argument(
+            l.is_finite() && l > 0.0,
+            option,
+            &format!("a positive length in metres for cable {}", i + 1),
+            l,
+        )?;
     }
     Ok(())
 }
 
 fn check_options(opts: &FkOptions) -> Result<()> {
-    if let Some(r) = &opts.region {
-        for (k, ax) in r.iter().enumerate() {
-            if !(ax[0].is_finite() && ax[1].is_finite() && ax[0] <= ax[1]) {
-                return Err(Error::argument(
-                    "region",
-                    format!(
-                        "expected lo:hi with lo <= hi for axis {}, found {}:{}",
-                        ["x", "y", "z"][k],
-                        ax[0],
-                        ax[1]
-                    ),
-                ));
-            }
-        }
+    for (k, ax) in opts.region.iter().flatten().enumerate() {
+        check_argument(
+            ax[0].is_finite() && ax[1].is_finite() && ax[0] <= ax[1],
+            "region",
+            &format!("lo:hi with lo <= hi for axis {}", ["x", "y", "z"][k]),
+            format!("{}:{}", ax[0], ax[1]),
+        )?;
     }
     if let Some((_, t)) = &opts.max_rotation {
-        if !(t.is_finite() && *t >= 0.0) {
-            return Err(Error::argument(
-                "max_rotation",
-                format!("expected a non-negative angle in radians, found {t}"),
-            ));
-        }
+        check_argument(
+            t.is_finite() && *t >= 0.0,
+            "max_rotation",
+            "a non-negative angle in radians",
+            t,
+        )?;
     }
-    if !(opts.leaf_width.is_finite() && opts.leaf_width > 0.0) {
-        return Err(Error::argument(
-            "leaf_width",
-            format!(
-                "expected a positive width in metres, found {}",
-                opts.leaf_width
-            ),
-        ));
-    }
-    if opts.max_boxes == 0 {
-        return Err(Error::argument(
-            "max_boxes",
-            "expected a positive number of boxes, found 0",
-        ));
-    }
-    Ok(())
+    check_argument(
+        opts.leaf_width.is_finite() && opts.leaf_width > 0.0,
+        "leaf_width",
+        "a positive width in metres",
+        opts.leaf_width,
+    )?;
+    check_boxes(opts.max_boxes)
 }
 
 /// The lengths `plan` commands at `pose` for the CC `cc` (cables numbered from 1): the CC's
 /// cables at their inverse-kinematics lengths (the nearest double to each), the others
 /// longer by `slack` (m).
 pub fn lengths_from_pose(robot: &Robot, pose: &Pose, cc: &[usize], slack: f64) -> Result<Vec<f64>> {
-    if !(slack.is_finite() && slack >= 0.0) {
-        return Err(Error::argument(
-            "slack",
-            format!("expected a non-negative length in metres, found {slack}"),
-        ));
-    }
+    check_argument(
+        slack.is_finite() && slack >= 0.0,
+        "slack",
+        "a non-negative length in metres",
+        slack,
+    )?;
     let cc = crate::statics::check_cc(robot, cc, "cc")?;
     let g = pose_geometry(robot, pose)?;
     Ok((0..robot.num_cables())

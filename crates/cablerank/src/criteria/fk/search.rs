@@ -12,6 +12,7 @@ use crate::solve::hc4::{Contractor, Fixpoint, Hc4, Newton, Outcome, Sequence};
 use crate::solve::so3::{chart_quaternion, chart_rotation, rpy_deg, ChartExprs};
 use crate::solve::solver::{LargestFirst, Reason, SolveResult, Solver, SolverOptions};
 use crate::solve::{pave, Visit};
+use crate::statics::balance_exprs;
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
@@ -504,15 +505,7 @@ pub(super) fn taut_system(model: &Model, chart: usize, kept: &[usize]) -> TautSy
     let f = [b.cst(0.0), b.cst(0.0), b.cst_interval(-model.weight)];
     // Forces, then moments: sum_i t_i row_i[k] = rhs[k].
     for (rows, rhs) in [(&pe.p, f), (&pe.mom, pe.mf)] {
-        for k in 0..3 {
-            let terms: Vec<Expr> = kept
-                .iter()
-                .zip(&t)
-                .map(|(&i, &ti)| b.mul(ti, rows[i][k]))
-                .collect();
-            let s = b.sum(&terms);
-            eqs.push(b.sub(s, rhs[k]));
-        }
+        eqs.extend(balance_exprs(&mut b, kept, &t, rows, rhs));
     }
     let mut ineqs: Vec<Expr> = (0..model.m())
         .filter(|i| !kept.contains(i))

@@ -19,7 +19,7 @@
 
 use super::search::Model;
 use super::Stability;
-use crate::interval::{pt, IBox, Interval};
+use crate::interval::{mid_rows, pt, IBox, Interval};
 use crate::solve::jet2::{negative_direction, proven_positive_definite, Jet2};
 use crate::solve::so3::chart_quaternion;
 
@@ -140,10 +140,7 @@ pub(super) fn stability(
 fn tangent_basis(grads: &[Vec<Interval>]) -> Option<Vec<Vec<Interval>>> {
     let k = grads.len();
     // choose k columns by complete pivoting on the midpoint
-    let mut a: Vec<Vec<f64>> = grads
-        .iter()
-        .map(|r| r.iter().map(|x| x.mid()).collect())
-        .collect();
+    let mut a = mid_rows(grads);
     let mut basic = vec![];
     let mut used_rows = vec![false; k];
     for _ in 0..k {

@@ -13,7 +13,7 @@
 use crate::criteria::reach::CondField;
 use crate::interval::{cross3, dot3, iv, pt, IBox, IVec3, Interval};
 use crate::path::Path;
-use crate::solve::{Field3, LocalForm, MinProblem, Processed, Step};
+use crate::solve::{Field3, LocalForm, MinProblem, Processed};
 
 /// A set of positions `c(p)` parametrised over a box of `N` parameters (a path, `N = 1`, or
 /// a surface, `N = 2`), with interval enclosures of `c` and of its partial derivatives.
@@ -119,10 +119,7 @@ impl<'a, C: Carrier<N>, const N: usize> MinProblem for ZeroDistance<'a, C, N> {
     }
 
     fn process(&self, b: IBox, ub: f64) -> Processed<ParamWitness<N>> {
-        let discard = Processed {
-            step: Step::Discard,
-            found: None,
-        };
+        let discard = Processed::discard(None);
         let pb = Self::params(&b);
         let (e, de) = self.e_de(&pb);
         // Clip D to the tube |d - e| <= ub around e(P).
@@ -192,13 +189,7 @@ impl<'a, C: Carrier<N>, const N: usize> MinProblem for ZeroDistance<'a, C, N> {
             None
         };
         if w <= self.final_width {
-            return Processed {
-                step: Step::Final {
-                    boxes: nb,
-                    decided: true,
-                },
-                found,
-            };
+            return Processed::last(nb, true, found);
         }
         let (l, rr) = if wt >= wd {
             nb.bisect(kp)
@@ -208,9 +199,6 @@ impl<'a, C: Carrier<N>, const N: usize> MinProblem for ZeroDistance<'a, C, N> {
                 .unwrap_or(0);
             nb.bisect(N + k)
         };
-        Processed {
-            step: Step::Boxes(vec![l, rr]),
-            found,
-        }
+        Processed::boxes(vec![l, rr], found)
     }
 }

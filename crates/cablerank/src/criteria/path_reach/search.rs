@@ -5,11 +5,11 @@
 //! May depend on: `interval`, `solve`, `robot`, `statics`, `criteria`.
 
 use super::problem::{Carrier, ParamWitness, ZeroDistance};
-use crate::criteria::reach::condition_fields;
+use crate::criteria::reach::{condition_fields, first_reason, settle, DistanceOutcome};
 use crate::criteria::Enclosure;
 use crate::interval::{iv, pt, IBox, IVec3, Interval};
 use crate::robot::Robot;
-use crate::solve::{minimize, MinOptions, RunStatus};
+use crate::solve::{minimize, MinOptions};
 use crate::statics::{cc_polynomials, Condition, Rotation};
 
 /// The distance from a carrier to one zero set.
@@ -88,14 +88,8 @@ fn carrier_hull<C: Carrier<N>, const N: usize>(carrier: &C, c0: [f64; 3], n: usi
     h
 }
 
-struct Outcome<const N: usize> {
-    enc: Enclosure,
-    witness: Option<ParamWitness<N>>,
-    argmin: Option<[(f64, f64); N]>,
-    certified: bool,
-    reason: Option<String>,
-    boxes: usize,
-}
+/// The distance of one condition, and the enclosure of its argmin's parameters.
+type Outcome<const N: usize> = (DistanceOutcome<ParamWitness<N>>, Option<[(f64, f64); N]>);
 
 fn distance<C: Carrier<N>, const N: usize>(
     problem: &ZeroDistance<C, N>,
@@ -119,47 +113,16 @@ fn distance<C: Carrier<N>, const N: usize>(
             max_boxes,
         },
     );
-    let (hi, witness) = match res.hi {
-        Some((h, w)) => (Some(h), Some(w)),
-        None => (None, None),
-    };
-    let enc = Enclosure {
-        lo: res.lo.max(0.0),
-        hi,
-    };
-    let certified = match hi {
-        Some(h) => h - res.lo <= tol,
-        None => res.lo >= cap,
-    };
+    let (out, open_hull) = settle(res, rmax, cap, tol, max_boxes, "", "a degenerate point");
     // Every minimiser with objective below hi lies in an open box; one with objective hi
     // is the witness's own point.
-    let argmin = witness.as_ref().map(|w| {
-        std::array::from_fn(|k| match &res.open_hull {
+    let argmin = out.witness.as_ref().map(|w| {
+        std::array::from_fn(|k| match &open_hull {
             Some(b) => (b.0[k].inf().min(w.p[k]), b.0[k].sup().max(w.p[k])),
             None => (w.p[k], w.p[k]),
         })
     });
-    let reason = if certified {
-        if hi.is_none() && cap < rmax {
-            Some(format!("not searched beyond {cap:.10} m, the index's certified upper bound: only r >= lo is proven"))
-        } else {
-            None
-        }
-    } else {
-        Some(match res.status {
-            RunStatus::BoxLimit => format!("box budget of {max_boxes} exhausted before reaching the tolerance"),
-            RunStatus::Unresolved => "boxes around a degenerate point could not be decided at this precision".into(),
-            RunStatus::Complete => "no certified zero found to close the enclosure (tangential zero without sign change?)".into(),
-        })
-    };
-    Outcome {
-        enc,
-        witness,
-        argmin,
-        certified,
-        reason,
-        boxes: res.boxes,
-    }
+    (out, argmin)
 }
 
 /// Criterion 1 over `carrier` for the CC `cables`, every determinant of which is proven of
@@ -206,7 +169,7 @@ pub(in crate::criteria) fn carrier_reach<C: Carrier<N>, const N: usize>(
     let mut index_hi = rmax;
     for k in order {
         let (cond, pr, inc) = &prepared[k];
-        let out = distance(
+        let (out, argmin) = distance(
             pr,
             &hull,
             inc.clone(),
@@ -222,7 +185,7 @@ pub(in crate::criteria) fn carrier_reach<C: Carrier<N>, const N: usize>(
             condition: *cond,
             distance: out.enc,
             witness: out.witness,
-            argmin: out.argmin,
+            argmin,
             certified: out.certified,
             reason: out.reason,
             boxes: out.boxes,
@@ -264,14 +227,10 @@ pub(in crate::criteria) fn carrier_reach<C: Carrier<N>, const N: usize>(
         Some(h) => h - index.lo <= tol,
         None => index.lo >= rmax,
     };
-    let reason = if certified {
-        None
-    } else {
-        conditions
-            .iter()
-            .find(|c| !c.certified)
-            .and_then(|c| c.reason.clone())
-    };
+    let reason = first_reason(
+        certified,
+        conditions.iter().map(|c| (c.certified, &c.reason)),
+    );
     ParamReach {
         conditions,
         index,

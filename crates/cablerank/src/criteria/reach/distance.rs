@@ -279,10 +279,7 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
     }
 
     fn process(&self, b: IBox, ub: f64) -> Processed<Witness> {
-        let discard = Processed {
-            step: Step::Discard,
-            found: None,
-        };
+        let discard = Processed::discard(None);
         let mut b = match clip_to_ball(&b, ub) {
             Some(b) => b,
             None => return discard,
@@ -297,38 +294,22 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
                 // Floating point predicts that the tests (a) and (b) below fail and that the
                 // box is too wide for Krawczyk: split it without the interval evaluation
                 // (splitting never loses a point; only a discard needs a proof).
-                let (l, r) = b.bisect(b.widest());
-                return Processed {
-                    step: Step::Boxes(vec![l, r]),
-                    found,
-                };
+                return Processed::split(&b, b.widest(), found);
             }
             let s = self.p.expand([m[0], m[1], m[2]], r);
             // (a) no zero of p in the box
             if s.excludes_zero() {
-                return Processed {
-                    step: Step::Discard,
-                    found,
-                };
+                return Processed::discard(found);
             }
             // (b) no Fritz-John point: d x grad p(d) excludes 0 in some component
             let g = s.grad_range();
             let x: IVec3 = [b.0[0], b.0[1], b.0[2]];
             let cr = cross3(&x, &g);
             if cr.iter().any(|c| !c.contains(0.0)) {
-                return Processed {
-                    step: Step::Discard,
-                    found,
-                };
+                return Processed::discard(found);
             }
             if w <= self.final_width {
-                return Processed {
-                    step: Step::Final {
-                        boxes: b,
-                        decided: true,
-                    },
-                    found,
-                };
+                return Processed::last(b, true, found);
             }
             let gg = dot3(&g, &g);
             let mnorm = norm([m[0], m[1], m[2]]);
@@ -362,12 +343,7 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
             // y's first three coordinates are m, the centre of the expansion.
             debug_assert!((0..3).all(|l| y[l] == m[l]));
             let next = match krawczyk_step(&x4, &y, &fy, &jac) {
-                Krawczyk::NoZero => {
-                    return Processed {
-                        step: Step::Discard,
-                        found,
-                    }
-                }
+                Krawczyk::NoZero => return Processed::discard(found),
                 Krawczyk::Unique(k) => {
                     certified = true;
                     k
@@ -376,10 +352,7 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
             };
             let nb = IBox(next.0[..3].to_vec()).intersection(&b);
             if nb.is_empty() {
-                return Processed {
-                    step: Step::Discard,
-                    found,
-                };
+                return Processed::discard(found);
             }
             if certified && found.is_none() {
                 // A zero of p lies in nb (it is the unique Lagrange point of the box).
@@ -401,29 +374,68 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
             }
         }
         if certified && b.max_width() <= self.final_width.max(1e-12 * (1.0 + b.max_norm())) {
-            return Processed {
-                step: Step::Final {
-                    boxes: b,
-                    decided: true,
-                },
-                found,
-            };
+            return Processed::last(b, true, found);
         }
-        let (l, r) = b.bisect(b.widest());
-        Processed {
-            step: Step::Boxes(vec![l, r]),
-            found,
-        }
+        Processed::split(&b, b.widest(), found)
     }
 }
 
-/// The outcome of one distance computation.
-pub(crate) struct DistanceOutcome {
+/// The outcome of one distance computation (`W` the witness of the search).
+pub(crate) struct DistanceOutcome<W = Witness> {
     pub(crate) enc: Enclosure,
-    pub(crate) witness: Option<Witness>,
+    pub(crate) witness: Option<W>,
     pub(crate) certified: bool,
     pub(crate) reason: Option<String>,
     pub(crate) boxes: usize,
+}
+
+/// What the run `res` of a distance search proves, the search capped at `cap <= rmax` to
+/// precision `tol` with `max_boxes` boxes: the enclosure `r >= lo` alone when nothing was
+/// found below `cap`, certified when `cap = rmax`. In the reasons, `mode` follows the cap
+/// and `point` names what the boxes left undecided surround. Also the hull of the boxes
+/// left open.
+pub(crate) fn settle<W>(
+    res: MinResult<W>,
+    rmax: f64,
+    cap: f64,
+    tol: f64,
+    max_boxes: usize,
+    mode: &str,
+    point: &str,
+) -> (DistanceOutcome<W>, Option<IBox>) {
+    let (hi, witness) = match res.hi {
+        Some((h, w)) => (Some(h), Some(w)),
+        None => (None, None),
+    };
+    let enc = Enclosure {
+        lo: res.lo.max(0.0),
+        hi,
+    };
+    let certified = match hi {
+        Some(h) => h - res.lo <= tol,
+        None => res.lo >= cap,
+    };
+    let reason = if certified {
+        if hi.is_none() && cap < rmax {
+            Some(format!("not searched beyond {cap:.10} m, the index's certified upper bound{mode}: only r >= lo is proven"))
+        } else {
+            None
+        }
+    } else {
+        Some(match res.status {
+            RunStatus::BoxLimit => format!("box budget of {max_boxes} exhausted before reaching the tolerance"),
+            RunStatus::Unresolved => format!("boxes around {point} could not be decided at this precision"),
+            RunStatus::Complete => "no certified zero found to close the enclosure (tangential zero without sign change?)".into(),
+        })
+    };
+    let out = DistanceOutcome {
+        enc,
+        witness,
+        certified,
+        reason,
+        boxes: res.boxes,
+    };
+    (out, res.open_hull)
 }
 
 /// Certified distance from `c0` (the expansion point of `p`) to `{p = 0}`, searched up to
@@ -448,36 +460,14 @@ pub(crate) fn zero_set_distance<F: Field3>(
             max_boxes: opt.max_boxes,
         },
     );
-    let (hi, witness) = match res.hi {
-        Some((h, w)) => (Some(h), Some(w)),
-        None => (None, None),
-    };
-    let enc = Enclosure {
-        lo: res.lo.max(0.0),
-        hi,
-    };
-    let certified = match hi {
-        Some(h) => h - res.lo <= opt.tol,
-        None => res.lo >= cap,
-    };
-    let reason = if certified {
-        if hi.is_none() && cap < rmax {
-            Some(format!("not searched beyond {cap:.10} m, the index's certified upper bound (index-only mode): only r >= lo is proven"))
-        } else {
-            None
-        }
-    } else {
-        Some(match res.status {
-            RunStatus::BoxLimit => format!("box budget of {} exhausted before reaching the tolerance", opt.max_boxes),
-            RunStatus::Unresolved => "boxes around a degenerate point of the zero set could not be decided at this precision".into(),
-            RunStatus::Complete => "no certified zero found to close the enclosure (tangential zero without sign change?)".into(),
-        })
-    };
-    DistanceOutcome {
-        enc,
-        witness,
-        certified,
-        reason,
-        boxes: res.boxes,
-    }
+    settle(
+        res,
+        rmax,
+        cap,
+        opt.tol,
+        opt.max_boxes,
+        " (index-only mode)",
+        "a degenerate point of the zero set",
+    )
+    .0
 }

@@ -23,22 +23,24 @@
 //! The lower bound is the smallest distance of a box never discarded; the upper bound is a
 //! segment with proven opposite signs of the determinant at its ends (or a Krawczyk box).
 
-use crate::error::{Error, Result};
+use crate::error::{check_argument, check_boxes, Error, Result};
 use crate::interval::{cross3, dot3, iv, pt, sign, IBox, IVec3, Interval};
 use crate::robot::Robot;
 use crate::solve::field::{NormWeightedLocal, PolyField, Prediction};
 use crate::solve::poly::{Expansion, Fi};
 use crate::solve::roots::first_sign_change;
 use crate::solve::{
-    krawczyk_step, minimize, Field3, Krawczyk, LocalForm, MinOptions, MinProblem, NormWeighted,
-    Poly3, Processed, RunStatus, Step,
+    krawczyk_step, minimize, Field3, Krawczyk, LocalForm, MinOptions, MinProblem, MinResult,
+    NormWeighted, Poly3, Processed, RunStatus,
 };
 use crate::statics::{
     self, cc_polynomials, configurations, CcPolynomials, CcTensions, Condition, Pose, Status,
 };
 
 mod distance;
-pub(crate) use distance::{polish_kkt, zero_set_distance, DistanceOutcome, ZeroSetDistance};
+pub(crate) use distance::{
+    polish_kkt, settle, zero_set_distance, DistanceOutcome, ZeroSetDistance,
+};
 
 /// Options of criterion 1.
 #[derive(Debug, Clone, Copy)]
@@ -82,31 +84,26 @@ pub(crate) const MAX_TOL: f64 = 1.0;
 /// positive box budget. Errors name the quantity (`tol`, `max_boxes`, `max_radius`); the
 /// front ends name their own flag.
 pub(crate) fn check_search(tol: f64, max_radius: Option<f64>, max_boxes: usize) -> Result<()> {
-    if !(tol.is_finite() && tol > 0.0) {
-        return Err(Error::argument(
-            "tol",
-            format!("expected a positive tolerance in metres, found {tol}"),
-        ));
-    }
-    if !(MIN_TOL..=MAX_TOL).contains(&tol) {
-        return Err(Error::argument(
-            "tol",
-            format!("expected a positive tolerance in metres between {MIN_TOL:e} (below it, rounding in double precision cannot reach it) and {MAX_TOL} m, found {tol:e}"),
-        ));
-    }
-    if max_boxes == 0 {
-        return Err(Error::argument(
-            "max_boxes",
-            "expected a positive number of boxes, found 0",
-        ));
-    }
+    check_argument(
+        tol.is_finite() && tol > 0.0,
+        "tol",
+        "a positive tolerance in metres",
+        tol,
+    )?;
+    check_argument(
+        (MIN_TOL..=MAX_TOL).contains(&tol),
+        "tol",
+        &format!("a positive tolerance in metres between {MIN_TOL:e} (below it, rounding in double precision cannot reach it) and {MAX_TOL} m"),
+        format!("{tol:e}"),
+    )?;
+    check_boxes(max_boxes)?;
     if let Some(r) = max_radius {
-        if !(r.is_finite() && r > 0.0) {
-            return Err(Error::argument(
-                "max_radius",
-                format!("expected a positive radius in metres, found {r}"),
-            ));
-        }
+        check_argument(
+            r.is_finite() && r > 0.0,
+            "max_radius",
+            "a positive radius in metres",
+            r,
+        )?;
     }
     Ok(())
 }
@@ -599,14 +596,10 @@ pub(crate) fn reach_from(t: CcTensions, results: Vec<ConditionReach>) -> CcReach
         }
     }
     let certified = conditions.iter().all(|c| c.certified);
-    let reason = if certified {
-        None
-    } else {
-        conditions
-            .iter()
-            .find(|c| !c.certified)
-            .and_then(|c| c.reason.clone())
-    };
+    let reason = first_reason(
+        certified,
+        conditions.iter().map(|c| (c.certified, &c.reason)),
+    );
     CcReach {
         cables: t.cables,
         status: t.status,
@@ -617,6 +610,18 @@ pub(crate) fn reach_from(t: CcTensions, results: Vec<ConditionReach>) -> CcReach
         certified,
         reason,
     }
+}
+
+/// Why an index is not certified (`None` when it is): the reason of the first condition
+/// that is not, of `conditions` given as `(certified, reason)`.
+pub(crate) fn first_reason<'a>(
+    certified: bool,
+    mut conditions: impl Iterator<Item = (bool, &'a Option<String>)>,
+) -> Option<String> {
+    if certified {
+        return None;
+    }
+    conditions.find(|c| !c.0).and_then(|c| c.1.clone())
 }
 
 /// Criterion 1 for one CC at a pose (any status; distances only when valid).

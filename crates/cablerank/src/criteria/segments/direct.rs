@@ -89,33 +89,33 @@ pub(super) fn det_sign(a: &[[Interval; 6]; 6]) -> Option<i8> {
     }
     // B = X_L (P A) X_U with intervals.
     let pa: [[Interval; N]; N] = std::array::from_fn(|i| a[perm[i]]);
-    let mut la = [[pt(0.0); N]; N];
-    for i in 0..N {
-        for j in 0..N {
-            let mut s = pt(0.0);
-            for k in 0..=i {
-                if xl[i][k] != 0.0 {
-                    s += pt(xl[i][k]) * pa[k][j];
-                }
-            }
-            la[i][j] = s;
-        }
-    }
-    let mut b = [[pt(0.0); N]; N];
-    for i in 0..N {
-        for j in 0..N {
-            let mut s = pt(0.0);
-            for k in 0..=j {
-                if xu[k][j] != 0.0 {
-                    s += la[i][k] * pt(xu[k][j]);
-                }
-            }
-            b[i][j] = s;
-        }
-    }
+    // The triangular factors: the terms of their zero entries are skipped.
+    let la = triangular_product(
+        |i, _| i,
+        |i, j, k| (xl[i][k] != 0.0).then(|| pt(xl[i][k]) * pa[k][j]),
+    );
+    let b = triangular_product(
+        |_, j| j,
+        |i, j, k| (xu[k][j] != 0.0).then(|| la[i][k] * pt(xu[k][j])),
+    );
     gauss_solve(b, [pt(0.0); N])
         .ok()
         .map(|(_, s)| s * sign_p * sign_u)
+}
+
+/// The matrix of entries `sum_{k <= last(i, j)} term(i, j, k)`, summed in order of `k`
+/// (the terms `None` left out).
+fn triangular_product(
+    last: impl Fn(usize, usize) -> usize,
+    term: impl Fn(usize, usize, usize) -> Option<Interval>,
+) -> [[Interval; 6]; 6] {
+    std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            (0..=last(i, j))
+                .filter_map(|k| term(i, j, k))
+                .fold(pt(0.0), |s, t| s + t)
+        })
+    })
 }
 
 /// What the direct determinants need: per cable `R B_i` and `A_i`, and the gravity wrench.

@@ -65,7 +65,7 @@ pub(super) use enclose::{enclose, enclose_on_box, Probe};
 pub(super) use frame::{check_frame, FrameQuery};
 
 use super::limits_path::cc_functions;
-use crate::error::{Error, Result, Source};
+use crate::error::{check_argument, check_boxes, Error, Result, Source};
 use crate::interval::{pt, Interval};
 use crate::path::Path;
 use crate::robot::Robot;
@@ -98,36 +98,25 @@ impl Default for SegmentOptions {
 
 impl SegmentOptions {
     fn check(&self) -> Result<()> {
-        if !(self.tol.is_finite() && self.tol > 0.0) {
-            return Err(Error::argument(
-                "tol",
-                format!(
-                    "expected a positive tolerance on the parameter t, found {}",
-                    self.tol
-                ),
-            ));
-        }
-        if self.max_boxes == 0 {
-            return Err(Error::argument(
-                "max_boxes",
-                "expected a positive number of boxes, found 0",
-            ));
-        }
-        if !(1e-15..=1.0).contains(&self.tol) {
-            return Err(Error::argument(
-                "tol",
-                format!(
-                    "expected a positive tolerance on the parameter t between 1e-15 and 1, found {:e}",
-                    self.tol
-                ),
-            ));
-        }
-        if self.time_limit.is_some_and(|d| d.is_zero()) {
-            return Err(Error::argument(
-                "time_limit",
-                "expected a positive time limit in seconds, found 0",
-            ));
-        }
+        check_argument(
+            self.tol.is_finite() && self.tol > 0.0,
+            "tol",
+            "a positive tolerance on the parameter t",
+            self.tol,
+        )?;
+        check_boxes(self.max_boxes)?;
+        check_argument(
+            (1e-15..=1.0).contains(&self.tol),
+            "tol",
+            "a positive tolerance on the parameter t between 1e-15 and 1",
+            format!("{:e}", self.tol),
+        )?;
+        check_argument(
+            !self.time_limit.is_some_and(|d| d.is_zero()),
+            "time_limit",
+            "a positive time limit in seconds",
+            0,
+        )?;
         Ok(())
     }
 }
@@ -537,13 +526,8 @@ mod tests {
     /// (`C_66` the leading 5x5 minor), far below what plain elimination resolves.
     #[test]
     fn det_sign_is_right_next_to_the_singular_set() {
-        let mut seed = 12345u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((seed >> 33) % 19) as i64 - 9
-        };
+        let mut next = crate::solve::lcg(12345);
+        let mut rnd = || ((next() >> 33) % 19) as i64 - 9;
         let (mut rescued, mut cases, mut proven) = (0, 0, 0);
         for _ in 0..200 {
             let u: Vec<Vec<i64>> = (0..6).map(|_| (0..5).map(|_| rnd()).collect()).collect();

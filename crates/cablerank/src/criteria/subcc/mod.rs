@@ -58,7 +58,7 @@ pub use radius::{safe_radius, SafeRadius};
 use search::{prune, solve_subset, subsets};
 use system::{CcGeometry, Statics};
 
-use crate::error::{Error, Result, Source};
+use crate::error::{check_argument, check_boxes, Error, Result, Source};
 use crate::interval::{IBox, Interval};
 use crate::robot::Robot;
 use crate::solve::solver::SolveStatus;
@@ -94,31 +94,19 @@ impl Default for SubccOptions {
 
 impl SubccOptions {
     fn check(&self) -> Result<()> {
-        if !(self.radius.is_finite() && self.radius >= 0.0) {
-            return Err(Error::argument(
-                "radius",
-                format!(
-                    "expected a non-negative radius in metres, found {}",
-                    self.radius
-                ),
-            ));
-        }
-        if !(self.max_rotation.is_finite() && self.max_rotation >= 0.0 && self.max_rotation < 3.0) {
-            return Err(Error::argument(
-                "max_rotation",
-                format!(
-                    "expected an angle in radians in [0, 3), found {}",
-                    self.max_rotation
-                ),
-            ));
-        }
-        if self.max_boxes == 0 {
-            return Err(Error::argument(
-                "max_boxes",
-                "expected a positive number of boxes, found 0",
-            ));
-        }
-        Ok(())
+        check_argument(
+            self.radius.is_finite() && self.radius >= 0.0,
+            "radius",
+            "a non-negative radius in metres",
+            self.radius,
+        )?;
+        check_argument(
+            self.max_rotation.is_finite() && self.max_rotation >= 0.0 && self.max_rotation < 3.0,
+            "max_rotation",
+            "an angle in radians in [0, 3)",
+            self.max_rotation,
+        )?;
+        check_boxes(self.max_boxes)
     }
 }
 

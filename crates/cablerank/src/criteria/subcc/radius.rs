@@ -3,7 +3,7 @@
 //! May depend on: `error`, `solve`, `robot`, `statics`.
 
 use super::{subcc, CcSubcc, SubccOptions, Verdict};
-use crate::error::{Error, Result};
+use crate::error::{check_argument, Result};
 use crate::robot::Robot;
 use crate::solve::monotone::{threshold, MonotoneOptions, Proven};
 use crate::statics::Pose;
@@ -39,18 +39,18 @@ pub fn safe_radius(
     cap: f64,
     tol: f64,
 ) -> Result<SafeRadius> {
-    if !(cap.is_finite() && cap > 0.0) {
-        return Err(Error::argument(
-            "safe_radius_cap",
-            format!("expected a positive radius in metres, found {cap}"),
-        ));
-    }
-    if !(tol.is_finite() && tol > 0.0) {
-        return Err(Error::argument(
-            "safe_radius_tol",
-            format!("expected a positive tolerance in metres, found {tol}"),
-        ));
-    }
+    check_argument(
+        cap.is_finite() && cap > 0.0,
+        "safe_radius_cap",
+        "a positive radius in metres",
+        cap,
+    )?;
+    check_argument(
+        tol.is_finite() && tol > 0.0,
+        "safe_radius_tol",
+        "a positive tolerance in metres",
+        tol,
+    )?;
     let run = |r: f64| -> Result<CcSubcc> {
         subcc(robot, pose, cables, &SubccOptions { radius: r, ..*opts })
     };

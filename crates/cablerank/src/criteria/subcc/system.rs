@@ -11,7 +11,7 @@ use crate::interval::{
 };
 use crate::robot::Robot;
 use crate::solve::expr::{Builder, Expr, System};
-use crate::statics::{pose_geometry, Pose};
+use crate::statics::{balance_exprs, pose_geometry, Pose};
 
 /// What is fixed for a CC at its nominal pose (cables in the CC's order).
 #[derive(Debug, Clone)]
@@ -256,26 +256,9 @@ impl CcGeometry {
             eqs.push(len2[j]);
         }
         let t: Vec<Expr> = (6..n).map(|i| b.var(i)).collect();
-        // force balance
-        for i in 0..3 {
-            let terms: Vec<Expr> = kept
-                .iter()
-                .zip(&t)
-                .map(|(&j, &tj)| b.mul(tj, p[j][i]))
-                .collect();
-            let s = b.sum(&terms);
-            eqs.push(b.sub(s, f[i]));
-        }
-        // moment balance about C: sum t_j q_j x e_j = (R(g) R G) x f
-        for i in 0..3 {
-            let terms: Vec<Expr> = kept
-                .iter()
-                .zip(&t)
-                .map(|(&j, &tj)| b.mul(tj, m[j][i]))
-                .collect();
-            let s = b.sum(&terms);
-            eqs.push(b.sub(s, mf[i]));
-        }
+        // force balance, then the moment balance about C: sum t_j q_j x e_j = (R(g) R G) x f
+        eqs.extend(balance_exprs(&mut b, &kept, &t, &p, f));
+        eqs.extend(balance_exprs(&mut b, &kept, &t, &m, mf));
         // slack cables
         for j in 0..6 {
             if mask & (1 << j) == 0 {

@@ -44,7 +44,7 @@ mod tests;
 mod verdict;
 mod witness;
 
-use crate::error::{Error, Result};
+use crate::error::{check_argument, Error, Result};
 use crate::interval::{norm3, pt, pt3, Interval};
 use crate::robot::Robot;
 use crate::statics::{check_cc, pose_geometry, Pose, Rotation, Status};
@@ -253,52 +253,42 @@ pub type NominalFn<'a> = dyn Fn(Interval) -> Result<([Interval; 3], [Interval; 3
 
 fn check_bounds(b: &Bounds, opt: &UncertainOptions) -> Result<()> {
     for (name, v) in [("dA", b.anchor), ("dB", b.attachment), ("drho", b.length)] {
-        if !(v.is_finite() && v >= 0.0) {
-            return Err(Error::argument(
-                name,
-                format!("expected a bound in metres, finite and >= 0, found {v}"),
-            ));
-        }
+        check_argument(
+            v.is_finite() && v >= 0.0,
+            name,
+            "a bound in metres, finite and >= 0",
+            v,
+        )?;
     }
-    if !(opt.ball.is_finite() && opt.ball > 0.0) {
-        return Err(Error::argument(
-            "ball",
-            format!(
-                "expected a radius in metres, finite and > 0, found {}",
-                opt.ball
-            ),
-        ));
-    }
+    check_argument(
+        opt.ball.is_finite() && opt.ball > 0.0,
+        "ball",
+        "a radius in metres, finite and > 0",
+        opt.ball,
+    )?;
     if let Some(r) = opt.ball_rotation {
-        if !(r.is_finite() && r > 0.0 && r < 0.5) {
-            return Err(Error::argument(
-                "ball_rotation",
-                format!("expected an angle bound in (0, 0.5) radians, found {r}"),
-            ));
-        }
+        check_argument(
+            r.is_finite() && r > 0.0 && r < 0.5,
+            "ball_rotation",
+            "an angle bound in (0, 0.5) radians",
+            r,
+        )?;
     }
-    if !(opt.slack_margin.is_finite() && opt.slack_margin >= 0.0) {
-        return Err(Error::argument(
-            "slack_margin",
-            format!(
-                "expected a length in metres, finite and >= 0, found {}",
-                opt.slack_margin
-            ),
-        ));
-    }
+    check_argument(
+        opt.slack_margin.is_finite() && opt.slack_margin >= 0.0,
+        "slack_margin",
+        "a length in metres, finite and >= 0",
+        opt.slack_margin,
+    )?;
     if opt.max_boxes == 0 {
         return Err(Error::argument("max_boxes", "expected at least 1 box"));
     }
-    if !(opt.scale_tol.is_finite() && opt.scale_tol > 0.0 && opt.scale_tol < 1.0) {
-        return Err(Error::argument(
-            "scale_tol",
-            format!(
-                "expected a relative precision in (0, 1), found {}",
-                opt.scale_tol
-            ),
-        ));
-    }
-    Ok(())
+    check_argument(
+        opt.scale_tol.is_finite() && opt.scale_tol > 0.0 && opt.scale_tol < 1.0,
+        "scale_tol",
+        "a relative precision in (0, 1)",
+        opt.scale_tol,
+    )
 }
 
 /// The model of a CC for given bounds; `t` is the path parameter range (`[0, 0]` at a pose).

@@ -4,7 +4,7 @@
 
 use super::NominalFn;
 use crate::error::Result;
-use crate::interval::{cross3, dot3, float_inverse, norm3, pt, pt3, IVec3, Interval};
+use crate::interval::{cross3, dot3, float_inverse, mid_rows, norm3, pt, pt3, IVec3, Interval};
 
 /// Number of unknowns: position offset (3), rotation offset (3), scaled tensions (6).
 pub(super) const NZ: usize = 12;
@@ -404,10 +404,7 @@ impl<'a> Model<'a> {
             let g = self.geo(&zi, p).ok()?;
             let h = self.residual(&g, &zi, p);
             let jz = self.jac_z(&g, &zi, p);
-            let m: Vec<Vec<f64>> = jz
-                .iter()
-                .map(|r| r.iter().map(|x| x.mid()).collect())
-                .collect();
+            let m = mid_rows(&jz);
             let y = float_inverse(&m)?;
             let hm = mids(&h);
             let mut step = 0.0f64;

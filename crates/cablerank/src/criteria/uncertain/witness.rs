@@ -3,7 +3,7 @@
 
 use super::model::*;
 use super::{PoseEscape, UncertainWitness};
-use crate::interval::{float_inverse, norm3, pt, pt3, Interval};
+use crate::interval::{float_inverse, mid_rows, norm3, pt, pt3, Interval};
 
 impl<'a> Model<'a> {
     /// A witness for tension `i` in the real parameter box `p`: candidates chosen by the
@@ -94,10 +94,7 @@ impl<'a> Model<'a> {
         let zti = points(zt);
         let g = self.geo(&zti, p).ok()?;
         let jz = self.jac_z(&g, &zti, p);
-        let m: Vec<Vec<f64>> = jz
-            .iter()
-            .map(|r| r.iter().map(|x| x.mid()).collect())
-            .collect();
+        let m = mid_rows(&jz);
         let y = float_inverse(&m)?;
         let jp = self.jac_p(&g, &zti);
         Some(

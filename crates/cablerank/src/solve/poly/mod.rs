@@ -368,6 +368,16 @@ mod tests {
     }
 }
 
+/// The quartic of coefficients `coef(n)` in graded order (test input).
+#[cfg(test)]
+fn quartic(coef: impl Fn(usize) -> f64) -> Poly3 {
+    let mut p = Poly3::zero(4);
+    for (n, c) in p.c.iter_mut().enumerate() {
+        *c = pt(coef(n));
+    }
+    p
+}
+
 /// Direct floating-point evaluation of a polynomial from its monomials (test reference).
 #[cfg(test)]
 fn direct(p: &Poly3, x: [f64; 3]) -> f64 {
@@ -523,10 +533,7 @@ mod float_tests {
 
     #[test]
     fn float_poly_matches_the_reference_evaluations() {
-        let mut p = Poly3::zero(4);
-        for (n, c) in p.c.iter_mut().enumerate() {
-            *c = pt(((n * 13 % 7) as f64 - 3.0) * 0.5);
-        }
+        let p = quartic(|n| ((n * 13 % 7) as f64 - 3.0) * 0.5);
         let f = FloatPoly::new(&p);
         let x = [0.3, -1.2, 0.7];
         let (v, g, h) = f.eval_all(x);

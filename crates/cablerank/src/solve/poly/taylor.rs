@@ -433,11 +433,14 @@ mod taylor_tests {
     #[test]
     fn taylor_form_encloses_a_quartic_with_its_remainder() {
         // a quartic with a small quartic part
-        let mut p = Poly3::zero(4);
-        for (n, c) in p.c.iter_mut().enumerate() {
+        let p = quartic(|n| {
             let v = ((n * 37 % 11) as f64 - 5.0) / 3.0;
-            *c = pt(if n >= num_monomials(3) { v * 1e-3 } else { v });
-        }
+            if n >= num_monomials(3) {
+                v * 1e-3
+            } else {
+                v
+            }
+        });
         let tf = TaylorForm::new(&p);
         let m = [0.4, -0.3, 0.9];
         let r = [0.01, 0.02, 0.005];

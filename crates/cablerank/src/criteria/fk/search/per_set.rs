@@ -3,6 +3,7 @@
 //! tension contractor ([`TensionContractor`]) before its Krawczyk proofs.
 
 use super::*;
+use crate::interval::mid_rows;
 
 /// The equilibrium of a taut set is linear in the tensions: `W(x) t = F(x)` (`W` the
 /// `6 x k` wrench columns, `F` gravity's wrench). On a box, with `W` and `F` enclosed over
@@ -42,10 +43,7 @@ impl Contractor for TensionContractor<'_> {
         {
             return Outcome::Nonempty;
         }
-        let m: Vec<Vec<f64>> = w
-            .iter()
-            .map(|c| c.iter().map(|x| x.mid()).collect())
-            .collect();
+        let m = mid_rows(&w);
         let g: Vec<Vec<f64>> = (0..k)
             .map(|a| {
                 (0..k)
