@@ -19,6 +19,28 @@
 //!
 //! The core prints nothing and has no Python; the CLI and the bindings hold no mathematics.
 
+/// An options struct with the default of each field written beside it (`field: T =
+/// default`), and its `Default` from those defaults (Rust has no default field values).
+macro_rules! options {
+    (
+        $(#[$attr:meta])*
+        pub struct $name:ident {
+            $( $(#[$fattr:meta])* pub $field:ident: $ty:ty = $default:expr, )*
+        }
+    ) => {
+        $(#[$attr])*
+        pub struct $name {
+            $( $(#[$fattr])* pub $field: $ty, )*
+        }
+
+        impl Default for $name {
+            fn default() -> Self {
+                $name { $( $field: $default, )* }
+            }
+        }
+    };
+}
+
 pub mod criteria;
 pub mod error;
 pub mod interval;

@@ -34,7 +34,7 @@
 //!
 //! May depend on: `error`, `interval`, `robot`, `statics`, `criteria`, `path`.
 
-use super::path_reach::{path_reach, CcPathReach, PathReachOptions};
+use super::path_reach::{grid_node, path_reach, CcPathReach, PathReachOptions};
 use super::segments::{segments, CcSegments, ValidInterval};
 use super::{reach, Enclosure, ReachOptions};
 use crate::error::{check_argument, Error, Result, Source};
@@ -43,27 +43,18 @@ use crate::path::Path;
 use crate::robot::Robot;
 use crate::statics::{Pose, Rotation, Status};
 
-/// Options of [`plan`].
-#[derive(Debug, Clone, Copy)]
-pub struct PlanOptions {
-    /// Grid steps along the path (default 64).
-    pub grid: usize,
-    /// Added to the largest length of every cable outside the CC, m (default 0.05).
-    pub slack_margin: f64,
-    /// Bottlenecks within this much of the best are ties, m (default 1e-6).
-    pub tie_tol: f64,
-    /// Options of the certified index of each portion.
-    pub reach: PathReachOptions,
-}
-
-impl Default for PlanOptions {
-    fn default() -> Self {
-        PlanOptions {
-            grid: 64,
-            slack_margin: 0.05,
-            tie_tol: 1e-6,
-            reach: PathReachOptions::default(),
-        }
+options! {
+    /// Options of [`plan`].
+    #[derive(Debug, Clone, Copy)]
+    pub struct PlanOptions {
+        /// Grid steps along the path (default 64).
+        pub grid: usize = 64,
+        /// Added to the largest length of every cable outside the CC, m (default 0.05).
+        pub slack_margin: f64 = 0.05,
+        /// Bottlenecks within this much of the best are ties, m (default 1e-6).
+        pub tie_tol: f64 = 1e-6,
+        /// Options of the certified index of each portion.
+        pub reach: PathReachOptions = PathReachOptions::default(),
     }
 }
 
@@ -114,16 +105,7 @@ fn strictly_inside(intervals: &[ValidInterval], a: f64, b: f64, t0: f64, t1: f64
 fn max_length(path: &Path, rb: &[Interval; 3], anchor: [f64; 3], a: f64, b: f64, n: usize) -> f64 {
     let mut m = 0.0f64;
     for k in 0..n {
-        let lo = if k == 0 {
-            a
-        } else {
-            a + (b - a) * k as f64 / n as f64
-        };
-        let hi = if k + 1 == n {
-            b
-        } else {
-            a + (b - a) * (k + 1) as f64 / n as f64
-        };
+        let (lo, hi) = (grid_node(a, b, k, n), grid_node(a, b, k + 1, n));
         let (c, _) = path.enclose_value(iv(lo.min(hi), hi.max(lo)));
         let d = (0..3).fold(pt(0.0), |s, l| s + (c[l] + rb[l] - pt(anchor[l])).sqr());
         m = m.max(d.sqrt().sup());
@@ -159,15 +141,7 @@ pub fn plan(robot: &Robot, path: &Path, rotation: &Rotation, opt: &PlanOptions) 
     let (t0, t1) = path.range();
     let seg = segments(robot, path, rotation, &opt.reach.segments)?;
     let n = opt.grid;
-    let grid: Vec<f64> = (0..=n)
-        .map(|j| {
-            if j == n {
-                t1
-            } else {
-                t0 + (t1 - t0) * j as f64 / n as f64
-            }
-        })
-        .collect();
+    let grid: Vec<f64> = (0..=n).map(|j| grid_node(t0, t1, j, n)).collect();
     let ccs: Vec<&CcSegments> = seg
         .configurations
         .iter()

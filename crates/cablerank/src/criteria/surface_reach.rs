@@ -67,28 +67,19 @@ impl Carrier<2> for Surface {
     }
 }
 
-/// Options of [`surface_reach`] and [`surface_rank`].
-#[derive(Debug, Clone, Copy)]
-pub struct SurfaceReachOptions {
-    /// Absolute width of the index enclosure, m (default 1e-9).
-    pub tol: f64,
-    /// Search radius around the surface, m; `None` for the SPEC default (diagonal of the
-    /// anchors' box).
-    pub max_radius: Option<f64>,
-    /// Box budget per condition (default 400000).
-    pub max_boxes: usize,
-    /// Box budget of the validity check of each CC (default 200000).
-    pub validity_boxes: usize,
-}
-
-impl Default for SurfaceReachOptions {
-    fn default() -> Self {
-        SurfaceReachOptions {
-            tol: 1e-9,
-            max_radius: None,
-            max_boxes: 400_000,
-            validity_boxes: 200_000,
-        }
+options! {
+    /// Options of [`surface_reach`] and [`surface_rank`].
+    #[derive(Debug, Clone, Copy)]
+    pub struct SurfaceReachOptions {
+        /// Absolute width of the index enclosure, m (default 1e-9).
+        pub tol: f64 = 1e-9,
+        /// Search radius around the surface, m; `None` for the SPEC default (diagonal of the
+        /// anchors' box).
+        pub max_radius: Option<f64> = None,
+        /// Box budget per condition (default 400000).
+        pub max_boxes: usize = 400_000,
+        /// Box budget of the validity check of each CC (default 200000).
+        pub validity_boxes: usize = 200_000,
     }
 }
 

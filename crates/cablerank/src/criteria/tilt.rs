@@ -39,33 +39,22 @@ use super::reach::{
     condition_distances_capped, condition_fields, Enclosure, ReachOptions, Witness,
 };
 
-/// Options of the tilt criteria.
-#[derive(Debug, Clone, Copy)]
-pub struct TiltOptions {
-    /// Absolute width of the `r(theta)` enclosure, m (default 1e-6).
-    pub tol: f64,
-    /// Absolute width of the rotation index enclosure, rad (default 1e-4).
-    pub rotation_tol: f64,
-    /// Search radius `R_max`, m; `None` for the SPEC default.
-    pub max_radius: Option<f64>,
-    /// Budget of boxes of positions and orientations of `r(theta)` (default 5000).
-    pub max_orientation_boxes: usize,
-    /// Budget of position boxes per condition and orientation box (default 300).
-    pub max_boxes: usize,
-    /// Budget of orientation boxes of the rotation index (default 50000).
-    pub max_rotation_boxes: usize,
-}
-
-impl Default for TiltOptions {
-    fn default() -> Self {
-        TiltOptions {
-            tol: 1e-6,
-            rotation_tol: 1e-4,
-            max_radius: None,
-            max_orientation_boxes: 5_000,
-            max_boxes: 300,
-            max_rotation_boxes: 50_000,
-        }
+options! {
+    /// Options of the tilt criteria.
+    #[derive(Debug, Clone, Copy)]
+    pub struct TiltOptions {
+        /// Absolute width of the `r(theta)` enclosure, m (default 1e-6).
+        pub tol: f64 = 1e-6,
+        /// Absolute width of the rotation index enclosure, rad (default 1e-4).
+        pub rotation_tol: f64 = 1e-4,
+        /// Search radius `R_max`, m; `None` for the SPEC default.
+        pub max_radius: Option<f64> = None,
+        /// Budget of boxes of positions and orientations of `r(theta)` (default 5000).
+        pub max_orientation_boxes: usize = 5_000,
+        /// Budget of position boxes per condition and orientation box (default 300).
+        pub max_boxes: usize = 300,
+        /// Budget of orientation boxes of the rotation index (default 50000).
+        pub max_rotation_boxes: usize = 50_000,
     }
 }
 
@@ -199,13 +188,10 @@ pub fn tilt_reach(
         index: Enclosure { lo: 0.0, hi: None },
         witness: None,
         certified: false,
-        reason: None,
+        reason: t.not_valid(),
         orientation_boxes: 0,
     };
-    if t.status != Status::Valid {
-        out.reason = t
-            .reason
-            .or_else(|| Some("the configuration is not valid at the pose".into()));
+    if out.reason.is_some() {
         return Ok(out);
     }
     let r0 = pose.rotation.matrix();
@@ -722,13 +708,10 @@ pub fn rotation_index(
         index: Enclosure { lo: 0.0, hi: None },
         witness: None,
         certified: false,
-        reason: None,
+        reason: t.not_valid(),
         boxes: 0,
     };
-    if t.status != Status::Valid {
-        out.reason = t
-            .reason
-            .or_else(|| Some("the configuration is not valid at the pose".into()));
+    if out.reason.is_some() {
         return Ok(out);
     }
     let qcap = half_tan(cap_angle).sup();

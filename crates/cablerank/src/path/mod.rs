@@ -55,12 +55,7 @@ pub enum Plane {
 #[derive(Debug, Clone)]
 enum Shape {
     Expression(Expr),
-    Arc {
-        centre: [f64; 3],
-        radius: f64,
-        e1: [f64; 3],
-        e2: [f64; 3],
-    },
+    Arc(Circle),
     /// Piecewise polynomial: on `[breaks[k], breaks[k+1]]`, `c = sum_j coef[k][l][j] u^j`
     /// with `u = t - breaks[k]`.
     Pieces {
@@ -78,6 +73,73 @@ pub struct Path {
     t0: f64,
     t1: f64,
     description: String,
+}
+
+/// A circle `centre + radius (cos a e1 + sin a e2)` in the plane of the orthonormal `e1`,
+/// `e2`: an arc's path, a disk's rim.
+#[derive(Debug, Clone)]
+pub(crate) struct Circle {
+    pub(crate) centre: [f64; 3],
+    pub(crate) radius: f64,
+    e1: [f64; 3],
+    e2: [f64; 3],
+}
+
+impl Circle {
+    /// The circle of `centre` and `radius` (m, see [`Circle::check`]) in `plane`.
+    pub(crate) fn new(centre: [f64; 3], radius: f64, plane: Plane) -> Result<Circle> {
+        let (e1, e2) = plane_frame(plane)?;
+        Ok(Circle {
+            centre,
+            radius,
+            e1,
+            e2,
+        })
+    }
+
+    /// Refuse a centre or radius that is not finite, or a radius not positive.
+    pub(crate) fn check(name: &str, centre: &[f64; 3], radius: f64) -> Result<()> {
+        check_point(name, centre)?;
+        if !(radius.is_finite() && radius > 0.0) {
+            return Err(Error::argument(
+                name,
+                format!("expected a positive radius in metres, found {radius}"),
+            ));
+        }
+        Ok(())
+    }
+
+    /// `"{kind} of centre .. and radius .. m, {plane}"`.
+    pub(crate) fn describe(&self, kind: &str, plane: Plane) -> String {
+        format!(
+            "{kind} of centre {} and radius {} m, {}",
+            fmt_point(&self.centre),
+            self.radius,
+            plane_name(plane)
+        )
+    }
+
+    /// `centre + rho (cos a e1 + sin a e2)` in floating point.
+    pub(crate) fn point_f64(&self, rho: f64, a: f64) -> [f64; 3] {
+        let (s, c) = a.sin_cos();
+        std::array::from_fn(|k| self.centre[k] + rho * (c * self.e1[k] + s * self.e2[k]))
+    }
+
+    /// Enclosures of the radial unit vector `cos A e1 + sin A e2` and of its derivative
+    /// `-sin A e1 + cos A e2`.
+    pub(crate) fn radial(&self, a: Interval) -> ([Interval; 3], [Interval; 3]) {
+        let (s, c) = (a.sin(), a.cos());
+        let (e1, e2) = (self.e1, self.e2);
+        (
+            std::array::from_fn(|k| c * pt(e1[k]) + s * pt(e2[k])),
+            std::array::from_fn(|k| s * pt(-e1[k]) + c * pt(e2[k])),
+        )
+    }
+
+    /// Enclosure of `centre + rho u` for the vector `u`.
+    pub(crate) fn at(&self, rho: Interval, u: &[Interval; 3]) -> [Interval; 3] {
+        std::array::from_fn(|k| pt(self.centre[k]) + rho * u[k])
+    }
 }
 
 pub(crate) fn check_point(name: &str, p: &[f64; 3]) -> Result<()> {
@@ -148,28 +210,12 @@ impl Path {
 
     /// The arc `centre + radius (cos t e1 + sin t e2)`, `t in [t0, t1]` (radians), in `plane`.
     pub fn arc(centre: [f64; 3], radius: f64, plane: Plane, t0: f64, t1: f64) -> Result<Path> {
-        check_point("circle", &centre)?;
-        if !(radius.is_finite() && radius > 0.0) {
-            return Err(Error::argument(
-                "circle",
-                format!("expected a positive radius in metres, found {radius}"),
-            ));
-        }
+        Circle::check("circle", &centre, radius)?;
         check_range("t", t0, t1)?;
-        let (e1, e2) = plane_frame(plane)?;
-        let description = format!(
-            "arc of centre {} and radius {} m, {}",
-            fmt_point(&centre),
-            radius,
-            plane_name(plane)
-        );
+        let circle = Circle::new(centre, radius, plane)?;
+        let description = circle.describe("arc", plane);
         Ok(Path {
-            shape: Shape::Arc {
-                centre,
-                radius,
-                e1,
-                e2,
-            },
+            shape: Shape::Arc(circle),
             t0,
             t1,
             description,
@@ -333,15 +379,7 @@ impl Path {
                 let v = e.eval_f64(&[t]);
                 [v[0], v[1], v[2]]
             }
-            Shape::Arc {
-                centre,
-                radius,
-                e1,
-                e2,
-            } => {
-                let (s, c) = t.sin_cos();
-                std::array::from_fn(|k| centre[k] + radius * (c * e1[k] + s * e2[k]))
-            }
+            Shape::Arc(circle) => circle.point_f64(circle.radius, t),
             Shape::Pieces { breaks, coef, .. } => {
                 let k = piece_of(breaks, t);
                 let u = t - breaks[k];
@@ -362,17 +400,12 @@ impl Path {
                     domain: ev.domain,
                 }
             }
-            Shape::Arc {
-                centre,
-                radius,
-                e1,
-                e2,
-            } => {
-                let (s, c) = (t.sin(), t.cos());
-                let r = pt(*radius);
+            Shape::Arc(circle) => {
+                let (radial, tangent) = circle.radial(t);
+                let r = pt(circle.radius);
                 PathEnclosure {
-                    c: std::array::from_fn(|k| pt(centre[k]) + r * (c * pt(e1[k]) + s * pt(e2[k]))),
-                    dc: std::array::from_fn(|k| r * (s * pt(-e1[k]) + c * pt(e2[k]))),
+                    c: circle.at(r, &radial),
+                    dc: tangent.map(|x| r * x),
                     domain: Domain::Defined,
                 }
             }
@@ -422,18 +455,9 @@ impl Path {
                 let ev = e.eval(&[t]);
                 ([ev.values[0], ev.values[1], ev.values[2]], ev.domain)
             }
-            Shape::Arc {
-                centre,
-                radius,
-                e1,
-                e2,
-            } => {
-                let (s, c) = (t.sin(), t.cos());
-                let r = pt(*radius);
-                (
-                    std::array::from_fn(|k| pt(centre[k]) + r * (c * pt(e1[k]) + s * pt(e2[k]))),
-                    Domain::Defined,
-                )
+            Shape::Arc(circle) => {
+                let (radial, _) = circle.radial(t);
+                (circle.at(pt(circle.radius), &radial), Domain::Defined)
             }
             Shape::Pieces { .. } => {
                 let e = self.enclose(t);
@@ -553,6 +577,25 @@ pub fn parse_points(text: &str, option: &str) -> Result<Vec<[f64; 3]>> {
     Ok(out)
 }
 
+/// Assert that `e` holds `x` up to `tol` (`what` says where, in the message) (test).
+#[cfg(test)]
+fn assert_within(e: Interval, x: f64, tol: f64, what: &dyn Fn() -> String) {
+    assert!(
+        e.inf() - tol <= x && x <= e.sup() + tol,
+        "{}: {e:?} {x}",
+        what()
+    );
+}
+
+/// The waypoints of the tests of polylines and splines.
+#[cfg(test)]
+const WAYPOINTS: [[f64; 3]; 4] = [
+    [0.0, 0.0, 1.0],
+    [1.0, 0.0, 1.0],
+    [1.0, 1.0, 2.0],
+    [0.5, 0.5, 1.5],
+];
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -572,20 +615,10 @@ mod tests {
                     let (cp, cm) = (p.point_f64((t + h).min(t1)), p.point_f64((t - h).max(t0)));
                     let span = (t + h).min(t1) - (t - h).max(t0);
                     for l in 0..3 {
-                        assert!(
-                            e.c[l].inf() - 1e-12 <= c[l] && c[l] <= e.c[l].sup() + 1e-12,
-                            "{} at {t}: {:?} {}",
-                            p.description(),
-                            e.c[l],
-                            c[l]
-                        );
+                        let at = || format!("{} at {t}", p.description());
+                        assert_within(e.c[l], c[l], 1e-12, &at);
                         let fd = (cp[l] - cm[l]) / span;
-                        assert!(
-                            e.dc[l].inf() - 1e-5 <= fd && fd <= e.dc[l].sup() + 1e-5,
-                            "{}' at {t}: {:?} {fd}",
-                            p.description(),
-                            e.dc[l]
-                        );
+                        assert_within(e.dc[l], fd, 1e-5, &|| format!("{}'", at()));
                     }
                 }
             }
@@ -608,34 +641,13 @@ mod tests {
         );
         check_enclosures(&Path::arc([0.0, 0.5, 2.0], 0.3, Plane::ZX, 0.0, 1.0).unwrap());
         check_enclosures(&Path::segment([0.0, 0.0, 1.0], [1.0, 2.0, 2.0]).unwrap());
-        check_enclosures(
-            &Path::polyline(&[
-                [0.0, 0.0, 1.0],
-                [1.0, 0.0, 1.0],
-                [1.0, 1.0, 2.0],
-                [0.5, 0.5, 1.5],
-            ])
-            .unwrap(),
-        );
-        check_enclosures(
-            &Path::catmull_rom(&[
-                [0.0, 0.0, 1.0],
-                [1.0, 0.0, 1.0],
-                [1.0, 1.0, 2.0],
-                [0.5, 0.5, 1.5],
-            ])
-            .unwrap(),
-        );
+        check_enclosures(&Path::polyline(&WAYPOINTS).unwrap());
+        check_enclosures(&Path::catmull_rom(&WAYPOINTS).unwrap());
     }
 
     #[test]
     fn shapes_pass_through_their_points() {
-        let pts = [
-            [0.0, 0.0, 1.0],
-            [1.0, 0.0, 1.0],
-            [1.0, 1.0, 2.0],
-            [0.5, 0.5, 1.5],
-        ];
+        let pts = WAYPOINTS;
         let s = Path::catmull_rom(&pts).unwrap();
         for (k, q) in pts.iter().enumerate() {
             let e = s.enclose(pt(k as f64));

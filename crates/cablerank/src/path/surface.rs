@@ -18,7 +18,7 @@
 //!
 //! May depend on: `error`, `interval`, `path` (expressions, planes).
 
-use super::{check_point, fmt_point, plane_frame, plane_name, Domain, Expr, Plane};
+use super::{check_point, fmt_point, Circle, Domain, Expr, Plane};
 use crate::error::{Error, Result};
 use crate::interval::{pt, pt3, IVec3, Interval};
 
@@ -39,13 +39,8 @@ pub struct SurfaceEnclosure {
 #[derive(Debug, Clone)]
 enum Shape {
     Expression(Expr),
-    /// `c = centre + u (cos v e1 + sin v e2)`.
-    Disk {
-        centre: [f64; 3],
-        radius: f64,
-        e1: [f64; 3],
-        e2: [f64; 3],
-    },
+    /// `c = centre + u (cos v e1 + sin v e2)`, the rim of radius `u`.
+    Disk(Circle),
     /// `c = corner + u a + v b` with `a`, `b` the enclosed unit edge vectors.
     Rectangle {
         corner: [f64; 3],
@@ -124,27 +119,11 @@ impl Surface {
     /// the upper end is the double nearest to 2 pi). [`Surface::with_ranges`] makes it an
     /// annulus or a sector.
     pub fn disk(centre: [f64; 3], radius: f64, plane: Plane) -> Result<Surface> {
-        check_point("disk", &centre)?;
-        if !(radius.is_finite() && radius > 0.0) {
-            return Err(Error::argument(
-                "disk",
-                format!("expected a positive radius in metres, found {radius}"),
-            ));
-        }
-        let (e1, e2) = plane_frame(plane)?;
-        let description = format!(
-            "disk of centre {} and radius {} m, {}",
-            fmt_point(&centre),
-            radius,
-            plane_name(plane)
-        );
+        Circle::check("disk", &centre, radius)?;
+        let disk = Circle::new(centre, radius, plane)?;
+        let description = disk.describe("disk", plane);
         Ok(Surface {
-            shape: Shape::Disk {
-                centre,
-                radius,
-                e1,
-                e2,
-            },
+            shape: Shape::Disk(disk),
             u: (0.0, radius),
             v: (0.0, super::FULL_TURN),
             description,
@@ -216,7 +195,7 @@ impl Surface {
         };
         match &self.shape {
             Shape::Expression(_) => {}
-            Shape::Disk { radius, .. } => within("u", u, (0.0, *radius))?,
+            Shape::Disk(disk) => within("u", u, (0.0, disk.radius))?,
             Shape::Rectangle { lengths, .. } => {
                 within("u", u, (0.0, lengths.0))?;
                 within("v", v, (0.0, lengths.1))?;
@@ -244,10 +223,7 @@ impl Surface {
                 let x = e.eval_f64(&[u, v]);
                 [x[0], x[1], x[2]]
             }
-            Shape::Disk { centre, e1, e2, .. } => {
-                let (s, c) = v.sin_cos();
-                std::array::from_fn(|k| centre[k] + u * (c * e1[k] + s * e2[k]))
-            }
+            Shape::Disk(disk) => disk.point_f64(u, v),
             Shape::Rectangle { corner, a, b, .. } => {
                 std::array::from_fn(|k| corner[k] + u * a[k].mid() + v * b[k].mid())
             }
@@ -267,14 +243,13 @@ impl Surface {
                     domain: ev.domain,
                 }
             }
-            Shape::Disk { centre, e1, e2, .. } => {
-                let (s, c) = (v.sin(), v.cos());
+            Shape::Disk(disk) => {
                 // c_u = cos v e1 + sin v e2 (the radial unit vector), c_v = u (-sin v e1 + cos v e2).
-                let radial: IVec3 = std::array::from_fn(|k| c * pt(e1[k]) + s * pt(e2[k]));
+                let (radial, tangent) = disk.radial(v);
                 SurfaceEnclosure {
-                    c: std::array::from_fn(|k| pt(centre[k]) + u * radial[k]),
+                    c: disk.at(u, &radial),
                     du: radial,
-                    dv: std::array::from_fn(|k| u * (s * pt(-e1[k]) + c * pt(e2[k]))),
+                    dv: tangent.map(|x| u * x),
                     domain: Domain::Defined,
                 }
             }
@@ -306,6 +281,7 @@ impl Surface {
 mod tests {
     use super::*;
     use crate::interval::iv;
+    use crate::path::assert_within;
 
     /// Points and finite-difference derivatives at sampled parameters lie in the enclosures
     /// over boxes around them.
@@ -334,24 +310,11 @@ mod tests {
                                 (s.point_f64(u, v + h)[l] - s.point_f64(u, v - h)[l]) / (2.0 * h)
                             })
                             .collect();
+                        let at = |what: &str| format!("{} {what}at ({u}, {v})", s.description());
                         for l in 0..3 {
-                            assert!(
-                                e.c[l].inf() - 1e-12 <= c[l] && c[l] <= e.c[l].sup() + 1e-12,
-                                "{} at ({u}, {v}): {:?} {}",
-                                s.description(),
-                                e.c[l],
-                                c[l]
-                            );
-                            assert!(
-                                e.du[l].inf() - 1e-6 <= du[l] && du[l] <= e.du[l].sup() + 1e-6,
-                                "{} c_u at ({u}, {v})",
-                                s.description()
-                            );
-                            assert!(
-                                e.dv[l].inf() - 1e-6 <= dv[l] && dv[l] <= e.dv[l].sup() + 1e-6,
-                                "{} c_v at ({u}, {v})",
-                                s.description()
-                            );
+                            assert_within(e.c[l], c[l], 1e-12, &|| at(""));
+                            assert_within(e.du[l], du[l], 1e-6, &|| at("c_u "));
+                            assert_within(e.dv[l], dv[l], 1e-6, &|| at("c_v "));
                         }
                     }
                 }

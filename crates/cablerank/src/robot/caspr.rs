@@ -22,8 +22,8 @@
 //! the centre of mass): then it is not needed, and there is no reference pose.
 
 use super::import::{
-    child, drop_unread, elements, fmt_point, line, not_read, parse_xml, read_text, summary,
-    text_numbers, unread, ImportOptions, Parsed,
+    attributes_present, child, drop_unread, elements, fmt_point, line, not_read, parse_xml,
+    read_text, summary, text_numbers, unread, ImportOptions, Parsed,
 };
 use super::Cable;
 use crate::error::{Error, Result, Source};
@@ -400,10 +400,7 @@ fn read_bodies(text: &str, origin: &Source) -> Result<Bodies> {
         "links",
         "a <links> element with one <link_rigid>",
     )?;
-    let display: Vec<&str> = ["display_range", "view_angle"]
-        .into_iter()
-        .filter(|a| links.has_attribute(*a))
-        .collect();
+    let display = attributes_present(links, &["display_range", "view_angle"]);
     if !display.is_empty() {
         dropped.push(format!(
             "display settings of <links> ({})",
@@ -555,10 +552,10 @@ fn read_bodies(text: &str, origin: &Source) -> Result<Bodies> {
                 )),
             }
         }
-        let lim: Vec<&str> = ["q_min", "q_max", "q_dot_initial", "q_ddot_initial"]
-            .into_iter()
-            .filter(|a| joint.has_attribute(*a))
-            .collect();
+        let lim = attributes_present(
+            joint,
+            &["q_min", "q_max", "q_dot_initial", "q_ddot_initial"],
+        );
         if !lim.is_empty() {
             dropped.push(format!(
                 "joint limits and initial rates of <joint> ({}, line {})",

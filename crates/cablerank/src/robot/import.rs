@@ -414,6 +414,15 @@ pub(super) fn elements<'a, 'i>(
         .filter(move |c| c.is_element() && c.tag_name().name() == name)
 }
 
+/// The attributes among `names` that `node` has.
+pub(super) fn attributes_present<'a>(node: Node, names: &[&'a str]) -> Vec<&'a str> {
+    names
+        .iter()
+        .copied()
+        .filter(|a| node.has_attribute(*a))
+        .collect()
+}
+
 /// The element children of `node` not named in `read`: what an import does not read.
 pub(super) fn unread<'a, 'i>(node: Node<'a, 'i>, read: &[&str]) -> Vec<Node<'a, 'i>> {
     node.children()

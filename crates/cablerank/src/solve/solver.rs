@@ -243,29 +243,20 @@ impl Bisector for Smear<'_> {
     }
 }
 
-/// Options of a run.
-#[derive(Debug, Clone)]
-pub struct SolverOptions {
-    /// Cells to process at most.
-    pub max_boxes: usize,
-    /// Wall-clock limit.
-    pub time_limit: Option<Duration>,
-    /// A component is not split below this width, relative to the width of the
-    /// initial domain's component (after the first contraction).
-    pub min_width_rel: f64,
-    /// Bisection point, as a fraction of the width (ibex uses 0.45: not the midpoint, so
-    /// that a symmetric zero does not lie on the cut).
-    pub ratio: f64,
-}
-
-impl Default for SolverOptions {
-    fn default() -> Self {
-        SolverOptions {
-            max_boxes: 1_000_000,
-            time_limit: None,
-            min_width_rel: 1e-10,
-            ratio: 0.4531,
-        }
+options! {
+    /// Options of a run.
+    #[derive(Debug, Clone)]
+    pub struct SolverOptions {
+        /// Cells to process at most.
+        pub max_boxes: usize = 1_000_000,
+        /// Wall-clock limit.
+        pub time_limit: Option<Duration> = None,
+        /// A component is not split below this width, relative to the width of the
+        /// initial domain's component (after the first contraction).
+        pub min_width_rel: f64 = 1e-10,
+        /// Bisection point, as a fraction of the width (ibex uses 0.45: not the midpoint, so
+        /// that a symmetric zero does not lie on the cut).
+        pub ratio: f64 = 0.4531,
     }
 }
 

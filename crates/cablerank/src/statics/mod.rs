@@ -206,6 +206,18 @@ pub struct CcTensions {
     pub violation: Option<(usize, Limit)>,
 }
 
+impl CcTensions {
+    /// Why the criteria stop at this CC: `None` when it is valid, otherwise its reason (or
+    /// that it is not valid at the pose).
+    pub fn not_valid(&self) -> Option<String> {
+        (self.status != Status::Valid).then(|| {
+            self.reason
+                .clone()
+                .unwrap_or_else(|| "the configuration is not valid at the pose".into())
+        })
+    }
+}
+
 /// Check a configuration given by a user: 6 distinct cables numbered in `1..=m`.
 /// Returns them sorted.
 pub fn check_cc(robot: &Robot, cables: &[usize], origin: &str) -> Result<Vec<usize>> {

@@ -55,32 +55,22 @@ use std::time::Duration;
 
 pub use search::{fk_geometric, GeometricResult, GeometricSolution};
 
-/// Options of the whole-robot forward kinematics.
-#[derive(Debug, Clone)]
-pub struct FkOptions {
-    /// Restrict the positions of `C` to this box (`[lo, hi]` per axis, m).
-    pub region: Option<[[f64; 2]; 3]>,
-    /// Restrict the orientations to those within this angle (rad) of a reference rotation.
-    pub max_rotation: Option<(Rotation, f64)>,
-    /// Box budget, over the whole search (default 2,000,000).
-    pub max_boxes: usize,
-    /// Wall-clock limit (default none).
-    pub time_limit: Option<Duration>,
-    /// Size (m; rotation coordinates weighted by `2 max |B_i|`) below which the shared
-    /// pruning hands a box to the per-taut-set solver (default 0.06). A tuning knob: it
-    /// changes the time, never the answer.
-    pub leaf_width: f64,
-}
-
-impl Default for FkOptions {
-    fn default() -> Self {
-        FkOptions {
-            region: None,
-            max_rotation: None,
-            max_boxes: 2_000_000,
-            time_limit: None,
-            leaf_width: 0.06,
-        }
+options! {
+    /// Options of the whole-robot forward kinematics.
+    #[derive(Debug, Clone)]
+    pub struct FkOptions {
+        /// Restrict the positions of `C` to this box (`[lo, hi]` per axis, m).
+        pub region: Option<[[f64; 2]; 3]> = None,
+        /// Restrict the orientations to those within this angle (rad) of a reference rotation.
+        pub max_rotation: Option<(Rotation, f64)> = None,
+        /// Box budget, over the whole search (default 2,000,000).
+        pub max_boxes: usize = 2_000_000,
+        /// Wall-clock limit (default none).
+        pub time_limit: Option<Duration> = None,
+        /// Size (m; rotation coordinates weighted by `2 max |B_i|`) below which the shared
+        /// pruning hands a box to the per-taut-set solver (default 0.06). A tuning knob: it
+        /// changes the time, never the answer.
+        pub leaf_width: f64 = 0.06,
     }
 }
 

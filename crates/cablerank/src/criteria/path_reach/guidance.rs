@@ -205,6 +205,16 @@ impl<'a, C: Carrier<N>, const N: usize> ZeroDistance<'a, C, N> {
     }
 }
 
+/// Node `j` of the grid of `n` equal steps on `[a, b]` (`j` in `0..=n`): `b` exactly at
+/// `j = n`.
+pub(in crate::criteria) fn grid_node(a: f64, b: f64, j: usize, n: usize) -> f64 {
+    if j == n {
+        b
+    } else {
+        a + (b - a) * j as f64 / n as f64
+    }
+}
+
 /// `n` equally spaced points per parameter (one for a range of a single value), the ends
 /// included.
 pub(in crate::criteria) fn grid_points<const N: usize>(
@@ -216,15 +226,7 @@ pub(in crate::criteria) fn grid_points<const N: usize>(
         if lo == hi {
             return vec![lo];
         }
-        (0..n)
-            .map(|i| {
-                if i + 1 == n {
-                    hi
-                } else {
-                    lo + (hi - lo) * i as f64 / (n - 1) as f64
-                }
-            })
-            .collect()
+        (0..n).map(|i| grid_node(lo, hi, i, n - 1)).collect()
     };
     let axes: Vec<Vec<f64>> = (0..N).map(axis).collect();
     let mut out = vec![[0.0; N]];

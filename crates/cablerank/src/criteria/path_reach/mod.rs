@@ -49,6 +49,7 @@
 //! May depend on: `error`, `robot`, `statics`, `criteria`, `path`.
 
 mod guidance;
+pub(in crate::criteria) use guidance::grid_node;
 mod problem;
 mod search;
 mod witness;
@@ -64,28 +65,19 @@ use crate::path::Path;
 use crate::robot::Robot;
 use crate::statics::{check_cc, Condition, Rotation};
 
-/// Options of [`path_reach`] and [`path_rank`].
-#[derive(Debug, Clone, Copy)]
-pub struct PathReachOptions {
-    /// Absolute width of the index enclosure, m (default 1e-9).
-    pub tol: f64,
-    /// Search radius around the path, m; `None` for the SPEC default (diagonal of the
-    /// anchors' box).
-    pub max_radius: Option<f64>,
-    /// Box budget per condition.
-    pub max_boxes: usize,
-    /// Options of the validity intervals.
-    pub segments: SegmentOptions,
-}
-
-impl Default for PathReachOptions {
-    fn default() -> Self {
-        PathReachOptions {
-            tol: 1e-9,
-            max_radius: None,
-            max_boxes: 400_000,
-            segments: SegmentOptions::default(),
-        }
+options! {
+    /// Options of [`path_reach`] and [`path_rank`].
+    #[derive(Debug, Clone, Copy)]
+    pub struct PathReachOptions {
+        /// Absolute width of the index enclosure, m (default 1e-9).
+        pub tol: f64 = 1e-9,
+        /// Search radius around the path, m; `None` for the SPEC default (diagonal of the
+        /// anchors' box).
+        pub max_radius: Option<f64> = None,
+        /// Box budget per condition.
+        pub max_boxes: usize = 400_000,
+        /// Options of the validity intervals.
+        pub segments: SegmentOptions = SegmentOptions::default(),
     }
 }
 

@@ -4,6 +4,7 @@
 //! left open for the limiting condition and of the witness's parameter.
 //! May depend on: `interval`, `solve`, `robot`, `statics`, `criteria`.
 
+use super::guidance::grid_node;
 use super::problem::{Carrier, ParamWitness, ZeroDistance};
 use crate::criteria::reach::{condition_fields, first_reason, settle, DistanceOutcome};
 use crate::criteria::Enclosure;
@@ -49,19 +50,7 @@ fn carrier_hull<C: Carrier<N>, const N: usize>(carrier: &C, c0: [f64; 3], n: usi
             return vec![(t0, t1)];
         }
         (0..n)
-            .map(|i| {
-                let a = if i == 0 {
-                    t0
-                } else {
-                    t0 + (t1 - t0) * i as f64 / n as f64
-                };
-                let b = if i + 1 == n {
-                    t1
-                } else {
-                    t0 + (t1 - t0) * (i + 1) as f64 / n as f64
-                };
-                (a, b)
-            })
+            .map(|i| (grid_node(t0, t1, i, n), grid_node(t0, t1, i + 1, n)))
             .collect()
     };
     let mut cells: Vec<[Interval; N]> = vec![[pt(0.0); N]];

@@ -42,29 +42,20 @@ pub(crate) use distance::{
     polish_kkt, settle, zero_set_distance, DistanceOutcome, ZeroSetDistance,
 };
 
-/// Options of criterion 1.
-#[derive(Debug, Clone, Copy)]
-pub struct ReachOptions {
-    /// Absolute width of every distance enclosure, m (default 1e-9).
-    pub tol: f64,
-    /// Search radius `R_max`, m; `None` for the SPEC default (diagonal of the anchors' box).
-    pub max_radius: Option<f64>,
-    /// Box budget per condition.
-    pub max_boxes: usize,
-    /// Compute the index only: each condition is searched only up to the best certified
-    /// upper bound of the index found so far (nearest conditions first), so the conditions
-    /// farther than the index get the one-sided `r >= lo` instead of a tight enclosure.
-    pub index_only: bool,
-}
-
-impl Default for ReachOptions {
-    fn default() -> Self {
-        ReachOptions {
-            tol: 1e-9,
-            max_radius: None,
-            max_boxes: 200_000,
-            index_only: false,
-        }
+options! {
+    /// Options of criterion 1.
+    #[derive(Debug, Clone, Copy)]
+    pub struct ReachOptions {
+        /// Absolute width of every distance enclosure, m (default 1e-9).
+        pub tol: f64 = 1e-9,
+        /// Search radius `R_max`, m; `None` for the SPEC default (diagonal of the anchors' box).
+        pub max_radius: Option<f64> = None,
+        /// Box budget per condition.
+        pub max_boxes: usize = 200_000,
+        /// Compute the index only: each condition is searched only up to the best certified
+        /// upper bound of the index found so far (nearest conditions first), so the conditions
+        /// farther than the index get the one-sided `r >= lo` instead of a tight enclosure.
+        pub index_only: bool = false,
     }
 }
 
@@ -540,11 +531,7 @@ pub(crate) fn reach_known(
     opt: &ReachOptions,
     shared: Option<&SharedPolynomials>,
 ) -> CcReach {
-    if t.status != Status::Valid {
-        let reason = t
-            .reason
-            .clone()
-            .or_else(|| Some("the configuration is not valid at the pose".into()));
+    if let reason @ Some(_) = t.not_valid() {
         return CcReach {
             cables: t.cables,
             status: t.status,

@@ -72,27 +72,19 @@ use crate::robot::Robot;
 use crate::statics::{cc_polynomials, combinations, CcPolynomials, Condition, Rotation, Status};
 use search::{Det, EventKind, Work};
 
-/// Options of [`segments`].
-#[derive(Debug, Clone, Copy)]
-pub struct SegmentOptions {
-    /// Largest width of a certified crossing enclosure, in units of the parameter `t`
-    /// (default 1e-10). Also the width below which a box is not split further.
-    pub tol: f64,
-    /// Budget of parameter boxes (joint branch and bound plus Newton steps); when it runs
-    /// out, what is left is reported undecided.
-    pub max_boxes: usize,
-    /// Wall-clock budget (default 60 s); when it runs out, what is left is reported
-    /// undecided, like the box budget. `None`: no time limit.
-    pub time_limit: Option<std::time::Duration>,
-}
-
-impl Default for SegmentOptions {
-    fn default() -> Self {
-        SegmentOptions {
-            tol: 1e-10,
-            max_boxes: 2_000_000,
-            time_limit: Some(std::time::Duration::from_secs(60)),
-        }
+options! {
+    /// Options of [`segments`].
+    #[derive(Debug, Clone, Copy)]
+    pub struct SegmentOptions {
+        /// Largest width of a certified crossing enclosure, in units of the parameter `t`
+        /// (default 1e-10). Also the width below which a box is not split further.
+        pub tol: f64 = 1e-10,
+        /// Budget of parameter boxes (joint branch and bound plus Newton steps); when it runs
+        /// out, what is left is reported undecided.
+        pub max_boxes: usize = 2_000_000,
+        /// Wall-clock budget (default 60 s); when it runs out, what is left is reported
+        /// undecided, like the box budget. `None`: no time limit.
+        pub time_limit: Option<std::time::Duration> = Some(std::time::Duration::from_secs(60)),
     }
 }
 

@@ -65,30 +65,20 @@ use crate::solve::solver::SolveStatus;
 use crate::statics::{self, check_cc, configurations, Pose, Status};
 use std::time::{Duration, Instant};
 
-/// Options of criterion 2.
-#[derive(Debug, Clone, Copy)]
-pub struct SubccOptions {
-    /// Radius of the ball of positions around the nominal one, m (default 0.03).
-    pub radius: f64,
-    /// Largest rotation angle of `R' R^T`, rad (default 0.1; less than pi).
-    pub max_rotation: f64,
-    /// Box budget of the solver, per subset (default 200000).
-    pub max_boxes: usize,
-    /// Box budget of the shared pruning step (default 256).
-    pub prune_boxes: usize,
-    /// Time limit per subset (default: none).
-    pub time_limit: Option<Duration>,
-}
-
-impl Default for SubccOptions {
-    fn default() -> Self {
-        SubccOptions {
-            radius: 0.03,
-            max_rotation: 0.1,
-            max_boxes: 200_000,
-            prune_boxes: 256,
-            time_limit: None,
-        }
+options! {
+    /// Options of criterion 2.
+    #[derive(Debug, Clone, Copy)]
+    pub struct SubccOptions {
+        /// Radius of the ball of positions around the nominal one, m (default 0.03).
+        pub radius: f64 = 0.03,
+        /// Largest rotation angle of `R' R^T`, rad (default 0.1; less than pi).
+        pub max_rotation: f64 = 0.1,
+        /// Box budget of the solver, per subset (default 200000).
+        pub max_boxes: usize = 200_000,
+        /// Box budget of the shared pruning step (default 256).
+        pub prune_boxes: usize = 256,
+        /// Time limit per subset (default: none).
+        pub time_limit: Option<Duration> = None,
     }
 }
 

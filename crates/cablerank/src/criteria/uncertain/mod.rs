@@ -73,48 +73,35 @@ impl Bounds {
     }
 }
 
-/// Options of criterion 3.
-#[derive(Debug, Clone, PartialEq)]
-pub struct UncertainOptions {
-    pub bounds: Bounds,
-    /// Radius of the neighbourhood of the nominal position where the real pose is sought
-    /// (each coordinate of `c - c0` within it), m.
-    pub ball: f64,
-    /// Bound on each angle of the rotation offset `delta`, radians. `None`: `ball` divided by
-    /// the largest distance of an attachment of the CC from `C` (the rotation that moves no
-    /// attachment by more than about `ball`).
-    pub ball_rotation: Option<f64>,
-    /// Extra length commanded to the cables outside the CC so that they stay slack, m.
-    pub slack_margin: f64,
-    /// Budget of parameter boxes for one verdict (each step of the margin search gets a
-    /// twentieth).
-    pub max_boxes: usize,
-    /// Relative precision of the margin search (`max_scale`).
-    pub scale_tol: f64,
-    /// Largest scale the margin search tries.
-    pub scale_cap: f64,
-    /// Budget of extra parameter boxes spent, once the CC is proven robust, on tightening
-    /// the tension enclosures toward the float worst case (0: none; the margin steps never
-    /// tighten).
-    pub tighten_boxes: usize,
-}
-
-impl Default for UncertainOptions {
-    fn default() -> Self {
-        UncertainOptions {
-            bounds: Bounds {
-                anchor: 0.005,
-                attachment: 0.001,
-                length: 0.005,
-            },
-            ball: 0.05,
-            ball_rotation: None,
-            slack_margin: 0.01,
-            max_boxes: 10_000,
-            scale_tol: 0.01,
-            scale_cap: 1000.0,
-            tighten_boxes: 0,
-        }
+options! {
+    /// Options of criterion 3.
+    #[derive(Debug, Clone, PartialEq)]
+    pub struct UncertainOptions {
+        pub bounds: Bounds = Bounds {
+            anchor: 0.005,
+            attachment: 0.001,
+            length: 0.005,
+        },
+        /// Radius of the neighbourhood of the nominal position where the real pose is sought
+        /// (each coordinate of `c - c0` within it), m.
+        pub ball: f64 = 0.05,
+        /// Bound on each angle of the rotation offset `delta`, radians. `None`: `ball` divided by
+        /// the largest distance of an attachment of the CC from `C` (the rotation that moves no
+        /// attachment by more than about `ball`).
+        pub ball_rotation: Option<f64> = None,
+        /// Extra length commanded to the cables outside the CC so that they stay slack, m.
+        pub slack_margin: f64 = 0.01,
+        /// Budget of parameter boxes for one verdict (each step of the margin search gets a
+        /// twentieth).
+        pub max_boxes: usize = 10_000,
+        /// Relative precision of the margin search (`max_scale`).
+        pub scale_tol: f64 = 0.01,
+        /// Largest scale the margin search tries.
+        pub scale_cap: f64 = 1000.0,
+        /// Budget of extra parameter boxes spent, once the CC is proven robust, on tightening
+        /// the tension enclosures toward the float worst case (0: none; the margin steps never
+        /// tighten).
+        pub tighten_boxes: usize = 0,
     }
 }
 

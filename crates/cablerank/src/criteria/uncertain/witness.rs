@@ -16,9 +16,7 @@ impl<'a> Model<'a> {
         i: usize,
         guess: &[f64; NZ],
     ) -> Option<UncertainWitness> {
-        let pm = points(&mids(p));
-        let zt = self.newton(&pm, guess)?;
-        let sens = self.point_sensitivities(&pm, &zt)?;
+        let (_, zt, sens) = self.linearised(p, guess)?;
         self.descent_walk(p, i, &zt, &sens, |point, _, g| self.certify(point, g, i))
     }
 
@@ -31,9 +29,7 @@ impl<'a> Model<'a> {
         i: usize,
         guess: &[f64; NZ],
     ) -> Option<f64> {
-        let pm = points(&mids(p));
-        let zt = self.newton(&pm, guess)?;
-        let sens = self.point_sensitivities(&pm, &zt)?;
+        let (pm, zt, sens) = self.linearised(p, guess)?;
         let mut best = self.tensions(&points(&zt), &pm).ok()?[i].mid();
         self.descent_walk::<()>(p, i, &zt, &sens, |_, pp, g| {
             let inball = (0..6).all(|k| g[k].abs() <= if k < 3 { self.ball } else { self.rot });
@@ -45,6 +41,21 @@ impl<'a> Model<'a> {
             None
         });
         Some(best)
+    }
+
+    /// The linearisation of [`Model::witness`] and [`Model::float_worst`] at the centre of
+    /// `p`: the centre (as points), the float pose solved there from `guess`, and its
+    /// sensitivities.
+    #[allow(clippy::type_complexity)]
+    fn linearised(
+        &self,
+        p: &[Interval; NP],
+        guess: &[f64; NZ],
+    ) -> Option<([Interval; NP], [f64; NZ], Vec<[f64; NP]>)> {
+        let pm = points(&mids(p));
+        let zt = self.newton(&pm, guess)?;
+        let sens = self.point_sensitivities(&pm, &zt)?;
+        Some((pm, zt, sens))
     }
 
     /// The walk of [`Model::witness`] and [`Model::float_worst`] (floating point, a guide):

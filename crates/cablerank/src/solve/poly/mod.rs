@@ -297,40 +297,20 @@ mod tests {
         let r = [0.05, 0.1, 0.02];
         let ex = tf.expand(m, r);
         assert!(ex.value_at_centre().contains(f(m)));
-        let (range, g, h) = (ex.range(), ex.grad_range(), ex.hess_range());
-        for a in 0..5 {
-            for b in 0..5 {
-                for c in 0..5 {
-                    let x = [
-                        m[0] + r[0] * (a as f64 / 2.0 - 1.0),
-                        m[1] + r[1] * (b as f64 / 2.0 - 1.0),
-                        m[2] + r[2] * (c as f64 / 2.0 - 1.0),
-                    ];
-                    assert!(range.contains(f(x)));
-                    // analytic: grad = (2 + 6xy, -z + 3x^2, -y - 3z^2); Hessian rows (6y, 6x, 0), (6x, 0, -1), (0, -1, -6z)
-                    let gf = [
-                        2.0 + 6.0 * x[0] * x[1],
-                        -x[2] + 3.0 * x[0] * x[0],
-                        -x[1] - 3.0 * x[2] * x[2],
-                    ];
-                    let hf = [
-                        [6.0 * x[1], 6.0 * x[0], 0.0],
-                        [6.0 * x[0], 0.0, -1.0],
-                        [0.0, -1.0, -6.0 * x[2]],
-                    ];
-                    for l in 0..3 {
-                        assert!(g[l].inf() <= gf[l] + 1e-12 && gf[l] - 1e-12 <= g[l].sup());
-                        for k in 0..3 {
-                            assert!(
-                                h[l][k].inf() <= hf[l][k] + 1e-12
-                                    && hf[l][k] - 1e-12 <= h[l][k].sup(),
-                                "{l}{k}"
-                            );
-                        }
-                    }
-                }
-            }
-        }
+        // analytic: grad = (2 + 6xy, -z + 3x^2, -y - 3z^2); Hessian rows (6y, 6x, 0), (6x, 0, -1), (0, -1, -6z)
+        check_enclosures(&ex, m, r, (5, 2.0), [1e-12, 1e-12], |x| {
+            let gf = [
+                2.0 + 6.0 * x[0] * x[1],
+                -x[2] + 3.0 * x[0] * x[0],
+                -x[1] - 3.0 * x[2] * x[2],
+            ];
+            let hf = [
+                [6.0 * x[1], 6.0 * x[0], 0.0],
+                [6.0 * x[0], 0.0, -1.0],
+                [0.0, -1.0, -6.0 * x[2]],
+            ];
+            (f(x), gf, hf)
+        });
     }
 
     #[test]
@@ -365,6 +345,36 @@ mod tests {
         assert!(d.coeff(2, 1, 0).contains(1.0) && d.coeff(0, 0, 0).contains(1.0));
         assert_eq!(d.proven_degree(), 3);
         assert!(d.eval_point([2.0, 3.0, 5.0]).contains(13.0));
+    }
+}
+
+/// Check that `ex` (expanded about `m` with radii `r`) encloses the value, gradient and
+/// Hessian that `exact` gives (to `tol`: gradient, Hessian) at the `n^3` points
+/// `m + r (i / d - 1)`, `i` in `0..n` per axis (test).
+#[cfg(test)]
+fn check_enclosures(
+    ex: &Expansion,
+    m: [f64; 3],
+    r: [f64; 3],
+    (n, d): (usize, f64),
+    tol: [f64; 2],
+    exact: impl Fn([f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]),
+) {
+    let (range, g, h) = (ex.range(), ex.grad_range(), ex.hess_range());
+    for i in 0..n * n * n {
+        let idx = [i / (n * n), i / n % n, i % n];
+        let x: [f64; 3] = std::array::from_fn(|l| m[l] + r[l] * (idx[l] as f64 / d - 1.0));
+        let (v, gx, hx) = exact(x);
+        assert!(range.contains(v), "{x:?}");
+        for l in 0..3 {
+            assert!(g[l].inf() <= gx[l] + tol[0] && gx[l] - tol[0] <= g[l].sup());
+            for k in 0..3 {
+                assert!(
+                    h[l][k].inf() <= hx[l][k] + tol[1] && hx[l][k] - tol[1] <= h[l][k].sup(),
+                    "{l}{k} {x:?}"
+                );
+            }
+        }
     }
 }
 

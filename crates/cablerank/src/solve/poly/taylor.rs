@@ -447,29 +447,10 @@ mod taylor_tests {
         let ex = tf.expand(m, r);
         let a = ex.range();
         assert!(a.wid() < 0.2, "{a:?}");
-        let (gr, hr) = (ex.grad_range(), ex.hess_range());
-        for i in 0..7 {
-            for j in 0..7 {
-                for k in 0..7 {
-                    let x = [
-                        m[0] + r[0] * (i as f64 / 3.0 - 1.0),
-                        m[1] + r[1] * (j as f64 / 3.0 - 1.0),
-                        m[2] + r[2] * (k as f64 / 3.0 - 1.0),
-                    ];
-                    assert!(a.contains(direct(&p, x)));
-                    let (g, h) = direct_derivatives(&p, x);
-                    for l in 0..3 {
-                        assert!(gr[l].inf() <= g[l] + 1e-6 && g[l] - 1e-6 <= gr[l].sup());
-                        for q in 0..3 {
-                            assert!(
-                                hr[l][q].inf() <= h[l][q] + 1e-4
-                                    && h[l][q] - 1e-4 <= hr[l][q].sup()
-                            );
-                        }
-                    }
-                }
-            }
-        }
+        check_enclosures(&ex, m, r, (7, 3.0), [1e-6, 1e-4], |x| {
+            let (g, h) = direct_derivatives(&p, x);
+            (direct(&p, x), g, h)
+        });
         assert!(ex.value_at_centre().contains(direct(&p, m)));
     }
 }
