@@ -121,6 +121,15 @@ impl Error {
     }
 }
 
+/// `Ok(())` when `ok`, otherwise the error `error` makes.
+fn require(ok: bool, error: impl FnOnce() -> Error) -> Result<()> {
+    if ok {
+        Ok(())
+    } else {
+        Err(error())
+    }
+}
+
 /// The usual check of an argument: `Ok(())` when `ok`, otherwise the argument error of
 /// `name` saying "expected {expected}, found {found}".
 pub(crate) fn check_argument(
@@ -129,14 +138,9 @@ pub(crate) fn check_argument(
     expected: &str,
     found: impl fmt::Display,
 ) -> Result<()> {
-    if ok {
-        Ok(())
-    } else {
-        Err(Error::argument(
-            name,
-            format!("expected {expected}, found {found}"),
-        ))
-    }
+    require(ok, || {
+        Error::argument(name, format!("expected {expected}, found {found}"))
+    })
 }
 
 /// The check of a field of a robot description: `Ok(())` when `ok`, otherwise the field
@@ -148,11 +152,9 @@ pub(crate) fn check_field(
     expected: &str,
     found: impl fmt::Display,
 ) -> Result<()> {
-    if ok {
-        Ok(())
-    } else {
-        Err(Error::field(origin, field, expected, found.to_string()))
-    }
+    require(ok, || {
+        Error::field(origin, field, expected, found.to_string())
+    })
 }
 
 /// The check of a box budget: at least one box.
