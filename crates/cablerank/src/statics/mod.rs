@@ -1,7 +1,7 @@
 //! Statics at a pose: poses and orientations, inverse kinematics, the wrench matrix of a
 //! set of cables, certified tensions of a 6-cable configuration and the enumeration of
 //! every configuration (SPEC sections 1 and 2), and the equilibrium as expressions of the
-//! general solver ([`balance_exprs`]). May depend on: `interval`, `solve`, `robot`.
+//! general solver (`balance_exprs`). May depend on: `interval`, `solve`, `robot`.
 
 mod polynomials;
 mod pose;
@@ -20,7 +20,7 @@ use crate::solve::expr::{Builder, Expr};
 /// Three rows of an equilibrium as expressions: `sum_j t[j] rows[kept[j]][k] - rhs[k]`
 /// (`k = 0..3`), `t[j]` the tension variable of the taut cable `kept[j]`; the force balance
 /// (`rows` the cable vectors, `rhs` the weight) or the moment balance.
-pub fn balance_exprs(
+pub(crate) fn balance_exprs(
     b: &mut Builder,
     kept: &[usize],
     t: &[Expr],
