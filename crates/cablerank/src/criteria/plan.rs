@@ -34,36 +34,27 @@
 //!
 //! May depend on: `error`, `interval`, `robot`, `statics`, `criteria`, `path`.
 
-use super::path_reach::{path_reach, CcPathReach, PathReachOptions};
+use super::path_reach::{grid_node, path_reach, CcPathReach, PathReachOptions};
 use super::segments::{segments, CcSegments, ValidInterval};
 use super::{reach, Enclosure, ReachOptions};
-use crate::error::{Error, Result, Source};
+use crate::error::{check_argument, Error, Result, Source};
 use crate::interval::{iv, mat3_vec, pt, pt3, Interval};
 use crate::path::Path;
 use crate::robot::Robot;
 use crate::statics::{Pose, Rotation, Status};
 
-/// Options of [`plan`].
-#[derive(Debug, Clone, Copy)]
-pub struct PlanOptions {
-    /// Grid steps along the path (default 64).
-    pub grid: usize,
-    /// Added to the largest length of every cable outside the CC, m (default 0.05).
-    pub slack_margin: f64,
-    /// Bottlenecks within this much of the best are ties, m (default 1e-6).
-    pub tie_tol: f64,
-    /// Options of the certified index of each portion.
-    pub reach: PathReachOptions,
-}
-
-impl Default for PlanOptions {
-    fn default() -> Self {
-        PlanOptions {
-            grid: 64,
-            slack_margin: 0.05,
-            tie_tol: 1e-6,
-            reach: PathReachOptions::default(),
-        }
+options! {
+    /// Options of [`plan`].
+    #[derive(Debug, Clone, Copy)]
+    pub struct PlanOptions {
+        /// Grid steps along the path (default 64).
+        pub grid: usize = 64,
+        /// Added to the largest length of every cable outside the CC, m (default 0.05).
+        pub slack_margin: f64 = 0.05,
+        /// Bottlenecks within this much of the best are ties, m (default 1e-6).
+        pub tie_tol: f64 = 1e-6,
+        /// Options of the certified index of each portion.
+        pub reach: PathReachOptions = PathReachOptions::default(),
     }
 }
 
@@ -114,16 +105,7 @@ fn strictly_inside(intervals: &[ValidInterval], a: f64, b: f64, t0: f64, t1: f64
 fn max_length(path: &Path, rb: &[Interval; 3], anchor: [f64; 3], a: f64, b: f64, n: usize) -> f64 {
     let mut m = 0.0f64;
     for k in 0..n {
-        let lo = if k == 0 {
-            a
-        } else {
-            a + (b - a) * k as f64 / n as f64
-        };
-        let hi = if k + 1 == n {
-            b
-        } else {
-            a + (b - a) * (k + 1) as f64 / n as f64
-        };
+        let (lo, hi) = (grid_node(a, b, k, n), grid_node(a, b, k + 1, n));
         let (c, _) = path.enclose_value(iv(lo.min(hi), hi.max(lo)));
         let d = (0..3).fold(pt(0.0), |s, l| s + (c[l] + rb[l] - pt(anchor[l])).sqr());
         m = m.max(d.sqrt().sup());
@@ -138,42 +120,28 @@ fn max_length(path: &Path, rb: &[Interval; 3], anchor: [f64; 3], a: f64, b: f64,
 /// on which no CC is valid, or where no switch is possible at the grid's resolution: a
 /// finer grid may help).
 pub fn plan(robot: &Robot, path: &Path, rotation: &Rotation, opt: &PlanOptions) -> Result<Plan> {
-    if opt.grid == 0 || opt.grid > 100_000 {
-        return Err(Error::argument(
-            "grid",
-            format!(
-                "expected a number of grid steps in 1..=100000, found {}",
-                opt.grid
-            ),
-        ));
-    }
-    if !(opt.slack_margin.is_finite() && opt.slack_margin >= 0.0) {
-        return Err(Error::argument(
-            "slack_margin",
-            format!(
-                "expected a margin >= 0 in metres, found {}",
-                opt.slack_margin
-            ),
-        ));
-    }
-    if !(opt.tie_tol.is_finite() && opt.tie_tol >= 0.0) {
-        return Err(Error::argument(
-            "tie_tol",
-            format!("expected a tolerance >= 0 in metres, found {}", opt.tie_tol),
-        ));
-    }
+    check_argument(
+        (1..=100_000).contains(&opt.grid),
+        "grid",
+        "a number of grid steps in 1..=100000",
+        opt.grid,
+    )?;
+    check_argument(
+        opt.slack_margin.is_finite() && opt.slack_margin >= 0.0,
+        "slack_margin",
+        "a margin >= 0 in metres",
+        opt.slack_margin,
+    )?;
+    check_argument(
+        opt.tie_tol.is_finite() && opt.tie_tol >= 0.0,
+        "tie_tol",
+        "a tolerance >= 0 in metres",
+        opt.tie_tol,
+    )?;
     let (t0, t1) = path.range();
     let seg = segments(robot, path, rotation, &opt.reach.segments)?;
     let n = opt.grid;
-    let grid: Vec<f64> = (0..=n)
-        .map(|j| {
-            if j == n {
-                t1
-            } else {
-                t0 + (t1 - t0) * j as f64 / n as f64
-            }
-        })
-        .collect();
+    let grid: Vec<f64> = (0..=n).map(|j| grid_node(t0, t1, j, n)).collect();
     let ccs: Vec<&CcSegments> = seg
         .configurations
         .iter()

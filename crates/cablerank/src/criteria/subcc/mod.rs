@@ -58,67 +58,45 @@ pub use radius::{safe_radius, SafeRadius};
 use search::{prune, solve_subset, subsets};
 use system::{CcGeometry, Statics};
 
-use crate::error::{Error, Result, Source};
+use crate::error::{check_argument, check_boxes, Error, Result, Source};
 use crate::interval::{IBox, Interval};
 use crate::robot::Robot;
 use crate::solve::solver::SolveStatus;
 use crate::statics::{self, check_cc, configurations, Pose, Status};
 use std::time::{Duration, Instant};
 
-/// Options of criterion 2.
-#[derive(Debug, Clone, Copy)]
-pub struct SubccOptions {
-    /// Radius of the ball of positions around the nominal one, m (default 0.03).
-    pub radius: f64,
-    /// Largest rotation angle of `R' R^T`, rad (default 0.1; less than pi).
-    pub max_rotation: f64,
-    /// Box budget of the solver, per subset (default 200000).
-    pub max_boxes: usize,
-    /// Box budget of the shared pruning step (default 256).
-    pub prune_boxes: usize,
-    /// Time limit per subset (default: none).
-    pub time_limit: Option<Duration>,
-}
-
-impl Default for SubccOptions {
-    fn default() -> Self {
-        SubccOptions {
-            radius: 0.03,
-            max_rotation: 0.1,
-            max_boxes: 200_000,
-            prune_boxes: 256,
-            time_limit: None,
-        }
+options! {
+    /// Options of criterion 2.
+    #[derive(Debug, Clone, Copy)]
+    pub struct SubccOptions {
+        /// Radius of the ball of positions around the nominal one, m (default 0.03).
+        pub radius: f64 = 0.03,
+        /// Largest rotation angle of `R' R^T`, rad (default 0.1; less than pi).
+        pub max_rotation: f64 = 0.1,
+        /// Box budget of the solver, per subset (default 200000).
+        pub max_boxes: usize = 200_000,
+        /// Box budget of the shared pruning step (default 256).
+        pub prune_boxes: usize = 256,
+        /// Time limit per subset (default: none).
+        pub time_limit: Option<Duration> = None,
     }
 }
 
 impl SubccOptions {
     fn check(&self) -> Result<()> {
-        if !(self.radius.is_finite() && self.radius >= 0.0) {
-            return Err(Error::argument(
-                "radius",
-                format!(
-                    "expected a non-negative radius in metres, found {}",
-                    self.radius
-                ),
-            ));
-        }
-        if !(self.max_rotation.is_finite() && self.max_rotation >= 0.0 && self.max_rotation < 3.0) {
-            return Err(Error::argument(
-                "max_rotation",
-                format!(
-                    "expected an angle in radians in [0, 3), found {}",
-                    self.max_rotation
-                ),
-            ));
-        }
-        if self.max_boxes == 0 {
-            return Err(Error::argument(
-                "max_boxes",
-                "expected a positive number of boxes, found 0",
-            ));
-        }
-        Ok(())
+        check_argument(
+            self.radius.is_finite() && self.radius >= 0.0,
+            "radius",
+            "a non-negative radius in metres",
+            self.radius,
+        )?;
+        check_argument(
+            self.max_rotation.is_finite() && self.max_rotation >= 0.0 && self.max_rotation < 3.0,
+            "max_rotation",
+            "an angle in radians in [0, 3)",
+            self.max_rotation,
+        )?;
+        check_boxes(self.max_boxes)
     }
 }
 
