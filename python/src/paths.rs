@@ -354,151 +354,209 @@ impl PyPathRankedConfiguration {
     }
 }
 
+/// A ranking along a path or over a surface (the `carrier`), owned: what `PathRanking` and
+/// `SurfaceRanking` hold.
+pub(crate) struct CarrierRanking<S, C> {
+    pub(crate) robot: Arc<cablerank::Robot>,
+    pub(crate) carrier: Arc<S>,
+    pub(crate) rotation: Rotation,
+    pub(crate) max_radius: f64,
+    pub(crate) tol: f64,
+    pub(crate) order_certified: bool,
+    pub(crate) configurations: Vec<C>,
+}
+
+impl<S, C> CarrierRanking<S, C> {
+    /// The ranking as the CLI's documents take it.
+    pub(crate) fn view(&self) -> cablerank_cli::paths::Ranking<'_, S, C> {
+        cablerank_cli::paths::Ranking {
+            robot: &self.robot,
+            carrier: &self.carrier,
+            rotation: &self.rotation,
+            max_radius: self.max_radius,
+            tol: self.tol,
+            order_certified: self.order_certified,
+            ccs: &self.configurations,
+        }
+    }
+}
+
+/// Criterion 1 along or over `carrier` for the configuration `cables` only (`one`) or for
+/// every configuration (`all`, with whether the order is certified), with the options `opt`
+/// made of `tol`, `max_radius` and `max_boxes` (by `options`); the GIL released.
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
+pub(crate) fn rank_carrier<S: Sync + Send, O: Sync, C: Send>(
+    py: Python<'_>,
+    robot: &PyRobot,
+    carrier: Arc<S>,
+    cables: Option<Vec<i64>>,
+    (tol, max_radius, max_boxes): (f64, Option<f64>, i64),
+    rpy: Option<&Bound<'_, PyAny>>,
+    options: impl FnOnce(f64, Option<f64>, usize) -> O,
+    one: fn(&cablerank::Robot, &S, &Rotation, &[usize], &O) -> cablerank::Result<C>,
+    all: fn(&cablerank::Robot, &S, &Rotation, &O) -> cablerank::Result<(Vec<C>, bool)>,
+) -> PyResult<CarrierRanking<S, C>> {
+    let rotation = rotation(rpy)?;
+    let opt = options(tol, max_radius, positive_boxes(max_boxes)?);
+    let r = robot.inner.clone();
+    let (configurations, order_certified) = one_or_all(
+        py,
+        robot,
+        cables,
+        |c| one(&r, &carrier, &rotation, c, &opt),
+        || all(&r, &carrier, &rotation, &opt),
+    )?;
+    Ok(CarrierRanking {
+        max_radius: max_radius.unwrap_or_else(|| r.default_max_radius()),
+        robot: r,
+        carrier,
+        rotation,
+        tol,
+        order_certified,
+        configurations,
+    })
+}
+
+/// The `#[pymethods]` of a ranking along a path or over a surface (`$noun`; the newtype
+/// `$ty` over a [`CarrierRanking`] of `$cc`s, `$whole` the field of a CC valid on all of
+/// it): the members they share, then `$extra`.
+macro_rules! carrier_ranking_methods {
+    ($ty:ident, $cc:ident, $whole:ident, $noun:literal, { $($extra:tt)* }) => {
+        #[pymethods]
+        impl $ty {
+            /// The configurations, best first.
+            #[getter]
+            fn configurations(&self) -> Vec<$cc> {
+                self.0.configurations.iter().map(|c| $cc(c.clone())).collect()
+            }
+
+            #[doc = concat!("True when consecutive configurations valid on the whole ", $noun, " have disjoint index\nenclosures.")]
+            #[getter]
+            fn order_certified(&self) -> bool {
+                self.0.order_certified
+            }
+
+            #[doc = concat!("Search radius around the ", $noun, ", m.")]
+            #[getter]
+            fn max_radius(&self) -> f64 {
+                self.0.max_radius
+            }
+
+            /// Width asked of the index enclosures, m.
+            #[getter]
+            fn tol(&self) -> f64 {
+                self.0.tol
+            }
+
+            fn __len__(&self) -> usize {
+                self.0.configurations.len()
+            }
+
+            fn __repr__(&self) -> String {
+                let n = self.0.configurations.iter().filter(|c| c.$whole).count();
+                format!(
+                    concat!("{}(", $noun, "={:?}, configurations={}, ", stringify!($whole), "={})"),
+                    stringify!($ty).trim_start_matches("Py"),
+                    self.0.carrier.description(),
+                    self.0.configurations.len(),
+                    n
+                )
+            }
+
+            $($extra)*
+        }
+    };
+}
+pub(crate) use carrier_ranking_methods;
+
 /// Criterion 1 along a path: the configurations valid on the whole path by decreasing
 /// index, then those valid on part of it, then those valid nowhere.
 #[pyclass(module = "cablerank", name = "PathRanking", frozen)]
-pub struct PyPathRanking {
-    robot: Arc<cablerank::Robot>,
-    path: Arc<Path>,
-    rotation: Rotation,
-    max_radius: f64,
-    tol: f64,
-    order_certified: bool,
-    configurations: Vec<CcPathReach>,
-}
+pub struct PyPathRanking(CarrierRanking<Path, CcPathReach>);
 
-#[pymethods]
-impl PyPathRanking {
-    /// The configurations, best first.
-    #[getter]
-    fn configurations(&self) -> Vec<PyPathRankedConfiguration> {
-        self.configurations
-            .iter()
-            .map(|c| PyPathRankedConfiguration(c.clone()))
-            .collect()
-    }
+carrier_ranking_methods!(
+    PyPathRanking,
+    PyPathRankedConfiguration,
+    valid_on_whole_path,
+    "path",
+    {
+        /// The path.
+        #[getter]
+        fn path(&self) -> PyPath {
+            PyPath(self.0.carrier.clone())
+        }
 
-    /// True when consecutive configurations valid on the whole path have disjoint index
-    /// enclosures.
-    #[getter]
-    fn order_certified(&self) -> bool {
-        self.order_certified
-    }
+        /// The index along the path of every configuration valid on the whole path, as drawn by
+        /// `to_svg()`: one dict per configuration with `cables`, `t` and `index` (numpy arrays:
+        /// the pose index at `samples + 1` equally spaced parameters, computed by criterion 1 at
+        /// each point, index only, tolerance 1e-6 m, midpoint of its enclosure; m), `path_index`
+        /// (the certified `Enclosure` of the index on the path) and `argmin_t` (midpoint of the
+        /// enclosure of where it is reached, or None).
+        #[pyo3(signature = (samples = cablerank_cli::paths::INDEX_SAMPLES))]
+        fn index_samples(&self, py: Python<'_>, samples: usize) -> PyResult<Vec<PyObject>> {
+            let k = &self.0;
+            let series = py
+                .allow_threads(|| {
+                    cablerank_cli::paths::index_series(
+                        &k.robot,
+                        &k.carrier,
+                        &k.rotation,
+                        k.max_radius,
+                        &k.configurations,
+                        samples,
+                    )
+                })
+                .map_err(pyo3::exceptions::PyValueError::new_err)?;
+            let by_cables = |c: &[usize]| {
+                k.configurations
+                    .iter()
+                    .find(|k| k.cables == c)
+                    .and_then(|k| k.index)
+            };
+            series
+                .iter()
+                .map(|s| {
+                    let d = pyo3::types::PyDict::new(py);
+                    d.set_item("cables", s.cables.clone())?;
+                    let (t, v): (Vec<f64>, Vec<f64>) = s.samples.iter().copied().unzip();
+                    d.set_item("t", crate::array1(py, &t))?;
+                    d.set_item("index", crate::array1(py, &v))?;
+                    d.set_item("path_index", by_cables(&s.cables).map(PyEnclosure))?;
+                    d.set_item("argmin_t", s.argmin_t)?;
+                    Ok(d.into_any().unbind())
+                })
+                .collect()
+        }
 
-    /// Search radius around the path, m.
-    #[getter]
-    fn max_radius(&self) -> f64 {
-        self.max_radius
-    }
+        /// The document printed by `cablerank rank --path ... --json`.
+        fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
+            json_to_py(py, &cablerank_cli::paths::path_ranking_json(&self.0.view()))
+        }
 
-    /// Width asked of the index enclosures, m.
-    #[getter]
-    fn tol(&self) -> f64 {
-        self.tol
-    }
-
-    /// The path.
-    #[getter]
-    fn path(&self) -> PyPath {
-        PyPath(self.path.clone())
-    }
-
-    /// The index along the path of every configuration valid on the whole path, as drawn by
-    /// `to_svg()`: one dict per configuration with `cables`, `t` and `index` (numpy arrays:
-    /// the pose index at `samples + 1` equally spaced parameters, computed by criterion 1 at
-    /// each point, index only, tolerance 1e-6 m, midpoint of its enclosure; m), `path_index`
-    /// (the certified `Enclosure` of the index on the path) and `argmin_t` (midpoint of the
-    /// enclosure of where it is reached, or None).
-    #[pyo3(signature = (samples = cablerank_cli::paths::INDEX_SAMPLES))]
-    fn index_samples(&self, py: Python<'_>, samples: usize) -> PyResult<Vec<PyObject>> {
-        let series = py
-            .allow_threads(|| {
-                cablerank_cli::paths::index_series(
-                    &self.robot,
-                    &self.path,
-                    &self.rotation,
-                    self.max_radius,
-                    &self.configurations,
-                    samples,
+        /// The pictures of `cablerank rank --path ... --plot`, as an SVG document (the pose
+        /// index is computed at sampled points of the path).
+        fn to_svg(&self, py: Python<'_>) -> PyResult<String> {
+            let k = &self.0;
+            py.allow_threads(|| {
+                cablerank_cli::paths::rank_path_svg(
+                    &k.robot,
+                    &k.carrier,
+                    &k.rotation,
+                    k.max_radius,
+                    &k.configurations,
                 )
             })
-            .map_err(pyo3::exceptions::PyValueError::new_err)?;
-        let by_cables = |c: &[usize]| {
-            self.configurations
-                .iter()
-                .find(|k| k.cables == c)
-                .and_then(|k| k.index)
-        };
-        series
-            .iter()
-            .map(|s| {
-                let d = pyo3::types::PyDict::new(py);
-                d.set_item("cables", s.cables.clone())?;
-                let (t, v): (Vec<f64>, Vec<f64>) = s.samples.iter().copied().unzip();
-                d.set_item("t", crate::array1(py, &t))?;
-                d.set_item("index", crate::array1(py, &v))?;
-                d.set_item("path_index", by_cables(&s.cables).map(PyEnclosure))?;
-                d.set_item("argmin_t", s.argmin_t)?;
-                Ok(d.into_any().unbind())
-            })
-            .collect()
-    }
-
-    /// The document printed by `cablerank rank --path ... --json`.
-    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
-        json_to_py(
-            py,
-            &cablerank_cli::paths::path_ranking_json(&cablerank_cli::paths::Ranking {
-                robot: &self.robot,
-                carrier: &self.path,
-                rotation: &self.rotation,
-                max_radius: self.max_radius,
-                tol: self.tol,
-                order_certified: self.order_certified,
-                ccs: &self.configurations,
-            }),
-        )
-    }
-
-    /// The pictures of `cablerank rank --path ... --plot`, as an SVG document (the pose
-    /// index is computed at sampled points of the path).
-    fn to_svg(&self, py: Python<'_>) -> PyResult<String> {
-        py.allow_threads(|| {
-            cablerank_cli::paths::rank_path_svg(
-                &self.robot,
-                &self.path,
-                &self.rotation,
-                self.max_radius,
-                &self.configurations,
-            )
-        })
-        .map_err(pyo3::exceptions::PyValueError::new_err)
-    }
-
-    /// Write the pictures to `file` (`.svg`, or `.png` rasterised), as `--plot`.
-    fn save_plot(&self, py: Python<'_>, file: &str) -> PyResult<()> {
-        let svg = self.to_svg(py)?;
-        cablerank_cli::paths::write_plot(file, &svg)
             .map_err(pyo3::exceptions::PyValueError::new_err)
-    }
+        }
 
-    fn __len__(&self) -> usize {
-        self.configurations.len()
+        /// Write the pictures to `file` (`.svg`, or `.png` rasterised), as `--plot`.
+        fn save_plot(&self, py: Python<'_>, file: &str) -> PyResult<()> {
+            let svg = self.to_svg(py)?;
+            cablerank_cli::paths::write_plot(file, &svg)
+                .map_err(pyo3::exceptions::PyValueError::new_err)
+        }
     }
-
-    fn __repr__(&self) -> String {
-        let n = self
-            .configurations
-            .iter()
-            .filter(|c| c.valid_on_whole_path)
-            .count();
-        format!(
-            "PathRanking(path={:?}, configurations={}, valid_on_whole_path={n})",
-            self.path.description(),
-            self.configurations.len()
-        )
-    }
-}
+);
 
 pub(crate) fn rotation(rpy: Option<&Bound<'_, PyAny>>) -> PyResult<Rotation> {
     match rpy {
@@ -587,34 +645,19 @@ pub(crate) fn rank_path(
     rpy: Option<&Bound<'_, PyAny>>,
     max_boxes: i64,
 ) -> PyResult<PyPathRanking> {
-    let rotation = rotation(rpy)?;
-    let opt = PathReachOptions {
+    let options = |tol, max_radius, max_boxes| PathReachOptions {
         tol,
         max_radius,
-        max_boxes: positive_boxes(max_boxes)?,
+        max_boxes,
         ..PathReachOptions::default()
     };
-    let (r, p) = (robot.inner.clone(), path.0.clone());
-    let (configurations, order_certified) = one_or_all(
-        py,
-        robot,
-        cables,
-        |c| cablerank::criteria::path_reach(&r, &p, &rotation, c, &opt),
-        || {
-            let rk = cablerank::criteria::path_rank(&r, &p, &rotation, &opt)?;
-            Ok((rk.configurations, rk.order_certified))
-        },
-    )?;
-    let max_radius = max_radius.unwrap_or_else(|| r.default_max_radius());
-    Ok(PyPathRanking {
-        robot: r,
-        path: p,
-        rotation,
-        max_radius,
-        tol,
-        order_certified,
-        configurations,
-    })
+    let all = |r: &_, p: &_, q: &_, o: &_| {
+        let k = cablerank::criteria::path_rank(r, p, q, o)?;
+        Ok((k.configurations, k.order_certified))
+    };
+    let (carrier, budget) = (path.0.clone(), (tol, max_radius, max_boxes));
+    let one = cablerank::criteria::path_reach;
+    rank_carrier(py, robot, carrier, cables, budget, rpy, options, one, all).map(PyPathRanking)
 }
 
 /// A CC schedule along a path: portions, each with one configuration valid on all of it

@@ -6,12 +6,11 @@
 
 use crate::criteria::PyEnclosure;
 use crate::errors::ToPyResult;
-use crate::paths::{bad, one_or_all, point, positive_boxes, rotation};
+use crate::paths::{bad, carrier_ranking_methods, point, rank_carrier, CarrierRanking};
 use crate::robot::PyRobot;
 use crate::{array_rows, json_to_py};
 use cablerank::criteria::{CcSurfaceReach, SurfaceReachOptions};
 use cablerank::path::{Plane, Surface};
-use cablerank::Rotation;
 use numpy::PyArray2;
 use pyo3::prelude::*;
 use std::sync::Arc;
@@ -238,79 +237,21 @@ impl PySurfaceRankedConfiguration {
 /// Criterion 1 over a surface: the configurations valid on the whole surface by decreasing
 /// index, then the undecided ones, then those proven not valid on it.
 #[pyclass(module = "cablerank", name = "SurfaceRanking", frozen)]
-pub struct PySurfaceRanking {
-    robot: Arc<cablerank::Robot>,
-    surface: Arc<Surface>,
-    rotation: Rotation,
-    max_radius: f64,
-    tol: f64,
-    order_certified: bool,
-    configurations: Vec<CcSurfaceReach>,
-}
+pub struct PySurfaceRanking(CarrierRanking<Surface, CcSurfaceReach>);
 
-#[pymethods]
-impl PySurfaceRanking {
-    /// The configurations, best first.
-    #[getter]
-    fn configurations(&self) -> Vec<PySurfaceRankedConfiguration> {
-        self.configurations
-            .iter()
-            .map(|c| PySurfaceRankedConfiguration(c.clone()))
-            .collect()
+carrier_ranking_methods!(
+    PySurfaceRanking,
+    PySurfaceRankedConfiguration,
+    valid_on_whole_surface,
+    "surface",
+    {
+        /// The document printed by `cablerank rank --surface ... --json`.
+        fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
+            let doc = cablerank_cli::surfaces::surface_ranking_json(&self.0.view());
+            json_to_py(py, &doc)
+        }
     }
-
-    /// True when consecutive configurations valid on the whole surface have disjoint index
-    /// enclosures.
-    #[getter]
-    fn order_certified(&self) -> bool {
-        self.order_certified
-    }
-
-    /// Search radius around the surface, m.
-    #[getter]
-    fn max_radius(&self) -> f64 {
-        self.max_radius
-    }
-
-    /// Width asked of the index enclosures, m.
-    #[getter]
-    fn tol(&self) -> f64 {
-        self.tol
-    }
-
-    /// The document printed by `cablerank rank --surface ... --json`.
-    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
-        json_to_py(
-            py,
-            &cablerank_cli::surfaces::surface_ranking_json(&cablerank_cli::paths::Ranking {
-                robot: &self.robot,
-                carrier: &self.surface,
-                rotation: &self.rotation,
-                max_radius: self.max_radius,
-                tol: self.tol,
-                order_certified: self.order_certified,
-                ccs: &self.configurations,
-            }),
-        )
-    }
-
-    fn __len__(&self) -> usize {
-        self.configurations.len()
-    }
-
-    fn __repr__(&self) -> String {
-        let n = self
-            .configurations
-            .iter()
-            .filter(|c| c.valid_on_whole_surface)
-            .count();
-        format!(
-            "SurfaceRanking(surface={:?}, configurations={}, valid_on_whole_surface={n})",
-            self.surface.description(),
-            self.configurations.len()
-        )
-    }
-}
+);
 
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn rank_surface(
@@ -323,34 +264,19 @@ pub(crate) fn rank_surface(
     rpy: Option<&Bound<'_, PyAny>>,
     max_boxes: i64,
 ) -> PyResult<PySurfaceRanking> {
-    let rotation = rotation(rpy)?;
-    let opt = SurfaceReachOptions {
+    let options = |tol, max_radius, max_boxes| SurfaceReachOptions {
         tol,
         max_radius,
-        max_boxes: positive_boxes(max_boxes)?,
+        max_boxes,
         ..SurfaceReachOptions::default()
     };
-    let (r, s) = (robot.inner.clone(), surface.0.clone());
-    let (configurations, order_certified) = one_or_all(
-        py,
-        robot,
-        cables,
-        |c| cablerank::criteria::surface_reach(&r, &s, &rotation, c, &opt),
-        || {
-            let rk = cablerank::criteria::surface_rank(&r, &s, &rotation, &opt)?;
-            Ok((rk.configurations, rk.order_certified))
-        },
-    )?;
-    let max_radius = max_radius.unwrap_or_else(|| r.default_max_radius());
-    Ok(PySurfaceRanking {
-        robot: r,
-        surface: s,
-        rotation,
-        max_radius,
-        tol,
-        order_certified,
-        configurations,
-    })
+    let all = |r: &_, s: &_, q: &_, o: &_| {
+        cablerank::criteria::surface_rank(r, s, q, o).map(|k| (k.configurations, k.order_certified))
+    };
+    let budget = (tol, max_radius, max_boxes);
+    let (one, carrier) = (cablerank::criteria::surface_reach, surface.0.clone());
+    let ranking = rank_carrier(py, robot, carrier, cables, budget, rpy, options, one, all)?;
+    Ok(PySurfaceRanking(ranking))
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

@@ -4,7 +4,7 @@
 //! computed by the core ([`cablerank::criteria::surface_rank`]); this file parses the options
 //! and lays out the answer (a table, or `--json`).
 
-use crate::paths::{ranking_row, Ranking};
+use crate::paths::{carrier_entry, rank_one_or_all, ranking_row, CarrierReach, Ranking};
 use crate::text::shared_digits;
 use cablerank::criteria::ReachOptions;
 use cablerank::criteria::{
@@ -187,7 +187,7 @@ pub fn cc_surface_reach_json(c: &CcSurfaceReach) -> Value {
     } else {
         "not_valid"
     };
-    json!({
+    let head = json!({
         "cables": c.cables,
         "valid_on_whole_surface": c.valid_on_whole_surface,
         "validity": validity,
@@ -199,60 +199,54 @@ pub fn cc_surface_reach_json(c: &CcSurfaceReach) -> Value {
             "condition": crate::json::condition_json(&a.condition),
             "condition_certified": a.condition_certified,
         })),
-        "witness": witness_json(&c.witness),
-        "certified": c.certified,
-        "reason": c.reason,
-        "conditions": c.conditions.iter().map(|k| crate::json::reach_condition_json(
-            &k.condition,
-            &k.distance,
-            ("argmin", match k.argmin { Some((u, v)) => json!({"u": range_json(u), "v": range_json(v)}), None => Value::Null }),
-            witness_json(&k.witness),
-            k.certified,
-            &k.reason,
-            k.boxes,
-        )).collect::<Vec<_>>(),
-    })
+    });
+    carrier_entry(head, c)
+}
+
+impl CarrierReach for CcSurfaceReach {
+    crate::paths::carrier_reach_fields!();
+    fn conditions_json(&self) -> Vec<Value> {
+        let at = |k: &cablerank::criteria::SurfaceConditionReach| {
+            json!(k
+                .argmin
+                .map(|(u, v)| json!({"u": range_json(u), "v": range_json(v)})))
+        };
+        let entry = |k: &cablerank::criteria::SurfaceConditionReach| {
+            let (witness, certified) = (witness_json(&k.witness), k.certified);
+            crate::json::reach_condition_json(
+                &k.condition,
+                &k.distance,
+                ("argmin", at(k)),
+                witness,
+                certified,
+                &k.reason,
+                k.boxes,
+            )
+        };
+        self.conditions.iter().map(entry).collect()
+    }
 }
 
 /// The document of `cablerank rank --surface ... --json`: `{"robot", "surface":
 /// {"description", "u": [u0, u1], "v": [v0, v1]}, "rpy_deg", "max_radius", "tol",
 /// "order_certified", "configurations": [..]}` (see [`cc_surface_reach_json`]).
 pub fn surface_ranking_json(r: &Ranking<Surface, CcSurfaceReach>) -> Value {
-    let (robot, surface, rotation, ccs) = (r.robot, r.carrier, r.rotation, r.ccs);
-    let (max_radius, tol, order_certified) = (r.max_radius, r.tol, r.order_certified);
+    let surface = r.carrier;
     let (u, v) = surface.ranges();
-    let doc = json!({
-        "robot": crate::json::robot_json(robot),
-        "surface": {"description": surface.description(), "u": [u.0, u.1], "v": [v.0, v.1]},
-        "rpy_deg": rotation.rpy_deg(),
-        "max_radius": max_radius,
-        "tol": tol,
-        "order_certified": order_certified,
-        "configurations": ccs.iter().map(cc_surface_reach_json).collect::<Vec<_>>(),
-    });
-    crate::json::with_limit_names(doc, robot)
+    let carrier = json!({"description": surface.description(), "u": [u.0, u.1], "v": [v.0, v.1]});
+    r.doc(("surface", carrier), cc_surface_reach_json)
 }
 
 /// The table of `cablerank rank --surface ...`.
 pub fn surface_ranking_table(r: &Ranking<Surface, CcSurfaceReach>) -> String {
-    let (robot, surface, rotation, ccs) = (r.robot, r.carrier, r.rotation, r.ccs);
-    let (max_radius, tol, order_certified) = (r.max_radius, r.tol, r.order_certified);
+    let (robot, surface, ccs) = (r.robot, r.carrier, r.ccs);
     let ((u0, u1), (v0, v1)) = surface.ranges();
     let whole: Vec<&CcSurfaceReach> = ccs.iter().filter(|c| c.valid_on_whole_surface).collect();
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "robot {} ({} cables), surface {}, u in [{u0}, {u1}], v in [{v0}, {v1}]{}: criterion 1 over the surface with R_max = {} m, tol = {:e} m: {} of {} configurations valid on the whole surface",
-        robot.name(),
-        robot.num_cables(),
-        surface.description(),
-        crate::text::rpy_suffix(rotation),
-        max_radius,
-        tol,
-        whole.len(),
-        ccs.len(),
+    let what = format!(
+        "surface {}, u in [{u0}, {u1}], v in [{v0}, {v1}]",
+        surface.description()
     );
-    crate::text::order_line(&mut out, whole.len(), order_certified);
+    let mut out = r.head(&what, "surface", "over", whole.len());
     let mut table = vec![[
         "rank",
         "CC",
@@ -274,18 +268,7 @@ pub fn surface_ranking_table(r: &Ranking<Surface, CcSurfaceReach>) -> String {
                 )
             })
             .unwrap_or_default();
-        table.push(ranking_row(
-            k + 1,
-            &c.cables,
-            c.index,
-            c.certified,
-            &c.reason,
-            max_radius,
-            c.argmin
-                .as_ref()
-                .map(|a| (&a.condition, a.condition_certified)),
-            at,
-        ));
+        table.push(ranking_row(k + 1, *c, r.max_radius, at));
     }
     if whole.is_empty() {
         out.push_str("no configuration is proven valid on the whole surface\n");
@@ -364,34 +347,19 @@ pub fn rank_surface_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result
             )
             .to_string()
         })?;
-    let mut sopt = SurfaceReachOptions {
+    let defaults = SurfaceReachOptions::default();
+    let sopt = SurfaceReachOptions {
         tol: opt.tol,
         max_radius: opt.max_radius,
-        ..SurfaceReachOptions::default()
+        max_boxes: crate::paths::carrier_boxes(a, opt, defaults.max_boxes),
+        ..defaults
     };
-    if a.max_boxes.is_some() {
-        sopt.max_boxes = opt.max_boxes;
-    }
-    let max_radius = sopt
-        .max_radius
-        .unwrap_or_else(|| robot.default_max_radius());
-    let (ccs, order_certified) = crate::paths::rank_one_or_all(
-        a,
-        |cables| surface_reach(&robot, &surface, &rotation, cables, &sopt),
-        || {
-            let r = surface_rank(&robot, &surface, &rotation, &sopt)?;
-            Ok((r.configurations, r.order_certified))
-        },
-    )?;
-    let ranking = Ranking {
-        robot: &robot,
-        carrier: &surface,
-        rotation: &rotation,
-        max_radius,
-        tol: sopt.tol,
-        order_certified,
-        ccs: &ccs,
+    let all = |r: &_, s: &_, q: &_, o: &_| {
+        surface_rank(r, s, q, o).map(|k| (k.configurations, k.order_certified))
     };
+    let found = rank_one_or_all(a, (&robot, &surface, &rotation, &sopt), surface_reach, all)?;
+    let options = (sopt.max_radius, sopt.tol);
+    let ranking = Ranking::new(&robot, &surface, &rotation, options, (&found.0, found.1));
     Ok(ranking.print(a.common.json, surface_ranking_json, surface_ranking_table))
 }
 

@@ -41,7 +41,7 @@ fn witness_json(w: &Option<PathWitness>) -> Value {
 /// `conditions` (each with `kind`, `cable`, `distance`, `argmin_t`, `witness`, `certified`,
 /// `reason`, `boxes`).
 pub fn cc_path_reach_json(c: &CcPathReach) -> Value {
-    json!({
+    let head = json!({
         "cables": c.cables,
         "valid_on_whole_path": c.valid_on_whole_path,
         "intervals": c.intervals.iter().map(|i| json!({"start": end_json(&i.start), "end": end_json(&i.end)})).collect::<Vec<_>>(),
@@ -51,19 +51,87 @@ pub fn cc_path_reach_json(c: &CcPathReach) -> Value {
             "condition": condition_json(&a.condition),
             "condition_certified": a.condition_certified,
         })),
-        "witness": witness_json(&c.witness),
-        "certified": c.certified,
-        "reason": c.reason,
-        "conditions": c.conditions.iter().map(|k| crate::json::reach_condition_json(
-            &k.condition,
-            &k.distance,
-            ("argmin_t", match k.argmin_t { Some((a, b)) => json!({"lo": a, "hi": b}), None => Value::Null }),
-            witness_json(&k.witness),
-            k.certified,
-            &k.reason,
-            k.boxes,
-        )).collect::<Vec<_>>(),
-    })
+    });
+    carrier_entry(head, c)
+}
+
+/// One CC of a ranking along a path or over a surface, as its table row and the last fields
+/// of its document show it, whatever the carrier.
+pub(crate) trait CarrierReach {
+    fn cables(&self) -> &[usize];
+    fn index(&self) -> Option<cablerank::criteria::Enclosure>;
+    fn certified(&self) -> bool;
+    fn reason(&self) -> &Option<String>;
+    /// The limiting condition, and whether no other condition may tie.
+    fn limiting(&self) -> Option<(&Condition, bool)>;
+    /// The witness of the index's upper bound (`null` when there is none).
+    fn witness_json(&self) -> Value;
+    /// Every condition, with where it is nearest and its witness.
+    fn conditions_json(&self) -> Vec<Value>;
+}
+
+/// The methods of [`CarrierReach`] that read the fields every carrier's CC has (`cables`,
+/// `index`, `certified`, `reason`, `argmin`, and `witness` through the module's
+/// `witness_json`).
+macro_rules! carrier_reach_fields {
+    () => {
+        fn cables(&self) -> &[usize] {
+            &self.cables
+        }
+        fn index(&self) -> Option<cablerank::criteria::Enclosure> {
+            self.index
+        }
+        fn certified(&self) -> bool {
+            self.certified
+        }
+        fn reason(&self) -> &Option<String> {
+            &self.reason
+        }
+        fn limiting(&self) -> Option<(&Condition, bool)> {
+            let a = self.argmin.as_ref()?;
+            Some((&a.condition, a.condition_certified))
+        }
+        fn witness_json(&self) -> Value {
+            witness_json(&self.witness)
+        }
+    };
+}
+pub(crate) use carrier_reach_fields;
+
+impl CarrierReach for CcPathReach {
+    carrier_reach_fields!();
+    fn conditions_json(&self) -> Vec<Value> {
+        let at = |k: &cablerank::criteria::PathConditionReach| {
+            json!(k.argmin_t.map(|(a, b)| json!({"lo": a, "hi": b})))
+        };
+        self.conditions
+            .iter()
+            .map(|k| {
+                crate::json::reach_condition_json(
+                    &k.condition,
+                    &k.distance,
+                    ("argmin_t", at(k)),
+                    witness_json(&k.witness),
+                    k.certified,
+                    &k.reason,
+                    k.boxes,
+                )
+            })
+            .collect()
+    }
+}
+
+/// `head` (an object: the CC and where it is valid) followed by what every CC's entry along a
+/// path or over a surface ends with: `witness`, `certified`, `reason`, `conditions`.
+pub(crate) fn carrier_entry(mut head: Value, c: &impl CarrierReach) -> Value {
+    let o = head
+        .as_object_mut()
+        .expect("the head of an entry is an object");
+    o.insert("witness".into(), c.witness_json());
+    o.insert("certified".into(), json!(c.certified()));
+    o.insert("reason".into(), json!(c.reason()));
+    o.insert("conditions".into(), Value::Array(c.conditions_json()));
+    head
 }
 
 /// A ranking along a path or over a surface (the `carrier`) with what its table and its
@@ -79,7 +147,28 @@ pub struct Ranking<'a, S, C> {
     pub ccs: &'a [C],
 }
 
-impl<S, C> Ranking<'_, S, C> {
+impl<'a, S, C> Ranking<'a, S, C> {
+    /// The ranking of `ccs` along or over `carrier`; `max_radius` `None` for the robot's
+    /// default search radius.
+    pub(crate) fn new(
+        robot: &'a Robot,
+        carrier: &'a S,
+        rotation: &'a Rotation,
+        (max_radius, tol): (Option<f64>, f64),
+        (ccs, order_certified): (&'a [C], bool),
+    ) -> Self {
+        let max_radius = max_radius.unwrap_or_else(|| robot.default_max_radius());
+        Ranking {
+            robot,
+            carrier,
+            rotation,
+            max_radius,
+            tol,
+            order_certified,
+            ccs,
+        }
+    }
+
     /// The output of `rank`: the document (`json`, by `doc`) or the table (by `table`).
     pub(crate) fn print(
         &self,
@@ -93,22 +182,47 @@ impl<S, C> Ranking<'_, S, C> {
             table(self)
         }
     }
+
+    /// The document: the robot, the carrier (under `key`), the orientation, the options and
+    /// every CC (by `entry`).
+    pub(crate) fn doc(&self, (key, carrier): (&str, Value), entry: fn(&C) -> Value) -> Value {
+        let mut doc = serde_json::Map::new();
+        doc.insert("robot".into(), crate::json::robot_json(self.robot));
+        doc.insert(key.into(), carrier);
+        doc.insert("rpy_deg".into(), json!(self.rotation.rpy_deg()));
+        doc.insert("max_radius".into(), json!(self.max_radius));
+        doc.insert("tol".into(), json!(self.tol));
+        doc.insert("order_certified".into(), json!(self.order_certified));
+        let ccs = self.ccs.iter().map(entry).collect();
+        doc.insert("configurations".into(), Value::Array(ccs));
+        crate::json::with_limit_names(Value::Object(doc), self.robot)
+    }
+
+    /// The table's first lines: the robot, the carrier (`what`: its name, description and
+    /// ranges), the options, how many of the CCs are valid on the whole `noun` (`whole`), and
+    /// whether their order is certified.
+    pub(crate) fn head(&self, what: &str, noun: &str, over: &str, whole: usize) -> String {
+        let mut out = String::new();
+        let _ = writeln!(
+            out,
+            "robot {} ({} cables), {what}{}: criterion 1 {over} the {noun} with R_max = {} m, tol = {:e} m: {whole} of {} configurations valid on the whole {noun}",
+            self.robot.name(),
+            self.robot.num_cables(),
+            crate::text::rpy_suffix(self.rotation),
+            self.max_radius,
+            self.tol,
+            self.ccs.len(),
+        );
+        crate::text::order_line(&mut out, whole, self.order_certified);
+        out
+    }
 }
 
 /// The document of `cablerank rank --path ... --json`.
 pub fn path_ranking_json(r: &Ranking<Path, CcPathReach>) -> Value {
-    let (robot, path, rotation, ccs) = (r.robot, r.carrier, r.rotation, r.ccs);
-    let (max_radius, tol, order_certified) = (r.max_radius, r.tol, r.order_certified);
-    let doc = json!({
-        "robot": crate::json::robot_json(robot),
-        "path": {"description": path.description(), "t": [path.range().0, path.range().1]},
-        "rpy_deg": rotation.rpy_deg(),
-        "max_radius": max_radius,
-        "tol": tol,
-        "order_certified": order_certified,
-        "configurations": ccs.iter().map(cc_path_reach_json).collect::<Vec<_>>(),
-    });
-    crate::json::with_limit_names(doc, robot)
+    let path = r.carrier;
+    let carrier = json!({"description": path.description(), "t": [path.range().0, path.range().1]});
+    r.doc(("path", carrier), cc_path_reach_json)
 }
 
 pub(crate) fn cond_name(c: &Condition) -> String {
@@ -122,54 +236,44 @@ pub(crate) fn cond_name(c: &Condition) -> String {
 /// A row of a ranking along a path or over a surface: the rank, the CC, the index cell (digits
 /// shared by its bounds, and why it is not certified), the limiting-condition cell (`?` when
 /// another condition may tie) and where it is reached (`at`).
-#[allow(clippy::too_many_arguments)]
 pub(crate) fn ranking_row(
     rank: usize,
-    cables: &[usize],
-    index: Option<cablerank::criteria::Enclosure>,
-    certified: bool,
-    reason: &Option<String>,
+    c: &impl CarrierReach,
     max_radius: f64,
-    limiting: Option<(&Condition, bool)>,
     at: String,
 ) -> Vec<String> {
-    let idx = index
+    let idx = c
+        .index()
         .map(|e| crate::text::enclosure(&e, max_radius))
         .unwrap_or_default();
-    let idx = if certified {
+    let idx = if c.certified() {
         idx
     } else {
         format!(
             "{idx} (not certified: {})",
-            reason.clone().unwrap_or_default()
+            c.reason().clone().unwrap_or_default()
         )
     };
-    let cond = limiting
+    let cond = c
+        .limiting()
         .map(|(c, sure)| format!("{}{}", cond_name(c), if sure { "" } else { " ?" }))
         .unwrap_or_default();
-    vec![rank.to_string(), crate::text::cables(cables), idx, cond, at]
+    vec![
+        rank.to_string(),
+        crate::text::cables(c.cables()),
+        idx,
+        cond,
+        at,
+    ]
 }
 
 /// The table of `cablerank rank --path ...`.
 pub fn path_ranking_table(r: &Ranking<Path, CcPathReach>) -> String {
-    let (robot, path, rotation, ccs) = (r.robot, r.carrier, r.rotation, r.ccs);
-    let (max_radius, tol, order_certified) = (r.max_radius, r.tol, r.order_certified);
+    let (path, ccs, tol) = (r.carrier, r.ccs, r.tol);
     let (t0, t1) = path.range();
     let whole: Vec<&CcPathReach> = ccs.iter().filter(|c| c.valid_on_whole_path).collect();
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "robot {} ({} cables), path {}, t in [{t0}, {t1}]{}: criterion 1 along the path with R_max = {} m, tol = {:e} m: {} of {} configurations valid on the whole path",
-        robot.name(),
-        robot.num_cables(),
-        path.description(),
-        crate::text::rpy_suffix(rotation),
-        max_radius,
-        tol,
-        whole.len(),
-        ccs.len(),
-    );
-    crate::text::order_line(&mut out, whole.len(), order_certified);
+    let what = format!("path {}, t in [{t0}, {t1}]", path.description());
+    let mut out = r.head(&what, "path", "along", whole.len());
     let mut rows: Vec<Vec<String>> = Vec::new();
     for (k, c) in whole.iter().enumerate() {
         let at = c
@@ -177,18 +281,7 @@ pub fn path_ranking_table(r: &Ranking<Path, CcPathReach>) -> String {
             .as_ref()
             .map(|a| shared_digits(a.t_lo, a.t_hi, T_DIGITS))
             .unwrap_or_default();
-        rows.push(ranking_row(
-            k + 1,
-            &c.cables,
-            c.index,
-            c.certified,
-            &c.reason,
-            max_radius,
-            c.argmin
-                .as_ref()
-                .map(|a| (&a.condition, a.condition_certified)),
-            at,
-        ));
+        rows.push(ranking_row(k + 1, *c, r.max_radius, at));
     }
     let head = [
         "rank",
@@ -255,13 +348,29 @@ pub(crate) fn rank_robot(a: &crate::args::RankArgs) -> Result<(Robot, Rotation),
     Ok((robot, rotation))
 }
 
-/// Criterion 1 of `rank` along a path or over a surface for the `--cc` only (`one`, a
-/// ranking of one) or for every CC (`all`, with whether the order is certified); the errors
-/// where the path or surface meets the robot name the robot file.
-pub(crate) fn rank_one_or_all<T>(
+/// The box budget of `rank` along a path or over a surface: `--max-boxes` when given, else
+/// the carrier's own default (`default`).
+pub(crate) fn carrier_boxes(
     a: &crate::args::RankArgs,
-    one: impl FnOnce(&[usize]) -> Result<T, Error>,
-    all: impl FnOnce() -> Result<(Vec<T>, bool), Error>,
+    opt: &ReachOptions,
+    default: usize,
+) -> usize {
+    if a.max_boxes.is_some() {
+        opt.max_boxes
+    } else {
+        default
+    }
+}
+
+/// Criterion 1 of `rank` along or over `carrier` for the `--cc` only (`one`, a ranking of one)
+/// or for every CC (`all`, with whether the order is certified); the errors where the path or
+/// surface meets the robot name the robot file.
+#[allow(clippy::type_complexity)]
+pub(crate) fn rank_one_or_all<S, O, T>(
+    a: &crate::args::RankArgs,
+    (robot, carrier, rotation, opt): (&Robot, &S, &Rotation, &O),
+    one: fn(&Robot, &S, &Rotation, &[usize], &O) -> Result<T, Error>,
+    all: fn(&Robot, &S, &Rotation, &O) -> Result<(Vec<T>, bool), Error>,
 ) -> Result<(Vec<T>, bool), String> {
     let in_robot = |e: Error| match e {
         Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
@@ -270,8 +379,11 @@ pub(crate) fn rank_one_or_all<T>(
         _ => crate::cli_message(e),
     };
     match &a.cc {
-        Some(text) => Ok((vec![one(&parse_cc(text)?).map_err(in_robot)?], true)),
-        None => all().map_err(in_robot),
+        Some(text) => {
+            let cc = one(robot, carrier, rotation, &parse_cc(text)?, opt).map_err(in_robot)?;
+            Ok((vec![cc], true))
+        }
+        None => all(robot, carrier, rotation, opt).map_err(in_robot),
     }
 }
 
@@ -282,39 +394,24 @@ pub fn rank_path_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<St
     if let Some(file) = &a.plot {
         check_plot(file)?;
     }
-    let mut popt = PathReachOptions {
+    let defaults = PathReachOptions::default();
+    let popt = PathReachOptions {
         tol: opt.tol,
         max_radius: opt.max_radius,
-        ..PathReachOptions::default()
+        max_boxes: carrier_boxes(a, opt, defaults.max_boxes),
+        ..defaults
     };
-    if a.max_boxes.is_some() {
-        popt.max_boxes = opt.max_boxes;
-    }
-    let max_radius = popt
-        .max_radius
-        .unwrap_or_else(|| robot.default_max_radius());
-    let (ccs, order_certified) = rank_one_or_all(
+    let found = rank_one_or_all(
         a,
-        |cables| path_reach(&robot, &path, &rotation, cables, &popt),
-        || {
-            let r = path_rank(&robot, &path, &rotation, &popt)?;
-            Ok((r.configurations, r.order_certified))
-        },
+        (&robot, &path, &rotation, &popt),
+        path_reach,
+        |r, p, q, o| path_rank(r, p, q, o).map(|k| (k.configurations, k.order_certified)),
     )?;
+    let options = (popt.max_radius, popt.tol);
+    let ranking = Ranking::new(&robot, &path, &rotation, options, (&found.0, found.1));
     if let Some(file) = &a.plot {
-        write_plot(
-            file,
-            &rank_path_svg(&robot, &path, &rotation, max_radius, &ccs)?,
-        )?;
+        let svg = rank_path_svg(&robot, &path, &rotation, ranking.max_radius, ranking.ccs)?;
+        write_plot(file, &svg)?;
     }
-    let ranking = Ranking {
-        robot: &robot,
-        carrier: &path,
-        rotation: &rotation,
-        max_radius,
-        tol: popt.tol,
-        order_certified,
-        ccs: &ccs,
-    };
     Ok(ranking.print(a.common.json, path_ranking_json, path_ranking_table))
 }
