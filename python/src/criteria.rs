@@ -38,19 +38,13 @@ fn options(
 #[derive(Clone, PartialEq)]
 pub struct PyEnclosure(pub(crate) Enclosure);
 
-#[pymethods]
+py_methods! {
 impl PyEnclosure {
     /// Proven lower bound, m.
-    #[getter]
-    fn lo(&self) -> f64 {
-        self.0.lo
-    }
+    get lo: f64;
 
     /// Proven upper bound, m, or None when only the lower bound is proven.
-    #[getter]
-    fn hi(&self) -> Option<f64> {
-        self.0.hi
-    }
+    get hi: Option<f64>;
 
     /// `hi - lo`, m (infinite when `hi` is None).
     #[getter]
@@ -67,6 +61,7 @@ impl PyEnclosure {
         enclosure_repr(&self.0)
     }
 }
+}
 
 /// `Enclosure(lo=.., hi=..)` as Python shows it (`hi=None` for a one-sided enclosure).
 pub(crate) fn enclosure_repr(e: &Enclosure) -> String {
@@ -82,7 +77,7 @@ pub(crate) fn enclosure_repr(e: &Enclosure) -> String {
 #[derive(Clone)]
 pub struct PyConditionDistance(pub(crate) ConditionReach);
 
-#[pymethods]
+py_methods! {
 impl PyConditionDistance {
     /// `"tension"` or `"singularity"`.
     #[getter]
@@ -150,34 +145,19 @@ impl PyConditionDistance {
 
     /// True when the enclosure is as narrow as asked (width <= tol), or is the proven
     /// one-sided `r >= max_radius`.
-    #[getter]
-    fn certified(&self) -> bool {
-        self.0.certified
-    }
+    get certified: bool;
 
     /// Why not certified, for people; None when certified.
-    #[getter]
-    fn reason(&self) -> Option<String> {
-        self.0.reason.clone()
-    }
+    get reason: Option<String> = clone;
 
     /// Boxes processed by the branch and bound.
-    #[getter]
-    fn boxes(&self) -> usize {
-        self.0.boxes
-    }
+    get boxes: usize;
 
     /// Highest degree of the determinant whose coefficients provably do not vanish.
-    #[getter]
-    fn proven_degree(&self) -> usize {
-        self.0.proven_degree
-    }
+    get proven_degree: usize;
 
     /// Largest magnitude of the determinant's coefficients above degree 3.
-    #[getter]
-    fn max_coefficient_above_3(&self) -> f64 {
-        self.0.max_coefficient_above_3
-    }
+    get max_coefficient_above_3: f64;
 
     /// This condition as in `cablerank rank --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
@@ -199,6 +179,7 @@ impl PyConditionDistance {
         )
     }
 }
+}
 
 fn py_bool(b: bool) -> &'static str {
     if b {
@@ -214,13 +195,10 @@ fn py_bool(b: bool) -> &'static str {
 #[derive(Clone)]
 pub struct PyRankedConfiguration(pub(crate) CcReach);
 
-#[pymethods]
+py_methods! {
 impl PyRankedConfiguration {
     /// The 6 cables, numbered from 1, increasing.
-    #[getter]
-    fn cables(&self) -> Vec<usize> {
-        self.0.cables.clone()
-    }
+    get cables: Vec<usize> = clone;
 
     /// Status at the pose: `"valid"`, `"invalid"` or `"undecided"` (distances are computed
     /// for valid configurations only).
@@ -265,16 +243,10 @@ impl PyRankedConfiguration {
     }
 
     /// True when every condition is certified.
-    #[getter]
-    fn certified(&self) -> bool {
-        self.0.certified
-    }
+    get certified: bool;
 
     /// Why not certified (or why undecided), for people; None otherwise.
-    #[getter]
-    fn reason(&self) -> Option<String> {
-        self.0.reason.clone()
-    }
+    get reason: Option<String> = clone;
 
     /// This configuration as in `cablerank rank --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
@@ -290,6 +262,7 @@ impl PyRankedConfiguration {
             py_bool(self.0.certified)
         )
     }
+}
 }
 
 /// The configurations at a pose ranked by criterion 1: valid ones by decreasing index,

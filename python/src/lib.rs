@@ -36,6 +36,28 @@ macro_rules! shared_with_module_function {
     };
 }
 
+/// A `#[pymethods]` block in which a getter that returns a field of the core's value (`self.0`)
+/// is one line: `get NAME: TYPE;` (a `Copy` field) or `get NAME: TYPE = clone;`, its doc
+/// comment before it. Every other item is written as in `#[pymethods]`.
+macro_rules! py_methods {
+    (impl $ty:ident { $($items:tt)* }) => {
+        py_methods!(@ $ty [] $($items)*);
+    };
+    (@ $ty:ident [$($done:tt)*] $(#[$m:meta])* get $name:ident: $t:ty = clone; $($rest:tt)*) => {
+        py_methods!(@ $ty [$($done)* $(#[$m])* #[getter] fn $name(&self) -> $t { self.0.$name.clone() }] $($rest)*);
+    };
+    (@ $ty:ident [$($done:tt)*] $(#[$m:meta])* get $name:ident: $t:ty; $($rest:tt)*) => {
+        py_methods!(@ $ty [$($done)* $(#[$m])* #[getter] fn $name(&self) -> $t { self.0.$name }] $($rest)*);
+    };
+    (@ $ty:ident [$($done:tt)*] $(#[$m:meta])* fn $name:ident $(<$($g:lifetime),*>)? ($($args:tt)*) $(-> $ret:ty)? $body:block $($rest:tt)*) => {
+        py_methods!(@ $ty [$($done)* $(#[$m])* fn $name $(<$($g),*>)? ($($args)*) $(-> $ret)? $body] $($rest)*);
+    };
+    (@ $ty:ident [$($done:tt)*]) => {
+        #[pymethods]
+        impl $ty { $($done)* }
+    };
+}
+
 mod criteria;
 mod errors;
 mod fk;

@@ -139,13 +139,10 @@ fn intervals_py(v: &[ValidInterval]) -> Vec<(End, End)> {
 #[pyclass(module = "cablerank", name = "ConfigurationSegments", frozen)]
 pub struct PyConfigurationSegments(CcSegments);
 
-#[pymethods]
+py_methods! {
 impl PyConfigurationSegments {
     /// The 6 cables, numbered from 1, increasing.
-    #[getter]
-    fn cables(&self) -> Vec<usize> {
-        self.0.cables.clone()
-    }
+    get cables: Vec<usize> = clone;
 
     /// The maximal validity intervals, in increasing t, each `((start_lo, start_hi),
     /// (end_lo, end_hi))`: certified enclosures of the parameters where it starts and stops
@@ -173,6 +170,7 @@ impl PyConfigurationSegments {
             self.0.intervals.len()
         )
     }
+}
 }
 
 /// The validity intervals of every 6-cable configuration along a path.
@@ -261,19 +259,13 @@ impl PyPathSegments {
 #[pyclass(module = "cablerank", name = "PathRankedConfiguration", frozen)]
 pub struct PyPathRankedConfiguration(CcPathReach);
 
-#[pymethods]
+py_methods! {
 impl PyPathRankedConfiguration {
     /// The 6 cables, numbered from 1, increasing.
-    #[getter]
-    fn cables(&self) -> Vec<usize> {
-        self.0.cables.clone()
-    }
+    get cables: Vec<usize> = clone;
 
     /// Valid at every point of the path.
-    #[getter]
-    fn valid_on_whole_path(&self) -> bool {
-        self.0.valid_on_whole_path
-    }
+    get valid_on_whole_path: bool;
 
     /// The validity intervals, as in `ConfigurationSegments.intervals`.
     #[getter]
@@ -322,16 +314,10 @@ impl PyPathRankedConfiguration {
     }
 
     /// Valid on the whole path and the index enclosure as narrow as asked.
-    #[getter]
-    fn certified(&self) -> bool {
-        self.0.certified
-    }
+    get certified: bool;
 
     /// Why not certified (or not valid on the whole path), for people.
-    #[getter]
-    fn reason(&self) -> Option<String> {
-        self.0.reason.clone()
-    }
+    get reason: Option<String> = clone;
 
     /// This configuration as in `cablerank rank --path ... --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
@@ -352,6 +338,7 @@ impl PyPathRankedConfiguration {
             ),
         }
     }
+}
 }
 
 /// A ranking along a path or over a surface (the `carrier`), owned: what `PathRanking` and

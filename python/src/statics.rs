@@ -111,13 +111,10 @@ pub(crate) fn tensions_py(t: &Option<Vec<Interval>>) -> Option<PyTensions> {
 #[derive(Clone)]
 pub struct PyConfiguration(pub(crate) CcTensions);
 
-#[pymethods]
+py_methods! {
 impl PyConfiguration {
     /// The 6 cables, numbered from 1, increasing.
-    #[getter]
-    fn cables(&self) -> Vec<usize> {
-        self.0.cables.clone()
-    }
+    get cables: Vec<usize> = clone;
 
     /// `"valid"` (every tension proven positive), `"invalid"` (some tension proven
     /// negative) or `"undecided"` (a sign could not be proven; see `reason`).
@@ -134,16 +131,10 @@ impl PyConfiguration {
     }
 
     /// Sign of the determinant of the wrench matrix when proven (+1 or -1), else None.
-    #[getter]
-    fn det_sign(&self) -> Option<i8> {
-        self.0.det_sign
-    }
+    get det_sign: Option<i8>;
 
     /// Why the status is undecided or invalid, for people; None otherwise.
-    #[getter]
-    fn reason(&self) -> Option<String> {
-        self.0.reason.clone()
-    }
+    get reason: Option<String> = clone;
 
     /// For an invalid configuration: `(cable, "min" or "max")`, the cable whose tension is
     /// proven outside its limits and which limit; None otherwise.
@@ -164,6 +155,7 @@ impl PyConfiguration {
             self.0.status.as_str()
         )
     }
+}
 }
 
 shared_with_module_function! {

@@ -120,19 +120,13 @@ impl PySurface {
 #[pyclass(module = "cablerank", name = "SurfaceRankedConfiguration", frozen)]
 pub struct PySurfaceRankedConfiguration(CcSurfaceReach);
 
-#[pymethods]
+py_methods! {
 impl PySurfaceRankedConfiguration {
     /// The 6 cables, numbered from 1, increasing.
-    #[getter]
-    fn cables(&self) -> Vec<usize> {
-        self.0.cables.clone()
-    }
+    get cables: Vec<usize> = clone;
 
     /// Proven valid at every point of the surface.
-    #[getter]
-    fn valid_on_whole_surface(&self) -> bool {
-        self.0.valid_on_whole_surface
-    }
+    get valid_on_whole_surface: bool;
 
     /// Neither proven valid on the whole surface nor proven not valid (see `reason`).
     #[getter]
@@ -197,16 +191,10 @@ impl PySurfaceRankedConfiguration {
     }
 
     /// Valid on the whole surface and the index enclosure as narrow as asked.
-    #[getter]
-    fn certified(&self) -> bool {
-        self.0.certified
-    }
+    get certified: bool;
 
     /// Why not certified (or not valid on the whole surface), for people.
-    #[getter]
-    fn reason(&self) -> Option<String> {
-        self.0.reason.clone()
-    }
+    get reason: Option<String> = clone;
 
     /// This configuration as in `cablerank rank --surface ... --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
@@ -226,6 +214,7 @@ impl PySurfaceRankedConfiguration {
             ),
         }
     }
+}
 }
 
 impl PySurfaceRankedConfiguration {
