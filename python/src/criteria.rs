@@ -47,10 +47,7 @@ impl PyEnclosure {
     get hi: Option<f64>;
 
     /// `hi - lo`, m (infinite when `hi` is None).
-    #[getter]
-    fn width(&self) -> f64 {
-        self.0.width()
-    }
+    get width: f64 = |s| s.0.width();
 
     /// Whether `lo <= x <= hi` (x in m).
     fn contains(&self, x: f64) -> bool {
@@ -100,10 +97,7 @@ impl PyConditionDistance {
     }
 
     /// The value of that limit, N; None for the singularity.
-    #[getter]
-    fn limit_value(&self) -> Option<f64> {
-        self.0.limit
-    }
+    get limit_value: Option<f64> = |s| s.0.limit;
 
     /// The cable whose tension reaches zero (numbered from 1); None for the singularity.
     #[getter]
@@ -115,10 +109,7 @@ impl PyConditionDistance {
     }
 
     /// Certified enclosure of the distance, m.
-    #[getter]
-    fn distance(&self) -> PyEnclosure {
-        PyEnclosure(self.0.distance)
-    }
+    get distance: PyEnclosure = |s| PyEnclosure(s.0.distance);
 
     /// Certificate of the upper bound, world frame, m, shape (2, 3): the ends of a segment
     /// on which the determinant has proven opposite signs (`witness_kind == "sign_change"`),
@@ -202,22 +193,13 @@ impl PyRankedConfiguration {
 
     /// Status at the pose: `"valid"`, `"invalid"` or `"undecided"` (distances are computed
     /// for valid configurations only).
-    #[getter]
-    fn status(&self) -> &'static str {
-        self.0.status.as_str()
-    }
+    get status: &'static str = |s| s.0.status.as_str();
 
     /// Tension enclosures at the pose, N, in the order of `cables`, or None.
-    #[getter]
-    fn tensions(&self) -> Option<PyTensions> {
-        tensions_py(&self.0.tensions)
-    }
+    get tensions: Option<PyTensions> = |s| tensions_py(&s.0.tensions);
 
     /// Certified enclosure of the index, m: the minimum of the distances.
-    #[getter]
-    fn index(&self) -> PyEnclosure {
-        PyEnclosure(self.0.index)
-    }
+    get index: PyEnclosure = |s| PyEnclosure(s.0.index);
 
     /// The condition giving the index's upper bound (the limiting one), or None.
     #[getter]
@@ -273,7 +255,7 @@ pub struct PyRanking {
     ranking: Ranking,
 }
 
-#[pymethods]
+py_methods! {
 impl PyRanking {
     /// The ranked configurations, best first.
     #[getter]
@@ -288,22 +270,13 @@ impl PyRanking {
 
     /// True when consecutive valid configurations have disjoint index enclosures (the
     /// order is proven).
-    #[getter]
-    fn order_certified(&self) -> bool {
-        self.ranking.order_certified
-    }
+    get order_certified: bool = |s| s.ranking.order_certified;
 
     /// Search radius used, m.
-    #[getter]
-    fn max_radius(&self) -> f64 {
-        self.ranking.max_radius
-    }
+    get max_radius: f64 = |s| s.ranking.max_radius;
 
     /// Width asked of every distance enclosure, m.
-    #[getter]
-    fn tol(&self) -> f64 {
-        self.ranking.tol
-    }
+    get tol: f64 = |s| s.ranking.tol;
 
     /// Position of the platform, world frame, m, shape (3,).
     #[getter]
@@ -337,6 +310,7 @@ impl PyRanking {
             py_bool(self.ranking.order_certified)
         )
     }
+}
 }
 
 shared_with_module_function! {

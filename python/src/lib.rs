@@ -36,8 +36,9 @@ macro_rules! shared_with_module_function {
     };
 }
 
-/// A `#[pymethods]` block in which a getter that returns a field of the core's value (`self.0`)
-/// is one line: `get NAME: TYPE;` (a `Copy` field) or `get NAME: TYPE = clone;`, its doc
+/// A `#[pymethods]` block in which a getter is one line: `get NAME: TYPE;` returns the field
+/// `NAME` of the core's value `self.0` (a `Copy` field), `get NAME: TYPE = clone;` a clone of
+/// it, and `get NAME: TYPE = |s| EXPR;` the value of `EXPR` with `s` bound to `self`; its doc
 /// comment before it. Every other item is written as in `#[pymethods]`.
 macro_rules! py_methods {
     (impl $ty:ident { $($items:tt)* }) => {
@@ -45,6 +46,9 @@ macro_rules! py_methods {
     };
     (@ $ty:ident [$($done:tt)*] $(#[$m:meta])* get $name:ident: $t:ty = clone; $($rest:tt)*) => {
         py_methods!(@ $ty [$($done)* $(#[$m])* #[getter] fn $name(&self) -> $t { self.0.$name.clone() }] $($rest)*);
+    };
+    (@ $ty:ident [$($done:tt)*] $(#[$m:meta])* get $name:ident: $t:ty = |$s:ident| $e:expr; $($rest:tt)*) => {
+        py_methods!(@ $ty [$($done)* $(#[$m])* #[getter] fn $name(&self) -> $t { let $s = self; $e }] $($rest)*);
     };
     (@ $ty:ident [$($done:tt)*] $(#[$m:meta])* get $name:ident: $t:ty; $($rest:tt)*) => {
         py_methods!(@ $ty [$($done)* $(#[$m])* #[getter] fn $name(&self) -> $t { self.0.$name }] $($rest)*);

@@ -37,7 +37,7 @@ pub(crate) fn point(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; 3]> {
 #[derive(Clone)]
 pub struct PyPath(pub(crate) Arc<Path>);
 
-#[pymethods]
+py_methods! {
 impl PyPath {
     /// `c(t)` from three comma-separated expressions in `t` (m), e.g. "cos(t), sin(t), 2",
     /// for `t` in `[t0, t1]`.
@@ -104,16 +104,10 @@ impl PyPath {
     }
 
     /// The parameter range `(t0, t1)`.
-    #[getter]
-    fn range(&self) -> (f64, f64) {
-        self.0.range()
-    }
+    get range: (f64, f64) = |s| s.0.range();
 
     /// The expression or the shape, for people.
-    #[getter]
-    fn description(&self) -> String {
-        self.0.description().to_string()
-    }
+    get description: String = |s| s.0.description().to_string();
 
     /// Floating-point points `c(t)` (m) at the parameters `t`, shape (len(t), 3); for plots.
     fn points<'py>(&self, py: Python<'py>, t: Vec<f64>) -> Bound<'py, PyArray2<f64>> {
@@ -125,6 +119,7 @@ impl PyPath {
         let (a, b) = self.0.range();
         format!("Path({:?}, t0={a:?}, t1={b:?})", self.0.description())
     }
+}
 }
 
 type End = (f64, f64);
@@ -147,16 +142,10 @@ impl PyConfigurationSegments {
     /// The maximal validity intervals, in increasing t, each `((start_lo, start_hi),
     /// (end_lo, end_hi))`: certified enclosures of the parameters where it starts and stops
     /// being valid (`(t0, t0)` and `(t1, t1)` at the path's ends).
-    #[getter]
-    fn intervals(&self) -> Vec<(End, End)> {
-        intervals_py(&self.0.intervals)
-    }
+    get intervals: Vec<(End, End)> = |s| intervals_py(&s.0.intervals);
 
     /// Valid on some interval of the path.
-    #[getter]
-    fn valid_somewhere(&self) -> bool {
-        self.0.valid_somewhere()
-    }
+    get valid_somewhere: bool = |s| s.0.valid_somewhere();
 
     /// This configuration as in `cablerank segments --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
@@ -182,7 +171,7 @@ pub struct PyPathSegments {
     segments: Segments,
 }
 
-#[pymethods]
+py_methods! {
 impl PyPathSegments {
     /// Every configuration, in lexicographic order of the cables.
     #[getter]
@@ -195,22 +184,13 @@ impl PyPathSegments {
     }
 
     /// The parameter range `(t0, t1)`.
-    #[getter]
-    fn range(&self) -> (f64, f64) {
-        self.segments.range
-    }
+    get range: (f64, f64) = |s| s.segments.range;
 
     /// Largest width of an end enclosure, in units of t.
-    #[getter]
-    fn tol(&self) -> f64 {
-        self.segments.tol
-    }
+    get tol: f64 = |s| s.segments.tol;
 
     /// The path.
-    #[getter]
-    fn path(&self) -> PyPath {
-        PyPath(self.path.clone())
-    }
+    get path: PyPath = |s| PyPath(s.path.clone());
 
     /// The document printed by `cablerank segments --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
@@ -254,6 +234,7 @@ impl PyPathSegments {
         )
     }
 }
+}
 
 /// Criterion 1 along a path for one configuration.
 #[pyclass(module = "cablerank", name = "PathRankedConfiguration", frozen)]
@@ -268,23 +249,14 @@ impl PyPathRankedConfiguration {
     get valid_on_whole_path: bool;
 
     /// The validity intervals, as in `ConfigurationSegments.intervals`.
-    #[getter]
-    fn intervals(&self) -> Vec<(End, End)> {
-        intervals_py(&self.0.intervals)
-    }
+    get intervals: Vec<(End, End)> = |s| intervals_py(&s.0.intervals);
 
     /// Certified enclosure of the index on the path (m): the minimum over the path of the
     /// pose index; None when not valid on the whole path.
-    #[getter]
-    fn index(&self) -> Option<PyEnclosure> {
-        self.0.index.map(PyEnclosure)
-    }
+    get index: Option<PyEnclosure> = |s| s.0.index.map(PyEnclosure);
 
     /// Enclosure `(lo, hi)` of the parameter where the limiting condition is nearest.
-    #[getter]
-    fn argmin_t(&self) -> Option<(f64, f64)> {
-        self.0.argmin.as_ref().map(|a| (a.t_lo, a.t_hi))
-    }
+    get argmin_t: Option<(f64, f64)> = |s| s.0.argmin.as_ref().map(|a| (a.t_lo, a.t_hi));
 
     /// The limiting condition, `{"kind": "tension", "cable": i}` or `{"kind":
     /// "singularity"}`, with `"condition_certified"`; None when there is none.
@@ -657,25 +629,16 @@ pub struct PyPlan {
     plan: Plan,
 }
 
-#[pymethods]
+py_methods! {
 impl PyPlan {
     /// The smallest index along the way (m): the minimum of the portions' certified indices.
-    #[getter]
-    fn index(&self) -> PyEnclosure {
-        PyEnclosure(self.plan.index)
-    }
+    get index: PyEnclosure = |s| PyEnclosure(s.plan.index);
 
     /// Every portion valid on all of it with its index certified to tol.
-    #[getter]
-    fn certified(&self) -> bool {
-        self.plan.certified
-    }
+    get certified: bool = |s| s.plan.certified;
 
     /// The path.
-    #[getter]
-    fn path(&self) -> PyPath {
-        PyPath(self.path.clone())
-    }
+    get path: PyPath = |s| PyPath(s.path.clone());
 
     /// The portions as dictionaries (as in `cablerank plan --json`): `t` `{lo, hi}`,
     /// `cables`, `index`, `valid_on_whole_portion`, `argmin`, `slack_cables` (each `cable`,
@@ -707,6 +670,7 @@ impl PyPlan {
             crate::criteria::enclosure_repr(&self.plan.index)
         )
     }
+}
 }
 
 #[allow(clippy::too_many_arguments)]

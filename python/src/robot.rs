@@ -57,7 +57,7 @@ fn memory_field(field: &str, expected: &str, found: String) -> PyErr {
     })
 }
 
-#[pymethods]
+py_methods! {
 impl PyRobot {
     /// Load a robot file: TOML, or imported by extension, `.wcrfx` (WireX) and `.xml` (a CASPR
     /// cables file, with `X_bodies.xml` beside `X_cables.xml`). Raises `RobotFileError` naming
@@ -94,10 +94,7 @@ impl PyRobot {
     }
 
     /// Tension limits `(min, max)` of every cable, N (`max` is `inf` when there is none).
-    #[getter]
-    fn tension_limits(&self) -> Vec<(f64, f64)> {
-        self.inner.tension_limits()
-    }
+    get tension_limits: Vec<(f64, f64)> = |s| s.inner.tension_limits();
 
     /// Build a robot from arrays of shape (m, 3): `anchors` (world frame, m) and
     /// `attachments` (platform frame, m), one row per cable; `mass` in kg (required: no
@@ -145,16 +142,10 @@ impl PyRobot {
     }
 
     /// The robot's name (from its file; `"robot"` for `from_arrays`).
-    #[getter]
-    fn name(&self) -> &str {
-        self.inner.name()
-    }
+    get name: &str = |s| s.inner.name();
 
     /// Number of cables m.
-    #[getter]
-    fn num_cables(&self) -> usize {
-        self.inner.num_cables()
-    }
+    get num_cables: usize = |s| s.inner.num_cables();
 
     /// Anchors `A_i`, shape (m, 3), world frame, m (a copy).
     #[getter]
@@ -171,22 +162,13 @@ impl PyRobot {
     }
 
     /// Optional cable names, in cable order (None where the file gives none).
-    #[getter]
-    fn cable_names(&self) -> Vec<Option<String>> {
-        self.inner.cables().iter().map(|c| c.name.clone()).collect()
-    }
+    get cable_names: Vec<Option<String>> = |s| s.inner.cables().iter().map(|c| c.name.clone()).collect();
 
     /// Platform mass, kg.
-    #[getter]
-    fn mass(&self) -> f64 {
-        self.inner.mass()
-    }
+    get mass: f64 = |s| s.inner.mass();
 
     /// Gravitational acceleration, m/s^2.
-    #[getter]
-    fn gravity(&self) -> f64 {
-        self.inner.gravity()
-    }
+    get gravity: f64 = |s| s.inner.gravity();
 
     /// Centre of mass `G`, platform frame, m, shape (3,).
     #[getter]
@@ -195,10 +177,7 @@ impl PyRobot {
     }
 
     /// Default search radius of criterion 1 (m): the diagonal of the anchors' bounding box.
-    #[getter]
-    fn default_max_radius(&self) -> f64 {
-        self.inner.default_max_radius()
-    }
+    get default_max_radius: f64 = |s| s.inner.default_max_radius();
 
     /// Axis-aligned bounding box of the anchors, `(lo, hi)`, each of shape (3,), m.
     fn anchor_bounds<'py>(
@@ -607,6 +586,7 @@ impl PyRobot {
             r.gravity()
         )
     }
+}
 }
 
 /// A string as Python's `repr` writes it (single quotes).

@@ -118,17 +118,11 @@ impl PyConfiguration {
 
     /// `"valid"` (every tension proven positive), `"invalid"` (some tension proven
     /// negative) or `"undecided"` (a sign could not be proven; see `reason`).
-    #[getter]
-    fn status(&self) -> &'static str {
-        self.0.status.as_str()
-    }
+    get status: &'static str = |s| s.0.status.as_str();
 
     /// Tension enclosures in N, in the order of `cables`; None when the wrench matrix is
     /// not proven regular.
-    #[getter]
-    fn tensions(&self) -> Option<PyTensions> {
-        tensions_py(&self.0.tensions)
-    }
+    get tensions: Option<PyTensions> = |s| tensions_py(&s.0.tensions);
 
     /// Sign of the determinant of the wrench matrix when proven (+1 or -1), else None.
     get det_sign: Option<i8>;
@@ -138,10 +132,7 @@ impl PyConfiguration {
 
     /// For an invalid configuration: `(cable, "min" or "max")`, the cable whose tension is
     /// proven outside its limits and which limit; None otherwise.
-    #[getter]
-    fn violation(&self) -> Option<(usize, &'static str)> {
-        self.0.violation.map(|(c, l)| (c, l.as_str()))
-    }
+    get violation: Option<(usize, &'static str)> = |s| s.0.violation.map(|(c, l)| (c, l.as_str()));
 
     /// The entry of this configuration in `cablerank ccs --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {

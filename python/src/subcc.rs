@@ -23,19 +23,13 @@ pub struct PySubccConfiguration {
     safe_radius: Option<SafeRadius>,
 }
 
-#[pymethods]
+py_methods! {
 impl PySubccConfiguration {
     /// The 6 cables of the CC, numbered from 1.
-    #[getter]
-    fn cables(&self) -> Vec<usize> {
-        self.cc.cables.clone()
-    }
+    get cables: Vec<usize> = |s| s.cc.cables.clone();
 
     /// "safe", "unsafe" or "undecided".
-    #[getter]
-    fn verdict(&self) -> &'static str {
-        self.cc.verdict.as_str()
-    }
+    get verdict: &'static str = |s| s.cc.verdict.as_str();
 
     /// Midpoints of the nominal cable lengths rho_j, m (enclosures in `to_dict()`).
     #[getter]
@@ -66,10 +60,7 @@ impl PySubccConfiguration {
     }
 
     /// Wall-clock time of the analysis, s.
-    #[getter]
-    fn seconds(&self) -> f64 {
-        self.cc.seconds
-    }
+    get seconds: f64 = |s| s.cc.seconds;
 
     /// This CC as in `cablerank subcc --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
@@ -87,6 +78,7 @@ impl PySubccConfiguration {
         )
     }
 }
+}
 
 /// Criterion 2 at a pose: one `SubccConfiguration` per CC analysed.
 #[pyclass(module = "cablerank", name = "SubccReport", frozen)]
@@ -97,25 +89,16 @@ pub struct PySubccReport {
     configurations: Vec<PySubccConfiguration>,
 }
 
-#[pymethods]
+py_methods! {
 impl PySubccReport {
     /// The CCs analysed, in lexicographic order.
-    #[getter]
-    fn configurations(&self) -> Vec<PySubccConfiguration> {
-        self.configurations.clone()
-    }
+    get configurations: Vec<PySubccConfiguration> = |s| s.configurations.clone();
 
     /// Radius of the ball of positions, m.
-    #[getter]
-    fn radius(&self) -> f64 {
-        self.opts.radius
-    }
+    get radius: f64 = |s| s.opts.radius;
 
     /// Largest rotation angle, rad.
-    #[getter]
-    fn max_rotation(&self) -> f64 {
-        self.opts.max_rotation
-    }
+    get max_rotation: f64 = |s| s.opts.max_rotation;
 
     /// The document printed by `cablerank subcc --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
@@ -142,6 +125,7 @@ impl PySubccReport {
             self.configurations.len()
         )
     }
+}
 }
 
 shared_with_module_function! {

@@ -21,7 +21,7 @@ use std::sync::Arc;
 #[derive(Clone)]
 pub struct PySurface(pub(crate) Arc<Surface>);
 
-#[pymethods]
+py_methods! {
 impl PySurface {
     /// `c(u, v)` from three comma-separated expressions in `u` and `v` (m), e.g.
     /// "1+u*cos(v), u*sin(v), 2", over `[u0, u1] x [v0, v1]` (a range may be one value).
@@ -65,22 +65,13 @@ impl PySurface {
     }
 
     /// The range `(u0, u1)` of `u`.
-    #[getter]
-    fn u_range(&self) -> (f64, f64) {
-        self.0.ranges().0
-    }
+    get u_range: (f64, f64) = |s| s.0.ranges().0;
 
     /// The range `(v0, v1)` of `v`.
-    #[getter]
-    fn v_range(&self) -> (f64, f64) {
-        self.0.ranges().1
-    }
+    get v_range: (f64, f64) = |s| s.0.ranges().1;
 
     /// The expression or the shape, for people.
-    #[getter]
-    fn description(&self) -> String {
-        self.0.description().to_string()
-    }
+    get description: String = |s| s.0.description().to_string();
 
     /// Floating-point points `c(u[k], v[k])` (m), shape (len(u), 3); for plots.
     fn points<'py>(
@@ -115,6 +106,7 @@ impl PySurface {
         )
     }
 }
+}
 
 /// Criterion 1 over a surface for one configuration.
 #[pyclass(module = "cablerank", name = "SurfaceRankedConfiguration", frozen)]
@@ -129,10 +121,7 @@ impl PySurfaceRankedConfiguration {
     get valid_on_whole_surface: bool;
 
     /// Neither proven valid on the whole surface nor proven not valid (see `reason`).
-    #[getter]
-    fn undecided(&self) -> bool {
-        self.0.undecided()
-    }
+    get undecided: bool = |s| s.0.undecided();
 
     /// The certificate that it is not valid on the whole surface, as in `--json`:
     /// `{"kind": "invalid", "u", "v", "position", "condition"}` (a tension proven negative
@@ -145,22 +134,13 @@ impl PySurfaceRankedConfiguration {
 
     /// Certified enclosure of the index over the surface (m): the minimum over the surface
     /// of the pose index; None when not valid on the whole surface.
-    #[getter]
-    fn index(&self) -> Option<PyEnclosure> {
-        self.0.index.map(PyEnclosure)
-    }
+    get index: Option<PyEnclosure> = |s| s.0.index.map(PyEnclosure);
 
     /// Enclosure `(lo, hi)` of the parameter `u` where the limiting condition is nearest.
-    #[getter]
-    fn argmin_u(&self) -> Option<(f64, f64)> {
-        self.0.argmin.as_ref().map(|a| a.u)
-    }
+    get argmin_u: Option<(f64, f64)> = |s| s.0.argmin.as_ref().map(|a| a.u);
 
     /// Enclosure `(lo, hi)` of the parameter `v` where the limiting condition is nearest.
-    #[getter]
-    fn argmin_v(&self) -> Option<(f64, f64)> {
-        self.0.argmin.as_ref().map(|a| a.v)
-    }
+    get argmin_v: Option<(f64, f64)> = |s| s.0.argmin.as_ref().map(|a| a.v);
 
     /// The limiting condition, `{"kind": "tension", "cable": i}` or `{"kind":
     /// "singularity"}`, with `"condition_certified"`; None when there is none.
