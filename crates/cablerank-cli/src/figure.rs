@@ -41,13 +41,7 @@ const SIDE: u32 = 210;
 /// Ticks at a "nice" step covering `[a, b]`.
 fn ticks(a: f64, b: f64) -> Vec<f64> {
     let span = (b - a).abs().max(1e-12);
-    let raw = span / 6.0;
-    let p = 10f64.powf(raw.log10().floor());
-    let step = [1.0, 2.0, 2.5, 5.0, 10.0]
-        .iter()
-        .map(|m| m * p)
-        .find(|s| *s >= raw)
-        .unwrap_or(10.0 * p);
+    let (step, _) = crate::svg::nice_step(span / 6.0);
     let mut v = Vec::new();
     let mut t = (a / step).ceil() * step;
     while t <= b + 1e-9 * span {

@@ -319,6 +319,18 @@ fn ccs(a: &CcsArgs) -> Result<String, String> {
 /// Check, before any work, that `file` can be written (the output of option `flag`): its
 /// directory exists, it is not a directory, and it can be opened for writing (an existing
 /// file is not truncated; a new one is created empty and removed again).
+/// [`check_output`] of a file whose name must end in one of `ends` (any case), e.g. `.svg` or
+/// `.png`.
+pub(crate) fn check_output_named(flag: &str, file: &str, ends: [&str; 2]) -> Result<(), String> {
+    let lower = file.to_ascii_lowercase();
+    if !ends.iter().any(|e| lower.ends_with(e)) {
+        let [a, b] = ends;
+        let what = format!("expected a file name ending in {a} or {b}, found {file:?}");
+        return Err(Error::argument(flag, what).to_string());
+    }
+    check_output(flag, file)
+}
+
 pub(crate) fn check_output(flag: &str, file: &str) -> Result<(), String> {
     output_writable(flag, file).map_err(|e| e.to_string())
 }
@@ -380,6 +392,13 @@ fn positive_count(option: &str, n: &str) -> Result<usize, String> {
                 .to_string(),
         ),
     }
+}
+
+/// A whole number option such as `--grid` (0 included; `expected` says what is asked).
+fn parse_count(option: &str, text: &str, expected: &str) -> Result<usize, String> {
+    text.trim().parse::<usize>().map_err(|_| {
+        Error::argument(option, format!("expected {expected}, found {text:?}")).to_string()
+    })
 }
 
 fn parse_number(option: &str, text: &str, expected: &str) -> Result<f64, String> {

@@ -97,16 +97,22 @@ pub(crate) fn cc_name(c: &[usize]) -> String {
         .join(" ")
 }
 
-/// "Nice" ticks covering `[a, b]`.
-fn ticks(a: f64, b: f64, target: usize) -> (Vec<f64>, usize) {
-    let span = (b - a).abs().max(1e-12);
-    let raw = span / target.max(1) as f64;
+/// The "nice" step (1, 2, 2.5 or 5 times a power of ten, the smallest at least `raw`) and
+/// that power of ten.
+pub(crate) fn nice_step(raw: f64) -> (f64, f64) {
     let mag = 10f64.powf(raw.log10().floor());
     let step = [1.0, 2.0, 2.5, 5.0, 10.0]
         .iter()
         .map(|m| m * mag)
         .find(|s| *s >= raw)
         .unwrap_or(10.0 * mag);
+    (step, mag)
+}
+
+/// "Nice" ticks covering `[a, b]`.
+fn ticks(a: f64, b: f64, target: usize) -> (Vec<f64>, usize) {
+    let span = (b - a).abs().max(1e-12);
+    let (step, mag) = nice_step(span / target.max(1) as f64);
     let decimals =
         (-(step.log10().floor())).max(0.0) as usize + usize::from((step / mag - 2.5).abs() < 1e-9);
     let mut v = Vec::new();

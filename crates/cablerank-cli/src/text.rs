@@ -116,18 +116,24 @@ pub fn columns(rows: &[Vec<String>]) -> String {
         .collect();
     let mut out = String::new();
     for r in rows {
-        let mut l = String::new();
-        for (k, c) in r.iter().enumerate() {
-            if k > 0 {
-                l.push_str("  ");
-            }
-            l.push_str(c);
-            l.push_str(&" ".repeat(width[k] - c.chars().count()));
-        }
-        out.push_str(l.trim_end());
-        out.push('\n');
+        push_row(&mut out, r, &width);
     }
     out
+}
+
+/// One line of a table: the cells two spaces apart, each padded to its column's `width`,
+/// without trailing spaces.
+fn push_row(out: &mut String, cells: &[String], width: &[usize]) {
+    let mut line = String::new();
+    for (k, c) in cells.iter().enumerate() {
+        if k > 0 {
+            line.push_str("  ");
+        }
+        line.push_str(c);
+        line.push_str(&" ".repeat(width[k] - c.chars().count()));
+    }
+    out.push_str(line.trim_end());
+    out.push('\n');
 }
 
 /// `, rpy (r, p, y) deg` in a table's title, or nothing at the identity rotation.
@@ -217,20 +223,28 @@ fn layout(header: &[String], rows: &[Vec<String>]) -> String {
     out.push_str(line.trim_end());
     out.push('\n');
     for r in rows {
-        let mut line = String::new();
-        for (k, c) in r.iter().enumerate() {
-            if k > 0 {
-                line.push_str("  ");
-            }
-            line.push_str(c);
-            if k + 1 < r.len() {
-                line.push_str(&" ".repeat(width[k] - c.chars().count()));
-            }
-        }
-        out.push_str(line.trim_end());
-        out.push('\n');
+        push_row(&mut out, r, &width);
     }
     out
+}
+
+/// The table of ranked CCs `v` under `head` (by [`layout`]): the rank, the CC, then the other
+/// cells of each (`cells` gives its cables and those cells).
+fn ranked_layout<T>(
+    head: &[&str],
+    v: &[T],
+    cells: impl Fn(&T) -> (&[usize], Vec<String>),
+) -> String {
+    let head: Vec<String> = head.iter().map(|h| h.to_string()).collect();
+    let rows: Vec<Vec<String>> = v
+        .iter()
+        .enumerate()
+        .map(|(k, t)| {
+            let (cc, rest) = cells(t);
+            [vec![(k + 1).to_string(), cables(cc)], rest].concat()
+        })
+        .collect();
+    layout(&head, &rows)
 }
 
 /// The table of `cablerank ccs`. `shown` are the configurations to list (all of them, or
@@ -321,41 +335,26 @@ pub fn tilt_table(
         if !robot.unlimited() {
             out.push_str(&tension_limits_line(robot));
         }
-        let head = vec![
-            "rank".to_string(),
-            "CC".to_string(),
-            "r(theta) (m)".to_string(),
-            "limiting (at orientation angle)".to_string(),
-            String::new(),
+        let head = [
+            "rank",
+            "CC",
+            "r(theta) (m)",
+            "limiting (at orientation angle)",
+            "",
         ];
-        let rows: Vec<Vec<String>> = v
-            .iter()
-            .enumerate()
-            .map(|(k, t)| {
-                vec![
-                    (k + 1).to_string(),
-                    cables(&t.cables),
-                    enclosure(&t.index, max_radius),
-                    t.witness
-                        .as_ref()
-                        .map(|w| {
-                            let c = match w.condition {
-                                Condition::Tension { cable } => format!("tension {cable}"),
-                                Condition::TensionMax { cable } => format!("tension {cable} max"),
-                                Condition::Singularity => "det W_S".into(),
-                            };
-                            format!("{c} ({} rad)", sig_directed(w.angle, 4, false))
-                        })
-                        .unwrap_or_default(),
-                    if t.certified {
-                        String::new()
-                    } else {
-                        format!("not certified: {}", t.reason.as_deref().unwrap_or(""))
-                    },
-                ]
-            })
-            .collect();
-        out.push_str(&layout(&head, &rows));
+        out.push_str(&ranked_layout(&head, v, |t| {
+            let limiting = t.witness.as_ref().map(|w| {
+                let c = crate::paths::cond_name(&w.condition);
+                format!("{c} ({} rad)", sig_directed(w.angle, 4, false))
+            });
+            let why = if t.certified {
+                String::new()
+            } else {
+                format!("not certified: {}", t.reason.as_deref().unwrap_or(""))
+            };
+            let index = enclosure(&t.index, max_radius);
+            (&t.cables, vec![index, limiting.unwrap_or_default(), why])
+        }));
     }
     if let Some(v) = rot {
         let _ = writeln!(
@@ -363,34 +362,16 @@ pub fn tilt_table(
             "{}: rotation index: the largest tilt (rad) for which the CC stays valid at this position",
             context(robot, pose)
         );
-        let head = vec![
-            "rank".to_string(),
-            "CC".to_string(),
-            "rotation index (rad)".to_string(),
-            "(deg)".to_string(),
-            "limited by".to_string(),
-        ];
-        let rows: Vec<Vec<String>> = v
-            .iter()
-            .enumerate()
-            .map(|(k, r)| {
-                vec![
-                    (k + 1).to_string(),
-                    cables(&r.cables),
-                    match r.index.hi {
-                        Some(h) => shared_digits(r.index.lo, h, 7),
-                        None => format!(">= {}", sig_directed(r.index.lo, 6, true)),
-                    },
-                    short(r.index.lo.to_degrees()),
-                    r.witness
-                        .as_ref()
-                        .map(|w| w.reason.clone())
-                        .or_else(|| r.reason.clone())
-                        .unwrap_or_default(),
-                ]
-            })
-            .collect();
-        out.push_str(&layout(&head, &rows));
+        let head = ["rank", "CC", "rotation index (rad)", "(deg)", "limited by"];
+        out.push_str(&ranked_layout(&head, v, |r| {
+            let index = match r.index.hi {
+                Some(h) => shared_digits(r.index.lo, h, 7),
+                None => format!(">= {}", sig_directed(r.index.lo, 6, true)),
+            };
+            let by = r.witness.as_ref().map(|w| w.reason.clone());
+            let by = by.or_else(|| r.reason.clone()).unwrap_or_default();
+            (&r.cables, vec![index, short(r.index.lo.to_degrees()), by])
+        }));
     }
     out
 }

@@ -139,13 +139,7 @@ fn options(a: &UncertainArgs) -> Result<UncertainOptions, String> {
         o.max_boxes = crate::positive_count("--max-boxes", n)?;
     }
     if let Some(n) = &a.tighten_boxes {
-        o.tighten_boxes = n.trim().parse::<usize>().map_err(|_| {
-            Error::argument(
-                "--tighten-boxes",
-                format!("expected a non-negative integer, found {n:?}"),
-            )
-            .to_string()
-        })?;
+        o.tighten_boxes = crate::parse_count("--tighten-boxes", n, "a non-negative integer")?;
     }
     Ok(o)
 }

@@ -25,15 +25,7 @@ so when none is found).";
 /// Check the `--plot` file before any work: a name ending in .svg or .png that can be
 /// written.
 pub fn check_plot(file: &str) -> Result<(), String> {
-    let lower = file.to_ascii_lowercase();
-    if !(lower.ends_with(".svg") || lower.ends_with(".png")) {
-        return Err(Error::argument(
-            "--plot",
-            format!("expected a file name ending in .svg or .png, found {file:?}"),
-        )
-        .to_string());
-    }
-    crate::check_output("--plot", file)
+    crate::check_output_named("--plot", file, [".svg", ".png"])
 }
 
 /// Write `svg` to `file`: as it is for `.svg`, rasterised for `.png`.

@@ -5,9 +5,9 @@ use super::rank::cond_name;
 use super::validity::condition_json;
 use super::T_DIGITS;
 use crate::text::shared_digits;
-use cablerank::criteria::{plan, Plan, PlanOptions};
+use cablerank::criteria::{plan, Plan, PlanOptions, Portion};
 use cablerank::path::Path;
-use cablerank::{Error, Robot, Rotation};
+use cablerank::{Robot, Rotation};
 use clap::Args;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
@@ -77,6 +77,17 @@ pub fn plan_json(robot: &Robot, path: &Path, rotation: &Rotation, p: &Plan) -> V
     crate::json::with_limit_names(doc, robot)
 }
 
+/// Where the index of the portion `q` is reached: `t = T (condition)`, the enclosure of t
+/// written by `t`; `None` when the portion has no index.
+pub(crate) fn reached_at(q: &Portion, t: impl Fn(f64, f64) -> String) -> Option<String> {
+    let a = q.reach.argmin.as_ref()?;
+    Some(format!(
+        "t = {} ({})",
+        t(a.t_lo, a.t_hi),
+        cond_name(&a.condition)
+    ))
+}
+
 /// The table of `cablerank plan`.
 pub fn plan_table(robot: &Robot, path: &Path, p: &Plan) -> String {
     let mut out = String::new();
@@ -98,18 +109,8 @@ pub fn plan_table(robot: &Robot, path: &Path, p: &Plan) -> String {
             .index
             .map(|e| crate::text::enclosure(&e, f64::INFINITY))
             .unwrap_or_else(|| "?".into());
-        let at = q
-            .reach
-            .argmin
-            .as_ref()
-            .map(|a| {
-                format!(
-                    " at t = {} ({})",
-                    shared_digits(a.t_lo, a.t_hi, T_DIGITS),
-                    cond_name(&a.condition)
-                )
-            })
-            .unwrap_or_default();
+        let at = reached_at(q, |lo, hi| shared_digits(lo, hi, T_DIGITS));
+        let at = at.map(|a| format!(" at {a}")).unwrap_or_default();
         let _ = writeln!(
             out,
             "t in [{}, {}]  CC {}  index {idx} m{at}",
@@ -145,13 +146,7 @@ pub fn plan_cmd(a: &PlanArgs) -> Result<String, String> {
             crate::parse_number("--slack-margin", m, "a margin >= 0 in metres (e.g. 0.05)")?;
     }
     if let Some(g) = &a.grid {
-        opt.grid = g.trim().parse::<usize>().map_err(|_| {
-            Error::argument(
-                "--grid",
-                format!("expected a positive integer, found {g:?}"),
-            )
-            .to_string()
-        })?;
+        opt.grid = crate::parse_count("--grid", g, "a positive integer")?;
     }
     if let Some(t) = &a.tol {
         opt.reach.tol =

@@ -234,15 +234,7 @@ pub fn report_html(
 /// Run `cablerank report`.
 pub fn run(a: &ReportArgs) -> Result<String, String> {
     let file = a.output.as_deref().unwrap_or_default();
-    let lower = file.to_ascii_lowercase();
-    if !(lower.ends_with(".html") || lower.ends_with(".htm")) {
-        return Err(Error::argument(
-            "--output",
-            format!("expected a file name ending in .html or .htm, found {file:?}"),
-        )
-        .to_string());
-    }
-    crate::check_output("--output", file)?;
+    crate::check_output_named("--output", file, [".html", ".htm"])?;
     let mut opts = ReportOptions::default();
     if let Some(x) = &a.radius {
         opts.subcc.radius = crate::parse_number("--radius", x, "a non-negative radius in metres")?;

@@ -3,7 +3,7 @@
 
 use super::html::{bounds, enc, num, rpy_text, table};
 use super::{Report, Section};
-use crate::paths::{cond_name, interval_cells};
+use crate::paths::{cond_name, interval_cells, reached_at};
 use crate::svg::{esc, inline};
 use crate::text::{cables, enclosure, sig_directed};
 use cablerank::criteria::{plan, PlanOptions};
@@ -173,18 +173,7 @@ pub(super) fn path_section(r: &Report) -> Result<Option<Section>, Error> {
                         .index
                         .map(|e| bounds(e.lo, e.hi))
                         .unwrap_or_else(|| "not valid on the whole portion".into());
-                    let at = q
-                        .reach
-                        .argmin
-                        .as_ref()
-                        .map(|a| {
-                            format!(
-                                "t = {} ({})",
-                                enc(a.t_lo, a.t_hi, 10),
-                                cond_name(&a.condition)
-                            )
-                        })
-                        .unwrap_or_default();
+                    let at = reached_at(q, |lo, hi| enc(lo, hi, 10)).unwrap_or_default();
                     let slack: Vec<String> = q
                         .slack
                         .iter()
