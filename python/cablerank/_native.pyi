@@ -416,14 +416,15 @@ class Configuration:
         ``tensions`` (list of ``{"lo", "hi"}`` in N, or None), ``det_sign``, ``reason``."""
     def __repr__(self) -> str: ...
 
+# The module-level functions below that take the robot first and then exactly the arguments
+# of a ``Robot`` method are that method (``cablerank.fk(robot, ...)`` is ``robot.fk(...)``).
+
 def configurations(robot: Robot, pose: _Position, rpy: Optional[_Angles] = None) -> List[Configuration]:
     """Every 6-cable configuration of ``robot`` at ``pose`` (x, y, z in m; ``rpy`` in
     degrees) with its certified status and tensions, in lexicographic order of the cables.
     Raises ``PoseError``."""
 
-def tensions(robot: Robot, pose: _Position, cables: Sequence[int], rpy: Optional[_Angles] = None) -> Configuration:
-    """Certified tensions (N) of the configuration ``cables`` (6 cables numbered from 1) of
-    ``robot`` at ``pose``. Raises ``PoseError``, ``ConfigurationError``."""
+tensions = Robot.tensions
 
 # --- criteria -----------------------------------------------------------------------------
 
@@ -575,19 +576,7 @@ def rank(
     condition; ``index_only`` certifies the index but gives conditions farther than it
     only a lower bound (faster). Raises ``PoseError``, ``ArgumentError``."""
 
-def reach(
-    robot: Robot,
-    pose: _Position,
-    cables: Sequence[int],
-    tol: float = 1e-9,
-    max_radius: Optional[float] = None,
-    rpy: Optional[_Angles] = None,
-    max_boxes: int = 200000,
-    index_only: bool = False,
-) -> RankedConfiguration:
-    """Criterion 1 for one configuration ``cables`` (6 cables numbered from 1) of
-    ``robot`` at ``pose``; options as for ``rank``. Raises ``PoseError``,
-    ``ConfigurationError``, ``ArgumentError``."""
+reach = Robot.reach
 
 # --- paths --------------------------------------------------------------------------------
 
@@ -932,50 +921,9 @@ class SubccReport:
     def __len__(self) -> int: ...
     def __repr__(self) -> str: ...
 
-def fk(
-    robot: Robot,
-    lengths: Optional[Sequence[float]] = None,
-    from_pose: Optional[_Position] = None,
-    cc: Optional[Sequence[int]] = None,
-    slack: float = 0.05,
-    rpy: Optional[_Angles] = None,
-    region: Optional[Sequence[Tuple[float, float]]] = None,
-    max_rotation: Optional[float] = None,
-    max_boxes: int = 2000000,
-    time_limit: Optional[float] = 60.0,
-    geometric: bool = False,
-) -> Dict[str, Any]:
-    """Forward kinematics for ``robot``; options as for ``Robot.fk``."""
-
-def subcc(
-    robot: Robot,
-    pose: _Position,
-    cc: Optional[Sequence[int]] = None,
-    radius: float = 0.03,
-    max_rotation: float = 0.1,
-    rpy: Optional[_Angles] = None,
-    max_boxes: int = 200000,
-    safe_radius: bool = False,
-    safe_radius_cap: float = 0.1,
-) -> SubccReport:
-    """Criterion 2 for ``robot`` at ``pose``; options as for ``Robot.subcc``."""
-
-def uncertain(
-    robot: Robot,
-    pose: Optional[_Position] = None,
-    cc: Optional[Sequence[int]] = None,
-    dA: float = 0.005,
-    dB: float = 0.001,
-    drho: float = 0.005,
-    ball: float = 0.05,
-    ball_rotation: Optional[float] = None,
-    slack_margin: float = 0.01,
-    max_scale: bool = False,
-    max_boxes: Optional[int] = None,
-    rpy: Optional[_Angles] = None,
-    path: Optional[Path] = None,
-) -> Dict[str, Any]:
-    """Criterion 3 for ``robot``; options as for ``Robot.uncertain``."""
+fk = Robot.fk
+subcc = Robot.subcc
+uncertain = Robot.uncertain
 
 # --- command line -------------------------------------------------------------------------
 
