@@ -11,7 +11,7 @@ use cablerank::criteria::{
     surface_rank, surface_reach, CcSurfaceReach, Condition, NotValid, SurfaceReachOptions,
     SurfaceWitness,
 };
-use cablerank::path::{parse_closed_range, parse_points, Plane, Surface};
+use cablerank::path::{parse_closed_range, Plane, Surface};
 use cablerank::Error;
 use clap::Args;
 use serde_json::{json, Value};
@@ -111,20 +111,12 @@ pub fn build_surface(a: &SurfaceArgs) -> Result<Option<Surface>, Error> {
         };
         return Surface::parse(text, u, v).map(Some);
     } else if let Some(d) = &a.disk {
-        let x: Vec<Option<f64>> = d
-            .split(',')
-            .map(|s| s.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
-            .collect();
-        if x.len() != 4 || x.iter().any(|x| x.is_none()) {
-            return Err(Error::argument("--disk", format!("expected cx,cy,cz,r: the centre and the radius in metres (e.g. 1,0,2,0.4), found {d:?}")));
-        }
-        let x: Vec<f64> = x.into_iter().flatten().collect();
+        let what = "cx,cy,cz,r: the centre and the radius in metres (e.g. 1,0,2,0.4)";
+        let x = crate::paths::numbers(d, "--disk", 4, what)?;
         Surface::disk([x[0], x[1], x[2]], x[3], Plane::XY)?
     } else if let Some(r) = &a.rectangle {
-        let p = parse_points(r, "--rectangle")?;
-        if p.len() != 3 {
-            return Err(Error::argument("--rectangle", format!("expected three corners 'P; Q; R' (a corner and its two neighbours, x,y,z in metres), found {} points", p.len())));
-        }
+        let what = "three corners 'P; Q; R' (a corner and its two neighbours, x,y,z in metres)";
+        let p = crate::paths::points(r, "--rectangle", 3, what, " points")?;
         Surface::rectangle(p[0], p[1], p[2])?
     } else {
         if a.u.is_some() || a.v.is_some() {

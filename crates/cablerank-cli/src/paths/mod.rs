@@ -147,7 +147,8 @@ impl PathQueryArgs {
     }
 }
 
-fn numbers(text: &str, option: &str, n: usize, what: &str) -> Result<Vec<f64>, Error> {
+/// `n` comma-separated finite numbers (`what` says which, for the error).
+pub(crate) fn numbers(text: &str, option: &str, n: usize, what: &str) -> Result<Vec<f64>, Error> {
     let v: Vec<Option<f64>> = text
         .split(',')
         .map(|s| s.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
@@ -159,6 +160,23 @@ fn numbers(text: &str, option: &str, n: usize, what: &str) -> Result<Vec<f64>, E
         ));
     }
     Ok(v.into_iter().flatten().collect())
+}
+
+/// `n` points `x,y,z; x,y,z; ...` (`what` says which and `unit` what the count in the error
+/// counts).
+pub(crate) fn points(
+    text: &str,
+    option: &str,
+    n: usize,
+    what: &str,
+    unit: &str,
+) -> Result<Vec<[f64; 3]>, Error> {
+    let p = parse_points(text, option)?;
+    if p.len() != n {
+        let found = format!("expected {what}, found {}{unit}", p.len());
+        return Err(Error::argument(option, found));
+    }
+    Ok(p)
 }
 
 /// The path of the options.
@@ -180,16 +198,7 @@ pub fn build_path(a: &PathArgs) -> Result<Path, Error> {
             None => Path::circle([v[0], v[1], v[2]], v[3], Plane::XY)?,
         }
     } else if let Some(s) = &a.segment {
-        let p = parse_points(s, "--segment")?;
-        if p.len() != 2 {
-            return Err(Error::argument(
-                "--segment",
-                format!(
-                    "expected two points 'x1,y1,z1; x2,y2,z2', found {}",
-                    p.len()
-                ),
-            ));
-        }
+        let p = points(s, "--segment", 2, "two points 'x1,y1,z1; x2,y2,z2'", "")?;
         Path::segment(p[0], p[1])?
     } else if let Some(s) = &a.polyline {
         Path::polyline(&parse_points(s, "--polyline")?)?

@@ -45,13 +45,7 @@ pub(super) fn bounds(lo: f64, hi: Option<f64>) -> String {
 /// A point given as input or found in floating point (a witness), as Rust prints the f64
 /// (the shortest decimal that reads back exactly).
 pub(super) fn point(p: &[f64; 3]) -> String {
-    format!(
-        "({})",
-        p.iter()
-            .map(|x| format!("{x}"))
-            .collect::<Vec<_>>()
-            .join(", ")
-    )
+    format!("({}, {}, {})", p[0], p[1], p[2])
 }
 
 /// An HTML table; `cells` are HTML already (escape text with [`esc`]). Cells starting with
