@@ -367,16 +367,12 @@ pub struct ModelErrorArgs {
 impl ModelErrorArgs {
     /// Replace the bounds given on the command line (the core checks their values).
     pub fn apply(&self, b: &mut cablerank::criteria::Bounds) -> Result<(), String> {
-        for (name, v, slot) in [
-            ("--dA", &self.d_anchor, &mut b.anchor),
-            ("--dB", &self.d_attachment, &mut b.attachment),
-            ("--drho", &self.d_length, &mut b.length),
-        ] {
-            if let Some(x) = v {
-                *slot = crate::parse_number(name, x, "a bound in metres")?;
-            }
-        }
-        Ok(())
+        let m = "a bound in metres";
+        crate::set_numbers([
+            ("--dA", &self.d_anchor, &mut b.anchor, m),
+            ("--dB", &self.d_attachment, &mut b.attachment, m),
+            ("--drho", &self.d_length, &mut b.length, m),
+        ])
     }
 }
 

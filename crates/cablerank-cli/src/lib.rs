@@ -383,6 +383,16 @@ pub(crate) fn refuse_unused(options: &[(&str, bool)], why: &str) -> Result<(), S
     }
 }
 
+/// Refuse the tension limits of `robot` for `criterion` (2 or 3), which does not take them into
+/// account yet.
+pub(crate) fn refuse_limits(robot: &Robot, criterion: u8) -> Result<(), String> {
+    if robot.unlimited() {
+        return Ok(());
+    }
+    let why = format!("criterion {criterion} does not take tension limits into account yet: run it without limits (tension min 0, no max, in the robot file and the options)");
+    Err(Error::argument("--tension-min/--tension-max", why).to_string())
+}
+
 /// A positive integer option such as `--max-boxes` (a budget of nothing at all is refused).
 fn positive_count(option: &str, n: &str) -> Result<usize, String> {
     match n.trim().parse::<usize>() {
@@ -399,6 +409,19 @@ fn parse_count(option: &str, text: &str, expected: &str) -> Result<usize, String
     text.trim().parse::<usize>().map_err(|_| {
         Error::argument(option, format!("expected {expected}, found {text:?}")).to_string()
     })
+}
+
+/// Each number option given (`option`, its text, the value it replaces, what is `expected`),
+/// in that order.
+pub(crate) fn set_numbers<const N: usize>(
+    given: [(&str, &Option<String>, &mut f64, &str); N],
+) -> Result<(), String> {
+    for (option, text, slot, expected) in given {
+        if let Some(t) = text {
+            *slot = parse_number(option, t, expected)?;
+        }
+    }
+    Ok(())
 }
 
 fn parse_number(option: &str, text: &str, expected: &str) -> Result<f64, String> {

@@ -146,6 +146,19 @@ with axes in metres, a title, a legend of these colours and a colour bar of the 
 /// The cancel flag set by Ctrl-C (one handler per process; reset at each run).
 pub(crate) static CANCEL: AtomicBool = AtomicBool::new(false);
 
+/// The progress bar of a long job of `n` `items` on stderr (hidden when stderr is not a
+/// terminal).
+pub(crate) fn progress_bar(n: u64, items: &str) -> indicatif::ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return indicatif::ProgressBar::hidden();
+    }
+    let b = indicatif::ProgressBar::new(n);
+    let template =
+        format!("{{bar:40}} {{pos}}/{{len}} {items}, {{elapsed}} elapsed, ~{{eta}} left");
+    b.set_style(indicatif::ProgressStyle::with_template(&template).expect("a valid template"));
+    b
+}
+
 pub(crate) fn install_ctrlc() {
     static INSTALLED: std::sync::Once = std::sync::Once::new();
     INSTALLED.call_once(|| {
@@ -365,18 +378,7 @@ fn run(a: &MapArgs) -> Result<(String, i32), String> {
 
     CANCEL.store(false, Ordering::SeqCst);
     install_ctrlc();
-    let bar = if std::io::stderr().is_terminal() {
-        let b = indicatif::ProgressBar::new(n as u64);
-        b.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{bar:40} {pos}/{len} points, {elapsed} elapsed, ~{eta} left",
-            )
-            .expect("a valid template"),
-        );
-        b
-    } else {
-        indicatif::ProgressBar::hidden()
-    };
+    let bar = progress_bar(n as u64, "points");
     let mut csv = match (&a.data, &format) {
         (Some(path), Some(DataFormat::Csv)) => Some(std::io::BufWriter::new(
             std::fs::File::create(path)

@@ -105,12 +105,20 @@ fn parse_cc(text: &str) -> Result<Vec<usize>, String> {
 
 pub(crate) fn run(a: &SubccArgs) -> Result<String, String> {
     let mut opts = SubccOptions::default();
-    if let Some(r) = &a.radius {
-        opts.radius = parse_number("--radius", r, "a non-negative radius in metres")?;
-    }
-    if let Some(t) = &a.max_rotation {
-        opts.max_rotation = parse_number("--max-rotation", t, "an angle in radians")?;
-    }
+    crate::set_numbers([
+        (
+            "--radius",
+            &a.radius,
+            &mut opts.radius,
+            "a non-negative radius in metres",
+        ),
+        (
+            "--max-rotation",
+            &a.max_rotation,
+            &mut opts.max_rotation,
+            "an angle in radians",
+        ),
+    ])?;
     if let Some(n) = &a.max_boxes {
         opts.max_boxes = crate::positive_count("--max-boxes", n)?;
     }
@@ -133,13 +141,7 @@ pub(crate) fn run(a: &SubccArgs) -> Result<String, String> {
     };
     let cc = a.cc.as_deref().map(parse_cc).transpose()?;
     let q = Query::load(&a.common)?;
-    if !q.robot.unlimited() {
-        return Err(cablerank::Error::argument(
-            "--tension-min/--tension-max",
-            "criterion 2 does not take tension limits into account yet: run it without limits (tension min 0, no max, in the robot file and the options)",
-        )
-        .to_string());
-    }
+    crate::refuse_limits(&q.robot, 2)?;
     let ccs: Vec<CcSubcc> = match &cc {
         Some(c) => vec![subcc(&q.robot, &q.pose, c, &opts).map_err(|e| q.at_pose(&a.common, e))?],
         None => {

@@ -6,7 +6,7 @@
 use crate::args::PoseArgs;
 use crate::json::{interval_json, robot_json};
 use crate::paths::{build_path, parse_cc, PathArgs};
-use crate::{json_text, parse_number, Query};
+use crate::{json_text, Query};
 use cablerank::criteria::path_uncertain;
 use cablerank::criteria::{
     uncertain, uncertain_rank, uncertain_with_margin, CcUncertain, ScaleMargin, UncertainOptions,
@@ -123,17 +123,30 @@ pub const PATH_MAX_BOXES: usize = 20_000;
 fn options(a: &UncertainArgs) -> Result<UncertainOptions, String> {
     let mut o = UncertainOptions::default();
     a.model_errors.apply(&mut o.bounds)?;
-    if let Some(t) = &a.ball {
-        o.ball = parse_number("--ball", t, "a radius in metres")?;
-    }
-    if let Some(t) = &a.ball_rotation {
-        o.ball_rotation = Some(parse_number("--ball-rotation", t, "an angle in radians")?);
-    }
-    if let Some(t) = &a.slack_margin {
-        o.slack_margin = parse_number("--slack-margin", t, "a length in metres")?;
-    }
-    if let Some(t) = &a.scale_tol {
-        o.scale_tol = parse_number("--scale-tol", t, "a relative precision in (0, 1)")?;
+    let mut ball_rotation = 0.0;
+    crate::set_numbers([
+        ("--ball", &a.ball, &mut o.ball, "a radius in metres"),
+        (
+            "--ball-rotation",
+            &a.ball_rotation,
+            &mut ball_rotation,
+            "an angle in radians",
+        ),
+        (
+            "--slack-margin",
+            &a.slack_margin,
+            &mut o.slack_margin,
+            "a length in metres",
+        ),
+        (
+            "--scale-tol",
+            &a.scale_tol,
+            &mut o.scale_tol,
+            "a relative precision in (0, 1)",
+        ),
+    ])?;
+    if a.ball_rotation.is_some() {
+        o.ball_rotation = Some(ball_rotation);
     }
     if let Some(n) = &a.max_boxes {
         o.max_boxes = crate::positive_count("--max-boxes", n)?;
@@ -163,13 +176,7 @@ pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
     if a.common.pose.is_none() {
         // along a path
         let robot = crate::load_robot_with_limits(&a.common)?;
-        if !robot.unlimited() {
-            return Err(cablerank::Error::argument(
-                "--tension-min/--tension-max",
-                "criterion 3 does not take tension limits into account yet: run it without limits (tension min 0, no max, in the robot file and the options)",
-            )
-            .to_string());
-        }
+        crate::refuse_limits(&robot, 3)?;
         let rotation = crate::rotation_arg(a.common.rpy.as_deref()).map_err(crate::cli_message)?;
         let path = build_path(&a.shape).map_err(crate::cli_message)?;
         let cables = cc.ok_or_else(|| {
@@ -203,13 +210,7 @@ pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
         });
     }
     let q = Query::load(&a.common)?;
-    if !q.robot.unlimited() {
-        return Err(cablerank::Error::argument(
-            "--tension-min/--tension-max",
-            "criterion 3 does not take tension limits into account yet: run it without limits (tension min 0, no max, in the robot file and the options)",
-        )
-        .to_string());
-    }
+    crate::refuse_limits(&q.robot, 3)?;
     let mut out: Vec<(CcUncertain, f64)> = Vec::new();
     match &cc {
         Some(c) => {

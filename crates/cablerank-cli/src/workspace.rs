@@ -12,7 +12,6 @@ use cablerank::{Error, Robot};
 use clap::Args;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
-use std::io::IsTerminal;
 use std::sync::atomic::Ordering;
 use std::time::Instant;
 
@@ -265,18 +264,7 @@ fn run(a: &WorkspaceArgs) -> Result<(String, i32), String> {
     crate::map::CANCEL.store(false, Ordering::SeqCst);
     crate::map::install_ctrlc();
     let nblocks = cablerank::criteria::workspace_blocks(&region).len();
-    let bar = if std::io::stderr().is_terminal() {
-        let b = indicatif::ProgressBar::new(nblocks as u64);
-        b.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{bar:40} {pos}/{len} blocks, {elapsed} elapsed, ~{eta} left",
-            )
-            .expect("a valid template"),
-        );
-        b
-    } else {
-        indicatif::ProgressBar::hidden()
-    };
+    let bar = crate::map::progress_bar(nblocks as u64, "blocks");
     let start = Instant::now();
     let progress = |n: usize| bar.inc(n as u64);
     let result = workspace(
