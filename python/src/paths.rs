@@ -378,9 +378,40 @@ pub(crate) fn rank_carrier<S: Sync + Send, O: Sync, C: Send>(
 
 /// The `#[pymethods]` of a ranking along a path or over a surface (`$noun`; the newtype
 /// `$ty` over a [`CarrierRanking`] of `$cc`s, `$whole` the field of a CC valid on all of
-/// it): the members they share, then `$extra`.
+/// it): the members they share, then `$extra`; and `$rank`, `Robot.rank` along or over a
+/// `$carrier` (the core's `$one` and `$all` with the options `$opt`).
 macro_rules! carrier_ranking_methods {
-    ($ty:ident, $cc:ident, $whole:ident, $noun:literal, { $($extra:tt)* }) => {
+    (
+        $ty:ident, $cc:ident, $whole:ident, $noun:literal,
+        $rank:ident($carrier:ident, $opt:ident, $one:path, $all:path),
+        { $($extra:tt)* }
+    ) => {
+        #[allow(clippy::too_many_arguments)]
+        pub(crate) fn $rank(
+            py: Python<'_>,
+            robot: &PyRobot,
+            carrier: &$carrier,
+            cables: Option<Vec<i64>>,
+            tol: f64,
+            max_radius: Option<f64>,
+            rpy: Option<&Bound<'_, PyAny>>,
+            max_boxes: i64,
+        ) -> PyResult<$ty> {
+            let options = |tol, max_radius, max_boxes| $opt {
+                tol,
+                max_radius,
+                max_boxes,
+                ..$opt::default()
+            };
+            let all = |r: &_, c: &_, q: &_, o: &_| {
+                $all(r, c, q, o).map(|k| (k.configurations, k.order_certified))
+            };
+            let budget = (tol, max_radius, max_boxes);
+            let shape = carrier.0.clone();
+            crate::paths::rank_carrier(py, robot, shape, cables, budget, rpy, options, $one, all)
+                .map($ty)
+        }
+
         #[pymethods]
         impl $ty {
             /// The configurations, best first.
@@ -438,6 +469,12 @@ carrier_ranking_methods!(
     PyPathRankedConfiguration,
     valid_on_whole_path,
     "path",
+    rank_path(
+        PyPath,
+        PathReachOptions,
+        cablerank::criteria::path_reach,
+        cablerank::criteria::path_rank
+    ),
     {
         /// The path.
         #[getter]
@@ -591,32 +628,6 @@ pub(crate) fn one_or_all<T: Send>(
         None => all(),
     })
     .into_py_result()
-}
-
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn rank_path(
-    py: Python<'_>,
-    robot: &PyRobot,
-    path: &PyPath,
-    cables: Option<Vec<i64>>,
-    tol: f64,
-    max_radius: Option<f64>,
-    rpy: Option<&Bound<'_, PyAny>>,
-    max_boxes: i64,
-) -> PyResult<PyPathRanking> {
-    let options = |tol, max_radius, max_boxes| PathReachOptions {
-        tol,
-        max_radius,
-        max_boxes,
-        ..PathReachOptions::default()
-    };
-    let all = |r: &_, p: &_, q: &_, o: &_| {
-        let k = cablerank::criteria::path_rank(r, p, q, o)?;
-        Ok((k.configurations, k.order_certified))
-    };
-    let (carrier, budget) = (path.0.clone(), (tol, max_radius, max_boxes));
-    let one = cablerank::criteria::path_reach;
-    rank_carrier(py, robot, carrier, cables, budget, rpy, options, one, all).map(PyPathRanking)
 }
 
 /// A CC schedule along a path: portions, each with one configuration valid on all of it

@@ -6,7 +6,7 @@
 
 use crate::criteria::PyEnclosure;
 use crate::errors::ToPyResult;
-use crate::paths::{bad, carrier_ranking_methods, point, rank_carrier, CarrierRanking};
+use crate::paths::{bad, carrier_ranking_methods, point, CarrierRanking};
 use crate::robot::PyRobot;
 use crate::{array_rows, json_to_py};
 use cablerank::criteria::{CcSurfaceReach, SurfaceReachOptions};
@@ -213,6 +213,12 @@ carrier_ranking_methods!(
     PySurfaceRankedConfiguration,
     valid_on_whole_surface,
     "surface",
+    rank_surface(
+        PySurface,
+        SurfaceReachOptions,
+        cablerank::criteria::surface_reach,
+        cablerank::criteria::surface_rank
+    ),
     {
         /// The document printed by `cablerank rank --surface ... --json`.
         fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
@@ -221,32 +227,6 @@ carrier_ranking_methods!(
         }
     }
 );
-
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn rank_surface(
-    py: Python<'_>,
-    robot: &PyRobot,
-    surface: &PySurface,
-    cables: Option<Vec<i64>>,
-    tol: f64,
-    max_radius: Option<f64>,
-    rpy: Option<&Bound<'_, PyAny>>,
-    max_boxes: i64,
-) -> PyResult<PySurfaceRanking> {
-    let options = |tol, max_radius, max_boxes| SurfaceReachOptions {
-        tol,
-        max_radius,
-        max_boxes,
-        ..SurfaceReachOptions::default()
-    };
-    let all = |r: &_, s: &_, q: &_, o: &_| {
-        cablerank::criteria::surface_rank(r, s, q, o).map(|k| (k.configurations, k.order_certified))
-    };
-    let budget = (tol, max_radius, max_boxes);
-    let (one, carrier) = (cablerank::criteria::surface_reach, surface.0.clone());
-    let ranking = rank_carrier(py, robot, carrier, cables, budget, rpy, options, one, all)?;
-    Ok(PySurfaceRanking(ranking))
-}
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PySurface>()?;
