@@ -446,7 +446,7 @@ macro_rules! carrier_ranking_methods {
                 let n = self.0.configurations.iter().filter(|c| c.$whole).count();
                 format!(
                     concat!("{}(", $noun, "={:?}, configurations={}, ", stringify!($whole), "={})"),
-                    stringify!($ty).trim_start_matches("Py"),
+                    <$ty as pyo3::PyTypeInfo>::NAME,
                     self.0.carrier.description(),
                     self.0.configurations.len(),
                     n
