@@ -31,6 +31,18 @@ pub(crate) fn point(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; 3]> {
     })
 }
 
+/// The path through `points` (an array of shape (n, 3), m) that `shape` makes.
+fn from_points(
+    points: &Bound<'_, PyAny>,
+    shape: fn(&[[f64; 3]]) -> cablerank::Result<Path>,
+) -> PyResult<PyPath> {
+    let pts = rows3(points).map_err(|found| {
+        let what = format!("expected an array of shape (n, 3), found {found}");
+        bad("points", what)
+    })?;
+    shape(&pts).into_py_result().map(|p| PyPath(Arc::new(p)))
+}
+
 /// A trajectory `c(t)` of the platform reference point, `t in [t0, t1]`, at constant
 /// orientation: three expressions in `t`, or a built-in shape.
 #[pyclass(module = "cablerank", name = "Path", frozen)]
@@ -78,29 +90,13 @@ impl PyPath {
     /// The polyline through `points` (shape (n, 3), m); `t` is the distance along it (m).
     #[staticmethod]
     fn polyline(points: &Bound<'_, PyAny>) -> PyResult<PyPath> {
-        let pts = rows3(points).map_err(|found| {
-            bad(
-                "points",
-                format!("expected an array of shape (n, 3), found {found}"),
-            )
-        })?;
-        Path::polyline(&pts)
-            .into_py_result()
-            .map(|p| PyPath(Arc::new(p)))
+        from_points(points, Path::polyline)
     }
 
     /// The Catmull-Rom spline through `points` (shape (n, 3), m); `t` from 0 to n - 1.
     #[staticmethod]
     fn spline(points: &Bound<'_, PyAny>) -> PyResult<PyPath> {
-        let pts = rows3(points).map_err(|found| {
-            bad(
-                "points",
-                format!("expected an array of shape (n, 3), found {found}"),
-            )
-        })?;
-        Path::catmull_rom(&pts)
-            .into_py_result()
-            .map(|p| PyPath(Arc::new(p)))
+        from_points(points, Path::catmull_rom)
     }
 
     /// The parameter range `(t0, t1)`.
