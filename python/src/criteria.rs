@@ -38,25 +38,16 @@ fn options(
 #[derive(Clone, PartialEq)]
 pub struct PyEnclosure(pub(crate) Enclosure);
 
-#[pymethods]
+py_methods! {
 impl PyEnclosure {
     /// Proven lower bound, m.
-    #[getter]
-    fn lo(&self) -> f64 {
-        self.0.lo
-    }
+    get lo: f64;
 
     /// Proven upper bound, m, or None when only the lower bound is proven.
-    #[getter]
-    fn hi(&self) -> Option<f64> {
-        self.0.hi
-    }
+    get hi: Option<f64>;
 
     /// `hi - lo`, m (infinite when `hi` is None).
-    #[getter]
-    fn width(&self) -> f64 {
-        self.0.width()
-    }
+    get width: f64 = |s| s.0.width();
 
     /// Whether `lo <= x <= hi` (x in m).
     fn contains(&self, x: f64) -> bool {
@@ -66,6 +57,7 @@ impl PyEnclosure {
     fn __repr__(&self) -> String {
         enclosure_repr(&self.0)
     }
+}
 }
 
 /// `Enclosure(lo=.., hi=..)` as Python shows it (`hi=None` for a one-sided enclosure).
@@ -82,7 +74,7 @@ pub(crate) fn enclosure_repr(e: &Enclosure) -> String {
 #[derive(Clone)]
 pub struct PyConditionDistance(pub(crate) ConditionReach);
 
-#[pymethods]
+py_methods! {
 impl PyConditionDistance {
     /// `"tension"` or `"singularity"`.
     #[getter]
@@ -105,10 +97,7 @@ impl PyConditionDistance {
     }
 
     /// The value of that limit, N; None for the singularity.
-    #[getter]
-    fn limit_value(&self) -> Option<f64> {
-        self.0.limit
-    }
+    get limit_value: Option<f64> = |s| s.0.limit;
 
     /// The cable whose tension reaches zero (numbered from 1); None for the singularity.
     #[getter]
@@ -120,10 +109,7 @@ impl PyConditionDistance {
     }
 
     /// Certified enclosure of the distance, m.
-    #[getter]
-    fn distance(&self) -> PyEnclosure {
-        PyEnclosure(self.0.distance)
-    }
+    get distance: PyEnclosure = |s| PyEnclosure(s.0.distance);
 
     /// Certificate of the upper bound, world frame, m, shape (2, 3): the ends of a segment
     /// on which the determinant has proven opposite signs (`witness_kind == "sign_change"`),
@@ -150,34 +136,19 @@ impl PyConditionDistance {
 
     /// True when the enclosure is as narrow as asked (width <= tol), or is the proven
     /// one-sided `r >= max_radius`.
-    #[getter]
-    fn certified(&self) -> bool {
-        self.0.certified
-    }
+    get certified: bool;
 
     /// Why not certified, for people; None when certified.
-    #[getter]
-    fn reason(&self) -> Option<String> {
-        self.0.reason.clone()
-    }
+    get reason: Option<String> = clone;
 
     /// Boxes processed by the branch and bound.
-    #[getter]
-    fn boxes(&self) -> usize {
-        self.0.boxes
-    }
+    get boxes: usize;
 
     /// Highest degree of the determinant whose coefficients provably do not vanish.
-    #[getter]
-    fn proven_degree(&self) -> usize {
-        self.0.proven_degree
-    }
+    get proven_degree: usize;
 
     /// Largest magnitude of the determinant's coefficients above degree 3.
-    #[getter]
-    fn max_coefficient_above_3(&self) -> f64 {
-        self.0.max_coefficient_above_3
-    }
+    get max_coefficient_above_3: f64;
 
     /// This condition as in `cablerank rank --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
@@ -199,6 +170,7 @@ impl PyConditionDistance {
         )
     }
 }
+}
 
 fn py_bool(b: bool) -> &'static str {
     if b {
@@ -214,32 +186,20 @@ fn py_bool(b: bool) -> &'static str {
 #[derive(Clone)]
 pub struct PyRankedConfiguration(pub(crate) CcReach);
 
-#[pymethods]
+py_methods! {
 impl PyRankedConfiguration {
     /// The 6 cables, numbered from 1, increasing.
-    #[getter]
-    fn cables(&self) -> Vec<usize> {
-        self.0.cables.clone()
-    }
+    get cables: Vec<usize> = clone;
 
     /// Status at the pose: `"valid"`, `"invalid"` or `"undecided"` (distances are computed
     /// for valid configurations only).
-    #[getter]
-    fn status(&self) -> &'static str {
-        self.0.status.as_str()
-    }
+    get status: &'static str = |s| s.0.status.as_str();
 
     /// Tension enclosures at the pose, N, in the order of `cables`, or None.
-    #[getter]
-    fn tensions(&self) -> Option<PyTensions> {
-        tensions_py(&self.0.tensions)
-    }
+    get tensions: Option<PyTensions> = |s| tensions_py(&s.0.tensions);
 
     /// Certified enclosure of the index, m: the minimum of the distances.
-    #[getter]
-    fn index(&self) -> PyEnclosure {
-        PyEnclosure(self.0.index)
-    }
+    get index: PyEnclosure = |s| PyEnclosure(s.0.index);
 
     /// The condition giving the index's upper bound (the limiting one), or None.
     #[getter]
@@ -265,16 +225,10 @@ impl PyRankedConfiguration {
     }
 
     /// True when every condition is certified.
-    #[getter]
-    fn certified(&self) -> bool {
-        self.0.certified
-    }
+    get certified: bool;
 
     /// Why not certified (or why undecided), for people; None otherwise.
-    #[getter]
-    fn reason(&self) -> Option<String> {
-        self.0.reason.clone()
-    }
+    get reason: Option<String> = clone;
 
     /// This configuration as in `cablerank rank --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
@@ -291,6 +245,7 @@ impl PyRankedConfiguration {
         )
     }
 }
+}
 
 /// The configurations at a pose ranked by criterion 1: valid ones by decreasing index,
 /// then the undecided ones (with their reason); invalid ones are left out.
@@ -300,7 +255,7 @@ pub struct PyRanking {
     ranking: Ranking,
 }
 
-#[pymethods]
+py_methods! {
 impl PyRanking {
     /// The ranked configurations, best first.
     #[getter]
@@ -315,22 +270,13 @@ impl PyRanking {
 
     /// True when consecutive valid configurations have disjoint index enclosures (the
     /// order is proven).
-    #[getter]
-    fn order_certified(&self) -> bool {
-        self.ranking.order_certified
-    }
+    get order_certified: bool = |s| s.ranking.order_certified;
 
     /// Search radius used, m.
-    #[getter]
-    fn max_radius(&self) -> f64 {
-        self.ranking.max_radius
-    }
+    get max_radius: f64 = |s| s.ranking.max_radius;
 
     /// Width asked of every distance enclosure, m.
-    #[getter]
-    fn tol(&self) -> f64 {
-        self.ranking.tol
-    }
+    get tol: f64 = |s| s.ranking.tol;
 
     /// Position of the platform, world frame, m, shape (3,).
     #[getter]
@@ -364,6 +310,7 @@ impl PyRanking {
             py_bool(self.ranking.order_certified)
         )
     }
+}
 }
 
 shared_with_module_function! {

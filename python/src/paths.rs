@@ -31,13 +31,25 @@ pub(crate) fn point(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; 3]> {
     })
 }
 
+/// The path through `points` (an array of shape (n, 3), m) that `shape` makes.
+fn from_points(
+    points: &Bound<'_, PyAny>,
+    shape: fn(&[[f64; 3]]) -> cablerank::Result<Path>,
+) -> PyResult<PyPath> {
+    let pts = rows3(points).map_err(|found| {
+        let what = format!("expected an array of shape (n, 3), found {found}");
+        bad("points", what)
+    })?;
+    shape(&pts).into_py_result().map(|p| PyPath(Arc::new(p)))
+}
+
 /// A trajectory `c(t)` of the platform reference point, `t in [t0, t1]`, at constant
 /// orientation: three expressions in `t`, or a built-in shape.
 #[pyclass(module = "cablerank", name = "Path", frozen)]
 #[derive(Clone)]
 pub struct PyPath(pub(crate) Arc<Path>);
 
-#[pymethods]
+py_methods! {
 impl PyPath {
     /// `c(t)` from three comma-separated expressions in `t` (m), e.g. "cos(t), sin(t), 2",
     /// for `t` in `[t0, t1]`.
@@ -78,42 +90,20 @@ impl PyPath {
     /// The polyline through `points` (shape (n, 3), m); `t` is the distance along it (m).
     #[staticmethod]
     fn polyline(points: &Bound<'_, PyAny>) -> PyResult<PyPath> {
-        let pts = rows3(points).map_err(|found| {
-            bad(
-                "points",
-                format!("expected an array of shape (n, 3), found {found}"),
-            )
-        })?;
-        Path::polyline(&pts)
-            .into_py_result()
-            .map(|p| PyPath(Arc::new(p)))
+        from_points(points, Path::polyline)
     }
 
     /// The Catmull-Rom spline through `points` (shape (n, 3), m); `t` from 0 to n - 1.
     #[staticmethod]
     fn spline(points: &Bound<'_, PyAny>) -> PyResult<PyPath> {
-        let pts = rows3(points).map_err(|found| {
-            bad(
-                "points",
-                format!("expected an array of shape (n, 3), found {found}"),
-            )
-        })?;
-        Path::catmull_rom(&pts)
-            .into_py_result()
-            .map(|p| PyPath(Arc::new(p)))
+        from_points(points, Path::catmull_rom)
     }
 
     /// The parameter range `(t0, t1)`.
-    #[getter]
-    fn range(&self) -> (f64, f64) {
-        self.0.range()
-    }
+    get range: (f64, f64) = |s| s.0.range();
 
     /// The expression or the shape, for people.
-    #[getter]
-    fn description(&self) -> String {
-        self.0.description().to_string()
-    }
+    get description: String = |s| s.0.description().to_string();
 
     /// Floating-point points `c(t)` (m) at the parameters `t`, shape (len(t), 3); for plots.
     fn points<'py>(&self, py: Python<'py>, t: Vec<f64>) -> Bound<'py, PyArray2<f64>> {
@@ -125,6 +115,7 @@ impl PyPath {
         let (a, b) = self.0.range();
         format!("Path({:?}, t0={a:?}, t1={b:?})", self.0.description())
     }
+}
 }
 
 type End = (f64, f64);
@@ -139,27 +130,18 @@ fn intervals_py(v: &[ValidInterval]) -> Vec<(End, End)> {
 #[pyclass(module = "cablerank", name = "ConfigurationSegments", frozen)]
 pub struct PyConfigurationSegments(CcSegments);
 
-#[pymethods]
+py_methods! {
 impl PyConfigurationSegments {
     /// The 6 cables, numbered from 1, increasing.
-    #[getter]
-    fn cables(&self) -> Vec<usize> {
-        self.0.cables.clone()
-    }
+    get cables: Vec<usize> = clone;
 
     /// The maximal validity intervals, in increasing t, each `((start_lo, start_hi),
     /// (end_lo, end_hi))`: certified enclosures of the parameters where it starts and stops
     /// being valid (`(t0, t0)` and `(t1, t1)` at the path's ends).
-    #[getter]
-    fn intervals(&self) -> Vec<(End, End)> {
-        intervals_py(&self.0.intervals)
-    }
+    get intervals: Vec<(End, End)> = |s| intervals_py(&s.0.intervals);
 
     /// Valid on some interval of the path.
-    #[getter]
-    fn valid_somewhere(&self) -> bool {
-        self.0.valid_somewhere()
-    }
+    get valid_somewhere: bool = |s| s.0.valid_somewhere();
 
     /// This configuration as in `cablerank segments --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
@@ -174,6 +156,7 @@ impl PyConfigurationSegments {
         )
     }
 }
+}
 
 /// The validity intervals of every 6-cable configuration along a path.
 #[pyclass(module = "cablerank", name = "PathSegments", frozen)]
@@ -184,7 +167,7 @@ pub struct PyPathSegments {
     segments: Segments,
 }
 
-#[pymethods]
+py_methods! {
 impl PyPathSegments {
     /// Every configuration, in lexicographic order of the cables.
     #[getter]
@@ -197,22 +180,13 @@ impl PyPathSegments {
     }
 
     /// The parameter range `(t0, t1)`.
-    #[getter]
-    fn range(&self) -> (f64, f64) {
-        self.segments.range
-    }
+    get range: (f64, f64) = |s| s.segments.range;
 
     /// Largest width of an end enclosure, in units of t.
-    #[getter]
-    fn tol(&self) -> f64 {
-        self.segments.tol
-    }
+    get tol: f64 = |s| s.segments.tol;
 
     /// The path.
-    #[getter]
-    fn path(&self) -> PyPath {
-        PyPath(self.path.clone())
-    }
+    get path: PyPath = |s| PyPath(s.path.clone());
 
     /// The document printed by `cablerank segments --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
@@ -256,43 +230,29 @@ impl PyPathSegments {
         )
     }
 }
+}
 
 /// Criterion 1 along a path for one configuration.
 #[pyclass(module = "cablerank", name = "PathRankedConfiguration", frozen)]
 pub struct PyPathRankedConfiguration(CcPathReach);
 
-#[pymethods]
+py_methods! {
 impl PyPathRankedConfiguration {
     /// The 6 cables, numbered from 1, increasing.
-    #[getter]
-    fn cables(&self) -> Vec<usize> {
-        self.0.cables.clone()
-    }
+    get cables: Vec<usize> = clone;
 
     /// Valid at every point of the path.
-    #[getter]
-    fn valid_on_whole_path(&self) -> bool {
-        self.0.valid_on_whole_path
-    }
+    get valid_on_whole_path: bool;
 
     /// The validity intervals, as in `ConfigurationSegments.intervals`.
-    #[getter]
-    fn intervals(&self) -> Vec<(End, End)> {
-        intervals_py(&self.0.intervals)
-    }
+    get intervals: Vec<(End, End)> = |s| intervals_py(&s.0.intervals);
 
     /// Certified enclosure of the index on the path (m): the minimum over the path of the
     /// pose index; None when not valid on the whole path.
-    #[getter]
-    fn index(&self) -> Option<PyEnclosure> {
-        self.0.index.map(PyEnclosure)
-    }
+    get index: Option<PyEnclosure> = |s| s.0.index.map(PyEnclosure);
 
     /// Enclosure `(lo, hi)` of the parameter where the limiting condition is nearest.
-    #[getter]
-    fn argmin_t(&self) -> Option<(f64, f64)> {
-        self.0.argmin.as_ref().map(|a| (a.t_lo, a.t_hi))
-    }
+    get argmin_t: Option<(f64, f64)> = |s| s.0.argmin.as_ref().map(|a| (a.t_lo, a.t_hi));
 
     /// The limiting condition, `{"kind": "tension", "cable": i}` or `{"kind":
     /// "singularity"}`, with `"condition_certified"`; None when there is none.
@@ -322,16 +282,10 @@ impl PyPathRankedConfiguration {
     }
 
     /// Valid on the whole path and the index enclosure as narrow as asked.
-    #[getter]
-    fn certified(&self) -> bool {
-        self.0.certified
-    }
+    get certified: bool;
 
     /// Why not certified (or not valid on the whole path), for people.
-    #[getter]
-    fn reason(&self) -> Option<String> {
-        self.0.reason.clone()
-    }
+    get reason: Option<String> = clone;
 
     /// This configuration as in `cablerank rank --path ... --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
@@ -353,152 +307,248 @@ impl PyPathRankedConfiguration {
         }
     }
 }
+}
+
+/// A ranking along a path or over a surface (the `carrier`), owned: what `PathRanking` and
+/// `SurfaceRanking` hold.
+pub(crate) struct CarrierRanking<S, C> {
+    pub(crate) robot: Arc<cablerank::Robot>,
+    pub(crate) carrier: Arc<S>,
+    pub(crate) rotation: Rotation,
+    pub(crate) max_radius: f64,
+    pub(crate) tol: f64,
+    pub(crate) order_certified: bool,
+    pub(crate) configurations: Vec<C>,
+}
+
+impl<S, C> CarrierRanking<S, C> {
+    /// The ranking as the CLI's documents take it.
+    pub(crate) fn view(&self) -> cablerank_cli::paths::Ranking<'_, S, C> {
+        cablerank_cli::paths::Ranking {
+            robot: &self.robot,
+            carrier: &self.carrier,
+            rotation: &self.rotation,
+            max_radius: self.max_radius,
+            tol: self.tol,
+            order_certified: self.order_certified,
+            ccs: &self.configurations,
+        }
+    }
+}
+
+/// Criterion 1 along or over `carrier` for the configuration `cables` only (`one`) or for
+/// every configuration (`all`, with whether the order is certified), with the options `opt`
+/// made of `tol`, `max_radius` and `max_boxes` (by `options`); the GIL released.
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
+pub(crate) fn rank_carrier<S: Sync + Send, O: Sync, C: Send>(
+    py: Python<'_>,
+    robot: &PyRobot,
+    carrier: Arc<S>,
+    cables: Option<Vec<i64>>,
+    (tol, max_radius, max_boxes): (f64, Option<f64>, i64),
+    rpy: Option<&Bound<'_, PyAny>>,
+    options: impl FnOnce(f64, Option<f64>, usize) -> O,
+    one: fn(&cablerank::Robot, &S, &Rotation, &[usize], &O) -> cablerank::Result<C>,
+    all: fn(&cablerank::Robot, &S, &Rotation, &O) -> cablerank::Result<(Vec<C>, bool)>,
+) -> PyResult<CarrierRanking<S, C>> {
+    let rotation = rotation(rpy)?;
+    let opt = options(tol, max_radius, positive_boxes(max_boxes)?);
+    let r = robot.inner.clone();
+    let (configurations, order_certified) = one_or_all(
+        py,
+        robot,
+        cables,
+        |c| one(&r, &carrier, &rotation, c, &opt),
+        || all(&r, &carrier, &rotation, &opt),
+    )?;
+    Ok(CarrierRanking {
+        max_radius: max_radius.unwrap_or_else(|| r.default_max_radius()),
+        robot: r,
+        carrier,
+        rotation,
+        tol,
+        order_certified,
+        configurations,
+    })
+}
+
+/// The `#[pymethods]` of a ranking along a path or over a surface (`$noun`; the newtype
+/// `$ty` over a [`CarrierRanking`] of `$cc`s, `$whole` the field of a CC valid on all of
+/// it): the members they share, then `$extra`; and `$rank`, `Robot.rank` along or over a
+/// `$carrier` (the core's `$one` and `$all` with the options `$opt`).
+macro_rules! carrier_ranking_methods {
+    (
+        $ty:ident, $cc:ident, $whole:ident, $noun:literal,
+        $rank:ident($carrier:ident, $opt:ident, $one:path, $all:path),
+        { $($extra:tt)* }
+    ) => {
+        #[allow(clippy::too_many_arguments)]
+        pub(crate) fn $rank(
+            py: Python<'_>,
+            robot: &PyRobot,
+            carrier: &$carrier,
+            cables: Option<Vec<i64>>,
+            tol: f64,
+            max_radius: Option<f64>,
+            rpy: Option<&Bound<'_, PyAny>>,
+            max_boxes: i64,
+        ) -> PyResult<$ty> {
+            let options = |tol, max_radius, max_boxes| $opt {
+                tol,
+                max_radius,
+                max_boxes,
+                ..$opt::default()
+            };
+            let all = |r: &_, c: &_, q: &_, o: &_| {
+                $all(r, c, q, o).map(|k| (k.configurations, k.order_certified))
+            };
+            let budget = (tol, max_radius, max_boxes);
+            let shape = carrier.0.clone();
+            crate::paths::rank_carrier(py, robot, shape, cables, budget, rpy, options, $one, all)
+                .map($ty)
+        }
+
+        #[pymethods]
+        impl $ty {
+            /// The configurations, best first.
+            #[getter]
+            fn configurations(&self) -> Vec<$cc> {
+                self.0.configurations.iter().map(|c| $cc(c.clone())).collect()
+            }
+
+            #[doc = concat!("True when consecutive configurations valid on the whole ", $noun, " have disjoint index\nenclosures.")]
+            #[getter]
+            fn order_certified(&self) -> bool {
+                self.0.order_certified
+            }
+
+            #[doc = concat!("Search radius around the ", $noun, ", m.")]
+            #[getter]
+            fn max_radius(&self) -> f64 {
+                self.0.max_radius
+            }
+
+            /// Width asked of the index enclosures, m.
+            #[getter]
+            fn tol(&self) -> f64 {
+                self.0.tol
+            }
+
+            fn __len__(&self) -> usize {
+                self.0.configurations.len()
+            }
+
+            fn __repr__(&self) -> String {
+                let n = self.0.configurations.iter().filter(|c| c.$whole).count();
+                format!(
+                    concat!("{}(", $noun, "={:?}, configurations={}, ", stringify!($whole), "={})"),
+                    <$ty as pyo3::PyTypeInfo>::NAME,
+                    self.0.carrier.description(),
+                    self.0.configurations.len(),
+                    n
+                )
+            }
+
+            $($extra)*
+        }
+    };
+}
+pub(crate) use carrier_ranking_methods;
 
 /// Criterion 1 along a path: the configurations valid on the whole path by decreasing
 /// index, then those valid on part of it, then those valid nowhere.
 #[pyclass(module = "cablerank", name = "PathRanking", frozen)]
-pub struct PyPathRanking {
-    robot: Arc<cablerank::Robot>,
-    path: Arc<Path>,
-    rotation: Rotation,
-    max_radius: f64,
-    tol: f64,
-    order_certified: bool,
-    configurations: Vec<CcPathReach>,
-}
+pub struct PyPathRanking(CarrierRanking<Path, CcPathReach>);
 
-#[pymethods]
-impl PyPathRanking {
-    /// The configurations, best first.
-    #[getter]
-    fn configurations(&self) -> Vec<PyPathRankedConfiguration> {
-        self.configurations
-            .iter()
-            .map(|c| PyPathRankedConfiguration(c.clone()))
-            .collect()
-    }
+carrier_ranking_methods!(
+    PyPathRanking,
+    PyPathRankedConfiguration,
+    valid_on_whole_path,
+    "path",
+    rank_path(
+        PyPath,
+        PathReachOptions,
+        cablerank::criteria::path_reach,
+        cablerank::criteria::path_rank
+    ),
+    {
+        /// The path.
+        #[getter]
+        fn path(&self) -> PyPath {
+            PyPath(self.0.carrier.clone())
+        }
 
-    /// True when consecutive configurations valid on the whole path have disjoint index
-    /// enclosures.
-    #[getter]
-    fn order_certified(&self) -> bool {
-        self.order_certified
-    }
+        /// The index along the path of every configuration valid on the whole path, as drawn by
+        /// `to_svg()`: one dict per configuration with `cables`, `t` and `index` (numpy arrays:
+        /// the pose index at `samples + 1` equally spaced parameters, computed by criterion 1 at
+        /// each point, index only, tolerance 1e-6 m, midpoint of its enclosure; m), `path_index`
+        /// (the certified `Enclosure` of the index on the path) and `argmin_t` (midpoint of the
+        /// enclosure of where it is reached, or None).
+        #[pyo3(signature = (samples = cablerank_cli::paths::INDEX_SAMPLES))]
+        fn index_samples(&self, py: Python<'_>, samples: usize) -> PyResult<Vec<PyObject>> {
+            let k = &self.0;
+            let series = py
+                .allow_threads(|| {
+                    cablerank_cli::paths::index_series(
+                        &k.robot,
+                        &k.carrier,
+                        &k.rotation,
+                        k.max_radius,
+                        &k.configurations,
+                        samples,
+                    )
+                })
+                .map_err(pyo3::exceptions::PyValueError::new_err)?;
+            let by_cables = |c: &[usize]| {
+                k.configurations
+                    .iter()
+                    .find(|k| k.cables == c)
+                    .and_then(|k| k.index)
+            };
+            series
+                .iter()
+                .map(|s| {
+                    let d = pyo3::types::PyDict::new(py);
+                    d.set_item("cables", s.cables.clone())?;
+                    let (t, v): (Vec<f64>, Vec<f64>) = s.samples.iter().copied().unzip();
+                    d.set_item("t", crate::array1(py, &t))?;
+                    d.set_item("index", crate::array1(py, &v))?;
+                    d.set_item("path_index", by_cables(&s.cables).map(PyEnclosure))?;
+                    d.set_item("argmin_t", s.argmin_t)?;
+                    Ok(d.into_any().unbind())
+                })
+                .collect()
+        }
 
-    /// Search radius around the path, m.
-    #[getter]
-    fn max_radius(&self) -> f64 {
-        self.max_radius
-    }
+        /// The document printed by `cablerank rank --path ... --json`.
+        fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
+            json_to_py(py, &cablerank_cli::paths::path_ranking_json(&self.0.view()))
+        }
 
-    /// Width asked of the index enclosures, m.
-    #[getter]
-    fn tol(&self) -> f64 {
-        self.tol
-    }
-
-    /// The path.
-    #[getter]
-    fn path(&self) -> PyPath {
-        PyPath(self.path.clone())
-    }
-
-    /// The index along the path of every configuration valid on the whole path, as drawn by
-    /// `to_svg()`: one dict per configuration with `cables`, `t` and `index` (numpy arrays:
-    /// the pose index at `samples + 1` equally spaced parameters, computed by criterion 1 at
-    /// each point, index only, tolerance 1e-6 m, midpoint of its enclosure; m), `path_index`
-    /// (the certified `Enclosure` of the index on the path) and `argmin_t` (midpoint of the
-    /// enclosure of where it is reached, or None).
-    #[pyo3(signature = (samples = cablerank_cli::paths::INDEX_SAMPLES))]
-    fn index_samples(&self, py: Python<'_>, samples: usize) -> PyResult<Vec<PyObject>> {
-        let series = py
-            .allow_threads(|| {
-                cablerank_cli::paths::index_series(
-                    &self.robot,
-                    &self.path,
-                    &self.rotation,
-                    self.max_radius,
-                    &self.configurations,
-                    samples,
+        /// The pictures of `cablerank rank --path ... --plot`, as an SVG document (the pose
+        /// index is computed at sampled points of the path).
+        fn to_svg(&self, py: Python<'_>) -> PyResult<String> {
+            let k = &self.0;
+            py.allow_threads(|| {
+                cablerank_cli::paths::rank_path_svg(
+                    &k.robot,
+                    &k.carrier,
+                    &k.rotation,
+                    k.max_radius,
+                    &k.configurations,
                 )
             })
-            .map_err(pyo3::exceptions::PyValueError::new_err)?;
-        let by_cables = |c: &[usize]| {
-            self.configurations
-                .iter()
-                .find(|k| k.cables == c)
-                .and_then(|k| k.index)
-        };
-        series
-            .iter()
-            .map(|s| {
-                let d = pyo3::types::PyDict::new(py);
-                d.set_item("cables", s.cables.clone())?;
-                let (t, v): (Vec<f64>, Vec<f64>) = s.samples.iter().copied().unzip();
-                d.set_item("t", crate::array1(py, &t))?;
-                d.set_item("index", crate::array1(py, &v))?;
-                d.set_item("path_index", by_cables(&s.cables).map(PyEnclosure))?;
-                d.set_item("argmin_t", s.argmin_t)?;
-                Ok(d.into_any().unbind())
-            })
-            .collect()
-    }
-
-    /// The document printed by `cablerank rank --path ... --json`.
-    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
-        json_to_py(
-            py,
-            &cablerank_cli::paths::path_ranking_json(&cablerank_cli::paths::Ranking {
-                robot: &self.robot,
-                carrier: &self.path,
-                rotation: &self.rotation,
-                max_radius: self.max_radius,
-                tol: self.tol,
-                order_certified: self.order_certified,
-                ccs: &self.configurations,
-            }),
-        )
-    }
-
-    /// The pictures of `cablerank rank --path ... --plot`, as an SVG document (the pose
-    /// index is computed at sampled points of the path).
-    fn to_svg(&self, py: Python<'_>) -> PyResult<String> {
-        py.allow_threads(|| {
-            cablerank_cli::paths::rank_path_svg(
-                &self.robot,
-                &self.path,
-                &self.rotation,
-                self.max_radius,
-                &self.configurations,
-            )
-        })
-        .map_err(pyo3::exceptions::PyValueError::new_err)
-    }
-
-    /// Write the pictures to `file` (`.svg`, or `.png` rasterised), as `--plot`.
-    fn save_plot(&self, py: Python<'_>, file: &str) -> PyResult<()> {
-        let svg = self.to_svg(py)?;
-        cablerank_cli::paths::write_plot(file, &svg)
             .map_err(pyo3::exceptions::PyValueError::new_err)
-    }
+        }
 
-    fn __len__(&self) -> usize {
-        self.configurations.len()
+        /// Write the pictures to `file` (`.svg`, or `.png` rasterised), as `--plot`.
+        fn save_plot(&self, py: Python<'_>, file: &str) -> PyResult<()> {
+            let svg = self.to_svg(py)?;
+            cablerank_cli::paths::write_plot(file, &svg)
+                .map_err(pyo3::exceptions::PyValueError::new_err)
+        }
     }
-
-    fn __repr__(&self) -> String {
-        let n = self
-            .configurations
-            .iter()
-            .filter(|c| c.valid_on_whole_path)
-            .count();
-        format!(
-            "PathRanking(path={:?}, configurations={}, valid_on_whole_path={n})",
-            self.path.description(),
-            self.configurations.len()
-        )
-    }
-}
+);
 
 pub(crate) fn rotation(rpy: Option<&Bound<'_, PyAny>>) -> PyResult<Rotation> {
     match rpy {
@@ -576,47 +626,6 @@ pub(crate) fn one_or_all<T: Send>(
     .into_py_result()
 }
 
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn rank_path(
-    py: Python<'_>,
-    robot: &PyRobot,
-    path: &PyPath,
-    cables: Option<Vec<i64>>,
-    tol: f64,
-    max_radius: Option<f64>,
-    rpy: Option<&Bound<'_, PyAny>>,
-    max_boxes: i64,
-) -> PyResult<PyPathRanking> {
-    let rotation = rotation(rpy)?;
-    let opt = PathReachOptions {
-        tol,
-        max_radius,
-        max_boxes: positive_boxes(max_boxes)?,
-        ..PathReachOptions::default()
-    };
-    let (r, p) = (robot.inner.clone(), path.0.clone());
-    let (configurations, order_certified) = one_or_all(
-        py,
-        robot,
-        cables,
-        |c| cablerank::criteria::path_reach(&r, &p, &rotation, c, &opt),
-        || {
-            let rk = cablerank::criteria::path_rank(&r, &p, &rotation, &opt)?;
-            Ok((rk.configurations, rk.order_certified))
-        },
-    )?;
-    let max_radius = max_radius.unwrap_or_else(|| r.default_max_radius());
-    Ok(PyPathRanking {
-        robot: r,
-        path: p,
-        rotation,
-        max_radius,
-        tol,
-        order_certified,
-        configurations,
-    })
-}
-
 /// A CC schedule along a path: portions, each with one configuration valid on all of it
 /// and the commanded lengths of the other cables.
 #[pyclass(module = "cablerank", name = "Plan", frozen)]
@@ -627,25 +636,16 @@ pub struct PyPlan {
     plan: Plan,
 }
 
-#[pymethods]
+py_methods! {
 impl PyPlan {
     /// The smallest index along the way (m): the minimum of the portions' certified indices.
-    #[getter]
-    fn index(&self) -> PyEnclosure {
-        PyEnclosure(self.plan.index)
-    }
+    get index: PyEnclosure = |s| PyEnclosure(s.plan.index);
 
     /// Every portion valid on all of it with its index certified to tol.
-    #[getter]
-    fn certified(&self) -> bool {
-        self.plan.certified
-    }
+    get certified: bool = |s| s.plan.certified;
 
     /// The path.
-    #[getter]
-    fn path(&self) -> PyPath {
-        PyPath(self.path.clone())
-    }
+    get path: PyPath = |s| PyPath(s.path.clone());
 
     /// The portions as dictionaries (as in `cablerank plan --json`): `t` `{lo, hi}`,
     /// `cables`, `index`, `valid_on_whole_portion`, `argmin`, `slack_cables` (each `cable`,
@@ -677,6 +677,7 @@ impl PyPlan {
             crate::criteria::enclosure_repr(&self.plan.index)
         )
     }
+}
 }
 
 #[allow(clippy::too_many_arguments)]
