@@ -409,11 +409,11 @@ impl PyPathRanking {
     /// each point, index only, tolerance 1e-6 m, midpoint of its enclosure; m), `path_index`
     /// (the certified `Enclosure` of the index on the path) and `argmin_t` (midpoint of the
     /// enclosure of where it is reached, or None).
-    #[pyo3(signature = (samples = cablerank_cli::paths::INDEX_SAMPLES))]
+    #[pyo3(signature = (samples = cablerank::criteria::path_reach::INDEX_SAMPLES))]
     fn index_samples(&self, py: Python<'_>, samples: usize) -> PyResult<Vec<PyObject>> {
         let series = py
             .allow_threads(|| {
-                cablerank_cli::paths::index_series(
+                cablerank::criteria::index_series(
                     &self.robot,
                     &self.path,
                     &self.rotation,
@@ -422,7 +422,7 @@ impl PyPathRanking {
                     samples,
                 )
             })
-            .map_err(pyo3::exceptions::PyValueError::new_err)?;
+            .map_err(to_py_err)?;
         let by_cables = |c: &[usize]| {
             self.configurations
                 .iter()

@@ -46,7 +46,7 @@ shared_with_module_function! {
         path: Option<PyRef<'_, PyPath>>,
     ) -> PyResult<PyObject> {
         let max_boxes = max_boxes.unwrap_or(if path.is_some() {
-            cablerank_cli::uncertain::PATH_MAX_BOXES as i64
+            UncertainOptions::PATH_MAX_BOXES as i64
         } else {
             10_000
         });

@@ -1,8 +1,11 @@
 //! The command line, declared with clap derive. Every flag has a one-line `help` (shown by
 //! `-h`) and a `long_help` (shown by `--help`); every subcommand ends its long help with an
-//! example. Values that clap cannot judge (a pose, a tolerance) are taken as text and
-//! checked by the core, so that their errors name the option and exit with code 1.
+//! example. Every value is parsed by a parser of [`crate::values`] (its errors name the
+//! option and exit with code 1); its domain (a tolerance > 0, a pose inside the frame) is
+//! checked by the core. The defaults the help shows come from the core's `Default`s.
 
+use crate::values;
+use cablerank::criteria::{ReachOptions, TiltOptions, UncertainOptions};
 use clap::{Args, Parser, Subcommand};
 
 /// The text of the exit codes, a literal so that `concat!` can use it.
@@ -274,24 +277,26 @@ with the file's mass and centre of mass (see `cablerank import --help`)."
         long,
         value_name = "X,Y,Z",
         allow_hyphen_values = true,
+        value_parser = values::position,
         long_help = "Position of the platform reference point C in the world frame: three \
 comma-separated numbers x,y,z in metres, e.g. `--pose 0,1,2`. Negative coordinates need no \
 quoting: `--pose -1,0.5,2`. The pose must lie within the frame (horizontally \
 within the anchors' bounding box, below the highest anchor). `rank` takes a path instead \
 (--path with --t, or a shape) or a surface (--surface with --u and --v, --disk, --rectangle)."
     )]
-    pub pose: Option<String>,
+    pub pose: Option<values::Position>,
 
     /// Orientation: roll,pitch,yaw in degrees (default 0,0,0)
     #[arg(
         long,
         value_name = "R,P,Y",
         allow_hyphen_values = true,
+        value_parser = values::rpy,
         long_help = "Orientation of the platform, held constant: roll, pitch and yaw in degrees, \
 comma-separated, with R = Rz(yaw) Ry(pitch) Rx(roll). Default: 0,0,0 (the platform frame is \
 parallel to the world frame)."
     )]
-    pub rpy: Option<String>,
+    pub rpy: Option<[f64; 3]>,
 
     #[command(flatten)]
     pub tension: TensionArgs,
@@ -313,70 +318,82 @@ pub struct TensionArgs {
         long,
         value_name = "N",
         allow_hyphen_values = true,
+        value_parser = values::number("a tension >= 0 in N"),
         long_help = "Minimum tension of every cable, in newtons (a number >= 0), replacing the \
 robot file's limits (`[tension] min` and the cables' `tension = [min, max]`; default 0). A CC is \
 then valid where every tension is proven within its limits, and criterion 1 measures the distance \
 to where a tension reaches its minimum or its maximum (SPEC section 1)."
     )]
-    pub tension_min: Option<String>,
+    pub tension_min: Option<f64>,
 
     /// Maximum tension of every cable, N (overrides the robot file; `inf` for none)
     #[arg(
         long,
         value_name = "N",
         allow_hyphen_values = true,
+        value_parser = values::number("a tension in N, or inf for none"),
         long_help = "Maximum tension of every cable, in newtons (a number >= the minimum, or \
 `inf` for no maximum), replacing the robot file's limits (default: none). With a maximum, \
 criterion 1 has one more condition per cable: the tension reaching its maximum, shown `(i max)`."
     )]
-    pub tension_max: Option<String>,
+    pub tension_max: Option<f64>,
 }
 
 /// `--dA`, `--dB` and `--drho`: the bounds on the errors of the model (criterion 3), shared by
 /// `uncertain` and `report`.
 #[derive(Args, Debug, Clone, Default)]
 pub struct ModelErrorArgs {
-    /// Bound on the anchor coordinates, m (default 0.005)
     #[arg(
         long = "dA",
         value_name = "M",
         allow_hyphen_values = true,
-        long_help = "Bound dA in metres on the error of each coordinate of each anchor (world frame): the real anchor lies in A +- dA. Default 0.005."
+        value_parser = values::number(BOUND),
+        help = format!("Bound on the anchor coordinates, m (default {})", bounds().anchor),
+        long_help = format!("Bound dA in metres on the error of each coordinate of each anchor (world frame): the real anchor lies in A +- dA. Default {}.", bounds().anchor)
     )]
-    pub d_anchor: Option<String>,
+    pub d_anchor: Option<f64>,
 
-    /// Bound on the attachment coordinates, m (default 0.001)
     #[arg(
         long = "dB",
         value_name = "M",
         allow_hyphen_values = true,
-        long_help = "Bound dB in metres on the error of each coordinate of each attachment point (platform frame): the real attachment lies in B +- dB. Default 0.001."
+        value_parser = values::number(BOUND),
+        help = format!("Bound on the attachment coordinates, m (default {})", bounds().attachment),
+        long_help = format!("Bound dB in metres on the error of each coordinate of each attachment point (platform frame): the real attachment lies in B +- dB. Default {}.", bounds().attachment)
     )]
-    pub d_attachment: Option<String>,
+    pub d_attachment: Option<f64>,
 
-    /// Bound on the cable lengths, m (default 0.005)
     #[arg(
         long = "drho",
         value_name = "M",
         allow_hyphen_values = true,
-        long_help = "Bound drho in metres on the error of each cable length: the real length lies in rho +- drho, rho the nominal length of the nominal model at the nominal pose. Default 0.005."
+        value_parser = values::number(BOUND),
+        help = format!("Bound on the cable lengths, m (default {})", bounds().length),
+        long_help = format!("Bound drho in metres on the error of each cable length: the real length lies in rho +- drho, rho the nominal length of the nominal model at the nominal pose. Default {}.", bounds().length)
     )]
-    pub d_length: Option<String>,
+    pub d_length: Option<f64>,
+}
+
+/// The wording of a bad `--dA`, `--dB` or `--drho`.
+const BOUND: &str = "a bound in metres";
+
+/// The core's default bounds of criterion 3 (shown in the help).
+fn bounds() -> cablerank::criteria::Bounds {
+    UncertainOptions::default().bounds
 }
 
 impl ModelErrorArgs {
     /// Replace the bounds given on the command line (the core checks their values).
-    pub fn apply(&self, b: &mut cablerank::criteria::Bounds) -> Result<(), String> {
-        for (name, v, slot) in [
-            ("--dA", &self.d_anchor, &mut b.anchor),
-            ("--dB", &self.d_attachment, &mut b.attachment),
-            ("--drho", &self.d_length, &mut b.length),
+    pub fn apply(&self, b: &mut cablerank::criteria::Bounds) {
+        for (v, slot) in [
+            (self.d_anchor, &mut b.anchor),
+            (self.d_attachment, &mut b.attachment),
+            (self.d_length, &mut b.length),
         ] {
             if let Some(x) = v {
-                *slot = crate::parse_number(name, x, "a bound in metres")?;
+                *slot = x;
             }
         }
-        Ok(())
     }
 }
 
@@ -415,45 +432,49 @@ pub struct RankArgs {
     #[arg(
         long,
         value_name = "CABLES",
+        value_parser = values::cables(values::SIX_CABLES),
         long_help = "Compute criterion 1 for this cable configuration only: six distinct cable \
 numbers (from 1), comma-separated, e.g. --cc 3,4,5,6,7,8. At a pose it must be valid there; \
 along a path, a CC not valid on the whole path gets its validity intervals instead of an index; \
 over a surface, a certificate that it is not valid on the whole surface."
     )]
-    pub cc: Option<String>,
+    pub cc: Option<::std::vec::Vec<usize>>,
 
-    /// Width of every distance enclosure, in metres (default 1e-9)
     #[arg(
         long,
         value_name = "T",
         allow_hyphen_values = true,
-        long_help = "Absolute width, in metres, that every distance enclosure [lo, hi] must reach \
-to be certified; a positive number. Default: 1e-9. A distance that cannot reach it within the \
-box budget is reported as undecided (not certified), with its current enclosure."
+        value_parser = values::number(values::TOL_M),
+        help = format!("Width of every distance enclosure, in metres (default {:e})", ReachOptions::default().tol),
+        long_help = format!("Absolute width, in metres, that every distance enclosure [lo, hi] must reach \
+to be certified; a positive number. Default: {:e}. A distance that cannot reach it within the \
+box budget is reported as undecided (not certified), with its current enclosure.", ReachOptions::default().tol)
     )]
-    pub tol: Option<String>,
+    pub tol: Option<f64>,
 
     /// Search radius R_max in metres (default: diagonal of the anchors' bounding box)
     #[arg(
         long,
         value_name = "R",
         allow_hyphen_values = true,
+        value_parser = values::number(values::RADIUS_M),
         long_help = "Search radius R_max in metres, a positive number. A zero set with no point \
 within R_max of the pose is reported as the one-sided `r >= R_max`. Default: the length of the \
 diagonal of the anchors' bounding box."
     )]
-    pub max_radius: Option<String>,
+    pub max_radius: Option<f64>,
 
-    /// Box budget of the branch and bound per distance (default 200000)
     #[arg(
         long,
         value_name = "N",
         allow_hyphen_values = true,
-        long_help = "Maximum number of boxes the branch and bound may process for each distance \
-(a positive integer). Default: 200000. When the budget is exhausted before the tolerance is \
-reached, the distance is reported as not certified with the enclosure reached so far."
+        value_parser = values::count,
+        help = format!("Box budget of the branch and bound per distance (default {})", ReachOptions::default().max_boxes),
+        long_help = format!("Maximum number of boxes the branch and bound may process for each distance \
+(a positive integer). Default: {}. When the budget is exhausted before the tolerance is \
+reached, the distance is reported as not certified with the enclosure reached so far.", ReachOptions::default().max_boxes)
     )]
-    pub max_boxes: Option<String>,
+    pub max_boxes: Option<usize>,
 
     /// Certify only the index: conditions farther than it get a lower bound only
     #[arg(
@@ -471,29 +492,30 @@ path or over a surface this is always the case."
         long,
         value_name = "THETA",
         allow_hyphen_values = true,
-        long_help = "Criterion 1 when the platform tilts (SPEC section 7): for each valid CC, the \
+        value_parser = values::number("a rotation radius in radians (e.g. 0.035)"),
+        long_help = format!("Criterion 1 when the platform tilts (SPEC section 7): for each valid CC, the \
 tilt-tolerant index r(THETA), the radius of the largest ball of positions around the pose in \
 which the CC stays valid for every orientation within THETA radians of the nominal one (the \
-angle of R R0^T). A certified enclosure (width --tol, default here 1e-6 m) with a witness: an \
+angle of R R0^T). A certified enclosure (width --tol, default here {:e} m) with a witness: an \
 orientation within THETA and a segment of positions on which a condition has a proven sign \
 change. r(0) is the index. The lower bound comes from a branch and bound over boxes of positions \
-and orientations (budget --max-boxes, default here 5000) and is usually not tight: the output says \
-when the enclosure is not certified to --tol. Example: --tilt 0.035 (2 degrees)."
+and orientations (budget --max-boxes, default here {}) and is usually not tight: the output says \
+when the enclosure is not certified to --tol. Example: --tilt 0.035 (2 degrees).", TiltOptions::default().tol, TiltOptions::default().max_orientation_boxes)
     )]
-    pub tilt: Option<String>,
+    pub tilt: Option<f64>,
 
     /// Rotation index: the largest tilt (rad) for which each valid CC holds at the pose
     #[arg(
         long,
-        long_help = "For each valid CC, the rotation index (SPEC section 7): the largest angle \
+        long_help = format!("For each valid CC, the rotation index (SPEC section 7): the largest angle \
 theta (rad) such that the CC is valid at the pose's position for every orientation within theta \
-of the nominal one, as a certified enclosure (width 1e-4 rad) with a witness: two orientations \
+of the nominal one, as a certified enclosure (width {:e} rad) with a witness: two orientations \
 on one ray, one proven valid and one proven not valid. Searched up to 1 rad, budget --max-boxes \
-(default here 50000) orientation boxes."
+(default here {}) orientation boxes.", TiltOptions::default().rotation_tol, TiltOptions::default().max_rotation_boxes)
     )]
     pub rotation_index: bool,
 
     /// Along a path: write pictures to FILE.svg or .png (stretches, timeline, index along the path)
-    #[arg(long, value_name = "FILE.svg|FILE.png", long_help = crate::paths::PLOT_HELP)]
+    #[arg(long, value_name = "FILE.svg|FILE.png", long_help = crate::paths::plot_help())]
     pub plot: Option<String>,
 }

@@ -3,10 +3,11 @@
 //! bindings). Holds no mathematics: every number comes from `cablerank::criteria::fk`.
 
 use crate::json::{interval_json, robot_json};
-use crate::{json_text, parse_number, rotation_arg};
+use crate::values;
+use crate::{json_text, rotation_arg};
 use cablerank::criteria::{
     fk, fk_geometric, lengths_from_pose, Equilibrium, FkOptions, FkResult, FkUndecided,
-    GeometricResult,
+    GeometricResult, PlanOptions,
 };
 use cablerank::interval::Interval;
 use cablerank::{Error, Pose, Robot};
@@ -27,70 +28,85 @@ pub struct FkArgs {
         long,
         value_name = "L1,..,Lm",
         allow_hyphen_values = true,
+        value_parser = values::numbers("comma-separated numbers in metres"),
         long_help = "The commanded cable lengths in metres, one per cable in the order of the \
 robot file, comma-separated. Each is taken as the exact double written. Either --lengths or \
 --from-pose."
     )]
-    pub lengths: Option<String>,
+    pub lengths: Option<::std::vec::Vec<f64>>,
 
     /// Set the lengths from the inverse kinematics at this position, x,y,z in m
     #[arg(
         long,
         value_name = "X,Y,Z",
         allow_hyphen_values = true,
+        value_parser = values::xyz,
         long_help = "Set the lengths from the inverse kinematics at this position (with --rpy): \
 the cables of --cc at their lengths there (the nearest double), every other cable longer by \
 --slack, which is what `cablerank plan` commands."
     )]
-    pub from_pose: Option<String>,
+    pub from_pose: Option<[f64; 3]>,
 
     /// Orientation of --from-pose (roll,pitch,yaw, degrees), and centre of --max-rotation
-    #[arg(long, value_name = "R,P,Y", allow_hyphen_values = true)]
-    pub rpy: Option<String>,
+    #[arg(long, value_name = "R,P,Y", allow_hyphen_values = true, value_parser = values::rpy)]
+    pub rpy: Option<[f64; 3]>,
 
     /// The CC whose cables are at their lengths with --from-pose (6 cables)
-    #[arg(long, value_name = "C1,..,C6")]
-    pub cc: Option<String>,
+    #[arg(long, value_name = "C1,..,C6", value_parser = values::cables("six cable numbers separated by commas"))]
+    pub cc: Option<::std::vec::Vec<usize>>,
 
-    /// Extra length of the cables outside --cc with --from-pose, m (default 0.05)
-    #[arg(long, value_name = "S", allow_hyphen_values = true)]
-    pub slack: Option<String>,
+    #[arg(
+        long,
+        value_name = "S",
+        allow_hyphen_values = true,
+        value_parser = values::number("a non-negative length in metres"),
+        help = format!("Extra length of the cables outside --cc with --from-pose, m (default {})", default_slack())
+    )]
+    pub slack: Option<f64>,
 
     /// Restrict the positions: xmin:xmax,ymin:ymax,zmin:zmax (m)
     #[arg(
         long,
         value_name = "X0:X1,Y0:Y1,Z0:Z1",
         allow_hyphen_values = true,
+        value_parser = values::region,
         long_help = "Restrict the positions of C to this box (metres). Without it the search \
 covers every position the lengths allow (the intersection of the balls of radius \
 l_i + |B_i| around the anchors). Required with --geometric."
     )]
-    pub region: Option<String>,
+    pub region: Option<[[f64; 2]; 3]>,
 
     /// Restrict the orientations to within this angle (rad) of --rpy
     #[arg(
         long,
         value_name = "THETA",
         allow_hyphen_values = true,
+        value_parser = values::number(values::ANGLE_RAD),
         long_help = "Restrict the orientations to those whose rotation angle from the --rpy \
 orientation (identity by default) is at most THETA radians. Without it every orientation \
 (all of SO(3)) is searched."
     )]
-    pub max_rotation: Option<String>,
+    pub max_rotation: Option<f64>,
 
-    /// Box budget (default 2000000)
-    #[arg(long, value_name = "N", allow_hyphen_values = true)]
-    pub max_boxes: Option<String>,
+    #[arg(
+        long,
+        value_name = "N",
+        allow_hyphen_values = true,
+        value_parser = values::count,
+        help = format!("Box budget (default {})", FkOptions::default().max_boxes)
+    )]
+    pub max_boxes: Option<usize>,
 
-    /// Time budget in seconds (default 60)
     #[arg(
         long,
         value_name = "S",
         allow_hyphen_values = true,
-        long_help = "Wall-clock budget in seconds (default 60). What it leaves open is listed \
-as undecided boxes (the reason says time limit) and the search is not complete."
+        value_parser = values::seconds(f64::MAX, "a positive number of seconds"),
+        help = format!("Time budget in seconds (default {})", TIME_LIMIT.as_secs()),
+        long_help = format!("Wall-clock budget in seconds (default {}). What it leaves open is listed \
+as undecided boxes (the reason says time limit) and the search is not complete.", TIME_LIMIT.as_secs())
     )]
-    pub time_limit: Option<String>,
+    pub time_limit: Option<Duration>,
 
     /// The geometric forward kinematics of a 6-leg Gough-Stewart platform
     #[arg(
@@ -107,50 +123,12 @@ pose with C in --region (required) and any orientation where each leg has its le
     pub json: bool,
 }
 
-fn parse_list(option: &str, text: &str) -> Result<Vec<f64>, String> {
-    text.split(',')
-        .map(|p| parse_number(option, p, "comma-separated numbers in metres"))
-        .collect()
-}
+/// The time budget of the command line (the core has none by default).
+const TIME_LIMIT: Duration = Duration::from_secs(60);
 
-fn parse_cc(text: &str) -> Result<Vec<usize>, String> {
-    text.split(',')
-        .map(|p| {
-            p.trim().parse::<usize>().map_err(|_| {
-                Error::argument(
-                    "--cc",
-                    format!("expected six cable numbers separated by commas, found {text:?}"),
-                )
-                .to_string()
-            })
-        })
-        .collect()
-}
-
-/// `xmin:xmax,ymin:ymax,zmin:zmax`.
-fn parse_region(text: &str) -> Result<[[f64; 2]; 3], String> {
-    let err = || {
-        Error::argument(
-            "--region",
-            format!("expected xmin:xmax,ymin:ymax,zmin:zmax in metres, found {text:?}"),
-        )
-        .to_string()
-    };
-    let axes: Vec<&str> = text.split(',').collect();
-    if axes.len() != 3 {
-        return Err(err());
-    }
-    let mut r = [[0.0; 2]; 3];
-    for (k, a) in axes.iter().enumerate() {
-        let ends: Vec<&str> = a.split(':').collect();
-        if ends.len() != 2 {
-            return Err(err());
-        }
-        for e in 0..2 {
-            r[k][e] = ends[e].trim().parse().map_err(|_| err())?;
-        }
-    }
-    Ok(r)
+/// The extra length of the cables outside `--cc` with `--from-pose`: what `plan` commands.
+fn default_slack() -> f64 {
+    PlanOptions::default().slack_margin
 }
 
 /// The lengths and the options of the command line (shared with the Python bindings).
@@ -167,14 +145,13 @@ pub fn options(a: &FkArgs, robot: &Robot) -> Result<(Vec<f64>, FkOptions), Strin
                 ],
                 "applies with --from-pose only (--rpy also as the centre of --max-rotation); with --lengths it would be ignored",
             )?;
-            parse_list("--lengths", l)?
+            l.clone()
         }
         (None, Some(p)) => {
-            let pos = Pose::parse_position(p, "--from-pose").map_err(crate::cli_message)?;
-            let rot = rotation_arg(a.rpy.as_deref()).map_err(crate::cli_message)?;
-            let pose = Pose::with_rotation(pos, rot).map_err(crate::cli_message)?;
+            let rot = rotation_arg(a.rpy).map_err(crate::cli_message)?;
+            let pose = Pose::with_rotation(*p, rot).map_err(crate::cli_message)?;
             let cc = match &a.cc {
-                Some(c) => parse_cc(c)?,
+                Some(c) => c.clone(),
                 None => {
                     return Err(Error::argument(
                         "--cc",
@@ -183,10 +160,7 @@ pub fn options(a: &FkArgs, robot: &Robot) -> Result<(Vec<f64>, FkOptions), Strin
                     .to_string())
                 }
             };
-            let slack = match &a.slack {
-                Some(s) => parse_number("--slack", s, "a non-negative length in metres")?,
-                None => 0.05,
-            };
+            let slack = a.slack.unwrap_or_else(default_slack);
             lengths_from_pose(robot, &pose, &cc, slack).map_err(crate::cli_message)?
         }
         _ => {
@@ -198,31 +172,15 @@ pub fn options(a: &FkArgs, robot: &Robot) -> Result<(Vec<f64>, FkOptions), Strin
         }
     };
     let mut opts = FkOptions {
-        time_limit: Some(Duration::from_secs(60)),
+        time_limit: Some(a.time_limit.unwrap_or(TIME_LIMIT)),
+        region: a.region,
         ..Default::default()
     };
-    if let Some(r) = &a.region {
-        opts.region = Some(parse_region(r)?);
-    }
-    if let Some(t) = &a.max_rotation {
-        let th = parse_number("--max-rotation", t, "an angle in radians")?;
-        let rot = rotation_arg(a.rpy.as_deref()).map_err(crate::cli_message)?;
+    if let Some(th) = a.max_rotation {
+        let rot = rotation_arg(a.rpy).map_err(crate::cli_message)?;
         opts.max_rotation = Some((rot, th));
     }
-    if let Some(n) = &a.max_boxes {
-        opts.max_boxes = crate::positive_count("--max-boxes", n)?;
-    }
-    if let Some(t) = &a.time_limit {
-        let s = parse_number("--time-limit", t, "a positive number of seconds")?;
-        if !(s.is_finite() && s > 0.0) {
-            return Err(Error::argument(
-                "--time-limit",
-                format!("expected a positive number of seconds, found {t:?}"),
-            )
-            .to_string());
-        }
-        opts.time_limit = Some(Duration::from_secs_f64(s));
-    }
+    opts.max_boxes = a.max_boxes.unwrap_or(opts.max_boxes);
     Ok((lengths, opts))
 }
 

@@ -4,7 +4,7 @@
 //! TOML header comment and prints the notes to stderr.
 
 use cablerank::robot::{import_with, to_toml_string, ImportOptions, Imported};
-use cablerank::{Error, Pose, Robot};
+use cablerank::{Error, Robot};
 use clap::Args;
 
 const LONG_ABOUT: &str =
@@ -76,20 +76,22 @@ It may not be the file being imported."
         long,
         value_name = "M",
         allow_hyphen_values = true,
+        value_parser = crate::values::positive("a positive mass in kg"),
         long_help = "The platform mass in kg (a positive number), instead of the file's. The mass scales \
 every tension but changes no CC's validity."
     )]
-    pub mass: Option<String>,
+    pub mass: Option<f64>,
 
     /// Centre of mass x,y,z in the platform frame (m), instead of the file's
     #[arg(
         long = "center-of-mass",
         value_name = "X,Y,Z",
         allow_hyphen_values = true,
+        value_parser = crate::values::xyz,
         long_help = "The centre of mass G in the platform frame: three comma-separated numbers x,y,z in \
 metres, instead of the file's. E.g. `--center-of-mass 0,0,0` puts G at the platform reference point C."
     )]
-    pub center_of_mass: Option<String>,
+    pub center_of_mass: Option<[f64; 3]>,
 
     /// Import a robot that is not suspended instead of refusing it
     #[arg(
@@ -99,17 +101,6 @@ it, with a warning. `cablerank ccs` and `rank` then reject every pose where a ca
 platform down, as for any robot."
     )]
     pub allow_not_suspended: bool,
-}
-
-fn parse_mass(text: &str) -> Result<f64, String> {
-    match text.trim().parse::<f64>() {
-        Ok(m) if m.is_finite() && m > 0.0 => Ok(m),
-        _ => Err(Error::argument(
-            "--mass",
-            format!("expected a positive mass in kg, found {text:?}"),
-        )
-        .to_string()),
-    }
 }
 
 /// Lines of at most `width` characters (words are never split), each prefixed.
@@ -178,12 +169,8 @@ pub fn header(imp: &Imported) -> String {
 pub fn run(a: &ImportArgs) -> Result<String, String> {
     let opts = ImportOptions {
         bodies: a.bodies.clone(),
-        mass: a.mass.as_deref().map(parse_mass).transpose()?,
-        center_of_mass: a
-            .center_of_mass
-            .as_deref()
-            .map(|t| Pose::parse_position(t, "--center-of-mass").map_err(crate::cli_message))
-            .transpose()?,
+        mass: a.mass,
+        center_of_mass: a.center_of_mass,
         allow_not_suspended: a.allow_not_suspended,
     };
     if let Some(out) = &a.output {

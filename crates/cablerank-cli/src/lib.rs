@@ -20,6 +20,7 @@ pub mod surfaces;
 pub mod svg;
 pub mod text;
 pub mod uncertain;
+pub mod values;
 pub mod workspace;
 
 pub use args::EXIT_CODES;
@@ -60,6 +61,12 @@ where
 {
     let cli = match Cli::try_parse_from(args) {
         Ok(cli) => cli,
+        // A value refused by one of our parsers (crate::values): the message as for the other
+        // bad values, naming the flag, with code 1.
+        Err(e) if e.kind() == clap::error::ErrorKind::ValueValidation => {
+            eprintln!("cablerank: error: {}", value_error(&e));
+            return EXIT_BAD_INPUT;
+        }
         Err(e) => {
             // Help and version go to stdout with code 0; usage errors to stderr with code 2.
             let _ = e.print();
@@ -90,6 +97,20 @@ where
             EXIT_BAD_INPUT
         }
     }
+}
+
+/// `--flag: problem` for a value refused by a parser of [`values`]: the flag from clap's
+/// context (`--tol <T>`), the problem from the parser.
+fn value_error(e: &clap::Error) -> String {
+    use clap::error::{ContextKind, ContextValue};
+    let flag = match e.get(ContextKind::InvalidArg) {
+        Some(ContextValue::String(a)) => a.split(' ').next().unwrap_or(a).to_string(),
+        _ => String::new(),
+    };
+    let problem = std::error::Error::source(e)
+        .map(|p| p.to_string())
+        .unwrap_or_else(|| e.to_string());
+    Error::argument(&flag, problem).to_string()
 }
 
 fn write_stdout(text: &str) -> i32 {
@@ -214,33 +235,10 @@ pub(crate) fn cli_message(e: Error) -> String {
     flag_names(e).to_string()
 }
 
-/// Three comma-separated angles in degrees for `--rpy` (the core parses `x,y,z` positions
-/// only, with a message about metres).
-fn parse_rpy(text: &str) -> Result<[f64; 3], Error> {
-    let err = |p: String| Error::InvalidPose {
-        origin: Source::Argument("--rpy".into()),
-        problem: p,
-    };
-    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
-    if parts.len() != 3 {
-        return Err(err(format!("expected three comma-separated angles roll,pitch,yaw in degrees (e.g. 0,0,10), found {text:?}")));
-    }
-    let mut v = [0.0; 3];
-    for (k, p) in parts.iter().enumerate() {
-        v[k] = p.parse().map_err(|_| {
-            err(format!(
-                "angle {} of {text:?} is not a number: {p:?}",
-                ["roll", "pitch", "yaw"][k]
-            ))
-        })?;
-    }
-    Ok(v)
-}
-
 /// The orientation of `--rpy` (identity when absent), with the errors naming `--rpy`.
-pub(crate) fn rotation_arg(rpy: Option<&str>) -> Result<Rotation, Error> {
+pub(crate) fn rotation_arg(rpy: Option<[f64; 3]>) -> Result<Rotation, Error> {
     match rpy {
-        Some(t) => Rotation::from_rpy_deg(parse_rpy(t)?),
+        Some(a) => Rotation::from_rpy_deg(a),
         None => Ok(Rotation::identity()),
     }
 }
@@ -256,37 +254,35 @@ pub(crate) fn with_limits(robot: Robot, a: &args::TensionArgs) -> Result<Robot, 
     if a.tension_min.is_none() && a.tension_max.is_none() {
         return Ok(robot);
     }
-    let min = a
-        .tension_min
-        .as_deref()
-        .map(|t| parse_number("--tension-min", t, "a tension >= 0 in N"))
-        .transpose()?;
-    let max = a
-        .tension_max
-        .as_deref()
-        .map(|t| parse_number("--tension-max", t, "a tension in N, or inf for none"))
-        .transpose()?;
     robot
-        .with_tension_limits(min, max, "--tension-min", "--tension-max")
+        .with_tension_limits(
+            a.tension_min,
+            a.tension_max,
+            "--tension-min",
+            "--tension-max",
+        )
         .map_err(crate::cli_message)
 }
 
 impl Query {
     fn load(a: &PoseArgs) -> Result<Query, String> {
         let robot = load_robot_with_limits(a)?;
-        let text = a.pose.as_deref().ok_or_else(|| {
+        let position = a.pose.as_ref().ok_or_else(|| {
             Error::argument("--pose", "expected the position x,y,z of the platform (m)").to_string()
         })?;
-        let position = Pose::parse_position(text, "--pose").map_err(crate::cli_message)?;
-        let rotation = rotation_arg(a.rpy.as_deref()).map_err(crate::cli_message)?;
-        let pose = Pose::with_rotation(position, rotation).map_err(crate::cli_message)?;
+        let rotation = rotation_arg(a.rpy).map_err(crate::cli_message)?;
+        let pose = Pose::with_rotation(position.xyz, rotation).map_err(crate::cli_message)?;
         Ok(Query { robot, pose })
     }
 
     /// Context for the errors the core finds at the pose (outside the frame, a zero cable
     /// length, not suspended): the robot file and the `--pose` given.
     fn at_pose(&self, a: &PoseArgs, e: Error) -> String {
-        let place = format!("{}: --pose {}", a.robot, a.pose.as_deref().unwrap_or(""));
+        let place = format!(
+            "{}: --pose {}",
+            a.robot,
+            a.pose.as_ref().map_or("", |p| p.text.as_str())
+        );
         match &e {
             // The core names its own `pose` argument; on the command line that is `--pose`.
             Error::InvalidPose {
@@ -371,66 +367,22 @@ pub(crate) fn refuse_unused(options: &[(&str, bool)], why: &str) -> Result<(), S
     }
 }
 
-/// A positive integer option such as `--max-boxes` (a budget of nothing at all is refused).
-fn positive_count(option: &str, n: &str) -> Result<usize, String> {
-    match n.trim().parse::<usize>() {
-        Ok(n) if n > 0 => Ok(n),
-        _ => Err(
-            Error::argument(option, format!("expected a positive integer, found {n:?}"))
-                .to_string(),
-        ),
-    }
-}
-
-fn parse_number(option: &str, text: &str, expected: &str) -> Result<f64, String> {
-    text.trim().parse::<f64>().map_err(|_| {
-        Error::argument(option, format!("expected {expected}, found {text:?}")).to_string()
-    })
-}
-
 /// `opt` with the criterion-1 options that `rank` and `map` share: `--tol`, `--max-radius` and
 /// `--max-boxes`, where given.
 pub(crate) fn reach_options(
     mut opt: ReachOptions,
-    tol: Option<&str>,
-    max_radius: Option<&str>,
-    max_boxes: Option<&str>,
-) -> Result<ReachOptions, Error> {
-    let number = |option: &str, text: &str, expected: &str| {
-        text.trim()
-            .parse::<f64>()
-            .map_err(|_| Error::argument(option, format!("expected {expected}, found {text:?}")))
-    };
-    if let Some(t) = tol {
-        opt.tol = number("--tol", t, "a positive tolerance in metres (e.g. 1e-9)")?;
-    }
-    if let Some(r) = max_radius {
-        opt.max_radius = Some(number("--max-radius", r, "a positive radius in metres")?);
-    }
-    if let Some(n) = max_boxes {
-        opt.max_boxes = n
-            .trim()
-            .parse::<usize>()
-            .ok()
-            .filter(|&n| n > 0)
-            .ok_or_else(|| {
-                Error::argument(
-                    "--max-boxes",
-                    format!("expected a positive integer, found {n:?}"),
-                )
-            })?;
-    }
-    Ok(opt)
+    tol: Option<f64>,
+    max_radius: Option<f64>,
+    max_boxes: Option<usize>,
+) -> ReachOptions {
+    opt.tol = tol.unwrap_or(opt.tol);
+    opt.max_radius = max_radius.or(opt.max_radius);
+    opt.max_boxes = max_boxes.unwrap_or(opt.max_boxes);
+    opt
 }
 
 fn rank_cmd(a: &RankArgs) -> Result<String, String> {
-    let mut opt = reach_options(
-        ReachOptions::default(),
-        a.tol.as_deref(),
-        a.max_radius.as_deref(),
-        a.max_boxes.as_deref(),
-    )
-    .map_err(|e| e.to_string())?;
+    let mut opt = reach_options(ReachOptions::default(), a.tol, a.max_radius, a.max_boxes);
     opt.index_only = a.index_only;
     // The tilt-tolerant index is computed at a pose only: along a path or over a surface it
     // is refused, never silently dropped.
@@ -471,10 +423,8 @@ fn rank_cmd(a: &RankArgs) -> Result<String, String> {
     }
     let ranking = match &a.cc {
         // One CC: criterion 1 for it alone, laid out as a ranking of one.
-        Some(text) => {
-            let cables = paths::parse_cc(text)?;
-            let cc =
-                reach(&q.robot, &q.pose, &cables, &opt).map_err(|e| q.at_pose(&a.common, e))?;
+        Some(cables) => {
+            let cc = reach(&q.robot, &q.pose, cables, &opt).map_err(|e| q.at_pose(&a.common, e))?;
             let max_radius = opt
                 .max_radius
                 .unwrap_or_else(|| q.robot.default_max_radius());
@@ -510,17 +460,9 @@ fn tilt_cmd(a: &RankArgs, q: &Query, opt: &ReachOptions) -> Result<String, Strin
         t.max_orientation_boxes = opt.max_boxes;
         t.max_rotation_boxes = opt.max_boxes;
     }
-    let cc = a.cc.as_deref().map(paths::parse_cc).transpose()?;
+    let cc = a.cc.as_ref();
     let at = |e| q.at_pose(&a.common, e);
-    let theta = match &a.tilt {
-        Some(s) => Some(parse_number(
-            "--tilt",
-            s,
-            "a rotation radius in radians (e.g. 0.035)",
-        )?),
-        None => None,
-    };
-    let tilt = match theta {
+    let tilt = match a.tilt {
         Some(th) => Some(match &cc {
             Some(c) => vec![tilt_reach(&q.robot, &q.pose, c, th, &t).map_err(at)?],
             None => tilt_rank(&q.robot, &q.pose, th, &t).map_err(at)?,

@@ -69,35 +69,39 @@ pub struct MapArgs {
         long,
         value_name = "R,P,Y",
         allow_hyphen_values = true,
+        value_parser = crate::values::rpy,
         long_help = "Orientation of the platform at every grid point: roll, pitch and yaw in degrees, with R = Rz(yaw) Ry(pitch) Rx(roll). Default: 0,0,0."
     )]
-    pub rpy: Option<String>,
+    pub rpy: Option<[f64; 3]>,
 
-    /// Width of every index enclosure, in metres (default 1e-9)
     #[arg(
         long,
         value_name = "T",
         allow_hyphen_values = true,
-        long_help = "Absolute width, in metres, that the index enclosure of a CC must reach to be certified (as `cablerank rank --tol`). Default: 1e-9."
+        value_parser = crate::values::number(crate::values::TOL_M),
+        help = format!("Width of every index enclosure, in metres (default {:e})", ReachOptions::default().tol),
+        long_help = format!("Absolute width, in metres, that the index enclosure of a CC must reach to be certified (as `cablerank rank --tol`). Default: {:e}.", ReachOptions::default().tol)
     )]
-    pub tol: Option<String>,
+    pub tol: Option<f64>,
 
     /// Search radius R_max in metres (default: diagonal of the anchors' bounding box)
     #[arg(
         long,
         value_name = "R",
         allow_hyphen_values = true,
+        value_parser = crate::values::number(crate::values::RADIUS_M),
         long_help = "Search radius R_max of criterion 1 in metres (as `cablerank rank --max-radius`)."
     )]
-    pub max_radius: Option<String>,
+    pub max_radius: Option<f64>,
 
-    /// Box budget of the branch and bound per distance (default 200000)
     #[arg(
         long,
         value_name = "N",
+        value_parser = crate::values::count,
+        help = format!("Box budget of the branch and bound per distance (default {})", ReachOptions::default().max_boxes),
         long_help = "Maximum number of boxes per distance (as `cablerank rank --max-boxes`)."
     )]
-    pub max_boxes: Option<String>,
+    pub max_boxes: Option<usize>,
 
     /// Write every point to FILE: .csv or .npz (by the extension)
     #[arg(
@@ -158,17 +162,12 @@ pub(crate) fn install_ctrlc() {
     });
 }
 
-fn options(a: &MapArgs) -> Result<ReachOptions, Error> {
+fn options(a: &MapArgs) -> ReachOptions {
     let opt = ReachOptions {
         index_only: true,
         ..ReachOptions::default()
     };
-    crate::reach_options(
-        opt,
-        a.tol.as_deref(),
-        a.max_radius.as_deref(),
-        a.max_boxes.as_deref(),
-    )
+    crate::reach_options(opt, a.tol, a.max_radius, a.max_boxes)
 }
 
 enum DataFormat {
@@ -318,8 +317,8 @@ fn run(a: &MapArgs) -> Result<(String, i32), String> {
         parse_axis(&a.z, "--z").map_err(s)?,
     )
     .map_err(s)?;
-    let opt = options(a).map_err(s)?;
-    let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(s)?;
+    let opt = options(a);
+    let rotation = crate::rotation_arg(a.rpy).map_err(s)?;
     // Check the output names (extension, directory) before the long computation.
     let format = a.data.as_deref().map(data_format).transpose().map_err(s)?;
     if let Some(d) = &a.data {

@@ -4,12 +4,14 @@
 
 use crate::args::PoseArgs;
 use crate::json::{interval_json, pose_json, robot_json};
-use crate::{json_text, parse_number, Query};
+use crate::values;
+use crate::{json_text, Query};
+use cablerank::criteria::subcc::{SAFE_RADIUS_CAP, SAFE_RADIUS_TOL};
 use cablerank::criteria::{
     safe_radius, subcc, subcc_all, CcSubcc, SafeRadius, SubccOptions, SubccSolution, SubsetResult,
     UndecidedRegion,
 };
-use cablerank::{Error, Pose, Robot};
+use cablerank::{Pose, Robot};
 use clap::Args;
 use serde_json::{json, Value};
 
@@ -23,42 +25,46 @@ pub struct SubccArgs {
     #[arg(
         long,
         value_name = "C1,..,C6",
+        value_parser = values::cables("six cable numbers separated by commas (e.g. 3,4,5,6,7,8)"),
         long_help = "The cable configuration to analyse: six distinct cable numbers (from 1), \
 comma-separated, e.g. `--cc 3,4,5,6,7,8`. It must be proven valid at the pose. Default: every \
 CC proven valid at the pose."
     )]
-    pub cc: Option<String>,
+    pub cc: Option<::std::vec::Vec<usize>>,
 
-    /// Radius of the ball of positions, m (default 0.03)
     #[arg(
         long,
         value_name = "R",
         allow_hyphen_values = true,
-        long_help = "Radius in metres of the ball of positions |c' - c| <= R searched around the \
-nominal position (default 0.03)."
+        value_parser = values::number(values::RADIUS_M0),
+        help = format!("Radius of the ball of positions, m (default {})", defaults().radius),
+        long_help = format!("Radius in metres of the ball of positions |c' - c| <= R searched around the \
+nominal position (default {}).", defaults().radius)
     )]
-    pub radius: Option<String>,
+    pub radius: Option<f64>,
 
-    /// Largest rotation angle, rad (default 0.1)
     #[arg(
         long,
         value_name = "THETA",
         allow_hyphen_values = true,
-        long_help = "Largest rotation angle in radians of R' R^T searched around the nominal \
-orientation, in [0, 3) (default 0.1)."
+        value_parser = values::number(values::ANGLE_RAD),
+        help = format!("Largest rotation angle, rad (default {})", defaults().max_rotation),
+        long_help = format!("Largest rotation angle in radians of R' R^T searched around the nominal \
+orientation, in [0, 3) (default {}).", defaults().max_rotation)
     )]
-    pub max_rotation: Option<String>,
+    pub max_rotation: Option<f64>,
 
-    /// Box budget of the solver per subset (default 200000)
     #[arg(
         long,
         value_name = "N",
         allow_hyphen_values = true,
-        long_help = "Maximum number of boxes the certified solver may process for each subset \
-(a positive integer, default 200000). A subset not decided within it is `undecided`, with the \
-boxes left."
+        value_parser = values::count,
+        help = format!("Box budget of the solver per subset (default {})", defaults().max_boxes),
+        long_help = format!("Maximum number of boxes the certified solver may process for each subset \
+(a positive integer, default {}). A subset not decided within it is `undecided`, with the \
+boxes left.", defaults().max_boxes)
     )]
-    pub max_boxes: Option<String>,
+    pub max_boxes: Option<usize>,
 
     /// Also compute the largest radius for which each CC is safe
     #[arg(
@@ -69,51 +75,37 @@ verdicts: safe at lo is proven, and a certified sub-CC solution lies within hi."
     )]
     pub safe_radius: bool,
 
-    /// Cap of the safe radius search, m (default 0.1)
     #[arg(
         long,
         value_name = "R",
         allow_hyphen_values = true,
-        long_help = "Largest radius, in metres, tried by --safe-radius (default 0.1)."
+        value_parser = values::number(values::RADIUS_M),
+        help = format!("Cap of the safe radius search, m (default {SAFE_RADIUS_CAP})"),
+        long_help = format!("Largest radius, in metres, tried by --safe-radius (default {SAFE_RADIUS_CAP}).")
     )]
-    pub safe_radius_cap: Option<String>,
+    pub safe_radius_cap: Option<f64>,
 
-    /// Width of the safe radius enclosure, m (default 1e-3)
     #[arg(
         long,
         value_name = "T",
         allow_hyphen_values = true,
-        long_help = "The bisection of --safe-radius stops when hi - lo is at most this, in metres (default 1e-3)."
+        value_parser = values::number("a positive tolerance in metres"),
+        help = format!("Width of the safe radius enclosure, m (default {SAFE_RADIUS_TOL:e})"),
+        long_help = format!("The bisection of --safe-radius stops when hi - lo is at most this, in metres (default {SAFE_RADIUS_TOL:e}).")
     )]
-    pub safe_radius_tol: Option<String>,
+    pub safe_radius_tol: Option<f64>,
 }
 
-/// The CC given with `--cc`.
-fn parse_cc(text: &str) -> Result<Vec<usize>, String> {
-    text.split(',')
-        .map(|p| {
-            p.trim().parse::<usize>().map_err(|_| {
-                Error::InvalidConfiguration {
-                    origin: cablerank::Source::Argument("--cc".into()),
-                    problem: format!("expected six cable numbers separated by commas (e.g. 3,4,5,6,7,8), found {text:?}"),
-                }
-                .to_string()
-            })
-        })
-        .collect()
+/// The core's default options of criterion 2 (shown in the help).
+fn defaults() -> SubccOptions {
+    SubccOptions::default()
 }
 
 pub(crate) fn run(a: &SubccArgs) -> Result<String, String> {
     let mut opts = SubccOptions::default();
-    if let Some(r) = &a.radius {
-        opts.radius = parse_number("--radius", r, "a non-negative radius in metres")?;
-    }
-    if let Some(t) = &a.max_rotation {
-        opts.max_rotation = parse_number("--max-rotation", t, "an angle in radians")?;
-    }
-    if let Some(n) = &a.max_boxes {
-        opts.max_boxes = crate::positive_count("--max-boxes", n)?;
-    }
+    opts.radius = a.radius.unwrap_or(opts.radius);
+    opts.max_rotation = a.max_rotation.unwrap_or(opts.max_rotation);
+    opts.max_boxes = a.max_boxes.unwrap_or(opts.max_boxes);
     if !a.safe_radius {
         crate::refuse_unused(
             &[
@@ -123,15 +115,9 @@ pub(crate) fn run(a: &SubccArgs) -> Result<String, String> {
             "applies with --safe-radius only; without it no safe radius is computed",
         )?;
     }
-    let cap = match &a.safe_radius_cap {
-        Some(t) => parse_number("--safe-radius-cap", t, "a positive radius in metres")?,
-        None => 0.1,
-    };
-    let tol = match &a.safe_radius_tol {
-        Some(t) => parse_number("--safe-radius-tol", t, "a positive tolerance in metres")?,
-        None => 1e-3,
-    };
-    let cc = a.cc.as_deref().map(parse_cc).transpose()?;
+    let cap = a.safe_radius_cap.unwrap_or(SAFE_RADIUS_CAP);
+    let tol = a.safe_radius_tol.unwrap_or(SAFE_RADIUS_TOL);
+    let cc = a.cc.clone();
     let q = Query::load(&a.common)?;
     if !q.robot.unlimited() {
         return Err(cablerank::Error::argument(

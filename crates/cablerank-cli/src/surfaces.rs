@@ -6,12 +6,13 @@
 
 use crate::paths::{ranking_row, Ranking};
 use crate::text::shared_digits;
+use crate::values;
 use cablerank::criteria::ReachOptions;
 use cablerank::criteria::{
     surface_rank, surface_reach, CcSurfaceReach, Condition, NotValid, SurfaceReachOptions,
     SurfaceWitness,
 };
-use cablerank::path::{parse_closed_range, parse_points, Plane, Surface};
+use cablerank::path::{Plane, Surface};
 use cablerank::Error;
 use clap::Args;
 use serde_json::{json, Value};
@@ -42,47 +43,51 @@ column."
         long = "u",
         value_name = "A:B",
         allow_hyphen_values = true,
+        value_parser = values::closed_range,
         long_help = "The range a:b of the surface parameter u, each end an expression without \
 variables, a <= b (a single value a:a makes the surface a curve). Required with --surface; with \
 --disk or --rectangle it restricts the shape's own range (the distance from the centre in \
 metres for --disk, 0 to the radius; the distance from P along PQ for --rectangle)."
     )]
-    pub u: Option<String>,
+    pub u: Option<(f64, f64)>,
 
     /// Range of the surface parameter v: a:b, e.g. 0:2*pi
     #[arg(
         long = "v",
         value_name = "A:B",
         allow_hyphen_values = true,
+        value_parser = values::closed_range,
         long_help = "The range a:b of the surface parameter v, as --u. Required with --surface; \
 with --disk it restricts the angle (radians, default 0:2*pi; a sector), with --rectangle the \
 distance from P along PR."
     )]
-    pub v: Option<String>,
+    pub v: Option<(f64, f64)>,
 
     /// A horizontal disk: cx,cy,cz,r in metres (u the distance from the centre, v the angle)
     #[arg(
         long,
         value_name = "CX,CY,CZ,R",
         allow_hyphen_values = true,
+        value_parser = values::finite_numbers::<4>(values::CENTRE_RADIUS),
         long_help = "The horizontal disk of centre (cx, cy, cz) and radius r, in metres: \
 c(u, v) = (cx + u cos v, cy + u sin v, cz), u in [0, r] (m), v in [0, 2*pi] (rad); its rim \
 u = r is the circle --circle cx,cy,cz,r with t = v. --u and --v restrict it (an annulus, a \
 sector)."
     )]
-    pub disk: Option<String>,
+    pub disk: Option<[f64; 4]>,
 
     /// A rectangle: 'P; Q; R', a corner and its two neighbours, x,y,z each in metres
     #[arg(
         long,
         value_name = "P;Q;R",
         allow_hyphen_values = true,
+        value_parser = values::points,
         long_help = "The rectangle with corner P and the two neighbouring corners Q and R, \
 'x,y,z; x,y,z; x,y,z' in metres (the edges PQ and PR must be orthogonal; any orientation): \
 c(u, v) = P + u (Q - P)/|PQ| + v (R - P)/|PR|, u in [0, |PQ|] and v in [0, |PR|] in metres. \
 E.g. the horizontal square of side 0.8 around (1, 0, 2): --rectangle '0.6,-0.4,2; 1.4,-0.4,2; 0.6,0.4,2'."
     )]
-    pub rectangle: Option<String>,
+    pub rectangle: Option<::std::vec::Vec<[f64; 3]>>,
 }
 
 impl SurfaceArgs {
@@ -94,14 +99,7 @@ impl SurfaceArgs {
 
 /// The surface of the options, `None` when none was given (then `--u` and `--v` are errors).
 pub fn build_surface(a: &SurfaceArgs) -> Result<Option<Surface>, Error> {
-    let u =
-        a.u.as_deref()
-            .map(|t| parse_closed_range(t, "--u"))
-            .transpose()?;
-    let v =
-        a.v.as_deref()
-            .map(|t| parse_closed_range(t, "--v"))
-            .transpose()?;
+    let (u, v) = (a.u, a.v);
     let surface = if let Some(text) = &a.surface {
         let (Some(u), Some(v)) = (u, v) else {
             return Err(Error::argument(
@@ -110,18 +108,9 @@ pub fn build_surface(a: &SurfaceArgs) -> Result<Option<Surface>, Error> {
             ));
         };
         return Surface::parse(text, u, v).map(Some);
-    } else if let Some(d) = &a.disk {
-        let x: Vec<Option<f64>> = d
-            .split(',')
-            .map(|s| s.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
-            .collect();
-        if x.len() != 4 || x.iter().any(|x| x.is_none()) {
-            return Err(Error::argument("--disk", format!("expected cx,cy,cz,r: the centre and the radius in metres (e.g. 1,0,2,0.4), found {d:?}")));
-        }
-        let x: Vec<f64> = x.into_iter().flatten().collect();
+    } else if let Some(x) = a.disk {
         Surface::disk([x[0], x[1], x[2]], x[3], Plane::XY)?
-    } else if let Some(r) = &a.rectangle {
-        let p = parse_points(r, "--rectangle")?;
+    } else if let Some(p) = &a.rectangle {
         if p.len() != 3 {
             return Err(Error::argument("--rectangle", format!("expected three corners 'P; Q; R' (a corner and its two neighbours, x,y,z in metres), found {} points", p.len())));
         }

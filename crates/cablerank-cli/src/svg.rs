@@ -26,17 +26,8 @@ pub struct CcStretches {
     pub intervals: Vec<(f64, f64)>,
 }
 
-/// The index along the path of one CC valid on the whole path.
-#[derive(Debug, Clone)]
-pub struct IndexSeries {
-    pub cables: Vec<usize>,
-    /// `(t, pose index)` at sampled points (the core's `criteria::reach`).
-    pub samples: Vec<(f64, f64)>,
-    /// Certified path index: lower bound and upper bound (if any), metres.
-    pub index: (f64, Option<f64>),
-    /// Midpoint of the enclosure of the argmin parameter.
-    pub argmin_t: Option<f64>,
-}
+/// The index along the path of one CC valid on the whole path (the core's samples).
+pub use cablerank::criteria::IndexSeries;
 
 /// What `--plot` draws.
 pub struct Figure<'a> {

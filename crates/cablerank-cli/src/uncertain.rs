@@ -5,8 +5,9 @@
 
 use crate::args::PoseArgs;
 use crate::json::{interval_json, robot_json};
-use crate::paths::{build_path, parse_cc, PathArgs};
-use crate::{json_text, parse_number, Query};
+use crate::paths::{build_path, PathArgs};
+use crate::values;
+use crate::{json_text, Query};
 use cablerank::criteria::path_uncertain;
 use cablerank::criteria::{
     uncertain, uncertain_rank, uncertain_with_margin, CcUncertain, ScaleMargin, UncertainOptions,
@@ -30,48 +31,52 @@ pub struct UncertainArgs {
     #[arg(
         long,
         value_name = "C1,..,C6",
+        value_parser = values::cables(values::SIX_CABLES),
         long_help = "The cable configuration to analyse: six distinct cable numbers (from 1), \
 comma-separated, e.g. `--cc 3,4,5,6,7,8`. Default (at a pose): every CC proven valid at the \
 pose, each with its margin (--max-scale implied), best margin first. Required along a path."
     )]
-    pub cc: Option<String>,
+    pub cc: Option<::std::vec::Vec<usize>>,
 
     #[command(flatten)]
     pub model_errors: crate::args::ModelErrorArgs,
 
-    /// Radius of the neighbourhood of the real pose, m (default 0.05)
     #[arg(
         long,
         value_name = "R",
         allow_hyphen_values = true,
-        long_help = "The real pose is the forward-kinematics solution near the nominal one: each \
-coordinate of its position within R metres of the nominal position (default 0.05), and its \
+        value_parser = values::number("a radius in metres"),
+        help = format!("Radius of the neighbourhood of the real pose, m (default {})", defaults().ball),
+        long_help = format!("The real pose is the forward-kinematics solution near the nominal one: each \
+coordinate of its position within R metres of the nominal position (default {}), and its \
 orientation within --ball-rotation. Real poses beyond it are not considered (SPEC section 5); \
-the output says when the enclosure of the real poses reaches its edge."
+the output says when the enclosure of the real poses reaches its edge.", defaults().ball)
     )]
-    pub ball: Option<String>,
+    pub ball: Option<f64>,
 
     /// Bound on each angle of the rotation offset, rad (default: ball / largest |B_j| of the CC)
     #[arg(
         long,
         value_name = "RAD",
         allow_hyphen_values = true,
+        value_parser = values::number(values::ANGLE_RAD),
         long_help = "Bound in radians on each angle of the rotation offset delta of the real pose, \
 R = R0 Rz(delta_3) Ry(delta_2) Rx(delta_1). Default: --ball divided by the largest distance of an \
 attachment of the CC from C (the rotation that moves no attachment by more than about --ball)."
     )]
-    pub ball_rotation: Option<String>,
+    pub ball_rotation: Option<f64>,
 
-    /// Extra length commanded to the cables outside the CC, m (default 0.01)
     #[arg(
         long,
         value_name = "M",
         allow_hyphen_values = true,
-        long_help = "The cables outside the CC are commanded their nominal length plus this margin \
-(metres, default 0.01) so that they stay slack; for a robust CC the output says, per cable, \
-whether it is proven slack at every real pose, and a margin that suffices."
+        value_parser = values::number("a length in metres"),
+        help = format!("Extra length commanded to the cables outside the CC, m (default {})", defaults().slack_margin),
+        long_help = format!("The cables outside the CC are commanded their nominal length plus this margin \
+(metres, default {}) so that they stay slack; for a robust CC the output says, per cable, \
+whether it is proven slack at every real pose, and a margin that suffices.", defaults().slack_margin)
     )]
-    pub slack_margin: Option<String>,
+    pub slack_margin: Option<f64>,
 
     /// Also compute the largest uniform scale of (dA, dB, drho) keeping the CC robust
     #[arg(
@@ -83,79 +88,68 @@ on proven verdicts, to the relative precision --scale-tol."
     )]
     pub max_scale: bool,
 
-    /// Relative precision of --max-scale (default 0.01)
     #[arg(
         long,
         value_name = "T",
         allow_hyphen_values = true,
-        long_help = "The --max-scale bisection stops when (hi - lo) <= T lo (default 0.01)."
+        value_parser = values::number("a relative precision in (0, 1)"),
+        help = format!("Relative precision of --max-scale (default {})", defaults().scale_tol),
+        long_help = format!("The --max-scale bisection stops when (hi - lo) <= T lo (default {}).", defaults().scale_tol)
     )]
-    pub scale_tol: Option<String>,
+    pub scale_tol: Option<f64>,
 
-    /// Box budget of one verdict (default 10000)
     #[arg(
         long,
         value_name = "N",
         allow_hyphen_values = true,
-        long_help = "Maximum number of parameter boxes of one verdict (a positive integer, default \
-10000 at a pose, 20000 along a path; each step of --max-scale gets a twentieth). A verdict not \
-reached within it is `undecided`, with the reason."
+        value_parser = values::count,
+        help = format!("Box budget of one verdict (default {})", defaults().max_boxes),
+        long_help = format!("Maximum number of parameter boxes of one verdict (a positive integer, default \
+{} at a pose, {} along a path; each step of --max-scale gets a twentieth). A verdict not \
+reached within it is `undecided`, with the reason.", defaults().max_boxes, UncertainOptions::PATH_MAX_BOXES)
     )]
-    pub max_boxes: Option<String>,
+    pub max_boxes: Option<usize>,
 
-    /// Extra boxes to tighten the tension enclosures of a robust CC (default 0)
     #[arg(
         long,
         value_name = "N",
         allow_hyphen_values = true,
-        long_help = "Once the CC is proven robust, spend up to N more parameter boxes (a \
-non-negative integer, default 0) bisecting the proven boxes whose tension lower bounds are \
+        value_parser = values::integer("a non-negative integer"),
+        help = format!("Extra boxes to tighten the tension enclosures of a robust CC (default {})", defaults().tighten_boxes),
+        long_help = format!("Once the CC is proven robust, spend up to N more parameter boxes (a \
+non-negative integer, default {}) bisecting the proven boxes whose tension lower bounds are \
 furthest below a floating-point estimate of the worst case, so that the reported tension \
-enclosures are tighter (every bound stays proven). About 1.5 ms per box."
+enclosures are tighter (every bound stays proven). About 1.5 ms per box.", defaults().tighten_boxes)
     )]
-    pub tighten_boxes: Option<String>,
+    pub tighten_boxes: Option<usize>,
 }
 
-/// The default box budget along a path (the path parameter is bisected too).
-pub const PATH_MAX_BOXES: usize = 20_000;
+/// The core's default options of criterion 3 at a pose (shown in the help).
+fn defaults() -> UncertainOptions {
+    UncertainOptions::default()
+}
 
-/// The options of the command (values checked by the core).
-fn options(a: &UncertainArgs) -> Result<UncertainOptions, String> {
-    let mut o = UncertainOptions::default();
-    a.model_errors.apply(&mut o.bounds)?;
-    if let Some(t) = &a.ball {
-        o.ball = parse_number("--ball", t, "a radius in metres")?;
-    }
-    if let Some(t) = &a.ball_rotation {
-        o.ball_rotation = Some(parse_number("--ball-rotation", t, "an angle in radians")?);
-    }
-    if let Some(t) = &a.slack_margin {
-        o.slack_margin = parse_number("--slack-margin", t, "a length in metres")?;
-    }
-    if let Some(t) = &a.scale_tol {
-        o.scale_tol = parse_number("--scale-tol", t, "a relative precision in (0, 1)")?;
-    }
-    if let Some(n) = &a.max_boxes {
-        o.max_boxes = crate::positive_count("--max-boxes", n)?;
-    }
-    if let Some(n) = &a.tighten_boxes {
-        o.tighten_boxes = n.trim().parse::<usize>().map_err(|_| {
-            Error::argument(
-                "--tighten-boxes",
-                format!("expected a non-negative integer, found {n:?}"),
-            )
-            .to_string()
-        })?;
-    }
-    Ok(o)
+/// The options of the command (values checked by the core): the core's defaults at a pose
+/// or along a path, with the options given.
+fn options(a: &UncertainArgs) -> UncertainOptions {
+    let mut o = if a.common.pose.is_some() {
+        UncertainOptions::default()
+    } else {
+        UncertainOptions::along_path()
+    };
+    a.model_errors.apply(&mut o.bounds);
+    o.ball = a.ball.unwrap_or(o.ball);
+    o.ball_rotation = a.ball_rotation.or(o.ball_rotation);
+    o.slack_margin = a.slack_margin.unwrap_or(o.slack_margin);
+    o.scale_tol = a.scale_tol.unwrap_or(o.scale_tol);
+    o.max_boxes = a.max_boxes.unwrap_or(o.max_boxes);
+    o.tighten_boxes = a.tighten_boxes.unwrap_or(o.tighten_boxes);
+    o
 }
 
 pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
-    let mut opt = options(a)?;
-    if a.common.pose.is_none() && a.max_boxes.is_none() {
-        opt.max_boxes = PATH_MAX_BOXES;
-    }
-    let cc = a.cc.as_deref().map(parse_cc).transpose()?;
+    let opt = options(a);
+    let cc = a.cc.clone();
     // The margins are computed at a pose for every valid CC (without --cc) or with
     // --max-scale: elsewhere their precision would be silently dropped.
     if a.scale_tol.is_some() && (a.common.pose.is_none() || (cc.is_some() && !a.max_scale)) {
@@ -176,7 +170,7 @@ pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
             )
             .to_string());
         }
-        let rotation = crate::rotation_arg(a.common.rpy.as_deref()).map_err(crate::cli_message)?;
+        let rotation = crate::rotation_arg(a.common.rpy).map_err(crate::cli_message)?;
         let path = build_path(&a.shape).map_err(crate::cli_message)?;
         let cables = cc.ok_or_else(|| {
             Error::argument(

@@ -5,8 +5,10 @@
 //! picture (`--out` .png). Layout only: every number comes from the core.
 
 use crate::figure::{category, render_png, viridis, ColourBar, Figure, Panel};
+use crate::values;
 use cablerank::criteria::workspace::{
-    workspace, CellStatus, Region, WorkspaceOptions, WorkspaceResult,
+    workspace, CellStatus, Region, WorkspaceOptions, WorkspaceResult, DEFAULT_CELLS_PER_SIDE,
+    DEFAULT_CELLS_PER_SIDE_3D, DEFAULT_MAX_CELLS, DEFAULT_RESOLUTION,
 };
 use cablerank::{Error, Robot};
 use clap::Args;
@@ -30,56 +32,73 @@ pub struct WorkspaceArgs {
         allow_hyphen_values = true,
         conflicts_with = "zrange",
         required_unless_present = "zrange",
+        value_parser = values::finite("a height in metres"),
         long_help = "Height z of the horizontal rectangle, in metres (a 2D slice: areas in m^2)."
     )]
-    pub z: Option<String>,
+    pub z: Option<f64>,
 
     /// A box instead of a slice: z from LO to HI, m (volumes)
     #[arg(
         long,
         value_name = "LO:HI",
         allow_hyphen_values = true,
+        value_parser = values::interval,
         long_help = "A 3D box instead of a slice: z from LO to HI in metres (volumes in m^3; the picture shows horizontal slices)."
     )]
-    pub zrange: Option<String>,
+    pub zrange: Option<(f64, f64)>,
 
     /// x range LO:HI, m (default: the anchors' range)
-    #[arg(long, value_name = "LO:HI", allow_hyphen_values = true)]
-    pub x: Option<String>,
+    #[arg(long, value_name = "LO:HI", allow_hyphen_values = true, value_parser = values::interval)]
+    pub x: Option<(f64, f64)>,
 
     /// y range LO:HI, m (default: the anchors' range)
-    #[arg(long, value_name = "LO:HI", allow_hyphen_values = true)]
-    pub y: Option<String>,
+    #[arg(long, value_name = "LO:HI", allow_hyphen_values = true, value_parser = values::interval)]
+    pub y: Option<(f64, f64)>,
 
     /// Orientation: roll,pitch,yaw in degrees, held constant (default 0,0,0)
-    #[arg(long, value_name = "R,P,Y", allow_hyphen_values = true)]
-    pub rpy: Option<String>,
+    #[arg(long, value_name = "R,P,Y", allow_hyphen_values = true, value_parser = values::rpy)]
+    pub rpy: Option<[f64; 3]>,
 
     /// Only these CCs (six cables from 1, e.g. 3,4,5,6,7,8; repeat the option for more)
-    #[arg(long, value_name = "CABLES")]
-    pub cc: Vec<String>,
+    #[arg(long, value_name = "CABLES", value_parser = values::cables(values::SIX_CABLES))]
+    pub cc: Vec<::std::vec::Vec<usize>>,
 
-    /// Boundary cells are at most this wide, m (default 0.01)
-    #[arg(long, value_name = "M", allow_hyphen_values = true)]
-    pub resolution: Option<String>,
+    #[arg(
+        long,
+        value_name = "M",
+        allow_hyphen_values = true,
+        value_parser = values::positive(LENGTH),
+        help = format!("Boundary cells are at most this wide, m (default {DEFAULT_RESOLUTION})")
+    )]
+    pub resolution: Option<f64>,
 
-    /// Cells where a CC is valid are split down to this width for the index, m (default: longest side / 128, / 48 for a box)
-    #[arg(long, value_name = "M", allow_hyphen_values = true)]
-    pub max_cell: Option<String>,
+    #[arg(
+        long,
+        value_name = "M",
+        allow_hyphen_values = true,
+        value_parser = values::positive(LENGTH),
+        help = format!("Cells where a CC is valid are split down to this width for the index, m (default: longest side / {DEFAULT_CELLS_PER_SIDE}, / {DEFAULT_CELLS_PER_SIDE_3D} for a box)")
+    )]
+    pub max_cell: Option<f64>,
 
-    /// Budget: cells examined in all (default 20000000); the rest is reported not computed
-    #[arg(long, value_name = "N")]
-    pub max_cells: Option<String>,
+    #[arg(
+        long,
+        value_name = "N",
+        value_parser = values::count,
+        help = format!("Budget: cells examined in all (default {DEFAULT_MAX_CELLS}); the rest is reported not computed")
+    )]
+    pub max_cells: Option<usize>,
 
     /// Cap of the index's lower bound R_max, m (default: the anchors' box diagonal)
-    #[arg(long, value_name = "R", allow_hyphen_values = true)]
-    pub max_radius: Option<String>,
+    #[arg(long, value_name = "R", allow_hyphen_values = true, value_parser = values::positive(LENGTH))]
+    pub max_radius: Option<f64>,
 
     /// Tilt THETA, rad: inside only where the CC is valid for every orientation within THETA
     #[arg(
         long,
         value_name = "THETA",
         allow_hyphen_values = true,
+        value_parser = values::number("a rotation radius in radians in [0, 3)"),
         long_help = "Tilt (SPEC section 7), in radians, in [0, 3): a cell is inside for a CC only \
 where it is proven valid at every point of the cell and every orientation within THETA of --rpy \
 (the Cayley matrices of |q_k| <= tan(THETA/2), a superset of those orientations), outside where \
@@ -87,7 +106,7 @@ it is proven invalid at every point at the nominal orientation; the band between
 at --resolution. The index bound of a cell is then the tilt-tolerant one, r(THETA). Example: \
 --tilt 0.035 (2 degrees)."
     )]
-    pub tilt: Option<String>,
+    pub tilt: Option<f64>,
 
     /// Write the cells to FILE: .npz, .csv or .geojson (by the extension)
     #[arg(
@@ -119,42 +138,8 @@ inside, boundary (lists of CCs), best_cc and index_lo."
     pub json: bool,
 }
 
-fn range_arg(text: &str, flag: &str) -> Result<(f64, f64), Error> {
-    let bad = || {
-        Error::argument(
-            flag,
-            format!("expected LO:HI in metres (e.g. -6:6), found {text:?}"),
-        )
-    };
-    let parts: Vec<&str> = text.split(':').map(str::trim).collect();
-    let [a, b] = parts.as_slice() else {
-        return Err(bad());
-    };
-    let (a, b) = (
-        a.parse::<f64>().map_err(|_| bad())?,
-        b.parse::<f64>().map_err(|_| bad())?,
-    );
-    if !(a.is_finite() && b.is_finite() && a < b) {
-        return Err(Error::argument(
-            flag,
-            format!("expected finite LO < HI in metres, found {text:?}"),
-        ));
-    }
-    Ok((a, b))
-}
-
-fn positive(text: &str, flag: &str) -> Result<f64, Error> {
-    text.trim()
-        .parse::<f64>()
-        .ok()
-        .filter(|v| v.is_finite() && *v > 0.0)
-        .ok_or_else(|| {
-            Error::argument(
-                flag,
-                format!("expected a positive length in metres, found {text:?}"),
-            )
-        })
-}
+/// The wording of a bad `--resolution`, `--max-cell` or `--max-radius`.
+const LENGTH: &str = "a positive length in metres";
 
 /// Check an output path before any computation: its extension among `exts` and its
 /// directory existing. Errors name the flag.
@@ -196,31 +181,15 @@ pub fn workspace_cmd(a: &WorkspaceArgs) -> i32 {
 
 fn run(a: &WorkspaceArgs) -> Result<(String, i32), String> {
     let s = crate::cli_message;
-    let mut opts = WorkspaceOptions::default();
-    if let Some(r) = &a.resolution {
-        opts.resolution = positive(r, "--resolution").map_err(s)?;
-    }
-    if let Some(r) = &a.max_cell {
-        opts.max_cell = Some(positive(r, "--max-cell").map_err(s)?);
-    }
-    if let Some(r) = &a.max_radius {
-        opts.max_radius = Some(positive(r, "--max-radius").map_err(s)?);
-    }
-    if let Some(t) = &a.tilt {
-        opts.tilt = Some(crate::parse_number(
-            "--tilt",
-            t,
-            "a rotation radius in radians in [0, 3)",
-        )?);
-    }
-    if let Some(n) = &a.max_cells {
-        opts.max_cells = crate::positive_count("--max-cells", n)?;
-    }
-    let rotation = crate::rotation_arg(a.rpy.as_deref()).map_err(s)?;
-    let ccs =
-        a.cc.iter()
-            .map(|t| crate::paths::parse_cc(t))
-            .collect::<Result<Vec<_>, _>>()?;
+    let opts = WorkspaceOptions {
+        resolution: a.resolution.unwrap_or(DEFAULT_RESOLUTION),
+        max_cell: a.max_cell,
+        max_cells: a.max_cells.unwrap_or(DEFAULT_MAX_CELLS),
+        max_radius: a.max_radius,
+        tilt: a.tilt,
+    };
+    let rotation = crate::rotation_arg(a.rpy).map_err(s)?;
+    let ccs = a.cc.clone();
     if let Some(d) = &a.data {
         check_output(d, "--data", &[".npz", ".csv", ".geojson"]).map_err(s)?;
     }
@@ -230,26 +199,11 @@ fn run(a: &WorkspaceArgs) -> Result<(String, i32), String> {
     let robot = crate::import::load_robot(&a.robot).map_err(s)?;
     let robot = crate::with_limits(robot, &a.tension)?;
     let (alo, ahi) = robot.anchor_bounds();
-    let x = match &a.x {
-        Some(t) => range_arg(t, "--x").map_err(s)?,
-        None => (alo[0], ahi[0]),
-    };
-    let y = match &a.y {
-        Some(t) => range_arg(t, "--y").map_err(s)?,
-        None => (alo[1], ahi[1]),
-    };
-    let z = match (&a.z, &a.zrange) {
-        (Some(t), _) => {
-            let v = t.trim().parse::<f64>().ok().filter(|v| v.is_finite());
-            let v = v.ok_or_else(|| {
-                s(Error::argument(
-                    "--z",
-                    format!("expected a height in metres, found {t:?}"),
-                ))
-            })?;
-            (v, v)
-        }
-        (None, Some(t)) => range_arg(t, "--zrange").map_err(s)?,
+    let x = a.x.unwrap_or((alo[0], ahi[0]));
+    let y = a.y.unwrap_or((alo[1], ahi[1]));
+    let z = match (a.z, a.zrange) {
+        (Some(v), _) => (v, v),
+        (None, Some(r)) => r,
         (None, None) => return Err(s(Error::argument("--z", "give --z Z or --zrange LO:HI"))),
     };
     let region = Region::new([x.0, y.0, z.0], [x.1, y.1, z.1]).map_err(crate::cli_message)?;

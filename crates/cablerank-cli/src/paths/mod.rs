@@ -19,7 +19,8 @@ pub use rank::*;
 pub use schedule::*;
 pub use validity::*;
 
-use cablerank::path::{parse_points, parse_range, Path, Plane};
+use crate::values;
+use cablerank::path::{Path, Plane};
 use cablerank::{Error, Robot, Rotation};
 use clap::{ArgGroup, Args};
 
@@ -48,53 +49,58 @@ and the functions sin cos tan exp log sqrt. Needs --t. A syntax error names its 
         long = "t",
         value_name = "A:B",
         allow_hyphen_values = true,
+        value_parser = values::range,
         long_help = "The parameter range a:b, each end an expression without variables, e.g. \
 0:pi/2 or -1:2*pi; a < b. Required with --path; with a shape it restricts the shape's own \
 range (the angle in radians for --circle, the distance in metres along --segment and \
 --polyline, 0 to n-1 through the n waypoints of --spline). The ends are the doubles nearest \
 to their values."
     )]
-    pub t: Option<String>,
+    pub t: Option<(f64, f64)>,
 
     /// A horizontal circle: cx,cy,cz,r in metres (t is the angle, default 0:2*pi)
     #[arg(
         long,
         value_name = "CX,CY,CZ,R",
         allow_hyphen_values = true,
+        value_parser = values::finite_numbers::<4>(values::CENTRE_RADIUS),
         long_help = "A horizontal circle of centre (cx, cy, cz) and radius r, in metres: \
 c(t) = (cx + r cos t, cy + r sin t, cz), t the angle in radians, by default 0:2*pi (the full \
 circle); with --t, an arc."
     )]
-    pub circle: Option<String>,
+    pub circle: Option<[f64; 4]>,
 
     /// A segment: 'x1,y1,z1; x2,y2,z2' in metres (t is the distance from the first point)
     #[arg(
         long,
         value_name = "P;Q",
         allow_hyphen_values = true,
+        value_parser = values::points,
         long_help = "A straight segment between two points 'x1,y1,z1; x2,y2,z2' (metres); t is the distance from the first point, in metres."
     )]
-    pub segment: Option<String>,
+    pub segment: Option<::std::vec::Vec<[f64; 3]>>,
 
     /// A polyline: 'x,y,z; x,y,z; ...' in metres (t is the distance along it)
     #[arg(
         long,
         value_name = "POINTS",
         allow_hyphen_values = true,
+        value_parser = values::points,
         long_help = "A polyline through points 'x,y,z; x,y,z; ...' (metres, at least two); t is the distance along it from the first point, in metres."
     )]
-    pub polyline: Option<String>,
+    pub polyline: Option<::std::vec::Vec<[f64; 3]>>,
 
     /// A Catmull-Rom spline through waypoints 'x,y,z; x,y,z; ...' (t from 0 to n-1)
     #[arg(
         long,
         value_name = "POINTS",
         allow_hyphen_values = true,
+        value_parser = values::points,
         long_help = "A uniform Catmull-Rom cubic spline through the waypoints 'x,y,z; x,y,z; ...' \
 (metres, at least two): C1, through every waypoint, tangent (P[k+1] - P[k-1]) / 2 at inner \
 waypoints and one-sided differences at the ends; waypoint k at t = k."
     )]
-    pub spline: Option<String>,
+    pub spline: Option<::std::vec::Vec<[f64; 3]>>,
 }
 
 /// The robot, the path and the orientation held along it, shared by `segments` and `plan`
@@ -117,9 +123,10 @@ pub struct PathQueryArgs {
         long,
         value_name = "R,P,Y",
         allow_hyphen_values = true,
+        value_parser = values::rpy,
         long_help = "Orientation of the platform, held constant along the path: roll, pitch and yaw in degrees, with R = Rz(yaw) Ry(pitch) Rx(roll). Default: 0,0,0."
     )]
-    pub rpy: Option<String>,
+    pub rpy: Option<[f64; 3]>,
 
     #[command(flatten)]
     pub tension: crate::args::TensionArgs,
@@ -130,7 +137,7 @@ impl PathQueryArgs {
     pub fn load(&self) -> Result<(Robot, Path, Rotation), String> {
         let robot = crate::import::load_robot(&self.robot).map_err(crate::cli_message)?;
         let robot = crate::with_limits(robot, &self.tension)?;
-        let rotation = crate::rotation_arg(self.rpy.as_deref()).map_err(crate::cli_message)?;
+        let rotation = crate::rotation_arg(self.rpy).map_err(crate::cli_message)?;
         let path = build_path(&self.shape).map_err(crate::cli_message)?;
         Ok((robot, path, rotation))
     }
@@ -147,40 +154,19 @@ impl PathQueryArgs {
     }
 }
 
-fn numbers(text: &str, option: &str, n: usize, what: &str) -> Result<Vec<f64>, Error> {
-    let v: Vec<Option<f64>> = text
-        .split(',')
-        .map(|s| s.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
-        .collect();
-    if v.len() != n || v.iter().any(|x| x.is_none()) {
-        return Err(Error::argument(
-            option,
-            format!("expected {what}, found {text:?}"),
-        ));
-    }
-    Ok(v.into_iter().flatten().collect())
-}
-
 /// The path of the options.
 pub fn build_path(a: &PathArgs) -> Result<Path, Error> {
-    let range = a.t.as_deref().map(|t| parse_range(t, "--t")).transpose()?;
+    let range = a.t;
     let path = if let Some(text) = &a.path {
         let (t0, t1) = range
             .ok_or_else(|| Error::argument("--t", "--path needs the parameter range --t a:b"))?;
         return Path::parse(text, t0, t1);
-    } else if let Some(c) = &a.circle {
-        let v = numbers(
-            c,
-            "--circle",
-            4,
-            "cx,cy,cz,r: the centre and the radius in metres (e.g. 1,0,2,0.4)",
-        )?;
+    } else if let Some(v) = a.circle {
         match range {
             Some((t0, t1)) => return Path::arc([v[0], v[1], v[2]], v[3], Plane::XY, t0, t1),
             None => Path::circle([v[0], v[1], v[2]], v[3], Plane::XY)?,
         }
-    } else if let Some(s) = &a.segment {
-        let p = parse_points(s, "--segment")?;
+    } else if let Some(p) = &a.segment {
         if p.len() != 2 {
             return Err(Error::argument(
                 "--segment",
@@ -191,10 +177,10 @@ pub fn build_path(a: &PathArgs) -> Result<Path, Error> {
             ));
         }
         Path::segment(p[0], p[1])?
-    } else if let Some(s) = &a.polyline {
-        Path::polyline(&parse_points(s, "--polyline")?)?
-    } else if let Some(s) = &a.spline {
-        Path::catmull_rom(&parse_points(s, "--spline")?)?
+    } else if let Some(p) = &a.polyline {
+        Path::polyline(p)?
+    } else if let Some(p) = &a.spline {
+        Path::catmull_rom(p)?
     } else {
         return Err(Error::argument(
             "--path",

@@ -1,26 +1,30 @@
 //! `--plot` of `segments` and `rank --path`: the file checks, and the pictures (the valid
 //! stretches along the path, the timeline, the index along the path).
 
-use cablerank::criteria::ReachOptions;
 use cablerank::criteria::{CcPathReach, Segments};
 use cablerank::path::Path;
 use cablerank::{Error, Robot, Rotation};
 
-/// `--help` of `--plot` (segments and rank).
-pub const PLOT_HELP: &str =
-    "Also write the pictures to FILE.svg (the table or JSON is still printed): one SVG with \
+/// `--help` of `--plot` (segments and rank), with the core's sampling of the index.
+pub fn plot_help() -> String {
+    format!(
+        "Also write the pictures to FILE.svg (the table or JSON is still printed): one SVG with \
 stacked panels. (1) The path in the plane of its first two coordinates x, y (or of the two \
 coordinates of largest extent when z varies more than x or y), with each CC valid somewhere \
 drawn along its valid stretches, offset outwards by one lane per CC along the path's in-plane \
 normal (concentric arcs for a circle), one colour per CC, as in Figure 2 of the paper; \
 stretches shorter than 3 pixels are drawn as a ringed dot. (2) A timeline: the parameter t on \
 the x axis, one row per CC valid somewhere, a bar per validity interval (at least 3 pixels \
-wide). (3) With `rank --path`: for each CC valid on the whole path, its pose index at 121 \
+wide). (3) With `rank --path`: for each CC valid on the whole path, its pose index at {} \
 sampled points of the path (criterion 1 at each point, computed by the core with the index \
-only, tolerance 1e-6 m) as a curve against t, and its certified path index as a dashed line \
+only, tolerance {:e} m) as a curve against t, and its certified path index as a dashed line \
 with the argmin marked. A name ending in .png writes the picture rasterised at twice the SVG's \
 size (resvg, text in the system's fonts, e.g. DejaVu Sans in /usr/share/fonts; an error says \
-so when none is found).";
+so when none is found).",
+        INDEX_SAMPLES + 1,
+        cablerank::criteria::path_reach::INDEX_SAMPLE_TOL
+    )
+}
 
 /// Check the `--plot` file before any work: a name ending in .svg or .png that can be
 /// written.
@@ -96,8 +100,8 @@ fn short_t(t: f64) -> String {
     s.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
-/// Points of the index curve of `rank --path --plot`.
-pub const INDEX_SAMPLES: usize = 120;
+/// Steps of the index curve of `rank --path --plot` (the core's).
+pub use cablerank::criteria::path_reach::INDEX_SAMPLES;
 
 /// The pictures of `rank --path --plot`: the stretches, the timeline, and the index along
 /// the path (the pose index at sampled points computed by the core's `criteria::reach`).
@@ -108,7 +112,9 @@ pub fn rank_path_svg(
     max_radius: f64,
     ccs: &[CcPathReach],
 ) -> Result<String, String> {
-    let index = index_series(robot, path, rotation, max_radius, ccs, INDEX_SAMPLES)?;
+    let index =
+        cablerank::criteria::index_series(robot, path, rotation, max_radius, ccs, INDEX_SAMPLES)
+            .map_err(crate::cli_message)?;
     let fig = crate::svg::Figure {
         title: plot_title(robot, path),
         path,
@@ -121,53 +127,4 @@ pub fn rank_path_svg(
         index_panel: true,
     };
     Ok(crate::svg::figure_svg(&fig))
-}
-
-/// The index along the path of every CC valid on the whole path, for the pictures: the pose
-/// index (criterion 1 by the core's `criteria::reach`, index only, tolerance 1e-6 m; the
-/// midpoint of its enclosure) at `samples + 1` equally spaced parameters, with the CC's
-/// certified path index and the midpoint of its argmin enclosure.
-pub fn index_series(
-    robot: &Robot,
-    path: &Path,
-    rotation: &Rotation,
-    max_radius: f64,
-    ccs: &[CcPathReach],
-    samples: usize,
-) -> Result<Vec<crate::svg::IndexSeries>, String> {
-    let (t0, t1) = path.range();
-    let samples = samples.max(1);
-    let ropt = ReachOptions {
-        tol: 1e-6,
-        max_radius: Some(max_radius),
-        index_only: true,
-        ..ReachOptions::default()
-    };
-    let mut index = Vec::new();
-    for c in ccs.iter().filter(|c| c.valid_on_whole_path) {
-        let mut pts = Vec::new();
-        for k in 0..=samples {
-            let t = t0 + (t1 - t0) * k as f64 / samples as f64;
-            let pose = cablerank::Pose::with_rotation(path.point_f64(t), *rotation)
-                .map_err(crate::cli_message)?;
-            let r = cablerank::criteria::reach(robot, &pose, &c.cables, &ropt)
-                .map_err(crate::cli_message)?;
-            if r.status == cablerank::Status::Valid {
-                pts.push((
-                    t,
-                    r.index
-                        .hi
-                        .map(|h| 0.5 * (r.index.lo + h))
-                        .unwrap_or(r.index.lo),
-                ));
-            }
-        }
-        index.push(crate::svg::IndexSeries {
-            cables: c.cables.clone(),
-            samples: pts,
-            index: c.index.map(|e| (e.lo, e.hi)).unwrap_or((f64::NAN, None)),
-            argmin_t: c.argmin.as_ref().map(|a| 0.5 * (a.t_lo + a.t_hi)),
-        });
-    }
-    Ok(index)
 }

@@ -13,21 +13,6 @@ use cablerank::{Error, Robot, Rotation};
 use serde_json::{json, Value};
 use std::fmt::Write as _;
 
-/// Six cable numbers `3,4,5,6,7,8` for `--cc` (the core checks them against the robot).
-pub fn parse_cc(text: &str) -> Result<Vec<usize>, String> {
-    text.split(',')
-        .map(|s| {
-            s.trim().parse::<usize>().map_err(|_| {
-                Error::argument(
-                    "--cc",
-                    format!("expected six cable numbers from 1, comma-separated (e.g. 3,4,5,6,7,8), found {text:?}"),
-                )
-                .to_string()
-            })
-        })
-        .collect()
-}
-
 fn witness_json(w: &Option<PathWitness>) -> Value {
     match w {
         Some(w) => json!({"t": w.t, "ends": w.ends, "kind": "sign_change"}),
@@ -251,7 +236,7 @@ pub fn path_ranking_table(r: &Ranking<Path, CcPathReach>) -> String {
 /// The robot and the orientation of `rank` along a path or over a surface.
 pub(crate) fn rank_robot(a: &crate::args::RankArgs) -> Result<(Robot, Rotation), String> {
     let robot = crate::load_robot_with_limits(&a.common)?;
-    let rotation = crate::rotation_arg(a.common.rpy.as_deref()).map_err(crate::cli_message)?;
+    let rotation = crate::rotation_arg(a.common.rpy).map_err(crate::cli_message)?;
     Ok((robot, rotation))
 }
 
@@ -270,7 +255,7 @@ pub(crate) fn rank_one_or_all<T>(
         _ => crate::cli_message(e),
     };
     match &a.cc {
-        Some(text) => Ok((vec![one(&parse_cc(text)?).map_err(in_robot)?], true)),
+        Some(cables) => Ok((vec![one(cables).map_err(in_robot)?], true)),
         None => all().map_err(in_robot),
     }
 }

@@ -5,9 +5,10 @@ use super::rank::cond_name;
 use super::validity::condition_json;
 use super::T_DIGITS;
 use crate::text::shared_digits;
+use crate::values;
 use cablerank::criteria::{plan, Plan, PlanOptions};
 use cablerank::path::Path;
-use cablerank::{Error, Robot, Rotation};
+use cablerank::{Robot, Rotation};
 use clap::Args;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
@@ -18,31 +19,34 @@ pub struct PlanArgs {
     #[command(flatten)]
     pub query: super::PathQueryArgs,
 
-    /// Margin added to the length of the cables outside the CC, in metres (default 0.05)
     #[arg(
         long,
         value_name = "M",
         allow_hyphen_values = true,
-        long_help = "For each portion, the cables outside its CC are commanded to their largest length over the portion (a certified upper bound of |c(t) + R B_j - A_j|) plus this margin in metres, so that they stay slack. Default: 0.05."
+        value_parser = values::number("a margin >= 0 in metres (e.g. 0.05)"),
+        help = format!("Margin added to the length of the cables outside the CC, in metres (default {})", defaults().slack_margin),
+        long_help = format!("For each portion, the cables outside its CC are commanded to their largest length over the portion (a certified upper bound of |c(t) + R B_j - A_j|) plus this margin in metres, so that they stay slack. Default: {}.", defaults().slack_margin)
     )]
-    pub slack_margin: Option<String>,
+    pub slack_margin: Option<f64>,
 
-    /// Grid steps along the path for the choice of the CCs (default 64)
     #[arg(
         long,
         value_name = "N",
-        long_help = "The schedule is chosen on a grid of N equal parameter steps (switches at grid points, portions at least one step long); each portion is then certified. Default: 64."
+        value_parser = values::integer("a positive integer"),
+        help = format!("Grid steps along the path for the choice of the CCs (default {})", defaults().grid),
+        long_help = format!("The schedule is chosen on a grid of N equal parameter steps (switches at grid points, portions at least one step long); each portion is then certified. Default: {}.", defaults().grid)
     )]
-    pub grid: Option<String>,
+    pub grid: Option<usize>,
 
-    /// Width of each portion's index enclosure, in metres (default 1e-9)
     #[arg(
         long,
         value_name = "T",
         allow_hyphen_values = true,
-        long_help = "Absolute width, in metres, of the certified enclosure of each portion's index. Default: 1e-9."
+        value_parser = values::number(values::TOL_M),
+        help = format!("Width of each portion's index enclosure, in metres (default {:e})", defaults().reach.tol),
+        long_help = format!("Absolute width, in metres, of the certified enclosure of each portion's index. Default: {:e}.", defaults().reach.tol)
     )]
-    pub tol: Option<String>,
+    pub tol: Option<f64>,
 
     /// Print a JSON document instead of the table
     #[arg(
@@ -137,26 +141,17 @@ pub fn plan_table(robot: &Robot, path: &Path, p: &Plan) -> String {
     out
 }
 
+/// The core's default options of `plan` (shown in the help).
+fn defaults() -> PlanOptions {
+    PlanOptions::default()
+}
+
 /// Run `cablerank plan`.
 pub fn plan_cmd(a: &PlanArgs) -> Result<String, String> {
     let mut opt = PlanOptions::default();
-    if let Some(m) = &a.slack_margin {
-        opt.slack_margin =
-            crate::parse_number("--slack-margin", m, "a margin >= 0 in metres (e.g. 0.05)")?;
-    }
-    if let Some(g) = &a.grid {
-        opt.grid = g.trim().parse::<usize>().map_err(|_| {
-            Error::argument(
-                "--grid",
-                format!("expected a positive integer, found {g:?}"),
-            )
-            .to_string()
-        })?;
-    }
-    if let Some(t) = &a.tol {
-        opt.reach.tol =
-            crate::parse_number("--tol", t, "a positive tolerance in metres (e.g. 1e-9)")?;
-    }
+    opt.slack_margin = a.slack_margin.unwrap_or(opt.slack_margin);
+    opt.grid = a.grid.unwrap_or(opt.grid);
+    opt.reach.tol = a.tol.unwrap_or(opt.reach.tol);
     let (robot, path, rotation) = a.query.load()?;
     let p = plan(&robot, &path, &rotation, &opt).map_err(|e| a.query.error(e))?;
     Ok(if a.json {

@@ -1,15 +1,16 @@
 //! `cablerank segments`: the options, the command, and its layout (the table and `--json`)
 //! of the validity intervals of every cable configuration along a path.
 
-use super::plot::{check_plot, segments_svg, write_plot, PLOT_HELP};
+use super::plot::{check_plot, plot_help, segments_svg, write_plot};
 use super::T_DIGITS;
 use crate::text::shared_digits;
+use crate::values;
 use cablerank::criteria::Condition;
 use cablerank::criteria::{
     segments, CcSegments, IntervalEnd, SegmentOptions, Segments, ValidInterval,
 };
 use cablerank::path::Path;
-use cablerank::{Error, Robot, Rotation};
+use cablerank::{Robot, Rotation};
 use clap::Args;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
@@ -20,30 +21,33 @@ pub struct SegmentsArgs {
     #[command(flatten)]
     pub query: super::PathQueryArgs,
 
-    /// Width of each certified end enclosure, in units of t (default 1e-10)
     #[arg(
         long,
         value_name = "T",
         allow_hyphen_values = true,
-        long_help = "Largest width, in units of the parameter t, of the certified enclosure of each crossing (where a determinant changes sign); a positive number. Default: 1e-10."
+        value_parser = values::number("a positive tolerance on the parameter (e.g. 1e-10)"),
+        help = format!("Width of each certified end enclosure, in units of t (default {:e})", defaults().tol),
+        long_help = format!("Largest width, in units of the parameter t, of the certified enclosure of each crossing (where a determinant changes sign); a positive number. Default: {:e}.", defaults().tol)
     )]
-    pub tol: Option<String>,
+    pub tol: Option<f64>,
 
-    /// Budget of parameter boxes (default 2000000)
     #[arg(
         long,
         value_name = "N",
-        long_help = "Maximum number of parameter boxes processed; when it runs out, what is left is reported undecided. Default: 2000000."
+        value_parser = values::count,
+        help = format!("Budget of parameter boxes (default {})", defaults().max_boxes),
+        long_help = format!("Maximum number of parameter boxes processed; when it runs out, what is left is reported undecided. Default: {}.", defaults().max_boxes)
     )]
-    pub max_boxes: Option<String>,
+    pub max_boxes: Option<usize>,
 
-    /// Time budget in seconds (default 60)
     #[arg(
         long,
         value_name = "SECONDS",
-        long_help = "Wall-clock budget in seconds; when it runs out, what is left is reported undecided (like the box budget). Default: 60."
+        value_parser = values::seconds(1e9, "a positive number of seconds (at most 1e9)"),
+        help = format!("Time budget in seconds (default {})", default_seconds()),
+        long_help = format!("Wall-clock budget in seconds; when it runs out, what is left is reported undecided (like the box budget). Default: {}.", default_seconds())
     )]
-    pub time_limit: Option<String>,
+    pub time_limit: Option<std::time::Duration>,
 
     /// Print a JSON document instead of the table
     #[arg(
@@ -56,34 +60,30 @@ pub struct SegmentsArgs {
     #[arg(
         long,
         value_name = "FILE.svg|FILE.png",
-        long_help = PLOT_HELP
+        long_help = plot_help()
     )]
     pub plot: Option<String>,
+}
+
+/// The core's default options of `segments` (shown in the help).
+fn defaults() -> SegmentOptions {
+    SegmentOptions::default()
+}
+
+/// The default time budget of `segments` in seconds, as the help shows it.
+fn default_seconds() -> String {
+    defaults()
+        .time_limit
+        .map_or_else(|| "none".into(), |d| d.as_secs_f64().to_string())
 }
 
 /// Run `cablerank segments`.
 pub fn segments_cmd(a: &SegmentsArgs) -> Result<String, String> {
     let mut opts = SegmentOptions::default();
-    if let Some(t) = &a.tol {
-        opts.tol = crate::parse_number(
-            "--tol",
-            t,
-            "a positive tolerance on the parameter (e.g. 1e-10)",
-        )?;
-    }
-    if let Some(n) = &a.max_boxes {
-        opts.max_boxes = crate::positive_count("--max-boxes", n)?;
-    }
-    if let Some(t) = &a.time_limit {
-        let secs = crate::parse_number("--time-limit", t, "a positive number of seconds")?;
-        if !(secs > 0.0 && secs <= 1e9) {
-            return Err(Error::argument(
-                "--time-limit",
-                format!("expected a positive number of seconds (at most 1e9), found {t:?}"),
-            )
-            .to_string());
-        }
-        opts.time_limit = Some(std::time::Duration::from_secs_f64(secs));
+    opts.tol = a.tol.unwrap_or(opts.tol);
+    opts.max_boxes = a.max_boxes.unwrap_or(opts.max_boxes);
+    if a.time_limit.is_some() {
+        opts.time_limit = a.time_limit;
     }
     if let Some(file) = &a.plot {
         check_plot(file)?;

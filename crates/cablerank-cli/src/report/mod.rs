@@ -57,55 +57,60 @@ pub struct ReportArgs {
         value_name = "X,Y,Z",
         allow_hyphen_values = true,
         required = true,
+        value_parser = crate::values::position,
         long_help = "Position of the platform reference point C in the world frame, x,y,z in metres (e.g. --pose 0,1,2): the pose of the CC tables (enumeration, criterion 1, criterion 2) and of the top view."
     )]
-    pub pose: Option<String>,
+    pub pose: Option<crate::values::Position>,
 
     /// Orientation: roll,pitch,yaw in degrees (default 0,0,0)
     #[arg(
         long,
         value_name = "R,P,Y",
         allow_hyphen_values = true,
+        value_parser = crate::values::rpy,
         long_help = "Orientation of the platform, roll, pitch and yaw in degrees (R = Rz(yaw) Ry(pitch) Rx(roll)), held constant at the pose and along the path. Default: 0,0,0."
     )]
-    pub rpy: Option<String>,
+    pub rpy: Option<[f64; 3]>,
 
     /// Along a path too (optional): --path with --t, or a shape
     #[command(flatten)]
     pub shape: PathArgs,
 
-    /// Criterion 2: radius of the ball of positions, m (default 0.03)
     #[arg(
         long,
         value_name = "R",
         allow_hyphen_values = true,
-        long_help = "Criterion 2: radius in metres of the ball of positions searched around the pose (default 0.03), as `cablerank subcc --radius`."
+        value_parser = crate::values::number(crate::values::RADIUS_M0),
+        help = format!("Criterion 2: radius of the ball of positions, m (default {})", defaults().subcc.radius),
+        long_help = format!("Criterion 2: radius in metres of the ball of positions searched around the pose (default {}), as `cablerank subcc --radius`.", defaults().subcc.radius)
     )]
-    pub radius: Option<String>,
+    pub radius: Option<f64>,
 
-    /// Criterion 2: largest rotation angle, rad (default 0.1)
     #[arg(
         long,
         value_name = "THETA",
         allow_hyphen_values = true,
-        long_help = "Criterion 2: largest rotation angle in radians searched around the orientation (default 0.1), as `cablerank subcc --max-rotation`."
+        value_parser = crate::values::number(crate::values::ANGLE_RAD),
+        help = format!("Criterion 2: largest rotation angle, rad (default {})", defaults().subcc.max_rotation),
+        long_help = format!("Criterion 2: largest rotation angle in radians searched around the orientation (default {}), as `cablerank subcc --max-rotation`.", defaults().subcc.max_rotation)
     )]
-    pub max_rotation: Option<String>,
+    pub max_rotation: Option<f64>,
 
     /// Criterion 3: the bounds on the errors of the model, as `cablerank uncertain`
     #[command(flatten)]
     pub model_errors: crate::args::ModelErrorArgs,
 
-    /// Criterion 3: box budget of each CC's verdict (default 10000)
     #[arg(
         long,
         value_name = "N",
         allow_hyphen_values = true,
-        long_help = "Criterion 3: the maximum number of parameter boxes of each valid CC's verdict (a \
-positive integer, default 10000), as `cablerank uncertain --max-boxes`. A verdict not reached \
-within it is shown as undecided, with the reason."
+        value_parser = crate::values::count,
+        help = format!("Criterion 3: box budget of each CC's verdict (default {})", defaults().uncertain.max_boxes),
+        long_help = format!("Criterion 3: the maximum number of parameter boxes of each valid CC's verdict (a \
+positive integer, default {}), as `cablerank uncertain --max-boxes`. A verdict not reached \
+within it is shown as undecided, with the reason.", defaults().uncertain.max_boxes)
     )]
-    pub max_boxes: Option<String>,
+    pub max_boxes: Option<usize>,
 
     /// The HTML file to write, e.g. report.html
     #[arg(
@@ -231,6 +236,11 @@ pub fn report_html(
     Ok(out)
 }
 
+/// The core's default options of the report (shown in the help).
+fn defaults() -> ReportOptions {
+    ReportOptions::default()
+}
+
 /// Run `cablerank report`.
 pub fn run(a: &ReportArgs) -> Result<String, String> {
     let file = a.output.as_deref().unwrap_or_default();
@@ -244,16 +254,10 @@ pub fn run(a: &ReportArgs) -> Result<String, String> {
     }
     crate::check_output("--output", file)?;
     let mut opts = ReportOptions::default();
-    if let Some(x) = &a.radius {
-        opts.subcc.radius = crate::parse_number("--radius", x, "a non-negative radius in metres")?;
-    }
-    if let Some(x) = &a.max_rotation {
-        opts.subcc.max_rotation = crate::parse_number("--max-rotation", x, "an angle in radians")?;
-    }
-    a.model_errors.apply(&mut opts.uncertain.bounds)?;
-    if let Some(n) = &a.max_boxes {
-        opts.uncertain.max_boxes = crate::positive_count("--max-boxes", n)?;
-    }
+    opts.subcc.radius = a.radius.unwrap_or(opts.subcc.radius);
+    opts.subcc.max_rotation = a.max_rotation.unwrap_or(opts.subcc.max_rotation);
+    a.model_errors.apply(&mut opts.uncertain.bounds);
+    opts.uncertain.max_boxes = a.max_boxes.unwrap_or(opts.uncertain.max_boxes);
     let s = &a.shape;
     let has_path = s.path.is_some()
         || s.circle.is_some()
@@ -270,7 +274,7 @@ pub fn run(a: &ReportArgs) -> Result<String, String> {
     let common = PoseArgs {
         robot: a.robot.clone(),
         pose: a.pose.clone(),
-        rpy: a.rpy.clone(),
+        rpy: a.rpy,
         tension: Default::default(),
         json: false,
     };

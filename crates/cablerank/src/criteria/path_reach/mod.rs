@@ -50,12 +50,15 @@
 
 mod guidance;
 mod problem;
+mod samples;
 mod search;
 mod witness;
 
 pub(super) use guidance::grid_points;
 pub(super) use problem::{Carrier, ParamWitness};
 pub(super) use search::carrier_reach;
+
+pub use samples::{index_series, IndexSeries, INDEX_SAMPLES, INDEX_SAMPLE_TOL};
 
 use super::segments::{segments, SegmentOptions, Segments, ValidInterval};
 use super::Enclosure;

@@ -54,7 +54,7 @@ mod system;
 #[cfg(test)]
 mod tests;
 
-pub use radius::{safe_radius, SafeRadius};
+pub use radius::{safe_radius, SafeRadius, SAFE_RADIUS_CAP, SAFE_RADIUS_TOL};
 use search::{prune, solve_subset, subsets};
 use system::{CcGeometry, Statics};
 

@@ -27,6 +27,12 @@ pub struct SafeRadius {
     pub reason: Option<String>,
 }
 
+/// The default cap of [`safe_radius`], m (the command line's `--safe-radius-cap`).
+pub const SAFE_RADIUS_CAP: f64 = 0.1;
+
+/// The default width of the [`safe_radius`] enclosure, m (`--safe-radius-tol`).
+pub const SAFE_RADIUS_TOL: f64 = 1e-3;
+
 /// [`SafeRadius`] of the CC `cables` at `pose`, by bisection on the radius between proven
 /// verdicts: a *safe* run at `r` proves `R* > r` (so `lo = r`); an *unsafe* run proves
 /// `R* <= hi`, with `hi` the largest distance in its solution's box; an undecided run

@@ -118,6 +118,21 @@ impl Default for UncertainOptions {
     }
 }
 
+impl UncertainOptions {
+    /// The default box budget of one verdict along a path (the path parameter is bisected
+    /// too, so it gets more than at a pose).
+    pub const PATH_MAX_BOXES: usize = 20_000;
+
+    /// The default options along a path: [`UncertainOptions::default`] with the budget
+    /// [`Self::PATH_MAX_BOXES`].
+    pub fn along_path() -> UncertainOptions {
+        UncertainOptions {
+            max_boxes: Self::PATH_MAX_BOXES,
+            ..UncertainOptions::default()
+        }
+    }
+}
+
 /// Answer of criterion 3 for one CC.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Verdict {
