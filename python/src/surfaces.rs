@@ -6,12 +6,11 @@
 
 use crate::criteria::PyEnclosure;
 use crate::errors::ToPyResult;
-use crate::paths::{bad, one_or_all, point, positive_boxes, rotation};
+use crate::paths::{bad, carrier_ranking_methods, point, rank_carrier, CarrierRanking};
 use crate::robot::PyRobot;
 use crate::{array_rows, json_to_py};
 use cablerank::criteria::{CcSurfaceReach, SurfaceReachOptions};
 use cablerank::path::{Plane, Surface};
-use cablerank::Rotation;
 use numpy::PyArray2;
 use pyo3::prelude::*;
 use std::sync::Arc;
@@ -22,7 +21,7 @@ use std::sync::Arc;
 #[derive(Clone)]
 pub struct PySurface(pub(crate) Arc<Surface>);
 
-#[pymethods]
+py_methods! {
 impl PySurface {
     /// `c(u, v)` from three comma-separated expressions in `u` and `v` (m), e.g.
     /// "1+u*cos(v), u*sin(v), 2", over `[u0, u1] x [v0, v1]` (a range may be one value).
@@ -66,22 +65,13 @@ impl PySurface {
     }
 
     /// The range `(u0, u1)` of `u`.
-    #[getter]
-    fn u_range(&self) -> (f64, f64) {
-        self.0.ranges().0
-    }
+    get u_range: (f64, f64) = |s| s.0.ranges().0;
 
     /// The range `(v0, v1)` of `v`.
-    #[getter]
-    fn v_range(&self) -> (f64, f64) {
-        self.0.ranges().1
-    }
+    get v_range: (f64, f64) = |s| s.0.ranges().1;
 
     /// The expression or the shape, for people.
-    #[getter]
-    fn description(&self) -> String {
-        self.0.description().to_string()
-    }
+    get description: String = |s| s.0.description().to_string();
 
     /// Floating-point points `c(u[k], v[k])` (m), shape (len(u), 3); for plots.
     fn points<'py>(
@@ -116,30 +106,22 @@ impl PySurface {
         )
     }
 }
+}
 
 /// Criterion 1 over a surface for one configuration.
 #[pyclass(module = "cablerank", name = "SurfaceRankedConfiguration", frozen)]
 pub struct PySurfaceRankedConfiguration(CcSurfaceReach);
 
-#[pymethods]
+py_methods! {
 impl PySurfaceRankedConfiguration {
     /// The 6 cables, numbered from 1, increasing.
-    #[getter]
-    fn cables(&self) -> Vec<usize> {
-        self.0.cables.clone()
-    }
+    get cables: Vec<usize> = clone;
 
     /// Proven valid at every point of the surface.
-    #[getter]
-    fn valid_on_whole_surface(&self) -> bool {
-        self.0.valid_on_whole_surface
-    }
+    get valid_on_whole_surface: bool;
 
     /// Neither proven valid on the whole surface nor proven not valid (see `reason`).
-    #[getter]
-    fn undecided(&self) -> bool {
-        self.0.undecided()
-    }
+    get undecided: bool = |s| s.0.undecided();
 
     /// The certificate that it is not valid on the whole surface, as in `--json`:
     /// `{"kind": "invalid", "u", "v", "position", "condition"}` (a tension proven negative
@@ -152,22 +134,13 @@ impl PySurfaceRankedConfiguration {
 
     /// Certified enclosure of the index over the surface (m): the minimum over the surface
     /// of the pose index; None when not valid on the whole surface.
-    #[getter]
-    fn index(&self) -> Option<PyEnclosure> {
-        self.0.index.map(PyEnclosure)
-    }
+    get index: Option<PyEnclosure> = |s| s.0.index.map(PyEnclosure);
 
     /// Enclosure `(lo, hi)` of the parameter `u` where the limiting condition is nearest.
-    #[getter]
-    fn argmin_u(&self) -> Option<(f64, f64)> {
-        self.0.argmin.as_ref().map(|a| a.u)
-    }
+    get argmin_u: Option<(f64, f64)> = |s| s.0.argmin.as_ref().map(|a| a.u);
 
     /// Enclosure `(lo, hi)` of the parameter `v` where the limiting condition is nearest.
-    #[getter]
-    fn argmin_v(&self) -> Option<(f64, f64)> {
-        self.0.argmin.as_ref().map(|a| a.v)
-    }
+    get argmin_v: Option<(f64, f64)> = |s| s.0.argmin.as_ref().map(|a| a.v);
 
     /// The limiting condition, `{"kind": "tension", "cable": i}` or `{"kind":
     /// "singularity"}`, with `"condition_certified"`; None when there is none.
@@ -198,16 +171,10 @@ impl PySurfaceRankedConfiguration {
     }
 
     /// Valid on the whole surface and the index enclosure as narrow as asked.
-    #[getter]
-    fn certified(&self) -> bool {
-        self.0.certified
-    }
+    get certified: bool;
 
     /// Why not certified (or not valid on the whole surface), for people.
-    #[getter]
-    fn reason(&self) -> Option<String> {
-        self.0.reason.clone()
-    }
+    get reason: Option<String> = clone;
 
     /// This configuration as in `cablerank rank --surface ... --json`.
     fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
@@ -228,6 +195,7 @@ impl PySurfaceRankedConfiguration {
         }
     }
 }
+}
 
 impl PySurfaceRankedConfiguration {
     fn doc(&self) -> serde_json::Value {
@@ -238,79 +206,21 @@ impl PySurfaceRankedConfiguration {
 /// Criterion 1 over a surface: the configurations valid on the whole surface by decreasing
 /// index, then the undecided ones, then those proven not valid on it.
 #[pyclass(module = "cablerank", name = "SurfaceRanking", frozen)]
-pub struct PySurfaceRanking {
-    robot: Arc<cablerank::Robot>,
-    surface: Arc<Surface>,
-    rotation: Rotation,
-    max_radius: f64,
-    tol: f64,
-    order_certified: bool,
-    configurations: Vec<CcSurfaceReach>,
-}
+pub struct PySurfaceRanking(CarrierRanking<Surface, CcSurfaceReach>);
 
-#[pymethods]
-impl PySurfaceRanking {
-    /// The configurations, best first.
-    #[getter]
-    fn configurations(&self) -> Vec<PySurfaceRankedConfiguration> {
-        self.configurations
-            .iter()
-            .map(|c| PySurfaceRankedConfiguration(c.clone()))
-            .collect()
+carrier_ranking_methods!(
+    PySurfaceRanking,
+    PySurfaceRankedConfiguration,
+    valid_on_whole_surface,
+    "surface",
+    {
+        /// The document printed by `cablerank rank --surface ... --json`.
+        fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
+            let doc = cablerank_cli::surfaces::surface_ranking_json(&self.0.view());
+            json_to_py(py, &doc)
+        }
     }
-
-    /// True when consecutive configurations valid on the whole surface have disjoint index
-    /// enclosures.
-    #[getter]
-    fn order_certified(&self) -> bool {
-        self.order_certified
-    }
-
-    /// Search radius around the surface, m.
-    #[getter]
-    fn max_radius(&self) -> f64 {
-        self.max_radius
-    }
-
-    /// Width asked of the index enclosures, m.
-    #[getter]
-    fn tol(&self) -> f64 {
-        self.tol
-    }
-
-    /// The document printed by `cablerank rank --surface ... --json`.
-    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
-        json_to_py(
-            py,
-            &cablerank_cli::surfaces::surface_ranking_json(&cablerank_cli::paths::Ranking {
-                robot: &self.robot,
-                carrier: &self.surface,
-                rotation: &self.rotation,
-                max_radius: self.max_radius,
-                tol: self.tol,
-                order_certified: self.order_certified,
-                ccs: &self.configurations,
-            }),
-        )
-    }
-
-    fn __len__(&self) -> usize {
-        self.configurations.len()
-    }
-
-    fn __repr__(&self) -> String {
-        let n = self
-            .configurations
-            .iter()
-            .filter(|c| c.valid_on_whole_surface)
-            .count();
-        format!(
-            "SurfaceRanking(surface={:?}, configurations={}, valid_on_whole_surface={n})",
-            self.surface.description(),
-            self.configurations.len()
-        )
-    }
-}
+);
 
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn rank_surface(
@@ -323,34 +233,19 @@ pub(crate) fn rank_surface(
     rpy: Option<&Bound<'_, PyAny>>,
     max_boxes: i64,
 ) -> PyResult<PySurfaceRanking> {
-    let rotation = rotation(rpy)?;
-    let opt = SurfaceReachOptions {
+    let options = |tol, max_radius, max_boxes| SurfaceReachOptions {
         tol,
         max_radius,
-        max_boxes: positive_boxes(max_boxes)?,
+        max_boxes,
         ..SurfaceReachOptions::default()
     };
-    let (r, s) = (robot.inner.clone(), surface.0.clone());
-    let (configurations, order_certified) = one_or_all(
-        py,
-        robot,
-        cables,
-        |c| cablerank::criteria::surface_reach(&r, &s, &rotation, c, &opt),
-        || {
-            let rk = cablerank::criteria::surface_rank(&r, &s, &rotation, &opt)?;
-            Ok((rk.configurations, rk.order_certified))
-        },
-    )?;
-    let max_radius = max_radius.unwrap_or_else(|| r.default_max_radius());
-    Ok(PySurfaceRanking {
-        robot: r,
-        surface: s,
-        rotation,
-        max_radius,
-        tol,
-        order_certified,
-        configurations,
-    })
+    let all = |r: &_, s: &_, q: &_, o: &_| {
+        cablerank::criteria::surface_rank(r, s, q, o).map(|k| (k.configurations, k.order_certified))
+    };
+    let budget = (tol, max_radius, max_boxes);
+    let (one, carrier) = (cablerank::criteria::surface_reach, surface.0.clone());
+    let ranking = rank_carrier(py, robot, carrier, cables, budget, rpy, options, one, all)?;
+    Ok(PySurfaceRanking(ranking))
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
