@@ -55,13 +55,9 @@ the cables of --cc at their lengths there (the nearest double), every other cabl
     #[arg(long, value_name = "C1,..,C6", value_parser = values::cables("six cable numbers separated by commas"))]
     pub cc: Option<::std::vec::Vec<usize>>,
 
-    #[arg(
-        long,
-        value_name = "S",
-        allow_hyphen_values = true,
-        value_parser = values::number("a non-negative length in metres"),
-        help = format!("Extra length of the cables outside --cc with --from-pose, m (default {})", default_slack())
-    )]
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    #[arg(value_parser = values::number("a non-negative length in metres"))]
+    #[arg(help = format!("Extra length of the cables outside --cc with --from-pose, m (default {})", default_slack()))]
     pub slack: Option<f64>,
 
     /// Restrict the positions: xmin:xmax,ymin:ymax,zmin:zmax (m)
@@ -88,13 +84,8 @@ orientation (identity by default) is at most THETA radians. Without it every ori
     )]
     pub max_rotation: Option<f64>,
 
-    #[arg(
-        long,
-        value_name = "N",
-        allow_hyphen_values = true,
-        value_parser = values::count,
-        help = format!("Box budget (default {})", FkOptions::default().max_boxes)
-    )]
+    #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = values::count)]
+    #[arg(help = format!("Box budget (default {})", FkOptions::default().max_boxes))]
     pub max_boxes: Option<usize>,
 
     #[arg(

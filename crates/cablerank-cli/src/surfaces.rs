@@ -356,42 +356,49 @@ pub fn rank_surface_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result
 mod tests {
     use super::*;
 
+    /// The options as the value parsers give them (their problems, without the flag).
     fn args(
         surface: Option<&str>,
         u: Option<&str>,
         v: Option<&str>,
         disk: Option<&str>,
         rectangle: Option<&str>,
-    ) -> SurfaceArgs {
-        SurfaceArgs {
+    ) -> Result<SurfaceArgs, String> {
+        Ok(SurfaceArgs {
             surface: surface.map(String::from),
-            u: u.map(String::from),
-            v: v.map(String::from),
-            disk: disk.map(String::from),
-            rectangle: rectangle.map(String::from),
-        }
+            u: u.map(values::closed_range).transpose()?,
+            v: v.map(values::closed_range).transpose()?,
+            disk: disk
+                .map(values::finite_numbers::<4>(values::CENTRE_RADIUS))
+                .transpose()?,
+            rectangle: rectangle.map(values::points).transpose()?,
+        })
     }
 
     #[test]
     fn shapes_and_their_errors() {
-        let s = build_surface(&args(None, None, Some("0:pi"), Some("1,0,2,0.4"), None))
+        let s = build_surface(&args(None, None, Some("0:pi"), Some("1,0,2,0.4"), None).unwrap())
             .unwrap()
             .unwrap();
         assert_eq!(s.ranges(), ((0.0, 0.4), (0.0, std::f64::consts::PI)));
         let e = |a: SurfaceArgs| crate::cli_message(build_surface(&a).unwrap_err());
-        assert!(e(args(None, None, None, Some("1,0,2"), None))
-            .starts_with("--disk: expected cx,cy,cz,r"));
-        assert!(e(args(None, Some("0:1"), None, Some("1,0,2,0.4"), None))
-            .starts_with("--u: the range [0, 1] is not within"));
-        assert!(e(args(None, None, None, None, Some("0,0,2; 1,0,2")))
-            .starts_with("--rectangle: expected three corners"));
+        assert!(args(None, None, None, Some("1,0,2"), None)
+            .unwrap_err()
+            .starts_with("expected cx,cy,cz,r"));
         assert!(
-            e(args(Some("u, v, 2"), Some("1:0"), Some("0:1"), None, None))
-                .starts_with("--u: the range \"1:0\" is reversed")
+            e(args(None, Some("0:1"), None, Some("1,0,2,0.4"), None).unwrap())
+                .starts_with("--u: the range [0, 1] is not within")
         );
-        assert!(e(args(None, Some("0:1"), None, None, None))
+        assert!(
+            e(args(None, None, None, None, Some("0,0,2; 1,0,2")).unwrap())
+                .starts_with("--rectangle: expected three corners")
+        );
+        assert!(args(Some("u, v, 2"), Some("1:0"), Some("0:1"), None, None)
+            .unwrap_err()
+            .starts_with("the range \"1:0\" is reversed"));
+        assert!(e(args(None, Some("0:1"), None, None, None).unwrap())
             .starts_with("--u: the surface parameter ranges go with"));
-        assert!(build_surface(&args(None, None, None, None, None))
+        assert!(build_surface(&args(None, None, None, None, None).unwrap())
             .unwrap()
             .is_none());
     }

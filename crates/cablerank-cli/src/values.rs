@@ -240,3 +240,69 @@ pub fn region(text: &str) -> Parsed<[[f64; 2]; 3]> {
     }
     Ok(r)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_problems_quote_the_text_given() {
+        assert_eq!(
+            count("0"),
+            Err(r#"expected a positive integer, found "0""#.into())
+        );
+        assert_eq!(count(" 7 "), Ok(7));
+        assert_eq!(
+            number(TOL_M)("abc"),
+            Err(r#"expected a positive tolerance in metres (e.g. 1e-9), found "abc""#.into())
+        );
+        assert_eq!(cables(SIX_CABLES)("3, 4,5"), Ok(vec![3, 4, 5]));
+        assert_eq!(
+            finite_numbers::<4>(CENTRE_RADIUS)("1,0,2"),
+            Err(format!("expected {CENTRE_RADIUS}, found \"1,0,2\""))
+        );
+        assert_eq!(
+            finite_numbers::<4>(CENTRE_RADIUS)("1,0,2,0.4"),
+            Ok([1.0, 0.0, 2.0, 0.4])
+        );
+        assert_eq!(
+            interval("2:1"),
+            Err(r#"expected finite LO < HI in metres, found "2:1""#.into())
+        );
+        assert_eq!(
+            region("0:1,0:1,0:2"),
+            Ok([[0.0, 1.0], [0.0, 1.0], [0.0, 2.0]])
+        );
+    }
+
+    #[test]
+    fn seconds_are_a_duration_that_exists() {
+        let fk = seconds(f64::MAX, "a positive number of seconds");
+        assert_eq!(fk("2.5"), Ok(Duration::from_millis(2500)));
+        for bad in ["0", "-1", "inf", "nan", "1e300"] {
+            assert_eq!(
+                fk(bad),
+                Err(format!(
+                    "expected a positive number of seconds, found {bad:?}"
+                ))
+            );
+        }
+        let segments = seconds(1e9, "a positive number of seconds (at most 1e9)");
+        assert!(segments("2e9").unwrap_err().contains("(at most 1e9)"));
+        assert!(!segments("x").unwrap_err().contains("(at most 1e9)"));
+    }
+
+    #[test]
+    fn positions_and_angles_use_the_core_s_wording() {
+        assert_eq!(xyz("0, 1,2"), Ok([0.0, 1.0, 2.0]));
+        assert_eq!(
+            xyz("0,a,2"),
+            Err(r#"coordinate y of "0,a,2" is not a number: "a""#.into())
+        );
+        assert_eq!(position("0,1,2").unwrap().text, "0,1,2");
+        assert!(rpy("1,x,2").unwrap_err().starts_with("angle pitch"));
+        assert_eq!(points("0,0,2; 1,0,2").map(|p| p.len()), Ok(2));
+        assert_eq!(range("0:pi").map(|r| r.0), Ok(0.0));
+        assert_eq!(closed_range("1:1"), Ok((1.0, 1.0)));
+    }
+}

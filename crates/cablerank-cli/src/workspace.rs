@@ -63,30 +63,16 @@ pub struct WorkspaceArgs {
     #[arg(long, value_name = "CABLES", value_parser = values::cables(values::SIX_CABLES))]
     pub cc: Vec<::std::vec::Vec<usize>>,
 
-    #[arg(
-        long,
-        value_name = "M",
-        allow_hyphen_values = true,
-        value_parser = values::positive(LENGTH),
-        help = format!("Boundary cells are at most this wide, m (default {DEFAULT_RESOLUTION})")
-    )]
+    #[arg(long, value_name = "M", allow_hyphen_values = true, value_parser = values::positive(LENGTH))]
+    #[arg(help = format!("Boundary cells are at most this wide, m (default {DEFAULT_RESOLUTION})"))]
     pub resolution: Option<f64>,
 
-    #[arg(
-        long,
-        value_name = "M",
-        allow_hyphen_values = true,
-        value_parser = values::positive(LENGTH),
-        help = format!("Cells where a CC is valid are split down to this width for the index, m (default: longest side / {DEFAULT_CELLS_PER_SIDE}, / {DEFAULT_CELLS_PER_SIDE_3D} for a box)")
-    )]
+    #[arg(long, value_name = "M", allow_hyphen_values = true, value_parser = values::positive(LENGTH))]
+    #[arg(help = format!("Cells where a CC is valid are split down to this width for the index, m (default: longest side / {DEFAULT_CELLS_PER_SIDE}, / {DEFAULT_CELLS_PER_SIDE_3D} for a box)"))]
     pub max_cell: Option<f64>,
 
-    #[arg(
-        long,
-        value_name = "N",
-        value_parser = values::count,
-        help = format!("Budget: cells examined in all (default {DEFAULT_MAX_CELLS}); the rest is reported not computed")
-    )]
+    #[arg(long, value_name = "N", value_parser = values::count)]
+    #[arg(help = format!("Budget: cells examined in all (default {DEFAULT_MAX_CELLS}); the rest is reported not computed"))]
     pub max_cells: Option<usize>,
 
     /// Cap of the index's lower bound R_max, m (default: the anchors' box diagonal)
