@@ -111,9 +111,8 @@ pub fn build_surface(a: &SurfaceArgs) -> Result<Option<Surface>, Error> {
     } else if let Some(x) = a.disk {
         Surface::disk([x[0], x[1], x[2]], x[3], Plane::XY)?
     } else if let Some(p) = &a.rectangle {
-        if p.len() != 3 {
-            return Err(Error::argument("--rectangle", format!("expected three corners 'P; Q; R' (a corner and its two neighbours, x,y,z in metres), found {} points", p.len())));
-        }
+        let what = "three corners 'P; Q; R' (a corner and its two neighbours, x,y,z in metres)";
+        crate::paths::count_points(p, "--rectangle", 3, what, " points")?;
         Surface::rectangle(p[0], p[1], p[2])?
     } else {
         if a.u.is_some() || a.v.is_some() {

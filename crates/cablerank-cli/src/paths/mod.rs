@@ -154,6 +154,22 @@ impl PathQueryArgs {
     }
 }
 
+/// Check that `option` gave `n` points (`what` says which and `unit` what the count in the
+/// error counts).
+pub(crate) fn count_points(
+    p: &[[f64; 3]],
+    option: &str,
+    n: usize,
+    what: &str,
+    unit: &str,
+) -> Result<(), Error> {
+    if p.len() != n {
+        let found = format!("expected {what}, found {}{unit}", p.len());
+        return Err(Error::argument(option, found));
+    }
+    Ok(())
+}
+
 /// The path of the options.
 pub fn build_path(a: &PathArgs) -> Result<Path, Error> {
     let range = a.t;
@@ -167,15 +183,7 @@ pub fn build_path(a: &PathArgs) -> Result<Path, Error> {
             None => Path::circle([v[0], v[1], v[2]], v[3], Plane::XY)?,
         }
     } else if let Some(p) = &a.segment {
-        if p.len() != 2 {
-            return Err(Error::argument(
-                "--segment",
-                format!(
-                    "expected two points 'x1,y1,z1; x2,y2,z2', found {}",
-                    p.len()
-                ),
-            ));
-        }
+        count_points(p, "--segment", 2, "two points 'x1,y1,z1; x2,y2,z2'", "")?;
         Path::segment(p[0], p[1])?
     } else if let Some(p) = &a.polyline {
         Path::polyline(p)?

@@ -6,7 +6,7 @@ use super::validity::condition_json;
 use super::T_DIGITS;
 use crate::text::shared_digits;
 use crate::values;
-use cablerank::criteria::{plan, Plan, PlanOptions};
+use cablerank::criteria::{plan, Plan, PlanOptions, Portion};
 use cablerank::path::Path;
 use cablerank::{Robot, Rotation};
 use clap::Args;
@@ -81,6 +81,17 @@ pub fn plan_json(robot: &Robot, path: &Path, rotation: &Rotation, p: &Plan) -> V
     crate::json::with_limit_names(doc, robot)
 }
 
+/// Where the index of the portion `q` is reached: `t = T (condition)`, the enclosure of t
+/// written by `t`; `None` when the portion has no index.
+pub(crate) fn reached_at(q: &Portion, t: impl Fn(f64, f64) -> String) -> Option<String> {
+    let a = q.reach.argmin.as_ref()?;
+    Some(format!(
+        "t = {} ({})",
+        t(a.t_lo, a.t_hi),
+        cond_name(&a.condition)
+    ))
+}
+
 /// The table of `cablerank plan`.
 pub fn plan_table(robot: &Robot, path: &Path, p: &Plan) -> String {
     let mut out = String::new();
@@ -102,18 +113,8 @@ pub fn plan_table(robot: &Robot, path: &Path, p: &Plan) -> String {
             .index
             .map(|e| crate::text::enclosure(&e, f64::INFINITY))
             .unwrap_or_else(|| "?".into());
-        let at = q
-            .reach
-            .argmin
-            .as_ref()
-            .map(|a| {
-                format!(
-                    " at t = {} ({})",
-                    shared_digits(a.t_lo, a.t_hi, T_DIGITS),
-                    cond_name(&a.condition)
-                )
-            })
-            .unwrap_or_default();
+        let at = reached_at(q, |lo, hi| shared_digits(lo, hi, T_DIGITS));
+        let at = at.map(|a| format!(" at {a}")).unwrap_or_default();
         let _ = writeln!(
             out,
             "t in [{}, {}]  CC {}  index {idx} m{at}",
