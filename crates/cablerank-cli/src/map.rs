@@ -10,9 +10,7 @@
 //! NPZ: npyz and zip ([`crate::npz`]); PNG: [`crate::figure`] (tiny-skia, the png crate).
 
 use crate::text::{shared_digits, sig};
-use cablerank::criteria::map::{
-    map_range, parse_axis, to_csv, Grid, MapPoint, MapResult, PointStatus,
-};
+use cablerank::criteria::map::{map_range, to_csv, Axis, Grid, MapPoint, MapResult, PointStatus};
 use cablerank::criteria::ReachOptions;
 use cablerank::statics::combinations;
 use cablerank::{Error, Robot};
@@ -42,27 +40,30 @@ pub struct MapArgs {
         long,
         value_name = "LO:HI:N",
         allow_hyphen_values = true,
+        value_parser = crate::values::axis,
         long_help = "The x values of the grid: `lo:hi:n`, n equally spaced values from lo to hi in metres (both included), e.g. `-6:6:121`; or one value, e.g. `0`."
     )]
-    pub x: String,
+    pub x: Axis,
 
     /// y values: lo:hi:n (m), or one value
     #[arg(
         long,
         value_name = "LO:HI:N",
         allow_hyphen_values = true,
+        value_parser = crate::values::axis,
         long_help = "The y values of the grid, as --x, e.g. `-4:4:81`."
     )]
-    pub y: String,
+    pub y: Axis,
 
     /// z values: one value (a horizontal slice) or lo:hi:n (a 3D box), m
     #[arg(
         long,
         value_name = "Z|LO:HI:N",
         allow_hyphen_values = true,
+        value_parser = crate::values::axis,
         long_help = "The z values of the grid, as --x: one value for a horizontal slice (`--z 2`), or `lo:hi:n` for a 3D box."
     )]
-    pub z: String,
+    pub z: Axis,
 
     /// Orientation: roll,pitch,yaw in degrees, held constant (default 0,0,0)
     #[arg(
@@ -311,12 +312,7 @@ impl Columns {
 
 fn run(a: &MapArgs) -> Result<(String, i32), String> {
     let s = crate::cli_message;
-    let grid = Grid::new(
-        parse_axis(&a.x, "--x").map_err(s)?,
-        parse_axis(&a.y, "--y").map_err(s)?,
-        parse_axis(&a.z, "--z").map_err(s)?,
-    )
-    .map_err(s)?;
+    let grid = Grid::new(a.x, a.y, a.z).map_err(s)?;
     let opt = options(a);
     let rotation = crate::rotation_arg(a.rpy).map_err(s)?;
     // Check the output names (extension, directory) before the long computation.

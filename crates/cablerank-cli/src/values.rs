@@ -204,6 +204,11 @@ pub fn closed_range(text: &str) -> Parsed<(f64, f64)> {
     parse_closed_range(text, "").map_err(problem)
 }
 
+/// A grid axis `lo:hi:n` or one value (`map --x`; the core's syntax, checks and messages).
+pub fn axis(text: &str) -> Parsed<cablerank::criteria::map::Axis> {
+    cablerank::criteria::map::parse_axis(text, "").map_err(problem)
+}
+
 /// `LO:HI` in metres, finite, LO < HI (`workspace --x`, `--zrange`).
 pub fn interval(text: &str) -> Parsed<(f64, f64)> {
     let bad = || format!("expected LO:HI in metres (e.g. -6:6), found {text:?}");
