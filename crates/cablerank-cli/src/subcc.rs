@@ -119,13 +119,7 @@ pub(crate) fn run(a: &SubccArgs) -> Result<String, String> {
     let tol = a.safe_radius_tol.unwrap_or(SAFE_RADIUS_TOL);
     let cc = a.cc.clone();
     let q = Query::load(&a.common)?;
-    if !q.robot.unlimited() {
-        return Err(cablerank::Error::argument(
-            "--tension-min/--tension-max",
-            "criterion 2 does not take tension limits into account yet: run it without limits (tension min 0, no max, in the robot file and the options)",
-        )
-        .to_string());
-    }
+    crate::refuse_limits(&q.robot, 2)?;
     let ccs: Vec<CcSubcc> = match &cc {
         Some(c) => vec![subcc(&q.robot, &q.pose, c, &opts).map_err(|e| q.at_pose(&a.common, e))?],
         None => {

@@ -14,9 +14,9 @@ use std::time::Duration;
 /// What a parser returns: the value, or the problem (without the flag).
 pub type Parsed<T> = Result<T, String>;
 
-/// A parser for clap (`value_parser = ...`).
-pub trait Parser<T>: Fn(&str) -> Parsed<T> + Clone + Send + Sync + 'static {}
-impl<T, F: Fn(&str) -> Parsed<T> + Clone + Send + Sync + 'static> Parser<T> for F {}
+/// A parser for clap (`value_parser = ...`): a function of the text.
+pub trait ParseFn<T>: Fn(&str) -> Parsed<T> + Clone + Send + Sync + 'static {}
+impl<T, F: Fn(&str) -> Parsed<T> + Clone + Send + Sync + 'static> ParseFn<T> for F {}
 
 /// The problem of a core error about an argument: its message without the origin (the flag
 /// is added by [`crate::run`]).
@@ -31,7 +31,7 @@ fn problem(e: Error) -> String {
 
 /// A number; `expected` says which (`a positive radius in metres`): its domain is checked
 /// where it is used (by the core).
-pub fn number(expected: &'static str) -> impl Parser<f64> {
+pub fn number(expected: &'static str) -> impl ParseFn<f64> {
     move |text: &str| {
         text.trim()
             .parse::<f64>()
@@ -41,7 +41,7 @@ pub fn number(expected: &'static str) -> impl Parser<f64> {
 
 /// A finite number > 0 (the widths of `workspace`, the mass of `import`), `expected` saying
 /// which.
-pub fn positive(expected: &'static str) -> impl Parser<f64> {
+pub fn positive(expected: &'static str) -> impl ParseFn<f64> {
     move |text: &str| {
         text.trim()
             .parse::<f64>()
@@ -52,7 +52,7 @@ pub fn positive(expected: &'static str) -> impl Parser<f64> {
 }
 
 /// A finite number (`workspace --z`), `expected` saying which.
-pub fn finite(expected: &'static str) -> impl Parser<f64> {
+pub fn finite(expected: &'static str) -> impl ParseFn<f64> {
     move |text: &str| {
         text.trim()
             .parse::<f64>()
@@ -71,7 +71,7 @@ pub fn count(text: &str) -> Parsed<usize> {
 }
 
 /// An integer >= 0 whose domain the core checks (`plan --grid`), `expected` saying which.
-pub fn integer(expected: &'static str) -> impl Parser<usize> {
+pub fn integer(expected: &'static str) -> impl ParseFn<usize> {
     move |text: &str| {
         text.trim()
             .parse::<usize>()
@@ -81,7 +81,7 @@ pub fn integer(expected: &'static str) -> impl Parser<usize> {
 
 /// A time budget in seconds, positive and at most `max` (a `Duration` that exists);
 /// `beyond` is the wording of the values out of that range.
-pub fn seconds(max: f64, beyond: &'static str) -> impl Parser<Duration> {
+pub fn seconds(max: f64, beyond: &'static str) -> impl ParseFn<Duration> {
     move |text: &str| {
         let s = text
             .trim()
@@ -135,7 +135,7 @@ pub fn rpy(text: &str) -> Parsed<[f64; 3]> {
 
 /// Comma-separated cable numbers (`--cc 3,4,5,6,7,8`; the core checks them against the
 /// robot), `expected` the wording of the command.
-pub fn cables(expected: &'static str) -> impl Parser<Vec<usize>> {
+pub fn cables(expected: &'static str) -> impl ParseFn<Vec<usize>> {
     move |text: &str| {
         text.split(',')
             .map(|s| s.trim().parse::<usize>())
@@ -160,7 +160,7 @@ pub const RADIUS_M0: &str = "a non-negative radius in metres";
 pub const ANGLE_RAD: &str = "an angle in radians";
 
 /// Comma-separated numbers (`fk --lengths`); the problem quotes the part that is not one.
-pub fn numbers(expected: &'static str) -> impl Parser<Vec<f64>> {
+pub fn numbers(expected: &'static str) -> impl ParseFn<Vec<f64>> {
     move |text: &str| {
         text.split(',')
             .map(|p| {
@@ -174,7 +174,7 @@ pub fn numbers(expected: &'static str) -> impl Parser<Vec<f64>> {
 
 /// `N` finite comma-separated numbers (`--circle`, `--disk`: `cx,cy,cz,r`), `expected`
 /// saying which.
-pub fn finite_numbers<const N: usize>(expected: &'static str) -> impl Parser<[f64; N]> {
+pub fn finite_numbers<const N: usize>(expected: &'static str) -> impl ParseFn<[f64; N]> {
     move |text: &str| {
         let v: Vec<Option<f64>> = text
             .split(',')

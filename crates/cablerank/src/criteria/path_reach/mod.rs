@@ -43,8 +43,9 @@
 //!
 //! Files: `problem` (the distance problem for the branch and bound), `guidance` (its
 //! floating-point guesses), `witness` (the certified upper bounds), `search` (per CC, the
-//! conditions nearest first with the cross-condition pruning), and here the public types
-//! and the path entry points.
+//! conditions nearest first with the cross-condition pruning), `samples` (the pose index
+//! sampled along the path, for pictures: [`index_series`]), and here the public types and
+//! the path entry points.
 //!
 //! May depend on: `error`, `robot`, `statics`, `criteria`, `path`.
 
