@@ -45,10 +45,11 @@ shared_with_module_function! {
         rpy: Option<&Bound<'_, PyAny>>,
         path: Option<PyRef<'_, PyPath>>,
     ) -> PyResult<PyObject> {
+        // The core's default budget at a pose or along a path.
         let max_boxes = max_boxes.unwrap_or(if path.is_some() {
             UncertainOptions::PATH_MAX_BOXES as i64
         } else {
-            10_000
+            UncertainOptions::default().max_boxes as i64
         });
         let max_boxes = crate::paths::positive_boxes(max_boxes)?;
         let opt = UncertainOptions {
