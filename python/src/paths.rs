@@ -31,6 +31,18 @@ pub(crate) fn point(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; 3]> {
     })
 }
 
+/// The path through `points` (an array of shape (n, 3), m) that `shape` makes.
+fn from_points(
+    points: &Bound<'_, PyAny>,
+    shape: fn(&[[f64; 3]]) -> cablerank::Result<Path>,
+) -> PyResult<PyPath> {
+    let pts = rows3(points).map_err(|found| {
+        let what = format!("expected an array of shape (n, 3), found {found}");
+        bad("points", what)
+    })?;
+    shape(&pts).into_py_result().map(|p| PyPath(Arc::new(p)))
+}
+
 /// A trajectory `c(t)` of the platform reference point, `t in [t0, t1]`, at constant
 /// orientation: three expressions in `t`, or a built-in shape.
 #[pyclass(module = "cablerank", name = "Path", frozen)]
@@ -78,29 +90,13 @@ impl PyPath {
     /// The polyline through `points` (shape (n, 3), m); `t` is the distance along it (m).
     #[staticmethod]
     fn polyline(points: &Bound<'_, PyAny>) -> PyResult<PyPath> {
-        let pts = rows3(points).map_err(|found| {
-            bad(
-                "points",
-                format!("expected an array of shape (n, 3), found {found}"),
-            )
-        })?;
-        Path::polyline(&pts)
-            .into_py_result()
-            .map(|p| PyPath(Arc::new(p)))
+        from_points(points, Path::polyline)
     }
 
     /// The Catmull-Rom spline through `points` (shape (n, 3), m); `t` from 0 to n - 1.
     #[staticmethod]
     fn spline(points: &Bound<'_, PyAny>) -> PyResult<PyPath> {
-        let pts = rows3(points).map_err(|found| {
-            bad(
-                "points",
-                format!("expected an array of shape (n, 3), found {found}"),
-            )
-        })?;
-        Path::catmull_rom(&pts)
-            .into_py_result()
-            .map(|p| PyPath(Arc::new(p)))
+        from_points(points, Path::catmull_rom)
     }
 
     /// The parameter range `(t0, t1)`.
@@ -378,9 +374,40 @@ pub(crate) fn rank_carrier<S: Sync + Send, O: Sync, C: Send>(
 
 /// The `#[pymethods]` of a ranking along a path or over a surface (`$noun`; the newtype
 /// `$ty` over a [`CarrierRanking`] of `$cc`s, `$whole` the field of a CC valid on all of
-/// it): the members they share, then `$extra`.
+/// it): the members they share, then `$extra`; and `$rank`, `Robot.rank` along or over a
+/// `$carrier` (the core's `$one` and `$all` with the options `$opt`).
 macro_rules! carrier_ranking_methods {
-    ($ty:ident, $cc:ident, $whole:ident, $noun:literal, { $($extra:tt)* }) => {
+    (
+        $ty:ident, $cc:ident, $whole:ident, $noun:literal,
+        $rank:ident($carrier:ident, $opt:ident, $one:path, $all:path),
+        { $($extra:tt)* }
+    ) => {
+        #[allow(clippy::too_many_arguments)]
+        pub(crate) fn $rank(
+            py: Python<'_>,
+            robot: &PyRobot,
+            carrier: &$carrier,
+            cables: Option<Vec<i64>>,
+            tol: f64,
+            max_radius: Option<f64>,
+            rpy: Option<&Bound<'_, PyAny>>,
+            max_boxes: i64,
+        ) -> PyResult<$ty> {
+            let options = |tol, max_radius, max_boxes| $opt {
+                tol,
+                max_radius,
+                max_boxes,
+                ..$opt::default()
+            };
+            let all = |r: &_, c: &_, q: &_, o: &_| {
+                $all(r, c, q, o).map(|k| (k.configurations, k.order_certified))
+            };
+            let budget = (tol, max_radius, max_boxes);
+            let shape = carrier.0.clone();
+            crate::paths::rank_carrier(py, robot, shape, cables, budget, rpy, options, $one, all)
+                .map($ty)
+        }
+
         #[pymethods]
         impl $ty {
             /// The configurations, best first.
@@ -415,7 +442,7 @@ macro_rules! carrier_ranking_methods {
                 let n = self.0.configurations.iter().filter(|c| c.$whole).count();
                 format!(
                     concat!("{}(", $noun, "={:?}, configurations={}, ", stringify!($whole), "={})"),
-                    stringify!($ty).trim_start_matches("Py"),
+                    <$ty as pyo3::PyTypeInfo>::NAME,
                     self.0.carrier.description(),
                     self.0.configurations.len(),
                     n
@@ -438,6 +465,12 @@ carrier_ranking_methods!(
     PyPathRankedConfiguration,
     valid_on_whole_path,
     "path",
+    rank_path(
+        PyPath,
+        PathReachOptions,
+        cablerank::criteria::path_reach,
+        cablerank::criteria::path_rank
+    ),
     {
         /// The path.
         #[getter]
@@ -591,32 +624,6 @@ pub(crate) fn one_or_all<T: Send>(
         None => all(),
     })
     .into_py_result()
-}
-
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn rank_path(
-    py: Python<'_>,
-    robot: &PyRobot,
-    path: &PyPath,
-    cables: Option<Vec<i64>>,
-    tol: f64,
-    max_radius: Option<f64>,
-    rpy: Option<&Bound<'_, PyAny>>,
-    max_boxes: i64,
-) -> PyResult<PyPathRanking> {
-    let options = |tol, max_radius, max_boxes| PathReachOptions {
-        tol,
-        max_radius,
-        max_boxes,
-        ..PathReachOptions::default()
-    };
-    let all = |r: &_, p: &_, q: &_, o: &_| {
-        let k = cablerank::criteria::path_rank(r, p, q, o)?;
-        Ok((k.configurations, k.order_certified))
-    };
-    let (carrier, budget) = (path.0.clone(), (tol, max_radius, max_boxes));
-    let one = cablerank::criteria::path_reach;
-    rank_carrier(py, robot, carrier, cables, budget, rpy, options, one, all).map(PyPathRanking)
 }
 
 /// A CC schedule along a path: portions, each with one configuration valid on all of it
