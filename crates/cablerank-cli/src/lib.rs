@@ -3,8 +3,9 @@
 //! produce the same dictionaries as `--json` ([`json`]).
 //!
 //! May depend on: the `cablerank` core, clap, serde_json, resvg (PNG of `--plot`), indicatif and ctrlc (`map`). Holds no mathematics: every number
-//! comes from the core; this crate parses the command line, adds context to the core's
-//! typed errors, and lays out the answers.
+//! comes from the core; this crate parses the command line (every option typed by clap with
+//! the value parsers of [`values`], its defaults and their help from the core), adds context
+//! to the core's typed errors, and lays out the answers.
 
 mod args;
 mod figure;
