@@ -484,12 +484,12 @@ carrier_ranking_methods!(
         /// each point, index only, tolerance 1e-6 m, midpoint of its enclosure; m), `path_index`
         /// (the certified `Enclosure` of the index on the path) and `argmin_t` (midpoint of the
         /// enclosure of where it is reached, or None).
-        #[pyo3(signature = (samples = cablerank_cli::paths::INDEX_SAMPLES))]
+        #[pyo3(signature = (samples = cablerank::criteria::path_reach::INDEX_SAMPLES))]
         fn index_samples(&self, py: Python<'_>, samples: usize) -> PyResult<Vec<PyObject>> {
             let k = &self.0;
             let series = py
                 .allow_threads(|| {
-                    cablerank_cli::paths::index_series(
+                    cablerank::criteria::index_series(
                         &k.robot,
                         &k.carrier,
                         &k.rotation,
@@ -498,7 +498,7 @@ carrier_ranking_methods!(
                         samples,
                     )
                 })
-                .map_err(pyo3::exceptions::PyValueError::new_err)?;
+                .map_err(to_py_err)?;
             let by_cables = |c: &[usize]| {
                 k.configurations
                     .iter()

@@ -6,12 +6,13 @@
 
 use crate::paths::{carrier_entry, rank_one_or_all, ranking_row, CarrierReach, Ranking};
 use crate::text::shared_digits;
+use crate::values;
 use cablerank::criteria::ReachOptions;
 use cablerank::criteria::{
     surface_rank, surface_reach, CcSurfaceReach, Condition, NotValid, SurfaceReachOptions,
     SurfaceWitness,
 };
-use cablerank::path::{parse_closed_range, Plane, Surface};
+use cablerank::path::{Plane, Surface};
 use cablerank::Error;
 use clap::Args;
 use serde_json::{json, Value};
@@ -42,47 +43,51 @@ column."
         long = "u",
         value_name = "A:B",
         allow_hyphen_values = true,
+        value_parser = values::closed_range,
         long_help = "The range a:b of the surface parameter u, each end an expression without \
 variables, a <= b (a single value a:a makes the surface a curve). Required with --surface; with \
 --disk or --rectangle it restricts the shape's own range (the distance from the centre in \
 metres for --disk, 0 to the radius; the distance from P along PQ for --rectangle)."
     )]
-    pub u: Option<String>,
+    pub u: Option<(f64, f64)>,
 
     /// Range of the surface parameter v: a:b, e.g. 0:2*pi
     #[arg(
         long = "v",
         value_name = "A:B",
         allow_hyphen_values = true,
+        value_parser = values::closed_range,
         long_help = "The range a:b of the surface parameter v, as --u. Required with --surface; \
 with --disk it restricts the angle (radians, default 0:2*pi; a sector), with --rectangle the \
 distance from P along PR."
     )]
-    pub v: Option<String>,
+    pub v: Option<(f64, f64)>,
 
     /// A horizontal disk: cx,cy,cz,r in metres (u the distance from the centre, v the angle)
     #[arg(
         long,
         value_name = "CX,CY,CZ,R",
         allow_hyphen_values = true,
+        value_parser = values::finite_numbers::<4>(values::CENTRE_RADIUS),
         long_help = "The horizontal disk of centre (cx, cy, cz) and radius r, in metres: \
 c(u, v) = (cx + u cos v, cy + u sin v, cz), u in [0, r] (m), v in [0, 2*pi] (rad); its rim \
 u = r is the circle --circle cx,cy,cz,r with t = v. --u and --v restrict it (an annulus, a \
 sector)."
     )]
-    pub disk: Option<String>,
+    pub disk: Option<[f64; 4]>,
 
     /// A rectangle: 'P; Q; R', a corner and its two neighbours, x,y,z each in metres
     #[arg(
         long,
         value_name = "P;Q;R",
         allow_hyphen_values = true,
+        value_parser = values::points,
         long_help = "The rectangle with corner P and the two neighbouring corners Q and R, \
 'x,y,z; x,y,z; x,y,z' in metres (the edges PQ and PR must be orthogonal; any orientation): \
 c(u, v) = P + u (Q - P)/|PQ| + v (R - P)/|PR|, u in [0, |PQ|] and v in [0, |PR|] in metres. \
 E.g. the horizontal square of side 0.8 around (1, 0, 2): --rectangle '0.6,-0.4,2; 1.4,-0.4,2; 0.6,0.4,2'."
     )]
-    pub rectangle: Option<String>,
+    pub rectangle: Option<::std::vec::Vec<[f64; 3]>>,
 }
 
 impl SurfaceArgs {
@@ -94,14 +99,7 @@ impl SurfaceArgs {
 
 /// The surface of the options, `None` when none was given (then `--u` and `--v` are errors).
 pub fn build_surface(a: &SurfaceArgs) -> Result<Option<Surface>, Error> {
-    let u =
-        a.u.as_deref()
-            .map(|t| parse_closed_range(t, "--u"))
-            .transpose()?;
-    let v =
-        a.v.as_deref()
-            .map(|t| parse_closed_range(t, "--v"))
-            .transpose()?;
+    let (u, v) = (a.u, a.v);
     let surface = if let Some(text) = &a.surface {
         let (Some(u), Some(v)) = (u, v) else {
             return Err(Error::argument(
@@ -110,13 +108,11 @@ pub fn build_surface(a: &SurfaceArgs) -> Result<Option<Surface>, Error> {
             ));
         };
         return Surface::parse(text, u, v).map(Some);
-    } else if let Some(d) = &a.disk {
-        let what = "cx,cy,cz,r: the centre and the radius in metres (e.g. 1,0,2,0.4)";
-        let x = crate::paths::numbers(d, "--disk", 4, what)?;
+    } else if let Some(x) = a.disk {
         Surface::disk([x[0], x[1], x[2]], x[3], Plane::XY)?
-    } else if let Some(r) = &a.rectangle {
+    } else if let Some(p) = &a.rectangle {
         let what = "three corners 'P; Q; R' (a corner and its two neighbours, x,y,z in metres)";
-        let p = crate::paths::points(r, "--rectangle", 3, what, " points")?;
+        crate::paths::count_points(p, "--rectangle", 3, what, " points")?;
         Surface::rectangle(p[0], p[1], p[2])?
     } else {
         if a.u.is_some() || a.v.is_some() {
@@ -359,42 +355,49 @@ pub fn rank_surface_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result
 mod tests {
     use super::*;
 
+    /// The options as the value parsers give them (their problems, without the flag).
     fn args(
         surface: Option<&str>,
         u: Option<&str>,
         v: Option<&str>,
         disk: Option<&str>,
         rectangle: Option<&str>,
-    ) -> SurfaceArgs {
-        SurfaceArgs {
+    ) -> Result<SurfaceArgs, String> {
+        Ok(SurfaceArgs {
             surface: surface.map(String::from),
-            u: u.map(String::from),
-            v: v.map(String::from),
-            disk: disk.map(String::from),
-            rectangle: rectangle.map(String::from),
-        }
+            u: u.map(values::closed_range).transpose()?,
+            v: v.map(values::closed_range).transpose()?,
+            disk: disk
+                .map(values::finite_numbers::<4>(values::CENTRE_RADIUS))
+                .transpose()?,
+            rectangle: rectangle.map(values::points).transpose()?,
+        })
     }
 
     #[test]
     fn shapes_and_their_errors() {
-        let s = build_surface(&args(None, None, Some("0:pi"), Some("1,0,2,0.4"), None))
+        let s = build_surface(&args(None, None, Some("0:pi"), Some("1,0,2,0.4"), None).unwrap())
             .unwrap()
             .unwrap();
         assert_eq!(s.ranges(), ((0.0, 0.4), (0.0, std::f64::consts::PI)));
         let e = |a: SurfaceArgs| crate::cli_message(build_surface(&a).unwrap_err());
-        assert!(e(args(None, None, None, Some("1,0,2"), None))
-            .starts_with("--disk: expected cx,cy,cz,r"));
-        assert!(e(args(None, Some("0:1"), None, Some("1,0,2,0.4"), None))
-            .starts_with("--u: the range [0, 1] is not within"));
-        assert!(e(args(None, None, None, None, Some("0,0,2; 1,0,2")))
-            .starts_with("--rectangle: expected three corners"));
+        assert!(args(None, None, None, Some("1,0,2"), None)
+            .unwrap_err()
+            .starts_with("expected cx,cy,cz,r"));
         assert!(
-            e(args(Some("u, v, 2"), Some("1:0"), Some("0:1"), None, None))
-                .starts_with("--u: the range \"1:0\" is reversed")
+            e(args(None, Some("0:1"), None, Some("1,0,2,0.4"), None).unwrap())
+                .starts_with("--u: the range [0, 1] is not within")
         );
-        assert!(e(args(None, Some("0:1"), None, None, None))
+        assert!(
+            e(args(None, None, None, None, Some("0,0,2; 1,0,2")).unwrap())
+                .starts_with("--rectangle: expected three corners")
+        );
+        assert!(args(Some("u, v, 2"), Some("1:0"), Some("0:1"), None, None)
+            .unwrap_err()
+            .starts_with("the range \"1:0\" is reversed"));
+        assert!(e(args(None, Some("0:1"), None, None, None).unwrap())
             .starts_with("--u: the surface parameter ranges go with"));
-        assert!(build_surface(&args(None, None, None, None, None))
+        assert!(build_surface(&args(None, None, None, None, None).unwrap())
             .unwrap()
             .is_none());
     }

@@ -43,20 +43,24 @@
 //!
 //! Files: `problem` (the distance problem for the branch and bound), `guidance` (its
 //! floating-point guesses), `witness` (the certified upper bounds), `search` (per CC, the
-//! conditions nearest first with the cross-condition pruning), and here the public types
-//! and the path entry points.
+//! conditions nearest first with the cross-condition pruning), `samples` (the pose index
+//! sampled along the path, for pictures: [`index_series`]), and here the public types and
+//! the path entry points.
 //!
 //! May depend on: `error`, `robot`, `statics`, `criteria`, `path`.
 
 mod guidance;
 pub(in crate::criteria) use guidance::grid_node;
 mod problem;
+mod samples;
 mod search;
 mod witness;
 
 pub(super) use guidance::grid_points;
 pub(super) use problem::{Carrier, ParamWitness};
 pub(super) use search::carrier_reach;
+
+pub use samples::{index_series, IndexSeries, INDEX_SAMPLES, INDEX_SAMPLE_TOL};
 
 use super::segments::{segments, SegmentOptions, Segments, ValidInterval};
 use super::Enclosure;
