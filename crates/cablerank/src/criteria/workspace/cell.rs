@@ -66,12 +66,51 @@ impl CcLimits {
 }
 
 /// A cell in the coordinates of a [`FormSet`]: the centre and half-widths of a box holding
-/// it, in offsets from the set's expansion point, and the box's monomials.
+/// it, in offsets from the set's expansion point, and the box's monomials (in intervals, and
+/// in floating point for the predictions).
 pub(super) struct Local {
     pub(super) m: [f64; 3],
     pub(super) r: [f64; 3],
     pub(super) mo: Monomials,
+    pub(super) fmo: FloatMonomials,
 }
+
+/// The signs of a CC's seven determinants proven so far on a cell or one of its ancestors
+/// (bit `k`: form `k` proven positive; bit `8 + k`: proven negative). A sign proven on a
+/// cell holds at every point of it, so on each of its sub-cells: a sub-cell evaluates only
+/// the forms whose sign is still open.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub(super) struct Signs(u16);
+
+impl Signs {
+    const ALL: u16 = 0x7f;
+
+    fn known(self, k: usize) -> bool {
+        self.0 & (0x101 << k) != 0
+    }
+
+    fn set(&mut self, k: usize, s: i8) {
+        self.0 |= if s > 0 { 1 << k } else { 0x100 << k };
+    }
+
+    /// The verdict of [`cell_verdict`] from the signs known: every form positive, or every
+    /// form negative, is `Some(true)`; a positive and a negative form `Some(false)`.
+    fn verdict(self) -> Option<bool> {
+        let (pos, neg) = (self.0 & Self::ALL, self.0 >> 8);
+        if pos != 0 && neg != 0 {
+            Some(false)
+        } else if pos == Self::ALL || neg == Self::ALL {
+            Some(true)
+        } else {
+            None
+        }
+    }
+}
+
+/// Relative margin of the floating-point predictions: a float range that contains 0 with
+/// this margin of its ends' magnitude on each side is taken to mean that the interval range
+/// contains 0 as well (the float formulas' rounding is some 10^-13 of that magnitude).
+const PREDICT_MARGIN: f64 = 1e-6;
 
 /// The CCs' determinants expanded once around `c0` (for one orientation, or for a family of
 /// orientations: interval coefficients enclosing every member), with their tension limits.
@@ -81,6 +120,8 @@ pub(super) struct FormSet {
     pub(super) forms: Vec<Vec<TaylorForm>>,
     /// Per CC: its cables' tension limits, `None` when they are the paper's (`0`, `+inf`).
     pub(super) limits: Vec<Option<CcLimits>>,
+    /// The forms' floating-point twins (coefficient midpoints), to predict open signs.
+    pub(super) floats: Vec<Vec<FloatTaylor>>,
 }
 
 impl FormSet {
@@ -92,7 +133,7 @@ impl FormSet {
         ccs: &[Vec<usize>],
     ) -> FormSet {
         let limits_of = robot.tension_limits();
-        let mut forms = Vec::with_capacity(ccs.len());
+        let mut forms: Vec<Vec<TaylorForm>> = Vec::with_capacity(ccs.len());
         let mut limits = Vec::with_capacity(ccs.len());
         for cc in ccs {
             let p = cc_polynomials_matrix(robot, rot, c0, cc);
@@ -113,7 +154,16 @@ impl FormSet {
                     }),
             );
         }
-        FormSet { c0, forms, limits }
+        let floats = forms
+            .iter()
+            .map(|f| f.iter().map(FloatTaylor::new).collect())
+            .collect();
+        FormSet {
+            c0,
+            forms,
+            limits,
+            floats,
+        }
     }
 
     /// The cell in this set's coordinates: a box containing it, in offsets from `c0`.
@@ -130,6 +180,7 @@ impl FormSet {
             m,
             r,
             mo: Monomials::new(m, r),
+            fmo: FloatMonomials::new(m, r),
         }
     }
 
@@ -158,6 +209,34 @@ impl FormSet {
             Some(true) => signs,
             None => None,
         }
+    }
+
+    /// The verdict of [`FormSet::verdict`] given the signs already proven on an ancestor of
+    /// the cell (`signs`, updated with those proven on this cell): only the forms whose sign
+    /// is open are evaluated, first in floating point (a float range surely containing 0
+    /// means an interval range containing 0: no interval evaluation), and the evaluation
+    /// stops at the first pair of opposite signs (outside). With tension limits every
+    /// range is needed: the full [`FormSet::verdict`].
+    pub(super) fn verdict_with(&self, j: usize, l: &Local, signs: &mut Signs) -> Option<bool> {
+        if self.limits[j].is_some() {
+            return self.verdict(j, l);
+        }
+        for k in 0..7 {
+            if signs.known(k) {
+                continue;
+            }
+            let guess = self.floats[j][k].expand_with(&l.fmo).range();
+            if guess.surely_contains_zero(PREDICT_MARGIN) {
+                continue;
+            }
+            if let Some(s) = sign(self.forms[j][k].expand_with(&l.mo).range()) {
+                signs.set(k, s);
+                if signs.verdict() == Some(false) {
+                    return Some(false);
+                }
+            }
+        }
+        signs.verdict()
     }
 
     /// Certified lower bound (capped at `rmax`) of the index of CC `j` over the cell, for a

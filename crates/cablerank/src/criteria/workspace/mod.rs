@@ -53,6 +53,7 @@ use super::tilt::{cayley_matrix, half_tan};
 use crate::error::{Error, Result};
 use crate::interval::{iv, pt, sign, IVec3, Interval};
 use crate::robot::Robot;
+use crate::solve::poly::{FloatMonomials, FloatTaylor};
 use crate::solve::{
     halves, pave, threshold, Monomials, MonotoneOptions, Proven, TaylorForm, Visit,
 };
@@ -66,7 +67,7 @@ use std::ops::Range;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 mod cell;
-use cell::{Admissible, FormSet, Local, Tilt};
+use cell::{Admissible, FormSet, Local, Signs, Tilt};
 
 /// Default resolution: boundary cells are at most this wide, m.
 pub const DEFAULT_RESOLUTION: f64 = 0.01;
@@ -456,13 +457,19 @@ const UNKNOWN: u8 = 255;
 
 fn pave_block(p: &Prepared, block: Cell, nccs: usize, stop: &Stop) -> Leaves {
     let mut out = Leaves::default();
-    // Per cell: the statuses decided so far (UNKNOWN: open) and the index bounds computed
-    // so far (NaN: not yet; a bound over a cell holds on each of its sub-cells).
-    type Item = (Cell, Vec<u8>, Vec<f64>);
-    let root: Item = (block, vec![UNKNOWN; nccs], vec![f64::NAN; nccs]);
+    // Per cell: the statuses decided so far (UNKNOWN: open), the index bounds computed
+    // so far (NaN: not yet; a bound over a cell holds on each of its sub-cells) and the
+    // signs of the open CCs' determinants proven so far (they hold on the sub-cells too).
+    type Item = (Cell, Vec<u8>, Vec<f64>, Vec<Signs>);
+    let root: Item = (
+        block,
+        vec![UNKNOWN; nccs],
+        vec![f64::NAN; nccs],
+        vec![Signs::default(); nccs],
+    );
     pave(
         root,
-        |(cell, mut st, mut idx), _| -> Visit<Item, Infallible> {
+        |(cell, mut st, mut idx, mut signs), _| -> Visit<Item, Infallible> {
             if stop.stopped() {
                 emit(p, &mut out, cell, &st, &mut idx, CellStatus::NotComputed);
                 return Visit::Done;
@@ -490,7 +497,7 @@ fn pave_block(p: &Prepared, block: Cell, nccs: usize, stop: &Stop) -> Leaves {
                     *s = CellStatus::Outside as u8;
                     continue;
                 }
-                let nominal = p.nominal.verdict(j, &local);
+                let nominal = p.nominal.verdict_with(j, &local, &mut signs[j]);
                 let verdict = match (&p.tilt, &tilted) {
                     (None, _) => nominal.filter(|&v| !v || adm == Admissible::All),
                     (Some(_), _) if nominal == Some(false) => nominal,
@@ -525,7 +532,10 @@ fn pave_block(p: &Prepared, block: Cell, nccs: usize, stop: &Stop) -> Leaves {
             if (open && width > p.resolution) || (inside && width > p.max_cell) {
                 let (a, b) = bisect(&cell, p.dims);
                 // Depth first, the lower half first in the output.
-                Visit::Split((a, st.clone(), idx.clone()), (b, st, idx))
+                Visit::Split(
+                    (a, st.clone(), idx.clone(), signs.clone()),
+                    (b, st, idx, signs),
+                )
             } else {
                 emit(p, &mut out, cell, &st, &mut idx, CellStatus::Boundary);
                 Visit::Done
