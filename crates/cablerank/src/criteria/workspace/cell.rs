@@ -89,6 +89,17 @@ impl Signs {
         self.0 & (0x101 << k) != 0
     }
 
+    /// The sign of form `k` proven so far, if any.
+    pub(super) fn of(self, k: usize) -> Option<i8> {
+        if self.0 & (1 << k) != 0 {
+            Some(1)
+        } else if self.0 & (0x100 << k) != 0 {
+            Some(-1)
+        } else {
+            None
+        }
+    }
+
     fn set(&mut self, k: usize, s: i8) {
         self.0 |= if s > 0 { 1 << k } else { 0x100 << k };
     }
@@ -194,9 +205,14 @@ impl FormSet {
     }
 
     /// Verdict of CC `j` on the cell: the signs of the determinants ([`cell_verdict`]), and
-    /// the tension limits when the CC has any.
-    pub(super) fn verdict(&self, j: usize, l: &Local) -> Option<bool> {
+    /// the tension limits when the CC has any. The signs proven are added to `known`.
+    fn verdict(&self, j: usize, l: &Local, known: &mut Signs) -> Option<bool> {
         let ranges = self.ranges(j, &l.mo);
+        for (k, r) in ranges.iter().enumerate() {
+            if let Some(s) = sign(*r) {
+                known.set(k, s);
+            }
+        }
         let signs = cell_verdict(ranges[6], &ranges[..6]);
         let Some(lim) = &self.limits[j] else {
             return signs;
@@ -219,7 +235,7 @@ impl FormSet {
     /// range is needed: the full [`FormSet::verdict`].
     pub(super) fn verdict_with(&self, j: usize, l: &Local, signs: &mut Signs) -> Option<bool> {
         if self.limits[j].is_some() {
-            return self.verdict(j, l);
+            return self.verdict(j, l, signs);
         }
         for k in 0..7 {
             if signs.known(k) {
@@ -237,6 +253,73 @@ impl FormSet {
             }
         }
         signs.verdict()
+    }
+
+    /// A floating-point guess (guidance only) of the index of CC `j` at the cell's centre:
+    /// the smallest first-order distance `|p| / |grad p|` to a zero of one of its forms, and
+    /// that form.
+    pub(super) fn index_guess(&self, j: usize, l: &Local) -> (f64, usize) {
+        let mut best = (f64::INFINITY, 6);
+        for (k, f) in self.floats[j].iter().enumerate() {
+            let (v, g) = centre_value_grad(&f.expand_with(&l.fmo));
+            let d = v.abs() / norm(g);
+            if d < best.0 {
+                best = (d, k);
+            }
+        }
+        best
+    }
+
+    /// Whether form `k` of CC `j`, of the proven sign `sigma` on the cell `c` (`l` in this
+    /// set's coordinates), is proven to vanish within distance `bound` of a point of the
+    /// cell: a point `x` found in floating point along the first-order direction to the zero,
+    /// where the interval value of the form has the opposite sign, with `|x - c_mid| < bound`
+    /// in intervals (`c_mid` a point of the cell). Then the index of the CC is below `bound`
+    /// at `c_mid` (the segment holds a zero), so is every certified lower bound of its
+    /// minimum over the cell.
+    pub(super) fn zero_within(
+        &self,
+        j: usize,
+        k: usize,
+        l: &Local,
+        c: &Cell,
+        sigma: i8,
+        bound: f64,
+    ) -> bool {
+        let f = &self.floats[j][k];
+        let (v, g) = centre_value_grad(&f.expand_with(&l.fmo));
+        let gn = norm(g);
+        if !(gn > 0.0) || v.is_nan() {
+            return false;
+        }
+        // Towards decreasing |p|, past the first-order zero.
+        let u: [f64; 3] = std::array::from_fn(|i| -v.signum() * g[i] / gn);
+        let t1 = v.abs() / gn;
+        let cmid: [f64; 3] = std::array::from_fn(|i| 0.5 * (c.lo[i] + c.hi[i]));
+        let zero = [0.0; 3];
+        for factor in [1.02, 1.2, 1.6, 2.5] {
+            let t = t1 * factor + 1e-9;
+            if t >= bound {
+                return false;
+            }
+            let x: [f64; 3] = std::array::from_fn(|i| l.m[i] + t * u[i]);
+            let (fv, _) = centre_value_grad(&f.expand_with(&FloatMonomials::new(x, zero)));
+            if fv * f64::from(sigma) >= 0.0 {
+                continue;
+            }
+            // The proof: the sign at x, and the distance from a point of the cell.
+            let at = self.forms[j][k]
+                .expand_with(&Monomials::new(x, zero))
+                .range();
+            if sign(at) != Some(-sigma) {
+                return false;
+            }
+            let d2 = (0..3)
+                .map(|i| (pt(self.c0[i]) + pt(x[i]) - pt(cmid[i])).sqr())
+                .fold(pt(0.0), |a, b| a + b);
+            return d2.sqrt().sup() < bound;
+        }
+        false
     }
 
     /// Certified lower bound (capped at `rmax`) of the index of CC `j` over the cell, for a
@@ -393,5 +476,74 @@ impl Tilt {
             _ => Proven::Unknown,
         })
         .lo
+    }
+}
+
+/// The value and gradient at the centre of a float expansion (the midpoints of the twins).
+fn centre_value_grad(ex: &FloatExpansion) -> (f64, [f64; 3]) {
+    let mid = |x: Fi| 0.5 * (x.lo + x.hi);
+    let g = ex.grad_at_centre();
+    (mid(ex.value_at_centre()), [mid(g[0]), mid(g[1]), mid(g[2])])
+}
+
+fn norm(g: [f64; 3]) -> f64 {
+    (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt()
+}
+
+impl Prepared<'_> {
+    /// The index bounds of the CCs inside on the cell that have none yet (computed once, on
+    /// the first cell no wider than `max_cell` where the CC is inside; the sub-cells keep
+    /// them). The leaves report only the best CC (the largest bound, the first at a tie), so
+    /// a CC whose bound is proven below another inside CC's bound needs no bound: at the
+    /// nominal orientation the CCs are taken by decreasing floating-point guess, and one
+    /// whose guess is below the largest bound `b` so far and that has a zero proven within
+    /// `b` of the cell ([`FormSet::zero_within`]: its index, hence its computed bound, is
+    /// below `b`) gets the trivial bound 0 instead. The other inside CC keeps its bound on
+    /// every sub-cell, so the best CC and its bound are those of computing every bound.
+    pub(super) fn index_bounds(
+        &self,
+        cell: &Cell,
+        local: &Local,
+        st: &[u8],
+        idx: &mut [f64],
+        signs: &[Signs],
+    ) {
+        let inside = |j: usize| st[j] == CellStatus::Inside as u8;
+        let new: Vec<usize> = (0..st.len())
+            .filter(|&j| inside(j) && idx[j].is_nan())
+            .collect();
+        if new.is_empty() {
+            return;
+        }
+        if self.tilt.is_some() {
+            for j in new {
+                idx[j] = self.index_lower_bound(j, cell, Some(local));
+            }
+            return;
+        }
+        let mut top = (0..st.len())
+            .filter(|&j| inside(j) && !idx[j].is_nan())
+            .map(|j| idx[j])
+            .fold(f64::NEG_INFINITY, f64::max);
+        let mut guesses: Vec<(usize, f64, usize)> = new
+            .into_iter()
+            .map(|j| {
+                let (g, k) = self.nominal.index_guess(j, local);
+                (j, g, k)
+            })
+            .collect();
+        guesses.sort_by(|a, b| b.1.total_cmp(&a.1));
+        for (j, guess, k) in guesses {
+            if top > 0.0 && guess < top {
+                if let Some(sigma) = signs[j].of(k) {
+                    if self.nominal.zero_within(j, k, local, cell, sigma, top) {
+                        idx[j] = 0.0;
+                        continue;
+                    }
+                }
+            }
+            idx[j] = self.index_lower_bound(j, cell, Some(local));
+            top = top.max(idx[j]);
+        }
     }
 }

@@ -53,7 +53,7 @@ use super::tilt::{cayley_matrix, half_tan};
 use crate::error::{Error, Result};
 use crate::interval::{iv, pt, sign, IVec3, Interval};
 use crate::robot::Robot;
-use crate::solve::poly::{FloatMonomials, FloatTaylor};
+use crate::solve::poly::{Fi, FloatExpansion, FloatMonomials, FloatTaylor};
 use crate::solve::{
     halves, pave, threshold, Monomials, MonotoneOptions, Proven, TaylorForm, Visit,
 };
@@ -521,11 +521,7 @@ fn pave_block(p: &Prepared, block: Cell, nccs: usize, stop: &Stop) -> Leaves {
             let width = cell.width();
             if width <= p.max_cell {
                 // The index bounds of the CCs inside, once per cell of the index's granularity.
-                for j in 0..nccs {
-                    if st[j] == CellStatus::Inside as u8 && idx[j].is_nan() {
-                        idx[j] = p.index_lower_bound(j, &cell, Some(&local));
-                    }
-                }
+                p.index_bounds(&cell, &local, &st, &mut idx, &signs);
             }
             let open = st.contains(&UNKNOWN);
             let inside = st.contains(&(CellStatus::Inside as u8));
