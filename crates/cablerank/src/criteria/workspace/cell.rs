@@ -273,10 +273,10 @@ impl FormSet {
     /// Whether form `k` of CC `j`, of the proven sign `sigma` on the cell `c` (`l` in this
     /// set's coordinates), is proven to vanish within distance `bound` of a point of the
     /// cell: a point `x` found in floating point along the first-order direction to the zero,
-    /// where the interval value of the form has the opposite sign, with `|x - c_mid| < bound`
-    /// in intervals (`c_mid` a point of the cell). Then the index of the CC is below `bound`
-    /// at `c_mid` (the segment holds a zero), so is every certified lower bound of its
-    /// minimum over the cell.
+    /// where the interval value of the form has the opposite sign, with `|x - y| < bound`
+    /// in intervals (`y` the point of the cell nearest to `x`, rounded into it). Then the
+    /// index of the CC is below `bound` at `y` (the segment holds a zero), so is every
+    /// certified lower bound of its minimum over the cell.
     pub(super) fn zero_within(
         &self,
         j: usize,
@@ -295,14 +295,17 @@ impl FormSet {
         // Towards decreasing |p|, past the first-order zero.
         let u: [f64; 3] = std::array::from_fn(|i| -v.signum() * g[i] / gn);
         let t1 = v.abs() / gn;
-        let cmid: [f64; 3] = std::array::from_fn(|i| 0.5 * (c.lo[i] + c.hi[i]));
         let zero = [0.0; 3];
         for factor in [1.02, 1.2, 1.6, 2.5] {
             let t = t1 * factor + 1e-9;
-            if t >= bound {
+            let x: [f64; 3] = std::array::from_fn(|i| l.m[i] + t * u[i]);
+            // The point of the cell nearest to x (world coordinates, within the cell).
+            let y: [f64; 3] = std::array::from_fn(|i| (self.c0[i] + x[i]).clamp(c.lo[i], c.hi[i]));
+            let dist = |i: usize| pt(self.c0[i]) + pt(x[i]) - pt(y[i]);
+            let d2 = (0..3).map(|i| dist(i).sqr()).fold(pt(0.0), |a, b| a + b);
+            if d2.sqrt().inf() >= bound {
                 return false;
             }
-            let x: [f64; 3] = std::array::from_fn(|i| l.m[i] + t * u[i]);
             let (fv, _) = centre_value_grad(&f.expand_with(&FloatMonomials::new(x, zero)));
             if fv * f64::from(sigma) >= 0.0 {
                 continue;
@@ -314,9 +317,6 @@ impl FormSet {
             if sign(at) != Some(-sigma) {
                 return false;
             }
-            let d2 = (0..3)
-                .map(|i| (pt(self.c0[i]) + pt(x[i]) - pt(cmid[i])).sqr())
-                .fold(pt(0.0), |a, b| a + b);
             return d2.sqrt().sup() < bound;
         }
         false
@@ -496,7 +496,7 @@ impl Prepared<'_> {
     /// them). The leaves report only the best CC (the largest bound, the first at a tie), so
     /// a CC whose bound is proven below another inside CC's bound needs no bound: at the
     /// nominal orientation the CCs are taken by decreasing floating-point guess, and one
-    /// whose guess is below the largest bound `b` so far and that has a zero proven within
+    /// whose guess is below the largest bound `b` so far (plus the cell's half-diagonal) and that has a zero proven within
     /// `b` of the cell ([`FormSet::zero_within`]: its index, hence its computed bound, is
     /// below `b`) gets the trivial bound 0 instead. The other inside CC keeps its bound on
     /// every sub-cell, so the best CC and its bound are those of computing every bound.
@@ -533,8 +533,10 @@ impl Prepared<'_> {
             })
             .collect();
         guesses.sort_by(|a, b| b.1.total_cmp(&a.1));
+        let reach = norm(local.r);
         for (j, guess, k) in guesses {
-            if top > 0.0 && guess < top {
+            // The guess is from the centre; the zero may be nearer to the cell's side.
+            if top > 0.0 && guess < top + reach {
                 if let Some(sigma) = signs[j].of(k) {
                     if self.nominal.zero_within(j, k, local, cell, sigma, top) {
                         idx[j] = 0.0;
