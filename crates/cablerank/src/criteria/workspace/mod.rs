@@ -20,7 +20,10 @@
 //!    determinants proven of opposite signs on the whole cell (then at every point they
 //!    cannot both share the sign of `det M_S`, even where `det M_S` changes sign inside the
 //!    cell), or no admissible point in the cell. Otherwise the cell is bisected along its
-//!    widest side until it is no larger than the resolution.
+//!    widest side until it is no larger than the resolution. A sign proven on a cell holds
+//!    on its sub-cells: they evaluate only the determinants still open (`cell::Signs`),
+//!    each first in floating point (a float range surely containing 0 means an interval
+//!    range containing 0: no interval evaluation), and stop at the first opposite pair.
 //!    With tension limits (SPEC section 1) valid also needs `tau_min,i <= tau_i <= tau_max,i`:
 //!    on a cell where `det M_S` has a proven sign, `tau_i = rho_i det M_S^(i) / det M_S` is
 //!    enclosed from the determinants' ranges and `rho_i = |c + R B_i - a_i|` over the cell.
@@ -28,8 +31,7 @@
 //!    below its minimum (or above its maximum) on the whole cell makes it *outside*.
 //! 4. Per cell, for each CC inside on it, a certified lower bound of the index over the
 //!    cell (SPEC section 3, the minimum over the cell of the distance to the nearest zero
-//!    set): a `delta` (the largest the method proves)
-//!    `delta` such that no determinant vanishes within distance `delta` of the cell
+//!    set): a `delta` (the largest the method proves) such that no determinant vanishes within distance `delta` of the cell
 //!    ([`TaylorForm::zero_free_neighbourhood`]), capped at `R_max`; with tension limits,
 //!    also such that every tension is proven strictly within its limits on the cell grown by
 //!    `delta` (the largest such `delta` by bisection on that proven verdict,
@@ -37,7 +39,10 @@
 //!    the one with the largest such bound. Cells where a CC is inside are split down to
 //!    `max_cell` so that the index has a useful granularity; a bound is computed once on the
 //!    first cell no wider than `max_cell` where its CC is inside and kept by the sub-cells
-//!    (a lower bound of the minimum over a cell holds on each part of it).
+//!    (a lower bound of the minimum over a cell holds on each part of it). Only the best
+//!    CC's bound is reported, so a CC with a zero proven nearer to the cell than another
+//!    inside CC's bound gets the trivial bound 0 instead (`Prepared::index_bounds`): the
+//!    best CC and its bound are those of computing every bound.
 //! 5. Measures: every cell is a float box and the cells partition the region exactly (the
 //!    bisection points are shared by both halves), so the inside area (volume) is enclosed
 //!    by sums of the cells' areas with outward rounding: `inside <= true <= inside +
