@@ -100,13 +100,13 @@ impl Signs {
         }
     }
 
-    fn set(&mut self, k: usize, s: i8) {
+    pub(super) fn set(&mut self, k: usize, s: i8) {
         self.0 |= if s > 0 { 1 << k } else { 0x100 << k };
     }
 
     /// The verdict of [`cell_verdict`] from the signs known: every form positive, or every
     /// form negative, is `Some(true)`; a positive and a negative form `Some(false)`.
-    fn verdict(self) -> Option<bool> {
+    pub(super) fn verdict(self) -> Option<bool> {
         let (pos, neg) = (self.0 & Self::ALL, self.0 >> 8);
         if pos != 0 && neg != 0 {
             Some(false)

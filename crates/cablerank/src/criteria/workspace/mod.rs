@@ -876,6 +876,27 @@ mod tests {
     }
 
     #[test]
+    fn inherited_signs_give_the_cell_verdict() {
+        // Every combination of the seven signs (+, -, open): the verdict of the known signs
+        // is cell_verdict's on ranges of those signs.
+        let ranges = [iv(1.0, 2.0), iv(-2.0, -1.0), iv(-1.0, 1.0)];
+        for code in 0..3usize.pow(7) {
+            let mut signs = Signs::default();
+            let mut r = [pt(0.0); 7];
+            let mut c = code;
+            for (k, rk) in r.iter_mut().enumerate() {
+                *rk = ranges[c % 3];
+                if let Some(s) = sign(*rk) {
+                    signs.set(k, s);
+                }
+                assert_eq!(signs.of(k), sign(*rk));
+                c /= 3;
+            }
+            assert_eq!(signs.verdict(), cell_verdict(r[6], &r[..6]), "{code}");
+        }
+    }
+
+    #[test]
     fn bisection_partitions_exactly() {
         let c = Cell {
             lo: [0.1, -0.3, 2.0],
