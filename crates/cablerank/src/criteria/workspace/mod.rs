@@ -20,7 +20,10 @@
 //!    determinants proven of opposite signs on the whole cell (then at every point they
 //!    cannot both share the sign of `det M_S`, even where `det M_S` changes sign inside the
 //!    cell), or no admissible point in the cell. Otherwise the cell is bisected along its
-//!    widest side until it is no larger than the resolution.
+//!    widest side until it is no larger than the resolution. A sign proven on a cell holds
+//!    on its sub-cells: they evaluate only the determinants still open (`cell::Signs`),
+//!    each first in floating point (a float range surely containing 0 means an interval
+//!    range containing 0: no interval evaluation), and stop at the first opposite pair.
 //!    With tension limits (SPEC section 1) valid also needs `tau_min,i <= tau_i <= tau_max,i`:
 //!    on a cell where `det M_S` has a proven sign, `tau_i = rho_i det M_S^(i) / det M_S` is
 //!    enclosed from the determinants' ranges and `rho_i = |c + R B_i - a_i|` over the cell.
@@ -28,8 +31,7 @@
 //!    below its minimum (or above its maximum) on the whole cell makes it *outside*.
 //! 4. Per cell, for each CC inside on it, a certified lower bound of the index over the
 //!    cell (SPEC section 3, the minimum over the cell of the distance to the nearest zero
-//!    set): a `delta` (the largest the method proves)
-//!    `delta` such that no determinant vanishes within distance `delta` of the cell
+//!    set): a `delta` (the largest the method proves) such that no determinant vanishes within distance `delta` of the cell
 //!    ([`TaylorForm::zero_free_neighbourhood`]), capped at `R_max`; with tension limits,
 //!    also such that every tension is proven strictly within its limits on the cell grown by
 //!    `delta` (the largest such `delta` by bisection on that proven verdict,
@@ -37,7 +39,10 @@
 //!    the one with the largest such bound. Cells where a CC is inside are split down to
 //!    `max_cell` so that the index has a useful granularity; a bound is computed once on the
 //!    first cell no wider than `max_cell` where its CC is inside and kept by the sub-cells
-//!    (a lower bound of the minimum over a cell holds on each part of it).
+//!    (a lower bound of the minimum over a cell holds on each part of it). Only the best
+//!    CC's bound is reported, so a CC with a zero proven nearer to the cell than another
+//!    inside CC's bound gets the trivial bound 0 instead (`Prepared::index_bounds`): the
+//!    best CC and its bound are those of computing every bound.
 //! 5. Measures: every cell is a float box and the cells partition the region exactly (the
 //!    bisection points are shared by both halves), so the inside area (volume) is enclosed
 //!    by sums of the cells' areas with outward rounding: `inside <= true <= inside +
@@ -53,6 +58,7 @@ use super::tilt::{cayley_matrix, half_tan};
 use crate::error::{Error, Result};
 use crate::interval::{iv, pt, sign, IVec3, Interval};
 use crate::robot::Robot;
+use crate::solve::poly::{Fi, FloatExpansion, FloatMonomials, FloatTaylor};
 use crate::solve::{
     halves, pave, threshold, Monomials, MonotoneOptions, Proven, TaylorForm, Visit,
 };
@@ -66,7 +72,7 @@ use std::ops::Range;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 mod cell;
-use cell::{Admissible, FormSet, Local, Tilt};
+use cell::{Admissible, FormSet, Local, Signs, Tilt};
 
 /// Default resolution: boundary cells are at most this wide, m.
 pub const DEFAULT_RESOLUTION: f64 = 0.01;
@@ -456,13 +462,19 @@ const UNKNOWN: u8 = 255;
 
 fn pave_block(p: &Prepared, block: Cell, nccs: usize, stop: &Stop) -> Leaves {
     let mut out = Leaves::default();
-    // Per cell: the statuses decided so far (UNKNOWN: open) and the index bounds computed
-    // so far (NaN: not yet; a bound over a cell holds on each of its sub-cells).
-    type Item = (Cell, Vec<u8>, Vec<f64>);
-    let root: Item = (block, vec![UNKNOWN; nccs], vec![f64::NAN; nccs]);
+    // Per cell: the statuses decided so far (UNKNOWN: open), the index bounds computed
+    // so far (NaN: not yet; a bound over a cell holds on each of its sub-cells) and the
+    // signs of the open CCs' determinants proven so far (they hold on the sub-cells too).
+    type Item = (Cell, Vec<u8>, Vec<f64>, Vec<Signs>);
+    let root: Item = (
+        block,
+        vec![UNKNOWN; nccs],
+        vec![f64::NAN; nccs],
+        vec![Signs::default(); nccs],
+    );
     pave(
         root,
-        |(cell, mut st, mut idx), _| -> Visit<Item, Infallible> {
+        |(cell, mut st, mut idx, mut signs), _| -> Visit<Item, Infallible> {
             if stop.stopped() {
                 emit(p, &mut out, cell, &st, &mut idx, CellStatus::NotComputed);
                 return Visit::Done;
@@ -490,7 +502,7 @@ fn pave_block(p: &Prepared, block: Cell, nccs: usize, stop: &Stop) -> Leaves {
                     *s = CellStatus::Outside as u8;
                     continue;
                 }
-                let nominal = p.nominal.verdict(j, &local);
+                let nominal = p.nominal.verdict_with(j, &local, &mut signs[j]);
                 let verdict = match (&p.tilt, &tilted) {
                     (None, _) => nominal.filter(|&v| !v || adm == Admissible::All),
                     (Some(_), _) if nominal == Some(false) => nominal,
@@ -514,18 +526,17 @@ fn pave_block(p: &Prepared, block: Cell, nccs: usize, stop: &Stop) -> Leaves {
             let width = cell.width();
             if width <= p.max_cell {
                 // The index bounds of the CCs inside, once per cell of the index's granularity.
-                for j in 0..nccs {
-                    if st[j] == CellStatus::Inside as u8 && idx[j].is_nan() {
-                        idx[j] = p.index_lower_bound(j, &cell, Some(&local));
-                    }
-                }
+                p.index_bounds(&cell, &local, &st, &mut idx, &signs);
             }
             let open = st.contains(&UNKNOWN);
             let inside = st.contains(&(CellStatus::Inside as u8));
             if (open && width > p.resolution) || (inside && width > p.max_cell) {
                 let (a, b) = bisect(&cell, p.dims);
                 // Depth first, the lower half first in the output.
-                Visit::Split((a, st.clone(), idx.clone()), (b, st, idx))
+                Visit::Split(
+                    (a, st.clone(), idx.clone(), signs.clone()),
+                    (b, st, idx, signs),
+                )
             } else {
                 emit(p, &mut out, cell, &st, &mut idx, CellStatus::Boundary);
                 Visit::Done
@@ -862,6 +873,27 @@ mod tests {
         // det M_S changes sign, the tensions agree: valid on one side only.
         assert_eq!(cell_verdict(z, &[p, p]), None);
         assert_eq!(cell_verdict(p, &[p, z]), None);
+    }
+
+    #[test]
+    fn inherited_signs_give_the_cell_verdict() {
+        // Every combination of the seven signs (+, -, open): the verdict of the known signs
+        // is cell_verdict's on ranges of those signs.
+        let ranges = [iv(1.0, 2.0), iv(-2.0, -1.0), iv(-1.0, 1.0)];
+        for code in 0..3usize.pow(7) {
+            let mut signs = Signs::default();
+            let mut r = [pt(0.0); 7];
+            let mut c = code;
+            for (k, rk) in r.iter_mut().enumerate() {
+                *rk = ranges[c % 3];
+                if let Some(s) = sign(*rk) {
+                    signs.set(k, s);
+                }
+                assert_eq!(signs.of(k), sign(*rk));
+                c /= 3;
+            }
+            assert_eq!(signs.verdict(), cell_verdict(r[6], &r[..6]), "{code}");
+        }
     }
 
     #[test]
