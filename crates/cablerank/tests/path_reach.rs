@@ -99,7 +99,7 @@ fn check_witnesses_with(
         };
         let at = format!("c({})", w.t);
         check_witness_ends(robot, &c.cables, k.condition, h, &w.ends, &point(w.t), &at);
-        let (a, b) = k.argmin_t.unwrap();
+        let (a, b) = k.argmin.unwrap();
         assert!(a <= w.t && w.t <= b);
         n += 1;
     }

@@ -57,7 +57,7 @@ pub fn cc_path_reach_json(c: &CcPathReach) -> Value {
         "conditions": c.conditions.iter().map(|k| crate::json::reach_condition_json(
             &k.condition,
             &k.distance,
-            ("argmin_t", match k.argmin_t { Some((a, b)) => json!({"lo": a, "hi": b}), None => Value::Null }),
+            ("argmin_t", match k.argmin { Some((a, b)) => json!({"lo": a, "hi": b}), None => Value::Null }),
             witness_json(&k.witness),
             k.certified,
             &k.reason,

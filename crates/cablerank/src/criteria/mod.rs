@@ -27,8 +27,8 @@ pub mod workspace;
 
 pub use crate::statics::{cc_polynomials, CcPolynomials, Condition};
 pub use path_reach::{
-    path_rank, path_reach, Argmin, CcPathReach, PathConditionReach, PathRanking, PathReachOptions,
-    PathWitness,
+    path_rank, path_reach, Argmin, CarrierConditionReach, CcPathReach, PathConditionReach,
+    PathRanking, PathReachOptions, PathWitness,
 };
 pub use path_uncertain::path_uncertain;
 pub use plan::{plan, Plan, PlanOptions, Portion, SlackLength};

@@ -39,7 +39,8 @@
 
 use super::limits_path::{cc_functions, direct_sign, status_with_wants, CcFunction};
 use super::path_reach::{
-    by_decreasing_index, carrier_reach, grid_points, order_certified, Carrier, ParamWitness,
+    by_decreasing_index, carrier_reach, grid_points, order_certified, Carrier,
+    CarrierConditionReach, ParamWitness,
 };
 use super::segments::{check_frame, enclose, enclose_on_box, DirectGeometry, FrameQuery, Probe};
 use super::Enclosure;
@@ -107,20 +108,9 @@ pub struct SurfaceArgmin {
     pub condition_certified: bool,
 }
 
-/// The distance from the surface to one zero set.
-#[derive(Debug, Clone)]
-pub struct SurfaceConditionReach {
-    pub condition: Condition,
-    /// `min_(u,v) dist(c(u, v), Z_k)`, enclosed; `hi = None` when only `>= lo` is proven.
-    pub distance: Enclosure,
-    pub witness: Option<SurfaceWitness>,
-    /// Enclosures `(u, v)` of the parameters where the minimum is reached (when `hi` is known).
-    pub argmin: Option<((f64, f64), (f64, f64))>,
-    /// Width <= tol, or the proven one-sided bound at the cap.
-    pub certified: bool,
-    pub reason: Option<String>,
-    pub boxes: usize,
-}
+/// The distance from the surface to one zero set: `argmin` is the enclosure `(u, v)` of the
+/// parameters where the minimum is reached.
+pub type SurfaceConditionReach = CarrierConditionReach<SurfaceWitness, ((f64, f64), (f64, f64))>;
 
 /// Certificate that a CC is not valid on the whole surface.
 #[derive(Debug, Clone, PartialEq)]
@@ -481,15 +471,7 @@ fn reach_checked(
     let conditions = r
         .conditions
         .into_iter()
-        .map(|c| SurfaceConditionReach {
-            condition: c.condition,
-            distance: c.distance,
-            witness: c.witness.map(witness),
-            argmin: c.argmin.map(|a| (a[0], a[1])),
-            certified: c.certified,
-            reason: c.reason,
-            boxes: c.boxes,
-        })
+        .map(|c| c.convert(witness, |a| (a[0], a[1])))
         .collect();
     CcSurfaceReach {
         cables: cables.to_vec(),

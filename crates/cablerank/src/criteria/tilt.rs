@@ -767,22 +767,36 @@ pub fn tilt_rank(
     opt: &TiltOptions,
 ) -> Result<Vec<TiltReach>> {
     check_theta(theta)?;
-    let all = statics::configurations(robot, pose)?;
-    let mut v = Vec::new();
-    for t in all.iter().filter(|t| t.status == Status::Valid) {
-        v.push(tilt_reach(robot, pose, &t.cables, theta, opt)?);
-    }
-    v.sort_by(|a, b| b.index.lo.total_cmp(&a.index.lo));
-    Ok(v)
+    rank_valid(
+        robot,
+        pose,
+        |cables| tilt_reach(robot, pose, cables, theta, opt),
+        |r| r.index.lo,
+    )
 }
 
 /// The rotation index of every CC valid at the pose, by decreasing lower bound.
 pub fn rotation_rank(robot: &Robot, pose: &Pose, opt: &TiltOptions) -> Result<Vec<RotationIndex>> {
+    rank_valid(
+        robot,
+        pose,
+        |cables| rotation_index(robot, pose, cables, None, opt),
+        |r| r.index.lo,
+    )
+}
+
+/// `index` of every CC valid at the pose, by decreasing `lo`.
+fn rank_valid<T>(
+    robot: &Robot,
+    pose: &Pose,
+    mut index: impl FnMut(&[usize]) -> Result<T>,
+    lo: impl Fn(&T) -> f64,
+) -> Result<Vec<T>> {
     let all = statics::configurations(robot, pose)?;
     let mut v = Vec::new();
     for t in all.iter().filter(|t| t.status == Status::Valid) {
-        v.push(rotation_index(robot, pose, &t.cables, None, opt)?);
+        v.push(index(&t.cables)?);
     }
-    v.sort_by(|a, b| b.index.lo.total_cmp(&a.index.lo));
+    v.sort_by(|a, b| lo(b).total_cmp(&lo(a)));
     Ok(v)
 }

@@ -57,6 +57,7 @@ mod witness;
 pub(super) use guidance::grid_points;
 pub(super) use problem::{Carrier, ParamWitness};
 pub(super) use search::carrier_reach;
+pub use search::CarrierConditionReach;
 
 use super::segments::{segments, SegmentOptions, Segments, ValidInterval};
 use super::Enclosure;
@@ -113,22 +114,9 @@ pub struct Argmin {
     pub condition_certified: bool,
 }
 
-/// The distance from the path to one zero set.
-#[derive(Debug, Clone)]
-pub struct PathConditionReach {
-    pub condition: Condition,
-    /// `min_t dist(c(t), Z_k)`, enclosed; `hi = None` when only `>= lo` is proven (no zero
-    /// below the search cap).
-    pub distance: Enclosure,
-    pub witness: Option<PathWitness>,
-    /// Enclosure `(lo, hi)` of the parameters where the minimum is reached (when `hi` is
-    /// known).
-    pub argmin_t: Option<(f64, f64)>,
-    /// Width <= tol, or the proven one-sided bound at the cap.
-    pub certified: bool,
-    pub reason: Option<String>,
-    pub boxes: usize,
-}
+/// The distance from the path to one zero set: `argmin` is the enclosure `(lo, hi)` of the
+/// parameters where the minimum is reached.
+pub type PathConditionReach = CarrierConditionReach<PathWitness, (f64, f64)>;
 
 /// Criterion 1 along the path for one CC.
 #[derive(Debug, Clone)]
@@ -255,15 +243,7 @@ fn reach_known(
     let conditions = r
         .conditions
         .into_iter()
-        .map(|c| PathConditionReach {
-            condition: c.condition,
-            distance: c.distance,
-            witness: c.witness.map(witness),
-            argmin_t: c.argmin.map(|a| a[0]),
-            certified: c.certified,
-            reason: c.reason,
-            boxes: c.boxes,
-        })
+        .map(|c| c.convert(witness, |a| a[0]))
         .collect();
     let argmin = r.argmin.map(|(a, condition, condition_certified)| Argmin {
         t_lo: a[0].0,

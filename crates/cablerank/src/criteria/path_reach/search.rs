@@ -13,18 +13,46 @@ use crate::robot::Robot;
 use crate::solve::{minimize, MinOptions};
 use crate::statics::{cc_polynomials, Condition, Rotation};
 
-/// The distance from a carrier to one zero set.
+/// The distance from a carrier (a path or a surface) to one zero set: `W` is the witness of
+/// the carrier, `A` the enclosure of its parameters ([`super::PathConditionReach`],
+/// [`crate::criteria::SurfaceConditionReach`]).
 #[derive(Debug, Clone)]
-pub(in crate::criteria) struct ParamConditionReach<const N: usize> {
+pub struct CarrierConditionReach<W, A> {
     pub condition: Condition,
+    /// `min dist(carrier point, Z_k)`, enclosed; `hi = None` when only `>= lo` is proven (no
+    /// zero below the search cap).
     pub distance: Enclosure,
-    pub witness: Option<ParamWitness<N>>,
+    pub witness: Option<W>,
     /// Enclosure of the parameters where the minimum is reached (when `hi` is known).
-    pub argmin: Option<[(f64, f64); N]>,
+    pub argmin: Option<A>,
+    /// Width <= tol, or the proven one-sided bound at the cap.
     pub certified: bool,
     pub reason: Option<String>,
     pub boxes: usize,
 }
+
+impl<W, A> CarrierConditionReach<W, A> {
+    /// The same result with its witness and argmin converted.
+    pub(in crate::criteria) fn convert<V, B>(
+        self,
+        witness: impl FnOnce(W) -> V,
+        argmin: impl FnOnce(A) -> B,
+    ) -> CarrierConditionReach<V, B> {
+        CarrierConditionReach {
+            condition: self.condition,
+            distance: self.distance,
+            witness: self.witness.map(witness),
+            argmin: self.argmin.map(argmin),
+            certified: self.certified,
+            reason: self.reason,
+            boxes: self.boxes,
+        }
+    }
+}
+
+/// The distance from a carrier to one zero set, in the carrier's parameters.
+pub(in crate::criteria) type ParamConditionReach<const N: usize> =
+    CarrierConditionReach<ParamWitness<N>, [(f64, f64); N]>;
 
 /// Criterion 1 over a carrier for one CC (every determinant of it already proven of constant
 /// sign on the carrier).

@@ -60,26 +60,13 @@ fn ranges() {
         (0.0, 2.0 * std::f64::consts::PI)
     );
     assert_eq!(parse_range(" -1e-3 : 0.5 ", "--t").unwrap(), (-1e-3, 0.5));
-    assert!(parse_range("1:0", "--t")
-        .unwrap_err()
-        .to_string()
-        .contains("is empty"));
-    assert!(parse_range("1:1", "--t")
-        .unwrap_err()
-        .to_string()
-        .contains("is empty"));
-    assert!(parse_range("0:t", "--t")
-        .unwrap_err()
-        .to_string()
+    let range_err = |text: &str| parse_range(text, "--t").unwrap_err().to_string();
+    assert!(range_err("1:0").contains("is empty"));
+    assert!(range_err("1:1").contains("is empty"));
+    assert!(range_err("0:t")
         .starts_with("--t: column 3: unknown name 't' (no variable is allowed here"));
-    assert!(parse_range("0", "--t")
-        .unwrap_err()
-        .to_string()
-        .contains("expected a range a:b"));
-    assert!(parse_range("0:log(0)", "--t")
-        .unwrap_err()
-        .to_string()
-        .contains("undefined"));
+    assert!(range_err("0").contains("expected a range a:b"));
+    assert!(range_err("0:log(0)").contains("undefined"));
     assert!(parse_range("0:1:2", "--t").is_err());
 }
 
