@@ -386,14 +386,14 @@ fn prepare(robot: &Robot, surface: &Surface, rotation: &Rotation) -> Result<[f64
 }
 
 fn check_rmax(robot: &Robot, opt: &SurfaceReachOptions) -> Result<f64> {
-    super::reach::check_search(opt.tol, opt.max_radius, opt.max_boxes)?;
+    let rmax = super::reach::search_radius(robot, opt.tol, opt.max_radius, opt.max_boxes)?;
     if opt.validity_boxes == 0 {
         return Err(crate::error::Error::argument(
             "max_boxes",
             "expected a positive number of boxes for the validity check, found 0",
         ));
     }
-    Ok(opt.max_radius.unwrap_or_else(|| robot.default_max_radius()))
+    Ok(rmax)
 }
 
 #[allow(clippy::too_many_arguments)]

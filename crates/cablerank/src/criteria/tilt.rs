@@ -36,7 +36,7 @@ use crate::statics::{
 };
 
 use super::reach::{
-    condition_distances_capped, condition_fields, Enclosure, ReachOptions, Witness,
+    check_rmax, condition_distances_capped, condition_fields, Enclosure, ReachOptions, Witness,
 };
 
 options! {
@@ -177,8 +177,7 @@ pub fn tilt_reach(
         max_boxes: opt.max_boxes,
         index_only: true,
     };
-    inner.check()?;
-    let rmax = opt.max_radius.unwrap_or_else(|| robot.default_max_radius());
+    let rmax = check_rmax(robot, &inner)?;
     let t = statics::tensions(robot, pose, cables)?;
     let cables = t.cables.clone();
     let mut out = TiltReach {

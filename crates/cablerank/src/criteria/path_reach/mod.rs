@@ -82,12 +82,6 @@ options! {
     }
 }
 
-impl PathReachOptions {
-    fn check(&self) -> Result<()> {
-        super::reach::check_search(self.tol, self.max_radius, self.max_boxes)
-    }
-}
-
 /// Certificate of an upper bound of a distance from the path: the determinant has proven
 /// opposite signs at the two ends of the segment (world coordinates, m), so it vanishes on
 /// it, and both ends (hence every point of the segment) are proven within `hi` of the path
@@ -266,8 +260,7 @@ fn reach_known(
 }
 
 fn check_rmax(robot: &Robot, opt: &PathReachOptions) -> Result<f64> {
-    opt.check()?;
-    Ok(opt.max_radius.unwrap_or_else(|| robot.default_max_radius()))
+    super::reach::search_radius(robot, opt.tol, opt.max_radius, opt.max_boxes)
 }
 
 /// Criterion 1 along `path` for the CC `cables` (numbered from 1), at constant orientation

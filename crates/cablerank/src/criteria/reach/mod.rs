@@ -197,8 +197,19 @@ pub struct Ranking {
 }
 
 pub(crate) fn check_rmax(robot: &Robot, opt: &ReachOptions) -> Result<f64> {
-    opt.check()?;
-    Ok(opt.max_radius.unwrap_or_else(|| robot.default_max_radius()))
+    search_radius(robot, opt.tol, opt.max_radius, opt.max_boxes)
+}
+
+/// The checks of [`check_search`], then the search radius: `max_radius`, or the SPEC default
+/// (the diagonal of the anchors' box).
+pub(crate) fn search_radius(
+    robot: &Robot,
+    tol: f64,
+    max_radius: Option<f64>,
+    max_boxes: usize,
+) -> Result<f64> {
+    check_search(tol, max_radius, max_boxes)?;
+    Ok(max_radius.unwrap_or_else(|| robot.default_max_radius()))
 }
 
 /// The field of one condition of criterion 1: a determinant (a tension reaching 0, the
