@@ -87,7 +87,7 @@ impl CarrierReach for CcPathReach {
     carrier_reach_fields!();
     fn conditions_json(&self) -> Vec<Value> {
         let at = |k: &cablerank::criteria::PathConditionReach| {
-            json!(k.argmin_t.map(|(a, b)| json!({"lo": a, "hi": b})))
+            json!(k.argmin.map(|(a, b)| json!({"lo": a, "hi": b})))
         };
         self.conditions
             .iter()

@@ -27,7 +27,8 @@ pub mod workspace;
 
 pub use crate::statics::{cc_polynomials, CcPolynomials, Condition};
 pub use path_reach::{
-    index_series, path_rank, path_reach, Argmin, CcPathReach, IndexSeries, PathConditionReach,
+    index_series, path_rank, path_reach, Argmin, CarrierConditionReach, CcPathReach, IndexSeries,
+    PathConditionReach,
     PathRanking, PathReachOptions, PathWitness,
 };
 pub use path_uncertain::path_uncertain;

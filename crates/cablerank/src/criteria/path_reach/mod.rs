@@ -59,6 +59,7 @@ mod witness;
 pub(super) use guidance::grid_points;
 pub(super) use problem::{Carrier, ParamWitness};
 pub(super) use search::carrier_reach;
+pub use search::CarrierConditionReach;
 
 pub use samples::{index_series, IndexSeries, INDEX_SAMPLES, INDEX_SAMPLE_TOL};
 
@@ -82,12 +83,6 @@ options! {
         pub max_boxes: usize = 400_000,
         /// Options of the validity intervals.
         pub segments: SegmentOptions = SegmentOptions::default(),
-    }
-}
-
-impl PathReachOptions {
-    fn check(&self) -> Result<()> {
-        super::reach::check_search(self.tol, self.max_radius, self.max_boxes)
     }
 }
 
@@ -117,22 +112,9 @@ pub struct Argmin {
     pub condition_certified: bool,
 }
 
-/// The distance from the path to one zero set.
-#[derive(Debug, Clone)]
-pub struct PathConditionReach {
-    pub condition: Condition,
-    /// `min_t dist(c(t), Z_k)`, enclosed; `hi = None` when only `>= lo` is proven (no zero
-    /// below the search cap).
-    pub distance: Enclosure,
-    pub witness: Option<PathWitness>,
-    /// Enclosure `(lo, hi)` of the parameters where the minimum is reached (when `hi` is
-    /// known).
-    pub argmin_t: Option<(f64, f64)>,
-    /// Width <= tol, or the proven one-sided bound at the cap.
-    pub certified: bool,
-    pub reason: Option<String>,
-    pub boxes: usize,
-}
+/// The distance from the path to one zero set: `argmin` is the enclosure `(lo, hi)` of the
+/// parameters where the minimum is reached.
+pub type PathConditionReach = CarrierConditionReach<PathWitness, (f64, f64)>;
 
 /// Criterion 1 along the path for one CC.
 #[derive(Debug, Clone)]
@@ -259,15 +241,7 @@ fn reach_known(
     let conditions = r
         .conditions
         .into_iter()
-        .map(|c| PathConditionReach {
-            condition: c.condition,
-            distance: c.distance,
-            witness: c.witness.map(witness),
-            argmin_t: c.argmin.map(|a| a[0]),
-            certified: c.certified,
-            reason: c.reason,
-            boxes: c.boxes,
-        })
+        .map(|c| c.convert(witness, |a| a[0]))
         .collect();
     let argmin = r.argmin.map(|(a, condition, condition_certified)| Argmin {
         t_lo: a[0].0,
@@ -290,8 +264,7 @@ fn reach_known(
 }
 
 fn check_rmax(robot: &Robot, opt: &PathReachOptions) -> Result<f64> {
-    opt.check()?;
-    Ok(opt.max_radius.unwrap_or_else(|| robot.default_max_radius()))
+    super::reach::search_radius(robot, opt.tol, opt.max_radius, opt.max_boxes)
 }
 
 /// Criterion 1 along `path` for the CC `cables` (numbered from 1), at constant orientation
