@@ -28,8 +28,7 @@ pub mod workspace;
 pub use crate::statics::{cc_polynomials, CcPolynomials, Condition};
 pub use path_reach::{
     index_series, path_rank, path_reach, Argmin, CarrierConditionReach, CcPathReach, IndexSeries,
-    PathConditionReach,
-    PathRanking, PathReachOptions, PathWitness,
+    PathConditionReach, PathRanking, PathReachOptions, PathWitness,
 };
 pub use path_uncertain::path_uncertain;
 pub use plan::{plan, Plan, PlanOptions, Portion, SlackLength};
