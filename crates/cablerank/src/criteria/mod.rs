@@ -1,12 +1,12 @@
 //! The paper's ranking indices, each as free functions over `(&Robot, query)`:
-//! [`reach`] is criterion 1 (how far the platform can move and keep its CC), [`subcc`]
-//! criterion 2 (no nearby configuration with fewer cables), [`uncertain`] criterion 3; [`map`]
+//! [`reach()`] is criterion 1 (how far the platform can move and keep its CC), [`subcc()`]
+//! criterion 2 (no nearby configuration with fewer cables), [`uncertain()`] criterion 3; [`map()`]
 //! is criterion 1 over a grid of positions (the robustness map). Along a path or over a
-//! surface: the certified validity intervals of every CC ([`segments`]), criterion 1
-//! ([`path_reach`], [`surface_reach`]), the CC schedule ([`plan`]) and criterion 3
-//! ([`path_uncertain`]). [`fk`] is the forward kinematics of the whole robot (SPEC section 8):
+//! surface: the certified validity intervals of every CC ([`segments()`]), criterion 1
+//! ([`path_reach()`], [`surface_reach()`]), the CC schedule ([`plan()`]) and criterion 3
+//! ([`path_uncertain()`]). [`fk()`] is the forward kinematics of the whole robot (SPEC section 8):
 //! every equilibrium for given cable lengths, with its taut cables and its stability.
-//! [`workspace`] paves a region into cells certified inside / outside /
+//! [`workspace()`] paves a region into cells certified inside / outside /
 //! boundary for each CC (the certified workspace, SPEC section 9).
 //! [`tilt`] is criterion 1 when the platform tilts (SPEC section 7).
 //! May depend on: `interval`, `solve`, `robot`, `statics`, `path`.

@@ -1,6 +1,6 @@
 //! Criterion 3 along a path (the paper left it unimplemented): the CC is robust at every
 //! point of the path, with the path parameter `t` as one more uncertain variable (see
-//! [`crate::criteria::uncertain`]; the branch and bound bisects `t` like the other
+//! [`crate::criteria::uncertain()`]; the branch and bound bisects `t` like the other
 //! parameters, and the nominal lengths are those of the nominal model at `c(t)`).
 
 use super::segments::{segments, SegmentOptions};

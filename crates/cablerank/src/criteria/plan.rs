@@ -8,7 +8,7 @@
 //! pose index met along the way. The best value is `min_t max_S index(S, c(t))` (follow
 //! the CC of largest index); the plan looks for it on a grid:
 //! 1. floating-point guidance made of certified pieces: the pose index of every CC valid
-//!    somewhere on the path ([`crate::criteria::reach`], index only, tol 1e-6 m) at `n + 1`
+//!    somewhere on the path ([`crate::criteria::reach()`], index only, tol 1e-6 m) at `n + 1`
 //!    equally spaced parameters `t_j`; a CC may hold the grid step `[t_(j-1), t_j]` only when
 //!    the step lies strictly inside one of its certified validity intervals, and its value
 //!    on the step is the smaller of its two grid indices;

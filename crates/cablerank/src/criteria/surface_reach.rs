@@ -27,7 +27,7 @@
 //!    where `W_S` is singular. Boxes too small to split with an undecided determinant (a
 //!    tangential zero), or a budget run out, leave the CC undecided.
 //! 3. For a CC valid on the whole surface, the path branch and bound in two parameters
-//!    ([`super::path_reach`], shared): boxes `(U, V, D)`, minimising `|d - e(u, v)|` subject to
+//!    ([`super::path_reach()`], shared): boxes `(U, V, D)`, minimising `|d - e(u, v)|` subject to
 //!    `p_k(d) = 0`, lower bound `|mig(D - e(U, V))|`, exclusion by the tube, the Taylor form
 //!    of `p_k`, the Fritz-John condition `(d - e) x grad p_k(d) = 0`, and the stationarity
 //!    `(d - e) . c_u = 0` on boxes with `U` inside `(u0, u1)` (likewise `v`; a minimiser at an

@@ -3,7 +3,7 @@
 //! built-in shape, with rigorous enclosures of `c(T)` and `c'(T)` over parameter intervals
 //! `T`.
 //! Surfaces (SPEC section 3, "On a surface"): a [`Surface`] `c(u, v)` over a parameter box
-//! (expression or shape, [`surface`]). This module holds the carriers only; the criteria
+//! (expression or shape, `surface`). This module holds the carriers only; the criteria
 //! along them (validity intervals, criterion 1, the plan, criterion 3) are in `criteria`.
 //!
 //! Parameters: for an expression, `t` is whatever the expression says; for circles and arcs

@@ -1,5 +1,5 @@
-//! Import of robots described for other tools: CASPR model XML ([`super::caspr`]) and
-//! WireX/WireCenter `.wcrfx` ([`super::wirex`]). May depend on: `error`, the rest of `robot`,
+//! Import of robots described for other tools: CASPR model XML (`caspr`) and
+//! WireX/WireCenter `.wcrfx` (`wirex`). May depend on: `error`, the rest of `robot`,
 //! roxmltree.
 //!
 //! What is read is the geometry a suspended CDPR needs: per cable the anchor `A_i` (world

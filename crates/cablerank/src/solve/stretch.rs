@@ -8,7 +8,7 @@
 //!   left, merged, holds every point where the property was not proven.
 //!
 //! Both only combine the proofs of their callback: the conclusion is as certified as they
-//! are. The second is a [`pave`](super::paver::pave). May depend on: `solve::paver`.
+//! are. The second is a [`pave`](super::paver::pave()). May depend on: `solve::paver`.
 
 use super::paver::{pave, Visit};
 use std::convert::Infallible;

@@ -8,8 +8,8 @@
 //!
 //! Method. Validity on the whole path comes from [`segments`]: one interval `[t0, t1]`,
 //! i.e. every determinant of the CC has a constant proven sign along the path. For each
-//! condition `k` (the polynomial `p_k` of [`cc_polynomials`] in `d = c - c0`), a best-first
-//! branch and bound ([`minimize`]) over boxes `(T, D)` in `(t, d)` minimises `|d - e(t)|`,
+//! condition `k` (the polynomial `p_k` of [`cc_polynomials`](crate::statics::cc_polynomials) in `d = c - c0`), a best-first
+//! branch and bound ([`minimize`](crate::solve::bnb::minimize)) over boxes `(T, D)` in `(t, d)` minimises `|d - e(t)|`,
 //! `e(t) = c(t) - c0`, subject to `p_k(d) = 0`:
 //! - lower bound: the smallest norm of the interval vector `D - e(T)`;
 //! - a box is discarded when `D` lies outside the tube of radius `ub` around `e(T)`, when the
@@ -35,7 +35,7 @@
 //! no Fritz-John point, or none with objective below the incumbent).
 //!
 //! With tension limits (SPEC section 1) the conditions are those of the pose case
-//! ([`super::reach`]): a minimum other than 0 and a maximum are the zero sets of
+//! ([`super::reach()`]): a minimum other than 0 and a maximum are the zero sets of
 //! `rho_i det M_S^(i) - limit det M_S` (a [`crate::solve::NormWeighted`] field instead of a
 //! polynomial; its floating-point guesses along rays are sampled, not interpolated), searched
 //! by the same branch and bound; validity on the whole path comes from [`segments`] with the

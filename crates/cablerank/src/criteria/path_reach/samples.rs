@@ -20,7 +20,7 @@ pub const INDEX_SAMPLE_TOL: f64 = 1e-6;
 pub struct IndexSeries {
     pub cables: Vec<usize>,
     /// `(t, pose index)` at the sampled points where the CC is proven valid (the midpoint of
-    /// the index enclosure of [`reach`], or its lower bound when only that is proven), m.
+    /// the index enclosure of [`reach()`], or its lower bound when only that is proven), m.
     pub samples: Vec<(f64, f64)>,
     /// Certified path index: lower bound and upper bound (if any), metres (`NaN` when the
     /// CC has none).
@@ -30,7 +30,7 @@ pub struct IndexSeries {
 }
 
 /// The index along the path of every CC of `ccs` valid on the whole path: the pose index
-/// (criterion 1 by [`reach`], index only, tolerance [`INDEX_SAMPLE_TOL`], search radius
+/// (criterion 1 by [`reach()`], index only, tolerance [`INDEX_SAMPLE_TOL`], search radius
 /// `max_radius`) at `samples + 1` equally spaced parameters (at least 2), with the CC's
 /// certified path index and the midpoint of its argmin enclosure.
 pub fn index_series(

@@ -6,7 +6,7 @@
 //!
 //! Method.
 //! 1. Each CC's determinants `det M_S` and `det M_S^(i)` are expanded once, exactly, around
-//!    the centre of the region ([`cc_polynomials`]; SPEC section 1: at constant orientation
+//!    the centre of the region ([`cc_polynomials`](crate::statics::cc_polynomials); SPEC section 1: at constant orientation
 //!    they are polynomials of the position). One expansion serves every cell: on a cell,
 //!    the Taylor form at the cell's centre ([`TaylorForm`]) encloses each determinant.
 //! 2. A position is *admissible* when the core accepts it as a pose: within the frame (the
