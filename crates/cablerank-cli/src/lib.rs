@@ -332,7 +332,7 @@ pub(crate) fn check_output(flag: &str, file: &str) -> Result<(), String> {
     output_writable(flag, file).map_err(|e| e.to_string())
 }
 
-/// [`check_output`] with the core's typed error (`option` the flag or keyword named), for the
+/// `check_output` with the core's typed error (`option` the flag or keyword named), for the
 /// front ends that map errors by kind (Python).
 pub fn output_writable(option: &str, file: &str) -> Result<(), Error> {
     let path = std::path::Path::new(file);

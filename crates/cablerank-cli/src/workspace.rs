@@ -1,5 +1,5 @@
 //! `cablerank workspace`: the certified workspace of each CC over a rectangle at height z
-//! or a box ([`cablerank::criteria::workspace`]). This file parses the options, shows a
+//! or a box ([`cablerank::criteria::workspace()`]). This file parses the options, shows a
 //! progress bar on a terminal, turns Ctrl-C into the core's cancel flag, and writes the
 //! answer: a summary (or `--json`), the cells (`--data` .npz, .csv or .geojson) and a
 //! picture (`--out` .png). Layout only: every number comes from the core.

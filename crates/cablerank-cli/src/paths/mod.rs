@@ -2,7 +2,7 @@
 //! configuration), `cablerank rank --path` (criterion 1 along the path) and `cablerank plan`
 //! (the CC schedule). The path comes from `--path` (three expressions in `t`) with `--t`, or
 //! from a built-in shape (`--circle`, `--segment`, `--polyline`, `--spline`). Every number is
-//! computed by the core ([`cablerank::criteria::segments`], `path_reach`, `plan`); these files
+//! computed by the core ([`cablerank::criteria::segments()`], `path_reach`, `plan`); these files
 //! parse the options and lay out the answer (a table, or `--json`).
 //!
 //! This file: the path options shared by the three commands and the path they build;
