@@ -151,9 +151,7 @@ impl PyConditionDistance {
     get max_coefficient_above_3: f64;
 
     /// This condition as in `cablerank rank --json`.
-    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
-        json_to_py(py, &cablerank_cli::json::condition_reach_json(&self.0))
-    }
+    to_dict = |s| cablerank_cli::json::condition_reach_json(&s.0);
 
     fn __repr__(&self) -> String {
         let what = match self.0.condition {
@@ -231,19 +229,15 @@ impl PyRankedConfiguration {
     get reason: Option<String> = clone;
 
     /// This configuration as in `cablerank rank --json`.
-    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
-        json_to_py(py, &cablerank_cli::json::cc_reach_json(&self.0))
-    }
+    to_dict = |s| cablerank_cli::json::cc_reach_json(&s.0);
 
-    fn __repr__(&self) -> String {
-        format!(
-            "RankedConfiguration(cables={:?}, status='{}', index={}, certified={})",
-            self.0.cables,
-            self.0.status.as_str(),
-            PyEnclosure(self.0.index).__repr__(),
-            py_bool(self.0.certified)
-        )
-    }
+    __repr__ = |s| format!(
+        "RankedConfiguration(cables={:?}, status='{}', index={}, certified={})",
+        s.0.cables,
+        s.0.status.as_str(),
+        PyEnclosure(s.0.index).__repr__(),
+        py_bool(s.0.certified)
+    );
 }
 }
 
@@ -291,38 +285,22 @@ impl PyRanking {
     }
 
     /// The document printed by `cablerank rank --json`, as `json.loads` gives it.
-    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
-        json_to_py(
-            py,
-            &cablerank_cli::json::ranking_json(&self.robot, &self.ranking),
-        )
-    }
+    to_dict = |s| cablerank_cli::json::ranking_json(&s.robot, &s.ranking);
 
     fn __len__(&self) -> usize {
         self.ranking.configurations.len()
     }
 
-    fn __repr__(&self) -> String {
-        format!(
-            "Ranking(pose={}, configurations={}, order_certified={})",
-            self.ranking.pose,
-            self.ranking.configurations.len(),
-            py_bool(self.ranking.order_certified)
-        )
-    }
+    __repr__ = |s| format!(
+        "Ranking(pose={}, configurations={}, order_certified={})",
+        s.ranking.pose,
+        s.ranking.configurations.len(),
+        py_bool(s.ranking.order_certified)
+    );
 }
 }
 
 shared_with_module_function! {
-    /// Criterion 1 for `robot` at `pose` (x, y, z in m; `rpy` in degrees): every valid
-    /// configuration ranked by decreasing index, then the undecided ones. `tol` is the width
-    /// asked of every distance enclosure (m), `max_radius` the search radius (m; None for the
-    /// diagonal of the anchors' bounding box), `max_boxes` the box budget per condition.
-    #[pyfunction(name = "rank")]
-    #[allow(clippy::too_many_arguments)]
-    #[pyo3(signature = (robot, pose, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false))]
-    pyfunction py_rank;
-    #[allow(clippy::too_many_arguments)]
     pub(crate) fn rank(
         py: Python<'_>,
         robot: &PyRobot,
@@ -341,6 +319,14 @@ shared_with_module_function! {
             .into_py_result()?;
         Ok(PyRanking { robot: r, ranking })
     }
+
+    signature (pose, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false);
+    /// Criterion 1 for `robot` at `pose` (x, y, z in m; `rpy` in degrees): every valid
+    /// configuration ranked by decreasing index, then the undecided ones. `tol` is the width
+    /// asked of every distance enclosure (m), `max_radius` the search radius (m; None for the
+    /// diagonal of the anchors' bounding box), `max_boxes` the box budget per condition.
+    #[pyfunction(name = "rank")]
+    pyfunction py_rank;
 }
 
 /// `rank(..., tilt=THETA)` / `rotation_index=True` at a pose: the dictionary of
@@ -393,13 +379,6 @@ pub(crate) fn tilt(
 }
 
 shared_with_module_function! {
-    /// Criterion 1 for one configuration `cables` (6 cables numbered from 1) of `robot` at
-    /// `pose`; options as for `rank`.
-    #[pyfunction(name = "reach")]
-    #[pyo3(signature = (robot, pose, cables, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false))]
-    #[allow(clippy::too_many_arguments)]
-    pyfunction py_reach;
-    #[allow(clippy::too_many_arguments)]
     pub(crate) fn reach(
         py: Python<'_>,
         robot: &PyRobot,
@@ -419,6 +398,14 @@ shared_with_module_function! {
             .into_py_result()
             .map(PyRankedConfiguration)
     }
+
+    signature (pose, cables, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false);
+    /// Criterion 1 for one configuration (6 cables numbered from 1).
+    method reach_method in criteria;
+    /// Criterion 1 for one configuration `cables` (6 cables numbered from 1) of `robot` at
+    /// `pose`; options as for `rank`.
+    #[pyfunction(name = "reach")]
+    pyfunction py_reach;
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

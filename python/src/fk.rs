@@ -13,20 +13,7 @@ use pyo3::prelude::*;
 use std::time::Duration;
 
 shared_with_module_function! {
-    /// Every equilibrium of `robot` for the cable lengths `lengths` (m, one per cable), or for
-    /// the lengths at `from_pose` (x, y, z in m, `rpy` in degrees) with the CC `cc` at its
-    /// lengths and the other cables `slack` m longer. Returns the dictionary of
-    /// `cablerank fk --json`: `complete`, `equilibria` (taut cables, position, rpy_deg,
-    /// tensions, stability, each an enclosure), `undecided`. `region` restricts the positions
-    /// (three (lo, hi) pairs), `max_rotation` (rad) the orientations around `rpy`;
-    /// `time_limit` (s, default 60) and `max_boxes` are the budgets. `geometric=True` solves the
-    /// Gough-Stewart forward kinematics of a 6-cable robot over `region` instead.
-    #[pyfunction(name = "fk")]
-    #[allow(clippy::too_many_arguments)]
-    #[pyo3(signature = (robot, lengths = None, from_pose = None, cc = None, slack = 0.05, rpy = None, region = None, max_rotation = None, max_boxes = 2_000_000, time_limit = Some(60.0), geometric = false))]
-    pyfunction py_fk;
     /// The forward kinematics (see `cablerank.fk`).
-    #[allow(clippy::too_many_arguments)]
     pub(crate) fn fk(
         py: Python<'_>,
         robot: &PyRobot,
@@ -140,6 +127,22 @@ shared_with_module_function! {
             .into_py_result()?;
         json_to_py(py, &cablerank_cli::fk::fk_json(&r, &res))
     }
+
+    signature (lengths = None, from_pose = None, cc = None, slack = 0.05, rpy = None, region = None, max_rotation = None, max_boxes = 2_000_000, time_limit = Some(60.0), geometric = false);
+    /// Every equilibrium of `robot` for the cable lengths `lengths` (m, one per cable), or for
+    /// the lengths at `from_pose` (x, y, z in m, `rpy` in degrees) with the CC `cc` at its
+    /// lengths and the other cables `slack` m longer. Returns the dictionary of
+    /// `cablerank fk --json`: `complete`, `equilibria` (taut cables, position, rpy_deg,
+    /// tensions, stability, each an enclosure), `undecided`. `region` restricts the positions
+    /// (three (lo, hi) pairs), `max_rotation` (rad) the orientations around `rpy`;
+    /// `time_limit` (s, default 60) and `max_boxes` are the budgets. `geometric=True` solves the
+    /// Gough-Stewart forward kinematics of a 6-cable robot over `region` instead.
+    #[pyfunction(name = "fk")]
+    pyfunction py_fk;
+    /// Forward kinematics: every equilibrium for the cable lengths (or the lengths at
+    /// `from_pose` with `cc` taut and the others `slack` m longer), as the dictionary of
+    /// `cablerank fk --json`. Same as `cablerank.fk(robot, ...)`.
+    method fk_method in fk;
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

@@ -10,36 +10,77 @@
 //! Conventions (as in the core): lengths in m, forces in N, angles of `rpy` in degrees,
 //! cables numbered from 1. Core computations run with the GIL released.
 
-/// A function shared by a `Robot` method and the module-level function of the same name:
-/// defines the shared function (which the method calls) and the `#[pyfunction]` that
-/// forwards to it, from one parameter list (its names are the Python keywords). The
-/// attributes before `pyfunction NAME;` are the module function's (its docstring, name and
-/// signature), those after it the shared function's.
+/// A function shared by the module-level function and the `Robot` method of the same name,
+/// written once: the shared function itself (its doc comment and attributes first; its
+/// parameters after `py` and `robot` are the Python keywords), then `signature (...);` (the
+/// method's; the module function's adds `robot` in front), then any of: `pyfunction NAME;`
+/// after the module function's docstring and `#[pyfunction(name = ...)]`, which defines that
+/// `#[pyfunction]`; `method MACRO in MODULE;` (or `... names [(CLI, PYTHON), ...];`, the
+/// argument names of `errors::with_names` for the call) after the method's docstring, which
+/// defines `MACRO`: `use crate::MODULE::MACRO;` in the [`py_methods!`] block of `PyRobot` is
+/// then the method.
 macro_rules! shared_with_module_function {
     (
-        $(#[$py_attr:meta])*
-        pyfunction $py_name:ident;
         $(#[$attr:meta])*
         $vis:vis fn $name:ident(
             $py:ident: Python<'_>,
             $robot:ident: &PyRobot,
             $($arg:ident: $ty:ty),* $(,)?
         ) -> $ret:ty $body:block
+        signature ($($sig:tt)*);
+        $($rest:tt)*
     ) => {
         $(#[$attr])*
+        #[allow(clippy::too_many_arguments)]
         $vis fn $name($py: Python<'_>, $robot: &PyRobot, $($arg: $ty),*) -> $ret $body
 
+        shared_with_module_function!(@ ($) [$name $py $robot [$($arg: $ty),*] $ret] [$($sig)*] $($rest)*);
+    };
+    (
+        @ ($d:tt) [$name:ident $py:ident $robot:ident [$($arg:ident: $ty:ty),*] $ret:ty] [$($sig:tt)*]
+        $(#[$py_attr:meta])* pyfunction $py_name:ident; $($rest:tt)*
+    ) => {
         $(#[$py_attr])*
+        #[pyo3(signature = ($robot, $($sig)*))]
+        #[allow(clippy::too_many_arguments)]
         fn $py_name($py: Python<'_>, $robot: &PyRobot, $($arg: $ty),*) -> $ret {
             $name($py, $robot, $($arg),*)
         }
+
+        shared_with_module_function!(@ ($d) [$name $py $robot [$($arg: $ty),*] $ret] [$($sig)*] $($rest)*);
     };
+    (
+        @ ($d:tt) [$name:ident $py:ident $robot:ident [$($arg:ident: $ty:ty),*] $ret:ty] [$($sig:tt)*]
+        $(#[$m_attr:meta])* method $mac:ident in $module:ident $(names [$($names:tt)*])?; $($rest:tt)*
+    ) => {
+        macro_rules! $mac {
+            (@ $d ty:ident [$d($d done:tt)*] $d($d rest:tt)*) => {
+                py_methods!(@ $d ty [$d($d done)*
+                    $(#[$m_attr])*
+                    #[pyo3(signature = ($($sig)*))]
+                    #[allow(clippy::too_many_arguments)]
+                    fn $name(&self, $py: Python<'_>, $($arg: $ty),*) -> $ret {
+                        let names = &[$($($names)*)?];
+                        crate::errors::with_names(names, || crate::$module::$name($py, self, $($arg),*))
+                    }
+                ] $d($d rest)*);
+            };
+        }
+        pub(crate) use $mac;
+
+        shared_with_module_function!(@ ($d) [$name $py $robot [$($arg: $ty),*] $ret] [$($sig)*] $($rest)*);
+    };
+    (@ $d:tt $f:tt $sig:tt) => {};
 }
 
 /// A `#[pymethods]` block in which a getter is one line: `get NAME: TYPE;` returns the field
 /// `NAME` of the core's value `self.0` (a `Copy` field), `get NAME: TYPE = clone;` a clone of
 /// it, and `get NAME: TYPE = |s| EXPR;` the value of `EXPR` with `s` bound to `self`; its doc
-/// comment before it. Every other item is written as in `#[pymethods]`.
+/// comment before it. Likewise `to_dict = |s| EXPR;` is the method `to_dict` returning the
+/// JSON value `EXPR` as a Python object ([`json_to_py`]), `__repr__ = |s| EXPR;` the
+/// `__repr__` returning the string `EXPR`, and `use crate::MODULE::MACRO;` a method defined
+/// beside its module function (see [`shared_with_module_function!`]). Every other item is
+/// written as in `#[pymethods]`.
 macro_rules! py_methods {
     (impl $ty:ident { $($items:tt)* }) => {
         py_methods!(@ $ty [] $($items)*);
@@ -52,6 +93,15 @@ macro_rules! py_methods {
     };
     (@ $ty:ident [$($done:tt)*] $(#[$m:meta])* get $name:ident: $t:ty; $($rest:tt)*) => {
         py_methods!(@ $ty [$($done)* $(#[$m])* #[getter] fn $name(&self) -> $t { self.0.$name }] $($rest)*);
+    };
+    (@ $ty:ident [$($done:tt)*] $(#[$m:meta])* to_dict = |$s:ident| $e:expr; $($rest:tt)*) => {
+        py_methods!(@ $ty [$($done)* $(#[$m])* fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> { let $s = self; crate::json_to_py(py, &$e) }] $($rest)*);
+    };
+    (@ $ty:ident [$($done:tt)*] __repr__ = |$s:ident| $e:expr; $($rest:tt)*) => {
+        py_methods!(@ $ty [$($done)* fn __repr__(&self) -> String { let $s = self; $e }] $($rest)*);
+    };
+    (@ $ty:ident [$($done:tt)*] use crate::$module:ident::$mac:ident; $($rest:tt)*) => {
+        crate::$module::$mac!(@ $ty [$($done)*] $($rest)*);
     };
     (@ $ty:ident [$($done:tt)*] $(#[$m:meta])* fn $name:ident $(<$($g:lifetime),*>)? ($($args:tt)*) $(-> $ret:ty)? $body:block $($rest:tt)*) => {
         py_methods!(@ $ty [$($done)* $(#[$m])* fn $name $(<$($g),*>)? ($($args)*) $(-> $ret)? $body] $($rest)*);

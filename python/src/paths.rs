@@ -144,17 +144,13 @@ impl PyConfigurationSegments {
     get valid_somewhere: bool = |s| s.0.valid_somewhere();
 
     /// This configuration as in `cablerank segments --json`.
-    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
-        json_to_py(py, &cablerank_cli::paths::cc_segments_json(&self.0))
-    }
+    to_dict = |s| cablerank_cli::paths::cc_segments_json(&s.0);
 
-    fn __repr__(&self) -> String {
-        format!(
-            "ConfigurationSegments(cables={:?}, intervals={})",
-            self.0.cables,
-            self.0.intervals.len()
-        )
-    }
+    __repr__ = |s| format!(
+        "ConfigurationSegments(cables={:?}, intervals={})",
+        s.0.cables,
+        s.0.intervals.len()
+    );
 }
 }
 
@@ -189,17 +185,7 @@ impl PyPathSegments {
     get path: PyPath = |s| PyPath(s.path.clone());
 
     /// The document printed by `cablerank segments --json`.
-    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
-        json_to_py(
-            py,
-            &cablerank_cli::paths::segments_json(
-                &self.robot,
-                &self.path,
-                &self.rotation,
-                &self.segments,
-            ),
-        )
-    }
+    to_dict = |s| cablerank_cli::paths::segments_json(&s.robot, &s.path, &s.rotation, &s.segments);
 
     /// The pictures of `cablerank segments --plot`, as an SVG document.
     fn to_svg(&self) -> String {
@@ -288,9 +274,7 @@ impl PyPathRankedConfiguration {
     get reason: Option<String> = clone;
 
     /// This configuration as in `cablerank rank --path ... --json`.
-    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
-        json_to_py(py, &cablerank_cli::paths::cc_path_reach_json(&self.0))
-    }
+    to_dict = |s| cablerank_cli::paths::cc_path_reach_json(&s.0);
 
     fn __repr__(&self) -> String {
         match self.0.index {
@@ -581,30 +565,42 @@ pub(crate) fn positive_boxes(n: i64) -> PyResult<usize> {
     positive("max_boxes", "boxes", n)
 }
 
-pub(crate) fn segments(
-    py: Python<'_>,
-    robot: &PyRobot,
-    path: &PyPath,
-    rpy: Option<&Bound<'_, PyAny>>,
-    tol: f64,
-    max_boxes: i64,
-) -> PyResult<PyPathSegments> {
-    let rotation = rotation(rpy)?;
-    let opts = SegmentOptions {
-        tol,
-        max_boxes: positive_boxes(max_boxes)?,
-        ..SegmentOptions::default()
-    };
-    let (r, p) = (robot.inner.clone(), path.0.clone());
-    let segments = py
-        .allow_threads(|| cablerank::criteria::segments(&r, &p, &rotation, &opts))
-        .into_py_result()?;
-    Ok(PyPathSegments {
-        robot: r,
-        path: p,
-        rotation,
-        segments,
-    })
+shared_with_module_function! {
+    /// `Robot.segments`.
+    pub(crate) fn segments(
+        py: Python<'_>,
+        robot: &PyRobot,
+        path: PyRef<'_, PyPath>,
+        rpy: Option<&Bound<'_, PyAny>>,
+        tol: f64,
+        max_boxes: i64,
+        tension_min: Option<f64>,
+        tension_max: Option<f64>,
+    ) -> PyResult<PyPathSegments> {
+        let robot = &robot.limited(tension_min, tension_max)?;
+        let rotation = rotation(rpy)?;
+        let opts = SegmentOptions {
+            tol,
+            max_boxes: positive_boxes(max_boxes)?,
+            ..SegmentOptions::default()
+        };
+        let (r, p) = (robot.inner.clone(), path.0.clone());
+        let segments = py
+            .allow_threads(|| cablerank::criteria::segments(&r, &p, &rotation, &opts))
+            .into_py_result()?;
+        Ok(PyPathSegments {
+            robot: r,
+            path: p,
+            rotation,
+            segments,
+        })
+    }
+
+    signature (path, rpy = None, tol = 1e-10, max_boxes = 2_000_000, tension_min = None, tension_max = None);
+    /// The validity intervals of every 6-cable configuration along `path` (a `Path`), at
+    /// constant orientation `rpy` (degrees); `tol` is the width of each end enclosure in
+    /// units of t.
+    method segments_method in paths;
 }
 
 /// Criterion 1 for the configuration `cables` only (`one`, a ranking of one) or for every
@@ -658,61 +654,65 @@ impl PyPlan {
     }
 
     /// The document printed by `cablerank plan --json`.
-    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
-        json_to_py(
-            py,
-            &cablerank_cli::paths::plan_json(&self.robot, &self.path, &self.rotation, &self.plan),
-        )
-    }
+    to_dict = |s| cablerank_cli::paths::plan_json(&s.robot, &s.path, &s.rotation, &s.plan);
 
     fn __len__(&self) -> usize {
         self.plan.portions.len()
     }
 
-    fn __repr__(&self) -> String {
-        format!(
-            "Plan(path={:?}, portions={}, index={})",
-            self.path.description(),
-            self.plan.portions.len(),
-            crate::criteria::enclosure_repr(&self.plan.index)
-        )
-    }
+    __repr__ = |s| format!(
+        "Plan(path={:?}, portions={}, index={})",
+        s.path.description(),
+        s.plan.portions.len(),
+        crate::criteria::enclosure_repr(&s.plan.index)
+    );
 }
 }
 
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn plan(
-    py: Python<'_>,
-    robot: &PyRobot,
-    path: &PyPath,
-    rpy: Option<&Bound<'_, PyAny>>,
-    slack_margin: f64,
-    grid: i64,
-    tol: f64,
-) -> PyResult<PyPlan> {
-    let rotation = rotation(rpy)?;
-    let grid = usize::try_from(grid).map_err(|_| {
-        bad(
-            "grid",
-            format!("expected a positive number of grid steps, found {grid}"),
-        )
-    })?;
-    let mut opt = PlanOptions {
-        slack_margin,
-        grid,
-        ..PlanOptions::default()
-    };
-    opt.reach.tol = tol;
-    let (r, p) = (robot.inner.clone(), path.0.clone());
-    let plan = py
-        .allow_threads(|| cablerank::criteria::plan(&r, &p, &rotation, &opt))
-        .into_py_result()?;
-    Ok(PyPlan {
-        robot: r,
-        path: p,
-        rotation,
-        plan,
-    })
+shared_with_module_function! {
+    /// `Robot.plan`.
+    pub(crate) fn plan(
+        py: Python<'_>,
+        robot: &PyRobot,
+        path: PyRef<'_, PyPath>,
+        rpy: Option<&Bound<'_, PyAny>>,
+        slack_margin: f64,
+        grid: i64,
+        tol: f64,
+        tension_min: Option<f64>,
+        tension_max: Option<f64>,
+    ) -> PyResult<PyPlan> {
+        let robot = &robot.limited(tension_min, tension_max)?;
+        let rotation = rotation(rpy)?;
+        let grid = usize::try_from(grid).map_err(|_| {
+            bad(
+                "grid",
+                format!("expected a positive number of grid steps, found {grid}"),
+            )
+        })?;
+        let mut opt = PlanOptions {
+            slack_margin,
+            grid,
+            ..PlanOptions::default()
+        };
+        opt.reach.tol = tol;
+        let (r, p) = (robot.inner.clone(), path.0.clone());
+        let plan = py
+            .allow_threads(|| cablerank::criteria::plan(&r, &p, &rotation, &opt))
+            .into_py_result()?;
+        Ok(PyPlan {
+            robot: r,
+            path: p,
+            rotation,
+            plan,
+        })
+    }
+
+    signature (path, rpy = None, slack_margin = 0.05, grid = 64, tol = 1e-9, tension_min = None, tension_max = None);
+    /// A CC schedule along `path`: portions each with one configuration valid on all of
+    /// it, chosen to maximise the smallest index along the way, and the lengths to command
+    /// for the other cables (their certified largest length + `slack_margin`, m).
+    method plan_method in paths;
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

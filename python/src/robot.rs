@@ -8,6 +8,7 @@ use crate::criteria::{self, PyRankedConfiguration};
 use crate::errors::{to_py_err, ToPyResult};
 use crate::paths::{self, PyPath, PyPathSegments, PyPlan};
 use crate::statics::{self, PyConfiguration};
+use crate::subcc::PySubccReport;
 use crate::{array1, array_rows, rows3, vec3};
 use cablerank::{Error, Robot, Source};
 use numpy::{PyArray1, PyArray2};
@@ -232,17 +233,7 @@ impl PyRobot {
         statics::configurations(py, &me, pose, rpy)
     }
 
-    /// Certified tensions of one configuration (6 cables numbered from 1).
-    #[pyo3(signature = (pose, cables, rpy = None))]
-    fn tensions(
-        &self,
-        py: Python<'_>,
-        pose: &Bound<'_, PyAny>,
-        cables: Vec<i64>,
-        rpy: Option<&Bound<'_, PyAny>>,
-    ) -> PyResult<PyConfiguration> {
-        statics::tensions(py, self, pose, cables, rpy)
-    }
+    use crate::statics::tensions_method;
 
     /// Criterion 1 at the pose: the valid configurations ranked by decreasing index, then
     /// the undecided ones. Same as `cablerank.rank(robot, ...)`. With `path` (a `Path`)
@@ -339,171 +330,17 @@ impl PyRobot {
         }
     }
 
-    /// A CC schedule along `path`: portions each with one configuration valid on all of
-    /// it, chosen to maximise the smallest index along the way, and the lengths to command
-    /// for the other cables (their certified largest length + `slack_margin`, m).
-    #[allow(clippy::too_many_arguments)]
-    #[pyo3(signature = (path, rpy = None, slack_margin = 0.05, grid = 64, tol = 1e-9, tension_min = None, tension_max = None))]
-    fn plan(
-        &self,
-        py: Python<'_>,
-        path: PyRef<'_, PyPath>,
-        rpy: Option<&Bound<'_, PyAny>>,
-        slack_margin: f64,
-        grid: i64,
-        tol: f64,
-        tension_min: Option<f64>,
-        tension_max: Option<f64>,
-    ) -> PyResult<PyPlan> {
-        let me = self.limited(tension_min, tension_max)?;
-        paths::plan(py, &me, &path, rpy, slack_margin, grid, tol)
-    }
+    use crate::paths::plan_method;
 
-    /// The validity intervals of every 6-cable configuration along `path` (a `Path`), at
-    /// constant orientation `rpy` (degrees); `tol` is the width of each end enclosure in
-    /// units of t.
-    #[allow(clippy::too_many_arguments)]
-    #[pyo3(signature = (path, rpy = None, tol = 1e-10, max_boxes = 2_000_000, tension_min = None, tension_max = None))]
-    fn segments(
-        &self,
-        py: Python<'_>,
-        path: PyRef<'_, PyPath>,
-        rpy: Option<&Bound<'_, PyAny>>,
-        tol: f64,
-        max_boxes: i64,
-        tension_min: Option<f64>,
-        tension_max: Option<f64>,
-    ) -> PyResult<PyPathSegments> {
-        let me = self.limited(tension_min, tension_max)?;
-        paths::segments(py, &me, &path, rpy, tol, max_boxes)
-    }
+    use crate::paths::segments_method;
 
-    /// Criterion 1 for one configuration (6 cables numbered from 1).
-    #[pyo3(signature = (pose, cables, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false))]
-    #[allow(clippy::too_many_arguments)]
-    fn reach(
-        &self,
-        py: Python<'_>,
-        pose: &Bound<'_, PyAny>,
-        cables: Vec<i64>,
-        tol: f64,
-        max_radius: Option<f64>,
-        rpy: Option<&Bound<'_, PyAny>>,
-        max_boxes: i64,
-        index_only: bool,
-    ) -> PyResult<PyRankedConfiguration> {
-        criteria::reach(
-            py, self, pose, cables, tol, max_radius, rpy, max_boxes, index_only,
-        )
-    }
+    use crate::criteria::reach_method;
 
-    /// Forward kinematics: every equilibrium for the cable lengths (or the lengths at
-    /// `from_pose` with `cc` taut and the others `slack` m longer), as the dictionary of
-    /// `cablerank fk --json`. Same as `cablerank.fk(robot, ...)`.
-    #[allow(clippy::too_many_arguments)]
-    #[pyo3(signature = (lengths = None, from_pose = None, cc = None, slack = 0.05, rpy = None, region = None, max_rotation = None, max_boxes = 2_000_000, time_limit = Some(60.0), geometric = false))]
-    fn fk(
-        &self,
-        py: Python<'_>,
-        lengths: Option<Vec<f64>>,
-        from_pose: Option<&Bound<'_, PyAny>>,
-        cc: Option<Vec<i64>>,
-        slack: f64,
-        rpy: Option<&Bound<'_, PyAny>>,
-        region: Option<Vec<(f64, f64)>>,
-        max_rotation: Option<f64>,
-        max_boxes: i64,
-        time_limit: Option<f64>,
-        geometric: bool,
-    ) -> PyResult<PyObject> {
-        crate::fk::fk(
-            py,
-            self,
-            lengths,
-            from_pose,
-            cc,
-            slack,
-            rpy,
-            region,
-            max_rotation,
-            max_boxes,
-            time_limit,
-            geometric,
-        )
-    }
+    use crate::fk::fk_method;
 
-    /// Criterion 2 at the pose (sub-configurations within `radius` m and `max_rotation`
-    /// rad). Same as `cablerank.subcc(robot, ...)`.
-    #[allow(clippy::too_many_arguments)]
-    #[pyo3(signature = (pose, cc = None, radius = 0.03, max_rotation = 0.1, rpy = None, max_boxes = 200_000, safe_radius = false, safe_radius_cap = 0.1))]
-    fn subcc(
-        &self,
-        py: Python<'_>,
-        pose: &Bound<'_, PyAny>,
-        cc: Option<Vec<i64>>,
-        radius: f64,
-        max_rotation: f64,
-        rpy: Option<&Bound<'_, PyAny>>,
-        max_boxes: i64,
-        safe_radius: bool,
-        safe_radius_cap: f64,
-    ) -> PyResult<crate::subcc::PySubccReport> {
-        crate::errors::with_names(&[("--cc", "cc"), ("cc", "cc")], || {
-            crate::subcc::subcc(
-                py,
-                self,
-                pose,
-                cc,
-                radius,
-                max_rotation,
-                rpy,
-                max_boxes,
-                safe_radius,
-                safe_radius_cap,
-            )
-        })
-    }
+    use crate::subcc::subcc_method;
 
-    /// Criterion 3 at `pose` (or along `path`): robustness of the CC `cc` to errors of the
-    /// anchors (`dA`), attachments (`dB`) and lengths (`drho`), in metres. Same as
-    /// `cablerank.uncertain(robot, ...)`; returns the `cablerank uncertain --json` document.
-    #[allow(clippy::too_many_arguments, non_snake_case)]
-    #[pyo3(signature = (pose = None, cc = None, dA = 0.005, dB = 0.001, drho = 0.005, ball = 0.05, ball_rotation = None, slack_margin = 0.01, max_scale = false, max_boxes = None, rpy = None, path = None))]
-    fn uncertain(
-        &self,
-        py: Python<'_>,
-        pose: Option<&Bound<'_, PyAny>>,
-        cc: Option<Vec<i64>>,
-        dA: f64,
-        dB: f64,
-        drho: f64,
-        ball: f64,
-        ball_rotation: Option<f64>,
-        slack_margin: f64,
-        max_scale: bool,
-        max_boxes: Option<i64>,
-        rpy: Option<&Bound<'_, PyAny>>,
-        path: Option<PyRef<'_, crate::paths::PyPath>>,
-    ) -> PyResult<PyObject> {
-        crate::errors::with_names(&[("--cc", "cc"), ("cc", "cc")], || {
-            crate::uncertain::uncertain(
-                py,
-                self,
-                pose,
-                cc,
-                dA,
-                dB,
-                drho,
-                ball,
-                ball_rotation,
-                slack_margin,
-                max_scale,
-                max_boxes,
-                rpy,
-                path,
-            )
-        })
-    }
+    use crate::uncertain::uncertain_method;
 
     /// World coordinates `b_i = c + R B_i` (m) of the attachments at `pose` (`rpy` in
     /// degrees), shape (m, 3): floating point, for plots (not certified).

@@ -6,7 +6,7 @@
 
 use crate::errors::{to_py_err, ToPyResult};
 use crate::robot::PyRobot;
-use crate::{array1, json_to_py, vec3};
+use crate::{array1, vec3};
 use cablerank::interval::Interval;
 use cablerank::statics::CcTensions;
 use cablerank::{Error, Pose, Rotation, Source};
@@ -135,26 +135,17 @@ impl PyConfiguration {
     get violation: Option<(usize, &'static str)> = |s| s.0.violation.map(|(c, l)| (c, l.as_str()));
 
     /// The entry of this configuration in `cablerank ccs --json`.
-    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
-        json_to_py(py, &cablerank_cli::json::cc_tensions_json(&self.0))
-    }
+    to_dict = |s| cablerank_cli::json::cc_tensions_json(&s.0);
 
-    fn __repr__(&self) -> String {
-        format!(
-            "Configuration(cables={:?}, status='{}')",
-            self.0.cables,
-            self.0.status.as_str()
-        )
-    }
+    __repr__ = |s| format!(
+        "Configuration(cables={:?}, status='{}')",
+        s.0.cables,
+        s.0.status.as_str()
+    );
 }
 }
 
 shared_with_module_function! {
-    /// Every 6-cable configuration of `robot` at `pose` (x, y, z in m; `rpy` in degrees) with
-    /// its certified status and tensions, in lexicographic order of the cables.
-    #[pyfunction(name = "configurations")]
-    #[pyo3(signature = (robot, pose, rpy = None))]
-    pyfunction py_configurations;
     /// Every 6-cable configuration at the pose, in lexicographic order of the cables.
     pub(crate) fn configurations(
         py: Python<'_>,
@@ -169,14 +160,15 @@ shared_with_module_function! {
             .into_py_result()?;
         Ok(ccs.into_iter().map(PyConfiguration).collect())
     }
+
+    signature (pose, rpy = None);
+    /// Every 6-cable configuration of `robot` at `pose` (x, y, z in m; `rpy` in degrees) with
+    /// its certified status and tensions, in lexicographic order of the cables.
+    #[pyfunction(name = "configurations")]
+    pyfunction py_configurations;
 }
 
 shared_with_module_function! {
-    /// Certified tensions of the configuration `cables` (6 cables numbered from 1) of `robot`
-    /// at `pose` (x, y, z in m; `rpy` in degrees).
-    #[pyfunction(name = "tensions")]
-    #[pyo3(signature = (robot, pose, cables, rpy = None))]
-    pyfunction py_tensions;
     /// Certified tensions of one configuration.
     pub(crate) fn tensions(
         py: Python<'_>,
@@ -192,6 +184,14 @@ shared_with_module_function! {
             .into_py_result()
             .map(PyConfiguration)
     }
+
+    signature (pose, cables, rpy = None);
+    /// Certified tensions of the configuration `cables` (6 cables numbered from 1) of `robot`
+    /// at `pose` (x, y, z in m; `rpy` in degrees).
+    #[pyfunction(name = "tensions")]
+    pyfunction py_tensions;
+    /// Certified tensions of one configuration (6 cables numbered from 1).
+    method tensions_method in statics;
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

@@ -63,20 +63,13 @@ impl PySubccConfiguration {
     get seconds: f64 = |s| s.cc.seconds;
 
     /// This CC as in `cablerank subcc --json`.
-    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
-        json_to_py(
-            py,
-            &cablerank_cli::subcc::cc_subcc_json(&self.cc, self.safe_radius.as_ref()),
-        )
-    }
+    to_dict = |s| cablerank_cli::subcc::cc_subcc_json(&s.cc, s.safe_radius.as_ref());
 
-    fn __repr__(&self) -> String {
-        format!(
-            "SubccConfiguration(cables={:?}, verdict='{}')",
-            self.cc.cables,
-            self.cc.verdict.as_str()
-        )
-    }
+    __repr__ = |s| format!(
+        "SubccConfiguration(cables={:?}, verdict='{}')",
+        s.cc.cables,
+        s.cc.verdict.as_str()
+    );
 }
 }
 
@@ -118,26 +111,16 @@ impl PySubccReport {
         self.configurations.len()
     }
 
-    fn __repr__(&self) -> String {
-        format!(
-            "SubccReport(pose={}, configurations={})",
-            self.pose,
-            self.configurations.len()
-        )
-    }
+    __repr__ = |s| format!(
+        "SubccReport(pose={}, configurations={})",
+        s.pose,
+        s.configurations.len()
+    );
 }
 }
 
 shared_with_module_function! {
-    /// Criterion 2 for `robot` at `pose` (x, y, z in m; `rpy` in degrees): for the CC `cc` (6
-    /// cables numbered from 1; None for every CC valid at the pose), is there a pose within
-    /// `radius` (m) and `max_rotation` (rad) where fewer cables hold the platform?
-    #[pyfunction(name = "subcc")]
-    #[allow(clippy::too_many_arguments)]
-    #[pyo3(signature = (robot, pose, cc = None, radius = 0.03, max_rotation = 0.1, rpy = None, max_boxes = 200_000, safe_radius = false, safe_radius_cap = 0.1))]
-    pyfunction py_subcc;
     /// Shared by `Robot.subcc` and `cablerank.subcc`.
-    #[allow(clippy::too_many_arguments)]
     pub(crate) fn subcc(
         py: Python<'_>,
         robot: &PyRobot,
@@ -201,6 +184,16 @@ shared_with_module_function! {
             configurations,
         })
     }
+
+    signature (pose, cc = None, radius = 0.03, max_rotation = 0.1, rpy = None, max_boxes = 200_000, safe_radius = false, safe_radius_cap = 0.1);
+    /// Criterion 2 for `robot` at `pose` (x, y, z in m; `rpy` in degrees): for the CC `cc` (6
+    /// cables numbered from 1; None for every CC valid at the pose), is there a pose within
+    /// `radius` (m) and `max_rotation` (rad) where fewer cables hold the platform?
+    #[pyfunction(name = "subcc")]
+    pyfunction py_subcc;
+    /// Criterion 2 at the pose (sub-configurations within `radius` m and `max_rotation`
+    /// rad). Same as `cablerank.subcc(robot, ...)`.
+    method subcc_method in subcc names [("--cc", "cc"), ("cc", "cc")];
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

@@ -177,9 +177,7 @@ impl PySurfaceRankedConfiguration {
     get reason: Option<String> = clone;
 
     /// This configuration as in `cablerank rank --surface ... --json`.
-    fn to_dict(&self, py: Python<'_>) -> PyResult<PyObject> {
-        json_to_py(py, &self.doc())
-    }
+    to_dict = |s| s.doc();
 
     fn __repr__(&self) -> String {
         match self.0.index {

@@ -16,19 +16,8 @@ use cablerank::Error;
 use pyo3::prelude::*;
 
 shared_with_module_function! {
-    /// Criterion 3 for `robot`: is the CC `cc` (6 cables numbered from 1) still valid when the
-    /// anchors are known to `dA`, the attachments to `dB` (m, per coordinate) and the cable
-    /// lengths to `drho` (m)? At a `pose` (x, y, z; `rpy` in degrees) or along a `path` (a
-    /// `Path`; `cc` required). Returns the document of `cablerank uncertain --json` as a dict:
-    /// `configurations[k]["verdict"]` is "robust", "not_robust" (with a certified `witness`) or
-    /// "undecided" (with the `reason`). `cc=None` at a pose: every valid CC with its margin.
-    #[pyfunction(name = "uncertain")]
-    #[allow(clippy::too_many_arguments)]
-    #[pyo3(signature = (robot, pose = None, cc = None, dA = 0.005, dB = 0.001, drho = 0.005, ball = 0.05, ball_rotation = None, slack_margin = 0.01, max_scale = false, max_boxes = None, rpy = None, path = None))]
-    #[allow(non_snake_case)]
-    pyfunction py_uncertain;
     /// Shared by `Robot.uncertain` and `cablerank.uncertain`.
-    #[allow(clippy::too_many_arguments, non_snake_case)]
+    #[allow(non_snake_case)]
     pub(crate) fn uncertain(
         py: Python<'_>,
         robot: &PyRobot,
@@ -141,6 +130,22 @@ shared_with_module_function! {
         };
         json_to_py(py, &doc)
     }
+
+    signature (pose = None, cc = None, dA = 0.005, dB = 0.001, drho = 0.005, ball = 0.05, ball_rotation = None, slack_margin = 0.01, max_scale = false, max_boxes = None, rpy = None, path = None);
+    /// Criterion 3 for `robot`: is the CC `cc` (6 cables numbered from 1) still valid when the
+    /// anchors are known to `dA`, the attachments to `dB` (m, per coordinate) and the cable
+    /// lengths to `drho` (m)? At a `pose` (x, y, z; `rpy` in degrees) or along a `path` (a
+    /// `Path`; `cc` required). Returns the document of `cablerank uncertain --json` as a dict:
+    /// `configurations[k]["verdict"]` is "robust", "not_robust" (with a certified `witness`) or
+    /// "undecided" (with the `reason`). `cc=None` at a pose: every valid CC with its margin.
+    #[pyfunction(name = "uncertain")]
+    #[allow(non_snake_case)]
+    pyfunction py_uncertain;
+    /// Criterion 3 at `pose` (or along `path`): robustness of the CC `cc` to errors of the
+    /// anchors (`dA`), attachments (`dB`) and lengths (`drho`), in metres. Same as
+    /// `cablerank.uncertain(robot, ...)`; returns the `cablerank uncertain --json` document.
+    #[allow(non_snake_case)]
+    method uncertain_method in uncertain names [("--cc", "cc"), ("cc", "cc")];
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
