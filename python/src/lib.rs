@@ -225,6 +225,20 @@ pub(crate) fn json_to_py(py: Python<'_>, value: &serde_json::Value) -> PyResult<
         .unbind())
 }
 
+/// One chunk of a run that Python spreads over an executor (`cablerank.map`,
+/// `cablerank.workspace`): `run(robot, cancel)` with the GIL released, never cancelled here
+/// (the executor cancels whole chunks) and with no progress reported.
+pub(crate) fn chunk<T: Send>(
+    py: Python<'_>,
+    robot: &robot::PyRobot,
+    run: impl FnOnce(&cablerank::Robot, &std::sync::atomic::AtomicBool) -> cablerank::Result<T> + Send,
+) -> PyResult<T> {
+    let inner = robot.inner.clone();
+    let never = std::sync::atomic::AtomicBool::new(false);
+    py.allow_threads(|| run(&inner, &never))
+        .map_err(errors::to_py_err)
+}
+
 /// Run the `cablerank` command line with `argv` (`argv[0]` is the program name) and
 /// return its exit code. Behind the package's console script `cablerank` and
 /// `python -m cablerank`; the same code as the Rust binary (`cablerank_cli::run`).

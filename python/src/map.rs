@@ -12,7 +12,6 @@ use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use std::sync::atomic::AtomicBool;
 
 type Axis = (f64, f64, usize);
 
@@ -48,21 +47,9 @@ fn _map_chunk<'py>(
         max_boxes,
         index_only: true,
     };
-    let inner = robot.inner.clone();
-    let never = AtomicBool::new(false);
-    let result = py
-        .allow_threads(|| {
-            map_range(
-                &inner,
-                &grid,
-                &rotation,
-                &opts,
-                start..stop,
-                &|_| {},
-                &never,
-            )
-        })
-        .into_py_result()?;
+    let result = crate::chunk(py, robot, |r, never| {
+        map_range(r, &grid, &rotation, &opts, start..stop, &|_| {}, never)
+    })?;
     let pts = &result.points;
     let d = PyDict::new(py);
     let ints = |f: &dyn Fn(&cablerank::criteria::MapPoint) -> i64| {

@@ -18,7 +18,6 @@ use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use std::sync::atomic::AtomicBool;
 
 type Range2 = (f64, f64);
 
@@ -65,22 +64,10 @@ fn _workspace_chunk<'py>(
         max_radius,
         tilt,
     };
-    let inner = robot.inner.clone();
-    let never = AtomicBool::new(false);
-    let r = py
-        .allow_threads(|| {
-            workspace_range(
-                &inner,
-                &reg,
-                &rot,
-                ccs.as_deref(),
-                &opts,
-                start..stop,
-                &|_| {},
-                &never,
-            )
-        })
-        .into_py_result()?;
+    let r = crate::chunk(py, robot, |r, never| {
+        let ccs = ccs.as_deref();
+        workspace_range(r, &reg, &rot, ccs, &opts, start..stop, &|_| {}, never)
+    })?;
     part_dict(py, &r)
 }
 
