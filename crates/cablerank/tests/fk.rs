@@ -10,6 +10,8 @@
 //! Jacobians and Hessians. Nothing in it is rigorous; it only looks for what the certified
 //! answer might miss.
 
+mod common;
+
 use cablerank::criteria::{
     fk, fk_geometric, lengths_from_pose, FkOptions, FkResult, GeometricResult, Stability,
 };
@@ -181,26 +183,9 @@ fn newton(
     None
 }
 
-fn solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
-    let n = b.len();
-    for c in 0..n {
-        let p = (c..n).max_by(|&x, &y| a[x][c].abs().total_cmp(&a[y][c].abs()))?;
-        if a[p][c].abs() < 1e-14 {
-            return None;
-        }
-        a.swap(c, p);
-        b.swap(c, p);
-        for r in 0..n {
-            if r != c {
-                let f = a[r][c] / a[c][c];
-                for k in c..n {
-                    a[r][k] -= f * a[c][k];
-                }
-                b[r] -= f * b[c];
-            }
-        }
-    }
-    Some((0..n).map(|i| b[i] / a[i][i]).collect())
+/// The Newton steps' linear solve (nearly singular Jacobians give up the start).
+fn solve(a: Vec<Vec<f64>>, b: Vec<f64>) -> Option<Vec<f64>> {
+    common::subcc_float::solve_pivoted(a, b, 1e-14)
 }
 
 /// Subsets of `0..m` with 1 to 6 elements.

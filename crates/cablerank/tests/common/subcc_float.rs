@@ -254,11 +254,17 @@ impl FloatProblem {
 }
 
 /// Gaussian elimination with partial pivoting.
-pub fn solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
+pub fn solve(a: Vec<Vec<f64>>, b: Vec<f64>) -> Option<Vec<f64>> {
+    solve_pivoted(a, b, 1e-300)
+}
+
+/// Gaussian elimination with partial pivoting; `None` when a pivot is below `min_pivot` in
+/// magnitude.
+pub fn solve_pivoted(mut a: Vec<Vec<f64>>, mut b: Vec<f64>, min_pivot: f64) -> Option<Vec<f64>> {
     let n = b.len();
     for k in 0..n {
         let p = (k..n).max_by(|&i, &j| a[i][k].abs().total_cmp(&a[j][k].abs()))?;
-        if a[p][k].abs() < 1e-300 {
+        if a[p][k].abs() < min_pivot {
             return None;
         }
         a.swap(p, k);
