@@ -2,8 +2,9 @@
 //! its table and its JSON document ([`fk_json`], [`geometric_json`], also used by the Python
 //! bindings). Holds no mathematics: every number comes from `cablerank::criteria::fk`.
 
+pub use crate::args::FkArgs;
+
 use crate::json::{interval_json, robot_json};
-use crate::values;
 use crate::{json_text, rotation_arg};
 use cablerank::criteria::{
     fk, fk_geometric, lengths_from_pose, Equilibrium, FkOptions, FkResult, FkUndecided,
@@ -11,111 +12,12 @@ use cablerank::criteria::{
 };
 use cablerank::interval::Interval;
 use cablerank::{Error, Pose, Robot};
-use clap::Args;
 use serde_json::{json, Value};
 use std::collections::BTreeMap;
 use std::time::Duration;
 
-/// Options of `cablerank fk`.
-#[derive(Debug, Args)]
-pub struct FkArgs {
-    /// Robot file (TOML, or a WireX .wcrfx / CASPR .xml file, imported)
-    #[arg(value_name = "ROBOT")]
-    pub robot: String,
-
-    /// The cable lengths, m: one per cable, comma-separated
-    #[arg(
-        long,
-        value_name = "L1,..,Lm",
-        allow_hyphen_values = true,
-        value_parser = values::numbers("comma-separated numbers in metres"),
-        long_help = "The commanded cable lengths in metres, one per cable in the order of the \
-robot file, comma-separated. Each is taken as the exact double written. Either --lengths or \
---from-pose."
-    )]
-    pub lengths: Option<::std::vec::Vec<f64>>,
-
-    /// Set the lengths from the inverse kinematics at this position, x,y,z in m
-    #[arg(
-        long,
-        value_name = "X,Y,Z",
-        allow_hyphen_values = true,
-        value_parser = values::xyz,
-        long_help = "Set the lengths from the inverse kinematics at this position (with --rpy): \
-the cables of --cc at their lengths there (the nearest double), every other cable longer by \
---slack, which is what `cablerank plan` commands."
-    )]
-    pub from_pose: Option<[f64; 3]>,
-
-    /// Orientation of --from-pose (roll,pitch,yaw, degrees), and centre of --max-rotation
-    #[arg(long, value_name = "R,P,Y", allow_hyphen_values = true, value_parser = values::rpy)]
-    pub rpy: Option<[f64; 3]>,
-
-    /// The CC whose cables are at their lengths with --from-pose (6 cables)
-    #[arg(long, value_name = "C1,..,C6", value_parser = values::cables("six cable numbers separated by commas"))]
-    pub cc: Option<::std::vec::Vec<usize>>,
-
-    #[arg(long, value_name = "S", allow_hyphen_values = true)]
-    #[arg(value_parser = values::number("a non-negative length in metres"))]
-    #[arg(help = format!("Extra length of the cables outside --cc with --from-pose, m (default {})", default_slack()))]
-    pub slack: Option<f64>,
-
-    /// Restrict the positions: xmin:xmax,ymin:ymax,zmin:zmax (m)
-    #[arg(
-        long,
-        value_name = "X0:X1,Y0:Y1,Z0:Z1",
-        allow_hyphen_values = true,
-        value_parser = values::region,
-        long_help = "Restrict the positions of C to this box (metres). Without it the search \
-covers every position the lengths allow (the intersection of the balls of radius \
-l_i + |B_i| around the anchors). Required with --geometric."
-    )]
-    pub region: Option<[[f64; 2]; 3]>,
-
-    /// Restrict the orientations to within this angle (rad) of --rpy
-    #[arg(
-        long,
-        value_name = "THETA",
-        allow_hyphen_values = true,
-        value_parser = values::number(values::ANGLE_RAD),
-        long_help = "Restrict the orientations to those whose rotation angle from the --rpy \
-orientation (identity by default) is at most THETA radians. Without it every orientation \
-(all of SO(3)) is searched."
-    )]
-    pub max_rotation: Option<f64>,
-
-    #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = values::count)]
-    #[arg(help = format!("Box budget (default {})", FkOptions::default().max_boxes))]
-    pub max_boxes: Option<usize>,
-
-    #[arg(
-        long,
-        value_name = "S",
-        allow_hyphen_values = true,
-        value_parser = values::seconds(f64::MAX, "a positive number of seconds"),
-        help = format!("Time budget in seconds (default {})", TIME_LIMIT.as_secs()),
-        long_help = format!("Wall-clock budget in seconds (default {}). What it leaves open is listed \
-as undecided boxes (the reason says time limit) and the search is not complete.", TIME_LIMIT.as_secs())
-    )]
-    pub time_limit: Option<Duration>,
-
-    /// The geometric forward kinematics of a 6-leg Gough-Stewart platform
-    #[arg(
-        long,
-        long_help = "The geometric variant (SPEC section 8): a 6-cable robot read as a \
-Gough-Stewart platform, lengths only (no statics, no slackness, legs in any direction): every \
-pose with C in --region (required) and any orientation where each leg has its length. At most \
-40 solutions exist."
-    )]
-    pub geometric: bool,
-
-    /// Print a JSON document instead of the table
-    #[arg(long)]
-    pub json: bool,
-}
-
 /// The time budget of the command line (the core has none by default).
-const TIME_LIMIT: Duration = Duration::from_secs(60);
+pub(crate) const TIME_LIMIT: Duration = Duration::from_secs(60);
 
 /// The extra length of the cables outside `--cc` with `--from-pose`: what `plan` commands.
 fn default_slack() -> f64 {

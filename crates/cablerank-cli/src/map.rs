@@ -9,12 +9,13 @@
 //! time) is checked, a job too large for the memory is refused, and a long one needs `--yes`.
 //! NPZ: npyz and zip ([`crate::npz`]); PNG: [`crate::figure`] (tiny-skia, the png crate).
 
+pub use crate::args::MapArgs;
+
 use crate::text::{shared_digits, sig};
-use cablerank::criteria::map::{map_range, to_csv, Axis, Grid, MapPoint, MapResult, PointStatus};
+use cablerank::criteria::map::{map_range, to_csv, Grid, MapPoint, MapResult, PointStatus};
 use cablerank::criteria::ReachOptions;
 use cablerank::statics::combinations;
 use cablerank::{Error, Robot};
-use clap::Args;
 use serde_json::{json, Value};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -24,129 +25,6 @@ use std::time::Instant;
 
 /// Exit code of a run interrupted with Ctrl-C (what was done is written).
 pub const EXIT_INTERRUPTED: i32 = 130;
-
-/// Options of `cablerank map`.
-#[derive(Debug, Args)]
-pub struct MapArgs {
-    /// Robot file (TOML, or a WireX .wcrfx / CASPR .xml file, imported)
-    #[arg(
-        value_name = "ROBOT",
-        long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml; a WireX `.wcrfx` or CASPR `.xml` file is imported on the fly."
-    )]
-    pub robot: String,
-
-    /// x values: lo:hi:n (m), or one value
-    #[arg(
-        long,
-        value_name = "LO:HI:N",
-        allow_hyphen_values = true,
-        value_parser = crate::values::axis,
-        long_help = "The x values of the grid: `lo:hi:n`, n equally spaced values from lo to hi in metres (both included), e.g. `-6:6:121`; or one value, e.g. `0`."
-    )]
-    pub x: Axis,
-
-    /// y values: lo:hi:n (m), or one value
-    #[arg(
-        long,
-        value_name = "LO:HI:N",
-        allow_hyphen_values = true,
-        value_parser = crate::values::axis,
-        long_help = "The y values of the grid, as --x, e.g. `-4:4:81`."
-    )]
-    pub y: Axis,
-
-    /// z values: one value (a horizontal slice) or lo:hi:n (a 3D box), m
-    #[arg(
-        long,
-        value_name = "Z|LO:HI:N",
-        allow_hyphen_values = true,
-        value_parser = crate::values::axis,
-        long_help = "The z values of the grid, as --x: one value for a horizontal slice (`--z 2`), or `lo:hi:n` for a 3D box."
-    )]
-    pub z: Axis,
-
-    /// Orientation: roll,pitch,yaw in degrees, held constant (default 0,0,0)
-    #[arg(
-        long,
-        value_name = "R,P,Y",
-        allow_hyphen_values = true,
-        value_parser = crate::values::rpy,
-        long_help = "Orientation of the platform at every grid point: roll, pitch and yaw in degrees, with R = Rz(yaw) Ry(pitch) Rx(roll). Default: 0,0,0."
-    )]
-    pub rpy: Option<[f64; 3]>,
-
-    #[arg(
-        long,
-        value_name = "T",
-        allow_hyphen_values = true,
-        value_parser = crate::values::number(crate::values::TOL_M),
-        help = format!("Width of every index enclosure, in metres (default {:e})", ReachOptions::default().tol),
-        long_help = format!("Absolute width, in metres, that the index enclosure of a CC must reach to be certified (as `cablerank rank --tol`). Default: {:e}.", ReachOptions::default().tol)
-    )]
-    pub tol: Option<f64>,
-
-    /// Search radius R_max in metres (default: diagonal of the anchors' bounding box)
-    #[arg(
-        long,
-        value_name = "R",
-        allow_hyphen_values = true,
-        value_parser = crate::values::number(crate::values::RADIUS_M),
-        long_help = "Search radius R_max of criterion 1 in metres (as `cablerank rank --max-radius`)."
-    )]
-    pub max_radius: Option<f64>,
-
-    #[arg(
-        long,
-        value_name = "N",
-        value_parser = crate::values::count,
-        help = format!("Box budget of the branch and bound per distance (default {})", ReachOptions::default().max_boxes),
-        long_help = "Maximum number of boxes per distance (as `cablerank rank --max-boxes`)."
-    )]
-    pub max_boxes: Option<usize>,
-
-    /// Write every point to FILE: .csv or .npz (by the extension)
-    #[arg(
-        long,
-        value_name = "FILE",
-        long_help = "Write every grid point to FILE, by its extension:\n\
-.csv: one line per point in grid order (x fastest, then y, then z), columns \
-x,y,z,valid_ccs,best_cc,index_lo,index_hi,status; best_cc is the cables separated by spaces, \
-index_hi is `inf` when only index >= R_max is proven, empty fields where there is no valid CC.\n\
-.npz (numpy.load): axes `x`, `y`, `z` (m) and arrays of shape (nz, ny, nx): `valid_ccs` (int64), \
-`best_cc` (int64, the best CC's position in the lexicographic order of the 6-cable \
-configurations from 0, -1 for none), `best_cables` (int64, shape (nz, ny, nx, 6), 0 for none), \
-`index_lo`, `index_hi` (float64, m; NaN for none, hi = inf when only index >= lo is proven), \
-`best_certified` (bool) and `status` (uint8: 0 ok, 1 undecided, 2 no_valid_cc, 3 outside, \
-4 not_computed)."
-    )]
-    pub data: Option<String>,
-
-    /// Write a heat map of the best index, best-CC regions outlined, to FILE (.png)
-    #[arg(
-        long,
-        value_name = "FILE",
-        long_help = "Write a picture of a horizontal slice (the first z) to FILE (.png): one \
-cell per grid point, x to the right and y up, coloured by the certified lower bound of the best \
-CC's index (dark blue 0 to yellow at the largest value of the map), black lines between cells \
-whose best CC differs; grey: no valid CC, white: outside, red: undecided, black: not computed; \
-with axes in metres, a title, a legend of these colours and a colour bar of the index."
-    )]
-    pub out: Option<String>,
-
-    /// Run a long job (over 1000000 points) without asking
-    #[arg(
-        long,
-        long_help = "Run a map of more than 1000000 points (hours of computation): without --yes such a map is refused with an estimate of its time. A map whose --data .npz, --out or --json would not fit in the available memory is refused whatever --yes says (--data .csv is streamed to the file and needs no memory per point)."
-    )]
-    pub yes: bool,
-
-    /// Print a JSON document instead of the summary
-    #[arg(
-        long,
-        long_help = "Print one JSON document on stdout instead of the summary: the grid, the counts, and every point with its status, valid CCs, best CC, index enclosure {lo, hi} (exact bounds), best_certified and reason."
-    )]
-    pub json: bool,
-}
 
 /// The cancel flag set by Ctrl-C (one handler per process; reset at each run).
 pub(crate) static CANCEL: AtomicBool = AtomicBool::new(false);

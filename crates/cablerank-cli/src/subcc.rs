@@ -2,9 +2,9 @@
 //! its table and its JSON document ([`subcc_json`], also used by the Python bindings).
 //! Holds no mathematics: every number comes from `cablerank::criteria::subcc`.
 
-use crate::args::PoseArgs;
+pub use crate::args::SubccArgs;
+
 use crate::json::{interval_json, pose_json, robot_json};
-use crate::values;
 use crate::{json_text, Query};
 use cablerank::criteria::subcc::{SAFE_RADIUS_CAP, SAFE_RADIUS_TOL};
 use cablerank::criteria::{
@@ -12,94 +12,7 @@ use cablerank::criteria::{
     UndecidedRegion,
 };
 use cablerank::{Pose, Robot};
-use clap::Args;
 use serde_json::{json, Value};
-
-/// Options of `cablerank subcc`.
-#[derive(Debug, Args)]
-pub struct SubccArgs {
-    #[command(flatten)]
-    pub common: PoseArgs,
-
-    /// The CC to analyse: 6 cables, comma-separated (default: every valid CC)
-    #[arg(
-        long,
-        value_name = "C1,..,C6",
-        value_parser = values::cables("six cable numbers separated by commas (e.g. 3,4,5,6,7,8)"),
-        long_help = "The cable configuration to analyse: six distinct cable numbers (from 1), \
-comma-separated, e.g. `--cc 3,4,5,6,7,8`. It must be proven valid at the pose. Default: every \
-CC proven valid at the pose."
-    )]
-    pub cc: Option<::std::vec::Vec<usize>>,
-
-    #[arg(
-        long,
-        value_name = "R",
-        allow_hyphen_values = true,
-        value_parser = values::number(values::RADIUS_M0),
-        help = format!("Radius of the ball of positions, m (default {})", defaults().radius),
-        long_help = format!("Radius in metres of the ball of positions |c' - c| <= R searched around the \
-nominal position (default {}).", defaults().radius)
-    )]
-    pub radius: Option<f64>,
-
-    #[arg(
-        long,
-        value_name = "THETA",
-        allow_hyphen_values = true,
-        value_parser = values::number(values::ANGLE_RAD),
-        help = format!("Largest rotation angle, rad (default {})", defaults().max_rotation),
-        long_help = format!("Largest rotation angle in radians of R' R^T searched around the nominal \
-orientation, in [0, 3) (default {}).", defaults().max_rotation)
-    )]
-    pub max_rotation: Option<f64>,
-
-    #[arg(
-        long,
-        value_name = "N",
-        allow_hyphen_values = true,
-        value_parser = values::count,
-        help = format!("Box budget of the solver per subset (default {})", defaults().max_boxes),
-        long_help = format!("Maximum number of boxes the certified solver may process for each subset \
-(a positive integer, default {}). A subset not decided within it is `undecided`, with the \
-boxes left.", defaults().max_boxes)
-    )]
-    pub max_boxes: Option<usize>,
-
-    /// Also compute the largest radius for which each CC is safe
-    #[arg(
-        long,
-        long_help = "Also compute, for each CC, an enclosure [lo, hi] of the largest radius for \
-which it is safe (rotation bound unchanged), up to --safe-radius-cap, by bisection on proven \
-verdicts: safe at lo is proven, and a certified sub-CC solution lies within hi."
-    )]
-    pub safe_radius: bool,
-
-    #[arg(
-        long,
-        value_name = "R",
-        allow_hyphen_values = true,
-        value_parser = values::number(values::RADIUS_M),
-        help = format!("Cap of the safe radius search, m (default {SAFE_RADIUS_CAP})"),
-        long_help = format!("Largest radius, in metres, tried by --safe-radius (default {SAFE_RADIUS_CAP}).")
-    )]
-    pub safe_radius_cap: Option<f64>,
-
-    #[arg(
-        long,
-        value_name = "T",
-        allow_hyphen_values = true,
-        value_parser = values::number("a positive tolerance in metres"),
-        help = format!("Width of the safe radius enclosure, m (default {SAFE_RADIUS_TOL:e})"),
-        long_help = format!("The bisection of --safe-radius stops when hi - lo is at most this, in metres (default {SAFE_RADIUS_TOL:e}).")
-    )]
-    pub safe_radius_tol: Option<f64>,
-}
-
-/// The core's default options of criterion 2 (shown in the help).
-fn defaults() -> SubccOptions {
-    SubccOptions::default()
-}
 
 pub(crate) fn run(a: &SubccArgs) -> Result<String, String> {
     let mut opts = SubccOptions::default();

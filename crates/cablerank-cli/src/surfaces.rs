@@ -4,9 +4,10 @@
 //! computed by the core ([`cablerank::criteria::surface_rank`]); this file parses the options
 //! and lays out the answer (a table, or `--json`).
 
+pub use crate::args::SurfaceArgs;
+
 use crate::paths::{carrier_entry, rank_one_or_all, ranking_row, CarrierReach, Ranking};
 use crate::text::shared_digits;
-use crate::values;
 use cablerank::criteria::ReachOptions;
 use cablerank::criteria::{
     surface_rank, surface_reach, CcSurfaceReach, Condition, NotValid, SurfaceReachOptions,
@@ -14,81 +15,11 @@ use cablerank::criteria::{
 };
 use cablerank::path::{Plane, Surface};
 use cablerank::Error;
-use clap::Args;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
 
 /// Digits shown for the parameters.
 const UV_DIGITS: usize = 10;
-
-/// The surface options of `rank`: `--surface` with `--u` and `--v`, or a built-in shape.
-#[derive(Debug, Args)]
-pub struct SurfaceArgs {
-    /// Over a surface: three expressions x(u,v), y(u,v), z(u,v) in metres, e.g. '1+u*cos(v), u*sin(v), 2'
-    #[arg(
-        long,
-        value_name = "X,Y,Z",
-        allow_hyphen_values = true,
-        requires_all = ["u", "v"],
-        long_help = "A surface swept by the platform reference point C: three comma-separated \
-expressions in the parameters u and v giving x, y and z in metres, e.g. '1+u*cos(v), u*sin(v), 2' \
-(the disk of radius 0.4 around (1, 0, 2) with --u 0:0.4 --v 0:2*pi). Same language as --path \
-(numbers, pi, + - * / ^, sin cos tan exp log sqrt). Needs --u and --v. A syntax error names its \
-column."
-    )]
-    pub surface: Option<String>,
-
-    /// Range of the surface parameter u: a:b (each end an expression), e.g. 0:0.4
-    #[arg(
-        long = "u",
-        value_name = "A:B",
-        allow_hyphen_values = true,
-        value_parser = values::closed_range,
-        long_help = "The range a:b of the surface parameter u, each end an expression without \
-variables, a <= b (a single value a:a makes the surface a curve). Required with --surface; with \
---disk or --rectangle it restricts the shape's own range (the distance from the centre in \
-metres for --disk, 0 to the radius; the distance from P along PQ for --rectangle)."
-    )]
-    pub u: Option<(f64, f64)>,
-
-    /// Range of the surface parameter v: a:b, e.g. 0:2*pi
-    #[arg(
-        long = "v",
-        value_name = "A:B",
-        allow_hyphen_values = true,
-        value_parser = values::closed_range,
-        long_help = "The range a:b of the surface parameter v, as --u. Required with --surface; \
-with --disk it restricts the angle (radians, default 0:2*pi; a sector), with --rectangle the \
-distance from P along PR."
-    )]
-    pub v: Option<(f64, f64)>,
-
-    /// A horizontal disk: cx,cy,cz,r in metres (u the distance from the centre, v the angle)
-    #[arg(
-        long,
-        value_name = "CX,CY,CZ,R",
-        allow_hyphen_values = true,
-        value_parser = values::finite_numbers::<4>(values::CENTRE_RADIUS),
-        long_help = "The horizontal disk of centre (cx, cy, cz) and radius r, in metres: \
-c(u, v) = (cx + u cos v, cy + u sin v, cz), u in [0, r] (m), v in [0, 2*pi] (rad); its rim \
-u = r is the circle --circle cx,cy,cz,r with t = v. --u and --v restrict it (an annulus, a \
-sector)."
-    )]
-    pub disk: Option<[f64; 4]>,
-
-    /// A rectangle: 'P; Q; R', a corner and its two neighbours, x,y,z each in metres
-    #[arg(
-        long,
-        value_name = "P;Q;R",
-        allow_hyphen_values = true,
-        value_parser = values::points,
-        long_help = "The rectangle with corner P and the two neighbouring corners Q and R, \
-'x,y,z; x,y,z; x,y,z' in metres (the edges PQ and PR must be orthogonal; any orientation): \
-c(u, v) = P + u (Q - P)/|PQ| + v (R - P)/|PR|, u in [0, |PQ|] and v in [0, |PR|] in metres. \
-E.g. the horizontal square of side 0.8 around (1, 0, 2): --rectangle '0.6,-0.4,2; 1.4,-0.4,2; 0.6,0.4,2'."
-    )]
-    pub rectangle: Option<::std::vec::Vec<[f64; 3]>>,
-}
 
 impl SurfaceArgs {
     /// A surface was asked for.

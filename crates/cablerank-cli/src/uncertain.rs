@@ -3,10 +3,10 @@
 //! ([`uncertain_json`], also used by the Python bindings). Holds no mathematics: every number
 //! comes from `cablerank::criteria::uncertain`.
 
-use crate::args::PoseArgs;
+pub use crate::args::UncertainArgs;
+
 use crate::json::{interval_json, robot_json};
-use crate::paths::{build_path, PathArgs};
-use crate::values;
+use crate::paths::build_path;
 use crate::{json_text, Query};
 use cablerank::criteria::path_uncertain;
 use cablerank::criteria::{
@@ -15,119 +15,7 @@ use cablerank::criteria::{
 };
 use cablerank::interval::Interval;
 use cablerank::{Error, Robot};
-use clap::Args;
 use serde_json::{json, Value};
-
-/// Options of `cablerank uncertain`.
-#[derive(Debug, Args)]
-pub struct UncertainArgs {
-    #[command(flatten)]
-    pub common: PoseArgs,
-
-    #[command(flatten)]
-    pub shape: PathArgs,
-
-    /// The CC to analyse: 6 cables, comma-separated (default: every valid CC, ranked by margin)
-    #[arg(
-        long,
-        value_name = "C1,..,C6",
-        value_parser = values::cables(values::SIX_CABLES),
-        long_help = "The cable configuration to analyse: six distinct cable numbers (from 1), \
-comma-separated, e.g. `--cc 3,4,5,6,7,8`. Default (at a pose): every CC proven valid at the \
-pose, each with its margin (--max-scale implied), best margin first. Required along a path."
-    )]
-    pub cc: Option<::std::vec::Vec<usize>>,
-
-    #[command(flatten)]
-    pub model_errors: crate::args::ModelErrorArgs,
-
-    #[arg(
-        long,
-        value_name = "R",
-        allow_hyphen_values = true,
-        value_parser = values::number("a radius in metres"),
-        help = format!("Radius of the neighbourhood of the real pose, m (default {})", defaults().ball),
-        long_help = format!("The real pose is the forward-kinematics solution near the nominal one: each \
-coordinate of its position within R metres of the nominal position (default {}), and its \
-orientation within --ball-rotation. Real poses beyond it are not considered (SPEC section 5); \
-the output says when the enclosure of the real poses reaches its edge.", defaults().ball)
-    )]
-    pub ball: Option<f64>,
-
-    /// Bound on each angle of the rotation offset, rad (default: ball / largest |B_j| of the CC)
-    #[arg(
-        long,
-        value_name = "RAD",
-        allow_hyphen_values = true,
-        value_parser = values::number(values::ANGLE_RAD),
-        long_help = "Bound in radians on each angle of the rotation offset delta of the real pose, \
-R = R0 Rz(delta_3) Ry(delta_2) Rx(delta_1). Default: --ball divided by the largest distance of an \
-attachment of the CC from C (the rotation that moves no attachment by more than about --ball)."
-    )]
-    pub ball_rotation: Option<f64>,
-
-    #[arg(
-        long,
-        value_name = "M",
-        allow_hyphen_values = true,
-        value_parser = values::number("a length in metres"),
-        help = format!("Extra length commanded to the cables outside the CC, m (default {})", defaults().slack_margin),
-        long_help = format!("The cables outside the CC are commanded their nominal length plus this margin \
-(metres, default {}) so that they stay slack; for a robust CC the output says, per cable, \
-whether it is proven slack at every real pose, and a margin that suffices.", defaults().slack_margin)
-    )]
-    pub slack_margin: Option<f64>,
-
-    /// Also compute the largest uniform scale of (dA, dB, drho) keeping the CC robust
-    #[arg(
-        long,
-        long_help = "Also compute an enclosure [lo, hi] of the largest factor s such that the CC \
-stays certified robust with bounds s*(dA, dB, drho): robust at lo is proven; not robust at hi \
-is proven by a witness (hi absent: not proven up to the cap, or undecided above lo). Bisection \
-on proven verdicts, to the relative precision --scale-tol."
-    )]
-    pub max_scale: bool,
-
-    #[arg(
-        long,
-        value_name = "T",
-        allow_hyphen_values = true,
-        value_parser = values::number("a relative precision in (0, 1)"),
-        help = format!("Relative precision of --max-scale (default {})", defaults().scale_tol),
-        long_help = format!("The --max-scale bisection stops when (hi - lo) <= T lo (default {}).", defaults().scale_tol)
-    )]
-    pub scale_tol: Option<f64>,
-
-    #[arg(
-        long,
-        value_name = "N",
-        allow_hyphen_values = true,
-        value_parser = values::count,
-        help = format!("Box budget of one verdict (default {})", defaults().max_boxes),
-        long_help = format!("Maximum number of parameter boxes of one verdict (a positive integer, default \
-{} at a pose, {} along a path; each step of --max-scale gets a twentieth). A verdict not \
-reached within it is `undecided`, with the reason.", defaults().max_boxes, UncertainOptions::PATH_MAX_BOXES)
-    )]
-    pub max_boxes: Option<usize>,
-
-    #[arg(
-        long,
-        value_name = "N",
-        allow_hyphen_values = true,
-        value_parser = values::integer("a non-negative integer"),
-        help = format!("Extra boxes to tighten the tension enclosures of a robust CC (default {})", defaults().tighten_boxes),
-        long_help = format!("Once the CC is proven robust, spend up to N more parameter boxes (a \
-non-negative integer, default {}) bisecting the proven boxes whose tension lower bounds are \
-furthest below a floating-point estimate of the worst case, so that the reported tension \
-enclosures are tighter (every bound stays proven). About 1.5 ms per box.", defaults().tighten_boxes)
-    )]
-    pub tighten_boxes: Option<usize>,
-}
-
-/// The core's default options of criterion 3 at a pose (shown in the help).
-fn defaults() -> UncertainOptions {
-    UncertainOptions::default()
-}
 
 /// The options of the command (values checked by the core): the core's defaults at a pose
 /// or along a path, with the options given.

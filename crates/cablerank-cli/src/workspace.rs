@@ -4,127 +4,18 @@
 //! answer: a summary (or `--json`), the cells (`--data` .npz, .csv or .geojson) and a
 //! picture (`--out` .png). Layout only: every number comes from the core.
 
+pub use crate::args::WorkspaceArgs;
+
 use crate::figure::{category, render_png, viridis, ColourBar, Figure, Panel};
-use crate::values;
 use cablerank::criteria::workspace::{
-    workspace, CellStatus, Region, WorkspaceOptions, WorkspaceResult, DEFAULT_CELLS_PER_SIDE,
-    DEFAULT_CELLS_PER_SIDE_3D, DEFAULT_MAX_CELLS, DEFAULT_RESOLUTION,
+    workspace, CellStatus, Region, WorkspaceOptions, WorkspaceResult, DEFAULT_MAX_CELLS,
+    DEFAULT_RESOLUTION,
 };
 use cablerank::{Error, Robot};
-use clap::Args;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
 use std::sync::atomic::Ordering;
 use std::time::Instant;
-
-/// Options of `cablerank workspace`.
-#[derive(Debug, Args)]
-pub struct WorkspaceArgs {
-    /// Robot file (TOML, or a WireX .wcrfx / CASPR .xml file, imported)
-    #[arg(value_name = "ROBOT")]
-    pub robot: String,
-
-    /// Height of the horizontal rectangle, m (a slice)
-    #[arg(
-        long,
-        value_name = "Z",
-        allow_hyphen_values = true,
-        conflicts_with = "zrange",
-        required_unless_present = "zrange",
-        value_parser = values::finite("a height in metres"),
-        long_help = "Height z of the horizontal rectangle, in metres (a 2D slice: areas in m^2)."
-    )]
-    pub z: Option<f64>,
-
-    /// A box instead of a slice: z from LO to HI, m (volumes)
-    #[arg(
-        long,
-        value_name = "LO:HI",
-        allow_hyphen_values = true,
-        value_parser = values::interval,
-        long_help = "A 3D box instead of a slice: z from LO to HI in metres (volumes in m^3; the picture shows horizontal slices)."
-    )]
-    pub zrange: Option<(f64, f64)>,
-
-    /// x range LO:HI, m (default: the anchors' range)
-    #[arg(long, value_name = "LO:HI", allow_hyphen_values = true, value_parser = values::interval)]
-    pub x: Option<(f64, f64)>,
-
-    /// y range LO:HI, m (default: the anchors' range)
-    #[arg(long, value_name = "LO:HI", allow_hyphen_values = true, value_parser = values::interval)]
-    pub y: Option<(f64, f64)>,
-
-    /// Orientation: roll,pitch,yaw in degrees, held constant (default 0,0,0)
-    #[arg(long, value_name = "R,P,Y", allow_hyphen_values = true, value_parser = values::rpy)]
-    pub rpy: Option<[f64; 3]>,
-
-    /// Only these CCs (six cables from 1, e.g. 3,4,5,6,7,8; repeat the option for more)
-    #[arg(long, value_name = "CABLES", value_parser = values::cables(values::SIX_CABLES))]
-    pub cc: Vec<::std::vec::Vec<usize>>,
-
-    #[arg(long, value_name = "M", allow_hyphen_values = true, value_parser = values::positive(LENGTH))]
-    #[arg(help = format!("Boundary cells are at most this wide, m (default {DEFAULT_RESOLUTION})"))]
-    pub resolution: Option<f64>,
-
-    #[arg(long, value_name = "M", allow_hyphen_values = true, value_parser = values::positive(LENGTH))]
-    #[arg(help = format!("Cells where a CC is valid are split down to this width for the index, m (default: longest side / {DEFAULT_CELLS_PER_SIDE}, / {DEFAULT_CELLS_PER_SIDE_3D} for a box)"))]
-    pub max_cell: Option<f64>,
-
-    #[arg(long, value_name = "N", value_parser = values::count)]
-    #[arg(help = format!("Budget: cells examined in all (default {DEFAULT_MAX_CELLS}); the rest is reported not computed"))]
-    pub max_cells: Option<usize>,
-
-    /// Cap of the index's lower bound R_max, m (default: the anchors' box diagonal)
-    #[arg(long, value_name = "R", allow_hyphen_values = true, value_parser = values::positive(LENGTH))]
-    pub max_radius: Option<f64>,
-
-    /// Tilt THETA, rad: inside only where the CC is valid for every orientation within THETA
-    #[arg(
-        long,
-        value_name = "THETA",
-        allow_hyphen_values = true,
-        value_parser = values::number("a rotation radius in radians in [0, 3)"),
-        long_help = "Tilt (SPEC section 7), in radians, in [0, 3): a cell is inside for a CC only \
-where it is proven valid at every point of the cell and every orientation within THETA of --rpy \
-(the Cayley matrices of |q_k| <= tan(THETA/2), a superset of those orientations), outside where \
-it is proven invalid at every point at the nominal orientation; the band between stays boundary \
-at --resolution. The index bound of a cell is then the tilt-tolerant one, r(THETA). Example: \
---tilt 0.035 (2 degrees)."
-    )]
-    pub tilt: Option<f64>,
-
-    /// Write the cells to FILE: .npz, .csv or .geojson (by the extension)
-    #[arg(
-        long,
-        value_name = "FILE",
-        long_help = "Write every cell to FILE, by its extension:\n\
-.npz (numpy.load): `lo`, `hi` (float64, shape (n, 3), m: the cell's corners), `status` (uint8, \
-shape (n, k): per CC, 0 inside, 1 outside, 2 boundary, 3 not_computed), `ccs` (int64, (k, 6), \
-cables from 1), `best` (int64, (n,): the best CC's row in `ccs`, -1 for none), `index_lo` \
-(float64, (n,), m: its certified lower bound of the index over the cell, NaN for none).\n\
-.csv: one line per cell, x_lo,x_hi,y_lo,y_hi,z_lo,z_hi,inside,boundary,best_cc,index_lo; inside \
-and boundary list the CCs (cables joined by '-', CCs separated by spaces).\n\
-.geojson: a FeatureCollection, one Polygon per cell (x, y in m) with the properties z_lo, z_hi, \
-inside, boundary (lists of CCs), best_cc and index_lo."
-    )]
-    pub data: Option<String>,
-
-    /// Write the picture to FILE (.png): the best CC per cell and its index bound
-    #[arg(long, value_name = "FILE")]
-    pub out: Option<String>,
-
-    /// Tension limits: a cell is inside for a CC only where every tension is proven within
-    /// them, outside where one is proven beyond a limit on the whole cell.
-    #[command(flatten)]
-    pub tension: crate::args::TensionArgs,
-
-    /// Print a JSON document instead of the summary
-    #[arg(long)]
-    pub json: bool,
-}
-
-/// The wording of a bad `--resolution`, `--max-cell` or `--max-radius`.
-const LENGTH: &str = "a positive length in metres";
 
 /// Check an output path before any computation: its extension among `exts` and its
 /// directory existing. Errors name the flag.

@@ -19,118 +19,13 @@ pub use rank::*;
 pub use schedule::*;
 pub use validity::*;
 
-use crate::values;
+pub use crate::args::{PathArgs, PathQueryArgs};
+
 use cablerank::path::{Path, Plane};
 use cablerank::{Error, Robot, Rotation};
-use clap::{ArgGroup, Args};
 
 /// Digits shown for the parameter.
 const T_DIGITS: usize = 10;
-
-/// The path options, shared by `segments`, `rank` and `plan`: `--path` with `--t`, or a
-/// built-in shape (exactly one; the command declares the group).
-#[derive(Debug, Args)]
-pub struct PathArgs {
-    /// The path: three expressions x(t), y(t), z(t) in metres, e.g. 'cos(t), sin(t), 2'
-    #[arg(
-        long,
-        value_name = "X,Y,Z",
-        allow_hyphen_values = true,
-        requires = "t",
-        long_help = "The path of the platform reference point C: three comma-separated expressions \
-in the parameter t giving x, y and z in metres, e.g. 'cos(t), sin(t), 2'. The language has \
-numbers (2, 0.5, 1e-3), pi, t, + - * / ^ (integer and real powers), unary minus, parentheses \
-and the functions sin cos tan exp log sqrt. Needs --t. A syntax error names its column."
-    )]
-    pub path: Option<String>,
-
-    /// Parameter range a:b, e.g. 0:pi/2 (each end an expression)
-    #[arg(
-        long = "t",
-        value_name = "A:B",
-        allow_hyphen_values = true,
-        value_parser = values::range,
-        long_help = "The parameter range a:b, each end an expression without variables, e.g. \
-0:pi/2 or -1:2*pi; a < b. Required with --path; with a shape it restricts the shape's own \
-range (the angle in radians for --circle, the distance in metres along --segment and \
---polyline, 0 to n-1 through the n waypoints of --spline). The ends are the doubles nearest \
-to their values."
-    )]
-    pub t: Option<(f64, f64)>,
-
-    /// A horizontal circle: cx,cy,cz,r in metres (t is the angle, default 0:2*pi)
-    #[arg(
-        long,
-        value_name = "CX,CY,CZ,R",
-        allow_hyphen_values = true,
-        value_parser = values::finite_numbers::<4>(values::CENTRE_RADIUS),
-        long_help = "A horizontal circle of centre (cx, cy, cz) and radius r, in metres: \
-c(t) = (cx + r cos t, cy + r sin t, cz), t the angle in radians, by default 0:2*pi (the full \
-circle); with --t, an arc."
-    )]
-    pub circle: Option<[f64; 4]>,
-
-    /// A segment: 'x1,y1,z1; x2,y2,z2' in metres (t is the distance from the first point)
-    #[arg(
-        long,
-        value_name = "P;Q",
-        allow_hyphen_values = true,
-        value_parser = values::points,
-        long_help = "A straight segment between two points 'x1,y1,z1; x2,y2,z2' (metres); t is the distance from the first point, in metres."
-    )]
-    pub segment: Option<::std::vec::Vec<[f64; 3]>>,
-
-    /// A polyline: 'x,y,z; x,y,z; ...' in metres (t is the distance along it)
-    #[arg(
-        long,
-        value_name = "POINTS",
-        allow_hyphen_values = true,
-        value_parser = values::points,
-        long_help = "A polyline through points 'x,y,z; x,y,z; ...' (metres, at least two); t is the distance along it from the first point, in metres."
-    )]
-    pub polyline: Option<::std::vec::Vec<[f64; 3]>>,
-
-    /// A Catmull-Rom spline through waypoints 'x,y,z; x,y,z; ...' (t from 0 to n-1)
-    #[arg(
-        long,
-        value_name = "POINTS",
-        allow_hyphen_values = true,
-        value_parser = values::points,
-        long_help = "A uniform Catmull-Rom cubic spline through the waypoints 'x,y,z; x,y,z; ...' \
-(metres, at least two): C1, through every waypoint, tangent (P[k+1] - P[k-1]) / 2 at inner \
-waypoints and one-sided differences at the ends; waypoint k at t = k."
-    )]
-    pub spline: Option<::std::vec::Vec<[f64; 3]>>,
-}
-
-/// The robot, the path and the orientation held along it, shared by `segments` and `plan`
-/// (exactly one path option: the group `shape`).
-#[derive(Debug, Args)]
-#[command(group(ArgGroup::new("shape").required(true).args(["path", "circle", "segment", "polyline", "spline"])))]
-pub struct PathQueryArgs {
-    /// Robot file (TOML, or a WireX .wcrfx / CASPR .xml file, imported)
-    #[arg(
-        value_name = "ROBOT",
-        long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml."
-    )]
-    pub robot: String,
-
-    #[command(flatten)]
-    pub shape: PathArgs,
-
-    /// Orientation: roll,pitch,yaw in degrees, held constant (default 0,0,0)
-    #[arg(
-        long,
-        value_name = "R,P,Y",
-        allow_hyphen_values = true,
-        value_parser = values::rpy,
-        long_help = "Orientation of the platform, held constant along the path: roll, pitch and yaw in degrees, with R = Rz(yaw) Ry(pitch) Rx(roll). Default: 0,0,0."
-    )]
-    pub rpy: Option<[f64; 3]>,
-
-    #[command(flatten)]
-    pub tension: crate::args::TensionArgs,
-}
 
 impl PathQueryArgs {
     /// The robot (with the tension limits of the options), the path and the orientation.

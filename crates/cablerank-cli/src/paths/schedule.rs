@@ -1,60 +1,17 @@
 //! `cablerank plan`: the options, the command, and the layout of the CC schedule along a
 //! path.
 
+pub use crate::args::PlanArgs;
+
 use super::rank::cond_name;
 use super::validity::condition_json;
 use super::T_DIGITS;
 use crate::text::shared_digits;
-use crate::values;
 use cablerank::criteria::{plan, Plan, PlanOptions, Portion};
 use cablerank::path::Path;
 use cablerank::{Robot, Rotation};
-use clap::Args;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
-
-/// Options of `cablerank plan`.
-#[derive(Debug, Args)]
-pub struct PlanArgs {
-    #[command(flatten)]
-    pub query: super::PathQueryArgs,
-
-    #[arg(
-        long,
-        value_name = "M",
-        allow_hyphen_values = true,
-        value_parser = values::number("a margin >= 0 in metres (e.g. 0.05)"),
-        help = format!("Margin added to the length of the cables outside the CC, in metres (default {})", defaults().slack_margin),
-        long_help = format!("For each portion, the cables outside its CC are commanded to their largest length over the portion (a certified upper bound of |c(t) + R B_j - A_j|) plus this margin in metres, so that they stay slack. Default: {}.", defaults().slack_margin)
-    )]
-    pub slack_margin: Option<f64>,
-
-    #[arg(
-        long,
-        value_name = "N",
-        value_parser = values::integer("a positive integer"),
-        help = format!("Grid steps along the path for the choice of the CCs (default {})", defaults().grid),
-        long_help = format!("The schedule is chosen on a grid of N equal parameter steps (switches at grid points, portions at least one step long); each portion is then certified. Default: {}.", defaults().grid)
-    )]
-    pub grid: Option<usize>,
-
-    #[arg(
-        long,
-        value_name = "T",
-        allow_hyphen_values = true,
-        value_parser = values::number(values::TOL_M),
-        help = format!("Width of each portion's index enclosure, in metres (default {:e})", defaults().reach.tol),
-        long_help = format!("Absolute width, in metres, of the certified enclosure of each portion's index. Default: {:e}.", defaults().reach.tol)
-    )]
-    pub tol: Option<f64>,
-
-    /// Print a JSON document instead of the table
-    #[arg(
-        long,
-        long_help = "Print one JSON document: the portions with their parameter range, CC, certified index, argmin and the commanded lengths of the other cables."
-    )]
-    pub json: bool,
-}
 
 /// The document of `cablerank plan --json`.
 pub fn plan_json(robot: &Robot, path: &Path, rotation: &Rotation, p: &Plan) -> Value {
@@ -140,11 +97,6 @@ pub fn plan_table(robot: &Robot, path: &Path, p: &Plan) -> String {
         p.options.grid, p.options.tie_tol, p.options.slack_margin
     );
     out
-}
-
-/// The core's default options of `plan` (shown in the help).
-fn defaults() -> PlanOptions {
-    PlanOptions::default()
 }
 
 /// Run `cablerank plan`.

@@ -1,81 +1,19 @@
 //! `cablerank segments`: the options, the command, and its layout (the table and `--json`)
 //! of the validity intervals of every cable configuration along a path.
 
-use super::plot::{check_plot, plot_help, segments_svg, write_plot};
+pub use crate::args::SegmentsArgs;
+
+use super::plot::{check_plot, segments_svg, write_plot};
 use super::T_DIGITS;
 use crate::text::shared_digits;
-use crate::values;
 use cablerank::criteria::Condition;
 use cablerank::criteria::{
     segments, CcSegments, IntervalEnd, SegmentOptions, Segments, ValidInterval,
 };
 use cablerank::path::Path;
 use cablerank::{Robot, Rotation};
-use clap::Args;
 use serde_json::{json, Value};
 use std::fmt::Write as _;
-
-/// Options of `cablerank segments`.
-#[derive(Debug, Args)]
-pub struct SegmentsArgs {
-    #[command(flatten)]
-    pub query: super::PathQueryArgs,
-
-    #[arg(
-        long,
-        value_name = "T",
-        allow_hyphen_values = true,
-        value_parser = values::number("a positive tolerance on the parameter (e.g. 1e-10)"),
-        help = format!("Width of each certified end enclosure, in units of t (default {:e})", defaults().tol),
-        long_help = format!("Largest width, in units of the parameter t, of the certified enclosure of each crossing (where a determinant changes sign); a positive number. Default: {:e}.", defaults().tol)
-    )]
-    pub tol: Option<f64>,
-
-    #[arg(
-        long,
-        value_name = "N",
-        value_parser = values::count,
-        help = format!("Budget of parameter boxes (default {})", defaults().max_boxes),
-        long_help = format!("Maximum number of parameter boxes processed; when it runs out, what is left is reported undecided. Default: {}.", defaults().max_boxes)
-    )]
-    pub max_boxes: Option<usize>,
-
-    #[arg(
-        long,
-        value_name = "SECONDS",
-        value_parser = values::seconds(1e9, "a positive number of seconds (at most 1e9)"),
-        help = format!("Time budget in seconds (default {})", default_seconds()),
-        long_help = format!("Wall-clock budget in seconds; when it runs out, what is left is reported undecided (like the box budget). Default: {}.", default_seconds())
-    )]
-    pub time_limit: Option<std::time::Duration>,
-
-    /// Print a JSON document instead of the table
-    #[arg(
-        long,
-        long_help = "Print one JSON document on stdout instead of the table: every configuration with its validity intervals (each end an enclosure {lo, hi} with `certified` and the `conditions` that vanish there), its certified crossings and its undecided stretches."
-    )]
-    pub json: bool,
-
-    /// Write pictures to FILE.svg (or .png): the path with each CC's valid stretches, and a timeline
-    #[arg(
-        long,
-        value_name = "FILE.svg|FILE.png",
-        long_help = plot_help()
-    )]
-    pub plot: Option<String>,
-}
-
-/// The core's default options of `segments` (shown in the help).
-fn defaults() -> SegmentOptions {
-    SegmentOptions::default()
-}
-
-/// The default time budget of `segments` in seconds, as the help shows it.
-fn default_seconds() -> String {
-    defaults()
-        .time_limit
-        .map_or_else(|| "none".into(), |d| d.as_secs_f64().to_string())
-}
 
 /// Run `cablerank segments`.
 pub fn segments_cmd(a: &SegmentsArgs) -> Result<String, String> {

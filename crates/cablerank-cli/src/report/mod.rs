@@ -21,6 +21,8 @@ mod html;
 mod path;
 mod pose;
 
+pub use crate::args::ReportArgs;
+
 use html::STYLE;
 use path::path_section;
 use pose::{
@@ -28,7 +30,7 @@ use pose::{
 };
 
 use crate::args::PoseArgs;
-use crate::paths::{build_path, PathArgs};
+use crate::paths::build_path;
 use crate::svg::esc;
 use crate::Query;
 use cablerank::criteria::{
@@ -38,90 +40,7 @@ use cablerank::criteria::{
 use cablerank::path::Path;
 use cablerank::statics::{pose_geometry, CcTensions};
 use cablerank::{configurations, Error, Pose, Robot};
-use clap::Args;
 use std::fmt::Write as _;
-
-/// Options of `cablerank report`.
-#[derive(Debug, Args)]
-pub struct ReportArgs {
-    /// Robot file (TOML, or a WireX .wcrfx / CASPR .xml file, imported)
-    #[arg(
-        value_name = "ROBOT",
-        long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml; a WireX `.wcrfx` or CASPR `.xml` file is imported on the fly."
-    )]
-    pub robot: String,
-
-    /// Position of the platform reference point: x,y,z in metres
-    #[arg(
-        long,
-        value_name = "X,Y,Z",
-        allow_hyphen_values = true,
-        required = true,
-        value_parser = crate::values::position,
-        long_help = "Position of the platform reference point C in the world frame, x,y,z in metres (e.g. --pose 0,1,2): the pose of the CC tables (enumeration, criterion 1, criterion 2) and of the top view."
-    )]
-    pub pose: Option<crate::values::Position>,
-
-    /// Orientation: roll,pitch,yaw in degrees (default 0,0,0)
-    #[arg(
-        long,
-        value_name = "R,P,Y",
-        allow_hyphen_values = true,
-        value_parser = crate::values::rpy,
-        long_help = "Orientation of the platform, roll, pitch and yaw in degrees (R = Rz(yaw) Ry(pitch) Rx(roll)), held constant at the pose and along the path. Default: 0,0,0."
-    )]
-    pub rpy: Option<[f64; 3]>,
-
-    /// Along a path too (optional): --path with --t, or a shape
-    #[command(flatten)]
-    pub shape: PathArgs,
-
-    #[arg(
-        long,
-        value_name = "R",
-        allow_hyphen_values = true,
-        value_parser = crate::values::number(crate::values::RADIUS_M0),
-        help = format!("Criterion 2: radius of the ball of positions, m (default {})", defaults().subcc.radius),
-        long_help = format!("Criterion 2: radius in metres of the ball of positions searched around the pose (default {}), as `cablerank subcc --radius`.", defaults().subcc.radius)
-    )]
-    pub radius: Option<f64>,
-
-    #[arg(
-        long,
-        value_name = "THETA",
-        allow_hyphen_values = true,
-        value_parser = crate::values::number(crate::values::ANGLE_RAD),
-        help = format!("Criterion 2: largest rotation angle, rad (default {})", defaults().subcc.max_rotation),
-        long_help = format!("Criterion 2: largest rotation angle in radians searched around the orientation (default {}), as `cablerank subcc --max-rotation`.", defaults().subcc.max_rotation)
-    )]
-    pub max_rotation: Option<f64>,
-
-    /// Criterion 3: the bounds on the errors of the model, as `cablerank uncertain`
-    #[command(flatten)]
-    pub model_errors: crate::args::ModelErrorArgs,
-
-    #[arg(
-        long,
-        value_name = "N",
-        allow_hyphen_values = true,
-        value_parser = crate::values::count,
-        help = format!("Criterion 3: box budget of each CC's verdict (default {})", defaults().uncertain.max_boxes),
-        long_help = format!("Criterion 3: the maximum number of parameter boxes of each valid CC's verdict (a \
-positive integer, default {}), as `cablerank uncertain --max-boxes`. A verdict not reached \
-within it is shown as undecided, with the reason.", defaults().uncertain.max_boxes)
-    )]
-    pub max_boxes: Option<usize>,
-
-    /// The HTML file to write, e.g. report.html
-    #[arg(
-        short = 'o',
-        long = "output",
-        value_name = "FILE.html",
-        required = true,
-        long_help = "The file to write: one self-contained HTML page (inline CSS and SVG, no script, no external resource), a name ending in .html or .htm."
-    )]
-    pub output: Option<String>,
-}
 
 /// What the page is made of: the inputs and the results that several sections share.
 /// Criterion 1 at the pose is computed once (the top view draws its best CC).
@@ -234,11 +153,6 @@ pub fn report_html(
     }
     out.push_str("</body>\n</html>\n");
     Ok(out)
-}
-
-/// The core's default options of the report (shown in the help).
-fn defaults() -> ReportOptions {
-    ReportOptions::default()
 }
 
 /// Run `cablerank report`.

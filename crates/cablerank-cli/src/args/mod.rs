@@ -4,9 +4,13 @@
 //! option and exit with code 1); its domain (a tolerance > 0, a pose inside the frame) is
 //! checked by the core. The defaults the help shows come from the core's `Default`s.
 
+mod commands;
+
+pub use commands::*;
+
 use crate::values;
 use cablerank::criteria::{ReachOptions, TiltOptions, UncertainOptions};
-use clap::{Args, Parser, Subcommand};
+use clap::{ArgGroup, Args, Parser, Subcommand};
 
 /// The text of the exit codes, a literal so that `concat!` can use it.
 macro_rules! exit_codes_text {
@@ -148,7 +152,7 @@ cablerank segments examples/merlet2015-8cable.toml --path 'cos(t), sin(t), 2' --
 cablerank segments examples/merlet2015-8cable.toml --circle 1,0,2,0.4 --json\n    \
 cablerank segments examples/merlet2015-8cable.toml --polyline '0,0,1.5; 1,0,2; 1,1,2'"
     )]
-    Segments(crate::paths::SegmentsArgs),
+    Segments(SegmentsArgs),
     /// A CC schedule along a path, with the lengths of the slack cables
     #[command(
         long_about = "Split a path into portions, each with one cable configuration valid on all of it, \
@@ -157,7 +161,7 @@ certified index and the lengths to command for the cables outside the CC so that
 (their certified largest length on the portion plus --slack-margin).",
         after_help = "Example: cablerank plan examples/merlet2015-8cable.toml --circle 1,0,2,0.4"
     )]
-    Plan(crate::paths::PlanArgs),
+    Plan(PlanArgs),
     /// Criterion 2: is a configuration with fewer cables reachable near the pose?
     #[command(
         long_about = "Criterion 2: for each CC valid at the pose, with its 6 cable lengths fixed at their values there, and for each of its 62 proper subsets S' of 1 to 5 cables, is there a pose within --radius (m) and --max-rotation (rad) of the nominal one where the cables of S' have their lengths and hold the platform in equilibrium with non-negative tensions, the other cables of the CC being slack? Each subset is answered `no_solution` (certified), `solution` (existence proven by the Krawczyk test in a small box, printed with its pose and tensions) or `undecided` (with the boxes left). A CC is `safe` when every subset has no solution, `unsafe` when one has a certified solution, `undecided` otherwise.",
@@ -167,7 +171,7 @@ cablerank subcc examples/merlet2015-8cable.toml --pose 0,1,2\n    \
 cablerank subcc examples/merlet2015-8cable.toml --pose 1,0,2 --cc 3,4,5,6,7,8 --safe-radius\n    \
 cablerank subcc examples/merlet2015-8cable.toml --pose 0,1,2 --radius 0.05 --max-rotation 0.2 --json"
     )]
-    Subcc(crate::subcc::SubccArgs),
+    Subcc(SubccArgs),
     /// Forward kinematics: every equilibrium for given cable lengths, with its stability
     #[command(
         long_about = "Forward kinematics of the whole robot (SPEC section 8): for the given cable lengths (--lengths, or --from-pose with --cc and --slack), every equilibrium of the platform: a pose (any orientation) with a set of 1 to 6 taut cables at their lengths holding it with tensions >= 0, every other cable no longer than its length. Each is a certified box (exactly one solution of its taut set's system in it, the inequalities proven) with its taut cables, tension enclosures, position, roll-pitch-yaw and stability (stable / unstable / undecided, from the reduced Hessian of the potential on the taut cables' tangent space). Boxes the solver could not decide within the budgets are listed with their reason; the search is complete only when there are none. Orientations are searched over all of SO(3) in four quaternion charts. With --geometric: the forward kinematics of a 6-leg Gough-Stewart platform (lengths only) over --region.",
@@ -177,7 +181,7 @@ cablerank fk examples/merlet2015-8cable.toml --from-pose 0,1,2 --cc 3,4,5,6,7,8 
 cablerank fk examples/merlet2015-8cable.toml --from-pose 0,1,2 --cc 3,4,5,6,7,8 --region -0.2:0.2,0.8:1.2,1.8:2.2 --max-rotation 0.3 --json\n    \
 cablerank fk ROBOT6.toml --lengths 1,1,1,1,1,1 --geometric --region -2:2,-2:2,0:2"
     )]
-    Fk(crate::fk::FkArgs),
+    Fk(FkArgs),
     /// Criterion 3: is a CC still valid under bounded errors of the geometry and the lengths?
     #[command(
         long_about = "Criterion 3 (SPEC section 5): the controller commands the nominal cable lengths of a CC; the real robot has anchors within --dA, attachments within --dB (per coordinate) and lengths within --drho of the nominal model. It reaches the forward-kinematics pose near the nominal one (within --ball and --ball-rotation). The CC is `robust` when every tension of the CC is proven positive at every such real pose for every model in the bounds; `not_robust` when a witness is certified: exact model values within the bounds whose real pose (enclosed, proven to exist in the ball) has a tension proven negative; `undecided` otherwise, with the reason. Also: whether the FK solution is proven unique in the ball, enclosures of the tensions and of the real position, whether the cables outside the CC stay slack with --slack-margin, with --max-scale the largest uniform factor on the bounds that keeps the CC robust, and with --tighten-boxes tighter tension enclosures. When the enclosure of the real poses reaches the edge of the ball, a model within the bounds whose forward-kinematics pose is certified outside the ball is reported (`pose_escape` in --json): the verdict then covers only the models whose real pose is in the ball. Along a path (--path/--t or a shape instead of --pose), the path parameter is one more uncertain variable.",
@@ -188,7 +192,7 @@ cablerank uncertain examples/merlet2015-8cable.toml --pose 0,1,2 --cc 3,4,5,6,7,
 cablerank uncertain examples/merlet2015-8cable.toml --pose 0,1,2\n    \
 cablerank uncertain examples/merlet2015-8cable.toml --circle 1,0,2,0.4 --t 0:0.3 --cc 3,4,5,6,7,8"
     )]
-    Uncertain(crate::uncertain::UncertainArgs),
+    Uncertain(UncertainArgs),
     /// Robustness map: the best CC and its certified index over a grid of positions
     #[command(
         long_about = "Robustness map: criterion 1 over a grid of positions of the platform \
@@ -210,7 +214,7 @@ cablerank map examples/merlet2015-8cable.toml --z 1.5:2.5:3 --x -2:2:9 --y -2:2:
 EXIT STATUS: as the other commands (0, 1, 2), and 130 when interrupted with Ctrl-C (what was \
 computed is written)."
     )]
-    Map(crate::map::MapArgs),
+    Map(MapArgs),
     /// One self-contained HTML page: the robot, the tables of every criterion at a pose, the pictures
     #[command(
         long_about = "Write one self-contained HTML page (inline CSS and SVG; no script, no external \
@@ -230,7 +234,7 @@ cablerank report examples/merlet2015-8cable.toml --pose 0,1,2 -o report.html\n  
 cablerank report examples/merlet2015-8cable.toml --pose 1,0,2 --circle 1,0,2,0.4 -o circle.html\n    \
 cablerank report examples/merlet2015-8cable.toml --pose 1,0,2 --path 'cos(t), sin(t), 2' --t 0:pi/2 -o arc.html"
     )]
-    Report(crate::report::ReportArgs),
+    Report(ReportArgs),
     /// The certified workspace of each CC: cells proven inside, outside or boundary
     #[command(
         long_about = "Pave a horizontal rectangle at height --z (or a box, --zrange) at a fixed \
@@ -255,7 +259,7 @@ cablerank workspace examples/merlet2015-8cable.toml --zrange 0.5:5 --resolution 
 EXIT STATUS: as the other commands (0, 1, 2), and 130 when interrupted with Ctrl-C (what was \
 computed is written)."
     )]
-    Workspace(crate::workspace::WorkspaceArgs),
+    Workspace(WorkspaceArgs),
 }
 
 /// The robot and the pose, shared by every subcommand.
@@ -422,11 +426,11 @@ pub struct RankArgs {
 
     /// Along a path instead of at a pose (see src/paths/)
     #[command(flatten)]
-    pub shape: crate::paths::PathArgs,
+    pub shape: PathArgs,
 
     /// Over a surface instead of at a pose (see src/surfaces.rs)
     #[command(flatten)]
-    pub surface: crate::surfaces::SurfaceArgs,
+    pub surface: SurfaceArgs,
 
     /// One configuration only: six cables, e.g. 3,4,5,6,7,8
     #[arg(
@@ -518,4 +522,178 @@ on one ray, one proven valid and one proven not valid. Searched up to 1 rad, bud
     /// Along a path: write pictures to FILE.svg or .png (stretches, timeline, index along the path)
     #[arg(long, value_name = "FILE.svg|FILE.png", long_help = crate::paths::plot_help())]
     pub plot: Option<String>,
+}
+
+/// The path options, shared by `segments`, `rank` and `plan`: `--path` with `--t`, or a
+/// built-in shape (exactly one; the command declares the group).
+#[derive(Debug, Args)]
+pub struct PathArgs {
+    /// The path: three expressions x(t), y(t), z(t) in metres, e.g. 'cos(t), sin(t), 2'
+    #[arg(
+        long,
+        value_name = "X,Y,Z",
+        allow_hyphen_values = true,
+        requires = "t",
+        long_help = "The path of the platform reference point C: three comma-separated expressions \
+in the parameter t giving x, y and z in metres, e.g. 'cos(t), sin(t), 2'. The language has \
+numbers (2, 0.5, 1e-3), pi, t, + - * / ^ (integer and real powers), unary minus, parentheses \
+and the functions sin cos tan exp log sqrt. Needs --t. A syntax error names its column."
+    )]
+    pub path: Option<String>,
+
+    /// Parameter range a:b, e.g. 0:pi/2 (each end an expression)
+    #[arg(
+        long = "t",
+        value_name = "A:B",
+        allow_hyphen_values = true,
+        value_parser = values::range,
+        long_help = "The parameter range a:b, each end an expression without variables, e.g. \
+0:pi/2 or -1:2*pi; a < b. Required with --path; with a shape it restricts the shape's own \
+range (the angle in radians for --circle, the distance in metres along --segment and \
+--polyline, 0 to n-1 through the n waypoints of --spline). The ends are the doubles nearest \
+to their values."
+    )]
+    pub t: Option<(f64, f64)>,
+
+    /// A horizontal circle: cx,cy,cz,r in metres (t is the angle, default 0:2*pi)
+    #[arg(
+        long,
+        value_name = "CX,CY,CZ,R",
+        allow_hyphen_values = true,
+        value_parser = values::finite_numbers::<4>(values::CENTRE_RADIUS),
+        long_help = "A horizontal circle of centre (cx, cy, cz) and radius r, in metres: \
+c(t) = (cx + r cos t, cy + r sin t, cz), t the angle in radians, by default 0:2*pi (the full \
+circle); with --t, an arc."
+    )]
+    pub circle: Option<[f64; 4]>,
+
+    /// A segment: 'x1,y1,z1; x2,y2,z2' in metres (t is the distance from the first point)
+    #[arg(
+        long,
+        value_name = "P;Q",
+        allow_hyphen_values = true,
+        value_parser = values::points,
+        long_help = "A straight segment between two points 'x1,y1,z1; x2,y2,z2' (metres); t is the distance from the first point, in metres."
+    )]
+    pub segment: Option<::std::vec::Vec<[f64; 3]>>,
+
+    /// A polyline: 'x,y,z; x,y,z; ...' in metres (t is the distance along it)
+    #[arg(
+        long,
+        value_name = "POINTS",
+        allow_hyphen_values = true,
+        value_parser = values::points,
+        long_help = "A polyline through points 'x,y,z; x,y,z; ...' (metres, at least two); t is the distance along it from the first point, in metres."
+    )]
+    pub polyline: Option<::std::vec::Vec<[f64; 3]>>,
+
+    /// A Catmull-Rom spline through waypoints 'x,y,z; x,y,z; ...' (t from 0 to n-1)
+    #[arg(
+        long,
+        value_name = "POINTS",
+        allow_hyphen_values = true,
+        value_parser = values::points,
+        long_help = "A uniform Catmull-Rom cubic spline through the waypoints 'x,y,z; x,y,z; ...' \
+(metres, at least two): C1, through every waypoint, tangent (P[k+1] - P[k-1]) / 2 at inner \
+waypoints and one-sided differences at the ends; waypoint k at t = k."
+    )]
+    pub spline: Option<::std::vec::Vec<[f64; 3]>>,
+}
+
+/// The robot, the path and the orientation held along it, shared by `segments` and `plan`
+/// (exactly one path option: the group `shape`).
+#[derive(Debug, Args)]
+#[command(group(ArgGroup::new("shape").required(true).args(["path", "circle", "segment", "polyline", "spline"])))]
+pub struct PathQueryArgs {
+    /// Robot file (TOML, or a WireX .wcrfx / CASPR .xml file, imported)
+    #[arg(
+        value_name = "ROBOT",
+        long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml."
+    )]
+    pub robot: String,
+
+    #[command(flatten)]
+    pub shape: PathArgs,
+
+    /// Orientation: roll,pitch,yaw in degrees, held constant (default 0,0,0)
+    #[arg(
+        long,
+        value_name = "R,P,Y",
+        allow_hyphen_values = true,
+        value_parser = values::rpy,
+        long_help = "Orientation of the platform, held constant along the path: roll, pitch and yaw in degrees, with R = Rz(yaw) Ry(pitch) Rx(roll). Default: 0,0,0."
+    )]
+    pub rpy: Option<[f64; 3]>,
+
+    #[command(flatten)]
+    pub tension: TensionArgs,
+}
+
+/// The surface options of `rank`: `--surface` with `--u` and `--v`, or a built-in shape.
+#[derive(Debug, Args)]
+pub struct SurfaceArgs {
+    /// Over a surface: three expressions x(u,v), y(u,v), z(u,v) in metres, e.g. '1+u*cos(v), u*sin(v), 2'
+    #[arg(
+        long,
+        value_name = "X,Y,Z",
+        allow_hyphen_values = true,
+        requires_all = ["u", "v"],
+        long_help = "A surface swept by the platform reference point C: three comma-separated \
+expressions in the parameters u and v giving x, y and z in metres, e.g. '1+u*cos(v), u*sin(v), 2' \
+(the disk of radius 0.4 around (1, 0, 2) with --u 0:0.4 --v 0:2*pi). Same language as --path \
+(numbers, pi, + - * / ^, sin cos tan exp log sqrt). Needs --u and --v. A syntax error names its \
+column."
+    )]
+    pub surface: Option<String>,
+
+    /// Range of the surface parameter u: a:b (each end an expression), e.g. 0:0.4
+    #[arg(
+        long = "u",
+        value_name = "A:B",
+        allow_hyphen_values = true,
+        value_parser = values::closed_range,
+        long_help = "The range a:b of the surface parameter u, each end an expression without \
+variables, a <= b (a single value a:a makes the surface a curve). Required with --surface; with \
+--disk or --rectangle it restricts the shape's own range (the distance from the centre in \
+metres for --disk, 0 to the radius; the distance from P along PQ for --rectangle)."
+    )]
+    pub u: Option<(f64, f64)>,
+
+    /// Range of the surface parameter v: a:b, e.g. 0:2*pi
+    #[arg(
+        long = "v",
+        value_name = "A:B",
+        allow_hyphen_values = true,
+        value_parser = values::closed_range,
+        long_help = "The range a:b of the surface parameter v, as --u. Required with --surface; \
+with --disk it restricts the angle (radians, default 0:2*pi; a sector), with --rectangle the \
+distance from P along PR."
+    )]
+    pub v: Option<(f64, f64)>,
+
+    /// A horizontal disk: cx,cy,cz,r in metres (u the distance from the centre, v the angle)
+    #[arg(
+        long,
+        value_name = "CX,CY,CZ,R",
+        allow_hyphen_values = true,
+        value_parser = values::finite_numbers::<4>(values::CENTRE_RADIUS),
+        long_help = "The horizontal disk of centre (cx, cy, cz) and radius r, in metres: \
+c(u, v) = (cx + u cos v, cy + u sin v, cz), u in [0, r] (m), v in [0, 2*pi] (rad); its rim \
+u = r is the circle --circle cx,cy,cz,r with t = v. --u and --v restrict it (an annulus, a \
+sector)."
+    )]
+    pub disk: Option<[f64; 4]>,
+
+    /// A rectangle: 'P; Q; R', a corner and its two neighbours, x,y,z each in metres
+    #[arg(
+        long,
+        value_name = "P;Q;R",
+        allow_hyphen_values = true,
+        value_parser = values::points,
+        long_help = "The rectangle with corner P and the two neighbouring corners Q and R, \
+'x,y,z; x,y,z; x,y,z' in metres (the edges PQ and PR must be orthogonal; any orientation): \
+c(u, v) = P + u (Q - P)/|PQ| + v (R - P)/|PR|, u in [0, |PQ|] and v in [0, |PR|] in metres. \
+E.g. the horizontal square of side 0.8 around (1, 0, 2): --rectangle '0.6,-0.4,2; 1.4,-0.4,2; 0.6,0.4,2'."
+    )]
+    pub rectangle: Option<::std::vec::Vec<[f64; 3]>>,
 }
