@@ -225,15 +225,14 @@ the labels cannot be drawn in a PNG; install a font (Debian: fonts-dejavu-core)"
         .map_err(|e| format!("cannot encode the PNG: {e}"))
 }
 
+/// The red, green and blue bytes of a colour written 0xRRGGBB.
+fn rgb(hex: u32) -> [u8; 3] {
+    [(hex >> 16) as u8, (hex >> 8) as u8, hex as u8]
+}
+
 /// A blue-green-yellow ramp (viridis-like), `t` in [0, 1].
 pub fn viridis(t: f64) -> [u8; 3] {
-    const STOPS: [[f64; 3]; 5] = [
-        [68.0, 1.0, 84.0],
-        [59.0, 82.0, 139.0],
-        [33.0, 145.0, 140.0],
-        [94.0, 201.0, 98.0],
-        [253.0, 231.0, 37.0],
-    ];
+    const STOPS: [u32; 5] = [0x440154, 0x3b528b, 0x21918c, 0x5ec962, 0xfde725];
     let t = if t.is_finite() {
         t.clamp(0.0, 1.0)
     } else {
@@ -241,39 +240,33 @@ pub fn viridis(t: f64) -> [u8; 3] {
     } * 4.0;
     let k = (t.floor() as usize).min(3);
     let f = t - k as f64;
-    std::array::from_fn(|c| (STOPS[k][c] + f * (STOPS[k + 1][c] - STOPS[k][c])).round() as u8)
+    let (a, b) = (rgb(STOPS[k]), rgb(STOPS[k + 1]));
+    std::array::from_fn(|c| (a[c] as f64 + f * (b[c] as f64 - a[c] as f64)).round() as u8)
 }
 
 /// Distinct colours for categories (tab10 then lighter variants).
 pub fn category(k: usize) -> [u8; 3] {
-    const C: [[u8; 3]; 20] = [
-        [31, 119, 180],
-        [255, 127, 14],
-        [44, 160, 44],
-        [148, 103, 189],
-        [140, 86, 75],
-        [227, 119, 194],
-        [188, 189, 34],
-        [23, 190, 207],
-        [174, 199, 232],
-        [255, 187, 120],
-        [152, 223, 138],
-        [197, 176, 213],
-        [196, 156, 148],
-        [247, 182, 210],
-        [219, 219, 141],
-        [158, 218, 229],
-        [57, 59, 121],
-        [99, 121, 57],
-        [140, 109, 49],
-        [132, 60, 57],
+    const C: [u32; 20] = [
+        0x1f77b4, 0xff7f0e, 0x2ca02c, 0x9467bd, 0x8c564b, 0xe377c2, 0xbcbd22, 0x17becf, 0xaec7e8,
+        0xffbb78, 0x98df8a, 0xc5b0d5, 0xc49c94, 0xf7b6d2, 0xdbdb8d, 0x9edae5, 0x393b79, 0x637939,
+        0x8c6d31, 0x843c39,
     ];
-    C[k % C.len()]
+    rgb(C[k % C.len()])
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The colour tables read as written (0xRRGGBB), the ramp interpolating between stops.
+    #[test]
+    fn colours_are_the_tables() {
+        assert_eq!(viridis(0.0), [68, 1, 84]);
+        assert_eq!(viridis(0.125), [64, 42, 112]);
+        assert_eq!(viridis(1.0), [253, 231, 37]);
+        assert_eq!(category(0), [31, 119, 180]);
+        assert_eq!(category(21), [255, 127, 14]);
+    }
 
     /// A picture a user can read alone: text (title, tick labels, legend) is drawn outside
     /// the raster, and the colour bar's ramp appears beside the plot.

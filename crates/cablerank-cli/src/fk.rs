@@ -1,6 +1,6 @@
-//! `cablerank fk`: the forward kinematics of the whole robot (SPEC section 8), its options,
-//! its table and its JSON document ([`fk_json`], [`geometric_json`], also used by the Python
-//! bindings). Holds no mathematics: every number comes from `cablerank::criteria::fk`.
+//! `cablerank fk`: the forward kinematics of the whole robot (SPEC section 8), its
+//! table and its JSON document ([`fk_json`], [`geometric_json`], also used by the Python
+//! bindings); its options are declared in `args` ([`FkArgs`]). Holds no mathematics: every number comes from `cablerank::criteria::fk`.
 
 pub use crate::args::FkArgs;
 
@@ -189,11 +189,16 @@ fn summary(u: &[FkUndecided]) -> String {
         .collect()
 }
 
+/// `search complete (N boxes, S s)`: how far the search went, in a table's title.
+fn search(complete: bool, boxes: usize, seconds: f64) -> String {
+    let done = if complete { "complete" } else { "NOT complete" };
+    format!("search {done} ({boxes} boxes, {seconds:.2} s)")
+}
+
 fn table(robot: &Robot, r: &FkResult) -> String {
     let mut out = format!(
-        "robot {} ({} cables), lengths {}: {} equilibri{}, search {} ({} boxes, {:.2} s)\n",
-        robot.name(),
-        robot.num_cables(),
+        "{}, lengths {}: {} equilibri{}, {}\n",
+        crate::text::robot_title(robot),
         r.lengths
             .iter()
             .map(|l| format!("{l:.6}"))
@@ -201,13 +206,7 @@ fn table(robot: &Robot, r: &FkResult) -> String {
             .join(","),
         r.equilibria.len(),
         if r.equilibria.len() == 1 { "um" } else { "a" },
-        if r.complete {
-            "complete"
-        } else {
-            "NOT complete"
-        },
-        r.boxes,
-        r.seconds
+        search(r.complete, r.boxes, r.seconds)
     );
     out += &format!(
         "{:<17} {:<32} {:<23} {:<44} {}\n",
@@ -241,17 +240,11 @@ fn table(robot: &Robot, r: &FkResult) -> String {
 
 fn geometric_table(robot: &Robot, r: &GeometricResult) -> String {
     let mut out = format!(
-        "robot {} as a Gough-Stewart platform: {} solution{}, search {} ({} boxes, {:.2} s)\n",
+        "robot {} as a Gough-Stewart platform: {} solution{}, {}\n",
         robot.name(),
         r.solutions.len(),
         if r.solutions.len() == 1 { "" } else { "s" },
-        if r.complete {
-            "complete"
-        } else {
-            "NOT complete"
-        },
-        r.boxes,
-        r.seconds
+        search(r.complete, r.boxes, r.seconds)
     );
     for s in &r.solutions {
         out += &format!(

@@ -1,5 +1,5 @@
 //! `cablerank map`: the robustness map, criterion 1 over a grid of positions at constant
-//! orientation ([`cablerank::criteria::map`]). This file parses the options, shows a
+//! orientation ([`cablerank::criteria::map`]). This file reads the options ([`MapArgs`]), shows a
 //! progress bar on a terminal, turns Ctrl-C into the core's cancel flag, and writes the
 //! answer: a summary (or `--json`), the data (`--data` CSV or NPZ) and a picture (`--out`
 //! PNG). The grid is computed in chunks and the answer streamed: the CSV is written as the
@@ -214,7 +214,7 @@ fn run(a: &MapArgs) -> Result<(String, i32), String> {
     if let Some(o) = &a.out {
         crate::workspace::check_output(o, "--out", &[".png"]).map_err(s)?;
     }
-    let robot = crate::import::load_robot(&a.robot).map_err(s)?;
+    let robot = crate::import::load_robot(&a.file.robot).map_err(s)?;
 
     // The size of the job, before the job.
     let n = grid.len();
@@ -413,9 +413,8 @@ fn summary(
     };
     writeln!(
         t,
-        "robot {} ({} cables), grid x {} y {} z {}, rpy {},{},{} deg: {done}",
-        robot.name(),
-        robot.num_cables(),
+        "{}, grid x {} y {} z {}, rpy {},{},{} deg: {done}",
+        crate::text::robot_title(robot),
         axis_text(g.x),
         axis_text(g.y),
         axis_text(g.z),

@@ -1,5 +1,6 @@
-//! `cablerank subcc`: criterion 2 (no nearby configuration with fewer cables), its options,
-//! its table and its JSON document ([`subcc_json`], also used by the Python bindings).
+//! `cablerank subcc`: criterion 2 (no nearby configuration with fewer cables), its table
+//! and its JSON document ([`subcc_json`], also used by the Python bindings); its options are
+//! declared in `args` ([`SubccArgs`]).
 //! Holds no mathematics: every number comes from `cablerank::criteria::subcc`.
 
 pub use crate::args::SubccArgs;
@@ -137,9 +138,8 @@ fn table(
     radii: &[Option<SafeRadius>],
 ) -> String {
     let mut out = format!(
-        "robot {} ({} cables), pose {pose}: criterion 2 within {} m and {} rad, {} CC{}\n",
-        robot.name(),
-        robot.num_cables(),
+        "{}, pose {pose}: criterion 2 within {} m and {} rad, {} CC{}\n",
+        crate::text::robot_title(robot),
         opts.radius,
         opts.max_rotation,
         ccs.len(),

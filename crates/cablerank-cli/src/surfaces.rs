@@ -1,7 +1,7 @@
 //! `cablerank rank` over a surface: criterion 1 for every cable configuration valid on the
 //! whole surface. The surface comes from `--surface` (three expressions in `u`, `v`) with
 //! `--u` and `--v`, or from a built-in shape (`--disk`, `--rectangle`). Every number is
-//! computed by the core ([`cablerank::criteria::surface_rank`]); this file parses the options
+//! computed by the core ([`cablerank::criteria::surface_rank`]); this file reads the options
 //! and lays out the answer (a table, or `--json`).
 
 pub use crate::args::SurfaceArgs;

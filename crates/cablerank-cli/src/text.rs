@@ -174,6 +174,11 @@ fn plural(n: usize, one: &str, many: &str) -> String {
     format!("{n} {}", if n == 1 { one } else { many })
 }
 
+/// The start of a table's title: `robot NAME (N cables)`.
+pub fn robot_title(robot: &Robot) -> String {
+    format!("robot {} ({} cables)", robot.name(), robot.num_cables())
+}
+
 /// The context line common to every command.
 fn context(robot: &Robot, pose: &Pose) -> String {
     format!(

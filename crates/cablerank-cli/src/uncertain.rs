@@ -1,6 +1,7 @@
 //! `cablerank uncertain`: criterion 3 (validity of a CC under bounded errors of the anchors,
-//! the attachments and the cable lengths), its options, its table and its JSON document
-//! ([`uncertain_json`], also used by the Python bindings). Holds no mathematics: every number
+//! the attachments and the cable lengths), its table and its JSON document
+//! ([`uncertain_json`], also used by the Python bindings); its options are declared in `args`
+//! ([`UncertainArgs`]). Holds no mathematics: every number
 //! comes from `cablerank::criteria::uncertain`.
 
 pub use crate::args::UncertainArgs;
@@ -219,9 +220,8 @@ fn iv(x: &Interval) -> String {
 fn table(robot: &Robot, place: &str, opt: &UncertainOptions, ccs: &[(CcUncertain, f64)]) -> String {
     let b = &opt.bounds;
     let mut out = format!(
-        "robot {} ({} cables), {place}: criterion 3 with dA {} m, dB {} m, drho {} m, ball {} m, {} CC{}\n",
-        robot.name(),
-        robot.num_cables(),
+        "{}, {place}: criterion 3 with dA {} m, dB {} m, drho {} m, ball {} m, {} CC{}\n",
+        crate::text::robot_title(robot),
         b.anchor,
         b.attachment,
         b.length,

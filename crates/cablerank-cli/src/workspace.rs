@@ -1,8 +1,9 @@
 //! `cablerank workspace`: the certified workspace of each CC over a rectangle at height z
-//! or a box ([`cablerank::criteria::workspace()`]). This file parses the options, shows a
-//! progress bar on a terminal, turns Ctrl-C into the core's cancel flag, and writes the
-//! answer: a summary (or `--json`), the cells (`--data` .npz, .csv or .geojson) and a
-//! picture (`--out` .png). Layout only: every number comes from the core.
+//! or a box ([`cablerank::criteria::workspace()`]). This file reads the options
+//! ([`WorkspaceArgs`]), shows a progress bar on a terminal, turns Ctrl-C into the core's
+//! cancel flag, and writes the answer: a summary (or `--json`), the cells (`--data` .npz,
+//! .csv or .geojson) and a picture (`--out` .png). Layout only: every number comes from the
+//! core.
 
 pub use crate::args::WorkspaceArgs;
 
@@ -196,9 +197,8 @@ fn summary(robot: &Robot, r: &WorkspaceResult, seconds: f64) -> String {
     };
     writeln!(
         t,
-        "robot {} ({} cables), region x {}:{} y {}:{} {z} ({what} {:.6} {u}), resolution {} m: {} cells in {:.1} s{}",
-        robot.name(),
-        robot.num_cables(),
+        "{}, region x {}:{} y {}:{} {z} ({what} {:.6} {u}), resolution {} m: {} cells in {:.1} s{}",
+        crate::text::robot_title(robot),
         g.lo[0],
         g.hi[0],
         g.lo[1],

@@ -4,7 +4,7 @@
 //! Each command's module holds its run and its layout. The defaults the help shows come
 //! from the core's `Default`s.
 
-use super::{ModelErrorArgs, PathArgs, PathQueryArgs, PoseArgs, TensionArgs};
+use super::{ModelErrorArgs, PathArgs, PathQueryArgs, PoseArgs, RobotFileArgs, TensionArgs};
 use crate::paths::plot_help;
 use crate::report::ReportOptions;
 use crate::values;
@@ -400,12 +400,8 @@ enclosures are tighter (every bound stays proven). About 1.5 ms per box.", Uncer
 /// Options of `cablerank map`.
 #[derive(Debug, Args)]
 pub struct MapArgs {
-    /// Robot file (TOML, or a WireX .wcrfx / CASPR .xml file, imported)
-    #[arg(
-        value_name = "ROBOT",
-        long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml; a WireX `.wcrfx` or CASPR `.xml` file is imported on the fly."
-    )]
-    pub robot: String,
+    #[command(flatten)]
+    pub file: RobotFileArgs,
 
     /// x values: lo:hi:n (m), or one value
     #[arg(
@@ -523,12 +519,8 @@ with axes in metres, a title, a legend of these colours and a colour bar of the 
 /// Options of `cablerank report`.
 #[derive(Debug, Args)]
 pub struct ReportArgs {
-    /// Robot file (TOML, or a WireX .wcrfx / CASPR .xml file, imported)
-    #[arg(
-        value_name = "ROBOT",
-        long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml; a WireX `.wcrfx` or CASPR `.xml` file is imported on the fly."
-    )]
-    pub robot: String,
+    #[command(flatten)]
+    pub file: RobotFileArgs,
 
     /// Position of the platform reference point: x,y,z in metres
     #[arg(

@@ -314,6 +314,17 @@ of every enclosure (f64, full precision), statuses and reasons. Errors still go 
     pub json: bool,
 }
 
+/// The robot file of `map` and `report`.
+#[derive(Debug, Args)]
+pub struct RobotFileArgs {
+    /// Robot file (TOML, or a WireX .wcrfx / CASPR .xml file, imported)
+    #[arg(
+        value_name = "ROBOT",
+        long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml; a WireX `.wcrfx` or CASPR `.xml` file is imported on the fly."
+    )]
+    pub robot: String,
+}
+
 /// `--tension-min` and `--tension-max` (SPEC section 1), on every command that honours them.
 #[derive(Args, Debug, Clone, Default)]
 pub struct TensionArgs {

@@ -5,7 +5,7 @@
 //! computed by the core ([`cablerank::criteria::segments()`], `path_reach`, `plan`); these files
 //! parse the options and lay out the answer (a table, or `--json`).
 //!
-//! This file: the path options shared by the three commands and the path they build;
+//! This file: the path the options build (the options, [`PathArgs`], are declared in `args`);
 //! `validity` (`segments`: the command and its layout), `rank` (`rank --path`), `schedule`
 //! (`plan`) and `plot` (the `--plot` pictures) hold the rest.
 
@@ -47,6 +47,11 @@ impl PathQueryArgs {
             _ => crate::cli_message(e),
         }
     }
+}
+
+/// The path in a table's title: `path DESCRIPTION, t in [t0, t1]`.
+pub(crate) fn path_title(path: &Path, (t0, t1): (f64, f64)) -> String {
+    format!("path {}, t in [{t0}, {t1}]", path.description())
 }
 
 /// Check that `option` gave `n` points (`what` says which and `unit` what the count in the

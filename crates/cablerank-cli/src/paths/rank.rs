@@ -190,9 +190,8 @@ impl<'a, S, C> Ranking<'a, S, C> {
         let mut out = String::new();
         let _ = writeln!(
             out,
-            "robot {} ({} cables), {what}{}: criterion 1 {over} the {noun} with R_max = {} m, tol = {:e} m: {whole} of {} configurations valid on the whole {noun}",
-            self.robot.name(),
-            self.robot.num_cables(),
+            "{}, {what}{}: criterion 1 {over} the {noun} with R_max = {} m, tol = {:e} m: {whole} of {} configurations valid on the whole {noun}",
+            crate::text::robot_title(self.robot),
             crate::text::rpy_suffix(self.rotation),
             self.max_radius,
             self.tol,
@@ -257,7 +256,7 @@ pub fn path_ranking_table(r: &Ranking<Path, CcPathReach>) -> String {
     let (path, ccs, tol) = (r.carrier, r.ccs, r.tol);
     let (t0, t1) = path.range();
     let whole: Vec<&CcPathReach> = ccs.iter().filter(|c| c.valid_on_whole_path).collect();
-    let what = format!("path {}, t in [{t0}, {t1}]", path.description());
+    let what = super::path_title(path, (t0, t1));
     let mut out = r.head(&what, "path", "along", whole.len());
     let mut rows: Vec<Vec<String>> = Vec::new();
     for (k, c) in whole.iter().enumerate() {

@@ -1,5 +1,5 @@
-//! `cablerank plan`: the options, the command, and the layout of the CC schedule along a
-//! path.
+//! `cablerank plan` (options: [`PlanArgs`], in `args`): the command, and the layout of the CC
+//! schedule along a path.
 
 pub use crate::args::PlanArgs;
 
@@ -54,12 +54,9 @@ pub fn plan_table(robot: &Robot, path: &Path, p: &Plan) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "robot {} ({} cables), path {}, t in [{}, {}]: CC schedule of {} portions, smallest index along the way {} m{}",
-        robot.name(),
-        robot.num_cables(),
-        path.description(),
-        p.range.0,
-        p.range.1,
+        "{}, {}: CC schedule of {} portions, smallest index along the way {} m{}",
+        crate::text::robot_title(robot),
+        super::path_title(path, p.range),
         p.portions.len(),
         crate::text::enclosure(&p.index, f64::INFINITY),
         if p.certified { "" } else { " (NOT certified)" }

@@ -1,4 +1,4 @@
-//! `cablerank segments`: the options, the command, and its layout (the table and `--json`)
+//! `cablerank segments` (options: [`SegmentsArgs`], in `args`): the command, and its layout (the table and `--json`)
 //! of the validity intervals of every cable configuration along a path.
 
 pub use crate::args::SegmentsArgs;
@@ -144,15 +144,18 @@ pub fn segments_table(robot: &Robot, path: &Path, rotation: &Rotation, s: &Segme
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "robot {} ({} cables), path {}, t in [{t0}, {t1}]{}: {} of {} cable configurations valid somewhere, {} valid nowhere{}",
-        robot.name(),
-        robot.num_cables(),
-        path.description(),
+        "{}, {}{}: {} of {} cable configurations valid somewhere, {} valid nowhere{}",
+        crate::text::robot_title(robot),
+        super::path_title(path, (t0, t1)),
         crate::text::rpy_suffix(rotation),
         shown.len(),
         s.configurations.len(),
         nowhere,
-        if open > 0 { format!(", {open} undecided (no valid stretch proven, see below)") } else { String::new() },
+        if open > 0 {
+            format!(", {open} undecided (no valid stretch proven, see below)")
+        } else {
+            String::new()
+        },
     );
     let mut rows: Vec<[String; 3]> = Vec::new();
     for c in &shown {

@@ -13,7 +13,8 @@
 //! [`Report`] (the inputs and the results shared by several sections). A new criterion is
 //! one more function in that list.
 //!
-//! Files: this one holds the options, the shared inputs and the page; `html` the style
+//! Files: this one holds the shared inputs and the page (the options, [`ReportArgs`], are
+//! declared in `args`); `html` the style
 //! sheet and the small HTML pieces (badges, enclosures, tables); `pose` the sections at a
 //! pose (robot, configurations, criteria 1 to 3); `path` the section along a path.
 
@@ -178,7 +179,7 @@ pub fn run(a: &ReportArgs) -> Result<String, String> {
         .to_string());
     }
     let common = PoseArgs {
-        robot: a.robot.clone(),
+        robot: a.file.robot.clone(),
         pose: a.pose.clone(),
         rpy: a.rpy,
         tension: Default::default(),
@@ -192,15 +193,16 @@ pub fn run(a: &ReportArgs) -> Result<String, String> {
     } else {
         None
     };
-    let html = report_html(&q.robot, Some(&a.robot), &q.pose, path.as_ref(), &opts).map_err(
-        |e| match e {
-            // Along the path: name the robot file (as `segments` and `rank --path` do).
-            Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
-                format!("{}: {}", a.robot, crate::flag_names(e))
+    let html =
+        report_html(&q.robot, Some(&a.file.robot), &q.pose, path.as_ref(), &opts).map_err(|e| {
+            match e {
+                // Along the path: name the robot file (as `segments` and `rank --path` do).
+                Error::InvalidPose { .. } | Error::InvalidConfiguration { .. } => {
+                    format!("{}: {}", a.file.robot, crate::flag_names(e))
+                }
+                _ => q.at_pose(&common, e),
             }
-            _ => q.at_pose(&common, e),
-        },
-    )?;
+        })?;
     std::fs::write(file, &html).map_err(|e| format!("--output: cannot write {file:?}: {e}"))?;
     Ok(format!(
         "wrote {file} ({} bytes): robot {}, pose {}{}\n",
