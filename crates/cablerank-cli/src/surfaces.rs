@@ -285,6 +285,7 @@ pub fn rank_surface_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::values;
 
     /// The options as the value parsers give them (their problems, without the flag).
     fn args(
