@@ -3,6 +3,12 @@
 //! example. Every value is parsed by a parser of [`crate::values`] (its errors name the
 //! option and exit with code 1); its domain (a tolerance > 0, a pose inside the frame) is
 //! checked by the core. The defaults the help shows come from the core's `Default`s.
+//!
+//! Every option of every command is declared in this module: this file, the top level, the
+//! subcommands and their texts, the groups several commands flatten (robot and pose, robot
+//! file, tension limits, model errors, path and surface shapes) and the options of `ccs` and
+//! `rank`; `commands`, the options of the commands that have a module of their own (each
+//! module re-exports its own, e.g. `subcc::SubccArgs`, and reads them).
 
 mod commands;
 
