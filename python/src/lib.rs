@@ -15,10 +15,11 @@
 /// parameters after `py` and `robot` are the Python keywords), then `signature (...);` (the
 /// method's; the module function's adds `robot` in front), then any of: `pyfunction NAME;`
 /// after the module function's docstring and `#[pyfunction(name = ...)]`, which defines that
-/// `#[pyfunction]`; `method MACRO in MODULE;` (or `... names [(CLI, PYTHON), ...];`, the
-/// argument names of `errors::with_names` for the call) after the method's docstring, which
+/// `#[pyfunction]`; `method MACRO in MODULE;` after the method's docstring, which
 /// defines `MACRO`: `use crate::MODULE::MACRO;` in the [`py_methods!`] block of `PyRobot` is
-/// then the method.
+/// then the method. Either may end with `names [(CLI, PYTHON), ...]` before its `;`: the
+/// argument names of `errors::with_names` for the call (both front doors of one function
+/// name their arguments alike).
 macro_rules! shared_with_module_function {
     (
         $(#[$attr:meta])*
@@ -38,13 +39,14 @@ macro_rules! shared_with_module_function {
     };
     (
         @ ($d:tt) [$name:ident $py:ident $robot:ident [$($arg:ident: $ty:ty),*] $ret:ty] [$($sig:tt)*]
-        $(#[$py_attr:meta])* pyfunction $py_name:ident; $($rest:tt)*
+        $(#[$py_attr:meta])* pyfunction $py_name:ident $(names [$($names:tt)*])?; $($rest:tt)*
     ) => {
         $(#[$py_attr])*
         #[pyo3(signature = ($robot, $($sig)*))]
         #[allow(clippy::too_many_arguments)]
         fn $py_name($py: Python<'_>, $robot: &PyRobot, $($arg: $ty),*) -> $ret {
-            $name($py, $robot, $($arg),*)
+            let names = &[$($($names)*)?];
+            crate::errors::with_names(names, || $name($py, $robot, $($arg),*))
         }
 
         shared_with_module_function!(@ ($d) [$name $py $robot [$($arg: $ty),*] $ret] [$($sig)*] $($rest)*);

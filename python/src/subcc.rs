@@ -190,7 +190,7 @@ shared_with_module_function! {
     /// cables numbered from 1; None for every CC valid at the pose), is there a pose within
     /// `radius` (m) and `max_rotation` (rad) where fewer cables hold the platform?
     #[pyfunction(name = "subcc")]
-    pyfunction py_subcc;
+    pyfunction py_subcc names [("--cc", "cc"), ("cc", "cc")];
     /// Criterion 2 at the pose (sub-configurations within `radius` m and `max_rotation`
     /// rad). Same as `cablerank.subcc(robot, ...)`.
     method subcc_method in subcc names [("--cc", "cc"), ("cc", "cc")];

@@ -140,7 +140,7 @@ shared_with_module_function! {
     /// "undecided" (with the `reason`). `cc=None` at a pose: every valid CC with its margin.
     #[pyfunction(name = "uncertain")]
     #[allow(non_snake_case)]
-    pyfunction py_uncertain;
+    pyfunction py_uncertain names [("--cc", "cc"), ("cc", "cc")];
     /// Criterion 3 at `pose` (or along `path`): robustness of the CC `cc` to errors of the
     /// anchors (`dA`), attachments (`dB`) and lengths (`drho`), in metres. Same as
     /// `cablerank.uncertain(robot, ...)`; returns the `cablerank uncertain --json` document.

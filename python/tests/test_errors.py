@@ -143,6 +143,19 @@ def test_bad_configurations(robot) -> None:
         raises(ConfigurationError, "invalid_configuration", lambda: robot.reach(POSE, cables), *words)
 
 
+def test_both_front_doors_name_the_cc_argument(robot) -> None:
+    # The module function and the Robot method are one function: a bad `cc` is named `cc`
+    # by both (the core's quantity is renamed per front door, never left as `cables`).
+    for fn in [
+        lambda: robot.subcc(POSE, cc=[1, 2, 3]),
+        lambda: cablerank.subcc(robot, POSE, cc=[1, 2, 3]),
+        lambda: robot.uncertain(POSE, cc=[1, 2, 3]),
+        lambda: cablerank.uncertain(robot, POSE, cc=[1, 2, 3]),
+    ]:
+        err = raises(ConfigurationError, "invalid_configuration", fn, "cc:", "6 cables, 3 given")
+        assert "cables:" not in str(err), str(err)
+
+
 def test_bad_arguments(robot) -> None:
     err = raises(ArgumentError, "invalid_argument", lambda: robot.rank(POSE, tol=-1.0), "tol:", "positive")
     assert isinstance(err, ValueError) and "--tol" not in str(err)
