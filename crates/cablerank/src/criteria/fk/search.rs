@@ -17,6 +17,7 @@ use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
 mod per_set;
+mod sets;
 use per_set::run_solver;
 
 /// Half-width of a chart's box of accepted solutions: the search cells cover `[-1, 1]^3`,
@@ -180,6 +181,9 @@ struct Leaf {
     cols: Vec<Vec<Interval>>,
     f: Vec<Interval>,
     tmax: Vec<f64>,
+    /// When the set test ran ([`sets`]): the taut sets (cable masks) it left, each with
+    /// its box contracted by the set's length equalities.
+    sets: Option<Vec<(u32, IBox)>>,
 }
 
 /// The shared system of a chart: the length inequalities (and the orientation bound).
@@ -201,7 +205,12 @@ fn shared_system(model: &Model, chart: usize) -> Shared {
 
 /// Candidates, wrenches and tension bounds on a contracted box; `None` when the box is
 /// proven free of equilibria (no candidate, or gravity outside their cone).
-fn analyse(model: &Model, sh: &Shared, b: &IBox, vals: &mut Vec<Interval>) -> Option<Leaf> {
+fn analyse(
+    model: &Model,
+    sh: &Shared,
+    b: &IBox,
+    vals: &mut Vec<Interval>,
+) -> Option<(Leaf, Forms)> {
     sh.sys.eval_all(&b.0, vals);
     let cand: Vec<usize> = (0..model.m())
         .filter(|&i| vals[sh.pe.len2[i].index()].sup() >= 0.0)
@@ -241,7 +250,7 @@ fn analyse(model: &Model, sh: &Shared, b: &IBox, vals: &mut Vec<Interval>) -> Op
     // interval Jacobian; each is intersected with the natural enclosure. `mv` keeps the
     // Jacobian rows and the point values (rows: the candidates' wrenches, 6 each, the
     // moment of gravity, 2, the candidates' length inequalities).
-    let mv = mean_value(sh, b, vals, &rows);
+    let mv = mean_value(&sh.sys, b, vals, &rows);
     // A candidate whose length inequality is proven strict on the box is slack there.
     let keep: Vec<usize> = (0..cand.len())
         .filter(|&j| tighten(vals[sh.pe.len2[cand[j]].index()], &mv, nf + 2 + j).sup() >= 0.0)
@@ -263,33 +272,55 @@ fn analyse(model: &Model, sh: &Shared, b: &IBox, vals: &mut Vec<Interval>) -> Op
     f[3] = tighten(f[3], &mv, nf);
     f[4] = tighten(f[4], &mv, nf + 1);
     let tmax = tension_bounds(model, &cols);
-    // The Farkas vectors with the scalar mean-value forms of `y . w_i` and `y . F` (each
-    // within the componentwise bound): the first-order correlations between the
-    // components (one rotation moves them all) cancel in the sum.
-    let mut ys = vertical().to_vec();
-    ys.extend(farkas_vectors(&cols, &f, &tmax));
-    for y in ys {
-        let yw: Vec<Interval> = keep
-            .iter()
-            .zip(&cols)
-            .map(|(&j, col)| mv.dot(&y, 6 * j, col))
-            .collect();
-        let yf = f[..3]
-            .iter()
-            .zip(&y)
-            .fold(pt(0.0), |s, (x, &yy)| s + *x * pt(yy))
-            + mv.dot(&y[3..5], nf, &f[3..5]);
-        if certify_dots(yf, &yw, &tmax) {
-            return None;
-        }
+    let forms = Forms { mv, row: keep, nf };
+    let all: Vec<usize> = (0..cand.len()).collect();
+    if forms.exclude(&all, &cols, &f, &tmax) {
+        return None;
     }
-    Some(Leaf {
+    let leaf = Leaf {
         b: b.clone(),
         cand,
         cols,
         f,
         tmax,
-    })
+        sets: None,
+    };
+    Some((leaf, forms))
+}
+
+/// The mean-value forms of a box's candidates (see [`analyse`]).
+struct Forms {
+    mv: MeanValue,
+    /// Per kept candidate, its index among the candidates before the slack ones were
+    /// dropped (its wrench is rows `6 row .. 6 row + 6` of `mv`).
+    row: Vec<usize>,
+    /// First row of the moment of gravity in `mv`.
+    nf: usize,
+}
+
+impl Forms {
+    /// Proven: the kept candidates `idx` (their columns `cols`, tension bounds `tmax`) do
+    /// not hold `f` anywhere in the box. The Farkas vectors are checked with the scalar
+    /// mean-value forms of `y . w_i` and `y . F` (each within the componentwise bound): the
+    /// first-order correlations between the components (one rotation moves them all)
+    /// cancel in the sum.
+    fn exclude(&self, idx: &[usize], cols: &[Vec<Interval>], f: &[Interval], tmax: &[f64]) -> bool {
+        let mut ys = vertical().to_vec();
+        ys.extend(farkas_vectors(cols, f, tmax));
+        ys.iter().any(|y| {
+            let yw: Vec<Interval> = idx
+                .iter()
+                .zip(cols)
+                .map(|(&j, col)| self.mv.dot(y, 6 * self.row[j], col))
+                .collect();
+            let yf = f[..3]
+                .iter()
+                .zip(y)
+                .fold(pt(0.0), |s, (x, &yy)| s + *x * pt(yy))
+                + self.mv.dot(&y[3..5], self.nf, &f[3..5]);
+            certify_dots(yf, &yw, tmax)
+        })
+    }
 }
 
 /// Point values and interval Jacobian rows of some expressions over a box, for
@@ -303,14 +334,16 @@ struct MeanValue {
     jac: Vec<Vec<Interval>>,
 }
 
-fn mean_value(sh: &Shared, b: &IBox, vals: &[Interval], rows: &[Expr]) -> MeanValue {
+/// The mean-value forms of `rows` of `sys` over `b` (`vals`: the natural values over `b`),
+/// in the first 6 variables (the pose; the expressions must not depend on the others).
+fn mean_value(sys: &System, b: &IBox, vals: &[Interval], rows: &[Expr]) -> MeanValue {
     let m = b.mid();
-    let jac = sh.sys.jacobian_with(vals, rows);
+    let jac = sys.jacobian_with(vals, rows);
     let mb: Vec<Interval> = m.iter().map(|&x| pt(x)).collect();
     let mut vm = vec![];
-    sh.sys.eval_all(&mb, &mut vm);
+    sys.eval_all(&mb, &mut vm);
     MeanValue {
-        dx: b.0.iter().zip(&m).map(|(x, &c)| *x - pt(c)).collect(),
+        dx: b.0[..6].iter().zip(&m).map(|(x, &c)| *x - pt(c)).collect(),
         at_mid: rows.iter().map(|e| vm[e.index()]).collect(),
         jac,
     }
@@ -429,7 +462,7 @@ fn prune(
     budget: &mut Budget,
     undecided: &mut Vec<FkUndecided>,
 ) -> (Vec<Leaf>, usize) {
-    let mut root = IBox(vec![
+    let root = IBox(vec![
         sbox[0],
         sbox[1],
         sbox[2],
@@ -437,48 +470,110 @@ fn prune(
         iv(-1.0, 1.0),
         iv(-1.0, 1.0),
     ]);
-    let _ = &mut root;
     let w = model.weights(6);
+    let widest = |b: &IBox| {
+        (0..6)
+            .map(|k| (k, b.0[k].wid() * w[k]))
+            .max_by(|x, y| x.1.total_cmp(&y.1))
+            .unwrap()
+    };
+    let set_width = std::env::var("FK_SET_WIDTH")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(sets::SET_WIDTH)
+        * leaf_width;
     let mut ctc = Fixpoint::new(Hc4::new(&sh.sys));
+    let mut cache = sets::SetSystems::new(chart);
     let mut vals = vec![];
     let mut leaves = vec![];
     let mut boxes = 0;
-    let paving = pave(root, |mut b, _| {
-        if let Some(r) = budget.exhausted() {
-            undecided.push(undecided_of(chart, None, &b, &r.describe()));
-            return Visit::Stop(r);
-        }
-        budget.boxes += 1;
-        boxes += 1;
-        if ctc.contract(&mut b) == Outcome::Empty || b.is_empty() {
-            return Visit::Done;
-        }
-        let Some(leaf) = analyse(model, sh, &b, &mut vals) else {
-            return Visit::Done;
-        };
-        let (k, wk) = (0..6)
-            .map(|k| (k, b.0[k].wid() * w[k]))
-            .max_by(|x, y| x.1.total_cmp(&y.1))
-            .unwrap();
-        if wk <= leaf_width {
-            leaves.push(leaf);
-            return Visit::Done;
-        }
-        // cut off the midpoint (as the solver does), so that a zero at a round point is
-        // not on the corner of many leaves
-        let x = b.0[k];
-        let m = x.inf() + 0.4531 * (x.sup() - x.inf());
-        let (mut l, mut r) = (b.clone(), b.clone());
-        l.0[k] = iv(x.inf(), m);
-        r.0[k] = iv(m, x.sup());
-        Visit::Split(l, r)
-    });
+    // Each box carries the taut sets the set test left on its parent (none: not run yet).
+    let paving = pave(
+        (root, None),
+        |(mut b, mut alive): (IBox, Option<Vec<u32>>), _| {
+            if let Some(r) = budget.exhausted() {
+                undecided.push(undecided_of(chart, None, &b, &r.describe()));
+                return Visit::Stop(r);
+            }
+            budget.boxes += 1;
+            boxes += 1;
+            if ctc.contract(&mut b) == Outcome::Empty || b.is_empty() {
+                return Visit::Done;
+            }
+            let Some((mut leaf, forms)) = analyse(model, sh, &b, &mut vals) else {
+                return Visit::Done;
+            };
+            let (mut k, mut wk) = widest(&b);
+            if alive.is_some() || wk <= set_width {
+                let Some(left) =
+                    sets::set_test(model, sh, &mut cache, &leaf, &forms, alive.as_deref())
+                else {
+                    return Visit::Done;
+                };
+                // Every equilibrium of the box lies in the contracted box of its taut set.
+                b = left[1..]
+                    .iter()
+                    .fold(left[0].1.clone(), |h, s| h.hull(&s.1));
+                alive = Some(left.iter().map(|s| s.0).collect());
+                leaf.b = b.clone();
+                leaf.sets = Some(left);
+                (k, wk) = widest(&b);
+                if std::env::var("FK_DEBUG").is_ok() {
+                    let m: Vec<Vec<usize>> = alive
+                        .iter()
+                        .flatten()
+                        .map(|&s| mask_cables(s).iter().map(|i| i + 1).collect())
+                        .collect();
+                    eprintln!(
+                        "ST {wk:.3} {:?} {:?}",
+                        b.0.iter().map(|x| x.mid()).collect::<Vec<_>>(),
+                        m
+                    );
+                }
+            }
+            let hand = std::env::var("FK_HAND")
+                .ok()
+                .and_then(|s| s.parse().ok())
+                .unwrap_or(0usize);
+            if wk <= leaf_width || leaf.sets.as_ref().is_some_and(|s| s.len() <= hand) {
+                if std::env::var("FK_DEBUG").is_ok() {
+                    let m: Vec<String> = leaf
+                        .sets
+                        .iter()
+                        .flatten()
+                        .map(|s| {
+                            format!(
+                                "{:?}",
+                                mask_cables(s.0).iter().map(|i| i + 1).collect::<Vec<_>>()
+                            )
+                        })
+                        .collect();
+                    eprintln!(
+                        "LEAF cand {:?} sets {} {:?}",
+                        leaf.cand.iter().map(|i| i + 1).collect::<Vec<_>>(),
+                        m.len(),
+                        m
+                    );
+                }
+                leaves.push(leaf);
+                return Visit::Done;
+            }
+            // cut off the midpoint (as the solver does), so that a zero at a round point is
+            // not on the corner of many leaves
+            let x = b.0[k];
+            let m = x.inf() + 0.4531 * (x.sup() - x.inf());
+            let (mut l, mut r) = (b.clone(), b.clone());
+            l.0[k] = iv(x.inf(), m);
+            r.0[k] = iv(m, x.sup());
+            Visit::Split((l, alive.clone()), (r, alive))
+        },
+    );
     if let Some(r) = paving.stopped {
         undecided.extend(
             paving
                 .waiting
                 .iter()
-                .map(|b| undecided_of(chart, None, b, &r.describe())),
+                .map(|(b, _)| undecided_of(chart, None, b, &r.describe())),
         );
     }
     (leaves, boxes)
@@ -614,17 +709,20 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
                 let cols: Vec<Vec<Interval>> = idx.iter().map(|&j| leaf.cols[j].clone()).collect();
                 // The vertical balance of this set alone (its cables may all pull up where
                 // some other candidate does not): the smaller bound of the two.
-                let own = tension_bounds(&model, &cols);
-                let tm: Vec<f64> = idx
-                    .iter()
-                    .zip(&own)
-                    .map(|(&j, &o)| leaf.tmax[j].min(o))
-                    .collect();
+                let tm = sets::set_tensions(&model, &cols, idx.iter().map(|&j| leaf.tmax[j]));
                 if cone_excluded_with(&cols, &leaf.f, &tm, &vertical()) {
                     continue;
                 }
                 let mask: u32 = idx.iter().map(|&j| 1u32 << leaf.cand[j]).sum();
-                let mut cell = leaf.b.clone();
+                // The set test's box of this set, when it ran (the sets it excluded have none).
+                let base = match &leaf.sets {
+                    None => &leaf.b,
+                    Some(left) => match left.iter().find(|s| s.0 == mask) {
+                        Some(s) => &s.1,
+                        None => continue,
+                    },
+                };
+                let mut cell = base.clone();
                 for &t in &tm {
                     cell.0.push(iv(0.0, tm_or(t)));
                 }
@@ -664,7 +762,20 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
                 domain.0.push(iv(0.0, hi));
             }
             res.set_runs += 1;
+            let ncells = cs.len();
+            let t0 = Instant::now();
             let r = run_solver(sys, Some(&ts), domain, cs, &weights, &budget);
+            if std::env::var("FK_DEBUG").is_ok() {
+                eprintln!(
+                    "SET {:?} cells {} boxes {} sols {} und {} {:.2}s",
+                    taut,
+                    ncells,
+                    r.boxes,
+                    r.solutions.len(),
+                    r.undecided.len(),
+                    t0.elapsed().as_secs_f64()
+                );
+            }
             budget.boxes += r.boxes;
             for u in &r.undecided {
                 let zero = matches!(u.reason, Reason::DomainBoundary | Reason::Inequality { .. });
