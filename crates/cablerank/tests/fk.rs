@@ -776,3 +776,48 @@ fn a_zero_tension_equilibrium_is_reported_once() {
     );
     assert!(!res.complete);
 }
+
+/// The set test (`FkOptions::set_width`) is a tuning knob: with it, the paper's robot near
+/// its nominal pose and the hanging 3-cable platforms give the same equilibria (taut sets,
+/// overlapping enclosures, verdicts) as without it.
+#[test]
+fn the_set_test_changes_no_answer() {
+    let robot = paper();
+    let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
+    let rho = lengths_from_pose(&robot, &pose, &[3, 4, 5, 6, 7, 8], 0.05).unwrap();
+    let h = 0.05;
+    let paper_opts = FkOptions {
+        region: Some([[-h, h], [1.0 - h, 1.0 + h], [2.0 - h, 2.0 + h]]),
+        max_rotation: Some((Rotation::identity(), 0.1)),
+        ..Default::default()
+    };
+    let mut cases = vec![(robot, rho, paper_opts)];
+    for zc in [-0.25, 0.6] {
+        let (r, l) = hanging(3, zc);
+        cases.push((r, l, near_the_rest_pose()));
+    }
+    for (robot, rho, opts) in cases {
+        let plain = fk(&robot, &rho, &opts).unwrap();
+        let sets = FkOptions {
+            set_width: Some(0.24),
+            ..opts
+        };
+        let with = fk(&robot, &rho, &sets).unwrap();
+        println!(
+            "{}: {} / {} boxes, {} equilibria",
+            robot.name(),
+            plain.boxes,
+            with.boxes,
+            with.equilibria.len()
+        );
+        assert!(plain.complete && with.complete);
+        assert_eq!(plain.equilibria.len(), with.equilibria.len());
+        for (a, b) in plain.equilibria.iter().zip(&with.equilibria) {
+            assert_eq!(a.taut, b.taut);
+            assert_eq!(a.stability, b.stability);
+            for k in 0..3 {
+                assert!(!a.position[k].intersection(b.position[k]).is_empty());
+            }
+        }
+    }
+}

@@ -28,9 +28,12 @@
 //!    about the box's midpoint (interval Jacobian), a candidate proven slack by its form is
 //!    dropped, and each Farkas vector `y` is checked on the mean-value form of the scalar
 //!    `y . w_i` (the first-order correlations between the components cancel there).
+//!    Optionally (`FkOptions::set_width`) the small boxes get the set test (`search::sets`):
+//!    some taut set must hold gravity *and* meet all its lengths at once in the box.
 //! 2. **Per taut set**: on each leaf box, every `S ⊆ P` (`|S| <= 6`) whose own cone test
 //!    fails goes to the general solver (`solve::solver`: HC4, Krawczyk, bisection) on the
-//!    system above; a solution is a Krawczyk box with exactly one zero, every tension proven
+//!    system above, with the set's own cone test (natural and mean-value forms) on every
+//!    box; a solution is a Krawczyk box with exactly one zero, every tension proven
 //!    `>= 0` and every other cable proven no longer than its length.
 //! 3. Solutions found in two overlapping charts are recognised as one (one's enclosure mapped
 //!    into the other's chart lies in its uniqueness box) and reported once.
@@ -71,6 +74,13 @@ options! {
         /// pruning hands a box to the per-taut-set solver (default 0.06). A tuning knob: it
         /// changes the time, never the answer.
         pub leaf_width: f64 = 0.06,
+        /// When set: the size (measured as `leaf_width`) below which the shared pruning
+        /// applies the set test (a taut set must hold gravity and have all its lengths
+        /// met at once in the box) and hands each box it leaves to the per-taut-set solver
+        /// with only the sets left, each on its own contracted box. Default none (not
+        /// applied: on the small cases it costs more than it saves, docs/performance.md
+        /// `fk5`). A tuning knob: it changes the time, never the answer.
+        pub set_width: Option<f64> = None,
     }
 }
 
@@ -192,6 +202,14 @@ fn check_options(opts: &FkOptions) -> Result<()> {
         "a positive width in metres",
         opts.leaf_width,
     )?;
+    if let Some(w) = opts.set_width {
+        check_argument(
+            w.is_finite() && w > 0.0,
+            "set_width",
+            "a positive width in metres",
+            w,
+        )?;
+    }
     check_boxes(opts.max_boxes)
 }
 

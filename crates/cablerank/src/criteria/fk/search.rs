@@ -16,8 +16,10 @@ use crate::statics::balance_exprs;
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
+mod forms;
 mod per_set;
 mod sets;
+use forms::{mean_value, tighten, Forms};
 use per_set::run_solver;
 
 /// Half-width of a chart's box of accepted solutions: the search cells cover `[-1, 1]^3`,
@@ -81,6 +83,12 @@ impl Model {
 
     /// Expressions in the variables `c = x_0..2`, `v = x_3..5` of `b`, chart `chart`.
     pub fn pose_exprs(&self, b: &mut Builder, chart: usize) -> PoseExprs {
+        self.pose_exprs_with(b, chart, true)
+    }
+
+    /// [`Model::pose_exprs`]; without `wrenches`, the lengths (and the orientation bound)
+    /// only: `mom` is empty and `mf` zero (a smaller graph for HC4 on the lengths).
+    pub fn pose_exprs_with(&self, b: &mut Builder, chart: usize, wrenches: bool) -> PoseExprs {
         let c = [b.var(0), b.var(1), b.var(2)];
         let v = [b.var(3), b.var(4), b.var(5)];
         let ch = ChartExprs::new(b, chart, v);
@@ -97,16 +105,23 @@ impl Model {
             let n = b.norm2(&pi);
             let r = b.cst_interval(self.rho2[i]);
             len2.push(b.sub(n, r));
-            mom.push(b.cross(&rb, &e));
+            if wrenches {
+                mom.push(b.cross(&rb, &e));
+            }
             p.push(pi);
         }
-        // (R G) x (0, 0, -w) = (-w (RG)_y, w (RG)_x, 0)
-        let rg = ch.rotate(b, &self.com.map(pt));
-        let w = b.cst_interval(self.weight);
-        let mx = b.mul(w, rg[1]);
-        let mx = b.neg(mx);
-        let my = b.mul(w, rg[0]);
         let zero = b.cst(0.0);
+        let mf = if wrenches {
+            // (R G) x (0, 0, -w) = (-w (RG)_y, w (RG)_x, 0)
+            let rg = ch.rotate(b, &self.com.map(pt));
+            let w = b.cst_interval(self.weight);
+            let mx = b.mul(w, rg[1]);
+            let mx = b.neg(mx);
+            let my = b.mul(w, rg[0]);
+            [mx, my, zero]
+        } else {
+            [zero; 3]
+        };
         let orient = self.orient.map(|(r0, c)| {
             // trace(R R0^T) = sum_ij M_ij R0_ij / s >= 1 + 2 cos(theta_max)
             let mut terms = vec![];
@@ -124,7 +139,7 @@ impl Model {
         PoseExprs {
             p,
             mom,
-            mf: [mx, my, zero],
+            mf,
             len2,
             orient,
         }
@@ -190,16 +205,24 @@ struct Leaf {
 struct Shared {
     sys: System,
     pe: PoseExprs,
+    /// The same inequalities without the wrenches' nodes (for HC4: the same contraction,
+    /// a smaller graph).
+    lens: System,
 }
 
 fn shared_system(model: &Model, chart: usize) -> Shared {
-    let mut b = Builder::new(6);
-    let pe = model.pose_exprs(&mut b, chart);
-    let mut ineqs = pe.len2.clone();
-    ineqs.extend(pe.orient);
+    let system = |wrenches| {
+        let mut b = Builder::new(6);
+        let pe = model.pose_exprs_with(&mut b, chart, wrenches);
+        let mut ineqs = pe.len2.clone();
+        ineqs.extend(pe.orient);
+        (b.system(vec![], ineqs), pe)
+    };
+    let (sys, pe) = system(true);
     Shared {
-        sys: b.system(vec![], ineqs),
+        sys,
         pe,
+        lens: system(false).0,
     }
 }
 
@@ -288,110 +311,6 @@ fn analyse(
     Some((leaf, forms))
 }
 
-/// The mean-value forms of a box's candidates (see [`analyse`]).
-struct Forms {
-    mv: MeanValue,
-    /// Per kept candidate, its index among the candidates before the slack ones were
-    /// dropped (its wrench is rows `6 row .. 6 row + 6` of `mv`).
-    row: Vec<usize>,
-    /// First row of the moment of gravity in `mv`.
-    nf: usize,
-}
-
-impl Forms {
-    /// Proven: the kept candidates `idx` (their columns `cols`, tension bounds `tmax`) do
-    /// not hold `f` anywhere in the box. The Farkas vectors are checked with the scalar
-    /// mean-value forms of `y . w_i` and `y . F` (each within the componentwise bound): the
-    /// first-order correlations between the components (one rotation moves them all)
-    /// cancel in the sum.
-    fn exclude(&self, idx: &[usize], cols: &[Vec<Interval>], f: &[Interval], tmax: &[f64]) -> bool {
-        let mut ys = vertical().to_vec();
-        ys.extend(farkas_vectors(cols, f, tmax));
-        ys.iter().any(|y| {
-            let yw: Vec<Interval> = idx
-                .iter()
-                .zip(cols)
-                .map(|(&j, col)| self.mv.dot(y, 6 * self.row[j], col))
-                .collect();
-            let yf = f[..3]
-                .iter()
-                .zip(y)
-                .fold(pt(0.0), |s, (x, &yy)| s + *x * pt(yy))
-                + self.mv.dot(&y[3..5], self.nf, &f[3..5]);
-            certify_dots(yf, &yw, tmax)
-        })
-    }
-}
-
-/// Point values and interval Jacobian rows of some expressions over a box, for
-/// mean-value forms about the box's midpoint.
-struct MeanValue {
-    /// `x - m` over the box, per variable.
-    dx: Vec<Interval>,
-    /// Enclosure of each expression at the midpoint.
-    at_mid: Vec<Interval>,
-    /// Interval gradient of each expression over the box.
-    jac: Vec<Vec<Interval>>,
-}
-
-/// The mean-value forms of `rows` of `sys` over `b` (`vals`: the natural values over `b`),
-/// in the first 6 variables (the pose; the expressions must not depend on the others).
-fn mean_value(sys: &System, b: &IBox, vals: &[Interval], rows: &[Expr]) -> MeanValue {
-    let m = b.mid();
-    let jac = sys.jacobian_with(vals, rows);
-    let mb: Vec<Interval> = m.iter().map(|&x| pt(x)).collect();
-    let mut vm = vec![];
-    sys.eval_all(&mb, &mut vm);
-    MeanValue {
-        dx: b.0[..6].iter().zip(&m).map(|(x, &c)| *x - pt(c)).collect(),
-        at_mid: rows.iter().map(|e| vm[e.index()]).collect(),
-        jac,
-    }
-}
-
-impl MeanValue {
-    /// Enclosure over the box of `sum_j y_j e_{r0 + j}` (the expressions `r0..r0+len(y)`):
-    /// `sum_j y_j e_j(m) + sum_k (sum_j y_j J_jk) (x_k - m_k)`, intersected with the sum of
-    /// the natural enclosures `nat`.
-    fn dot(&self, y: &[f64], r0: usize, nat: &[Interval]) -> Interval {
-        let mut v = pt(0.0);
-        let mut natural = pt(0.0);
-        for (j, &yy) in y.iter().enumerate() {
-            v += pt(yy) * self.at_mid[r0 + j];
-            natural += pt(yy) * nat[j];
-        }
-        for (k, dk) in self.dx.iter().enumerate() {
-            let g = y
-                .iter()
-                .enumerate()
-                .fold(pt(0.0), |s, (j, &yy)| s + pt(yy) * self.jac[r0 + j][k]);
-            v += g * *dk;
-        }
-        let both = v.intersection(natural);
-        if both.is_empty() {
-            natural
-        } else {
-            both
-        }
-    }
-}
-
-/// `x` (the natural enclosure of expression `r` over the box) intersected with its
-/// mean-value form.
-fn tighten(x: Interval, mv: &MeanValue, r: usize) -> Interval {
-    let v = mv
-        .dx
-        .iter()
-        .zip(&mv.jac[r])
-        .fold(mv.at_mid[r], |s, (d, g)| s + *g * *d);
-    let both = x.intersection(v);
-    if both.is_empty() {
-        x
-    } else {
-        both
-    }
-}
-
 /// Vertical balance: `sum_j t_j (-p_jz) = m g`. When every candidate pulls up on the whole
 /// box (`-p_jz > 0`), every term is `>= 0`, so `t_i <= m g / inf(-p_iz)` for any taut set
 /// of candidates; otherwise no bound (one cable pulling down lets the others pull more).
@@ -459,6 +378,7 @@ fn prune(
     chart: usize,
     sbox: &[Interval; 3],
     leaf_width: f64,
+    set_width: Option<f64>,
     budget: &mut Budget,
     undecided: &mut Vec<FkUndecided>,
 ) -> (Vec<Leaf>, usize) {
@@ -477,103 +397,56 @@ fn prune(
             .max_by(|x, y| x.1.total_cmp(&y.1))
             .unwrap()
     };
-    let set_width = std::env::var("FK_SET_WIDTH")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(sets::SET_WIDTH)
-        * leaf_width;
-    let mut ctc = Fixpoint::new(Hc4::new(&sh.sys));
-    let mut cache = sets::SetSystems::new(chart);
+    let mut ctc = Fixpoint::new(Hc4::new(&sh.lens));
+    let mut systems = sets::SetSystems::new(chart);
     let mut vals = vec![];
     let mut leaves = vec![];
     let mut boxes = 0;
-    // Each box carries the taut sets the set test left on its parent (none: not run yet).
-    let paving = pave(
-        (root, None),
-        |(mut b, mut alive): (IBox, Option<Vec<u32>>), _| {
-            if let Some(r) = budget.exhausted() {
-                undecided.push(undecided_of(chart, None, &b, &r.describe()));
-                return Visit::Stop(r);
-            }
-            budget.boxes += 1;
-            boxes += 1;
-            if ctc.contract(&mut b) == Outcome::Empty || b.is_empty() {
-                return Visit::Done;
-            }
-            let Some((mut leaf, forms)) = analyse(model, sh, &b, &mut vals) else {
+    let paving = pave(root, |mut b, _| {
+        if let Some(r) = budget.exhausted() {
+            undecided.push(undecided_of(chart, None, &b, &r.describe()));
+            return Visit::Stop(r);
+        }
+        budget.boxes += 1;
+        boxes += 1;
+        if ctc.contract(&mut b) == Outcome::Empty || b.is_empty() {
+            return Visit::Done;
+        }
+        let Some((mut leaf, forms)) = analyse(model, sh, &b, &mut vals) else {
+            return Visit::Done;
+        };
+        let (k, wk) = widest(&b);
+        if set_width.is_some_and(|sw| wk <= sw) {
+            // The sets the set test leaves go to the per-set solver, each on its own box.
+            let Some(left) = sets::set_test(model, sh, &mut systems, &leaf, &forms) else {
                 return Visit::Done;
             };
-            let (mut k, mut wk) = widest(&b);
-            if alive.is_some() || wk <= set_width {
-                let Some(left) =
-                    sets::set_test(model, sh, &mut cache, &leaf, &forms, alive.as_deref())
-                else {
-                    return Visit::Done;
-                };
-                // Every equilibrium of the box lies in the contracted box of its taut set.
-                b = left[1..]
-                    .iter()
-                    .fold(left[0].1.clone(), |h, s| h.hull(&s.1));
-                alive = Some(left.iter().map(|s| s.0).collect());
-                leaf.b = b.clone();
-                leaf.sets = Some(left);
-                (k, wk) = widest(&b);
-                if std::env::var("FK_DEBUG").is_ok() {
-                    let m: Vec<Vec<usize>> = alive
-                        .iter()
-                        .flatten()
-                        .map(|&s| mask_cables(s).iter().map(|i| i + 1).collect())
-                        .collect();
-                    eprintln!(
-                        "ST {wk:.3} {:?} {:?}",
-                        b.0.iter().map(|x| x.mid()).collect::<Vec<_>>(),
-                        m
-                    );
-                }
-            }
-            let hand = std::env::var("FK_HAND")
-                .ok()
-                .and_then(|s| s.parse().ok())
-                .unwrap_or(0usize);
-            if wk <= leaf_width || leaf.sets.as_ref().is_some_and(|s| s.len() <= hand) {
-                if std::env::var("FK_DEBUG").is_ok() {
-                    let m: Vec<String> = leaf
-                        .sets
-                        .iter()
-                        .flatten()
-                        .map(|s| {
-                            format!(
-                                "{:?}",
-                                mask_cables(s.0).iter().map(|i| i + 1).collect::<Vec<_>>()
-                            )
-                        })
-                        .collect();
-                    eprintln!(
-                        "LEAF cand {:?} sets {} {:?}",
-                        leaf.cand.iter().map(|i| i + 1).collect::<Vec<_>>(),
-                        m.len(),
-                        m
-                    );
-                }
-                leaves.push(leaf);
-                return Visit::Done;
-            }
-            // cut off the midpoint (as the solver does), so that a zero at a round point is
-            // not on the corner of many leaves
-            let x = b.0[k];
-            let m = x.inf() + 0.4531 * (x.sup() - x.inf());
-            let (mut l, mut r) = (b.clone(), b.clone());
-            l.0[k] = iv(x.inf(), m);
-            r.0[k] = iv(m, x.sup());
-            Visit::Split((l, alive.clone()), (r, alive))
-        },
-    );
+            leaf.b = left[1..]
+                .iter()
+                .fold(left[0].1.clone(), |h, s| h.hull(&s.1));
+            leaf.sets = Some(left);
+            leaves.push(leaf);
+            return Visit::Done;
+        }
+        if wk <= leaf_width {
+            leaves.push(leaf);
+            return Visit::Done;
+        }
+        // cut off the midpoint (as the solver does), so that a zero at a round point is
+        // not on the corner of many leaves
+        let x = b.0[k];
+        let m = x.inf() + 0.4531 * (x.sup() - x.inf());
+        let (mut l, mut r) = (b.clone(), b.clone());
+        l.0[k] = iv(x.inf(), m);
+        r.0[k] = iv(m, x.sup());
+        Visit::Split(l, r)
+    });
     if let Some(r) = paving.stopped {
         undecided.extend(
             paving
                 .waiting
                 .iter()
-                .map(|(b, _)| undecided_of(chart, None, b, &r.describe())),
+                .map(|b| undecided_of(chart, None, b, &r.describe())),
         );
     }
     (leaves, boxes)
@@ -691,6 +564,7 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
             chart,
             &sbox,
             opts.leaf_width,
+            opts.set_width,
             &mut budget,
             &mut res.undecided,
         );
@@ -762,20 +636,7 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
                 domain.0.push(iv(0.0, hi));
             }
             res.set_runs += 1;
-            let ncells = cs.len();
-            let t0 = Instant::now();
             let r = run_solver(sys, Some(&ts), domain, cs, &weights, &budget);
-            if std::env::var("FK_DEBUG").is_ok() {
-                eprintln!(
-                    "SET {:?} cells {} boxes {} sols {} und {} {:.2}s",
-                    taut,
-                    ncells,
-                    r.boxes,
-                    r.solutions.len(),
-                    r.undecided.len(),
-                    t0.elapsed().as_secs_f64()
-                );
-            }
             budget.boxes += r.boxes;
             for u in &r.undecided {
                 let zero = matches!(u.reason, Reason::DomainBoundary | Reason::Inequality { .. });

@@ -1,20 +1,15 @@
-//! The set test of the shared pruning: a box holds an equilibrium only if some taut set `S`
-//! of its candidates holds gravity (its cone test fails) **and** has all its cables at their
-//! lengths at once somewhere in the box (HC4 on the `|S|` length equalities with every
-//! other cable's inequality does not empty the box). The candidate test alone asks only
-//! whether each cable may reach its length somewhere in the box, and where gravity is in the
-//! cone of cables that are each near their length but never together it cannot conclude.
-//!
-//! The sets a box leaves are inherited by its sub-boxes (a set excluded on a box is excluded
-//! on every sub-box), and the box is contracted to the hull of its sets' contracted boxes
-//! (every equilibrium of the box lies in the box of its own taut set). A set whose length
-//! equalities are infeasible makes every superset infeasible too.
+//! The set test of the shared pruning (`FkOptions::set_width`): a box holds an equilibrium
+//! only if some taut set `S` of its candidates holds gravity (its cone test fails) **and**
+//! has all its cables at their lengths at once somewhere in the box (HC4 on the `|S|`
+//! length equalities with every other cable's inequality does not empty the box). The
+//! candidate test alone asks only whether each cable may reach its length somewhere in the
+//! box; where gravity is in the cone of cables that are each near their length but never
+//! together, it cannot conclude. The sets a box leaves go to the per-set solver, each on its
+//! box contracted by its own equalities (every equilibrium of the box with taut set `S` lies
+//! in `S`'s contracted box). The sets are tried largest first: a set whose cone cannot hold
+//! gravity has no subset that can.
 
 use super::*;
-
-/// The set test runs on the boxes narrower than this many leaf widths (and on every box
-/// below one where it ran).
-pub(super) const SET_WIDTH: f64 = 4.0;
 
 /// Per chart, the system of each taut set tried: its lengths as equations, the other
 /// cables' lengths (and the orientation bound) as inequalities; built on first use.
@@ -35,7 +30,7 @@ impl SetSystems {
         let chart = self.chart;
         self.systems.entry(mask).or_insert_with(|| {
             let mut b = Builder::new(6);
-            let pe = model.pose_exprs(&mut b, chart);
+            let pe = model.pose_exprs_with(&mut b, chart, false);
             let (mut eqs, mut ineqs) = (vec![], vec![]);
             for (i, &e) in pe.len2.iter().enumerate() {
                 if mask & (1 << i) != 0 {
@@ -52,39 +47,38 @@ impl SetSystems {
 
 /// The taut sets (cable masks) of `leaf`'s candidates that the box may hold, each with its
 /// box contracted by its length equalities; `None` when there is none (the box holds no
-/// equilibrium). `alive`: the sets left on the parent box (only those are tried).
+/// equilibrium).
 pub(super) fn set_test(
     model: &Model,
     sh: &Shared,
     systems: &mut SetSystems,
     leaf: &Leaf,
     forms: &Forms,
-    alive: Option<&[u32]>,
 ) -> Option<Vec<(u32, IBox)>> {
     let c = leaf.cand.len();
-    let mut infeasible: Vec<u32> = vec![];
+    // Largest sets first: a set whose cone test succeeds excludes every subset of it
+    // (fewer columns, smaller cone).
+    let mut subs: Vec<u32> = (1u32..(1 << c)).filter(|s| s.count_ones() <= 6).collect();
+    subs.sort_by_key(|s| std::cmp::Reverse(s.count_ones()));
+    let mut no_cone: Vec<u32> = vec![];
     let mut left = vec![];
     let mut vals = vec![];
-    for sub in 1u32..(1 << c) {
-        if sub.count_ones() > 6 {
-            continue;
-        }
+    for sub in subs {
         let idx: Vec<usize> = (0..c).filter(|j| sub & (1 << j) != 0).collect();
         let mask: u32 = idx.iter().map(|&j| 1u32 << leaf.cand[j]).sum();
-        if alive.is_some_and(|a| !a.contains(&mask)) || infeasible.iter().any(|&m| mask & m == m) {
+        if no_cone.iter().any(|&m| mask & m == mask) {
             continue;
         }
         let cols: Vec<Vec<Interval>> = idx.iter().map(|&j| leaf.cols[j].clone()).collect();
         let tm = set_tensions(model, &cols, idx.iter().map(|&j| leaf.tmax[j]));
-        if cone_excluded_with(&cols, &leaf.f, &tm, &vertical())
-            || forms.exclude(&idx, &cols, &leaf.f, &tm)
-        {
+        // (the mean-value forms are intersected with the natural enclosures: no weaker)
+        if forms.exclude(&idx, &cols, &leaf.f, &tm) {
+            no_cone.push(mask);
             continue;
         }
         let mut bx = leaf.b.clone();
         let sys = systems.get(model, mask);
         if Fixpoint::new(Hc4::new(sys)).contract(&mut bx) == Outcome::Empty || bx.is_empty() {
-            infeasible.push(mask);
             continue;
         }
         if bx != leaf.b && cone_excluded_on(model, sh, &bx, &leaf.cand, &idx, &mut vals) {
