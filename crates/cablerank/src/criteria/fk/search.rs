@@ -210,6 +210,27 @@ struct Shared {
     lens: System,
 }
 
+impl Shared {
+    /// The natural enclosure of cable `i`'s wrench column (`vals`: the values over a box).
+    fn wrench(&self, i: usize, vals: &[Interval]) -> Vec<Interval> {
+        let p = self.pe.p[i].map(|e| vals[e.index()]);
+        let m = self.pe.mom[i].map(|e| vals[e.index()]);
+        vec![p[0], p[1], p[2], m[0], m[1], m[2]]
+    }
+
+    /// The natural enclosure of gravity's wrench `F`.
+    fn gravity(&self, model: &Model, vals: &[Interval]) -> Vec<Interval> {
+        vec![
+            pt(0.0),
+            pt(0.0),
+            -model.weight,
+            vals[self.pe.mf[0].index()],
+            vals[self.pe.mf[1].index()],
+            pt(0.0),
+        ]
+    }
+}
+
 fn shared_system(model: &Model, chart: usize) -> Shared {
     let system = |wrenches| {
         let mut b = Builder::new(6);
@@ -241,20 +262,11 @@ fn analyse(
     if cand.is_empty() {
         return None;
     }
-    let f: Vec<Interval> = vec![
-        pt(0.0),
-        pt(0.0),
-        -model.weight,
-        vals[sh.pe.mf[0].index()],
-        vals[sh.pe.mf[1].index()],
-        pt(0.0),
-    ];
+    let f = sh.gravity(model, vals);
     let mut cols = vec![];
     let mut rows = vec![];
     for &i in &cand {
-        let p = sh.pe.p[i].map(|e| vals[e.index()]);
-        let m = sh.pe.mom[i].map(|e| vals[e.index()]);
-        cols.push(vec![p[0], p[1], p[2], m[0], m[1], m[2]]);
+        cols.push(sh.wrench(i, vals));
         rows.extend(sh.pe.p[i]);
         rows.extend(sh.pe.mom[i]);
     }
@@ -377,8 +389,7 @@ fn prune(
     sh: &Shared,
     chart: usize,
     sbox: &[Interval; 3],
-    leaf_width: f64,
-    set_width: Option<f64>,
+    opts: &FkOptions,
     budget: &mut Budget,
     undecided: &mut Vec<FkUndecided>,
 ) -> (Vec<Leaf>, usize) {
@@ -416,7 +427,7 @@ fn prune(
             return Visit::Done;
         };
         let (k, wk) = widest(&b);
-        if set_width.is_some_and(|sw| wk <= sw) {
+        if opts.set_width.is_some_and(|sw| wk <= sw) {
             // The sets the set test leaves go to the per-set solver, each on its own box.
             let Some(left) = sets::set_test(model, sh, &mut systems, &leaf, &forms) else {
                 return Visit::Done;
@@ -428,7 +439,7 @@ fn prune(
             leaves.push(leaf);
             return Visit::Done;
         }
-        if wk <= leaf_width {
+        if wk <= opts.leaf_width {
             leaves.push(leaf);
             return Visit::Done;
         }
@@ -563,8 +574,7 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
             &sh,
             chart,
             &sbox,
-            opts.leaf_width,
-            opts.set_width,
+            opts,
             &mut budget,
             &mut res.undecided,
         );

@@ -113,23 +113,8 @@ fn cone_excluded_on(
     vals: &mut Vec<Interval>,
 ) -> bool {
     sh.sys.eval_all(&b.0, vals);
-    let cols: Vec<Vec<Interval>> = idx
-        .iter()
-        .map(|&j| {
-            let i = cand[j];
-            let p = sh.pe.p[i].map(|e| vals[e.index()]);
-            let m = sh.pe.mom[i].map(|e| vals[e.index()]);
-            vec![p[0], p[1], p[2], m[0], m[1], m[2]]
-        })
-        .collect();
-    let f = [
-        pt(0.0),
-        pt(0.0),
-        -model.weight,
-        vals[sh.pe.mf[0].index()],
-        vals[sh.pe.mf[1].index()],
-        pt(0.0),
-    ];
+    let cols: Vec<Vec<Interval>> = idx.iter().map(|&j| sh.wrench(cand[j], vals)).collect();
+    let f = sh.gravity(model, vals);
     let tm = tension_bounds(model, &cols);
     cone_excluded_with(&cols, &f, &tm, &vertical())
 }
