@@ -16,7 +16,10 @@ use crate::statics::balance_exprs;
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
+mod forms;
 mod per_set;
+mod sets;
+use forms::{mean_value, tighten, Forms};
 use per_set::run_solver;
 
 /// Half-width of a chart's box of accepted solutions: the search cells cover `[-1, 1]^3`,
@@ -80,6 +83,12 @@ impl Model {
 
     /// Expressions in the variables `c = x_0..2`, `v = x_3..5` of `b`, chart `chart`.
     pub fn pose_exprs(&self, b: &mut Builder, chart: usize) -> PoseExprs {
+        self.pose_exprs_with(b, chart, true)
+    }
+
+    /// [`Model::pose_exprs`]; without `wrenches`, the lengths (and the orientation bound)
+    /// only: `mom` is empty and `mf` zero (a smaller graph for HC4 on the lengths).
+    pub fn pose_exprs_with(&self, b: &mut Builder, chart: usize, wrenches: bool) -> PoseExprs {
         let c = [b.var(0), b.var(1), b.var(2)];
         let v = [b.var(3), b.var(4), b.var(5)];
         let ch = ChartExprs::new(b, chart, v);
@@ -96,16 +105,23 @@ impl Model {
             let n = b.norm2(&pi);
             let r = b.cst_interval(self.rho2[i]);
             len2.push(b.sub(n, r));
-            mom.push(b.cross(&rb, &e));
+            if wrenches {
+                mom.push(b.cross(&rb, &e));
+            }
             p.push(pi);
         }
-        // (R G) x (0, 0, -w) = (-w (RG)_y, w (RG)_x, 0)
-        let rg = ch.rotate(b, &self.com.map(pt));
-        let w = b.cst_interval(self.weight);
-        let mx = b.mul(w, rg[1]);
-        let mx = b.neg(mx);
-        let my = b.mul(w, rg[0]);
         let zero = b.cst(0.0);
+        let mf = if wrenches {
+            // (R G) x (0, 0, -w) = (-w (RG)_y, w (RG)_x, 0)
+            let rg = ch.rotate(b, &self.com.map(pt));
+            let w = b.cst_interval(self.weight);
+            let mx = b.mul(w, rg[1]);
+            let mx = b.neg(mx);
+            let my = b.mul(w, rg[0]);
+            [mx, my, zero]
+        } else {
+            [zero; 3]
+        };
         let orient = self.orient.map(|(r0, c)| {
             // trace(R R0^T) = sum_ij M_ij R0_ij / s >= 1 + 2 cos(theta_max)
             let mut terms = vec![];
@@ -123,7 +139,7 @@ impl Model {
         PoseExprs {
             p,
             mom,
-            mf: [mx, my, zero],
+            mf,
             len2,
             orient,
         }
@@ -180,28 +196,65 @@ struct Leaf {
     cols: Vec<Vec<Interval>>,
     f: Vec<Interval>,
     tmax: Vec<f64>,
+    /// When the set test ran ([`sets`]): the taut sets (cable masks) it left, each with
+    /// its box contracted by the set's length equalities.
+    sets: Option<Vec<(u32, IBox)>>,
 }
 
 /// The shared system of a chart: the length inequalities (and the orientation bound).
 struct Shared {
     sys: System,
     pe: PoseExprs,
+    /// The same inequalities without the wrenches' nodes (for HC4: the same contraction,
+    /// a smaller graph).
+    lens: System,
+}
+
+impl Shared {
+    /// The natural enclosure of cable `i`'s wrench column (`vals`: the values over a box).
+    fn wrench(&self, i: usize, vals: &[Interval]) -> Vec<Interval> {
+        let p = self.pe.p[i].map(|e| vals[e.index()]);
+        let m = self.pe.mom[i].map(|e| vals[e.index()]);
+        vec![p[0], p[1], p[2], m[0], m[1], m[2]]
+    }
+
+    /// The natural enclosure of gravity's wrench `F`.
+    fn gravity(&self, model: &Model, vals: &[Interval]) -> Vec<Interval> {
+        vec![
+            pt(0.0),
+            pt(0.0),
+            -model.weight,
+            vals[self.pe.mf[0].index()],
+            vals[self.pe.mf[1].index()],
+            pt(0.0),
+        ]
+    }
 }
 
 fn shared_system(model: &Model, chart: usize) -> Shared {
-    let mut b = Builder::new(6);
-    let pe = model.pose_exprs(&mut b, chart);
-    let mut ineqs = pe.len2.clone();
-    ineqs.extend(pe.orient);
+    let system = |wrenches| {
+        let mut b = Builder::new(6);
+        let pe = model.pose_exprs_with(&mut b, chart, wrenches);
+        let mut ineqs = pe.len2.clone();
+        ineqs.extend(pe.orient);
+        (b.system(vec![], ineqs), pe)
+    };
+    let (sys, pe) = system(true);
     Shared {
-        sys: b.system(vec![], ineqs),
+        sys,
         pe,
+        lens: system(false).0,
     }
 }
 
 /// Candidates, wrenches and tension bounds on a contracted box; `None` when the box is
 /// proven free of equilibria (no candidate, or gravity outside their cone).
-fn analyse(model: &Model, sh: &Shared, b: &IBox, vals: &mut Vec<Interval>) -> Option<Leaf> {
+fn analyse(
+    model: &Model,
+    sh: &Shared,
+    b: &IBox,
+    vals: &mut Vec<Interval>,
+) -> Option<(Leaf, Forms)> {
     sh.sys.eval_all(&b.0, vals);
     let cand: Vec<usize> = (0..model.m())
         .filter(|&i| vals[sh.pe.len2[i].index()].sup() >= 0.0)
@@ -209,20 +262,11 @@ fn analyse(model: &Model, sh: &Shared, b: &IBox, vals: &mut Vec<Interval>) -> Op
     if cand.is_empty() {
         return None;
     }
-    let f: Vec<Interval> = vec![
-        pt(0.0),
-        pt(0.0),
-        -model.weight,
-        vals[sh.pe.mf[0].index()],
-        vals[sh.pe.mf[1].index()],
-        pt(0.0),
-    ];
+    let f = sh.gravity(model, vals);
     let mut cols = vec![];
     let mut rows = vec![];
     for &i in &cand {
-        let p = sh.pe.p[i].map(|e| vals[e.index()]);
-        let m = sh.pe.mom[i].map(|e| vals[e.index()]);
-        cols.push(vec![p[0], p[1], p[2], m[0], m[1], m[2]]);
+        cols.push(sh.wrench(i, vals));
         rows.extend(sh.pe.p[i]);
         rows.extend(sh.pe.mom[i]);
     }
@@ -241,7 +285,7 @@ fn analyse(model: &Model, sh: &Shared, b: &IBox, vals: &mut Vec<Interval>) -> Op
     // interval Jacobian; each is intersected with the natural enclosure. `mv` keeps the
     // Jacobian rows and the point values (rows: the candidates' wrenches, 6 each, the
     // moment of gravity, 2, the candidates' length inequalities).
-    let mv = mean_value(sh, b, vals, &rows);
+    let mv = mean_value(&sh.sys, b, vals, &rows);
     // A candidate whose length inequality is proven strict on the box is slack there.
     let keep: Vec<usize> = (0..cand.len())
         .filter(|&j| tighten(vals[sh.pe.len2[cand[j]].index()], &mv, nf + 2 + j).sup() >= 0.0)
@@ -263,100 +307,20 @@ fn analyse(model: &Model, sh: &Shared, b: &IBox, vals: &mut Vec<Interval>) -> Op
     f[3] = tighten(f[3], &mv, nf);
     f[4] = tighten(f[4], &mv, nf + 1);
     let tmax = tension_bounds(model, &cols);
-    // The Farkas vectors with the scalar mean-value forms of `y . w_i` and `y . F` (each
-    // within the componentwise bound): the first-order correlations between the
-    // components (one rotation moves them all) cancel in the sum.
-    let mut ys = vertical().to_vec();
-    ys.extend(farkas_vectors(&cols, &f, &tmax));
-    for y in ys {
-        let yw: Vec<Interval> = keep
-            .iter()
-            .zip(&cols)
-            .map(|(&j, col)| mv.dot(&y, 6 * j, col))
-            .collect();
-        let yf = f[..3]
-            .iter()
-            .zip(&y)
-            .fold(pt(0.0), |s, (x, &yy)| s + *x * pt(yy))
-            + mv.dot(&y[3..5], nf, &f[3..5]);
-        if certify_dots(yf, &yw, &tmax) {
-            return None;
-        }
+    let forms = Forms { mv, row: keep, nf };
+    let all: Vec<usize> = (0..cand.len()).collect();
+    if forms.exclude(&all, &cols, &f, &tmax) {
+        return None;
     }
-    Some(Leaf {
+    let leaf = Leaf {
         b: b.clone(),
         cand,
         cols,
         f,
         tmax,
-    })
-}
-
-/// Point values and interval Jacobian rows of some expressions over a box, for
-/// mean-value forms about the box's midpoint.
-struct MeanValue {
-    /// `x - m` over the box, per variable.
-    dx: Vec<Interval>,
-    /// Enclosure of each expression at the midpoint.
-    at_mid: Vec<Interval>,
-    /// Interval gradient of each expression over the box.
-    jac: Vec<Vec<Interval>>,
-}
-
-fn mean_value(sh: &Shared, b: &IBox, vals: &[Interval], rows: &[Expr]) -> MeanValue {
-    let m = b.mid();
-    let jac = sh.sys.jacobian_with(vals, rows);
-    let mb: Vec<Interval> = m.iter().map(|&x| pt(x)).collect();
-    let mut vm = vec![];
-    sh.sys.eval_all(&mb, &mut vm);
-    MeanValue {
-        dx: b.0.iter().zip(&m).map(|(x, &c)| *x - pt(c)).collect(),
-        at_mid: rows.iter().map(|e| vm[e.index()]).collect(),
-        jac,
-    }
-}
-
-impl MeanValue {
-    /// Enclosure over the box of `sum_j y_j e_{r0 + j}` (the expressions `r0..r0+len(y)`):
-    /// `sum_j y_j e_j(m) + sum_k (sum_j y_j J_jk) (x_k - m_k)`, intersected with the sum of
-    /// the natural enclosures `nat`.
-    fn dot(&self, y: &[f64], r0: usize, nat: &[Interval]) -> Interval {
-        let mut v = pt(0.0);
-        let mut natural = pt(0.0);
-        for (j, &yy) in y.iter().enumerate() {
-            v += pt(yy) * self.at_mid[r0 + j];
-            natural += pt(yy) * nat[j];
-        }
-        for (k, dk) in self.dx.iter().enumerate() {
-            let g = y
-                .iter()
-                .enumerate()
-                .fold(pt(0.0), |s, (j, &yy)| s + pt(yy) * self.jac[r0 + j][k]);
-            v += g * *dk;
-        }
-        let both = v.intersection(natural);
-        if both.is_empty() {
-            natural
-        } else {
-            both
-        }
-    }
-}
-
-/// `x` (the natural enclosure of expression `r` over the box) intersected with its
-/// mean-value form.
-fn tighten(x: Interval, mv: &MeanValue, r: usize) -> Interval {
-    let v = mv
-        .dx
-        .iter()
-        .zip(&mv.jac[r])
-        .fold(mv.at_mid[r], |s, (d, g)| s + *g * *d);
-    let both = x.intersection(v);
-    if both.is_empty() {
-        x
-    } else {
-        both
-    }
+        sets: None,
+    };
+    Some((leaf, forms))
 }
 
 /// Vertical balance: `sum_j t_j (-p_jz) = m g`. When every candidate pulls up on the whole
@@ -425,11 +389,11 @@ fn prune(
     sh: &Shared,
     chart: usize,
     sbox: &[Interval; 3],
-    leaf_width: f64,
+    opts: &FkOptions,
     budget: &mut Budget,
     undecided: &mut Vec<FkUndecided>,
 ) -> (Vec<Leaf>, usize) {
-    let mut root = IBox(vec![
+    let root = IBox(vec![
         sbox[0],
         sbox[1],
         sbox[2],
@@ -437,9 +401,15 @@ fn prune(
         iv(-1.0, 1.0),
         iv(-1.0, 1.0),
     ]);
-    let _ = &mut root;
     let w = model.weights(6);
-    let mut ctc = Fixpoint::new(Hc4::new(&sh.sys));
+    let widest = |b: &IBox| {
+        (0..6)
+            .map(|k| (k, b.0[k].wid() * w[k]))
+            .max_by(|x, y| x.1.total_cmp(&y.1))
+            .unwrap()
+    };
+    let mut ctc = Fixpoint::new(Hc4::new(&sh.lens));
+    let mut systems = sets::SetSystems::new(chart);
     let mut vals = vec![];
     let mut leaves = vec![];
     let mut boxes = 0;
@@ -453,14 +423,23 @@ fn prune(
         if ctc.contract(&mut b) == Outcome::Empty || b.is_empty() {
             return Visit::Done;
         }
-        let Some(leaf) = analyse(model, sh, &b, &mut vals) else {
+        let Some((mut leaf, forms)) = analyse(model, sh, &b, &mut vals) else {
             return Visit::Done;
         };
-        let (k, wk) = (0..6)
-            .map(|k| (k, b.0[k].wid() * w[k]))
-            .max_by(|x, y| x.1.total_cmp(&y.1))
-            .unwrap();
-        if wk <= leaf_width {
+        let (k, wk) = widest(&b);
+        if opts.set_width.is_some_and(|sw| wk <= sw) {
+            // The sets the set test leaves go to the per-set solver, each on its own box.
+            let Some(left) = sets::set_test(model, sh, &mut systems, &leaf, &forms) else {
+                return Visit::Done;
+            };
+            leaf.b = left[1..]
+                .iter()
+                .fold(left[0].1.clone(), |h, s| h.hull(&s.1));
+            leaf.sets = Some(left);
+            leaves.push(leaf);
+            return Visit::Done;
+        }
+        if wk <= opts.leaf_width {
             leaves.push(leaf);
             return Visit::Done;
         }
@@ -595,7 +574,7 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
             &sh,
             chart,
             &sbox,
-            opts.leaf_width,
+            opts,
             &mut budget,
             &mut res.undecided,
         );
@@ -614,17 +593,20 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
                 let cols: Vec<Vec<Interval>> = idx.iter().map(|&j| leaf.cols[j].clone()).collect();
                 // The vertical balance of this set alone (its cables may all pull up where
                 // some other candidate does not): the smaller bound of the two.
-                let own = tension_bounds(&model, &cols);
-                let tm: Vec<f64> = idx
-                    .iter()
-                    .zip(&own)
-                    .map(|(&j, &o)| leaf.tmax[j].min(o))
-                    .collect();
+                let tm = sets::set_tensions(&model, &cols, idx.iter().map(|&j| leaf.tmax[j]));
                 if cone_excluded_with(&cols, &leaf.f, &tm, &vertical()) {
                     continue;
                 }
                 let mask: u32 = idx.iter().map(|&j| 1u32 << leaf.cand[j]).sum();
-                let mut cell = leaf.b.clone();
+                // The set test's box of this set, when it ran (the sets it excluded have none).
+                let base = match &leaf.sets {
+                    None => &leaf.b,
+                    Some(left) => match left.iter().find(|s| s.0 == mask) {
+                        Some(s) => &s.1,
+                        None => continue,
+                    },
+                };
+                let mut cell = base.clone();
                 for &t in &tm {
                     cell.0.push(iv(0.0, tm_or(t)));
                 }
