@@ -38,6 +38,7 @@
 //! Floating point (Newton, the preconditioner, the choice of corners and of bisections)
 //! only guides; every conclusion is an interval inclusion test.
 
+mod direct;
 mod model;
 #[cfg(test)]
 mod tests;
