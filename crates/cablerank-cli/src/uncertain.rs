@@ -262,7 +262,8 @@ pub fn margin_json(m: &ScaleMargin) -> Value {
 }
 
 /// One CC: `{"cables", "verdict", "nominal_status", "tensions": [{"cable", "lo", "hi"}] or
-/// null, "position", "rotation_offset", "unique_in_ball", "ball", "ball_rotation",
+/// null, "position", "rotation_offset", "unique_in_ball", "every_model_enclosed" (every
+/// model's real pose proven in the enclosure), "ball", "ball_rotation",
 /// "witness", "pose_escape" (a model whose FK pose is certified outside the ball: "anchors",
 /// "attachments", "lengths", "position", "rotation_offset", "coordinate", "no_pose_in_ball"),
 /// "reason", "boxes", "seconds", "slack": [{"cable", "commanded_length",
@@ -276,6 +277,7 @@ pub fn cc_uncertain_json(c: &CcUncertain, seconds: f64) -> Value {
         "position": c.position.as_ref().map(box3),
         "rotation_offset": c.rotation_offset.as_ref().map(box3),
         "unique_in_ball": c.unique_in_ball,
+        "every_model_enclosed": c.every_model_enclosed,
         "ball": c.ball,
         "ball_rotation": c.ball_rotation,
         "witness": c.witness.as_ref().map(|w| witness_json(&c.cables, w)),
@@ -367,6 +369,15 @@ fn table(robot: &Robot, place: &str, opt: &UncertainOptions, ccs: &[(CcUncertain
                 iv(&p[0]),
                 iv(&p[1]),
                 iv(&p[2])
+            );
+        }
+        if let (true, Some(d)) = (c.every_model_enclosed, &c.rotation_offset) {
+            out += &format!(
+                "    every model in the bounds: real pose proven in this enclosure (rotation offset delta {} {} {} rad; ball {:.4} m)\n",
+                iv(&d[0]),
+                iv(&d[1]),
+                iv(&d[2]),
+                c.ball
             );
         }
         out += &format!(

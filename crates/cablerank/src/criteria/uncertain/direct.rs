@@ -23,7 +23,7 @@
 //! arithmetic.
 
 use super::model::*;
-use crate::interval::{float_inverse, pt, Interval};
+use crate::interval::{cross3, dot3, float_inverse, pt, IVec3, Interval};
 use crate::solve::param_krawczyk::inflate;
 
 /// The proven enclosure of one parameter box (see the module documentation).
@@ -49,9 +49,7 @@ pub(super) struct Direct {
 
 /// `sum_k s_k d_k` over the active parameters.
 fn lin(s: &[f64; NP], d: &[Interval; NP], active: &[usize]) -> Interval {
-    active
-        .iter()
-        .fold(pt(0.0), |acc, &k| acc + pt(s[k]) * d[k])
+    active.iter().fold(pt(0.0), |acc, &k| acc + pt(s[k]) * d[k])
 }
 
 /// The float 6x6 block of `m` at rows `r..`, columns `c..`.
@@ -86,36 +84,27 @@ impl<'a> Model<'a> {
         // 1. the pose
         let y = float_inverse(&block_mid(&jz0, 0, 0))?;
         let sx: Vec<[f64; NP]> = (0..6)
-            .map(|i| std::array::from_fn(|k| -(0..6).map(|l| y[i][l] * jp0[l][k].mid()).sum::<f64>()))
+            .map(|i| {
+                std::array::from_fn(|k| -(0..6).map(|l| y[i][l] * jp0[l][k].mid()).sum::<f64>())
+            })
             .collect();
         let xc: [Interval; 6] = std::array::from_fn(|i| pt(zt[i]) + lin(&sx[i], &dp, &active));
-        let mut zc = zti;
-        zc[..6].copy_from_slice(&xc);
-        let gc = self.geo(&zc, p).ok()?;
-        let yjx = y_block(&y, &self.jac_z(&gc, &zc, p), 0, 0);
-        let jpc = self.jac_p(&gc, &zc);
+        // Y grad g(0) (zero up to rounding) and the second-order term
+        let yjx0 = y_block(&y, &jz0, 0, 0);
+        let quad = self.fk_quadratic(p, &zt, &xc, &sx, &y, &dp, &active)?;
         let f: [Interval; 6] = std::array::from_fn(|i| {
             let mut s = (0..6).fold(pt(0.0), |s, l| s + pt(y[i][l]) * h0[l]);
             for &k in &active {
-                let mut a = y_col(&y, i, &jpc, 0, k);
+                let mut a = y_col(&y, i, &jp0, 0, k);
                 for l in 0..6 {
                     if sx[l][k] != 0.0 {
-                        a += yjx[i][l] * pt(sx[l][k]);
+                        a += yjx0[i][l] * pt(sx[l][k]);
                     }
                 }
                 s += a * dp[k];
             }
-            s
+            s + quad[i]
         });
-        if std::env::var("UNC_DEBUG").is_ok() {
-            eprintln!("xc {xc:?}\nf {f:?}");
-            let g = self.geo(&zc, p).ok()?;
-            let jz = self.jac_z(&g, &zc, p);
-            for i in 0..6 {
-                let n: f64 = (0..6).map(|j| i_minus_yj(&y, i, j, &jz, 0, 0).mag()).sum();
-                eprintln!("gap row {i}: {n}");
-            }
-        }
         let ex = inflate(
             &[0.0; 6],
             &f,
@@ -134,11 +123,7 @@ impl<'a> Model<'a> {
             },
             12,
         );
-        let ex = match ex {
-            Some(e) => e,
-            None if std::env::var("UNC_DEBUG").is_ok() => vec![crate::interval::iv(-1e-3, 1e-3); 6],
-            None => return None,
-        };
+        let ex = ex?;
         let ex: [Interval; 6] = std::array::from_fn(|i| ex[i]);
         let xh: [Interval; 6] = std::array::from_fn(|i| xc[i] + ex[i]);
 
@@ -163,34 +148,31 @@ impl<'a> Model<'a> {
         let mut zh = zti;
         zh[..6].copy_from_slice(&xh);
         zh[6..].copy_from_slice(&mc);
-        let gh = self.geo(&zh, p).ok()?;
-        let jzh = self.jac_z(&gh, &zh, p);
-        let jph = self.jac_p(&gh, &zh);
-        let ygx = y_block(&y2, &jzh, 6, 0);
-        let ygm = y_block(&y2, &jzh, 6, 6);
+        let ygx0 = y_block(&y2, &jz0, 6, 0);
+        let ygm0 = y_block(&y2, &jz0, 6, 6);
+        let quad2 = self.statics_quadratic(p, &zh, &sx, &smu, &se, &y2, &dp, &ex, &active)?;
         let f2: [Interval; 6] = std::array::from_fn(|i| {
             let mut s = (0..6).fold(pt(0.0), |s, l| s + pt(y2[i][l]) * h0[6 + l]);
             for &k in &active {
-                let mut a = y_col(&y2, i, &jph, 6, k);
+                let mut a = y_col(&y2, i, &jp0, 6, k);
                 for l in 0..6 {
                     if sx[l][k] != 0.0 {
-                        a += ygx[i][l] * pt(sx[l][k]);
+                        a += ygx0[i][l] * pt(sx[l][k]);
                     }
                     if smu[l][k] != 0.0 {
-                        a += ygm[i][l] * pt(smu[l][k]);
+                        a += ygm0[i][l] * pt(smu[l][k]);
                     }
                 }
                 s += a * dp[k];
             }
             for l in 0..6 {
-                let a = (0..6).fold(ygx[i][l], |a, m| a + ygm[i][m] * pt(se[m][l]));
+                let a = (0..6).fold(ygx0[i][l], |a, m| a + ygm0[i][m] * pt(se[m][l]));
                 s += a * ex[l];
             }
-            s
+            s + quad2[i]
         });
-        if std::env::var("UNC_DEBUG").is_ok() {
-            eprintln!("mc {mc:?}\nf2 {f2:?}");
-        }
+        let gh = self.geo(&zh, p).ok()?;
+        let jzh = self.jac_z(&gh, &zh, p);
         let gap: Vec<Vec<Interval>> = (0..6)
             .map(|i| (0..6).map(|j| i_minus_yj(&y2, i, j, &jzh, 6, 6)).collect())
             .collect();
@@ -234,15 +216,513 @@ impl<'a> Model<'a> {
         })
     }
 
+    /// The second-order term of `Y f(c(p), p)` over the box (see [`Model::direct`]): for
+    /// each FK row `j`, `f_j` as a function of its 13 arguments `w_j = (x, alpha_j, beta_j,
+    /// eps_j)`, affine in `u = p - p~` (`x = x~ + S u`), has the Lagrange form `g_j(u) = g_j(0) +
+    /// grad g_j(0) u + w^T H_j(xi) w / 2` with its Hessian `H_j` enclosed over `(X_c, P)`
+    /// ([`second_order`]). Poses only (no path parameter).
+    #[allow(clippy::too_many_arguments)]
+    fn fk_quadratic(
+        &self,
+        p: &[Interval; NP],
+        zt: &[f64; NZ],
+        xc: &[Interval; 6],
+        sx: &[[f64; NP]],
+        y: &[Vec<f64>],
+        dp: &[Interval; NP],
+        active: &[usize],
+    ) -> Option<[Interval; 6]> {
+        if p[T].wid() > 0.0 {
+            return None;
+        }
+        let mut z = points(zt);
+        z[..6].copy_from_slice(xc);
+        let g = self.geo(&z, p).ok()?;
+        let d = [xc[3], xc[4], xc[5]];
+        let (_, ek) = rotation_offset(&d);
+        let r0ek: [Mat3; 3] = std::array::from_fn(|m| mat_mul(&self.r0, &ek[m]));
+        let e2 = rotation_second(&d);
+        let ranges: Vec<Interval> = active.iter().map(|&k| dp[k]).collect();
+        let mut terms = Vec::with_capacity(6);
+        for j in 0..6 {
+            let q = 7 * j;
+            let b = self.real_attachment(p, j);
+            let der = Derivatives::new(&g, j, &b, &r0ek, &e2, &self.r0);
+            let mut h = vec![vec![pt(0.0); 13]; 13];
+            for a in 0..13 {
+                for c in a..13 {
+                    let mut x = dot3(&der.dv[a], &der.dv[c]) + dot3(&g.v[j], &der.d2r[a][c]);
+                    if a == 12 && c == 12 {
+                        x -= pt(1.0); // -(rho + eps)^2 / 2
+                    }
+                    h[a][c] = x;
+                    h[c][a] = x;
+                }
+            }
+            let t: Vec<Vec<f64>> = (0..13)
+                .map(|a| {
+                    active
+                        .iter()
+                        .map(|&k| {
+                            if a < 6 {
+                                sx[a][k]
+                            } else if k == q + a - 6 {
+                                1.0
+                            } else {
+                                0.0
+                            }
+                        })
+                        .collect()
+                })
+                .collect();
+            let hs: Vec<Vec<Vec<Interval>>> = (0..6)
+                .map(|i| {
+                    h.iter()
+                        .map(|row| row.iter().map(|&x| pt(y[i][j]) * x).collect())
+                        .collect()
+                })
+                .collect();
+            terms.push((hs, t));
+        }
+        Some(second_order(&terms, &ranges))
+    }
+
+    /// The second-order term of `Y2 g(c(q), q)` for the statics rows (see [`Model::direct`]):
+    /// `q = (u, e)`, the pose `x~ + S u + e`, the centre of the tensions `mu~ + S_mu u + S_e
+    /// e`; each cable's force and moment terms as functions of `(x, alpha_j, beta_j, mu_j)`,
+    /// and the moment of the weight as a function of `delta`, with Hessians enclosed over
+    /// `(X_h, M_c, P)` ([`second_order`]).
+    #[allow(clippy::too_many_arguments)]
+    fn statics_quadratic(
+        &self,
+        p: &[Interval; NP],
+        zh: &[Interval; NZ],
+        sx: &[[f64; NP]],
+        smu: &[[f64; NP]],
+        se: &[[f64; 6]; 6],
+        y2: &[Vec<f64>],
+        dp: &[Interval; NP],
+        ex: &[Interval; 6],
+        active: &[usize],
+    ) -> Option<[Interval; 6]> {
+        if p[T].wid() > 0.0 {
+            return None;
+        }
+        let g = self.geo(zh, p).ok()?;
+        let d = [zh[3], zh[4], zh[5]];
+        let (_, ek) = rotation_offset(&d);
+        let r0ek: [Mat3; 3] = std::array::from_fn(|m| mat_mul(&self.r0, &ek[m]));
+        let e2 = rotation_second(&d);
+        let mut ranges: Vec<Interval> = active.iter().map(|&k| dp[k]).collect();
+        ranges.extend_from_slice(ex);
+        let na = active.len();
+        // coefficient of variable v (active parameters, then e) in x_a, or in mu_j (a = 12)
+        let pose_row = |a: usize| -> Vec<f64> {
+            (0..na + 6)
+                .map(|v| {
+                    if v < na {
+                        sx[a][active[v]]
+                    } else if v - na == a {
+                        1.0
+                    } else {
+                        0.0
+                    }
+                })
+                .collect()
+        };
+        let mut terms = Vec::with_capacity(7);
+        for j in 0..6 {
+            let q = 7 * j;
+            let b = self.real_attachment(p, j);
+            let der = Derivatives::new(&g, j, &b, &r0ek, &e2, &self.r0);
+            let mu = zh[6 + j];
+            let rc: Vec<crate::interval::IVec3> = (0..13)
+                .map(|a| add(&cross3(&der.dr[a], &g.ca[j]), &cross3(&g.r[j], &der.dca[a])))
+                .collect();
+            // rows: force (3), moment (3)
+            let mut h = vec![vec![vec![pt(0.0); 13]; 13]; 6];
+            for a in 0..13 {
+                for c in a..13 {
+                    let m2 = add(
+                        &add(
+                            &cross3(&der.d2r[a][c], &g.ca[j]),
+                            &cross3(&der.dr[a], &der.dca[c]),
+                        ),
+                        &cross3(&der.dr[c], &der.dca[a]),
+                    );
+                    for k in 0..3 {
+                        let mut fk = mu * der.d2r[a][c][k];
+                        let mut mk = mu * m2[k];
+                        if a == 12 {
+                            fk += der.dv[c][k];
+                            mk += rc[c][k];
+                        }
+                        if c == 12 {
+                            fk += der.dv[a][k];
+                            mk += rc[a][k];
+                        }
+                        h[k][a][c] = fk;
+                        h[k][c][a] = fk;
+                        h[3 + k][a][c] = mk;
+                        h[3 + k][c][a] = mk;
+                    }
+                }
+            }
+            let t: Vec<Vec<f64>> = (0..13)
+                .map(|a| match a {
+                    0..=5 => pose_row(a),
+                    6..=11 => (0..na + 6)
+                        .map(|v| {
+                            if v < na && active[v] == q + a - 6 {
+                                1.0
+                            } else {
+                                0.0
+                            }
+                        })
+                        .collect(),
+                    _ => (0..na + 6)
+                        .map(|v| {
+                            if v < na {
+                                smu[j][active[v]]
+                            } else {
+                                se[j][v - na]
+                            }
+                        })
+                        .collect(),
+                })
+                .collect();
+            terms.push((combine(y2, &h), t));
+        }
+        // the weight's moment -(R G) x F_g, a function of delta
+        let fg = [pt(0.0), pt(0.0), self.fz];
+        let gv = crate::interval::pt3(self.com);
+        let mut h = vec![vec![vec![pt(0.0); 3]; 3]; 6];
+        for m in 0..3 {
+            for n in 0..3 {
+                let w = cross3(&mat_vec(&mat_mul(&self.r0, &e2[m][n]), &gv), &fg);
+                for k in 0..3 {
+                    h[3 + k][m][n] = -w[k];
+                }
+            }
+        }
+        let t: Vec<Vec<f64>> = (3..6).map(pose_row).collect();
+        terms.push((combine(y2, &h), t));
+        Some(second_order(&terms, &ranges))
+    }
+
+    /// The real attachment `B_j + beta_j` over the box.
+    fn real_attachment(&self, p: &[Interval; NP], j: usize) -> crate::interval::IVec3 {
+        let q = 7 * j;
+        std::array::from_fn(|l| pt(self.attach[j][l]) + p[q + 3 + l])
+    }
+
     /// The nominal lengths `rho_j` over the path parameter's range of `p`.
-    pub(super) fn nominal_lengths(&self, p: &[Interval; NP]) -> crate::error::Result<[Interval; 6]> {
+    pub(super) fn nominal_lengths(
+        &self,
+        p: &[Interval; NP],
+    ) -> crate::error::Result<[Interval; 6]> {
         let (c0, _) = (self.nominal)(p[T])?;
         Ok(std::array::from_fn(|j| {
             let dn = sub(
-                &add(&c0, &mat_vec(&self.r0, &crate::interval::pt3(self.attach[j]))),
+                &add(
+                    &c0,
+                    &mat_vec(&self.r0, &crate::interval::pt3(self.attach[j])),
+                ),
                 &crate::interval::pt3(self.anchors[j]),
             );
             crate::interval::norm3(&dn)
         }))
+    }
+}
+
+/// The second derivatives `E_mn` of `E(delta) = Rz Ry Rx` (see [`rotation_offset`]).
+pub(super) fn rotation_second(d: &[Interval; 3]) -> [[Mat3; 3]; 3] {
+    let (z, o) = (pt(0.0), pt(1.0));
+    let (sa, ca) = (d[0].sin(), d[0].cos());
+    let (sb, cb) = (d[1].sin(), d[1].cos());
+    let (sc, cc) = (d[2].sin(), d[2].cos());
+    let rx = [[o, z, z], [z, ca, -sa], [z, sa, ca]];
+    let rx1 = [[z, z, z], [z, -sa, -ca], [z, ca, -sa]];
+    let rx2 = [[z, z, z], [z, -ca, sa], [z, -sa, -ca]];
+    let ry = [[cb, z, sb], [z, o, z], [-sb, z, cb]];
+    let ry1 = [[-sb, z, cb], [z, z, z], [-cb, z, -sb]];
+    let ry2 = [[-cb, z, -sb], [z, z, z], [sb, z, -cb]];
+    let rz = [[cc, -sc, z], [sc, cc, z], [z, z, o]];
+    let rz1 = [[-sc, -cc, z], [cc, -sc, z], [z, z, z]];
+    let rz2 = [[-cc, sc, z], [-sc, -cc, z], [z, z, z]];
+    // factor k of the product (z, y, x) differentiated `n_k` times
+    let pick = |n: [usize; 3]| -> Mat3 {
+        let x = [&rx, &rx1, &rx2][n[0]];
+        let y = [&ry, &ry1, &ry2][n[1]];
+        let w = [&rz, &rz1, &rz2][n[2]];
+        mat_mul(w, &mat_mul(y, x))
+    };
+    std::array::from_fn(|m| {
+        std::array::from_fn(|k| {
+            let mut n = [0; 3];
+            n[m] += 1;
+            n[k] += 1;
+            pick(n)
+        })
+    })
+}
+
+/// The first and second derivatives of one cable's vectors in its 13 local variables `w =
+/// (c, delta, alpha, beta, last)` (`last`: `eps_j` for the FK, `mu_j` for the statics; no
+/// vector depends on it): `r = R b`, `ca = c - a`, `v = r + ca`.
+struct Derivatives {
+    dr: Vec<IVec3>,
+    dca: Vec<IVec3>,
+    dv: Vec<IVec3>,
+    /// Second derivatives of `r` (those of `ca` vanish).
+    d2r: Vec<Vec<IVec3>>,
+}
+
+impl Derivatives {
+    fn new(g: &Geo, j: usize, b: &IVec3, r0ek: &[Mat3; 3], e2: &[[Mat3; 3]; 3], r0: &Mat3) -> Self {
+        let z = [pt(0.0); 3];
+        let unit = |a: usize, s: f64| -> IVec3 {
+            std::array::from_fn(|l| if l == a { pt(s) } else { pt(0.0) })
+        };
+        let col = |m: &Mat3, l: usize| -> IVec3 { [m[0][l], m[1][l], m[2][l]] };
+        let dr: Vec<IVec3> = (0..13)
+            .map(|a| match a {
+                3..=5 => g.rk[j][a - 3],
+                9..=11 => col(&g.rmat, a - 9),
+                _ => z,
+            })
+            .collect();
+        let dca: Vec<IVec3> = (0..13)
+            .map(|a| match a {
+                0..=2 => unit(a, 1.0),
+                6..=8 => unit(a - 6, -1.0),
+                _ => z,
+            })
+            .collect();
+        let dv = (0..13).map(|a| add(&dr[a], &dca[a])).collect();
+        let mut d2r = vec![vec![z; 13]; 13];
+        for m in 0..3 {
+            for n in 0..3 {
+                d2r[3 + m][3 + n] = mat_vec(&mat_mul(r0, &e2[m][n]), b);
+            }
+            for l in 0..3 {
+                let c = col(&r0ek[m], l);
+                d2r[3 + m][9 + l] = c;
+                d2r[9 + l][3 + m] = c;
+            }
+        }
+        Derivatives { dr, dca, dv, d2r }
+    }
+}
+
+/// `sum_r Y_ir H_r` for each row `i` of `y`: the Hessians of the rows `H_r` combined.
+fn combine(y: &[Vec<f64>], h: &[Vec<Vec<Interval>>]) -> Vec<Vec<Vec<Interval>>> {
+    let d = h[0].len();
+    (0..6)
+        .map(|i| {
+            (0..d)
+                .map(|a| {
+                    (0..d)
+                        .map(|c| (0..6).fold(pt(0.0), |s, r| s + pt(y[i][r]) * h[r][a][c]))
+                        .collect()
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// A bound of `sum_t w_t^T H_ti w_t / 2` for each row `i` over the box of variables `ranges`
+/// (each containing 0), where term `t` has local variables `w_t = T_t v` and Hessians `H_ti`
+/// (intervals, already combined with the preconditioner). Writing `H = mid + Delta`, the
+/// midpoints of every term are summed into one quadratic form in `v` per row (so that the
+/// second-order terms common to the terms cancel as they do in the true remainder) bounded
+/// over the box, and the `Delta` parts are bounded term by term (`sum_ab |Delta_ab| |w_a|
+/// |w_b|`).
+fn second_order(
+    terms: &[(Vec<Vec<Vec<Interval>>>, Vec<Vec<f64>>)],
+    ranges: &[Interval],
+) -> [Interval; 6] {
+    let n = ranges.len();
+    let mut mq = vec![vec![pt(0.0); n * n]; 6];
+    let mut extra = [pt(0.0); 6];
+    for (hs, t) in terms {
+        let d = t.len();
+        let wmax: Vec<Interval> = (0..d)
+            .map(|a| (0..n).fold(pt(0.0), |s, v| s + pt(t[a][v].abs()) * pt(ranges[v].mag())))
+            .collect();
+        let nz: Vec<Vec<(usize, f64)>> = (0..n)
+            .map(|v| {
+                (0..d)
+                    .filter(|&a| t[a][v] != 0.0)
+                    .map(|a| (a, t[a][v]))
+                    .collect()
+            })
+            .collect();
+        for i in 0..6 {
+            let h = &hs[i];
+            let hm: Vec<Vec<f64>> = h
+                .iter()
+                .map(|r| r.iter().map(|x| x.mid()).collect())
+                .collect();
+            // G = mid(H) T (d x n)
+            let gm: Vec<Vec<Interval>> = (0..d)
+                .map(|a| {
+                    (0..n)
+                        .map(|v| {
+                            nz[v]
+                                .iter()
+                                .fold(pt(0.0), |s, &(c, tc)| s + pt(hm[a][c]) * pt(tc))
+                        })
+                        .collect()
+                })
+                .collect();
+            for k in 0..n {
+                for l in 0..n {
+                    let kk = nz[k]
+                        .iter()
+                        .fold(pt(0.0), |s, &(a, ta)| s + pt(ta) * gm[a][l]);
+                    mq[i][k * n + l] += kk;
+                }
+            }
+            let mut dj = pt(0.0);
+            for a in 0..d {
+                for c in 0..d {
+                    dj += pt((h[a][c] - pt(hm[a][c])).mag()) * wmax[a] * wmax[c];
+                }
+            }
+            extra[i] += dj;
+        }
+    }
+    std::array::from_fn(|i| {
+        let m = &mq[i];
+        let mut s = pt(0.0);
+        for k in 0..n {
+            s += m[k * n + k] * ranges[k].sqr();
+            for l in k + 1..n {
+                s += (m[k * n + l] + m[l * n + k]) * (ranges[k] * ranges[l]);
+            }
+        }
+        let e = pt(extra[i].sup());
+        (s + crate::interval::iv(-1.0, 1.0) * e) * pt(0.5)
+    })
+}
+
+/// A paving of the real parameter box by direct enclosures.
+pub(super) struct DirectPaving {
+    /// Hull over the boxes of the tension enclosures (N) and of the real poses.
+    pub(super) tau: [Interval; 6],
+    pub(super) x: [Interval; 6],
+    pub(super) mu: [Interval; 6],
+    /// Direct enclosures computed.
+    pub(super) boxes: usize,
+    /// Boxes of the paving.
+    pub(super) leaves: usize,
+}
+
+struct DirectLeaf {
+    p: [Interval; NP],
+    d: Direct,
+}
+
+impl<'a> Model<'a> {
+    /// The real parameter box paved by direct enclosures: the box whose lowest tension bound
+    /// is furthest below its goal (`goal_i`, a float estimate of the worst case that only
+    /// guides; `target` its fraction) is bisected, on the parameter that moves the pose most
+    /// relative to its spread, until every box meets the target (tensions whose goal is not
+    /// positive ask only for positivity) or `budget` enclosures are spent. A half that cannot
+    /// be enclosed leaves its parent in the paving. `None`: the root box itself failed.
+    pub(super) fn direct_pave(
+        &self,
+        goal: &[f64; 6],
+        target: f64,
+        budget: usize,
+    ) -> Option<DirectPaving> {
+        let root = self.root;
+        let d = self.direct(&root, &[0.0; NZ])?;
+        let mut boxes = 1;
+        let mut leaves = vec![DirectLeaf { p: root, d }];
+        let mut frozen: Vec<DirectLeaf> = Vec::new();
+        let score = |l: &DirectLeaf| -> f64 {
+            (0..6)
+                .map(|i| {
+                    let lo = l.d.tau[i].inf();
+                    if goal[i] > 0.0 && goal[i].is_finite() {
+                        lo / (target * goal[i])
+                    } else if lo > 0.0 {
+                        f64::INFINITY
+                    } else {
+                        -1.0
+                    }
+                })
+                .fold(f64::INFINITY, f64::min)
+        };
+        while boxes + 2 <= budget {
+            let Some((at, s)) = leaves
+                .iter()
+                .enumerate()
+                .map(|(k, l)| (k, score(l)))
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+            else {
+                break;
+            };
+            if s >= 1.0 {
+                break;
+            }
+            let leaf = leaves.swap_remove(at);
+            let spread: Vec<f64> = (0..6)
+                .map(|i| {
+                    (0..NP)
+                        .map(|k| (leaf.d.sx[i][k] * leaf.p[k].wid()).abs())
+                        .sum::<f64>()
+                        + 1e-300
+                })
+                .collect();
+            let k = (0..NP)
+                .filter(|&k| leaf.p[k].wid() > 0.0)
+                .max_by(|&a, &b| {
+                    let e = |k: usize| -> f64 {
+                        (0..6)
+                            .map(|i| (leaf.d.sx[i][k] * leaf.p[k].wid()).abs() / spread[i])
+                            .sum()
+                    };
+                    e(a).total_cmp(&e(b))
+                })?;
+            let (lo, hi) = (leaf.p[k].inf(), leaf.p[k].sup());
+            let mid = 0.5 * (lo + hi);
+            let mut halves = Vec::with_capacity(2);
+            for part in [crate::interval::iv(lo, mid), crate::interval::iv(mid, hi)] {
+                let mut p = leaf.p;
+                p[k] = part;
+                boxes += 1;
+                if let Some(mut d) = self.direct(&p, &leaf.d.zt) {
+                    // the parent's enclosures hold on the half too
+                    for i in 0..6 {
+                        d.tau[i] = d.tau[i].intersection(leaf.d.tau[i]);
+                        d.x[i] = d.x[i].intersection(leaf.d.x[i]);
+                    }
+                    halves.push(DirectLeaf { p, d });
+                }
+            }
+            if halves.len() == 2 {
+                leaves.extend(halves);
+            } else {
+                frozen.push(leaf);
+            }
+        }
+        leaves.extend(frozen);
+        let hull = |f: &dyn Fn(&DirectLeaf) -> [Interval; 6]| -> [Interval; 6] {
+            leaves
+                .iter()
+                .map(f)
+                .reduce(|a, b| std::array::from_fn(|i| a[i].convex_hull(b[i])))
+                .unwrap_or([Interval::EMPTY; 6])
+        };
+        Some(DirectPaving {
+            tau: hull(&|l| l.d.tau),
+            x: hull(&|l| l.d.x),
+            mu: hull(&|l| l.d.mu),
+            boxes,
+            leaves: leaves.len(),
+        })
     }
 }

@@ -235,6 +235,12 @@ pub struct CcUncertain {
     pub rotation_offset: Option<[Interval; 3]>,
     /// Uniqueness of the FK solution in the ball proven for every model in the bounds.
     pub unique_in_ball: bool,
+    /// Proven: every model in the bounds has a real pose in the enclosure `position`,
+    /// `rotation_offset` (exactly one near the parametric centre of the direct method), and
+    /// the verdict covers them all; the ball is then enlarged to hold the enclosure when
+    /// needed (`ball`, `ball_rotation`). `false`: only the real poses in the ball are
+    /// considered.
+    pub every_model_enclosed: bool,
     /// The ball used: position radius (m) and rotation bound (radians).
     pub ball: f64,
     pub ball_rotation: f64,
@@ -446,8 +452,15 @@ fn report(
     opt: &UncertainOptions,
     c0: [Interval; 3],
 ) -> CcUncertain {
-    // Only the real poses in the ball are considered (SPEC section 5).
-    let xb = m.ball_box();
+    // Only the real poses in the ball are considered (SPEC section 5); the direct method
+    // enlarges the ball to hold every model's real pose.
+    let (ball, rot) = o.ball.unwrap_or((m.ball, m.rot));
+    let xb = Model {
+        ball,
+        rot,
+        ..m.clone()
+    }
+    .ball_box();
     let z_ball: Option<[Interval; NZ]> = o.z.map(|z| {
         std::array::from_fn(|k| {
             if k < 6 {
@@ -469,8 +482,9 @@ fn report(
         position: z_ball.map(|z| [c0[0] + z[0], c0[1] + z[1], c0[2] + z[2]]),
         rotation_offset: z_ball.map(|z| [z[3], z[4], z[5]]),
         unique_in_ball: o.unique,
-        ball: m.ball,
-        ball_rotation: m.rot,
+        every_model_enclosed: o.every_model,
+        ball,
+        ball_rotation: rot,
         witness: o.witness,
         pose_escape: o.escape,
         reason: o.reason,

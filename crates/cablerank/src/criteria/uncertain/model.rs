@@ -38,24 +38,24 @@ pub(super) struct Model<'a> {
 /// Quantities shared by the residual and the Jacobians at `(z, p)`.
 pub(super) struct Geo {
     /// `c - a_j`.
-    ca: [IVec3; 6],
+    pub(super) ca: [IVec3; 6],
     /// `R b_j`.
-    r: [IVec3; 6],
+    pub(super) r: [IVec3; 6],
     /// `R0 E_k b_j`: derivative of `R b_j` in `delta_k`.
-    rk: [[IVec3; 3]; 6],
+    pub(super) rk: [[IVec3; 3]; 6],
     /// `v_j = c + R b_j - a_j`.
-    v: [IVec3; 6],
+    pub(super) v: [IVec3; 6],
     /// `rho_j + eps_j`.
-    rho: [Interval; 6],
+    pub(super) rho: [Interval; 6],
     /// `d rho_j / d t` (nominal length along the path).
-    drho: [Interval; 6],
+    pub(super) drho: [Interval; 6],
     /// `R` (columns used for the attachment derivatives).
-    rmat: [[Interval; 3]; 3],
+    pub(super) rmat: [[Interval; 3]; 3],
     /// `R G` and its derivatives.
-    rg: IVec3,
-    rgk: [IVec3; 3],
+    pub(super) rg: IVec3,
+    pub(super) rgk: [IVec3; 3],
     /// `c0'(t)`.
-    dc0: IVec3,
+    pub(super) dc0: IVec3,
 }
 
 pub(super) type Mat3 = [[Interval; 3]; 3];

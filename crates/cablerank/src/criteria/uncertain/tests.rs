@@ -194,9 +194,22 @@ fn direct_probe() {
     let real = paper_cc_model(&robot, &Rotation::identity(), &opt, &nominal);
     let d = real.direct(&real.root, &[0.0; NZ]);
     let Some(d) = d else { panic!("direct failed") };
-    eprintln!("x {:?}\nex {:?}\nmu {:?}\ntau {:?}\nexcess {:?}", d.x, d.ex, d.mu, d.tau, d.excess);
-    for i in 0..6 {
-        eprintln!("worst {i}: {:?}", real.float_worst(&real.root, i, &d.zt));
+    eprintln!(
+        "x {:?}\nex {:?}\nmu {:?}\ntau {:?}\nexcess {:?}",
+        d.x, d.ex, d.mu, d.tau, d.excess
+    );
+    let goal: [f64; 6] = std::array::from_fn(|i| real.float_worst(&real.root, i, &d.zt).unwrap());
+    eprintln!("goal {goal:?}");
+    for budget in [16, 64, 256, 1024] {
+        let t0 = std::time::Instant::now();
+        let pv = real.direct_pave(&goal, 0.9, budget).unwrap();
+        eprintln!(
+            "budget {budget}: {} boxes {} leaves, {:?}, tau lo {:?}",
+            pv.boxes,
+            pv.leaves,
+            t0.elapsed(),
+            pv.tau.map(|t| t.inf())
+        );
     }
 }
 
@@ -214,20 +227,36 @@ fn direct_probe_float() {
     let sens = real.point_sensitivities(&pm, &zt).unwrap();
     let mut seed = 12345u64;
     let mut rnd = || {
-        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (seed >> 11) as f64 / (1u64 << 53) as f64
     };
     let mut maxr = [0.0f64; NZ];
     let mut minmu = [f64::INFINITY; 6];
     for _ in 0..3000 {
-        let ps: [f64; NP] = std::array::from_fn(|k| if p[k].wid() > 0.0 { if rnd() < 0.5 { p[k].inf() } else { p[k].sup() } } else { 0.0 });
-        let Some(z) = real.newton(&points(&ps), &zt) else { continue };
+        let ps: [f64; NP] = std::array::from_fn(|k| {
+            if p[k].wid() > 0.0 {
+                if rnd() < 0.5 {
+                    p[k].inf()
+                } else {
+                    p[k].sup()
+                }
+            } else {
+                0.0
+            }
+        });
+        let Some(z) = real.newton(&points(&ps), &zt) else {
+            continue;
+        };
         for i in 0..NZ {
             let lin: f64 = (0..NP).map(|k| -sens[i][k] * ps[k]).sum();
             maxr[i] = maxr[i].max((z[i] - zt[i] - lin).abs());
         }
         let t = real.tensions(&points(&z), &points(&ps)).unwrap();
-        for j in 0..6 { minmu[j] = minmu[j].min(t[j].mid()); }
+        for j in 0..6 {
+            minmu[j] = minmu[j].min(t[j].mid());
+        }
     }
     eprintln!("true remainders {maxr:?}\nmin tau corners {minmu:?}");
 }

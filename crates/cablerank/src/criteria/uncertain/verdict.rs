@@ -20,6 +20,61 @@ pub(super) struct Outcome {
     pub(super) leaves_ball: bool,
     /// A model whose FK pose is certified outside the ball.
     pub(super) escape: Option<PoseEscape>,
+    /// The direct method proved a real pose for every model in the bounds (in `z`), and the
+    /// ball was enlarged to `ball` (position radius, rotation bound) to hold them.
+    pub(super) every_model: bool,
+    pub(super) ball: Option<(f64, f64)>,
+}
+
+/// Direct enclosures spent on proving positivity before the relaxation takes over.
+const DIRECT_BOXES: usize = 32;
+
+/// The direct method at a pose ([`Model::direct_pave`]): positivity of every tension on a
+/// paving of the real parameter box, with every model's real pose enclosed (no ball
+/// needed; the ball reported is enlarged to hold the enclosure). With `tighten`, the paving
+/// goes on (at most `tighten` enclosures) until every tension's lower bound is within 10% of
+/// the float worst case (over every model, any pose). `false`: not proven this way.
+fn direct_robust(real: &Model, out: &mut Outcome, max_boxes: usize, tighten: usize) -> bool {
+    let goal: [f64; 6] = if tighten > 0 {
+        std::array::from_fn(|i| {
+            real.float_worst(&real.root, i, &[0.0; NZ], false)
+                .unwrap_or(0.0)
+        })
+    } else {
+        [0.0; 6]
+    };
+    let budget = if tighten > 0 {
+        tighten
+    } else {
+        DIRECT_BOXES.min(max_boxes)
+    };
+    let Some(pv) = real.direct_pave(&goal, 0.9, budget) else {
+        return false;
+    };
+    out.boxes += pv.boxes;
+    if !pv.tau.iter().all(|t| t.inf() > 0.0) {
+        return false;
+    }
+    let mag = |r: std::ops::Range<usize>| r.map(|k| pv.x[k].mag()).fold(0.0f64, f64::max);
+    let (ball, rot) = (real.ball.max(mag(0..3)), real.rot.max(mag(3..6)));
+    out.verdict = Verdict::Robust;
+    out.tensions = Some(pv.tau);
+    out.z = Some(std::array::from_fn(|k| {
+        if k < 6 {
+            pv.x[k]
+        } else {
+            pv.mu[k - 6]
+        }
+    }));
+    out.every_model = true;
+    out.ball = Some((ball, rot));
+    out.unique = Model {
+        ball,
+        rot,
+        ..real.clone()
+    }
+    .unique_in_ball(&real.root, 0);
+    true
 }
 
 /// One verdict: branch and bound over the relaxed system.
@@ -61,6 +116,8 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
         boxes: 0,
         leaves_ball: false,
         escape: None,
+        every_model: false,
+        ball: None,
     };
     let mut leaves: Vec<Leaf> = Vec::new();
     let mut undecided: Option<String> = None;
@@ -116,6 +173,9 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
         if let Some(w) = try_witness(real.root[T], &root_order[..2], &z0, &mut attempts) {
             return Ok(not_robust(out, w, real));
         }
+    }
+    if !is_path && direct_robust(real, &mut out, max_boxes, tighten) {
+        return Ok(out);
     }
     let root = Node {
         p: rm.root,
@@ -232,7 +292,7 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
     // nothing to prove and are not in the union).
     if !leaves.is_empty() && tighten > 0 {
         let goal: [f64; 6] = std::array::from_fn(|i| {
-            real.float_worst(&real.root, i, &leaves[0].zt)
+            real.float_worst(&real.root, i, &leaves[0].zt, true)
                 .unwrap_or(f64::NAN)
         });
         out.boxes += refine(&rm, &mut leaves, &goal, tighten);

@@ -21,18 +21,20 @@ impl<'a> Model<'a> {
     }
 
     /// A float estimate (guide only) of the smallest value of tension `i` over the real
-    /// parameter box `p`, poses in the ball: the worst points of [`Model::descent_point`]
+    /// parameter box `p` (poses in the ball with `in_ball`, else any pose): the worst points of [`Model::descent_point`]
     /// (free and constrained), re-linearised three times, solved by Newton.
     pub(super) fn float_worst(
         &self,
         p: &[Interval; NP],
         i: usize,
         guess: &[f64; NZ],
+        in_ball: bool,
     ) -> Option<f64> {
         let (pm, zt, sens) = self.linearised(p, guess)?;
         let mut best = self.tensions(&points(&zt), &pm).ok()?[i].mid();
         self.descent_walk::<()>(p, i, &zt, &sens, |_, pp, g| {
-            let inball = (0..6).all(|k| g[k].abs() <= if k < 3 { self.ball } else { self.rot });
+            let inball =
+                !in_ball || (0..6).all(|k| g[k].abs() <= if k < 3 { self.ball } else { self.rot });
             if inball {
                 if let Ok(t) = self.tensions(&points(g), pp) {
                     best = best.min(t[i].mid());
