@@ -140,11 +140,11 @@ fn bad_input() {
     }
 }
 
-/// `--tighten-boxes` raises the proven lower bounds (never below the plain ones' union), the
-/// pose-escape model is in the JSON document with its coordinate beyond the ball, and a bad
-/// value names the flag.
+/// `--tighten-boxes` raises the proven lower bounds (never below the plain ones' union),
+/// every model's real pose is enclosed (no pose-escape model: the ball is enlarged to hold
+/// the enclosure), and a bad value names the flag.
 #[test]
-fn tighten_boxes_and_pose_escape() {
+fn tighten_boxes_and_every_model_enclosed() {
     let ex = example();
     let run = |extra: &[&str]| -> Value {
         let mut args = vec![
@@ -177,20 +177,15 @@ fn tighten_boxes_and_pose_escape() {
     assert!(
         tight["tensions"][2]["lo"].as_f64().unwrap() > plain["tensions"][2]["lo"].as_f64().unwrap()
     );
-    let e = &tight["pose_escape"];
-    let c = e["coordinate"].as_u64().unwrap() as usize;
-    let (enc, bound) = if c < 3 {
-        (&e["position"][c], tight["ball"].as_f64().unwrap())
-    } else {
-        (
-            &e["rotation_offset"][c - 3],
-            tight["ball_rotation"].as_f64().unwrap(),
-        )
-    };
-    let (lo, hi) = (enc["lo"].as_f64().unwrap(), enc["hi"].as_f64().unwrap());
-    let centre = if c < 3 { [0.0, 1.0, 2.0][c] } else { 0.0 };
-    assert!(lo - centre > bound || hi - centre < -bound, "{e}");
-    assert_eq!(e["lengths"].as_array().unwrap().len(), 6);
+    // every model's real pose is enclosed (the direct method): no ball restriction, no
+    // pose-escape model, and the ball reported holds the enclosure
+    assert_eq!(tight["every_model_enclosed"], true);
+    assert!(tight["pose_escape"].is_null());
+    for k in 0..3 {
+        let r = &tight["rotation_offset"][k];
+        let bound = tight["ball_rotation"].as_f64().unwrap();
+        assert!(r["lo"].as_f64().unwrap() >= -bound && r["hi"].as_f64().unwrap() <= bound);
+    }
     let err = stderr(&cablerank(&[
         "uncertain",
         &ex,

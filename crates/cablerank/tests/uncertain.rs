@@ -182,7 +182,9 @@ fn paper_case_is_decided_and_encloses_monte_carlo() {
     let o = UncertainOptions::default();
     let r = uncertain(&robot, &pose, &cc, &o).unwrap();
     assert_ne!(r.verdict, Verdict::Undecided, "{:?}", r.reason);
-    assert!(r.unique_in_ball);
+    // every model's real pose is proven in the enclosure (exactly one near the parametric
+    // centre); uniqueness in the whole enlarged ball is not proven
+    assert!(r.every_model_enclosed);
     let samples = monte_carlo(&robot, &cc, pose.position, &o, r.ball_rotation, 400, 1);
     assert!(
         samples.len() > 100,
@@ -510,10 +512,9 @@ fn float_worst_case(
     best
 }
 
-/// The paper's case with tightening: the certified enclosures hold every Monte Carlo sample
-/// in the ball and the independent float worst case of each tension (when its pose is in
-/// the ball), and tightening raises the lower bounds. The default ball does not hold every
-/// model: the pose-escape model is confirmed outside it by the independent float FK.
+/// The paper's case with tightening (issue 12): the certified enclosures hold every Monte
+/// Carlo sample and the independent float worst case of each tension (over every model, its
+/// real pose in the proven enclosure), and every lower bound is within 10% of that worst case.
 #[test]
 fn tightened_enclosures_are_bracketed_by_the_float_worst_case() {
     let (robot, pose, cc) = paper();
@@ -530,12 +531,11 @@ fn tightened_enclosures_are_bracketed_by_the_float_worst_case() {
     )
     .unwrap();
     assert_eq!(tight.verdict, Verdict::Robust, "{:?}", tight.reason);
+    assert!(tight.every_model_enclosed);
+    assert!(tight.pose_escape.is_none());
     let (a, b) = (plain.tensions.unwrap(), tight.tensions.clone().unwrap());
     let nom = nominal(&robot, &cc, pose.position);
-    let in_ball = |x: &[f64; 6]| {
-        (0..3).all(|k| (x[k] - pose.position[k]).abs() <= o.ball)
-            && (3..6).all(|k| x[k].abs() <= tight.ball_rotation)
-    };
+    let (pos, rot) = (tight.position.unwrap(), tight.rotation_offset.unwrap());
     for k in 0..6 {
         assert!(
             b[k].inf() >= a[k].inf(),
@@ -545,44 +545,32 @@ fn tightened_enclosures_are_bracketed_by_the_float_worst_case() {
             a[k]
         );
         let (x, t) = float_worst_case(&robot, &nom, pose.position, &o, k);
-        if in_ball(&x) {
-            for j in 0..6 {
-                assert!(b[j].inf() <= t[j] + 1e-9 && t[j] <= b[j].sup() + 1e-9);
-            }
+        for j in 0..3 {
+            assert!(
+                pos[j].inf() - 1e-9 <= x[j] && x[j] <= pos[j].sup() + 1e-9,
+                "{x:?} {pos:?}"
+            );
+            assert!(
+                rot[j].inf() - 1e-9 <= x[3 + j] && x[3 + j] <= rot[j].sup() + 1e-9,
+                "{x:?} {rot:?}"
+            );
         }
+        for j in 0..6 {
+            assert!(b[j].inf() <= t[j] + 1e-9 && t[j] <= b[j].sup() + 1e-9);
+        }
+        assert!(
+            b[k].inf() >= 0.9 * t[k],
+            "cable {}: lower bound {} not within 10% of the float worst case {}",
+            cc[k],
+            b[k].inf(),
+            t[k]
+        );
     }
-    // cable 5 (the weakest): tightened at least fourfold from 0.096 N
-    assert!(b[2].inf() > 4.0 * a[2].inf(), "{:?} vs {:?}", b[2], a[2]);
-    for t in monte_carlo(&robot, &cc, pose.position, &o, tight.ball_rotation, 200, 3) {
+    let samples = monte_carlo(&robot, &cc, pose.position, &o, tight.ball_rotation, 200, 3);
+    assert!(samples.len() > 150, "{} samples", samples.len());
+    for t in samples {
         for k in 0..6 {
             assert!(b[k].inf() <= t[k] + 1e-9 && t[k] <= b[k].sup() + 1e-9);
         }
     }
-    let e = tight
-        .pose_escape
-        .expect("a model whose pose leaves the default ball");
-    let m = Model {
-        a: e.anchors.clone(),
-        b: e.attachments.clone(),
-        rho: e.lengths.clone(),
-    };
-    for j in 0..6 {
-        for k in 0..3 {
-            assert!((m.a[j][k] - nom.a[j][k]).abs() <= o.bounds.anchor * (1.0 + 1e-12));
-            assert!((m.b[j][k] - nom.b[j][k]).abs() <= o.bounds.attachment * (1.0 + 1e-12));
-        }
-        assert!((m.rho[j] - nom.rho[j]).abs() <= o.bounds.length * (1.0 + 1e-9));
-    }
-    let x = float_fk(&m, pose.position).expect("float FK of the escaping model");
-    assert!(!in_ball(&x), "float pose {x:?} in the ball");
-    let c = e.coordinate;
-    let enc = if c < 3 {
-        e.position[c]
-    } else {
-        e.rotation_offset[c - 3]
-    };
-    assert!(
-        enc.inf() - 1e-9 <= x[c] && x[c] <= enc.sup() + 1e-9,
-        "{x:?} vs {enc:?}"
-    );
 }
