@@ -637,10 +637,27 @@ impl<'a> Model<'a> {
         target: f64,
         budget: usize,
     ) -> Option<DirectPaving> {
-        let root = self.root;
-        let d = self.direct(&root, &[0.0; NZ])?;
-        let mut boxes = 1;
-        let mut leaves = vec![DirectLeaf { p: root, d }];
+        // a first cover of the root box by boxes that the direct test encloses
+        let mut boxes = 0;
+        let mut leaves = Vec::new();
+        let mut stack = vec![(self.root, [0.0; NZ])];
+        while let Some((p, guess)) = stack.pop() {
+            boxes += 1;
+            if let Some(d) = self.direct(&p, &guess) {
+                leaves.push(DirectLeaf { p, d });
+                continue;
+            }
+            if boxes + stack.len() + 2 > budget {
+                return None;
+            }
+            let pm = points(&mids(&p));
+            let zt = self.newton(&pm, &guess)?;
+            let sens = self.point_sensitivities(&pm, &zt)?;
+            let k = pose_split(&p, |i, k| sens[i][k])?;
+            let (a, b) = halves(&p, k);
+            stack.push((b, zt));
+            stack.push((a, zt));
+        }
         let mut frozen: Vec<DirectLeaf> = Vec::new();
         let score = |l: &DirectLeaf| -> f64 {
             (0..6)
@@ -669,30 +686,10 @@ impl<'a> Model<'a> {
                 break;
             }
             let leaf = leaves.swap_remove(at);
-            let spread: Vec<f64> = (0..6)
-                .map(|i| {
-                    (0..NP)
-                        .map(|k| (leaf.d.sx[i][k] * leaf.p[k].wid()).abs())
-                        .sum::<f64>()
-                        + 1e-300
-                })
-                .collect();
-            let k = (0..NP)
-                .filter(|&k| leaf.p[k].wid() > 0.0)
-                .max_by(|&a, &b| {
-                    let e = |k: usize| -> f64 {
-                        (0..6)
-                            .map(|i| (leaf.d.sx[i][k] * leaf.p[k].wid()).abs() / spread[i])
-                            .sum()
-                    };
-                    e(a).total_cmp(&e(b))
-                })?;
-            let (lo, hi) = (leaf.p[k].inf(), leaf.p[k].sup());
-            let mid = 0.5 * (lo + hi);
+            let k = pose_split(&leaf.p, |i, k| leaf.d.sx[i][k])?;
+            let (a, b) = halves(&leaf.p, k);
             let mut halves = Vec::with_capacity(2);
-            for part in [crate::interval::iv(lo, mid), crate::interval::iv(mid, hi)] {
-                let mut p = leaf.p;
-                p[k] = part;
+            for p in [a, b] {
                 boxes += 1;
                 if let Some(mut d) = self.direct(&p, &leaf.d.zt) {
                     // the parent's enclosures hold on the half too
@@ -725,4 +722,30 @@ impl<'a> Model<'a> {
             leaves: leaves.len(),
         })
     }
+}
+
+/// The parameter of `p` that moves the pose most relative to its spread (`sx(i, k)`: the
+/// float `dx_i / dp_k`, up to sign): the bisection of [`Model::direct_pave`].
+fn pose_split(p: &[Interval; NP], sx: impl Fn(usize, usize) -> f64) -> Option<usize> {
+    let spread: Vec<f64> = (0..6)
+        .map(|i| (0..NP).map(|k| (sx(i, k) * p[k].wid()).abs()).sum::<f64>() + 1e-300)
+        .collect();
+    let effect = |k: usize| -> f64 {
+        (0..6)
+            .map(|i| (sx(i, k) * p[k].wid()).abs() / spread[i])
+            .sum()
+    };
+    (0..NP)
+        .filter(|&k| p[k].wid() > 0.0)
+        .max_by(|&a, &b| effect(a).total_cmp(&effect(b)))
+}
+
+/// The halves of `p` in parameter `k`.
+fn halves(p: &[Interval; NP], k: usize) -> ([Interval; NP], [Interval; NP]) {
+    let (lo, hi) = (p[k].inf(), p[k].sup());
+    let mid = 0.5 * (lo + hi);
+    let (mut a, mut b) = (*p, *p);
+    a[k] = crate::interval::iv(lo, mid);
+    b[k] = crate::interval::iv(mid, hi);
+    (a, b)
 }

@@ -185,78 +185,21 @@ fn finite_differences<const N: usize>(
 }
 
 #[test]
+#[ignore]
 fn direct_probe() {
     let robot = example();
-    let c0 = pt3([0.0, 1.0, 2.0]);
+    let pos: Vec<f64> = std::env::var("UNC_POSE").unwrap_or("0,1,2".into()).split(',').map(|x| x.parse().unwrap()).collect();
+    let c0 = pt3([pos[0], pos[1], pos[2]]);
     let zero = [pt(0.0); 3];
     let nominal = move |_t: Interval| -> Result<([Interval; 3], [Interval; 3])> { Ok((c0, zero)) };
     let opt = UncertainOptions::default();
     let real = paper_cc_model(&robot, &Rotation::identity(), &opt, &nominal);
-    let d = real.direct(&real.root, &[0.0; NZ]);
-    let Some(d) = d else { panic!("direct failed") };
-    eprintln!(
-        "x {:?}\nex {:?}\nmu {:?}\ntau {:?}\nexcess {:?}",
-        d.x, d.ex, d.mu, d.tau, d.excess
-    );
-    let goal: [f64; 6] = std::array::from_fn(|i| real.float_worst(&real.root, i, &d.zt).unwrap());
-    eprintln!("goal {goal:?}");
-    for budget in [16, 64, 256, 1024] {
+    let goal: [f64; 6] = std::array::from_fn(|i| real.float_worst(&real.root, i, &[0.0; NZ], false).unwrap());
+    let goal_b: [f64; 6] = std::array::from_fn(|i| real.float_worst(&real.root, i, &[0.0; NZ], true).unwrap());
+    eprintln!("goal {goal:?}\nin ball {goal_b:?}");
+    for budget in [1, 16, 64, 256] {
         let t0 = std::time::Instant::now();
-        let pv = real.direct_pave(&goal, 0.9, budget).unwrap();
-        eprintln!(
-            "budget {budget}: {} boxes {} leaves, {:?}, tau lo {:?}",
-            pv.boxes,
-            pv.leaves,
-            t0.elapsed(),
-            pv.tau.map(|t| t.inf())
-        );
+        let pv = real.direct_pave(&[0.0; 6], 0.9, budget);
+        eprintln!("budget {budget}: {:?} {:?}", pv.map(|pv| (pv.boxes, pv.tau.map(|t| t.inf()))), t0.elapsed());
     }
-}
-
-#[test]
-fn direct_probe_float() {
-    let robot = example();
-    let c0 = pt3([0.0, 1.0, 2.0]);
-    let zero = [pt(0.0); 3];
-    let nominal = move |_t: Interval| -> Result<([Interval; 3], [Interval; 3])> { Ok((c0, zero)) };
-    let opt = UncertainOptions::default();
-    let real = paper_cc_model(&robot, &Rotation::identity(), &opt, &nominal);
-    let p = real.root;
-    let pm = points(&mids(&p));
-    let zt = real.newton(&pm, &[0.0; NZ]).unwrap();
-    let sens = real.point_sensitivities(&pm, &zt).unwrap();
-    let mut seed = 12345u64;
-    let mut rnd = || {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let mut maxr = [0.0f64; NZ];
-    let mut minmu = [f64::INFINITY; 6];
-    for _ in 0..3000 {
-        let ps: [f64; NP] = std::array::from_fn(|k| {
-            if p[k].wid() > 0.0 {
-                if rnd() < 0.5 {
-                    p[k].inf()
-                } else {
-                    p[k].sup()
-                }
-            } else {
-                0.0
-            }
-        });
-        let Some(z) = real.newton(&points(&ps), &zt) else {
-            continue;
-        };
-        for i in 0..NZ {
-            let lin: f64 = (0..NP).map(|k| -sens[i][k] * ps[k]).sum();
-            maxr[i] = maxr[i].max((z[i] - zt[i] - lin).abs());
-        }
-        let t = real.tensions(&points(&z), &points(&ps)).unwrap();
-        for j in 0..6 {
-            minmu[j] = minmu[j].min(t[j].mid());
-        }
-    }
-    eprintln!("true remainders {maxr:?}\nmin tau corners {minmu:?}");
 }
