@@ -34,17 +34,14 @@ pub(super) struct Direct {
     /// Hull of the real poses `x(p)` over the box (offsets `dc, delta`).
     pub(super) x: [Interval; 6],
     /// Remainder of the pose: `x(p) - x~ - S (p - p~) ∈ ex`.
+    #[cfg_attr(not(test), allow(dead_code))]
     pub(super) ex: [Interval; 6],
     /// Hull of `mu`.
     pub(super) mu: [Interval; 6],
     /// Proven enclosure of each tension over the box, N.
     pub(super) tau: [Interval; 6],
-    /// Float `d tau_j / d p_k` at the centre (guides the bisection and the witnesses).
-    pub(super) dtau: Vec<[f64; NP]>,
     /// Float `d x / d p` at the centre.
     pub(super) sx: Vec<[f64; NP]>,
-    /// Width of each tension's enclosure beyond its linear part (the remainders), N.
-    pub(super) excess: [f64; 6],
 }
 
 /// `sum_k s_k d_k` over the active parameters.
@@ -182,8 +179,6 @@ impl<'a> Model<'a> {
         // 3. the tensions tau_j = mu_j (rho_j + eps_j), mu_j = mu~_j + m_j, eps_j = eps~_j + d_j
         let rho = self.nominal_lengths(p).ok()?;
         let mut tau = [pt(0.0); 6];
-        let mut dtau = vec![[0.0; NP]; 6];
-        let mut excess = [0.0; 6];
         for j in 0..6 {
             let q = 7 * j + 6;
             // rho_j + eps~_j over the box (the path parameter's range included)
@@ -195,14 +190,12 @@ impl<'a> Model<'a> {
                 if k == q {
                     c += mu0;
                 }
-                dtau[j][k] = c.mid();
                 lin_part += c * dp[k];
             }
             let rest = (0..6).fold(emu[j], |s, l| s + pt(se[j][l]) * ex[l]);
             let m = mu[j] - mu0;
             tau[j] = mu0 * r + lin_part + r * rest + m * dp[q];
             tau[j] = tau[j].intersection(mu[j] * (rho[j] + p[q]));
-            excess[j] = tau[j].wid() - (mu0 * r + lin_part).wid();
         }
         Some(Direct {
             zt,
@@ -210,9 +203,7 @@ impl<'a> Model<'a> {
             ex,
             mu,
             tau,
-            dtau,
             sx,
-            excess,
         })
     }
 
@@ -515,6 +506,10 @@ impl Derivatives {
     }
 }
 
+/// One term of [`second_order`]: its Hessians per preconditioned row (intervals, `d x d`)
+/// and the rows of `T` (its local variables in the box variables, `d x n`).
+type Term = (Vec<Vec<Vec<Interval>>>, Vec<Vec<f64>>);
+
 /// `sum_r Y_ir H_r` for each row `i` of `y`: the Hessians of the rows `H_r` combined.
 fn combine(y: &[Vec<f64>], h: &[Vec<Vec<Interval>>]) -> Vec<Vec<Vec<Interval>>> {
     let d = h[0].len();
@@ -538,10 +533,7 @@ fn combine(y: &[Vec<f64>], h: &[Vec<Vec<Interval>>]) -> Vec<Vec<Vec<Interval>>> 
 /// second-order terms common to the terms cancel as they do in the true remainder) bounded
 /// over the box, and the `Delta` parts are bounded term by term (`sum_ab |Delta_ab| |w_a|
 /// |w_b|`).
-fn second_order(
-    terms: &[(Vec<Vec<Vec<Interval>>>, Vec<Vec<f64>>)],
-    ranges: &[Interval],
-) -> [Interval; 6] {
+fn second_order(terms: &[Term], ranges: &[Interval]) -> [Interval; 6] {
     let n = ranges.len();
     let mut mq = vec![vec![pt(0.0); n * n]; 6];
     let mut extra = [pt(0.0); 6];
@@ -615,8 +607,6 @@ pub(super) struct DirectPaving {
     pub(super) mu: [Interval; 6],
     /// Direct enclosures computed.
     pub(super) boxes: usize,
-    /// Boxes of the paving.
-    pub(super) leaves: usize,
 }
 
 struct DirectLeaf {
@@ -719,7 +709,6 @@ impl<'a> Model<'a> {
             x: hull(&|l| l.d.x),
             mu: hull(&|l| l.d.mu),
             boxes,
-            leaves: leaves.len(),
         })
     }
 }

@@ -184,22 +184,63 @@ fn finite_differences<const N: usize>(
     }
 }
 
+/// The direct enclosure of the real model over the paper's whole parameter box holds, for
+/// sampled models (corners and interior points, solved by float Newton), the parallelotope
+/// form of the pose `x(p) - x~ - S (p - p~) ∈ E` and the tensions.
 #[test]
-#[ignore]
-fn direct_probe() {
+fn direct_enclosure_holds_sampled_models() {
     let robot = example();
-    let pos: Vec<f64> = std::env::var("UNC_POSE").unwrap_or("0,1,2".into()).split(',').map(|x| x.parse().unwrap()).collect();
-    let c0 = pt3([pos[0], pos[1], pos[2]]);
+    let c0 = pt3([0.0, 1.0, 2.0]);
     let zero = [pt(0.0); 3];
     let nominal = move |_t: Interval| -> Result<([Interval; 3], [Interval; 3])> { Ok((c0, zero)) };
     let opt = UncertainOptions::default();
     let real = paper_cc_model(&robot, &Rotation::identity(), &opt, &nominal);
-    let goal: [f64; 6] = std::array::from_fn(|i| real.float_worst(&real.root, i, &[0.0; NZ], false).unwrap());
-    let goal_b: [f64; 6] = std::array::from_fn(|i| real.float_worst(&real.root, i, &[0.0; NZ], true).unwrap());
-    eprintln!("goal {goal:?}\nin ball {goal_b:?}");
-    for budget in [1, 16, 64, 256] {
-        let t0 = std::time::Instant::now();
-        let pv = real.direct_pave(&[0.0; 6], 0.9, budget);
-        eprintln!("budget {budget}: {:?} {:?}", pv.map(|pv| (pv.boxes, pv.tau.map(|t| t.inf()))), t0.elapsed());
+    let p = real.root;
+    let d = real
+        .direct(&p, &[0.0; NZ])
+        .expect("the direct test encloses the paper's box");
+    let pm = mids(&p);
+    let mut seed = 12345u64;
+    let mut rnd = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for n in 0..300 {
+        let ps: [f64; NP] = std::array::from_fn(|k| {
+            let u = rnd();
+            let u = if n % 2 == 0 {
+                (u < 0.5) as u8 as f64
+            } else {
+                u
+            };
+            p[k].inf() + u * p[k].wid()
+        });
+        let z = real
+            .newton(&points(&ps), &d.zt)
+            .expect("float FK of a sample");
+        for i in 0..6 {
+            let lin: f64 = (0..NP).map(|k| d.sx[i][k] * (ps[k] - pm[k])).sum();
+            let r = z[i] - d.zt[i] - lin;
+            assert!(
+                d.ex[i].inf() - 1e-12 <= r && r <= d.ex[i].sup() + 1e-12,
+                "sample {n}, pose {i}: remainder {r} not in {:?}",
+                d.ex[i]
+            );
+            assert!(
+                d.x[i].contains(z[i])
+                    || (d.x[i].inf() - 1e-12 <= z[i] && z[i] <= d.x[i].sup() + 1e-12)
+            );
+        }
+        let t = real.tensions(&points(&z), &points(&ps)).unwrap();
+        for j in 0..6 {
+            let x = t[j].mid();
+            assert!(
+                d.tau[j].inf() - 1e-9 <= x && x <= d.tau[j].sup() + 1e-9,
+                "sample {n}, tension {j}: {x} not in {:?}",
+                d.tau[j]
+            );
+        }
     }
 }
