@@ -119,7 +119,10 @@ reached within it is `undecided`, with the reason.", defaults().max_boxes, Uncer
         long_help = format!("Once the CC is proven robust, spend up to N more parameter boxes (a \
 non-negative integer, default {}) bisecting the proven boxes whose tension lower bounds are \
 furthest below a floating-point estimate of the worst case, so that the reported tension \
-enclosures are tighter (every bound stays proven). About 1.5 ms per box.", defaults().tighten_boxes)
+enclosures are tighter (every bound stays proven). At a pose (the direct method) the \
+bisection stops once every lower bound is within 10% of the float worst case; about 40 ms of \
+CPU per box there (300 boxes bring the paper's case within 10%), about 1.5 ms per box of the \
+relaxation along paths.", defaults().tighten_boxes)
     )]
     pub tighten_boxes: Option<usize>,
 }

@@ -35,6 +35,14 @@
 //!    tension proven `< 0` there makes the CC *not robust*. What remains undecided when the
 //!    box budget is spent is said, with the reason.
 //!
+//! 0. **Direct method, at a pose, tried first** (module `direct`): a parametric Krawczyk
+//!    test in parallelotope form on the real 42-parameter model, `x(p) ∈ x~ + S (p - p~) + E`
+//!    and `mu(p) ∈ mu~ + S_mu (p - p~) + S_e e + E_mu`, with second-order (Lagrange) forms of
+//!    the residuals: it proves a real pose for every model (no ball needed; the ball reported
+//!    is enlarged to hold the enclosure) and encloses the tensions first-order tightly. When a
+//!    paving by such enclosures proves every tension positive the CC is robust for every
+//!    model; otherwise steps 1-3 (the relaxation) decide.
+//!
 //! Floating point (Newton, the preconditioner, the choice of corners and of bisections)
 //! only guides; every conclusion is an interval inclusion test.
 
@@ -101,7 +109,8 @@ options! {
         pub scale_cap: f64 = 1000.0,
         /// Budget of extra parameter boxes spent, once the CC is proven robust, on tightening
         /// the tension enclosures toward the float worst case (0: none; the margin steps never
-        /// tighten).
+        /// tighten). At a pose (the direct method) the tightening stops once every lower bound
+        /// is within 10% of the float worst case over every model.
         pub tighten_boxes: usize = 0,
     }
 }
