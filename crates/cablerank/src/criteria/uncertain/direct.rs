@@ -529,10 +529,10 @@ fn combine(y: &[Vec<f64>], h: &[Vec<Vec<Interval>>]) -> Vec<Vec<Vec<Interval>>> 
 /// A bound of `sum_t w_t^T H_ti w_t / 2` for each row `i` over the box of variables `ranges`
 /// (each containing 0), where term `t` has local variables `w_t = T_t v` and Hessians `H_ti`
 /// (intervals, already combined with the preconditioner). Writing `H = mid + Delta`, the
-/// midpoints of every term are summed into one quadratic form in `v` per row (so that the
-/// second-order terms common to the terms cancel as they do in the true remainder) bounded
-/// over the box, and the `Delta` parts are bounded term by term (`sum_ab |Delta_ab| |w_a|
-/// |w_b|`).
+/// midpoints of every term are summed into one quadratic form in `v` per row (symmetric: only
+/// its upper triangle is formed), so that the second-order terms common to the terms cancel as
+/// they do in the true remainder, bounded over the box, and the `Delta` parts are bounded term
+/// by term (`sum_ab |Delta_ab| |w_a| |w_b|`).
 fn second_order(terms: &[Term], ranges: &[Interval]) -> [Interval; 6] {
     let n = ranges.len();
     let mut mq = vec![vec![pt(0.0); n * n]; 6];
@@ -552,24 +552,29 @@ fn second_order(terms: &[Term], ranges: &[Interval]) -> [Interval; 6] {
             .collect();
         for i in 0..6 {
             let h = &hs[i];
-            let hm: Vec<Vec<f64>> = h
-                .iter()
-                .map(|r| r.iter().map(|x| x.mid()).collect())
+            // a symmetric float matrix (any one would do: the rest is in Delta)
+            let hm: Vec<Vec<f64>> = (0..d)
+                .map(|a| (0..d).map(|c| h[a.min(c)][a.max(c)].mid()).collect())
                 .collect();
             // G = mid(H) T (d x n)
             let gm: Vec<Vec<Interval>> = (0..d)
                 .map(|a| {
                     (0..n)
                         .map(|v| {
-                            nz[v]
-                                .iter()
-                                .fold(pt(0.0), |s, &(c, tc)| s + pt(hm[a][c]) * pt(tc))
+                            nz[v].iter().fold(pt(0.0), |s, &(c, tc)| {
+                                if hm[a][c] == 0.0 {
+                                    s
+                                } else {
+                                    s + pt(hm[a][c]) * pt(tc)
+                                }
+                            })
                         })
                         .collect()
                 })
                 .collect();
+            // K = T^T G is symmetric (mid(H) is): its upper triangle only
             for k in 0..n {
-                for l in 0..n {
+                for l in k..n {
                     let kk = nz[k]
                         .iter()
                         .fold(pt(0.0), |s, &(a, ta)| s + pt(ta) * gm[a][l]);
@@ -591,7 +596,7 @@ fn second_order(terms: &[Term], ranges: &[Interval]) -> [Interval; 6] {
         for k in 0..n {
             s += m[k * n + k] * ranges[k].sqr();
             for l in k + 1..n {
-                s += (m[k * n + l] + m[l * n + k]) * (ranges[k] * ranges[l]);
+                s += pt(2.0) * m[k * n + l] * (ranges[k] * ranges[l]);
             }
         }
         let e = pt(extra[i].sup());
