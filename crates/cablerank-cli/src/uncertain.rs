@@ -120,7 +120,7 @@ reached within it is `undecided`, with the reason.", defaults().max_boxes, Uncer
 non-negative integer, default {}) bisecting the proven boxes whose tension lower bounds are \
 furthest below a floating-point estimate of the worst case, so that the reported tension \
 enclosures are tighter (every bound stays proven). At a pose (the direct method) the \
-bisection stops once every lower bound is within 10% of the float worst case; about 40 ms of \
+bisection stops once every lower bound is within 10% of the float worst case; about 30 ms of \
 CPU per box there (300 boxes bring the paper's case within 10%), about 1.5 ms per box of the \
 relaxation along paths.", defaults().tighten_boxes)
     )]
