@@ -35,9 +35,18 @@
 //!    tension proven `< 0` there makes the CC *not robust*. What remains undecided when the
 //!    box budget is spent is said, with the reason.
 //!
+//! 0. **Direct method, at a pose, tried first** (module `direct`): a parametric Krawczyk
+//!    test in parallelotope form on the real 42-parameter model, `x(p) ∈ x~ + S (p - p~) + E`
+//!    and `mu(p) ∈ mu~ + S_mu (p - p~) + S_e e + E_mu`, with second-order (Lagrange) forms of
+//!    the residuals: it proves a real pose for every model (no ball needed; the ball reported
+//!    is enlarged to hold the enclosure) and encloses the tensions first-order tightly. When a
+//!    paving by such enclosures proves every tension positive the CC is robust for every
+//!    model; otherwise steps 1-3 (the relaxation) decide.
+//!
 //! Floating point (Newton, the preconditioner, the choice of corners and of bisections)
 //! only guides; every conclusion is an interval inclusion test.
 
+mod direct;
 mod model;
 #[cfg(test)]
 mod tests;
@@ -100,7 +109,8 @@ options! {
         pub scale_cap: f64 = 1000.0,
         /// Budget of extra parameter boxes spent, once the CC is proven robust, on tightening
         /// the tension enclosures toward the float worst case (0: none; the margin steps never
-        /// tighten).
+        /// tighten). At a pose (the direct method) the tightening stops once every lower bound
+        /// is within 10% of the float worst case over every model.
         pub tighten_boxes: usize = 0,
     }
 }
@@ -234,6 +244,12 @@ pub struct CcUncertain {
     pub rotation_offset: Option<[Interval; 3]>,
     /// Uniqueness of the FK solution in the ball proven for every model in the bounds.
     pub unique_in_ball: bool,
+    /// Proven: every model in the bounds has a real pose in the enclosure `position`,
+    /// `rotation_offset` (exactly one near the parametric centre of the direct method), and
+    /// the verdict covers them all; the ball is then enlarged to hold the enclosure when
+    /// needed (`ball`, `ball_rotation`). `false`: only the real poses in the ball are
+    /// considered.
+    pub every_model_enclosed: bool,
     /// The ball used: position radius (m) and rotation bound (radians).
     pub ball: f64,
     pub ball_rotation: f64,
@@ -445,8 +461,15 @@ fn report(
     opt: &UncertainOptions,
     c0: [Interval; 3],
 ) -> CcUncertain {
-    // Only the real poses in the ball are considered (SPEC section 5).
-    let xb = m.ball_box();
+    // Only the real poses in the ball are considered (SPEC section 5); the direct method
+    // enlarges the ball to hold every model's real pose.
+    let (ball, rot) = o.ball.unwrap_or((m.ball, m.rot));
+    let xb = Model {
+        ball,
+        rot,
+        ..m.clone()
+    }
+    .ball_box();
     let z_ball: Option<[Interval; NZ]> = o.z.map(|z| {
         std::array::from_fn(|k| {
             if k < 6 {
@@ -468,8 +491,9 @@ fn report(
         position: z_ball.map(|z| [c0[0] + z[0], c0[1] + z[1], c0[2] + z[2]]),
         rotation_offset: z_ball.map(|z| [z[3], z[4], z[5]]),
         unique_in_ball: o.unique,
-        ball: m.ball,
-        ball_rotation: m.rot,
+        every_model_enclosed: o.every_model,
+        ball,
+        ball_rotation: rot,
         witness: o.witness,
         pose_escape: o.escape,
         reason: o.reason,
