@@ -319,6 +319,8 @@ pub(crate) struct CarrierRanking<S, C> {
     pub(crate) tol: f64,
     pub(crate) order_certified: bool,
     pub(crate) configurations: Vec<C>,
+    /// The tilt, rad, when ranked by the tilt-tolerant index.
+    pub(crate) tilt: Option<f64>,
 }
 
 impl<S, C> CarrierRanking<S, C> {
@@ -332,6 +334,7 @@ impl<S, C> CarrierRanking<S, C> {
             tol: self.tol,
             order_certified: self.order_certified,
             ccs: &self.configurations,
+            tilt: self.tilt,
         }
     }
 }
@@ -369,7 +372,21 @@ pub(crate) fn rank_carrier<S: Sync + Send, O: Sync, C: Send>(
         tol,
         order_certified,
         configurations,
+        tilt: None,
     })
+}
+
+/// The options of the tilt-tolerant index along or over a carrier: the defaults, with `tol`
+/// and `max_boxes` where given (other than `Robot.rank`'s defaults, 1e-9 and 200000).
+pub(crate) fn tilt_options(tol: f64, max_boxes: usize) -> cablerank::criteria::TiltOptions {
+    let mut t = cablerank::criteria::TiltOptions::default();
+    if tol != 1e-9 {
+        t.tol = tol;
+    }
+    if max_boxes != 200_000 {
+        t.max_orientation_boxes = max_boxes;
+    }
+    t
 }
 
 /// The `#[pymethods]` of a ranking along a path or over a surface (`$noun`; the newtype
@@ -392,11 +409,14 @@ macro_rules! carrier_ranking_methods {
             max_radius: Option<f64>,
             rpy: Option<&Bound<'_, PyAny>>,
             max_boxes: i64,
+            tilt: Option<f64>,
         ) -> PyResult<$ty> {
             let options = |tol, max_radius, max_boxes| $opt {
                 tol,
                 max_radius,
                 max_boxes,
+                tilt,
+                tilt_options: crate::paths::tilt_options(tol, max_boxes),
                 ..$opt::default()
             };
             let all = |r: &_, c: &_, q: &_, o: &_| {
@@ -405,7 +425,10 @@ macro_rules! carrier_ranking_methods {
             let budget = (tol, max_radius, max_boxes);
             let shape = carrier.0.clone();
             crate::paths::rank_carrier(py, robot, shape, cables, budget, rpy, options, $one, all)
-                .map($ty)
+                .map(|mut ranking| {
+                    ranking.tilt = tilt;
+                    $ty(ranking)
+                })
         }
 
         #[pymethods]

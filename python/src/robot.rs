@@ -248,7 +248,10 @@ impl PyRobot {
     /// the undecided ones. Same as `cablerank.rank(robot, ...)`. With `path` (a `Path`)
     /// instead of `pose`: criterion 1 along the path (a `PathRanking`); with `surface` (a
     /// `Surface`): criterion 1 over the surface (a `SurfaceRanking`); for every
-    /// configuration or only `cables`.
+    /// configuration or only `cables`. With `tilt=THETA` (rad): at a pose the dictionary of
+    /// `cablerank rank --tilt`; along a path or over a surface each configuration valid on
+    /// all of it also gets its tilt-tolerant index (`to_dict()["tilt"]`: valid within `r`
+    /// of every carrier point for every orientation within THETA) and the ranking is by it.
     #[allow(clippy::too_many_arguments)]
     #[pyo3(signature = (pose = None, tol = 1e-9, max_radius = None, rpy = None, max_boxes = 200_000, index_only = false, path = None, cables = None, surface = None, tension_min = None, tension_max = None, tilt = None, rotation_index = false))]
     fn rank(
@@ -270,13 +273,14 @@ impl PyRobot {
     ) -> PyResult<PyObject> {
         let me = self.limited(tension_min, tension_max)?;
         let this = &me;
-        if tilt.is_some() || rotation_index {
-            if path.is_some() || surface.is_some() {
-                return Err(to_py_err(Error::argument(
-                    if tilt.is_some() { "tilt" } else { "rotation_index" },
-                    "the tilt-tolerant index and the rotation index are computed at a pose only; along a path or over a surface they are not implemented",
-                )));
-            }
+        let carrier = path.is_some() || surface.is_some();
+        if rotation_index && carrier {
+            return Err(to_py_err(Error::argument(
+                "rotation_index",
+                "the rotation index is computed at a pose only; along a path or over a surface give tilt=THETA for the tilt-tolerant index",
+            )));
+        }
+        if (tilt.is_some() || rotation_index) && !carrier {
             // tol, max_boxes and index_only are criterion 1's: tilt= and rotation_index= use
             // their own defaults, so a value given here would be silently dropped.
             let unused = [
@@ -323,12 +327,14 @@ impl PyRobot {
                 Ok(Bound::new(py, r)?.into_any().unbind())
             }
             (None, Some(path), None) => {
-                let r = paths::rank_path(py, this, &path, cables, tol, max_radius, rpy, max_boxes)?;
+                let r = paths::rank_path(
+                    py, this, &path, cables, tol, max_radius, rpy, max_boxes, tilt,
+                )?;
                 Ok(Bound::new(py, r)?.into_any().unbind())
             }
             (None, None, Some(surface)) => {
                 let r = crate::surfaces::rank_surface(
-                    py, this, &surface, cables, tol, max_radius, rpy, max_boxes,
+                    py, this, &surface, cables, tol, max_radius, rpy, max_boxes, tilt,
                 )?;
                 Ok(Bound::new(py, r)?.into_any().unbind())
             }

@@ -77,10 +77,22 @@ def test_tilt_zero_is_the_index_and_a_tilt_lowers_it(robot: cablerank.Robot) -> 
     t1 = robot.rank(POSE, tilt=0.02, cables=[3, 4, 5, 6, 7, 8])["tilt"][0]
     assert t1["index"]["hi"] < t0["index"]["lo"]
     assert t1["witness"]["angle"] <= 0.02
-    # along a path or over a surface the tilt is refused, never silently dropped
+    # along a path or over a surface: the carrier's tilt-tolerant index, ranked by it
     circle = cablerank.Path.circle((1.0, 0.0, 2.0), 0.4)
-    with pytest.raises(cablerank.ArgumentError, match="tilt.*at a pose"):
-        robot.rank(POSE, path=circle, tilt=0.02)
+    cc = [1, 2, 5, 6, 7, 8]
+    d = robot.rank(path=circle, cables=cc, tilt=0.002, max_boxes=400).to_dict()
+    assert d["tilt"] == 0.002
+    c = d["configurations"][0]
+    t = c["tilt"]
+    assert t["theta"] == 0.002
+    assert t["index"]["lo"] <= t["index"]["hi"] <= c["index"]["hi"]
+    assert t["witness"]["angle"] <= 0.002 and len(t["witness"]["ends"]) == 2
+    # r(0) along the path is the path index
+    plain_path = robot.rank(path=circle, cables=cc).configurations[0].to_dict()
+    zero = robot.rank(path=circle, cables=cc, tilt=0.0).configurations[0].to_dict()
+    assert zero["tilt"]["index"] == plain_path["index"]
+    assert "tilt" not in plain_path
+    # the rotation index is at a pose only: refused, never silently dropped
     with pytest.raises(cablerank.ArgumentError, match="rotation_index.*at a pose"):
         robot.rank(path=circle, rotation_index=True)
 

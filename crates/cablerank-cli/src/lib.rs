@@ -407,12 +407,12 @@ pub(crate) fn reach_options(
 fn rank_cmd(a: &RankArgs) -> Result<String, String> {
     let mut opt = reach_options(ReachOptions::default(), a.tol, a.max_radius, a.max_boxes);
     opt.index_only = a.index_only;
-    // The tilt-tolerant index is computed at a pose only: along a path or over a surface it
-    // is refused, never silently dropped.
+    // The rotation index is computed at a pose only: along a path or over a surface it is
+    // refused, never silently dropped (the tilt-tolerant index is computed on both).
     if a.surface.given() || a.common.pose.is_none() {
         refuse_unused(
-            &[("--tilt", a.tilt.is_some()), ("--rotation-index", a.rotation_index)],
-            "the tilt-tolerant index and the rotation index are computed at a pose (--pose) only; along a path or over a surface they are not implemented",
+            &[("--rotation-index", a.rotation_index)],
+            "the rotation index is computed at a pose (--pose) only; along a path or over a surface give --tilt THETA for the tilt-tolerant index",
         )?;
     }
     if a.surface.given() {
@@ -468,21 +468,28 @@ fn rank_cmd(a: &RankArgs) -> Result<String, String> {
     })
 }
 
-/// `rank --tilt THETA` and `rank --rotation-index` at a pose.
-fn tilt_cmd(a: &RankArgs, q: &Query, opt: &ReachOptions) -> Result<String, String> {
-    use cablerank::criteria::{rotation_index, rotation_rank, tilt_rank, tilt_reach, TiltOptions};
-    let mut t = TiltOptions {
+/// The options of the tilt-tolerant index and of the rotation index: their defaults, with
+/// `--max-radius`, and `--tol` and `--max-boxes` where given (the box budget of `r(theta)`,
+/// positions x orientations, and of the rotation index).
+pub(crate) fn tilt_options(a: &RankArgs, opt: &ReachOptions) -> cablerank::criteria::TiltOptions {
+    let mut t = cablerank::criteria::TiltOptions {
         max_radius: opt.max_radius,
-        ..TiltOptions::default()
+        ..Default::default()
     };
     if a.tol.is_some() {
         t.tol = opt.tol;
     }
     if a.max_boxes.is_some() {
-        // the box budget of r(theta) (positions x orientations) and of the rotation index
         t.max_orientation_boxes = opt.max_boxes;
         t.max_rotation_boxes = opt.max_boxes;
     }
+    t
+}
+
+/// `rank --tilt THETA` and `rank --rotation-index` at a pose.
+fn tilt_cmd(a: &RankArgs, q: &Query, opt: &ReachOptions) -> Result<String, String> {
+    use cablerank::criteria::{rotation_index, rotation_rank, tilt_rank, tilt_reach};
+    let t = tilt_options(a, opt);
     let cc = a.cc.as_ref();
     let at = |e| q.at_pose(&a.common, e);
     let tilt = match a.tilt {

@@ -244,6 +244,7 @@ pub fn surface_ranking_table(r: &Ranking<Surface, CcSurfaceReach>) -> String {
     ]
     .map(String::from)
     .to_vec()];
+    crate::paths::tilt_header(r, &mut table[0]);
     for (k, c) in whole.iter().enumerate() {
         let at = c
             .argmin
@@ -340,6 +341,8 @@ pub fn rank_surface_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result
         tol: opt.tol,
         max_radius: opt.max_radius,
         max_boxes: crate::paths::carrier_boxes(a, opt, defaults.max_boxes),
+        tilt: a.tilt,
+        tilt_options: crate::tilt_options(a, opt),
         ..defaults
     };
     let all = |r: &_, s: &_, q: &_, o: &_| {
@@ -347,7 +350,8 @@ pub fn rank_surface_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result
     };
     let found = rank_one_or_all(a, (&robot, &surface, &rotation, &sopt), surface_reach, all)?;
     let options = (sopt.max_radius, sopt.tol);
-    let ranking = Ranking::new(&robot, &surface, &rotation, options, (&found.0, found.1));
+    let mut ranking = Ranking::new(&robot, &surface, &rotation, options, (&found.0, found.1));
+    ranking.tilt = sopt.tilt;
     Ok(ranking.print(a.common.json, surface_ranking_json, surface_ranking_table))
 }
 

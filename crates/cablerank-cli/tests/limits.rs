@@ -93,21 +93,65 @@ fn zero_limits_print_the_unlimited_table() {
 }
 
 #[test]
-fn tilt_along_a_path_or_a_surface_is_refused_not_dropped() {
+fn tilt_along_a_path_or_a_surface_is_computed() {
     let ex = example();
-    for (place, flag) in [
-        (["--circle", "1,0,2,0.4"], "--tilt"),
-        (["--disk", "1,0,2,0.4"], "--tilt"),
-        (["--circle", "1,0,2,0.4"], "--rotation-index"),
+    for (place, cc) in [
+        (["--circle", "1,0,2,0.4"], "1,2,5,6,7,8"),
+        (["--disk", "1,0,2,0.4"], "3,4,5,6,7,8"),
     ] {
-        let mut a = vec!["rank", ex.as_str(), place[0], place[1], flag];
-        if flag == "--tilt" {
-            a.push("0.035");
-        }
+        let a = [
+            "rank",
+            &ex,
+            place[0],
+            place[1],
+            "--cc",
+            cc,
+            "--tilt",
+            "0.002",
+            "--max-boxes",
+            "400",
+            "--json",
+        ];
+        let j = json(&a);
+        assert_eq!(j["tilt"], 0.002, "{a:?}");
+        let c = &j["configurations"][0];
+        let t = &c["tilt"];
+        assert_eq!(t["theta"], 0.002, "{a:?}: {t}");
+        let (lo, hi) = (
+            t["index"]["lo"].as_f64().unwrap(),
+            t["index"]["hi"].as_f64().unwrap(),
+        );
+        // below the carrier's own index, with a witness: an orientation and a segment
+        assert!(
+            lo <= hi && hi <= c["index"]["hi"].as_f64().unwrap(),
+            "{a:?}: {t}"
+        );
+        let w = &t["witness"];
+        assert!(
+            w["q"].is_array() && w["angle"].as_f64().unwrap() <= 0.002,
+            "{w}"
+        );
+        assert_eq!(w["ends"].as_array().unwrap().len(), 2, "{w}");
+        assert!(w["condition"].is_object(), "{w}");
+        // the table has the column
+        let o = cablerank(&a[..a.len() - 1]);
+        assert_eq!(o.status.code(), Some(0));
+        assert!(String::from_utf8_lossy(&o.stdout).contains("r(theta = 0.002) (m)"));
+    }
+}
+
+#[test]
+fn rotation_index_along_a_path_or_a_surface_is_refused_not_dropped() {
+    let ex = example();
+    for place in [["--circle", "1,0,2,0.4"], ["--disk", "1,0,2,0.4"]] {
+        let a = vec!["rank", ex.as_str(), place[0], place[1], "--rotation-index"];
         let o = cablerank(&a);
         assert_eq!(o.status.code(), Some(1), "{a:?}");
         let e = stderr(&o);
-        assert!(e.contains(flag) && e.contains("at a pose"), "{a:?}: {e}");
+        assert!(
+            e.contains("--rotation-index") && e.contains("at a pose"),
+            "{a:?}: {e}"
+        );
     }
 }
 

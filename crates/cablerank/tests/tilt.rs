@@ -1,14 +1,18 @@
 //! Criterion 1 when the platform tilts (SPEC section 7, issue 15): r(0) is the index,
 //! r(theta) decreases with theta, and float searches over positions and orientations (an
 //! independent float solve with the rotation written here) never contradict the enclosures
-//! or the witnesses.
+//! or the witnesses; the same along a path and over a surface.
 
 mod common;
 
-use cablerank::criteria::{rank, rotation_index, tilt_reach, ReachOptions, TiltOptions, Witness};
+use cablerank::criteria::{
+    path_rank, path_reach, rank, rotation_index, surface_reach, tilt_reach, PathReachOptions,
+    ReachOptions, SurfaceReachOptions, TiltOptions, Witness,
+};
+use cablerank::path::{Plane, Surface};
 use cablerank::statics::Condition;
-use cablerank::{Pose, Robot};
-use common::example_robot;
+use cablerank::{Pose, Robot, Rotation};
+use common::{circle, example_robot};
 use rand::{Rng, SeedableRng};
 
 const CC: [usize; 6] = [3, 4, 5, 6, 7, 8];
@@ -343,4 +347,198 @@ fn workspace_with_a_tilt_agrees_with_float_orientations() {
             assert!(r.measures[j].inside <= flat.measures[j].upper);
         }
     }
+}
+
+// ---------------------------------------------------------------------------------------
+// Along a path and over a surface (SPEC sections 3 and 7).
+
+const PATH_CC: [usize; 6] = [1, 2, 5, 6, 7, 8];
+
+fn path_options(theta: f64, boxes: usize) -> PathReachOptions {
+    PathReachOptions {
+        tilt: Some(theta),
+        tilt_options: TiltOptions {
+            max_orientation_boxes: boxes,
+            ..TiltOptions::default()
+        },
+        ..PathReachOptions::default()
+    }
+}
+
+/// The float value of `condition` of `cables` at `c` and orientation `q` (its sign is that of
+/// the core's function: `det M_S` times the tension, or `det M_S`).
+fn condition_value(
+    robot: &Robot,
+    c: [f64; 3],
+    q: [f64; 3],
+    cables: &[usize],
+    condition: Condition,
+) -> f64 {
+    let (tau, det) = tensions(robot, c, &rotation(q), cables);
+    match condition {
+        Condition::Tension { cable } => det * tau[cables.iter().position(|&k| k == cable).unwrap()],
+        Condition::TensionMax { .. } => unreachable!("no maximum here"),
+        Condition::Singularity => det,
+    }
+}
+
+#[test]
+fn tilt_zero_along_a_path_is_the_path_index() {
+    let robot = example_robot();
+    let path = circle();
+    let plain = path_rank(
+        &robot,
+        &path,
+        &Rotation::identity(),
+        &PathReachOptions::default(),
+    )
+    .unwrap();
+    let zero = path_rank(
+        &robot,
+        &path,
+        &Rotation::identity(),
+        &path_options(0.0, 100),
+    )
+    .unwrap();
+    let whole: Vec<_> = plain
+        .configurations
+        .iter()
+        .filter(|c| c.valid_on_whole_path)
+        .collect();
+    assert!(!whole.is_empty());
+    for c in whole {
+        let z = zero
+            .configurations
+            .iter()
+            .find(|x| x.cables == c.cables)
+            .unwrap();
+        let t = z
+            .tilt
+            .as_ref()
+            .expect("a tilt index for a CC valid on the whole path");
+        assert_eq!(Some(t.index), c.index, "{:?}", c.cables);
+        assert_eq!(t.certified, c.certified);
+        let w = t.witness.as_ref().unwrap();
+        assert_eq!(w.q, [0.0; 3]);
+        assert_eq!(Some(&w.witness), c.witness.as_ref());
+    }
+    // without a tilt: no tilt index
+    assert!(plain.configurations.iter().all(|c| c.tilt.is_none()));
+}
+
+#[test]
+fn tilt_along_a_path_decreases_and_float_search_agrees() {
+    let robot = example_robot();
+    let path = circle();
+    let rot = Rotation::identity();
+    let thetas = [0.0, 0.002, 0.01];
+    let rs: Vec<_> = thetas
+        .iter()
+        .map(|&th| {
+            path_reach(&robot, &path, &rot, &PATH_CC, &path_options(th, 2000))
+                .unwrap()
+                .tilt
+                .unwrap()
+        })
+        .collect();
+    for w in rs.windows(2) {
+        // consistent with a non-increasing r(theta); every tilt's search starts from q = 0
+        assert!(w[1].index.lo <= w[0].index.hi.unwrap());
+        assert!(w[1].index.hi.unwrap() <= w[0].index.hi.unwrap());
+    }
+    assert!(rs[1].index.lo > 0.1, "{:?}", rs[1].index);
+    assert!(
+        rs[2].index.hi.unwrap() < rs[0].index.lo,
+        "{:?}",
+        rs[2].index
+    );
+    let mut rng = rand::rngs::StdRng::seed_from_u64(16);
+    let (t0, t1) = path.range();
+    for (r, &th) in rs.iter().zip(&thetas) {
+        let qmax = (th / 2.0).tan();
+        // no violation within the certified lower bound of any path point, any tilt
+        for _ in 0..3000 {
+            let t = rng.gen_range(t0..t1);
+            let d = random_ball(&mut rng, r.index.lo * (1.0 - 1e-9));
+            let q = if qmax > 0.0 {
+                random_ball(&mut rng, qmax)
+            } else {
+                [0.0; 3]
+            };
+            let p = path.point_f64(t);
+            let c = [p[0] + d[0], p[1] + d[1], p[2] + d[2]];
+            assert!(
+                valid(&robot, c, q, &PATH_CC),
+                "theta {th}: violation at t {t} d {d:?} q {q:?}"
+            );
+        }
+        // the witness: an orientation within theta, a path point, the segment's ends within
+        // hi of it with opposite float signs of the condition
+        let w = r.witness.as_ref().expect("an upper bound has a witness");
+        let n = (w.q[0] * w.q[0] + w.q[1] * w.q[1] + w.q[2] * w.q[2]).sqrt();
+        assert!(2.0 * n.atan() <= th + 1e-15 && w.angle <= th + 1e-15);
+        let ends = w.witness.ends;
+        let (a, b) = (
+            condition_value(&robot, ends[0], w.q, &PATH_CC, w.condition),
+            condition_value(&robot, ends[1], w.q, &PATH_CC, w.condition),
+        );
+        assert!(
+            a.signum() != b.signum() || a.abs().min(b.abs()) < 1e-9,
+            "{a} {b}"
+        );
+        let p = path.point_f64(w.witness.t);
+        for e in ends {
+            let dist =
+                ((e[0] - p[0]).powi(2) + (e[1] - p[1]).powi(2) + (e[2] - p[2]).powi(2)).sqrt();
+            assert!(dist <= r.index.hi.unwrap() + 1e-12);
+        }
+    }
+}
+
+#[test]
+fn tilt_over_a_surface_is_below_the_surface_index_and_float_search_agrees() {
+    let robot = example_robot();
+    let disk = Surface::disk([1.0, 0.0, 2.0], 0.4, Plane::XY).unwrap();
+    let rot = Rotation::identity();
+    let theta = 0.002;
+    let opt = SurfaceReachOptions {
+        tilt: Some(theta),
+        tilt_options: TiltOptions {
+            max_orientation_boxes: 2000,
+            ..TiltOptions::default()
+        },
+        ..SurfaceReachOptions::default()
+    };
+    let r = surface_reach(&robot, &disk, &rot, &PATH_CC, &opt).unwrap();
+    let t = r.tilt.as_ref().expect("valid on the whole disk");
+    let nominal = r.index.unwrap();
+    let hi = t.index.hi.unwrap();
+    assert!(t.index.lo <= hi && hi <= nominal.hi.unwrap(), "{t:?}");
+    assert!(t.index.lo > 0.05, "{t:?}");
+    let mut rng = rand::rngs::StdRng::seed_from_u64(17);
+    let ((u0, u1), (v0, v1)) = disk.ranges();
+    let qmax = (theta / 2.0).tan();
+    for _ in 0..3000 {
+        let p = disk.point_f64(rng.gen_range(u0..=u1), rng.gen_range(v0..=v1));
+        let d = random_ball(&mut rng, t.index.lo * (1.0 - 1e-9));
+        let q = random_ball(&mut rng, qmax);
+        let c = [p[0] + d[0], p[1] + d[1], p[2] + d[2]];
+        assert!(valid(&robot, c, q, &PATH_CC), "violation at {c:?} q {q:?}");
+    }
+    let w = t.witness.as_ref().unwrap();
+    let ends = w.witness.ends;
+    let (a, b) = (
+        condition_value(&robot, ends[0], w.q, &PATH_CC, w.condition),
+        condition_value(&robot, ends[1], w.q, &PATH_CC, w.condition),
+    );
+    assert!(
+        a.signum() != b.signum() || a.abs().min(b.abs()) < 1e-9,
+        "{a} {b}"
+    );
+    // the ranking over the surface is by the tilt index, and an invalid tilt is refused
+    let bad = SurfaceReachOptions {
+        tilt: Some(-1.0),
+        ..opt
+    };
+    assert!(surface_reach(&robot, &disk, &rot, &PATH_CC, &bad).is_err());
 }

@@ -53,6 +53,36 @@ pub(crate) trait CarrierReach {
     fn witness_json(&self) -> Value;
     /// Every condition, with where it is nearest and its witness.
     fn conditions_json(&self) -> Vec<Value>;
+    /// With a tilt: the tilt-tolerant index of the carrier (`null` witness when none).
+    fn tilt_json(&self) -> Option<Value>;
+    /// With a tilt: the tilt-tolerant index, whether it is certified and why not.
+    fn tilt_index(&self) -> Option<(cablerank::criteria::Enclosure, bool, &Option<String>)>;
+}
+
+/// The tilt-tolerant index of a carrier: `{"theta", "index", "certified", "reason",
+/// "orientation_boxes", "witness"}`, the witness the carrier's (by `witness`) with the
+/// orientation added: `q` (Cayley parameters of `R R0^T`), `angle` (rad) and `condition`.
+pub(crate) fn carrier_tilt_json<W: Clone>(
+    t: &cablerank::criteria::CarrierTilt<W>,
+    witness: fn(&Option<W>) -> Value,
+) -> Value {
+    let w = t.witness.as_ref().map(|w| {
+        let mut v = witness(&Some(w.witness.clone()));
+        if let Some(o) = v.as_object_mut() {
+            o.insert("q".into(), json!(w.q));
+            o.insert("angle".into(), json!(w.angle));
+            o.insert("condition".into(), condition_json(&w.condition));
+        }
+        v
+    });
+    json!({
+        "theta": t.theta,
+        "index": crate::json::enclosure_json(&t.index),
+        "certified": t.certified,
+        "reason": t.reason,
+        "orientation_boxes": t.orientation_boxes,
+        "witness": w,
+    })
 }
 
 /// The methods of [`CarrierReach`] that read the fields every carrier's CC has (`cables`,
@@ -78,6 +108,16 @@ macro_rules! carrier_reach_fields {
         }
         fn witness_json(&self) -> Value {
             witness_json(&self.witness)
+        }
+        fn tilt_json(&self) -> Option<Value> {
+            self.tilt
+                .as_ref()
+                .map(|t| crate::paths::carrier_tilt_json(t, witness_json))
+        }
+        fn tilt_index(&self) -> Option<(cablerank::criteria::Enclosure, bool, &Option<String>)> {
+            self.tilt
+                .as_ref()
+                .map(|t| (t.index, t.certified, &t.reason))
         }
     };
 }
@@ -116,6 +156,9 @@ pub(crate) fn carrier_entry(mut head: Value, c: &impl CarrierReach) -> Value {
     o.insert("certified".into(), json!(c.certified()));
     o.insert("reason".into(), json!(c.reason()));
     o.insert("conditions".into(), Value::Array(c.conditions_json()));
+    if let Some(t) = c.tilt_json() {
+        o.insert("tilt".into(), t);
+    }
     head
 }
 
@@ -130,6 +173,8 @@ pub struct Ranking<'a, S, C> {
     pub tol: f64,
     pub order_certified: bool,
     pub ccs: &'a [C],
+    /// The tilt, rad, when the ranking is by the tilt-tolerant index.
+    pub tilt: Option<f64>,
 }
 
 impl<'a, S, C> Ranking<'a, S, C> {
@@ -151,6 +196,7 @@ impl<'a, S, C> Ranking<'a, S, C> {
             tol,
             order_certified,
             ccs,
+            tilt: None,
         }
     }
 
@@ -177,6 +223,9 @@ impl<'a, S, C> Ranking<'a, S, C> {
         doc.insert("rpy_deg".into(), json!(self.rotation.rpy_deg()));
         doc.insert("max_radius".into(), json!(self.max_radius));
         doc.insert("tol".into(), json!(self.tol));
+        if let Some(theta) = self.tilt {
+            doc.insert("tilt".into(), json!(theta));
+        }
         doc.insert("order_certified".into(), json!(self.order_certified));
         let ccs = self.ccs.iter().map(entry).collect();
         doc.insert("configurations".into(), Value::Array(ccs));
@@ -190,10 +239,17 @@ impl<'a, S, C> Ranking<'a, S, C> {
         let mut out = String::new();
         let _ = writeln!(
             out,
-            "robot {} ({} cables), {what}{}: criterion 1 {over} the {noun} with R_max = {} m, tol = {:e} m: {whole} of {} configurations valid on the whole {noun}",
+            "robot {} ({} cables), {what}{}: criterion 1 {over} the {noun}{} with R_max = {} m, tol = {:e} m: {whole} of {} configurations valid on the whole {noun}",
             self.robot.name(),
             self.robot.num_cables(),
             crate::text::rpy_suffix(self.rotation),
+            match self.tilt {
+                Some(theta) => format!(
+                    " for every orientation within theta = {theta} rad ({:.3} deg, ranked by r(theta))",
+                    theta.to_degrees()
+                ),
+                None => String::new(),
+            },
             self.max_radius,
             self.tol,
             self.ccs.len(),
@@ -243,13 +299,32 @@ pub(crate) fn ranking_row(
         .limiting()
         .map(|(c, sure)| format!("{}{}", cond_name(c), if sure { "" } else { " ?" }))
         .unwrap_or_default();
-    vec![
+    let mut row = vec![
         rank.to_string(),
         crate::text::cables(c.cables()),
         idx,
         cond,
         at,
-    ]
+    ];
+    if let Some((e, certified, reason)) = c.tilt_index() {
+        let cell = crate::text::enclosure(&e, max_radius);
+        row.push(if certified {
+            cell
+        } else {
+            format!(
+                "{cell} (not certified: {})",
+                reason.clone().unwrap_or_default()
+            )
+        });
+    }
+    row
+}
+
+/// The header of the tilt-tolerant index's column, when the ranking has one.
+pub(crate) fn tilt_header<S, C>(r: &Ranking<S, C>, header: &mut Vec<String>) {
+    if let Some(theta) = r.tilt {
+        header.push(format!("r(theta = {theta}) (m)"));
+    }
 }
 
 /// The table of `cablerank rank --path ...`.
@@ -276,7 +351,9 @@ pub fn path_ranking_table(r: &Ranking<Path, CcPathReach>) -> String {
         "reached at t",
     ];
     if !rows.is_empty() {
-        let mut table = vec![head.map(String::from).to_vec()];
+        let mut header = head.map(String::from).to_vec();
+        tilt_header(r, &mut header);
+        let mut table = vec![header];
         table.extend(rows);
         out.push_str(&crate::text::columns(&table));
         out.push_str("index = min over the path of the pose index (certified enclosure, digits shared by both bounds); \
@@ -384,6 +461,8 @@ pub fn rank_path_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<St
         tol: opt.tol,
         max_radius: opt.max_radius,
         max_boxes: carrier_boxes(a, opt, defaults.max_boxes),
+        tilt: a.tilt,
+        tilt_options: crate::tilt_options(a, opt),
         ..defaults
     };
     let found = rank_one_or_all(
@@ -393,7 +472,8 @@ pub fn rank_path_cmd(a: &crate::args::RankArgs, opt: &ReachOptions) -> Result<St
         |r, p, q, o| path_rank(r, p, q, o).map(|k| (k.configurations, k.order_certified)),
     )?;
     let options = (popt.max_radius, popt.tol);
-    let ranking = Ranking::new(&robot, &path, &rotation, options, (&found.0, found.1));
+    let mut ranking = Ranking::new(&robot, &path, &rotation, options, (&found.0, found.1));
+    ranking.tilt = popt.tilt;
     if let Some(file) = &a.plot {
         let svg = rank_path_svg(&robot, &path, &rotation, ranking.max_radius, ranking.ccs)?;
         write_plot(file, &svg)?;

@@ -8,7 +8,8 @@
 //! every equilibrium for given cable lengths, with its taut cables and its stability.
 //! [`workspace()`] paves a region into cells certified inside / outside /
 //! boundary for each CC (the certified workspace, SPEC section 9).
-//! [`tilt`] is criterion 1 when the platform tilts (SPEC section 7).
+//! [`tilt`] is criterion 1 when the platform tilts (SPEC section 7), [`tilt_carrier`] the same
+//! along a path or over a surface.
 //! May depend on: `interval`, `solve`, `robot`, `statics`, `path`.
 
 pub mod fk;
@@ -22,6 +23,7 @@ pub mod segments;
 pub mod subcc;
 pub mod surface_reach;
 pub mod tilt;
+pub mod tilt_carrier;
 pub mod uncertain;
 pub mod workspace;
 
@@ -54,6 +56,7 @@ pub use tilt::{
     rotation_index, rotation_rank, tilt_rank, tilt_reach, RotationIndex, RotationWitness,
     TiltOptions, TiltReach, TiltWitness,
 };
+pub use tilt_carrier::{CarrierTilt, CarrierTiltWitness};
 pub use uncertain::{
     max_scale, uncertain, uncertain_along, uncertain_rank, uncertain_with_margin, Bounds,
     CcUncertain, NominalFn, PoseEscape, ScaleMargin, SlackCheck, UncertainOptions,

@@ -39,10 +39,12 @@
 
 use super::limits_path::{cc_functions, direct_sign, status_with_wants, CcFunction};
 use super::path_reach::{
-    by_decreasing_index, carrier_reach, grid_points, order_certified, Carrier,
-    CarrierConditionReach, ParamWitness,
+    by_decreasing_index, carrier_reach, check_tilt, grid_points, order_certified, ranked_index,
+    Carrier, CarrierConditionReach, ParamWitness,
 };
 use super::segments::{check_frame, enclose, enclose_on_box, DirectGeometry, FrameQuery, Probe};
+use super::tilt::TiltOptions;
+use super::tilt_carrier::{carrier_tilt, CarrierTilt};
 use super::Enclosure;
 use crate::error::Result;
 use crate::interval::{iv, pt, sign, IVec3, Interval};
@@ -81,6 +83,13 @@ options! {
         pub max_boxes: usize = 400_000,
         /// Box budget of the validity check of each CC (default 200000).
         pub validity_boxes: usize = 200_000,
+        /// The tilt, rad (SPEC section 7): with one, each CC valid on the whole surface also
+        /// gets its tilt-tolerant index over the surface ([`CcSurfaceReach::tilt`]) and the
+        /// ranking is by it. `None`: the nominal orientation only.
+        pub tilt: Option<f64> = None,
+        /// The precision and budgets of the tilt-tolerant index (its `max_radius` is not
+        /// used: the search radius is `max_radius` above).
+        pub tilt_options: TiltOptions = TiltOptions::default(),
     }
 }
 
@@ -151,6 +160,9 @@ pub struct CcSurfaceReach {
     /// Valid on the whole surface and the index enclosure within tol.
     pub certified: bool,
     pub reason: Option<String>,
+    /// With a tilt ([`SurfaceReachOptions::tilt`]) and valid on the whole surface: the
+    /// tilt-tolerant index over the surface.
+    pub tilt: Option<CarrierTilt<SurfaceWitness>>,
 }
 
 impl CcSurfaceReach {
@@ -386,6 +398,7 @@ fn prepare(robot: &Robot, surface: &Surface, rotation: &Rotation) -> Result<[f64
 }
 
 fn check_rmax(robot: &Robot, opt: &SurfaceReachOptions) -> Result<f64> {
+    check_tilt(opt.tilt, &opt.tilt_options)?;
     let rmax = super::reach::search_radius(robot, opt.tol, opt.max_radius, opt.max_boxes)?;
     if opt.validity_boxes == 0 {
         return Err(crate::error::Error::argument(
@@ -426,6 +439,7 @@ fn reach_checked(
         conditions: vec![],
         certified: false,
         reason: Some(reason),
+        tilt: None,
     };
     match dets.validity(opt.validity_boxes) {
         Validity::Not(w) => {
@@ -468,6 +482,20 @@ fn reach_checked(
         v: w.p[1],
         ends: w.ends,
     };
+    let tilt = opt.tilt.map(|theta| {
+        carrier_tilt(
+            robot,
+            surface,
+            rotation,
+            c0,
+            cables,
+            &r,
+            theta,
+            rmax,
+            &opt.tilt_options,
+        )
+        .convert(witness)
+    });
     let conditions = r
         .conditions
         .into_iter()
@@ -490,6 +518,7 @@ fn reach_checked(
         conditions,
         certified: r.certified,
         reason: r.reason,
+        tilt,
     }
 }
 
@@ -512,6 +541,10 @@ pub fn surface_reach(
     Ok(reach_checked(
         robot, surface, rotation, c0, &geometry, &cables, rmax, opt,
     ))
+}
+
+fn surface_ranked(c: &CcSurfaceReach) -> Option<Enclosure> {
+    ranked_index(c.index, c.tilt.as_ref().map(|t| t.index))
 }
 
 /// Criterion 1 over `surface` for every 6-cable CC: those valid on the whole surface ranked
@@ -545,12 +578,12 @@ pub fn surface_rank(
     all.sort_by(|a, b| {
         group(a)
             .cmp(&group(b))
-            .then_with(|| by_decreasing_index(a.index, b.index))
+            .then_with(|| by_decreasing_index(surface_ranked(a), surface_ranked(b)))
     });
     let whole: Vec<Option<Enclosure>> = all
         .iter()
         .filter(|c| c.valid_on_whole_surface)
-        .map(|c| c.index)
+        .map(surface_ranked)
         .collect();
     let order_certified = order_certified(&whole);
     Ok(SurfaceRanking {

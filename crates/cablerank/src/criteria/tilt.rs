@@ -138,7 +138,7 @@ pub fn cayley_matrix(q: &[Interval; 3], r0: &[[Interval; 3]; 3]) -> [[Interval; 
 }
 
 /// Angle `2 atan |q|` rounded up, rad.
-fn angle_up(q: [f64; 3]) -> f64 {
+pub(super) fn angle_up(q: [f64; 3]) -> f64 {
     let n = (pt(q[0]).sqr() + pt(q[1]).sqr() + pt(q[2]).sqr()).sqrt();
     (pt(2.0) * n.atan()).sup()
 }
@@ -265,61 +265,14 @@ pub fn tilt_reach(
         return Ok(out);
     }
     try_point([0.0; 3], &mut ub, &mut best);
-    {
-        // Upper bounds first: orientations on the sphere |q| = qmax (the worst tilt is on it
-        // for small theta), then a pattern search around the best one. Each is certified.
-        let inside = qmax * (1.0 - 1e-9);
-        let dirs = sphere_directions(26);
-        let mut best_dir = None;
-        for u in &dirs {
-            let before = ub;
-            try_point(u.map(|x| x * inside), &mut ub, &mut best);
-            if ub < before {
-                best_dir = Some(*u);
-            }
-        }
-        if let Some(mut u) = best_dir {
-            let mut h = 0.3;
-            while h > 0.02 {
-                let mut improved = false;
-                for k in 0..3 {
-                    for s in [-1.0, 1.0] {
-                        let mut v = u;
-                        v[k] += s * h;
-                        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-                        let v = v.map(|x| x / n);
-                        let before = ub;
-                        try_point(v.map(|x| x * inside), &mut ub, &mut best);
-                        if ub < before {
-                            u = v;
-                            improved = true;
-                        }
-                    }
-                }
-                if !improved {
-                    h *= 0.5;
-                }
-            }
-        }
-    }
+    search_sphere(qmax, |qp| {
+        let before = ub;
+        try_point(qp, &mut ub, &mut best);
+        ub < before
+    });
     // Lower bound: best-first branch and bound over boxes of (d, q), each discarded when the
     // interval statics prove the CC valid at every position and orientation of the box.
-    let bmax = robot
-        .cables()
-        .iter()
-        .map(|c| {
-            (c.attachment[0].powi(2) + c.attachment[1].powi(2) + c.attachment[2].powi(2)).sqrt()
-        })
-        .fold(0.0, f64::max)
-        .max(1e-3);
-    let problem = TiltProblem {
-        robot,
-        pose,
-        r0,
-        cables: &cables,
-        qmax,
-        q_scale: 2.0 * bmax,
-    };
+    let problem = TiltProblem::new(robot, pose, &cables, qmax);
     let cap = ub;
     let mut init = vec![iv(-cap, cap); 3];
     init.extend(vec![iv(-qmax, qmax); 3]);
@@ -358,14 +311,14 @@ pub fn tilt_reach(
 
 /// The lower bound of `r(theta)`: `min |d|` over the boxes of `(d, q)` on which the CC is not
 /// proven valid.
-struct TiltProblem<'a> {
+pub(super) struct TiltProblem<'a> {
     robot: &'a Robot,
     pose: &'a Pose,
     r0: [[Interval; 3]; 3],
     cables: &'a [usize],
-    qmax: f64,
+    pub(super) qmax: f64,
     /// Metres moved by an attachment per unit of `q` (about `2 |B|`): to compare widths.
-    q_scale: f64,
+    pub(super) q_scale: f64,
 }
 
 /// `C(q) w = N w / s` enclosed for every `q` of the box, with `N w`, `s = 1 + |q|^2` and `q.w`.
@@ -496,6 +449,43 @@ fn system_with_derivatives(
 }
 
 impl<'a> TiltProblem<'a> {
+    /// The problem of CC `cables` around `pose` for the tilts `|q| <= qmax`.
+    pub(super) fn new(robot: &'a Robot, pose: &'a Pose, cables: &'a [usize], qmax: f64) -> Self {
+        let bmax = robot
+            .cables()
+            .iter()
+            .map(|c| {
+                (c.attachment[0].powi(2) + c.attachment[1].powi(2) + c.attachment[2].powi(2)).sqrt()
+            })
+            .fold(0.0, f64::max)
+            .max(1e-3);
+        TiltProblem {
+            robot,
+            pose,
+            r0: pose.rotation.matrix(),
+            cables,
+            qmax,
+            q_scale: 2.0 * bmax,
+        }
+    }
+
+    /// True when the CC is proven valid at every position `c0 + d` and orientation
+    /// `C(q) R0` of the box `b = (d, q)`: the interval statics over the box, else the
+    /// mean-value form of the tensions.
+    pub(super) fn proven_valid(&self, b: &IBox) -> bool {
+        let q = IBox(b.0[3..].to_vec());
+        let c = std::array::from_fn(|l| pt(self.pose.position[l]) + b.0[l]);
+        let r = cayley_matrix(&q_box(&q), &self.r0);
+        // Proof: every position and orientation of the box is enclosed by the columns and
+        // the wrench, so a valid verdict holds at each of them.
+        if let Ok(g) = statics::geometry_over(self.robot, &c, &r, self.pose) {
+            if cc_tensions(&g, self.cables).status == Status::Valid {
+                return true;
+            }
+        }
+        self.valid_mean_value(b)
+    }
+
     /// Mean-value form of the tensions over the box of `(d, q)`:
     /// `tau(p) in tau(p_c) + sum_l dtau/dp_l(box) (p_l - p_c,l)`, with
     /// `dt/dp = M^{-1} (dF/dp - dM/dp t)` (implicit differentiation of `M t = F`, `M` proven
@@ -563,16 +553,7 @@ impl<'a> MinProblem for TiltProblem<'a> {
         if q.min_norm() > self.qmax {
             return discard;
         }
-        let c = std::array::from_fn(|l| pt(self.pose.position[l]) + b.0[l]);
-        let r = cayley_matrix(&q_box(&q), &self.r0);
-        // Proof: every position and orientation of the box is enclosed by the columns and
-        // the wrench, so a valid verdict holds at each of them.
-        if let Ok(g) = statics::geometry_over(self.robot, &c, &r, self.pose) {
-            if cc_tensions(&g, self.cables).status == Status::Valid {
-                return discard;
-            }
-        }
-        if self.valid_mean_value(&b) {
+        if self.proven_valid(&b) {
             return discard;
         }
         let widths: Vec<f64> = (0..6)
@@ -585,6 +566,41 @@ impl<'a> MinProblem for TiltProblem<'a> {
             return Processed::last(b, false, None);
         }
         Processed::split(&b, k, None)
+    }
+}
+
+/// Upper bounds first: orientations on the sphere `|q| = qmax` (the worst tilt is on it for
+/// small theta), then a pattern search around the best one. `try_q(q)` certifies an upper
+/// bound at the orientation `q` and says whether it improved the best one.
+pub(super) fn search_sphere(qmax: f64, mut try_q: impl FnMut([f64; 3]) -> bool) {
+    let inside = qmax * (1.0 - 1e-9);
+    let dirs = sphere_directions(26);
+    let mut best_dir = None;
+    for u in &dirs {
+        if try_q(u.map(|x| x * inside)) {
+            best_dir = Some(*u);
+        }
+    }
+    if let Some(mut u) = best_dir {
+        let mut h = 0.3;
+        while h > 0.02 {
+            let mut improved = false;
+            for k in 0..3 {
+                for s in [-1.0, 1.0] {
+                    let mut v = u;
+                    v[k] += s * h;
+                    let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+                    let v = v.map(|x| x / n);
+                    if try_q(v.map(|x| x * inside)) {
+                        u = v;
+                        improved = true;
+                    }
+                }
+            }
+            if !improved {
+                h *= 0.5;
+            }
+        }
     }
 }
 

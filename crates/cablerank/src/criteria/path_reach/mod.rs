@@ -58,12 +58,14 @@ mod witness;
 
 pub(super) use guidance::grid_points;
 pub(super) use problem::{Carrier, ParamWitness};
-pub(super) use search::carrier_reach;
 pub use search::CarrierConditionReach;
+pub(super) use search::{carrier_reach, carrier_upper_bound, ParamReach};
 
 pub use samples::{index_series, IndexSeries, INDEX_SAMPLES, INDEX_SAMPLE_TOL};
 
 use super::segments::{segments, SegmentOptions, Segments, ValidInterval};
+use super::tilt::TiltOptions;
+use super::tilt_carrier::{carrier_tilt, CarrierTilt};
 use super::Enclosure;
 use crate::error::Result;
 use crate::path::Path;
@@ -83,6 +85,13 @@ options! {
         pub max_boxes: usize = 400_000,
         /// Options of the validity intervals.
         pub segments: SegmentOptions = SegmentOptions::default(),
+        /// The tilt, rad (SPEC section 7): with one, each CC valid on the whole path also gets
+        /// its tilt-tolerant index along the path ([`CcPathReach::tilt`]) and the ranking
+        /// is by it. `None`: the nominal orientation only.
+        pub tilt: Option<f64> = None,
+        /// The precision and budgets of the tilt-tolerant index (its `max_radius` is not
+        /// used: the search radius is `max_radius` above).
+        pub tilt_options: TiltOptions = TiltOptions::default(),
     }
 }
 
@@ -138,6 +147,9 @@ pub struct CcPathReach {
     /// Some stretch of the path is left undecided for this CC (a budget ran out or a sign
     /// could not be proven): it may be valid there, even when `intervals` is empty.
     pub undecided: bool,
+    /// With a tilt ([`PathReachOptions::tilt`]) and valid on the whole path: the
+    /// tilt-tolerant index along the path.
+    pub tilt: Option<CarrierTilt<PathWitness>>,
 }
 
 /// Every CC along a path ranked by criterion 1.
@@ -222,6 +234,7 @@ fn reach_known(
             certified: false,
             reason: Some(reason.into()),
             undecided,
+            tilt: None,
         };
     }
     let r = carrier_reach::<Path, 1>(
@@ -238,6 +251,20 @@ fn reach_known(
         t: w.p[0],
         ends: w.ends,
     };
+    let tilt = opt.tilt.map(|theta| {
+        carrier_tilt(
+            robot,
+            path,
+            rotation,
+            seg.c0,
+            cables,
+            &r,
+            theta,
+            rmax,
+            &opt.tilt_options,
+        )
+        .convert(witness)
+    });
     let conditions = r
         .conditions
         .into_iter()
@@ -260,11 +287,41 @@ fn reach_known(
         certified: r.certified,
         reason: r.reason,
         undecided,
+        tilt,
     }
 }
 
 fn check_rmax(robot: &Robot, opt: &PathReachOptions) -> Result<f64> {
+    check_tilt(opt.tilt, &opt.tilt_options)?;
     super::reach::search_radius(robot, opt.tol, opt.max_radius, opt.max_boxes)
+}
+
+/// The tilt and its options checked, when there is one.
+pub(in crate::criteria) fn check_tilt(tilt: Option<f64>, opt: &TiltOptions) -> Result<()> {
+    if let Some(theta) = tilt {
+        super::tilt::check_theta(theta)?;
+        if !(opt.tol > 0.0 && opt.tol.is_finite()) {
+            return Err(crate::error::Error::argument(
+                "tol",
+                format!("expected a positive width, found {}", opt.tol),
+            ));
+        }
+        if opt.max_orientation_boxes == 0 {
+            return Err(crate::error::Error::argument(
+                "max_boxes",
+                "expected a positive number of boxes for the tilt, found 0",
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The index a carrier's CC is ranked by: the tilt-tolerant one when there is a tilt.
+pub(in crate::criteria) fn ranked_index(
+    index: Option<Enclosure>,
+    tilt: Option<Enclosure>,
+) -> Option<Enclosure> {
+    tilt.or(index)
 }
 
 /// Criterion 1 along `path` for the CC `cables` (numbered from 1), at constant orientation
@@ -283,6 +340,10 @@ pub fn path_reach(
     let cables = check_cc(robot, cables, "cc")?;
     let seg = segments(robot, path, rotation, &opt.segments)?;
     Ok(reach_known(robot, path, rotation, &seg, &cables, rmax, opt))
+}
+
+fn path_ranked(c: &CcPathReach) -> Option<Enclosure> {
+    ranked_index(c.index, c.tilt.as_ref().map(|t| t.index))
 }
 
 /// Criterion 1 along `path` for every CC: those valid on the whole path ranked by
@@ -309,12 +370,12 @@ pub fn path_rank(
     all.sort_by(|a, b| {
         let (ka, kb) = (key(a), key(b));
         kb.cmp(&ka)
-            .then_with(|| by_decreasing_index(a.index, b.index))
+            .then_with(|| by_decreasing_index(path_ranked(a), path_ranked(b)))
     });
     let whole: Vec<Option<Enclosure>> = all
         .iter()
         .filter(|c| c.valid_on_whole_path)
-        .map(|c| c.index)
+        .map(path_ranked)
         .collect();
     let order_certified = order_certified(&whole);
     Ok(PathRanking {

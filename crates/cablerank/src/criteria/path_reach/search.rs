@@ -11,7 +11,7 @@ use crate::criteria::Enclosure;
 use crate::interval::{iv, pt, IBox, IVec3, Interval};
 use crate::robot::Robot;
 use crate::solve::{minimize, MinOptions};
-use crate::statics::{cc_polynomials, Condition, Rotation};
+use crate::statics::{cc_polynomials, CcPolynomials, Condition, Rotation};
 
 /// The distance from a carrier (a path or a surface) to one zero set: `W` is the witness of
 /// the carrier, `A` the enclosure of its parameters ([`super::PathConditionReach`],
@@ -256,4 +256,26 @@ pub(in crate::criteria) fn carrier_reach<C: Carrier<N>, const N: usize>(
         certified,
         reason,
     }
+}
+
+/// A certified upper bound of the distance from `carrier` to the nearest zero set of the
+/// conditions of `polys` (expanded at `c0`), with the condition and its witness: each
+/// condition's floating-point guess from sampled carrier points, certified by a proven sign
+/// change (no branch and bound: an upper bound only). `None` when no guess is certified.
+pub(in crate::criteria) fn carrier_upper_bound<C: Carrier<N>, const N: usize>(
+    robot: &Robot,
+    carrier: &C,
+    polys: &CcPolynomials,
+    c0: [f64; 3],
+    rmax: f64,
+    tol: f64,
+) -> Option<(f64, Condition, ParamWitness<N>)> {
+    condition_fields(robot, polys)
+        .into_iter()
+        .filter_map(|it| {
+            let pr = ZeroDistance::new(carrier, c0, it.field, tol * 0.05);
+            pr.initial_witness(rmax, tol)
+                .map(|(h, w)| (h, it.condition, w))
+        })
+        .min_by(|a, b| a.0.total_cmp(&b.0))
 }
