@@ -542,3 +542,73 @@ fn tilt_over_a_surface_is_below_the_surface_index_and_float_search_agrees() {
     };
     assert!(surface_reach(&robot, &disk, &rot, &PATH_CC, &bad).is_err());
 }
+
+#[test]
+fn rotation_derivatives_match_finite_differences() {
+    // D_l = d/dq_l det at q = 0 (exact polynomials) against central differences of the
+    // float determinants at the orientations +-h e_l, at a few positions near the pose.
+    let robot = example_robot();
+    let c0 = [0.0, 1.0, 2.0];
+    let r0 = Rotation::identity().matrix();
+    let ders = cablerank::statics::cc_rotation_derivatives(&robot, &r0, c0, &CC);
+    let h = 1e-6;
+    for d in [[0.0, 0.0, 0.0], [0.1, -0.2, 0.05], [-0.3, 0.1, -0.1]] {
+        let c = [c0[0] + d[0], c0[1] + d[1], c0[2] + d[2]];
+        for l in 0..3 {
+            let at = |s: f64| {
+                let mut q = [0.0; 3];
+                q[l] = s;
+                let (tau, det) = tensions(&robot, c, &rotation(q), &CC);
+                // det M^(i) = t_i det M with t_i = tau_i / rho_i; the sign is what matters
+                // here, so compare the singular determinant and det * tau_i / rho_i.
+                let mut v = vec![det];
+                for (j, &k) in CC.iter().enumerate() {
+                    let cab = &robot.cables()[k - 1];
+                    let rb = mat(&rotation(q), cab.attachment);
+                    let dd: [f64; 3] = std::array::from_fn(|m| c[m] + rb[m] - cab.anchor[m]);
+                    let rho = (dd[0] * dd[0] + dd[1] * dd[1] + dd[2] * dd[2]).sqrt();
+                    v.push(det * tau[j] / rho);
+                }
+                v
+            };
+            let (a, b) = (at(h), at(-h));
+            let fd: Vec<f64> = a.iter().zip(&b).map(|(x, y)| (x - y) / (2.0 * h)).collect();
+            let exact = std::iter::once(&ders.singularity[l])
+                .chain(ders.tension.iter().map(|t| &t[l]))
+                .map(|p| p.eval_point(d).mid());
+            for (k, (e, f)) in exact.zip(&fd).enumerate() {
+                assert!(
+                    (e - f).abs() <= 1e-5 * (1.0 + f.abs()),
+                    "d {d:?} l {l} condition {k}: exact {e} vs difference {f}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn the_second_order_bound_is_close_and_float_search_on_its_sphere_agrees() {
+    let robot = example_robot();
+    let c0 = [0.0, 1.0, 2.0];
+    let pose = Pose::new(c0).unwrap();
+    let cc = [2, 3, 4, 5, 6, 7];
+    let theta = 0.035;
+    let t = tilt_reach(&robot, &pose, &cc, theta, &TiltOptions::default()).unwrap();
+    let (lo, hi) = (t.index.lo, t.index.hi.unwrap());
+    // the 6-D branch and bound alone gave 0.293 here
+    assert!(lo > 0.45 && lo <= hi, "{lo} {hi}");
+    let qmax = (theta / 2.0).tan();
+    let mut rng = rand::rngs::StdRng::seed_from_u64(35);
+    let unit = |rng: &mut rand::rngs::StdRng| {
+        let v = random_ball(rng, 1.0);
+        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        v.map(|x| x / n)
+    };
+    // the worst case: positions on the sphere of radius lo, tilts on the sphere of qmax
+    for _ in 0..20000 {
+        let d = unit(&mut rng).map(|x| x * lo * (1.0 - 1e-9));
+        let q = unit(&mut rng).map(|x| x * qmax);
+        let c = [c0[0] + d[0], c0[1] + d[1], c0[2] + d[2]];
+        assert!(valid(&robot, c, q, &cc), "violation at d {d:?} q {q:?}");
+    }
+}

@@ -24,6 +24,7 @@ pub mod subcc;
 pub mod surface_reach;
 pub mod tilt;
 pub mod tilt_carrier;
+mod tilt_family;
 pub mod uncertain;
 pub mod workspace;
 

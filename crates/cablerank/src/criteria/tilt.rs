@@ -272,22 +272,45 @@ pub fn tilt_reach(
     });
     // Lower bound: best-first branch and bound over boxes of (d, q), each discarded when the
     // interval statics prove the CC valid at every position and orientation of the box.
-    let problem = TiltProblem::new(robot, pose, &cables, qmax);
-    let cap = ub;
-    let mut init = vec![iv(-cap, cap); 3];
-    init.extend(vec![iv(-qmax, qmax); 3]);
-    let res = minimize(
-        &problem,
-        IBox(init),
-        best.clone().map(|w| (ub, w)),
-        MinOptions {
-            tol: opt.tol,
-            cap: rmax,
-            max_boxes: opt.max_orientation_boxes,
-        },
-    );
-    out.orientation_boxes = res.boxes;
-    let lo = res.lo.min(ub).max(0.0);
+    // Without tension limits, first the branch and bound over positions only on the
+    // second-order form of the family of determinants ([`super::tilt_family`]); the 6-D one
+    // below only when that bound is below half the upper bound (both are certified: the
+    // larger holds).
+    let (family_lo, family_boxes) = if robot.unlimited() {
+        super::tilt_family::family_lower_bound_at_pose(
+            robot,
+            pose,
+            &cables,
+            qmax,
+            ub,
+            best.as_ref().map(|w| w.condition),
+            opt,
+        )
+    } else {
+        (0.0, 0)
+    };
+    let (lo, status) = if robot.unlimited() && family_lo >= 0.5 * ub {
+        out.orientation_boxes = family_boxes;
+        (family_lo.min(ub), None)
+    } else {
+        let problem = TiltProblem::new(robot, pose, &cables, qmax);
+        let cap = ub;
+        let mut init = vec![iv(-cap, cap); 3];
+        init.extend(vec![iv(-qmax, qmax); 3]);
+        let res = minimize(
+            &problem,
+            IBox(init),
+            best.clone().map(|w| (ub, w)),
+            MinOptions {
+                tol: opt.tol,
+                cap: rmax,
+                max_boxes: opt.max_orientation_boxes,
+            },
+        );
+        out.orientation_boxes = family_boxes + res.boxes;
+        (res.lo.min(ub).max(family_lo), Some(res.status))
+    };
+    let lo = lo.max(0.0);
     out.index = Enclosure {
         lo,
         hi: best.as_ref().map(|_| ub),
@@ -298,12 +321,13 @@ pub fn tilt_reach(
         None => lo >= rmax,
     };
     if !out.certified {
-        out.reason = Some(match res.status {
-            RunStatus::BoxLimit => format!(
+        out.reason = Some(match status {
+            None => "the lower bound is the second-order form's in the orientation (branch and bound over positions): within its remainder of the true value, not to tol".into(),
+            Some(RunStatus::BoxLimit) => format!(
                 "budget of {} boxes of positions and orientations exhausted: the lower bound is where the interval statics stopped",
                 opt.max_orientation_boxes
             ),
-            _ => "boxes of positions and orientations too small to decide".into(),
+            Some(_) => "boxes of positions and orientations too small to decide".into(),
         });
     }
     Ok(out)

@@ -6,7 +6,10 @@
 mod polynomials;
 mod pose;
 
-pub use polynomials::{cc_polynomials, cc_polynomials_matrix, CcPolynomials, Condition};
+pub use polynomials::{
+    cc_polynomials, cc_polynomials_matrix, cc_rotation_derivatives, CcPolynomials,
+    CcRotationDerivatives, Condition,
+};
 pub use pose::{Pose, Rotation};
 
 use crate::error::{Error, Result, Source};

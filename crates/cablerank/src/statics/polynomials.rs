@@ -6,6 +6,7 @@
 //! generalised Laplace expansion along rows 1-3), so each coefficient encloses the true one.
 //! May depend on: `interval`, `solve`, `robot`, `statics`.
 
+use crate::interval::mat3_vec;
 use crate::interval::{cross3, pt, IVec3, Interval};
 use crate::robot::Robot;
 use crate::solve::poly::mul_acc;
@@ -223,5 +224,76 @@ impl CcPolynomials {
                 .map(|o| [o[0] + d[0], o[1] + d[1], o[2] + d[2]])
                 .collect(),
         }
+    }
+}
+
+/// The first derivatives of the determinants of a CC in the orientation: with the
+/// orientations `C(q) R` (Cayley parameters `q`, [`crate::criteria::tilt`]), for `l = 0..3`
+/// the polynomials in `d` of `d/dq_l det M_S(c0 + d; C(q) R)` at `q = 0` (`singularity`) and
+/// of `d/dq_l det M_S^(i)` (`tension`, in the order of the cables).
+#[derive(Debug, Clone)]
+pub struct CcRotationDerivatives {
+    pub singularity: [Poly3; 3],
+    pub tension: Vec<[Poly3; 3]>,
+}
+
+/// [`CcRotationDerivatives`] of CC `cables` around `c0` at the orientation `r`. Exact
+/// identities only: a column is affine in the rotated attachment `w = R B_j` (top
+/// `c - A_j + w`, bottom `w x (c - A_j)`) and the wrench in `R G` (bottom `R G x f`), and
+/// `d(C(q) w)/dq_l = 2 e_l x w` at `q = 0`; the determinant is linear in each column, so its
+/// derivative is the sum over the columns `j` of `det(column j at w + 2 e_l x w) - det`.
+pub fn cc_rotation_derivatives(
+    robot: &Robot,
+    r: &[[Interval; 3]; 3],
+    c0: [f64; 3],
+    cables: &[usize],
+) -> CcRotationDerivatives {
+    let rb = rotated_attachments_matrix(robot, r);
+    let f = statics::gravity_wrench_matrix(robot, r);
+    let c0i = [pt(c0[0]), pt(c0[1]), pt(c0[2])];
+    let column = |w: &IVec3, cable: usize| {
+        let a = robot.cables()[cable - 1].anchor;
+        let dc: IVec3 = std::array::from_fn(|k| c0i[k] + w[k] - pt(a[k]));
+        affine_column(w, &dc)
+    };
+    let z = pt(0.0);
+    let fcol = |f: &[Interval; 6]| -> AffineColumn { f.map(|x| [x, z, z, z]) };
+    let cols: Vec<AffineColumn> = cables.iter().map(|&c| column(&rb[c - 1], c)).collect();
+    let cols: [AffineColumn; 6] = cols.try_into().expect("six cables");
+    let rg = mat3_vec(r, &[0, 1, 2].map(|k| pt(robot.center_of_mass()[k])));
+    let two = pt(2.0);
+    let moved = |l: usize, w: &IVec3| -> IVec3 {
+        let mut e = [z; 3];
+        e[l] = two;
+        let v = cross3(&e, w);
+        std::array::from_fn(|k| w[k] + v[k])
+    };
+    // d/dq_l of det(cols) with column `replaced` (if any) the wrench: the sum over the
+    // columns of the determinant with that column moved, minus the determinant.
+    let derivative = |l: usize, replaced: Option<usize>| -> Poly3 {
+        let mut base = cols;
+        if let Some(i) = replaced {
+            base[i] = fcol(&f);
+        }
+        let p = det6(base);
+        let mut total = Poly3::zero(0);
+        for (j, &c) in cables.iter().enumerate() {
+            let mut m = base;
+            m[j] = if Some(j) == replaced {
+                let g = moved(l, &rg);
+                let mg = cross3(&g, &[f[0], f[1], f[2]]);
+                fcol(&[f[0], f[1], f[2], mg[0], mg[1], mg[2]])
+            } else {
+                column(&moved(l, &rb[c - 1]), c)
+            };
+            total = total.add(&det6(m).sub(&p));
+        }
+        total
+    };
+    CcRotationDerivatives {
+        singularity: std::array::from_fn(|l| derivative(l, None)),
+        tension: (0..6)
+            .map(|i| std::array::from_fn(|l| derivative(l, Some(i))))
+            .collect(),
     }
 }
