@@ -195,26 +195,35 @@ fn tilt_index_decreases_and_float_search_agrees() {
         let Witness::SignChange { ends } = &w.witness else {
             panic!("a sign-change witness")
         };
-        let g = |c: [f64; 3]| {
-            let (tau, det) = tensions(&robot, c, &rotation(w.q), &CC);
-            match w.condition {
-                Condition::Tension { cable } => {
-                    det * tau[CC.iter().position(|&k| k == cable).unwrap()]
-                }
-                Condition::TensionMax { .. } => unreachable!("no maximum here"),
-                Condition::Singularity => det,
-            }
-        };
-        let (a, b) = (g(ends[0]), g(ends[1]));
-        assert!(
-            a.signum() != b.signum() || a.abs().min(b.abs()) < 1e-9,
-            "{a} {b}"
-        );
-        for e in ends {
-            let dist =
-                ((e[0] - c0[0]).powi(2) + (e[1] - c0[1]).powi(2) + (e[2] - c0[2]).powi(2)).sqrt();
-            assert!(dist <= t.index.hi.unwrap() + 1e-12);
-        }
+        assert_sign_change(&robot, *ends, w.q, &CC, w.condition);
+        assert_within(*ends, c0, t.index.hi.unwrap());
+    }
+}
+
+/// The witness's segment: opposite float signs of `condition` at its ends at the orientation
+/// `q` (or a value too small to tell).
+fn assert_sign_change(
+    robot: &Robot,
+    ends: [[f64; 3]; 2],
+    q: [f64; 3],
+    cables: &[usize],
+    condition: Condition,
+) {
+    let (a, b) = (
+        condition_value(robot, ends[0], q, cables, condition),
+        condition_value(robot, ends[1], q, cables, condition),
+    );
+    assert!(
+        a.signum() != b.signum() || a.abs().min(b.abs()) < 1e-9,
+        "{a} {b}"
+    );
+}
+
+/// Both ends within `hi` of `p`.
+fn assert_within(ends: [[f64; 3]; 2], p: [f64; 3], hi: f64) {
+    for e in ends {
+        let dist = ((e[0] - p[0]).powi(2) + (e[1] - p[1]).powi(2) + (e[2] - p[2]).powi(2)).sqrt();
+        assert!(dist <= hi + 1e-12, "{e:?} {p:?} {hi}");
     }
 }
 
@@ -477,21 +486,9 @@ fn tilt_along_a_path_decreases_and_float_search_agrees() {
         let w = r.witness.as_ref().expect("an upper bound has a witness");
         let n = (w.q[0] * w.q[0] + w.q[1] * w.q[1] + w.q[2] * w.q[2]).sqrt();
         assert!(2.0 * n.atan() <= th + 1e-15 && w.angle <= th + 1e-15);
-        let ends = w.witness.ends;
-        let (a, b) = (
-            condition_value(&robot, ends[0], w.q, &PATH_CC, w.condition),
-            condition_value(&robot, ends[1], w.q, &PATH_CC, w.condition),
-        );
-        assert!(
-            a.signum() != b.signum() || a.abs().min(b.abs()) < 1e-9,
-            "{a} {b}"
-        );
+        assert_sign_change(&robot, w.witness.ends, w.q, &PATH_CC, w.condition);
         let p = path.point_f64(w.witness.t);
-        for e in ends {
-            let dist =
-                ((e[0] - p[0]).powi(2) + (e[1] - p[1]).powi(2) + (e[2] - p[2]).powi(2)).sqrt();
-            assert!(dist <= r.index.hi.unwrap() + 1e-12);
-        }
+        assert_within(w.witness.ends, p, r.index.hi.unwrap());
     }
 }
 
@@ -526,15 +523,9 @@ fn tilt_over_a_surface_is_below_the_surface_index_and_float_search_agrees() {
         assert!(valid(&robot, c, q, &PATH_CC), "violation at {c:?} q {q:?}");
     }
     let w = t.witness.as_ref().unwrap();
-    let ends = w.witness.ends;
-    let (a, b) = (
-        condition_value(&robot, ends[0], w.q, &PATH_CC, w.condition),
-        condition_value(&robot, ends[1], w.q, &PATH_CC, w.condition),
-    );
-    assert!(
-        a.signum() != b.signum() || a.abs().min(b.abs()) < 1e-9,
-        "{a} {b}"
-    );
+    assert_sign_change(&robot, w.witness.ends, w.q, &PATH_CC, w.condition);
+    let p = disk.point_f64(w.witness.u, w.witness.v);
+    assert_within(w.witness.ends, p, hi);
     // the ranking over the surface is by the tilt index, and an invalid tilt is refused
     let bad = SurfaceReachOptions {
         tilt: Some(-1.0),

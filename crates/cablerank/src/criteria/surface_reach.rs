@@ -482,20 +482,11 @@ fn reach_checked(
         v: w.p[1],
         ends: w.ends,
     };
-    let tilt = opt.tilt.map(|theta| {
-        carrier_tilt(
-            robot,
-            surface,
-            rotation,
-            c0,
-            cables,
-            &r,
-            theta,
-            rmax,
-            &opt.tilt_options,
-        )
-        .convert(witness)
-    });
+    let over = |theta| {
+        let case = (robot, rotation, c0, cables, rmax);
+        carrier_tilt(surface, case, &r, theta, &opt.tilt_options)
+    };
+    let tilt = opt.tilt.map(|theta| over(theta).convert(witness));
     let conditions = r
         .conditions
         .into_iter()

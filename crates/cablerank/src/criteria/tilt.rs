@@ -29,7 +29,7 @@ use crate::error::{Error, Result};
 use crate::interval::{iv, preconditioned_solve, pt, IBox, Interval, Preconditioned};
 use crate::robot::Robot;
 use crate::solve::roots::bisect_predicate;
-use crate::solve::{minimize, MinOptions, MinProblem, Processed, RunStatus};
+use crate::solve::{minimize, MinOptions, MinProblem, MinResult, Processed, RunStatus};
 use crate::statics::{
     self, cc_polynomials_matrix, cc_tensions, pose_geometry_matrix, CcTensions, Condition, Pose,
     Status,
@@ -297,16 +297,7 @@ pub fn tilt_reach(
         let cap = ub;
         let mut init = vec![iv(-cap, cap); 3];
         init.extend(vec![iv(-qmax, qmax); 3]);
-        let res = minimize(
-            &problem,
-            IBox(init),
-            best.clone().map(|w| (ub, w)),
-            MinOptions {
-                tol: opt.tol,
-                cap: rmax,
-                max_boxes: opt.max_orientation_boxes,
-            },
-        );
+        let res = minimize_tilt(&problem, init, best.clone().map(|w| (ub, w)), rmax, opt);
         out.orientation_boxes = family_boxes + res.boxes;
         (res.lo.min(ub).max(family_lo), Some(res.status))
     };
@@ -331,6 +322,24 @@ pub fn tilt_reach(
         });
     }
     Ok(out)
+}
+
+/// The best-first branch and bound of a tilt-tolerant index's lower bound from the box `init`
+/// (positions and orientations, and a carrier's parameters), with its incumbent, to the tilt's
+/// `tol` and box budget, capped at `rmax`.
+pub(super) fn minimize_tilt<P: MinProblem>(
+    problem: &P,
+    init: Vec<Interval>,
+    incumbent: Option<(f64, P::Witness)>,
+    rmax: f64,
+    opt: &TiltOptions,
+) -> MinResult<P::Witness> {
+    let options = MinOptions {
+        tol: opt.tol,
+        cap: rmax,
+        max_boxes: opt.max_orientation_boxes,
+    };
+    minimize(problem, IBox(init), incumbent, options)
 }
 
 /// The lower bound of `r(theta)`: `min |d|` over the boxes of `(d, q)` on which the CC is not

@@ -24,10 +24,12 @@
 
 use super::path_reach::{carrier_upper_bound, Carrier, ParamReach, ParamWitness};
 use super::reach::Enclosure;
-use super::tilt::{angle_up, cayley_matrix, half_tan, search_sphere, TiltOptions, TiltProblem};
+use super::tilt::{
+    angle_up, cayley_matrix, half_tan, minimize_tilt, search_sphere, TiltOptions, TiltProblem,
+};
 use crate::interval::{iv, pt, IBox};
 use crate::robot::Robot;
-use crate::solve::{minimize, MinOptions, MinProblem, Processed, RunStatus};
+use crate::solve::{MinProblem, Processed, RunStatus};
 use crate::statics::{cc_polynomials_matrix, Condition, Pose, Rotation};
 
 /// Certificate of an upper bound of the tilt-tolerant index of a carrier: at the orientation
@@ -131,21 +133,22 @@ impl<'a, C: Carrier<N>, const N: usize> MinProblem for CarrierTiltProblem<'a, C,
     }
 }
 
+/// The robot, the nominal orientation, the polynomials' expansion point, the CC and the search
+/// radius of a carrier's criterion 1.
+pub(super) type CarrierCase<'a> = (&'a Robot, &'a Rotation, [f64; 3], &'a [usize], f64);
+
 /// The tilt-tolerant index over `carrier` of CC `cables`, valid on the whole carrier at the
 /// nominal orientation `rotation`, whose index there is `nominal` (polynomials expanded at
 /// `c0`); `rmax` the search radius.
-#[allow(clippy::too_many_arguments)]
+/// `case` is `(robot, rotation, c0, cables, rmax)`.
 pub(super) fn carrier_tilt<C: Carrier<N>, const N: usize>(
-    robot: &Robot,
     carrier: &C,
-    rotation: &Rotation,
-    c0: [f64; 3],
-    cables: &[usize],
+    case: CarrierCase,
     nominal: &ParamReach<N>,
     theta: f64,
-    rmax: f64,
     opt: &TiltOptions,
 ) -> CarrierTilt<ParamWitness<N>> {
+    let (robot, rotation, c0, cables, rmax) = case;
     let qmax = half_tan(theta).sup();
     // q = 0 is within the ball: the carrier's own index bounds r(theta) above.
     let mut best: Option<CarrierTiltWitness<ParamWitness<N>>> = nominal
@@ -206,16 +209,7 @@ pub(super) fn carrier_tilt<C: Carrier<N>, const N: usize>(
     let mut init: Vec<_> = carrier.ranges().iter().map(|&(a, b)| iv(a, b)).collect();
     init.extend([iv(-ub, ub); 3]);
     init.extend([iv(-qmax, qmax); 3]);
-    let res = minimize(
-        &problem,
-        IBox(init),
-        best.clone().map(|w| (ub, w)),
-        MinOptions {
-            tol: opt.tol,
-            cap: rmax,
-            max_boxes: opt.max_orientation_boxes,
-        },
-    );
+    let res = minimize_tilt(&problem, init, best.clone().map(|w| (ub, w)), rmax, opt);
     let lo = res.lo.min(ub).max(0.0);
     let index = Enclosure {
         lo,

@@ -251,20 +251,10 @@ fn reach_known(
         t: w.p[0],
         ends: w.ends,
     };
-    let tilt = opt.tilt.map(|theta| {
-        carrier_tilt(
-            robot,
-            path,
-            rotation,
-            seg.c0,
-            cables,
-            &r,
-            theta,
-            rmax,
-            &opt.tilt_options,
-        )
-        .convert(witness)
-    });
+    let case = (robot, rotation, seg.c0, cables, rmax);
+    let tilt = opt
+        .tilt
+        .map(|th| carrier_tilt(path, case, &r, th, &opt.tilt_options).convert(witness));
     let conditions = r
         .conditions
         .into_iter()
