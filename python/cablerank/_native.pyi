@@ -205,12 +205,16 @@ class Robot:
         cables: Optional[Sequence[int]] = None,
         tension_min: Optional[float] = None,
         tension_max: Optional[float] = None,
+        tilt: Optional[float] = None,
     ) -> PathRanking:
         """Criterion 1 along ``path`` at constant orientation ``rpy`` (degrees): for every
         configuration valid on the whole path, the index on the path (the minimum over the
         path of the pose index, certified to ``tol`` m), where it is reached and a witness;
         the others get their validity intervals. ``cables``: one configuration only.
-        Raises ``PoseError`` (a path leaving the frame), ``ConfigurationError`` (no CC
+        With ``tilt`` (rad): each configuration valid on the whole path also gets its
+        tilt-tolerant index along it (``to_dict()["tilt"]``: valid within ``r`` of every
+        path point for every orientation within ``tilt``, with a witness: an orientation
+        ``q``, a path point and a segment) and the ranking is by it. Raises ``PoseError`` (a path leaving the frame), ``ConfigurationError`` (no CC
         valid anywhere on the path, bad cables), ``ArgumentError``."""
     @overload
     def rank(
@@ -224,13 +228,15 @@ class Robot:
         cables: Optional[Sequence[int]] = None,
         tension_min: Optional[float] = None,
         tension_max: Optional[float] = None,
+        tilt: Optional[float] = None,
     ) -> SurfaceRanking:
         """Criterion 1 over ``surface`` at constant orientation ``rpy`` (degrees): for every
         configuration proven valid on the whole surface, the index over the surface (the
         minimum over the surface of the pose index, certified to ``tol`` m), where it is
         reached (enclosures of ``u`` and ``v``) and a witness; the others get a certificate
         that they are not valid on the whole surface, or are undecided with the reason.
-        ``cables``: one configuration only. Raises ``PoseError`` (a surface leaving the
+        ``cables``: one configuration only. ``tilt`` (rad): as along a path, the
+        tilt-tolerant index over the surface. Raises ``PoseError`` (a surface leaving the
         frame), ``ConfigurationError`` (bad cables), ``ArgumentError``."""
     def plan(
         self,
