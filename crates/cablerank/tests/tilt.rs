@@ -1,14 +1,18 @@
 //! Criterion 1 when the platform tilts (SPEC section 7, issue 15): r(0) is the index,
 //! r(theta) decreases with theta, and float searches over positions and orientations (an
 //! independent float solve with the rotation written here) never contradict the enclosures
-//! or the witnesses.
+//! or the witnesses; the same along a path and over a surface.
 
 mod common;
 
-use cablerank::criteria::{rank, rotation_index, tilt_reach, ReachOptions, TiltOptions, Witness};
+use cablerank::criteria::{
+    path_rank, path_reach, rank, rotation_index, surface_reach, tilt_reach, PathReachOptions,
+    ReachOptions, SurfaceReachOptions, TiltOptions, Witness,
+};
+use cablerank::path::{Plane, Surface};
 use cablerank::statics::Condition;
-use cablerank::{Pose, Robot};
-use common::example_robot;
+use cablerank::{Pose, Robot, Rotation};
+use common::{circle, example_robot};
 use rand::{Rng, SeedableRng};
 
 const CC: [usize; 6] = [3, 4, 5, 6, 7, 8];
@@ -191,26 +195,35 @@ fn tilt_index_decreases_and_float_search_agrees() {
         let Witness::SignChange { ends } = &w.witness else {
             panic!("a sign-change witness")
         };
-        let g = |c: [f64; 3]| {
-            let (tau, det) = tensions(&robot, c, &rotation(w.q), &CC);
-            match w.condition {
-                Condition::Tension { cable } => {
-                    det * tau[CC.iter().position(|&k| k == cable).unwrap()]
-                }
-                Condition::TensionMax { .. } => unreachable!("no maximum here"),
-                Condition::Singularity => det,
-            }
-        };
-        let (a, b) = (g(ends[0]), g(ends[1]));
-        assert!(
-            a.signum() != b.signum() || a.abs().min(b.abs()) < 1e-9,
-            "{a} {b}"
-        );
-        for e in ends {
-            let dist =
-                ((e[0] - c0[0]).powi(2) + (e[1] - c0[1]).powi(2) + (e[2] - c0[2]).powi(2)).sqrt();
-            assert!(dist <= t.index.hi.unwrap() + 1e-12);
-        }
+        assert_sign_change(&robot, *ends, w.q, &CC, w.condition);
+        assert_within(*ends, c0, t.index.hi.unwrap());
+    }
+}
+
+/// The witness's segment: opposite float signs of `condition` at its ends at the orientation
+/// `q` (or a value too small to tell).
+fn assert_sign_change(
+    robot: &Robot,
+    ends: [[f64; 3]; 2],
+    q: [f64; 3],
+    cables: &[usize],
+    condition: Condition,
+) {
+    let (a, b) = (
+        condition_value(robot, ends[0], q, cables, condition),
+        condition_value(robot, ends[1], q, cables, condition),
+    );
+    assert!(
+        a.signum() != b.signum() || a.abs().min(b.abs()) < 1e-9,
+        "{a} {b}"
+    );
+}
+
+/// Both ends within `hi` of `p`.
+fn assert_within(ends: [[f64; 3]; 2], p: [f64; 3], hi: f64) {
+    for e in ends {
+        let dist = ((e[0] - p[0]).powi(2) + (e[1] - p[1]).powi(2) + (e[2] - p[2]).powi(2)).sqrt();
+        assert!(dist <= hi + 1e-12, "{e:?} {p:?} {hi}");
     }
 }
 
@@ -342,5 +355,251 @@ fn workspace_with_a_tilt_agrees_with_float_orientations() {
         for j in 0..r.ccs.len() {
             assert!(r.measures[j].inside <= flat.measures[j].upper);
         }
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Along a path and over a surface (SPEC sections 3 and 7).
+
+const PATH_CC: [usize; 6] = [1, 2, 5, 6, 7, 8];
+
+fn path_options(theta: f64, boxes: usize) -> PathReachOptions {
+    PathReachOptions {
+        tilt: Some(theta),
+        tilt_options: TiltOptions {
+            max_orientation_boxes: boxes,
+            ..TiltOptions::default()
+        },
+        ..PathReachOptions::default()
+    }
+}
+
+/// The float value of `condition` of `cables` at `c` and orientation `q` (its sign is that of
+/// the core's function: `det M_S` times the tension, or `det M_S`).
+fn condition_value(
+    robot: &Robot,
+    c: [f64; 3],
+    q: [f64; 3],
+    cables: &[usize],
+    condition: Condition,
+) -> f64 {
+    let (tau, det) = tensions(robot, c, &rotation(q), cables);
+    match condition {
+        Condition::Tension { cable } => det * tau[cables.iter().position(|&k| k == cable).unwrap()],
+        Condition::TensionMax { .. } => unreachable!("no maximum here"),
+        Condition::Singularity => det,
+    }
+}
+
+#[test]
+fn tilt_zero_along_a_path_is_the_path_index() {
+    let robot = example_robot();
+    let path = circle();
+    let plain = path_rank(
+        &robot,
+        &path,
+        &Rotation::identity(),
+        &PathReachOptions::default(),
+    )
+    .unwrap();
+    let zero = path_rank(
+        &robot,
+        &path,
+        &Rotation::identity(),
+        &path_options(0.0, 100),
+    )
+    .unwrap();
+    let whole: Vec<_> = plain
+        .configurations
+        .iter()
+        .filter(|c| c.valid_on_whole_path)
+        .collect();
+    assert!(!whole.is_empty());
+    for c in whole {
+        let z = zero
+            .configurations
+            .iter()
+            .find(|x| x.cables == c.cables)
+            .unwrap();
+        let t = z
+            .tilt
+            .as_ref()
+            .expect("a tilt index for a CC valid on the whole path");
+        assert_eq!(Some(t.index), c.index, "{:?}", c.cables);
+        assert_eq!(t.certified, c.certified);
+        let w = t.witness.as_ref().unwrap();
+        assert_eq!(w.q, [0.0; 3]);
+        assert_eq!(Some(&w.witness), c.witness.as_ref());
+    }
+    // without a tilt: no tilt index
+    assert!(plain.configurations.iter().all(|c| c.tilt.is_none()));
+}
+
+#[test]
+fn tilt_along_a_path_decreases_and_float_search_agrees() {
+    let robot = example_robot();
+    let path = circle();
+    let rot = Rotation::identity();
+    let thetas = [0.0, 0.002, 0.01];
+    let rs: Vec<_> = thetas
+        .iter()
+        .map(|&th| {
+            path_reach(&robot, &path, &rot, &PATH_CC, &path_options(th, 2000))
+                .unwrap()
+                .tilt
+                .unwrap()
+        })
+        .collect();
+    for w in rs.windows(2) {
+        // consistent with a non-increasing r(theta); every tilt's search starts from q = 0
+        assert!(w[1].index.lo <= w[0].index.hi.unwrap());
+        assert!(w[1].index.hi.unwrap() <= w[0].index.hi.unwrap());
+    }
+    assert!(rs[1].index.lo > 0.1, "{:?}", rs[1].index);
+    assert!(
+        rs[2].index.hi.unwrap() < rs[0].index.lo,
+        "{:?}",
+        rs[2].index
+    );
+    let mut rng = rand::rngs::StdRng::seed_from_u64(16);
+    let (t0, t1) = path.range();
+    for (r, &th) in rs.iter().zip(&thetas) {
+        let qmax = (th / 2.0).tan();
+        // no violation within the certified lower bound of any path point, any tilt
+        for _ in 0..3000 {
+            let t = rng.gen_range(t0..t1);
+            let d = random_ball(&mut rng, r.index.lo * (1.0 - 1e-9));
+            let q = if qmax > 0.0 {
+                random_ball(&mut rng, qmax)
+            } else {
+                [0.0; 3]
+            };
+            let p = path.point_f64(t);
+            let c = [p[0] + d[0], p[1] + d[1], p[2] + d[2]];
+            assert!(
+                valid(&robot, c, q, &PATH_CC),
+                "theta {th}: violation at t {t} d {d:?} q {q:?}"
+            );
+        }
+        // the witness: an orientation within theta, a path point, the segment's ends within
+        // hi of it with opposite float signs of the condition
+        let w = r.witness.as_ref().expect("an upper bound has a witness");
+        let n = (w.q[0] * w.q[0] + w.q[1] * w.q[1] + w.q[2] * w.q[2]).sqrt();
+        assert!(2.0 * n.atan() <= th + 1e-15 && w.angle <= th + 1e-15);
+        assert_sign_change(&robot, w.witness.ends, w.q, &PATH_CC, w.condition);
+        let p = path.point_f64(w.witness.t);
+        assert_within(w.witness.ends, p, r.index.hi.unwrap());
+    }
+}
+
+#[test]
+fn tilt_over_a_surface_is_below_the_surface_index_and_float_search_agrees() {
+    let robot = example_robot();
+    let disk = Surface::disk([1.0, 0.0, 2.0], 0.4, Plane::XY).unwrap();
+    let rot = Rotation::identity();
+    let theta = 0.002;
+    let opt = SurfaceReachOptions {
+        tilt: Some(theta),
+        tilt_options: TiltOptions {
+            max_orientation_boxes: 2000,
+            ..TiltOptions::default()
+        },
+        ..SurfaceReachOptions::default()
+    };
+    let r = surface_reach(&robot, &disk, &rot, &PATH_CC, &opt).unwrap();
+    let t = r.tilt.as_ref().expect("valid on the whole disk");
+    let nominal = r.index.unwrap();
+    let hi = t.index.hi.unwrap();
+    assert!(t.index.lo <= hi && hi <= nominal.hi.unwrap(), "{t:?}");
+    assert!(t.index.lo > 0.05, "{t:?}");
+    let mut rng = rand::rngs::StdRng::seed_from_u64(17);
+    let ((u0, u1), (v0, v1)) = disk.ranges();
+    let qmax = (theta / 2.0).tan();
+    for _ in 0..3000 {
+        let p = disk.point_f64(rng.gen_range(u0..=u1), rng.gen_range(v0..=v1));
+        let d = random_ball(&mut rng, t.index.lo * (1.0 - 1e-9));
+        let q = random_ball(&mut rng, qmax);
+        let c = [p[0] + d[0], p[1] + d[1], p[2] + d[2]];
+        assert!(valid(&robot, c, q, &PATH_CC), "violation at {c:?} q {q:?}");
+    }
+    let w = t.witness.as_ref().unwrap();
+    assert_sign_change(&robot, w.witness.ends, w.q, &PATH_CC, w.condition);
+    let p = disk.point_f64(w.witness.u, w.witness.v);
+    assert_within(w.witness.ends, p, hi);
+    // the ranking over the surface is by the tilt index, and an invalid tilt is refused
+    let bad = SurfaceReachOptions {
+        tilt: Some(-1.0),
+        ..opt
+    };
+    assert!(surface_reach(&robot, &disk, &rot, &PATH_CC, &bad).is_err());
+}
+
+#[test]
+fn rotation_derivatives_match_finite_differences() {
+    // D_l = d/dq_l det at q = 0 (exact polynomials) against central differences of the
+    // float determinants at the orientations +-h e_l, at a few positions near the pose.
+    let robot = example_robot();
+    let c0 = [0.0, 1.0, 2.0];
+    let r0 = Rotation::identity().matrix();
+    let ders = cablerank::statics::cc_rotation_derivatives(&robot, &r0, c0, &CC);
+    let h = 1e-6;
+    for d in [[0.0, 0.0, 0.0], [0.1, -0.2, 0.05], [-0.3, 0.1, -0.1]] {
+        let c = [c0[0] + d[0], c0[1] + d[1], c0[2] + d[2]];
+        for l in 0..3 {
+            let at = |s: f64| {
+                let mut q = [0.0; 3];
+                q[l] = s;
+                let (tau, det) = tensions(&robot, c, &rotation(q), &CC);
+                // det M^(i) = t_i det M with t_i = tau_i / rho_i; the sign is what matters
+                // here, so compare the singular determinant and det * tau_i / rho_i.
+                let mut v = vec![det];
+                for (j, &k) in CC.iter().enumerate() {
+                    let cab = &robot.cables()[k - 1];
+                    let rb = mat(&rotation(q), cab.attachment);
+                    let dd: [f64; 3] = std::array::from_fn(|m| c[m] + rb[m] - cab.anchor[m]);
+                    let rho = (dd[0] * dd[0] + dd[1] * dd[1] + dd[2] * dd[2]).sqrt();
+                    v.push(det * tau[j] / rho);
+                }
+                v
+            };
+            let (a, b) = (at(h), at(-h));
+            let fd: Vec<f64> = a.iter().zip(&b).map(|(x, y)| (x - y) / (2.0 * h)).collect();
+            let exact = std::iter::once(&ders.singularity[l])
+                .chain(ders.tension.iter().map(|t| &t[l]))
+                .map(|p| p.eval_point(d).mid());
+            for (k, (e, f)) in exact.zip(&fd).enumerate() {
+                assert!(
+                    (e - f).abs() <= 1e-5 * (1.0 + f.abs()),
+                    "d {d:?} l {l} condition {k}: exact {e} vs difference {f}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn the_second_order_bound_is_close_and_float_search_on_its_sphere_agrees() {
+    let robot = example_robot();
+    let c0 = [0.0, 1.0, 2.0];
+    let pose = Pose::new(c0).unwrap();
+    let cc = [2, 3, 4, 5, 6, 7];
+    let theta = 0.035;
+    let t = tilt_reach(&robot, &pose, &cc, theta, &TiltOptions::default()).unwrap();
+    let (lo, hi) = (t.index.lo, t.index.hi.unwrap());
+    // the 6-D branch and bound alone gave 0.293 here
+    assert!(lo > 0.45 && lo <= hi, "{lo} {hi}");
+    let qmax = (theta / 2.0).tan();
+    let mut rng = rand::rngs::StdRng::seed_from_u64(35);
+    let unit = |rng: &mut rand::rngs::StdRng| {
+        let v = random_ball(rng, 1.0);
+        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        v.map(|x| x / n)
+    };
+    // the worst case: positions on the sphere of radius lo, tilts on the sphere of qmax
+    for _ in 0..20000 {
+        let d = unit(&mut rng).map(|x| x * lo * (1.0 - 1e-9));
+        let q = unit(&mut rng).map(|x| x * qmax);
+        let c = [c0[0] + d[0], c0[1] + d[1], c0[2] + d[2]];
+        assert!(valid(&robot, c, q, &cc), "violation at d {d:?} q {q:?}");
     }
 }
