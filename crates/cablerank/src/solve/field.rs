@@ -11,7 +11,8 @@
 
 use crate::interval::{iv, pt, Interval};
 use crate::solve::poly::{
-    Expansion, Fi, FloatMonomials, FloatPoly, FloatTaylor, Monomials, Poly3, TaylorForm,
+    Expansion, ExpansionOf, Fi, FloatExpansion, FloatMonomials, FloatPoly, FloatTaylor, Monomials,
+    Poly3, TaylorForm, TaylorNum,
 };
 
 /// Enclosures of a function on a box `m + [-r, r]`.
@@ -30,14 +31,21 @@ pub trait LocalForm {
     fn excludes_zero(&self) -> bool {
         !self.range().contains(0.0)
     }
+    /// An expansion `E` and an interval `X` with `f(m + h) in E(h) + X` on the box (to which
+    /// a polynomial may be added before the range is taken); `None` when there is none.
+    fn quadratic_form(&self) -> Option<(Expansion, Interval)> {
+        None
+    }
 }
 
 /// A floating-point prediction of a [`LocalForm`]'s range and gradient range on a box (the
 /// same formulas rounded to nearest; guidance only).
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct Prediction {
     pub range: Fi,
     pub grad: [Fi; 3],
+    /// The float twin of [`LocalForm::quadratic_form`].
+    pub quad: Option<(FloatExpansion, Fi)>,
 }
 
 /// A C^2 function of `d` in R^3 with rigorous enclosures.
@@ -94,6 +102,9 @@ impl LocalForm for Expansion {
     fn grad_at_centre(&self) -> [Interval; 3] {
         Expansion::grad_at_centre(self)
     }
+    fn quadratic_form(&self) -> Option<(Expansion, Interval)> {
+        Some((self.clone(), pt(0.0)))
+    }
 }
 
 /// A polynomial as a field: its Taylor form on boxes, its coefficient midpoints to guide.
@@ -145,6 +156,7 @@ impl<'a> Field3 for PolyField<'a> {
         Some(Prediction {
             range: ex.range(),
             grad: ex.grad_range(),
+            quad: Some((ex, Fi::point(0.0))),
         })
     }
 }
@@ -188,13 +200,70 @@ pub struct NormWeightedLocal {
     u: [Interval; 3],
     rho_c: Interval,
     u_c: [Interval; 3],
+    /// `p` on the box, and the natural enclosure of `f`.
+    pv: std::cell::OnceCell<Interval>,
+    natural: std::cell::OnceCell<Interval>,
+    /// The paired form of `f` ([`paired_form`]).
+    paired: std::cell::OnceCell<Paired<Interval>>,
     grad: std::cell::OnceCell<[Interval; 3]>,
 }
 
+/// The second-order form of `f = rho p - s q` on the box `m + h`, `|h_l| <= r_l`
+/// (`rho = |d + e|`), generic over the arithmetic: with `rho(m + h) = rho(m) + u(xi) . h`
+/// (mean value, `u` the unit vector over the box) and `p(m + h) = p_0 + (p(m + h) - p_0)`
+/// (`p_0` the constant of `ep`),
+/// `f = [rho(m) p - s q](m + h) + (u p_0) . h + (u . h)(p(m + h) - p_0)`: the bracket and
+/// the second term are one expansion (`rho(m) p - s q`, its coefficients combined, `u_l p_0`
+/// added to those of `h_l`), the last term is `(sum u_l [-r_l, r_l]) (p(box) - p_0)`.
+fn paired_form<T: TaylorNum + std::ops::Sub<Output = T>>(
+    ep: &ExpansionOf<T>,
+    eq: &ExpansionOf<T>,
+    pv: T,
+    rho_c: T,
+    u: &[T; 3],
+    neg_s: T,
+    r: [f64; 3],
+) -> Paired<T> {
+    let p0 = ep.constant();
+    let mut cl = ep.combination(rho_c, eq, neg_s);
+    cl.add_linear(std::array::from_fn(|l| u[l] * p0));
+    let uh = u[0] * T::sym(r[0]) + u[1] * T::sym(r[1]) + u[2] * T::sym(r[2]);
+    let extra = uh * (pv - p0);
+    let range = cl.range() + extra;
+    Paired { cl, extra, range }
+}
+
+/// The result of [`paired_form`]: `f in cl(h) + extra` on the box (`cl` the expansion of
+/// `rho(m) p - s q` with the linear terms of `rho`), and that range.
+#[derive(Debug, Clone)]
+struct Paired<T> {
+    cl: ExpansionOf<T>,
+    extra: T,
+    range: T,
+}
+
 impl NormWeightedLocal {
+    fn pv(&self) -> Interval {
+        *self.pv.get_or_init(|| self.ep.range())
+    }
     /// The natural enclosure of `f` on the box.
     fn natural(&self) -> Interval {
-        self.rho * self.ep.range() - self.s * self.eq.range()
+        *self
+            .natural
+            .get_or_init(|| self.rho * self.pv() - self.s * self.eq.range())
+    }
+    fn paired(&self) -> &Paired<Interval> {
+        self.paired.get_or_init(|| {
+            paired_form(
+                &self.ep,
+                &self.eq,
+                self.pv(),
+                self.rho_c,
+                &self.u,
+                -self.s,
+                self.r,
+            )
+        })
     }
 }
 
@@ -202,7 +271,10 @@ impl LocalForm for NormWeightedLocal {
     fn excludes_zero(&self) -> bool {
         // `range` is the natural enclosure intersected with another: when the natural one
         // excludes 0, so does `range`, and the gradient need not be computed.
-        !self.natural().contains(0.0) || !self.range().contains(0.0)
+        // The paired form is tried before the mean-value form, which needs the gradient.
+        !self.natural().contains(0.0)
+            || !self.paired().range.contains(0.0)
+            || !self.range().contains(0.0)
     }
     fn range(&self) -> Interval {
         // Two enclosures of f on the box, both valid: the natural one and the mean-value
@@ -223,13 +295,13 @@ impl LocalForm for NormWeightedLocal {
     fn grad_range(&self) -> [Interval; 3] {
         *self.grad.get_or_init(|| {
             // grad f = u p + rho grad p - s grad q   (grad rho = u)
-            let (pv, pg, qg) = (self.ep.range(), self.ep.grad_range(), self.eq.grad_range());
+            let (pv, pg, qg) = (self.pv(), self.ep.grad_range(), self.eq.grad_range());
             std::array::from_fn(|l| self.u[l] * pv + self.rho * pg[l] - self.s * qg[l])
         })
     }
     fn hess_range(&self) -> [[Interval; 3]; 3] {
         // Hess f = (I - u u^T)/rho p + u grad p^T + grad p u^T + rho Hess p - s Hess q
-        let (pv, pg, ph) = (self.ep.range(), self.ep.grad_range(), self.ep.hess_range());
+        let (pv, pg, ph) = (self.pv(), self.ep.grad_range(), self.ep.hess_range());
         let qh = self.eq.hess_range();
         let (u, rho) = (self.u, self.rho);
         std::array::from_fn(|l| {
@@ -242,6 +314,10 @@ impl LocalForm for NormWeightedLocal {
     }
     fn value_at_centre(&self) -> Interval {
         self.rho_c * self.ep.value_at_centre() - self.s * self.eq.value_at_centre()
+    }
+    fn quadratic_form(&self) -> Option<(Expansion, Interval)> {
+        let p = self.paired();
+        Some((p.cl.clone(), p.extra))
     }
     fn grad_at_centre(&self) -> [Interval; 3] {
         let (pvc, pgc) = (self.ep.value_at_centre(), self.ep.grad_at_centre());
@@ -297,6 +373,9 @@ impl<'a> Field3 for NormWeighted<'a> {
             u,
             rho_c,
             u_c,
+            pv: std::cell::OnceCell::new(),
+            natural: std::cell::OnceCell::new(),
+            paired: std::cell::OnceCell::new(),
             grad: std::cell::OnceCell::new(),
         }
     }
@@ -342,13 +421,17 @@ impl<'a> Field3 for NormWeighted<'a> {
         let natural = rho * pv - eq.range().scale(s);
         let (pg, qg) = (ep.grad_range(), eq.grad_range());
         let grad: [Fi; 3] = std::array::from_fn(|l| u[l] * pv + rho * pg[l] - qg[l].scale(s));
+        let paired = paired_form(&ep, &eq, pv, rho_c, &u, Fi::point(-s), r);
         let mut mv = rho_c * ep.value_at_centre() - eq.value_at_centre().scale(s);
         for l in 0..3 {
             mv = mv + grad[l] * Fi::sym(r[l]);
         }
+        let range = natural.intersection(mv).unwrap_or(natural);
+        let range = range.intersection(paired.range).unwrap_or(range);
         Some(Prediction {
-            range: natural.intersection(mv).unwrap_or(natural),
+            range,
             grad,
+            quad: Some((paired.cl, paired.extra)),
         })
     }
 

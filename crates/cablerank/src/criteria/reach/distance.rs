@@ -242,19 +242,36 @@ fn clip_to_ball(b: &IBox, ub: f64) -> Option<IBox> {
 /// interval tests alone give); a wrong prediction would only cost boxes.
 const PREDICT_MARGIN: f64 = 1e-9;
 
+/// The relative margin by which the predicted range of test (a') must exclude 0 for its
+/// multiplier to be tried with intervals (a failed try only costs the evaluation).
+const BALL_MARGIN: f64 = 1e-6;
+
 impl<F: Field3> ZeroSetDistance<F> {
-    /// True when floating point predicts what `process` would conclude after evaluating the
-    /// box `b` (centre `m`, half-widths `r`, width `w`) with intervals: neither test (a) nor
-    /// (b) discards it, it is wider than final and too wide for Krawczyk, so it is split.
-    fn surely_split(&self, b: &IBox, m: [f64; 3], r: [f64; 3], w: f64) -> bool {
-        if w <= self.final_width || w <= 0.125 * norm(m).max(1e-9) {
-            return false;
-        }
+    /// Floating point's guidance for the box `b` (centre `m`, half-widths `r`, width `w`)
+    /// within the ball of radius `ub`: `split` when it predicts what `process` would conclude
+    /// after evaluating the box with intervals (neither test (a), (a') nor (b) discards it, it
+    /// is wider than final and too wide for Krawczyk, so it is split), and the multiplier `mu`
+    /// of test (a') predicted to succeed, if any.
+    fn guide(&self, b: &IBox, m: [f64; 3], r: [f64; 3], w: f64, ub: f64) -> Guide {
+        let none = Guide {
+            split: false,
+            mu: None,
+        };
         let Some(f) = self.p.predict(m, r) else {
-            return false;
+            return none;
         };
         if !f.range.surely_contains_zero(PREDICT_MARGIN) {
-            return false;
+            return none;
+        }
+        let mu = f
+            .quad
+            .as_ref()
+            .and_then(|(e, x)| ball_multiplier(e, *x, m, r, ub));
+        if mu.is_some() {
+            return Guide { split: false, mu };
+        }
+        if w <= self.final_width || w <= 0.125 * norm(m).max(1e-9) {
+            return none;
         }
         // The cross product d x grad p of test (b), on the box itself.
         let x: [Fi; 3] = std::array::from_fn(|l| Fi {
@@ -267,8 +284,53 @@ impl<F: Field3> ZeroSetDistance<F> {
             x[2] * g[0] - x[0] * g[2],
             x[0] * g[1] - x[1] * g[0],
         ];
-        cr.iter().all(|c| c.surely_contains_zero(PREDICT_MARGIN))
+        Guide {
+            split: cr.iter().all(|c| c.surely_contains_zero(PREDICT_MARGIN)),
+            mu: None,
+        }
     }
+}
+
+/// What floating point predicts for a box ([`ZeroSetDistance::guide`]).
+struct Guide {
+    split: bool,
+    mu: Option<f64>,
+}
+
+/// The range of `f + mu (|d|^2 - b^2)` on the box from its quadratic form `(e, x)`
+/// ([`LocalForm::quadratic_form`]), `m` the centre: with intervals, an enclosure.
+fn ball_range<T: TaylorNum>(e: &ExpansionOf<T>, x: T, mu: T, m: [f64; 3], b: f64) -> T {
+    let mut g = e.clone();
+    g.add_ball(mu, m, b);
+    g.range() + x
+}
+
+/// Test (a'): no zero of `f` in the box within the ball `|d| <= b`. For `mu > 0`,
+/// `g = f + mu (|d|^2 - b^2) <= f` on the ball, so `g > 0` on the box proves `f > 0` there;
+/// for `mu < 0`, `g < 0` proves `f < 0`. Floating point picks `mu` (guidance): a few
+/// multiples of `|f(m)| / (b^2 - |m|^2)`, the first whose predicted range excludes 0 with the
+/// right sign and a margin.
+fn ball_multiplier(e: &FloatExpansion, x: Fi, m: [f64; 3], r: [f64; 3], b: f64) -> Option<f64> {
+    let fm = e.constant().lo + x.lo;
+    let rr = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+    let room = (b * b - (m[0] * m[0] + m[1] * m[1] + m[2] * m[2])).max(0.25 * rr);
+    if !(fm.is_finite() && fm != 0.0 && room > 0.0) {
+        return None;
+    }
+    let base = fm.abs() / room * fm.signum();
+    for c in [0.5, 0.25, 1.0, 2.0, 0.125, 4.0, 8.0, 0.0625, 16.0] {
+        let mu = base * c;
+        let g = ball_range(e, x, Fi::point(mu), m, b);
+        let ok = if mu > 0.0 {
+            g.lo > BALL_MARGIN * g.hi.abs()
+        } else {
+            g.hi < -BALL_MARGIN * g.lo.abs()
+        };
+        if ok {
+            return Some(mu);
+        }
+    }
+    None
 }
 
 impl<F: Field3> MinProblem for ZeroSetDistance<F> {
@@ -290,7 +352,15 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
             let m = b.mid();
             let r = radii(&b, &m);
             let w = b.max_width();
-            if round == 0 && self.surely_split(&b, [m[0], m[1], m[2]], r, w) {
+            let guide = if round == 0 {
+                self.guide(&b, [m[0], m[1], m[2]], r, w, ub)
+            } else {
+                Guide {
+                    split: false,
+                    mu: None,
+                }
+            };
+            if guide.split {
                 // Floating point predicts that the tests (a) and (b) below fail and that the
                 // box is too wide for Krawczyk: split it without the interval evaluation
                 // (splitting never loses a point; only a discard needs a proof).
@@ -300,6 +370,13 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
             // (a) no zero of p in the box
             if s.excludes_zero() {
                 return Processed::discard(found);
+            }
+            // (a') no zero of p in the box within the ball |d| <= ub (see `ball_multiplier`)
+            if let (Some(mu), Some((e, x))) = (guide.mu, s.quadratic_form()) {
+                let g = ball_range(&e, x, pt(mu), [m[0], m[1], m[2]], ub);
+                if (mu > 0.0 && g.inf() > 0.0) || (mu < 0.0 && g.sup() < 0.0) {
+                    return Processed::discard(found);
+                }
             }
             // (b) no Fritz-John point: d x grad p(d) excludes 0 in some component
             let g = s.grad_range();

@@ -27,7 +27,7 @@ use crate::error::{check_argument, check_boxes, Error, Result};
 use crate::interval::{cross3, dot3, iv, pt, sign, IBox, IVec3, Interval};
 use crate::robot::Robot;
 use crate::solve::field::{NormWeightedLocal, PolyField, Prediction};
-use crate::solve::poly::{Expansion, Fi};
+use crate::solve::poly::{Expansion, ExpansionOf, Fi, FloatExpansion, TaylorNum};
 use crate::solve::roots::first_sign_change;
 use crate::solve::{
     krawczyk_step, minimize, Field3, Krawczyk, LocalForm, MinOptions, MinProblem, MinResult,
@@ -256,6 +256,9 @@ impl LocalForm for CondLocal {
     }
     fn excludes_zero(&self) -> bool {
         both!(self, x => x.excludes_zero())
+    }
+    fn quadratic_form(&self) -> Option<(Expansion, Interval)> {
+        both!(self, x => x.quadratic_form())
     }
 }
 

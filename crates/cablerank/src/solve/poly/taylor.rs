@@ -21,6 +21,9 @@ pub struct TaylorFormOf<T> {
     /// `(alpha, gamma, c_beta * binom(beta, alpha))` with `beta = alpha + gamma`:
     /// `q_alpha = sum c_beta binom(beta, alpha) m^gamma`.
     pairs: Vec<(u8, u8, T)>,
+    /// Per pair, true when it is the first to reach its `q_alpha` (which then starts at the
+    /// term itself: `0 + t = t` exactly, the addition is skipped).
+    first: Vec<bool>,
     /// `M_k` (rounded up) for k = 4..=6; zero where absent.
     m_high: [f64; 7],
     /// Degree of the cubic part actually present (<= 3).
@@ -51,6 +54,8 @@ pub trait TaylorNum:
     fn square(self) -> Self;
     /// The upper end.
     fn upper(self) -> f64;
+    /// The largest absolute value.
+    fn magnitude(self) -> f64;
 }
 
 impl TaylorNum for Interval {
@@ -66,6 +71,9 @@ impl TaylorNum for Interval {
     fn upper(self) -> f64 {
         self.sup()
     }
+    fn magnitude(self) -> f64 {
+        self.mag()
+    }
 }
 
 impl TaylorNum for Fi {
@@ -80,6 +88,9 @@ impl TaylorNum for Fi {
     }
     fn upper(self) -> f64 {
         self.hi
+    }
+    fn magnitude(self) -> f64 {
+        self.lo.abs().max(self.hi.abs())
     }
 }
 
@@ -129,9 +140,13 @@ impl<T: TaylorNum> TaylorFormOf<T> {
     /// Expand on the box of `mo` (the monomials of its centre and of its half-widths,
     /// shared by every polynomial expanded on the same box).
     pub fn expand_with(&self, mo: &MonomialsOf<T>) -> ExpansionOf<T> {
+        // Bit for bit the sum `q_alpha = 0 + sum c m^gamma` in the order of `pairs`: the
+        // product by `m^0 = 1` and the addition to the initial 0 are exact, so they are skipped.
         let mut q = [T::num(0.0); N3];
-        for &(a, g, c) in &self.pairs {
-            q[a as usize] = q[a as usize] + c * mo.mp[g as usize];
+        for (&(a, g, c), &first) in self.pairs.iter().zip(&self.first) {
+            let t = if g == 0 { c } else { c * mo.mp[g as usize] };
+            let a = a as usize;
+            q[a] = if first { t } else { q[a] + t };
         }
         let rb = rem_bounds::<T>(&self.m_high, mo.xbox);
         let rc = rem_bounds::<T>(&self.m_high, mo.xc);
@@ -157,6 +172,7 @@ impl FloatTaylor {
                 .iter()
                 .map(|&(a, g, c)| (a, g, Fi::point(c.mid())))
                 .collect(),
+            first: tf.first.clone(),
             m_high: tf.m_high,
             deg: tf.deg,
         }
@@ -195,7 +211,17 @@ impl TaylorForm {
         for k in 4..=6 {
             m_high[k] = sums[k].sup();
         }
-        TaylorForm { pairs, m_high, deg }
+        let mut seen = [false; N3];
+        let first = pairs
+            .iter()
+            .map(|&(a, _, _)| !std::mem::replace(&mut seen[a as usize], true))
+            .collect();
+        TaylorForm {
+            pairs,
+            first,
+            m_high,
+            deg,
+        }
     }
 
     /// A proven zero-free neighbourhood of the box `B = m + [-r, r]` of `mo`, from the
@@ -350,6 +376,55 @@ impl<T: TaylorNum> MonomialsOf<T> {
 }
 
 impl<T: TaylorNum> ExpansionOf<T> {
+    /// The expansion of `a p + b q` on the same box, `self` that of `p` and `o` that of `q`
+    /// (the same monomials): the coefficients are combined before they multiply the
+    /// monomials, so the enclosures keep the cancellations between the two polynomials. The
+    /// remainders are `|a| R_p + |b| R_q` (with intervals, rounded up).
+    pub fn combination(&self, a: T, o: &Self, b: T) -> Self {
+        let (ma, mb) = (T::num(a.magnitude()), T::num(b.magnitude()));
+        let rem = |x: f64, y: f64| (ma * T::num(x) + mb * T::num(y)).upper();
+        ExpansionOf {
+            q: std::array::from_fn(|n| a * self.q[n] + b * o.q[n]),
+            h: self.h,
+            rem_box: std::array::from_fn(|k| rem(self.rem_box[k], o.rem_box[k])),
+            rem_centre: std::array::from_fn(|k| rem(self.rem_centre[k], o.rem_centre[k])),
+        }
+    }
+
+    /// Add `g_l` to the coefficient of `h_l` (the expansion of `p + g . h`).
+    pub fn add_linear(&mut self, g: [T; 3]) {
+        for l in 0..3 {
+            self.q[l + 1] = self.q[l + 1] + g[l];
+        }
+    }
+
+    /// The expansion of `p(d) + mu (|d|^2 - b^2)` (`d = m + h`, `m` the centre of the box):
+    /// `mu (|m|^2 - b^2)` added to the constant, `2 mu m_l` to the coefficient of `h_l`, `mu`
+    /// to those of `h_l^2` (the quadratic is exact, the remainders do not change).
+    pub fn add_ball(&mut self, mu: T, m: [f64; 3], b: f64) {
+        let mut c = T::num(-b) * T::num(b);
+        for l in 0..3 {
+            c = c + T::num(m[l]) * T::num(m[l]);
+        }
+        self.q[0] = self.q[0] + mu * c;
+        for l in 0..3 {
+            self.q[l + 1] = self.q[l + 1] + mu * T::num(2.0 * m[l]);
+        }
+        for n in [
+            monomial_index(2, 0, 0),
+            monomial_index(0, 2, 0),
+            monomial_index(0, 0, 2),
+        ] {
+            self.q[n] = self.q[n] + mu;
+        }
+    }
+
+    /// Enclosure of the constant coefficient: the value at the centre of the part of degree
+    /// <= 3.
+    pub fn constant(&self) -> T {
+        self.q[0]
+    }
+
     /// Enclosure of `p(m)`.
     pub fn value_at_centre(&self) -> T {
         self.q[0] + T::sym(self.rem_centre[0])
