@@ -484,11 +484,20 @@ mod tests {
         ] {
             let loc = nw.expand(m, r);
             let pr = nw.predict(m, r).unwrap();
-            assert!(close(pr.range, loc.range()), "{pr:?} {:?}", loc.range());
+            // The prediction stands for the range intersected with the paired form.
+            let paired = loc.paired().range;
+            let range = loc.range().intersection(paired);
+            assert!(close(pr.range, range), "{pr:?} {range:?}");
             for l in 0..3 {
                 assert!(close(pr.grad[l], loc.grad_range()[l]));
             }
-            assert_eq!(loc.excludes_zero(), !loc.range().contains(0.0));
+            assert_eq!(
+                loc.excludes_zero(),
+                !loc.range().contains(0.0) || !paired.contains(0.0)
+            );
+            let (fe, fx) = pr.quad.unwrap();
+            let (e, x) = loc.quadratic_form().unwrap();
+            assert!(close(fe.range() + fx, e.range() + x));
             let ex = pf.expand(m, r);
             let pr = pf.predict(m, r).unwrap();
             assert!(close(pr.range, ex.range()));
@@ -509,6 +518,11 @@ mod tests {
         let r = [0.05, 0.08, 0.03];
         let loc = f.expand(m, r);
         let fl = |x: [f64; 3]| f.eval_float(x).0;
+        // The quadratic form with the ball term of test (a'), `f + mu (|d|^2 - b^2)`.
+        let (mu, b) = (-3.0, 0.35);
+        let (mut e, x) = loc.quadratic_form().unwrap();
+        e.add_ball(pt(mu), m, b);
+        let ball = e.range() + x;
         for k in 0..200 {
             let t = k as f64 * 0.618;
             let x = [
@@ -536,6 +550,9 @@ mod tests {
                     g[l]
                 );
                 assert!(wide(loc.grad_range()[l], 1e-9).contains(g[l]));
+                assert!(wide(loc.paired().range, 1e-12).contains(v));
+                let d2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
+                assert!(wide(ball, 1e-12).contains(v + mu * (d2 - b * b)));
                 for kk in 0..3 {
                     assert!(wide(loc.hess_range()[l][kk], 1e-9).contains(h[l][kk]));
                 }
