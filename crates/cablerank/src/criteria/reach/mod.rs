@@ -14,7 +14,9 @@
 //!    the first certified upper bound, with its witness.
 //! 3. Best-first branch and bound over boxes in `d`, ordered by their distance to `c0`. A
 //!    box is discarded when it lies outside the ball of the current upper bound, when the
-//!    determinant has no zero in it (Taylor enclosure), or when it has no Fritz-John point
+//!    determinant has no zero in it (Taylor enclosure), when it has none within that ball
+//!    (`p + mu (|d|^2 - ub^2)` keeps the sign of `mu` on the box, `mu` picked by floating
+//!    point, the range proved with intervals), or when it has no Fritz-John point
 //!    of `min |d|` subject to `p(d) = 0` (the cross product `d x grad p` excludes 0 in some
 //!    component): the nearest zero is always such a point. Near the minimiser, the
 //!    Krawczyk operator on the Lagrange system `(d - l grad p(d), p(d)) = 0` contracts the
