@@ -308,8 +308,9 @@ fn ball_range<T: TaylorNum>(e: &ExpansionOf<T>, x: T, mu: T, m: [f64; 3], b: f64
 /// Test (a'): no zero of `f` in the box within the ball `|d| <= b`. For `mu > 0`,
 /// `g = f + mu (|d|^2 - b^2) <= f` on the ball, so `g > 0` on the box proves `f > 0` there;
 /// for `mu < 0`, `g < 0` proves `f < 0`. Floating point picks `mu` (guidance): a few
-/// multiples of `|f(m)| / (b^2 - |m|^2)`, the first whose predicted range excludes 0 with the
-/// right sign and a margin.
+/// multiples of `|f(m)| / (b^2 - |m|^2)`, then the corners of the range's bounds in `mu`
+/// ([`FloatExpansion::ball_breakpoints`]), the first whose predicted range excludes 0 with
+/// the right sign and a margin.
 fn ball_multiplier(e: &FloatExpansion, x: Fi, m: [f64; 3], r: [f64; 3], b: f64) -> Option<f64> {
     let fm = e.constant().lo + x.lo;
     let rr = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
@@ -318,8 +319,13 @@ fn ball_multiplier(e: &FloatExpansion, x: Fi, m: [f64; 3], r: [f64; 3], b: f64) 
         return None;
     }
     let base = fm.abs() / room * fm.signum();
-    for c in [0.5, 0.25, 1.0, 2.0, 0.125, 4.0, 8.0, 0.0625, 16.0] {
-        let mu = base * c;
+    let multiples = [0.5, 0.25, 1.0, 2.0, 0.125, 4.0, 8.0, 0.0625, 16.0].map(|c| base * c);
+    let corners = e.ball_breakpoints(m);
+    let same_sign = |mu: &f64| mu.is_finite() && *mu != 0.0 && mu.signum() == fm.signum();
+    for mu in multiples
+        .into_iter()
+        .chain(corners.into_iter().filter(same_sign))
+    {
         let g = ball_range(e, x, Fi::point(mu), m, b);
         let ok = if mu > 0.0 {
             g.lo > BALL_MARGIN * g.hi.abs()

@@ -179,6 +179,27 @@ impl FloatTaylor {
     }
 }
 
+impl FloatExpansion {
+    /// The multipliers `mu` at which a coefficient that [`ExpansionOf::add_ball`] changes
+    /// crosses 0 (those of `h_l` and of `h_l^2`): the corners of the range's bounds as
+    /// piecewise-linear functions of `mu`, where the best `mu` lies (guidance).
+    pub fn ball_breakpoints(&self, m: [f64; 3]) -> [f64; 6] {
+        let q = |n: usize| 0.5 * (self.q[n].lo + self.q[n].hi);
+        let sq = [
+            monomial_index(2, 0, 0),
+            monomial_index(0, 2, 0),
+            monomial_index(0, 0, 2),
+        ];
+        std::array::from_fn(|k| {
+            if k < 3 {
+                -q(k + 1) / (2.0 * m[k])
+            } else {
+                -q(sq[k - 3])
+            }
+        })
+    }
+}
+
 impl TaylorForm {
     pub fn new(p: &Poly3) -> TaylorForm {
         let e = exponents();
