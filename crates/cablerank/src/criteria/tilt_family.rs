@@ -26,7 +26,7 @@
 //!
 //! May depend on: `interval`, `solve`, `robot`, `statics`, `criteria`.
 
-use std::cmp::Ordering;
+use crate::solve::bnb::MinFirst;
 use std::collections::BinaryHeap;
 
 use super::tilt::TiltOptions;
@@ -143,26 +143,6 @@ fn remainders(
     })
 }
 
-/// A box of positions with its smallest norm and a remainder bound valid on it (computed on
-/// the box or on an ancestor), for the best-first heap (smallest norm first).
-struct Entry(f64, IBox, f64);
-impl PartialEq for Entry {
-    fn eq(&self, o: &Self) -> bool {
-        self.0 == o.0
-    }
-}
-impl Eq for Entry {}
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for Entry {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.0.total_cmp(&self.0)
-    }
-}
-
 /// The lower bound of one condition's family: the smallest `|d|` of a box of positions in
 /// `[-cap, cap]^3` not proven free of its zeros (`cap` when there is none), and the boxes
 /// processed. `global` bounds the remainder on the whole box, `local` on a box; a box that
@@ -182,9 +162,16 @@ fn family_lower_bound(
     let df: Vec<PolyField> = dp.iter().map(PolyField::new).collect();
     let mut heap = BinaryHeap::new();
     let init = IBox(vec![iv(-cap, cap); 3]);
-    heap.push(Entry(init.min_norm(), init, global));
+    heap.push(MinFirst {
+        key: init.min_norm(),
+        item: (init, global),
+    });
     let mut boxes = 0;
-    while let Some(Entry(lb, b, mut rem)) = heap.pop() {
+    while let Some(MinFirst {
+        key: lb,
+        item: (b, mut rem),
+    }) = heap.pop()
+    {
         if lb >= cap {
             return (cap, boxes);
         }
@@ -231,7 +218,10 @@ fn family_lower_bound(
         for c in [x, y] {
             let lb = c.min_norm().max(lb);
             if lb < cap {
-                heap.push(Entry(lb, c, rem));
+                heap.push(MinFirst {
+                    key: lb,
+                    item: (c, rem),
+                });
             }
         }
     }

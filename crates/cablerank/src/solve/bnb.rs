@@ -100,25 +100,26 @@ pub struct MinResult<W> {
     pub open_hull: Option<IBox>,
 }
 
-struct Entry {
-    lb: f64,
-    b: IBox,
+/// An item of a best-first heap: a `BinaryHeap<MinFirst<T>>` pops the item of the smallest
+/// `key` first (the heap is a max-heap, so the order is reversed; ties in any order).
+pub struct MinFirst<T> {
+    pub key: f64,
+    pub item: T,
 }
-impl PartialEq for Entry {
+impl<T> PartialEq for MinFirst<T> {
     fn eq(&self, o: &Self) -> bool {
-        self.lb == o.lb
+        self.key == o.key
     }
 }
-impl Eq for Entry {}
-impl PartialOrd for Entry {
+impl<T> Eq for MinFirst<T> {}
+impl<T> PartialOrd for MinFirst<T> {
     fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
         Some(self.cmp(o))
     }
 }
-impl Ord for Entry {
+impl<T> Ord for MinFirst<T> {
     fn cmp(&self, o: &Self) -> Ordering {
-        // BinaryHeap is a max-heap: reverse for smallest lower bound first.
-        o.lb.total_cmp(&self.lb)
+        o.key.total_cmp(&self.key)
     }
 }
 
@@ -145,7 +146,10 @@ pub fn minimize<P: MinProblem>(
     let ub = |best: &Option<(f64, P::Witness)>| best.as_ref().map(|b| b.0).unwrap_or(opt.cap);
     let mut heap = BinaryHeap::new();
     let lb0 = problem.lower_bound(&init);
-    heap.push(Entry { lb: lb0, b: init });
+    heap.push(MinFirst {
+        key: lb0,
+        item: init,
+    });
     let mut finals_lb = f64::INFINITY;
     let mut open_hull: Option<IBox> = None;
     let add_open = |h: &mut Option<IBox>, b: &IBox| {
@@ -161,22 +165,22 @@ pub fn minimize<P: MinProblem>(
     while let Some(e) = heap.pop() {
         let u = ub(&best);
         let stop_at = if best.is_some() { u - opt.tol } else { u };
-        if e.lb >= stop_at {
-            // Every remaining box has lower bound >= e.lb.
-            frontier = e.lb;
-            if e.lb < u {
-                add_open(&mut open_hull, &e.b);
+        if e.key >= stop_at {
+            // Every remaining box has lower bound >= e.key.
+            frontier = e.key;
+            if e.key < u {
+                add_open(&mut open_hull, &e.item);
             }
             break;
         }
         if boxes >= opt.max_boxes {
-            frontier = e.lb;
-            add_open(&mut open_hull, &e.b);
+            frontier = e.key;
+            add_open(&mut open_hull, &e.item);
             status = RunStatus::BoxLimit;
             break;
         }
         boxes += 1;
-        let out = problem.process(e.b, u);
+        let out = problem.process(e.item, u);
         if let Some((v, w)) = out.found {
             if v < ub(&best) {
                 best = Some((v, w));
@@ -187,14 +191,14 @@ pub fn minimize<P: MinProblem>(
             Step::Discard => {}
             Step::Boxes(bs) => {
                 for b in bs {
-                    let lb = problem.lower_bound(&b).max(e.lb);
+                    let lb = problem.lower_bound(&b).max(e.key);
                     if lb < u {
-                        heap.push(Entry { lb, b });
+                        heap.push(MinFirst { key: lb, item: b });
                     }
                 }
             }
             Step::Final { boxes: b, decided } => {
-                let lb = problem.lower_bound(&b).max(e.lb);
+                let lb = problem.lower_bound(&b).max(e.key);
                 if lb < u {
                     add_open(&mut open_hull, &b);
                     finals_lb = finals_lb.min(lb);
@@ -206,8 +210,8 @@ pub fn minimize<P: MinProblem>(
         }
     }
     let u = ub(&best);
-    for e in heap.iter().filter(|e| e.lb < u) {
-        add_open(&mut open_hull, &e.b);
+    for e in heap.iter().filter(|e| e.key < u) {
+        add_open(&mut open_hull, &e.item);
     }
     let lo = frontier.min(finals_lb).min(u);
     let hi_ok = best
