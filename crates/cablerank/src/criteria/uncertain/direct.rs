@@ -239,17 +239,7 @@ impl<'a> Model<'a> {
             let q = 7 * j;
             let b = self.real_attachment(p, j);
             let der = Derivatives::new(&g, j, &b, &r0ek, &e2, &self.r0);
-            let mut h = vec![vec![pt(0.0); 13]; 13];
-            for a in 0..13 {
-                for c in a..13 {
-                    let mut x = dot3(&der.dv[a], &der.dv[c]) + dot3(&g.v[j], &der.d2r[a][c]);
-                    if a == 12 && c == 12 {
-                        x -= pt(1.0); // -(rho + eps)^2 / 2
-                    }
-                    h[a][c] = x;
-                    h[c][a] = x;
-                }
-            }
+            let h = fk_hessian(&g, j, &der);
             let t: Vec<Vec<f64>> = (0..13)
                 .map(|a| {
                     active
@@ -326,39 +316,7 @@ impl<'a> Model<'a> {
             let q = 7 * j;
             let b = self.real_attachment(p, j);
             let der = Derivatives::new(&g, j, &b, &r0ek, &e2, &self.r0);
-            let mu = zh[6 + j];
-            let rc: Vec<crate::interval::IVec3> = (0..13)
-                .map(|a| add(&cross3(&der.dr[a], &g.ca[j]), &cross3(&g.r[j], &der.dca[a])))
-                .collect();
-            // rows: force (3), moment (3)
-            let mut h = vec![vec![vec![pt(0.0); 13]; 13]; 6];
-            for a in 0..13 {
-                for c in a..13 {
-                    let m2 = add(
-                        &add(
-                            &cross3(&der.d2r[a][c], &g.ca[j]),
-                            &cross3(&der.dr[a], &der.dca[c]),
-                        ),
-                        &cross3(&der.dr[c], &der.dca[a]),
-                    );
-                    for k in 0..3 {
-                        let mut fk = mu * der.d2r[a][c][k];
-                        let mut mk = mu * m2[k];
-                        if a == 12 {
-                            fk += der.dv[c][k];
-                            mk += rc[c][k];
-                        }
-                        if c == 12 {
-                            fk += der.dv[a][k];
-                            mk += rc[a][k];
-                        }
-                        h[k][a][c] = fk;
-                        h[k][c][a] = fk;
-                        h[3 + k][a][c] = mk;
-                        h[3 + k][c][a] = mk;
-                    }
-                }
-            }
+            let h = statics_hessians(&g, j, &der, zh[6 + j]);
             let t: Vec<Vec<f64>> = (0..13)
                 .map(|a| match a {
                     0..=5 => pose_row(a),
@@ -384,7 +342,15 @@ impl<'a> Model<'a> {
                 .collect();
             terms.push((combine(y2, &h), t));
         }
-        // the weight's moment -(R G) x F_g, a function of delta
+        let h = self.weight_hessian(&e2);
+        let t: Vec<Vec<f64>> = (3..6).map(pose_row).collect();
+        terms.push((combine(y2, &h), t));
+        Some(second_order(&terms, &ranges))
+    }
+
+    /// The Hessians of the statics rows' weight term, the moment `-(R G) x F_g`, in `delta`
+    /// (rows: force (3, zero), moment (3)), with `e2` from [`rotation_second`].
+    pub(super) fn weight_hessian(&self, e2: &[[Mat3; 3]; 3]) -> Vec<Vec<Vec<Interval>>> {
         let fg = [pt(0.0), pt(0.0), self.fz];
         let gv = crate::interval::pt3(self.com);
         let mut h = vec![vec![vec![pt(0.0); 3]; 3]; 6];
@@ -396,13 +362,11 @@ impl<'a> Model<'a> {
                 }
             }
         }
-        let t: Vec<Vec<f64>> = (3..6).map(pose_row).collect();
-        terms.push((combine(y2, &h), t));
-        Some(second_order(&terms, &ranges))
+        h
     }
 
     /// The real attachment `B_j + beta_j` over the box.
-    fn real_attachment(&self, p: &[Interval; NP], j: usize) -> crate::interval::IVec3 {
+    pub(super) fn real_attachment(&self, p: &[Interval; NP], j: usize) -> crate::interval::IVec3 {
         let q = 7 * j;
         std::array::from_fn(|l| pt(self.attach[j][l]) + p[q + 3 + l])
     }
@@ -458,19 +422,86 @@ pub(super) fn rotation_second(d: &[Interval; 3]) -> [[Mat3; 3]; 3] {
     })
 }
 
+/// The Hessian of FK row `j`, `(|v_j|^2 - (rho_j + eps_j)^2) / 2`, in its 13 local
+/// variables (see [`Derivatives`]; `g` and `der` enclosed over the same box).
+pub(super) fn fk_hessian(g: &Geo, j: usize, der: &Derivatives) -> Vec<Vec<Interval>> {
+    let mut h = vec![vec![pt(0.0); 13]; 13];
+    for a in 0..13 {
+        for c in a..13 {
+            let mut x = dot3(&der.dv[a], &der.dv[c]) + dot3(&g.v[j], &der.d2r[a][c]);
+            if a == 12 && c == 12 {
+                x -= pt(1.0); // -(rho + eps)^2 / 2
+            }
+            h[a][c] = x;
+            h[c][a] = x;
+        }
+    }
+    h
+}
+
+/// The Hessians of cable `j`'s statics terms, the force `mu_j v_j` (rows 0..3) and the moment
+/// `mu_j (R b_j) x (c - a_j)` (rows 3..6), in its 13 local variables (the last one `mu_j`, in
+/// `mu`; see [`Derivatives`]).
+pub(super) fn statics_hessians(
+    g: &Geo,
+    j: usize,
+    der: &Derivatives,
+    mu: Interval,
+) -> Vec<Vec<Vec<Interval>>> {
+    let rc: Vec<IVec3> = (0..13)
+        .map(|a| add(&cross3(&der.dr[a], &g.ca[j]), &cross3(&g.r[j], &der.dca[a])))
+        .collect();
+    let mut h = vec![vec![vec![pt(0.0); 13]; 13]; 6];
+    for a in 0..13 {
+        for c in a..13 {
+            let m2 = add(
+                &add(
+                    &cross3(&der.d2r[a][c], &g.ca[j]),
+                    &cross3(&der.dr[a], &der.dca[c]),
+                ),
+                &cross3(&der.dr[c], &der.dca[a]),
+            );
+            for k in 0..3 {
+                let mut fk = mu * der.d2r[a][c][k];
+                let mut mk = mu * m2[k];
+                if a == 12 {
+                    fk += der.dv[c][k];
+                    mk += rc[c][k];
+                }
+                if c == 12 {
+                    fk += der.dv[a][k];
+                    mk += rc[a][k];
+                }
+                h[k][a][c] = fk;
+                h[k][c][a] = fk;
+                h[3 + k][a][c] = mk;
+                h[3 + k][c][a] = mk;
+            }
+        }
+    }
+    h
+}
+
 /// The first and second derivatives of one cable's vectors in its 13 local variables `w =
 /// (c, delta, alpha, beta, last)` (`last`: `eps_j` for the FK, `mu_j` for the statics; no
 /// vector depends on it): `r = R b`, `ca = c - a`, `v = r + ca`.
-struct Derivatives {
-    dr: Vec<IVec3>,
-    dca: Vec<IVec3>,
-    dv: Vec<IVec3>,
+pub(super) struct Derivatives {
+    pub(super) dr: Vec<IVec3>,
+    pub(super) dca: Vec<IVec3>,
+    pub(super) dv: Vec<IVec3>,
     /// Second derivatives of `r` (those of `ca` vanish).
-    d2r: Vec<Vec<IVec3>>,
+    pub(super) d2r: Vec<Vec<IVec3>>,
 }
 
 impl Derivatives {
-    fn new(g: &Geo, j: usize, b: &IVec3, r0ek: &[Mat3; 3], e2: &[[Mat3; 3]; 3], r0: &Mat3) -> Self {
+    pub(super) fn new(
+        g: &Geo,
+        j: usize,
+        b: &IVec3,
+        r0ek: &[Mat3; 3],
+        e2: &[[Mat3; 3]; 3],
+        r0: &Mat3,
+    ) -> Self {
         let z = [pt(0.0); 3];
         let unit = |a: usize, s: f64| -> IVec3 {
             std::array::from_fn(|l| if l == a { pt(s) } else { pt(0.0) })

@@ -244,3 +244,162 @@ fn direct_enclosure_holds_sampled_models() {
         }
     }
 }
+
+/// The hand-written first and second derivatives of the direct method ([`super::direct`]):
+/// each cable's vectors `r = R b`, `v` and its FK row, force and moment terms in the 13 local
+/// variables `w = (dc, delta, alpha_j, beta_j, last)` (`last`: `eps_j` for the FK row, `mu_j`
+/// for the statics) and the weight's moment in `delta`, against central differences of the
+/// float model (the residual itself, evaluated at points) at random poses and parameters.
+/// A cable's statics terms are isolated by zeroing the other tensions and the weight.
+#[test]
+fn direct_hessians_match_finite_differences() {
+    use super::direct::{fk_hessian, rotation_second, statics_hessians, Derivatives};
+    let robot = example();
+    let c0 = pt3([0.0, 1.0, 2.0]);
+    let zero = [pt(0.0); 3];
+    let nominal = move |_t: Interval| -> Result<([Interval; 3], [Interval; 3])> { Ok((c0, zero)) };
+    let opt = UncertainOptions::default();
+    let rot = Rotation::from_rpy_deg([5.0, -3.0, 10.0]).unwrap();
+    // the centre of mass off C (the paper's is at C), so that the weight has a moment
+    let m = Model {
+        com: [0.05, -0.03, 0.1],
+        ..paper_cc_model(&robot, &rot, &opt, &nominal)
+    };
+    let no_weight = Model {
+        fz: pt(0.0),
+        ..m.clone()
+    };
+    let mut seed = 987654321u64;
+    let mut rnd = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        2.0 * ((seed >> 11) as f64 / (1u64 << 53) as f64) - 1.0
+    };
+    // second differences with step h: truncation ~h^2, rounding ~1e-15 / h^2
+    let (h1, h2) = (1e-6, 1e-4);
+    let tol = |x: f64, h: f64| (1e2 * h * h + 1e-13 / (h * h)) * (1.0 + x.abs());
+    let mut checked = 0;
+    for n in 0..6 {
+        let mut z0 = [0.0; NZ];
+        for k in 0..3 {
+            z0[k] = 0.03 * rnd();
+            z0[3 + k] = 0.2 * rnd();
+        }
+        for k in 6..NZ {
+            z0[k] = 1.5 + rnd();
+        }
+        let mut p0 = [0.0; NP];
+        for v in p0.iter_mut().take(T) {
+            *v = 0.01 * rnd();
+        }
+        let j = n % 6;
+        let q = 7 * j;
+        // slot of local variable a in (z, p); `mu`: the statics' last variable
+        let slot = |a: usize, mu: bool| -> (bool, usize) {
+            match a {
+                0..=5 => (true, a),
+                6..=11 => (false, q + a - 6),
+                _ if mu => (true, 6 + j),
+                _ => (false, q + 6),
+            }
+        };
+        let moved = |mu: bool, d: &[(usize, f64)]| -> ([f64; NZ], [f64; NP]) {
+            let (mut z, mut p) = (z0, p0);
+            for &(a, s) in d {
+                match slot(a, mu) {
+                    (true, k) => z[k] += s,
+                    (false, k) => p[k] += s,
+                }
+            }
+            (z, p)
+        };
+        // the residual of `model`, the other tensions zeroed for the statics
+        let res = |model: &Model, mu: bool, d: &[(usize, f64)]| -> [f64; NZ] {
+            let (mut z, p) = moved(mu, d);
+            if mu {
+                for l in (0..6).filter(|&l| l != j) {
+                    z[6 + l] = 0.0;
+                }
+            }
+            let (zi, pi) = (points(&z), points(&p));
+            mids(&model.residual(&model.geo(&zi, &pi).unwrap(), &zi, &pi))
+        };
+        let geo_at = |d: &[(usize, f64)]| {
+            let (z, p) = moved(false, d);
+            m.geo(&points(&z), &points(&p)).unwrap()
+        };
+        // the analytic derivatives at (z0, p0)
+        let (zi, pi) = (points(&z0), points(&p0));
+        let g = m.geo(&zi, &pi).unwrap();
+        let dl = [zi[3], zi[4], zi[5]];
+        let (_, ek) = rotation_offset(&dl);
+        let r0ek: [Mat3; 3] = std::array::from_fn(|k| mat_mul(&m.r0, &ek[k]));
+        let e2 = rotation_second(&dl);
+        let b = m.real_attachment(&pi, j);
+        let der = Derivatives::new(&g, j, &b, &r0ek, &e2, &m.r0);
+        let hf = fk_hessian(&g, j, &der);
+        let hs = statics_hessians(&g, j, &der, zi[6 + j]);
+        let hw = m.weight_hessian(&e2);
+        for a in 0..13 {
+            // first derivatives of r and v (the statics' `mu_j` moves neither)
+            let (gp, gm) = (geo_at(&[(a, h1)]), geo_at(&[(a, -h1)]));
+            for k in 0..3 {
+                let fdr = (gp.r[j][k].mid() - gm.r[j][k].mid()) / (2.0 * h1);
+                let fdv = (gp.v[j][k].mid() - gm.v[j][k].mid()) / (2.0 * h1);
+                let (dr, dv) = (der.dr[a][k].mid(), der.dv[a][k].mid());
+                assert!(
+                    (fdr - dr).abs() < 1e-6 * (1.0 + dr.abs()),
+                    "{n} dr {a} {k}: {fdr} vs {dr}"
+                );
+                assert!(
+                    (fdv - dv).abs() < 1e-6 * (1.0 + dv.abs()),
+                    "{n} dv {a} {k}: {fdv} vs {dv}"
+                );
+            }
+            for c in 0..13 {
+                let second = |f: &dyn Fn(&[(usize, f64)]) -> [f64; NZ], i: usize| -> f64 {
+                    let e = |sa: f64, sc: f64| f(&[(a, sa * h2), (c, sc * h2)])[i];
+                    (e(1.0, 1.0) - e(1.0, -1.0) - e(-1.0, 1.0) + e(-1.0, -1.0)) / (4.0 * h2 * h2)
+                };
+                let fk = |d: &[(usize, f64)]| res(&m, false, d);
+                let fd = second(&fk, j);
+                let x = hf[a][c].mid();
+                assert!(
+                    (fd - x).abs() < tol(x, h2),
+                    "{n} FK row {j} H[{a}][{c}]: fd {fd} vs {x}"
+                );
+                let st = |d: &[(usize, f64)]| res(&no_weight, true, d);
+                for r in 0..6 {
+                    let fd = second(&st, 6 + r);
+                    let x = hs[r][a][c].mid();
+                    assert!(
+                        (fd - x).abs() < tol(x, h2),
+                        "{n} statics row {r} cable {j} H[{a}][{c}]: fd {fd} vs {x}"
+                    );
+                }
+                if a >= 3 && a < 6 && c >= 3 && c < 6 {
+                    // the weight alone: every tension zero
+                    let wt = |d: &[(usize, f64)]| {
+                        let (mut z, p) = moved(false, d);
+                        for k in 6..NZ {
+                            z[k] = 0.0;
+                        }
+                        let (zi, pi) = (points(&z), points(&p));
+                        mids(&m.residual(&m.geo(&zi, &pi).unwrap(), &zi, &pi))
+                    };
+                    for r in 0..6 {
+                        let fd = second(&wt, 6 + r);
+                        let x = hw[r][a - 3][c - 3].mid();
+                        assert!(
+                            (fd - x).abs() < tol(x, h2),
+                            "{n} weight row {r} H[{a}][{c}]: fd {fd} vs {x}"
+                        );
+                    }
+                }
+                checked += 1;
+            }
+        }
+    }
+    assert_eq!(checked, 6 * 13 * 13);
+}
