@@ -137,17 +137,30 @@ impl<'a> Model<'a> {
                 })
             })
             .collect();
-        let mc: [Interval; 6] = std::array::from_fn(|i| {
-            (0..6).fold(pt(zt[6 + i]) + lin(&smu[i], &dp, &active), |s, l| {
-                s + pt(se[i][l]) * ex[l]
+        // the centre of the tensions over (P, e), e in `e_box`
+        let centre_mu = |e_box: &[Interval; 6]| -> [Interval; 6] {
+            std::array::from_fn(|i| {
+                (0..6).fold(pt(zt[6 + i]) + lin(&smu[i], &dp, &active), |s, l| {
+                    s + pt(se[i][l]) * e_box[l]
+                })
             })
-        });
+        };
+        let mc = centre_mu(&ex);
         let mut zh = zti;
         zh[..6].copy_from_slice(&xh);
         zh[6..].copy_from_slice(&mc);
+        // The Lagrange form of the statics runs along the segment from q = 0 to q = (u, e): the
+        // Hessians need the boxes of its points, (x~ + S tu + te, mu~ + S_mu tu + S_e te) for t
+        // in [0, 1], which hold when the box of `e` holds 0 (`ex` need not).
+        let ex0: [Interval; 6] = std::array::from_fn(|i| ex[i].convex_hull(pt(0.0)));
+        let mut zs = zti;
+        for i in 0..6 {
+            zs[i] = xc[i] + ex0[i];
+        }
+        zs[6..].copy_from_slice(&centre_mu(&ex0));
         let ygx0 = y_block(&y2, &jz0, 6, 0);
         let ygm0 = y_block(&y2, &jz0, 6, 6);
-        let quad2 = self.statics_quadratic(p, &zh, &sx, &smu, &se, &y2, &dp, &ex, &active)?;
+        let quad2 = self.statics_quadratic(p, &zs, &sx, &smu, &se, &y2, &dp, &ex, &active)?;
         let f2: [Interval; 6] = std::array::from_fn(|i| {
             let mut s = (0..6).fold(pt(0.0), |s, l| s + pt(y2[i][l]) * h0[6 + l]);
             for &k in &active {
@@ -272,7 +285,8 @@ impl<'a> Model<'a> {
     /// `q = (u, e)`, the pose `x~ + S u + e`, the centre of the tensions `mu~ + S_mu u + S_e
     /// e`; each cable's force and moment terms as functions of `(x, alpha_j, beta_j, mu_j)`,
     /// and the moment of the weight as a function of `delta`, with Hessians enclosed over
-    /// `(X_h, M_c, P)` ([`second_order`]).
+    /// `zh` (the points of the segments from `q = 0`: `X_c + hull(E, 0)` and the centre of the
+    /// tensions over it) and `P` ([`second_order`]; `ex`: the range of `e`).
     #[allow(clippy::too_many_arguments)]
     fn statics_quadratic(
         &self,
@@ -558,8 +572,9 @@ fn combine(y: &[Vec<f64>], h: &[Vec<Vec<Interval>>]) -> Vec<Vec<Vec<Interval>>> 
 }
 
 /// A bound of `sum_t w_t^T H_ti w_t / 2` for each row `i` over the box of variables `ranges`
-/// (each containing 0), where term `t` has local variables `w_t = T_t v` and Hessians `H_ti`
-/// (intervals, already combined with the preconditioner). Writing `H = mid + Delta`, the
+/// (the Hessians enclosed by the caller over the segments from 0 to every point of it), where
+/// term `t` has local variables `w_t = T_t v` and Hessians `H_ti` (intervals, already
+/// combined with the preconditioner). Writing `H = mid + Delta`, the
 /// midpoints of every term are summed into one quadratic form in `v` per row (symmetric: only
 /// its upper triangle is formed), so that the second-order terms common to the terms cancel as
 /// they do in the true remainder, bounded over the box, and the `Delta` parts are bounded term
@@ -718,7 +733,16 @@ impl<'a> Model<'a> {
             for p in [a, b] {
                 boxes += 1;
                 if let Some(mut d) = self.direct(&p, &leaf.d.zt) {
-                    // the parent's enclosures hold on the half too
+                    // The half's pose must be its parent's (two FK solutions of one model
+                    // would not be comparable, and the leaves would not follow one branch):
+                    // both lie in the hull of the two pose boxes, on which the FK map of
+                    // every model of the half is injective.
+                    let u: [Interval; 6] = std::array::from_fn(|i| d.x[i].convex_hull(leaf.d.x[i]));
+                    let norm = self.uniqueness_norm(&u, &p);
+                    if norm.is_nan() || norm >= 1.0 {
+                        continue;
+                    }
+                    // so the parent's enclosures hold on the half too
                     for i in 0..6 {
                         d.tau[i] = d.tau[i].intersection(leaf.d.tau[i]);
                         d.x[i] = d.x[i].intersection(leaf.d.x[i]);
