@@ -245,6 +245,9 @@ fn direct_enclosure_holds_sampled_models() {
     }
 }
 
+/// The residual with some local variables moved (variable, step).
+type Residual<'a> = dyn Fn(&[(usize, f64)]) -> [f64; NZ] + 'a;
+
 /// The hand-written first and second derivatives of the direct method ([`super::direct`]):
 /// each cable's vectors `r = R b`, `v` and its FK row, force and moment terms in the 13 local
 /// variables `w = (dc, delta, alpha_j, beta_j, last)` (`last`: `eps_j` for the FK row, `mu_j`
@@ -358,7 +361,7 @@ fn direct_hessians_match_finite_differences() {
                 );
             }
             for c in 0..13 {
-                let second = |f: &dyn Fn(&[(usize, f64)]) -> [f64; NZ], i: usize| -> f64 {
+                let second = |f: &Residual, i: usize| -> f64 {
                     let e = |sa: f64, sc: f64| f(&[(a, sa * h2), (c, sc * h2)])[i];
                     (e(1.0, 1.0) - e(1.0, -1.0) - e(-1.0, 1.0) + e(-1.0, -1.0)) / (4.0 * h2 * h2)
                 };
@@ -378,7 +381,7 @@ fn direct_hessians_match_finite_differences() {
                         "{n} statics row {r} cable {j} H[{a}][{c}]: fd {fd} vs {x}"
                     );
                 }
-                if a >= 3 && a < 6 && c >= 3 && c < 6 {
+                if (3..6).contains(&a) && (3..6).contains(&c) {
                     // the weight alone: every tension zero
                     let wt = |d: &[(usize, f64)]| {
                         let (mut z, p) = moved(false, d);
