@@ -12,6 +12,12 @@ fn example() -> Robot {
     Robot::load(p).unwrap()
 }
 
+/// The nominal pose function of a fixed pose `c` (no path).
+fn fixed_pose(c: [f64; 3]) -> impl Fn(Interval) -> Result<([Interval; 3], [Interval; 3])> {
+    let c0 = pt3(c);
+    move |_t: Interval| Ok((c0, [pt(0.0); 3]))
+}
+
 /// The model of the paper's CC [3..8] at t = 0, with the bounds of `opt`.
 fn paper_cc_model<'a>(
     robot: &Robot,
@@ -41,9 +47,7 @@ fn paper_cc_model<'a>(
 #[test]
 fn expansions_hold_when_the_centre_is_outside_the_pose_box() {
     let robot = example();
-    let c0 = pt3([0.0, 1.0, 2.0]);
-    let zero = [pt(0.0); 3];
-    let nominal = move |_t: Interval| -> Result<([Interval; 3], [Interval; 3])> { Ok((c0, zero)) };
+    let nominal = fixed_pose([0.0, 1.0, 2.0]);
     let opt = UncertainOptions {
         bounds: Bounds {
             anchor: 0.02,
@@ -190,9 +194,7 @@ fn finite_differences<const N: usize>(
 #[test]
 fn direct_enclosure_holds_sampled_models() {
     let robot = example();
-    let c0 = pt3([0.0, 1.0, 2.0]);
-    let zero = [pt(0.0); 3];
-    let nominal = move |_t: Interval| -> Result<([Interval; 3], [Interval; 3])> { Ok((c0, zero)) };
+    let nominal = fixed_pose([0.0, 1.0, 2.0]);
     let opt = UncertainOptions::default();
     let real = paper_cc_model(&robot, &Rotation::identity(), &opt, &nominal);
     let p = real.root;
@@ -258,9 +260,7 @@ type Residual<'a> = dyn Fn(&[(usize, f64)]) -> [f64; NZ] + 'a;
 fn direct_hessians_match_finite_differences() {
     use super::direct::{fk_hessian, rotation_second, statics_hessians, Derivatives};
     let robot = example();
-    let c0 = pt3([0.0, 1.0, 2.0]);
-    let zero = [pt(0.0); 3];
-    let nominal = move |_t: Interval| -> Result<([Interval; 3], [Interval; 3])> { Ok((c0, zero)) };
+    let nominal = fixed_pose([0.0, 1.0, 2.0]);
     let opt = UncertainOptions::default();
     let rot = Rotation::from_rpy_deg([5.0, -3.0, 10.0]).unwrap();
     // the centre of mass off C (the paper's is at C), so that the weight has a moment
