@@ -137,17 +137,30 @@ impl<'a> Model<'a> {
                 })
             })
             .collect();
-        let mc: [Interval; 6] = std::array::from_fn(|i| {
-            (0..6).fold(pt(zt[6 + i]) + lin(&smu[i], &dp, &active), |s, l| {
-                s + pt(se[i][l]) * ex[l]
+        // the centre of the tensions over (P, e), e in `e_box`
+        let centre_mu = |e_box: &[Interval; 6]| -> [Interval; 6] {
+            std::array::from_fn(|i| {
+                (0..6).fold(pt(zt[6 + i]) + lin(&smu[i], &dp, &active), |s, l| {
+                    s + pt(se[i][l]) * e_box[l]
+                })
             })
-        });
+        };
+        let mc = centre_mu(&ex);
         let mut zh = zti;
         zh[..6].copy_from_slice(&xh);
         zh[6..].copy_from_slice(&mc);
+        // The Lagrange form of the statics runs along the segment from q = 0 to q = (u, e): the
+        // Hessians need the boxes of its points, (x~ + S tu + te, mu~ + S_mu tu + S_e te) for t
+        // in [0, 1], which hold when the box of `e` holds 0 (`ex` need not).
+        let ex0: [Interval; 6] = std::array::from_fn(|i| ex[i].convex_hull(pt(0.0)));
+        let mut zs = zti;
+        for i in 0..6 {
+            zs[i] = xc[i] + ex0[i];
+        }
+        zs[6..].copy_from_slice(&centre_mu(&ex0));
         let ygx0 = y_block(&y2, &jz0, 6, 0);
         let ygm0 = y_block(&y2, &jz0, 6, 6);
-        let quad2 = self.statics_quadratic(p, &zh, &sx, &smu, &se, &y2, &dp, &ex, &active)?;
+        let quad2 = self.statics_quadratic(p, &zs, &sx, &smu, &se, &y2, &dp, &ex, &active)?;
         let f2: [Interval; 6] = std::array::from_fn(|i| {
             let mut s = (0..6).fold(pt(0.0), |s, l| s + pt(y2[i][l]) * h0[6 + l]);
             for &k in &active {
@@ -239,17 +252,7 @@ impl<'a> Model<'a> {
             let q = 7 * j;
             let b = self.real_attachment(p, j);
             let der = Derivatives::new(&g, j, &b, &r0ek, &e2, &self.r0);
-            let mut h = vec![vec![pt(0.0); 13]; 13];
-            for a in 0..13 {
-                for c in a..13 {
-                    let mut x = dot3(&der.dv[a], &der.dv[c]) + dot3(&g.v[j], &der.d2r[a][c]);
-                    if a == 12 && c == 12 {
-                        x -= pt(1.0); // -(rho + eps)^2 / 2
-                    }
-                    h[a][c] = x;
-                    h[c][a] = x;
-                }
-            }
+            let h = fk_hessian(&g, j, &der);
             let t: Vec<Vec<f64>> = (0..13)
                 .map(|a| {
                     active
@@ -282,7 +285,8 @@ impl<'a> Model<'a> {
     /// `q = (u, e)`, the pose `x~ + S u + e`, the centre of the tensions `mu~ + S_mu u + S_e
     /// e`; each cable's force and moment terms as functions of `(x, alpha_j, beta_j, mu_j)`,
     /// and the moment of the weight as a function of `delta`, with Hessians enclosed over
-    /// `(X_h, M_c, P)` ([`second_order`]).
+    /// `zh` (the points of the segments from `q = 0`: `X_c + hull(E, 0)` and the centre of the
+    /// tensions over it) and `P` ([`second_order`]; `ex`: the range of `e`).
     #[allow(clippy::too_many_arguments)]
     fn statics_quadratic(
         &self,
@@ -326,39 +330,7 @@ impl<'a> Model<'a> {
             let q = 7 * j;
             let b = self.real_attachment(p, j);
             let der = Derivatives::new(&g, j, &b, &r0ek, &e2, &self.r0);
-            let mu = zh[6 + j];
-            let rc: Vec<crate::interval::IVec3> = (0..13)
-                .map(|a| add(&cross3(&der.dr[a], &g.ca[j]), &cross3(&g.r[j], &der.dca[a])))
-                .collect();
-            // rows: force (3), moment (3)
-            let mut h = vec![vec![vec![pt(0.0); 13]; 13]; 6];
-            for a in 0..13 {
-                for c in a..13 {
-                    let m2 = add(
-                        &add(
-                            &cross3(&der.d2r[a][c], &g.ca[j]),
-                            &cross3(&der.dr[a], &der.dca[c]),
-                        ),
-                        &cross3(&der.dr[c], &der.dca[a]),
-                    );
-                    for k in 0..3 {
-                        let mut fk = mu * der.d2r[a][c][k];
-                        let mut mk = mu * m2[k];
-                        if a == 12 {
-                            fk += der.dv[c][k];
-                            mk += rc[c][k];
-                        }
-                        if c == 12 {
-                            fk += der.dv[a][k];
-                            mk += rc[a][k];
-                        }
-                        h[k][a][c] = fk;
-                        h[k][c][a] = fk;
-                        h[3 + k][a][c] = mk;
-                        h[3 + k][c][a] = mk;
-                    }
-                }
-            }
+            let h = statics_hessians(&g, j, &der, zh[6 + j]);
             let t: Vec<Vec<f64>> = (0..13)
                 .map(|a| match a {
                     0..=5 => pose_row(a),
@@ -384,7 +356,15 @@ impl<'a> Model<'a> {
                 .collect();
             terms.push((combine(y2, &h), t));
         }
-        // the weight's moment -(R G) x F_g, a function of delta
+        let h = self.weight_hessian(&e2);
+        let t: Vec<Vec<f64>> = (3..6).map(pose_row).collect();
+        terms.push((combine(y2, &h), t));
+        Some(second_order(&terms, &ranges))
+    }
+
+    /// The Hessians of the statics rows' weight term, the moment `-(R G) x F_g`, in `delta`
+    /// (rows: force (3, zero), moment (3)), with `e2` from [`rotation_second`].
+    pub(super) fn weight_hessian(&self, e2: &[[Mat3; 3]; 3]) -> Vec<Vec<Vec<Interval>>> {
         let fg = [pt(0.0), pt(0.0), self.fz];
         let gv = crate::interval::pt3(self.com);
         let mut h = vec![vec![vec![pt(0.0); 3]; 3]; 6];
@@ -396,13 +376,11 @@ impl<'a> Model<'a> {
                 }
             }
         }
-        let t: Vec<Vec<f64>> = (3..6).map(pose_row).collect();
-        terms.push((combine(y2, &h), t));
-        Some(second_order(&terms, &ranges))
+        h
     }
 
     /// The real attachment `B_j + beta_j` over the box.
-    fn real_attachment(&self, p: &[Interval; NP], j: usize) -> crate::interval::IVec3 {
+    pub(super) fn real_attachment(&self, p: &[Interval; NP], j: usize) -> crate::interval::IVec3 {
         let q = 7 * j;
         std::array::from_fn(|l| pt(self.attach[j][l]) + p[q + 3 + l])
     }
@@ -458,19 +436,86 @@ pub(super) fn rotation_second(d: &[Interval; 3]) -> [[Mat3; 3]; 3] {
     })
 }
 
+/// The Hessian of FK row `j`, `(|v_j|^2 - (rho_j + eps_j)^2) / 2`, in its 13 local
+/// variables (see [`Derivatives`]; `g` and `der` enclosed over the same box).
+pub(super) fn fk_hessian(g: &Geo, j: usize, der: &Derivatives) -> Vec<Vec<Interval>> {
+    let mut h = vec![vec![pt(0.0); 13]; 13];
+    for a in 0..13 {
+        for c in a..13 {
+            let mut x = dot3(&der.dv[a], &der.dv[c]) + dot3(&g.v[j], &der.d2r[a][c]);
+            if a == 12 && c == 12 {
+                x -= pt(1.0); // -(rho + eps)^2 / 2
+            }
+            h[a][c] = x;
+            h[c][a] = x;
+        }
+    }
+    h
+}
+
+/// The Hessians of cable `j`'s statics terms, the force `mu_j v_j` (rows 0..3) and the moment
+/// `mu_j (R b_j) x (c - a_j)` (rows 3..6), in its 13 local variables (the last one `mu_j`, in
+/// `mu`; see [`Derivatives`]).
+pub(super) fn statics_hessians(
+    g: &Geo,
+    j: usize,
+    der: &Derivatives,
+    mu: Interval,
+) -> Vec<Vec<Vec<Interval>>> {
+    let rc: Vec<IVec3> = (0..13)
+        .map(|a| add(&cross3(&der.dr[a], &g.ca[j]), &cross3(&g.r[j], &der.dca[a])))
+        .collect();
+    let mut h = vec![vec![vec![pt(0.0); 13]; 13]; 6];
+    for a in 0..13 {
+        for c in a..13 {
+            let m2 = add(
+                &add(
+                    &cross3(&der.d2r[a][c], &g.ca[j]),
+                    &cross3(&der.dr[a], &der.dca[c]),
+                ),
+                &cross3(&der.dr[c], &der.dca[a]),
+            );
+            for k in 0..3 {
+                let mut fk = mu * der.d2r[a][c][k];
+                let mut mk = mu * m2[k];
+                if a == 12 {
+                    fk += der.dv[c][k];
+                    mk += rc[c][k];
+                }
+                if c == 12 {
+                    fk += der.dv[a][k];
+                    mk += rc[a][k];
+                }
+                h[k][a][c] = fk;
+                h[k][c][a] = fk;
+                h[3 + k][a][c] = mk;
+                h[3 + k][c][a] = mk;
+            }
+        }
+    }
+    h
+}
+
 /// The first and second derivatives of one cable's vectors in its 13 local variables `w =
 /// (c, delta, alpha, beta, last)` (`last`: `eps_j` for the FK, `mu_j` for the statics; no
 /// vector depends on it): `r = R b`, `ca = c - a`, `v = r + ca`.
-struct Derivatives {
-    dr: Vec<IVec3>,
-    dca: Vec<IVec3>,
-    dv: Vec<IVec3>,
+pub(super) struct Derivatives {
+    pub(super) dr: Vec<IVec3>,
+    pub(super) dca: Vec<IVec3>,
+    pub(super) dv: Vec<IVec3>,
     /// Second derivatives of `r` (those of `ca` vanish).
-    d2r: Vec<Vec<IVec3>>,
+    pub(super) d2r: Vec<Vec<IVec3>>,
 }
 
 impl Derivatives {
-    fn new(g: &Geo, j: usize, b: &IVec3, r0ek: &[Mat3; 3], e2: &[[Mat3; 3]; 3], r0: &Mat3) -> Self {
+    pub(super) fn new(
+        g: &Geo,
+        j: usize,
+        b: &IVec3,
+        r0ek: &[Mat3; 3],
+        e2: &[[Mat3; 3]; 3],
+        r0: &Mat3,
+    ) -> Self {
         let z = [pt(0.0); 3];
         let unit = |a: usize, s: f64| -> IVec3 {
             std::array::from_fn(|l| if l == a { pt(s) } else { pt(0.0) })
@@ -527,8 +572,9 @@ fn combine(y: &[Vec<f64>], h: &[Vec<Vec<Interval>>]) -> Vec<Vec<Vec<Interval>>> 
 }
 
 /// A bound of `sum_t w_t^T H_ti w_t / 2` for each row `i` over the box of variables `ranges`
-/// (each containing 0), where term `t` has local variables `w_t = T_t v` and Hessians `H_ti`
-/// (intervals, already combined with the preconditioner). Writing `H = mid + Delta`, the
+/// (the Hessians enclosed by the caller over the segments from 0 to every point of it), where
+/// term `t` has local variables `w_t = T_t v` and Hessians `H_ti` (intervals, already
+/// combined with the preconditioner). Writing `H = mid + Delta`, the
 /// midpoints of every term are summed into one quadratic form in `v` per row (symmetric: only
 /// its upper triangle is formed), so that the second-order terms common to the terms cancel as
 /// they do in the true remainder, bounded over the box, and the `Delta` parts are bounded term
@@ -687,7 +733,16 @@ impl<'a> Model<'a> {
             for p in [a, b] {
                 boxes += 1;
                 if let Some(mut d) = self.direct(&p, &leaf.d.zt) {
-                    // the parent's enclosures hold on the half too
+                    // The half's pose must be its parent's (two FK solutions of one model
+                    // would not be comparable, and the leaves would not follow one branch):
+                    // both lie in the hull of the two pose boxes, on which the FK map of
+                    // every model of the half is injective.
+                    let u: [Interval; 6] = std::array::from_fn(|i| d.x[i].convex_hull(leaf.d.x[i]));
+                    let norm = self.uniqueness_norm(&u, &p);
+                    if norm.is_nan() || norm >= 1.0 {
+                        continue;
+                    }
+                    // so the parent's enclosures hold on the half too
                     for i in 0..6 {
                         d.tau[i] = d.tau[i].intersection(leaf.d.tau[i]);
                         d.x[i] = d.x[i].intersection(leaf.d.x[i]);
