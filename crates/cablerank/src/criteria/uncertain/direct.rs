@@ -67,7 +67,10 @@ impl<'a> Model<'a> {
     /// The direct enclosure over the real parameter box `p` from the float guess (see the
     /// module documentation); `None` when Newton fails or a Krawczyk test does not pass.
     pub(super) fn direct(&self, p: &[Interval; NP], guess: &[f64; NZ]) -> Option<Direct> {
-        debug_assert!(!self.relaxed);
+        assert!(
+            !self.relaxed,
+            "the direct method's Hessians are those of the real model"
+        );
         let pm = points(&mids(p));
         let zt = self.newton(&pm, guess)?;
         let zti = points(&zt);
@@ -698,6 +701,26 @@ impl<'a> Model<'a> {
             let (a, b) = halves(&p, k);
             stack.push((b, zt));
             stack.push((a, zt));
+        }
+        // The leaves of the first cover come from separate enclosures: they must describe one
+        // branch of the forward kinematics. Each leaf's pose lies in the hull of all their
+        // pose boxes, on which the FK map of every model of the leaf is proven injective, so
+        // every leaf encloses the one solution of its models in that hull; else no verdict
+        // (the relaxation decides).
+        if leaves.len() > 1 {
+            let u: [Interval; 6] = std::array::from_fn(|i| {
+                leaves
+                    .iter()
+                    .map(|l| l.d.x[i])
+                    .reduce(|a, b| a.convex_hull(b))
+                    .expect("leaves is not empty")
+            });
+            for l in &leaves {
+                let norm = self.uniqueness_norm(&u, &l.p);
+                if norm.is_nan() || norm >= 1.0 {
+                    return None;
+                }
+            }
         }
         let mut frozen: Vec<DirectLeaf> = Vec::new();
         let score = |l: &DirectLeaf| -> f64 {
