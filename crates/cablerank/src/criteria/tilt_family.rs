@@ -266,9 +266,9 @@ pub(super) fn family_lower_bound_at_pose(
         order.retain(|&c| c != k);
         order.insert(0, k);
     }
-    // Position boxes per condition: `max_boxes`, more when the budget of the 6-D search is
-    // raised (a sixteenth of it).
-    let budget = opt.max_boxes.max(opt.max_orientation_boxes / 16);
+    // Position boxes per condition: a sixteenth of the budget of the 6-D search (312 by
+    // default), so that a smaller budget asked (`--max-boxes`) bounds this stage too.
+    let budget = (opt.max_orientation_boxes / 16).max(1);
     for c in order {
         let (p, dp) = conditions[c];
         let local = |d: &IVec3| remainders(robot, &r0, c0, cables, d, qmax, Some(c))[c];
