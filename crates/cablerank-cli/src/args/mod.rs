@@ -520,7 +520,8 @@ which the CC stays valid for every orientation within THETA radians of the nomin
 angle of R R0^T). A certified enclosure (width --tol, default here {:e} m) with a witness: an \
 orientation within THETA and a segment of positions on which a condition has a proven sign \
 change. r(0) is the index. The lower bound comes, without tension limits, from a branch and bound \
-over boxes of positions on a second-order form of the determinants in the orientation, and else \
+over boxes of positions on a second-order form of the determinants in the orientation (a sixteenth \
+of the --max-boxes budget per condition), and else \
 (or when that bound is below half the upper one) from a branch and bound over boxes of positions \
 and orientations (budget --max-boxes, default here {}); it is usually not tight: the output says \
 when the enclosure is not certified to --tol. Along a path or over a surface (--path, --circle, --disk, --surface, ...): for each CC valid on the whole carrier, the tilt-tolerant index of the carrier, the largest r such that the CC is valid within r of every carrier point for every orientation within THETA (the witness: an orientation and a segment near a carrier point), and the ranking is by it; --tol and --max-boxes then apply to the carrier's index and to the tilt's. Example: --tilt 0.035 (2 degrees).", TiltOptions::default().tol, TiltOptions::default().max_orientation_boxes)
