@@ -25,6 +25,7 @@ pub mod surface_reach;
 pub mod tilt;
 pub mod tilt_carrier;
 mod tilt_family;
+mod tilt_upper;
 pub mod uncertain;
 pub mod workspace;
 

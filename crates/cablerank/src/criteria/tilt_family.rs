@@ -37,6 +37,7 @@ use crate::solve::{Field3, Poly3, PolyField};
 use crate::statics::{cc_polynomials_matrix, cc_rotation_derivatives, Condition, Pose};
 
 type J = Jet2<3>;
+pub(crate) static LOCALS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
 fn cross_j(a: &[J; 3], b: &[J; 3]) -> [J; 3] {
     [
@@ -89,58 +90,87 @@ fn det_j(m: &[[J; 6]; 6]) -> J {
     minors[63].expect("the full set")
 }
 
-/// Upper bounds of `qmax^2 |H|_F / 2` for each condition (the tensions in the order of
-/// `cables`, then the singularity), `H` the Hessian in `q` enclosed over the positions
-/// `c0 + d`, `d` in `dbox`, and the orientations of the box `|q_l| <= qmax`; `only` restricts
-/// to one condition (the others are left infinite).
-fn remainders(
-    robot: &Robot,
-    r0: &[[Interval; 3]; 3],
+/// The jets in `q` over the box `|q_l| <= qmax` of a CC's statics matrix that do not depend on
+/// the position: the rotated attachments `C(q) R0 B_j` and the wrench column.
+struct Remainders<'a> {
+    robot: &'a Robot,
     c0: [f64; 3],
-    cables: &[usize],
-    dbox: &IVec3,
-    qmax: f64,
-    only: Option<usize>,
-) -> [f64; 7] {
-    let q: [J; 3] = std::array::from_fn(|l| J::var(l, iv(-qmax, qmax)));
-    let r0w = |v: [f64; 3]| -> IVec3 {
-        std::array::from_fn(|i| (0..3).fold(pt(0.0), |a, k| a + r0[i][k] * pt(v[k])))
-    };
-    let mut m = [[J::cst(pt(0.0)); 6]; 6];
-    for (j, &k) in cables.iter().enumerate() {
-        let cab = &robot.cables()[k - 1];
-        let rb = rotate_j(&q, &r0w(cab.attachment));
-        let ca: [J; 3] = std::array::from_fn(|l| J::cst(pt(c0[l]) + dbox[l] - pt(cab.anchor[l])));
-        let mo = cross_j(&rb, &ca);
-        for l in 0..3 {
-            m[l][j] = ca[l].add(&rb[l]);
-            m[l + 3][j] = mo[l];
+    cables: &'a [usize],
+    rb: [[J; 3]; 6],
+    fcol: [J; 6],
+    /// `qmax^2 / 2`.
+    q2: Interval,
+}
+
+impl<'a> Remainders<'a> {
+    fn new(
+        robot: &'a Robot,
+        r0: &[[Interval; 3]; 3],
+        c0: [f64; 3],
+        cables: &'a [usize],
+        qmax: f64,
+    ) -> Self {
+        let q: [J; 3] = std::array::from_fn(|l| J::var(l, iv(-qmax, qmax)));
+        let r0w = |v: [f64; 3]| -> IVec3 {
+            std::array::from_fn(|i| (0..3).fold(pt(0.0), |a, k| a + r0[i][k] * pt(v[k])))
+        };
+        let rb =
+            std::array::from_fn(|j| rotate_j(&q, &r0w(robot.cables()[cables[j] - 1].attachment)));
+        let w = pt(robot.mass()) * pt(robot.gravity());
+        let f = [J::cst(pt(0.0)), J::cst(pt(0.0)), J::cst(-w)];
+        let rg = rotate_j(&q, &r0w(robot.center_of_mass()));
+        let mg = cross_j(&rg, &f);
+        Remainders {
+            robot,
+            c0,
+            cables,
+            rb,
+            fcol: [f[0], f[1], f[2], mg[0], mg[1], mg[2]],
+            q2: pt(qmax).sqr() / pt(2.0),
         }
     }
-    let w = pt(robot.mass()) * pt(robot.gravity());
-    let f = [J::cst(pt(0.0)), J::cst(pt(0.0)), J::cst(-w)];
-    let rg = rotate_j(&q, &r0w(robot.center_of_mass()));
-    let mg = cross_j(&rg, &f);
-    let fcol = [f[0], f[1], f[2], mg[0], mg[1], mg[2]];
-    let q2 = pt(qmax).sqr() / pt(2.0);
-    let bound = |h: &[[Interval; 3]; 3]| -> f64 {
-        let s = (0..3)
-            .flat_map(|a| (0..3).map(move |b| (a, b)))
-            .fold(pt(0.0), |acc, (a, b)| acc + pt(h[a][b].mag()).sqr());
-        (q2 * s.sqrt()).sup()
-    };
-    std::array::from_fn(|c| {
-        if only.is_some_and(|o| o != c) {
-            return f64::INFINITY;
-        }
-        let mut mm = m;
-        if c < 6 {
-            for (row, x) in fcol.iter().enumerate() {
-                mm[row][c] = *x;
+
+    /// Upper bounds of `qmax^2 |H|_F / 2` for each condition (the tensions in the order of
+    /// `cables`, then the singularity), `H` the Hessian in `q` enclosed over the positions
+    /// `c0 + d`, `d` in `dbox`, and the orientations of the box `|q_l| <= qmax`; `only`
+    /// restricts to one condition (the others are left infinite).
+    fn bounds(&self, dbox: &IVec3, only: Option<usize>) -> [f64; 7] {
+        let mut m = [[J::cst(pt(0.0)); 6]; 6];
+        for (j, &k) in self.cables.iter().enumerate() {
+            let cab = &self.robot.cables()[k - 1];
+            let rb = &self.rb[j];
+            let ca: IVec3 = std::array::from_fn(|l| pt(self.c0[l]) + dbox[l] - pt(cab.anchor[l]));
+            // rb x ca with ca constant in q: products by constants (the same bits as jet
+            // products by constant jets).
+            let mo = [
+                rb[1].scale(ca[2]).sub(&rb[2].scale(ca[1])),
+                rb[2].scale(ca[0]).sub(&rb[0].scale(ca[2])),
+                rb[0].scale(ca[1]).sub(&rb[1].scale(ca[0])),
+            ];
+            for l in 0..3 {
+                m[l][j] = J::cst(ca[l]).add(&rb[l]);
+                m[l + 3][j] = mo[l];
             }
         }
-        bound(&det_j(&mm).h)
-    })
+        let bound = |h: &[[Interval; 3]; 3]| -> f64 {
+            let s = (0..3)
+                .flat_map(|a| (0..3).map(move |b| (a, b)))
+                .fold(pt(0.0), |acc, (a, b)| acc + pt(h[a][b].mag()).sqr());
+            (self.q2 * s.sqrt()).sup()
+        };
+        std::array::from_fn(|c| {
+            if only.is_some_and(|o| o != c) {
+                return f64::INFINITY;
+            }
+            let mut mm = m;
+            if c < 6 {
+                for (row, x) in self.fcol.iter().enumerate() {
+                    mm[row][c] = *x;
+                }
+            }
+            bound(&det_j(&mm).h)
+        })
+    }
 }
 
 /// The lower bound of one condition's family: the smallest `|d|` of a box of positions in
@@ -206,6 +236,7 @@ fn family_lower_bound(
             continue;
         }
         if first.sup() < mig && rem == global {
+            LOCALS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             rem = rem.min(local(&std::array::from_fn(|l| b.0[l])));
             if excluded(rem) {
                 continue;
@@ -245,7 +276,8 @@ pub(super) fn family_lower_bound_at_pose(
     let polys = cc_polynomials_matrix(robot, &r0, c0, cables);
     let ders = cc_rotation_derivatives(robot, &r0, c0, cables);
     let big: IVec3 = [iv(-ub, ub); 3];
-    let global = remainders(robot, &r0, c0, cables, &big, qmax, None);
+    let rems = Remainders::new(robot, &r0, c0, cables, qmax);
+    let global = rems.bounds(&big, None);
     let mut lo = ub;
     let mut boxes = 0;
     let conditions: Vec<(&Poly3, &[Poly3; 3])> = polys
@@ -271,7 +303,7 @@ pub(super) fn family_lower_bound_at_pose(
     let budget = (opt.max_orientation_boxes / 16).max(1);
     for c in order {
         let (p, dp) = conditions[c];
-        let local = |d: &IVec3| remainders(robot, &r0, c0, cables, d, qmax, Some(c))[c];
+        let local = |d: &IVec3| rems.bounds(d, Some(c))[c];
         // Only up to the smallest bound so far: the index is the minimum. The precision asked
         // is that of the form itself: its remainder is a share of order qmax of the
         // first-order term (about 4 qmax on the paper's robot), so a bound finer than

@@ -45,7 +45,16 @@ impl<const N: usize> Jet2<N> {
     }
 
     pub fn sub(&self, o: &Self) -> Self {
-        self.add(&o.scale(pt(-1.0)))
+        // The same bits as `self + (-1) o`: negation is exact, and `a - b` rounds as `a + (-b)`.
+        let mut r = *self;
+        r.v = self.v - o.v;
+        for i in 0..N {
+            r.g[i] = self.g[i] - o.g[i];
+            for k in 0..N {
+                r.h[i][k] = self.h[i][k] - o.h[i][k];
+            }
+        }
+        r
     }
 
     pub fn scale(&self, c: Interval) -> Self {
@@ -77,6 +86,26 @@ impl<const N: usize> Jet2<N> {
     }
 
     /// `z = a / b`: `z' = (a' - z b') / b`, `z'' = (a'' - z b'' - z' b'^T - b' z'^T) / b`.
+    /// [`Self::mul`] computing the Hessian's upper triangle only and mirroring it (the
+    /// Hessian of a smooth function is symmetric, so each mirrored entry encloses its own
+    /// true value; about 30% fewer products, other last bits than [`Self::mul`]'s).
+    pub fn mul_sym(&self, o: &Self) -> Self {
+        let mut r = *self;
+        r.v = self.v * o.v;
+        for i in 0..N {
+            r.g[i] = self.g[i] * o.v + self.v * o.g[i];
+            for k in i..N {
+                let x = self.h[i][k] * o.v
+                    + self.v * o.h[i][k]
+                    + self.g[i] * o.g[k]
+                    + o.g[i] * self.g[k];
+                r.h[i][k] = x;
+                r.h[k][i] = x;
+            }
+        }
+        r
+    }
+
     pub fn div(&self, o: &Self) -> Self {
         let mut r = *self;
         let z = self.v / o.v;

@@ -72,6 +72,21 @@ impl<F: Field3> ZeroSetDistance<F> {
 
     /// Floating-point guess of the nearest zero (guidance only), and its certificate.
     pub(crate) fn initial_witness(&self, rmax: f64, tol: f64) -> Option<(f64, Witness)> {
+        let cands = self.ray_candidates(rmax);
+        let mut best: Option<(f64, Witness)> = None;
+        for &(_, x) in cands.iter().take(2) {
+            if let Some((h, w)) = self.certify_near(x, tol) {
+                if best.as_ref().map(|b| h < b.0).unwrap_or(true) {
+                    best = Some((h, w));
+                }
+            }
+        }
+        best
+    }
+
+    /// The first zeros of `p` along 64 rays from `c0` up to `rmax`, in floating point
+    /// (guidance only): `(t, d)` by increasing `t`, `d` the offset of the zero.
+    pub(crate) fn ray_candidates(&self, rmax: f64) -> Vec<(f64, [f64; 3])> {
         let mut cands: Vec<(f64, [f64; 3])> = Vec::new();
         let ndir = 64;
         let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
@@ -86,21 +101,26 @@ impl<F: Field3> ZeroSetDistance<F> {
             }
         }
         cands.sort_by(|a, b| a.0.total_cmp(&b.0));
+        cands
+    }
+
+    /// The certificate of a floating-point guess `x` (offset from `c0`) of a zero: a proven
+    /// sign change across the zero set near the guess polished to the nearest Lagrange point,
+    /// and near `x` itself; the better of the two.
+    pub(crate) fn certify_near(&self, x: [f64; 3], tol: f64) -> Option<(f64, Witness)> {
         let mut best: Option<(f64, Witness)> = None;
-        for &(_, x) in cands.iter().take(2) {
-            let polished = polish_kkt(&self.p, x).unwrap_or(x);
-            for pnt in [polished, x] {
-                let g = self.p.eval_float(pnt).1;
-                let dir = if g.iter().all(|v| v.is_finite()) && g != [0.0; 3] {
-                    g
-                } else {
-                    pnt
-                };
-                let scale = (tol * 0.05).max(1e-14 * (1.0 + norm(pnt)));
-                if let Some((h, w)) = self.sign_change_witness(pnt, dir, scale) {
-                    if best.as_ref().map(|b| h < b.0).unwrap_or(true) {
-                        best = Some((h, w));
-                    }
+        let polished = polish_kkt(&self.p, x).unwrap_or(x);
+        for pnt in [polished, x] {
+            let g = self.p.eval_float(pnt).1;
+            let dir = if g.iter().all(|v| v.is_finite()) && g != [0.0; 3] {
+                g
+            } else {
+                pnt
+            };
+            let scale = (tol * 0.05).max(1e-14 * (1.0 + norm(pnt)));
+            if let Some((h, w)) = self.sign_change_witness(pnt, dir, scale) {
+                if best.as_ref().map(|b| h < b.0).unwrap_or(true) {
+                    best = Some((h, w));
                 }
             }
         }
