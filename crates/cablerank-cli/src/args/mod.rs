@@ -520,7 +520,7 @@ which the CC stays valid for every orientation within THETA radians of the nomin
 angle of R R0^T). A certified enclosure (width --tol, default here {:e} m) with a witness: an \
 orientation within THETA and a segment of positions on which a condition has a proven sign \
 change. r(0) is the index. The lower bound comes, without tension limits, from a branch and bound \
-over boxes of positions on a second-order form of the determinants in the orientation (a sixteenth \
+over boxes of positions on a second-order form of the determinants in the orientation (a twelfth \
 of the --max-boxes budget per condition), and else \
 (or when that bound is below half the upper one) from a branch and bound over boxes of positions \
 and orientations (budget --max-boxes, default here {}); it is usually not tight: the output says \

@@ -267,7 +267,6 @@ pub fn tilt_reach(
     // Without tension limits, floating point finds the worst orientation and the nearest
     // zero there, and one sign change is proven ([`super::tilt_upper`]); otherwise, or when
     // that proves nothing, criterion 1 at orientations on the sphere of tilts.
-    let t_dbg = std::time::Instant::now();
     let fast = if robot.unlimited() {
         let polys = cc_polynomials_matrix(robot, &r0, pose.position, &cables);
         super::tilt_upper::float_upper_bound(robot, pose, &cables, &polys, qmax, rmax, opt.tol)
@@ -291,7 +290,6 @@ pub fn tilt_reach(
     // second-order form of the family of determinants ([`super::tilt_family`]); the 6-D one
     // below only when that bound is below half the upper bound (both are certified: the
     // larger holds).
-    let t_up = t_dbg.elapsed();
     let (family_lo, family_boxes) = if robot.unlimited() {
         super::tilt_family::family_lower_bound_at_pose(
             robot,
@@ -317,15 +315,6 @@ pub fn tilt_reach(
         out.orientation_boxes = family_boxes + res.boxes;
         (res.lo.min(ub).max(family_lo), Some(res.status))
     };
-    if std::env::var("TILT_DBG").is_ok() {
-        eprintln!(
-            "DBG {:?} up {:?} total {:?} locals {}",
-            cables,
-            t_up,
-            t_dbg.elapsed(),
-            super::tilt_family::LOCALS.load(std::sync::atomic::Ordering::Relaxed)
-        );
-    }
     let lo = lo.max(0.0);
     out.index = Enclosure {
         lo,

@@ -37,7 +37,6 @@ use crate::solve::{Field3, Poly3, PolyField};
 use crate::statics::{cc_polynomials_matrix, cc_rotation_derivatives, Condition, Pose};
 
 type J = Jet2<3>;
-pub(crate) static LOCALS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
 
 fn cross_j(a: &[J; 3], b: &[J; 3]) -> [J; 3] {
     [
@@ -78,7 +77,7 @@ fn det_j(m: &[[J; 6]; 6]) -> J {
         let mut acc = J::cst(pt(0.0));
         for (pos, j) in (0..6).filter(|&j| set & (1 << j) != 0).enumerate() {
             let rest = minors[set & !(1 << j)].expect("smaller subsets first");
-            let t = m[k - 1][j].mul(&rest);
+            let t = m[k - 1][j].mul_sym(&rest);
             acc = if (k - 1 + pos) % 2 == 0 {
                 acc.add(&t)
             } else {
@@ -236,7 +235,6 @@ fn family_lower_bound(
             continue;
         }
         if first.sup() < mig && rem == global {
-            LOCALS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             rem = rem.min(local(&std::array::from_fn(|l| b.0[l])));
             if excluded(rem) {
                 continue;
@@ -298,9 +296,12 @@ pub(super) fn family_lower_bound_at_pose(
         order.retain(|&c| c != k);
         order.insert(0, k);
     }
-    // Position boxes per condition: a sixteenth of the budget of the 6-D search (312 by
-    // default), so that a smaller budget asked (`--max-boxes`) bounds this stage too.
-    let budget = (opt.max_orientation_boxes / 16).max(1);
+    // Position boxes per condition: a twelfth of the budget of the 6-D search (416 by
+    // default), so that a smaller budget asked (`--max-boxes`) bounds this stage too. (A
+    // sixteenth before the upper bound came from floating point: the bound the budget
+    // reaches moves with the box grid, i.e. with the upper bound's last digits, by up to
+    // 0.003 m at 312 boxes; 416 keep every bound measured at least as tight as before.)
+    let budget = (opt.max_orientation_boxes / 12).max(1);
     for c in order {
         let (p, dp) = conditions[c];
         let local = |d: &IVec3| rems.bounds(d, Some(c))[c];

@@ -124,16 +124,16 @@ impl FloatStatics {
         det6(m)
     }
 
-    /// The value and its gradient in `(d, q)` (central differences).
+    /// The value and its gradient in `(d, q)` (forward differences).
     fn gradient(&self, cond: usize, x: &[f64; 6]) -> (f64, [f64; 6]) {
-        let h = 1e-6;
+        let h = 1e-7;
+        let v = self.value(cond, x);
         let g = std::array::from_fn(|l| {
-            let (mut a, mut b) = (*x, *x);
+            let mut a = *x;
             a[l] += h;
-            b[l] -= h;
-            (self.value(cond, &a) - self.value(cond, &b)) / (2.0 * h)
+            (self.value(cond, &a) - v) / h
         });
-        (self.value(cond, x), g)
+        (v, g)
     }
 
     /// From a zero `d0` at the nominal orientation, `min |d|` subject to `p(d; q) = 0` and
@@ -172,7 +172,7 @@ impl FloatStatics {
             if !d.iter().chain(&q).all(|v| v.is_finite()) {
                 return None;
             }
-            if step <= 1e-13 * (1.0 + dot(d, d).sqrt()) && dot(dq, dq).sqrt() <= 1e-13 {
+            if step <= 1e-11 * (1.0 + dot(d, d).sqrt()) && dot(dq, dq).sqrt() <= 1e-11 * qmax {
                 return Some((d, q));
             }
         }

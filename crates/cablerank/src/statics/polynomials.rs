@@ -270,30 +270,33 @@ pub fn cc_rotation_derivatives(
     };
     // d/dq_l of det(cols) with column `replaced` (if any) the wrench: the sum over the
     // columns of the determinant with that column moved, minus the determinant.
-    let derivative = |l: usize, replaced: Option<usize>| -> Poly3 {
+    let derivative =
+        |l: usize, replaced: Option<usize>, base: &[AffineColumn; 6], p: &Poly3| -> Poly3 {
+            let base = *base;
+            let mut total = Poly3::zero(0);
+            for (j, &c) in cables.iter().enumerate() {
+                let mut m = base;
+                m[j] = if Some(j) == replaced {
+                    let g = moved(l, &rg);
+                    let mg = cross3(&g, &[f[0], f[1], f[2]]);
+                    fcol(&[f[0], f[1], f[2], mg[0], mg[1], mg[2]])
+                } else {
+                    column(&moved(l, &rb[c - 1]), c)
+                };
+                total = total.add(&det6(m).sub(p));
+            }
+            total
+        };
+    let derivatives = |replaced: Option<usize>| -> [Poly3; 3] {
         let mut base = cols;
         if let Some(i) = replaced {
             base[i] = fcol(&f);
         }
         let p = det6(base);
-        let mut total = Poly3::zero(0);
-        for (j, &c) in cables.iter().enumerate() {
-            let mut m = base;
-            m[j] = if Some(j) == replaced {
-                let g = moved(l, &rg);
-                let mg = cross3(&g, &[f[0], f[1], f[2]]);
-                fcol(&[f[0], f[1], f[2], mg[0], mg[1], mg[2]])
-            } else {
-                column(&moved(l, &rb[c - 1]), c)
-            };
-            total = total.add(&det6(m).sub(&p));
-        }
-        total
+        std::array::from_fn(|l| derivative(l, replaced, &base, &p))
     };
     CcRotationDerivatives {
-        singularity: std::array::from_fn(|l| derivative(l, None)),
-        tension: (0..6)
-            .map(|i| std::array::from_fn(|l| derivative(l, Some(i))))
-            .collect(),
+        singularity: derivatives(None),
+        tension: (0..6).map(|i| derivatives(Some(i))).collect(),
     }
 }
