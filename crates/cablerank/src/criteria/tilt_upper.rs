@@ -246,3 +246,57 @@ pub(super) fn float_upper_bound(
     }
     None
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solve::Field3;
+
+    fn example() -> Robot {
+        let p = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../examples/merlet2015-8cable.toml"
+        );
+        Robot::load(p).unwrap()
+    }
+
+    /// The floating-point statics are the determinants of criterion 1: at a tilted
+    /// orientation, the same values as the interval polynomials there (guidance must aim at
+    /// the zero sets that the certificate is proven on).
+    #[test]
+    fn the_float_statics_are_the_polynomials() {
+        let robot = example();
+        let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
+        let cables = [3, 4, 5, 6, 7, 8];
+        let statics = FloatStatics::new(&robot, &pose, &cables);
+        let q = [0.01, -0.007, 0.004];
+        let r = cayley_matrix(&q.map(pt), &pose.rotation.matrix());
+        let polys = cc_polynomials_matrix(&robot, &r, pose.position, &cables);
+        let items = condition_fields(&robot, &polys);
+        for d in [[0.0, 0.0, 0.0], [0.3, -0.2, 0.1], [-0.4, 0.5, -0.25]] {
+            for (cond, it) in items.iter().enumerate() {
+                let x = [d[0], d[1], d[2], q[0], q[1], q[2]];
+                let (fv, pv) = (statics.value(cond, &x), it.field.eval_float(d).0);
+                assert!(
+                    (fv - pv).abs() <= 1e-9 * pv.abs().max(1.0),
+                    "{cond} {d:?}: {fv} {pv}"
+                );
+            }
+        }
+    }
+
+    /// The bound is a proven sign change within the tilt, at or below criterion 1's distance at
+    /// the nominal orientation.
+    #[test]
+    fn the_upper_bound_is_within_the_tilt_and_below_the_nominal_index() {
+        let robot = example();
+        let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
+        let cables = [2, 3, 4, 5, 6, 7];
+        let polys = cc_polynomials_matrix(&robot, &pose.rotation.matrix(), pose.position, &cables);
+        let qmax = super::super::tilt::half_tan(0.035).sup();
+        let (h, w) = float_upper_bound(&robot, &pose, &cables, &polys, qmax, 10.0, 1e-6).unwrap();
+        assert!(w.angle <= 0.035, "{}", w.angle);
+        // r(0) = 0.7601 m for this CC; a 2-degree tilt brings a zero to 0.5531 m
+        assert!(h > 0.5 && h < 0.56, "{h}");
+    }
+}
