@@ -20,6 +20,11 @@
 //! determinants are proven nonzero at `d = 0` (else the box is split), and the ball of `q` is
 //! connected.
 //!
+//! At a pose, for a robot without tension limits, the upper bound comes first from floating
+//! point and one proven sign change (`tilt_upper.rs`) and the lower bound from the
+//! second-order form over positions (`tilt_family.rs`); the search above runs where
+//! those do not apply or do not suffice.
+//!
 //! Rotation index: best-first branch and bound over boxes of `q` minimising `|q|` subject to
 //! the CC not being valid at `c0`: a box on which the interval tensions at `c0` are proven
 //! within their limits (and `W_S` regular) is discarded; the upper bound is a pair of
