@@ -61,7 +61,8 @@ pub trait Field3 {
     fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_>;
     /// Floating-point prediction of `expand(m, r)`'s range and gradient range (guidance
     /// only: a search may split a box the prediction says no interval test can decide);
-    /// `None` when there is none.
+    /// `None` when there is none, or when the predicted range surely excludes 0 (a search
+    /// then uses nothing of it).
     fn predict(&self, _m: [f64; 3], _r: [f64; 3]) -> Option<Prediction> {
         None
     }
@@ -195,11 +196,14 @@ pub struct NormWeightedLocal {
     eq: Expansion,
     s: Interval,
     r: [f64; 3],
-    /// `|d + e|` and `(d + e) / |d + e|` on the box and at the centre.
+    /// `d + e` on the box and at the centre, `|d + e|` on the box; `(d + e) / |d + e|` on the
+    /// box, and `|d + e|` and `(d + e) / |d + e|` at the centre, when first asked
+    /// ([`norm_and_unit`]'s formulas).
+    v: [Interval; 3],
+    v_c: [Interval; 3],
     rho: Interval,
-    u: [Interval; 3],
-    rho_c: Interval,
-    u_c: [Interval; 3],
+    u: std::cell::OnceCell<[Interval; 3]>,
+    centre: std::cell::OnceCell<(Interval, [Interval; 3])>,
     /// `p` on the box, and the natural enclosure of `f`.
     pv: std::cell::OnceCell<Interval>,
     natural: std::cell::OnceCell<Interval>,
@@ -243,6 +247,15 @@ struct Paired<T> {
 }
 
 impl NormWeightedLocal {
+    fn u(&self) -> [Interval; 3] {
+        *self.u.get_or_init(|| unit(&self.v, self.rho))
+    }
+    fn rho_c(&self) -> Interval {
+        self.centre().0
+    }
+    fn centre(&self) -> (Interval, [Interval; 3]) {
+        *self.centre.get_or_init(|| norm_and_unit(&self.v_c))
+    }
     fn pv(&self) -> Interval {
         *self.pv.get_or_init(|| self.ep.range())
     }
@@ -258,8 +271,8 @@ impl NormWeightedLocal {
                 &self.ep,
                 &self.eq,
                 self.pv(),
-                self.rho_c,
-                &self.u,
+                self.rho_c(),
+                &self.u(),
                 -self.s,
                 self.r,
             )
@@ -296,14 +309,15 @@ impl LocalForm for NormWeightedLocal {
         *self.grad.get_or_init(|| {
             // grad f = u p + rho grad p - s grad q   (grad rho = u)
             let (pv, pg, qg) = (self.pv(), self.ep.grad_range(), self.eq.grad_range());
-            std::array::from_fn(|l| self.u[l] * pv + self.rho * pg[l] - self.s * qg[l])
+            let u = self.u();
+            std::array::from_fn(|l| u[l] * pv + self.rho * pg[l] - self.s * qg[l])
         })
     }
     fn hess_range(&self) -> [[Interval; 3]; 3] {
         // Hess f = (I - u u^T)/rho p + u grad p^T + grad p u^T + rho Hess p - s Hess q
         let (pv, pg, ph) = (self.pv(), self.ep.grad_range(), self.ep.hess_range());
         let qh = self.eq.hess_range();
-        let (u, rho) = (self.u, self.rho);
+        let (u, rho) = (self.u(), self.rho);
         std::array::from_fn(|l| {
             std::array::from_fn(|k| {
                 let delta = if l == k { pt(1.0) } else { pt(0.0) };
@@ -313,7 +327,7 @@ impl LocalForm for NormWeightedLocal {
         })
     }
     fn value_at_centre(&self) -> Interval {
-        self.rho_c * self.ep.value_at_centre() - self.s * self.eq.value_at_centre()
+        self.rho_c() * self.ep.value_at_centre() - self.s * self.eq.value_at_centre()
     }
     fn quadratic_form(&self) -> Option<(Expansion, Interval)> {
         let p = self.paired();
@@ -322,14 +336,25 @@ impl LocalForm for NormWeightedLocal {
     fn grad_at_centre(&self) -> [Interval; 3] {
         let (pvc, pgc) = (self.ep.value_at_centre(), self.ep.grad_at_centre());
         let qgc = self.eq.grad_at_centre();
-        std::array::from_fn(|l| self.u_c[l] * pvc + self.rho_c * pgc[l] - self.s * qgc[l])
+        let (rho_c, u_c) = self.centre();
+        std::array::from_fn(|l| u_c[l] * pvc + rho_c * pgc[l] - self.s * qgc[l])
     }
 }
 
 /// `(rho, u)` with `rho = |v|` and `u = v / rho`, enclosed.
 fn norm_and_unit(v: &[Interval; 3]) -> (Interval, [Interval; 3]) {
-    let rho = (v[0].sqr() + v[1].sqr() + v[2].sqr()).sqrt();
-    (rho, [v[0] / rho, v[1] / rho, v[2] / rho])
+    let rho = norm(v);
+    (rho, unit(v, rho))
+}
+
+/// `|v|`, enclosed.
+fn norm(v: &[Interval; 3]) -> Interval {
+    (v[0].sqr() + v[1].sqr() + v[2].sqr()).sqrt()
+}
+
+/// `v / rho`, enclosed.
+fn unit(v: &[Interval; 3], rho: Interval) -> [Interval; 3] {
+    [v[0] / rho, v[1] / rho, v[2] / rho]
 }
 
 /// The float twin of [`norm_and_unit`]; `None` when the norm may vanish.
@@ -360,8 +385,8 @@ impl<'a> Field3 for NormWeighted<'a> {
             pt(m[1]) + iv(-r[1], r[1]),
             pt(m[2]) + iv(-r[2], r[2]),
         ];
-        let (rho, u) = norm_and_unit(&self.shifted(&bx));
-        let (rho_c, u_c) = norm_and_unit(&self.shifted(&[pt(m[0]), pt(m[1]), pt(m[2])]));
+        let v = self.shifted(&bx);
+        let v_c = self.shifted(&[pt(m[0]), pt(m[1]), pt(m[2])]);
         // One set of monomials for both polynomials (the same box).
         let mo = Monomials::new(m, r);
         NormWeightedLocal {
@@ -369,10 +394,11 @@ impl<'a> Field3 for NormWeighted<'a> {
             eq: self.q.tf.expand_with(&mo),
             s: self.s,
             r,
-            rho,
-            u,
-            rho_c,
-            u_c,
+            v,
+            v_c,
+            rho: norm(&v),
+            u: std::cell::OnceCell::new(),
+            centre: std::cell::OnceCell::new(),
             pv: std::cell::OnceCell::new(),
             natural: std::cell::OnceCell::new(),
             paired: std::cell::OnceCell::new(),
@@ -408,6 +434,30 @@ impl<'a> Field3 for NormWeighted<'a> {
     }
 
     fn predict(&self, m: [f64; 3], r: [f64; 3]) -> Option<Prediction> {
+        self.predict_where(m, r, true)
+    }
+
+    fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_> {
+        let (a, b) = (self.p.fp.along_ray(u), self.q.fp.along_ray(u));
+        let (e, s) = (self.e_mid, self.s_mid);
+        Box::new(move |t: f64| {
+            let h = |c: &Vec<f64>| c.iter().rev().fold(0.0, |acc, x| acc * t + x);
+            let v = [t * u[0] + e[0], t * u[1] + e[1], t * u[2] + e[2]];
+            (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt() * h(&a) - s * h(&b)
+        })
+    }
+}
+
+impl NormWeighted<'_> {
+    /// [`Field3::predict`]; with `undecided`, `None` as soon as the natural enclosure
+    /// excludes 0 (the predicted range lies inside it, so it excludes 0 too: a prediction the
+    /// search does not use, see [`Field3::predict`]).
+    pub(crate) fn predict_where(
+        &self,
+        m: [f64; 3],
+        r: [f64; 3],
+        undecided: bool,
+    ) -> Option<Prediction> {
         // The formulas of `expand` and of `NormWeightedLocal::range`/`grad_range`, in floats.
         let mo = FloatMonomials::new(m, r);
         let (ep, eq) = (self.p.ft.expand_with(&mo), self.q.ft.expand_with(&mo));
@@ -419,6 +469,9 @@ impl<'a> Field3 for NormWeighted<'a> {
         let s = self.s_mid;
         let pv: Fi = ep.range();
         let natural = rho * pv - eq.range().scale(s);
+        if undecided && (natural.lo > 0.0 || natural.hi < 0.0) {
+            return None;
+        }
         let (pg, qg) = (ep.grad_range(), eq.grad_range());
         let grad: [Fi; 3] = std::array::from_fn(|l| u[l] * pv + rho * pg[l] - qg[l].scale(s));
         let paired = paired_form(&ep, &eq, pv, rho_c, &u, Fi::point(-s), r);
@@ -432,16 +485,6 @@ impl<'a> Field3 for NormWeighted<'a> {
             range,
             grad,
             quad: Some((paired.cl, paired.extra)),
-        })
-    }
-
-    fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_> {
-        let (a, b) = (self.p.fp.along_ray(u), self.q.fp.along_ray(u));
-        let (e, s) = (self.e_mid, self.s_mid);
-        Box::new(move |t: f64| {
-            let h = |c: &Vec<f64>| c.iter().rev().fold(0.0, |acc, x| acc * t + x);
-            let v = [t * u[0] + e[0], t * u[1] + e[1], t * u[2] + e[2]];
-            (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt() * h(&a) - s * h(&b)
         })
     }
 }
@@ -483,7 +526,7 @@ mod tests {
             ([-0.01, 0.02, 0.0], [1e-4, 3e-5, 2e-4]),
         ] {
             let loc = nw.expand(m, r);
-            let pr = nw.predict(m, r).unwrap();
+            let pr = nw.predict_where(m, r, false).unwrap();
             // The prediction stands for the range intersected with the paired form.
             let paired = loc.paired().range;
             let range = loc.range().intersection(paired);

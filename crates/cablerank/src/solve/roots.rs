@@ -11,10 +11,16 @@ pub fn bisect_sign(f: impl Fn(f64) -> f64, lo: f64, hi: f64, f_lo: f64, halvings
     let (mut lo, mut hi) = (lo, hi);
     for _ in 0..halvings {
         let mid = 0.5 * (lo + hi);
+        let (l, h) = (lo, hi);
         if f(mid).signum() == f_lo.signum() {
             lo = mid;
         } else {
             hi = mid;
+        }
+        // A bracket the halving left as it was stays so (the same midpoint, the same value
+        // of `f`): the remaining halvings would change nothing.
+        if lo.to_bits() == l.to_bits() && hi.to_bits() == h.to_bits() {
+            break;
         }
     }
     0.5 * (lo + hi)

@@ -253,10 +253,7 @@ impl<F: Field3> ZeroSetDistance<F> {
     /// is wider than final and too wide for Krawczyk, so it is split), and the multiplier `mu`
     /// of test (a') predicted to succeed, if any.
     fn guide(&self, b: &IBox, m: [f64; 3], r: [f64; 3], w: f64, ub: f64) -> Guide {
-        let none = Guide {
-            split: false,
-            mu: None,
-        };
+        let none = Guide::NONE;
         let Some(f) = self.p.predict(m, r) else {
             return none;
         };
@@ -267,11 +264,13 @@ impl<F: Field3> ZeroSetDistance<F> {
             .quad
             .as_ref()
             .and_then(|(e, x)| ball_multiplier(e, *x, m, r, ub));
-        if mu.is_some() {
-            return Guide { split: false, mu };
-        }
-        if w <= self.final_width || w <= 0.125 * norm(m).max(1e-9) {
-            return none;
+        let undecided = Guide {
+            split: false,
+            mu,
+            zero_in_range: true,
+        };
+        if mu.is_some() || w <= self.final_width || w <= 0.125 * norm(m).max(1e-9) {
+            return undecided;
         }
         // The cross product d x grad p of test (b), on the box itself.
         let x: [Fi; 3] = std::array::from_fn(|l| Fi {
@@ -286,7 +285,7 @@ impl<F: Field3> ZeroSetDistance<F> {
         ];
         Guide {
             split: cr.iter().all(|c| c.surely_contains_zero(PREDICT_MARGIN)),
-            mu: None,
+            ..undecided
         }
     }
 }
@@ -295,6 +294,17 @@ impl<F: Field3> ZeroSetDistance<F> {
 struct Guide {
     split: bool,
     mu: Option<f64>,
+    /// The predicted range contains 0 with the margin: test (a) would fail.
+    zero_in_range: bool,
+}
+
+impl Guide {
+    /// No prediction.
+    const NONE: Guide = Guide {
+        split: false,
+        mu: None,
+        zero_in_range: false,
+    };
 }
 
 /// The range of `f + mu (|d|^2 - b^2)` on the box from its quadratic form `(e, x)`
@@ -361,10 +371,7 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
             let guide = if round == 0 {
                 self.guide(&b, [m[0], m[1], m[2]], r, w, ub)
             } else {
-                Guide {
-                    split: false,
-                    mu: None,
-                }
+                Guide::NONE
             };
             if guide.split {
                 // Floating point predicts that the tests (a) and (b) below fail and that the
@@ -373,8 +380,9 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
                 return Processed::split(&b, b.widest(), found);
             }
             let s = self.p.expand([m[0], m[1], m[2]], r);
-            // (a) no zero of p in the box
-            if s.excludes_zero() {
+            // (a) no zero of p in the box; not tried when floating point predicts that it
+            // fails (as for `guide.split`, the margin makes the box sequence the same)
+            if !guide.zero_in_range && s.excludes_zero() {
                 return Processed::discard(found);
             }
             // (a') no zero of p in the box within the ball |d| <= ub (see `ball_multiplier`)

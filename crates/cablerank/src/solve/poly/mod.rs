@@ -711,6 +711,23 @@ impl std::ops::Sub for Fi {
 impl std::ops::Mul for Fi {
     type Output = Fi;
     fn mul(self, o: Fi) -> Fi {
+        // A point factor (the same bits at both ends, as the Taylor form's coefficients and
+        // the centre's monomials are) makes two of the four products repeat the other two:
+        // the same min and max from two products (bit for bit).
+        if self.lo.to_bits() == self.hi.to_bits() {
+            let (a, b) = (self.lo * o.lo, self.lo * o.hi);
+            return Fi {
+                lo: a.min(b),
+                hi: a.max(b),
+            };
+        }
+        if o.lo.to_bits() == o.hi.to_bits() {
+            let (a, c) = (self.lo * o.lo, self.hi * o.lo);
+            return Fi {
+                lo: a.min(c),
+                hi: a.max(c),
+            };
+        }
         let (a, b, c, d) = (
             self.lo * o.lo,
             self.lo * o.hi,

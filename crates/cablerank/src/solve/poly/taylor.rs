@@ -26,6 +26,8 @@ pub struct TaylorFormOf<T> {
     first: Vec<bool>,
     /// `M_k` (rounded up) for k = 4..=6; zero where absent.
     m_high: [f64; 7],
+    /// The constants of the remainder bounds ([`rem_coefs`]).
+    rem: RemCoefs<T>,
     /// Degree of the cubic part actually present (<= 3).
     deg: usize,
 }
@@ -56,6 +58,11 @@ pub trait TaylorNum:
     fn upper(self) -> f64;
     /// The largest absolute value.
     fn magnitude(self) -> f64;
+    /// `c * m` for a coefficient `c` of a [`TaylorFormOf`] and a monomial `m` of a box's
+    /// centre (the products of the Taylor shift).
+    fn shift_product(c: Self, m: Self) -> Self {
+        c * m
+    }
 }
 
 impl TaylorNum for Interval {
@@ -92,6 +99,13 @@ impl TaylorNum for Fi {
     fn magnitude(self) -> f64 {
         self.lo.abs().max(self.hi.abs())
     }
+    /// In the float twin both factors are points (the coefficients' midpoints, products of
+    /// the centre's coordinates), so the product is the point `c.lo * m.lo`: the four equal
+    /// products and their min and max, computed once (bit for bit the same).
+    fn shift_product(c: Self, m: Self) -> Self {
+        debug_assert!(c.lo.to_bits() == c.hi.to_bits() && m.lo.to_bits() == m.hi.to_bits());
+        Fi::point(c.lo * m.lo)
+    }
 }
 
 /// A [`TaylorFormOf`] expanded at a box: `p(m + h) = sum_{|a|<=3} q_a h^a + remainder`.
@@ -105,27 +119,48 @@ pub struct ExpansionOf<T> {
     rem_centre: [f64; 2],
 }
 
-fn rem_bounds<T: TaylorNum>(m_high: &[f64; 7], x: f64) -> [f64; 3] {
-    // Rigorous with intervals: every product below is rounded up.
-    let xi = T::num(x);
-    let mut r = [T::num(0.0); 3];
-    for k in 4..=6 {
-        if m_high[k] == 0.0 {
-            continue;
-        }
-        let mk = T::num(m_high[k]);
-        let kf = T::num(k as f64);
-        let xk2 = powi_up(xi, k - 2);
-        r[2] = r[2] + mk * kf * T::num((k - 1) as f64) * xk2;
-        r[1] = r[1] + mk * kf * xk2 * xi;
-        r[0] = r[0] + mk * xk2 * xi * xi;
-    }
-    [r[0].upper(), r[1].upper(), r[2].upper()]
+/// The constants of the remainder bounds of degree `k` = 4..=6 (index `k`): `M_k`, `M_k k`
+/// and `M_k k (k - 1)`, each product rounded as in [`rem_bounds`] (computed once per form);
+/// `None` where `M_k = 0`.
+type RemCoefs<T> = [Option<(T, T, T)>; 7];
+
+fn rem_coefs<T: TaylorNum>(m_high: &[f64; 7]) -> RemCoefs<T> {
+    std::array::from_fn(|k| {
+        (k >= 4 && m_high[k] != 0.0).then(|| {
+            let mk = T::num(m_high[k]);
+            let c1 = mk * T::num(k as f64);
+            (mk, c1, c1 * T::num((k - 1) as f64))
+        })
+    })
 }
 
+fn rem_bounds<T: TaylorNum>(rem: &RemCoefs<T>, x: f64) -> [f64; 3] {
+    // Rigorous with intervals: every product below is rounded up. Bit for bit the sums
+    // `0 + sum_k M_k k (k-1) x^(k-2)`, `0 + sum_k M_k k x^(k-2) x`, `0 + sum_k M_k x^(k-2) x x`
+    // (the addition to the initial 0 and the product of x^(k-2) by 1 are exact: skipped).
+    let xi = T::num(x);
+    let mut r: Option<[T; 3]> = None;
+    for (k, c) in rem.iter().enumerate() {
+        let Some((mk, c1, c2)) = *c else {
+            continue;
+        };
+        let xk2 = powi_up(xi, k - 2);
+        let t = [mk * xk2 * xi * xi, c1 * xk2 * xi, c2 * xk2];
+        r = Some(match r {
+            None => t,
+            Some(r) => [r[0] + t[0], r[1] + t[1], r[2] + t[2]],
+        });
+    }
+    match r {
+        Some(r) => [r[0].upper(), r[1].upper(), r[2].upper()],
+        None => [0.0; 3],
+    }
+}
+
+/// `x^n`, `n >= 1`.
 fn powi_up<T: TaylorNum>(x: T, n: usize) -> T {
-    let mut p = T::num(1.0);
-    for _ in 0..n {
+    let mut p = x;
+    for _ in 1..n {
         p = p * x;
     }
     p
@@ -144,12 +179,16 @@ impl<T: TaylorNum> TaylorFormOf<T> {
         // product by `m^0 = 1` and the addition to the initial 0 are exact, so they are skipped.
         let mut q = [T::num(0.0); N3];
         for (&(a, g, c), &first) in self.pairs.iter().zip(&self.first) {
-            let t = if g == 0 { c } else { c * mo.mp[g as usize] };
+            let t = if g == 0 {
+                c
+            } else {
+                T::shift_product(c, mo.mp[g as usize])
+            };
             let a = a as usize;
             q[a] = if first { t } else { q[a] + t };
         }
-        let rb = rem_bounds::<T>(&self.m_high, mo.xbox);
-        let rc = rem_bounds::<T>(&self.m_high, mo.xc);
+        let rb = rem_bounds(&self.rem, mo.xbox);
+        let rc = rem_bounds(&self.rem, mo.xc);
         ExpansionOf {
             q,
             h: mo.h,
@@ -174,6 +213,7 @@ impl FloatTaylor {
                 .collect(),
             first: tf.first.clone(),
             m_high: tf.m_high,
+            rem: rem_coefs(&tf.m_high),
             deg: tf.deg,
         }
     }
@@ -241,6 +281,7 @@ impl TaylorForm {
             pairs,
             first,
             m_high,
+            rem: rem_coefs(&m_high),
             deg,
         }
     }
@@ -306,7 +347,7 @@ impl TaylorForm {
             }
             let rr = [0, 1, 2].map(|l| (pt(r[l]) + pt(delta)).sup());
             let big = Monomials::new(mo.m, rr);
-            let rem = rem_bounds::<Interval>(&self.m_high, big.xbox)[0];
+            let rem = rem_bounds(&self.rem, big.xbox)[0];
             let mut bound = lin_box_i + gnorm_i * pt(delta) + pt(rem);
             for &(n, _) in &high {
                 bound += pt(ex.q[n].mag()) * pt(big.h[n].mag());
@@ -374,10 +415,13 @@ impl<T: TaylorNum> MonomialsOf<T> {
         let mut h = [T::num(1.0); N3];
         let hr = [T::sym(r[0]), T::sym(r[1]), T::sym(r[2])];
         let hr2 = [hr[0].square(), hr[1].square(), hr[2].square()];
+        // Bit for bit the products of `recipes`; those by `x^0 = 1` are exact: skipped.
         for (n, &(ln, l, l2)) in recipes().iter().enumerate().skip(1) {
-            mp[n] = mp[ln] * mi[l];
+            mp[n] = if ln == 0 { mi[l] } else { mp[ln] * mi[l] };
             h[n] = match l2 {
+                Some(0) => hr2[l],
                 Some(k) => h[k] * hr2[l],
+                None if ln == 0 => hr[l],
                 None => h[ln] * hr[l],
             };
         }
