@@ -53,6 +53,12 @@ pub trait Field3 {
     type Local: LocalForm;
     /// Enclosures on the box `m + [-r, r]` (`r` must make it contain the true box).
     fn expand(&self, m: [f64; 3], r: [f64; 3]) -> Self::Local;
+    /// Enclosures on the box inside those of [`Field3::expand`] (fused multiply-adds, see
+    /// [`TaylorForm::expand_fused_with`]), for exclusion tests only: not bit for bit those of
+    /// `expand`. By default `expand`'s.
+    fn expand_fused(&self, m: [f64; 3], r: [f64; 3]) -> Self::Local {
+        self.expand(m, r)
+    }
     /// Enclosure of `f` on the box (or point) `d`.
     fn eval_box(&self, d: &[Interval; 3]) -> Interval;
     /// Floating-point value, gradient and Hessian at `x` (guidance only).
@@ -72,6 +78,9 @@ impl<F: Field3 + ?Sized> Field3 for &F {
     type Local = F::Local;
     fn expand(&self, m: [f64; 3], r: [f64; 3]) -> F::Local {
         (**self).expand(m, r)
+    }
+    fn expand_fused(&self, m: [f64; 3], r: [f64; 3]) -> F::Local {
+        (**self).expand_fused(m, r)
     }
     fn eval_box(&self, d: &[Interval; 3]) -> Interval {
         (**self).eval_box(d)
@@ -141,6 +150,9 @@ impl<'a> Field3 for PolyField<'a> {
     type Local = Expansion;
     fn expand(&self, m: [f64; 3], r: [f64; 3]) -> Expansion {
         self.tf.expand(m, r)
+    }
+    fn expand_fused(&self, m: [f64; 3], r: [f64; 3]) -> Expansion {
+        self.tf.expand_fused(m, r)
     }
     fn eval_box(&self, d: &[Interval; 3]) -> Interval {
         self.p.eval_box(d)
@@ -371,15 +383,8 @@ fn norm_and_unit_float(v: [Fi; 3]) -> Option<(Fi, [Fi; 3])> {
 }
 
 impl<'a> NormWeighted<'a> {
-    fn shifted(&self, d: &[Interval; 3]) -> [Interval; 3] {
-        [d[0] + self.e[0], d[1] + self.e[1], d[2] + self.e[2]]
-    }
-}
-
-impl<'a> Field3 for NormWeighted<'a> {
-    type Local = NormWeightedLocal;
-
-    fn expand(&self, m: [f64; 3], r: [f64; 3]) -> NormWeightedLocal {
+    /// [`Field3::expand`], or [`Field3::expand_fused`] with `fused`.
+    fn expand_local(&self, m: [f64; 3], r: [f64; 3], fused: bool) -> NormWeightedLocal {
         let bx = [
             pt(m[0]) + iv(-r[0], r[0]),
             pt(m[1]) + iv(-r[1], r[1]),
@@ -389,9 +394,16 @@ impl<'a> Field3 for NormWeighted<'a> {
         let v_c = self.shifted(&[pt(m[0]), pt(m[1]), pt(m[2])]);
         // One set of monomials for both polynomials (the same box).
         let mo = Monomials::new(m, r);
+        let expand = |tf: &TaylorForm| {
+            if fused {
+                tf.expand_fused_with(&mo)
+            } else {
+                tf.expand_with(&mo)
+            }
+        };
         NormWeightedLocal {
-            ep: self.p.tf.expand_with(&mo),
-            eq: self.q.tf.expand_with(&mo),
+            ep: expand(&self.p.tf),
+            eq: expand(&self.q.tf),
             s: self.s,
             r,
             v,
@@ -404,6 +416,22 @@ impl<'a> Field3 for NormWeighted<'a> {
             paired: std::cell::OnceCell::new(),
             grad: std::cell::OnceCell::new(),
         }
+    }
+
+    fn shifted(&self, d: &[Interval; 3]) -> [Interval; 3] {
+        [d[0] + self.e[0], d[1] + self.e[1], d[2] + self.e[2]]
+    }
+}
+
+impl<'a> Field3 for NormWeighted<'a> {
+    type Local = NormWeightedLocal;
+
+    fn expand(&self, m: [f64; 3], r: [f64; 3]) -> NormWeightedLocal {
+        self.expand_local(m, r, false)
+    }
+
+    fn expand_fused(&self, m: [f64; 3], r: [f64; 3]) -> NormWeightedLocal {
+        self.expand_local(m, r, true)
     }
 
     fn eval_box(&self, d: &[Interval; 3]) -> Interval {

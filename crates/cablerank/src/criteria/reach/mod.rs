@@ -272,6 +272,12 @@ impl<'a> Field3 for CondField<'a> {
             CondField::Weighted(f) => CondLocal::Weighted(f.expand(m, r)),
         }
     }
+    fn expand_fused(&self, m: [f64; 3], r: [f64; 3]) -> CondLocal {
+        match self {
+            CondField::Poly(f) => CondLocal::Poly(f.expand_fused(m, r)),
+            CondField::Weighted(f) => CondLocal::Weighted(f.expand_fused(m, r)),
+        }
+    }
     fn eval_box(&self, d: &[Interval; 3]) -> Interval {
         match self {
             CondField::Poly(f) => f.eval_box(d),

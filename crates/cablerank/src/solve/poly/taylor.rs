@@ -63,6 +63,8 @@ pub trait TaylorNum:
     fn shift_product(c: Self, m: Self) -> Self {
         c * m
     }
+    /// `a b + c` with one rounding (with intervals: an enclosure inside `a * b + c`'s).
+    fn fma(a: Self, b: Self, c: Self) -> Self;
 }
 
 impl TaylorNum for Interval {
@@ -80,6 +82,9 @@ impl TaylorNum for Interval {
     }
     fn magnitude(self) -> f64 {
         self.mag()
+    }
+    fn fma(a: Self, b: Self, c: Self) -> Self {
+        a.mul_add(b, c)
     }
 }
 
@@ -106,6 +111,9 @@ impl TaylorNum for Fi {
         debug_assert!(c.lo.to_bits() == c.hi.to_bits() && m.lo.to_bits() == m.hi.to_bits());
         Fi::point(c.lo * m.lo)
     }
+    fn fma(a: Self, b: Self, c: Self) -> Self {
+        a * b + c
+    }
 }
 
 /// A [`TaylorFormOf`] expanded at a box: `p(m + h) = sum_{|a|<=3} q_a h^a + remainder`.
@@ -117,6 +125,10 @@ pub struct ExpansionOf<T> {
     rem_box: [f64; 3],
     /// Remainder bounds at the centre point: value, gradient.
     rem_centre: [f64; 2],
+    /// Fused multiply-adds in the shift, the ranges and the combinations ([`TaylorNum::fma`]:
+    /// tighter enclosures, one rounding-mode switch instead of two per term; see
+    /// [`TaylorFormOf::expand_fused_with`]).
+    fused: bool,
 }
 
 /// The constants of the remainder bounds of degree `k` = 4..=6 (index `k`): `M_k`, `M_k k`
@@ -172,6 +184,11 @@ impl<T: TaylorNum> TaylorFormOf<T> {
         self.expand_with(&MonomialsOf::new(m, r))
     }
 
+    /// [`Self::expand`] with fused multiply-adds ([`Self::expand_fused_with`]).
+    pub fn expand_fused(&self, m: [f64; 3], r: [f64; 3]) -> ExpansionOf<T> {
+        self.expand_fused_with(&MonomialsOf::new(m, r))
+    }
+
     /// Expand on the box of `mo` (the monomials of its centre and of its half-widths,
     /// shared by every polynomial expanded on the same box).
     pub fn expand_with(&self, mo: &MonomialsOf<T>) -> ExpansionOf<T> {
@@ -187,6 +204,30 @@ impl<T: TaylorNum> TaylorFormOf<T> {
             let a = a as usize;
             q[a] = if first { t } else { q[a] + t };
         }
+        self.with_remainders(q, mo, false)
+    }
+
+    /// [`Self::expand_with`] with fused multiply-adds `q_alpha + c m^gamma`, and an expansion
+    /// whose ranges and combinations fuse theirs too: every enclosure lies inside the unfused
+    /// one (each step of a sum is inclusion-isotone, and a fused step rounds once where the
+    /// other rounds twice), with about half the rounding-mode switches (the host without
+    /// AVX-512 switches the rounding mode per interval operation). Not bit for bit the
+    /// unfused expansion: for the exclusion tests, whose verdicts can then only get stronger.
+    pub fn expand_fused_with(&self, mo: &MonomialsOf<T>) -> ExpansionOf<T> {
+        let mut q = [T::num(0.0); N3];
+        for (&(a, g, c), &first) in self.pairs.iter().zip(&self.first) {
+            let a = a as usize;
+            q[a] = match (g, first) {
+                (0, true) => c,
+                (0, false) => q[a] + c,
+                (g, true) => T::shift_product(c, mo.mp[g as usize]),
+                (g, false) => T::fma(c, mo.mp[g as usize], q[a]),
+            };
+        }
+        self.with_remainders(q, mo, true)
+    }
+
+    fn with_remainders(&self, q: [T; N3], mo: &MonomialsOf<T>, fused: bool) -> ExpansionOf<T> {
         let rb = rem_bounds(&self.rem, mo.xbox);
         let rc = rem_bounds(&self.rem, mo.xc);
         ExpansionOf {
@@ -194,6 +235,7 @@ impl<T: TaylorNum> TaylorFormOf<T> {
             h: mo.h,
             rem_box: rb,
             rem_centre: [rc[0], rc[1]],
+            fused,
         }
     }
 
@@ -448,11 +490,19 @@ impl<T: TaylorNum> ExpansionOf<T> {
     pub fn combination(&self, a: T, o: &Self, b: T) -> Self {
         let (ma, mb) = (T::num(a.magnitude()), T::num(b.magnitude()));
         let rem = |x: f64, y: f64| (ma * T::num(x) + mb * T::num(y)).upper();
+        let fused = self.fused && o.fused;
         ExpansionOf {
-            q: std::array::from_fn(|n| a * self.q[n] + b * o.q[n]),
+            q: std::array::from_fn(|n| {
+                if fused {
+                    T::fma(a, self.q[n], b * o.q[n])
+                } else {
+                    a * self.q[n] + b * o.q[n]
+                }
+            }),
             h: self.h,
             rem_box: std::array::from_fn(|k| rem(self.rem_box[k], o.rem_box[k])),
             rem_centre: std::array::from_fn(|k| rem(self.rem_centre[k], o.rem_centre[k])),
+            fused,
         }
     }
 
@@ -505,7 +555,11 @@ impl<T: TaylorNum> ExpansionOf<T> {
     pub fn range(&self) -> T {
         let mut s = self.q[0];
         for n in 1..N3 {
-            s = s + self.q[n] * self.h[n];
+            s = if self.fused {
+                T::fma(self.q[n], self.h[n], s)
+            } else {
+                s + self.q[n] * self.h[n]
+            };
         }
         s + T::sym(self.rem_box[0])
     }
@@ -526,7 +580,12 @@ impl<T: TaylorNum> ExpansionOf<T> {
                     } else {
                         self.q[n] * T::num(ex[l] as f64)
                     };
-                    g[l] = g[l] + f * self.h[monomial_index(d[0], d[1], d[2])];
+                    let h = self.h[monomial_index(d[0], d[1], d[2])];
+                    g[l] = if self.fused {
+                        T::fma(f, h, g[l])
+                    } else {
+                        g[l] + f * h
+                    };
                 }
             }
         }
