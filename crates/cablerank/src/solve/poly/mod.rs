@@ -223,7 +223,15 @@ impl Poly3 {
         let mut s = pt(0.0);
         for (n, a) in self.c.iter().enumerate() {
             let ex = e[n];
-            s += *a * pw[0][ex[0]] * pw[1][ex[1]] * pw[2][ex[2]];
+            // Bit for bit `a x_0^e_0 x_1^e_1 x_2^e_2` multiplied left to right: the products
+            // by `x_l^0 = 1` are exact, so they are skipped.
+            let mut t = *a;
+            for l in 0..3 {
+                if ex[l] > 0 {
+                    t = t * pw[l][ex[l]];
+                }
+            }
+            s += t;
         }
         s
     }
@@ -240,7 +248,9 @@ fn powers(x: &[Interval; 3], deg: usize) -> [Vec<Interval>; 3] {
         let mut v = Vec::with_capacity(deg + 1);
         v.push(pt(1.0));
         for e in 1..=deg {
-            let next = if e % 2 == 0 {
+            let next = if e == 1 {
+                xl // 1 * x_l, exactly
+            } else if e % 2 == 0 {
                 v[e / 2].sqr()
             } else {
                 v[e - 1] * xl

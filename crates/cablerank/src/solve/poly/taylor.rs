@@ -123,22 +123,26 @@ pub struct ExpansionOf<T> {
     h: [T; N3],
     /// Remainder bounds on the box: value, gradient, Hessian.
     rem_box: [f64; 3],
-    /// Remainder bounds at the centre point: value, gradient.
-    rem_centre: [f64; 2],
+    /// Remainder bounds at the centre point: value, gradient; computed when first asked
+    /// (only Krawczyk and the mean-value forms need them), from `xc` and `rem`.
+    rem_centre: std::cell::OnceCell<[f64; 2]>,
+    xc: f64,
+    rem: RemCoefs<T>,
     /// Fused multiply-adds in the shift, the ranges and the combinations ([`TaylorNum::fma`]:
     /// tighter enclosures, one rounding-mode switch instead of two per term; see
     /// [`TaylorFormOf::expand_fused_with`]).
     fused: bool,
 }
 
-/// The constants of the remainder bounds of degree `k` = 4..=6 (index `k`): `M_k`, `M_k k`
-/// and `M_k k (k - 1)`, each product rounded as in [`rem_bounds`] (computed once per form);
-/// `None` where `M_k = 0`.
-type RemCoefs<T> = [Option<(T, T, T)>; 7];
+/// The constants of the remainder bounds of degree `k` = 4..=6 (index `k - 4`): `M_k`,
+/// `M_k k` and `M_k k (k - 1)`, each product rounded as in [`rem_bounds`] (computed once per
+/// form); `None` where `M_k = 0`.
+type RemCoefs<T> = [Option<(T, T, T)>; 3];
 
 fn rem_coefs<T: TaylorNum>(m_high: &[f64; 7]) -> RemCoefs<T> {
-    std::array::from_fn(|k| {
-        (k >= 4 && m_high[k] != 0.0).then(|| {
+    std::array::from_fn(|i| {
+        let k = i + 4;
+        (m_high[k] != 0.0).then(|| {
             let mk = T::num(m_high[k]);
             let c1 = mk * T::num(k as f64);
             (mk, c1, c1 * T::num((k - 1) as f64))
@@ -152,10 +156,11 @@ fn rem_bounds<T: TaylorNum>(rem: &RemCoefs<T>, x: f64) -> [f64; 3] {
     // (the addition to the initial 0 and the product of x^(k-2) by 1 are exact: skipped).
     let xi = T::num(x);
     let mut r: Option<[T; 3]> = None;
-    for (k, c) in rem.iter().enumerate() {
+    for (i, c) in rem.iter().enumerate() {
         let Some((mk, c1, c2)) = *c else {
             continue;
         };
+        let k = i + 4;
         let xk2 = powi_up(xi, k - 2);
         let t = [mk * xk2 * xi * xi, c1 * xk2 * xi, c2 * xk2];
         r = Some(match r {
@@ -228,13 +233,13 @@ impl<T: TaylorNum> TaylorFormOf<T> {
     }
 
     fn with_remainders(&self, q: [T; N3], mo: &MonomialsOf<T>, fused: bool) -> ExpansionOf<T> {
-        let rb = rem_bounds(&self.rem, mo.xbox);
-        let rc = rem_bounds(&self.rem, mo.xc);
         ExpansionOf {
             q,
             h: mo.h,
-            rem_box: rb,
-            rem_centre: [rc[0], rc[1]],
+            rem_box: rem_bounds(&self.rem, mo.xbox),
+            rem_centre: std::cell::OnceCell::new(),
+            xc: mo.xc,
+            rem: self.rem,
             fused,
         }
     }
@@ -501,7 +506,12 @@ impl<T: TaylorNum> ExpansionOf<T> {
             }),
             h: self.h,
             rem_box: std::array::from_fn(|k| rem(self.rem_box[k], o.rem_box[k])),
-            rem_centre: std::array::from_fn(|k| rem(self.rem_centre[k], o.rem_centre[k])),
+            rem_centre: {
+                let (rs, ro) = (self.rem_centre(), o.rem_centre());
+                std::cell::OnceCell::from(std::array::from_fn(|k| rem(rs[k], ro[k])))
+            },
+            xc: self.xc,
+            rem: self.rem,
             fused,
         }
     }
@@ -540,14 +550,22 @@ impl<T: TaylorNum> ExpansionOf<T> {
         self.q[0]
     }
 
+    /// The remainder bounds at the centre: value, gradient.
+    fn rem_centre(&self) -> [f64; 2] {
+        *self.rem_centre.get_or_init(|| {
+            let rc = rem_bounds(&self.rem, self.xc);
+            [rc[0], rc[1]]
+        })
+    }
+
     /// Enclosure of `p(m)`.
     pub fn value_at_centre(&self) -> T {
-        self.q[0] + T::sym(self.rem_centre[0])
+        self.q[0] + T::sym(self.rem_centre()[0])
     }
 
     /// Enclosure of `grad p(m)`.
     pub fn grad_at_centre(&self) -> [T; 3] {
-        let r = T::sym(self.rem_centre[1]);
+        let r = T::sym(self.rem_centre()[1]);
         [self.q[1] + r, self.q[2] + r, self.q[3] + r]
     }
 
@@ -580,11 +598,13 @@ impl<T: TaylorNum> ExpansionOf<T> {
                     } else {
                         self.q[n] * T::num(ex[l] as f64)
                     };
-                    let h = self.h[monomial_index(d[0], d[1], d[2])];
-                    g[l] = if self.fused {
-                        T::fma(f, h, g[l])
+                    let k = monomial_index(d[0], d[1], d[2]);
+                    g[l] = if k == 0 {
+                        g[l] + f // h^0 = 1: the product is exact, skipped
+                    } else if self.fused {
+                        T::fma(f, self.h[k], g[l])
                     } else {
-                        g[l] + f * h
+                        g[l] + f * self.h[k]
                     };
                 }
             }
