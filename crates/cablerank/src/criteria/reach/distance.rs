@@ -217,11 +217,14 @@ fn radii(b: &IBox, m: &[f64]) -> [f64; 3] {
 fn clip_to_ball(b: &IBox, ub: f64) -> Option<IBox> {
     let mut out = b.clone();
     let u2 = pt(ub).sqr();
+    // `mig` of a component is the same after its intersection with `[-a, a]` (when not
+    // empty), so the squares are those of `b`'s components, computed once.
+    let m2: [Interval; 3] = std::array::from_fn(|k| pt(b.0[k].mig()).sqr());
     for l in 0..3 {
         let mut s = u2;
         for k in 0..3 {
             if k != l {
-                s -= pt(out.0[k].mig()).sqr();
+                s -= m2[k];
             }
         }
         if s.sup() < 0.0 {
