@@ -228,7 +228,7 @@ impl Poly3 {
             let mut t = *a;
             for l in 0..3 {
                 if ex[l] > 0 {
-                    t = t * pw[l][ex[l]];
+                    t *= pw[l][ex[l]];
                 }
             }
             s += t;
