@@ -237,11 +237,14 @@ fn radii(b: &IBox, m: &[f64]) -> [f64; 3] {
 fn clip_to_ball(b: &IBox, ub: f64) -> Option<IBox> {
     let mut out = b.clone();
     let u2 = pt(ub).sqr();
+    // `mig` of a component is the same after its intersection with `[-a, a]` (when not
+    // empty), so the squares are those of `b`'s components, computed once.
+    let m2: [Interval; 3] = std::array::from_fn(|k| pt(b.0[k].mig()).sqr());
     for l in 0..3 {
         let mut s = u2;
         for k in 0..3 {
             if k != l {
-                s -= pt(out.0[k].mig()).sqr();
+                s -= m2[k];
             }
         }
         if s.sup() < 0.0 {
@@ -273,10 +276,7 @@ impl<F: Field3> ZeroSetDistance<F> {
     /// is wider than final and too wide for Krawczyk, so it is split), and the multiplier `mu`
     /// of test (a') predicted to succeed, if any.
     fn guide(&self, b: &IBox, m: [f64; 3], r: [f64; 3], w: f64, ub: f64) -> Guide {
-        let none = Guide {
-            split: false,
-            mu: None,
-        };
+        let none = Guide::NONE;
         let Some(f) = self.p.predict(m, r) else {
             return none;
         };
@@ -287,11 +287,13 @@ impl<F: Field3> ZeroSetDistance<F> {
             .quad
             .as_ref()
             .and_then(|(e, x)| ball_multiplier(e, *x, m, r, ub));
-        if mu.is_some() {
-            return Guide { split: false, mu };
-        }
-        if w <= self.final_width || w <= 0.125 * norm(m).max(1e-9) {
-            return none;
+        let undecided = Guide {
+            split: false,
+            mu,
+            zero_in_range: true,
+        };
+        if mu.is_some() || w <= self.final_width || w <= 0.125 * norm(m).max(1e-9) {
+            return undecided;
         }
         // The cross product d x grad p of test (b), on the box itself.
         let x: [Fi; 3] = std::array::from_fn(|l| Fi {
@@ -306,7 +308,7 @@ impl<F: Field3> ZeroSetDistance<F> {
         ];
         Guide {
             split: cr.iter().all(|c| c.surely_contains_zero(PREDICT_MARGIN)),
-            mu: None,
+            ..undecided
         }
     }
 }
@@ -315,6 +317,17 @@ impl<F: Field3> ZeroSetDistance<F> {
 struct Guide {
     split: bool,
     mu: Option<f64>,
+    /// The predicted range contains 0 with the margin: test (a) would fail.
+    zero_in_range: bool,
+}
+
+impl Guide {
+    /// No prediction.
+    const NONE: Guide = Guide {
+        split: false,
+        mu: None,
+        zero_in_range: false,
+    };
 }
 
 /// The range of `f + mu (|d|^2 - b^2)` on the box from its quadratic form `(e, x)`
@@ -381,10 +394,7 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
             let guide = if round == 0 {
                 self.guide(&b, [m[0], m[1], m[2]], r, w, ub)
             } else {
-                Guide {
-                    split: false,
-                    mu: None,
-                }
+                Guide::NONE
             };
             if guide.split {
                 // Floating point predicts that the tests (a) and (b) below fail and that the
@@ -392,9 +402,19 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
                 // (splitting never loses a point; only a discard needs a proof).
                 return Processed::split(&b, b.widest(), found);
             }
-            let s = self.p.expand([m[0], m[1], m[2]], r);
-            // (a) no zero of p in the box
-            if s.excludes_zero() {
+            // A box too wide for Krawczyk is only tested, then split: its tests may use the
+            // fused enclosures, which lie inside the others (whatever those discard is
+            // discarded, perhaps more); Krawczyk's boxes keep the others, bit for bit.
+            let mnorm = norm([m[0], m[1], m[2]]);
+            let wide = w > self.final_width && w > 0.125 * mnorm.max(1e-9);
+            let s = if wide {
+                self.p.expand_fused([m[0], m[1], m[2]], r)
+            } else {
+                self.p.expand([m[0], m[1], m[2]], r)
+            };
+            // (a) no zero of p in the box; not tried when floating point predicts that it
+            // fails (as for `guide.split`, the margin makes the box sequence the same)
+            if !guide.zero_in_range && s.excludes_zero() {
                 return Processed::discard(found);
             }
             // (a') no zero of p in the box within the ball |d| <= ub (see `ball_multiplier`)
@@ -414,9 +434,11 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
             if w <= self.final_width {
                 return Processed::last(b, true, found);
             }
+            if wide {
+                break;
+            }
             let gg = dot3(&g, &g);
-            let mnorm = norm([m[0], m[1], m[2]]);
-            if !(gg.inf() > 0.0) || w > 0.125 * mnorm.max(1e-9) {
+            if !(gg.inf() > 0.0) {
                 break;
             }
             // (c) Krawczyk on (d, l): every Fritz-John point with grad p != 0 has

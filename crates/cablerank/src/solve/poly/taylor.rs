@@ -26,6 +26,8 @@ pub struct TaylorFormOf<T> {
     first: Vec<bool>,
     /// `M_k` (rounded up) for k = 4..=6; zero where absent.
     m_high: [f64; 7],
+    /// The constants of the remainder bounds ([`rem_coefs`]).
+    rem: RemCoefs<T>,
     /// Degree of the cubic part actually present (<= 3).
     deg: usize,
 }
@@ -56,6 +58,13 @@ pub trait TaylorNum:
     fn upper(self) -> f64;
     /// The largest absolute value.
     fn magnitude(self) -> f64;
+    /// `c * m` for a coefficient `c` of a [`TaylorFormOf`] and a monomial `m` of a box's
+    /// centre (the products of the Taylor shift).
+    fn shift_product(c: Self, m: Self) -> Self {
+        c * m
+    }
+    /// `a b + c` with one rounding (with intervals: an enclosure inside `a * b + c`'s).
+    fn fma(a: Self, b: Self, c: Self) -> Self;
 }
 
 impl TaylorNum for Interval {
@@ -73,6 +82,9 @@ impl TaylorNum for Interval {
     }
     fn magnitude(self) -> f64 {
         self.mag()
+    }
+    fn fma(a: Self, b: Self, c: Self) -> Self {
+        a.mul_add(b, c)
     }
 }
 
@@ -92,6 +104,16 @@ impl TaylorNum for Fi {
     fn magnitude(self) -> f64 {
         self.lo.abs().max(self.hi.abs())
     }
+    /// In the float twin both factors are points (the coefficients' midpoints, products of
+    /// the centre's coordinates), so the product is the point `c.lo * m.lo`: the four equal
+    /// products and their min and max, computed once (bit for bit the same).
+    fn shift_product(c: Self, m: Self) -> Self {
+        debug_assert!(c.lo.to_bits() == c.hi.to_bits() && m.lo.to_bits() == m.hi.to_bits());
+        Fi::point(c.lo * m.lo)
+    }
+    fn fma(a: Self, b: Self, c: Self) -> Self {
+        a * b + c
+    }
 }
 
 /// A [`TaylorFormOf`] expanded at a box: `p(m + h) = sum_{|a|<=3} q_a h^a + remainder`.
@@ -101,31 +123,61 @@ pub struct ExpansionOf<T> {
     h: [T; N3],
     /// Remainder bounds on the box: value, gradient, Hessian.
     rem_box: [f64; 3],
-    /// Remainder bounds at the centre point: value, gradient.
-    rem_centre: [f64; 2],
+    /// Remainder bounds at the centre point: value, gradient; computed when first asked
+    /// (only Krawczyk and the mean-value forms need them), from `xc` and `rem`.
+    rem_centre: std::cell::OnceCell<[f64; 2]>,
+    xc: f64,
+    rem: RemCoefs<T>,
+    /// Fused multiply-adds in the shift, the ranges and the combinations ([`TaylorNum::fma`]:
+    /// tighter enclosures, one rounding-mode switch instead of two per term; see
+    /// [`TaylorFormOf::expand_fused_with`]).
+    fused: bool,
 }
 
-fn rem_bounds<T: TaylorNum>(m_high: &[f64; 7], x: f64) -> [f64; 3] {
-    // Rigorous with intervals: every product below is rounded up.
+/// The constants of the remainder bounds of degree `k` = 4..=6 (index `k - 4`): `M_k`,
+/// `M_k k` and `M_k k (k - 1)`, each product rounded as in [`rem_bounds`] (computed once per
+/// form); `None` where `M_k = 0`.
+type RemCoefs<T> = [Option<(T, T, T)>; 3];
+
+fn rem_coefs<T: TaylorNum>(m_high: &[f64; 7]) -> RemCoefs<T> {
+    std::array::from_fn(|i| {
+        let k = i + 4;
+        (m_high[k] != 0.0).then(|| {
+            let mk = T::num(m_high[k]);
+            let c1 = mk * T::num(k as f64);
+            (mk, c1, c1 * T::num((k - 1) as f64))
+        })
+    })
+}
+
+fn rem_bounds<T: TaylorNum>(rem: &RemCoefs<T>, x: f64) -> [f64; 3] {
+    // Rigorous with intervals: every product below is rounded up. Bit for bit the sums
+    // `0 + sum_k M_k k (k-1) x^(k-2)`, `0 + sum_k M_k k x^(k-2) x`, `0 + sum_k M_k x^(k-2) x x`
+    // (the addition to the initial 0 and the product of x^(k-2) by 1 are exact: skipped).
     let xi = T::num(x);
-    let mut r = [T::num(0.0); 3];
-    for k in 4..=6 {
-        if m_high[k] == 0.0 {
+    let mut r: Option<[T; 3]> = None;
+    for (i, c) in rem.iter().enumerate() {
+        let Some((mk, c1, c2)) = *c else {
             continue;
-        }
-        let mk = T::num(m_high[k]);
-        let kf = T::num(k as f64);
+        };
+        let k = i + 4;
         let xk2 = powi_up(xi, k - 2);
-        r[2] = r[2] + mk * kf * T::num((k - 1) as f64) * xk2;
-        r[1] = r[1] + mk * kf * xk2 * xi;
-        r[0] = r[0] + mk * xk2 * xi * xi;
+        let t = [mk * xk2 * xi * xi, c1 * xk2 * xi, c2 * xk2];
+        r = Some(match r {
+            None => t,
+            Some(r) => [r[0] + t[0], r[1] + t[1], r[2] + t[2]],
+        });
     }
-    [r[0].upper(), r[1].upper(), r[2].upper()]
+    match r {
+        Some(r) => [r[0].upper(), r[1].upper(), r[2].upper()],
+        None => [0.0; 3],
+    }
 }
 
+/// `x^n`, `n >= 1`.
 fn powi_up<T: TaylorNum>(x: T, n: usize) -> T {
-    let mut p = T::num(1.0);
-    for _ in 0..n {
+    let mut p = x;
+    for _ in 1..n {
         p = p * x;
     }
     p
@@ -137,6 +189,11 @@ impl<T: TaylorNum> TaylorFormOf<T> {
         self.expand_with(&MonomialsOf::new(m, r))
     }
 
+    /// [`Self::expand`] with fused multiply-adds ([`Self::expand_fused_with`]).
+    pub fn expand_fused(&self, m: [f64; 3], r: [f64; 3]) -> ExpansionOf<T> {
+        self.expand_fused_with(&MonomialsOf::new(m, r))
+    }
+
     /// Expand on the box of `mo` (the monomials of its centre and of its half-widths,
     /// shared by every polynomial expanded on the same box).
     pub fn expand_with(&self, mo: &MonomialsOf<T>) -> ExpansionOf<T> {
@@ -144,17 +201,46 @@ impl<T: TaylorNum> TaylorFormOf<T> {
         // product by `m^0 = 1` and the addition to the initial 0 are exact, so they are skipped.
         let mut q = [T::num(0.0); N3];
         for (&(a, g, c), &first) in self.pairs.iter().zip(&self.first) {
-            let t = if g == 0 { c } else { c * mo.mp[g as usize] };
+            let t = if g == 0 {
+                c
+            } else {
+                T::shift_product(c, mo.mp[g as usize])
+            };
             let a = a as usize;
             q[a] = if first { t } else { q[a] + t };
         }
-        let rb = rem_bounds::<T>(&self.m_high, mo.xbox);
-        let rc = rem_bounds::<T>(&self.m_high, mo.xc);
+        self.with_remainders(q, mo, false)
+    }
+
+    /// [`Self::expand_with`] with fused multiply-adds `q_alpha + c m^gamma`, and an expansion
+    /// whose ranges and combinations fuse theirs too: every enclosure lies inside the unfused
+    /// one (each step of a sum is inclusion-isotone, and a fused step rounds once where the
+    /// other rounds twice), with about half the rounding-mode switches (the host without
+    /// AVX-512 switches the rounding mode per interval operation). Not bit for bit the
+    /// unfused expansion: for the exclusion tests, whose verdicts can then only get stronger.
+    pub fn expand_fused_with(&self, mo: &MonomialsOf<T>) -> ExpansionOf<T> {
+        let mut q = [T::num(0.0); N3];
+        for (&(a, g, c), &first) in self.pairs.iter().zip(&self.first) {
+            let a = a as usize;
+            q[a] = match (g, first) {
+                (0, true) => c,
+                (0, false) => q[a] + c,
+                (g, true) => T::shift_product(c, mo.mp[g as usize]),
+                (g, false) => T::fma(c, mo.mp[g as usize], q[a]),
+            };
+        }
+        self.with_remainders(q, mo, true)
+    }
+
+    fn with_remainders(&self, q: [T; N3], mo: &MonomialsOf<T>, fused: bool) -> ExpansionOf<T> {
         ExpansionOf {
             q,
             h: mo.h,
-            rem_box: rb,
-            rem_centre: [rc[0], rc[1]],
+            rem_box: rem_bounds(&self.rem, mo.xbox),
+            rem_centre: std::cell::OnceCell::new(),
+            xc: mo.xc,
+            rem: self.rem,
+            fused,
         }
     }
 
@@ -174,6 +260,7 @@ impl FloatTaylor {
                 .collect(),
             first: tf.first.clone(),
             m_high: tf.m_high,
+            rem: rem_coefs(&tf.m_high),
             deg: tf.deg,
         }
     }
@@ -241,6 +328,7 @@ impl TaylorForm {
             pairs,
             first,
             m_high,
+            rem: rem_coefs(&m_high),
             deg,
         }
     }
@@ -306,7 +394,7 @@ impl TaylorForm {
             }
             let rr = [0, 1, 2].map(|l| (pt(r[l]) + pt(delta)).sup());
             let big = Monomials::new(mo.m, rr);
-            let rem = rem_bounds::<Interval>(&self.m_high, big.xbox)[0];
+            let rem = rem_bounds(&self.rem, big.xbox)[0];
             let mut bound = lin_box_i + gnorm_i * pt(delta) + pt(rem);
             for &(n, _) in &high {
                 bound += pt(ex.q[n].mag()) * pt(big.h[n].mag());
@@ -374,10 +462,13 @@ impl<T: TaylorNum> MonomialsOf<T> {
         let mut h = [T::num(1.0); N3];
         let hr = [T::sym(r[0]), T::sym(r[1]), T::sym(r[2])];
         let hr2 = [hr[0].square(), hr[1].square(), hr[2].square()];
+        // Bit for bit the products of `recipes`; those by `x^0 = 1` are exact: skipped.
         for (n, &(ln, l, l2)) in recipes().iter().enumerate().skip(1) {
-            mp[n] = mp[ln] * mi[l];
+            mp[n] = if ln == 0 { mi[l] } else { mp[ln] * mi[l] };
             h[n] = match l2 {
+                Some(0) => hr2[l],
                 Some(k) => h[k] * hr2[l],
+                None if ln == 0 => hr[l],
                 None => h[ln] * hr[l],
             };
         }
@@ -404,11 +495,24 @@ impl<T: TaylorNum> ExpansionOf<T> {
     pub fn combination(&self, a: T, o: &Self, b: T) -> Self {
         let (ma, mb) = (T::num(a.magnitude()), T::num(b.magnitude()));
         let rem = |x: f64, y: f64| (ma * T::num(x) + mb * T::num(y)).upper();
+        let fused = self.fused && o.fused;
         ExpansionOf {
-            q: std::array::from_fn(|n| a * self.q[n] + b * o.q[n]),
+            q: std::array::from_fn(|n| {
+                if fused {
+                    T::fma(a, self.q[n], b * o.q[n])
+                } else {
+                    a * self.q[n] + b * o.q[n]
+                }
+            }),
             h: self.h,
             rem_box: std::array::from_fn(|k| rem(self.rem_box[k], o.rem_box[k])),
-            rem_centre: std::array::from_fn(|k| rem(self.rem_centre[k], o.rem_centre[k])),
+            rem_centre: {
+                let (rs, ro) = (self.rem_centre(), o.rem_centre());
+                std::cell::OnceCell::from(std::array::from_fn(|k| rem(rs[k], ro[k])))
+            },
+            xc: self.xc,
+            rem: self.rem,
+            fused,
         }
     }
 
@@ -446,14 +550,22 @@ impl<T: TaylorNum> ExpansionOf<T> {
         self.q[0]
     }
 
+    /// The remainder bounds at the centre: value, gradient.
+    fn rem_centre(&self) -> [f64; 2] {
+        *self.rem_centre.get_or_init(|| {
+            let rc = rem_bounds(&self.rem, self.xc);
+            [rc[0], rc[1]]
+        })
+    }
+
     /// Enclosure of `p(m)`.
     pub fn value_at_centre(&self) -> T {
-        self.q[0] + T::sym(self.rem_centre[0])
+        self.q[0] + T::sym(self.rem_centre()[0])
     }
 
     /// Enclosure of `grad p(m)`.
     pub fn grad_at_centre(&self) -> [T; 3] {
-        let r = T::sym(self.rem_centre[1]);
+        let r = T::sym(self.rem_centre()[1]);
         [self.q[1] + r, self.q[2] + r, self.q[3] + r]
     }
 
@@ -461,7 +573,11 @@ impl<T: TaylorNum> ExpansionOf<T> {
     pub fn range(&self) -> T {
         let mut s = self.q[0];
         for n in 1..N3 {
-            s = s + self.q[n] * self.h[n];
+            s = if self.fused {
+                T::fma(self.q[n], self.h[n], s)
+            } else {
+                s + self.q[n] * self.h[n]
+            };
         }
         s + T::sym(self.rem_box[0])
     }
@@ -482,7 +598,14 @@ impl<T: TaylorNum> ExpansionOf<T> {
                     } else {
                         self.q[n] * T::num(ex[l] as f64)
                     };
-                    g[l] = g[l] + f * self.h[monomial_index(d[0], d[1], d[2])];
+                    let k = monomial_index(d[0], d[1], d[2]);
+                    g[l] = if k == 0 {
+                        g[l] + f // h^0 = 1: the product is exact, skipped
+                    } else if self.fused {
+                        T::fma(f, self.h[k], g[l])
+                    } else {
+                        g[l] + f * self.h[k]
+                    };
                 }
             }
         }
