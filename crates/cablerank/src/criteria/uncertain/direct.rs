@@ -42,6 +42,14 @@ pub(super) struct Direct {
     pub(super) tau: [Interval; 6],
     /// Float `d x / d p` at the centre.
     pub(super) sx: Vec<[f64; NP]>,
+    /// The tensions' form `mu(p) ∈ mu~ + S_mu (p - p~) + S_e e + emu`, `e = x(p) - c(p) ∈ ex`
+    /// (for the monotonicity test, module `mono`).
+    #[cfg_attr(not(test), allow(dead_code))]
+    pub(super) smu: Vec<[f64; NP]>,
+    #[cfg_attr(not(test), allow(dead_code))]
+    pub(super) se: [[f64; 6]; 6],
+    #[cfg_attr(not(test), allow(dead_code))]
+    pub(super) emu: [Interval; 6],
 }
 
 /// `sum_k s_k d_k` over the active parameters.
@@ -220,6 +228,9 @@ impl<'a> Model<'a> {
             mu,
             tau,
             sx,
+            smu,
+            se,
+            emu: std::array::from_fn(|i| emu[i]),
         })
     }
 
