@@ -34,7 +34,6 @@ pub(super) struct Direct {
     /// Hull of the real poses `x(p)` over the box (offsets `dc, delta`).
     pub(super) x: [Interval; 6],
     /// Remainder of the pose: `x(p) - x~ - S (p - p~) ∈ ex`.
-    #[cfg_attr(not(test), allow(dead_code))]
     pub(super) ex: [Interval; 6],
     /// Hull of `mu`.
     pub(super) mu: [Interval; 6],
@@ -44,12 +43,12 @@ pub(super) struct Direct {
     pub(super) sx: Vec<[f64; NP]>,
     /// The tensions' form `mu(p) ∈ mu~ + S_mu (p - p~) + S_e e + emu`, `e = x(p) - c(p) ∈ ex`
     /// (for the monotonicity test, module `mono`).
-    #[cfg_attr(not(test), allow(dead_code))]
     pub(super) smu: Vec<[f64; NP]>,
-    #[cfg_attr(not(test), allow(dead_code))]
     pub(super) se: [[f64; 6]; 6],
-    #[cfg_attr(not(test), allow(dead_code))]
     pub(super) emu: [Interval; 6],
+    /// The parameter whose unproven derivative sign costs a tension bound most (module
+    /// `mono`), if known.
+    pub(super) split: Option<usize>,
 }
 
 /// `sum_k s_k d_k` over the active parameters.
@@ -231,6 +230,7 @@ impl<'a> Model<'a> {
             smu,
             se,
             emu: std::array::from_fn(|i| emu[i]),
+            split: None,
         })
     }
 
@@ -698,7 +698,8 @@ impl<'a> Model<'a> {
         let mut stack = vec![(self.root, [0.0; NZ])];
         while let Some((p, guess)) = stack.pop() {
             boxes += 1;
-            if let Some(d) = self.direct(&p, &guess) {
+            if let Some(mut d) = self.direct(&p, &guess) {
+                self.tighten(&p, &mut d, goal, target);
                 leaves.push(DirectLeaf { p, d });
                 continue;
             }
@@ -761,7 +762,10 @@ impl<'a> Model<'a> {
                 break;
             }
             let leaf = leaves.swap_remove(at);
-            let k = pose_split(&leaf.p, |i, k| leaf.d.sx[i][k])?;
+            let k = match leaf.d.split {
+                Some(k) => k,
+                None => pose_split(&leaf.p, |i, k| leaf.d.sx[i][k])?,
+            };
             let (a, b) = halves(&leaf.p, k);
             let mut halves = Vec::with_capacity(2);
             for p in [a, b] {
@@ -779,6 +783,10 @@ impl<'a> Model<'a> {
                     // so the parent's enclosures hold on the half too
                     for i in 0..6 {
                         d.tau[i] = d.tau[i].intersection(leaf.d.tau[i]);
+                        d.mu[i] = d.mu[i].intersection(leaf.d.mu[i]);
+                    }
+                    self.tighten(&p, &mut d, goal, target);
+                    for i in 0..6 {
                         d.x[i] = d.x[i].intersection(leaf.d.x[i]);
                     }
                     halves.push(DirectLeaf { p, d });
@@ -804,6 +812,30 @@ impl<'a> Model<'a> {
             mu: hull(&|l| l.d.mu),
             boxes,
         })
+    }
+}
+
+impl<'a> Model<'a> {
+    /// The monotonicity test (module `mono`) on a direct enclosure whose tension bounds miss
+    /// their target (positivity, or `target` times a positive goal): its bounds replace those
+    /// of `d` (they are within them), and its bisection hint is kept.
+    fn tighten(&self, p: &[Interval; NP], d: &mut Direct, goal: &[f64; 6], target: f64) {
+        let short = (0..6).any(|i| {
+            let lo = d.tau[i].inf();
+            !(lo > 0.0) || (goal[i] > 0.0 && goal[i].is_finite() && lo < target * goal[i])
+        });
+        if !short {
+            return;
+        }
+        if let Some(m) = self.monotone(p, d, goal) {
+            d.tau = m.tau;
+            d.split = m.split.map(|(k, _)| k);
+            if let Ok(rho) = self.nominal_lengths(p) {
+                for i in 0..6 {
+                    d.mu[i] = d.mu[i].intersection(d.tau[i] / (rho[i] + p[7 * i + 6]));
+                }
+            }
+        }
     }
 }
 

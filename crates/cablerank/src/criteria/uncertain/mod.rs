@@ -48,9 +48,6 @@
 
 mod direct;
 mod model;
-// The monotonicity test (issue 12): sound, not yet tight enough to be used (see its module
-// documentation); tested only.
-#[cfg(test)]
 mod mono;
 #[cfg(test)]
 mod tests;

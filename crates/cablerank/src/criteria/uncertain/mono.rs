@@ -18,17 +18,22 @@
 //!    where `D` holds): `tau_i(p) >= tau_i(p^) + sum_k D_ik (p_k - p^_k)` (their derivatives
 //!    are small). `tau_i(p^)` is a point enclosure, the same branch as `P`'s (its pose box
 //!    lies in `c(p^) + E`).
-//! 3. The tension bounds so obtained narrow `mu`, and then `Z`, and the derivatives are
-//!    enclosed again (a second pass).
+//! 3. **Splitting.** The parameter whose undecided sign costs a tension bound most (`|D_ik|
+//!    rad(P_k)`, relative to its goal) is the one to bisect ([`Monotone::split`]).
+//!
+//! Tighter derivative enclosures come from the Jacobians' first-order forms over the solution
+//! set ([`Model::jacobians_over`]) and from the residual form `D = D~ + delta` around the float
+//! derivatives `D~` at the centre: `J_z delta = -(J_p + J_z D~)`, whose right-hand side is
+//! zero at the centre and formed, preconditioned, as a first-order form before it meets the
+//! box (so the pose's and the parameters' effects on it cancel).
+//! (Mean-value passes that narrow `mu` from the bounds and enclose the derivatives again
+//! gained nothing on the paper's case, measured, and were dropped.)
 //!
 //! Floats (the preconditioner, the centres) only guide; every bound is an interval inclusion.
 
 use super::direct::{fk_hessian, rotation_second, statics_hessians, Derivatives, Direct};
 use super::model::*;
-use crate::interval::{float_inverse, iv, mid_rows, pt, Interval};
-
-/// Passes of the test (each narrows `mu` for the next).
-const PASSES: usize = 2;
+use crate::interval::{float_inverse, iv, pt, Interval};
 
 /// What the test found over one box.
 pub(super) struct Monotone {
@@ -37,6 +42,22 @@ pub(super) struct Monotone {
     /// For people and for the bisection: the parameter whose undecided derivative sign costs
     /// the lowest tension (relative to its goal) most, with that cost (`|D_ik| rad(P_k)`).
     pub(super) split: Option<(usize, f64)>,
+}
+
+/// The Jacobians over the solution set of a box (see [`Model::jacobians_over`]).
+struct Forms {
+    /// Enclosures over the set (hull evaluation within the first-order forms).
+    jz: [[Interval; NZ]; NZ],
+    jp: Vec<[Interval; NP]>,
+    /// At the centre.
+    jz0: [[Interval; NZ]; NZ],
+    jp0: Vec<[Interval; NP]>,
+    /// The first-order forms' coefficients of the box variables, per entry (`cp` per active
+    /// parameter; empty: the entry is constant).
+    cz: Vec<Vec<Vec<Interval>>>,
+    cp: Vec<Vec<Vec<Interval>>>,
+    /// The ranges of the box variables.
+    ranges: Vec<Interval>,
 }
 
 impl<'a> Model<'a> {
@@ -50,14 +71,13 @@ impl<'a> Model<'a> {
     /// (`u = p - p~`). The coefficients of each box variable are summed over the cables before
     /// they meet its range, so that the pose's and the parameters' effects cancel as they do on
     /// the solution set.
-    #[allow(clippy::type_complexity)]
     fn jacobians_over(
         &self,
         z: &[Interval; NZ],
         p: &[Interval; NP],
         d: &Direct,
         active: &[usize],
-    ) -> Option<([[Interval; NZ]; NZ], Vec<[Interval; NP]>)> {
+    ) -> Option<Forms> {
         // the hull, widened to hold the centre
         let zs: [Interval; NZ] = std::array::from_fn(|i| z[i].convex_hull(pt(d.zt[i])));
         let g = self.geo(&zs, p).ok()?;
@@ -134,11 +154,12 @@ impl<'a> Model<'a> {
         let apply = |c: &[Interval]| -> Interval {
             c.iter().zip(&ranges).fold(pt(0.0), |s, (a, r)| s + *a * *r)
         };
-        let meet = |x: &mut Interval, centre: Interval, c: &[Interval]| -> bool {
-            let y = x.intersection(centre + apply(c));
-            *x = y;
-            !y.is_empty()
-        };
+        let mut pos = [usize::MAX; NP];
+        for (c, &k) in active.iter().enumerate() {
+            pos[k] = c;
+        }
+        let mut cz = vec![vec![Vec::new(); NZ]; NZ];
+        let mut cp = vec![vec![Vec::new(); na]; NZ];
         // statics: the pose columns are shared by the cables (and the weight)
         let mut shared = vec![vec![vec![pt(0.0); n]; 6]; 6];
         let hw = self.weight_hessian(&e2);
@@ -163,13 +184,10 @@ impl<'a> Model<'a> {
             let t = local(j, false);
             for a in 0..13 {
                 let c = coef(&h, &t, a);
-                let ok = if a < 6 {
-                    meet(&mut jz[j][a], jz0[j][a], &c)
-                } else {
-                    meet(&mut jp[j][q + a - 6], jp0[j][q + a - 6], &c)
-                };
-                if !ok {
-                    return None;
+                if a < 6 {
+                    cz[j][a] = c;
+                } else if pos[q + a - 6] != usize::MAX {
+                    cp[j][pos[q + a - 6]] = c;
                 }
             }
             // statics terms of cable j
@@ -178,30 +196,57 @@ impl<'a> Model<'a> {
             for r in 0..6 {
                 for a in 0..13 {
                     let c = coef(&hs[r], &t, a);
-                    let ok = match a {
+                    match a {
                         0..=5 => {
                             for v in 0..n {
                                 shared[r][a][v] += c[v];
                             }
-                            true
                         }
-                        12 => meet(&mut jz[6 + r][6 + j], jz0[6 + r][6 + j], &c),
-                        _ => meet(&mut jp[6 + r][q + a - 6], jp0[6 + r][q + a - 6], &c),
-                    };
-                    if !ok {
-                        return None;
+                        12 => cz[6 + r][6 + j] = c,
+                        _ => {
+                            if pos[q + a - 6] != usize::MAX {
+                                cp[6 + r][pos[q + a - 6]] = c;
+                            }
+                        }
                     }
                 }
             }
         }
-        for r in 0..6 {
-            for a in 0..6 {
-                if !meet(&mut jz[6 + r][a], jz0[6 + r][a], &shared[r][a]) {
-                    return None;
+        for (r, row) in shared.into_iter().enumerate() {
+            for (a, c) in row.into_iter().enumerate() {
+                cz[6 + r][a] = c;
+            }
+        }
+        // the first-order forms narrow the hull evaluation
+        for i in 0..NZ {
+            for j in 0..NZ {
+                if !cz[i][j].is_empty() {
+                    jz[i][j] = jz[i][j].intersection(jz0[i][j] + apply(&cz[i][j]));
+                }
+            }
+            for (c, &k) in active.iter().enumerate() {
+                if !cp[i][c].is_empty() {
+                    jp[i][k] = jp[i][k].intersection(jp0[i][k] + apply(&cp[i][c]));
                 }
             }
         }
-        Some((jz, jp))
+        if jz
+            .iter()
+            .flatten()
+            .chain(jp.iter().flatten())
+            .any(|x| x.is_empty())
+        {
+            return None;
+        }
+        Some(Forms {
+            jz,
+            jp,
+            jz0,
+            jp0,
+            cz,
+            cp,
+            ranges,
+        })
     }
 
     /// The enclosure of `dz/dp` over the solutions in `z` for every parameter in `p` (see the
@@ -214,39 +259,104 @@ impl<'a> Model<'a> {
         d: &Direct,
         active: &[usize],
     ) -> Option<Vec<[Interval; NZ]>> {
-        let (jz, jp) = self.jacobians_over(z, p, d, active)?;
-        // block triangular (the FK rows do not involve mu): the pose first, then the tensions
-        let block = |r: usize, c: usize| -> [[Interval; 6]; 6] {
-            std::array::from_fn(|i| std::array::from_fn(|j| jz[r + i][c + j]))
+        let f = self.jacobians_over(z, p, d, active)?;
+        // the float derivatives at the centre: D = D~ + delta
+        let sens = self.point_sensitivities(&points(&mids(p)), &d.zt)?;
+        let mid_block = |r: usize| -> Vec<Vec<f64>> {
+            (0..6)
+                .map(|i| (0..6).map(|j| f.jz[r + i][r + j].mid()).collect())
+                .collect()
         };
-        let rhs_x: Vec<[Interval; 6]> = active
-            .iter()
-            .map(|&k| std::array::from_fn(|i| jp[i][k]))
-            .collect();
-        let dx = neg_solve(&block(0, 0), &rhs_x)?;
-        let gx = block(6, 0);
-        let rhs_mu: Vec<[Interval; 6]> = active
-            .iter()
-            .zip(&dx)
-            .map(|(&k, d)| {
-                std::array::from_fn(|i| {
-                    (0..6).fold(jp[6 + i][k], |s, l| {
-                        if gx[i][l] == pt(0.0) {
-                            s
-                        } else {
-                            s + gx[i][l] * d[l]
-                        }
-                    })
+        let yx = float_inverse(&mid_block(0))?;
+        let ym = float_inverse(&mid_block(6))?;
+        let apply = |c: &[Interval]| -> Interval {
+            c.iter()
+                .zip(&f.ranges)
+                .fold(pt(0.0), |s, (a, r)| s + *a * *r)
+        };
+        // `sum_l y_il c_l` of coefficient vectors (rows r.., some possibly empty)
+        let combine = |y: &[Vec<f64>], i: usize, rows: &dyn Fn(usize) -> Option<Vec<Interval>>| {
+            let n = f.ranges.len();
+            let mut out = vec![pt(0.0); n];
+            for (l, yl) in y[i].iter().enumerate() {
+                if let Some(c) = rows(l) {
+                    for v in 0..n {
+                        out[v] += pt(*yl) * c[v];
+                    }
+                }
+            }
+            out
+        };
+        // I - Y J over the set, for the diagonal block at r: centre minus the preconditioned
+        // first-order form, within the hull evaluation
+        let delta = |y: &[Vec<f64>], r: usize| -> [[Interval; 6]; 6] {
+            std::array::from_fn(|i| {
+                std::array::from_fn(|j| {
+                    let id = pt(if i == j { 1.0 } else { 0.0 });
+                    let hull = (0..6).fold(id, |s, l| s - pt(y[i][l]) * f.jz[r + l][r + j]);
+                    let c0 = (0..6).fold(id, |s, l| s - pt(y[i][l]) * f.jz0[r + l][r + j]);
+                    let c = combine(y, i, &|l| {
+                        let c = &f.cz[r + l][r + j];
+                        (!c.is_empty()).then(|| c.clone())
+                    });
+                    hull.intersection(c0 - apply(&c))
                 })
             })
-            .collect();
-        let dmu = neg_solve(&block(6, 6), &rhs_mu)?;
-        Some(
-            dx.iter()
-                .zip(&dmu)
-                .map(|(a, b)| std::array::from_fn(|i| if i < 6 { a[i] } else { b[i - 6] }))
-                .collect(),
-        )
+        };
+        let dx_ = delta(&yx, 0);
+        let dm_ = delta(&ym, 6);
+        let mut out = Vec::with_capacity(active.len());
+        for (c, &k) in active.iter().enumerate() {
+            let dt: [f64; NZ] = std::array::from_fn(|r| -sens[r][k]);
+            // R = J_p + J_z D~ (zero at the centre up to rounding), its first-order form
+            let rc: Vec<Vec<Interval>> = (0..NZ)
+                .map(|l| {
+                    let n = f.ranges.len();
+                    let mut v: Vec<Interval> = if f.cp[l][c].is_empty() {
+                        vec![pt(0.0); n]
+                    } else {
+                        f.cp[l][c].clone()
+                    };
+                    for (j, &dj) in dt.iter().enumerate() {
+                        if dj != 0.0 && !f.cz[l][j].is_empty() {
+                            for (x, y) in v.iter_mut().zip(&f.cz[l][j]) {
+                                *x += *y * pt(dj);
+                            }
+                        }
+                    }
+                    v
+                })
+                .collect();
+            let r0: [Interval; NZ] = std::array::from_fn(|l| {
+                (0..NZ).fold(f.jp0[l][k], |s, j| s + f.jz0[l][j] * pt(dt[j]))
+            });
+            let rh: [Interval; NZ] = std::array::from_fn(|l| {
+                (0..NZ).fold(f.jp[l][k], |s, j| s + f.jz[l][j] * pt(dt[j]))
+            });
+            // -Y R for the block at r
+            let rhs = |y: &[Vec<f64>], r: usize| -> [Interval; 6] {
+                std::array::from_fn(|i| {
+                    let hull = -(0..6).fold(pt(0.0), |s, l| s + pt(y[i][l]) * rh[r + l]);
+                    let cen = (0..6).fold(pt(0.0), |s, l| s + pt(y[i][l]) * r0[r + l]);
+                    let co = combine(y, i, &|l| Some(rc[r + l].clone()));
+                    hull.intersection(-(cen + apply(&co)))
+                })
+            };
+            let ddx = fixed_point(&rhs(&yx, 0), &dx_)?;
+            // the tensions: G_mu delta_mu = -(R_mu + G_x delta_x)
+            let mut cm = rhs(&ym, 6);
+            for (i, x) in cm.iter_mut().enumerate() {
+                for (j, e) in ddx.iter().enumerate() {
+                    let ygx = (0..6).fold(pt(0.0), |s, l| s + pt(ym[i][l]) * f.jz[6 + l][j]);
+                    *x -= ygx * *e;
+                }
+            }
+            let ddm = fixed_point(&cm, &dm_)?;
+            out.push(std::array::from_fn(|r| {
+                pt(dt[r]) + if r < 6 { ddx[r] } else { ddm[r - 6] }
+            }));
+        }
+        Some(out)
     }
 
     /// The monotonicity test over the box `p` of the direct enclosure `d` (see the module
@@ -266,74 +376,65 @@ impl<'a> Model<'a> {
         let pm = mids(p);
         let rho = self.nominal_lengths(p).ok()?;
         let mut tau = d.tau;
-        let mut mu = d.mu;
+        let mut z = [pt(0.0); NZ];
+        z[..6].copy_from_slice(&d.x);
+        z[6..].copy_from_slice(&d.mu);
+        let dz = self.solution_derivatives(&z, p, d, &active)?;
         let mut split: Option<(usize, f64, f64)> = None;
-        for _ in 0..PASSES {
-            let mut z = [pt(0.0); NZ];
-            z[..6].copy_from_slice(&d.x);
-            z[6..].copy_from_slice(&mu);
-            let dz = self.solution_derivatives(&z, p, d, &active)?;
-            split = None;
-            for i in 0..6 {
-                let q = 7 * i + 6;
-                let r = rho[i] + p[q];
-                // dtau_i / dp_k over the box, per active parameter
-                let dt: Vec<Interval> = active
-                    .iter()
-                    .zip(&dz)
-                    .map(|(&k, col)| {
-                        let mut v = col[6 + i] * r;
-                        if k == q {
-                            v += mu[i];
-                        }
-                        v
-                    })
-                    .collect();
-                for lower in [true, false] {
-                    let mut face = pm;
-                    for (n, &k) in active.iter().enumerate() {
-                        let (s, up) = (dt[n], !lower);
-                        if s.inf() > 0.0 {
-                            face[k] = if up { p[k].sup() } else { p[k].inf() };
-                        } else if s.sup() < 0.0 {
-                            face[k] = if up { p[k].inf() } else { p[k].sup() };
-                        }
+        for i in 0..6 {
+            let q = 7 * i + 6;
+            let r = rho[i] + p[q];
+            // dtau_i / dp_k over the box, per active parameter
+            let dt: Vec<Interval> = active
+                .iter()
+                .zip(&dz)
+                .map(|(&k, col)| {
+                    let mut v = col[6 + i] * r;
+                    if k == q {
+                        v += d.mu[i];
                     }
-                    let Some(v) = self.branch_point(&face, d, &pm) else {
-                        continue;
-                    };
-                    let mut b = v[i];
-                    for (n, &k) in active.iter().enumerate() {
-                        if dt[n].contains(0.0) {
-                            b += dt[n] * (p[k] - pt(face[k]));
-                        }
+                    v
+                })
+                .collect();
+            for lower in [true, false] {
+                let mut face = pm;
+                for (n, &k) in active.iter().enumerate() {
+                    let (s, up) = (dt[n], !lower);
+                    if s.inf() > 0.0 {
+                        face[k] = if up { p[k].sup() } else { p[k].inf() };
+                    } else if s.sup() < 0.0 {
+                        face[k] = if up { p[k].inf() } else { p[k].sup() };
                     }
-                    tau[i] = if lower {
-                        tau[i].intersection(iv(b.inf(), f64::INFINITY))
-                    } else {
-                        tau[i].intersection(iv(f64::NEG_INFINITY, b.sup()))
-                    };
                 }
-                // the hint: the undecided sign costing tension i most, relative to its goal
-                let scale = if goal[i] > 0.0 { goal[i] } else { 1.0 };
+                let Some(v) = self.branch_point(&face, d, &pm) else {
+                    continue;
+                };
+                let mut b = v[i];
                 for (n, &k) in active.iter().enumerate() {
                     if dt[n].contains(0.0) {
-                        let cost = dt[n].mag() * 0.5 * p[k].wid();
-                        let rel = (tau[i].inf() - cost) / scale;
-                        if split.map_or(true, |(_, _, r)| rel < r) {
-                            split = Some((k, cost, rel));
-                        }
+                        b += dt[n] * (p[k] - pt(face[k]));
+                    }
+                }
+                tau[i] = if lower {
+                    tau[i].intersection(iv(b.inf(), f64::INFINITY))
+                } else {
+                    tau[i].intersection(iv(f64::NEG_INFINITY, b.sup()))
+                };
+            }
+            // the hint: the undecided sign costing tension i most, relative to its goal
+            let scale = if goal[i] > 0.0 { goal[i] } else { 1.0 };
+            for (n, &k) in active.iter().enumerate() {
+                if dt[n].contains(0.0) {
+                    let cost = dt[n].mag() * 0.5 * p[k].wid();
+                    let rel = (tau[i].inf() - cost) / scale;
+                    if split.map_or(true, |(_, _, r)| rel < r) {
+                        split = Some((k, cost, rel));
                     }
                 }
             }
-            if tau.iter().any(|t| t.is_empty()) {
-                return None;
-            }
-            // the tighter tensions narrow mu for the next pass
-            for i in 0..6 {
-                let r = rho[i] + p[7 * i + 6];
-                mu[i] = mu[i].intersection(tau[i] / r);
-            }
+        }
+        if tau.iter().any(|t| t.is_empty()) {
+            return None;
         }
         Some(Monotone {
             tau,
@@ -361,19 +462,10 @@ impl<'a> Model<'a> {
     }
 }
 
-/// Enclosures of `-A^{-1} b` for every matrix `A` in `a` and every column `b` of `rhs` (boxes):
-/// with `Y` a float inverse of the midpoint and `Delta = I - Y a` of norm `beta < 1`, each
-/// solution `d` satisfies `d = -Y b + Delta d`, so `||d|| <= ||Y b|| / (1 - beta)`, and the
-/// iteration `d <- (-Y b + Delta d) ∩ d` keeps it. `None`: `beta >= 1` (not proven regular).
-fn neg_solve(a: &[[Interval; 6]; 6], rhs: &[[Interval; 6]]) -> Option<Vec<[Interval; 6]>> {
-    let y = float_inverse(&mid_rows(a))?;
-    let delta: [[Interval; 6]; 6] = std::array::from_fn(|i| {
-        std::array::from_fn(|j| {
-            (0..6).fold(pt(if i == j { 1.0 } else { 0.0 }), |s, l| {
-                s - pt(y[i][l]) * a[l][j]
-            })
-        })
-    });
+/// The enclosure of the solution `d` of `d = c + Delta d` for every `c` and `Delta` in the
+/// boxes given: with `beta = || |Delta| ||_inf < 1`, `||d|| <= ||c|| / (1 - beta)`, and the
+/// iteration `d <- (c + Delta d) ∩ d` keeps it. `None`: `beta >= 1`.
+fn fixed_point(c: &[Interval; 6], delta: &[[Interval; 6]; 6]) -> Option<[Interval; 6]> {
     let beta = delta
         .iter()
         .map(|row| row.iter().fold(pt(0.0), |s, x| s + pt(x.mag())).sup())
@@ -381,36 +473,30 @@ fn neg_solve(a: &[[Interval; 6]; 6], rhs: &[[Interval; 6]]) -> Option<Vec<[Inter
     if !(beta < 1.0) {
         return None;
     }
-    let mut out = Vec::with_capacity(rhs.len());
-    for b in rhs {
-        let c: [Interval; 6] =
-            std::array::from_fn(|i| -(0..6).fold(pt(0.0), |s, l| s + pt(y[i][l]) * b[l]));
-        let cmax = c.iter().map(|x| x.mag()).fold(0.0f64, f64::max);
-        let e = (pt(cmax) / (pt(1.0) - pt(beta))).sup();
-        if !e.is_finite() {
-            return None;
-        }
-        let mut d = [iv(-e, e); 6];
-        for _ in 0..12 {
-            let mut shrunk = false;
-            for i in 0..6 {
-                let v = (0..6).fold(c[i], |s, j| s + delta[i][j] * d[j]);
-                let nv = v.intersection(d[i]);
-                if nv.is_empty() {
-                    return None;
-                }
-                if nv.wid() < 0.99 * d[i].wid() {
-                    shrunk = true;
-                }
-                d[i] = nv;
-            }
-            if !shrunk {
-                break;
-            }
-        }
-        out.push(d);
+    let cmax = c.iter().map(|x| x.mag()).fold(0.0f64, f64::max);
+    let e = (pt(cmax) / (pt(1.0) - pt(beta))).sup();
+    if !e.is_finite() {
+        return None;
     }
-    Some(out)
+    let mut d = [iv(-e, e); 6];
+    for _ in 0..12 {
+        let mut shrunk = false;
+        for i in 0..6 {
+            let v = (0..6).fold(c[i], |s, j| s + delta[i][j] * d[j]);
+            let nv = v.intersection(d[i]);
+            if nv.is_empty() {
+                return None;
+            }
+            if nv.wid() < 0.99 * d[i].wid() {
+                shrunk = true;
+            }
+            d[i] = nv;
+        }
+        if !shrunk {
+            break;
+        }
+    }
+    Some(d)
 }
 
 #[cfg(test)]
