@@ -19,6 +19,9 @@
 //! 3. **Bounds.** `tau_j = mu_j (rho_j + eps_j)` is affine in `p` up to the remainders: its
 //!    linear part is bounded exactly over `P` (the sum of `|coefficient| * radius`).
 //!
+//! 4. **Monotonicity.** Where a box of the paving misses its target, the monotonicity test
+//!    (module `mono`) replaces its tension bounds and chooses its bisection.
+//!
 //! Floats (the centre, `S`, the preconditioners) only guide; every inclusion is interval
 //! arithmetic.
 

@@ -660,4 +660,46 @@ mod tests {
             }
         });
     }
+
+    /// A measurement, not a check (`--ignored`): the float limit of the margin of the paper's
+    /// CC at (0, 1, 2), the scale of the bounds where the float worst case of some tension
+    /// (over every model, any pose; [`Model::float_worst`]) reaches 0 or the float FK fails,
+    /// by bisection, against the certified margin 1.1328 (docs/performance.md, `mono12`).
+    #[test]
+    #[ignore]
+    fn float_limit_of_the_margin() {
+        let worst = |s: f64| -> f64 {
+            let mut w = f64::NEG_INFINITY;
+            with_model(s, |m| {
+                let p = m.root;
+                let Some(z0) = m.newton(&points(&mids(&p)), &[0.0; NZ]) else {
+                    return;
+                };
+                w = (0..6)
+                    .map(|i| {
+                        m.float_worst(&p, i, &z0, false)
+                            .unwrap_or(f64::NEG_INFINITY)
+                    })
+                    .fold(f64::INFINITY, f64::min);
+            });
+            w
+        };
+        let (mut lo, mut hi) = (1.0, 16.0);
+        assert!(worst(lo) > 0.0);
+        while worst(hi) > 0.0 {
+            hi *= 2.0;
+        }
+        for _ in 0..20 {
+            let mid = 0.5 * (lo + hi);
+            if worst(mid) > 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        eprintln!(
+            "float limit of the margin: scale {lo:.4} (worst tension {:.4} N there)",
+            worst(lo)
+        );
+    }
 }
