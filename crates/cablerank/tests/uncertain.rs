@@ -531,6 +531,8 @@ fn tightened_enclosures_are_bracketed_by_the_float_worst_case() {
     )
     .unwrap();
     assert_eq!(tight.verdict, Verdict::Robust, "{:?}", tight.reason);
+    // the monotonicity test (mono12) reaches the target in 19 enclosures (243 before it)
+    assert!(tight.boxes <= 60, "{} boxes", tight.boxes);
     assert!(tight.every_model_enclosed);
     assert!(tight.pose_escape.is_none());
     let (a, b) = (plain.tensions.unwrap(), tight.tensions.clone().unwrap());

@@ -501,6 +501,7 @@ fn fixed_point(c: &[Interval; 6], delta: &[[Interval; 6]; 6]) -> Option<[Interva
 
 #[cfg(test)]
 mod tests {
+    use super::super::tests::{rng, sample};
     use super::super::*;
     use super::*;
     use crate::interval::pt3;
@@ -530,16 +531,6 @@ mod tests {
         f(&m)
     }
 
-    /// A pseudo-random generator in [0, 1).
-    fn rng(mut seed: u64) -> impl FnMut() -> f64 {
-        move || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
-
     /// Float `dtau_i / dp` of the model at a point (from `dz/dp = -Y J_p`).
     fn float_tension_derivatives(m: &Model, ps: &[f64; NP], z: &[f64; NZ], i: usize) -> Vec<f64> {
         let rho = m.nominal_lengths(&points(ps)).unwrap();
@@ -567,15 +558,7 @@ mod tests {
             let dz = m.solution_derivatives(&z, &p, &d, &active).unwrap();
             let mut rnd = rng(7);
             for n in 0..100 {
-                let ps: [f64; NP] = std::array::from_fn(|k| {
-                    let u = rnd();
-                    let u = if n % 2 == 0 {
-                        (u < 0.5) as u8 as f64
-                    } else {
-                        u
-                    };
-                    p[k].inf() + u * p[k].wid()
-                });
+                let ps = sample(&p, n % 2 == 0, &mut rnd);
                 let zs = m.newton(&points(&ps), &d.zt).unwrap();
                 let s = m.point_sensitivities(&points(&ps), &zs).unwrap();
                 for (c, &k) in active.iter().enumerate() {
@@ -621,7 +604,7 @@ mod tests {
             }
             let mut rnd = rng(11);
             for _ in 0..100 {
-                samples.push(std::array::from_fn(|k| p[k].inf() + rnd() * p[k].wid()));
+                samples.push(sample(&p, false, &mut rnd));
             }
             let mut gain = 0.0f64;
             for i in 0..6 {

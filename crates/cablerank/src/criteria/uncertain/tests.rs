@@ -18,6 +18,25 @@ fn fixed_pose(c: [f64; 3]) -> impl Fn(Interval) -> Result<([Interval; 3], [Inter
     move |_t: Interval| Ok((c0, [pt(0.0); 3]))
 }
 
+/// A pseudo-random generator in [0, 1).
+pub(super) fn rng(mut seed: u64) -> impl FnMut() -> f64 {
+    move || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// A point of the box `p`: a corner (`corner`) or uniform.
+pub(super) fn sample(p: &[Interval; NP], corner: bool, rnd: &mut impl FnMut() -> f64) -> [f64; NP] {
+    std::array::from_fn(|k| {
+        let u = rnd();
+        let u = if corner { (u < 0.5) as u8 as f64 } else { u };
+        p[k].inf() + u * p[k].wid()
+    })
+}
+
 /// The model of the paper's CC [3..8] at t = 0, with the bounds of `opt`.
 fn paper_cc_model<'a>(
     robot: &Robot,
@@ -202,23 +221,9 @@ fn direct_enclosure_holds_sampled_models() {
         .direct(&p, &[0.0; NZ])
         .expect("the direct test encloses the paper's box");
     let pm = mids(&p);
-    let mut seed = 12345u64;
-    let mut rnd = || {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rnd = rng(12345);
     for n in 0..300 {
-        let ps: [f64; NP] = std::array::from_fn(|k| {
-            let u = rnd();
-            let u = if n % 2 == 0 {
-                (u < 0.5) as u8 as f64
-            } else {
-                u
-            };
-            p[k].inf() + u * p[k].wid()
-        });
+        let ps = sample(&p, n % 2 == 0, &mut rnd);
         let z = real
             .newton(&points(&ps), &d.zt)
             .expect("float FK of a sample");
