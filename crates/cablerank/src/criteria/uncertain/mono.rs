@@ -509,12 +509,17 @@ mod tests {
     /// The paper's CC at (0, 1, 2) with the paper's bounds scaled by `s`, and the nominal
     /// pose function it borrows.
     fn with_model(s: f64, f: impl FnOnce(&Model)) {
+        with_model_at([0.0, 1.0, 2.0], s, f)
+    }
+
+    /// The same at the position `c`.
+    fn with_model_at(c: [f64; 3], s: f64, f: impl FnOnce(&Model)) {
         let robot = Robot::load(concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/../../examples/merlet2015-8cable.toml"
         ))
         .unwrap();
-        let c0 = pt3([0.0, 1.0, 2.0]);
+        let c0 = pt3(c);
         let nominal = move |_t: Interval| Ok((c0, [pt(0.0); 3]));
         let opt = UncertainOptions::default();
         let b = opt.bounds.scaled(s);
@@ -684,5 +689,23 @@ mod tests {
             "float limit of the margin: scale {lo:.4} (worst tension {:.4} N there)",
             worst(lo)
         );
+    }
+
+    /// A measurement (`--ignored`): the direct paving with the monotonicity test at (1, -0.4,
+    /// 2) on the paper's circle, positivity only, for a few budgets.
+    #[test]
+    #[ignore]
+    fn circle_point_paving() {
+        for budget in [32, 128, 512] {
+            with_model_at([1.0, -0.4, 2.0], 1.0, |m| {
+                let t0 = std::time::Instant::now();
+                let pv = m.direct_pave(&[0.0; 6], 0.9, budget);
+                eprintln!(
+                    "budget {budget}: {:?} ({:?})",
+                    pv.map(|v| (v.boxes, v.tau.map(|t| t.inf()))),
+                    t0.elapsed()
+                );
+            });
+        }
     }
 }
