@@ -48,6 +48,7 @@
 
 mod direct;
 mod model;
+mod mono;
 #[cfg(test)]
 mod tests;
 mod verdict;
