@@ -74,6 +74,7 @@ pub fn options(a: &FkArgs, robot: &Robot) -> Result<(Vec<f64>, FkOptions), Strin
         opts.max_rotation = Some((rot, th));
     }
     opts.max_boxes = a.max_boxes.unwrap_or(opts.max_boxes);
+    opts.set_width = a.set_width.or(opts.set_width);
     Ok((lengths, opts))
 }
 

@@ -276,6 +276,16 @@ as undecided boxes (the reason says time limit) and the search is not complete."
     )]
     pub time_limit: Option<Duration>,
 
+    /// Tuning knob (hidden): the box size below which the shared pruning applies the set test
+    #[arg(
+        long,
+        hide = true,
+        value_name = "W",
+        allow_hyphen_values = true,
+        value_parser = values::number("a positive width in metres")
+    )]
+    pub set_width: Option<f64>,
+
     /// The geometric forward kinematics of a 6-leg Gough-Stewart platform
     #[arg(
         long,

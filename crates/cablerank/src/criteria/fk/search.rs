@@ -18,6 +18,7 @@ use std::time::{Duration, Instant};
 
 mod forms;
 mod per_set;
+mod rank;
 mod sets;
 use forms::{mean_value, tighten, Forms};
 use per_set::run_solver;

@@ -75,7 +75,7 @@ impl MeanValue {
     /// Enclosure over the box of `sum_j y_j e_{r0 + j}` (the expressions `r0..r0+len(y)`):
     /// `sum_j y_j e_j(m) + sum_k (sum_j y_j J_jk) (x_k - m_k)`, intersected with the sum of
     /// the natural enclosures `nat`.
-    fn dot(&self, y: &[f64], r0: usize, nat: &[Interval]) -> Interval {
+    pub fn dot(&self, y: &[f64], r0: usize, nat: &[Interval]) -> Interval {
         let mut v = pt(0.0);
         let mut natural = pt(0.0);
         for (j, &yy) in y.iter().enumerate() {

@@ -2,6 +2,7 @@
 //! (lengths at their values, the equilibrium linear in the tensions) over a cell, with the
 //! tension contractor ([`TensionContractor`]) before its Krawczyk proofs.
 
+use super::rank::left_inverse;
 use super::*;
 use crate::interval::mid_rows;
 
@@ -50,24 +51,10 @@ impl Contractor for TensionContractor<'_> {
             return Outcome::Empty;
         }
         let m = mid_rows(&w);
-        let g: Vec<Vec<f64>> = (0..k)
-            .map(|a| {
-                (0..k)
-                    .map(|c| m[a].iter().zip(&m[c]).map(|(x, y)| x * y).sum())
-                    .collect()
-            })
-            .collect();
-        let Some(gi) = float_inverse(&g) else {
+        // P = (M^T M)^-1 M^T, k x 6
+        let Some(pm) = left_inverse(&m) else {
             return Outcome::Nonempty;
         };
-        // P = (M^T M)^-1 M^T, k x 6
-        let pm: Vec<Vec<f64>> = (0..k)
-            .map(|j| {
-                (0..6)
-                    .map(|r| (0..k).map(|l| gi[j][l] * m[l][r]).sum())
-                    .collect()
-            })
-            .collect();
         let mut t: Vec<Interval> = (0..k).map(|j| b.0[6 + j]).collect();
         // y = M (M^T M)^-1 1 has y . mid w_l = 1 for every l: where every `y . w_l > 0` on the
         // box, `y . F = sum_l (y . w_l) t_l` with `t >= 0` bounds each `t_l` above.
@@ -154,9 +141,14 @@ impl TensionContractor<'_> {
         f[3] = tighten(f[3], &forms.mv, 6 * k);
         f[4] = tighten(f[4], &forms.mv, 6 * k + 1);
         let all: Vec<usize> = (0..k).collect();
-        forms.exclude(&all, &cols, &f, tmax)
+        forms.exclude(&all, &cols, &f, tmax) || forms.rank_excludes(&all, &cols, &f)
     }
 }
+
+/// With the rank test (taut sets of at most 5 cables), the tensions' bisection scale, in
+/// units of their widest range over the cells (1 otherwise): the pose is split first
+/// (docs/performance.md, `fk6`).
+const RANK_TENSION_SCALE: f64 = 16.0;
 
 /// Run the general solver on `cells` of `sys` (first 6 variables the pose).
 pub(super) fn run_solver(
@@ -183,6 +175,12 @@ pub(super) fn run_solver(
     }
     steps.push(Box::new(Newton::new(sys, ceil)));
     let ctc = Sequence(steps);
+    // With the rank test (at most 5 taut cables), the pose is split before the tensions:
+    // the rank test needs small pose boxes, and on them the tension contractor narrows `t`.
+    let t_scale = match tension {
+        Some(ts) if ts.cols.len() <= 5 => RANK_TENSION_SCALE,
+        _ => 1.0,
+    };
     let scale: Vec<f64> = (0..n)
         .map(|k| {
             if k < 6 {
@@ -193,6 +191,7 @@ pub(super) fn run_solver(
                     .map(|c| c.0[k].wid())
                     .fold(0.0, f64::max)
                     .max(1e-9)
+                    * t_scale
             }
         })
         .collect();

@@ -72,7 +72,10 @@ pub(super) fn set_test(
         let cols: Vec<Vec<Interval>> = idx.iter().map(|&j| leaf.cols[j].clone()).collect();
         let tm = set_tensions(model, &cols, idx.iter().map(|&j| leaf.tmax[j]));
         // (the mean-value forms are intersected with the natural enclosures: no weaker)
-        if forms.exclude(&idx, &cols, &leaf.f, &tm) {
+        // The cone test, then the rank condition (the tensions eliminated): either
+        // excludes every subset of the set too (fewer columns: a smaller cone, a smaller
+        // range).
+        if forms.exclude(&idx, &cols, &leaf.f, &tm) || forms.rank_excludes(&idx, &cols, &leaf.f) {
             no_cone.push(mask);
             continue;
         }
