@@ -29,11 +29,14 @@
 //!    dropped, and each Farkas vector `y` is checked on the mean-value form of the scalar
 //!    `y . w_i` (the first-order correlations between the components cancel there).
 //!    Optionally (`FkOptions::set_width`) the small boxes get the set test (`search::sets`):
-//!    some taut set must hold gravity *and* meet all its lengths at once in the box.
+//!    some taut set must hold gravity (cone and rank tests) *and* meet all its lengths at
+//!    once in the box.
 //! 2. **Per taut set**: on each leaf box, every `S ⊆ P` (`|S| <= 6`) whose own cone test
 //!    fails goes to the general solver (`solve::solver`: HC4, Krawczyk, bisection) on the
 //!    system above, with the set's own cone test (natural and mean-value forms) on every
-//!    box; a solution is a Krawczyk box with exactly one zero, every tension proven
+//!    box, and for sets of at most 5 cables the rank condition with the tensions
+//!    eliminated (`search::rank`: `[F | W_S]` proven of full column rank on the box, so
+//!    no tensions balance gravity; the pose is then split before the tensions); a solution is a Krawczyk box with exactly one zero, every tension proven
 //!    `>= 0` and every other cable proven no longer than its length.
 //! 3. Solutions found in two overlapping charts are recognised as one (one's enclosure mapped
 //!    into the other's chart lies in its uniqueness box) and reported once.

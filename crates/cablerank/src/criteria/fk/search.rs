@@ -20,7 +20,7 @@ mod forms;
 mod per_set;
 mod rank;
 mod sets;
-use forms::{mean_value, tighten, Forms};
+use forms::{mean_value, set_excluded, tighten, Forms};
 use per_set::run_solver;
 
 /// Half-width of a chart's box of accepted solutions: the search cells cover `[-1, 1]^3`,

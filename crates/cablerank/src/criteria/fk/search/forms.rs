@@ -113,3 +113,44 @@ pub(super) fn tighten(x: Interval, mv: &MeanValue, r: usize) -> Interval {
         both
     }
 }
+
+/// The cone test and the rank test (`rank`) of a taut set over the pose part of `b`, with
+/// the mean-value forms of its wrench columns `cols` and of the moment of gravity `mf`
+/// (expressions of `sys`; `vals` their natural values over `b`, `w` and `f` the natural
+/// enclosures of the columns and of gravity's wrench, `tmax` the tension bounds). Proven:
+/// no tensions in `[0, tmax]` (cone), or none at all (rank), balance gravity in the box.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn set_excluded(
+    sys: &System,
+    b: &IBox,
+    vals: &[Interval],
+    cols: &[[Expr; 6]],
+    mf: &[Expr; 3],
+    w: &[Vec<Interval>],
+    f: &[Interval; 6],
+    tmax: &[f64],
+) -> bool {
+    let k = w.len();
+    let mut rows: Vec<Expr> = cols.iter().flatten().copied().collect();
+    rows.extend(&mf[..2]);
+    let forms = Forms {
+        mv: mean_value(sys, b, vals, &rows),
+        row: (0..k).collect(),
+        nf: 6 * k,
+    };
+    let cols: Vec<Vec<Interval>> = w
+        .iter()
+        .enumerate()
+        .map(|(j, c)| {
+            c.iter()
+                .enumerate()
+                .map(|(r, x)| tighten(*x, &forms.mv, 6 * j + r))
+                .collect()
+        })
+        .collect();
+    let mut f = *f;
+    f[3] = tighten(f[3], &forms.mv, 6 * k);
+    f[4] = tighten(f[4], &forms.mv, 6 * k + 1);
+    let all: Vec<usize> = (0..k).collect();
+    forms.exclude(&all, &cols, &f, tmax) || forms.rank_excludes(&all, &cols, &f)
+}

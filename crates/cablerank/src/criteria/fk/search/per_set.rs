@@ -115,33 +115,11 @@ impl Contractor for TensionContractor<'_> {
 }
 
 impl TensionContractor<'_> {
-    /// The cone test with the mean-value forms of the wrenches and of the moment of gravity
-    /// over the pose part of `b` (`w`, `f`: their natural enclosures, `self.vals` current).
+    /// The cone and rank tests with the mean-value forms over the pose part of `b` (`w`,
+    /// `f`: the natural enclosures, `self.vals` current).
     fn cone_forms(&self, b: &IBox, w: &[Vec<Interval>], f: &[Interval; 6], tmax: &[f64]) -> bool {
         let ts = self.ts;
-        let k = w.len();
-        let mut rows: Vec<Expr> = ts.cols.iter().flatten().copied().collect();
-        rows.extend(&ts.mf[..2]);
-        let forms = Forms {
-            mv: mean_value(&ts.sys, b, &self.vals, &rows),
-            row: (0..k).collect(),
-            nf: 6 * k,
-        };
-        let cols: Vec<Vec<Interval>> = w
-            .iter()
-            .enumerate()
-            .map(|(j, c)| {
-                c.iter()
-                    .enumerate()
-                    .map(|(r, x)| tighten(*x, &forms.mv, 6 * j + r))
-                    .collect()
-            })
-            .collect();
-        let mut f = *f;
-        f[3] = tighten(f[3], &forms.mv, 6 * k);
-        f[4] = tighten(f[4], &forms.mv, 6 * k + 1);
-        let all: Vec<usize> = (0..k).collect();
-        forms.exclude(&all, &cols, &f, tmax) || forms.rank_excludes(&all, &cols, &f)
+        set_excluded(&ts.sys, b, &self.vals, &ts.cols, &ts.mf, w, f, tmax)
     }
 }
 

@@ -84,7 +84,7 @@ pub(super) fn set_test(
         if Fixpoint::new(Hc4::new(sys)).contract(&mut bx) == Outcome::Empty || bx.is_empty() {
             continue;
         }
-        if bx != leaf.b && cone_excluded_on(model, sh, &bx, &leaf.cand, &idx, &mut vals) {
+        if bx != leaf.b && excluded_on(model, sh, &bx, &leaf.cand, &idx, &mut vals) {
             continue;
         }
         left.push((mask, bx));
@@ -106,8 +106,9 @@ pub(super) fn set_tensions(
         .collect()
 }
 
-/// The cone test of the candidates `idx` (of `cand`) with the natural enclosures over `b`.
-fn cone_excluded_on(
+/// The cone test of the candidates `idx` (of `cand`) over `b`, natural enclosures first,
+/// then with the cone and rank tests on the mean-value forms.
+fn excluded_on(
     model: &Model,
     sh: &Shared,
     b: &IBox,
@@ -119,5 +120,24 @@ fn cone_excluded_on(
     let cols: Vec<Vec<Interval>> = idx.iter().map(|&j| sh.wrench(cand[j], vals)).collect();
     let f = sh.gravity(model, vals);
     let tm = tension_bounds(model, &cols);
-    cone_excluded_with(&cols, &f, &tm, &vertical())
+    if cone_excluded_with(&cols, &f, &tm, &vertical()) {
+        return true;
+    }
+    if cols
+        .iter()
+        .flatten()
+        .chain(&f)
+        .any(|x| !x.is_common_interval())
+    {
+        return false;
+    }
+    let exprs: Vec<[Expr; 6]> = idx
+        .iter()
+        .map(|&j| {
+            let (p, m) = (sh.pe.p[cand[j]], sh.pe.mom[cand[j]]);
+            [p[0], p[1], p[2], m[0], m[1], m[2]]
+        })
+        .collect();
+    let f: [Interval; 6] = f.try_into().expect("a wrench has 6 components");
+    set_excluded(&sh.sys, b, vals, &exprs, &sh.pe.mf, &cols, &f, &tm)
 }
