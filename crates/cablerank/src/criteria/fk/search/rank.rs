@@ -102,3 +102,49 @@ fn spectral_radius_below_one(e: &[Vec<f64>]) -> bool {
         s.sup() < ui
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn left_inverse_inverts_on_the_left() {
+        let cols = vec![
+            vec![1.0, 0.0, 2.0, 0.0, 1.0, 0.0],
+            vec![0.0, 1.0, 0.0, 3.0, 0.0, 1.0],
+            vec![1.0, 1.0, 0.0, 0.0, 0.0, 2.0],
+        ];
+        let c = left_inverse(&cols).unwrap();
+        for (i, ci) in c.iter().enumerate() {
+            for (j, cj) in cols.iter().enumerate() {
+                let d: f64 = ci.iter().zip(cj).map(|(a, b)| a * b).sum();
+                assert!((d - if i == j { 1.0 } else { 0.0 }).abs() < 1e-12);
+            }
+        }
+        // parallel columns: M^T M singular
+        assert!(left_inverse(&[cols[0].clone(), cols[0].clone()]).is_none());
+    }
+
+    #[test]
+    fn spectral_radius_test_is_sharp_on_simple_matrices() {
+        assert!(spectral_radius_below_one(&[vec![0.5, 0.4], vec![0.4, 0.5]]));
+        // rho = 0.9 + 0.05 < 1 though a row sum is 1.35
+        assert!(spectral_radius_below_one(&[
+            vec![0.9, 0.45],
+            vec![0.0, 0.05]
+        ]));
+        assert!(!spectral_radius_below_one(&[
+            vec![0.5, 0.5],
+            vec![0.5, 0.5]
+        ]));
+        assert!(!spectral_radius_below_one(&[
+            vec![0.0, 4.0],
+            vec![0.3, 0.0]
+        ]));
+        assert!(spectral_radius_below_one(&[
+            vec![0.0; 3],
+            vec![0.0; 3],
+            vec![0.0; 3]
+        ]));
+    }
+}
