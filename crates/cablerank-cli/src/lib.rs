@@ -161,6 +161,7 @@ const FLAGS: &[(&str, &str)] = &[
     ("tension limits", "--tension-min/--tension-max"),
     ("radius", "--radius"),
     ("max_rotation", "--max-rotation"),
+    ("set_width", "--set-width"),
     ("safe_radius_cap", "--safe-radius-cap"),
     ("safe_radius_tol", "--safe-radius-tol"),
     ("tilt", "--tilt"),
