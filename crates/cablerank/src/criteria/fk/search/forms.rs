@@ -75,7 +75,7 @@ impl MeanValue {
     /// Enclosure over the box of `sum_j y_j e_{r0 + j}` (the expressions `r0..r0+len(y)`):
     /// `sum_j y_j e_j(m) + sum_k (sum_j y_j J_jk) (x_k - m_k)`, intersected with the sum of
     /// the natural enclosures `nat`.
-    fn dot(&self, y: &[f64], r0: usize, nat: &[Interval]) -> Interval {
+    pub fn dot(&self, y: &[f64], r0: usize, nat: &[Interval]) -> Interval {
         let mut v = pt(0.0);
         let mut natural = pt(0.0);
         for (j, &yy) in y.iter().enumerate() {
@@ -112,4 +112,45 @@ pub(super) fn tighten(x: Interval, mv: &MeanValue, r: usize) -> Interval {
     } else {
         both
     }
+}
+
+/// The cone test and the rank test (`rank`) of a taut set over the pose part of `b`, with
+/// the mean-value forms of its wrench columns `cols` and of the moment of gravity `mf`
+/// (expressions of `sys`; `vals` their natural values over `b`, `w` and `f` the natural
+/// enclosures of the columns and of gravity's wrench, `tmax` the tension bounds). Proven:
+/// no tensions in `[0, tmax]` (cone), or none at all (rank), balance gravity in the box.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn set_excluded(
+    sys: &System,
+    b: &IBox,
+    vals: &[Interval],
+    cols: &[[Expr; 6]],
+    mf: &[Expr; 3],
+    w: &[Vec<Interval>],
+    f: &[Interval; 6],
+    tmax: &[f64],
+) -> bool {
+    let k = w.len();
+    let mut rows: Vec<Expr> = cols.iter().flatten().copied().collect();
+    rows.extend(&mf[..2]);
+    let forms = Forms {
+        mv: mean_value(sys, b, vals, &rows),
+        row: (0..k).collect(),
+        nf: 6 * k,
+    };
+    let cols: Vec<Vec<Interval>> = w
+        .iter()
+        .enumerate()
+        .map(|(j, c)| {
+            c.iter()
+                .enumerate()
+                .map(|(r, x)| tighten(*x, &forms.mv, 6 * j + r))
+                .collect()
+        })
+        .collect();
+    let mut f = *f;
+    f[3] = tighten(f[3], &forms.mv, 6 * k);
+    f[4] = tighten(f[4], &forms.mv, 6 * k + 1);
+    let all: Vec<usize> = (0..k).collect();
+    forms.exclude(&all, &cols, &f, tmax) || forms.rank_excludes(&all, &cols, &f)
 }
