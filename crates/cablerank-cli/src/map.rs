@@ -242,7 +242,7 @@ fn run(a: &MapArgs) -> Result<(String, i32), String> {
     }
     let threads = rayon::current_num_threads().max(1);
     if n > LARGE_MAP && !a.yes {
-        // About 3 ms per point and core on the example robot without AVX-512 (2.9 ms measured, docs/performance.md).
+        // About 3 ms per point and core on the example robot without AVX-512 (2.9 ms measured, docs/performance/map-workspace.md).
         let hours = n as f64 * 0.003 / threads as f64 / 3600.0;
         return Err(format!(
             "--x/--y/--z: a map of {n} points would take roughly {hours:.1} hours on {threads} cores (about 3 ms per point and core); pass --yes to run it (Ctrl-C stops it and keeps what is done)"

@@ -260,7 +260,7 @@ fn paper() -> Robot {
 
 /// The paper's robot commanded from (0,1,2) with CC [3..8] and 5 cm of slack, searched
 /// around the pose: positions within 0.1 m per axis, rotations within 0.2 rad (the full
-/// SO(3) search does not finish in CI time; see docs/performance.md).
+/// SO(3) search does not finish in CI time; see docs/performance/fk.md).
 #[test]
 fn paper_robot_from_pose_finds_the_nominal_stable_equilibrium_and_nothing_is_missed() {
     let robot = paper();
@@ -649,7 +649,7 @@ fn geometric_covers(res: &GeometricResult, c: [f64; 3], r: &M3, tol: f64) -> boo
 /// Random Gough–Stewart platforms: the certified count is at least the float count, every
 /// float solution lies in a certified box, and the count never exceeds 40. Positions in a
 /// box around the base (both sides of it: mirror solutions), rotations within 1.2 rad of
-/// the identity (the whole of SO(3) takes a minute or more per platform; docs/performance.md).
+/// the identity (the whole of SO(3) takes a minute or more per platform; docs/performance/fk.md).
 #[test]
 fn geometric_variant_on_random_platforms() {
     let mut rng = rand::rngs::StdRng::seed_from_u64(2024);

@@ -1,5 +1,5 @@
 //! A lower bound of the tilt-tolerant index `r(theta)` at a pose by a branch and bound over
-//! positions only (SPEC section 7; the idea recorded as `limits15` in docs/performance.md),
+//! positions only (SPEC section 7; the idea recorded as `limits15` in docs/performance/limits-tilt.md),
 //! for a robot without tension limits (the conditions are then the determinants).
 //!
 //! For each condition `p(d; q)` (`det M_S` or `det M_S^(i)` at the position `c0 + d` and the

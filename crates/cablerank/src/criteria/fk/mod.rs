@@ -81,7 +81,7 @@ options! {
         /// applies the set test (a taut set must hold gravity and have all its lengths
         /// met at once in the box) and hands each box it leaves to the per-taut-set solver
         /// with only the sets left, each on its own contracted box. Default none (not
-        /// applied: on the small cases it costs more than it saves, docs/performance.md
+        /// applied: on the small cases it costs more than it saves, docs/performance/fk.md
         /// `fk5`). A tuning knob: it changes the time, never the answer.
         pub set_width: Option<f64> = None,
     }

@@ -837,7 +837,7 @@ pub fn fk_geometric(
     let mut budget = budget;
     let sbox = [0, 1, 2].map(|k| iv(region[k][0], region[k][1]));
     // Rotation coordinates split first while wide (weight 8 |B| instead of the 2 |B| of
-    // their displacement): about 4x fewer boxes on random hexapods (docs/performance.md).
+    // their displacement): about 4x fewer boxes on random hexapods (docs/performance/fk.md).
     let weights = model.weights_with(6, GEOMETRIC_ROTATION_WEIGHT);
     let mut out = GeometricResult {
         lengths: lengths.to_vec(),

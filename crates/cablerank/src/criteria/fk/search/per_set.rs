@@ -125,7 +125,7 @@ impl TensionContractor<'_> {
 
 /// With the rank test (taut sets of at most 5 cables), the tensions' bisection scale, in
 /// units of their widest range over the cells (1 otherwise): the pose is split first
-/// (docs/performance.md, `fk6`).
+/// (docs/performance/fk.md, `fk6`).
 const RANK_TENSION_SCALE: f64 = 16.0;
 
 /// Run the general solver on `cells` of `sys` (first 6 variables the pose).

@@ -11,7 +11,7 @@
 //! every `C A(x)` is nonsingular, so no `A(x)` is rank-deficient. This combines the minors
 //! best conditioned at the midpoint (through `C`) without writing them out: the symbolic
 //! minors' interval gradients over the box were about 30 times wider than their float
-//! gradients at the midpoint (docs/performance.md, `fk6`).
+//! gradients at the midpoint (docs/performance/fk.md, `fk6`).
 
 use super::*;
 
