@@ -22,6 +22,7 @@ pub mod reach;
 pub mod segments;
 pub mod subcc;
 pub mod surface_reach;
+pub mod surface_uncertain;
 pub mod tilt;
 pub mod tilt_carrier;
 mod tilt_family;
@@ -42,6 +43,7 @@ pub use surface_reach::{
     surface_rank, surface_reach, CcSurfaceReach, NotValid, SurfaceArgmin, SurfaceConditionReach,
     SurfaceRanking, SurfaceReachOptions, SurfaceWitness,
 };
+pub use surface_uncertain::surface_uncertain;
 
 pub use fk::{
     fk, fk_geometric, lengths_from_pose, Equilibrium, FkOptions, FkResult, FkUndecided,
@@ -59,8 +61,8 @@ pub use tilt::{
 };
 pub use tilt_carrier::{CarrierTilt, CarrierTiltWitness};
 pub use uncertain::{
-    max_scale, uncertain, uncertain_along, uncertain_rank, uncertain_with_margin, Bounds,
-    CcUncertain, NominalFn, PoseEscape, ScaleMargin, SlackCheck, UncertainOptions,
+    max_scale, uncertain, uncertain_along, uncertain_over, uncertain_rank, uncertain_with_margin,
+    Bounds, CcUncertain, NominalFn, PoseEscape, ScaleMargin, SlackCheck, UncertainOptions,
     UncertainWitness, Verdict as UncertainVerdict,
 };
 pub use workspace::{

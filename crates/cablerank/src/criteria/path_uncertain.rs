@@ -37,19 +37,20 @@ pub fn path_uncertain(
             ),
         ));
     }
-    let nominal = |t: Interval| -> Result<([Interval; 3], [Interval; 3])> {
-        let e = path.enclose(t);
-        if !e.domain.is_defined() {
-            return Err(Error::argument(
-                "path",
-                format!(
-                    "the path's expression is not proven defined on [{}, {}]",
-                    t.inf(),
-                    t.sup()
-                ),
-            ));
-        }
-        Ok((e.c, e.dc))
-    };
+    let nominal =
+        |t: Interval, _v: Interval| -> Result<([Interval; 3], [Interval; 3], [Interval; 3])> {
+            let e = path.enclose(t);
+            if !e.domain.is_defined() {
+                return Err(Error::argument(
+                    "path",
+                    format!(
+                        "the path's expression is not proven defined on [{}, {}]",
+                        t.inf(),
+                        t.sup()
+                    ),
+                ));
+            }
+            Ok((e.c, e.dc, [crate::interval::pt(0.0); 3]))
+        };
     uncertain_along(robot, rotation, &cc, (t0, t1), &nominal, opt)
 }

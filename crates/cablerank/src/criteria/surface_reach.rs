@@ -409,6 +409,52 @@ fn check_rmax(robot: &Robot, opt: &SurfaceReachOptions) -> Result<f64> {
     Ok(rmax)
 }
 
+/// Why the certificate `w` shows the CC not valid on the whole surface, for people.
+fn not_valid_text(robot: &Robot, w: &NotValid) -> String {
+    match w {
+        NotValid::Invalid { u, v, cable, condition, .. } => {
+            let what = match (condition, robot.cables()[cable - 1].tau_min) {
+                (Condition::TensionMax { .. }, _) => "above its maximum",
+                (_, m) if m > 0.0 => "below its minimum",
+                _ => "negative",
+            };
+            format!("not valid on the whole surface: the tension of cable {cable} is proven {what} at (u, v) = ({u}, {v})")
+        }
+        NotValid::Singular { ends } => format!(
+            "not valid on the whole surface: det W_S has proven opposite signs at (u, v) = ({}, {}) and ({}, {}), so the configuration is singular between them",
+            ends[0].0, ends[0].1, ends[1].0, ends[1].1
+        ),
+    }
+}
+
+/// Validity of the CC `cables` (checked, from 1) on the whole surface in the nominal model
+/// (step 2 of the module documentation, with `boxes` boxes), after the frame check: `Ok(Ok(()))`
+/// proven valid everywhere, `Ok(Err(why))` not proven so (a certificate, or undecided).
+pub(crate) fn valid_on_whole_surface(
+    robot: &Robot,
+    surface: &Surface,
+    rotation: &Rotation,
+    cables: &[usize],
+    boxes: usize,
+) -> Result<std::result::Result<(), String>> {
+    let c0 = prepare(robot, surface, rotation)?;
+    let geometry = DirectGeometry::new(robot, rotation);
+    let polys = cc_polynomials(robot, rotation, c0, cables);
+    let dets = CcDets {
+        surface,
+        ranges: Carrier::<2>::ranges(surface),
+        c0: c0.map(pt),
+        cables,
+        fs: cc_functions(robot, &polys, Some(&polys)),
+        geometry: &geometry,
+    };
+    Ok(match dets.validity(boxes) {
+        Validity::Not(w) => Err(not_valid_text(robot, &w)),
+        Validity::Undecided(why) => Err(format!("validity on the whole surface undecided: {why}")),
+        Validity::Whole => Ok(()),
+    })
+}
+
 #[allow(clippy::too_many_arguments)]
 fn reach_checked(
     robot: &Robot,
@@ -443,20 +489,7 @@ fn reach_checked(
     };
     match dets.validity(opt.validity_boxes) {
         Validity::Not(w) => {
-            let why = match &w {
-                NotValid::Invalid { u, v, cable, condition, .. } => {
-                    let what = match (condition, robot.cables()[cable - 1].tau_min) {
-                        (Condition::TensionMax { .. }, _) => "above its maximum",
-                        (_, m) if m > 0.0 => "below its minimum",
-                        _ => "negative",
-                    };
-                    format!("not valid on the whole surface: the tension of cable {cable} is proven {what} at (u, v) = ({u}, {v})")
-                }
-                NotValid::Singular { ends } => format!(
-                    "not valid on the whole surface: det W_S has proven opposite signs at (u, v) = ({}, {}) and ({}, {}), so the configuration is singular between them",
-                    ends[0].0, ends[0].1, ends[1].0, ends[1].1
-                ),
-            };
+            let why = not_valid_text(robot, &w);
             return not_whole(Some(w), why);
         }
         Validity::Undecided(why) => {

@@ -34,7 +34,6 @@ pub(super) struct Direct {
     /// Hull of the real poses `x(p)` over the box (offsets `dc, delta`).
     pub(super) x: [Interval; 6],
     /// Remainder of the pose: `x(p) - x~ - S (p - p~) ∈ ex`.
-    #[cfg_attr(not(test), allow(dead_code))]
     pub(super) ex: [Interval; 6],
     /// Hull of `mu`.
     pub(super) mu: [Interval; 6],
@@ -80,6 +79,14 @@ impl<'a> Model<'a> {
         let jp0 = self.jac_p(&g0, &zti);
         let dp: [Interval; NP] = std::array::from_fn(|k| p[k] - pm[k]);
         let active: Vec<usize> = (0..NP).filter(|&k| p[k].wid() > 0.0).collect();
+        // The carrier's parameters (path, surface) enter by a mean-value term over the box,
+        // the others by the second-order form (`local`).
+        let carrier: Vec<usize> = CARRIER.into_iter().filter(|&k| p[k].wid() > 0.0).collect();
+        let local: Vec<usize> = active
+            .iter()
+            .copied()
+            .filter(|k| !carrier.contains(k))
+            .collect();
 
         // 1. the pose
         let y = float_inverse(&block_mid(&jz0, 0, 0))?;
@@ -91,14 +98,32 @@ impl<'a> Model<'a> {
         let xc: [Interval; 6] = std::array::from_fn(|i| pt(zt[i]) + lin(&sx[i], &dp, &active));
         // Y grad g(0) (zero up to rounding) and the second-order term
         let yjx0 = y_block(&y, &jz0, 0, 0);
-        let quad = self.fk_quadratic(p, &zt, &xc, &sx, &y, &dp, &active)?;
+        let quad = self.fk_quadratic(p, &zt, &xc, &sx, &y, &dp, &local)?;
+        // The carrier's term: `g(u) - g(u_local, 0) = (d g / d t)(u_local, s) dt`, the
+        // derivative `Y (J_x S_t + J_t)` enclosed over `(X_c, P)` (holds every point).
+        let (yjxc, jpc) = if carrier.is_empty() {
+            (yjx0, Vec::new())
+        } else {
+            let mut z = zti;
+            z[..6].copy_from_slice(&xc);
+            let g = self.geo(&z, p).ok()?;
+            (
+                y_block(&y, &self.jac_z(&g, &z, p), 0, 0),
+                self.jac_p(&g, &z),
+            )
+        };
         let f: [Interval; 6] = std::array::from_fn(|i| {
             let mut s = (0..6).fold(pt(0.0), |s, l| s + pt(y[i][l]) * h0[l]);
             for &k in &active {
-                let mut a = y_col(&y, i, &jp0, 0, k);
+                let (jp, yjx) = if carrier.contains(&k) {
+                    (&jpc, &yjxc)
+                } else {
+                    (&jp0, &yjx0)
+                };
+                let mut a = y_col(&y, i, jp, 0, k);
                 for l in 0..6 {
                     if sx[l][k] != 0.0 {
-                        a += yjx0[i][l] * pt(sx[l][k]);
+                        a += yjx[i][l] * pt(sx[l][k]);
                     }
                 }
                 s += a * dp[k];
@@ -163,17 +188,34 @@ impl<'a> Model<'a> {
         zs[6..].copy_from_slice(&centre_mu(&ex0));
         let ygx0 = y_block(&y2, &jz0, 6, 0);
         let ygm0 = y_block(&y2, &jz0, 6, 6);
-        let quad2 = self.statics_quadratic(p, &zs, &sx, &smu, &se, &y2, &dp, &ex, &active)?;
+        let quad2 = self.statics_quadratic(p, &zs, &sx, &smu, &se, &y2, &dp, &ex, &local)?;
+        let gh = self.geo(&zh, p).ok()?;
+        let jzh = self.jac_z(&gh, &zh, p);
+        // the carrier's term, as for the pose, over the box `zh` of every point
+        let (ygxh, ygmh, jph) = if carrier.is_empty() {
+            (ygx0, ygm0, Vec::new())
+        } else {
+            (
+                y_block(&y2, &jzh, 6, 0),
+                y_block(&y2, &jzh, 6, 6),
+                self.jac_p(&gh, &zh),
+            )
+        };
         let f2: [Interval; 6] = std::array::from_fn(|i| {
             let mut s = (0..6).fold(pt(0.0), |s, l| s + pt(y2[i][l]) * h0[6 + l]);
             for &k in &active {
-                let mut a = y_col(&y2, i, &jp0, 6, k);
+                let (jp, ygx, ygm) = if carrier.contains(&k) {
+                    (&jph, &ygxh, &ygmh)
+                } else {
+                    (&jp0, &ygx0, &ygm0)
+                };
+                let mut a = y_col(&y2, i, jp, 6, k);
                 for l in 0..6 {
                     if sx[l][k] != 0.0 {
-                        a += ygx0[i][l] * pt(sx[l][k]);
+                        a += ygx[i][l] * pt(sx[l][k]);
                     }
                     if smu[l][k] != 0.0 {
-                        a += ygm0[i][l] * pt(smu[l][k]);
+                        a += ygm[i][l] * pt(smu[l][k]);
                     }
                 }
                 s += a * dp[k];
@@ -184,8 +226,6 @@ impl<'a> Model<'a> {
             }
             s + quad2[i]
         });
-        let gh = self.geo(&zh, p).ok()?;
-        let jzh = self.jac_z(&gh, &zh, p);
         let gap: Vec<Vec<Interval>> = (0..6)
             .map(|i| (0..6).map(|j| i_minus_yj(&y2, i, j, &jzh, 6, 6)).collect())
             .collect();
@@ -193,24 +233,38 @@ impl<'a> Model<'a> {
         let mu: [Interval; 6] = std::array::from_fn(|i| mc[i] + emu[i]);
 
         // 3. the tensions tau_j = mu_j (rho_j + eps_j), mu_j = mu~_j + m_j, eps_j = eps~_j + d_j
+        // along a carrier, rho_j(t) - rho_j(t~) lies in rho_j'(T) dt (mean value)
         let rho = self.nominal_lengths(p).ok()?;
+        let rho_c = self.nominal_lengths(&pm).ok()?;
+        let drho = |k: usize, j: usize| -> Interval {
+            if k == T {
+                gh.drho[j]
+            } else {
+                gh.drhov[j]
+            }
+        };
         let mut tau = [pt(0.0); 6];
         for j in 0..6 {
             let q = 7 * j + 6;
-            // rho_j + eps~_j over the box (the path parameter's range included)
-            let r = rho[j] + pm[q];
+            // rho_j + eps~_j at the centre
+            let r = rho_c[j] + pm[q];
             let mu0 = pt(zt[6 + j]);
             let mut lin_part = pt(0.0);
+            let mut dlen = dp[q];
             for &k in &active {
                 let mut c = r * pt(smu[j][k]);
                 if k == q {
                     c += mu0;
                 }
+                if carrier.contains(&k) {
+                    c += mu0 * drho(k, j);
+                    dlen += drho(k, j) * dp[k];
+                }
                 lin_part += c * dp[k];
             }
             let rest = (0..6).fold(emu[j], |s, l| s + pt(se[j][l]) * ex[l]);
             let m = mu[j] - mu0;
-            tau[j] = mu0 * r + lin_part + r * rest + m * dp[q];
+            tau[j] = mu0 * r + lin_part + r * rest + m * dlen;
             tau[j] = tau[j].intersection(mu[j] * (rho[j] + p[q]));
         }
         Some(Direct {
@@ -227,7 +281,8 @@ impl<'a> Model<'a> {
     /// each FK row `j`, `f_j` as a function of its 13 arguments `w_j = (x, alpha_j, beta_j,
     /// eps_j)`, affine in `u = p - p~` (`x = x~ + S u`), has the Lagrange form `g_j(u) = g_j(0) +
     /// grad g_j(0) u + w^T H_j(xi) w / 2` with its Hessian `H_j` enclosed over `(X_c, P)`
-    /// ([`second_order`]). Poses only (no path parameter).
+    /// ([`second_order`]). `active`: the parameters of the form (not the carrier's, whose
+    /// term [`Model::direct`] adds by the mean-value theorem).
     #[allow(clippy::too_many_arguments)]
     fn fk_quadratic(
         &self,
@@ -239,9 +294,6 @@ impl<'a> Model<'a> {
         dp: &[Interval; NP],
         active: &[usize],
     ) -> Option<[Interval; 6]> {
-        if p[T].wid() > 0.0 {
-            return None;
-        }
         let mut z = points(zt);
         z[..6].copy_from_slice(xc);
         let g = self.geo(&z, p).ok()?;
@@ -303,9 +355,6 @@ impl<'a> Model<'a> {
         ex: &[Interval; 6],
         active: &[usize],
     ) -> Option<[Interval; 6]> {
-        if p[T].wid() > 0.0 {
-            return None;
-        }
         let g = self.geo(zh, p).ok()?;
         let d = [zh[3], zh[4], zh[5]];
         let (_, ek) = rotation_offset(&d);
@@ -393,7 +442,7 @@ impl<'a> Model<'a> {
         &self,
         p: &[Interval; NP],
     ) -> crate::error::Result<[Interval; 6]> {
-        let (c0, _) = (self.nominal)(p[T])?;
+        let (c0, _, _) = (self.nominal)(p[T], p[V])?;
         Ok(std::array::from_fn(|j| {
             let dn = sub(
                 &add(
@@ -760,10 +809,16 @@ impl<'a> Model<'a> {
                     // would not be comparable, and the leaves would not follow one branch):
                     // both lie in the hull of the two pose boxes, on which the FK map of
                     // every model of the half is injective.
-                    let u: [Interval; 6] = std::array::from_fn(|i| d.x[i].convex_hull(leaf.d.x[i]));
-                    let norm = self.uniqueness_norm(&u, &p);
-                    if norm.is_nan() || norm >= 1.0 {
-                        continue;
+                    // Either the half's parallelotope lies in its parent's for every model
+                    // of the half ([`nested`]: the parent's solution is unique there), or
+                    // the FK map is injective on the hull of the two pose boxes.
+                    if !nested(&d, &p, &leaf.d, &leaf.p) {
+                        let u: [Interval; 6] =
+                            std::array::from_fn(|i| d.x[i].convex_hull(leaf.d.x[i]));
+                        let norm = self.uniqueness_norm(&u, &p);
+                        if norm.is_nan() || norm >= 1.0 {
+                            continue;
+                        }
                     }
                     // so the parent's enclosures hold on the half too
                     for i in 0..6 {
@@ -794,6 +849,27 @@ impl<'a> Model<'a> {
             boxes,
         })
     }
+}
+
+/// Is the pose parallelotope of `child` (over its box `pc`, inside `pp`) inside that of
+/// `parent` for every model of `pc`? With `c(p) = x~ + S (p - p~)`, `c_child(p) - c_parent(p)
+/// = x~_c - x~_p - S_p (p~_c - p~_p) + (S_c - S_p) (p - p~_c)`, enclosed in `D` over `pc`;
+/// `D + E_child ⊂ E_parent` puts the child's solution in the set where the parent's is the
+/// only one, so both are the same real pose (one FK branch).
+fn nested(child: &Direct, pc: &[Interval; NP], parent: &Direct, pp: &[Interval; NP]) -> bool {
+    let (mc, mp) = (mids(pc), mids(pp));
+    (0..6).all(|i| {
+        let mut d = pt(child.zt[i]) - pt(parent.zt[i]);
+        for k in 0..NP {
+            if pp[k].wid() > 0.0 {
+                d -= pt(parent.sx[i][k]) * (pt(mc[k]) - pt(mp[k]));
+            }
+            if pc[k].wid() > 0.0 {
+                d += (pt(child.sx[i][k]) - pt(parent.sx[i][k])) * (pc[k] - pt(mc[k]));
+            }
+        }
+        (d + child.ex[i]).subset(parent.ex[i])
+    })
 }
 
 /// The parameter of `p` that moves the pose most relative to its spread (`sx(i, k)`: the

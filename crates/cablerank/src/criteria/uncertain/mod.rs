@@ -46,6 +46,7 @@
 //! Floating point (Newton, the preconditioner, the choice of corners and of bisections)
 //! only guides; every conclusion is an interval inclusion test.
 
+mod carrier;
 mod direct;
 mod model;
 #[cfg(test)]
@@ -164,8 +165,11 @@ pub struct UncertainWitness {
     pub attachments: Vec<[f64; 3]>,
     /// Real cable lengths, exact doubles within `rho +- drho`.
     pub lengths: Vec<f64>,
-    /// Path parameter of the nominal pose (paths only).
+    /// Path parameter of the nominal pose (paths only; on a surface its first parameter
+    /// `u`).
     pub t: Option<f64>,
+    /// A surface's second parameter `v` (surfaces only).
+    pub v: Option<f64>,
     /// Nominal position at `t` (the pose itself at a pose), m.
     pub nominal_position: [f64; 3],
     /// Certified enclosure of the real position of `C`, m.
@@ -264,10 +268,18 @@ pub struct CcUncertain {
     /// Slackness of the cables outside the CC (when the whole box is enclosed).
     pub slack: Vec<SlackCheck>,
     pub max_scale: Option<ScaleMargin>,
+    /// On a path or a surface proven robust by the direct method: for each tension (CC
+    /// order), the carrier parameters of the piece of the cover holding its lowest proven
+    /// bound (`[t]` on a path, `[u, v]` on a surface). `None` otherwise.
+    pub lowest_at: Option<Vec<Vec<Interval>>>,
+    /// Pieces of the carrier's cover by the direct method (0 when it did not decide).
+    pub pieces: usize,
 }
 
-/// The nominal position over a parameter interval: `c0(T)` and `c0'(T)`.
-pub type NominalFn<'a> = dyn Fn(Interval) -> Result<([Interval; 3], [Interval; 3])> + Sync + 'a;
+/// The nominal position over the carrier's parameter boxes `(T, V)` (`V` degenerate along a
+/// path): `c0(T, V)`, `dc0/dt` and `dc0/dv` over them.
+pub type NominalFn<'a> =
+    dyn Fn(Interval, Interval) -> Result<([Interval; 3], [Interval; 3], [Interval; 3])> + Sync + 'a;
 
 fn check_bounds(b: &Bounds, opt: &UncertainOptions) -> Result<()> {
     for (name, v) in [("dA", b.anchor), ("dB", b.attachment), ("drho", b.length)] {
@@ -309,14 +321,15 @@ fn check_bounds(b: &Bounds, opt: &UncertainOptions) -> Result<()> {
     )
 }
 
-/// The model of a CC for given bounds; `t` is the path parameter range (`[0, 0]` at a pose).
+/// The model of a CC for given bounds; `carrier` the ranges of the path parameter `t` and
+/// of a surface's second parameter `v` (`[0, 0]` when absent).
 fn model<'a>(
     robot: &Robot,
     rotation: &Rotation,
     cables: &[usize],
     b: &Bounds,
     opt: &UncertainOptions,
-    t: Interval,
+    carrier: [Interval; 2],
     nominal: &'a NominalFn<'a>,
 ) -> Result<Model<'a>> {
     let mut anchors = [[0.0; 3]; 6];
@@ -345,7 +358,8 @@ fn model<'a>(
         }
         root[q + 6] = crate::interval::iv(-b.length, b.length);
     }
-    root[T] = t;
+    root[T] = carrier[0];
+    root[V] = carrier[1];
     Ok(Model {
         cables: cables.to_vec(),
         anchors,
@@ -438,14 +452,18 @@ pub fn uncertain(
     }
     let c0 = pt3(pose.position);
     let zero = [pt(0.0); 3];
-    let nominal = move |_t: Interval| -> Result<([Interval; 3], [Interval; 3])> { Ok((c0, zero)) };
+    let nominal = move |_t: Interval,
+                        _v: Interval|
+          -> Result<([Interval; 3], [Interval; 3], [Interval; 3])> {
+        Ok((c0, zero, zero))
+    };
     let m = model(
         robot,
         &pose.rotation,
         &cc,
         &opt.bounds,
         opt,
-        pt(0.0),
+        [pt(0.0); 2],
         &nominal,
     )?;
     let o = decide(&m, opt.max_boxes, opt.tighten_boxes)?;
@@ -500,6 +518,13 @@ fn report(
         boxes: o.boxes,
         slack,
         max_scale: None,
+        lowest_at: o.lowest_at.map(|l| {
+            let surface = m.root[V].wid() > 0.0;
+            l.iter()
+                .map(|c| if surface { c.to_vec() } else { vec![c[0]] })
+                .collect()
+        }),
+        pieces: o.pieces,
     }
 }
 
@@ -607,33 +632,57 @@ pub fn uncertain_along(
     nominal: &NominalFn,
     opt: &UncertainOptions,
 ) -> Result<CcUncertain> {
+    uncertain_on_carrier(robot, rotation, cables, [t, (0.0, 0.0)], nominal, opt)
+}
+
+/// Criterion 3 over a surface: the nominal position follows `nominal(u, v)` for `(u, v)` in
+/// `u x v`, as [`uncertain_along`] with two carrier parameters.
+pub fn uncertain_over(
+    robot: &Robot,
+    rotation: &Rotation,
+    cables: &[usize],
+    u: (f64, f64),
+    v: (f64, f64),
+    nominal: &NominalFn,
+    opt: &UncertainOptions,
+) -> Result<CcUncertain> {
+    uncertain_on_carrier(robot, rotation, cables, [u, v], nominal, opt)
+}
+
+/// Criterion 3 on a carrier with parameter ranges `ranges` (`(t, v)`).
+fn uncertain_on_carrier(
+    robot: &Robot,
+    rotation: &Rotation,
+    cables: &[usize],
+    ranges: [(f64, f64); 2],
+    nominal: &NominalFn,
+    opt: &UncertainOptions,
+) -> Result<CcUncertain> {
     super::reach::require_unlimited(robot, "criterion 3")?;
     let cc = check_cc(robot, cables, "cc")?;
     check_bounds(&opt.bounds, opt)?;
-    let m = model(
-        robot,
-        rotation,
-        &cc,
-        &opt.bounds,
-        opt,
-        crate::interval::iv(t.0, t.1),
-        nominal,
-    )?;
-    let (c_all, _) = nominal(crate::interval::iv(t.0, t.1))?;
+    let carrier = ranges.map(|r| crate::interval::iv(r.0, r.1));
+    let m = model(robot, rotation, &cc, &opt.bounds, opt, carrier, nominal)?;
+    let (c_all, _, _) = nominal(carrier[0], carrier[1])?;
     for (j, &c) in cc.iter().enumerate() {
         let dn = sub(
             &add(&c_all, &mat_vec(&m.r0, &pt3(m.attach[j]))),
             &pt3(m.anchors[j]),
         );
         if !(norm3(&dn).inf() > opt.bounds.length) {
-            return Err(Error::argument("drho", format!("the length bound {} m is not proven smaller than the length of cable {c} along the path", opt.bounds.length)));
+            let place = if carrier[1].wid() > 0.0 {
+                "over the surface"
+            } else {
+                "along the path"
+            };
+            return Err(Error::argument("drho", format!("the length bound {} m is not proven smaller than the length of cable {c} {place}", opt.bounds.length)));
         }
     }
     let o = decide(&m, opt.max_boxes, opt.tighten_boxes)?;
-    // Validity on the whole path is checked by the caller (criteria::path_uncertain).
+    // Validity on the whole carrier is checked by the caller (criteria::path_uncertain).
     let mut r = report(robot, &m, o, Status::Valid, &opt.bounds, opt, c_all);
     // The slack lengths along a path are per portion (`cablerank plan`); the position
-    // enclosure is then over the whole path.
+    // enclosure is then over the whole carrier.
     r.slack.clear();
     Ok(r)
 }

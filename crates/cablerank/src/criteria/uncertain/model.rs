@@ -8,10 +8,14 @@ use crate::interval::{cross3, dot3, float_inverse, mid_rows, norm3, pt, pt3, IVe
 
 /// Number of unknowns: position offset (3), rotation offset (3), scaled tensions (6).
 pub(super) const NZ: usize = 12;
-/// Number of parameters: 7 per cable of the CC, then the path parameter.
-pub(super) const NP: usize = 43;
-/// Slot of the path parameter `t` in the parameter vector.
+/// Number of parameters: 7 per cable of the CC, then the carrier's parameters.
+pub(super) const NP: usize = 44;
+/// Slot of the path parameter `t` in the parameter vector (`u` on a surface).
 pub(super) const T: usize = 42;
+/// Slot of a surface's second parameter `v` (degenerate on a path and at a pose).
+pub(super) const V: usize = 43;
+/// The carrier's parameter slots.
+pub(super) const CARRIER: [usize; 2] = [T, V];
 
 /// The system of one CC with its bounds (see the module documentation).
 #[derive(Clone)]
@@ -47,15 +51,17 @@ pub(super) struct Geo {
     pub(super) v: [IVec3; 6],
     /// `rho_j + eps_j`.
     pub(super) rho: [Interval; 6],
-    /// `d rho_j / d t` (nominal length along the path).
+    /// `d rho_j / d t` and `d rho_j / d v` (nominal length along the carrier).
     pub(super) drho: [Interval; 6],
+    pub(super) drhov: [Interval; 6],
     /// `R` (columns used for the attachment derivatives).
     pub(super) rmat: [[Interval; 3]; 3],
     /// `R G` and its derivatives.
     pub(super) rg: IVec3,
     pub(super) rgk: [IVec3; 3],
-    /// `c0'(t)`.
+    /// `dc0 / dt` and `dc0 / dv`.
     pub(super) dc0: IVec3,
+    pub(super) dc0v: IVec3,
 }
 
 pub(super) type Mat3 = [[Interval; 3]; 3];
@@ -172,7 +178,7 @@ pub(super) enum EncloseFailure {
 
 impl<'a> Model<'a> {
     pub(super) fn geo(&self, z: &[Interval; NZ], p: &[Interval; NP]) -> Result<Geo> {
-        let (c0, dc0) = (self.nominal)(p[T])?;
+        let (c0, dc0, dc0v) = (self.nominal)(p[T], p[V])?;
         let c = [c0[0] + z[0], c0[1] + z[1], c0[2] + z[2]];
         let (e, ek) = rotation_offset(&[z[3], z[4], z[5]]);
         let rmat = mat_mul(&self.r0, &e);
@@ -187,10 +193,12 @@ impl<'a> Model<'a> {
             v: [[Interval::EMPTY; 3]; 6],
             rho: [Interval::EMPTY; 6],
             drho: [Interval::EMPTY; 6],
+            drhov: [Interval::EMPTY; 6],
             rmat,
             rg,
             rgk,
             dc0,
+            dc0v,
         };
         for j in 0..6 {
             let q = 7 * j;
@@ -219,6 +227,7 @@ impl<'a> Model<'a> {
             let rn = norm3(&dn);
             geo.rho[j] = rn + eps;
             geo.drho[j] = dot3(&dn, &dc0) / rn;
+            geo.drhov[j] = dot3(&dn, &dc0v) / rn;
             geo.r[j] = mat_vec(&rmat, &b);
             geo.rk[j] = std::array::from_fn(|k| mat_vec(&r0ek[k], &b));
             geo.ca[j] = sub(&c, &a);
@@ -377,21 +386,23 @@ impl<'a> Model<'a> {
             }
             jp[j][q + 6] = -g.rho[j];
         }
-        // path parameter: c0'(t)
-        let mut musum = zero;
-        let mut m = [zero; 3];
-        for j in 0..6 {
-            let mu = z[6 + j];
-            jp[j][T] = dot3(&g.v[j], &g.dc0) - g.rho[j] * g.drho[j];
-            musum += mu;
-            let rc = cross3(&g.r[j], &g.dc0);
-            for k in 0..3 {
-                m[k] += mu * rc[k];
+        // the carrier's parameters: dc0/dt, dc0/dv
+        for (slot, dc0, drho) in [(T, &g.dc0, &g.drho), (V, &g.dc0v, &g.drhov)] {
+            let mut musum = zero;
+            let mut m = [zero; 3];
+            for j in 0..6 {
+                let mu = z[6 + j];
+                jp[j][slot] = dot3(&g.v[j], dc0) - g.rho[j] * drho[j];
+                musum += mu;
+                let rc = cross3(&g.r[j], dc0);
+                for k in 0..3 {
+                    m[k] += mu * rc[k];
+                }
             }
-        }
-        for k in 0..3 {
-            jp[6 + k][T] = musum * g.dc0[k];
-            jp[9 + k][T] = m[k];
+            for k in 0..3 {
+                jp[6 + k][slot] = musum * dc0[k];
+                jp[9 + k][slot] = m[k];
+            }
         }
         jp
     }
@@ -772,7 +783,7 @@ impl<'a> Model<'a> {
 
     /// Tensions `tau_j = mu_j (rho_j + eps_j)` over an enclosure.
     pub(super) fn tensions(&self, e: &[Interval; NZ], p: &[Interval; NP]) -> Result<[Interval; 6]> {
-        let (c0, _) = (self.nominal)(p[T])?;
+        let (c0, _, _) = (self.nominal)(p[T], p[V])?;
         Ok(std::array::from_fn(|j| {
             let q = 7 * j;
             let dn = sub(
@@ -794,12 +805,13 @@ impl<'a> Model<'a> {
     /// statics column the nominal one plus `Delta_j`, with `q_j` and `Delta_j` in them.
     pub(super) fn relaxation(&self, p: &[Interval; NP]) -> Result<[Interval; NP]> {
         let xb = self.ball_box();
-        let (c0, _) = (self.nominal)(p[T])?;
+        let (c0, _, _) = (self.nominal)(p[T], p[V])?;
         let c = [c0[0] + xb[0], c0[1] + xb[1], c0[2] + xb[2]];
         let (e, _) = rotation_offset(&[xb[3], xb[4], xb[5]]);
         let rmat = mat_mul(&self.r0, &e);
         let mut out = [pt(0.0); NP];
         out[T] = p[T];
+        out[V] = p[V];
         for j in 0..6 {
             let q = 7 * j;
             let alpha = [p[q], p[q + 1], p[q + 2]];

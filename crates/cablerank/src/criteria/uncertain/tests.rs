@@ -13,9 +13,11 @@ fn example() -> Robot {
 }
 
 /// The nominal pose function of a fixed pose `c` (no path).
-fn fixed_pose(c: [f64; 3]) -> impl Fn(Interval) -> Result<([Interval; 3], [Interval; 3])> {
+fn fixed_pose(
+    c: [f64; 3],
+) -> impl Fn(Interval, Interval) -> Result<([Interval; 3], [Interval; 3], [Interval; 3])> {
     let c0 = pt3(c);
-    move |_t: Interval| Ok((c0, [pt(0.0); 3]))
+    move |_t: Interval, _v: Interval| Ok((c0, [pt(0.0); 3], [pt(0.0); 3]))
 }
 
 /// The model of the paper's CC [3..8] at t = 0, with the bounds of `opt`.
@@ -31,7 +33,7 @@ fn paper_cc_model<'a>(
         &[3, 4, 5, 6, 7, 8],
         &opt.bounds,
         opt,
-        pt(0.0),
+        [pt(0.0); 2],
         nominal,
     )
     .unwrap()
@@ -134,12 +136,15 @@ fn jacobians_match_finite_differences() {
     let c0 = pt3([0.0, 1.0, 2.0]);
     let zero = [pt(0.0); 3];
     let dc = [pt(0.1), pt(-0.2), pt(0.05)];
-    let nominal = move |t: Interval| -> Result<([Interval; 3], [Interval; 3])> {
-        Ok((
-            [c0[0] + t * dc[0], c0[1] + t * dc[1], c0[2] + t * dc[2]],
-            dc,
-        ))
-    };
+    let dv = [pt(-0.03), pt(0.02), pt(0.07)];
+    let nominal =
+        move |t: Interval, v: Interval| -> Result<([Interval; 3], [Interval; 3], [Interval; 3])> {
+            Ok((
+                std::array::from_fn(|k| c0[k] + t * dc[k] + v * dv[k]),
+                dc,
+                dv,
+            ))
+        };
     let _ = zero;
     let opt = UncertainOptions::default();
     let rot = Rotation::from_rpy_deg([5.0, -3.0, 10.0]).unwrap();
@@ -152,6 +157,7 @@ fn jacobians_match_finite_differences() {
         p0[k] = 0.001 * ((k as f64) * 0.7).sin();
     }
     p0[T] = 0.3;
+    p0[V] = -0.2;
     let h = |z: &[f64; NZ], p: &[f64; NP]| -> [f64; NZ] {
         let (zi, pi) = (points(z), points(p));
         mids(&m.residual(&m.geo(&zi, &pi).unwrap(), &zi, &pi))

@@ -1,6 +1,7 @@
 //! One verdict: the branch and bound over the relaxed system (a depth-first
 //! [`pave`](crate::solve::pave), the lower half first).
 
+use super::carrier::{direct_cover, Cover};
 use super::model::*;
 use super::{PoseEscape, UncertainWitness, Verdict};
 use crate::error::Result;
@@ -24,6 +25,31 @@ pub(super) struct Outcome {
     /// ball was enlarged to `ball` (position radius, rotation bound) to hold them.
     pub(super) every_model: bool,
     pub(super) ball: Option<(f64, f64)>,
+    /// On a carrier proven by the direct method: for each tension, the carrier parameters
+    /// `(t, v)` of the piece holding its lowest bound, and the number of pieces.
+    pub(super) lowest_at: Option<Vec<[Interval; 2]>>,
+    pub(super) pieces: usize,
+}
+
+impl Outcome {
+    /// Robust until shown otherwise, nothing enclosed yet.
+    pub(super) fn empty() -> Outcome {
+        Outcome {
+            verdict: Verdict::Robust,
+            tensions: None,
+            z: None,
+            unique: false,
+            witness: None,
+            reason: None,
+            boxes: 0,
+            leaves_ball: false,
+            escape: None,
+            every_model: false,
+            ball: None,
+            lowest_at: None,
+            pieces: 0,
+        }
+    }
 }
 
 /// Direct enclosures spent on proving positivity before the relaxation takes over.
@@ -106,23 +132,11 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
         ..real.clone()
     };
     let xb = real.ball_box();
-    let mut out = Outcome {
-        verdict: Verdict::Robust,
-        tensions: None,
-        z: None,
-        unique: false,
-        witness: None,
-        reason: None,
-        boxes: 0,
-        leaves_ball: false,
-        escape: None,
-        every_model: false,
-        ball: None,
-    };
+    let mut out = Outcome::empty();
     let mut leaves: Vec<Leaf> = Vec::new();
     let mut undecided: Option<String> = None;
     let mut attempts = 0usize;
-    let is_path = real.root[T].wid() > 0.0;
+    let is_path = real.root[T].wid() > 0.0 || real.root[V].wid() > 0.0;
     // The halves of a node's box in parameter `k`, the lower one first.
     let split = |node: &Node,
                  k: usize,
@@ -148,14 +162,16 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
             },
         )
     };
-    // The real box with the node's path parameter (for witnesses and relaxations).
-    let real_box = |t: Interval| -> [Interval; NP] {
+    // The real box with the node's carrier parameters (for witnesses and relaxations).
+    let real_box = |node: &[Interval; NP]| -> [Interval; NP] {
         let mut p = real.root;
-        p[T] = t;
+        p[T] = node[T];
+        p[V] = node[V];
         p
     };
-    // A witness for the first tension that has one, in the real box at `t`.
-    let try_witness = |t: Interval,
+    // A witness for the first tension that has one, in the real box at the carrier
+    // parameters of `t`.
+    let try_witness = |t: &[Interval; NP],
                        order: &[usize],
                        guess: &[f64; NZ],
                        attempts: &mut usize|
@@ -170,11 +186,18 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
     if let Some(z0) = real.newton(&points(&mids(&real.root)), &[0.0; NZ]) {
         let tau0 = real.tensions(&points(&z0), &points(&mids(&real.root)))?;
         root_order.sort_by(|&a, &b| tau0[a].mid().total_cmp(&tau0[b].mid()));
-        if let Some(w) = try_witness(real.root[T], &root_order[..2], &z0, &mut attempts) {
+        if let Some(w) = try_witness(&real.root, &root_order[..2], &z0, &mut attempts) {
             return Ok(not_robust(out, w, real));
         }
     }
-    if !is_path && direct_robust(real, &mut out, max_boxes, tighten) {
+    // On a carrier the direct cover gets half of the budget, the relaxation the rest.
+    let mut direct_reason = None;
+    if is_path {
+        match direct_cover(real, &mut out, max_boxes / 2) {
+            Cover::Decided => return Ok(out),
+            Cover::Undecided(why) => direct_reason = Some(why),
+        }
+    } else if direct_robust(real, &mut out, max_boxes, tighten) {
         return Ok(out);
     }
     let root = Node {
@@ -186,12 +209,12 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
         out.boxes += 1;
         if is_path && out.boxes > 1 {
             // a narrower path interval: tighter relaxation
-            let r = match real.relaxation(&real_box(node.p[T])) {
+            let r = match real.relaxation(&real_box(&node.p)) {
                 Ok(r) => r,
                 Err(e) => return Visit::Stop(Err(e)),
             };
             for k in 0..NP {
-                if k != T {
+                if k != T && k != V {
                     node.p[k] = node.p[k].intersection(r[k]);
                 }
             }
@@ -248,10 +271,10 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
         let negative = tau.iter().any(|x| x.sup() < 0.0);
         if (negative || !budget_left) && attempts < 64 {
             if let Some(w) = try_witness(
-                node.p[T],
+                &node.p,
                 &order,
                 &real
-                    .newton(&points(&mids(&real_box(node.p[T]))), &e.zt)
+                    .newton(&points(&mids(&real_box(&node.p))), &e.zt)
                     .unwrap_or(e.zt),
                 &mut attempts,
             ) {
@@ -284,7 +307,10 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
     }
     if let Some(r) = undecided {
         out.verdict = Verdict::Undecided;
-        out.reason = Some(r);
+        out.reason = Some(match direct_reason {
+            Some(d) => format!("{d}; then the relaxation: {r}"),
+            None => r,
+        });
         return Ok(out);
     }
     // Tighten the proven boxes where their tension bounds are far below the float worst
@@ -359,7 +385,7 @@ pub(super) fn split_choice(
 ) -> usize {
     let cand: Vec<usize> = (0..6)
         .map(|j| 7 * j + 6)
-        .chain(std::iter::once(T))
+        .chain(CARRIER)
         .filter(|&k| p[k].wid() > 0.0)
         .collect();
     let Some(s) = sens else {
@@ -486,7 +512,7 @@ pub(super) fn refine(rm: &Model, leaves: &mut Vec<Leaf>, goal: &[f64; 6], budget
 
 /// The nominal position (float, for messages).
 fn real_c0(real: &Model) -> [f64; 3] {
-    (real.nominal)(real.root[T])
-        .map(|(c, _)| mids(&c))
+    (real.nominal)(real.root[T], real.root[V])
+        .map(|(c, _, _)| mids(&c))
         .unwrap_or([0.0; 3])
 }

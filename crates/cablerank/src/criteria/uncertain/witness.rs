@@ -214,6 +214,11 @@ impl<'a> Model<'a> {
             } else {
                 None
             },
+            v: if self.root[V].wid() > 0.0 {
+                Some(corner[V])
+            } else {
+                None
+            },
             nominal_position: mids(&c0),
             position: [c0[0] + e.z[0], c0[1] + e.z[1], c0[2] + e.z[2]],
             rotation_offset: [e.z[3], e.z[4], e.z[5]],
@@ -303,12 +308,13 @@ impl<'a> Model<'a> {
     )> {
         debug_assert!(!self.relaxed);
         let t = corner[T];
-        let (c0, _) = (self.nominal)(pt(t)).ok()?;
+        let (c0, _, _) = (self.nominal)(pt(t), pt(corner[V])).ok()?;
         let mut anchors = Vec::with_capacity(6);
         let mut attachments = Vec::with_capacity(6);
         let mut lengths = Vec::with_capacity(6);
         let mut pp = [pt(0.0); NP];
         pp[T] = pt(t);
+        pp[V] = pt(corner[V]);
         for j in 0..6 {
             let q = 7 * j;
             let mut a = [0.0; 3];
