@@ -49,6 +49,9 @@ pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
         .to_string());
     }
     let started = std::time::Instant::now();
+    if a.surface.given() || a.surface.u.is_some() || a.surface.v.is_some() {
+        return run_surface(a, &opt, started);
+    }
     if a.common.pose.is_none() {
         // along a path
         let robot = crate::load_robot_with_limits(&a.common)?;
@@ -119,6 +122,61 @@ pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
     })
 }
 
+/// Over a surface (`--surface`/`--disk`/`--rectangle`, with `--u`, `--v`).
+fn run_surface(
+    a: &UncertainArgs,
+    opt: &UncertainOptions,
+    started: std::time::Instant,
+) -> Result<String, String> {
+    let surface = crate::surfaces::build_surface(&a.surface)
+        .map_err(crate::cli_message)?
+        .ok_or_else(|| {
+            Error::argument(
+                "--u",
+                "the surface parameter ranges go with --surface, --disk or --rectangle",
+            )
+            .to_string()
+        })?;
+    if a.common.pose.is_some() {
+        return Err(Error::argument("--pose", "give a pose or a surface, not both").to_string());
+    }
+    let robot = crate::load_robot_with_limits(&a.common)?;
+    crate::refuse_limits(&robot, 3)?;
+    let rotation = crate::rotation_arg(a.common.rpy).map_err(crate::cli_message)?;
+    let cables = a.cc.clone().ok_or_else(|| {
+        Error::argument(
+            "--cc",
+            "over a surface, give the CC to analyse (six cables, e.g. --cc 3,4,5,6,7,8)",
+        )
+        .to_string()
+    })?;
+    if a.max_scale {
+        return Err(Error::argument(
+            "--max-scale",
+            "the margin is computed at a pose; over a surface the verdict is for the given bounds",
+        )
+        .to_string());
+    }
+    let r = cablerank::criteria::surface_uncertain(&robot, &surface, &rotation, &cables, opt)
+        .map_err(|e| format!("{}: {}", a.common.robot, crate::flag_names(e)))?;
+    let secs = started.elapsed().as_secs_f64();
+    let ((u0, u1), (v0, v1)) = surface.ranges();
+    Ok(if a.common.json {
+        let place = json!({ "surface": surface.description(), "u": [u0, u1], "v": [v0, v1], "rpy_deg": rotation.rpy_deg() });
+        json_text(&uncertain_json(&robot, place, opt, &[(r, secs)]))
+    } else {
+        table(
+            &robot,
+            &format!(
+                "surface {} for u in [{u0}, {u1}], v in [{v0}, {v1}]",
+                surface.description()
+            ),
+            opt,
+            &[(r, secs)],
+        )
+    })
+}
+
 fn box3(v: &[Interval; 3]) -> Value {
     Value::Array(v.iter().map(interval_json).collect())
 }
@@ -129,10 +187,10 @@ pub fn path_json(path: &cablerank::path::Path, rotation: &cablerank::Rotation) -
 }
 
 /// The witness: `{"cable", "anchors", "attachments", "lengths" (exact doubles within the
-/// bounds, CC order), "t", "nominal_position", "position", "rotation_offset" (enclosures),
-/// "tensions": [{"cable", "lo", "hi"}]}`.
+/// bounds, CC order), "t" (on a surface "t" is u, and "v" is added), "nominal_position",
+/// "position", "rotation_offset" (enclosures), "tensions": [{"cable", "lo", "hi"}]}`.
 pub fn witness_json(cables: &[usize], w: &UncertainWitness) -> Value {
-    json!({
+    let mut v = json!({
         "cable": w.cable,
         "anchors": w.anchors,
         "attachments": w.attachments,
@@ -142,7 +200,11 @@ pub fn witness_json(cables: &[usize], w: &UncertainWitness) -> Value {
         "position": box3(&w.position),
         "rotation_offset": box3(&w.rotation_offset),
         "tensions": cables.iter().zip(&w.tensions).map(|(c, t)| json!({"cable": c, "lo": t.inf(), "hi": t.sup()})).collect::<Vec<_>>(),
-    })
+    });
+    if let Some(s) = w.v {
+        v["v"] = json!(s);
+    }
+    v
 }
 
 /// The margin: `{"lo", "hi" (or null), "undecided_at" (or null), "evaluations"}`.
@@ -156,9 +218,12 @@ pub fn margin_json(m: &ScaleMargin) -> Value {
 /// "witness", "pose_escape" (a model whose FK pose is certified outside the ball: "anchors",
 /// "attachments", "lengths", "position", "rotation_offset", "coordinate", "no_pose_in_ball"),
 /// "reason", "boxes", "seconds", "slack": [{"cable", "commanded_length",
-/// "max_distance", "sufficient_margin", "slack"}], "max_scale"}`.
+/// "max_distance", "sufficient_margin", "slack"}], "max_scale"}`; on a path or a surface
+/// proven by the direct method also "pieces" (of its cover) and "lowest_at" (per tension,
+/// CC order: the carrier parameters' intervals `[[lo, hi]]`, `t` or `u, v`, of the piece
+/// holding its lowest bound).
 pub fn cc_uncertain_json(c: &CcUncertain, seconds: f64) -> Value {
-    json!({
+    let mut v = json!({
         "cables": c.cables,
         "verdict": c.verdict.as_str(),
         "nominal_status": c.nominal_status.as_str(),
@@ -190,7 +255,15 @@ pub fn cc_uncertain_json(c: &CcUncertain, seconds: f64) -> Value {
             "slack": s.slack,
         })).collect::<Vec<_>>(),
         "max_scale": c.max_scale.as_ref().map(margin_json),
-    })
+    });
+    if c.pieces > 0 {
+        v["pieces"] = json!(c.pieces);
+        v["lowest_at"] = json!(c.lowest_at.as_ref().map(|l| l
+            .iter()
+            .map(|p| p.iter().map(|x| [x.inf(), x.sup()]).collect::<Vec<_>>())
+            .collect::<Vec<_>>()));
+    }
+    v
 }
 
 /// The document of `cablerank uncertain --json`: `{"robot", "pose" (or "path"), "bounds":
@@ -203,6 +276,8 @@ pub fn uncertain_json(
 ) -> Value {
     let key = if place.get("path").is_some() {
         "path"
+    } else if place.get("surface").is_some() {
+        "surface"
     } else {
         "pose"
     };
@@ -268,6 +343,32 @@ fn table(robot: &Robot, place: &str, opt: &UncertainOptions, ccs: &[(CcUncertain
                 c.ball
             );
         }
+        if let Some(l) = &c.lowest_at {
+            let names = ["t", "v"];
+            let names: &[&str] = if l.first().is_some_and(|p| p.len() == 2) {
+                &["u", "v"]
+            } else {
+                &names[..1]
+            };
+            out += &format!(
+                "    direct cover: {} pieces; each tension's lowest bound on: {}\n",
+                c.pieces,
+                c.cables
+                    .iter()
+                    .zip(l)
+                    .map(|(k, p)| format!(
+                        "{k}:{}",
+                        names
+                            .iter()
+                            .zip(p)
+                            .map(|(n, x)| format!("{n} {}", iv(x)))
+                            .collect::<Vec<_>>()
+                            .join(" ")
+                    ))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            );
+        }
         out += &format!(
             "    forward kinematics solution unique in the ball: {}\n",
             if c.unique_in_ball {
@@ -287,7 +388,11 @@ fn table(robot: &Robot, place: &str, opt: &UncertainOptions, ccs: &[(CcUncertain
                     .map(|x| format!("{:.6}", x.mid()))
                     .collect::<Vec<_>>()
                     .join(", "),
-                w.t.map(|t| format!(", t = {t}")).unwrap_or_default()
+                match (w.t, w.v) {
+                    (Some(u), Some(v)) => format!(", (u, v) = ({u}, {v})"),
+                    (Some(t), None) => format!(", t = {t}"),
+                    _ => String::new(),
+                }
             );
             out += &format!(
                 "    witness lengths (m): {}\n",

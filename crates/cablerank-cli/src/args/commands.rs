@@ -300,6 +300,10 @@ pub struct UncertainArgs {
     #[command(flatten)]
     pub shape: PathArgs,
 
+    /// Over a surface instead of at a pose or along a path
+    #[command(flatten)]
+    pub surface: crate::args::SurfaceArgs,
+
     /// The CC to analyse: 6 cables, comma-separated (default: every valid CC, ranked by margin)
     #[arg(
         long,

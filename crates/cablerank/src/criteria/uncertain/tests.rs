@@ -203,10 +203,17 @@ fn direct_enclosure_holds_sampled_models() {
     let nominal = fixed_pose([0.0, 1.0, 2.0]);
     let opt = UncertainOptions::default();
     let real = paper_cc_model(&robot, &Rotation::identity(), &opt, &nominal);
-    let p = real.root;
+    check_direct_samples(&real, &real.root, 300);
+}
+
+/// Monte Carlo: float FK solutions of sampled models of `p` (corners and interior points,
+/// the carrier's parameters included) lie in the direct enclosure of `p` (pose remainder,
+/// pose box, tensions).
+fn check_direct_samples(real: &Model, p: &[Interval; NP], samples: usize) {
+    let p = *p;
     let d = real
         .direct(&p, &[0.0; NZ])
-        .expect("the direct test encloses the paper's box");
+        .expect("the direct test encloses the box");
     let pm = mids(&p);
     let mut seed = 12345u64;
     let mut rnd = || {
@@ -215,7 +222,7 @@ fn direct_enclosure_holds_sampled_models() {
             .wrapping_add(1442695040888963407);
         (seed >> 11) as f64 / (1u64 << 53) as f64
     };
-    for n in 0..300 {
+    for n in 0..samples {
         let ps: [f64; NP] = std::array::from_fn(|k| {
             let u = rnd();
             let u = if n % 2 == 0 {
@@ -251,6 +258,65 @@ fn direct_enclosure_holds_sampled_models() {
             );
         }
     }
+}
+
+/// The circle of the paper, `(1 + 0.4 cos t, 0.4 sin t, 2)`, as a nominal function.
+fn circle(t: Interval, _v: Interval) -> Result<([Interval; 3], [Interval; 3], [Interval; 3])> {
+    let r = pt(0.4);
+    Ok((
+        [pt(1.0) + r * t.cos(), r * t.sin(), pt(2.0)],
+        [-(r * t.sin()), r * t.cos(), pt(0.0)],
+        [pt(0.0); 3],
+    ))
+}
+
+/// The disk of the paper, `(1 + u cos v, u sin v, 2)`.
+fn disk(u: Interval, v: Interval) -> Result<([Interval; 3], [Interval; 3], [Interval; 3])> {
+    Ok((
+        [pt(1.0) + u * v.cos(), u * v.sin(), pt(2.0)],
+        [v.cos(), v.sin(), pt(0.0)],
+        [-(u * v.sin()), u * v.cos(), pt(0.0)],
+    ))
+}
+
+/// Along a path the direct enclosure of a piece (the path parameter an interval parameter,
+/// entering by the mean-value term) holds every sampled model at every sampled `t`.
+#[test]
+fn direct_enclosure_on_a_path_piece_holds_sampled_models() {
+    let robot = example();
+    let opt = UncertainOptions::default();
+    let m = model(
+        &robot,
+        &Rotation::identity(),
+        &[3, 4, 5, 6, 7, 8],
+        &opt.bounds,
+        &opt,
+        [crate::interval::iv(0.3, 0.33), pt(0.0)],
+        &circle,
+    )
+    .unwrap();
+    check_direct_samples(&m, &m.root, 200);
+}
+
+/// Over a surface: the same for a cell of the disk (both parameters intervals).
+#[test]
+fn direct_enclosure_on_a_surface_cell_holds_sampled_models() {
+    let robot = example();
+    let opt = UncertainOptions::default();
+    let m = model(
+        &robot,
+        &Rotation::identity(),
+        &[3, 4, 5, 6, 7, 8],
+        &opt.bounds,
+        &opt,
+        [
+            crate::interval::iv(0.395, 0.4),
+            crate::interval::iv(0.3, 0.31),
+        ],
+        &disk,
+    )
+    .unwrap();
+    check_direct_samples(&m, &m.root, 200);
 }
 
 /// The residual with some local variables moved (variable, step).
