@@ -12,7 +12,7 @@
 //! map of every model of each is proven injective on the hull of their two pose enclosures,
 //! so at their common carrier points both enclose the same real pose.
 
-use super::direct::DirectPaving;
+use super::direct::{nested, Direct, DirectPaving};
 use super::model::*;
 use super::verdict::{fmt_iv, not_robust, Outcome};
 use super::Verdict;
@@ -26,11 +26,16 @@ const PIECE_BOXES: usize = 16;
 /// enclosures (at most `budget`), asking for positivity only. With `whole`, the piece's
 /// whole box must be enclosed at once (else the carrier, not the model's parameters, is to
 /// be split first). `Err`: the enclosures spent when it failed.
-fn enclose_piece(m: &Model, budget: usize, whole: bool) -> Result<DirectPaving, usize> {
-    if whole && m.direct(&m.root, &[0.0; NZ]).is_none() {
+fn enclose_piece(
+    m: &Model,
+    budget: usize,
+    whole: bool,
+) -> Result<(DirectPaving, Option<Direct>), usize> {
+    let root = m.direct(&m.root, &[0.0; NZ]);
+    if whole && root.is_none() {
         return Err(1);
     }
-    m.direct_pave(&[0.0; 6], 0.9, budget).ok_or(budget)
+    Ok((m.direct_pave(&[0.0; 6], 0.9, budget).ok_or(budget)?, root))
 }
 
 /// A proven piece of the carrier.
@@ -38,6 +43,9 @@ struct Piece {
     /// Its carrier parameters `(t, v)`.
     c: [Interval; 2],
     pv: DirectPaving,
+    /// The enclosure of the piece's whole box, when it passed (the paving's leaves follow
+    /// its FK branch).
+    root: Option<Direct>,
 }
 
 /// What the direct cover of a carrier ended with.
@@ -105,15 +113,15 @@ fn try_piece(real: &Model, c: [Interval; 2], budget: usize, seek: bool) -> (Tria
     let m = piece_model(real, &c);
     let (pv, spent) = match enclose_piece(&m, budget, !seek) {
         Ok(pv) => {
-            let n = pv.boxes;
+            let n = pv.0.boxes;
             (Some(pv), n)
         }
         Err(n) => (None, n),
     };
-    let enclosed = pv.as_ref().map(|p| p.tau);
-    if let Some(pv) = pv {
+    let enclosed = pv.as_ref().map(|p| p.0.tau);
+    if let Some((pv, root)) = pv {
         if pv.tau.iter().all(|t| t.inf() > 0.0) {
-            return (Trial::Proven(Piece { c, pv }), spent);
+            return (Trial::Proven(Piece { c, pv, root }), spent);
         }
     }
     let pm = points(&mids(&m.root));
@@ -255,6 +263,9 @@ pub(super) fn direct_cover(real: &Model, out: &mut Outcome, budget: usize) -> Co
             if !touch {
                 continue;
             }
+            if linked_on_face(real, pa, pb) {
+                continue;
+            }
             let u: [Interval; 6] = std::array::from_fn(|i| pa.pv.x[i].convex_hull(pb.pv.x[i]));
             for p in [pa, pb] {
                 let pm = piece_model(real, &p.c);
@@ -306,4 +317,21 @@ pub(super) fn direct_cover(real: &Model, out: &mut Outcome, budget: usize) -> Co
     }
     .unique_in_ball(&real.root, 6);
     Cover::Decided
+}
+
+/// Two touching pieces follow one FK branch on their common face `F` (the intersection of
+/// their carrier boxes): the direct enclosure of the models on `F` ([`Model::direct`] over
+/// the face's box, every model parameter whole) is [`nested`] in the enclosure of each
+/// piece's whole box, so its solution is the unique one of both there.
+fn linked_on_face(real: &Model, a: &Piece, b: &Piece) -> bool {
+    let (Some(da), Some(db)) = (&a.root, &b.root) else {
+        return false;
+    };
+    let face = [a.c[0].intersection(b.c[0]), a.c[1].intersection(b.c[1])];
+    let mf = piece_model(real, &face);
+    let Some(df) = mf.direct(&mf.root, &da.zt) else {
+        return false;
+    };
+    let (pa, pb) = (piece_model(real, &a.c).root, piece_model(real, &b.c).root);
+    nested(&df, &mf.root, da, &pa) && nested(&df, &mf.root, db, &pb)
 }

@@ -856,7 +856,12 @@ impl<'a> Model<'a> {
 /// = x~_c - x~_p - S_p (p~_c - p~_p) + (S_c - S_p) (p - p~_c)`, enclosed in `D` over `pc`;
 /// `D + E_child ⊂ E_parent` puts the child's solution in the set where the parent's is the
 /// only one, so both are the same real pose (one FK branch).
-fn nested(child: &Direct, pc: &[Interval; NP], parent: &Direct, pp: &[Interval; NP]) -> bool {
+pub(super) fn nested(
+    child: &Direct,
+    pc: &[Interval; NP],
+    parent: &Direct,
+    pp: &[Interval; NP],
+) -> bool {
     let (mc, mp) = (mids(pc), mids(pp));
     (0..6).all(|i| {
         let mut d = pt(child.zt[i]) - pt(parent.zt[i]);
