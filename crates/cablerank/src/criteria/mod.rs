@@ -62,8 +62,8 @@ pub use tilt::{
 pub use tilt_carrier::{CarrierTilt, CarrierTiltWitness};
 pub use uncertain::{
     max_scale, uncertain, uncertain_along, uncertain_over, uncertain_rank, uncertain_with_margin,
-    Bounds, CcUncertain, NominalFn, PoseEscape, ScaleMargin, SlackCheck, UncertainOptions,
-    UncertainWitness, Verdict as UncertainVerdict,
+    Bounds, CcUncertain, NominalFn, NominalJet, PoseEscape, ScaleMargin, SlackCheck,
+    UncertainOptions, UncertainWitness, Verdict as UncertainVerdict,
 };
 pub use workspace::{
     cell_verdict, workspace, workspace_blocks, workspace_range, Cell, CellStatus, Measure, Region,

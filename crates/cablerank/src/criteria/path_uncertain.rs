@@ -4,7 +4,7 @@
 //! parameters, and the nominal lengths are those of the nominal model at `c(t)`).
 
 use super::segments::{segments, SegmentOptions};
-use super::uncertain::{uncertain_along, CcUncertain, UncertainOptions};
+use super::uncertain::{uncertain_along, CcUncertain, NominalJet, UncertainOptions};
 use crate::error::{Error, Result};
 use crate::interval::Interval;
 use crate::path::Path;
@@ -37,20 +37,19 @@ pub fn path_uncertain(
             ),
         ));
     }
-    let nominal =
-        |t: Interval, _v: Interval| -> Result<([Interval; 3], [Interval; 3], [Interval; 3])> {
-            let e = path.enclose(t);
-            if !e.domain.is_defined() {
-                return Err(Error::argument(
-                    "path",
-                    format!(
-                        "the path's expression is not proven defined on [{}, {}]",
-                        t.inf(),
-                        t.sup()
-                    ),
-                ));
-            }
-            Ok((e.c, e.dc, [crate::interval::pt(0.0); 3]))
-        };
+    let nominal = |t: Interval, _v: Interval| -> Result<NominalJet> {
+        let e = path.enclose(t);
+        if !e.domain.is_defined() {
+            return Err(Error::argument(
+                "path",
+                format!(
+                    "the path's expression is not proven defined on [{}, {}]",
+                    t.inf(),
+                    t.sup()
+                ),
+            ));
+        }
+        Ok((e.c, e.dc, [crate::interval::pt(0.0); 3]))
+    };
     uncertain_along(robot, rotation, &cc, (t0, t1), &nominal, opt)
 }

@@ -4,7 +4,7 @@
 //! and the nominal lengths are those of the nominal model at `c(u, v)`).
 
 use super::surface_reach::{valid_on_whole_surface, SurfaceReachOptions};
-use super::uncertain::{uncertain_over, CcUncertain, UncertainOptions};
+use super::uncertain::{uncertain_over, CcUncertain, NominalJet, UncertainOptions};
 use crate::error::{Error, Result};
 use crate::interval::Interval;
 use crate::path::Surface;
@@ -32,22 +32,21 @@ pub fn surface_uncertain(
         ));
     }
     let (u, v) = surface.ranges();
-    let nominal =
-        |u: Interval, v: Interval| -> Result<([Interval; 3], [Interval; 3], [Interval; 3])> {
-            let e = surface.enclose(u, v);
-            if !e.domain.is_defined() {
-                return Err(Error::argument(
-                    "surface",
-                    format!(
-                        "the surface's expression is not proven defined on [{}, {}] x [{}, {}]",
-                        u.inf(),
-                        u.sup(),
-                        v.inf(),
-                        v.sup()
-                    ),
-                ));
-            }
-            Ok((e.c, e.du, e.dv))
-        };
+    let nominal = |u: Interval, v: Interval| -> Result<NominalJet> {
+        let e = surface.enclose(u, v);
+        if !e.domain.is_defined() {
+            return Err(Error::argument(
+                "surface",
+                format!(
+                    "the surface's expression is not proven defined on [{}, {}] x [{}, {}]",
+                    u.inf(),
+                    u.sup(),
+                    v.inf(),
+                    v.sup()
+                ),
+            ));
+        }
+        Ok((e.c, e.du, e.dv))
+    };
     uncertain_over(robot, rotation, &cc, u, v, &nominal, opt)
 }

@@ -57,7 +57,7 @@ pub(super) enum Cover {
 }
 
 /// `real` with the carrier parameters `c`.
-fn piece_model<'m, 'a>(real: &'m Model<'a>, c: &[Interval; 2]) -> Model<'a> {
+fn piece_model<'a>(real: &Model<'a>, c: &[Interval; 2]) -> Model<'a> {
     let mut root = real.root;
     root[T] = c[0];
     root[V] = c[1];
@@ -98,7 +98,7 @@ fn where_text(c: &[Interval; 2], surface: bool) -> String {
 
 /// What one piece gave.
 enum Trial {
-    Proven(Piece),
+    Proven(Box<Piece>),
     /// Not proven: the enclosure (when the paving succeeded), and for each tension not
     /// proven positive its float estimate of the worst case (the centre's value when
     /// lower).
@@ -121,7 +121,7 @@ fn try_piece(real: &Model, c: [Interval; 2], budget: usize, seek: bool) -> (Tria
     let enclosed = pv.as_ref().map(|p| p.0.tau);
     if let Some((pv, root)) = pv {
         if pv.tau.iter().all(|t| t.inf() > 0.0) {
-            return (Trial::Proven(Piece { c, pv, root }), spent);
+            return (Trial::Proven(Box::new(Piece { c, pv, root })), spent);
         }
     }
     let pm = points(&mids(&m.root));
@@ -198,7 +198,7 @@ pub(super) fn direct_cover(real: &Model, out: &mut Outcome, budget: usize) -> Co
         for (c, (trial, n)) in frontier.iter().zip(trials) {
             spent += n;
             match trial {
-                Trial::Proven(p) => pieces.push(p),
+                Trial::Proven(p) => pieces.push(*p),
                 Trial::Witness(w) => {
                     *out = not_robust(std::mem::replace(out, Outcome::empty()), *w, real);
                     out.boxes += spent;

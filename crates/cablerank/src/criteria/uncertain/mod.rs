@@ -277,9 +277,12 @@ pub struct CcUncertain {
 }
 
 /// The nominal position over the carrier's parameter boxes `(T, V)` (`V` degenerate along a
-/// path): `c0(T, V)`, `dc0/dt` and `dc0/dv` over them.
-pub type NominalFn<'a> =
-    dyn Fn(Interval, Interval) -> Result<([Interval; 3], [Interval; 3], [Interval; 3])> + Sync + 'a;
+/// path): `c0(T, V)`, `dc0/dt` and `dc0/dv` over them ([`NominalJet`]).
+pub type NominalFn<'a> = dyn Fn(Interval, Interval) -> Result<NominalJet> + Sync + 'a;
+
+/// The nominal position and its derivatives in the carrier's parameters: `(c0, dc0/dt,
+/// dc0/dv)`.
+pub type NominalJet = ([Interval; 3], [Interval; 3], [Interval; 3]);
 
 fn check_bounds(b: &Bounds, opt: &UncertainOptions) -> Result<()> {
     for (name, v) in [("dA", b.anchor), ("dB", b.attachment), ("drho", b.length)] {
@@ -452,11 +455,7 @@ pub fn uncertain(
     }
     let c0 = pt3(pose.position);
     let zero = [pt(0.0); 3];
-    let nominal = move |_t: Interval,
-                        _v: Interval|
-          -> Result<([Interval; 3], [Interval; 3], [Interval; 3])> {
-        Ok((c0, zero, zero))
-    };
+    let nominal = move |_t: Interval, _v: Interval| -> Result<NominalJet> { Ok((c0, zero, zero)) };
     let m = model(
         robot,
         &pose.rotation,

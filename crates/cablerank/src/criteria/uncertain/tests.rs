@@ -13,9 +13,7 @@ fn example() -> Robot {
 }
 
 /// The nominal pose function of a fixed pose `c` (no path).
-fn fixed_pose(
-    c: [f64; 3],
-) -> impl Fn(Interval, Interval) -> Result<([Interval; 3], [Interval; 3], [Interval; 3])> {
+fn fixed_pose(c: [f64; 3]) -> impl Fn(Interval, Interval) -> Result<NominalJet> {
     let c0 = pt3(c);
     move |_t: Interval, _v: Interval| Ok((c0, [pt(0.0); 3], [pt(0.0); 3]))
 }
@@ -137,14 +135,13 @@ fn jacobians_match_finite_differences() {
     let zero = [pt(0.0); 3];
     let dc = [pt(0.1), pt(-0.2), pt(0.05)];
     let dv = [pt(-0.03), pt(0.02), pt(0.07)];
-    let nominal =
-        move |t: Interval, v: Interval| -> Result<([Interval; 3], [Interval; 3], [Interval; 3])> {
-            Ok((
-                std::array::from_fn(|k| c0[k] + t * dc[k] + v * dv[k]),
-                dc,
-                dv,
-            ))
-        };
+    let nominal = move |t: Interval, v: Interval| -> Result<NominalJet> {
+        Ok((
+            std::array::from_fn(|k| c0[k] + t * dc[k] + v * dv[k]),
+            dc,
+            dv,
+        ))
+    };
     let _ = zero;
     let opt = UncertainOptions::default();
     let rot = Rotation::from_rpy_deg([5.0, -3.0, 10.0]).unwrap();
@@ -261,7 +258,7 @@ fn check_direct_samples(real: &Model, p: &[Interval; NP], samples: usize) {
 }
 
 /// The circle of the paper, `(1 + 0.4 cos t, 0.4 sin t, 2)`, as a nominal function.
-fn circle(t: Interval, _v: Interval) -> Result<([Interval; 3], [Interval; 3], [Interval; 3])> {
+fn circle(t: Interval, _v: Interval) -> Result<NominalJet> {
     let r = pt(0.4);
     Ok((
         [pt(1.0) + r * t.cos(), r * t.sin(), pt(2.0)],
@@ -271,7 +268,7 @@ fn circle(t: Interval, _v: Interval) -> Result<([Interval; 3], [Interval; 3], [I
 }
 
 /// The disk of the paper, `(1 + u cos v, u sin v, 2)`.
-fn disk(u: Interval, v: Interval) -> Result<([Interval; 3], [Interval; 3], [Interval; 3])> {
+fn disk(u: Interval, v: Interval) -> Result<NominalJet> {
     Ok((
         [pt(1.0) + u * v.cos(), u * v.sin(), pt(2.0)],
         [v.cos(), v.sin(), pt(0.0)],
