@@ -376,6 +376,44 @@ fn along_a_path() {
     }
 }
 
+/// The direct cover of a path (issue 12): the arc t in [0, 0.3] of the paper's circle is
+/// proven robust for every model, piece by piece, with where each lowest bound lies, and
+/// the proven tension bounds hold at sampled points of the arc (pose verdicts, whose
+/// enclosures must meet the path's); a segment through a not-robust pose gets a certified
+/// witness on the path.
+#[test]
+fn direct_cover_of_a_path_and_a_witness_on_a_path() {
+    let robot = common::example_robot();
+    let cc = [3, 4, 5, 6, 7, 8];
+    let path = Path::arc([1.0, 0.0, 2.0], 0.4, Plane::XY, 0.0, 0.3).unwrap();
+    let o = UncertainOptions::along_path();
+    let r = path_uncertain(&robot, &path, &Rotation::identity(), &cc, &o).unwrap();
+    assert_eq!(r.verdict, Verdict::Robust, "{:?}", r.reason);
+    assert!(r.every_model_enclosed && r.pieces > 0);
+    let low = r.lowest_at.as_ref().expect("where the lowest bounds are");
+    for l in low {
+        assert!(l.len() == 1 && l[0].inf() >= 0.0 && l[0].sup() <= 0.3);
+    }
+    let tau = r.tensions.as_ref().unwrap();
+    for t in [0.0f64, 0.1, 0.3] {
+        let p = Pose::new([1.0 + 0.4 * t.cos(), 0.4 * t.sin(), 2.0]).unwrap();
+        let v = uncertain(&robot, &p, &cc, &UncertainOptions::default()).unwrap();
+        assert_eq!(v.verdict, Verdict::Robust);
+        // every model at that point is covered by both enclosures: they meet
+        for (a, b) in tau.iter().zip(v.tensions.as_ref().unwrap()) {
+            assert!(!a.disjoint(*b), "path {a:?} and pose {b:?} at t = {t}");
+        }
+    }
+    let seg = Path::segment([-0.43, 0.40, 1.994], [-0.40, 0.40, 1.994]).unwrap();
+    let r = path_uncertain(&robot, &seg, &Rotation::identity(), &cc, &o).unwrap();
+    assert_eq!(r.verdict, Verdict::NotRobust, "{:?}", r.reason);
+    let w = r.witness.as_ref().unwrap();
+    let t = w.t.expect("a path witness has its parameter");
+    assert!((0.0..=0.03).contains(&t));
+    let k = cc.iter().position(|&c| c == w.cable).unwrap();
+    assert!(w.tensions[k].sup() < 0.0);
+}
+
 #[test]
 fn bad_input_is_refused_with_the_quantity_named() {
     let (robot, pose, cc) = paper();
