@@ -409,6 +409,26 @@ fn check_rmax(robot: &Robot, opt: &SurfaceReachOptions) -> Result<f64> {
     Ok(rmax)
 }
 
+/// Step 2 of the module documentation for the CC `cables` on the surface of `case` (the
+/// robot, the surface, the orientation, the expansion point, the direct geometry).
+fn validity(
+    case: (&Robot, &Surface, &Rotation, [f64; 3], &DirectGeometry),
+    cables: &[usize],
+    boxes: usize,
+) -> Validity {
+    let (robot, surface, rotation, c0, geometry) = case;
+    let polys = cc_polynomials(robot, rotation, c0, cables);
+    CcDets {
+        surface,
+        ranges: Carrier::<2>::ranges(surface),
+        c0: c0.map(pt),
+        cables,
+        fs: cc_functions(robot, &polys, Some(&polys)),
+        geometry,
+    }
+    .validity(boxes)
+}
+
 /// Why the certificate `w` shows the CC not valid on the whole surface, for people.
 fn not_valid_text(robot: &Robot, w: &NotValid) -> String {
     match w {
@@ -439,16 +459,8 @@ pub(crate) fn valid_on_whole_surface(
 ) -> Result<std::result::Result<(), String>> {
     let c0 = prepare(robot, surface, rotation)?;
     let geometry = DirectGeometry::new(robot, rotation);
-    let polys = cc_polynomials(robot, rotation, c0, cables);
-    let dets = CcDets {
-        surface,
-        ranges: Carrier::<2>::ranges(surface),
-        c0: c0.map(pt),
-        cables,
-        fs: cc_functions(robot, &polys, Some(&polys)),
-        geometry: &geometry,
-    };
-    Ok(match dets.validity(boxes) {
+    let case = (robot, surface, rotation, c0, &geometry);
+    Ok(match validity(case, cables, boxes) {
         Validity::Not(w) => Err(not_valid_text(robot, &w)),
         Validity::Undecided(why) => Err(format!("validity on the whole surface undecided: {why}")),
         Validity::Whole => Ok(()),
@@ -466,15 +478,6 @@ fn reach_checked(
     rmax: f64,
     opt: &SurfaceReachOptions,
 ) -> CcSurfaceReach {
-    let polys = cc_polynomials(robot, rotation, c0, cables);
-    let dets = CcDets {
-        surface,
-        ranges: Carrier::<2>::ranges(surface),
-        c0: c0.map(pt),
-        cables,
-        fs: cc_functions(robot, &polys, Some(&polys)),
-        geometry,
-    };
     let not_whole = |not_valid: Option<NotValid>, reason: String| CcSurfaceReach {
         cables: cables.to_vec(),
         valid_on_whole_surface: false,
@@ -487,7 +490,11 @@ fn reach_checked(
         reason: Some(reason),
         tilt: None,
     };
-    match dets.validity(opt.validity_boxes) {
+    match validity(
+        (robot, surface, rotation, c0, geometry),
+        cables,
+        opt.validity_boxes,
+    ) {
         Validity::Not(w) => {
             let why = not_valid_text(robot, &w);
             return not_whole(Some(w), why);

@@ -280,37 +280,34 @@ fn disk(u: Interval, v: Interval) -> Result<NominalJet> {
 /// entering by the mean-value term) holds every sampled model at every sampled `t`.
 #[test]
 fn direct_enclosure_on_a_path_piece_holds_sampled_models() {
-    let robot = example();
-    let opt = UncertainOptions::default();
-    let m = model(
-        &robot,
-        &Rotation::identity(),
-        &[3, 4, 5, 6, 7, 8],
-        &opt.bounds,
-        &opt,
-        [crate::interval::iv(0.3, 0.33), pt(0.0)],
-        &circle,
-    )
-    .unwrap();
-    check_direct_samples(&m, &m.root, 200);
+    carrier_samples([crate::interval::iv(0.3, 0.33), pt(0.0)], &circle);
 }
 
 /// Over a surface: the same for a cell of the disk (both parameters intervals).
 #[test]
 fn direct_enclosure_on_a_surface_cell_holds_sampled_models() {
-    let robot = example();
-    let opt = UncertainOptions::default();
-    let m = model(
-        &robot,
-        &Rotation::identity(),
-        &[3, 4, 5, 6, 7, 8],
-        &opt.bounds,
-        &opt,
+    carrier_samples(
         [
             crate::interval::iv(0.395, 0.4),
             crate::interval::iv(0.3, 0.31),
         ],
         &disk,
+    );
+}
+
+/// [`check_direct_samples`] on the paper's CC over the carrier box `c` of `nominal`.
+fn carrier_samples(c: [Interval; 2], nominal: &NominalFn) {
+    let robot = example();
+    let opt = UncertainOptions::default();
+    let cc = [3, 4, 5, 6, 7, 8];
+    let m = model(
+        &robot,
+        &Rotation::identity(),
+        &cc,
+        &opt.bounds,
+        &opt,
+        c,
+        nominal,
     )
     .unwrap();
     check_direct_samples(&m, &m.root, 200);
