@@ -409,6 +409,64 @@ fn check_rmax(robot: &Robot, opt: &SurfaceReachOptions) -> Result<f64> {
     Ok(rmax)
 }
 
+/// Step 2 of the module documentation for the CC `cables` on the surface of `case` (the
+/// robot, the surface, the orientation, the expansion point, the direct geometry).
+fn validity(
+    case: (&Robot, &Surface, &Rotation, [f64; 3], &DirectGeometry),
+    cables: &[usize],
+    boxes: usize,
+) -> Validity {
+    let (robot, surface, rotation, c0, geometry) = case;
+    let polys = cc_polynomials(robot, rotation, c0, cables);
+    CcDets {
+        surface,
+        ranges: Carrier::<2>::ranges(surface),
+        c0: c0.map(pt),
+        cables,
+        fs: cc_functions(robot, &polys, Some(&polys)),
+        geometry,
+    }
+    .validity(boxes)
+}
+
+/// Why the certificate `w` shows the CC not valid on the whole surface, for people.
+fn not_valid_text(robot: &Robot, w: &NotValid) -> String {
+    match w {
+        NotValid::Invalid { u, v, cable, condition, .. } => {
+            let what = match (condition, robot.cables()[cable - 1].tau_min) {
+                (Condition::TensionMax { .. }, _) => "above its maximum",
+                (_, m) if m > 0.0 => "below its minimum",
+                _ => "negative",
+            };
+            format!("not valid on the whole surface: the tension of cable {cable} is proven {what} at (u, v) = ({u}, {v})")
+        }
+        NotValid::Singular { ends } => format!(
+            "not valid on the whole surface: det W_S has proven opposite signs at (u, v) = ({}, {}) and ({}, {}), so the configuration is singular between them",
+            ends[0].0, ends[0].1, ends[1].0, ends[1].1
+        ),
+    }
+}
+
+/// Validity of the CC `cables` (checked, from 1) on the whole surface in the nominal model
+/// (step 2 of the module documentation, with `boxes` boxes), after the frame check: `Ok(Ok(()))`
+/// proven valid everywhere, `Ok(Err(why))` not proven so (a certificate, or undecided).
+pub(crate) fn valid_on_whole_surface(
+    robot: &Robot,
+    surface: &Surface,
+    rotation: &Rotation,
+    cables: &[usize],
+    boxes: usize,
+) -> Result<std::result::Result<(), String>> {
+    let c0 = prepare(robot, surface, rotation)?;
+    let geometry = DirectGeometry::new(robot, rotation);
+    let case = (robot, surface, rotation, c0, &geometry);
+    Ok(match validity(case, cables, boxes) {
+        Validity::Not(w) => Err(not_valid_text(robot, &w)),
+        Validity::Undecided(why) => Err(format!("validity on the whole surface undecided: {why}")),
+        Validity::Whole => Ok(()),
+    })
+}
+
 #[allow(clippy::too_many_arguments)]
 fn reach_checked(
     robot: &Robot,
@@ -420,15 +478,6 @@ fn reach_checked(
     rmax: f64,
     opt: &SurfaceReachOptions,
 ) -> CcSurfaceReach {
-    let polys = cc_polynomials(robot, rotation, c0, cables);
-    let dets = CcDets {
-        surface,
-        ranges: Carrier::<2>::ranges(surface),
-        c0: c0.map(pt),
-        cables,
-        fs: cc_functions(robot, &polys, Some(&polys)),
-        geometry,
-    };
     let not_whole = |not_valid: Option<NotValid>, reason: String| CcSurfaceReach {
         cables: cables.to_vec(),
         valid_on_whole_surface: false,
@@ -441,22 +490,13 @@ fn reach_checked(
         reason: Some(reason),
         tilt: None,
     };
-    match dets.validity(opt.validity_boxes) {
+    match validity(
+        (robot, surface, rotation, c0, geometry),
+        cables,
+        opt.validity_boxes,
+    ) {
         Validity::Not(w) => {
-            let why = match &w {
-                NotValid::Invalid { u, v, cable, condition, .. } => {
-                    let what = match (condition, robot.cables()[cable - 1].tau_min) {
-                        (Condition::TensionMax { .. }, _) => "above its maximum",
-                        (_, m) if m > 0.0 => "below its minimum",
-                        _ => "negative",
-                    };
-                    format!("not valid on the whole surface: the tension of cable {cable} is proven {what} at (u, v) = ({u}, {v})")
-                }
-                NotValid::Singular { ends } => format!(
-                    "not valid on the whole surface: det W_S has proven opposite signs at (u, v) = ({}, {}) and ({}, {}), so the configuration is singular between them",
-                    ends[0].0, ends[0].1, ends[1].0, ends[1].1
-                ),
-            };
+            let why = not_valid_text(robot, &w);
             return not_whole(Some(w), why);
         }
         Validity::Undecided(why) => {

@@ -370,7 +370,7 @@ impl<'a> Model<'a> {
         goal: &[f64; 6],
     ) -> Option<Monotone> {
         let active: Vec<usize> = (0..NP).filter(|&k| p[k].wid() > 0.0).collect();
-        if active.is_empty() || p[T].wid() > 0.0 {
+        if active.is_empty() || CARRIER.iter().any(|&k| p[k].wid() > 0.0) {
             return None;
         }
         let pm = mids(p);
@@ -520,7 +520,9 @@ mod tests {
         ))
         .unwrap();
         let c0 = pt3(c);
-        let nominal = move |_t: Interval| Ok((c0, [pt(0.0); 3]));
+        let zero = [pt(0.0); 3];
+        let nominal =
+            move |_t: Interval, _v: Interval| -> Result<NominalJet> { Ok((c0, zero, zero)) };
         let opt = UncertainOptions::default();
         let b = opt.bounds.scaled(s);
         let m = model(
@@ -529,7 +531,7 @@ mod tests {
             &[3, 4, 5, 6, 7, 8],
             &b,
             &opt,
-            pt(0.0),
+            [pt(0.0); 2],
             &nominal,
         )
         .unwrap();

@@ -13,9 +13,9 @@ fn example() -> Robot {
 }
 
 /// The nominal pose function of a fixed pose `c` (no path).
-fn fixed_pose(c: [f64; 3]) -> impl Fn(Interval) -> Result<([Interval; 3], [Interval; 3])> {
+fn fixed_pose(c: [f64; 3]) -> impl Fn(Interval, Interval) -> Result<NominalJet> {
     let c0 = pt3(c);
-    move |_t: Interval| Ok((c0, [pt(0.0); 3]))
+    move |_t: Interval, _v: Interval| Ok((c0, [pt(0.0); 3], [pt(0.0); 3]))
 }
 
 /// A pseudo-random generator in [0, 1).
@@ -50,7 +50,7 @@ fn paper_cc_model<'a>(
         &[3, 4, 5, 6, 7, 8],
         &opt.bounds,
         opt,
-        pt(0.0),
+        [pt(0.0); 2],
         nominal,
     )
     .unwrap()
@@ -153,10 +153,12 @@ fn jacobians_match_finite_differences() {
     let c0 = pt3([0.0, 1.0, 2.0]);
     let zero = [pt(0.0); 3];
     let dc = [pt(0.1), pt(-0.2), pt(0.05)];
-    let nominal = move |t: Interval| -> Result<([Interval; 3], [Interval; 3])> {
+    let dv = [pt(-0.03), pt(0.02), pt(0.07)];
+    let nominal = move |t: Interval, v: Interval| -> Result<NominalJet> {
         Ok((
-            [c0[0] + t * dc[0], c0[1] + t * dc[1], c0[2] + t * dc[2]],
+            std::array::from_fn(|k| c0[k] + t * dc[k] + v * dv[k]),
             dc,
+            dv,
         ))
     };
     let _ = zero;
@@ -171,6 +173,7 @@ fn jacobians_match_finite_differences() {
         p0[k] = 0.001 * ((k as f64) * 0.7).sin();
     }
     p0[T] = 0.3;
+    p0[V] = -0.2;
     let h = |z: &[f64; NZ], p: &[f64; NP]| -> [f64; NZ] {
         let (zi, pi) = (points(z), points(p));
         mids(&m.residual(&m.geo(&zi, &pi).unwrap(), &zi, &pi))
@@ -216,13 +219,20 @@ fn direct_enclosure_holds_sampled_models() {
     let nominal = fixed_pose([0.0, 1.0, 2.0]);
     let opt = UncertainOptions::default();
     let real = paper_cc_model(&robot, &Rotation::identity(), &opt, &nominal);
-    let p = real.root;
+    check_direct_samples(&real, &real.root, 300);
+}
+
+/// Monte Carlo: float FK solutions of sampled models of `p` (corners and interior points,
+/// the carrier's parameters included) lie in the direct enclosure of `p` (pose remainder,
+/// pose box, tensions).
+fn check_direct_samples(real: &Model, p: &[Interval; NP], samples: usize) {
+    let p = *p;
     let d = real
         .direct(&p, &[0.0; NZ])
-        .expect("the direct test encloses the paper's box");
+        .expect("the direct test encloses the box");
     let pm = mids(&p);
     let mut rnd = rng(12345);
-    for n in 0..300 {
+    for n in 0..samples {
         let ps = sample(&p, n % 2 == 0, &mut rnd);
         let z = real
             .newton(&points(&ps), &d.zt)
@@ -250,6 +260,62 @@ fn direct_enclosure_holds_sampled_models() {
             );
         }
     }
+}
+
+/// The circle of the paper, `(1 + 0.4 cos t, 0.4 sin t, 2)`, as a nominal function.
+fn circle(t: Interval, _v: Interval) -> Result<NominalJet> {
+    let r = pt(0.4);
+    Ok((
+        [pt(1.0) + r * t.cos(), r * t.sin(), pt(2.0)],
+        [-(r * t.sin()), r * t.cos(), pt(0.0)],
+        [pt(0.0); 3],
+    ))
+}
+
+/// The disk of the paper, `(1 + u cos v, u sin v, 2)`.
+fn disk(u: Interval, v: Interval) -> Result<NominalJet> {
+    Ok((
+        [pt(1.0) + u * v.cos(), u * v.sin(), pt(2.0)],
+        [v.cos(), v.sin(), pt(0.0)],
+        [-(u * v.sin()), u * v.cos(), pt(0.0)],
+    ))
+}
+
+/// Along a path the direct enclosure of a piece (the path parameter an interval parameter,
+/// entering by the mean-value term) holds every sampled model at every sampled `t`.
+#[test]
+fn direct_enclosure_on_a_path_piece_holds_sampled_models() {
+    carrier_samples([crate::interval::iv(0.3, 0.33), pt(0.0)], &circle);
+}
+
+/// Over a surface: the same for a cell of the disk (both parameters intervals).
+#[test]
+fn direct_enclosure_on_a_surface_cell_holds_sampled_models() {
+    carrier_samples(
+        [
+            crate::interval::iv(0.395, 0.4),
+            crate::interval::iv(0.3, 0.31),
+        ],
+        &disk,
+    );
+}
+
+/// [`check_direct_samples`] on the paper's CC over the carrier box `c` of `nominal`.
+fn carrier_samples(c: [Interval; 2], nominal: &NominalFn) {
+    let robot = example();
+    let opt = UncertainOptions::default();
+    let cc = [3, 4, 5, 6, 7, 8];
+    let m = model(
+        &robot,
+        &Rotation::identity(),
+        &cc,
+        &opt.bounds,
+        &opt,
+        c,
+        nominal,
+    )
+    .unwrap();
+    check_direct_samples(&m, &m.root, 200);
 }
 
 /// The residual with some local variables moved (variable, step).
