@@ -332,15 +332,16 @@ class Robot:
         max_boxes: Optional[int] = None,
         rpy: Optional[_Angles] = None,
         path: Optional[Path] = None,
+        surface: Optional[Surface] = None,
     ) -> Dict[str, Any]:
-        """Criterion 3 at ``pose`` (or along ``path``, ``cc`` required): is the CC ``cc`` (6
+        """Criterion 3 at ``pose`` (or along ``path`` or over ``surface``, ``cc`` required): is the CC ``cc`` (6
         cables numbered from 1) still valid with anchors within ``dA``, attachments within
         ``dB`` (m, per coordinate) and lengths within ``drho`` (m)? The real pose is sought
         within ``ball`` (m) and ``ball_rotation`` (rad; default ball / largest attachment
         radius). ``max_scale`` also encloses the largest uniform factor on the bounds that
         keeps it robust; ``cc=None``: every valid CC with its margin, best first.
         ``max_boxes`` (box budget of one verdict): default 10000 at a pose, 20000 along a
-        path. Returns
+        path or over a surface. Returns
         the ``cablerank uncertain --json`` document: each of ``configurations`` has
         ``verdict`` ("robust", "not_robust" with a certified ``witness``, "undecided" with
         the ``reason``), ``tensions`` enclosures, ``slack`` and ``max_scale``. Same as

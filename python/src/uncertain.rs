@@ -33,9 +33,10 @@ shared_with_module_function! {
         max_boxes: Option<i64>,
         rpy: Option<&Bound<'_, PyAny>>,
         path: Option<PyRef<'_, PyPath>>,
+        surface: Option<PyRef<'_, crate::surfaces::PySurface>>,
     ) -> PyResult<PyObject> {
-        // The core's default budget at a pose or along a path.
-        let max_boxes = max_boxes.unwrap_or(if path.is_some() {
+        // The core's default budget at a pose or along a carrier.
+        let max_boxes = max_boxes.unwrap_or(if path.is_some() || surface.is_some() {
             UncertainOptions::PATH_MAX_BOXES as i64
         } else {
             UncertainOptions::default().max_boxes as i64
@@ -54,14 +55,43 @@ shared_with_module_function! {
             ..UncertainOptions::default()
         };
         let cc = cc.map(|c| to_cables(robot, c)).transpose()?;
-        if max_scale && path.is_some() {
+        if max_scale && (path.is_some() || surface.is_some()) {
             return Err(to_py_err(Error::argument(
                 "max_scale",
-                "the margin is computed at a pose; along a path the verdict is for the given bounds",
+                "the margin is computed at a pose; along a path or over a surface the verdict is for the given bounds",
             )));
         }
         let r = robot.inner.clone();
         let started = std::time::Instant::now();
+        if let Some(s) = surface {
+            if pose.is_some() || path.is_some() {
+                return Err(to_py_err(Error::argument(
+                    "surface",
+                    "give exactly one of a pose, a path or a surface",
+                )));
+            }
+            let rotation = crate::paths::rotation(rpy)?;
+            let cables = cc.ok_or_else(|| {
+                to_py_err(Error::argument(
+                    "cc",
+                    "over a surface, give the CC to analyse (six cables)",
+                ))
+            })?;
+            let s = s.0.clone();
+            let res = py
+                .allow_threads(|| {
+                    cablerank::criteria::surface_uncertain(&r, &s, &rotation, &cables, &opt)
+                })
+                .into_py_result()?;
+            let place = cablerank_cli::uncertain::surface_json(&s, &rotation);
+            let doc = cablerank_cli::uncertain::uncertain_json(
+                &r,
+                place,
+                &opt,
+                &[(res, started.elapsed().as_secs_f64())],
+            );
+            return json_to_py(py, &doc);
+        }
         let doc = match (pose, path) {
             (Some(_), Some(_)) => {
                 return Err(to_py_err(Error::argument(
@@ -131,17 +161,17 @@ shared_with_module_function! {
         json_to_py(py, &doc)
     }
 
-    signature (pose = None, cc = None, dA = 0.005, dB = 0.001, drho = 0.005, ball = 0.05, ball_rotation = None, slack_margin = 0.01, max_scale = false, max_boxes = None, rpy = None, path = None);
+    signature (pose = None, cc = None, dA = 0.005, dB = 0.001, drho = 0.005, ball = 0.05, ball_rotation = None, slack_margin = 0.01, max_scale = false, max_boxes = None, rpy = None, path = None, surface = None);
     /// Criterion 3 for `robot`: is the CC `cc` (6 cables numbered from 1) still valid when the
     /// anchors are known to `dA`, the attachments to `dB` (m, per coordinate) and the cable
-    /// lengths to `drho` (m)? At a `pose` (x, y, z; `rpy` in degrees) or along a `path` (a
-    /// `Path`; `cc` required). Returns the document of `cablerank uncertain --json` as a dict:
+    /// lengths to `drho` (m)? At a `pose` (x, y, z; `rpy` in degrees), along a `path` (a
+    /// `Path`) or over a `surface` (a `Surface`; `cc` required on a carrier). Returns the document of `cablerank uncertain --json` as a dict:
     /// `configurations[k]["verdict"]` is "robust", "not_robust" (with a certified `witness`) or
     /// "undecided" (with the `reason`). `cc=None` at a pose: every valid CC with its margin.
     #[pyfunction(name = "uncertain")]
     #[allow(non_snake_case)]
     pyfunction py_uncertain names [("--cc", "cc"), ("cc", "cc")];
-    /// Criterion 3 at `pose` (or along `path`): robustness of the CC `cc` to errors of the
+    /// Criterion 3 at `pose` (or along `path`, or over `surface`): robustness of the CC `cc` to errors of the
     /// anchors (`dA`), attachments (`dB`) and lengths (`drho`), in metres. Same as
     /// `cablerank.uncertain(robot, ...)`; returns the `cablerank uncertain --json` document.
     #[allow(non_snake_case)]

@@ -55,3 +55,40 @@ def test_bad_input(robot):
         r.uncertain(cc=[3, 4, 5, 6, 7, 8])
     with pytest.raises(cablerank.ConfigurationError):
         r.uncertain((0, 1, 2), cc=[3, 4, 5])
+
+
+def test_over_a_disk_sector_matches_the_cli_and_holds_the_nominal_tensions(robot, example_path):
+    import math
+
+    sector = cablerank.Surface.disk((1, 0, 2), 0.4).with_ranges(0.38, 0.4, 0.0, 0.1)
+    cc = [3, 4, 5, 6, 7, 8]
+    d = robot.uncertain(surface=sector, cc=cc)
+    assert d["surface"]["u"] == [0.38, 0.4] and d["surface"]["v"] == [0.0, 0.1]
+    (c,) = d["configurations"]
+    out = subprocess.run(
+        ["cablerank", "uncertain", str(example_path), "--disk", "1,0,2,0.4", "--u", "0.38:0.4",
+         "--v", "0:0.1", "--cc", "3,4,5,6,7,8", "--json"],
+        check=True, capture_output=True, text=True,
+    ).stdout
+    cli = json.loads(out)["configurations"][0]
+    assert cli["verdict"] == c["verdict"]
+    assert cli["tensions"] == c["tensions"]
+    if c["verdict"] == "robust":
+        assert all(t["lo"] > 0 for t in c["tensions"])
+    # The nominal model's tensions at points of the sector lie in the enclosures (the nominal
+    # model is one of the models within the bounds).
+    for u, v in [(0.38, 0.0), (0.39, 0.05), (0.4, 0.1)]:
+        p = (1 + u * math.cos(v), u * math.sin(v), 2)
+        t = robot.tensions(p, cc).tensions
+        for k in range(6):
+            assert c["tensions"][k]["lo"] <= t.hi[k] and t.lo[k] <= c["tensions"][k]["hi"]
+
+
+def test_over_a_surface_bad_input(robot):
+    sector = cablerank.Surface.disk((1, 0, 2), 0.4).with_ranges(0.38, 0.4, 0.0, 0.1)
+    with pytest.raises(cablerank.ArgumentError, match="^surface: "):
+        robot.uncertain((0, 1, 2), surface=sector, cc=[3, 4, 5, 6, 7, 8])
+    with pytest.raises(cablerank.ArgumentError, match="^cc: "):
+        robot.uncertain(surface=sector)
+    with pytest.raises(cablerank.ArgumentError, match="^max_scale: "):
+        robot.uncertain(surface=sector, cc=[3, 4, 5, 6, 7, 8], max_scale=True)

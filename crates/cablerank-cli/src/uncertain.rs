@@ -162,8 +162,12 @@ fn run_surface(
     let secs = started.elapsed().as_secs_f64();
     let ((u0, u1), (v0, v1)) = surface.ranges();
     Ok(if a.common.json {
-        let place = json!({ "surface": surface.description(), "u": [u0, u1], "v": [v0, v1], "rpy_deg": rotation.rpy_deg() });
-        json_text(&uncertain_json(&robot, place, opt, &[(r, secs)]))
+        json_text(&uncertain_json(
+            &robot,
+            surface_json(&surface, &rotation),
+            opt,
+            &[(r, secs)],
+        ))
     } else {
         table(
             &robot,
@@ -182,6 +186,12 @@ fn box3(v: &[Interval; 3]) -> Value {
 }
 
 /// Where a path analysis was done: `{"path", "range": [t0, t1], "rpy_deg"}`.
+/// Where a verdict over a surface was computed (the `place` of [`uncertain_json`]).
+pub fn surface_json(surface: &cablerank::path::Surface, rotation: &cablerank::Rotation) -> Value {
+    let ((u0, u1), (v0, v1)) = surface.ranges();
+    json!({ "surface": surface.description(), "u": [u0, u1], "v": [v0, v1], "rpy_deg": rotation.rpy_deg() })
+}
+
 pub fn path_json(path: &cablerank::path::Path, rotation: &cablerank::Rotation) -> Value {
     json!({ "path": path.description(), "range": [path.range().0, path.range().1], "rpy_deg": rotation.rpy_deg() })
 }
