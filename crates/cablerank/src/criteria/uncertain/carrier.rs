@@ -82,7 +82,7 @@ fn split_carrier(real: &Model, c: &[Interval; 2]) -> Option<([Interval; 2], [Int
 }
 
 /// The carrier box as text (`t in [a, b]`, or `u in .., v in ..`).
-fn where_text(c: &[Interval; 2], surface: bool) -> String {
+pub(super) fn where_text(c: &[Interval; 2], surface: bool) -> String {
     if surface {
         format!(
             "u in [{}, {}], v in [{}, {}]",

@@ -288,7 +288,7 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
                     "the tension of cable {} is neither proven positive nor proven negative over the bounds (enclosure {} on a box of the relaxed system{}; no witness found); box budget of {max_boxes} spent",
                     real.cables[i],
                     fmt_iv(tau[i]),
-                    if is_path { format!(", t in [{}, {}]", node.p[T].inf(), node.p[T].sup()) } else { String::new() }
+                    if is_path { format!(", {}", super::carrier::where_text(&[node.p[T], node.p[V]], real.root[V].wid() > 0.0)) } else { String::new() }
                 )
             });
             return Visit::Done;
