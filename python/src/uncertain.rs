@@ -71,25 +71,11 @@ shared_with_module_function! {
                 )));
             }
             let rotation = crate::paths::rotation(rpy)?;
-            let cables = cc.ok_or_else(|| {
-                to_py_err(Error::argument(
-                    "cc",
-                    "over a surface, give the CC to analyse (six cables)",
-                ))
-            })?;
             let s = s.0.clone();
-            let res = py
-                .allow_threads(|| {
-                    cablerank::criteria::surface_uncertain(&r, &s, &rotation, &cables, &opt)
-                })
-                .into_py_result()?;
             let place = cablerank_cli::uncertain::surface_json(&s, &rotation);
-            let doc = cablerank_cli::uncertain::uncertain_json(
-                &r,
-                place,
-                &opt,
-                &[(res, started.elapsed().as_secs_f64())],
-            );
+            let doc = on_carrier(py, &r, cc, "over a surface", &opt, started, place, |c| {
+                cablerank::criteria::surface_uncertain(&r, &s, &rotation, c, &opt)
+            })?;
             return json_to_py(py, &doc);
         }
         let doc = match (pose, path) {
@@ -107,25 +93,11 @@ shared_with_module_function! {
             }
             (None, Some(p)) => {
                 let rotation = crate::paths::rotation(rpy)?;
-                let cables = cc.ok_or_else(|| {
-                    to_py_err(Error::argument(
-                        "cc",
-                        "along a path, give the CC to analyse (six cables)",
-                    ))
-                })?;
                 let p = p.0.clone();
-                let res = py
-                    .allow_threads(|| {
-                        cablerank::criteria::path_uncertain(&r, &p, &rotation, &cables, &opt)
-                    })
-                    .into_py_result()?;
                 let place = cablerank_cli::uncertain::path_json(&p, &rotation);
-                cablerank_cli::uncertain::uncertain_json(
-                    &r,
-                    place,
-                    &opt,
-                    &[(res, started.elapsed().as_secs_f64())],
-                )
+                on_carrier(py, &r, cc, "along a path", &opt, started, place, |c| {
+                    cablerank::criteria::path_uncertain(&r, &p, &rotation, c, &opt)
+                })?
             }
             (Some(pose), None) => {
                 let pose = to_pose(pose, rpy)?;
@@ -176,6 +148,34 @@ shared_with_module_function! {
     /// `cablerank.uncertain(robot, ...)`; returns the `cablerank uncertain --json` document.
     #[allow(non_snake_case)]
     method uncertain_method in uncertain names [("--cc", "cc"), ("cc", "cc")];
+}
+
+/// Criterion 3 on a carrier (`what`: "along a path", "over a surface"): the CC is required,
+/// `run` is the core's analysis, `place` the document's description of the carrier.
+#[allow(clippy::too_many_arguments)]
+fn on_carrier(
+    py: Python<'_>,
+    robot: &cablerank::Robot,
+    cc: Option<Vec<usize>>,
+    what: &str,
+    opt: &UncertainOptions,
+    started: std::time::Instant,
+    place: serde_json::Value,
+    run: impl FnOnce(&[usize]) -> cablerank::Result<cablerank::criteria::CcUncertain> + Send,
+) -> PyResult<serde_json::Value> {
+    let cables = cc.ok_or_else(|| {
+        to_py_err(Error::argument(
+            "cc",
+            format!("{what}, give the CC to analyse (six cables)"),
+        ))
+    })?;
+    let res = py.allow_threads(|| run(&cables)).into_py_result()?;
+    Ok(cablerank_cli::uncertain::uncertain_json(
+        robot,
+        place,
+        opt,
+        &[(res, started.elapsed().as_secs_f64())],
+    ))
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
