@@ -77,12 +77,7 @@ fn det_j(m: &[[J; 6]; 6]) -> J {
         let mut acc = J::cst(pt(0.0));
         for (pos, j) in (0..6).filter(|&j| set & (1 << j) != 0).enumerate() {
             let rest = minors[set & !(1 << j)].expect("smaller subsets first");
-            let t = m[k - 1][j].mul_sym(&rest);
-            acc = if (k - 1 + pos) % 2 == 0 {
-                acc.add(&t)
-            } else {
-                acc.sub(&t)
-            };
+            acc.mul_sym_acc(&m[k - 1][j], &rest, (k - 1 + pos) % 2 != 0);
         }
         minors[set] = Some(acc);
     }

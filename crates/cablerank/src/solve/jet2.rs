@@ -106,6 +106,40 @@ impl<const N: usize> Jet2<N> {
         r
     }
 
+    /// The jet with every component negated (exact).
+    pub fn neg(&self) -> Self {
+        let mut r = *self;
+        r.v = -self.v;
+        for i in 0..N {
+            r.g[i] = -self.g[i];
+            for k in 0..N {
+                r.h[i][k] = -self.h[i][k];
+            }
+        }
+        r
+    }
+
+    /// `self += a b`, or `self -= a b` when `neg`, with the Hessian's upper triangle mirrored
+    /// as in [`Self::mul_sym`]: each product is accumulated by inari's fused `mul_add` (one
+    /// outward rounding per product instead of one for the product and one for the sum), so
+    /// every component encloses its true value as `self.add(&a.mul_sym(b))` does, with half
+    /// the interval operations (other last bits).
+    pub fn mul_sym_acc(&mut self, a: &Self, b: &Self, neg: bool) {
+        let a = if neg { a.neg() } else { *a };
+        self.v = a.v.mul_add(b.v, self.v);
+        for i in 0..N {
+            self.g[i] = a.v.mul_add(b.g[i], a.g[i].mul_add(b.v, self.g[i]));
+            for k in i..N {
+                let x = a.h[i][k].mul_add(b.v, self.h[i][k]);
+                let x = a.v.mul_add(b.h[i][k], x);
+                let x = a.g[i].mul_add(b.g[k], x);
+                let x = b.g[i].mul_add(a.g[k], x);
+                self.h[i][k] = x;
+                self.h[k][i] = x;
+            }
+        }
+    }
+
     pub fn div(&self, o: &Self) -> Self {
         let mut r = *self;
         let z = self.v / o.v;
@@ -238,6 +272,67 @@ mod tests {
             "{:?} {fyy}",
             f.h[1][1]
         );
+    }
+
+    /// The fused accumulation encloses every real product-sum of members of its operands
+    /// (sampled inside them), as the unfused one does, and the two overlap.
+    #[test]
+    fn fused_accumulation_encloses_the_products() {
+        let mut seed = 7u64;
+        let mut rnd = move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let mut jet = |rnd: &mut dyn FnMut() -> f64| {
+            let mut x = || {
+                let (c, r) = (3.0 * rnd(), 0.01 + 0.1 * rnd().abs());
+                iv(c - r, c + r)
+            };
+            let mut j = Jet2::<3>::cst(x());
+            for i in 0..3 {
+                j.g[i] = x();
+                for k in i..3 {
+                    j.h[i][k] = x();
+                    j.h[k][i] = j.h[i][k];
+                }
+            }
+            j
+        };
+        for case in 0..200 {
+            let (a, b, c) = (jet(&mut rnd), jet(&mut rnd), jet(&mut rnd));
+            let neg = case % 2 == 1;
+            let mut fused = c;
+            fused.mul_sym_acc(&a, &b, neg);
+            let plain = if neg {
+                c.sub(&a.mul_sym(&b))
+            } else {
+                c.add(&a.mul_sym(&b))
+            };
+            // A member of an interval, strictly inside it.
+            let mut pick = |x: Interval| x.inf() + (0.1 + 0.8 * rnd().abs()) * x.wid();
+            let s = if neg { -1.0 } else { 1.0 };
+            let (av, bv) = (pick(a.v), pick(b.v));
+            let ag: Vec<f64> = a.g.iter().map(|&x| pick(x)).collect();
+            let bg: Vec<f64> = b.g.iter().map(|&x| pick(x)).collect();
+            let v = pick(c.v) + s * av * bv;
+            assert!(fused.v.contains(v) && !fused.v.intersection(plain.v).is_empty());
+            for i in 0..3 {
+                let g = pick(c.g[i]) + s * (ag[i] * bv + av * bg[i]);
+                assert!(fused.g[i].contains(g) && !fused.g[i].intersection(plain.g[i]).is_empty());
+                for k in i..3 {
+                    let h = pick(c.h[i][k])
+                        + s * (pick(a.h[i][k]) * bv
+                            + av * pick(b.h[i][k])
+                            + ag[i] * bg[k]
+                            + bg[i] * ag[k]);
+                    assert!(fused.h[i][k].contains(h), "{case} {i} {k}");
+                    assert_eq!(fused.h[k][i], fused.h[i][k]);
+                    assert!(!fused.h[i][k].intersection(plain.h[i][k]).is_empty());
+                }
+            }
+        }
     }
 
     #[test]
