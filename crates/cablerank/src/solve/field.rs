@@ -59,7 +59,7 @@ pub trait Field3 {
     fn expand_fused(&self, m: [f64; 3], r: [f64; 3]) -> Self::Local {
         self.expand(m, r)
     }
-    /// Enclosure of `f` on the box (or point) `d`.
+    /// Enclosure of `f` on the box `d` (meant for points and thin boxes: the witnesses).
     fn eval_box(&self, d: &[Interval; 3]) -> Interval;
     /// Floating-point value, gradient and Hessian at `x` (guidance only).
     fn eval_float(&self, x: [f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]);
@@ -155,7 +155,7 @@ impl<'a> Field3 for PolyField<'a> {
         self.tf.expand_fused(m, r)
     }
     fn eval_box(&self, d: &[Interval; 3]) -> Interval {
-        self.p.eval_box(d)
+        self.p.eval_horner(d)
     }
     fn eval_float(&self, x: [f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]) {
         self.fp.eval_all(x)
@@ -436,7 +436,7 @@ impl<'a> Field3 for NormWeighted<'a> {
 
     fn eval_box(&self, d: &[Interval; 3]) -> Interval {
         let (rho, _) = norm_and_unit(&self.shifted(d));
-        rho * self.p.eval_box(d) - self.s * self.q.eval_box(d)
+        rho * self.p.p.eval_horner(d) - self.s * self.q.p.eval_horner(d)
     }
 
     fn eval_float(&self, x: [f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]) {

@@ -35,17 +35,84 @@ pub fn first_sign_change(
     samples: usize,
     halvings: usize,
 ) -> Option<f64> {
+    let b = first_bracket(&f, end, samples)?;
+    Some(bisect_sign(&f, b.lo, b.hi, b.f_lo, halvings))
+}
+
+/// The first sampled sign change of a function of one variable ([`first_bracket`]): `f` has
+/// the sign of `f_lo` at `lo` (or `f_lo = 0`) and another at `hi`, whose value is `f_hi`.
+#[derive(Debug, Clone, Copy)]
+pub struct Bracket {
+    pub lo: f64,
+    pub hi: f64,
+    pub f_lo: f64,
+    pub f_hi: f64,
+}
+
+/// The first sign change of `f` on `[0, end]` sampled at `samples` equal steps (a sample of
+/// exactly 0 also counts), unrefined: `None` when every sample has the sign of `f(0)`.
+pub fn first_bracket(f: impl Fn(f64) -> f64, end: f64, samples: usize) -> Option<Bracket> {
     let (mut t0, mut f0) = (0.0, f(0.0));
     for j in 1..=samples {
         let t1 = end * j as f64 / samples as f64;
         let f1 = f(t1);
         if f0 == 0.0 || f0.signum() != f1.signum() {
-            return Some(bisect_sign(&f, t0, t1, f0, halvings));
+            return Some(Bracket {
+                lo: t0,
+                hi: t1,
+                f_lo: f0,
+                f_hi: f1,
+            });
         }
         t0 = t1;
         f0 = f1;
     }
     None
+}
+
+/// Refine a [`Bracket`] of `f` by the Illinois variant of regula falsi (superlinear: about a
+/// dozen evaluations to the last bits where bisection takes fifty), with a halving whenever
+/// the secant step leaves the bracket; at most `steps` evaluations. Returns the last
+/// estimate (the midpoint of the last bracket, or a point where `f` is exactly 0).
+pub fn refine_sign(f: impl Fn(f64) -> f64, b: Bracket, steps: usize) -> f64 {
+    let (mut a, mut fa, mut c, mut fc) = (b.lo, b.f_lo, b.hi, b.f_hi);
+    if fa == 0.0 {
+        return a;
+    }
+    // The side that moved last (-1: the lower end, 1: the upper end, 0: none yet).
+    let mut side = 0;
+    for _ in 0..steps {
+        let mut x = (a * fc - c * fa) / (fc - fa);
+        if !(x > a && x < c) {
+            x = 0.5 * (a + c);
+            if !(x > a && x < c) {
+                break;
+            }
+        }
+        let fx = f(x);
+        if fx == 0.0 {
+            return x;
+        }
+        if fx.signum() == fa.signum() {
+            a = x;
+            fa = fx;
+            if side == -1 {
+                fc *= 0.5;
+            }
+            side = -1;
+        } else {
+            c = x;
+            fc = fx;
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        }
+        if c - a <= 4.0 * f64::EPSILON * a.abs().max(c.abs()) {
+            break;
+        }
+    }
+    0.5 * (a + c)
 }
 
 /// Bisect `[a, b]` on a predicate true at `a` and false at `b` (`Some(true)`: keep the lower
@@ -85,5 +152,11 @@ mod tests {
         let (a, b) = bisect_predicate(|x| Some(x < 0.25), 0.0, 1.0, 40);
         assert!(a < 0.25 && 0.25 <= b && b - a < 1e-11);
         assert_eq!(bisect_predicate(|_| None, 0.0, 1.0, 40), (0.0, 1.0));
+        // Illinois on the same brackets: the first root, to the last bits
+        let b = first_bracket(f, 1.0, 10).unwrap();
+        assert!((refine_sign(f, b, 60) - 0.3).abs() < 1e-15);
+        let g = |t: f64| t * t * t - 0.2;
+        let b = first_bracket(g, 1.0, 3).unwrap();
+        assert!((refine_sign(g, b, 60) - 0.2f64.cbrt()).abs() < 1e-15);
     }
 }

@@ -54,6 +54,21 @@ impl<F: Field3> ZeroSetDistance<F> {
                 self.c0[1] + d[1] + eps * u[1],
                 self.c0[2] + d[2] + eps * u[2],
             ];
+            // Floating point first: intervals can prove opposite signs only where the
+            // floats have them too (but for a value within rounding of 0, which intervals
+            // cannot sign either), so the ends where they agree are not evaluated.
+            let fa = self
+                .p
+                .eval_float([a[0] - self.c0[0], a[1] - self.c0[1], a[2] - self.c0[2]])
+                .0;
+            let fb = self
+                .p
+                .eval_float([b[0] - self.c0[0], b[1] - self.c0[1], b[2] - self.c0[2]])
+                .0;
+            if !(fa * fb < 0.0) {
+                eps *= 4.0;
+                continue;
+            }
             let (da, db) = (offset(a, self.c0), offset(b, self.c0));
             // Proof: p has opposite proven signs at the ends; p is continuous, so it
             // vanishes on the segment, all of whose points are within max(|a|,|b|) of c0.
@@ -74,7 +89,7 @@ impl<F: Field3> ZeroSetDistance<F> {
     pub(crate) fn initial_witness(&self, rmax: f64, tol: f64) -> Option<(f64, Witness)> {
         let cands = self.ray_candidates(rmax);
         let mut best: Option<(f64, Witness)> = None;
-        for &(_, x) in cands.iter().take(2) {
+        for &(_, x) in &cands {
             if let Some((h, w)) = self.certify_near(x, tol) {
                 if best.as_ref().map(|b| h < b.0).unwrap_or(true) {
                     best = Some((h, w));
@@ -85,32 +100,48 @@ impl<F: Field3> ZeroSetDistance<F> {
     }
 
     /// The first zeros of `p` along 64 rays from `c0` up to `rmax`, in floating point
-    /// (guidance only): `(t, d)` by increasing `t`, `d` the offset of the zero.
+    /// (guidance only): the `RAY_CANDIDATES` nearest, `(t, d)` by increasing `t`, `d` the
+    /// offset of the zero. Each ray is sampled for its first bracket; the brackets are refined
+    /// ([`refine_sign`]) nearest first, until the next one starts beyond the last candidate
+    /// kept (its zero cannot be nearer).
     pub(crate) fn ray_candidates(&self, rmax: f64) -> Vec<(f64, [f64; 3])> {
-        let mut cands: Vec<(f64, [f64; 3])> = Vec::new();
         let ndir = 64;
         let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
         let nsamp = 48;
+        let mut brackets: Vec<(Bracket, [f64; 3])> = Vec::new();
         for k in 0..ndir {
             let z = 1.0 - 2.0 * (k as f64 + 0.5) / ndir as f64;
             let rr = (1.0 - z * z).sqrt();
             let th = golden * k as f64;
             let u = [rr * th.cos(), rr * th.sin(), z];
-            if let Some(t) = first_sign_change(self.p.ray(u), rmax, nsamp, 56) {
-                cands.push((t, [t * u[0], t * u[1], t * u[2]]));
+            if let Some(b) = first_bracket(self.p.ray(u), rmax, nsamp) {
+                brackets.push((b, u));
             }
         }
-        cands.sort_by(|a, b| a.0.total_cmp(&b.0));
+        brackets.sort_by(|a, b| a.0.lo.total_cmp(&b.0.lo));
+        let mut cands: Vec<(f64, [f64; 3])> = Vec::with_capacity(RAY_CANDIDATES + 1);
+        for (b, u) in brackets {
+            if cands.len() == RAY_CANDIDATES && b.lo > cands[RAY_CANDIDATES - 1].0 {
+                break;
+            }
+            let t = refine_sign(self.p.ray(u), b, 60);
+            cands.push((t, [t * u[0], t * u[1], t * u[2]]));
+            cands.sort_by(|a, b| a.0.total_cmp(&b.0));
+            cands.truncate(RAY_CANDIDATES);
+        }
         cands
     }
 
     /// The certificate of a floating-point guess `x` (offset from `c0`) of a zero: a proven
     /// sign change across the zero set near the guess polished to the nearest Lagrange point,
-    /// and near `x` itself; the better of the two.
+    /// or, when there is none, near `x` itself.
     pub(crate) fn certify_near(&self, x: [f64; 3], tol: f64) -> Option<(f64, Witness)> {
         let mut best: Option<(f64, Witness)> = None;
-        let polished = polish_kkt(&self.p, x).unwrap_or(x);
-        for pnt in [polished, x] {
+        let polished = polish_kkt(&self.p, x);
+        for pnt in [polished, Some(x)].into_iter().flatten() {
+            if best.is_some() {
+                break;
+            }
             let g = self.p.eval_float(pnt).1;
             let dir = if g.iter().all(|v| v.is_finite()) && g != [0.0; 3] {
                 g
@@ -258,6 +289,9 @@ fn clip_to_ball(b: &IBox, ub: f64) -> Option<IBox> {
     }
     Some(out)
 }
+
+/// How many ray zeros [`ZeroSetDistance::ray_candidates`] returns.
+const RAY_CANDIDATES: usize = 2;
 
 /// The relative margin by which a predicted enclosure must contain 0 for the prediction to
 /// count: far above the rounding of the formulas (about 1e-16 of their terms), so that the

@@ -236,6 +236,27 @@ impl Poly3 {
         s
     }
 
+    /// Enclosure of `p` on the box `x` by nested Horner schemes (in `z`, then `y`, then `x`)
+    /// with fused multiply-adds: one interval operation per coefficient, about a third of
+    /// [`Poly3::eval_box`]'s. An enclosure on any box, as tight as that one on thin boxes
+    /// (points, where neither has a dependency problem), and wider on wide ones.
+    pub fn eval_horner(&self, x: &[Interval; 3]) -> Interval {
+        let d = self.deg;
+        let mut sx = pt(0.0);
+        for i in (0..=d).rev() {
+            let mut sy = pt(0.0);
+            for j in (0..=d - i).rev() {
+                let mut sz = self.c[monomial_index(i, j, d - i - j)];
+                for k in (0..d - i - j).rev() {
+                    sz = sz.mul_add(x[2], self.c[monomial_index(i, j, k)]);
+                }
+                sy = if j == d - i { sz } else { sy.mul_add(x[1], sz) };
+            }
+            sx = if i == d { sy } else { sx.mul_add(x[0], sy) };
+        }
+        sx
+    }
+
     /// Enclosure of `p` at a point.
     pub fn eval_point(&self, x: [f64; 3]) -> Interval {
         self.eval_box(&[pt(x[0]), pt(x[1]), pt(x[2])])
