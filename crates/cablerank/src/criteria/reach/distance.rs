@@ -436,16 +436,11 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
                 // (splitting never loses a point; only a discard needs a proof).
                 return Processed::split(&b, b.widest(), found);
             }
-            // A box too wide for Krawczyk is only tested, then split: its tests may use the
-            // fused enclosures, which lie inside the others (whatever those discard is
-            // discarded, perhaps more); Krawczyk's boxes keep the others, bit for bit.
+            // The fused enclosures (fewer interval operations, each an enclosure), for the
+            // tests and for Krawczyk alike. A box too wide for Krawczyk is only tested.
             let mnorm = norm([m[0], m[1], m[2]]);
             let wide = w > self.final_width && w > 0.125 * mnorm.max(1e-9);
-            let s = if wide {
-                self.p.expand_fused([m[0], m[1], m[2]], r)
-            } else {
-                self.p.expand([m[0], m[1], m[2]], r)
-            };
+            let s = self.p.expand_fused([m[0], m[1], m[2]], r);
             // (a) no zero of p in the box; not tried when floating point predicts that it
             // fails (as for `guide.split`, the margin makes the box sequence the same)
             if !guide.zero_in_range && s.excludes_zero() {

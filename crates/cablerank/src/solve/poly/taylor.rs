@@ -30,6 +30,48 @@ pub struct TaylorFormOf<T> {
     rem: RemCoefs<T>,
     /// Degree of the cubic part actually present (<= 3).
     deg: usize,
+    /// The coefficients of degree <= 3 (graded order) and the synthetic-division schedule of
+    /// the fused Taylor shift ([`horner_schedule`]).
+    c3: [T; N3],
+    schedule: &'static [(u8, u8, u8)],
+}
+
+/// The Taylor shift `p(m + h)` of a cubic of degree `deg` by repeated synthetic division,
+/// one variable after the other: for each variable `l` and each monomial of the other two,
+/// the coefficients `a_0..a_n` of the powers of `x_l` get `a_i += m_l a_(i+1)` for
+/// `i = n-1..s`, `s = 0..n-1` (Horner's scheme applied `n` times). Entries `(l, i, j)`: add
+/// `m_l q_j` to `q_i`. 45 fused multiply-adds for a full cubic, where the sum over the pairs
+/// `(alpha, gamma)` takes 64 products and the monomials of the centre 16 more.
+fn horner_schedule(deg: usize) -> &'static [(u8, u8, u8)] {
+    use std::sync::OnceLock;
+    static S: OnceLock<[Vec<(u8, u8, u8)>; 4]> = OnceLock::new();
+    let all = S.get_or_init(|| {
+        std::array::from_fn(|deg| {
+            let mut v = Vec::new();
+            for l in 0..3 {
+                let (o1, o2) = ((l + 1) % 3, (l + 2) % 3);
+                for a in 0..=deg {
+                    for b in 0..=deg - a {
+                        let n = deg - a - b;
+                        let idx = |i: usize| {
+                            let mut e = [0; 3];
+                            e[l] = i;
+                            e[o1] = a;
+                            e[o2] = b;
+                            monomial_index(e[0], e[1], e[2]) as u8
+                        };
+                        for st in 0..n {
+                            for i in (st..n).rev() {
+                                v.push((l as u8, idx(i), idx(i + 1)));
+                            }
+                        }
+                    }
+                }
+            }
+            v
+        })
+    });
+    &all[deg.min(3)]
 }
 
 /// The Taylor form with interval arithmetic: every enclosure is certified.
@@ -218,16 +260,19 @@ impl<T: TaylorNum> TaylorFormOf<T> {
     /// other rounds twice), with about half the rounding-mode switches (the host without
     /// AVX-512 switches the rounding mode per interval operation). Not bit for bit the
     /// unfused expansion: for the exclusion tests, whose verdicts can then only get stronger.
+    ///
+    /// The shift itself is the synthetic division of [`horner_schedule`] with fused steps
+    /// (fewer operations than the sum over the pairs; another rounding, an enclosure all the
+    /// same: every step encloses the exact one for every coefficient in its interval).
     pub fn expand_fused_with(&self, mo: &MonomialsOf<T>) -> ExpansionOf<T> {
-        let mut q = [T::num(0.0); N3];
-        for (&(a, g, c), &first) in self.pairs.iter().zip(&self.first) {
-            let a = a as usize;
-            q[a] = match (g, first) {
-                (0, true) => c,
-                (0, false) => q[a] + c,
-                (g, true) => T::shift_product(c, mo.mp[g as usize]),
-                (g, false) => T::fma(c, mo.mp[g as usize], q[a]),
-            };
+        let mut q = self.c3;
+        let mi = mo.m.map(T::num);
+        for &(l, i, j) in self.schedule {
+            let l = l as usize;
+            // A shift by 0 leaves the coefficients as they are (exactly).
+            if mo.m[l] != 0.0 {
+                q[i as usize] = T::fma(mi[l], q[j as usize], q[i as usize]);
+            }
         }
         self.with_remainders(q, mo, true)
     }
@@ -262,6 +307,8 @@ impl FloatTaylor {
             m_high: tf.m_high,
             rem: rem_coefs(&tf.m_high),
             deg: tf.deg,
+            c3: tf.c3.map(|c| Fi::point(c.mid())),
+            schedule: tf.schedule,
         }
     }
 }
@@ -324,12 +371,15 @@ impl TaylorForm {
             .iter()
             .map(|&(a, _, _)| !std::mem::replace(&mut seen[a as usize], true))
             .collect();
+        let c3 = std::array::from_fn(|n| p.c.get(n).copied().unwrap_or(pt(0.0)));
         TaylorForm {
             pairs,
             first,
             m_high,
             rem: rem_coefs(&m_high),
             deg,
+            c3,
+            schedule: horner_schedule(deg),
         }
     }
 
@@ -631,8 +681,15 @@ impl<T: TaylorNum> ExpansionOf<T> {
                     }
                     let f = (ex[l] * d[k]) as f64;
                     d[k] -= 1;
-                    hs[l][k] =
-                        hs[l][k] + self.q[n] * T::num(f) * self.h[monomial_index(d[0], d[1], d[2])];
+                    let (c, h) = (
+                        self.q[n] * T::num(f),
+                        self.h[monomial_index(d[0], d[1], d[2])],
+                    );
+                    hs[l][k] = if self.fused {
+                        T::fma(c, h, hs[l][k])
+                    } else {
+                        hs[l][k] + c * h
+                    };
                 }
             }
         }
@@ -671,5 +728,17 @@ mod taylor_tests {
             (direct(&p, x), g, h)
         });
         assert!(ex.value_at_centre().contains(direct(&p, m)));
+        // The fused expansion (synthetic division): the same coefficients to rounding, and
+        // enclosures all the same.
+        let fe = tf.expand_fused(m, r);
+        for n in 0..N3 {
+            let (a, b) = (ex.q[n], fe.q[n]);
+            assert!(!a.intersection(b).is_empty(), "{n} {a:?} {b:?}");
+            assert!((a.mid() - b.mid()).abs() <= 1e-13 * (1.0 + a.mag()), "{n}");
+        }
+        check_enclosures(&fe, m, r, (7, 3.0), [1e-6, 1e-4], |x| {
+            let (g, h) = direct_derivatives(&p, x);
+            (direct(&p, x), g, h)
+        });
     }
 }
