@@ -65,7 +65,7 @@ pub trait Field3 {
     fn eval_float(&self, x: [f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]);
     /// Floating-point `t -> f(t u)` (guidance only).
     fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_>;
-    /// Floating-point prediction of `expand(m, r)`'s range and gradient range (guidance
+    /// Floating-point prediction of `expand_fused(m, r)`'s range and gradient range (guidance
     /// only: a search may split a box the prediction says no interval test can decide);
     /// `None` when there is none, or when the predicted range surely excludes 0 (a search
     /// then uses nothing of it).
@@ -165,7 +165,9 @@ impl<'a> Field3 for PolyField<'a> {
         Box::new(move |t: f64| a.iter().rev().fold(0.0, |acc, c| acc * t + c))
     }
     fn predict(&self, m: [f64; 3], r: [f64; 3]) -> Option<Prediction> {
-        let ex = self.ft.expand_with(&FloatMonomials::new(m, r));
+        let ex = self
+            .ft
+            .expand_fused_with(&FloatMonomials::without_centre(m, r));
         Some(Prediction {
             range: ex.range(),
             grad: ex.grad_range(),
@@ -392,8 +394,13 @@ impl<'a> NormWeighted<'a> {
         ];
         let v = self.shifted(&bx);
         let v_c = self.shifted(&[pt(m[0]), pt(m[1]), pt(m[2])]);
-        // One set of monomials for both polynomials (the same box).
-        let mo = Monomials::new(m, r);
+        // One set of monomials for both polynomials (the same box); the fused expansions do
+        // without the centre's.
+        let mo = if fused {
+            Monomials::without_centre(m, r)
+        } else {
+            Monomials::new(m, r)
+        };
         let expand = |tf: &TaylorForm| {
             if fused {
                 tf.expand_fused_with(&mo)
@@ -486,9 +493,13 @@ impl NormWeighted<'_> {
         r: [f64; 3],
         undecided: bool,
     ) -> Option<Prediction> {
-        // The formulas of `expand` and of `NormWeightedLocal::range`/`grad_range`, in floats.
-        let mo = FloatMonomials::new(m, r);
-        let (ep, eq) = (self.p.ft.expand_with(&mo), self.q.ft.expand_with(&mo));
+        // The formulas of `expand_fused` and of `NormWeightedLocal::range`/`grad_range`, in
+        // floats.
+        let mo = FloatMonomials::without_centre(m, r);
+        let (ep, eq) = (
+            self.p.ft.expand_fused_with(&mo),
+            self.q.ft.expand_fused_with(&mo),
+        );
         let (rho, u) = norm_and_unit_float(std::array::from_fn(|l| {
             Fi::point(m[l] + self.e_mid[l]) + Fi::sym(r[l])
         }))?;

@@ -233,7 +233,7 @@ impl<T: TaylorNum> TaylorFormOf<T> {
 
     /// [`Self::expand`] with fused multiply-adds ([`Self::expand_fused_with`]).
     pub fn expand_fused(&self, m: [f64; 3], r: [f64; 3]) -> ExpansionOf<T> {
-        self.expand_fused_with(&MonomialsOf::new(m, r))
+        self.expand_fused_with(&MonomialsOf::without_centre(m, r))
     }
 
     /// Expand on the box of `mo` (the monomials of its centre and of its half-widths,
@@ -241,12 +241,16 @@ impl<T: TaylorNum> TaylorFormOf<T> {
     pub fn expand_with(&self, mo: &MonomialsOf<T>) -> ExpansionOf<T> {
         // Bit for bit the sum `q_alpha = 0 + sum c m^gamma` in the order of `pairs`: the
         // product by `m^0 = 1` and the addition to the initial 0 are exact, so they are skipped.
+        let mp = mo
+            .mp
+            .as_ref()
+            .expect("the monomials of the centre (MonomialsOf::new)");
         let mut q = [T::num(0.0); N3];
         for (&(a, g, c), &first) in self.pairs.iter().zip(&self.first) {
             let t = if g == 0 {
                 c
             } else {
-                T::shift_product(c, mo.mp[g as usize])
+                T::shift_product(c, mp[g as usize])
             };
             let a = a as usize;
             q[a] = if first { t } else { q[a] + t };
@@ -499,7 +503,9 @@ fn recipes() -> &'static [(usize, usize, Option<usize>); N3] {
 pub struct MonomialsOf<T> {
     m: [f64; 3],
     r: [f64; 3],
-    mp: [T; N3],
+    /// `m^g`; `None` for the fused expansions, which do not use them
+    /// ([`MonomialsOf::without_centre`]).
+    mp: Option<[T; N3]>,
     h: [T; N3],
     xbox: f64,
     xc: f64,
@@ -507,14 +513,24 @@ pub struct MonomialsOf<T> {
 
 impl<T: TaylorNum> MonomialsOf<T> {
     pub fn new(m: [f64; 3], r: [f64; 3]) -> MonomialsOf<T> {
+        let mut mo = Self::without_centre(m, r);
         let mi = [T::num(m[0]), T::num(m[1]), T::num(m[2])];
         let mut mp = [T::num(1.0); N3];
+        // Bit for bit the products of `recipes`; those by `x^0 = 1` are exact: skipped.
+        for (n, &(ln, l, _)) in recipes().iter().enumerate().skip(1) {
+            mp[n] = if ln == 0 { mi[l] } else { mp[ln] * mi[l] };
+        }
+        mo.mp = Some(mp);
+        mo
+    }
+
+    /// [`MonomialsOf::new`] without the monomials of the centre `m^g`: for
+    /// [`TaylorFormOf::expand_fused_with`] only (the synthetic division shifts by `m` itself).
+    pub fn without_centre(m: [f64; 3], r: [f64; 3]) -> MonomialsOf<T> {
         let mut h = [T::num(1.0); N3];
         let hr = [T::sym(r[0]), T::sym(r[1]), T::sym(r[2])];
         let hr2 = [hr[0].square(), hr[1].square(), hr[2].square()];
-        // Bit for bit the products of `recipes`; those by `x^0 = 1` are exact: skipped.
         for (n, &(ln, l, l2)) in recipes().iter().enumerate().skip(1) {
-            mp[n] = if ln == 0 { mi[l] } else { mp[ln] * mi[l] };
             h[n] = match l2 {
                 Some(0) => hr2[l],
                 Some(k) => h[k] * hr2[l],
@@ -529,7 +545,7 @@ impl<T: TaylorNum> MonomialsOf<T> {
         MonomialsOf {
             m,
             r,
-            mp,
+            mp: None,
             h,
             xbox,
             xc,
