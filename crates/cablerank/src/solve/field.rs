@@ -33,7 +33,7 @@ pub trait LocalForm {
     }
     /// An expansion `E` and an interval `X` with `f(m + h) in E(h) + X` on the box (to which
     /// a polynomial may be added before the range is taken); `None` when there is none.
-    fn quadratic_form(&self) -> Option<(Expansion, Interval)> {
+    fn quadratic_form(&self) -> Option<(&Expansion, Interval)> {
         None
     }
 }
@@ -112,8 +112,8 @@ impl LocalForm for Expansion {
     fn grad_at_centre(&self) -> [Interval; 3] {
         Expansion::grad_at_centre(self)
     }
-    fn quadratic_form(&self) -> Option<(Expansion, Interval)> {
-        Some((self.clone(), pt(0.0)))
+    fn quadratic_form(&self) -> Option<(&Expansion, Interval)> {
+        Some((self, pt(0.0)))
     }
 }
 
@@ -332,20 +332,25 @@ impl LocalForm for NormWeightedLocal {
         let (pv, pg, ph) = (self.pv(), self.ep.grad_range(), self.ep.hess_range());
         let qh = self.eq.hess_range();
         let (u, rho) = (self.u(), self.rho);
-        std::array::from_fn(|l| {
-            std::array::from_fn(|k| {
+        // Symmetric: the entries below the diagonal are those above (the same formula).
+        let mut hs = [[pt(0.0); 3]; 3];
+        for l in 0..3 {
+            for k in l..3 {
                 let delta = if l == k { pt(1.0) } else { pt(0.0) };
-                (delta - u[l] * u[k]) / rho * pv + u[l] * pg[k] + pg[l] * u[k] + rho * ph[l][k]
-                    - self.s * qh[l][k]
-            })
-        })
+                hs[l][k] =
+                    (delta - u[l] * u[k]) / rho * pv + u[l] * pg[k] + pg[l] * u[k] + rho * ph[l][k]
+                        - self.s * qh[l][k];
+                hs[k][l] = hs[l][k];
+            }
+        }
+        hs
     }
     fn value_at_centre(&self) -> Interval {
         self.rho_c() * self.ep.value_at_centre() - self.s * self.eq.value_at_centre()
     }
-    fn quadratic_form(&self) -> Option<(Expansion, Interval)> {
+    fn quadratic_form(&self) -> Option<(&Expansion, Interval)> {
         let p = self.paired();
-        Some((p.cl.clone(), p.extra))
+        Some((&p.cl, p.extra))
     }
     fn grad_at_centre(&self) -> [Interval; 3] {
         let (pvc, pgc) = (self.ep.value_at_centre(), self.ep.grad_at_centre());
@@ -602,7 +607,8 @@ mod tests {
         let fl = |x: [f64; 3]| f.eval_float(x).0;
         // The quadratic form with the ball term of test (a'), `f + mu (|d|^2 - b^2)`.
         let (mu, b) = (-3.0, 0.35);
-        let (mut e, x) = loc.quadratic_form().unwrap();
+        let (e, x) = loc.quadratic_form().unwrap();
+        let mut e = e.clone();
         e.add_ball(pt(mu), m, b);
         let ball = e.range() + x;
         for k in 0..200 {

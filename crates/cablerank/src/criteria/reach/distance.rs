@@ -367,9 +367,7 @@ impl Guide {
 /// The range of `f + mu (|d|^2 - b^2)` on the box from its quadratic form `(e, x)`
 /// ([`LocalForm::quadratic_form`]), `m` the centre: with intervals, an enclosure.
 fn ball_range<T: TaylorNum>(e: &ExpansionOf<T>, x: T, mu: T, m: [f64; 3], b: f64) -> T {
-    let mut g = e.clone();
-    g.add_ball(mu, m, b);
-    g.range() + x
+    e.range_with_ball(mu, m, b) + x
 }
 
 /// Test (a'): no zero of `f` in the box within the ball `|d| <= b`. For `mu > 0`,
@@ -448,7 +446,7 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
             }
             // (a') no zero of p in the box within the ball |d| <= ub (see `ball_multiplier`)
             if let (Some(mu), Some((e, x))) = (guide.mu, s.quadratic_form()) {
-                let g = ball_range(&e, x, pt(mu), [m[0], m[1], m[2]], ub);
+                let g = ball_range(e, x, pt(mu), [m[0], m[1], m[2]], ub);
                 if (mu > 0.0 && g.inf() > 0.0) || (mu < 0.0 && g.sup() < 0.0) {
                     return Processed::discard(found);
                 }

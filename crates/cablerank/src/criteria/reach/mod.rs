@@ -259,7 +259,7 @@ impl LocalForm for CondLocal {
     fn excludes_zero(&self) -> bool {
         both!(self, x => x.excludes_zero())
     }
-    fn quadratic_form(&self) -> Option<(Expansion, Interval)> {
+    fn quadratic_form(&self) -> Option<(&Expansion, Interval)> {
         both!(self, x => x.quadratic_form())
     }
 }

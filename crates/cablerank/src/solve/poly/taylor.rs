@@ -553,6 +553,39 @@ impl<T: TaylorNum> MonomialsOf<T> {
     }
 }
 
+/// `mu (|m|^2 - b^2)` added to `q_0`, `2 mu m_l` to `q_l`, `mu` to the coefficients of
+/// `h_l^2` ([`ExpansionOf::add_ball`]).
+fn add_ball_terms<T: TaylorNum>(q: &mut [T; N3], mu: T, m: [f64; 3], b: f64) {
+    let mut c = T::num(-b) * T::num(b);
+    for l in 0..3 {
+        c = c + T::num(m[l]) * T::num(m[l]);
+    }
+    q[0] = q[0] + mu * c;
+    for l in 0..3 {
+        q[l + 1] = q[l + 1] + mu * T::num(2.0 * m[l]);
+    }
+    for n in [
+        monomial_index(2, 0, 0),
+        monomial_index(0, 2, 0),
+        monomial_index(0, 0, 2),
+    ] {
+        q[n] = q[n] + mu;
+    }
+}
+
+/// `sum q_n h_n` plus the remainder `[-rem, rem]` ([`ExpansionOf::range`]).
+fn range_of<T: TaylorNum>(q: &[T; N3], h: &[T; N3], rem: f64, fused: bool) -> T {
+    let mut s = q[0];
+    for n in 1..N3 {
+        s = if fused {
+            T::fma(q[n], h[n], s)
+        } else {
+            s + q[n] * h[n]
+        };
+    }
+    s + T::sym(rem)
+}
+
 impl<T: TaylorNum> ExpansionOf<T> {
     /// The expansion of `a p + b q` on the same box, `self` that of `p` and `o` that of `q`
     /// (the same monomials): the coefficients are combined before they multiply the
@@ -593,21 +626,15 @@ impl<T: TaylorNum> ExpansionOf<T> {
     /// `mu (|m|^2 - b^2)` added to the constant, `2 mu m_l` to the coefficient of `h_l`, `mu`
     /// to those of `h_l^2` (the quadratic is exact, the remainders do not change).
     pub fn add_ball(&mut self, mu: T, m: [f64; 3], b: f64) {
-        let mut c = T::num(-b) * T::num(b);
-        for l in 0..3 {
-            c = c + T::num(m[l]) * T::num(m[l]);
-        }
-        self.q[0] = self.q[0] + mu * c;
-        for l in 0..3 {
-            self.q[l + 1] = self.q[l + 1] + mu * T::num(2.0 * m[l]);
-        }
-        for n in [
-            monomial_index(2, 0, 0),
-            monomial_index(0, 2, 0),
-            monomial_index(0, 0, 2),
-        ] {
-            self.q[n] = self.q[n] + mu;
-        }
+        add_ball_terms(&mut self.q, mu, m, b);
+    }
+
+    /// The range of [`ExpansionOf::add_ball`]'s expansion on the box, bit for bit, without
+    /// building it (the guidance tries many `mu`).
+    pub fn range_with_ball(&self, mu: T, m: [f64; 3], b: f64) -> T {
+        let mut q = self.q;
+        add_ball_terms(&mut q, mu, m, b);
+        range_of(&q, &self.h, self.rem_box[0], self.fused)
     }
 
     /// Enclosure of the constant coefficient: the value at the centre of the part of degree
@@ -637,15 +664,7 @@ impl<T: TaylorNum> ExpansionOf<T> {
 
     /// Enclosure of `p` on the box.
     pub fn range(&self) -> T {
-        let mut s = self.q[0];
-        for n in 1..N3 {
-            s = if self.fused {
-                T::fma(self.q[n], self.h[n], s)
-            } else {
-                s + self.q[n] * self.h[n]
-            };
-        }
-        s + T::sym(self.rem_box[0])
+        range_of(&self.q, &self.h, self.rem_box[0], self.fused)
     }
 
     /// Enclosure of `grad p` on the box.
