@@ -70,51 +70,6 @@ pub fn first_bracket(f: impl Fn(f64) -> f64, end: f64, samples: usize) -> Option
     None
 }
 
-/// Refine a [`Bracket`] of `f` by the Illinois variant of regula falsi (superlinear: about a
-/// dozen evaluations to the last bits where bisection takes fifty), with a halving whenever
-/// the secant step leaves the bracket; at most `steps` evaluations. Returns the last
-/// estimate (the midpoint of the last bracket, or a point where `f` is exactly 0).
-pub fn refine_sign(f: impl Fn(f64) -> f64, b: Bracket, steps: usize) -> f64 {
-    let (mut a, mut fa, mut c, mut fc) = (b.lo, b.f_lo, b.hi, b.f_hi);
-    if fa == 0.0 {
-        return a;
-    }
-    // The side that moved last (-1: the lower end, 1: the upper end, 0: none yet).
-    let mut side = 0;
-    for _ in 0..steps {
-        let mut x = (a * fc - c * fa) / (fc - fa);
-        if !(x > a && x < c) {
-            x = 0.5 * (a + c);
-            if !(x > a && x < c) {
-                break;
-            }
-        }
-        let fx = f(x);
-        if fx == 0.0 {
-            return x;
-        }
-        if fx.signum() == fa.signum() {
-            a = x;
-            fa = fx;
-            if side == -1 {
-                fc *= 0.5;
-            }
-            side = -1;
-        } else {
-            c = x;
-            fc = fx;
-            if side == 1 {
-                fa *= 0.5;
-            }
-            side = 1;
-        }
-        if c - a <= 4.0 * f64::EPSILON * a.abs().max(c.abs()) {
-            break;
-        }
-    }
-    0.5 * (a + c)
-}
-
 /// Bisect `[a, b]` on a predicate true at `a` and false at `b` (`Some(true)`: keep the lower
 /// end there, `Some(false)`: the upper one, `None`: stop), `halvings` times at most; returns the
 /// last bracket.
@@ -152,11 +107,9 @@ mod tests {
         let (a, b) = bisect_predicate(|x| Some(x < 0.25), 0.0, 1.0, 40);
         assert!(a < 0.25 && 0.25 <= b && b - a < 1e-11);
         assert_eq!(bisect_predicate(|_| None, 0.0, 1.0, 40), (0.0, 1.0));
-        // Illinois on the same brackets: the first root, to the last bits
+        // the bracket first_sign_change refines
         let b = first_bracket(f, 1.0, 10).unwrap();
-        assert!((refine_sign(f, b, 60) - 0.3).abs() < 1e-15);
-        let g = |t: f64| t * t * t - 0.2;
-        let b = first_bracket(g, 1.0, 3).unwrap();
-        assert!((refine_sign(g, b, 60) - 0.2f64.cbrt()).abs() < 1e-15);
+        assert!(b.lo <= 0.3 && 0.3 <= b.hi && b.hi - b.lo <= 0.1 + 1e-15);
+        assert_eq!(bisect_sign(f, b.lo, b.hi, b.f_lo, 50), r);
     }
 }

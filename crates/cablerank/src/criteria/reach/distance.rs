@@ -102,8 +102,9 @@ impl<F: Field3> ZeroSetDistance<F> {
     /// The first zeros of `p` along 64 rays from `c0` up to `rmax`, in floating point
     /// (guidance only): the `RAY_CANDIDATES` nearest, `(t, d)` by increasing `t`, `d` the
     /// offset of the zero. Each ray is sampled for its first bracket; the brackets are refined
-    /// ([`refine_sign`]) nearest first, until the next one starts beyond the last candidate
-    /// kept (its zero cannot be nearer).
+    /// (bisection, [`bisect_sign`]) nearest first, until the next one starts beyond the last
+    /// candidate kept (its zero cannot be nearer): the candidates of refining every ray, bit
+    /// for bit (but for ties), with a few rays refined instead of all.
     pub(crate) fn ray_candidates(&self, rmax: f64) -> Vec<(f64, [f64; 3])> {
         let ndir = 64;
         let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
@@ -124,7 +125,7 @@ impl<F: Field3> ZeroSetDistance<F> {
             if cands.len() == RAY_CANDIDATES && b.lo > cands[RAY_CANDIDATES - 1].0 {
                 break;
             }
-            let t = refine_sign(self.p.ray(u), b, 60);
+            let t = bisect_sign(self.p.ray(u), b.lo, b.hi, b.f_lo, 56);
             cands.push((t, [t * u[0], t * u[1], t * u[2]]));
             cands.sort_by(|a, b| a.0.total_cmp(&b.0));
             cands.truncate(RAY_CANDIDATES);
@@ -134,14 +135,11 @@ impl<F: Field3> ZeroSetDistance<F> {
 
     /// The certificate of a floating-point guess `x` (offset from `c0`) of a zero: a proven
     /// sign change across the zero set near the guess polished to the nearest Lagrange point,
-    /// or, when there is none, near `x` itself.
+    /// and near `x` itself; the better of the two.
     pub(crate) fn certify_near(&self, x: [f64; 3], tol: f64) -> Option<(f64, Witness)> {
         let mut best: Option<(f64, Witness)> = None;
-        let polished = polish_kkt(&self.p, x);
-        for pnt in [polished, Some(x)].into_iter().flatten() {
-            if best.is_some() {
-                break;
-            }
+        let polished = polish_kkt(&self.p, x).unwrap_or(x);
+        for pnt in [polished, x] {
             let g = self.p.eval_float(pnt).1;
             let dir = if g.iter().all(|v| v.is_finite()) && g != [0.0; 3] {
                 g

@@ -30,7 +30,7 @@ use crate::interval::{cross3, dot3, iv, pt, sign, IBox, IVec3, Interval};
 use crate::robot::Robot;
 use crate::solve::field::{NormWeightedLocal, PolyField, Prediction};
 use crate::solve::poly::{Expansion, ExpansionOf, Fi, FloatExpansion, TaylorNum};
-use crate::solve::roots::{first_bracket, first_sign_change, refine_sign, Bracket};
+use crate::solve::roots::{bisect_sign, first_bracket, first_sign_change, Bracket};
 use crate::solve::{
     krawczyk_step, minimize, Field3, Krawczyk, LocalForm, MinOptions, MinProblem, MinResult,
     NormWeighted, Poly3, Processed, RunStatus,
