@@ -33,7 +33,7 @@ pub trait LocalForm {
     }
     /// An expansion `E` and an interval `X` with `f(m + h) in E(h) + X` on the box (to which
     /// a polynomial may be added before the range is taken); `None` when there is none.
-    fn quadratic_form(&self) -> Option<(Expansion, Interval)> {
+    fn quadratic_form(&self) -> Option<(&Expansion, Interval)> {
         None
     }
 }
@@ -59,13 +59,13 @@ pub trait Field3 {
     fn expand_fused(&self, m: [f64; 3], r: [f64; 3]) -> Self::Local {
         self.expand(m, r)
     }
-    /// Enclosure of `f` on the box (or point) `d`.
+    /// Enclosure of `f` on the box `d` (meant for points and thin boxes: the witnesses).
     fn eval_box(&self, d: &[Interval; 3]) -> Interval;
     /// Floating-point value, gradient and Hessian at `x` (guidance only).
     fn eval_float(&self, x: [f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]);
     /// Floating-point `t -> f(t u)` (guidance only).
     fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_>;
-    /// Floating-point prediction of `expand(m, r)`'s range and gradient range (guidance
+    /// Floating-point prediction of `expand_fused(m, r)`'s range and gradient range (guidance
     /// only: a search may split a box the prediction says no interval test can decide);
     /// `None` when there is none, or when the predicted range surely excludes 0 (a search
     /// then uses nothing of it).
@@ -112,8 +112,8 @@ impl LocalForm for Expansion {
     fn grad_at_centre(&self) -> [Interval; 3] {
         Expansion::grad_at_centre(self)
     }
-    fn quadratic_form(&self) -> Option<(Expansion, Interval)> {
-        Some((self.clone(), pt(0.0)))
+    fn quadratic_form(&self) -> Option<(&Expansion, Interval)> {
+        Some((self, pt(0.0)))
     }
 }
 
@@ -155,7 +155,7 @@ impl<'a> Field3 for PolyField<'a> {
         self.tf.expand_fused(m, r)
     }
     fn eval_box(&self, d: &[Interval; 3]) -> Interval {
-        self.p.eval_box(d)
+        self.p.eval_horner(d)
     }
     fn eval_float(&self, x: [f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]) {
         self.fp.eval_all(x)
@@ -165,7 +165,9 @@ impl<'a> Field3 for PolyField<'a> {
         Box::new(move |t: f64| a.iter().rev().fold(0.0, |acc, c| acc * t + c))
     }
     fn predict(&self, m: [f64; 3], r: [f64; 3]) -> Option<Prediction> {
-        let ex = self.ft.expand_with(&FloatMonomials::new(m, r));
+        let ex = self
+            .ft
+            .expand_fused_with(&FloatMonomials::without_centre(m, r));
         Some(Prediction {
             range: ex.range(),
             grad: ex.grad_range(),
@@ -330,20 +332,25 @@ impl LocalForm for NormWeightedLocal {
         let (pv, pg, ph) = (self.pv(), self.ep.grad_range(), self.ep.hess_range());
         let qh = self.eq.hess_range();
         let (u, rho) = (self.u(), self.rho);
-        std::array::from_fn(|l| {
-            std::array::from_fn(|k| {
+        // Symmetric: the entries below the diagonal are those above (the same formula).
+        let mut hs = [[pt(0.0); 3]; 3];
+        for l in 0..3 {
+            for k in l..3 {
                 let delta = if l == k { pt(1.0) } else { pt(0.0) };
-                (delta - u[l] * u[k]) / rho * pv + u[l] * pg[k] + pg[l] * u[k] + rho * ph[l][k]
-                    - self.s * qh[l][k]
-            })
-        })
+                hs[l][k] =
+                    (delta - u[l] * u[k]) / rho * pv + u[l] * pg[k] + pg[l] * u[k] + rho * ph[l][k]
+                        - self.s * qh[l][k];
+                hs[k][l] = hs[l][k];
+            }
+        }
+        hs
     }
     fn value_at_centre(&self) -> Interval {
         self.rho_c() * self.ep.value_at_centre() - self.s * self.eq.value_at_centre()
     }
-    fn quadratic_form(&self) -> Option<(Expansion, Interval)> {
+    fn quadratic_form(&self) -> Option<(&Expansion, Interval)> {
         let p = self.paired();
-        Some((p.cl.clone(), p.extra))
+        Some((&p.cl, p.extra))
     }
     fn grad_at_centre(&self) -> [Interval; 3] {
         let (pvc, pgc) = (self.ep.value_at_centre(), self.ep.grad_at_centre());
@@ -392,8 +399,13 @@ impl<'a> NormWeighted<'a> {
         ];
         let v = self.shifted(&bx);
         let v_c = self.shifted(&[pt(m[0]), pt(m[1]), pt(m[2])]);
-        // One set of monomials for both polynomials (the same box).
-        let mo = Monomials::new(m, r);
+        // One set of monomials for both polynomials (the same box); the fused expansions do
+        // without the centre's.
+        let mo = if fused {
+            Monomials::without_centre(m, r)
+        } else {
+            Monomials::new(m, r)
+        };
         let expand = |tf: &TaylorForm| {
             if fused {
                 tf.expand_fused_with(&mo)
@@ -436,7 +448,7 @@ impl<'a> Field3 for NormWeighted<'a> {
 
     fn eval_box(&self, d: &[Interval; 3]) -> Interval {
         let (rho, _) = norm_and_unit(&self.shifted(d));
-        rho * self.p.eval_box(d) - self.s * self.q.eval_box(d)
+        rho * self.p.p.eval_horner(d) - self.s * self.q.p.eval_horner(d)
     }
 
     fn eval_float(&self, x: [f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]) {
@@ -486,9 +498,13 @@ impl NormWeighted<'_> {
         r: [f64; 3],
         undecided: bool,
     ) -> Option<Prediction> {
-        // The formulas of `expand` and of `NormWeightedLocal::range`/`grad_range`, in floats.
-        let mo = FloatMonomials::new(m, r);
-        let (ep, eq) = (self.p.ft.expand_with(&mo), self.q.ft.expand_with(&mo));
+        // The formulas of `expand_fused` and of `NormWeightedLocal::range`/`grad_range`, in
+        // floats.
+        let mo = FloatMonomials::without_centre(m, r);
+        let (ep, eq) = (
+            self.p.ft.expand_fused_with(&mo),
+            self.q.ft.expand_fused_with(&mo),
+        );
         let (rho, u) = norm_and_unit_float(std::array::from_fn(|l| {
             Fi::point(m[l] + self.e_mid[l]) + Fi::sym(r[l])
         }))?;
@@ -591,7 +607,8 @@ mod tests {
         let fl = |x: [f64; 3]| f.eval_float(x).0;
         // The quadratic form with the ball term of test (a'), `f + mu (|d|^2 - b^2)`.
         let (mu, b) = (-3.0, 0.35);
-        let (mut e, x) = loc.quadratic_form().unwrap();
+        let (e, x) = loc.quadratic_form().unwrap();
+        let mut e = e.clone();
         e.add_ball(pt(mu), m, b);
         let ball = e.range() + x;
         for k in 0..200 {

@@ -35,12 +35,34 @@ pub fn first_sign_change(
     samples: usize,
     halvings: usize,
 ) -> Option<f64> {
+    let b = first_bracket(&f, end, samples)?;
+    Some(bisect_sign(&f, b.lo, b.hi, b.f_lo, halvings))
+}
+
+/// The first sampled sign change of a function of one variable ([`first_bracket`]): `f` has
+/// the sign of `f_lo` at `lo` (or `f_lo = 0`) and another at `hi`, whose value is `f_hi`.
+#[derive(Debug, Clone, Copy)]
+pub struct Bracket {
+    pub lo: f64,
+    pub hi: f64,
+    pub f_lo: f64,
+    pub f_hi: f64,
+}
+
+/// The first sign change of `f` on `[0, end]` sampled at `samples` equal steps (a sample of
+/// exactly 0 also counts), unrefined: `None` when every sample has the sign of `f(0)`.
+pub fn first_bracket(f: impl Fn(f64) -> f64, end: f64, samples: usize) -> Option<Bracket> {
     let (mut t0, mut f0) = (0.0, f(0.0));
     for j in 1..=samples {
         let t1 = end * j as f64 / samples as f64;
         let f1 = f(t1);
         if f0 == 0.0 || f0.signum() != f1.signum() {
-            return Some(bisect_sign(&f, t0, t1, f0, halvings));
+            return Some(Bracket {
+                lo: t0,
+                hi: t1,
+                f_lo: f0,
+                f_hi: f1,
+            });
         }
         t0 = t1;
         f0 = f1;
@@ -85,5 +107,9 @@ mod tests {
         let (a, b) = bisect_predicate(|x| Some(x < 0.25), 0.0, 1.0, 40);
         assert!(a < 0.25 && 0.25 <= b && b - a < 1e-11);
         assert_eq!(bisect_predicate(|_| None, 0.0, 1.0, 40), (0.0, 1.0));
+        // the bracket first_sign_change refines
+        let b = first_bracket(f, 1.0, 10).unwrap();
+        assert!(b.lo <= 0.3 && 0.3 <= b.hi && b.hi - b.lo <= 0.1 + 1e-15);
+        assert_eq!(bisect_sign(f, b.lo, b.hi, b.f_lo, 50), r);
     }
 }

@@ -54,6 +54,21 @@ impl<F: Field3> ZeroSetDistance<F> {
                 self.c0[1] + d[1] + eps * u[1],
                 self.c0[2] + d[2] + eps * u[2],
             ];
+            // Floating point first: intervals can prove opposite signs only where the
+            // floats have them too (but for a value within rounding of 0, which intervals
+            // cannot sign either), so the ends where they agree are not evaluated.
+            let fa = self
+                .p
+                .eval_float([a[0] - self.c0[0], a[1] - self.c0[1], a[2] - self.c0[2]])
+                .0;
+            let fb = self
+                .p
+                .eval_float([b[0] - self.c0[0], b[1] - self.c0[1], b[2] - self.c0[2]])
+                .0;
+            if !(fa * fb < 0.0) {
+                eps *= 4.0;
+                continue;
+            }
             let (da, db) = (offset(a, self.c0), offset(b, self.c0));
             // Proof: p has opposite proven signs at the ends; p is continuous, so it
             // vanishes on the segment, all of whose points are within max(|a|,|b|) of c0.
@@ -74,7 +89,7 @@ impl<F: Field3> ZeroSetDistance<F> {
     pub(crate) fn initial_witness(&self, rmax: f64, tol: f64) -> Option<(f64, Witness)> {
         let cands = self.ray_candidates(rmax);
         let mut best: Option<(f64, Witness)> = None;
-        for &(_, x) in cands.iter().take(2) {
+        for &(_, x) in &cands {
             if let Some((h, w)) = self.certify_near(x, tol) {
                 if best.as_ref().map(|b| h < b.0).unwrap_or(true) {
                     best = Some((h, w));
@@ -85,22 +100,36 @@ impl<F: Field3> ZeroSetDistance<F> {
     }
 
     /// The first zeros of `p` along 64 rays from `c0` up to `rmax`, in floating point
-    /// (guidance only): `(t, d)` by increasing `t`, `d` the offset of the zero.
+    /// (guidance only): the `RAY_CANDIDATES` nearest, `(t, d)` by increasing `t`, `d` the
+    /// offset of the zero. Each ray is sampled for its first bracket; the brackets are refined
+    /// (bisection, [`bisect_sign`]) nearest first, until the next one starts beyond the last
+    /// candidate kept (its zero cannot be nearer): the candidates of refining every ray, bit
+    /// for bit (but for ties), with a few rays refined instead of all.
     pub(crate) fn ray_candidates(&self, rmax: f64) -> Vec<(f64, [f64; 3])> {
-        let mut cands: Vec<(f64, [f64; 3])> = Vec::new();
         let ndir = 64;
         let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
         let nsamp = 48;
+        let mut brackets: Vec<(Bracket, [f64; 3])> = Vec::new();
         for k in 0..ndir {
             let z = 1.0 - 2.0 * (k as f64 + 0.5) / ndir as f64;
             let rr = (1.0 - z * z).sqrt();
             let th = golden * k as f64;
             let u = [rr * th.cos(), rr * th.sin(), z];
-            if let Some(t) = first_sign_change(self.p.ray(u), rmax, nsamp, 56) {
-                cands.push((t, [t * u[0], t * u[1], t * u[2]]));
+            if let Some(b) = first_bracket(self.p.ray(u), rmax, nsamp) {
+                brackets.push((b, u));
             }
         }
-        cands.sort_by(|a, b| a.0.total_cmp(&b.0));
+        brackets.sort_by(|a, b| a.0.lo.total_cmp(&b.0.lo));
+        let mut cands: Vec<(f64, [f64; 3])> = Vec::with_capacity(RAY_CANDIDATES + 1);
+        for (b, u) in brackets {
+            if cands.len() == RAY_CANDIDATES && b.lo > cands[RAY_CANDIDATES - 1].0 {
+                break;
+            }
+            let t = bisect_sign(self.p.ray(u), b.lo, b.hi, b.f_lo, 56);
+            cands.push((t, [t * u[0], t * u[1], t * u[2]]));
+            cands.sort_by(|a, b| a.0.total_cmp(&b.0));
+            cands.truncate(RAY_CANDIDATES);
+        }
         cands
     }
 
@@ -259,6 +288,9 @@ fn clip_to_ball(b: &IBox, ub: f64) -> Option<IBox> {
     Some(out)
 }
 
+/// How many ray zeros [`ZeroSetDistance::ray_candidates`] returns.
+const RAY_CANDIDATES: usize = 2;
+
 /// The relative margin by which a predicted enclosure must contain 0 for the prediction to
 /// count: far above the rounding of the formulas (about 1e-16 of their terms), so that the
 /// interval tests the prediction stands for fail too (the box sequence is the one the
@@ -333,9 +365,7 @@ impl Guide {
 /// The range of `f + mu (|d|^2 - b^2)` on the box from its quadratic form `(e, x)`
 /// ([`LocalForm::quadratic_form`]), `m` the centre: with intervals, an enclosure.
 fn ball_range<T: TaylorNum>(e: &ExpansionOf<T>, x: T, mu: T, m: [f64; 3], b: f64) -> T {
-    let mut g = e.clone();
-    g.add_ball(mu, m, b);
-    g.range() + x
+    e.range_with_ball(mu, m, b) + x
 }
 
 /// Test (a'): no zero of `f` in the box within the ball `|d| <= b`. For `mu > 0`,
@@ -402,16 +432,11 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
                 // (splitting never loses a point; only a discard needs a proof).
                 return Processed::split(&b, b.widest(), found);
             }
-            // A box too wide for Krawczyk is only tested, then split: its tests may use the
-            // fused enclosures, which lie inside the others (whatever those discard is
-            // discarded, perhaps more); Krawczyk's boxes keep the others, bit for bit.
+            // The fused enclosures (fewer interval operations, each an enclosure), for the
+            // tests and for Krawczyk alike. A box too wide for Krawczyk is only tested.
             let mnorm = norm([m[0], m[1], m[2]]);
             let wide = w > self.final_width && w > 0.125 * mnorm.max(1e-9);
-            let s = if wide {
-                self.p.expand_fused([m[0], m[1], m[2]], r)
-            } else {
-                self.p.expand([m[0], m[1], m[2]], r)
-            };
+            let s = self.p.expand_fused([m[0], m[1], m[2]], r);
             // (a) no zero of p in the box; not tried when floating point predicts that it
             // fails (as for `guide.split`, the margin makes the box sequence the same)
             if !guide.zero_in_range && s.excludes_zero() {
@@ -419,7 +444,7 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
             }
             // (a') no zero of p in the box within the ball |d| <= ub (see `ball_multiplier`)
             if let (Some(mu), Some((e, x))) = (guide.mu, s.quadratic_form()) {
-                let g = ball_range(&e, x, pt(mu), [m[0], m[1], m[2]], ub);
+                let g = ball_range(e, x, pt(mu), [m[0], m[1], m[2]], ub);
                 if (mu > 0.0 && g.inf() > 0.0) || (mu < 0.0 && g.sup() < 0.0) {
                     return Processed::discard(found);
                 }

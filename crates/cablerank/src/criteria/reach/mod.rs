@@ -30,7 +30,7 @@ use crate::interval::{cross3, dot3, iv, pt, sign, IBox, IVec3, Interval};
 use crate::robot::Robot;
 use crate::solve::field::{NormWeightedLocal, PolyField, Prediction};
 use crate::solve::poly::{Expansion, ExpansionOf, Fi, FloatExpansion, TaylorNum};
-use crate::solve::roots::first_sign_change;
+use crate::solve::roots::{bisect_sign, first_bracket, first_sign_change, Bracket};
 use crate::solve::{
     krawczyk_step, minimize, Field3, Krawczyk, LocalForm, MinOptions, MinProblem, MinResult,
     NormWeighted, Poly3, Processed, RunStatus,
@@ -259,7 +259,7 @@ impl LocalForm for CondLocal {
     fn excludes_zero(&self) -> bool {
         both!(self, x => x.excludes_zero())
     }
-    fn quadratic_form(&self) -> Option<(Expansion, Interval)> {
+    fn quadratic_form(&self) -> Option<(&Expansion, Interval)> {
         both!(self, x => x.quadratic_form())
     }
 }

@@ -30,6 +30,48 @@ pub struct TaylorFormOf<T> {
     rem: RemCoefs<T>,
     /// Degree of the cubic part actually present (<= 3).
     deg: usize,
+    /// The coefficients of degree <= 3 (graded order) and the synthetic-division schedule of
+    /// the fused Taylor shift ([`horner_schedule`]).
+    c3: [T; N3],
+    schedule: &'static [(u8, u8, u8)],
+}
+
+/// The Taylor shift `p(m + h)` of a cubic of degree `deg` by repeated synthetic division,
+/// one variable after the other: for each variable `l` and each monomial of the other two,
+/// the coefficients `a_0..a_n` of the powers of `x_l` get `a_i += m_l a_(i+1)` for
+/// `i = n-1..s`, `s = 0..n-1` (Horner's scheme applied `n` times). Entries `(l, i, j)`: add
+/// `m_l q_j` to `q_i`. 45 fused multiply-adds for a full cubic, where the sum over the pairs
+/// `(alpha, gamma)` takes 64 products and the monomials of the centre 16 more.
+fn horner_schedule(deg: usize) -> &'static [(u8, u8, u8)] {
+    use std::sync::OnceLock;
+    static S: OnceLock<[Vec<(u8, u8, u8)>; 4]> = OnceLock::new();
+    let all = S.get_or_init(|| {
+        std::array::from_fn(|deg| {
+            let mut v = Vec::new();
+            for l in 0..3 {
+                let (o1, o2) = ((l + 1) % 3, (l + 2) % 3);
+                for a in 0..=deg {
+                    for b in 0..=deg - a {
+                        let n = deg - a - b;
+                        let idx = |i: usize| {
+                            let mut e = [0; 3];
+                            e[l] = i;
+                            e[o1] = a;
+                            e[o2] = b;
+                            monomial_index(e[0], e[1], e[2]) as u8
+                        };
+                        for st in 0..n {
+                            for i in (st..n).rev() {
+                                v.push((l as u8, idx(i), idx(i + 1)));
+                            }
+                        }
+                    }
+                }
+            }
+            v
+        })
+    });
+    &all[deg.min(3)]
 }
 
 /// The Taylor form with interval arithmetic: every enclosure is certified.
@@ -191,7 +233,7 @@ impl<T: TaylorNum> TaylorFormOf<T> {
 
     /// [`Self::expand`] with fused multiply-adds ([`Self::expand_fused_with`]).
     pub fn expand_fused(&self, m: [f64; 3], r: [f64; 3]) -> ExpansionOf<T> {
-        self.expand_fused_with(&MonomialsOf::new(m, r))
+        self.expand_fused_with(&MonomialsOf::without_centre(m, r))
     }
 
     /// Expand on the box of `mo` (the monomials of its centre and of its half-widths,
@@ -199,12 +241,16 @@ impl<T: TaylorNum> TaylorFormOf<T> {
     pub fn expand_with(&self, mo: &MonomialsOf<T>) -> ExpansionOf<T> {
         // Bit for bit the sum `q_alpha = 0 + sum c m^gamma` in the order of `pairs`: the
         // product by `m^0 = 1` and the addition to the initial 0 are exact, so they are skipped.
+        let mp = mo
+            .mp
+            .as_ref()
+            .expect("the monomials of the centre (MonomialsOf::new)");
         let mut q = [T::num(0.0); N3];
         for (&(a, g, c), &first) in self.pairs.iter().zip(&self.first) {
             let t = if g == 0 {
                 c
             } else {
-                T::shift_product(c, mo.mp[g as usize])
+                T::shift_product(c, mp[g as usize])
             };
             let a = a as usize;
             q[a] = if first { t } else { q[a] + t };
@@ -218,16 +264,19 @@ impl<T: TaylorNum> TaylorFormOf<T> {
     /// other rounds twice), with about half the rounding-mode switches (the host without
     /// AVX-512 switches the rounding mode per interval operation). Not bit for bit the
     /// unfused expansion: for the exclusion tests, whose verdicts can then only get stronger.
+    ///
+    /// The shift itself is the synthetic division of [`horner_schedule`] with fused steps
+    /// (fewer operations than the sum over the pairs; another rounding, an enclosure all the
+    /// same: every step encloses the exact one for every coefficient in its interval).
     pub fn expand_fused_with(&self, mo: &MonomialsOf<T>) -> ExpansionOf<T> {
-        let mut q = [T::num(0.0); N3];
-        for (&(a, g, c), &first) in self.pairs.iter().zip(&self.first) {
-            let a = a as usize;
-            q[a] = match (g, first) {
-                (0, true) => c,
-                (0, false) => q[a] + c,
-                (g, true) => T::shift_product(c, mo.mp[g as usize]),
-                (g, false) => T::fma(c, mo.mp[g as usize], q[a]),
-            };
+        let mut q = self.c3;
+        let mi = mo.m.map(T::num);
+        for &(l, i, j) in self.schedule {
+            let l = l as usize;
+            // A shift by 0 leaves the coefficients as they are (exactly).
+            if mo.m[l] != 0.0 {
+                q[i as usize] = T::fma(mi[l], q[j as usize], q[i as usize]);
+            }
         }
         self.with_remainders(q, mo, true)
     }
@@ -262,6 +311,8 @@ impl FloatTaylor {
             m_high: tf.m_high,
             rem: rem_coefs(&tf.m_high),
             deg: tf.deg,
+            c3: tf.c3.map(|c| Fi::point(c.mid())),
+            schedule: tf.schedule,
         }
     }
 }
@@ -324,12 +375,15 @@ impl TaylorForm {
             .iter()
             .map(|&(a, _, _)| !std::mem::replace(&mut seen[a as usize], true))
             .collect();
+        let c3 = std::array::from_fn(|n| p.c.get(n).copied().unwrap_or(pt(0.0)));
         TaylorForm {
             pairs,
             first,
             m_high,
             rem: rem_coefs(&m_high),
             deg,
+            c3,
+            schedule: horner_schedule(deg),
         }
     }
 
@@ -449,7 +503,9 @@ fn recipes() -> &'static [(usize, usize, Option<usize>); N3] {
 pub struct MonomialsOf<T> {
     m: [f64; 3],
     r: [f64; 3],
-    mp: [T; N3],
+    /// `m^g`; `None` for the fused expansions, which do not use them
+    /// ([`MonomialsOf::without_centre`]).
+    mp: Option<[T; N3]>,
     h: [T; N3],
     xbox: f64,
     xc: f64,
@@ -457,14 +513,24 @@ pub struct MonomialsOf<T> {
 
 impl<T: TaylorNum> MonomialsOf<T> {
     pub fn new(m: [f64; 3], r: [f64; 3]) -> MonomialsOf<T> {
+        let mut mo = Self::without_centre(m, r);
         let mi = [T::num(m[0]), T::num(m[1]), T::num(m[2])];
         let mut mp = [T::num(1.0); N3];
+        // Bit for bit the products of `recipes`; those by `x^0 = 1` are exact: skipped.
+        for (n, &(ln, l, _)) in recipes().iter().enumerate().skip(1) {
+            mp[n] = if ln == 0 { mi[l] } else { mp[ln] * mi[l] };
+        }
+        mo.mp = Some(mp);
+        mo
+    }
+
+    /// [`MonomialsOf::new`] without the monomials of the centre `m^g`: for
+    /// [`TaylorFormOf::expand_fused_with`] only (the synthetic division shifts by `m` itself).
+    pub fn without_centre(m: [f64; 3], r: [f64; 3]) -> MonomialsOf<T> {
         let mut h = [T::num(1.0); N3];
         let hr = [T::sym(r[0]), T::sym(r[1]), T::sym(r[2])];
         let hr2 = [hr[0].square(), hr[1].square(), hr[2].square()];
-        // Bit for bit the products of `recipes`; those by `x^0 = 1` are exact: skipped.
         for (n, &(ln, l, l2)) in recipes().iter().enumerate().skip(1) {
-            mp[n] = if ln == 0 { mi[l] } else { mp[ln] * mi[l] };
             h[n] = match l2 {
                 Some(0) => hr2[l],
                 Some(k) => h[k] * hr2[l],
@@ -479,12 +545,45 @@ impl<T: TaylorNum> MonomialsOf<T> {
         MonomialsOf {
             m,
             r,
-            mp,
+            mp: None,
             h,
             xbox,
             xc,
         }
     }
+}
+
+/// `mu (|m|^2 - b^2)` added to `q_0`, `2 mu m_l` to `q_l`, `mu` to the coefficients of
+/// `h_l^2` ([`ExpansionOf::add_ball`]).
+fn add_ball_terms<T: TaylorNum>(q: &mut [T; N3], mu: T, m: [f64; 3], b: f64) {
+    let mut c = T::num(-b) * T::num(b);
+    for l in 0..3 {
+        c = c + T::num(m[l]) * T::num(m[l]);
+    }
+    q[0] = q[0] + mu * c;
+    for l in 0..3 {
+        q[l + 1] = q[l + 1] + mu * T::num(2.0 * m[l]);
+    }
+    for n in [
+        monomial_index(2, 0, 0),
+        monomial_index(0, 2, 0),
+        monomial_index(0, 0, 2),
+    ] {
+        q[n] = q[n] + mu;
+    }
+}
+
+/// `sum q_n h_n` plus the remainder `[-rem, rem]` ([`ExpansionOf::range`]).
+fn range_of<T: TaylorNum>(q: &[T; N3], h: &[T; N3], rem: f64, fused: bool) -> T {
+    let mut s = q[0];
+    for n in 1..N3 {
+        s = if fused {
+            T::fma(q[n], h[n], s)
+        } else {
+            s + q[n] * h[n]
+        };
+    }
+    s + T::sym(rem)
 }
 
 impl<T: TaylorNum> ExpansionOf<T> {
@@ -527,21 +626,15 @@ impl<T: TaylorNum> ExpansionOf<T> {
     /// `mu (|m|^2 - b^2)` added to the constant, `2 mu m_l` to the coefficient of `h_l`, `mu`
     /// to those of `h_l^2` (the quadratic is exact, the remainders do not change).
     pub fn add_ball(&mut self, mu: T, m: [f64; 3], b: f64) {
-        let mut c = T::num(-b) * T::num(b);
-        for l in 0..3 {
-            c = c + T::num(m[l]) * T::num(m[l]);
-        }
-        self.q[0] = self.q[0] + mu * c;
-        for l in 0..3 {
-            self.q[l + 1] = self.q[l + 1] + mu * T::num(2.0 * m[l]);
-        }
-        for n in [
-            monomial_index(2, 0, 0),
-            monomial_index(0, 2, 0),
-            monomial_index(0, 0, 2),
-        ] {
-            self.q[n] = self.q[n] + mu;
-        }
+        add_ball_terms(&mut self.q, mu, m, b);
+    }
+
+    /// The range of [`ExpansionOf::add_ball`]'s expansion on the box, bit for bit, without
+    /// building it (the guidance tries many `mu`).
+    pub fn range_with_ball(&self, mu: T, m: [f64; 3], b: f64) -> T {
+        let mut q = self.q;
+        add_ball_terms(&mut q, mu, m, b);
+        range_of(&q, &self.h, self.rem_box[0], self.fused)
     }
 
     /// Enclosure of the constant coefficient: the value at the centre of the part of degree
@@ -571,15 +664,7 @@ impl<T: TaylorNum> ExpansionOf<T> {
 
     /// Enclosure of `p` on the box.
     pub fn range(&self) -> T {
-        let mut s = self.q[0];
-        for n in 1..N3 {
-            s = if self.fused {
-                T::fma(self.q[n], self.h[n], s)
-            } else {
-                s + self.q[n] * self.h[n]
-            };
-        }
-        s + T::sym(self.rem_box[0])
+        range_of(&self.q, &self.h, self.rem_box[0], self.fused)
     }
 
     /// Enclosure of `grad p` on the box.
@@ -631,8 +716,15 @@ impl<T: TaylorNum> ExpansionOf<T> {
                     }
                     let f = (ex[l] * d[k]) as f64;
                     d[k] -= 1;
-                    hs[l][k] =
-                        hs[l][k] + self.q[n] * T::num(f) * self.h[monomial_index(d[0], d[1], d[2])];
+                    let (c, h) = (
+                        self.q[n] * T::num(f),
+                        self.h[monomial_index(d[0], d[1], d[2])],
+                    );
+                    hs[l][k] = if self.fused {
+                        T::fma(c, h, hs[l][k])
+                    } else {
+                        hs[l][k] + c * h
+                    };
                 }
             }
         }
@@ -671,5 +763,17 @@ mod taylor_tests {
             (direct(&p, x), g, h)
         });
         assert!(ex.value_at_centre().contains(direct(&p, m)));
+        // The fused expansion (synthetic division): the same coefficients to rounding, and
+        // enclosures all the same.
+        let fe = tf.expand_fused(m, r);
+        for n in 0..N3 {
+            let (a, b) = (ex.q[n], fe.q[n]);
+            assert!(!a.intersection(b).is_empty(), "{n} {a:?} {b:?}");
+            assert!((a.mid() - b.mid()).abs() <= 1e-13 * (1.0 + a.mag()), "{n}");
+        }
+        check_enclosures(&fe, m, r, (7, 3.0), [1e-6, 1e-4], |x| {
+            let (g, h) = direct_derivatives(&p, x);
+            (direct(&p, x), g, h)
+        });
     }
 }
