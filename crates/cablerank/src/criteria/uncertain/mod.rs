@@ -50,6 +50,7 @@ mod carrier;
 mod direct;
 mod model;
 mod mono;
+mod pave;
 #[cfg(test)]
 mod tests;
 mod verdict;

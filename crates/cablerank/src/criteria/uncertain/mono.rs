@@ -33,6 +33,7 @@
 
 use super::direct::{fk_hessian, rotation_second, statics_hessians, Derivatives, Direct};
 use super::model::*;
+use super::pave::holds_at;
 use crate::interval::{float_inverse, iv, pt, Interval};
 
 /// What the test found over one box.
@@ -446,19 +447,8 @@ impl<'a> Model<'a> {
     /// `pm`), proven on the branch of `d`: the point's pose box lies in `c(face) + E`, where
     /// `d` proves exactly one solution. `None`: not proven.
     fn branch_point(&self, face: &[f64; NP], d: &Direct, pm: &[f64; NP]) -> Option<[Interval; 6]> {
-        let pp = points(face);
-        let e = self.direct(&pp, &d.zt)?;
-        let ok = (0..6).all(|i| {
-            let c = (0..NP).fold(pt(d.zt[i]), |s, k| {
-                if d.sx[i][k] == 0.0 || face[k] == pm[k] {
-                    s
-                } else {
-                    s + pt(d.sx[i][k]) * (pt(face[k]) - pt(pm[k]))
-                }
-            });
-            e.x[i].subset(c + d.ex[i])
-        });
-        ok.then_some(e.tau)
+        let e = self.direct(&points(face), &d.zt)?;
+        holds_at(d, pm, face, &e.x).then_some(e.tau)
     }
 }
 
