@@ -145,21 +145,15 @@ impl<'a> Model<'a> {
             &[0.0; 6],
             &f,
             |e| {
-                let mut z = zti;
-                for i in 0..6 {
-                    z[i] = xc[i] + e[i];
-                }
-                let g = self.geo(&z, p).ok()?;
-                let jz = self.jac_z(&g, &z, p);
-                Some(
-                    (0..6)
-                        .map(|i| (0..6).map(|j| i_minus_yj(&y, i, j, &jz, 0, 0)).collect())
-                        .collect(),
-                )
+                let gap = if carrier.is_empty() {
+                    self.fk_gap(p, &zt, &xc, e, &sx, &y, &jz0, &dp, &active)
+                } else {
+                    self.fk_gap_hull(p, &zti, &xc, e, &y).map(|(g, _, _)| g)
+                };
+                gap.map(|g| g.iter().map(|r| r.to_vec()).collect())
             },
             12,
-        );
-        let ex = ex?;
+        )?;
         let ex: [Interval; 6] = std::array::from_fn(|i| ex[i]);
         let xh: [Interval; 6] = std::array::from_fn(|i| xc[i] + ex[i]);
 
@@ -240,7 +234,10 @@ impl<'a> Model<'a> {
         let gap: Vec<Vec<Interval>> = (0..6)
             .map(|i| (0..6).map(|j| i_minus_yj(&y2, i, j, &jzh, 6, 6)).collect())
             .collect();
-        let emu = inflate(&[0.0; 6], &f2, |_| Some(gap.clone()), 12)?;
+        let Some(emu) = inflate(&[0.0; 6], &f2, |_| Some(gap.clone()), 12) else {
+            eprintln!("DBG statics fails");
+            return None;
+        };
         let mu: [Interval; 6] = std::array::from_fn(|i| mc[i] + emu[i]);
 
         // 3. the tensions tau_j = mu_j (rho_j + eps_j), mu_j = mu~_j + m_j, eps_j = eps~_j + d_j
@@ -290,6 +287,104 @@ impl<'a> Model<'a> {
             emu: std::array::from_fn(|i| emu[i]),
             split: None,
         })
+    }
+
+    /// `I - Y J_x` by interval evaluation over the box of the points `(c(p) + e, p)` (`p` in
+    /// the box `p`, `e` in `e`), with the enclosure `g` and the point `z` it is evaluated at.
+    fn fk_gap_hull(
+        &self,
+        p: &[Interval; NP],
+        zti: &[Interval; NZ],
+        xc: &[Interval; 6],
+        e: &[Interval],
+        y: &[Vec<f64>],
+    ) -> Option<([[Interval; 6]; 6], Geo, [Interval; NZ])> {
+        let mut z = *zti;
+        for i in 0..6 {
+            z[i] = xc[i] + e[i].convex_hull(pt(0.0));
+        }
+        let g = self.geo(&z, p).ok()?;
+        let jz = self.jac_z(&g, &z, p);
+        let gap = std::array::from_fn(|i| std::array::from_fn(|j| i_minus_yj(y, i, j, &jz, 0, 0)));
+        Some((gap, g, z))
+    }
+
+    /// `I - Y J_x` over the points `(c(p) + e, p)` for the pose Krawczyk test of
+    /// [`Model::direct`] (at a pose: the carrier's parameters fixed): the interval evaluation
+    /// over their box ([`Model::fk_gap_hull`]) intersected with the first-order form around
+    /// `(x~, p~)`. Each FK row's `d f_j / d x_a` moves by `H_j (w_j - w~_j)` along the segment
+    /// (in the box, which holds both ends), `H_j` its Hessian in its 13 local variables `w_j`
+    /// ([`fk_hessian`]) over the box and `w_j - w~_j` the direct method's form in the box
+    /// variables `(u, e)`: `S u + e` for the pose, `u` for the cable's own parameters. The
+    /// coefficients of each box variable are combined with `Y` over the rows before they meet
+    /// its range, so that the pose's and the parameters' effects cancel as on the set.
+    #[allow(clippy::too_many_arguments)]
+    fn fk_gap(
+        &self,
+        p: &[Interval; NP],
+        zt: &[f64; NZ],
+        xc: &[Interval; 6],
+        e: &[Interval],
+        sx: &[[f64; NP]],
+        y: &[Vec<f64>],
+        jz0: &[[Interval; NZ]; NZ],
+        dp: &[Interval; NP],
+        active: &[usize],
+    ) -> Option<[[Interval; 6]; 6]> {
+        let (mut gap, g, z) = self.fk_gap_hull(p, &points(zt), xc, e, y)?;
+        let d = [z[3], z[4], z[5]];
+        let (_, ek) = rotation_offset(&d);
+        let r0ek: [Mat3; 3] = std::array::from_fn(|m| mat_mul(&self.r0, &ek[m]));
+        let e2 = rotation_second(&d);
+        let na = active.len();
+        let mut ranges: Vec<Interval> = active.iter().map(|&k| dp[k]).collect();
+        ranges.extend(e.iter().map(|x| x.convex_hull(pt(0.0))));
+        let n = ranges.len();
+        // sum_j Y_ij C_j[a], C_j[a] = (H_j T_j)_a: per row i and pose column a
+        let mut c = vec![vec![vec![pt(0.0); n]; 6]; 6];
+        for j in 0..6 {
+            let q = 7 * j;
+            let b = self.real_attachment(p, j);
+            let der = Derivatives::new(&g, j, &b, &r0ek, &e2, &self.r0);
+            let h = fk_hessian(&g, j, &der);
+            let t = |w: usize, v: usize| -> f64 {
+                match (w, v < na) {
+                    (0..=5, true) => sx[w][active[v]],
+                    (0..=5, false) => f64::from(u8::from(v - na == w)),
+                    (_, true) => f64::from(u8::from(active[v] == q + w - 6)),
+                    _ => 0.0,
+                }
+            };
+            for a in 0..6 {
+                for v in 0..n {
+                    let cv = (0..13).fold(pt(0.0), |s, w| {
+                        let tw = t(w, v);
+                        if tw == 0.0 || h[a][w] == pt(0.0) {
+                            s
+                        } else {
+                            s + h[a][w] * pt(tw)
+                        }
+                    });
+                    if cv != pt(0.0) {
+                        for i in 0..6 {
+                            c[i][a][v] += pt(y[i][j]) * cv;
+                        }
+                    }
+                }
+            }
+        }
+        for i in 0..6 {
+            for a in 0..6 {
+                let form = (0..n).fold(i_minus_yj(y, i, a, jz0, 0, 0), |s, v| {
+                    s - c[i][a][v] * ranges[v]
+                });
+                gap[i][a] = gap[i][a].intersection(form);
+                if gap[i][a].is_empty() {
+                    return None;
+                }
+            }
+        }
+        Some(gap)
     }
 
     /// The second-order term of `Y f(c(p), p)` over the box (see [`Model::direct`]): for

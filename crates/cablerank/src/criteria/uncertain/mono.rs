@@ -14,9 +14,11 @@
 //! 2. **Faces.** A parameter whose derivative has a proven sign over `P` is fixed at the end
 //!    that lowers (raises) `tau_i`: along the segment that moves only those parameters to
 //!    their ends `tau_i` is monotone, so its extremes over `P` are those over the face. The
-//!    others keep a mean-value term around the face's centre `p^` (the segment stays in `P`,
-//!    where `D` holds): `tau_i(p) >= tau_i(p^) + sum_k D_ik (p_k - p^_k)` (their derivatives
-//!    are small). `tau_i(p^)` is a point enclosure, the same branch as `P`'s (its pose box
+//!    others keep a mean-value term around a point `p^` of the face (the segment stays in
+//!    `P`, where `D` holds): `tau_i(p) >= tau_i(p^) + sum_k D_ik (p_k - p^_k)` (their
+//!    derivatives are small), `p^_k` the centre of `P_k`, or the end that lowers (raises)
+//!    `tau_i` when `D_ik` leans to one side (`rad < 2 |mid|`: the term `-(2 rad - |mid|) r_k`
+//!    beats `-(rad + |mid|) r_k`). `tau_i(p^)` is a point enclosure, the same branch as `P`'s (its pose box
 //!    lies in `c(p^) + E`).
 //! 3. **Splitting.** The parameter whose undecided sign costs a tension bound most (`|D_ik|
 //!    rad(P_k)`, relative to its goal) is the one to bisect ([`Monotone::split`]).
@@ -401,9 +403,13 @@ impl<'a> Model<'a> {
                 let mut face = pm;
                 for (n, &k) in active.iter().enumerate() {
                     let (s, up) = (dt[n], !lower);
-                    if s.inf() > 0.0 {
+                    // An undecided sign whose enclosure leans to one side (`rad < 2 |mid|`)
+                    // is expanded at the end that side points to too: `-(2 rad - |mid|) r`
+                    // instead of `-(rad + |mid|) r` about the centre (r: the radius of P_k).
+                    let lean = s.rad() < 2.0 * s.mid().abs();
+                    if s.inf() > 0.0 || (lean && s.mid() > 0.0) {
                         face[k] = if up { p[k].sup() } else { p[k].inf() };
-                    } else if s.sup() < 0.0 {
+                    } else if s.sup() < 0.0 || (lean && s.mid() < 0.0) {
                         face[k] = if up { p[k].inf() } else { p[k].sup() };
                     }
                 }
@@ -688,7 +694,7 @@ mod tests {
     #[test]
     #[ignore]
     fn circle_point_paving() {
-        for budget in [32, 128, 512] {
+        for budget in [300] {
             with_model_at([1.0, -0.4, 2.0], 1.0, |m| {
                 let t0 = std::time::Instant::now();
                 let pv = m.direct_pave(&[0.0; 6], 0.9, budget);
@@ -698,6 +704,26 @@ mod tests {
                     t0.elapsed()
                 );
             });
+        }
+    }
+
+    /// A measurement (`--ignored`): the direct paving (positivity) of the paper's CC at (0, 1,
+    /// 2) with the bounds scaled, for the margin's steps: boxes and lowest bounds.
+    #[test]
+    #[ignore]
+    fn margin_scale_paving() {
+        for s in [1.25, 1.5, 2.0, 2.5] {
+            for budget in [32, 128] {
+                with_model(s, |m| {
+                    let t0 = std::time::Instant::now();
+                    let pv = m.direct_pave(&[0.0; 6], 0.9, budget);
+                    eprintln!(
+                        "scale {s} budget {budget}: {:?} ({:?})",
+                        pv.map(|v| (v.boxes, v.tau.map(|t| t.inf()))),
+                        t0.elapsed()
+                    );
+                });
+            }
         }
     }
 }
