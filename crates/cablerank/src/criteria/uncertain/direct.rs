@@ -73,6 +73,16 @@ fn y_block(y: &[Vec<f64>], m: &[[Interval; NZ]; NZ], r: usize, c: usize) -> [[In
     })
 }
 
+/// The data of [`Model::gap_form`] besides the boxes.
+struct GapForm<'f> {
+    sx: &'f [[f64; NP]],
+    y: &'f [Vec<f64>],
+    jz0: &'f [[Interval; NZ]; NZ],
+    dp: &'f [Interval; NP],
+    active: &'f [usize],
+    statics: bool,
+}
+
 impl<'a> Model<'a> {
     /// The direct enclosure over the real parameter box `p` from the float guess (see the
     /// module documentation); `None` when Newton fails or a Krawczyk test does not pass.
@@ -231,13 +241,23 @@ impl<'a> Model<'a> {
             }
             s + quad2[i]
         });
-        let gap: Vec<Vec<Interval>> = (0..6)
-            .map(|i| (0..6).map(|j| i_minus_yj(&y2, i, j, &jzh, 6, 6)).collect())
-            .collect();
-        let Some(emu) = inflate(&[0.0; 6], &f2, |_| Some(gap.clone()), 12) else {
-            eprintln!("DBG statics fails");
-            return None;
-        };
+        let mut gap: [[Interval; 6]; 6] =
+            std::array::from_fn(|i| std::array::from_fn(|j| i_minus_yj(&y2, i, j, &jzh, 6, 6)));
+        if carrier.is_empty() {
+            // G_mu over the points (c(p) + e, p), e in ex: by its first-order form too
+            let gs = self.geo(&zs, p).ok()?;
+            let f = GapForm {
+                sx: &sx,
+                y: &y2,
+                jz0: &jz0,
+                dp: &dp,
+                active: &active,
+                statics: true,
+            };
+            self.gap_form(&mut gap, &gs, &zs, p, &ex, &f)?;
+        }
+        let gap: Vec<Vec<Interval>> = gap.iter().map(|r| r.to_vec()).collect();
+        let emu = inflate(&[0.0; 6], &f2, |_| Some(gap.clone()), 12)?;
         let mu: [Interval; 6] = std::array::from_fn(|i| mc[i] + emu[i]);
 
         // 3. the tensions tau_j = mu_j (rho_j + eps_j), mu_j = mu~_j + m_j, eps_j = eps~_j + d_j
@@ -311,13 +331,8 @@ impl<'a> Model<'a> {
 
     /// `I - Y J_x` over the points `(c(p) + e, p)` for the pose Krawczyk test of
     /// [`Model::direct`] (at a pose: the carrier's parameters fixed): the interval evaluation
-    /// over their box ([`Model::fk_gap_hull`]) intersected with the first-order form around
-    /// `(x~, p~)`. Each FK row's `d f_j / d x_a` moves by `H_j (w_j - w~_j)` along the segment
-    /// (in the box, which holds both ends), `H_j` its Hessian in its 13 local variables `w_j`
-    /// ([`fk_hessian`]) over the box and `w_j - w~_j` the direct method's form in the box
-    /// variables `(u, e)`: `S u + e` for the pose, `u` for the cable's own parameters. The
-    /// coefficients of each box variable are combined with `Y` over the rows before they meet
-    /// its range, so that the pose's and the parameters' effects cancel as on the set.
+    /// over their box ([`Model::fk_gap_hull`]) intersected with the first-order form
+    /// ([`Model::gap_form`]).
     #[allow(clippy::too_many_arguments)]
     fn fk_gap(
         &self,
@@ -332,50 +347,92 @@ impl<'a> Model<'a> {
         active: &[usize],
     ) -> Option<[[Interval; 6]; 6]> {
         let (mut gap, g, z) = self.fk_gap_hull(p, &points(zt), xc, e, y)?;
+        let f = GapForm {
+            sx,
+            y,
+            jz0,
+            dp,
+            active,
+            statics: false,
+        };
+        self.gap_form(&mut gap, &g, &z, p, e, &f)?;
+        Some(gap)
+    }
+
+    /// Narrows `gap`, an enclosure of `I - Y J` (`J = J_x` of the FK rows, or `G_mu` of the
+    /// statics rows with `f.statics`) over the points `(c(p) + e, p)` (`p` in the box `p`, `e`
+    /// in `e`), by its first-order form around `(x~, p~)`. Each entry is a first derivative of
+    /// one cable's FK row or statics term; along the segment (in the box `z` of `g`, which
+    /// holds both ends) it moves by `H_j (w_j - w~_j)`, `H_j` the Hessian in the cable's 13
+    /// local variables `w_j` ([`fk_hessian`], [`statics_hessians`]: `G_mu` does not depend on
+    /// `mu`) enclosed over the box and `w_j - w~_j` the direct method's form in the box
+    /// variables `(u, e)`: `S u + e` for the pose, `u` for the cable's own parameters. The
+    /// coefficients of each box variable are combined with `Y` over the rows before they meet
+    /// its range, so that the pose's and the parameters' effects cancel as on the set.
+    fn gap_form(
+        &self,
+        gap: &mut [[Interval; 6]; 6],
+        g: &Geo,
+        z: &[Interval; NZ],
+        p: &[Interval; NP],
+        e: &[Interval],
+        f: &GapForm,
+    ) -> Option<()> {
         let d = [z[3], z[4], z[5]];
         let (_, ek) = rotation_offset(&d);
         let r0ek: [Mat3; 3] = std::array::from_fn(|m| mat_mul(&self.r0, &ek[m]));
         let e2 = rotation_second(&d);
+        let (active, sx, y) = (f.active, f.sx, f.y);
         let na = active.len();
-        let mut ranges: Vec<Interval> = active.iter().map(|&k| dp[k]).collect();
+        let mut ranges: Vec<Interval> = active.iter().map(|&k| f.dp[k]).collect();
         ranges.extend(e.iter().map(|x| x.convex_hull(pt(0.0))));
         let n = ranges.len();
-        // sum_j Y_ij C_j[a], C_j[a] = (H_j T_j)_a: per row i and pose column a
+        // c[i][col] = sum over the rows r of Y_ir (H_r T)[col]
         let mut c = vec![vec![vec![pt(0.0); n]; 6]; 6];
         for j in 0..6 {
             let q = 7 * j;
             let b = self.real_attachment(p, j);
-            let der = Derivatives::new(&g, j, &b, &r0ek, &e2, &self.r0);
-            let h = fk_hessian(&g, j, &der);
+            let der = Derivatives::new(g, j, &b, &r0ek, &e2, &self.r0);
+            // (row, column, the Hessian's row of that entry)
+            let (h, hs);
+            let entries: Vec<(usize, usize, &Vec<Interval>)> = if f.statics {
+                hs = statics_hessians(g, j, &der, pt(0.0));
+                (0..6).map(|r| (r, j, &hs[r][12])).collect()
+            } else {
+                h = fk_hessian(g, j, &der);
+                (0..6).map(|a| (j, a, &h[a])).collect()
+            };
             let t = |w: usize, v: usize| -> f64 {
                 match (w, v < na) {
                     (0..=5, true) => sx[w][active[v]],
                     (0..=5, false) => f64::from(u8::from(v - na == w)),
-                    (_, true) => f64::from(u8::from(active[v] == q + w - 6)),
+                    (6..=11, true) => f64::from(u8::from(active[v] == q + w - 6)),
+                    (12, true) => f64::from(u8::from(!f.statics && active[v] == q + 6)),
                     _ => 0.0,
                 }
             };
-            for a in 0..6 {
+            for (row, col, hrow) in entries {
                 for v in 0..n {
                     let cv = (0..13).fold(pt(0.0), |s, w| {
                         let tw = t(w, v);
-                        if tw == 0.0 || h[a][w] == pt(0.0) {
+                        if tw == 0.0 || hrow[w] == pt(0.0) {
                             s
                         } else {
-                            s + h[a][w] * pt(tw)
+                            s + hrow[w] * pt(tw)
                         }
                     });
                     if cv != pt(0.0) {
                         for i in 0..6 {
-                            c[i][a][v] += pt(y[i][j]) * cv;
+                            c[i][col][v] += pt(y[i][row]) * cv;
                         }
                     }
                 }
             }
         }
+        let b = if f.statics { 6 } else { 0 };
         for i in 0..6 {
             for a in 0..6 {
-                let form = (0..n).fold(i_minus_yj(y, i, a, jz0, 0, 0), |s, v| {
+                let form = (0..n).fold(i_minus_yj(y, i, a, f.jz0, b, b), |s, v| {
                     s - c[i][a][v] * ranges[v]
                 });
                 gap[i][a] = gap[i][a].intersection(form);
@@ -384,7 +441,7 @@ impl<'a> Model<'a> {
                 }
             }
         }
-        Some(gap)
+        Some(())
     }
 
     /// The second-order term of `Y f(c(p), p)` over the box (see [`Model::direct`]): for

@@ -95,7 +95,12 @@ impl<'a> Model<'a> {
             }
         }
 
-        eprintln!("DBG first cover {} leaves, {} boxes, linked {}", leaves.len(), boxes, linked);
+        eprintln!(
+            "DBG first cover {} leaves, {} boxes, linked {}",
+            leaves.len(),
+            boxes,
+            linked
+        );
         let mut frozen: Vec<DirectLeaf> = Vec::new();
         let score = |l: &DirectLeaf| -> f64 {
             (0..6)
@@ -161,7 +166,9 @@ impl<'a> Model<'a> {
                     halves.push(DirectLeaf { p, d });
                 }
             }
-            if halves.len() < 2 { eprintln!("DBG split {k} score {s:.4} halves {}", halves.len()); }
+            if halves.len() < 2 {
+                eprintln!("DBG split {k} score {s:.4} halves {}", halves.len());
+            }
             if halves.len() == 2 {
                 leaves.extend(halves);
             } else {
