@@ -208,6 +208,37 @@ fn paper_case_is_decided_and_encloses_monte_carlo() {
     }
 }
 
+/// On the paper's circle at (1, -0.4, 2) (float worst tensions 0.043 / 0.023 N) the verdict
+/// is robust by the direct method, every model's real pose enclosed, and the enclosures hold
+/// every sampled model (the relaxation could not decide this point).
+#[test]
+fn circle_point_is_proven_robust_and_encloses_monte_carlo() {
+    let (robot, _, cc) = paper();
+    let pose = Pose::new([1.0, -0.4, 2.0]).unwrap();
+    let o = UncertainOptions::default();
+    let r = uncertain(&robot, &pose, &cc, &o).unwrap();
+    assert_eq!(r.verdict, Verdict::Robust, "{:?}", r.reason);
+    assert!(r.every_model_enclosed);
+    let wide = UncertainOptions {
+        ball: r.ball,
+        ..o.clone()
+    };
+    let samples = monte_carlo(&robot, &cc, pose.position, &wide, r.ball_rotation, 300, 3);
+    assert!(samples.len() > 250, "samples: {}", samples.len());
+    let tau = r.tensions.as_ref().expect("tension enclosures");
+    for t in &samples {
+        for k in 0..6 {
+            assert!(
+                tau[k].inf() <= t[k] + 1e-9 && t[k] - 1e-9 <= tau[k].sup(),
+                "cable {}: sample {} outside {:?}",
+                cc[k],
+                t[k],
+                tau[k]
+            );
+        }
+    }
+}
+
 /// Monte Carlo against the verdict at several scales, and at 95% of the proven margin.
 #[test]
 fn monte_carlo_never_contradicts_the_verdict() {

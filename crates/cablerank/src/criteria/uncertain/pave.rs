@@ -95,12 +95,6 @@ impl<'a> Model<'a> {
             }
         }
 
-        eprintln!(
-            "DBG first cover {} leaves, {} boxes, linked {}",
-            leaves.len(),
-            boxes,
-            linked
-        );
         let mut frozen: Vec<DirectLeaf> = Vec::new();
         let score = |l: &DirectLeaf| -> f64 {
             (0..6)
@@ -166,9 +160,7 @@ impl<'a> Model<'a> {
                     halves.push(DirectLeaf { p, d });
                 }
             }
-            if halves.len() < 2 {
-                eprintln!("DBG split {k} score {s:.4} halves {}", halves.len());
-            }
+            if halves.len() < 2 {}
             if halves.len() == 2 {
                 leaves.extend(halves);
             } else {
@@ -211,7 +203,6 @@ impl<'a> Model<'a> {
             return Some(vec![DirectLeaf { p: *p, d }]);
         }
         if *boxes + pending + 2 > g.budget {
-            eprintln!("DBG budget out at {}", *boxes);
             return None;
         }
         let pm = points(&mids(p));

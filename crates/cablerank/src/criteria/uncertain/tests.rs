@@ -222,6 +222,45 @@ fn direct_enclosure_holds_sampled_models() {
     check_direct_samples(&real, &real.root, 300);
 }
 
+/// The same where only the first-order forms of the Krawczyk gaps let the root box pass
+/// (`direct::gap_form`; the interval evaluation over the hull fails there): the paper's bounds
+/// scaled by 1.5 at (0, 1, 2), and the paper's bounds at (1, -0.4, 2) on the circle.
+#[test]
+fn direct_enclosure_with_the_gap_forms_holds_sampled_models() {
+    let robot = example();
+    for (c, s) in [([0.0, 1.0, 2.0], 1.5), ([1.0, -0.4, 2.0], 1.0)] {
+        let nominal = fixed_pose(c);
+        let base = UncertainOptions::default();
+        let opt = UncertainOptions {
+            bounds: base.bounds.scaled(s),
+            ..base
+        };
+        let real = paper_cc_model(&robot, &Rotation::identity(), &opt, &nominal);
+        check_direct_samples(&real, &real.root, 300);
+    }
+}
+
+/// The branch check of the paving (`pave::same_branch_at`): the enclosure of a box and one of
+/// its halves agree at the half's centre; a parallelotope moved off the solution (as another
+/// FK branch would be) is refused.
+#[test]
+fn branch_check_refuses_a_parallelotope_without_the_solution() {
+    let robot = example();
+    let nominal = fixed_pose([1.0, -0.4, 2.0]);
+    let opt = UncertainOptions::default();
+    let real = paper_cc_model(&robot, &Rotation::identity(), &opt, &nominal);
+    let p = real.root;
+    let d = real.direct(&p, &[0.0; NZ]).expect("the root box passes");
+    let mut half = p;
+    half[6] = crate::interval::iv(p[6].inf(), p[6].mid());
+    let dh = real.direct(&half, &d.zt).expect("the half passes");
+    let at = mids(&half);
+    assert!(real.same_branch_at(&at, &d.zt, [(&d, &p), (&dh, &half)]));
+    let mut moved = dh.clone();
+    moved.zt[0] += 3.0 * dh.ex[0].wid();
+    assert!(!real.same_branch_at(&at, &d.zt, [(&d, &p), (&moved, &half)]));
+}
+
 /// Monte Carlo: float FK solutions of sampled models of `p` (corners and interior points,
 /// the carrier's parameters included) lie in the direct enclosure of `p` (pose remainder,
 /// pose box, tensions).
