@@ -59,6 +59,13 @@ fn lin(s: &[f64; NP], d: &[Interval; NP], active: &[usize]) -> Interval {
     active.iter().fold(pt(0.0), |acc, &k| acc + pt(s[k]) * d[k])
 }
 
+/// `S = -Y J_p` (floats): the pose's float sensitivity at the centre.
+fn pose_sensitivity(y: &[Vec<f64>], jp0: &[[Interval; NP]]) -> Vec<[f64; NP]> {
+    (0..6)
+        .map(|i| std::array::from_fn(|k| -(0..6).map(|l| y[i][l] * jp0[l][k].mid()).sum::<f64>()))
+        .collect()
+}
+
 /// The float 6x6 block of `m` at rows `r..`, columns `c..`.
 fn block_mid(m: &[[Interval; NZ]; NZ], r: usize, c: usize) -> Vec<Vec<f64>> {
     (0..6)
@@ -111,11 +118,7 @@ impl<'a> Model<'a> {
 
         // 1. the pose
         let y = float_inverse(&block_mid(&jz0, 0, 0))?;
-        let sx: Vec<[f64; NP]> = (0..6)
-            .map(|i| {
-                std::array::from_fn(|k| -(0..6).map(|l| y[i][l] * jp0[l][k].mid()).sum::<f64>())
-            })
-            .collect();
+        let sx = pose_sensitivity(&y, &jp0);
         let xc: [Interval; 6] = std::array::from_fn(|i| pt(zt[i]) + lin(&sx[i], &dp, &active));
         // Y grad g(0) (zero up to rounding) and the second-order term
         let yjx0 = y_block(&y, &jz0, 0, 0);
@@ -903,4 +906,29 @@ pub(super) fn nested(
         }
         (d + child.ex[i]).subset(parent.ex[i])
     })
+}
+
+#[cfg(test)]
+impl<'a> Model<'a> {
+    /// For the tests: the pose gap of [`Model::fk_gap`] over the box `p` (at a pose) with `e`
+    /// in `e`, with its preconditioner `Y`, the float solution and `S` at the centre.
+    #[allow(clippy::type_complexity)]
+    pub(super) fn fk_gap_for_tests(
+        &self,
+        p: &[Interval; NP],
+        e: &[Interval; 6],
+    ) -> Option<([[Interval; 6]; 6], Vec<Vec<f64>>, [f64; NZ], Vec<[f64; NP]>)> {
+        let pm = points(&mids(p));
+        let zt = self.newton(&pm, &[0.0; NZ])?;
+        let zti = points(&zt);
+        let g0 = self.geo(&zti, &pm).ok()?;
+        let jz0 = self.jac_z(&g0, &zti, &pm);
+        let y = float_inverse(&block_mid(&jz0, 0, 0))?;
+        let sx = pose_sensitivity(&y, &self.jac_p(&g0, &zti));
+        let dp: [Interval; NP] = std::array::from_fn(|k| p[k] - pm[k]);
+        let active: Vec<usize> = (0..NP).filter(|&k| p[k].wid() > 0.0).collect();
+        let xc: [Interval; 6] = std::array::from_fn(|i| pt(zt[i]) + lin(&sx[i], &dp, &active));
+        let gap = self.fk_gap(p, &zt, &xc, e, &sx, &y, &jz0, &dp, &active)?;
+        Some((gap, y, zt, sx))
+    }
 }

@@ -240,6 +240,49 @@ fn direct_enclosure_with_the_gap_forms_holds_sampled_models() {
     }
 }
 
+/// The first-order form of the pose gap (`direct::fk_gap`) holds `I - Y J_x` at sampled
+/// points `(c(p) + e, p)` of the paper's box at (1, -0.4, 2) (corners and interior points,
+/// `e` in the pose remainder of the direct enclosure). A form with its coefficients scaled
+/// down (measured: by 0.2) misses some.
+#[test]
+fn pose_gap_form_holds_sampled_jacobians() {
+    let robot = example();
+    let nominal = fixed_pose([1.0, -0.4, 2.0]);
+    let opt = UncertainOptions::default();
+    let real = paper_cc_model(&robot, &Rotation::identity(), &opt, &nominal);
+    let p = real.root;
+    let ex = real.direct(&p, &[0.0; NZ]).expect("the root box passes").ex;
+    let (gap, y, zt, sx) = real.fk_gap_for_tests(&p, &ex).unwrap();
+    let pm = mids(&p);
+    let mut rnd = rng(99);
+    for n in 0..300 {
+        let ps = sample(&p, n % 2 == 0, &mut rnd);
+        let mut z = [pt(0.0); NZ];
+        for i in 0..6 {
+            let c: f64 = zt[i] + (0..NP).map(|k| sx[i][k] * (ps[k] - pm[k])).sum::<f64>();
+            let e = if n % 3 == 0 {
+                ex[i].inf().max(ex[i].sup().min(0.0))
+            } else {
+                ex[i].inf() + rnd() * ex[i].wid()
+            };
+            z[i] = pt(c + e);
+        }
+        let pp = points(&ps);
+        let g = real.geo(&z, &pp).unwrap();
+        let jz = real.jac_z(&g, &z, &pp);
+        for i in 0..6 {
+            for a in 0..6 {
+                let v = super::model::i_minus_yj(&y, i, a, &jz, 0, 0).mid();
+                assert!(
+                    gap[i][a].inf() - 1e-12 <= v && v <= gap[i][a].sup() + 1e-12,
+                    "sample {n}, entry ({i}, {a}): {v} not in {:?}",
+                    gap[i][a]
+                );
+            }
+        }
+    }
+}
+
 /// The branch check of the paving (`pave::same_branch_at`): the enclosure of a box and one of
 /// its halves agree at the half's centre; a parallelotope moved off the solution (as another
 /// FK branch would be) is refused.
