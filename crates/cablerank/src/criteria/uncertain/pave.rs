@@ -153,7 +153,7 @@ impl<'a> Model<'a> {
                         d.tau[i] = d.tau[i].intersection(leaf.d.tau[i]);
                         d.mu[i] = d.mu[i].intersection(leaf.d.mu[i]);
                     }
-                    self.tighten(&p, &mut d, goal, target);
+                    self.tighten(&p, &mut d, goal, target, false);
                     for i in 0..6 {
                         d.x[i] = d.x[i].intersection(leaf.d.x[i]);
                     }
@@ -199,7 +199,9 @@ impl<'a> Model<'a> {
     ) -> Option<Vec<DirectLeaf>> {
         *boxes += 1;
         if let Some(mut d) = self.direct(p, guess) {
-            self.tighten(p, &mut d, g.goal, g.target);
+            // the root box gets the monotonicity test even when it meets its target (one
+            // test, about as costly as two enclosures: the reported bounds of a plain verdict)
+            self.tighten(p, &mut d, g.goal, g.target, *boxes == 1);
             return Some(vec![DirectLeaf { p: *p, d }]);
         }
         if *boxes + pending + 2 > g.budget {
@@ -252,12 +254,21 @@ impl<'a> Model<'a> {
 
     /// The monotonicity test (module `mono`) on a direct enclosure whose tension bounds miss
     /// their target (positivity, or `target` times a positive goal): its bounds replace those
-    /// of `d` (they are within them), and its bisection hint is kept.
-    fn tighten(&self, p: &[Interval; NP], d: &mut Direct, goal: &[f64; 6], target: f64) {
-        let short = (0..6).any(|i| {
-            let lo = d.tau[i].inf();
-            !(lo > 0.0) || (goal[i] > 0.0 && goal[i].is_finite() && lo < target * goal[i])
-        });
+    /// of `d` (they are within them), and its bisection hint is kept. `always`: also when
+    /// the bounds meet their target.
+    fn tighten(
+        &self,
+        p: &[Interval; NP],
+        d: &mut Direct,
+        goal: &[f64; 6],
+        target: f64,
+        always: bool,
+    ) {
+        let short = always
+            || (0..6).any(|i| {
+                let lo = d.tau[i].inf();
+                !(lo > 0.0) || (goal[i] > 0.0 && goal[i].is_finite() && lo < target * goal[i])
+            });
         if !short {
             return;
         }
