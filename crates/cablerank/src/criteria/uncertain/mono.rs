@@ -694,7 +694,7 @@ mod tests {
     #[test]
     #[ignore]
     fn circle_point_paving() {
-        for budget in [300] {
+        for budget in [32, 128, 512] {
             with_model_at([1.0, -0.4, 2.0], 1.0, |m| {
                 let t0 = std::time::Instant::now();
                 let pv = m.direct_pave(&[0.0; 6], 0.9, budget);

@@ -160,7 +160,6 @@ impl<'a> Model<'a> {
                     halves.push(DirectLeaf { p, d });
                 }
             }
-            if halves.len() < 2 {}
             if halves.len() == 2 {
                 leaves.extend(halves);
             } else {
