@@ -8,6 +8,7 @@ use cablerank::criteria::path_uncertain;
 use cablerank::criteria::{
     uncertain, uncertain_with_margin, CcUncertain, UncertainOptions, UncertainVerdict as Verdict,
 };
+use cablerank::interval::Interval;
 use cablerank::path::{Path, Plane};
 use cablerank::{Pose, Robot, Rotation};
 use rand::{Rng, SeedableRng};
@@ -167,6 +168,21 @@ fn monte_carlo(
     out
 }
 
+/// Every sampled model's tensions lie in the enclosures `tau` (cables `cc`).
+fn assert_enclosed(tau: &[Interval], samples: &[Vec<f64>], cc: &[usize]) {
+    for t in samples {
+        for k in 0..6 {
+            assert!(
+                tau[k].inf() <= t[k] + 1e-9 && t[k] - 1e-9 <= tau[k].sup(),
+                "cable {}: sample {} outside {:?}",
+                cc[k],
+                t[k],
+                tau[k]
+            );
+        }
+    }
+}
+
 fn paper() -> (Robot, Pose, Vec<usize>) {
     (
         common::example_robot(),
@@ -192,16 +208,8 @@ fn paper_case_is_decided_and_encloses_monte_carlo() {
         samples.len()
     );
     let tau = r.tensions.as_ref().expect("tension enclosures");
+    assert_enclosed(tau, &samples, &cc);
     for t in &samples {
-        for k in 0..6 {
-            assert!(
-                tau[k].inf() <= t[k] + 1e-9 && t[k] - 1e-9 <= tau[k].sup(),
-                "cable {}: sample {} outside {:?}",
-                cc[k],
-                t[k],
-                tau[k]
-            );
-        }
         if r.verdict == Verdict::Robust {
             assert!(t.iter().all(|&x| x > 0.0));
         }
@@ -225,18 +233,11 @@ fn circle_point_is_proven_robust_and_encloses_monte_carlo() {
     };
     let samples = monte_carlo(&robot, &cc, pose.position, &wide, r.ball_rotation, 300, 3);
     assert!(samples.len() > 250, "samples: {}", samples.len());
-    let tau = r.tensions.as_ref().expect("tension enclosures");
-    for t in &samples {
-        for k in 0..6 {
-            assert!(
-                tau[k].inf() <= t[k] + 1e-9 && t[k] - 1e-9 <= tau[k].sup(),
-                "cable {}: sample {} outside {:?}",
-                cc[k],
-                t[k],
-                tau[k]
-            );
-        }
-    }
+    assert_enclosed(
+        r.tensions.as_ref().expect("tension enclosures"),
+        &samples,
+        &cc,
+    );
 }
 
 /// Monte Carlo against the verdict at several scales, and at 95% of the proven margin.
