@@ -510,6 +510,11 @@ mod tests {
 
     /// The same at the position `c`.
     fn with_model_at(c: [f64; 3], s: f64, f: impl FnOnce(&Model)) {
+        with_cc_at(&[3, 4, 5, 6, 7, 8], c, s, f)
+    }
+
+    /// The same for the CC `cc`.
+    fn with_cc_at(cc: &[usize], c: [f64; 3], s: f64, f: impl FnOnce(&Model)) {
         let robot = Robot::load(concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/../../examples/merlet2015-8cable.toml"
@@ -524,7 +529,7 @@ mod tests {
         let m = model(
             &robot,
             &Rotation::identity(),
-            &[3, 4, 5, 6, 7, 8],
+            cc,
             &b,
             &opt,
             [pt(0.0); 2],
@@ -647,46 +652,54 @@ mod tests {
         });
     }
 
-    /// A measurement, not a check (`--ignored`): the float limit of the margin of the paper's
-    /// CC at (0, 1, 2), the scale of the bounds where the float worst case of some tension
+    /// A measurement, not a check (`--ignored`): the float limit of the margin of the 4 valid
+    /// CCs at (0, 1, 2), the scale of the bounds where the float worst case of some tension
     /// (over every model, any pose; [`Model::float_worst`]) reaches 0 or the float FK fails,
-    /// by bisection, against the certified margin 1.1328 (docs/performance.md, `mono12`).
+    /// by bisection, against the certified margins (docs/performance.md, `mono12`, `pose12`).
     #[test]
     #[ignore]
     fn float_limit_of_the_margin() {
-        let worst = |s: f64| -> f64 {
-            let mut w = f64::NEG_INFINITY;
-            with_model(s, |m| {
-                let p = m.root;
-                let Some(z0) = m.newton(&points(&mids(&p)), &[0.0; NZ]) else {
-                    return;
-                };
-                w = (0..6)
-                    .map(|i| {
-                        m.float_worst(&p, i, &z0, false)
-                            .unwrap_or(f64::NEG_INFINITY)
-                    })
-                    .fold(f64::INFINITY, f64::min);
-            });
-            w
-        };
-        let (mut lo, mut hi) = (1.0, 16.0);
-        assert!(worst(lo) > 0.0);
-        while worst(hi) > 0.0 {
-            hi *= 2.0;
-        }
-        for _ in 0..20 {
-            let mid = 0.5 * (lo + hi);
-            if worst(mid) > 0.0 {
-                lo = mid;
-            } else {
-                hi = mid;
+        let ccs: [&[usize]; 4] = [
+            &[3, 4, 5, 6, 7, 8],
+            &[1, 2, 3, 4, 5, 6],
+            &[1, 3, 4, 5, 6, 8],
+            &[2, 3, 4, 5, 6, 7],
+        ];
+        for cc in ccs {
+            let worst = |s: f64| -> f64 {
+                let mut w = f64::NEG_INFINITY;
+                with_cc_at(cc, [0.0, 1.0, 2.0], s, |m| {
+                    let p = m.root;
+                    let Some(z0) = m.newton(&points(&mids(&p)), &[0.0; NZ]) else {
+                        return;
+                    };
+                    w = (0..6)
+                        .map(|i| {
+                            m.float_worst(&p, i, &z0, false)
+                                .unwrap_or(f64::NEG_INFINITY)
+                        })
+                        .fold(f64::INFINITY, f64::min);
+                });
+                w
+            };
+            let (mut lo, mut hi) = (1.0, 16.0);
+            assert!(worst(lo) > 0.0);
+            while worst(hi) > 0.0 {
+                hi *= 2.0;
             }
+            for _ in 0..20 {
+                let mid = 0.5 * (lo + hi);
+                if worst(mid) > 0.0 {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            eprintln!(
+                "CC {cc:?}: float limit of the margin: scale {lo:.4} (worst tension {:.4} N there)",
+                worst(lo)
+            );
         }
-        eprintln!(
-            "float limit of the margin: scale {lo:.4} (worst tension {:.4} N there)",
-            worst(lo)
-        );
     }
 
     /// A measurement (`--ignored`): the direct paving with the monotonicity test at (1, -0.4,
