@@ -703,16 +703,24 @@ mod tests {
     }
 
     /// A measurement (`--ignored`): the direct paving with the monotonicity test at (1, -0.4,
-    /// 2) on the paper's circle, positivity only, for a few budgets.
+    /// 2) on the paper's circle and beside it, positivity only, for a few budgets.
     #[test]
     #[ignore]
     fn circle_point_paving() {
-        for budget in [32, 128, 512] {
-            with_model_at([1.0, -0.4, 2.0], 1.0, |m| {
+        // t = -pi/2 on the circle, then t = -pi/2 - 0.1 and - 0.2 (undecided in the CLI)
+        let at = |t: f64| [1.0 + 0.4 * t.cos(), 0.4 * t.sin(), 2.0];
+        let h = -std::f64::consts::FRAC_PI_2;
+        for (c, budget) in [
+            (at(h), 32),
+            (at(h), 128),
+            (at(h - 0.1), 128),
+            (at(h - 0.2), 128),
+        ] {
+            with_model_at(c, 1.0, |m| {
                 let t0 = std::time::Instant::now();
                 let pv = m.direct_pave(&[0.0; 6], 0.9, budget);
                 eprintln!(
-                    "budget {budget}: {:?} ({:?})",
+                    "{c:?} budget {budget}: {:?} ({:?})",
                     pv.map(|v| (v.boxes, v.tau.map(|t| t.inf()))),
                     t0.elapsed()
                 );
