@@ -59,6 +59,13 @@ fn lin(s: &[f64; NP], d: &[Interval; NP], active: &[usize]) -> Interval {
     active.iter().fold(pt(0.0), |acc, &k| acc + pt(s[k]) * d[k])
 }
 
+/// `S = -Y J_p` (floats): the pose's float sensitivity at the centre.
+fn pose_sensitivity(y: &[Vec<f64>], jp0: &[[Interval; NP]]) -> Vec<[f64; NP]> {
+    (0..6)
+        .map(|i| std::array::from_fn(|k| -(0..6).map(|l| y[i][l] * jp0[l][k].mid()).sum::<f64>()))
+        .collect()
+}
+
 /// The float 6x6 block of `m` at rows `r..`, columns `c..`.
 fn block_mid(m: &[[Interval; NZ]; NZ], r: usize, c: usize) -> Vec<Vec<f64>> {
     (0..6)
@@ -71,6 +78,16 @@ fn y_block(y: &[Vec<f64>], m: &[[Interval; NZ]; NZ], r: usize, c: usize) -> [[In
     std::array::from_fn(|i| {
         std::array::from_fn(|j| (0..6).fold(pt(0.0), |s, l| s + pt(y[i][l]) * m[r + l][c + j]))
     })
+}
+
+/// The data of [`Model::gap_form`] besides the boxes.
+struct GapForm<'f> {
+    sx: &'f [[f64; NP]],
+    y: &'f [Vec<f64>],
+    jz0: &'f [[Interval; NZ]; NZ],
+    dp: &'f [Interval; NP],
+    active: &'f [usize],
+    statics: bool,
 }
 
 impl<'a> Model<'a> {
@@ -101,11 +118,7 @@ impl<'a> Model<'a> {
 
         // 1. the pose
         let y = float_inverse(&block_mid(&jz0, 0, 0))?;
-        let sx: Vec<[f64; NP]> = (0..6)
-            .map(|i| {
-                std::array::from_fn(|k| -(0..6).map(|l| y[i][l] * jp0[l][k].mid()).sum::<f64>())
-            })
-            .collect();
+        let sx = pose_sensitivity(&y, &jp0);
         let xc: [Interval; 6] = std::array::from_fn(|i| pt(zt[i]) + lin(&sx[i], &dp, &active));
         // Y grad g(0) (zero up to rounding) and the second-order term
         let yjx0 = y_block(&y, &jz0, 0, 0);
@@ -145,21 +158,15 @@ impl<'a> Model<'a> {
             &[0.0; 6],
             &f,
             |e| {
-                let mut z = zti;
-                for i in 0..6 {
-                    z[i] = xc[i] + e[i];
-                }
-                let g = self.geo(&z, p).ok()?;
-                let jz = self.jac_z(&g, &z, p);
-                Some(
-                    (0..6)
-                        .map(|i| (0..6).map(|j| i_minus_yj(&y, i, j, &jz, 0, 0)).collect())
-                        .collect(),
-                )
+                let gap = if carrier.is_empty() {
+                    self.fk_gap(p, &zt, &xc, e, &sx, &y, &jz0, &dp, &active)
+                } else {
+                    self.fk_gap_hull(p, &zti, &xc, e, &y).map(|(g, _, _)| g)
+                };
+                gap.map(|g| g.iter().map(|r| r.to_vec()).collect())
             },
             12,
-        );
-        let ex = ex?;
+        )?;
         let ex: [Interval; 6] = std::array::from_fn(|i| ex[i]);
         let xh: [Interval; 6] = std::array::from_fn(|i| xc[i] + ex[i]);
 
@@ -237,9 +244,22 @@ impl<'a> Model<'a> {
             }
             s + quad2[i]
         });
-        let gap: Vec<Vec<Interval>> = (0..6)
-            .map(|i| (0..6).map(|j| i_minus_yj(&y2, i, j, &jzh, 6, 6)).collect())
-            .collect();
+        let mut gap: [[Interval; 6]; 6] =
+            std::array::from_fn(|i| std::array::from_fn(|j| i_minus_yj(&y2, i, j, &jzh, 6, 6)));
+        if carrier.is_empty() {
+            // G_mu over the points (c(p) + e, p), e in ex: by its first-order form too
+            let gs = self.geo(&zs, p).ok()?;
+            let f = GapForm {
+                sx: &sx,
+                y: &y2,
+                jz0: &jz0,
+                dp: &dp,
+                active: &active,
+                statics: true,
+            };
+            self.gap_form(&mut gap, &gs, &zs, p, &ex, &f)?;
+        }
+        let gap: Vec<Vec<Interval>> = gap.iter().map(|r| r.to_vec()).collect();
         let emu = inflate(&[0.0; 6], &f2, |_| Some(gap.clone()), 12)?;
         let mu: [Interval; 6] = std::array::from_fn(|i| mc[i] + emu[i]);
 
@@ -290,6 +310,141 @@ impl<'a> Model<'a> {
             emu: std::array::from_fn(|i| emu[i]),
             split: None,
         })
+    }
+
+    /// `I - Y J_x` by interval evaluation over the box of the points `(c(p) + e, p)` (`p` in
+    /// the box `p`, `e` in `e`), with the enclosure `g` and the point `z` it is evaluated at.
+    fn fk_gap_hull(
+        &self,
+        p: &[Interval; NP],
+        zti: &[Interval; NZ],
+        xc: &[Interval; 6],
+        e: &[Interval],
+        y: &[Vec<f64>],
+    ) -> Option<([[Interval; 6]; 6], Geo, [Interval; NZ])> {
+        let mut z = *zti;
+        for i in 0..6 {
+            z[i] = xc[i] + e[i].convex_hull(pt(0.0));
+        }
+        let g = self.geo(&z, p).ok()?;
+        let jz = self.jac_z(&g, &z, p);
+        let gap = std::array::from_fn(|i| std::array::from_fn(|j| i_minus_yj(y, i, j, &jz, 0, 0)));
+        Some((gap, g, z))
+    }
+
+    /// `I - Y J_x` over the points `(c(p) + e, p)` for the pose Krawczyk test of
+    /// [`Model::direct`] (at a pose: the carrier's parameters fixed): the interval evaluation
+    /// over their box ([`Model::fk_gap_hull`]) intersected with the first-order form
+    /// ([`Model::gap_form`]).
+    #[allow(clippy::too_many_arguments)]
+    fn fk_gap(
+        &self,
+        p: &[Interval; NP],
+        zt: &[f64; NZ],
+        xc: &[Interval; 6],
+        e: &[Interval],
+        sx: &[[f64; NP]],
+        y: &[Vec<f64>],
+        jz0: &[[Interval; NZ]; NZ],
+        dp: &[Interval; NP],
+        active: &[usize],
+    ) -> Option<[[Interval; 6]; 6]> {
+        let (mut gap, g, z) = self.fk_gap_hull(p, &points(zt), xc, e, y)?;
+        let f = GapForm {
+            sx,
+            y,
+            jz0,
+            dp,
+            active,
+            statics: false,
+        };
+        self.gap_form(&mut gap, &g, &z, p, e, &f)?;
+        Some(gap)
+    }
+
+    /// Narrows `gap`, an enclosure of `I - Y J` (`J = J_x` of the FK rows, or `G_mu` of the
+    /// statics rows with `f.statics`) over the points `(c(p) + e, p)` (`p` in the box `p`, `e`
+    /// in `e`), by its first-order form around `(x~, p~)`. Each entry is a first derivative of
+    /// one cable's FK row or statics term; along the segment (in the box `z` of `g`, which
+    /// holds both ends) it moves by `H_j (w_j - w~_j)`, `H_j` the Hessian in the cable's 13
+    /// local variables `w_j` ([`fk_hessian`], [`statics_hessians`]: `G_mu` does not depend on
+    /// `mu`) enclosed over the box and `w_j - w~_j` the direct method's form in the box
+    /// variables `(u, e)`: `S u + e` for the pose, `u` for the cable's own parameters. The
+    /// coefficients of each box variable are combined with `Y` over the rows before they meet
+    /// its range, so that the pose's and the parameters' effects cancel as on the set.
+    fn gap_form(
+        &self,
+        gap: &mut [[Interval; 6]; 6],
+        g: &Geo,
+        z: &[Interval; NZ],
+        p: &[Interval; NP],
+        e: &[Interval],
+        f: &GapForm,
+    ) -> Option<()> {
+        let d = [z[3], z[4], z[5]];
+        let (_, ek) = rotation_offset(&d);
+        let r0ek: [Mat3; 3] = std::array::from_fn(|m| mat_mul(&self.r0, &ek[m]));
+        let e2 = rotation_second(&d);
+        let (active, sx, y) = (f.active, f.sx, f.y);
+        let na = active.len();
+        let mut ranges: Vec<Interval> = active.iter().map(|&k| f.dp[k]).collect();
+        ranges.extend(e.iter().map(|x| x.convex_hull(pt(0.0))));
+        let n = ranges.len();
+        // c[i][col] = sum over the rows r of Y_ir (H_r T)[col]
+        let mut c = vec![vec![vec![pt(0.0); n]; 6]; 6];
+        for j in 0..6 {
+            let q = 7 * j;
+            let b = self.real_attachment(p, j);
+            let der = Derivatives::new(g, j, &b, &r0ek, &e2, &self.r0);
+            // (row, column, the Hessian's row of that entry)
+            let (h, hs);
+            let entries: Vec<(usize, usize, &Vec<Interval>)> = if f.statics {
+                hs = statics_hessians(g, j, &der, pt(0.0));
+                (0..6).map(|r| (r, j, &hs[r][12])).collect()
+            } else {
+                h = fk_hessian(g, j, &der);
+                (0..6).map(|a| (j, a, &h[a])).collect()
+            };
+            let t = |w: usize, v: usize| -> f64 {
+                match (w, v < na) {
+                    (0..=5, true) => sx[w][active[v]],
+                    (0..=5, false) => f64::from(u8::from(v - na == w)),
+                    (6..=11, true) => f64::from(u8::from(active[v] == q + w - 6)),
+                    (12, true) => f64::from(u8::from(!f.statics && active[v] == q + 6)),
+                    _ => 0.0,
+                }
+            };
+            for (row, col, hrow) in entries {
+                for v in 0..n {
+                    let cv = (0..13).fold(pt(0.0), |s, w| {
+                        let tw = t(w, v);
+                        if tw == 0.0 || hrow[w] == pt(0.0) {
+                            s
+                        } else {
+                            s + hrow[w] * pt(tw)
+                        }
+                    });
+                    if cv != pt(0.0) {
+                        for i in 0..6 {
+                            c[i][col][v] += pt(y[i][row]) * cv;
+                        }
+                    }
+                }
+            }
+        }
+        let b = if f.statics { 6 } else { 0 };
+        for i in 0..6 {
+            for a in 0..6 {
+                let form = (0..n).fold(i_minus_yj(y, i, a, f.jz0, b, b), |s, v| {
+                    s - c[i][a][v] * ranges[v]
+                });
+                gap[i][a] = gap[i][a].intersection(form);
+                if gap[i][a].is_empty() {
+                    return None;
+                }
+            }
+        }
+        Some(())
     }
 
     /// The second-order term of `Y f(c(p), p)` over the box (see [`Model::direct`]): for
@@ -727,177 +882,6 @@ pub(super) struct DirectPaving {
     pub(super) boxes: usize,
 }
 
-struct DirectLeaf {
-    p: [Interval; NP],
-    d: Direct,
-}
-
-impl<'a> Model<'a> {
-    /// The real parameter box paved by direct enclosures: the box whose lowest tension bound
-    /// is furthest below its goal (`goal_i`, a float estimate of the worst case that only
-    /// guides; `target` its fraction) is bisected, on the parameter that moves the pose most
-    /// relative to its spread, until every box meets the target (tensions whose goal is not
-    /// positive ask only for positivity) or `budget` enclosures are spent. A half that cannot
-    /// be enclosed leaves its parent in the paving. `None`: the root box itself failed.
-    pub(super) fn direct_pave(
-        &self,
-        goal: &[f64; 6],
-        target: f64,
-        budget: usize,
-    ) -> Option<DirectPaving> {
-        // a first cover of the root box by boxes that the direct test encloses
-        let mut boxes = 0;
-        let mut leaves = Vec::new();
-        let mut stack = vec![(self.root, [0.0; NZ])];
-        while let Some((p, guess)) = stack.pop() {
-            boxes += 1;
-            if let Some(mut d) = self.direct(&p, &guess) {
-                self.tighten(&p, &mut d, goal, target);
-                leaves.push(DirectLeaf { p, d });
-                continue;
-            }
-            if boxes + stack.len() + 2 > budget {
-                return None;
-            }
-            let pm = points(&mids(&p));
-            let zt = self.newton(&pm, &guess)?;
-            let sens = self.point_sensitivities(&pm, &zt)?;
-            let k = pose_split(&p, |i, k| sens[i][k])?;
-            let (a, b) = halves(&p, k);
-            stack.push((b, zt));
-            stack.push((a, zt));
-        }
-        // The leaves of the first cover come from separate enclosures: they must describe one
-        // branch of the forward kinematics. Each leaf's pose lies in the hull of all their
-        // pose boxes, on which the FK map of every model of the leaf is proven injective, so
-        // every leaf encloses the one solution of its models in that hull; else no verdict
-        // (the relaxation decides).
-        if leaves.len() > 1 {
-            let u: [Interval; 6] = std::array::from_fn(|i| {
-                leaves
-                    .iter()
-                    .map(|l| l.d.x[i])
-                    .reduce(|a, b| a.convex_hull(b))
-                    .expect("leaves is not empty")
-            });
-            for l in &leaves {
-                let norm = self.uniqueness_norm(&u, &l.p);
-                if norm.is_nan() || norm >= 1.0 {
-                    return None;
-                }
-            }
-        }
-        let mut frozen: Vec<DirectLeaf> = Vec::new();
-        let score = |l: &DirectLeaf| -> f64 {
-            (0..6)
-                .map(|i| {
-                    let lo = l.d.tau[i].inf();
-                    if goal[i] > 0.0 && goal[i].is_finite() {
-                        lo / (target * goal[i])
-                    } else if lo > 0.0 {
-                        f64::INFINITY
-                    } else {
-                        -1.0
-                    }
-                })
-                .fold(f64::INFINITY, f64::min)
-        };
-        while boxes + 2 <= budget {
-            let Some((at, s)) = leaves
-                .iter()
-                .enumerate()
-                .map(|(k, l)| (k, score(l)))
-                .min_by(|a, b| a.1.total_cmp(&b.1))
-            else {
-                break;
-            };
-            if s >= 1.0 {
-                break;
-            }
-            let leaf = leaves.swap_remove(at);
-            let k = match leaf.d.split {
-                Some(k) => k,
-                None => pose_split(&leaf.p, |i, k| leaf.d.sx[i][k])?,
-            };
-            let (a, b) = halves(&leaf.p, k);
-            let mut halves = Vec::with_capacity(2);
-            for p in [a, b] {
-                boxes += 1;
-                if let Some(mut d) = self.direct(&p, &leaf.d.zt) {
-                    // The half's pose must be its parent's (two FK solutions of one model
-                    // would not be comparable, and the leaves would not follow one branch):
-                    // both lie in the hull of the two pose boxes, on which the FK map of
-                    // every model of the half is injective.
-                    // Either the half's parallelotope lies in its parent's for every model
-                    // of the half ([`nested`]: the parent's solution is unique there), or
-                    // the FK map is injective on the hull of the two pose boxes.
-                    if !nested(&d, &p, &leaf.d, &leaf.p) {
-                        let u: [Interval; 6] =
-                            std::array::from_fn(|i| d.x[i].convex_hull(leaf.d.x[i]));
-                        let norm = self.uniqueness_norm(&u, &p);
-                        if norm.is_nan() || norm >= 1.0 {
-                            continue;
-                        }
-                    }
-                    // so the parent's enclosures hold on the half too
-                    for i in 0..6 {
-                        d.tau[i] = d.tau[i].intersection(leaf.d.tau[i]);
-                        d.mu[i] = d.mu[i].intersection(leaf.d.mu[i]);
-                    }
-                    self.tighten(&p, &mut d, goal, target);
-                    for i in 0..6 {
-                        d.x[i] = d.x[i].intersection(leaf.d.x[i]);
-                    }
-                    halves.push(DirectLeaf { p, d });
-                }
-            }
-            if halves.len() == 2 {
-                leaves.extend(halves);
-            } else {
-                frozen.push(leaf);
-            }
-        }
-        leaves.extend(frozen);
-        let hull = |f: &dyn Fn(&DirectLeaf) -> [Interval; 6]| -> [Interval; 6] {
-            leaves
-                .iter()
-                .map(f)
-                .reduce(|a, b| std::array::from_fn(|i| a[i].convex_hull(b[i])))
-                .unwrap_or([Interval::EMPTY; 6])
-        };
-        Some(DirectPaving {
-            tau: hull(&|l| l.d.tau),
-            x: hull(&|l| l.d.x),
-            mu: hull(&|l| l.d.mu),
-            boxes,
-        })
-    }
-}
-
-impl<'a> Model<'a> {
-    /// The monotonicity test (module `mono`) on a direct enclosure whose tension bounds miss
-    /// their target (positivity, or `target` times a positive goal): its bounds replace those
-    /// of `d` (they are within them), and its bisection hint is kept.
-    fn tighten(&self, p: &[Interval; NP], d: &mut Direct, goal: &[f64; 6], target: f64) {
-        let short = (0..6).any(|i| {
-            let lo = d.tau[i].inf();
-            !(lo > 0.0) || (goal[i] > 0.0 && goal[i].is_finite() && lo < target * goal[i])
-        });
-        if !short {
-            return;
-        }
-        if let Some(m) = self.monotone(p, d, goal) {
-            d.tau = m.tau;
-            d.split = m.split.map(|(k, _)| k);
-            if let Ok(rho) = self.nominal_lengths(p) {
-                for i in 0..6 {
-                    d.mu[i] = d.mu[i].intersection(d.tau[i] / (rho[i] + p[7 * i + 6]));
-                }
-            }
-        }
-    }
-}
-
 /// Is the pose parallelotope of `child` (over its box `pc`, inside `pp`) inside that of
 /// `parent` for every model of `pc`? With `c(p) = x~ + S (p - p~)`, `c_child(p) - c_parent(p)
 /// = x~_c - x~_p - S_p (p~_c - p~_p) + (S_c - S_p) (p - p~_c)`, enclosed in `D` over `pc`;
@@ -924,28 +908,27 @@ pub(super) fn nested(
     })
 }
 
-/// The parameter of `p` that moves the pose most relative to its spread (`sx(i, k)`: the
-/// float `dx_i / dp_k`, up to sign): the bisection of [`Model::direct_pave`].
-fn pose_split(p: &[Interval; NP], sx: impl Fn(usize, usize) -> f64) -> Option<usize> {
-    let spread: Vec<f64> = (0..6)
-        .map(|i| (0..NP).map(|k| (sx(i, k) * p[k].wid()).abs()).sum::<f64>() + 1e-300)
-        .collect();
-    let effect = |k: usize| -> f64 {
-        (0..6)
-            .map(|i| (sx(i, k) * p[k].wid()).abs() / spread[i])
-            .sum()
-    };
-    (0..NP)
-        .filter(|&k| p[k].wid() > 0.0)
-        .max_by(|&a, &b| effect(a).total_cmp(&effect(b)))
-}
-
-/// The halves of `p` in parameter `k`.
-fn halves(p: &[Interval; NP], k: usize) -> ([Interval; NP], [Interval; NP]) {
-    let (lo, hi) = (p[k].inf(), p[k].sup());
-    let mid = 0.5 * (lo + hi);
-    let (mut a, mut b) = (*p, *p);
-    a[k] = crate::interval::iv(lo, mid);
-    b[k] = crate::interval::iv(mid, hi);
-    (a, b)
+#[cfg(test)]
+impl<'a> Model<'a> {
+    /// For the tests: the pose gap of [`Model::fk_gap`] over the box `p` (at a pose) with `e`
+    /// in `e`, with its preconditioner `Y`, the float solution and `S` at the centre.
+    #[allow(clippy::type_complexity)]
+    pub(super) fn fk_gap_for_tests(
+        &self,
+        p: &[Interval; NP],
+        e: &[Interval; 6],
+    ) -> Option<([[Interval; 6]; 6], Vec<Vec<f64>>, [f64; NZ], Vec<[f64; NP]>)> {
+        let pm = points(&mids(p));
+        let zt = self.newton(&pm, &[0.0; NZ])?;
+        let zti = points(&zt);
+        let g0 = self.geo(&zti, &pm).ok()?;
+        let jz0 = self.jac_z(&g0, &zti, &pm);
+        let y = float_inverse(&block_mid(&jz0, 0, 0))?;
+        let sx = pose_sensitivity(&y, &self.jac_p(&g0, &zti));
+        let dp: [Interval; NP] = std::array::from_fn(|k| p[k] - pm[k]);
+        let active: Vec<usize> = (0..NP).filter(|&k| p[k].wid() > 0.0).collect();
+        let xc: [Interval; 6] = std::array::from_fn(|i| pt(zt[i]) + lin(&sx[i], &dp, &active));
+        let gap = self.fk_gap(p, &zt, &xc, e, &sx, &y, &jz0, &dp, &active)?;
+        Some((gap, y, zt, sx))
+    }
 }

@@ -14,9 +14,11 @@
 //! 2. **Faces.** A parameter whose derivative has a proven sign over `P` is fixed at the end
 //!    that lowers (raises) `tau_i`: along the segment that moves only those parameters to
 //!    their ends `tau_i` is monotone, so its extremes over `P` are those over the face. The
-//!    others keep a mean-value term around the face's centre `p^` (the segment stays in `P`,
-//!    where `D` holds): `tau_i(p) >= tau_i(p^) + sum_k D_ik (p_k - p^_k)` (their derivatives
-//!    are small). `tau_i(p^)` is a point enclosure, the same branch as `P`'s (its pose box
+//!    others keep a mean-value term around a point `p^` of the face (the segment stays in
+//!    `P`, where `D` holds): `tau_i(p) >= tau_i(p^) + sum_k D_ik (p_k - p^_k)` (their
+//!    derivatives are small), `p^_k` the centre of `P_k`, or the end that lowers (raises)
+//!    `tau_i` when `D_ik` leans to one side (`rad < 2 |mid|`: the term `-(2 rad - |mid|) r_k`
+//!    beats `-(rad + |mid|) r_k`). `tau_i(p^)` is a point enclosure, the same branch as `P`'s (its pose box
 //!    lies in `c(p^) + E`).
 //! 3. **Splitting.** The parameter whose undecided sign costs a tension bound most (`|D_ik|
 //!    rad(P_k)`, relative to its goal) is the one to bisect ([`Monotone::split`]).
@@ -33,6 +35,7 @@
 
 use super::direct::{fk_hessian, rotation_second, statics_hessians, Derivatives, Direct};
 use super::model::*;
+use super::pave::holds_at;
 use crate::interval::{float_inverse, iv, pt, Interval};
 
 /// What the test found over one box.
@@ -400,9 +403,13 @@ impl<'a> Model<'a> {
                 let mut face = pm;
                 for (n, &k) in active.iter().enumerate() {
                     let (s, up) = (dt[n], !lower);
-                    if s.inf() > 0.0 {
+                    // An undecided sign whose enclosure leans to one side (`rad < 2 |mid|`)
+                    // is expanded at the end that side points to too: `-(2 rad - |mid|) r`
+                    // instead of `-(rad + |mid|) r` about the centre (r: the radius of P_k).
+                    let lean = s.rad() < 2.0 * s.mid().abs();
+                    if s.inf() > 0.0 || (lean && s.mid() > 0.0) {
                         face[k] = if up { p[k].sup() } else { p[k].inf() };
-                    } else if s.sup() < 0.0 {
+                    } else if s.sup() < 0.0 || (lean && s.mid() < 0.0) {
                         face[k] = if up { p[k].inf() } else { p[k].sup() };
                     }
                 }
@@ -446,19 +453,8 @@ impl<'a> Model<'a> {
     /// `pm`), proven on the branch of `d`: the point's pose box lies in `c(face) + E`, where
     /// `d` proves exactly one solution. `None`: not proven.
     fn branch_point(&self, face: &[f64; NP], d: &Direct, pm: &[f64; NP]) -> Option<[Interval; 6]> {
-        let pp = points(face);
-        let e = self.direct(&pp, &d.zt)?;
-        let ok = (0..6).all(|i| {
-            let c = (0..NP).fold(pt(d.zt[i]), |s, k| {
-                if d.sx[i][k] == 0.0 || face[k] == pm[k] {
-                    s
-                } else {
-                    s + pt(d.sx[i][k]) * (pt(face[k]) - pt(pm[k]))
-                }
-            });
-            e.x[i].subset(c + d.ex[i])
-        });
-        ok.then_some(e.tau)
+        let e = self.direct(&points(face), &d.zt)?;
+        holds_at(d, pm, face, &e.x).then_some(e.tau)
     }
 }
 
@@ -514,6 +510,11 @@ mod tests {
 
     /// The same at the position `c`.
     fn with_model_at(c: [f64; 3], s: f64, f: impl FnOnce(&Model)) {
+        with_cc_at(&[3, 4, 5, 6, 7, 8], c, s, f)
+    }
+
+    /// The same for the CC `cc`.
+    fn with_cc_at(cc: &[usize], c: [f64; 3], s: f64, f: impl FnOnce(&Model)) {
         let robot = Robot::load(concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/../../examples/merlet2015-8cable.toml"
@@ -528,7 +529,7 @@ mod tests {
         let m = model(
             &robot,
             &Rotation::identity(),
-            &[3, 4, 5, 6, 7, 8],
+            cc,
             &b,
             &opt,
             [pt(0.0); 2],
@@ -651,63 +652,99 @@ mod tests {
         });
     }
 
-    /// A measurement, not a check (`--ignored`): the float limit of the margin of the paper's
-    /// CC at (0, 1, 2), the scale of the bounds where the float worst case of some tension
+    /// A measurement, not a check (`--ignored`): the float limit of the margin of the 4 valid
+    /// CCs at (0, 1, 2), the scale of the bounds where the float worst case of some tension
     /// (over every model, any pose; [`Model::float_worst`]) reaches 0 or the float FK fails,
-    /// by bisection, against the certified margin 1.1328 (docs/performance.md, `mono12`).
+    /// by bisection, against the certified margins (docs/performance.md, `mono12`, `pose12`).
     #[test]
     #[ignore]
     fn float_limit_of_the_margin() {
-        let worst = |s: f64| -> f64 {
-            let mut w = f64::NEG_INFINITY;
-            with_model(s, |m| {
-                let p = m.root;
-                let Some(z0) = m.newton(&points(&mids(&p)), &[0.0; NZ]) else {
-                    return;
-                };
-                w = (0..6)
-                    .map(|i| {
-                        m.float_worst(&p, i, &z0, false)
-                            .unwrap_or(f64::NEG_INFINITY)
-                    })
-                    .fold(f64::INFINITY, f64::min);
-            });
-            w
-        };
-        let (mut lo, mut hi) = (1.0, 16.0);
-        assert!(worst(lo) > 0.0);
-        while worst(hi) > 0.0 {
-            hi *= 2.0;
-        }
-        for _ in 0..20 {
-            let mid = 0.5 * (lo + hi);
-            if worst(mid) > 0.0 {
-                lo = mid;
-            } else {
-                hi = mid;
+        let ccs: [&[usize]; 4] = [
+            &[3, 4, 5, 6, 7, 8],
+            &[1, 2, 3, 4, 5, 6],
+            &[1, 3, 4, 5, 6, 8],
+            &[2, 3, 4, 5, 6, 7],
+        ];
+        for cc in ccs {
+            let worst = |s: f64| -> f64 {
+                let mut w = f64::NEG_INFINITY;
+                with_cc_at(cc, [0.0, 1.0, 2.0], s, |m| {
+                    let p = m.root;
+                    let Some(z0) = m.newton(&points(&mids(&p)), &[0.0; NZ]) else {
+                        return;
+                    };
+                    w = (0..6)
+                        .map(|i| {
+                            m.float_worst(&p, i, &z0, false)
+                                .unwrap_or(f64::NEG_INFINITY)
+                        })
+                        .fold(f64::INFINITY, f64::min);
+                });
+                w
+            };
+            let (mut lo, mut hi) = (1.0, 16.0);
+            assert!(worst(lo) > 0.0);
+            while worst(hi) > 0.0 {
+                hi *= 2.0;
             }
+            for _ in 0..20 {
+                let mid = 0.5 * (lo + hi);
+                if worst(mid) > 0.0 {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            eprintln!(
+                "CC {cc:?}: float limit of the margin: scale {lo:.4} (worst tension {:.4} N there)",
+                worst(lo)
+            );
         }
-        eprintln!(
-            "float limit of the margin: scale {lo:.4} (worst tension {:.4} N there)",
-            worst(lo)
-        );
     }
 
     /// A measurement (`--ignored`): the direct paving with the monotonicity test at (1, -0.4,
-    /// 2) on the paper's circle, positivity only, for a few budgets.
+    /// 2) on the paper's circle and beside it, positivity only, for a few budgets.
     #[test]
     #[ignore]
     fn circle_point_paving() {
-        for budget in [32, 128, 512] {
-            with_model_at([1.0, -0.4, 2.0], 1.0, |m| {
+        // t = -pi/2 on the circle, then t = -pi/2 - 0.1 and - 0.2 (undecided in the CLI)
+        let at = |t: f64| [1.0 + 0.4 * t.cos(), 0.4 * t.sin(), 2.0];
+        let h = -std::f64::consts::FRAC_PI_2;
+        for (c, budget) in [
+            (at(h), 32),
+            (at(h), 128),
+            (at(h - 0.1), 128),
+            (at(h - 0.2), 128),
+        ] {
+            with_model_at(c, 1.0, |m| {
                 let t0 = std::time::Instant::now();
                 let pv = m.direct_pave(&[0.0; 6], 0.9, budget);
                 eprintln!(
-                    "budget {budget}: {:?} ({:?})",
+                    "{c:?} budget {budget}: {:?} ({:?})",
                     pv.map(|v| (v.boxes, v.tau.map(|t| t.inf()))),
                     t0.elapsed()
                 );
             });
+        }
+    }
+
+    /// A measurement (`--ignored`): the direct paving (positivity) of the paper's CC at (0, 1,
+    /// 2) with the bounds scaled, for the margin's steps: boxes and lowest bounds.
+    #[test]
+    #[ignore]
+    fn margin_scale_paving() {
+        for s in [1.25, 1.5, 2.0, 2.5] {
+            for budget in [32, 128] {
+                with_model(s, |m| {
+                    let t0 = std::time::Instant::now();
+                    let pv = m.direct_pave(&[0.0; 6], 0.9, budget);
+                    eprintln!(
+                        "scale {s} budget {budget}: {:?} ({:?})",
+                        pv.map(|v| (v.boxes, v.tau.map(|t| t.inf()))),
+                        t0.elapsed()
+                    );
+                });
+            }
         }
     }
 }

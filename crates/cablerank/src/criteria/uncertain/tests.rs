@@ -222,6 +222,88 @@ fn direct_enclosure_holds_sampled_models() {
     check_direct_samples(&real, &real.root, 300);
 }
 
+/// The same where only the first-order forms of the Krawczyk gaps let the root box pass
+/// (`direct::gap_form`; the interval evaluation over the hull fails there): the paper's bounds
+/// scaled by 1.5 at (0, 1, 2), and the paper's bounds at (1, -0.4, 2) on the circle.
+#[test]
+fn direct_enclosure_with_the_gap_forms_holds_sampled_models() {
+    let robot = example();
+    for (c, s) in [([0.0, 1.0, 2.0], 1.5), ([1.0, -0.4, 2.0], 1.0)] {
+        let nominal = fixed_pose(c);
+        let base = UncertainOptions::default();
+        let opt = UncertainOptions {
+            bounds: base.bounds.scaled(s),
+            ..base
+        };
+        let real = paper_cc_model(&robot, &Rotation::identity(), &opt, &nominal);
+        check_direct_samples(&real, &real.root, 300);
+    }
+}
+
+/// The first-order form of the pose gap (`direct::fk_gap`) holds `I - Y J_x` at sampled
+/// points `(c(p) + e, p)` of the paper's box at (1, -0.4, 2) (corners and interior points,
+/// `e` in the pose remainder of the direct enclosure). A form with its coefficients scaled
+/// down (measured: by 0.2) misses some.
+#[test]
+fn pose_gap_form_holds_sampled_jacobians() {
+    let robot = example();
+    let nominal = fixed_pose([1.0, -0.4, 2.0]);
+    let opt = UncertainOptions::default();
+    let real = paper_cc_model(&robot, &Rotation::identity(), &opt, &nominal);
+    let p = real.root;
+    let ex = real.direct(&p, &[0.0; NZ]).expect("the root box passes").ex;
+    let (gap, y, zt, sx) = real.fk_gap_for_tests(&p, &ex).unwrap();
+    let pm = mids(&p);
+    let mut rnd = rng(99);
+    for n in 0..300 {
+        let ps = sample(&p, n % 2 == 0, &mut rnd);
+        let mut z = [pt(0.0); NZ];
+        for i in 0..6 {
+            let c: f64 = zt[i] + (0..NP).map(|k| sx[i][k] * (ps[k] - pm[k])).sum::<f64>();
+            let e = if n % 3 == 0 {
+                ex[i].inf().max(ex[i].sup().min(0.0))
+            } else {
+                ex[i].inf() + rnd() * ex[i].wid()
+            };
+            z[i] = pt(c + e);
+        }
+        let pp = points(&ps);
+        let g = real.geo(&z, &pp).unwrap();
+        let jz = real.jac_z(&g, &z, &pp);
+        for i in 0..6 {
+            for a in 0..6 {
+                let v = super::model::i_minus_yj(&y, i, a, &jz, 0, 0).mid();
+                assert!(
+                    gap[i][a].inf() - 1e-12 <= v && v <= gap[i][a].sup() + 1e-12,
+                    "sample {n}, entry ({i}, {a}): {v} not in {:?}",
+                    gap[i][a]
+                );
+            }
+        }
+    }
+}
+
+/// The branch check of the paving (`pave::same_branch_at`): the enclosure of a box and one of
+/// its halves agree at the half's centre; a parallelotope moved off the solution (as another
+/// FK branch would be) is refused.
+#[test]
+fn branch_check_refuses_a_parallelotope_without_the_solution() {
+    let robot = example();
+    let nominal = fixed_pose([1.0, -0.4, 2.0]);
+    let opt = UncertainOptions::default();
+    let real = paper_cc_model(&robot, &Rotation::identity(), &opt, &nominal);
+    let p = real.root;
+    let d = real.direct(&p, &[0.0; NZ]).expect("the root box passes");
+    let mut half = p;
+    half[6] = crate::interval::iv(p[6].inf(), p[6].mid());
+    let dh = real.direct(&half, &d.zt).expect("the half passes");
+    let at = mids(&half);
+    assert!(real.same_branch_at(&at, &d.zt, [(&d, &p), (&dh, &half)]));
+    let mut moved = dh.clone();
+    moved.zt[0] += 3.0 * dh.ex[0].wid();
+    assert!(!real.same_branch_at(&at, &d.zt, [(&d, &p), (&moved, &half)]));
+}
+
 /// Monte Carlo: float FK solutions of sampled models of `p` (corners and interior points,
 /// the carrier's parameters included) lie in the direct enclosure of `p` (pose remainder,
 /// pose box, tensions).
