@@ -26,7 +26,10 @@
 //!    The natural interval enclosures are tried first; on the boxes they leave, the
 //!    wrenches, the moment of gravity and the length inequalities get mean-value forms
 //!    about the box's midpoint (interval Jacobian), a candidate proven slack by its form is
-//!    dropped, and each Farkas vector `y` is checked on the mean-value form of the scalar
+//!    dropped, the box is contracted by the candidates' length inequalities through their
+//!    forms (the parts where a cable would be too long are cut off: near the boundary of
+//!    the volume where every cable is at most its length, boxes shrink instead of being
+//!    bisected), and each Farkas vector `y` is checked on the mean-value form of the scalar
 //!    `y . w_i` (the first-order correlations between the components cancel there).
 //!    Optionally (`FkOptions::set_width`) the small boxes get the set test (`search::sets`):
 //!    some taut set must hold gravity (cone and rank tests) *and* meet all its lengths at

@@ -249,11 +249,12 @@ fn shared_system(model: &Model, chart: usize) -> Shared {
 }
 
 /// Candidates, wrenches and tension bounds on a contracted box; `None` when the box is
-/// proven free of equilibria (no candidate, or gravity outside their cone).
+/// proven free of equilibria (no candidate, or gravity outside their cone). The box is
+/// contracted further by the mean-value forms of the candidates' length inequalities.
 fn analyse(
     model: &Model,
     sh: &Shared,
-    b: &IBox,
+    b: &mut IBox,
     vals: &mut Vec<Interval>,
 ) -> Option<(Leaf, Forms)> {
     sh.sys.eval_all(&b.0, vals);
@@ -293,6 +294,15 @@ fn analyse(
         .collect();
     if keep.is_empty() {
         return None;
+    }
+    // Every cable is at most its length: the candidates' inequalities, through their
+    // mean-value forms, cut off the parts of the box where one of them is too long (near
+    // the boundary of that volume a box shrinks instead of being bisected; the forms, the
+    // wrenches' enclosures and the tension bounds stay valid on the smaller box).
+    for j in 0..cand.len() {
+        if !mv.contract_le0(nf + 2 + j, b) {
+            return None;
+        }
     }
     let cand: Vec<usize> = keep.iter().map(|&j| cand[j]).collect();
     let cols: Vec<Vec<Interval>> = keep
@@ -424,7 +434,7 @@ fn prune(
         if ctc.contract(&mut b) == Outcome::Empty || b.is_empty() {
             return Visit::Done;
         }
-        let Some((mut leaf, forms)) = analyse(model, sh, &b, &mut vals) else {
+        let Some((mut leaf, forms)) = analyse(model, sh, &mut b, &mut vals) else {
             return Visit::Done;
         };
         let (k, wk) = widest(&b);

@@ -54,6 +54,8 @@ pub(super) struct MeanValue {
     at_mid: Vec<Interval>,
     /// Interval gradient of each expression over the box.
     jac: Vec<Vec<Interval>>,
+    /// The midpoint.
+    mid: Vec<f64>,
 }
 
 /// The mean-value forms of `rows` of `sys` over `b` (`vals`: the natural values over `b`),
@@ -68,6 +70,7 @@ pub(super) fn mean_value(sys: &System, b: &IBox, vals: &[Interval], rows: &[Expr
         dx: b.0[..6].iter().zip(&m).map(|(x, &c)| *x - pt(c)).collect(),
         at_mid: rows.iter().map(|e| vm[e.index()]).collect(),
         jac,
+        mid: m[..6].to_vec(),
     }
 }
 
@@ -95,6 +98,55 @@ impl MeanValue {
         } else {
             both
         }
+    }
+}
+
+impl MeanValue {
+    /// Contract the box `b` (the box of the forms, or a sub-box of it) by the inequality
+    /// `e_r <= 0` through its mean-value form: a point `x` of `b` satisfies it only if
+    /// `e_r(m) + sum_k j_k (x_k - m_k) <= 0` for some `j` in the interval gradient, so for
+    /// each `k` whose gradient entry `[lo, hi]` has one sign, `min(lo d, hi d) <= R` with
+    /// `d = x_k - m_k` and `R = sup(-e_r(m) - sum_{l != k} J_l (x_l - m_l))` (`x_l` over the
+    /// current `b`): this bounds `d` on one side. `false` when the box is proven empty.
+    pub fn contract_le0(&self, r: usize, b: &mut IBox) -> bool {
+        let n = self.dx.len();
+        for k in 0..n {
+            let g = self.jac[r][k];
+            if g.contains(0.0) || !g.is_common_interval() {
+                continue;
+            }
+            let rest = (0..n).filter(|&l| l != k).fold(-self.at_mid[r], |s, l| {
+                s - self.jac[r][l] * (b.0[l] - pt(self.mid[l]))
+            });
+            if !rest.is_common_interval() {
+                continue;
+            }
+            let rr = pt(rest.sup());
+            let m = pt(self.mid[k]);
+            let x = b.0[k];
+            if g.inf() > 0.0 {
+                // d <= R / lo (R >= 0) or R / hi (R < 0)
+                let den = if rr.inf() >= 0.0 { g.inf() } else { g.sup() };
+                let ub = (m + rr / pt(den)).sup();
+                if ub < x.inf() {
+                    return false;
+                }
+                if ub < x.sup() {
+                    b.0[k] = iv(x.inf(), ub);
+                }
+            } else {
+                // d >= R / hi (R >= 0) or R / lo (R < 0)
+                let den = if rr.inf() >= 0.0 { g.sup() } else { g.inf() };
+                let lb = (m + rr / pt(den)).inf();
+                if lb > x.sup() {
+                    return false;
+                }
+                if lb > x.inf() {
+                    b.0[k] = iv(lb, x.sup());
+                }
+            }
+        }
+        true
     }
 }
 
@@ -153,4 +205,50 @@ pub(super) fn set_excluded(
     f[4] = tighten(f[4], &forms.mv, 6 * k + 1);
     let all: Vec<usize> = (0..k).collect();
     forms.exclude(&all, &cols, &f, tmax) || forms.rank_excludes(&all, &cols, &f)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `x0 + 2 x1 - 1 <= 0` (and `x0 x0 - x2 <= 0`) over boxes of 6 variables.
+    fn forms_over(b: &IBox) -> MeanValue {
+        let mut bld = Builder::new(6);
+        let (x0, x1, x2) = (bld.var(0), bld.var(1), bld.var(2));
+        let two = bld.cst(2.0);
+        let one = bld.cst(1.0);
+        let t = bld.mul(two, x1);
+        let s = bld.add(x0, t);
+        let e = bld.sub(s, one);
+        let q = bld.mul(x0, x0);
+        let e2 = bld.sub(q, x2);
+        let sys = bld.system(vec![], vec![e, e2]);
+        let mut vals = vec![];
+        sys.eval_all(&b.0, &mut vals);
+        mean_value(&sys, b, &vals, &[e, e2])
+    }
+
+    #[test]
+    fn the_length_contraction_cuts_off_the_infeasible_part_only() {
+        let b = IBox(vec![iv(0.0, 1.0); 6]);
+        let mv = forms_over(&b);
+        let mut c = b.clone();
+        assert!(mv.contract_le0(0, &mut c));
+        // x1 <= (1 - x0) / 2 <= 1/2; x0 <= 1 - 2 x1 <= 1 (no cut)
+        assert!(c.0[1].sup() >= 0.5 && c.0[1].sup() < 0.5 + 1e-12);
+        assert_eq!(c.0[0], iv(0.0, 1.0));
+        assert_eq!(c.0[2..], b.0[2..]);
+        // every feasible point stays
+        for (x0, x1) in [(0.0, 0.5), (1.0, 0.0), (0.3, 0.35)] {
+            assert!(c.0[0].contains(x0) && c.0[1].contains(x1));
+        }
+        // x0^2 <= x2: the gradient in x2 is -1, so x2 >= x0^2 (lower bound 0: no cut here)
+        assert!(mv.contract_le0(1, &mut c));
+        assert_eq!(c.0[2], iv(0.0, 1.0));
+        // a box where the inequality fails everywhere: empty
+        let far = IBox(vec![iv(2.0, 3.0); 6]);
+        let mvf = forms_over(&far);
+        let mut f = far.clone();
+        assert!(!mvf.contract_le0(0, &mut f));
+    }
 }
