@@ -166,6 +166,11 @@ fn movement(real: &Model, c: &[Interval; 2]) -> f64 {
 /// lowest bound lies; not robust: the witness.
 pub(super) fn direct_cover(real: &Model, out: &mut Outcome, budget: usize) -> Cover {
     use rayon::prelude::*;
+    // a not-robust carrier is decided by the scan's witness, before any enclosure
+    if let Some(w) = super::scan::carrier_witness(real) {
+        *out = not_robust(std::mem::replace(out, Outcome::empty()), w, real);
+        return Cover::Decided;
+    }
     let surface = real.root[V].wid() > 0.0;
     let floor = 0.25 * (0..T).map(|k| real.root[k].mag()).fold(0.0f64, f64::max);
     let mut frontier = vec![[real.root[T], real.root[V]]];

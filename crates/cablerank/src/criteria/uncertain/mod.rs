@@ -50,6 +50,7 @@ mod carrier;
 mod direct;
 mod model;
 mod mono;
+mod scan;
 #[cfg(test)]
 mod tests;
 mod verdict;

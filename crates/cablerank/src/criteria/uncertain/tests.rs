@@ -477,3 +477,65 @@ fn direct_hessians_match_finite_differences() {
     }
     assert_eq!(checked, 6 * 13 * 13);
 }
+
+/// A measurement (`--ignored`): along the paper's circle (CC [3..8], the paper's bounds),
+/// each tension's nominal value, its float worst case over every model (any pose,
+/// [`Model::float_worst`]) and over the models whose pose is in the ball (the scan's
+/// `in_ball_worst`), per `t`.
+#[test]
+#[ignore]
+fn circle_float_worst_scan() {
+    let robot = example();
+    let opt = UncertainOptions::default();
+    let cc = [3, 4, 5, 6, 7, 8];
+    let n = 160;
+    for s in 0..n {
+        let t = s as f64 * std::f64::consts::TAU / n as f64;
+        let m = model(
+            &robot,
+            &Rotation::identity(),
+            &cc,
+            &opt.bounds,
+            &opt,
+            [pt(t), pt(0.0)],
+            &circle,
+        )
+        .unwrap();
+        let pm = points(&mids(&m.root));
+        let z0 = m.newton(&pm, &[0.0; NZ]).unwrap();
+        let tau0 = m.tensions(&points(&z0), &pm).unwrap();
+        let mut line = format!("t {t:.4}:");
+        for i in 0..6 {
+            let w = m.float_worst(&m.root, i, &z0, false).unwrap_or(f64::NAN);
+            let b = super::scan::in_ball_worst(&m, &m.root, i, &z0).map_or(f64::NAN, |b| b.2);
+            line += &format!(" {:.3}/{:.3}/{:.3}", tau0[i].mid(), w, b);
+        }
+        eprintln!("{line}");
+    }
+}
+
+/// The witness scan certifies a model of the paper's circle with a negative tension
+/// (around t = 4.08, the float worst case of cable 6 is about -0.11 N).
+#[test]
+fn the_circle_scan_finds_a_witness() {
+    let robot = example();
+    let opt = UncertainOptions::default();
+    let m = model(
+        &robot,
+        &Rotation::identity(),
+        &[3, 4, 5, 6, 7, 8],
+        &opt.bounds,
+        &opt,
+        [crate::interval::iv(0.0, std::f64::consts::TAU), pt(0.0)],
+        &circle,
+    )
+    .unwrap();
+    let w = super::scan::carrier_witness(&m).expect("a witness on the circle");
+    let k = [3, 4, 5, 6, 7, 8]
+        .iter()
+        .position(|&c| c == w.cable)
+        .unwrap();
+    assert!(w.tensions[k].sup() < 0.0);
+    let t = w.t.expect("the witness's t");
+    assert!((3.4..4.7).contains(&t), "t = {t}");
+}

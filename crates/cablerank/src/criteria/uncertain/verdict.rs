@@ -368,7 +368,11 @@ pub(super) fn not_robust(mut out: Outcome, w: UncertainWitness, real: &Model) ->
         "the tension of cable {} is proven negative ({}) for a model within the bounds{}, with the real pose in the ball",
         w.cable,
         fmt_iv(w.tensions[k]),
-        w.t.map(|t| format!(" at t = {t}")).unwrap_or_default()
+        match (w.t, w.v) {
+            (Some(u), Some(v)) => format!(" at (u, v) = ({u}, {v})"),
+            (Some(t), None) => format!(" at t = {t}"),
+            _ => String::new(),
+        }
     ));
     out.witness = Some(w);
     out.unique = real.unique_in_ball(&real.root, 6);
