@@ -2,9 +2,10 @@
 //! spends enclosures on proving it, a floating-point scan looks for a point of the carrier
 //! where some model in the bounds has a negative tension, and [`Model::witness`] certifies
 //! one there (a model and a carrier point, its FK pose enclosed in the ball, the tension
-//! proven negative). The paper's circle is not robust around `t = 4.08`, where the float
-//! worst case of cable 6 is about -0.11 N: no cover could prove it, and the scan decides it
-//! in a few hundred float Newton solves.
+//! proven negative). The paper's circle is not robust around `t = 4.07`: there the float
+//! worst case of cable 5 is about -0.094 N over every model and -0.043 N over the models whose
+//! pose stays in the ball (the rotation bound binds); no cover could prove it robust, and the
+//! scan decides it with about a hundred float Newton solves.
 //!
 //! Floats only choose where to look; the witness is certified by interval arithmetic.
 

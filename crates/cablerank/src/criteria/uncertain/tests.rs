@@ -514,28 +514,57 @@ fn circle_float_worst_scan() {
     }
 }
 
-/// The witness scan certifies a model of the paper's circle with a negative tension
-/// (around t = 4.08, the float worst case of cable 6 is about -0.11 N).
+/// The witness scan ([`super::scan::carrier_witness`]) certifies a model of the paper's
+/// circle, and one of its disk, with a negative tension and the pose in the ball (around
+/// t = 4.07, where the float worst case of cable 5 with the pose in the ball is about
+/// -0.043 N); a float Newton solve of the witness's model from the nominal pose agrees.
 #[test]
-fn the_circle_scan_finds_a_witness() {
+fn the_scan_finds_witnesses_on_the_circle_and_the_disk() {
     let robot = example();
     let opt = UncertainOptions::default();
-    let m = model(
-        &robot,
-        &Rotation::identity(),
-        &[3, 4, 5, 6, 7, 8],
-        &opt.bounds,
-        &opt,
-        [crate::interval::iv(0.0, std::f64::consts::TAU), pt(0.0)],
-        &circle,
-    )
-    .unwrap();
-    let w = super::scan::carrier_witness(&m).expect("a witness on the circle");
-    let k = [3, 4, 5, 6, 7, 8]
-        .iter()
-        .position(|&c| c == w.cable)
+    let tau = crate::interval::iv(0.0, std::f64::consts::TAU);
+    let cases: [([Interval; 2], &NominalFn); 2] = [
+        ([tau, pt(0.0)], &circle),
+        ([crate::interval::iv(0.0, 0.4), tau], &disk),
+    ];
+    for (c, nominal) in cases {
+        let m = model(
+            &robot,
+            &Rotation::identity(),
+            &[3, 4, 5, 6, 7, 8],
+            &opt.bounds,
+            &opt,
+            c,
+            nominal,
+        )
         .unwrap();
-    assert!(w.tensions[k].sup() < 0.0);
-    let t = w.t.expect("the witness's t");
-    assert!((3.4..4.7).contains(&t), "t = {t}");
+        let w = super::scan::carrier_witness(&m).expect("a witness");
+        let k = m.cables.iter().position(|&c| c == w.cable).unwrap();
+        assert!(w.tensions[k].sup() < 0.0);
+        let (u0, v0) = (w.t.expect("the witness's t"), w.v.unwrap_or(0.0));
+        let angle = if c[1].wid() > 0.0 { v0 } else { u0 };
+        assert!((3.4..4.7).contains(&angle), "angle {angle}");
+        // the witness's model, as parameters, solved in floats
+        let mut p = [pt(0.0); NP];
+        p[T] = pt(u0);
+        p[V] = pt(v0);
+        let (c0, _, _) = nominal(pt(u0), pt(v0)).unwrap();
+        for j in 0..6 {
+            for l in 0..3 {
+                p[7 * j + l] = pt(w.anchors[j][l]) - pt(m.anchors[j][l]);
+                p[7 * j + 3 + l] = pt(w.attachments[j][l]) - pt(m.attach[j][l]);
+                assert!(p[7 * j + l].mag() <= opt.bounds.anchor);
+                assert!(p[7 * j + 3 + l].mag() <= opt.bounds.attachment);
+            }
+            let dn = sub(
+                &add(&c0, &mat_vec(&m.r0, &pt3(m.attach[j]))),
+                &pt3(m.anchors[j]),
+            );
+            p[7 * j + 6] = pt(w.lengths[j]) - crate::interval::norm3(&dn);
+            assert!(p[7 * j + 6].mag() <= opt.bounds.length);
+        }
+        let z = m.newton(&points(&mids(&p)), &[0.0; NZ]).unwrap();
+        let tf = m.tensions(&points(&z), &points(&mids(&p))).unwrap();
+        assert!(tf[k].mid() < 0.0 && w.tensions[k].contains(tf[k].mid()));
+    }
 }
