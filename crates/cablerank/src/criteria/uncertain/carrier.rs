@@ -5,9 +5,11 @@
 //!
 //! The pieces are bisected adaptively (in the carrier parameter whose interval moves the
 //! nominal position most); within a piece the pose-level paving splits the 42 model
-//! parameters only where it needs to. A piece whose tensions are not all proven positive is
-//! first checked for a witness (a float estimate of its worst model below 0, then a model
-//! certified by [`Model::witness`]), then bisected. Once every piece is proven, the pieces
+//! parameters only where it needs to. Before any piece, the carrier is scanned for a witness
+//! (module `scan`: a not-robust carrier is decided there). A piece whose tensions are not all
+//! proven positive is first checked for a witness (a float estimate of its worst model below
+//! 0, then a model certified by [`Model::witness`] or the scan's worst model with its pose in
+//! the ball), then bisected. Once every piece is proven, the pieces
 //! must follow one branch of the forward kinematics: for every two pieces that touch, the FK
 //! map of every model of each is proven injective on the hull of their two pose enclosures,
 //! so at their common carrier points both enclose the same real pose.
@@ -138,7 +140,7 @@ fn try_piece(real: &Model, c: [Interval; 2], budget: usize, seek: bool) -> (Tria
             f64::NAN
         };
         if worst < 0.0 && (seek || enclosed.is_some_and(|t| t[i].sup() < 0.0)) {
-            if let Some(w) = m.witness(&m.root, i, &guess) {
+            if let Some(w) = super::scan::witness_in_box(&m, &m.root, i, &guess) {
                 return (Trial::Witness(Box::new(w)), spent);
             }
         }

@@ -95,6 +95,25 @@ pub(super) fn carrier_witness(real: &Model) -> Option<UncertainWitness> {
         .find_map_first(|(point, g, _, i)| real.certify(point, g, *i))
 }
 
+/// A witness for tension `i` in the real box `p` (from the float solution `guess` at its
+/// centre): [`Model::witness`], else the model of [`in_ball_worst`] when its float tension is
+/// negative, certified by [`Model::certify`].
+pub(super) fn witness_in_box(
+    real: &Model,
+    p: &[Interval; NP],
+    i: usize,
+    guess: &[f64; NZ],
+) -> Option<UncertainWitness> {
+    real.witness(p, i, guess).or_else(|| {
+        let (point, g, tau) = in_ball_worst(real, p, i, guess)?;
+        if tau < 0.0 {
+            real.certify(&point, &g, i)
+        } else {
+            None
+        }
+    })
+}
+
 /// Fraction of the ball the float search keeps the pose in (room for the certified
 /// enclosure).
 const IN_BALL: f64 = 0.995;
@@ -186,7 +205,7 @@ pub(super) fn in_ball_worst(
         };
         let tau = real.tensions(&points(&zn), &points(&u)).ok()?[i].mid();
         let inside = (0..6).all(|l| zn[l].abs() <= if l < 3 { real.ball } else { real.rot });
-        if inside && best.as_ref().is_none_or(|b| tau < b.2) {
+        if inside && best.as_ref().map_or(true, |b| tau < b.2) {
             best = Some((u, zn, tau));
         }
         point = u;
