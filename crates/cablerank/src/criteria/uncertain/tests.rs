@@ -302,20 +302,28 @@ fn direct_enclosure_on_a_surface_cell_holds_sampled_models() {
 
 /// [`check_direct_samples`] on the paper's CC over the carrier box `c` of `nominal`.
 fn carrier_samples(c: [Interval; 2], nominal: &NominalFn) {
-    let robot = example();
+    let m = paper_carrier_model(&example(), c, nominal);
+    check_direct_samples(&m, &m.root, 200);
+}
+
+/// The model of the paper's CC [3..8] with the paper's bounds on the carrier box `c` of
+/// `nominal` (identity orientation).
+fn paper_carrier_model<'a>(
+    robot: &Robot,
+    c: [Interval; 2],
+    nominal: &'a NominalFn<'a>,
+) -> Model<'a> {
     let opt = UncertainOptions::default();
-    let cc = [3, 4, 5, 6, 7, 8];
-    let m = model(
-        &robot,
+    model(
+        robot,
         &Rotation::identity(),
-        &cc,
+        &[3, 4, 5, 6, 7, 8],
         &opt.bounds,
         &opt,
         c,
         nominal,
     )
-    .unwrap();
-    check_direct_samples(&m, &m.root, 200);
+    .unwrap()
 }
 
 /// The residual with some local variables moved (variable, step).
@@ -486,21 +494,10 @@ fn direct_hessians_match_finite_differences() {
 #[ignore]
 fn circle_float_worst_scan() {
     let robot = example();
-    let opt = UncertainOptions::default();
-    let cc = [3, 4, 5, 6, 7, 8];
     let n = 160;
     for s in 0..n {
         let t = s as f64 * std::f64::consts::TAU / n as f64;
-        let m = model(
-            &robot,
-            &Rotation::identity(),
-            &cc,
-            &opt.bounds,
-            &opt,
-            [pt(t), pt(0.0)],
-            &circle,
-        )
-        .unwrap();
+        let m = paper_carrier_model(&robot, [pt(t), pt(0.0)], &circle);
         let pm = points(&mids(&m.root));
         let z0 = m.newton(&pm, &[0.0; NZ]).unwrap();
         let tau0 = m.tensions(&points(&z0), &pm).unwrap();
@@ -528,16 +525,7 @@ fn the_scan_finds_witnesses_on_the_circle_and_the_disk() {
         ([crate::interval::iv(0.0, 0.4), tau], &disk),
     ];
     for (c, nominal) in cases {
-        let m = model(
-            &robot,
-            &Rotation::identity(),
-            &[3, 4, 5, 6, 7, 8],
-            &opt.bounds,
-            &opt,
-            c,
-            nominal,
-        )
-        .unwrap();
+        let m = paper_carrier_model(&robot, c, nominal);
         let w = super::scan::carrier_witness(&m).expect("a witness");
         let k = m.cables.iter().position(|&c| c == w.cable).unwrap();
         assert!(w.tensions[k].sup() < 0.0);
