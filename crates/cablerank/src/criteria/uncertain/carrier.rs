@@ -16,6 +16,7 @@
 
 use super::direct::{nested, Direct, DirectPaving};
 use super::model::*;
+use super::scan::Scan;
 use super::verdict::{fmt_iv, not_robust, Outcome};
 use super::Verdict;
 use crate::interval::{iv, norm3, Interval};
@@ -168,12 +169,27 @@ fn movement(real: &Model, c: &[Interval; 2]) -> f64 {
 /// lowest bound lies; not robust: the witness.
 pub(super) fn direct_cover(real: &Model, out: &mut Outcome, budget: usize) -> Cover {
     use rayon::prelude::*;
-    // a not-robust carrier is decided by the scan's witness, before any enclosure
-    if let Some(w) = super::scan::carrier_witness(real) {
-        *out = not_robust(std::mem::replace(out, Outcome::empty()), w, real);
-        return Cover::Decided;
-    }
     let surface = real.root[V].wid() > 0.0;
+    // a not-robust carrier is decided by the scan's witness, before any enclosure; one where
+    // a model's real pose leaves the ball with a negative tension is not for this method
+    match super::scan::scan_carrier(real) {
+        Scan::Witness(w) => {
+            *out = not_robust(std::mem::replace(out, Outcome::empty()), *w, real);
+            return Cover::Decided;
+        }
+        Scan::OutsideBall { at, cable, worst } => {
+            return Cover::Undecided(format!(
+                "the direct method (every model) was not tried: at {} a model's real pose leaves the ball with the tension of cable {} at about {worst:.4e} N (floating point; no witness with its real pose in the ball was certified)",
+                if surface {
+                    format!("(u, v) = ({}, {})", at[0], at[1])
+                } else {
+                    format!("t = {}", at[0])
+                },
+                real.cables[cable]
+            ));
+        }
+        Scan::Nothing => {}
+    }
     let floor = 0.25 * (0..T).map(|k| real.root[k].mag()).fold(0.0f64, f64::max);
     let mut frontier = vec![[real.root[T], real.root[V]]];
     let mut pieces: Vec<Piece> = Vec::new();

@@ -57,13 +57,30 @@ fn grid(real: &Model, c: &[Interval; 2]) -> Vec<[f64; 2]> {
         .collect()
 }
 
-/// A certified witness on the carrier of `real` (its root's carrier parameters), if the
-/// scan finds one: the nominal model's tensions on a grid of the carrier, the float worst
-/// case ([`Model::float_worst`], any pose) of the lowest tension at the [`CANDIDATES`]
-/// points where it is lowest, and at each point whose float worst case is negative (lowest
-/// first) the witness search of [`Model::witness`] for that tension, with the carrier
-/// parameters fixed there. The points are examined in parallel (rayon).
-pub(super) fn carrier_witness(real: &Model) -> Option<UncertainWitness> {
+/// What the scan of a carrier found.
+pub(super) enum Scan {
+    /// A certified witness: the carrier is not robust.
+    Witness(Box<UncertainWitness>),
+    /// No witness, but at the carrier point `at` some model has tension `cable` (index in the
+    /// CC) at about `worst < 0` (floating point) at a real pose outside the ball: the direct
+    /// method, which covers every model's real pose, cannot prove the carrier robust.
+    OutsideBall {
+        at: [f64; 2],
+        cable: usize,
+        worst: f64,
+    },
+    /// Nothing found.
+    Nothing,
+}
+
+/// The scan of the carrier of `real` (its root's carrier parameters): the nominal model's
+/// tensions on a grid of the carrier; at the [`CANDIDATES`] points where the lowest is
+/// lowest, that tension's float worst case over the models whose pose stays in the ball
+/// ([`in_ball_worst`]), and at each point where it is negative (lowest first) the model found
+/// certified by [`Model::certify`]. Failing that, the float worst case over every model (any
+/// pose, [`Model::float_worst`]) at the same points. The points are examined in parallel
+/// (rayon).
+pub(super) fn scan_carrier(real: &Model) -> Scan {
     use rayon::prelude::*;
     let c = [real.root[T], real.root[V]];
     // (point, its float solution, lowest nominal tension, its cable index)
@@ -90,9 +107,24 @@ pub(super) fn carrier_witness(real: &Model) -> Option<UncertainWitness> {
         })
         .collect();
     worst.sort_by(|a, b| a.2.total_cmp(&b.2));
-    worst
+    if let Some(w) = worst
         .par_iter()
         .find_map_first(|(point, g, _, i)| real.certify(point, g, *i))
+    {
+        return Scan::Witness(Box::new(w));
+    }
+    nominal
+        .par_iter()
+        .filter_map(|&(q, z, _, i)| {
+            let w = real.float_worst(&at_point(real, q), i, &z, false)?;
+            (w < 0.0).then_some((q, i, w))
+        })
+        .min_by(|a, b| a.2.total_cmp(&b.2))
+        .map_or(Scan::Nothing, |(at, cable, worst)| Scan::OutsideBall {
+            at,
+            cable,
+            worst,
+        })
 }
 
 /// A witness for tension `i` in the real box `p` (from the float solution `guess` at its

@@ -511,7 +511,7 @@ fn circle_float_worst_scan() {
     }
 }
 
-/// The witness scan ([`super::scan::carrier_witness`]) certifies a model of the paper's
+/// The witness scan ([`super::scan::scan_carrier`]) certifies a model of the paper's
 /// circle, and one of its disk, with a negative tension and the pose in the ball (around
 /// t = 4.07, where the float worst case of cable 5 with the pose in the ball is about
 /// -0.043 N); a float Newton solve of the witness's model from the nominal pose agrees.
@@ -526,7 +526,9 @@ fn the_scan_finds_witnesses_on_the_circle_and_the_disk() {
     ];
     for (c, nominal) in cases {
         let m = paper_carrier_model(&robot, c, nominal);
-        let w = super::scan::carrier_witness(&m).expect("a witness");
+        let super::scan::Scan::Witness(w) = super::scan::scan_carrier(&m) else {
+            panic!("no witness");
+        };
         let k = m.cables.iter().position(|&c| c == w.cable).unwrap();
         assert!(w.tensions[k].sup() < 0.0);
         let (u0, v0) = (w.t.expect("the witness's t"), w.v.unwrap_or(0.0));
