@@ -1,11 +1,13 @@
 //! The witness scan of a carrier (issue 12): before the direct cover of a path or a surface
 //! spends enclosures on proving it, a floating-point scan looks for a point of the carrier
-//! where some model in the bounds has a negative tension, and [`Model::witness`] certifies
-//! one there (a model and a carrier point, its FK pose enclosed in the ball, the tension
-//! proven negative). The paper's circle is not robust around `t = 4.07`: there the float
-//! worst case of cable 5 is about -0.094 N over every model and -0.043 N over the models whose
-//! pose stays in the ball (the rotation bound binds); no cover could prove it robust, and the
-//! scan decides it with about a hundred float Newton solves.
+//! where some model in the bounds has a negative tension with its real pose in the ball, and
+//! [`Model::certify`] certifies it (a model and a carrier point, its FK pose enclosed in the
+//! ball, the tension proven negative). The paper's circle is not robust around `t = 4.07`:
+//! there the float worst case of cable 5 is about -0.094 N over every model and -0.043 N over
+//! the models whose pose stays in the ball (the rotation bound binds); no cover could prove it
+//! robust, and the scan decides it with about a hundred float Newton solves. When no witness is
+//! certified but some model's tension is negative at a pose outside the ball, the scan says so
+//! ([`Scan::OutsideBall`]): the direct method, which covers every model, cannot succeed there.
 //!
 //! Floats only choose where to look; the witness is certified by interval arithmetic.
 
