@@ -285,7 +285,7 @@ mod tests {
                 .wrapping_add(1442695040888963407);
             (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
         };
-        let mut jet = |rnd: &mut dyn FnMut() -> f64| {
+        let jet = |rnd: &mut dyn FnMut() -> f64| {
             let mut x = || {
                 let (c, r) = (3.0 * rnd(), 0.01 + 0.1 * rnd().abs());
                 iv(c - r, c + r)

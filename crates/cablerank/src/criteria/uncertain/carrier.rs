@@ -5,15 +5,18 @@
 //!
 //! The pieces are bisected adaptively (in the carrier parameter whose interval moves the
 //! nominal position most); within a piece the pose-level paving splits the 42 model
-//! parameters only where it needs to. A piece whose tensions are not all proven positive is
-//! first checked for a witness (a float estimate of its worst model below 0, then a model
-//! certified by [`Model::witness`]), then bisected. Once every piece is proven, the pieces
+//! parameters only where it needs to. Before any piece, the carrier is scanned for a witness
+//! (module `scan`: a not-robust carrier is decided there). A piece whose tensions are not all
+//! proven positive is first checked for a witness (a float estimate of its worst model below
+//! 0, then a model certified by [`Model::witness`] or the scan's worst model with its pose in
+//! the ball), then bisected. Once every piece is proven, the pieces
 //! must follow one branch of the forward kinematics: for every two pieces that touch, the FK
 //! map of every model of each is proven injective on the hull of their two pose enclosures,
 //! so at their common carrier points both enclose the same real pose.
 
 use super::direct::{nested, Direct, DirectPaving};
 use super::model::*;
+use super::scan::Scan;
 use super::verdict::{fmt_iv, not_robust, Outcome};
 use super::Verdict;
 use crate::interval::{iv, norm3, Interval};
@@ -138,7 +141,7 @@ fn try_piece(real: &Model, c: [Interval; 2], budget: usize, seek: bool) -> (Tria
             f64::NAN
         };
         if worst < 0.0 && (seek || enclosed.is_some_and(|t| t[i].sup() < 0.0)) {
-            if let Some(w) = m.witness(&m.root, i, &guess) {
+            if let Some(w) = super::scan::witness_in_box(&m, &m.root, i, &guess) {
                 return (Trial::Witness(Box::new(w)), spent);
             }
         }
@@ -167,6 +170,26 @@ fn movement(real: &Model, c: &[Interval; 2]) -> f64 {
 pub(super) fn direct_cover(real: &Model, out: &mut Outcome, budget: usize) -> Cover {
     use rayon::prelude::*;
     let surface = real.root[V].wid() > 0.0;
+    // a not-robust carrier is decided by the scan's witness, before any enclosure; one where
+    // a model's real pose leaves the ball with a negative tension is not for this method
+    match super::scan::scan_carrier(real) {
+        Scan::Witness(w) => {
+            *out = not_robust(std::mem::replace(out, Outcome::empty()), *w, real);
+            return Cover::Decided;
+        }
+        Scan::OutsideBall { at, cable, worst } => {
+            return Cover::Undecided(format!(
+                "the direct method (every model) was not tried: at {} a model's real pose leaves the ball with the tension of cable {} at about {worst:.4e} N (floating point; no witness with its real pose in the ball was certified)",
+                if surface {
+                    format!("(u, v) = ({}, {})", at[0], at[1])
+                } else {
+                    format!("t = {}", at[0])
+                },
+                real.cables[cable]
+            ));
+        }
+        Scan::Nothing => {}
+    }
     let floor = 0.25 * (0..T).map(|k| real.root[k].mag()).fold(0.0f64, f64::max);
     let mut frontier = vec![[real.root[T], real.root[V]]];
     let mut pieces: Vec<Piece> = Vec::new();

@@ -51,6 +51,7 @@ mod direct;
 mod model;
 mod mono;
 mod pave;
+mod scan;
 #[cfg(test)]
 mod tests;
 mod verdict;

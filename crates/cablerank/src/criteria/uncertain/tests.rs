@@ -384,20 +384,28 @@ fn direct_enclosure_on_a_surface_cell_holds_sampled_models() {
 
 /// [`check_direct_samples`] on the paper's CC over the carrier box `c` of `nominal`.
 fn carrier_samples(c: [Interval; 2], nominal: &NominalFn) {
-    let robot = example();
+    let m = paper_carrier_model(&example(), c, nominal);
+    check_direct_samples(&m, &m.root, 200);
+}
+
+/// The model of the paper's CC [3..8] with the paper's bounds on the carrier box `c` of
+/// `nominal` (identity orientation).
+fn paper_carrier_model<'a>(
+    robot: &Robot,
+    c: [Interval; 2],
+    nominal: &'a NominalFn<'a>,
+) -> Model<'a> {
     let opt = UncertainOptions::default();
-    let cc = [3, 4, 5, 6, 7, 8];
-    let m = model(
-        &robot,
+    model(
+        robot,
         &Rotation::identity(),
-        &cc,
+        &[3, 4, 5, 6, 7, 8],
         &opt.bounds,
         &opt,
         c,
         nominal,
     )
-    .unwrap();
-    check_direct_samples(&m, &m.root, 200);
+    .unwrap()
 }
 
 /// The residual with some local variables moved (variable, step).
@@ -558,4 +566,77 @@ fn direct_hessians_match_finite_differences() {
         }
     }
     assert_eq!(checked, 6 * 13 * 13);
+}
+
+/// A measurement (`--ignored`): along the paper's circle (CC [3..8], the paper's bounds),
+/// each tension's nominal value, its float worst case over every model (any pose,
+/// [`Model::float_worst`]) and over the models whose pose is in the ball (the scan's
+/// `in_ball_worst`), per `t`.
+#[test]
+#[ignore]
+fn circle_float_worst_scan() {
+    let robot = example();
+    let n = 160;
+    for s in 0..n {
+        let t = s as f64 * std::f64::consts::TAU / n as f64;
+        let m = paper_carrier_model(&robot, [pt(t), pt(0.0)], &circle);
+        let pm = points(&mids(&m.root));
+        let z0 = m.newton(&pm, &[0.0; NZ]).unwrap();
+        let tau0 = m.tensions(&points(&z0), &pm).unwrap();
+        let mut line = format!("t {t:.4}:");
+        for i in 0..6 {
+            let w = m.float_worst(&m.root, i, &z0, false).unwrap_or(f64::NAN);
+            let b = super::scan::in_ball_worst(&m, &m.root, i, &z0).map_or(f64::NAN, |b| b.2);
+            line += &format!(" {:.3}/{:.3}/{:.3}", tau0[i].mid(), w, b);
+        }
+        eprintln!("{line}");
+    }
+}
+
+/// The witness scan ([`super::scan::scan_carrier`]) certifies a model of the paper's
+/// circle, and one of its disk, with a negative tension and the pose in the ball (around
+/// t = 4.07, where the float worst case of cable 5 with the pose in the ball is about
+/// -0.043 N); a float Newton solve of the witness's model from the nominal pose agrees.
+#[test]
+fn the_scan_finds_witnesses_on_the_circle_and_the_disk() {
+    let robot = example();
+    let opt = UncertainOptions::default();
+    let tau = crate::interval::iv(0.0, std::f64::consts::TAU);
+    let cases: [([Interval; 2], &NominalFn); 2] = [
+        ([tau, pt(0.0)], &circle),
+        ([crate::interval::iv(0.0, 0.4), tau], &disk),
+    ];
+    for (c, nominal) in cases {
+        let m = paper_carrier_model(&robot, c, nominal);
+        let super::scan::Scan::Witness(w) = super::scan::scan_carrier(&m) else {
+            panic!("no witness");
+        };
+        let k = m.cables.iter().position(|&c| c == w.cable).unwrap();
+        assert!(w.tensions[k].sup() < 0.0);
+        let (u0, v0) = (w.t.expect("the witness's t"), w.v.unwrap_or(0.0));
+        let angle = if c[1].wid() > 0.0 { v0 } else { u0 };
+        assert!((3.4..4.7).contains(&angle), "angle {angle}");
+        // the witness's model, as parameters, solved in floats
+        let mut p = [pt(0.0); NP];
+        p[T] = pt(u0);
+        p[V] = pt(v0);
+        let (c0, _, _) = nominal(pt(u0), pt(v0)).unwrap();
+        for j in 0..6 {
+            for l in 0..3 {
+                p[7 * j + l] = pt(w.anchors[j][l]) - pt(m.anchors[j][l]);
+                p[7 * j + 3 + l] = pt(w.attachments[j][l]) - pt(m.attach[j][l]);
+                assert!(p[7 * j + l].mag() <= opt.bounds.anchor);
+                assert!(p[7 * j + 3 + l].mag() <= opt.bounds.attachment);
+            }
+            let dn = sub(
+                &add(&c0, &mat_vec(&m.r0, &pt3(m.attach[j]))),
+                &pt3(m.anchors[j]),
+            );
+            p[7 * j + 6] = pt(w.lengths[j]) - crate::interval::norm3(&dn);
+            assert!(p[7 * j + 6].mag() <= opt.bounds.length);
+        }
+        let z = m.newton(&points(&mids(&p)), &[0.0; NZ]).unwrap();
+        let tf = m.tensions(&points(&z), &points(&mids(&p))).unwrap();
+        assert!(tf[k].mid() < 0.0 && w.tensions[k].contains(tf[k].mid()));
+    }
 }
