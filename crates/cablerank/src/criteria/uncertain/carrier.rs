@@ -123,7 +123,7 @@ fn try_piece(real: &Model, c: [Interval; 2], budget: usize, seek: bool) -> (Tria
     };
     let enclosed = pv.as_ref().map(|p| p.0.tau);
     if let Some((pv, root)) = pv {
-        if pv.tau.iter().all(|t| t.inf() > 0.0) {
+        if pv.tau.iter().all(proven_positive) {
             return (Trial::Proven(Box::new(Piece { c, pv, root })), spent);
         }
     }
@@ -132,7 +132,7 @@ fn try_piece(real: &Model, c: [Interval; 2], budget: usize, seek: bool) -> (Tria
     let tau0 = m.tensions(&points(&guess), &pm).ok();
     let mut low = Vec::new();
     for i in 0..6 {
-        if enclosed.is_some_and(|t| t[i].inf() > 0.0) {
+        if enclosed.is_some_and(|t| proven_positive(&t[i])) {
             continue;
         }
         let worst = if seek {

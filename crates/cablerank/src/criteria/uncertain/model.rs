@@ -66,6 +66,12 @@ pub(super) struct Geo {
 
 pub(super) type Mat3 = [[Interval; 3]; 3];
 
+/// A tension enclosure proven positive: non-empty (an empty interval, whose lower end is
+/// `+inf`, would pass a bare `inf() > 0` test) with a positive lower end.
+pub(super) fn proven_positive(t: &Interval) -> bool {
+    !t.is_empty() && t.inf() > 0.0
+}
+
 pub(super) fn mat_mul(a: &Mat3, b: &Mat3) -> Mat3 {
     std::array::from_fn(|i| {
         std::array::from_fn(|j| a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j])

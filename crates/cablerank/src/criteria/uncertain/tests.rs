@@ -640,3 +640,11 @@ fn the_scan_finds_witnesses_on_the_circle_and_the_disk() {
         assert!(tf[k].mid() < 0.0 && w.tensions[k].contains(tf[k].mid()));
     }
 }
+
+/// An empty tension enclosure (its lower end is `+inf`) is never read as proven positive.
+#[test]
+fn an_empty_enclosure_is_not_a_positive_tension() {
+    assert!(!proven_positive(&Interval::EMPTY));
+    assert!(!proven_positive(&crate::interval::iv(-1e-3, 1.0)));
+    assert!(proven_positive(&crate::interval::iv(1e-3, 1.0)));
+}

@@ -78,7 +78,7 @@ fn direct_robust(real: &Model, out: &mut Outcome, max_boxes: usize, tighten: usi
         return false;
     };
     out.boxes += pv.boxes;
-    if !pv.tau.iter().all(|t| t.inf() > 0.0) {
+    if !pv.tau.iter().all(proven_positive) {
         return false;
     }
     let mag = |r: std::ops::Range<usize>| r.map(|k| pv.x[k].mag()).fold(0.0f64, f64::max);
@@ -259,11 +259,11 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
         if (0..6).any(|k| zx[k].disjoint(xb[k])) {
             return Visit::Done; // no real pose in the ball for these models
         }
-        if tau.iter().all(|x| x.inf() > 0.0) {
+        if tau.iter().all(proven_positive) {
             leaves.push(Leaf::new(node.p, &e, e.z, tau));
             return Visit::Done;
         }
-        let mut order: Vec<usize> = (0..6).filter(|&k| !(tau[k].inf() > 0.0)).collect();
+        let mut order: Vec<usize> = (0..6).filter(|&k| !proven_positive(&tau[k])).collect();
         order.sort_by(|&a, &b| {
             (tau[a].inf() / tau[a].wid().max(1e-300))
                 .total_cmp(&(tau[b].inf() / tau[b].wid().max(1e-300)))
@@ -492,7 +492,7 @@ pub(super) fn refine(rm: &Model, leaves: &mut Vec<Leaf>, goal: &[f64; 6], budget
                         continue;
                     }
                     match rm.tensions(&z, &p) {
-                        Ok(tau) if tau.iter().all(|x| x.inf() > 0.0) => {
+                        Ok(tau) if tau.iter().all(proven_positive) => {
                             let mut h = Leaf::new(p, &e, z, tau);
                             h.lo = std::array::from_fn(|c| h.lo[c].max(leaf.lo[c]));
                             halves.push(h)

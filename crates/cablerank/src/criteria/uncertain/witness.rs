@@ -197,11 +197,17 @@ impl<'a> Model<'a> {
         let t = corner[T];
         let e = self.enclose(&pp, guess, false).ok()?;
         let xb = self.ball_box();
-        if !(0..6).all(|k| e.z[k].subset(xb[k])) {
+        // The pose proven in the ball: every coordinate in the ball's box, and the position's
+        // offset within the ball's radius (SPEC section 5: "position within ball").
+        let r2 = e.z[0].sqr() + e.z[1].sqr() + e.z[2].sqr();
+        if e.z.iter().any(|z| z.is_empty())
+            || !(0..6).all(|k| e.z[k].subset(xb[k]))
+            || !(r2.sup() <= self.ball * self.ball)
+        {
             return None;
         }
         let tau = self.tensions(&e.z, &pp).ok()?;
-        if !(tau[i].sup() < 0.0) {
+        if tau[i].is_empty() || !(tau[i].sup() < 0.0) {
             return None;
         }
         Some(UncertainWitness {
