@@ -8,7 +8,9 @@
 
 use crate::interval::{iv, pt, Interval};
 
+mod bernstein;
 mod taylor;
+pub use bernstein::*;
 pub use taylor::*;
 
 /// Highest total degree supported.
