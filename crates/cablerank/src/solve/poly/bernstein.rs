@@ -71,10 +71,7 @@ fn bern3<T: BernNum>(a: &[T]) -> [T; 4] {
 /// `sum_n a_n s^(e_n)` (`a` in graded order, 20 coefficients). `stop(lo, hi)` is asked after
 /// each group of coefficients: `true` ends the computation (`None`), e.g. once the hull
 /// already decides nothing.
-pub fn bernstein_hull<T: BernNum>(
-    a: &[T],
-    stop: impl Fn(f64, f64) -> bool,
-) -> Option<(f64, f64)> {
+pub fn bernstein_hull<T: BernNum>(a: &[T], stop: impl Fn(f64, f64) -> bool) -> Option<(f64, f64)> {
     // Along x: for each (j, k), the coefficients of x^i.
     let mut bx = [[None::<[T; 4]>; 4]; 4];
     let mut v: Vec<T> = Vec::with_capacity(4);
@@ -149,13 +146,7 @@ pub fn bernstein_excludes_zero(q: &[Interval], rem: f64, x: Interval, r: [f64; 3
 /// The floating-point prediction of [`bernstein_excludes_zero`] (coefficient midpoints,
 /// guidance only): true when the predicted enclosure excludes 0 with the relative margin
 /// `margin`.
-pub fn bernstein_predicts_exclusion(
-    q: &[Fi],
-    rem: f64,
-    x: Fi,
-    r: [f64; 3],
-    margin: f64,
-) -> bool {
+pub fn bernstein_predicts_exclusion(q: &[Fi], rem: f64, x: Fi, r: [f64; 3], margin: f64) -> bool {
     let qm: Vec<f64> = q.iter().map(|c| 0.5 * (c.lo + c.hi)).collect();
     let a = scaled_coefficients(&qm, r);
     let (clo, chi) = (27.0 * (x.lo - rem), 27.0 * (x.hi + rem));
