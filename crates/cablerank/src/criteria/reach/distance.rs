@@ -297,10 +297,6 @@ const RAY_CANDIDATES: usize = 2;
 /// interval tests alone give); a wrong prediction would only cost boxes.
 const PREDICT_MARGIN: f64 = 1e-9;
 
-/// Test (a''), the Bernstein enclosure, is tried on boxes wider than `BERN_REL |m|` only
-/// (`m` the centre; its cost is ~10 Taylor ranges).
-const BERN_REL: f64 = 0.0;
-
 /// The relative margin by which the predicted range of test (a') must exclude 0 for its
 /// multiplier to be tried with intervals (a failed try only costs the evaluation).
 const BALL_MARGIN: f64 = 1e-6;
@@ -323,24 +319,11 @@ impl<F: Field3> ZeroSetDistance<F> {
             .quad
             .as_ref()
             .and_then(|(e, x)| ball_multiplier(e, *x, m, r, ub));
-        // The Bernstein test on the boxes wide enough for it (see `BERN_REL`), when the ball
-        // test has no multiplier.
-        let bern = mu.is_none()
-            && w > self.final_width
-            && w > BERN_REL * norm(m).max(1e-9)
-            && f.quad.as_ref().is_some_and(|(e, x)| {
-                let (q, rem) = e.cubic_part();
-                bernstein_predicts_exclusion(q, rem, *x, r, BALL_MARGIN)
-            });
         let undecided = Guide {
             split: false,
             mu,
             zero_in_range: true,
-            bern,
         };
-        if bern {
-            return undecided;
-        }
         if mu.is_some() || w <= self.final_width || w <= 0.125 * norm(m).max(1e-9) {
             return undecided;
         }
@@ -368,8 +351,6 @@ struct Guide {
     mu: Option<f64>,
     /// The predicted range contains 0 with the margin: test (a) would fail.
     zero_in_range: bool,
-    /// The predicted Bernstein enclosure excludes 0 with a margin: test (a'') is tried.
-    bern: bool,
 }
 
 impl Guide {
@@ -378,7 +359,6 @@ impl Guide {
         split: false,
         mu: None,
         zero_in_range: false,
-        bern: false,
     };
 }
 
@@ -461,16 +441,6 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
             // fails (as for `guide.split`, the margin makes the box sequence the same)
             if !guide.zero_in_range && s.excludes_zero() {
                 return Processed::discard(found);
-            }
-            // (a'') no zero of p in the box by the Bernstein enclosure of its quadratic form's
-            // cubic part (the wide boxes where floating point predicts that it succeeds)
-            if guide.bern {
-                if let Some((e, x)) = s.quadratic_form() {
-                    let (q, rem) = e.cubic_part();
-                    if bernstein_excludes_zero(q, rem, x, r) {
-                        return Processed::discard(found);
-                    }
-                }
             }
             // (a') no zero of p in the box within the ball |d| <= ub (see `ball_multiplier`)
             if let (Some(mu), Some((e, x))) = (guide.mu, s.quadratic_form()) {

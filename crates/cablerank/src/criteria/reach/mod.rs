@@ -29,10 +29,7 @@ use crate::error::{check_argument, check_boxes, Error, Result};
 use crate::interval::{cross3, dot3, iv, pt, sign, IBox, IVec3, Interval};
 use crate::robot::Robot;
 use crate::solve::field::{NormWeightedLocal, PolyField, Prediction};
-use crate::solve::poly::{
-    bernstein_excludes_zero, bernstein_predicts_exclusion, Expansion, ExpansionOf, Fi,
-    FloatExpansion, TaylorNum,
-};
+use crate::solve::poly::{Expansion, ExpansionOf, Fi, FloatExpansion, TaylorNum};
 use crate::solve::roots::{bisect_sign, first_bracket, first_sign_change, Bracket};
 use crate::solve::{
     krawczyk_step, minimize, Field3, Krawczyk, LocalForm, MinOptions, MinProblem, MinResult,

@@ -8,9 +8,7 @@
 
 use crate::interval::{iv, pt, Interval};
 
-mod bernstein;
 mod taylor;
-pub use bernstein::*;
 pub use taylor::*;
 
 /// Highest total degree supported.

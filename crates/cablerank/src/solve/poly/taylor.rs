@@ -637,13 +637,6 @@ impl<T: TaylorNum> ExpansionOf<T> {
         range_of(&q, &self.h, self.rem_box[0], self.fused)
     }
 
-    /// The coefficients `q_a` of the part of degree <= 3 (graded order) and the bound of the
-    /// remainder on the box: `p(m + h) in sum q_a h^a + [-rem, rem]` (for
-    /// [`bernstein_excludes_zero`]).
-    pub fn cubic_part(&self) -> (&[T], f64) {
-        (&self.q, self.rem_box[0])
-    }
-
     /// Enclosure of the constant coefficient: the value at the centre of the part of degree
     /// <= 3.
     pub fn constant(&self) -> T {
