@@ -76,6 +76,18 @@ impl<'a> Model<'a> {
         let mut linked = true;
         let mut leaves =
             self.first_cover(&self.root, &[0.0; NZ], 0, &mut boxes, &mut linked, &g)?;
+        // The premise of the one-branch argument: the branch holds the nominal model, whose
+        // pose is the nominal one (offset x = 0, exactly). Checked at the nominal parameters
+        // (the carrier's at the root's centre): a leaf holding them has x = 0 inside its
+        // parallelotope there, so its solution there is x = 0.
+        let mut p0 = mids(&self.root);
+        p0[..T].fill(0.0);
+        let zero = [pt(0.0); 6];
+        if !leaves.iter().any(|l| {
+            (0..NP).all(|k| l.p[k].contains(p0[k])) && holds_at(&l.d, &mids(&l.p), &p0, &zero)
+        }) {
+            return None;
+        }
         // Where a node's halves were not linked at its centre: the FK map of every model of
         // each leaf injective on the hull of all their pose boxes (every leaf then encloses
         // the one solution of its models in that hull), else no verdict.
