@@ -85,27 +85,6 @@ impl<const N: usize> Jet2<N> {
         r
     }
 
-    /// `z = a / b`: `z' = (a' - z b') / b`, `z'' = (a'' - z b'' - z' b'^T - b' z'^T) / b`.
-    /// [`Self::mul`] computing the Hessian's upper triangle only and mirroring it (the
-    /// Hessian of a smooth function is symmetric, so each mirrored entry encloses its own
-    /// true value; about 30% fewer products, other last bits than [`Self::mul`]'s).
-    pub fn mul_sym(&self, o: &Self) -> Self {
-        let mut r = *self;
-        r.v = self.v * o.v;
-        for i in 0..N {
-            r.g[i] = self.g[i] * o.v + self.v * o.g[i];
-            for k in i..N {
-                let x = self.h[i][k] * o.v
-                    + self.v * o.h[i][k]
-                    + self.g[i] * o.g[k]
-                    + o.g[i] * self.g[k];
-                r.h[i][k] = x;
-                r.h[k][i] = x;
-            }
-        }
-        r
-    }
-
     /// The jet with every component negated (exact).
     pub fn neg(&self) -> Self {
         let mut r = *self;
@@ -119,11 +98,11 @@ impl<const N: usize> Jet2<N> {
         r
     }
 
-    /// `self += a b`, or `self -= a b` when `neg`, with the Hessian's upper triangle mirrored
-    /// as in [`Self::mul_sym`]: each product is accumulated by inari's fused `mul_add` (one
-    /// outward rounding per product instead of one for the product and one for the sum), so
-    /// every component encloses its true value as `self.add(&a.mul_sym(b))` does, with half
-    /// the interval operations (other last bits).
+    /// `self += a b`, or `self -= a b` when `neg`, as [`Self::mul`] and [`Self::add`] would,
+    /// with the Hessian's upper triangle computed and mirrored (the Hessian of a smooth function
+    /// is symmetric, so each mirrored entry encloses its own true value) and each product
+    /// accumulated by inari's fused `mul_add` (one outward rounding per product instead of one
+    /// for the product and one for the sum): half the interval operations, other last bits.
     pub fn mul_sym_acc(&mut self, a: &Self, b: &Self, neg: bool) {
         let a = if neg { a.neg() } else { *a };
         self.v = a.v.mul_add(b.v, self.v);
@@ -140,6 +119,7 @@ impl<const N: usize> Jet2<N> {
         }
     }
 
+    /// `z = a / b`: `z' = (a' - z b') / b`, `z'' = (a'' - z b'' - z' b'^T - b' z'^T) / b`.
     pub fn div(&self, o: &Self) -> Self {
         let mut r = *self;
         let z = self.v / o.v;
@@ -306,9 +286,9 @@ mod tests {
             let mut fused = c;
             fused.mul_sym_acc(&a, &b, neg);
             let plain = if neg {
-                c.sub(&a.mul_sym(&b))
+                c.sub(&a.mul(&b))
             } else {
-                c.add(&a.mul_sym(&b))
+                c.add(&a.mul(&b))
             };
             // A member of an interval, strictly inside it.
             let mut pick = |x: Interval| x.inf() + (0.1 + 0.8 * rnd().abs()) * x.wid();

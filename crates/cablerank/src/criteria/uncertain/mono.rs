@@ -702,6 +702,18 @@ mod tests {
         }
     }
 
+    /// The direct paving (positivity) of `m` within `budget` enclosures: boxes, lowest bounds
+    /// and time, for the measurements below.
+    fn print_paving(label: &str, m: &Model, budget: usize) {
+        let t0 = std::time::Instant::now();
+        let pv = m.direct_pave(&[0.0; 6], 0.9, budget);
+        eprintln!(
+            "{label} budget {budget}: {:?} ({:?})",
+            pv.map(|v| (v.boxes, v.tau.map(|t| t.inf()))),
+            t0.elapsed()
+        );
+    }
+
     /// A measurement (`--ignored`): the direct paving with the monotonicity test at (1, -0.4,
     /// 2) on the paper's circle and beside it, positivity only, for a few budgets.
     #[test]
@@ -716,15 +728,7 @@ mod tests {
             (at(h - 0.1), 128),
             (at(h - 0.2), 128),
         ] {
-            with_model_at(c, 1.0, |m| {
-                let t0 = std::time::Instant::now();
-                let pv = m.direct_pave(&[0.0; 6], 0.9, budget);
-                eprintln!(
-                    "{c:?} budget {budget}: {:?} ({:?})",
-                    pv.map(|v| (v.boxes, v.tau.map(|t| t.inf()))),
-                    t0.elapsed()
-                );
-            });
+            with_model_at(c, 1.0, |m| print_paving(&format!("{c:?}"), m, budget));
         }
     }
 
@@ -735,15 +739,7 @@ mod tests {
     fn margin_scale_paving() {
         for s in [1.25, 1.5, 2.0, 2.5] {
             for budget in [32, 128] {
-                with_model(s, |m| {
-                    let t0 = std::time::Instant::now();
-                    let pv = m.direct_pave(&[0.0; 6], 0.9, budget);
-                    eprintln!(
-                        "scale {s} budget {budget}: {:?} ({:?})",
-                        pv.map(|v| (v.boxes, v.tau.map(|t| t.inf()))),
-                        t0.elapsed()
-                    );
-                });
+                with_model(s, |m| print_paving(&format!("scale {s}"), m, budget));
             }
         }
     }
