@@ -188,10 +188,6 @@ pub fn tilt_json(
             .map(|t| {
                 let w = t.witness.as_ref().map(|w| {
                     let (points, kind) = witness_json(&Some(w.witness.clone()));
-                    let mut c = condition_json(&w.condition);
-                    c.as_object_mut()
-                        .expect("object")
-                        .insert("q".into(), json!(w.q));
                     json!({"q": w.q, "angle": w.angle, "condition": condition_json(&w.condition), "points": points, "kind": kind})
                 });
                 json!({

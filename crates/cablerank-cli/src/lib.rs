@@ -522,7 +522,7 @@ fn tilt_cmd(a: &RankArgs, q: &Query, opt: &ReachOptions) -> Result<String, Strin
         text::tilt_table(
             &q.robot,
             &q.pose,
-            tilt.as_deref(),
+            a.tilt.zip(tilt.as_deref()),
             rot.as_deref(),
             max_radius,
         )

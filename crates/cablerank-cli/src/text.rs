@@ -323,13 +323,12 @@ pub fn ccs_table(robot: &Robot, pose: &Pose, all: &[CcTensions], shown: &[&CcTen
 pub fn tilt_table(
     robot: &Robot,
     pose: &Pose,
-    tilt: Option<&[cablerank::criteria::TiltReach]>,
+    tilt: Option<(f64, &[cablerank::criteria::TiltReach])>,
     rot: Option<&[cablerank::criteria::RotationIndex]>,
     max_radius: f64,
 ) -> String {
     let mut out = String::new();
-    if let Some(v) = tilt {
-        let theta = v.first().map(|t| t.theta).unwrap_or(0.0);
+    if let Some((theta, v)) = tilt {
         let _ = writeln!(
             out,
             "{}: tilt-tolerant index r(theta), theta = {} rad ({} deg): valid at every position within r and every orientation within theta",
@@ -339,6 +338,9 @@ pub fn tilt_table(
         );
         if !robot.unlimited() {
             out.push_str(&tension_limits_line(robot));
+        }
+        if v.is_empty() {
+            out.push_str("no configuration is proven valid at this pose\n");
         }
         let head = [
             "rank",
@@ -367,6 +369,9 @@ pub fn tilt_table(
             "{}: rotation index: the largest tilt (rad) for which the CC stays valid at this position",
             context(robot, pose)
         );
+        if v.is_empty() {
+            out.push_str("no configuration is proven valid at this pose\n");
+        }
         let head = ["rank", "CC", "rotation index (rad)", "(deg)", "limited by"];
         out.push_str(&ranked_layout(&head, v, |r| {
             let index = match r.index.hi {

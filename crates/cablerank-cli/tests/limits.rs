@@ -247,3 +247,42 @@ fn limits_along_a_path() {
     ]);
     assert!(plan.contains("3 4 5 6 7 8"), "{plan}");
 }
+
+/// With limits no CC meets at the pose (a 1 kg platform cannot load a cable to 100 N), the
+/// tilt table still names the tilt asked and says that no CC is valid (it printed theta = 0,
+/// read off the first CC, when there was none).
+#[test]
+fn tilt_with_no_valid_cc_names_the_tilt() {
+    for tilt in ["0.02", "0.035"] {
+        let out = common::ok_ex(
+            "rank",
+            &["--pose", "0,1,2", "--tension-min", "100", "--tilt", tilt],
+        );
+        assert!(out.contains(&format!("theta = {tilt} rad")), "{out}");
+        assert!(out.contains("no configuration is proven valid"), "{out}");
+        let j = json_ex(
+            "rank",
+            &[
+                "--pose",
+                "0,1,2",
+                "--tension-min",
+                "100",
+                "--tilt",
+                tilt,
+                "--json",
+            ],
+        );
+        assert_eq!(j["tilt"].as_array().map(Vec::len), Some(0), "{j}");
+    }
+    let out = common::ok_ex(
+        "rank",
+        &[
+            "--pose",
+            "0,1,2",
+            "--tension-min",
+            "100",
+            "--rotation-index",
+        ],
+    );
+    assert!(out.contains("no configuration is proven valid"), "{out}");
+}
