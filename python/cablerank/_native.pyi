@@ -310,13 +310,16 @@ class Robot:
         max_boxes: int = 200000,
         safe_radius: bool = False,
         safe_radius_cap: float = 0.1,
+        tension_min: Optional[float] = None,
+        tension_max: Optional[float] = None,
     ) -> SubccReport:
         """Criterion 2 at ``pose`` (x, y, z in m; ``rpy`` in degrees): for the CC ``cc`` (6
         cables numbered from 1, proven valid at the pose; None for every valid CC), is there
         a pose within ``radius`` (m) and ``max_rotation`` (rad) where a proper subset of its
         cables, at their nominal lengths, holds the platform with the others slack?
         ``safe_radius`` also encloses the largest safe radius up to ``safe_radius_cap`` (m).
-        Same as ``cablerank.subcc(robot, ...)``. Raises ``PoseError``,
+        ``tension_min`` / ``tension_max`` (N) replace every cable's limits (the subset must
+        hold the platform with tensions within them). Same as ``cablerank.subcc(robot, ...)``. Raises ``PoseError``,
         ``ConfigurationError``, ``ArgumentError``."""
     def uncertain(
         self,
@@ -333,6 +336,8 @@ class Robot:
         rpy: Optional[_Angles] = None,
         path: Optional[Path] = None,
         surface: Optional[Surface] = None,
+        tension_min: Optional[float] = None,
+        tension_max: Optional[float] = None,
     ) -> Dict[str, Any]:
         """Criterion 3 at ``pose`` (or along ``path`` or over ``surface``, ``cc`` required): is the CC ``cc`` (6
         cables numbered from 1) still valid with anchors within ``dA``, attachments within
@@ -344,7 +349,9 @@ class Robot:
         path or over a surface. Returns
         the ``cablerank uncertain --json`` document: each of ``configurations`` has
         ``verdict`` ("robust", "not_robust" with a certified ``witness``, "undecided" with
-        the ``reason``), ``tensions`` enclosures, ``slack`` and ``max_scale``. Same as
+        the ``reason``), ``tensions`` enclosures, ``slack`` and ``max_scale``.
+        ``tension_min`` / ``tension_max`` (N) replace every cable's limits: robust means every
+        tension within them for every model. Same as
         ``cablerank.uncertain(robot, ...)``. Raises ``PoseError``, ``ConfigurationError``,
         ``ArgumentError``."""
     def attachment_points(self, pose: _Position, rpy: Optional[_Angles] = None) -> _FloatArray:

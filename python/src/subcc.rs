@@ -132,6 +132,8 @@ shared_with_module_function! {
         max_boxes: i64,
         safe_radius: bool,
         safe_radius_cap: f64,
+        tension_min: Option<f64>,
+        tension_max: Option<f64>,
     ) -> PyResult<PySubccReport> {
         if !safe_radius && safe_radius_cap != 0.1 {
             return Err(to_py_err(Error::argument(
@@ -148,7 +150,7 @@ shared_with_module_function! {
             max_boxes,
             ..Default::default()
         };
-        let r = robot.inner.clone();
+        let r = robot.limited(tension_min, tension_max)?.inner.clone();
         let configurations = py
             .allow_threads(|| -> cablerank::Result<Vec<PySubccConfiguration>> {
                 let ccs = match &cc {
@@ -185,10 +187,12 @@ shared_with_module_function! {
         })
     }
 
-    signature (pose, cc = None, radius = 0.03, max_rotation = 0.1, rpy = None, max_boxes = 200_000, safe_radius = false, safe_radius_cap = 0.1);
+    signature (pose, cc = None, radius = 0.03, max_rotation = 0.1, rpy = None, max_boxes = 200_000, safe_radius = false, safe_radius_cap = 0.1, tension_min = None, tension_max = None);
     /// Criterion 2 for `robot` at `pose` (x, y, z in m; `rpy` in degrees): for the CC `cc` (6
     /// cables numbered from 1; None for every CC valid at the pose), is there a pose within
     /// `radius` (m) and `max_rotation` (rad) where fewer cables hold the platform?
+    /// `tension_min` / `tension_max` (N) replace every cable's limits: fewer cables hold it
+    /// only with tensions within them.
     #[pyfunction(name = "subcc")]
     pyfunction py_subcc names [("--cc", "cc"), ("cc", "cc")];
     /// Criterion 2 at the pose (sub-configurations within `radius` m and `max_rotation`

@@ -34,6 +34,8 @@ shared_with_module_function! {
         rpy: Option<&Bound<'_, PyAny>>,
         path: Option<PyRef<'_, PyPath>>,
         surface: Option<PyRef<'_, crate::surfaces::PySurface>>,
+        tension_min: Option<f64>,
+        tension_max: Option<f64>,
     ) -> PyResult<PyObject> {
         // The core's default budget at a pose or along a carrier.
         let max_boxes = max_boxes.unwrap_or(if path.is_some() || surface.is_some() {
@@ -61,7 +63,7 @@ shared_with_module_function! {
                 "the margin is computed at a pose; along a path or over a surface the verdict is for the given bounds",
             )));
         }
-        let r = robot.inner.clone();
+        let r = robot.limited(tension_min, tension_max)?.inner.clone();
         let started = std::time::Instant::now();
         if let Some(s) = surface {
             if pose.is_some() || path.is_some() {
@@ -133,7 +135,7 @@ shared_with_module_function! {
         json_to_py(py, &doc)
     }
 
-    signature (pose = None, cc = None, dA = 0.005, dB = 0.001, drho = 0.005, ball = 0.05, ball_rotation = None, slack_margin = 0.01, max_scale = false, max_boxes = None, rpy = None, path = None, surface = None);
+    signature (pose = None, cc = None, dA = 0.005, dB = 0.001, drho = 0.005, ball = 0.05, ball_rotation = None, slack_margin = 0.01, max_scale = false, max_boxes = None, rpy = None, path = None, surface = None, tension_min = None, tension_max = None);
     /// Criterion 3 for `robot`: is the CC `cc` (6 cables numbered from 1) still valid when the
     /// anchors are known to `dA`, the attachments to `dB` (m, per coordinate) and the cable
     /// lengths to `drho` (m)? At a `pose` (x, y, z; `rpy` in degrees), along a `path` (a

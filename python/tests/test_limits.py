@@ -122,3 +122,28 @@ def test_limits_along_a_path(robot: cablerank.Robot) -> None:
     assert all(c.index.hi < 0.06 for c in whole)
     plan = robot.plan(circle, tension_min=0.5, tension_max=8.0)
     assert plan.index.lo > 0.0
+
+
+def test_criteria_2_and_3_take_limits(robot: cablerank.Robot) -> None:
+    """`subcc` and `uncertain` take `tension_min` / `tension_max`: 0 and none change nothing; a
+    maximum below the largest tension some model reaches (read off the unlimited run) is never
+    proven met; the robot's own limits act as the options do."""
+    cc = [3, 4, 5, 6, 7, 8]
+    plain = robot.uncertain(POSE, cc=cc)["configurations"][0]
+    zero = robot.uncertain(POSE, cc=cc, tension_min=0.0, tension_max=float("inf"))["configurations"][0]
+    assert plain["verdict"] == zero["verdict"] == "robust"
+    assert plain["tensions"] == zero["tensions"]
+    hi = max(t["hi"] for t in plain["tensions"])
+    k = max(range(6), key=lambda i: plain["tensions"][i]["hi"])
+    nominal = float_tensions(robot, POSE, cc)[k]
+    assert nominal < hi
+    cap = 0.5 * (nominal + hi)
+    r = robot.uncertain(POSE, cc=cc, tension_max=cap)["configurations"][0]
+    assert r["verdict"] != "robust"
+    same = robot.with_tension_limits(0.0, cap).uncertain(POSE, cc=cc)["configurations"][0]
+    assert same["verdict"] == r["verdict"]
+    if r["verdict"] == "not_robust":
+        assert "above its maximum" in r["reason"]
+    s = robot.subcc(POSE, cc=cc, tension_min=0.5, tension_max=8.0)
+    assert s.to_dict()["robot"]["tension_limits"][0] == [0.5, 8.0]
+    assert [c.verdict for c in s.configurations] == [c.verdict for c in robot.subcc(POSE, cc=cc).configurations]

@@ -381,16 +381,6 @@ pub(crate) fn refuse_unused(options: &[(&str, bool)], why: &str) -> Result<(), S
     }
 }
 
-/// Refuse the tension limits of `robot` for `criterion` (2 or 3), which does not take them into
-/// account yet.
-pub(crate) fn refuse_limits(robot: &Robot, criterion: u8) -> Result<(), String> {
-    if robot.unlimited() {
-        return Ok(());
-    }
-    let why = format!("criterion {criterion} does not take tension limits into account yet: run it without limits (tension min 0, no max, in the robot file and the options)");
-    Err(Error::argument("--tension-min/--tension-max", why).to_string())
-}
-
 /// `opt` with the criterion-1 options that `rank` and `map` share: `--tol`, `--max-radius` and
 /// `--max-boxes`, where given.
 pub(crate) fn reach_options(

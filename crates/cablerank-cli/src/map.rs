@@ -215,6 +215,7 @@ fn run(a: &MapArgs) -> Result<(String, i32), String> {
         crate::workspace::check_output(o, "--out", &[".png"]).map_err(s)?;
     }
     let robot = crate::import::load_robot(&a.file.robot).map_err(s)?;
+    let robot = crate::with_limits(robot, &a.file.tension)?;
 
     // The size of the job, before the job.
     let n = grid.len();

@@ -33,7 +33,6 @@ pub(crate) fn run(a: &SubccArgs) -> Result<String, String> {
     let tol = a.safe_radius_tol.unwrap_or(SAFE_RADIUS_TOL);
     let cc = a.cc.clone();
     let q = Query::load(&a.common)?;
-    crate::refuse_limits(&q.robot, 2)?;
     let ccs: Vec<CcSubcc> = match &cc {
         Some(c) => vec![subcc(&q.robot, &q.pose, c, &opts).map_err(|e| q.at_pose(&a.common, e))?],
         None => {
@@ -145,6 +144,9 @@ fn table(
         ccs.len(),
         if ccs.len() == 1 { "" } else { "s" }
     );
+    if !robot.unlimited() {
+        out.push_str(&crate::text::tension_limits_line(robot));
+    }
     for (k, c) in ccs.iter().enumerate() {
         let count = |r: SubsetResult| c.subsets.iter().filter(|s| s.result == r).count();
         out += &format!(

@@ -55,7 +55,6 @@ pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
     if a.common.pose.is_none() {
         // along a path
         let robot = crate::load_robot_with_limits(&a.common)?;
-        crate::refuse_limits(&robot, 3)?;
         let rotation = crate::rotation_arg(a.common.rpy).map_err(crate::cli_message)?;
         let path = build_path(&a.shape).map_err(crate::cli_message)?;
         let cables = cc.ok_or_else(|| {
@@ -89,7 +88,6 @@ pub(crate) fn run(a: &UncertainArgs) -> Result<String, String> {
         });
     }
     let q = Query::load(&a.common)?;
-    crate::refuse_limits(&q.robot, 3)?;
     let mut out: Vec<(CcUncertain, f64)> = Vec::new();
     match &cc {
         Some(c) => {
@@ -141,7 +139,6 @@ fn run_surface(
         return Err(Error::argument("--pose", "give a pose or a surface, not both").to_string());
     }
     let robot = crate::load_robot_with_limits(&a.common)?;
-    crate::refuse_limits(&robot, 3)?;
     let rotation = crate::rotation_arg(a.common.rpy).map_err(crate::cli_message)?;
     let cables = a.cc.clone().ok_or_else(|| {
         Error::argument(

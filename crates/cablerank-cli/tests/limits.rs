@@ -286,3 +286,128 @@ fn tilt_with_no_valid_cc_names_the_tilt() {
     );
     assert!(out.contains("no configuration is proven valid"), "{out}");
 }
+
+/// Criteria 2 and 3, the map and the report take `--tension-min` / `--tension-max`: limits 0
+/// and none change no output of `subcc` and `uncertain`; a maximum below the largest tension
+/// a model of the bounds reaches (read off the unlimited run, not a constant) makes the CC not
+/// robust or undecided, never robust; the map and the report state the limits.
+#[test]
+fn criteria_2_and_3_the_map_and_the_report_take_limits() {
+    let unc = [
+        "--pose",
+        "0,1,2",
+        "--cc",
+        "3,4,5,6,7,8",
+        "--dA",
+        "0.005",
+        "--dB",
+        "0.001",
+        "--drho",
+        "0.005",
+        "--json",
+    ];
+    let zero = ["--tension-min", "0", "--tension-max", "inf"];
+    let strip = |mut j: serde_json::Value| {
+        // timings differ between runs
+        for c in j["configurations"].as_array_mut().unwrap() {
+            c.as_object_mut().unwrap().remove("seconds");
+        }
+        j
+    };
+    let plain = strip(json_ex("uncertain", &unc));
+    let with_zero = strip(json_ex("uncertain", &[&unc[..], &zero[..]].concat()));
+    assert_eq!(plain, with_zero);
+    let sub = ["--pose", "0,1,2", "--cc", "3,4,5,6,7,8", "--json"];
+    let a = json_ex("subcc", &sub);
+    let b = json_ex("subcc", &[&sub[..], &zero[..]].concat());
+    let verdicts = |j: &serde_json::Value| -> Vec<String> {
+        j["configurations"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c["verdict"].to_string())
+            .collect()
+    };
+    assert_eq!(verdicts(&a), verdicts(&b));
+    // the largest tension enclosure's upper end, and the nominal tension of that cable
+    let cc = &plain["configurations"][0];
+    let tau = cc["tensions"].as_array().unwrap();
+    let (k, hi) = tau
+        .iter()
+        .enumerate()
+        .map(|(k, t)| (k, t["hi"].as_f64().unwrap()))
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .unwrap();
+    let ccs = json_ex("ccs", &["--pose", "0,1,2", "--json"]);
+    let nominal = ccs["configurations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["cables"] == serde_json::json!([3, 4, 5, 6, 7, 8]))
+        .unwrap()["tensions"][k]["hi"]
+        .as_f64()
+        .unwrap();
+    assert!(nominal < hi);
+    let max = format!("{}", 0.5 * (nominal + hi));
+    let r = json_ex(
+        "uncertain",
+        &[&unc[..], &["--tension-max", &max][..]].concat(),
+    );
+    let c = &r["configurations"][0];
+    assert_ne!(c["verdict"], "robust", "{c}");
+    if c["verdict"] == "not_robust" {
+        assert!(
+            c["reason"].as_str().unwrap().contains("above its maximum"),
+            "{c}"
+        );
+    }
+    assert!(r["robot"]["tension_limits"][k + 2][1].as_f64().is_some());
+    // subcc and the map print the limits
+    let s = common::ok_ex(
+        "subcc",
+        &[
+            "--pose",
+            "0,1,2",
+            "--cc",
+            "3,4,5,6,7,8",
+            "--tension-min",
+            "0.5",
+        ],
+    );
+    assert!(s.contains("tension limits (N): >= 0.5"), "{s}");
+    let m = common::ok_ex(
+        "map",
+        &[
+            "--x",
+            "-1:1:3",
+            "--y",
+            "0:2:3",
+            "--z",
+            "2",
+            "--tension-min",
+            "0.5",
+            "--tension-max",
+            "8",
+        ],
+    );
+    let m0 = common::ok_ex("map", &["--x", "-1:1:3", "--y", "0:2:3", "--z", "2"]);
+    assert_ne!(m, m0, "the limits change the map");
+    let dir = std::env::temp_dir().join(format!("cablerank-limits-report-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("r.html");
+    common::ok_ex(
+        "report",
+        &[
+            "--pose",
+            "0,1,2",
+            "--tension-min",
+            "0.5",
+            "--tension-max",
+            "8",
+            "-o",
+            out.to_str().unwrap(),
+        ],
+    );
+    let html = std::fs::read_to_string(&out).unwrap();
+    assert!(html.contains("tension limits (N): [0.5, 8] for every cable"));
+}

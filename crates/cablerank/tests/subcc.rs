@@ -507,3 +507,77 @@ fn a_rotated_nominal_pose_composes_the_rotations_right() {
     }
     cross_check(&robot, &pose, &r, opts.radius, opts.max_rotation, 30, 17);
 }
+
+/// Tension limits (SPEC section 1) in criterion 2: the 5-cable equilibrium of the top-heavy
+/// platform is a sub-CC only while its tensions are within the limits. Limits loose around
+/// it keep it (same subset, the boxes meet); a cable's minimum above its tension there, or a
+/// maximum below it (each still admitting the nominal CC's tension of that cable), removes it.
+/// The limits come from the unlimited answer and the nominal statics, not from constants.
+#[test]
+fn tension_limits_keep_or_remove_the_five_cable_solution() {
+    let (robot, pose, cc) = top_heavy_at_1_0_2();
+    let opts = SubccOptions::default();
+    let free = subcc(&robot, &pose, &cc, &opts).unwrap();
+    let with_sol = with_solutions(&free);
+    assert_eq!(with_sol.len(), 1);
+    let (kept, sol) = (&with_sol[0].cables, &with_sol[0].solutions[0]);
+    let nominal = cablerank::statics::tensions(&robot, &pose, &cc)
+        .unwrap()
+        .tensions
+        .unwrap();
+    // cable j's limits replaced (the others unlimited)
+    let limited = |j: usize, min: f64, max: f64| {
+        let mut cables = robot.cables().to_vec();
+        cables[j - 1].tau_min = min;
+        cables[j - 1].tau_max = max;
+        let r = Robot::new(
+            "limited",
+            robot.mass(),
+            robot.center_of_mass(),
+            robot.gravity(),
+            cables,
+            cablerank::Source::Argument("test".into()),
+        )
+        .unwrap();
+        subcc(&r, &pose, &cc, &opts).unwrap()
+    };
+    let mut removed = 0;
+    for (i, &j) in kept.iter().enumerate() {
+        let t = sol.tensions[i];
+        let n = nominal[cc.iter().position(|&c| c == j).unwrap()];
+        println!(
+            "cable {j}: {} N in the solution, {} N in the nominal CC",
+            t.mid(),
+            n.mid()
+        );
+        // loose limits around both (on the first cable): the same solution
+        if i == 0 {
+            let loose = limited(j, 0.5 * t.inf().min(n.inf()), 2.0 * t.sup().max(n.sup()));
+            let again = with_solutions(&loose);
+            assert_eq!(again.len(), 1, "cable {j}: {loose:?}");
+            assert_eq!(&again[0].cables, kept);
+            let s = &again[0].solutions[0];
+            assert!((0..6).all(|k| !s.cell.0[k].intersection(sol.cell.0[k]).is_empty()));
+        }
+        // a limit between the two tensions removes the solution, keeps the CC valid
+        let between = if t.sup() < n.inf() {
+            Some(limited(j, 0.5 * (t.sup() + n.inf()), f64::INFINITY))
+        } else if t.inf() > n.sup() {
+            Some(limited(j, 0.0, 0.5 * (t.inf() + n.sup())))
+        } else {
+            None
+        };
+        if let Some(r) = between {
+            assert!(with_solutions(&r).is_empty(), "cable {j}: {r:?}");
+            assert_ne!(r.verdict, Verdict::Unsafe);
+            removed += 1;
+            if removed == 2 {
+                break;
+            }
+        }
+    }
+    assert!(
+        removed >= 2,
+        "the construction needs cables whose tensions differ"
+    );
+}

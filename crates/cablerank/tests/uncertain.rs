@@ -646,3 +646,140 @@ fn tightened_enclosures_are_bracketed_by_the_float_worst_case() {
         }
     }
 }
+
+/// `robot` with cable `cable`'s tension limits replaced by `[min, max]`.
+fn with_limits(robot: &Robot, limits: &[(usize, f64, f64)]) -> Robot {
+    let mut cables = robot.cables().to_vec();
+    for &(c, min, max) in limits {
+        cables[c - 1].tau_min = min;
+        cables[c - 1].tau_max = max;
+    }
+    Robot::new(
+        "limited",
+        robot.mass(),
+        robot.center_of_mass(),
+        robot.gravity(),
+        cables,
+        cablerank::Source::Argument("test".into()),
+    )
+    .unwrap()
+}
+
+/// The witness of a limit, re-checked by the independent float FK: within the bounds, and
+/// the float tension of its cable on the side `below` (of the limit `limit`).
+fn recheck_limit_witness(
+    robot: &Robot,
+    pose: &Pose,
+    cc: &[usize],
+    r: &CcUncertain,
+    limit: f64,
+    below: bool,
+) {
+    let o = UncertainOptions::default();
+    assert_eq!(r.verdict, Verdict::NotRobust, "{:?}", r.reason);
+    let w = r.witness.clone().unwrap();
+    let nom = nominal(robot, cc, pose.position);
+    for j in 0..6 {
+        assert!((w.lengths[j] - nom.rho[j]).abs() <= o.bounds.length * (1.0 + 1e-9));
+        for k in 0..3 {
+            assert!((w.anchors[j][k] - nom.a[j][k]).abs() <= o.bounds.anchor * (1.0 + 1e-12));
+        }
+    }
+    let m = Model {
+        a: w.anchors.clone(),
+        b: w.attachments.clone(),
+        rho: w.lengths.clone(),
+    };
+    let x = float_fk(&m, pose.position).expect("float FK of the witness");
+    let t = float_tensions(robot, &m, &x).unwrap();
+    let i = cc.iter().position(|&c| c == w.cable).unwrap();
+    assert!(w.tensions[i].contains(t[i]) || (w.tensions[i].mid() - t[i]).abs() < 1e-9);
+    if below {
+        assert!(
+            t[i] < limit && w.tensions[i].sup() < limit,
+            "{} vs {limit}",
+            t[i]
+        );
+    } else {
+        assert!(
+            t[i] > limit && w.tensions[i].inf() > limit,
+            "{} vs {limit}",
+            t[i]
+        );
+    }
+}
+
+/// Tension limits in criterion 3 (SPEC section 1: "tension positive" means "within the
+/// limits"), with limits built from the unlimited answer and Monte Carlo, not constants:
+/// limits just outside every enclosure leave the CC robust with the same enclosures; a
+/// minimum above the lowest sampled tension of a cable, or a maximum below the highest, make
+/// it not robust with a witness that an independent float FK confirms; a robust verdict never
+/// meets a sample outside the limits.
+#[test]
+fn tension_limits_against_monte_carlo_and_an_independent_fk() {
+    let (robot, pose, cc) = paper();
+    let o = UncertainOptions::default();
+    let free = uncertain(&robot, &pose, &cc, &o).unwrap();
+    assert_eq!(free.verdict, Verdict::Robust);
+    let tau = free.tensions.clone().unwrap();
+    let wide = UncertainOptions {
+        ball: free.ball,
+        ..o.clone()
+    };
+    let samples = monte_carlo(
+        &robot,
+        &cc,
+        pose.position,
+        &wide,
+        free.ball_rotation,
+        300,
+        21,
+    );
+    assert!(samples.len() > 200, "samples: {}", samples.len());
+    // (a) just outside every enclosure
+    let loose: Vec<(usize, f64, f64)> = (0..6)
+        .map(|k| (cc[k], 0.99 * tau[k].inf(), 1.01 * tau[k].sup()))
+        .collect();
+    let r = uncertain(&with_limits(&robot, &loose), &pose, &cc, &o).unwrap();
+    assert_eq!(r.verdict, Verdict::Robust, "{:?}", r.reason);
+    assert_eq!(r.tensions.as_ref().unwrap(), &tau);
+    // (b) a minimum above the lowest sampled tension of the weakest cable
+    let low = |k: usize| samples.iter().map(|t| t[k]).fold(f64::INFINITY, f64::min);
+    let high = |k: usize| samples.iter().map(|t| t[k]).fold(0.0, f64::max);
+    let weakest = (0..6).min_by(|&a, &b| low(a).total_cmp(&low(b))).unwrap();
+    let min = low(weakest) + 1e-3;
+    let r = uncertain(
+        &with_limits(&robot, &[(cc[weakest], min, f64::INFINITY)]),
+        &pose,
+        &cc,
+        &o,
+    )
+    .unwrap();
+    recheck_limit_witness(&robot, &pose, &cc, &r, min, true);
+    // (c) a maximum below the highest sampled tension of the strongest cable
+    let strongest = (0..6).max_by(|&a, &b| high(a).total_cmp(&high(b))).unwrap();
+    let max = high(strongest) - 1e-3;
+    let r = uncertain(
+        &with_limits(&robot, &[(cc[strongest], 0.0, max)]),
+        &pose,
+        &cc,
+        &o,
+    )
+    .unwrap();
+    recheck_limit_witness(&robot, &pose, &cc, &r, max, false);
+    // (d) limits between the enclosure and the samples, on every cable: never robust when a
+    // sample breaks them
+    for k in 0..6 {
+        let min = 0.5 * (tau[k].inf() + low(k));
+        let max = 0.5 * (tau[k].sup() + high(k));
+        let r = uncertain(&with_limits(&robot, &[(cc[k], min, max)]), &pose, &cc, &o).unwrap();
+        let broken = samples.iter().any(|t| t[k] < min || t[k] > max);
+        if broken {
+            assert_ne!(r.verdict, Verdict::Robust, "cable {}", cc[k]);
+        }
+        if r.verdict == Verdict::Robust {
+            let t = &r.tensions.as_ref().unwrap()[k];
+            assert!(t.inf() >= min && t.sup() <= max);
+        }
+    }
+}

@@ -330,6 +330,9 @@ pub struct RobotFileArgs {
         long_help = "The robot file (TOML), e.g. examples/merlet2015-8cable.toml; a WireX `.wcrfx` or CASPR `.xml` file is imported on the fly."
     )]
     pub robot: String,
+
+    #[command(flatten)]
+    pub tension: TensionArgs,
 }
 
 /// `--tension-min` and `--tension-max` (SPEC section 1), on every command that honours them.

@@ -182,7 +182,7 @@ pub fn run(a: &ReportArgs) -> Result<String, String> {
         robot: a.file.robot.clone(),
         pose: a.pose.clone(),
         rpy: a.rpy,
-        tension: Default::default(),
+        tension: a.file.tension.clone(),
         json: false,
     };
     let q = Query::load(&common)?;

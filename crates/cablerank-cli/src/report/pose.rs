@@ -29,6 +29,14 @@ pub(super) fn robot_section(r: &Report) -> Result<Option<Section>, Error> {
         rpy_text(&r.pose.rotation),
         sig(r.ranking.max_radius, 10)
     );
+    if !robot.unlimited() {
+        let line = crate::text::tension_limits_line(robot);
+        let _ = writeln!(
+            h,
+            "<p><b>{}</b>: a CC is valid only where every tension is proven within them (every criterion below honours them).</p>",
+            esc(line.trim_end())
+        );
+    }
     let rows: Vec<Vec<String>> = robot
         .cables()
         .iter()
@@ -253,7 +261,7 @@ pub(super) fn criterion2_section(r: &Report) -> Result<Option<Section>, Error> {
     let o = &r.subcc;
     let report = subcc_all(r.robot, &r.pose, o)?;
     let mut h = format!(
-        "<p>With the 6 cable lengths of each valid CC fixed at the pose, is there a pose within {} m and {} rad where a proper subset of its cables (62 subsets) holds the platform with non-negative tensions, the other cables slack? Each subset is certified without solution, has a solution proven by the Krawczyk test, or is undecided. A CC is <b>safe</b> when no subset has a solution.</p>\n",
+        "<p>With the 6 cable lengths of each valid CC fixed at the pose, is there a pose within {} m and {} rad where a proper subset of its cables (62 subsets) holds the platform with non-negative tensions (within the cables' tension limits when the robot has some), the other cables slack? Each subset is certified without solution, has a solution proven by the Krawczyk test, or is undecided. A CC is <b>safe</b> when no subset has a solution.</p>\n",
         o.radius, o.max_rotation
     );
     if report.configurations.is_empty() {
@@ -345,7 +353,7 @@ pub(super) fn criterion3_section(r: &Report) -> Result<Option<Section>, Error> {
     let o = &r.uncertain;
     let b = &o.bounds;
     let mut h = format!(
-        "<p>With the anchors within {} m, the attachments within {} m (per coordinate) and the cable lengths within {} m of the nominal model, is every tension of the CC positive at the real pose (the forward-kinematics solution within {} m of the pose)? <b>robust</b>: proven; <b>not_robust</b>: a certified witness (a model within the bounds whose real pose has a tension proven negative); <b>undecided</b>: neither, with the reason. As <code>cablerank uncertain</code>.</p>\n",
+        "<p>With the anchors within {} m, the attachments within {} m (per coordinate) and the cable lengths within {} m of the nominal model, is every tension of the CC positive (within the cables' tension limits when the robot has some) at the real pose (the forward-kinematics solution within {} m of the pose)? <b>robust</b>: proven; <b>not_robust</b>: a certified witness (a model within the bounds whose real pose has a tension proven negative, or outside its limits); <b>undecided</b>: neither, with the reason. As <code>cablerank uncertain</code>.</p>\n",
         b.anchor, b.attachment, b.length, o.ball
     );
     let valid: Vec<&Vec<usize>> = r

@@ -12,7 +12,9 @@
 //! - equilibrium (SPEC: `W_S' tau = F`, `u_j = p_j / rho_j`): `sum t_j p_j = f` and
 //!   `sum t_j q_j x (c + d - a_j) = (R(g) R G) x f` (using `q_j x q_j = 0`), `f = m (0,0,-g)`;
 //! - `t_j >= 0` (the variable's domain), slack: `p_j . p_j - rho_j^2 <= 0` for `j` in
-//!   `S \ S'`;
+//!   `S \ S'`; with tension limits (SPEC section 1) the domain is `min_j / rho_j <= t_j <=
+//!   max_j / rho_j` (an outer enclosure; a solution counts only when its tensions are proven
+//!   within the limits, else it is undecided);
 //! - region: `d . d <= R^2` and `g . g <= tan^2(theta_max / 2)`.
 //!
 //! # Rotation parametrisation
@@ -251,7 +253,6 @@ fn subcc_valid(
 /// Criterion 2 for the CC `cables` (6 cables numbered from 1) at `pose`. The CC must be
 /// proven valid at the pose (otherwise an `InvalidConfiguration` error says why).
 pub fn subcc(robot: &Robot, pose: &Pose, cables: &[usize], opts: &SubccOptions) -> Result<CcSubcc> {
-    super::reach::require_unlimited(robot, "criterion 2")?;
     opts.check()?;
     let cc = check_cc(robot, cables, "cc")?;
     let t = statics::tensions(robot, pose, &cc)?;
@@ -271,7 +272,6 @@ pub fn subcc(robot: &Robot, pose: &Pose, cables: &[usize], opts: &SubccOptions) 
 
 /// Criterion 2 for every CC proven valid at `pose`, in lexicographic order.
 pub fn subcc_all(robot: &Robot, pose: &Pose, opts: &SubccOptions) -> Result<SubccReport> {
-    super::reach::require_unlimited(robot, "criterion 2")?;
     opts.check()?;
     let all = configurations(robot, pose)?;
     let mut out = vec![];

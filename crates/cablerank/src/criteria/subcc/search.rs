@@ -6,7 +6,7 @@
 
 use super::system::Statics;
 use super::{SubccOptions, SubccSolution, SubsetAnswer, SubsetResult, UndecidedRegion};
-use crate::interval::{iv, pt, IBox, Interval};
+use crate::interval::{pt, IBox, Interval};
 use crate::solve::hc4::{Contractor, Fixpoint, Hc4, Newton, Outcome, Sequence};
 use crate::solve::solver::{LargestFirst, SolveStatus, Solver, SolverOptions};
 use crate::solve::{pave, Visit};
@@ -134,11 +134,22 @@ pub(super) fn solve_subset(
             status: SolveStatus::Complete,
         };
     }
-    let sys = geo.system(mask);
-    let tdom: Vec<Interval> = kept
+    let tdom: Option<Vec<Interval>> = kept
         .iter()
-        .map(|&j| iv(0.0, tmax[j].unwrap_or(f64::INFINITY)))
+        .map(|&j| geo.tension_domain(j, tmax[j]))
         .collect();
+    let Some(tdom) = tdom else {
+        // some kept cable cannot reach its minimum tension anywhere in the region
+        return SubsetAnswer {
+            cables,
+            result: SubsetResult::NoSolution,
+            solutions: vec![],
+            undecided: vec![],
+            boxes: 0,
+            status: SolveStatus::Complete,
+        };
+    };
+    let sys = geo.system(mask);
     let mut domain = geo.region();
     domain.0.extend(tdom.iter().copied());
     let cells: Vec<IBox> = possible
@@ -198,27 +209,38 @@ pub(super) fn solve_subset(
     )
     .with_bisector(Box::new(LargestFirst { scale }));
     let res = solver.solve_cells(domain, cells);
-    let solutions: Vec<SubccSolution> = res
-        .solutions
-        .iter()
-        .map(|s| geo.solution(&kept, &s.enclosure))
-        .collect();
-    let undecided: Vec<UndecidedRegion> = res
+    let region = |cell: &IBox, reason: String| UndecidedRegion {
+        position: [
+            pt(geo.c[0]) + cell.0[0],
+            pt(geo.c[1]) + cell.0[1],
+            pt(geo.c[2]) + cell.0[2],
+        ],
+        cgr: [cell.0[3], cell.0[4], cell.0[5]],
+        reason,
+    };
+    let mut undecided: Vec<UndecidedRegion> = res
         .undecided
         .iter()
-        .map(|u| UndecidedRegion {
-            position: [
-                pt(geo.c[0]) + u.cell.0[0],
-                pt(geo.c[1]) + u.cell.0[1],
-                pt(geo.c[2]) + u.cell.0[2],
-            ],
-            cgr: [u.cell.0[3], u.cell.0[4], u.cell.0[5]],
-            reason: u.reason.describe(),
-        })
+        .map(|u| region(&u.cell, u.reason.describe()))
         .collect();
+    // The tension domain is an outer enclosure of the limits: a solution counts only when
+    // its tensions are proven within them.
+    let mut solutions: Vec<SubccSolution> = vec![];
+    for s in &res.solutions {
+        let sol = geo.solution(&kept, &s.enclosure);
+        match geo.within_limits(&kept, &sol.tensions) {
+            Some(true) => solutions.push(sol),
+            Some(false) => {}
+            None => undecided.push(region(
+                &s.enclosure,
+                "a solution whose tension is within rounding of its limit".into(),
+            )),
+        }
+    }
+    let complete = res.status == SolveStatus::Complete && undecided.is_empty();
     let result = if !solutions.is_empty() {
         SubsetResult::Solution
-    } else if res.status == SolveStatus::Complete {
+    } else if complete {
         SubsetResult::NoSolution
     } else {
         SubsetResult::Undecided
@@ -229,6 +251,10 @@ pub(super) fn solve_subset(
         solutions,
         undecided,
         boxes: res.boxes,
-        status: res.status,
+        status: if res.status == SolveStatus::Complete && !complete {
+            SolveStatus::Unresolved
+        } else {
+            res.status
+        },
     }
 }

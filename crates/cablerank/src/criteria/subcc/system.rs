@@ -32,6 +32,8 @@ pub(crate) struct CcGeometry {
     /// Region: radius, `tan(theta_max/2)`.
     radius: f64,
     tan_half: Interval,
+    /// Tension limits `(min, max)` of each cable of the CC, N (SPEC section 1).
+    pub(super) limits: Vec<(f64, f64)>,
 }
 
 pub(super) fn cgr_rotate(g: &[Interval], v: &IVec3) -> IVec3 {
@@ -85,6 +87,8 @@ impl CcGeometry {
             rho2.push(d[0].sqr() + d[1].sqr() + d[2].sqr());
             rho.push(g.rho[j - 1]);
         }
+        let all_limits = robot.tension_limits();
+        let limits = cables.iter().map(|&j| all_limits[j - 1]).collect();
         let rot = pose.rotation.matrix();
         let gc = robot.center_of_mass();
         let rg = crate::interval::mat3_vec(&rot, &[pt(gc[0]), pt(gc[1]), pt(gc[2])]);
@@ -101,6 +105,7 @@ impl CcGeometry {
             rot,
             radius: opts.radius,
             tan_half: (pt(opts.max_rotation) / pt(2.0)).tan(),
+            limits,
         })
     }
 
@@ -173,6 +178,44 @@ impl CcGeometry {
                 }
             })
             .collect()
+    }
+
+    /// The domain of the unnormalised tension `t_j = tau_j / rho_j` of cable `j` (of the CC)
+    /// within its limits `min <= tau_j <= max`, capped by `tmax` (from
+    /// [`Self::tension_bounds`]): an outer enclosure (every admissible `t_j` is in it; a
+    /// solution found in it is checked against the limits by [`Self::within_limits`]).
+    /// `None` when no tension is admissible (the cap is below the minimum).
+    pub(super) fn tension_domain(&self, j: usize, tmax: Option<f64>) -> Option<Interval> {
+        let (min, max) = self.limits[j];
+        let lo = if min > 0.0 {
+            (pt(min) / self.rho[j]).inf().max(0.0)
+        } else {
+            0.0
+        };
+        let mut hi = tmax.unwrap_or(f64::INFINITY);
+        if max.is_finite() {
+            hi = hi.min((pt(max) / self.rho[j]).sup());
+        }
+        (lo <= hi).then(|| iv(lo, hi))
+    }
+
+    /// Whether the tensions `tau` (N) of the cables `kept` (indices in the CC) are proven within
+    /// their limits (`Some(true)`), proven outside (`Some(false)`), or neither (`None`).
+    pub(super) fn within_limits(&self, kept: &[usize], tau: &[Interval]) -> Option<bool> {
+        let mut proven = true;
+        for (&j, t) in kept.iter().zip(tau) {
+            let (min, max) = self.limits[j];
+            if min == 0.0 && max == f64::INFINITY {
+                continue; // the paper's model: t_j >= 0 is the solver's domain
+            }
+            if t.is_empty() || t.sup() < min || t.inf() > max {
+                return Some(false);
+            }
+            if !(t.inf() >= min && t.sup() <= max) {
+                proven = false;
+            }
+        }
+        proven.then_some(true)
     }
 
     /// The expressions of the pose-dependent quantities in the variables `d = x_0..2`,

@@ -48,6 +48,7 @@
 
 mod carrier;
 mod direct;
+mod limits;
 mod model;
 mod mono;
 mod pave;
@@ -382,6 +383,12 @@ fn model<'a>(
     })
 }
 
+/// The tension limits `(min, max)` of the CC's cables, in its order.
+fn cc_limits(robot: &Robot, cc: &[usize]) -> [(f64, f64); 6] {
+    let all = robot.tension_limits();
+    std::array::from_fn(|j| all[cc[j] - 1])
+}
+
 /// Slackness of the cables outside the CC over the enclosure of the real pose.
 fn slack_checks(
     robot: &Robot,
@@ -439,7 +446,6 @@ pub fn uncertain(
     cables: &[usize],
     opt: &UncertainOptions,
 ) -> Result<CcUncertain> {
-    super::reach::require_unlimited(robot, "criterion 3")?;
     let cc = check_cc(robot, cables, "cc")?;
     check_bounds(&opt.bounds, opt)?;
     let g = pose_geometry(robot, pose)?;
@@ -469,6 +475,7 @@ pub fn uncertain(
         &nominal,
     )?;
     let o = decide(&m, opt.max_boxes, opt.tighten_boxes)?;
+    let o = limits::apply_limits(&m, o, &cc_limits(robot, &cc));
     Ok(report(robot, &m, o, nominal_status, &opt.bounds, opt, c0))
 }
 
@@ -602,7 +609,6 @@ pub fn uncertain_rank(
     pose: &Pose,
     opt: &UncertainOptions,
 ) -> Result<Vec<CcUncertain>> {
-    super::reach::require_unlimited(robot, "criterion 3")?;
     use rayon::prelude::*;
     let ccs = crate::statics::configurations(robot, pose)?;
     // one CC per core (RAYON_NUM_THREADS limits them)
@@ -660,7 +666,6 @@ fn uncertain_on_carrier(
     nominal: &NominalFn,
     opt: &UncertainOptions,
 ) -> Result<CcUncertain> {
-    super::reach::require_unlimited(robot, "criterion 3")?;
     let cc = check_cc(robot, cables, "cc")?;
     check_bounds(&opt.bounds, opt)?;
     let carrier = ranges.map(|r| crate::interval::iv(r.0, r.1));
@@ -681,6 +686,7 @@ fn uncertain_on_carrier(
         }
     }
     let o = decide(&m, opt.max_boxes, opt.tighten_boxes)?;
+    let o = limits::apply_limits(&m, o, &cc_limits(robot, &cc));
     // Validity on the whole carrier is checked by the caller (criteria::path_uncertain).
     let mut r = report(robot, &m, o, Status::Valid, &opt.bounds, opt, c_all);
     // The slack lengths along a path are per portion (`cablerank plan`); the position

@@ -17,7 +17,29 @@ impl<'a> Model<'a> {
         guess: &[f64; NZ],
     ) -> Option<UncertainWitness> {
         let (_, zt, sens) = self.linearised(p, guess)?;
-        self.descent_walk(p, i, &zt, &sens, |point, _, g| self.certify(point, g, i))
+        self.descent_walk(p, i, &zt, &sens, false, |point, _, g| {
+            self.certify(point, g, i)
+        })
+    }
+
+    /// A witness that tension `i` breaks a limit over the real parameter box `p`: as
+    /// [`Model::witness`], the linearisation walking to the models that lower tension `i`
+    /// (below a minimum) or raise it (above a maximum), each candidate certified.
+    pub(super) fn limit_witness(
+        &self,
+        p: &[Interval; NP],
+        i: usize,
+        breach: Breach,
+        guess: &[f64; NZ],
+    ) -> Option<UncertainWitness> {
+        let (_, zt, mut sens) = self.linearised(p, guess)?;
+        let up = matches!(breach, Breach::Above(_));
+        if up {
+            flip_row(&mut sens, 6 + i);
+        }
+        self.descent_walk(p, i, &zt, &sens, up, |point, _, g| {
+            self.certify_breach(point, g, i, breach)
+        })
     }
 
     /// A float estimate (guide only) of the smallest value of tension `i` over the real
@@ -32,7 +54,7 @@ impl<'a> Model<'a> {
     ) -> Option<f64> {
         let (pm, zt, sens) = self.linearised(p, guess)?;
         let mut best = self.tensions(&points(&zt), &pm).ok()?[i].mid();
-        self.descent_walk::<()>(p, i, &zt, &sens, |_, pp, g| {
+        self.descent_walk::<()>(p, i, &zt, &sens, false, |_, pp, g| {
             let inball =
                 !in_ball || (0..6).all(|k| g[k].abs() <= if k < 3 { self.ball } else { self.rot });
             if inball {
@@ -64,13 +86,15 @@ impl<'a> Model<'a> {
     /// for the free then the constrained [`Model::descent_point`] from the centre of `p`
     /// (pose `zt`, sensitivities `sens`), up to three points, each solved by Newton and
     /// re-linearised; `visit(point, its point box, its pose)` sees each and ends the walk by
-    /// returning `Some`.
+    /// returning `Some`. `up`: the walk raises `mu_i` instead (the sensitivities given have
+    /// their row `6 + i` negated, and so do the re-linearised ones).
     fn descent_walk<T>(
         &self,
         p: &[Interval; NP],
         i: usize,
         zt: &[f64; NZ],
         sens: &[[f64; NP]],
+        up: bool,
         mut visit: impl FnMut(&[f64; NP], &[Interval; NP], &[f64; NZ]) -> Option<T>,
     ) -> Option<T> {
         for constrained in [false, true] {
@@ -85,9 +109,12 @@ impl<'a> Model<'a> {
                 if let Some(found) = visit(&point, &pp, &g) {
                     return Some(found);
                 }
-                let Some(s2) = self.point_sensitivities(&pp, &g) else {
+                let Some(mut s2) = self.point_sensitivities(&pp, &g) else {
                     break;
                 };
+                if up {
+                    flip_row(&mut s2, 6 + i);
+                }
                 let next = self.descent_point(p, &point, &g, &s2, i, constrained);
                 if next == point {
                     break;
@@ -193,6 +220,17 @@ impl<'a> Model<'a> {
         guess: &[f64; NZ],
         i: usize,
     ) -> Option<UncertainWitness> {
+        self.certify_breach(corner, guess, i, Breach::Below(0.0))
+    }
+
+    /// [`Model::certify`] with tension `i` proven on the side `breach` of a limit.
+    pub(super) fn certify_breach(
+        &self,
+        corner: &[f64; NP],
+        guess: &[f64; NZ],
+        i: usize,
+        breach: Breach,
+    ) -> Option<UncertainWitness> {
         let (anchors, attachments, lengths, pp, c0) = self.exact_model(corner)?;
         let t = corner[T];
         let e = self.enclose(&pp, guess, false).ok()?;
@@ -207,7 +245,11 @@ impl<'a> Model<'a> {
             return None;
         }
         let tau = self.tensions(&e.z, &pp).ok()?;
-        if tau[i].is_empty() || !(tau[i].sup() < 0.0) {
+        let breaks = match breach {
+            Breach::Below(b) => tau[i].sup() < b,
+            Breach::Above(b) => tau[i].inf() > b,
+        };
+        if tau[i].is_empty() || !breaks {
             return None;
         }
         Some(UncertainWitness {
@@ -364,6 +406,21 @@ impl<'a> Model<'a> {
             lengths.push(len);
         }
         Some((anchors, attachments, lengths, pp, c0))
+    }
+}
+
+/// The side of a limit a witness's tension must be proven on: below a minimum (`Below(0)`:
+/// negative, the paper's model) or above a maximum.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum Breach {
+    Below(f64),
+    Above(f64),
+}
+
+/// Negate row `r` of float sensitivities (a walk that raises `mu_r` instead of lowering it).
+fn flip_row(sens: &mut [[f64; NP]], r: usize) {
+    for x in sens[r].iter_mut() {
+        *x = -*x;
     }
 }
 
