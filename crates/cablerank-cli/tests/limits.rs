@@ -293,19 +293,7 @@ fn tilt_with_no_valid_cc_names_the_tilt() {
 /// robust or undecided, never robust; the map and the report state the limits.
 #[test]
 fn criteria_2_and_3_the_map_and_the_report_take_limits() {
-    let unc = [
-        "--pose",
-        "0,1,2",
-        "--cc",
-        "3,4,5,6,7,8",
-        "--dA",
-        "0.005",
-        "--dB",
-        "0.001",
-        "--drho",
-        "0.005",
-        "--json",
-    ];
+    let unc = common::PAPER_UNCERTAIN;
     let zero = ["--tension-min", "0", "--tension-max", "inf"];
     let strip = |mut j: serde_json::Value| {
         // timings differ between runs

@@ -6,22 +6,7 @@ use serde_json::Value;
 
 #[test]
 fn json_document_of_the_paper_case() {
-    let out = ok_ex(
-        "uncertain",
-        &[
-            "--pose",
-            "0,1,2",
-            "--cc",
-            "3,4,5,6,7,8",
-            "--dA",
-            "0.005",
-            "--dB",
-            "0.001",
-            "--drho",
-            "0.005",
-            "--json",
-        ],
-    );
+    let out = ok_ex("uncertain", &common::PAPER_UNCERTAIN);
     let d: Value = serde_json::from_str(&out).unwrap();
     assert_eq!(d["bounds"]["dA"], 0.005);
     let c = &d["configurations"][0];

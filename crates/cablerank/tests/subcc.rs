@@ -527,18 +527,7 @@ fn tension_limits_keep_or_remove_the_five_cable_solution() {
         .unwrap();
     // cable j's limits replaced (the others unlimited)
     let limited = |j: usize, min: f64, max: f64| {
-        let mut cables = robot.cables().to_vec();
-        cables[j - 1].tau_min = min;
-        cables[j - 1].tau_max = max;
-        let r = Robot::new(
-            "limited",
-            robot.mass(),
-            robot.center_of_mass(),
-            robot.gravity(),
-            cables,
-            cablerank::Source::Argument("test".into()),
-        )
-        .unwrap();
+        let r = common::with_cable_limits(&robot, &[(j, min, max)]);
         subcc(&r, &pose, &cc, &opts).unwrap()
     };
     let mut removed = 0;

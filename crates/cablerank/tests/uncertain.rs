@@ -647,24 +647,6 @@ fn tightened_enclosures_are_bracketed_by_the_float_worst_case() {
     }
 }
 
-/// `robot` with cable `cable`'s tension limits replaced by `[min, max]`.
-fn with_limits(robot: &Robot, limits: &[(usize, f64, f64)]) -> Robot {
-    let mut cables = robot.cables().to_vec();
-    for &(c, min, max) in limits {
-        cables[c - 1].tau_min = min;
-        cables[c - 1].tau_max = max;
-    }
-    Robot::new(
-        "limited",
-        robot.mass(),
-        robot.center_of_mass(),
-        robot.gravity(),
-        cables,
-        cablerank::Source::Argument("test".into()),
-    )
-    .unwrap()
-}
-
 /// The witness of a limit, re-checked by the independent float FK: within the bounds, and
 /// the float tension of its cable on the side `below` (of the limit `limit`).
 fn recheck_limit_witness(
@@ -740,7 +722,7 @@ fn tension_limits_against_monte_carlo_and_an_independent_fk() {
     let loose: Vec<(usize, f64, f64)> = (0..6)
         .map(|k| (cc[k], 0.99 * tau[k].inf(), 1.01 * tau[k].sup()))
         .collect();
-    let r = uncertain(&with_limits(&robot, &loose), &pose, &cc, &o).unwrap();
+    let r = uncertain(&common::with_cable_limits(&robot, &loose), &pose, &cc, &o).unwrap();
     assert_eq!(r.verdict, Verdict::Robust, "{:?}", r.reason);
     assert_eq!(r.tensions.as_ref().unwrap(), &tau);
     // (b) a minimum above the lowest sampled tension of the weakest cable
@@ -749,7 +731,7 @@ fn tension_limits_against_monte_carlo_and_an_independent_fk() {
     let weakest = (0..6).min_by(|&a, &b| low(a).total_cmp(&low(b))).unwrap();
     let min = low(weakest) + 1e-3;
     let r = uncertain(
-        &with_limits(&robot, &[(cc[weakest], min, f64::INFINITY)]),
+        &common::with_cable_limits(&robot, &[(cc[weakest], min, f64::INFINITY)]),
         &pose,
         &cc,
         &o,
@@ -760,7 +742,7 @@ fn tension_limits_against_monte_carlo_and_an_independent_fk() {
     let strongest = (0..6).max_by(|&a, &b| high(a).total_cmp(&high(b))).unwrap();
     let max = high(strongest) - 1e-3;
     let r = uncertain(
-        &with_limits(&robot, &[(cc[strongest], 0.0, max)]),
+        &common::with_cable_limits(&robot, &[(cc[strongest], 0.0, max)]),
         &pose,
         &cc,
         &o,
@@ -772,7 +754,13 @@ fn tension_limits_against_monte_carlo_and_an_independent_fk() {
     for k in 0..6 {
         let min = 0.5 * (tau[k].inf() + low(k));
         let max = 0.5 * (tau[k].sup() + high(k));
-        let r = uncertain(&with_limits(&robot, &[(cc[k], min, max)]), &pose, &cc, &o).unwrap();
+        let r = uncertain(
+            &common::with_cable_limits(&robot, &[(cc[k], min, max)]),
+            &pose,
+            &cc,
+            &o,
+        )
+        .unwrap();
         let broken = samples.iter().any(|t| t[k] < min || t[k] > max);
         if broken {
             assert_ne!(r.verdict, Verdict::Robust, "cable {}", cc[k]);

@@ -28,6 +28,24 @@ pub fn shared_dir() -> PathBuf {
 }
 
 /// Run the built `cablerank` binary.
+/// The paper's criterion-3 case: CC [3..8] at (0,1,2), dA 5 mm, dB 1 mm, drho 5 mm, JSON.
+#[allow(dead_code)]
+pub const PAPER_UNCERTAIN: [&str; 13] = [
+    "--pose",
+    "0,1,2",
+    "--cc",
+    "3,4,5,6,7,8",
+    "--dA",
+    "0.005",
+    "--dB",
+    "0.001",
+    "--drho",
+    "0.005",
+    "--json",
+    "--slack-margin",
+    "0.01",
+];
+
 pub fn cablerank(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_cablerank"))
         .args(args)

@@ -48,6 +48,26 @@ pub fn circle() -> cablerank::path::Path {
     cablerank::path::Path::parse("1+0.4*cos(t), 0.4*sin(t), 2", t0, t1).unwrap()
 }
 
+/// `robot` with the tension limits of some cables replaced: `(cable, min, max)`, cables
+/// numbered from 1 (the others keep theirs).
+#[allow(dead_code)]
+pub fn with_cable_limits(robot: &Robot, limits: &[(usize, f64, f64)]) -> Robot {
+    let mut cables = robot.cables().to_vec();
+    for &(c, min, max) in limits {
+        cables[c - 1].tau_min = min;
+        cables[c - 1].tau_max = max;
+    }
+    Robot::new(
+        "limited",
+        robot.mass(),
+        robot.center_of_mass(),
+        robot.gravity(),
+        cables,
+        cablerank::Source::Argument("test".into()),
+    )
+    .unwrap()
+}
+
 pub fn example_robot() -> Robot {
     let p = repo_dir().join("examples/merlet2015-8cable.toml");
     Robot::load(p.to_str().unwrap()).unwrap()

@@ -99,6 +99,20 @@ pub(super) fn subsets() -> Vec<u32> {
     v
 }
 
+impl SubsetAnswer {
+    /// The subset `cables` proven to have no solution before any search.
+    fn none(cables: Vec<usize>) -> SubsetAnswer {
+        SubsetAnswer {
+            cables,
+            result: SubsetResult::NoSolution,
+            solutions: vec![],
+            undecided: vec![],
+            boxes: 0,
+            status: SolveStatus::Complete,
+        }
+    }
+}
+
 /// Criterion 2 for one subset, from the boxes left by the pruning.
 pub(super) fn solve_subset(
     statics: &Statics,
@@ -125,14 +139,7 @@ pub(super) fn solve_subset(
         })
         .collect();
     if possible.is_empty() {
-        return SubsetAnswer {
-            cables,
-            result: SubsetResult::NoSolution,
-            solutions: vec![],
-            undecided: vec![],
-            boxes: 0,
-            status: SolveStatus::Complete,
-        };
+        return SubsetAnswer::none(cables);
     }
     let tdom: Option<Vec<Interval>> = kept
         .iter()
@@ -140,14 +147,7 @@ pub(super) fn solve_subset(
         .collect();
     let Some(tdom) = tdom else {
         // some kept cable cannot reach its minimum tension anywhere in the region
-        return SubsetAnswer {
-            cables,
-            result: SubsetResult::NoSolution,
-            solutions: vec![],
-            undecided: vec![],
-            boxes: 0,
-            status: SolveStatus::Complete,
-        };
+        return SubsetAnswer::none(cables);
     };
     let sys = geo.system(mask);
     let mut domain = geo.region();

@@ -12,7 +12,7 @@
 //!   meet.
 
 use super::model::*;
-use super::verdict::{fmt_iv, Outcome};
+use super::verdict::{fmt_iv, not_robust_as, Outcome};
 use super::witness::Breach;
 use super::Verdict;
 use crate::interval::Interval;
@@ -61,20 +61,7 @@ pub(super) fn apply_limits(m: &Model, mut o: Outcome, limits: &[(f64, f64); 6]) 
                     Breach::Below(l) => ("below its minimum", l),
                     Breach::Above(l) => ("above its maximum", l),
                 };
-                o.verdict = Verdict::NotRobust;
-                o.reason = Some(format!(
-                    "the tension of cable {} is proven {what} {limit} N ({}) for a model within the bounds{}, with the real pose in the ball",
-                    w.cable,
-                    fmt_iv(w.tensions[i]),
-                    match (w.t, w.v) {
-                        (Some(u), Some(v)) => format!(" at (u, v) = ({u}, {v})"),
-                        (Some(t), None) => format!(" at t = {t}"),
-                        _ => String::new(),
-                    }
-                ));
-                o.witness = Some(w);
-                o.unique = m.unique_in_ball(&m.root, 6);
-                return o;
+                return not_robust_as(o, w, m, &format!("{what} {limit} N"));
             }
         }
     }

@@ -361,22 +361,38 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
     Ok(out)
 }
 
-pub(super) fn not_robust(mut out: Outcome, w: UncertainWitness, real: &Model) -> Outcome {
+pub(super) fn not_robust(out: Outcome, w: UncertainWitness, real: &Model) -> Outcome {
+    not_robust_as(out, w, real, "negative")
+}
+
+/// [`not_robust`] with the witness's tension proven `what` ("negative", "below its minimum 1
+/// N", ...).
+pub(super) fn not_robust_as(
+    mut out: Outcome,
+    w: UncertainWitness,
+    real: &Model,
+    what: &str,
+) -> Outcome {
     let k = real.cables.iter().position(|&c| c == w.cable).unwrap_or(0);
     out.verdict = Verdict::NotRobust;
     out.reason = Some(format!(
-        "the tension of cable {} is proven negative ({}) for a model within the bounds{}, with the real pose in the ball",
+        "the tension of cable {} is proven {what} ({}) for a model within the bounds{}, with the real pose in the ball",
         w.cable,
         fmt_iv(w.tensions[k]),
-        match (w.t, w.v) {
-            (Some(u), Some(v)) => format!(" at (u, v) = ({u}, {v})"),
-            (Some(t), None) => format!(" at t = {t}"),
-            _ => String::new(),
-        }
+        carrier_place(&w)
     ));
     out.witness = Some(w);
     out.unique = real.unique_in_ball(&real.root, 6);
     out
+}
+
+/// Where on the carrier a witness is (` at t = ...`), empty at a pose.
+fn carrier_place(w: &UncertainWitness) -> String {
+    match (w.t, w.v) {
+        (Some(u), Some(v)) => format!(" at (u, v) = ({u}, {v})"),
+        (Some(t), None) => format!(" at t = {t}"),
+        _ => String::new(),
+    }
 }
 
 /// The parameter of the relaxed system to bisect: among the `q_j` and `t`, the one with the
