@@ -81,6 +81,16 @@ pub fn options(a: &FkArgs, robot: &Robot) -> Result<(Vec<f64>, FkOptions), Strin
 pub(crate) fn run(a: &FkArgs) -> Result<String, String> {
     let robot = crate::import::load_robot(&a.robot).map_err(crate::cli_message)?;
     let (lengths, opts) = options(a, &robot)?;
+    if let Some(file) = &a.plot {
+        if a.geometric {
+            return Err(Error::argument(
+                "--plot",
+                "draws the equilibria of the statics search: not with --geometric (its legs are not cables)",
+            )
+            .to_string());
+        }
+        crate::paths::check_plot(file)?;
+    }
     if a.geometric {
         let Some(region) = opts.region else {
             return Err(Error::argument(
@@ -97,11 +107,47 @@ pub(crate) fn run(a: &FkArgs) -> Result<String, String> {
         });
     }
     let r = fk(&robot, &lengths, &opts).map_err(crate::cli_message)?;
+    if let Some(file) = &a.plot {
+        match equilibria_svg(&robot, &r)? {
+            Some(svg) => crate::paths::write_plot(file, &svg)?,
+            None => {
+                eprintln!(
+                "cablerank: --plot: no equilibrium found (search {}): no picture written to {file}",
+                if r.complete { "complete" } else { "not complete" }
+            )
+            }
+        }
+    }
     Ok(if a.json {
         json_text(&fk_json(&robot, &r))
     } else {
         table(&robot, &r)
     })
+}
+
+/// The picture of `fk --plot`: the robot from above at each equilibrium (at most 6); `None`
+/// when there is none.
+fn equilibria_svg(robot: &Robot, r: &FkResult) -> Result<Option<String>, String> {
+    let mut views = Vec::new();
+    for e in r.equilibria.iter().take(6) {
+        let pos = e.position.map(|x| x.mid());
+        let rpy = e.rpy_deg.map(|x| x.mid());
+        let rot = cablerank::Rotation::from_rpy_deg(rpy).map_err(crate::cli_message)?;
+        let pose = cablerank::Pose::with_rotation(pos, rot).map_err(crate::cli_message)?;
+        let list = |v: [f64; 3]| v.map(crate::svg::short).join(", ");
+        let title = format!(
+            "taut {}: {} at ({}) m, rpy ({}) deg",
+            crate::svg::cc_name(&e.taut),
+            e.stability.as_str(),
+            list(pos),
+            list(rpy)
+        );
+        views.push((pose, e.taut.clone(), title));
+    }
+    if views.is_empty() {
+        return Ok(None);
+    }
+    Ok(Some(crate::svg::robot_top_stack(robot, &views)))
 }
 
 fn box3(v: &[Interval; 3]) -> Value {

@@ -735,6 +735,35 @@ pub fn robot_top_svg(
     taut: &[usize],
     title: &str,
 ) -> String {
+    let (w, h, body) = robot_top_body(robot, pose, taut, title);
+    document(w, h, &body)
+}
+
+/// Several [`robot_top_svg`] views stacked in one document, one under the other: `(pose,
+/// taut cables, title)` each.
+pub fn robot_top_stack(
+    robot: &cablerank::Robot,
+    views: &[(cablerank::Pose, Vec<usize>, String)],
+) -> String {
+    let (mut width, mut y, mut body) = (0.0f64, 0.0f64, String::new());
+    for (pose, taut, title) in views {
+        let (w, h, b) = robot_top_body(robot, pose, taut, title);
+        let _ = writeln!(body, r#"<g transform="translate(0,{y:.2})">"#);
+        body.push_str(&b);
+        body.push_str("</g>\n");
+        width = width.max(w);
+        y += h;
+    }
+    document(width.max(1.0), y.max(1.0), &body)
+}
+
+/// The view of [`robot_top_svg`]: its width, height and body.
+fn robot_top_body(
+    robot: &cablerank::Robot,
+    pose: &cablerank::Pose,
+    taut: &[usize],
+    title: &str,
+) -> (f64, f64, String) {
     let m = robot.num_cables();
     let anchors: Vec<[f64; 3]> = robot.cables().iter().map(|c| c.anchor).collect();
     let b = pose.attachment_points_f64(robot);
@@ -880,7 +909,7 @@ pub fn robot_top_svg(
         "slack cables; squares: anchors (numbered); grey: the platform; cross: C",
     );
     y += 16.0;
-    document(w, (y + 8.0).ceil(), &body)
+    (w, (y + 8.0).ceil(), body)
 }
 
 pub(crate) fn short(t: f64) -> String {

@@ -106,3 +106,68 @@ fn bad_input_names_the_flag() {
         assert!(stderr(&o).contains(flag), "{args:?}: {}", stderr(&o));
     }
 }
+
+/// `fk --plot FILE.svg`: one view per equilibrium of the JSON, its taut cables drawn solid
+/// and the others dashed, the title naming the taut set and the stability; refused with
+/// `--geometric` and for a name that is neither .svg nor .png (before any work).
+#[test]
+fn plot_draws_each_equilibrium_with_its_taut_cables() {
+    let ex = example();
+    let file = common::tmp("fk-plot.svg");
+    let f = file.to_str().unwrap();
+    let args = [
+        "fk",
+        ex.as_str(),
+        "--from-pose",
+        "0,1,2",
+        "--cc",
+        "3,4,5,6,7,8",
+        "--region",
+        "-0.05:0.05,0.95:1.05,1.95:2.05",
+        "--max-rotation",
+        "0.1",
+        "--json",
+        "--plot",
+        f,
+    ];
+    let o = cablerank(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let eqs = v["equilibria"].as_array().unwrap();
+    let svg = std::fs::read_to_string(&file).unwrap();
+    let taut: usize = eqs
+        .iter()
+        .map(|e| e["taut"].as_array().unwrap().len())
+        .sum();
+    assert_eq!(svg.matches("class=\"cable taut\"").count(), taut);
+    assert_eq!(
+        svg.matches("class=\"cable slack\"").count(),
+        eqs.len() * 8 - taut
+    );
+    for e in eqs {
+        let name: Vec<String> = u64s(&e["taut"]).iter().map(|c| c.to_string()).collect();
+        let title = format!(
+            "taut {}: {}",
+            name.join(" "),
+            e["stability"].as_str().unwrap()
+        );
+        assert!(svg.contains(&title), "{title}");
+    }
+    for (extra, needle) in [
+        (vec!["--plot", "x.pdf"], "--plot"),
+        (vec!["--geometric", "--plot", f], "--plot"),
+    ] {
+        let mut a = vec![
+            "fk",
+            ex.as_str(),
+            "--lengths",
+            "9,9,9,9,9,9,9,9",
+            "--region",
+            "-1:1,0:2,1:3",
+        ];
+        a.extend(extra);
+        let o = cablerank(&a);
+        assert_eq!(o.status.code(), Some(1));
+        assert!(stderr(&o).contains(needle), "{}", stderr(&o));
+    }
+}

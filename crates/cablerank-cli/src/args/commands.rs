@@ -299,6 +299,17 @@ pose with C in --region (required) and any orientation where each leg has its le
     /// Print a JSON document instead of the table
     #[arg(long)]
     pub json: bool,
+
+    /// Also draw the robot at each equilibrium to FILE.svg or .png (taut cables solid)
+    #[arg(
+        long,
+        value_name = "FILE.svg|FILE.png",
+        long_help = "Also write a picture to FILE.svg (or FILE.png, rasterised): the robot seen \
+from above at each equilibrium found (at most 6, in the order listed; the midpoints of the \
+certified enclosures, drawn in floating point), the taut cables solid in their colours, the slack \
+ones dashed, each titled with its taut set, position, rpy and stability. Not with --geometric."
+    )]
+    pub plot: Option<String>,
 }
 
 /// Options of `cablerank uncertain`.
