@@ -370,6 +370,8 @@ class Robot:
         dB: float = 0.001,
         drho: float = 0.005,
         max_boxes: Optional[int] = None,
+        tension_min: Optional[float] = None,
+        tension_max: Optional[float] = None,
     ) -> str:
         """The page of ``cablerank report``: one self-contained HTML document (inline CSS
         and SVG, no script) with the robot, the CC tables of every criterion at ``pose``

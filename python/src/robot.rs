@@ -366,10 +366,11 @@ impl PyRobot {
     /// (enumeration, criterion 1, criterion 2 within `radius` m and `max_rotation` rad), a
     /// top view, and with `path` the validity intervals, criterion 1 along the path and a
     /// CC schedule. Criterion 3 with the bounds `dA`, `dB`, `drho` (m) and `max_boxes` boxes
-    /// per CC (default 10000), as `cablerank report --dA --dB --drho --max-boxes`. With
+    /// per CC (default 10000), as `cablerank report --dA --dB --drho --max-boxes`;
+    /// `tension_min` / `tension_max` (N) replace every cable's limits. With
     /// `file`, also written there (checked before the analyses). Raises `PoseError`,
     /// `ConfigurationError`, `ArgumentError` as the analyses do.
-    #[pyo3(signature = (pose, path = None, rpy = None, radius = 0.03, max_rotation = 0.1, file = None, dA = 0.005, dB = 0.001, drho = 0.005, max_boxes = None))]
+    #[pyo3(signature = (pose, path = None, rpy = None, radius = 0.03, max_rotation = 0.1, file = None, dA = 0.005, dB = 0.001, drho = 0.005, max_boxes = None, tension_min = None, tension_max = None))]
     #[allow(non_snake_case)]
     #[allow(clippy::too_many_arguments)]
     fn report(
@@ -385,6 +386,8 @@ impl PyRobot {
         dB: f64,
         drho: f64,
         max_boxes: Option<i64>,
+        tension_min: Option<f64>,
+        tension_max: Option<f64>,
     ) -> PyResult<String> {
         let pose = statics::to_pose(pose, rpy)?;
         // Refuse an unwritable file before the analyses, not after (the command's check).
@@ -401,7 +404,7 @@ impl PyRobot {
         if let Some(n) = max_boxes {
             opts.uncertain.max_boxes = paths::positive_boxes(n)?;
         }
-        let robot = self.inner.clone();
+        let robot = self.limited(tension_min, tension_max)?.inner;
         let path = path.map(|p| p.0.clone());
         let html = py
             .allow_threads(|| {

@@ -147,3 +147,10 @@ def test_criteria_2_and_3_take_limits(robot: cablerank.Robot) -> None:
     s = robot.subcc(POSE, cc=cc, tension_min=0.5, tension_max=8.0)
     assert s.to_dict()["robot"]["tension_limits"][0] == [0.5, 8.0]
     assert [c.verdict for c in s.configurations] == [c.verdict for c in robot.subcc(POSE, cc=cc).configurations]
+
+
+def test_report_takes_limits(robot: cablerank.Robot) -> None:
+    """The page states the limits and decides every criterion with them."""
+    html = robot.report(POSE, tension_min=0.5, tension_max=8.0)
+    assert "tension limits (N): [0.5, 8] for every cable" in html
+    assert "tension limits (N)" not in robot.report(POSE)
