@@ -217,9 +217,13 @@ pub fn witness_json(cables: &[usize], w: &UncertainWitness) -> Value {
     v
 }
 
-/// The margin: `{"lo", "hi" (or null), "undecided_at" (or null), "evaluations"}`.
+/// The margin: `{"lo", "hi" (or null), "undecided_at" (or null), "hi_ball": {"position",
+/// "rotation"} (or null: the ball of the witness's real pose at `hi`), "evaluations"}`.
 pub fn margin_json(m: &ScaleMargin) -> Value {
-    json!({ "lo": m.lo, "hi": m.hi, "undecided_at": m.undecided_at, "evaluations": m.evaluations })
+    let ball = m
+        .hi_ball
+        .map(|(b, r)| json!({ "position": b, "rotation": r }));
+    json!({ "lo": m.lo, "hi": m.hi, "undecided_at": m.undecided_at, "hi_ball": ball, "evaluations": m.evaluations })
 }
 
 /// One CC: `{"cables", "verdict", "nominal_status", "tensions": [{"cable", "lo", "hi"}] or
@@ -427,14 +431,18 @@ fn table(robot: &Robot, place: &str, opt: &UncertainOptions, ccs: &[(CcUncertain
             );
         }
         if let Some(m) = &c.max_scale {
-            out += &match m.hi {
-                Some(h) => format!("    margin: robust up to scale {:.4} (proven), not robust at {:.4} (witness)\n", m.lo, h),
-                None => format!(
-                    "    margin: robust up to scale {:.4} (proven){}\n",
-                    m.lo,
-                    m.undecided_at.map(|u| format!(", undecided at {u:.4}")).unwrap_or_default()
-                ),
-            };
+            out += &format!(
+                "    margin: robust up to scale {:.4} (proven){}{}\n",
+                m.lo,
+                m.undecided_at
+                    .map(|u| format!(", undecided at {u:.4}"))
+                    .unwrap_or_default(),
+                match (m.hi, m.hi_ball) {
+                    (Some(h), Some((b, r))) => format!(", not robust at {h:.4} (witness, real pose within {b:.4} m and {r:.4} rad of the nominal one)"),
+                    (Some(h), None) => format!(", not robust at {h:.4} (witness)"),
+                    _ => String::new(),
+                }
+            );
         }
     }
     out

@@ -111,6 +111,10 @@ options! {
         pub scale_tol: f64 = 0.01,
         /// Largest scale the margin search tries.
         pub scale_cap: f64 = 1000.0,
+        /// Direct enclosures (the direct method at a pose) spent on proving positivity before
+        /// the relaxation takes over (the margin steps get at least
+        /// [`MARGIN_DIRECT_BOXES`]).
+        pub direct_boxes: usize = 32,
         /// Budget of extra parameter boxes spent, once the CC is proven robust, on tightening
         /// the tension enclosures toward the float worst case (0: none; the margin steps never
         /// tighten). At a pose (the direct method) the tightening stops once every lower bound
@@ -118,6 +122,10 @@ options! {
         pub tighten_boxes: usize = 0,
     }
 }
+
+/// The direct enclosures of each step of the margin search (see
+/// [`UncertainOptions::direct_boxes`]).
+pub const MARGIN_DIRECT_BOXES: usize = 128;
 
 impl UncertainOptions {
     /// The default box budget of one verdict along a path (the path parameter is bisected
@@ -230,6 +238,11 @@ pub struct ScaleMargin {
     /// The smallest scale at which the verdict was undecided, if any (the search treats it
     /// as not proven robust).
     pub undecided_at: Option<f64>,
+    /// The ball the witness at `hi` has its certified real pose in: the largest distance of
+    /// its position from the nominal one (m) and the largest angle of its rotation offset
+    /// (radians). The witness is sought beyond the float limit of the margin with the ball
+    /// enlarged, as the robust verdicts of the direct method cover every model's real pose.
+    pub hi_ball: Option<(f64, f64)>,
     /// Number of verdicts computed.
     pub evaluations: usize,
 }
@@ -456,20 +469,124 @@ pub fn uncertain(
             ));
         }
     }
+    with_pose_model(robot, pose, &cc, &opt.bounds, opt, |m| {
+        let o = decide(m, opt.max_boxes, opt.direct_boxes, opt.tighten_boxes)?;
+        let c0 = pt3(pose.position);
+        Ok(report(robot, m, o, nominal_status, &opt.bounds, opt, c0))
+    })?
+}
+
+/// `f` on the model of the CC `cc` (checked) at a pose for the bounds `b`.
+fn with_pose_model<R>(
+    robot: &Robot,
+    pose: &Pose,
+    cc: &[usize],
+    b: &Bounds,
+    opt: &UncertainOptions,
+    f: impl FnOnce(&Model) -> R,
+) -> Result<R> {
     let c0 = pt3(pose.position);
     let zero = [pt(0.0); 3];
     let nominal = move |_t: Interval, _v: Interval| -> Result<NominalJet> { Ok((c0, zero, zero)) };
-    let m = model(
-        robot,
-        &pose.rotation,
-        &cc,
-        &opt.bounds,
-        opt,
-        [pt(0.0); 2],
-        &nominal,
-    )?;
-    let o = decide(&m, opt.max_boxes, opt.tighten_boxes)?;
-    Ok(report(robot, &m, o, nominal_status, &opt.bounds, opt, c0))
+    let m = model(robot, &pose.rotation, cc, b, opt, [pt(0.0); 2], &nominal)?;
+    Ok(f(&m))
+}
+
+/// The float worst case (guide only) of the CC's tensions at a pose for the bounds scaled by
+/// `s`: the lowest over the tensions of [`Model::float_worst`] (every model, any pose), `-inf`
+/// where the float FK fails.
+fn float_worst_at(robot: &Robot, pose: &Pose, cc: &[usize], opt: &UncertainOptions, s: f64) -> f64 {
+    with_pose_model(robot, pose, cc, &opt.bounds.scaled(s), opt, |m| {
+        let p = m.root;
+        let Some(z0) = m.newton(&points(&mids(&p)), &[0.0; NZ]) else {
+            return f64::NEG_INFINITY;
+        };
+        (0..6)
+            .map(|i| {
+                m.float_worst(&p, i, &z0, false)
+                    .unwrap_or(f64::NEG_INFINITY)
+            })
+            .fold(f64::INFINITY, f64::min)
+    })
+    .unwrap_or(f64::NEG_INFINITY)
+}
+
+/// The float limit of the margin (guide only): the scale where [`float_worst_at`] first
+/// reaches 0, bracketed `(lo, hi)` (positive at `lo`, not at `hi`) by doubling from `from`
+/// (where it is positive) and bisection to the relative precision `rel_tol`. `None`: positive
+/// up to `cap`, or not positive at `from`.
+fn float_limit(
+    robot: &Robot,
+    pose: &Pose,
+    cc: &[usize],
+    opt: &UncertainOptions,
+    from: f64,
+    rel_tol: f64,
+) -> Option<(f64, f64)> {
+    let worst = |s: f64| float_worst_at(robot, pose, cc, opt, s);
+    let (mut lo, mut hi) = (from, 2.0 * from);
+    if !(worst(lo) > 0.0) {
+        return None;
+    }
+    while worst(hi) > 0.0 {
+        (lo, hi) = (hi, 2.0 * hi);
+        if hi > opt.scale_cap {
+            return None;
+        }
+    }
+    while hi - lo > rel_tol * lo {
+        let mid = 0.5 * (lo + hi);
+        if worst(mid) > 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some((lo, hi))
+}
+
+/// The radius of the ball the witnesses of the margin's upper end may have their pose in, m
+/// (the rotation bound follows from it, at most 0.49 radians).
+const WITNESS_BALL: f64 = 0.5;
+
+/// A certified upper end of the margin above `lo`: from the float limit of the margin
+/// ([`float_limit`]), the first of a few scales just above it (steps of `scale_tol`) at which
+/// a model has a tension proven negative at a certified real pose ([`Model::witness`], with
+/// the ball enlarged to [`WITNESS_BALL`]), with the ball that pose lies in.
+fn margin_witness(
+    robot: &Robot,
+    pose: &Pose,
+    cc: &[usize],
+    opt: &UncertainOptions,
+    lo: f64,
+) -> Option<(f64, (f64, f64))> {
+    let (_, start) = float_limit(robot, pose, cc, opt, lo.max(opt.scale_tol), opt.scale_tol)?;
+    let wide = UncertainOptions {
+        ball: WITNESS_BALL,
+        ball_rotation: None,
+        ..opt.clone()
+    };
+    let c0 = pose.position;
+    (0..4).find_map(|k| {
+        let s = start * (1.0 + opt.scale_tol).powi(k);
+        with_pose_model(robot, pose, cc, &wide.bounds.scaled(s), &wide, |m| {
+            let p = m.root;
+            let z0 = m.newton(&points(&mids(&p)), &[0.0; NZ])?;
+            let tau0 = m.tensions(&points(&z0), &points(&mids(&p))).ok()?;
+            let mut order: Vec<usize> = (0..6).collect();
+            order.sort_by(|&a, &b| tau0[a].mid().total_cmp(&tau0[b].mid()));
+            let w = order.iter().find_map(|&i| m.witness(&p, i, &z0))?;
+            let r2 = (0..3).fold(pt(0.0), |a, l| a + (w.position[l] - pt(c0[l])).sqr());
+            let rot = w
+                .rotation_offset
+                .iter()
+                .map(|x| x.mag())
+                .fold(0.0, f64::max);
+            Some((s, (r2.sqrt().sup(), rot)))
+        })
+        .ok()
+        .flatten()
+    })
 }
 
 fn report(
@@ -560,6 +677,7 @@ where
         lo: t.lo,
         hi: t.hi,
         undecided_at: t.unknown_at,
+        hi_ball: None,
         evaluations: t.evaluations,
     }
 }
@@ -584,6 +702,7 @@ pub fn uncertain_with_margin(
         let o = UncertainOptions {
             bounds: opt.bounds.scaled(s),
             max_boxes: (opt.max_boxes / 20).max(1),
+            direct_boxes: opt.direct_boxes.max(MARGIN_DIRECT_BOXES),
             tighten_boxes: 0,
             ..opt.clone()
         };
@@ -591,6 +710,13 @@ pub fn uncertain_with_margin(
             .map(|r| r.verdict)
             .unwrap_or(Verdict::Undecided)
     });
+    let mut margin = margin;
+    if margin.hi.is_none() {
+        if let Some((hi, ball)) = margin_witness(robot, pose, cables, opt, margin.lo) {
+            margin.hi = Some(hi);
+            margin.hi_ball = Some(ball);
+        }
+    }
     r.max_scale = Some(margin);
     Ok(r)
 }
@@ -680,7 +806,7 @@ fn uncertain_on_carrier(
             return Err(Error::argument("drho", format!("the length bound {} m is not proven smaller than the length of cable {c} {place}", opt.bounds.length)));
         }
     }
-    let o = decide(&m, opt.max_boxes, opt.tighten_boxes)?;
+    let o = decide(&m, opt.max_boxes, opt.direct_boxes, opt.tighten_boxes)?;
     // Validity on the whole carrier is checked by the caller (criteria::path_uncertain).
     let mut r = report(robot, &m, o, Status::Valid, &opt.bounds, opt, c_all);
     // The slack lengths along a path are per portion (`cablerank plan`); the position

@@ -500,7 +500,6 @@ mod tests {
     use super::super::tests::{rng, sample};
     use super::super::*;
     use super::*;
-    use crate::interval::pt3;
 
     /// The paper's CC at (0, 1, 2) with the paper's bounds scaled by `s`, and the nominal
     /// pose function it borrows.
@@ -515,28 +514,24 @@ mod tests {
 
     /// The same for the CC `cc`.
     fn with_cc_at(cc: &[usize], c: [f64; 3], s: f64, f: impl FnOnce(&Model)) {
-        let robot = Robot::load(concat!(
+        let robot = example_robot();
+        let opt = UncertainOptions::default();
+        with_pose_model(&robot, &at_pose(c), cc, &opt.bounds.scaled(s), &opt, f).unwrap()
+    }
+
+    fn example_robot() -> Robot {
+        Robot::load(concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/../../examples/merlet2015-8cable.toml"
         ))
-        .unwrap();
-        let c0 = pt3(c);
-        let zero = [pt(0.0); 3];
-        let nominal =
-            move |_t: Interval, _v: Interval| -> Result<NominalJet> { Ok((c0, zero, zero)) };
-        let opt = UncertainOptions::default();
-        let b = opt.bounds.scaled(s);
-        let m = model(
-            &robot,
-            &Rotation::identity(),
-            cc,
-            &b,
-            &opt,
-            [pt(0.0); 2],
-            &nominal,
-        )
-        .unwrap();
-        f(&m)
+        .unwrap()
+    }
+
+    fn at_pose(c: [f64; 3]) -> Pose {
+        Pose {
+            position: c,
+            rotation: Rotation::identity(),
+        }
     }
 
     /// Float `dtau_i / dp` of the model at a point (from `dz/dp = -Y J_p`).
@@ -659,47 +654,51 @@ mod tests {
     #[test]
     #[ignore]
     fn float_limit_of_the_margin() {
-        let ccs: [&[usize]; 4] = [
-            &[3, 4, 5, 6, 7, 8],
-            &[1, 2, 3, 4, 5, 6],
-            &[1, 3, 4, 5, 6, 8],
-            &[2, 3, 4, 5, 6, 7],
-        ];
-        for cc in ccs {
-            let worst = |s: f64| -> f64 {
-                let mut w = f64::NEG_INFINITY;
-                with_cc_at(cc, [0.0, 1.0, 2.0], s, |m| {
-                    let p = m.root;
-                    let Some(z0) = m.newton(&points(&mids(&p)), &[0.0; NZ]) else {
-                        return;
-                    };
-                    w = (0..6)
-                        .map(|i| {
-                            m.float_worst(&p, i, &z0, false)
-                                .unwrap_or(f64::NEG_INFINITY)
-                        })
-                        .fold(f64::INFINITY, f64::min);
-                });
-                w
-            };
-            let (mut lo, mut hi) = (1.0, 16.0);
-            assert!(worst(lo) > 0.0);
-            while worst(hi) > 0.0 {
-                hi *= 2.0;
-            }
-            for _ in 0..20 {
-                let mid = 0.5 * (lo + hi);
-                if worst(mid) > 0.0 {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
+        let robot = example_robot();
+        let opt = UncertainOptions::default();
+        for cc in MARGIN_CCS {
+            let (lo, _) = float_limit(&robot, &at_pose([0.0, 1.0, 2.0]), cc, &opt, 1.0, 1e-6)
+                .expect("a float limit above 1");
             eprintln!(
                 "CC {cc:?}: float limit of the margin: scale {lo:.4} (worst tension {:.4} N there)",
-                worst(lo)
+                float_worst_at(&robot, &at_pose([0.0, 1.0, 2.0]), cc, &opt, lo)
             );
         }
+    }
+
+    /// The 4 CCs valid at (0, 1, 2).
+    const MARGIN_CCS: [&[usize]; 4] = [
+        &[3, 4, 5, 6, 7, 8],
+        &[1, 2, 3, 4, 5, 6],
+        &[1, 3, 4, 5, 6, 8],
+        &[2, 3, 4, 5, 6, 7],
+    ];
+
+    /// The certified margin of the paper's CC at (0, 1, 2) is a bracket `[lo, hi]` (robust
+    /// proven at `lo`, a witness at `hi`) holding the float limit of the margin computed here
+    /// (the scale where the float worst case of some tension over every model reaches 0).
+    #[test]
+    fn the_margin_bracket_holds_the_float_limit() {
+        let robot = example_robot();
+        let pose = at_pose([0.0, 1.0, 2.0]);
+        let opt = UncertainOptions::default();
+        let cc = MARGIN_CCS[0];
+        let (flo, fhi) = float_limit(&robot, &pose, cc, &opt, 1.0, 1e-5).unwrap();
+        let r = uncertain_with_margin(&robot, &pose, cc, &opt).unwrap();
+        let m = r.max_scale.unwrap();
+        let hi = m.hi.expect("a witness above the float limit");
+        eprintln!(
+            "margin [{}, {hi}] (ball {:?}), float limit [{flo}, {fhi}]",
+            m.lo, m.hi_ball
+        );
+        assert!(
+            m.lo >= 1.0 && m.lo <= fhi,
+            "{} above the float limit {fhi}",
+            m.lo
+        );
+        assert!(hi >= flo, "{hi} below the float limit {flo}");
+        let (ball, rot) = m.hi_ball.unwrap();
+        assert!(ball > 0.0 && ball <= WITNESS_BALL && rot > 0.0 && rot < 0.5);
     }
 
     /// The direct paving (positivity) of `m` within `budget` enclosures: boxes, lowest bounds

@@ -52,15 +52,18 @@ impl Outcome {
     }
 }
 
-/// Direct enclosures spent on proving positivity before the relaxation takes over.
-const DIRECT_BOXES: usize = 32;
-
 /// The direct method at a pose ([`Model::direct_pave`]): positivity of every tension on a
-/// paving of the real parameter box, with every model's real pose enclosed (no ball
+/// paving of the real parameter box (at most `direct_boxes` enclosures), with every model's real pose enclosed (no ball
 /// needed; the ball reported is enlarged to hold the enclosure). With `tighten`, the paving
 /// goes on (at most `tighten` enclosures) until every tension's lower bound is within 10% of
 /// the float worst case (over every model, any pose). `false`: not proven this way.
-fn direct_robust(real: &Model, out: &mut Outcome, max_boxes: usize, tighten: usize) -> bool {
+fn direct_robust(
+    real: &Model,
+    out: &mut Outcome,
+    max_boxes: usize,
+    direct_boxes: usize,
+    tighten: usize,
+) -> bool {
     let goal: [f64; 6] = if tighten > 0 {
         std::array::from_fn(|i| {
             real.float_worst(&real.root, i, &[0.0; NZ], false)
@@ -72,7 +75,7 @@ fn direct_robust(real: &Model, out: &mut Outcome, max_boxes: usize, tighten: usi
     let budget = if tighten > 0 {
         tighten
     } else {
-        DIRECT_BOXES.min(max_boxes)
+        direct_boxes.min(max_boxes)
     };
     let Some(pv) = real.direct_pave(&goal, 0.9, budget) else {
         return false;
@@ -120,7 +123,12 @@ fn direct_robust(real: &Model, out: &mut Outcome, max_boxes: usize, tighten: usi
 ///
 /// When robust, the proven boxes are then tightened ([`refine`], at most `tighten` more
 /// boxes) so that the reported tension bounds approach the float worst case.
-pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<Outcome> {
+pub(super) fn decide(
+    real: &Model,
+    max_boxes: usize,
+    direct_boxes: usize,
+    tighten: usize,
+) -> Result<Outcome> {
     struct Node {
         p: [Interval; NP],
         guess: [f64; NZ],
@@ -197,7 +205,7 @@ pub(super) fn decide(real: &Model, max_boxes: usize, tighten: usize) -> Result<O
             Cover::Decided => return Ok(out),
             Cover::Undecided(why) => direct_reason = Some(why),
         }
-    } else if direct_robust(real, &mut out, max_boxes, tighten) {
+    } else if direct_robust(real, &mut out, max_boxes, direct_boxes, tighten) {
         return Ok(out);
     }
     let root = Node {
