@@ -31,6 +31,9 @@
 //!    the volume where every cable is at most its length, boxes shrink instead of being
 //!    bisected), and each Farkas vector `y` is checked on the mean-value form of the scalar
 //!    `y . w_i` (the first-order correlations between the components cancel there).
+//!    A box left is split on the coordinate where the forms vary most (largest relative
+//!    smear, among the coordinates at least half as wide as the widest, weighted as
+//!    `leaf_width`).
 //!    Optionally (`FkOptions::set_width`) the small boxes get the set test (`search::sets`):
 //!    some taut set must hold gravity (cone and rank tests) *and* meet all its lengths at
 //!    once in the box.

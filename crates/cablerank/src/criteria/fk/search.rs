@@ -27,6 +27,10 @@ use per_set::run_solver;
 /// zeros proven a little outside (in the overlap with the next chart) are kept too.
 const CHART_MARGIN: f64 = 1.25;
 
+/// The shared pruning splits, among the coordinates at least this fraction of the box's
+/// widest (weighted) one, the coordinate of largest smear (`MeanValue::smear_split`).
+const SMEAR_MIN_FRACTION: f64 = 0.5;
+
 /// The geometric variant's bisection weight of the chart coordinates, in units of `|B|`.
 const GEOMETRIC_ROTATION_WEIGHT: f64 = 8.0;
 
@@ -454,6 +458,12 @@ fn prune(
             leaves.push(leaf);
             return Visit::Done;
         }
+        // Split where the box's functions vary most (not merely its widest side): on wide
+        // rotation boxes the two differ (docs/performance/fk.md, `fk8`).
+        let k = forms
+            .mv
+            .smear_split(&b, &w, SMEAR_MIN_FRACTION * wk)
+            .unwrap_or(k);
         // cut off the midpoint (as the solver does), so that a zero at a round point is
         // not on the corner of many leaves
         let x = b.0[k];

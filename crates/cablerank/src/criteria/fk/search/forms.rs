@@ -102,6 +102,35 @@ impl MeanValue {
 }
 
 impl MeanValue {
+    /// The coordinate to split `b` (the box of the forms, or a sub-box of it) on: the
+    /// largest relative smear summed over the rows, each row's smears
+    /// `|J_rk| wid(b_k)` divided by their sum (so that every row weighs the same whatever
+    /// its units), among the coordinates whose width times `w_k` is at least `min_w`. A
+    /// heuristic choice (floats), nothing is concluded from it; `None` when no row has a
+    /// finite positive smear.
+    pub fn smear_split(&self, b: &IBox, w: &[f64], min_w: f64) -> Option<usize> {
+        let n = self.dx.len();
+        let mut tot = vec![0.0; n];
+        let mut any = false;
+        for row in &self.jac {
+            let s: Vec<f64> = (0..n).map(|k| row[k].mag() * b.0[k].wid()).collect();
+            let sum: f64 = s.iter().sum();
+            if !(sum.is_finite() && sum > 0.0) {
+                continue;
+            }
+            any = true;
+            for (t, sk) in tot.iter_mut().zip(&s) {
+                *t += sk / sum;
+            }
+        }
+        if !any {
+            return None;
+        }
+        (0..n)
+            .filter(|&k| b.0[k].wid() * w[k] >= min_w)
+            .max_by(|&x, &y| tot[x].total_cmp(&tot[y]))
+    }
+
     /// Contract the box `b` (the box of the forms, or a sub-box of it) by the inequality
     /// `e_r <= 0` through its mean-value form: a point `x` of `b` satisfies it only if
     /// `e_r(m) + sum_k j_k (x_k - m_k) <= 0` for some `j` in the interval gradient, so for
@@ -226,6 +255,22 @@ mod tests {
         let mut vals = vec![];
         sys.eval_all(&b.0, &mut vals);
         mean_value(&sys, b, &vals, &[e, e2])
+    }
+
+    #[test]
+    fn the_split_goes_where_the_functions_vary_most() {
+        // x0 + 2 x1 - 1 and x0^2 - x2 on [0, 1]^6: relative smears x0: 1/3 + 2/3,
+        // x1: 2/3, x2: 1/3 (x3..x5: 0)
+        let b = IBox(vec![iv(0.0, 1.0); 6]);
+        let mv = forms_over(&b);
+        let w = [1.0; 6];
+        assert_eq!(mv.smear_split(&b, &w, 0.5), Some(0));
+        // x0 narrow: below the minimum width, x1 next
+        let mut c = b.clone();
+        c.0[0] = iv(0.0, 0.1);
+        assert_eq!(mv.smear_split(&c, &w, 0.5), Some(1));
+        // nothing wide enough
+        assert_eq!(mv.smear_split(&b, &w, 2.0), None);
     }
 
     #[test]
