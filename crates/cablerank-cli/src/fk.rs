@@ -221,7 +221,15 @@ pub fn geometric_json(robot: &Robot, r: &GeometricResult) -> Value {
 
 fn mid3(v: &[Interval; 3], digits: usize) -> String {
     v.iter()
-        .map(|x| format!("{:.*}", digits, x.mid()))
+        .map(|x| {
+            let t = format!("{:.*}", digits, x.mid());
+            // a midpoint that rounds to zero prints as 0, whatever its sign
+            if t.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+                t.trim_start_matches('-').to_string()
+            } else {
+                t
+            }
+        })
         .collect::<Vec<_>>()
         .join(", ")
 }
