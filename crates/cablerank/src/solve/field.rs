@@ -14,6 +14,7 @@ use crate::solve::poly::{
     Expansion, ExpansionOf, Fi, FloatExpansion, FloatMonomials, FloatPoly, FloatTaylor, Monomials,
     Poly3, TaylorForm, TaylorNum,
 };
+use std::sync::Arc;
 
 /// Enclosures of a function on a box `m + [-r, r]`.
 pub trait LocalForm {
@@ -65,6 +66,11 @@ pub trait Field3 {
     fn eval_float(&self, x: [f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]);
     /// Floating-point `t -> f(t u)` (guidance only).
     fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_>;
+    /// [`Field3::ray`] along the `k`-th of the fixed directions [`ray_direction`] (the fields
+    /// of polynomials keep their coefficients along them, shared by the conditions).
+    fn ray_dir(&self, k: usize) -> Box<dyn Fn(f64) -> f64 + '_> {
+        self.ray(ray_direction(k))
+    }
     /// Floating-point prediction of `expand_fused(m, r)`'s range and gradient range (guidance
     /// only: a search may split a box the prediction says no interval test can decide);
     /// `None` when there is none, or when the predicted range surely excludes 0 (a search
@@ -90,6 +96,9 @@ impl<F: Field3 + ?Sized> Field3 for &F {
     }
     fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_> {
         (**self).ray(u)
+    }
+    fn ray_dir(&self, k: usize) -> Box<dyn Fn(f64) -> f64 + '_> {
+        (**self).ray_dir(k)
     }
     fn predict(&self, m: [f64; 3], r: [f64; 3]) -> Option<Prediction> {
         (**self).predict(m, r)
@@ -117,6 +126,19 @@ impl LocalForm for Expansion {
     }
 }
 
+/// How many fixed directions the floating-point ray searches use ([`ray_direction`]).
+pub const RAY_DIRS: usize = 64;
+
+/// The `k`-th of `RAY_DIRS` unit vectors spread over the sphere (a golden spiral), for the
+/// floating-point ray searches (guidance).
+pub fn ray_direction(k: usize) -> [f64; 3] {
+    let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
+    let z = 1.0 - 2.0 * (k as f64 + 0.5) / RAY_DIRS as f64;
+    let rr = (1.0 - z * z).sqrt();
+    let th = golden * k as f64;
+    [rr * th.cos(), rr * th.sin(), z]
+}
+
 /// A polynomial as a field: its Taylor form on boxes, its coefficient midpoints to guide.
 #[derive(Debug, Clone)]
 pub struct PolyField<'a> {
@@ -124,6 +146,8 @@ pub struct PolyField<'a> {
     tf: TaylorForm,
     fp: FloatPoly,
     ft: FloatTaylor,
+    /// The coefficients along each of the directions [`ray_direction`], when first asked.
+    rays: std::sync::OnceLock<Vec<Vec<f64>>>,
 }
 
 impl<'a> PolyField<'a> {
@@ -135,6 +159,7 @@ impl<'a> PolyField<'a> {
             tf,
             fp: FloatPoly::new(p),
             ft,
+            rays: std::sync::OnceLock::new(),
         }
     }
 }
@@ -144,6 +169,21 @@ impl PolyField<'_> {
     pub fn float_poly(&self) -> &FloatPoly {
         &self.fp
     }
+
+    /// The coefficients of `t -> p(t u)` for `u` the `k`-th [`ray_direction`] (guidance).
+    fn ray_coefficients(&self, k: usize) -> &[f64] {
+        let rays = self.rays.get_or_init(|| {
+            (0..RAY_DIRS)
+                .map(|k| self.fp.along_ray(ray_direction(k)))
+                .collect()
+        });
+        &rays[k]
+    }
+}
+
+/// `t -> sum c_k t^k` (Horner, guidance).
+fn horner(c: &[f64], t: f64) -> f64 {
+    c.iter().rev().fold(0.0, |acc, x| acc * t + x)
 }
 
 impl<'a> Field3 for PolyField<'a> {
@@ -162,7 +202,11 @@ impl<'a> Field3 for PolyField<'a> {
     }
     fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_> {
         let a = self.fp.along_ray(u);
-        Box::new(move |t: f64| a.iter().rev().fold(0.0, |acc, c| acc * t + c))
+        Box::new(move |t: f64| horner(&a, t))
+    }
+    fn ray_dir(&self, k: usize) -> Box<dyn Fn(f64) -> f64 + '_> {
+        let a = self.ray_coefficients(k);
+        Box::new(move |t: f64| horner(a, t))
     }
     fn predict(&self, m: [f64; 3], r: [f64; 3]) -> Option<Prediction> {
         let ex = self
@@ -181,8 +225,8 @@ impl<'a> Field3 for PolyField<'a> {
 /// `d = -e` the derivative enclosures are unbounded (never wrong).
 #[derive(Debug, Clone)]
 pub struct NormWeighted<'a> {
-    pub p: PolyField<'a>,
-    pub q: PolyField<'a>,
+    pub p: Arc<PolyField<'a>>,
+    pub q: Arc<PolyField<'a>>,
     pub e: [Interval; 3],
     pub s: Interval,
     e_mid: [f64; 3],
@@ -191,9 +235,21 @@ pub struct NormWeighted<'a> {
 
 impl<'a> NormWeighted<'a> {
     pub fn new(p: &'a Poly3, q: &'a Poly3, e: [Interval; 3], s: Interval) -> NormWeighted<'a> {
+        let (p, q) = (PolyField::new(p), PolyField::new(q));
+        NormWeighted::with_fields(Arc::new(p), Arc::new(q), e, s)
+    }
+
+    /// [`NormWeighted::new`] from the fields of `p` and `q`, which the fields of other
+    /// conditions may share (their Taylor forms and their coefficients along the rays).
+    pub fn with_fields(
+        p: Arc<PolyField<'a>>,
+        q: Arc<PolyField<'a>>,
+        e: [Interval; 3],
+        s: Interval,
+    ) -> NormWeighted<'a> {
         NormWeighted {
-            p: PolyField::new(p),
-            q: PolyField::new(q),
+            p,
+            q,
             e,
             s,
             e_mid: [e[0].mid(), e[1].mid(), e[2].mid()],
@@ -479,11 +535,29 @@ impl<'a> Field3 for NormWeighted<'a> {
 
     fn ray(&self, u: [f64; 3]) -> Box<dyn Fn(f64) -> f64 + '_> {
         let (a, b) = (self.p.fp.along_ray(u), self.q.fp.along_ray(u));
+        self.ray_with(u, a, b)
+    }
+
+    fn ray_dir(&self, k: usize) -> Box<dyn Fn(f64) -> f64 + '_> {
+        let (a, b) = (self.p.ray_coefficients(k), self.q.ray_coefficients(k));
+        self.ray_with(ray_direction(k), a, b)
+    }
+}
+
+impl NormWeighted<'_> {
+    /// `t -> |t u + e| p(t u) - s q(t u)` from the coefficients `a` of `p` and `b` of `q`
+    /// along `u` (guidance).
+    fn ray_with<'s, C: AsRef<[f64]> + 's>(
+        &self,
+        u: [f64; 3],
+        a: C,
+        b: C,
+    ) -> Box<dyn Fn(f64) -> f64 + 's> {
         let (e, s) = (self.e_mid, self.s_mid);
         Box::new(move |t: f64| {
-            let h = |c: &Vec<f64>| c.iter().rev().fold(0.0, |acc, x| acc * t + x);
             let v = [t * u[0] + e[0], t * u[1] + e[1], t * u[2] + e[2]];
-            (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt() * h(&a) - s * h(&b)
+            (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt() * horner(a.as_ref(), t)
+                - s * horner(b.as_ref(), t)
         })
     }
 }

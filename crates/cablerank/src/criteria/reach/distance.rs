@@ -106,26 +106,21 @@ impl<F: Field3> ZeroSetDistance<F> {
     /// candidate kept (its zero cannot be nearer): the candidates of refining every ray, bit
     /// for bit (but for ties), with a few rays refined instead of all.
     pub(crate) fn ray_candidates(&self, rmax: f64) -> Vec<(f64, [f64; 3])> {
-        let ndir = 64;
-        let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
         let nsamp = 48;
-        let mut brackets: Vec<(Bracket, [f64; 3])> = Vec::new();
-        for k in 0..ndir {
-            let z = 1.0 - 2.0 * (k as f64 + 0.5) / ndir as f64;
-            let rr = (1.0 - z * z).sqrt();
-            let th = golden * k as f64;
-            let u = [rr * th.cos(), rr * th.sin(), z];
-            if let Some(b) = first_bracket(self.p.ray(u), rmax, nsamp) {
-                brackets.push((b, u));
+        let mut brackets: Vec<(Bracket, usize)> = Vec::new();
+        for k in 0..RAY_DIRS {
+            if let Some(b) = first_bracket(self.p.ray_dir(k), rmax, nsamp) {
+                brackets.push((b, k));
             }
         }
         brackets.sort_by(|a, b| a.0.lo.total_cmp(&b.0.lo));
         let mut cands: Vec<(f64, [f64; 3])> = Vec::with_capacity(RAY_CANDIDATES + 1);
-        for (b, u) in brackets {
+        for (b, k) in brackets {
             if cands.len() == RAY_CANDIDATES && b.lo > cands[RAY_CANDIDATES - 1].0 {
                 break;
             }
-            let t = bisect_sign(self.p.ray(u), b.lo, b.hi, b.f_lo, 56);
+            let u = ray_direction(k);
+            let t = bisect_sign(self.p.ray_dir(k), b.lo, b.hi, b.f_lo, 56);
             cands.push((t, [t * u[0], t * u[1], t * u[2]]));
             cands.sort_by(|a, b| a.0.total_cmp(&b.0));
             cands.truncate(RAY_CANDIDATES);
@@ -265,12 +260,33 @@ fn radii(b: &IBox, m: &[f64]) -> [f64; 3] {
 /// Intersect with the ball `|d| <= ub`. `None` if empty.
 fn clip_to_ball(b: &IBox, ub: f64) -> Option<IBox> {
     let mut out = b.clone();
-    let u2 = pt(ub).sqr();
     // `mig` of a component is the same after its intersection with `[-a, a]` (when not
-    // empty), so the squares are those of `b`'s components, computed once.
-    let m2: [Interval; 3] = std::array::from_fn(|k| pt(b.0[k].mig()).sqr());
+    // empty), so the squares are those of `b`'s components, computed once (when first
+    // needed), with `ub^2`.
+    let squares = std::cell::OnceCell::new();
+    let squares = || -> &(Interval, [Interval; 3]) {
+        squares.get_or_init(|| {
+            let m2 = std::array::from_fn(|k| pt(b.0[k].mig()).sqr());
+            (pt(ub).sqr(), m2)
+        })
+    };
+    // Floating point says which components the clipping leaves as they are: where
+    // `mag_l^2 + sum_(k != l) mig_k^2` is below `ub^2` by far more than its rounding, the
+    // bound `a` below is at least `mag_l` (it encloses the square root from above), so the
+    // intersection would return the component itself. Skipping it changes no bit.
+    let mig2: [f64; 3] = std::array::from_fn(|k| {
+        let v = b.0[k].mig();
+        v * v
+    });
+    let room = ub * ub * (1.0 - 1e-12);
     for l in 0..3 {
-        let mut s = u2;
+        let mag = b.0[l].mag();
+        let others: f64 = (0..3).filter(|&k| k != l).map(|k| mig2[k]).sum();
+        if mag * mag + others < room {
+            continue;
+        }
+        let (u2, m2) = squares();
+        let mut s = *u2;
         for k in 0..3 {
             if k != l {
                 s -= m2[k];
@@ -385,11 +401,14 @@ fn ball_multiplier(e: &FloatExpansion, x: Fi, m: [f64; 3], r: [f64; 3], b: f64) 
     let multiples = [0.5, 0.25, 1.0, 2.0, 0.125, 4.0, 8.0, 0.0625, 16.0].map(|c| base * c);
     let corners = e.ball_breakpoints(m);
     let same_sign = |mu: &f64| mu.is_finite() && *mu != 0.0 && mu.signum() == fm.signum();
+    // The terms that do not depend on `mu`, summed once (guidance: the order of the sum
+    // does not matter to the proof, which `process` makes with `ball_range`).
+    let fixed = e.range_without_ball_terms() + x;
     for mu in multiples
         .into_iter()
         .chain(corners.into_iter().filter(same_sign))
     {
-        let g = ball_range(e, x, Fi::point(mu), m, b);
+        let g = e.ball_terms_range(Fi::point(mu), m, b) + fixed;
         let ok = if mu > 0.0 {
             g.lo > BALL_MARGIN * g.hi.abs()
         } else {

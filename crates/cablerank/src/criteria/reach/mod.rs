@@ -28,7 +28,7 @@
 use crate::error::{check_argument, check_boxes, Error, Result};
 use crate::interval::{cross3, dot3, iv, pt, sign, IBox, IVec3, Interval};
 use crate::robot::Robot;
-use crate::solve::field::{NormWeightedLocal, PolyField, Prediction};
+use crate::solve::field::{ray_direction, NormWeightedLocal, PolyField, Prediction, RAY_DIRS};
 use crate::solve::poly::{Expansion, ExpansionOf, Fi, FloatExpansion, TaylorNum};
 use crate::solve::roots::{bisect_sign, first_bracket, first_sign_change, Bracket};
 use crate::solve::{
@@ -38,6 +38,7 @@ use crate::solve::{
 use crate::statics::{
     self, cc_polynomials, configurations, CcPolynomials, CcTensions, Condition, Pose, Status,
 };
+use std::sync::Arc;
 
 mod distance;
 pub(crate) use distance::{
@@ -219,7 +220,7 @@ pub(crate) fn search_radius(
 // One per condition, built once: the size difference does not matter.
 #[allow(clippy::large_enum_variant)]
 pub(crate) enum CondField<'a> {
-    Poly(PolyField<'a>),
+    Poly(Arc<PolyField<'a>>),
     Weighted(NormWeighted<'a>),
 }
 
@@ -296,6 +297,12 @@ impl<'a> Field3 for CondField<'a> {
             CondField::Weighted(f) => f.ray(u),
         }
     }
+    fn ray_dir(&self, k: usize) -> Box<dyn Fn(f64) -> f64 + '_> {
+        match self {
+            CondField::Poly(f) => f.ray_dir(k),
+            CondField::Weighted(f) => f.ray_dir(k),
+        }
+    }
     fn predict(&self, m: [f64; 3], r: [f64; 3]) -> Option<Prediction> {
         match self {
             CondField::Poly(f) => f.predict(m, r),
@@ -322,13 +329,16 @@ pub(crate) struct CondItem<'a> {
 /// `min(r_d, r_i...)` is the index whatever the limits.
 pub(crate) fn condition_fields<'a>(robot: &Robot, polys: &'a CcPolynomials) -> Vec<CondItem<'a>> {
     let mut items = Vec::with_capacity(13);
+    // One field per polynomial, shared by the conditions on it.
+    let singularity = Arc::new(PolyField::new(&polys.singularity));
     for (k, &c) in polys.cables.iter().enumerate() {
         let cable = &robot.cables()[c - 1];
         let p = &polys.tension[k];
+        let pf = Arc::new(PolyField::new(p));
         let weighted = |lim: f64| {
-            CondField::Weighted(NormWeighted::new(
-                p,
-                &polys.singularity,
+            CondField::Weighted(NormWeighted::with_fields(
+                pf.clone(),
+                singularity.clone(),
                 polys.offsets[k],
                 pt(lim),
             ))
@@ -337,7 +347,7 @@ pub(crate) fn condition_fields<'a>(robot: &Robot, polys: &'a CcPolynomials) -> V
             condition: Condition::Tension { cable: c },
             limit: Some(cable.tau_min),
             field: if cable.tau_min == 0.0 {
-                CondField::Poly(PolyField::new(p))
+                CondField::Poly(pf.clone())
             } else {
                 weighted(cable.tau_min)
             },
@@ -355,7 +365,7 @@ pub(crate) fn condition_fields<'a>(robot: &Robot, polys: &'a CcPolynomials) -> V
     items.push(CondItem {
         condition: Condition::Singularity,
         limit: None,
-        field: CondField::Poly(PolyField::new(&polys.singularity)),
+        field: CondField::Poly(singularity),
         poly: &polys.singularity,
     });
     items

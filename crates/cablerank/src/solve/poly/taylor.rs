@@ -107,6 +107,23 @@ pub trait TaylorNum:
     }
     /// `a b + c` with one rounding (with intervals: an enclosure inside `a * b + c`'s).
     fn fma(a: Self, b: Self, c: Self) -> Self;
+    /// The fused Taylor shift of [`TaylorFormOf::expand_fused_with`]: for each step
+    /// `(l, i, j)` of `schedule`, `q_i = fma(m_l, q_j, q_i)` (skipped where `m_l = 0`).
+    fn taylor_shift(q: &mut [Self; N3], schedule: &[(u8, u8, u8)], m: [f64; 3]) {
+        shift_steps(q, schedule, m);
+    }
+}
+
+/// The steps of [`TaylorNum::taylor_shift`] in the arithmetic `T`.
+fn shift_steps<T: TaylorNum>(q: &mut [T; N3], schedule: &[(u8, u8, u8)], m: [f64; 3]) {
+    let mi = m.map(T::num);
+    for &(l, i, j) in schedule {
+        let l = l as usize;
+        // A shift by 0 leaves the coefficients as they are (exactly).
+        if m[l] != 0.0 {
+            q[i as usize] = T::fma(mi[l], q[j as usize], q[i as usize]);
+        }
+    }
 }
 
 impl TaylorNum for Interval {
@@ -155,6 +172,22 @@ impl TaylorNum for Fi {
     }
     fn fma(a: Self, b: Self, c: Self) -> Self {
         a * b + c
+    }
+    /// The float twin's coefficients are points (the midpoints), and a shift by a point keeps
+    /// them points: each step is `m_l q_j + q_i` in doubles, the same two roundings as the
+    /// generic step's product of points and sum (bit for bit), without the pairs of ends.
+    fn taylor_shift(q: &mut [Self; N3], schedule: &[(u8, u8, u8)], m: [f64; 3]) {
+        if !q.iter().all(|c| c.lo.to_bits() == c.hi.to_bits()) {
+            return shift_steps(q, schedule, m);
+        }
+        let mut a: [f64; N3] = q.map(|c| c.lo);
+        for &(l, i, j) in schedule {
+            let l = l as usize;
+            if m[l] != 0.0 {
+                a[i as usize] = m[l] * a[j as usize] + a[i as usize];
+            }
+        }
+        *q = a.map(Fi::point);
     }
 }
 
@@ -270,14 +303,7 @@ impl<T: TaylorNum> TaylorFormOf<T> {
     /// same: every step encloses the exact one for every coefficient in its interval).
     pub fn expand_fused_with(&self, mo: &MonomialsOf<T>) -> ExpansionOf<T> {
         let mut q = self.c3;
-        let mi = mo.m.map(T::num);
-        for &(l, i, j) in self.schedule {
-            let l = l as usize;
-            // A shift by 0 leaves the coefficients as they are (exactly).
-            if mo.m[l] != 0.0 {
-                q[i as usize] = T::fma(mi[l], q[j as usize], q[i as usize]);
-            }
-        }
+        T::taylor_shift(&mut q, self.schedule, mo.m);
         self.with_remainders(q, mo, true)
     }
 
@@ -553,6 +579,20 @@ impl<T: TaylorNum> MonomialsOf<T> {
     }
 }
 
+/// The coefficients that [`add_ball_terms`] changes, in increasing order: the constant, those
+/// of `h_l` and of `h_l^2`.
+fn ball_indices() -> [usize; 7] {
+    [
+        0,
+        1,
+        2,
+        3,
+        monomial_index(2, 0, 0),
+        monomial_index(0, 2, 0),
+        monomial_index(0, 0, 2),
+    ]
+}
+
 /// `mu (|m|^2 - b^2)` added to `q_0`, `2 mu m_l` to `q_l`, `mu` to the coefficients of
 /// `h_l^2` ([`ExpansionOf::add_ball`]).
 fn add_ball_terms<T: TaylorNum>(q: &mut [T; N3], mu: T, m: [f64; 3], b: f64) {
@@ -635,6 +675,29 @@ impl<T: TaylorNum> ExpansionOf<T> {
         let mut q = self.q;
         add_ball_terms(&mut q, mu, m, b);
         range_of(&q, &self.h, self.rem_box[0], self.fused)
+    }
+
+    /// For many multipliers `mu` at once (the guidance of test (a')): the range of the terms
+    /// that [`ExpansionOf::add_ball`] leaves as they are, with the remainder; the range of
+    /// `add_ball`'s expansion is `self.ball_terms_range(mu, m, b)` plus it (an enclosure with
+    /// intervals, its terms summed in another order than [`ExpansionOf::range_with_ball`]'s).
+    pub fn range_without_ball_terms(&self) -> T {
+        let ball = ball_indices();
+        (1..N3)
+            .filter(|n| !ball.contains(n))
+            .fold(T::sym(self.rem_box[0]), |s, n| {
+                T::fma(self.q[n], self.h[n], s)
+            })
+    }
+
+    /// The range of the terms that [`ExpansionOf::add_ball`] changes, with `mu` added (see
+    /// [`ExpansionOf::range_without_ball_terms`]).
+    pub fn ball_terms_range(&self, mu: T, m: [f64; 3], b: f64) -> T {
+        let mut q = self.q;
+        add_ball_terms(&mut q, mu, m, b);
+        ball_indices()[1..]
+            .iter()
+            .fold(q[0], |s, &n| T::fma(q[n], self.h[n], s))
     }
 
     /// Enclosure of the constant coefficient: the value at the centre of the part of degree
