@@ -196,13 +196,16 @@ impl TaylorNum for Fi {
 pub struct ExpansionOf<T> {
     q: [T; N3],
     h: [T; N3],
-    /// Remainder bounds on the box: value, gradient, Hessian.
-    rem_box: [f64; 3],
+    /// Remainder bound of the value on the box; those of the gradient and the Hessian when
+    /// first asked (most boxes are decided by a range), from `xbox` and `src`.
+    rem_box: f64,
+    rem_derivs: std::cell::OnceCell<[f64; 2]>,
+    xbox: f64,
     /// Remainder bounds at the centre point: value, gradient; computed when first asked
     /// (only Krawczyk and the mean-value forms need them), from `xc` and `rem`.
     rem_centre: std::cell::OnceCell<[f64; 2]>,
     xc: f64,
-    rem: RemCoefs<T>,
+    src: RemSource<T>,
     /// Fused multiply-adds in the shift, the ranges and the combinations ([`TaylorNum::fma`]:
     /// tighter enclosures, one rounding-mode switch instead of two per term; see
     /// [`TaylorFormOf::expand_fused_with`]).
@@ -225,28 +228,69 @@ fn rem_coefs<T: TaylorNum>(m_high: &[f64; 7]) -> RemCoefs<T> {
     })
 }
 
-fn rem_bounds<T: TaylorNum>(rem: &RemCoefs<T>, x: f64) -> [f64; 3] {
+/// The remainder bounds at `x` of the value, the gradient and the Hessian, each only where
+/// `want` asks for it (`0` elsewhere).
+fn rem_bounds<T: TaylorNum>(rem: &RemCoefs<T>, x: f64, want: [bool; 3]) -> [f64; 3] {
     // Rigorous with intervals: every product below is rounded up. Bit for bit the sums
     // `0 + sum_k M_k k (k-1) x^(k-2)`, `0 + sum_k M_k k x^(k-2) x`, `0 + sum_k M_k x^(k-2) x x`
-    // (the addition to the initial 0 and the product of x^(k-2) by 1 are exact: skipped).
+    // (the addition to the initial 0 and the product of x^(k-2) by 1 are exact: skipped);
+    // each component is its own sum, so those not wanted are not computed.
     let xi = T::num(x);
-    let mut r: Option<[T; 3]> = None;
+    let mut r: [Option<T>; 3] = [None; 3];
     for (i, c) in rem.iter().enumerate() {
         let Some((mk, c1, c2)) = *c else {
             continue;
         };
         let k = i + 4;
         let xk2 = powi_up(xi, k - 2);
-        let t = [mk * xk2 * xi * xi, c1 * xk2 * xi, c2 * xk2];
-        r = Some(match r {
-            None => t,
-            Some(r) => [r[0] + t[0], r[1] + t[1], r[2] + t[2]],
-        });
+        let t = [
+            want[0].then(|| mk * xk2 * xi * xi),
+            want[1].then(|| c1 * xk2 * xi),
+            want[2].then(|| c2 * xk2),
+        ];
+        for j in 0..3 {
+            if let Some(tj) = t[j] {
+                r[j] = Some(match r[j] {
+                    None => tj,
+                    Some(a) => a + tj,
+                });
+            }
+        }
     }
-    match r {
-        Some(r) => [r[0].upper(), r[1].upper(), r[2].upper()],
-        None => [0.0; 3],
+    r.map(|v| v.map(T::upper).unwrap_or(0.0))
+}
+
+/// Where the remainder bounds of an [`ExpansionOf`] come from: the constants of its form, or
+/// those of the two expansions it combines (`|a| R_p + |b| R_q`, [`ExpansionOf::combination`]).
+#[derive(Debug, Clone)]
+enum RemSource<T> {
+    Own(RemCoefs<T>),
+    Comb(Box<(T, T, RemSource<T>, RemSource<T>)>),
+}
+
+impl<T: TaylorNum> RemSource<T> {
+    /// [`rem_bounds`] of the source at `x`.
+    fn bounds(&self, x: f64, want: [bool; 3]) -> [f64; 3] {
+        match self {
+            RemSource::Own(rem) => rem_bounds(rem, x, want),
+            RemSource::Comb(c) => {
+                let (ma, mb, a, b) = &**c;
+                let (ra, rb) = (a.bounds(x, want), b.bounds(x, want));
+                std::array::from_fn(|k| {
+                    if want[k] {
+                        comb_rem(*ma, *mb, ra[k], rb[k])
+                    } else {
+                        0.0
+                    }
+                })
+            }
+        }
     }
+}
+
+/// `ma x + mb y`, rounded up: the remainder of a combination from those of its parts.
+fn comb_rem<T: TaylorNum>(ma: T, mb: T, x: f64, y: f64) -> f64 {
+    (ma * T::num(x) + mb * T::num(y)).upper()
 }
 
 /// `x^n`, `n >= 1`.
@@ -311,10 +355,12 @@ impl<T: TaylorNum> TaylorFormOf<T> {
         ExpansionOf {
             q,
             h: mo.h,
-            rem_box: rem_bounds(&self.rem, mo.xbox),
+            rem_box: rem_bounds(&self.rem, mo.xbox, [true, false, false])[0],
+            rem_derivs: std::cell::OnceCell::new(),
+            xbox: mo.xbox,
             rem_centre: std::cell::OnceCell::new(),
             xc: mo.xc,
-            rem: self.rem,
+            src: RemSource::Own(self.rem),
             fused,
         }
     }
@@ -474,7 +520,7 @@ impl TaylorForm {
             }
             let rr = [0, 1, 2].map(|l| (pt(r[l]) + pt(delta)).sup());
             let big = Monomials::new(mo.m, rr);
-            let rem = rem_bounds(&self.rem, big.xbox)[0];
+            let rem = rem_bounds(&self.rem, big.xbox, [true, false, false])[0];
             let mut bound = lin_box_i + gnorm_i * pt(delta) + pt(rem);
             for &(n, _) in &high {
                 bound += pt(ex.q[n].mag()) * pt(big.h[n].mag());
@@ -633,7 +679,6 @@ impl<T: TaylorNum> ExpansionOf<T> {
     /// remainders are `|a| R_p + |b| R_q` (with intervals, rounded up).
     pub fn combination(&self, a: T, o: &Self, b: T) -> Self {
         let (ma, mb) = (T::num(a.magnitude()), T::num(b.magnitude()));
-        let rem = |x: f64, y: f64| (ma * T::num(x) + mb * T::num(y)).upper();
         let fused = self.fused && o.fused;
         ExpansionOf {
             q: std::array::from_fn(|n| {
@@ -644,13 +689,14 @@ impl<T: TaylorNum> ExpansionOf<T> {
                 }
             }),
             h: self.h,
-            rem_box: std::array::from_fn(|k| rem(self.rem_box[k], o.rem_box[k])),
-            rem_centre: {
-                let (rs, ro) = (self.rem_centre(), o.rem_centre());
-                std::cell::OnceCell::from(std::array::from_fn(|k| rem(rs[k], ro[k])))
-            },
+            // The value's remainder now (the ranges need it), the others when first asked,
+            // from the parts' constants (the same bits as from the parts' bounds).
+            rem_box: comb_rem(ma, mb, self.rem_box, o.rem_box),
+            rem_derivs: std::cell::OnceCell::new(),
+            xbox: self.xbox,
+            rem_centre: std::cell::OnceCell::new(),
             xc: self.xc,
-            rem: self.rem,
+            src: RemSource::Comb(Box::new((ma, mb, self.src.clone(), o.src.clone()))),
             fused,
         }
     }
@@ -674,7 +720,7 @@ impl<T: TaylorNum> ExpansionOf<T> {
     pub fn range_with_ball(&self, mu: T, m: [f64; 3], b: f64) -> T {
         let mut q = self.q;
         add_ball_terms(&mut q, mu, m, b);
-        range_of(&q, &self.h, self.rem_box[0], self.fused)
+        range_of(&q, &self.h, self.rem_box, self.fused)
     }
 
     /// For many multipliers `mu` at once (the guidance of test (a')): the range of the terms
@@ -685,7 +731,7 @@ impl<T: TaylorNum> ExpansionOf<T> {
         let ball = ball_indices();
         (1..N3)
             .filter(|n| !ball.contains(n))
-            .fold(T::sym(self.rem_box[0]), |s, n| {
+            .fold(T::sym(self.rem_box), |s, n| {
                 T::fma(self.q[n], self.h[n], s)
             })
     }
@@ -709,8 +755,16 @@ impl<T: TaylorNum> ExpansionOf<T> {
     /// The remainder bounds at the centre: value, gradient.
     fn rem_centre(&self) -> [f64; 2] {
         *self.rem_centre.get_or_init(|| {
-            let rc = rem_bounds(&self.rem, self.xc);
+            let rc = self.src.bounds(self.xc, [true, true, false]);
             [rc[0], rc[1]]
+        })
+    }
+
+    /// The remainder bounds of the gradient and the Hessian on the box.
+    fn rem_derivs(&self) -> [f64; 2] {
+        *self.rem_derivs.get_or_init(|| {
+            let r = self.src.bounds(self.xbox, [false, true, true]);
+            [r[1], r[2]]
         })
     }
 
@@ -727,13 +781,13 @@ impl<T: TaylorNum> ExpansionOf<T> {
 
     /// Enclosure of `p` on the box.
     pub fn range(&self) -> T {
-        range_of(&self.q, &self.h, self.rem_box[0], self.fused)
+        range_of(&self.q, &self.h, self.rem_box, self.fused)
     }
 
     /// Enclosure of `grad p` on the box.
     pub fn grad_range(&self) -> [T; 3] {
         let e = exponents();
-        let r = T::sym(self.rem_box[1]);
+        let r = T::sym(self.rem_derivs()[0]);
         let mut g = [r; 3];
         for n in 1..N3 {
             let ex = e[n];
@@ -763,7 +817,7 @@ impl<T: TaylorNum> ExpansionOf<T> {
     /// Enclosure of the Hessian on the box.
     pub fn hess_range(&self) -> [[T; 3]; 3] {
         let e = exponents();
-        let r = T::sym(self.rem_box[2]);
+        let r = T::sym(self.rem_derivs()[1]);
         let mut hs = [[r; 3]; 3];
         for n in 4..N3 {
             let ex = e[n];
