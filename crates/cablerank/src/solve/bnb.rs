@@ -69,6 +69,15 @@ pub trait MinProblem {
     fn lower_bound(&self, b: &IBox) -> f64;
     /// Test, contract or split `b`, knowing the incumbent upper bound `ub`.
     fn process(&self, b: IBox, ub: f64) -> Processed<Self::Witness>;
+    /// True when the problem can tell that `lower_bound(child)` is `lower_bound(parent)` bit
+    /// for bit ([`MinProblem::same_lower_bound`]); the driver then keeps a copy of each box it
+    /// processes to ask.
+    const SHARES_LOWER_BOUNDS: bool = false;
+    /// True when `lower_bound(child)` is provably `lower_bound(parent)`, bit for bit, for a
+    /// box `child` that `process(parent)` returned (so it need not be computed).
+    fn same_lower_bound(&self, _parent: &IBox, _child: &IBox) -> bool {
+        false
+    }
 }
 
 /// How a run ended.
@@ -180,6 +189,7 @@ pub fn minimize<P: MinProblem>(
             break;
         }
         boxes += 1;
+        let parent = P::SHARES_LOWER_BOUNDS.then(|| e.item.clone());
         let out = problem.process(e.item, u);
         if let Some((v, w)) = out.found {
             if v < ub(&best) {
@@ -191,7 +201,16 @@ pub fn minimize<P: MinProblem>(
             Step::Discard => {}
             Step::Boxes(bs) => {
                 for b in bs {
-                    let lb = problem.lower_bound(&b).max(e.key);
+                    // `e.key >= lower_bound(parent)`, so a child with the parent's lower
+                    // bound has `e.key` as its own.
+                    let same = parent
+                        .as_ref()
+                        .is_some_and(|a| problem.same_lower_bound(a, &b));
+                    let lb = if same {
+                        e.key
+                    } else {
+                        problem.lower_bound(&b).max(e.key)
+                    };
                     if lb < u {
                         heap.push(MinFirst { key: lb, item: b });
                     }

@@ -40,6 +40,10 @@ pub fn krawczyk_operator(
         .map(|row| row.iter().map(|a| a.mid()).collect())
         .collect();
     let c = float_inverse(&mid)?;
+    let dx: Vec<Interval> = (0..n).map(|j| x.0[j] - pt(y[j])).collect();
+    // Entries of J that are exactly 0 contribute exactly 0 to `C J`: their products and
+    // subtractions are skipped (the same bits).
+    let zero = |a: &Interval| a.inf() == 0.0 && a.sup() == 0.0;
     let mut k = Vec::with_capacity(n);
     for i in 0..n {
         // y_i - (C F(y))_i + sum_j (I - C J)_ij (X_j - y_j)
@@ -50,9 +54,11 @@ pub fn krawczyk_operator(
         for j in 0..n {
             let mut g = if i == j { pt(1.0) } else { pt(0.0) };
             for l in 0..n {
-                g -= pt(c[i][l]) * jac[l][j];
+                if !zero(&jac[l][j]) {
+                    g -= pt(c[i][l]) * jac[l][j];
+                }
             }
-            s += g * (x.0[j] - pt(y[j]));
+            s += g * dx[j];
         }
         k.push(s);
     }

@@ -428,6 +428,19 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
         b.min_norm()
     }
 
+    const SHARES_LOWER_BOUNDS: bool = true;
+
+    /// `min_norm` is a function of the components' `mig`: the same `mig`s, the same bits (a
+    /// half of a bisection keeps the parent's nearest point more often than not).
+    fn same_lower_bound(&self, parent: &IBox, child: &IBox) -> bool {
+        parent.dim() == child.dim()
+            && parent
+                .0
+                .iter()
+                .zip(&child.0)
+                .all(|(a, b)| a.mig().to_bits() == b.mig().to_bits())
+    }
+
     fn process(&self, b: IBox, ub: f64) -> Processed<Witness> {
         let discard = Processed::discard(None);
         let mut b = match clip_to_ball(&b, ub) {
