@@ -184,7 +184,7 @@ impl TaylorNum for Fi {
         for &(l, i, j) in schedule {
             let l = l as usize;
             if m[l] != 0.0 {
-                a[i as usize] = m[l] * a[j as usize] + a[i as usize];
+                a[i as usize] += m[l] * a[j as usize];
             }
         }
         *q = a.map(Fi::point);
@@ -731,9 +731,7 @@ impl<T: TaylorNum> ExpansionOf<T> {
         let ball = ball_indices();
         (1..N3)
             .filter(|n| !ball.contains(n))
-            .fold(T::sym(self.rem_box), |s, n| {
-                T::fma(self.q[n], self.h[n], s)
-            })
+            .fold(T::sym(self.rem_box), |s, n| T::fma(self.q[n], self.h[n], s))
     }
 
     /// The range of the terms that [`ExpansionOf::add_ball`] changes, with `mu` added (see
