@@ -224,7 +224,10 @@ fn mid3(v: &[Interval; 3], digits: usize) -> String {
         .map(|x| {
             let t = format!("{:.*}", digits, x.mid());
             // a midpoint that rounds to zero prints as 0, whatever its sign
-            if t.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+            if t.trim_start_matches('-')
+                .chars()
+                .all(|c| c == '0' || c == '.')
+            {
                 t.trim_start_matches('-').to_string()
             } else {
                 t

@@ -6,22 +6,21 @@ mod common;
 use common::{cablerank, example, json_ex, stderr, stdout, u64s};
 use serde_json::Value;
 
+/// The paper's case searched within 0.05 m and 0.1 rad of the pose.
+const NEAR_THE_POSE: [&str; 8] = [
+    "--from-pose",
+    "0,1,2",
+    "--cc",
+    "3,4,5,6,7,8",
+    "--region",
+    "-0.05:0.05,0.95:1.05,1.95:2.05",
+    "--max-rotation",
+    "0.1",
+];
+
 #[test]
 fn json_of_the_paper_case_near_the_pose() {
-    let v = json_ex(
-        "fk",
-        &[
-            "--from-pose",
-            "0,1,2",
-            "--cc",
-            "3,4,5,6,7,8",
-            "--region",
-            "-0.05:0.05,0.95:1.05,1.95:2.05",
-            "--max-rotation",
-            "0.1",
-            "--json",
-        ],
-    );
+    let v = json_ex("fk", &[&NEAR_THE_POSE[..], &["--json"]].concat());
     let ex = example();
     assert_eq!(v["complete"], Value::Bool(true), "{v}");
     let eqs = v["equilibria"].as_array().unwrap();
@@ -116,20 +115,11 @@ fn plot_draws_each_equilibrium_with_its_taut_cables() {
     let file = common::tmp("fk-plot.svg");
     let f = file.to_str().unwrap();
     let args = [
-        "fk",
-        ex.as_str(),
-        "--from-pose",
-        "0,1,2",
-        "--cc",
-        "3,4,5,6,7,8",
-        "--region",
-        "-0.05:0.05,0.95:1.05,1.95:2.05",
-        "--max-rotation",
-        "0.1",
-        "--json",
-        "--plot",
-        f,
-    ];
+        &["fk", ex.as_str()][..],
+        &NEAR_THE_POSE[..],
+        &["--json", "--plot", f],
+    ]
+    .concat();
     let o = cablerank(&args);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: Value = serde_json::from_str(&stdout(&o)).unwrap();

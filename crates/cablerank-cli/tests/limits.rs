@@ -6,7 +6,7 @@ mod common;
 use common::{cablerank, example, json, json_ex, ok, stderr};
 
 /// The pose of the paper with the limits 0.5 N and 8 N, then `extra`.
-fn limited(extra: &[&'static str]) -> Vec<&'static str> {
+fn limited<'a>(extra: &[&'a str]) -> Vec<&'a str> {
     let mut v = vec![
         "--pose",
         "0,1,2",
@@ -383,19 +383,7 @@ fn criteria_2_and_3_the_map_and_the_report_take_limits() {
     let dir = std::env::temp_dir().join(format!("cablerank-limits-report-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let out = dir.join("r.html");
-    common::ok_ex(
-        "report",
-        &[
-            "--pose",
-            "0,1,2",
-            "--tension-min",
-            "0.5",
-            "--tension-max",
-            "8",
-            "-o",
-            out.to_str().unwrap(),
-        ],
-    );
+    common::ok_ex("report", &limited(&["-o", out.to_str().unwrap()]));
     let html = std::fs::read_to_string(&out).unwrap();
     assert!(html.contains("tension limits (N): [0.5, 8] for every cable"));
 }
