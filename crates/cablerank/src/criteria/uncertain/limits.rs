@@ -66,14 +66,16 @@ pub(super) fn apply_limits(m: &Model, mut o: Outcome, limits: &[(f64, f64); 6]) 
         }
     }
     if o.verdict == Verdict::Robust {
-        let t = o.tensions.as_ref().expect("a robust outcome has tensions");
         let i = unproven[0];
         let (min, max) = limits[i];
+        let proven = match &o.tensions {
+            Some(t) => format!("proven only in {}", fmt_iv(t[i])),
+            None => "not enclosed".to_string(),
+        };
         o.verdict = Verdict::Undecided;
         o.reason = Some(format!(
-            "every tension is proven positive, but the tension of cable {} is proven only in {} over the models, not within its limits [{min}, {max}] N, and no model within the bounds was found outside them",
+            "every tension is proven positive, but the tension of cable {} is {proven} over the models, not within its limits [{min}, {max}] N, and no model within the bounds was found outside them",
             m.cables[i],
-            fmt_iv(t[i]),
         ));
     }
     o
