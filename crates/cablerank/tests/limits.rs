@@ -210,3 +210,91 @@ fn bad_limits_are_refused() {
         assert!(e.to_string().contains(name), "{e}");
     }
 }
+
+/// Criteria 2 and 3 with per-cable limits follow a renumbering of the cables: the same verdict
+/// for the same CC, tension enclosures that meet cable by cable (criterion 3), the same subsets
+/// with solutions (criterion 2, on the top-heavy platform whose 5-cable solution the limits keep).
+#[test]
+fn criteria_2_and_3_with_limits_follow_renumbering() {
+    use cablerank::criteria::{subcc, uncertain, SubccOptions, SubsetResult, UncertainOptions};
+    let base = example_robot();
+    let order = [7, 6, 5, 4, 3, 2, 1, 0];
+    let renumber = |c: usize| order.iter().position(|&o| o == c - 1).unwrap() + 1;
+    let sorted = |v: Vec<usize>| {
+        let mut v = v;
+        v.sort_unstable();
+        v
+    };
+    // criterion 3 at (0,1,2): a minimum on cable 6 between the float worst case (0.975 N)
+    // and the nominal tension, a maximum on cable 3; each case with its permuted twin
+    let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
+    let cc = [3, 4, 5, 6, 7, 8];
+    for limits in [
+        vec![(6, 1.01, f64::INFINITY)],
+        vec![(3, 0.0, 7.5)],
+        vec![(5, 0.5, 8.0)],
+    ] {
+        let robot = common::with_cable_limits(&base, &limits);
+        let perm = robot.permuted(&order).unwrap();
+        let a = uncertain(&robot, &pose, &cc, &UncertainOptions::default()).unwrap();
+        let pcc = sorted(cc.iter().map(|&c| renumber(c)).collect());
+        let b = uncertain(&perm, &pose, &pcc, &UncertainOptions::default()).unwrap();
+        assert_eq!(
+            a.verdict, b.verdict,
+            "{limits:?}: {:?} / {:?}",
+            a.reason, b.reason
+        );
+        if let (Some(ta), Some(tb)) = (&a.tensions, &b.tensions) {
+            for (k, &c) in cc.iter().enumerate() {
+                let j = pcc.iter().position(|&x| x == renumber(c)).unwrap();
+                let (x, y) = (ta[k], tb[j]);
+                // both enclose the same set (the pavings' order differs): they meet
+                assert!(
+                    x.inf() <= y.sup() && y.inf() <= x.sup(),
+                    "cable {c}: {x:?} / {y:?}"
+                );
+            }
+        }
+    }
+    // criterion 2 on the top-heavy platform at (1,0,2), a maximum on cable 4 kept above both
+    // its tensions
+    let top = common::with_cables(
+        &cablerank::Robot::from_arrays(
+            &base.cables().iter().map(|c| c.anchor).collect::<Vec<_>>(),
+            &base
+                .cables()
+                .iter()
+                .map(|c| c.attachment)
+                .collect::<Vec<_>>(),
+            base.mass(),
+            [0.0, 0.0, 2.0],
+            base.gravity(),
+        )
+        .unwrap(),
+        "top",
+        base.cables().to_vec(),
+    );
+    let robot = common::with_cable_limits(&top, &[(4, 0.1, 20.0)]);
+    let perm = robot.permuted(&order).unwrap();
+    let pose = Pose::new([1.0, 0.0, 2.0]).unwrap();
+    let a = subcc(&robot, &pose, &cc, &SubccOptions::default()).unwrap();
+    let pcc = sorted(cc.iter().map(|&c| renumber(c)).collect());
+    let b = subcc(&perm, &pose, &pcc, &SubccOptions::default()).unwrap();
+    assert_eq!(a.verdict, b.verdict);
+    let with =
+        |r: &cablerank::criteria::CcSubcc, map: &dyn Fn(usize) -> usize| -> Vec<Vec<usize>> {
+            let mut v: Vec<Vec<usize>> = r
+                .subsets
+                .iter()
+                .filter(|s| s.result == SubsetResult::Solution)
+                .map(|s| sorted(s.cables.iter().map(|&c| map(c)).collect()))
+                .collect();
+            v.sort();
+            v
+        };
+    assert_eq!(with(&a, &renumber), with(&b, &|c| c));
+    assert!(
+        !with(&a, &|c| c).is_empty(),
+        "the top-heavy platform keeps its 5-cable solution"
+    );
+}

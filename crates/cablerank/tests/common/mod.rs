@@ -50,22 +50,13 @@ pub fn circle() -> cablerank::path::Path {
 
 /// `robot` with the tension limits of some cables replaced: `(cable, min, max)`, cables
 /// numbered from 1 (the others keep theirs).
-#[allow(dead_code)]
 pub fn with_cable_limits(robot: &Robot, limits: &[(usize, f64, f64)]) -> Robot {
     let mut cables = robot.cables().to_vec();
     for &(c, min, max) in limits {
         cables[c - 1].tau_min = min;
         cables[c - 1].tau_max = max;
     }
-    Robot::new(
-        "limited",
-        robot.mass(),
-        robot.center_of_mass(),
-        robot.gravity(),
-        cables,
-        cablerank::Source::Argument("test".into()),
-    )
-    .unwrap()
+    with_cables(robot, "limited", cables)
 }
 
 pub fn example_robot() -> Robot {
