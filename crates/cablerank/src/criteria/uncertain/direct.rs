@@ -908,27 +908,85 @@ pub(super) fn nested(
     })
 }
 
+/// For the tests: what the gap tests share at the centre of a box `p` (at a pose).
+#[cfg(test)]
+struct GapCentre {
+    zt: [f64; NZ],
+    jz0: [[Interval; NZ]; NZ],
+    y: Vec<Vec<f64>>,
+    y2: Vec<Vec<f64>>,
+    sx: Vec<[f64; NP]>,
+    dp: [Interval; NP],
+    active: Vec<usize>,
+}
+
+/// What a gap test returns: the gap, its preconditioner, the float solution and `S`.
+#[cfg(test)]
+pub(super) type GapForTests = ([[Interval; 6]; 6], Vec<Vec<f64>>, [f64; NZ], Vec<[f64; NP]>);
+
 #[cfg(test)]
 impl<'a> Model<'a> {
-    /// For the tests: the pose gap of [`Model::fk_gap`] over the box `p` (at a pose) with `e`
-    /// in `e`, with its preconditioner `Y`, the float solution and `S` at the centre.
-    #[allow(clippy::type_complexity)]
-    pub(super) fn fk_gap_for_tests(
-        &self,
-        p: &[Interval; NP],
-        e: &[Interval; 6],
-    ) -> Option<([[Interval; 6]; 6], Vec<Vec<f64>>, [f64; NZ], Vec<[f64; NP]>)> {
+    fn gap_centre(&self, p: &[Interval; NP]) -> Option<GapCentre> {
         let pm = points(&mids(p));
         let zt = self.newton(&pm, &[0.0; NZ])?;
         let zti = points(&zt);
         let g0 = self.geo(&zti, &pm).ok()?;
         let jz0 = self.jac_z(&g0, &zti, &pm);
         let y = float_inverse(&block_mid(&jz0, 0, 0))?;
+        let y2 = float_inverse(&block_mid(&jz0, 6, 6))?;
         let sx = pose_sensitivity(&y, &self.jac_p(&g0, &zti));
         let dp: [Interval; NP] = std::array::from_fn(|k| p[k] - pm[k]);
         let active: Vec<usize> = (0..NP).filter(|&k| p[k].wid() > 0.0).collect();
-        let xc: [Interval; 6] = std::array::from_fn(|i| pt(zt[i]) + lin(&sx[i], &dp, &active));
-        let gap = self.fk_gap(p, &zt, &xc, e, &sx, &y, &jz0, &dp, &active)?;
-        Some((gap, y, zt, sx))
+        Some(GapCentre {
+            zt,
+            jz0,
+            y,
+            y2,
+            sx,
+            dp,
+            active,
+        })
+    }
+
+    /// For the tests: the pose gap of [`Model::fk_gap`] over the box `p` (at a pose) with `e`
+    /// in `e`, with its preconditioner `Y`, the float solution and `S` at the centre.
+    pub(super) fn fk_gap_for_tests(
+        &self,
+        p: &[Interval; NP],
+        e: &[Interval; 6],
+    ) -> Option<GapForTests> {
+        let c = self.gap_centre(p)?;
+        let xc: [Interval; 6] =
+            std::array::from_fn(|i| pt(c.zt[i]) + lin(&c.sx[i], &c.dp, &c.active));
+        let gap = self.fk_gap(p, &c.zt, &xc, e, &c.sx, &c.y, &c.jz0, &c.dp, &c.active)?;
+        Some((gap, c.y, c.zt, c.sx))
+    }
+
+    /// For the tests: the first-order form alone ([`Model::gap_form`] from an unbounded
+    /// `gap`) of the statics gap `I - Y2 G_mu` over the points `(c(p) + e, p)`, `e` in `e`, as
+    /// [`Model::direct`] builds it at a pose, with `Y2`, the float solution and `S`.
+    pub(super) fn statics_gap_form_for_tests(
+        &self,
+        p: &[Interval; NP],
+        e: &[Interval; 6],
+    ) -> Option<GapForTests> {
+        let c = self.gap_centre(p)?;
+        // G_mu does not depend on mu: the centre's tensions stand for every point's
+        let mut zs = points(&c.zt);
+        for i in 0..6 {
+            zs[i] = pt(c.zt[i]) + lin(&c.sx[i], &c.dp, &c.active) + e[i].convex_hull(pt(0.0));
+        }
+        let gs = self.geo(&zs, p).ok()?;
+        let mut gap = [[Interval::ENTIRE; 6]; 6];
+        let f = GapForm {
+            sx: &c.sx,
+            y: &c.y2,
+            jz0: &c.jz0,
+            dp: &c.dp,
+            active: &c.active,
+            statics: true,
+        };
+        self.gap_form(&mut gap, &gs, &zs, p, e, &f)?;
+        Some((gap, c.y2, c.zt, c.sx))
     }
 }

@@ -222,13 +222,12 @@ fn direct_enclosure_holds_sampled_models() {
     check_direct_samples(&real, &real.root, 300);
 }
 
-/// The same where only the first-order forms of the Krawczyk gaps let the root box pass
-/// (`direct::gap_form`; the interval evaluation over the hull fails there): the paper's bounds
-/// scaled by 1.5 at (0, 1, 2), and the paper's bounds at (1, -0.4, 2) on the circle.
-#[test]
-fn direct_enclosure_with_the_gap_forms_holds_sampled_models() {
+/// The two cases where only the first-order forms of the Krawczyk gaps let the root box pass:
+/// the paper's bounds at (1, -0.4, 2) on the circle, and scaled by 1.5 at (0, 1, 2); `f` gets
+/// the model and a label.
+fn gap_cases(f: impl Fn(&Model, &str)) {
     let robot = example();
-    for (c, s) in [([0.0, 1.0, 2.0], 1.5), ([1.0, -0.4, 2.0], 1.0)] {
+    for (c, s) in [([1.0, -0.4, 2.0], 1.0), ([0.0, 1.0, 2.0], 1.5)] {
         let nominal = fixed_pose(c);
         let base = UncertainOptions::default();
         let opt = UncertainOptions {
@@ -236,28 +235,35 @@ fn direct_enclosure_with_the_gap_forms_holds_sampled_models() {
             ..base
         };
         let real = paper_cc_model(&robot, &Rotation::identity(), &opt, &nominal);
-        check_direct_samples(&real, &real.root, 300);
+        f(&real, &format!("{c:?} x{s}"));
     }
 }
 
-/// The first-order form of the pose gap (`direct::fk_gap`) holds `I - Y J_x` at sampled
-/// points `(c(p) + e, p)` of the paper's box at (1, -0.4, 2) (corners and interior points,
-/// `e` in the pose remainder of the direct enclosure). A form with its coefficients scaled
-/// down (measured: by 0.2) misses some.
+/// The same in the [`gap_cases`], where only the first-order forms of the Krawczyk gaps let
+/// the root box pass (`direct::gap_form`; the interval evaluation over the hull fails there).
 #[test]
-fn pose_gap_form_holds_sampled_jacobians() {
-    let robot = example();
-    let nominal = fixed_pose([1.0, -0.4, 2.0]);
-    let opt = UncertainOptions::default();
-    let real = paper_cc_model(&robot, &Rotation::identity(), &opt, &nominal);
-    let p = real.root;
-    let ex = real.direct(&p, &[0.0; NZ]).expect("the root box passes").ex;
-    let (gap, y, zt, sx) = real.fk_gap_for_tests(&p, &ex).unwrap();
-    let pm = mids(&p);
-    let mut rnd = rng(99);
+fn direct_enclosure_with_the_gap_forms_holds_sampled_models() {
+    gap_cases(|real, _| check_direct_samples(real, &real.root, 300));
+}
+
+/// Every sampled point `(c(p) + e, p)` of the box `p` (corners and interior points, `e` in
+/// `ex`) has its `I - Y J` (the block at `(b, b)` of the Jacobian, `Y` the given
+/// preconditioner) inside `gap`.
+#[allow(clippy::too_many_arguments)]
+fn check_gap_samples(
+    real: &Model,
+    p: &[Interval; NP],
+    ex: &[Interval; 6],
+    (gap, y, zt, sx): &super::direct::GapForTests,
+    block: usize,
+    seed: u64,
+    what: &str,
+) {
+    let pm = mids(p);
+    let mut rnd = rng(seed);
     for n in 0..300 {
-        let ps = sample(&p, n % 2 == 0, &mut rnd);
-        let mut z = [pt(0.0); NZ];
+        let ps = sample(p, n % 2 == 0, &mut rnd);
+        let mut z = points(zt);
         for i in 0..6 {
             let c: f64 = zt[i] + (0..NP).map(|k| sx[i][k] * (ps[k] - pm[k])).sum::<f64>();
             let e = if n % 3 == 0 {
@@ -272,15 +278,43 @@ fn pose_gap_form_holds_sampled_jacobians() {
         let jz = real.jac_z(&g, &z, &pp);
         for i in 0..6 {
             for a in 0..6 {
-                let v = super::model::i_minus_yj(&y, i, a, &jz, 0, 0).mid();
+                let v = super::model::i_minus_yj(y, i, a, &jz, block, block).mid();
                 assert!(
                     gap[i][a].inf() - 1e-12 <= v && v <= gap[i][a].sup() + 1e-12,
-                    "sample {n}, entry ({i}, {a}): {v} not in {:?}",
+                    "{what}, sample {n}, entry ({i}, {a}): {v} not in {:?}",
                     gap[i][a]
                 );
             }
         }
     }
+}
+
+/// The first-order forms of the Krawczyk gaps hold the sampled Jacobians: the pose gap
+/// (`direct::fk_gap`, `I - Y J_x`) and the statics gap's form alone (`direct::gap_form` on
+/// `G_mu`, `I - Y2 G_mu`, before it meets the interval evaluation over the hull), at sampled
+/// points `(c(p) + e, p)` (corners and interior points, `e` in the pose remainder of the
+/// direct enclosure) of the paper's box at (1, -0.4, 2) and of the box scaled by 1.5 at
+/// (0, 1, 2). The statics form shrunk to a fifth of its radius misses samples (measured: the
+/// first sample already).
+#[test]
+fn gap_forms_hold_sampled_jacobians() {
+    gap_cases(|real, case| {
+        let p = real.root;
+        let ex = real.direct(&p, &[0.0; NZ]).expect("the root box passes").ex;
+        let pose = real.fk_gap_for_tests(&p, &ex).unwrap();
+        check_gap_samples(real, &p, &ex, &pose, 0, 99, &format!("pose gap {case}"));
+        let statics = real.statics_gap_form_for_tests(&p, &ex).unwrap();
+        assert!(statics.0.iter().flatten().all(|g| g.wid().is_finite()));
+        check_gap_samples(
+            real,
+            &p,
+            &ex,
+            &statics,
+            6,
+            7,
+            &format!("statics gap {case}"),
+        );
+    });
 }
 
 /// The branch check of the paving (`pave::same_branch_at`): the enclosure of a box and one of
