@@ -656,8 +656,8 @@ fn recheck_limit_witness(
     r: &CcUncertain,
     limit: f64,
     below: bool,
+    o: &UncertainOptions,
 ) {
-    let o = UncertainOptions::default();
     assert_eq!(r.verdict, Verdict::NotRobust, "{:?}", r.reason);
     let w = r.witness.clone().unwrap();
     let nom = nominal(robot, cc, pose.position);
@@ -737,7 +737,7 @@ fn tension_limits_against_monte_carlo_and_an_independent_fk() {
         &o,
     )
     .unwrap();
-    recheck_limit_witness(&robot, &pose, &cc, &r, min, true);
+    recheck_limit_witness(&robot, &pose, &cc, &r, min, true, &o);
     // (c) a maximum below the highest sampled tension of the strongest cable
     let strongest = (0..6).max_by(|&a, &b| high(a).total_cmp(&high(b))).unwrap();
     let max = high(strongest) - 1e-3;
@@ -748,7 +748,7 @@ fn tension_limits_against_monte_carlo_and_an_independent_fk() {
         &o,
     )
     .unwrap();
-    recheck_limit_witness(&robot, &pose, &cc, &r, max, false);
+    recheck_limit_witness(&robot, &pose, &cc, &r, max, false, &o);
     // (d) limits between the enclosure and the samples, on every cable: never robust when a
     // sample breaks them
     for k in 0..6 {
@@ -770,4 +770,105 @@ fn tension_limits_against_monte_carlo_and_an_independent_fk() {
             assert!(t.inf() >= min && t.sup() <= max);
         }
     }
+}
+
+/// Criterion 3 with limits on random robots (8 cables, random poses, the valid CC of the
+/// nominal model with the largest lowest tension; bounds 1 mm, 0.3 mm, 1 mm: with 3 mm, 1 mm,
+/// 3 mm most of these cases are undecided within 400 boxes, measured): Monte Carlo over the
+/// bounds against the verdict. A minimum between the
+/// lowest sampled tension and the nominal one makes some sampled model break it, so the CC
+/// is never robust; when it is not robust by a limit, the witness's tension is confirmed by
+/// the independent float FK; limits just outside the unlimited enclosures keep it robust.
+#[test]
+fn random_robots_with_limits_against_monte_carlo() {
+    use rand::SeedableRng;
+    let mut rng = ChaCha8Rng::seed_from_u64(2026);
+    let o = UncertainOptions {
+        bounds: cablerank::criteria::Bounds {
+            anchor: 0.001,
+            attachment: 0.0003,
+            length: 0.001,
+        },
+        max_boxes: 400,
+        ..UncertainOptions::default()
+    };
+    let mut cases = 0;
+    for _ in 0..40 {
+        if cases == 3 {
+            break;
+        }
+        let robot = common::random_robot(&mut rng, 8);
+        let c0 = common::random_position(&mut rng);
+        let Ok(pose) = Pose::new(c0) else { continue };
+        let Ok(all) = cablerank::configurations(&robot, &pose) else {
+            continue;
+        };
+        // the valid CC whose lowest nominal tension, relative to the weight, is the largest
+        let weight = robot.mass() * robot.gravity();
+        let lowest = |c: &cablerank::statics::CcTensions| {
+            c.tensions.as_ref().map_or(0.0, |t| {
+                t.iter().map(|x| x.inf()).fold(f64::INFINITY, f64::min) / weight
+            })
+        };
+        let Some(cc) = all
+            .iter()
+            .filter(|c| c.status == cablerank::Status::Valid && lowest(c) > 0.05)
+            .max_by(|a, b| lowest(a).total_cmp(&lowest(b)))
+            .map(|c| c.cables.clone())
+        else {
+            continue;
+        };
+        let Ok(free) = uncertain(&robot, &pose, &cc, &o) else {
+            continue;
+        };
+        if free.verdict != Verdict::Robust {
+            continue;
+        }
+        let tau = free.tensions.clone().unwrap();
+        let wide = UncertainOptions {
+            ball: free.ball,
+            ..o.clone()
+        };
+        let samples = monte_carlo(&robot, &cc, c0, &wide, free.ball_rotation, 150, 5);
+        if samples.len() < 100 {
+            continue;
+        }
+        cases += 1;
+        assert_enclosed(&tau, &samples, &cc);
+        // just outside the enclosures: robust, the same enclosures
+        let loose: Vec<(usize, f64, f64)> = (0..6)
+            .map(|k| (cc[k], 0.99 * tau[k].inf(), 1.01 * tau[k].sup()))
+            .collect();
+        let r = uncertain(&common::with_cable_limits(&robot, &loose), &pose, &cc, &o).unwrap();
+        assert_eq!(
+            r.verdict,
+            Verdict::Robust,
+            "{cc:?} at {c0:?}: {:?}",
+            r.reason
+        );
+        // the weakest cable's minimum between its lowest sample and its nominal tension
+        let nominal = cablerank::statics::tensions(&robot, &pose, &cc)
+            .unwrap()
+            .tensions
+            .unwrap();
+        let low = |k: usize| samples.iter().map(|t| t[k]).fold(f64::INFINITY, f64::min);
+        let k = (0..6).min_by(|&a, &b| low(a).total_cmp(&low(b))).unwrap();
+        let min = 0.5 * (low(k) + nominal[k].inf());
+        let r = uncertain(
+            &common::with_cable_limits(&robot, &[(cc[k], min, f64::INFINITY)]),
+            &pose,
+            &cc,
+            &o,
+        )
+        .unwrap();
+        assert_ne!(
+            r.verdict,
+            Verdict::Robust,
+            "{cc:?} at {c0:?}: a sample breaks the minimum"
+        );
+        if r.verdict == Verdict::NotRobust {
+            recheck_limit_witness(&robot, &pose, &cc, &r, min, true, &o);
+        }
+    }
+    assert_eq!(cases, 3, "too few random cases decided");
 }
