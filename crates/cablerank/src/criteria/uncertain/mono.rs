@@ -701,6 +701,51 @@ mod tests {
         assert!(ball > 0.0 && ball <= WITNESS_BALL && rot > 0.0 && rot < 0.5);
     }
 
+    /// The paving's node linking on a root box that fails (the paper's CC at (0, 1, 2) with
+    /// the bounds scaled by 1.75: no direct enclosure of the whole box): a first cover on one
+    /// FK branch is found, and its hulls hold the pose and the tensions that floating point
+    /// finds (Newton from the nominal pose) for sampled models of the box, corners included.
+    #[test]
+    fn a_failing_root_box_is_covered_on_the_nominal_branch() {
+        with_model(1.75, |m| {
+            assert!(
+                m.direct(&m.root, &[0.0; NZ]).is_none(),
+                "the root box passes at 1.75x: the test needs one that fails"
+            );
+            let pv = m
+                .direct_pave(&[0.0; 6], 0.9, 64)
+                .expect("a first cover on one branch within 64 enclosures");
+            assert!(pv.boxes > 2);
+            let mut rnd = rng(17);
+            let mut checked = 0;
+            for n in 0..200 {
+                let ps = points(&sample(&m.root, n % 2 == 0, &mut rnd));
+                let Some(z) = m.newton(&ps, &[0.0; NZ]) else {
+                    continue;
+                };
+                let Ok(tau) = m.tensions(&points(&z), &ps) else {
+                    continue;
+                };
+                checked += 1;
+                for i in 0..6 {
+                    assert!(
+                        pv.x[i].inf() - 1e-9 <= z[i] && z[i] <= pv.x[i].sup() + 1e-9,
+                        "sample {n}: pose {i} {} not in {:?}",
+                        z[i],
+                        pv.x[i]
+                    );
+                    let t = tau[i].mid();
+                    assert!(
+                        pv.tau[i].inf() - 1e-9 <= t && t <= pv.tau[i].sup() + 1e-9,
+                        "sample {n}: tension {i} {t} not in {:?}",
+                        pv.tau[i]
+                    );
+                }
+            }
+            assert!(checked > 150, "Newton converged on {checked} samples only");
+        });
+    }
+
     /// The direct paving (positivity) of `m` within `budget` enclosures: boxes, lowest bounds
     /// and time, for the measurements below.
     fn print_paving(label: &str, m: &Model, budget: usize) {
