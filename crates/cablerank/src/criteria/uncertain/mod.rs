@@ -113,8 +113,8 @@ options! {
         /// Largest scale the margin search tries.
         pub scale_cap: f64 = 1000.0,
         /// Direct enclosures (the direct method at a pose) spent on proving positivity before
-        /// the relaxation takes over (the margin steps get at least
-        /// [`MARGIN_DIRECT_BOXES`]).
+        /// the relaxation takes over, in every verdict and in each step of the margin search
+        /// (128 per step raised the margins by 3-5% for 3.6x the time: docs/performance).
         pub direct_boxes: usize = 32,
         /// Budget of extra parameter boxes spent, once the CC is proven robust, on tightening
         /// the tension enclosures toward the float worst case (0: none; the margin steps never
@@ -123,10 +123,6 @@ options! {
         pub tighten_boxes: usize = 0,
     }
 }
-
-/// The direct enclosures of each step of the margin search (see
-/// [`UncertainOptions::direct_boxes`]).
-pub const MARGIN_DIRECT_BOXES: usize = 32;
 
 impl UncertainOptions {
     /// The default box budget of one verdict along a path (the path parameter is bisected
@@ -702,14 +698,13 @@ pub fn uncertain_with_margin(
     // Scale 1 is the verdict just computed (with the full budget); the others get a
     // twentieth (an undecided step spends all of its budget).
     let first = r.verdict;
-    let margin = max_scale(opt, |s| {
+    let mut margin = max_scale(opt, |s| {
         if s == 1.0 {
             return first;
         }
         let o = UncertainOptions {
             bounds: opt.bounds.scaled(s),
             max_boxes: (opt.max_boxes / 20).max(1),
-            direct_boxes: opt.direct_boxes.max(MARGIN_DIRECT_BOXES),
             tighten_boxes: 0,
             ..opt.clone()
         };
@@ -717,7 +712,6 @@ pub fn uncertain_with_margin(
             .map(|r| r.verdict)
             .unwrap_or(Verdict::Undecided)
     });
-    let mut margin = margin;
     if margin.hi.is_none() {
         if let Some((hi, ball)) = margin_witness(robot, pose, cables, opt, margin.lo) {
             margin.hi = Some(hi);
