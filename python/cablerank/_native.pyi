@@ -307,11 +307,12 @@ class Robot:
         radius: float = 0.03,
         max_rotation: float = 0.1,
         rpy: Optional[_Angles] = None,
-        max_boxes: int = 200000,
+        max_boxes: int = 2000000,
         safe_radius: bool = False,
         safe_radius_cap: float = 0.1,
         tension_min: Optional[float] = None,
         tension_max: Optional[float] = None,
+        engine: str = "fk",
     ) -> SubccReport:
         """Criterion 2 at ``pose`` (x, y, z in m; ``rpy`` in degrees): for the CC ``cc`` (6
         cables numbered from 1, proven valid at the pose; None for every valid CC), is there
@@ -319,7 +320,10 @@ class Robot:
         cables, at their nominal lengths, holds the platform with the others slack?
         ``safe_radius`` also encloses the largest safe radius up to ``safe_radius_cap`` (m).
         ``tension_min`` / ``tension_max`` (N) replace every cable's limits (the subset must
-        hold the platform with tensions within them). Same as ``cablerank.subcc(robot, ...)``. Raises ``PoseError``,
+        hold the platform with tensions within them). ``engine``: ``"fk"`` (the forward
+        kinematics' search restricted to the CC, one search for all subsets, ``max_boxes`` its
+        budget) or ``"direct"`` (each subset's own system, ``max_boxes`` per subset), as
+        ``cablerank subcc --engine``. Same as ``cablerank.subcc(robot, ...)``. Raises ``PoseError``,
         ``ConfigurationError``, ``ArgumentError``."""
     def uncertain(
         self,

@@ -9,7 +9,7 @@ use crate::errors::{to_py_err, ToPyResult};
 use crate::robot::PyRobot;
 use crate::statics::{to_cables, to_pose};
 use crate::{array1, json_to_py};
-use cablerank::criteria::{CcSubcc, SafeRadius, SubccOptions};
+use cablerank::criteria::{CcSubcc, SafeRadius, SubccEngine, SubccOptions};
 use cablerank::{Error, Pose, Robot};
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -134,6 +134,7 @@ shared_with_module_function! {
         safe_radius_cap: f64,
         tension_min: Option<f64>,
         tension_max: Option<f64>,
+        engine: &str,
     ) -> PyResult<PySubccReport> {
         if !safe_radius && safe_radius_cap != 0.1 {
             return Err(to_py_err(Error::argument(
@@ -144,10 +145,21 @@ shared_with_module_function! {
         let pose = to_pose(pose, rpy)?;
         let cc = cc.map(|c| to_cables(robot, c)).transpose()?;
         let max_boxes = crate::paths::positive_boxes(max_boxes)?;
+        let engine = match engine {
+            "fk" => SubccEngine::Fk,
+            "direct" => SubccEngine::Direct,
+            other => {
+                return Err(to_py_err(Error::argument(
+                    "engine",
+                    format!("expected \"fk\" or \"direct\", found {other:?}"),
+                )))
+            }
+        };
         let opts = SubccOptions {
             radius,
             max_rotation,
             max_boxes,
+            engine,
             ..Default::default()
         };
         let r = robot.limited(tension_min, tension_max)?.inner.clone();
@@ -187,12 +199,14 @@ shared_with_module_function! {
         })
     }
 
-    signature (pose, cc = None, radius = 0.03, max_rotation = 0.1, rpy = None, max_boxes = 200_000, safe_radius = false, safe_radius_cap = 0.1, tension_min = None, tension_max = None);
+    signature (pose, cc = None, radius = 0.03, max_rotation = 0.1, rpy = None, max_boxes = 2_000_000, safe_radius = false, safe_radius_cap = 0.1, tension_min = None, tension_max = None, engine = "fk");
     /// Criterion 2 for `robot` at `pose` (x, y, z in m; `rpy` in degrees): for the CC `cc` (6
     /// cables numbered from 1; None for every CC valid at the pose), is there a pose within
     /// `radius` (m) and `max_rotation` (rad) where fewer cables hold the platform?
     /// `tension_min` / `tension_max` (N) replace every cable's limits: fewer cables hold it
-    /// only with tensions within them.
+    /// only with tensions within them. `engine`: "fk" (the forward kinematics' search, one
+    /// for all subsets; `max_boxes` is its budget) or "direct" (per subset; `max_boxes` per
+    /// subset), as `cablerank subcc --engine`.
     #[pyfunction(name = "subcc")]
     pyfunction py_subcc names [("--cc", "cc"), ("cc", "cc")];
     /// Criterion 2 at the pose (sub-configurations within `radius` m and `max_rotation`

@@ -61,6 +61,22 @@ def test_top_heavy_platform_is_unsafe_with_a_certified_solution(robot: cablerank
     assert sr is not None and sr["certified"] and sr["lo"] <= sol["distance"]["lo"] <= sr["hi"] + 1e-12
 
 
+def test_the_two_engines_agree_on_the_top_heavy_platform(robot: cablerank.Robot) -> None:
+    """`engine="fk"` (the default) and `engine="direct"` share no search code: the same
+    verdict, the same subsets with a solution, and solution boxes that meet."""
+    heavy = cablerank.Robot.from_arrays(robot.anchors, robot.attachments, mass=robot.mass, center_of_mass=(0.0, 0.0, 2.0))
+    a = heavy.subcc((1.0, 0.0, 2.0), cc=[3, 4, 5, 6, 7, 8]).configurations[0]
+    b = heavy.subcc((1.0, 0.0, 2.0), cc=[3, 4, 5, 6, 7, 8], engine="direct").configurations[0]
+    assert a.verdict == b.verdict == "unsafe"
+    assert [s["result"] for s in a.subsets] == [s["result"] for s in b.subsets]
+    sa = [s for s in a.subsets if s["solutions"]][0]["solutions"][0]
+    sb = [s for s in b.subsets if s["solutions"]][0]["solutions"][0]
+    for x, y in zip(sa["position"] + sa["cgr"], sb["position"] + sb["cgr"]):
+        assert x["lo"] <= y["hi"] and y["lo"] <= x["hi"]
+    with pytest.raises(cablerank.ArgumentError, match="engine"):
+        robot.subcc(POSE, engine="newton")
+
+
 def test_bad_input(robot: cablerank.Robot) -> None:
     with pytest.raises(cablerank.ConfigurationError, match="valid at the pose"):
         robot.subcc(POSE, cc=[1, 2, 3, 4, 5, 7])

@@ -5,9 +5,12 @@
 //! (c) a CC with a certified sub-CC solution (top-heavy platform, centre of mass 2 m above
 //!     C, [3,4,5,6,7,8] at (1,0,2)).
 //!
+//! Each on the default engine (the forward kinematics' search); (b) and (c) also on the
+//! direct engine beside it.
+//!
 //! `cargo bench -p cablerank-bench --bench subcc`
 
-use cablerank::criteria::{subcc, subcc_all, SubccOptions};
+use cablerank::criteria::{subcc, subcc_all, SubccEngine, SubccOptions};
 use cablerank::{Pose, Robot};
 use criterion::{black_box, Criterion};
 use std::time::Duration;
@@ -48,5 +51,21 @@ fn main() {
     c.bench_function("subcc unsafe CC (top-heavy) [3..8] at (1,0,2)", |b| {
         b.iter(|| subcc(&top_heavy, &p102, black_box(&[3, 4, 5, 6, 7, 8]), &opts).unwrap())
     });
+    // The same with the direct engine (the method before criterion 2 moved onto the
+    // forward kinematics' search), side by side.
+    let direct = SubccOptions {
+        engine: SubccEngine::Direct,
+        ..opts
+    };
+    c.bench_function("subcc every valid CC at (0,1,2), direct engine", |b| {
+        b.iter(|| subcc_all(&robot, black_box(&p012), &direct).unwrap())
+    });
+    c.bench_function("subcc every valid CC at (1,0,2), direct engine", |b| {
+        b.iter(|| subcc_all(&robot, black_box(&p102), &direct).unwrap())
+    });
+    c.bench_function(
+        "subcc unsafe CC (top-heavy) [3..8] at (1,0,2), direct engine",
+        |b| b.iter(|| subcc(&top_heavy, &p102, black_box(&[3, 4, 5, 6, 7, 8]), &direct).unwrap()),
+    );
     c.final_summary();
 }

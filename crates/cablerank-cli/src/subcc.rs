@@ -9,8 +9,8 @@ use crate::json::{interval_json, pose_json, robot_json};
 use crate::{json_text, Query};
 use cablerank::criteria::subcc::{SAFE_RADIUS_CAP, SAFE_RADIUS_TOL};
 use cablerank::criteria::{
-    safe_radius, subcc, subcc_all, CcSubcc, SafeRadius, SubccOptions, SubccSolution, SubsetResult,
-    UndecidedRegion,
+    safe_radius, subcc, subcc_all, CcSubcc, SafeRadius, SubccEngine, SubccOptions, SubccSolution,
+    SubsetResult, UndecidedRegion,
 };
 use cablerank::{Pose, Robot};
 use serde_json::{json, Value};
@@ -20,6 +20,9 @@ pub(crate) fn run(a: &SubccArgs) -> Result<String, String> {
     opts.radius = a.radius.unwrap_or(opts.radius);
     opts.max_rotation = a.max_rotation.unwrap_or(opts.max_rotation);
     opts.max_boxes = a.max_boxes.unwrap_or(opts.max_boxes);
+    if a.engine.as_deref() == Some("direct") {
+        opts.engine = SubccEngine::Direct;
+    }
     if !a.safe_radius {
         crate::refuse_unused(
             &[

@@ -7,7 +7,7 @@
 mod common;
 
 use cablerank::criteria::{
-    safe_radius, subcc, subcc_all, CcSubcc, SubccOptions, SubccSolution, SubsetAnswer,
+    safe_radius, subcc, subcc_all, CcSubcc, SubccEngine, SubccOptions, SubccSolution, SubsetAnswer,
     SubsetResult, Verdict,
 };
 use cablerank::interval::{iv, pt, Interval};
@@ -569,4 +569,147 @@ fn tension_limits_keep_or_remove_the_five_cable_solution() {
         removed >= 2,
         "the construction needs cables whose tensions differ"
     );
+}
+
+/// The two engines ([`SubccEngine`]) share no search code: the forward kinematics' search
+/// and the direct one. On the paper's poses, the top-heavy cases (with sub-CC solutions),
+/// a case with tension limits and random robots, no subset is proven to have a solution
+/// by one and proven to have none by the other, and where one lists every solution of a
+/// subset, each solution of the other lies in one of its boxes (both hold the same unique
+/// solution).
+#[test]
+fn the_fk_and_direct_engines_agree() {
+    let paper = common::example_robot();
+    let (heavy, heavy_pose, heavy_cc) = top_heavy_at_1_0_2();
+    let mut cases: Vec<(Robot, Pose, Vec<usize>, SubccOptions)> = vec![];
+    for p in [[0.0, 1.0, 2.0], [1.0, 0.0, 2.0]] {
+        let pose = Pose::new(p).unwrap();
+        for c in configurations(&paper, &pose).unwrap() {
+            if c.status == Status::Valid {
+                cases.push((paper.clone(), pose, c.cables, SubccOptions::default()));
+            }
+        }
+    }
+    cases.push((
+        heavy.clone(),
+        heavy_pose,
+        heavy_cc.to_vec(),
+        SubccOptions::default(),
+    ));
+    let limited = common::with_cable_limits(&heavy, &[(3, 0.01, 1e4), (7, 0.01, 1e4)]);
+    cases.push((
+        limited,
+        heavy_pose,
+        heavy_cc.to_vec(),
+        SubccOptions::default(),
+    ));
+    let larger = SubccOptions {
+        radius: 0.08,
+        max_rotation: 0.24,
+        ..Default::default()
+    };
+    cases.push((
+        heavy.clone(),
+        Pose::new([0.0, 1.0, 2.0]).unwrap(),
+        vec![1, 3, 4, 5, 6, 8],
+        larger,
+    ));
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(77);
+    let mut random = 0;
+    while random < 3 {
+        let mut robot = common::random_robot(&mut rng, 8);
+        if rng.gen_bool(0.5) {
+            robot = with_com(&robot, [0.0, 0.0, rng.gen_range(1.0..2.5)]);
+        }
+        let Ok(pose) = Pose::new(common::random_position(&mut rng)) else {
+            continue;
+        };
+        let Ok(all) = configurations(&robot, &pose) else {
+            continue;
+        };
+        let Some(cc) = all.into_iter().find(|c| c.status == Status::Valid) else {
+            continue;
+        };
+        let opts = SubccOptions {
+            radius: 0.05,
+            max_rotation: 0.15,
+            max_boxes: 50_000,
+            ..Default::default()
+        };
+        cases.push((robot, pose, cc.cables, opts));
+        random += 1;
+    }
+    let meets = |a: &SubccSolution, b: &SubccSolution| {
+        (0..3).all(|k| !a.position[k].intersection(b.position[k]).is_empty())
+            && (0..3).all(|k| !a.cgr[k].intersection(b.cgr[k]).is_empty())
+    };
+    let (mut decided, mut compared) = (0, 0);
+    for (robot, pose, cc, opts) in &cases {
+        let a = subcc(robot, pose, cc, opts).unwrap();
+        // The direct engine's budget is per subset: a smaller one keeps the test short (a
+        // subset it leaves undecided is compared with nothing).
+        let direct = SubccOptions {
+            engine: SubccEngine::Direct,
+            max_boxes: opts.max_boxes.min(3_000),
+            ..*opts
+        };
+        let b = subcc(robot, pose, cc, &direct).unwrap();
+        println!(
+            "  {cc:?} at {:?}: fk {} ({:.3} s), direct {} ({:.3} s)",
+            pose.position,
+            a.verdict.as_str(),
+            a.seconds,
+            b.verdict.as_str(),
+            b.seconds
+        );
+        let contradict = |x: Verdict, y: Verdict| {
+            matches!(
+                (x, y),
+                (Verdict::Safe, Verdict::Unsafe) | (Verdict::Unsafe, Verdict::Safe)
+            )
+        };
+        assert!(!contradict(a.verdict, b.verdict), "{cc:?} at {pose:?}");
+        for (sa, sb) in a.subsets.iter().zip(&b.subsets) {
+            assert_eq!(sa.cables, sb.cables);
+            let proven = |x: SubsetResult, y: SubsetResult| {
+                matches!(
+                    (x, y),
+                    (SubsetResult::Solution, SubsetResult::NoSolution)
+                        | (SubsetResult::NoSolution, SubsetResult::Solution)
+                )
+            };
+            assert!(
+                !proven(sa.result, sb.result),
+                "{cc:?}, subset {:?}",
+                sa.cables
+            );
+            if sa.result != SubsetResult::Undecided && sb.result != SubsetResult::Undecided {
+                decided += 1;
+            }
+            for (x, y) in [(sa, sb), (sb, sa)] {
+                if y.undecided.is_empty() {
+                    for s in &x.solutions {
+                        assert!(
+                            y.solutions.iter().any(|t| meets(s, t)),
+                            "{cc:?}, subset {:?}: a solution of one engine is in no box of the other",
+                            sa.cables
+                        );
+                        compared += 1;
+                    }
+                }
+            }
+        }
+    }
+    println!(
+        "  {} cases, {decided} subsets decided by both, {compared} solutions compared",
+        cases.len()
+    );
+    assert!(
+        a_default_is_fk() && compared >= 4 && decided >= 62 * 8,
+        "{compared} {decided}"
+    );
+}
+
+fn a_default_is_fk() -> bool {
+    SubccOptions::default().engine == SubccEngine::Fk
 }

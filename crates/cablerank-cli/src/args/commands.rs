@@ -156,12 +156,25 @@ orientation, in [0, 3) (default {}).", SubccOptions::default().max_rotation)
         value_name = "N",
         allow_hyphen_values = true,
         value_parser = values::count,
-        help = format!("Box budget of the solver per subset (default {})", SubccOptions::default().max_boxes),
-        long_help = format!("Maximum number of boxes the certified solver may process for each subset \
-(a positive integer, default {}). A subset not decided within it is `undecided`, with the \
-boxes left.", SubccOptions::default().max_boxes)
+        help = format!("Box budget of the search (default {})", SubccOptions::default().max_boxes),
+        long_help = format!("Maximum number of boxes the certified search may process (a positive \
+integer, default {}): for each CC with `--engine fk`, for each subset with `--engine direct`. A \
+subset not decided within it is `undecided`, with the boxes left.", SubccOptions::default().max_boxes)
     )]
     pub max_boxes: Option<usize>,
+
+    #[arg(
+        long,
+        value_name = "ENGINE",
+        value_parser = ["fk", "direct"],
+        help = "Search method: fk (default) or direct",
+        long_help = "How criterion 2 is searched; both are certified and answer the same question. \
+`fk` (default): the forward kinematics' search (`cablerank fk`) restricted to the CC's six cables, \
+their exact lengths at the pose and the region, one search for all 62 subsets at once. `direct`: a \
+pruning by the 6-cable statics, then each subset's own system (the method of earlier versions, \
+kept as an independent check)."
+    )]
+    pub engine: Option<String>,
 
     /// Also compute the largest radius for which each CC is safe
     #[arg(

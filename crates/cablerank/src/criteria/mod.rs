@@ -53,8 +53,8 @@ pub use fk::{
 pub use map::{map, map_point, map_range, Grid, MapPoint, MapResult, PointStatus};
 pub use reach::{rank, reach, CcReach, ConditionReach, Enclosure, Ranking, ReachOptions, Witness};
 pub use subcc::{
-    safe_radius, subcc, subcc_all, CcSubcc, SafeRadius, SubccOptions, SubccReport, SubccSolution,
-    SubsetAnswer, SubsetResult, UndecidedRegion, Verdict,
+    safe_radius, subcc, subcc_all, CcSubcc, Engine as SubccEngine, SafeRadius, SubccOptions,
+    SubccReport, SubccSolution, SubsetAnswer, SubsetResult, UndecidedRegion, Verdict,
 };
 pub use tilt::{
     rotation_index, rotation_rank, tilt_rank, tilt_reach, RotationIndex, RotationWitness,

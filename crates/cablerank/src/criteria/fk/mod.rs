@@ -31,6 +31,11 @@
 //!    the volume where every cable is at most its length, boxes shrink instead of being
 //!    bisected), and each Farkas vector `y` is checked on the mean-value form of the scalar
 //!    `y . w_i` (the first-order correlations between the components cancel there).
+//!    Where exactly six candidates are left and their wrench matrix is proven regular with
+//!    the solution of `W t = F` proven positive (preconditioned interval Gauss elimination),
+//!    no proper subset of them holds the platform in the box (its tensions padded with
+//!    zeros would be a second solution): only the six can be taut there (a leaf keeps only
+//!    that set; with `max_taut` below 6, as criterion 2 asks, the box is done).
 //!    A box left is split on the coordinate where the forms vary most (largest relative
 //!    smear, among the coordinates at least half as wide as the widest, weighted as
 //!    `leaf_width`).
@@ -65,6 +70,7 @@ use crate::robot::Robot;
 use crate::statics::{pose_geometry, Pose, Rotation};
 use std::time::Duration;
 
+pub(crate) use search::Lengths;
 pub use search::{fk_geometric, GeometricResult, GeometricSolution};
 
 options! {
@@ -75,6 +81,11 @@ options! {
         pub region: Option<[[f64; 2]; 3]> = None,
         /// Restrict the orientations to those within this angle (rad) of a reference rotation.
         pub max_rotation: Option<(Rotation, f64)> = None,
+        /// Restrict the positions of `C` to the ball of this centre and radius (m), within
+        /// `region` (criterion 2's region: give `region` as the box around the ball).
+        pub ball: Option<([f64; 3], f64)> = None,
+        /// Largest taut set searched, 1 to 6 (default 6; criterion 2 asks for at most 5).
+        pub max_taut: usize = 6,
         /// Box budget, over the whole search (default 2,000,000).
         pub max_boxes: usize = 2_000_000,
         /// Wall-clock limit (default none).
@@ -251,6 +262,16 @@ pub fn lengths_from_pose(robot: &Robot, pose: &Pose, cc: &[usize], slack: f64) -
 pub fn fk(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> Result<FkResult> {
     crate::criteria::reach::require_unlimited(robot, "the forward kinematics with statics")?;
     check_lengths(robot, lengths, "lengths")?;
+    check_options(opts)?;
+    Ok(search::search(robot, &Lengths::points(lengths), opts))
+}
+
+/// [`fk`] for lengths known as enclosures (criterion 2's exact inverse-kinematics lengths):
+/// every equilibrium for every length vector in them. Each equilibrium's box holds exactly
+/// one equilibrium for each such vector. The robot's tension limits are ignored: the caller
+/// checks the tensions.
+pub(crate) fn fk_enclosed(robot: &Robot, lengths: &Lengths, opts: &FkOptions) -> Result<FkResult> {
+    check_lengths(robot, &lengths.mids(), "lengths")?;
     check_options(opts)?;
     Ok(search::search(robot, lengths, opts))
 }

@@ -34,11 +34,35 @@ const SMEAR_MIN_FRACTION: f64 = 0.5;
 /// The geometric variant's bisection weight of the chart coordinates, in units of `|B|`.
 const GEOMETRIC_ROTATION_WEIGHT: f64 = 8.0;
 
+/// Cable lengths as the systems take them: enclosures of `rho_i` and of `rho_i^2`. Points
+/// for lengths given as numbers; for criterion 2 the enclosures of the exact
+/// inverse-kinematics lengths, so that an answer holds for every length in them.
+#[derive(Debug, Clone)]
+pub(crate) struct Lengths {
+    pub rho: Vec<Interval>,
+    pub rho2: Vec<Interval>,
+}
+
+impl Lengths {
+    /// Lengths given as numbers, each taken as exact.
+    pub fn points(lengths: &[f64]) -> Lengths {
+        Lengths {
+            rho: lengths.iter().map(|&l| pt(l)).collect(),
+            rho2: lengths.iter().map(|&l| pt(l).sqr()).collect(),
+        }
+    }
+
+    /// The midpoints, for the report.
+    pub fn mids(&self) -> Vec<f64> {
+        self.rho.iter().map(|r| r.mid()).collect()
+    }
+}
+
 /// The robot and the lengths, as the systems need them.
 pub(super) struct Model {
     pub anchors: Vec<[f64; 3]>,
     pub att: Vec<[f64; 3]>,
-    pub rho: Vec<f64>,
+    pub rho: Vec<Interval>,
     pub rho2: Vec<Interval>,
     pub com: [f64; 3],
     /// `m g`, N.
@@ -47,6 +71,8 @@ pub(super) struct Model {
     pub bmax: f64,
     /// Reference rotation and `1 + 2 cos(theta_max)` (orientation restriction).
     pub orient: Option<([[Interval; 3]; 3], Interval)>,
+    /// Centre and radius of the ball of positions (restriction).
+    pub ball: Option<([f64; 3], f64)>,
 }
 
 /// The pose-dependent expressions of one chart.
@@ -55,11 +81,13 @@ pub(super) struct PoseExprs {
     pub mom: Vec<[Expr; 3]>,
     pub mf: [Expr; 3],
     pub len2: Vec<Expr>,
-    pub orient: Option<Expr>,
+    /// The restrictions of the region as inequalities `<= 0`: the orientation bound, the
+    /// ball of positions.
+    pub bounds: Vec<Expr>,
 }
 
 impl Model {
-    pub fn new(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> Model {
+    pub fn new(robot: &Robot, lengths: &Lengths, opts: &FkOptions) -> Model {
         let anchors: Vec<[f64; 3]> = robot.cables().iter().map(|c| c.anchor).collect();
         let att: Vec<[f64; 3]> = robot.cables().iter().map(|c| c.attachment).collect();
         let bmax = att
@@ -73,12 +101,13 @@ impl Model {
         Model {
             anchors,
             att,
-            rho: lengths.to_vec(),
-            rho2: lengths.iter().map(|&l| pt(l).sqr()).collect(),
+            rho: lengths.rho.clone(),
+            rho2: lengths.rho2.clone(),
             com: robot.center_of_mass(),
             weight: pt(robot.mass()) * pt(robot.gravity()),
             bmax,
             orient,
+            ball: opts.ball,
         }
     }
 
@@ -141,12 +170,22 @@ impl Model {
             let cc = b.cst_interval(c);
             b.sub(cc, tr)
         });
+        let ball = self.ball.map(|(o, r)| {
+            // |c - o|^2 - r^2 <= 0
+            let d: [Expr; 3] = [0, 1, 2].map(|k| {
+                let ok = b.cst(o[k]);
+                b.sub(c[k], ok)
+            });
+            let n = b.norm2(&d);
+            let r2 = b.cst_interval(pt(r).sqr());
+            b.sub(n, r2)
+        });
         PoseExprs {
             p,
             mom,
             mf,
             len2,
-            orient,
+            bounds: orient.into_iter().chain(ball).collect(),
         }
     }
 
@@ -161,7 +200,7 @@ impl Model {
                 .map(|x| x.sqr())
                 .fold(pt(0.0), |a, b| a + b))
             .sqrt();
-            let r = (pt(self.rho[i]) + bn).sup();
+            let r = (self.rho[i] + bn).sup();
             for k in 0..3 {
                 bx[k] = bx[k].intersection(pt(self.anchors[i][k]) + iv(-r, r));
             }
@@ -241,7 +280,7 @@ fn shared_system(model: &Model, chart: usize) -> Shared {
         let mut b = Builder::new(6);
         let pe = model.pose_exprs_with(&mut b, chart, wrenches);
         let mut ineqs = pe.len2.clone();
-        ineqs.extend(pe.orient);
+        ineqs.extend(pe.bounds.iter().copied());
         (b.system(vec![], ineqs), pe)
     };
     let (sys, pe) = system(true);
@@ -336,6 +375,21 @@ fn analyse(
         sets: None,
     };
     Some((leaf, forms))
+}
+
+/// Whether the six candidates' wrench matrix is proven regular on the box and the unique
+/// solution of `W t = F` proven positive (`cols`, `f`: enclosures over the box; the
+/// preconditioned interval Gauss elimination encloses the solutions of every matrix in
+/// them). Then no proper subset of them holds the platform anywhere in the box: its
+/// tensions, padded with zeros, would be a second solution. Every other cable is slack on
+/// the box, so the only taut set possible there is the six.
+fn six_positive(cols: &[Vec<Interval>], f: &[Interval]) -> bool {
+    let a: [[Interval; 6]; 6] = std::array::from_fn(|r| std::array::from_fn(|j| cols[j][r]));
+    let b: [Interval; 6] = std::array::from_fn(|r| f[r]);
+    match crate::interval::preconditioned_solve(&a, &b) {
+        Ok(t) => t.iter().all(|x| x.inf() > 0.0),
+        Err(_) => false,
+    }
 }
 
 /// Vertical balance: `sum_j t_j (-p_jz) = m g`. When every candidate pulls up on the whole
@@ -442,6 +496,17 @@ fn prune(
             return Visit::Done;
         };
         let (k, wk) = widest(&b);
+        let six = leaf.cand.len() == 6 && six_positive(&leaf.cols, &leaf.f);
+        if six && opts.max_taut < 6 {
+            // Only the six candidates together can hold the platform here.
+            return Visit::Done;
+        }
+        if six && wk <= opts.leaf_width {
+            let full = leaf.cand.iter().map(|&i| 1u32 << i).sum();
+            leaf.sets = Some(vec![(full, leaf.b.clone())]);
+            leaves.push(leaf);
+            return Visit::Done;
+        }
         if opts.set_width.is_some_and(|sw| wk <= sw) {
             // The sets the set test leaves go to the per-set solver, each on its own box.
             let Some(left) = sets::set_test(model, sh, &mut systems, &leaf, &forms) else {
@@ -511,7 +576,7 @@ pub(super) fn taut_system(model: &Model, chart: usize, kept: &[usize]) -> TautSy
         .filter(|i| !kept.contains(i))
         .map(|i| pe.len2[i])
         .collect();
-    ineqs.extend(pe.orient);
+    ineqs.extend(pe.bounds);
     let cols = kept
         .iter()
         .map(|&i| {
@@ -559,7 +624,7 @@ fn mask_cables(mask: u32) -> Vec<usize> {
 }
 
 /// The whole-robot search.
-pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResult {
+pub(super) fn search(robot: &Robot, lengths: &Lengths, opts: &FkOptions) -> FkResult {
     let model = Model::new(robot, lengths, opts);
     let mut budget = Budget {
         start: Instant::now(),
@@ -568,7 +633,7 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
         boxes: 0,
     };
     let mut res = FkResult {
-        lengths: lengths.to_vec(),
+        lengths: lengths.mids(),
         search_box: [Interval::EMPTY; 3],
         equilibria: vec![],
         undecided: vec![],
@@ -607,7 +672,7 @@ pub(super) fn search(robot: &Robot, lengths: &[f64], opts: &FkOptions) -> FkResu
         for (li, leaf) in leaves.iter().enumerate() {
             let c = leaf.cand.len();
             for sub in 1u32..(1 << c) {
-                if sub.count_ones() > 6 {
+                if sub.count_ones() as usize > opts.max_taut {
                     continue;
                 }
                 let idx: Vec<usize> = (0..c).filter(|j| sub & (1 << j) != 0).collect();
@@ -782,7 +847,7 @@ fn equilibrium(model: &Model, chart: usize, kept: &[usize], k: &IBox, x: &IBox) 
     let tensions = kept
         .iter()
         .enumerate()
-        .map(|(j, &i)| k.0[6 + j] * pt(model.rho[i]))
+        .map(|(j, &i)| k.0[6 + j] * model.rho[i])
         .collect();
     let (st, why) = stability(model, chart, kept, k);
     Equilibrium {
@@ -846,7 +911,7 @@ pub fn fk_geometric(
         ..opts.clone()
     };
     super::check_options(&o)?;
-    let model = Model::new(robot, lengths, &o);
+    let model = Model::new(robot, &Lengths::points(lengths), &o);
     let start = Instant::now();
     let budget = Budget {
         start,
@@ -870,7 +935,7 @@ pub fn fk_geometric(
     for chart in 0..4 {
         let mut b = Builder::new(6);
         let pe = model.pose_exprs(&mut b, chart);
-        let sys = b.system(pe.len2.clone(), pe.orient.into_iter().collect());
+        let sys = b.system(pe.len2.clone(), pe.bounds);
         let mut domain = IBox(sbox.to_vec());
         domain.0.extend([iv(-CHART_MARGIN, CHART_MARGIN); 3]);
         let mut cell = IBox(sbox.to_vec());

@@ -27,7 +27,13 @@
 //! lower end, a box excluded only if `g.g > tan^2` is proven for the upper end. The region in
 //! the `g` coordinates is a ball of radius `~theta_max/2`, the box `[-T, T]^3` around it.
 //!
-//! # Method
+//! # Engines
+//! By default (`Engine::Fk`, file `via_fk`) criterion 2 is the forward kinematics' search
+//! (SPEC section 8) restricted to the CC's six cables, their exact lengths and the region:
+//! one search answers all 62 subsets. The method below (`Engine::Direct`) is kept as an
+//! independent check (`tests/subcc.rs` compares the two).
+//!
+//! # Method (direct engine)
 //! 1. Prune for all subsets at once: over a box of poses in the region, the 6-cable
 //!    system `M_S(X') t = F(X')` is solved with interval Gaussian elimination. If every
 //!    matrix in the enclosure is regular and every `t_j > 0`, no subset has a solution in
@@ -43,7 +49,7 @@
 //!    near a zero-tension boundary (it needs the dropped cable longer than `rho_j`).
 //!
 //! Files: this one holds the options, the results and the entry points (`subcc`,
-//! `subcc_all`); `system` the geometry of a CC, the CGR rotation and the equations (the
+//! `subcc_all`); `via_fk` the default engine; `system` the geometry of a CC, the CGR rotation and the equations (the
 //! 6-cable statics as expressions of the pose, the systems of each subset); `search` the
 //! two steps of the method (the shared pruning, then each subset by the general solver);
 //! `radius` the largest safe radius by bisection on proven verdicts; `tests` the unit tests.
@@ -55,6 +61,7 @@ mod search;
 mod system;
 #[cfg(test)]
 mod tests;
+mod via_fk;
 
 pub use radius::{safe_radius, SafeRadius, SAFE_RADIUS_CAP, SAFE_RADIUS_TOL};
 use search::{prune, solve_subset, subsets};
@@ -75,12 +82,36 @@ options! {
         pub radius: f64 = 0.03,
         /// Largest rotation angle of `R' R^T`, rad (default 0.1; less than pi).
         pub max_rotation: f64 = 0.1,
-        /// Box budget of the solver, per subset (default 200000).
-        pub max_boxes: usize = 200_000,
-        /// Box budget of the shared pruning step (default 256).
+        /// Box budget: of the whole search with [`Engine::Fk`], per subset with
+        /// [`Engine::Direct`] (default 2,000,000).
+        pub max_boxes: usize = 2_000_000,
+        /// Box budget of the direct engine's shared pruning step (default 256).
         pub prune_boxes: usize = 256,
-        /// Time limit per subset (default: none).
+        /// Time limit: of the whole search with [`Engine::Fk`], per subset with
+        /// [`Engine::Direct`] (default: none).
         pub time_limit: Option<Duration> = None,
+        /// The method (default [`Engine::Fk`]).
+        pub engine: Engine = Engine::Fk,
+    }
+}
+
+/// How criterion 2 is searched. Both are certified and answer the same question; they
+/// share no search code, so each checks the other (a test compares them).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Engine {
+    /// The forward kinematics' search restricted to the CC's cables and the region
+    /// (SPEC section 8; `via_fk`): one search for every subset at once.
+    Fk,
+    /// The pruning by the 6-cable statics, then each subset's own system (`search`).
+    Direct,
+}
+
+impl Engine {
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Engine::Fk => "fk",
+            Engine::Direct => "direct",
+        }
     }
 }
 
@@ -223,6 +254,9 @@ fn subcc_valid(
     cables: &[usize],
     opts: &SubccOptions,
 ) -> Result<CcSubcc> {
+    if opts.engine == Engine::Fk {
+        return via_fk::subcc_fk(robot, pose, cables, opts);
+    }
     let start = Instant::now();
     let geo = CcGeometry::new(robot, pose, cables, opts)?;
     let statics = Statics::new(&geo);
@@ -232,6 +266,26 @@ fn subcc_valid(
         .into_iter()
         .map(|m| solve_subset(&statics, m, &left, &tmax, opts))
         .collect();
+    Ok(assemble(
+        cables,
+        &geo,
+        subsets,
+        prune_boxes,
+        left.len(),
+        start,
+    ))
+}
+
+/// The answer for a CC from its subsets' answers: unsafe when one has a solution, safe when
+/// none can have one.
+fn assemble(
+    cables: &[usize],
+    geo: &CcGeometry,
+    subsets: Vec<SubsetAnswer>,
+    prune_boxes: usize,
+    prune_left: usize,
+    start: Instant,
+) -> CcSubcc {
     let verdict = if subsets.iter().any(|s| s.result == SubsetResult::Solution) {
         Verdict::Unsafe
     } else if subsets.iter().all(|s| s.result == SubsetResult::NoSolution) {
@@ -239,15 +293,15 @@ fn subcc_valid(
     } else {
         Verdict::Undecided
     };
-    Ok(CcSubcc {
+    CcSubcc {
         cables: cables.to_vec(),
         verdict,
         lengths: geo.rho.clone(),
         subsets,
         prune_boxes,
-        prune_left: left.len(),
+        prune_left,
         seconds: start.elapsed().as_secs_f64(),
-    })
+    }
 }
 
 /// Criterion 2 for the CC `cables` (6 cables numbered from 1) at `pose`. The CC must be

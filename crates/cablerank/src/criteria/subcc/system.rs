@@ -22,7 +22,7 @@ pub(crate) struct CcGeometry {
     /// `R B_j` at the nominal orientation, m.
     rb: Vec<IVec3>,
     /// `rho_j^2` and `rho_j`.
-    rho2: Vec<Interval>,
+    pub(super) rho2: Vec<Interval>,
     pub rho: Vec<Interval>,
     /// `R G` and the force `f = m (0, 0, -g)`.
     rg: IVec3,
@@ -31,7 +31,7 @@ pub(crate) struct CcGeometry {
     rot: [[Interval; 3]; 3],
     /// Region: radius, `tan(theta_max/2)`.
     radius: f64,
-    tan_half: Interval,
+    pub(super) tan_half: Interval,
     /// Tension limits `(min, max)` of each cable of the CC, N (SPEC section 1).
     pub(super) limits: Vec<(f64, f64)>,
 }

@@ -39,7 +39,7 @@ impl SetSystems {
                     ineqs.push(e);
                 }
             }
-            ineqs.extend(pe.orient);
+            ineqs.extend(pe.bounds);
             b.system(eqs, ineqs)
         })
     }
