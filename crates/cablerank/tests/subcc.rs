@@ -398,6 +398,19 @@ fn safe_radius_encloses_the_nearest_solution() {
     assert!(sr.certified && sr.lo == 0.05 && sr.hi.is_none(), "{sr:?}");
 }
 
+/// A random 8-cable robot (half of them top-heavy, to make sub-CC solutions likely), a
+/// random pose and the first CC valid there, if any.
+fn random_case(rng: &mut rand_chacha::ChaCha8Rng) -> Option<(Robot, Pose, Vec<usize>)> {
+    let mut robot = common::random_robot(rng, 8);
+    if rng.gen_bool(0.5) {
+        robot = with_com(&robot, [0.0, 0.0, rng.gen_range(1.0..2.5)]);
+    }
+    let pose = Pose::new(common::random_position(rng)).ok()?;
+    let all = configurations(&robot, &pose).ok()?;
+    let cc = all.into_iter().find(|c| c.status == Status::Valid)?;
+    Some((robot, pose, cc.cables))
+}
+
 #[test]
 fn random_robots_cross_checked_against_float_multistart() {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2026);
@@ -406,17 +419,7 @@ fn random_robots_cross_checked_against_float_multistart() {
     let mut tries = 0;
     while cases < 4 && tries < 200 {
         tries += 1;
-        let mut robot = common::random_robot(&mut rng, 8);
-        // sometimes top-heavy, to make sub-CC solutions likely
-        if rng.gen_bool(0.5) {
-            robot = with_com(&robot, [0.0, 0.0, rng.gen_range(1.0..2.5)]);
-        }
-        let pos = common::random_position(&mut rng);
-        let Ok(pose) = Pose::new(pos) else { continue };
-        let Ok(all) = configurations(&robot, &pose) else {
-            continue;
-        };
-        let Some(cc) = all.into_iter().find(|c| c.status == Status::Valid) else {
+        let Some((robot, pose, cc)) = random_case(&mut rng) else {
             continue;
         };
         let opts = SubccOptions {
@@ -425,7 +428,7 @@ fn random_robots_cross_checked_against_float_multistart() {
             max_boxes: 5_000,
             ..Default::default()
         };
-        let r = subcc(&robot, &pose, &cc.cables, &opts).unwrap();
+        let r = subcc(&robot, &pose, &cc, &opts).unwrap();
         print_cc(&r);
         for s in r
             .subsets
@@ -617,17 +620,7 @@ fn the_fk_and_direct_engines_agree() {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(77);
     let mut random = 0;
     while random < 3 {
-        let mut robot = common::random_robot(&mut rng, 8);
-        if rng.gen_bool(0.5) {
-            robot = with_com(&robot, [0.0, 0.0, rng.gen_range(1.0..2.5)]);
-        }
-        let Ok(pose) = Pose::new(common::random_position(&mut rng)) else {
-            continue;
-        };
-        let Ok(all) = configurations(&robot, &pose) else {
-            continue;
-        };
-        let Some(cc) = all.into_iter().find(|c| c.status == Status::Valid) else {
+        let Some((robot, pose, cc)) = random_case(&mut rng) else {
             continue;
         };
         let opts = SubccOptions {
@@ -636,7 +629,7 @@ fn the_fk_and_direct_engines_agree() {
             max_boxes: 50_000,
             ..Default::default()
         };
-        cases.push((robot, pose, cc.cables, opts));
+        cases.push((robot, pose, cc, opts));
         random += 1;
     }
     let meets = |a: &SubccSolution, b: &SubccSolution| {

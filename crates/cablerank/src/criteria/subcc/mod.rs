@@ -145,6 +145,18 @@ pub enum SubsetResult {
 }
 
 impl SubsetResult {
+    /// `Solution` when one is certified, else `NoSolution` when the search is complete,
+    /// else `Undecided`.
+    fn of(solutions: &[SubccSolution], complete: bool) -> SubsetResult {
+        if !solutions.is_empty() {
+            SubsetResult::Solution
+        } else if complete {
+            SubsetResult::NoSolution
+        } else {
+            SubsetResult::Undecided
+        }
+    }
+
     pub fn as_str(&self) -> &'static str {
         match self {
             SubsetResult::NoSolution => "no_solution",

@@ -238,13 +238,7 @@ pub(super) fn solve_subset(
         }
     }
     let complete = res.status == SolveStatus::Complete && undecided.is_empty();
-    let result = if !solutions.is_empty() {
-        SubsetResult::Solution
-    } else if complete {
-        SubsetResult::NoSolution
-    } else {
-        SubsetResult::Undecided
-    };
+    let result = SubsetResult::of(&solutions, complete);
     SubsetAnswer {
         cables,
         result,

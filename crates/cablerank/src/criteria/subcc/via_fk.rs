@@ -185,13 +185,7 @@ impl Reader<'_> {
             undecided.push(self.region(&x, u.reason.clone()));
         }
         let complete = undecided.is_empty();
-        let result = if !solutions.is_empty() {
-            SubsetResult::Solution
-        } else if complete {
-            SubsetResult::NoSolution
-        } else {
-            SubsetResult::Undecided
-        };
+        let result = SubsetResult::of(&solutions, complete);
         SubsetAnswer {
             cables: kept.iter().map(|&k| self.geo.cables[k]).collect(),
             result,
