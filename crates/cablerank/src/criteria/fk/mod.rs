@@ -30,7 +30,10 @@
 //!    forms (the parts where a cable would be too long are cut off: near the boundary of
 //!    the volume where every cable is at most its length, boxes shrink instead of being
 //!    bisected), and each Farkas vector `y` is checked on the mean-value form of the scalar
-//!    `y . w_i` (the first-order correlations between the components cancel there).
+//!    `y . w_i` (the first-order correlations between the components cancel there), over
+//!    the part of the box where cable `i` can be at its length (the box contracted by that
+//!    equality and the other candidates' inequalities: only taut cables pull, and a taut
+//!    cable is at its length).
 //!    A box left is split on the coordinate where the forms vary most (largest relative
 //!    smear, among the coordinates at least half as wide as the widest, weighted as
 //!    `leaf_width`).

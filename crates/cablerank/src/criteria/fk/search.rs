@@ -323,8 +323,9 @@ fn analyse(
     f[4] = tighten(f[4], &mv, nf + 1);
     let tmax = tension_bounds(model, &cols);
     let forms = Forms { mv, row: keep, nf };
-    let all: Vec<usize> = (0..cand.len()).collect();
-    if forms.exclude(&all, &cols, &f, &tmax) {
+    // The cone test of the mean-value forms, each candidate's wrench over the part of the
+    // box where its cable is at its length.
+    if forms.exclude_at_lengths(model, b, &cols, &f) {
         return None;
     }
     let leaf = Leaf {

@@ -3,6 +3,7 @@
 //! solver's.
 
 use super::*;
+use crate::solve::cone::box_farkas_vector;
 
 /// The mean-value forms of a box's candidates (see `analyse`).
 pub(super) struct Forms {
@@ -27,22 +28,97 @@ impl Forms {
         f: &[Interval],
         tmax: &[f64],
     ) -> bool {
-        let mut ys = vertical().to_vec();
-        ys.extend(farkas_vectors(cols, f, tmax));
-        ys.iter().any(|y| {
-            let yw: Vec<Interval> = idx
-                .iter()
-                .zip(cols)
-                .map(|(&j, col)| self.mv.dot(y, 6 * self.row[j], col))
-                .collect();
-            let yf = f[..3]
-                .iter()
-                .zip(y)
-                .fold(pt(0.0), |s, (x, &yy)| s + *x * pt(yy))
-                + self.mv.dot(&y[3..5], self.nf, &f[3..5]);
+        farkas_candidates(cols, f, tmax).iter().any(|y| {
+            let (yf, yw) = self.dots(y, idx, cols, f);
             certify_dots(yf, &yw, tmax)
         })
     }
+
+    /// The mean-value enclosures of `y . F` and of `y . w_i` for the kept candidates `idx`
+    /// (their columns `cols`), each within the sum of the natural enclosures.
+    fn dots(
+        &self,
+        y: &[f64],
+        idx: &[usize],
+        cols: &[Vec<Interval>],
+        f: &[Interval],
+    ) -> (Interval, Vec<Interval>) {
+        let yw: Vec<Interval> = idx
+            .iter()
+            .zip(cols)
+            .map(|(&j, col)| self.mv.dot(y, 6 * self.row[j], col))
+            .collect();
+        let yf = f[..3]
+            .iter()
+            .zip(y)
+            .fold(pt(0.0), |s, (x, &yy)| s + *x * pt(yy))
+            + self.mv.dot(&y[3..5], self.nf, &f[3..5]);
+        (yf, yw)
+    }
+
+    /// The cone test with each candidate's wrench enclosed only where its cable is at its
+    /// length: at an equilibrium `x` of the box with taut set `S`, every cable of `S` is at
+    /// its length, so `x` lies in the box `b_i` of `b` contracted by `|p_i|^2 = rho_i^2`
+    /// (mean-value forms) for each `i` in `S`, and `F(x) = sum_S t_i w_i(x)` with `w_i(x)`
+    /// in its enclosure over `b_i`. A Farkas vector `y` with `inf(y . F) > sum_i T_i
+    /// max(0, sup_{b_i} y . w_i)` (`T_i` the tension bounds from the same enclosures) then
+    /// proves that no equilibrium is in `b`; a candidate whose `b_i` is empty is never taut
+    /// in `b`. On wide boxes `b_i` is the shell about cable `i`'s sphere, thinner than `b`
+    /// across it. `cols`: the kept candidates' columns over `b`.
+    pub fn exclude_at_lengths(
+        &self,
+        model: &Model,
+        b: &IBox,
+        cols: &[Vec<Interval>],
+        f: &[Interval],
+    ) -> bool {
+        let mut rows = vec![];
+        let mut dxs = vec![];
+        let mut ecols = vec![];
+        let len = |j: usize| self.nf + 2 + self.row[j];
+        for (j, col) in cols.iter().enumerate() {
+            // cable j at its length, the others at most theirs, then j's equality again
+            let mut bi = b.clone();
+            let at_length = self.mv.contract_eq0(len(j), &mut bi)
+                && (0..cols.len()).all(|l| l == j || self.mv.contract_le0(len(l), &mut bi))
+                && self.mv.contract_eq0(len(j), &mut bi);
+            if !at_length {
+                continue;
+            }
+            let dx = self.mv.offsets(&bi);
+            let r0 = 6 * self.row[j];
+            ecols.push(
+                (0..6)
+                    .map(|k| meet(col[k], self.mv.form_with(r0 + k, &dx)))
+                    .collect::<Vec<_>>(),
+            );
+            rows.push(r0);
+            dxs.push(dx);
+        }
+        if ecols.is_empty() {
+            // no cable can be taut in the box: only a zero `F` would be held
+            return f.iter().any(|x| !x.contains(0.0));
+        }
+        let tmax = tension_bounds(model, &ecols);
+        // the vertical Farkas vector and the one optimised for the per-cable enclosures
+        let mut ys = vertical().to_vec();
+        ys.extend(box_farkas_vector(&ecols, f, &tmax));
+        ys.iter().any(|y| {
+            let yw: Vec<Interval> = (0..ecols.len())
+                .map(|j| self.mv.dot_with(y, rows[j], &ecols[j], &dxs[j]))
+                .collect();
+            let (yf, _) = self.dots(y, &[], &[], f);
+            certify_dots(yf, &yw, &tmax)
+        })
+    }
+}
+
+/// The Farkas vectors the cone tests try: the vertical one, then those of
+/// [`farkas_vectors`] (guidance: each is checked with intervals).
+fn farkas_candidates(cols: &[Vec<Interval>], f: &[Interval], tmax: &[f64]) -> Vec<Vec<f64>> {
+    let mut ys = vertical().to_vec();
+    ys.extend(farkas_vectors(cols, f, tmax));
+    ys
 }
 
 /// Point values and interval Jacobian rows of some expressions over a box, for
@@ -79,13 +155,18 @@ impl MeanValue {
     /// `sum_j y_j e_j(m) + sum_k (sum_j y_j J_jk) (x_k - m_k)`, intersected with the sum of
     /// the natural enclosures `nat`.
     pub fn dot(&self, y: &[f64], r0: usize, nat: &[Interval]) -> Interval {
+        self.dot_with(y, r0, nat, &self.dx)
+    }
+
+    /// [`MeanValue::dot`] over a sub-box of the forms' box, `dx` its `x - m`.
+    fn dot_with(&self, y: &[f64], r0: usize, nat: &[Interval], dx: &[Interval]) -> Interval {
         let mut v = pt(0.0);
         let mut natural = pt(0.0);
         for (j, &yy) in y.iter().enumerate() {
             v += pt(yy) * self.at_mid[r0 + j];
             natural += pt(yy) * nat[j];
         }
-        for (k, dk) in self.dx.iter().enumerate() {
+        for (k, dk) in dx.iter().enumerate() {
             let g = y
                 .iter()
                 .enumerate()
@@ -138,15 +219,29 @@ impl MeanValue {
     /// `d = x_k - m_k` and `R = sup(-e_r(m) - sum_{l != k} J_l (x_l - m_l))` (`x_l` over the
     /// current `b`): this bounds `d` on one side. `false` when the box is proven empty.
     pub fn contract_le0(&self, r: usize, b: &mut IBox) -> bool {
+        self.contract_signed(r, b, false)
+    }
+
+    /// Contract `b` by the equality `e_r = 0` ([`MeanValue::contract_le0`] for `e_r` and
+    /// for `-e_r`); `false` when the box is proven to hold no zero of `e_r`.
+    pub fn contract_eq0(&self, r: usize, b: &mut IBox) -> bool {
+        self.contract_signed(r, b, false) && self.contract_signed(r, b, true)
+    }
+
+    /// [`MeanValue::contract_le0`] for `e_r`, or for `-e_r` when `neg` (exact negations).
+    fn contract_signed(&self, r: usize, b: &mut IBox, neg: bool) -> bool {
         let n = self.dx.len();
+        let sg = |x: Interval| if neg { -x } else { x };
         for k in 0..n {
-            let g = self.jac[r][k];
+            let g = sg(self.jac[r][k]);
             if g.contains(0.0) || !g.is_common_interval() {
                 continue;
             }
-            let rest = (0..n).filter(|&l| l != k).fold(-self.at_mid[r], |s, l| {
-                s - self.jac[r][l] * (b.0[l] - pt(self.mid[l]))
-            });
+            let rest = (0..n)
+                .filter(|&l| l != k)
+                .fold(-sg(self.at_mid[r]), |s, l| {
+                    s - sg(self.jac[r][l]) * (b.0[l] - pt(self.mid[l]))
+                });
             if !rest.is_common_interval() {
                 continue;
             }
@@ -177,22 +272,40 @@ impl MeanValue {
         }
         true
     }
+
+    /// The mean-value form of expression `r` over a sub-box of the forms' box (`dx` its
+    /// `x - m`).
+    fn form_with(&self, r: usize, dx: &[Interval]) -> Interval {
+        dx.iter()
+            .zip(&self.jac[r])
+            .fold(self.at_mid[r], |s, (d, g)| s + *g * *d)
+    }
+
+    /// `x - m` over a sub-box of the forms' box.
+    fn offsets(&self, b: &IBox) -> Vec<Interval> {
+        b.0[..self.mid.len()]
+            .iter()
+            .zip(&self.mid)
+            .map(|(x, &c)| *x - pt(c))
+            .collect()
+    }
+}
+
+/// `a` intersected with `b` (two enclosures of one value), or `a` if they do not meet
+/// (rounding only).
+fn meet(a: Interval, b: Interval) -> Interval {
+    let both = a.intersection(b);
+    if both.is_empty() {
+        a
+    } else {
+        both
+    }
 }
 
 /// `x` (the natural enclosure of expression `r` over the box) intersected with its
 /// mean-value form.
 pub(super) fn tighten(x: Interval, mv: &MeanValue, r: usize) -> Interval {
-    let v = mv
-        .dx
-        .iter()
-        .zip(&mv.jac[r])
-        .fold(mv.at_mid[r], |s, (d, g)| s + *g * *d);
-    let both = x.intersection(v);
-    if both.is_empty() {
-        x
-    } else {
-        both
-    }
+    meet(x, mv.form_with(r, &mv.dx))
 }
 
 /// The cone test and the rank test (`rank`) of a taut set over the pose part of `b`, with
@@ -271,6 +384,27 @@ mod tests {
         assert_eq!(mv.smear_split(&c, &w, 0.5), Some(1));
         // nothing wide enough
         assert_eq!(mv.smear_split(&b, &w, 2.0), None);
+    }
+
+    #[test]
+    fn the_equality_contraction_keeps_every_zero() {
+        let b = IBox(vec![iv(0.0, 1.0); 6]);
+        let mv = forms_over(&b);
+        let mut c = b.clone();
+        // x0 + 2 x1 = 1: x1 = (1 - x0) / 2 in [0, 1/2]
+        assert!(mv.contract_eq0(0, &mut c));
+        assert!(c.0[1].sup() >= 0.5 && c.0[1].sup() < 0.5 + 1e-12);
+        for k in 0..=20 {
+            let x0 = k as f64 / 20.0;
+            assert!(c.0[0].contains(x0) && c.0[1].contains((1.0 - x0) / 2.0));
+        }
+        // a box where the expression is positive everywhere, one where it is negative
+        for lo in [0.7, -0.5] {
+            let d = IBox(vec![iv(lo, lo + 0.1); 6]);
+            let mvd = forms_over(&d);
+            let mut e = d.clone();
+            assert!(!mvd.contract_eq0(0, &mut e), "{lo}");
+        }
     }
 
     #[test]
