@@ -30,7 +30,10 @@
 //!    forms (the parts where a cable would be too long are cut off: near the boundary of
 //!    the volume where every cable is at most its length, boxes shrink instead of being
 //!    bisected), and each Farkas vector `y` is checked on the mean-value form of the scalar
-//!    `y . w_i` (the first-order correlations between the components cancel there).
+//!    `y . w_i` (the first-order correlations between the components cancel there), over
+//!    the part of the box where cable `i` can be at its length (the box contracted by that
+//!    equality and the other candidates' inequalities: only taut cables pull, and a taut
+//!    cable is at its length).
 //!    Where exactly six candidates are left and their wrench matrix is proven regular with
 //!    the solution of `W t = F` proven positive (preconditioned interval Gauss elimination),
 //!    no proper subset of them holds the platform in the box (its tensions padded with

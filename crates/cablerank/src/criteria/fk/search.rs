@@ -73,6 +73,8 @@ pub(super) struct Model {
     pub orient: Option<([[Interval; 3]; 3], Interval)>,
     /// Centre and radius of the ball of positions (restriction).
     pub ball: Option<([f64; 3], f64)>,
+    /// Largest taut set searched.
+    pub max_taut: usize,
 }
 
 /// The pose-dependent expressions of one chart.
@@ -108,6 +110,7 @@ impl Model {
             bmax,
             orient,
             ball: opts.ball,
+            max_taut: opts.max_taut,
         }
     }
 
@@ -362,8 +365,14 @@ fn analyse(
     f[4] = tighten(f[4], &mv, nf + 1);
     let tmax = tension_bounds(model, &cols);
     let forms = Forms { mv, row: keep, nf };
-    let all: Vec<usize> = (0..cand.len()).collect();
-    if forms.exclude(&all, &cols, &f, &tmax) {
+    if model.max_taut < 6 && cols.len() == 6 && six_positive(&cols, &f) {
+        // Only the six candidates together can hold the platform here.
+        return None;
+    }
+    // The cone test of the mean-value forms over the box (cheap), then with each
+    // candidate's wrench over the part of the box where its cable is at its length.
+    let all: Vec<usize> = (0..cols.len()).collect();
+    if forms.exclude(&all, &cols, &f, &tmax) || forms.exclude_at_lengths(model, b, &cols, &f) {
         return None;
     }
     let leaf = Leaf {
@@ -496,12 +505,9 @@ fn prune(
             return Visit::Done;
         };
         let (k, wk) = widest(&b);
-        let six = leaf.cand.len() == 6 && six_positive(&leaf.cols, &leaf.f);
-        if six && opts.max_taut < 6 {
-            // Only the six candidates together can hold the platform here.
-            return Visit::Done;
-        }
-        if six && wk <= opts.leaf_width {
+        if wk <= opts.leaf_width && leaf.cand.len() == 6 && six_positive(&leaf.cols, &leaf.f) {
+            // Only the six candidates together can hold the platform here (with `max_taut`
+            // below 6 `analyse` has dropped the box).
             let full = leaf.cand.iter().map(|&i| 1u32 << i).sum();
             leaf.sets = Some(vec![(full, leaf.b.clone())]);
             leaves.push(leaf);
