@@ -354,8 +354,15 @@ impl<F: Field3> ZeroSetDistance<F> {
             x[2] * g[0] - x[0] * g[2],
             x[0] * g[1] - x[1] * g[0],
         ];
+        // Where the two other components of the box hold 0, the component of the interval
+        // cross product holds 0 too (each product has a factor holding 0), whatever the
+        // gradient: test (b) surely fails there (a box around `c0` never passes it).
+        let holds_zero = |l: usize| b.0[l].contains(0.0);
         Guide {
-            split: cr.iter().all(|c| c.surely_contains_zero(PREDICT_MARGIN)),
+            split: (0..3).all(|l| {
+                cr[l].surely_contains_zero(PREDICT_MARGIN)
+                    || (holds_zero((l + 1) % 3) && holds_zero((l + 2) % 3))
+            }),
             ..undecided
         }
     }
