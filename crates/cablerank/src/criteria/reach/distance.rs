@@ -530,7 +530,24 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
             }
             // (c) Krawczyk on (d, l): every Fritz-John point with grad p != 0 has
             // l = d.grad p / |grad p|^2, enclosed by `lam`.
-            let lam = dot3(&x, &g) / gg;
+            let dg = dot3(&x, &g);
+            let lam = dg / gg;
+            // Also |l| = |d| / |grad p(d)| at such a point, of the sign of d . grad p(d) =
+            // l |grad p(d)|^2: often much tighter on a box far from c0, where the quotient
+            // above multiplies the gradient's spread (both enclose every such l, so does
+            // their intersection).
+            let mag = iv(b.min_norm(), b.max_norm()) / gg.sqrt();
+            let signed = if dg.inf() > 0.0 {
+                mag
+            } else if dg.sup() < 0.0 {
+                -mag
+            } else {
+                mag.convex_hull(-mag)
+            };
+            let lam = match lam.intersection(signed) {
+                l if l.is_empty() => lam,
+                l => l,
+            };
             let mut x4 = b.0.clone();
             x4.push(lam);
             let x4 = IBox(x4);
