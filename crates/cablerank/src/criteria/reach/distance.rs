@@ -304,6 +304,31 @@ fn clip_to_ball(b: &IBox, ub: f64) -> Option<IBox> {
     Some(out)
 }
 
+/// An enclosure of the multiplier `l` of every Fritz-John point `d = l grad p(d)` in the
+/// box `b` at which `grad p(d)` lies in `g` (`gg` encloses `|g|^2`, with `gg > 0`): the
+/// quotient `d . grad p / |grad p|^2`, intersected with `|l| = |d| / |grad p(d)|` signed as
+/// `d . grad p(d) = l |grad p(d)|^2`. The second is often much tighter on a box far from
+/// `c0`, where the quotient multiplies the gradient's spread; both enclose every such `l`,
+/// so does their intersection (an empty one, impossible for a real point, falls back to the
+/// quotient).
+fn multiplier(b: &IBox, g: &IVec3, gg: Interval) -> Interval {
+    let x: IVec3 = [b.0[0], b.0[1], b.0[2]];
+    let dg = dot3(&x, g);
+    let quotient = dg / gg;
+    let mag = iv(b.min_norm(), b.max_norm()) / gg.sqrt();
+    let signed = if dg.inf() > 0.0 {
+        mag
+    } else if dg.sup() < 0.0 {
+        -mag
+    } else {
+        mag.convex_hull(-mag)
+    };
+    match quotient.intersection(signed) {
+        l if l.is_empty() => quotient,
+        l => l,
+    }
+}
+
 /// The component to bisect (guidance: any choice covers the box): of those at least
 /// `SPLIT_WIDTH` times as wide as the widest, the one whose centre is farthest from `c0`,
 /// i.e. nearest the radial direction. A box that sticks out of the ball of the incumbent is
@@ -530,24 +555,7 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
             }
             // (c) Krawczyk on (d, l): every Fritz-John point with grad p != 0 has
             // l = d.grad p / |grad p|^2, enclosed by `lam`.
-            let dg = dot3(&x, &g);
-            let lam = dg / gg;
-            // Also |l| = |d| / |grad p(d)| at such a point, of the sign of d . grad p(d) =
-            // l |grad p(d)|^2: often much tighter on a box far from c0, where the quotient
-            // above multiplies the gradient's spread (both enclose every such l, so does
-            // their intersection).
-            let mag = iv(b.min_norm(), b.max_norm()) / gg.sqrt();
-            let signed = if dg.inf() > 0.0 {
-                mag
-            } else if dg.sup() < 0.0 {
-                -mag
-            } else {
-                mag.convex_hull(-mag)
-            };
-            let lam = match lam.intersection(signed) {
-                l if l.is_empty() => lam,
-                l => l,
-            };
+            let lam = multiplier(&b, &g, gg);
             let mut x4 = b.0.clone();
             x4.push(lam);
             let x4 = IBox(x4);
@@ -699,4 +707,50 @@ pub(crate) fn zero_set_distance<F: Field3>(
         "a degenerate point of the zero set",
     )
     .0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    /// The multiplier `l` of a point `d = l v` (the real product, enclosed) with `d` in the
+    /// box and `v` in the gradient box lies in [`multiplier`]'s enclosure, which lies in the
+    /// quotient's (boxes near and far from the origin, multipliers of either sign).
+    #[test]
+    fn the_multiplier_encloses_the_fritz_john_multipliers() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(15);
+        let mut tighter = 0;
+        for _ in 0..2000 {
+            let scale = 10f64.powf(rng.gen_range(-2.0..1.0));
+            let l = rng.gen_range(0.1..10.0) * if rng.gen_bool(0.5) { 1.0 } else { -1.0 };
+            let v: [f64; 3] = std::array::from_fn(|_| rng.gen_range(-1.0..1.0) * scale);
+            let spread = rng.gen_range(0.0..0.5);
+            let bx = IBox(
+                (0..3)
+                    .map(|k| {
+                        let d = pt(l) * pt(v[k]);
+                        let r = spread * d.mag() * rng.gen_range(0.0..1.0);
+                        iv(d.inf() - r * rng.gen_range(0.0..1.0), d.sup() + r)
+                    })
+                    .collect(),
+            );
+            let g: IVec3 = std::array::from_fn(|k| {
+                let r = spread * v[k].abs() * rng.gen_range(0.0..1.0);
+                iv(v[k] - r, v[k] + r * rng.gen_range(0.0..1.0))
+            });
+            let gg = dot3(&g, &g);
+            if !(gg.inf() > 0.0) {
+                continue;
+            }
+            let enc = multiplier(&bx, &g, gg);
+            let quotient = dot3(&[bx.0[0], bx.0[1], bx.0[2]], &g) / gg;
+            assert!(enc.contains(l), "{l} {bx:?} {g:?}: {enc:?}");
+            assert!(enc.subset(quotient));
+            if enc.wid() < 0.5 * quotient.wid() {
+                tighter += 1;
+            }
+        }
+        assert!(tighter > 100, "{tighter}");
+    }
 }
