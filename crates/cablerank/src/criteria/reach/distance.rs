@@ -304,6 +304,54 @@ fn clip_to_ball(b: &IBox, ub: f64) -> Option<IBox> {
     Some(out)
 }
 
+/// An enclosure of the multiplier `l` of every Fritz-John point `d = l grad p(d)` in the
+/// box `b` at which `grad p(d)` lies in `g` (`gg` encloses `|g|^2`, with `gg > 0`): the
+/// quotient `d . grad p / |grad p|^2`, intersected with `|l| = |d| / |grad p(d)|` signed as
+/// `d . grad p(d) = l |grad p(d)|^2`. The second is often much tighter on a box far from
+/// `c0`, where the quotient multiplies the gradient's spread; both enclose every such `l`,
+/// so does their intersection (an empty one, impossible for a real point, falls back to the
+/// quotient).
+fn multiplier(b: &IBox, g: &IVec3, gg: Interval) -> Interval {
+    let x: IVec3 = [b.0[0], b.0[1], b.0[2]];
+    let dg = dot3(&x, g);
+    let quotient = dg / gg;
+    let mag = iv(b.min_norm(), b.max_norm()) / gg.sqrt();
+    let signed = if dg.inf() > 0.0 {
+        mag
+    } else if dg.sup() < 0.0 {
+        -mag
+    } else {
+        mag.convex_hull(-mag)
+    };
+    match quotient.intersection(signed) {
+        l if l.is_empty() => quotient,
+        l => l,
+    }
+}
+
+/// The component to bisect (guidance: any choice covers the box): of those at least
+/// `SPLIT_WIDTH` times as wide as the widest, the one whose centre is farthest from `c0`,
+/// i.e. nearest the radial direction. A box that sticks out of the ball of the incumbent is
+/// then cut across the sphere, so that its outer half is clipped to the ball or dropped
+/// ([`clip_to_ball`]) and its inner half lies farther inside (6% fewer boxes for the
+/// ranking with limits at (0,1,2) than the widest component alone).
+fn split_axis(b: &IBox) -> usize {
+    let k = b.widest();
+    let w = b.0[k].wid();
+    let mut best = k;
+    let mut far = b.0[k].mid().abs();
+    for (l, x) in b.0.iter().enumerate() {
+        if x.wid() >= SPLIT_WIDTH * w && x.mid().abs() > far {
+            far = x.mid().abs();
+            best = l;
+        }
+    }
+    best
+}
+
+/// See [`split_axis`].
+const SPLIT_WIDTH: f64 = 0.8;
+
 /// How many ray zeros [`ZeroSetDistance::ray_candidates`] returns.
 const RAY_CANDIDATES: usize = 2;
 
@@ -354,8 +402,15 @@ impl<F: Field3> ZeroSetDistance<F> {
             x[2] * g[0] - x[0] * g[2],
             x[0] * g[1] - x[1] * g[0],
         ];
+        // Where the two other components of the box hold 0, the component of the interval
+        // cross product holds 0 too (each product has a factor holding 0), whatever the
+        // gradient: test (b) surely fails there (a box around `c0` never passes it).
+        let holds_zero = |l: usize| b.0[l].contains(0.0);
         Guide {
-            split: cr.iter().all(|c| c.surely_contains_zero(PREDICT_MARGIN)),
+            split: (0..3).all(|l| {
+                cr[l].surely_contains_zero(PREDICT_MARGIN)
+                    || (holds_zero((l + 1) % 3) && holds_zero((l + 2) % 3))
+            }),
             ..undecided
         }
     }
@@ -462,7 +517,7 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
                 // Floating point predicts that the tests (a) and (b) below fail and that the
                 // box is too wide for Krawczyk: split it without the interval evaluation
                 // (splitting never loses a point; only a discard needs a proof).
-                return Processed::split(&b, b.widest(), found);
+                return Processed::split(&b, split_axis(&b), found);
             }
             // The fused enclosures (fewer interval operations, each an enclosure), for the
             // tests and for Krawczyk alike. A box too wide for Krawczyk is only tested.
@@ -500,7 +555,7 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
             }
             // (c) Krawczyk on (d, l): every Fritz-John point with grad p != 0 has
             // l = d.grad p / |grad p|^2, enclosed by `lam`.
-            let lam = dot3(&x, &g) / gg;
+            let lam = multiplier(&b, &g, gg);
             let mut x4 = b.0.clone();
             x4.push(lam);
             let x4 = IBox(x4);
@@ -558,7 +613,7 @@ impl<F: Field3> MinProblem for ZeroSetDistance<F> {
         if certified && b.max_width() <= self.final_width.max(1e-12 * (1.0 + b.max_norm())) {
             return Processed::last(b, true, found);
         }
-        Processed::split(&b, b.widest(), found)
+        Processed::split(&b, split_axis(&b), found)
     }
 }
 
@@ -652,4 +707,50 @@ pub(crate) fn zero_set_distance<F: Field3>(
         "a degenerate point of the zero set",
     )
     .0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    /// The multiplier `l` of a point `d = l v` (the real product, enclosed) with `d` in the
+    /// box and `v` in the gradient box lies in [`multiplier`]'s enclosure, which lies in the
+    /// quotient's (boxes near and far from the origin, multipliers of either sign).
+    #[test]
+    fn the_multiplier_encloses_the_fritz_john_multipliers() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(15);
+        let mut tighter = 0;
+        for _ in 0..2000 {
+            let scale = 10f64.powf(rng.gen_range(-2.0..1.0));
+            let l = rng.gen_range(0.1..10.0) * if rng.gen_bool(0.5) { 1.0 } else { -1.0 };
+            let v: [f64; 3] = std::array::from_fn(|_| rng.gen_range(-1.0..1.0) * scale);
+            let spread = rng.gen_range(0.0..0.5);
+            let bx = IBox(
+                (0..3)
+                    .map(|k| {
+                        let d = pt(l) * pt(v[k]);
+                        let r = spread * d.mag() * rng.gen_range(0.0..1.0);
+                        iv(d.inf() - r * rng.gen_range(0.0..1.0), d.sup() + r)
+                    })
+                    .collect(),
+            );
+            let g: IVec3 = std::array::from_fn(|k| {
+                let r = spread * v[k].abs() * rng.gen_range(0.0..1.0);
+                iv(v[k] - r, v[k] + r * rng.gen_range(0.0..1.0))
+            });
+            let gg = dot3(&g, &g);
+            if !(gg.inf() > 0.0) {
+                continue;
+            }
+            let enc = multiplier(&bx, &g, gg);
+            let quotient = dot3(&[bx.0[0], bx.0[1], bx.0[2]], &g) / gg;
+            assert!(enc.contains(l), "{l} {bx:?} {g:?}: {enc:?}");
+            assert!(enc.subset(quotient));
+            if enc.wid() < 0.5 * quotient.wid() {
+                tighter += 1;
+            }
+        }
+        assert!(tighter > 100, "{tighter}");
+    }
 }
