@@ -48,6 +48,7 @@
 
 mod carrier;
 mod direct;
+mod hessian;
 mod limits;
 mod model;
 mod mono;

@@ -33,7 +33,8 @@
 //!
 //! Floats (the preconditioner, the centres) only guide; every bound is an interval inclusion.
 
-use super::direct::{fk_hessian, rotation_second, statics_hessians, Derivatives, Direct};
+use super::direct::Direct;
+use super::hessian::{fk_hessian, rotation_second, statics_hessians, Derivatives};
 use super::model::*;
 use super::pave::holds_at;
 use crate::interval::{float_inverse, iv, pt, Interval};

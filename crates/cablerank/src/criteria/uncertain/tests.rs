@@ -453,7 +453,7 @@ type Residual<'a> = dyn Fn(&[(usize, f64)]) -> [f64; NZ] + 'a;
 /// A cable's statics terms are isolated by zeroing the other tensions and the weight.
 #[test]
 fn direct_hessians_match_finite_differences() {
-    use super::direct::{fk_hessian, rotation_second, statics_hessians, Derivatives};
+    use super::hessian::{fk_hessian, rotation_second, statics_hessians, Derivatives};
     let robot = example();
     let nominal = fixed_pose([0.0, 1.0, 2.0]);
     let opt = UncertainOptions::default();
