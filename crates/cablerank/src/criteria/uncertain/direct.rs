@@ -25,14 +25,19 @@
 //! Floats (the centre, `S`, the preconditioners) only guide; every inclusion is interval
 //! arithmetic.
 
-use super::model::*;
 use super::hessian::*;
+use super::model::*;
+use super::slab::Slab;
 use crate::interval::{cross3, float_inverse, pt, Interval};
 use crate::solve::param_krawczyk::inflate;
 
 /// The proven enclosure of one parameter box (see the module documentation).
 #[derive(Clone)]
 pub(super) struct Direct {
+    /// The centre `p~` of the expansions (the box's; on a slab a point of its set).
+    pub(super) centre: [f64; NP],
+    /// On a slab: the cable whose `q_l` moves the lowest tension bound most (its bisection).
+    pub(super) slab_split: Option<usize>,
     /// Float solution at the centre.
     pub(super) zt: [f64; NZ],
     /// Hull of the real poses `x(p)` over the box (offsets `dc, delta`).
@@ -89,17 +94,35 @@ struct GapForm<'f> {
     dp: &'f [Interval; NP],
     active: &'f [usize],
     statics: bool,
+    /// On a slab: the range of the pose offset `S u` over the set (module `slab`).
+    sigma: Option<&'f [Interval; 6]>,
 }
 
 impl<'a> Model<'a> {
     /// The direct enclosure over the real parameter box `p` from the float guess (see the
     /// module documentation); `None` when Newton fails or a Krawczyk test does not pass.
     pub(super) fn direct(&self, p: &[Interval; NP], guess: &[f64; NZ]) -> Option<Direct> {
+        self.direct_in(p, guess, None)
+    }
+
+    /// [`Model::direct`] over the models of the box `p` in the set of `slab` (module `slab`;
+    /// at a pose), centred at a point of that set.
+    pub(super) fn direct_in(
+        &self,
+        p: &[Interval; NP],
+        guess: &[f64; NZ],
+        slab: Option<&Slab>,
+    ) -> Option<Direct> {
         assert!(
             !self.relaxed,
             "the direct method's Hessians are those of the real model"
         );
-        let pm = points(&mids(p));
+        let centre = slab.map_or_else(|| mids(p), |s| s.centre(p));
+        // the expansions run along segments from the centre: it must lie in the set
+        if slab.is_some_and(|s| !s.contains(&centre)) {
+            return None;
+        }
+        let pm = points(&centre);
         let zt = self.newton(&pm, guess)?;
         let zti = points(&zt);
         let g0 = self.geo(&zti, &pm).ok()?;
@@ -116,14 +139,27 @@ impl<'a> Model<'a> {
             .copied()
             .filter(|k| !carrier.contains(k))
             .collect();
+        assert!(
+            slab.is_none() || carrier.is_empty(),
+            "slabs are for a pose (no carrier)"
+        );
 
         // 1. the pose
         let y = float_inverse(&block_mid(&jz0, 0, 0))?;
         let sx = pose_sensitivity(&y, &jp0);
-        let xc: [Interval; 6] = std::array::from_fn(|i| pt(zt[i]) + lin(&sx[i], &dp, &active));
+        // the range of the pose offset S (p - p~) over the set
+        let mut sigma: [Interval; 6] = std::array::from_fn(|i| lin(&sx[i], &dp, &active));
+        if let Some(s) = slab {
+            let t = s.sigma(&centre, &y, &jp0, &sx, &dp);
+            for i in 0..6 {
+                sigma[i] = sigma[i].intersection(t[i]);
+            }
+        }
+        let xc: [Interval; 6] = std::array::from_fn(|i| pt(zt[i]) + sigma[i]);
+        let sig = slab.map(|_| &sigma);
         // Y grad g(0) (zero up to rounding) and the second-order term
         let yjx0 = y_block(&y, &jz0, 0, 0);
-        let quad = self.fk_quadratic(p, &zt, &xc, &sx, &y, &dp, &local)?;
+        let quad = self.fk_quadratic(p, &zt, &xc, &sx, &y, &dp, &local, sig)?;
         // The carrier's term: `g(u) - g(u_local, 0) = (d g / d t)(u_local, s) dt`, the
         // derivative `Y (J_x S_t + J_t)` enclosed over `(X_c, P)` (holds every point).
         let (yjxc, jpc) = if carrier.is_empty() {
@@ -160,7 +196,16 @@ impl<'a> Model<'a> {
             &f,
             |e| {
                 let gap = if carrier.is_empty() {
-                    self.fk_gap(p, &zt, &xc, e, &sx, &y, &jz0, &dp, &active)
+                    let f = GapForm {
+                        sx: &sx,
+                        y: &y,
+                        jz0: &jz0,
+                        dp: &dp,
+                        active: &active,
+                        statics: false,
+                        sigma: sig,
+                    };
+                    self.fk_gap(p, &zt, &xc, e, &f)
                 } else {
                     self.fk_gap_hull(p, &zti, &xc, e, &y).map(|(g, _, _)| g)
                 };
@@ -185,9 +230,17 @@ impl<'a> Model<'a> {
             })
             .collect();
         // the centre of the tensions over (P, e), e in `e_box`
+        // S_mu (p - p~) over the set (on a slab: also by its duality bound)
+        let lin_mu: [Interval; 6] = std::array::from_fn(|i| {
+            let l = lin(&smu[i], &dp, &active);
+            slab.map_or(l, |s| {
+                let coef: Vec<Interval> = smu[i][..T].iter().map(|&c| pt(c)).collect();
+                l.intersection(s.linear(&centre, &coef, &dp).0)
+            })
+        });
         let centre_mu = |e_box: &[Interval; 6]| -> [Interval; 6] {
             std::array::from_fn(|i| {
-                (0..6).fold(pt(zt[6 + i]) + lin(&smu[i], &dp, &active), |s, l| {
+                (0..6).fold(pt(zt[6 + i]) + lin_mu[i], |s, l| {
                     s + pt(se[i][l]) * e_box[l]
                 })
             })
@@ -207,7 +260,8 @@ impl<'a> Model<'a> {
         zs[6..].copy_from_slice(&centre_mu(&ex0));
         let ygx0 = y_block(&y2, &jz0, 6, 0);
         let ygm0 = y_block(&y2, &jz0, 6, 6);
-        let quad2 = self.statics_quadratic(p, &zs, &sx, &smu, &se, &y2, &dp, &ex, &local)?;
+        let lift = slab.map(|_| (&sigma, &lin_mu));
+        let quad2 = self.statics_quadratic(p, &zs, &sx, &smu, &se, &y2, &dp, &ex, &local, lift)?;
         let gh = self.geo(&zh, p).ok()?;
         let jzh = self.jac_z(&gh, &zh, p);
         // the carrier's term, as for the pose, over the box `zh` of every point
@@ -257,6 +311,7 @@ impl<'a> Model<'a> {
                 dp: &dp,
                 active: &active,
                 statics: true,
+                sigma: sig,
             };
             self.gap_form(&mut gap, &gs, &zs, p, &ex, &f)?;
         }
@@ -276,6 +331,7 @@ impl<'a> Model<'a> {
             }
         };
         let mut tau = [pt(0.0); 6];
+        let mut shares = [[0.0; 6]; 6];
         for j in 0..6 {
             let q = 7 * j + 6;
             // rho_j + eps~_j at the centre
@@ -283,6 +339,7 @@ impl<'a> Model<'a> {
             let mu0 = pt(zt[6 + j]);
             let mut lin_part = pt(0.0);
             let mut dlen = dp[q];
+            let mut coef = [pt(0.0); NP];
             for &k in &active {
                 let mut c = r * pt(smu[j][k]);
                 if k == q {
@@ -292,14 +349,29 @@ impl<'a> Model<'a> {
                     c += mu0 * drho(k, j);
                     dlen += drho(k, j) * dp[k];
                 }
+                coef[k] = c;
                 lin_part += c * dp[k];
+            }
+            if let Some(s) = slab {
+                let (b, share) = s.linear(&centre, &coef[..T], &dp);
+                lin_part = lin_part.intersection(b);
+                shares[j] = share;
             }
             let rest = (0..6).fold(emu[j], |s, l| s + pt(se[j][l]) * ex[l]);
             let m = mu[j] - mu0;
             tau[j] = mu0 * r + lin_part + r * rest + m * dlen;
             tau[j] = tau[j].intersection(mu[j] * (rho[j] + p[q]));
         }
+        // on a slab: the cable whose q_l moves the lowest tension most (its bisection)
+        let low = (0..6).min_by(|&a, &b| tau[a].inf().total_cmp(&tau[b].inf()));
+        let slab_split = slab.and(low).and_then(|j| {
+            (0..6)
+                .filter(|&l| shares[j][l] > 0.0)
+                .max_by(|&a, &b| shares[j][a].total_cmp(&shares[j][b]))
+        });
         Some(Direct {
+            centre,
+            slab_split,
             zt,
             x: xh,
             ex,
@@ -337,29 +409,16 @@ impl<'a> Model<'a> {
     /// [`Model::direct`] (at a pose: the carrier's parameters fixed): the interval evaluation
     /// over their box ([`Model::fk_gap_hull`]) intersected with the first-order form
     /// ([`Model::gap_form`]).
-    #[allow(clippy::too_many_arguments)]
     fn fk_gap(
         &self,
         p: &[Interval; NP],
         zt: &[f64; NZ],
         xc: &[Interval; 6],
         e: &[Interval],
-        sx: &[[f64; NP]],
-        y: &[Vec<f64>],
-        jz0: &[[Interval; NZ]; NZ],
-        dp: &[Interval; NP],
-        active: &[usize],
+        f: &GapForm,
     ) -> Option<[[Interval; 6]; 6]> {
-        let (mut gap, g, z) = self.fk_gap_hull(p, &points(zt), xc, e, y)?;
-        let f = GapForm {
-            sx,
-            y,
-            jz0,
-            dp,
-            active,
-            statics: false,
-        };
-        self.gap_form(&mut gap, &g, &z, p, e, &f)?;
+        let (mut gap, g, z) = self.fk_gap_hull(p, &points(zt), xc, e, f.y)?;
+        self.gap_form(&mut gap, &g, &z, p, e, f)?;
         Some(gap)
     }
 
@@ -388,60 +447,75 @@ impl<'a> Model<'a> {
         let e2 = rotation_second(&d);
         let (active, sx, y) = (f.active, f.sx, f.y);
         let na = active.len();
-        let mut ranges: Vec<Interval> = active.iter().map(|&k| f.dp[k]).collect();
-        ranges.extend(e.iter().map(|x| x.convex_hull(pt(0.0))));
-        let n = ranges.len();
-        // c[i][col] = sum over the rows r of Y_ir (H_r T)[col]
-        let mut c = vec![vec![vec![pt(0.0); n]; 6]; 6];
-        for j in 0..6 {
-            let q = 7 * j;
-            let b = self.real_attachment(p, j);
-            let der = Derivatives::new(g, j, &b, &r0ek, &e2, &self.r0);
-            // (row, column, the Hessian's row of that entry)
-            let (h, hs);
-            let entries: Vec<(usize, usize, &Vec<Interval>)> = if f.statics {
-                hs = statics_hessians(g, j, &der, pt(0.0));
-                (0..6).map(|r| (r, j, &hs[r][12])).collect()
-            } else {
-                h = fk_hessian(g, j, &der);
-                (0..6).map(|a| (j, a, &h[a])).collect()
-            };
-            let t = |w: usize, v: usize| -> f64 {
-                match (w, v < na) {
-                    (0..=5, true) => sx[w][active[v]],
-                    (0..=5, false) => f64::from(u8::from(v - na == w)),
-                    (6..=11, true) => f64::from(u8::from(active[v] == q + w - 6)),
-                    (12, true) => f64::from(u8::from(!f.statics && active[v] == q + 6)),
-                    _ => 0.0,
-                }
-            };
-            for (row, col, hrow) in entries {
-                for v in 0..n {
-                    let cv = (0..13).fold(pt(0.0), |s, w| {
-                        let tw = t(w, v);
-                        if tw == 0.0 || hrow[w] == pt(0.0) {
-                            s
-                        } else {
-                            s + hrow[w] * pt(tw)
-                        }
-                    });
-                    if cv != pt(0.0) {
-                        for i in 0..6 {
-                            c[i][col][v] += pt(y[i][row]) * cv;
+        // the form in (u, e), and on a slab (module `slab`) also in the lifted variables (u,
+        // sigma, e), the pose offset w_pose = sigma + e with sigma's own range
+        let lifts: &[bool] = if f.sigma.is_some() {
+            &[false, true]
+        } else {
+            &[false]
+        };
+        let b = if f.statics { 6 } else { 0 };
+        for &lift in lifts {
+            let mut ranges: Vec<Interval> = active.iter().map(|&k| f.dp[k]).collect();
+            if let (true, Some(s)) = (lift, f.sigma) {
+                ranges.extend_from_slice(s);
+            }
+            let ne = ranges.len();
+            ranges.extend(e.iter().map(|x| x.convex_hull(pt(0.0))));
+            let n = ranges.len();
+            // c[i][col] = sum over the rows r of Y_ir (H_r T)[col]
+            let mut c = vec![vec![vec![pt(0.0); n]; 6]; 6];
+            for j in 0..6 {
+                let q = 7 * j;
+                let bj = self.real_attachment(p, j);
+                let der = Derivatives::new(g, j, &bj, &r0ek, &e2, &self.r0);
+                // (row, column, the Hessian's row of that entry)
+                let (h, hs);
+                let entries: Vec<(usize, usize, &Vec<Interval>)> = if f.statics {
+                    hs = statics_hessians(g, j, &der, pt(0.0));
+                    (0..6).map(|r| (r, j, &hs[r][12])).collect()
+                } else {
+                    h = fk_hessian(g, j, &der);
+                    (0..6).map(|a| (j, a, &h[a])).collect()
+                };
+                let t = |w: usize, v: usize| -> f64 {
+                    match (w, v < na) {
+                        (0..=5, true) if lift => 0.0,
+                        (0..=5, true) => sx[w][active[v]],
+                        (0..=5, false) if v < ne => f64::from(u8::from(v - na == w)),
+                        (0..=5, false) => f64::from(u8::from(v - ne == w)),
+                        (6..=11, true) => f64::from(u8::from(active[v] == q + w - 6)),
+                        (12, true) => f64::from(u8::from(!f.statics && active[v] == q + 6)),
+                        _ => 0.0,
+                    }
+                };
+                for (row, col, hrow) in entries {
+                    for v in 0..n {
+                        let cv = (0..13).fold(pt(0.0), |s, w| {
+                            let tw = t(w, v);
+                            if tw == 0.0 || hrow[w] == pt(0.0) {
+                                s
+                            } else {
+                                s + hrow[w] * pt(tw)
+                            }
+                        });
+                        if cv != pt(0.0) {
+                            for i in 0..6 {
+                                c[i][col][v] += pt(y[i][row]) * cv;
+                            }
                         }
                     }
                 }
             }
-        }
-        let b = if f.statics { 6 } else { 0 };
-        for i in 0..6 {
-            for a in 0..6 {
-                let form = (0..n).fold(i_minus_yj(y, i, a, f.jz0, b, b), |s, v| {
-                    s - c[i][a][v] * ranges[v]
-                });
-                gap[i][a] = gap[i][a].intersection(form);
-                if gap[i][a].is_empty() {
-                    return None;
+            for i in 0..6 {
+                for a in 0..6 {
+                    let form = (0..n).fold(i_minus_yj(y, i, a, f.jz0, b, b), |s, v| {
+                        s - c[i][a][v] * ranges[v]
+                    });
+                    gap[i][a] = gap[i][a].intersection(form);
+                    if gap[i][a].is_empty() {
+                        return None;
+                    }
                 }
             }
         }
@@ -464,6 +538,7 @@ impl<'a> Model<'a> {
         y: &[Vec<f64>],
         dp: &[Interval; NP],
         active: &[usize],
+        sigma: Option<&[Interval; 6]>,
     ) -> Option<[Interval; 6]> {
         let mut z = points(zt);
         z[..6].copy_from_slice(xc);
@@ -472,29 +547,43 @@ impl<'a> Model<'a> {
         let (_, ek) = rotation_offset(&d);
         let r0ek: [Mat3; 3] = std::array::from_fn(|m| mat_mul(&self.r0, &ek[m]));
         let e2 = rotation_second(&d);
-        let ranges: Vec<Interval> = active.iter().map(|&k| dp[k]).collect();
+        let na = active.len();
+        let mut ranges: Vec<Interval> = active.iter().map(|&k| dp[k]).collect();
+        // on a slab (module `slab`) also the form in the lifted variables (u, sigma), the
+        // pose offset sigma = S u with its own range: w_pose = sigma
+        let lifted = sigma.is_some();
+        if let Some(s) = sigma {
+            ranges.extend_from_slice(s);
+        }
         let mut terms = Vec::with_capacity(6);
+        let mut terms_l = Vec::with_capacity(6);
         for j in 0..6 {
             let q = 7 * j;
             let b = self.real_attachment(p, j);
             let der = Derivatives::new(&g, j, &b, &r0ek, &e2, &self.r0);
             let h = fk_hessian(&g, j, &der);
-            let t: Vec<Vec<f64>> = (0..13)
-                .map(|a| {
-                    active
-                        .iter()
-                        .map(|&k| {
-                            if a < 6 {
-                                sx[a][k]
-                            } else if k == q + a - 6 {
-                                1.0
-                            } else {
+            let row = |a: usize, lift: bool| -> Vec<f64> {
+                let mut r: Vec<f64> = active
+                    .iter()
+                    .map(|&k| {
+                        if a < 6 {
+                            if lift {
                                 0.0
+                            } else {
+                                sx[a][k]
                             }
-                        })
-                        .collect()
-                })
-                .collect();
+                        } else if k == q + a - 6 {
+                            1.0
+                        } else {
+                            0.0
+                        }
+                    })
+                    .collect();
+                if lift {
+                    r.extend((0..6).map(|l| f64::from(u8::from(a == l))));
+                }
+                r
+            };
             let hs: Vec<Vec<Vec<Interval>>> = (0..6)
                 .map(|i| {
                     h.iter()
@@ -502,9 +591,19 @@ impl<'a> Model<'a> {
                         .collect()
                 })
                 .collect();
-            terms.push((hs, t));
+            if lifted {
+                terms_l.push((hs.clone(), (0..13).map(|a| row(a, true)).collect()));
+            }
+            terms.push((hs, (0..13).map(|a| row(a, false)).collect()));
         }
-        Some(second_order(&terms, &ranges))
+        let mut out = second_order(&terms, &ranges[..na]);
+        if lifted {
+            let l = second_order(&terms_l, &ranges);
+            for i in 0..6 {
+                out[i] = out[i].intersection(l[i]);
+            }
+        }
+        Some(out)
     }
 
     /// The second-order term of `Y2 g(c(q), q)` for the statics rows (see [`Model::direct`]):
@@ -525,64 +624,81 @@ impl<'a> Model<'a> {
         dp: &[Interval; NP],
         ex: &[Interval; 6],
         active: &[usize],
+        lift: Option<(&[Interval; 6], &[Interval; 6])>,
     ) -> Option<[Interval; 6]> {
         let g = self.geo(zh, p).ok()?;
         let d = [zh[3], zh[4], zh[5]];
         let (_, ek) = rotation_offset(&d);
         let r0ek: [Mat3; 3] = std::array::from_fn(|m| mat_mul(&self.r0, &ek[m]));
         let e2 = rotation_second(&d);
-        let mut ranges: Vec<Interval> = active.iter().map(|&k| dp[k]).collect();
-        ranges.extend_from_slice(ex);
         let na = active.len();
-        // coefficient of variable v (active parameters, then e) in x_a, or in mu_j (a = 12)
-        let pose_row = |a: usize| -> Vec<f64> {
-            (0..na + 6)
-                .map(|v| {
-                    if v < na {
-                        sx[a][active[v]]
-                    } else if v - na == a {
-                        1.0
-                    } else {
-                        0.0
-                    }
-                })
-                .collect()
+        // the form in (u, e), and on a slab (module `slab`) also in the lifted variables (u,
+        // sigma, tau, e): the pose offset sigma = S u and that of the tensions' centre tau =
+        // S_mu u, each with its own range (`lift`)
+        let forms: &[bool] = if lift.is_some() {
+            &[false, true]
+        } else {
+            &[false]
         };
-        let mut terms = Vec::with_capacity(7);
-        for j in 0..6 {
-            let q = 7 * j;
-            let b = self.real_attachment(p, j);
-            let der = Derivatives::new(&g, j, &b, &r0ek, &e2, &self.r0);
-            let h = statics_hessians(&g, j, &der, zh[6 + j]);
-            let t: Vec<Vec<f64>> = (0..13)
-                .map(|a| match a {
-                    0..=5 => pose_row(a),
-                    6..=11 => (0..na + 6)
-                        .map(|v| {
-                            if v < na && active[v] == q + a - 6 {
-                                1.0
-                            } else {
-                                0.0
-                            }
-                        })
-                        .collect(),
-                    _ => (0..na + 6)
-                        .map(|v| {
-                            if v < na {
-                                smu[j][active[v]]
-                            } else {
-                                se[j][v - na]
-                            }
-                        })
-                        .collect(),
-                })
-                .collect();
-            terms.push((combine(y2, &h), t));
+        let mut out = [Interval::ENTIRE; 6];
+        let hs: Vec<Vec<Vec<Vec<Interval>>>> = (0..6)
+            .map(|j| {
+                let b = self.real_attachment(p, j);
+                let der = Derivatives::new(&g, j, &b, &r0ek, &e2, &self.r0);
+                combine(y2, &statics_hessians(&g, j, &der, zh[6 + j]))
+            })
+            .collect();
+        let hw = combine(y2, &self.weight_hessian(&e2));
+        for &lifted in forms {
+            let mut ranges: Vec<Interval> = active.iter().map(|&k| dp[k]).collect();
+            if let (true, Some((sg, tu))) = (lifted, lift) {
+                ranges.extend_from_slice(sg);
+                ranges.extend_from_slice(tu);
+            }
+            let ne = ranges.len();
+            ranges.extend_from_slice(ex);
+            let n = ranges.len();
+            let unit = |v: usize, at: usize| f64::from(u8::from(v == at));
+            // coefficient of variable v in x_a, or in mu_j (a = 12)
+            let pose_row = |a: usize| -> Vec<f64> {
+                (0..n)
+                    .map(|v| match (v < na, lifted) {
+                        (true, false) => sx[a][active[v]],
+                        (true, true) => 0.0,
+                        (false, true) if v < ne => unit(v, na + a),
+                        _ => unit(v, ne + a),
+                    })
+                    .collect()
+            };
+            let mut terms = Vec::with_capacity(7);
+            for (j, h) in hs.iter().enumerate() {
+                let q = 7 * j;
+                let t: Vec<Vec<f64>> = (0..13)
+                    .map(|a| match a {
+                        0..=5 => pose_row(a),
+                        6..=11 => (0..n)
+                            .map(|v| f64::from(u8::from(v < na && active[v] == q + a - 6)))
+                            .collect(),
+                        _ => (0..n)
+                            .map(|v| match (v < na, lifted) {
+                                (true, false) => smu[j][active[v]],
+                                (true, true) => 0.0,
+                                (false, true) if v < ne => unit(v, na + 6 + j),
+                                _ => se[j][v - ne],
+                            })
+                            .collect(),
+                    })
+                    .collect();
+                terms.push((h.clone(), t));
+            }
+            let t: Vec<Vec<f64>> = (3..6).map(pose_row).collect();
+            terms.push((hw.clone(), t));
+            let f = second_order(&terms, &ranges);
+            for i in 0..6 {
+                out[i] = out[i].intersection(f[i]);
+            }
         }
-        let h = self.weight_hessian(&e2);
-        let t: Vec<Vec<f64>> = (3..6).map(pose_row).collect();
-        terms.push((combine(y2, &h), t));
-        Some(second_order(&terms, &ranges))
+        Some(out)
     }
 
     /// The Hessians of the statics rows' weight term, the moment `-(R G) x F_g`, in `delta`
@@ -627,7 +743,6 @@ impl<'a> Model<'a> {
     }
 }
 
-
 /// A paving of the real parameter box by direct enclosures.
 pub(super) struct DirectPaving {
     /// Hull over the boxes of the tension enclosures (N) and of the real poses.
@@ -638,7 +753,7 @@ pub(super) struct DirectPaving {
     pub(super) boxes: usize,
 }
 
-/// Is the pose parallelotope of `child` (over its box `pc`, inside `pp`) inside that of
+/// Is the pose parallelotope of `child` (over its box `pc`, inside `pp`; centres `p~`) inside that of
 /// `parent` for every model of `pc`? With `c(p) = x~ + S (p - p~)`, `c_child(p) - c_parent(p)
 /// = x~_c - x~_p - S_p (p~_c - p~_p) + (S_c - S_p) (p - p~_c)`, enclosed in `D` over `pc`;
 /// `D + E_child ⊂ E_parent` puts the child's solution in the set where the parent's is the
@@ -649,7 +764,7 @@ pub(super) fn nested(
     parent: &Direct,
     pp: &[Interval; NP],
 ) -> bool {
-    let (mc, mp) = (mids(pc), mids(pp));
+    let (mc, mp) = (child.centre, parent.centre);
     (0..6).all(|i| {
         let mut d = pt(child.zt[i]) - pt(parent.zt[i]);
         for k in 0..NP {
@@ -714,7 +829,16 @@ impl<'a> Model<'a> {
         let c = self.gap_centre(p)?;
         let xc: [Interval; 6] =
             std::array::from_fn(|i| pt(c.zt[i]) + lin(&c.sx[i], &c.dp, &c.active));
-        let gap = self.fk_gap(p, &c.zt, &xc, e, &c.sx, &c.y, &c.jz0, &c.dp, &c.active)?;
+        let f = GapForm {
+            sx: &c.sx,
+            y: &c.y,
+            jz0: &c.jz0,
+            dp: &c.dp,
+            active: &c.active,
+            statics: false,
+            sigma: None,
+        };
+        let gap = self.fk_gap(p, &c.zt, &xc, e, &f)?;
         Some((gap, c.y, c.zt, c.sx))
     }
 
@@ -741,6 +865,7 @@ impl<'a> Model<'a> {
             dp: &c.dp,
             active: &c.active,
             statics: true,
+            sigma: None,
         };
         self.gap_form(&mut gap, &gs, &zs, p, e, &f)?;
         Some((gap, c.y2, c.zt, c.sx))

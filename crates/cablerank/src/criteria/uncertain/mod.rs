@@ -54,6 +54,7 @@ mod model;
 mod mono;
 mod pave;
 mod scan;
+mod slab;
 #[cfg(test)]
 mod tests;
 mod verdict;

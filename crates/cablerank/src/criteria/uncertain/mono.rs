@@ -414,7 +414,7 @@ impl<'a> Model<'a> {
                         face[k] = if up { p[k].inf() } else { p[k].sup() };
                     }
                 }
-                let Some(v) = self.branch_point(&face, d, &pm) else {
+                let Some(v) = self.branch_point(&face, d) else {
                     continue;
                 };
                 let mut b = v[i];
@@ -450,12 +450,12 @@ impl<'a> Model<'a> {
         })
     }
 
-    /// The tensions of the model at the point `face` of the box of `d` (whose centre is
-    /// `pm`), proven on the branch of `d`: the point's pose box lies in `c(face) + E`, where
-    /// `d` proves exactly one solution. `None`: not proven.
-    fn branch_point(&self, face: &[f64; NP], d: &Direct, pm: &[f64; NP]) -> Option<[Interval; 6]> {
+    /// The tensions of the model at the point `face` of the box of `d`, proven on the branch
+    /// of `d`: the point's pose box lies in `c(face) + E`, where `d` proves exactly one
+    /// solution. `None`: not proven.
+    fn branch_point(&self, face: &[f64; NP], d: &Direct) -> Option<[Interval; 6]> {
         let e = self.direct(&points(face), &d.zt)?;
-        holds_at(d, pm, face, &e.x).then_some(e.tau)
+        holds_at(d, face, &e.x).then_some(e.tau)
     }
 }
 
@@ -747,6 +747,76 @@ mod tests {
         });
     }
 
+    /// The slab enclosures (module `slab`) where the root box fails the direct test (the
+    /// paper's CC at (0, 1, 2), the bounds scaled by 2 and 2.5): the root's slab is bisected
+    /// along the effective scalars until each part passes, and every sampled model (corners
+    /// included) that lies in a part has its float pose (Newton from the nominal pose) and its
+    /// float tensions inside that part's enclosure.
+    #[test]
+    fn slab_enclosures_hold_the_sampled_models() {
+        for (s, calls) in [(2.0, 120), (2.5, 600)] {
+            with_model(s, |m| {
+                assert!(
+                    m.direct(&m.root, &[0.0; NZ]).is_none(),
+                    "x{s}: the root passes"
+                );
+                let root = m.root_slab(&m.root).expect("the root's slab");
+                let (mut todo, mut parts) = (vec![root], Vec::new());
+                let mut n = 0;
+                while let Some(sl) = todo.pop() {
+                    n += 1;
+                    assert!(n <= calls, "x{s}: no slab cover within {calls} enclosures");
+                    if let Some(d) = m.direct_in(&m.root, &[0.0; NZ], Some(&sl)) {
+                        parts.push((sl, d));
+                        continue;
+                    }
+                    let c = sl.centre(&m.root);
+                    let zt = m
+                        .newton(&points(&c), &[0.0; NZ])
+                        .expect("Newton at a centre");
+                    let j = m.slab_split(&sl, &c, &zt).expect("a cable to split");
+                    let (a, b) = sl.halves(j, &c);
+                    todo.extend([a, b]);
+                }
+                assert!(parts.len() > 1);
+                let mut rnd = rng(29);
+                let mut checked = 0;
+                for k in 0..300 {
+                    let ps = sample(&m.root, k % 3 == 0, &mut rnd);
+                    let pi = points(&ps);
+                    let Some(z) = m.newton(&pi, &[0.0; NZ]) else {
+                        continue;
+                    };
+                    let Ok(tau) = m.tensions(&points(&z), &pi) else {
+                        continue;
+                    };
+                    for (sl, d) in parts.iter().filter(|(sl, _)| sl.contains(&ps)) {
+                        checked += 1;
+                        let inside =
+                            |x: &Interval, v: f64| x.inf() - 1e-9 <= v && v <= x.sup() + 1e-9;
+                        for i in 0..6 {
+                            assert!(
+                                inside(&d.x[i], z[i]),
+                                "x{s} sample {k}: pose {i} {} not in {:?} (slab {:?})",
+                                z[i],
+                                d.x[i],
+                                sl.q
+                            );
+                            assert!(inside(&d.mu[i], z[6 + i]), "x{s} sample {k}: mu {i}");
+                            let t = tau[i].mid();
+                            assert!(
+                                inside(&d.tau[i], t),
+                                "x{s} sample {k}: tension {i} {t} not in {:?}",
+                                d.tau[i]
+                            );
+                        }
+                    }
+                }
+                assert!(checked > 200, "x{s}: {checked} checks only");
+            });
+        }
+    }
+
     /// The direct paving (positivity) of `m` within `budget` enclosures: boxes, lowest bounds
     /// and time, for the measurements below.
     fn print_paving(label: &str, m: &Model, budget: usize) {
@@ -782,8 +852,8 @@ mod tests {
     #[test]
     #[ignore]
     fn margin_scale_paving() {
-        for s in [1.25, 1.5, 2.0, 2.5] {
-            for budget in [32, 128] {
+        for s in [1.75, 2.0, 2.5] {
+            for budget in [32, 128, 512] {
                 with_model(s, |m| print_paving(&format!("scale {s}"), m, budget));
             }
         }

@@ -22,11 +22,22 @@
 
 use super::direct::{nested, Direct, DirectPaving};
 use super::model::*;
+use super::slab::Slab;
 use crate::interval::{pt, Interval};
 
 struct DirectLeaf {
     p: [Interval; NP],
+    /// The part of the box (module `slab`), if only a part.
+    slab: Option<Slab>,
     d: Direct,
+}
+
+impl DirectLeaf {
+    /// Is the point `at` in the leaf's set?
+    fn holds(&self, at: &[f64; NP]) -> bool {
+        (0..NP).all(|i| self.p[i].contains(at[i]))
+            && self.slab.as_ref().is_none_or(|s| s.contains(at))
+    }
 }
 
 /// Budgets and goals of one paving.
@@ -36,10 +47,10 @@ struct Goals<'g> {
     budget: usize,
 }
 
-/// Is the box `x` inside the parallelotope of `d` (over a box with centre `pm`) at the point
-/// `at` of that box, `c(at) + E`, `c(at) = x~ + S (at - p~)`? Then the solution in `x` is
-/// `d`'s at `at`.
-pub(super) fn holds_at(d: &Direct, pm: &[f64; NP], at: &[f64; NP], x: &[Interval; 6]) -> bool {
+/// Is the box `x` inside the parallelotope of `d` (centre `p~`) at the point `at` of its set,
+/// `c(at) + E`, `c(at) = x~ + S (at - p~)`? Then the solution in `x` is `d`'s at `at`.
+pub(super) fn holds_at(d: &Direct, at: &[f64; NP], x: &[Interval; 6]) -> bool {
+    let pm = &d.centre;
     (0..6).all(|i| {
         let c = (0..NP).fold(pt(d.zt[i]), |s, k| {
             if d.sx[i][k] == 0.0 || at[k] == pm[k] {
@@ -75,7 +86,7 @@ impl<'a> Model<'a> {
         let mut boxes = 0;
         let mut linked = true;
         let mut leaves =
-            self.first_cover(&self.root, &[0.0; NZ], 0, &mut boxes, &mut linked, &g)?;
+            self.first_cover(&self.root, None, &[0.0; NZ], 0, &mut boxes, &mut linked, &g)?;
         // The premise of the one-branch argument: the branch holds the nominal model, whose
         // pose is the nominal one (offset x = 0, exactly). Checked at the nominal parameters
         // (the carrier's at the root's centre): a leaf holding them has x = 0 inside its
@@ -83,9 +94,10 @@ impl<'a> Model<'a> {
         let mut p0 = mids(&self.root);
         p0[..T].fill(0.0);
         let zero = [pt(0.0); 6];
-        if !leaves.iter().any(|l| {
-            (0..NP).all(|k| l.p[k].contains(p0[k])) && holds_at(&l.d, &mids(&l.p), &p0, &zero)
-        }) {
+        if !leaves
+            .iter()
+            .any(|l| l.holds(&p0) && holds_at(&l.d, &p0, &zero))
+        {
             return None;
         }
         // Where a node's halves were not linked at its centre: the FK map of every model of
@@ -135,15 +147,28 @@ impl<'a> Model<'a> {
                 break;
             }
             let leaf = leaves.swap_remove(at);
-            let k = match leaf.d.split {
-                Some(k) => k,
-                None => pose_split(&leaf.p, |i, k| leaf.d.sx[i][k])?,
+            let parts = match &leaf.slab {
+                Some(s) => {
+                    let j = match leaf.d.slab_split {
+                        Some(j) => j,
+                        None => self.slab_split(s, &leaf.d.centre, &leaf.d.zt)?,
+                    };
+                    let (a, b) = s.halves(j, &leaf.d.centre);
+                    [(leaf.p, Some(a)), (leaf.p, Some(b))]
+                }
+                None => {
+                    let k = match leaf.d.split {
+                        Some(k) => k,
+                        None => pose_split(&leaf.p, |i, k| leaf.d.sx[i][k])?,
+                    };
+                    let (a, b) = halves(&leaf.p, k);
+                    [(a, None), (b, None)]
+                }
             };
-            let (a, b) = halves(&leaf.p, k);
             let mut halves = Vec::with_capacity(2);
-            for p in [a, b] {
+            for (p, slab) in parts {
                 boxes += 1;
-                if let Some(mut d) = self.direct(&p, &leaf.d.zt) {
+                if let Some(mut d) = self.direct_in(&p, &leaf.d.zt, slab.as_ref()) {
                     // The half's pose must be its parent's (two FK solutions of one model
                     // would not be comparable, and the leaves would not follow one branch):
                     // the half's parallelotope lies in its parent's for every model of the
@@ -151,7 +176,7 @@ impl<'a> Model<'a> {
                     // at the half's centre (the module documentation), or the FK map is
                     // injective on the hull of the two pose boxes.
                     if !nested(&d, &p, &leaf.d, &leaf.p)
-                        && !self.same_branch_at(&mids(&p), &d.zt, [(&d, &p), (&leaf.d, &leaf.p)])
+                        && !self.same_branch_at(&d.centre, &d.zt, [(&d, &p), (&leaf.d, &leaf.p)])
                     {
                         let u: [Interval; 6] =
                             std::array::from_fn(|i| d.x[i].convex_hull(leaf.d.x[i]));
@@ -165,11 +190,13 @@ impl<'a> Model<'a> {
                         d.tau[i] = d.tau[i].intersection(leaf.d.tau[i]);
                         d.mu[i] = d.mu[i].intersection(leaf.d.mu[i]);
                     }
-                    self.tighten(&p, &mut d, goal, target, false);
+                    if slab.is_none() {
+                        self.tighten(&p, &mut d, goal, target, false);
+                    }
                     for i in 0..6 {
                         d.x[i] = d.x[i].intersection(leaf.d.x[i]);
                     }
-                    halves.push(DirectLeaf { p, d });
+                    halves.push(DirectLeaf { p, slab, d });
                 }
             }
             if halves.len() == 2 {
@@ -199,9 +226,11 @@ impl<'a> Model<'a> {
     /// of `p` ([`Model::same_branch_at`]; see the module documentation; `linked` turns false
     /// where that fails). `pending`: the halves still waiting above, counted against the
     /// budget. `None`: no cover within the budget.
+    #[allow(clippy::too_many_arguments)]
     fn first_cover(
         &self,
         p: &[Interval; NP],
+        slab: Option<&Slab>,
         guess: &[f64; NZ],
         pending: usize,
         boxes: &mut usize,
@@ -209,31 +238,60 @@ impl<'a> Model<'a> {
         g: &Goals,
     ) -> Option<Vec<DirectLeaf>> {
         *boxes += 1;
-        if let Some(mut d) = self.direct(p, guess) {
+        if let Some(mut d) = self.direct_in(p, guess, slab) {
             // the root box gets the monotonicity test even when it meets its target (one
-            // test, about as costly as two enclosures: the reported bounds of a plain verdict)
-            self.tighten(p, &mut d, g.goal, g.target, *boxes == 1);
-            return Some(vec![DirectLeaf { p: *p, d }]);
+            // test, about as costly as two enclosures: the reported bounds of a plain verdict;
+            // not on a slab, whose enclosure holds only on part of the box)
+            if slab.is_none() {
+                self.tighten(p, &mut d, g.goal, g.target, *boxes == 1);
+            }
+            return Some(vec![DirectLeaf {
+                p: *p,
+                slab: slab.cloned(),
+                d,
+            }]);
         }
         if *boxes + pending + 2 > g.budget {
             return None;
         }
-        let pm = points(&mids(p));
-        let zt = self.newton(&pm, guess)?;
-        let sens = self.point_sensitivities(&pm, &zt)?;
-        let k = pose_split(p, |i, k| sens[i][k])?;
-        let (a, b) = halves(p, k);
-        let mut la = self.first_cover(&a, &zt, pending + 1, boxes, linked, g)?;
-        let lb = self.first_cover(&b, &zt, pending, boxes, linked, g)?;
-        // the point of the common face at the centre of `p` (the split value exactly)
-        let mut at = mids(p);
-        at[k] = a[k].sup();
+        // At a pose the sets are cut along the effective scalars `q_j` (module `slab`), else
+        // the box along the parameter that moves the pose most.
+        let at_pose = CARRIER.iter().all(|&k| p[k].wid() == 0.0);
+        let root_slab;
+        let slab = match slab {
+            None if at_pose => {
+                root_slab = self.root_slab(p)?;
+                Some(&root_slab)
+            }
+            s => s,
+        };
+        let pc = slab.map_or_else(|| mids(p), |s| s.centre(p));
+        let zt = self.newton(&points(&pc), guess)?;
+        let (a, b, at) = match slab {
+            Some(s) => {
+                let j = self.slab_split(s, &pc, &zt)?;
+                let (sa, sb) = s.halves(j, &pc);
+                // the halves overlap where q_j is that of the centre, which lies in both
+                ((*p, Some(sa)), (*p, Some(sb)), pc)
+            }
+            None => {
+                let sens = self.point_sensitivities(&points(&pc), &zt)?;
+                let k = pose_split(p, |i, k| sens[i][k])?;
+                let (a, b) = halves(p, k);
+                // the point of the common face at the centre of `p` (the split value exactly)
+                let mut at = pc;
+                at[k] = a[k].sup();
+                ((a, None), (b, None), at)
+            }
+        };
+        let mut la = self.first_cover(&a.0, a.1.as_ref(), &zt, pending + 1, boxes, linked, g)?;
+        let lb = self.first_cover(&b.0, b.1.as_ref(), &zt, pending, boxes, linked, g)?;
         fn holding<'l>(
             l: &'l [DirectLeaf],
             at: &[f64; NP],
         ) -> Vec<(&'l Direct, &'l [Interval; NP])> {
             l.iter()
-                .filter(|l| (0..NP).all(|i| l.p[i].contains(at[i])))
+                .filter(|l| l.holds(at))
                 .map(|l| (&l.d, &l.p))
                 .collect()
         }
@@ -260,7 +318,7 @@ impl<'a> Model<'a> {
         let Some(e) = self.direct(&points(at), guess) else {
             return false;
         };
-        ds.iter().all(|(d, p)| holds_at(d, &mids(p), at, &e.x))
+        ds.iter().all(|(d, _)| holds_at(d, at, &e.x))
     }
 
     /// The monotonicity test (module `mono`) on a direct enclosure whose tension bounds miss
