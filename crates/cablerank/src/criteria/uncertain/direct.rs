@@ -19,6 +19,11 @@
 //! 3. **Bounds.** `tau_j = mu_j (rho_j + eps_j)` is affine in `p` up to the remainders: its
 //!    linear part is bounded exactly over `P` (the sum of `|coefficient| * radius`).
 //!
+//! On a slab (module `slab`: the box cut along the effective scalars `q_j`, when the whole box
+//! fails) the same test runs over the set, centred at a point of it, with the range of `S (p -
+//! p~)` over the set as its own variable in the second-order and gap forms (intersected with
+//! the forms in `p`), and the tensions' linear parts bounded over the set by weak duality.
+//!
 //! 4. **Monotonicity.** Where a box of the paving misses its target, the monotonicity test
 //!    (module `mono`) replaces its tension bounds and chooses its bisection.
 //!

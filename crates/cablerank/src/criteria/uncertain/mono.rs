@@ -778,7 +778,6 @@ mod tests {
                     let (a, b) = sl.halves(j, &c);
                     todo.extend([a, b]);
                 }
-                assert!(parts.len() > 1);
                 let mut rnd = rng(29);
                 let mut checked = 0;
                 for k in 0..300 {
@@ -813,6 +812,7 @@ mod tests {
                     }
                 }
                 assert!(checked > 200, "x{s}: {checked} checks only");
+                assert!(parts.len() > 1, "x{s}: the root's slab passes");
             });
         }
     }

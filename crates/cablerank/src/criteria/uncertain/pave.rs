@@ -17,7 +17,10 @@
 //! of its bisection tree: the covers of the two halves of a node, each one branch by
 //! induction, agree at the node's centre (on the common face), hence on the whole face, and
 //! glue into one continuous branch over the node's box. A half of the tightening agrees with
-//! its parent at one point of the half. The branch over the root box holds the nominal model,
+//! its parent at one point of the half. At a pose the first cover cuts the box into slabs
+//! (module `slab`) instead: the halves of a slab overlap in a convex set (where `q_j` is that
+//! of the parent's centre) that holds the parent's centre, the linking point; the same
+//! argument applies, the sets being convex (connected). The branch over the root box holds the nominal model,
 //! so it is the real pose continued from the nominal one (docs/decisions.md).
 
 use super::direct::{nested, Direct, DirectPaving};
@@ -36,7 +39,7 @@ impl DirectLeaf {
     /// Is the point `at` in the leaf's set?
     fn holds(&self, at: &[f64; NP]) -> bool {
         (0..NP).all(|i| self.p[i].contains(at[i]))
-            && self.slab.as_ref().is_none_or(|s| s.contains(at))
+            && self.slab.as_ref().map_or(true, |s| s.contains(at))
     }
 }
 
