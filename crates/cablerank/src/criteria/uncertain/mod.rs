@@ -115,12 +115,11 @@ options! {
         /// Largest scale the margin search tries.
         pub scale_cap: f64 = 1000.0,
         /// Direct enclosures (the direct method at a pose) spent on proving positivity before
-        /// the relaxation takes over, in every verdict.
-        pub direct_boxes: usize = 32,
-        /// The same in each step of the margin search (`max_scale`): where the whole box fails
-        /// the direct test, its slab cover (criteria::uncertain::slab) needs about 90
-        /// enclosures at twice the paper's bounds (docs/performance/uncertain.md, `margin12b`).
-        pub margin_direct_boxes: usize = 128,
+        /// the relaxation takes over, in every verdict and in each step of the margin search:
+        /// where the whole box fails the direct test, its slab cover (module `slab`) needs
+        /// about 90 enclosures at twice the paper's bounds (docs/performance/uncertain.md,
+        /// `margin12b`; a verdict whose root box passes spends one).
+        pub direct_boxes: usize = 128,
         /// Budget of extra parameter boxes spent, once the CC is proven robust, on tightening
         /// the tension enclosures toward the float worst case (0: none; the margin steps never
         /// tighten). At a pose (the direct method) the tightening stops once every lower bound
@@ -711,7 +710,6 @@ pub fn uncertain_with_margin(
             bounds: opt.bounds.scaled(s),
             max_boxes: (opt.max_boxes / 20).max(1),
             tighten_boxes: 0,
-            direct_boxes: opt.margin_direct_boxes,
             ..opt.clone()
         };
         uncertain(robot, pose, cables, &o)
