@@ -19,19 +19,30 @@
 //! 3. **Bounds.** `tau_j = mu_j (rho_j + eps_j)` is affine in `p` up to the remainders: its
 //!    linear part is bounded exactly over `P` (the sum of `|coefficient| * radius`).
 //!
+//! On a slab (module `slab`: the box cut along the effective scalars `q_j`, when the whole box
+//! fails) the same test runs over the set, centred at a point of it, with the range of `S (p -
+//! p~)` over the set as its own variable in the second-order and gap forms (intersected with
+//! the forms in `p`), and the tensions' linear parts bounded over the set by weak duality.
+//!
 //! 4. **Monotonicity.** Where a box of the paving misses its target, the monotonicity test
 //!    (module `mono`) replaces its tension bounds and chooses its bisection.
 //!
 //! Floats (the centre, `S`, the preconditioners) only guide; every inclusion is interval
 //! arithmetic.
 
+use super::hessian::*;
 use super::model::*;
-use crate::interval::{cross3, dot3, float_inverse, pt, IVec3, Interval};
+use super::slab::Slab;
+use crate::interval::{cross3, float_inverse, pt, Interval};
 use crate::solve::param_krawczyk::inflate;
 
 /// The proven enclosure of one parameter box (see the module documentation).
 #[derive(Clone)]
 pub(super) struct Direct {
+    /// The centre `p~` of the expansions (the box's; on a slab a point of its set).
+    pub(super) centre: [f64; NP],
+    /// On a slab: the cable whose `q_l` moves the lowest tension bound most (its bisection).
+    pub(super) slab_split: Option<usize>,
     /// Float solution at the centre.
     pub(super) zt: [f64; NZ],
     /// Hull of the real poses `x(p)` over the box (offsets `dc, delta`).
@@ -88,17 +99,35 @@ struct GapForm<'f> {
     dp: &'f [Interval; NP],
     active: &'f [usize],
     statics: bool,
+    /// On a slab: the range of the pose offset `S u` over the set (module `slab`).
+    sigma: Option<&'f [Interval; 6]>,
 }
 
 impl<'a> Model<'a> {
     /// The direct enclosure over the real parameter box `p` from the float guess (see the
     /// module documentation); `None` when Newton fails or a Krawczyk test does not pass.
     pub(super) fn direct(&self, p: &[Interval; NP], guess: &[f64; NZ]) -> Option<Direct> {
+        self.direct_in(p, guess, None)
+    }
+
+    /// [`Model::direct`] over the models of the box `p` in the set of `slab` (module `slab`;
+    /// at a pose), centred at a point of that set.
+    pub(super) fn direct_in(
+        &self,
+        p: &[Interval; NP],
+        guess: &[f64; NZ],
+        slab: Option<&Slab>,
+    ) -> Option<Direct> {
         assert!(
             !self.relaxed,
             "the direct method's Hessians are those of the real model"
         );
-        let pm = points(&mids(p));
+        let centre = slab.map_or_else(|| mids(p), |s| s.centre(p));
+        // the expansions run along segments from the centre: it must lie in the set
+        if slab.is_some_and(|s| !s.contains(&centre)) {
+            return None;
+        }
+        let pm = points(&centre);
         let zt = self.newton(&pm, guess)?;
         let zti = points(&zt);
         let g0 = self.geo(&zti, &pm).ok()?;
@@ -115,14 +144,27 @@ impl<'a> Model<'a> {
             .copied()
             .filter(|k| !carrier.contains(k))
             .collect();
+        assert!(
+            slab.is_none() || carrier.is_empty(),
+            "slabs are for a pose (no carrier)"
+        );
 
         // 1. the pose
         let y = float_inverse(&block_mid(&jz0, 0, 0))?;
         let sx = pose_sensitivity(&y, &jp0);
-        let xc: [Interval; 6] = std::array::from_fn(|i| pt(zt[i]) + lin(&sx[i], &dp, &active));
+        // the range of the pose offset S (p - p~) over the set
+        let mut sigma: [Interval; 6] = std::array::from_fn(|i| lin(&sx[i], &dp, &active));
+        if let Some(s) = slab {
+            let t = s.sigma(&centre, &y, &jp0, &sx, &dp);
+            for i in 0..6 {
+                sigma[i] = sigma[i].intersection(t[i]);
+            }
+        }
+        let xc: [Interval; 6] = std::array::from_fn(|i| pt(zt[i]) + sigma[i]);
+        let sig = slab.map(|_| &sigma);
         // Y grad g(0) (zero up to rounding) and the second-order term
         let yjx0 = y_block(&y, &jz0, 0, 0);
-        let quad = self.fk_quadratic(p, &zt, &xc, &sx, &y, &dp, &local)?;
+        let quad = self.fk_quadratic(p, &zt, &xc, &sx, &y, &dp, &local, sig)?;
         // The carrier's term: `g(u) - g(u_local, 0) = (d g / d t)(u_local, s) dt`, the
         // derivative `Y (J_x S_t + J_t)` enclosed over `(X_c, P)` (holds every point).
         let (yjxc, jpc) = if carrier.is_empty() {
@@ -159,7 +201,16 @@ impl<'a> Model<'a> {
             &f,
             |e| {
                 let gap = if carrier.is_empty() {
-                    self.fk_gap(p, &zt, &xc, e, &sx, &y, &jz0, &dp, &active)
+                    let f = GapForm {
+                        sx: &sx,
+                        y: &y,
+                        jz0: &jz0,
+                        dp: &dp,
+                        active: &active,
+                        statics: false,
+                        sigma: sig,
+                    };
+                    self.fk_gap(p, &zt, &xc, e, &f)
                 } else {
                     self.fk_gap_hull(p, &zti, &xc, e, &y).map(|(g, _, _)| g)
                 };
@@ -184,9 +235,17 @@ impl<'a> Model<'a> {
             })
             .collect();
         // the centre of the tensions over (P, e), e in `e_box`
+        // S_mu (p - p~) over the set (on a slab: also by its duality bound)
+        let lin_mu: [Interval; 6] = std::array::from_fn(|i| {
+            let l = lin(&smu[i], &dp, &active);
+            slab.map_or(l, |s| {
+                let coef: Vec<Interval> = smu[i][..T].iter().map(|&c| pt(c)).collect();
+                l.intersection(s.linear(&centre, &coef, &dp).0)
+            })
+        });
         let centre_mu = |e_box: &[Interval; 6]| -> [Interval; 6] {
             std::array::from_fn(|i| {
-                (0..6).fold(pt(zt[6 + i]) + lin(&smu[i], &dp, &active), |s, l| {
+                (0..6).fold(pt(zt[6 + i]) + lin_mu[i], |s, l| {
                     s + pt(se[i][l]) * e_box[l]
                 })
             })
@@ -206,7 +265,8 @@ impl<'a> Model<'a> {
         zs[6..].copy_from_slice(&centre_mu(&ex0));
         let ygx0 = y_block(&y2, &jz0, 6, 0);
         let ygm0 = y_block(&y2, &jz0, 6, 6);
-        let quad2 = self.statics_quadratic(p, &zs, &sx, &smu, &se, &y2, &dp, &ex, &local)?;
+        let lift = slab.map(|_| (&sigma, &lin_mu));
+        let quad2 = self.statics_quadratic(p, &zs, &sx, &smu, &se, &y2, &dp, &ex, &local, lift)?;
         let gh = self.geo(&zh, p).ok()?;
         let jzh = self.jac_z(&gh, &zh, p);
         // the carrier's term, as for the pose, over the box `zh` of every point
@@ -256,6 +316,7 @@ impl<'a> Model<'a> {
                 dp: &dp,
                 active: &active,
                 statics: true,
+                sigma: sig,
             };
             self.gap_form(&mut gap, &gs, &zs, p, &ex, &f)?;
         }
@@ -275,6 +336,7 @@ impl<'a> Model<'a> {
             }
         };
         let mut tau = [pt(0.0); 6];
+        let mut shares = [[0.0; 6]; 6];
         for j in 0..6 {
             let q = 7 * j + 6;
             // rho_j + eps~_j at the centre
@@ -282,6 +344,7 @@ impl<'a> Model<'a> {
             let mu0 = pt(zt[6 + j]);
             let mut lin_part = pt(0.0);
             let mut dlen = dp[q];
+            let mut coef = [pt(0.0); NP];
             for &k in &active {
                 let mut c = r * pt(smu[j][k]);
                 if k == q {
@@ -291,14 +354,29 @@ impl<'a> Model<'a> {
                     c += mu0 * drho(k, j);
                     dlen += drho(k, j) * dp[k];
                 }
+                coef[k] = c;
                 lin_part += c * dp[k];
+            }
+            if let Some(s) = slab {
+                let (b, share) = s.linear(&centre, &coef[..T], &dp);
+                lin_part = lin_part.intersection(b);
+                shares[j] = share;
             }
             let rest = (0..6).fold(emu[j], |s, l| s + pt(se[j][l]) * ex[l]);
             let m = mu[j] - mu0;
             tau[j] = mu0 * r + lin_part + r * rest + m * dlen;
             tau[j] = tau[j].intersection(mu[j] * (rho[j] + p[q]));
         }
+        // on a slab: the cable whose q_l moves the lowest tension most (its bisection)
+        let low = (0..6).min_by(|&a, &b| tau[a].inf().total_cmp(&tau[b].inf()));
+        let slab_split = slab.and(low).and_then(|j| {
+            (0..6)
+                .filter(|&l| shares[j][l] > 0.0)
+                .max_by(|&a, &b| shares[j][a].total_cmp(&shares[j][b]))
+        });
         Some(Direct {
+            centre,
+            slab_split,
             zt,
             x: xh,
             ex,
@@ -336,29 +414,16 @@ impl<'a> Model<'a> {
     /// [`Model::direct`] (at a pose: the carrier's parameters fixed): the interval evaluation
     /// over their box ([`Model::fk_gap_hull`]) intersected with the first-order form
     /// ([`Model::gap_form`]).
-    #[allow(clippy::too_many_arguments)]
     fn fk_gap(
         &self,
         p: &[Interval; NP],
         zt: &[f64; NZ],
         xc: &[Interval; 6],
         e: &[Interval],
-        sx: &[[f64; NP]],
-        y: &[Vec<f64>],
-        jz0: &[[Interval; NZ]; NZ],
-        dp: &[Interval; NP],
-        active: &[usize],
+        f: &GapForm,
     ) -> Option<[[Interval; 6]; 6]> {
-        let (mut gap, g, z) = self.fk_gap_hull(p, &points(zt), xc, e, y)?;
-        let f = GapForm {
-            sx,
-            y,
-            jz0,
-            dp,
-            active,
-            statics: false,
-        };
-        self.gap_form(&mut gap, &g, &z, p, e, &f)?;
+        let (mut gap, g, z) = self.fk_gap_hull(p, &points(zt), xc, e, f.y)?;
+        self.gap_form(&mut gap, &g, &z, p, e, f)?;
         Some(gap)
     }
 
@@ -387,60 +452,75 @@ impl<'a> Model<'a> {
         let e2 = rotation_second(&d);
         let (active, sx, y) = (f.active, f.sx, f.y);
         let na = active.len();
-        let mut ranges: Vec<Interval> = active.iter().map(|&k| f.dp[k]).collect();
-        ranges.extend(e.iter().map(|x| x.convex_hull(pt(0.0))));
-        let n = ranges.len();
-        // c[i][col] = sum over the rows r of Y_ir (H_r T)[col]
-        let mut c = vec![vec![vec![pt(0.0); n]; 6]; 6];
-        for j in 0..6 {
-            let q = 7 * j;
-            let b = self.real_attachment(p, j);
-            let der = Derivatives::new(g, j, &b, &r0ek, &e2, &self.r0);
-            // (row, column, the Hessian's row of that entry)
-            let (h, hs);
-            let entries: Vec<(usize, usize, &Vec<Interval>)> = if f.statics {
-                hs = statics_hessians(g, j, &der, pt(0.0));
-                (0..6).map(|r| (r, j, &hs[r][12])).collect()
-            } else {
-                h = fk_hessian(g, j, &der);
-                (0..6).map(|a| (j, a, &h[a])).collect()
-            };
-            let t = |w: usize, v: usize| -> f64 {
-                match (w, v < na) {
-                    (0..=5, true) => sx[w][active[v]],
-                    (0..=5, false) => f64::from(u8::from(v - na == w)),
-                    (6..=11, true) => f64::from(u8::from(active[v] == q + w - 6)),
-                    (12, true) => f64::from(u8::from(!f.statics && active[v] == q + 6)),
-                    _ => 0.0,
-                }
-            };
-            for (row, col, hrow) in entries {
-                for v in 0..n {
-                    let cv = (0..13).fold(pt(0.0), |s, w| {
-                        let tw = t(w, v);
-                        if tw == 0.0 || hrow[w] == pt(0.0) {
-                            s
-                        } else {
-                            s + hrow[w] * pt(tw)
-                        }
-                    });
-                    if cv != pt(0.0) {
-                        for i in 0..6 {
-                            c[i][col][v] += pt(y[i][row]) * cv;
+        // the form in (u, e), and on a slab (module `slab`) also in the lifted variables (u,
+        // sigma, e), the pose offset w_pose = sigma + e with sigma's own range
+        let lifts: &[bool] = if f.sigma.is_some() {
+            &[false, true]
+        } else {
+            &[false]
+        };
+        let b = if f.statics { 6 } else { 0 };
+        for &lift in lifts {
+            let mut ranges: Vec<Interval> = active.iter().map(|&k| f.dp[k]).collect();
+            if let (true, Some(s)) = (lift, f.sigma) {
+                ranges.extend_from_slice(s);
+            }
+            let ne = ranges.len();
+            ranges.extend(e.iter().map(|x| x.convex_hull(pt(0.0))));
+            let n = ranges.len();
+            // c[i][col] = sum over the rows r of Y_ir (H_r T)[col]
+            let mut c = vec![vec![vec![pt(0.0); n]; 6]; 6];
+            for j in 0..6 {
+                let q = 7 * j;
+                let bj = self.real_attachment(p, j);
+                let der = Derivatives::new(g, j, &bj, &r0ek, &e2, &self.r0);
+                // (row, column, the Hessian's row of that entry)
+                let (h, hs);
+                let entries: Vec<(usize, usize, &Vec<Interval>)> = if f.statics {
+                    hs = statics_hessians(g, j, &der, pt(0.0));
+                    (0..6).map(|r| (r, j, &hs[r][12])).collect()
+                } else {
+                    h = fk_hessian(g, j, &der);
+                    (0..6).map(|a| (j, a, &h[a])).collect()
+                };
+                let t = |w: usize, v: usize| -> f64 {
+                    match (w, v < na) {
+                        (0..=5, true) if lift => 0.0,
+                        (0..=5, true) => sx[w][active[v]],
+                        (0..=5, false) if v < ne => f64::from(u8::from(v - na == w)),
+                        (0..=5, false) => f64::from(u8::from(v - ne == w)),
+                        (6..=11, true) => f64::from(u8::from(active[v] == q + w - 6)),
+                        (12, true) => f64::from(u8::from(!f.statics && active[v] == q + 6)),
+                        _ => 0.0,
+                    }
+                };
+                for (row, col, hrow) in entries {
+                    for v in 0..n {
+                        let cv = (0..13).fold(pt(0.0), |s, w| {
+                            let tw = t(w, v);
+                            if tw == 0.0 || hrow[w] == pt(0.0) {
+                                s
+                            } else {
+                                s + hrow[w] * pt(tw)
+                            }
+                        });
+                        if cv != pt(0.0) {
+                            for i in 0..6 {
+                                c[i][col][v] += pt(y[i][row]) * cv;
+                            }
                         }
                     }
                 }
             }
-        }
-        let b = if f.statics { 6 } else { 0 };
-        for i in 0..6 {
-            for a in 0..6 {
-                let form = (0..n).fold(i_minus_yj(y, i, a, f.jz0, b, b), |s, v| {
-                    s - c[i][a][v] * ranges[v]
-                });
-                gap[i][a] = gap[i][a].intersection(form);
-                if gap[i][a].is_empty() {
-                    return None;
+            for i in 0..6 {
+                for a in 0..6 {
+                    let form = (0..n).fold(i_minus_yj(y, i, a, f.jz0, b, b), |s, v| {
+                        s - c[i][a][v] * ranges[v]
+                    });
+                    gap[i][a] = gap[i][a].intersection(form);
+                    if gap[i][a].is_empty() {
+                        return None;
+                    }
                 }
             }
         }
@@ -463,6 +543,7 @@ impl<'a> Model<'a> {
         y: &[Vec<f64>],
         dp: &[Interval; NP],
         active: &[usize],
+        sigma: Option<&[Interval; 6]>,
     ) -> Option<[Interval; 6]> {
         let mut z = points(zt);
         z[..6].copy_from_slice(xc);
@@ -471,29 +552,43 @@ impl<'a> Model<'a> {
         let (_, ek) = rotation_offset(&d);
         let r0ek: [Mat3; 3] = std::array::from_fn(|m| mat_mul(&self.r0, &ek[m]));
         let e2 = rotation_second(&d);
-        let ranges: Vec<Interval> = active.iter().map(|&k| dp[k]).collect();
+        let na = active.len();
+        let mut ranges: Vec<Interval> = active.iter().map(|&k| dp[k]).collect();
+        // on a slab (module `slab`) also the form in the lifted variables (u, sigma), the
+        // pose offset sigma = S u with its own range: w_pose = sigma
+        let lifted = sigma.is_some();
+        if let Some(s) = sigma {
+            ranges.extend_from_slice(s);
+        }
         let mut terms = Vec::with_capacity(6);
+        let mut terms_l = Vec::with_capacity(6);
         for j in 0..6 {
             let q = 7 * j;
             let b = self.real_attachment(p, j);
             let der = Derivatives::new(&g, j, &b, &r0ek, &e2, &self.r0);
             let h = fk_hessian(&g, j, &der);
-            let t: Vec<Vec<f64>> = (0..13)
-                .map(|a| {
-                    active
-                        .iter()
-                        .map(|&k| {
-                            if a < 6 {
-                                sx[a][k]
-                            } else if k == q + a - 6 {
-                                1.0
-                            } else {
+            let row = |a: usize, lift: bool| -> Vec<f64> {
+                let mut r: Vec<f64> = active
+                    .iter()
+                    .map(|&k| {
+                        if a < 6 {
+                            if lift {
                                 0.0
+                            } else {
+                                sx[a][k]
                             }
-                        })
-                        .collect()
-                })
-                .collect();
+                        } else if k == q + a - 6 {
+                            1.0
+                        } else {
+                            0.0
+                        }
+                    })
+                    .collect();
+                if lift {
+                    r.extend((0..6).map(|l| f64::from(u8::from(a == l))));
+                }
+                r
+            };
             let hs: Vec<Vec<Vec<Interval>>> = (0..6)
                 .map(|i| {
                     h.iter()
@@ -501,9 +596,19 @@ impl<'a> Model<'a> {
                         .collect()
                 })
                 .collect();
-            terms.push((hs, t));
+            if lifted {
+                terms_l.push((hs.clone(), (0..13).map(|a| row(a, true)).collect()));
+            }
+            terms.push((hs, (0..13).map(|a| row(a, false)).collect()));
         }
-        Some(second_order(&terms, &ranges))
+        let mut out = second_order(&terms, &ranges[..na]);
+        if lifted {
+            let l = second_order(&terms_l, &ranges);
+            for i in 0..6 {
+                out[i] = out[i].intersection(l[i]);
+            }
+        }
+        Some(out)
     }
 
     /// The second-order term of `Y2 g(c(q), q)` for the statics rows (see [`Model::direct`]):
@@ -524,64 +629,81 @@ impl<'a> Model<'a> {
         dp: &[Interval; NP],
         ex: &[Interval; 6],
         active: &[usize],
+        lift: Option<(&[Interval; 6], &[Interval; 6])>,
     ) -> Option<[Interval; 6]> {
         let g = self.geo(zh, p).ok()?;
         let d = [zh[3], zh[4], zh[5]];
         let (_, ek) = rotation_offset(&d);
         let r0ek: [Mat3; 3] = std::array::from_fn(|m| mat_mul(&self.r0, &ek[m]));
         let e2 = rotation_second(&d);
-        let mut ranges: Vec<Interval> = active.iter().map(|&k| dp[k]).collect();
-        ranges.extend_from_slice(ex);
         let na = active.len();
-        // coefficient of variable v (active parameters, then e) in x_a, or in mu_j (a = 12)
-        let pose_row = |a: usize| -> Vec<f64> {
-            (0..na + 6)
-                .map(|v| {
-                    if v < na {
-                        sx[a][active[v]]
-                    } else if v - na == a {
-                        1.0
-                    } else {
-                        0.0
-                    }
-                })
-                .collect()
+        // the form in (u, e), and on a slab (module `slab`) also in the lifted variables (u,
+        // sigma, tau, e): the pose offset sigma = S u and that of the tensions' centre tau =
+        // S_mu u, each with its own range (`lift`)
+        let forms: &[bool] = if lift.is_some() {
+            &[false, true]
+        } else {
+            &[false]
         };
-        let mut terms = Vec::with_capacity(7);
-        for j in 0..6 {
-            let q = 7 * j;
-            let b = self.real_attachment(p, j);
-            let der = Derivatives::new(&g, j, &b, &r0ek, &e2, &self.r0);
-            let h = statics_hessians(&g, j, &der, zh[6 + j]);
-            let t: Vec<Vec<f64>> = (0..13)
-                .map(|a| match a {
-                    0..=5 => pose_row(a),
-                    6..=11 => (0..na + 6)
-                        .map(|v| {
-                            if v < na && active[v] == q + a - 6 {
-                                1.0
-                            } else {
-                                0.0
-                            }
-                        })
-                        .collect(),
-                    _ => (0..na + 6)
-                        .map(|v| {
-                            if v < na {
-                                smu[j][active[v]]
-                            } else {
-                                se[j][v - na]
-                            }
-                        })
-                        .collect(),
-                })
-                .collect();
-            terms.push((combine(y2, &h), t));
+        let mut out = [Interval::ENTIRE; 6];
+        let hs: Vec<Vec<Vec<Vec<Interval>>>> = (0..6)
+            .map(|j| {
+                let b = self.real_attachment(p, j);
+                let der = Derivatives::new(&g, j, &b, &r0ek, &e2, &self.r0);
+                combine(y2, &statics_hessians(&g, j, &der, zh[6 + j]))
+            })
+            .collect();
+        let hw = combine(y2, &self.weight_hessian(&e2));
+        for &lifted in forms {
+            let mut ranges: Vec<Interval> = active.iter().map(|&k| dp[k]).collect();
+            if let (true, Some((sg, tu))) = (lifted, lift) {
+                ranges.extend_from_slice(sg);
+                ranges.extend_from_slice(tu);
+            }
+            let ne = ranges.len();
+            ranges.extend_from_slice(ex);
+            let n = ranges.len();
+            let unit = |v: usize, at: usize| f64::from(u8::from(v == at));
+            // coefficient of variable v in x_a, or in mu_j (a = 12)
+            let pose_row = |a: usize| -> Vec<f64> {
+                (0..n)
+                    .map(|v| match (v < na, lifted) {
+                        (true, false) => sx[a][active[v]],
+                        (true, true) => 0.0,
+                        (false, true) if v < ne => unit(v, na + a),
+                        _ => unit(v, ne + a),
+                    })
+                    .collect()
+            };
+            let mut terms = Vec::with_capacity(7);
+            for (j, h) in hs.iter().enumerate() {
+                let q = 7 * j;
+                let t: Vec<Vec<f64>> = (0..13)
+                    .map(|a| match a {
+                        0..=5 => pose_row(a),
+                        6..=11 => (0..n)
+                            .map(|v| f64::from(u8::from(v < na && active[v] == q + a - 6)))
+                            .collect(),
+                        _ => (0..n)
+                            .map(|v| match (v < na, lifted) {
+                                (true, false) => smu[j][active[v]],
+                                (true, true) => 0.0,
+                                (false, true) if v < ne => unit(v, na + 6 + j),
+                                _ => se[j][v - ne],
+                            })
+                            .collect(),
+                    })
+                    .collect();
+                terms.push((h.clone(), t));
+            }
+            let t: Vec<Vec<f64>> = (3..6).map(pose_row).collect();
+            terms.push((hw.clone(), t));
+            let f = second_order(&terms, &ranges);
+            for i in 0..6 {
+                out[i] = out[i].intersection(f[i]);
+            }
         }
-        let h = self.weight_hessian(&e2);
-        let t: Vec<Vec<f64>> = (3..6).map(pose_row).collect();
-        terms.push((combine(y2, &h), t));
-        Some(second_order(&terms, &ranges))
+        Some(out)
     }
 
     /// The Hessians of the statics rows' weight term, the moment `-(R G) x F_g`, in `delta`
@@ -626,252 +748,6 @@ impl<'a> Model<'a> {
     }
 }
 
-/// The second derivatives `E_mn` of `E(delta) = Rz Ry Rx` (see [`rotation_offset`]).
-pub(super) fn rotation_second(d: &[Interval; 3]) -> [[Mat3; 3]; 3] {
-    let (z, o) = (pt(0.0), pt(1.0));
-    let (sa, ca) = (d[0].sin(), d[0].cos());
-    let (sb, cb) = (d[1].sin(), d[1].cos());
-    let (sc, cc) = (d[2].sin(), d[2].cos());
-    let rx = [[o, z, z], [z, ca, -sa], [z, sa, ca]];
-    let rx1 = [[z, z, z], [z, -sa, -ca], [z, ca, -sa]];
-    let rx2 = [[z, z, z], [z, -ca, sa], [z, -sa, -ca]];
-    let ry = [[cb, z, sb], [z, o, z], [-sb, z, cb]];
-    let ry1 = [[-sb, z, cb], [z, z, z], [-cb, z, -sb]];
-    let ry2 = [[-cb, z, -sb], [z, z, z], [sb, z, -cb]];
-    let rz = [[cc, -sc, z], [sc, cc, z], [z, z, o]];
-    let rz1 = [[-sc, -cc, z], [cc, -sc, z], [z, z, z]];
-    let rz2 = [[-cc, sc, z], [-sc, -cc, z], [z, z, z]];
-    // factor k of the product (z, y, x) differentiated `n_k` times
-    let pick = |n: [usize; 3]| -> Mat3 {
-        let x = [&rx, &rx1, &rx2][n[0]];
-        let y = [&ry, &ry1, &ry2][n[1]];
-        let w = [&rz, &rz1, &rz2][n[2]];
-        mat_mul(w, &mat_mul(y, x))
-    };
-    std::array::from_fn(|m| {
-        std::array::from_fn(|k| {
-            let mut n = [0; 3];
-            n[m] += 1;
-            n[k] += 1;
-            pick(n)
-        })
-    })
-}
-
-/// The Hessian of FK row `j`, `(|v_j|^2 - (rho_j + eps_j)^2) / 2`, in its 13 local
-/// variables (see [`Derivatives`]; `g` and `der` enclosed over the same box).
-pub(super) fn fk_hessian(g: &Geo, j: usize, der: &Derivatives) -> Vec<Vec<Interval>> {
-    let mut h = vec![vec![pt(0.0); 13]; 13];
-    for a in 0..13 {
-        for c in a..13 {
-            let mut x = dot3(&der.dv[a], &der.dv[c]) + dot3(&g.v[j], &der.d2r[a][c]);
-            if a == 12 && c == 12 {
-                x -= pt(1.0); // -(rho + eps)^2 / 2
-            }
-            h[a][c] = x;
-            h[c][a] = x;
-        }
-    }
-    h
-}
-
-/// The Hessians of cable `j`'s statics terms, the force `mu_j v_j` (rows 0..3) and the moment
-/// `mu_j (R b_j) x (c - a_j)` (rows 3..6), in its 13 local variables (the last one `mu_j`, in
-/// `mu`; see [`Derivatives`]).
-pub(super) fn statics_hessians(
-    g: &Geo,
-    j: usize,
-    der: &Derivatives,
-    mu: Interval,
-) -> Vec<Vec<Vec<Interval>>> {
-    let rc: Vec<IVec3> = (0..13)
-        .map(|a| add(&cross3(&der.dr[a], &g.ca[j]), &cross3(&g.r[j], &der.dca[a])))
-        .collect();
-    let mut h = vec![vec![vec![pt(0.0); 13]; 13]; 6];
-    for a in 0..13 {
-        for c in a..13 {
-            let m2 = add(
-                &add(
-                    &cross3(&der.d2r[a][c], &g.ca[j]),
-                    &cross3(&der.dr[a], &der.dca[c]),
-                ),
-                &cross3(&der.dr[c], &der.dca[a]),
-            );
-            for k in 0..3 {
-                let mut fk = mu * der.d2r[a][c][k];
-                let mut mk = mu * m2[k];
-                if a == 12 {
-                    fk += der.dv[c][k];
-                    mk += rc[c][k];
-                }
-                if c == 12 {
-                    fk += der.dv[a][k];
-                    mk += rc[a][k];
-                }
-                h[k][a][c] = fk;
-                h[k][c][a] = fk;
-                h[3 + k][a][c] = mk;
-                h[3 + k][c][a] = mk;
-            }
-        }
-    }
-    h
-}
-
-/// The first and second derivatives of one cable's vectors in its 13 local variables `w =
-/// (c, delta, alpha, beta, last)` (`last`: `eps_j` for the FK, `mu_j` for the statics; no
-/// vector depends on it): `r = R b`, `ca = c - a`, `v = r + ca`.
-pub(super) struct Derivatives {
-    pub(super) dr: Vec<IVec3>,
-    pub(super) dca: Vec<IVec3>,
-    pub(super) dv: Vec<IVec3>,
-    /// Second derivatives of `r` (those of `ca` vanish).
-    pub(super) d2r: Vec<Vec<IVec3>>,
-}
-
-impl Derivatives {
-    pub(super) fn new(
-        g: &Geo,
-        j: usize,
-        b: &IVec3,
-        r0ek: &[Mat3; 3],
-        e2: &[[Mat3; 3]; 3],
-        r0: &Mat3,
-    ) -> Self {
-        let z = [pt(0.0); 3];
-        let unit = |a: usize, s: f64| -> IVec3 {
-            std::array::from_fn(|l| if l == a { pt(s) } else { pt(0.0) })
-        };
-        let col = |m: &Mat3, l: usize| -> IVec3 { [m[0][l], m[1][l], m[2][l]] };
-        let dr: Vec<IVec3> = (0..13)
-            .map(|a| match a {
-                3..=5 => g.rk[j][a - 3],
-                9..=11 => col(&g.rmat, a - 9),
-                _ => z,
-            })
-            .collect();
-        let dca: Vec<IVec3> = (0..13)
-            .map(|a| match a {
-                0..=2 => unit(a, 1.0),
-                6..=8 => unit(a - 6, -1.0),
-                _ => z,
-            })
-            .collect();
-        let dv = (0..13).map(|a| add(&dr[a], &dca[a])).collect();
-        let mut d2r = vec![vec![z; 13]; 13];
-        for m in 0..3 {
-            for n in 0..3 {
-                d2r[3 + m][3 + n] = mat_vec(&mat_mul(r0, &e2[m][n]), b);
-            }
-            for l in 0..3 {
-                let c = col(&r0ek[m], l);
-                d2r[3 + m][9 + l] = c;
-                d2r[9 + l][3 + m] = c;
-            }
-        }
-        Derivatives { dr, dca, dv, d2r }
-    }
-}
-
-/// One term of [`second_order`]: its Hessians per preconditioned row (intervals, `d x d`)
-/// and the rows of `T` (its local variables in the box variables, `d x n`).
-type Term = (Vec<Vec<Vec<Interval>>>, Vec<Vec<f64>>);
-
-/// `sum_r Y_ir H_r` for each row `i` of `y`: the Hessians of the rows `H_r` combined.
-fn combine(y: &[Vec<f64>], h: &[Vec<Vec<Interval>>]) -> Vec<Vec<Vec<Interval>>> {
-    let d = h[0].len();
-    (0..6)
-        .map(|i| {
-            (0..d)
-                .map(|a| {
-                    (0..d)
-                        .map(|c| (0..6).fold(pt(0.0), |s, r| s + pt(y[i][r]) * h[r][a][c]))
-                        .collect()
-                })
-                .collect()
-        })
-        .collect()
-}
-
-/// A bound of `sum_t w_t^T H_ti w_t / 2` for each row `i` over the box of variables `ranges`
-/// (the Hessians enclosed by the caller over the segments from 0 to every point of it), where
-/// term `t` has local variables `w_t = T_t v` and Hessians `H_ti` (intervals, already
-/// combined with the preconditioner). Writing `H = mid + Delta`, the
-/// midpoints of every term are summed into one quadratic form in `v` per row (symmetric: only
-/// its upper triangle is formed), so that the second-order terms common to the terms cancel as
-/// they do in the true remainder, bounded over the box, and the `Delta` parts are bounded term
-/// by term (`sum_ab |Delta_ab| |w_a| |w_b|`).
-fn second_order(terms: &[Term], ranges: &[Interval]) -> [Interval; 6] {
-    let n = ranges.len();
-    let mut mq = vec![vec![pt(0.0); n * n]; 6];
-    let mut extra = [pt(0.0); 6];
-    for (hs, t) in terms {
-        let d = t.len();
-        let wmax: Vec<Interval> = (0..d)
-            .map(|a| (0..n).fold(pt(0.0), |s, v| s + pt(t[a][v].abs()) * pt(ranges[v].mag())))
-            .collect();
-        let nz: Vec<Vec<(usize, f64)>> = (0..n)
-            .map(|v| {
-                (0..d)
-                    .filter(|&a| t[a][v] != 0.0)
-                    .map(|a| (a, t[a][v]))
-                    .collect()
-            })
-            .collect();
-        for i in 0..6 {
-            let h = &hs[i];
-            // a symmetric float matrix (any one would do: the rest is in Delta)
-            let hm: Vec<Vec<f64>> = (0..d)
-                .map(|a| (0..d).map(|c| h[a.min(c)][a.max(c)].mid()).collect())
-                .collect();
-            // G = mid(H) T (d x n)
-            let gm: Vec<Vec<Interval>> = (0..d)
-                .map(|a| {
-                    (0..n)
-                        .map(|v| {
-                            nz[v].iter().fold(pt(0.0), |s, &(c, tc)| {
-                                if hm[a][c] == 0.0 {
-                                    s
-                                } else {
-                                    s + pt(hm[a][c]) * pt(tc)
-                                }
-                            })
-                        })
-                        .collect()
-                })
-                .collect();
-            // K = T^T G is symmetric (mid(H) is): its upper triangle only
-            for k in 0..n {
-                for l in k..n {
-                    let kk = nz[k]
-                        .iter()
-                        .fold(pt(0.0), |s, &(a, ta)| s + pt(ta) * gm[a][l]);
-                    mq[i][k * n + l] += kk;
-                }
-            }
-            let mut dj = pt(0.0);
-            for a in 0..d {
-                for c in 0..d {
-                    dj += pt((h[a][c] - pt(hm[a][c])).mag()) * wmax[a] * wmax[c];
-                }
-            }
-            extra[i] += dj;
-        }
-    }
-    std::array::from_fn(|i| {
-        let m = &mq[i];
-        let mut s = pt(0.0);
-        for k in 0..n {
-            s += m[k * n + k] * ranges[k].sqr();
-            for l in k + 1..n {
-                s += pt(2.0) * m[k * n + l] * (ranges[k] * ranges[l]);
-            }
-        }
-        let e = pt(extra[i].sup());
-        (s + crate::interval::iv(-1.0, 1.0) * e) * pt(0.5)
-    })
-}
-
 /// A paving of the real parameter box by direct enclosures.
 pub(super) struct DirectPaving {
     /// Hull over the boxes of the tension enclosures (N) and of the real poses.
@@ -882,7 +758,7 @@ pub(super) struct DirectPaving {
     pub(super) boxes: usize,
 }
 
-/// Is the pose parallelotope of `child` (over its box `pc`, inside `pp`) inside that of
+/// Is the pose parallelotope of `child` (over its box `pc`, inside `pp`; centres `p~`) inside that of
 /// `parent` for every model of `pc`? With `c(p) = x~ + S (p - p~)`, `c_child(p) - c_parent(p)
 /// = x~_c - x~_p - S_p (p~_c - p~_p) + (S_c - S_p) (p - p~_c)`, enclosed in `D` over `pc`;
 /// `D + E_child ⊂ E_parent` puts the child's solution in the set where the parent's is the
@@ -893,7 +769,7 @@ pub(super) fn nested(
     parent: &Direct,
     pp: &[Interval; NP],
 ) -> bool {
-    let (mc, mp) = (mids(pc), mids(pp));
+    let (mc, mp) = (child.centre, parent.centre);
     (0..6).all(|i| {
         let mut d = pt(child.zt[i]) - pt(parent.zt[i]);
         for k in 0..NP {
@@ -958,7 +834,16 @@ impl<'a> Model<'a> {
         let c = self.gap_centre(p)?;
         let xc: [Interval; 6] =
             std::array::from_fn(|i| pt(c.zt[i]) + lin(&c.sx[i], &c.dp, &c.active));
-        let gap = self.fk_gap(p, &c.zt, &xc, e, &c.sx, &c.y, &c.jz0, &c.dp, &c.active)?;
+        let f = GapForm {
+            sx: &c.sx,
+            y: &c.y,
+            jz0: &c.jz0,
+            dp: &c.dp,
+            active: &c.active,
+            statics: false,
+            sigma: None,
+        };
+        let gap = self.fk_gap(p, &c.zt, &xc, e, &f)?;
         Some((gap, c.y, c.zt, c.sx))
     }
 
@@ -985,6 +870,7 @@ impl<'a> Model<'a> {
             dp: &c.dp,
             active: &c.active,
             statics: true,
+            sigma: None,
         };
         self.gap_form(&mut gap, &gs, &zs, p, e, &f)?;
         Some((gap, c.y2, c.zt, c.sx))

@@ -48,11 +48,13 @@
 
 mod carrier;
 mod direct;
+mod hessian;
 mod limits;
 mod model;
 mod mono;
 mod pave;
 mod scan;
+mod slab;
 #[cfg(test)]
 mod tests;
 mod verdict;
@@ -113,9 +115,11 @@ options! {
         /// Largest scale the margin search tries.
         pub scale_cap: f64 = 1000.0,
         /// Direct enclosures (the direct method at a pose) spent on proving positivity before
-        /// the relaxation takes over, in every verdict and in each step of the margin search
-        /// (128 per step raised the margins by 3-5% for 3.6x the time: docs/performance).
-        pub direct_boxes: usize = 32,
+        /// the relaxation takes over, in every verdict and in each step of the margin search:
+        /// where the whole box fails the direct test, its slab cover (module `slab`) needs
+        /// about 90 enclosures at twice the paper's bounds (docs/performance/uncertain.md,
+        /// `margin12b`; a verdict whose root box passes spends one).
+        pub direct_boxes: usize = 128,
         /// Budget of extra parameter boxes spent, once the CC is proven robust, on tightening
         /// the tension enclosures toward the float worst case (0: none; the margin steps never
         /// tighten). At a pose (the direct method) the tightening stops once every lower bound
