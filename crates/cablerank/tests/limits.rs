@@ -96,31 +96,37 @@ fn validity_within_limits_agrees_with_a_float_solve() {
 /// of the float determinant for the singularity) never finds a violation closer than the
 /// certified lower bound; every witness segment has float ends on both sides of the limit
 /// within the upper bound.
-#[test]
-fn distances_with_limits_agree_with_float_ray_search() {
-    let robot = limited();
-    let c0 = [0.0, 1.0, 2.0];
+/// Every distance of every valid CC of `robot` at `c0`, checked against a float search: no
+/// float sign change of `det M_S (tau_i - limit)` (or `det M_S`) before the certified lower
+/// bound along any of 300 rays, and the witness ends straddle the limit within `hi`.
+/// Returns the number of conditions checked.
+fn check_distances_against_rays(robot: &cablerank::Robot, c0: [f64; 3]) -> usize {
     let pose = Pose::new(c0).unwrap();
-    let r = rank(&robot, &pose, &ReachOptions::default()).unwrap();
+    let r = rank(robot, &pose, &ReachOptions::default()).unwrap();
+    let limits = robot.tension_limits();
     let dirs = fibonacci_sphere(300);
     let mut checked = 0;
     for cc in common::valid_ccs(&r) {
         for cond in &cc.conditions {
             assert!(cond.certified, "{:?} {:?}", cc.cables, cond.condition);
             let (k, lim) = match cond.condition {
-                Condition::Tension { cable } => (cc.cables.iter().position(|&c| c == cable), MIN),
-                Condition::TensionMax { cable } => {
-                    (cc.cables.iter().position(|&c| c == cable), MAX)
-                }
+                Condition::Tension { cable } => (
+                    cc.cables.iter().position(|&c| c == cable),
+                    limits[cable - 1].0,
+                ),
+                Condition::TensionMax { cable } => (
+                    cc.cables.iter().position(|&c| c == cable),
+                    limits[cable - 1].1,
+                ),
                 Condition::Singularity => (None, 0.0),
             };
             assert_eq!(cond.limit, k.map(|_| lim));
             // The zero set is that of det M_S (tau_i - limit): a tension crossing its limit
             // through the singularity (a pole) is not a zero of it, and is within r_d anyway.
             let f = |p: [f64; 3]| {
-                let d = common::det6(common::float_matrix(&robot, p, &cc.cables, None));
+                let d = common::det6(common::float_matrix(robot, p, &cc.cables, None));
                 match k {
-                    Some(k) => d * (tau(&robot, p, &cc.cables, k) - lim),
+                    Some(k) => d * (tau(robot, p, &cc.cables, k) - lim),
                     None => d,
                 }
             };
@@ -149,8 +155,40 @@ fn distances_with_limits_agree_with_float_ray_search() {
             checked += 1;
         }
     }
+    checked
+}
+
+#[test]
+fn distances_with_limits_agree_with_float_ray_search() {
     // 3 valid CCs, 6 cables with two limits each, plus the singularity
-    assert_eq!(checked, 3 * 13);
+    assert_eq!(
+        check_distances_against_rays(&limited(), [0.0, 1.0, 2.0]),
+        3 * 13
+    );
+}
+
+/// A real robot with its own limits: CASPR's CoGiRo model (100 N to 5000 N per cable, 91 kg,
+/// frame of about 15 m x 11 m), imported from the shared files, at (1, 1, 2) where one CC is
+/// valid within the limits.
+#[test]
+fn distances_on_caspr_cogiro_with_its_limits_agree_with_float_ray_search() {
+    let dir = common::shared_dir().join("data/imports/caspr-CoGiRo");
+    let cables = dir.join("CoGiRo_cables.xml");
+    let bodies = dir.join("CoGiRo_bodies.xml");
+    let imp = cablerank::robot::import::import(
+        &cables.to_string_lossy(),
+        Some(&bodies.to_string_lossy()),
+    )
+    .unwrap();
+    assert!(imp
+        .robot
+        .tension_limits()
+        .iter()
+        .all(|&l| l == (100.0, 5000.0)));
+    assert_eq!(
+        check_distances_against_rays(&imp.robot, [1.0, 1.0, 2.0]),
+        13
+    );
 }
 
 /// Renumbering the cables does not change the distances with limits (per-cable limits
