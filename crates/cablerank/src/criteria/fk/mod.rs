@@ -155,6 +155,9 @@ pub struct Equilibrium {
 pub struct FkUndecided {
     /// The taut set being solved, or `None` in the shared pruning (any set).
     pub taut: Option<Vec<usize>>,
+    /// The other taut sets whose proven zero is this one (an equilibrium with a tension at
+    /// 0, reported once: see the reason); empty otherwise.
+    pub merged: Vec<Vec<usize>>,
     pub chart: usize,
     /// Positions, m.
     pub position: [Interval; 3],

@@ -454,6 +454,7 @@ impl Budget {
 fn undecided_of(chart: usize, taut: Option<Vec<usize>>, b: &IBox, reason: &str) -> FkUndecided {
     FkUndecided {
         taut,
+        merged: vec![],
         chart,
         position: [b.0[0], b.0[1], b.0[2]],
         chart_coordinates: [b.0[3], b.0[4], b.0[5]],
@@ -816,6 +817,11 @@ fn merge_zeros(zeros: Vec<FkUndecided>) -> Vec<FkUndecided> {
         .map(|(_, mut u, sets)| {
             if sets.len() > 1 {
                 let names: Vec<String> = sets.iter().map(|s| format!("{s:?}")).collect();
+                u.merged = sets
+                    .iter()
+                    .filter(|s| Some(*s) != u.taut.as_ref())
+                    .cloned()
+                    .collect();
                 u.reason = format!(
                     "one equilibrium with a tension at 0 or a slack cable exactly at its length \
                      (to the precision of the arithmetic), the proven zero of the taut sets {}: \

@@ -28,10 +28,10 @@ pub(crate) struct CcGeometry {
     rg: IVec3,
     f: IVec3,
     pub(super) c: [f64; 3],
-    rot: [[Interval; 3]; 3],
+    pub(super) rot: [[Interval; 3]; 3],
     /// Region: radius, `tan(theta_max/2)`.
     radius: f64,
-    pub(super) tan_half: Interval,
+    tan_half: Interval,
     /// Tension limits `(min, max)` of each cable of the CC, N (SPEC section 1).
     pub(super) limits: Vec<(f64, f64)>,
 }
@@ -124,9 +124,22 @@ impl CcGeometry {
 
     /// True if the pose box `x` (6 components) is proven outside the region.
     pub(super) fn outside_region(&self, x: &[Interval]) -> bool {
+        self.region_status(x) == Some(false)
+    }
+
+    /// The pose box `x` (`d`, `g`) proven inside the region (`Some(true)`), proven outside
+    /// (`Some(false)`), or neither (`None`).
+    pub(super) fn region_status(&self, x: &[Interval]) -> Option<bool> {
         let dd = x[0].sqr() + x[1].sqr() + x[2].sqr();
         let gg = x[3].sqr() + x[4].sqr() + x[5].sqr();
-        dd.inf() > pt(self.radius).sqr().sup() || gg.inf() > self.tan_half.sqr().sup()
+        let (r2, t2) = (pt(self.radius).sqr(), self.tan_half.sqr());
+        if dd.inf() > r2.sup() || gg.inf() > t2.sup() {
+            Some(false)
+        } else if dd.sup() <= r2.inf() && gg.sup() <= t2.inf() {
+            Some(true)
+        } else {
+            None
+        }
     }
 
     /// Enclosure of the 6-cable unnormalised tensions `t = M_S(X')^-1 F(X')` over the pose

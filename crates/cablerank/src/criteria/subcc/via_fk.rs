@@ -94,39 +94,20 @@ fn ball_box(c: f64, r: f64) -> [f64; 2] {
 /// What the search says of the subset whose cables (indices in the CC) are `kept`.
 struct Reader<'a> {
     geo: &'a CcGeometry,
-    c: [f64; 3],
-    r0: [[Interval; 3]; 3],
-    radius: f64,
-    tan_half: Interval,
 }
 
 impl Reader<'_> {
     /// `d = c' - c`, the CGR vector of `R' R0^T`, and the box `(d, g)`.
     fn pose_cell(&self, position: &[Interval; 3], rot: &[[Interval; 3]; 3]) -> Vec<Interval> {
-        let g = cgr_of(&relative(rot, &self.r0));
-        let mut x: Vec<Interval> = (0..3).map(|k| position[k] - pt(self.c[k])).collect();
+        let g = cgr_of(&relative(rot, &self.geo.rot));
+        let mut x: Vec<Interval> = (0..3).map(|k| position[k] - pt(self.geo.c[k])).collect();
         x.extend(g);
         x
     }
 
-    /// Inside the region (`Some(true)`), outside (`Some(false)`), neither (`None`).
-    fn in_region(&self, x: &[Interval]) -> Option<bool> {
-        let dd = x[0].sqr() + x[1].sqr() + x[2].sqr();
-        let gg = x[3].sqr() + x[4].sqr() + x[5].sqr();
-        let r2 = pt(self.radius).sqr();
-        let t2 = self.tan_half.sqr();
-        if dd.inf() > r2.sup() || gg.inf() > t2.sup() {
-            Some(false)
-        } else if dd.sup() <= r2.inf() && gg.sup() <= t2.inf() {
-            Some(true)
-        } else {
-            None
-        }
-    }
-
     fn region(&self, x: &[Interval], reason: String) -> UndecidedRegion {
         UndecidedRegion {
-            position: [0, 1, 2].map(|k| pt(self.c[k]) + x[k]),
+            position: [0, 1, 2].map(|k| pt(self.geo.c[k]) + x[k]),
             cgr: [x[3], x[4], x[5]],
             reason,
         }
@@ -138,7 +119,7 @@ impl Reader<'_> {
         let mut undecided = vec![];
         for e in res.equilibria.iter().filter(|e| e.taut == taut) {
             let x = self.pose_cell(&e.position, &e.rotation);
-            let inside = self.in_region(&x);
+            let inside = self.geo.region_status(&x);
             if inside == Some(false) {
                 continue;
             }
@@ -172,14 +153,14 @@ impl Reader<'_> {
         for u in &res.undecided {
             let concerns = match &u.taut {
                 None => true,
-                Some(t) => *t == taut || u.reason.contains(&format!("{taut:?}")),
+                Some(t) => *t == taut || u.merged.contains(&taut),
             };
             if !concerns {
                 continue;
             }
             let rot = chart_rotation(u.chart, u.chart_coordinates);
             let x = self.pose_cell(&u.position, &rot);
-            if self.in_region(&x) == Some(false) {
+            if self.geo.outside_region(&x) {
                 continue;
             }
             undecided.push(self.region(&x, u.reason.clone()));
@@ -236,13 +217,7 @@ pub(super) fn subcc_fk(
     } else {
         SolveStatus::Unresolved
     };
-    let reader = Reader {
-        geo: &geo,
-        c,
-        r0: pose.rotation.matrix(),
-        radius: opts.radius,
-        tan_half: geo.tan_half,
-    };
+    let reader = Reader { geo: &geo };
     let subsets: Vec<SubsetAnswer> = subsets()
         .into_iter()
         .map(|m| {
