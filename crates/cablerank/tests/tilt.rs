@@ -384,9 +384,12 @@ fn condition_value(
     condition: Condition,
 ) -> f64 {
     let (tau, det) = tensions(robot, c, &rotation(q), cables);
+    let at = |cable: usize| tau[cables.iter().position(|&k| k == cable).unwrap()];
+    let lim = robot.tension_limits();
+    // det (tau_i - limit): the sign of the condition's function on each side of its zero set
     match condition {
-        Condition::Tension { cable } => det * tau[cables.iter().position(|&k| k == cable).unwrap()],
-        Condition::TensionMax { .. } => unreachable!("no maximum here"),
+        Condition::Tension { cable } => det * (at(cable) - lim[cable - 1].0),
+        Condition::TensionMax { cable } => det * (at(cable) - lim[cable - 1].1),
         Condition::Singularity => det,
     }
 }
@@ -601,5 +604,63 @@ fn the_second_order_bound_is_close_and_float_search_on_its_sphere_agrees() {
         let q = unit(&mut rng).map(|x| x * qmax);
         let c = [c0[0] + d[0], c0[1] + d[1], c0[2] + d[2]];
         assert!(valid(&robot, c, q, &cc), "violation at d {d:?} q {q:?}");
+    }
+}
+
+/// With tension limits, the tilt-tolerant index at a pose comes from the second-order form in
+/// the orientation (each limit's remainder over a cover of the tilts): no float violation on
+/// the spheres of the certified radius and tilt, every witness a float sign change within
+/// its bound, and the bounds close (the 6-D search alone gave 0.57 of the upper bound for
+/// [3..8] here).
+#[test]
+fn tilt_with_tension_limits_is_close_and_float_search_agrees() {
+    let robot = example_robot()
+        .with_tension_limits(Some(0.5), Some(8.0), "min", "max")
+        .unwrap();
+    let c0 = [0.0, 1.0, 2.0];
+    let pose = Pose::new(c0).unwrap();
+    let theta: f64 = 0.035;
+    let qmax = (theta / 2.0).tan();
+    let r = rank(&robot, &pose, &ReachOptions::default()).unwrap();
+    let mut rng = rand::rngs::StdRng::seed_from_u64(36);
+    let unit = |rng: &mut rand::rngs::StdRng| {
+        let v = random_ball(rng, 1.0);
+        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        v.map(|x| x / n)
+    };
+    assert!(r.configurations.len() >= 2);
+    for cc in &r.configurations {
+        let t = tilt_reach(&robot, &pose, &cc.cables, theta, &TiltOptions::default()).unwrap();
+        let (lo, hi) = (t.index.lo, t.index.hi.unwrap());
+        assert!(
+            lo <= hi && hi <= cc.index.hi.unwrap() + 1e-9,
+            "{:?}",
+            t.index
+        );
+        for k in 0..6000 {
+            let d = if k % 2 == 0 {
+                unit(&mut rng).map(|x| x * lo * (1.0 - 1e-9))
+            } else {
+                random_ball(&mut rng, lo * (1.0 - 1e-9))
+            };
+            let q = unit(&mut rng).map(|x| x * qmax);
+            let c = [c0[0] + d[0], c0[1] + d[1], c0[2] + d[2]];
+            assert!(
+                valid(&robot, c, q, &cc.cables),
+                "{:?}: violation at d {d:?} q {q:?} inside {lo}",
+                cc.cables
+            );
+        }
+        let w = t.witness.as_ref().expect("an upper bound has a witness");
+        let n = (w.q[0] * w.q[0] + w.q[1] * w.q[1] + w.q[2] * w.q[2]).sqrt();
+        assert!(2.0 * n.atan() <= theta + 1e-15);
+        let Witness::SignChange { ends } = &w.witness else {
+            panic!("a sign-change witness")
+        };
+        assert_sign_change(&robot, *ends, w.q, &cc.cables, w.condition);
+        assert_within(*ends, c0, hi);
+        if cc.cables == CC {
+            assert!(lo >= 0.8 * hi, "{:?}: {lo} {hi}", cc.cables);
+        }
     }
 }

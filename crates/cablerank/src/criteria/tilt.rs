@@ -20,10 +20,9 @@
 //! determinants are proven nonzero at `d = 0` (else the box is split), and the ball of `q` is
 //! connected.
 //!
-//! At a pose, for a robot without tension limits, the upper bound comes first from floating
-//! point and one proven sign change (`tilt_upper.rs`) and the lower bound from the
-//! second-order form over positions (`tilt_family.rs`); the search above runs where
-//! those do not apply or do not suffice.
+//! At a pose, the upper bound comes first from floating point and one proven sign change
+//! (`tilt_upper.rs`) and the lower bound from the second-order form over positions
+//! (`tilt_family.rs`); the search above runs where those do not suffice.
 //!
 //! Rotation index: best-first branch and bound over boxes of `q` minimising `|q|` subject to
 //! the CC not being valid at `c0`: a box on which the interval tensions at `c0` are proven
@@ -269,14 +268,12 @@ pub fn tilt_reach(
         }
         return Ok(out);
     }
-    // Without tension limits, floating point finds the worst orientation and the nearest
-    // zero there, and one sign change is proven ([`super::tilt_upper`]); otherwise, or when
-    // that proves nothing, criterion 1 at orientations on the sphere of tilts.
-    let fast = if robot.unlimited() {
+    // Floating point finds the worst orientation and the nearest zero there, and one sign
+    // change is proven ([`super::tilt_upper`]); when that proves nothing, criterion 1 at
+    // orientations on the sphere of tilts.
+    let fast = {
         let polys = cc_polynomials_matrix(robot, &r0, pose.position, &cables);
         super::tilt_upper::float_upper_bound(robot, pose, &cables, &polys, qmax, rmax, opt.tol)
-    } else {
-        None
     };
     if let Some((h, w)) = fast {
         ub = h;
@@ -291,24 +288,20 @@ pub fn tilt_reach(
     }
     // Lower bound: best-first branch and bound over boxes of (d, q), each discarded when the
     // interval statics prove the CC valid at every position and orientation of the box.
-    // Without tension limits, first the branch and bound over positions only on the
-    // second-order form of the family of determinants ([`super::tilt_family`]); the 6-D one
+    // First the branch and bound over positions only on the second-order form of the family
+    // of conditions ([`super::tilt_family`]); the 6-D one
     // below only when that bound is below half the upper bound (both are certified: the
     // larger holds).
-    let (family_lo, family_boxes) = if robot.unlimited() {
-        super::tilt_family::family_lower_bound_at_pose(
-            robot,
-            pose,
-            &cables,
-            qmax,
-            ub,
-            best.as_ref().map(|w| w.condition),
-            opt,
-        )
-    } else {
-        (0.0, 0)
-    };
-    let (lo, status) = if robot.unlimited() && family_lo >= 0.5 * ub {
+    let (family_lo, family_boxes) = super::tilt_family::family_lower_bound_at_pose(
+        robot,
+        pose,
+        &cables,
+        qmax,
+        ub,
+        best.as_ref().map(|w| w.condition),
+        opt,
+    );
+    let (lo, status) = if family_lo >= 0.5 * ub {
         out.orientation_boxes = family_boxes;
         (family_lo.min(ub), None)
     } else {

@@ -1,14 +1,15 @@
-//! An upper bound of the tilt-tolerant index `r(theta)` at a pose (SPEC section 7) for a robot
-//! without tension limits: floating point finds the worst orientation and the nearest zero,
-//! intervals prove one sign change there.
+//! An upper bound of the tilt-tolerant index `r(theta)` at a pose (SPEC section 7): floating
+//! point finds the worst orientation and the nearest zero, intervals prove one sign change
+//! there.
 //!
 //! An upper bound needs only a witness: an orientation `C(q) R0` with `|q| <= tan(theta/2)`
 //! and a segment of positions on which a condition's determinant has proven opposite signs
 //! at that orientation. So the search is floating point throughout (guidance only): for each
 //! condition, from its nearest zeros at the nominal orientation (the rays of criterion 1), a
 //! successive linearisation of `min |d|` subject to `p(d; q) = 0`, `|q| <= qmax` over the six
-//! unknowns `(d, q)` (`p` the determinant of the statics matrix built in floating point at
-//! `(d, q)`, its gradient by central differences). The best point found is then certified
+//! unknowns `(d, q)` (`p` the condition built in floating point at `(d, q)`: a determinant
+//! of the statics matrix, or `rho_k det M_S^(k) - t det M_S` for a tension limit `t`; its
+//! gradient by forward differences). The best point found is then certified
 //! as criterion 1 certifies its own guesses ([`ZeroSetDistance::certify_near`]) on the
 //! interval polynomials at that orientation: the bound is as tight as floating point finds.
 //!
@@ -16,6 +17,7 @@
 
 use super::reach::{condition_fields, CondItem, ZeroSetDistance};
 use super::tilt::{angle_up, cayley_matrix, TiltWitness};
+use super::tilt_family::Kind;
 use crate::interval::pt;
 use crate::robot::Robot;
 use crate::statics::{cc_polynomials_matrix, CcPolynomials, Pose};
@@ -23,7 +25,7 @@ use crate::statics::{cc_polynomials_matrix, CcPolynomials, Pose};
 /// The statics matrix of a CC in floating point (guidance only): `M(d, q)` has the columns
 /// `(c - A_j + R B_j, R B_j x (c - A_j))` at `c = c0 + d`, `R = C(q) R0`; the wrench is
 /// `(f, R G x f)`, `f` the weight.
-struct FloatStatics {
+pub(super) struct FloatStatics {
     c0: [f64; 3],
     anchors: [[f64; 3]; 6],
     /// `R0 B_j`.
@@ -79,7 +81,7 @@ fn det6(mut m: [[f64; 6]; 6]) -> f64 {
 }
 
 impl FloatStatics {
-    fn new(robot: &Robot, pose: &Pose, cables: &[usize]) -> Self {
+    pub(super) fn new(robot: &Robot, pose: &Pose, cables: &[usize]) -> Self {
         let r0 = pose.rotation.matrix();
         let r0w = |v: [f64; 3]| -> [f64; 3] {
             std::array::from_fn(|i| (0..3).map(|k| r0[i][k].mid() * v[k]).sum())
@@ -94,9 +96,23 @@ impl FloatStatics {
         }
     }
 
-    /// Condition `cond` at `x = (d, q)`: `det M` with column `cond` replaced by the wrench
-    /// (the tension of the CC's `cond`-th cable), or `det M` itself for `cond = 6`.
-    fn value(&self, cond: usize, x: &[f64; 6]) -> f64 {
+    /// Condition `kind` at `x = (d, q)`: `det M` with column `k` replaced by the wrench (the
+    /// tension of the CC's `k`-th cable), `det M` itself, or `rho_k det M^(k) - t det M`.
+    pub(super) fn value(&self, kind: Kind, x: &[f64; 6]) -> f64 {
+        match kind {
+            Kind::Det(k) => self.det(k.unwrap_or(6), x),
+            Kind::Limit { k, t } => {
+                let q = [x[3], x[4], x[5]];
+                let rb = rotate(q, self.attachments[k]);
+                let v: [f64; 3] =
+                    std::array::from_fn(|l| self.c0[l] + x[l] - self.anchors[k][l] + rb[l]);
+                dot(v, v).sqrt() * self.det(k, x) - t * self.det(6, x)
+            }
+        }
+    }
+
+    /// `det M` at `x = (d, q)` with column `cond` replaced by the wrench (none for 6).
+    fn det(&self, cond: usize, x: &[f64; 6]) -> f64 {
         let q = [x[3], x[4], x[5]];
         let mut m = [[0.0; 6]; 6];
         for j in 0..6 {
@@ -125,13 +141,13 @@ impl FloatStatics {
     }
 
     /// The value and its gradient in `(d, q)` (forward differences).
-    fn gradient(&self, cond: usize, x: &[f64; 6]) -> (f64, [f64; 6]) {
+    fn gradient(&self, kind: Kind, x: &[f64; 6]) -> (f64, [f64; 6]) {
         let h = 1e-7;
-        let v = self.value(cond, x);
+        let v = self.value(kind, x);
         let g = std::array::from_fn(|l| {
             let mut a = *x;
             a[l] += h;
-            (self.value(cond, &a) - v) / h
+            (self.value(kind, &a) - v) / h
         });
         (v, g)
     }
@@ -140,11 +156,11 @@ impl FloatStatics {
     /// `|q| <= qmax` by successive linearisation: on the tangent plane `gd . d + gq . q = s`,
     /// the best `q` makes `|s - gq . q|` smallest and `d` is then the plane's nearest point.
     /// Returns `(d, q)` where it settled, `None` when it did not.
-    fn descend(&self, cond: usize, d0: [f64; 3], qmax: f64) -> Option<([f64; 3], [f64; 3])> {
+    fn descend(&self, kind: Kind, d0: [f64; 3], qmax: f64) -> Option<([f64; 3], [f64; 3])> {
         let (mut d, mut q) = (d0, [0.0; 3]);
         for _ in 0..100 {
             let x = [d[0], d[1], d[2], q[0], q[1], q[2]];
-            let (v, g) = self.gradient(cond, &x);
+            let (v, g) = self.gradient(kind, &x);
             let gd = [g[0], g[1], g[2]];
             let gq = [g[3], g[4], g[5]];
             let (gd2, ngq) = (dot(gd, gd), dot(gq, gq).sqrt());
@@ -181,7 +197,7 @@ impl FloatStatics {
 }
 
 /// A certified upper bound of `r(theta)` below `cap` with its witness, for CC `cables` at
-/// `pose` (robot without tension limits; `polys` its polynomials at the nominal orientation,
+/// `pose` (`polys` its polynomials at the nominal orientation,
 /// `qmax = tan(theta/2)` rounded up), or `None` when floating point found nothing it could
 /// prove.
 pub(super) fn float_upper_bound(
@@ -193,7 +209,6 @@ pub(super) fn float_upper_bound(
     cap: f64,
     tol: f64,
 ) -> Option<(f64, TiltWitness)> {
-    debug_assert!(robot.unlimited());
     let c0 = pose.position;
     let statics = FloatStatics::new(robot, pose, cables);
     // Stay strictly inside the ball, so that the interval norm of q is within qmax.
@@ -207,7 +222,7 @@ pub(super) fn float_upper_bound(
             final_width: tol * 0.05,
         };
         for &(_, x) in problem.ray_candidates(cap).iter().take(2) {
-            if let Some((d, q)) = statics.descend(cond, x, inside) {
+            if let Some((d, q)) = statics.descend(Kind::of(it, cables), x, inside) {
                 found.push((dot(d, d).sqrt(), cond, d, q));
             }
         }
@@ -260,27 +275,34 @@ mod tests {
         Robot::load(p).unwrap()
     }
 
-    /// The floating-point statics are the determinants of criterion 1: at a tilted
-    /// orientation, the same values as the interval polynomials there (guidance must aim at
-    /// the zero sets that the certificate is proven on).
+    /// The floating-point statics are the conditions of criterion 1: at a tilted orientation,
+    /// the same values as the interval fields there, with and without tension limits
+    /// (guidance must aim at the zero sets that the certificate is proven on).
     #[test]
     fn the_float_statics_are_the_polynomials() {
-        let robot = example();
+        let plain = example();
+        let limited = plain
+            .with_tension_limits(Some(0.5), Some(8.0), "min", "max")
+            .unwrap();
         let pose = Pose::new([0.0, 1.0, 2.0]).unwrap();
         let cables = [3, 4, 5, 6, 7, 8];
-        let statics = FloatStatics::new(&robot, &pose, &cables);
-        let q = [0.01, -0.007, 0.004];
-        let r = cayley_matrix(&q.map(pt), &pose.rotation.matrix());
-        let polys = cc_polynomials_matrix(&robot, &r, pose.position, &cables);
-        let items = condition_fields(&robot, &polys);
-        for d in [[0.0, 0.0, 0.0], [0.3, -0.2, 0.1], [-0.4, 0.5, -0.25]] {
-            for (cond, it) in items.iter().enumerate() {
-                let x = [d[0], d[1], d[2], q[0], q[1], q[2]];
-                let (fv, pv) = (statics.value(cond, &x), it.field.eval_float(d).0);
-                assert!(
-                    (fv - pv).abs() <= 1e-9 * pv.abs().max(1.0),
-                    "{cond} {d:?}: {fv} {pv}"
-                );
+        for (robot, n) in [(&plain, 7), (&limited, 13)] {
+            let statics = FloatStatics::new(robot, &pose, &cables);
+            let q = [0.01, -0.007, 0.004];
+            let r = cayley_matrix(&q.map(pt), &pose.rotation.matrix());
+            let polys = cc_polynomials_matrix(robot, &r, pose.position, &cables);
+            let items = condition_fields(robot, &polys);
+            assert_eq!(items.len(), n);
+            for d in [[0.0, 0.0, 0.0], [0.3, -0.2, 0.1], [-0.4, 0.5, -0.25]] {
+                for (cond, it) in items.iter().enumerate() {
+                    let x = [d[0], d[1], d[2], q[0], q[1], q[2]];
+                    let fv = statics.value(Kind::of(it, &cables), &x);
+                    let pv = it.field.eval_float(d).0;
+                    assert!(
+                        (fv - pv).abs() <= 1e-9 * pv.abs().max(1.0),
+                        "{n} {cond} {d:?}: {fv} {pv}"
+                    );
+                }
             }
         }
     }

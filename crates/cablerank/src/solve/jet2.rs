@@ -119,6 +119,24 @@ impl<const N: usize> Jet2<N> {
         }
     }
 
+    /// `z = sqrt(a)`: `z' = a' / (2 z)`, `z'' = (a'' - 2 z' z'^T) / (2 z)` (from `z^2 = a`).
+    /// Where the value's enclosure reaches 0 the derivatives are unbounded (never wrong).
+    pub fn sqrt(&self) -> Self {
+        let mut r = *self;
+        let z = self.v.sqrt();
+        let two_z = pt(2.0) * z;
+        r.v = z;
+        for i in 0..N {
+            r.g[i] = self.g[i] / two_z;
+        }
+        for i in 0..N {
+            for k in 0..N {
+                r.h[i][k] = (self.h[i][k] - pt(2.0) * r.g[i] * r.g[k]) / two_z;
+            }
+        }
+        r
+    }
+
     /// `z = a / b`: `z' = (a' - z b') / b`, `z'' = (a'' - z b'' - z' b'^T - b' z'^T) / b`.
     pub fn div(&self, o: &Self) -> Self {
         let mut r = *self;
@@ -256,6 +274,51 @@ mod tests {
 
     /// The fused accumulation encloses every real product-sum of members of its operands
     /// (sampled inside them), as the unfused one does, and the two overlap.
+    #[test]
+    fn square_root_of_a_norm() {
+        // f = sqrt(x^2 + x y + 2 y^2) at (0.7, -0.4), against the closed forms
+        let (xv, yv) = (0.7f64, -0.4f64);
+        let x = Jet2::<2>::var(0, pt(xv));
+        let y = Jet2::<2>::var(1, pt(yv));
+        let f = x
+            .mul(&x)
+            .add(&x.mul(&y))
+            .add(&y.mul(&y).scale(pt(2.0)))
+            .sqrt();
+        let a = xv * xv + xv * yv + 2.0 * yv * yv;
+        let z = a.sqrt();
+        let (ax, ay) = (2.0 * xv + yv, xv + 4.0 * yv);
+        let (axx, axy, ayy) = (2.0, 1.0, 4.0);
+        let g = [ax / (2.0 * z), ay / (2.0 * z)];
+        let h = [
+            [
+                (axx - 2.0 * g[0] * g[0]) / (2.0 * z),
+                (axy - 2.0 * g[0] * g[1]) / (2.0 * z),
+            ],
+            [
+                (axy - 2.0 * g[1] * g[0]) / (2.0 * z),
+                (ayy - 2.0 * g[1] * g[1]) / (2.0 * z),
+            ],
+        ];
+        let near = |i: Interval, v: f64| i.contains(v) || (i.mid() - v).abs() < 1e-14;
+        assert!(near(f.v, z));
+        for i in 0..2 {
+            assert!(near(f.g[i], g[i]), "{i}");
+            for k in 0..2 {
+                assert!(near(f.h[i][k], h[i][k]), "{i} {k}");
+            }
+        }
+        // finite differences of the float function agree with the Hessian
+        let fl = |x: f64, y: f64| (x * x + x * y + 2.0 * y * y).sqrt();
+        let e = 1e-4;
+        let fxx = (fl(xv + e, yv) - 2.0 * z + fl(xv - e, yv)) / (e * e);
+        assert!((fxx - f.h[0][0].mid()).abs() < 1e-5, "{fxx}");
+        // an enclosure that reaches 0 gives unbounded derivatives, never a wrong one
+        let w = Jet2::<1>::var(0, iv(-1.0, 1.0));
+        let r = w.mul(&w).sqrt();
+        assert!(r.g[0].mag().is_infinite() || r.g[0].is_empty());
+    }
+
     #[test]
     fn fused_accumulation_encloses_the_products() {
         let mut seed = 7u64;
