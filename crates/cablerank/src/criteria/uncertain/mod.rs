@@ -706,10 +706,16 @@ pub fn uncertain_with_margin(
         if s == 1.0 {
             return first;
         }
+        // A step whose float worst case over every model is not positive (above the float
+        // limit of the margin, [`float_limit`]) cannot be proven by the direct method, which
+        // encloses every model's real pose: it gets no direct budget beyond the root's test
+        // (floats only choose where to spend; the relaxation still decides).
+        let hopeless = !(float_worst_at(robot, pose, cables, opt, s) > 0.0);
         let o = UncertainOptions {
             bounds: opt.bounds.scaled(s),
             max_boxes: (opt.max_boxes / 20).max(1),
             tighten_boxes: 0,
+            direct_boxes: if hopeless { 1 } else { opt.direct_boxes },
             ..opt.clone()
         };
         uncertain(robot, pose, cables, &o)

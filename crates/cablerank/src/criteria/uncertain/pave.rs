@@ -137,17 +137,38 @@ impl<'a> Model<'a> {
                 })
                 .fold(f64::INFINITY, f64::min)
         };
+        // Positivity only (no positive goal): the leaves short of it must all be split
+        // before the paving proves it, each split spends two enclosures and removes at most
+        // one short leaf, and a frozen short leaf stays short. So once the short leaves
+        // outnumber half of the enclosures left (or one is frozen), the budget cannot end in
+        // a proof: the paving stops there, with the same outcome (the proof's total work,
+        // the sum of the short leaves' bisection trees, does not depend on their order).
+        let positivity = !goal.iter().any(|&g| g > 0.0 && g.is_finite());
+        let lowest = |l: &DirectLeaf| -> f64 {
+            (0..6)
+                .map(|i| l.d.tau[i].inf())
+                .fold(f64::INFINITY, f64::min)
+        };
         while boxes + 2 <= budget {
+            // the lowest score first; among the leaves short of positivity the lowest bound
+            // first (the hardest, so that a hopeless paving stops early)
             let Some((at, s)) = leaves
                 .iter()
                 .enumerate()
-                .map(|(k, l)| (k, score(l)))
-                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .map(|(k, l)| (k, (score(l), lowest(l))))
+                .min_by(|a, b| a.1 .0.total_cmp(&b.1 .0).then(a.1 .1.total_cmp(&b.1 .1)))
+                .map(|(k, s)| (k, s.0))
             else {
                 break;
             };
             if s >= 1.0 {
                 break;
+            }
+            if positivity {
+                let short = leaves.iter().filter(|l| score(l) < 1.0).count();
+                if frozen.iter().any(|l| score(l) < 1.0) || 2 * short > budget - boxes {
+                    break;
+                }
             }
             let leaf = leaves.swap_remove(at);
             let parts = match &leaf.slab {
