@@ -847,6 +847,25 @@ mod tests {
         }
     }
 
+    /// The early stop of a positivity paving (module `pave`) changes no outcome: at 1.75x
+    /// the paper's bounds (a slab cover, then its refinement) the paving proves positivity
+    /// with exactly the enclosures it needs with a large budget (the stop must not fire
+    /// before), and not with one fewer.
+    #[test]
+    fn the_early_stop_keeps_every_provable_paving() {
+        with_model(1.75, |m| {
+            let proven = |budget: usize| {
+                m.direct_pave(&[0.0; 6], 0.9, budget)
+                    .filter(|v| v.tau.iter().all(|t| t.inf() > 0.0))
+                    .map(|v| v.boxes)
+            };
+            let n = proven(256).expect("1.75x is proven (docs/performance/uncertain.md)");
+            assert!(n > 1, "the root box alone proves it: nothing tested");
+            assert_eq!(proven(n), Some(n));
+            assert_eq!(proven(n - 1), None);
+        });
+    }
+
     /// A measurement (`--ignored`): the direct paving (positivity) of the paper's CC at (0, 1,
     /// 2) with the bounds scaled, for the margin's steps: boxes and lowest bounds.
     #[test]
