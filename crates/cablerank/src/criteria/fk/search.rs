@@ -20,6 +20,7 @@ mod forms;
 mod per_set;
 mod rank;
 mod sets;
+mod tube;
 use forms::{mean_value, set_excluded, tighten, Forms};
 use per_set::run_solver;
 
@@ -222,7 +223,7 @@ impl Model {
 
     /// Bisection weights: positions in m, chart coordinates scaled to the displacement of
     /// the farthest attachment (about `2 |B| dv`).
-    fn weights(&self, n: usize) -> Vec<f64> {
+    pub(super) fn weights(&self, n: usize) -> Vec<f64> {
         self.weights_with(n, 2.0)
     }
 

@@ -2,8 +2,16 @@
 //! checked with them: the shared pruning's (`analyse`), the set test's and the per-set
 //! solver's.
 
+use super::tube;
 use super::*;
 use crate::solve::cone::box_farkas_vector;
+
+/// The cone test at the cables' lengths goes on to sets of candidates (all of them at
+/// their lengths together, or all but one) this many levels down...
+const SETS_DEPTH: usize = 2;
+
+/// ... on boxes whose widest weighted side is below this.
+const SETS_MAX_WIDTH: f64 = 0.7;
 
 /// The mean-value forms of a box's candidates (see `analyse`).
 pub(super) struct Forms {
@@ -65,6 +73,12 @@ impl Forms {
     /// proves that no equilibrium is in `b`; a candidate whose `b_i` is empty is never taut
     /// in `b`. On wide boxes `b_i` is the shell about cable `i`'s sphere, thinner than `b`
     /// across it. `cols`: the kept candidates' columns over `b`.
+    ///
+    /// Where that fails (on boxes below `SETS_MAX_WIDTH`), the equilibria are split by the
+    /// set `S` of their positive tensions: `S` is every candidate left (then all of them
+    /// are at their lengths together: the cone test on the tube of their common zeros,
+    /// [`Forms::joint_excluded`]; a set above `max_taut` is not searched), or it misses one
+    /// of them, and the same test goes on for each such set, `SETS_DEPTH` levels down.
     pub fn exclude_at_lengths(
         &self,
         model: &Model,
@@ -72,45 +86,194 @@ impl Forms {
         cols: &[Vec<Interval>],
         f: &[Interval],
     ) -> bool {
-        let mut rows = vec![];
-        let mut dxs = vec![];
-        let mut ecols = vec![];
-        let len = |j: usize| self.nf + 2 + self.row[j];
-        for (j, col) in cols.iter().enumerate() {
-            // cable j at its length, the others at most theirs, then j's equality again
-            let mut bi = b.clone();
-            let at_length = self.mv.contract_eq0(len(j), &mut bi)
-                && (0..cols.len()).all(|l| l == j || self.mv.contract_le0(len(l), &mut bi))
-                && self.mv.contract_eq0(len(j), &mut bi);
-            if !at_length {
-                continue;
-            }
-            let dx = self.mv.offsets(&bi);
-            let r0 = 6 * self.row[j];
-            ecols.push(
-                (0..6)
-                    .map(|k| meet(col[k], self.mv.form_with(r0 + k, &dx)))
-                    .collect::<Vec<_>>(),
-            );
-            rows.push(r0);
-            dxs.push(dx);
+        let parts: Vec<AtLength> = (0..cols.len())
+            .filter_map(|j| self.at_length(b, cols, j))
+            .collect();
+        // On wider boxes the sets' tests hardly ever succeed (docs/performance/fk.md, `fk10`).
+        let w = model.weights(6);
+        let wk = (0..6).map(|k| b.0[k].wid() * w[k]).fold(0.0, f64::max);
+        let depth = if wk < SETS_MAX_WIDTH { SETS_DEPTH } else { 0 };
+        let mut memo = vec![None; 1 << parts.len()];
+        let full = (1u32 << parts.len()) - 1;
+        self.excluded_sets(model, b, cols, &parts, f, full, depth, &mut memo)
+    }
+
+    /// Proven: no equilibrium of `b` has its positive tensions among the cables `mask` of
+    /// `parts`: the cone test of their per-cable enclosures; or, `depth` levels down, by
+    /// the largest such set `S`: all of `mask` at their lengths together (only up to
+    /// `max_taut`, [`Forms::joint_excluded`]), or `mask` less one cable.
+    #[allow(clippy::too_many_arguments)]
+    fn excluded_sets(
+        &self,
+        model: &Model,
+        b: &IBox,
+        cols: &[Vec<Interval>],
+        parts: &[AtLength],
+        f: &[Interval],
+        mask: u32,
+        depth: usize,
+        memo: &mut Vec<Option<bool>>,
+    ) -> bool {
+        if let Some(v) = memo[mask as usize] {
+            return v;
         }
-        if ecols.is_empty() {
-            // no cable can be taut in the box: only a zero `F` would be held
+        let idx: Vec<usize> = (0..parts.len()).filter(|&j| mask & (1 << j) != 0).collect();
+        let sub: Vec<&AtLength> = idx.iter().map(|&j| &parts[j]).collect();
+        let mut v = self.cone_excludes(model, &sub, f, &self.mv.dx);
+        if !v && depth > 0 && idx.len() >= 2 {
+            let owned: Vec<AtLength> = idx.iter().map(|&j| parts[j].clone()).collect();
+            let whole =
+                idx.len() > model.max_taut || self.joint_excluded(model, b, cols, &owned, f);
+            v = whole
+                && idx.iter().all(|&j| {
+                    self.excluded_sets(model, b, cols, parts, f, mask & !(1 << j), depth - 1, memo)
+                });
+        }
+        memo[mask as usize] = Some(v);
+        v
+    }
+
+    /// Candidate `j`'s wrench over `b_j`, the box `b` contracted by its cable at its length
+    /// (the others at most theirs, then its equality again); `None` when `b_j` is empty
+    /// (the cable is never taut in `b`).
+    fn at_length(&self, b: &IBox, cols: &[Vec<Interval>], j: usize) -> Option<AtLength> {
+        let mut bi = b.clone();
+        let at_length = self.mv.contract_eq0(self.len_row(j), &mut bi)
+            && (0..cols.len()).all(|l| l == j || self.mv.contract_le0(self.len_row(l), &mut bi))
+            && self.mv.contract_eq0(self.len_row(j), &mut bi);
+        if !at_length {
+            return None;
+        }
+        let dx = self.mv.offsets(&bi);
+        let row = 6 * self.row[j];
+        let col = (0..6)
+            .map(|k| meet(cols[j][k], self.mv.form_with(row + k, &dx)))
+            .collect();
+        Some(AtLength { j, row, dx, col })
+    }
+
+    /// The row of candidate `j`'s length inequality in `mv`.
+    fn len_row(&self, j: usize) -> usize {
+        self.nf + 2 + self.row[j]
+    }
+
+    /// Proven: no tensions of the cables `parts` (each wrench over its own box) hold `f`
+    /// (gravity's moment by its mean-value form over the sub-box `fdx`) at a pose of `b`.
+    fn cone_excludes(
+        &self,
+        model: &Model,
+        parts: &[&AtLength],
+        f: &[Interval],
+        fdx: &[Interval],
+    ) -> bool {
+        self.cone_with(
+            model,
+            parts,
+            f,
+            &|j, y| {
+                self.mv
+                    .dot_with(y, parts[j].row, &parts[j].col, &parts[j].dx)
+            },
+            &|y| self.mv.dot_with(y, self.nf, &f[3..5], fdx),
+        )
+    }
+
+    /// The cone test of the columns `parts` with the enclosures `wdot(j, y)` of `y . w_j`
+    /// and `fdot(y)` of gravity's moment's part `y_3 F_3 + y_4 F_4` (`y` the first 5 or 2
+    /// components): the vertical Farkas vector and the one optimised for the enclosures.
+    fn cone_with(
+        &self,
+        model: &Model,
+        parts: &[&AtLength],
+        f: &[Interval],
+        wdot: &dyn Fn(usize, &[f64]) -> Interval,
+        fdot: &dyn Fn(&[f64]) -> Interval,
+    ) -> bool {
+        if parts.is_empty() {
+            // no cable can be taut: only a zero `F` would be held
             return f.iter().any(|x| !x.contains(0.0));
         }
+        let ecols: Vec<Vec<Interval>> = parts.iter().map(|p| p.col.clone()).collect();
         let tmax = tension_bounds(model, &ecols);
-        // the vertical Farkas vector and the one optimised for the per-cable enclosures
         let mut ys = vertical().to_vec();
         ys.extend(box_farkas_vector(&ecols, f, &tmax));
         ys.iter().any(|y| {
-            let yw: Vec<Interval> = (0..ecols.len())
-                .map(|j| self.mv.dot_with(y, rows[j], &ecols[j], &dxs[j]))
-                .collect();
-            let (yf, _) = self.dots(y, &[], &[], f);
+            let yw: Vec<Interval> = (0..parts.len()).map(|j| wdot(j, y)).collect();
+            let yf = f[..3]
+                .iter()
+                .zip(y)
+                .fold(pt(0.0), |s, (x, &yy)| s + *x * pt(yy))
+                + fdot(&y[3..5]);
             certify_dots(yf, &yw, &tmax)
         })
     }
+
+    /// Proven: no equilibrium of `b` has all the cables `parts` at their lengths together:
+    /// `b` contracted by all their equalities (and every candidate's inequality), twice, is
+    /// empty, or the cone test fails on the tube of their common zeros in it.
+    fn joint_excluded(
+        &self,
+        model: &Model,
+        b: &IBox,
+        cols: &[Vec<Interval>],
+        parts: &[AtLength],
+        f: &[Interval],
+    ) -> bool {
+        let mut bt = b.clone();
+        for _ in 0..2 {
+            let ok = parts
+                .iter()
+                .all(|p| self.mv.contract_eq0(self.len_row(p.j), &mut bt))
+                && (0..cols.len()).all(|l| self.mv.contract_le0(self.len_row(l), &mut bt));
+            if !ok {
+                return true;
+            }
+        }
+        let rows: Vec<usize> = parts.iter().map(|p| self.len_row(p.j)).collect();
+        let tb = match tube::tube(&self.mv, &rows, &bt) {
+            None => return true,
+            Some(None) => return false,
+            Some(Some(t)) => t,
+        };
+        let unit =
+            |k: usize| -> [f64; 6] { std::array::from_fn(|r| if r == k { 1.0 } else { 0.0 }) };
+        let joint: Vec<AtLength> = parts
+            .iter()
+            .map(|p| AtLength {
+                j: p.j,
+                row: p.row,
+                col: (0..6)
+                    .map(|k| tb.dot(&self.mv, &unit(k), p.row, &p.col))
+                    .collect(),
+                dx: tb.dx.clone(),
+            })
+            .collect();
+        let mut ft = f.to_vec();
+        ft[3] = tb.dot(&self.mv, &[1.0], self.nf, &f[3..4]);
+        ft[4] = tb.dot(&self.mv, &[1.0], self.nf + 1, &f[4..5]);
+        let refs: Vec<&AtLength> = joint.iter().collect();
+        self.cone_with(
+            model,
+            &refs,
+            &ft,
+            &|j, y| tb.dot(&self.mv, y, refs[j].row, &refs[j].col),
+            &|y| tb.dot(&self.mv, y, self.nf, &ft[3..5]),
+        )
+    }
+}
+
+/// A candidate's wrench enclosed over a sub-box of the forms' box where its cable is at its
+/// length.
+#[derive(Clone)]
+struct AtLength {
+    /// Its index among the kept candidates.
+    j: usize,
+    /// Its first wrench row in `mv`.
+    row: usize,
+    /// `x - m` over the sub-box.
+    dx: Vec<Interval>,
+    /// The wrench's enclosure over the sub-box.
+    col: Vec<Interval>,
 }
 
 /// The Farkas vectors the cone tests try: the vertical one, then those of
@@ -125,13 +288,13 @@ fn farkas_candidates(cols: &[Vec<Interval>], f: &[Interval], tmax: &[f64]) -> Ve
 /// mean-value forms about the box's midpoint.
 pub(super) struct MeanValue {
     /// `x - m` over the box, per variable.
-    dx: Vec<Interval>,
+    pub(super) dx: Vec<Interval>,
     /// Enclosure of each expression at the midpoint.
-    at_mid: Vec<Interval>,
+    pub(super) at_mid: Vec<Interval>,
     /// Interval gradient of each expression over the box.
-    jac: Vec<Vec<Interval>>,
+    pub(super) jac: Vec<Vec<Interval>>,
     /// The midpoint.
-    mid: Vec<f64>,
+    pub(super) mid: Vec<f64>,
 }
 
 /// The mean-value forms of `rows` of `sys` over `b` (`vals`: the natural values over `b`),
@@ -405,6 +568,33 @@ mod tests {
             let mut e = d.clone();
             assert!(!mvd.contract_eq0(0, &mut e), "{lo}");
         }
+    }
+
+    #[test]
+    fn the_tube_keeps_every_common_zero() {
+        // x0 + 2 x1 = 1 and x2 = x0^2 on [0, 1]^6
+        let b = IBox(vec![iv(0.0, 1.0); 6]);
+        let mv = forms_over(&b);
+        let t = tube::tube(&mv, &[0, 1], &b).unwrap().unwrap();
+        for k in 0..=20 {
+            let x0 = k as f64 / 20.0;
+            let x = [x0, (1.0 - x0) / 2.0, x0 * x0, 0.3, 0.9, 0.1];
+            for (d, (&xk, &m)) in t.dx.iter().zip(x.iter().zip(&mv.mid)) {
+                assert!(d.contains(xk - m), "{k}");
+            }
+        }
+        // both expressions vanish at the common zeros: their tube forms contain 0, and a
+        // constant shift of one of them does not
+        assert!(t.dot(&mv, &[1.0], 0, &[iv(-1.0, 2.0)]).contains(0.0));
+        assert!(t.dot(&mv, &[1.0], 1, &[iv(-1.0, 1.0)]).contains(0.0));
+        assert!(t
+            .dot(&mv, &[1.0, 1.0], 0, &[iv(-1.0, 2.0), iv(-1.0, 1.0)])
+            .contains(0.0));
+        // no common zero: x0 + 2 x1 >= 1.8 for x0 >= 0.8, x1 >= 0.5
+        let mut c = b.clone();
+        c.0[0] = iv(0.8, 1.0);
+        c.0[1] = iv(0.5, 1.0);
+        assert!(tube::tube(&mv, &[0, 1], &c).is_none());
     }
 
     #[test]
