@@ -33,7 +33,11 @@
 //!    `y . w_i` (the first-order correlations between the components cancel there), over
 //!    the part of the box where cable `i` can be at its length (the box contracted by that
 //!    equality and the other candidates' inequalities: only taut cables pull, and a taut
-//!    cable is at its length).
+//!    cable is at its length). Where that fails on a box narrower than 0.7 (weighted), the
+//!    equilibria are split by the set of their positive tensions, two levels down: all the
+//!    candidates left (above `max_taut` nothing to find; otherwise all at their lengths
+//!    together, the cone test on the tube of their equalities' common zeros, pivots solved
+//!    for the free coordinates), or all but one of them (the same test again).
 //!    Where exactly six candidates are left and their wrench matrix is proven regular with
 //!    the solution of `W t = F` proven positive (preconditioned interval Gauss elimination),
 //!    no proper subset of them holds the platform in the box (its tensions padded with
