@@ -545,6 +545,7 @@ pub(super) fn family_lower_bound_at_pose(
 mod tests {
     use super::super::tilt_upper::FloatStatics;
     use super::*;
+    use rand::{Rng, SeedableRng};
 
     /// With tension limits, the first-order bound and the remainder bound of every condition
     /// hold the floating-point derivatives in `q` (central differences of the conditions
@@ -582,13 +583,8 @@ mod tests {
         let dbox: IVec3 = std::array::from_fn(|l| b.0[l]);
         // need 0: every limit's bound refined over the finer cover
         let rem = rems.bounds(&dbox, None, 0.0);
-        let mut seed = 11u64;
-        let mut rnd = move || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut rng = rand::rngs::StdRng::seed_from_u64(11);
+        let mut rnd = move || rng.gen_range(-1.0..1.0);
         let h = 1e-4;
         for _ in 0..40 {
             let d: [f64; 3] = std::array::from_fn(|l| m[l] + r[l] * rnd());
