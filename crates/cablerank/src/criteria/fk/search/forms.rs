@@ -326,14 +326,13 @@ impl MeanValue {
         let mut v = pt(0.0);
         let mut natural = pt(0.0);
         for (j, &yy) in y.iter().enumerate() {
-            v += pt(yy) * self.at_mid[r0 + j];
-            natural += pt(yy) * nat[j];
+            v = add_scaled(v, yy, self.at_mid[r0 + j]);
+            natural = add_scaled(natural, yy, nat[j]);
         }
         for (k, dk) in dx.iter().enumerate() {
-            let g = y
-                .iter()
-                .enumerate()
-                .fold(pt(0.0), |s, (j, &yy)| s + pt(yy) * self.jac[r0 + j][k]);
+            let g = y.iter().enumerate().fold(pt(0.0), |s, (j, &yy)| {
+                add_scaled(s, yy, self.jac[r0 + j][k])
+            });
             v += g * *dk;
         }
         let both = v.intersection(natural);
@@ -454,6 +453,16 @@ impl MeanValue {
     }
 }
 
+/// `s + y x`, the same interval as inari's, with the product skipped where `y` is zero and
+/// `x` not empty (then it is exactly `[0, 0]`: the Farkas vectors are often sparse).
+pub(super) fn add_scaled(s: Interval, y: f64, x: Interval) -> Interval {
+    if y == 0.0 && !x.is_empty() {
+        s
+    } else {
+        s + pt(y) * x
+    }
+}
+
 /// `a` intersected with `b` (two enclosures of one value), or `a` if they do not meet
 /// (rounding only).
 fn meet(a: Interval, b: Interval) -> Interval {
@@ -531,6 +540,27 @@ mod tests {
         let mut vals = vec![];
         sys.eval_all(&b.0, &mut vals);
         mean_value(&sys, b, &vals, &[e, e2])
+    }
+
+    #[test]
+    fn the_skipped_products_change_no_sum() {
+        let xs = [
+            iv(-1.5, 2.25),
+            iv(1e300, 1.7e308),
+            Interval::ENTIRE,
+            iv(0.1, 0.1),
+            iv(f64::NEG_INFINITY, -3.0),
+        ];
+        for s in xs {
+            for x in xs {
+                for y in [0.0, -0.0, 0.1, -7.0] {
+                    let want = s + pt(y) * x;
+                    assert_eq!(add_scaled(s, y, x), want, "{s} + {y} {x}");
+                }
+            }
+            // an empty operand empties the sum, skipped or not
+            assert!(add_scaled(s, 0.0, Interval::EMPTY).is_empty());
+        }
     }
 
     #[test]

@@ -5,7 +5,7 @@
 //! first order), which is much tighter than its form over the tube's bounding box when the
 //! tube runs across the box.
 
-use super::forms::MeanValue;
+use super::forms::{add_scaled, MeanValue};
 use super::*;
 
 /// `dx_p = c_p + sum_f d_pf dx_f - sum_l e_pl dx_l` (`p`, `l` pivots, `f` free): what the
@@ -16,7 +16,8 @@ pub(super) struct Tube {
     free: Vec<usize>,
     c: Vec<Interval>,
     d: Vec<Vec<Interval>>,
-    e: Vec<Vec<Interval>>,
+    /// `sum_l e_ql dx_l` per pivot `q` (over the contracted `dx`).
+    ed: Vec<Interval>,
     pub dx: Vec<Interval>,
 }
 
@@ -139,12 +140,19 @@ pub(super) fn tube(mv: &MeanValue, rows: &[usize], b: &IBox) -> Option<Option<Tu
             dx[piv[q]] = x;
         }
     }
+    let ed = (0..k)
+        .map(|q| {
+            piv.iter()
+                .enumerate()
+                .fold(pt(0.0), |r, (l, &pl)| r + e[q][l] * dx[pl])
+        })
+        .collect();
     Some(Some(Tube {
+        ed,
         piv,
         free,
         c,
         d,
-        e,
         dx,
     }))
 }
@@ -158,24 +166,20 @@ impl Tube {
         let mut at = pt(0.0);
         let mut natural = pt(0.0);
         for (j, &yy) in y.iter().enumerate() {
-            at += pt(yy) * mv.at_mid[r0 + j];
-            natural += pt(yy) * nat[j];
+            at = add_scaled(at, yy, mv.at_mid[r0 + j]);
+            natural = add_scaled(natural, yy, nat[j]);
         }
         let g: Vec<Interval> = (0..n)
             .map(|k| {
                 y.iter()
                     .enumerate()
-                    .fold(pt(0.0), |s, (j, &yy)| s + pt(yy) * mv.jac[r0 + j][k])
+                    .fold(pt(0.0), |s, (j, &yy)| add_scaled(s, yy, mv.jac[r0 + j][k]))
             })
             .collect();
         let mut v = at;
         for (q, &pq) in self.piv.iter().enumerate() {
             v += g[pq] * self.c[q];
-            let mut r = pt(0.0);
-            for (l, &pl) in self.piv.iter().enumerate() {
-                r += self.e[q][l] * self.dx[pl];
-            }
-            v -= g[pq] * r;
+            v -= g[pq] * self.ed[q];
         }
         for (fi, &f) in self.free.iter().enumerate() {
             let coef = self
