@@ -136,12 +136,14 @@ def test_enclosure_repr_and_eq(ranking: cablerank.Ranking) -> None:
 
 def test_rank_releases_the_gil(robot: cablerank.Robot) -> None:
     # While another thread is inside the core, this thread keeps running Python code: the
-    # largest gap between its ticks during the call is a small part of the call.
+    # largest gap between its ticks during the call is a small part of the call. (A call of
+    # a few tenths of a second, the ranking on a circle: one scheduling delay of the OS, some
+    # milliseconds on a loaded machine, is then no part of what is measured.)
     span: list = []
 
     def work() -> None:
         t0 = time.perf_counter()
-        robot.rank(POSE, tol=1e-12)
+        robot.rank(path=cablerank.Path.circle((1.0, 0.0, 2.0), 0.4))
         span.extend([t0, time.perf_counter()])
 
     worker = threading.Thread(target=work)
