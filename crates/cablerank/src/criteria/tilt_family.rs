@@ -267,8 +267,8 @@ impl<'a> RemainderBounds<'a> {
         kinds: Vec<Kind>,
     ) -> Self {
         let limits = kinds.iter().any(|k| matches!(k, Kind::Limit { .. }));
-        // (Covers by 8 then 27 boxes, or 8 then 64: the same bounds or tighter by a few
-        // percent, at 1.0x-2.3x the time on the paper's robot.)
+        // (Covers by 8 then 27, 8 then 64, or 27 then 125 boxes: the same bounds or tighter by
+        // a few percent, at 1.0x-4.3x the time on the paper's robot.)
         let splits: &[usize] = if limits { &[1, 3] } else { &[1] };
         let levels = splits
             .iter()
@@ -325,9 +325,7 @@ impl<'a> RemainderBounds<'a> {
 /// The polynomials of a CC's conditions at the nominal orientation and their derivatives in
 /// `q` at `q = 0`, as fields (Taylor forms over boxes of positions).
 struct FirstOrder<'a> {
-    /// `det M_S^(k)` for k < 6, `det M_S` at 6.
-    dets: Vec<PolyField<'a>>,
-    /// Their derivatives in `q_l` at `q = 0`.
+    /// The derivatives in `q_l` at `q = 0` of `det M_S^(k)` for k < 6, of `det M_S` at 6.
     ders: Vec<[PolyField<'a>; 3]>,
     /// `c0 + R0 B_k - A_k` and `R0 B_k` of each of the CC's cables.
     offsets: &'a [IVec3],
@@ -345,12 +343,6 @@ impl<'a> FirstOrder<'a> {
         qmax: f64,
     ) -> Self {
         FirstOrder {
-            dets: polys
-                .tension
-                .iter()
-                .chain(std::iter::once(&polys.singularity))
-                .map(PolyField::new)
-                .collect(),
             ders: ders
                 .tension
                 .iter()
@@ -366,11 +358,12 @@ impl<'a> FirstOrder<'a> {
         }
     }
 
-    /// An enclosure of `qmax |grad_q p(d; 0)|` over the box `m + [-r, r]` (containing `b`).
+    /// An enclosure of `qmax |grad_q p(d; 0)|` over the box `m + [-r, r]` (containing `b`),
+    /// `field` the condition's at `q = 0` (for a limit, its `det M_S^(k)` is the field's `p`).
     /// For a limit, `grad_q (rho_k N_k - t D) = rho_k grad N_k + N_k grad rho_k - t grad D`,
     /// with `d rho_k / dq_l = (v_k . 2 e_l x w_k) / rho_k = 2 (w_k x v_k)_l / rho_k` at `q = 0`
-    /// (`v_k = d + offset_k` the cable's vector, `w_k = R0 B_k`).
-    fn bound(&self, kind: Kind, b: &IBox, m: [f64; 3], r: [f64; 3]) -> Interval {
+    /// (`v_k = d + offset_k` the cable's vector, `w_k = R0 B_k`, `a` below).
+    fn bound(&self, kind: Kind, field: &CondField, b: &IBox, m: [f64; 3], r: [f64; 3]) -> Interval {
         let range = |f: &PolyField| f.expand(m, r).range();
         let norm = |g: [Interval; 3]| {
             g.iter()
@@ -381,15 +374,19 @@ impl<'a> FirstOrder<'a> {
         match kind {
             Kind::Det(k) => norm(self.ders[k.unwrap_or(6)].each_ref().map(range)),
             Kind::Limit { k, t } => {
+                // (a limit's field is always weighted, [`Kind::of`]; nothing is proven otherwise)
+                let CondField::Weighted(w) = field else {
+                    return Interval::ENTIRE;
+                };
                 let v: IVec3 = std::array::from_fn(|l| b.0[l] + self.offsets[k][l]);
                 let rho = (v[0].sqr() + v[1].sqr() + v[2].sqr()).sqrt();
-                let w = &self.attachments[k];
+                let a = &self.attachments[k];
                 let wv = [
-                    w[1] * v[2] - w[2] * v[1],
-                    w[2] * v[0] - w[0] * v[2],
-                    w[0] * v[1] - w[1] * v[0],
+                    a[1] * v[2] - a[2] * v[1],
+                    a[2] * v[0] - a[0] * v[2],
+                    a[0] * v[1] - a[1] * v[0],
                 ];
-                let n = range(&self.dets[k]);
+                let n = range(&w.p);
                 let dn = self.ders[k].each_ref().map(range);
                 let dd = self.ders[6].each_ref().map(range);
                 norm(std::array::from_fn(|l| {
@@ -521,7 +518,7 @@ pub(super) fn family_lower_bound_at_pose(
     for c in order {
         let kind = kinds[c];
         let local = |d: &IVec3, need: f64| rems.bounds(d, Some(c), need)[c];
-        let first = |b: &IBox, m: [f64; 3], r: [f64; 3]| fo.bound(kind, b, m, r);
+        let first = |b: &IBox, m: [f64; 3], r: [f64; 3]| fo.bound(kind, &items[c].field, b, m, r);
         // Only up to the smallest bound so far: the index is the minimum. The precision asked
         // is that of the form itself: its remainder is a share of order qmax of the
         // first-order term (about 4 qmax on the paper's robot), so a bound finer than
@@ -627,7 +624,7 @@ mod tests {
                     .map(|l| ((g0(e(l, h)) - g0(e(l, -h))) / (2.0 * h)).powi(2))
                     .sum::<f64>()
                     .sqrt();
-                let first = fo.bound(kind, &b, m, r).sup();
+                let first = fo.bound(kind, &items[c].field, &b, m, r).sup();
                 assert!(
                     qmax * grad <= first * 1.001,
                     "{c}: {} > {first}",

@@ -121,9 +121,7 @@ impl Forms {
         let sub: Vec<&AtLength> = idx.iter().map(|&j| &parts[j]).collect();
         let mut v = self.cone_excludes(model, &sub, f, &self.mv.dx);
         if !v && depth > 0 && idx.len() >= 2 {
-            let owned: Vec<AtLength> = idx.iter().map(|&j| parts[j].clone()).collect();
-            let whole =
-                idx.len() > model.max_taut || self.joint_excluded(model, b, cols, &owned, f);
+            let whole = idx.len() > model.max_taut || self.joint_excluded(model, b, cols, &sub, f);
             v = whole
                 && idx.iter().all(|&j| {
                     self.excluded_sets(model, b, cols, parts, f, mask & !(1 << j), depth - 1, memo)
@@ -216,7 +214,7 @@ impl Forms {
         model: &Model,
         b: &IBox,
         cols: &[Vec<Interval>],
-        parts: &[AtLength],
+        parts: &[&AtLength],
         f: &[Interval],
     ) -> bool {
         let mut bt = b.clone();
